@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.22)
+project(tamp_testbed VERSION 0.1.0 LANGUAGES CXX)
+
+# TMP-IDAN vs a grounded PDDL A* baseline on one geometric backend.
+# Layout and dependency direction: ../shared/DESIGN.md (copied in docs/ARCHITECTURE.md).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TAMP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TAMP_BUILD_BENCH "Build the Google Benchmark suites" ON)
+
+# Warnings apply to our targets only (tamp_warnings); third-party headers come in as SYSTEM.
+add_library(tamp_warnings INTERFACE)
+target_compile_options(tamp_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(TAMP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TampDependencies)
+
+# Where the domain files live, so binaries find them from any working directory.
+set(TAMP_DOMAINS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/domains)
+
+# One library per module; a module folder joins the build once it has a CMakeLists.txt.
+foreach(module idan baseline_pddl geometry domains apps)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+endforeach()
+
+if(TAMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TAMP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

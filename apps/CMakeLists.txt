@@ -1,0 +1,7 @@
+# The `tamp` command line. CLI11 is parsed only in tamp_main.cpp (it costs ~10 s per TU);
+# each subcommand's work lives in its own file behind a plain options struct.
+add_executable(tamp
+  tamp_main.cpp
+)
+target_link_libraries(tamp PRIVATE tamp::idan CLI11::CLI11 tamp_warnings)
+target_compile_definitions(tamp PRIVATE TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

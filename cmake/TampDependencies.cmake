@@ -1,0 +1,40 @@
+# All third-party packages, found once (facts in ../shared/BUILD.md).
+# Variable-only packages are wrapped in INTERFACE IMPORTED targets so that their headers are
+# SYSTEM includes and our -Wall -Wextra -Wpedantic stay about our own code.
+
+find_package(yaml-cpp REQUIRED)               # yaml-cpp
+find_package(nlohmann_json REQUIRED)          # nlohmann_json::nlohmann_json
+find_package(CLI11 REQUIRED)                  # CLI11::CLI11
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)   # Eigen3::Eigen
+
+# Geometry stack: OMPL, FCL, Bullet (module mode: its CONFIG file is broken on Debian), KDL, urdfdom.
+find_package(ompl QUIET)
+if(ompl_FOUND OR OMPL_FOUND)
+  add_library(tamp::ompl INTERFACE IMPORTED)
+  target_include_directories(tamp::ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(tamp::ompl INTERFACE ${OMPL_LIBRARIES})
+endif()
+find_package(fcl QUIET)                       # target fcl
+find_package(Bullet QUIET)
+if(BULLET_FOUND)
+  add_library(tamp::bullet INTERFACE IMPORTED)
+  target_include_directories(tamp::bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
+  target_link_libraries(tamp::bullet INTERFACE ${BULLET_LIBRARIES})
+endif()
+find_package(orocos_kdl QUIET)
+if(orocos_kdl_FOUND)
+  add_library(tamp::kdl INTERFACE IMPORTED)
+  target_include_directories(tamp::kdl SYSTEM INTERFACE ${orocos_kdl_INCLUDE_DIRS})
+  target_link_libraries(tamp::kdl INTERFACE ${orocos_kdl_LIBRARIES})
+endif()
+find_package(urdfdom QUIET)                   # urdfdom::urdfdom_model
+
+if(TAMP_BUILD_TESTS)
+  find_package(GTest REQUIRED)                # GTest::gtest_main
+endif()
+if(TAMP_BUILD_BENCH)
+  find_package(benchmark REQUIRED)            # benchmark::benchmark
+endif()
+
+# Graphviz renders DOT to SVG when installed; the code never requires it.
+find_program(TAMP_DOT_EXECUTABLE dot)
