@@ -1,1 +1,2 @@
 tamp_add_test(test_geometry_robot SOURCES test_robot_model.cpp LIBS tamp::geometry)
+tamp_add_test(test_geometry_scene SOURCES test_scene.cpp LIBS tamp::geometry)

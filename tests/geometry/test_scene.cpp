@@ -1,0 +1,120 @@
+// Scenes: JSON round trip, validation errors naming the field, the seeded table generator.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/scene/scene_json.h"
+#include "tamp/geometry/scene/table_scene_generator.h"
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+std::string errorOf(const std::string& json) {
+  try {
+    tg::sceneFromJson(json, "s.json");
+  } catch (const tg::GeometryError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+tg::TableSceneOptions pandaTable(int n, std::uint64_t seed) {
+  tg::TableSceneOptions o;
+  o.object_count = n;
+  o.seed = seed;
+  o.reach = {{Eigen::Vector3d(0, 0, 0.333), 0.8}};
+  return o;
+}
+
+}  // namespace
+
+TEST(SceneJson, RoundTripKeepsEverything) {
+  tg::Scene s = tg::generateTableScene(pandaTable(12, 5));
+  s.movable[2].target = true;
+  s.movable[2].kind = "glass";
+  tg::Region slot;
+  slot.name = "slot_0";
+  slot.pose.translation() = Eigen::Vector3d(0.1, -0.4, 0.0);
+  slot.pose.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  slot.size = Eigen::Vector2d(0.1, 0.2);
+  s.regions.push_back(slot);
+  const std::string path = ::testing::TempDir() + "/scene_roundtrip.json";
+  tg::saveScene(s, path);
+  const tg::Scene r = tg::loadScene(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(r.fixed.size(), s.fixed.size());
+  ASSERT_EQ(r.movable.size(), s.movable.size());
+  ASSERT_EQ(r.regions.size(), s.regions.size());
+  for (std::size_t i = 0; i < s.movable.size(); ++i) {
+    EXPECT_EQ(r.movable[i].name, s.movable[i].name);
+    EXPECT_EQ(r.movable[i].shape.type, s.movable[i].shape.type);
+    EXPECT_NEAR(r.movable[i].shape.radius, s.movable[i].shape.radius, 1e-12);
+    EXPECT_TRUE(r.movable[i].shape.box_size.isApprox(s.movable[i].shape.box_size, 1e-12));
+    EXPECT_TRUE(r.movable[i].pose.isApprox(s.movable[i].pose, 1e-9));
+    EXPECT_EQ(r.movable[i].kind, s.movable[i].kind);
+    EXPECT_EQ(r.movable[i].colour, s.movable[i].colour);
+    EXPECT_EQ(r.movable[i].target, s.movable[i].target);
+  }
+  EXPECT_TRUE(r.regions[1].pose.isApprox(slot.pose, 1e-9));
+  EXPECT_TRUE(r.regions[1].size.isApprox(slot.size));
+}
+
+TEST(SceneJson, ErrorsNameFileAndField) {
+  EXPECT_EQ(errorOf(R"({"movable": [{"name": "a", "pose": {"xyz": [0,0,0]}}]})"),
+            "s.json: movable[0].shape: missing (required field)");
+  EXPECT_EQ(errorOf(R"({"movable": [{"name": "a", "shape": {"type": "cylinder", "radius": -1,
+                "length": 1}, "pose": {"xyz": [0,0,0]}}]})"),
+            "s.json: movable[0].shape.radius: expected a positive number");
+  EXPECT_EQ(errorOf(R"({"fixed": [{"name": "t", "shape": {"type": "box", "size": [1,1,1]},
+                "pose": {"xyz": [0,0]}}]})"),
+            "s.json: fixed[0].pose.xyz: expected an array of 3 numbers");
+  EXPECT_EQ(errorOf(R"({"fixed": [{"name": "t", "shape": {"type": "cone"}, "pose": {"xyz": [0,0,0]}}]})"),
+            "s.json: fixed[0].shape.type: expected box, cylinder, capsule or sphere, got 'cone'");
+  EXPECT_EQ(errorOf(R"({"movable": [{"name": "a", "shape": {"type": "sphere", "radius": 1},
+                "pose": {"xyz": [0,0,0]}, "target": "yes"}]})"),
+            "s.json: movable[0].target: expected true or false");
+  const std::string dup = R"({"name": "a", "shape": {"type": "sphere", "radius": 1}, "pose": {"xyz": [0,0,0]}})";
+  EXPECT_EQ(errorOf("{\"fixed\": [" + dup + "], \"movable\": [" + dup + "]}"),
+            "s.json: movable[0].name: duplicate body name 'a'");
+  EXPECT_EQ(errorOf(R"({"regions": [{"name": "r", "pose": {"xyz": [0,0,0]}, "size": [1, "x"]}]})"),
+            "s.json: regions[0].size[1]: expected a number, got string");
+  const std::string syntax = errorOf("{\"fixed\": [\n  {]");
+  EXPECT_EQ(syntax.rfind("s.json: invalid JSON", 0), 0u) << syntax;
+  EXPECT_NE(syntax.find("line 2"), std::string::npos) << syntax;
+  EXPECT_THROW(tg::loadScene("/nonexistent/scene.json"), tg::GeometryError);
+}
+
+TEST(TableSceneGenerator, SeededScenesAreReproducibleAndValid) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const tg::TableSceneOptions o = pandaTable(30, seed);
+    const tg::Scene a = tg::generateTableScene(o);
+    const tg::Scene b = tg::generateTableScene(o);
+    ASSERT_EQ(a.movable.size(), 30u);
+    EXPECT_EQ(tg::sceneToJson(a), tg::sceneToJson(b));
+    const double top = o.table_centre.z() + 0.5 * o.table_size.z();
+    for (std::size_t i = 0; i < a.movable.size(); ++i) {
+      const tg::Body& bi = a.movable[i];
+      const Eigen::Vector3d p = bi.pose.translation();
+      EXPECT_NEAR(p.z() - bi.shape.halfHeight(), top, 1e-12) << "stands on the table";
+      EXPECT_TRUE(a.regions[0].contains(p - Eigen::Vector3d(0, 0, bi.shape.halfHeight()), 1e-9));
+      const double d = (p - o.reach[0].centre).norm();
+      EXPECT_LE(d, o.reach[0].radius);
+      EXPECT_GE(d, o.min_reach_distance);
+      for (std::size_t j = 0; j < i; ++j) {
+        const tg::Body& bj = a.movable[j];
+        EXPECT_GE((p - bj.pose.translation()).head<2>().norm(),
+                  tg::footprintRadius(bi) + tg::footprintRadius(bj) + o.clearance - 1e-12);
+      }
+    }
+  }
+  EXPECT_NE(tg::sceneToJson(tg::generateTableScene(pandaTable(10, 1))),
+            tg::sceneToJson(tg::generateTableScene(pandaTable(10, 2))));
+}
+
+TEST(TableSceneGenerator, TooManyObjectsIsAnError) {
+  tg::TableSceneOptions o = pandaTable(400, 1);
+  o.max_tries_per_object = 200;
+  EXPECT_THROW(tg::generateTableScene(o), tg::GeometryError);
+}
