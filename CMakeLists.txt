@@ -20,6 +20,11 @@ option(TAMP_BUILD_BENCH "Build the Google Benchmark suites" ON)
 # Warnings apply to our targets only (tamp_warnings); third-party headers come in as SYSTEM.
 add_library(tamp_warnings INTERFACE)
 target_compile_options(tamp_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2/-O3, a known
+# false positive (GCC bug 105329, fixed in GCC 13); it says nothing about our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(tamp_warnings INTERFACE -Wno-restrict)
+endif()
 if(TAMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -1,10 +1,13 @@
 add_library(tamp_idan
   src/and_or_graph.cpp
   src/augmented_graph.cpp
+  src/dot_export.cpp
   src/graph_net_search.cpp
   src/graph_network.cpp
+  src/legacy_graph_import.cpp
   src/task_planner.cpp
+  src/yaml_graph_spec.cpp
 )
 add_library(tamp::idan ALIAS tamp_idan)
 target_include_directories(tamp_idan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tamp_idan PRIVATE tamp_warnings)
+target_link_libraries(tamp_idan PRIVATE yaml-cpp tamp_warnings)

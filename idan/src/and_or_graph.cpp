@@ -41,14 +41,14 @@ AndOrGraphBuilder::AndOrGraphBuilder(std::string name) : graph_(new AndOrGraph()
 
 NodeId AndOrGraphBuilder::addNode(std::string name, Terminal terminal, double cost) {
   const auto id = static_cast<NodeId>(graph_->nodes_.size());
-  if (!graph_->node_index_.emplace(name, id).second) duplicate_names_.push_back(name);
+  if (!graph_->node_index_.emplace(name, id).second) duplicates_.push_back({name, id, {}});
   graph_->nodes_.push_back(Node{std::move(name), terminal, cost});
   return id;
 }
 
 NodeId AndOrGraphBuilder::addRoot(std::string name) {
   const NodeId id = addNode(std::move(name));
-  if (graph_->root_) duplicate_names_.push_back("(second root) " + graph_->nodes_[id].name);
+  if (graph_->root_) duplicates_.push_back({"(second root) " + graph_->nodes_[id].name, id, {}});
   graph_->root_ = id;
   return id;
 }
@@ -56,7 +56,7 @@ NodeId AndOrGraphBuilder::addRoot(std::string name) {
 ArcId AndOrGraphBuilder::addArc(std::string name, std::vector<NodeId> children, NodeId parent,
                                 double cost, std::vector<Action> actions) {
   const auto id = static_cast<ArcId>(graph_->arcs_.size());
-  if (!graph_->arc_index_.emplace(name, id).second) duplicate_names_.push_back(name);
+  if (!graph_->arc_index_.emplace(name, id).second) duplicates_.push_back({name, {}, id});
   graph_->arcs_.push_back(
       HyperArc{std::move(name), std::move(children), parent, cost, std::move(actions), false});
   return id;
@@ -77,11 +77,10 @@ std::optional<NodeId> AndOrGraphBuilder::findNode(std::string_view name) const {
 std::optional<GraphDefect> AndOrGraphBuilder::findLocalDefect() const {
   using Kind = GraphDefect::Kind;
   const AndOrGraph& g = *graph_;
-  if (!duplicate_names_.empty()) {
-    const std::string& dup = duplicate_names_.front();
-    GraphDefect defect{Kind::kDuplicateName, g.findNode(dup), g.findArc(dup),
-                       "duplicate name '" + dup + "'"};
-    return defect;
+  if (!duplicates_.empty()) {
+    const Duplicate& dup = duplicates_.front();
+    return GraphDefect{Kind::kDuplicateName, dup.node, dup.arc,
+                       "duplicate name '" + dup.name + "'"};
   }
   for (NodeId n = 0; n < g.nodes_.size(); ++n) {
     const Node& node = g.nodes_[n];
@@ -172,7 +171,7 @@ std::optional<GraphDefect> AndOrGraphBuilder::findDefect() const {
   std::vector<std::vector<ArcId>> into(g.nodes_.size());
   for (ArcId a = 0; a < g.arcs_.size(); ++a) into[g.arcs_[a].parent].push_back(a);
   for (NodeId v : order) {
-    if (!has_arc_into[v]) {
+    if (g.root_ ? v == *g.root_ : !has_arc_into[v]) {
       derivable[v] = 1;
       continue;
     }
@@ -214,7 +213,8 @@ std::shared_ptr<const AndOrGraph> AndOrGraphBuilder::build() {
   g.start_leaves_.clear();
   g.terminals_.clear();
   for (NodeId v = 0; v < n; ++v) {
-    if (g.into_begin_[v] == g.into_begin_[v + 1]) g.start_leaves_.push_back(v);
+    const bool start = g.root_ ? v == *g.root_ : g.into_begin_[v] == g.into_begin_[v + 1];
+    if (start) g.start_leaves_.push_back(v);
     if (g.nodes_[v].terminal != Terminal::kNone) g.terminals_.push_back(v);
   }
   return std::shared_ptr<const AndOrGraph>(graph_.release());

@@ -4,10 +4,11 @@
 // A node is a symbolic state; a hyper-arc maps a set of child nodes (prerequisites, all needed:
 // AND) to one parent node (the result) and carries a cost and an ordered list of actions, each
 // naming the agent role that performs it. Several hyper-arcs into one parent are alternatives
-// (OR). Terminal nodes are labelled success or failure. Nodes that no hyper-arc leads into are
-// start leaves: they hold at the start of every graph instance. The optional root is the
-// augmented node (`INIT`), instantiated as `INIT#i` for graph i of a network; its augmented
-// hyper-arcs map the current configuration into the graph.
+// (OR). Terminal nodes are labelled success or failure. The optional root is the augmented node
+// (`INIT`), instantiated as `INIT#i` for graph i of a network; its augmented hyper-arcs map the
+// current configuration into the graph. The start leaves hold at the start of every graph
+// instance: the root alone when there is one, else every node no hyper-arc leads into (graphs
+// imported from the legacy format).
 //
 // The graph is immutable once built and is shared by every AugmentedGraph of a network, so a
 // network of any depth stores its structure once. Build it with AndOrGraphBuilder.
@@ -76,7 +77,8 @@ class AndOrGraph {
   std::span<const NodeId> childrenOf(ArcId arc) const;
   /// All nodes, every child before the parents it leads to.
   std::span<const NodeId> topologicalOrder() const { return topological_order_; }
-  /// Nodes no hyper-arc leads into: they hold at the start of each graph instance.
+  /// What holds at the start of each graph instance: the root, or (without a root) every node
+  /// no hyper-arc leads into. Every other node must be reached through hyper-arcs.
   std::span<const NodeId> startLeaves() const { return start_leaves_; }
   std::span<const NodeId> terminals() const { return terminals_; }
 
@@ -144,7 +146,12 @@ class AndOrGraphBuilder {
   std::optional<GraphDefect> findLocalDefect() const;
   std::optional<GraphDefect> computeOrder(std::vector<NodeId>& order) const;
   std::unique_ptr<AndOrGraph> graph_;
-  std::vector<std::string> duplicate_names_;
+  struct Duplicate {
+    std::string name;
+    std::optional<NodeId> node;
+    std::optional<ArcId> arc;
+  };
+  std::vector<Duplicate> duplicates_;
 };
 
 }  // namespace tamp::idan

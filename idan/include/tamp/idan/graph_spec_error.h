@@ -1,0 +1,29 @@
+#pragma once
+
+#include <string>
+
+#include "tamp/idan/and_or_graph.h"
+
+namespace tamp::idan {
+
+/// A graph spec file that cannot be loaded. what() reads "file:line: problem, expected ...".
+class GraphSpecError : public GraphError {
+ public:
+  GraphSpecError(const std::string& file, int line, const std::string& problem)
+      : GraphError(file + ":" + std::to_string(line) + ": " + problem),
+        file_(file),
+        line_(line),
+        problem_(problem) {}
+  const std::string& file() const { return file_; }
+  /// 1-based line of the offending entry (0 when the file itself could not be read).
+  int line() const { return line_; }
+  /// The message without the location.
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string problem_;
+};
+
+}  // namespace tamp::idan

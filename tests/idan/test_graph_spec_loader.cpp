@@ -1,0 +1,138 @@
+// YAML graph specs: a valid spec loads; each defect is one clear error naming file:line.
+#include <gtest/gtest.h>
+
+#include "tamp/idan/graph_spec_loader.h"
+
+namespace tamp::idan {
+namespace {
+
+constexpr const char* kValid = R"(graph: tiny
+root: INIT
+nodes:
+  - name: held
+  - name: done
+    terminal: success
+  - {name: gave_up, terminal: failure, cost: 4}
+augmented_arcs:
+  - name: grasp
+    parent: held
+    cost: 1
+    actions:
+      - {name: grasp, role: arm, args: [target]}
+  - {name: give_up, parent: gave_up, cost: 0}
+hyperarcs:
+  - name: lift
+    children: [held]
+    parent: done
+    cost: 2
+    actions:
+      - {name: lift, role: arm}
+)";
+
+TEST(GraphSpecLoader, LoadsValidSpec) {
+  auto g = parseYamlGraphSpec(kValid, "tiny.yaml");
+  EXPECT_EQ(g->name(), "tiny");
+  EXPECT_EQ(g->numNodes(), 4u);
+  EXPECT_EQ(g->numArcs(), 3u);
+  ASSERT_TRUE(g->root());
+  EXPECT_EQ(g->node(*g->root()).name, "INIT");
+  const HyperArc& grasp = g->arc(*g->findArc("grasp"));
+  EXPECT_TRUE(grasp.augmented);
+  ASSERT_EQ(grasp.actions.size(), 1u);
+  EXPECT_EQ(grasp.actions[0].role, "arm");
+  EXPECT_EQ(grasp.actions[0].arguments, std::vector<std::string>{"target"});
+  EXPECT_EQ(g->node(*g->findNode("gave_up")).terminal, Terminal::kFailure);
+  EXPECT_DOUBLE_EQ(g->node(*g->findNode("gave_up")).cost, 4.0);
+}
+
+// Replaces the first occurrence of `from` in the valid spec and returns the error message.
+std::string errorAfter(const std::string& from, const std::string& to) {
+  std::string text = kValid;
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  try {
+    parseYamlGraphSpec(text, "spec.yaml");
+  } catch (const GraphSpecError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for: " << to;
+  return "";
+}
+
+void expectError(const std::string& message, const std::string& location,
+                 const std::string& problem) {
+  EXPECT_EQ(message.rfind(location, 0), 0u) << message;
+  EXPECT_NE(message.find(problem), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+}
+
+TEST(GraphSpecLoader, UnknownNode) {
+  expectError(errorAfter("children: [held]", "children: [hold]"), "spec.yaml:17:",
+              "unknown node 'hold'");
+}
+
+TEST(GraphSpecLoader, DuplicateName) {
+  expectError(errorAfter("  - name: done\n", "  - name: held\n  - name: done\n"), "spec.yaml:5:",
+              "duplicate name 'held'");
+}
+
+TEST(GraphSpecLoader, NoSuccessTerminal) {
+  expectError(errorAfter("terminal: success", "terminal: failure"), "spec.yaml:",
+              "no success terminal");
+}
+
+TEST(GraphSpecLoader, Cycle) {
+  std::string cyclic = std::string(kValid) +
+                       "  - {name: back, children: [done], parent: held, cost: 1}\n";
+  try {
+    parseYamlGraphSpec(cyclic, "spec.yaml");
+    FAIL();
+  } catch (const GraphSpecError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("cycle"), std::string::npos) << m;
+    // The named line is one of the two arcs of the cycle.
+    EXPECT_TRUE(m.rfind("spec.yaml:16:", 0) == 0 || m.rfind("spec.yaml:22:", 0) == 0) << m;
+  }
+}
+
+TEST(GraphSpecLoader, SuccessUnreachableFromRoot) {
+  std::string text = kValid;
+  text.replace(text.find("  - name: held\n"), 15, "  - name: held\n  - name: orphan\n");
+  text.replace(text.find("children: [held]"), 16, "children: [held, orphan]");
+  try {
+    parseYamlGraphSpec(text, "spec.yaml");
+    FAIL();
+  } catch (const GraphSpecError& e) {
+    expectError(e.what(), "spec.yaml:6:", "success node 'done' cannot be reached from the root");
+  }
+}
+
+TEST(GraphSpecLoader, NegativeCost) {
+  expectError(errorAfter("cost: 2", "cost: -2"), "spec.yaml:16:", "cost -2");
+}
+
+TEST(GraphSpecLoader, ActionWithoutRole) {
+  expectError(errorAfter("{name: lift, role: arm}", "{name: lift}"), "spec.yaml:16:",
+              "action 'lift' of hyper-arc 'lift' names no agent role");
+}
+
+TEST(GraphSpecLoader, UnknownKeyAndBadTypesAndBadYaml) {
+  expectError(errorAfter("cost: 2", "cots: 2"), "spec.yaml:", "unknown key 'cots'");
+  expectError(errorAfter("cost: 2", "cost: two"), "spec.yaml:19:", "expected a number");
+  expectError(errorAfter("terminal: success", "terminal: maybe"), "spec.yaml:6:",
+              "expected success or failure");
+  expectError(errorAfter("children: [held]", "children: [held"), "spec.yaml:", "invalid YAML");
+}
+
+TEST(GraphSpecLoader, MissingFileNamesIt) {
+  try {
+    loadGraphSpec("/nonexistent/g.yaml");
+    FAIL();
+  } catch (const GraphSpecError& e) {
+    expectError(e.what(), "/nonexistent/g.yaml:0:", "cannot open");
+  }
+}
+
+}  // namespace
+}  // namespace tamp::idan

@@ -1,0 +1,74 @@
+// Import of the earlier software's plain-text graphs, lower graphs, and its error cases.
+#include <gtest/gtest.h>
+
+#include "tamp/idan/graph_spec_loader.h"
+
+namespace tamp::idan {
+namespace {
+
+const std::string kData = TAMP_TEST_DATA_DIR "/legacy";
+
+TEST(LegacyImport, ReadsNodesArcsHeadAndLowerGraph) {
+  auto g = loadGraphSpec(kData + "/assembly.txt");
+  EXPECT_EQ(g->name(), "assembly");
+  EXPECT_EQ(g->numNodes(), 4u);
+  EXPECT_EQ(g->numArcs(), 3u);
+  EXPECT_FALSE(g->root());
+  EXPECT_EQ(g->node(*g->findNode("done")).terminal, Terminal::kSuccess);
+  EXPECT_DOUBLE_EQ(g->node(*g->findNode("joined")).cost, 1.0);
+  const HyperArc& join = g->arc(*g->findArc("join"));
+  EXPECT_EQ(join.children.size(), 2u) << "two children make an AND arc";
+  auto leaves = g->startLeaves();
+  EXPECT_EQ(std::vector<NodeId>(leaves.begin(), leaves.end()),
+            (std::vector<NodeId>{*g->findNode("partA"), *g->findNode("partB")}));
+  // tool.txt: shape (2) + shaped (1) + polish (1) = 4 replaces the record's 9.
+  EXPECT_DOUBLE_EQ(g->arc(*g->findArc("finish_with_tool")).cost, 4.0);
+  // join 3 + joined 1 + finish 2 = 6 beats finish_with_tool 4 + joined 4 = 8.
+  EXPECT_DOUBLE_EQ(cheapestSolutionCost(*g), 6.0);
+}
+
+std::string importError(const std::string& text) {
+  try {
+    parseLegacyGraph(text, "g.txt", kData);
+  } catch (const GraphSpecError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for:\n" << text;
+  return "";
+}
+
+TEST(LegacyImport, WrongNodeCountIsReported) {
+  const std::string m = importError("g 3 a\na 0\nb 0\nx 0\ndone 0\nj 1 a 1 - b\n");
+  EXPECT_EQ(m.rfind("g.txt:5:", 0), 0u) << m;
+  EXPECT_NE(m.find("node count, 3, right?"), std::string::npos) << m;
+  const std::string too_many = importError("g 6 done\na 0\ndone 0\nj 1 done 1 - a\n");
+  EXPECT_NE(too_many.find("node count right?"), std::string::npos) << too_many;
+}
+
+TEST(LegacyImport, UnknownNameIsReportedWithItsLine) {
+  const std::string m = importError("g 2 done\na 0\ndone 0\nj 2 done 1 -\n a\n ghost\n");
+  EXPECT_EQ(m, "g.txt:6: unknown node 'ghost' in hyper-arc 'j'");
+  const std::string head = importError("g 2 top\na 0\ndone 0\nj 1 done 1 - a\n");
+  EXPECT_EQ(head.rfind("g.txt:1:", 0), 0u) << head;
+  EXPECT_NE(head.find("head node 'top'"), std::string::npos) << head;
+}
+
+TEST(LegacyImport, TruncatedRecordIsReported) {
+  const std::string m = importError("g 2 done\na 0\ndone 0\nj 2 done 1 - a\n");
+  EXPECT_EQ(m, "g.txt:4: truncated record: end of file where child 2 of 2 of hyper-arc 'j' was "
+               "expected");
+  const std::string cost = importError("g 2 done\na 0\ndone 0\nj 1 done cheap - a\n");
+  EXPECT_NE(cost.find("'cheap' is not a number"), std::string::npos) << cost;
+}
+
+TEST(LegacyImport, CyclicLowerGraphIsReported) {
+  try {
+    loadGraphSpec(kData + "/self_ref.txt");
+    FAIL();
+  } catch (const GraphSpecError& e) {
+    EXPECT_NE(std::string(e.what()).find("includes itself"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace tamp::idan
