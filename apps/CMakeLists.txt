@@ -2,6 +2,7 @@
 # each subcommand's work lives in its own file behind a plain options struct.
 add_executable(tamp
   tamp_main.cpp
+  graph_commands.cpp
 )
 target_link_libraries(tamp PRIVATE tamp::idan CLI11::CLI11 tamp_warnings)
 target_compile_definitions(tamp PRIVATE TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

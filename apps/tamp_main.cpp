@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "exit_codes.h"
+#include "graph_commands.h"
 
 int main(int argc, char** argv) {
   using namespace tamp::apps;
@@ -15,11 +16,42 @@ int main(int argc, char** argv) {
 
   // --- subcommands are registered below, one block each ---
 
+  // AND/OR graph network (idan): demo, graph check, graph dot.
+  DemoOptions demo{TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml", "results/clutter_network.dot"};
+  CLI::App* demo_cmd = app.add_subcommand(
+      "demo",
+      "Grow a clutter AND/OR graph network through a scripted sequence of re-arrangements and "
+      "one failed execution (Workflow 1 with a stand-in motion level); print it and write DOT "
+      "(and SVG when Graphviz is installed)");
+  demo_cmd->add_option("--spec", demo.spec, "Graph spec (YAML or legacy text)")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  demo_cmd->add_option("--out", demo.out_dot, "DOT file to write; the SVG goes beside it")
+      ->capture_default_str();
+  demo_cmd->add_flag("!--no-svg", demo.svg, "Do not render the SVG");
+  demo_cmd->callback([&] { exit_code = runDemo(demo); });
+
+  CLI::App* graph_cmd = app.add_subcommand("graph", "Validate or draw AND/OR graph specs");
+  graph_cmd->require_subcommand(1);
+  GraphCheckOptions check;
+  CLI::App* check_cmd = graph_cmd->add_subcommand(
+      "check", "Load and validate a spec (YAML, or the legacy text format) and summarise it");
+  check_cmd->add_option("SPEC", check.spec, "Graph spec file")->required();
+  check_cmd->callback([&] { exit_code = runGraphCheck(check); });
+  GraphDotOptions dot{"", "-"};
+  CLI::App* dot_cmd = graph_cmd->add_subcommand("dot", "Write the Graphviz DOT of a graph spec");
+  dot_cmd->add_option("SPEC", dot.spec, "Graph spec file")->required();
+  dot_cmd->add_option("-o,--out", dot.out, "Output file ('-' for stdout)")->capture_default_str();
+  dot_cmd->callback([&] { exit_code = runGraphDot(dot); });
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "tamp: internal error: " << e.what() << "\n";
+    return kExitInternalError;
   }
   return exit_code;
 }

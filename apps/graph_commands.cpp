@@ -1,0 +1,192 @@
+#include "graph_commands.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <utility>
+
+#include "exit_codes.h"
+#include "tamp/idan/dot_export.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/task_planner.h"
+
+namespace tamp::apps {
+namespace {
+
+using namespace tamp::idan;
+
+// What the stand-in motion level answers for a hyper-arc in a given graph of the demo.
+enum class MotionOutcome { kExecuted, kNoMotion, kAllExecutionsFail };
+
+// The demo's script: graph index and arc name -> outcome; anything unlisted executes.
+const std::map<std::pair<std::size_t, std::string>, MotionOutcome>& demoScript() {
+  static const std::map<std::pair<std::size_t, std::string>, MotionOutcome> script = {
+      {{0, "grasp_target"}, MotionOutcome::kNoMotion},             // a blocker occludes it
+      {{0, "push_largest_object"}, MotionOutcome::kNoMotion},      // blocker small: grasp it
+      {{0, "store_from_right_arm_a"}, MotionOutcome::kNoMotion},   // held by the left arm
+      {{1, "grasp_target"}, MotionOutcome::kNoMotion},             // a large box occludes it
+      {{2, "grasp_target"}, MotionOutcome::kAllExecutionsFail},    // every grasp slips
+  };
+  return script;
+}
+
+MotionOutcome scriptedOutcome(std::size_t graph, const std::string& arc) {
+  auto it = demoScript().find({graph, arc});
+  return it == demoScript().end() ? MotionOutcome::kExecuted : it->second;
+}
+
+std::string actionsText(const HyperArc& arc) {
+  std::string text;
+  for (const Action& a : arc.actions)
+    text += (text.empty() ? "" : ", ") + a.name + "[" + a.role + "]";
+  return text.empty() ? "(symbolic)" : text;
+}
+
+int reportError(const std::exception& e) {
+  std::cerr << "tamp: error: " << e.what() << "\n";
+  return kExitBadInput;
+}
+
+}  // namespace
+
+bool renderSvg(const std::string& dot_path, const std::string& svg_path) {
+  if (std::system("command -v dot >/dev/null 2>&1") != 0) return false;
+  const std::string cmd = "dot -Tsvg '" + dot_path + "' -o '" + svg_path + "'";
+  return std::system(cmd.c_str()) == 0;
+}
+
+int runDemo(const DemoOptions& options) {
+  std::shared_ptr<const AndOrGraph> graph;
+  try {
+    graph = loadGraphSpec(options.spec);
+  } catch (const GraphError& e) {
+    return reportError(e);
+  }
+  std::cout << "AND/OR graph network demo: graph '" << graph->name() << "' (" << graph->numNodes()
+            << " nodes, " << graph->numArcs() << " hyper-arcs) from " << options.spec << "\n"
+            << "Scripted motion level: no motion for the target twice, a push, a handover, then\n"
+            << "every grasp of the target fails in execution (retry graph), then it succeeds.\n\n";
+
+  TaskPlanner planner(graph);
+  ConfigurationId next_configuration = 0;
+  planner.newAugmentedGraph(next_configuration++);
+  std::cout << "NAG  " << planner.currentGraph().rootLabel() << " bound to configuration "
+            << planner.currentGraph().configuration() << "\n";
+
+  // Workflow 1: GFTS, FNOTS, then each optimal transition through the (scripted) TMP interface.
+  while (planner.status() == NetworkStatus::kRunning) {
+    const std::size_t g = planner.currentGraph().index();
+    const auto ots_span = planner.nextOptimalTransitions();
+    const std::vector<ArcId> ots(ots_span.begin(), ots_span.end());
+    if (ots.empty()) {
+      std::cout << "     no feasible transition left in G" << g << ": exit\n";
+      planner.reportNoTransition();
+      break;
+    }
+    bool executed = false, any_motion = false;
+    for (ArcId arc : ots) {
+      const HyperArc& h = graph->arc(arc);
+      const MotionOutcome outcome = scriptedOutcome(g, h.name);
+      std::cout << "G" << g << "   FNOTS -> " << std::left << std::setw(32) << h.name
+                << std::setw(60) << actionsText(h);
+      if (outcome == MotionOutcome::kNoMotion) {
+        std::cout << "no motion: marked infeasible\n";
+        planner.markInfeasible(arc);
+        continue;
+      }
+      any_motion = true;
+      if (outcome == MotionOutcome::kAllExecutionsFail) {
+        std::cout << "every candidate plan failed in execution: NULL\n";
+        continue;
+      }
+      const ConfigurationId nc = next_configuration++;
+      const UpdateEffect effect = planner.update(arc, nc);
+      std::cout << "executed, nc = " << nc;
+      if (effect == UpdateEffect::kGrewGraph)
+        std::cout << "  -> failure node: NAG " << planner.currentGraph().rootLabel();
+      if (effect == UpdateEffect::kSolved) std::cout << "  -> success node";
+      std::cout << "\n";
+      executed = true;
+      break;
+    }
+    if (!executed && any_motion) {
+      planner.retry();
+      std::cout << "     all nc = NULL: retry graph " << planner.currentGraph().rootLabel()
+                << " with configuration " << planner.currentGraph().configuration() << "\n";
+    }
+  }
+
+  const GraphNetwork& network = planner.network();
+  std::cout << "\nNetwork: " << toString(network.status()) << " at depth d = " << network.depth()
+            << "\n\n  graph  configuration  outcome                 executed hyper-arcs\n";
+  for (std::size_t i = 0; i < network.finishedGraphs().size(); ++i) {
+    const GraphSummary& s = network.finishedGraphs()[i];
+    std::cout << "  G" << std::left << std::setw(5) << i << " " << std::setw(14) << s.configuration
+              << " " << std::setw(23) << toString(s.outcome) << " ";
+    for (ArcId a : network.executedArcs(s)) std::cout << graph->arc(a).name << " ";
+    std::cout << "\n";
+  }
+
+  std::ofstream dot(options.out_dot);
+  if (!dot) {
+    std::cerr << "tamp: error: " << options.out_dot << ": cannot write the DOT file\n";
+    return kExitBadInput;
+  }
+  writeNetworkDot(dot, network);
+  dot.close();
+  std::cout << "\nDOT written to " << options.out_dot << "\n";
+  if (options.svg) {
+    std::string svg = options.out_dot;
+    if (svg.size() > 4 && svg.substr(svg.size() - 4) == ".dot") svg.resize(svg.size() - 4);
+    svg += ".svg";
+    if (renderSvg(options.out_dot, svg)) std::cout << "SVG written to " << svg << "\n";
+    else std::cout << "SVG not written: Graphviz' dot is not installed\n";
+  }
+  return network.status() == NetworkStatus::kSolved ? kExitOk : kExitUnsolved;
+}
+
+int runGraphCheck(const GraphCheckOptions& options) {
+  try {
+    const auto graph = loadGraphSpec(options.spec);
+    std::size_t and_arcs = 0, augmented = 0, success = 0, failure = 0;
+    for (ArcId a = 0; a < graph->numArcs(); ++a) {
+      and_arcs += graph->arc(a).children.size() > 1;
+      augmented += graph->arc(a).augmented;
+    }
+    for (NodeId t : graph->terminals())
+      (graph->node(t).terminal == Terminal::kSuccess ? success : failure)++;
+    std::cout << options.spec << ": graph '" << graph->name() << "' is valid\n"
+              << "  nodes " << graph->numNodes() << " (success " << success << ", failure "
+              << failure << ", root " << (graph->root() ? graph->node(*graph->root()).name : "-")
+              << ")\n  hyper-arcs " << graph->numArcs() << " (AND " << and_arcs << ", augmented "
+              << augmented << ")\n  cheapest solution cost " << cheapestSolutionCost(*graph)
+              << "\n";
+    return kExitOk;
+  } catch (const GraphError& e) {
+    return reportError(e);
+  }
+}
+
+int runGraphDot(const GraphDotOptions& options) {
+  try {
+    const auto graph = loadGraphSpec(options.spec);
+    if (options.out == "-") {
+      writeDot(std::cout, *graph);
+      return kExitOk;
+    }
+    std::ofstream out(options.out);
+    if (!out) {
+      std::cerr << "tamp: error: " << options.out << ": cannot write\n";
+      return kExitBadInput;
+    }
+    writeDot(out, *graph);
+    return kExitOk;
+  } catch (const GraphError& e) {
+    return reportError(e);
+  }
+}
+
+}  // namespace tamp::apps
