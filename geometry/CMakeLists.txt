@@ -7,9 +7,16 @@ add_library(tamp_geometry
   src/scene/scene.cpp
   src/scene/scene_json.cpp
   src/scene/table_scene_generator.cpp
+  src/collision/collision_world.cpp
+  src/collision/collision_backend.cpp
+  src/collision/detail/collision_layout.cpp
+  src/collision/fcl/fcl_collision_checker.cpp
+  src/collision/bullet/bullet_collision_checker.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)
-target_include_directories(tamp_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tamp_geometry
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tamp_geometry
   PUBLIC Eigen3::Eigen
-  PRIVATE tamp::kdl urdfdom::urdfdom_model nlohmann_json::nlohmann_json tamp_warnings)
+  PRIVATE tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet nlohmann_json::nlohmann_json tamp_warnings)

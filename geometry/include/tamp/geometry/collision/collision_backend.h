@@ -1,0 +1,18 @@
+#pragma once
+
+#include <memory>
+#include <string_view>
+
+#include "tamp/geometry/collision/collision_checker.h"
+#include "tamp/geometry/collision/collision_world.h"
+
+namespace tamp::geometry {
+
+enum class CollisionBackend { Fcl, Bullet };
+
+std::string_view collisionBackendName(CollisionBackend backend);
+/// FCL is the default: it was ~4x faster than Bullet here (geometry/README.md).
+std::unique_ptr<CollisionChecker> makeCollisionChecker(const CollisionWorld& world,
+                                                       CollisionBackend backend = CollisionBackend::Fcl);
+
+}  // namespace tamp::geometry
