@@ -1,0 +1,17 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tamp/pddl/ground_task.h"
+#include "tamp/pddl/heuristics/heuristic.h"
+
+namespace tamp::pddl {
+
+/// The names accepted by makeHeuristic, in a stable order.
+const std::vector<std::string>& heuristicNames();
+
+/// blind, goalcount, hmax, hadd, ff, lmcut; throws PddlError naming the valid choices otherwise.
+std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task);
+
+}  // namespace tamp::pddl

@@ -1,0 +1,55 @@
+#pragma once
+// LM-cut (Helmert & Domshlak 2009): repeatedly compute h_max, find a cut of the justification
+// graph between the state and the goal (operators whose h_max supporter is reachable from the
+// state without entering the zero-cost goal plateau and that achieve an atom of the plateau), add
+// the cheapest cost in the cut to h and subtract it from every operator in the cut.
+//
+// Conditional effects (not handled by Fast Downward's LM-cut) are treated as in the basic
+// extension of Röger, Pommerening & Helmert (ECAI 2014): each effect becomes its own relaxed
+// operator with precondition pre(o) + condition, but all relaxed operators of one ground operator
+// share one cost, and a cut reduces that cost once. Every relaxed plan contains an operator of
+// each cut, so the cost partitioning stays admissible. Negative conditions are ignored (relaxed).
+#include <vector>
+
+#include "tamp/pddl/ground_task.h"
+#include "tamp/pddl/heuristics/heuristic.h"
+
+namespace tamp::pddl {
+
+class LmCutHeuristic final : public Heuristic {
+ public:
+  explicit LmCutHeuristic(const GroundTask& task);
+  int evaluate(const PackedWord* state) override;
+  std::string name() const override { return "lmcut"; }
+  bool isAdmissible() const override { return true; }
+  /// After evaluate(): the number of landmarks (cuts) found.
+  int numLandmarks() const { return landmarks_; }
+
+ private:
+  struct RelaxedOperator {
+    std::vector<int> precondition;  ///< includes the artificial init atom if otherwise empty
+    std::vector<int> effects;
+    int op;  ///< ground operator whose cost it shares; -1 for the artificial goal operator
+  };
+
+  int cost(const RelaxedOperator& r) const { return r.op < 0 ? 0 : cost_[r.op]; }
+  void computeHmax(const PackedWord* state);
+
+  const GroundTask& task_;
+  int init_atom_;
+  int goal_atom_;
+  std::vector<RelaxedOperator> relaxed_;
+  std::vector<std::vector<int>> precondition_of_;
+  std::vector<std::vector<int>> achievers_;
+  // Scratch, per evaluation.
+  std::vector<int> cost_;
+  std::vector<int> hmax_;
+  std::vector<int> supporter_;  ///< per relaxed operator: its precondition of maximal h_max
+  std::vector<int> unsatisfied_;
+  std::vector<char> in_goal_zone_;
+  std::vector<char> reached_;
+  std::vector<char> in_cut_;
+  int landmarks_ = 0;
+};
+
+}  // namespace tamp::pddl

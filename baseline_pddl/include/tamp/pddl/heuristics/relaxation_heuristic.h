@@ -1,0 +1,51 @@
+#pragma once
+// Delete-relaxation heuristics h_max, h_add (Bonet & Geffner 2001) and h_FF (Hoffmann & Nebel
+// 2001), computed as in Fast Downward: each operator becomes unary relaxed operators (one for its
+// unconditional adds, one per conditional add effect, whose precondition includes the effect
+// condition); deletes and negative conditions are ignored, which only makes h_max smaller, so it
+// stays admissible. A Dijkstra-style exploration from the state's atoms yields the atom costs.
+#include <vector>
+
+#include "tamp/pddl/ground_task.h"
+#include "tamp/pddl/heuristics/heuristic.h"
+
+namespace tamp::pddl {
+
+enum class RelaxationKind { kMax, kAdd, kFF };
+
+class RelaxationHeuristic final : public Heuristic {
+ public:
+  RelaxationHeuristic(const GroundTask& task, RelaxationKind kind);
+  int evaluate(const PackedWord* state) override;
+  std::string name() const override;
+  bool isAdmissible() const override { return kind_ == RelaxationKind::kMax; }
+  /// After evaluate(): the operators of the relaxed plan (h_FF only), in no particular order.
+  const std::vector<int>& relaxedPlan() const { return relaxed_plan_; }
+
+ private:
+  struct UnaryOperator {
+    std::vector<int> precondition;
+    std::vector<int> effects;
+    int cost;
+    int op;  ///< the ground operator it came from
+  };
+
+  /// Runs the exploration; returns false if some goal atom is unreachable.
+  bool explore(const PackedWord* state);
+
+  const GroundTask& task_;
+  RelaxationKind kind_;
+  std::vector<UnaryOperator> unary_;
+  std::vector<std::vector<int>> precondition_of_;
+  std::vector<int> no_precondition_;
+  // Scratch, reset per evaluation.
+  std::vector<int> atom_cost_;
+  std::vector<int> supporter_;
+  std::vector<int> unsatisfied_;
+  std::vector<int> unary_cost_;
+  std::vector<char> marked_atom_;
+  std::vector<char> marked_op_;
+  std::vector<int> relaxed_plan_;
+};
+
+}  // namespace tamp::pddl

@@ -1,0 +1,39 @@
+#pragma once
+// What a search returns: expected outcomes are values (SearchStatus), with the plan and the
+// statistics the CLI and the run records print.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tamp::pddl {
+
+enum class SearchStatus { kSolved, kUnsolvable, kTimeout, kMemoryLimit };
+
+std::string toString(SearchStatus status);
+
+struct SearchStatistics {
+  long long expanded = 0;
+  long long generated = 0;
+  long long evaluated = 0;  ///< heuristic evaluations (one per registered state)
+  long long reopened = 0;
+  long long dead_ends = 0;
+  int registered_states = 0;
+  std::size_t bytes_per_state = 0;  ///< packed state only, as Fast Downward reports it
+  std::size_t search_bytes = 0;     ///< registry + side arrays + open list at the end
+  int initial_h = 0;
+  double seconds = 0.0;
+};
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::kUnsolvable;
+  std::vector<int> plan;  ///< ground operator ids
+  long long cost = 0;
+  SearchStatistics stats;
+};
+
+struct SearchLimits {
+  double time_seconds = 0.0;        ///< <= 0: none
+  std::size_t memory_bytes = 0;     ///< 0: none; checked against the process's resident size
+};
+
+}  // namespace tamp::pddl

@@ -1,0 +1,38 @@
+#include "tamp/pddl/ground_task.h"
+
+namespace tamp::pddl {
+
+GroundTask::GroundTask(std::vector<std::string> atom_names, std::vector<Operator> operators,
+                       std::vector<int> initial, std::vector<int> goal,
+                       std::vector<int> negative_goal, bool goal_reachable, bool unit_cost,
+                       GroundingStats stats)
+    : atom_names_(std::move(atom_names)),
+      operators_(std::move(operators)),
+      initial_(std::move(initial)),
+      goal_(std::move(goal)),
+      negative_goal_(std::move(negative_goal)),
+      goal_reachable_(goal_reachable),
+      unit_cost_(unit_cost),
+      stats_(stats) {
+  has_negative_ = !negative_goal_.empty();
+  for (const Operator& o : operators_) {
+    if (!o.conditional.empty()) has_conditional_ = true;
+    if (!o.negative_precondition.empty()) has_negative_ = true;
+    for (const ConditionalEffect& e : o.conditional)
+      if (!e.negative_condition.empty()) has_negative_ = true;
+  }
+}
+
+int GroundTask::findAtom(const std::string& name) const {
+  for (int i = 0; i < numAtoms(); ++i)
+    if (atom_names_[i] == name) return i;
+  return -1;
+}
+
+int GroundTask::findOperator(const std::string& name) const {
+  for (int i = 0; i < numOperators(); ++i)
+    if (operators_[i].name == name) return i;
+  return -1;
+}
+
+}  // namespace tamp::pddl

@@ -1,0 +1,332 @@
+#include "tamp/pddl/grounder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <map>
+#include <unordered_map>
+
+#include "tamp/pddl/pddl_error.h"
+
+namespace tamp::pddl {
+namespace {
+
+/// A ground fact as [predicate, arg0, arg1, ...].
+using Fact = std::vector<int>;
+
+struct FactHash {
+  std::size_t operator()(const Fact& f) const {
+    std::size_t h = 1469598103934665603ull;
+    for (int v : f) h = (h ^ static_cast<std::size_t>(v)) * 1099511628211ull;
+    return h;
+  }
+};
+
+class Grounder {
+ public:
+  Grounder(const Domain& d, const Problem& p) : domain_(d), problem_(p) {
+    is_static_.assign(d.predicates.size(), true);
+    for (const ActionSchema& a : d.actions)
+      for (const EffectRule& r : a.effects) is_static_[r.effect.predicate] = false;
+    objects_of_type_.resize(d.types.size());
+    for (std::size_t o = 0; o < p.objects.size(); ++o)
+      for (std::size_t t = 0; t < d.types.size(); ++t)
+        if (d.isSubtype(p.object_types[o], static_cast<int>(t)))
+          objects_of_type_[t].push_back(static_cast<int>(o));
+    reached_by_predicate_.resize(d.predicates.size());
+    for (const GroundAtomSpec& a : p.init) {
+      Fact f{a.predicate};
+      f.insert(f.end(), a.objects.begin(), a.objects.end());
+      init_.emplace(f, 0);
+      addReached(f);
+    }
+  }
+
+  GroundTask run() {
+    const auto start = std::chrono::steady_clock::now();
+    GroundingStats stats;
+    // Naive fixpoint: each pass re-instantiates every schema against the facts reached so far.
+    // The last pass (no new fact) enumerates exactly the reachable bindings.
+    std::vector<std::vector<std::vector<int>>> bindings(domain_.actions.size());
+    for (bool changed = true; changed;) {
+      changed = false;
+      ++stats.relaxed_iterations;
+      for (std::size_t a = 0; a < domain_.actions.size(); ++a) {
+        bindings[a].clear();
+        enumerateBindings(domain_.actions[a], bindings[a]);
+        for (const auto& b : bindings[a])
+          if (applyRelaxed(domain_.actions[a], b)) changed = true;
+      }
+    }
+    return build(bindings, stats, start);
+  }
+
+ private:
+  void addReached(const Fact& f) {
+    if (reached_.emplace(f, 0).second)
+      reached_by_predicate_[f[0]].push_back(std::vector<int>(f.begin() + 1, f.end()));
+  }
+
+  int resolve(const Term& t, const std::vector<int>& binding) const {
+    return t.is_variable ? binding[t.index] : t.index;
+  }
+
+  Fact groundAtom(const Literal& l, const std::vector<int>& binding) const {
+    Fact f{l.predicate};
+    for (const Term& t : l.args) f.push_back(resolve(t, binding));
+    return f;
+  }
+
+  /// Static parts of a condition: true iff every equality and static literal holds. Fluent
+  /// positive literals must be reached (relaxed semantics); fluent negative ones are ignored.
+  bool relaxedHolds(const std::vector<Literal>& lits, const std::vector<int>& binding) const {
+    for (const Literal& l : lits) {
+      if (l.is_equality) {
+        if ((resolve(l.args[0], binding) == resolve(l.args[1], binding)) == l.negated) return false;
+        continue;
+      }
+      const Fact f = groundAtom(l, binding);
+      if (is_static_[l.predicate]) {
+        if ((init_.count(f) > 0) == l.negated) return false;
+      } else if (!l.negated && reached_.count(f) == 0) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void enumerateBindings(const ActionSchema& a, std::vector<std::vector<int>>& out) const {
+    std::vector<const Literal*> positive;
+    for (const Literal& l : a.precondition)
+      if (!l.is_equality && !l.negated) positive.push_back(&l);
+    // Static literals first: they are usually the most selective (e.g. `smaller`, `adjacent`).
+    std::stable_sort(positive.begin(), positive.end(), [&](const Literal* x, const Literal* y) {
+      return is_static_[x->predicate] && !is_static_[y->predicate];
+    });
+    std::vector<int> binding(a.variables.size(), -1);
+    std::function<void(std::size_t)> match = [&](std::size_t k) {
+      if (k == positive.size()) {
+        bindFree(a, binding, 0, out);
+        return;
+      }
+      const Literal& l = *positive[k];
+      for (const std::vector<int>& args : reached_by_predicate_[l.predicate]) {
+        std::vector<int> newly;
+        bool ok = true;
+        for (std::size_t i = 0; i < args.size() && ok; ++i) {
+          const Term& t = l.args[i];
+          if (!t.is_variable) {
+            ok = t.index == args[i];
+          } else if (binding[t.index] >= 0) {
+            ok = binding[t.index] == args[i];
+          } else if (domain_.isSubtype(problem_.object_types[args[i]], a.variables[t.index].type)) {
+            binding[t.index] = args[i];
+            newly.push_back(t.index);
+          } else {
+            ok = false;
+          }
+        }
+        if (ok) match(k + 1);
+        for (int v : newly) binding[v] = -1;
+      }
+    };
+    match(0);
+  }
+
+  void bindFree(const ActionSchema& a, std::vector<int>& binding, int param,
+                std::vector<std::vector<int>>& out) const {
+    if (param == a.num_parameters) {
+      if (relaxedHolds(a.precondition, binding))
+        out.emplace_back(binding.begin(), binding.begin() + a.num_parameters);
+      return;
+    }
+    if (binding[param] >= 0) {
+      bindFree(a, binding, param + 1, out);
+      return;
+    }
+    for (int o : objects_of_type_[a.variables[param].type]) {
+      binding[param] = o;
+      bindFree(a, binding, param + 1, out);
+    }
+    binding[param] = -1;
+  }
+
+  /// Calls f(binding) for every assignment of the rule's quantified variables.
+  void forEachQuantified(const ActionSchema& a, const EffectRule& r, std::vector<int>& binding,
+                         std::size_t k, const std::function<void(const std::vector<int>&)>& f) const {
+    if (k == r.quantified.size()) {
+      f(binding);
+      return;
+    }
+    const int v = r.quantified[k];
+    for (int o : objects_of_type_[a.variables[v].type]) {
+      binding[v] = o;
+      forEachQuantified(a, r, binding, k + 1, f);
+    }
+  }
+
+  bool applyRelaxed(const ActionSchema& a, const std::vector<int>& params) {
+    bool changed = false;
+    std::vector<int> binding(params);
+    binding.resize(a.variables.size(), -1);
+    for (const EffectRule& r : a.effects) {
+      if (r.effect.negated) continue;
+      forEachQuantified(a, r, binding, 0, [&](const std::vector<int>& b) {
+        if (!relaxedHolds(r.condition, b)) return;
+        const Fact f = groundAtom(r.effect, b);
+        if (reached_.count(f) == 0) {
+          addReached(f);
+          changed = true;
+        }
+      });
+    }
+    return changed;
+  }
+
+  /// Compiles a literal list against the final reachable set. Returns false if it can never hold.
+  bool compile(const std::vector<Literal>& lits, const std::vector<int>& binding,
+               std::vector<int>& pos, std::vector<int>& neg) const {
+    for (const Literal& l : lits) {
+      if (l.is_equality) {
+        if ((resolve(l.args[0], binding) == resolve(l.args[1], binding)) == l.negated) return false;
+        continue;
+      }
+      const Fact f = groundAtom(l, binding);
+      if (is_static_[l.predicate]) {
+        if ((init_.count(f) > 0) == l.negated) return false;
+        continue;
+      }
+      const auto it = atom_ids_.find(f);
+      if (l.negated) {
+        if (it != atom_ids_.end()) neg.push_back(it->second);
+      } else {
+        if (it == atom_ids_.end()) return false;
+        pos.push_back(it->second);
+      }
+    }
+    auto normalise = [](std::vector<int>& v) {
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
+    };
+    normalise(pos);
+    normalise(neg);
+    for (int p : pos)
+      if (std::binary_search(neg.begin(), neg.end(), p)) return false;
+    return true;
+  }
+
+  std::string factName(const Fact& f) const {
+    std::string s = "(" + domain_.predicates[f[0]].name;
+    for (std::size_t i = 1; i < f.size(); ++i) s += " " + problem_.objects[f[i]];
+    return s + ")";
+  }
+
+  int evaluateCost(const ActionSchema& a, const std::vector<int>& params) const {
+    if (!problem_.minimize_total_cost) return 1;
+    if (!a.cost) return 0;
+    if (a.cost->function < 0) return a.cost->constant;
+    std::vector<int> args;
+    for (const Term& t : a.cost->args) args.push_back(resolve(t, params));
+    for (const NumericFact& n : problem_.numeric_init)
+      if (n.function == a.cost->function && n.objects == args) return n.value;
+    std::string term = "(" + domain_.functions[a.cost->function].name;
+    for (int o : args) term += " " + problem_.objects[o];
+    throw PddlError(problem_.file + ":1:1: the cost of action '" + a.name + "' needs the value of " +
+                    term + "), which ':init' does not define");
+  }
+
+  GroundTask build(const std::vector<std::vector<std::vector<int>>>& bindings, GroundingStats stats,
+                   std::chrono::steady_clock::time_point start) {
+    std::vector<Fact> fluent;
+    for (const auto& [f, unused] : reached_)
+      if (!is_static_[f[0]]) fluent.push_back(f);
+      else ++stats.static_atoms;
+    std::sort(fluent.begin(), fluent.end());  // canonical, reproducible atom order
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < fluent.size(); ++i) {
+      atom_ids_.emplace(fluent[i], static_cast<int>(i));
+      names.push_back(factName(fluent[i]));
+    }
+
+    std::vector<Operator> ops;
+    for (std::size_t ai = 0; ai < domain_.actions.size(); ++ai) {
+      const ActionSchema& a = domain_.actions[ai];
+      for (const std::vector<int>& params : bindings[ai]) {
+        Operator op;
+        std::vector<int> binding(params);
+        binding.resize(a.variables.size(), -1);
+        if (!compile(a.precondition, binding, op.precondition, op.negative_precondition)) continue;
+        op.name = "(" + a.name;
+        for (int o : params) op.name += " " + problem_.objects[o];
+        op.name += ")";
+        op.cost = evaluateCost(a, params);
+        for (const EffectRule& r : a.effects) {
+          forEachQuantified(a, r, binding, 0, [&](const std::vector<int>& b) {
+            ConditionalEffect e;
+            if (!compile(r.condition, b, e.condition, e.negative_condition)) return;
+            // Conditions implied by the precondition are dropped; contradicted ones kill the effect.
+            for (int c : e.condition)
+              if (std::binary_search(op.negative_precondition.begin(), op.negative_precondition.end(), c)) return;
+            for (int c : e.negative_condition)
+              if (std::binary_search(op.precondition.begin(), op.precondition.end(), c)) return;
+            std::erase_if(e.condition, [&](int c) {
+              return std::binary_search(op.precondition.begin(), op.precondition.end(), c);
+            });
+            std::erase_if(e.negative_condition, [&](int c) {
+              return std::binary_search(op.negative_precondition.begin(), op.negative_precondition.end(), c);
+            });
+            const auto it = atom_ids_.find(groundAtom(r.effect, b));
+            if (it == atom_ids_.end()) return;  // deleting an atom that is never true
+            e.atom = it->second;
+            e.is_add = !r.effect.negated;
+            if (e.condition.empty() && e.negative_condition.empty()) {
+              (e.is_add ? op.add : op.del).push_back(e.atom);
+            } else {
+              op.conditional.push_back(std::move(e));
+            }
+          });
+        }
+        auto normalise = [](std::vector<int>& v) {
+          std::sort(v.begin(), v.end());
+          v.erase(std::unique(v.begin(), v.end()), v.end());
+        };
+        normalise(op.add);
+        normalise(op.del);
+        // Add-after-delete semantics: an atom both added and deleted stays true.
+        std::erase_if(op.del, [&](int d) { return std::binary_search(op.add.begin(), op.add.end(), d); });
+        if (op.add.empty() && op.del.empty() && op.conditional.empty()) continue;  // a no-op
+        ops.push_back(std::move(op));
+      }
+    }
+
+    std::vector<int> initial;
+    for (const auto& [f, unused] : init_)
+      if (!is_static_[f[0]]) initial.push_back(atom_ids_.at(f));
+    std::sort(initial.begin(), initial.end());
+
+    std::vector<int> goal, negative_goal;
+    const bool goal_reachable = compile(problem_.goal, {}, goal, negative_goal);
+    stats.fluent_atoms = static_cast<int>(names.size());
+    stats.operators = static_cast<int>(ops.size());
+    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return GroundTask(std::move(names), std::move(ops), std::move(initial), std::move(goal),
+                      std::move(negative_goal), goal_reachable, !problem_.minimize_total_cost, stats);
+  }
+
+  const Domain& domain_;
+  const Problem& problem_;
+  std::vector<bool> is_static_;
+  std::vector<std::vector<int>> objects_of_type_;
+  std::unordered_map<Fact, int, FactHash> init_;
+  std::unordered_map<Fact, int, FactHash> reached_;
+  std::vector<std::vector<std::vector<int>>> reached_by_predicate_;
+  std::unordered_map<Fact, int, FactHash> atom_ids_;
+};
+
+}  // namespace
+
+GroundTask ground(const Domain& domain, const Problem& problem) {
+  return Grounder(domain, problem).run();
+}
+
+}  // namespace tamp::pddl

@@ -1,0 +1,26 @@
+#include "tamp/pddl/heuristics/heuristic_factory.h"
+
+#include "tamp/pddl/heuristics/blind_heuristic.h"
+#include "tamp/pddl/heuristics/goal_count_heuristic.h"
+#include "tamp/pddl/heuristics/lmcut_heuristic.h"
+#include "tamp/pddl/heuristics/relaxation_heuristic.h"
+#include "tamp/pddl/pddl_error.h"
+
+namespace tamp::pddl {
+
+const std::vector<std::string>& heuristicNames() {
+  static const std::vector<std::string> names = {"blind", "goalcount", "hmax", "hadd", "ff", "lmcut"};
+  return names;
+}
+
+std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task) {
+  if (name == "blind") return std::make_unique<BlindHeuristic>(task);
+  if (name == "goalcount") return std::make_unique<GoalCountHeuristic>(task);
+  if (name == "hmax") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kMax);
+  if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kAdd);
+  if (name == "ff") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kFF);
+  if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task);
+  throw PddlError("unknown heuristic '" + name + "'; expected blind, goalcount, hmax, hadd, ff or lmcut");
+}
+
+}  // namespace tamp::pddl

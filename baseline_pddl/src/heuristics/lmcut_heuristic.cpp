@@ -1,0 +1,154 @@
+#include "tamp/pddl/heuristics/lmcut_heuristic.h"
+
+#include <algorithm>
+#include <cassert>
+#include <functional>
+#include <queue>
+
+namespace tamp::pddl {
+
+LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
+    : task_(task), init_atom_(task.numAtoms()), goal_atom_(task.numAtoms() + 1) {
+  const int atoms = task.numAtoms() + 2;
+  for (int i = 0; i < task.numOperators(); ++i) {
+    const Operator& o = task.op(i);
+    auto pre = [&](std::vector<int> p) {
+      std::sort(p.begin(), p.end());
+      p.erase(std::unique(p.begin(), p.end()), p.end());
+      if (p.empty()) p.push_back(init_atom_);
+      return p;
+    };
+    if (!o.add.empty()) relaxed_.push_back({pre(o.precondition), o.add, i});
+    for (const ConditionalEffect& e : o.conditional) {
+      if (!e.is_add) continue;
+      std::vector<int> p = o.precondition;
+      p.insert(p.end(), e.condition.begin(), e.condition.end());
+      relaxed_.push_back({pre(p), {e.atom}, i});
+    }
+  }
+  std::vector<int> goal = task.goal();
+  if (goal.empty()) goal.push_back(init_atom_);
+  relaxed_.push_back({goal, {goal_atom_}, -1});
+  precondition_of_.resize(atoms);
+  achievers_.resize(atoms);
+  for (int r = 0; r < static_cast<int>(relaxed_.size()); ++r) {
+    for (int p : relaxed_[r].precondition) precondition_of_[p].push_back(r);
+    for (int e : relaxed_[r].effects) achievers_[e].push_back(r);
+  }
+  cost_.resize(task.numOperators());
+  hmax_.resize(atoms);
+  supporter_.resize(relaxed_.size());
+  unsatisfied_.resize(relaxed_.size());
+  in_goal_zone_.resize(atoms);
+  reached_.resize(atoms);
+  in_cut_.resize(task.numOperators());
+}
+
+void LmCutHeuristic::computeHmax(const PackedWord* state) {
+  std::fill(hmax_.begin(), hmax_.end(), kDeadEnd);
+  using Entry = std::pair<int, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  hmax_[init_atom_] = 0;
+  queue.push({0, init_atom_});
+  for (int a = 0; a < task_.numAtoms(); ++a)
+    if (testAtom(state, a)) {
+      hmax_[a] = 0;
+      queue.push({0, a});
+    }
+  for (std::size_t r = 0; r < relaxed_.size(); ++r) {
+    unsatisfied_[r] = static_cast<int>(relaxed_[r].precondition.size());
+    supporter_[r] = -1;
+  }
+  while (!queue.empty()) {
+    const auto [c, a] = queue.top();
+    queue.pop();
+    if (c > hmax_[a]) continue;
+    // No early stop at the goal: the cut argument needs the supporter of every operator
+    // applicable in the relaxation, not only of those cheaper than the goal.
+    for (int r : precondition_of_[a]) {
+      if (--unsatisfied_[r] != 0) continue;
+      // The last precondition to pop has the maximal h_max: it is the supporter (ties: pop order).
+      supporter_[r] = a;
+      const int value = c + cost(relaxed_[r]);
+      for (int e : relaxed_[r].effects)
+        if (value < hmax_[e]) {
+          hmax_[e] = value;
+          queue.push({value, e});
+        }
+    }
+  }
+}
+
+int LmCutHeuristic::evaluate(const PackedWord* state) {
+  landmarks_ = 0;
+  if (!task_.goalReachable()) return kDeadEnd;
+  for (int i = 0; i < task_.numOperators(); ++i) cost_[i] = task_.op(i).cost;
+  computeHmax(state);
+  if (hmax_[goal_atom_] == kDeadEnd) return kDeadEnd;
+  long long h = 0;
+  std::vector<int> stack, cut;
+  while (hmax_[goal_atom_] != 0) {
+    // 1. Goal zone: atoms from which the goal is reached by zero-cost supporter chains.
+    std::fill(in_goal_zone_.begin(), in_goal_zone_.end(), 0);
+    in_goal_zone_[goal_atom_] = 1;
+    stack.assign(1, goal_atom_);
+    while (!stack.empty()) {
+      const int a = stack.back();
+      stack.pop_back();
+      for (int r : achievers_[a]) {
+        const int s = supporter_[r];
+        if (s >= 0 && cost(relaxed_[r]) == 0 && !in_goal_zone_[s]) {
+          in_goal_zone_[s] = 1;
+          stack.push_back(s);
+        }
+      }
+    }
+    // 2. Forward from the state through supporters, stopping at the goal zone: the cut.
+    std::fill(reached_.begin(), reached_.end(), 0);
+    stack.clear();
+    cut.clear();
+    auto reach = [&](int a) {
+      if (!reached_[a] && !in_goal_zone_[a]) {
+        reached_[a] = 1;
+        stack.push_back(a);
+      }
+    };
+    reach(init_atom_);
+    for (int a = 0; a < task_.numAtoms(); ++a)
+      if (testAtom(state, a)) reach(a);
+    while (!stack.empty()) {
+      const int a = stack.back();
+      stack.pop_back();
+      for (int r : precondition_of_[a]) {
+        if (supporter_[r] != a) continue;
+        for (int e : relaxed_[r].effects) {
+          if (in_goal_zone_[e]) {
+            const int op = relaxed_[r].op;
+            assert(op >= 0);
+            if (!in_cut_[op]) {
+              in_cut_[op] = 1;
+              cut.push_back(op);
+            }
+          } else {
+            reach(e);
+          }
+        }
+      }
+    }
+    assert(!cut.empty());
+    if (cut.empty()) break;  // cannot happen for hmax > 0; guards against an endless loop
+    int cut_cost = kDeadEnd;
+    for (int op : cut) cut_cost = std::min(cut_cost, cost_[op]);
+    assert(cut_cost > 0);
+    for (int op : cut) {
+      cost_[op] -= cut_cost;
+      in_cut_[op] = 0;
+    }
+    h += cut_cost;
+    ++landmarks_;
+    computeHmax(state);
+  }
+  return h >= kDeadEnd ? kDeadEnd - 1 : static_cast<int>(h);
+}
+
+}  // namespace tamp::pddl

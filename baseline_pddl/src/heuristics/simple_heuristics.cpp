@@ -1,0 +1,30 @@
+#include <algorithm>
+
+#include "tamp/pddl/heuristics/blind_heuristic.h"
+#include "tamp/pddl/heuristics/goal_count_heuristic.h"
+
+namespace tamp::pddl {
+
+BlindHeuristic::BlindHeuristic(const GroundTask& task) : task_(task) {
+  if (task.numOperators() > 0) {
+    min_cost_ = task.op(0).cost;
+    for (const Operator& o : task.operators()) min_cost_ = std::min(min_cost_, o.cost);
+  }
+}
+
+int BlindHeuristic::evaluate(const PackedWord* state) {
+  for (int g : task_.goal())
+    if (!testAtom(state, g)) return min_cost_;
+  for (int g : task_.negativeGoal())
+    if (testAtom(state, g)) return min_cost_;
+  return 0;
+}
+
+int GoalCountHeuristic::evaluate(const PackedWord* state) {
+  int count = 0;
+  for (int g : task_.goal()) count += testAtom(state, g) ? 0 : 1;
+  for (int g : task_.negativeGoal()) count += testAtom(state, g) ? 1 : 0;
+  return count;
+}
+
+}  // namespace tamp::pddl

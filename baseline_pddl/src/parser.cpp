@@ -1,0 +1,573 @@
+#include "tamp/pddl/parser.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "tamp/pddl/pddl_error.h"
+#include "tamp/pddl/s_expression.h"
+
+namespace tamp::pddl {
+
+bool Domain::hasRequirement(const std::string& r) const {
+  return std::find(requirements.begin(), requirements.end(), r) != requirements.end();
+}
+
+std::optional<int> Domain::findType(const std::string& n) const {
+  for (std::size_t i = 0; i < types.size(); ++i)
+    if (types[i].name == n) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<int> Domain::findPredicate(const std::string& n) const {
+  for (std::size_t i = 0; i < predicates.size(); ++i)
+    if (predicates[i].name == n) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<int> Domain::findFunction(const std::string& n) const {
+  for (std::size_t i = 0; i < functions.size(); ++i)
+    if (functions[i].name == n) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+bool Domain::isSubtype(int type, int ancestor) const {
+  // Bounded walk: a cyclic type declaration must not hang the parser.
+  for (std::size_t steps = 0; type >= 0 && steps <= types.size(); ++steps) {
+    if (type == ancestor) return true;
+    type = types[type].parent;
+  }
+  return false;
+}
+
+std::optional<int> Problem::findObject(const std::string& n) const {
+  for (std::size_t i = 0; i < objects.size(); ++i)
+    if (objects[i] == n) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+namespace {
+
+constexpr std::array<const char*, 6> kSupportedRequirements = {
+    ":strips",   ":typing",       ":negative-preconditions", ":equality", ":conditional-effects",
+    ":action-costs"};
+
+/// Shared machinery of the domain and problem parsers: positions, expectations, terms, formulas.
+class ParserBase {
+ public:
+  ParserBase(std::string file, const Domain* domain) : file_(std::move(file)), domain_(domain) {}
+
+ protected:
+  [[noreturn]] void fail(const SExpression& at, const std::string& message) const {
+    throw PddlError(formatLocation(file_, at.line, at.column, message));
+  }
+
+  const SExpression& expectList(const SExpression& e, const std::string& what) const {
+    if (!e.is_list) fail(e, "expected " + what + " (a parenthesised list) but found '" + e.atom + "'");
+    return e;
+  }
+
+  const std::string& expectName(const SExpression& e, const std::string& what) const {
+    if (e.is_list || e.atom.empty()) fail(e, "expected " + what + " but found a list");
+    return e.atom;
+  }
+
+  /// `(keyword ...)`: the head atom of a list, or "" if the list is empty or starts with a list.
+  static std::string head(const SExpression& e) {
+    if (!e.is_list || e.children.empty() || e.children[0].is_list) return "";
+    return e.children[0].atom;
+  }
+
+  void requireFeature(const SExpression& at, const char* requirement, const std::string& what) const {
+    if (!domain_->hasRequirement(requirement)) {
+      fail(at, what + " needs the requirement " + requirement + ", which the domain does not declare");
+    }
+  }
+
+  /// Typed list `a b - t c - u d` -> (name, type, position). `either` is rejected.
+  struct TypedName {
+    std::string name;
+    int type;
+    const SExpression* at;
+  };
+  std::vector<TypedName> parseTypedList(const std::vector<SExpression>& items, std::size_t begin,
+                                        const std::string& what) const {
+    std::vector<TypedName> out;
+    std::size_t pending = 0;
+    for (std::size_t i = begin; i < items.size(); ++i) {
+      const SExpression& e = items[i];
+      if (!e.is_list && e.atom == "-") {
+        if (!domain_->hasRequirement(":typing"))
+          fail(e, "a type annotation '- type' needs the requirement :typing, which the domain does not declare");
+        if (i + 1 >= items.size()) fail(e, "expected a type name after '-'");
+        const SExpression& t = items[++i];
+        if (t.is_list) {
+          if (head(t) == "either") fail(t, "'either' types are not supported; expected a single type name");
+          fail(t, "expected a type name after '-'");
+        }
+        const auto type = domain_->findType(t.atom);
+        if (!type) fail(t, "unknown type '" + t.atom + "'");
+        if (pending == 0) fail(e, "expected at least one name before '- " + t.atom + "'");
+        for (std::size_t k = out.size() - pending; k < out.size(); ++k) out[k].type = *type;
+        pending = 0;
+        continue;
+      }
+      out.push_back({expectName(e, what), 0, &e});
+      ++pending;
+    }
+    return out;
+  }
+
+  /// Resolves a term; `scope` holds (name, variable index) pairs visible here, innermost last.
+  Term parseTerm(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope,
+                 int expected_type) const {
+    if (e.is_list) fail(e, "expected a variable or an object name but found a list");
+    if (!e.atom.empty() && e.atom[0] == '?') {
+      for (auto it = scope.rbegin(); it != scope.rend(); ++it)
+        if (it->first == e.atom) return Term{true, it->second};
+      fail(e, "unknown variable '" + e.atom + "'; expected a parameter or a quantified variable");
+    }
+    std::optional<int> object;
+    int object_type = 0;
+    if (problem_objects_) {
+      for (std::size_t i = 0; i < problem_objects_->size(); ++i)
+        if ((*problem_objects_)[i] == e.atom) {
+          object = static_cast<int>(i);
+          object_type = (*problem_object_types_)[i];
+        }
+    } else {
+      for (std::size_t i = 0; i < domain_->constants.size(); ++i)
+        if (domain_->constants[i] == e.atom) {
+          object = static_cast<int>(i);
+          object_type = domain_->constant_types[i];
+        }
+    }
+    if (!object) fail(e, "unknown object or constant '" + e.atom + "'");
+    if (expected_type >= 0 && !domain_->isSubtype(object_type, expected_type)) {
+      fail(e, "object '" + e.atom + "' has type '" + domain_->types[object_type].name +
+                  "' but type '" + domain_->types[expected_type].name + "' was expected");
+    }
+    return Term{false, *object};
+  }
+
+  Literal parseAtomic(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope,
+                      bool negated) const {
+    expectList(e, "an atomic formula");
+    if (e.children.empty()) fail(e, "expected a predicate name in an atomic formula");
+    Literal lit;
+    lit.negated = negated;
+    const std::string name = expectName(e.children[0], "a predicate name");
+    if (name == "=") {
+      requireFeature(e.children[0], ":equality", "'='");
+      if (e.children.size() != 3) fail(e, "expected exactly two arguments to '='");
+      lit.is_equality = true;
+      lit.args = {parseTerm(e.children[1], scope, -1), parseTerm(e.children[2], scope, -1)};
+      return lit;
+    }
+    const auto pred = domain_->findPredicate(name);
+    if (!pred) fail(e.children[0], "unknown predicate '" + name + "'");
+    const Predicate& p = domain_->predicates[*pred];
+    if (e.children.size() - 1 != p.parameter_types.size()) {
+      fail(e, "predicate '" + name + "' expects " + std::to_string(p.parameter_types.size()) +
+                  " argument(s) but got " + std::to_string(e.children.size() - 1));
+    }
+    lit.predicate = *pred;
+    for (std::size_t i = 1; i < e.children.size(); ++i)
+      lit.args.push_back(parseTerm(e.children[i], scope, p.parameter_types[i - 1]));
+    return lit;
+  }
+
+  /// A goal description restricted to conjunctions of literals.
+  void parseCondition(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope,
+                      std::vector<Literal>& out) const {
+    expectList(e, "a condition");
+    if (e.children.empty()) return;  // `()` is the empty conjunction
+    const std::string h = head(e);
+    if (h == "and") {
+      for (std::size_t i = 1; i < e.children.size(); ++i) parseCondition(e.children[i], scope, out);
+    } else if (h == "not") {
+      if (e.children.size() != 2) fail(e, "expected exactly one formula inside 'not'");
+      const SExpression& inner = expectList(e.children[1], "an atomic formula inside 'not'");
+      if (head(inner) != "=") requireFeature(e.children[0], ":negative-preconditions", "a negative condition");
+      if (head(inner) == "and" || head(inner) == "not" || head(inner) == "or")
+        fail(inner, "expected an atomic formula inside 'not'");
+      out.push_back(parseAtomic(inner, scope, true));
+    } else if (h == "or" || h == "imply") {
+      fail(e, "'" + h + "' needs :disjunctive-preconditions, which is not supported; expected a conjunction of literals");
+    } else if (h == "exists") {
+      fail(e, "'exists' needs :existential-preconditions, which is not supported; expected a conjunction of literals");
+    } else if (h == "forall") {
+      fail(e, "'forall' in a condition needs :universal-preconditions, which is not supported; expected a conjunction of literals");
+    } else {
+      out.push_back(parseAtomic(e, scope, false));
+    }
+  }
+
+  std::string file_;
+  const Domain* domain_;
+  const std::vector<std::string>* problem_objects_ = nullptr;
+  const std::vector<int>* problem_object_types_ = nullptr;
+};
+
+class DomainParser : public ParserBase {
+ public:
+  DomainParser(const std::string& file) : ParserBase(file, &domain_) { domain_.file = file; }
+
+  Domain parse(const std::string& text) {
+    const auto top = readSExpressions(text, file_);
+    if (top.empty()) throw PddlError(formatLocation(file_, 1, 1, "expected '(define (domain NAME) ...)' but the file is empty"));
+    if (top.size() > 1) fail(top[1], "expected the end of the file after the domain definition");
+    const SExpression& def = top[0];
+    if (head(def) != "define") fail(def, "expected '(define (domain NAME) ...)'");
+    if (def.children.size() < 2 || head(def.children[1]) != "domain" || def.children[1].children.size() != 2)
+      fail(def, "expected '(domain NAME)' after 'define'");
+    domain_.name = expectName(def.children[1].children[1], "a domain name");
+    domain_.types.push_back({"object", -1});
+    for (std::size_t i = 2; i < def.children.size(); ++i) {
+      const SExpression& section = expectList(def.children[i], "a domain section such as (:action ...)");
+      const std::string h = head(section);
+      if (h == ":requirements") parseRequirements(section);
+      else if (h == ":types") parseTypes(section);
+      else if (h == ":constants") parseConstants(section);
+      else if (h == ":predicates") parsePredicates(section);
+      else if (h == ":functions") parseFunctions(section);
+      else if (h == ":action") parseAction(section);
+      else if (h == ":derived") fail(section, "':derived' needs :derived-predicates, which is not supported");
+      else if (h == ":durative-action") fail(section, "':durative-action' needs :durative-actions, which is not supported");
+      else fail(section, "expected a domain section (:requirements, :types, :constants, :predicates, :functions or :action) but found '" + h + "'");
+    }
+    return std::move(domain_);
+  }
+
+ private:
+  void parseRequirements(const SExpression& s) {
+    for (std::size_t i = 1; i < s.children.size(); ++i) {
+      const std::string& r = expectName(s.children[i], "a requirement");
+      if (std::find_if(kSupportedRequirements.begin(), kSupportedRequirements.end(),
+                       [&](const char* k) { return r == k; }) == kSupportedRequirements.end()) {
+        fail(s.children[i], "unsupported requirement " + r +
+                                "; expected one of :strips :typing :negative-preconditions :equality "
+                                ":conditional-effects :action-costs");
+      }
+      domain_.requirements.push_back(r);
+    }
+  }
+
+  void parseTypes(const SExpression& s) {
+    requireFeature(s.children[0], ":typing", "(:types ...)");
+    // Two passes: a parent may be named before it is listed (`truck - vehicle vehicle - object`).
+    std::vector<std::pair<const SExpression*, const SExpression*>> decl;  // (name, parent or null)
+    std::size_t pending = 0;
+    for (std::size_t i = 1; i < s.children.size(); ++i) {
+      const SExpression& e = s.children[i];
+      if (!e.is_list && e.atom == "-") {
+        if (i + 1 >= s.children.size()) fail(e, "expected a type name after '-'");
+        const SExpression& parent = s.children[++i];
+        if (parent.is_list) {
+          if (head(parent) == "either") fail(parent, "'either' types are not supported; expected a single type name");
+          fail(parent, "expected a type name after '-'");
+        }
+        if (pending == 0) fail(e, "expected at least one type name before '-'");
+        for (std::size_t k = decl.size() - pending; k < decl.size(); ++k) decl[k].second = &parent;
+        pending = 0;
+        continue;
+      }
+      expectName(e, "a type name");
+      decl.push_back({&e, nullptr});
+      ++pending;
+    }
+    auto declare = [&](const std::string& n) {
+      if (!domain_.findType(n)) domain_.types.push_back({n, 0});
+    };
+    for (auto& [n, p] : decl) {
+      declare(n->atom);
+      if (p) declare(p->atom);
+    }
+    for (auto& [n, p] : decl) {
+      if (n->atom == "object") continue;
+      const int t = *domain_.findType(n->atom);
+      domain_.types[t].parent = p ? *domain_.findType(p->atom) : 0;
+      if (domain_.isSubtype(domain_.types[t].parent, t)) fail(*n, "type '" + n->atom + "' is its own ancestor");
+    }
+  }
+
+  void parseConstants(const SExpression& s) {
+    for (const TypedName& c : parseTypedList(s.children, 1, "a constant name")) {
+      if (std::find(domain_.constants.begin(), domain_.constants.end(), c.name) != domain_.constants.end())
+        fail(*c.at, "constant '" + c.name + "' is declared twice");
+      domain_.constants.push_back(c.name);
+      domain_.constant_types.push_back(c.type);
+    }
+  }
+
+  void parsePredicates(const SExpression& s) {
+    for (std::size_t i = 1; i < s.children.size(); ++i) {
+      const SExpression& p = expectList(s.children[i], "a predicate declaration '(name ?x ...)'");
+      if (p.children.empty()) fail(p, "expected a predicate name");
+      Predicate pred;
+      pred.name = expectName(p.children[0], "a predicate name");
+      if (domain_.findPredicate(pred.name)) fail(p.children[0], "predicate '" + pred.name + "' is declared twice");
+      for (const TypedName& v : parseTypedList(p.children, 1, "a variable")) {
+        if (v.name[0] != '?') fail(*v.at, "expected a variable '?name' but found '" + v.name + "'");
+        pred.parameter_types.push_back(v.type);
+      }
+      domain_.predicates.push_back(std::move(pred));
+    }
+  }
+
+  void parseFunctions(const SExpression& s) {
+    requireFeature(s.children[0], ":action-costs", "(:functions ...)");
+    for (std::size_t i = 1; i < s.children.size(); ++i) {
+      const SExpression& e = s.children[i];
+      if (!e.is_list) {
+        if (e.atom != "-") fail(e, "expected a function declaration '(name ?x ...)'");
+        if (i + 1 >= s.children.size() || !s.children[i + 1].isAtom("number"))
+          fail(e, "expected 'number' after '-' (only numeric functions are supported)");
+        ++i;
+        continue;
+      }
+      if (e.children.empty()) fail(e, "expected a function name");
+      Function f;
+      f.name = expectName(e.children[0], "a function name");
+      for (const TypedName& v : parseTypedList(e.children, 1, "a variable")) f.parameter_types.push_back(v.type);
+      if (f.name == "total-cost") {
+        if (!f.parameter_types.empty()) fail(e, "expected '(total-cost)' without parameters");
+        domain_.total_cost_function = static_cast<int>(domain_.functions.size());
+      }
+      domain_.functions.push_back(std::move(f));
+    }
+  }
+
+  void parseAction(const SExpression& s) {
+    if (s.children.size() < 2) fail(s, "expected an action name after ':action'");
+    ActionSchema a;
+    a.name = expectName(s.children[1], "an action name");
+    for (const ActionSchema& other : domain_.actions)
+      if (other.name == a.name) fail(s.children[1], "action '" + a.name + "' is declared twice");
+    std::vector<std::pair<std::string, int>> scope;
+    const SExpression* precondition = nullptr;
+    const SExpression* effect = nullptr;
+    for (std::size_t i = 2; i < s.children.size(); i += 2) {
+      const SExpression& key = s.children[i];
+      if (i + 1 >= s.children.size()) fail(key, "expected a value after '" + key.atom + "'");
+      const SExpression& value = s.children[i + 1];
+      if (key.isAtom(":parameters")) {
+        expectList(value, "a parameter list");
+        for (const TypedName& v : parseTypedList(value.children, 0, "a parameter")) {
+          if (v.name[0] != '?') fail(*v.at, "expected a parameter '?name' but found '" + v.name + "'");
+          for (const auto& [n, idx] : scope)
+            if (n == v.name) fail(*v.at, "parameter '" + v.name + "' is declared twice");
+          scope.push_back({v.name, static_cast<int>(a.variables.size())});
+          a.variables.push_back({v.name, v.type});
+        }
+        a.num_parameters = static_cast<int>(a.variables.size());
+      } else if (key.isAtom(":precondition")) {
+        precondition = &value;
+      } else if (key.isAtom(":effect")) {
+        effect = &value;
+      } else {
+        fail(key, "expected ':parameters', ':precondition' or ':effect' but found '" +
+                      (key.is_list ? std::string("a list") : key.atom) + "'");
+      }
+    }
+    if (precondition) parseCondition(*precondition, scope, a.precondition);
+    if (effect) parseEffect(*effect, a, scope, {}, {});
+    domain_.actions.push_back(std::move(a));
+  }
+
+  void parseEffect(const SExpression& e, ActionSchema& a, std::vector<std::pair<std::string, int>>& scope,
+                   const std::vector<int>& quantified, const std::vector<Literal>& condition) {
+    expectList(e, "an effect");
+    if (e.children.empty()) return;
+    const std::string h = head(e);
+    if (h == "and") {
+      for (std::size_t i = 1; i < e.children.size(); ++i) parseEffect(e.children[i], a, scope, quantified, condition);
+    } else if (h == "forall") {
+      requireFeature(e.children[0], ":conditional-effects", "a 'forall' effect");
+      if (e.children.size() != 3) fail(e, "expected '(forall (?x - type ...) effect)'");
+      expectList(e.children[1], "a variable list after 'forall'");
+      const std::size_t scope_size = scope.size();
+      std::vector<int> inner = quantified;
+      for (const TypedName& v : parseTypedList(e.children[1].children, 0, "a variable")) {
+        if (v.name[0] != '?') fail(*v.at, "expected a variable '?name' but found '" + v.name + "'");
+        scope.push_back({v.name, static_cast<int>(a.variables.size())});
+        inner.push_back(static_cast<int>(a.variables.size()));
+        a.variables.push_back({v.name, v.type});
+      }
+      parseEffect(e.children[2], a, scope, inner, condition);
+      scope.resize(scope_size);
+    } else if (h == "when") {
+      requireFeature(e.children[0], ":conditional-effects", "a 'when' effect");
+      if (e.children.size() != 3) fail(e, "expected '(when condition effect)'");
+      std::vector<Literal> inner = condition;
+      parseCondition(e.children[1], scope, inner);
+      parseEffect(e.children[2], a, scope, quantified, inner);
+    } else if (h == "increase") {
+      requireFeature(e.children[0], ":action-costs", "'increase'");
+      if (!quantified.empty() || !condition.empty())
+        fail(e, "a cost 'increase' under 'when' or 'forall' is not supported; expected it at the top level");
+      if (a.cost) fail(e, "expected at most one '(increase (total-cost) ...)' per action");
+      if (e.children.size() != 3 || head(e.children[1]) != "total-cost" || e.children[1].children.size() != 1)
+        fail(e, "expected '(increase (total-cost) N)'");
+      a.cost = parseCost(e.children[2], scope);
+    } else if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
+      fail(e, "'" + h + "' needs :numeric-fluents, which is not supported");
+    } else if (h == "not") {
+      if (e.children.size() != 2) fail(e, "expected exactly one atom inside 'not'");
+      addRule(e.children[1], a, scope, quantified, condition, true);
+    } else {
+      addRule(e, a, scope, quantified, condition, false);
+    }
+  }
+
+  void addRule(const SExpression& e, ActionSchema& a, const std::vector<std::pair<std::string, int>>& scope,
+               const std::vector<int>& quantified, const std::vector<Literal>& condition, bool negated) {
+    EffectRule rule;
+    rule.quantified = quantified;
+    rule.condition = condition;
+    rule.effect = parseAtomic(e, scope, negated);
+    if (rule.effect.is_equality) fail(e, "expected an atom in an effect, not '='");
+    a.effects.push_back(std::move(rule));
+  }
+
+  CostExpression parseCost(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope) {
+    CostExpression c;
+    if (!e.is_list) {
+      int value = 0;
+      const auto [ptr, ec] = std::from_chars(e.atom.data(), e.atom.data() + e.atom.size(), value);
+      if (ec != std::errc() || ptr != e.atom.data() + e.atom.size() || value < 0)
+        fail(e, "expected a non-negative integer cost but found '" + e.atom + "'");
+      c.constant = value;
+      return c;
+    }
+    if (e.children.empty()) fail(e, "expected a function term '(name ?x ...)'");
+    const std::string name = expectName(e.children[0], "a function name");
+    const auto f = domain_.findFunction(name);
+    if (!f || *f == domain_.total_cost_function) fail(e.children[0], "unknown function '" + name + "'");
+    if (e.children.size() - 1 != domain_.functions[*f].parameter_types.size())
+      fail(e, "function '" + name + "' expects " + std::to_string(domain_.functions[*f].parameter_types.size()) + " argument(s)");
+    c.function = *f;
+    for (std::size_t i = 1; i < e.children.size(); ++i) c.args.push_back(parseTerm(e.children[i], scope, -1));
+    return c;
+  }
+
+  Domain domain_;
+};
+
+class ProblemParser : public ParserBase {
+ public:
+  ProblemParser(const std::string& file, const Domain& domain) : ParserBase(file, &domain) {
+    problem_.file = file;
+    problem_.objects = domain.constants;
+    problem_.object_types = domain.constant_types;
+    problem_objects_ = &problem_.objects;
+    problem_object_types_ = &problem_.object_types;
+  }
+
+  Problem parse(const std::string& text) {
+    const auto top = readSExpressions(text, file_);
+    if (top.empty()) throw PddlError(formatLocation(file_, 1, 1, "expected '(define (problem NAME) ...)' but the file is empty"));
+    if (top.size() > 1) fail(top[1], "expected the end of the file after the problem definition");
+    const SExpression& def = top[0];
+    if (head(def) != "define") fail(def, "expected '(define (problem NAME) ...)'");
+    if (def.children.size() < 2 || head(def.children[1]) != "problem" || def.children[1].children.size() != 2)
+      fail(def, "expected '(problem NAME)' after 'define'");
+    problem_.name = expectName(def.children[1].children[1], "a problem name");
+    bool have_goal = false;
+    for (std::size_t i = 2; i < def.children.size(); ++i) {
+      const SExpression& s = expectList(def.children[i], "a problem section such as (:init ...)");
+      const std::string h = head(s);
+      if (h == ":domain") {
+        if (s.children.size() != 2) fail(s, "expected '(:domain NAME)'");
+        if (expectName(s.children[1], "a domain name") != domain_->name)
+          fail(s.children[1], "expected domain '" + domain_->name + "' but found '" + s.children[1].atom + "'");
+      } else if (h == ":requirements") {
+        for (std::size_t k = 1; k < s.children.size(); ++k)
+          if (!domain_->hasRequirement(expectName(s.children[k], "a requirement")))
+            fail(s.children[k], "requirement " + s.children[k].atom + " is not declared by the domain");
+      } else if (h == ":objects") {
+        for (const TypedName& o : parseTypedList(s.children, 1, "an object name")) {
+          if (problem_.findObject(o.name)) fail(*o.at, "object '" + o.name + "' is declared twice (or is a domain constant)");
+          problem_.objects.push_back(o.name);
+          problem_.object_types.push_back(o.type);
+        }
+      } else if (h == ":init") {
+        for (std::size_t k = 1; k < s.children.size(); ++k) parseInit(s.children[k]);
+      } else if (h == ":goal") {
+        if (s.children.size() != 2) fail(s, "expected '(:goal condition)'");
+        parseCondition(s.children[1], {}, problem_.goal);
+        have_goal = true;
+      } else if (h == ":metric") {
+        if (s.children.size() != 3 || !s.children[1].isAtom("minimize") || head(s.children[2]) != "total-cost")
+          fail(s, "expected '(:metric minimize (total-cost))'");
+        requireFeature(s.children[0], ":action-costs", "(:metric ...)");
+        problem_.minimize_total_cost = true;
+      } else {
+        fail(s, "expected a problem section (:domain, :objects, :init, :goal or :metric) but found '" + h + "'");
+      }
+    }
+    if (!have_goal) fail(def, "expected a '(:goal ...)' section");
+    return std::move(problem_);
+  }
+
+ private:
+  void parseInit(const SExpression& e) {
+    expectList(e, "an initial fact");
+    const std::string h = head(e);
+    if (h == "not") fail(e, "expected a positive fact in ':init' (the closed-world assumption makes negation implicit)");
+    if (h == "=") {
+      if (e.children.size() != 3) fail(e, "expected '(= (function args) number)'");
+      const SExpression& term = expectList(e.children[1], "a function term");
+      if (term.children.empty()) fail(term, "expected a function name");
+      const std::string name = expectName(term.children[0], "a function name");
+      const auto f = domain_->findFunction(name);
+      if (!f) fail(term.children[0], "unknown function '" + name + "'");
+      int value = 0;
+      const std::string& v = expectName(e.children[2], "a number");
+      const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
+      if (ec != std::errc() || ptr != v.data() + v.size() || value < 0)
+        fail(e.children[2], "expected a non-negative integer but found '" + v + "'");
+      if (*f == domain_->total_cost_function) return;  // total-cost starts at 0 by definition
+      if (term.children.size() - 1 != domain_->functions[*f].parameter_types.size())
+        fail(term, "function '" + name + "' expects " + std::to_string(domain_->functions[*f].parameter_types.size()) + " argument(s)");
+      NumericFact fact{*f, {}, value};
+      for (std::size_t i = 1; i < term.children.size(); ++i) fact.objects.push_back(parseTerm(term.children[i], {}, -1).index);
+      problem_.numeric_init.push_back(std::move(fact));
+      return;
+    }
+    const Literal lit = parseAtomic(e, {}, false);
+    GroundAtomSpec atom{lit.predicate, {}};
+    for (const Term& t : lit.args) atom.objects.push_back(t.index);
+    problem_.init.push_back(std::move(atom));
+  }
+
+  Problem problem_;
+};
+
+}  // namespace
+
+Domain parseDomain(const std::string& text, const std::string& file_name) {
+  return DomainParser(file_name).parse(text);
+}
+
+Problem parseProblem(const std::string& text, const Domain& domain, const std::string& file_name) {
+  return ProblemParser(file_name, domain).parse(text);
+}
+
+std::string readTextFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw PddlError(path + ":1:1: cannot open the file for reading");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+Domain parseDomainFile(const std::string& path) { return parseDomain(readTextFile(path), path); }
+
+Problem parseProblemFile(const std::string& path, const Domain& domain) {
+  return parseProblem(readTextFile(path), domain, path);
+}
+
+}  // namespace tamp::pddl

@@ -1,0 +1,72 @@
+#include "tamp/pddl/s_expression.h"
+
+#include <cctype>
+
+#include "tamp/pddl/pddl_error.h"
+
+namespace tamp::pddl {
+
+std::vector<SExpression> readSExpressions(const std::string& text, const std::string& file_name) {
+  std::vector<SExpression> top;
+  // Explicit stack instead of recursion: deeply nested input must not overflow the call stack.
+  std::vector<SExpression> stack;
+  int line = 1;
+  int column = 1;
+  std::size_t i = 0;
+  auto advance = [&]() {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    ++i;
+  };
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == ';') {
+      while (i < text.size() && text[i] != '\n') advance();
+    } else if (std::isspace(static_cast<unsigned char>(c))) {
+      advance();
+    } else if (c == '(') {
+      SExpression list;
+      list.is_list = true;
+      list.line = line;
+      list.column = column;
+      stack.push_back(std::move(list));
+      advance();
+    } else if (c == ')') {
+      if (stack.empty()) {
+        throw PddlError(formatLocation(file_name, line, column,
+                                       "unbalanced parenthesis: ')' without a matching '('"));
+      }
+      SExpression done = std::move(stack.back());
+      stack.pop_back();
+      (stack.empty() ? top : stack.back().children).push_back(std::move(done));
+      advance();
+    } else {
+      SExpression atom;
+      atom.line = line;
+      atom.column = column;
+      while (i < text.size() && text[i] != '(' && text[i] != ')' && text[i] != ';' &&
+             !std::isspace(static_cast<unsigned char>(text[i]))) {
+        atom.atom.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
+        advance();
+      }
+      if (stack.empty()) {
+        throw PddlError(formatLocation(file_name, atom.line, atom.column,
+                                       "expected '(' but found '" + atom.atom + "'"));
+      }
+      stack.back().children.push_back(std::move(atom));
+    }
+  }
+  if (!stack.empty()) {
+    const SExpression& open = stack.back();
+    throw PddlError(formatLocation(file_name, open.line, open.column,
+                                   "unbalanced parenthesis: expected ')' to close this '(' "
+                                   "before the end of the file"));
+  }
+  return top;
+}
+
+}  // namespace tamp::pddl

@@ -1,0 +1,195 @@
+#include "tamp/pddl/search/eager_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <new>
+#include <queue>
+
+#include "tamp/pddl/memory_usage.h"
+#include "tamp/pddl/pddl_error.h"
+#include "tamp/pddl/state_registry.h"
+#include "tamp/pddl/successor_generator.h"
+
+namespace tamp::pddl {
+
+std::string toString(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kSolved: return "solved";
+    case SearchStatus::kUnsolvable: return "unsolvable";
+    case SearchStatus::kTimeout: return "timeout";
+    case SearchStatus::kMemoryLimit: return "memory-limit";
+  }
+  return "?";
+}
+
+SearchAlgorithm parseSearchAlgorithm(const std::string& name) {
+  if (name == "astar") return SearchAlgorithm::kAStar;
+  if (name == "gbfs") return SearchAlgorithm::kGreedy;
+  if (name == "ucs") return SearchAlgorithm::kUniformCost;
+  throw PddlError("unknown search '" + name + "'; expected astar, gbfs or ucs");
+}
+
+namespace {
+
+struct OpenEntry {
+  long long key1;
+  long long key2;
+  long long seq;  ///< insertion counter: FIFO among equal keys
+  int id;
+  int g;          ///< g at insertion; stale entries (g > current g) are skipped
+  bool operator>(const OpenEntry& o) const {
+    if (key1 != o.key1) return key1 > o.key1;
+    if (key2 != o.key2) return key2 > o.key2;
+    return seq > o.seq;
+  }
+};
+
+constexpr unsigned char kNew = 0, kOpen = 1, kClosed = 2, kDead = 3;
+
+class EagerSearch {
+ public:
+  EagerSearch(const GroundTask& task, Heuristic* h, const SearchOptions& o)
+      : task_(task), heuristic_(h), options_(o), registry_(task), successors_(task) {}
+
+  SearchResult run() {
+    start_ = std::chrono::steady_clock::now();
+    SearchResult result;
+    try {
+      result.status = search();
+    } catch (const std::bad_alloc&) {
+      // Release the big arrays first so that reporting does not fail as well.
+      open_ = {};
+      result.status = SearchStatus::kMemoryLimit;
+    }
+    if (result.status == SearchStatus::kSolved) {
+      for (int s = goal_id_; parent_[s] >= 0; s = parent_[s]) result.plan.push_back(parent_op_[s]);
+      std::reverse(result.plan.begin(), result.plan.end());
+      result.cost = g_[goal_id_];
+    }
+    stats_.registered_states = registry_.size();
+    stats_.bytes_per_state = registry_.bytesPerState();
+    stats_.search_bytes = registry_.memoryBytes() +
+                          g_.capacity() * (sizeof(int) * 4) + status_.capacity();
+    stats_.seconds = elapsed();
+    result.stats = stats_;
+    return result;
+  }
+
+ private:
+  double elapsed() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  bool outOfTime() const {
+    return options_.limits.time_seconds > 0 && elapsed() > options_.limits.time_seconds;
+  }
+  bool outOfMemory() const {
+    return options_.limits.memory_bytes > 0 && currentResidentBytes() > options_.limits.memory_bytes;
+  }
+
+  int evaluate(int id) {
+    if (!heuristic_ || options_.algorithm == SearchAlgorithm::kUniformCost) return 0;
+    ++stats_.evaluated;
+    return heuristic_->evaluate(registry_.state(id));
+  }
+
+  void push(int id) {
+    long long k1 = 0, k2 = 0;
+    switch (options_.algorithm) {
+      case SearchAlgorithm::kAStar: k1 = static_cast<long long>(g_[id]) + h_[id]; k2 = h_[id]; break;
+      case SearchAlgorithm::kGreedy: k1 = h_[id]; break;
+      case SearchAlgorithm::kUniformCost: k1 = g_[id]; break;
+    }
+    open_.push({k1, k2, seq_++, id, g_[id]});
+    status_[id] = kOpen;
+  }
+
+  void grow(int id) {
+    if (id < static_cast<int>(g_.size())) return;
+    g_.push_back(0);
+    h_.push_back(0);
+    parent_.push_back(-1);
+    parent_op_.push_back(-1);
+    status_.push_back(kNew);
+  }
+
+  SearchStatus search() {
+    if (!task_.goalReachable()) return SearchStatus::kUnsolvable;
+    const int init = registry_.insertInitial();
+    grow(init);
+    h_[init] = evaluate(init);
+    stats_.initial_h = h_[init];
+    if (h_[init] == Heuristic::kDeadEnd) return SearchStatus::kUnsolvable;
+    push(init);
+    std::vector<int> applicable;
+    std::vector<PackedWord> child(registry_.wordsPerState());
+    const bool reopen = options_.reopen_closed && options_.algorithm != SearchAlgorithm::kGreedy;
+    while (!open_.empty()) {
+      const OpenEntry top = open_.top();
+      open_.pop();
+      const int id = top.id;
+      if (status_[id] == kClosed || top.g > g_[id]) continue;  // stale entry
+      status_[id] = kClosed;
+      if ((++stats_.expanded & 63) == 0) {
+        if (outOfTime()) return SearchStatus::kTimeout;
+        if ((stats_.expanded & 1023) == 0 && outOfMemory()) return SearchStatus::kMemoryLimit;
+      }
+      if (successors_.isGoal(registry_.state(id))) {
+        goal_id_ = id;
+        return SearchStatus::kSolved;
+      }
+      successors_.applicable(registry_.state(id), applicable);
+      for (int op : applicable) {
+        // registry_.state(id) may move when the registry grows: re-read it for every successor.
+        successors_.apply(op, registry_.state(id), child.data());
+        ++stats_.generated;
+        const auto [cid, is_new] = registry_.insert(child.data());
+        const int g = g_[id] + task_.op(op).cost;
+        if (is_new) {
+          grow(cid);
+          g_[cid] = g;
+          parent_[cid] = id;
+          parent_op_[cid] = op;
+          h_[cid] = evaluate(cid);
+          if (h_[cid] == Heuristic::kDeadEnd) {
+            status_[cid] = kDead;
+            ++stats_.dead_ends;
+            continue;
+          }
+          push(cid);
+        } else if (status_[cid] != kDead && g < g_[cid]) {
+          if (status_[cid] == kClosed) {
+            if (!reopen) continue;
+            ++stats_.reopened;
+          }
+          g_[cid] = g;
+          parent_[cid] = id;
+          parent_op_[cid] = op;
+          push(cid);
+        }
+      }
+    }
+    return SearchStatus::kUnsolvable;
+  }
+
+  const GroundTask& task_;
+  Heuristic* heuristic_;
+  SearchOptions options_;
+  StateRegistry registry_;
+  SuccessorGenerator successors_;
+  std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
+  std::vector<int> g_, h_, parent_, parent_op_;
+  std::vector<unsigned char> status_;
+  long long seq_ = 0;
+  int goal_id_ = -1;
+  SearchStatistics stats_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace
+
+SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic, const SearchOptions& options) {
+  return EagerSearch(task, heuristic, options).run();
+}
+
+}  // namespace tamp::pddl

@@ -1,0 +1,11 @@
+; a->d directly costs 10; a->b->c->d costs 2+3+1 = 6; a->b->d costs 2+5 = 7. Optimal 6.
+(define (problem roads-1)
+  (:domain roads)
+  (:objects a b c d - city)
+  (:init (at a) (visited a)
+         (road a b) (road b c) (road c d) (road a d) (road b d)
+         (= (road-length a b) 2) (= (road-length b c) 3) (= (road-length c d) 1)
+         (= (road-length a d) 10) (= (road-length b d) 5)
+         (= (total-cost) 0))
+  (:goal (at d))
+  (:metric minimize (total-cost)))

@@ -1,0 +1,102 @@
+#include "pddl_test_util.h"
+
+#include <functional>
+#include <map>
+#include <queue>
+#include <stdexcept>
+
+#include "tamp/pddl/grounder.h"
+#include "tamp/pddl/parser.h"
+#include "tamp/pddl/state_registry.h"
+#include "tamp/pddl/successor_generator.h"
+
+namespace tamp::pddl::testing {
+
+std::string dataPath(const std::string& file) { return std::string(TAMP_TEST_DATA_DIR) + "/" + file; }
+
+LoadedTask loadTask(const std::string& domain_file, const std::string& problem_file) {
+  LoadedTask t;
+  t.domain = parseDomainFile(dataPath(domain_file));
+  t.problem = parseProblemFile(dataPath(problem_file), t.domain);
+  t.task = std::make_unique<GroundTask>(ground(t.domain, t.problem));
+  return t;
+}
+
+LoadedTask loadTaskFromText(const std::string& domain_text, const std::string& problem_text) {
+  LoadedTask t;
+  t.domain = parseDomain(domain_text, "domain.pddl");
+  t.problem = parseProblem(problem_text, t.domain, "problem.pddl");
+  t.task = std::make_unique<GroundTask>(ground(t.domain, t.problem));
+  return t;
+}
+
+std::string readHanoiDomain() { return readTextFile(dataPath("hanoi-domain.pddl")); }
+
+std::string hanoiProblem(int discs) {
+  std::string s = "(define (problem hanoi-" + std::to_string(discs) + ") (:domain hanoi)\n (:objects peg1 peg2 peg3";
+  for (int i = 1; i <= discs; ++i) s += " d" + std::to_string(i);
+  s += ")\n (:init";
+  for (int i = 1; i <= discs; ++i) {
+    for (const char* peg : {"peg1", "peg2", "peg3"}) s += " (smaller " + std::string(peg) + " d" + std::to_string(i) + ")";
+    for (int j = i + 1; j <= discs; ++j) s += " (smaller d" + std::to_string(j) + " d" + std::to_string(i) + ")";
+  }
+  s += " (clear peg2) (clear peg3) (clear d1)";
+  for (int i = 1; i < discs; ++i) s += " (on d" + std::to_string(i) + " d" + std::to_string(i + 1) + ")";
+  s += " (on d" + std::to_string(discs) + " peg1))\n (:goal (and";
+  for (int i = 1; i < discs; ++i) s += " (on d" + std::to_string(i) + " d" + std::to_string(i + 1) + ")";
+  s += " (on d" + std::to_string(discs) + " peg3))))\n";
+  return s;
+}
+
+StateSpace enumerateStateSpace(const GroundTask& task, int max_states) {
+  StateRegistry registry(task);
+  SuccessorGenerator successors(task);
+  // Forward breadth-first enumeration; edges kept in reverse for the backward Dijkstra.
+  std::vector<std::vector<std::pair<int, int>>> reverse_edges;  // child -> (parent, cost)
+  std::queue<int> queue;
+  queue.push(registry.insertInitial());
+  reverse_edges.emplace_back();
+  std::vector<int> applicable;
+  std::vector<PackedWord> child(registry.wordsPerState());
+  while (!queue.empty()) {
+    const int id = queue.front();
+    queue.pop();
+    successors.applicable(registry.state(id), applicable);
+    for (int op : applicable) {
+      successors.apply(op, registry.state(id), child.data());
+      const auto [cid, is_new] = registry.insert(child.data());
+      if (is_new) {
+        if (registry.size() > max_states) throw std::runtime_error("state space too large for a test");
+        reverse_edges.emplace_back();
+        queue.push(cid);
+      }
+      reverse_edges[cid].push_back({id, task.op(op).cost});
+    }
+  }
+  StateSpace space;
+  space.words = registry.wordsPerState();
+  space.h_star.assign(registry.size(), -1);
+  using Entry = std::pair<long long, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  for (int id = 0; id < registry.size(); ++id) {
+    const PackedWord* s = registry.state(id);
+    space.states.emplace_back(s, s + registry.wordsPerState());
+    if (successors.isGoal(s)) {
+      space.h_star[id] = 0;
+      open.push({0, id});
+    }
+  }
+  while (!open.empty()) {
+    const auto [d, id] = open.top();
+    open.pop();
+    if (d > space.h_star[id]) continue;
+    for (const auto& [pred, c] : reverse_edges[id])
+      if (space.h_star[pred] < 0 || d + c < space.h_star[pred]) {
+        space.h_star[pred] = d + c;
+        open.push({d + c, pred});
+      }
+  }
+  return space;
+}
+
+}  // namespace tamp::pddl::testing

@@ -1,0 +1,38 @@
+#pragma once
+// Shared fixtures of the PDDL tests and benchmarks: loading the test domains, writing Tower of
+// Hanoi problems of any size, and brute-force optimal costs h* over a whole reachable state space.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tamp/pddl/ast.h"
+#include "tamp/pddl/ground_task.h"
+#include "tamp/pddl/packed_state.h"
+
+namespace tamp::pddl::testing {
+
+struct LoadedTask {
+  Domain domain;
+  Problem problem;
+  std::unique_ptr<GroundTask> task;
+};
+
+std::string dataPath(const std::string& file);
+LoadedTask loadTask(const std::string& domain_file, const std::string& problem_file);
+LoadedTask loadTaskFromText(const std::string& domain_text, const std::string& problem_text);
+
+/// The text of the IPC Hanoi domain in the test data.
+std::string readHanoiDomain();
+
+/// IPC-style Hanoi problem with n discs on peg1 to be moved to peg3.
+std::string hanoiProblem(int discs);
+
+/// Every reachable state (packed) with its optimal cost to the goal; h* < 0 means dead end.
+struct StateSpace {
+  int words = 0;
+  std::vector<std::vector<PackedWord>> states;
+  std::vector<long long> h_star;
+};
+StateSpace enumerateStateSpace(const GroundTask& task, int max_states = 200000);
+
+}  // namespace tamp::pddl::testing
