@@ -12,7 +12,17 @@ find_package(ompl QUIET)
 if(ompl_FOUND OR OMPL_FOUND)
   add_library(tamp::ompl INTERFACE IMPORTED)
   target_include_directories(tamp::ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
-  target_link_libraries(tamp::ompl INTERFACE ${OMPL_LIBRARIES})
+  # Debian's omplConfig lists /usr/lib/.../libboost_{serialization,filesystem,system}.so, which
+  # only exist with the libboost-*-dev packages that libompl-dev does not pull in. libompl.so
+  # already names the boost runtime libraries it needs, so drop listed files that are missing.
+  set(_tamp_ompl_libs "")
+  foreach(_lib IN LISTS OMPL_LIBRARIES)
+    if(IS_ABSOLUTE "${_lib}" AND NOT EXISTS "${_lib}")
+      continue()
+    endif()
+    list(APPEND _tamp_ompl_libs "${_lib}")
+  endforeach()
+  target_link_libraries(tamp::ompl INTERFACE ${_tamp_ompl_libs})
 endif()
 find_package(fcl QUIET)                       # target fcl
 find_package(Bullet QUIET)

@@ -12,6 +12,8 @@ add_library(tamp_geometry
   src/collision/detail/collision_layout.cpp
   src/collision/fcl/fcl_collision_checker.cpp
   src/collision/bullet/bullet_collision_checker.cpp
+  src/planning/motion_planner.cpp
+  src/planning/grasp_generator.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)
 target_include_directories(tamp_geometry
@@ -19,4 +21,4 @@ target_include_directories(tamp_geometry
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tamp_geometry
   PUBLIC Eigen3::Eigen
-  PRIVATE tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet nlohmann_json::nlohmann_json tamp_warnings)
+  PRIVATE tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet tamp::ompl nlohmann_json::nlohmann_json tamp_warnings)

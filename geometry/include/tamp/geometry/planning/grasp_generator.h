@@ -1,0 +1,54 @@
+#pragma once
+// Side grasps and place poses (paper section 5.2.1). A side grasp approaches an upright cylinder
+// or box horizontally at its mid-height. Its angle theta in [-pi/2, pi/2] is measured around the
+// object's vertical axis from the line that joins the object's centre to the agent's base
+// (theta = 0: straight from the robot's side). Grasps are kept when IK finds joint values within
+// the limits (and, given a checker, collision-free ones with the object not in its world).
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "tamp/geometry/collision/collision_checker.h"
+#include "tamp/geometry/robot/kinematic_chain.h"
+#include "tamp/geometry/robot/robot_model.h"
+#include "tamp/geometry/scene/scene.h"
+
+namespace tamp::geometry {
+
+struct Grasp {
+  double angle = 0.0;
+  Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();  ///< world frame
+  Eigen::Isometry3d pre_grasp = Eigen::Isometry3d::Identity();  ///< backed off along the approach
+  double opening = 0.0;       ///< gripper gap to open to before closing
+  Eigen::VectorXd joints;     ///< the agent's joints at tool_pose (empty if not checked)
+};
+
+struct GraspOptions {
+  int angle_count = 9;       ///< discretisation of [-pi/2, pi/2] (endpoints included)
+  double standoff = 0.10;    ///< pre-grasp distance along the approach
+  double clearance = 0.01;   ///< extra opening and palm clearance
+  bool require_ik = true;    ///< drop grasps without an IK solution
+  IkOptions ik;
+};
+
+/// Side grasps of `object` for `agent` with the robot at `state` (only the agent's joints vary).
+/// `checker`, when not null, filters IK solutions (it should not contain the object itself).
+std::vector<Grasp> sideGrasps(const Body& object, const RobotModel& robot, const Agent& agent,
+                              const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
+                              std::mt19937_64& rng, const GraspOptions& options = {},
+                              CollisionChecker* checker = nullptr);
+
+/// Tool pose of one side grasp at `angle` (no IK), and the gap it needs; false if the object is
+/// wider than the gripper opens along the closing axis.
+bool sideGraspPose(const Body& object, const Agent& agent, const Eigen::Vector3d& agent_base,
+                   double angle, const GraspOptions& options, Grasp& grasp);
+
+/// Up to `count` poses for `object` standing upright in `region`, its footprint inside the
+/// region and clear (by `clearance`) of `others`' footprints. Seeded; may return fewer.
+std::vector<Eigen::Isometry3d> placePoses(const Body& object, const Region& region,
+                                          const std::vector<Body>& others, int count,
+                                          std::mt19937_64& rng, double clearance = 0.01);
+
+}  // namespace tamp::geometry

@@ -1,0 +1,88 @@
+#pragma once
+// MotionPlanner: joint-space planning for one agent of a robot with OMPL (RRTConnect, RRT and a
+// few others by name), a time bound per attempt (default 1 s, as in the paper), goals as joint
+// values or as tool poses (turned into goal configurations by IK samples that are collision
+// free), optional path simplification, and statistics per attempt.
+//
+// The other agents' joints stay at their values in the start state, so a robot's other arm is
+// an obstacle at its current configuration (self-collision); other robots enter the
+// CollisionWorld as obstacles (CollisionWorld::addRobotObstacles). OMPL runs with
+// solve(timedPlannerTerminationCondition), which does not poll from a helper thread.
+// Sampling is seeded per request (PlanRequest::seed). Not thread safe (it owns a clone of the
+// collision checker); use one planner per thread.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tamp/geometry/collision/collision_checker.h"
+#include "tamp/geometry/robot/robot_model.h"
+
+namespace tamp::geometry {
+
+enum class PlanStatus { Solved, Timeout, InvalidStart, InvalidGoal, NoIkSolution };
+std::string_view planStatusName(PlanStatus status);
+
+struct PlanRequest {
+  std::string agent;
+  Eigen::VectorXd start;  ///< all robot variables
+  std::optional<Eigen::VectorXd> goal_joints;  ///< the agent's joints, base to tip
+  std::vector<Eigen::Isometry3d> goal_poses;   ///< tool poses in the world; any one will do
+  std::string planner = "RRTConnect";
+  double time_limit = 1.0;  ///< seconds for the planner (IK and simplification not included)
+  bool simplify = false;
+  std::uint64_t seed = 1;
+  int ik_samples_per_pose = 3;  ///< distinct goal configurations tried per goal pose
+  /// Passed to the OMPL planner's named parameters, e.g. {"range", "0.5"}.
+  std::map<std::string, std::string> planner_params;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::Timeout;
+  std::vector<Eigen::VectorXd> path;  ///< all robot variables, start to goal (empty unless solved)
+  double planning_time = 0.0;  ///< s, OMPL solve
+  double ik_time = 0.0;        ///< s, goal sampling
+  double simplify_time = 0.0;  ///< s
+  std::uint64_t collision_checks = 0;  ///< isValid calls of this attempt (IK filter included)
+  int goal_configurations = 0;
+  double path_length = 0.0;  ///< joint-space length of the agent's path
+  bool solved() const { return status == PlanStatus::Solved; }
+};
+
+struct MotionPlannerOptions {
+  /// Largest joint-space step (rad, Euclidean over the agent's joints) between two checked
+  /// states along an edge.
+  double max_step = 0.05;
+};
+
+class MotionPlanner {
+ public:
+  /// Keeps a clone of `checker`, which must describe the same robot at `robot_base`.
+  MotionPlanner(std::shared_ptr<const RobotModel> robot, const Eigen::Isometry3d& robot_base,
+                const CollisionChecker& checker, MotionPlannerOptions options = {});
+  ~MotionPlanner();
+
+  PlanResult plan(const PlanRequest& request);
+
+  /// Planner names accepted in PlanRequest::planner.
+  static std::vector<std::string> plannerNames();
+
+  /// Goal configurations for tool pose `pose` (world frame), collision free, within limits.
+  std::vector<Eigen::VectorXd> goalConfigurations(const Agent& agent, const Eigen::VectorXd& start,
+                                                  const Eigen::Isometry3d& pose, int count,
+                                                  std::uint64_t seed);
+  CollisionChecker& checker() { return *checker_; }
+
+ private:
+  std::shared_ptr<const RobotModel> robot_;
+  Eigen::Isometry3d robot_base_;
+  std::unique_ptr<CollisionChecker> checker_;
+  MotionPlannerOptions options_;
+};
+
+}  // namespace tamp::geometry

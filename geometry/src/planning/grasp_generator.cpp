@@ -1,0 +1,117 @@
+#include "tamp/geometry/planning/grasp_generator.h"
+
+#include <cmath>
+
+#include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/scene/table_scene_generator.h"
+
+namespace tamp::geometry {
+namespace {
+
+double uniform(std::mt19937_64& rng, double lo, double hi) {
+  const double u = static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+  return lo + u * (hi - lo);
+}
+
+// Half extent of the object's footprint along horizontal unit direction `dir`.
+double halfExtentAlong(const Body& object, const Eigen::Vector3d& dir) {
+  const Shape& s = object.shape;
+  if (s.type != ShapeType::Box) return s.radius;
+  const Eigen::Matrix3d r = object.pose.linear();
+  return 0.5 * (s.box_size.x() * std::abs(dir.dot(r.col(0))) +
+                s.box_size.y() * std::abs(dir.dot(r.col(1))));
+}
+
+}  // namespace
+
+bool sideGraspPose(const Body& object, const Agent& agent, const Eigen::Vector3d& agent_base,
+                   double angle, const GraspOptions& options, Grasp& grasp) {
+  if (!agent.spec.gripper)
+    throw GeometryError("sideGrasps: agent '" + agent.spec.name + "' has no gripper");
+  const GripperSpec& g = *agent.spec.gripper;
+  const Eigen::Vector3d c = object.pose.translation();
+  const double phi = std::atan2(agent_base.y() - c.y(), agent_base.x() - c.x());
+  // d points from the object towards where the gripper comes from; a is the approach direction.
+  const Eigen::Vector3d d(std::cos(phi + angle), std::sin(phi + angle), 0.0);
+  const Eigen::Vector3d a = -d;
+  const Eigen::Vector3d closing = Eigen::Vector3d::UnitZ().cross(a);
+  const double opening = 2.0 * halfExtentAlong(object, closing) + options.clearance;
+  if (opening > g.max_opening) return false;
+  const double offset = std::max(0.0, halfExtentAlong(object, a) + options.clearance - g.palm_depth);
+  Eigen::Matrix3d world_axes;
+  world_axes << a, closing, a.cross(closing);
+  Eigen::Matrix3d tool_axes;
+  const Eigen::Vector3d ta = g.approach_axis.normalized();
+  const Eigen::Vector3d tc = g.closing_axis.normalized();
+  tool_axes << ta, tc, ta.cross(tc);
+  grasp.angle = angle;
+  grasp.opening = opening;
+  grasp.tool_pose = Eigen::Isometry3d::Identity();
+  grasp.tool_pose.linear() = world_axes * tool_axes.transpose();
+  grasp.tool_pose.translation() = c + offset * d;
+  grasp.pre_grasp = grasp.tool_pose;
+  grasp.pre_grasp.translation() += options.standoff * d;
+  return true;
+}
+
+std::vector<Grasp> sideGrasps(const Body& object, const RobotModel& robot, const Agent& agent,
+                              const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
+                              std::mt19937_64& rng, const GraspOptions& options,
+                              CollisionChecker* checker) {
+  if (object.shape.type != ShapeType::Cylinder && object.shape.type != ShapeType::Box)
+    throw GeometryError("sideGrasps: object '" + object.name + "' is a " +
+                        std::string(shapeTypeName(object.shape.type)) +
+                        "; expected an upright cylinder or box");
+  const Eigen::Isometry3d base = robot_base * robot.linkPose(state, agent.base_link);
+  std::vector<Grasp> out;
+  const int n = std::max(1, options.angle_count);
+  Eigen::VectorXd seed(agent.variables.size());
+  for (std::size_t i = 0; i < agent.variables.size(); ++i) seed[i] = state[agent.variables[i]];
+  for (int k = 0; k < n; ++k) {
+    const double angle = n == 1 ? 0.0 : -M_PI / 2 + M_PI * k / (n - 1);
+    Grasp g;
+    if (!sideGraspPose(object, agent, base.translation(), angle, options, g)) continue;
+    if (options.require_ik) {
+      Eigen::VectorXd full = state;
+      robot.setGripperOpening(agent, g.opening, full);
+      IkOptions ik = options.ik;
+      if (checker) {
+        ik.filter = [&](const Eigen::VectorXd& q) {
+          for (std::size_t i = 0; i < agent.variables.size(); ++i) full[agent.variables[i]] = q[i];
+          return checker->isValid(full);
+        };
+      }
+      IkResult r = agent.chain->inverse(base.inverse() * g.tool_pose, seed, rng, ik);
+      if (!r.solution) continue;
+      g.joints = *r.solution;
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<Eigen::Isometry3d> placePoses(const Body& object, const Region& region,
+                                          const std::vector<Body>& others, int count,
+                                          std::mt19937_64& rng, double clearance) {
+  std::vector<Eigen::Isometry3d> out;
+  const double fr = footprintRadius(object);
+  const double hx = 0.5 * region.size.x() - fr;
+  const double hy = 0.5 * region.size.y() - fr;
+  if (hx < 0 || hy < 0) return out;
+  for (int t = 0; t < 200 * count && static_cast<int>(out.size()) < count; ++t) {
+    Eigen::Isometry3d p = region.pose;
+    p.translate(Eigen::Vector3d(uniform(rng, -hx, hx), uniform(rng, -hy, hy), object.shape.halfHeight()));
+    bool clear = true;
+    for (const Body& o : others) {
+      if (o.name == object.name) continue;
+      clear &= (p.translation() - o.pose.translation()).head<2>().norm() >=
+               fr + footprintRadius(o) + clearance;
+    }
+    for (const Eigen::Isometry3d& q : out)
+      clear &= (p.translation() - q.translation()).head<2>().norm() >= 2 * fr + clearance;
+    if (clear) out.push_back(p);
+  }
+  return out;
+}
+
+}  // namespace tamp::geometry

@@ -1,0 +1,245 @@
+#include "tamp/geometry/planning/motion_planner.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/rrt/BiTRRT.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <chrono>
+#include <mutex>
+
+#include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/robot/kinematic_chain.h"
+
+namespace tamp::geometry {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// A uniform sampler whose random stream is seeded by the request, so that a query gives the
+// same samples every run.
+class SeededSampler : public ob::RealVectorStateSampler {
+ public:
+  SeededSampler(const ob::StateSpace* space, std::uint64_t seed) : ob::RealVectorStateSampler(space) {
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed * 2654435761u + 1));
+  }
+};
+
+// OMPL's validity checker over the agent's joints: the other variables come from the start.
+class AgentValidityChecker : public ob::StateValidityChecker {
+ public:
+  AgentValidityChecker(const ob::SpaceInformationPtr& si, CollisionChecker& checker,
+                       const Eigen::VectorXd& full, const std::vector<int>& variables)
+      : ob::StateValidityChecker(si), checker_(checker), full_(full), variables_(variables) {}
+
+  bool isValid(const ob::State* state) const override {
+    const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    for (std::size_t i = 0; i < variables_.size(); ++i) full_[variables_[i]] = s->values[i];
+    return checker_.isValid(full_);
+  }
+
+ private:
+  CollisionChecker& checker_;
+  mutable Eigen::VectorXd full_;  // OMPL calls isValid const; the buffer is ours alone
+  const std::vector<int>& variables_;
+};
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
+  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
+  if (name == "RRT") return std::make_shared<og::RRT>(si);
+  if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
+  if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);
+  if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
+  if (name == "BKPIECE1") return std::make_shared<og::BKPIECE1>(si);
+  if (name == "PRM") return std::make_shared<og::PRM>(si);
+  std::string known;
+  for (const std::string& n : MotionPlanner::plannerNames()) known += (known.empty() ? "" : ", ") + n;
+  throw GeometryError("MotionPlanner: unknown planner '" + name + "' (expected one of: " + known + ")");
+}
+
+Eigen::VectorXd agentJoints(const Agent& agent, const Eigen::VectorXd& full) {
+  Eigen::VectorXd q(agent.variables.size());
+  for (std::size_t i = 0; i < agent.variables.size(); ++i) q[i] = full[agent.variables[i]];
+  return q;
+}
+
+}  // namespace
+
+std::string_view planStatusName(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::Solved: return "solved";
+    case PlanStatus::Timeout: return "timeout";
+    case PlanStatus::InvalidStart: return "invalid_start";
+    case PlanStatus::InvalidGoal: return "invalid_goal";
+    case PlanStatus::NoIkSolution: return "no_ik_solution";
+  }
+  return "?";
+}
+
+std::vector<std::string> MotionPlanner::plannerNames() {
+  return {"RRTConnect", "RRT", "RRTstar", "BiTRRT", "KPIECE1", "BKPIECE1", "PRM"};
+}
+
+MotionPlanner::MotionPlanner(std::shared_ptr<const RobotModel> robot,
+                             const Eigen::Isometry3d& robot_base, const CollisionChecker& checker,
+                             MotionPlannerOptions options)
+    : robot_(std::move(robot)), robot_base_(robot_base), checker_(checker.clone()), options_(options) {
+  // OMPL seeds every RNG it creates from one process-wide generator; fixing it once makes runs
+  // repeatable (it must happen before OMPL creates its first RNG). Its INFO lines are noise here.
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    ompl::RNG::setSeed(20261213u);
+  });
+}
+
+MotionPlanner::~MotionPlanner() = default;
+
+std::vector<Eigen::VectorXd> MotionPlanner::goalConfigurations(const Agent& agent,
+                                                               const Eigen::VectorXd& start,
+                                                               const Eigen::Isometry3d& pose,
+                                                               int count, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const Eigen::Isometry3d base = robot_base_ * robot_->linkPose(start, agent.base_link);
+  const Eigen::Isometry3d target = base.inverse() * pose;
+  Eigen::VectorXd full = start;
+  IkOptions ik;
+  ik.filter = [&](const Eigen::VectorXd& q) {
+    for (std::size_t i = 0; i < agent.variables.size(); ++i) full[agent.variables[i]] = q[i];
+    return checker_->isValid(full);
+  };
+  std::vector<Eigen::VectorXd> out;
+  Eigen::VectorXd seed_q = agentJoints(agent, start);
+  for (int n = 0; n < count * 3 && static_cast<int>(out.size()) < count; ++n) {
+    IkResult r = agent.chain->inverse(target, n == 0 ? seed_q : Eigen::VectorXd(), rng, ik);
+    if (!r.solution) break;  // all restarts failed once: more tries will rarely help
+    bool distinct = true;
+    for (const Eigen::VectorXd& q : out) distinct &= (q - *r.solution).norm() > 1e-3;
+    if (distinct) out.push_back(*r.solution);
+  }
+  return out;
+}
+
+PlanResult MotionPlanner::plan(const PlanRequest& request) {
+  const Agent& agent = robot_->agent(request.agent);
+  if (request.start.size() != robot_->variableCount())
+    throw GeometryError("MotionPlanner: start state has " + std::to_string(request.start.size()) +
+                        " values, robot '" + robot_->name() + "' expects " +
+                        std::to_string(robot_->variableCount()));
+  if (!request.goal_joints && request.goal_poses.empty())
+    throw GeometryError("MotionPlanner: request for agent '" + request.agent +
+                        "' has neither goal_joints nor goal_poses");
+  const int dof = static_cast<int>(agent.variables.size());
+  if (request.goal_joints && request.goal_joints->size() != dof)
+    throw GeometryError("MotionPlanner: goal_joints has " +
+                        std::to_string(request.goal_joints->size()) + " values, agent '" +
+                        request.agent + "' has " + std::to_string(dof) + " joints");
+  PlanResult result;
+  const std::uint64_t checks_before = checker_->checkCount();
+  auto finish = [&](PlanStatus status) {
+    result.status = status;
+    result.collision_checks = checker_->checkCount() - checks_before;
+    return result;
+  };
+  if (!robot_->withinLimits(request.start, 1e-6) || !checker_->isValid(request.start))
+    return finish(PlanStatus::InvalidStart);
+
+  // Goal configurations.
+  std::vector<Eigen::VectorXd> goals;
+  const auto ik_start = Clock::now();
+  if (request.goal_joints) {
+    Eigen::VectorXd full = request.start;
+    for (int i = 0; i < dof; ++i) full[agent.variables[i]] = (*request.goal_joints)[i];
+    if (!robot_->withinLimits(full, 1e-6) || !checker_->isValid(full))
+      return finish(PlanStatus::InvalidGoal);
+    goals.push_back(*request.goal_joints);
+  }
+  for (std::size_t p = 0; p < request.goal_poses.size(); ++p)
+    for (Eigen::VectorXd& q : goalConfigurations(agent, request.start, request.goal_poses[p],
+                                                 request.ik_samples_per_pose, request.seed + 7919 * p))
+      goals.push_back(std::move(q));
+  result.ik_time = seconds(ik_start);
+  result.goal_configurations = static_cast<int>(goals.size());
+  if (goals.empty()) return finish(PlanStatus::NoIkSolution);
+
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  ob::RealVectorBounds bounds(dof);
+  for (int i = 0; i < dof; ++i) {
+    bounds.setLow(i, agent.chain->lower()[i]);
+    bounds.setHigh(i, agent.chain->upper()[i]);
+  }
+  space->setBounds(bounds);
+  const std::uint64_t seed = request.seed;
+  space->setStateSamplerAllocator(
+      [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(
+      std::make_shared<AgentValidityChecker>(si, *checker_, request.start, agent.variables));
+  si->setStateValidityCheckingResolution(options_.max_step / space->getMaximumExtent());
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(space);
+  const Eigen::VectorXd q0 = agentJoints(agent, request.start);
+  for (int i = 0; i < dof; ++i) start[i] = q0[i];
+  pdef->addStartState(start);
+  auto goal = std::make_shared<ob::GoalStates>(si);
+  for (const Eigen::VectorXd& g : goals) {
+    ob::ScopedState<> gs(space);
+    for (int i = 0; i < dof; ++i) gs[i] = g[i];
+    goal->addState(gs);
+  }
+  pdef->setGoal(goal);
+
+  ob::PlannerPtr planner = makePlanner(request.planner, si);
+  for (const auto& [key, value] : request.planner_params)
+    if (!planner->params().setParam(key, value))
+      throw GeometryError("MotionPlanner: planner '" + request.planner +
+                          "' has no parameter '" + key + "' accepting '" + value + "'");
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const auto solve_start = Clock::now();
+  const ob::PlannerStatus status =
+      planner->solve(ob::timedPlannerTerminationCondition(request.time_limit));
+  result.planning_time = seconds(solve_start);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
+    return finish(PlanStatus::Timeout);
+
+  auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  if (request.simplify) {
+    const auto simplify_start = Clock::now();
+    og::PathSimplifier simplifier(si);
+    simplifier.simplifyMax(path);
+    result.simplify_time = seconds(simplify_start);
+  }
+  result.path_length = path.length();
+  for (std::size_t k = 0; k < path.getStateCount(); ++k) {
+    const auto* s = path.getState(k)->as<ob::RealVectorStateSpace::StateType>();
+    Eigen::VectorXd full = request.start;
+    for (int i = 0; i < dof; ++i) full[agent.variables[i]] = s->values[i];
+    result.path.push_back(std::move(full));
+  }
+  return finish(PlanStatus::Solved);
+}
+
+}  // namespace tamp::geometry

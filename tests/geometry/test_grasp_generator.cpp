@@ -1,0 +1,99 @@
+// Side grasps (angles, geometry, IK filter) and place poses.
+#include <gtest/gtest.h>
+
+#include "planning_fixture.h"
+#include "tamp/geometry/planning/grasp_generator.h"
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+tg::Body cylinderAt(const std::string& name, const Eigen::Vector3d& p, double r, double h) {
+  tg::Body b;
+  b.name = name;
+  b.shape = tg::Shape::cylinder(r, h);
+  b.pose.translation() = p;
+  return b;
+}
+
+}  // namespace
+
+TEST(SideGrasps, GeometryAndIkOfEveryAngle) {
+  auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
+  const tg::Agent& arm = robot->agent("arm");
+  const tg::Body cup = cylinderAt("cup", Eigen::Vector3d(0.5, 0.0, 0.06), 0.03, 0.12);
+  std::mt19937_64 rng(1);
+  tg::GraspOptions opt;
+  opt.angle_count = 9;
+  const Eigen::VectorXd state = tg::testing::pandaReady(*robot);
+  const auto grasps = tg::sideGrasps(cup, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt);
+  // The object is straight ahead, well within reach: every angle has an IK solution.
+  ASSERT_EQ(grasps.size(), 9u);
+  const int tcp = *robot->linkIndex("panda_hand_tcp");
+  for (std::size_t k = 0; k < grasps.size(); ++k) {
+    const tg::Grasp& g = grasps[k];
+    EXPECT_NEAR(g.angle, -M_PI / 2 + M_PI * static_cast<double>(k) / 8, 1e-12);
+    const Eigen::Vector3d approach = g.tool_pose.linear() * Eigen::Vector3d::UnitZ();  // Panda TCP z
+    EXPECT_NEAR(approach.z(), 0.0, 1e-12) << "side grasps approach horizontally";
+    // theta turns the approach from straight away from the robot (+x here) counter-clockwise.
+    EXPECT_NEAR(approach.x(), std::cos(g.angle), 1e-9);
+    EXPECT_NEAR(approach.y(), std::sin(g.angle), 1e-9);
+    EXPECT_NEAR(g.tool_pose.translation().z(), 0.06, 1e-12);  // mid-height
+    EXPECT_NEAR(g.opening, 0.06 + opt.clearance, 1e-12);
+    // The TCP sits on the approach line, backed off just enough to keep the palm clear.
+    const Eigen::Vector3d rel = g.tool_pose.translation() - cup.pose.translation();
+    EXPECT_NEAR(rel.cross(approach).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(rel.norm(), 0.03 + opt.clearance - arm.spec.gripper->palm_depth, 1e-12);
+    EXPECT_NEAR((g.pre_grasp.translation() - g.tool_pose.translation()).norm(), opt.standoff, 1e-12);
+    Eigen::VectorXd q = state;
+    for (std::size_t i = 0; i < 7; ++i) q[arm.variables[i]] = g.joints[i];
+    EXPECT_TRUE(robot->linkPose(q, tcp).isApprox(g.tool_pose, 1e-3));
+  }
+}
+
+TEST(SideGrasps, TooWideOrOutOfReach) {
+  auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
+  const tg::Agent& arm = robot->agent("arm");
+  std::mt19937_64 rng(1);
+  const Eigen::VectorXd state = tg::testing::pandaReady(*robot);
+  const tg::Body wide = cylinderAt("drum", Eigen::Vector3d(0.5, 0, 0.1), 0.05, 0.2);  // 0.1 > 0.08
+  EXPECT_TRUE(tg::sideGrasps(wide, *robot, arm, Eigen::Isometry3d::Identity(), state, rng).empty());
+  const tg::Body far = cylinderAt("far", Eigen::Vector3d(1.5, 0, 0.1), 0.02, 0.2);
+  tg::GraspOptions opt;
+  opt.ik.max_attempts = 5;
+  EXPECT_TRUE(tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).empty());
+  opt.require_ik = false;
+  EXPECT_EQ(tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).size(), 9u);
+  // A box is graspable only where its width along the closing axis fits the opening.
+  tg::Body box = wide;
+  box.shape = tg::Shape::box(0.04, 0.12, 0.2);  // narrow along x (towards the robot)
+  const auto box_grasps =
+      tg::sideGrasps(box, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt);
+  for (const tg::Grasp& g : box_grasps) EXPECT_LE(g.opening, 0.08);
+  EXPECT_FALSE(box_grasps.empty());
+  EXPECT_LT(box_grasps.size(), 9u);  // from the side (theta = +-pi/2) it is 0.12 wide
+}
+
+TEST(PlacePoses, InsideTheRegionAndClearOfOthers) {
+  tg::Region storage;
+  storage.name = "storage";
+  storage.pose.translation() = Eigen::Vector3d(0.3, -0.5, 0.0);
+  storage.size = Eigen::Vector2d(0.3, 0.2);
+  std::vector<tg::Body> others = {cylinderAt("a", Eigen::Vector3d(0.3, -0.5, 0.05), 0.04, 0.1)};
+  const tg::Body cup = cylinderAt("cup", Eigen::Vector3d(0.0, 0.0, 0.05), 0.03, 0.1);
+  std::mt19937_64 rng(8);
+  const auto poses = tg::placePoses(cup, storage, others, 5, rng);
+  ASSERT_EQ(poses.size(), 5u);
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Eigen::Vector3d p = poses[i].translation();
+    EXPECT_NEAR(p.z(), 0.05, 1e-12);
+    EXPECT_LE(std::abs(p.x() - 0.3), 0.15 - 0.03 + 1e-12);
+    EXPECT_LE(std::abs(p.y() + 0.5), 0.10 - 0.03 + 1e-12);
+    EXPECT_GE((p - others[0].pose.translation()).head<2>().norm(), 0.07 + 0.01 - 1e-12);
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE((p - poses[j].translation()).head<2>().norm(), 0.06 + 0.01 - 1e-12);
+  }
+  tg::Region tiny = storage;
+  tiny.size = Eigen::Vector2d(0.04, 0.04);
+  EXPECT_TRUE(tg::placePoses(cup, tiny, {}, 3, rng).empty());
+}

@@ -1,0 +1,191 @@
+// Motion planning: RRTConnect success over fixed seeds on a fixed 20-object scene, path validity,
+// pose goals through IK, statuses, planner selection, the other arm as an obstacle.
+#include <gtest/gtest.h>
+
+#include "planning_fixture.h"
+#include "tamp/geometry/collision/fcl/fcl_collision_checker.h"
+#include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/planning/motion_planner.h"
+
+namespace tg = tamp::geometry;
+using tg::testing::pandaReady;
+using tg::testing::pandaTableOptions;
+using tg::testing::randomValidState;
+using tg::testing::robotsDir;
+
+namespace {
+
+class PandaPlanning : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot_ = tg::loadRobot("panda", robotsDir());
+    scene_ = tg::generateTableScene(pandaTableOptions(20, 42));
+    world_ = tg::CollisionWorld::fromScene(robot_, Eigen::Isometry3d::Identity(), scene_);
+    checker_ = tg::makeCollisionChecker(world_);
+  }
+
+  // Every path state valid and every edge valid when re-checked at 1 cm steps.
+  void expectValidPath(const tg::PlanResult& r, const Eigen::VectorXd& start) {
+    ASSERT_GE(r.path.size(), 2u);
+    EXPECT_TRUE(r.path.front().isApprox(start));
+    for (std::size_t k = 0; k + 1 < r.path.size(); ++k) {
+      const Eigen::VectorXd& a = r.path[k];
+      const Eigen::VectorXd& b = r.path[k + 1];
+      const int steps = 1 + static_cast<int>((b - a).norm() / 0.01);
+      for (int s = 0; s <= steps; ++s) {
+        const Eigen::VectorXd q = a + (b - a) * (static_cast<double>(s) / steps);
+        ASSERT_TRUE(robot_->withinLimits(q, 1e-9));
+        ASSERT_TRUE(checker_->isValid(q)) << "edge " << k << " step " << s;
+      }
+    }
+  }
+
+  std::shared_ptr<const tg::RobotModel> robot_;
+  tg::Scene scene_;
+  tg::CollisionWorld world_;
+  std::unique_ptr<tg::CollisionChecker> checker_;
+};
+
+}  // namespace
+
+TEST_F(PandaPlanning, RrtConnectSolvesAtLeast95PercentOf50SeededQueries) {
+  tg::MotionPlanner planner(robot_, Eigen::Isometry3d::Identity(), *checker_);
+  std::mt19937_64 rng(123);
+  int solved = 0;
+  std::uint64_t checks = 0;
+  for (int i = 0; i < 50; ++i) {
+    tg::PlanRequest req;
+    req.agent = "arm";
+    req.start = randomValidState(*robot_, *checker_, rng, robot_->defaultState());
+    const Eigen::VectorXd goal = randomValidState(*robot_, *checker_, rng, robot_->defaultState());
+    req.goal_joints = goal.head(7);
+    req.seed = static_cast<std::uint64_t>(i);
+    req.time_limit = 1.0;
+    const tg::PlanResult r = planner.plan(req);
+    if (!r.solved()) continue;
+    ++solved;
+    checks += r.collision_checks;
+    EXPECT_TRUE(r.path.back().head(7).isApprox(goal.head(7), 1e-9));
+    EXPECT_GT(r.collision_checks, 0u);
+    if (i < 10) expectValidPath(r, req.start);
+  }
+  EXPECT_GE(solved, 48);  // 95% of 50 is 47.5
+  std::cout << "[ info ] solved " << solved << "/50, " << checks / std::max(solved, 1)
+            << " collision checks per solved query\n";
+}
+
+TEST_F(PandaPlanning, PoseGoalReachedThroughIk) {
+  tg::MotionPlanner planner(robot_, Eigen::Isometry3d::Identity(), *checker_);
+  tg::PlanRequest req;
+  req.agent = "arm";
+  req.start = pandaReady(*robot_);
+  ASSERT_TRUE(checker_->isValid(req.start));
+  // 25 cm above the table, in front, gripper pointing down.
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(0.45, 0.1, 0.25);
+  pose.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  req.goal_poses = {pose};
+  req.simplify = true;
+  const tg::PlanResult r = planner.plan(req);
+  ASSERT_EQ(r.status, tg::PlanStatus::Solved) << tg::planStatusName(r.status);
+  EXPECT_GE(r.goal_configurations, 1);
+  const Eigen::Isometry3d reached = robot_->linkPose(r.path.back(), *robot_->linkIndex("panda_hand_tcp"));
+  EXPECT_LT((reached.translation() - pose.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(reached.linear().transpose() * pose.linear()).angle(), 1e-2);
+  expectValidPath(r, req.start);
+}
+
+TEST_F(PandaPlanning, StatusesForBadQueries) {
+  tg::MotionPlanner planner(robot_, Eigen::Isometry3d::Identity(), *checker_);
+  tg::PlanRequest req;
+  req.agent = "arm";
+  req.start = pandaReady(*robot_);
+  Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
+  far.translation() = Eigen::Vector3d(2.0, 0, 0.3);
+  req.goal_poses = {far};
+  EXPECT_EQ(planner.plan(req).status, tg::PlanStatus::NoIkSolution);
+  req.goal_poses.clear();
+  Eigen::VectorXd into_table = req.start;
+  into_table[1] = 1.7;
+  into_table[3] = -0.5;
+  ASSERT_FALSE(checker_->isValid(into_table));
+  req.goal_joints = into_table.head(7);
+  EXPECT_EQ(planner.plan(req).status, tg::PlanStatus::InvalidGoal);
+  req.goal_joints = pandaReady(*robot_).head(7);
+  req.start = into_table;
+  EXPECT_EQ(planner.plan(req).status, tg::PlanStatus::InvalidStart);
+  req.start = pandaReady(*robot_);
+  req.planner = "NoSuchPlanner";
+  EXPECT_THROW(planner.plan(req), tg::GeometryError);
+  req.planner = "RRTConnect";
+  req.planner_params = {{"no_such_param", "1"}};
+  EXPECT_THROW(planner.plan(req), tg::GeometryError);
+  req.planner_params.clear();
+  req.agent = "left_arm";
+  EXPECT_THROW(planner.plan(req), tg::GeometryError);
+}
+
+TEST_F(PandaPlanning, EveryNamedPlannerSolvesAnEasyQuery) {
+  tg::MotionPlanner planner(robot_, Eigen::Isometry3d::Identity(), *checker_);
+  Eigen::VectorXd goal = pandaReady(*robot_);
+  goal[0] = 0.8;
+  ASSERT_TRUE(checker_->isValid(goal));
+  for (const std::string name : {"RRTConnect", "RRT", "BiTRRT", "KPIECE1"}) {
+    tg::PlanRequest req;
+    req.agent = "arm";
+    req.start = pandaReady(*robot_);
+    req.goal_joints = goal.head(7);
+    req.planner = name;
+    req.planner_params = name == "RRT" ? std::map<std::string, std::string>{{"goal_bias", "0.2"}}
+                                       : std::map<std::string, std::string>{};
+    const tg::PlanResult r = planner.plan(req);
+    EXPECT_TRUE(r.solved()) << name;
+    if (r.solved()) expectValidPath(r, req.start);
+  }
+}
+
+TEST(DualArmPlanning, OtherArmIsAnObstacleAtItsConfiguration) {
+  auto robot = tg::loadRobot("baxter", robotsDir());
+  const tg::Scene empty;
+  const tg::CollisionWorld world = tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), empty);
+  tg::FclCollisionChecker checker(world);
+  const tg::Agent& left = robot->agent("left_arm");
+  const tg::Agent& right = robot->agent("right_arm");
+  // Find (seeded) a left-arm configuration that is free alone but hits the right arm at R.
+  std::mt19937_64 rng(5);
+  Eigen::VectorXd with_right;
+  Eigen::VectorXd right_away = robot->defaultState();
+  bool found = false;
+  for (int t = 0; t < 20000 && !found; ++t) {
+    Eigen::VectorXd q = robot->defaultState();
+    for (const tg::Agent* a : {&left, &right})
+      for (int v : a->variables)
+        q[v] = std::uniform_real_distribution<double>(robot->lowerLimit(v), robot->upperLimit(v))(rng);
+    Eigen::VectorXd q_left_only = right_away;
+    for (int v : left.variables) q_left_only[v] = q[v];
+    Eigen::VectorXd q_right_only = right_away;
+    for (int v : right.variables) q_right_only[v] = q[v];
+    if (checker.isValid(q) || !checker.isValid(q_left_only) || !checker.isValid(q_right_only)) continue;
+    bool left_right = false;
+    for (const auto& [a, b] : checker.collidingPairs(q))
+      left_right |= (a.rfind("left_", 0) == 0) != (b.rfind("left_", 0) == 0);
+    if (!left_right) continue;
+    with_right = q;
+    found = true;
+  }
+  ASSERT_TRUE(found);
+  tg::MotionPlanner planner(robot, Eigen::Isometry3d::Identity(), checker);
+  tg::PlanRequest req;
+  req.agent = "left_arm";
+  Eigen::VectorXd goal(7);
+  for (int i = 0; i < 7; ++i) goal[i] = with_right[left.variables[i]];
+  req.goal_joints = goal;
+  req.start = robot->defaultState();
+  for (int v : right.variables) req.start[v] = with_right[v];  // right arm where it blocks
+  EXPECT_EQ(planner.plan(req).status, tg::PlanStatus::InvalidGoal);
+  req.start = right_away;  // right arm out of the way: the same goal is fine
+  const tg::PlanResult r = planner.plan(req);
+  EXPECT_TRUE(r.solved()) << tg::planStatusName(r.status);
+  for (const Eigen::VectorXd& q : r.path)
+    for (int v : right.variables) EXPECT_EQ(q[v], right_away[v]);  // only the left arm moved
+}
