@@ -1,0 +1,231 @@
+#!/usr/bin/python3
+"""Tests of analysis/tamp_report.py on SYNTHETIC run records generated here (not real runs:
+those come from `tamp run` / `tamp compare`). Deterministic (seeded noise) and fast."""
+
+import csv
+import importlib.util
+import json
+import math
+import os
+import random
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "analysis", "tamp_report.py"))
+PAPER = os.environ.get("TAMP_PAPER_TABLES", "/work/shared/paper/tables.json")
+PYTHON = "/usr/bin/python3"  # Debian's, the one that sees matplotlib (BUILD.md)
+
+spec = importlib.util.spec_from_file_location("tamp_report", SCRIPT)
+tamp_report = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(tamp_report)
+
+
+def synthetic_record(**overrides):
+    """One schema-1 record with every field present; overrides set what a test cares about."""
+    rec = {"schema": 1, "code_version": "synthetic-fixture", "domain": "clutter",
+           "planner": "idan", "planner_options": {}, "world": "symbolic", "objects": 4, "seed": 0,
+           "failures": False, "status": "solved", "depth": 1, "retry_graphs": 0,
+           "tp_time_s": 0.01, "tp_graph_s": 0.004, "tp_search_s": 0.006, "tp_grounding_s": 0.0,
+           "replans": 0, "mp_time_s": 0.0, "mp_attempts": 0, "executions": 0,
+           "execution_failures": 0, "objects_rearranged": 0, "blocking_set_size": 0,
+           "states_expanded": 0, "states_generated": 0, "peak_memory_mb": 10.0, "wall_time_s": 0.02}
+    rec.update(overrides)
+    return rec
+
+
+def power_law_records(planner, exponent, seeds=5, noise=0.05, rng_seed=1):
+    """Synthetic sweep with tp = 0.001 * d^exponent * (1 + small seeded noise), d = objects."""
+    rng = random.Random(rng_seed)
+    recs = []
+    for objects in (4, 8, 16, 32, 64, 128):
+        for seed in range(seeds):
+            tp = 0.001 * objects ** exponent * math.exp(rng.gauss(0.0, noise))
+            recs.append(synthetic_record(planner=planner, objects=objects, seed=seed, depth=objects,
+                                         tp_time_s=tp, tp_graph_s=tp / 2, tp_search_s=tp / 2,
+                                         mp_attempts=3 * objects, executions=objects + 1))
+    return recs
+
+
+def write_jsonl(path, records):
+    with open(path, "w", encoding="utf-8") as f:
+        for r in records:
+            f.write(json.dumps(r) + "\n")
+    return path
+
+
+def read_text(path):
+    with open(path, encoding="utf-8") as f:
+        return f.read()
+
+
+def run_script(*args):
+    return subprocess.run([PYTHON, SCRIPT, *args], capture_output=True, text=True, timeout=120)
+
+
+class FitTest(unittest.TestCase):
+    def test_exact_power_law(self):
+        fit = tamp_report.fit_power_law([1, 2, 4, 8], [3 * x ** 1.5 for x in [1, 2, 4, 8]])
+        self.assertAlmostEqual(fit["slope"], 1.5, places=12)
+        self.assertAlmostEqual(fit["intercept"], math.log10(3), places=12)
+        self.assertAlmostEqual(fit["slope_se"], 0.0, places=9)
+
+    def test_nonpositive_values_are_ignored_and_counted(self):
+        fit = tamp_report.fit_power_law([0, 1, 2, 4, 8], [1, 0, 2, 4, 8])
+        self.assertEqual(fit["n_ignored_nonpositive"], 2)
+        self.assertEqual(fit["n_points"], 3)
+        self.assertAlmostEqual(fit["slope"], 1.0, places=12)
+
+    def test_single_x_value_is_not_fitted(self):
+        fit = tamp_report.fit_power_law([1, 1, 1], [0.1, 0.2, 0.3])
+        self.assertIsNone(fit["slope"])
+        self.assertIn("not fitted", fit["note"])
+
+    def test_nlogn_reference_slope_is_above_one(self):
+        s = tamp_report.nlogn_reference_slope([4, 8, 16, 32, 64])
+        self.assertGreater(s, 1.1)
+        self.assertLess(s, 1.5)
+
+
+class ReportTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
+        self.dir = self.tmp.name
+        self.out = os.path.join(self.dir, "out")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_fitted_slopes_recover_the_exponents(self):
+        # Two shards, as a sweep split by --shard would write them.
+        a = write_jsonl(os.path.join(self.dir, "synthetic_idan.jsonl"), power_law_records("idan", 1.0))
+        b = write_jsonl(os.path.join(self.dir, "synthetic_astar.jsonl"),
+                        power_law_records("astar-ff", 1.5, rng_seed=2))
+        res = run_script(a, b, "--out", self.out)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.out, "fits.json")) as f:
+            fits = {(x["planner"], x["x"]): x for x in json.load(f)["fits"]}
+        for planner, exponent in (("idan", 1.0), ("astar-ff", 1.5)):
+            for x in ("d", "objects"):
+                fit = fits[(planner, x)]
+                self.assertAlmostEqual(fit["slope"], exponent, delta=0.05, msg=(planner, x))
+                self.assertLess(fit["slope_se"], 0.05)
+                self.assertEqual(fit["n_points"], 30)
+                self.assertAlmostEqual(fit["intercept"], -3.0, delta=0.1)
+        report = read_text(os.path.join(self.out, "report.md"))
+        self.assertIn("## Claims", report)
+        self.assertRegex(report, r"idan, TP vs d: slope 1\.\d\d ± 0\.\d\d .*consistent within 2 SE with .*linear")
+        self.assertRegex(report, r"astar-ff, TP vs d: slope 1\.\d\d ± 0\.\d\d .*not consistent")
+
+    def test_plots_are_written(self):
+        path = write_jsonl(os.path.join(self.dir, "synthetic.jsonl"),
+                           power_law_records("idan", 1.0) + power_law_records("astar-ff", 1.5))
+        res = run_script(path, "--out", self.out)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        for name in ("tp_vs_d", "tp_vs_objects", "mp_vs_d"):
+            for ext in ("png", "pdf"):
+                p = os.path.join(self.out, f"{name}_clutter_symbolic.{ext}")
+                self.assertTrue(os.path.isfile(p), p)
+                self.assertGreater(os.path.getsize(p), 1000, p)
+
+    def hand_fixture(self):
+        """Small hand-made fixture: idan at 4 objects (3 seeds, one unsolved) and 8 objects."""
+        return [
+            synthetic_record(objects=4, seed=0, depth=1, tp_time_s=0.01, mp_attempts=10, objects_rearranged=1),
+            synthetic_record(objects=4, seed=1, depth=3, tp_time_s=0.03, mp_attempts=20, objects_rearranged=2),
+            synthetic_record(objects=4, seed=2, depth=9, tp_time_s=5.0, status="time_limit"),
+            synthetic_record(objects=8, seed=0, depth=5, tp_time_s=0.05, mp_attempts=40, objects_rearranged=4),
+            synthetic_record(planner="astar-ff", objects=4, seed=0, depth=1, tp_time_s=0.2,
+                             tp_graph_s=0.0, tp_grounding_s=0.15, tp_search_s=0.05),
+        ]
+
+    def test_table_means_counts_and_unsolved(self):
+        path = write_jsonl(os.path.join(self.dir, "synthetic_small.jsonl"), self.hand_fixture())
+        res = run_script(path, "--out", self.out, "--no-plots")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.out, "table_clutter_symbolic.csv")) as f:
+            rows = {(r["planner"], int(r["objects"])): r for r in csv.DictReader(f)}
+        r = rows[("idan", 4)]
+        self.assertEqual((r["runs"], r["solved"], r["unsolved_statuses"]), ("3", "2", "time_limit=1"))
+        self.assertAlmostEqual(float(r["depth_mean"]), 2.0)  # the unsolved run's d=9 is not averaged
+        self.assertAlmostEqual(float(r["depth_sd"]), math.sqrt(2.0))
+        self.assertAlmostEqual(float(r["tp_time_s_mean"]), 0.02)
+        self.assertAlmostEqual(float(r["mp_attempts_mean"]), 15.0)
+        self.assertEqual(rows[("idan", 8)]["depth_sd"], "")  # one run: no sd
+        md = read_text(os.path.join(self.out, "table_clutter_symbolic.md"))
+        self.assertIn("| 4 | 2/3 | 2 ± 1.41 | 0.02 ± 0.0141 |", md)
+        self.assertIn("idan at 4 objects: 1× time_limit", md)
+        self.assertIn("| 8 | 1/1 | 5 |", md)
+        self.assertIn("| astar-ff | 4 | 1/1 | 0.2 | — | 0.15 | 0.05 |", md)
+        self.assertIn("2/3", res.stdout)  # the table is printed too
+
+    def test_paper_block_is_labelled(self):
+        if not os.path.isfile(PAPER):
+            self.skipTest(f"{PAPER} not present")
+        path = write_jsonl(os.path.join(self.dir, "synthetic_small.jsonl"), self.hand_fixture())
+        res = run_script(path, "--out", self.out, "--no-plots", "--paper", PAPER)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        md = read_text(os.path.join(self.out, "table_clutter_symbolic.md"))
+        self.assertIn("paper: TP [s]", md)
+        self.assertIn("| 64 | — |", md)  # a paper-only size shows our blocks as empty
+        self.assertIn("0.66", md)
+        self.assertIn("not measured here", md)
+
+    def test_mixed_worlds_and_failures_are_kept_apart(self):
+        recs = [synthetic_record(world="geometric", seed=1),
+                synthetic_record(failures=True, seed=2), synthetic_record(seed=3)]
+        path = write_jsonl(os.path.join(self.dir, "synthetic_mixed.jsonl"), recs)
+        res = run_script(path, "--out", self.out, "--no-plots")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        self.assertTrue(os.path.isfile(os.path.join(self.out, "table_clutter_geometric.md")))
+        md = read_text(os.path.join(self.out, "table_clutter_symbolic.md"))
+        self.assertIn("idan +failures: solved", md)
+        self.assertIn("idan -failures: solved", md)
+
+
+class BadInputTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def expect_error(self, text, expected):
+        path = os.path.join(self.dir, "synthetic_bad.jsonl")
+        with open(path, "w") as f:
+            f.write(text)
+        res = run_script(path, "--out", os.path.join(self.dir, "out"))
+        self.assertEqual(res.returncode, 3, res.stderr)
+        self.assertIn(expected.replace("FILE", path), res.stderr)
+        self.assertEqual(len(res.stderr.strip().splitlines()), 1, res.stderr)
+
+    def test_malformed_line_names_file_and_line(self):
+        good = json.dumps(synthetic_record())
+        self.expect_error(good + "\n" + good + "\n{not json\n", "FILE:3: expected one JSON object per line")
+
+    def test_missing_field(self):
+        rec = synthetic_record()
+        del rec["tp_time_s"]
+        self.expect_error(json.dumps(synthetic_record()) + "\n" + json.dumps(rec) + "\n",
+                          "FILE:2: missing field 'tp_time_s' (expected number)")
+
+    def test_wrong_type_and_status(self):
+        self.expect_error(json.dumps(synthetic_record(depth="3")) + "\n",
+                          "FILE:1: field 'depth' expected int, got \"3\"")
+        self.expect_error(json.dumps(synthetic_record(status="done")) + "\n",
+                          "FILE:1: field 'status' expected one of")
+
+    def test_empty_input(self):
+        self.expect_error("\n", "FILE: no run records (empty input)")
+
+    def test_missing_file(self):
+        res = run_script(os.path.join(self.dir, "nope.jsonl"), "--out", self.dir)
+        self.assertEqual(res.returncode, 3)
+        self.assertIn("nope.jsonl: cannot read", res.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
