@@ -3,9 +3,13 @@
 
 Reads one or more record files (shards are simply concatenated), validates every line against
 schema version 1, and writes into --out:
-  table_<domain>_<world>.md / .csv    the paper's Table 2 layout, one column block per planner
-  tp_split_<domain>_<world>.csv       task-planning time split by module
-  tp_vs_d_*, tp_vs_objects_*, mp_vs_d_*  (.png and .pdf)  log-log plots with fitted slopes
+  table_<domain>_<world>.md           the paper's Table 2 layout (one column block per planner)
+                                      and the task-planning time split by module
+  table_<domain>_<world>.csv          the Table 2 numbers, one row per planner and size
+  tp_split_<domain>_<world>.csv       the module split, one row per planner and size
+  tp_vs_d_<domain>_<world>.png/.pdf   TP against network depth d, log-log, fitted slopes
+  tp_vs_objects_<domain>_<world>.*    TP against the number of objects, log-log, fitted slopes
+  mp_vs_d_<domain>_<world>.*          MP attempts and executions against d (paper Fig. 6(b))
   fits.json                           every fitted slope, its standard error, intercept, n
   report.md                           all tables, the fits and the plain-language claims
 Exit codes: 0 success, 2 bad command line, 3 bad input (one line on stderr: file:line: what).
@@ -230,7 +234,7 @@ def fit_power_law(xs, ys):
 
 
 def nlogn_reference_slope(xs):
-    """The slope a perfect y = x ln x would show on a log-log fit over these x values (it is
+    """The slope a perfect y = x ln x (the paper's n log n) would show on a log-log fit over these x values (it is
     1 + about 1/ln x, so it depends on the range). None if fewer than two distinct x > 1."""
     pts = sorted({x for x in xs if x > 1})
     if len(pts) < 2:
@@ -259,6 +263,24 @@ def compute_fits(groups):
     return fits
 
 
+PAPER_SERIES = "paper Table 2"
+
+
+def compute_paper_fits(paper):
+    """The same fit on the paper's Table 2, for comparison. The paper gives only per-size means
+    (3 runs each), so this fits 8 means, not runs: its SE is not comparable one-to-one."""
+    fits = []
+    rows = paper["rows"].values()
+    for xcol, xname in (("d", "d"), ("objects", "objects")):
+        fit = fit_power_law([r[xcol] for r in rows], [r["tp_s"] for r in rows])
+        fit.update({"domain": "clutter", "world": "paper", "planner": PAPER_SERIES, "x": xname,
+                    "y": "tp_time_s", "n_unsolved_excluded": 0,
+                    "x_values": [r[xcol] for r in rows if r[xcol] > 0 and r["tp_s"] > 0],
+                    "note": "fitted to the paper's per-size means (3 runs each), not to runs"})
+        fits.append(fit)
+    return fits
+
+
 # ---------------------------------------------------------------- claims
 
 def claim_sentence(fit):
@@ -273,17 +295,18 @@ def claim_sentence(fit):
     refs = [("constant", 0.0), ("linear", 1.0)]
     nlogn = nlogn_reference_slope(fit["x_values"])
     if nlogn is not None:
-        refs.append((f"n log n (slope {nlogn:.2f} over this range)", nlogn))
+        refs.append((f"x log x (slope {nlogn:.2f} over this range of x)", nlogn))
     refs.append(("quadratic", 2.0))
     within = [name for name, ref in refs if abs(s - ref) <= 2 * se]
-    text = f"{who}: slope {s:.2f} ± {se:.2f} (n = {fit['n_points']} runs)"
+    unit = "per-size means" if fit["planner"] == PAPER_SERIES else "runs"
+    text = f"{who}: slope {s:.2f} ± {se:.2f} (n = {fit['n_points']} {unit})"
     if within:
         text += "; consistent within 2 SE with " + " and with ".join(within)
         if len(within) > 1:
             text += " (the data cannot tell these apart)"
     else:
-        text += "; not consistent within 2 SE with constant, linear, n log n or quadratic"
-        text += " (superlinear)" if s > 1 else " (sublinear)"
+        text += "; not consistent within 2 SE with " + ", ".join(name.split(" (")[0] for name, _ in refs)
+        text += " (decreasing)" if s < 0 else " (sublinear)" if s < 1 else " (superlinear)"
     if fit["n_ignored_nonpositive"]:
         text += f"; {fit['n_ignored_nonpositive']} runs with non-positive values ignored"
     if len(set(fit["x_values"])) < 4:
@@ -453,8 +476,20 @@ def fit_label(name, fit):
     return f"{name}: slope {fit['slope']:.2f}{se}{ignored}"
 
 
-def plot_tp(plt, series, fits_by_series, xfield, xlabel, title, path_base):
+def plot_paper_points(ax, paper, xcol, fit):
+    """The paper's Table 2 means as grey crosses with their own fitted line, for comparison."""
+    pts = sorted((r[xcol], r["tp_s"]) for r in paper["rows"].values() if r[xcol] > 0 and r["tp_s"] > 0)
+    ax.plot([p[0] for p in pts], [p[1] for p in pts], "x", color="0.4")
+    if fit["slope"] is not None:
+        xs = [pts[0][0], pts[-1][0]]
+        ax.plot(xs, [10 ** fit["intercept"] * x ** fit["slope"] for x in xs], ":", color="0.4",
+                label=fit_label(PAPER_SERIES + " (means)", fit))
+
+
+def plot_tp(plt, series, fits_by_series, xfield, xlabel, title, path_base, paper=None):
     fig, ax = plt.subplots(figsize=(6, 4.5))
+    if paper is not None:
+        plot_paper_points(ax, paper, "d" if xfield == "depth" else "objects", fits_by_series[PAPER_SERIES])
     for i, (name, recs) in enumerate(series.items()):
         color = f"C{i}"
         solved = [r for r in recs if r["status"] == "solved" and r[xfield] > 0 and r["tp_time_s"] > 0]
@@ -511,7 +546,7 @@ def save_figure(plt, fig, path_base):
     return paths
 
 
-def write_plots(out, groups, fits):
+def write_plots(out, groups, fits, paper):
     import matplotlib
     matplotlib.use("Agg")  # no display on build machines
     import matplotlib.pyplot as plt
@@ -520,11 +555,12 @@ def write_plots(out, groups, fits):
         tag = f"{domain}_{world}"
         for xfield, xname, xlabel in (("depth", "d", "network depth d (PDDL: number of plans)"),
                                       ("objects", "objects", "number of objects")):
-            by_series = {f["planner"]: f for f in fits
-                         if (f["domain"], f["world"], f["x"]) == (domain, world, xname)}
+            by_series = {f["planner"]: f for f in fits if f["x"] == xname and
+                         (f["domain"], f["world"]) in ((domain, world), (domain, "paper"))}
             written += plot_tp(plt, series, by_series, xfield, xlabel,
                                f"{domain} / {world}: TP vs {xname} (solved runs; line: log-log fit)",
-                               os.path.join(out, f"tp_vs_{xname}_{tag}"))
+                               os.path.join(out, f"tp_vs_{xname}_{tag}"),
+                               paper if domain == "clutter" else None)
         written += plot_mp_vs_d(plt, series, f"{domain} / {world}: MP attempts and executions vs d",
                                 os.path.join(out, f"mp_vs_d_{tag}"))
     return written
@@ -534,8 +570,7 @@ def write_plots(out, groups, fits):
 
 def parse_args(argv):
     p = argparse.ArgumentParser(
-        description="Tables (Markdown, CSV), log-log plots with fitted slopes, fits.json and a "
-                    "claims section from TAMP run records (JSON Lines, docs/run_records.md).",
+        formatter_class=argparse.RawDescriptionHelpFormatter, description=__doc__,
         epilog="Example: /usr/bin/python3 analysis/tamp_report.py results/compare.jsonl --out "
                "results/report --paper ../shared/paper/tables.json.  Exit codes: 0 ok, 2 bad "
                "command line, 3 bad input (file:line: what was expected).")
@@ -554,7 +589,7 @@ def build_report(args):
     paper = load_paper_table(args.paper) if args.paper else None
     groups = split_by_group(records)
     os.makedirs(args.out, exist_ok=True)
-    fits = compute_fits(groups)
+    fits = compute_fits(groups) + (compute_paper_fits(paper) if paper else [])
     sections = [f"# Run report\n\n{len(records)} runs from {', '.join(args.records)}."]
     warnings = consistency_warnings(groups)
     if warnings:
@@ -572,7 +607,7 @@ def build_report(args):
     sections.append(fits_markdown(fits))
     write_fits_json(os.path.join(args.out, "fits.json"), fits)
     if not args.no_plots:
-        plots = write_plots(args.out, groups, fits)
+        plots = write_plots(args.out, groups, fits, paper)
         sections.append("## Plots\n\n" + "\n".join(f"![{os.path.basename(p)}]({os.path.basename(p)})"
                                                  for p in plots if p.endswith(".png")))
     report = "\n\n".join(sections) + "\n"

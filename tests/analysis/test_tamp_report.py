@@ -83,6 +83,17 @@ class FitTest(unittest.TestCase):
         self.assertIsNone(fit["slope"])
         self.assertIn("not fitted", fit["note"])
 
+    def test_slope_and_se_agree_with_numpy(self):
+        import numpy
+        rng = random.Random(7)
+        xs = [x for x in (2, 4, 8, 16, 32) for _ in range(3)]
+        ys = [0.01 * x ** 1.2 * math.exp(rng.gauss(0, 0.2)) for x in xs]
+        fit = tamp_report.fit_power_law(xs, ys)
+        coef, cov = numpy.polyfit(numpy.log10(xs), numpy.log10(ys), 1, cov=True)
+        self.assertAlmostEqual(fit["slope"], coef[0], places=10)
+        self.assertAlmostEqual(fit["intercept"], coef[1], places=10)
+        self.assertAlmostEqual(fit["slope_se"], math.sqrt(cov[0][0]), places=10)
+
     def test_nlogn_reference_slope_is_above_one(self):
         s = tamp_report.nlogn_reference_slope([4, 8, 16, 32, 64])
         self.assertGreater(s, 1.1)
@@ -172,6 +183,20 @@ class ReportTest(unittest.TestCase):
         self.assertIn("| 64 | — |", md)  # a paper-only size shows our blocks as empty
         self.assertIn("0.66", md)
         self.assertIn("not measured here", md)
+        fits = json.loads(read_text(os.path.join(self.out, "fits.json")))["fits"]
+        paper = {f["x"]: f for f in fits if f["planner"] == "paper Table 2"}
+        self.assertEqual(paper["d"]["n_points"], 8)
+        self.assertAlmostEqual(paper["d"]["slope"], 0.88, delta=0.01)  # the paper's 8 means
+
+    def test_zero_times_are_ignored_in_fits_and_said(self):
+        recs = power_law_records("idan", 1.0, seeds=2)
+        recs[0]["tp_time_s"] = 0.0  # a run faster than the timer
+        path = write_jsonl(os.path.join(self.dir, "synthetic_zero.jsonl"), recs)
+        res = run_script(path, "--out", self.out, "--no-plots")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        fits = json.loads(read_text(os.path.join(self.out, "fits.json")))["fits"]
+        self.assertEqual([f["n_ignored_nonpositive"] for f in fits], [1, 1])
+        self.assertIn("1 runs with non-positive values ignored", res.stdout)
 
     def test_mixed_worlds_and_failures_are_kept_apart(self):
         recs = [synthetic_record(world="geometric", seed=1),
