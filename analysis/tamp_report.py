@@ -20,6 +20,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 from collections import OrderedDict, defaultdict
 
@@ -123,6 +124,11 @@ def load_paper_table(path):
 
 
 # ---------------------------------------------------------------- grouping and statistics
+
+def file_tag(domain, world):
+    """<domain>_<world> for file names; record strings are not trusted to be path-safe."""
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", f"{domain}_{world}")
+
 
 def group_key(rec):
     return (rec["domain"], rec["world"])
@@ -552,7 +558,7 @@ def write_plots(out, groups, fits, paper):
     import matplotlib.pyplot as plt
     written = []
     for (domain, world), series in groups.items():
-        tag = f"{domain}_{world}"
+        tag = file_tag(domain, world)
         for xfield, xname, xlabel in (("depth", "d", "network depth d (PDDL: number of plans)"),
                                       ("objects", "objects", "number of objects")):
             by_series = {f["planner"]: f for f in fits if f["x"] == xname and
@@ -595,7 +601,7 @@ def build_report(args):
     if warnings:
         sections.append("Warnings:\n" + "\n".join(f"- {w}" for w in warnings))
     for (domain, world), series in groups.items():
-        tag = f"{domain}_{world}"
+        tag = file_tag(domain, world)
         t2, summaries = table2_markdown(domain, world, series, paper if domain == "clutter" else None)
         split_rows = tp_split_rows(series)
         split = tp_split_markdown(domain, world, split_rows)
