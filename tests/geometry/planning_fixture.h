@@ -19,6 +19,11 @@ inline TableSceneOptions pandaTableOptions(int objects, std::uint64_t seed) {
   o.seed = seed;
   o.reach = {{Eigen::Vector3d(0, 0, 0.333), 0.8}};
   o.table_size = Eigen::Vector3d(0.7, 1.4, 0.04);
+  if (objects > 40) {  // dense clutter: smaller objects packed closer, as in the paper's 64
+    o.min_radius = 0.015;
+    o.max_radius = 0.025;
+    o.clearance = 0.01;
+  }
   return o;
 }
 

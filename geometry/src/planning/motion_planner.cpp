@@ -146,13 +146,13 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
     throw GeometryError("MotionPlanner: start state has " + std::to_string(request.start.size()) +
                         " values, robot '" + robot_->name() + "' expects " +
                         std::to_string(robot_->variableCount()));
-  if (!request.goal_joints && request.goal_poses.empty())
+  if (request.goal_joints.size() == 0 && request.goal_poses.empty())
     throw GeometryError("MotionPlanner: request for agent '" + request.agent +
                         "' has neither goal_joints nor goal_poses");
   const int dof = static_cast<int>(agent.variables.size());
-  if (request.goal_joints && request.goal_joints->size() != dof)
+  if (request.goal_joints.size() != 0 && request.goal_joints.size() != dof)
     throw GeometryError("MotionPlanner: goal_joints has " +
-                        std::to_string(request.goal_joints->size()) + " values, agent '" +
+                        std::to_string(request.goal_joints.size()) + " values, agent '" +
                         request.agent + "' has " + std::to_string(dof) + " joints");
   PlanResult result;
   const std::uint64_t checks_before = checker_->checkCount();
@@ -167,12 +167,12 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
   // Goal configurations.
   std::vector<Eigen::VectorXd> goals;
   const auto ik_start = Clock::now();
-  if (request.goal_joints) {
+  if (request.goal_joints.size() != 0) {
     Eigen::VectorXd full = request.start;
-    for (int i = 0; i < dof; ++i) full[agent.variables[i]] = (*request.goal_joints)[i];
+    for (int i = 0; i < dof; ++i) full[agent.variables[i]] = request.goal_joints[i];
     if (!robot_->withinLimits(full, 1e-6) || !checker_->isValid(full))
       return finish(PlanStatus::InvalidGoal);
-    goals.push_back(*request.goal_joints);
+    goals.push_back(request.goal_joints);
   }
   for (std::size_t p = 0; p < request.goal_poses.size(); ++p)
     for (Eigen::VectorXd& q : goalConfigurations(agent, request.start, request.goal_poses[p],

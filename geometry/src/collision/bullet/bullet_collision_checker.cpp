@@ -53,6 +53,9 @@ btTransform toBullet(const Eigen::Isometry3d& t) {
 // Stops at the first contact (needsCollision refuses every further pair) unless collecting.
 struct FirstContact : btCollisionWorld::ContactResultCallback {
   const std::vector<char>* allowed = nullptr;  // per obstacle (user index), null for self pairs
+  const std::vector<btScalar>* obstacle_radius = nullptr;
+  btVector3 body_centre{0, 0, 0};
+  btScalar body_radius = 0;
   bool collect_all = false;
   std::vector<int> hits;  // obstacle indices (or -1 for self pairs)
 
@@ -62,6 +65,11 @@ struct FirstContact : btCollisionWorld::ContactResultCallback {
       const auto* obj = static_cast<const btCollisionObject*>(proxy->m_clientObject);
       const int o = obj->getUserIndex();
       if (o >= 0 && (*allowed)[o]) return false;
+      // Same bounding-sphere filter as the FCL backend (shapes are centred on their frames).
+      if (o >= 0 && obstacle_radius) {
+        const btScalar r = body_radius + (*obstacle_radius)[o];
+        if ((obj->getWorldTransform().getOrigin() - body_centre).length2() > r * r) return false;
+      }
     }
     return true;
   }
@@ -100,6 +108,7 @@ struct BulletState {
       obj->setCollisionShape(shapes.back().get());
       obj->setWorldTransform(toBullet(world.obstacles[o].pose));
       obj->setUserIndex(static_cast<int>(o));
+      env_radius.push_back(static_cast<btScalar>(world.obstacles[o].shape.boundingRadius()));
       collision_world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
                                          btBroadphaseProxy::AllFilter);
       env.push_back(std::move(obj));
@@ -112,6 +121,7 @@ struct BulletState {
       obj->setCollisionShape(shapes.back().get());
       obj->setUserIndex(-1);
       robot.push_back(std::move(obj));
+      robot_radius.push_back(static_cast<btScalar>(b.shape.boundingRadius()));
     }
     aabb_min.resize(robot.size());
     aabb_max.resize(robot.size());
@@ -130,8 +140,22 @@ struct BulletState {
     }
   }
 
+  FirstContact envQuery(int b, bool collect_all) const {
+    FirstContact cb;
+    cb.allowed = &layout.env_allowed[b];
+    cb.obstacle_radius = &env_radius;
+    cb.body_centre = robot[b]->getWorldTransform().getOrigin();
+    cb.body_radius = robot_radius[b];
+    cb.collect_all = collect_all;
+    return cb;
+  }
+
   bool selfPairCollides(int i, int j) {
     if (!TestAabbAgainstAabb2(aabb_min[i], aabb_max[i], aabb_min[j], aabb_max[j])) return false;
+    const btScalar r = robot_radius[i] + robot_radius[j];
+    if ((robot[i]->getWorldTransform().getOrigin() - robot[j]->getWorldTransform().getOrigin())
+            .length2() > r * r)
+      return false;
     FirstContact cb;
     collision_world.contactPairTest(robot[i].get(), robot[j].get(), cb);
     return !cb.hits.empty();
@@ -146,6 +170,7 @@ struct BulletState {
   std::vector<std::unique_ptr<btCollisionObject>> env;
   std::vector<std::unique_ptr<btCollisionObject>> robot;
   std::vector<btVector3> aabb_min, aabb_max;
+  std::vector<btScalar> env_radius, robot_radius;
   std::vector<Eigen::Isometry3d> link_poses;
 };
 
@@ -166,8 +191,7 @@ bool BulletCollisionChecker::isValid(const Eigen::VectorXd& state) {
   s.update(world_, state);
   if (!s.env.empty()) {
     for (int b : s.layout.moving) {
-      detail::FirstContact cb;
-      cb.allowed = &s.layout.env_allowed[b];
+      detail::FirstContact cb = s.envQuery(b, false);
       s.collision_world.contactTest(s.robot[b].get(), cb);
       if (!cb.hits.empty()) return false;
     }
@@ -184,9 +208,7 @@ std::vector<std::pair<std::string, std::string>> BulletCollisionChecker::collidi
   std::vector<std::pair<std::string, std::string>> out;
   for (int b : s.layout.moving) {
     if (s.env.empty()) break;
-    detail::FirstContact cb;
-    cb.allowed = &s.layout.env_allowed[b];
-    cb.collect_all = true;
+    detail::FirstContact cb = s.envQuery(b, true);
     s.collision_world.contactTest(s.robot[b].get(), cb);
     for (int o : cb.hits) out.emplace_back(s.layout.bodies[b].name, world_.obstacles[o].name);
   }

@@ -29,18 +29,29 @@ int obstacleIndex(const fcl::CollisionObjectd* o) {
 
 struct EnvQuery {
   const std::vector<char>* allowed = nullptr;
+  const std::vector<double>* obstacle_radius = nullptr;
+  double body_radius = 0.0;
   bool collect_all = false;
   int hits = 0;
   std::vector<int> hit_obstacles;
+  fcl::CollisionRequestd request;  // one contact, no penetration depth: the cheapest query
+  fcl::CollisionResultd result;    // reused: a fresh one costs a malloc per narrowphase call
 };
+
+// Shapes are centred on their frames, so two bounding spheres that do not meet rule a pair out
+// before the (much dearer) GJK; AABBs of long capsules overlap far more often than the shapes.
+bool spheresApart(const fcl::CollisionObjectd* a, double ra, const fcl::CollisionObjectd* b,
+                  double rb) {
+  return (a->getTranslation() - b->getTranslation()).squaredNorm() > (ra + rb) * (ra + rb);
+}
 
 bool envCallback(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
   auto* q = static_cast<EnvQuery*>(data);
   const int obstacle = std::max(obstacleIndex(a), obstacleIndex(b));
   if ((*q->allowed)[obstacle]) return false;
-  fcl::CollisionRequestd request;  // one contact, no penetration depth: the cheapest query
-  fcl::CollisionResultd result;
-  if (fcl::collide(a, b, request, result) == 0) return false;
+  if (spheresApart(a, q->body_radius, b, (*q->obstacle_radius)[obstacle])) return false;
+  q->result.clear();
+  if (fcl::collide(a, b, q->request, q->result) == 0) return false;
   ++q->hits;
   q->hit_obstacles.push_back(obstacle);
   return !q->collect_all;  // true stops the broadphase: early exit
@@ -55,6 +66,7 @@ struct FclState {
       auto obj = std::make_unique<fcl::CollisionObjectd>(makeGeometry(ob.shape), ob.pose);
       obj->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(o + 1)));
       obj->computeAABB();
+      env_radius.push_back(ob.shape.boundingRadius());
       env_raw.push_back(obj.get());
       env.push_back(std::move(obj));
     }
@@ -63,6 +75,7 @@ struct FclState {
     for (const RobotBody& b : layout.bodies) {
       robot.push_back(std::make_unique<fcl::CollisionObjectd>(makeGeometry(b.shape)));
       robot.back()->setUserData(nullptr);  // FCL leaves it uninitialised
+      robot_radius.push_back(b.shape.boundingRadius());
     }
   }
 
@@ -80,9 +93,27 @@ struct FclState {
     }
   }
 
+  bool selfPairCollides(int i, int j, fcl::CollisionResultd& result) const {
+    if (!robot[i]->getAABB().overlap(robot[j]->getAABB())) return false;
+    if (spheresApart(robot[i].get(), robot_radius[i], robot[j].get(), robot_radius[j])) return false;
+    result.clear();
+    return fcl::collide(robot[i].get(), robot[j].get(), fcl::CollisionRequestd(), result) > 0;
+  }
+
+  EnvQuery envQuery(int b, bool collect_all) const {
+    EnvQuery q;
+    q.allowed = &layout.env_allowed[b];
+    q.obstacle_radius = &env_radius;
+    q.body_radius = robot_radius[b];
+    q.collect_all = collect_all;
+    return q;
+  }
+
   CollisionLayout layout;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> env;
   std::vector<fcl::CollisionObjectd*> env_raw;
+  std::vector<double> env_radius;
+  std::vector<double> robot_radius;
   fcl::DynamicAABBTreeCollisionManagerd manager;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> robot;
   std::vector<Eigen::Isometry3d> link_poses;
@@ -104,20 +135,17 @@ bool FclCollisionChecker::isValid(const Eigen::VectorXd& state) {
   detail::FclState& s = *state_;
   s.update(world_, state);
   if (!s.env.empty()) {
+    detail::EnvQuery q = s.envQuery(0, false);
     for (int b : s.layout.moving) {
-      detail::EnvQuery q;
       q.allowed = &s.layout.env_allowed[b];
+      q.body_radius = s.robot_radius[b];
       s.manager.collide(s.robot[b].get(), &q, detail::envCallback);
       if (q.hits > 0) return false;
     }
   }
-  fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  for (const auto& [i, j] : s.layout.self_pairs) {
-    if (!s.robot[i]->getAABB().overlap(s.robot[j]->getAABB())) continue;
-    result.clear();
-    if (fcl::collide(s.robot[i].get(), s.robot[j].get(), request, result) > 0) return false;
-  }
+  for (const auto& [i, j] : s.layout.self_pairs)
+    if (s.selfPairCollides(i, j, result)) return false;
   return true;
 }
 
@@ -128,20 +156,14 @@ std::vector<std::pair<std::string, std::string>> FclCollisionChecker::collidingP
   std::vector<std::pair<std::string, std::string>> out;
   for (int b : s.layout.moving) {
     if (s.env.empty()) break;
-    detail::EnvQuery q;
-    q.allowed = &s.layout.env_allowed[b];
-    q.collect_all = true;
+    detail::EnvQuery q = s.envQuery(b, true);
     s.manager.collide(s.robot[b].get(), &q, detail::envCallback);
     for (int o : q.hit_obstacles) out.emplace_back(s.layout.bodies[b].name, world_.obstacles[o].name);
   }
-  fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  for (const auto& [i, j] : s.layout.self_pairs) {
-    if (!s.robot[i]->getAABB().overlap(s.robot[j]->getAABB())) continue;
-    result.clear();
-    if (fcl::collide(s.robot[i].get(), s.robot[j].get(), request, result) > 0)
+  for (const auto& [i, j] : s.layout.self_pairs)
+    if (s.selfPairCollides(i, j, result))
       out.emplace_back(s.layout.bodies[i].name, s.layout.bodies[j].name);
-  }
   return out;
 }
 

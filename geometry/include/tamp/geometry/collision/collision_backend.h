@@ -11,7 +11,7 @@ namespace tamp::geometry {
 enum class CollisionBackend { Fcl, Bullet };
 
 std::string_view collisionBackendName(CollisionBackend backend);
-/// FCL is the default: it was ~4x faster than Bullet here (geometry/README.md).
+/// FCL is the default (exact shapes, distance queries); speeds of both are in geometry/README.md.
 std::unique_ptr<CollisionChecker> makeCollisionChecker(const CollisionWorld& world,
                                                        CollisionBackend backend = CollisionBackend::Fcl);
 

@@ -31,7 +31,9 @@ std::string_view planStatusName(PlanStatus status);
 struct PlanRequest {
   std::string agent;
   Eigen::VectorXd start;  ///< all robot variables
-  std::optional<Eigen::VectorXd> goal_joints;  ///< the agent's joints, base to tip
+  /// The agent's joints, base to tip; empty when only goal_poses are given. (Not an optional:
+  /// GCC 12 warns falsely on std::optional<Eigen::VectorXd>.)
+  Eigen::VectorXd goal_joints;
   std::vector<Eigen::Isometry3d> goal_poses;   ///< tool poses in the world; any one will do
   std::string planner = "RRTConnect";
   double time_limit = 1.0;  ///< seconds for the planner (IK and simplification not included)

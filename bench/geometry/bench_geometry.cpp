@@ -1,0 +1,212 @@
+// Geometric backend benchmarks: collision checks per second (FCL vs Bullet), RRTConnect ms per
+// query for the 7-DOF Panda among 16, 30 and 64 objects, IK and FK time.
+// Run: build/bench/geometry/bench_geometry [--benchmark_filter=...]
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "planning_fixture.h"
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/planning/motion_planner.h"
+#include "tamp/geometry/robot/kinematic_chain.h"
+
+namespace tg = tamp::geometry;
+using tg::testing::pandaTableOptions;
+using tg::testing::randomValidState;
+using tg::testing::robotsDir;
+
+namespace {
+
+struct PandaScene {
+  PandaScene(int objects, tg::CollisionBackend backend) {
+    robot = tg::loadRobot("panda", robotsDir());
+    world = tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(),
+                                          tg::generateTableScene(pandaTableOptions(objects, 42)));
+    checker = tg::makeCollisionChecker(world, backend);
+  }
+  std::shared_ptr<const tg::RobotModel> robot;
+  tg::CollisionWorld world;
+  std::unique_ptr<tg::CollisionChecker> checker;
+};
+
+tg::CollisionBackend backendOf(int64_t i) {
+  return i == 0 ? tg::CollisionBackend::Fcl : tg::CollisionBackend::Bullet;
+}
+
+// Uniform random arm states (about a third in collision): what a sampler asks.
+void collisionChecks(benchmark::State& state, bool valid_only) {
+  const tg::CollisionBackend backend = backendOf(state.range(0));
+  PandaScene s(static_cast<int>(state.range(1)), backend);
+  auto fcl = tg::makeCollisionChecker(s.world);
+  std::mt19937_64 rng(1);
+  std::vector<Eigen::VectorXd> states;
+  while (states.size() < 1000) {
+    Eigen::VectorXd q = s.robot->defaultState();
+    for (int v = 0; v < 7; ++v)
+      q[v] = std::uniform_real_distribution<double>(s.robot->lowerLimit(v), s.robot->upperLimit(v))(rng);
+    if (!valid_only || fcl->isValid(q)) states.push_back(q);
+  }
+  std::size_t i = 0;
+  std::int64_t invalid = 0;
+  for (auto _ : state) {
+    const bool ok = s.checker->isValid(states[i]);
+    invalid += ok ? 0 : 1;
+    benchmark::DoNotOptimize(ok);
+    i = (i + 1) % states.size();
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                      benchmark::Counter::kIsRate);
+  state.counters["invalid_fraction"] = static_cast<double>(invalid) / static_cast<double>(state.iterations());
+  state.SetLabel(std::string(tg::collisionBackendName(backend)));
+}
+
+void BM_CollisionCheck_Random(benchmark::State& state) { collisionChecks(state, false); }
+void BM_CollisionCheck_ValidOnly(benchmark::State& state) { collisionChecks(state, true); }
+BENCHMARK(BM_CollisionCheck_Random)
+    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
+    ->Args({0, 30})->Args({1, 30})->Args({0, 64})->Args({1, 64});
+BENCHMARK(BM_CollisionCheck_ValidOnly)
+    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
+    ->Args({0, 30})->Args({1, 30});
+
+// One iteration = one query (random valid start and goal, seeded); counters give the median.
+void BM_RRTConnect(benchmark::State& state) {
+  const tg::CollisionBackend backend = backendOf(state.range(0));
+  PandaScene s(static_cast<int>(state.range(1)), backend);
+  tg::MotionPlanner planner(s.robot, Eigen::Isometry3d::Identity(), *s.checker);
+  std::mt19937_64 rng(77);
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queries;
+  for (int k = 0; k < 50; ++k) {
+    Eigen::VectorXd a = randomValidState(*s.robot, *s.checker, rng, s.robot->defaultState());
+    Eigen::VectorXd b = randomValidState(*s.robot, *s.checker, rng, s.robot->defaultState());
+    queries.emplace_back(a, b);
+  }
+  std::vector<double> ms;
+  std::int64_t solved = 0;
+  std::uint64_t checks = 0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    tg::PlanRequest req;
+    req.agent = "arm";
+    req.start = queries[k].first;
+    req.goal_joints = queries[k].second.head(7);
+    req.seed = k;
+    const auto t0 = std::chrono::steady_clock::now();
+    const tg::PlanResult r = planner.plan(req);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    solved += r.solved() ? 1 : 0;
+    checks += r.collision_checks;
+    k = (k + 1) % queries.size();
+  }
+  std::sort(ms.begin(), ms.end());
+  state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["p90_ms"] = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
+  state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(ms.size());
+  state.counters["checks_per_query"] = static_cast<double>(checks) / static_cast<double>(ms.size());
+  state.SetLabel(std::string(tg::collisionBackendName(backend)));
+}
+BENCHMARK(BM_RRTConnect)
+    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
+    ->Args({0, 16})->Args({0, 30})->Args({0, 64})->Args({1, 30})
+    ->Iterations(200)
+    ->Unit(benchmark::kMillisecond);
+
+// The TAMP case: from the ready pose to the pre-grasp configuration of a side grasp (IK,
+// collision free) of each object in turn, the goal deep in the clutter next to other objects.
+void BM_RRTConnect_ToPreGrasp(benchmark::State& state) {
+  const tg::CollisionBackend backend = backendOf(state.range(0));
+  PandaScene s(static_cast<int>(state.range(1)), backend);
+  tg::MotionPlanner planner(s.robot, Eigen::Isometry3d::Identity(), *s.checker);
+  const tg::Agent& arm = s.robot->agent("arm");
+  const Eigen::VectorXd ready = tg::testing::pandaReady(*s.robot);
+  std::mt19937_64 rng(5);
+  std::vector<Eigen::VectorXd> goals;
+  tg::GraspOptions opt;
+  opt.require_ik = false;
+  for (const tg::CollisionObject& o : s.world.obstacles) {
+    if (o.name == "table") continue;
+    tg::Body body{o.name, o.shape, o.pose, "", "", false};
+    for (const tg::Grasp& g :
+         tg::sideGrasps(body, *s.robot, arm, Eigen::Isometry3d::Identity(), ready, rng, opt)) {
+      auto q = planner.goalConfigurations(arm, ready, g.pre_grasp, 1, goals.size() + 1);
+      if (!q.empty()) {
+        goals.push_back(q.front());
+        break;
+      }
+    }
+  }
+  std::vector<double> ms;
+  std::int64_t solved = 0;
+  std::uint64_t checks = 0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    tg::PlanRequest req;
+    req.agent = "arm";
+    req.start = ready;
+    req.goal_joints = goals[k];
+    req.seed = k;
+    const auto t0 = std::chrono::steady_clock::now();
+    const tg::PlanResult r = planner.plan(req);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    solved += r.solved() ? 1 : 0;
+    checks += r.collision_checks;
+    k = (k + 1) % goals.size();
+  }
+  std::sort(ms.begin(), ms.end());
+  state.counters["median_ms"] = ms[ms.size() / 2];
+  state.counters["p90_ms"] = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
+  state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(ms.size());
+  state.counters["checks_per_query"] = static_cast<double>(checks) / static_cast<double>(ms.size());
+  state.counters["goals"] = static_cast<double>(goals.size());
+  state.SetLabel(std::string(tg::collisionBackendName(backend)));
+}
+BENCHMARK(BM_RRTConnect_ToPreGrasp)
+    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
+    ->Args({0, 16})->Args({0, 30})->Args({0, 64})->Args({1, 30})
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond);
+
+// IK to poses reached by random configurations (so a solution exists), restarts included.
+void BM_Ik(benchmark::State& state, const std::string& robot_name, const std::string& agent_name) {
+  auto robot = tg::loadRobot(robot_name, robotsDir());
+  const tg::Agent& agent = robot->agent(agent_name);
+  std::mt19937_64 rng(3);
+  std::vector<Eigen::Isometry3d> targets;
+  for (int k = 0; k < 100; ++k) {
+    Eigen::VectorXd q(agent.chain->dof());
+    for (int i = 0; i < q.size(); ++i)
+      q[i] = std::uniform_real_distribution<double>(agent.chain->lower()[i], agent.chain->upper()[i])(rng);
+    targets.push_back(agent.chain->forward(q));
+  }
+  std::int64_t solved = 0;
+  std::int64_t attempts = 0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const tg::IkResult r = agent.chain->inverse(targets[k], Eigen::VectorXd(), rng);
+    solved += r.solution ? 1 : 0;
+    attempts += r.attempts;
+    k = (k + 1) % targets.size();
+  }
+  state.counters["success_rate"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
+  state.counters["restarts_per_call"] = static_cast<double>(attempts) / static_cast<double>(state.iterations());
+}
+BENCHMARK_CAPTURE(BM_Ik, panda_arm, std::string("panda"), std::string("arm"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Ik, baxter_left_arm, std::string("baxter"), std::string("left_arm"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Ik, pr2_right_arm, std::string("pr2"), std::string("right_arm"))->Unit(benchmark::kMillisecond);
+
+void BM_ForwardKinematicsAllLinks(benchmark::State& state) {
+  auto robot = tg::loadRobot("panda", robotsDir());
+  Eigen::VectorXd q = tg::testing::pandaReady(*robot);
+  std::vector<Eigen::Isometry3d> poses;
+  for (auto _ : state) {
+    robot->forwardKinematics(q, poses);
+    benchmark::DoNotOptimize(poses.data());
+  }
+}
+BENCHMARK(BM_ForwardKinematicsAllLinks);
+
+}  // namespace
+
+BENCHMARK_MAIN();
