@@ -14,6 +14,7 @@ add_library(tamp_geometry
   src/collision/bullet/bullet_collision_checker.cpp
   src/planning/motion_planner.cpp
   src/planning/grasp_generator.cpp
+  src/planning/obstacle_identification.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)
 target_include_directories(tamp_geometry

@@ -68,7 +68,9 @@ std::vector<Grasp> sideGrasps(const Body& object, const RobotModel& robot, const
   Eigen::VectorXd seed(agent.variables.size());
   for (std::size_t i = 0; i < agent.variables.size(); ++i) seed[i] = state[agent.variables[i]];
   for (int k = 0; k < n; ++k) {
-    const double angle = n == 1 ? 0.0 : -M_PI / 2 + M_PI * k / (n - 1);
+    const double angle =
+        n == 1 ? 0.5 * (options.min_angle + options.max_angle)
+               : options.min_angle + (options.max_angle - options.min_angle) * k / (n - 1);
     Grasp g;
     if (!sideGraspPose(object, agent, base.translation(), angle, options, g)) continue;
     if (options.require_ik) {

@@ -6,6 +6,7 @@
 // the limits (and, given a checker, collision-free ones with the object not in its world).
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -26,7 +27,9 @@ struct Grasp {
 };
 
 struct GraspOptions {
-  int angle_count = 9;       ///< discretisation of [-pi/2, pi/2] (endpoints included)
+  int angle_count = 9;       ///< discretisation of [min_angle, max_angle] (endpoints included)
+  double min_angle = -M_PI / 2;
+  double max_angle = M_PI / 2;
   double standoff = 0.10;    ///< pre-grasp distance along the approach
   double clearance = 0.01;   ///< extra opening and palm clearance
   bool require_ik = true;    ///< drop grasps without an IK solution
