@@ -7,6 +7,7 @@
 
 #include "exit_codes.h"
 #include "graph_commands.h"
+#include "plan_command.h"
 
 int main(int argc, char** argv) {
   using namespace tamp::apps;
@@ -43,6 +44,38 @@ int main(int argc, char** argv) {
   dot_cmd->add_option("SPEC", dot.spec, "Graph spec file")->required();
   dot_cmd->add_option("-o,--out", dot.out, "Output file ('-' for stdout)")->capture_default_str();
   dot_cmd->callback([&] { exit_code = runGraphDot(dot); });
+
+  // PDDL baseline (baseline_pddl): plan, pddl-write.
+  PlanOptions plan;
+  CLI::App* plan_cmd = app.add_subcommand(
+      "plan", "Solve a PDDL problem with the grounded baseline planner; print the validated plan "
+              "(IPC form, `; cost = N`) and statistics. Exit 3 bad input, 4 unsolvable, 5 limit");
+  plan_cmd->add_option("DOMAIN", plan.domain_file, "PDDL domain file")->required()->check(CLI::ExistingFile);
+  plan_cmd->add_option("PROBLEM", plan.problem_file, "PDDL problem file")->required()->check(CLI::ExistingFile);
+  plan_cmd->add_option("--search", plan.search, "astar (eager, reopening), gbfs or ucs")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"astar", "gbfs", "ucs"}));
+  plan_cmd->add_option("--heuristic", plan.heuristic, "blind, goalcount, hmax, hadd, ff or lmcut")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"blind", "goalcount", "hmax", "hadd", "ff", "lmcut"}));
+  plan_cmd->add_option("--time-limit", plan.time_limit_s, "Seconds for parse + grounding + search (0: none)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  plan_cmd->add_option("--memory-limit", plan.memory_limit, "Resident memory limit, e.g. 4G or 512M");
+  plan_cmd->add_flag("--json", plan.json, "Print one JSON object instead of the plan text");
+  plan_cmd->callback([&] { exit_code = runPlan(plan); });
+
+  PddlWriteOptions write;
+  CLI::App* write_cmd = app.add_subcommand(
+      "pddl-write", "Write a PDDL encoding (domain + generated problem) of a testbed domain");
+  write_cmd->add_option("DOMAIN", write.domain, "clutter, hanoi, kitchen or multi_clutter")
+      ->required()
+      ->check(CLI::IsMember({"clutter", "hanoi", "kitchen", "multi_clutter"}));
+  write_cmd->add_option("--encoding", write.encoding, "Encoding variant (see domains/README.md)");
+  write_cmd->add_option("--size", write.size, "Objects / discs / items")->capture_default_str()->check(CLI::PositiveNumber);
+  write_cmd->add_option("--seed", write.seed, "Seed of the generated problem")->capture_default_str();
+  write_cmd->add_option("-o,--out-dir", write.out_dir, "Directory to write into")->capture_default_str();
+  write_cmd->callback([&] { exit_code = runPddlWrite(write); });
 
   try {
     app.parse(argc, argv);

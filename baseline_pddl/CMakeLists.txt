@@ -15,6 +15,8 @@ add_library(tamp_pddl
   src/heuristics/lmcut_heuristic.cpp
   src/heuristics/heuristic_factory.cpp
   src/search/eager_search.cpp
+  src/writers/clutter_scene.cpp
+  src/writers/problem_writer.cpp
 )
 add_library(tamp::pddl ALIAS tamp_pddl)
 target_include_directories(tamp_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,4 +6,5 @@ tamp_add_test(test_pddl
     search_test.cpp
     heuristic_test.cpp
     validator_test.cpp
+    writer_test.cpp
   LIBS tamp::pddl)

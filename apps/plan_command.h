@@ -1,0 +1,37 @@
+#pragma once
+// `tamp plan DOMAIN PROBLEM`: the grounded PDDL baseline on one problem, and `tamp pddl-write`:
+// the PDDL encodings of the testbed's domains written to files for any external planner.
+#include <cstddef>
+#include <optional>
+#include <string>
+
+namespace tamp::apps {
+
+struct PlanOptions {
+  std::string domain_file;
+  std::string problem_file;
+  std::string search = "astar";    ///< astar, gbfs, ucs
+  std::string heuristic = "lmcut"; ///< blind, goalcount, hmax, hadd, ff, lmcut
+  double time_limit_s = 0;         ///< 0: none; covers parsing, grounding and search
+  std::string memory_limit;        ///< e.g. "4G", "512M", bytes if no suffix; empty: none
+  bool json = false;               ///< one JSON object on stdout instead of the IPC plan text
+};
+
+/// "4G" -> bytes; std::nullopt if malformed.
+std::optional<std::size_t> parseMemorySize(const std::string& text);
+
+/// Parses, grounds, searches, validates and prints. Exit code from exit_codes.h.
+int runPlan(const PlanOptions& options);
+
+struct PddlWriteOptions {
+  std::string domain;    ///< clutter, hanoi, kitchen, multi_clutter
+  std::string encoding;  ///< per domain, e.g. clutter: conditional, counts; empty: the default
+  int size = 8;          ///< objects (clutter, multi_clutter), discs (hanoi), items (kitchen)
+  unsigned seed = 1;
+  std::string out_dir = ".";
+};
+
+/// Writes <out_dir>/<domain>-<encoding>-domain.pddl and ...-<size>-<seed>.pddl. Exit code.
+int runPddlWrite(const PddlWriteOptions& options);
+
+}  // namespace tamp::apps

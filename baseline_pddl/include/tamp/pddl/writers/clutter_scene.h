@@ -1,0 +1,32 @@
+#pragma once
+// The symbolic structure of a clutter scene, as the PDDL encodings need it: which object blocks
+// which (per viewpoint), which arm or robot reaches which object, which objects are too large to
+// grasp, and the targets. Today it is drawn from a seed (randomClutterScene); later the knowledge
+// base of a geometric scene fills the same struct, so both planners see the same instance.
+#include <utility>
+#include <vector>
+
+namespace tamp::pddl::writers {
+
+struct ClutterScene {
+  int objects = 0;
+  std::vector<double> x, y;  ///< positions on the unit table (for reference only)
+  std::vector<bool> large;
+  /// reach[agent][object]: clutter: agent 0 = left arm, 1 = right arm; multi_clutter: robots.
+  std::vector<std::vector<bool>> reach;
+  /// blocks[viewpoint] = (blocker, blocked) pairs; clutter has one viewpoint, multi_clutter two.
+  std::vector<std::vector<std::pair<int, int>>> blocks;
+  std::vector<int> targets;
+
+  /// Number of blockers of each object seen from `viewpoint`.
+  std::vector<int> blockerCounts(int viewpoint) const;
+};
+
+/// One robot with two arms at the front edge (y = 0); the target is the farthest small object.
+/// An object blocks another if it is nearer the robot and their side-grasp corridors overlap.
+ClutterScene randomClutterScene(int objects, unsigned seed);
+
+/// Two robots on opposite edges (y = 0 and y = 1), max(2, objects / 16) random small targets.
+ClutterScene randomMultiClutterScene(int objects, unsigned seed);
+
+}  // namespace tamp::pddl::writers

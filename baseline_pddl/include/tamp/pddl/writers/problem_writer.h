@@ -1,0 +1,31 @@
+#pragma once
+// Problem writers of the PDDL encodings of the testbed's four domains. The domain files are real
+// files under domains/<domain>/pddl/ (see domains/README.md); the writers produce problems from
+// sizes and a seed (or from a ClutterScene) so that any external planner can run on the very same
+// encodings (`tamp pddl-write`).
+#include <string>
+#include <vector>
+
+#include "tamp/pddl/writers/clutter_scene.h"
+
+namespace tamp::pddl::writers {
+
+/// Encodings of a domain, the default first; throws PddlError for an unknown domain.
+const std::vector<std::string>& encodingNames(const std::string& domain);
+
+/// The domain file of an encoding, relative to the domains/ directory, e.g.
+/// "clutter/pddl/clutter-counts.pddl". Throws PddlError for an unknown domain or encoding.
+std::string domainFile(const std::string& domain, const std::string& encoding);
+
+/// A problem of `domain` in `encoding` of the given size (objects, discs, servings) and seed.
+std::string writeProblem(const std::string& domain, const std::string& encoding, int size, unsigned seed);
+
+/// encoding: "conditional", "counts" or "chain".
+std::string writeClutterProblem(const ClutterScene& scene, const std::string& encoding);
+std::string writeMultiClutterProblem(const ClutterScene& scene);
+/// encoding: "arms" (two arms, hand-overs) or "classic" (IPC).
+std::string writeHanoiProblem(int discs, const std::string& encoding);
+/// `servings` cabbage + glass pairs; the seed decides which cabbages a radish blocks (at least one).
+std::string writeKitchenProblem(int servings, unsigned seed);
+
+}  // namespace tamp::pddl::writers

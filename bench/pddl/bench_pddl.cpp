@@ -1,0 +1,69 @@
+// Expansions per second and bytes per packed state of the PDDL baseline: A* with blind, h_FF and
+// LM-cut on Tower of Hanoi (IPC encoding, 6..10 discs) and on the clutter encodings (8..64
+// objects, seed 1). Each search is capped at kCapSeconds, so a run that does not finish still
+// reports its rate; `solved` says whether it finished. Run: build/bench/pddl/bench_pddl
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <string>
+
+#include "tamp/pddl/grounder.h"
+#include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/parser.h"
+#include "tamp/pddl/search/eager_search.h"
+#include "tamp/pddl/writers/problem_writer.h"
+
+namespace {
+
+using namespace tamp::pddl;
+constexpr double kCapSeconds = 2.0;
+
+void runAStar(benchmark::State& state, const std::string& domain, const std::string& encoding,
+              int size, const std::string& heuristic_name) {
+  const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" + writers::domainFile(domain, encoding));
+  const Problem p = parseProblem(writers::writeProblem(domain, encoding, size, 1), d, "generated");
+  const GroundTask task = ground(d, p);
+  SearchOptions options;
+  options.limits.time_seconds = kCapSeconds;
+  SearchResult last;
+  for (auto _ : state) {
+    auto h = makeHeuristic(heuristic_name, task);
+    last = eagerSearch(task, h.get(), options);
+    benchmark::DoNotOptimize(last.stats.expanded);
+  }
+  state.counters["expanded"] = static_cast<double>(last.stats.expanded);
+  state.counters["expansions_per_s"] = last.stats.expanded / std::max(last.stats.seconds, 1e-9);
+  state.counters["bytes_per_state"] = static_cast<double>(last.stats.bytes_per_state);
+  state.counters["solved"] = last.status == SearchStatus::kSolved ? 1 : 0;
+  state.counters["cost"] = last.status == SearchStatus::kSolved ? static_cast<double>(last.cost) : -1;
+  state.counters["initial_h"] = last.stats.initial_h;
+  state.counters["atoms"] = task.numAtoms();
+  state.counters["operators"] = task.numOperators();
+}
+
+void registerAll() {
+  for (const char* h : {"blind", "ff", "lmcut"}) {
+    for (int n = 6; n <= 10; ++n)
+      benchmark::RegisterBenchmark(("AStar/" + std::string(h) + "/hanoi_classic/" + std::to_string(n)).c_str(),
+                                   [=](benchmark::State& s) { runAStar(s, "hanoi", "classic", n, h); })
+          ->Iterations(1)
+          ->Unit(benchmark::kMillisecond);
+    for (const char* e : {"conditional", "counts", "chain"})
+      for (int n : {8, 16, 32, 64})
+        benchmark::RegisterBenchmark(
+            ("AStar/" + std::string(h) + "/clutter_" + e + "/" + std::to_string(n)).c_str(),
+            [=](benchmark::State& s) { runAStar(s, "clutter", e, n, h); })
+            ->Iterations(1)
+            ->Unit(benchmark::kMillisecond);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

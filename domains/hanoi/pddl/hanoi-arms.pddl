@@ -1,0 +1,28 @@
+; Tower of Hanoi for a dual-arm robot (domains/README.md, "PDDL encodings"): three rods in a
+; triangle, the left arm reaches rods 1 and 2, the right arm rods 2 and 3 (geometry: (reach ?a ?r)).
+; A disc goes from rod 1 to rod 3 (or back) only through a hand-over between the arms. A move of
+; the classic puzzle is pick + place (+ hand-over); every action costs 1.
+; Discs and rod bases are places; (smaller ?p ?d): disc ?d may rest on ?p (bases are largest).
+(define (domain hanoi-arms)
+  (:requirements :strips :typing :action-costs)
+  (:types arm rod place - object disc base - place)
+  (:constants left right - arm)
+  (:predicates (free ?a - arm) (holding ?a - arm ?d - disc) (on ?d - disc ?p - place)
+               (clear ?p - place) (in-rod ?p - place ?r - rod) (smaller ?p - place ?d - disc)
+               (reach ?a - arm ?r - rod))
+  (:functions (total-cost) - number)
+  (:action pick
+    :parameters (?a - arm ?d - disc ?p - place ?r - rod)
+    :precondition (and (free ?a) (clear ?d) (on ?d ?p) (in-rod ?d ?r) (reach ?a ?r))
+    :effect (and (holding ?a ?d) (clear ?p) (not (on ?d ?p)) (not (in-rod ?d ?r))
+                 (not (clear ?d)) (not (free ?a)) (increase (total-cost) 1)))
+  (:action place
+    :parameters (?a - arm ?d - disc ?p - place ?r - rod)
+    :precondition (and (holding ?a ?d) (clear ?p) (in-rod ?p ?r) (smaller ?p ?d) (reach ?a ?r))
+    :effect (and (on ?d ?p) (in-rod ?d ?r) (clear ?d) (free ?a) (not (holding ?a ?d))
+                 (not (clear ?p)) (increase (total-cost) 1)))
+  (:action hand-over
+    :parameters (?from ?to - arm ?d - disc)
+    :precondition (and (holding ?from ?d) (free ?to))
+    :effect (and (holding ?to ?d) (free ?from) (not (holding ?from ?d)) (not (free ?to))
+                 (increase (total-cost) 1))))

@@ -1,0 +1,35 @@
+; Multi-robot clutter (domains/README.md, "PDDL encodings"): two single-arm robots face each other
+; across a square table and must grasp several targets. Blocking depends on the viewpoint, so
+; geometry gives (blocks ?r ?b ?o): seen from robot ?r, ?b is in the way of ?o; (reach ?r ?o) and
+; (large ?o) / (small ?o) as in clutter. Each robot keeps its own blocker counts; taking an object
+; away decrements the counts of both robots at once (forall/when). Each robot stores objects in
+; its own storage area. Every action costs 1. Task allocation is left to the planner.
+(define (domain multi-clutter)
+  (:requirements :strips :typing :conditional-effects :action-costs)
+  (:types robot obj num)
+  (:constants n0 - num)
+  (:predicates (free ?r - robot) (holding ?r - robot ?o - obj) (on-table ?o - obj)
+               (stored ?o - obj) (pushed ?o - obj) (grasped ?o - obj)
+               (blocks ?r - robot ?b ?o - obj) (reach ?r - robot ?o - obj) (large ?o - obj)
+               (small ?o - obj) (blocker-count ?r - robot ?o - obj ?n - num) (next ?n ?m - num))
+  (:functions (total-cost) - number)
+  (:action grasp
+    :parameters (?r - robot ?o - obj)
+    :precondition (and (free ?r) (on-table ?o) (small ?o) (reach ?r ?o) (blocker-count ?r ?o n0))
+    :effect (and (holding ?r ?o) (grasped ?o) (not (free ?r)) (not (on-table ?o))
+                 (forall (?v - robot ?x - obj ?n ?m - num)
+                   (when (and (blocks ?v ?o ?x) (blocker-count ?v ?x ?n) (next ?n ?m))
+                     (and (not (blocker-count ?v ?x ?n)) (blocker-count ?v ?x ?m))))
+                 (increase (total-cost) 1)))
+  (:action push
+    :parameters (?r - robot ?o - obj)
+    :precondition (and (free ?r) (on-table ?o) (large ?o) (reach ?r ?o) (blocker-count ?r ?o n0))
+    :effect (and (pushed ?o) (not (on-table ?o))
+                 (forall (?v - robot ?x - obj ?n ?m - num)
+                   (when (and (blocks ?v ?o ?x) (blocker-count ?v ?x ?n) (next ?n ?m))
+                     (and (not (blocker-count ?v ?x ?n)) (blocker-count ?v ?x ?m))))
+                 (increase (total-cost) 1)))
+  (:action store
+    :parameters (?r - robot ?o - obj)
+    :precondition (holding ?r ?o)
+    :effect (and (stored ?o) (free ?r) (not (holding ?r ?o)) (increase (total-cost) 1))))
