@@ -6,6 +6,7 @@ add_library(tamp_idan
   src/graph_network.cpp
   src/legacy_graph_import.cpp
   src/task_planner.cpp
+  src/tmp_idan_loop.cpp
   src/yaml_graph_spec.cpp
 )
 add_library(tamp::idan ALIAS tamp_idan)

@@ -1,0 +1,29 @@
+# tamp_domains: the paper's domains (scene/instance generators, knowledge bases, TMP interfaces)
+# and the run records both planners write. Graph specs and PDDL files live beside the code in
+# domains/<domain>/.
+execute_process(COMMAND git describe --always --dirty
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE TAMP_CODE_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT TAMP_CODE_VERSION)
+  set(TAMP_CODE_VERSION unknown)
+endif()
+
+add_library(tamp_domains
+  src/run_record.cpp
+  clutter/src/clutter_instance.cpp
+  clutter/src/clutter_state.cpp
+  clutter/src/symbolic_clutter_world.cpp
+  clutter/src/clutter_knowledge_base.cpp
+  clutter/src/symbolic_motion_planner.cpp
+  clutter/src/clutter_idan_interface.cpp
+  clutter/src/clutter_runs.cpp
+)
+add_library(tamp::domains ALIAS tamp_domains)
+target_include_directories(tamp_domains PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
+target_link_libraries(tamp_domains PUBLIC tamp::idan PRIVATE nlohmann_json::nlohmann_json tamp_warnings)
+target_compile_definitions(tamp_domains PRIVATE
+  TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}"
+  TAMP_CODE_VERSION="${TAMP_CODE_VERSION}")

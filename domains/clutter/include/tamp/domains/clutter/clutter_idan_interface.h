@@ -1,0 +1,44 @@
+#pragma once
+// The TMP Interface between TMP-IDAN's task planner and the clutter domain (paper 5.1.1 and
+// 6.1.1): grounds a hyper-arc's symbolic arguments with the knowledge base (the target, the
+// largest blocker, the blocker closest to the target or to the arms, the held object) and its
+// `arm` role with geometry (the arm closest to the object), has the motion planner simulate the
+// transition, executes it in the world trying the next candidate while execution fails, and
+// reports the new configuration, NULL, or that no motion exists.
+
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "tamp/domains/clutter/clutter_knowledge_base.h"
+#include "tamp/domains/clutter/symbolic_clutter_world.h"
+#include "tamp/domains/clutter/symbolic_motion_planner.h"
+#include "tamp/idan/tmp_interface.h"
+
+namespace tamp::domains::clutter {
+
+class ClutterIdanInterface final : public idan::TmpInterface {
+ public:
+  ClutterIdanInterface(SymbolicClutterWorld& world, ClutterKnowledgeBase& kb,
+                       SymbolicMotionPlanner& planner);
+
+  idan::ConfigurationId currentConfiguration() override { return kb_.configuration(); }
+  idan::TransitionResult execute(const idan::AugmentedGraph& graph, idan::ArcId arc) override;
+
+  /// Time spent grounding with the knowledge base (not task planning in the paper's split).
+  double groundingSeconds() const { return grounding_seconds_; }
+  double motionSeconds() const { return motion_seconds_; }
+
+ private:
+  /// The primitives realising `arc` from the KB's state; nothing when an argument or arm cannot
+  /// be grounded.
+  std::optional<std::vector<Primitive>> ground(const idan::HyperArc& arc) const;
+
+  SymbolicClutterWorld& world_;
+  ClutterKnowledgeBase& kb_;
+  SymbolicMotionPlanner& planner_;
+  double grounding_seconds_ = 0.0;
+  double motion_seconds_ = 0.0;
+};
+
+}  // namespace tamp::domains::clutter

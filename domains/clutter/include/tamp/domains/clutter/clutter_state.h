@@ -1,0 +1,53 @@
+#pragma once
+// Where every object of a clutter instance is, and the primitive actions that change it. The
+// simulated world (ground truth), the motion planner's in-the-loop simulation and the
+// knowledge base's picture all use this one type, so every object is always accounted for:
+// on the table, in storage, pushed aside, or in one hand.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tamp/domains/clutter/clutter_instance.h"
+
+namespace tamp::domains::clutter {
+
+enum class Location : std::uint8_t { kTable, kStorage, kPushedAside, kLeftHand, kRightHand };
+const char* toString(Location location);
+
+enum class PrimitiveKind : std::uint8_t { kGrasp, kPush, kPlaceInStorage, kHandOver, kLift };
+const char* toString(PrimitiveKind kind);
+
+/// One primitive: `kind` on `object` by `arm` (for a handover, the arm that gives).
+struct Primitive {
+  PrimitiveKind kind;
+  ObjectId object;
+  Arm arm;
+};
+
+class ClutterState {
+ public:
+  explicit ClutterState(const ClutterInstance& instance);
+
+  Location location(ObjectId o) const { return location_[o]; }
+  std::optional<ObjectId> held(Arm arm) const { return held_[static_cast<int>(arm)]; }
+  /// No object that blocks `o` is still on the table.
+  bool isFree(ObjectId o) const;
+  /// Whether `p` can be executed in this state (its preconditions hold).
+  bool applicable(const Primitive& p) const;
+  /// Executes `p`; requires applicable(p).
+  void apply(const Primitive& p);
+  /// Objects on the table that must leave before the target can be grasped (blockers first).
+  std::vector<ObjectId> currentBlockingSet() const;
+  std::size_t objectsRearranged() const;
+  const ClutterInstance& instance() const { return *instance_; }
+  bool operator==(const ClutterState& other) const { return location_ == other.location_; }
+  const std::vector<Location>& locations() const { return location_; }
+
+ private:
+  const ClutterInstance* instance_;
+  std::vector<Location> location_;
+  std::optional<ObjectId> held_[2];  // by Arm
+};
+
+}  // namespace tamp::domains::clutter

@@ -1,0 +1,29 @@
+#pragma once
+// The Motion Planner of the `symbolic` clutter world: feasibility comes from the blocking
+// relation instead of OMPL. simulate() is the in-the-loop simulation of Workflow 1: it checks
+// that the primitives of a transition apply in order from the current state and answers how
+// many candidate motions exist (0: no motion; else `candidates`, one execution budget each).
+// Each candidate counts as one motion-planning attempt, as a planner query would.
+
+#include <vector>
+
+#include "tamp/domains/clutter/clutter_state.h"
+
+namespace tamp::domains::clutter {
+
+class SymbolicMotionPlanner {
+ public:
+  explicit SymbolicMotionPlanner(int candidates = 3) : candidates_(candidates) {}
+
+  /// Candidate motions for executing `plan` from `state` (0 when some primitive cannot apply).
+  int simulate(const std::vector<Primitive>& plan, const ClutterState& state);
+
+  std::size_t attempts() const { return attempts_; }
+  int candidates() const { return candidates_; }
+
+ private:
+  int candidates_;
+  std::size_t attempts_ = 0;
+};
+
+}  // namespace tamp::domains::clutter

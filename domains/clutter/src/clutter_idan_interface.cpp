@@ -1,0 +1,104 @@
+#include "tamp/domains/clutter/clutter_idan_interface.h"
+
+#include <stdexcept>
+
+namespace tamp::domains::clutter {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::optional<Arm> armOfRole(const std::string& role) {
+  if (role == "left_arm") return Arm::kLeft;
+  if (role == "right_arm") return Arm::kRight;
+  return std::nullopt;
+}
+
+// The paper grounds `arm` by geometry: the arm closest to the object, else the other if free.
+std::optional<Arm> chooseArm(const ClutterState& state, ObjectId object) {
+  const Arm closest = state.instance().objects[object].closest_arm;
+  const Arm other = closest == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+  if (!state.held(closest)) return closest;
+  if (!state.held(other)) return other;
+  return std::nullopt;
+}
+
+}  // namespace
+
+ClutterIdanInterface::ClutterIdanInterface(SymbolicClutterWorld& world, ClutterKnowledgeBase& kb,
+                                           SymbolicMotionPlanner& planner)
+    : world_(world), kb_(kb), planner_(planner) {}
+
+std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
+    const idan::HyperArc& arc) const {
+  std::vector<Primitive> plan;
+  ClutterState scratch = kb_.state();  // later actions see the effects of earlier ones
+  for (const idan::Action& action : arc.actions) {
+    const auto fixed_arm = armOfRole(action.role);
+    auto heldBy = [&](Arm arm) { return scratch.held(arm); };
+    std::optional<Primitive> p;
+    if (action.name == "grasp" || action.name == "push") {
+      if (action.arguments.empty()) return std::nullopt;
+      const auto object = kb_.ground(action.arguments[0]);
+      if (!object) return std::nullopt;
+      if (scratch.location(*object) == Location::kLeftHand ||
+          scratch.location(*object) == Location::kRightHand)
+        continue;  // already in hand from an interrupted re-arrangement
+      const auto arm = fixed_arm ? fixed_arm : chooseArm(scratch, *object);
+      if (!arm) return std::nullopt;
+      p = Primitive{action.name == "grasp" ? PrimitiveKind::kGrasp : PrimitiveKind::kPush,
+                    *object, *arm};
+    } else if (action.name == "lift") {
+      const ObjectId target = kb_.instance().target;
+      for (Arm arm : {Arm::kLeft, Arm::kRight})
+        if (heldBy(arm) == target) p = Primitive{PrimitiveKind::kLift, target, arm};
+      if (!p) return std::nullopt;
+    } else if (action.name == "place" || action.name == "hand_over") {
+      const Arm arm = fixed_arm.value_or(Arm::kRight);
+      const auto object = heldBy(arm);
+      if (!object) return std::nullopt;
+      p = Primitive{action.name == "place" ? PrimitiveKind::kPlaceInStorage
+                                           : PrimitiveKind::kHandOver,
+                    *object, arm};
+    } else if (action.name == "take_over") {
+      continue;  // the receiving half of hand_over
+    } else {
+      throw std::invalid_argument("clutter domain: hyper-arc '" + arc.name +
+                                  "' has action '" + action.name +
+                                  "', expected grasp, push, lift, place, hand_over or take_over");
+    }
+    if (!scratch.applicable(*p)) return std::nullopt;
+    scratch.apply(*p);
+    plan.push_back(*p);
+  }
+  return plan;
+}
+
+idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph& graph,
+                                                     idan::ArcId arc) {
+  auto start = Clock::now();
+  const auto plan = ground(graph.graph().arc(arc));
+  grounding_seconds_ += since(start);
+  if (!plan) return idan::TransitionResult::noMotion();
+
+  start = Clock::now();
+  const int candidates = planner_.simulate(*plan, kb_.state());
+  motion_seconds_ += since(start);
+  if (candidates == 0) return idan::TransitionResult::noMotion();
+
+  // FBT then Execute: every candidate is equally good here; a failure moves to the next one.
+  int failures = 0;
+  for (const Primitive& p : *plan) {
+    while (!world_.execute(p)) {
+      if (++failures >= candidates) {
+        kb_.perceive(world_.state());
+        return idan::TransitionResult::allFailed();
+      }
+    }
+  }
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+}
+
+}  // namespace tamp::domains::clutter

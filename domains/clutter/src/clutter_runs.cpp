@@ -1,0 +1,64 @@
+#include "tamp/domains/clutter/clutter_runs.h"
+
+#include <chrono>
+
+#include "tamp/domains/clutter/clutter_idan_interface.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/tmp_idan_loop.h"
+
+namespace tamp::domains::clutter {
+
+std::string defaultClutterGraphSpec() { return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml"; }
+
+RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* final_locations) {
+  return runClutterIdan(generateClutterInstance(config.instance), config, final_locations);
+}
+
+RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig& config,
+                         std::vector<Location>* final_locations) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const auto graph = idan::loadGraphSpec(config.graph_spec.empty() ? defaultClutterGraphSpec()
+                                                                   : config.graph_spec);
+  SymbolicClutterWorld world(instance,
+                             config.failures ? config.failure_model : FailureModel::none(),
+                             instance.seed);
+  ClutterKnowledgeBase kb(instance);
+  SymbolicMotionPlanner motion_planner(config.candidates);
+  ClutterIdanInterface tmp(world, kb, motion_planner);
+
+  idan::TmpIdanOptions options;
+  options.depth_limit = config.depth_limit;
+  const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
+
+  RunRecord r;
+  r.domain = "clutter";
+  r.planner = "idan";
+  r.planner_options = {{"depth_limit", std::to_string(config.depth_limit)},
+                       {"candidates", std::to_string(config.candidates)},
+                       {"graph", graph->name()}};
+  r.world = "symbolic";
+  r.objects = instance.objects.size();
+  r.seed = instance.seed;
+  r.failures = config.failures;
+  r.status = std::string(idan::toString(result.status));
+  r.depth = result.depth;
+  r.retry_graphs = result.retry_graphs;
+  r.tp_graph_s = result.graph_seconds;
+  r.tp_search_s = result.search_seconds;
+  r.tp_time_s = result.graph_seconds + result.search_seconds;
+  r.kb_time_s = tmp.groundingSeconds();
+  r.mp_time_s = tmp.motionSeconds();
+  r.mp_attempts = motion_planner.attempts();
+  r.executions = world.executions();
+  r.execution_failures = world.failures();
+  r.objects_rearranged = world.state().objectsRearranged();
+  r.blocking_set_size = kb.initialBlockingSetSize();
+  r.states_expanded = result.transitions_requested;
+  r.peak_memory_mb = peakMemoryMb();
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (final_locations) *final_locations = world.state().locations();
+  return r;
+}
+
+}  // namespace tamp::domains::clutter

@@ -1,0 +1,96 @@
+#include "tamp/domains/clutter/clutter_state.h"
+
+#include <cassert>
+
+namespace tamp::domains::clutter {
+
+const char* toString(Location location) {
+  switch (location) {
+    case Location::kTable: return "table";
+    case Location::kStorage: return "storage";
+    case Location::kPushedAside: return "pushed_aside";
+    case Location::kLeftHand: return "left_hand";
+    case Location::kRightHand: return "right_hand";
+  }
+  return "?";
+}
+
+const char* toString(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::kGrasp: return "grasp";
+    case PrimitiveKind::kPush: return "push";
+    case PrimitiveKind::kPlaceInStorage: return "place_in_storage";
+    case PrimitiveKind::kHandOver: return "hand_over";
+    case PrimitiveKind::kLift: return "lift";
+  }
+  return "?";
+}
+
+namespace {
+Location handOf(Arm arm) { return arm == Arm::kLeft ? Location::kLeftHand : Location::kRightHand; }
+Arm otherArm(Arm arm) { return arm == Arm::kLeft ? Arm::kRight : Arm::kLeft; }
+}  // namespace
+
+ClutterState::ClutterState(const ClutterInstance& instance)
+    : instance_(&instance), location_(instance.objects.size(), Location::kTable) {}
+
+bool ClutterState::isFree(ObjectId o) const {
+  for (ObjectId b : instance_->blockers[o])
+    if (location_[b] == Location::kTable) return false;
+  return true;
+}
+
+bool ClutterState::applicable(const Primitive& p) const {
+  const ClutterObject& obj = instance_->objects[p.object];
+  switch (p.kind) {
+    case PrimitiveKind::kGrasp:
+      return location_[p.object] == Location::kTable && !obj.large && isFree(p.object) &&
+             !held(p.arm);
+    case PrimitiveKind::kPush:
+      return location_[p.object] == Location::kTable && obj.large && isFree(p.object) &&
+             !held(p.arm);
+    case PrimitiveKind::kPlaceInStorage:
+      // The storage area is by the right arm (paper 6.1.1).
+      return p.arm == Arm::kRight && location_[p.object] == Location::kRightHand;
+    case PrimitiveKind::kHandOver:
+      return location_[p.object] == handOf(p.arm) && !held(otherArm(p.arm));
+    case PrimitiveKind::kLift:
+      return location_[p.object] == handOf(p.arm);
+  }
+  return false;
+}
+
+void ClutterState::apply(const Primitive& p) {
+  assert(applicable(p));
+  auto& hand = held_[static_cast<int>(p.arm)];
+  switch (p.kind) {
+    case PrimitiveKind::kGrasp:
+      location_[p.object] = handOf(p.arm);
+      hand = p.object;
+      break;
+    case PrimitiveKind::kPush: location_[p.object] = Location::kPushedAside; break;
+    case PrimitiveKind::kPlaceInStorage:
+      location_[p.object] = Location::kStorage;
+      hand.reset();
+      break;
+    case PrimitiveKind::kHandOver:
+      location_[p.object] = handOf(otherArm(p.arm));
+      hand.reset();
+      held_[static_cast<int>(otherArm(p.arm))] = p.object;
+      break;
+    case PrimitiveKind::kLift: break;
+  }
+}
+
+std::vector<ObjectId> ClutterState::currentBlockingSet() const {
+  return blockingSet(*instance_, instance_->target,
+                     [this](ObjectId o) { return location_[o] == Location::kTable; });
+}
+
+std::size_t ClutterState::objectsRearranged() const {
+  std::size_t n = 0;
+  for (Location l : location_) n += l == Location::kStorage || l == Location::kPushedAside;
+  return n;
+}
+
+}  // namespace tamp::domains::clutter

@@ -1,0 +1,41 @@
+#pragma once
+// One run of a planner on a problem, as one JSON line (docs/run_records.md). Every field is
+// always written, so every record has the same columns.
+
+#include <cstdint>
+#include <map>
+#include <ostream>
+#include <string>
+
+namespace tamp::domains {
+
+struct RunRecord {
+  std::string domain;
+  std::string planner;
+  std::map<std::string, std::string> planner_options;
+  std::string world = "symbolic";
+  std::size_t objects = 0;
+  std::uint64_t seed = 0;
+  bool failures = false;
+  std::string status;
+  std::size_t depth = 0;
+  std::size_t retry_graphs = 0;
+  double tp_time_s = 0, tp_graph_s = 0, tp_search_s = 0, tp_grounding_s = 0;
+  std::size_t replans = 0;
+  double kb_time_s = 0;  ///< grounding queries of the knowledge base / TMP interface
+  double mp_time_s = 0;
+  std::size_t mp_attempts = 0, executions = 0, execution_failures = 0;
+  std::size_t objects_rearranged = 0, blocking_set_size = 0;
+  std::size_t states_expanded = 0, states_generated = 0;
+  double peak_memory_mb = 0, wall_time_s = 0;
+};
+
+/// `git describe` of the build.
+const char* codeVersion();
+/// Peak resident memory of this process so far, in MB.
+double peakMemoryMb();
+
+/// Writes `record` as one JSON object and a newline.
+void writeJsonLine(std::ostream& out, const RunRecord& record);
+
+}  // namespace tamp::domains

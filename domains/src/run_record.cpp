@@ -1,0 +1,50 @@
+#include "tamp/domains/run_record.h"
+
+#include <sys/resource.h>
+
+#include <nlohmann/json.hpp>
+
+namespace tamp::domains {
+
+const char* codeVersion() { return TAMP_CODE_VERSION; }
+
+double peakMemoryMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kB
+}
+
+void writeJsonLine(std::ostream& out, const RunRecord& r) {
+  nlohmann::ordered_json j;
+  j["schema"] = 1;
+  j["code_version"] = codeVersion();
+  j["domain"] = r.domain;
+  j["planner"] = r.planner;
+  j["planner_options"] = r.planner_options;
+  j["world"] = r.world;
+  j["objects"] = r.objects;
+  j["seed"] = r.seed;
+  j["failures"] = r.failures;
+  j["status"] = r.status;
+  j["depth"] = r.depth;
+  j["retry_graphs"] = r.retry_graphs;
+  j["tp_time_s"] = r.tp_time_s;
+  j["tp_graph_s"] = r.tp_graph_s;
+  j["tp_search_s"] = r.tp_search_s;
+  j["tp_grounding_s"] = r.tp_grounding_s;
+  j["replans"] = r.replans;
+  j["kb_time_s"] = r.kb_time_s;
+  j["mp_time_s"] = r.mp_time_s;
+  j["mp_attempts"] = r.mp_attempts;
+  j["executions"] = r.executions;
+  j["execution_failures"] = r.execution_failures;
+  j["objects_rearranged"] = r.objects_rearranged;
+  j["blocking_set_size"] = r.blocking_set_size;
+  j["states_expanded"] = r.states_expanded;
+  j["states_generated"] = r.states_generated;
+  j["peak_memory_mb"] = r.peak_memory_mb;
+  j["wall_time_s"] = r.wall_time_s;
+  out << j.dump() << '\n';
+}
+
+}  // namespace tamp::domains

@@ -1,0 +1,38 @@
+#pragma once
+// The TMP-IDAN loop (paper Workflow 1): NAG, GFTS, FNOTS, and for each optimal transition a
+// request to the TMP interface; Update with the new configuration; a transition without motion
+// is marked infeasible (the search moves to the next cheapest); when every optimal transition
+// came back NULL a retry graph is grown with the same configuration; a failure node grows the
+// next graph; the loop ends when a success node is reached, nothing feasible is left, or the
+// depth limit is hit. Task-planning time is split as the paper's tables: the AND/OR graph
+// module (NAG, Update, marking) and graph-net search (GFTS, FNOTS).
+
+#include <memory>
+
+#include "tamp/idan/task_planner.h"
+#include "tamp/idan/tmp_interface.h"
+
+namespace tamp::idan {
+
+struct TmpIdanOptions {
+  std::size_t depth_limit = 10'000;
+};
+
+struct TmpIdanResult {
+  NetworkStatus status = NetworkStatus::kNotStarted;
+  std::size_t depth = 0;
+  std::size_t failure_graphs = 0;  ///< graphs that ended in a failure node
+  std::size_t retry_graphs = 0;    ///< graphs that ended because every motion failed
+  double graph_seconds = 0.0;      ///< AND/OR graph module: NAG, Update, infeasible marking
+  double search_seconds = 0.0;     ///< graph-net search: GFTS and FNOTS
+  std::size_t transitions_requested = 0;
+  std::size_t no_motion = 0;
+  std::size_t null_results = 0;
+  std::size_t executed = 0;
+};
+
+/// Runs Workflow 1 on `graph` through `tmp` until the network is solved or ends.
+TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
+                         const TmpIdanOptions& options = {});
+
+}  // namespace tamp::idan

@@ -1,0 +1,36 @@
+#pragma once
+// The TMP Interface as the task planner sees it (paper section 5.1.1, Workflow 1 lines 13-27):
+// it receives a symbolic transition, grounds its actions and agents with the knowledge base,
+// has the motion planner simulate candidate motions, executes the best one (FBT) and the next
+// ones while execution fails, and answers with the new configuration, or NULL when every
+// candidate failed, or that no motion exists at all. Domains implement it; the TMP-IDAN loop
+// (tmp_idan_loop.h) drives it.
+
+#include "tamp/idan/augmented_graph.h"
+
+namespace tamp::idan {
+
+struct TransitionResult {
+  enum class Kind : std::uint8_t {
+    kExecuted,            ///< a candidate executed: the workspace is new_configuration
+    kNoMotion,            ///< no motion realises the actions here: the arc is infeasible
+    kAllExecutionsFailed  ///< candidates existed but every execution failed: NULL
+  };
+  Kind kind = Kind::kNoMotion;
+  ConfigurationId new_configuration = 0;
+
+  static TransitionResult executed(ConfigurationId nc) { return {Kind::kExecuted, nc}; }
+  static TransitionResult noMotion() { return {Kind::kNoMotion, 0}; }
+  static TransitionResult allFailed() { return {Kind::kAllExecutionsFailed, 0}; }
+};
+
+class TmpInterface {
+ public:
+  virtual ~TmpInterface() = default;
+  /// The knowledge base's current configuration (what NAG binds INIT#i to).
+  virtual ConfigurationId currentConfiguration() = 0;
+  /// Req(TMPI, [a, r]) for hyper-arc `arc` of the live graph `graph`.
+  virtual TransitionResult execute(const AugmentedGraph& graph, ArcId arc) = 0;
+};
+
+}  // namespace tamp::idan

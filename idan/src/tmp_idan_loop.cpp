@@ -1,0 +1,76 @@
+#include "tamp/idan/tmp_idan_loop.h"
+
+#include <chrono>
+#include <vector>
+
+namespace tamp::idan {
+namespace {
+
+// Adds the time `work` takes to `total`.
+template <typename Work>
+auto timed(double& total, Work&& work) {
+  const auto start = std::chrono::steady_clock::now();
+  struct Stop {
+    double& total;
+    std::chrono::steady_clock::time_point start;
+    ~Stop() {
+      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } stop{total, start};
+  return work();
+}
+
+}  // namespace
+
+TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
+                         const TmpIdanOptions& options) {
+  TmpIdanResult result;
+  TaskPlannerOptions planner_options;
+  planner_options.depth_limit = options.depth_limit;
+  TaskPlanner planner(graph, planner_options);
+  const ConfigurationId start = tmp.currentConfiguration();
+  timed(result.graph_seconds, [&] { planner.newAugmentedGraph(start); });
+
+  std::vector<ArcId> ots;
+  while (planner.status() == NetworkStatus::kRunning) {
+    timed(result.search_seconds, [&] {
+      const auto next = planner.nextOptimalTransitions();
+      ots.assign(next.begin(), next.end());
+    });
+    if (ots.empty()) {
+      timed(result.graph_seconds, [&] { planner.reportNoTransition(); });
+      break;
+    }
+    bool executed = false, any_null = false;
+    for (ArcId arc : ots) {
+      ++result.transitions_requested;
+      const TransitionResult r = tmp.execute(planner.currentGraph(), arc);
+      if (r.kind == TransitionResult::Kind::kNoMotion) {
+        ++result.no_motion;
+        timed(result.graph_seconds, [&] { planner.markInfeasible(arc); });
+        continue;
+      }
+      if (r.kind == TransitionResult::Kind::kAllExecutionsFailed) {
+        ++result.null_results;
+        any_null = true;
+        continue;
+      }
+      ++result.executed;
+      const UpdateEffect effect =
+          timed(result.graph_seconds, [&] { return planner.update(arc, r.new_configuration); });
+      if (effect == UpdateEffect::kGrewGraph || effect == UpdateEffect::kNetworkEnded)
+        ++result.failure_graphs;
+      executed = true;
+      break;  // the graph changed: the next optimal transitions are recomputed
+    }
+    if (!executed && any_null) {
+      ++result.retry_graphs;
+      timed(result.graph_seconds, [&] { planner.retry(); });
+    }
+  }
+  result.status = planner.status();
+  result.depth = planner.network().depth();
+  return result;
+}
+
+}  // namespace tamp::idan

@@ -1,0 +1,5 @@
+tamp_add_test(test_domains
+  SOURCES
+    test_clutter_instance.cpp
+    test_clutter_idan.cpp
+  LIBS tamp::domains)

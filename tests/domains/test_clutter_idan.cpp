@@ -1,0 +1,107 @@
+// TMP-IDAN end to end on the symbolic clutter world: the target ends in hand, nothing is lost,
+// without failures the re-arrangements are exactly the blocking set and d = that + 1, with
+// failures retry graphs appear and runs still succeed, and unsolvable problems end clearly.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "tamp/domains/clutter/clutter_runs.h"
+
+namespace tamp::domains::clutter {
+namespace {
+
+ClutterRunConfig config(std::size_t objects, std::uint64_t seed, bool failures) {
+  ClutterRunConfig c;
+  c.instance.objects = objects;
+  c.instance.seed = seed;
+  c.failures = failures;
+  return c;
+}
+
+// Every object is on the table, in storage, pushed aside or in a hand; at most one per hand.
+void expectAccountedFor(const std::vector<Location>& final, std::size_t objects) {
+  std::map<Location, std::size_t> count;
+  for (Location l : final) ++count[l];
+  EXPECT_EQ(final.size(), objects);
+  EXPECT_LE(count[Location::kLeftHand], 1u);
+  EXPECT_LE(count[Location::kRightHand], 1u);
+}
+
+bool targetInHand(const std::vector<Location>& final, const ClutterRunConfig& c) {
+  const Location l = final[generateClutterInstance(c.instance).target];
+  return l == Location::kLeftHand || l == Location::kRightHand;
+}
+
+TEST(ClutterIdan, WithoutFailuresRemovesExactlyTheBlockingSet) {
+  std::size_t nontrivial = 0;
+  for (std::size_t objects : {4u, 8u, 16u, 32u}) {
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      std::vector<Location> final;
+      const RunRecord r = runClutterIdan(config(objects, seed, false), &final);
+      SCOPED_TRACE(std::to_string(objects) + " objects, seed " + std::to_string(seed));
+      ASSERT_EQ(r.status, "solved");
+      EXPECT_TRUE(targetInHand(final, config(objects, seed, false)));
+      expectAccountedFor(final, objects);
+      EXPECT_EQ(r.objects_rearranged, r.blocking_set_size);
+      EXPECT_EQ(r.depth, r.blocking_set_size + 1);
+      EXPECT_EQ(r.retry_graphs, 0u);
+      EXPECT_EQ(r.execution_failures, 0u);
+      nontrivial += r.blocking_set_size > 0;
+    }
+  }
+  EXPECT_GT(nontrivial, 5u) << "the instances must need re-arrangements";
+}
+
+TEST(ClutterIdan, WithFailuresRetryGraphsAppearAndRunsSucceed) {
+  std::size_t with_retries = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    std::vector<Location> final;
+    const RunRecord r = runClutterIdan(config(8, seed, true), &final);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ASSERT_EQ(r.status, "solved");
+    EXPECT_TRUE(targetInHand(final, config(8, seed, true)));
+    expectAccountedFor(final, 8);
+    EXPECT_EQ(r.depth, r.objects_rearranged + 1 + r.retry_graphs);
+    EXPECT_GE(r.objects_rearranged, r.blocking_set_size);
+    if (r.retry_graphs > 0) {
+      ++with_retries;
+      EXPECT_GT(r.depth, r.objects_rearranged + 1);
+      EXPECT_GT(r.execution_failures, 0u);
+    }
+  }
+  EXPECT_GT(with_retries, 0u);
+}
+
+TEST(ClutterIdan, SameSeedSameRun) {
+  const RunRecord a = runClutterIdan(config(16, 4, true)), b = runClutterIdan(config(16, 4, true));
+  EXPECT_EQ(a.depth, b.depth);
+  EXPECT_EQ(a.executions, b.executions);
+  EXPECT_EQ(a.execution_failures, b.execution_failures);
+  EXPECT_EQ(a.mp_attempts, b.mp_attempts);
+}
+
+TEST(ClutterIdan, UngraspableTargetEndsWithNoFeasibleTransition) {
+  ClutterInstance inst = generateClutterInstance(config(4, 1, false).instance);
+  inst.objects[inst.target].large = true;  // too wide for the gripper, and nothing to push
+  for (auto& b : inst.blockers) b.clear();
+  const RunRecord r = runClutterIdan(inst, config(4, 1, false));
+  EXPECT_EQ(r.status, "no_feasible_transition");
+  EXPECT_EQ(r.depth, 1u);
+}
+
+TEST(ClutterIdan, DepthLimitEndsUnsolved) {
+  // Find an instance that needs re-arrangements, then allow only one graph.
+  for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+    ClutterRunConfig c = config(16, seed, false);
+    if (runClutterIdan(c).blocking_set_size == 0) continue;
+    c.depth_limit = 1;
+    const RunRecord r = runClutterIdan(c);
+    EXPECT_EQ(r.status, "depth_limit");
+    EXPECT_EQ(r.depth, 1u);
+    return;
+  }
+  FAIL() << "no seed needed a re-arrangement";
+}
+
+}  // namespace
+}  // namespace tamp::domains::clutter
