@@ -15,6 +15,7 @@ add_library(tamp_geometry
   src/planning/motion_planner.cpp
   src/planning/grasp_generator.cpp
   src/planning/obstacle_identification.cpp
+  src/simulation/simulator.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)
 target_include_directories(tamp_geometry

@@ -1,0 +1,87 @@
+#pragma once
+// Simulator: the ground truth of the workspace, a Bullet dynamics world (float build).
+// Fixed bodies are static, movable objects are dynamic rigid bodies (cylinders with rolling
+// friction so that a toppled one does not roll off), every robot link is a kinematic body that
+// follows the commanded joint path, so a moving arm pushes what it touches. A grasped object
+// becomes kinematic and rides with the tool link; on release it is dynamic again and the world
+// settles. A static floor under everything keeps a dropped object in the world: nothing is lost,
+// objectStates() accounts for every object (on a fixed body, in a gripper, or fallen).
+// Not thread safe; one simulator per thread.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "tamp/geometry/robot/robot_model.h"
+#include "tamp/geometry/scene/scene.h"
+
+namespace tamp::geometry {
+
+namespace detail {
+struct SimWorld;
+}
+
+struct SimulatorOptions {
+  double time_step = 1.0 / 240.0;
+  double joint_speed = 1.0;      ///< rad/s (m/s for prismatic joints) of the kinematic robot
+  int max_settle_steps = 960;    ///< 4 s at 240 Hz
+  double density = 600.0;        ///< kg/m^3 of movable objects
+  double friction = 0.8;
+  double rolling_friction = 0.001;  ///< cylinders only (BUILD.md: they roll off otherwise)
+  double grasp_tolerance = 0.03; ///< the tool frame must be this close to the object's axis
+  double fallen_margin = 0.03;   ///< below a surface by more than this: not on it
+};
+
+enum class ObjectLocation { OnFixedBody, InGripper, Fallen };
+
+struct ObjectState {
+  std::string name;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  ObjectLocation location = ObjectLocation::OnFixedBody;
+  std::string support;  ///< fixed body it stands on, or the agent holding it; empty when fallen
+};
+
+class Simulator {
+ public:
+  Simulator(std::shared_ptr<const RobotModel> robot, const Eigen::Isometry3d& robot_base,
+            const Scene& scene, const Eigen::VectorXd& robot_state, SimulatorOptions options = {});
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Moves the robot through `path` (all variables per state) at the joint speed, stepping the
+  /// dynamics; held objects follow, others are pushed by contact.
+  void executePath(const std::vector<Eigen::VectorXd>& path);
+  /// Attaches `object` to the agent's tool link if the tool frame is within grasp_tolerance of
+  /// the object's vertical axis and inside its height; false (nothing changes) otherwise.
+  bool grasp(const std::string& agent, const std::string& object);
+  /// Lets go of whatever `agent` holds and settles the world; false if it held nothing.
+  bool release(const std::string& agent);
+  /// Steps until every object rests (or max_settle_steps); returns the steps taken.
+  int settle();
+  void step(int steps);
+
+  std::vector<ObjectState> objectStates() const;
+  /// The scene now: fixed bodies unchanged, movable objects at their simulated poses.
+  Scene scene() const;
+  const Eigen::VectorXd& robotState() const { return robot_state_; }
+  std::optional<std::string> held(const std::string& agent) const;
+  std::uint64_t stepCount() const { return steps_; }
+
+ private:
+  void placeRobot(const Eigen::VectorXd& state);
+  void stepOnce();
+
+  std::shared_ptr<const RobotModel> robot_;
+  Eigen::Isometry3d robot_base_;
+  Scene scene_;
+  Eigen::VectorXd robot_state_;
+  SimulatorOptions options_;
+  std::unique_ptr<detail::SimWorld> world_;
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace tamp::geometry

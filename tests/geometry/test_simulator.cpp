@@ -1,0 +1,199 @@
+// The simulated world: settling, pick and place, push, drops, and conservation (every object
+// accounted for, identities preserved); the seeded failure model.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "planning_fixture.h"
+#include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/robot/kinematic_chain.h"
+#include "tamp/geometry/simulation/failure_model.h"
+#include "tamp/geometry/simulation/simulator.h"
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+constexpr double kTop = 0.0;  // table top height of the fixture's table
+
+tg::Body cylinderOnTable(const std::string& name, double x, double y, double r = 0.03, double h = 0.12) {
+  tg::Body b;
+  b.name = name;
+  b.shape = tg::Shape::cylinder(r, h);
+  b.pose.translation() = Eigen::Vector3d(x, y, kTop + h / 2);
+  return b;
+}
+
+class PandaWorld : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    robot_ = tg::loadRobot("panda", tg::testing::robotsDir());
+    tg::TableSceneOptions o = tg::testing::pandaTableOptions(0, 1);
+    scene_ = tg::generateTableScene(o);  // the table only
+    ready_ = tg::testing::pandaReady(*robot_);
+  }
+
+  // Arm joints for a tool pose (world = robot frame here), seeded from `near`.
+  Eigen::VectorXd ik(const Eigen::Isometry3d& pose, const Eigen::VectorXd& near, double opening) {
+    const tg::Agent& arm = robot_->agent("arm");
+    std::mt19937_64 rng(3);
+    Eigen::VectorXd seed = near.head(7);
+    const tg::IkResult r = arm.chain->inverse(pose, seed, rng);
+    EXPECT_TRUE(r.solution.has_value());
+    Eigen::VectorXd q = near;
+    if (r.solution) q.head(7) = *r.solution;
+    robot_->setGripperOpening(arm, opening, q);
+    return q;
+  }
+
+  static void expectAllAccountedFor(const tg::Simulator& sim, const tg::Scene& original) {
+    const auto states = sim.objectStates();
+    ASSERT_EQ(states.size(), original.movable.size());
+    std::set<std::string> names;
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      EXPECT_EQ(states[i].name, original.movable[i].name);
+      names.insert(states[i].name);
+      EXPECT_TRUE(states[i].pose.translation().allFinite());
+    }
+    EXPECT_EQ(names.size(), original.movable.size());
+  }
+
+  std::shared_ptr<const tg::RobotModel> robot_;
+  tg::Scene scene_;
+  Eigen::VectorXd ready_;
+};
+
+}  // namespace
+
+TEST_F(PandaWorld, ObjectsAtRestStayPut) {
+  for (int i = 0; i < 6; ++i) scene_.movable.push_back(cylinderOnTable("c" + std::to_string(i), 0.4 + 0.08 * i, -0.3));
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  sim.step(240);
+  expectAllAccountedFor(sim, scene_);
+  for (const tg::ObjectState& s : sim.objectStates()) {
+    EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody) << s.name;
+    EXPECT_EQ(s.support, "table");
+    EXPECT_LT((s.pose.translation() - scene_.findBody(s.name)->pose.translation()).norm(), 0.005) << s.name;
+  }
+}
+
+TEST_F(PandaWorld, PickAndPlaceMovesTheObjectAndNothingElse) {
+  scene_.movable.push_back(cylinderOnTable("cup", 0.5, 0.0));
+  scene_.movable.push_back(cylinderOnTable("bystander", 0.5, 0.35));
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  const tg::Agent& arm = robot_->agent("arm");
+  tg::Grasp g;
+  tg::GraspOptions opt;
+  ASSERT_TRUE(tg::sideGraspPose(scene_.movable[0], arm, Eigen::Vector3d::Zero(), 0.0, opt, g));
+  const Eigen::VectorXd pre = ik(g.pre_grasp, ready_, g.opening + 0.01);
+  const Eigen::VectorXd at = ik(g.tool_pose, pre, g.opening + 0.01);
+  sim.executePath({pre, at});
+  ASSERT_TRUE(sim.grasp("arm", "cup"));
+  Eigen::VectorXd closed = at;
+  robot_->setGripperOpening(arm, g.opening - 0.01, closed);
+  Eigen::Isometry3d lift = g.tool_pose;
+  lift.translation().z() += 0.15;
+  Eigen::Isometry3d over = lift;
+  over.translation().y() -= 0.25;
+  Eigen::Isometry3d down = over;
+  down.translation().z() -= 0.15 - 0.002;  // 2 mm above the table
+  const Eigen::VectorXd q_lift = ik(lift, at, g.opening - 0.01);
+  const Eigen::VectorXd q_over = ik(over, q_lift, g.opening - 0.01);
+  const Eigen::VectorXd q_down = ik(down, q_over, g.opening - 0.01);
+  sim.executePath({closed, q_lift, q_over, q_down});
+  EXPECT_EQ(sim.objectStates()[0].location, tg::ObjectLocation::InGripper);
+  ASSERT_TRUE(sim.release("arm"));
+  Eigen::VectorXd open = q_down;
+  robot_->setGripperOpening(arm, g.opening + 0.01, open);
+  Eigen::Isometry3d back = down;
+  back.translation() -= 0.12 * (g.tool_pose.linear() * Eigen::Vector3d::UnitZ());  // retreat
+  sim.executePath({open, ik(back, open, g.opening + 0.01)});
+  sim.settle();
+  expectAllAccountedFor(sim, scene_);
+  const auto states = sim.objectStates();
+  EXPECT_EQ(states[0].location, tg::ObjectLocation::OnFixedBody);
+  EXPECT_LT((states[0].pose.translation().head<2>() - Eigen::Vector2d(0.5, -0.25)).norm(), 0.02);
+  EXPECT_GT(std::abs((states[0].pose.linear() * Eigen::Vector3d::UnitZ()).z()), 0.99) << "upright";
+  EXPECT_LT((states[1].pose.translation() - scene_.movable[1].pose.translation()).norm(), 0.005);
+  EXPECT_FALSE(sim.held("arm").has_value());
+}
+
+TEST_F(PandaWorld, GraspNeedsTheToolAtTheObject) {
+  scene_.movable.push_back(cylinderOnTable("cup", 0.5, 0.0));
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  EXPECT_FALSE(sim.grasp("arm", "cup"));  // the hand is far away
+  EXPECT_FALSE(sim.release("arm"));
+  EXPECT_THROW(sim.grasp("arm", "nothing"), tamp::geometry::GeometryError);
+}
+
+TEST_F(PandaWorld, ArmPushesAnObjectByContact) {
+  scene_.movable.push_back(cylinderOnTable("big", 0.5, 0.0, 0.045, 0.15));
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  // Hand pointing down, fingers closed, sweeping along +y through the object's place at z 0.06.
+  Eigen::Isometry3d from = Eigen::Isometry3d::Identity();
+  from.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  from.translation() = Eigen::Vector3d(0.5, -0.2, 0.06);
+  Eigen::Isometry3d to = from;
+  to.translation().y() = 0.1;
+  Eigen::Isometry3d above = from;
+  above.translation().z() = 0.3;
+  const Eigen::VectorXd q_above = ik(above, ready_, 0.0);
+  const Eigen::VectorXd q_from = ik(from, q_above, 0.0);
+  std::vector<Eigen::VectorXd> sweep{q_above, q_from};
+  Eigen::VectorXd q = q_from;
+  for (int i = 1; i <= 10; ++i) {  // Cartesian steps so the hand stays low
+    Eigen::Isometry3d p = from;
+    p.translation().y() += 0.03 * i;
+    q = ik(p, q, 0.0);
+    sweep.push_back(q);
+  }
+  sim.executePath(sweep);
+  sim.settle();
+  expectAllAccountedFor(sim, scene_);
+  const tg::ObjectState s = sim.objectStates()[0];
+  EXPECT_GT(s.pose.translation().y() - 0.0, 0.02) << "pushed along +y";
+  EXPECT_NE(s.location, tg::ObjectLocation::InGripper);
+}
+
+TEST_F(PandaWorld, DroppedObjectsAreAccountedFor) {
+  scene_.movable.push_back(cylinderOnTable("cup", 0.5, 0.0));
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  const tg::Agent& arm = robot_->agent("arm");
+  tg::Grasp g;
+  ASSERT_TRUE(tg::sideGraspPose(scene_.movable[0], arm, Eigen::Vector3d::Zero(), 0.0, {}, g));
+  const Eigen::VectorXd pre = ik(g.pre_grasp, ready_, g.opening + 0.01);
+  const Eigen::VectorXd at = ik(g.tool_pose, pre, g.opening + 0.01);
+  sim.executePath({pre, at});
+  ASSERT_TRUE(sim.grasp("arm", "cup"));
+  // Carry it beyond the table's front edge (x < 0.2) and let go: it falls to the floor.
+  Eigen::Isometry3d off = g.tool_pose;
+  off.translation() = Eigen::Vector3d(0.1, -0.45, 0.25);
+  sim.executePath({ik(off, at, g.opening)});
+  ASSERT_TRUE(sim.release("arm"));
+  expectAllAccountedFor(sim, scene_);
+  const tg::ObjectState s = sim.objectStates()[0];
+  EXPECT_EQ(s.location, tg::ObjectLocation::Fallen);
+  EXPECT_TRUE(s.support.empty());
+  EXPECT_GT(s.pose.translation().z(), -1.0) << "on the floor, not lost";
+}
+
+TEST(FailureModel, SeededAndOffByDefault) {
+  tg::FailureModel off(7);
+  for (int i = 0; i < 1000; ++i) EXPECT_FALSE(off.shouldFail(tg::ActionKind::Pick));
+  tg::FailureModel a(7);
+  tg::FailureModel b(7);
+  a.setProbability(tg::ActionKind::Pick, 0.3);
+  b.setProbability(tg::ActionKind::Pick, 0.3);
+  int failures = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const bool fa = a.shouldFail(tg::ActionKind::Pick);
+    EXPECT_EQ(fa, b.shouldFail(tg::ActionKind::Pick));
+    failures += fa ? 1 : 0;
+  }
+  EXPECT_NEAR(failures / 2000.0, 0.3, 0.04);
+  tg::FailureModel always(1);
+  always.setProbability(tg::ActionKind::Place, 1.0);
+  EXPECT_TRUE(always.shouldFail(tg::ActionKind::Place));
+  EXPECT_FALSE(always.shouldFail(tg::ActionKind::Push));
+}
