@@ -16,6 +16,8 @@ add_library(tamp_geometry
   src/planning/grasp_generator.cpp
   src/planning/obstacle_identification.cpp
   src/simulation/simulator.cpp
+  src/simulation/scene_perception.cpp
+  src/simulation/knowledge_base.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)
 target_include_directories(tamp_geometry

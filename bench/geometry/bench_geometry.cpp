@@ -10,6 +10,7 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/motion_planner.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
+#include "tamp/geometry/simulation/simulator.h"
 
 namespace tg = tamp::geometry;
 using tg::testing::pandaTableOptions;
@@ -195,6 +196,31 @@ void BM_Ik(benchmark::State& state, const std::string& robot_name, const std::st
 BENCHMARK_CAPTURE(BM_Ik, panda_arm, std::string("panda"), std::string("arm"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Ik, baxter_left_arm, std::string("baxter"), std::string("left_arm"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Ik, pr2_right_arm, std::string("pr2"), std::string("right_arm"))->Unit(benchmark::kMillisecond);
+
+// Bullet dynamics steps per second: Panda + table + N objects. range(1) = 1 drops every object
+// from 2 cm above the table so that all are awake (a fresh world every 240 steps, not timed);
+// 0 lets them rest and fall asleep, the usual case between actions.
+void BM_SimulatorStep(benchmark::State& state) {
+  auto robot = tg::loadRobot("panda", robotsDir());
+  tg::Scene scene = tg::generateTableScene(pandaTableOptions(static_cast<int>(state.range(0)), 42));
+  const bool awake = state.range(1) == 1;
+  if (awake)
+    for (tg::Body& b : scene.movable) b.pose.translation().z() += 0.02;
+  const Eigen::VectorXd ready = tg::testing::pandaReady(*robot);
+  auto sim = std::make_unique<tg::Simulator>(robot, Eigen::Isometry3d::Identity(), scene, ready);
+  int n = 0;
+  for (auto _ : state) {
+    if (awake && ++n % 240 == 0) {
+      state.PauseTiming();
+      sim = std::make_unique<tg::Simulator>(robot, Eigen::Isometry3d::Identity(), scene, ready);
+      state.ResumeTiming();
+    }
+    sim->step(1);
+  }
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SimulatorStep)->ArgNames({"objects", "awake"})->Args({30, 1})->Args({30, 0})->Args({64, 1});
 
 void BM_ForwardKinematicsAllLinks(benchmark::State& state) {
   auto robot = tg::loadRobot("panda", robotsDir());

@@ -9,6 +9,8 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/simulation/failure_model.h"
+#include "tamp/geometry/simulation/knowledge_base.h"
+#include "tamp/geometry/simulation/scene_perception.h"
 #include "tamp/geometry/simulation/simulator.h"
 
 namespace tg = tamp::geometry;
@@ -196,4 +198,47 @@ TEST(FailureModel, SeededAndOffByDefault) {
   always.setProbability(tg::ActionKind::Place, 1.0);
   EXPECT_TRUE(always.shouldFail(tg::ActionKind::Place));
   EXPECT_FALSE(always.shouldFail(tg::ActionKind::Push));
+}
+
+TEST_F(PandaWorld, PerceptionReadsTheWorldWithSeededNoise) {
+  scene_.movable.push_back(cylinderOnTable("a", 0.5, 0.0));
+  scene_.movable.push_back(cylinderOnTable("b", 0.6, 0.2));
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  const tg::Scene exact = tg::ScenePerception().observe(sim);
+  ASSERT_EQ(exact.movable.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i)
+    EXPECT_LT((exact.movable[i].pose.translation() - scene_.movable[i].pose.translation()).norm(), 1e-4);
+  tg::PerceptionOptions noisy{0.01, 0.05, 9};
+  const tg::Scene n1 = tg::ScenePerception(noisy).observe(sim);
+  const tg::Scene n2 = tg::ScenePerception(noisy).observe(sim);
+  double moved = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_TRUE(n1.movable[i].pose.isApprox(n2.movable[i].pose)) << "same seed, same noise";
+    const Eigen::Vector3d d = n1.movable[i].pose.translation() - exact.movable[i].pose.translation();
+    EXPECT_EQ(d.z(), 0.0);
+    EXPECT_LT(d.norm(), 0.06);  // 6 sigma
+    moved += d.norm();
+  }
+  EXPECT_GT(moved, 0.0);
+}
+
+TEST_F(PandaWorld, KnowledgeBaseKeepsHistoryAndBlockers) {
+  scene_.movable.push_back(cylinderOnTable("target", 0.55, 0.0));
+  scene_.movable.push_back(cylinderOnTable("front", 0.42, 0.0));
+  scene_.movable.push_back(cylinderOnTable("far", 0.55, 0.45));
+  tg::GraspOptions opt;
+  opt.min_angle = -M_PI / 4;
+  opt.max_angle = M_PI / 4;
+  opt.angle_count = 5;
+  tg::KnowledgeBase kb(robot_, Eigen::Isometry3d::Identity(), {scene_, ready_}, opt);
+  EXPECT_EQ(kb.blockers("target", "arm"), std::vector<std::string>{"front"});
+  EXPECT_EQ(kb.blockingRelation("arm").at("target"), std::vector<std::string>{"front"});
+  // "front" moved away (as after a pick and place): a new configuration, no blocker left.
+  tg::Scene moved = scene_;
+  moved.findMovable("front")->pose.translation().y() = -0.45;
+  kb.update({moved, ready_});
+  EXPECT_EQ(kb.history().size(), 2u);
+  EXPECT_EQ(kb.currentIndex(), 1);
+  EXPECT_TRUE(kb.blockers("target", "arm").empty());
+  EXPECT_NEAR(kb.history()[0].scene.findBody("front")->pose.translation().y(), 0.0, 1e-12);
 }
