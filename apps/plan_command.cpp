@@ -116,6 +116,8 @@ int runPlan(const PlanOptions& options) {
     j["dead_ends"] = s.dead_ends;
     j["registered_states"] = s.registered_states;
     j["bytes_per_state"] = s.bytes_per_state;
+    j["unpacked_bytes_per_state"] = s.unpacked_bytes_per_state;
+    j["state_variables"] = s.state_variables;
     j["search_bytes"] = s.search_bytes;
     j["peak_memory_mb"] = static_cast<double>(peak) / (1024.0 * 1024.0);
     std::cout << j.dump() << "\n";
@@ -128,7 +130,8 @@ int runPlan(const PlanOptions& options) {
               << " s; initial h " << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end") : std::to_string(s.initial_h))
               << "; expanded " << s.expanded << ", generated " << s.generated << ", evaluated "
               << s.evaluated << ", reopened " << s.reopened << ", dead ends " << s.dead_ends << "\n";
-    std::cout << "; states " << s.registered_states << ", bytes per state " << s.bytes_per_state
+    std::cout << "; states " << s.registered_states << ", bytes per state " << s.bytes_per_state << " ("
+              << s.state_variables << " variables; " << s.unpacked_bytes_per_state << " at one bit per atom)"
               << ", search data " << s.search_bytes / 1024 << " KiB, peak memory "
               << peak / (1024 * 1024) << " MiB\n";
     if (result.status == SearchStatus::kSolved)

@@ -151,18 +151,65 @@ class Grounder {
     binding[param] = -1;
   }
 
-  /// Calls f(binding) for every assignment of the rule's quantified variables.
+  /// Calls f(binding) for every assignment of the rule's quantified variables that can satisfy
+  /// the positive atoms of its condition: those are matched against the reached facts (as the
+  /// precondition is), so a `forall (?x ?n ?m)` costs the matching facts, not |objects|^3.
   void forEachQuantified(const ActionSchema& a, const EffectRule& r, std::vector<int>& binding,
-                         std::size_t k, const std::function<void(const std::vector<int>&)>& f) const {
-    if (k == r.quantified.size()) {
+                         const std::function<void(const std::vector<int>&)>& f) const {
+    if (r.quantified.empty()) {
       f(binding);
       return;
     }
-    const int v = r.quantified[k];
-    for (int o : objects_of_type_[a.variables[v].type]) {
-      binding[v] = o;
-      forEachQuantified(a, r, binding, k + 1, f);
-    }
+    std::vector<const Literal*> positive;
+    for (const Literal& l : r.condition)
+      if (!l.is_equality && !l.negated) positive.push_back(&l);
+    std::stable_sort(positive.begin(), positive.end(), [&](const Literal* x, const Literal* y) {
+      return is_static_[x->predicate] && !is_static_[y->predicate];
+    });
+    std::function<void(std::size_t)> enumerate_free = [&](std::size_t k) {
+      if (k == r.quantified.size()) {
+        f(binding);
+        return;
+      }
+      const int v = r.quantified[k];
+      if (binding[v] >= 0) {
+        enumerate_free(k + 1);
+        return;
+      }
+      for (int o : objects_of_type_[a.variables[v].type]) {
+        binding[v] = o;
+        enumerate_free(k + 1);
+      }
+      binding[v] = -1;
+    };
+    std::function<void(std::size_t)> match = [&](std::size_t k) {
+      if (k == positive.size()) {
+        enumerate_free(0);
+        return;
+      }
+      const Literal& l = *positive[k];
+      for (const std::vector<int>& args : reached_by_predicate_[l.predicate]) {
+        std::vector<int> newly;
+        bool ok = true;
+        for (std::size_t i = 0; i < args.size() && ok; ++i) {
+          const Term& t = l.args[i];
+          if (!t.is_variable) {
+            ok = t.index == args[i];
+          } else if (binding[t.index] >= 0) {
+            ok = binding[t.index] == args[i];
+          } else if (domain_.isSubtype(problem_.object_types[args[i]], a.variables[t.index].type)) {
+            binding[t.index] = args[i];
+            newly.push_back(t.index);
+          } else {
+            ok = false;
+          }
+        }
+        if (ok) match(k + 1);
+        for (int v : newly) binding[v] = -1;
+      }
+    };
+    for (int v : r.quantified) binding[v] = -1;
+    match(0);
   }
 
   bool applyRelaxed(const ActionSchema& a, const std::vector<int>& params) {
@@ -171,7 +218,7 @@ class Grounder {
     binding.resize(a.variables.size(), -1);
     for (const EffectRule& r : a.effects) {
       if (r.effect.negated) continue;
-      forEachQuantified(a, r, binding, 0, [&](const std::vector<int>& b) {
+      forEachQuantified(a, r, binding, [&](const std::vector<int>& b) {
         if (!relaxedHolds(r.condition, b)) return;
         const Fact f = groundAtom(r.effect, b);
         if (reached_.count(f) == 0) {
@@ -261,7 +308,7 @@ class Grounder {
         op.name += ")";
         op.cost = evaluateCost(a, params);
         for (const EffectRule& r : a.effects) {
-          forEachQuantified(a, r, binding, 0, [&](const std::vector<int>& b) {
+          forEachQuantified(a, r, binding, [&](const std::vector<int>& b) {
             ConditionalEffect e;
             if (!compile(r.condition, b, e.condition, e.negative_condition)) return;
             // Conditions implied by the precondition are dropped; contradicted ones kill the effect.

@@ -7,4 +7,5 @@ tamp_add_test(test_pddl
     heuristic_test.cpp
     validator_test.cpp
     writer_test.cpp
+    state_packer_test.cpp
   LIBS tamp::pddl)

@@ -54,16 +54,17 @@ StateSpace enumerateStateSpace(const GroundTask& task, int max_states) {
   // Forward breadth-first enumeration; edges kept in reverse for the backward Dijkstra.
   std::vector<std::vector<std::pair<int, int>>> reverse_edges;  // child -> (parent, cost)
   std::queue<int> queue;
-  queue.push(registry.insertInitial());
+  std::vector<PackedWord> parent(registry.wordsPerState()), child(registry.wordsPerState());
+  queue.push(registry.insertInitial(parent.data()));
   reverse_edges.emplace_back();
   std::vector<int> applicable;
-  std::vector<PackedWord> child(registry.wordsPerState());
   while (!queue.empty()) {
     const int id = queue.front();
     queue.pop();
-    successors.applicable(registry.state(id), applicable);
+    registry.unpack(id, parent.data());
+    successors.applicable(parent.data(), applicable);
     for (int op : applicable) {
-      successors.apply(op, registry.state(id), child.data());
+      successors.apply(op, parent.data(), child.data());
       const auto [cid, is_new] = registry.insert(child.data());
       if (is_new) {
         if (registry.size() > max_states) throw std::runtime_error("state space too large for a test");
@@ -79,9 +80,8 @@ StateSpace enumerateStateSpace(const GroundTask& task, int max_states) {
   using Entry = std::pair<long long, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   for (int id = 0; id < registry.size(); ++id) {
-    const PackedWord* s = registry.state(id);
-    space.states.emplace_back(s, s + registry.wordsPerState());
-    if (successors.isGoal(s)) {
+    space.states.push_back(registry.unpacked(id));
+    if (successors.isGoal(space.states.back().data())) {
       space.h_star[id] = 0;
       open.push({0, id});
     }

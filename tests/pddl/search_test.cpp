@@ -165,7 +165,8 @@ TEST(Search, ReportsPackedStateSize) {
   const SearchResult r = eagerSearch(*t.task, nullptr, {SearchAlgorithm::kUniformCost, true, {}});
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   EXPECT_EQ(r.cost, 255);
-  EXPECT_EQ(r.stats.bytes_per_state, static_cast<std::size_t>(4 * wordsForAtoms(t.task->numAtoms())));
+  EXPECT_EQ(r.stats.unpacked_bytes_per_state, static_cast<std::size_t>(4 * wordsForAtoms(t.task->numAtoms())));
+  EXPECT_LE(r.stats.bytes_per_state, r.stats.unpacked_bytes_per_state);
   EXPECT_LE(r.stats.bytes_per_state, 36u);
   EXPECT_LE(r.stats.registered_states, 6561);  // 3^8 states in Hanoi 8
 }

@@ -68,6 +68,8 @@ class EagerSearch {
     }
     stats_.registered_states = registry_.size();
     stats_.bytes_per_state = registry_.bytesPerState();
+    stats_.unpacked_bytes_per_state = registry_.unpackedBytesPerState();
+    stats_.state_variables = registry_.packer().numVariables();
     stats_.search_bytes = registry_.memoryBytes() +
                           g_.capacity() * (sizeof(int) * 4) + status_.capacity();
     stats_.seconds = elapsed();
@@ -87,10 +89,10 @@ class EagerSearch {
     return options_.limits.memory_bytes > 0 && currentResidentBytes() > options_.limits.memory_bytes;
   }
 
-  int evaluate(int id) {
+  int evaluate(const PackedWord* state) {
     if (!heuristic_ || options_.algorithm == SearchAlgorithm::kUniformCost) return 0;
     ++stats_.evaluated;
-    return heuristic_->evaluate(registry_.state(id));
+    return heuristic_->evaluate(state);
   }
 
   void push(int id) {
@@ -115,14 +117,14 @@ class EagerSearch {
 
   SearchStatus search() {
     if (!task_.goalReachable()) return SearchStatus::kUnsolvable;
-    const int init = registry_.insertInitial();
+    std::vector<PackedWord> parent(registry_.wordsPerState()), child(registry_.wordsPerState());
+    const int init = registry_.insertInitial(parent.data());
     grow(init);
-    h_[init] = evaluate(init);
+    h_[init] = evaluate(parent.data());
     stats_.initial_h = h_[init];
     if (h_[init] == Heuristic::kDeadEnd) return SearchStatus::kUnsolvable;
     push(init);
     std::vector<int> applicable;
-    std::vector<PackedWord> child(registry_.wordsPerState());
     const bool reopen = options_.reopen_closed && options_.algorithm != SearchAlgorithm::kGreedy;
     while (!open_.empty()) {
       const OpenEntry top = open_.top();
@@ -134,14 +136,14 @@ class EagerSearch {
         if (outOfTime()) return SearchStatus::kTimeout;
         if ((stats_.expanded & 1023) == 0 && outOfMemory()) return SearchStatus::kMemoryLimit;
       }
-      if (successors_.isGoal(registry_.state(id))) {
+      registry_.unpack(id, parent.data());
+      if (successors_.isGoal(parent.data())) {
         goal_id_ = id;
         return SearchStatus::kSolved;
       }
-      successors_.applicable(registry_.state(id), applicable);
+      successors_.applicable(parent.data(), applicable);
       for (int op : applicable) {
-        // registry_.state(id) may move when the registry grows: re-read it for every successor.
-        successors_.apply(op, registry_.state(id), child.data());
+        successors_.apply(op, parent.data(), child.data());
         ++stats_.generated;
         const auto [cid, is_new] = registry_.insert(child.data());
         const int g = g_[id] + task_.op(op).cost;
@@ -150,7 +152,7 @@ class EagerSearch {
           g_[cid] = g;
           parent_[cid] = id;
           parent_op_[cid] = op;
-          h_[cid] = evaluate(cid);
+          h_[cid] = evaluate(child.data());
           if (h_[cid] == Heuristic::kDeadEnd) {
             status_[cid] = kDead;
             ++stats_.dead_ends;
