@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 #include <functional>
-#include <queue>
 
 namespace tamp::pddl {
 
@@ -31,9 +30,11 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
   relaxed_.push_back({goal, {goal_atom_}, -1});
   precondition_of_.resize(atoms);
   achievers_.resize(atoms);
+  relaxed_of_op_.resize(task.numOperators());
   for (int r = 0; r < static_cast<int>(relaxed_.size()); ++r) {
     for (int p : relaxed_[r].precondition) precondition_of_[p].push_back(r);
     for (int e : relaxed_[r].effects) achievers_[e].push_back(r);
+    if (relaxed_[r].op >= 0) relaxed_of_op_[relaxed_[r].op].push_back(r);
   }
   cost_.resize(task.numOperators());
   hmax_.resize(atoms);
@@ -44,24 +45,36 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
   in_cut_.resize(task.numOperators());
 }
 
+namespace {
+using Entry = std::pair<int, int>;
+void heapPush(std::vector<Entry>& heap, int cost, int atom) {
+  heap.push_back({cost, atom});
+  std::push_heap(heap.begin(), heap.end(), std::greater<>());
+}
+Entry heapPop(std::vector<Entry>& heap) {
+  std::pop_heap(heap.begin(), heap.end(), std::greater<>());
+  const Entry e = heap.back();
+  heap.pop_back();
+  return e;
+}
+}  // namespace
+
 void LmCutHeuristic::computeHmax(const PackedWord* state) {
   std::fill(hmax_.begin(), hmax_.end(), kDeadEnd);
-  using Entry = std::pair<int, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  heap_.clear();
   hmax_[init_atom_] = 0;
-  queue.push({0, init_atom_});
+  heapPush(heap_, 0, init_atom_);
   for (int a = 0; a < task_.numAtoms(); ++a)
     if (testAtom(state, a)) {
       hmax_[a] = 0;
-      queue.push({0, a});
+      heapPush(heap_, 0, a);
     }
   for (std::size_t r = 0; r < relaxed_.size(); ++r) {
     unsatisfied_[r] = static_cast<int>(relaxed_[r].precondition.size());
     supporter_[r] = -1;
   }
-  while (!queue.empty()) {
-    const auto [c, a] = queue.top();
-    queue.pop();
+  while (!heap_.empty()) {
+    const auto [c, a] = heapPop(heap_);
     if (c > hmax_[a]) continue;
     // No early stop at the goal: the cut argument needs the supporter of every operator
     // applicable in the relaxation, not only of those cheaper than the goal.
@@ -73,7 +86,43 @@ void LmCutHeuristic::computeHmax(const PackedWord* state) {
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
-          queue.push({value, e});
+          heapPush(heap_, value, e);
+        }
+    }
+  }
+}
+
+void LmCutHeuristic::updateHmax(const std::vector<int>& cut) {
+  heap_.clear();
+  for (int op : cut)
+    for (int r : relaxed_of_op_[op]) {
+      if (supporter_[r] < 0) continue;
+      const int value = hmax_[supporter_[r]] + cost(relaxed_[r]);
+      for (int e : relaxed_[r].effects)
+        if (value < hmax_[e]) {
+          hmax_[e] = value;
+          heapPush(heap_, value, e);
+        }
+    }
+  propagate();
+}
+
+void LmCutHeuristic::propagate() {
+  while (!heap_.empty()) {
+    const auto [c, a] = heapPop(heap_);
+    if (c > hmax_[a]) continue;
+    for (int r : precondition_of_[a]) {
+      if (unsatisfied_[r] != 0) continue;  // not applicable in the relaxation
+      // a became cheaper: the supporter (maximal precondition) may change.
+      int best = relaxed_[r].precondition[0];
+      for (int p : relaxed_[r].precondition)
+        if (hmax_[p] > hmax_[best]) best = p;
+      supporter_[r] = best;
+      const int value = hmax_[best] + cost(relaxed_[r]);
+      for (int e : relaxed_[r].effects)
+        if (value < hmax_[e]) {
+          hmax_[e] = value;
+          heapPush(heap_, value, e);
         }
     }
   }
@@ -146,7 +195,7 @@ int LmCutHeuristic::evaluate(const PackedWord* state) {
     }
     h += cut_cost;
     ++landmarks_;
-    computeHmax(state);
+    updateHmax(cut);
   }
   return h >= kDeadEnd ? kDeadEnd - 1 : static_cast<int>(h);
 }

@@ -34,6 +34,10 @@ class LmCutHeuristic final : public Heuristic {
 
   int cost(const RelaxedOperator& r) const { return r.op < 0 ? 0 : cost_[r.op]; }
   void computeHmax(const PackedWord* state);
+  /// After the costs of the operators in `cut` dropped: lowers h_max values from their relaxed
+  /// operators on (costs only fall, so a Dijkstra from there suffices, as in Fast Downward).
+  void updateHmax(const std::vector<int>& cut);
+  void propagate();
 
   const GroundTask& task_;
   int init_atom_;
@@ -41,6 +45,8 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<RelaxedOperator> relaxed_;
   std::vector<std::vector<int>> precondition_of_;
   std::vector<std::vector<int>> achievers_;
+  std::vector<std::vector<int>> relaxed_of_op_;
+  std::vector<std::pair<int, int>> heap_;  ///< (h_max, atom) min-heap, reused across calls
   // Scratch, per evaluation.
   std::vector<int> cost_;
   std::vector<int> hmax_;
