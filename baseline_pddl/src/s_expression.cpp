@@ -6,6 +6,12 @@
 
 namespace tamp::pddl {
 
+namespace {
+// The parser and SExpression's destructor recurse over the tree; bounding the depth keeps
+// hostile input from overflowing the stack. Real PDDL rarely nests deeper than 20.
+constexpr std::size_t kMaxDepth = 500;
+}  // namespace
+
 std::vector<SExpression> readSExpressions(const std::string& text, const std::string& file_name) {
   std::vector<SExpression> top;
   // Explicit stack instead of recursion: deeply nested input must not overflow the call stack.
@@ -29,6 +35,11 @@ std::vector<SExpression> readSExpressions(const std::string& text, const std::st
     } else if (std::isspace(static_cast<unsigned char>(c))) {
       advance();
     } else if (c == '(') {
+      if (stack.size() >= kMaxDepth) {
+        throw PddlError(formatLocation(file_name, line, column,
+                                       "expected at most " + std::to_string(kMaxDepth) +
+                                           " nested parentheses"));
+      }
       SExpression list;
       list.is_list = true;
       list.line = line;

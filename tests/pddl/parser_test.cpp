@@ -204,10 +204,11 @@ TEST(ParserErrors, UnreadableFileIsNamed) {
   }
 }
 
-TEST(ParserErrors, DeepNestingDoesNotCrash) {
-  // 100000 open parentheses: the reader is iterative, so this is an error, not a stack overflow.
-  const std::string text(100000, '(');
-  EXPECT_NE(domainError(text).find("unbalanced parenthesis"), std::string::npos);
+TEST(ParserErrors, DeepNestingIsAnErrorNotAStackOverflow) {
+  // Balanced, 100000 deep: rejected by the reader before any recursive code sees it.
+  const std::string text = std::string(100000, '(') + std::string(100000, ')');
+  EXPECT_EQ(domainError(text), "d.pddl:1:501: expected at most 500 nested parentheses");
+  EXPECT_EQ(domainError(std::string(100000, '(')), "d.pddl:1:501: expected at most 500 nested parentheses");
 }
 
 }  // namespace
