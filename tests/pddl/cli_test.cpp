@@ -1,0 +1,102 @@
+// End-to-end checks of `tamp plan` and `tamp pddl-write`: exit codes, the one-line error, the
+// IPC plan text and the JSON object.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CliRun tamp(const std::string& args) {
+  const std::string dir = ::testing::TempDir();
+  // Per-test file names: ctest may run these tests in parallel.
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string out = dir + "/tamp_cli_" + name + ".out", err = dir + "/tamp_cli_" + name + ".err";
+  const int status = std::system((std::string(TAMP_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::string data(const std::string& f) { return std::string(TAMP_TEST_DATA_DIR) + "/" + f; }
+
+TEST(Cli, PlanPrintsAValidatedIpcPlan) {
+  const CliRun r = tamp("plan " + data("blocksworld-domain.pddl") + " " + data("blocksworld-sussman.pddl") +
+                     " --search astar --heuristic lmcut --time-limit 60 --memory-limit 4G");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\n(unstack c a)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; cost = 6 (unit cost), plan length 6, validated"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("bytes per state"), std::string::npos);
+}
+
+TEST(Cli, JsonIsOneObjectWithTheStatistics) {
+  const CliRun r = tamp("plan " + data("roads-domain.pddl") + " " + data("roads-1.pddl") + " --heuristic ff --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["planner"], "astar-ff");
+  EXPECT_EQ(j["cost"], 6);
+  EXPECT_EQ(j["plan"].size(), 3u);
+  for (const char* k : {"parse_s", "grounding_s", "search_s", "expanded", "generated", "evaluated",
+                        "bytes_per_state", "peak_memory_mb", "atoms", "operators"})
+    EXPECT_TRUE(j.contains(k)) << k;
+}
+
+TEST(Cli, BadInputExitsWithThreeAndOneLine) {
+  const std::string bad = ::testing::TempDir() + "/bad-domain.pddl";
+  std::ofstream(bad) << "(define (domain x)\n  (:requirements :fluents))\n";
+  const CliRun r = tamp("plan " + bad + " " + data("blocksworld-sussman.pddl"));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, bad + ":2:18: unsupported requirement :fluents; expected one of :strips :typing "
+                         ":negative-preconditions :equality :conditional-effects :action-costs\n");
+}
+
+TEST(Cli, UnsolvableExitsWithFour) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/trap-d.pddl")
+      << "(define (domain trap) (:requirements :strips :negative-preconditions) (:predicates (p) (q) (r))"
+         " (:action set-p :parameters () :precondition (not (q)) :effect (p))"
+         " (:action set-q :parameters () :precondition (r) :effect (q)))";
+  std::ofstream(dir + "/trap-p.pddl") << "(define (problem t) (:domain trap) (:init (q) (r)) (:goal (p)))";
+  const CliRun r = tamp("plan " + dir + "/trap-d.pddl " + dir + "/trap-p.pddl --search gbfs --heuristic ff");
+  EXPECT_EQ(r.exit_code, 4);
+  EXPECT_NE(r.err.find("unsolvable"), std::string::npos);
+}
+
+TEST(Cli, LimitsExitWithFive) {
+  const std::string dir = ::testing::TempDir();
+  ASSERT_EQ(tamp("pddl-write hanoi --encoding classic --size 12 -o " + dir).exit_code, 0);
+  const std::string files = dir + "/hanoi-classic-domain.pddl " + dir + "/hanoi-classic-12-1.pddl";
+  const CliRun r = tamp("plan " + files + " --heuristic blind --memory-limit 1K");
+  EXPECT_EQ(r.exit_code, 5);
+  EXPECT_NE(r.err.find("memory limit"), std::string::npos);
+  EXPECT_EQ(tamp("plan " + files + " --memory-limit 4Q").exit_code, 2);
+}
+
+TEST(Cli, PddlWriteWritesFilesThatPlan) {
+  const std::string dir = ::testing::TempDir() + "/pw";
+  const CliRun w = tamp("pddl-write clutter --encoding counts --size 8 --seed 2 -o " + dir);
+  ASSERT_EQ(w.exit_code, 0) << w.err;
+  EXPECT_EQ(w.out, dir + "/clutter-counts-domain.pddl\n" + dir + "/clutter-counts-8-2.pddl\n");
+  const CliRun r = tamp("plan " + dir + "/clutter-counts-domain.pddl " + dir + "/clutter-counts-8-2.pddl --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "solved");
+  EXPECT_EQ(tamp("pddl-write clutter --encoding magic -o " + dir).exit_code, 3);
+}
+
+}  // namespace
