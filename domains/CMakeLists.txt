@@ -18,12 +18,13 @@ add_library(tamp_domains
   clutter/src/symbolic_motion_planner.cpp
   clutter/src/clutter_idan_interface.cpp
   clutter/src/clutter_runs.cpp
+  clutter/src/clutter_pddl_run.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
-target_link_libraries(tamp_domains PUBLIC tamp::idan PRIVATE nlohmann_json::nlohmann_json tamp_warnings)
+target_link_libraries(tamp_domains PUBLIC tamp::idan PRIVATE tamp::pddl nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}"
   TAMP_CODE_VERSION="${TAMP_CODE_VERSION}")

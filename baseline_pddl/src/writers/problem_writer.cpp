@@ -32,9 +32,27 @@ void writeNumbers(std::ostringstream& objects, std::ostringstream& init, int max
   if (max_count > 0) objects << " - num";
 }
 
+int holderOf(const ClutterScene& s, int object) {
+  for (std::size_t a = 0; a < s.held.size(); ++a)
+    if (s.held[a] == object) return static_cast<int>(a);
+  return -1;
+}
+
+/// (free agent) for every agent that holds nothing.
+void writeFreeAgents(std::ostringstream& init, const ClutterScene& s, const char* const* agents,
+                     std::size_t count) {
+  init << "\n   ";
+  for (std::size_t a = 0; a < count; ++a)
+    if (a >= s.held.size() || s.held[a] < 0) init << " (free " << agents[a] << ")";
+}
+
 void writeObjectFacts(std::ostringstream& init, const ClutterScene& s, const char* const* agents) {
   for (int i = 0; i < s.objects; ++i) {
-    init << "\n    (on-table " << obj(i) << ") (" << (s.large[i] ? "large " : "small ") << obj(i) << ")";
+    const int holder = holderOf(s, i);
+    // A held object blocks nothing any more: the caller leaves it out of `blocks`.
+    if (holder >= 0) init << "\n    (holding " << agents[holder] << " " << obj(i) << ")";
+    else init << "\n    (on-table " << obj(i) << ")";
+    init << " (" << (s.large[i] ? "large " : "small ") << obj(i) << ")";
     for (std::size_t a = 0; a < s.reach.size(); ++a)
       if (s.reach[a][i]) init << " (reach " << agents[a] << " " << obj(i) << ")";
   }
@@ -71,8 +89,8 @@ std::string writeClutterProblem(const ClutterScene& s, const std::string& encodi
   for (int i = 0; i < s.objects; ++i) objects << " " << obj(i);
   objects << " - obj";
   writeNumbers(objects, init, max_count);
-  init << "\n    (free left) (free right)";
   static const char* const kArms[] = {"left", "right"};
+  writeFreeAgents(init, s, kArms, 2);
   writeObjectFacts(init, s, kArms);
   if (encoding == "chain") {
     // Blockers are numbered per object in the order of `blocks` (nearest the robot first

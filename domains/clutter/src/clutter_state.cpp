@@ -88,8 +88,11 @@ std::vector<ObjectId> ClutterState::currentBlockingSet() const {
 }
 
 std::size_t ClutterState::objectsRearranged() const {
+  // Off the table in any way: stored, pushed aside, or kept in the other hand (a dual-arm plan
+  // may hold a blocker while the free arm grasps the target).
   std::size_t n = 0;
-  for (Location l : location_) n += l == Location::kStorage || l == Location::kPushedAside;
+  for (ObjectId o = 0; o < location_.size(); ++o)
+    n += o != instance_->target && location_[o] != Location::kTable;
   return n;
 }
 

@@ -17,6 +17,9 @@ struct ClutterScene {
   /// blocks[viewpoint] = (blocker, blocked) pairs; clutter has one viewpoint, multi_clutter two.
   std::vector<std::vector<std::pair<int, int>>> blocks;
   std::vector<int> targets;
+  /// held[agent]: the object that agent holds, or -1 (a replan after an interrupted
+  /// re-arrangement starts with an object in hand). Empty: every agent is free.
+  std::vector<int> held;
 
   /// Number of blockers of each object seen from `viewpoint`.
   std::vector<int> blockerCounts(int viewpoint) const;

@@ -2,7 +2,9 @@
 // One run of a planner on a clutter instance in the symbolic world, turned into a RunRecord.
 // The instance, the failure model and its seed are the same for every planner.
 
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "tamp/domains/clutter/clutter_instance.h"
 #include "tamp/domains/clutter/symbolic_clutter_world.h"
@@ -18,6 +20,28 @@ struct ClutterRunConfig {
   std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
   std::string graph_spec;            ///< clutter graph spec (default: the domain's)
 };
+
+/// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).
+struct PddlPlannerConfig {
+  std::string search = "astar";   ///< astar, gbfs or ucs
+  std::string heuristic = "ff";   ///< blind, goalcount, hmax, hadd, ff, lmcut
+  std::string encoding = "counts";  ///< conditional, counts or chain
+  double time_limit_s = 60.0;     ///< task-planning time for the whole run
+  std::size_t max_replans = 10'000;
+  /// "astar-ff", "ucs", ...: the planner's name in run records.
+  std::string name() const;
+};
+
+/// Parses "astar-ff", "gbfs-lmcut", "ucs" (and "astar-ff@chain" for an encoding); nothing when
+/// the name is not a PDDL planner.
+std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
+
+/// The PDDL baseline's TAMP loop on `instance`: write the problem from the knowledge base, ground
+/// and search, execute each ground action through the same motion planner and world, and replan
+/// from the observed state after a failure. Replanning counts as task planning.
+RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig& config,
+                         const PddlPlannerConfig& planner,
+                         std::vector<Location>* final_locations = nullptr);
 
 /// The domain's clutter graph spec.
 std::string defaultClutterGraphSpec();

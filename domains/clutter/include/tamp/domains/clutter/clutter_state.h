@@ -39,6 +39,7 @@ class ClutterState {
   void apply(const Primitive& p);
   /// Objects on the table that must leave before the target can be grasped (blockers first).
   std::vector<ObjectId> currentBlockingSet() const;
+  /// Objects other than the target that left the table (stored, pushed aside or in a hand).
   std::size_t objectsRearranged() const;
   const ClutterInstance& instance() const { return *instance_; }
   bool operator==(const ClutterState& other) const { return location_ == other.location_; }

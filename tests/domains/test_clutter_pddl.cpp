@@ -1,0 +1,109 @@
+// The PDDL baseline's TAMP loop on the symbolic clutter world, and its agreement with TMP-IDAN
+// on the same instances.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tamp/domains/clutter/clutter_runs.h"
+
+namespace tamp::domains::clutter {
+namespace {
+
+ClutterRunConfig config(std::size_t objects, std::uint64_t seed, bool failures) {
+  ClutterRunConfig c;
+  c.instance.objects = objects;
+  c.instance.seed = seed;
+  c.failures = failures;
+  return c;
+}
+
+PddlPlannerConfig planner(const std::string& name) {
+  auto p = parsePddlPlannerName(name);
+  EXPECT_TRUE(p) << name;
+  p->time_limit_s = 30;
+  return *p;
+}
+
+bool targetInHand(const std::vector<Location>& final, const ClutterInstance& inst) {
+  const Location l = final[inst.target];
+  return l == Location::kLeftHand || l == Location::kRightHand;
+}
+
+TEST(ClutterPddl, PlannerNames) {
+  EXPECT_EQ(planner("astar-ff").name(), "astar-ff");
+  EXPECT_EQ(planner("astar-lmcut@chain").encoding, "chain");
+  EXPECT_EQ(planner("ucs").search, "ucs");
+  EXPECT_FALSE(parsePddlPlannerName("idan"));
+  EXPECT_FALSE(parsePddlPlannerName("dijkstra-ff"));
+}
+
+TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
+  for (const char* name : {"astar-blind", "astar-ff", "astar-lmcut", "astar-ff@conditional",
+                           "astar-ff@chain", "gbfs-ff"}) {
+    for (std::size_t objects : {4u, 8u}) {
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const ClutterInstance inst = generateClutterInstance(config(objects, seed, false).instance);
+        std::vector<Location> final;
+        const RunRecord r = runClutterPddl(inst, config(objects, seed, false), planner(name), &final);
+        SCOPED_TRACE(std::string(name) + ", " + std::to_string(objects) + " objects, seed " +
+                     std::to_string(seed));
+        ASSERT_EQ(r.status, "solved");
+        EXPECT_TRUE(targetInHand(final, inst));
+        EXPECT_EQ(final.size(), objects);
+        EXPECT_EQ(r.objects_rearranged, r.blocking_set_size);
+        EXPECT_EQ(r.replans, 0u);
+        EXPECT_GT(r.states_expanded, 0u);
+      }
+    }
+  }
+}
+
+TEST(ClutterPddl, ReplansAfterFailuresAndStillSucceeds) {
+  std::size_t replanned = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const ClutterInstance inst = generateClutterInstance(config(8, seed, true).instance);
+    std::vector<Location> final;
+    const RunRecord r = runClutterPddl(inst, config(8, seed, true), planner("astar-ff"), &final);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ASSERT_EQ(r.status, "solved");
+    EXPECT_TRUE(targetInHand(final, inst));
+    EXPECT_EQ(r.depth, r.replans + 1);
+    replanned += r.replans > 0;
+  }
+  EXPECT_GT(replanned, 0u);
+}
+
+TEST(ClutterPddl, UngraspableTargetIsUnsolvable) {
+  ClutterInstance inst = generateClutterInstance(config(4, 2, false).instance);
+  inst.objects[inst.target].large = true;
+  const RunRecord r = runClutterPddl(inst, config(4, 2, false), planner("astar-blind"));
+  EXPECT_EQ(r.status, "unsolvable");
+}
+
+// Both planners on identical random instances: they agree on solvability, and optimal A* never
+// re-arranges more objects than TMP-IDAN.
+TEST(ClutterPddl, AgreesWithIdanOnRandomInstances) {
+  std::mt19937_64 rng(99);
+  int unsolvable = 0, solved = 0;
+  for (int k = 0; k < 120; ++k) {
+    ClutterRunConfig c = config(3 + rng() % 10, 1000 + k, false);
+    ClutterInstance inst = generateClutterInstance(c.instance);
+    if (rng() % 5 == 0) inst.objects[inst.target].large = true;  // no grasp can take it
+    const RunRecord idan = runClutterIdan(inst, c);
+    const RunRecord astar = runClutterPddl(inst, c, planner("astar-lmcut"));
+    SCOPED_TRACE("instance " + std::to_string(k));
+    const bool idan_solved = idan.status == "solved", astar_solved = astar.status == "solved";
+    EXPECT_EQ(idan_solved, astar_solved) << idan.status << " vs " << astar.status;
+    if (idan_solved && astar_solved) {
+      ++solved;
+      EXPECT_LE(astar.objects_rearranged, idan.objects_rearranged);
+    } else {
+      ++unsolvable;
+    }
+  }
+  EXPECT_GT(solved, 60);
+  EXPECT_GT(unsolvable, 5);
+}
+
+}  // namespace
+}  // namespace tamp::domains::clutter
