@@ -2,12 +2,18 @@
 
 #include <algorithm>
 #include <cassert>
+#include <bit>
 #include <functional>
+
+#include "bucket_queue.h"
 
 namespace tamp::pddl {
 
 LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
-    : task_(task), init_atom_(task.numAtoms()), goal_atom_(task.numAtoms() + 1) {
+    : task_(task),
+      init_atom_(task.numAtoms()),
+      goal_atom_(task.numAtoms() + 1),
+      queue_(std::make_unique<detail::BucketQueue>()) {
   const int atoms = task.numAtoms() + 2;
   for (int i = 0; i < task.numOperators(); ++i) {
     const Operator& o = task.op(i);
@@ -45,36 +51,26 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
   in_cut_.resize(task.numOperators());
 }
 
-namespace {
-using Entry = std::pair<int, int>;
-void heapPush(std::vector<Entry>& heap, int cost, int atom) {
-  heap.push_back({cost, atom});
-  std::push_heap(heap.begin(), heap.end(), std::greater<>());
-}
-Entry heapPop(std::vector<Entry>& heap) {
-  std::pop_heap(heap.begin(), heap.end(), std::greater<>());
-  const Entry e = heap.back();
-  heap.pop_back();
-  return e;
-}
-}  // namespace
+LmCutHeuristic::~LmCutHeuristic() = default;
 
 void LmCutHeuristic::computeHmax(const PackedWord* state) {
   std::fill(hmax_.begin(), hmax_.end(), kDeadEnd);
-  heap_.clear();
+  detail::BucketQueue& queue = *queue_;
+  queue.clear();
   hmax_[init_atom_] = 0;
-  heapPush(heap_, 0, init_atom_);
-  for (int a = 0; a < task_.numAtoms(); ++a)
-    if (testAtom(state, a)) {
+  queue.push(0, init_atom_);
+  for (int w = 0; w < wordsForAtoms(task_.numAtoms()); ++w)
+    for (PackedWord bits = state[w]; bits != 0; bits &= bits - 1) {
+      const int a = w * kBitsPerWord + std::countr_zero(bits);
       hmax_[a] = 0;
-      heapPush(heap_, 0, a);
+      queue.push(0, a);
     }
   for (std::size_t r = 0; r < relaxed_.size(); ++r) {
     unsatisfied_[r] = static_cast<int>(relaxed_[r].precondition.size());
     supporter_[r] = -1;
   }
-  while (!heap_.empty()) {
-    const auto [c, a] = heapPop(heap_);
+  while (!queue.empty()) {
+    const auto [c, a] = queue.pop();
     if (c > hmax_[a]) continue;
     // No early stop at the goal: the cut argument needs the supporter of every operator
     // applicable in the relaxation, not only of those cheaper than the goal.
@@ -86,14 +82,14 @@ void LmCutHeuristic::computeHmax(const PackedWord* state) {
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
-          heapPush(heap_, value, e);
+          queue_->push(value, e);
         }
     }
   }
 }
 
 void LmCutHeuristic::updateHmax(const std::vector<int>& cut) {
-  heap_.clear();
+  queue_->clear();
   for (int op : cut)
     for (int r : relaxed_of_op_[op]) {
       if (supporter_[r] < 0) continue;
@@ -101,15 +97,15 @@ void LmCutHeuristic::updateHmax(const std::vector<int>& cut) {
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
-          heapPush(heap_, value, e);
+          queue_->push(value, e);
         }
     }
   propagate();
 }
 
 void LmCutHeuristic::propagate() {
-  while (!heap_.empty()) {
-    const auto [c, a] = heapPop(heap_);
+  while (!queue_->empty()) {
+    const auto [c, a] = queue_->pop();
     if (c > hmax_[a]) continue;
     for (int r : precondition_of_[a]) {
       if (unsatisfied_[r] != 0) continue;  // not applicable in the relaxation
@@ -122,7 +118,7 @@ void LmCutHeuristic::propagate() {
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
-          heapPush(heap_, value, e);
+          queue_->push(value, e);
         }
     }
   }

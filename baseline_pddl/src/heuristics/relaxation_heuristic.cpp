@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <functional>
-#include <queue>
+#include <bit>
+
+#include "bucket_queue.h"
 
 namespace tamp::pddl {
 
@@ -16,7 +18,7 @@ std::vector<int> sortedUnion(std::vector<int> a, const std::vector<int>& b) {
 }  // namespace
 
 RelaxationHeuristic::RelaxationHeuristic(const GroundTask& task, RelaxationKind kind)
-    : task_(task), kind_(kind), precondition_of_(task.numAtoms()) {
+    : task_(task), kind_(kind), precondition_of_(task.numAtoms()), queue_(std::make_unique<detail::BucketQueue>()) {
   for (int i = 0; i < task.numOperators(); ++i) {
     const Operator& o = task.op(i);
     if (!o.add.empty()) unary_.push_back({o.precondition, o.add, o.cost, i});
@@ -35,6 +37,8 @@ RelaxationHeuristic::RelaxationHeuristic(const GroundTask& task, RelaxationKind 
   marked_op_.resize(task.numOperators());
 }
 
+RelaxationHeuristic::~RelaxationHeuristic() = default;
+
 std::string RelaxationHeuristic::name() const {
   switch (kind_) {
     case RelaxationKind::kMax: return "hmax";
@@ -47,12 +51,13 @@ std::string RelaxationHeuristic::name() const {
 bool RelaxationHeuristic::explore(const PackedWord* state) {
   std::fill(atom_cost_.begin(), atom_cost_.end(), kDeadEnd);
   std::fill(supporter_.begin(), supporter_.end(), -1);
-  using Entry = std::pair<int, int>;  // (cost, atom): ties broken by lower atom id
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  for (int a = 0; a < task_.numAtoms(); ++a)
-    if (testAtom(state, a)) {
+  detail::BucketQueue& queue = *queue_;
+  queue.clear();
+  for (int w = 0; w < wordsForAtoms(task_.numAtoms()); ++w)
+    for (PackedWord bits = state[w]; bits != 0; bits &= bits - 1) {
+      const int a = w * kBitsPerWord + std::countr_zero(bits);
       atom_cost_[a] = 0;
-      queue.push({0, a});
+      queue.push(0, a);
     }
   const bool is_max = kind_ == RelaxationKind::kMax;
   auto fire = [&](int u) {
@@ -60,7 +65,7 @@ bool RelaxationHeuristic::explore(const PackedWord* state) {
       if (unary_cost_[u] < atom_cost_[q]) {
         atom_cost_[q] = unary_cost_[u];
         supporter_[q] = u;
-        queue.push({unary_cost_[u], q});
+        queue.push(unary_cost_[u], q);
       }
   };
   for (std::size_t u = 0; u < unary_.size(); ++u) {
@@ -71,8 +76,7 @@ bool RelaxationHeuristic::explore(const PackedWord* state) {
   int goals_left = static_cast<int>(task_.goal().size());
   for (int g : task_.goal()) marked_atom_[g] = 1;  // temporarily: "is a goal not yet popped"
   while (!queue.empty() && goals_left > 0) {
-    const auto [c, a] = queue.top();
-    queue.pop();
+    const auto [c, a] = queue.pop();
     if (c > atom_cost_[a]) continue;
     if (marked_atom_[a]) {
       marked_atom_[a] = 0;

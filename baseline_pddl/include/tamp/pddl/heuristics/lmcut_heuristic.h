@@ -9,6 +9,7 @@
 // operator with precondition pre(o) + condition, but all relaxed operators of one ground operator
 // share one cost, and a cut reduces that cost once. Every relaxed plan contains an operator of
 // each cut, so the cost partitioning stays admissible. Negative conditions are ignored (relaxed).
+#include <memory>
 #include <vector>
 
 #include "tamp/pddl/ground_task.h"
@@ -16,9 +17,14 @@
 
 namespace tamp::pddl {
 
+namespace detail {
+class BucketQueue;
+}
+
 class LmCutHeuristic final : public Heuristic {
  public:
   explicit LmCutHeuristic(const GroundTask& task);
+  ~LmCutHeuristic() override;
   int evaluate(const PackedWord* state) override;
   std::string name() const override { return "lmcut"; }
   bool isAdmissible() const override { return true; }
@@ -46,7 +52,7 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<std::vector<int>> precondition_of_;
   std::vector<std::vector<int>> achievers_;
   std::vector<std::vector<int>> relaxed_of_op_;
-  std::vector<std::pair<int, int>> heap_;  ///< (h_max, atom) min-heap, reused across calls
+  std::unique_ptr<detail::BucketQueue> queue_;  ///< reused across calls
   // Scratch, per evaluation.
   std::vector<int> cost_;
   std::vector<int> hmax_;

@@ -4,6 +4,7 @@
 // unconditional adds, one per conditional add effect, whose precondition includes the effect
 // condition); deletes and negative conditions are ignored, which only makes h_max smaller, so it
 // stays admissible. A Dijkstra-style exploration from the state's atoms yields the atom costs.
+#include <memory>
 #include <vector>
 
 #include "tamp/pddl/ground_task.h"
@@ -11,11 +12,16 @@
 
 namespace tamp::pddl {
 
+namespace detail {
+class BucketQueue;
+}
+
 enum class RelaxationKind { kMax, kAdd, kFF };
 
 class RelaxationHeuristic final : public Heuristic {
  public:
   RelaxationHeuristic(const GroundTask& task, RelaxationKind kind);
+  ~RelaxationHeuristic() override;
   int evaluate(const PackedWord* state) override;
   std::string name() const override;
   bool isAdmissible() const override { return kind_ == RelaxationKind::kMax; }
@@ -46,6 +52,7 @@ class RelaxationHeuristic final : public Heuristic {
   std::vector<char> marked_atom_;
   std::vector<char> marked_op_;
   std::vector<int> relaxed_plan_;
+  std::unique_ptr<detail::BucketQueue> queue_;
 };
 
 }  // namespace tamp::pddl
