@@ -4,6 +4,8 @@
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
 #include "tamp/pddl/heuristics/relaxation_heuristic.h"
+#include "tamp/pddl/parser.h"
+#include "tamp/pddl/writers/problem_writer.h"
 
 namespace tamp::pddl {
 namespace {
@@ -17,6 +19,15 @@ struct SmallTask {
 void PrintTo(const SmallTask& c, std::ostream* os) { *os << c.name; }
 
 testing::LoadedTask load(const SmallTask& c) {
+  if (c.domain.rfind("writer:", 0) == 0) {  // writer:<domain>:<encoding>, problem = "<size>:<seed>"
+    const auto colon = c.domain.find(':', 7);
+    const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
+    const auto sep = c.problem.find(':');
+    const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + writers::domainFile(domain, encoding);
+    return testing::loadTaskFromText(readTextFile(file),
+                                     writers::writeProblem(domain, encoding, std::stoi(c.problem.substr(0, sep)),
+                                                           static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
+  }
   if (c.problem.rfind("hanoi-", 0) == 0)
     return testing::loadTaskFromText(testing::readHanoiDomain(), testing::hanoiProblem(std::stoi(c.problem.substr(6))));
   return testing::loadTask(c.domain, c.problem);
@@ -33,7 +44,14 @@ std::vector<SmallTask> smallTasks() {
           {"logistics2", "logistics-domain.pddl", "logistics-2.pddl"},
           {"roads1", "roads-domain.pddl", "roads-1.pddl"},
           {"briefcase1", "briefcase-domain.pddl", "briefcase-1.pddl"},
-          {"briefcase2", "briefcase-domain.pddl", "briefcase-2.pddl"}};
+          {"briefcase2", "briefcase-domain.pddl", "briefcase-2.pddl"},
+          // The testbed's own encodings, conditional effects included.
+          {"clutter_conditional8", "writer:clutter:conditional", "8:2"},
+          {"clutter_counts8", "writer:clutter:counts", "8:2"},
+          {"clutter_chain8", "writer:clutter:chain", "8:2"},
+          {"hanoi_arms3", "writer:hanoi:arms", "3:1"},
+          {"multi_clutter8", "writer:multi_clutter:conditional", "8:2"},
+          {"kitchen1", "writer:kitchen:strips", "1:1"}};
 }
 
 class EveryReachableState : public ::testing::TestWithParam<SmallTask> {};

@@ -130,6 +130,7 @@ int LmCutHeuristic::evaluate(const PackedWord* state) {
   for (int i = 0; i < task_.numOperators(); ++i) cost_[i] = task_.op(i).cost;
   computeHmax(state);
   if (hmax_[goal_atom_] == kDeadEnd) return kDeadEnd;
+  const int initial_hmax = hmax_[goal_atom_];
   long long h = 0;
   std::vector<int> stack, cut;
   while (hmax_[goal_atom_] != 0) {
@@ -193,6 +194,10 @@ int LmCutHeuristic::evaluate(const PackedWord* state) {
     ++landmarks_;
     updateHmax(cut);
   }
+  // In STRIPS the sum of the cuts is >= h_max (Helmert & Domshlak). With conditional effects the
+  // shared cost of an operator can be used up by one of its effects, so the sum may fall below
+  // h_max (seen on clutter-conditional); both are admissible, so their maximum is.
+  h = std::max<long long>(h, initial_hmax);
   return h >= kDeadEnd ? kDeadEnd - 1 : static_cast<int>(h);
 }
 

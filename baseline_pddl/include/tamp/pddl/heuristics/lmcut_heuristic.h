@@ -9,6 +9,8 @@
 // operator with precondition pre(o) + condition, but all relaxed operators of one ground operator
 // share one cost, and a cut reduces that cost once. Every relaxed plan contains an operator of
 // each cut, so the cost partitioning stays admissible. Negative conditions are ignored (relaxed).
+// The sum of the cuts can then fall below h_max (an effect may use up its operator's shared
+// cost), so evaluate() returns max(h_max, sum of cuts); in STRIPS tasks that is the sum.
 #include <memory>
 #include <vector>
 
