@@ -488,8 +488,12 @@ class ProblemParser : public ParserBase {
           if (!domain_->hasRequirement(expectName(s.children[k], "a requirement")))
             fail(s.children[k], "requirement " + s.children[k].atom + " is not declared by the domain");
       } else if (h == ":objects") {
+        const std::size_t constants = domain_->constants.size();
         for (const TypedName& o : parseTypedList(s.children, 1, "an object name")) {
-          if (problem_.findObject(o.name)) fail(*o.at, "object '" + o.name + "' is declared twice (or is a domain constant)");
+          const auto known = problem_.findObject(o.name);
+          // Re-listing a domain constant with its own type is common in IPC problems: tolerated.
+          if (known && static_cast<std::size_t>(*known) < constants && problem_.object_types[*known] == o.type) continue;
+          if (known) fail(*o.at, "object '" + o.name + "' is declared twice (or is a domain constant of another type)");
           problem_.objects.push_back(o.name);
           problem_.object_types.push_back(o.type);
         }

@@ -32,7 +32,11 @@ void runAStar(benchmark::State& state, const std::string& domain, const std::str
     benchmark::DoNotOptimize(last.stats.expanded);
   }
   state.counters["expanded"] = static_cast<double>(last.stats.expanded);
+  // Wall-clock rate of the search alone, and the rate per CPU second of the whole iteration
+  // (less sensitive to other processes on a shared machine).
   state.counters["expansions_per_s"] = last.stats.expanded / std::max(last.stats.seconds, 1e-9);
+  state.counters["expansions_per_cpu_s"] =
+      benchmark::Counter(static_cast<double>(last.stats.expanded), benchmark::Counter::kIsRate);
   state.counters["bytes_per_state"] = static_cast<double>(last.stats.bytes_per_state);
   state.counters["solved"] = last.status == SearchStatus::kSolved ? 1 : 0;
   state.counters["cost"] = last.status == SearchStatus::kSolved ? static_cast<double>(last.cost) : -1;

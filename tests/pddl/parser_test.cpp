@@ -181,6 +181,19 @@ TEST(ParserErrors, ObjectOfTheWrongType) {
   }
 }
 
+TEST(Parser, ToleratesAConstantRelistedAsObject) {
+  const Domain d = parseDomainFile(dataPath("gripper-domain.pddl"));
+  const Problem p = parseProblem(
+      "(define (problem g) (:domain gripper-typed) (:objects left - gripper rooma - room)"
+      " (:init (at-robby rooma)) (:goal (at-robby rooma)))", d, "p.pddl");
+  EXPECT_EQ(p.objects.size(), 3u);  // left, right, rooma
+}
+
+TEST(ParserErrors, ObjectDeclaredTwice) {
+  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects b - block b - block) (:goal (and)))"),
+            "p.pddl:1:56: object 'b' is declared twice (or is a domain constant of another type)");
+}
+
 TEST(ParserErrors, WrongDomainName) {
   EXPECT_EQ(problemError("(define (problem p) (:domain other) (:goal (and)))"),
             "p.pddl:1:30: expected domain 'tiny' but found 'other'");
