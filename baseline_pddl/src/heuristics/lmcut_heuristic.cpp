@@ -108,8 +108,9 @@ void LmCutHeuristic::propagate() {
     const auto [c, a] = queue_->pop();
     if (c > hmax_[a]) continue;
     for (int r : precondition_of_[a]) {
-      if (unsatisfied_[r] != 0) continue;  // not applicable in the relaxation
-      // a became cheaper: the supporter (maximal precondition) may change.
+      // Only an operator whose supporter (maximal precondition) became cheaper can change; its
+      // new supporter is the maximum over its preconditions (as in Fast Downward).
+      if (supporter_[r] != a) continue;
       int best = relaxed_[r].precondition[0];
       for (int p : relaxed_[r].precondition)
         if (hmax_[p] > hmax_[best]) best = p;
