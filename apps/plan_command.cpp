@@ -61,10 +61,24 @@ int runPlan(const PlanOptions& options) {
     const Domain domain = parseDomainFile(options.domain_file);
     const Problem problem = parseProblemFile(options.problem_file, domain);
     const auto t1 = Clock::now();
-    task = std::make_unique<GroundTask>(ground(domain, problem));
-    const auto t2 = Clock::now();
     parse_s = seconds(t0, t1);
+    std::optional<GroundTask> grounded =
+        ground(domain, problem, options.time_limit_s > 0 ? std::max(options.time_limit_s - parse_s, 1e-9) : 0);
+    const auto t2 = Clock::now();
     ground_s = seconds(t1, t2);
+    if (!grounded) {
+      if (options.json) {
+        nlohmann::json j;
+        j["status"] = "timeout";
+        j["phase"] = "grounding";
+        j["parse_s"] = parse_s;
+        j["grounding_s"] = ground_s;
+        std::cout << j.dump() << "\n";
+      }
+      std::cerr << "tamp plan: time limit of " << options.time_limit_s << " s reached while grounding\n";
+      return kExitLimit;
+    }
+    task = std::make_unique<GroundTask>(std::move(*grounded));
     heuristic = makeHeuristic(search_options.algorithm == SearchAlgorithm::kUniformCost ? "blind" : options.heuristic, *task);
     if (options.time_limit_s > 0) {
       search_options.limits.time_seconds = options.time_limit_s - parse_s - ground_s;

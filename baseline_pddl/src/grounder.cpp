@@ -22,9 +22,14 @@ struct FactHash {
   }
 };
 
+/// Thrown inside the grounder only, to unwind when the deadline passes; the public API turns
+/// it into std::nullopt.
+struct DeadlinePassed {};
+
 class Grounder {
  public:
-  Grounder(const Domain& d, const Problem& p) : domain_(d), problem_(p) {
+  Grounder(const Domain& d, const Problem& p, double time_limit_s)
+      : domain_(d), problem_(p), time_limit_s_(time_limit_s), start_(std::chrono::steady_clock::now()) {
     is_static_.assign(d.predicates.size(), true);
     for (const ActionSchema& a : d.actions)
       for (const EffectRule& r : a.effects) is_static_[r.effect.predicate] = false;
@@ -43,7 +48,7 @@ class Grounder {
   }
 
   GroundTask run() {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = start_;
     GroundingStats stats;
     // Naive fixpoint: each pass re-instantiates every schema against the facts reached so far.
     // The last pass (no new fact) enumerates exactly the reachable bindings.
@@ -53,6 +58,7 @@ class Grounder {
       ++stats.relaxed_iterations;
       for (std::size_t a = 0; a < domain_.actions.size(); ++a) {
         bindings[a].clear();
+        checkDeadline();
         enumerateBindings(domain_.actions[a], bindings[a]);
         for (const auto& b : bindings[a])
           if (applyRelaxed(domain_.actions[a], b)) changed = true;
@@ -62,6 +68,12 @@ class Grounder {
   }
 
  private:
+  void checkDeadline() const {
+    if (time_limit_s_ > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > time_limit_s_)
+      throw DeadlinePassed{};
+  }
+
   void addReached(const Fact& f) {
     if (reached_.emplace(f, 0).second)
       reached_by_predicate_[f[0]].push_back(std::vector<int>(f.begin() + 1, f.end()));
@@ -136,6 +148,7 @@ class Grounder {
   void bindFree(const ActionSchema& a, std::vector<int>& binding, int param,
                 std::vector<std::vector<int>>& out) const {
     if (param == a.num_parameters) {
+      if ((++work_ & 4095) == 0) checkDeadline();
       if (relaxedHolds(a.precondition, binding))
         out.emplace_back(binding.begin(), binding.begin() + a.num_parameters);
       return;
@@ -299,6 +312,7 @@ class Grounder {
     for (std::size_t ai = 0; ai < domain_.actions.size(); ++ai) {
       const ActionSchema& a = domain_.actions[ai];
       for (const std::vector<int>& params : bindings[ai]) {
+        if ((++work_ & 1023) == 0) checkDeadline();
         Operator op;
         std::vector<int> binding(params);
         binding.resize(a.variables.size(), -1);
@@ -368,12 +382,23 @@ class Grounder {
   std::unordered_map<Fact, int, FactHash> reached_;
   std::vector<std::vector<std::vector<int>>> reached_by_predicate_;
   std::unordered_map<Fact, int, FactHash> atom_ids_;
+  double time_limit_s_;
+  std::chrono::steady_clock::time_point start_;
+  mutable unsigned long work_ = 0;
 };
 
 }  // namespace
 
 GroundTask ground(const Domain& domain, const Problem& problem) {
-  return Grounder(domain, problem).run();
+  return Grounder(domain, problem, 0).run();
+}
+
+std::optional<GroundTask> ground(const Domain& domain, const Problem& problem, double time_limit_s) {
+  try {
+    return Grounder(domain, problem, time_limit_s).run();
+  } catch (const DeadlinePassed&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace tamp::pddl

@@ -86,6 +86,10 @@ TEST(Cli, LimitsExitWithFive) {
   EXPECT_EQ(r.exit_code, 5);
   EXPECT_NE(r.err.find("memory limit"), std::string::npos);
   EXPECT_EQ(tamp("plan " + files + " --memory-limit 4Q").exit_code, 2);
+  // A time limit already spent by parsing ends the run while grounding, with the same code.
+  const CliRun g = tamp("plan " + files + " --time-limit 0.000000001");
+  EXPECT_EQ(g.exit_code, 5);
+  EXPECT_NE(g.err.find("time limit"), std::string::npos);
 }
 
 TEST(Cli, PddlWriteWritesFilesThatPlan) {

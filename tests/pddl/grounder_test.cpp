@@ -75,3 +75,19 @@ TEST(Grounder, MissingCostValueIsAnError) {
 
 }  // namespace
 }  // namespace tamp::pddl
+
+namespace tamp::pddl {
+namespace {
+
+TEST(Grounder, TimeLimitEndsGroundingWithNoTask) {
+  const Domain d = parseDomain(testing::readHanoiDomain(), "hanoi.pddl");
+  const Problem p = parseProblem(testing::hanoiProblem(40), d, "hanoi-40.pddl");
+  EXPECT_FALSE(ground(d, p, 1e-9).has_value());  // the first check is already past the deadline
+  const Problem small = parseProblem(testing::hanoiProblem(3), d, "hanoi-3.pddl");
+  const auto task = ground(d, small, 60.0);
+  ASSERT_TRUE(task.has_value());
+  EXPECT_EQ(task->numOperators(), 50);
+}
+
+}  // namespace
+}  // namespace tamp::pddl
