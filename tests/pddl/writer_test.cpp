@@ -53,6 +53,20 @@ TEST(Writers, ClutterEncodingsAgreeOnTheOptimalCost) {
   EXPECT_GE(nontrivial, 2) << "the scenes should include some with real clutter";
 }
 
+TEST(Writers, LargerClutterScenesAgreeBetweenUcsAndLmCut) {
+  // 12 objects, two seeds with real clutter (optimal 11 and 12): UCS proves the optimum, A* with
+  // LM-cut must match it in the conditional-effects and the chain encoding.
+  for (unsigned seed : {2u, 8u}) {
+    const SearchResult ucs = solve(*generated("clutter", "conditional", 12, seed).task, "ucs", "blind");
+    ASSERT_EQ(ucs.status, SearchStatus::kSolved);
+    EXPECT_GE(ucs.cost, 11);
+    for (const char* encoding : {"conditional", "chain"}) {
+      const SearchResult a = solve(*generated("clutter", encoding, 12, seed).task, "astar", "lmcut");
+      EXPECT_EQ(a.cost, ucs.cost) << encoding << " seed " << seed;
+    }
+  }
+}
+
 TEST(Writers, ClassicHanoiHasTheKnownOptimalCost) {
   for (int n = 1; n <= 6; ++n) {
     const auto t = generated("hanoi", "classic", n, 1);
