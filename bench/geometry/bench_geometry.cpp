@@ -31,21 +31,17 @@ struct PandaScene {
   std::unique_ptr<tg::CollisionChecker> checker;
 };
 
-tg::CollisionBackend backendOf(int64_t i) {
-  return i == 0 ? tg::CollisionBackend::Fcl : tg::CollisionBackend::Bullet;
-}
-
 // Uniform random arm states (about a third in collision): what a sampler asks.
-void collisionChecks(benchmark::State& state, bool valid_only) {
-  const tg::CollisionBackend backend = backendOf(state.range(0));
-  PandaScene s(static_cast<int>(state.range(1)), backend);
+void collisionChecks(benchmark::State& state, tg::CollisionBackend backend, bool valid_only) {
+  PandaScene s(static_cast<int>(state.range(0)), backend);
   auto fcl = tg::makeCollisionChecker(s.world);
   std::mt19937_64 rng(1);
   std::vector<Eigen::VectorXd> states;
   while (states.size() < 1000) {
     Eigen::VectorXd q = s.robot->defaultState();
     for (int v = 0; v < 7; ++v)
-      q[v] = std::uniform_real_distribution<double>(s.robot->lowerLimit(v), s.robot->upperLimit(v))(rng);
+      q[v] = std::uniform_real_distribution<double>(s.robot->lowerLimit(v),
+                                                    s.robot->upperLimit(v))(rng);
     if (!valid_only || fcl->isValid(q)) states.push_back(q);
   }
   std::size_t i = 0;
@@ -57,25 +53,36 @@ void collisionChecks(benchmark::State& state, bool valid_only) {
     i = (i + 1) % states.size();
   }
   state.SetItemsProcessed(state.iterations());
-  state.counters["checks_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                      benchmark::Counter::kIsRate);
-  state.counters["invalid_fraction"] = static_cast<double>(invalid) / static_cast<double>(state.iterations());
-  state.SetLabel(std::string(tg::collisionBackendName(backend)));
+  state.counters["checks_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["invalid_fraction"] =
+      static_cast<double>(invalid) / static_cast<double>(state.iterations());
 }
 
-void BM_CollisionCheck_Random(benchmark::State& state) { collisionChecks(state, false); }
-void BM_CollisionCheck_ValidOnly(benchmark::State& state) { collisionChecks(state, true); }
-BENCHMARK(BM_CollisionCheck_Random)
-    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
-    ->Args({0, 30})->Args({1, 30})->Args({0, 64})->Args({1, 64});
-BENCHMARK(BM_CollisionCheck_ValidOnly)
-    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
-    ->Args({0, 30})->Args({1, 30});
+void BM_CollisionCheck_Random(benchmark::State& state, tg::CollisionBackend backend) {
+  collisionChecks(state, backend, false);
+}
+void BM_CollisionCheck_ValidOnly(benchmark::State& state, tg::CollisionBackend backend) {
+  collisionChecks(state, backend, true);
+}
+BENCHMARK_CAPTURE(BM_CollisionCheck_Random, fcl, tg::CollisionBackend::Fcl)
+    ->ArgName("objects")
+    ->Arg(30)
+    ->Arg(64);
+BENCHMARK_CAPTURE(BM_CollisionCheck_Random, bullet, tg::CollisionBackend::Bullet)
+    ->ArgName("objects")
+    ->Arg(30)
+    ->Arg(64);
+BENCHMARK_CAPTURE(BM_CollisionCheck_ValidOnly, fcl, tg::CollisionBackend::Fcl)
+    ->ArgName("objects")
+    ->Arg(30);
+BENCHMARK_CAPTURE(BM_CollisionCheck_ValidOnly, bullet, tg::CollisionBackend::Bullet)
+    ->ArgName("objects")
+    ->Arg(30);
 
 // One iteration = one query (random valid start and goal, seeded); counters give the median.
-void BM_RRTConnect(benchmark::State& state) {
-  const tg::CollisionBackend backend = backendOf(state.range(0));
-  PandaScene s(static_cast<int>(state.range(1)), backend);
+void BM_RRTConnect(benchmark::State& state, tg::CollisionBackend backend) {
+  PandaScene s(static_cast<int>(state.range(0)), backend);
   tg::MotionPlanner planner(s.robot, Eigen::Isometry3d::Identity(), *s.checker);
   std::mt19937_64 rng(77);
   std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queries;
@@ -96,7 +103,8 @@ void BM_RRTConnect(benchmark::State& state) {
     req.seed = k;
     const auto t0 = std::chrono::steady_clock::now();
     const tg::PlanResult r = planner.plan(req);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     solved += r.solved() ? 1 : 0;
     checks += r.collision_checks;
     k = (k + 1) % queries.size();
@@ -106,19 +114,24 @@ void BM_RRTConnect(benchmark::State& state) {
   state.counters["p90_ms"] = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
   state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(ms.size());
   state.counters["checks_per_query"] = static_cast<double>(checks) / static_cast<double>(ms.size());
-  state.SetLabel(std::string(tg::collisionBackendName(backend)));
 }
-BENCHMARK(BM_RRTConnect)
-    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
-    ->Args({0, 16})->Args({0, 30})->Args({0, 64})->Args({1, 30})
+BENCHMARK_CAPTURE(BM_RRTConnect, fcl, tg::CollisionBackend::Fcl)
+    ->ArgName("objects")
+    ->Arg(16)
+    ->Arg(30)
+    ->Arg(64)
+    ->Iterations(200)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RRTConnect, bullet, tg::CollisionBackend::Bullet)
+    ->ArgName("objects")
+    ->Arg(30)
     ->Iterations(200)
     ->Unit(benchmark::kMillisecond);
 
 // The TAMP case: from the ready pose to the pre-grasp configuration of a side grasp (IK,
 // collision free) of each object in turn, the goal deep in the clutter next to other objects.
-void BM_RRTConnect_ToPreGrasp(benchmark::State& state) {
-  const tg::CollisionBackend backend = backendOf(state.range(0));
-  PandaScene s(static_cast<int>(state.range(1)), backend);
+void BM_RRTConnect_ToPreGrasp(benchmark::State& state, tg::CollisionBackend backend) {
+  PandaScene s(static_cast<int>(state.range(0)), backend);
   tg::MotionPlanner planner(s.robot, Eigen::Isometry3d::Identity(), *s.checker);
   const tg::Agent& arm = s.robot->agent("arm");
   const Eigen::VectorXd ready = tg::testing::pandaReady(*s.robot);
@@ -150,7 +163,8 @@ void BM_RRTConnect_ToPreGrasp(benchmark::State& state) {
     req.seed = k;
     const auto t0 = std::chrono::steady_clock::now();
     const tg::PlanResult r = planner.plan(req);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     solved += r.solved() ? 1 : 0;
     checks += r.collision_checks;
     k = (k + 1) % goals.size();
@@ -161,11 +175,17 @@ void BM_RRTConnect_ToPreGrasp(benchmark::State& state) {
   state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(ms.size());
   state.counters["checks_per_query"] = static_cast<double>(checks) / static_cast<double>(ms.size());
   state.counters["goals"] = static_cast<double>(goals.size());
-  state.SetLabel(std::string(tg::collisionBackendName(backend)));
 }
-BENCHMARK(BM_RRTConnect_ToPreGrasp)
-    ->ArgNames({"backend(0=fcl,1=bullet)", "objects"})
-    ->Args({0, 16})->Args({0, 30})->Args({0, 64})->Args({1, 30})
+BENCHMARK_CAPTURE(BM_RRTConnect_ToPreGrasp, fcl, tg::CollisionBackend::Fcl)
+    ->ArgName("objects")
+    ->Arg(16)
+    ->Arg(30)
+    ->Arg(64)
+    ->Iterations(100)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RRTConnect_ToPreGrasp, bullet, tg::CollisionBackend::Bullet)
+    ->ArgName("objects")
+    ->Arg(30)
     ->Iterations(100)
     ->Unit(benchmark::kMillisecond);
 
@@ -178,7 +198,8 @@ void BM_Ik(benchmark::State& state, const std::string& robot_name, const std::st
   for (int k = 0; k < 100; ++k) {
     Eigen::VectorXd q(agent.chain->dof());
     for (int i = 0; i < q.size(); ++i)
-      q[i] = std::uniform_real_distribution<double>(agent.chain->lower()[i], agent.chain->upper()[i])(rng);
+      q[i] = std::uniform_real_distribution<double>(agent.chain->lower()[i],
+                                                    agent.chain->upper()[i])(rng);
     targets.push_back(agent.chain->forward(q));
   }
   std::int64_t solved = 0;
@@ -190,12 +211,17 @@ void BM_Ik(benchmark::State& state, const std::string& robot_name, const std::st
     attempts += r.attempts;
     k = (k + 1) % targets.size();
   }
-  state.counters["success_rate"] = static_cast<double>(solved) / static_cast<double>(state.iterations());
-  state.counters["restarts_per_call"] = static_cast<double>(attempts) / static_cast<double>(state.iterations());
+  state.counters["success_rate"] =
+      static_cast<double>(solved) / static_cast<double>(state.iterations());
+  state.counters["restarts_per_call"] =
+      static_cast<double>(attempts) / static_cast<double>(state.iterations());
 }
-BENCHMARK_CAPTURE(BM_Ik, panda_arm, std::string("panda"), std::string("arm"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Ik, baxter_left_arm, std::string("baxter"), std::string("left_arm"))->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Ik, pr2_right_arm, std::string("pr2"), std::string("right_arm"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Ik, panda_arm, std::string("panda"), std::string("arm"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Ik, baxter_left_arm, std::string("baxter"), std::string("left_arm"))
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Ik, pr2_right_arm, std::string("pr2"), std::string("right_arm"))
+    ->Unit(benchmark::kMillisecond);
 
 // Bullet dynamics steps per second: Panda + table + N objects. range(1) = 1 drops every object
 // from 2 cm above the table so that all are awake (a fresh world every 240 steps, not timed);
@@ -217,10 +243,14 @@ void BM_SimulatorStep(benchmark::State& state) {
     }
     sim->step(1);
   }
-  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_SimulatorStep)->ArgNames({"objects", "awake"})->Args({30, 1})->Args({30, 0})->Args({64, 1});
+BENCHMARK(BM_SimulatorStep)
+    ->ArgNames({"objects", "awake"})
+    ->Args({30, 1})
+    ->Args({30, 0})
+    ->Args({64, 1});
 
 void BM_ForwardKinematicsAllLinks(benchmark::State& state) {
   auto robot = tg::loadRobot("panda", robotsDir());

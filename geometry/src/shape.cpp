@@ -7,10 +7,14 @@ namespace tamp::geometry {
 
 std::string_view shapeTypeName(ShapeType type) {
   switch (type) {
-    case ShapeType::Box: return "box";
-    case ShapeType::Cylinder: return "cylinder";
-    case ShapeType::Sphere: return "sphere";
-    case ShapeType::Capsule: return "capsule";
+    case ShapeType::Box:
+      return "box";
+    case ShapeType::Cylinder:
+      return "cylinder";
+    case ShapeType::Sphere:
+      return "sphere";
+    case ShapeType::Capsule:
+      return "capsule";
   }
   return "?";
 }
@@ -47,20 +51,28 @@ Shape Shape::capsule(double radius, double length) {
 
 double Shape::boundingRadius() const {
   switch (type) {
-    case ShapeType::Box: return 0.5 * box_size.norm();
-    case ShapeType::Cylinder: return std::hypot(radius, 0.5 * length);
-    case ShapeType::Sphere: return radius;
-    case ShapeType::Capsule: return radius + 0.5 * length;
+    case ShapeType::Box:
+      return 0.5 * box_size.norm();
+    case ShapeType::Cylinder:
+      return std::hypot(radius, 0.5 * length);
+    case ShapeType::Sphere:
+      return radius;
+    case ShapeType::Capsule:
+      return radius + 0.5 * length;
   }
   return 0.0;
 }
 
 double Shape::halfHeight() const {
   switch (type) {
-    case ShapeType::Box: return 0.5 * box_size.z();
-    case ShapeType::Cylinder: return 0.5 * length;
-    case ShapeType::Sphere: return radius;
-    case ShapeType::Capsule: return radius + 0.5 * length;
+    case ShapeType::Box:
+      return 0.5 * box_size.z();
+    case ShapeType::Cylinder:
+      return 0.5 * length;
+    case ShapeType::Sphere:
+      return radius;
+    case ShapeType::Capsule:
+      return radius + 0.5 * length;
   }
   return 0.0;
 }

@@ -11,7 +11,9 @@
 
 namespace tamp::geometry::testing {
 
-inline std::string robotsDir() { return std::string(TAMP_DOMAINS_DIR) + "/robots"; }
+inline std::string robotsDir() {
+  return std::string(TAMP_DOMAINS_DIR) + "/robots";
+}
 
 inline TableSceneOptions pandaTableOptions(int objects, std::uint64_t seed) {
   TableSceneOptions o;

@@ -36,7 +36,9 @@ std::shared_ptr<const tg::RobotModel> toyRobot() {
   return tg::RobotModel::loadString(kToyUrdf, "toy.urdf", {{"arm", "base", "tool", {}}});
 }
 
-Eigen::VectorXd angle(double t) { return Eigen::VectorXd::Constant(1, t); }
+Eigen::VectorXd angle(double t) {
+  return Eigen::VectorXd::Constant(1, t);
+}
 
 tg::CollisionObject sphereAt(const std::string& name, const Eigen::Vector3d& p, double r) {
   tg::CollisionObject o{name, tg::Shape::sphere(r), Eigen::Isometry3d::Identity()};
@@ -78,7 +80,8 @@ TYPED_TEST(CollisionSuite, SelfCollisionOfNonAdjacentLinks) {
 
 TYPED_TEST(CollisionSuite, ObstaclesAndEarlyAnswers) {
   tg::CollisionWorld w = this->toyWorld();
-  w.obstacles.push_back(sphereAt("ball", Eigen::Vector3d(0.3, 0.0, 0.3), 0.02));  // on link2 at t = 0
+  w.obstacles.push_back(
+      sphereAt("ball", Eigen::Vector3d(0.3, 0.0, 0.3), 0.02));  // on link2 at t = 0
   w.obstacles.push_back(sphereAt("far", Eigen::Vector3d(3.0, 3.0, 3.0), 0.5));
   auto c = this->make(w);
   EXPECT_FALSE(c->isValid(angle(0.0)));
@@ -139,7 +142,8 @@ TYPED_TEST(CollisionSuite, PandaInScene) {
   o.seed = 4;
   o.reach = {{Eigen::Vector3d(0, 0, 0.333), 0.8}};
   const tg::Scene scene = tg::generateTableScene(o);
-  const tg::CollisionWorld w = tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), scene);
+  const tg::CollisionWorld w =
+      tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), scene);
   auto c = this->make(w);
   Eigen::VectorXd up = robot->defaultState();  // arm straight up: clear of the table
   EXPECT_TRUE(c->isValid(up));
@@ -148,16 +152,16 @@ TYPED_TEST(CollisionSuite, PandaInScene) {
   bool found = false;
   const int tcp = *robot->linkIndex("panda_hand_tcp");
   for (double j6 : {1.57, 0.5, 2.5, 3.5}) {
-  for (double j2 = 0.0; j2 <= 1.76 && !found; j2 += 0.05) {
-    for (double j4 = -0.1; j4 >= -3.0 && !found; j4 -= 0.05) {
-      down[1] = j2;
-      down[3] = j4;
-      down[5] = j6;
-      const Eigen::Vector3d p = robot->linkPose(down, tcp).translation();
-      found = p.z() < -0.05 && p.x() > 0.3 && p.x() < 0.8 && std::abs(p.y()) < 0.1;
+    for (double j2 = 0.0; j2 <= 1.76 && !found; j2 += 0.05) {
+      for (double j4 = -0.1; j4 >= -3.0 && !found; j4 -= 0.05) {
+        down[1] = j2;
+        down[3] = j4;
+        down[5] = j6;
+        const Eigen::Vector3d p = robot->linkPose(down, tcp).translation();
+        found = p.z() < -0.05 && p.x() > 0.3 && p.x() < 0.8 && std::abs(p.y()) < 0.1;
+      }
     }
-  }
-  if (found) break;
+    if (found) break;
   }
   ASSERT_TRUE(found);
   EXPECT_FALSE(c->isValid(down));
@@ -180,8 +184,8 @@ TEST(CollisionAgreement, FclAndBulletAgreeOutsideAContactMargin) {
   o.object_count = 20;
   o.seed = 9;
   o.reach = {{Eigen::Vector3d(0, 0, 0.333), 0.8}};
-  tg::CollisionWorld w =
-      tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), tg::generateTableScene(o));
+  tg::CollisionWorld w = tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(),
+                                                       tg::generateTableScene(o));
   tg::FclCollisionChecker fcl(w);
   tg::BulletCollisionChecker bullet(w);
   w.padding = kMargin;
@@ -194,7 +198,8 @@ TEST(CollisionAgreement, FclAndBulletAgreeOutsideAContactMargin) {
   for (int i = 0; i < kStates; ++i) {
     Eigen::VectorXd q(robot->variableCount());
     for (int v = 0; v < q.size(); ++v)
-      q[v] = std::uniform_real_distribution<double>(robot->lowerLimit(v), robot->upperLimit(v))(rng);
+      q[v] =
+          std::uniform_real_distribution<double>(robot->lowerLimit(v), robot->upperLimit(v))(rng);
     const bool a = fcl.isValid(q);
     const bool b = bullet.isValid(q);
     invalid += a ? 0 : 1;
@@ -209,4 +214,53 @@ TEST(CollisionAgreement, FclAndBulletAgreeOutsideAContactMargin) {
   EXPECT_LT(disagreements, kStates / 100);
   std::cout << "[ info ] " << disagreements << " disagreements, " << invalid << " invalid of "
             << kStates << " states\n";
+}
+
+TEST(FclDistance, MatchesTheGapOfTwoSpheres) {
+  tg::CollisionWorld w;
+  w.robot = toyRobot();
+  // link2's sphere (r 0.05) at (0.3, 0, 0.3) for t = 0; a ball of r 0.02 whose surface is 7 cm
+  // away.
+  w.obstacles.push_back(sphereAt("ball", Eigen::Vector3d(0.3 + 0.05 + 0.07 + 0.02, 0, 0.3), 0.02));
+  tg::FclCollisionChecker c(w);
+  const std::optional<double> d = c.distance(angle(0.0));
+  ASSERT_TRUE(d.has_value());
+  EXPECT_NEAR(*d, 0.07, 1e-6);  // the base cube is farther: 0.3 - 0.1 - 0.05 from link2
+  EXPECT_EQ(*c.distance(angle(M_PI / 2)), 0.0);  // in self-collision
+  EXPECT_FALSE(tg::BulletCollisionChecker(w).distance(angle(0.0)).has_value());  // not offered
+}
+
+TEST(OtherRobots, AnotherPandaIsAnObstacleAtItsConfiguration) {
+  auto panda = tg::loadRobot("panda", kRobots);
+  // Robot B stands 0.9 m in front of A, facing it (yaw pi).
+  Eigen::Isometry3d b_base = Eigen::Isometry3d::Identity();
+  b_base.translation() = Eigen::Vector3d(0.9, 0, 0);
+  b_base.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  tg::CollisionWorld w;
+  w.robot = panda;
+  w.allowSelfCollisionsAt(panda->defaultState());
+  tg::FclCollisionChecker alone(w);
+  // Shoulder pitched forward, elbow a little bent: a self-collision-free state whose tool
+  // reaches past the middle (x > 0.45) at y = 0, where B's tool then is too.
+  Eigen::VectorXd reach = panda->defaultState();
+  bool found = false;
+  for (double j2 = 0.8; j2 <= 1.7 && !found; j2 += 0.1) {
+    for (double j4 = -0.07; j4 >= -1.5 && !found; j4 -= 0.1) {
+      reach[1] = j2;
+      reach[3] = j4;
+      const Eigen::Vector3d tip =
+          panda->linkPose(reach, *panda->linkIndex("panda_hand_tcp")).translation();
+      found = tip.x() > 0.45 && tip.z() > 0.1 && alone.isValid(reach);
+    }
+  }
+  ASSERT_TRUE(found);
+  w.addRobotObstacles(*panda, b_base, reach, "b_");  // B reaches towards A the same way
+  ASSERT_EQ(w.obstacles.size(), 13u);                // every collision shape of B
+  tg::FclCollisionChecker with_b(w);
+  EXPECT_FALSE(with_b.isValid(reach));
+  tg::CollisionWorld w2;
+  w2.robot = panda;
+  w2.allowed = w.allowed;
+  w2.addRobotObstacles(*panda, b_base, panda->defaultState(), "b_");  // B upright: out of the way
+  EXPECT_TRUE(tg::FclCollisionChecker(w2).isValid(reach));
 }

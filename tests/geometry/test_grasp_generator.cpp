@@ -26,14 +26,16 @@ TEST(SideGrasps, GeometryAndIkOfEveryAngle) {
   tg::GraspOptions opt;
   opt.angle_count = 9;
   const Eigen::VectorXd state = tg::testing::pandaReady(*robot);
-  const auto grasps = tg::sideGrasps(cup, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt);
+  const auto grasps =
+      tg::sideGrasps(cup, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt);
   // The object is straight ahead, well within reach: every angle has an IK solution.
   ASSERT_EQ(grasps.size(), 9u);
   const int tcp = *robot->linkIndex("panda_hand_tcp");
   for (std::size_t k = 0; k < grasps.size(); ++k) {
     const tg::Grasp& g = grasps[k];
     EXPECT_NEAR(g.angle, -M_PI / 2 + M_PI * static_cast<double>(k) / 8, 1e-12);
-    const Eigen::Vector3d approach = g.tool_pose.linear() * Eigen::Vector3d::UnitZ();  // Panda TCP z
+    const Eigen::Vector3d approach =
+        g.tool_pose.linear() * Eigen::Vector3d::UnitZ();  // Panda TCP z
     EXPECT_NEAR(approach.z(), 0.0, 1e-12) << "side grasps approach horizontally";
     // theta turns the approach from straight away from the robot (+x here) counter-clockwise.
     EXPECT_NEAR(approach.x(), std::cos(g.angle), 1e-9);
@@ -44,7 +46,8 @@ TEST(SideGrasps, GeometryAndIkOfEveryAngle) {
     const Eigen::Vector3d rel = g.tool_pose.translation() - cup.pose.translation();
     EXPECT_NEAR(rel.cross(approach).norm(), 0.0, 1e-12);
     EXPECT_NEAR(rel.norm(), 0.03 + opt.clearance - arm.spec.gripper->palm_depth, 1e-12);
-    EXPECT_NEAR((g.pre_grasp.translation() - g.tool_pose.translation()).norm(), opt.standoff, 1e-12);
+    EXPECT_NEAR((g.pre_grasp.translation() - g.tool_pose.translation()).norm(), opt.standoff,
+                1e-12);
     Eigen::VectorXd q = state;
     for (std::size_t i = 0; i < 7; ++i) q[arm.variables[i]] = g.joints[i];
     EXPECT_TRUE(robot->linkPose(q, tcp).isApprox(g.tool_pose, 1e-3));
@@ -61,9 +64,11 @@ TEST(SideGrasps, TooWideOrOutOfReach) {
   const tg::Body far = cylinderAt("far", Eigen::Vector3d(1.5, 0, 0.1), 0.02, 0.2);
   tg::GraspOptions opt;
   opt.ik.max_attempts = 5;
-  EXPECT_TRUE(tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).empty());
+  EXPECT_TRUE(
+      tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).empty());
   opt.require_ik = false;
-  EXPECT_EQ(tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).size(), 9u);
+  EXPECT_EQ(tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).size(),
+            9u);
   // A box is graspable only where its width along the closing axis fits the opening.
   tg::Body box = wide;
   box.shape = tg::Shape::box(0.04, 0.12, 0.2);  // narrow along x (towards the robot)

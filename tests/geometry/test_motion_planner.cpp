@@ -89,7 +89,8 @@ TEST_F(PandaPlanning, PoseGoalReachedThroughIk) {
   const tg::PlanResult r = planner.plan(req);
   ASSERT_EQ(r.status, tg::PlanStatus::Solved) << tg::planStatusName(r.status);
   EXPECT_GE(r.goal_configurations, 1);
-  const Eigen::Isometry3d reached = robot_->linkPose(r.path.back(), *robot_->linkIndex("panda_hand_tcp"));
+  const Eigen::Isometry3d reached =
+      robot_->linkPose(r.path.back(), *robot_->linkIndex("panda_hand_tcp"));
   EXPECT_LT((reached.translation() - pose.translation()).norm(), 1e-3);
   EXPECT_LT(Eigen::AngleAxisd(reached.linear().transpose() * pose.linear()).angle(), 1e-2);
   expectValidPath(r, req.start);
@@ -147,7 +148,8 @@ TEST_F(PandaPlanning, EveryNamedPlannerSolvesAnEasyQuery) {
 TEST(DualArmPlanning, OtherArmIsAnObstacleAtItsConfiguration) {
   auto robot = tg::loadRobot("baxter", robotsDir());
   const tg::Scene empty;
-  const tg::CollisionWorld world = tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), empty);
+  const tg::CollisionWorld world =
+      tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), empty);
   tg::FclCollisionChecker checker(world);
   const tg::Agent& left = robot->agent("left_arm");
   const tg::Agent& right = robot->agent("right_arm");
@@ -160,12 +162,14 @@ TEST(DualArmPlanning, OtherArmIsAnObstacleAtItsConfiguration) {
     Eigen::VectorXd q = robot->defaultState();
     for (const tg::Agent* a : {&left, &right})
       for (int v : a->variables)
-        q[v] = std::uniform_real_distribution<double>(robot->lowerLimit(v), robot->upperLimit(v))(rng);
+        q[v] =
+            std::uniform_real_distribution<double>(robot->lowerLimit(v), robot->upperLimit(v))(rng);
     Eigen::VectorXd q_left_only = right_away;
     for (int v : left.variables) q_left_only[v] = q[v];
     Eigen::VectorXd q_right_only = right_away;
     for (int v : right.variables) q_right_only[v] = q[v];
-    if (checker.isValid(q) || !checker.isValid(q_left_only) || !checker.isValid(q_right_only)) continue;
+    if (checker.isValid(q) || !checker.isValid(q_left_only) || !checker.isValid(q_right_only))
+      continue;
     bool left_right = false;
     for (const auto& [a, b] : checker.collidingPairs(q))
       left_right |= (a.rfind("left_", 0) == 0) != (b.rfind("left_", 0) == 0);

@@ -19,7 +19,6 @@ tg::Body cylinderAt(const std::string& name, const Eigen::Vector3d& p, double r,
 
 }  // namespace
 
-
 namespace {
 
 tg::Scene handBuilt(const std::vector<std::pair<std::string, Eigen::Vector2d>>& objects) {
@@ -52,12 +51,15 @@ TEST(ObstacleIdentification, BlockerInFrontNotBehindNorAside) {
 }
 
 TEST(ObstacleIdentification, TriangleGrowsToTheLastObjectInTheSector) {
-  const tg::Scene s = handBuilt({{"target", {0.6, 0.0}}, {"near", {0.48, 0.02}}, {"far", {0.3, 0.05}},
+  const tg::Scene s = handBuilt({{"target", {0.6, 0.0}},
+                                 {"near", {0.48, 0.02}},
+                                 {"far", {0.3, 0.05}},
                                  {"outside", {0.6, -0.3}}});
   const auto r = tg::identifyObstaclesForAngles(s, "target", Eigen::Vector2d::Zero(),
                                                 {-M_PI / 4, M_PI / 4}, 0.05);
   EXPECT_EQ(r.obstacles, (std::vector<std::string>{"near", "far"}));
-  const auto unreachable = tg::identifyObstaclesForAngles(s, "target", Eigen::Vector2d::Zero(), {}, 0.05);
+  const auto unreachable =
+      tg::identifyObstaclesForAngles(s, "target", Eigen::Vector2d::Zero(), {}, 0.05);
   EXPECT_FALSE(unreachable.reachable());
   EXPECT_TRUE(unreachable.obstacles.empty());
   EXPECT_THROW(tg::identifyObstaclesForAngles(s, "nothing", Eigen::Vector2d::Zero(), {0.0}, 0.05),
@@ -68,7 +70,8 @@ TEST(ObstacleIdentification, FullAngleRangeDegeneratesToAStrip) {
   // alpha - beta = pi: both segments lie on the line through the target across the approach
   // direction; an object straight in front (0.15 away > 0.05 + 0.03) is then not found, one
   // beside the target is.
-  const tg::Scene s = handBuilt({{"target", {0.6, 0.0}}, {"front", {0.45, 0.0}}, {"beside", {0.6, 0.1}}});
+  const tg::Scene s =
+      handBuilt({{"target", {0.6, 0.0}}, {"front", {0.45, 0.0}}, {"beside", {0.6, 0.1}}});
   const auto r = tg::identifyObstaclesForAngles(s, "target", Eigen::Vector2d::Zero(),
                                                 {-M_PI / 2, 0.0, M_PI / 2}, 0.05);
   EXPECT_EQ(r.obstacles, std::vector<std::string>{"beside"});
@@ -77,7 +80,8 @@ TEST(ObstacleIdentification, FullAngleRangeDegeneratesToAStrip) {
 TEST(ObstacleIdentification, PandaFeasibleAnglesFromIk) {
   auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
   const tg::Agent& arm = robot->agent("arm");
-  const tg::Scene s = handBuilt({{"target", {0.55, 0.0}}, {"front", {0.42, 0.0}}, {"behind", {0.75, 0.0}}});
+  const tg::Scene s =
+      handBuilt({{"target", {0.55, 0.0}}, {"front", {0.42, 0.0}}, {"behind", {0.75, 0.0}}});
   std::mt19937_64 rng(4);
   tg::GraspOptions opt;
   opt.min_angle = -M_PI / 4;

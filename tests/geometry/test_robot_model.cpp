@@ -76,22 +76,23 @@ TEST(RobotModel, BaxterFkMatchesRobotsMd) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m->variableCount());
   // ROBOTS.md: left_hand at (0.798, 0.993, 0.321) at q = 0 (3 decimals given); right mirrored.
   EXPECT_LT((tipPosition(*m, "left_hand", q) - Eigen::Vector3d(0.798, 0.993, 0.321)).norm(), 1e-3);
-  EXPECT_LT((tipPosition(*m, "right_hand", q) - Eigen::Vector3d(0.798, -0.993, 0.321)).norm(), 1e-3);
+  EXPECT_LT((tipPosition(*m, "right_hand", q) - Eigen::Vector3d(0.798, -0.993, 0.321)).norm(),
+            1e-3);
 }
 
 TEST(RobotModel, Pr2FkMatchesRobotsMd) {
   auto m = tg::loadRobot("pr2", kRobots);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(m->variableCount());
   // ROBOTS.md: r_gripper_tool_frame at (0.951, -0.188, 0.791) in base_footprint at q = 0.
-  EXPECT_LT((tipPosition(*m, "r_gripper_tool_frame", q) - Eigen::Vector3d(0.951, -0.188, 0.791))
-                .norm(),
-            1e-3);
+  EXPECT_LT(
+      (tipPosition(*m, "r_gripper_tool_frame", q) - Eigen::Vector3d(0.951, -0.188, 0.791)).norm(),
+      1e-3);
   // The planar base moves everything: x += 1, yaw = pi/2 -> tool at (1 + 0.188, 0.951, 0.791).
   q[*m->variableIndex("base_x_joint")] = 1.0;
   q[*m->variableIndex("base_theta_joint")] = M_PI / 2;
-  EXPECT_LT((tipPosition(*m, "r_gripper_tool_frame", q) - Eigen::Vector3d(1.188, 0.951, 0.791))
-                .norm(),
-            1e-3);
+  EXPECT_LT(
+      (tipPosition(*m, "r_gripper_tool_frame", q) - Eigen::Vector3d(1.188, 0.951, 0.791)).norm(),
+      1e-3);
   // Torso lift raises the arms by the joint value.
   q.setZero();
   q[*m->variableIndex("torso_lift_joint")] = 0.2;
@@ -108,7 +109,8 @@ TEST(RobotModel, TreeFkAgreesWithKdlChain) {
         const Eigen::VectorXd q = randomState(*m, rng);
         Eigen::VectorXd qa(a.variables.size());
         for (std::size_t k = 0; k < a.variables.size(); ++k) qa[k] = q[a.variables[k]];
-        const Eigen::Isometry3d tree = m->linkPose(q, a.base_link).inverse() * m->linkPose(q, a.tip_link);
+        const Eigen::Isometry3d tree =
+            m->linkPose(q, a.base_link).inverse() * m->linkPose(q, a.tip_link);
         const Eigen::Isometry3d kdl = a.chain->forward(qa);
         EXPECT_TRUE(tree.isApprox(kdl, 1e-9)) << name << " " << a.spec.name;
       }
@@ -169,9 +171,10 @@ TEST(RobotModel, GripperOpening) {
 TEST(RobotModelErrors, BadUrdfGivesClearError) {
   const std::vector<tg::AgentSpec> none;
   try {
-    tg::RobotModel::loadString("<robot name='x'><link name='a'/><joint name='j' type='revolute'>"
-                               "<parent link='a'/><child link='b'/></joint></robot>",
-                               "bad.urdf", none);
+    tg::RobotModel::loadString(
+        "<robot name='x'><link name='a'/><joint name='j' type='revolute'>"
+        "<parent link='a'/><child link='b'/></joint></robot>",
+        "bad.urdf", none);
     FAIL() << "expected GeometryError";
   } catch (const tg::GeometryError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.urdf"), std::string::npos) << e.what();
@@ -179,9 +182,10 @@ TEST(RobotModelErrors, BadUrdfGivesClearError) {
   EXPECT_THROW(tg::RobotModel::loadString("not xml at all", "junk.urdf", none), tg::GeometryError);
   EXPECT_THROW(tg::RobotModel::loadFile("/nonexistent/robot.urdf", none), tg::GeometryError);
   try {
-    tg::RobotModel::loadString("<robot name='x'><link name='a'><collision><geometry><mesh "
-                               "filename='m.stl'/></geometry></collision></link></robot>",
-                               "mesh.urdf", none);
+    tg::RobotModel::loadString(
+        "<robot name='x'><link name='a'><collision><geometry><mesh "
+        "filename='m.stl'/></geometry></collision></link></robot>",
+        "mesh.urdf", none);
     FAIL() << "expected GeometryError";
   } catch (const tg::GeometryError& e) {
     EXPECT_NE(std::string(e.what()).find("mesh.urdf: link 'a'"), std::string::npos) << e.what();

@@ -70,12 +70,14 @@ TEST(SceneJson, ErrorsNameFileAndField) {
   EXPECT_EQ(errorOf(R"({"fixed": [{"name": "t", "shape": {"type": "box", "size": [1,1,1]},
                 "pose": {"xyz": [0,0]}}]})"),
             "s.json: fixed[0].pose.xyz: expected an array of 3 numbers");
-  EXPECT_EQ(errorOf(R"({"fixed": [{"name": "t", "shape": {"type": "cone"}, "pose": {"xyz": [0,0,0]}}]})"),
-            "s.json: fixed[0].shape.type: expected box, cylinder, capsule or sphere, got 'cone'");
+  EXPECT_EQ(
+      errorOf(R"({"fixed": [{"name": "t", "shape": {"type": "cone"}, "pose": {"xyz": [0,0,0]}}]})"),
+      "s.json: fixed[0].shape.type: expected box, cylinder, capsule or sphere, got 'cone'");
   EXPECT_EQ(errorOf(R"({"movable": [{"name": "a", "shape": {"type": "sphere", "radius": 1},
                 "pose": {"xyz": [0,0,0]}, "target": "yes"}]})"),
             "s.json: movable[0].target: expected true or false");
-  const std::string dup = R"({"name": "a", "shape": {"type": "sphere", "radius": 1}, "pose": {"xyz": [0,0,0]}})";
+  const std::string dup =
+      R"({"name": "a", "shape": {"type": "sphere", "radius": 1}, "pose": {"xyz": [0,0,0]}})";
   EXPECT_EQ(errorOf("{\"fixed\": [" + dup + "], \"movable\": [" + dup + "]}"),
             "s.json: movable[0].name: duplicate body name 'a'");
   EXPECT_EQ(errorOf(R"({"regions": [{"name": "r", "pose": {"xyz": [0,0,0]}, "size": [1, "x"]}]})"),

@@ -19,7 +19,8 @@ namespace {
 
 constexpr double kTop = 0.0;  // table top height of the fixture's table
 
-tg::Body cylinderOnTable(const std::string& name, double x, double y, double r = 0.03, double h = 0.12) {
+tg::Body cylinderOnTable(const std::string& name, double x, double y, double r = 0.03,
+                         double h = 0.12) {
   tg::Body b;
   b.name = name;
   b.shape = tg::Shape::cylinder(r, h);
@@ -69,14 +70,16 @@ class PandaWorld : public ::testing::Test {
 }  // namespace
 
 TEST_F(PandaWorld, ObjectsAtRestStayPut) {
-  for (int i = 0; i < 6; ++i) scene_.movable.push_back(cylinderOnTable("c" + std::to_string(i), 0.4 + 0.08 * i, -0.3));
+  for (int i = 0; i < 6; ++i)
+    scene_.movable.push_back(cylinderOnTable("c" + std::to_string(i), 0.4 + 0.08 * i, -0.3));
   tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
   sim.step(240);
   expectAllAccountedFor(sim, scene_);
   for (const tg::ObjectState& s : sim.objectStates()) {
     EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody) << s.name;
     EXPECT_EQ(s.support, "table");
-    EXPECT_LT((s.pose.translation() - scene_.findBody(s.name)->pose.translation()).norm(), 0.005) << s.name;
+    EXPECT_LT((s.pose.translation() - scene_.findBody(s.name)->pose.translation()).norm(), 0.005)
+        << s.name;
   }
 }
 
@@ -207,14 +210,16 @@ TEST_F(PandaWorld, PerceptionReadsTheWorldWithSeededNoise) {
   const tg::Scene exact = tg::ScenePerception().observe(sim);
   ASSERT_EQ(exact.movable.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i)
-    EXPECT_LT((exact.movable[i].pose.translation() - scene_.movable[i].pose.translation()).norm(), 1e-4);
+    EXPECT_LT((exact.movable[i].pose.translation() - scene_.movable[i].pose.translation()).norm(),
+              1e-4);
   tg::PerceptionOptions noisy{0.01, 0.05, 9};
   const tg::Scene n1 = tg::ScenePerception(noisy).observe(sim);
   const tg::Scene n2 = tg::ScenePerception(noisy).observe(sim);
   double moved = 0;
   for (std::size_t i = 0; i < 2; ++i) {
     EXPECT_TRUE(n1.movable[i].pose.isApprox(n2.movable[i].pose)) << "same seed, same noise";
-    const Eigen::Vector3d d = n1.movable[i].pose.translation() - exact.movable[i].pose.translation();
+    const Eigen::Vector3d d =
+        n1.movable[i].pose.translation() - exact.movable[i].pose.translation();
     EXPECT_EQ(d.z(), 0.0);
     EXPECT_LT(d.norm(), 0.06);  // 6 sigma
     moved += d.norm();

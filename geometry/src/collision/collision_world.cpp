@@ -16,7 +16,9 @@ bool AllowedCollisions::allowed(const std::string& a, const std::string& b) cons
   return pairs_.count(a < b ? std::make_pair(a, b) : std::make_pair(b, a)) > 0;
 }
 
-std::optional<double> CollisionChecker::distance(const Eigen::VectorXd&) { return std::nullopt; }
+std::optional<double> CollisionChecker::distance(const Eigen::VectorXd&) {
+  return std::nullopt;
+}
 
 CollisionWorld CollisionWorld::fromScene(std::shared_ptr<const RobotModel> robot,
                                          const Eigen::Isometry3d& robot_base, const Scene& scene) {
@@ -48,7 +50,8 @@ void CollisionWorld::attach(const std::string& name, const Agent& agent,
   if (it == obstacles.end())
     throw GeometryError("CollisionWorld::attach: no obstacle named '" + name + "'");
   const RobotModel& m = *robot;
-  const int tool = agent.spec.gripper ? *m.linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
+  const int tool =
+      agent.spec.gripper ? *m.linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
   std::vector<Eigen::Isometry3d> poses;
   m.forwardKinematics(state, poses);
   AttachedBody held;
@@ -92,7 +95,8 @@ void CollisionWorld::addRobotObstacles(const RobotModel& other, const Eigen::Iso
   other.forwardKinematics(state, poses);
   for (std::size_t l = 0; l < other.links().size(); ++l)
     for (const LinkCollision& c : other.links()[l].collisions)
-      obstacles.push_back({prefix + other.links()[l].name, c.shape, other_base * poses[l] * c.origin});
+      obstacles.push_back(
+          {prefix + other.links()[l].name, c.shape, other_base * poses[l] * c.origin});
 }
 
 }  // namespace tamp::geometry

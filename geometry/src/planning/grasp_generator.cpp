@@ -37,7 +37,8 @@ bool sideGraspPose(const Body& object, const Agent& agent, const Eigen::Vector3d
   const Eigen::Vector3d closing = Eigen::Vector3d::UnitZ().cross(a);
   const double opening = 2.0 * halfExtentAlong(object, closing) + options.clearance;
   if (opening > g.max_opening) return false;
-  const double offset = std::max(0.0, halfExtentAlong(object, a) + options.clearance - g.palm_depth);
+  const double offset =
+      std::max(0.0, halfExtentAlong(object, a) + options.clearance - g.palm_depth);
   Eigen::Matrix3d world_axes;
   world_axes << a, closing, a.cross(closing);
   Eigen::Matrix3d tool_axes;
@@ -102,7 +103,8 @@ std::vector<Eigen::Isometry3d> placePoses(const Body& object, const Region& regi
   if (hx < 0 || hy < 0) return out;
   for (int t = 0; t < 200 * count && static_cast<int>(out.size()) < count; ++t) {
     Eigen::Isometry3d p = region.pose;
-    p.translate(Eigen::Vector3d(uniform(rng, -hx, hx), uniform(rng, -hy, hy), object.shape.halfHeight()));
+    p.translate(
+        Eigen::Vector3d(uniform(rng, -hx, hx), uniform(rng, -hy, hy), object.shape.halfHeight()));
     bool clear = true;
     for (const Body& o : others) {
       if (o.name == object.name) continue;

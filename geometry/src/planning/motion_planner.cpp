@@ -40,7 +40,8 @@ double seconds(Clock::time_point since) {
 // same samples every run.
 class SeededSampler : public ob::RealVectorStateSampler {
  public:
-  SeededSampler(const ob::StateSpace* space, std::uint64_t seed) : ob::RealVectorStateSampler(space) {
+  SeededSampler(const ob::StateSpace* space, std::uint64_t seed)
+      : ob::RealVectorStateSampler(space) {
     rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed * 2654435761u + 1));
   }
 };
@@ -73,8 +74,10 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   if (name == "BKPIECE1") return std::make_shared<og::BKPIECE1>(si);
   if (name == "PRM") return std::make_shared<og::PRM>(si);
   std::string known;
-  for (const std::string& n : MotionPlanner::plannerNames()) known += (known.empty() ? "" : ", ") + n;
-  throw GeometryError("MotionPlanner: unknown planner '" + name + "' (expected one of: " + known + ")");
+  for (const std::string& n : MotionPlanner::plannerNames())
+    known += (known.empty() ? "" : ", ") + n;
+  throw GeometryError("MotionPlanner: unknown planner '" + name + "' (expected one of: " + known +
+                      ")");
 }
 
 Eigen::VectorXd agentJoints(const Agent& agent, const Eigen::VectorXd& full) {
@@ -87,11 +90,16 @@ Eigen::VectorXd agentJoints(const Agent& agent, const Eigen::VectorXd& full) {
 
 std::string_view planStatusName(PlanStatus status) {
   switch (status) {
-    case PlanStatus::Solved: return "solved";
-    case PlanStatus::Timeout: return "timeout";
-    case PlanStatus::InvalidStart: return "invalid_start";
-    case PlanStatus::InvalidGoal: return "invalid_goal";
-    case PlanStatus::NoIkSolution: return "no_ik_solution";
+    case PlanStatus::Solved:
+      return "solved";
+    case PlanStatus::Timeout:
+      return "timeout";
+    case PlanStatus::InvalidStart:
+      return "invalid_start";
+    case PlanStatus::InvalidGoal:
+      return "invalid_goal";
+    case PlanStatus::NoIkSolution:
+      return "no_ik_solution";
   }
   return "?";
 }
@@ -103,7 +111,10 @@ std::vector<std::string> MotionPlanner::plannerNames() {
 MotionPlanner::MotionPlanner(std::shared_ptr<const RobotModel> robot,
                              const Eigen::Isometry3d& robot_base, const CollisionChecker& checker,
                              MotionPlannerOptions options)
-    : robot_(std::move(robot)), robot_base_(robot_base), checker_(checker.clone()), options_(options) {
+    : robot_(std::move(robot)),
+      robot_base_(robot_base),
+      checker_(checker.clone()),
+      options_(options) {
   // OMPL seeds every RNG it creates from one process-wide generator; fixing it once makes runs
   // repeatable (it must happen before OMPL creates its first RNG). Its INFO lines are noise here.
   static std::once_flag once;
@@ -175,8 +186,9 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
     goals.push_back(request.goal_joints);
   }
   for (std::size_t p = 0; p < request.goal_poses.size(); ++p)
-    for (Eigen::VectorXd& q : goalConfigurations(agent, request.start, request.goal_poses[p],
-                                                 request.ik_samples_per_pose, request.seed + 7919 * p))
+    for (Eigen::VectorXd& q :
+         goalConfigurations(agent, request.start, request.goal_poses[p],
+                            request.ik_samples_per_pose, request.seed + 7919 * p))
       goals.push_back(std::move(q));
   result.ik_time = seconds(ik_start);
   result.goal_configurations = static_cast<int>(goals.size());
@@ -214,8 +226,8 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
   ob::PlannerPtr planner = makePlanner(request.planner, si);
   for (const auto& [key, value] : request.planner_params)
     if (!planner->params().setParam(key, value))
-      throw GeometryError("MotionPlanner: planner '" + request.planner +
-                          "' has no parameter '" + key + "' accepting '" + value + "'");
+      throw GeometryError("MotionPlanner: planner '" + request.planner + "' has no parameter '" +
+                          key + "' accepting '" + value + "'");
   planner->setProblemDefinition(pdef);
   planner->setup();
   const auto solve_start = Clock::now();

@@ -10,14 +10,17 @@
 namespace tamp::geometry {
 namespace {
 
-double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 // Distance from p to the filled triangle (0 inside).
 double triangleDistance(const Eigen::Vector2d& p, const std::array<Eigen::Vector2d, 3>& t) {
@@ -76,7 +79,8 @@ ObstacleIdentification identifyObstaclesForAngles(const Scene& scene, const std:
   }
   length = std::min(length, reach / std::max(cos_half, 0.5));
   auto endPoint = [&](double angle) {
-    return Eigen::Vector2d(c + length * Eigen::Vector2d(std::cos(phi + angle), std::sin(phi + angle)));
+    return Eigen::Vector2d(c +
+                           length * Eigen::Vector2d(std::cos(phi + angle), std::sin(phi + angle)));
   };
   out.triangle = {c, endPoint(out.alpha), endPoint(out.beta)};
   for (const Body& o : scene.movable) {
@@ -100,12 +104,16 @@ ObstacleIdentification identifyObstacles(const Scene& scene, const std::string& 
   // No checker: obstacles are ignored on purpose (step 1).
   for (const Grasp& g : sideGrasps(*t, robot, agent, robot_base, state, rng, opt))
     angles.push_back(g.angle);
-  const Eigen::Vector2d base = (robot_base * robot.linkPose(state, agent.base_link)).translation().head<2>();
-  return identifyObstaclesForAngles(scene, target, base, angles, endEffectorRadius(robot, agent, state));
+  const Eigen::Vector2d base =
+      (robot_base * robot.linkPose(state, agent.base_link)).translation().head<2>();
+  return identifyObstaclesForAngles(scene, target, base, angles,
+                                    endEffectorRadius(robot, agent, state));
 }
 
-double endEffectorRadius(const RobotModel& robot, const Agent& agent, const Eigen::VectorXd& state) {
-  const int tool = agent.spec.gripper ? *robot.linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
+double endEffectorRadius(const RobotModel& robot, const Agent& agent,
+                         const Eigen::VectorXd& state) {
+  const int tool =
+      agent.spec.gripper ? *robot.linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
   const int hand = robot.links()[tool].collisions.empty() ? robot.geometricParent(tool) : tool;
   if (hand < 0) return 0.0;
   std::vector<Eigen::Isometry3d> poses;

@@ -1,12 +1,11 @@
 #include "tamp/geometry/robot/kinematic_chain.h"
 
+#include <cmath>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainiksolverpos_lma.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
-
-#include <cmath>
 
 namespace tamp::geometry {
 namespace {

@@ -4,18 +4,24 @@
 
 namespace tamp::geometry {
 
-std::shared_ptr<const RobotModel> loadRobot(const std::string& name, const std::string& robots_dir) {
+std::shared_ptr<const RobotModel> loadRobot(const std::string& name,
+                                            const std::string& robots_dir) {
   const std::string path = robots_dir + "/" + name + ".urdf";
   if (name == "panda") {
-    GripperSpec g{"panda_hand_tcp", Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
-                  {"panda_finger_joint1", "panda_finger_joint2"}, 0.08,
+    GripperSpec g{"panda_hand_tcp",
+                  Eigen::Vector3d::UnitZ(),
+                  Eigen::Vector3d::UnitY(),
+                  {"panda_finger_joint1", "panda_finger_joint2"},
+                  0.08,
                   0.1034 - 0.066};  // TCP to the front of the hand box
     return RobotModel::loadFile(path, {{"arm", "panda_link0", "panda_hand_tcp", g}});
   }
   if (name == "baxter") {
     std::vector<AgentSpec> agents;
     for (const std::string side : {"left", "right"}) {
-      GripperSpec g{side + "_gripper", Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitY(),
+      GripperSpec g{side + "_gripper",
+                    Eigen::Vector3d::UnitZ(),
+                    Eigen::Vector3d::UnitY(),
                     {side + "_gripper_l_finger_joint", side + "_gripper_r_finger_joint"},
                     0.016 + 2 * 0.020833,  // pad gap 0.016 closed plus twice the stroke
                     0.1327 - 0.029,        // endpoint to the gripper base cylinder
@@ -28,8 +34,11 @@ std::shared_ptr<const RobotModel> loadRobot(const std::string& name, const std::
     std::vector<AgentSpec> agents;
     for (const std::string side : {"left", "right"}) {
       const std::string p = side.substr(0, 1);
-      GripperSpec g{p + "_gripper_tool_frame", Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                    {p + "_gripper_l_finger_joint", p + "_gripper_r_finger_joint"}, 0.09,
+      GripperSpec g{p + "_gripper_tool_frame",
+                    Eigen::Vector3d::UnitX(),
+                    Eigen::Vector3d::UnitY(),
+                    {p + "_gripper_l_finger_joint", p + "_gripper_r_finger_joint"},
+                    0.09,
                     0.18 - 0.125};  // tool frame to the palm box front
       agents.push_back({side + "_arm", "torso_lift_link", p + "_gripper_tool_frame", g});
     }

@@ -1,13 +1,13 @@
 #include "tamp/geometry/robot/robot_model.h"
 
-#include <kdl/chain.hpp>
-#include <kdl/tree.hpp>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <kdl/chain.hpp>
+#include <kdl/tree.hpp>
 #include <map>
 #include <sstream>
 
@@ -57,8 +57,10 @@ void fuseCapsules(std::vector<LinkCollision>& shapes) {
       if (used[j] || j == i || s.shape.type != ShapeType::Sphere ||
           std::abs(s.shape.radius - c.shape.radius) > kTol)
         continue;
-      if (sa < 0 && (s.origin.translation() - end_a).norm() < kTol) sa = static_cast<int>(j);
-      else if (sb < 0 && (s.origin.translation() - end_b).norm() < kTol) sb = static_cast<int>(j);
+      if (sa < 0 && (s.origin.translation() - end_a).norm() < kTol)
+        sa = static_cast<int>(j);
+      else if (sb < 0 && (s.origin.translation() - end_b).norm() < kTol)
+        sb = static_cast<int>(j);
     }
     if (sa >= 0 && sb >= 0) {
       used[i] = used[sa] = used[sb] = true;
@@ -94,9 +96,10 @@ std::shared_ptr<const RobotModel> RobotModel::loadString(const std::string& urdf
   // urdfdom logs its reason through console_bridge and returns null; we add the file name.
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_xml);
   if (!urdf)
-    throw GeometryError(where(source,
-                              "not a valid URDF (urdfdom rejected it: expected a <robot> with "
-                              "named links, joints with parent/child/limits; see the message above)"));
+    throw GeometryError(
+        where(source,
+              "not a valid URDF (urdfdom rejected it: expected a <robot> with "
+              "named links, joints with parent/child/limits; see the message above)"));
   return RobotModelBuilder::build(*urdf, source, agents);
 }
 
@@ -171,10 +174,18 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(const urdf::ModelInte
     j.origin = toEigen(uj->parent_to_joint_origin_transform);
     j.axis = Eigen::Vector3d(uj->axis.x, uj->axis.y, uj->axis.z);
     switch (uj->type) {
-      case urdf::Joint::FIXED: j.type = JointType::Fixed; break;
-      case urdf::Joint::REVOLUTE: j.type = JointType::Revolute; break;
-      case urdf::Joint::CONTINUOUS: j.type = JointType::Continuous; break;
-      case urdf::Joint::PRISMATIC: j.type = JointType::Prismatic; break;
+      case urdf::Joint::FIXED:
+        j.type = JointType::Fixed;
+        break;
+      case urdf::Joint::REVOLUTE:
+        j.type = JointType::Revolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        j.type = JointType::Continuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        j.type = JointType::Prismatic;
+        break;
       default:
         throw GeometryError(where(source, "joint '" + uj->name +
                                               "' type: planar/floating joints are not supported; "
@@ -183,7 +194,8 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(const urdf::ModelInte
     }
     if (j.type != JointType::Fixed) {
       if (j.axis.norm() < 1e-9)
-        throw GeometryError(where(source, "joint '" + uj->name + "' <axis>: expected a non-zero axis"));
+        throw GeometryError(
+            where(source, "joint '" + uj->name + "' <axis>: expected a non-zero axis"));
       j.axis.normalize();
       if (j.type == JointType::Continuous) {
         // Planned in one turn; IK and planners wrap into this range.
@@ -191,12 +203,13 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(const urdf::ModelInte
         j.upper = M_PI;
       } else {
         if (!uj->limits)
-          throw GeometryError(where(source, "joint '" + uj->name + "' <limit>: expected lower/upper"));
+          throw GeometryError(
+              where(source, "joint '" + uj->name + "' <limit>: expected lower/upper"));
         j.lower = uj->limits->lower;
         j.upper = uj->limits->upper;
         if (!(j.lower <= j.upper))
-          throw GeometryError(where(source, "joint '" + uj->name +
-                                                "' <limit>: expected lower <= upper"));
+          throw GeometryError(
+              where(source, "joint '" + uj->name + "' <limit>: expected lower <= upper"));
       }
     }
     joint_index[j.name] = static_cast<int>(model->joints_.size());
@@ -242,7 +255,9 @@ void RobotModel::finalize(const std::vector<AgentSpec>& agents, const std::strin
     const KDL::Vector axis = origin.M * KDL::Vector(j.axis.x(), j.axis.y(), j.axis.z());
     KDL::Joint kj;
     switch (j.type) {
-      case JointType::Fixed: kj = KDL::Joint(j.name, KDL::Joint::None); break;
+      case JointType::Fixed:
+        kj = KDL::Joint(j.name, KDL::Joint::None);
+        break;
       case JointType::Revolute:
       case JointType::Continuous:
         kj = KDL::Joint(j.name, origin.p, axis, KDL::Joint::RotAxis);
@@ -279,14 +294,16 @@ void RobotModel::finalize(const std::vector<AgentSpec>& agents, const std::strin
     std::reverse(agent.variables.begin(), agent.variables.end());
     auto chain = std::make_unique<KDL::Chain>();
     if (!tree.getChain(spec.base_link, spec.tip_link, *chain))
-      throw GeometryError(where(source, "agent '" + spec.name + "': KDL could not build the chain"));
+      throw GeometryError(
+          where(source, "agent '" + spec.name + "': KDL could not build the chain"));
     Eigen::VectorXd lo(agent.variables.size());
     Eigen::VectorXd hi(agent.variables.size());
     std::vector<bool> revolute;
     for (std::size_t i = 0; i < agent.variables.size(); ++i) {
       lo[i] = lowerLimit(agent.variables[i]);
       hi[i] = upperLimit(agent.variables[i]);
-      revolute.push_back(joints_[variable_joints_[agent.variables[i]]].type != JointType::Prismatic);
+      revolute.push_back(joints_[variable_joints_[agent.variables[i]]].type !=
+                         JointType::Prismatic);
     }
     agent.chain = std::make_shared<KinematicChain>(std::move(chain), lo, hi, revolute);
     if (spec.gripper) {
@@ -296,8 +313,8 @@ void RobotModel::finalize(const std::vector<AgentSpec>& agents, const std::strin
       for (const std::string& f : spec.gripper->finger_joints) {
         auto v = variableIndex(f);
         if (!v)
-          throw GeometryError(where(source, "agent '" + spec.name +
-                                                "' gripper: unknown finger joint '" + f + "'"));
+          throw GeometryError(
+              where(source, "agent '" + spec.name + "' gripper: unknown finger joint '" + f + "'"));
         agent.gripper_variables.push_back(*v);
       }
     }
@@ -322,8 +339,8 @@ const Agent& RobotModel::agent(const std::string& name) const {
     if (a.spec.name == name) return a;
   std::string known;
   for (const Agent& a : agents_) known += (known.empty() ? "" : ", ") + a.spec.name;
-  throw GeometryError("robot '" + name_ + "': unknown agent '" + name + "' (expected one of: " +
-                      known + ")");
+  throw GeometryError("robot '" + name_ + "': unknown agent '" + name +
+                      "' (expected one of: " + known + ")");
 }
 
 Eigen::VectorXd RobotModel::defaultState() const {
@@ -347,10 +364,13 @@ void RobotModel::forwardKinematics(const Eigen::VectorXd& state,
     const Joint& j = joints_[links_[li].parent_joint];
     Eigen::Isometry3d t = poses[j.parent_link] * j.origin;
     if (j.type != JointType::Fixed) {
-      const double q = j.variable >= 0 ? state[j.variable]
-                                       : j.mimic_multiplier * state[j.mimic_variable] + j.mimic_offset;
-      if (j.type == JointType::Prismatic) t.translate(q * j.axis);
-      else t.rotate(Eigen::AngleAxisd(q, j.axis));
+      const double q = j.variable >= 0
+                           ? state[j.variable]
+                           : j.mimic_multiplier * state[j.mimic_variable] + j.mimic_offset;
+      if (j.type == JointType::Prismatic)
+        t.translate(q * j.axis);
+      else
+        t.rotate(Eigen::AngleAxisd(q, j.axis));
     }
     poses[li] = t;
   }

@@ -75,7 +75,8 @@ class Reader {
       for (int i = 0; i < 3; ++i) positive(j["size"][i], path + ".size[" + std::to_string(i) + "]");
       return Shape::box(s[0], s[1], s[2]);
     }
-    if (type == "sphere") return Shape::sphere(positive(field(j, "radius", path), path + ".radius"));
+    if (type == "sphere")
+      return Shape::sphere(positive(field(j, "radius", path), path + ".radius"));
     if (type == "cylinder" || type == "capsule") {
       const double r = positive(field(j, "radius", path), path + ".radius");
       const double l = positive(field(j, "length", path), path + ".length");
@@ -127,10 +128,12 @@ json shapeJson(const Shape& s) {
   switch (s.type) {
     case ShapeType::Box:
       return {{"type", "box"}, {"size", {s.box_size.x(), s.box_size.y(), s.box_size.z()}}};
-    case ShapeType::Sphere: return {{"type", "sphere"}, {"radius", s.radius}};
+    case ShapeType::Sphere:
+      return {{"type", "sphere"}, {"radius", s.radius}};
     case ShapeType::Cylinder:
     case ShapeType::Capsule:
-      return {{"type", std::string(shapeTypeName(s.type))}, {"radius", s.radius}, {"length", s.length}};
+      return {
+          {"type", std::string(shapeTypeName(s.type))}, {"radius", s.radius}, {"length", s.length}};
   }
   return {};
 }

@@ -8,11 +8,16 @@ namespace tamp::geometry {
 KnowledgeBase::KnowledgeBase(std::shared_ptr<const RobotModel> robot,
                              const Eigen::Isometry3d& robot_base, Configuration initial,
                              GraspOptions grasp_options, std::uint64_t seed)
-    : robot_(std::move(robot)), robot_base_(robot_base), grasp_options_(grasp_options), seed_(seed) {
+    : robot_(std::move(robot)),
+      robot_base_(robot_base),
+      grasp_options_(grasp_options),
+      seed_(seed) {
   history_.push_back(std::move(initial));
 }
 
-void KnowledgeBase::update(Configuration configuration) { history_.push_back(std::move(configuration)); }
+void KnowledgeBase::update(Configuration configuration) {
+  history_.push_back(std::move(configuration));
+}
 
 const ObstacleIdentification& KnowledgeBase::obstacles(const std::string& target,
                                                        const std::string& agent) {
@@ -29,7 +34,8 @@ const ObstacleIdentification& KnowledgeBase::obstacles(const std::string& target
   return cache_.emplace(key, std::move(r)).first->second;
 }
 
-std::map<std::string, std::vector<std::string>> KnowledgeBase::blockingRelation(const std::string& agent) {
+std::map<std::string, std::vector<std::string>> KnowledgeBase::blockingRelation(
+    const std::string& agent) {
   std::map<std::string, std::vector<std::string>> out;
   for (const Body& b : current().scene.movable) out[b.name] = blockers(b.name, agent);
   return out;

@@ -39,7 +39,8 @@ std::unique_ptr<btCollisionShape> makeShape(const Shape& s) {
       return std::make_unique<btCylinderShapeZ>(btVector3(static_cast<btScalar>(s.radius),
                                                           static_cast<btScalar>(s.radius),
                                                           static_cast<btScalar>(0.5 * s.length)));
-    case ShapeType::Sphere: return std::make_unique<btSphereShape>(static_cast<btScalar>(s.radius));
+    case ShapeType::Sphere:
+      return std::make_unique<btSphereShape>(static_cast<btScalar>(s.radius));
     case ShapeType::Capsule:
       return std::make_unique<btCapsuleShapeZ>(static_cast<btScalar>(s.radius),
                                                static_cast<btScalar>(s.length));
@@ -49,9 +50,12 @@ std::unique_ptr<btCollisionShape> makeShape(const Shape& s) {
 
 double volume(const Shape& s) {
   switch (s.type) {
-    case ShapeType::Box: return s.box_size.prod();
-    case ShapeType::Cylinder: return M_PI * s.radius * s.radius * s.length;
-    case ShapeType::Sphere: return 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
+    case ShapeType::Box:
+      return s.box_size.prod();
+    case ShapeType::Cylinder:
+      return M_PI * s.radius * s.radius * s.length;
+    case ShapeType::Sphere:
+      return 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
     case ShapeType::Capsule:
       return M_PI * s.radius * s.radius * s.length + 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
   }
@@ -70,8 +74,10 @@ double lowestOffset(const Shape& s, const Eigen::Isometry3d& pose) {
                     std::abs(r(2, 2)) * s.box_size.z());
     case ShapeType::Cylinder:
       return 0.5 * az * s.length + s.radius * std::sqrt(std::max(0.0, 1.0 - az * az));
-    case ShapeType::Sphere: return s.radius;
-    case ShapeType::Capsule: return 0.5 * az * s.length + s.radius;
+    case ShapeType::Sphere:
+      return s.radius;
+    case ShapeType::Capsule:
+      return 0.5 * az * s.length + s.radius;
   }
   return 0.0;
 }
@@ -90,8 +96,7 @@ struct Held {
 
 struct SimWorld {
   SimWorld()
-      : dispatcher(&configuration),
-        world(&dispatcher, &broadphase, &solver, &configuration) {
+      : dispatcher(&configuration), world(&dispatcher, &broadphase, &solver, &configuration) {
     world.setGravity(btVector3(0, 0, -9.81f));
   }
   ~SimWorld() {
@@ -143,9 +148,9 @@ struct SimWorld {
   std::vector<SimBody> fixed;    // scene fixed bodies, then the floor
   std::vector<SimBody> movable;  // scene order
   std::vector<double> masses;
-  std::vector<SimBody> links;    // one kinematic body per robot link collision shape
+  std::vector<SimBody> links;  // one kinematic body per robot link collision shape
   std::vector<std::pair<int, Eigen::Isometry3d>> link_shapes;  // (link, origin) per links entry
-  std::map<std::string, Held> held;  // by agent
+  std::map<std::string, Held> held;                            // by agent
   std::vector<Eigen::Isometry3d> link_poses;
   double floor_z = 0.0;
 };
@@ -153,7 +158,8 @@ struct SimWorld {
 }  // namespace detail
 
 Simulator::Simulator(std::shared_ptr<const RobotModel> robot, const Eigen::Isometry3d& robot_base,
-                     const Scene& scene, const Eigen::VectorXd& robot_state, SimulatorOptions options)
+                     const Scene& scene, const Eigen::VectorXd& robot_state,
+                     SimulatorOptions options)
     : robot_(std::move(robot)),
       robot_base_(robot_base),
       scene_(scene),
@@ -211,7 +217,8 @@ void Simulator::placeRobot(const Eigen::VectorXd& state) {
   robot_->forwardKinematics(state, w.link_poses);
   for (std::size_t i = 0; i < w.links.size(); ++i) {
     const auto& [link, origin] = w.link_shapes[i];
-    w.links[i].motion->setWorldTransform(detail::toBullet(robot_base_ * w.link_poses[link] * origin));
+    w.links[i].motion->setWorldTransform(
+        detail::toBullet(robot_base_ * w.link_poses[link] * origin));
   }
   for (const auto& [agent, h] : w.held) {
     for (std::size_t m = 0; m < scene_.movable.size(); ++m) {
@@ -258,7 +265,8 @@ bool Simulator::grasp(const std::string& agent_name, const std::string& object) 
     if (scene_.movable[m].name != object) continue;
     for (const auto& [a, h] : w.held)
       if (h.object == object) return false;  // the other arm has it
-    const int tool = agent.spec.gripper ? *robot_->linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
+    const int tool =
+        agent.spec.gripper ? *robot_->linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
     const Eigen::Isometry3d tool_pose = robot_base_ * w.link_poses[tool];
     btTransform t;
     w.movable[m].motion->getWorldTransform(t);
@@ -324,13 +332,15 @@ std::vector<ObjectState> Simulator::objectStates() const {
       }
     if (s.location != ObjectLocation::InGripper) {
       // On a fixed body: its lowest point within fallen_margin of the body's top, above it.
-      const double bottom = s.pose.translation().z() - detail::lowestOffset(scene_.movable[m].shape, s.pose);
+      const double bottom =
+          s.pose.translation().z() - detail::lowestOffset(scene_.movable[m].shape, s.pose);
       for (const Body& f : scene_.fixed) {
         const Eigen::Vector3d local = f.pose.inverse() * s.pose.translation();
-        const Eigen::Vector3d half = 0.5 * (f.shape.type == ShapeType::Box
-                                                ? f.shape.box_size
-                                                : Eigen::Vector3d(2 * f.shape.radius, 2 * f.shape.radius,
-                                                                  2 * f.shape.halfHeight()));
+        const Eigen::Vector3d half =
+            0.5 * (f.shape.type == ShapeType::Box
+                       ? f.shape.box_size
+                       : Eigen::Vector3d(2 * f.shape.radius, 2 * f.shape.radius,
+                                         2 * f.shape.halfHeight()));
         const double top = f.pose.translation().z() + half.z();
         const bool above = std::abs(local.x()) <= half.x() && std::abs(local.y()) <= half.y();
         if (above && bottom >= top - options_.fallen_margin) {

@@ -14,8 +14,8 @@ std::string_view shapeTypeName(ShapeType type);
 struct Shape {
   ShapeType type = ShapeType::Box;
   Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  ///< full extents (Box only)
-  double radius = 0.0;                                  ///< Cylinder, Sphere, Capsule
-  double length = 0.0;                                  ///< Cylinder, Capsule
+  double radius = 0.0;                                 ///< Cylinder, Sphere, Capsule
+  double length = 0.0;                                 ///< Cylinder, Capsule
 
   static Shape box(double x, double y, double z);
   static Shape cylinder(double radius, double length);

@@ -134,7 +134,8 @@ struct BulletState {
   void update(const CollisionWorld& world, const Eigen::VectorXd& state) {
     world.robot->forwardKinematics(state, link_poses);
     for (std::size_t b = 0; b < robot.size(); ++b) {
-      const btTransform t = toBullet(layout.bodyPose(world.robot_base, link_poses, static_cast<int>(b)));
+      const btTransform t =
+          toBullet(layout.bodyPose(world.robot_base, link_poses, static_cast<int>(b)));
       robot[b]->setWorldTransform(t);
       robot[b]->getCollisionShape()->getAabb(t, aabb_min[b], aabb_max[b]);
     }
@@ -213,7 +214,8 @@ std::vector<std::pair<std::string, std::string>> BulletCollisionChecker::collidi
     for (int o : cb.hits) out.emplace_back(s.layout.bodies[b].name, world_.obstacles[o].name);
   }
   for (const auto& [i, j] : s.layout.self_pairs)
-    if (s.selfPairCollides(i, j)) out.emplace_back(s.layout.bodies[i].name, s.layout.bodies[j].name);
+    if (s.selfPairCollides(i, j))
+      out.emplace_back(s.layout.bodies[i].name, s.layout.bodies[j].name);
   return out;
 }
 

@@ -14,7 +14,7 @@ namespace tamp::geometry::detail {
 struct RobotBody {
   std::string name;  ///< link name, or the held body's name
   int link = -1;
-  Shape shape;  ///< padded
+  Shape shape;                                               ///< padded
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< in the link frame
   bool is_static = false;
 };
@@ -23,7 +23,7 @@ struct CollisionLayout {
   explicit CollisionLayout(const CollisionWorld& world);
 
   std::vector<RobotBody> bodies;
-  std::vector<int> moving;                     ///< bodies checked against obstacles
+  std::vector<int> moving;                      ///< bodies checked against obstacles
   std::vector<std::pair<int, int>> self_pairs;  ///< body pairs checked against each other
   std::vector<std::vector<char>> env_allowed;   ///< [body][obstacle]: 1 when allowed
 

@@ -15,9 +15,12 @@ std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const Shape& s) {
   switch (s.type) {
     case ShapeType::Box:
       return std::make_shared<fcl::Boxd>(s.box_size.x(), s.box_size.y(), s.box_size.z());
-    case ShapeType::Cylinder: return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
-    case ShapeType::Sphere: return std::make_shared<fcl::Sphered>(s.radius);
-    case ShapeType::Capsule: return std::make_shared<fcl::Capsuled>(s.radius, s.length);
+    case ShapeType::Cylinder:
+      return std::make_shared<fcl::Cylinderd>(s.radius, s.length);
+    case ShapeType::Sphere:
+      return std::make_shared<fcl::Sphered>(s.radius);
+    case ShapeType::Capsule:
+      return std::make_shared<fcl::Capsuled>(s.radius, s.length);
   }
   return nullptr;
 }
@@ -95,7 +98,8 @@ struct FclState {
 
   bool selfPairCollides(int i, int j, fcl::CollisionResultd& result) const {
     if (!robot[i]->getAABB().overlap(robot[j]->getAABB())) return false;
-    if (spheresApart(robot[i].get(), robot_radius[i], robot[j].get(), robot_radius[j])) return false;
+    if (spheresApart(robot[i].get(), robot_radius[i], robot[j].get(), robot_radius[j]))
+      return false;
     result.clear();
     return fcl::collide(robot[i].get(), robot[j].get(), fcl::CollisionRequestd(), result) > 0;
   }
@@ -158,7 +162,8 @@ std::vector<std::pair<std::string, std::string>> FclCollisionChecker::collidingP
     if (s.env.empty()) break;
     detail::EnvQuery q = s.envQuery(b, true);
     s.manager.collide(s.robot[b].get(), &q, detail::envCallback);
-    for (int o : q.hit_obstacles) out.emplace_back(s.layout.bodies[b].name, world_.obstacles[o].name);
+    for (int o : q.hit_obstacles)
+      out.emplace_back(s.layout.bodies[b].name, world_.obstacles[o].name);
   }
   fcl::CollisionResultd result;
   for (const auto& [i, j] : s.layout.self_pairs)

@@ -12,7 +12,7 @@ enum class CollisionBackend { Fcl, Bullet };
 
 std::string_view collisionBackendName(CollisionBackend backend);
 /// FCL is the default (exact shapes, distance queries); speeds of both are in geometry/README.md.
-std::unique_ptr<CollisionChecker> makeCollisionChecker(const CollisionWorld& world,
-                                                       CollisionBackend backend = CollisionBackend::Fcl);
+std::unique_ptr<CollisionChecker> makeCollisionChecker(
+    const CollisionWorld& world, CollisionBackend backend = CollisionBackend::Fcl);
 
 }  // namespace tamp::geometry

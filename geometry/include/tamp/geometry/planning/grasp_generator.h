@@ -22,17 +22,17 @@ struct Grasp {
   double angle = 0.0;
   Eigen::Isometry3d tool_pose = Eigen::Isometry3d::Identity();  ///< world frame
   Eigen::Isometry3d pre_grasp = Eigen::Isometry3d::Identity();  ///< backed off along the approach
-  double opening = 0.0;       ///< gripper gap to open to before closing
-  Eigen::VectorXd joints;     ///< the agent's joints at tool_pose (empty if not checked)
+  double opening = 0.0;    ///< gripper gap to open to before closing
+  Eigen::VectorXd joints;  ///< the agent's joints at tool_pose (empty if not checked)
 };
 
 struct GraspOptions {
-  int angle_count = 9;       ///< discretisation of [min_angle, max_angle] (endpoints included)
+  int angle_count = 9;  ///< discretisation of [min_angle, max_angle] (endpoints included)
   double min_angle = -M_PI / 2;
   double max_angle = M_PI / 2;
-  double standoff = 0.10;    ///< pre-grasp distance along the approach
-  double clearance = 0.01;   ///< extra opening and palm clearance
-  bool require_ik = true;    ///< drop grasps without an IK solution
+  double standoff = 0.10;   ///< pre-grasp distance along the approach
+  double clearance = 0.01;  ///< extra opening and palm clearance
+  bool require_ik = true;   ///< drop grasps without an IK solution
   IkOptions ik;
 };
 

@@ -34,7 +34,7 @@ struct PlanRequest {
   /// The agent's joints, base to tip; empty when only goal_poses are given. (Not an optional:
   /// GCC 12 warns falsely on std::optional<Eigen::VectorXd>.)
   Eigen::VectorXd goal_joints;
-  std::vector<Eigen::Isometry3d> goal_poses;   ///< tool poses in the world; any one will do
+  std::vector<Eigen::Isometry3d> goal_poses;  ///< tool poses in the world; any one will do
   std::string planner = "RRTConnect";
   double time_limit = 1.0;  ///< seconds for the planner (IK and simplification not included)
   bool simplify = false;
@@ -46,10 +46,10 @@ struct PlanRequest {
 
 struct PlanResult {
   PlanStatus status = PlanStatus::Timeout;
-  std::vector<Eigen::VectorXd> path;  ///< all robot variables, start to goal (empty unless solved)
-  double planning_time = 0.0;  ///< s, OMPL solve
-  double ik_time = 0.0;        ///< s, goal sampling
-  double simplify_time = 0.0;  ///< s
+  std::vector<Eigen::VectorXd> path;   ///< all robot variables, start to goal (empty unless solved)
+  double planning_time = 0.0;          ///< s, OMPL solve
+  double ik_time = 0.0;                ///< s, goal sampling
+  double simplify_time = 0.0;          ///< s
   std::uint64_t collision_checks = 0;  ///< isValid calls of this attempt (IK filter included)
   int goal_configurations = 0;
   double path_length = 0.0;  ///< joint-space length of the agent's path

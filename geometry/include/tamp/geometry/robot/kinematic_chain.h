@@ -23,10 +23,10 @@ class Chain;
 namespace tamp::geometry {
 
 struct IkOptions {
-  int max_attempts = 50;               ///< restarts including the seed
-  double position_tolerance = 1e-4;    ///< m
-  double orientation_tolerance = 1e-3; ///< rad
-  int max_iterations = 300;            ///< per LMA run
+  int max_attempts = 50;                ///< restarts including the seed
+  double position_tolerance = 1e-4;     ///< m
+  double orientation_tolerance = 1e-3;  ///< rad
+  int max_iterations = 300;             ///< per LMA run
   /// Extra acceptance test on the chain's joint values (e.g. collision-free); empty accepts all.
   std::function<bool(const Eigen::VectorXd&)> filter;
 };

@@ -50,7 +50,7 @@ struct Joint {
 
 /// Gripper facts the grasp generator needs (not in URDF, so given by the robot's description).
 struct GripperSpec {
-  std::string tool_link;                                    ///< frame between the finger tips
+  std::string tool_link;                                     ///< frame between the finger tips
   Eigen::Vector3d approach_axis = Eigen::Vector3d::UnitZ();  ///< in the tool frame
   Eigen::Vector3d closing_axis = Eigen::Vector3d::UnitY();   ///< in the tool frame
   std::vector<std::string> finger_joints;  ///< each moves by half the change of the gap

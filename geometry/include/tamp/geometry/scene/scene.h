@@ -25,8 +25,9 @@ struct Body {
 /// A horizontal rectangle on a surface: objects placed in it stand on `pose`'s xy plane.
 struct Region {
   std::string name;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< centre of the rectangle on the surface
-  Eigen::Vector2d size = Eigen::Vector2d::Zero();          ///< extents along the pose's x and y
+  Eigen::Isometry3d pose =
+      Eigen::Isometry3d::Identity();               ///< centre of the rectangle on the surface
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();  ///< extents along the pose's x and y
   /// True when the point's projection lies inside the rectangle (and within `height_tolerance`).
   bool contains(const Eigen::Vector3d& point, double height_tolerance = 1e9) const;
 };

@@ -22,13 +22,14 @@ struct TableSceneOptions {
   std::uint64_t seed = 1;
   Eigen::Vector3d table_centre{0.55, 0.0, -0.02};  ///< box centre; top at centre.z + size.z / 2
   Eigen::Vector3d table_size{0.7, 1.2, 0.04};
-  double border = 0.03;  ///< keep objects this far from the table edge
-  double clearance = 0.02;  ///< minimum gap between objects' footprints
+  double border = 0.03;        ///< keep objects this far from the table edge
+  double clearance = 0.02;     ///< minimum gap between objects' footprints
   double box_fraction = 0.25;  ///< share of boxes among the objects (the rest are cylinders)
   double min_radius = 0.02, max_radius = 0.035;  ///< cylinder radius / box half width
   double min_height = 0.08, max_height = 0.16;
   std::vector<ReachSphere> reach;  ///< empty: no reach constraint
-  double min_reach_distance = 0.25;  ///< objects closer than this to every sphere centre are refused
+  double min_reach_distance =
+      0.25;  ///< objects closer than this to every sphere centre are refused
   int max_tries_per_object = 2000;
 };
 

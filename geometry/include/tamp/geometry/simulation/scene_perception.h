@@ -19,7 +19,8 @@ struct PerceptionOptions {
 
 class ScenePerception {
  public:
-  explicit ScenePerception(PerceptionOptions options = {}) : options_(options), rng_(options.seed) {}
+  explicit ScenePerception(PerceptionOptions options = {})
+      : options_(options), rng_(options.seed) {}
   Scene observe(const Simulator& simulator);
 
  private:

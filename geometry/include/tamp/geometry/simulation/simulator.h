@@ -26,13 +26,13 @@ struct SimWorld;
 
 struct SimulatorOptions {
   double time_step = 1.0 / 240.0;
-  double joint_speed = 1.0;      ///< rad/s (m/s for prismatic joints) of the kinematic robot
-  int max_settle_steps = 960;    ///< 4 s at 240 Hz
-  double density = 600.0;        ///< kg/m^3 of movable objects
+  double joint_speed = 1.0;    ///< rad/s (m/s for prismatic joints) of the kinematic robot
+  int max_settle_steps = 960;  ///< 4 s at 240 Hz
+  double density = 600.0;      ///< kg/m^3 of movable objects
   double friction = 0.8;
   double rolling_friction = 0.001;  ///< cylinders only (BUILD.md: they roll off otherwise)
-  double grasp_tolerance = 0.03; ///< the tool frame must be this close to the object's axis
-  double fallen_margin = 0.03;   ///< below a surface by more than this: not on it
+  double grasp_tolerance = 0.03;    ///< the tool frame must be this close to the object's axis
+  double fallen_margin = 0.03;      ///< below a surface by more than this: not on it
 };
 
 enum class ObjectLocation { OnFixedBody, InGripper, Fallen };
