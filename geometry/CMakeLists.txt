@@ -18,6 +18,7 @@ add_library(tamp_geometry
   src/simulation/simulator.cpp
   src/simulation/scene_perception.cpp
   src/simulation/knowledge_base.cpp
+  src/simulation/action_executor.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)
 target_include_directories(tamp_geometry

@@ -8,6 +8,7 @@
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
+#include "tamp/geometry/simulation/action_executor.h"
 #include "tamp/geometry/simulation/failure_model.h"
 #include "tamp/geometry/simulation/knowledge_base.h"
 #include "tamp/geometry/simulation/scene_perception.h"
@@ -246,4 +247,72 @@ TEST_F(PandaWorld, KnowledgeBaseKeepsHistoryAndBlockers) {
   EXPECT_EQ(kb.currentIndex(), 1);
   EXPECT_TRUE(kb.blockers("target", "arm").empty());
   EXPECT_NEAR(kb.history()[0].scene.findBody("front")->pose.translation().y(), 0.0, 1e-12);
+}
+
+namespace {
+
+tg::Region storageRegion() {
+  tg::Region r;
+  r.name = "storage";
+  r.pose.translation() = Eigen::Vector3d(0.45, -0.45, kTop);
+  r.size = Eigen::Vector2d(0.2, 0.2);
+  return r;
+}
+
+}  // namespace
+
+class PandaExecution : public PandaWorld {
+ protected:
+  void SetUp() override {
+    PandaWorld::SetUp();
+    scene_.movable.push_back(cylinderOnTable("cup", 0.5, 0.0));
+    scene_.movable.push_back(cylinderOnTable("left", 0.5, 0.15));
+    scene_.movable.push_back(cylinderOnTable("back", 0.65, -0.08));
+    scene_.movable.push_back(cylinderOnTable("corner", 0.35, 0.3));
+  }
+};
+
+TEST_F(PandaExecution, PickAndPlaceThroughPlanning) {
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  tg::FailureModel failures(3);  // all probabilities 0
+  tg::ActionExecutor exec(robot_, Eigen::Isometry3d::Identity(), sim, failures);
+  const tg::ActionResult picked = exec.pick("arm", "cup");
+  ASSERT_EQ(picked.status, tg::ActionStatus::Done) << tg::actionStatusName(picked.status);
+  EXPECT_GE(picked.plan_attempts, 1);
+  EXPECT_GT(picked.collision_checks, 0u);
+  EXPECT_EQ(sim.held("arm"), std::optional<std::string>("cup"));
+  EXPECT_GT(sim.objectStates()[0].pose.translation().z(), 0.06 + 0.05) << "lifted";
+  const tg::ActionResult placed = exec.place("arm", storageRegion());
+  ASSERT_EQ(placed.status, tg::ActionStatus::Done) << tg::actionStatusName(placed.status);
+  EXPECT_FALSE(sim.held("arm").has_value());
+  sim.settle();
+  expectAllAccountedFor(sim, scene_);
+  const auto states = sim.objectStates();
+  EXPECT_EQ(states[0].location, tg::ObjectLocation::OnFixedBody);
+  EXPECT_TRUE(storageRegion().contains(states[0].pose.translation(), 0.1));
+  EXPECT_GT(std::abs((states[0].pose.linear() * Eigen::Vector3d::UnitZ()).z()), 0.99) << "upright";
+  for (std::size_t i = 1; i < states.size(); ++i)
+    EXPECT_LT((states[i].pose.translation() - scene_.movable[i].pose.translation()).norm(), 0.02)
+        << states[i].name << " was disturbed";
+  EXPECT_EQ(exec.place("arm", storageRegion()).status, tg::ActionStatus::NotHolding);
+}
+
+TEST_F(PandaExecution, FailuresLeaveAConsistentWorld) {
+  tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  tg::FailureModel failures(3);
+  failures.setProbability(tg::ActionKind::Pick, 1.0);
+  tg::ActionExecutor exec(robot_, Eigen::Isometry3d::Identity(), sim, failures);
+  EXPECT_EQ(exec.pick("arm", "cup").status, tg::ActionStatus::Failed);
+  EXPECT_FALSE(sim.held("arm").has_value());
+  sim.settle();
+  expectAllAccountedFor(sim, scene_);
+  EXPECT_EQ(sim.objectStates()[0].location, tg::ObjectLocation::OnFixedBody);
+  // Now the pick works and the place fails: the cup is dropped from above the storage area.
+  failures.setProbability(tg::ActionKind::Pick, 0.0);
+  failures.setProbability(tg::ActionKind::Place, 1.0);
+  ASSERT_EQ(exec.pick("arm", "cup").status, tg::ActionStatus::Done);
+  EXPECT_EQ(exec.place("arm", storageRegion()).status, tg::ActionStatus::Failed);
+  EXPECT_FALSE(sim.held("arm").has_value());
+  expectAllAccountedFor(sim, scene_);
+  EXPECT_NE(sim.objectStates()[0].location, tg::ObjectLocation::InGripper);
 }
