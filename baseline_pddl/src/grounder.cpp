@@ -39,6 +39,7 @@ class Grounder {
         if (d.isSubtype(p.object_types[o], static_cast<int>(t)))
           objects_of_type_[t].push_back(static_cast<int>(o));
     reached_by_predicate_.resize(d.predicates.size());
+    by_argument_.resize(d.predicates.size());
     for (const GroundAtomSpec& a : p.init) {
       Fact f{a.predicate};
       f.insert(f.end(), a.objects.begin(), a.objects.end());
@@ -75,8 +76,40 @@ class Grounder {
   }
 
   void addReached(const Fact& f) {
-    if (reached_.emplace(f, 0).second)
-      reached_by_predicate_[f[0]].push_back(std::vector<int>(f.begin() + 1, f.end()));
+    if (!reached_.emplace(f, 0).second) return;
+    auto& list = reached_by_predicate_[f[0]];
+    auto& index = by_argument_[f[0]];
+    if (index.size() < f.size() - 1) index.resize(f.size() - 1, std::vector<std::vector<int>>(problem_.objects.size()));
+    for (std::size_t i = 1; i < f.size(); ++i) index[i - 1][f[i]].push_back(static_cast<int>(list.size()));
+    list.push_back(std::vector<int>(f.begin() + 1, f.end()));
+  }
+
+  /// Indices into reached_by_predicate_[l.predicate] of the facts that can match `l` under
+  /// `binding`: the shortest per-argument list over its bound arguments, or nullptr for "all".
+  const std::vector<int>* candidates(const Literal& l, const std::vector<int>& binding) const {
+    const std::vector<int>* best = nullptr;
+    const auto& index = by_argument_[l.predicate];
+    for (std::size_t i = 0; i < l.args.size() && i < index.size(); ++i) {
+      const Term& t = l.args[i];
+      const int value = t.is_variable ? binding[t.index] : t.index;
+      if (value < 0) continue;
+      const std::vector<int>& list = index[i][value];
+      if (!best || list.size() < best->size()) best = &list;
+    }
+    return best;
+  }
+
+  /// Calls visit(k) for every candidate fact index k of `l`. Indices are taken from a size
+  /// snapshot and re-read on every step, because visit may add facts (and so reallocate).
+  template <class Visit>
+  void forEachCandidate(const Literal& l, const std::vector<int>& binding, Visit&& visit) const {
+    if (const std::vector<int>* c = candidates(l, binding)) {
+      const std::size_t n = c->size();
+      for (std::size_t k = 0; k < n; ++k) visit(static_cast<std::size_t>((*c)[k]));
+    } else {
+      const std::size_t n = reached_by_predicate_[l.predicate].size();
+      for (std::size_t k = 0; k < n; ++k) visit(k);
+    }
   }
 
   int resolve(const Term& t, const std::vector<int>& binding) const {
@@ -122,9 +155,10 @@ class Grounder {
         return;
       }
       const Literal& l = *positive[k];
-      for (const std::vector<int>& args : reached_by_predicate_[l.predicate]) {
+      forEachCandidate(l, binding, [&](std::size_t fact) {
         std::vector<int> newly;
         bool ok = true;
+        const std::vector<int>& args = reached_by_predicate_[l.predicate][fact];  // not kept across match()
         for (std::size_t i = 0; i < args.size() && ok; ++i) {
           const Term& t = l.args[i];
           if (!t.is_variable) {
@@ -140,7 +174,7 @@ class Grounder {
         }
         if (ok) match(k + 1);
         for (int v : newly) binding[v] = -1;
-      }
+      });
     };
     match(0);
   }
@@ -201,9 +235,10 @@ class Grounder {
         return;
       }
       const Literal& l = *positive[k];
-      for (const std::vector<int>& args : reached_by_predicate_[l.predicate]) {
+      forEachCandidate(l, binding, [&](std::size_t fact) {
         std::vector<int> newly;
         bool ok = true;
+        const std::vector<int>& args = reached_by_predicate_[l.predicate][fact];  // not kept across match()
         for (std::size_t i = 0; i < args.size() && ok; ++i) {
           const Term& t = l.args[i];
           if (!t.is_variable) {
@@ -219,7 +254,7 @@ class Grounder {
         }
         if (ok) match(k + 1);
         for (int v : newly) binding[v] = -1;
-      }
+      });
     };
     for (int v : r.quantified) binding[v] = -1;
     match(0);
@@ -381,6 +416,8 @@ class Grounder {
   std::unordered_map<Fact, int, FactHash> init_;
   std::unordered_map<Fact, int, FactHash> reached_;
   std::vector<std::vector<std::vector<int>>> reached_by_predicate_;
+  /// by_argument_[predicate][position][object]: indices of the reached facts with that argument.
+  std::vector<std::vector<std::vector<std::vector<int>>>> by_argument_;
   std::unordered_map<Fact, int, FactHash> atom_ids_;
   double time_limit_s_;
   std::chrono::steady_clock::time_point start_;
