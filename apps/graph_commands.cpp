@@ -12,6 +12,7 @@
 #include "tamp/idan/dot_export.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/task_planner.h"
+#include "tamp/idan/tmp_idan_loop.h"
 
 namespace tamp::apps {
 namespace {
@@ -70,54 +71,45 @@ int runDemo(const DemoOptions& options) {
             << "Scripted motion level: no motion for the target twice, a push, a handover, then\n"
             << "every grasp of the target fails in execution (retry graph), then it succeeds.\n\n";
 
-  TaskPlanner planner(graph);
-  ConfigurationId next_configuration = 0;
-  planner.newAugmentedGraph(next_configuration++);
-  std::cout << "NAG  " << planner.currentGraph().rootLabel() << " bound to configuration "
-            << planner.currentGraph().configuration() << "\n";
-
-  // Workflow 1: GFTS, FNOTS, then each optimal transition through the (scripted) TMP interface.
-  while (planner.status() == NetworkStatus::kRunning) {
-    const std::size_t g = planner.currentGraph().index();
-    const auto ots_span = planner.nextOptimalTransitions();
-    const std::vector<ArcId> ots(ots_span.begin(), ots_span.end());
-    if (ots.empty()) {
-      std::cout << "     no feasible transition left in G" << g << ": exit\n";
-      planner.reportNoTransition();
-      break;
-    }
-    bool executed = false, any_motion = false;
-    for (ArcId arc : ots) {
-      const HyperArc& h = graph->arc(arc);
-      const MotionOutcome outcome = scriptedOutcome(g, h.name);
-      std::cout << "G" << g << "   FNOTS -> " << std::left << std::setw(32) << h.name
+  // The stand-in TMP interface answers from the script and prints each Workflow 1 request.
+  class ScriptedTmp final : public TmpInterface {
+   public:
+    explicit ScriptedTmp(const AndOrGraph& graph) : graph_(graph) {}
+    ConfigurationId currentConfiguration() override { return configuration_; }
+    TransitionResult execute(const AugmentedGraph& g, ArcId arc) override {
+      if (g.index() != last_graph_) {
+        last_graph_ = g.index();
+        std::cout << "NAG  " << g.rootLabel() << " bound to configuration " << g.configuration()
+                  << "\n";
+      }
+      const HyperArc& h = graph_.arc(arc);
+      std::cout << "G" << g.index() << "   FNOTS -> " << std::left << std::setw(32) << h.name
                 << std::setw(60) << actionsText(h);
-      if (outcome == MotionOutcome::kNoMotion) {
-        std::cout << "no motion: marked infeasible\n";
-        planner.markInfeasible(arc);
-        continue;
+      switch (scriptedOutcome(g.index(), h.name)) {
+        case MotionOutcome::kNoMotion:
+          std::cout << "no motion: marked infeasible\n";
+          return TransitionResult::noMotion();
+        case MotionOutcome::kAllExecutionsFail:
+          std::cout << "every candidate failed in execution: NULL (retry graph)\n";
+          return TransitionResult::allFailed();
+        case MotionOutcome::kExecuted: break;
       }
-      any_motion = true;
-      if (outcome == MotionOutcome::kAllExecutionsFail) {
-        std::cout << "every candidate plan failed in execution: NULL\n";
-        continue;
-      }
-      const ConfigurationId nc = next_configuration++;
-      const UpdateEffect effect = planner.update(arc, nc);
-      std::cout << "executed, nc = " << nc;
-      if (effect == UpdateEffect::kGrewGraph)
-        std::cout << "  -> failure node: NAG " << planner.currentGraph().rootLabel();
-      if (effect == UpdateEffect::kSolved) std::cout << "  -> success node";
-      std::cout << "\n";
-      executed = true;
-      break;
+      std::cout << "executed, nc = " << ++configuration_ << "\n";
+      return TransitionResult::executed(configuration_);
     }
-    if (!executed && any_motion) {
-      planner.retry();
-      std::cout << "     all nc = NULL: retry graph " << planner.currentGraph().rootLabel()
-                << " with configuration " << planner.currentGraph().configuration() << "\n";
-    }
-  }
+
+   private:
+    const AndOrGraph& graph_;
+    ConfigurationId configuration_ = 0;
+    std::size_t last_graph_ = static_cast<std::size_t>(-1);
+  } tmp(*graph);
+
+  // Workflow 1 itself is the library's loop; the demo only supplies the motion level.
+  TaskPlanner planner(graph);
+  const TmpIdanResult run = runTmpIdan(planner, tmp);
+  std::cout << "\nWorkflow 1 ended: " << toString(run.status) << ", " << run.no_motion
+            << " transitions without motion, " << run.null_results << " NULL, " << run.executed
+            << " executed\n";
 
   const GraphNetwork& network = planner.network();
   std::cout << "\nNetwork: " << toString(network.status()) << " at depth d = " << network.depth()

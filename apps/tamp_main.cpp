@@ -8,6 +8,7 @@
 #include "exit_codes.h"
 #include "graph_commands.h"
 #include "plan_command.h"
+#include "run_commands.h"
 
 int main(int argc, char** argv) {
   using namespace tamp::apps;
@@ -76,6 +77,60 @@ int main(int argc, char** argv) {
   write_cmd->add_option("--seed", write.seed, "Seed of the generated problem")->capture_default_str();
   write_cmd->add_option("-o,--out-dir", write.out_dir, "Directory to write into")->capture_default_str();
   write_cmd->callback([&] { exit_code = runPddlWrite(write); });
+
+  // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
+  RunOptions run;
+  auto addRunOptions = [](CLI::App* cmd, RunOptions& o, bool single) {
+    cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
+    cmd->add_option("--world", o.world, "symbolic (blocking structure; geometric not wired yet)")
+        ->capture_default_str();
+    if (single) {
+      cmd->add_option("--planner", o.planner,
+                      "idan, or the PDDL baseline: astar-<h>, gbfs-<h>, ucs with h in blind, "
+                      "goalcount, hmax, hadd, ff, lmcut; append @conditional|@counts|@chain for "
+                      "another encoding")
+          ->capture_default_str();
+      cmd->add_option("--objects", o.objects, "Objects on the table")->capture_default_str()
+          ->check(CLI::PositiveNumber);
+      cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")
+          ->capture_default_str();
+    }
+    cmd->add_flag("--failures", o.failures,
+                  "Turn on the seeded execution-failure model (grasp/push 0.3, place/hand-over 0.1 "
+                  "per execution)");
+    cmd->add_option("--candidates", o.candidates,
+                    "Candidate motions per transition before it counts as failed (Workflow 1's P)")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--depth-limit", o.depth_limit,
+                    "TMP-IDAN network depth limit; PDDL replan limit")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--time-limit", o.time_limit_s, "PDDL task-planning seconds per run")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--out", o.out, "JSON Lines file to append to ('-': stdout)")
+        ->capture_default_str();
+  };
+  CLI::App* run_cmd = app.add_subcommand(
+      "run", "One planner on one problem: one run record (JSON line). Exit 4 unsolved, 5 limit");
+  addRunOptions(run_cmd, run, true);
+  run_cmd->callback([&] { exit_code = runRun(run); });
+
+  CompareOptions compare;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare",
+      "Several planners on the same instances (sizes x seeds), one run record each; progress on "
+      "stderr. Tables and plots: analysis/tamp_report.py");
+  addRunOptions(compare_cmd, compare.base, false);
+  compare_cmd->add_option("--objects", compare.objects, "Sizes, e.g. 4,8,16,32,64")
+      ->delimiter(',')->capture_default_str();
+  compare_cmd->add_option("--seeds", compare.seeds, "Seeds 1..N per size")->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  compare_cmd->add_option("--planners", compare.planners, "Planners, e.g. idan,astar-ff,astar-blind")
+      ->delimiter(',')->capture_default_str();
+  compare_cmd->add_option("--shard", compare.shard,
+                          "k/n: run only every n-th run starting at the k-th (job arrays); shards "
+                          "merge by concatenation")
+      ->capture_default_str();
+  compare_cmd->callback([&] { exit_code = runCompare(compare); });
 
   try {
     app.parse(argc, argv);

@@ -17,6 +17,7 @@ add_library(tamp_domains
   clutter/src/clutter_knowledge_base.cpp
   clutter/src/symbolic_motion_planner.cpp
   clutter/src/clutter_idan_interface.cpp
+  clutter/src/clutter_backend.cpp
   clutter/src/clutter_runs.cpp
   clutter/src/clutter_pddl_run.cpp
 )

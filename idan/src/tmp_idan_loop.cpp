@@ -24,10 +24,14 @@ auto timed(double& total, Work&& work) {
 
 TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
                          const TmpIdanOptions& options) {
-  TmpIdanResult result;
   TaskPlannerOptions planner_options;
   planner_options.depth_limit = options.depth_limit;
-  TaskPlanner planner(graph, planner_options);
+  TaskPlanner planner(std::move(graph), planner_options);
+  return runTmpIdan(planner, tmp);
+}
+
+TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp) {
+  TmpIdanResult result;
   const ConfigurationId start = tmp.currentConfiguration();
   timed(result.graph_seconds, [&] { planner.newAugmentedGraph(start); });
 

@@ -54,18 +54,22 @@ TEST(ClutterIdan, WithoutFailuresRemovesExactlyTheBlockingSet) {
 
 TEST(ClutterIdan, WithFailuresRetryGraphsAppearAndRunsSucceed) {
   std::size_t with_retries = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     std::vector<Location> final;
-    const RunRecord r = runClutterIdan(config(8, seed, true), &final);
+    const RunRecord r = runClutterIdan(config(16, seed, true), &final);
     SCOPED_TRACE("seed " + std::to_string(seed));
     ASSERT_EQ(r.status, "solved");
-    EXPECT_TRUE(targetInHand(final, config(8, seed, true)));
-    expectAccountedFor(final, 8);
-    EXPECT_EQ(r.depth, r.objects_rearranged + 1 + r.retry_graphs);
+    EXPECT_TRUE(targetInHand(final, config(16, seed, true)));
+    expectAccountedFor(final, 16);
+    // d = graphs ended in a failure node (one object stored or pushed each) + retry graphs + the
+    // solved one; an object left in the second hand when the target is grasped also counts as
+    // re-arranged, so d lies between these bounds.
+    EXPECT_LE(r.depth, r.objects_rearranged + 1 + r.retry_graphs);
+    EXPECT_GE(r.depth, r.objects_rearranged + r.retry_graphs);
     EXPECT_GE(r.objects_rearranged, r.blocking_set_size);
     if (r.retry_graphs > 0) {
       ++with_retries;
-      EXPECT_GT(r.depth, r.objects_rearranged + 1);
+      EXPECT_GT(r.depth, r.objects_rearranged);
       EXPECT_GT(r.execution_failures, 0u);
     }
   }

@@ -60,10 +60,10 @@ TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
 
 TEST(ClutterPddl, ReplansAfterFailuresAndStillSucceeds) {
   std::size_t replanned = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const ClutterInstance inst = generateClutterInstance(config(8, seed, true).instance);
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const ClutterInstance inst = generateClutterInstance(config(12, seed, true).instance);
     std::vector<Location> final;
-    const RunRecord r = runClutterPddl(inst, config(8, seed, true), planner("astar-ff"), &final);
+    const RunRecord r = runClutterPddl(inst, config(12, seed, true), planner("astar-ff"), &final);
     SCOPED_TRACE("seed " + std::to_string(seed));
     ASSERT_EQ(r.status, "solved");
     EXPECT_TRUE(targetInHand(final, inst));

@@ -27,8 +27,8 @@ std::optional<Arm> chooseArm(const ClutterState& state, ObjectId object) {
 
 }  // namespace
 
-ClutterIdanInterface::ClutterIdanInterface(SymbolicClutterWorld& world, ClutterKnowledgeBase& kb,
-                                           SymbolicMotionPlanner& planner)
+ClutterIdanInterface::ClutterIdanInterface(ClutterWorld& world, ClutterKnowledgeBase& kb,
+                                           ClutterMotionPlanner& planner)
     : world_(world), kb_(kb), planner_(planner) {}
 
 std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
@@ -83,9 +83,7 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
   grounding_seconds_ += since(start);
   if (!plan) return idan::TransitionResult::noMotion();
 
-  start = Clock::now();
   const int candidates = planner_.simulate(*plan, kb_.state());
-  motion_seconds_ += since(start);
   if (candidates == 0) return idan::TransitionResult::noMotion();
 
   // FBT then Execute: every candidate is equally good here; a failure moves to the next one.

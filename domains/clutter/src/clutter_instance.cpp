@@ -55,7 +55,7 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   ClutterInstance instance;
   instance.seed = options.seed;
-  const double area = std::max(0.6, options.area_per_object * options.objects);
+  const double area = std::max(options.min_table_area, options.area_per_object * options.objects);
   instance.table_depth = std::sqrt(area / 2.0);  // twice as wide as deep
   instance.table_width = 2.0 * instance.table_depth;
 
@@ -64,9 +64,13 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
     obj.large = unit(rng) < options.large_fraction;
     obj.box = obj.large || unit(rng) < 0.3;
     obj.radius = obj.large ? 0.06 + 0.02 * unit(rng) : 0.025 + 0.015 * unit(rng);
-    // Rejection sampling for a free spot; density is low enough that this ends quickly.
-    for (int attempt = 0;; ++attempt) {
-      if (attempt > 10000) throw std::runtime_error("clutter generator: table too full");
+    // Rejection sampling for a free spot; when the table is close to saturated, it grows by 5%
+    // (objects already placed stay where they are), so every size can be generated.
+    for (int attempt = 1;; ++attempt) {
+      if (attempt % 2000 == 0) {
+        instance.table_width *= 1.05;
+        instance.table_depth *= 1.05;
+      }
       obj.x = (unit(rng) - 0.5) * (instance.table_width - 2 * obj.radius);
       obj.y = obj.radius + unit(rng) * (instance.table_depth - 2 * obj.radius);
       const bool free = std::none_of(

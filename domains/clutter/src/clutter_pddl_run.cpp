@@ -1,11 +1,11 @@
 // The PDDL baseline's TAMP loop on the clutter domain (DESIGN.md, "The PDDL baseline").
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 #include <stdexcept>
 
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_runs.h"
-#include "tamp/domains/clutter/symbolic_motion_planner.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
@@ -28,14 +28,20 @@ struct SceneFromKb {
   std::vector<ObjectId> ids;
 };
 
-SceneFromKb sceneFromKb(const ClutterKnowledgeBase& kb) {
+SceneFromKb sceneFromKb(const ClutterKnowledgeBase& kb, bool relevant_only) {
   const ClutterState& state = kb.state();
   const ClutterInstance& inst = kb.instance();
   SceneFromKb out;
+  std::vector<char> relevant(inst.objects.size(), !relevant_only);
+  if (relevant_only) {
+    relevant[inst.target] = 1;
+    for (ObjectId o : state.currentBlockingSet()) relevant[o] = 1;
+  }
   std::vector<int> index(inst.objects.size(), -1);
   for (ObjectId o = 0; o < inst.objects.size(); ++o) {
     const Location l = state.location(o);
-    if (l == Location::kTable || l == Location::kLeftHand || l == Location::kRightHand) {
+    const bool held = l == Location::kLeftHand || l == Location::kRightHand;
+    if ((l == Location::kTable && relevant[o]) || held) {
       index[o] = static_cast<int>(out.ids.size());
       out.ids.push_back(o);
     }
@@ -57,7 +63,7 @@ SceneFromKb sceneFromKb(const ClutterKnowledgeBase& kb) {
     if (l == Location::kRightHand) s.held[1] = static_cast<int>(k);
     if (l != Location::kTable) continue;
     for (ObjectId b : inst.blockers[out.ids[k]])
-      if (state.location(b) == Location::kTable)
+      if (state.location(b) == Location::kTable && index[b] >= 0)
         s.blocks[0].push_back({index[b], static_cast<int>(k)});
   }
   s.targets = {index[inst.target]};
@@ -97,15 +103,22 @@ std::optional<Primitive> primitiveOf(const std::string& op_name, const SceneFrom
 std::string PddlPlannerConfig::name() const {
   std::string n = search == "ucs" ? "ucs" : search + "-" + heuristic;
   if (encoding != "counts") n += "@" + encoding;
+  if (relevant_only) n += "+rel";
   return n;
 }
 
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {
   PddlPlannerConfig c;
   std::string base = name;
-  if (const auto at = name.find('@'); at != std::string::npos) {
-    c.encoding = name.substr(at + 1);
-    base = name.substr(0, at);
+  if (base.size() > 4 && base.substr(base.size() - 4) == "+rel") {
+    c.relevant_only = true;
+    base.resize(base.size() - 4);
+  }
+  if (const auto at = base.find('@'); at != std::string::npos) {
+    c.encoding = base.substr(at + 1);
+    base = base.substr(0, at);
+    if (c.encoding != "conditional" && c.encoding != "counts" && c.encoding != "chain")
+      return std::nullopt;
   }
   if (base == "ucs") {
     c.search = "ucs";
@@ -117,6 +130,8 @@ std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {
   c.search = base.substr(0, dash);
   c.heuristic = base.substr(dash + 1);
   if (c.search != "astar" && c.search != "gbfs") return std::nullopt;
+  const auto& known = pddl::heuristicNames();
+  if (std::find(known.begin(), known.end(), c.heuristic) == known.end()) return std::nullopt;
   return c;
 }
 
@@ -126,11 +141,10 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
   const auto wall_start = Clock::now();
   const std::string domain_text = pddl::readTextFile(
       std::string(TAMP_DOMAINS_DIR) + "/" + pddl::writers::domainFile("clutter", planner.encoding));
-  SymbolicClutterWorld world(instance,
-                             config.failures ? config.failure_model : FailureModel::none(),
-                             instance.seed);
+  ClutterBackend backend = makeClutterBackend(instance, backendOptions(config));
+  ClutterWorld& world = *backend.world;
+  ClutterMotionPlanner& motion_planner = *backend.motion_planner;
   ClutterKnowledgeBase kb(instance);
-  SymbolicMotionPlanner motion_planner(config.candidates);
 
   RunRecord r;
   r.domain = "clutter";
@@ -138,8 +152,10 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
   r.planner_options = {{"search", planner.search},
                        {"heuristic", planner.heuristic},
                        {"encoding", planner.encoding},
+                       {"objects_in_problem", planner.relevant_only ? "relevant" : "all"},
                        {"time_limit_s", std::to_string(planner.time_limit_s)},
                        {"candidates", std::to_string(config.candidates)}};
+  r.world = config.world;
   r.objects = instance.objects.size();
   r.seed = instance.seed;
   r.failures = config.failures;
@@ -158,7 +174,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
     ++plans;
     // Task planning: write the problem from the KB, parse, ground, search.
     auto start = Clock::now();
-    const SceneFromKb scene = sceneFromKb(kb);
+    const SceneFromKb scene = sceneFromKb(kb, planner.relevant_only);
     const std::string problem_text = pddl::writers::writeClutterProblem(scene.scene, planner.encoding);
     const pddl::Domain domain = pddl::parseDomain(domain_text, "clutter-" + planner.encoding);
     const pddl::Problem problem = pddl::parseProblem(problem_text, domain, "kb-problem");
@@ -196,9 +212,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
       const auto p = primitiveOf(task.op(op).name, scene);
       r.kb_time_s += since(start);
       if (!p) continue;
-      start = Clock::now();
       const int candidates = motion_planner.simulate({*p}, kb.state());
-      r.mp_time_s += since(start);
       if (candidates == 0) break;  // the KB did not predict this: replan
       int failures = 0;
       bool done = true;
@@ -215,6 +229,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
   r.depth = plans;
   r.replans = plans > 0 ? plans - 1 : 0;
   r.tp_time_s = r.tp_grounding_s + r.tp_search_s;
+  r.mp_time_s = motion_planner.seconds();
   r.mp_attempts = motion_planner.attempts();
   r.executions = world.executions();
   r.execution_failures = world.failures();

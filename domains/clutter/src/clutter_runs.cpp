@@ -3,10 +3,15 @@
 #include <chrono>
 
 #include "tamp/domains/clutter/clutter_idan_interface.h"
+#include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
 
 namespace tamp::domains::clutter {
+
+ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
+  return {config.world, config.failures, config.failure_model, config.candidates};
+}
 
 std::string defaultClutterGraphSpec() { return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml"; }
 
@@ -19,12 +24,10 @@ RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig
   const auto wall_start = std::chrono::steady_clock::now();
   const auto graph = idan::loadGraphSpec(config.graph_spec.empty() ? defaultClutterGraphSpec()
                                                                    : config.graph_spec);
-  SymbolicClutterWorld world(instance,
-                             config.failures ? config.failure_model : FailureModel::none(),
-                             instance.seed);
+  ClutterBackend backend = makeClutterBackend(instance, backendOptions(config));
+  ClutterWorld& world = *backend.world;
   ClutterKnowledgeBase kb(instance);
-  SymbolicMotionPlanner motion_planner(config.candidates);
-  ClutterIdanInterface tmp(world, kb, motion_planner);
+  ClutterIdanInterface tmp(world, kb, *backend.motion_planner);
 
   idan::TmpIdanOptions options;
   options.depth_limit = config.depth_limit;
@@ -36,7 +39,7 @@ RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig
   r.planner_options = {{"depth_limit", std::to_string(config.depth_limit)},
                        {"candidates", std::to_string(config.candidates)},
                        {"graph", graph->name()}};
-  r.world = "symbolic";
+  r.world = config.world;
   r.objects = instance.objects.size();
   r.seed = instance.seed;
   r.failures = config.failures;
@@ -47,8 +50,8 @@ RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig
   r.tp_search_s = result.search_seconds;
   r.tp_time_s = result.graph_seconds + result.search_seconds;
   r.kb_time_s = tmp.groundingSeconds();
-  r.mp_time_s = tmp.motionSeconds();
-  r.mp_attempts = motion_planner.attempts();
+  r.mp_time_s = backend.motion_planner->seconds();
+  r.mp_attempts = backend.motion_planner->attempts();
   r.executions = world.executions();
   r.execution_failures = world.failures();
   r.objects_rearranged = world.state().objectsRearranged();

@@ -31,7 +31,10 @@ struct TmpIdanResult {
   std::size_t executed = 0;
 };
 
-/// Runs Workflow 1 on `graph` through `tmp` until the network is solved or ends.
+/// Runs Workflow 1 with `planner` (not started yet) through `tmp` until the network is solved
+/// or ends; the network stays in `planner` for inspection (summaries, DOT).
+TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp);
+/// The same with a planner made from `graph` and `options`.
 TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
                          const TmpIdanOptions& options = {});
 

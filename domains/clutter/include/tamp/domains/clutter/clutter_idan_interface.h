@@ -11,34 +11,31 @@
 #include <vector>
 
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
-#include "tamp/domains/clutter/symbolic_clutter_world.h"
-#include "tamp/domains/clutter/symbolic_motion_planner.h"
+#include "tamp/domains/clutter/clutter_world.h"
 #include "tamp/idan/tmp_interface.h"
 
 namespace tamp::domains::clutter {
 
 class ClutterIdanInterface final : public idan::TmpInterface {
  public:
-  ClutterIdanInterface(SymbolicClutterWorld& world, ClutterKnowledgeBase& kb,
-                       SymbolicMotionPlanner& planner);
+  ClutterIdanInterface(ClutterWorld& world, ClutterKnowledgeBase& kb,
+                       ClutterMotionPlanner& planner);
 
   idan::ConfigurationId currentConfiguration() override { return kb_.configuration(); }
   idan::TransitionResult execute(const idan::AugmentedGraph& graph, idan::ArcId arc) override;
 
   /// Time spent grounding with the knowledge base (not task planning in the paper's split).
   double groundingSeconds() const { return grounding_seconds_; }
-  double motionSeconds() const { return motion_seconds_; }
 
  private:
   /// The primitives realising `arc` from the KB's state; nothing when an argument or arm cannot
   /// be grounded.
   std::optional<std::vector<Primitive>> ground(const idan::HyperArc& arc) const;
 
-  SymbolicClutterWorld& world_;
+  ClutterWorld& world_;
   ClutterKnowledgeBase& kb_;
-  SymbolicMotionPlanner& planner_;
+  ClutterMotionPlanner& planner_;
   double grounding_seconds_ = 0.0;
-  double motion_seconds_ = 0.0;
 };
 
 }  // namespace tamp::domains::clutter

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "tamp/domains/clutter/clutter_backend.h"
 #include "tamp/domains/clutter/clutter_instance.h"
 #include "tamp/domains/clutter/symbolic_clutter_world.h"
 #include "tamp/domains/run_record.h"
@@ -14,6 +15,7 @@ namespace tamp::domains::clutter {
 
 struct ClutterRunConfig {
   ClutterInstanceOptions instance;
+  std::string world = "symbolic";    ///< see clutter_backend.h
   bool failures = false;             ///< the execution-failure model on or off
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
@@ -26,14 +28,18 @@ struct PddlPlannerConfig {
   std::string search = "astar";   ///< astar, gbfs or ucs
   std::string heuristic = "ff";   ///< blind, goalcount, hmax, hadd, ff, lmcut
   std::string encoding = "counts";  ///< conditional, counts or chain
+  /// Write only the objects that matter (the target, its current blocking set, held objects)
+  /// into each problem, instead of every object on the table: the knowledge base's geometric
+  /// reasoning doing relevance analysis for the planner. Off: what a plain encoding gets.
+  bool relevant_only = false;
   double time_limit_s = 60.0;     ///< task-planning time for the whole run
   std::size_t max_replans = 10'000;
-  /// "astar-ff", "ucs", ...: the planner's name in run records.
+  /// "astar-ff", "ucs", "astar-ff@chain+rel", ...: the planner's name in run records.
   std::string name() const;
 };
 
-/// Parses "astar-ff", "gbfs-lmcut", "ucs" (and "astar-ff@chain" for an encoding); nothing when
-/// the name is not a PDDL planner.
+/// Parses "astar-ff", "gbfs-lmcut", "ucs", with "@chain" (an encoding) and "+rel" (relevant
+/// objects only) as optional suffixes; nothing when the name is not a PDDL planner.
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
 
 /// The PDDL baseline's TAMP loop on `instance`: write the problem from the knowledge base, ground
@@ -45,6 +51,9 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
 
 /// The domain's clutter graph spec.
 std::string defaultClutterGraphSpec();
+
+/// The backend options of a run configuration.
+ClutterBackendOptions backendOptions(const ClutterRunConfig& config);
 
 /// TMP-IDAN (Workflow 1) on `instance`. Stores where every object ended in `final_locations`
 /// when given.

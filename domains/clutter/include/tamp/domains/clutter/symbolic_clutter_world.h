@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <unordered_map>
 
-#include "tamp/domains/clutter/clutter_state.h"
+#include "tamp/domains/clutter/clutter_world.h"
 
 namespace tamp::domains::clutter {
 
@@ -23,17 +23,17 @@ struct FailureModel {
   static FailureModel experiments() { return {0.3, 0.3, 0.1, 0.1}; }
 };
 
-class SymbolicClutterWorld {
+class SymbolicClutterWorld final : public ClutterWorld {
  public:
   SymbolicClutterWorld(const ClutterInstance& instance, FailureModel failures, std::uint64_t seed);
 
   /// Executes `p`: true when it succeeded, false when the failure model made it fail (nothing
   /// changes). Throws std::logic_error when `p` is not applicable: a planner bug, never input.
-  bool execute(const Primitive& p);
+  bool execute(const Primitive& p) override;
 
-  const ClutterState& state() const { return state_; }
-  std::size_t executions() const { return executions_; }
-  std::size_t failures() const { return failed_; }
+  const ClutterState& state() const override { return state_; }
+  std::size_t executions() const override { return executions_; }
+  std::size_t failures() const override { return failed_; }
 
  private:
   ClutterState state_;

@@ -7,23 +7,25 @@
 
 #include <vector>
 
-#include "tamp/domains/clutter/clutter_state.h"
+#include "tamp/domains/clutter/clutter_world.h"
 
 namespace tamp::domains::clutter {
 
-class SymbolicMotionPlanner {
+class SymbolicMotionPlanner final : public ClutterMotionPlanner {
  public:
   explicit SymbolicMotionPlanner(int candidates = 3) : candidates_(candidates) {}
 
   /// Candidate motions for executing `plan` from `state` (0 when some primitive cannot apply).
-  int simulate(const std::vector<Primitive>& plan, const ClutterState& state);
+  int simulate(const std::vector<Primitive>& plan, const ClutterState& state) override;
 
-  std::size_t attempts() const { return attempts_; }
+  std::size_t attempts() const override { return attempts_; }
+  double seconds() const override { return seconds_; }
   int candidates() const { return candidates_; }
 
  private:
   int candidates_;
   std::size_t attempts_ = 0;
+  double seconds_ = 0.0;
 };
 
 }  // namespace tamp::domains::clutter

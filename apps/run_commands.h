@@ -1,0 +1,36 @@
+#pragma once
+// `tamp run` and `tamp compare`: planners on domain problems, one run record (JSON line) each.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace tamp::apps {
+
+struct RunOptions {
+  std::string domain = "clutter";
+  std::string planner = "idan";  ///< idan, astar-<h>, gbfs-<h>, ucs; `@encoding` picks a PDDL encoding
+  std::string world = "symbolic";
+  std::size_t objects = 8;
+  std::uint64_t seed = 1;
+  bool failures = false;
+  int candidates = 2;
+  std::size_t depth_limit = 10'000;
+  double time_limit_s = 60.0;
+  std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout
+};
+/// One run; exit code 0 when solved, 4 unsolved, 5 limit.
+int runRun(const RunOptions& options);
+
+struct CompareOptions {
+  RunOptions base;
+  std::vector<std::size_t> objects{4, 8, 16, 32, 64};
+  std::size_t seeds = 3;  ///< seeds 1..seeds
+  std::vector<std::string> planners{"idan", "astar-ff", "astar-blind"};
+  std::string shard = "1/1";  ///< k/n: this process runs every n-th run, starting at the k-th
+};
+/// Every planner on every (size, seed), in one process so ratios come from one machine state.
+/// Progress goes to stderr. Exit code 0 unless a run could not be made.
+int runCompare(const CompareOptions& options);
+
+}  // namespace tamp::apps

@@ -1,0 +1,38 @@
+#pragma once
+// What the clutter loops need of a world and of a motion planner, so the same TMP-IDAN and PDDL
+// loops run on the symbolic world (blocking structure) and on the geometric one (geometry/).
+//
+// ClutterWorld: the ground truth that executes primitives (possibly failing) and reports where
+// every object is. ClutterMotionPlanner: the in-the-loop simulation of Workflow 1, answering how
+// many candidate motions realise a sequence of primitives from a state (0: no motion).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tamp/domains/clutter/clutter_state.h"
+
+namespace tamp::domains::clutter {
+
+class ClutterWorld {
+ public:
+  virtual ~ClutterWorld() = default;
+  /// Executes `p`: true when it succeeded; false when it failed and the world stayed consistent.
+  virtual bool execute(const Primitive& p) = 0;
+  /// Where every object is now (what scene perception reads).
+  virtual const ClutterState& state() const = 0;
+  virtual std::size_t executions() const = 0;
+  virtual std::size_t failures() const = 0;
+};
+
+class ClutterMotionPlanner {
+ public:
+  virtual ~ClutterMotionPlanner() = default;
+  /// Candidate motions realising `plan` from `state`, in order; 0 when there is none.
+  virtual int simulate(const std::vector<Primitive>& plan, const ClutterState& state) = 0;
+  virtual std::size_t attempts() const = 0;
+  /// Seconds spent planning motions (the paper's MP time).
+  virtual double seconds() const = 0;
+};
+
+}  // namespace tamp::domains::clutter

@@ -1,0 +1,80 @@
+// End to end through the `tamp` binary: demo, graph check, run and compare; exit codes and the
+// one-line errors of the README.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_runner.h"
+
+namespace {
+
+using tamp::test::runTamp;
+
+TEST(CliDemo, GrowsTheScriptedNetworkAndWritesDot) {
+  const std::string dot = ::testing::TempDir() + "/demo_network.dot";
+  const auto r = runTamp("demo --no-svg --out " + dot);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Network: solved at depth d = 4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("retry"), std::string::npos);
+  EXPECT_NE(tamp::test::slurp(dot).find("digraph network"), std::string::npos);
+}
+
+TEST(CliGraph, CheckReportsABadSpecWithItsLine) {
+  const auto ok = runTamp("graph check " TAMP_DOMAINS_DIR "/hanoi/hanoi.graph.yaml");
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("nodes 20"), std::string::npos) << ok.out;
+  const std::string bad = ::testing::TempDir() + "/bad.graph.yaml";
+  std::ofstream(bad) << "graph: g\nroot: INIT\nnodes:\n  - {name: s, terminal: success}\n"
+                        "hyperarcs:\n  - {name: a, children: [ghost], parent: s, cost: 1}\n";
+  const auto r = runTamp("graph check " + bad);
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find(bad + ":6: unknown node 'ghost'"), std::string::npos) << r.err;
+}
+
+TEST(CliRun, WritesOneCompleteRecordPerRun) {
+  const auto r = runTamp("run --planner idan --objects 16 --seed 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* field :
+       {"schema", "code_version", "domain", "planner", "planner_options", "world", "objects", "seed",
+        "failures", "status", "depth", "retry_graphs", "tp_time_s", "tp_graph_s", "tp_search_s",
+        "tp_grounding_s", "replans", "kb_time_s", "mp_time_s", "mp_attempts", "executions",
+        "execution_failures", "objects_rearranged", "blocking_set_size", "states_expanded",
+        "states_generated", "peak_memory_mb", "wall_time_s"})
+    EXPECT_TRUE(j.contains(field)) << field;
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["objects"], 16);
+  EXPECT_EQ(j["depth"].get<int>(), j["blocking_set_size"].get<int>() + 1);
+}
+
+TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
+  const auto limit = runTamp("run --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
+  EXPECT_EQ(limit.exit_code, 5) << limit.err;
+  EXPECT_EQ(nlohmann::json::parse(limit.out)["status"], "time_limit");
+  const auto planner = runTamp("run --planner astar-magic");
+  EXPECT_EQ(planner.exit_code, 2);
+  EXPECT_NE(planner.err.find("--planner astar-magic: expected"), std::string::npos) << planner.err;
+  const auto world = runTamp("run --world geometric");
+  EXPECT_EQ(world.exit_code, 2);
+  EXPECT_NE(world.err.find("not yet wired"), std::string::npos) << world.err;
+}
+
+TEST(CliCompare, ShardsPartitionTheSweep) {
+  const std::string args = "compare --objects 4,8 --seeds 2 --planners idan,astar-ff --out -";
+  const auto all = runTamp(args);
+  const auto one = runTamp(args + " --shard 1/2"), two = runTamp(args + " --shard 2/2");
+  ASSERT_EQ(all.exit_code, 0) << all.err;
+  auto lines = [](const std::string& text) {
+    std::size_t n = 0;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) n += !line.empty();
+    return n;
+  };
+  EXPECT_EQ(lines(all.out), 8u);
+  EXPECT_EQ(lines(one.out) + lines(two.out), 8u);
+  EXPECT_EQ(lines(one.out), 4u);
+  EXPECT_EQ(runTamp(args + " --shard 3/2").exit_code, 2);
+}
+
+}  // namespace
