@@ -5,18 +5,11 @@
 
 #include <map>
 
+#include "clutter_test_config.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 
 namespace tamp::domains::clutter {
 namespace {
-
-ClutterRunConfig config(std::size_t objects, std::uint64_t seed, bool failures) {
-  ClutterRunConfig c;
-  c.instance.objects = objects;
-  c.instance.seed = seed;
-  c.failures = failures;
-  return c;
-}
 
 // Every object is on the table, in storage, pushed aside or in a hand; at most one per hand.
 void expectAccountedFor(const std::vector<Location>& final, std::size_t objects) {
@@ -37,10 +30,10 @@ TEST(ClutterIdan, WithoutFailuresRemovesExactlyTheBlockingSet) {
   for (std::size_t objects : {4u, 8u, 16u, 32u}) {
     for (std::uint64_t seed = 1; seed <= 5; ++seed) {
       std::vector<Location> final;
-      const RunRecord r = runClutterIdan(config(objects, seed, false), &final);
+      const RunRecord r = runClutterIdan(testConfig(objects, seed, false), &final);
       SCOPED_TRACE(std::to_string(objects) + " objects, seed " + std::to_string(seed));
       ASSERT_EQ(r.status, "solved");
-      EXPECT_TRUE(targetInHand(final, config(objects, seed, false)));
+      EXPECT_TRUE(targetInHand(final, testConfig(objects, seed, false)));
       expectAccountedFor(final, objects);
       EXPECT_EQ(r.objects_rearranged, r.blocking_set_size);
       EXPECT_EQ(r.depth, r.blocking_set_size + 1);
@@ -56,10 +49,10 @@ TEST(ClutterIdan, WithFailuresRetryGraphsAppearAndRunsSucceed) {
   std::size_t with_retries = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     std::vector<Location> final;
-    const RunRecord r = runClutterIdan(config(16, seed, true), &final);
+    const RunRecord r = runClutterIdan(testConfig(16, seed, true), &final);
     SCOPED_TRACE("seed " + std::to_string(seed));
     ASSERT_EQ(r.status, "solved");
-    EXPECT_TRUE(targetInHand(final, config(16, seed, true)));
+    EXPECT_TRUE(targetInHand(final, testConfig(16, seed, true)));
     expectAccountedFor(final, 16);
     // d = graphs ended in a failure node (one object stored or pushed each) + retry graphs + the
     // solved one; an object left in the second hand when the target is grasped also counts as
@@ -77,7 +70,7 @@ TEST(ClutterIdan, WithFailuresRetryGraphsAppearAndRunsSucceed) {
 }
 
 TEST(ClutterIdan, SameSeedSameRun) {
-  const RunRecord a = runClutterIdan(config(16, 4, true)), b = runClutterIdan(config(16, 4, true));
+  const RunRecord a = runClutterIdan(testConfig(16, 4, true)), b = runClutterIdan(testConfig(16, 4, true));
   EXPECT_EQ(a.depth, b.depth);
   EXPECT_EQ(a.executions, b.executions);
   EXPECT_EQ(a.execution_failures, b.execution_failures);
@@ -85,10 +78,10 @@ TEST(ClutterIdan, SameSeedSameRun) {
 }
 
 TEST(ClutterIdan, UngraspableTargetEndsWithNoFeasibleTransition) {
-  ClutterInstance inst = generateClutterInstance(config(4, 1, false).instance);
+  ClutterInstance inst = generateClutterInstance(testConfig(4, 1, false).instance);
   inst.objects[inst.target].large = true;  // too wide for the gripper, and nothing to push
   for (auto& b : inst.blockers) b.clear();
-  const RunRecord r = runClutterIdan(inst, config(4, 1, false));
+  const RunRecord r = runClutterIdan(inst, testConfig(4, 1, false));
   EXPECT_EQ(r.status, "no_feasible_transition");
   EXPECT_EQ(r.depth, 1u);
 }
@@ -96,7 +89,7 @@ TEST(ClutterIdan, UngraspableTargetEndsWithNoFeasibleTransition) {
 TEST(ClutterIdan, DepthLimitEndsUnsolved) {
   // Find an instance that needs re-arrangements, then allow only one graph.
   for (std::uint64_t seed = 1; seed <= 50; ++seed) {
-    ClutterRunConfig c = config(16, seed, false);
+    ClutterRunConfig c = testConfig(16, seed, false);
     if (runClutterIdan(c).blocking_set_size == 0) continue;
     c.depth_limit = 1;
     const RunRecord r = runClutterIdan(c);

@@ -4,18 +4,11 @@
 
 #include <random>
 
+#include "clutter_test_config.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 
 namespace tamp::domains::clutter {
 namespace {
-
-ClutterRunConfig config(std::size_t objects, std::uint64_t seed, bool failures) {
-  ClutterRunConfig c;
-  c.instance.objects = objects;
-  c.instance.seed = seed;
-  c.failures = failures;
-  return c;
-}
 
 PddlPlannerConfig planner(const std::string& name) {
   auto p = parsePddlPlannerName(name);
@@ -42,9 +35,9 @@ TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
                            "astar-ff@chain", "gbfs-ff"}) {
     for (std::size_t objects : {4u, 8u}) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-        const ClutterInstance inst = generateClutterInstance(config(objects, seed, false).instance);
+        const ClutterInstance inst = generateClutterInstance(testConfig(objects, seed, false).instance);
         std::vector<Location> final;
-        const RunRecord r = runClutterPddl(inst, config(objects, seed, false), planner(name), &final);
+        const RunRecord r = runClutterPddl(inst, testConfig(objects, seed, false), planner(name), &final);
         SCOPED_TRACE(std::string(name) + ", " + std::to_string(objects) + " objects, seed " +
                      std::to_string(seed));
         ASSERT_EQ(r.status, "solved");
@@ -61,9 +54,9 @@ TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
 TEST(ClutterPddl, ReplansAfterFailuresAndStillSucceeds) {
   std::size_t replanned = 0;
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const ClutterInstance inst = generateClutterInstance(config(12, seed, true).instance);
+    const ClutterInstance inst = generateClutterInstance(testConfig(12, seed, true).instance);
     std::vector<Location> final;
-    const RunRecord r = runClutterPddl(inst, config(12, seed, true), planner("astar-ff"), &final);
+    const RunRecord r = runClutterPddl(inst, testConfig(12, seed, true), planner("astar-ff"), &final);
     SCOPED_TRACE("seed " + std::to_string(seed));
     ASSERT_EQ(r.status, "solved");
     EXPECT_TRUE(targetInHand(final, inst));
@@ -74,9 +67,9 @@ TEST(ClutterPddl, ReplansAfterFailuresAndStillSucceeds) {
 }
 
 TEST(ClutterPddl, UngraspableTargetIsUnsolvable) {
-  ClutterInstance inst = generateClutterInstance(config(4, 2, false).instance);
+  ClutterInstance inst = generateClutterInstance(testConfig(4, 2, false).instance);
   inst.objects[inst.target].large = true;
-  const RunRecord r = runClutterPddl(inst, config(4, 2, false), planner("astar-blind"));
+  const RunRecord r = runClutterPddl(inst, testConfig(4, 2, false), planner("astar-blind"));
   EXPECT_EQ(r.status, "unsolvable");
 }
 
@@ -86,7 +79,7 @@ TEST(ClutterPddl, AgreesWithIdanOnRandomInstances) {
   std::mt19937_64 rng(99);
   int unsolvable = 0, solved = 0;
   for (int k = 0; k < 120; ++k) {
-    ClutterRunConfig c = config(3 + rng() % 10, 1000 + k, false);
+    ClutterRunConfig c = testConfig(3 + rng() % 10, 1000 + k, false);
     ClutterInstance inst = generateClutterInstance(c.instance);
     if (rng() % 5 == 0) inst.objects[inst.target].large = true;  // no grasp can take it
     const RunRecord idan = runClutterIdan(inst, c);
