@@ -370,7 +370,8 @@ def table2_markdown(domain, world, series, paper):
         text += ["", "Unsolved runs (counted in n, not in the averages): " + "; ".join(notes) + "."]
     if paper:
         text += ["", f"`paper:` columns are the paper's Table 2 ({paper['caption']}; means only, "
-                 "TMP-IDAN on a real-robot geometric setup), copied from tables.json, not measured here."]
+                 "TMP-IDAN with MoveIt in CoppeliaSim simulation, with execution failures), copied from "
+                 "tables.json, not measured here."]
     return "\n".join(text), summaries
 
 
