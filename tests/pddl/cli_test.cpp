@@ -2,6 +2,8 @@
 // IPC plan text and the JSON object.
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -11,27 +13,10 @@
 
 namespace {
 
-struct CliRun {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
+using tamp::test::CliRun;
+using tamp::test::slurp;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-CliRun tamp(const std::string& args) {
-  const std::string dir = ::testing::TempDir();
-  // Per-test file names: ctest may run these tests in parallel.
-  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = dir + "/tamp_cli_" + name + ".out", err = dir + "/tamp_cli_" + name + ".err";
-  const int status = std::system((std::string(TAMP_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
+CliRun tamp(const std::string& args) { return tamp::test::runTamp(args); }
 
 std::string data(const std::string& f) { return std::string(TAMP_TEST_DATA_DIR) + "/" + f; }
 
