@@ -171,5 +171,34 @@ TEST(Search, ReportsPackedStateSize) {
   EXPECT_LE(r.stats.registered_states, 6561);  // 3^8 states in Hanoi 8
 }
 
+// h_add doubles along a chain of AND preconditions: p(i) and q(i) each need both p(i-1) and
+// q(i-1), so h_add(p(40)) ~ 2^40. Costs must saturate instead of overflowing (a negative queue
+// key crashed the relaxation on 1,024-object clutter problems).
+TEST(Search, RelaxationCostsSaturateInsteadOfOverflowing) {
+  std::string domain =
+      "(define (domain doubling) (:requirements :strips :typing) (:types level)"
+      " (:predicates (p ?l - level) (q ?l - level) (next ?l ?m - level))"
+      " (:action step-p :parameters (?l ?m - level) :precondition (and (p ?l) (q ?l) (next ?l ?m))"
+      "  :effect (p ?m))"
+      " (:action step-q :parameters (?l ?m - level) :precondition (and (p ?l) (q ?l) (next ?l ?m))"
+      "  :effect (q ?m)))";
+  std::string objects, chain;
+  for (int i = 0; i <= 40; ++i) objects += " l" + std::to_string(i);
+  for (int i = 0; i < 40; ++i) chain += " (next l" + std::to_string(i) + " l" + std::to_string(i + 1) + ")";
+  const std::string problem = "(define (problem doubling-40) (:domain doubling) (:objects" + objects +
+                              " - level) (:init (p l0) (q l0)" + chain + ") (:goal (p l40)))";
+  const auto t = testing::loadTaskFromText(domain, problem);
+  for (const char* name : {"hadd", "ff"}) {
+    auto h = makeHeuristic(name, *t.task);
+    SearchOptions options;
+    options.algorithm = SearchAlgorithm::kGreedy;
+    const SearchResult r = eagerSearch(*t.task, h.get(), options);
+    ASSERT_EQ(r.status, SearchStatus::kSolved) << name;
+    if (std::string(name) == "hadd")
+      EXPECT_GT(r.stats.initial_h, 1 << 20) << "the estimate is huge but positive";
+    EXPECT_TRUE(validatePlan(*t.task, r.plan).valid) << name;
+  }
+}
+
 }  // namespace
 }  // namespace tamp::pddl

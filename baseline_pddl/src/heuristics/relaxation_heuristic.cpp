@@ -48,6 +48,11 @@ std::string RelaxationHeuristic::name() const {
   return "?";
 }
 
+namespace {
+// Far below kDeadEnd, so that a saturated cost plus an action cost still fits in an int.
+constexpr long long kCostCap = 1 << 30;
+}  // namespace
+
 bool RelaxationHeuristic::explore(const PackedWord* state) {
   std::fill(atom_cost_.begin(), atom_cost_.end(), kDeadEnd);
   std::fill(supporter_.begin(), supporter_.end(), -1);
@@ -84,7 +89,10 @@ bool RelaxationHeuristic::explore(const PackedWord* state) {
     }
     for (int u : precondition_of_[a]) {
       // Atoms pop in non-decreasing cost, so the last precondition popped has the maximum cost.
-      unary_cost_[u] = is_max ? unary_[u].cost + c : unary_cost_[u] + c;
+      // Saturating: h_add doubles along chains of AND preconditions and overflowed int on
+      // large clutter encodings (a negative bucket key then crashed the queue).
+      const long long sum = static_cast<long long>(is_max ? unary_[u].cost : unary_cost_[u]) + c;
+      unary_cost_[u] = static_cast<int>(std::min<long long>(sum, kCostCap));
       if (--unsatisfied_[u] == 0) fire(u);
     }
   }
