@@ -132,7 +132,7 @@ int runCompare(const CompareOptions& options) {
       runOne(warm_up);
     }
     const std::size_t total = options.objects.size() * options.seeds * options.planners.size();
-    std::size_t index = 0, done = 0;
+    std::size_t index = 0, done = 0, failed_runs = 0;
     for (std::size_t objects : options.objects)
       for (std::uint64_t seed = 1; seed <= options.seeds; ++seed)
         for (const std::string& planner : options.planners) {
@@ -141,7 +141,16 @@ int runCompare(const CompareOptions& options) {
           o.objects = objects;
           o.seed = seed;
           o.planner = planner;
-          const RunRecord r = runOne(o);
+          RunRecord r;
+          try {
+            r = runOne(o);
+          } catch (const std::exception& e) {
+            // One broken run must not cost the sweep the runs after it.
+            ++failed_runs;
+            std::cerr << "tamp compare: " << planner << " on " << objects << " objects, seed "
+                      << seed << ": internal error: " << e.what() << " (no record written)\n";
+            continue;
+          }
           domains::writeJsonLine(sink.stream(), r);
           sink.stream().flush();
           std::cerr << "[" << ++done << "/" << (total + shard_n - shard_k) / shard_n << "] "
@@ -151,6 +160,10 @@ int runCompare(const CompareOptions& options) {
                     << " s, re-arranged " << r.objects_rearranged << "/" << r.blocking_set_size
                     << "\n";
         }
+    if (failed_runs > 0) {
+      std::cerr << "tamp compare: " << failed_runs << " runs ended in an internal error\n";
+      return kExitInternalError;
+    }
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "tamp compare: error: " << e.what() << "\n";
