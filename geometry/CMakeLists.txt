@@ -27,3 +27,9 @@ target_include_directories(tamp_geometry
 target_link_libraries(tamp_geometry
   PUBLIC Eigen3::Eigen
   PRIVATE tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet tamp::ompl nlohmann_json::nlohmann_json tamp_warnings)
+if(TAMP_SANITIZE)
+  # Under -fsanitize=address Eigen switches to its own aligned malloc (it no longer trusts glibc's),
+  # while liborocos-kdl was built with plain malloc; KDL's IK solver allocates Eigen matrices that
+  # our inlined Eigen code then frees: a false heap-buffer-overflow. Keep one allocator.
+  target_compile_definitions(tamp_geometry PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
