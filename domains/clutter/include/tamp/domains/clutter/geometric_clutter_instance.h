@@ -1,0 +1,68 @@
+#pragma once
+// The clutter problem of the `geometric` world (paper 6.1.1): a seeded table scene in front of a
+// Baxter-like robot (cylinders and boxes, some too wide for the gripper), a storage area by the
+// right arm and a hand-over spot on the table's strip nearest the robot, and the ClutterInstance both planners reason with, derived from that geometry:
+// each object's closest arm is the nearer shoulder (arm mount) in the table plane, and
+// `blockers[o]` is the obstacle identification of paper 5.2.1 (geometry/obstacle_identification.h)
+// for o with its closest arm, IK deciding the feasible grasp angles.
+//
+// 5.2.1 is a heuristic and its relation can have cycles (two objects side by side each inside
+// the other's enlarged triangle). The loops need an acyclic relation (every object must become
+// free once its blockers leave), so only obstacles strictly nearer the object's arm than the
+// object itself are kept: a blocker stands between the arm and the object, which is what a side
+// grasp from the robot's side must clear. Distance to the arm is a strict order, so no cycle
+// survives.
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "tamp/domains/clutter/clutter_instance.h"
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/robot/robot_model.h"
+#include "tamp/geometry/scene/scene.h"
+
+namespace tamp::domains::clutter {
+
+struct GeometricClutterOptions {
+  std::size_t objects = 4;
+  std::uint64_t seed = 1;
+  std::string robots_dir;  ///< folder with baxter.urdf; empty: the project's domains/robots
+  /// Grasp angles tried by 5.2.1 (and by the executor), around the line object -> arm base. A
+  /// range narrower than [-pi/2, pi/2] gives the wedge of the paper's figure; the full range
+  /// degenerates into a strip (obstacle_identification.h).
+  double max_grasp_angle = M_PI / 4;
+  int grasp_angles = 5;
+  double table_top = 0.0;  ///< z of the table top in the robot's base frame (see the .cpp)
+};
+
+/// Everything the geometric world needs besides the instance.
+struct GeometricClutterScene {
+  std::shared_ptr<const geometry::RobotModel> robot;
+  Eigen::Isometry3d robot_base = Eigen::Isometry3d::Identity();
+  Eigen::VectorXd robot_state;  ///< start configuration (all variables)
+  geometry::Scene scene;        ///< scene.movable[i] is instance.objects[i]
+  geometry::Region storage;     ///< on the table, by the right arm
+  geometry::Region handover;    ///< a table spot both arms reach (hand-over via it)
+  geometry::GraspOptions grasp;
+  ClutterInstance instance;
+};
+
+/// A seeded scene and its instance: the same options give the same problem.
+GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOptions& options);
+
+/// The ClutterInstance of `scene` (objects = scene.movable in order; target named `target`):
+/// closest arms, large objects (no side grasp fits the gripper), blockers by 5.2.1 kept acyclic
+/// as described above. Throws std::invalid_argument when `target` is not a movable object.
+ClutterInstance clutterInstanceFromScene(const geometry::Scene& scene,
+                                         const geometry::RobotModel& robot,
+                                         const Eigen::Isometry3d& robot_base,
+                                         const Eigen::VectorXd& robot_state,
+                                         const std::string& target,
+                                         const geometry::GraspOptions& grasp, std::uint64_t seed);
+
+/// Baxter's robots folder of this source tree.
+std::string defaultRobotsDir();
+
+}  // namespace tamp::domains::clutter

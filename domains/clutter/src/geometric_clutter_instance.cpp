@@ -1,0 +1,231 @@
+#include "tamp/domains/clutter/geometric_clutter_instance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <unordered_map>
+
+#include "tamp/geometry/collision/collision_backend.h"
+#include "tamp/geometry/planning/obstacle_identification.h"
+#include "tamp/geometry/robot/kinematic_chain.h"
+#include "tamp/geometry/robot/robot_library.h"
+#include "tamp/geometry/scene/table_scene_generator.h"
+
+namespace tamp::domains::clutter {
+
+namespace tg = tamp::geometry;
+
+std::string defaultRobotsDir() { return TAMP_DOMAINS_DIR "/robots"; }
+
+namespace {
+
+const char* armAgent(Arm arm) { return arm == Arm::kLeft ? "left_arm" : "right_arm"; }
+
+// The arm base (mount) in the table plane, world frame.
+Eigen::Vector2d armBaseXy(const tg::RobotModel& robot, const Eigen::Isometry3d& base,
+                          const Eigen::VectorXd& state, Arm arm) {
+  const tg::Agent& agent = robot.agent(armAgent(arm));
+  return (base * robot.linkPose(state, agent.base_link)).translation().head<2>();
+}
+
+// Too large to grasp: no side grasp in the angle range fits the gripper's opening, whatever
+// the arm's reach (IK is not asked: a large object is one no arm could close on).
+bool tooLarge(const tg::Body& body, const tg::RobotModel& robot, const Eigen::Isometry3d& base,
+              const Eigen::VectorXd& state, tg::GraspOptions grasp) {
+  grasp.require_ik = false;
+  std::mt19937_64 rng(1);
+  return tg::sideGrasps(body, robot, robot.agent("left_arm"), base, state, rng, grasp).empty();
+}
+
+}  // namespace
+
+ClutterInstance clutterInstanceFromScene(const tg::Scene& scene, const tg::RobotModel& robot,
+                                         const Eigen::Isometry3d& robot_base,
+                                         const Eigen::VectorXd& robot_state,
+                                         const std::string& target, const tg::GraspOptions& grasp,
+                                         std::uint64_t seed) {
+  ClutterInstance inst;
+  inst.seed = seed;
+  const Eigen::Vector2d arm_xy[2] = {armBaseXy(robot, robot_base, robot_state, Arm::kLeft),
+                                     armBaseXy(robot, robot_base, robot_state, Arm::kRight)};
+  bool found_target = false;
+  std::unordered_map<std::string, ObjectId> index;
+  for (const tg::Body& b : scene.movable) {
+    ClutterObject o;
+    o.name = b.name;
+    const Eigen::Vector2d p = b.pose.translation().head<2>();
+    // The instance's table frame: x to the robot's right, y away from it (world: x forward, y left).
+    o.x = -p.y();
+    o.y = p.x();
+    o.radius = tg::footprintRadius(b);
+    o.box = b.shape.type == tg::ShapeType::Box;
+    o.large = tooLarge(b, robot, robot_base, robot_state, grasp);
+    const double dl = (p - arm_xy[0]).norm(), dr = (p - arm_xy[1]).norm();
+    o.closest_arm = dl <= dr ? Arm::kLeft : Arm::kRight;
+    o.distance_to_arm = std::min(dl, dr);
+    if (b.name == target) {
+      inst.target = static_cast<ObjectId>(inst.objects.size());
+      found_target = true;
+    }
+    index[b.name] = static_cast<ObjectId>(inst.objects.size());
+    inst.objects.push_back(o);
+  }
+  if (!found_target)
+    throw std::invalid_argument("clutter: target '" + target + "' is not a movable object");
+
+  // Blocking relation: 5.2.1 per object for its closest arm, restricted to obstacles nearer that
+  // arm than the object (acyclic; see the header).
+  inst.blockers.resize(inst.objects.size());
+  std::mt19937_64 rng(seed);
+  for (ObjectId o = 0; o < inst.objects.size(); ++o) {
+    const ClutterObject& obj = inst.objects[o];
+    const tg::Agent& agent = robot.agent(armAgent(obj.closest_arm));
+    const tg::ObstacleIdentification id = tg::identifyObstacles(
+        scene, obj.name, robot, agent, robot_base, robot_state, rng, grasp);
+    const Eigen::Vector2d arm = arm_xy[static_cast<int>(obj.closest_arm)];
+    for (const std::string& name : id.obstacles) {
+      const ObjectId b = index.at(name);
+      const Eigen::Vector2d pb(inst.objects[b].y, -inst.objects[b].x);
+      if (b != o && (pb - arm).norm() < obj.distance_to_arm) inst.blockers[o].push_back(b);
+    }
+    std::sort(inst.blockers[o].begin(), inst.blockers[o].end(), [&](ObjectId a, ObjectId b) {
+      auto d = [&](ObjectId k) {
+        return std::hypot(inst.objects[k].x - obj.x, inst.objects[k].y - obj.y);
+      };
+      return d(a) < d(b);
+    });
+  }
+  // The instance's table: the bounding box of the table top (for reports only).
+  if (const tg::Region* top = scene.findRegion("table_top")) {
+    inst.table_width = top->size.y();
+    inst.table_depth = top->size.x();
+  }
+  return inst;
+}
+
+GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOptions& options) {
+  GeometricClutterScene g;
+  g.robot = tg::loadRobot("baxter",
+                          options.robots_dir.empty() ? defaultRobotsDir() : options.robots_dir);
+  g.robot_state = g.robot->defaultState();
+  g.grasp.angle_count = options.grasp_angles;
+  g.grasp.min_angle = -options.max_grasp_angle;
+  g.grasp.max_angle = options.max_grasp_angle;
+  g.grasp.clearance = 0.02;
+
+  // The table top at the height of Baxter's base frame. (baxter.urdf's header gives -0.155 as
+  // the usual table, but the model's pedestal box reaches z = -0.062 and x = 0.42: side grasps at
+  // mid-height of objects on a lower table fold the arm into it. A simplification, stated.)
+  const double top = options.table_top;
+  tg::TableSceneOptions t;
+  t.object_count = static_cast<int>(options.objects);
+  t.seed = options.seed;
+  t.table_size = Eigen::Vector3d(0.36, 0.9, 0.04);
+  t.table_centre = Eigen::Vector3d(0.9, 0.0, top - 0.02);
+  t.box_fraction = 0.3;
+  // Cylinders and boxes of 2.4-4.2 cm: those wider than the 5.8 cm gripper opening minus 2 cm
+  // of grasp clearance (radius above ~1.9 cm; GeometricClutterOptions) cannot be grasped, only
+  // pushed. With less clearance the open fingers graze the object on the approach and knock it.
+  t.min_radius = 0.012;
+  t.max_radius = 0.021;
+  t.clearance = 0.015;
+  // Tall enough that a horizontal side grasp at mid-height keeps Baxter's 6 cm-radius forearm
+  // above the table.
+  t.min_height = 0.18;
+  t.max_height = 0.26;
+  for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+    const tg::Agent& agent = g.robot->agent(armAgent(arm));
+    t.reach.push_back(
+        {(g.robot_base * g.robot->linkPose(g.robot_state, agent.base_link)).translation(), 0.95});
+  }
+  g.scene = tg::generateTableScene(t);
+
+  // Hand-over spot: a strip of table nearer the robot than any generated object, on the
+  // midline, which both arms reach. The objects were generated on the far part; the table body
+  // and its region are extended towards the robot to hold the spot. (A stand in front of the
+  // table was in the way of every side grasp.)
+  tg::Body& table = g.scene.fixed.front();
+  const double far_edge = t.table_centre.x() + 0.5 * t.table_size.x();
+  const double near_edge = t.table_centre.x() - 0.5 * t.table_size.x() - 0.14;
+  // The table also reaches 0.25 m further to the right for the storage area, out of the arms'
+  // way to the clutter.
+  const double left_edge = 0.5 * t.table_size.y(), right_edge = -0.5 * t.table_size.y() - 0.25;
+  table.shape = tg::Shape::box(far_edge - near_edge, left_edge - right_edge, t.table_size.z());
+  table.pose.translation().x() = 0.5 * (far_edge + near_edge);
+  table.pose.translation().y() = 0.5 * (left_edge + right_edge);
+  for (tg::Region& r : g.scene.regions)
+    if (r.name == "table_top") {
+      r.pose.translation().head<2>() = table.pose.translation().head<2>();
+      r.size = Eigen::Vector2d(far_edge - near_edge, left_edge - right_edge);
+    }
+  // Storage area on the table's right extension (6.1.1: close to the right arm).
+  // (A separate stand further right made released objects tip or fly off in Bullet, cause not
+  // found in the time; the strip is where the hand-over releases worked.)
+  g.storage.name = "storage";
+  g.storage.pose.translation() = Eigen::Vector3d(near_edge + 0.12, right_edge + 0.12, top);
+  g.storage.size = Eigen::Vector2d(0.18, 0.18);
+  g.scene.regions.push_back(g.storage);
+  g.handover.name = "handover";
+  g.handover.pose.translation() = Eigen::Vector3d(near_edge + 0.07, 0.0, top);
+  g.handover.size = Eigen::Vector2d(0.08, 0.12);
+  g.scene.regions.push_back(g.handover);
+
+  // Target: a graspable object, seeded, among the farther half from the robot (as in the
+  // symbolic world), so that something usually stands in the way.
+  std::vector<std::size_t> order(g.scene.movable.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return g.scene.movable[a].pose.translation().x() > g.scene.movable[b].pose.translation().x();
+  });
+  // ... and one its closest arm can grasp once the clutter is gone: a side grasp whose IK
+  // solution is clear of the table and stands (only movable objects are ignored).
+  tg::Scene fixed_only = g.scene;
+  fixed_only.movable.clear();
+  auto fixed_checker = tg::makeCollisionChecker(
+      tg::CollisionWorld::fromScene(g.robot, g.robot_base, fixed_only));
+  tg::GraspOptions exec_grasp = g.grasp;
+  exec_grasp.angle_count = 2 * exec_grasp.angle_count - 1;  // as the world executes
+  std::vector<std::size_t> candidates;
+  for (std::size_t i : order) {
+    const tg::Body& b = g.scene.movable[i];
+    if (tooLarge(b, *g.robot, g.robot_base, g.robot_state, g.grasp)) continue;
+    const Eigen::Vector2d p = b.pose.translation().head<2>();
+    const Arm arm = (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kLeft)).norm() <=
+                            (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kRight)).norm()
+                        ? Arm::kLeft
+                        : Arm::kRight;
+    std::mt19937_64 ik_rng(options.seed + i);
+    Eigen::VectorXd open = g.robot_state;
+    const tg::Agent& agent = g.robot->agent(armAgent(arm));
+    g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+    // The pre-grasp pose must have a clear IK solution too (the approach starts there).
+    const Eigen::Isometry3d chain_base =
+        g.robot_base * g.robot->linkPose(open, agent.base_link);
+    bool reachable = false;
+    for (const tg::Grasp& gr : tg::sideGrasps(b, *g.robot, agent, g.robot_base, open, ik_rng,
+                                              exec_grasp, fixed_checker.get())) {
+      const tg::IkResult pre =
+          agent.chain->inverse(chain_base.inverse() * gr.pre_grasp, gr.joints, ik_rng);
+      if (!pre.solution) continue;
+      Eigen::VectorXd q = open;
+      for (std::size_t k = 0; k < agent.variables.size(); ++k)
+        q[agent.variables[k]] = (*pre.solution)[static_cast<Eigen::Index>(k)];
+      if ((reachable = fixed_checker->isValid(q))) break;
+    }
+    if (reachable) candidates.push_back(i);
+  }
+  if (candidates.empty())
+    throw std::invalid_argument("clutter: no graspable object in the geometric scene (seed " +
+                                std::to_string(options.seed) + ")");
+  candidates.resize(std::max<std::size_t>(1, (candidates.size() + 1) / 2));
+  std::mt19937_64 rng(options.seed ^ 0x5EEDULL);
+  const std::size_t target =
+      candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
+  g.scene.movable[target].target = true;
+  g.instance = clutterInstanceFromScene(g.scene, *g.robot, g.robot_base, g.robot_state,
+                                        g.scene.movable[target].name, g.grasp, options.seed);
+  return g;
+}
+
+}  // namespace tamp::domains::clutter
