@@ -24,10 +24,8 @@ int validate(const RunOptions& o) {
                  "graph specs and PDDL encodings, not yet a world)\n";
     return kExitUsage;
   }
-  if (o.world != "symbolic") {
-    std::cerr << "tamp: --world " << o.world
-              << ": the geometric world is not yet wired to the clutter domain (the backend exists "
-                 "in geometry/); use --world symbolic\n";
+  if (o.world != "symbolic" && o.world != "geometric") {
+    std::cerr << "tamp: --world " << o.world << ": expected symbolic or geometric\n";
     return kExitUsage;
   }
   if (o.planner != "idan" && !clutter::parsePddlPlannerName(o.planner)) {
@@ -46,7 +44,9 @@ RunRecord runOne(const RunOptions& o) {
   config.failures = o.failures;
   config.candidates = o.candidates;
   config.depth_limit = o.depth_limit;
-  const clutter::ClutterInstance instance = clutter::generateClutterInstance(config.instance);
+  config.world = o.world;
+  const clutter::ClutterInstance instance =
+      clutter::generateClutterInstanceFor(o.world, config.instance);
   if (o.planner == "idan") return clutter::runClutterIdan(instance, config);
   clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
   planner.time_limit_s = o.time_limit_s;

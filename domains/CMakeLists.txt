@@ -20,12 +20,14 @@ add_library(tamp_domains
   clutter/src/clutter_backend.cpp
   clutter/src/clutter_runs.cpp
   clutter/src/clutter_pddl_run.cpp
+  clutter/src/geometric_clutter_instance.cpp
+  clutter/src/geometric_clutter_world.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
-target_link_libraries(tamp_domains PUBLIC tamp::idan PRIVATE tamp::pddl nlohmann_json::nlohmann_json tamp_warnings)
+target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry PRIVATE tamp::pddl nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}"
   TAMP_CODE_VERSION="${TAMP_CODE_VERSION}")

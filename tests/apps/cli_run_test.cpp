@@ -55,9 +55,18 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
   const auto planner = runTamp("run --planner astar-magic");
   EXPECT_EQ(planner.exit_code, 2);
   EXPECT_NE(planner.err.find("--planner astar-magic: expected"), std::string::npos) << planner.err;
-  const auto world = runTamp("run --world geometric");
+  const auto world = runTamp("run --world nowhere");
   EXPECT_EQ(world.exit_code, 2);
-  EXPECT_NE(world.err.find("not yet wired"), std::string::npos) << world.err;
+  EXPECT_NE(world.err.find("expected symbolic or geometric"), std::string::npos) << world.err;
+}
+
+TEST(CliRun, GeometricWorldRunsEndToEnd) {
+  const auto run = runTamp("run --world geometric --planner idan --objects 4 --seed 1");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const auto record = nlohmann::json::parse(run.out);
+  EXPECT_EQ(record["world"], "geometric");
+  EXPECT_EQ(record["status"], "solved");
+  EXPECT_GT(record["mp_attempts"].get<double>(), 0.0);
 }
 
 TEST(CliCompare, ShardsPartitionTheSweep) {

@@ -4,3 +4,7 @@ tamp_add_test(test_domains
     test_clutter_idan.cpp
     test_clutter_pddl.cpp
   LIBS tamp::domains)
+tamp_add_test(test_domains_geometric
+  SOURCES
+    test_geometric_clutter.cpp
+  LIBS tamp::domains tamp::geometry)

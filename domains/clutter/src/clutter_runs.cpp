@@ -16,7 +16,8 @@ ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
 std::string defaultClutterGraphSpec() { return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml"; }
 
 RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* final_locations) {
-  return runClutterIdan(generateClutterInstance(config.instance), config, final_locations);
+  return runClutterIdan(generateClutterInstanceFor(config.world, config.instance), config,
+                        final_locations);
 }
 
 RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig& config,

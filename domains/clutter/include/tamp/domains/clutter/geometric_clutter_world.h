@@ -1,0 +1,115 @@
+#pragma once
+// The `geometric` clutter world: the ground truth is geometry's Bullet Simulator, primitives are
+// carried out by geometry's ActionExecutor (side grasps -> IK -> OMPL RRTConnect attempts with a
+// per-attempt time bound -> execution in Bullet) under geometry's seeded FailureModel, and the
+// ClutterState the loops read is what the simulator's object accounting says.
+//
+// Primitives:
+// - grasp: ActionExecutor::pick with the object's closest arm (planned and executed).
+// - place_in_storage: by the right arm into the storage area on the table (planned here, below).
+// - hand_over: NOT a dual-arm motion. Modelled through a hand-over spot on the table both arms reach: the
+//   left arm places the object on it (planned, executed) and retreats, the right arm picks it
+//   up (planned, executed). Its failure draw is the Handover kind; a failed exchange leaves the object where
+//   the simulator says it is (left hand, the spot, or fallen).
+// - push (large objects): not implemented; it always fails and the motion planner reports no
+//   motion for it, so a problem whose target is blocked by a large object ends unsolved.
+// - lift: the executor already lifts after a grasp; nothing to do.
+// Place is planned here (OMPL to a tool pose above a free spot of the region, release, settle,
+// retreat home); its failure draw leaves the object in hand. misplaced() lists an object that
+// was released but did not come to rest in the storage area.
+// An object that the simulator says fell (or was knocked off its support) is reported by
+// fallen(); its ClutterState location stays the last one known (the type has no "fallen").
+//
+// Not thread safe (one simulator, one executor).
+
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tamp/domains/clutter/clutter_world.h"
+#include "tamp/domains/clutter/geometric_clutter_instance.h"
+#include "tamp/domains/clutter/symbolic_clutter_world.h"
+#include "tamp/geometry/simulation/action_executor.h"
+#include "tamp/geometry/simulation/failure_model.h"
+#include "tamp/geometry/simulation/simulator.h"
+
+namespace tamp::domains::clutter {
+
+/// Motion-planning figures shared by the world (planning inside executions) and the motion
+/// planner (in-the-loop simulation): OMPL solve time and attempts, as the run record reports.
+struct GeometricMotionStats {
+  double seconds = 0.0;
+  std::size_t attempts = 0;
+  std::uint64_t collision_checks = 0;
+};
+
+struct GeometricWorldOptions {
+  double time_limit = 1.0;  ///< s per OMPL attempt (the paper's 1 s)
+  int attempts = 3;         ///< OMPL attempts per grasp / place pose at execution
+};
+
+class GeometricClutterWorld final : public ClutterWorld {
+ public:
+  /// `scene` (and its instance) must outlive the world; `stats` collects planning figures.
+  GeometricClutterWorld(const GeometricClutterScene& scene, const FailureModel& failures,
+                        std::uint64_t seed, GeometricMotionStats& stats,
+                        GeometricWorldOptions options = {});
+  ~GeometricClutterWorld() override;
+
+  bool execute(const Primitive& p) override;
+  const ClutterState& state() const override { return state_; }
+  std::size_t executions() const override { return executions_; }
+  std::size_t failures() const override { return failed_; }
+
+  /// Objects the simulator reports fallen (off every fixed body and not held).
+  std::vector<std::string> fallen() const;
+  /// Objects released over the storage area that did not come to rest in it.
+  const std::vector<std::string>& misplaced() const { return misplaced_; }
+  const geometry::Simulator& simulator() const { return *sim_; }
+  const GeometricClutterScene& scene() const { return scene_; }
+  const GeometricWorldOptions& options() const { return options_; }
+
+ private:
+  bool pick(const std::string& agent, ObjectId o);
+  bool place(const std::string& agent, const geometry::Region& region);
+  void account(const geometry::ActionResult& r);
+  void retreat(const std::string& agent);
+  geometry::CollisionWorld planningWorld() const;
+
+  const GeometricClutterScene& scene_;
+  GeometricWorldOptions options_;
+  GeometricMotionStats& stats_;
+  ClutterState state_;
+  geometry::FailureModel failures_;
+  std::unique_ptr<geometry::Simulator> sim_;
+  std::unique_ptr<geometry::ActionExecutor> executor_;
+  std::vector<std::string> misplaced_;
+  std::uint64_t retreats_ = 0;
+  std::size_t executions_ = 0;
+  std::size_t failed_ = 0;
+};
+
+/// The in-the-loop simulation of Workflow 1 on geometry: the symbolic preconditions of every
+/// primitive (the blocking relation comes from 5.2.1, so a blocked object has no motion), and
+/// for a grasp real OMPL queries in the world's current scene: `candidates` RRTConnect attempts
+/// (distinct seeds, time bound per attempt, timedPlannerTerminationCondition inside geometry's
+/// MotionPlanner) from the robot's current state to the object's pre-grasp poses; the solved
+/// ones are the candidate motions (0: no motion). Push has no motion (not implemented).
+class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
+ public:
+  GeometricClutterMotionPlanner(const GeometricClutterWorld& world, GeometricMotionStats& stats,
+                                int candidates = 2);
+  int simulate(const std::vector<Primitive>& plan, const ClutterState& state) override;
+  std::size_t attempts() const override { return stats_.attempts; }
+  double seconds() const override { return stats_.seconds; }
+
+ private:
+  int planGrasp(const Primitive& p);
+  const GeometricClutterWorld& world_;
+  GeometricMotionStats& stats_;
+  int candidates_;
+  std::uint64_t query_ = 0;
+};
+
+}  // namespace tamp::domains::clutter

@@ -1,0 +1,350 @@
+#include "tamp/domains/clutter/geometric_clutter_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "tamp/geometry/collision/collision_backend.h"
+#include "tamp/geometry/planning/motion_planner.h"
+#include "tamp/geometry/robot/kinematic_chain.h"
+
+namespace tamp::domains::clutter {
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+const char* agentOf(Arm arm) { return arm == Arm::kLeft ? "left_arm" : "right_arm"; }
+
+tg::FailureModel geometricFailures(const FailureModel& f, std::uint64_t seed) {
+  tg::FailureModel m(seed);
+  m.setProbability(tg::ActionKind::Pick, f.grasp);
+  m.setProbability(tg::ActionKind::Push, f.push);
+  m.setProbability(tg::ActionKind::Place, f.place);
+  m.setProbability(tg::ActionKind::Handover, f.handover);
+  return m;
+}
+
+// Execution (and its simulation) tries twice as many grasp angles as 5.2.1 discretises: more
+// grasps survive the collision-filtered IK among neighbours.
+tg::GraspOptions executionGrasp(tg::GraspOptions g) {
+  g.angle_count = 2 * g.angle_count - 1;
+  return g;
+}
+
+}  // namespace
+
+GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
+                                             const FailureModel& failures, std::uint64_t seed,
+                                             GeometricMotionStats& stats,
+                                             GeometricWorldOptions options)
+    : scene_(scene),
+      options_(options),
+      stats_(stats),
+      state_(scene.instance),
+      failures_(geometricFailures(failures, seed)) {
+  sim_ = std::make_unique<tg::Simulator>(scene.robot, scene.robot_base, scene.scene,
+                                         scene.robot_state);
+  sim_->settle();
+  tg::ExecutorOptions eo;
+  eo.attempts = options.attempts;
+  eo.time_limit = options.time_limit;
+  eo.grasp = executionGrasp(scene.grasp);
+  eo.seed = seed;
+  executor_ =
+      std::make_unique<tg::ActionExecutor>(scene.robot, scene.robot_base, *sim_, failures_, eo);
+}
+
+GeometricClutterWorld::~GeometricClutterWorld() = default;
+
+void GeometricClutterWorld::account(const tg::ActionResult& r) {
+  stats_.seconds += r.planning_time;
+  stats_.attempts += static_cast<std::size_t>(r.plan_attempts);
+  stats_.collision_checks += r.collision_checks;
+}
+
+bool GeometricClutterWorld::pick(const std::string& agent, ObjectId o) {
+  const tg::ActionResult r = executor_->pick(agent, scene_.instance.objects[o].name);
+  account(r);
+  return r.ok() && sim_->held(agent) == scene_.instance.objects[o].name;
+}
+
+tg::CollisionWorld GeometricClutterWorld::planningWorld() const {
+  tg::CollisionWorld world =
+      tg::CollisionWorld::fromScene(scene_.robot, scene_.robot_base, sim_->scene());
+  for (const tg::Agent& a : scene_.robot->agents())
+    if (auto held = sim_->held(a.spec.name)) {
+      world.attach(*held, a, sim_->robotState());
+      // A held object just lifted may still touch its support.
+      for (const tg::Body& f : scene_.scene.fixed) world.allowed.allow(*held, f.name);
+    }
+  // The executor's lift and IK steps are not collision checked and can leave the simplified
+  // Baxter wrist touching its forearm; allowing the self contacts of the current state lets the
+  // arm plan its way out instead of every later query failing on an invalid start.
+  world.allowSelfCollisionsAt(sim_->robotState());
+  return world;
+}
+
+void GeometricClutterWorld::retreat(const std::string& agent_name) {
+  // Back to the start configuration, planned among the objects (the arm that just placed would
+  // otherwise stay around the object, in the way of the other arm's grasp).
+  const tg::Agent& agent = scene_.robot->agent(agent_name);
+  {
+    // Open the gripper and back off 8 cm along the approach and 3 cm up (straight, as the
+    // executor does after a place), so the fingers leave the released object before planning.
+    Eigen::VectorXd open = sim_->robotState();
+    scene_.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+    const int tool = *scene_.robot->linkIndex(agent.spec.gripper->tool_link);
+    const Eigen::Isometry3d tool_now = scene_.robot_base * scene_.robot->linkPose(open, tool);
+    Eigen::Isometry3d back = tool_now;
+    back.translation() -= 0.08 * (tool_now.linear() * agent.spec.gripper->approach_axis);
+    back.translation().z() += 0.03;
+    const Eigen::Isometry3d chain_base =
+        scene_.robot_base * scene_.robot->linkPose(open, agent.base_link);
+    Eigen::VectorXd seed(static_cast<Eigen::Index>(agent.variables.size()));
+    for (std::size_t i = 0; i < agent.variables.size(); ++i)
+      seed[static_cast<Eigen::Index>(i)] = open[agent.variables[i]];
+    std::mt19937_64 rng(scene_.instance.seed + retreats_);
+    tg::IkOptions ik;
+    ik.max_attempts = 10;
+    const tg::IkResult res = agent.chain->inverse(chain_base.inverse() * back, seed, rng, ik);
+    std::vector<Eigen::VectorXd> path{open};
+    if (res.solution) {
+      Eigen::VectorXd q = open;
+      for (std::size_t i = 0; i < agent.variables.size(); ++i)
+        q[agent.variables[i]] = (*res.solution)[static_cast<Eigen::Index>(i)];
+      path.push_back(q);
+    }
+    sim_->executePath(path);
+  }
+  tg::CollisionWorld world = planningWorld();
+  {
+    // Still touching something (the back-off found no IK): plan out of those contacts.
+    auto touching = tg::makeCollisionChecker(world);
+    for (const auto& [a, b] : touching->collidingPairs(sim_->robotState())) world.allowed.allow(a, b);
+  }
+  auto checker = tg::makeCollisionChecker(world);
+  tg::MotionPlanner planner(scene_.robot, scene_.robot_base, *checker);
+  tg::PlanRequest req;
+  req.agent = agent_name;
+  req.start = sim_->robotState();
+  req.goal_joints.resize(static_cast<Eigen::Index>(agent.variables.size()));
+  for (std::size_t i = 0; i < agent.variables.size(); ++i)
+    req.goal_joints[static_cast<Eigen::Index>(i)] = scene_.robot_state[agent.variables[i]];
+  req.time_limit = options_.time_limit;
+  for (int attempt = 0; attempt < options_.attempts; ++attempt) {
+    req.seed = scene_.instance.seed * 1000003u + 99991u + retreats_++;
+    const tg::PlanResult r = planner.plan(req);
+    stats_.seconds += r.planning_time;
+    ++stats_.attempts;
+    stats_.collision_checks += r.collision_checks;
+    if (r.solved()) {
+      sim_->executePath(r.path);
+      return;
+    }
+    if (r.status != tg::PlanStatus::Timeout) return;
+  }
+}
+
+bool GeometricClutterWorld::place(const std::string& agent_name, const tg::Region& region) {
+  // Planned here rather than by ActionExecutor::place, whose IK filter rejects every
+  // configuration once the arm is in a self contact left by the lift (planningWorld()).
+  const auto held = sim_->held(agent_name);
+  if (!held) return false;
+  const tg::Agent& agent = scene_.robot->agent(agent_name);
+  const tg::Scene scene = sim_->scene();
+  const tg::Body& body = *scene.findBody(*held);
+  const int tool = *scene_.robot->linkIndex(agent.spec.gripper->tool_link);
+  const Eigen::Isometry3d tool_now =
+      scene_.robot_base * scene_.robot->linkPose(sim_->robotState(), tool);
+  const Eigen::Isometry3d object_to_tool = body.pose.inverse() * tool_now;
+  std::vector<tg::Body> others;
+  for (const tg::Body& b : scene.movable)
+    if (b.name != body.name) others.push_back(b);
+  std::mt19937_64 rng(scene_.instance.seed * 31u + executions_);
+  tg::PlanRequest req;
+  req.agent = agent_name;
+  req.start = sim_->robotState();
+  req.time_limit = options_.time_limit;
+  for (const Eigen::Isometry3d& p : tg::placePoses(body, region, others, 3, rng)) {
+    // The object stands upright whatever its yaw, so the gripper may come from several sides:
+    // the grasp's approach direction is turned about the vertical to suit the arm.
+    for (double yaw : {0.0, -0.5, 0.5, -1.0, 1.0, -1.5, 1.5}) {
+      Eigen::Isometry3d object_pose = p;
+      object_pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * body.pose.linear();
+      object_pose.translation().z() += 0.003;  // released just above the surface
+      req.goal_poses.push_back(object_pose * object_to_tool);
+    }
+  }
+  if (req.goal_poses.empty()) return false;
+  auto checker = tg::makeCollisionChecker(planningWorld());
+  tg::MotionPlanner planner(scene_.robot, scene_.robot_base, *checker);
+  for (int attempt = 0; attempt < options_.attempts; ++attempt) {
+    req.seed = scene_.instance.seed * 1000003u + 55711u + retreats_++;
+    const tg::PlanResult r = planner.plan(req);
+    stats_.seconds += r.planning_time;
+    ++stats_.attempts;
+    stats_.collision_checks += r.collision_checks;
+    if (r.solved()) {
+      // The place failure of the model: the gripper slips before reaching the pose, so the
+      // object stays in hand (the state stays true; the planner tries again).
+      if (failures_.shouldFail(tg::ActionKind::Place)) return false;
+      sim_->executePath(r.path);
+      {
+        // Open the fingers while the object is still attached, so that releasing it does not
+        // leave it pressed between them (Bullet pushes it out, and tall objects tip over).
+        Eigen::VectorXd open = sim_->robotState();
+        scene_.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+        sim_->executePath({open});
+      }
+      sim_->release(agent_name);
+      retreat(agent_name);
+      return true;
+    }
+    if (r.status != tg::PlanStatus::Timeout) return false;
+  }
+  return false;
+}
+
+std::vector<std::string> GeometricClutterWorld::fallen() const {
+  std::vector<std::string> out;
+  for (const tg::ObjectState& s : sim_->objectStates())
+    if (s.location == tg::ObjectLocation::Fallen) out.push_back(s.name);
+  return out;
+}
+
+bool GeometricClutterWorld::execute(const Primitive& p) {
+  if (!state_.applicable(p))
+    throw std::logic_error(std::string("geometric world: ") + toString(p.kind) + " of object " +
+                           std::to_string(p.object) + " is not applicable");
+  ++executions_;
+  const std::string& name = scene_.instance.objects[p.object].name;
+  bool ok = false;
+  switch (p.kind) {
+    case PrimitiveKind::kGrasp: ok = pick(agentOf(p.arm), p.object); break;
+    case PrimitiveKind::kPush:
+      // Not implemented (see the header): the large object stays where it is.
+      ok = false;
+      break;
+    case PrimitiveKind::kPlaceInStorage:
+      ok = place("right_arm", scene_.storage);
+      if (ok)
+        for (const tg::ObjectState& s : sim_->objectStates())
+          if (s.name == name && (s.location != tg::ObjectLocation::OnFixedBody ||
+                                 !scene_.storage.contains(s.pose.translation(), 0.2)))
+            misplaced_.push_back(name);
+      break;
+    case PrimitiveKind::kHandOver: {
+      // Via the hand-over spot: give = place on it, take = pick from it (header).
+      if (failures_.shouldFail(tg::ActionKind::Handover)) break;
+      const std::string giver = agentOf(p.arm);
+      const std::string taker = agentOf(p.arm == Arm::kLeft ? Arm::kRight : Arm::kLeft);
+      if (!place(giver, scene_.handover)) break;
+      ok = pick(taker, p.object);
+      if (!ok) {
+        // The object is on the spot (or fell): the loops' picture has no "on the spot", so
+        // the giver takes it back if it can, to keep the state truthful.
+        const tg::ActionResult back = executor_->pick(giver, name);
+        account(back);
+      }
+      break;
+    }
+    case PrimitiveKind::kLift: ok = true; break;
+  }
+  if (!ok) ++failed_;
+  if (ok) state_.apply(p);
+  // Whatever the primitive, the simulator is the truth about hands: a pick that reported
+  // success but left nothing attached, or a give-back that failed, must not be hidden.
+  for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+    const auto held = sim_->held(agentOf(arm));
+    const auto believed = state_.held(arm);
+    if (believed && (!held || *held != scene_.instance.objects[*believed].name))
+      throw std::logic_error("geometric world: " + std::string(agentOf(arm)) +
+                             " lost its object " + scene_.instance.objects[*believed].name +
+                             " (the simulator and the clutter state disagree)");
+  }
+  return ok;
+}
+
+GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(const GeometricClutterWorld& world,
+                                                             GeometricMotionStats& stats,
+                                                             int candidates)
+    : world_(world), stats_(stats), candidates_(std::max(1, candidates)) {}
+
+int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
+  const GeometricClutterScene& g = world_.scene();
+  const tg::Simulator& sim = world_.simulator();
+  const tg::Scene scene = sim.scene();
+  const std::string& name = g.instance.objects[p.object].name;
+  const tg::Body* body = scene.findBody(name);
+  if (!body) return 0;
+  const std::string agent_name = agentOf(p.arm);
+  const tg::Agent& agent = g.robot->agent(agent_name);
+
+  tg::CollisionWorld full = tg::CollisionWorld::fromScene(g.robot, g.robot_base, scene);
+  for (const tg::Agent& a : g.robot->agents())
+    if (auto held = sim.held(a.spec.name)) full.attach(*held, a, sim.robotState());
+  tg::CollisionWorld without = full;
+  without.obstacles.erase(
+      std::remove_if(without.obstacles.begin(), without.obstacles.end(),
+                     [&](const tg::CollisionObject& o) { return o.name == name; }),
+      without.obstacles.end());
+  auto free_checker = tg::makeCollisionChecker(without);
+  auto full_checker = tg::makeCollisionChecker(full);
+
+  Eigen::VectorXd start = sim.robotState();
+  g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, start);
+  std::mt19937_64 rng(g.instance.seed * 7919u + query_);
+  std::vector<tg::Grasp> grasps =
+      tg::sideGrasps(*body, *g.robot, agent, g.robot_base, start, rng, executionGrasp(g.grasp),
+                     free_checker.get());
+  if (grasps.empty()) {
+    ++stats_.attempts;  // one query that found nothing to plan to
+    return 0;
+  }
+  std::stable_sort(grasps.begin(), grasps.end(), [](const tg::Grasp& a, const tg::Grasp& b) {
+    return std::abs(a.angle) < std::abs(b.angle);
+  });
+  tg::MotionPlanner planner(g.robot, g.robot_base, *full_checker);
+  tg::PlanRequest req;
+  req.agent = agent_name;
+  req.start = start;
+  for (const tg::Grasp& gr : grasps) req.goal_poses.push_back(gr.pre_grasp);
+  req.planner = "RRTConnect";
+  req.time_limit = world_.options().time_limit;
+  int solved = 0;
+  for (int c = 0; c < candidates_; ++c) {
+    req.seed = g.instance.seed * 1000003u + 7777u + query_++;
+    const tg::PlanResult r = planner.plan(req);
+    ++stats_.attempts;
+    stats_.seconds += r.planning_time;
+    stats_.collision_checks += r.collision_checks;
+    if (r.solved()) ++solved;
+    else if (r.status != tg::PlanStatus::Timeout) break;  // invalid start/goal: no retry helps
+  }
+  return solved;
+}
+
+int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
+                                            const ClutterState& state) {
+  ClutterState scratch = state;
+  int candidates = candidates_;
+  bool first_motion = true;
+  for (const Primitive& p : plan) {
+    if (!scratch.applicable(p) || p.kind == PrimitiveKind::kPush) {
+      ++stats_.attempts;  // one query that found nothing
+      return 0;
+    }
+    // Only a grasp from the world's current configuration can be planned against the real
+    // scene; later primitives of the transition are planned when they are executed.
+    if (p.kind == PrimitiveKind::kGrasp && first_motion) {
+      candidates = planGrasp(p);
+      if (candidates == 0) return 0;
+    }
+    first_motion = false;
+    scratch.apply(p);
+  }
+  return candidates;
+}
+
+}  // namespace tamp::domains::clutter

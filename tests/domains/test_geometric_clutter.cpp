@@ -1,0 +1,337 @@
+// The geometric clutter world: the instance derived from geometry (closest arm, 5.2.1 blockers
+// kept acyclic) on hand-built Baxter scenes with known answers, the world's primitives in Bullet,
+// and both planners end to end through OMPL and the simulator.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <optional>
+
+#include "tamp/domains/clutter/clutter_backend.h"
+#include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/clutter/geometric_clutter_instance.h"
+#include "tamp/domains/clutter/geometric_clutter_world.h"
+#include "tamp/geometry/planning/obstacle_identification.h"
+#include "tamp/geometry/robot/robot_library.h"
+
+namespace tamp::domains::clutter {
+namespace {
+
+namespace tg = tamp::geometry;
+
+constexpr double kTop = 0.0;  // the geometric world's table top in Baxter's base frame
+
+tg::Body cylinder(const std::string& name, double x, double y, double r = 0.02) {
+  tg::Body b;
+  b.name = name;
+  b.kind = "cylinder";
+  b.shape = tg::Shape::cylinder(r, 0.12);
+  b.pose.translation() = Eigen::Vector3d(x, y, kTop + 0.06);
+  return b;
+}
+
+struct HandBuilt {
+  std::shared_ptr<const tg::RobotModel> robot = tg::loadRobot("baxter", defaultRobotsDir());
+  tg::Scene scene;
+  tg::GraspOptions grasp;
+  HandBuilt() {
+    grasp.min_angle = -M_PI / 4;
+    grasp.max_angle = M_PI / 4;
+    grasp.angle_count = 5;
+    tg::Body table;
+    table.name = "table";
+    table.shape = tg::Shape::box(0.45, 0.9, 0.04);
+    table.pose.translation() = Eigen::Vector3d(0.8, 0.0, kTop - 0.02);
+    scene.fixed.push_back(table);
+  }
+  ClutterInstance instance(const std::string& target) const {
+    return clutterInstanceFromScene(scene, *robot, Eigen::Isometry3d::Identity(),
+                                    robot->defaultState(), target, grasp, 1);
+  }
+  ObjectId id(const ClutterInstance& inst, const std::string& name) const {
+    for (ObjectId o = 0; o < inst.objects.size(); ++o)
+      if (inst.objects[o].name == name) return o;
+    ADD_FAILURE() << name;
+    return 0;
+  }
+};
+
+TEST(GeometricClutterInstance, BlockerInFrontClosestArmAndLargeObjects) {
+  HandBuilt h;
+  // In front of the right arm: the target, one object between it and the arm, one behind it;
+  // one on the left side; one too wide for Baxter's 5.8 cm gripper.
+  h.scene.movable = {cylinder("target", 0.85, -0.3), cylinder("front", 0.68, -0.29),
+                     cylinder("behind", 0.98, -0.3), cylinder("left", 0.8, 0.3),
+                     cylinder("wide", 0.8, 0.05, 0.03)};
+  const ClutterInstance inst = h.instance("target");
+  const ObjectId t = h.id(inst, "target"), front = h.id(inst, "front");
+  EXPECT_EQ(inst.target, t);
+  EXPECT_EQ(inst.objects[t].closest_arm, Arm::kRight);
+  EXPECT_EQ(inst.objects[h.id(inst, "left")].closest_arm, Arm::kLeft);
+  EXPECT_FALSE(inst.objects[t].large);
+  EXPECT_TRUE(inst.objects[h.id(inst, "wide")].large);
+  EXPECT_EQ(inst.blockers[t], std::vector<ObjectId>{front});
+  EXPECT_TRUE(inst.blockers[front].empty());
+  EXPECT_EQ(blockingSet(inst, t), std::vector<ObjectId>{front});
+  // Table frame of the instance: x to the robot's right, y away from it.
+  EXPECT_NEAR(inst.objects[t].x, 0.3, 1e-12);
+  EXPECT_NEAR(inst.objects[t].y, 0.85, 1e-12);
+  EXPECT_THROW(h.instance("nothing"), std::invalid_argument);
+}
+
+TEST(GeometricClutterInstance, CyclesOfTheRawRelationAreBrokenTowardsTheArm) {
+  HandBuilt h;
+  // Two objects side by side: each lies inside the other's enlarged triangle (5.2.1 grows it by
+  // the gripper's ~0.1 m radius), a cycle; only the one nearer the right arm is kept as blocker.
+  h.scene.movable = {cylinder("a", 0.8, -0.33), cylinder("b", 0.83, -0.25)};
+  const auto& agent = h.robot->agent("right_arm");
+  std::mt19937_64 rng(1);
+  const auto raw_a = tg::identifyObstacles(h.scene, "a", *h.robot, agent,
+                                           Eigen::Isometry3d::Identity(),
+                                           h.robot->defaultState(), rng, h.grasp);
+  const auto raw_b = tg::identifyObstacles(h.scene, "b", *h.robot, agent,
+                                           Eigen::Isometry3d::Identity(),
+                                           h.robot->defaultState(), rng, h.grasp);
+  ASSERT_EQ(raw_a.obstacles, std::vector<std::string>{"b"});
+  ASSERT_EQ(raw_b.obstacles, std::vector<std::string>{"a"});
+  const ClutterInstance inst = h.instance("a");
+  const ObjectId a = h.id(inst, "a"), b = h.id(inst, "b");
+  ASSERT_EQ(inst.objects[a].closest_arm, Arm::kRight);
+  ASSERT_EQ(inst.objects[b].closest_arm, Arm::kRight);
+  const bool a_nearer = inst.objects[a].distance_to_arm < inst.objects[b].distance_to_arm;
+  EXPECT_EQ(inst.blockers[a].empty(), a_nearer);
+  EXPECT_EQ(inst.blockers[b].empty(), !a_nearer);
+}
+
+TEST(GeometricClutterInstance, SeededScenesAreAcyclicAndRepeat) {
+  std::size_t nontrivial = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    GeometricClutterOptions o;
+    o.objects = 8;
+    o.seed = seed;
+    const GeometricClutterScene g = generateGeometricClutterScene(o);
+    const ClutterInstance& inst = g.instance;
+    ASSERT_EQ(inst.objects.size(), 8u);
+    ASSERT_EQ(g.scene.movable.size(), 8u);
+    EXPECT_FALSE(inst.objects[inst.target].large);
+    EXPECT_TRUE(g.scene.movable[inst.target].target);
+    for (ObjectId o2 = 0; o2 < inst.objects.size(); ++o2) {
+      EXPECT_EQ(inst.objects[o2].name, g.scene.movable[o2].name);
+      for (ObjectId b : inst.blockers[o2]) {
+        EXPECT_NE(b, o2);
+        // Acyclic by construction: a blocker is nearer the blocked object's arm.
+        const auto& arm = g.robot->agent(inst.objects[o2].closest_arm == Arm::kLeft ? "left_arm"
+                                                                                    : "right_arm");
+        const Eigen::Vector2d base =
+            g.robot->linkPose(g.robot_state, arm.base_link).translation().head<2>();
+        EXPECT_LT((g.scene.movable[b].pose.translation().head<2>() - base).norm(),
+                  inst.objects[o2].distance_to_arm);
+      }
+    }
+    nontrivial += !blockingSet(inst, inst.target).empty();
+    const GeometricClutterScene again = generateGeometricClutterScene(o);
+    EXPECT_EQ(again.instance.blockers, inst.blockers);
+    EXPECT_EQ(again.instance.target, inst.target);
+  }
+  EXPECT_GT(nontrivial, 0u) << "some target must be blocked";
+}
+
+// Every object on the table (the storage area is part of it), or in a gripper; none
+// fallen; and the simulator agrees with the clutter state about hands and storage.
+void expectAccountedFor(const GeometricClutterWorld& world) {
+  const ClutterInstance& inst = world.scene().instance;
+  EXPECT_TRUE(world.fallen().empty());
+  EXPECT_TRUE(world.misplaced().empty());
+  const auto states = world.simulator().objectStates();
+  ASSERT_EQ(states.size(), inst.objects.size());
+  for (ObjectId o = 0; o < inst.objects.size(); ++o) {
+    SCOPED_TRACE(inst.objects[o].name);
+    const Location l = world.state().location(o);
+    const tg::ObjectState& s = states[o];
+    EXPECT_EQ(s.name, inst.objects[o].name);
+    switch (l) {
+      case Location::kTable:
+        EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody);
+        EXPECT_EQ(s.support, "table");
+        break;
+      case Location::kStorage:
+        EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody);
+        EXPECT_EQ(s.support, "table");
+        EXPECT_TRUE(world.scene().storage.contains(s.pose.translation(), 0.2));
+        break;
+      case Location::kLeftHand:
+      case Location::kRightHand:
+        EXPECT_EQ(s.location, tg::ObjectLocation::InGripper);
+        EXPECT_EQ(s.support, l == Location::kLeftHand ? "left_arm" : "right_arm");
+        break;
+      case Location::kPushedAside: ADD_FAILURE() << "push is not implemented"; break;
+    }
+  }
+}
+
+// A free, graspable object (no blocker) whose closest arm is `arm`, in the first seed that has one.
+std::optional<std::pair<GeometricClutterScene, ObjectId>> freeObject(Arm arm) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    GeometricClutterOptions o;
+    o.objects = 4;
+    o.seed = seed;
+    GeometricClutterScene g = generateGeometricClutterScene(o);
+    for (ObjectId i = 0; i < g.instance.objects.size(); ++i)
+      if (g.instance.objects[i].closest_arm == arm && !g.instance.objects[i].large &&
+          g.instance.blockers[i].empty())
+        return std::make_pair(std::move(g), i);
+  }
+  return std::nullopt;
+}
+
+TEST(GeometricClutterWorld, RightArmGraspsAndStores) {
+  auto found = freeObject(Arm::kRight);
+  ASSERT_TRUE(found);
+  const auto& [g, o] = *found;
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 2);
+  const std::vector<Primitive> plan{{PrimitiveKind::kGrasp, o, Arm::kRight},
+                                    {PrimitiveKind::kPlaceInStorage, o, Arm::kRight}};
+  EXPECT_GT(planner.simulate(plan, world.state()), 0);
+  EXPECT_GE(stats.attempts, 1u);
+  EXPECT_GT(stats.collision_checks, 0u);
+  ASSERT_TRUE(world.execute(plan[0]));
+  EXPECT_EQ(world.state().location(o), Location::kRightHand);
+  expectAccountedFor(world);
+  ASSERT_TRUE(world.execute(plan[1]));
+  EXPECT_EQ(world.state().location(o), Location::kStorage);
+  expectAccountedFor(world);
+  EXPECT_EQ(world.failures(), 0u);
+}
+
+TEST(GeometricClutterWorld, LeftArmHandsOverThroughTheStand) {
+  auto found = freeObject(Arm::kLeft);
+  ASSERT_TRUE(found);
+  const auto& [g, o] = *found;
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+  ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, o, Arm::kLeft}));
+  ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
+  EXPECT_EQ(world.state().location(o), Location::kRightHand);
+  expectAccountedFor(world);
+  ASSERT_TRUE(world.execute({PrimitiveKind::kPlaceInStorage, o, Arm::kRight}));
+  EXPECT_EQ(world.state().location(o), Location::kStorage);
+  expectAccountedFor(world);
+}
+
+TEST(GeometricClutterWorld, BlockedObjectsAndPushHaveNoMotion) {
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    GeometricClutterOptions opt;
+    opt.objects = 8;
+    opt.seed = seed;
+    const GeometricClutterScene g = generateGeometricClutterScene(opt);
+    const ObjectId t = g.instance.target;
+    if (g.instance.blockers[t].empty()) continue;
+    GeometricMotionStats stats;
+    GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+    GeometricClutterMotionPlanner planner(world, stats, 2);
+    EXPECT_EQ(planner.simulate({{PrimitiveKind::kGrasp, t, g.instance.objects[t].closest_arm}},
+                               world.state()),
+              0);
+    return;
+  }
+  FAIL() << "no seed with a blocked target";
+}
+
+ClutterRunConfig geometricConfig(std::size_t objects, std::uint64_t seed) {
+  ClutterRunConfig c;
+  c.world = "geometric";
+  c.instance.objects = objects;
+  c.instance.seed = seed;
+  c.failures = false;
+  return c;
+}
+
+bool inHand(Location l) { return l == Location::kLeftHand || l == Location::kRightHand; }
+
+// Seeds whose target is not blocked by a large object: push is not implemented in the geometric
+// world, so those problems end with no feasible transition (tested below).
+bool needsPush(const ClutterInstance& inst) {
+  for (ObjectId b : blockingSet(inst, inst.target))
+    if (inst.objects[b].large) return true;
+  return false;
+}
+
+// Runs both planners on the first `want` seeds (up to max_seed) that need no push (and, with
+// blocked_only, whose target is blocked). 5.2.1 is a 2-D heuristic: a target it calls free can
+// still have no collision-free grasp among the objects it left out (tall neighbours under the
+// forearm); such runs must end with the clear status no_feasible_transition, and are counted
+// but not retried. Returns the runs solved.
+std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_seed,
+                                       std::size_t want, bool blocked_only) {
+  std::size_t rearranged_total = 0, runs = 0, solved = 0;
+  for (std::uint64_t seed = 1; seed <= max_seed && solved < want; ++seed) {
+    const ClutterRunConfig c = geometricConfig(objects, seed);
+    const ClutterInstance inst = generateClutterInstanceFor("geometric", c.instance);
+    if (needsPush(inst)) continue;
+    if (blocked_only && blockingSet(inst, inst.target).empty()) continue;
+    ++runs;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    std::vector<Location> final_idan, final_pddl;
+    const RunRecord idan = runClutterIdan(inst, c, &final_idan);
+    EXPECT_EQ(idan.world, "geometric");
+    EXPECT_GT(idan.mp_attempts, 0u);
+    EXPECT_GT(idan.mp_time_s, 0.0);
+    EXPECT_EQ(final_idan.size(), objects);
+    EXPECT_EQ(idan.blocking_set_size, blockingSet(inst, inst.target).size());
+    if (idan.status != "solved") {
+      EXPECT_EQ(idan.status, "no_feasible_transition");
+      continue;
+    }
+    ++solved;
+    EXPECT_TRUE(inHand(final_idan[inst.target]));
+    EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_size);
+    EXPECT_EQ(idan.depth, idan.blocking_set_size + 1);
+    rearranged_total += idan.objects_rearranged;
+
+    const RunRecord pddl = runClutterPddl(inst, c, *parsePddlPlannerName("astar-ff"), &final_pddl);
+    EXPECT_EQ(pddl.status, "solved");
+    EXPECT_TRUE(inHand(final_pddl[inst.target]));
+    EXPECT_EQ(final_pddl.size(), objects);
+    EXPECT_EQ(pddl.objects_rearranged, pddl.blocking_set_size);
+    EXPECT_EQ(pddl.blocking_set_size, idan.blocking_set_size);
+    EXPECT_GT(pddl.mp_attempts, 0u);
+    EXPECT_GT(pddl.mp_time_s, 0.0);
+  }
+  EXPECT_EQ(solved, want) << runs << " runs";
+  if (blocked_only) {
+    EXPECT_GT(rearranged_total, 0u);
+  }
+  return solved;
+}
+
+TEST(GeometricClutterRuns, BothPlannersRetrieveTheTargetAt4Objects) {
+  expectBothPlannersRetrieve(4, 12, 3, false);
+}
+
+TEST(GeometricClutterRuns, BothPlannersRearrangeTheBlockersAt8Objects) {
+  expectBothPlannersRetrieve(8, 16, 1, true);
+}
+
+TEST(GeometricClutterRuns, ATargetBehindALargeObjectEndsWithoutFeasibleTransition) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const ClutterRunConfig c = geometricConfig(4, seed);
+    const ClutterInstance inst = generateClutterInstanceFor("geometric", c.instance);
+    if (!needsPush(inst)) continue;
+    EXPECT_EQ(runClutterIdan(inst, c).status, "no_feasible_transition");
+    return;
+  }
+  GTEST_SKIP() << "no seed with a large blocker";
+}
+
+TEST(GeometricClutterRuns, UnknownWorldIsRefused) {
+  ClutterInstance inst = generateClutterInstance({});
+  ClutterBackendOptions o;
+  o.world = "nowhere";
+  EXPECT_THROW(makeClutterBackend(inst, o), std::invalid_argument);
+  o.world = "geometric";  // a symbolic instance does not fit the geometric scene
+  EXPECT_THROW(makeClutterBackend(inst, o), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tamp::domains::clutter
