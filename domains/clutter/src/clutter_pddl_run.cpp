@@ -166,7 +166,13 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
     return l == Location::kLeftHand || l == Location::kRightHand;
   };
   std::size_t plans = 0;
+  std::optional<std::uint64_t> no_motion_at;  // configuration of the last step without motion
+  bool stuck = false;
   while (!targetHeld()) {
+    if (stuck) {
+      r.status = "no_feasible_transition";
+      break;
+    }
     if (plans > planner.max_replans) {
       r.status = "depth_limit";
       break;
@@ -213,7 +219,13 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
       r.kb_time_s += since(start);
       if (!p) continue;
       const int candidates = motion_planner.simulate({*p}, kb.state());
-      if (candidates == 0) break;  // the KB did not predict this: replan
+      if (candidates == 0) {
+        // The KB did not predict this. Replanning from the same configuration would give the
+        // same plan again (the encoding cannot express "no motion here"), so that ends the run.
+        if (no_motion_at && *no_motion_at == kb.configuration()) stuck = true;
+        no_motion_at = kb.configuration();
+        break;
+      }
       int failures = 0;
       bool done = true;
       while (!world.execute(*p))
