@@ -240,12 +240,15 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
       const std::string giver = agentOf(p.arm);
       const std::string taker = agentOf(p.arm == Arm::kLeft ? Arm::kRight : Arm::kLeft);
       if (!place(giver, scene_.handover)) break;
-      ok = pick(taker, p.object);
+      // A second try draws other grasps and seeds (the executor's generator moves on).
+      ok = pick(taker, p.object) || pick(taker, p.object);
       if (!ok) {
         // The object is on the spot (or fell): the loops' picture has no "on the spot", so
         // the giver takes it back if it can, to keep the state truthful.
-        const tg::ActionResult back = executor_->pick(giver, name);
-        account(back);
+        for (int attempt = 0; attempt < 2 && !sim_->held(giver); ++attempt) {
+          const tg::ActionResult back = executor_->pick(giver, name);
+          account(back);
+        }
       }
       break;
     }
