@@ -194,8 +194,9 @@ TEST(Search, RelaxationCostsSaturateInsteadOfOverflowing) {
     options.algorithm = SearchAlgorithm::kGreedy;
     const SearchResult r = eagerSearch(*t.task, h.get(), options);
     ASSERT_EQ(r.status, SearchStatus::kSolved) << name;
-    if (std::string(name) == "hadd")
+    if (std::string(name) == "hadd") {
       EXPECT_GT(r.stats.initial_h, 1 << 20) << "the estimate is huge but positive";
+    }
     EXPECT_TRUE(validatePlan(*t.task, r.plan).valid) << name;
   }
 }
