@@ -3,20 +3,11 @@
 
 #include "planning_fixture.h"
 #include "tamp/geometry/planning/grasp_generator.h"
+#include "test_bodies.h"
 
 namespace tg = tamp::geometry;
 
-namespace {
-
-tg::Body cylinderAt(const std::string& name, const Eigen::Vector3d& p, double r, double h) {
-  tg::Body b;
-  b.name = name;
-  b.shape = tg::Shape::cylinder(r, h);
-  b.pose.translation() = p;
-  return b;
-}
-
-}  // namespace
+using tg::test::cylinderAt;
 
 TEST(SideGrasps, GeometryAndIkOfEveryAngle) {
   auto robot = tg::loadRobot("panda", tg::testing::robotsDir());

@@ -5,19 +5,11 @@
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
 
+#include "test_bodies.h"
+
 namespace tg = tamp::geometry;
 
-namespace {
-
-tg::Body cylinderAt(const std::string& name, const Eigen::Vector3d& p, double r, double h) {
-  tg::Body b;
-  b.name = name;
-  b.shape = tg::Shape::cylinder(r, h);
-  b.pose.translation() = p;
-  return b;
-}
-
-}  // namespace
+using tg::test::cylinderAt;
 
 namespace {
 

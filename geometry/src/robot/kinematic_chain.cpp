@@ -7,24 +7,13 @@
 #include <kdl/frames.hpp>
 #include <kdl/jntarray.hpp>
 
+#include "kdl_conversions.h"
+
 namespace tamp::geometry {
 namespace {
 
-Eigen::Isometry3d toEigen(const KDL::Frame& f) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    t.translation()[r] = f.p(r);
-    for (int c = 0; c < 3; ++c) t.linear()(r, c) = f.M(r, c);
-  }
-  return t;
-}
-
-KDL::Frame toKdl(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                                  r(2, 1), r(2, 2)),
-                    KDL::Vector(t.translation().x(), t.translation().y(), t.translation().z()));
-}
+using detail::toEigen;
+using detail::toKdl;
 
 double uniform(std::mt19937_64& rng, double lo, double hi) {
   // Own mapping (not std::uniform_real_distribution) so that seeds give the same numbers on

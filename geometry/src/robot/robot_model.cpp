@@ -13,9 +13,12 @@
 
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
+#include "kdl_conversions.h"
 
 namespace tamp::geometry {
 namespace {
+
+using detail::toKdl;
 
 Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -24,13 +27,6 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
                    .normalized()
                    .toRotationMatrix();
   return t;
-}
-
-KDL::Frame toKdl(const Eigen::Isometry3d& t) {
-  const Eigen::Matrix3d& r = t.linear();
-  return KDL::Frame(KDL::Rotation(r(0, 0), r(0, 1), r(0, 2), r(1, 0), r(1, 1), r(1, 2), r(2, 0),
-                                  r(2, 1), r(2, 2)),
-                    KDL::Vector(t.translation().x(), t.translation().y(), t.translation().z()));
 }
 
 std::string where(const std::string& source, const std::string& what) {
