@@ -1,6 +1,8 @@
 #include "tamp/domains/clutter/clutter_runs.h"
 
 #include <chrono>
+#include <map>
+#include <memory>
 
 #include "tamp/domains/clutter/clutter_idan_interface.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
@@ -8,6 +10,16 @@
 #include "tamp/idan/tmp_idan_loop.h"
 
 namespace tamp::domains::clutter {
+
+namespace {
+// A sweep makes thousands of runs on one spec: parse it once per process (graphs are immutable).
+std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
+  static std::map<std::string, std::shared_ptr<const idan::AndOrGraph>> loaded;
+  auto& graph = loaded[path];
+  if (!graph) graph = idan::loadGraphSpec(path);
+  return graph;
+}
+}  // namespace
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
   return {config.world, config.failures, config.failure_model, config.candidates};
@@ -23,8 +35,8 @@ RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* 
 RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig& config,
                          std::vector<Location>* final_locations) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const auto graph = idan::loadGraphSpec(config.graph_spec.empty() ? defaultClutterGraphSpec()
-                                                                   : config.graph_spec);
+  const auto graph = loadGraphOnce(config.graph_spec.empty() ? defaultClutterGraphSpec()
+                                                            : config.graph_spec);
   ClutterBackend backend = makeClutterBackend(instance, backendOptions(config));
   ClutterWorld& world = *backend.world;
   ClutterKnowledgeBase kb(instance);
