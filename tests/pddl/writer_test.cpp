@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <queue>
+#include <vector>
+
 #include "pddl_test_util.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -74,17 +77,90 @@ TEST(Writers, ClassicHanoiHasTheKnownOptimalCost) {
   }
 }
 
-TEST(Writers, TwoArmHanoiUsesHandOversAndIsOptimal) {
+/// Optimal cost of moving n discs from rod 0 to rod 2 in the classic puzzle when a move costs
+/// move_cost[from][to]: Dijkstra over the 3^n configurations (rod of each disc, disc 0 smallest),
+/// independent of the PDDL encoding.
+long long weightedHanoiOptimum(int n, const int move_cost[3][3]) {
+  const auto encode = [](const std::vector<int>& rods) {
+    int s = 0;
+    for (int i = static_cast<int>(rods.size()) - 1; i >= 0; --i) s = s * 3 + rods[i];
+    return s;
+  };
+  int states = 1;
+  for (int i = 0; i < n; ++i) states *= 3;
+  std::vector<long long> dist(states, -1);
+  using Entry = std::pair<long long, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  open.push({0, 0});
+  const int goal = states - 1;  // every disc on rod 2
+  while (!open.empty()) {
+    const auto [d, s] = open.top();
+    open.pop();
+    if (dist[s] >= 0) continue;
+    dist[s] = d;
+    if (s == goal) return d;
+    std::vector<int> rods(n);
+    for (int i = 0, x = s; i < n; ++i, x /= 3) rods[i] = x % 3;
+    int top[3] = {n, n, n};  // smallest disc on each rod
+    for (int i = n - 1; i >= 0; --i) top[rods[i]] = i;
+    for (int from = 0; from < 3; ++from)
+      for (int to = 0; to < 3; ++to)
+        if (from != to && top[from] < top[to]) {
+          std::vector<int> next = rods;
+          next[top[from]] = to;
+          open.push({d + move_cost[from][to], encode(next)});
+        }
+  }
+  return -1;
+}
+
+/// Cost of the classic 2^n - 1 move solution (rod 0 to rod 2) under move_cost.
+long long classicSolutionCost(int n, int from, int via, int to, const int move_cost[3][3]) {
+  if (n == 0) return 0;
+  return classicSolutionCost(n - 1, from, to, via, move_cost) + move_cost[from][to] +
+         classicSolutionCost(n - 1, via, from, to, move_cost);
+}
+
+TEST(Writers, TwoArmHanoiOptimumIsTheClassicSolutionWithHandOvers) {
+  // Left arm: rods 1-2, right arm: rods 2-3. pick + place = 2; rod 1 <-> 3 needs a hand-over
+  // (cost 2, as in hanoi.graph.yaml): 4. With one disc off the rods at a time a plan is a
+  // sequence of classic moves, so the optimum is the weighted puzzle's: the classic solution
+  // (2^n - 1 moves, J(n) = (2^n - (-1)^n) / 3 of them between rods 1 and 3).
+  const int move_cost[3][3] = {{0, 2, 4}, {2, 0, 2}, {4, 2, 0}};
+  const long long expected[] = {4, 8, 20, 40, 84, 168};
+  for (int n = 1; n <= 6; ++n) {
+    const long long jacobsthal = ((1LL << n) - (n % 2 == 0 ? 1 : -1)) / 3;
+    EXPECT_EQ(expected[n - 1], 2 * ((1LL << n) - 1) + 2 * jacobsthal) << n;
+    EXPECT_EQ(weightedHanoiOptimum(n, move_cost), expected[n - 1]) << n;
+    EXPECT_EQ(classicSolutionCost(n, 0, 1, 2, move_cost), expected[n - 1]) << n;
+    const auto t = generated("hanoi", "arms", n, 1);
+    const SearchResult ucs = solve(*t.task, "ucs", "blind");
+    ASSERT_EQ(ucs.status, SearchStatus::kSolved) << n;
+    EXPECT_EQ(ucs.cost, expected[n - 1]) << n;
+    EXPECT_EQ(solve(*t.task, "astar", "lmcut").cost, expected[n - 1]) << n;
+    int handovers = 0;
+    for (int op : ucs.plan) handovers += t.task->op(op).name.rfind("(hand-over", 0) == 0 ? 1 : 0;
+    EXPECT_EQ(handovers, jacobsthal) << n;
+  }
+}
+
+TEST(Writers, TwoArmHanoiHasAtMostOneDiscOffTheRods) {
+  // Two held discs would make an arm a fourth peg (an easier puzzle than the paper's).
   const auto t = generated("hanoi", "arms", 3, 1);
-  const SearchResult ucs = solve(*t.task, "ucs", "blind");
-  const SearchResult lmcut = solve(*t.task, "astar", "lmcut");
-  ASSERT_EQ(ucs.status, SearchStatus::kSolved);
-  EXPECT_EQ(lmcut.cost, ucs.cost);
   const auto space = testing::enumerateStateSpace(*t.task);
-  EXPECT_EQ(space.h_star[0], ucs.cost);
-  int handovers = 0;
-  for (int op : ucs.plan) handovers += t.task->op(op).name.rfind("(hand-over", 0) == 0 ? 1 : 0;
-  EXPECT_GE(handovers, 1) << "rod 1 -> rod 3 needs both arms";
+  std::vector<int> holding;
+  for (int a = 0; a < t.task->numAtoms(); ++a)
+    if (t.task->atomName(a).rfind("(holding", 0) == 0) holding.push_back(a);
+  ASSERT_EQ(holding.size(), 6u);  // 2 arms x 3 discs
+  bool some_held = false;
+  for (const auto& s : space.states) {
+    int held = 0;
+    for (int a : holding) held += testAtom(s.data(), a) ? 1 : 0;
+    EXPECT_LE(held, 1);
+    some_held = some_held || held == 1;
+  }
+  EXPECT_TRUE(some_held);
+  EXPECT_EQ(space.h_star[0], 20);
 }
 
 TEST(Writers, KitchenPutsTheRadishBack) {

@@ -1,7 +1,11 @@
 ; Tower of Hanoi for a dual-arm robot (domains/README.md, "PDDL encodings"): three rods in a
 ; triangle, the left arm reaches rods 1 and 2, the right arm rods 2 and 3 (geometry: (reach ?a ?r)).
-; A disc goes from rod 1 to rod 3 (or back) only through a hand-over between the arms. A move of
-; the classic puzzle is pick + place (+ hand-over); every action costs 1.
+; A disc goes from rod 1 to rod 3 (or back) only through a hand-over between the arms. At most one
+; disc is off the rods at any time (a pick needs both arms free), so an arm is never a fourth peg
+; and a plan is a sequence of classic moves: pick + place (cost 2) or pick + hand-over + place
+; (cost 4). Costs follow domains/hanoi/hanoi.graph.yaml: pick 1, place 1, hand-over 2 (the graph's
+; hand_over + take_over). Optimum for n discs: 2 (2^n - 1) + 2 J(n), J(n) = (2^n - (-1)^n) / 3 the
+; number of rod 1 <-> rod 3 moves of the classic solution (domains/README.md).
 ; Discs and rod bases are places; (smaller ?p ?d): disc ?d may rest on ?p (bases are largest).
 (define (domain hanoi-arms)
   (:requirements :strips :typing :action-costs)
@@ -13,7 +17,7 @@
   (:functions (total-cost) - number)
   (:action pick
     :parameters (?a - arm ?d - disc ?p - place ?r - rod)
-    :precondition (and (free ?a) (clear ?d) (on ?d ?p) (in-rod ?d ?r) (reach ?a ?r))
+    :precondition (and (free left) (free right) (clear ?d) (on ?d ?p) (in-rod ?d ?r) (reach ?a ?r))
     :effect (and (holding ?a ?d) (clear ?p) (not (on ?d ?p)) (not (in-rod ?d ?r))
                  (not (clear ?d)) (not (free ?a)) (increase (total-cost) 1)))
   (:action place
@@ -25,4 +29,4 @@
     :parameters (?from ?to - arm ?d - disc)
     :precondition (and (holding ?from ?d) (free ?to))
     :effect (and (holding ?to ?d) (free ?from) (not (holding ?from ?d)) (not (free ?to))
-                 (increase (total-cost) 1))))
+                 (increase (total-cost) 2))))
