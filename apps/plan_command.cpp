@@ -62,23 +62,26 @@ int runPlan(const PlanOptions& options) {
     const Problem problem = parseProblemFile(options.problem_file, domain);
     const auto t1 = Clock::now();
     parse_s = seconds(t0, t1);
-    std::optional<GroundTask> grounded =
-        ground(domain, problem, options.time_limit_s > 0 ? std::max(options.time_limit_s - parse_s, 1e-9) : 0);
+    ResourceLimits grounding_limits = search_options.limits;
+    if (options.time_limit_s > 0) grounding_limits.time_seconds = std::max(options.time_limit_s - parse_s, 1e-9);
+    GroundingResult grounded = ground(domain, problem, grounding_limits);
     const auto t2 = Clock::now();
     ground_s = seconds(t1, t2);
-    if (!grounded) {
+    if (grounded.status != GroundingStatus::kGrounded) {
+      const bool timeout = grounded.status == GroundingStatus::kTimeout;
       if (options.json) {
         nlohmann::json j;
-        j["status"] = "timeout";
+        j["status"] = timeout ? "timeout" : "memory-limit";
         j["phase"] = "grounding";
         j["parse_s"] = parse_s;
         j["grounding_s"] = ground_s;
         std::cout << j.dump() << "\n";
       }
-      std::cerr << "tamp plan: time limit of " << options.time_limit_s << " s reached while grounding\n";
+      if (timeout) std::cerr << "tamp plan: time limit of " << options.time_limit_s << " s reached while grounding\n";
+      else std::cerr << "tamp plan: memory limit of " << options.memory_limit << " reached while grounding\n";
       return kExitLimit;
     }
-    task = std::make_unique<GroundTask>(std::move(*grounded));
+    task = std::make_unique<GroundTask>(std::move(*grounded.task));
     heuristic = makeHeuristic(search_options.algorithm == SearchAlgorithm::kUniformCost ? "blind" : options.heuristic, *task);
     if (options.time_limit_s > 0) {
       search_options.limits.time_seconds = options.time_limit_s - parse_s - ground_s;
@@ -87,6 +90,11 @@ int runPlan(const PlanOptions& options) {
   } catch (const PddlError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
+  } catch (const std::bad_alloc&) {
+    // Parsing or building the heuristic ran out; grounding and search report this themselves.
+    std::cerr << "tamp plan: memory limit" << (options.memory_limit.empty() ? "" : " of " + options.memory_limit)
+              << " reached before the search\n";
+    return kExitLimit;
   }
 
   const SearchResult result = eagerSearch(*task, heuristic.get(), search_options);

@@ -4,8 +4,10 @@
 #include <chrono>
 #include <functional>
 #include <map>
+#include <new>
 #include <unordered_map>
 
+#include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/pddl_error.h"
 
 namespace tamp::pddl {
@@ -22,14 +24,17 @@ struct FactHash {
   }
 };
 
-/// Thrown inside the grounder only, to unwind when the deadline passes; the public API turns
-/// it into std::nullopt.
-struct DeadlinePassed {};
+/// Thrown inside the grounder only, to unwind when a limit is reached; the public API turns it
+/// into a GroundingStatus.
+struct LimitReached {
+  GroundingStatus status;
+};
 
 class Grounder {
  public:
-  Grounder(const Domain& d, const Problem& p, double time_limit_s)
-      : domain_(d), problem_(p), time_limit_s_(time_limit_s), start_(std::chrono::steady_clock::now()) {
+  Grounder(const Domain& d, const Problem& p, const ResourceLimits& limits)
+      : domain_(d), problem_(p), limits_(limits), start_(std::chrono::steady_clock::now()) {
+    checkLimits();
     is_static_.assign(d.predicates.size(), true);
     for (const ActionSchema& a : d.actions)
       for (const EffectRule& r : a.effects) is_static_[r.effect.predicate] = false;
@@ -59,7 +64,7 @@ class Grounder {
       ++stats.relaxed_iterations;
       for (std::size_t a = 0; a < domain_.actions.size(); ++a) {
         bindings[a].clear();
-        checkDeadline();
+        checkLimits();
         enumerateBindings(domain_.actions[a], bindings[a]);
         for (const auto& b : bindings[a])
           if (applyRelaxed(domain_.actions[a], b)) changed = true;
@@ -69,10 +74,14 @@ class Grounder {
   }
 
  private:
-  void checkDeadline() const {
-    if (time_limit_s_ > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > time_limit_s_)
-      throw DeadlinePassed{};
+  /// Called often (per schema and pass, every few thousand bindings or operators): reading the
+  /// resident size costs a few microseconds, so it is read every 16th call only.
+  void checkLimits() const {
+    if (limits_.time_seconds > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > limits_.time_seconds)
+      throw LimitReached{GroundingStatus::kTimeout};
+    if (limits_.memory_bytes > 0 && (limit_checks_++ & 15) == 0 && currentResidentBytes() > limits_.memory_bytes)
+      throw LimitReached{GroundingStatus::kMemoryLimit};
   }
 
   void addReached(const Fact& f) {
@@ -182,7 +191,7 @@ class Grounder {
   void bindFree(const ActionSchema& a, std::vector<int>& binding, int param,
                 std::vector<std::vector<int>>& out) const {
     if (param == a.num_parameters) {
-      if ((++work_ & 4095) == 0) checkDeadline();
+      if ((++work_ & 4095) == 0) checkLimits();
       if (relaxedHolds(a.precondition, binding))
         out.emplace_back(binding.begin(), binding.begin() + a.num_parameters);
       return;
@@ -347,7 +356,7 @@ class Grounder {
     for (std::size_t ai = 0; ai < domain_.actions.size(); ++ai) {
       const ActionSchema& a = domain_.actions[ai];
       for (const std::vector<int>& params : bindings[ai]) {
-        if ((++work_ & 1023) == 0) checkDeadline();
+        if ((++work_ & 1023) == 0) checkLimits();
         Operator op;
         std::vector<int> binding(params);
         binding.resize(a.variables.size(), -1);
@@ -419,23 +428,28 @@ class Grounder {
   /// by_argument_[predicate][position][object]: indices of the reached facts with that argument.
   std::vector<std::vector<std::vector<std::vector<int>>>> by_argument_;
   std::unordered_map<Fact, int, FactHash> atom_ids_;
-  double time_limit_s_;
+  ResourceLimits limits_;
   std::chrono::steady_clock::time_point start_;
   mutable unsigned long work_ = 0;
+  mutable unsigned long limit_checks_ = 0;
 };
 
 }  // namespace
 
 GroundTask ground(const Domain& domain, const Problem& problem) {
-  return Grounder(domain, problem, 0).run();
+  return Grounder(domain, problem, ResourceLimits{}).run();
 }
 
-std::optional<GroundTask> ground(const Domain& domain, const Problem& problem, double time_limit_s) {
+GroundingResult ground(const Domain& domain, const Problem& problem, const ResourceLimits& limits) {
+  GroundingResult result;
   try {
-    return Grounder(domain, problem, time_limit_s).run();
-  } catch (const DeadlinePassed&) {
-    return std::nullopt;
+    result.task.emplace(Grounder(domain, problem, limits).run());
+  } catch (const LimitReached& e) {
+    result.status = e.status;
+  } catch (const std::bad_alloc&) {
+    result.status = GroundingStatus::kMemoryLimit;
   }
+  return result;
 }
 
 }  // namespace tamp::pddl

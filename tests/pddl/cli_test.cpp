@@ -67,9 +67,15 @@ TEST(Cli, LimitsExitWithFive) {
   const std::string dir = ::testing::TempDir();
   ASSERT_EQ(tamp("pddl-write hanoi --encoding classic --size 12 -o " + dir).exit_code, 0);
   const std::string files = dir + "/hanoi-classic-domain.pddl " + dir + "/hanoi-classic-12-1.pddl";
+  // A process is larger than 1K before it starts grounding: grounding ends, not a crash later.
   const CliRun r = tamp("plan " + files + " --heuristic blind --memory-limit 1K");
   EXPECT_EQ(r.exit_code, 5);
-  EXPECT_NE(r.err.find("memory limit"), std::string::npos);
+  EXPECT_EQ(r.err, "tamp plan: memory limit of 1K reached while grounding\n");
+  const CliRun j = tamp("plan " + files + " --memory-limit 1K --json");
+  EXPECT_EQ(j.exit_code, 5);
+  const auto object = nlohmann::json::parse(j.out);
+  EXPECT_EQ(object["status"], "memory-limit");
+  EXPECT_EQ(object["phase"], "grounding");
   EXPECT_EQ(tamp("plan " + files + " --memory-limit 4Q").exit_code, 2);
   // A time limit already spent by parsing ends the run while grounding, with the same code.
   const CliRun g = tamp("plan " + files + " --time-limit 0.000000001");

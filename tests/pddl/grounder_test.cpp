@@ -82,11 +82,28 @@ namespace {
 TEST(Grounder, TimeLimitEndsGroundingWithNoTask) {
   const Domain d = parseDomain(testing::readHanoiDomain(), "hanoi.pddl");
   const Problem p = parseProblem(testing::hanoiProblem(40), d, "hanoi-40.pddl");
-  EXPECT_FALSE(ground(d, p, 1e-9).has_value());  // the first check is already past the deadline
+  const GroundingResult out = ground(d, p, ResourceLimits{1e-9, 0});  // the first check is past it
+  EXPECT_EQ(out.status, GroundingStatus::kTimeout);
+  EXPECT_FALSE(out.task.has_value());
   const Problem small = parseProblem(testing::hanoiProblem(3), d, "hanoi-3.pddl");
-  const auto task = ground(d, small, 60.0);
-  ASSERT_TRUE(task.has_value());
-  EXPECT_EQ(task->numOperators(), 50);
+  const GroundingResult task = ground(d, small, ResourceLimits{60.0, 0});
+  ASSERT_EQ(task.status, GroundingStatus::kGrounded);
+  ASSERT_TRUE(task.task.has_value());
+  EXPECT_EQ(task.task->numOperators(), 50);
+}
+
+TEST(Grounder, MemoryLimitEndsGroundingWithAStatus) {
+  // Hanoi 40 grounds ~70k operators; a limit below the process's size ends grounding at the
+  // first check with the memory-limit status (no bad_alloc, no task). A generous one does not.
+  const Domain d = parseDomain(testing::readHanoiDomain(), "hanoi.pddl");
+  const Problem p = parseProblem(testing::hanoiProblem(40), d, "hanoi-40.pddl");
+  const GroundingResult out = ground(d, p, ResourceLimits{0, 1024});
+  EXPECT_EQ(out.status, GroundingStatus::kMemoryLimit);
+  EXPECT_FALSE(out.task.has_value());
+  const Problem small = parseProblem(testing::hanoiProblem(3), d, "hanoi-3.pddl");
+  const GroundingResult fits = ground(d, small, ResourceLimits{0, std::size_t{64} << 30});
+  ASSERT_EQ(fits.status, GroundingStatus::kGrounded);
+  EXPECT_EQ(fits.task->numOperators(), 50);
 }
 
 }  // namespace

@@ -191,7 +191,13 @@ class EagerSearch {
 }  // namespace
 
 SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic, const SearchOptions& options) {
-  return EagerSearch(task, heuristic, options).run();
+  try {
+    return EagerSearch(task, heuristic, options).run();
+  } catch (const std::bad_alloc&) {  // setting up the registry ran out; run() catches the rest
+    SearchResult result;
+    result.status = SearchStatus::kMemoryLimit;
+    return result;
+  }
 }
 
 }  // namespace tamp::pddl

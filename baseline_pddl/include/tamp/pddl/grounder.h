@@ -8,14 +8,23 @@
 
 #include "tamp/pddl/ast.h"
 #include "tamp/pddl/ground_task.h"
+#include "tamp/pddl/resource_limits.h"
 
 namespace tamp::pddl {
 
 /// Throws PddlError if an action cost refers to a function value the problem does not define.
 GroundTask ground(const Domain& domain, const Problem& problem);
 
-/// The same within a time limit (seconds, <= 0: none); std::nullopt if it ran out, which the
-/// caller reports as a time-out like a search that ran out.
-std::optional<GroundTask> ground(const Domain& domain, const Problem& problem, double time_limit_s);
+enum class GroundingStatus { kGrounded, kTimeout, kMemoryLimit };
+
+struct GroundingResult {
+  GroundingStatus status = GroundingStatus::kGrounded;
+  std::optional<GroundTask> task;  ///< set iff status == kGrounded
+};
+
+/// The same within limits (time from this call; resident memory, checked as grounding proceeds;
+/// std::bad_alloc also counts as the memory limit). A limit ends grounding with a status, which
+/// the caller reports like a search that ran out.
+GroundingResult ground(const Domain& domain, const Problem& problem, const ResourceLimits& limits);
 
 }  // namespace tamp::pddl

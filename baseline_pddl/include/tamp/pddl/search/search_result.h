@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "tamp/pddl/resource_limits.h"
+
 namespace tamp::pddl {
 
 enum class SearchStatus { kSolved, kUnsolvable, kTimeout, kMemoryLimit };
@@ -33,9 +35,6 @@ struct SearchResult {
   SearchStatistics stats;
 };
 
-struct SearchLimits {
-  double time_seconds = 0.0;        ///< <= 0: none
-  std::size_t memory_bytes = 0;     ///< 0: none; checked against the process's resident size
-};
+using SearchLimits = ResourceLimits;
 
 }  // namespace tamp::pddl
