@@ -7,6 +7,7 @@ add_library(tamp_pddl
   src/grounder.cpp
   src/ground_task.cpp
   src/state_registry.cpp
+  src/mutex_groups.cpp
   src/state_packer.cpp
   src/successor_generator.cpp
   src/memory_usage.cpp

@@ -2,77 +2,47 @@
 
 #include <algorithm>
 #include <bit>
-#include <map>
-#include <sstream>
+#include <queue>
+#include <tuple>
+
+#include "tamp/pddl/mutex_groups.h"
 
 namespace tamp::pddl {
 
 namespace {
 
-std::vector<std::string> tokens(const std::string& atom_name) {
-  std::string inner = atom_name.substr(1, atom_name.size() - 2);  // strip "(" and ")"
-  std::istringstream in(inner);
-  std::vector<std::string> t;
-  for (std::string s; in >> s;) t.push_back(s);
-  return t;
-}
+struct Cover {
+  std::vector<std::vector<int>> atoms;  ///< per chosen variable
+  std::vector<char> exactly_one;
+};
 
-bool contains(const std::vector<int>& sorted, int x) { return std::binary_search(sorted.begin(), sorted.end(), x); }
-
-bool subset(const std::vector<int>& a, const std::vector<int>& b_sorted) {
-  return std::all_of(a.begin(), a.end(), [&](int x) { return contains(b_sorted, x); });
-}
-
-/// The inductive at-most-one check of `group` (marked in in_group) over all operators.
-bool isAtMostOne(const GroundTask& task, const std::vector<char>& in_group) {
-  int initially = 0;
-  for (int a : task.initial()) initially += in_group[a];
-  if (initially > 1) return false;
-  for (const Operator& o : task.operators()) {
-    std::vector<int> pre_in;
-    for (int p : o.precondition)
-      if (in_group[p]) pre_in.push_back(p);
-    if (pre_in.size() > 1) continue;  // never applicable while the invariant holds
-    std::vector<int> uncond_adds;
-    for (int a : o.add)
-      if (in_group[a]) uncond_adds.push_back(a);
-    if (uncond_adds.size() > 1) return false;
-    // The atom of the group an unconditional add replaces must be the required one, and deleted.
-    auto consumed = [&](int p, int added, const std::vector<int>& condition) {
-      if (p == added) return true;
-      if (contains(o.del, p)) return true;
-      for (const ConditionalEffect& d : o.conditional)
-        if (!d.is_add && d.atom == p && d.negative_condition.empty() &&
-            subset(d.condition, condition))
-          return true;
-      return false;
-    };
-    if (!uncond_adds.empty()) {
-      if (pre_in.empty() || !consumed(pre_in[0], uncond_adds[0], {})) return false;
+/// Greedy cover (Fast Downward's choose_groups): repeatedly the group with the most atoms not
+/// yet covered, groups of family `preferred` first; a group that lost atoms is no longer
+/// exactly-one. Lazy priority queue: a stale size is re-pushed.
+Cover greedyCover(const std::vector<MutexGroup>& groups, int num_atoms, int preferred) {
+  std::vector<char> covered(num_atoms, 0);
+  using Entry = std::tuple<int, int, int>;  // (preferred, uncovered size, -index)
+  std::priority_queue<Entry> queue;
+  for (int g = 0; g < static_cast<int>(groups.size()); ++g)
+    queue.emplace(groups[g].pattern == preferred, static_cast<int>(groups[g].atoms.size()), -g);
+  Cover cover;
+  while (!queue.empty()) {
+    const auto [pref, size, neg] = queue.top();
+    queue.pop();
+    const MutexGroup& g = groups[-neg];
+    std::vector<int> left;
+    for (int a : g.atoms)
+      if (!covered[a]) left.push_back(a);
+    if (static_cast<int>(left.size()) < size) {
+      if (left.size() >= 2) queue.emplace(pref, static_cast<int>(left.size()), neg);
+      continue;
     }
-    std::map<int, int> add_by_required;  // required atom -> added atom (conditional adds)
-    for (const ConditionalEffect& e : o.conditional) {
-      if (!e.is_add || !in_group[e.atom]) continue;
-      if (!uncond_adds.empty() && uncond_adds[0] != e.atom) return false;
-      std::vector<int> required = pre_in;
-      for (int c : e.condition)
-        if (in_group[c]) required.push_back(c);
-      std::sort(required.begin(), required.end());
-      required.erase(std::unique(required.begin(), required.end()), required.end());
-      if (required.size() > 1) continue;  // never fires while the invariant holds
-      if (required.empty()) return false;
-      std::vector<int> condition = e.condition;
-      if (!consumed(required[0], e.atom, condition)) return false;
-      // Effects that require the same atom fire together: they must add the same atom.
-      const auto [it, inserted] = add_by_required.emplace(required[0], e.atom);
-      if (!inserted && it->second != e.atom) return false;
-      if (!pre_in.empty() && required[0] == pre_in[0] && !uncond_adds.empty()) return false;
-    }
-    // Effects requiring different atoms are exclusive; one requiring the precondition's atom
-    // fires whenever the operator does, so it cannot coexist with another requirement.
-    if (!pre_in.empty() && add_by_required.count(pre_in[0]) && add_by_required.size() > 1) return false;
+    if (left.size() < 2) continue;
+    for (int a : left) covered[a] = 1;
+    cover.exactly_one.push_back(g.exactly_one && left.size() == g.atoms.size());
+    cover.atoms.push_back(std::move(left));
   }
-  return true;
+  return cover;
 }
 
 }  // namespace
@@ -81,60 +51,59 @@ StatePacker::StatePacker(const GroundTask& task)
     : var_of_atom_(task.numAtoms(), -1),
       value_of_atom_(task.numAtoms(), 0),
       unpacked_words_(std::max(1, wordsForAtoms(task.numAtoms()))) {
-  findGroups(task);
-  layOut();
+  chooseVariables(task);
 }
 
-void StatePacker::findGroups(const GroundTask& task) {
-  // Candidates: (predicate, counted position, other arguments) -> atoms.
-  std::map<std::string, std::vector<int>> candidates;
-  for (int a = 0; a < task.numAtoms(); ++a) {
-    const auto t = tokens(task.atomName(a));
-    for (std::size_t pos = 1; pos < t.size(); ++pos) {
-      std::string key = t[0] + "/" + std::to_string(pos);
-      for (std::size_t i = 1; i < t.size(); ++i)
-        if (i != pos) key += " " + t[i];
-      candidates[key].push_back(a);
+void StatePacker::chooseVariables(const GroundTask& task) {
+  const std::vector<MutexGroup> groups = findMutexGroups(task);
+  std::vector<int> families{-1};  // -1: no family preferred
+  for (const MutexGroup& g : groups)
+    if (std::find(families.begin(), families.end(), g.pattern) == families.end()) families.push_back(g.pattern);
+  int best_words = 0, best_bits = 0;
+  for (int family : families) {
+    const Cover cover = greedyCover(groups, task.numAtoms(), family);
+    std::vector<Variable> vars;
+    std::vector<char> in_var(task.numAtoms(), 0);
+    for (std::size_t i = 0; i < cover.atoms.size(); ++i) {
+      Variable v;
+      v.atoms = cover.atoms[i];
+      v.exactly_one = cover.exactly_one[i];
+      const auto k = v.atoms.size();
+      v.bits = std::bit_width(v.exactly_one ? k - 1 : k);  // values 0..k-1 or 0..k
+      for (int a : v.atoms) in_var[a] = 1;
+      vars.push_back(std::move(v));
+    }
+    for (int a = 0; a < task.numAtoms(); ++a)
+      if (!in_var[a]) vars.push_back({{a}, 1, false, 0, 0});
+    int bits = 0;
+    for (const Variable& v : vars) bits += v.bits;
+    const int words = layOut(vars);
+    if (family == -1 || std::tie(words, bits) < std::tie(best_words, best_bits)) {
+      best_words = words;
+      best_bits = bits;
+      variables_ = std::move(vars);
     }
   }
-  std::vector<std::vector<int>> groups;
-  std::vector<char> in_group(task.numAtoms(), 0);
-  for (auto& [key, atoms] : candidates) {
-    if (atoms.size() < 3) continue;  // a pair saves nothing (2 bits either way)
-    for (int a : atoms) in_group[a] = 1;
-    if (isAtMostOne(task, in_group)) groups.push_back(atoms);
-    for (int a : atoms) in_group[a] = 0;
-  }
-  // Largest groups first; ties by first atom id: deterministic.
-  std::stable_sort(groups.begin(), groups.end(), [](const auto& x, const auto& y) { return x.size() > y.size(); });
-  for (const auto& g : groups) {
-    if (std::any_of(g.begin(), g.end(), [&](int a) { return var_of_atom_[a] >= 0; })) continue;
-    Variable v;
-    v.atoms = g;
-    v.bits = std::bit_width(g.size());  // values 0..k
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      var_of_atom_[g[i]] = static_cast<int>(variables_.size());
-      value_of_atom_[g[i]] = static_cast<int>(i) + 1;
+  packed_words_ = best_words;
+  packed_bits_ = best_bits;
+  for (std::size_t v = 0; v < variables_.size(); ++v) {
+    const Variable& var = variables_[v];
+    if (var.atoms.size() > 1) atoms_in_groups_ += static_cast<int>(var.atoms.size());
+    for (std::size_t i = 0; i < var.atoms.size(); ++i) {
+      var_of_atom_[var.atoms[i]] = static_cast<int>(v);
+      value_of_atom_[var.atoms[i]] = static_cast<int>(i) + (var.exactly_one ? 0 : 1);
     }
-    atoms_in_groups_ += static_cast<int>(g.size());
-    variables_.push_back(std::move(v));
   }
-  for (int a = 0; a < task.numAtoms(); ++a)
-    if (var_of_atom_[a] < 0) {
-      var_of_atom_[a] = static_cast<int>(variables_.size());
-      value_of_atom_[a] = 1;
-      variables_.push_back({{a}, 1, 0, 0});
-    }
 }
 
-void StatePacker::layOut() {
+int StatePacker::layOut(std::vector<Variable>& variables) {
   // First fit, widest fields first, so that no field straddles a word.
-  std::vector<int> order(variables_.size());
+  std::vector<int> order(variables.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return variables_[a].bits > variables_[b].bits; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return variables[a].bits > variables[b].bits; });
   std::vector<int> used;
   for (int v : order) {
-    Variable& var = variables_[v];
+    Variable& var = variables[v];
     std::size_t w = 0;
     while (w < used.size() && used[w] + var.bits > kBitsPerWord) ++w;
     if (w == used.size()) used.push_back(0);
@@ -142,7 +111,14 @@ void StatePacker::layOut() {
     var.shift = used[w];
     used[w] += var.bits;
   }
-  packed_words_ = std::max<int>(1, static_cast<int>(used.size()));
+  return std::max<int>(1, static_cast<int>(used.size()));
+}
+
+std::vector<std::vector<int>> StatePacker::groups() const {
+  std::vector<std::vector<int>> out;
+  for (const Variable& v : variables_)
+    if (v.atoms.size() > 1) out.push_back(v.atoms);
+  return out;
 }
 
 void StatePacker::pack(const PackedWord* unpacked, PackedWord* packed) const {
@@ -151,6 +127,7 @@ void StatePacker::pack(const PackedWord* unpacked, PackedWord* packed) const {
     for (PackedWord bits = unpacked[w]; bits != 0; bits &= bits - 1) {
       const int atom = w * kBitsPerWord + std::countr_zero(bits);
       const Variable& v = variables_[var_of_atom_[atom]];
+      if (v.bits == 0) continue;  // a one-atom exactly-one group: always true, nothing to store
       packed[v.word] |= static_cast<PackedWord>(value_of_atom_[atom]) << v.shift;
     }
 }
@@ -158,8 +135,10 @@ void StatePacker::pack(const PackedWord* unpacked, PackedWord* packed) const {
 void StatePacker::unpack(const PackedWord* packed, PackedWord* unpacked) const {
   std::fill(unpacked, unpacked + unpacked_words_, 0);
   for (const Variable& v : variables_) {
-    const PackedWord value = (packed[v.word] >> v.shift) & ((PackedWord{1} << v.bits) - 1);
-    if (value != 0) setAtom(unpacked, v.atoms[value - 1]);
+    const PackedWord value =
+        v.bits == 0 ? 0 : (packed[v.word] >> v.shift) & (PackedWord{0xffffffffu} >> (kBitsPerWord - v.bits));
+    if (v.exactly_one) setAtom(unpacked, v.atoms[value]);
+    else if (value != 0) setAtom(unpacked, v.atoms[value - 1]);
   }
 }
 
