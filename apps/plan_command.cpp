@@ -14,7 +14,7 @@
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/plan_validator.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/pddl/writers/problem_writer.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::apps {
 
@@ -180,9 +180,9 @@ int runPddlWrite(const PddlWriteOptions& options) {
   using namespace tamp::pddl;
   try {
     const std::string encoding =
-        options.encoding.empty() ? writers::encodingNames(options.domain).front() : options.encoding;
-    const std::string source = std::string(TAMP_DOMAINS_DIR) + "/" + writers::domainFile(options.domain, encoding);
-    const std::string problem = writers::writeProblem(options.domain, encoding, options.size, options.seed);
+        options.encoding.empty() ? domains::pddl_writers::encodingNames(options.domain).front() : options.encoding;
+    const std::string source = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(options.domain, encoding);
+    const std::string problem = domains::pddl_writers::writeProblem(options.domain, encoding, options.size, options.seed);
     const std::string domain_text = readTextFile(source);
     std::error_code ec;
     fs::create_directories(options.out_dir, ec);

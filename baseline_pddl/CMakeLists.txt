@@ -1,6 +1,6 @@
 # tamp::pddl — the grounded PDDL baseline planner (parser, grounder, search, heuristics,
-# validator) plus the C++ problem writers of the PDDL encodings of the four domains (they live
-# here until the domains/ library exists).
+# validator). Domain-independent: the problem writers of the domains' encodings live in
+# domains/pddl_writers (tamp::pddl_writers).
 add_library(tamp_pddl
   src/s_expression.cpp
   src/parser.cpp
@@ -17,8 +17,6 @@ add_library(tamp_pddl
   src/heuristics/lmcut_heuristic.cpp
   src/heuristics/heuristic_factory.cpp
   src/search/eager_search.cpp
-  src/writers/clutter_scene.cpp
-  src/writers/problem_writer.cpp
 )
 add_library(tamp::pddl ALIAS tamp_pddl)
 target_include_directories(tamp_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -9,6 +9,16 @@ if(NOT TAMP_CODE_VERSION)
   set(TAMP_CODE_VERSION unknown)
 endif()
 
+# tamp::pddl_writers — problem writers of the domains' PDDL encodings (domains/<d>/pddl/): small
+# and free of geometry, so the PDDL tests and benchmarks need not link the domain worlds.
+add_library(tamp_pddl_writers
+  pddl_writers/src/clutter_scene.cpp
+  pddl_writers/src/problem_writer.cpp
+)
+add_library(tamp::pddl_writers ALIAS tamp_pddl_writers)
+target_include_directories(tamp_pddl_writers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/pddl_writers/include)
+target_link_libraries(tamp_pddl_writers PUBLIC tamp::pddl PRIVATE tamp_warnings)
+
 add_library(tamp_domains
   src/run_record.cpp
   clutter/src/clutter_instance.cpp
@@ -27,7 +37,7 @@ add_library(tamp::domains ALIAS tamp_domains)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
-target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry PRIVATE tamp::pddl nlohmann_json::nlohmann_json tamp_warnings)
+target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry PRIVATE tamp::pddl tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}"
   TAMP_CODE_VERSION="${TAMP_CODE_VERSION}")

@@ -11,7 +11,7 @@
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/pddl/writers/problem_writer.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace {
 
@@ -20,8 +20,8 @@ constexpr double kCapSeconds = 2.0;
 
 void runAStar(benchmark::State& state, const std::string& domain, const std::string& encoding,
               int size, const std::string& heuristic_name) {
-  const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" + writers::domainFile(domain, encoding));
-  const Problem p = parseProblem(writers::writeProblem(domain, encoding, size, 1), d, "generated");
+  const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" + tamp::domains::pddl_writers::domainFile(domain, encoding));
+  const Problem p = parseProblem(tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
   const GroundTask task = ground(d, p);
   SearchOptions options;
   options.limits.time_seconds = kCapSeconds;

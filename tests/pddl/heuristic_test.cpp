@@ -5,7 +5,7 @@
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
 #include "tamp/pddl/heuristics/relaxation_heuristic.h"
 #include "tamp/pddl/parser.h"
-#include "tamp/pddl/writers/problem_writer.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::pddl {
 namespace {
@@ -23,9 +23,9 @@ testing::LoadedTask load(const SmallTask& c) {
     const auto colon = c.domain.find(':', 7);
     const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
     const auto sep = c.problem.find(':');
-    const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + writers::domainFile(domain, encoding);
+    const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
     return testing::loadTaskFromText(readTextFile(file),
-                                     writers::writeProblem(domain, encoding, std::stoi(c.problem.substr(0, sep)),
+                                     domains::pddl_writers::writeProblem(domain, encoding, std::stoi(c.problem.substr(0, sep)),
                                                            static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
   }
   if (c.problem.rfind("hanoi-", 0) == 0)

@@ -7,7 +7,7 @@
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/state_packer.h"
 #include "tamp/pddl/successor_generator.h"
-#include "tamp/pddl/writers/problem_writer.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::pddl {
 namespace {
@@ -81,8 +81,8 @@ std::vector<int> atoms(const GroundTask& task, const std::vector<std::string>& n
 }
 
 testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size, unsigned seed) {
-  const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + writers::domainFile(domain, encoding);
-  return testing::loadTaskFromText(readTextFile(file), writers::writeProblem(domain, encoding, size, seed));
+  const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
+  return testing::loadTaskFromText(readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
 }
 
 TEST(MutexGroups, TheVerifierAcceptsInvariantsAndRejectsTheRest) {
@@ -183,7 +183,7 @@ TEST(StatePacker, RoundTripsOnEveryReachableStateOfTheTestTasks) {
 TEST(StatePacker, RoundTripsOnTheTestbedEncodings) {
   for (const auto& [domain, size] : std::vector<std::pair<std::string, int>>{
            {"clutter", 8}, {"hanoi", 3}, {"kitchen", 1}, {"multi_clutter", 6}})
-    for (const std::string& encoding : writers::encodingNames(domain)) {
+    for (const std::string& encoding : domains::pddl_writers::encodingNames(domain)) {
       const auto t = generated(domain, encoding, size, 2);
       const StatePacker packer(*t.task);
       EXPECT_GT(packer.atomsInGroups(), 0) << domain << " " << encoding;

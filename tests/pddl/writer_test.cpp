@@ -10,14 +10,14 @@
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/plan_validator.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/pddl/writers/problem_writer.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::pddl {
 namespace {
 
 testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size, unsigned seed) {
-  const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + writers::domainFile(domain, encoding);
-  return testing::loadTaskFromText(readTextFile(file), writers::writeProblem(domain, encoding, size, seed));
+  const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
+  return testing::loadTaskFromText(readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
 }
 
 SearchResult solve(const GroundTask& task, const std::string& search, const std::string& heuristic) {
@@ -30,7 +30,7 @@ SearchResult solve(const GroundTask& task, const std::string& search, const std:
 TEST(Writers, EveryEncodingParsesGroundsAndIsSolved) {
   const std::vector<std::pair<std::string, int>> sizes = {{"clutter", 8}, {"hanoi", 3}, {"kitchen", 1}, {"multi_clutter", 8}};
   for (const auto& [domain, size] : sizes)
-    for (const std::string& encoding : writers::encodingNames(domain)) {
+    for (const std::string& encoding : domains::pddl_writers::encodingNames(domain)) {
       const auto t = generated(domain, encoding, size, 2);
       const SearchResult r = solve(*t.task, "gbfs", "ff");
       ASSERT_EQ(r.status, SearchStatus::kSolved) << domain << " " << encoding;
@@ -44,7 +44,7 @@ TEST(Writers, ClutterEncodingsAgreeOnTheOptimalCost) {
   int nontrivial = 0;
   for (unsigned seed = 1; seed <= 6; ++seed) {
     long long reference = -1;
-    for (const std::string& encoding : writers::encodingNames("clutter")) {
+    for (const std::string& encoding : domains::pddl_writers::encodingNames("clutter")) {
       const auto t = generated("clutter", encoding, 8, seed);
       const SearchResult r = solve(*t.task, "astar", "lmcut");
       ASSERT_EQ(r.status, SearchStatus::kSolved) << encoding << " seed " << seed;
@@ -176,15 +176,15 @@ TEST(Writers, KitchenPutsTheRadishBack) {
 }
 
 TEST(Writers, AreDeterministicInTheSeed) {
-  EXPECT_EQ(writers::writeProblem("clutter", "conditional", 32, 7), writers::writeProblem("clutter", "conditional", 32, 7));
-  EXPECT_NE(writers::writeProblem("clutter", "conditional", 32, 7), writers::writeProblem("clutter", "conditional", 32, 8));
-  EXPECT_EQ(writers::writeProblem("multi_clutter", "conditional", 32, 3), writers::writeProblem("multi_clutter", "conditional", 32, 3));
+  EXPECT_EQ(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7), domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7));
+  EXPECT_NE(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7), domains::pddl_writers::writeProblem("clutter", "conditional", 32, 8));
+  EXPECT_EQ(domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3), domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3));
 }
 
 TEST(Writers, UnknownNamesAreErrors) {
-  EXPECT_THROW(writers::domainFile("clutter", "magic"), PddlError);
-  EXPECT_THROW(writers::encodingNames("chess"), PddlError);
-  EXPECT_THROW(writers::writeProblem("hanoi", "arms", 0, 1), PddlError);
+  EXPECT_THROW(domains::pddl_writers::domainFile("clutter", "magic"), PddlError);
+  EXPECT_THROW(domains::pddl_writers::encodingNames("chess"), PddlError);
+  EXPECT_THROW(domains::pddl_writers::writeProblem("hanoi", "arms", 0, 1), PddlError);
 }
 
 }  // namespace

@@ -11,7 +11,7 @@
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/plan_validator.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/pddl/writers/problem_writer.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::domains::clutter {
 namespace {

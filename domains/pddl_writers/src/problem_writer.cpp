@@ -1,4 +1,4 @@
-#include "tamp/pddl/writers/problem_writer.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 
 #include <algorithm>
 #include <map>
@@ -7,7 +7,9 @@
 
 #include "tamp/pddl/pddl_error.h"
 
-namespace tamp::pddl::writers {
+namespace tamp::domains::pddl_writers {
+
+using pddl::PddlError;
 
 namespace {
 
@@ -213,4 +215,4 @@ std::string writeProblem(const std::string& domain, const std::string& encoding,
   return writeMultiClutterProblem(randomMultiClutterScene(size, seed));
 }
 
-}  // namespace tamp::pddl::writers
+}  // namespace tamp::domains::pddl_writers

@@ -1,10 +1,10 @@
-#include "tamp/pddl/writers/clutter_scene.h"
+#include "tamp/domains/pddl_writers/clutter_scene.h"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-namespace tamp::pddl::writers {
+namespace tamp::domains::pddl_writers {
 
 namespace {
 // mt19937 is fully specified by the standard; the distributions are not, so map by hand to
@@ -93,4 +93,4 @@ ClutterScene randomMultiClutterScene(int objects, unsigned seed) {
   return s;
 }
 
-}  // namespace tamp::pddl::writers
+}  // namespace tamp::domains::pddl_writers

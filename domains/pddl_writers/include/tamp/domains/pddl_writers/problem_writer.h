@@ -1,14 +1,15 @@
 #pragma once
-// Problem writers of the PDDL encodings of the testbed's four domains. The domain files are real
+// Problem writers of the PDDL encodings of the testbed's four domains (domain knowledge, so they
+// live in domains/, not in the domain-independent baseline_pddl/). The domain files are real
 // files under domains/<domain>/pddl/ (see domains/README.md); the writers produce problems from
 // sizes and a seed (or from a ClutterScene) so that any external planner can run on the very same
 // encodings (`tamp pddl-write`).
 #include <string>
 #include <vector>
 
-#include "tamp/pddl/writers/clutter_scene.h"
+#include "tamp/domains/pddl_writers/clutter_scene.h"
 
-namespace tamp::pddl::writers {
+namespace tamp::domains::pddl_writers {
 
 /// Encodings of a domain, the default first; throws PddlError for an unknown domain.
 const std::vector<std::string>& encodingNames(const std::string& domain);
@@ -28,4 +29,10 @@ std::string writeHanoiProblem(int discs, const std::string& encoding);
 /// `servings` cabbage + glass pairs; the seed decides which cabbages a radish blocks (at least one).
 std::string writeKitchenProblem(int servings, unsigned seed);
 
-}  // namespace tamp::pddl::writers
+}  // namespace tamp::domains::pddl_writers
+
+namespace tamp::pddl {
+/// The writers' former home, kept as an alias while domains/clutter/src/clutter_pddl_run.cpp
+/// (edited in parallel elsewhere) still spells pddl::writers; new code uses the name above.
+namespace writers = tamp::domains::pddl_writers;
+}  // namespace tamp::pddl

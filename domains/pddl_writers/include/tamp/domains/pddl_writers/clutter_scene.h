@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace tamp::pddl::writers {
+namespace tamp::domains::pddl_writers {
 
 struct ClutterScene {
   int objects = 0;
@@ -32,4 +32,4 @@ ClutterScene randomClutterScene(int objects, unsigned seed);
 /// Two robots on opposite edges (y = 0 and y = 1), max(2, objects / 16) random small targets.
 ClutterScene randomMultiClutterScene(int objects, unsigned seed);
 
-}  // namespace tamp::pddl::writers
+}  // namespace tamp::domains::pddl_writers
