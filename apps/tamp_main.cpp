@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
   RunOptions run;
   auto addRunOptions = [](CLI::App* cmd, RunOptions& o, bool single) {
     cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
-    cmd->add_option("--world", o.world, "symbolic (blocking structure) or geometric (Baxter, OMPL, Bullet)")
+    cmd->add_option("--world", o.world, "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, for sizes motion planning cannot reach)")
         ->capture_default_str();
     if (single) {
       cmd->add_option("--planner", o.planner,

@@ -18,9 +18,9 @@ out=${TAMP_RESULTS_DIR:-$root/results}
 mkdir -p "$out"
 records="$out/compare_clutter.jsonl"
 rm -f "$records"
-"$tamp" compare --domain clutter --objects 4,8,16,32,64 --seeds 3 \
+"$tamp" compare --domain clutter --world symbolic --objects 4,8,16,32,64 --seeds 3 \
   --planners idan,astar-ff,astar-blind,astar-ff@chain+rel --time-limit 3 --out "$records" "$@"
-"$tamp" compare --domain clutter --objects 128,256,512,1024,2048 --seeds 3 \
+"$tamp" compare --domain clutter --world symbolic --objects 128,256,512,1024,2048 --seeds 3 \
   --planners idan,astar-ff@chain+rel --time-limit 3 --out "$records" "$@"
 /usr/bin/python3 "$root/analysis/tamp_report.py" "$records" --out "$out/report" \
   --paper "$root/analysis/paper_tables.json"

@@ -33,7 +33,7 @@ TEST(CliGraph, CheckReportsABadSpecWithItsLine) {
 }
 
 TEST(CliRun, WritesOneCompleteRecordPerRun) {
-  const auto r = runTamp("run --planner idan --objects 16 --seed 2");
+  const auto r = runTamp("run --world symbolic --planner idan --objects 16 --seed 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* field :
@@ -49,7 +49,7 @@ TEST(CliRun, WritesOneCompleteRecordPerRun) {
 }
 
 TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
-  const auto limit = runTamp("run --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
+  const auto limit = runTamp("run --world symbolic --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
   EXPECT_EQ(limit.exit_code, 5) << limit.err;
   EXPECT_EQ(nlohmann::json::parse(limit.out)["status"], "time_limit");
   const auto planner = runTamp("run --planner astar-magic");
@@ -71,7 +71,7 @@ TEST(CliRun, GeometricWorldRunsEndToEnd) {
 }
 
 TEST(CliCompare, ShardsPartitionTheSweep) {
-  const std::string args = "compare --objects 4,8 --seeds 2 --planners idan,astar-ff --out -";
+  const std::string args = "compare --world symbolic --objects 4,8 --seeds 2 --planners idan,astar-ff --out -";
   const auto all = runTamp(args);
   const auto one = runTamp(args + " --shard 1/2"), two = runTamp(args + " --shard 2/2");
   ASSERT_EQ(all.exit_code, 0) << all.err;

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "tamp/geometry/collision/collision_backend.h"
+#include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/robot/robot_library.h"
@@ -139,7 +140,18 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
     t.reach.push_back(
         {(g.robot_base * g.robot->linkPose(g.robot_state, agent.base_link)).translation(), 0.95});
   }
-  g.scene = tg::generateTableScene(t);
+  // A dense table does not take every count (random placement jams at about 50 objects on this
+  // one): as the symbolic world does, the table grows 5% (wider, the reach spheres still bound
+  // where objects stand) until they fit, so the paper's 64 objects have a scene.
+  for (int growth = 0;; ++growth) {
+    try {
+      g.scene = tg::generateTableScene(t);
+      break;
+    } catch (const tg::GeometryError&) {
+      if (growth == 20) throw;
+      t.table_size.y() *= 1.05;
+    }
+  }
 
   // Hand-over spot: a strip of table nearer the robot than any generated object, on the
   // midline, which both arms reach. The objects were generated on the far part; the table body
