@@ -1,13 +1,13 @@
 # tamp_domains: the paper's domains (scene/instance generators, knowledge bases, TMP interfaces)
 # and the run records both planners write. Graph specs and PDDL files live beside the code in
 # domains/<domain>/.
-execute_process(COMMAND git describe --always --dirty
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE TAMP_CODE_VERSION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET)
-if(NOT TAMP_CODE_VERSION)
-  set(TAMP_CODE_VERSION unknown)
-endif()
+# The commit in run records, refreshed at every build (not only at configure time).
+set(TAMP_CODE_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/code_version.cpp)
+add_custom_target(tamp_code_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${TAMP_CODE_VERSION_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/WriteCodeVersion.cmake
+  BYPRODUCTS ${TAMP_CODE_VERSION_CPP}
+  COMMENT "code version for run records")
 
 # tamp::pddl_writers — problem writers of the domains' PDDL encodings (domains/<d>/pddl/): small
 # and free of geometry, so the PDDL tests and benchmarks need not link the domain worlds.
@@ -21,6 +21,7 @@ target_link_libraries(tamp_pddl_writers PUBLIC tamp::pddl PRIVATE tamp_warnings)
 
 add_library(tamp_domains
   src/run_record.cpp
+  ${TAMP_CODE_VERSION_CPP}
   clutter/src/clutter_instance.cpp
   clutter/src/clutter_state.cpp
   clutter/src/symbolic_clutter_world.cpp
@@ -34,10 +35,10 @@ add_library(tamp_domains
   clutter/src/geometric_clutter_world.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
+add_dependencies(tamp_domains tamp_code_version)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
 target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry PRIVATE tamp::pddl tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
-  TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}"
-  TAMP_CODE_VERSION="${TAMP_CODE_VERSION}")
+  TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

@@ -6,8 +6,6 @@
 
 namespace tamp::domains {
 
-const char* codeVersion() { return TAMP_CODE_VERSION; }
-
 double peakMemoryMb() {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

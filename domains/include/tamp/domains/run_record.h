@@ -30,7 +30,7 @@ struct RunRecord {
   double peak_memory_mb = 0, wall_time_s = 0;
 };
 
-/// `git describe` of the build.
+/// `git describe` of the source tree at the last build (cmake/WriteCodeVersion.cmake).
 const char* codeVersion();
 /// Peak resident memory of this process so far, in MB.
 double peakMemoryMb();
