@@ -10,7 +10,9 @@
 namespace tamp::pddl {
 namespace {
 
-bool contains(const std::vector<int>& sorted, int x) { return std::binary_search(sorted.begin(), sorted.end(), x); }
+bool contains(const std::vector<int>& sorted, int x) {
+  return std::binary_search(sorted.begin(), sorted.end(), x);
+}
 
 bool subset(const std::vector<int>& a, const std::vector<int>& b_sorted) {
   return std::all_of(a.begin(), a.end(), [&](int x) { return contains(b_sorted, x); });
@@ -26,16 +28,19 @@ struct Violation {
 /// Operators that add / delete each atom (unconditionally or in a conditional effect).
 struct EffectIndex {
   std::vector<std::vector<int>> adders, deleters;
-  explicit EffectIndex(const GroundTask& task) : adders(task.numAtoms()), deleters(task.numAtoms()) {
+  explicit EffectIndex(const GroundTask& task)
+      : adders(task.numAtoms()), deleters(task.numAtoms()) {
     for (int o = 0; o < task.numOperators(); ++o) {
       const Operator& op = task.op(o);
       for (int a : op.add) adders[a].push_back(o);
       for (int a : op.del) deleters[a].push_back(o);
-      for (const ConditionalEffect& e : op.conditional) (e.is_add ? adders : deleters)[e.atom].push_back(o);
+      for (const ConditionalEffect& e : op.conditional)
+        (e.is_add ? adders : deleters)[e.atom].push_back(o);
     }
   }
   /// Sorted, unique operators touching any atom of `atoms` in `lists`.
-  static std::vector<int> operatorsOf(const std::vector<std::vector<int>>& lists, const std::vector<int>& atoms) {
+  static std::vector<int> operatorsOf(const std::vector<std::vector<int>>& lists,
+                                      const std::vector<int>& atoms) {
     std::vector<int> ops;
     for (int a : atoms) ops.insert(ops.end(), lists[a].begin(), lists[a].end());
     std::sort(ops.begin(), ops.end());
@@ -50,7 +55,8 @@ std::vector<int> consumedAtoms(const Operator& o) {
   for (int p : o.precondition)
     if (contains(o.del, p)) out.push_back(p);
   for (const ConditionalEffect& d : o.conditional)
-    if (!d.is_add && (contains(d.condition, d.atom) || contains(o.precondition, d.atom))) out.push_back(d.atom);
+    if (!d.is_add && (contains(d.condition, d.atom) || contains(o.precondition, d.atom)))
+      out.push_back(d.atom);
   return out;
 }
 
@@ -70,10 +76,13 @@ bool keepsAtMostOne(const Operator& o, const std::vector<char>& in_group) {
     if (p == added) return true;
     if (contains(o.del, p)) return true;
     for (const ConditionalEffect& d : o.conditional)
-      if (!d.is_add && d.atom == p && d.negative_condition.empty() && subset(d.condition, condition)) return true;
+      if (!d.is_add && d.atom == p && d.negative_condition.empty() &&
+          subset(d.condition, condition))
+        return true;
     return false;
   };
-  if (!uncond_adds.empty() && (pre_in.empty() || !consumed(pre_in[0], uncond_adds[0], {}))) return false;
+  if (!uncond_adds.empty() && (pre_in.empty() || !consumed(pre_in[0], uncond_adds[0], {})))
+    return false;
   std::map<int, int> add_by_required;  // required atom -> added atom (conditional adds)
   for (const ConditionalEffect& e : o.conditional) {
     if (!e.is_add || !in_group[e.atom]) continue;
@@ -104,17 +113,19 @@ bool keepsAtLeastOne(const Operator& o, const std::vector<char>& in_group) {
     return std::any_of(atoms.begin(), atoms.end(), [&](int q) { return in_group[q] && q != p; });
   };
   for (int p : o.del)
-    if (in_group[p] && !other_in(o.precondition, p) && !contains(o.negative_precondition, p)) return false;
+    if (in_group[p] && !other_in(o.precondition, p) && !contains(o.negative_precondition, p))
+      return false;
   for (const ConditionalEffect& d : o.conditional) {
     if (d.is_add || !in_group[d.atom]) continue;
     const int p = d.atom;
-    if (other_in(o.precondition, p) || other_in(d.condition, p) || contains(o.negative_precondition, p) ||
-        contains(d.negative_condition, p))
+    if (other_in(o.precondition, p) || other_in(d.condition, p) ||
+        contains(o.negative_precondition, p) || contains(d.negative_condition, p))
       continue;
-    const bool replaced = std::any_of(o.conditional.begin(), o.conditional.end(), [&](const ConditionalEffect& e) {
-      return e.is_add && in_group[e.atom] && subset(e.condition, d.condition) &&
-             subset(e.negative_condition, d.negative_condition);
-    });
+    const bool replaced =
+        std::any_of(o.conditional.begin(), o.conditional.end(), [&](const ConditionalEffect& e) {
+          return e.is_add && in_group[e.atom] && subset(e.condition, d.condition) &&
+                 subset(e.negative_condition, d.negative_condition);
+        });
     if (!replaced) return false;
   }
   return true;
@@ -127,7 +138,8 @@ int countInitial(const GroundTask& task, const std::vector<char>& in_group) {
 }
 
 std::optional<Violation> atMostOneViolation(const GroundTask& task, const EffectIndex& index,
-                                            const std::vector<int>& atoms, const std::vector<char>& in_group) {
+                                            const std::vector<int>& atoms,
+                                            const std::vector<char>& in_group) {
   if (countInitial(task, in_group) > 1) return Violation{};
   for (int o : EffectIndex::operatorsOf(index.adders, atoms))
     if (!keepsAtMostOne(task.op(o), in_group)) return Violation{o, consumedAtoms(task.op(o))};
@@ -157,7 +169,8 @@ struct AtomArgs {
 
 class Synthesis {
  public:
-  explicit Synthesis(const GroundTask& task) : task_(task), index_(task), in_group_(task.numAtoms(), 0) {
+  explicit Synthesis(const GroundTask& task)
+      : task_(task), index_(task), in_group_(task.numAtoms(), 0) {
     std::map<std::string, int> predicates, objects;
     for (int a = 0; a < task.numAtoms(); ++a) {
       const std::string& name = task.atomName(a);
@@ -165,8 +178,10 @@ class Synthesis {
       std::string s;
       in >> s;
       AtomArgs atom{predicates.emplace(s, static_cast<int>(predicates.size())).first->second, {}};
-      while (in >> s) atom.args.push_back(objects.emplace(s, static_cast<int>(objects.size())).first->second);
-      if (atom.predicate >= static_cast<int>(by_predicate_.size())) by_predicate_.resize(atom.predicate + 1);
+      while (in >> s)
+        atom.args.push_back(objects.emplace(s, static_cast<int>(objects.size())).first->second);
+      if (atom.predicate >= static_cast<int>(by_predicate_.size()))
+        by_predicate_.resize(atom.predicate + 1);
       by_predicate_[atom.predicate].push_back(a);
       atoms_.push_back(std::move(atom));
     }
@@ -209,7 +224,8 @@ class Synthesis {
 
   void enqueue(Pattern pattern) {
     std::sort(pattern.begin(), pattern.end());
-    if (queue_.size() < kMaxPatterns && seen_.insert(pattern).second) queue_.push_back(std::move(pattern));
+    if (queue_.size() < kMaxPatterns && seen_.insert(pattern).second)
+      queue_.push_back(std::move(pattern));
   }
 
   /// Instances of a pattern by parameter binding; atoms sorted.
@@ -227,14 +243,17 @@ class Synthesis {
 
   /// New patterns: the failing instance plus a part for an atom the operator consumes, its
   /// parameters mapped to where that atom has the instance's binding (one argument left counted).
-  void refine(const Pattern& pattern, const std::vector<int>& key, const std::vector<int>& consumed) {
+  void refine(const Pattern& pattern, const std::vector<int>& key,
+              const std::vector<int>& consumed) {
     if (pattern.size() >= kMaxParts) return;
     for (int c : consumed) {
       const AtomArgs& atom = atoms_[c];
-      if (std::any_of(pattern.begin(), pattern.end(), [&](const Part& p) { return p.predicate == atom.predicate; }))
+      if (std::any_of(pattern.begin(), pattern.end(),
+                      [&](const Part& p) { return p.predicate == atom.predicate; }))
         continue;
       const int arity = static_cast<int>(atom.args.size());
-      if (arity < static_cast<int>(key.size()) || arity > static_cast<int>(key.size()) + 1) continue;
+      if (arity < static_cast<int>(key.size()) || arity > static_cast<int>(key.size()) + 1)
+        continue;
       std::vector<int> fixed;
       std::vector<char> used(arity, 0);
       // Every injective assignment of the parameters to positions holding the bound objects.
@@ -275,7 +294,9 @@ std::vector<char> marked(const GroundTask& task, const std::vector<int>& atoms) 
 
 }  // namespace
 
-std::vector<MutexGroup> findMutexGroups(const GroundTask& task) { return Synthesis(task).run(); }
+std::vector<MutexGroup> findMutexGroups(const GroundTask& task) {
+  return Synthesis(task).run();
+}
 
 bool isInductiveAtMostOne(const GroundTask& task, const std::vector<int>& atoms) {
   return !atMostOneViolation(task, EffectIndex(task), atoms, marked(task, atoms));
@@ -284,7 +305,8 @@ bool isInductiveAtMostOne(const GroundTask& task, const std::vector<int>& atoms)
 bool isInductiveExactlyOne(const GroundTask& task, const std::vector<int>& atoms) {
   const EffectIndex index(task);
   const std::vector<char> in_group = marked(task, atoms);
-  return !atMostOneViolation(task, index, atoms, in_group) && exactlyOne(task, index, atoms, in_group);
+  return !atMostOneViolation(task, index, atoms, in_group) &&
+         exactlyOne(task, index, atoms, in_group);
 }
 
 }  // namespace tamp::pddl

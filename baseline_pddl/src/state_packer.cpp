@@ -58,7 +58,8 @@ void StatePacker::chooseVariables(const GroundTask& task) {
   const std::vector<MutexGroup> groups = findMutexGroups(task);
   std::vector<int> families{-1};  // -1: no family preferred
   for (const MutexGroup& g : groups)
-    if (std::find(families.begin(), families.end(), g.pattern) == families.end()) families.push_back(g.pattern);
+    if (std::find(families.begin(), families.end(), g.pattern) == families.end())
+      families.push_back(g.pattern);
   int best_words = 0, best_bits = 0;
   for (int family : families) {
     const Cover cover = greedyCover(groups, task.numAtoms(), family);
@@ -100,7 +101,8 @@ int StatePacker::layOut(std::vector<Variable>& variables) {
   // First fit, widest fields first, so that no field straddles a word.
   std::vector<int> order(variables.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return variables[a].bits > variables[b].bits; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return variables[a].bits > variables[b].bits; });
   std::vector<int> used;
   for (int v : order) {
     Variable& var = variables[v];
@@ -135,10 +137,13 @@ void StatePacker::pack(const PackedWord* unpacked, PackedWord* packed) const {
 void StatePacker::unpack(const PackedWord* packed, PackedWord* unpacked) const {
   std::fill(unpacked, unpacked + unpacked_words_, 0);
   for (const Variable& v : variables_) {
-    const PackedWord value =
-        v.bits == 0 ? 0 : (packed[v.word] >> v.shift) & (PackedWord{0xffffffffu} >> (kBitsPerWord - v.bits));
-    if (v.exactly_one) setAtom(unpacked, v.atoms[value]);
-    else if (value != 0) setAtom(unpacked, v.atoms[value - 1]);
+    const PackedWord value = v.bits == 0 ? 0
+                                         : (packed[v.word] >> v.shift) &
+                                               (PackedWord{0xffffffffu} >> (kBitsPerWord - v.bits));
+    if (v.exactly_one)
+      setAtom(unpacked, v.atoms[value]);
+    else if (value != 0)
+      setAtom(unpacked, v.atoms[value - 1]);
   }
 }
 

@@ -1,13 +1,14 @@
+#include "tamp/pddl/state_packer.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
 
 #include "pddl_test_util.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/mutex_groups.h"
 #include "tamp/pddl/parser.h"
-#include "tamp/pddl/state_packer.h"
 #include "tamp/pddl/successor_generator.h"
-#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::pddl {
 namespace {
@@ -80,25 +81,32 @@ std::vector<int> atoms(const GroundTask& task, const std::vector<std::string>& n
   return out;
 }
 
-testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size, unsigned seed) {
-  const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
-  return testing::loadTaskFromText(readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
+testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size,
+                              unsigned seed) {
+  const std::string file =
+      std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
+  return testing::loadTaskFromText(
+      readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
 }
 
 TEST(MutexGroups, TheVerifierAcceptsInvariantsAndRejectsTheRest) {
   const auto t = testing::loadTaskFromText(testing::readHanoiDomain(), testing::hanoiProblem(3));
   const GroundTask& task = *t.task;
   // Where d1 lies, and what lies on peg1 (or nothing: clear): exactly one each.
-  const auto where = atoms(task, {"(on d1 d2)", "(on d1 d3)", "(on d1 peg1)", "(on d1 peg2)", "(on d1 peg3)"});
+  const auto where =
+      atoms(task, {"(on d1 d2)", "(on d1 d3)", "(on d1 peg1)", "(on d1 peg2)", "(on d1 peg3)"});
   const auto top = atoms(task, {"(clear peg1)", "(on d1 peg1)", "(on d2 peg1)", "(on d3 peg1)"});
   EXPECT_TRUE(isInductiveExactlyOne(task, where));
   EXPECT_TRUE(isInductiveExactlyOne(task, top));
   // Without clear, what lies on peg1 is at most one (a move onto peg1 consumes (clear peg1),
   // outside the group): not inductive as a group of its own.
-  EXPECT_FALSE(isInductiveAtMostOne(task, atoms(task, {"(on d1 peg1)", "(on d2 peg1)", "(on d3 peg1)"})));
+  EXPECT_FALSE(
+      isInductiveAtMostOne(task, atoms(task, {"(on d1 peg1)", "(on d2 peg1)", "(on d3 peg1)"})));
   // Two discs' positions and the clear atoms are not mutex at all.
-  EXPECT_FALSE(isInductiveAtMostOne(task, atoms(task, {"(on d1 peg1)", "(on d2 peg2)", "(on d2 peg3)"})));
-  EXPECT_FALSE(isInductiveAtMostOne(task, atoms(task, {"(clear peg2)", "(clear peg3)", "(clear d1)"})));
+  EXPECT_FALSE(
+      isInductiveAtMostOne(task, atoms(task, {"(on d1 peg1)", "(on d2 peg2)", "(on d2 peg3)"})));
+  EXPECT_FALSE(
+      isInductiveAtMostOne(task, atoms(task, {"(clear peg2)", "(clear peg3)", "(clear d1)"})));
   // An initial state with two of the atoms true is rejected at once.
   EXPECT_FALSE(isInductiveAtMostOne(task, atoms(task, {"(clear peg2)", "(on d1 d2)"})));
 }
@@ -107,13 +115,16 @@ TEST(MutexGroups, AnOperatorThatAddsWithoutConsumingBreaksTheGroup) {
   // `teleport` adds (at ?o ?to) without deleting where ?o was: (at o *) is not mutex here, while
   // the same predicate is in the task without `teleport`.
   const std::string domain =
-      "(define (domain d) (:requirements :strips) (:predicates (at ?o ?p) (place ?p) (obj ?o) (link ?a ?b))"
+      "(define (domain d) (:requirements :strips) (:predicates (at ?o ?p) (place ?p) (obj ?o) "
+      "(link ?a ?b))"
       " (:action move :parameters (?o ?a ?b) :precondition (and (obj ?o) (link ?a ?b) (at ?o ?a))"
       "  :effect (and (at ?o ?b) (not (at ?o ?a))))%s)";
   const std::string teleport =
-      " (:action teleport :parameters (?o ?b) :precondition (and (obj ?o) (place ?b)) :effect (at ?o ?b))";
+      " (:action teleport :parameters (?o ?b) :precondition (and (obj ?o) (place ?b)) :effect (at "
+      "?o ?b))";
   const std::string problem =
-      "(define (problem p) (:domain d) (:objects o a b c) (:init (obj o) (place a) (place b) (place c)"
+      "(define (problem p) (:domain d) (:objects o a b c) (:init (obj o) (place a) (place b) "
+      "(place c)"
       " (link a b) (link b c) (link c a) (at o a)) (:goal (at o c)))";
   auto with = [&](const std::string& extra) {
     std::string text = domain;
@@ -125,7 +136,8 @@ TEST(MutexGroups, AnOperatorThatAddsWithoutConsumingBreaksTheGroup) {
   const auto where = atoms(*plain.task, {"(at o a)", "(at o b)", "(at o c)"});
   EXPECT_TRUE(isInductiveExactlyOne(*plain.task, where));
   EXPECT_EQ(StatePacker(*plain.task).packedBits(), 2);
-  EXPECT_FALSE(isInductiveAtMostOne(*broken.task, atoms(*broken.task, {"(at o a)", "(at o b)", "(at o c)"})));
+  EXPECT_FALSE(isInductiveAtMostOne(*broken.task,
+                                    atoms(*broken.task, {"(at o a)", "(at o b)", "(at o c)"})));
   EXPECT_TRUE(findMutexGroups(*broken.task).empty());
   EXPECT_EQ(StatePacker(*broken.task).packedBits(), 3);
   expectRoundTrip(*plain.task, "plain");
@@ -142,7 +154,8 @@ TEST(StatePacker, PacksHanoiByWhatLiesOnEachPlace) {
   EXPECT_EQ(packer.packedBits(), 15);
   EXPECT_EQ(packer.packedWords(), 1);
   EXPECT_EQ(packer.atomsInGroups(), 25 - 1);  // (clear d1) alone
-  const auto top = atoms(*t.task, {"(clear peg1)", "(on d1 peg1)", "(on d2 peg1)", "(on d3 peg1)", "(on d4 peg1)"});
+  const auto top = atoms(
+      *t.task, {"(clear peg1)", "(on d1 peg1)", "(on d2 peg1)", "(on d3 peg1)", "(on d4 peg1)"});
   const auto groups = packer.groups();
   EXPECT_NE(std::find(groups.begin(), groups.end(), top), groups.end());
   expectRoundTrip(*t.task, "hanoi 4");
@@ -157,7 +170,8 @@ TEST(StatePacker, TwoArmHanoiMergesHeldDiscsWithTheirPlaces) {
   const auto t = generated("hanoi", "arms", 3, 1);
   const auto groups = findMutexGroups(*t.task);
   // What an arm holds, or that it is free (exactly one).
-  const auto arm = atoms(*t.task, {"(free left)", "(holding left d1)", "(holding left d2)", "(holding left d3)"});
+  const auto arm = atoms(
+      *t.task, {"(free left)", "(holding left d1)", "(holding left d2)", "(holding left d3)"});
   const bool found = std::any_of(groups.begin(), groups.end(), [&](const MutexGroup& g) {
     return g.atoms == arm && g.exactly_one;
   });
