@@ -15,6 +15,7 @@ add_library(tamp_geometry
   src/planning/motion_planner.cpp
   src/planning/grasp_generator.cpp
   src/planning/obstacle_identification.cpp
+  src/planning/arm_obstruction.cpp
   src/simulation/simulator.cpp
   src/simulation/scene_perception.cpp
   src/simulation/knowledge_base.cpp

@@ -239,12 +239,15 @@ void Simulator::step(int steps) {
   for (int i = 0; i < steps; ++i) stepOnce();
 }
 
-void Simulator::executePath(const std::vector<Eigen::VectorXd>& path) {
+void Simulator::executePath(const std::vector<Eigen::VectorXd>& path, double speed_scale) {
+  if (!(speed_scale > 0.0))
+    throw GeometryError("Simulator::executePath: speed_scale must be positive, got " +
+                        std::to_string(speed_scale));
   for (const Eigen::VectorXd& q : path)
     if (q.size() != robot_->variableCount())
       throw GeometryError("Simulator::executePath: a state has " + std::to_string(q.size()) +
                           " values, expected " + std::to_string(robot_->variableCount()));
-  const double per_step = options_.joint_speed * options_.time_step;
+  const double per_step = options_.joint_speed * speed_scale * options_.time_step;
   Eigen::VectorXd from = robot_state_;
   for (const Eigen::VectorXd& to : path) {
     const double delta = (to - from).cwiseAbs().maxCoeff();

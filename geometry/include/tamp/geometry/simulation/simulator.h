@@ -52,9 +52,10 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  /// Moves the robot through `path` (all variables per state) at the joint speed, stepping the
-  /// dynamics; held objects follow, others are pushed by contact.
-  void executePath(const std::vector<Eigen::VectorXd>& path);
+  /// Moves the robot through `path` (all variables per state) at the joint speed times
+  /// `speed_scale`, stepping the dynamics; held objects follow, others are pushed by contact
+  /// (slowly, a scale below 1, so that a pushed object slides instead of being knocked over).
+  void executePath(const std::vector<Eigen::VectorXd>& path, double speed_scale = 1.0);
   /// Attaches `object` to the agent's tool link if the tool frame is within grasp_tolerance of
   /// the object's vertical axis and inside its height; false (nothing changes) otherwise.
   bool grasp(const std::string& agent, const std::string& object);

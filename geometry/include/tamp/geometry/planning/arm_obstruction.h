@@ -1,0 +1,40 @@
+#pragma once
+// Which objects the arm itself runs into when it grasps a target: the 3-D complement of the 2-D
+// obstacle identification of paper 5.2.1 (obstacle_identification.h). 5.2.1 looks at the
+// table plane around the gripper's approach; a tall neighbour under the forearm, or beside the
+// wrist, is outside its triangle yet makes every collision-free grasp impossible.
+//
+// For each side grasp angle with an IK solution (sideGrasps' convention, obstacles ignored) the
+// arm is checked, with the gripper open as for the grasp, at the pre-grasp configuration, at the
+// grasp configuration and at `approach_steps` configurations between them (the approach is
+// executed as a joint-space interpolation). An angle is feasible when the arm touches no fixed
+// body on the way (contacts of the robot with itself are left to the planners); the result is the feasible angle whose arm touches the fewest movable
+// objects (ties: the angle nearest 0, the straight approach), and those objects.
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/robot/robot_model.h"
+#include "tamp/geometry/scene/scene.h"
+
+namespace tamp::geometry {
+
+struct ArmObstruction {
+  bool feasible = false;                ///< some angle reaches the target clear of fixed bodies
+  double angle = 0.0;                   ///< the best feasible angle
+  std::vector<std::string> obstacles;   ///< movable objects the arm touches there, scene order
+};
+
+/// The best grasp angle of `target` for `agent` at `state` and the movable objects in the arm's
+/// way there (see above); throws GeometryError for an unknown target.
+ArmObstruction identifyArmObstruction(const Scene& scene, const std::string& target,
+                                      std::shared_ptr<const RobotModel> robot, const Agent& agent,
+                                      const Eigen::Isometry3d& robot_base,
+                                      const Eigen::VectorXd& state, std::mt19937_64& rng,
+                                      const GraspOptions& options = {}, int approach_steps = 3);
+
+}  // namespace tamp::geometry
