@@ -24,6 +24,7 @@ add_library(tamp_domains
   ${TAMP_CODE_VERSION_CPP}
   clutter/src/clutter_instance.cpp
   clutter/src/clutter_state.cpp
+  clutter/src/clutter_failures.cpp
   clutter/src/symbolic_clutter_world.cpp
   clutter/src/clutter_knowledge_base.cpp
   clutter/src/symbolic_motion_planner.cpp
