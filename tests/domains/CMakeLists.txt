@@ -7,4 +7,5 @@ tamp_add_test(test_domains
 tamp_add_test(test_domains_geometric
   SOURCES
     test_geometric_clutter.cpp
+    test_geometric_clutter_push.cpp
   LIBS tamp::domains tamp::geometry)

@@ -44,7 +44,7 @@ struct HandBuilt {
     scene.fixed.push_back(table);
   }
   ClutterInstance instance(const std::string& target) const {
-    return clutterInstanceFromScene(scene, *robot, Eigen::Isometry3d::Identity(),
+    return clutterInstanceFromScene(scene, robot, Eigen::Isometry3d::Identity(),
                                     robot->defaultState(), target, grasp, 1);
   }
   ObjectId id(const ClutterInstance& inst, const std::string& name) const {
@@ -163,7 +163,10 @@ void expectAccountedFor(const GeometricClutterWorld& world) {
         EXPECT_EQ(s.location, tg::ObjectLocation::InGripper);
         EXPECT_EQ(s.support, l == Location::kLeftHand ? "left_arm" : "right_arm");
         break;
-      case Location::kPushedAside: ADD_FAILURE() << "push is not implemented"; break;
+      case Location::kPushedAside:  // still on the table, elsewhere
+        EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody);
+        EXPECT_EQ(s.support, "table");
+        break;
     }
   }
 }
@@ -219,7 +222,7 @@ TEST(GeometricClutterWorld, LeftArmHandsOverThroughTheStand) {
   expectAccountedFor(world);
 }
 
-TEST(GeometricClutterWorld, BlockedObjectsAndPushHaveNoMotion) {
+TEST(GeometricClutterWorld, BlockedObjectsHaveNoMotion) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     GeometricClutterOptions opt;
     opt.objects = 8;
@@ -249,26 +252,17 @@ ClutterRunConfig geometricConfig(std::size_t objects, std::uint64_t seed) {
 
 bool inHand(Location l) { return l == Location::kLeftHand || l == Location::kRightHand; }
 
-// Seeds whose target is not blocked by a large object: push is not implemented in the geometric
-// world, so those problems end with no feasible transition (tested below).
-bool needsPush(const ClutterInstance& inst) {
-  for (ObjectId b : blockingSet(inst, inst.target))
-    if (inst.objects[b].large) return true;
-  return false;
-}
-
-// Runs both planners on the first `want` seeds (up to max_seed) that need no push (and, with
-// blocked_only, whose target is blocked). 5.2.1 is a 2-D heuristic: a target it calls free can
-// still have no collision-free grasp among the objects it left out (tall neighbours under the
-// forearm); such runs must end with the clear status no_feasible_transition, and are counted
-// but not retried. Returns the runs solved.
+// Runs both planners on the first `want` seeds (up to max_seed) (with blocked_only, whose target
+// is blocked). The blocking relation is a heuristic: a target it calls free can still have no
+// collision-free grasp (objects stored under the forearm, the model's self contacts), and a push
+// can fail its check; such runs must end with the clear status no_feasible_transition, and are
+// counted but not retried. Returns the runs solved.
 std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_seed,
                                        std::size_t want, bool blocked_only) {
   std::size_t rearranged_total = 0, runs = 0, solved = 0;
   for (std::uint64_t seed = 1; seed <= max_seed && solved < want; ++seed) {
     const ClutterRunConfig c = geometricConfig(objects, seed);
     const ClutterInstance inst = generateClutterInstanceFor("geometric", c.instance);
-    if (needsPush(inst)) continue;
     if (blocked_only && blockingSet(inst, inst.target).empty()) continue;
     ++runs;
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -276,7 +270,6 @@ std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_se
     const RunRecord idan = runClutterIdan(inst, c, &final_idan);
     EXPECT_EQ(idan.world, "geometric");
     EXPECT_GT(idan.mp_attempts, 0u);
-    EXPECT_GT(idan.mp_time_s, 0.0);
     EXPECT_EQ(final_idan.size(), objects);
     EXPECT_EQ(idan.blocking_set_size, blockingSet(inst, inst.target).size());
     if (idan.status != "solved") {
@@ -284,6 +277,7 @@ std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_se
       continue;
     }
     ++solved;
+    EXPECT_GT(idan.mp_time_s, 0.0);
     EXPECT_TRUE(inHand(final_idan[inst.target]));
     EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_size);
     EXPECT_EQ(idan.depth, idan.blocking_set_size + 1);
@@ -311,17 +305,6 @@ TEST(GeometricClutterRuns, BothPlannersRetrieveTheTargetAt4Objects) {
 
 TEST(GeometricClutterRuns, BothPlannersRearrangeTheBlockersAt8Objects) {
   expectBothPlannersRetrieve(8, 16, 1, true);
-}
-
-TEST(GeometricClutterRuns, ATargetBehindALargeObjectEndsWithoutFeasibleTransition) {
-  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    const ClutterRunConfig c = geometricConfig(4, seed);
-    const ClutterInstance inst = generateClutterInstanceFor("geometric", c.instance);
-    if (!needsPush(inst)) continue;
-    EXPECT_EQ(runClutterIdan(inst, c).status, "no_feasible_transition");
-    return;
-  }
-  GTEST_SKIP() << "no seed with a large blocker";
 }
 
 TEST(GeometricClutterRuns, UnknownWorldIsRefused) {

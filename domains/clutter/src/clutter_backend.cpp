@@ -45,7 +45,9 @@ ClutterBackend makeClutterBackend(const ClutterInstance& instance,
   if (options.world == "geometric") {
     auto context = std::make_shared<GeometricContext>();
     context->scene =
-        generateGeometricClutterScene(geometricOptions(instance.objects.size(), instance.seed));
+        options.geometric_scene
+            ? *options.geometric_scene
+            : generateGeometricClutterScene(geometricOptions(instance.objects.size(), instance.seed));
     const ClutterInstance& g = context->scene.instance;
     bool same = g.target == instance.target && g.objects.size() == instance.objects.size() &&
                 g.blockers == instance.blockers;

@@ -22,7 +22,8 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 }  // namespace
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
-  return {config.world, config.failures, config.failure_model, config.candidates};
+  return {config.world, config.failures, config.failure_model, config.candidates,
+          config.geometric_scene};
 }
 
 std::string defaultClutterGraphSpec() { return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml"; }

@@ -82,6 +82,12 @@ void ClutterState::apply(const Primitive& p) {
   }
 }
 
+void ClutterState::putOnTable(ObjectId o) {
+  for (auto& hand : held_)
+    if (hand == o) hand.reset();
+  location_[o] = Location::kTable;
+}
+
 std::vector<ObjectId> ClutterState::currentBlockingSet() const {
   return blockingSet(*instance_, instance_->target,
                      [this](ObjectId o) { return location_[o] == Location::kTable; });

@@ -8,6 +8,7 @@
 
 #include "tamp/geometry/collision/collision_backend.h"
 #include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/planning/arm_obstruction.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/robot/robot_library.h"
@@ -41,11 +42,41 @@ bool tooLarge(const tg::Body& body, const tg::RobotModel& robot, const Eigen::Is
 
 }  // namespace
 
-ClutterInstance clutterInstanceFromScene(const tg::Scene& scene, const tg::RobotModel& robot,
+std::vector<std::string> geometricBlockers(const tg::Scene& scene, const std::string& object,
+                                           Arm arm,
+                                           const std::shared_ptr<const tg::RobotModel>& robot,
+                                           const Eigen::Isometry3d& robot_base,
+                                           const Eigen::VectorXd& robot_state,
+                                           const tg::GraspOptions& grasp, std::mt19937_64& rng,
+                                           bool nearer_only) {
+  const tg::Body* body = scene.findBody(object);
+  if (!body) throw std::invalid_argument("clutter: no object named '" + object + "'");
+  const tg::Agent& agent = robot->agent(armAgent(arm));
+  const Eigen::Vector2d base = armBaseXy(*robot, robot_base, robot_state, arm);
+  const double distance = (body->pose.translation().head<2>() - base).norm();
+  const tg::ObstacleIdentification planar =
+      tg::identifyObstacles(scene, object, *robot, agent, robot_base, robot_state, rng, grasp);
+  const tg::ArmObstruction arm_way = tg::identifyArmObstruction(
+      scene, object, robot, agent, robot_base, robot_state, rng, grasp);
+  std::vector<std::string> out;
+  for (const tg::Body& b : scene.movable) {  // scene order, each once
+    if (b.name == object) continue;
+    const bool listed =
+        std::count(planar.obstacles.begin(), planar.obstacles.end(), b.name) > 0 ||
+        std::count(arm_way.obstacles.begin(), arm_way.obstacles.end(), b.name) > 0;
+    if (listed && (!nearer_only || (b.pose.translation().head<2>() - base).norm() < distance))
+      out.push_back(b.name);
+  }
+  return out;
+}
+
+ClutterInstance clutterInstanceFromScene(const tg::Scene& scene,
+                                         const std::shared_ptr<const tg::RobotModel>& robot_ptr,
                                          const Eigen::Isometry3d& robot_base,
                                          const Eigen::VectorXd& robot_state,
                                          const std::string& target, const tg::GraspOptions& grasp,
                                          std::uint64_t seed) {
+  const tg::RobotModel& robot = *robot_ptr;
   ClutterInstance inst;
   inst.seed = seed;
   const Eigen::Vector2d arm_xy[2] = {armBaseXy(robot, robot_base, robot_state, Arm::kLeft),
@@ -75,21 +106,14 @@ ClutterInstance clutterInstanceFromScene(const tg::Scene& scene, const tg::Robot
   if (!found_target)
     throw std::invalid_argument("clutter: target '" + target + "' is not a movable object");
 
-  // Blocking relation: 5.2.1 per object for its closest arm, restricted to obstacles nearer that
-  // arm than the object (acyclic; see the header).
+  // Blocking relation: the blocking test per object for its closest arm (acyclic; header).
   inst.blockers.resize(inst.objects.size());
   std::mt19937_64 rng(seed);
   for (ObjectId o = 0; o < inst.objects.size(); ++o) {
     const ClutterObject& obj = inst.objects[o];
-    const tg::Agent& agent = robot.agent(armAgent(obj.closest_arm));
-    const tg::ObstacleIdentification id = tg::identifyObstacles(
-        scene, obj.name, robot, agent, robot_base, robot_state, rng, grasp);
-    const Eigen::Vector2d arm = arm_xy[static_cast<int>(obj.closest_arm)];
-    for (const std::string& name : id.obstacles) {
-      const ObjectId b = index.at(name);
-      const Eigen::Vector2d pb(inst.objects[b].y, -inst.objects[b].x);
-      if (b != o && (pb - arm).norm() < obj.distance_to_arm) inst.blockers[o].push_back(b);
-    }
+    for (const std::string& name : geometricBlockers(scene, obj.name, obj.closest_arm, robot_ptr,
+                                                     robot_base, robot_state, grasp, rng))
+      inst.blockers[o].push_back(index.at(name));
     std::sort(inst.blockers[o].begin(), inst.blockers[o].end(), [&](ObjectId a, ObjectId b) {
       auto d = [&](ObjectId k) {
         return std::hypot(inst.objects[k].x - obj.x, inst.objects[k].y - obj.y);
@@ -235,7 +259,7 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   const std::size_t target =
       candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
   g.scene.movable[target].target = true;
-  g.instance = clutterInstanceFromScene(g.scene, *g.robot, g.robot_base, g.robot_state,
+  g.instance = clutterInstanceFromScene(g.scene, g.robot, g.robot_base, g.robot_state,
                                         g.scene.movable[target].name, g.grasp, options.seed);
   return g;
 }

@@ -6,6 +6,7 @@
 
 #include "tamp/geometry/collision/collision_backend.h"
 #include "tamp/geometry/planning/motion_planner.h"
+#include "tamp/domains/clutter/geometric_push.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 
 namespace tamp::domains::clutter {
@@ -15,15 +16,6 @@ namespace tg = tamp::geometry;
 namespace {
 
 const char* agentOf(Arm arm) { return arm == Arm::kLeft ? "left_arm" : "right_arm"; }
-
-tg::FailureModel geometricFailures(const FailureModel& f, std::uint64_t seed) {
-  tg::FailureModel m(seed);
-  m.setProbability(tg::ActionKind::Pick, f.grasp);
-  m.setProbability(tg::ActionKind::Push, f.push);
-  m.setProbability(tg::ActionKind::Place, f.place);
-  m.setProbability(tg::ActionKind::Handover, f.handover);
-  return m;
-}
 
 // Execution (and its simulation) tries twice as many grasp angles as 5.2.1 discretises: more
 // grasps survive the collision-filtered IK among neighbours.
@@ -42,7 +34,7 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
       options_(options),
       stats_(stats),
       state_(scene.instance),
-      failures_(geometricFailures(failures, seed)) {
+      draws_(failures, seed) {
   sim_ = std::make_unique<tg::Simulator>(scene.robot, scene.robot_base, scene.scene,
                                          scene.robot_state);
   sim_->settle();
@@ -52,7 +44,7 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
   eo.grasp = executionGrasp(scene.grasp);
   eo.seed = seed;
   executor_ =
-      std::make_unique<tg::ActionExecutor>(scene.robot, scene.robot_base, *sim_, failures_, eo);
+      std::make_unique<tg::ActionExecutor>(scene.robot, scene.robot_base, *sim_, executor_failures_, eo);
 }
 
 GeometricClutterWorld::~GeometricClutterWorld() = default;
@@ -63,7 +55,9 @@ void GeometricClutterWorld::account(const tg::ActionResult& r) {
   stats_.collision_checks += r.collision_checks;
 }
 
-bool GeometricClutterWorld::pick(const std::string& agent, ObjectId o) {
+bool GeometricClutterWorld::pick(const std::string& agent, ObjectId o, bool fail) {
+  // The executor carries out the failure the world drew (a gripper that closes on nothing).
+  executor_failures_.setProbability(tg::ActionKind::Pick, fail ? 1.0 : 0.0);
   const tg::ActionResult r = executor_->pick(agent, scene_.instance.objects[o].name);
   account(r);
   return r.ok() && sim_->held(agent) == scene_.instance.objects[o].name;
@@ -146,7 +140,8 @@ void GeometricClutterWorld::retreat(const std::string& agent_name) {
   }
 }
 
-bool GeometricClutterWorld::place(const std::string& agent_name, const tg::Region& region) {
+bool GeometricClutterWorld::place(const std::string& agent_name, const tg::Region& region,
+                                  bool fail) {
   // Planned here rather than by ActionExecutor::place, whose IK filter rejects every
   // configuration once the arm is in a self contact left by the lift (planningWorld()).
   const auto held = sim_->held(agent_name);
@@ -188,7 +183,7 @@ bool GeometricClutterWorld::place(const std::string& agent_name, const tg::Regio
     if (r.solved()) {
       // The place failure of the model: the gripper slips before reaching the pose, so the
       // object stays in hand (the state stays true; the planner tries again).
-      if (failures_.shouldFail(tg::ActionKind::Place)) return false;
+      if (fail) return false;
       sim_->executePath(r.path);
       {
         // Open the fingers while the object is still attached, so that releasing it does not
@@ -218,40 +213,22 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
     throw std::logic_error(std::string("geometric world: ") + toString(p.kind) + " of object " +
                            std::to_string(p.object) + " is not applicable");
   ++executions_;
+  // One draw per execution, whatever happens in it (clutter_failures.h).
+  const bool fail = draws_.nextFails(p.kind, p.object);
   const std::string& name = scene_.instance.objects[p.object].name;
   bool ok = false;
   switch (p.kind) {
-    case PrimitiveKind::kGrasp: ok = pick(agentOf(p.arm), p.object); break;
-    case PrimitiveKind::kPush:
-      // Not implemented (see the header): the large object stays where it is.
-      ok = false;
-      break;
+    case PrimitiveKind::kGrasp: ok = pick(agentOf(p.arm), p.object, fail); break;
+    case PrimitiveKind::kPush: ok = push(p.arm, p.object, fail); break;
     case PrimitiveKind::kPlaceInStorage:
-      ok = place("right_arm", scene_.storage);
+      ok = place("right_arm", scene_.storage, fail);
       if (ok)
         for (const tg::ObjectState& s : sim_->objectStates())
           if (s.name == name && (s.location != tg::ObjectLocation::OnFixedBody ||
                                  !scene_.storage.contains(s.pose.translation(), 0.2)))
             misplaced_.push_back(name);
       break;
-    case PrimitiveKind::kHandOver: {
-      // Via the hand-over spot: give = place on it, take = pick from it (header).
-      if (failures_.shouldFail(tg::ActionKind::Handover)) break;
-      const std::string giver = agentOf(p.arm);
-      const std::string taker = agentOf(p.arm == Arm::kLeft ? Arm::kRight : Arm::kLeft);
-      if (!place(giver, scene_.handover)) break;
-      // A second try draws other grasps and seeds (the executor's generator moves on).
-      ok = pick(taker, p.object) || pick(taker, p.object);
-      if (!ok) {
-        // The object is on the spot (or fell): the loops' picture has no "on the spot", so
-        // the giver takes it back if it can, to keep the state truthful.
-        for (int attempt = 0; attempt < 2 && !sim_->held(giver); ++attempt) {
-          const tg::ActionResult back = executor_->pick(giver, name);
-          account(back);
-        }
-      }
-      break;
-    }
+    case PrimitiveKind::kHandOver: ok = !fail && handOver(p); break;
     case PrimitiveKind::kLift: ok = true; break;
   }
   if (!ok) ++failed_;
@@ -267,6 +244,114 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
                              " (the simulator and the clutter state disagree)");
   }
   return ok;
+}
+
+bool GeometricClutterWorld::stillBlocks(ObjectId o, const tg::Scene& scene) const {
+  // The instance's blocking test on the objects o blocked that are still on the table, without
+  // its nearer-the-arm rule: a push must not park the object beside or behind what it blocked,
+  // where the rule would drop it but the gripper would still meet it.
+  const ClutterInstance& inst = scene_.instance;
+  std::mt19937_64 rng(inst.seed * 131u + o);
+  for (ObjectId t = 0; t < inst.objects.size(); ++t) {
+    const auto& b = inst.blockers[t];
+    if (state_.location(t) != Location::kTable || std::find(b.begin(), b.end(), o) == b.end())
+      continue;
+    const auto now = geometricBlockers(scene, inst.objects[t].name, inst.objects[t].closest_arm,
+                                       scene_.robot, scene_.robot_base, scene_.robot_state,
+                                       scene_.grasp, rng, false);
+    if (std::find(now.begin(), now.end(), inst.objects[o].name) != now.end()) return true;
+  }
+  return false;
+}
+
+std::vector<PushMotion> GeometricClutterWorld::pushes(Arm arm, ObjectId o,
+                                                      std::uint64_t salt) const {
+  const tg::Agent& agent = scene_.robot->agent(agentOf(arm));
+  std::mt19937_64 rng(scene_.instance.seed * 7933u + salt);
+  return planPushes(sim_->scene(), scene_.instance.objects[o].name, scene_.robot, agent,
+                    scene_.robot_base, sim_->robotState(), {scene_.storage, scene_.handover},
+                    [&](const tg::Scene& after) { return stillBlocks(o, after); }, rng);
+}
+
+bool GeometricClutterWorld::push(Arm arm, ObjectId o, bool fail) {
+  const std::string agent_name = agentOf(arm);
+  const tg::Agent& agent = scene_.robot->agent(agent_name);
+  const std::vector<PushMotion> motions = pushes(arm, o, executions_);
+  if (motions.empty()) return false;
+  {
+    // Fingers closed where the arm is: the push is made with the fingertips.
+    Eigen::VectorXd closed = sim_->robotState();
+    scene_.robot->setGripperOpening(agent, 0.0, closed);
+    sim_->executePath({closed});
+  }
+  auto checker = tg::makeCollisionChecker(planningWorld());
+  tg::MotionPlanner planner(scene_.robot, scene_.robot_base, *checker);
+  tg::PlanRequest req;
+  req.agent = agent_name;
+  req.start = sim_->robotState();
+  req.time_limit = options_.time_limit;
+  req.goal_joints.resize(static_cast<Eigen::Index>(agent.variables.size()));
+  const std::vector<tg::ObjectState> before = sim_->objectStates();
+  for (const PushMotion& m : motions) {
+    for (std::size_t i = 0; i < agent.variables.size(); ++i)
+      req.goal_joints[static_cast<Eigen::Index>(i)] = m.hover[agent.variables[i]];
+    for (int attempt = 0; attempt < options_.attempts; ++attempt) {
+      req.seed = scene_.instance.seed * 1000003u + 33331u + retreats_++;
+      const tg::PlanResult r = planner.plan(req);
+      stats_.seconds += r.planning_time;
+      ++stats_.attempts;
+      stats_.collision_checks += r.collision_checks;
+      if (!r.solved()) {
+        if (r.status != tg::PlanStatus::Timeout) break;
+        continue;
+      }
+      sim_->executePath(r.path);
+      // The model's push failure: the fingertips slip past the object, which stays put.
+      if (!fail) sim_->executePath(m.contact, m.speed_scale);
+      sim_->settle();
+      retreat(agent_name);
+      return pushSucceeded(o, before);
+    }
+  }
+  return false;
+}
+
+bool GeometricClutterWorld::pushSucceeded(ObjectId o,
+                                          const std::vector<tg::ObjectState>& before) const {
+  // Judged from the simulator only: everything still stands, the object is on the table, it
+  // moved, and the instance's blocking test no longer finds it in the way.
+  const std::vector<tg::ObjectState> after = sim_->objectStates();
+  auto upright = [](const tg::ObjectState& s) {
+    return (s.pose.linear() * Eigen::Vector3d::UnitZ()).z() > 0.95;
+  };
+  for (std::size_t i = 0; i < after.size(); ++i)
+    if (after[i].location == tg::ObjectLocation::Fallen ||
+        (upright(before[i]) && !upright(after[i])))
+      return false;
+  const tg::ObjectState& s = after[o];
+  if (s.location != tg::ObjectLocation::OnFixedBody || s.support != "table") return false;
+  if ((s.pose.translation() - before[o].pose.translation()).head<2>().norm() < 0.02) return false;
+  return !stillBlocks(o, sim_->scene());
+}
+
+bool GeometricClutterWorld::handOver(const Primitive& p) {
+  // Via the hand-over spot: give = place on it, take = pick from it (header). The exchange's
+  // own failure was drawn by the caller; each pick in it is a grasp of the object and draws the
+  // grasp failure of its n-th grasp.
+  const std::string giver = agentOf(p.arm);
+  const std::string taker = agentOf(p.arm == Arm::kLeft ? Arm::kRight : Arm::kLeft);
+  auto take = [&](const std::string& agent) {
+    return pick(agent, p.object, draws_.nextFails(PrimitiveKind::kGrasp, p.object));
+  };
+  if (!place(giver, scene_.handover, false)) return false;
+  // A second try draws other grasps and seeds (the executor's generator moves on).
+  if (take(taker) || take(taker)) return true;
+  // The object is on the spot: the giver takes it back if it can ...
+  for (int attempt = 0; attempt < 2 && !sim_->held(giver); ++attempt) take(giver);
+  // ... or it stays there: on the table, free (the spot is on the strip no object blocks) and
+  // graspable again. A fallen one is put there too; fallen() reports it.
+  if (!sim_->held(giver)) state_.putOnTable(p.object);
+  return false;
 }
 
 GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(const GeometricClutterWorld& world,
@@ -328,20 +413,58 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   return solved;
 }
 
+int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
+  // Real OMPL queries to the hover poses of the pushes the world would try.
+  const GeometricClutterScene& g = world_.scene();
+  const std::vector<PushMotion> motions = world_.pushes(p.arm, p.object, 1000000u + query_);
+  if (motions.empty()) {
+    ++stats_.attempts;  // one query that found nothing to plan to
+    return 0;
+  }
+  const tg::Simulator& sim = world_.simulator();
+  const std::string agent_name = agentOf(p.arm);
+  const tg::Agent& agent = g.robot->agent(agent_name);
+  tg::CollisionWorld world = tg::CollisionWorld::fromScene(g.robot, g.robot_base, sim.scene());
+  for (const tg::Agent& a : g.robot->agents())
+    if (auto held = sim.held(a.spec.name)) world.attach(*held, a, sim.robotState());
+  world.allowSelfCollisionsAt(sim.robotState());
+  auto checker = tg::makeCollisionChecker(world);
+  tg::MotionPlanner planner(g.robot, g.robot_base, *checker);
+  tg::PlanRequest req;
+  req.agent = agent_name;
+  req.start = sim.robotState();
+  g.robot->setGripperOpening(agent, 0.0, req.start);
+  req.time_limit = world_.options().time_limit;
+  req.goal_joints.resize(static_cast<Eigen::Index>(agent.variables.size()));
+  int solved = 0;
+  for (int c = 0; c < candidates_; ++c) {
+    const PushMotion& m = motions[static_cast<std::size_t>(c) % motions.size()];
+    for (std::size_t i = 0; i < agent.variables.size(); ++i)
+      req.goal_joints[static_cast<Eigen::Index>(i)] = m.hover[agent.variables[i]];
+    req.seed = g.instance.seed * 1000003u + 8888u + query_++;
+    const tg::PlanResult r = planner.plan(req);
+    ++stats_.attempts;
+    stats_.seconds += r.planning_time;
+    stats_.collision_checks += r.collision_checks;
+    if (r.solved()) ++solved;
+  }
+  return solved;
+}
+
 int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
                                             const ClutterState& state) {
   ClutterState scratch = state;
   int candidates = candidates_;
   bool first_motion = true;
   for (const Primitive& p : plan) {
-    if (!scratch.applicable(p) || p.kind == PrimitiveKind::kPush) {
+    if (!scratch.applicable(p)) {
       ++stats_.attempts;  // one query that found nothing
       return 0;
     }
-    // Only a grasp from the world's current configuration can be planned against the real
-    // scene; later primitives of the transition are planned when they are executed.
-    if (p.kind == PrimitiveKind::kGrasp && first_motion) {
-      candidates = planGrasp(p);
+    // Only a grasp or push from the world's current configuration can be planned against the
+    // real scene; later primitives of the transition are planned when they are executed.
+    if (first_motion && (p.kind == PrimitiveKind::kGrasp || p.kind == PrimitiveKind::kPush)) {
+      candidates = p.kind == PrimitiveKind::kGrasp ? planGrasp(p) : planPush(p);
       if (candidates == 0) return 0;
     }
     first_motion = false;

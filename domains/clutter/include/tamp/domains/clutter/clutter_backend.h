@@ -12,11 +12,15 @@
 
 namespace tamp::domains::clutter {
 
+struct GeometricClutterScene;
+
 struct ClutterBackendOptions {
   std::string world = "symbolic";
   bool failures = false;
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;
+  /// `geometric` only: this scene instead of the generated one (hand-built problems in tests).
+  std::shared_ptr<const GeometricClutterScene> geometric_scene;
 };
 
 struct ClutterBackend {
@@ -36,7 +40,8 @@ ClutterInstance generateClutterInstanceFor(const std::string& world,
 
 /// The backend named by `options.world` on `instance` (which must outlive it). For `geometric`,
 /// `instance` must be the one generateClutterInstanceFor("geometric", ...) gives (the scene is
-/// regenerated from its size and seed and checked against it). Throws std::invalid_argument
+/// regenerated from its size and seed, or taken from options.geometric_scene, and checked
+/// against it). Throws std::invalid_argument
 /// naming the world when it is unknown or the instance does not fit.
 ClutterBackend makeClutterBackend(const ClutterInstance& instance,
                                   const ClutterBackendOptions& options);

@@ -2,6 +2,7 @@
 // One run of a planner on a clutter instance in the symbolic world, turned into a RunRecord.
 // The instance, the failure model and its seed are the same for every planner.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,8 @@ struct ClutterRunConfig {
   int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
   std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
   std::string graph_spec;            ///< clutter graph spec (default: the domain's)
+  /// `geometric` only: a given scene instead of the generated one (clutter_backend.h).
+  std::shared_ptr<const GeometricClutterScene> geometric_scene;
 };
 
 /// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).

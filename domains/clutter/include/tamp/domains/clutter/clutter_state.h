@@ -37,6 +37,9 @@ class ClutterState {
   bool applicable(const Primitive& p) const;
   /// Executes `p`; requires applicable(p).
   void apply(const Primitive& p);
+  /// Puts a held object back on the table (it left the hand outside any primitive's effect,
+  /// e.g. a geometric hand-over that neither arm completed); the hand is then empty.
+  void putOnTable(ObjectId o);
   /// Objects on the table that must leave before the target can be grasped (blockers first).
   std::vector<ObjectId> currentBlockingSet() const;
   /// Objects other than the target that left the table (stored, pushed aside or in a hand).

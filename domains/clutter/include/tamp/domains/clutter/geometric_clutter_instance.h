@@ -1,22 +1,27 @@
 #pragma once
 // The clutter problem of the `geometric` world (paper 6.1.1): a seeded table scene in front of a
 // Baxter-like robot (cylinders and boxes, some too wide for the gripper), a storage area by the
-// right arm and a hand-over spot on the table's strip nearest the robot, and the ClutterInstance both planners reason with, derived from that geometry:
-// each object's closest arm is the nearer shoulder (arm mount) in the table plane, and
-// `blockers[o]` is the obstacle identification of paper 5.2.1 (geometry/obstacle_identification.h)
-// for o with its closest arm, IK deciding the feasible grasp angles.
+// right arm and a hand-over spot on the table's strip nearest the robot, and the ClutterInstance
+// both planners reason with, derived from that geometry: each object's closest arm is the nearer
+// shoulder (arm mount) in the table plane, and `blockers[o]` (geometricBlockers) is the union of
+// - the obstacle identification of paper 5.2.1 (geometry/obstacle_identification.h) for o with
+//   its closest arm, IK deciding the feasible grasp angles, and
+// - the movable objects that arm touches at its best feasible grasp angle (fewest touched) at
+//   the pre-grasp and grasp configurations and the approach between them, checked with FCL
+//   (geometry/arm_obstruction.h): what a 2-D test can miss (tall objects by the forearm).
 //
-// 5.2.1 is a heuristic and its relation can have cycles (two objects side by side each inside
-// the other's enlarged triangle). The loops need an acyclic relation (every object must become
-// free once its blockers leave), so only obstacles strictly nearer the object's arm than the
-// object itself are kept: a blocker stands between the arm and the object, which is what a side
-// grasp from the robot's side must clear. Distance to the arm is a strict order, so no cycle
-// survives.
+// The relation can have cycles (two objects side by side each inside the other's enlarged
+// triangle). The loops need an acyclic relation (every object must become free once its
+// blockers leave), so only obstacles strictly nearer the object's arm than the object itself are
+// kept: a blocker stands between the arm and the object, which is what a side grasp from the
+// robot's side must clear. Distance to the arm is a strict order, so no cycle survives.
 
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <string>
+#include <vector>
 
 #include "tamp/domains/clutter/clutter_instance.h"
 #include "tamp/geometry/planning/grasp_generator.h"
@@ -56,11 +61,24 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
 /// closest arms, large objects (no side grasp fits the gripper), blockers by 5.2.1 kept acyclic
 /// as described above. Throws std::invalid_argument when `target` is not a movable object.
 ClutterInstance clutterInstanceFromScene(const geometry::Scene& scene,
-                                         const geometry::RobotModel& robot,
+                                         const std::shared_ptr<const geometry::RobotModel>& robot,
                                          const Eigen::Isometry3d& robot_base,
                                          const Eigen::VectorXd& robot_state,
                                          const std::string& target,
                                          const geometry::GraspOptions& grasp, std::uint64_t seed);
+
+/// The blocking test of the instance: the objects of `scene` in the way of grasping `object`
+/// with `arm`: 5.2.1's obstacles and the objects the arm touches at its best grasp angle
+/// (geometry/arm_obstruction.h), kept when strictly nearer the arm's base than `object` (all of
+/// them when `nearer_only` is false). Scene order. Throws std::invalid_argument for an unknown
+/// object.
+std::vector<std::string> geometricBlockers(const geometry::Scene& scene, const std::string& object,
+                                           Arm arm,
+                                           const std::shared_ptr<const geometry::RobotModel>& robot,
+                                           const Eigen::Isometry3d& robot_base,
+                                           const Eigen::VectorXd& robot_state,
+                                           const geometry::GraspOptions& grasp,
+                                           std::mt19937_64& rng, bool nearer_only = true);
 
 /// Baxter's robots folder of this source tree.
 std::string defaultRobotsDir();

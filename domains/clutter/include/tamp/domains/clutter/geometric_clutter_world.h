@@ -1,22 +1,28 @@
 #pragma once
 // The `geometric` clutter world: the ground truth is geometry's Bullet Simulator, primitives are
 // carried out by geometry's ActionExecutor (side grasps -> IK -> OMPL RRTConnect attempts with a
-// per-attempt time bound -> execution in Bullet) under geometry's seeded FailureModel, and the
-// ClutterState the loops read is what the simulator's object accounting says.
+// per-attempt time bound -> execution in Bullet) or planned here, and the ClutterState the loops
+// read is what the simulator's object accounting says.
 //
 // Primitives:
 // - grasp: ActionExecutor::pick with the object's closest arm (planned and executed).
 // - place_in_storage: by the right arm into the storage area on the table (planned here, below).
-// - hand_over: NOT a dual-arm motion. Modelled through a hand-over spot on the table both arms reach: the
-//   left arm places the object on it (planned, executed) and retreats, the right arm picks it
-//   up (planned, executed). Its failure draw is the Handover kind; a failed exchange leaves the object where
-//   the simulator says it is (left hand, the spot, or fallen).
-// - push (large objects): not implemented; it always fails and the motion planner reports no
-//   motion for it, so a problem whose target is blocked by a large object ends unsolved.
+// - hand_over: NOT a dual-arm motion. Modelled through a hand-over spot on the table both arms
+//   reach: the giving arm places the object on it (planned, executed) and retreats, the taking
+//   arm picks it up (twice at most). If it cannot, the giver takes it back (twice at most); if
+//   neither does, the object stays on the spot: it is on the table again (free, graspable).
+// - push (large objects): geometric_push.h plans sideways fingertip sweeps; OMPL to the hover
+//   pose, the sweep slowly by contact in Bullet, retreat. It succeeded when the simulator says
+//   that nothing fell or tipped, the object stands on the table, moved, and no longer blocks
+//   (stillBlocks); then the object is kPushedAside, else it stays on the table (push again).
 // - lift: the executor already lifts after a grasp; nothing to do.
 // Place is planned here (OMPL to a tool pose above a free spot of the region, release, settle,
-// retreat home); its failure draw leaves the object in hand. misplaced() lists an object that
-// was released but did not come to rest in the storage area.
+// retreat home). misplaced() lists an object that was released but did not come to rest in the
+// storage area.
+// Failures (clutter_failures.h): one draw per execution, per (seed, kind, object, n-th
+// execution), as in the symbolic world; each pick inside a hand-over draws the grasp failure of
+// the object's next grasp. A failed grasp closes on nothing, a failed place leaves the object in
+// hand, a failed push sweeps past the object.
 // An object that the simulator says fell (or was knocked off its support) is reported by
 // fallen(); its ClutterState location stays the last one known (the type has no "fallen").
 //
@@ -27,8 +33,10 @@
 #include <string>
 #include <vector>
 
+#include "tamp/domains/clutter/clutter_failures.h"
 #include "tamp/domains/clutter/clutter_world.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
+#include "tamp/domains/clutter/geometric_push.h"
 #include "tamp/domains/clutter/symbolic_clutter_world.h"
 #include "tamp/geometry/simulation/action_executor.h"
 #include "tamp/geometry/simulation/failure_model.h"
@@ -67,12 +75,21 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// Objects released over the storage area that did not come to rest in it.
   const std::vector<std::string>& misplaced() const { return misplaced_; }
   const geometry::Simulator& simulator() const { return *sim_; }
+  /// The pushes of `o` by `arm` the world would try now (geometric_push.h), best first.
+  std::vector<PushMotion> pushes(Arm arm, ObjectId o, std::uint64_t salt) const;
+  /// The instance's blocking test in `scene` without its nearer-the-arm rule: is `o` still in
+  /// the way of an object that is on the table and that the instance lists it as a blocker of?
+  bool stillBlocks(ObjectId o, const geometry::Scene& scene) const;
   const GeometricClutterScene& scene() const { return scene_; }
   const GeometricWorldOptions& options() const { return options_; }
 
  private:
-  bool pick(const std::string& agent, ObjectId o);
-  bool place(const std::string& agent, const geometry::Region& region);
+  /// `fail`: the failure the world drew for this execution, carried out in the simulator.
+  bool pick(const std::string& agent, ObjectId o, bool fail);
+  bool place(const std::string& agent, const geometry::Region& region, bool fail);
+  bool handOver(const Primitive& p);
+  bool push(Arm arm, ObjectId o, bool fail);
+  bool pushSucceeded(ObjectId o, const std::vector<geometry::ObjectState>& before) const;
   void account(const geometry::ActionResult& r);
   void retreat(const std::string& agent);
   geometry::CollisionWorld planningWorld() const;
@@ -81,7 +98,8 @@ class GeometricClutterWorld final : public ClutterWorld {
   GeometricWorldOptions options_;
   GeometricMotionStats& stats_;
   ClutterState state_;
-  geometry::FailureModel failures_;
+  FailureDraws draws_;
+  geometry::FailureModel executor_failures_;  ///< set per pick to what draws_ decided
   std::unique_ptr<geometry::Simulator> sim_;
   std::unique_ptr<geometry::ActionExecutor> executor_;
   std::vector<std::string> misplaced_;
@@ -91,11 +109,12 @@ class GeometricClutterWorld final : public ClutterWorld {
 };
 
 /// The in-the-loop simulation of Workflow 1 on geometry: the symbolic preconditions of every
-/// primitive (the blocking relation comes from 5.2.1, so a blocked object has no motion), and
-/// for a grasp real OMPL queries in the world's current scene: `candidates` RRTConnect attempts
-/// (distinct seeds, time bound per attempt, timedPlannerTerminationCondition inside geometry's
-/// MotionPlanner) from the robot's current state to the object's pre-grasp poses; the solved
-/// ones are the candidate motions (0: no motion). Push has no motion (not implemented).
+/// primitive (the blocking relation comes from geometry, so a blocked object has no motion), and
+/// for a grasp or a push real OMPL queries in the world's current scene: `candidates`
+/// RRTConnect attempts (distinct seeds, time bound per attempt, timedPlannerTerminationCondition
+/// inside geometry's MotionPlanner) from the robot's current state to the object's pre-grasp
+/// poses, or to the hover configurations of the pushes the world would try; the solved ones are
+/// the candidate motions (0: no motion).
 class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
  public:
   GeometricClutterMotionPlanner(const GeometricClutterWorld& world, GeometricMotionStats& stats,
@@ -106,6 +125,7 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
 
  private:
   int planGrasp(const Primitive& p);
+  int planPush(const Primitive& p);
   const GeometricClutterWorld& world_;
   GeometricMotionStats& stats_;
   int candidates_;

@@ -1,0 +1,70 @@
+#pragma once
+// The push primitive of the geometric clutter world (paper 6.1.1: a blocking object too large
+// to grasp is pushed out of the way), planned kinematically and carried out by contact in the
+// simulator.
+//
+// The object is pushed sideways: perpendicular to the line arm -> object, to either side, so
+// that it leaves the approach corridor of what lies behind it; when no sideways push clears the
+// corridor, directions turned away from the arm (up to 1 rad) are tried: an object pushed past
+// the ones it blocked stands no longer between them and the arm. A push is a sweep of the closed
+// fingertips at a few centimetres above the table (low, so a tall slender object slides instead
+// of tipping), the gripper tilted back from the vertical so that the hand stays clear of the
+// object's top. A candidate is kept when
+// - the object's path and end footprint stay on the table, off the storage area and the
+//   hand-over spot, and clear of every other object's footprint;
+// - the caller's blocking test says the object no longer blocks at its end pose;
+// - IK reaches a hover pose above the sweep start and then every Cartesian step down, through
+//   the sweep and back up, without jumps, and the arm touches nothing but the object on the way.
+// The caller plans (OMPL) to the hover configuration, then executes `contact` as it is.
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tamp/geometry/robot/robot_model.h"
+#include "tamp/geometry/scene/scene.h"
+
+namespace tamp::domains::clutter {
+
+struct PushOptions {
+  std::vector<double> distances{0.10, 0.14, 0.18, 0.22};  ///< m the object moves, tried in order
+  /// rad the direction is turned from sideways away from the arm, tried in order
+  std::vector<double> turns{0.0, 0.5, 1.0};
+  std::vector<double> tilts{0.7, 1.0};  ///< rad of the approach axis from the downward vertical
+  double tip_height = 0.012;  ///< tool frame (between the fingertips) above the table
+  double hover = 0.08;        ///< hover pose above the sweep start
+  double contact_gap = 0.015; ///< between the fingers and the object before the sweep
+  double step = 0.01;         ///< m per Cartesian step
+  double clearance = 0.015;   ///< of the object's path from other footprints
+  double table_margin = 0.03; ///< of the end footprint from the table's edge
+  double speed_scale = 0.1;   ///< of the simulator's joint speed during the contact motion
+};
+
+struct PushMotion {
+  Eigen::Vector2d direction = Eigen::Vector2d::Zero();  ///< unit, world xy
+  double distance = 0.0;
+  double tilt = 0.0;
+  Eigen::VectorXd hover;                 ///< all robot variables: the OMPL goal
+  std::vector<Eigen::VectorXd> contact;  ///< descent, sweep, back-off and lift, in order
+  double speed_scale = 1.0;              ///< to execute `contact` at (Simulator::executePath)
+};
+
+/// Blocking test of the caller on a hypothetical scene: does the pushed object still block?
+using StillBlocks = std::function<bool(const geometry::Scene&)>;
+
+/// Candidate pushes of `object` by `agent` from the robot state `state` in `scene` (whose region
+/// "table_top" is the table; `keep_free` regions are not pushed into), best first: the smallest
+/// distance that clears the blocking test, the side with more room first. Empty: no push.
+std::vector<PushMotion> planPushes(const geometry::Scene& scene, const std::string& object,
+                                   std::shared_ptr<const geometry::RobotModel> robot,
+                                   const geometry::Agent& agent,
+                                   const Eigen::Isometry3d& robot_base,
+                                   const Eigen::VectorXd& state,
+                                   const std::vector<geometry::Region>& keep_free,
+                                   const StillBlocks& still_blocks, std::mt19937_64& rng,
+                                   const PushOptions& options = {});
+
+}  // namespace tamp::domains::clutter

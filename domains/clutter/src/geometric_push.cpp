@@ -1,0 +1,186 @@
+#include "tamp/domains/clutter/geometric_push.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tamp/geometry/collision/collision_backend.h"
+#include "tamp/geometry/robot/kinematic_chain.h"
+#include "tamp/geometry/scene/table_scene_generator.h"
+
+namespace tamp::domains::clutter {
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+// Whether a disc of `radius` at `xy` lies inside `region` by `margin`.
+bool insideRegion(const tg::Region& region, const Eigen::Vector2d& xy, double radius,
+                  double margin) {
+  const Eigen::Vector3d local = region.pose.inverse() * Eigen::Vector3d(xy.x(), xy.y(), 0.0);
+  return std::abs(local.x()) <= 0.5 * region.size.x() - radius - margin &&
+         std::abs(local.y()) <= 0.5 * region.size.y() - radius - margin;
+}
+
+bool touchesRegion(const tg::Region& region, const Eigen::Vector2d& xy, double radius) {
+  const Eigen::Vector3d local = region.pose.inverse() * Eigen::Vector3d(xy.x(), xy.y(), 0.0);
+  return std::abs(local.x()) < 0.5 * region.size.x() + radius &&
+         std::abs(local.y()) < 0.5 * region.size.y() + radius;
+}
+
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+// Tool pose with the fingertips at `tip`, the approach axis tilted by `tilt` from straight down
+// towards `u` (the hand behind and above the tips), the closing axis horizontal across `u`, so
+// the two closed fingers form a face across the push.
+Eigen::Isometry3d toolPose(const Eigen::Vector3d& tip, const Eigen::Vector2d& u2, double tilt,
+                           const tg::GripperSpec& gripper) {
+  const Eigen::Vector3d u(u2.x(), u2.y(), 0.0);
+  const Eigen::Vector3d approach = std::sin(tilt) * u - std::cos(tilt) * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d closing = Eigen::Vector3d::UnitZ().cross(u).normalized();
+  // World rotation that takes the gripper's approach and closing axes to the wanted ones.
+  Eigen::Matrix3d tool_axes, world_axes;
+  tool_axes << gripper.approach_axis, gripper.closing_axis,
+      gripper.approach_axis.cross(gripper.closing_axis);
+  world_axes << approach, closing, approach.cross(closing);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = world_axes * tool_axes.transpose();
+  pose.translation() = tip;
+  return pose;
+}
+
+}  // namespace
+
+std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& object,
+                                   std::shared_ptr<const tg::RobotModel> robot,
+                                   const tg::Agent& agent, const Eigen::Isometry3d& robot_base,
+                                   const Eigen::VectorXd& state,
+                                   const std::vector<tg::Region>& keep_free,
+                                   const StillBlocks& still_blocks, std::mt19937_64& rng,
+                                   const PushOptions& options) {
+  std::vector<PushMotion> out;
+  const tg::Body* body = scene.findBody(object);
+  const tg::Region* table = scene.findRegion("table_top");
+  if (!body || !table || !agent.spec.gripper) return out;
+  const tg::GripperSpec& gripper = *agent.spec.gripper;
+  const double radius = tg::footprintRadius(*body);
+  const Eigen::Vector2d p = body->pose.translation().head<2>();
+  const double top = table->pose.translation().z();
+  const Eigen::Isometry3d chain_base = robot_base * robot->linkPose(state, agent.base_link);
+  const Eigen::Vector2d arm = chain_base.translation().head<2>();
+  const Eigen::Vector2d d = (p - arm).normalized();
+  const Eigen::Vector2d side(-d.y(), d.x());
+
+  // The arm touches nothing but the pushed object (and the fingers are closed).
+  tg::Scene others = scene;
+  others.movable.erase(std::remove_if(others.movable.begin(), others.movable.end(),
+                                      [&](const tg::Body& b) { return b.name == object; }),
+                       others.movable.end());
+  auto checker = tg::makeCollisionChecker(tg::CollisionWorld::fromScene(robot, robot_base, others));
+  Eigen::VectorXd closed = state;
+  robot->setGripperOpening(agent, 0.0, closed);
+
+  // Directions: sideways first, then turned away from the arm by `turns` (past the objects
+  // behind it), each pair with the side that has more room (clearance of the longest path from
+  // the nearest other footprint) first.
+  std::vector<Eigen::Vector2d> directions;
+  for (double turn : options.turns) {
+    std::vector<std::pair<double, Eigen::Vector2d>> pair;
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::Vector2d u = std::cos(turn) * sign * side + std::sin(turn) * d;
+      double room = std::numeric_limits<double>::infinity();
+      const Eigen::Vector2d end = p + options.distances.back() * u;
+      for (const tg::Body& b : others.movable)
+        room = std::min(room, segmentDistance(b.pose.translation().head<2>(), p, end) -
+                                  tg::footprintRadius(b));
+      pair.emplace_back(room, u);
+    }
+    if (pair[1].first > pair[0].first) std::swap(pair[0], pair[1]);
+    for (const auto& [room, u] : pair) directions.push_back(u);
+  }
+
+  auto withJoints = [&](const Eigen::VectorXd& joints) {
+    Eigen::VectorXd q = closed;
+    for (std::size_t i = 0; i < agent.variables.size(); ++i)
+      q[agent.variables[i]] = joints[static_cast<Eigen::Index>(i)];
+    return q;
+  };
+  Eigen::VectorXd start_joints(static_cast<Eigen::Index>(agent.variables.size()));
+  for (std::size_t i = 0; i < agent.variables.size(); ++i)
+    start_joints[static_cast<Eigen::Index>(i)] = state[agent.variables[i]];
+
+  for (double distance : options.distances) {
+    for (const Eigen::Vector2d& u : directions) {
+      // The object's path and end pose, in the plane.
+      const Eigen::Vector2d end = p + distance * u;
+      if (!insideRegion(*table, end, radius, options.table_margin)) continue;
+      bool clear = true;
+      for (const tg::Region& r : keep_free) clear = clear && !touchesRegion(r, end, radius);
+      for (const tg::Body& b : others.movable)
+        clear = clear && segmentDistance(b.pose.translation().head<2>(), p, end) >
+                             radius + tg::footprintRadius(b) + options.clearance;
+      if (!clear) continue;
+      tg::Scene after = scene;
+      for (tg::Body& b : after.movable)
+        if (b.name == object) b.pose.translation().head<2>() = end;
+      if (still_blocks(after)) continue;
+
+      for (double tilt : options.tilts) {
+        // Fingertips from the hover pose down to the contact gap, through the object's place by
+        // `distance`, back off, and up again.
+        const Eigen::Vector3d start(p.x() - u.x() * (radius + options.contact_gap + 0.005),
+                                    p.y() - u.y() * (radius + options.contact_gap + 0.005),
+                                    top + options.tip_height);
+        std::vector<Eigen::Vector3d> tips;
+        const int down = static_cast<int>(std::ceil(options.hover / options.step));
+        for (int k = down; k >= 0; --k)
+          tips.push_back(start + Eigen::Vector3d(0, 0, options.hover * k / down));
+        const double sweep = distance + options.contact_gap;
+        const int steps = static_cast<int>(std::ceil(sweep / options.step));
+        const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
+        for (int k = 1; k <= steps; ++k) tips.push_back(start + u3 * (sweep * k / steps));
+        const Eigen::Vector3d last = tips.back() - 0.02 * u3;
+        tips.push_back(last);
+        for (int k = 1; k <= down; ++k)
+          tips.push_back(last + Eigen::Vector3d(0, 0, options.hover * k / down));
+
+        PushMotion m;
+        m.direction = u;
+        m.distance = distance;
+        m.tilt = tilt;
+        m.speed_scale = options.speed_scale;
+        Eigen::VectorXd seed = start_joints;
+        bool ok = true;
+        for (std::size_t k = 0; k < tips.size() && ok; ++k) {
+          tg::IkOptions ik;
+          ik.max_attempts = k == 0 ? 30 : 5;
+          // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
+          ik.filter = [&](const Eigen::VectorXd& joints) {
+            return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&
+                   checker->isValid(withJoints(joints));
+          };
+          const tg::IkResult r = agent.chain->inverse(
+              chain_base.inverse() * toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
+          ok = r.solution.has_value();
+          if (!ok) break;
+          seed = *r.solution;
+          if (k == 0) m.hover = withJoints(seed);
+          else m.contact.push_back(withJoints(seed));
+        }
+        if (ok) {
+          out.push_back(std::move(m));
+          break;  // one tilt per side and distance
+        }
+      }
+    }
+    if (!out.empty()) break;  // the smallest distance that works
+  }
+  return out;
+}
+
+}  // namespace tamp::domains::clutter
