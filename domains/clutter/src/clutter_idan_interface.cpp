@@ -90,7 +90,8 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
   int failures = 0;
   for (const Primitive& p : *plan) {
     while (!world_.execute(p)) {
-      if (++failures >= candidates) {
+      // A failure may change the state (clutter_world.h): retry only what still applies.
+      if (++failures >= candidates || !world_.state().applicable(p)) {
         kb_.perceive(world_.state());
         return idan::TransitionResult::allFailed();
       }

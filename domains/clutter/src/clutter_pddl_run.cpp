@@ -229,7 +229,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
       int failures = 0;
       bool done = true;
       while (!world.execute(*p))
-        if (++failures >= candidates) {
+        if (++failures >= candidates || !world.state().applicable(*p)) {
           done = false;
           break;
         }

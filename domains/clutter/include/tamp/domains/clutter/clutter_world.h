@@ -18,6 +18,8 @@ class ClutterWorld {
  public:
   virtual ~ClutterWorld() = default;
   /// Executes `p`: true when it succeeded; false when it failed and the world stayed consistent.
+  /// A failure may still change the state (the geometric hand-over that neither arm completes
+  /// leaves the object on the table): retry `p` only while state().applicable(p).
   virtual bool execute(const Primitive& p) = 0;
   /// Where every object is now (what scene perception reads).
   virtual const ClutterState& state() const = 0;
