@@ -162,6 +162,19 @@ TEST_F(PandaWorld, ArmPushesAnObjectByContact) {
   EXPECT_NE(s.location, tg::ObjectLocation::InGripper);
 }
 
+TEST_F(PandaWorld, ASlowerPathTakesMoreStepsToTheSameState) {
+  tg::Simulator fast(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  tg::Simulator slow(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
+  Eigen::VectorXd q = ready_;
+  q[0] += 0.5;
+  const std::uint64_t fast0 = fast.stepCount(), slow0 = slow.stepCount();
+  fast.executePath({q});
+  slow.executePath({q}, 0.1);
+  EXPECT_NEAR((slow.robotState() - fast.robotState()).norm(), 0.0, 1e-12);
+  EXPECT_GE(slow.stepCount() - slow0, 9 * (fast.stepCount() - fast0));
+  EXPECT_THROW(slow.executePath({q}, 0.0), tamp::geometry::GeometryError);
+}
+
 TEST_F(PandaWorld, DroppedObjectsAreAccountedFor) {
   scene_.movable.push_back(cylinderOnTable("cup", 0.5, 0.0));
   tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
