@@ -76,12 +76,24 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
   const Eigen::Vector2d d = (p - arm).normalized();
   const Eigen::Vector2d side(-d.y(), d.x());
 
-  // The arm touches nothing but the pushed object (and the fingers are closed).
   tg::Scene others = scene;
   others.movable.erase(std::remove_if(others.movable.begin(), others.movable.end(),
                                       [&](const tg::Body& b) { return b.name == object; }),
                        others.movable.end());
-  auto checker = tg::makeCollisionChecker(tg::CollisionWorld::fromScene(robot, robot_base, others));
+  // The arm may touch the pushed object with its fingers only, checked with the object where
+  // the sweep has pushed it by then (it moves with the fingertips once they reach it).
+  std::vector<std::string> fingers;
+  for (const std::string& finger : gripper.finger_joints)
+    for (const tg::Joint& j : robot->joints())
+      if (j.name == finger) fingers.push_back(robot->links()[j.child_link].name);
+  auto checkerWithObjectAt = [&](const Eigen::Vector2d& xy) {
+    tg::Scene moved = scene;
+    for (tg::Body& b : moved.movable)
+      if (b.name == object) b.pose.translation().head<2>() = xy;
+    tg::CollisionWorld world = tg::CollisionWorld::fromScene(robot, robot_base, moved);
+    for (const std::string& f : fingers) world.allowed.allow(object, f);
+    return tg::makeCollisionChecker(world);
+  };
   Eigen::VectorXd closed = state;
   robot->setGripperOpening(agent, 0.0, closed);
 
@@ -144,6 +156,7 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
         const int steps = static_cast<int>(std::ceil(sweep / options.step));
         const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
         for (int k = 1; k <= steps; ++k) tips.push_back(start + u3 * (sweep * k / steps));
+        const std::size_t in_contact = tips.size();  // descent and sweep: tips[0, in_contact)
         const Eigen::Vector3d last = tips.back() - 0.02 * u3;
         tips.push_back(last);
         for (int k = 1; k <= down; ++k)
@@ -159,6 +172,12 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
         for (std::size_t k = 0; k < tips.size() && ok; ++k) {
           tg::IkOptions ik;
           ik.max_attempts = k == 0 ? 30 : 5;
+          const Eigen::Vector2d object_at =
+              k < in_contact
+                  ? Eigen::Vector2d(p + std::clamp((tips[k] - start).dot(u3) - options.contact_gap,
+                                                   0.0, distance) * u)
+                  : end;
+          const auto checker = checkerWithObjectAt(object_at);
           // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
           ik.filter = [&](const Eigen::VectorXd& joints) {
             return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&

@@ -14,7 +14,8 @@
 //   hand-over spot, and clear of every other object's footprint;
 // - the caller's blocking test says the object no longer blocks at its end pose;
 // - IK reaches a hover pose above the sweep start and then every Cartesian step down, through
-//   the sweep and back up, without jumps, and the arm touches nothing but the object on the way.
+//   the sweep and back up, without jumps, and the arm touches nothing on the way but the
+//   object, and that with its fingers only.
 // The caller plans (OMPL) to the hover configuration, then executes `contact` as it is.
 
 #include <Eigen/Geometry>
@@ -33,7 +34,7 @@ struct PushOptions {
   std::vector<double> distances{0.10, 0.14, 0.18, 0.22};  ///< m the object moves, tried in order
   /// rad the direction is turned from sideways away from the arm, tried in order
   std::vector<double> turns{0.0, 0.5, 1.0};
-  std::vector<double> tilts{0.7, 1.0};  ///< rad of the approach axis from the downward vertical
+  std::vector<double> tilts{0.7, 0.5};  ///< rad of the approach axis from the downward vertical
   double tip_height = 0.012;  ///< tool frame (between the fingertips) above the table
   double hover = 0.08;        ///< hover pose above the sweep start
   double contact_gap = 0.015; ///< between the fingers and the object before the sweep
