@@ -8,4 +8,5 @@ tamp_add_test(test_domains_geometric
   SOURCES
     test_geometric_clutter.cpp
     test_geometric_clutter_push.cpp
+    test_geometric_clutter_retries.cpp
   LIBS tamp::domains tamp::geometry)
