@@ -41,8 +41,9 @@ TEST(CliRun, WritesOneCompleteRecordPerRun) {
         "failures", "status", "depth", "retry_graphs", "tp_time_s", "tp_graph_s", "tp_search_s",
         "tp_grounding_s", "replans", "kb_time_s", "mp_time_s", "mp_attempts", "executions",
         "execution_failures", "objects_rearranged", "blocking_set_size", "states_expanded",
-        "states_generated", "peak_memory_mb", "wall_time_s"})
+        "states_generated", "peak_memory_mb", "wall_time_s", "mp_failures"})
     EXPECT_TRUE(j.contains(field)) << field;
+  EXPECT_TRUE(j["mp_failures"].empty()) << "the symbolic world counts no motion failures";
   EXPECT_EQ(j["status"], "solved");
   EXPECT_EQ(j["objects"], 16);
   EXPECT_EQ(j["depth"].get<int>(), j["blocking_set_size"].get<int>() + 1);
@@ -68,6 +69,9 @@ TEST(CliRun, GeometricWorldRunsEndToEnd) {
   EXPECT_EQ(record["world"], "geometric");
   EXPECT_EQ(record["status"], "solved");
   EXPECT_GT(record["mp_attempts"].get<double>(), 0.0);
+  for (const char* cause :
+       {"no_grasp_ik", "invalid_start", "invalid_pre_grasp", "no_path", "push_rejected"})
+    EXPECT_TRUE(record["mp_failures"].contains(cause)) << cause;
 }
 
 TEST(CliCompare, ShardsPartitionTheSweep) {

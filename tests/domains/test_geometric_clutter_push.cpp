@@ -104,6 +104,33 @@ TEST(GeometricPush, TheLargeBlockerIsPushedOutOfTheWay) {
   expectAccountedFor(world);
 }
 
+TEST(GeometricMotionFailures, APushWithNoRoomCountsAsPushRejected) {
+  // The large blocker hemmed in beside and behind (farther from the arm, so not its blockers):
+  // every push path meets another object, the push query dies in the push checks, and the
+  // record says so.
+  const auto g = handBuilt({tallCylinder("target", 0.95, -0.30, 0.015),
+                            tallCylinder("big", 0.80, -0.29, 0.021),
+                            tallCylinder("side_l", 0.83, -0.22, 0.015),
+                            tallCylinder("side_r", 0.83, -0.36, 0.015),
+                            tallCylinder("bystander", 0.85, 0.25, 0.015)},
+                           "target");
+  const ClutterInstance& inst = g->instance;
+  const ObjectId big = idOf(inst, "big");
+  ASSERT_TRUE(inst.objects[big].large);
+  ASSERT_TRUE(inst.blockers[big].empty());
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(*g, FailureModel::none(), 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 2);
+  EXPECT_EQ(planner.failureCounts().at("push_rejected"), 0u);
+  const Arm arm = inst.objects[big].closest_arm;
+  EXPECT_TRUE(world.pushes(arm, big, 0).empty());
+  EXPECT_EQ(planner.simulate({{PrimitiveKind::kPush, big, arm}}, world.state()), 0);
+  std::size_t total = 0;
+  for (const auto& [cause, n] : planner.failureCounts()) total += n;
+  EXPECT_EQ(planner.failureCounts().at("push_rejected"), 1u);
+  EXPECT_EQ(total, 1u) << "one failed query, one cause";
+}
+
 TEST(GeometricPush, BothPlannersRetrieveTheTargetBehindALargeObject) {
   const auto g = behindALargeObject();
   const ClutterInstance& inst = g->instance;
@@ -124,6 +151,7 @@ TEST(GeometricPush, BothPlannersRetrieveTheTargetBehindALargeObject) {
     EXPECT_EQ(r.objects_rearranged, 1u);
     EXPECT_GT(r.mp_attempts, 0u);
     EXPECT_GT(r.mp_time_s, 0.0);
+    EXPECT_EQ(r.mp_failures.count("no_grasp_ik"), 1u) << "the geometric world counts causes";
   }
   EXPECT_EQ(idan.depth, 2u);
 }

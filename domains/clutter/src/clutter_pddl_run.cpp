@@ -243,6 +243,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
   r.tp_time_s = r.tp_grounding_s + r.tp_search_s;
   r.mp_time_s = motion_planner.seconds();
   r.mp_attempts = motion_planner.attempts();
+  r.mp_failures = motion_planner.failureCounts();
   r.executions = world.executions();
   r.execution_failures = world.failures();
   r.objects_rearranged = world.state().objectsRearranged();

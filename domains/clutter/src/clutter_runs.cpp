@@ -66,6 +66,7 @@ RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig
   r.kb_time_s = tmp.groundingSeconds();
   r.mp_time_s = backend.motion_planner->seconds();
   r.mp_attempts = backend.motion_planner->attempts();
+  r.mp_failures = backend.motion_planner->failureCounts();
   r.executions = world.executions();
   r.execution_failures = world.failures();
   r.objects_rearranged = world.state().objectsRearranged();

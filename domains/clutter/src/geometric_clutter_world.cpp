@@ -388,6 +388,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
                      free_checker.get());
   if (grasps.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
+    ++stats_.failures.no_grasp_ik;
     return 0;
   }
   std::stable_sort(grasps.begin(), grasps.end(), [](const tg::Grasp& a, const tg::Grasp& b) {
@@ -401,16 +402,39 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   req.planner = "RRTConnect";
   req.time_limit = world_.options().time_limit;
   int solved = 0;
+  tg::PlanStatus last = tg::PlanStatus::Timeout;
   for (int c = 0; c < candidates_; ++c) {
     req.seed = g.instance.seed * 1000003u + 7777u + query_++;
     const tg::PlanResult r = planner.plan(req);
     ++stats_.attempts;
     stats_.seconds += r.planning_time;
     stats_.collision_checks += r.collision_checks;
+    last = r.status;
     if (r.solved()) ++solved;
     else if (r.status != tg::PlanStatus::Timeout) break;  // invalid start/goal: no retry helps
   }
+  if (solved == 0) countFailure(last);
   return solved;
+}
+
+std::map<std::string, std::size_t> GeometricClutterMotionPlanner::failureCounts() const {
+  const GeometricMotionFailures& f = stats_.failures;
+  return {{"no_grasp_ik", f.no_grasp_ik},
+          {"invalid_start", f.invalid_start},
+          {"invalid_pre_grasp", f.invalid_pre_grasp},
+          {"no_path", f.no_path},
+          {"push_rejected", f.push_rejected}};
+}
+
+void GeometricClutterMotionPlanner::countFailure(tg::PlanStatus status) {
+  GeometricMotionFailures& f = stats_.failures;
+  switch (status) {
+    case tg::PlanStatus::Solved: break;
+    case tg::PlanStatus::Timeout: ++f.no_path; break;
+    case tg::PlanStatus::InvalidStart: ++f.invalid_start; break;
+    case tg::PlanStatus::InvalidGoal:
+    case tg::PlanStatus::NoIkSolution: ++f.invalid_pre_grasp; break;
+  }
 }
 
 int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
@@ -419,6 +443,7 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   const std::vector<PushMotion> motions = world_.pushes(p.arm, p.object, 1000000u + query_);
   if (motions.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
+    ++stats_.failures.push_rejected;
     return 0;
   }
   const tg::Simulator& sim = world_.simulator();
@@ -437,6 +462,7 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   req.time_limit = world_.options().time_limit;
   req.goal_joints.resize(static_cast<Eigen::Index>(agent.variables.size()));
   int solved = 0;
+  tg::PlanStatus last = tg::PlanStatus::Timeout;
   for (int c = 0; c < candidates_; ++c) {
     const PushMotion& m = motions[static_cast<std::size_t>(c) % motions.size()];
     for (std::size_t i = 0; i < agent.variables.size(); ++i)
@@ -447,7 +473,9 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
     stats_.seconds += r.planning_time;
     stats_.collision_checks += r.collision_checks;
     if (r.solved()) ++solved;
+    else if (r.status != tg::PlanStatus::Timeout) last = r.status;  // says more than a timeout
   }
+  if (solved == 0) countFailure(last);
   return solved;
 }
 

@@ -24,6 +24,8 @@ struct RunRecord {
   std::size_t replans = 0;
   double kb_time_s = 0;  ///< grounding queries of the knowledge base / TMP interface
   double mp_time_s = 0;
+  /// Failed motion queries by cause (geometric clutter world); empty where not counted.
+  std::map<std::string, std::size_t> mp_failures;
   std::size_t mp_attempts = 0, executions = 0, execution_failures = 0;
   std::size_t objects_rearranged = 0, blocking_set_size = 0;
   std::size_t states_expanded = 0, states_generated = 0;

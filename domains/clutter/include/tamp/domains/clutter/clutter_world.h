@@ -6,6 +6,7 @@
 // every object is. ClutterMotionPlanner: the in-the-loop simulation of Workflow 1, answering how
 // many candidate motions realise a sequence of primitives from a state (0: no motion).
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,6 +36,8 @@ class ClutterMotionPlanner {
   virtual std::size_t attempts() const = 0;
   /// Seconds spent planning motions (the paper's MP time).
   virtual double seconds() const = 0;
+  /// Failed motion queries by cause (the run record's mp_failures); empty when not counted.
+  virtual std::map<std::string, std::size_t> failureCounts() const { return {}; }
 };
 
 }  // namespace tamp::domains::clutter

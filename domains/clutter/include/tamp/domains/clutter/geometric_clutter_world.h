@@ -28,6 +28,7 @@
 //
 // Not thread safe (one simulator, one executor).
 
+#include <map>
 #include <memory>
 #include <random>
 #include <string>
@@ -38,11 +39,22 @@
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/domains/clutter/geometric_push.h"
 #include "tamp/domains/clutter/symbolic_clutter_world.h"
+#include "tamp/geometry/planning/motion_planner.h"
 #include "tamp/geometry/simulation/action_executor.h"
 #include "tamp/geometry/simulation/failure_model.h"
 #include "tamp/geometry/simulation/simulator.h"
 
 namespace tamp::domains::clutter {
+
+/// Why in-the-loop grasp and push queries found no motion: one count per failed query, by the
+/// first stage that rejected it (what a stalled run's record says).
+struct GeometricMotionFailures {
+  std::size_t no_grasp_ik = 0;        ///< no side grasp with a collision-free IK solution
+  std::size_t invalid_start = 0;      ///< the robot's current configuration is in collision
+  std::size_t invalid_pre_grasp = 0;  ///< no valid configuration at the pre-grasp (hover) poses
+  std::size_t no_path = 0;            ///< OMPL found no path within its time bound
+  std::size_t push_rejected = 0;      ///< no push passed geometric_push.h's checks
+};
 
 /// Motion-planning figures shared by the world (planning inside executions) and the motion
 /// planner (in-the-loop simulation): OMPL solve time and attempts, as the run record reports.
@@ -50,6 +62,7 @@ struct GeometricMotionStats {
   double seconds = 0.0;
   std::size_t attempts = 0;
   std::uint64_t collision_checks = 0;
+  GeometricMotionFailures failures;  ///< of the motion planner's queries
 };
 
 struct GeometricWorldOptions {
@@ -122,10 +135,13 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   int simulate(const std::vector<Primitive>& plan, const ClutterState& state) override;
   std::size_t attempts() const override { return stats_.attempts; }
   double seconds() const override { return stats_.seconds; }
+  std::map<std::string, std::size_t> failureCounts() const override;
 
  private:
   int planGrasp(const Primitive& p);
   int planPush(const Primitive& p);
+  /// Counts the failure of a query whose attempts all ended in `status` (not Solved).
+  void countFailure(geometry::PlanStatus status);
   const GeometricClutterWorld& world_;
   GeometricMotionStats& stats_;
   int candidates_;
