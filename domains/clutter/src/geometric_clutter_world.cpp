@@ -129,9 +129,7 @@ void GeometricClutterWorld::retreat(const std::string& agent_name) {
   for (int attempt = 0; attempt < options_.attempts; ++attempt) {
     req.seed = scene_.instance.seed * 1000003u + 99991u + retreats_++;
     const tg::PlanResult r = planner.plan(req);
-    stats_.seconds += r.planning_time;
-    ++stats_.attempts;
-    stats_.collision_checks += r.collision_checks;
+    stats_.count(r);
     if (r.solved()) {
       sim_->executePath(r.path);
       return;
@@ -177,9 +175,7 @@ bool GeometricClutterWorld::place(const std::string& agent_name, const tg::Regio
   for (int attempt = 0; attempt < options_.attempts; ++attempt) {
     req.seed = scene_.instance.seed * 1000003u + 55711u + retreats_++;
     const tg::PlanResult r = planner.plan(req);
-    stats_.seconds += r.planning_time;
-    ++stats_.attempts;
-    stats_.collision_checks += r.collision_checks;
+    stats_.count(r);
     if (r.solved()) {
       // The place failure of the model: the gripper slips before reaching the pose, so the
       // object stays in hand (the state stays true; the planner tries again).
@@ -298,9 +294,7 @@ bool GeometricClutterWorld::push(Arm arm, ObjectId o, bool fail) {
     for (int attempt = 0; attempt < options_.attempts; ++attempt) {
       req.seed = scene_.instance.seed * 1000003u + 33331u + retreats_++;
       const tg::PlanResult r = planner.plan(req);
-      stats_.seconds += r.planning_time;
-      ++stats_.attempts;
-      stats_.collision_checks += r.collision_checks;
+      stats_.count(r);
       if (!r.solved()) {
         if (r.status != tg::PlanStatus::Timeout) break;
         continue;
@@ -406,9 +400,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   for (int c = 0; c < candidates_; ++c) {
     req.seed = g.instance.seed * 1000003u + 7777u + query_++;
     const tg::PlanResult r = planner.plan(req);
-    ++stats_.attempts;
-    stats_.seconds += r.planning_time;
-    stats_.collision_checks += r.collision_checks;
+    stats_.count(r);
     last = r.status;
     if (r.solved()) ++solved;
     else if (r.status != tg::PlanStatus::Timeout) break;  // invalid start/goal: no retry helps
@@ -469,9 +461,7 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
       req.goal_joints[static_cast<Eigen::Index>(i)] = m.hover[agent.variables[i]];
     req.seed = g.instance.seed * 1000003u + 8888u + query_++;
     const tg::PlanResult r = planner.plan(req);
-    ++stats_.attempts;
-    stats_.seconds += r.planning_time;
-    stats_.collision_checks += r.collision_checks;
+    stats_.count(r);
     if (r.solved()) ++solved;
     else if (r.status != tg::PlanStatus::Timeout) last = r.status;  // says more than a timeout
   }

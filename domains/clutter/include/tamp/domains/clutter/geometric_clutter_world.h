@@ -63,6 +63,12 @@ struct GeometricMotionStats {
   std::size_t attempts = 0;
   std::uint64_t collision_checks = 0;
   GeometricMotionFailures failures;  ///< of the motion planner's queries
+  /// One OMPL query: its time, checks and one attempt.
+  void count(const geometry::PlanResult& r) {
+    seconds += r.planning_time;
+    ++attempts;
+    collision_checks += r.collision_checks;
+  }
 };
 
 struct GeometricWorldOptions {
