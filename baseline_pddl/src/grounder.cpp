@@ -108,6 +108,27 @@ class Grounder {
     return best;
   }
 
+  /// Binds the free variables of `l` to the arguments of its reached fact `fact` (recorded in
+  /// `newly`, for the caller to unbind); false when a constant, a bound variable or a type clashes.
+  bool unify(const Literal& l, std::size_t fact, const ActionSchema& a, std::vector<int>& binding,
+             std::vector<int>& newly) const {
+    const std::vector<int>& args = reached_by_predicate_[l.predicate][fact];  // not kept across match()
+    for (std::size_t i = 0; i < args.size(); ++i) {
+      const Term& t = l.args[i];
+      if (!t.is_variable) {
+        if (t.index != args[i]) return false;
+      } else if (binding[t.index] >= 0) {
+        if (binding[t.index] != args[i]) return false;
+      } else if (domain_.isSubtype(problem_.object_types[args[i]], a.variables[t.index].type)) {
+        binding[t.index] = args[i];
+        newly.push_back(t.index);
+      } else {
+        return false;
+      }
+    }
+    return true;
+  }
+
   /// Calls visit(k) for every candidate fact index k of `l`. Indices are taken from a size
   /// snapshot and re-read on every step, because visit may add facts (and so reallocate).
   template <class Visit>
@@ -166,22 +187,7 @@ class Grounder {
       const Literal& l = *positive[k];
       forEachCandidate(l, binding, [&](std::size_t fact) {
         std::vector<int> newly;
-        bool ok = true;
-        const std::vector<int>& args = reached_by_predicate_[l.predicate][fact];  // not kept across match()
-        for (std::size_t i = 0; i < args.size() && ok; ++i) {
-          const Term& t = l.args[i];
-          if (!t.is_variable) {
-            ok = t.index == args[i];
-          } else if (binding[t.index] >= 0) {
-            ok = binding[t.index] == args[i];
-          } else if (domain_.isSubtype(problem_.object_types[args[i]], a.variables[t.index].type)) {
-            binding[t.index] = args[i];
-            newly.push_back(t.index);
-          } else {
-            ok = false;
-          }
-        }
-        if (ok) match(k + 1);
+        if (unify(l, fact, a, binding, newly)) match(k + 1);
         for (int v : newly) binding[v] = -1;
       });
     };
@@ -246,22 +252,7 @@ class Grounder {
       const Literal& l = *positive[k];
       forEachCandidate(l, binding, [&](std::size_t fact) {
         std::vector<int> newly;
-        bool ok = true;
-        const std::vector<int>& args = reached_by_predicate_[l.predicate][fact];  // not kept across match()
-        for (std::size_t i = 0; i < args.size() && ok; ++i) {
-          const Term& t = l.args[i];
-          if (!t.is_variable) {
-            ok = t.index == args[i];
-          } else if (binding[t.index] >= 0) {
-            ok = binding[t.index] == args[i];
-          } else if (domain_.isSubtype(problem_.object_types[args[i]], a.variables[t.index].type)) {
-            binding[t.index] = args[i];
-            newly.push_back(t.index);
-          } else {
-            ok = false;
-          }
-        }
-        if (ok) match(k + 1);
+        if (unify(l, fact, a, binding, newly)) match(k + 1);
         for (int v : newly) binding[v] = -1;
       });
     };
