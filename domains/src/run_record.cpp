@@ -42,6 +42,9 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   j["states_generated"] = r.states_generated;
   j["peak_memory_mb"] = r.peak_memory_mb;
   j["wall_time_s"] = r.wall_time_s;
+  j["learned_blockers"] = r.learned_blockers;
+  j["learned_unreachable"] = r.learned_unreachable;
+  j["blocking_set_known"] = r.blocking_set_known;
   // Last, so the columns before it keep their order; {} where nothing counts failures.
   j["mp_failures"] = nlohmann::ordered_json::object();
   for (const auto& [cause, n] : r.mp_failures) j["mp_failures"][cause] = n;

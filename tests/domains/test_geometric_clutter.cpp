@@ -279,15 +279,20 @@ std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_se
     ++solved;
     EXPECT_GT(idan.mp_time_s, 0.0);
     EXPECT_TRUE(inHand(final_idan[inst.target]));
-    EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_size);
-    EXPECT_EQ(idan.depth, idan.blocking_set_size + 1);
+    // Failures off: what leaves the table is exactly the blocking set the knowledge base
+    // identified (at the start, grown by what the motion level found in the way), and every
+    // graph but the last either re-arranged one object or was a retry after such a finding.
+    EXPECT_GE(idan.blocking_set_known, idan.blocking_set_size);
+    EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_known);
+    EXPECT_EQ(idan.depth, idan.objects_rearranged + 1 + idan.retry_graphs);
+    EXPECT_LE(idan.retry_graphs, idan.learned_blockers + idan.learned_unreachable);
     rearranged_total += idan.objects_rearranged;
 
     const RunRecord pddl = runClutterPddl(inst, c, *parsePddlPlannerName("astar-ff"), &final_pddl);
     EXPECT_EQ(pddl.status, "solved");
     EXPECT_TRUE(inHand(final_pddl[inst.target]));
     EXPECT_EQ(final_pddl.size(), objects);
-    EXPECT_EQ(pddl.objects_rearranged, pddl.blocking_set_size);
+    EXPECT_EQ(pddl.objects_rearranged, pddl.blocking_set_known);
     EXPECT_EQ(pddl.blocking_set_size, idan.blocking_set_size);
     EXPECT_GT(pddl.mp_attempts, 0u);
     EXPECT_GT(pddl.mp_time_s, 0.0);

@@ -16,15 +16,6 @@ std::optional<Arm> armOfRole(const std::string& role) {
   return std::nullopt;
 }
 
-// The paper grounds `arm` by geometry: the arm closest to the object, else the other if free.
-std::optional<Arm> chooseArm(const ClutterState& state, ObjectId object) {
-  const Arm closest = state.instance().objects[object].closest_arm;
-  const Arm other = closest == Arm::kLeft ? Arm::kRight : Arm::kLeft;
-  if (!state.held(closest)) return closest;
-  if (!state.held(other)) return other;
-  return std::nullopt;
-}
-
 }  // namespace
 
 ClutterIdanInterface::ClutterIdanInterface(ClutterWorld& world, ClutterKnowledgeBase& kb,
@@ -46,7 +37,8 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
       if (scratch.location(*object) == Location::kLeftHand ||
           scratch.location(*object) == Location::kRightHand)
         continue;  // already in hand from an interrupted re-arrangement
-      const auto arm = fixed_arm ? fixed_arm : chooseArm(scratch, *object);
+      // The paper grounds `arm` by geometry: the closest arm, else the other (ClutterKnowledgeBase).
+      const auto arm = fixed_arm ? fixed_arm : kb_.armFor(scratch, *object);
       if (!arm) return std::nullopt;
       p = Primitive{action.name == "grasp" ? PrimitiveKind::kGrasp : PrimitiveKind::kPush,
                     *object, *arm};
@@ -84,7 +76,14 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
   if (!plan) return idan::TransitionResult::noMotion();
 
   const int candidates = planner_.simulate(*plan, kb_.state());
-  if (candidates == 0) return idan::TransitionResult::noMotion();
+  if (candidates == 0) {
+    // What the motion level found in the way is new knowledge (a blocker, an arm that cannot
+    // reach): the arcs of this graph were grounded without it, so this is a NULL that grows a
+    // retry graph on the same configuration, grounded anew; with nothing learned, no motion.
+    const auto obstruction = planner_.lastObstruction();
+    if (obstruction && kb_.learn(*obstruction)) return idan::TransitionResult::allFailed();
+    return idan::TransitionResult::noMotion();
+  }
 
   // FBT then Execute: every candidate is equally good here; a failure moves to the next one.
   int failures = 0;

@@ -1,21 +1,55 @@
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace tamp::domains::clutter {
 
-ClutterKnowledgeBase::ClutterKnowledgeBase(const ClutterInstance& instance) : state_(instance) {
+ClutterKnowledgeBase::ClutterKnowledgeBase(const ClutterInstance& instance)
+    : known_(instance), state_(known_) {
   history_.push_back(0);
   initial_blocking_set_size_ = state_.currentBlockingSet().size();
 }
 
 std::uint64_t ClutterKnowledgeBase::perceive(const ClutterState& reading) {
-  if (!(reading == state_)) {
-    state_ = reading;
+  ClutterState seen = reading.over(known_);
+  if (!(seen == state_)) {
+    state_ = std::move(seen);
     history_.push_back(history_.size());
+    unreachable_.clear();  // the robot or the objects around moved
   }
   return configuration();
+}
+
+bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
+  const ObjectId o = obstruction.primitive.object;
+  bool learned = false;
+  for (ObjectId b : obstruction.objects) {
+    // Only what is still on the table can leave it; the target never does; an edge b -> o
+    // that closes a cycle (o must leave before b) would leave neither ever free.
+    if (b == o || b == known_.target || state_.location(b) != Location::kTable) continue;
+    auto& blockers = known_.blockers[o];
+    if (std::find(blockers.begin(), blockers.end(), b) != blockers.end()) continue;
+    const std::vector<ObjectId> before_b = blockingSet(known_, b);
+    if (std::find(before_b.begin(), before_b.end(), o) != before_b.end()) continue;
+    blockers.push_back(b);
+    ++learned_blockers_;
+    learned = true;
+  }
+  if (!learned && unreachable_.insert({o, obstruction.primitive.arm}).second) {
+    ++learned_unreachable_;
+    learned = true;
+  }
+  return learned;
+}
+
+std::optional<Arm> ClutterKnowledgeBase::armFor(const ClutterState& state, ObjectId o) const {
+  const Arm closest = known_.objects[o].closest_arm;
+  const Arm other = closest == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+  for (Arm arm : {closest, other})
+    if (!state.held(arm) && reachable(o, arm)) return arm;
+  return std::nullopt;
 }
 
 std::optional<ObjectId> ClutterKnowledgeBase::heldObject() const {
@@ -40,6 +74,8 @@ std::optional<ObjectId> ClutterKnowledgeBase::ground(std::string_view argument) 
   std::optional<ObjectId> best;
   double best_key = std::numeric_limits<double>::infinity();
   auto consider = [&](ObjectId o, double key) {
+    // An object neither arm is believed to reach is no candidate (learn()).
+    if (!reachable(o, Arm::kLeft) && !reachable(o, Arm::kRight)) return;
     if (key < best_key) best_key = key, best = o;
   };
   const ClutterObject& t = inst.objects[target];

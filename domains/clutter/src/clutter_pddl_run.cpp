@@ -56,8 +56,15 @@ SceneFromKb sceneFromKb(const ClutterKnowledgeBase& kb, bool relevant_only) {
     s.x.push_back(obj.x);
     s.y.push_back(obj.y);
     s.large.push_back(obj.large);
-    // The paper allocates a pick to the arm closest to the object; TMP-IDAN does the same.
-    s.reach[obj.closest_arm == Arm::kLeft ? 0 : 1][k] = true;
+    // The paper allocates a pick to the arm closest to the object, TMP-IDAN does the same; the
+    // other arm when the KB learned the closest cannot reach it (ClutterKnowledgeBase::armFor).
+    const ObjectId o = out.ids[k];
+    const Arm other = obj.closest_arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+    for (Arm arm : {obj.closest_arm, other})
+      if (kb.reachable(o, arm)) {
+        s.reach[arm == Arm::kLeft ? 0 : 1][k] = true;
+        break;
+      }
     const Location l = state.location(out.ids[k]);
     if (l == Location::kLeftHand) s.held[0] = static_cast<int>(k);
     if (l == Location::kRightHand) s.held[1] = static_cast<int>(k);
@@ -159,14 +166,12 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
   r.objects = instance.objects.size();
   r.seed = instance.seed;
   r.failures = config.failures;
-  r.blocking_set_size = kb.initialBlockingSetSize();
 
   auto targetHeld = [&] {
     const Location l = world.state().location(instance.target);
     return l == Location::kLeftHand || l == Location::kRightHand;
   };
   std::size_t plans = 0;
-  std::optional<std::uint64_t> no_motion_at;  // configuration of the last step without motion
   bool stuck = false;
   while (!targetHeld()) {
     if (stuck) {
@@ -220,10 +225,11 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
       if (!p) continue;
       const int candidates = motion_planner.simulate({*p}, kb.state());
       if (candidates == 0) {
-        // The KB did not predict this. Replanning from the same configuration would give the
-        // same plan again (the encoding cannot express "no motion here"), so that ends the run.
-        if (no_motion_at && *no_motion_at == kb.configuration()) stuck = true;
-        no_motion_at = kb.configuration();
+        // The KB did not predict this: it learns what the motion level found in the way and the
+        // problem is written again. With nothing learned the same plan would come back, so that
+        // ends the run.
+        const auto obstruction = motion_planner.lastObstruction();
+        if (!obstruction || !kb.learn(*obstruction)) stuck = true;
         break;
       }
       int failures = 0;
@@ -247,6 +253,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
   r.executions = world.executions();
   r.execution_failures = world.failures();
   r.objects_rearranged = world.state().objectsRearranged();
+  recordKnowledge(kb, r);
   r.peak_memory_mb = peakMemoryMb();
   r.wall_time_s = since(wall_start);
   if (final_locations) *final_locations = world.state().locations();

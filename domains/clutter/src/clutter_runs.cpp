@@ -26,6 +26,13 @@ ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
           config.geometric_scene};
 }
 
+void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
+  r.blocking_set_size = kb.initialBlockingSetSize();
+  r.learned_blockers = kb.learnedBlockers();
+  r.learned_unreachable = kb.learnedUnreachable();
+  r.blocking_set_known = blockingSet(kb.instance(), kb.instance().target).size();
+}
+
 std::string defaultClutterGraphSpec() { return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml"; }
 
 RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* final_locations) {
@@ -70,7 +77,7 @@ RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig
   r.executions = world.executions();
   r.execution_failures = world.failures();
   r.objects_rearranged = world.state().objectsRearranged();
-  r.blocking_set_size = kb.initialBlockingSetSize();
+  recordKnowledge(kb, r);
   r.states_expanded = result.transitions_requested;
   r.peak_memory_mb = peakMemoryMb();
   r.wall_time_s =

@@ -1,6 +1,8 @@
 #include "tamp/domains/clutter/clutter_state.h"
 
 #include <cassert>
+#include <stdexcept>
+#include <string>
 
 namespace tamp::domains::clutter {
 
@@ -33,6 +35,16 @@ Arm otherArm(Arm arm) { return arm == Arm::kLeft ? Arm::kRight : Arm::kLeft; }
 
 ClutterState::ClutterState(const ClutterInstance& instance)
     : instance_(&instance), location_(instance.objects.size(), Location::kTable) {}
+
+ClutterState ClutterState::over(const ClutterInstance& instance) const {
+  if (instance.objects.size() != instance_->objects.size())
+    throw std::invalid_argument("clutter state: the instance has " +
+                                std::to_string(instance.objects.size()) + " objects, expected " +
+                                std::to_string(instance_->objects.size()));
+  ClutterState out = *this;
+  out.instance_ = &instance;
+  return out;
+}
 
 bool ClutterState::isFree(ObjectId o) const {
   for (ObjectId b : instance_->blockers[o])

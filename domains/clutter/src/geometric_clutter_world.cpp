@@ -1,10 +1,12 @@
 #include "tamp/domains/clutter/geometric_clutter_world.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "tamp/geometry/collision/collision_backend.h"
+#include "tamp/geometry/planning/arm_obstruction.h"
 #include "tamp/geometry/planning/motion_planner.h"
 #include "tamp/domains/clutter/geometric_push.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
@@ -269,6 +271,23 @@ std::vector<PushMotion> GeometricClutterWorld::pushes(Arm arm, ObjectId o,
                     [&](const tg::Scene& after) { return stillBlocks(o, after); }, rng);
 }
 
+std::vector<ObjectId> GeometricClutterWorld::pushObstructions(Arm arm, ObjectId o) const {
+  const tg::Agent& agent = scene_.robot->agent(agentOf(arm));
+  return objectIds(pushPathObstructions(
+      sim_->scene(), scene_.instance.objects[o].name, *scene_.robot, agent, scene_.robot_base,
+      sim_->robotState(), {scene_.storage, scene_.handover},
+      [&](const tg::Scene& after) { return stillBlocks(o, after); }));
+}
+
+std::vector<ObjectId> GeometricClutterWorld::objectIds(const std::vector<std::string>& names) const {
+  std::vector<ObjectId> ids;
+  const auto& objects = scene_.instance.objects;
+  for (const std::string& name : names)
+    for (ObjectId o = 0; o < objects.size(); ++o)
+      if (objects[o].name == name) ids.push_back(o);
+  return ids;
+}
+
 bool GeometricClutterWorld::push(Arm arm, ObjectId o, bool fail) {
   const std::string agent_name = agentOf(arm);
   const tg::Agent& agent = scene_.robot->agent(agent_name);
@@ -383,6 +402,12 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   if (grasps.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
     ++stats_.failures.no_grasp_ik;
+    const auto start_time = std::chrono::steady_clock::now();
+    const tg::ArmObstruction in_the_way = tg::identifyArmObstruction(
+        scene, name, g.robot, agent, g.robot_base, start, rng, executionGrasp(g.grasp));
+    stats_.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+    obstruction_ = MotionObstruction{p, world_.objectIds(in_the_way.obstacles)};
     return 0;
   }
   std::stable_sort(grasps.begin(), grasps.end(), [](const tg::Grasp& a, const tg::Grasp& b) {
@@ -405,7 +430,10 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
     if (r.solved()) ++solved;
     else if (r.status != tg::PlanStatus::Timeout) break;  // invalid start/goal: no retry helps
   }
-  if (solved == 0) countFailure(last);
+  if (solved == 0) {
+    countFailure(last);
+    obstruction_ = MotionObstruction{p, {}};  // grasps exist: the objects are not in the way
+  }
   return solved;
 }
 
@@ -436,6 +464,10 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   if (motions.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
     ++stats_.failures.push_rejected;
+    const auto start_time = std::chrono::steady_clock::now();
+    obstruction_ = MotionObstruction{p, world_.pushObstructions(p.arm, p.object)};
+    stats_.seconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
     return 0;
   }
   const tg::Simulator& sim = world_.simulator();
@@ -465,12 +497,16 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
     if (r.solved()) ++solved;
     else if (r.status != tg::PlanStatus::Timeout) last = r.status;  // says more than a timeout
   }
-  if (solved == 0) countFailure(last);
+  if (solved == 0) {
+    countFailure(last);
+    obstruction_ = MotionObstruction{p, {}};
+  }
   return solved;
 }
 
 int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
                                             const ClutterState& state) {
+  obstruction_.reset();
   ClutterState scratch = state;
   int candidates = candidates_;
   bool first_motion = true;

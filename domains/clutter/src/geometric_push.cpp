@@ -54,6 +54,83 @@ Eigen::Isometry3d toolPose(const Eigen::Vector3d& tip, const Eigen::Vector2d& u2
   return pose;
 }
 
+// One straight push of the object, in the plane: direction, distance, end of its centre.
+struct PushPath {
+  Eigen::Vector2d u;
+  double distance;
+  Eigen::Vector2d end;
+};
+
+// The pushes planPushes tries, in its order (distance, then direction): sideways first, then
+// turned away from the arm by `turns` (past the objects behind it), each pair with the side that
+// has more room (clearance of the longest path from the nearest other footprint) first. Those
+// whose end leaves the table or touches a `keep_free` region are left out.
+std::vector<PushPath> candidatePaths(const tg::Body& body, const tg::Scene& others,
+                                     const tg::Region& table,
+                                     const std::vector<tg::Region>& keep_free,
+                                     const Eigen::Vector2d& arm, const PushOptions& options) {
+  const double radius = tg::footprintRadius(body);
+  const Eigen::Vector2d p = body.pose.translation().head<2>();
+  const Eigen::Vector2d d = (p - arm).normalized();
+  const Eigen::Vector2d side(-d.y(), d.x());
+  std::vector<Eigen::Vector2d> directions;
+  for (double turn : options.turns) {
+    std::vector<std::pair<double, Eigen::Vector2d>> pair;
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::Vector2d u = std::cos(turn) * sign * side + std::sin(turn) * d;
+      double room = std::numeric_limits<double>::infinity();
+      const Eigen::Vector2d end = p + options.distances.back() * u;
+      for (const tg::Body& b : others.movable)
+        room = std::min(room, segmentDistance(b.pose.translation().head<2>(), p, end) -
+                                  tg::footprintRadius(b));
+      pair.emplace_back(room, u);
+    }
+    if (pair[1].first > pair[0].first) std::swap(pair[0], pair[1]);
+    for (const auto& [room, u] : pair) directions.push_back(u);
+  }
+  std::vector<PushPath> out;
+  for (double distance : options.distances)
+    for (const Eigen::Vector2d& u : directions) {
+      const Eigen::Vector2d end = p + distance * u;
+      if (!insideRegion(table, end, radius, options.table_margin)) continue;
+      bool clear = true;
+      for (const tg::Region& r : keep_free) clear = clear && !touchesRegion(r, end, radius);
+      if (clear) out.push_back({u, distance, end});
+    }
+  return out;
+}
+
+// The other objects whose footprints the object's path meets (within `clearance`), scene order.
+std::vector<std::string> pathHits(const tg::Body& body, const tg::Scene& others,
+                                  const PushPath& path, double clearance) {
+  const double radius = tg::footprintRadius(body);
+  const Eigen::Vector2d p = body.pose.translation().head<2>();
+  std::vector<std::string> hits;
+  for (const tg::Body& b : others.movable)
+    if (segmentDistance(b.pose.translation().head<2>(), p, path.end) <=
+        radius + tg::footprintRadius(b) + clearance)
+      hits.push_back(b.name);
+  return hits;
+}
+
+// The scene without `object`.
+tg::Scene withoutObject(const tg::Scene& scene, const std::string& object) {
+  tg::Scene others = scene;
+  others.movable.erase(std::remove_if(others.movable.begin(), others.movable.end(),
+                                      [&](const tg::Body& b) { return b.name == object; }),
+                       others.movable.end());
+  return others;
+}
+
+// The scene with `object` moved to `xy`.
+tg::Scene withObjectAt(const tg::Scene& scene, const std::string& object,
+                       const Eigen::Vector2d& xy) {
+  tg::Scene moved = scene;
+  for (tg::Body& b : moved.movable)
+    if (b.name == object) b.pose.translation().head<2>() = xy;
+  return moved;
+}
+
 }  // namespace
 
 std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& object,
@@ -72,14 +149,7 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
   const Eigen::Vector2d p = body->pose.translation().head<2>();
   const double top = table->pose.translation().z();
   const Eigen::Isometry3d chain_base = robot_base * robot->linkPose(state, agent.base_link);
-  const Eigen::Vector2d arm = chain_base.translation().head<2>();
-  const Eigen::Vector2d d = (p - arm).normalized();
-  const Eigen::Vector2d side(-d.y(), d.x());
-
-  tg::Scene others = scene;
-  others.movable.erase(std::remove_if(others.movable.begin(), others.movable.end(),
-                                      [&](const tg::Body& b) { return b.name == object; }),
-                       others.movable.end());
+  const tg::Scene others = withoutObject(scene, object);
   // The arm may touch the pushed object with its fingers only, checked with the object where
   // the sweep has pushed it by then (it moves with the fingertips once they reach it).
   std::vector<std::string> fingers;
@@ -87,34 +157,13 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
     for (const tg::Joint& j : robot->joints())
       if (j.name == finger) fingers.push_back(robot->links()[j.child_link].name);
   auto checkerWithObjectAt = [&](const Eigen::Vector2d& xy) {
-    tg::Scene moved = scene;
-    for (tg::Body& b : moved.movable)
-      if (b.name == object) b.pose.translation().head<2>() = xy;
-    tg::CollisionWorld world = tg::CollisionWorld::fromScene(robot, robot_base, moved);
+    tg::CollisionWorld world =
+        tg::CollisionWorld::fromScene(robot, robot_base, withObjectAt(scene, object, xy));
     for (const std::string& f : fingers) world.allowed.allow(object, f);
     return tg::makeCollisionChecker(world);
   };
   Eigen::VectorXd closed = state;
   robot->setGripperOpening(agent, 0.0, closed);
-
-  // Directions: sideways first, then turned away from the arm by `turns` (past the objects
-  // behind it), each pair with the side that has more room (clearance of the longest path from
-  // the nearest other footprint) first.
-  std::vector<Eigen::Vector2d> directions;
-  for (double turn : options.turns) {
-    std::vector<std::pair<double, Eigen::Vector2d>> pair;
-    for (double sign : {1.0, -1.0}) {
-      const Eigen::Vector2d u = std::cos(turn) * sign * side + std::sin(turn) * d;
-      double room = std::numeric_limits<double>::infinity();
-      const Eigen::Vector2d end = p + options.distances.back() * u;
-      for (const tg::Body& b : others.movable)
-        room = std::min(room, segmentDistance(b.pose.translation().head<2>(), p, end) -
-                                  tg::footprintRadius(b));
-      pair.emplace_back(room, u);
-    }
-    if (pair[1].first > pair[0].first) std::swap(pair[0], pair[1]);
-    for (const auto& [room, u] : pair) directions.push_back(u);
-  }
 
   auto withJoints = [&](const Eigen::VectorXd& joints) {
     Eigen::VectorXd q = closed;
@@ -126,80 +175,98 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
   for (std::size_t i = 0; i < agent.variables.size(); ++i)
     start_joints[static_cast<Eigen::Index>(i)] = state[agent.variables[i]];
 
-  for (double distance : options.distances) {
-    for (const Eigen::Vector2d& u : directions) {
-      // The object's path and end pose, in the plane.
-      const Eigen::Vector2d end = p + distance * u;
-      if (!insideRegion(*table, end, radius, options.table_margin)) continue;
-      bool clear = true;
-      for (const tg::Region& r : keep_free) clear = clear && !touchesRegion(r, end, radius);
-      for (const tg::Body& b : others.movable)
-        clear = clear && segmentDistance(b.pose.translation().head<2>(), p, end) >
-                             radius + tg::footprintRadius(b) + options.clearance;
-      if (!clear) continue;
-      tg::Scene after = scene;
-      for (tg::Body& b : after.movable)
-        if (b.name == object) b.pose.translation().head<2>() = end;
-      if (still_blocks(after)) continue;
+  const std::vector<PushPath> paths = candidatePaths(
+      *body, others, *table, keep_free, chain_base.translation().head<2>(), options);
+  for (const PushPath& path : paths) {
+    // The smallest distance that works: paths are in order of distance.
+    if (!out.empty() && path.distance > out.front().distance) break;
+    const Eigen::Vector2d& u = path.u;
+    const double distance = path.distance;
+    const Eigen::Vector2d& end = path.end;
+    if (!pathHits(*body, others, path, options.clearance).empty()) continue;
+    if (still_blocks(withObjectAt(scene, object, end))) continue;
 
-      for (double tilt : options.tilts) {
-        // Fingertips from the hover pose down to the contact gap, through the object's place by
-        // `distance`, back off, and up again.
-        const Eigen::Vector3d start(p.x() - u.x() * (radius + options.contact_gap + 0.005),
-                                    p.y() - u.y() * (radius + options.contact_gap + 0.005),
-                                    top + options.tip_height);
-        std::vector<Eigen::Vector3d> tips;
-        const int down = static_cast<int>(std::ceil(options.hover / options.step));
-        for (int k = down; k >= 0; --k)
-          tips.push_back(start + Eigen::Vector3d(0, 0, options.hover * k / down));
-        const double sweep = distance + options.contact_gap;
-        const int steps = static_cast<int>(std::ceil(sweep / options.step));
-        const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
-        for (int k = 1; k <= steps; ++k) tips.push_back(start + u3 * (sweep * k / steps));
-        const std::size_t in_contact = tips.size();  // descent and sweep: tips[0, in_contact)
-        const Eigen::Vector3d last = tips.back() - 0.02 * u3;
-        tips.push_back(last);
-        for (int k = 1; k <= down; ++k)
-          tips.push_back(last + Eigen::Vector3d(0, 0, options.hover * k / down));
+    for (double tilt : options.tilts) {
+      // Fingertips from the hover pose down to the contact gap, through the object's place by
+      // `distance`, back off, and up again.
+      const Eigen::Vector3d start(p.x() - u.x() * (radius + options.contact_gap + 0.005),
+                                  p.y() - u.y() * (radius + options.contact_gap + 0.005),
+                                  top + options.tip_height);
+      std::vector<Eigen::Vector3d> tips;
+      const int down = static_cast<int>(std::ceil(options.hover / options.step));
+      for (int k = down; k >= 0; --k)
+        tips.push_back(start + Eigen::Vector3d(0, 0, options.hover * k / down));
+      const double sweep = distance + options.contact_gap;
+      const int steps = static_cast<int>(std::ceil(sweep / options.step));
+      const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
+      for (int k = 1; k <= steps; ++k) tips.push_back(start + u3 * (sweep * k / steps));
+      const std::size_t in_contact = tips.size();  // descent and sweep: tips[0, in_contact)
+      const Eigen::Vector3d last = tips.back() - 0.02 * u3;
+      tips.push_back(last);
+      for (int k = 1; k <= down; ++k)
+        tips.push_back(last + Eigen::Vector3d(0, 0, options.hover * k / down));
 
-        PushMotion m;
-        m.direction = u;
-        m.distance = distance;
-        m.tilt = tilt;
-        m.speed_scale = options.speed_scale;
-        Eigen::VectorXd seed = start_joints;
-        bool ok = true;
-        for (std::size_t k = 0; k < tips.size() && ok; ++k) {
-          tg::IkOptions ik;
-          ik.max_attempts = k == 0 ? 30 : 5;
-          const Eigen::Vector2d object_at =
-              k < in_contact
-                  ? Eigen::Vector2d(p + std::clamp((tips[k] - start).dot(u3) - options.contact_gap,
-                                                   0.0, distance) * u)
-                  : end;
-          const auto checker = checkerWithObjectAt(object_at);
-          // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
-          ik.filter = [&](const Eigen::VectorXd& joints) {
-            return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&
-                   checker->isValid(withJoints(joints));
-          };
-          const tg::IkResult r = agent.chain->inverse(
-              chain_base.inverse() * toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
-          ok = r.solution.has_value();
-          if (!ok) break;
-          seed = *r.solution;
-          if (k == 0) m.hover = withJoints(seed);
-          else m.contact.push_back(withJoints(seed));
-        }
-        if (ok) {
-          out.push_back(std::move(m));
-          break;  // one tilt per side and distance
-        }
+      PushMotion m;
+      m.direction = u;
+      m.distance = distance;
+      m.tilt = tilt;
+      m.speed_scale = options.speed_scale;
+      Eigen::VectorXd seed = start_joints;
+      bool ok = true;
+      for (std::size_t k = 0; k < tips.size() && ok; ++k) {
+        tg::IkOptions ik;
+        ik.max_attempts = k == 0 ? 30 : 5;
+        const Eigen::Vector2d object_at =
+            k < in_contact
+                ? Eigen::Vector2d(p + std::clamp((tips[k] - start).dot(u3) - options.contact_gap,
+                                                 0.0, distance) * u)
+                : end;
+        const auto checker = checkerWithObjectAt(object_at);
+        // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
+        ik.filter = [&](const Eigen::VectorXd& joints) {
+          return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&
+                 checker->isValid(withJoints(joints));
+        };
+        const tg::IkResult r = agent.chain->inverse(
+            chain_base.inverse() * toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
+        ok = r.solution.has_value();
+        if (!ok) break;
+        seed = *r.solution;
+        if (k == 0) m.hover = withJoints(seed);
+        else m.contact.push_back(withJoints(seed));
+      }
+      if (ok) {
+        out.push_back(std::move(m));
+        break;  // one tilt per side and distance
       }
     }
-    if (!out.empty()) break;  // the smallest distance that works
   }
   return out;
+}
+
+std::vector<std::string> pushPathObstructions(const tg::Scene& scene, const std::string& object,
+                                              const tg::RobotModel& robot, const tg::Agent& agent,
+                                              const Eigen::Isometry3d& robot_base,
+                                              const Eigen::VectorXd& state,
+                                              const std::vector<tg::Region>& keep_free,
+                                              const StillBlocks& still_blocks,
+                                              const PushOptions& options) {
+  const tg::Body* body = scene.findBody(object);
+  const tg::Region* table = scene.findRegion("table_top");
+  if (!body || !table) return {};
+  const tg::Scene others = withoutObject(scene, object);
+  const Eigen::Vector2d arm = (robot_base * robot.linkPose(state, agent.base_link)).translation().head<2>();
+  // The blocking test costs IK: paths are judged by it in order of fewest hits only.
+  std::vector<std::pair<std::vector<std::string>, const PushPath*>> obstructed;
+  const std::vector<PushPath> paths = candidatePaths(*body, others, *table, keep_free, arm, options);
+  for (const PushPath& path : paths)
+    if (auto hits = pathHits(*body, others, path, options.clearance); !hits.empty())
+      obstructed.emplace_back(std::move(hits), &path);
+  std::stable_sort(obstructed.begin(), obstructed.end(),
+                   [](const auto& a, const auto& b) { return a.first.size() < b.first.size(); });
+  for (const auto& [hits, path] : obstructed)
+    if (!still_blocks(withObjectAt(scene, object, path->end))) return hits;
+  return {};
 }
 
 }  // namespace tamp::domains::clutter

@@ -3,27 +3,53 @@
 // perceived, its history as configuration ids, and the facts derived from geometry that ground
 // the graph's symbolic arguments (which blocker is largest, closest to the target, closest to
 // the arms). In the symbolic world perception is exact: the KB reads the world's state.
+//
+// The blocking relation starts as the instance's and grows with what the motion level finds at
+// run time (paper 6.1.1: when a grasp has no feasible motion, identify what blocks it): the
+// objects in the way of a grasp or push that had no motion become blockers of its object, as long
+// as the relation stays acyclic; when nothing movable was in the way, the KB notes that this arm
+// cannot reach the object, until the configuration changes. Both planners read this one KB.
 
+#include <cstdint>
 #include <optional>
+#include <set>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "tamp/domains/clutter/clutter_state.h"
+#include "tamp/domains/clutter/clutter_world.h"
 
 namespace tamp::domains::clutter {
 
 class ClutterKnowledgeBase {
  public:
   explicit ClutterKnowledgeBase(const ClutterInstance& instance);
+  // state_ refers to known_: a copy would refer to the original's.
+  ClutterKnowledgeBase(const ClutterKnowledgeBase&) = delete;
+  ClutterKnowledgeBase& operator=(const ClutterKnowledgeBase&) = delete;
 
   /// Scene perception's new reading: a new configuration id when anything moved.
   std::uint64_t perceive(const ClutterState& reading);
   std::uint64_t configuration() const { return history_.size() - 1; }
   std::size_t configurationsSeen() const { return history_.size(); }
+  /// Where every object is, over the KB's blocking relation (instance() below).
   const ClutterState& state() const { return state_; }
-  const ClutterInstance& instance() const { return state_.instance(); }
+  /// The world's instance with the blocking relation as the KB knows it now.
+  const ClutterInstance& instance() const { return known_; }
   /// Size of the target's blocking set at the start of the run.
   std::size_t initialBlockingSetSize() const { return initial_blocking_set_size_; }
+
+  /// Learns why `obstruction.primitive` had no motion (header comment); true when the KB
+  /// learned anything new, so planning again can give something else.
+  bool learn(const MotionObstruction& obstruction);
+  /// Whether the KB still believes `arm` can reach `o` in this configuration.
+  bool reachable(ObjectId o, Arm arm) const { return !unreachable_.count({o, arm}); }
+  /// The arm to ground a grasp or push of `o` to in `state`: the closest arm, else the other,
+  /// each only when its hand is empty and it is believed to reach `o`.
+  std::optional<Arm> armFor(const ClutterState& state, ObjectId o) const;
+  std::size_t learnedBlockers() const { return learned_blockers_; }
+  std::size_t learnedUnreachable() const { return learned_unreachable_; }
 
   /// Grounds a symbolic argument of the graph (`target`, `largest_blocking_object`,
   /// `blocking_object_closest_to_target`, `blocking_object_closest_to_arms`, `held_object`);
@@ -32,9 +58,12 @@ class ClutterKnowledgeBase {
 
  private:
   std::optional<ObjectId> heldObject() const;
+  ClutterInstance known_;
   ClutterState state_;
   std::vector<std::uint64_t> history_;  // one entry per configuration seen
+  std::set<std::pair<ObjectId, Arm>> unreachable_;  // in the current configuration
   std::size_t initial_blocking_set_size_ = 0;
+  std::size_t learned_blockers_ = 0, learned_unreachable_ = 0;
 };
 
 }  // namespace tamp::domains::clutter

@@ -55,6 +55,10 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
 /// The domain's clutter graph spec.
 std::string defaultClutterGraphSpec();
 
+class ClutterKnowledgeBase;
+/// The run record's fields that come from the knowledge base (blocking sets, what it learned).
+void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& record);
+
 /// The backend options of a run configuration.
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config);
 

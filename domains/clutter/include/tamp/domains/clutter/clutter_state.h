@@ -45,6 +45,9 @@ class ClutterState {
   /// Objects other than the target that left the table (stored, pushed aside or in a hand).
   std::size_t objectsRearranged() const;
   const ClutterInstance& instance() const { return *instance_; }
+  /// The same locations over `instance`, which must have the same objects (the knowledge
+  /// base's copy of the world's instance with its own blocking relation).
+  ClutterState over(const ClutterInstance& instance) const;
   bool operator==(const ClutterState& other) const { return location_ == other.location_; }
   const std::vector<Location>& locations() const { return location_; }
 

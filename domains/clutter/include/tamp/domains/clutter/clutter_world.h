@@ -8,6 +8,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,14 @@ class ClutterWorld {
   virtual std::size_t failures() const = 0;
 };
 
+/// What the motion level found in the way of a grasp or push it had no motion for: the movable
+/// objects its arm (or, for a push, the pushed object's path) met; empty when nothing movable was
+/// in the way (the robot itself, a fixed body, or no way at all).
+struct MotionObstruction {
+  Primitive primitive;
+  std::vector<ObjectId> objects;
+};
+
 class ClutterMotionPlanner {
  public:
   virtual ~ClutterMotionPlanner() = default;
@@ -38,6 +47,10 @@ class ClutterMotionPlanner {
   virtual double seconds() const = 0;
   /// Failed motion queries by cause (the run record's mp_failures); empty when not counted.
   virtual std::map<std::string, std::size_t> failureCounts() const { return {}; }
+  /// Why the last simulate() that returned 0 found no motion for its grasp or push; nothing
+  /// when it stopped before planning (a precondition failed) or the planner cannot tell (the
+  /// symbolic world, whose feasibility is the blocking relation itself).
+  virtual std::optional<MotionObstruction> lastObstruction() const { return std::nullopt; }
 };
 
 }  // namespace tamp::domains::clutter

@@ -30,6 +30,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -96,6 +97,11 @@ class GeometricClutterWorld final : public ClutterWorld {
   const geometry::Simulator& simulator() const { return *sim_; }
   /// The pushes of `o` by `arm` the world would try now (geometric_push.h), best first.
   std::vector<PushMotion> pushes(Arm arm, ObjectId o, std::uint64_t salt) const;
+  /// When pushes() finds none: the objects on the least obstructed push path
+  /// (pushPathObstructions), instance ids.
+  std::vector<ObjectId> pushObstructions(Arm arm, ObjectId o) const;
+  /// The instance ids of the objects named, in the order given (unknown names skipped).
+  std::vector<ObjectId> objectIds(const std::vector<std::string>& names) const;
   /// The instance's blocking test in `scene` without its nearer-the-arm rule: is `o` still in
   /// the way of an object that is on the table and that the instance lists it as a blocker of?
   bool stillBlocks(ObjectId o, const geometry::Scene& scene) const;
@@ -133,7 +139,10 @@ class GeometricClutterWorld final : public ClutterWorld {
 /// RRTConnect attempts (distinct seeds, time bound per attempt, timedPlannerTerminationCondition
 /// inside geometry's MotionPlanner) from the robot's current state to the object's pre-grasp
 /// poses, or to the hover configurations of the pushes the world would try; the solved ones are
-/// the candidate motions (0: no motion).
+/// the candidate motions (0: no motion). A query without motion tells what was in the way
+/// (lastObstruction): for a grasp, the objects the arm touches at its best grasp angle now
+/// (geometry/arm_obstruction.h); for a push, the objects on its least obstructed path. That
+/// reasoning is geometric and its time counts as motion planning.
 class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
  public:
   GeometricClutterMotionPlanner(const GeometricClutterWorld& world, GeometricMotionStats& stats,
@@ -142,6 +151,7 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   std::size_t attempts() const override { return stats_.attempts; }
   double seconds() const override { return stats_.seconds; }
   std::map<std::string, std::size_t> failureCounts() const override;
+  std::optional<MotionObstruction> lastObstruction() const override { return obstruction_; }
 
  private:
   int planGrasp(const Primitive& p);
@@ -152,6 +162,7 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   GeometricMotionStats& stats_;
   int candidates_;
   std::uint64_t query_ = 0;
+  std::optional<MotionObstruction> obstruction_;  // of the last simulate() without motion
 };
 
 }  // namespace tamp::domains::clutter

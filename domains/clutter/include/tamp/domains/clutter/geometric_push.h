@@ -68,4 +68,19 @@ std::vector<PushMotion> planPushes(const geometry::Scene& scene, const std::stri
                                    const StillBlocks& still_blocks, std::mt19937_64& rng,
                                    const PushOptions& options = {});
 
+/// What stands in the way when planPushes finds no push: the other objects on the path of the
+/// candidate push that meets the fewest of them among those that pass the other planar checks
+/// (end on the table and off `keep_free`, no longer blocking there), scene order; empty when no
+/// candidate gets that far. Clearing them gives the push room (the knowledge base learns them as
+/// blockers of the pushed object).
+std::vector<std::string> pushPathObstructions(const geometry::Scene& scene,
+                                              const std::string& object,
+                                              const geometry::RobotModel& robot,
+                                              const geometry::Agent& agent,
+                                              const Eigen::Isometry3d& robot_base,
+                                              const Eigen::VectorXd& state,
+                                              const std::vector<geometry::Region>& keep_free,
+                                              const StillBlocks& still_blocks,
+                                              const PushOptions& options = {});
+
 }  // namespace tamp::domains::clutter

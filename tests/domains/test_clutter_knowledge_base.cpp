@@ -1,0 +1,98 @@
+// The knowledge base learns from the motion level (clutter_knowledge_base.h): objects in the way
+// become blockers while the relation stays acyclic, an arm with nothing movable in its way is
+// believed unable to reach the object until the configuration changes, and grounding follows.
+#include <gtest/gtest.h>
+
+#include "tamp/domains/clutter/clutter_knowledge_base.h"
+
+namespace tamp::domains::clutter {
+namespace {
+
+// Target 0, blocked by 1; 2 and 3 free; all by the left arm, 3 nearest it.
+ClutterInstance smallInstance() {
+  ClutterInstance inst;
+  for (int i = 0; i < 4; ++i) {
+    ClutterObject o;
+    o.name = "o" + std::to_string(i);
+    o.x = 0.1 * i;
+    o.y = 0.5 - 0.1 * i;
+    o.radius = 0.03;
+    o.closest_arm = Arm::kLeft;
+    o.distance_to_arm = 0.5 - 0.1 * i;
+    inst.objects.push_back(o);
+  }
+  inst.target = 0;
+  inst.blockers = {{1}, {}, {}, {}};
+  return inst;
+}
+
+Primitive grasp(ObjectId o, Arm arm = Arm::kLeft) { return {PrimitiveKind::kGrasp, o, arm}; }
+
+TEST(ClutterKnowledgeBase, ObjectsInTheWayBecomeBlockers) {
+  const ClutterInstance inst = smallInstance();
+  ClutterKnowledgeBase kb(inst);
+  EXPECT_EQ(kb.initialBlockingSetSize(), 1u);
+  EXPECT_TRUE(kb.learn({grasp(1), {2}}));
+  EXPECT_EQ(kb.learnedBlockers(), 1u);
+  EXPECT_FALSE(kb.state().isFree(1));
+  EXPECT_EQ(blockingSet(kb.instance(), inst.target).size(), 2u);
+  // 1 is no longer free: what to remove first is 2, its new blocker.
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{2});
+  kb.learn({grasp(1), {2}});
+  EXPECT_EQ(kb.learnedBlockers(), 1u) << "a blocker is learned once";
+  EXPECT_TRUE(inst.blockers[1].empty()) << "the world's instance is not changed";
+}
+
+TEST(ClutterKnowledgeBase, NoEdgeClosesACycleOrBlocksWithTheTarget) {
+  const ClutterInstance inst = smallInstance();
+  ClutterKnowledgeBase kb(inst);
+  ASSERT_TRUE(kb.learn({grasp(1), {2}}));
+  // 1 waits for 2: 1 cannot block 2, nor can the target (it never leaves) block anything.
+  EXPECT_TRUE(kb.learn({grasp(2), {1, 0}}));
+  EXPECT_EQ(kb.learnedBlockers(), 1u);
+  EXPECT_TRUE(kb.instance().blockers[2].empty());
+  EXPECT_FALSE(kb.reachable(2, Arm::kLeft)) << "nothing it could learn as a blocker";
+  EXPECT_EQ(kb.learnedUnreachable(), 1u);
+}
+
+TEST(ClutterKnowledgeBase, AnArmThatCannotReachGivesWayToTheOther) {
+  const ClutterInstance inst = smallInstance();
+  ClutterKnowledgeBase kb(inst);
+  EXPECT_EQ(kb.armFor(kb.state(), 2), Arm::kLeft);
+  EXPECT_TRUE(kb.learn({grasp(2, Arm::kLeft), {}}));
+  EXPECT_EQ(kb.armFor(kb.state(), 2), Arm::kRight);
+  EXPECT_FALSE(kb.learn({grasp(2, Arm::kLeft), {}}));
+  EXPECT_TRUE(kb.learn({grasp(2, Arm::kRight), {}}));
+  EXPECT_EQ(kb.armFor(kb.state(), 2), std::nullopt);
+  // Neither arm reaches 1 any more: it is no candidate for removal.
+  EXPECT_TRUE(kb.learn({grasp(1, Arm::kLeft), {}}));
+  EXPECT_TRUE(kb.learn({grasp(1, Arm::kRight), {}}));
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_target"), std::nullopt);
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), std::nullopt);
+
+  // A new configuration (3 went to storage through the right arm): beliefs about reach are
+  // dropped, learned blockers stay.
+  ASSERT_TRUE(kb.learn({grasp(0), {3}}));
+  ClutterState moved(inst);
+  moved.apply(grasp(3, Arm::kRight));
+  moved.apply({PrimitiveKind::kPlaceInStorage, 3, Arm::kRight});
+  EXPECT_EQ(kb.perceive(moved), 1u);
+  EXPECT_TRUE(kb.reachable(1, Arm::kLeft));
+  EXPECT_EQ(kb.armFor(kb.state(), 2), Arm::kLeft);
+  EXPECT_EQ(kb.instance().blockers[0].size(), 2u);
+  EXPECT_EQ(kb.state().location(3), Location::kStorage);
+}
+
+TEST(ClutterKnowledgeBase, OnlyObjectsOnTheTableAreLearned) {
+  const ClutterInstance inst = smallInstance();
+  ClutterKnowledgeBase kb(inst);
+  ClutterState s(inst);
+  s.apply(grasp(3, Arm::kRight));
+  kb.perceive(s);
+  EXPECT_TRUE(kb.learn({grasp(2), {3}}));  // 3 is in hand: the arm is what is learned
+  EXPECT_TRUE(kb.instance().blockers[2].empty());
+  EXPECT_FALSE(kb.reachable(2, Arm::kLeft));
+}
+
+}  // namespace
+}  // namespace tamp::domains::clutter
