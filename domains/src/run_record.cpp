@@ -43,7 +43,7 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   j["peak_memory_mb"] = r.peak_memory_mb;
   j["wall_time_s"] = r.wall_time_s;
   j["learned_blockers"] = r.learned_blockers;
-  j["learned_unreachable"] = r.learned_unreachable;
+  j["no_motion_noted"] = r.no_motion_noted;
   j["blocking_set_known"] = r.blocking_set_known;
   // Last, so the columns before it keep their order; {} where nothing counts failures.
   j["mp_failures"] = nlohmann::ordered_json::object();

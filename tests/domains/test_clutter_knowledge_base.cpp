@@ -1,6 +1,7 @@
 // The knowledge base learns from the motion level (clutter_knowledge_base.h): objects in the way
-// become blockers while the relation stays acyclic, an arm with nothing movable in its way is
-// believed unable to reach the object until the configuration changes, and grounding follows.
+// become blockers while the relation stays acyclic, an arm with nothing movable in its way is,
+// after a few such failures, believed unable to reach the object until the configuration
+// changes, and grounding follows.
 #include <gtest/gtest.h>
 
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
@@ -28,17 +29,29 @@ ClutterInstance smallInstance() {
 
 Primitive grasp(ObjectId o, Arm arm = Arm::kLeft) { return {PrimitiveKind::kGrasp, o, arm}; }
 
+// Reports `p` without motion and with `in_the_way` until the KB gives up on its arm; every report
+// must be news until then.
+void failUntilUnreachable(ClutterKnowledgeBase& kb, const Primitive& p,
+                          const std::vector<std::vector<ObjectId>>& in_the_way = {}) {
+  for (int i = 0; i < ClutterKnowledgeBase::kNoMotionTries; ++i) {
+    EXPECT_TRUE(kb.reachable(p.object, p.arm)) << "after " << i << " failures";
+    EXPECT_TRUE(kb.learn({p, in_the_way})) << "failure " << i + 1;
+  }
+  EXPECT_FALSE(kb.reachable(p.object, p.arm));
+  EXPECT_FALSE(kb.learn({p, in_the_way})) << "nothing more to learn";
+}
+
 TEST(ClutterKnowledgeBase, ObjectsInTheWayBecomeBlockers) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);
   EXPECT_EQ(kb.initialBlockingSetSize(), 1u);
-  EXPECT_TRUE(kb.learn({grasp(1), {2}}));
+  EXPECT_TRUE(kb.learn({grasp(1), {{2}}}));
   EXPECT_EQ(kb.learnedBlockers(), 1u);
   EXPECT_FALSE(kb.state().isFree(1));
   EXPECT_EQ(blockingSet(kb.instance(), inst.target).size(), 2u);
   // 1 is no longer free: what to remove first is 2, its new blocker.
   EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{2});
-  kb.learn({grasp(1), {2}});
+  kb.learn({grasp(1), {{2}}});
   EXPECT_EQ(kb.learnedBlockers(), 1u) << "a blocker is learned once";
   EXPECT_TRUE(inst.blockers[1].empty()) << "the world's instance is not changed";
 }
@@ -46,33 +59,33 @@ TEST(ClutterKnowledgeBase, ObjectsInTheWayBecomeBlockers) {
 TEST(ClutterKnowledgeBase, NoEdgeClosesACycleOrBlocksWithTheTarget) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);
-  ASSERT_TRUE(kb.learn({grasp(1), {2}}));
-  // 1 waits for 2: 1 cannot block 2, nor can the target (it never leaves) block anything.
-  EXPECT_TRUE(kb.learn({grasp(2), {1, 0}}));
+  ASSERT_TRUE(kb.learn({grasp(1), {{2}}}));
+  // 1 waits for 2: 1 cannot block 2, nor can the target (it never leaves) block anything;
+  // a way is learned whole or not at all (3 alone would not give 2 a way).
+  failUntilUnreachable(kb, grasp(2), {{1}, {0}, {1, 3}});
   EXPECT_EQ(kb.learnedBlockers(), 1u);
   EXPECT_TRUE(kb.instance().blockers[2].empty());
-  EXPECT_FALSE(kb.reachable(2, Arm::kLeft)) << "nothing it could learn as a blocker";
-  EXPECT_EQ(kb.learnedUnreachable(), 1u);
+  EXPECT_EQ(kb.noMotionNoted(), std::size_t{ClutterKnowledgeBase::kNoMotionTries});
 }
 
 TEST(ClutterKnowledgeBase, AnArmThatCannotReachGivesWayToTheOther) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);
   EXPECT_EQ(kb.armFor(kb.state(), 2), Arm::kLeft);
-  EXPECT_TRUE(kb.learn({grasp(2, Arm::kLeft), {}}));
+  failUntilUnreachable(kb, grasp(2, Arm::kLeft));
   EXPECT_EQ(kb.armFor(kb.state(), 2), Arm::kRight);
-  EXPECT_FALSE(kb.learn({grasp(2, Arm::kLeft), {}}));
-  EXPECT_TRUE(kb.learn({grasp(2, Arm::kRight), {}}));
+  failUntilUnreachable(kb, grasp(2, Arm::kRight));
   EXPECT_EQ(kb.armFor(kb.state(), 2), std::nullopt);
+  EXPECT_EQ(kb.noMotionNoted(), 2u * ClutterKnowledgeBase::kNoMotionTries);
   // Neither arm reaches 1 any more: it is no candidate for removal.
-  EXPECT_TRUE(kb.learn({grasp(1, Arm::kLeft), {}}));
-  EXPECT_TRUE(kb.learn({grasp(1, Arm::kRight), {}}));
+  failUntilUnreachable(kb, grasp(1, Arm::kLeft));
+  failUntilUnreachable(kb, grasp(1, Arm::kRight));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_target"), std::nullopt);
   EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), std::nullopt);
 
   // A new configuration (3 went to storage through the right arm): beliefs about reach are
   // dropped, learned blockers stay.
-  ASSERT_TRUE(kb.learn({grasp(0), {3}}));
+  ASSERT_TRUE(kb.learn({grasp(0), {{3}}}));
   ClutterState moved(inst);
   moved.apply(grasp(3, Arm::kRight));
   moved.apply({PrimitiveKind::kPlaceInStorage, 3, Arm::kRight});
@@ -83,15 +96,24 @@ TEST(ClutterKnowledgeBase, AnArmThatCannotReachGivesWayToTheOther) {
   EXPECT_EQ(kb.state().location(3), Location::kStorage);
 }
 
+TEST(ClutterKnowledgeBase, TheFirstWayThatCanBeClearedIsLearned) {
+  const ClutterInstance inst = smallInstance();
+  ClutterKnowledgeBase kb(inst);
+  ASSERT_TRUE(kb.learn({grasp(1), {{2}}}));
+  // Through 1 closes a cycle, through the target is impossible: the third way is learned.
+  EXPECT_TRUE(kb.learn({grasp(2), {{1}, {0, 3}, {3}}}));
+  EXPECT_EQ(kb.instance().blockers[2], std::vector<ObjectId>{3});
+  EXPECT_TRUE(kb.reachable(2, Arm::kLeft));
+}
+
 TEST(ClutterKnowledgeBase, OnlyObjectsOnTheTableAreLearned) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);
   ClutterState s(inst);
   s.apply(grasp(3, Arm::kRight));
   kb.perceive(s);
-  EXPECT_TRUE(kb.learn({grasp(2), {3}}));  // 3 is in hand: the arm is what is learned
+  failUntilUnreachable(kb, grasp(2), {{3}});  // 3 is in hand: only the arm's failures count
   EXPECT_TRUE(kb.instance().blockers[2].empty());
-  EXPECT_FALSE(kb.reachable(2, Arm::kLeft));
 }
 
 }  // namespace

@@ -281,11 +281,13 @@ std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_se
     EXPECT_TRUE(inHand(final_idan[inst.target]));
     // Failures off: what leaves the table is exactly the blocking set the knowledge base
     // identified (at the start, grown by what the motion level found in the way), and every
-    // graph but the last either re-arranged one object or was a retry after such a finding.
+    // graph but the last either re-arranged one object or was a retry, after such a finding or
+    // an execution the simulator did not complete.
     EXPECT_GE(idan.blocking_set_known, idan.blocking_set_size);
     EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_known);
     EXPECT_EQ(idan.depth, idan.objects_rearranged + 1 + idan.retry_graphs);
-    EXPECT_LE(idan.retry_graphs, idan.learned_blockers + idan.learned_unreachable);
+    EXPECT_LE(idan.retry_graphs,
+              idan.learned_blockers + idan.no_motion_noted + idan.execution_failures);
     rearranged_total += idan.objects_rearranged;
 
     const RunRecord pddl = runClutterPddl(inst, c, *parsePddlPlannerName("astar-ff"), &final_pddl);

@@ -17,31 +17,49 @@ std::uint64_t ClutterKnowledgeBase::perceive(const ClutterState& reading) {
   if (!(seen == state_)) {
     state_ = std::move(seen);
     history_.push_back(history_.size());
-    unreachable_.clear();  // the robot or the objects around moved
+    no_motion_.clear();  // the robot or the objects around moved
   }
   return configuration();
 }
 
 bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
   const ObjectId o = obstruction.primitive.object;
-  bool learned = false;
-  for (ObjectId b : obstruction.objects) {
-    // Only what is still on the table can leave it; the target never does; an edge b -> o
-    // that closes a cycle (o must leave before b) would leave neither ever free.
-    if (b == o || b == known_.target || state_.location(b) != Location::kTable) continue;
+  auto onTable = [&](ObjectId b) { return state_.location(b) == Location::kTable; };
+  // The first way whose objects can all become blockers of o: each still on the table (only
+  // that can leave it), not the target (it never leaves), and no edge b -> o closing a cycle
+  // (o must leave before b), which would leave neither ever free.
+  for (const std::vector<ObjectId>& way : obstruction.ways) {
     auto& blockers = known_.blockers[o];
-    if (std::find(blockers.begin(), blockers.end(), b) != blockers.end()) continue;
-    const std::vector<ObjectId> before_b = blockingSet(known_, b);
-    if (std::find(before_b.begin(), before_b.end(), o) != before_b.end()) continue;
-    blockers.push_back(b);
-    ++learned_blockers_;
-    learned = true;
+    std::vector<ObjectId> added;
+    bool possible = !way.empty();
+    for (ObjectId b : way) {
+      if (b == o || b == known_.target || !onTable(b)) {
+        possible = false;
+        break;
+      }
+      if (std::find(blockers.begin(), blockers.end(), b) != blockers.end()) continue;
+      const std::vector<ObjectId> before_b = blockingSet(known_, b, onTable);
+      if (std::find(before_b.begin(), before_b.end(), o) != before_b.end()) {
+        possible = false;
+        break;
+      }
+      added.push_back(b);
+    }
+    if (!possible || added.empty()) continue;
+    blockers.insert(blockers.end(), added.begin(), added.end());
+    learned_blockers_ += added.size();
+    return true;
   }
-  if (!learned && unreachable_.insert({o, obstruction.primitive.arm}).second) {
-    ++learned_unreachable_;
-    learned = true;
-  }
-  return learned;
+  int& failures = no_motion_[{o, obstruction.primitive.arm}];
+  if (failures >= kNoMotionTries) return false;
+  ++failures;
+  ++no_motion_noted_;
+  return true;
+}
+
+bool ClutterKnowledgeBase::reachable(ObjectId o, Arm arm) const {
+  const auto it = no_motion_.find({o, arm});
+  return it == no_motion_.end() || it->second < kNoMotionTries;
 }
 
 std::optional<Arm> ClutterKnowledgeBase::armFor(const ClutterState& state, ObjectId o) const {

@@ -29,7 +29,7 @@ ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
 void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
   r.blocking_set_size = kb.initialBlockingSetSize();
   r.learned_blockers = kb.learnedBlockers();
-  r.learned_unreachable = kb.learnedUnreachable();
+  r.no_motion_noted = kb.noMotionNoted();
   r.blocking_set_known = blockingSet(kb.instance(), kb.instance().target).size();
 }
 

@@ -245,12 +245,16 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
 }
 
 bool GeometricClutterWorld::stillBlocks(ObjectId o, const tg::Scene& scene) const {
-  // The instance's blocking test on the objects o blocked that are still on the table, without
-  // its nearer-the-arm rule: a push must not park the object beside or behind what it blocked,
-  // where the rule would drop it but the gripper would still meet it.
+  // The instance's blocking test on the objects o blocked that the retrieval still needs (the
+  // target and its blocking set on the table), without its nearer-the-arm rule: a push must not
+  // park the object beside or behind what it blocked, where the rule would drop it but the
+  // gripper would still meet it. Objects the retrieval never grasps do not count: in clutter
+  // there is rarely a spot out of the way of every neighbour.
   const ClutterInstance& inst = scene_.instance;
   std::mt19937_64 rng(inst.seed * 131u + o);
-  for (ObjectId t = 0; t < inst.objects.size(); ++t) {
+  std::vector<ObjectId> needed = state_.currentBlockingSet();
+  needed.push_back(inst.target);
+  for (ObjectId t : needed) {
     const auto& b = inst.blockers[t];
     if (state_.location(t) != Location::kTable || std::find(b.begin(), b.end(), o) == b.end())
       continue;
@@ -271,12 +275,16 @@ std::vector<PushMotion> GeometricClutterWorld::pushes(Arm arm, ObjectId o,
                     [&](const tg::Scene& after) { return stillBlocks(o, after); }, rng);
 }
 
-std::vector<ObjectId> GeometricClutterWorld::pushObstructions(Arm arm, ObjectId o) const {
+std::vector<std::vector<ObjectId>> GeometricClutterWorld::pushObstructions(Arm arm,
+                                                                          ObjectId o) const {
   const tg::Agent& agent = scene_.robot->agent(agentOf(arm));
-  return objectIds(pushPathObstructions(
-      sim_->scene(), scene_.instance.objects[o].name, *scene_.robot, agent, scene_.robot_base,
-      sim_->robotState(), {scene_.storage, scene_.handover},
-      [&](const tg::Scene& after) { return stillBlocks(o, after); }));
+  std::vector<std::vector<ObjectId>> ways;
+  for (const auto& names : pushPathObstructions(
+           sim_->scene(), scene_.instance.objects[o].name, *scene_.robot, agent,
+           scene_.robot_base, sim_->robotState(), {scene_.storage, scene_.handover},
+           [&](const tg::Scene& after) { return stillBlocks(o, after); }))
+    ways.push_back(objectIds(names));
+  return ways;
 }
 
 std::vector<ObjectId> GeometricClutterWorld::objectIds(const std::vector<std::string>& names) const {
@@ -407,7 +415,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
         scene, name, g.robot, agent, g.robot_base, start, rng, executionGrasp(g.grasp));
     stats_.seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-    obstruction_ = MotionObstruction{p, world_.objectIds(in_the_way.obstacles)};
+    obstruction_ = MotionObstruction{p, {world_.objectIds(in_the_way.obstacles)}};
     return 0;
   }
   std::stable_sort(grasps.begin(), grasps.end(), [](const tg::Grasp& a, const tg::Grasp& b) {

@@ -244,13 +244,11 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
   return out;
 }
 
-std::vector<std::string> pushPathObstructions(const tg::Scene& scene, const std::string& object,
-                                              const tg::RobotModel& robot, const tg::Agent& agent,
-                                              const Eigen::Isometry3d& robot_base,
-                                              const Eigen::VectorXd& state,
-                                              const std::vector<tg::Region>& keep_free,
-                                              const StillBlocks& still_blocks,
-                                              const PushOptions& options) {
+std::vector<std::vector<std::string>> pushPathObstructions(
+    const tg::Scene& scene, const std::string& object, const tg::RobotModel& robot,
+    const tg::Agent& agent, const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
+    const std::vector<tg::Region>& keep_free, const StillBlocks& still_blocks, std::size_t ways,
+    const PushOptions& options) {
   const tg::Body* body = scene.findBody(object);
   const tg::Region* table = scene.findRegion("table_top");
   if (!body || !table) return {};
@@ -264,9 +262,13 @@ std::vector<std::string> pushPathObstructions(const tg::Scene& scene, const std:
       obstructed.emplace_back(std::move(hits), &path);
   std::stable_sort(obstructed.begin(), obstructed.end(),
                    [](const auto& a, const auto& b) { return a.first.size() < b.first.size(); });
-  for (const auto& [hits, path] : obstructed)
-    if (!still_blocks(withObjectAt(scene, object, path->end))) return hits;
-  return {};
+  std::vector<std::vector<std::string>> out;
+  for (const auto& [hits, path] : obstructed) {
+    if (out.size() >= ways) break;
+    if (std::find(out.begin(), out.end(), hits) != out.end()) continue;
+    if (!still_blocks(withObjectAt(scene, object, path->end))) out.push_back(hits);
+  }
+  return out;
 }
 
 }  // namespace tamp::domains::clutter

@@ -31,9 +31,9 @@ struct RunRecord {
   std::size_t states_expanded = 0, states_generated = 0;
   double peak_memory_mb = 0, wall_time_s = 0;
   /// What the knowledge base learned from the motion level (clutter_knowledge_base.h): blocking
-  /// edges added, arms found unable to reach an object; and the target's blocking set over the
+  /// edges added, failed queries counted against an arm; and the target's blocking set over the
   /// final relation, counting objects already removed (the blocking set it identified in all).
-  std::size_t learned_blockers = 0, learned_unreachable = 0, blocking_set_known = 0;
+  std::size_t learned_blockers = 0, no_motion_noted = 0, blocking_set_known = 0;
 };
 
 /// `git describe` of the source tree at the last build (cmake/WriteCodeVersion.cmake).

@@ -7,12 +7,14 @@
 // The blocking relation starts as the instance's and grows with what the motion level finds at
 // run time (paper 6.1.1: when a grasp has no feasible motion, identify what blocks it): the
 // objects in the way of a grasp or push that had no motion become blockers of its object, as long
-// as the relation stays acyclic; when nothing movable was in the way, the KB notes that this arm
-// cannot reach the object, until the configuration changes. Both planners read this one KB.
+// as the relation stays acyclic. When nothing movable was in the way, the query may still succeed
+// another time (IK and OMPL sample): the KB counts such failures of an arm on an object, and
+// after `kNoMotionTries` of them in one configuration believes the arm cannot reach it, until the
+// configuration changes. Both planners read this one KB.
 
 #include <cstdint>
 #include <optional>
-#include <set>
+#include <map>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -24,6 +26,10 @@ namespace tamp::domains::clutter {
 
 class ClutterKnowledgeBase {
  public:
+  /// Failed motion queries of an arm on an object, with nothing movable in the way, before the
+  /// KB believes the arm cannot reach it in this configuration.
+  static constexpr int kNoMotionTries = 3;
+
   explicit ClutterKnowledgeBase(const ClutterInstance& instance);
   // state_ refers to known_: a copy would refer to the original's.
   ClutterKnowledgeBase(const ClutterKnowledgeBase&) = delete;
@@ -40,16 +46,18 @@ class ClutterKnowledgeBase {
   /// Size of the target's blocking set at the start of the run.
   std::size_t initialBlockingSetSize() const { return initial_blocking_set_size_; }
 
-  /// Learns why `obstruction.primitive` had no motion (header comment); true when the KB
-  /// learned anything new, so planning again can give something else.
+  /// Learns why `obstruction.primitive` had no motion (header comment); true when planning
+  /// again can give something else (a new blocker, or a failure counted below the limit).
   bool learn(const MotionObstruction& obstruction);
   /// Whether the KB still believes `arm` can reach `o` in this configuration.
-  bool reachable(ObjectId o, Arm arm) const { return !unreachable_.count({o, arm}); }
+  bool reachable(ObjectId o, Arm arm) const;
   /// The arm to ground a grasp or push of `o` to in `state`: the closest arm, else the other,
   /// each only when its hand is empty and it is believed to reach `o`.
   std::optional<Arm> armFor(const ClutterState& state, ObjectId o) const;
+  /// Blocking edges learned.
   std::size_t learnedBlockers() const { return learned_blockers_; }
-  std::size_t learnedUnreachable() const { return learned_unreachable_; }
+  /// Failed queries counted against an arm (nothing learnable in the way).
+  std::size_t noMotionNoted() const { return no_motion_noted_; }
 
   /// Grounds a symbolic argument of the graph (`target`, `largest_blocking_object`,
   /// `blocking_object_closest_to_target`, `blocking_object_closest_to_arms`, `held_object`);
@@ -61,9 +69,9 @@ class ClutterKnowledgeBase {
   ClutterInstance known_;
   ClutterState state_;
   std::vector<std::uint64_t> history_;  // one entry per configuration seen
-  std::set<std::pair<ObjectId, Arm>> unreachable_;  // in the current configuration
+  std::map<std::pair<ObjectId, Arm>, int> no_motion_;  // failures in this configuration
   std::size_t initial_blocking_set_size_ = 0;
-  std::size_t learned_blockers_ = 0, learned_unreachable_ = 0;
+  std::size_t learned_blockers_ = 0, no_motion_noted_ = 0;
 };
 
 }  // namespace tamp::domains::clutter

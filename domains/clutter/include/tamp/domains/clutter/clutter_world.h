@@ -29,12 +29,13 @@ class ClutterWorld {
   virtual std::size_t failures() const = 0;
 };
 
-/// What the motion level found in the way of a grasp or push it had no motion for: the movable
-/// objects its arm (or, for a push, the pushed object's path) met; empty when nothing movable was
-/// in the way (the robot itself, a fixed body, or no way at all).
+/// What the motion level found in the way of a grasp or push it had no motion for: ways to give
+/// it one, most promising first, each the movable objects that would have to leave (those the
+/// arm meets at its best grasp; those on one push path). No ways: nothing movable was in the way
+/// (the robot itself, a fixed body, or no way at all).
 struct MotionObstruction {
   Primitive primitive;
-  std::vector<ObjectId> objects;
+  std::vector<std::vector<ObjectId>> ways;
 };
 
 class ClutterMotionPlanner {

@@ -97,13 +97,14 @@ class GeometricClutterWorld final : public ClutterWorld {
   const geometry::Simulator& simulator() const { return *sim_; }
   /// The pushes of `o` by `arm` the world would try now (geometric_push.h), best first.
   std::vector<PushMotion> pushes(Arm arm, ObjectId o, std::uint64_t salt) const;
-  /// When pushes() finds none: the objects on the least obstructed push path
+  /// When pushes() finds none: the objects on the least obstructed push paths
   /// (pushPathObstructions), instance ids.
-  std::vector<ObjectId> pushObstructions(Arm arm, ObjectId o) const;
+  std::vector<std::vector<ObjectId>> pushObstructions(Arm arm, ObjectId o) const;
   /// The instance ids of the objects named, in the order given (unknown names skipped).
   std::vector<ObjectId> objectIds(const std::vector<std::string>& names) const;
   /// The instance's blocking test in `scene` without its nearer-the-arm rule: is `o` still in
-  /// the way of an object that is on the table and that the instance lists it as a blocker of?
+  /// the way of an object the retrieval still needs (the target or its blocking set on the
+  /// table) that the instance lists it as a blocker of?
   bool stillBlocks(ObjectId o, const geometry::Scene& scene) const;
   const GeometricClutterScene& scene() const { return scene_; }
   const GeometricWorldOptions& options() const { return options_; }

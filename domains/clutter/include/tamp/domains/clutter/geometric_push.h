@@ -31,7 +31,7 @@
 namespace tamp::domains::clutter {
 
 struct PushOptions {
-  std::vector<double> distances{0.10, 0.14, 0.18, 0.22};  ///< m the object moves, tried in order
+  std::vector<double> distances{0.10, 0.14, 0.18, 0.22, 0.30, 0.38};  ///< m the object moves, tried in order
   /// rad the direction is turned from sideways away from the arm, tried in order
   std::vector<double> turns{0.0, 0.5, 1.0};
   std::vector<double> tilts{0.7, 0.5};  ///< rad of the approach axis from the downward vertical
@@ -68,19 +68,15 @@ std::vector<PushMotion> planPushes(const geometry::Scene& scene, const std::stri
                                    const StillBlocks& still_blocks, std::mt19937_64& rng,
                                    const PushOptions& options = {});
 
-/// What stands in the way when planPushes finds no push: the other objects on the path of the
-/// candidate push that meets the fewest of them among those that pass the other planar checks
-/// (end on the table and off `keep_free`, no longer blocking there), scene order; empty when no
-/// candidate gets that far. Clearing them gives the push room (the knowledge base learns them as
-/// blockers of the pushed object).
-std::vector<std::string> pushPathObstructions(const geometry::Scene& scene,
-                                              const std::string& object,
-                                              const geometry::RobotModel& robot,
-                                              const geometry::Agent& agent,
-                                              const Eigen::Isometry3d& robot_base,
-                                              const Eigen::VectorXd& state,
-                                              const std::vector<geometry::Region>& keep_free,
-                                              const StillBlocks& still_blocks,
-                                              const PushOptions& options = {});
+/// What stands in the way when planPushes finds no push: for up to `ways` candidate pushes that
+/// pass the other planar checks (end on the table and off `keep_free`, no longer blocking there)
+/// but whose path meets other objects, those objects (scene order), fewest first, each set once;
+/// empty when no candidate gets that far. Clearing one set gives the push room (the knowledge
+/// base learns it as blockers of the pushed object).
+std::vector<std::vector<std::string>> pushPathObstructions(
+    const geometry::Scene& scene, const std::string& object, const geometry::RobotModel& robot,
+    const geometry::Agent& agent, const Eigen::Isometry3d& robot_base,
+    const Eigen::VectorXd& state, const std::vector<geometry::Region>& keep_free,
+    const StillBlocks& still_blocks, std::size_t ways = 6, const PushOptions& options = {});
 
 }  // namespace tamp::domains::clutter
