@@ -2,7 +2,9 @@
 // an agreement test between the two backends over 10,000 random Panda states.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <set>
 
 #include "tamp/geometry/collision/bullet/bullet_collision_checker.h"
 #include "tamp/geometry/collision/collision_backend.h"
@@ -263,4 +265,67 @@ TEST(OtherRobots, AnotherPandaIsAnObstacleAtItsConfiguration) {
   w2.allowed = w.allowed;
   w2.addRobotObstacles(*panda, b_base, panda->defaultState(), "b_");  // B upright: out of the way
   EXPECT_TRUE(tg::FclCollisionChecker(w2).isValid(reach));
+}
+
+TEST(SrdfPairs, ADisabledPairIsNotCheckedAndTheOthersStillAre) {
+  // The toy arm at pi/2 has link2 inside the base cube. Disabling (link2, base) makes that state
+  // valid; disabling another pair does not.
+  const std::vector<tg::AgentSpec> agents{{"arm", "base", "tool", {}}};
+  const auto listed = tg::RobotModel::loadString(kToyUrdf, "toy.urdf", agents, {{"link2", "base"}});
+  const auto other = tg::RobotModel::loadString(kToyUrdf, "toy.urdf", agents, {{"link1", "link2"}});
+  EXPECT_TRUE(listed->collisionDisabled(*listed->linkIndex("base"), *listed->linkIndex("link2")));
+  EXPECT_FALSE(other->collisionDisabled(*other->linkIndex("base"), *other->linkIndex("link2")));
+  for (tg::CollisionBackend backend : {tg::CollisionBackend::Fcl, tg::CollisionBackend::Bullet}) {
+    SCOPED_TRACE(std::string(tg::collisionBackendName(backend)));
+    tg::CollisionWorld w_listed, w_other;
+    w_listed.robot = listed;
+    w_other.robot = other;
+    EXPECT_TRUE(tg::makeCollisionChecker(w_listed, backend)->isValid(angle(M_PI / 2)));
+    EXPECT_TRUE(
+        tg::makeCollisionChecker(w_listed, backend)->collidingPairs(angle(M_PI / 2)).empty());
+    EXPECT_FALSE(tg::makeCollisionChecker(w_other, backend)->isValid(angle(M_PI / 2)));
+    EXPECT_TRUE(tg::makeCollisionChecker(w_other, backend)->isValid(angle(0.0)));
+  }
+}
+
+TEST(SrdfPairs, BaxterDropsExactlyTheDisabledPairsFromItsSelfContacts) {
+  // The same URDF with and without the SRDF's disabled pairs, in random states: without them the
+  // wrist and the upper forearm cylinders do overlap (so disabling them changes answers); with
+  // them each backend reports exactly the other self contacts, and some of those remain (self
+  // collision is still checked for the pairs the SRDF does not list).
+  const auto with = tg::loadRobot("baxter", kRobots);
+  const auto without = tg::RobotModel::loadFile(kRobots + "/baxter.urdf", {});
+  tg::CollisionWorld w_with, w_without;
+  w_with.robot = with;
+  w_without.robot = without;
+  using PairSet = std::set<std::pair<std::string, std::string>>;
+  const auto normalized = [](const std::vector<std::pair<std::string, std::string>>& pairs) {
+    PairSet out;
+    for (const auto& [a, b] : pairs) out.emplace(std::min(a, b), std::max(a, b));
+    return out;
+  };
+  for (tg::CollisionBackend backend : {tg::CollisionBackend::Fcl, tg::CollisionBackend::Bullet}) {
+    SCOPED_TRACE(std::string(tg::collisionBackendName(backend)));
+    const auto raw = tg::makeCollisionChecker(w_without, backend);
+    const auto srdf = tg::makeCollisionChecker(w_with, backend);
+    std::mt19937_64 rng(7);
+    int wrist_forearm = 0, unlisted = 0;
+    for (int i = 0; i < 400; ++i) {
+      Eigen::VectorXd q(with->variableCount());
+      for (int v = 0; v < with->variableCount(); ++v)
+        q[v] =
+            std::uniform_real_distribution<double>(with->lowerLimit(v), with->upperLimit(v))(rng);
+      PairSet expected;
+      for (const auto& [a, b] : normalized(raw->collidingPairs(q))) {
+        wrist_forearm += a == "left_upper_forearm" && b == "left_wrist";
+        if (!with->collisionDisabled(*with->linkIndex(a), *with->linkIndex(b)))
+          expected.emplace(a, b);
+      }
+      unlisted += !expected.empty();
+      EXPECT_EQ(normalized(srdf->collidingPairs(q)), expected) << "state " << i;
+      EXPECT_EQ(srdf->isValid(q), expected.empty()) << "state " << i;
+    }
+    EXPECT_GT(wrist_forearm, 0);
+    EXPECT_GT(unlisted, 0);
+  }
 }

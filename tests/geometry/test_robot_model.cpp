@@ -198,3 +198,39 @@ TEST(RobotModelErrors, BadUrdfGivesClearError) {
     EXPECT_NE(std::string(e.what()).find("no_such_link"), std::string::npos) << e.what();
   }
 }
+
+TEST(RobotModel, BaxterDisablesTheForearmWristHandPairsOfItsSrdf) {
+  const auto m = tg::loadRobot("baxter", kRobots);
+  const auto link = [&](const std::string& n) { return *m->linkIndex(n); };
+  const std::vector<std::pair<std::string, std::string>> srdf{
+      {"lower_elbow", "lower_forearm"}, {"lower_elbow", "wrist"},  {"upper_forearm", "wrist"},
+      {"lower_elbow", "hand"},          {"upper_forearm", "hand"}, {"lower_forearm", "hand"}};
+  int disabled = 0;
+  for (std::size_t a = 0; a < m->links().size(); ++a)
+    for (std::size_t b = 0; b < m->links().size(); ++b)
+      disabled += m->collisionDisabled(static_cast<int>(a), static_cast<int>(b));
+  EXPECT_EQ(disabled, 2 * 2 * static_cast<int>(srdf.size()));  // both sides, both orders
+  for (const std::string side : {"left", "right"}) {
+    for (const auto& [a, b] : srdf) {
+      EXPECT_TRUE(m->collisionDisabled(link(side + "_" + a), link(side + "_" + b))) << a << b;
+      EXPECT_TRUE(m->collisionDisabled(link(side + "_" + b), link(side + "_" + a))) << b << a;
+    }
+    EXPECT_FALSE(m->collisionDisabled(link(side + "_upper_shoulder"), link(side + "_wrist")));
+    EXPECT_FALSE(m->collisionDisabled(link(side + "_hand"), link(side + "_gripper_base")));
+  }
+  EXPECT_FALSE(m->collisionDisabled(link("left_wrist"), link("right_wrist")));
+  EXPECT_FALSE(m->collisionDisabled(link("left_hand"), link("right_lower_forearm")));
+}
+
+TEST(RobotModelErrors, DisabledPairWithAnUnknownLinkNamesIt) {
+  try {
+    tg::RobotModel::loadFile(kRobots + "/panda.urdf", {}, {{"panda_link1", "no_such_link"}});
+    FAIL() << "expected GeometryError";
+  } catch (const tg::GeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("panda.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(panda_link1, no_such_link)"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(tg::RobotModel::loadFile(kRobots + "/panda.urdf", {}, {{"nope", "panda_link1"}}),
+               tg::GeometryError);
+}

@@ -2,6 +2,8 @@
 // accounted for, identities preserved); the seeded failure model.
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <random>
 #include <set>
 
 #include "planning_fixture.h"
@@ -69,6 +71,39 @@ class PandaWorld : public ::testing::Test {
 };
 
 }  // namespace
+
+TEST_F(PandaWorld, OnlyAnApproachInTheGraspsIkBranchMovesTheToolStraight) {
+  // The executor's approach to a grasp is one unchecked joint-space segment from the pre-grasp.
+  // From a pre-grasp in the grasp's branch the tool goes straight in; from another IK solution
+  // of the same pre-grasp pose it swings around (what knocked objects away on the Baxter).
+  const tg::Agent& arm = robot_->agent("arm");
+  const int tool = *robot_->linkIndex(arm.spec.gripper->tool_link);
+  const Eigen::Isometry3d grasp = robot_->linkPose(ready_, tool);
+  Eigen::Isometry3d pre = grasp;
+  pre.translation() -= 0.10 * (grasp.linear() * arm.spec.gripper->approach_axis);
+  const Eigen::VectorXd near = ik(pre, ready_, 0.0);
+  ASSERT_LT((robot_->linkPose(near, tool).translation() - pre.translation()).norm(), 1e-3);
+  EXPECT_TRUE(tg::movesToolStraight(*robot_, tool, near, ready_));
+
+  std::mt19937_64 rng(11);
+  std::optional<Eigen::VectorXd> far;
+  for (int t = 0; t < 200 && !far; ++t) {
+    Eigen::VectorXd seed(7);
+    for (int i = 0; i < 7; ++i)
+      seed[i] =
+          std::uniform_real_distribution<double>(arm.chain->lower()[i], arm.chain->upper()[i])(rng);
+    tg::IkOptions one;
+    one.max_attempts = 1;
+    const tg::IkResult r = arm.chain->inverse(pre, seed, rng, one);
+    if (r.solution && (*r.solution - near.head(7)).cwiseAbs().maxCoeff() > 1.5) {
+      far = ready_;
+      far->head(7) = *r.solution;
+    }
+  }
+  ASSERT_TRUE(far.has_value()) << "no second IK branch for the pre-grasp";
+  EXPECT_LT((robot_->linkPose(*far, tool).translation() - pre.translation()).norm(), 1e-3);
+  EXPECT_FALSE(tg::movesToolStraight(*robot_, tool, *far, ready_));
+}
 
 TEST_F(PandaWorld, ObjectsAtRestStayPut) {
   for (int i = 0; i < 6; ++i)

@@ -73,8 +73,9 @@ tg::CollisionWorld GeometricClutterWorld::planningWorld() const {
       for (const tg::Body& f : scene_.scene.fixed) world.allowed.allow(*held, f.name);
     }
   // The executor's lift and IK steps are not collision checked and can leave the simplified
-  // Baxter wrist touching its forearm; allowing the self contacts of the current state lets the
-  // arm plan its way out instead of every later query failing on an invalid start.
+  // Baxter in a self contact its SRDF does not disable; allowing the self contacts of the
+  // current state lets the arm plan its way out instead of every later query failing on an
+  // invalid start.
   world.allowSelfCollisionsAt(sim_->robotState());
   return world;
 }

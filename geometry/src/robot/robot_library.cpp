@@ -18,6 +18,7 @@ std::shared_ptr<const RobotModel> loadRobot(const std::string& name,
   }
   if (name == "baxter") {
     std::vector<AgentSpec> agents;
+    std::vector<LinkPair> disabled;
     for (const std::string side : {"left", "right"}) {
       GripperSpec g{side + "_gripper",
                     Eigen::Vector3d::UnitZ(),
@@ -27,8 +28,18 @@ std::shared_ptr<const RobotModel> loadRobot(const std::string& name,
                     0.1327 - 0.029,        // endpoint to the gripper base cylinder
                     0.016};
       agents.push_back({side + "_arm", side + "_arm_mount", side + "_gripper", g});
+      // The pairs of the forearm, wrist and hand that baxter_moveit_config's SRDF
+      // (baxter_base.srdf.xacro) disables as "Never" in collision: their URDF cylinders (6 cm
+      // radius) overlap in many wrist poses the real links reach without touching.
+      for (const auto& [a, b] : {std::pair{"lower_elbow", "lower_forearm"},
+                                 {"lower_elbow", "wrist"},
+                                 {"upper_forearm", "wrist"},
+                                 {"lower_elbow", "hand"},
+                                 {"upper_forearm", "hand"},
+                                 {"lower_forearm", "hand"}})
+        disabled.emplace_back(side + "_" + a, side + "_" + b);
     }
-    return RobotModel::loadFile(path, agents);
+    return RobotModel::loadFile(path, agents, disabled);
   }
   if (name == "pr2") {
     std::vector<AgentSpec> agents;

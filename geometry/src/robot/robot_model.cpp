@@ -74,21 +74,23 @@ class RobotModelBuilder {
  public:
   static std::shared_ptr<const RobotModel> build(const urdf::ModelInterface& urdf,
                                                  const std::string& source,
-                                                 const std::vector<AgentSpec>& agents);
+                                                 const std::vector<AgentSpec>& agents,
+                                                 const std::vector<LinkPair>& disabled_collisions);
 };
 
-std::shared_ptr<const RobotModel> RobotModel::loadFile(const std::string& path,
-                                                       const std::vector<AgentSpec>& agents) {
+std::shared_ptr<const RobotModel> RobotModel::loadFile(
+    const std::string& path, const std::vector<AgentSpec>& agents,
+    const std::vector<LinkPair>& disabled_collisions) {
   std::ifstream in(path);
   if (!in) throw GeometryError(path + ": cannot open URDF file");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return loadString(buffer.str(), path, agents);
+  return loadString(buffer.str(), path, agents, disabled_collisions);
 }
 
-std::shared_ptr<const RobotModel> RobotModel::loadString(const std::string& urdf_xml,
-                                                         const std::string& source,
-                                                         const std::vector<AgentSpec>& agents) {
+std::shared_ptr<const RobotModel> RobotModel::loadString(
+    const std::string& urdf_xml, const std::string& source, const std::vector<AgentSpec>& agents,
+    const std::vector<LinkPair>& disabled_collisions) {
   // urdfdom logs its reason through console_bridge and returns null; we add the file name.
   urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDF(urdf_xml);
   if (!urdf)
@@ -96,12 +98,12 @@ std::shared_ptr<const RobotModel> RobotModel::loadString(const std::string& urdf
         where(source,
               "not a valid URDF (urdfdom rejected it: expected a <robot> with "
               "named links, joints with parent/child/limits; see the message above)"));
-  return RobotModelBuilder::build(*urdf, source, agents);
+  return RobotModelBuilder::build(*urdf, source, agents, disabled_collisions);
 }
 
-std::shared_ptr<const RobotModel> RobotModelBuilder::build(const urdf::ModelInterface& urdf,
-                                                           const std::string& source,
-                                                           const std::vector<AgentSpec>& agents) {
+std::shared_ptr<const RobotModel> RobotModelBuilder::build(
+    const urdf::ModelInterface& urdf, const std::string& source,
+    const std::vector<AgentSpec>& agents, const std::vector<LinkPair>& disabled_collisions) {
   std::shared_ptr<RobotModel> model(new RobotModel());  // private constructor: no make_shared
   model->name_ = urdf.getName();
   urdf::LinkConstSharedPtr root = urdf.getRoot();
@@ -232,11 +234,21 @@ std::shared_ptr<const RobotModel> RobotModelBuilder::build(const urdf::ModelInte
     j.mimic_multiplier = uj->mimic->multiplier;
     j.mimic_offset = uj->mimic->offset;
   }
-  model->finalize(agents, source);
+  model->finalize(agents, disabled_collisions, source);
   return model;
 }
 
-void RobotModel::finalize(const std::vector<AgentSpec>& agents, const std::string& source) {
+void RobotModel::finalize(const std::vector<AgentSpec>& agents,
+                          const std::vector<LinkPair>& disabled_collisions,
+                          const std::string& source) {
+  for (const auto& [a, b] : disabled_collisions) {
+    const auto ia = linkIndex(a), ib = linkIndex(b);
+    if (!ia || !ib)
+      throw GeometryError(where(source, "disabled collision pair (" + a + ", " + b +
+                                            "): expected two links of the model"));
+    disabled_collisions_.emplace_back(std::min(*ia, *ib), std::max(*ia, *ib));
+  }
+  std::sort(disabled_collisions_.begin(), disabled_collisions_.end());
   static_link_.assign(links_.size(), true);
   for (std::size_t li = 1; li < links_.size(); ++li) {
     const Joint& j = joints_[links_[li].parent_joint];
@@ -376,6 +388,11 @@ Eigen::Isometry3d RobotModel::linkPose(const Eigen::VectorXd& state, int link) c
   std::vector<Eigen::Isometry3d> poses;
   forwardKinematics(state, poses);
   return poses[link];
+}
+
+bool RobotModel::collisionDisabled(int a, int b) const {
+  return std::binary_search(disabled_collisions_.begin(), disabled_collisions_.end(),
+                            std::make_pair(std::min(a, b), std::max(a, b)));
 }
 
 int RobotModel::geometricParent(int link) const {

@@ -7,6 +7,28 @@
 
 namespace tamp::geometry {
 
+bool movesToolStraight(const RobotModel& robot, int tool, const Eigen::VectorXd& from,
+                       const Eigen::VectorXd& to, double position_tolerance,
+                       double orientation_tolerance) {
+  // The default tolerances: a push of 2 cm leaves the object inside the simulator's 3 cm grasp
+  // tolerance, and 0.1 rad turns 11 cm fingers by about 1 cm. A swing through another IK branch
+  // is off by decimetres (0.7 m for the Baxter wrist flip that knocked objects away); ten
+  // samples see it.
+  constexpr int kSamples = 10;
+  const Eigen::Isometry3d a = robot.linkPose(from, tool);
+  const Eigen::Isometry3d b = robot.linkPose(to, tool);
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  for (int i = 1; i < kSamples; ++i) {
+    const double t = static_cast<double>(i) / kSamples;
+    const Eigen::Isometry3d p = robot.linkPose(from + t * (to - from), tool);
+    const Eigen::Vector3d on_line = (1 - t) * a.translation() + t * b.translation();
+    if ((p.translation() - on_line).norm() > position_tolerance) return false;
+    const Eigen::Quaterniond off = qa.slerp(t, qb).inverse() * Eigen::Quaterniond(p.linear());
+    if (Eigen::AngleAxisd(off).angle() > orientation_tolerance) return false;
+  }
+  return true;
+}
+
 std::string_view actionStatusName(ActionStatus status) {
   switch (status) {
     case ActionStatus::Done:
@@ -48,17 +70,16 @@ CollisionWorld ActionExecutor::worldNow(const std::string& without) const {
   return world;
 }
 
-std::optional<Eigen::VectorXd> ActionExecutor::solveIk(const Agent& agent,
-                                                       const Eigen::VectorXd& state,
-                                                       const Eigen::Isometry3d& tool,
-                                                       CollisionChecker* checker) {
+std::optional<Eigen::VectorXd> ActionExecutor::solveIk(
+    const Agent& agent, const Eigen::VectorXd& state, const Eigen::Isometry3d& tool,
+    CollisionChecker* checker, const std::function<bool(const Eigen::VectorXd&)>& accept) {
   const Eigen::Isometry3d base = robot_base_ * robot_->linkPose(state, agent.base_link);
   Eigen::VectorXd full = state;
   IkOptions ik;
-  if (checker)
+  if (checker || accept)
     ik.filter = [&](const Eigen::VectorXd& q) {
       for (std::size_t i = 0; i < agent.variables.size(); ++i) full[agent.variables[i]] = q[i];
-      return checker->isValid(full);
+      return (!checker || checker->isValid(full)) && (!accept || accept(full));
     };
   Eigen::VectorXd seed(agent.variables.size());
   for (std::size_t i = 0; i < agent.variables.size(); ++i) seed[i] = state[agent.variables[i]];
@@ -113,6 +134,8 @@ ActionResult ActionExecutor::pick(const std::string& agent_name, const std::stri
   Eigen::VectorXd state = sim_.robotState();
   robot_->setGripperOpening(agent, agent.spec.gripper ? agent.spec.gripper->max_opening : 0.0,
                             state);
+  const int tool =
+      agent.spec.gripper ? *robot_->linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
   std::vector<Grasp> grasps = sideGrasps(*body, *robot_, agent, robot_base_, state, rng_,
                                          options_.grasp, free_checker.get());
   // Straight-on grasps first: they keep the wrist away from the neighbours.
@@ -126,7 +149,12 @@ ActionResult ActionExecutor::pick(const std::string& agent_name, const std::stri
     robot_->setGripperOpening(agent, g.opening + 0.01, at);
     Eigen::VectorXd start = sim_.robotState();
     robot_->setGripperOpening(agent, g.opening + 0.01, start);
-    auto pre = solveIk(agent, at, g.pre_grasp, full_checker.get());
+    // The approach below is one joint-space segment that is not collision checked: it goes
+    // straight in only from a pre-grasp in the grasp's IK branch. From another branch (an IK
+    // restart after the nearest pre-grasp collided) it swings the hand through the object.
+    auto pre = solveIk(agent, at, g.pre_grasp, full_checker.get(), [&](const Eigen::VectorXd& q) {
+      return movesToolStraight(*robot_, tool, q, at);
+    });
     if (!pre) continue;
     sim_.executePath({start});  // open the gripper where the arm is
     if (!planAndRun(agent_name, full, *pre, result)) continue;

@@ -33,7 +33,8 @@ CollisionLayout::CollisionLayout(const CollisionWorld& world) {
       if (a.is_static && b.is_static) continue;
       if (world.allowed.allowed(a.name, b.name)) continue;
       if (i < link_bodies && j < link_bodies) {
-        if (a.link == b.link || adjacent(a.link, b.link)) continue;
+        if (a.link == b.link || adjacent(a.link, b.link) || robot.collisionDisabled(a.link, b.link))
+          continue;
       } else {
         // A held body never checks against its own link or its touch links.
         const auto touches = [&](std::size_t held, int link) {

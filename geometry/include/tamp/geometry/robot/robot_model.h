@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tamp/geometry/shape.h"
@@ -76,15 +77,20 @@ struct Agent {
   std::shared_ptr<const KinematicChain> chain;
 };
 
+/// Two links by name whose self-collision is never checked (an SRDF `disable_collisions` entry).
+using LinkPair = std::pair<std::string, std::string>;
+
 class RobotModel {
  public:
-  /// Loads a URDF file; throws GeometryError naming the file and what is wrong.
-  static std::shared_ptr<const RobotModel> loadFile(const std::string& path,
-                                                    const std::vector<AgentSpec>& agents);
+  /// Loads a URDF file; throws GeometryError naming the file and what is wrong (also for a link
+  /// of `disabled_collisions` the file does not have).
+  static std::shared_ptr<const RobotModel> loadFile(
+      const std::string& path, const std::vector<AgentSpec>& agents,
+      const std::vector<LinkPair>& disabled_collisions = {});
   /// Same from a string; `source` names it in error messages.
-  static std::shared_ptr<const RobotModel> loadString(const std::string& urdf_xml,
-                                                      const std::string& source,
-                                                      const std::vector<AgentSpec>& agents);
+  static std::shared_ptr<const RobotModel> loadString(
+      const std::string& urdf_xml, const std::string& source, const std::vector<AgentSpec>& agents,
+      const std::vector<LinkPair>& disabled_collisions = {});
 
   const std::string& name() const { return name_; }
   const std::vector<Link>& links() const { return links_; }  ///< parents before children
@@ -112,13 +118,16 @@ class RobotModel {
   bool isStaticLink(int link) const { return static_link_[link]; }
   /// Nearest ancestor link that carries collision geometry, or -1.
   int geometricParent(int link) const;
+  /// Whether self-collision between links `a` and `b` is disabled (loadFile's list).
+  bool collisionDisabled(int a, int b) const;
 
   /// Sets the agent's finger joints so that the pads are `gap` apart (clamped to the stroke).
   void setGripperOpening(const Agent& agent, double gap, Eigen::VectorXd& state) const;
 
  private:
   RobotModel() = default;
-  void finalize(const std::vector<AgentSpec>& agents, const std::string& source);
+  void finalize(const std::vector<AgentSpec>& agents,
+                const std::vector<LinkPair>& disabled_collisions, const std::string& source);
 
   std::string name_;
   std::vector<Link> links_;
@@ -126,6 +135,7 @@ class RobotModel {
   std::vector<int> variable_joints_;
   std::vector<bool> static_link_;
   std::vector<Agent> agents_;
+  std::vector<std::pair<int, int>> disabled_collisions_;  // (smaller, larger) link index, sorted
   friend class RobotModelBuilder;
 };
 

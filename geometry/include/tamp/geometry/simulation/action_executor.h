@@ -6,6 +6,7 @@
 // target), and the caller reads the outcome back through perception.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -40,6 +41,15 @@ struct ExecutorOptions {
   std::uint64_t seed = 1;
 };
 
+/// Whether the joint-space segment from `from` to `to` keeps link `tool` within
+/// `position_tolerance` (m) and `orientation_tolerance` (rad) of the straight line and the slerp
+/// between its two end poses. The executor's approach to a grasp is such a segment, run without
+/// a collision check: from a pre-grasp in another IK branch it would swing the hand through the
+/// object instead of moving straight in.
+bool movesToolStraight(const RobotModel& robot, int tool, const Eigen::VectorXd& from,
+                       const Eigen::VectorXd& to, double position_tolerance = 0.02,
+                       double orientation_tolerance = 0.1);
+
 class ActionExecutor {
  public:
   ActionExecutor(std::shared_ptr<const RobotModel> robot, const Eigen::Isometry3d& robot_base,
@@ -52,8 +62,11 @@ class ActionExecutor {
   CollisionWorld worldNow(const std::string& without = "") const;
   bool planAndRun(const std::string& agent, const CollisionWorld& world,
                   const Eigen::VectorXd& goal, ActionResult& result);
-  std::optional<Eigen::VectorXd> solveIk(const Agent& agent, const Eigen::VectorXd& state,
-                                         const Eigen::Isometry3d& tool, CollisionChecker* checker);
+  /// IK for the agent's tool at `tool` from `state`; a solution must pass `checker` (if any)
+  /// and `accept` (if any), both given the full robot state.
+  std::optional<Eigen::VectorXd> solveIk(
+      const Agent& agent, const Eigen::VectorXd& state, const Eigen::Isometry3d& tool,
+      CollisionChecker* checker, const std::function<bool(const Eigen::VectorXd&)>& accept = {});
 
   std::shared_ptr<const RobotModel> robot_;
   Eigen::Isometry3d robot_base_;
