@@ -45,6 +45,7 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   j["learned_blockers"] = r.learned_blockers;
   j["no_motion_noted"] = r.no_motion_noted;
   j["blocking_set_known"] = r.blocking_set_known;
+  j["dropped_blockers"] = r.dropped_blockers;
   // Last, so the columns before it keep their order; {} where nothing counts failures.
   j["mp_failures"] = nlohmann::ordered_json::object();
   for (const auto& [cause, n] : r.mp_failures) j["mp_failures"][cause] = n;

@@ -29,29 +29,34 @@ ClutterInstance smallInstance() {
 
 Primitive grasp(ObjectId o, Arm arm = Arm::kLeft) { return {PrimitiveKind::kGrasp, o, arm}; }
 
+MotionObstruction why(const Primitive& p, const std::vector<std::vector<ObjectId>>& ways,
+                      const std::vector<ObjectId>& graspable = {}) {
+  return {p, ways, graspable};
+}
+
 // Reports `p` without motion and with `in_the_way` until the KB gives up on its arm; every report
 // must be news until then.
 void failUntilUnreachable(ClutterKnowledgeBase& kb, const Primitive& p,
                           const std::vector<std::vector<ObjectId>>& in_the_way = {}) {
   for (int i = 0; i < ClutterKnowledgeBase::kNoMotionTries; ++i) {
     EXPECT_TRUE(kb.reachable(p.object, p.arm)) << "after " << i << " failures";
-    EXPECT_TRUE(kb.learn({p, in_the_way})) << "failure " << i + 1;
+    EXPECT_TRUE(kb.learn(why(p, in_the_way))) << "failure " << i + 1;
   }
   EXPECT_FALSE(kb.reachable(p.object, p.arm));
-  EXPECT_FALSE(kb.learn({p, in_the_way})) << "nothing more to learn";
+  EXPECT_FALSE(kb.learn(why(p, in_the_way))) << "nothing more to learn";
 }
 
 TEST(ClutterKnowledgeBase, ObjectsInTheWayBecomeBlockers) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);
   EXPECT_EQ(kb.initialBlockingSetSize(), 1u);
-  EXPECT_TRUE(kb.learn({grasp(1), {{2}}}));
+  EXPECT_TRUE(kb.learn(why(grasp(1), {{2}})));
   EXPECT_EQ(kb.learnedBlockers(), 1u);
   EXPECT_FALSE(kb.state().isFree(1));
   EXPECT_EQ(blockingSet(kb.instance(), inst.target).size(), 2u);
   // 1 is no longer free: what to remove first is 2, its new blocker.
   EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{2});
-  kb.learn({grasp(1), {{2}}});
+  kb.learn(why(grasp(1), {{2}}));
   EXPECT_EQ(kb.learnedBlockers(), 1u) << "a blocker is learned once";
   EXPECT_TRUE(inst.blockers[1].empty()) << "the world's instance is not changed";
 }
@@ -59,7 +64,7 @@ TEST(ClutterKnowledgeBase, ObjectsInTheWayBecomeBlockers) {
 TEST(ClutterKnowledgeBase, NoEdgeClosesACycleOrBlocksWithTheTarget) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);
-  ASSERT_TRUE(kb.learn({grasp(1), {{2}}}));
+  ASSERT_TRUE(kb.learn(why(grasp(1), {{2}})));
   // 1 waits for 2: 1 cannot block 2, nor can the target (it never leaves) block anything;
   // a way is learned whole or not at all (3 alone would not give 2 a way).
   failUntilUnreachable(kb, grasp(2), {{1}, {0}, {1, 3}});
@@ -85,7 +90,7 @@ TEST(ClutterKnowledgeBase, AnArmThatCannotReachGivesWayToTheOther) {
 
   // A new configuration (3 went to storage through the right arm): beliefs about reach are
   // dropped, learned blockers stay.
-  ASSERT_TRUE(kb.learn({grasp(0), {{3}}}));
+  ASSERT_TRUE(kb.learn(why(grasp(0), {{3}})));
   ClutterState moved(inst);
   moved.apply(grasp(3, Arm::kRight));
   moved.apply({PrimitiveKind::kPlaceInStorage, 3, Arm::kRight});
@@ -99,11 +104,46 @@ TEST(ClutterKnowledgeBase, AnArmThatCannotReachGivesWayToTheOther) {
 TEST(ClutterKnowledgeBase, TheFirstWayThatCanBeClearedIsLearned) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);
-  ASSERT_TRUE(kb.learn({grasp(1), {{2}}}));
+  ASSERT_TRUE(kb.learn(why(grasp(1), {{2}})));
   // Through 1 closes a cycle, through the target is impossible: the third way is learned.
-  EXPECT_TRUE(kb.learn({grasp(2), {{1}, {0, 3}, {3}}}));
+  EXPECT_TRUE(kb.learn(why(grasp(2), {{1}, {0, 3}, {3}})));
   EXPECT_EQ(kb.instance().blockers[2], std::vector<ObjectId>{3});
   EXPECT_TRUE(kb.reachable(2, Arm::kLeft));
+}
+
+// Target 0 behind the large box 1, which blocks 2 as well; 3 is blocked by 2.
+ClutterInstance boxInstance() {
+  ClutterInstance inst = smallInstance();
+  inst.objects[1].large = true;
+  inst.blockers = {{1}, {}, {1}, {2}};
+  return inst;
+}
+
+TEST(ClutterKnowledgeBase, AGraspableObjectInAPushPathIsRemovedFirst) {
+  const ClutterInstance inst = boxInstance();
+  const Primitive push{PrimitiveKind::kPush, 1, Arm::kLeft};
+  {
+    // The geometry did not find 2 graspable: 2 cannot block the box that blocks it.
+    ClutterKnowledgeBase kb(inst);
+    ASSERT_TRUE(kb.learn(why(push, {{2}})));
+    EXPECT_TRUE(kb.instance().blockers[1].empty());
+    EXPECT_EQ(kb.droppedBlockers(), 0u);
+  }
+  ClutterKnowledgeBase kb(inst);
+  // 3 waits for 2, which waits for the box: only a direct edge is reversed, so 3 cannot go first.
+  ASSERT_TRUE(kb.learn(why(push, {{3}}, {3})));
+  EXPECT_TRUE(kb.instance().blockers[1].empty());
+  EXPECT_EQ(kb.droppedBlockers(), 0u);
+
+  ASSERT_TRUE(kb.learn(why(push, {{2, 3}}, {2, 3})));
+  EXPECT_EQ(kb.instance().blockers[1], (std::vector<ObjectId>{2, 3}));
+  EXPECT_TRUE(kb.instance().blockers[2].empty());
+  EXPECT_EQ(kb.instance().blockers[3], std::vector<ObjectId>{2});
+  EXPECT_EQ(kb.droppedBlockers(), 1u);
+  EXPECT_TRUE(kb.state().isFree(2));
+  EXPECT_FALSE(kb.state().isFree(1));
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{2});
+  EXPECT_EQ(kb.state().currentBlockingSet().size(), 3u);
 }
 
 TEST(ClutterKnowledgeBase, OnlyObjectsOnTheTableAreLearned) {

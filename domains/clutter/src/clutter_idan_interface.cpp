@@ -90,7 +90,7 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
   for (const Primitive& p : *plan) {
     while (!world_.execute(p)) {
       // A failure may change the state (clutter_world.h): retry only what still applies.
-      if (++failures >= candidates || !world_.state().applicable(p)) {
+      if (++failures >= candidates || !world_.state().possible(p)) {
         kb_.perceive(world_.state());
         return idan::TransitionResult::allFailed();
       }

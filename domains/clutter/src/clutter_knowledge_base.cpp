@@ -25,29 +25,43 @@ std::uint64_t ClutterKnowledgeBase::perceive(const ClutterState& reading) {
 bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
   const ObjectId o = obstruction.primitive.object;
   auto onTable = [&](ObjectId b) { return state_.location(b) == Location::kTable; };
+  auto contains = [](const std::vector<ObjectId>& v, ObjectId x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  // Whether b -> o would close a cycle: o must leave before b, so neither would ever be free.
+  auto closesCycle = [&](ObjectId b) { return contains(blockingSet(known_, b, onTable), o); };
   // The first way whose objects can all become blockers of o: each still on the table (only
-  // that can leave it), not the target (it never leaves), and no edge b -> o closing a cycle
-  // (o must leave before b), which would leave neither ever free.
+  // that can leave it), not the target (it never leaves), and acyclic. An edge o -> b that the
+  // geometry contradicts (b is graspable now, with o in place) is dropped to make room.
   for (const std::vector<ObjectId>& way : obstruction.ways) {
-    auto& blockers = known_.blockers[o];
-    std::vector<ObjectId> added;
+    std::vector<ObjectId> added, dropped;  // dropped: b with o taken out of blockers[b]
     bool possible = !way.empty();
     for (ObjectId b : way) {
       if (b == o || b == known_.target || !onTable(b)) {
         possible = false;
         break;
       }
-      if (std::find(blockers.begin(), blockers.end(), b) != blockers.end()) continue;
-      const std::vector<ObjectId> before_b = blockingSet(known_, b, onTable);
-      if (std::find(before_b.begin(), before_b.end(), o) != before_b.end()) {
+      if (contains(known_.blockers[o], b)) continue;
+      if (closesCycle(b) && contains(obstruction.graspable, b) &&
+          contains(known_.blockers[b], o)) {
+        auto& of_b = known_.blockers[b];
+        of_b.erase(std::find(of_b.begin(), of_b.end(), o));
+        dropped.push_back(b);
+      }
+      if (closesCycle(b)) {
         possible = false;
         break;
       }
       added.push_back(b);
     }
-    if (!possible || added.empty()) continue;
+    if (!possible || added.empty()) {
+      for (ObjectId b : dropped) known_.blockers[b].push_back(o);  // as it was
+      continue;
+    }
+    auto& blockers = known_.blockers[o];
     blockers.insert(blockers.end(), added.begin(), added.end());
     learned_blockers_ += added.size();
+    dropped_blockers_ += dropped.size();
     return true;
   }
   int& failures = no_motion_[{o, obstruction.primitive.arm}];

@@ -235,7 +235,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
       int failures = 0;
       bool done = true;
       while (!world.execute(*p))
-        if (++failures >= candidates || !world.state().applicable(*p)) {
+        if (++failures >= candidates || !world.state().possible(*p)) {
           done = false;
           break;
         }

@@ -30,6 +30,7 @@ void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
   r.blocking_set_size = kb.initialBlockingSetSize();
   r.learned_blockers = kb.learnedBlockers();
   r.no_motion_noted = kb.noMotionNoted();
+  r.dropped_blockers = kb.droppedBlockers();
   r.blocking_set_known = blockingSet(kb.instance(), kb.instance().target).size();
 }
 

@@ -53,14 +53,17 @@ bool ClutterState::isFree(ObjectId o) const {
 }
 
 bool ClutterState::applicable(const Primitive& p) const {
+  const bool needs_free = p.kind == PrimitiveKind::kGrasp || p.kind == PrimitiveKind::kPush;
+  return possible(p) && (!needs_free || isFree(p.object));
+}
+
+bool ClutterState::possible(const Primitive& p) const {
   const ClutterObject& obj = instance_->objects[p.object];
   switch (p.kind) {
     case PrimitiveKind::kGrasp:
-      return location_[p.object] == Location::kTable && !obj.large && isFree(p.object) &&
-             !held(p.arm);
+      return location_[p.object] == Location::kTable && !obj.large && !held(p.arm);
     case PrimitiveKind::kPush:
-      return location_[p.object] == Location::kTable && obj.large && isFree(p.object) &&
-             !held(p.arm);
+      return location_[p.object] == Location::kTable && obj.large && !held(p.arm);
     case PrimitiveKind::kPlaceInStorage:
       // The storage area is by the right arm (paper 6.1.1).
       return p.arm == Arm::kRight && location_[p.object] == Location::kRightHand;
@@ -73,7 +76,7 @@ bool ClutterState::applicable(const Primitive& p) const {
 }
 
 void ClutterState::apply(const Primitive& p) {
-  assert(applicable(p));
+  assert(possible(p));
   auto& hand = held_[static_cast<int>(p.arm)];
   switch (p.kind) {
     case PrimitiveKind::kGrasp:

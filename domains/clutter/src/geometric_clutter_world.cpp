@@ -208,9 +208,11 @@ std::vector<std::string> GeometricClutterWorld::fallen() const {
 }
 
 bool GeometricClutterWorld::execute(const Primitive& p) {
-  if (!state_.applicable(p))
+  // Possible is enough: whether the object can be reached is for the geometry to say (the
+  // knowledge base may have found that an object the instance calls blocked is graspable).
+  if (!state_.possible(p))
     throw std::logic_error(std::string("geometric world: ") + toString(p.kind) + " of object " +
-                           std::to_string(p.object) + " is not applicable");
+                           std::to_string(p.object) + " is not possible");
   ++executions_;
   // One draw per execution, whatever happens in it (clutter_failures.h).
   const bool fail = draws_.nextFails(p.kind, p.object);
@@ -381,6 +383,51 @@ GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(const GeometricClut
                                                              int candidates)
     : world_(world), stats_(stats), candidates_(std::max(1, candidates)) {}
 
+tg::CollisionWorld GeometricClutterMotionPlanner::currentWorld() const {
+  const GeometricClutterScene& g = world_.scene();
+  const tg::Simulator& sim = world_.simulator();
+  tg::CollisionWorld world = tg::CollisionWorld::fromScene(g.robot, g.robot_base, sim.scene());
+  for (const tg::Agent& a : g.robot->agents())
+    if (auto held = sim.held(a.spec.name)) world.attach(*held, a, sim.robotState());
+  return world;
+}
+
+std::vector<tg::Grasp> GeometricClutterMotionPlanner::freeGrasps(ObjectId o, Arm arm,
+                                                                 const Eigen::VectorXd& start,
+                                                                 std::mt19937_64& rng) const {
+  const GeometricClutterScene& g = world_.scene();
+  const tg::Scene scene = world_.simulator().scene();
+  const std::string& name = g.instance.objects[o].name;
+  const tg::Body* body = scene.findBody(name);
+  if (!body) return {};
+  tg::CollisionWorld without = currentWorld();
+  without.obstacles.erase(
+      std::remove_if(without.obstacles.begin(), without.obstacles.end(),
+                     [&](const tg::CollisionObject& c) { return c.name == name; }),
+      without.obstacles.end());
+  auto free_checker = tg::makeCollisionChecker(without);
+  return tg::sideGrasps(*body, *g.robot, g.robot->agent(agentOf(arm)), g.robot_base, start, rng,
+                        executionGrasp(g.grasp), free_checker.get());
+}
+
+std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
+    const std::vector<std::vector<ObjectId>>& ways) {
+  const GeometricClutterScene& g = world_.scene();
+  std::vector<ObjectId> out;
+  for (const auto& way : ways)
+    for (ObjectId b : way) {
+      if (std::find(out.begin(), out.end(), b) != out.end() || g.instance.objects[b].large)
+        continue;
+      const Arm arm = g.instance.objects[b].closest_arm;
+      const tg::Agent& agent = g.robot->agent(agentOf(arm));
+      Eigen::VectorXd start = world_.simulator().robotState();
+      g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, start);
+      std::mt19937_64 rng(g.instance.seed * 7919u + b);
+      if (!freeGrasps(b, arm, start, rng).empty()) out.push_back(b);
+    }
+  return out;
+}
+
 int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   const GeometricClutterScene& g = world_.scene();
   const tg::Simulator& sim = world_.simulator();
@@ -391,23 +438,10 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   const std::string agent_name = agentOf(p.arm);
   const tg::Agent& agent = g.robot->agent(agent_name);
 
-  tg::CollisionWorld full = tg::CollisionWorld::fromScene(g.robot, g.robot_base, scene);
-  for (const tg::Agent& a : g.robot->agents())
-    if (auto held = sim.held(a.spec.name)) full.attach(*held, a, sim.robotState());
-  tg::CollisionWorld without = full;
-  without.obstacles.erase(
-      std::remove_if(without.obstacles.begin(), without.obstacles.end(),
-                     [&](const tg::CollisionObject& o) { return o.name == name; }),
-      without.obstacles.end());
-  auto free_checker = tg::makeCollisionChecker(without);
-  auto full_checker = tg::makeCollisionChecker(full);
-
   Eigen::VectorXd start = sim.robotState();
   g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, start);
   std::mt19937_64 rng(g.instance.seed * 7919u + query_);
-  std::vector<tg::Grasp> grasps =
-      tg::sideGrasps(*body, *g.robot, agent, g.robot_base, start, rng, executionGrasp(g.grasp),
-                     free_checker.get());
+  std::vector<tg::Grasp> grasps = freeGrasps(p.object, p.arm, start, rng);
   if (grasps.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
     ++stats_.failures.no_grasp_ik;
@@ -416,12 +450,13 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
         scene, name, g.robot, agent, g.robot_base, start, rng, executionGrasp(g.grasp));
     stats_.seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-    obstruction_ = MotionObstruction{p, {world_.objectIds(in_the_way.obstacles)}};
+    obstruction_ = MotionObstruction{p, {world_.objectIds(in_the_way.obstacles)}, {}};
     return 0;
   }
   std::stable_sort(grasps.begin(), grasps.end(), [](const tg::Grasp& a, const tg::Grasp& b) {
     return std::abs(a.angle) < std::abs(b.angle);
   });
+  auto full_checker = tg::makeCollisionChecker(currentWorld());
   tg::MotionPlanner planner(g.robot, g.robot_base, *full_checker);
   tg::PlanRequest req;
   req.agent = agent_name;
@@ -441,7 +476,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   }
   if (solved == 0) {
     countFailure(last);
-    obstruction_ = MotionObstruction{p, {}};  // grasps exist: the objects are not in the way
+    obstruction_ = MotionObstruction{p, {}, {}};  // grasps exist: objects are not in the way
   }
   return solved;
 }
@@ -474,7 +509,8 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
     ++stats_.attempts;  // one query that found nothing to plan to
     ++stats_.failures.push_rejected;
     const auto start_time = std::chrono::steady_clock::now();
-    obstruction_ = MotionObstruction{p, world_.pushObstructions(p.arm, p.object)};
+    obstruction_ = MotionObstruction{p, world_.pushObstructions(p.arm, p.object), {}};
+    obstruction_->graspable = graspableNow(obstruction_->ways);
     stats_.seconds +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
     return 0;
@@ -508,7 +544,7 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   }
   if (solved == 0) {
     countFailure(last);
-    obstruction_ = MotionObstruction{p, {}};
+    obstruction_ = MotionObstruction{p, {}, {}};
   }
   return solved;
 }

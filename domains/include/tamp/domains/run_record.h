@@ -34,6 +34,7 @@ struct RunRecord {
   /// edges added, failed queries counted against an arm; and the target's blocking set over the
   /// final relation, counting objects already removed (the blocking set it identified in all).
   std::size_t learned_blockers = 0, no_motion_noted = 0, blocking_set_known = 0;
+  std::size_t dropped_blockers = 0;  ///< blocking edges the geometry contradicted
 };
 
 /// `git describe` of the source tree at the last build (cmake/WriteCodeVersion.cmake).

@@ -7,7 +7,10 @@
 // The blocking relation starts as the instance's and grows with what the motion level finds at
 // run time (paper 6.1.1: when a grasp has no feasible motion, identify what blocks it): the
 // objects in the way of a grasp or push that had no motion become blockers of its object, as long
-// as the relation stays acyclic. When nothing movable was in the way, the query may still succeed
+// as the relation stays acyclic; an edge that would close a cycle because the object blocks one
+// in its way is reversed when the motion level found that one graspable with the object in place
+// (a large box with neighbours in its push path: the paper's real run removed "few objects
+// around the white box" before pushing it). When nothing movable was in the way, the query may still succeed
 // another time (IK and OMPL sample): the KB counts such failures of an arm on an object, and
 // after `kNoMotionTries` of them in one configuration believes the arm cannot reach it, until the
 // configuration changes. Both planners read this one KB.
@@ -58,6 +61,8 @@ class ClutterKnowledgeBase {
   std::size_t learnedBlockers() const { return learned_blockers_; }
   /// Failed queries counted against an arm (nothing learnable in the way).
   std::size_t noMotionNoted() const { return no_motion_noted_; }
+  /// Blocking edges dropped because the geometry contradicted them (learn()).
+  std::size_t droppedBlockers() const { return dropped_blockers_; }
 
   /// Grounds a symbolic argument of the graph (`target`, `largest_blocking_object`,
   /// `blocking_object_closest_to_target`, `blocking_object_closest_to_arms`, `held_object`);
@@ -71,7 +76,7 @@ class ClutterKnowledgeBase {
   std::vector<std::uint64_t> history_;  // one entry per configuration seen
   std::map<std::pair<ObjectId, Arm>, int> no_motion_;  // failures in this configuration
   std::size_t initial_blocking_set_size_ = 0;
-  std::size_t learned_blockers_ = 0, no_motion_noted_ = 0;
+  std::size_t learned_blockers_ = 0, no_motion_noted_ = 0, dropped_blockers_ = 0;
 };
 
 }  // namespace tamp::domains::clutter

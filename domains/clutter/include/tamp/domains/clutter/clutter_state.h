@@ -35,7 +35,11 @@ class ClutterState {
   bool isFree(ObjectId o) const;
   /// Whether `p` can be executed in this state (its preconditions hold).
   bool applicable(const Primitive& p) const;
-  /// Executes `p`; requires applicable(p).
+  /// applicable(p) without the blocking relation: the object is where `p` needs it and the
+  /// hands are as `p` needs them. The geometric world executes what is possible and lets the
+  /// geometry decide; the relation is the planners' model (and the knowledge base revises it).
+  bool possible(const Primitive& p) const;
+  /// Executes `p`; requires possible(p).
   void apply(const Primitive& p);
   /// Puts a held object back on the table (it left the hand outside any primitive's effect,
   /// e.g. a geometric hand-over that neither arm completed); the hand is then empty.

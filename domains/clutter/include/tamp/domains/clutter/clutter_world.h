@@ -21,7 +21,7 @@ class ClutterWorld {
   virtual ~ClutterWorld() = default;
   /// Executes `p`: true when it succeeded; false when it failed and the world stayed consistent.
   /// A failure may still change the state (the geometric hand-over that neither arm completes
-  /// leaves the object on the table): retry `p` only while state().applicable(p).
+  /// leaves the object on the table): retry `p` only while state().possible(p).
   virtual bool execute(const Primitive& p) = 0;
   /// Where every object is now (what scene perception reads).
   virtual const ClutterState& state() const = 0;
@@ -36,6 +36,9 @@ class ClutterWorld {
 struct MotionObstruction {
   Primitive primitive;
   std::vector<std::vector<ObjectId>> ways;
+  /// Objects of `ways` that have a collision-free grasp now (by their closest arm, everything
+  /// else in place): whatever the blocking relation says, nothing blocks them.
+  std::vector<ObjectId> graspable;
 };
 
 class ClutterMotionPlanner {

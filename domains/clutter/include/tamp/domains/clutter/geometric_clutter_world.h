@@ -155,6 +155,13 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   std::optional<MotionObstruction> lastObstruction() const override { return obstruction_; }
 
  private:
+  /// The world's scene now, the held objects attached.
+  geometry::CollisionWorld currentWorld() const;
+  /// Side grasps of `o` by `arm` from `start` whose IK solutions touch nothing but `o`.
+  std::vector<geometry::Grasp> freeGrasps(ObjectId o, Arm arm, const Eigen::VectorXd& start,
+                                          std::mt19937_64& rng) const;
+  /// The graspable objects (by their closest arm, a collision-free grasp now) of `ways`.
+  std::vector<ObjectId> graspableNow(const std::vector<std::vector<ObjectId>>& ways);
   int planGrasp(const Primitive& p);
   int planPush(const Primitive& p);
   /// Counts the failure of a query whose attempts all ended in `status` (not Solved).
