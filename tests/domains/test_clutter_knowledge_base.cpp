@@ -130,20 +130,25 @@ TEST(ClutterKnowledgeBase, AGraspableObjectInAPushPathIsRemovedFirst) {
     EXPECT_EQ(kb.droppedBlockers(), 0u);
   }
   ClutterKnowledgeBase kb(inst);
-  // 3 waits for 2, which waits for the box: only a direct edge is reversed, so 3 cannot go first.
-  ASSERT_TRUE(kb.learn(why(push, {{3}}, {3})));
-  EXPECT_TRUE(kb.instance().blockers[1].empty());
-  EXPECT_EQ(kb.droppedBlockers(), 0u);
-
-  ASSERT_TRUE(kb.learn(why(push, {{2, 3}}, {2, 3})));
-  EXPECT_EQ(kb.instance().blockers[1], (std::vector<ObjectId>{2, 3}));
-  EXPECT_TRUE(kb.instance().blockers[2].empty());
-  EXPECT_EQ(kb.instance().blockers[3], std::vector<ObjectId>{2});
+  // 2 is graspable with the box in place: it goes first, before the box, and so does 3, which
+  // only waited for 2 (transitively for the box) and is graspable too.
+  ASSERT_TRUE(kb.learn(why(push, {{3}, {2, 3}}, {2, 3})));
+  EXPECT_EQ(kb.instance().blockers[1], std::vector<ObjectId>{3});
+  EXPECT_TRUE(kb.instance().blockers[3].empty());
+  EXPECT_EQ(kb.instance().blockers[2], std::vector<ObjectId>{1}) << "the first way was enough";
   EXPECT_EQ(kb.droppedBlockers(), 1u);
-  EXPECT_TRUE(kb.state().isFree(2));
-  EXPECT_FALSE(kb.state().isFree(1));
-  EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{2});
-  EXPECT_EQ(kb.state().currentBlockingSet().size(), 3u);
+  // With only 2 graspable, the way through 3 (which waits for 2, which waits for the box) is
+  // not possible, and the one through both is.
+  ClutterKnowledgeBase kb2(inst);
+  ASSERT_TRUE(kb2.learn(why(push, {{3}, {2, 3}}, {2})));
+  EXPECT_EQ(kb2.instance().blockers[1], (std::vector<ObjectId>{2, 3}));
+  EXPECT_TRUE(kb2.instance().blockers[2].empty());
+  EXPECT_EQ(kb2.instance().blockers[3], std::vector<ObjectId>{2});
+  EXPECT_EQ(kb2.droppedBlockers(), 1u);
+  EXPECT_TRUE(kb2.state().isFree(2));
+  EXPECT_FALSE(kb2.state().isFree(1));
+  EXPECT_EQ(kb2.ground("blocking_object_closest_to_arms"), ObjectId{2});
+  EXPECT_EQ(kb2.state().currentBlockingSet().size(), 3u);
 }
 
 TEST(ClutterKnowledgeBase, OnlyObjectsOnTheTableAreLearned) {

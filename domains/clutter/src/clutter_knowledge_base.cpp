@@ -31,37 +31,36 @@ bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
   // Whether b -> o would close a cycle: o must leave before b, so neither would ever be free.
   auto closesCycle = [&](ObjectId b) { return contains(blockingSet(known_, b, onTable), o); };
   // The first way whose objects can all become blockers of o: each still on the table (only
-  // that can leave it), not the target (it never leaves), and acyclic. An edge o -> b that the
-  // geometry contradicts (b is graspable now, with o in place) is dropped to make room.
+  // that can leave it), not the target (it never leaves), and acyclic. When b -> o would close
+  // a cycle but b is graspable now (with o in place), the geometry contradicts b's blockers:
+  // they are dropped to make room.
   for (const std::vector<ObjectId>& way : obstruction.ways) {
-    std::vector<ObjectId> added, dropped;  // dropped: b with o taken out of blockers[b]
-    bool possible = !way.empty();
+    const bool clearable = !way.empty() && std::all_of(way.begin(), way.end(), [&](ObjectId b) {
+      return b != o && b != known_.target && onTable(b);
+    });
+    if (!clearable) continue;
+    // b's blockers as they were, for each b whose blockers the geometry contradicts
+    std::vector<std::pair<ObjectId, std::vector<ObjectId>>> dropped;
+    for (ObjectId b : way)
+      if (closesCycle(b) && contains(obstruction.graspable, b)) {
+        dropped.emplace_back(b, known_.blockers[b]);
+        known_.blockers[b].clear();
+      }
+    std::vector<ObjectId> added;
+    bool acyclic = true;
     for (ObjectId b : way) {
-      if (b == o || b == known_.target || !onTable(b)) {
-        possible = false;
-        break;
-      }
       if (contains(known_.blockers[o], b)) continue;
-      if (closesCycle(b) && contains(obstruction.graspable, b) &&
-          contains(known_.blockers[b], o)) {
-        auto& of_b = known_.blockers[b];
-        of_b.erase(std::find(of_b.begin(), of_b.end(), o));
-        dropped.push_back(b);
-      }
-      if (closesCycle(b)) {
-        possible = false;
-        break;
-      }
+      acyclic = acyclic && !closesCycle(b);
       added.push_back(b);
     }
-    if (!possible || added.empty()) {
-      for (ObjectId b : dropped) known_.blockers[b].push_back(o);  // as it was
+    if (!acyclic || added.empty()) {
+      for (auto& [b, before] : dropped) known_.blockers[b] = std::move(before);
       continue;
     }
     auto& blockers = known_.blockers[o];
     blockers.insert(blockers.end(), added.begin(), added.end());
     learned_blockers_ += added.size();
-    dropped_blockers_ += dropped.size();
+    for (const auto& [b, before] : dropped) dropped_blockers_ += before.size();
     return true;
   }
   int& failures = no_motion_[{o, obstruction.primitive.arm}];

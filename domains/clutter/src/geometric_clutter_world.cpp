@@ -428,6 +428,21 @@ std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
   return out;
 }
 
+MotionObstruction GeometricClutterMotionPlanner::armObstruction(const Primitive& p,
+                                                                const Eigen::VectorXd& start,
+                                                                std::mt19937_64& rng) {
+  const GeometricClutterScene& g = world_.scene();
+  const auto start_time = std::chrono::steady_clock::now();
+  const tg::ArmObstruction in_the_way = tg::identifyArmObstruction(
+      world_.simulator().scene(), g.instance.objects[p.object].name, g.robot,
+      g.robot->agent(agentOf(p.arm)), g.robot_base, start, rng, executionGrasp(g.grasp));
+  stats_.seconds +=
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  MotionObstruction out{p, {}, {}};
+  if (!in_the_way.obstacles.empty()) out.ways.push_back(world_.objectIds(in_the_way.obstacles));
+  return out;
+}
+
 int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   const GeometricClutterScene& g = world_.scene();
   const tg::Simulator& sim = world_.simulator();
@@ -445,12 +460,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   if (grasps.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
     ++stats_.failures.no_grasp_ik;
-    const auto start_time = std::chrono::steady_clock::now();
-    const tg::ArmObstruction in_the_way = tg::identifyArmObstruction(
-        scene, name, g.robot, agent, g.robot_base, start, rng, executionGrasp(g.grasp));
-    stats_.seconds +=
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
-    obstruction_ = MotionObstruction{p, {world_.objectIds(in_the_way.obstacles)}, {}};
+    obstruction_ = armObstruction(p, start, rng);
     return 0;
   }
   std::stable_sort(grasps.begin(), grasps.end(), [](const tg::Grasp& a, const tg::Grasp& b) {
@@ -476,7 +486,11 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   }
   if (solved == 0) {
     countFailure(last);
-    obstruction_ = MotionObstruction{p, {}, {}};  // grasps exist: objects are not in the way
+    // No valid pre-grasp: what the arm meets there (and on the approach) may be movable. Out
+    // of time: nothing to learn but the failure.
+    const bool invalid_goal =
+        last == tg::PlanStatus::InvalidGoal || last == tg::PlanStatus::NoIkSolution;
+    obstruction_ = invalid_goal ? armObstruction(p, start, rng) : MotionObstruction{p, {}, {}};
   }
   return solved;
 }

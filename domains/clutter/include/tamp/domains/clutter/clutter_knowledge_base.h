@@ -7,10 +7,10 @@
 // The blocking relation starts as the instance's and grows with what the motion level finds at
 // run time (paper 6.1.1: when a grasp has no feasible motion, identify what blocks it): the
 // objects in the way of a grasp or push that had no motion become blockers of its object, as long
-// as the relation stays acyclic; an edge that would close a cycle because the object blocks one
-// in its way is reversed when the motion level found that one graspable with the object in place
-// (a large box with neighbours in its push path: the paper's real run removed "few objects
-// around the white box" before pushing it). When nothing movable was in the way, the query may still succeed
+// as the relation stays acyclic. When an object in the way waits (transitively) for the object
+// itself, which would close a cycle, but the motion level found it graspable now, its blockers
+// are dropped and it goes first (a large box with neighbours in its push path: the paper's real
+// run removed "few objects around the white box" before pushing it). When nothing movable was in the way, the query may still succeed
 // another time (IK and OMPL sample): the KB counts such failures of an arm on an object, and
 // after `kNoMotionTries` of them in one configuration believes the arm cannot reach it, until the
 // configuration changes. Both planners read this one KB.

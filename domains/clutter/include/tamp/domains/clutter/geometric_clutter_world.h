@@ -162,6 +162,9 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
                                           std::mt19937_64& rng) const;
   /// The graspable objects (by their closest arm, a collision-free grasp now) of `ways`.
   std::vector<ObjectId> graspableNow(const std::vector<std::vector<ObjectId>>& ways);
+  /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h).
+  MotionObstruction armObstruction(const Primitive& p, const Eigen::VectorXd& start,
+                                   std::mt19937_64& rng);
   int planGrasp(const Primitive& p);
   int planPush(const Primitive& p);
   /// Counts the failure of a query whose attempts all ended in `status` (not Solved).
