@@ -411,13 +411,14 @@ std::vector<tg::Grasp> GeometricClutterMotionPlanner::freeGrasps(ObjectId o, Arm
 }
 
 std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
-    const std::vector<std::vector<ObjectId>>& ways) {
+    const std::vector<std::vector<ObjectId>>& ways) const {
   const GeometricClutterScene& g = world_.scene();
-  std::vector<ObjectId> out;
+  std::vector<ObjectId> out, tested;
   for (const auto& way : ways)
     for (ObjectId b : way) {
-      if (std::find(out.begin(), out.end(), b) != out.end() || g.instance.objects[b].large)
-        continue;
+      if (std::find(tested.begin(), tested.end(), b) != tested.end()) continue;
+      tested.push_back(b);
+      if (g.instance.objects[b].large) continue;
       const Arm arm = g.instance.objects[b].closest_arm;
       const tg::Agent& agent = g.robot->agent(agentOf(arm));
       Eigen::VectorXd start = world_.simulator().robotState();

@@ -161,7 +161,7 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   std::vector<geometry::Grasp> freeGrasps(ObjectId o, Arm arm, const Eigen::VectorXd& start,
                                           std::mt19937_64& rng) const;
   /// The graspable objects (by their closest arm, a collision-free grasp now) of `ways`.
-  std::vector<ObjectId> graspableNow(const std::vector<std::vector<ObjectId>>& ways);
+  std::vector<ObjectId> graspableNow(const std::vector<std::vector<ObjectId>>& ways) const;
   /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h).
   MotionObstruction armObstruction(const Primitive& p, const Eigen::VectorXd& start,
                                    std::mt19937_64& rng);
