@@ -424,9 +424,35 @@ std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
       Eigen::VectorXd start = world_.simulator().robotState();
       g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, start);
       std::mt19937_64 rng(g.instance.seed * 7919u + b);
-      if (!freeGrasps(b, arm, start, rng).empty()) out.push_back(b);
+      if (hasValidPreGrasp(freeGrasps(b, arm, start, rng), agent, start, rng)) out.push_back(b);
     }
   return out;
+}
+
+bool GeometricClutterMotionPlanner::hasValidPreGrasp(const std::vector<tg::Grasp>& grasps,
+                                                     const tg::Agent& agent,
+                                                     const Eigen::VectorXd& start,
+                                                     std::mt19937_64& rng) const {
+  // The first stages of a grasp query: a collision-free grasp, and a pre-grasp configuration
+  // in the full scene that OMPL could plan to (planGrasp's goals).
+  if (grasps.empty()) return false;
+  const GeometricClutterScene& g = world_.scene();
+  auto checker = tg::makeCollisionChecker(currentWorld());
+  const Eigen::Isometry3d chain_base = g.robot_base * g.robot->linkPose(start, agent.base_link);
+  Eigen::VectorXd full = start;
+  tg::IkOptions ik;
+  ik.max_attempts = 10;
+  ik.filter = [&](const Eigen::VectorXd& q) {
+    for (std::size_t i = 0; i < agent.variables.size(); ++i)
+      full[agent.variables[i]] = q[static_cast<Eigen::Index>(i)];
+    return checker->isValid(full);
+  };
+  for (const tg::Grasp& gr : grasps) {
+    if (gr.joints.size() == 0) continue;
+    if (agent.chain->inverse(chain_base.inverse() * gr.pre_grasp, gr.joints, rng, ik).solution)
+      return true;
+  }
+  return false;
 }
 
 MotionObstruction GeometricClutterMotionPlanner::armObstruction(const Primitive& p,

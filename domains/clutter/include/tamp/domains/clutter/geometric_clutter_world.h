@@ -160,8 +160,11 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   /// Side grasps of `o` by `arm` from `start` whose IK solutions touch nothing but `o`.
   std::vector<geometry::Grasp> freeGrasps(ObjectId o, Arm arm, const Eigen::VectorXd& start,
                                           std::mt19937_64& rng) const;
-  /// The graspable objects (by their closest arm, a collision-free grasp now) of `ways`.
+  /// The graspable objects of `ways`: by their closest arm, a collision-free grasp and a valid
+  /// pre-grasp configuration now (the stages of a grasp query before OMPL).
   std::vector<ObjectId> graspableNow(const std::vector<std::vector<ObjectId>>& ways) const;
+  bool hasValidPreGrasp(const std::vector<geometry::Grasp>& grasps, const geometry::Agent& agent,
+                        const Eigen::VectorXd& start, std::mt19937_64& rng) const;
   /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h).
   MotionObstruction armObstruction(const Primitive& p, const Eigen::VectorXd& start,
                                    std::mt19937_64& rng);
