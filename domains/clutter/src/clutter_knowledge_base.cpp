@@ -75,11 +75,18 @@ bool ClutterKnowledgeBase::reachable(ObjectId o, Arm arm) const {
   return it == no_motion_.end() || it->second < kNoMotionTries;
 }
 
-std::optional<Arm> ClutterKnowledgeBase::armFor(const ClutterState& state, ObjectId o) const {
+std::vector<Arm> ClutterKnowledgeBase::reachingArms(ObjectId o) const {
   const Arm closest = known_.objects[o].closest_arm;
   const Arm other = closest == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+  std::vector<Arm> arms;
   for (Arm arm : {closest, other})
-    if (!state.held(arm) && reachable(o, arm)) return arm;
+    if (reachable(o, arm)) arms.push_back(arm);
+  return arms;
+}
+
+std::optional<Arm> ClutterKnowledgeBase::armFor(const ClutterState& state, ObjectId o) const {
+  for (Arm arm : reachingArms(o))
+    if (!state.held(arm)) return arm;
   return std::nullopt;
 }
 

@@ -56,15 +56,9 @@ SceneFromKb sceneFromKb(const ClutterKnowledgeBase& kb, bool relevant_only) {
     s.x.push_back(obj.x);
     s.y.push_back(obj.y);
     s.large.push_back(obj.large);
-    // The paper allocates a pick to the arm closest to the object, TMP-IDAN does the same; the
-    // other arm when the KB learned the closest cannot reach it (ClutterKnowledgeBase::armFor).
-    const ObjectId o = out.ids[k];
-    const Arm other = obj.closest_arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
-    for (Arm arm : {obj.closest_arm, other})
-      if (kb.reachable(o, arm)) {
-        s.reach[arm == Arm::kLeft ? 0 : 1][k] = true;
-        break;
-      }
+    // The arm TMP-IDAN would ground the pick to: the closest one the KB believes reaches it.
+    if (const auto arms = kb.reachingArms(out.ids[k]); !arms.empty())
+      s.reach[arms.front() == Arm::kLeft ? 0 : 1][k] = true;
     const Location l = state.location(out.ids[k]);
     if (l == Location::kLeftHand) s.held[0] = static_cast<int>(k);
     if (l == Location::kRightHand) s.held[1] = static_cast<int>(k);

@@ -54,8 +54,11 @@ class ClutterKnowledgeBase {
   bool learn(const MotionObstruction& obstruction);
   /// Whether the KB still believes `arm` can reach `o` in this configuration.
   bool reachable(ObjectId o, Arm arm) const;
-  /// The arm to ground a grasp or push of `o` to in `state`: the closest arm, else the other,
-  /// each only when its hand is empty and it is believed to reach `o`.
+  /// The arms believed to reach `o`, the closest first (the paper grounds a pick to the closest
+  /// arm, 6.1.1).
+  std::vector<Arm> reachingArms(ObjectId o) const;
+  /// The arm to ground a grasp or push of `o` to in `state`: the first of reachingArms(o) whose
+  /// hand is empty.
   std::optional<Arm> armFor(const ClutterState& state, ObjectId o) const;
   /// Blocking edges learned.
   std::size_t learnedBlockers() const { return learned_blockers_; }
