@@ -25,11 +25,11 @@ enum class MotionOutcome { kExecuted, kNoMotion, kAllExecutionsFail };
 // The demo's script: graph index and arc name -> outcome; anything unlisted executes.
 const std::map<std::pair<std::size_t, std::string>, MotionOutcome>& demoScript() {
   static const std::map<std::pair<std::size_t, std::string>, MotionOutcome> script = {
-      {{0, "grasp_target"}, MotionOutcome::kNoMotion},             // a blocker occludes it
-      {{0, "push_largest_object"}, MotionOutcome::kNoMotion},      // blocker small: grasp it
-      {{0, "store_from_right_arm_a"}, MotionOutcome::kNoMotion},   // held by the left arm
-      {{1, "grasp_target"}, MotionOutcome::kNoMotion},             // a large box occludes it
-      {{2, "grasp_target"}, MotionOutcome::kAllExecutionsFail},    // every grasp slips
+      {{0, "grasp_target"}, MotionOutcome::kNoMotion},            // a blocker occludes it
+      {{0, "push_largest_object"}, MotionOutcome::kNoMotion},     // blocker small: grasp it
+      {{0, "store_from_right_arm_a"}, MotionOutcome::kNoMotion},  // held by the left arm
+      {{1, "grasp_target"}, MotionOutcome::kNoMotion},            // a large box occludes it
+      {{2, "grasp_target"}, MotionOutcome::kAllExecutionsFail},   // every grasp slips
   };
   return script;
 }
@@ -92,7 +92,8 @@ int runDemo(const DemoOptions& options) {
         case MotionOutcome::kAllExecutionsFail:
           std::cout << "every candidate failed in execution: NULL (retry graph)\n";
           return TransitionResult::allFailed();
-        case MotionOutcome::kExecuted: break;
+        case MotionOutcome::kExecuted:
+          break;
       }
       std::cout << "executed, nc = " << ++configuration_ << "\n";
       return TransitionResult::executed(configuration_);
@@ -134,8 +135,10 @@ int runDemo(const DemoOptions& options) {
     std::string svg = options.out_dot;
     if (svg.size() > 4 && svg.substr(svg.size() - 4) == ".dot") svg.resize(svg.size() - 4);
     svg += ".svg";
-    if (renderSvg(options.out_dot, svg)) std::cout << "SVG written to " << svg << "\n";
-    else std::cout << "SVG not written: Graphviz' dot is not installed\n";
+    if (renderSvg(options.out_dot, svg))
+      std::cout << "SVG written to " << svg << "\n";
+    else
+      std::cout << "SVG not written: Graphviz' dot is not installed\n";
   }
   return network.status() == NetworkStatus::kSolved ? kExitOk : kExitUnsolved;
 }

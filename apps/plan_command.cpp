@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/memory_usage.h"
@@ -14,7 +15,6 @@
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/plan_validator.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::apps {
 
@@ -29,10 +29,14 @@ std::optional<std::size_t> parseMemorySize(const std::string& text) {
   }
   const std::string suffix = text.substr(pos);
   double factor = 1;
-  if (suffix == "K" || suffix == "k") factor = 1024.0;
-  else if (suffix == "M" || suffix == "m") factor = 1024.0 * 1024;
-  else if (suffix == "G" || suffix == "g") factor = 1024.0 * 1024 * 1024;
-  else if (!suffix.empty()) return std::nullopt;
+  if (suffix == "K" || suffix == "k")
+    factor = 1024.0;
+  else if (suffix == "M" || suffix == "m")
+    factor = 1024.0 * 1024;
+  else if (suffix == "G" || suffix == "g")
+    factor = 1024.0 * 1024 * 1024;
+  else if (!suffix.empty())
+    return std::nullopt;
   if (value <= 0) return std::nullopt;
   return static_cast<std::size_t>(value * factor);
 }
@@ -52,7 +56,8 @@ int runPlan(const PlanOptions& options) {
     if (!options.memory_limit.empty()) {
       const auto bytes = parseMemorySize(options.memory_limit);
       if (!bytes) {
-        std::cerr << "tamp plan: --memory-limit '" << options.memory_limit << "': expected a size such as 4G or 512M\n";
+        std::cerr << "tamp plan: --memory-limit '" << options.memory_limit
+                  << "': expected a size such as 4G or 512M\n";
         return kExitUsage;
       }
       search_options.limits.memory_bytes = *bytes;
@@ -63,7 +68,8 @@ int runPlan(const PlanOptions& options) {
     const auto t1 = Clock::now();
     parse_s = seconds(t0, t1);
     ResourceLimits grounding_limits = search_options.limits;
-    if (options.time_limit_s > 0) grounding_limits.time_seconds = std::max(options.time_limit_s - parse_s, 1e-9);
+    if (options.time_limit_s > 0)
+      grounding_limits.time_seconds = std::max(options.time_limit_s - parse_s, 1e-9);
     GroundingResult grounded = ground(domain, problem, grounding_limits);
     const auto t2 = Clock::now();
     ground_s = seconds(t1, t2);
@@ -77,12 +83,18 @@ int runPlan(const PlanOptions& options) {
         j["grounding_s"] = ground_s;
         std::cout << j.dump() << "\n";
       }
-      if (timeout) std::cerr << "tamp plan: time limit of " << options.time_limit_s << " s reached while grounding\n";
-      else std::cerr << "tamp plan: memory limit of " << options.memory_limit << " reached while grounding\n";
+      if (timeout)
+        std::cerr << "tamp plan: time limit of " << options.time_limit_s
+                  << " s reached while grounding\n";
+      else
+        std::cerr << "tamp plan: memory limit of " << options.memory_limit
+                  << " reached while grounding\n";
       return kExitLimit;
     }
     task = std::make_unique<GroundTask>(std::move(*grounded.task));
-    heuristic = makeHeuristic(search_options.algorithm == SearchAlgorithm::kUniformCost ? "blind" : options.heuristic, *task);
+    heuristic = makeHeuristic(
+        search_options.algorithm == SearchAlgorithm::kUniformCost ? "blind" : options.heuristic,
+        *task);
     if (options.time_limit_s > 0) {
       search_options.limits.time_seconds = options.time_limit_s - parse_s - ground_s;
       if (search_options.limits.time_seconds <= 0) search_options.limits.time_seconds = 1e-9;
@@ -92,7 +104,8 @@ int runPlan(const PlanOptions& options) {
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     // Parsing or building the heuristic ran out; grounding and search report this themselves.
-    std::cerr << "tamp plan: memory limit" << (options.memory_limit.empty() ? "" : " of " + options.memory_limit)
+    std::cerr << "tamp plan: memory limit"
+              << (options.memory_limit.empty() ? "" : " of " + options.memory_limit)
               << " reached before the search\n";
     return kExitLimit;
   }
@@ -106,12 +119,14 @@ int runPlan(const PlanOptions& options) {
   if (result.status == SearchStatus::kSolved) {
     validation = validatePlan(*task, result.plan);
     if (!validation.valid || validation.cost != result.cost) {
-      std::cerr << "tamp plan: internal error: the search returned an invalid plan: " << validation.error << "\n";
+      std::cerr << "tamp plan: internal error: the search returned an invalid plan: "
+                << validation.error << "\n";
       return kExitInternalError;
     }
   }
-  const std::string planner =
-      search_options.algorithm == SearchAlgorithm::kUniformCost ? "ucs" : options.search + "-" + heuristic->name();
+  const std::string planner = search_options.algorithm == SearchAlgorithm::kUniformCost
+                                  ? "ucs"
+                                  : options.search + "-" + heuristic->name();
 
   if (options.json) {
     nlohmann::json j;
@@ -121,7 +136,8 @@ int runPlan(const PlanOptions& options) {
     j["status"] = toString(result.status);
     j["plan"] = nlohmann::json::array();
     for (int op : result.plan) j["plan"].push_back(task->op(op).name);
-    j["cost"] = result.status == SearchStatus::kSolved ? nlohmann::json(result.cost) : nlohmann::json(nullptr);
+    j["cost"] = result.status == SearchStatus::kSolved ? nlohmann::json(result.cost)
+                                                       : nlohmann::json(nullptr);
     j["plan_valid"] = result.status == SearchStatus::kSolved;
     j["unit_cost"] = task->unitCost();
     j["parse_s"] = parse_s;
@@ -130,7 +146,8 @@ int runPlan(const PlanOptions& options) {
     j["atoms"] = g.fluent_atoms;
     j["static_atoms"] = g.static_atoms;
     j["operators"] = g.operators;
-    j["initial_h"] = s.initial_h == Heuristic::kDeadEnd ? nlohmann::json(nullptr) : nlohmann::json(s.initial_h);
+    j["initial_h"] =
+        s.initial_h == Heuristic::kDeadEnd ? nlohmann::json(nullptr) : nlohmann::json(s.initial_h);
     j["expanded"] = s.expanded;
     j["generated"] = s.generated;
     j["evaluated"] = s.evaluated;
@@ -149,19 +166,25 @@ int runPlan(const PlanOptions& options) {
               << " operators, " << g.relaxed_iterations << " relaxed-reachability passes\n";
     for (int op : result.plan) std::cout << task->op(op).name << "\n";
     std::cout << "; search " << planner << ": " << toString(result.status) << " in " << s.seconds
-              << " s; initial h " << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end") : std::to_string(s.initial_h))
+              << " s; initial h "
+              << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end")
+                                                     : std::to_string(s.initial_h))
               << "; expanded " << s.expanded << ", generated " << s.generated << ", evaluated "
-              << s.evaluated << ", reopened " << s.reopened << ", dead ends " << s.dead_ends << "\n";
-    std::cout << "; states " << s.registered_states << ", bytes per state " << s.bytes_per_state << " ("
-              << s.state_variables << " variables; " << s.unpacked_bytes_per_state << " at one bit per atom)"
+              << s.evaluated << ", reopened " << s.reopened << ", dead ends " << s.dead_ends
+              << "\n";
+    std::cout << "; states " << s.registered_states << ", bytes per state " << s.bytes_per_state
+              << " (" << s.state_variables << " variables; " << s.unpacked_bytes_per_state
+              << " at one bit per atom)"
               << ", search data " << s.search_bytes / 1024 << " KiB, peak memory "
               << peak / (1024 * 1024) << " MiB\n";
     if (result.status == SearchStatus::kSolved)
-      std::cout << "; cost = " << result.cost << (task->unitCost() ? " (unit cost)" : " (general cost)")
-                << ", plan length " << result.plan.size() << ", validated\n";
+      std::cout << "; cost = " << result.cost
+                << (task->unitCost() ? " (unit cost)" : " (general cost)") << ", plan length "
+                << result.plan.size() << ", validated\n";
   }
   switch (result.status) {
-    case SearchStatus::kSolved: return kExitOk;
+    case SearchStatus::kSolved:
+      return kExitOk;
     case SearchStatus::kUnsolvable:
       std::cerr << "tamp plan: " << options.problem_file << ": the problem is unsolvable\n";
       return kExitUnsolved;
@@ -179,10 +202,13 @@ int runPddlWrite(const PddlWriteOptions& options) {
   namespace fs = std::filesystem;
   using namespace tamp::pddl;
   try {
-    const std::string encoding =
-        options.encoding.empty() ? domains::pddl_writers::encodingNames(options.domain).front() : options.encoding;
-    const std::string source = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(options.domain, encoding);
-    const std::string problem = domains::pddl_writers::writeProblem(options.domain, encoding, options.size, options.seed);
+    const std::string encoding = options.encoding.empty()
+                                     ? domains::pddl_writers::encodingNames(options.domain).front()
+                                     : options.encoding;
+    const std::string source = std::string(TAMP_DOMAINS_DIR) + "/" +
+                               domains::pddl_writers::domainFile(options.domain, encoding);
+    const std::string problem =
+        domains::pddl_writers::writeProblem(options.domain, encoding, options.size, options.seed);
     const std::string domain_text = readTextFile(source);
     std::error_code ec;
     fs::create_directories(options.out_dir, ec);
@@ -190,7 +216,8 @@ int runPddlWrite(const PddlWriteOptions& options) {
     const std::string domain_out = stem + "-domain.pddl";
     const std::string problem_out =
         stem + "-" + std::to_string(options.size) + "-" + std::to_string(options.seed) + ".pddl";
-    for (const auto& [path, text] : {std::pair{domain_out, domain_text}, std::pair{problem_out, problem}}) {
+    for (const auto& [path, text] :
+         {std::pair{domain_out, domain_text}, std::pair{problem_out, problem}}) {
       std::ofstream out(path);
       out << text;
       if (!out) {

@@ -97,8 +97,8 @@ int runRun(const RunOptions& options) {
     const RunRecord r = runOne(options);
     domains::writeJsonLine(sink.stream(), r);
     if (r.status != "solved")
-      std::cerr << "tamp run: " << options.planner << " on " << options.objects
-                << " objects, seed " << options.seed << ": " << r.status << "\n";
+      std::cerr << "tamp run: " << options.planner << " on " << options.objects << " objects, seed "
+                << options.seed << ": " << r.status << "\n";
     return exitCodeOf(r);
   } catch (const idan::GraphError& e) {
     std::cerr << "tamp: error: " << e.what() << "\n";

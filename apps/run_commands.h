@@ -9,7 +9,8 @@ namespace tamp::apps {
 
 struct RunOptions {
   std::string domain = "clutter";
-  std::string planner = "idan";  ///< idan, astar-<h>, gbfs-<h>, ucs; `@encoding` picks a PDDL encoding
+  std::string planner =
+      "idan";  ///< idan, astar-<h>, gbfs-<h>, ucs; `@encoding` picks a PDDL encoding
   std::string world = "geometric";
   std::size_t objects = 8;
   std::uint64_t seed = 1;

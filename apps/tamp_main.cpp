@@ -49,20 +49,28 @@ int main(int argc, char** argv) {
   // PDDL baseline (baseline_pddl): plan, pddl-write.
   PlanOptions plan;
   CLI::App* plan_cmd = app.add_subcommand(
-      "plan", "Solve a PDDL problem with the grounded baseline planner; print the validated plan "
-              "(IPC form, `; cost = N`) and statistics. Exit 3 bad input, 4 unsolvable, 5 limit");
-  plan_cmd->add_option("DOMAIN", plan.domain_file, "PDDL domain file")->required()->check(CLI::ExistingFile);
-  plan_cmd->add_option("PROBLEM", plan.problem_file, "PDDL problem file")->required()->check(CLI::ExistingFile);
+      "plan",
+      "Solve a PDDL problem with the grounded baseline planner; print the validated plan "
+      "(IPC form, `; cost = N`) and statistics. Exit 3 bad input, 4 unsolvable, 5 limit");
+  plan_cmd->add_option("DOMAIN", plan.domain_file, "PDDL domain file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  plan_cmd->add_option("PROBLEM", plan.problem_file, "PDDL problem file")
+      ->required()
+      ->check(CLI::ExistingFile);
   plan_cmd->add_option("--search", plan.search, "astar (eager, reopening), gbfs or ucs")
       ->capture_default_str()
       ->check(CLI::IsMember({"astar", "gbfs", "ucs"}));
   plan_cmd->add_option("--heuristic", plan.heuristic, "blind, goalcount, hmax, hadd, ff or lmcut")
       ->capture_default_str()
       ->check(CLI::IsMember({"blind", "goalcount", "hmax", "hadd", "ff", "lmcut"}));
-  plan_cmd->add_option("--time-limit", plan.time_limit_s, "Seconds for parse + grounding + search (0: none)")
+  plan_cmd
+      ->add_option("--time-limit", plan.time_limit_s,
+                   "Seconds for parse + grounding + search (0: none)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  plan_cmd->add_option("--memory-limit", plan.memory_limit, "Resident memory limit, e.g. 4G or 512M");
+  plan_cmd->add_option("--memory-limit", plan.memory_limit,
+                       "Resident memory limit, e.g. 4G or 512M");
   plan_cmd->add_flag("--json", plan.json, "Print one JSON object instead of the plan text");
   plan_cmd->callback([&] { exit_code = runPlan(plan); });
 
@@ -73,16 +81,22 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"clutter", "hanoi", "kitchen", "multi_clutter"}));
   write_cmd->add_option("--encoding", write.encoding, "Encoding variant (see domains/README.md)");
-  write_cmd->add_option("--size", write.size, "Objects / discs / items")->capture_default_str()->check(CLI::PositiveNumber);
-  write_cmd->add_option("--seed", write.seed, "Seed of the generated problem")->capture_default_str();
-  write_cmd->add_option("-o,--out-dir", write.out_dir, "Directory to write into")->capture_default_str();
+  write_cmd->add_option("--size", write.size, "Objects / discs / items")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  write_cmd->add_option("--seed", write.seed, "Seed of the generated problem")
+      ->capture_default_str();
+  write_cmd->add_option("-o,--out-dir", write.out_dir, "Directory to write into")
+      ->capture_default_str();
   write_cmd->callback([&] { exit_code = runPddlWrite(write); });
 
   // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
   RunOptions run;
   auto addRunOptions = [](CLI::App* cmd, RunOptions& o, bool single) {
     cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
-    cmd->add_option("--world", o.world, "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, for sizes motion planning cannot reach)")
+    cmd->add_option("--world", o.world,
+                    "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
+                    "for sizes motion planning cannot reach)")
         ->capture_default_str();
     if (single) {
       cmd->add_option("--planner", o.planner,
@@ -90,7 +104,8 @@ int main(int argc, char** argv) {
                       "goalcount, hmax, hadd, ff, lmcut; append @conditional|@counts|@chain for "
                       "another encoding")
           ->capture_default_str();
-      cmd->add_option("--objects", o.objects, "Objects on the table")->capture_default_str()
+      cmd->add_option("--objects", o.objects, "Objects on the table")
+          ->capture_default_str()
           ->check(CLI::PositiveNumber);
       cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")
           ->capture_default_str();
@@ -100,12 +115,15 @@ int main(int argc, char** argv) {
                   "per execution)");
     cmd->add_option("--candidates", o.candidates,
                     "Candidate motions per transition before it counts as failed (Workflow 1's P)")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--depth-limit", o.depth_limit,
                     "TMP-IDAN network depth limit; PDDL replan limit")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--time-limit", o.time_limit_s, "PDDL task-planning seconds per run")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     cmd->add_option("--out", o.out, "JSON Lines file to append to ('-': stdout)")
         ->capture_default_str();
   };
@@ -121,14 +139,19 @@ int main(int argc, char** argv) {
       "stderr. Tables and plots: analysis/tamp_report.py");
   addRunOptions(compare_cmd, compare.base, false);
   compare_cmd->add_option("--objects", compare.objects, "Sizes, e.g. 4,8,16,32,64")
-      ->delimiter(',')->capture_default_str();
-  compare_cmd->add_option("--seeds", compare.seeds, "Seeds 1..N per size")->capture_default_str()
+      ->delimiter(',')
+      ->capture_default_str();
+  compare_cmd->add_option("--seeds", compare.seeds, "Seeds 1..N per size")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  compare_cmd->add_option("--planners", compare.planners, "Planners, e.g. idan,astar-ff,astar-blind")
-      ->delimiter(',')->capture_default_str();
-  compare_cmd->add_option("--shard", compare.shard,
-                          "k/n: run only every n-th run starting at the k-th (job arrays); shards "
-                          "merge by concatenation")
+  compare_cmd
+      ->add_option("--planners", compare.planners, "Planners, e.g. idan,astar-ff,astar-blind")
+      ->delimiter(',')
+      ->capture_default_str();
+  compare_cmd
+      ->add_option("--shard", compare.shard,
+                   "k/n: run only every n-th run starting at the k-th (job arrays); shards "
+                   "merge by concatenation")
       ->capture_default_str();
   compare_cmd->callback([&] { exit_code = runCompare(compare); });
 

@@ -78,9 +78,11 @@ class Grounder {
   /// resident size costs a few microseconds, so it is read every 16th call only.
   void checkLimits() const {
     if (limits_.time_seconds > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() > limits_.time_seconds)
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
+            limits_.time_seconds)
       throw LimitReached{GroundingStatus::kTimeout};
-    if (limits_.memory_bytes > 0 && (limit_checks_++ & 15) == 0 && currentResidentBytes() > limits_.memory_bytes)
+    if (limits_.memory_bytes > 0 && (limit_checks_++ & 15) == 0 &&
+        currentResidentBytes() > limits_.memory_bytes)
       throw LimitReached{GroundingStatus::kMemoryLimit};
   }
 
@@ -88,8 +90,10 @@ class Grounder {
     if (!reached_.emplace(f, 0).second) return;
     auto& list = reached_by_predicate_[f[0]];
     auto& index = by_argument_[f[0]];
-    if (index.size() < f.size() - 1) index.resize(f.size() - 1, std::vector<std::vector<int>>(problem_.objects.size()));
-    for (std::size_t i = 1; i < f.size(); ++i) index[i - 1][f[i]].push_back(static_cast<int>(list.size()));
+    if (index.size() < f.size() - 1)
+      index.resize(f.size() - 1, std::vector<std::vector<int>>(problem_.objects.size()));
+    for (std::size_t i = 1; i < f.size(); ++i)
+      index[i - 1][f[i]].push_back(static_cast<int>(list.size()));
     list.push_back(std::vector<int>(f.begin() + 1, f.end()));
   }
 
@@ -112,7 +116,8 @@ class Grounder {
   /// `newly`, for the caller to unbind); false when a constant, a bound variable or a type clashes.
   bool unify(const Literal& l, std::size_t fact, const ActionSchema& a, std::vector<int>& binding,
              std::vector<int>& newly) const {
-    const std::vector<int>& args = reached_by_predicate_[l.predicate][fact];  // not kept across match()
+    const std::vector<int>& args =
+        reached_by_predicate_[l.predicate][fact];  // not kept across match()
     for (std::size_t i = 0; i < args.size(); ++i) {
       const Term& t = l.args[i];
       if (!t.is_variable) {
@@ -326,16 +331,18 @@ class Grounder {
       if (n.function == a.cost->function && n.objects == args) return n.value;
     std::string term = "(" + domain_.functions[a.cost->function].name;
     for (int o : args) term += " " + problem_.objects[o];
-    throw PddlError(problem_.file + ":1:1: the cost of action '" + a.name + "' needs the value of " +
-                    term + "), which ':init' does not define");
+    throw PddlError(problem_.file + ":1:1: the cost of action '" + a.name +
+                    "' needs the value of " + term + "), which ':init' does not define");
   }
 
   GroundTask build(const std::vector<std::vector<std::vector<int>>>& bindings, GroundingStats stats,
                    std::chrono::steady_clock::time_point start) {
     std::vector<Fact> fluent;
     for (const auto& [f, unused] : reached_)
-      if (!is_static_[f[0]]) fluent.push_back(f);
-      else ++stats.static_atoms;
+      if (!is_static_[f[0]])
+        fluent.push_back(f);
+      else
+        ++stats.static_atoms;
     std::sort(fluent.begin(), fluent.end());  // canonical, reproducible atom order
     std::vector<std::string> names;
     for (std::size_t i = 0; i < fluent.size(); ++i) {
@@ -360,16 +367,20 @@ class Grounder {
           forEachQuantified(a, r, binding, [&](const std::vector<int>& b) {
             ConditionalEffect e;
             if (!compile(r.condition, b, e.condition, e.negative_condition)) return;
-            // Conditions implied by the precondition are dropped; contradicted ones kill the effect.
+            // Conditions implied by the precondition are dropped; contradicted ones kill the
+            // effect.
             for (int c : e.condition)
-              if (std::binary_search(op.negative_precondition.begin(), op.negative_precondition.end(), c)) return;
+              if (std::binary_search(op.negative_precondition.begin(),
+                                     op.negative_precondition.end(), c))
+                return;
             for (int c : e.negative_condition)
               if (std::binary_search(op.precondition.begin(), op.precondition.end(), c)) return;
             std::erase_if(e.condition, [&](int c) {
               return std::binary_search(op.precondition.begin(), op.precondition.end(), c);
             });
             std::erase_if(e.negative_condition, [&](int c) {
-              return std::binary_search(op.negative_precondition.begin(), op.negative_precondition.end(), c);
+              return std::binary_search(op.negative_precondition.begin(),
+                                        op.negative_precondition.end(), c);
             });
             const auto it = atom_ids_.find(groundAtom(r.effect, b));
             if (it == atom_ids_.end()) return;  // deleting an atom that is never true
@@ -389,7 +400,8 @@ class Grounder {
         normalise(op.add);
         normalise(op.del);
         // Add-after-delete semantics: an atom both added and deleted stays true.
-        std::erase_if(op.del, [&](int d) { return std::binary_search(op.add.begin(), op.add.end(), d); });
+        std::erase_if(op.del,
+                      [&](int d) { return std::binary_search(op.add.begin(), op.add.end(), d); });
         if (op.add.empty() && op.del.empty() && op.conditional.empty()) continue;  // a no-op
         ops.push_back(std::move(op));
       }
@@ -406,7 +418,8 @@ class Grounder {
     stats.operators = static_cast<int>(ops.size());
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return GroundTask(std::move(names), std::move(ops), std::move(initial), std::move(goal),
-                      std::move(negative_goal), goal_reachable, !problem_.minimize_total_cost, stats);
+                      std::move(negative_goal), goal_reachable, !problem_.minimize_total_cost,
+                      stats);
   }
 
   const Domain& domain_;

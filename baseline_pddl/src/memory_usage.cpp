@@ -1,8 +1,9 @@
 #include "tamp/pddl/memory_usage.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
 
 namespace tamp::pddl {
 

@@ -51,7 +51,7 @@ std::optional<int> Problem::findObject(const std::string& n) const {
 namespace {
 
 constexpr std::array<const char*, 6> kSupportedRequirements = {
-    ":strips",   ":typing",       ":negative-preconditions", ":equality", ":conditional-effects",
+    ":strips",      ":typing", ":negative-preconditions", ":equality", ":conditional-effects",
     ":action-costs"};
 
 /// Shared machinery of the domain and problem parsers: positions, expectations, terms, formulas.
@@ -65,7 +65,8 @@ class ParserBase {
   }
 
   const SExpression& expectList(const SExpression& e, const std::string& what) const {
-    if (!e.is_list) fail(e, "expected " + what + " (a parenthesised list) but found '" + e.atom + "'");
+    if (!e.is_list)
+      fail(e, "expected " + what + " (a parenthesised list) but found '" + e.atom + "'");
     return e;
   }
 
@@ -80,9 +81,11 @@ class ParserBase {
     return e.children[0].atom;
   }
 
-  void requireFeature(const SExpression& at, const char* requirement, const std::string& what) const {
+  void requireFeature(const SExpression& at, const char* requirement,
+                      const std::string& what) const {
     if (!domain_->hasRequirement(requirement)) {
-      fail(at, what + " needs the requirement " + requirement + ", which the domain does not declare");
+      fail(at,
+           what + " needs the requirement " + requirement + ", which the domain does not declare");
     }
   }
 
@@ -100,11 +103,14 @@ class ParserBase {
       const SExpression& e = items[i];
       if (!e.is_list && e.atom == "-") {
         if (!domain_->hasRequirement(":typing"))
-          fail(e, "a type annotation '- type' needs the requirement :typing, which the domain does not declare");
+          fail(e,
+               "a type annotation '- type' needs the requirement :typing, which the domain does "
+               "not declare");
         if (i + 1 >= items.size()) fail(e, "expected a type name after '-'");
         const SExpression& t = items[++i];
         if (t.is_list) {
-          if (head(t) == "either") fail(t, "'either' types are not supported; expected a single type name");
+          if (head(t) == "either")
+            fail(t, "'either' types are not supported; expected a single type name");
           fail(t, "expected a type name after '-'");
         }
         const auto type = domain_->findType(t.atom);
@@ -190,16 +196,23 @@ class ParserBase {
     } else if (h == "not") {
       if (e.children.size() != 2) fail(e, "expected exactly one formula inside 'not'");
       const SExpression& inner = expectList(e.children[1], "an atomic formula inside 'not'");
-      if (head(inner) != "=") requireFeature(e.children[0], ":negative-preconditions", "a negative condition");
+      if (head(inner) != "=")
+        requireFeature(e.children[0], ":negative-preconditions", "a negative condition");
       if (head(inner) == "and" || head(inner) == "not" || head(inner) == "or")
         fail(inner, "expected an atomic formula inside 'not'");
       out.push_back(parseAtomic(inner, scope, true));
     } else if (h == "or" || h == "imply") {
-      fail(e, "'" + h + "' needs :disjunctive-preconditions, which is not supported; expected a conjunction of literals");
+      fail(e, "'" + h +
+                  "' needs :disjunctive-preconditions, which is not supported; expected a "
+                  "conjunction of literals");
     } else if (h == "exists") {
-      fail(e, "'exists' needs :existential-preconditions, which is not supported; expected a conjunction of literals");
+      fail(e,
+           "'exists' needs :existential-preconditions, which is not supported; expected a "
+           "conjunction of literals");
     } else if (h == "forall") {
-      fail(e, "'forall' in a condition needs :universal-preconditions, which is not supported; expected a conjunction of literals");
+      fail(e,
+           "'forall' in a condition needs :universal-preconditions, which is not supported; "
+           "expected a conjunction of literals");
     } else {
       out.push_back(parseAtomic(e, scope, false));
     }
@@ -217,26 +230,42 @@ class DomainParser : public ParserBase {
 
   Domain parse(const std::string& text) {
     const auto top = readSExpressions(text, file_);
-    if (top.empty()) throw PddlError(formatLocation(file_, 1, 1, "expected '(define (domain NAME) ...)' but the file is empty"));
+    if (top.empty())
+      throw PddlError(formatLocation(
+          file_, 1, 1, "expected '(define (domain NAME) ...)' but the file is empty"));
     if (top.size() > 1) fail(top[1], "expected the end of the file after the domain definition");
     const SExpression& def = top[0];
     if (head(def) != "define") fail(def, "expected '(define (domain NAME) ...)'");
-    if (def.children.size() < 2 || head(def.children[1]) != "domain" || def.children[1].children.size() != 2)
+    if (def.children.size() < 2 || head(def.children[1]) != "domain" ||
+        def.children[1].children.size() != 2)
       fail(def, "expected '(domain NAME)' after 'define'");
     domain_.name = expectName(def.children[1].children[1], "a domain name");
     domain_.types.push_back({"object", -1});
     for (std::size_t i = 2; i < def.children.size(); ++i) {
-      const SExpression& section = expectList(def.children[i], "a domain section such as (:action ...)");
+      const SExpression& section =
+          expectList(def.children[i], "a domain section such as (:action ...)");
       const std::string h = head(section);
-      if (h == ":requirements") parseRequirements(section);
-      else if (h == ":types") parseTypes(section);
-      else if (h == ":constants") parseConstants(section);
-      else if (h == ":predicates") parsePredicates(section);
-      else if (h == ":functions") parseFunctions(section);
-      else if (h == ":action") parseAction(section);
-      else if (h == ":derived") fail(section, "':derived' needs :derived-predicates, which is not supported");
-      else if (h == ":durative-action") fail(section, "':durative-action' needs :durative-actions, which is not supported");
-      else fail(section, "expected a domain section (:requirements, :types, :constants, :predicates, :functions or :action) but found '" + h + "'");
+      if (h == ":requirements")
+        parseRequirements(section);
+      else if (h == ":types")
+        parseTypes(section);
+      else if (h == ":constants")
+        parseConstants(section);
+      else if (h == ":predicates")
+        parsePredicates(section);
+      else if (h == ":functions")
+        parseFunctions(section);
+      else if (h == ":action")
+        parseAction(section);
+      else if (h == ":derived")
+        fail(section, "':derived' needs :derived-predicates, which is not supported");
+      else if (h == ":durative-action")
+        fail(section, "':durative-action' needs :durative-actions, which is not supported");
+      else
+        fail(section,
+             "expected a domain section (:requirements, :types, :constants, :predicates, "
+             ":functions or :action) but found '" +
+                 h + "'");
     }
     return std::move(domain_);
   }
@@ -247,9 +276,10 @@ class DomainParser : public ParserBase {
       const std::string& r = expectName(s.children[i], "a requirement");
       if (std::find_if(kSupportedRequirements.begin(), kSupportedRequirements.end(),
                        [&](const char* k) { return r == k; }) == kSupportedRequirements.end()) {
-        fail(s.children[i], "unsupported requirement " + r +
-                                "; expected one of :strips :typing :negative-preconditions :equality "
-                                ":conditional-effects :action-costs");
+        fail(s.children[i],
+             "unsupported requirement " + r +
+                 "; expected one of :strips :typing :negative-preconditions :equality "
+                 ":conditional-effects :action-costs");
       }
       domain_.requirements.push_back(r);
     }
@@ -266,7 +296,8 @@ class DomainParser : public ParserBase {
         if (i + 1 >= s.children.size()) fail(e, "expected a type name after '-'");
         const SExpression& parent = s.children[++i];
         if (parent.is_list) {
-          if (head(parent) == "either") fail(parent, "'either' types are not supported; expected a single type name");
+          if (head(parent) == "either")
+            fail(parent, "'either' types are not supported; expected a single type name");
           fail(parent, "expected a type name after '-'");
         }
         if (pending == 0) fail(e, "expected at least one type name before '-'");
@@ -289,13 +320,15 @@ class DomainParser : public ParserBase {
       if (n->atom == "object") continue;
       const int t = *domain_.findType(n->atom);
       domain_.types[t].parent = p ? *domain_.findType(p->atom) : 0;
-      if (domain_.isSubtype(domain_.types[t].parent, t)) fail(*n, "type '" + n->atom + "' is its own ancestor");
+      if (domain_.isSubtype(domain_.types[t].parent, t))
+        fail(*n, "type '" + n->atom + "' is its own ancestor");
     }
   }
 
   void parseConstants(const SExpression& s) {
     for (const TypedName& c : parseTypedList(s.children, 1, "a constant name")) {
-      if (std::find(domain_.constants.begin(), domain_.constants.end(), c.name) != domain_.constants.end())
+      if (std::find(domain_.constants.begin(), domain_.constants.end(), c.name) !=
+          domain_.constants.end())
         fail(*c.at, "constant '" + c.name + "' is declared twice");
       domain_.constants.push_back(c.name);
       domain_.constant_types.push_back(c.type);
@@ -308,7 +341,8 @@ class DomainParser : public ParserBase {
       if (p.children.empty()) fail(p, "expected a predicate name");
       Predicate pred;
       pred.name = expectName(p.children[0], "a predicate name");
-      if (domain_.findPredicate(pred.name)) fail(p.children[0], "predicate '" + pred.name + "' is declared twice");
+      if (domain_.findPredicate(pred.name))
+        fail(p.children[0], "predicate '" + pred.name + "' is declared twice");
       for (const TypedName& v : parseTypedList(p.children, 1, "a variable")) {
         if (v.name[0] != '?') fail(*v.at, "expected a variable '?name' but found '" + v.name + "'");
         pred.parameter_types.push_back(v.type);
@@ -331,7 +365,8 @@ class DomainParser : public ParserBase {
       if (e.children.empty()) fail(e, "expected a function name");
       Function f;
       f.name = expectName(e.children[0], "a function name");
-      for (const TypedName& v : parseTypedList(e.children, 1, "a variable")) f.parameter_types.push_back(v.type);
+      for (const TypedName& v : parseTypedList(e.children, 1, "a variable"))
+        f.parameter_types.push_back(v.type);
       if (f.name == "total-cost") {
         if (!f.parameter_types.empty()) fail(e, "expected '(total-cost)' without parameters");
         domain_.total_cost_function = static_cast<int>(domain_.functions.size());
@@ -356,7 +391,8 @@ class DomainParser : public ParserBase {
       if (key.isAtom(":parameters")) {
         expectList(value, "a parameter list");
         for (const TypedName& v : parseTypedList(value.children, 0, "a parameter")) {
-          if (v.name[0] != '?') fail(*v.at, "expected a parameter '?name' but found '" + v.name + "'");
+          if (v.name[0] != '?')
+            fail(*v.at, "expected a parameter '?name' but found '" + v.name + "'");
           for (const auto& [n, idx] : scope)
             if (n == v.name) fail(*v.at, "parameter '" + v.name + "' is declared twice");
           scope.push_back({v.name, static_cast<int>(a.variables.size())});
@@ -377,13 +413,15 @@ class DomainParser : public ParserBase {
     domain_.actions.push_back(std::move(a));
   }
 
-  void parseEffect(const SExpression& e, ActionSchema& a, std::vector<std::pair<std::string, int>>& scope,
+  void parseEffect(const SExpression& e, ActionSchema& a,
+                   std::vector<std::pair<std::string, int>>& scope,
                    const std::vector<int>& quantified, const std::vector<Literal>& condition) {
     expectList(e, "an effect");
     if (e.children.empty()) return;
     const std::string h = head(e);
     if (h == "and") {
-      for (std::size_t i = 1; i < e.children.size(); ++i) parseEffect(e.children[i], a, scope, quantified, condition);
+      for (std::size_t i = 1; i < e.children.size(); ++i)
+        parseEffect(e.children[i], a, scope, quantified, condition);
     } else if (h == "forall") {
       requireFeature(e.children[0], ":conditional-effects", "a 'forall' effect");
       if (e.children.size() != 3) fail(e, "expected '(forall (?x - type ...) effect)'");
@@ -407,9 +445,12 @@ class DomainParser : public ParserBase {
     } else if (h == "increase") {
       requireFeature(e.children[0], ":action-costs", "'increase'");
       if (!quantified.empty() || !condition.empty())
-        fail(e, "a cost 'increase' under 'when' or 'forall' is not supported; expected it at the top level");
+        fail(e,
+             "a cost 'increase' under 'when' or 'forall' is not supported; expected it at the top "
+             "level");
       if (a.cost) fail(e, "expected at most one '(increase (total-cost) ...)' per action");
-      if (e.children.size() != 3 || head(e.children[1]) != "total-cost" || e.children[1].children.size() != 1)
+      if (e.children.size() != 3 || head(e.children[1]) != "total-cost" ||
+          e.children[1].children.size() != 1)
         fail(e, "expected '(increase (total-cost) N)'");
       a.cost = parseCost(e.children[2], scope);
     } else if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
@@ -422,8 +463,10 @@ class DomainParser : public ParserBase {
     }
   }
 
-  void addRule(const SExpression& e, ActionSchema& a, const std::vector<std::pair<std::string, int>>& scope,
-               const std::vector<int>& quantified, const std::vector<Literal>& condition, bool negated) {
+  void addRule(const SExpression& e, ActionSchema& a,
+               const std::vector<std::pair<std::string, int>>& scope,
+               const std::vector<int>& quantified, const std::vector<Literal>& condition,
+               bool negated) {
     EffectRule rule;
     rule.quantified = quantified;
     rule.condition = condition;
@@ -432,7 +475,8 @@ class DomainParser : public ParserBase {
     a.effects.push_back(std::move(rule));
   }
 
-  CostExpression parseCost(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope) {
+  CostExpression parseCost(const SExpression& e,
+                           const std::vector<std::pair<std::string, int>>& scope) {
     CostExpression c;
     if (!e.is_list) {
       int value = 0;
@@ -445,11 +489,14 @@ class DomainParser : public ParserBase {
     if (e.children.empty()) fail(e, "expected a function term '(name ?x ...)'");
     const std::string name = expectName(e.children[0], "a function name");
     const auto f = domain_.findFunction(name);
-    if (!f || *f == domain_.total_cost_function) fail(e.children[0], "unknown function '" + name + "'");
+    if (!f || *f == domain_.total_cost_function)
+      fail(e.children[0], "unknown function '" + name + "'");
     if (e.children.size() - 1 != domain_.functions[*f].parameter_types.size())
-      fail(e, "function '" + name + "' expects " + std::to_string(domain_.functions[*f].parameter_types.size()) + " argument(s)");
+      fail(e, "function '" + name + "' expects " +
+                  std::to_string(domain_.functions[*f].parameter_types.size()) + " argument(s)");
     c.function = *f;
-    for (std::size_t i = 1; i < e.children.size(); ++i) c.args.push_back(parseTerm(e.children[i], scope, -1));
+    for (std::size_t i = 1; i < e.children.size(); ++i)
+      c.args.push_back(parseTerm(e.children[i], scope, -1));
     return c;
   }
 
@@ -468,11 +515,14 @@ class ProblemParser : public ParserBase {
 
   Problem parse(const std::string& text) {
     const auto top = readSExpressions(text, file_);
-    if (top.empty()) throw PddlError(formatLocation(file_, 1, 1, "expected '(define (problem NAME) ...)' but the file is empty"));
+    if (top.empty())
+      throw PddlError(formatLocation(
+          file_, 1, 1, "expected '(define (problem NAME) ...)' but the file is empty"));
     if (top.size() > 1) fail(top[1], "expected the end of the file after the problem definition");
     const SExpression& def = top[0];
     if (head(def) != "define") fail(def, "expected '(define (problem NAME) ...)'");
-    if (def.children.size() < 2 || head(def.children[1]) != "problem" || def.children[1].children.size() != 2)
+    if (def.children.size() < 2 || head(def.children[1]) != "problem" ||
+        def.children[1].children.size() != 2)
       fail(def, "expected '(problem NAME)' after 'define'");
     problem_.name = expectName(def.children[1].children[1], "a problem name");
     bool have_goal = false;
@@ -482,18 +532,24 @@ class ProblemParser : public ParserBase {
       if (h == ":domain") {
         if (s.children.size() != 2) fail(s, "expected '(:domain NAME)'");
         if (expectName(s.children[1], "a domain name") != domain_->name)
-          fail(s.children[1], "expected domain '" + domain_->name + "' but found '" + s.children[1].atom + "'");
+          fail(s.children[1],
+               "expected domain '" + domain_->name + "' but found '" + s.children[1].atom + "'");
       } else if (h == ":requirements") {
         for (std::size_t k = 1; k < s.children.size(); ++k)
           if (!domain_->hasRequirement(expectName(s.children[k], "a requirement")))
-            fail(s.children[k], "requirement " + s.children[k].atom + " is not declared by the domain");
+            fail(s.children[k],
+                 "requirement " + s.children[k].atom + " is not declared by the domain");
       } else if (h == ":objects") {
         const std::size_t constants = domain_->constants.size();
         for (const TypedName& o : parseTypedList(s.children, 1, "an object name")) {
           const auto known = problem_.findObject(o.name);
           // Re-listing a domain constant with its own type is common in IPC problems: tolerated.
-          if (known && static_cast<std::size_t>(*known) < constants && problem_.object_types[*known] == o.type) continue;
-          if (known) fail(*o.at, "object '" + o.name + "' is declared twice (or is a domain constant of another type)");
+          if (known && static_cast<std::size_t>(*known) < constants &&
+              problem_.object_types[*known] == o.type)
+            continue;
+          if (known)
+            fail(*o.at, "object '" + o.name +
+                            "' is declared twice (or is a domain constant of another type)");
           problem_.objects.push_back(o.name);
           problem_.object_types.push_back(o.type);
         }
@@ -504,12 +560,15 @@ class ProblemParser : public ParserBase {
         parseCondition(s.children[1], {}, problem_.goal);
         have_goal = true;
       } else if (h == ":metric") {
-        if (s.children.size() != 3 || !s.children[1].isAtom("minimize") || head(s.children[2]) != "total-cost")
+        if (s.children.size() != 3 || !s.children[1].isAtom("minimize") ||
+            head(s.children[2]) != "total-cost")
           fail(s, "expected '(:metric minimize (total-cost))'");
         requireFeature(s.children[0], ":action-costs", "(:metric ...)");
         problem_.minimize_total_cost = true;
       } else {
-        fail(s, "expected a problem section (:domain, :objects, :init, :goal or :metric) but found '" + h + "'");
+        fail(s,
+             "expected a problem section (:domain, :objects, :init, :goal or :metric) but found '" +
+                 h + "'");
       }
     }
     if (!have_goal) fail(def, "expected a '(:goal ...)' section");
@@ -520,7 +579,10 @@ class ProblemParser : public ParserBase {
   void parseInit(const SExpression& e) {
     expectList(e, "an initial fact");
     const std::string h = head(e);
-    if (h == "not") fail(e, "expected a positive fact in ':init' (the closed-world assumption makes negation implicit)");
+    if (h == "not")
+      fail(e,
+           "expected a positive fact in ':init' (the closed-world assumption makes negation "
+           "implicit)");
     if (h == "=") {
       if (e.children.size() != 3) fail(e, "expected '(= (function args) number)'");
       const SExpression& term = expectList(e.children[1], "a function term");
@@ -535,9 +597,12 @@ class ProblemParser : public ParserBase {
         fail(e.children[2], "expected a non-negative integer but found '" + v + "'");
       if (*f == domain_->total_cost_function) return;  // total-cost starts at 0 by definition
       if (term.children.size() - 1 != domain_->functions[*f].parameter_types.size())
-        fail(term, "function '" + name + "' expects " + std::to_string(domain_->functions[*f].parameter_types.size()) + " argument(s)");
+        fail(term, "function '" + name + "' expects " +
+                       std::to_string(domain_->functions[*f].parameter_types.size()) +
+                       " argument(s)");
       NumericFact fact{*f, {}, value};
-      for (std::size_t i = 1; i < term.children.size(); ++i) fact.objects.push_back(parseTerm(term.children[i], {}, -1).index);
+      for (std::size_t i = 1; i < term.children.size(); ++i)
+        fact.objects.push_back(parseTerm(term.children[i], {}, -1).index);
       problem_.numeric_init.push_back(std::move(fact));
       return;
     }
@@ -568,7 +633,9 @@ std::string readTextFile(const std::string& path) {
   return ss.str();
 }
 
-Domain parseDomainFile(const std::string& path) { return parseDomain(readTextFile(path), path); }
+Domain parseDomainFile(const std::string& path) {
+  return parseDomain(readTextFile(path), path);
+}
 
 Problem parseProblemFile(const std::string& path, const Domain& domain) {
   return parseProblem(readTextFile(path), domain, path);

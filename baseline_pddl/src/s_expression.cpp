@@ -36,9 +36,9 @@ std::vector<SExpression> readSExpressions(const std::string& text, const std::st
       advance();
     } else if (c == '(') {
       if (stack.size() >= kMaxDepth) {
-        throw PddlError(formatLocation(file_name, line, column,
-                                       "expected at most " + std::to_string(kMaxDepth) +
-                                           " nested parentheses"));
+        throw PddlError(formatLocation(
+            file_name, line, column,
+            "expected at most " + std::to_string(kMaxDepth) + " nested parentheses"));
       }
       SExpression list;
       list.is_list = true;

@@ -6,7 +6,11 @@
 namespace tamp::pddl {
 
 StateRegistry::StateRegistry(const GroundTask& task)
-    : task_(task), packer_(task), words_(packer_.packedWords()), scratch_(words_), slots_(1024, -1) {}
+    : task_(task),
+      packer_(task),
+      words_(packer_.packedWords()),
+      scratch_(words_),
+      slots_(1024, -1) {}
 
 std::size_t StateRegistry::hash(const PackedWord* packed) const {
   // 64-bit multiply-xorshift mix per word: cheap and good enough on sparse bit patterns.

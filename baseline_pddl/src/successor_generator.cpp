@@ -7,7 +7,9 @@
 namespace tamp::pddl {
 
 SuccessorGenerator::SuccessorGenerator(const GroundTask& task)
-    : task_(task), words_(std::max(1, wordsForAtoms(task.numAtoms()))), by_key_atom_(task.numAtoms()) {
+    : task_(task),
+      words_(std::max(1, wordsForAtoms(task.numAtoms()))),
+      by_key_atom_(task.numAtoms()) {
   // Key on the precondition atom that the fewest operators use so far: keeps the lists short.
   std::vector<int> uses(task.numAtoms(), 0);
   for (const Operator& o : task.operators())

@@ -45,9 +45,15 @@ void BM_ClutterPddl(benchmark::State& state, const char* planner_name) {
          static_cast<double>(r.states_expanded));
 }
 BENCHMARK_CAPTURE(BM_ClutterPddl, astar_ff_counts, "astar-ff")
-    ->RangeMultiplier(2)->Range(8, 64)->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->RangeMultiplier(2)
+    ->Range(8, 64)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_ClutterPddl, astar_ff_chain_relevant, "astar-ff@chain+rel")
-    ->RangeMultiplier(2)->Range(8, 1024)->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->RangeMultiplier(2)
+    ->Range(8, 1024)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

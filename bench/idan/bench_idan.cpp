@@ -29,9 +29,9 @@ void BM_SearchStep(benchmark::State& state) {
   }
   state.counters["nodes"] = static_cast<double>(graph->numNodes());
   state.counters["arcs"] = static_cast<double>(graph->numArcs());
-  state.counters["time_per_node"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * graph->numNodes()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["time_per_node"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * graph->numNodes()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_SearchStep)->Arg(5)->Arg(10)->Arg(30)->Arg(100)->Arg(300)->Arg(1000);
 
@@ -72,7 +72,12 @@ void BM_GrowClutterNetwork(benchmark::State& state) {
   state.counters["peak_rss_MB"] = static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 BENCHMARK(BM_GrowClutterNetwork)
-    ->Arg(1)->Arg(10)->Arg(100)->Arg(1000)->Arg(10000)->Arg(100000)
+    ->Arg(1)
+    ->Arg(10)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -7,11 +7,11 @@
 #include <algorithm>
 #include <string>
 
+#include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace {
 
@@ -20,8 +20,10 @@ constexpr double kCapSeconds = 2.0;
 
 void runAStar(benchmark::State& state, const std::string& domain, const std::string& encoding,
               int size, const std::string& heuristic_name) {
-  const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" + tamp::domains::pddl_writers::domainFile(domain, encoding));
-  const Problem p = parseProblem(tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
+  const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+                                   tamp::domains::pddl_writers::domainFile(domain, encoding));
+  const Problem p = parseProblem(
+      tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
   const GroundTask task = ground(d, p);
   SearchOptions options;
   options.limits.time_seconds = kCapSeconds;
@@ -39,7 +41,8 @@ void runAStar(benchmark::State& state, const std::string& domain, const std::str
       benchmark::Counter(static_cast<double>(last.stats.expanded), benchmark::Counter::kIsRate);
   state.counters["bytes_per_state"] = static_cast<double>(last.stats.bytes_per_state);
   state.counters["solved"] = last.status == SearchStatus::kSolved ? 1 : 0;
-  state.counters["cost"] = last.status == SearchStatus::kSolved ? static_cast<double>(last.cost) : -1;
+  state.counters["cost"] =
+      last.status == SearchStatus::kSolved ? static_cast<double>(last.cost) : -1;
   state.counters["initial_h"] = last.stats.initial_h;
   state.counters["atoms"] = task.numAtoms();
   state.counters["operators"] = task.numOperators();
@@ -48,8 +51,9 @@ void runAStar(benchmark::State& state, const std::string& domain, const std::str
 void registerAll() {
   for (const char* h : {"blind", "ff", "lmcut"}) {
     for (int n = 6; n <= 10; ++n)
-      benchmark::RegisterBenchmark(("AStar/" + std::string(h) + "/hanoi_classic/" + std::to_string(n)).c_str(),
-                                   [=](benchmark::State& s) { runAStar(s, "hanoi", "classic", n, h); })
+      benchmark::RegisterBenchmark(
+          ("AStar/" + std::string(h) + "/hanoi_classic/" + std::to_string(n)).c_str(),
+          [=](benchmark::State& s) { runAStar(s, "hanoi", "classic", n, h); })
           ->Iterations(1)
           ->Unit(benchmark::kMillisecond);
     for (const char* e : {"conditional", "counts", "chain"})

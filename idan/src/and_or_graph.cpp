@@ -8,9 +8,12 @@ namespace tamp::idan {
 
 std::string_view toString(Terminal terminal) {
   switch (terminal) {
-    case Terminal::kSuccess: return "success";
-    case Terminal::kFailure: return "failure";
-    case Terminal::kNone: break;
+    case Terminal::kSuccess:
+      return "success";
+    case Terminal::kFailure:
+      return "failure";
+    case Terminal::kNone:
+      break;
   }
   return "none";
 }
@@ -97,9 +100,9 @@ std::optional<GraphDefect> AndOrGraphBuilder::findLocalDefect() const {
                              ", expected a finite cost >= 0"};
     for (const Action& action : arc.actions)
       if (action.role.empty())
-        return GraphDefect{Kind::kMissingRole, std::nullopt, a,
-                           "action '" + action.name + "' of hyper-arc '" + arc.name +
-                               "' names no agent role"};
+        return GraphDefect{
+            Kind::kMissingRole, std::nullopt, a,
+            "action '" + action.name + "' of hyper-arc '" + arc.name + "' names no agent role"};
     if (g.root_ && arc.parent == *g.root_)
       return GraphDefect{Kind::kBadRoot, std::nullopt, a,
                          "hyper-arc '" + arc.name + "' leads into the root '" +
@@ -154,9 +157,9 @@ std::optional<GraphDefect> AndOrGraphBuilder::computeOrder(std::vector<NodeId>& 
     v = next;
   }
   const ArcId on_cycle = via[static_cast<std::size_t>(step_of[v])];
-  return GraphDefect{GraphDefect::Kind::kCycle, v, on_cycle,
-                     "cycle through node '" + g.nodes_[v].name + "' (hyper-arc '" +
-                         g.arcs_[on_cycle].name + "')"};
+  return GraphDefect{
+      GraphDefect::Kind::kCycle, v, on_cycle,
+      "cycle through node '" + g.nodes_[v].name + "' (hyper-arc '" + g.arcs_[on_cycle].name + "')"};
 }
 
 std::optional<GraphDefect> AndOrGraphBuilder::findDefect() const {

@@ -41,10 +41,14 @@ void writeCluster(std::ostream& out, const AndOrGraph& g, const InstanceView& vi
     const Node& n = g.node(v);
     const bool is_root = g.root() && *g.root() == v;
     std::string attrs = "label=" + quoted(is_root ? view.root_label : n.name);
-    if (n.terminal == Terminal::kSuccess) attrs += ", shape=doublecircle, color=darkgreen";
-    else if (n.terminal == Terminal::kFailure) attrs += ", shape=doubleoctagon, color=firebrick";
-    else if (is_root) attrs += ", shape=box, color=darkgreen";
-    else attrs += ", shape=ellipse";
+    if (n.terminal == Terminal::kSuccess)
+      attrs += ", shape=doublecircle, color=darkgreen";
+    else if (n.terminal == Terminal::kFailure)
+      attrs += ", shape=doubleoctagon, color=firebrick";
+    else if (is_root)
+      attrs += ", shape=box, color=darkgreen";
+    else
+      attrs += ", shape=ellipse";
     if (view.achieved[v]) attrs += ", style=filled, fillcolor=lightblue";
     out << "    " << prefix << "_n" << v << " [" << attrs << "];\n";
   }
@@ -79,8 +83,8 @@ std::string dotNodeId(std::size_t graph_index, NodeId node) {
 
 InstanceView viewOf(const AugmentedGraph& instance) {
   const AndOrGraph& g = instance.graph();
-  InstanceView view{instance.index(), instance.rootLabel(),
-                    std::vector<char>(g.numNodes(), 0), std::vector<char>(g.numArcs(), 0), ""};
+  InstanceView view{instance.index(), instance.rootLabel(), std::vector<char>(g.numNodes(), 0),
+                    std::vector<char>(g.numArcs(), 0), ""};
   for (NodeId v = 0; v < g.numNodes(); ++v) view.achieved[v] = instance.isAchieved(v);
   for (ArcId a : instance.executedArcs()) view.executed[a] = 1;
   view.caption = caption(instance.index(), instance.configuration(), "live");
@@ -90,8 +94,8 @@ InstanceView viewOf(const AugmentedGraph& instance) {
 InstanceView viewOf(const GraphNetwork& network, std::size_t index, const GraphSummary& s) {
   const AndOrGraph& g = network.graph();
   const std::string root = g.root() ? g.node(*g.root()).name : std::string();
-  InstanceView view{index, root + '#' + std::to_string(index),
-                    std::vector<char>(g.numNodes(), 0), std::vector<char>(g.numArcs(), 0), ""};
+  InstanceView view{index, root + '#' + std::to_string(index), std::vector<char>(g.numNodes(), 0),
+                    std::vector<char>(g.numArcs(), 0), ""};
   for (NodeId leaf : g.startLeaves()) view.achieved[leaf] = 1;
   for (ArcId a : network.executedArcs(s)) {
     view.executed[a] = 1;
@@ -125,20 +129,21 @@ void writeNetworkDot(std::ostream& out, const GraphNetwork& network,
   const bool live = network.status() == NetworkStatus::kRunning;
   const std::size_t total = finished.size() + (live ? 1 : 0);
   const std::size_t keep = std::max<std::size_t>(options.max_graphs, 2);
-  auto drawn = [&](std::size_t i) { return total <= keep || i < keep / 2 || i >= total - keep / 2; };
+  auto drawn = [&](std::size_t i) {
+    return total <= keep || i < keep / 2 || i >= total - keep / 2;
+  };
 
   out << "digraph network {\n  rankdir=LR; compound=true; newrank=true;\n  label="
       << quoted("AND/OR graph network '" + g.name() + "', depth " +
-                std::to_string(network.depth()) + ", " +
-                std::string(toString(network.status())))
+                std::to_string(network.depth()) + ", " + std::string(toString(network.status())))
       << ";\n";
   std::vector<std::string> anchors(total);  // the node each transition leaves from / enters
   for (std::size_t i = 0; i < total; ++i) {
     if (!drawn(i)) continue;
     std::string prefix = "g";
     prefix += std::to_string(i);
-    const InstanceView view = i < finished.size() ? viewOf(network, i, finished[i])
-                                                  : viewOf(network.current());
+    const InstanceView view =
+        i < finished.size() ? viewOf(network, i, finished[i]) : viewOf(network.current());
     writeCluster(out, g, view, prefix, true);
     anchors[i] = dotNodeId(i, g.root() ? *g.root() : g.startLeaves()[0]);
   }
@@ -157,8 +162,9 @@ void writeNetworkDot(std::ostream& out, const GraphNetwork& network,
     const auto executed = network.executedArcs(s);
     const std::string from =
         executed.empty() ? anchors[i] : dotNodeId(i, g.arc(executed.back()).parent);
-    out << "  " << from << " -> " << anchors[i + 1] << " [style=dashed, color=gray40, label="
-        << quoted(std::string(toString(s.outcome))) << "];\n";
+    out << "  " << from << " -> " << anchors[i + 1]
+        << " [style=dashed, color=gray40, label=" << quoted(std::string(toString(s.outcome)))
+        << "];\n";
   }
   out << "}\n";
 }

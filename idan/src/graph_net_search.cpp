@@ -8,7 +8,8 @@ namespace tamp::idan {
 bool sameCost(double a, double b) {
   if (a == b) return true;  // also equal infinities
   if (std::isinf(a) || std::isinf(b)) return false;
-  return std::abs(a - b) <= GraphNetSearch::kCostTolerance * std::max({1.0, std::abs(a), std::abs(b)});
+  return std::abs(a - b) <=
+         GraphNetSearch::kCostTolerance * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
 GraphNetSearch::GraphNetSearch(const AndOrGraph& graph)

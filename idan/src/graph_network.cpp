@@ -6,21 +6,30 @@ namespace tamp::idan {
 
 std::string_view toString(GraphOutcome outcome) {
   switch (outcome) {
-    case GraphOutcome::kSolved: return "solved";
-    case GraphOutcome::kFailureTerminal: return "failure";
-    case GraphOutcome::kRetry: return "retry";
-    case GraphOutcome::kNoFeasibleTransition: return "no_feasible_transition";
+    case GraphOutcome::kSolved:
+      return "solved";
+    case GraphOutcome::kFailureTerminal:
+      return "failure";
+    case GraphOutcome::kRetry:
+      return "retry";
+    case GraphOutcome::kNoFeasibleTransition:
+      return "no_feasible_transition";
   }
   return "?";
 }
 
 std::string_view toString(NetworkStatus status) {
   switch (status) {
-    case NetworkStatus::kNotStarted: return "not_started";
-    case NetworkStatus::kRunning: return "running";
-    case NetworkStatus::kSolved: return "solved";
-    case NetworkStatus::kDepthLimit: return "depth_limit";
-    case NetworkStatus::kNoFeasibleTransition: return "no_feasible_transition";
+    case NetworkStatus::kNotStarted:
+      return "not_started";
+    case NetworkStatus::kRunning:
+      return "running";
+    case NetworkStatus::kSolved:
+      return "solved";
+    case NetworkStatus::kDepthLimit:
+      return "depth_limit";
+    case NetworkStatus::kNoFeasibleTransition:
+      return "no_feasible_transition";
   }
   return "?";
 }
@@ -49,12 +58,15 @@ void GraphNetwork::finishCurrent(GraphOutcome outcome, ConfigurationId next_conf
   live_ = false;
 
   switch (outcome) {
-    case GraphOutcome::kSolved: status_ = NetworkStatus::kSolved; return;
+    case GraphOutcome::kSolved:
+      status_ = NetworkStatus::kSolved;
+      return;
     case GraphOutcome::kNoFeasibleTransition:
       status_ = NetworkStatus::kNoFeasibleTransition;
       return;
     case GraphOutcome::kFailureTerminal:
-    case GraphOutcome::kRetry: break;
+    case GraphOutcome::kRetry:
+      break;
   }
   if (summaries_.size() >= depth_limit_) {
     status_ = NetworkStatus::kDepthLimit;

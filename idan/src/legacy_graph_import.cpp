@@ -97,15 +97,15 @@ class LegacyReader {
     const Token& arc = next("a hyper-arc name");
     const std::string record = "hyper-arc '" + arc.text + "'";
     const std::string hint = arc_lines.empty() ? " (first hyper-arc record: is the header's node "
-                                                 "count, " + std::to_string(node_count) +
-                                                     ", right?)"
+                                                 "count, " +
+                                                     std::to_string(node_count) + ", right?)"
                                                : "";
-    const long child_count = integer(next("the child count of " + record),
-                                     "the child count of " + record + hint);
+    const long child_count =
+        integer(next("the child count of " + record), "the child count of " + record + hint);
     if (child_count < 1)
-      throw GraphSpecError(source_, arc.line,
-                           record + " has " + std::to_string(child_count) +
-                               " children, expected at least 1" + hint);
+      throw GraphSpecError(
+          source_, arc.line,
+          record + " has " + std::to_string(child_count) + " children, expected at least 1" + hint);
     const NodeId parent = nodeRef(builder, next("the parent of " + record), record);
     double cost = number(next("the cost of " + record), "the cost of " + record);
     const Token& lower = next("the lower-graph field of " + record + " ('-' or a file)");

@@ -48,9 +48,12 @@ UpdateEffect TaskPlanner::finish(GraphOutcome outcome, ConfigurationId next) {
   invalidate();
   network_.finishCurrent(outcome, next);
   switch (network_.status()) {
-    case NetworkStatus::kSolved: return UpdateEffect::kSolved;
-    case NetworkStatus::kRunning: return UpdateEffect::kGrewGraph;
-    default: return UpdateEffect::kNetworkEnded;
+    case NetworkStatus::kSolved:
+      return UpdateEffect::kSolved;
+    case NetworkStatus::kRunning:
+      return UpdateEffect::kGrewGraph;
+    default:
+      return UpdateEffect::kNetworkEnded;
   }
 }
 
@@ -60,9 +63,12 @@ UpdateEffect TaskPlanner::update(ArcId arc, ConfigurationId new_configuration) {
   const NodeId parent = network_.current().recordExecution(arc);
   invalidate();
   switch (network_.graph().node(parent).terminal) {
-    case Terminal::kSuccess: return finish(GraphOutcome::kSolved, new_configuration);
-    case Terminal::kFailure: return finish(GraphOutcome::kFailureTerminal, new_configuration);
-    case Terminal::kNone: break;
+    case Terminal::kSuccess:
+      return finish(GraphOutcome::kSolved, new_configuration);
+    case Terminal::kFailure:
+      return finish(GraphOutcome::kFailureTerminal, new_configuration);
+    case Terminal::kNone:
+      break;
   }
   return UpdateEffect::kAdvanced;
 }

@@ -11,7 +11,9 @@
 namespace tamp::idan {
 namespace {
 
-int lineOf(const YAML::Node& node) { return node.Mark().line + 1; }
+int lineOf(const YAML::Node& node) {
+  return node.Mark().line + 1;
+}
 
 class YamlSpecReader {
  public:
@@ -41,9 +43,12 @@ class YamlSpecReader {
 
     if (auto defect = builder.findDefect()) {
       int line = 1;
-      if (defect->arc) line = line_of_arc_[*defect->arc];
-      else if (defect->node) line = line_of_node_[*defect->node];
-      else line = lineOf(doc);
+      if (defect->arc)
+        line = line_of_arc_[*defect->arc];
+      else if (defect->node)
+        line = line_of_node_[*defect->node];
+      else
+        line = lineOf(doc);
       throw GraphSpecError(source_, line, defect->message);
     }
     return builder.build();
@@ -105,9 +110,12 @@ class YamlSpecReader {
     Terminal terminal = Terminal::kNone;
     if (const YAML::Node t = n["terminal"]) {
       const std::string label = asString(t, "success or failure");
-      if (label == "success") terminal = Terminal::kSuccess;
-      else if (label == "failure") terminal = Terminal::kFailure;
-      else fail(t, "terminal is '" + label + "', expected success or failure");
+      if (label == "success")
+        terminal = Terminal::kSuccess;
+      else if (label == "failure")
+        terminal = Terminal::kFailure;
+      else
+        fail(t, "terminal is '" + label + "', expected success or failure");
     }
     const double cost = n["cost"] ? number(n["cost"], "the cost of node '" + name + "'") : 0.0;
     line_of_node_.push_back(lineOf(n));
@@ -136,8 +144,10 @@ class YamlSpecReader {
 
   void readArc(AndOrGraphBuilder& builder, const YAML::Node& a, bool augmented) {
     if (!a.IsMap()) fail(a, "expected a hyper-arc {name, children, parent, cost, actions}");
-    if (augmented) checkKeys(a, {"name", "parent", "cost", "actions"});
-    else checkKeys(a, {"name", "children", "parent", "cost", "actions"});
+    if (augmented)
+      checkKeys(a, {"name", "parent", "cost", "actions"});
+    else
+      checkKeys(a, {"name", "children", "parent", "cost", "actions"});
     const std::string name = scalar(a, "name", "a hyper-arc name");
     const NodeId parent = nodeRef(builder, required(a, "parent"), name);
     const double cost = number(required(a, "cost"), "the cost of hyper-arc '" + name + "'");

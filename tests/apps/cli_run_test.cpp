@@ -36,12 +36,35 @@ TEST(CliRun, WritesOneCompleteRecordPerRun) {
   const auto r = runTamp("run --world symbolic --planner idan --objects 16 --seed 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* field :
-       {"schema", "code_version", "domain", "planner", "planner_options", "world", "objects", "seed",
-        "failures", "status", "depth", "retry_graphs", "tp_time_s", "tp_graph_s", "tp_search_s",
-        "tp_grounding_s", "replans", "kb_time_s", "mp_time_s", "mp_attempts", "executions",
-        "execution_failures", "objects_rearranged", "blocking_set_size", "states_expanded",
-        "states_generated", "peak_memory_mb", "wall_time_s", "mp_failures"})
+  for (const char* field : {"schema",
+                            "code_version",
+                            "domain",
+                            "planner",
+                            "planner_options",
+                            "world",
+                            "objects",
+                            "seed",
+                            "failures",
+                            "status",
+                            "depth",
+                            "retry_graphs",
+                            "tp_time_s",
+                            "tp_graph_s",
+                            "tp_search_s",
+                            "tp_grounding_s",
+                            "replans",
+                            "kb_time_s",
+                            "mp_time_s",
+                            "mp_attempts",
+                            "executions",
+                            "execution_failures",
+                            "objects_rearranged",
+                            "blocking_set_size",
+                            "states_expanded",
+                            "states_generated",
+                            "peak_memory_mb",
+                            "wall_time_s",
+                            "mp_failures"})
     EXPECT_TRUE(j.contains(field)) << field;
   EXPECT_TRUE(j["mp_failures"].empty()) << "the symbolic world counts no motion failures";
   EXPECT_EQ(j["status"], "solved");
@@ -50,7 +73,8 @@ TEST(CliRun, WritesOneCompleteRecordPerRun) {
 }
 
 TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
-  const auto limit = runTamp("run --world symbolic --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
+  const auto limit =
+      runTamp("run --world symbolic --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
   EXPECT_EQ(limit.exit_code, 5) << limit.err;
   EXPECT_EQ(nlohmann::json::parse(limit.out)["status"], "time_limit");
   const auto planner = runTamp("run --planner astar-magic");
@@ -75,7 +99,8 @@ TEST(CliRun, GeometricWorldRunsEndToEnd) {
 }
 
 TEST(CliCompare, ShardsPartitionTheSweep) {
-  const std::string args = "compare --world symbolic --objects 4,8 --seeds 2 --planners idan,astar-ff --out -";
+  const std::string args =
+      "compare --world symbolic --objects 4,8 --seeds 2 --planners idan,astar-ff --out -";
   const auto all = runTamp(args);
   const auto one = runTamp(args + " --shard 1/2"), two = runTamp(args + " --shard 2/2");
   ASSERT_EQ(all.exit_code, 0) << all.err;

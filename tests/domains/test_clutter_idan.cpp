@@ -70,7 +70,8 @@ TEST(ClutterIdan, WithFailuresRetryGraphsAppearAndRunsSucceed) {
 }
 
 TEST(ClutterIdan, SameSeedSameRun) {
-  const RunRecord a = runClutterIdan(testConfig(16, 4, true)), b = runClutterIdan(testConfig(16, 4, true));
+  const RunRecord a = runClutterIdan(testConfig(16, 4, true)),
+                  b = runClutterIdan(testConfig(16, 4, true));
   EXPECT_EQ(a.depth, b.depth);
   EXPECT_EQ(a.executions, b.executions);
   EXPECT_EQ(a.execution_failures, b.execution_failures);

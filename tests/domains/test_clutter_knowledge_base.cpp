@@ -27,7 +27,9 @@ ClutterInstance smallInstance() {
   return inst;
 }
 
-Primitive grasp(ObjectId o, Arm arm = Arm::kLeft) { return {PrimitiveKind::kGrasp, o, arm}; }
+Primitive grasp(ObjectId o, Arm arm = Arm::kLeft) {
+  return {PrimitiveKind::kGrasp, o, arm};
+}
 
 MotionObstruction why(const Primitive& p, const std::vector<std::vector<ObjectId>>& ways,
                       const std::vector<ObjectId>& graspable = {}) {

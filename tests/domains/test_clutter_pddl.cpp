@@ -35,9 +35,11 @@ TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
                            "astar-ff@chain", "gbfs-ff"}) {
     for (std::size_t objects : {4u, 8u}) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-        const ClutterInstance inst = generateClutterInstance(testConfig(objects, seed, false).instance);
+        const ClutterInstance inst =
+            generateClutterInstance(testConfig(objects, seed, false).instance);
         std::vector<Location> final;
-        const RunRecord r = runClutterPddl(inst, testConfig(objects, seed, false), planner(name), &final);
+        const RunRecord r =
+            runClutterPddl(inst, testConfig(objects, seed, false), planner(name), &final);
         SCOPED_TRACE(std::string(name) + ", " + std::to_string(objects) + " objects, seed " +
                      std::to_string(seed));
         ASSERT_EQ(r.status, "solved");
@@ -56,7 +58,8 @@ TEST(ClutterPddl, ReplansAfterFailuresAndStillSucceeds) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     const ClutterInstance inst = generateClutterInstance(testConfig(12, seed, true).instance);
     std::vector<Location> final;
-    const RunRecord r = runClutterPddl(inst, testConfig(12, seed, true), planner("astar-ff"), &final);
+    const RunRecord r =
+        runClutterPddl(inst, testConfig(12, seed, true), planner("astar-ff"), &final);
     SCOPED_TRACE("seed " + std::to_string(seed));
     ASSERT_EQ(r.status, "solved");
     EXPECT_TRUE(targetInHand(final, inst));

@@ -85,12 +85,12 @@ TEST(GeometricClutterInstance, CyclesOfTheRawRelationAreBrokenTowardsTheArm) {
   h.scene.movable = {cylinder("a", 0.8, -0.33), cylinder("b", 0.83, -0.25)};
   const auto& agent = h.robot->agent("right_arm");
   std::mt19937_64 rng(1);
-  const auto raw_a = tg::identifyObstacles(h.scene, "a", *h.robot, agent,
-                                           Eigen::Isometry3d::Identity(),
-                                           h.robot->defaultState(), rng, h.grasp);
-  const auto raw_b = tg::identifyObstacles(h.scene, "b", *h.robot, agent,
-                                           Eigen::Isometry3d::Identity(),
-                                           h.robot->defaultState(), rng, h.grasp);
+  const auto raw_a =
+      tg::identifyObstacles(h.scene, "a", *h.robot, agent, Eigen::Isometry3d::Identity(),
+                            h.robot->defaultState(), rng, h.grasp);
+  const auto raw_b =
+      tg::identifyObstacles(h.scene, "b", *h.robot, agent, Eigen::Isometry3d::Identity(),
+                            h.robot->defaultState(), rng, h.grasp);
   ASSERT_EQ(raw_a.obstacles, std::vector<std::string>{"b"});
   ASSERT_EQ(raw_b.obstacles, std::vector<std::string>{"a"});
   const ClutterInstance inst = h.instance("a");
@@ -119,8 +119,8 @@ TEST(GeometricClutterInstance, SeededScenesAreAcyclicAndRepeat) {
       for (ObjectId b : inst.blockers[o2]) {
         EXPECT_NE(b, o2);
         // Acyclic by construction: a blocker is nearer the blocked object's arm.
-        const auto& arm = g.robot->agent(inst.objects[o2].closest_arm == Arm::kLeft ? "left_arm"
-                                                                                    : "right_arm");
+        const auto& arm =
+            g.robot->agent(inst.objects[o2].closest_arm == Arm::kLeft ? "left_arm" : "right_arm");
         const Eigen::Vector2d base =
             g.robot->linkPose(g.robot_state, arm.base_link).translation().head<2>();
         EXPECT_LT((g.scene.movable[b].pose.translation().head<2>() - base).norm(),
@@ -250,7 +250,9 @@ ClutterRunConfig geometricConfig(std::size_t objects, std::uint64_t seed) {
   return c;
 }
 
-bool inHand(Location l) { return l == Location::kLeftHand || l == Location::kRightHand; }
+bool inHand(Location l) {
+  return l == Location::kLeftHand || l == Location::kRightHand;
+}
 
 // Runs both planners on the first `want` seeds (up to max_seed) (with blocked_only, whose target
 // is blocked). The blocking relation is a heuristic: a target it calls free can still have no

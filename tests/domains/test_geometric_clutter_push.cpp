@@ -64,18 +64,22 @@ void expectAccountedFor(const GeometricClutterWorld& world) {
         EXPECT_EQ(s.support, "table");
         EXPECT_GT((s.pose.linear() * Eigen::Vector3d::UnitZ()).z(), 0.95) << "upright";
         break;
-      case Location::kLeftHand: EXPECT_EQ(s.support, "left_arm"); break;
-      case Location::kRightHand: EXPECT_EQ(s.support, "right_arm"); break;
+      case Location::kLeftHand:
+        EXPECT_EQ(s.support, "left_arm");
+        break;
+      case Location::kRightHand:
+        EXPECT_EQ(s.support, "right_arm");
+        break;
     }
   }
 }
 
 // The target behind a large object in front of the right arm; a bystander on the left.
 std::shared_ptr<GeometricClutterScene> behindALargeObject() {
-  return handBuilt({tallCylinder("target", 0.95, -0.30, 0.015),
-                    tallCylinder("big", 0.80, -0.29, 0.021),
-                    tallCylinder("bystander", 0.85, 0.25, 0.015)},
-                   "target");
+  return handBuilt(
+      {tallCylinder("target", 0.95, -0.30, 0.015), tallCylinder("big", 0.80, -0.29, 0.021),
+       tallCylinder("bystander", 0.85, 0.25, 0.015)},
+      "target");
 }
 
 TEST(GeometricPush, TheLargeBlockerIsPushedOutOfTheWay) {
@@ -108,12 +112,11 @@ TEST(GeometricMotionFailures, APushWithNoRoomCountsAsPushRejected) {
   // The large blocker hemmed in beside and behind (farther from the arm, so not its blockers):
   // every push path meets another object, the push query dies in the push checks, and the
   // record says so.
-  const auto g = handBuilt({tallCylinder("target", 0.95, -0.30, 0.015),
-                            tallCylinder("big", 0.80, -0.29, 0.021),
-                            tallCylinder("side_l", 0.83, -0.22, 0.015),
-                            tallCylinder("side_r", 0.83, -0.36, 0.015),
-                            tallCylinder("bystander", 0.85, 0.25, 0.015)},
-                           "target");
+  const auto g = handBuilt(
+      {tallCylinder("target", 0.95, -0.30, 0.015), tallCylinder("big", 0.80, -0.29, 0.021),
+       tallCylinder("side_l", 0.83, -0.22, 0.015), tallCylinder("side_r", 0.83, -0.36, 0.015),
+       tallCylinder("bystander", 0.85, 0.25, 0.015)},
+      "target");
   const ClutterInstance& inst = g->instance;
   const ObjectId big = idOf(inst, "big");
   ASSERT_TRUE(inst.objects[big].large);
@@ -160,7 +163,8 @@ TEST(GeometricArmObstruction, ObjectsInTheArmsWayAtEveryAngleAreFound) {
   // Tall posts in an arc in front of the target, on the arm's side: every approach angle of the
   // range passes the arm or the gripper through one of them.
   std::vector<tg::Body> objects{tallCylinder("target", 0.92, -0.30, 0.015)};
-  const Eigen::Vector2d t(0.92, -0.30), towards_arm = (Eigen::Vector2d(0.06, -0.26) - t).normalized();
+  const Eigen::Vector2d t(0.92, -0.30),
+      towards_arm = (Eigen::Vector2d(0.06, -0.26) - t).normalized();
   for (int k = -2; k <= 2; ++k) {
     const Eigen::Vector2d p = t + 0.085 * (Eigen::Rotation2Dd(0.4 * k) * towards_arm);
     objects.push_back(tallCylinder("post" + std::to_string(k + 2), p.x(), p.y(), 0.012, 0.26));
@@ -204,9 +208,9 @@ TEST(GeometricClutterFailures, DrawsDependOnKindObjectAndCountOnly) {
 
 TEST(GeometricClutterFailures, TheGeometricWorldFailsWhenTheSymbolicOneDoes) {
   // The same instance, seed and model: the first grasp of the target fails in both or neither.
-  const auto g = handBuilt({tallCylinder("target", 0.92, -0.30, 0.015),
-                            tallCylinder("other", 0.95, 0.30, 0.015)},
-                           "target");
+  const auto g = handBuilt(
+      {tallCylinder("target", 0.92, -0.30, 0.015), tallCylinder("other", 0.95, 0.30, 0.015)},
+      "target");
   const ObjectId t = idOf(g->instance, "target");
   ASSERT_TRUE(g->instance.blockers[t].empty());
   const FailureModel grasps{0.5, 0.0, 0.0, 0.0};
@@ -228,9 +232,9 @@ TEST(GeometricClutterFailures, TheGeometricWorldFailsWhenTheSymbolicOneDoes) {
 TEST(GeometricHandOver, AnExchangeNeitherArmCompletesLeavesTheObjectOnTheTable) {
   // A left-arm object; grasp failures drawn so that the first grasp succeeds and the four
   // grasps of the exchange (the taker twice, the giver taking it back twice) all fail.
-  const auto g = handBuilt({tallCylinder("target", 0.92, 0.30, 0.015),
-                            tallCylinder("other", 0.80, -0.30, 0.015)},
-                           "target");
+  const auto g = handBuilt(
+      {tallCylinder("target", 0.92, 0.30, 0.015), tallCylinder("other", 0.80, -0.30, 0.015)},
+      "target");
   const ObjectId o = idOf(g->instance, "target");
   ASSERT_EQ(g->instance.objects[o].closest_arm, Arm::kLeft);
   const FailureModel grasps{0.6, 0.0, 0.0, 0.0};

@@ -9,7 +9,9 @@
 namespace tamp::domains::clutter {
 namespace {
 
-bool inHand(Location l) { return l == Location::kLeftHand || l == Location::kRightHand; }
+bool inHand(Location l) {
+  return l == Location::kLeftHand || l == Location::kRightHand;
+}
 
 TEST(GeometricClutterRetries, AFailedExecutionGrowsARetryGraphAndTheRunStillSucceeds) {
   // Seed 1 at 4 objects: one blocker; with one candidate motion per transition, the failure

@@ -4,7 +4,6 @@
 #include "planning_fixture.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
-
 #include "test_bodies.h"
 
 namespace tg = tamp::geometry;

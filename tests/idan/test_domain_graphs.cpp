@@ -22,9 +22,9 @@ TEST(DomainGraphs, SizesAndTerminals) {
     const char* spec;
     std::size_t nodes, arcs;
   };
-  for (const Expected& e : {Expected{"pick_place/pick_place", 6, 5},
-                            Expected{"clutter/clutter", 7, 9}, Expected{"hanoi/hanoi", 20, 35},
-                            Expected{"kitchen/kitchen", 18, 19}}) {
+  for (const Expected& e :
+       {Expected{"pick_place/pick_place", 6, 5}, Expected{"clutter/clutter", 7, 9},
+        Expected{"hanoi/hanoi", 20, 35}, Expected{"kitchen/kitchen", 18, 19}}) {
     auto g = load(e.spec);
     EXPECT_EQ(g->numNodes(), e.nodes) << e.spec;
     EXPECT_EQ(g->numArcs(), e.arcs) << e.spec;
@@ -58,8 +58,7 @@ TEST(DomainGraphs, ClutterFollowsThePapersOrderOfChoices) {
   p.markInfeasible(*g->findArc("grasp_target"));
   // Pushing (2 + 10) is cheaper than grasping and storing a blocker (2 + 1 + 10): the knowledge
   // base rules the push out unless the blocker is too large to grasp.
-  EXPECT_EQ(names(*g, p.nextOptimalTransitions()),
-            std::vector<std::string>{"push_largest_object"});
+  EXPECT_EQ(names(*g, p.nextOptimalTransitions()), std::vector<std::string>{"push_largest_object"});
   p.markInfeasible(*g->findArc("push_largest_object"));
   EXPECT_EQ(names(*g, p.nextOptimalTransitions()),
             std::vector<std::string>{"grasp_object_closest_to_target"});
@@ -70,8 +69,7 @@ TEST(DomainGraphs, ClutterFollowsThePapersOrderOfChoices) {
   EXPECT_EQ(names(*g, p.nextOptimalTransitions()),
             std::vector<std::string>{"store_from_right_arm_b"});
   p.markInfeasible(*g->findArc("store_from_right_arm_b"));  // held by the left arm
-  EXPECT_EQ(names(*g, p.nextOptimalTransitions()),
-            std::vector<std::string>{"store_by_handover_b"});
+  EXPECT_EQ(names(*g, p.nextOptimalTransitions()), std::vector<std::string>{"store_by_handover_b"});
   EXPECT_EQ(g->arc(*g->findArc("store_by_handover_b")).actions.size(), 3u);
 }
 
@@ -82,8 +80,8 @@ TEST(DomainGraphs, HanoiOffersEveryMoveAsATie) {
   p.update(*g->findArc("update_scene"), 0);
   EXPECT_EQ(p.nextOptimalTransitions().size(), 6u);
   // The knowledge base selects one legal move (1 -> 3) and rules out the others.
-  for (const char* other : {"select_move_12", "select_move_21", "select_move_23",
-                            "select_move_31", "select_move_32"})
+  for (const char* other :
+       {"select_move_12", "select_move_21", "select_move_23", "select_move_31", "select_move_32"})
     p.markInfeasible(*g->findArc(other));
   p.update(*g->findArc("select_move_13"), 0);
   p.update(*g->findArc("pick_from_1_for_3"), 0);

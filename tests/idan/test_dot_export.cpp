@@ -84,8 +84,8 @@ TEST(DotExport, DeepNetworkIsElided) {
 }
 
 TEST(DotExport, EveryDomainGraphRenders) {
-  for (const char* spec : {"pick_place/pick_place", "clutter/clutter", "hanoi/hanoi",
-                           "kitchen/kitchen"}) {
+  for (const char* spec :
+       {"pick_place/pick_place", "clutter/clutter", "hanoi/hanoi", "kitchen/kitchen"}) {
     auto graph = loadGraphSpec(std::string(TAMP_DOMAINS_DIR) + "/" + spec + ".graph.yaml");
     std::ostringstream dot;
     writeDot(dot, *graph);

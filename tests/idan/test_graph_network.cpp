@@ -13,7 +13,9 @@ std::shared_ptr<const AndOrGraph> clutter() {
   return graph;
 }
 
-ArcId arc(const char* name) { return *clutter()->findArc(name); }
+ArcId arc(const char* name) {
+  return *clutter()->findArc(name);
+}
 
 std::vector<ArcId> optimal(TaskPlanner& p) {
   const auto ots = p.nextOptimalTransitions();

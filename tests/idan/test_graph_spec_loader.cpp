@@ -68,23 +68,23 @@ void expectError(const std::string& message, const std::string& location,
 }
 
 TEST(GraphSpecLoader, UnknownNode) {
-  expectError(errorAfter("children: [held]", "children: [hold]"), "spec.yaml:17:",
-              "unknown node 'hold'");
+  expectError(errorAfter("children: [held]", "children: [hold]"),
+              "spec.yaml:17:", "unknown node 'hold'");
 }
 
 TEST(GraphSpecLoader, DuplicateName) {
-  expectError(errorAfter("  - name: done\n", "  - name: held\n  - name: done\n"), "spec.yaml:5:",
-              "duplicate name 'held'");
+  expectError(errorAfter("  - name: done\n", "  - name: held\n  - name: done\n"),
+              "spec.yaml:5:", "duplicate name 'held'");
 }
 
 TEST(GraphSpecLoader, NoSuccessTerminal) {
-  expectError(errorAfter("terminal: success", "terminal: failure"), "spec.yaml:",
-              "no success terminal");
+  expectError(errorAfter("terminal: success", "terminal: failure"),
+              "spec.yaml:", "no success terminal");
 }
 
 TEST(GraphSpecLoader, Cycle) {
-  std::string cyclic = std::string(kValid) +
-                       "  - {name: back, children: [done], parent: held, cost: 1}\n";
+  std::string cyclic =
+      std::string(kValid) + "  - {name: back, children: [done], parent: held, cost: 1}\n";
   try {
     parseYamlGraphSpec(cyclic, "spec.yaml");
     FAIL();
@@ -113,15 +113,15 @@ TEST(GraphSpecLoader, NegativeCost) {
 }
 
 TEST(GraphSpecLoader, ActionWithoutRole) {
-  expectError(errorAfter("{name: lift, role: arm}", "{name: lift}"), "spec.yaml:16:",
-              "action 'lift' of hyper-arc 'lift' names no agent role");
+  expectError(errorAfter("{name: lift, role: arm}", "{name: lift}"),
+              "spec.yaml:16:", "action 'lift' of hyper-arc 'lift' names no agent role");
 }
 
 TEST(GraphSpecLoader, UnknownKeyAndBadTypesAndBadYaml) {
   expectError(errorAfter("cost: 2", "cots: 2"), "spec.yaml:", "unknown key 'cots'");
   expectError(errorAfter("cost: 2", "cost: two"), "spec.yaml:19:", "expected a number");
-  expectError(errorAfter("terminal: success", "terminal: maybe"), "spec.yaml:6:",
-              "expected success or failure");
+  expectError(errorAfter("terminal: success", "terminal: maybe"),
+              "spec.yaml:6:", "expected success or failure");
   expectError(errorAfter("children: [held]", "children: [held"), "spec.yaml:", "invalid YAML");
 }
 

@@ -55,8 +55,9 @@ TEST(LegacyImport, UnknownNameIsReportedWithItsLine) {
 
 TEST(LegacyImport, TruncatedRecordIsReported) {
   const std::string m = importError("g 2 done\na 0\ndone 0\nj 2 done 1 - a\n");
-  EXPECT_EQ(m, "g.txt:4: truncated record: end of file where child 2 of 2 of hyper-arc 'j' was "
-               "expected");
+  EXPECT_EQ(m,
+            "g.txt:4: truncated record: end of file where child 2 of 2 of hyper-arc 'j' was "
+            "expected");
   const std::string cost = importError("g 2 done\na 0\ndone 0\nj 1 done cheap - a\n");
   EXPECT_NE(cost.find("'cheap' is not a number"), std::string::npos) << cost;
 }

@@ -1,36 +1,43 @@
 // End-to-end checks of `tamp plan` and `tamp pddl-write`: exit codes, the one-line error, the
 // IPC plan text and the JSON object.
 #include <gtest/gtest.h>
-
-#include "cli_runner.h"
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <sys/wait.h>
+
+#include "cli_runner.h"
 
 namespace {
 
 using tamp::test::CliRun;
 using tamp::test::slurp;
 
-CliRun tamp(const std::string& args) { return tamp::test::runTamp(args); }
+CliRun tamp(const std::string& args) {
+  return tamp::test::runTamp(args);
+}
 
-std::string data(const std::string& f) { return std::string(TAMP_TEST_DATA_DIR) + "/" + f; }
+std::string data(const std::string& f) {
+  return std::string(TAMP_TEST_DATA_DIR) + "/" + f;
+}
 
 TEST(Cli, PlanPrintsAValidatedIpcPlan) {
-  const CliRun r = tamp("plan " + data("blocksworld-domain.pddl") + " " + data("blocksworld-sussman.pddl") +
-                     " --search astar --heuristic lmcut --time-limit 60 --memory-limit 4G");
+  const CliRun r =
+      tamp("plan " + data("blocksworld-domain.pddl") + " " + data("blocksworld-sussman.pddl") +
+           " --search astar --heuristic lmcut --time-limit 60 --memory-limit 4G");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("\n(unstack c a)\n"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("; cost = 6 (unit cost), plan length 6, validated"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; cost = 6 (unit cost), plan length 6, validated"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("bytes per state"), std::string::npos);
 }
 
 TEST(Cli, JsonIsOneObjectWithTheStatistics) {
-  const CliRun r = tamp("plan " + data("roads-domain.pddl") + " " + data("roads-1.pddl") + " --heuristic ff --json");
+  const CliRun r = tamp("plan " + data("roads-domain.pddl") + " " + data("roads-1.pddl") +
+                        " --heuristic ff --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "solved");
@@ -47,18 +54,22 @@ TEST(Cli, BadInputExitsWithThreeAndOneLine) {
   std::ofstream(bad) << "(define (domain x)\n  (:requirements :fluents))\n";
   const CliRun r = tamp("plan " + bad + " " + data("blocksworld-sussman.pddl"));
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_EQ(r.err, bad + ":2:18: unsupported requirement :fluents; expected one of :strips :typing "
-                         ":negative-preconditions :equality :conditional-effects :action-costs\n");
+  EXPECT_EQ(r.err, bad +
+                       ":2:18: unsupported requirement :fluents; expected one of :strips :typing "
+                       ":negative-preconditions :equality :conditional-effects :action-costs\n");
 }
 
 TEST(Cli, UnsolvableExitsWithFour) {
   const std::string dir = ::testing::TempDir();
   std::ofstream(dir + "/trap-d.pddl")
-      << "(define (domain trap) (:requirements :strips :negative-preconditions) (:predicates (p) (q) (r))"
+      << "(define (domain trap) (:requirements :strips :negative-preconditions) (:predicates (p) "
+         "(q) (r))"
          " (:action set-p :parameters () :precondition (not (q)) :effect (p))"
          " (:action set-q :parameters () :precondition (r) :effect (q)))";
-  std::ofstream(dir + "/trap-p.pddl") << "(define (problem t) (:domain trap) (:init (q) (r)) (:goal (p)))";
-  const CliRun r = tamp("plan " + dir + "/trap-d.pddl " + dir + "/trap-p.pddl --search gbfs --heuristic ff");
+  std::ofstream(dir + "/trap-p.pddl")
+      << "(define (problem t) (:domain trap) (:init (q) (r)) (:goal (p)))";
+  const CliRun r =
+      tamp("plan " + dir + "/trap-d.pddl " + dir + "/trap-p.pddl --search gbfs --heuristic ff");
   EXPECT_EQ(r.exit_code, 4);
   EXPECT_NE(r.err.find("unsolvable"), std::string::npos);
 }
@@ -88,7 +99,8 @@ TEST(Cli, PddlWriteWritesFilesThatPlan) {
   const CliRun w = tamp("pddl-write clutter --encoding counts --size 8 --seed 2 -o " + dir);
   ASSERT_EQ(w.exit_code, 0) << w.err;
   EXPECT_EQ(w.out, dir + "/clutter-counts-domain.pddl\n" + dir + "/clutter-counts-8-2.pddl\n");
-  const CliRun r = tamp("plan " + dir + "/clutter-counts-domain.pddl " + dir + "/clutter-counts-8-2.pddl --json");
+  const CliRun r = tamp("plan " + dir + "/clutter-counts-domain.pddl " + dir +
+                        "/clutter-counts-8-2.pddl --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "solved");
   EXPECT_EQ(tamp("pddl-write clutter --encoding magic -o " + dir).exit_code, 3);

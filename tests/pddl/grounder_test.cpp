@@ -1,7 +1,8 @@
+#include "tamp/pddl/grounder.h"
+
 #include <gtest/gtest.h>
 
 #include "pddl_test_util.h"
-#include "tamp/pddl/grounder.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_error.h"
 
@@ -14,7 +15,8 @@ using testing::loadTaskFromText;
 TEST(Grounder, CompilesStaticAtomsAway) {
   const auto t = loadTaskFromText(testing::readHanoiDomain(), testing::hanoiProblem(3));
   const GroundTask& task = *t.task;
-  for (int a = 0; a < task.numAtoms(); ++a) EXPECT_EQ(task.atomName(a).find("smaller"), std::string::npos);
+  for (int a = 0; a < task.numAtoms(); ++a)
+    EXPECT_EQ(task.atomName(a).find("smaller"), std::string::npos);
   EXPECT_EQ(task.stats().static_atoms, 3 * 3 + 3);  // discs below pegs + discs below discs
   // Relaxed-reachable moves: a disc from any of its supports (pegs, larger discs) to any: d1 has
   // 5 supports, d2 has 4, d3 has 3. from == to survives relaxed reachability (as in Fast
@@ -54,9 +56,10 @@ TEST(Grounder, KeepsConditionalEffectsPerQuantifiedObject) {
 }
 
 TEST(Grounder, DetectsUnreachableGoal) {
-  const auto t = loadTaskFromText(testing::readHanoiDomain(),
-                                  "(define (problem x) (:domain hanoi) (:objects p d1)"
-                                  " (:init (smaller p d1) (on d1 p) (clear d1)) (:goal (on p d1)))");
+  const auto t =
+      loadTaskFromText(testing::readHanoiDomain(),
+                       "(define (problem x) (:domain hanoi) (:objects p d1)"
+                       " (:init (smaller p d1) (on d1 p) (clear d1)) (:goal (on p d1)))");
   EXPECT_FALSE(t.task->goalReachable());
 }
 
@@ -64,12 +67,15 @@ TEST(Grounder, MissingCostValueIsAnError) {
   const Domain d = parseDomainFile(testing::dataPath("roads-domain.pddl"));
   const Problem p = parseProblem(
       "(define (problem r) (:domain roads) (:objects a b - city) (:init (at a) (road a b))"
-      " (:goal (at b)) (:metric minimize (total-cost)))", d, "r.pddl");
+      " (:goal (at b)) (:metric minimize (total-cost)))",
+      d, "r.pddl");
   try {
     ground(d, p);
     FAIL() << "no error";
   } catch (const PddlError& e) {
-    EXPECT_STREQ(e.what(), "r.pddl:1:1: the cost of action 'drive' needs the value of (road-length a b), which ':init' does not define");
+    EXPECT_STREQ(e.what(),
+                 "r.pddl:1:1: the cost of action 'drive' needs the value of (road-length a b), "
+                 "which ':init' does not define");
   }
 }
 

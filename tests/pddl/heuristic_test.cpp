@@ -1,11 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "pddl_test_util.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
 #include "tamp/pddl/heuristics/relaxation_heuristic.h"
 #include "tamp/pddl/parser.h"
-#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::pddl {
 namespace {
@@ -16,20 +16,25 @@ struct SmallTask {
   std::string problem;
 };
 
-void PrintTo(const SmallTask& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const SmallTask& c, std::ostream* os) {
+  *os << c.name;
+}
 
 testing::LoadedTask load(const SmallTask& c) {
   if (c.domain.rfind("writer:", 0) == 0) {  // writer:<domain>:<encoding>, problem = "<size>:<seed>"
     const auto colon = c.domain.find(':', 7);
     const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
     const auto sep = c.problem.find(':');
-    const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
-    return testing::loadTaskFromText(readTextFile(file),
-                                     domains::pddl_writers::writeProblem(domain, encoding, std::stoi(c.problem.substr(0, sep)),
-                                                           static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
+    const std::string file =
+        std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
+    return testing::loadTaskFromText(
+        readTextFile(file), domains::pddl_writers::writeProblem(
+                                domain, encoding, std::stoi(c.problem.substr(0, sep)),
+                                static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
   }
   if (c.problem.rfind("hanoi-", 0) == 0)
-    return testing::loadTaskFromText(testing::readHanoiDomain(), testing::hanoiProblem(std::stoi(c.problem.substr(6))));
+    return testing::loadTaskFromText(testing::readHanoiDomain(),
+                                     testing::hanoiProblem(std::stoi(c.problem.substr(6))));
   return testing::loadTask(c.domain, c.problem);
 }
 
@@ -131,7 +136,8 @@ TEST_P(EveryReachableState, RelaxedPlansOfFFReachTheGoalInTheRelaxation) {
         }
       }
     }
-    for (int g : task.goal()) EXPECT_TRUE(reached[g]) << "state " << i << " goal " << task.atomName(g);
+    for (int g : task.goal())
+      EXPECT_TRUE(reached[g]) << "state " << i << " goal " << task.atomName(g);
   }
 }
 

@@ -1,7 +1,8 @@
+#include "tamp/pddl/parser.h"
+
 #include <gtest/gtest.h>
 
 #include "pddl_test_util.h"
-#include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_error.h"
 
 namespace tamp::pddl {
@@ -32,7 +33,8 @@ TEST(Parser, IsCaseInsensitiveAndSkipsComments) {
   ASSERT_EQ(d.actions.size(), 1u);
   EXPECT_EQ(d.actions[0].name, "go");
   EXPECT_EQ(d.actions[0].precondition.size(), 1u);
-  const Problem p = parseProblem("(define (problem X) (:domain TINY) (:objects A) (:init (p a)) (:goal (Q)))", d);
+  const Problem p =
+      parseProblem("(define (problem X) (:domain TINY) (:objects A) (:init (p a)) (:goal (Q)))", d);
   EXPECT_EQ(p.objects[0], "a");
   EXPECT_EQ(p.goal.size(), 1u);
 }
@@ -86,95 +88,120 @@ std::string problemError(const std::string& text) {
 
 TEST(ParserErrors, MissingCloseParenthesisNamesTheOpening) {
   EXPECT_EQ(domainError("(define (domain x)\n  (:predicates (p)\n"),
-            "d.pddl:2:3: unbalanced parenthesis: expected ')' to close this '(' before the end of the file");
+            "d.pddl:2:3: unbalanced parenthesis: expected ')' to close this '(' before the end of "
+            "the file");
 }
 
 TEST(ParserErrors, ExtraCloseParenthesis) {
-  EXPECT_EQ(domainError("(define (domain x))\n)"), "d.pddl:2:1: unbalanced parenthesis: ')' without a matching '('");
+  EXPECT_EQ(domainError("(define (domain x))\n)"),
+            "d.pddl:2:1: unbalanced parenthesis: ')' without a matching '('");
 }
 
 TEST(ParserErrors, EmptyFile) {
-  EXPECT_EQ(domainError("; nothing\n"), "d.pddl:1:1: expected '(define (domain NAME) ...)' but the file is empty");
+  EXPECT_EQ(domainError("; nothing\n"),
+            "d.pddl:1:1: expected '(define (domain NAME) ...)' but the file is empty");
 }
 
 TEST(ParserErrors, UnknownPredicate) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () :precondition (q) :effect (p)))"),
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () "
+                        ":precondition (q) :effect (p)))"),
             "d.pddl:2:43: unknown predicate 'q'");
 }
 
 TEST(ParserErrors, WrongArity) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p ?a))\n (:action a :parameters (?a) :precondition (p ?a ?a) :effect (p ?a)))"),
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p ?a))\n (:action a :parameters (?a) "
+                        ":precondition (p ?a ?a) :effect (p ?a)))"),
             "d.pddl:2:44: predicate 'p' expects 1 argument(s) but got 2");
 }
 
 TEST(ParserErrors, UnknownType) {
-  EXPECT_EQ(domainError("(define (domain x) (:requirements :typing) (:types block)\n (:predicates (p ?a - ball)))"),
+  EXPECT_EQ(domainError("(define (domain x) (:requirements :typing) (:types block)\n (:predicates "
+                        "(p ?a - ball)))"),
             "d.pddl:2:23: unknown type 'ball'");
 }
 
 TEST(ParserErrors, UnknownVariable) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p ?a))\n (:action a :parameters (?a) :precondition (p ?b) :effect (p ?a)))"),
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p ?a))\n (:action a :parameters (?a) "
+                        ":precondition (p ?b) :effect (p ?a)))"),
             "d.pddl:2:47: unknown variable '?b'; expected a parameter or a quantified variable");
 }
 
 TEST(ParserErrors, UnsupportedRequirementIsNamed) {
   for (const char* r : {":fluents", ":durative-actions", ":derived-predicates", ":adl"}) {
-    const std::string msg = domainError(std::string("(define (domain x) (:requirements :strips ") + r + "))");
+    const std::string msg =
+        domainError(std::string("(define (domain x) (:requirements :strips ") + r + "))");
     EXPECT_NE(msg.find(std::string("unsupported requirement ") + r), std::string::npos) << msg;
     EXPECT_EQ(msg.rfind("d.pddl:1:", 0), 0u) << msg;
   }
 }
 
 TEST(ParserErrors, NegativePreconditionWithoutRequirement) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () :precondition (not (p)) :effect (p)))"),
-            "d.pddl:2:43: a negative condition needs the requirement :negative-preconditions, which the domain does not declare");
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () "
+                        ":precondition (not (p)) :effect (p)))"),
+            "d.pddl:2:43: a negative condition needs the requirement :negative-preconditions, "
+            "which the domain does not declare");
 }
 
 TEST(ParserErrors, EqualityWithoutRequirement) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p ?a))\n (:action a :parameters (?a ?b) :precondition (= ?a ?b) :effect (p ?a)))"),
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p ?a))\n (:action a :parameters (?a ?b) "
+                        ":precondition (= ?a ?b) :effect (p ?a)))"),
             "d.pddl:2:48: '=' needs the requirement :equality, which the domain does not declare");
 }
 
 TEST(ParserErrors, ConditionalEffectWithoutRequirement) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () :effect (when (p) (not (p)))))"),
-            "d.pddl:2:37: a 'when' effect needs the requirement :conditional-effects, which the domain does not declare");
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () :effect "
+                        "(when (p) (not (p)))))"),
+            "d.pddl:2:37: a 'when' effect needs the requirement :conditional-effects, which the "
+            "domain does not declare");
 }
 
 TEST(ParserErrors, TypingWithoutRequirement) {
   EXPECT_EQ(domainError("(define (domain x) (:predicates (p ?a - object)))"),
-            "d.pddl:1:39: a type annotation '- type' needs the requirement :typing, which the domain does not declare");
+            "d.pddl:1:39: a type annotation '- type' needs the requirement :typing, which the "
+            "domain does not declare");
 }
 
 TEST(ParserErrors, EitherTypesAreRejected) {
-  EXPECT_EQ(domainError("(define (domain x) (:requirements :typing) (:types a b)\n (:predicates (p ?x - (either a b))))"),
+  EXPECT_EQ(domainError("(define (domain x) (:requirements :typing) (:types a b)\n (:predicates (p "
+                        "?x - (either a b))))"),
             "d.pddl:2:23: 'either' types are not supported; expected a single type name");
 }
 
 TEST(ParserErrors, DisjunctionIsRejected) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p) (q))\n (:action a :parameters () :precondition (or (p) (q)) :effect (p)))"),
-            "d.pddl:2:42: 'or' needs :disjunctive-preconditions, which is not supported; expected a conjunction of literals");
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p) (q))\n (:action a :parameters () "
+                        ":precondition (or (p) (q)) :effect (p)))"),
+            "d.pddl:2:42: 'or' needs :disjunctive-preconditions, which is not supported; expected "
+            "a conjunction of literals");
 }
 
 TEST(ParserErrors, UnknownDomainSection) {
   EXPECT_EQ(domainError("(define (domain x) (:axiom (p)))"),
-            "d.pddl:1:20: expected a domain section (:requirements, :types, :constants, :predicates, :functions or :action) but found ':axiom'");
+            "d.pddl:1:20: expected a domain section (:requirements, :types, :constants, "
+            ":predicates, :functions or :action) but found ':axiom'");
 }
 
 TEST(ParserErrors, UnknownActionKeyword) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () :pre (p) :effect (p)))"),
+  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () :pre (p) "
+                        ":effect (p)))"),
             "d.pddl:2:28: expected ':parameters', ':precondition' or ':effect' but found ':pre'");
 }
 
 TEST(ParserErrors, UnknownObjectInProblem) {
-  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects b1 - block)\n (:init (clear b2)) (:goal (clear b1)))"),
+  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects b1 - block)\n (:init (clear "
+                         "b2)) (:goal (clear b1)))"),
             "p.pddl:2:16: unknown object or constant 'b2'");
 }
 
 TEST(ParserErrors, ObjectOfTheWrongType) {
   const Domain d = parseDomain(
-      "(define (domain t) (:requirements :typing) (:types block peg) (:predicates (clear ?x - block)))", "d.pddl");
+      "(define (domain t) (:requirements :typing) (:types block peg) (:predicates (clear ?x - "
+      "block)))",
+      "d.pddl");
   try {
-    parseProblem("(define (problem p) (:domain t) (:objects p1 - peg)\n (:init (clear p1)) (:goal (clear p1)))", d, "p.pddl");
+    parseProblem(
+        "(define (problem p) (:domain t) (:objects p1 - peg)\n (:init (clear p1)) (:goal (clear "
+        "p1)))",
+        d, "p.pddl");
     FAIL() << "no error";
   } catch (const PddlError& e) {
     EXPECT_STREQ(e.what(), "p.pddl:2:16: object 'p1' has type 'peg' but type 'block' was expected");
@@ -185,12 +212,14 @@ TEST(Parser, ToleratesAConstantRelistedAsObject) {
   const Domain d = parseDomainFile(dataPath("gripper-domain.pddl"));
   const Problem p = parseProblem(
       "(define (problem g) (:domain gripper-typed) (:objects left - gripper rooma - room)"
-      " (:init (at-robby rooma)) (:goal (at-robby rooma)))", d, "p.pddl");
+      " (:init (at-robby rooma)) (:goal (at-robby rooma)))",
+      d, "p.pddl");
   EXPECT_EQ(p.objects.size(), 3u);  // left, right, rooma
 }
 
 TEST(ParserErrors, ObjectDeclaredTwice) {
-  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects b - block b - block) (:goal (and)))"),
+  EXPECT_EQ(problemError(
+                "(define (problem p) (:domain tiny) (:objects b - block b - block) (:goal (and)))"),
             "p.pddl:1:56: object 'b' is declared twice (or is a domain constant of another type)");
 }
 
@@ -200,12 +229,15 @@ TEST(ParserErrors, WrongDomainName) {
 }
 
 TEST(ParserErrors, MissingGoal) {
-  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:init))"), "p.pddl:1:1: expected a '(:goal ...)' section");
+  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:init))"),
+            "p.pddl:1:1: expected a '(:goal ...)' section");
 }
 
 TEST(ParserErrors, NegativeInitialFact) {
-  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects b - block) (:init (not (clear b))) (:goal (clear b)))"),
-            "p.pddl:1:64: expected a positive fact in ':init' (the closed-world assumption makes negation implicit)");
+  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects b - block) (:init (not "
+                         "(clear b))) (:goal (clear b)))"),
+            "p.pddl:1:64: expected a positive fact in ':init' (the closed-world assumption makes "
+            "negation implicit)");
 }
 
 TEST(ParserErrors, UnreadableFileIsNamed) {
@@ -221,7 +253,8 @@ TEST(ParserErrors, DeepNestingIsAnErrorNotAStackOverflow) {
   // Balanced, 100000 deep: rejected by the reader before any recursive code sees it.
   const std::string text = std::string(100000, '(') + std::string(100000, ')');
   EXPECT_EQ(domainError(text), "d.pddl:1:501: expected at most 500 nested parentheses");
-  EXPECT_EQ(domainError(std::string(100000, '(')), "d.pddl:1:501: expected at most 500 nested parentheses");
+  EXPECT_EQ(domainError(std::string(100000, '(')),
+            "d.pddl:1:501: expected at most 500 nested parentheses");
 }
 
 }  // namespace

@@ -12,7 +12,9 @@
 
 namespace tamp::pddl::testing {
 
-std::string dataPath(const std::string& file) { return std::string(TAMP_TEST_DATA_DIR) + "/" + file; }
+std::string dataPath(const std::string& file) {
+  return std::string(TAMP_TEST_DATA_DIR) + "/" + file;
+}
 
 LoadedTask loadTask(const std::string& domain_file, const std::string& problem_file) {
   LoadedTask t;
@@ -30,20 +32,27 @@ LoadedTask loadTaskFromText(const std::string& domain_text, const std::string& p
   return t;
 }
 
-std::string readHanoiDomain() { return readTextFile(dataPath("hanoi-domain.pddl")); }
+std::string readHanoiDomain() {
+  return readTextFile(dataPath("hanoi-domain.pddl"));
+}
 
 std::string hanoiProblem(int discs) {
-  std::string s = "(define (problem hanoi-" + std::to_string(discs) + ") (:domain hanoi)\n (:objects peg1 peg2 peg3";
+  std::string s = "(define (problem hanoi-" + std::to_string(discs) +
+                  ") (:domain hanoi)\n (:objects peg1 peg2 peg3";
   for (int i = 1; i <= discs; ++i) s += " d" + std::to_string(i);
   s += ")\n (:init";
   for (int i = 1; i <= discs; ++i) {
-    for (const char* peg : {"peg1", "peg2", "peg3"}) s += " (smaller " + std::string(peg) + " d" + std::to_string(i) + ")";
-    for (int j = i + 1; j <= discs; ++j) s += " (smaller d" + std::to_string(j) + " d" + std::to_string(i) + ")";
+    for (const char* peg : {"peg1", "peg2", "peg3"})
+      s += " (smaller " + std::string(peg) + " d" + std::to_string(i) + ")";
+    for (int j = i + 1; j <= discs; ++j)
+      s += " (smaller d" + std::to_string(j) + " d" + std::to_string(i) + ")";
   }
   s += " (clear peg2) (clear peg3) (clear d1)";
-  for (int i = 1; i < discs; ++i) s += " (on d" + std::to_string(i) + " d" + std::to_string(i + 1) + ")";
+  for (int i = 1; i < discs; ++i)
+    s += " (on d" + std::to_string(i) + " d" + std::to_string(i + 1) + ")";
   s += " (on d" + std::to_string(discs) + " peg1))\n (:goal (and";
-  for (int i = 1; i < discs; ++i) s += " (on d" + std::to_string(i) + " d" + std::to_string(i + 1) + ")";
+  for (int i = 1; i < discs; ++i)
+    s += " (on d" + std::to_string(i) + " d" + std::to_string(i + 1) + ")";
   s += " (on d" + std::to_string(discs) + " peg3))))\n";
   return s;
 }
@@ -67,7 +76,8 @@ StateSpace enumerateStateSpace(const GroundTask& task, int max_states) {
       successors.apply(op, parent.data(), child.data());
       const auto [cid, is_new] = registry.insert(child.data());
       if (is_new) {
-        if (registry.size() > max_states) throw std::runtime_error("state space too large for a test");
+        if (registry.size() > max_states)
+          throw std::runtime_error("state space too large for a test");
         reverse_edges.emplace_back();
         queue.push(cid);
       }

@@ -15,17 +15,22 @@ struct Case {
   long long optimal;
 };
 
-void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.name;
+}
 
 testing::LoadedTask load(const Case& c) {
   if (c.problem.rfind("hanoi-", 0) == 0)
-    return testing::loadTaskFromText(testing::readHanoiDomain(), testing::hanoiProblem(std::stoi(c.problem.substr(6))));
+    return testing::loadTaskFromText(testing::readHanoiDomain(),
+                                     testing::hanoiProblem(std::stoi(c.problem.substr(6))));
   return testing::loadTask(c.domain, c.problem);
 }
 
 std::vector<Case> knownOptimalCases() {
   std::vector<Case> cases;
-  for (int n = 1; n <= 7; ++n) cases.push_back({"hanoi" + std::to_string(n), "", "hanoi-" + std::to_string(n), (1LL << n) - 1});
+  for (int n = 1; n <= 7; ++n)
+    cases.push_back(
+        {"hanoi" + std::to_string(n), "", "hanoi-" + std::to_string(n), (1LL << n) - 1});
   cases.push_back({"gripper2", "gripper-domain.pddl", "gripper-2.pddl", 5});
   cases.push_back({"gripper4", "gripper-domain.pddl", "gripper-4.pddl", 11});
   cases.push_back({"sussman", "blocksworld-domain.pddl", "blocksworld-sussman.pddl", 6});
@@ -45,7 +50,8 @@ TEST_P(OptimalCost, AdmissibleAStarAndUcsReturnTheOptimalCost) {
   const auto& [c, heuristic_name] = GetParam();
   const auto t = load(c);
   SearchOptions options;
-  options.algorithm = heuristic_name == "ucs" ? SearchAlgorithm::kUniformCost : SearchAlgorithm::kAStar;
+  options.algorithm =
+      heuristic_name == "ucs" ? SearchAlgorithm::kUniformCost : SearchAlgorithm::kAStar;
   auto h = makeHeuristic(heuristic_name == "ucs" ? "blind" : heuristic_name, *t.task);
   ASSERT_TRUE(heuristic_name == "ucs" || h->isAdmissible());
   const SearchResult r = eagerSearch(*t.task, h.get(), options);
@@ -56,11 +62,12 @@ TEST_P(OptimalCost, AdmissibleAStarAndUcsReturnTheOptimalCost) {
   EXPECT_EQ(v.cost, c.optimal);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    KnownTasks, OptimalCost,
-    ::testing::Combine(::testing::ValuesIn(knownOptimalCases()),
-                       ::testing::Values("ucs", "blind", "hmax", "lmcut")),
-    [](const auto& info) { return std::get<0>(info.param).name + "_" + std::get<1>(info.param); });
+INSTANTIATE_TEST_SUITE_P(KnownTasks, OptimalCost,
+                         ::testing::Combine(::testing::ValuesIn(knownOptimalCases()),
+                                            ::testing::Values("ucs", "blind", "hmax", "lmcut")),
+                         [](const auto& info) {
+                           return std::get<0>(info.param).name + "_" + std::get<1>(info.param);
+                         });
 
 TEST(OptimalCost, KnownConstantsAgreeWithBruteForce) {
   // Guards the table above against a wrong hand-computed constant.
@@ -71,7 +78,8 @@ TEST(OptimalCost, KnownConstantsAgreeWithBruteForce) {
   }
 }
 
-class InadmissibleSearch : public ::testing::TestWithParam<std::tuple<Case, std::string, std::string>> {};
+class InadmissibleSearch
+    : public ::testing::TestWithParam<std::tuple<Case, std::string, std::string>> {};
 
 TEST_P(InadmissibleSearch, ReturnsValidPlansNoCheaperThanOptimal) {
   const auto& [c, search, heuristic_name] = GetParam();
@@ -87,13 +95,14 @@ TEST_P(InadmissibleSearch, ReturnsValidPlansNoCheaperThanOptimal) {
   EXPECT_GE(r.cost, c.optimal);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    KnownTasks, InadmissibleSearch,
-    ::testing::Combine(::testing::ValuesIn(knownOptimalCases()), ::testing::Values("astar", "gbfs"),
-                       ::testing::Values("goalcount", "hadd", "ff")),
-    [](const auto& info) {
-      return std::get<0>(info.param).name + "_" + std::get<1>(info.param) + "_" + std::get<2>(info.param);
-    });
+INSTANTIATE_TEST_SUITE_P(KnownTasks, InadmissibleSearch,
+                         ::testing::Combine(::testing::ValuesIn(knownOptimalCases()),
+                                            ::testing::Values("astar", "gbfs"),
+                                            ::testing::Values("goalcount", "hadd", "ff")),
+                         [](const auto& info) {
+                           return std::get<0>(info.param).name + "_" + std::get<1>(info.param) +
+                                  "_" + std::get<2>(info.param);
+                         });
 
 const char* kTrapDomain =
     "(define (domain trap) (:requirements :strips :negative-preconditions)"
@@ -103,8 +112,10 @@ const char* kTrapDomain =
     " (:action set-q :parameters () :precondition (r) :effect (q)))";  // q is fluent, never deleted
 
 TEST(Search, ReportsUnsolvableWhenOnlyTheRelaxationReachesTheGoal) {
-  // Relaxed reachability ignores negative preconditions, so (p) is grounded, but q is never deleted.
-  const auto t = testing::loadTaskFromText(kTrapDomain, "(define (problem t) (:domain trap) (:init (q) (r)) (:goal (p)))");
+  // Relaxed reachability ignores negative preconditions, so (p) is grounded, but q is never
+  // deleted.
+  const auto t = testing::loadTaskFromText(
+      kTrapDomain, "(define (problem t) (:domain trap) (:init (q) (r)) (:goal (p)))");
   ASSERT_TRUE(t.task->goalReachable());
   for (const char* s : {"astar", "gbfs", "ucs"})
     for (const std::string& hn : heuristicNames()) {
@@ -118,9 +129,10 @@ TEST(Search, ReportsUnsolvableWhenOnlyTheRelaxationReachesTheGoal) {
 }
 
 TEST(Search, UnreachableGoalIsUnsolvableWithoutSearching) {
-  const auto t = testing::loadTaskFromText(testing::readHanoiDomain(),
-                                           "(define (problem x) (:domain hanoi) (:objects p d1)"
-                                           " (:init (smaller p d1) (on d1 p) (clear d1)) (:goal (on p d1)))");
+  const auto t =
+      testing::loadTaskFromText(testing::readHanoiDomain(),
+                                "(define (problem x) (:domain hanoi) (:objects p d1)"
+                                " (:init (smaller p d1) (on d1 p) (clear d1)) (:goal (on p d1)))");
   const SearchResult r = eagerSearch(*t.task, nullptr, {});
   EXPECT_EQ(r.status, SearchStatus::kUnsolvable);
   EXPECT_EQ(r.stats.expanded, 0);
@@ -165,7 +177,8 @@ TEST(Search, ReportsPackedStateSize) {
   const SearchResult r = eagerSearch(*t.task, nullptr, {SearchAlgorithm::kUniformCost, true, {}});
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   EXPECT_EQ(r.cost, 255);
-  EXPECT_EQ(r.stats.unpacked_bytes_per_state, static_cast<std::size_t>(4 * wordsForAtoms(t.task->numAtoms())));
+  EXPECT_EQ(r.stats.unpacked_bytes_per_state,
+            static_cast<std::size_t>(4 * wordsForAtoms(t.task->numAtoms())));
   EXPECT_LE(r.stats.bytes_per_state, r.stats.unpacked_bytes_per_state);
   EXPECT_LE(r.stats.bytes_per_state, 36u);
   EXPECT_LE(r.stats.registered_states, 6561);  // 3^8 states in Hanoi 8
@@ -184,9 +197,11 @@ TEST(Search, RelaxationCostsSaturateInsteadOfOverflowing) {
       "  :effect (q ?m)))";
   std::string objects, chain;
   for (int i = 0; i <= 40; ++i) objects += " l" + std::to_string(i);
-  for (int i = 0; i < 40; ++i) chain += " (next l" + std::to_string(i) + " l" + std::to_string(i + 1) + ")";
-  const std::string problem = "(define (problem doubling-40) (:domain doubling) (:objects" + objects +
-                              " - level) (:init (p l0) (q l0)" + chain + ") (:goal (p l40)))";
+  for (int i = 0; i < 40; ++i)
+    chain += " (next l" + std::to_string(i) + " l" + std::to_string(i + 1) + ")";
+  const std::string problem = "(define (problem doubling-40) (:domain doubling) (:objects" +
+                              objects + " - level) (:init (p l0) (q l0)" + chain +
+                              ") (:goal (p l40)))";
   const auto t = testing::loadTaskFromText(domain, problem);
   for (const char* name : {"hadd", "ff"}) {
     auto h = makeHeuristic(name, *t.task);

@@ -53,16 +53,17 @@ TEST(Validator, RejectsUnknownActions) {
 TEST(Validator, ChecksNegativePreconditionsAndConditionalEffects) {
   const auto t = testing::loadTask("briefcase-domain.pddl", "briefcase-1.pddl");
   // Moving without putting the dictionary in leaves it at home.
-  PlanValidation v = validatePlanByName(*t.task, {"(put-in paper home)", "(move-briefcase home office)",
-                                                  "(take-out paper)"});
+  PlanValidation v = validatePlanByName(
+      *t.task, {"(put-in paper home)", "(move-briefcase home office)", "(take-out paper)"});
   EXPECT_FALSE(v.valid);
   EXPECT_EQ(v.error, "after the plan the goal (at dictionary office) is false");
   // Putting the paper in twice violates (not (in paper)).
   v = validatePlanByName(*t.task, {"(put-in paper home)", "(put-in paper home)"});
   EXPECT_FALSE(v.valid);
   EXPECT_EQ(v.error, "step 2 (put-in paper home): precondition (not (in paper)) is false");
-  v = validatePlanByName(*t.task, {"(put-in paper home)", "(put-in dictionary home)", "(move-briefcase home office)",
-                                   "(take-out paper)", "(take-out dictionary)"});
+  v = validatePlanByName(
+      *t.task, {"(put-in paper home)", "(put-in dictionary home)", "(move-briefcase home office)",
+                "(take-out paper)", "(take-out dictionary)"});
   EXPECT_TRUE(v.valid) << v.error;
 }
 

@@ -4,23 +4,27 @@
 #include <vector>
 
 #include "pddl_test_util.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/plan_validator.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::pddl {
 namespace {
 
-testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size, unsigned seed) {
-  const std::string file = std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
-  return testing::loadTaskFromText(readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
+testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size,
+                              unsigned seed) {
+  const std::string file =
+      std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
+  return testing::loadTaskFromText(
+      readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
 }
 
-SearchResult solve(const GroundTask& task, const std::string& search, const std::string& heuristic) {
+SearchResult solve(const GroundTask& task, const std::string& search,
+                   const std::string& heuristic) {
   SearchOptions options;
   options.algorithm = parseSearchAlgorithm(search);
   auto h = makeHeuristic(heuristic, task);
@@ -28,7 +32,8 @@ SearchResult solve(const GroundTask& task, const std::string& search, const std:
 }
 
 TEST(Writers, EveryEncodingParsesGroundsAndIsSolved) {
-  const std::vector<std::pair<std::string, int>> sizes = {{"clutter", 8}, {"hanoi", 3}, {"kitchen", 1}, {"multi_clutter", 8}};
+  const std::vector<std::pair<std::string, int>> sizes = {
+      {"clutter", 8}, {"hanoi", 3}, {"kitchen", 1}, {"multi_clutter", 8}};
   for (const auto& [domain, size] : sizes)
     for (const std::string& encoding : domains::pddl_writers::encodingNames(domain)) {
       const auto t = generated(domain, encoding, size, 2);
@@ -60,11 +65,13 @@ TEST(Writers, LargerClutterScenesAgreeBetweenUcsAndLmCut) {
   // 12 objects, two seeds with real clutter (optimal 11 and 12): UCS proves the optimum, A* with
   // LM-cut must match it in the conditional-effects and the chain encoding.
   for (unsigned seed : {2u, 8u}) {
-    const SearchResult ucs = solve(*generated("clutter", "conditional", 12, seed).task, "ucs", "blind");
+    const SearchResult ucs =
+        solve(*generated("clutter", "conditional", 12, seed).task, "ucs", "blind");
     ASSERT_EQ(ucs.status, SearchStatus::kSolved);
     EXPECT_GE(ucs.cost, 11);
     for (const char* encoding : {"conditional", "chain"}) {
-      const SearchResult a = solve(*generated("clutter", encoding, 12, seed).task, "astar", "lmcut");
+      const SearchResult a =
+          solve(*generated("clutter", encoding, 12, seed).task, "astar", "lmcut");
       EXPECT_EQ(a.cost, ucs.cost) << encoding << " seed " << seed;
     }
   }
@@ -176,9 +183,12 @@ TEST(Writers, KitchenPutsTheRadishBack) {
 }
 
 TEST(Writers, AreDeterministicInTheSeed) {
-  EXPECT_EQ(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7), domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7));
-  EXPECT_NE(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7), domains::pddl_writers::writeProblem("clutter", "conditional", 32, 8));
-  EXPECT_EQ(domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3), domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3));
+  EXPECT_EQ(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7),
+            domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7));
+  EXPECT_NE(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7),
+            domains::pddl_writers::writeProblem("clutter", "conditional", 32, 8));
+  EXPECT_EQ(domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3),
+            domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3));
 }
 
 TEST(Writers, UnknownNamesAreErrors) {

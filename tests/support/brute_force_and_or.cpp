@@ -1,7 +1,7 @@
 #include "brute_force_and_or.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <vector>
 

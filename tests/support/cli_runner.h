@@ -27,7 +27,8 @@ inline std::string slurp(const std::string& path) {
 inline CliRun runTamp(const std::string& args) {
   const std::string dir = ::testing::TempDir();
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = dir + "/tamp_cli_" + name + ".out", err = dir + "/tamp_cli_" + name + ".err";
+  const std::string out = dir + "/tamp_cli_" + name + ".out",
+                    err = dir + "/tamp_cli_" + name + ".err";
   const int status =
       std::system((std::string(TAMP_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};

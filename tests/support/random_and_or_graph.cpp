@@ -17,7 +17,8 @@ std::shared_ptr<const idan::AndOrGraph> randomAndOrGraph(std::mt19937_64& rng,
   std::vector<NodeId> nodes{root};
   for (std::size_t v = 1; v < options.nodes; ++v) {
     Terminal terminal = Terminal::kNone;
-    if (v + 1 == options.nodes) terminal = Terminal::kSuccess;
+    if (v + 1 == options.nodes)
+      terminal = Terminal::kSuccess;
     else if (unit(rng) < options.terminal_probability)
       terminal = unit(rng) < 0.5 ? Terminal::kSuccess : Terminal::kFailure;
     nodes.push_back(builder.addNode("n" + std::to_string(v), terminal, cost(rng)));
@@ -30,8 +31,7 @@ std::shared_ptr<const idan::AndOrGraph> randomAndOrGraph(std::mt19937_64& rng,
       std::vector<NodeId> children;
       while (children.size() < want) {
         const NodeId c = nodes[rng() % v];
-        if (std::find(children.begin(), children.end(), c) == children.end())
-          children.push_back(c);
+        if (std::find(children.begin(), children.end(), c) == children.end()) children.push_back(c);
       }
       const std::string name = "a" + std::to_string(arc_count++);
       if (children.size() == 1 && children[0] == root)

@@ -38,7 +38,8 @@ class BucketQueue {
   /// (key, value) with the smallest key; the queue must not be empty.
   std::pair<int, int> pop() {
     --size_;
-    while (current_ <= max_used_ && current_ < buckets_.size() && buckets_[current_].empty()) ++current_;
+    while (current_ <= max_used_ && current_ < buckets_.size() && buckets_[current_].empty())
+      ++current_;
     if (current_ <= max_used_ && current_ < buckets_.size()) {
       const int v = buckets_[current_].back();
       buckets_[current_].pop_back();

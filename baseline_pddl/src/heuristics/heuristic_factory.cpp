@@ -9,7 +9,8 @@
 namespace tamp::pddl {
 
 const std::vector<std::string>& heuristicNames() {
-  static const std::vector<std::string> names = {"blind", "goalcount", "hmax", "hadd", "ff", "lmcut"};
+  static const std::vector<std::string> names = {"blind", "goalcount", "hmax",
+                                                 "hadd",  "ff",        "lmcut"};
   return names;
 }
 
@@ -20,7 +21,8 @@ std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTa
   if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kAdd);
   if (name == "ff") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kFF);
   if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task);
-  throw PddlError("unknown heuristic '" + name + "'; expected blind, goalcount, hmax, hadd, ff or lmcut");
+  throw PddlError("unknown heuristic '" + name +
+                  "'; expected blind, goalcount, hmax, hadd, ff or lmcut");
 }
 
 }  // namespace tamp::pddl

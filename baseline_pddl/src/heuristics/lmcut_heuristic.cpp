@@ -1,8 +1,8 @@
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
 
 #include <algorithm>
-#include <cassert>
 #include <bit>
+#include <cassert>
 #include <functional>
 
 #include "bucket_queue.h"

@@ -1,8 +1,8 @@
 #include "tamp/pddl/heuristics/relaxation_heuristic.h"
 
 #include <algorithm>
-#include <functional>
 #include <bit>
+#include <functional>
 
 #include "bucket_queue.h"
 
@@ -18,12 +18,16 @@ std::vector<int> sortedUnion(std::vector<int> a, const std::vector<int>& b) {
 }  // namespace
 
 RelaxationHeuristic::RelaxationHeuristic(const GroundTask& task, RelaxationKind kind)
-    : task_(task), kind_(kind), precondition_of_(task.numAtoms()), queue_(std::make_unique<detail::BucketQueue>()) {
+    : task_(task),
+      kind_(kind),
+      precondition_of_(task.numAtoms()),
+      queue_(std::make_unique<detail::BucketQueue>()) {
   for (int i = 0; i < task.numOperators(); ++i) {
     const Operator& o = task.op(i);
     if (!o.add.empty()) unary_.push_back({o.precondition, o.add, o.cost, i});
     for (const ConditionalEffect& e : o.conditional)
-      if (e.is_add) unary_.push_back({sortedUnion(o.precondition, e.condition), {e.atom}, o.cost, i});
+      if (e.is_add)
+        unary_.push_back({sortedUnion(o.precondition, e.condition), {e.atom}, o.cost, i});
   }
   for (int u = 0; u < static_cast<int>(unary_.size()); ++u) {
     if (unary_[u].precondition.empty()) no_precondition_.push_back(u);
@@ -41,9 +45,12 @@ RelaxationHeuristic::~RelaxationHeuristic() = default;
 
 std::string RelaxationHeuristic::name() const {
   switch (kind_) {
-    case RelaxationKind::kMax: return "hmax";
-    case RelaxationKind::kAdd: return "hadd";
-    case RelaxationKind::kFF: return "ff";
+    case RelaxationKind::kMax:
+      return "hmax";
+    case RelaxationKind::kAdd:
+      return "hadd";
+    case RelaxationKind::kFF:
+      return "ff";
   }
   return "?";
 }

@@ -14,10 +14,14 @@ namespace tamp::pddl {
 
 std::string toString(SearchStatus status) {
   switch (status) {
-    case SearchStatus::kSolved: return "solved";
-    case SearchStatus::kUnsolvable: return "unsolvable";
-    case SearchStatus::kTimeout: return "timeout";
-    case SearchStatus::kMemoryLimit: return "memory-limit";
+    case SearchStatus::kSolved:
+      return "solved";
+    case SearchStatus::kUnsolvable:
+      return "unsolvable";
+    case SearchStatus::kTimeout:
+      return "timeout";
+    case SearchStatus::kMemoryLimit:
+      return "memory-limit";
   }
   return "?";
 }
@@ -36,7 +40,7 @@ struct OpenEntry {
   long long key2;
   long long seq;  ///< insertion counter: FIFO among equal keys
   int id;
-  int g;          ///< g at insertion; stale entries (g > current g) are skipped
+  int g;  ///< g at insertion; stale entries (g > current g) are skipped
   bool operator>(const OpenEntry& o) const {
     if (key1 != o.key1) return key1 > o.key1;
     if (key2 != o.key2) return key2 > o.key2;
@@ -70,8 +74,8 @@ class EagerSearch {
     stats_.bytes_per_state = registry_.bytesPerState();
     stats_.unpacked_bytes_per_state = registry_.unpackedBytesPerState();
     stats_.state_variables = registry_.packer().numVariables();
-    stats_.search_bytes = registry_.memoryBytes() +
-                          g_.capacity() * (sizeof(int) * 4) + status_.capacity();
+    stats_.search_bytes =
+        registry_.memoryBytes() + g_.capacity() * (sizeof(int) * 4) + status_.capacity();
     stats_.seconds = elapsed();
     result.stats = stats_;
     return result;
@@ -86,7 +90,8 @@ class EagerSearch {
     return options_.limits.time_seconds > 0 && elapsed() > options_.limits.time_seconds;
   }
   bool outOfMemory() const {
-    return options_.limits.memory_bytes > 0 && currentResidentBytes() > options_.limits.memory_bytes;
+    return options_.limits.memory_bytes > 0 &&
+           currentResidentBytes() > options_.limits.memory_bytes;
   }
 
   int evaluate(const PackedWord* state) {
@@ -98,9 +103,16 @@ class EagerSearch {
   void push(int id) {
     long long k1 = 0, k2 = 0;
     switch (options_.algorithm) {
-      case SearchAlgorithm::kAStar: k1 = static_cast<long long>(g_[id]) + h_[id]; k2 = h_[id]; break;
-      case SearchAlgorithm::kGreedy: k1 = h_[id]; break;
-      case SearchAlgorithm::kUniformCost: k1 = g_[id]; break;
+      case SearchAlgorithm::kAStar:
+        k1 = static_cast<long long>(g_[id]) + h_[id];
+        k2 = h_[id];
+        break;
+      case SearchAlgorithm::kGreedy:
+        k1 = h_[id];
+        break;
+      case SearchAlgorithm::kUniformCost:
+        k1 = g_[id];
+        break;
     }
     open_.push({k1, k2, seq_++, id, g_[id]});
     status_[id] = kOpen;
@@ -190,7 +202,8 @@ class EagerSearch {
 
 }  // namespace
 
-SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic, const SearchOptions& options) {
+SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic,
+                         const SearchOptions& options) {
   try {
     return EagerSearch(task, heuristic, options).run();
   } catch (const std::bad_alloc&) {  // setting up the registry ran out; run() catches the rest

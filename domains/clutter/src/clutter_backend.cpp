@@ -44,10 +44,9 @@ ClutterBackend makeClutterBackend(const ClutterInstance& instance,
   }
   if (options.world == "geometric") {
     auto context = std::make_shared<GeometricContext>();
-    context->scene =
-        options.geometric_scene
-            ? *options.geometric_scene
-            : generateGeometricClutterScene(geometricOptions(instance.objects.size(), instance.seed));
+    context->scene = options.geometric_scene ? *options.geometric_scene
+                                             : generateGeometricClutterScene(geometricOptions(
+                                                   instance.objects.size(), instance.seed));
     const ClutterInstance& g = context->scene.instance;
     bool same = g.target == instance.target && g.objects.size() == instance.objects.size() &&
                 g.blockers == instance.blockers;
@@ -62,8 +61,8 @@ ClutterBackend makeClutterBackend(const ClutterInstance& instance,
     ClutterBackend backend;
     auto world = std::make_unique<GeometricClutterWorld>(context->scene, failures, instance.seed,
                                                          context->stats);
-    backend.motion_planner = std::make_unique<GeometricClutterMotionPlanner>(
-        *world, context->stats, options.candidates);
+    backend.motion_planner =
+        std::make_unique<GeometricClutterMotionPlanner>(*world, context->stats, options.candidates);
     backend.world = std::move(world);
     backend.context = std::move(context);
     return backend;

@@ -4,11 +4,16 @@ namespace tamp::domains::clutter {
 
 double FailureModel::probability(PrimitiveKind kind) const {
   switch (kind) {
-    case PrimitiveKind::kGrasp: return grasp;
-    case PrimitiveKind::kPush: return push;
-    case PrimitiveKind::kPlaceInStorage: return place;
-    case PrimitiveKind::kHandOver: return handover;
-    case PrimitiveKind::kLift: return 0.0;
+    case PrimitiveKind::kGrasp:
+      return grasp;
+    case PrimitiveKind::kPush:
+      return push;
+    case PrimitiveKind::kPlaceInStorage:
+      return place;
+    case PrimitiveKind::kHandOver:
+      return handover;
+    case PrimitiveKind::kLift:
+      return 0.0;
   }
   return 0.0;
 }

@@ -37,11 +37,12 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
       if (scratch.location(*object) == Location::kLeftHand ||
           scratch.location(*object) == Location::kRightHand)
         continue;  // already in hand from an interrupted re-arrangement
-      // The paper grounds `arm` by geometry: the closest arm, else the other (ClutterKnowledgeBase).
+      // The paper grounds `arm` by geometry: the closest arm, else the other
+      // (ClutterKnowledgeBase).
       const auto arm = fixed_arm ? fixed_arm : kb_.armFor(scratch, *object);
       if (!arm) return std::nullopt;
-      p = Primitive{action.name == "grasp" ? PrimitiveKind::kGrasp : PrimitiveKind::kPush,
-                    *object, *arm};
+      p = Primitive{action.name == "grasp" ? PrimitiveKind::kGrasp : PrimitiveKind::kPush, *object,
+                    *arm};
     } else if (action.name == "lift") {
       const ObjectId target = kb_.instance().target;
       for (Arm arm : {Arm::kLeft, Arm::kRight})
@@ -51,14 +52,14 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
       const Arm arm = fixed_arm.value_or(Arm::kRight);
       const auto object = heldBy(arm);
       if (!object) return std::nullopt;
-      p = Primitive{action.name == "place" ? PrimitiveKind::kPlaceInStorage
-                                           : PrimitiveKind::kHandOver,
-                    *object, arm};
+      p = Primitive{
+          action.name == "place" ? PrimitiveKind::kPlaceInStorage : PrimitiveKind::kHandOver,
+          *object, arm};
     } else if (action.name == "take_over") {
       continue;  // the receiving half of hand_over
     } else {
-      throw std::invalid_argument("clutter domain: hyper-arc '" + arc.name +
-                                  "' has action '" + action.name +
+      throw std::invalid_argument("clutter domain: hyper-arc '" + arc.name + "' has action '" +
+                                  action.name +
                                   "', expected grasp, push, lift, place, hand_over or take_over");
     }
     if (!scratch.applicable(*p)) return std::nullopt;

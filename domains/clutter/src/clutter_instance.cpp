@@ -1,14 +1,16 @@
 #include "tamp/domains/clutter/clutter_instance.h"
 
 #include <algorithm>
-#include <string>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 namespace tamp::domains::clutter {
 
-const char* toString(Arm arm) { return arm == Arm::kLeft ? "left_arm" : "right_arm"; }
+const char* toString(Arm arm) {
+  return arm == Arm::kLeft ? "left_arm" : "right_arm";
+}
 
 namespace {
 

@@ -6,12 +6,12 @@
 
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/plan_validator.h"
 #include "tamp/pddl/search/eager_search.h"
-#include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -94,7 +94,8 @@ std::optional<Primitive> primitiveOf(const std::string& op_name, const SceneFrom
   if (t[0] == "grasp") return Primitive{PrimitiveKind::kGrasp, object(t.at(2)), arm(t.at(1))};
   if (t[0] == "push") return Primitive{PrimitiveKind::kPush, object(t.at(2)), arm(t.at(1))};
   if (t[0] == "hand-over") return Primitive{PrimitiveKind::kHandOver, object(t.at(1)), Arm::kLeft};
-  if (t[0] == "store") return Primitive{PrimitiveKind::kPlaceInStorage, object(t.at(1)), Arm::kRight};
+  if (t[0] == "store")
+    return Primitive{PrimitiveKind::kPlaceInStorage, object(t.at(1)), Arm::kRight};
   if (t[0] == "release" || t[0] == "check") return std::nullopt;
   throw std::logic_error("clutter PDDL: unexpected ground action " + op_name);
 }
@@ -137,8 +138,7 @@ std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {
 }
 
 RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig& config,
-                         const PddlPlannerConfig& planner,
-                         std::vector<Location>* final_locations) {
+                         const PddlPlannerConfig& planner, std::vector<Location>* final_locations) {
   const auto wall_start = Clock::now();
   const std::string domain_text = pddl::readTextFile(
       std::string(TAMP_DOMAINS_DIR) + "/" + pddl::writers::domainFile("clutter", planner.encoding));
@@ -180,7 +180,8 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
     // Task planning: write the problem from the KB, parse, ground, search.
     auto start = Clock::now();
     const SceneFromKb scene = sceneFromKb(kb, planner.relevant_only);
-    const std::string problem_text = pddl::writers::writeClutterProblem(scene.scene, planner.encoding);
+    const std::string problem_text =
+        pddl::writers::writeClutterProblem(scene.scene, planner.encoding);
     const pddl::Domain domain = pddl::parseDomain(domain_text, "clutter-" + planner.encoding);
     const pddl::Problem problem = pddl::parseProblem(problem_text, domain, "kb-problem");
     const pddl::GroundTask task = pddl::ground(domain, problem);
@@ -195,7 +196,8 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
     }
     start = Clock::now();
     auto heuristic = pddl::makeHeuristic(
-        options.algorithm == pddl::SearchAlgorithm::kUniformCost ? "blind" : planner.heuristic, task);
+        options.algorithm == pddl::SearchAlgorithm::kUniformCost ? "blind" : planner.heuristic,
+        task);
     const pddl::SearchResult result = pddl::eagerSearch(task, heuristic.get(), options);
     r.tp_search_s += since(start);
     r.states_expanded += static_cast<std::size_t>(result.stats.expanded);
@@ -203,7 +205,7 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
     if (result.status != pddl::SearchStatus::kSolved) {
       r.status = result.status == pddl::SearchStatus::kUnsolvable ? "unsolvable"
                  : result.status == pddl::SearchStatus::kTimeout  ? "time_limit"
-                                                                   : "memory_limit";
+                                                                  : "memory_limit";
       break;
     }
     const pddl::PlanValidation validation = pddl::validatePlan(task, result.plan);

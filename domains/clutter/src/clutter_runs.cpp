@@ -34,7 +34,9 @@ void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
   r.blocking_set_known = blockingSet(kb.instance(), kb.instance().target).size();
 }
 
-std::string defaultClutterGraphSpec() { return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml"; }
+std::string defaultClutterGraphSpec() {
+  return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml";
+}
 
 RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* final_locations) {
   return runClutterIdan(generateClutterInstanceFor(config.world, config.instance), config,
@@ -44,8 +46,8 @@ RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* 
 RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig& config,
                          std::vector<Location>* final_locations) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const auto graph = loadGraphOnce(config.graph_spec.empty() ? defaultClutterGraphSpec()
-                                                            : config.graph_spec);
+  const auto graph =
+      loadGraphOnce(config.graph_spec.empty() ? defaultClutterGraphSpec() : config.graph_spec);
   ClutterBackend backend = makeClutterBackend(instance, backendOptions(config));
   ClutterWorld& world = *backend.world;
   ClutterKnowledgeBase kb(instance);

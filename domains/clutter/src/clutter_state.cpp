@@ -8,29 +8,43 @@ namespace tamp::domains::clutter {
 
 const char* toString(Location location) {
   switch (location) {
-    case Location::kTable: return "table";
-    case Location::kStorage: return "storage";
-    case Location::kPushedAside: return "pushed_aside";
-    case Location::kLeftHand: return "left_hand";
-    case Location::kRightHand: return "right_hand";
+    case Location::kTable:
+      return "table";
+    case Location::kStorage:
+      return "storage";
+    case Location::kPushedAside:
+      return "pushed_aside";
+    case Location::kLeftHand:
+      return "left_hand";
+    case Location::kRightHand:
+      return "right_hand";
   }
   return "?";
 }
 
 const char* toString(PrimitiveKind kind) {
   switch (kind) {
-    case PrimitiveKind::kGrasp: return "grasp";
-    case PrimitiveKind::kPush: return "push";
-    case PrimitiveKind::kPlaceInStorage: return "place_in_storage";
-    case PrimitiveKind::kHandOver: return "hand_over";
-    case PrimitiveKind::kLift: return "lift";
+    case PrimitiveKind::kGrasp:
+      return "grasp";
+    case PrimitiveKind::kPush:
+      return "push";
+    case PrimitiveKind::kPlaceInStorage:
+      return "place_in_storage";
+    case PrimitiveKind::kHandOver:
+      return "hand_over";
+    case PrimitiveKind::kLift:
+      return "lift";
   }
   return "?";
 }
 
 namespace {
-Location handOf(Arm arm) { return arm == Arm::kLeft ? Location::kLeftHand : Location::kRightHand; }
-Arm otherArm(Arm arm) { return arm == Arm::kLeft ? Arm::kRight : Arm::kLeft; }
+Location handOf(Arm arm) {
+  return arm == Arm::kLeft ? Location::kLeftHand : Location::kRightHand;
+}
+Arm otherArm(Arm arm) {
+  return arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+}
 }  // namespace
 
 ClutterState::ClutterState(const ClutterInstance& instance)
@@ -83,7 +97,9 @@ void ClutterState::apply(const Primitive& p) {
       location_[p.object] = handOf(p.arm);
       hand = p.object;
       break;
-    case PrimitiveKind::kPush: location_[p.object] = Location::kPushedAside; break;
+    case PrimitiveKind::kPush:
+      location_[p.object] = Location::kPushedAside;
+      break;
     case PrimitiveKind::kPlaceInStorage:
       location_[p.object] = Location::kStorage;
       hand.reset();
@@ -93,7 +109,8 @@ void ClutterState::apply(const Primitive& p) {
       hand.reset();
       held_[static_cast<int>(otherArm(p.arm))] = p.object;
       break;
-    case PrimitiveKind::kLift: break;
+    case PrimitiveKind::kLift:
+      break;
   }
 }
 

@@ -18,11 +18,15 @@ namespace tamp::domains::clutter {
 
 namespace tg = tamp::geometry;
 
-std::string defaultRobotsDir() { return TAMP_DOMAINS_DIR "/robots"; }
+std::string defaultRobotsDir() {
+  return TAMP_DOMAINS_DIR "/robots";
+}
 
 namespace {
 
-const char* armAgent(Arm arm) { return arm == Arm::kLeft ? "left_arm" : "right_arm"; }
+const char* armAgent(Arm arm) {
+  return arm == Arm::kLeft ? "left_arm" : "right_arm";
+}
 
 // The arm base (mount) in the table plane, world frame.
 Eigen::Vector2d armBaseXy(const tg::RobotModel& robot, const Eigen::Isometry3d& base,
@@ -56,14 +60,13 @@ std::vector<std::string> geometricBlockers(const tg::Scene& scene, const std::st
   const double distance = (body->pose.translation().head<2>() - base).norm();
   const tg::ObstacleIdentification planar =
       tg::identifyObstacles(scene, object, *robot, agent, robot_base, robot_state, rng, grasp);
-  const tg::ArmObstruction arm_way = tg::identifyArmObstruction(
-      scene, object, robot, agent, robot_base, robot_state, rng, grasp);
+  const tg::ArmObstruction arm_way =
+      tg::identifyArmObstruction(scene, object, robot, agent, robot_base, robot_state, rng, grasp);
   std::vector<std::string> out;
   for (const tg::Body& b : scene.movable) {  // scene order, each once
     if (b.name == object) continue;
-    const bool listed =
-        std::count(planar.obstacles.begin(), planar.obstacles.end(), b.name) > 0 ||
-        std::count(arm_way.obstacles.begin(), arm_way.obstacles.end(), b.name) > 0;
+    const bool listed = std::count(planar.obstacles.begin(), planar.obstacles.end(), b.name) > 0 ||
+                        std::count(arm_way.obstacles.begin(), arm_way.obstacles.end(), b.name) > 0;
     if (listed && (!nearer_only || (b.pose.translation().head<2>() - base).norm() < distance))
       out.push_back(b.name);
   }
@@ -87,7 +90,8 @@ ClutterInstance clutterInstanceFromScene(const tg::Scene& scene,
     ClutterObject o;
     o.name = b.name;
     const Eigen::Vector2d p = b.pose.translation().head<2>();
-    // The instance's table frame: x to the robot's right, y away from it (world: x forward, y left).
+    // The instance's table frame: x to the robot's right, y away from it (world: x forward, y
+    // left).
     o.x = -p.y();
     o.y = p.x();
     o.radius = tg::footprintRadius(b);
@@ -131,8 +135,8 @@ ClutterInstance clutterInstanceFromScene(const tg::Scene& scene,
 
 GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOptions& options) {
   GeometricClutterScene g;
-  g.robot = tg::loadRobot("baxter",
-                          options.robots_dir.empty() ? defaultRobotsDir() : options.robots_dir);
+  g.robot =
+      tg::loadRobot("baxter", options.robots_dir.empty() ? defaultRobotsDir() : options.robots_dir);
   g.robot_state = g.robot->defaultState();
   g.grasp.angle_count = options.grasp_angles;
   g.grasp.min_angle = -options.max_grasp_angle;
@@ -218,8 +222,8 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   // solution is clear of the table and stands (only movable objects are ignored).
   tg::Scene fixed_only = g.scene;
   fixed_only.movable.clear();
-  auto fixed_checker = tg::makeCollisionChecker(
-      tg::CollisionWorld::fromScene(g.robot, g.robot_base, fixed_only));
+  auto fixed_checker =
+      tg::makeCollisionChecker(tg::CollisionWorld::fromScene(g.robot, g.robot_base, fixed_only));
   tg::GraspOptions exec_grasp = g.grasp;
   exec_grasp.angle_count = 2 * exec_grasp.angle_count - 1;  // as the world executes
   std::vector<std::size_t> candidates;
@@ -227,17 +231,17 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
     const tg::Body& b = g.scene.movable[i];
     if (tooLarge(b, *g.robot, g.robot_base, g.robot_state, g.grasp)) continue;
     const Eigen::Vector2d p = b.pose.translation().head<2>();
-    const Arm arm = (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kLeft)).norm() <=
-                            (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kRight)).norm()
-                        ? Arm::kLeft
-                        : Arm::kRight;
+    const Arm arm =
+        (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kLeft)).norm() <=
+                (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kRight)).norm()
+            ? Arm::kLeft
+            : Arm::kRight;
     std::mt19937_64 ik_rng(options.seed + i);
     Eigen::VectorXd open = g.robot_state;
     const tg::Agent& agent = g.robot->agent(armAgent(arm));
     g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
     // The pre-grasp pose must have a clear IK solution too (the approach starts there).
-    const Eigen::Isometry3d chain_base =
-        g.robot_base * g.robot->linkPose(open, agent.base_link);
+    const Eigen::Isometry3d chain_base = g.robot_base * g.robot->linkPose(open, agent.base_link);
     bool reachable = false;
     for (const tg::Grasp& gr : tg::sideGrasps(b, *g.robot, agent, g.robot_base, open, ik_rng,
                                               exec_grasp, fixed_checker.get())) {

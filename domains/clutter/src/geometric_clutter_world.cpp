@@ -5,10 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tamp/domains/clutter/geometric_push.h"
 #include "tamp/geometry/collision/collision_backend.h"
 #include "tamp/geometry/planning/arm_obstruction.h"
 #include "tamp/geometry/planning/motion_planner.h"
-#include "tamp/domains/clutter/geometric_push.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 
 namespace tamp::domains::clutter {
@@ -17,7 +17,9 @@ namespace tg = tamp::geometry;
 
 namespace {
 
-const char* agentOf(Arm arm) { return arm == Arm::kLeft ? "left_arm" : "right_arm"; }
+const char* agentOf(Arm arm) {
+  return arm == Arm::kLeft ? "left_arm" : "right_arm";
+}
 
 // Execution (and its simulation) tries twice as many grasp angles as 5.2.1 discretises: more
 // grasps survive the collision-filtered IK among neighbours.
@@ -45,8 +47,8 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
   eo.time_limit = options.time_limit;
   eo.grasp = executionGrasp(scene.grasp);
   eo.seed = seed;
-  executor_ =
-      std::make_unique<tg::ActionExecutor>(scene.robot, scene.robot_base, *sim_, executor_failures_, eo);
+  executor_ = std::make_unique<tg::ActionExecutor>(scene.robot, scene.robot_base, *sim_,
+                                                   executor_failures_, eo);
 }
 
 GeometricClutterWorld::~GeometricClutterWorld() = default;
@@ -118,7 +120,8 @@ void GeometricClutterWorld::retreat(const std::string& agent_name) {
   {
     // Still touching something (the back-off found no IK): plan out of those contacts.
     auto touching = tg::makeCollisionChecker(world);
-    for (const auto& [a, b] : touching->collidingPairs(sim_->robotState())) world.allowed.allow(a, b);
+    for (const auto& [a, b] : touching->collidingPairs(sim_->robotState()))
+      world.allowed.allow(a, b);
   }
   auto checker = tg::makeCollisionChecker(world);
   tg::MotionPlanner planner(scene_.robot, scene_.robot_base, *checker);
@@ -219,8 +222,12 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
   const std::string& name = scene_.instance.objects[p.object].name;
   bool ok = false;
   switch (p.kind) {
-    case PrimitiveKind::kGrasp: ok = pick(agentOf(p.arm), p.object, fail); break;
-    case PrimitiveKind::kPush: ok = push(p.arm, p.object, fail); break;
+    case PrimitiveKind::kGrasp:
+      ok = pick(agentOf(p.arm), p.object, fail);
+      break;
+    case PrimitiveKind::kPush:
+      ok = push(p.arm, p.object, fail);
+      break;
     case PrimitiveKind::kPlaceInStorage:
       ok = place("right_arm", scene_.storage, fail);
       if (ok)
@@ -229,8 +236,12 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
                                  !scene_.storage.contains(s.pose.translation(), 0.2)))
             misplaced_.push_back(name);
       break;
-    case PrimitiveKind::kHandOver: ok = !fail && handOver(p); break;
-    case PrimitiveKind::kLift: ok = true; break;
+    case PrimitiveKind::kHandOver:
+      ok = !fail && handOver(p);
+      break;
+    case PrimitiveKind::kLift:
+      ok = true;
+      break;
   }
   if (!ok) ++failed_;
   if (ok) state_.apply(p);
@@ -240,8 +251,8 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
     const auto held = sim_->held(agentOf(arm));
     const auto believed = state_.held(arm);
     if (believed && (!held || *held != scene_.instance.objects[*believed].name))
-      throw std::logic_error("geometric world: " + std::string(agentOf(arm)) +
-                             " lost its object " + scene_.instance.objects[*believed].name +
+      throw std::logic_error("geometric world: " + std::string(agentOf(arm)) + " lost its object " +
+                             scene_.instance.objects[*believed].name +
                              " (the simulator and the clutter state disagree)");
   }
   return ok;
@@ -261,9 +272,9 @@ bool GeometricClutterWorld::stillBlocks(ObjectId o, const tg::Scene& scene) cons
     const auto& b = inst.blockers[t];
     if (state_.location(t) != Location::kTable || std::find(b.begin(), b.end(), o) == b.end())
       continue;
-    const auto now = geometricBlockers(scene, inst.objects[t].name, inst.objects[t].closest_arm,
-                                       scene_.robot, scene_.robot_base, scene_.robot_state,
-                                       scene_.grasp, rng, false);
+    const auto now =
+        geometricBlockers(scene, inst.objects[t].name, inst.objects[t].closest_arm, scene_.robot,
+                          scene_.robot_base, scene_.robot_state, scene_.grasp, rng, false);
     if (std::find(now.begin(), now.end(), inst.objects[o].name) != now.end()) return true;
   }
   return false;
@@ -273,24 +284,26 @@ std::vector<PushMotion> GeometricClutterWorld::pushes(Arm arm, ObjectId o,
                                                       std::uint64_t salt) const {
   const tg::Agent& agent = scene_.robot->agent(agentOf(arm));
   std::mt19937_64 rng(scene_.instance.seed * 7933u + salt);
-  return planPushes(sim_->scene(), scene_.instance.objects[o].name, scene_.robot, agent,
-                    scene_.robot_base, sim_->robotState(), {scene_.storage, scene_.handover},
-                    [&](const tg::Scene& after) { return stillBlocks(o, after); }, rng);
+  return planPushes(
+      sim_->scene(), scene_.instance.objects[o].name, scene_.robot, agent, scene_.robot_base,
+      sim_->robotState(), {scene_.storage, scene_.handover},
+      [&](const tg::Scene& after) { return stillBlocks(o, after); }, rng);
 }
 
 std::vector<std::vector<ObjectId>> GeometricClutterWorld::pushObstructions(Arm arm,
-                                                                          ObjectId o) const {
+                                                                           ObjectId o) const {
   const tg::Agent& agent = scene_.robot->agent(agentOf(arm));
   std::vector<std::vector<ObjectId>> ways;
   for (const auto& names : pushPathObstructions(
-           sim_->scene(), scene_.instance.objects[o].name, *scene_.robot, agent,
-           scene_.robot_base, sim_->robotState(), {scene_.storage, scene_.handover},
+           sim_->scene(), scene_.instance.objects[o].name, *scene_.robot, agent, scene_.robot_base,
+           sim_->robotState(), {scene_.storage, scene_.handover},
            [&](const tg::Scene& after) { return stillBlocks(o, after); }))
     ways.push_back(objectIds(names));
   return ways;
 }
 
-std::vector<ObjectId> GeometricClutterWorld::objectIds(const std::vector<std::string>& names) const {
+std::vector<ObjectId> GeometricClutterWorld::objectIds(
+    const std::vector<std::string>& names) const {
   std::vector<ObjectId> ids;
   const auto& objects = scene_.instance.objects;
   for (const std::string& name : names)
@@ -508,8 +521,10 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
     const tg::PlanResult r = planner.plan(req);
     stats_.count(r);
     last = r.status;
-    if (r.solved()) ++solved;
-    else if (r.status != tg::PlanStatus::Timeout) break;  // invalid start/goal: no retry helps
+    if (r.solved())
+      ++solved;
+    else if (r.status != tg::PlanStatus::Timeout)
+      break;  // invalid start/goal: no retry helps
   }
   if (solved == 0) {
     countFailure(last);
@@ -534,11 +549,18 @@ std::map<std::string, std::size_t> GeometricClutterMotionPlanner::failureCounts(
 void GeometricClutterMotionPlanner::countFailure(tg::PlanStatus status) {
   GeometricMotionFailures& f = stats_.failures;
   switch (status) {
-    case tg::PlanStatus::Solved: break;
-    case tg::PlanStatus::Timeout: ++f.no_path; break;
-    case tg::PlanStatus::InvalidStart: ++f.invalid_start; break;
+    case tg::PlanStatus::Solved:
+      break;
+    case tg::PlanStatus::Timeout:
+      ++f.no_path;
+      break;
+    case tg::PlanStatus::InvalidStart:
+      ++f.invalid_start;
+      break;
     case tg::PlanStatus::InvalidGoal:
-    case tg::PlanStatus::NoIkSolution: ++f.invalid_pre_grasp; break;
+    case tg::PlanStatus::NoIkSolution:
+      ++f.invalid_pre_grasp;
+      break;
   }
 }
 
@@ -580,8 +602,10 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
     req.seed = g.instance.seed * 1000003u + 8888u + query_++;
     const tg::PlanResult r = planner.plan(req);
     stats_.count(r);
-    if (r.solved()) ++solved;
-    else if (r.status != tg::PlanStatus::Timeout) last = r.status;  // says more than a timeout
+    if (r.solved())
+      ++solved;
+    else if (r.status != tg::PlanStatus::Timeout)
+      last = r.status;  // says more than a timeout
   }
   if (solved == 0) {
     countFailure(last);

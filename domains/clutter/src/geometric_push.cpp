@@ -81,8 +81,8 @@ std::vector<PushPath> candidatePaths(const tg::Body& body, const tg::Scene& othe
       double room = std::numeric_limits<double>::infinity();
       const Eigen::Vector2d end = p + options.distances.back() * u;
       for (const tg::Body& b : others.movable)
-        room = std::min(room, segmentDistance(b.pose.translation().head<2>(), p, end) -
-                                  tg::footprintRadius(b));
+        room = std::min(
+            room, segmentDistance(b.pose.translation().head<2>(), p, end) - tg::footprintRadius(b));
       pair.emplace_back(room, u);
     }
     if (pair[1].first > pair[0].first) std::swap(pair[0], pair[1]);
@@ -175,8 +175,8 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
   for (std::size_t i = 0; i < agent.variables.size(); ++i)
     start_joints[static_cast<Eigen::Index>(i)] = state[agent.variables[i]];
 
-  const std::vector<PushPath> paths = candidatePaths(
-      *body, others, *table, keep_free, chain_base.translation().head<2>(), options);
+  const std::vector<PushPath> paths =
+      candidatePaths(*body, others, *table, keep_free, chain_base.translation().head<2>(), options);
   for (const PushPath& path : paths) {
     // The smallest distance that works: paths are in order of distance.
     if (!out.empty() && path.distance > out.front().distance) break;
@@ -219,7 +219,8 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
         const Eigen::Vector2d object_at =
             k < in_contact
                 ? Eigen::Vector2d(p + std::clamp((tips[k] - start).dot(u3) - options.contact_gap,
-                                                 0.0, distance) * u)
+                                                 0.0, distance) *
+                                          u)
                 : end;
         const auto checker = checkerWithObjectAt(object_at);
         // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
@@ -232,8 +233,10 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
         ok = r.solution.has_value();
         if (!ok) break;
         seed = *r.solution;
-        if (k == 0) m.hover = withJoints(seed);
-        else m.contact.push_back(withJoints(seed));
+        if (k == 0)
+          m.hover = withJoints(seed);
+        else
+          m.contact.push_back(withJoints(seed));
       }
       if (ok) {
         out.push_back(std::move(m));
@@ -253,10 +256,12 @@ std::vector<std::vector<std::string>> pushPathObstructions(
   const tg::Region* table = scene.findRegion("table_top");
   if (!body || !table) return {};
   const tg::Scene others = withoutObject(scene, object);
-  const Eigen::Vector2d arm = (robot_base * robot.linkPose(state, agent.base_link)).translation().head<2>();
+  const Eigen::Vector2d arm =
+      (robot_base * robot.linkPose(state, agent.base_link)).translation().head<2>();
   // The blocking test costs IK: paths are judged by it in order of fewest hits only.
   std::vector<std::pair<std::vector<std::string>, const PushPath*>> obstructed;
-  const std::vector<PushPath> paths = candidatePaths(*body, others, *table, keep_free, arm, options);
+  const std::vector<PushPath> paths =
+      candidatePaths(*body, others, *table, keep_free, arm, options);
   for (const PushPath& path : paths)
     if (auto hits = pathHits(*body, others, path, options.clearance); !hits.empty())
       obstructed.emplace_back(std::move(hits), &path);

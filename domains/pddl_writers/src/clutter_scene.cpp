@@ -9,7 +9,9 @@ namespace tamp::domains::pddl_writers {
 namespace {
 // mt19937 is fully specified by the standard; the distributions are not, so map by hand to
 // keep instances identical across standard libraries.
-double uniform(std::mt19937& g) { return static_cast<double>(g()) / 4294967296.0; }
+double uniform(std::mt19937& g) {
+  return static_cast<double>(g()) / 4294967296.0;
+}
 
 constexpr double kSmallRadius = 0.035;
 constexpr double kLargeRadius = 0.07;
@@ -45,8 +47,8 @@ ClutterScene randomClutterScene(int objects, unsigned seed) {
   s.reach.assign(2, std::vector<bool>(objects));
   s.blocks.resize(1);
   for (int i = 0; i < objects; ++i) {
-    s.reach[0][i] = s.x[i] < 0.6;   // left arm
-    s.reach[1][i] = s.x[i] > 0.4;   // right arm
+    s.reach[0][i] = s.x[i] < 0.6;  // left arm
+    s.reach[1][i] = s.x[i] > 0.4;  // right arm
     for (int j = 0; j < objects; ++j)
       if (i != j && s.y[i] < s.y[j] && corridorsOverlap(s, i, j)) s.blocks[0].push_back({i, j});
   }

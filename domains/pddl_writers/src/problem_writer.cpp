@@ -22,8 +22,12 @@ const std::map<std::string, std::vector<std::string>>& catalogue() {
   return c;
 }
 
-std::string obj(int i) { return "o" + std::to_string(i + 1); }
-std::string num(int n) { return "n" + std::to_string(n); }
+std::string obj(int i) {
+  return "o" + std::to_string(i + 1);
+}
+std::string num(int n) {
+  return "n" + std::to_string(n);
+}
 
 /// Number objects n1..nK (n0 is a domain constant) and the (next n(k) n(k-1)) chain.
 void writeNumbers(std::ostringstream& objects, std::ostringstream& init, int max_count) {
@@ -52,8 +56,10 @@ void writeObjectFacts(std::ostringstream& init, const ClutterScene& s, const cha
   for (int i = 0; i < s.objects; ++i) {
     const int holder = holderOf(s, i);
     // A held object blocks nothing any more: the caller leaves it out of `blocks`.
-    if (holder >= 0) init << "\n    (holding " << agents[holder] << " " << obj(i) << ")";
-    else init << "\n    (on-table " << obj(i) << ")";
+    if (holder >= 0)
+      init << "\n    (holding " << agents[holder] << " " << obj(i) << ")";
+    else
+      init << "\n    (on-table " << obj(i) << ")";
     init << " (" << (s.large[i] ? "large " : "small ") << obj(i) << ")";
     for (std::size_t a = 0; a < s.reach.size(); ++a)
       if (s.reach[a][i]) init << " (reach " << agents[a] << " " << obj(i) << ")";
@@ -65,7 +71,8 @@ void writeObjectFacts(std::ostringstream& init, const ClutterScene& s, const cha
 const std::vector<std::string>& encodingNames(const std::string& domain) {
   const auto it = catalogue().find(domain);
   if (it == catalogue().end())
-    throw PddlError("unknown domain '" + domain + "'; expected clutter, hanoi, kitchen or multi_clutter");
+    throw PddlError("unknown domain '" + domain +
+                    "'; expected clutter, hanoi, kitchen or multi_clutter");
   return it->second;
 }
 
@@ -84,7 +91,8 @@ std::string domainFile(const std::string& domain, const std::string& encoding) {
 
 std::string writeClutterProblem(const ClutterScene& s, const std::string& encoding) {
   if (encoding != "conditional" && encoding != "counts" && encoding != "chain")
-    throw PddlError("unknown encoding '" + encoding + "' of clutter; expected conditional, counts, chain");
+    throw PddlError("unknown encoding '" + encoding +
+                    "' of clutter; expected conditional, counts, chain");
   const std::vector<int> counts = s.blockerCounts(0);
   const int max_count = s.objects ? *std::max_element(counts.begin(), counts.end()) : 0;
   std::ostringstream objects, init;
@@ -99,18 +107,22 @@ std::string writeClutterProblem(const ClutterScene& s, const std::string& encodi
     // is not required: any order gives the same plans, checks cost nothing).
     std::vector<int> seen(s.objects, 0);
     for (const auto& [b, o] : s.blocks[0])
-      init << "\n    (nth-blocker " << obj(o) << " " << num(counts[o] - seen[o]++) << " " << obj(b) << ")";
+      init << "\n    (nth-blocker " << obj(o) << " " << num(counts[o] - seen[o]++) << " " << obj(b)
+           << ")";
   } else {
     const char* relation = encoding == "counts" ? "blocking" : "blocks";
-    for (const auto& [b, o] : s.blocks[0]) init << "\n    (" << relation << " " << obj(b) << " " << obj(o) << ")";
+    for (const auto& [b, o] : s.blocks[0])
+      init << "\n    (" << relation << " " << obj(b) << " " << obj(o) << ")";
   }
-  for (int i = 0; i < s.objects; ++i) init << "\n    (blocker-count " << obj(i) << " " << num(counts[i]) << ")";
+  for (int i = 0; i < s.objects; ++i)
+    init << "\n    (blocker-count " << obj(i) << " " << num(counts[i]) << ")";
   std::ostringstream out;
-  out << "; clutter, " << s.objects << " objects, " << s.blocks[0].size() << " blocking pairs, target "
-      << obj(s.targets.at(0)) << " with " << counts[s.targets[0]] << " direct blockers\n"
-      << "(define (problem clutter-" << encoding << "-" << s.objects << ")\n  (:domain clutter-" << encoding
-      << ")\n  (:objects" << objects.str() << ")\n  (:init" << init.str() << ")\n  (:goal (grasped "
-      << obj(s.targets[0]) << "))\n  (:metric minimize (total-cost)))\n";
+  out << "; clutter, " << s.objects << " objects, " << s.blocks[0].size()
+      << " blocking pairs, target " << obj(s.targets.at(0)) << " with " << counts[s.targets[0]]
+      << " direct blockers\n"
+      << "(define (problem clutter-" << encoding << "-" << s.objects << ")\n  (:domain clutter-"
+      << encoding << ")\n  (:objects" << objects.str() << ")\n  (:init" << init.str()
+      << ")\n  (:goal (grasped " << obj(s.targets[0]) << "))\n  (:metric minimize (total-cost)))\n";
   return out.str();
 }
 
@@ -127,14 +139,17 @@ std::string writeMultiClutterProblem(const ClutterScene& s) {
   static const char* const kRobots[] = {"robot1", "robot2"};
   writeObjectFacts(init, s, kRobots);
   for (int v = 0; v < 2; ++v) {
-    for (const auto& [b, o] : s.blocks[v]) init << "\n    (blocks " << kRobots[v] << " " << obj(b) << " " << obj(o) << ")";
+    for (const auto& [b, o] : s.blocks[v])
+      init << "\n    (blocks " << kRobots[v] << " " << obj(b) << " " << obj(o) << ")";
     const auto& c = v == 0 ? c0 : c1;
-    for (int i = 0; i < s.objects; ++i) init << "\n    (blocker-count " << kRobots[v] << " " << obj(i) << " " << num(c[i]) << ")";
+    for (int i = 0; i < s.objects; ++i)
+      init << "\n    (blocker-count " << kRobots[v] << " " << obj(i) << " " << num(c[i]) << ")";
   }
   std::ostringstream out;
   out << "; multi_clutter, " << s.objects << " objects, " << s.targets.size() << " targets\n"
-      << "(define (problem multi-clutter-" << s.objects << ")\n  (:domain multi-clutter)\n  (:objects"
-      << objects.str() << ")\n  (:init" << init.str() << ")\n  (:goal (and";
+      << "(define (problem multi-clutter-" << s.objects
+      << ")\n  (:domain multi-clutter)\n  (:objects" << objects.str() << ")\n  (:init" << init.str()
+      << ")\n  (:goal (and";
   for (int t : s.targets) out << " (grasped " << obj(t) << ")";
   out << "))\n  (:metric minimize (total-cost)))\n";
   return out.str();
@@ -144,11 +159,13 @@ std::string writeHanoiProblem(int discs, const std::string& encoding) {
   auto d = [](int i) { return "d" + std::to_string(i); };
   std::ostringstream out;
   if (encoding == "classic") {
-    out << "(define (problem hanoi-classic-" << discs << ") (:domain hanoi)\n  (:objects peg1 peg2 peg3";
+    out << "(define (problem hanoi-classic-" << discs
+        << ") (:domain hanoi)\n  (:objects peg1 peg2 peg3";
     for (int i = 1; i <= discs; ++i) out << " " << d(i);
     out << ")\n  (:init (clear peg2) (clear peg3) (clear d1)";
     for (int i = 1; i <= discs; ++i) {
-      out << "\n    (smaller peg1 " << d(i) << ") (smaller peg2 " << d(i) << ") (smaller peg3 " << d(i) << ")";
+      out << "\n    (smaller peg1 " << d(i) << ") (smaller peg2 " << d(i) << ") (smaller peg3 "
+          << d(i) << ")";
       for (int j = i + 1; j <= discs; ++j) out << " (smaller " << d(j) << " " << d(i) << ")";
     }
     for (int i = 1; i < discs; ++i) out << "\n    (on " << d(i) << " " << d(i + 1) << ")";
@@ -157,17 +174,20 @@ std::string writeHanoiProblem(int discs, const std::string& encoding) {
     out << " (on " << d(discs) << " peg3))))\n";
     return out.str();
   }
-  if (encoding != "arms") throw PddlError("unknown encoding '" + encoding + "' of hanoi; expected arms, classic");
+  if (encoding != "arms")
+    throw PddlError("unknown encoding '" + encoding + "' of hanoi; expected arms, classic");
   out << "; Tower of Hanoi with two arms: the left arm reaches rods 1-2, the right arm rods 2-3.\n"
       << "(define (problem hanoi-arms-" << discs << ") (:domain hanoi-arms)\n"
       << "  (:objects rod1 rod2 rod3 - rod base1 base2 base3 - base";
   for (int i = 1; i <= discs; ++i) out << " " << d(i);
   out << " - disc)\n  (:init (free left) (free right)\n"
       << "    (reach left rod1) (reach left rod2) (reach right rod2) (reach right rod3)\n"
-      << "    (in-rod base1 rod1) (in-rod base2 rod2) (in-rod base3 rod3) (clear base2) (clear base3)"
+      << "    (in-rod base1 rod1) (in-rod base2 rod2) (in-rod base3 rod3) (clear base2) (clear "
+         "base3)"
       << " (clear d1)";
   for (int i = 1; i <= discs; ++i) {
-    out << "\n    (smaller base1 " << d(i) << ") (smaller base2 " << d(i) << ") (smaller base3 " << d(i) << ")";
+    out << "\n    (smaller base1 " << d(i) << ") (smaller base2 " << d(i) << ") (smaller base3 "
+        << d(i) << ")";
     for (int j = i + 1; j <= discs; ++j) out << " (smaller " << d(j) << " " << d(i) << ")";
     out << " (in-rod " << d(i) << " rod1)";
   }
@@ -190,7 +210,8 @@ std::string writeKitchenProblem(int servings, unsigned seed) {
     const std::string c = "cabbage" + std::to_string(i), gl = "glass" + std::to_string(i);
     objects << " " << c << " - cabbage " << gl << " - glass";
     init << "\n    (at " << c << " fridge) (at " << gl << " cupboard)";
-    goal << " (at " << c << " meal-table) (cooked " << c << ") (at " << gl << " meal-table) (clean " << gl << ")";
+    goal << " (at " << c << " meal-table) (cooked " << c << ") (at " << gl << " meal-table) (clean "
+         << gl << ")";
     if (blocked[i - 1]) {
       const std::string r = "radish" + std::to_string(++radishes);
       objects << " " << r << " - radish";
@@ -199,14 +220,16 @@ std::string writeKitchenProblem(int servings, unsigned seed) {
     }
   }
   std::ostringstream out;
-  out << "; kitchen: the meal table set for " << servings << ", " << radishes << " radish(es) in the way\n"
-      << "(define (problem kitchen-" << servings << ") (:domain kitchen)\n  (:objects" << objects.str()
-      << ")\n  (:init (robot-at meal-table) (hand-free)" << init.str() << ")\n  (:goal (and" << goal.str()
-      << "))\n  (:metric minimize (total-cost)))\n";
+  out << "; kitchen: the meal table set for " << servings << ", " << radishes
+      << " radish(es) in the way\n"
+      << "(define (problem kitchen-" << servings << ") (:domain kitchen)\n  (:objects"
+      << objects.str() << ")\n  (:init (robot-at meal-table) (hand-free)" << init.str()
+      << ")\n  (:goal (and" << goal.str() << "))\n  (:metric minimize (total-cost)))\n";
   return out.str();
 }
 
-std::string writeProblem(const std::string& domain, const std::string& encoding, int size, unsigned seed) {
+std::string writeProblem(const std::string& domain, const std::string& encoding, int size,
+                         unsigned seed) {
   domainFile(domain, encoding);  // validates both names
   if (size < 1) throw PddlError("problem size must be at least 1");
   if (domain == "clutter") return writeClutterProblem(randomClutterScene(size, seed), encoding);

@@ -60,9 +60,9 @@ ArmObstruction identifyArmObstruction(const Scene& scene, const std::string& tar
       }
     }
     if (!feasible) continue;
-    const bool better = !best.feasible || touched.size() < best.obstacles.size() ||
-                        (touched.size() == best.obstacles.size() &&
-                         std::abs(g.angle) < std::abs(best.angle));
+    const bool better =
+        !best.feasible || touched.size() < best.obstacles.size() ||
+        (touched.size() == best.obstacles.size() && std::abs(g.angle) < std::abs(best.angle));
     if (!better) continue;
     best.feasible = true;
     best.angle = g.angle;

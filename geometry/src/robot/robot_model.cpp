@@ -11,9 +11,9 @@
 #include <map>
 #include <sstream>
 
+#include "kdl_conversions.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
-#include "kdl_conversions.h"
 
 namespace tamp::geometry {
 namespace {

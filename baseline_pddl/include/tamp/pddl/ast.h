@@ -55,9 +55,9 @@ struct CostExpression {
 };
 
 struct EffectRule {
-  std::vector<int> quantified;    ///< variables bound by enclosing `forall`s (variable indices)
-  std::vector<Literal> condition; ///< conjunction from enclosing `when`s
-  Literal effect;                 ///< never an equality
+  std::vector<int> quantified;     ///< variables bound by enclosing `forall`s (variable indices)
+  std::vector<Literal> condition;  ///< conjunction from enclosing `when`s
+  Literal effect;                  ///< never an equality
 };
 
 struct ActionSchema {

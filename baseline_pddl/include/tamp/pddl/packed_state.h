@@ -8,7 +8,9 @@ namespace tamp::pddl {
 using PackedWord = std::uint32_t;
 constexpr int kBitsPerWord = 32;
 
-inline int wordsForAtoms(int num_atoms) { return (num_atoms + kBitsPerWord - 1) / kBitsPerWord; }
+inline int wordsForAtoms(int num_atoms) {
+  return (num_atoms + kBitsPerWord - 1) / kBitsPerWord;
+}
 
 inline bool testAtom(const PackedWord* state, int atom) {
   return (state[atom / kBitsPerWord] >> (atom % kBitsPerWord)) & 1u;

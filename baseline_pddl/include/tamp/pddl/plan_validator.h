@@ -13,7 +13,8 @@ namespace tamp::pddl {
 struct PlanValidation {
   bool valid = false;
   long long cost = 0;
-  std::string error;  ///< empty when valid: e.g. "step 3 (move d1 a b): precondition (clear b) is false"
+  std::string
+      error;  ///< empty when valid: e.g. "step 3 (move d1 a b): precondition (clear b) is false"
 };
 
 PlanValidation validatePlan(const GroundTask& task, const std::vector<int>& plan);

@@ -32,9 +32,13 @@ class StateRegistry {
   int wordsPerState() const { return packer_.unpackedWords(); }
   const StatePacker& packer() const { return packer_; }
   /// Bytes of one packed state (the figure Fast Downward reports as "bytes per state").
-  std::size_t bytesPerState() const { return static_cast<std::size_t>(words_) * sizeof(PackedWord); }
+  std::size_t bytesPerState() const {
+    return static_cast<std::size_t>(words_) * sizeof(PackedWord);
+  }
   /// The same figure without mutex groups (one bit per atom), for comparison.
-  std::size_t unpackedBytesPerState() const { return static_cast<std::size_t>(wordsPerState()) * sizeof(PackedWord); }
+  std::size_t unpackedBytesPerState() const {
+    return static_cast<std::size_t>(wordsPerState()) * sizeof(PackedWord);
+  }
   /// Bytes currently allocated by the registry (states + hash table).
   std::size_t memoryBytes() const;
 

@@ -105,8 +105,15 @@ class AndOrGraph {
 /// What is wrong with a graph under construction, pointing at the node or arc at fault so a
 /// loader can name the line it came from.
 struct GraphDefect {
-  enum class Kind { kNoSuccessTerminal, kCycle, kSuccessUnreachable, kNegativeCost, kMissingRole,
-                    kDuplicateName, kBadRoot };
+  enum class Kind {
+    kNoSuccessTerminal,
+    kCycle,
+    kSuccessUnreachable,
+    kNegativeCost,
+    kMissingRole,
+    kDuplicateName,
+    kBadRoot
+  };
   Kind kind;
   std::optional<NodeId> node;
   std::optional<ArcId> arc;

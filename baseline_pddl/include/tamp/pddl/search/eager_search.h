@@ -29,6 +29,7 @@ struct SearchOptions {
 };
 
 /// Runs one search. `heuristic` may be null for uniform-cost search.
-SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic, const SearchOptions& options);
+SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic,
+                         const SearchOptions& options);
 
 }  // namespace tamp::pddl

@@ -20,10 +20,10 @@ struct SearchStatistics {
   long long reopened = 0;
   long long dead_ends = 0;
   int registered_states = 0;
-  std::size_t bytes_per_state = 0;  ///< packed state only, as Fast Downward reports it
+  std::size_t bytes_per_state = 0;           ///< packed state only, as Fast Downward reports it
   std::size_t unpacked_bytes_per_state = 0;  ///< one bit per atom, for comparison
-  int state_variables = 0;          ///< variables after merging mutex groups
-  std::size_t search_bytes = 0;     ///< registry + side arrays + open list at the end
+  int state_variables = 0;                   ///< variables after merging mutex groups
+  std::size_t search_bytes = 0;              ///< registry + side arrays + open list at the end
   int initial_h = 0;
   double seconds = 0.0;
 };

@@ -8,8 +8,9 @@
 // arm is checked, with the gripper open as for the grasp, at the pre-grasp configuration, at the
 // grasp configuration and at `approach_steps` configurations between them (the approach is
 // executed as a joint-space interpolation). An angle is feasible when the arm touches no fixed
-// body on the way (contacts of the robot with itself are left to the planners); the result is the feasible angle whose arm touches the fewest movable
-// objects (ties: the angle nearest 0, the straight approach), and those objects.
+// body on the way (contacts of the robot with itself are left to the planners); the result is the
+// feasible angle whose arm touches the fewest movable objects (ties: the angle nearest 0, the
+// straight approach), and those objects.
 
 #include <Eigen/Geometry>
 #include <memory>
@@ -24,9 +25,9 @@
 namespace tamp::geometry {
 
 struct ArmObstruction {
-  bool feasible = false;                ///< some angle reaches the target clear of fixed bodies
-  double angle = 0.0;                   ///< the best feasible angle
-  std::vector<std::string> obstacles;   ///< movable objects the arm touches there, scene order
+  bool feasible = false;               ///< some angle reaches the target clear of fixed bodies
+  double angle = 0.0;                  ///< the best feasible angle
+  std::vector<std::string> obstacles;  ///< movable objects the arm touches there, scene order
 };
 
 /// The best grasp angle of `target` for `agent` at `state` and the movable objects in the arm's

@@ -46,10 +46,10 @@ struct ClutterInstance {
 struct ClutterInstanceOptions {
   std::size_t objects = 8;
   std::uint64_t seed = 1;
-  double large_fraction = 0.1;        ///< share of large (push-only) boxes
-  double area_per_object = 0.015;     ///< m^2 of table per object (a 7.5 cm cylinder covers 0.004)
-  double min_table_area = 0.3;        ///< m^2: small problems still get a 0.77 x 0.39 m table
-  double gripper_clearance = 0.04;    ///< m added to an object's width for its corridor
+  double large_fraction = 0.1;      ///< share of large (push-only) boxes
+  double area_per_object = 0.015;   ///< m^2 of table per object (a 7.5 cm cylinder covers 0.004)
+  double min_table_area = 0.3;      ///< m^2: small problems still get a 0.77 x 0.39 m table
+  double gripper_clearance = 0.04;  ///< m added to an object's width for its corridor
   double max_graspable_radius = 0.045;
 };
 

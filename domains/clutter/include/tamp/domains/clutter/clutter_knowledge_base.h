@@ -10,14 +10,14 @@
 // as the relation stays acyclic. When an object in the way waits (transitively) for the object
 // itself, which would close a cycle, but the motion level found it graspable now, its blockers
 // are dropped and it goes first (a large box with neighbours in its push path: the paper's real
-// run removed "few objects around the white box" before pushing it). When nothing movable was in the way, the query may still succeed
-// another time (IK and OMPL sample): the KB counts such failures of an arm on an object, and
-// after `kNoMotionTries` of them in one configuration believes the arm cannot reach it, until the
-// configuration changes. Both planners read this one KB.
+// run removed "few objects around the white box" before pushing it). When nothing movable was in
+// the way, the query may still succeed another time (IK and OMPL sample): the KB counts such
+// failures of an arm on an object, and after `kNoMotionTries` of them in one configuration believes
+// the arm cannot reach it, until the configuration changes. Both planners read this one KB.
 
 #include <cstdint>
-#include <optional>
 #include <map>
+#include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -76,7 +76,7 @@ class ClutterKnowledgeBase {
   std::optional<ObjectId> heldObject() const;
   ClutterInstance known_;
   ClutterState state_;
-  std::vector<std::uint64_t> history_;  // one entry per configuration seen
+  std::vector<std::uint64_t> history_;                 // one entry per configuration seen
   std::map<std::pair<ObjectId, Arm>, int> no_motion_;  // failures in this configuration
   std::size_t initial_blocking_set_size_ = 0;
   std::size_t learned_blockers_ = 0, no_motion_noted_ = 0, dropped_blockers_ = 0;

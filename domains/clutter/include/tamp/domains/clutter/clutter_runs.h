@@ -16,8 +16,8 @@ namespace tamp::domains::clutter {
 
 struct ClutterRunConfig {
   ClutterInstanceOptions instance;
-  std::string world = "symbolic";    ///< see clutter_backend.h
-  bool failures = false;             ///< the execution-failure model on or off
+  std::string world = "symbolic";  ///< see clutter_backend.h
+  bool failures = false;           ///< the execution-failure model on or off
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
   std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
@@ -28,14 +28,14 @@ struct ClutterRunConfig {
 
 /// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).
 struct PddlPlannerConfig {
-  std::string search = "astar";   ///< astar, gbfs or ucs
-  std::string heuristic = "ff";   ///< blind, goalcount, hmax, hadd, ff, lmcut
+  std::string search = "astar";     ///< astar, gbfs or ucs
+  std::string heuristic = "ff";     ///< blind, goalcount, hmax, hadd, ff, lmcut
   std::string encoding = "counts";  ///< conditional, counts or chain
   /// Write only the objects that matter (the target, its current blocking set, held objects)
   /// into each problem, instead of every object on the table: the knowledge base's geometric
   /// reasoning doing relevance analysis for the planner. Off: what a plain encoding gets.
   bool relevant_only = false;
-  double time_limit_s = 60.0;     ///< task-planning time for the whole run
+  double time_limit_s = 60.0;  ///< task-planning time for the whole run
   std::size_t max_replans = 10'000;
   /// "astar-ff", "ucs", "astar-ff@chain+rel", ...: the planner's name in run records.
   std::string name() const;

@@ -31,17 +31,18 @@
 namespace tamp::domains::clutter {
 
 struct PushOptions {
-  std::vector<double> distances{0.10, 0.14, 0.18, 0.22, 0.30, 0.38};  ///< m the object moves, tried in order
+  std::vector<double> distances{0.10, 0.14, 0.18,
+                                0.22, 0.30, 0.38};  ///< m the object moves, tried in order
   /// rad the direction is turned from sideways away from the arm, tried in order
   std::vector<double> turns{0.0, 0.5, 1.0};
   std::vector<double> tilts{0.7, 0.5};  ///< rad of the approach axis from the downward vertical
-  double tip_height = 0.012;  ///< tool frame (between the fingertips) above the table
-  double hover = 0.08;        ///< hover pose above the sweep start
-  double contact_gap = 0.015; ///< between the fingers and the object before the sweep
-  double step = 0.01;         ///< m per Cartesian step
-  double clearance = 0.015;   ///< of the object's path from other footprints
-  double table_margin = 0.03; ///< of the end footprint from the table's edge
-  double speed_scale = 0.1;   ///< of the simulator's joint speed during the contact motion
+  double tip_height = 0.012;            ///< tool frame (between the fingertips) above the table
+  double hover = 0.08;                  ///< hover pose above the sweep start
+  double contact_gap = 0.015;           ///< between the fingers and the object before the sweep
+  double step = 0.01;                   ///< m per Cartesian step
+  double clearance = 0.015;             ///< of the object's path from other footprints
+  double table_margin = 0.03;           ///< of the end footprint from the table's edge
+  double speed_scale = 0.1;  ///< of the simulator's joint speed during the contact motion
 };
 
 struct PushMotion {
@@ -75,8 +76,8 @@ std::vector<PushMotion> planPushes(const geometry::Scene& scene, const std::stri
 /// base learns it as blockers of the pushed object).
 std::vector<std::vector<std::string>> pushPathObstructions(
     const geometry::Scene& scene, const std::string& object, const geometry::RobotModel& robot,
-    const geometry::Agent& agent, const Eigen::Isometry3d& robot_base,
-    const Eigen::VectorXd& state, const std::vector<geometry::Region>& keep_free,
-    const StillBlocks& still_blocks, std::size_t ways = 6, const PushOptions& options = {});
+    const geometry::Agent& agent, const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
+    const std::vector<geometry::Region>& keep_free, const StillBlocks& still_blocks,
+    std::size_t ways = 6, const PushOptions& options = {});
 
 }  // namespace tamp::domains::clutter

@@ -19,14 +19,16 @@ const std::vector<std::string>& encodingNames(const std::string& domain);
 std::string domainFile(const std::string& domain, const std::string& encoding);
 
 /// A problem of `domain` in `encoding` of the given size (objects, discs, servings) and seed.
-std::string writeProblem(const std::string& domain, const std::string& encoding, int size, unsigned seed);
+std::string writeProblem(const std::string& domain, const std::string& encoding, int size,
+                         unsigned seed);
 
 /// encoding: "conditional", "counts" or "chain".
 std::string writeClutterProblem(const ClutterScene& scene, const std::string& encoding);
 std::string writeMultiClutterProblem(const ClutterScene& scene);
 /// encoding: "arms" (two arms, hand-overs) or "classic" (IPC).
 std::string writeHanoiProblem(int discs, const std::string& encoding);
-/// `servings` cabbage + glass pairs; the seed decides which cabbages a radish blocks (at least one).
+/// `servings` cabbage + glass pairs; the seed decides which cabbages a radish blocks (at least
+/// one).
 std::string writeKitchenProblem(int servings, unsigned seed);
 
 }  // namespace tamp::domains::pddl_writers
