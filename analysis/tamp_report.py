@@ -2,15 +2,19 @@
 """Turn TAMP run records (JSON Lines, docs/run_records.md) into the paper's tables and plots.
 
 Reads one or more record files (shards are simply concatenated), validates every line against
-schema version 1, and writes into --out:
+schema version 2 (schema 1 records are read too, see normalize_record), and writes into --out:
   table_<domain>_<world>.md           the paper's Table 2 layout (one column block per planner)
                                       and the task-planning time split by module
   table_<domain>_<world>.csv          the Table 2 numbers, one row per planner and size
   tp_split_<domain>_<world>.csv       the module split, one row per planner and size
   tp_vs_d_<domain>_<world>.png/.pdf   TP against network depth d, log-log, fitted slopes
   tp_vs_objects_<domain>_<world>.*    TP against the number of objects, log-log, fitted slopes
+                                      (unsolved runs drawn as censored: "at least this long")
+  search_vs_states_<domain>_<world>.* PDDL search time against registered states (n log n ref.)
   mp_vs_d_<domain>_<world>.*          MP attempts and executions against d (paper Fig. 6(b))
-  fits.json                           every fitted slope, its standard error, intercept, n
+  fits.json                           every fitted slope, its standard error, intercept, n,
+                                      the method (solved-only OLS or censored Tobit) and the
+                                      number of censored runs
   report.md                           all tables, the fits and the plain-language claims
 Exit codes: 0 success, 2 bad command line, 3 bad input (one line on stderr: file:line: what).
 """
@@ -25,7 +29,7 @@ import sys
 from collections import OrderedDict, defaultdict
 
 EXIT_BAD_INPUT = 3
-SCHEMA_VERSION = 1
+SCHEMA_VERSIONS = (1, 2)
 
 # Field -> expected type, in the order of docs/run_records.md. "int" excludes bool, and
 # "number" accepts ints, because JSON writers print 0.0 as 0 and true is not a count.
@@ -40,12 +44,21 @@ SCHEMA = OrderedDict([
     ("blocking_set_size", "int"), ("states_expanded", "int"), ("states_generated", "int"),
     ("peak_memory_mb", "number"), ("wall_time_s", "number"),
 ])
+# Fields schema 2 added (docs/run_records.md): one accounting for both planners (TP = core + KB),
+# PDDL's plans and states apart from TMP-IDAN's depth and hyper-arcs, and the error of a failed run.
+SCHEMA2 = OrderedDict([
+    ("tp_core_s", "number"), ("kb_time_s", "number"), ("plans", "int"),
+    ("hyperarcs_evaluated", "int"), ("states_registered", "int"), ("reachable_states", "int"),
+    ("error", "string"),
+])
 STATUSES = ("solved", "unsolvable", "no_feasible_transition", "depth_limit", "time_limit",
-            "memory_limit")
+            "memory_limit", "internal_error")
 
-# The paper's Table 2 columns: (record field, header).
+# The paper's Table 2 columns: (record field, header). For a PDDL planner the first column is its
+# number of plans (`plans`), which is not a network depth.
 TABLE2_COLUMNS = [("depth", "Avg. d"), ("tp_time_s", "TP [s]"), ("mp_time_s", "MP [s]"),
                   ("mp_attempts", "MP attempts"), ("objects_rearranged", "Objects to re-arrange")]
+PDDL_DEPTH_COLUMN = ("plans", "Avg. plans")
 # tables.json column name for each record field of TABLE2_COLUMNS.
 PAPER_FIELD = {"depth": "d", "tp_time_s": "tp_s", "mp_time_s": "mp_s",
                "mp_attempts": "mp_attempts", "objects_rearranged": "objects_rearranged"}
@@ -80,11 +93,43 @@ def validate_record(rec, where):
             raise InputError(f"{where}: missing field '{field}' (expected {kind})")
         if not type_ok(rec[field], kind):
             raise InputError(f"{where}: field '{field}' expected {kind}, got {json.dumps(rec[field])}")
-    if rec["schema"] != SCHEMA_VERSION:
-        raise InputError(f"{where}: field 'schema' expected {SCHEMA_VERSION}, got {rec['schema']}")
+    if rec["schema"] not in SCHEMA_VERSIONS:
+        raise InputError(f"{where}: field 'schema' expected one of "
+                         f"{', '.join(map(str, SCHEMA_VERSIONS))}, got {rec['schema']}")
+    if rec["schema"] >= 2:
+        for field, kind in SCHEMA2.items():
+            if field not in rec:
+                raise InputError(f"{where}: missing field '{field}' (expected {kind})")
+            if not type_ok(rec[field], kind):
+                raise InputError(f"{where}: field '{field}' expected {kind}, "
+                                 f"got {json.dumps(rec[field])}")
     if rec["status"] not in STATUSES:
         raise InputError(f"{where}: field 'status' expected one of {', '.join(STATUSES)}, "
                          f"got {json.dumps(rec['status'])}")
+
+
+def is_idan(planner):
+    return planner.startswith("idan")
+
+
+def normalize_record(rec):
+    """Schema 1 records in schema 2's terms, so old result files stay readable. Schema 1 had no
+    core/KB split: its tp_time_s becomes tp_core_s and stays tp_time_s (for TMP-IDAN it excluded
+    the knowledge base, which schema 1 kept in kb_time_s when present); PDDL's plans were in
+    `depth`, TMP-IDAN's hyper-arcs in `states_expanded`; registered states were not recorded
+    (None: no states fit). Marked `schema1` so the report can say which figures are old."""
+    if rec["schema"] >= 2:
+        return rec
+    idan = is_idan(rec["planner"])
+    rec = dict(rec)
+    rec.update({
+        "tp_core_s": rec["tp_time_s"], "kb_time_s": rec.get("kb_time_s", 0.0),
+        "plans": 0 if idan else rec["depth"], "depth": rec["depth"] if idan else 0,
+        "hyperarcs_evaluated": rec["states_expanded"] if idan else 0,
+        "states_expanded": 0 if idan else rec["states_expanded"],
+        "states_registered": None, "reachable_states": -1, "error": "", "schema1": True,
+    })
+    return rec
 
 
 def read_records(paths):
@@ -105,7 +150,7 @@ def read_records(paths):
             except json.JSONDecodeError as e:
                 raise InputError(f"{where}: expected one JSON object per line ({e.msg}, column {e.colno})")
             validate_record(rec, where)
-            records.append(rec)
+            records.append(normalize_record(rec))
     if not records:
         raise InputError(f"{', '.join(paths)}: no run records (empty input)")
     return records
@@ -191,9 +236,26 @@ def mean_sd(values):
     return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
 
 
+def censored_median(runs, field):
+    """Median of `field` over all runs, an unsolved run counting as "at least its value" (it ran
+    that long without a plan; a time-limited run at least the limit). Returns (median, bound):
+    bound is True when the median is only a lower bound, i.e. a censored run sits at or below the
+    middle position and could move it if its true value were known. Censored runs sort after
+    exact ones of the same value."""
+    if not runs:
+        return None, False
+    order = sorted(runs, key=lambda r: (r[field], r["status"] != "solved"))
+    n = len(order)
+    middle = [n // 2] if n % 2 else [n // 2 - 1, n // 2]
+    value = sum(order[i][field] for i in middle) / len(middle)
+    bound = any(r["status"] != "solved" for r in order[:middle[-1] + 1])
+    return value, bound
+
+
 def summarize(recs, fields):
-    """Per object count: runs, solved, unsolved statuses, and mean/sd over the solved runs.
-    Averages use solved runs only: an unsolved run's times measure a limit, not the planner."""
+    """Per object count: runs, solved, unsolved statuses, mean/sd over the solved runs, and the
+    median TP over all runs (censored runs as lower bounds). Means use solved runs only and are
+    labelled so: an unsolved run's time measures a limit or a failure, not a plan."""
     by_size = defaultdict(list)
     for r in recs:
         by_size[r["objects"]].append(r)
@@ -206,7 +268,8 @@ def summarize(recs, fields):
             if r["status"] != "solved":
                 unsolved[r["status"]] += 1
         rows[objects] = {"runs": len(runs), "solved": len(solved), "unsolved": dict(unsolved),
-                         "stats": {f: mean_sd([r[f] for r in solved]) for f in fields}}
+                         "stats": {f: mean_sd([r[f] for r in solved]) for f in fields},
+                         "tp_median": censored_median(runs, "tp_time_s")}
     return rows
 
 
@@ -248,11 +311,123 @@ def nlogn_reference_slope(xs):
     return fit_power_law(pts, [x * math.log(x) for x in pts])["slope"]
 
 
-def fit_series(recs, xfield, yfield):
-    """Fit over the individual solved runs (not the per-size means), so every seed counts."""
-    solved = [r for r in recs if r["status"] == "solved"]
-    fit = fit_power_law([r[xfield] for r in solved], [r[yfield] for r in solved])
-    fit["n_unsolved_excluded"] = len(recs) - len(solved)
+def _log_survival(z):
+    """log(1 - Phi(z)) without underflow far in the tail (Mills-ratio asymptote)."""
+    if z < 30.0:
+        return math.log(0.5 * math.erfc(z / math.sqrt(2.0)))
+    return -0.5 * z * z - math.log(z) - 0.5 * math.log(2.0 * math.pi)
+
+
+def tobit_power_law(xs, ys, censored):
+    """Censored (Tobit) regression of log10 y on log10 x: uncensored runs contribute the normal
+    density of their residual, a censored run (unsolved: its true time is at least y) the
+    probability that the line plus noise lies above y. Maximum likelihood over (intercept,
+    slope, log sigma) by damped Newton steps; the slope's standard error from the inverse of the
+    observed information (numerical Hessian). Without censored points this is the OLS fit."""
+    import numpy as np
+    keep = [(x, y, c) for x, y, c in zip(xs, ys, censored) if x > 0 and y > 0]
+    n_cens = sum(1 for _, _, c in keep if c)
+    if n_cens == 0:
+        fit = fit_power_law(xs, ys)
+        fit["method"] = "OLS (no censored runs)"
+        return fit
+    fit = {"n_points": len(keep), "n_ignored_nonpositive": len(xs) - len(keep),
+           "slope": None, "slope_se": None, "intercept": None, "note": "", "method": "Tobit"}
+    X = np.array([math.log10(x) for x, _, _ in keep])
+    Y = np.array([math.log10(y) for _, y, _ in keep])
+    C = np.array([c for _, _, c in keep], dtype=bool)
+    if len({x for x, y, c in keep if not c}) < 2:
+        fit["note"] = "not fitted: fewer than two distinct x values among the solved runs"
+        return fit
+
+    def nll(theta):
+        a, b, log_s = theta
+        sigma = math.exp(log_s)
+        z = (Y - a - b * X) / sigma
+        total = float(np.sum(0.5 * z[~C] ** 2 + log_s + 0.5 * math.log(2.0 * math.pi)))
+        total -= sum(_log_survival(float(v)) for v in z[C])
+        return total
+
+    def grad_hess(theta, h=1e-5):
+        k = len(theta)
+        g = np.zeros(k)
+        H = np.zeros((k, k))
+        f0 = nll(theta)
+        for i in range(k):
+            e = np.zeros(k)
+            e[i] = h
+            g[i] = (nll(theta + e) - nll(theta - e)) / (2 * h)
+            H[i, i] = (nll(theta + e) - 2 * f0 + nll(theta - e)) / h ** 2
+            for j in range(i):
+                d = np.zeros(k)
+                d[j] = h
+                H[i, j] = H[j, i] = (nll(theta + e + d) - nll(theta + e - d) - nll(theta - e + d)
+                                     + nll(theta - e - d)) / (4 * h * h)
+        return g, H
+
+    b0, a0 = np.polyfit(X, Y, 1)
+    resid = Y - a0 - b0 * X
+    theta = np.array([a0, b0, math.log(max(float(np.std(resid)), 1e-3))])
+    converged = False
+    for _ in range(200):
+        g, H = grad_hess(theta)
+        try:
+            step = np.linalg.solve(H, g)
+        except np.linalg.LinAlgError:
+            step = g
+        if not np.all(np.isfinite(step)) or np.dot(step, g) <= 0:
+            step = g  # not a descent direction: fall back to the gradient
+        t, f0 = 1.0, nll(theta)
+        while t > 1e-8 and nll(theta - t * step) > f0:
+            t *= 0.5
+        theta = theta - t * step
+        if np.max(np.abs(t * step)) < 1e-9:
+            converged = True
+            break
+    _, H = grad_hess(theta)
+    if not converged or abs(theta[1]) > 20 or theta[2] < math.log(1e-6):
+        fit["note"] = "not fitted: the censored fit has no finite maximum on these runs"
+        return fit
+    try:
+        cov = np.linalg.inv(H)
+    except np.linalg.LinAlgError:
+        cov = None
+    fit["intercept"], fit["slope"] = float(theta[0]), float(theta[1])
+    if cov is not None and cov[1, 1] > 0:
+        fit["slope_se"] = math.sqrt(float(cov[1, 1]))
+    return fit
+
+
+# What each planner's time is fitted against: (x field, x name, y field, method). TMP-IDAN's TP
+# against its network depth, PDDL's search time against the states its search registered (the
+# paper's n), both TP against objects. Against d and states only solved runs have an x that
+# means something (an unsolved run's depth or state count is a lower bound of an unknown
+# value), so those fits are solved-only and say how many runs they left out; against objects
+# every run has its x, and unsolved runs enter as censored times (Tobit).
+FIT_SPECS = {
+    "idan": [("depth", "d", "tp_time_s", "solved"), ("objects", "objects", "tp_time_s", "tobit")],
+    "pddl": [("states_registered", "states", "tp_search_s", "solved"),
+             ("objects", "objects", "tp_time_s", "tobit")],
+}
+
+
+def fit_series(recs, xfield, yfield, method):
+    """Fit over the individual runs (not the per-size means), so every seed counts."""
+    usable = [r for r in recs if r.get(xfield) is not None]
+    solved = [r for r in usable if r["status"] == "solved"]
+    if method == "tobit":
+        fit = tobit_power_law([r[xfield] for r in usable], [r[yfield] for r in usable],
+                              [r["status"] != "solved" for r in usable])
+        fit["n_censored"] = len(usable) - len(solved)
+        fit["n_unsolved_excluded"] = 0
+    else:
+        fit = fit_power_law([r[xfield] for r in solved], [r[yfield] for r in solved])
+        fit["method"] = "OLS over solved runs"
+        fit["n_censored"] = 0
+        fit["n_unsolved_excluded"] = len(usable) - len(solved)
+    if len(usable) < len(recs):
+        fit["note"] = (fit["note"] + "; " if fit["note"] else "") + \
+            f"{len(recs) - len(usable)} runs do not record {xfield} (schema 1)"
     fit["x_values"] = [r[xfield] for r in solved if r[xfield] > 0 and r[yfield] > 0]
     return fit
 
@@ -261,10 +436,10 @@ def compute_fits(groups):
     fits = []
     for (domain, world), series in groups.items():
         for name, recs in series.items():
-            for xfield, xname in (("depth", "d"), ("objects", "objects")):
-                fit = fit_series(recs, xfield, "tp_time_s")
+            for xfield, xname, yfield, method in FIT_SPECS["idan" if is_idan(name) else "pddl"]:
+                fit = fit_series(recs, xfield, yfield, method)
                 fit.update({"domain": domain, "world": world, "planner": name,
-                            "x": xname, "y": "tp_time_s"})
+                            "x": xname, "y": yfield})
                 fits.append(fit)
     return fits
 
@@ -280,7 +455,8 @@ def compute_paper_fits(paper):
     for xcol, xname in (("d", "d"), ("objects", "objects")):
         fit = fit_power_law([r[xcol] for r in rows], [r["tp_s"] for r in rows])
         fit.update({"domain": "clutter", "world": "paper", "planner": PAPER_SERIES, "x": xname,
-                    "y": "tp_time_s", "n_unsolved_excluded": 0,
+                    "y": "tp_time_s", "n_unsolved_excluded": 0, "n_censored": 0,
+                    "method": "OLS over the paper's means",
                     "x_values": [r[xcol] for r in rows if r[xcol] > 0 and r["tp_s"] > 0],
                     "note": "fitted to the paper's per-size means (3 runs each), not to runs"})
         fits.append(fit)
@@ -291,7 +467,8 @@ def compute_paper_fits(paper):
 
 def claim_sentence(fit):
     """What the fitted exponent says, in words; only models within 2 SE are called consistent."""
-    who = f"{fit['planner']}, TP vs {fit['x']}"
+    what = "TP" if fit["y"] == "tp_time_s" else "search time"
+    who = f"{fit['planner']}, {what} vs {fit['x']}"
     if fit["slope"] is None:
         values = ", ".join(str(x) for x in sorted(set(fit["x_values"]))) or "none"
         return f"{who}: {fit['note']} (x values: {values}); no exponent can be fitted."
@@ -305,7 +482,12 @@ def claim_sentence(fit):
     refs.append(("quadratic", 2.0))
     within = [name for name, ref in refs if abs(s - ref) <= 2 * se]
     unit = "per-size means" if fit["planner"] == PAPER_SERIES else "runs"
-    text = f"{who}: slope {s:.2f} ± {se:.2f} (n = {fit['n_points']} {unit})"
+    text = f"{who}: slope {s:.2f} ± {se:.2f} (n = {fit['n_points']} {unit}"
+    if fit["n_censored"]:
+        text += f", {fit['n_censored']} of them unsolved and treated as censored (Tobit)"
+    if fit["n_unsolved_excluded"]:
+        text += f"; solved runs only, {fit['n_unsolved_excluded']} unsolved runs left out"
+    text += ")"
     if within:
         text += "; consistent within 2 SE with " + " and with ".join(within)
         if len(within) > 1:
@@ -339,35 +521,55 @@ def markdown_table(header, rows):
     return "\n".join(lines)
 
 
+def table2_columns(name):
+    """The Table 2 columns of one planner's block: PDDL shows its plans where TMP-IDAN shows d."""
+    return ([PDDL_DEPTH_COLUMN] if not is_idan(name) else TABLE2_COLUMNS[:1]) + TABLE2_COLUMNS[1:]
+
+
+def fmt_median(median):
+    value, bound = median
+    if value is None:
+        return "—"
+    return ("≥ " if bound else "") + fmt_num(value)
+
+
 def table2_markdown(domain, world, series, paper):
     """Paper's Table 2 layout, one column block per planner side by side (plus the paper's)."""
-    fields = [f for f, _ in TABLE2_COLUMNS]
+    fields = [f for f, _ in TABLE2_COLUMNS] + [PDDL_DEPTH_COLUMN[0]]
     summaries = {name: summarize(recs, fields) for name, recs in series.items()}
     sizes = sorted({o for s in summaries.values() for o in s} | (set(paper["rows"]) if paper else set()))
     header = ["Objects"]
     for name in summaries:
-        header += [f"{name}: solved"] + [f"{name}: {h}" for _, h in TABLE2_COLUMNS]
+        header += [f"{name}: solved"] + [f"{name}: {h}" for _, h in table2_columns(name)]
+        header += [f"{name}: TP median, all runs"]
     if paper:
         header += [f"paper: {h}" for _, h in TABLE2_COLUMNS]
     rows = []
     for objects in sizes:
         row = [objects]
-        for summary in summaries.values():
+        for name, summary in summaries.items():
             s = summary.get(objects)
+            columns = table2_columns(name)
             if s is None:
-                row += ["—"] * (1 + len(fields))
+                row += ["—"] * (2 + len(columns))
             else:
-                row += [f"{s['solved']}/{s['runs']}"] + [fmt_mean_sd(s["stats"][f]) for f in fields]
+                row += [f"{s['solved']}/{s['runs']}"]
+                row += [fmt_mean_sd(s["stats"][f]) for f, _ in columns]
+                row += [fmt_median(s["tp_median"])]
         if paper:
             p = paper["rows"].get(objects)
-            row += [fmt_num(p[PAPER_FIELD[f]]) if p else "—" for f in fields]
+            row += [fmt_num(p[PAPER_FIELD[f]]) if p else "—" for f, _ in TABLE2_COLUMNS]
         rows.append(row)
-    text = [f"### {domain} / {world}: Table 2 layout",
-            "", "Mean ± sample sd over the solved runs of each size; `solved k/n` counts all runs.", ""]
+    text = [f"### {domain} / {world}: Table 2 layout", "",
+            "`solved k/n` counts every run started. The other columns are mean ± sample sd over "
+            "the **solved runs only**; `TP median, all runs` counts every run, an unsolved one as "
+            "at least the time it ran (`≥`: the median is only a lower bound because such runs "
+            "reach the middle). TP = core + knowledge base for both planners (schema 2).", ""]
     text.append(markdown_table(header, rows))
     notes = unsolved_notes(summaries)
     if notes:
-        text += ["", "Unsolved runs (counted in n, not in the averages): " + "; ".join(notes) + "."]
+        text += ["", "Unsolved runs (counted in n and in the medians, not in the means): "
+                 + "; ".join(notes) + "."]
     if paper:
         text += ["", f"`paper:` columns are the paper's Table 2 ({paper['caption']}; means only, "
                  "TMP-IDAN with MoveIt in CoppeliaSim simulation, with execution failures), copied from "
@@ -385,30 +587,36 @@ def unsolved_notes(summaries):
 
 
 def tp_split_rows(series):
-    """Module split of TP: idan = AND/OR graph + graph-net search; PDDL = grounding + search."""
-    fields = ["tp_time_s", "tp_graph_s", "tp_grounding_s", "tp_search_s", "mp_time_s"]
+    """TP = core + knowledge base, and the core by module: idan = AND/OR graph + graph-net
+    search; PDDL = problem writing, parse and grounding + search."""
+    fields = ["tp_time_s", "tp_core_s", "kb_time_s", "tp_graph_s", "tp_grounding_s", "tp_search_s",
+              "mp_time_s"]
     rows = []
     for name, recs in series.items():
-        is_idan = name.startswith("idan")
+        idan = is_idan(name)
         for objects, s in summarize(recs, fields).items():
             st = s["stats"]
             rows.append({"planner": name, "objects": objects, "runs": s["runs"], "solved": s["solved"],
-                         "tp": st["tp_time_s"], "and_or_graph": st["tp_graph_s"] if is_idan else None,
-                         "grounding": None if is_idan else st["tp_grounding_s"],
+                         "tp": st["tp_time_s"], "core": st["tp_core_s"], "kb": st["kb_time_s"],
+                         "and_or_graph": st["tp_graph_s"] if idan else None,
+                         "grounding": None if idan else st["tp_grounding_s"],
                          "search": st["tp_search_s"], "mp": st["mp_time_s"]})
     return rows
 
 
 def tp_split_markdown(domain, world, rows):
-    header = ["Planner", "Objects", "solved", "TP [s]", "AND/OR graph [s]", "grounding [s]",
-              "search [s] (graph-net / state space)", "MP [s]"]
+    header = ["Planner", "Objects", "solved", "TP [s]", "core [s]", "KB [s]", "AND/OR graph [s]",
+              "grounding [s]", "search [s] (graph-net / state space)", "MP [s]"]
     body = [[r["planner"], r["objects"], f"{r['solved']}/{r['runs']}", fmt_mean_sd(r["tp"]),
+             fmt_mean_sd(r["core"]), fmt_mean_sd(r["kb"]),
              fmt_mean_sd(r["and_or_graph"]) if r["and_or_graph"] else "—",
              fmt_mean_sd(r["grounding"]) if r["grounding"] else "—",
              fmt_mean_sd(r["search"]), fmt_mean_sd(r["mp"])] for r in rows]
-    return "\n".join([f"### {domain} / {world}: task-planning time by module", "",
-                      "Mean ± sd over solved runs. TMP-IDAN: AND/OR graph module (NAG, Update) + "
-                      "graph-net search (GFTS, FNOTS); PDDL: parse + grounding + search, all replans.",
+    return "\n".join([f"### {domain} / {world}: task-planning time by part", "",
+                      "Mean ± sd over the solved runs. TP = core + KB for both planners. Core: "
+                      "TMP-IDAN's AND/OR graph module (NAG, Update) + graph-net search (GFTS, "
+                      "FNOTS); PDDL's problem writing, parse and grounding + search, all replans. "
+                      "KB: every knowledge-base query the planner's loop makes.",
                       "", markdown_table(header, body)])
 
 
@@ -419,20 +627,22 @@ def write_table2_csv(path, domain, world, summaries):
     with open(path, "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         head = ["domain", "world", "planner", "objects", "runs", "solved", "unsolved_statuses"]
-        for field, _ in TABLE2_COLUMNS:
+        fields = [f for f, _ in TABLE2_COLUMNS] + [PDDL_DEPTH_COLUMN[0]]
+        for field in fields:
             head += [f"{field}_mean", f"{field}_sd"]
-        w.writerow(head)
+        w.writerow(head + ["tp_time_s_median_all", "tp_time_s_median_is_lower_bound"])
         for name, summary in summaries.items():
             for objects, s in summary.items():
                 unsolved = ";".join(f"{k}={v}" for k, v in sorted(s["unsolved"].items()))
                 row = [domain, world, name, objects, s["runs"], s["solved"], unsolved]
-                for field, _ in TABLE2_COLUMNS:
+                for field in fields:
                     row += ["" if v is None else repr(v) for v in s["stats"][field]]
-                w.writerow(row)
+                median, bound = s["tp_median"]
+                w.writerow(row + [repr(median), "true" if bound else "false"])
 
 
 def write_tp_split_csv(path, domain, world, rows):
-    parts = ["tp", "and_or_graph", "grounding", "search", "mp"]
+    parts = ["tp", "core", "kb", "and_or_graph", "grounding", "search", "mp"]
     with open(path, "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         w.writerow(["domain", "world", "planner", "objects", "runs", "solved"]
@@ -447,7 +657,7 @@ def write_tp_split_csv(path, domain, world, rows):
 def write_fits_json(path, fits):
     public = [{k: v for k, v in fit.items() if k != "x_values"} for fit in fits]
     for item in public:
-        item["model"] = "log10(y) = intercept + slope * log10(x), least squares over solved runs"
+        item["model"] = "log10(y) = intercept + slope * log10(x); method says how unsolved runs enter"
     with open(path, "w", encoding="utf-8") as f:
         json.dump({"fits": public}, f, indent=2)
         f.write("\n")
@@ -480,7 +690,8 @@ def fit_label(name, fit):
         return f"{name}: no fit ({len(set(fit['x_values']))} x value(s))"
     se = "" if fit["slope_se"] is None else f" ± {fit['slope_se']:.2f}"
     ignored = f", {fit['n_ignored_nonpositive']} ≤0 ignored" if fit["n_ignored_nonpositive"] else ""
-    return f"{name}: slope {fit['slope']:.2f}{se}{ignored}"
+    censored = f", {fit['n_censored']} censored" if fit.get("n_censored") else ""
+    return f"{name}: slope {fit['slope']:.2f}{se}{ignored}{censored}"
 
 
 def plot_paper_points(ax, paper, xcol, fit):
@@ -493,31 +704,51 @@ def plot_paper_points(ax, paper, xcol, fit):
                 label=fit_label(PAPER_SERIES + " (means)", fit))
 
 
-def plot_tp(plt, series, fits_by_series, xfield, xlabel, title, path_base, paper=None):
+def plot_time(plt, series, fits_by_series, xfield, yfield, xlabel, ylabel, title, path_base,
+              paper=None, nlogn_reference=False):
+    """Runs as faint dots, per-size means of the solved runs with sd bars, the fitted line, and
+    every unsolved run as an open triangle at the time it ran (a lower bound: censored)."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     if paper is not None:
         plot_paper_points(ax, paper, "d" if xfield == "depth" else "objects", fits_by_series[PAPER_SERIES])
+    censored_labelled = False
+    all_x = []
     for i, (name, recs) in enumerate(series.items()):
         color = f"C{i}"
-        solved = [r for r in recs if r["status"] == "solved" and r[xfield] > 0 and r["tp_time_s"] > 0]
-        ax.plot([r[xfield] for r in solved], [r["tp_time_s"] for r in solved], ".", color=color, alpha=0.3)
-        pts = [p for p in points_by_size(recs, xfield, "tp_time_s") if p[0] > 0 and p[2] > 0]
+        recs = [r for r in recs if r.get(xfield) is not None]
+        solved = [r for r in recs if r["status"] == "solved" and r[xfield] > 0 and r[yfield] > 0]
+        unsolved = [r for r in recs if r["status"] != "solved" and r[xfield] > 0 and r[yfield] > 0]
+        all_x += [r[xfield] for r in solved]
+        ax.plot([r[xfield] for r in solved], [r[yfield] for r in solved], ".", color=color, alpha=0.3)
+        if unsolved:
+            ax.plot([r[xfield] for r in unsolved], [r[yfield] for r in unsolved], "^", mfc="none",
+                    color=color, label=None if censored_labelled else "unsolved run (time ≥ shown)")
+            censored_labelled = True
+        pts = [p for p in points_by_size(recs, xfield, yfield) if p[0] > 0 and p[2] > 0]
         if pts:
             mx, sx, my, sy = zip(*pts)
             ax.errorbar(mx, my, xerr=log_safe_err(mx, sx) if any(sx) else None,
                         yerr=log_safe_err(my, sy) if any(sy) else None, fmt="o",
                         color=color, capsize=3)
-        fit = fits_by_series[name]
-        if fit["slope"] is not None:
+        fit = fits_by_series.get(name)
+        if fit is not None and fit["slope"] is not None:
             xs = sorted(set(fit["x_values"]))
             ax.plot(xs, [10 ** fit["intercept"] * x ** fit["slope"] for x in xs], "-", color=color,
                     label=fit_label(name, fit))
         else:
-            ax.plot([], [], "o", color=color, label=fit_label(name, fit))
+            ax.plot([], [], "o", color=color, label=fit_label(name, fit) if fit else name)
+    if nlogn_reference:
+        xs = sorted({x for x in all_x if x > 1})
+        if len(xs) >= 2:
+            # n log n through the geometric mean of the solved points, only its shape matters.
+            pts = [(r[xfield], r[yfield]) for recs in series.values() for r in recs
+                   if r["status"] == "solved" and r.get(xfield) and r[xfield] > 1 and r[yfield] > 0]
+            k = math.exp(sum(math.log(y / (x * math.log(x))) for x, y in pts) / len(pts))
+            ax.plot(xs, [k * x * math.log(x) for x in xs], "--", color="0.5", label="n log n (reference)")
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(xlabel)
-    ax.set_ylabel("task-planning time TP [s]")
+    ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     ax.grid(True, which="both", alpha=0.3)
@@ -528,15 +759,16 @@ def plot_mp_vs_d(plt, series, title, path_base):
     """The paper's Fig. 6(b): MP attempts and executions against the network depth d."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for i, (name, recs) in enumerate(series.items()):
+        xfield = "depth" if is_idan(name) else "plans"
         for yfield, marker, what in (("mp_attempts", "o", "MP attempts"), ("executions", "s", "executions")):
-            pts = points_by_size(recs, "depth", yfield)
+            pts = points_by_size(recs, xfield, yfield)
             if not pts:
                 continue
             mx, sx, my, sy = zip(*pts)
             # Markers only: mean d is not monotone in the object count, so lines would zigzag.
             ax.errorbar(mx, my, xerr=sx if any(sx) else None, yerr=sy if any(sy) else None, fmt=marker, mfc="none" if yfield == "executions" else None,
                         color=f"C{i}", capsize=3, label=f"{name}: {what}")
-    ax.set_xlabel("network depth d (PDDL: number of plans)")
+    ax.set_xlabel("network depth d (PDDL: plans)")
     ax.set_ylabel("count per run")
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
@@ -560,14 +792,29 @@ def write_plots(out, groups, fits, paper):
     written = []
     for (domain, world), series in groups.items():
         tag = file_tag(domain, world)
-        for xfield, xname, xlabel in (("depth", "d", "network depth d (PDDL: number of plans)"),
-                                      ("objects", "objects", "number of objects")):
-            by_series = {f["planner"]: f for f in fits if f["x"] == xname and
-                         (f["domain"], f["world"]) in ((domain, world), (domain, "paper"))}
-            written += plot_tp(plt, series, by_series, xfield, xlabel,
-                               f"{domain} / {world}: TP vs {xname} (solved runs; line: log-log fit)",
-                               os.path.join(out, f"tp_vs_{xname}_{tag}"),
-                               paper if domain == "clutter" else None)
+
+        def fits_for(xname):
+            return {f["planner"]: f for f in fits if f["x"] == xname and
+                    (f["domain"], f["world"]) in ((domain, world), (domain, "paper"))}
+
+        idan = OrderedDict((n, r) for n, r in series.items() if is_idan(n))
+        pddl = OrderedDict((n, r) for n, r in series.items() if not is_idan(n))
+        clutter_paper = paper if domain == "clutter" else None
+        if idan:
+            written += plot_time(plt, idan, fits_for("d"), "depth", "tp_time_s", "network depth d",
+                                 "task-planning time TP [s]",
+                                 f"{domain} / {world}: TMP-IDAN TP vs d (line: fit over solved runs)",
+                                 os.path.join(out, f"tp_vs_d_{tag}"), clutter_paper)
+        written += plot_time(plt, series, fits_for("objects"), "objects", "tp_time_s",
+                             "number of objects", "task-planning time TP [s]",
+                             f"{domain} / {world}: TP vs objects (line: censored fit, all runs)",
+                             os.path.join(out, f"tp_vs_objects_{tag}"), clutter_paper)
+        if pddl:
+            written += plot_time(plt, pddl, fits_for("states"), "states_registered", "tp_search_s",
+                                 "states registered by the search (all plans of a run)",
+                                 "search time [s]",
+                                 f"{domain} / {world}: PDDL search time vs states (solved runs)",
+                                 os.path.join(out, f"search_vs_states_{tag}"), None, True)
         written += plot_mp_vs_d(plt, series, f"{domain} / {world}: MP attempts and executions vs d",
                                 os.path.join(out, f"mp_vs_d_{tag}"))
     return written
@@ -624,16 +871,20 @@ def build_report(args):
 
 
 def fits_markdown(fits):
-    header = ["domain/world", "planner", "x", "slope", "± SE", "intercept (log10)", "n", "ignored ≤0",
-              "unsolved excluded"]
-    rows = [[f"{f['domain']}/{f['world']}", f["planner"], f["x"], fmt_num(f["slope"]),
-             fmt_num(f["slope_se"]), fmt_num(f["intercept"]), f["n_points"],
-             f["n_ignored_nonpositive"], f["n_unsolved_excluded"]] for f in fits]
+    header = ["domain/world", "planner", "y", "x", "method", "slope", "± SE", "intercept (log10)",
+              "n", "censored", "unsolved left out", "ignored ≤0"]
+    rows = [[f"{f['domain']}/{f['world']}", f["planner"], f["y"], f["x"], f["method"],
+             fmt_num(f["slope"]), fmt_num(f["slope_se"]), fmt_num(f["intercept"]), f["n_points"],
+             f["n_censored"], f["n_unsolved_excluded"], f["n_ignored_nonpositive"]] for f in fits]
     claims = [f"- {f['domain']}/{f['world']}: {claim_sentence(f)}" for f in fits]
-    return "\n".join(["## Fits: log10 TP = intercept + slope · log10 x", "",
-                      "Least squares over the individual solved runs; SE is the OLS standard error "
-                      "of the slope. A time exponent is only as good as the timer resolution and "
-                      "the range of x.", "", markdown_table(header, rows), "", "## Claims", "",
+    return "\n".join(["## Fits: log10 y = intercept + slope · log10 x", "",
+                      "Over the individual runs. Against objects every run counts: unsolved runs "
+                      "are censored at the time they ran (Tobit maximum likelihood; SE from the "
+                      "observed information). Against d (TMP-IDAN) and registered states (PDDL "
+                      "search time) only solved runs have a meaningful x: those fits are OLS over "
+                      "solved runs and the table says how many unsolved runs they leave out. A "
+                      "time exponent is only as good as the timer resolution and the range of x.",
+                      "", markdown_table(header, rows), "", "## Claims", "",
                       "Each sentence states what the fitted exponent is consistent with (within two "
                       "standard errors); it is not a verdict on the paper.", ""] + claims)
 

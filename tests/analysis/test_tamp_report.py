@@ -15,7 +15,10 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.normpath(os.path.join(HERE, "..", "..", "analysis", "tamp_report.py"))
-PAPER = os.environ.get("TAMP_PAPER_TABLES", "/work/shared/paper/tables.json")
+PAPER = os.environ.get(
+    "TAMP_PAPER_TABLES",
+    os.path.join(os.path.dirname(__file__), "..", "..", "analysis", "paper_tables.json"),
+)
 PYTHON = "/usr/bin/python3"  # Debian's, the one that sees matplotlib (BUILD.md)
 
 spec = importlib.util.spec_from_file_location("tamp_report", SCRIPT)
@@ -24,26 +27,44 @@ spec.loader.exec_module(tamp_report)
 
 
 def synthetic_record(**overrides):
-    """One schema-1 record with every field present; overrides set what a test cares about."""
-    rec = {"schema": 1, "code_version": "synthetic-fixture", "domain": "clutter",
+    """One schema-2 record with every field present; overrides set what a test cares about.
+    tp_core_s follows tp_time_s (no KB time) unless a test sets it."""
+    rec = {"schema": 2, "code_version": "synthetic-fixture", "domain": "clutter",
            "planner": "idan", "planner_options": {}, "world": "symbolic", "objects": 4, "seed": 0,
            "failures": False, "status": "solved", "depth": 1, "retry_graphs": 0,
            "tp_time_s": 0.01, "tp_graph_s": 0.004, "tp_search_s": 0.006, "tp_grounding_s": 0.0,
            "replans": 0, "mp_time_s": 0.0, "mp_attempts": 0, "executions": 0,
            "execution_failures": 0, "objects_rearranged": 0, "blocking_set_size": 0,
-           "states_expanded": 0, "states_generated": 0, "peak_memory_mb": 10.0, "wall_time_s": 0.02}
+           "states_expanded": 0, "states_generated": 0, "peak_memory_mb": 10.0, "wall_time_s": 0.02,
+           "kb_time_s": 0.0, "plans": 0, "hyperarcs_evaluated": 0, "states_registered": 0,
+           "reachable_states": -1, "error": ""}
     rec.update(overrides)
+    rec.setdefault("tp_core_s", rec["tp_time_s"] - rec["kb_time_s"])
     return rec
 
 
-def power_law_records(planner, exponent, seeds=5, noise=0.05, rng_seed=1):
-    """Synthetic sweep with tp = 0.001 * d^exponent * (1 + small seeded noise), d = objects."""
+def schema1_record(**overrides):
+    """A record as schema 1 wrote it (no core/KB split, PDDL's plans in `depth`)."""
+    rec = synthetic_record(**overrides)
+    for field in ("tp_core_s", "kb_time_s", "plans", "hyperarcs_evaluated", "states_registered",
+                  "reachable_states", "error"):
+        del rec[field]
+    rec["schema"] = 1
+    return rec
+
+
+def power_law_records(planner, exponent, seeds=5, noise=0.05, rng_seed=1, sizes=None):
+    """Synthetic sweep with tp = 0.001 * x^exponent * (1 + small seeded noise), x = objects =
+    d for TMP-IDAN; a PDDL planner registers 10 * objects states and spends half its TP searching."""
     rng = random.Random(rng_seed)
     recs = []
-    for objects in (4, 8, 16, 32, 64, 128):
+    idan = planner.startswith("idan")
+    for objects in sizes or (4, 8, 16, 32, 64, 128):
         for seed in range(seeds):
             tp = 0.001 * objects ** exponent * math.exp(rng.gauss(0.0, noise))
-            recs.append(synthetic_record(planner=planner, objects=objects, seed=seed, depth=objects,
+            recs.append(synthetic_record(planner=planner, objects=objects, seed=seed,
+                                         depth=objects if idan else 0, plans=0 if idan else 1,
+                                         states_registered=0 if idan else 10 * objects,
                                          tp_time_s=tp, tp_graph_s=tp / 2, tp_search_s=tp / 2,
                                          mp_attempts=3 * objects, executions=objects + 1))
     return recs
@@ -118,24 +139,28 @@ class ReportTest(unittest.TestCase):
         self.assertEqual(res.returncode, 0, res.stderr)
         with open(os.path.join(self.out, "fits.json")) as f:
             fits = {(x["planner"], x["x"]): x for x in json.load(f)["fits"]}
-        for planner, exponent in (("idan", 1.0), ("astar-ff", 1.5)):
-            for x in ("d", "objects"):
+        for planner, exponent, xs in (("idan", 1.0, ("d", "objects")),
+                                      ("astar-ff", 1.5, ("states", "objects"))):
+            for x in xs:
                 fit = fits[(planner, x)]
                 self.assertAlmostEqual(fit["slope"], exponent, delta=0.05, msg=(planner, x))
                 self.assertLess(fit["slope_se"], 0.05)
                 self.assertEqual(fit["n_points"], 30)
-                self.assertAlmostEqual(fit["intercept"], -3.0, delta=0.1)
+                self.assertEqual(fit["n_censored"], 0)
+        self.assertAlmostEqual(fits[("idan", "d")]["intercept"], -3.0, delta=0.1)
+        self.assertEqual(fits[("astar-ff", "states")]["y"], "tp_search_s")
+        self.assertNotIn(("astar-ff", "d"), fits)  # PDDL has plans, not a network depth
         report = read_text(os.path.join(self.out, "report.md"))
         self.assertIn("## Claims", report)
         self.assertRegex(report, r"idan, TP vs d: slope 1\.\d\d ± 0\.\d\d .*consistent within 2 SE with .*linear")
-        self.assertRegex(report, r"astar-ff, TP vs d: slope 1\.\d\d ± 0\.\d\d .*not consistent")
+        self.assertRegex(report, r"astar-ff, search time vs states: slope 1\.\d\d ± 0\.\d\d .*not consistent")
 
     def test_plots_are_written(self):
         path = write_jsonl(os.path.join(self.dir, "synthetic.jsonl"),
                            power_law_records("idan", 1.0) + power_law_records("astar-ff", 1.5))
         res = run_script(path, "--out", self.out)
         self.assertEqual(res.returncode, 0, res.stderr)
-        for name in ("tp_vs_d", "tp_vs_objects", "mp_vs_d"):
+        for name in ("tp_vs_d", "tp_vs_objects", "search_vs_states", "mp_vs_d"):
             for ext in ("png", "pdf"):
                 p = os.path.join(self.out, f"{name}_clutter_symbolic.{ext}")
                 self.assertTrue(os.path.isfile(p), p)
@@ -148,8 +173,8 @@ class ReportTest(unittest.TestCase):
             synthetic_record(objects=4, seed=1, depth=3, tp_time_s=0.03, mp_attempts=20, objects_rearranged=2),
             synthetic_record(objects=4, seed=2, depth=9, tp_time_s=5.0, status="time_limit"),
             synthetic_record(objects=8, seed=0, depth=5, tp_time_s=0.05, mp_attempts=40, objects_rearranged=4),
-            synthetic_record(planner="astar-ff", objects=4, seed=0, depth=1, tp_time_s=0.2,
-                             tp_graph_s=0.0, tp_grounding_s=0.15, tp_search_s=0.05),
+            synthetic_record(planner="astar-ff", objects=4, seed=0, depth=0, plans=1, tp_time_s=0.2,
+                             kb_time_s=0.01, tp_graph_s=0.0, tp_grounding_s=0.14, tp_search_s=0.05),
         ]
 
     def test_table_means_counts_and_unsolved(self):
@@ -169,12 +194,13 @@ class ReportTest(unittest.TestCase):
         self.assertIn("| 4 | 2/3 | 2 ± 1.41 | 0.02 ± 0.0141 |", md)
         self.assertIn("idan at 4 objects: 1× time_limit", md)
         self.assertIn("| 8 | 1/1 | 5 |", md)
-        self.assertIn("| astar-ff | 4 | 1/1 | 0.2 | — | 0.15 | 0.05 |", md)
+        self.assertIn("| astar-ff | 4 | 1/1 | 0.2 | 0.19 | 0.01 | — | 0.14 | 0.05 |", md)
+        # The unsolved run counts in the median as "at least 5 s": the middle of 0.01, 0.03, >=5 is exact.
+        self.assertIn("| 0.03 | ", md.split("\n| 4 |")[1].split("\n")[0].split("2 ± 1.41")[1])
+        self.assertIn("astar-ff: Avg. plans", md)
         self.assertIn("2/3", res.stdout)  # the table is printed too
 
     def test_paper_block_is_labelled(self):
-        if not os.path.isfile(PAPER):
-            self.skipTest(f"{PAPER} not present")
         path = write_jsonl(os.path.join(self.dir, "synthetic_small.jsonl"), self.hand_fixture())
         res = run_script(path, "--out", self.out, "--no-plots", "--paper", PAPER)
         self.assertEqual(res.returncode, 0, res.stderr)
@@ -196,6 +222,7 @@ class ReportTest(unittest.TestCase):
         self.assertEqual(res.returncode, 0, res.stderr)
         fits = json.loads(read_text(os.path.join(self.out, "fits.json")))["fits"]
         self.assertEqual([f["n_ignored_nonpositive"] for f in fits], [1, 1])
+        self.assertEqual([f["x"] for f in fits], ["d", "objects"])
         self.assertIn("1 runs with non-positive values ignored", res.stdout)
 
     def test_mixed_worlds_and_failures_are_kept_apart(self):
@@ -208,6 +235,90 @@ class ReportTest(unittest.TestCase):
         md = read_text(os.path.join(self.out, "table_clutter_symbolic.md"))
         self.assertIn("idan +failures: solved", md)
         self.assertIn("idan -failures: solved", md)
+
+
+class CensoredRunsTest(unittest.TestCase):
+    """Unsolved runs are never dropped: medians count them as lower bounds, fits against objects
+    treat them as censored, the counts are stated, and plots mark them."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
+        self.dir = self.tmp.name
+        self.out = os.path.join(self.dir, "out")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_median_is_a_lower_bound_when_censored_runs_reach_the_middle(self):
+        runs = [{"tp_time_s": 1.0, "status": "solved"}, {"tp_time_s": 3.0, "status": "time_limit"},
+                {"tp_time_s": 3.0, "status": "time_limit"}]
+        self.assertEqual(tamp_report.censored_median(runs, "tp_time_s"), (3.0, True))
+        runs[2] = {"tp_time_s": 2.0, "status": "solved"}
+        self.assertEqual(tamp_report.censored_median(runs, "tp_time_s"), (2.0, False))
+
+    def test_tobit_recovers_the_slope_that_survivorship_biases(self):
+        # tp = 1e-4 * x^2, censored at a 0.3 s limit: solved-only OLS sees the runs below the limit
+        # at the largest sizes and flattens; the censored fit keeps the exponent.
+        rng = random.Random(3)
+        xs, ys, cens = [], [], []
+        for x in (4, 8, 16, 32, 64, 128):
+            for _ in range(6):
+                t = 1e-4 * x ** 2 * math.exp(rng.gauss(0.0, 0.5))
+                xs.append(x)
+                ys.append(min(t, 0.3))
+                cens.append(t > 0.3)
+        self.assertGreater(sum(cens), 5)
+        tobit = tamp_report.tobit_power_law(xs, ys, cens)
+        solved = tamp_report.fit_power_law([x for x, c in zip(xs, cens) if not c],
+                                           [y for y, c in zip(ys, cens) if not c])
+        self.assertEqual(tobit["method"], "Tobit")
+        self.assertAlmostEqual(tobit["slope"], 2.0, delta=2.5 * tobit["slope_se"])
+        self.assertLess(solved["slope"], tobit["slope"] - 0.1)
+
+    def test_tobit_without_censoring_is_ols(self):
+        xs = [2, 4, 8, 16, 32]
+        ys = [0.1 * x * (1.1 if i % 2 else 0.9) for i, x in enumerate(xs)]
+        tobit = tamp_report.tobit_power_law(xs, ys, [False] * 5)
+        ols = tamp_report.fit_power_law(xs, ys)
+        self.assertEqual(tobit["slope"], ols["slope"])
+
+    def test_time_limited_and_failed_runs_are_counted_shown_and_fitted(self):
+        recs = power_law_records("astar-ff", 2.0, seeds=3, sizes=(4, 8, 16, 32))
+        recs += [synthetic_record(planner="astar-ff", objects=64, seed=s, status="time_limit",
+                                  tp_time_s=3.0, states_registered=5000) for s in range(3)]
+        recs.append(synthetic_record(planner="astar-ff", objects=32, seed=9, status="internal_error",
+                                     tp_time_s=0.0, error="std::bad_alloc"))
+        path = write_jsonl(os.path.join(self.dir, "synthetic_censored.jsonl"), recs)
+        res = run_script(path, "--out", self.out)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        md = read_text(os.path.join(self.out, "table_clutter_symbolic.md"))
+        self.assertIn("| 64 | 0/3 | — |", md)
+        self.assertIn("≥ 3", md)
+        self.assertIn("astar-ff at 64 objects: 3× time_limit", md)
+        self.assertIn("astar-ff at 32 objects: 1× internal_error", md)
+        self.assertIn("| 32 | 3/4 |", md)
+        fits = {f["x"]: f for f in json.loads(read_text(os.path.join(self.out, "fits.json")))["fits"]}
+        self.assertEqual(fits["objects"]["method"], "Tobit")
+        self.assertEqual(fits["objects"]["n_censored"], 4)  # the error run ran 0 s: ignored as <= 0
+        self.assertEqual(fits["objects"]["n_ignored_nonpositive"], 1)
+        self.assertEqual(fits["states"]["n_unsolved_excluded"], 4)
+        self.assertIn("treated as censored (Tobit)", res.stdout)
+        self.assertIn("solved runs only, 4 unsolved runs left out", res.stdout)
+        self.assertTrue(os.path.isfile(os.path.join(self.out, "search_vs_states_clutter_symbolic.png")))
+
+    def test_schema1_records_stay_readable(self):
+        recs = [schema1_record(planner="astar-ff", depth=2, states_expanded=7, seed=1),
+                schema1_record(planner="idan", depth=3, states_expanded=5, seed=1)]
+        path = write_jsonl(os.path.join(self.dir, "synthetic_schema1.jsonl"), recs)
+        res = run_script(path, "--out", self.out, "--no-plots")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        with open(os.path.join(self.out, "table_clutter_symbolic.csv")) as f:
+            rows = {r["planner"]: r for r in csv.DictReader(f)}
+        self.assertEqual(float(rows["astar-ff"]["plans_mean"]), 2.0)
+        self.assertEqual(float(rows["idan"]["depth_mean"]), 3.0)
+        fits = {(f["planner"], f["x"]): f for f in
+                json.loads(read_text(os.path.join(self.out, "fits.json")))["fits"]}
+        self.assertIn("do not record states_registered", fits[("astar-ff", "states")]["note"])
 
 
 class BadInputTest(unittest.TestCase):
@@ -242,6 +353,11 @@ class BadInputTest(unittest.TestCase):
                           "FILE:1: field 'depth' expected int, got \"3\"")
         self.expect_error(json.dumps(synthetic_record(status="done")) + "\n",
                           "FILE:1: field 'status' expected one of")
+
+    def test_schema2_requires_its_fields(self):
+        rec = synthetic_record()
+        del rec["tp_core_s"]
+        self.expect_error(json.dumps(rec) + "\n", "FILE:1: missing field 'tp_core_s' (expected number)")
 
     def test_empty_input(self):
         self.expect_error("\n", "FILE: no run records (empty input)")
