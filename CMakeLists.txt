@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 project(tamp_testbed VERSION 0.1.0 LANGUAGES CXX)
 
 # TMP-IDAN vs a grounded PDDL A* baseline on one geometric backend.
-# Layout and dependency direction: ../shared/DESIGN.md (copied in docs/ARCHITECTURE.md).
+# Layout and dependency direction: docs/architecture.md.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,10 +16,17 @@ endif()
 option(TAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TAMP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TAMP_BUILD_BENCH "Build the Google Benchmark suites" ON)
+option(TAMP_WERROR "Treat warnings in the project's own code as errors" ON)
 
 # Warnings apply to our targets only (tamp_warnings); third-party headers come in as SYSTEM.
 add_library(tamp_warnings INTERFACE)
-target_compile_options(tamp_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Fast Downward's extra warnings: a base class without a virtual destructor, a silent
+# double -> float narrowing, and a non-static free function that no header declares.
+target_compile_options(tamp_warnings INTERFACE -Wall -Wextra -Wpedantic -Wnon-virtual-dtor
+                                               -Wfloat-conversion -Wmissing-declarations)
+if(TAMP_WERROR)
+  target_compile_options(tamp_warnings INTERFACE -Werror)
+endif()
 # GCC 12 reports -Wrestrict inside libstdc++ for `"literal" + std::string` at -O2/-O3, a known
 # false positive (GCC bug 105329, fixed in GCC 13); it says nothing about our code.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -36,12 +43,12 @@ include(TampDependencies)
 # Where the domain files live, so binaries find them from any working directory.
 set(TAMP_DOMAINS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/domains)
 
-# One library per module; a module folder joins the build once it has a CMakeLists.txt.
-foreach(module idan baseline_pddl geometry domains apps)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
-endforeach()
+# One library per module, in dependency order.
+add_subdirectory(idan)
+add_subdirectory(baseline_pddl)
+add_subdirectory(geometry)
+add_subdirectory(domains)
+add_subdirectory(apps)
 
 if(TAMP_BUILD_TESTS)
   enable_testing()

@@ -7,7 +7,5 @@ function(tamp_add_bench name)
 endfunction()
 
 foreach(module idan pddl geometry domains)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
 endforeach()

@@ -10,4 +10,5 @@ tamp_add_test(test_domains_geometric
     test_geometric_clutter.cpp
     test_geometric_clutter_push.cpp
     test_geometric_clutter_retries.cpp
-  LIBS tamp::domains tamp::geometry)
+  LIBS tamp::domains tamp::geometry
+  LABELS geometric)

@@ -62,8 +62,6 @@ double volume(const Shape& s) {
   return 0.0;
 }
 
-}  // namespace
-
 // How far the shape reaches below its centre at this orientation.
 double lowestOffset(const Shape& s, const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d& r = pose.linear();
@@ -81,6 +79,8 @@ double lowestOffset(const Shape& s, const Eigen::Isometry3d& pose) {
   }
   return 0.0;
 }
+
+}  // namespace
 
 struct SimBody {
   std::unique_ptr<btCollisionShape> shape;

@@ -85,8 +85,6 @@ struct FirstContact : btCollisionWorld::ContactResultCallback {
   }
 };
 
-}  // namespace
-
 // The default pools (4096 manifolds and algorithms) take ~25 ms to allocate per checker; queries
 // here need a handful at a time.
 btDefaultCollisionConstructionInfo smallPools() {
@@ -95,6 +93,8 @@ btDefaultCollisionConstructionInfo smallPools() {
   info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
   return info;
 }
+
+}  // namespace
 
 struct BulletState {
   explicit BulletState(const CollisionWorld& world)
