@@ -13,15 +13,18 @@ int SymbolicMotionPlanner::simulate(const std::vector<Primitive>& plan, const Cl
       total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     }
   } add_time{seconds_, start};
+  // One motion query per primitive, whichever planner asks: TMP-IDAN asks once for a hyper-arc
+  // of several primitives (hand-over + place), the PDDL loop once per ground action, and both
+  // pay the same for the same primitives.
   ClutterState scratch = state;
   for (const Primitive& p : plan) {
     if (!scratch.applicable(p)) {
       ++attempts_;  // one query that found nothing
       return 0;
     }
+    attempts_ += static_cast<std::size_t>(candidates_);
     scratch.apply(p);
   }
-  attempts_ += static_cast<std::size_t>(candidates_);
   return candidates_;
 }
 

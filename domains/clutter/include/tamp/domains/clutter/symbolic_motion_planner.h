@@ -3,7 +3,9 @@
 // relation instead of OMPL. simulate() is the in-the-loop simulation of Workflow 1: it checks
 // that the primitives of a transition apply in order from the current state and answers how
 // many candidate motions exist (0: no motion; else `candidates`, one execution budget each).
-// Each candidate counts as one motion-planning attempt, as a planner query would.
+// Each primitive of the transition is one motion query: `candidates` attempts when it applies,
+// one attempt when it does not (the query that found nothing), so a transition of two
+// primitives costs what two single-primitive transitions cost.
 
 #include <vector>
 
