@@ -1,1 +1,1 @@
-tamp_add_bench(bench_domains SOURCES bench_clutter.cpp LIBS tamp::domains)
+tamp_add_bench(bench_domains SOURCES bench_clutter.cpp bench_clutter_kb.cpp LIBS tamp::domains)

@@ -111,17 +111,22 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
 
 std::vector<ObjectId> blockingSet(const ClutterInstance& instance, ObjectId object,
                                   const std::function<bool(ObjectId)>& present) {
-  // Depth-first post-order: an object is listed after everything that blocks it.
+  // Depth-first post-order: an object is listed after everything that blocks it. The marks of
+  // what the search reached are stamped with a fresh epoch in an array kept between calls, so a
+  // call costs what it reaches, not the size of the table (the knowledge base asks at every step).
+  thread_local std::vector<std::uint64_t> marks;
+  thread_local std::uint64_t epoch = 0;
+  if (marks.size() < instance.objects.size()) marks.resize(instance.objects.size(), 0);
+  ++epoch;
+  auto firstVisit = [&](ObjectId o) { return marks[o] != epoch && (marks[o] = epoch, true); };
   std::vector<ObjectId> order;
-  std::vector<char> seen(instance.objects.size(), 0);
+  firstVisit(object);
   std::vector<std::pair<ObjectId, std::size_t>> stack{{object, 0}};
-  seen[object] = 1;
   while (!stack.empty()) {
     auto& [o, next] = stack.back();
     if (next < instance.blockers[o].size()) {
       const ObjectId b = instance.blockers[o][next++];
-      if (!seen[b] && (!present || present(b))) {
-        seen[b] = 1;
+      if ((!present || present(b)) && firstVisit(b)) {
         stack.push_back({b, 0});
       }
       continue;

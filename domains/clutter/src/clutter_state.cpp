@@ -1,5 +1,6 @@
 #include "tamp/domains/clutter/clutter_state.h"
 
+#include <algorithm>
 #include <cassert>
 #include <stdexcept>
 #include <string>
@@ -47,8 +48,33 @@ Arm otherArm(Arm arm) {
 }
 }  // namespace
 
-ClutterState::ClutterState(const ClutterInstance& instance)
-    : instance_(&instance), location_(instance.objects.size(), Location::kTable) {}
+ClutterState::ClutterState(const ClutterInstance& instance) : instance_(&instance) {}
+
+Location ClutterState::location(ObjectId o) const {
+  assert(o < instance_->objects.size());
+  const auto it = std::lower_bound(off_table_.begin(), off_table_.end(), o,
+                                   [](const auto& entry, ObjectId id) { return entry.first < id; });
+  return it != off_table_.end() && it->first == o ? it->second : Location::kTable;
+}
+
+void ClutterState::setLocation(ObjectId o, Location location) {
+  const auto it = std::lower_bound(off_table_.begin(), off_table_.end(), o,
+                                   [](const auto& entry, ObjectId id) { return entry.first < id; });
+  const bool present = it != off_table_.end() && it->first == o;
+  if (location == Location::kTable) {
+    if (present) off_table_.erase(it);
+  } else if (present) {
+    it->second = location;
+  } else {
+    off_table_.insert(it, {o, location});
+  }
+}
+
+std::vector<Location> ClutterState::locations() const {
+  std::vector<Location> all(instance_->objects.size(), Location::kTable);
+  for (const auto& [o, location] : off_table_) all[o] = location;
+  return all;
+}
 
 ClutterState ClutterState::over(const ClutterInstance& instance) const {
   if (instance.objects.size() != instance_->objects.size())
@@ -62,7 +88,7 @@ ClutterState ClutterState::over(const ClutterInstance& instance) const {
 
 bool ClutterState::isFree(ObjectId o) const {
   for (ObjectId b : instance_->blockers[o])
-    if (location_[b] == Location::kTable) return false;
+    if (location(b) == Location::kTable) return false;
   return true;
 }
 
@@ -75,16 +101,16 @@ bool ClutterState::possible(const Primitive& p) const {
   const ClutterObject& obj = instance_->objects[p.object];
   switch (p.kind) {
     case PrimitiveKind::kGrasp:
-      return location_[p.object] == Location::kTable && !obj.large && !held(p.arm);
+      return location(p.object) == Location::kTable && !obj.large && !held(p.arm);
     case PrimitiveKind::kPush:
-      return location_[p.object] == Location::kTable && obj.large && !held(p.arm);
+      return location(p.object) == Location::kTable && obj.large && !held(p.arm);
     case PrimitiveKind::kPlaceInStorage:
       // The storage area is by the right arm (paper 6.1.1).
-      return p.arm == Arm::kRight && location_[p.object] == Location::kRightHand;
+      return p.arm == Arm::kRight && location(p.object) == Location::kRightHand;
     case PrimitiveKind::kHandOver:
-      return location_[p.object] == handOf(p.arm) && !held(otherArm(p.arm));
+      return location(p.object) == handOf(p.arm) && !held(otherArm(p.arm));
     case PrimitiveKind::kLift:
-      return location_[p.object] == handOf(p.arm);
+      return location(p.object) == handOf(p.arm);
   }
   return false;
 }
@@ -94,18 +120,18 @@ void ClutterState::apply(const Primitive& p) {
   auto& hand = held_[static_cast<int>(p.arm)];
   switch (p.kind) {
     case PrimitiveKind::kGrasp:
-      location_[p.object] = handOf(p.arm);
+      setLocation(p.object, handOf(p.arm));
       hand = p.object;
       break;
     case PrimitiveKind::kPush:
-      location_[p.object] = Location::kPushedAside;
+      setLocation(p.object, Location::kPushedAside);
       break;
     case PrimitiveKind::kPlaceInStorage:
-      location_[p.object] = Location::kStorage;
+      setLocation(p.object, Location::kStorage);
       hand.reset();
       break;
     case PrimitiveKind::kHandOver:
-      location_[p.object] = handOf(otherArm(p.arm));
+      setLocation(p.object, handOf(otherArm(p.arm)));
       hand.reset();
       held_[static_cast<int>(otherArm(p.arm))] = p.object;
       break;
@@ -117,21 +143,18 @@ void ClutterState::apply(const Primitive& p) {
 void ClutterState::putOnTable(ObjectId o) {
   for (auto& hand : held_)
     if (hand == o) hand.reset();
-  location_[o] = Location::kTable;
+  setLocation(o, Location::kTable);
 }
 
 std::vector<ObjectId> ClutterState::currentBlockingSet() const {
   return blockingSet(*instance_, instance_->target,
-                     [this](ObjectId o) { return location_[o] == Location::kTable; });
+                     [this](ObjectId o) { return location(o) == Location::kTable; });
 }
 
 std::size_t ClutterState::objectsRearranged() const {
   // Off the table in any way: stored, pushed aside, or kept in the other hand (a dual-arm plan
   // may hold a blocker while the free arm grasps the target).
-  std::size_t n = 0;
-  for (ObjectId o = 0; o < location_.size(); ++o)
-    n += o != instance_->target && location_[o] != Location::kTable;
-  return n;
+  return off_table_.size() - (location(instance_->target) != Location::kTable ? 1 : 0);
 }
 
 }  // namespace tamp::domains::clutter

@@ -29,7 +29,7 @@ class ClutterState {
  public:
   explicit ClutterState(const ClutterInstance& instance);
 
-  Location location(ObjectId o) const { return location_[o]; }
+  Location location(ObjectId o) const;
   std::optional<ObjectId> held(Arm arm) const { return held_[static_cast<int>(arm)]; }
   /// No object that blocks `o` is still on the table.
   bool isFree(ObjectId o) const;
@@ -52,12 +52,17 @@ class ClutterState {
   /// The same locations over `instance`, which must have the same objects (the knowledge
   /// base's copy of the world's instance with its own blocking relation).
   ClutterState over(const ClutterInstance& instance) const;
-  bool operator==(const ClutterState& other) const { return location_ == other.location_; }
-  const std::vector<Location>& locations() const { return location_; }
+  bool operator==(const ClutterState& other) const { return off_table_ == other.off_table_; }
+  /// Every object's location, by object id.
+  std::vector<Location> locations() const;
 
  private:
+  void setLocation(ObjectId o, Location location);
+
   const ClutterInstance* instance_;
-  std::vector<Location> location_;
+  // Only the objects off the table, sorted by id: a state costs what was moved, not the size of
+  // the table, to copy and compare (the knowledge base and the loops copy it at every step).
+  std::vector<std::pair<ObjectId, Location>> off_table_;
   std::optional<ObjectId> held_[2];  // by Arm
 };
 
