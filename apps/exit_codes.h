@@ -2,6 +2,8 @@
 // Exit codes of the `tamp` command line (documented in the README). Every failure also prints
 // one line on stderr that names the file, line and what was expected.
 
+#include "tamp/domains/run_status.h"
+
 namespace tamp::apps {
 
 enum ExitCode : int {
@@ -12,5 +14,21 @@ enum ExitCode : int {
   kExitUnsolved = 4,       ///< the problem is unsolvable / no feasible transition is left
   kExitLimit = 5,          ///< a time, memory or depth limit ended the run unsolved
 };
+
+/// The exit code of a run or solve that ended with `status`.
+inline ExitCode exitCodeOf(domains::RunStatus status) {
+  switch (status) {
+    case domains::RunStatus::kSolved:
+      return kExitOk;
+    case domains::RunStatus::kUnsolvable:
+    case domains::RunStatus::kNoFeasibleTransition:
+      return kExitUnsolved;
+    case domains::RunStatus::kDepthLimit:
+    case domains::RunStatus::kTimeLimit:
+    case domains::RunStatus::kMemoryLimit:
+      return kExitLimit;
+  }
+  return kExitInternalError;
+}
 
 }  // namespace tamp::apps

@@ -1,6 +1,6 @@
 #include "plan_command.h"
 
-#include <chrono>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,13 +8,13 @@
 
 #include "exit_codes.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
-#include "tamp/pddl/grounder.h"
-#include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/heuristics/heuristic.h"
 #include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_error.h"
-#include "tamp/pddl/plan_validator.h"
-#include "tamp/pddl/search/eager_search.h"
+#include "tamp/pddl/search/search_factory.h"
+#include "tamp/pddl/solve.h"
+#include "tamp/stopwatch.h"
 
 namespace tamp::apps {
 
@@ -43,105 +43,84 @@ std::optional<std::size_t> parseMemorySize(const std::string& text) {
 
 int runPlan(const PlanOptions& options) {
   using namespace tamp::pddl;
-  using Clock = std::chrono::steady_clock;
-  const auto seconds = [](Clock::time_point a, Clock::time_point b) {
-    return std::chrono::duration<double>(b - a).count();
-  };
-  SearchOptions search_options;
-  std::unique_ptr<GroundTask> task;
-  std::unique_ptr<Heuristic> heuristic;
-  double parse_s = 0, ground_s = 0;
-  try {
-    search_options.algorithm = parseSearchAlgorithm(options.search);
-    if (!options.memory_limit.empty()) {
-      const auto bytes = parseMemorySize(options.memory_limit);
-      if (!bytes) {
-        std::cerr << "tamp plan: --memory-limit '" << options.memory_limit
-                  << "': expected a size such as 4G or 512M\n";
-        return kExitUsage;
-      }
-      search_options.limits.memory_bytes = *bytes;
+  ResourceLimits limits;
+  if (!options.memory_limit.empty()) {
+    const auto bytes = parseMemorySize(options.memory_limit);
+    if (!bytes) {
+      std::cerr << "tamp plan: --memory-limit '" << options.memory_limit
+                << "': expected a size such as 4G or 512M\n";
+      return kExitUsage;
     }
-    const auto t0 = Clock::now();
+    limits.memory_bytes = *bytes;
+  }
+  const SolveConfig config{options.search, options.heuristic};
+  double parse_s = 0;
+  SolveResult result;
+  try {
+    const Stopwatch parsing;
     const Domain domain = parseDomainFile(options.domain_file);
     const Problem problem = parseProblemFile(options.problem_file, domain);
-    const auto t1 = Clock::now();
-    parse_s = seconds(t0, t1);
-    ResourceLimits grounding_limits = search_options.limits;
+    parse_s = parsing.seconds();
+    // The time limit covers parsing too; what parsing left (however little) goes to solve.
     if (options.time_limit_s > 0)
-      grounding_limits.time_seconds = std::max(options.time_limit_s - parse_s, 1e-9);
-    GroundingResult grounded = ground(domain, problem, grounding_limits);
-    const auto t2 = Clock::now();
-    ground_s = seconds(t1, t2);
-    if (grounded.status != GroundingStatus::kGrounded) {
-      const bool timeout = grounded.status == GroundingStatus::kTimeout;
-      if (options.json) {
-        nlohmann::json j;
-        j["status"] = timeout ? "timeout" : "memory-limit";
-        j["phase"] = "grounding";
-        j["parse_s"] = parse_s;
-        j["grounding_s"] = ground_s;
-        std::cout << j.dump() << "\n";
-      }
-      if (timeout)
-        std::cerr << "tamp plan: time limit of " << options.time_limit_s
-                  << " s reached while grounding\n";
-      else
-        std::cerr << "tamp plan: memory limit of " << options.memory_limit
-                  << " reached while grounding\n";
-      return kExitLimit;
-    }
-    task = std::make_unique<GroundTask>(std::move(*grounded.task));
-    heuristic = makeHeuristic(
-        search_options.algorithm == SearchAlgorithm::kUniformCost ? "blind" : options.heuristic,
-        *task);
-    if (options.time_limit_s > 0) {
-      search_options.limits.time_seconds = options.time_limit_s - parse_s - ground_s;
-      if (search_options.limits.time_seconds <= 0) search_options.limits.time_seconds = 1e-9;
-    }
+      limits.time_seconds = std::max(options.time_limit_s - parse_s, 1e-9);
+    result = solve(domain, problem, config, limits);
   } catch (const PddlError& e) {
     std::cerr << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
-    // Parsing or building the heuristic ran out; grounding and search report this themselves.
+    // Parsing ran out; grounding and search report this themselves.
     std::cerr << "tamp plan: memory limit"
               << (options.memory_limit.empty() ? "" : " of " + options.memory_limit)
               << " reached before the search\n";
     return kExitLimit;
   }
+  const domains::RunStatus status = domains::runStatusOf(result.status);
+  const std::string status_name(toString(status));
 
-  const SearchResult result = eagerSearch(*task, heuristic.get(), search_options);
-  const GroundingStats& g = task->stats();
+  if (result.phase == SolvePhase::kGrounding && result.status != SearchStatus::kSolved) {
+    if (options.json) {
+      nlohmann::json j;
+      j["status"] = status_name;
+      j["phase"] = "grounding";
+      j["parse_s"] = parse_s;
+      j["grounding_s"] = result.grounding_seconds;
+      std::cout << j.dump() << "\n";
+    }
+    if (result.status == SearchStatus::kTimeout)
+      std::cerr << "tamp plan: time limit of " << options.time_limit_s
+                << " s reached while grounding\n";
+    else
+      std::cerr << "tamp plan: memory limit of " << options.memory_limit
+                << " reached while grounding\n";
+    return exitCodeOf(status);
+  }
+
+  const GroundTask& task = *result.task;
+  const GroundingStats& g = task.stats();
   const SearchStatistics& s = result.stats;
   const std::size_t peak = peakResidentBytes();
-
-  PlanValidation validation;
-  if (result.status == SearchStatus::kSolved) {
-    validation = validatePlan(*task, result.plan);
-    if (!validation.valid || validation.cost != result.cost) {
-      std::cerr << "tamp plan: internal error: the search returned an invalid plan: "
-                << validation.error << "\n";
-      return kExitInternalError;
-    }
+  const bool solved = result.status == SearchStatus::kSolved;
+  if (solved && !result.planValidated()) {
+    std::cerr << "tamp plan: internal error: the search returned an invalid plan: "
+              << result.validation.error << "\n";
+    return kExitInternalError;
   }
-  const std::string planner = search_options.algorithm == SearchAlgorithm::kUniformCost
-                                  ? "ucs"
-                                  : options.search + "-" + heuristic->name();
+  const std::string planner = plannerName(findSearch(options.search), result.heuristic);
 
   if (options.json) {
     nlohmann::json j;
     j["planner"] = planner;
     j["domain_file"] = options.domain_file;
     j["problem_file"] = options.problem_file;
-    j["status"] = toString(result.status);
+    j["status"] = status_name;
     j["plan"] = nlohmann::json::array();
-    for (int op : result.plan) j["plan"].push_back(task->op(op).name);
-    j["cost"] = result.status == SearchStatus::kSolved ? nlohmann::json(result.cost)
-                                                       : nlohmann::json(nullptr);
-    j["plan_valid"] = result.status == SearchStatus::kSolved;
-    j["unit_cost"] = task->unitCost();
+    for (int op : result.plan) j["plan"].push_back(task.op(op).name);
+    j["cost"] = solved ? nlohmann::json(result.cost) : nlohmann::json(nullptr);
+    j["plan_valid"] = solved;
+    j["unit_cost"] = task.unitCost();
     j["parse_s"] = parse_s;
-    j["grounding_s"] = ground_s;
+    j["grounding_s"] = result.grounding_seconds;
     j["search_s"] = s.seconds;
     j["atoms"] = g.fluent_atoms;
     j["static_atoms"] = g.static_atoms;
@@ -161,11 +140,12 @@ int runPlan(const PlanOptions& options) {
     j["peak_memory_mb"] = static_cast<double>(peak) / (1024.0 * 1024.0);
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << "; parse " << parse_s << " s, grounding " << ground_s << " s: " << g.fluent_atoms
-              << " atoms (" << g.static_atoms << " static compiled away), " << g.operators
-              << " operators, " << g.relaxed_iterations << " relaxed-reachability passes\n";
-    for (int op : result.plan) std::cout << task->op(op).name << "\n";
-    std::cout << "; search " << planner << ": " << toString(result.status) << " in " << s.seconds
+    std::cout << "; parse " << parse_s << " s, grounding " << result.grounding_seconds
+              << " s: " << g.fluent_atoms << " atoms (" << g.static_atoms
+              << " static compiled away), " << g.operators << " operators, " << g.relaxed_iterations
+              << " relaxed-reachability passes\n";
+    for (int op : result.plan) std::cout << task.op(op).name << "\n";
+    std::cout << "; search " << planner << ": " << status_name << " in " << s.seconds
               << " s; initial h "
               << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end")
                                                      : std::to_string(s.initial_h))
@@ -177,25 +157,25 @@ int runPlan(const PlanOptions& options) {
               << " at one bit per atom)"
               << ", search data " << s.search_bytes / 1024 << " KiB, peak memory "
               << peak / (1024 * 1024) << " MiB\n";
-    if (result.status == SearchStatus::kSolved)
+    if (solved)
       std::cout << "; cost = " << result.cost
-                << (task->unitCost() ? " (unit cost)" : " (general cost)") << ", plan length "
+                << (task.unitCost() ? " (unit cost)" : " (general cost)") << ", plan length "
                 << result.plan.size() << ", validated\n";
   }
-  switch (result.status) {
-    case SearchStatus::kSolved:
-      return kExitOk;
-    case SearchStatus::kUnsolvable:
+  switch (status) {
+    case domains::RunStatus::kUnsolvable:
       std::cerr << "tamp plan: " << options.problem_file << ": the problem is unsolvable\n";
-      return kExitUnsolved;
-    case SearchStatus::kTimeout:
+      break;
+    case domains::RunStatus::kTimeLimit:
       std::cerr << "tamp plan: time limit of " << options.time_limit_s << " s reached\n";
-      return kExitLimit;
-    case SearchStatus::kMemoryLimit:
+      break;
+    case domains::RunStatus::kMemoryLimit:
       std::cerr << "tamp plan: memory limit of " << options.memory_limit << " reached\n";
-      return kExitLimit;
+      break;
+    default:
+      break;
   }
-  return kExitInternalError;
+  return exitCodeOf(status);
 }
 
 int runPddlWrite(const PddlWriteOptions& options) {

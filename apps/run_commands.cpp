@@ -8,13 +8,29 @@
 #include "exit_codes.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/idan/and_or_graph.h"
+#include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/pddl_error.h"
+#include "tamp/pddl/search/search_factory.h"
 
 namespace tamp::apps {
 namespace {
 
 using domains::RunRecord;
 namespace clutter = domains::clutter;
+
+// "idan, astar-<h>, gbfs-<h> or ucs, h one of blind, ...": the planner names, from the tables.
+std::string plannerChoices() {
+  std::vector<std::string> planners{"idan"};
+  for (const pddl::SearchEntry& s : pddl::searchTable())
+    planners.push_back(std::string(s.name) + (s.fixed_heuristic.empty() ? "-<h>" : ""));
+  std::string text = "expected ";
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == planners.size() ? " or " : ", ") + planners[i];
+  text += ", h one of ";
+  const auto& heuristics = pddl::heuristicNames();
+  for (std::size_t i = 0; i < heuristics.size(); ++i) text += (i == 0 ? "" : ", ") + heuristics[i];
+  return text + " (optionally @conditional, @counts or @chain)";
+}
 
 // Checks what only a run can check; one clear line and the exit code on failure.
 int validate(const RunOptions& o) {
@@ -24,14 +40,8 @@ int validate(const RunOptions& o) {
                  "graph specs and PDDL encodings, not yet a world)\n";
     return kExitUsage;
   }
-  if (o.world != "symbolic" && o.world != "geometric") {
-    std::cerr << "tamp: --world " << o.world << ": expected symbolic or geometric\n";
-    return kExitUsage;
-  }
   if (o.planner != "idan" && !clutter::parsePddlPlannerName(o.planner)) {
-    std::cerr << "tamp: --planner " << o.planner
-              << ": expected idan, astar-<h>, gbfs-<h> or ucs, h one of blind, goalcount, hmax, "
-                 "hadd, ff, lmcut (optionally @conditional, @counts or @chain)\n";
+    std::cerr << "tamp: --planner " << o.planner << ": " << plannerChoices() << "\n";
     return kExitUsage;
   }
   return kExitOk;
@@ -44,21 +54,12 @@ RunRecord runOne(const RunOptions& o) {
   config.failures = o.failures;
   config.candidates = o.candidates;
   config.depth_limit = o.depth_limit;
-  config.world = o.world;
-  const clutter::ClutterInstance instance =
-      clutter::generateClutterInstanceFor(o.world, config.instance);
-  if (o.planner == "idan") return clutter::runClutterIdan(instance, config);
+  const clutter::ClutterProblem problem = clutter::makeClutterProblem(o.world, config.instance);
+  if (o.planner == "idan") return clutter::runClutterIdan(problem, config);
   clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
   planner.time_limit_s = o.time_limit_s;
   planner.max_replans = o.depth_limit;
-  return clutter::runClutterPddl(instance, config, planner);
-}
-
-int exitCodeOf(const RunRecord& r) {
-  if (r.status == "solved") return kExitOk;
-  if (r.status == "time_limit" || r.status == "memory_limit" || r.status == "depth_limit")
-    return kExitLimit;
-  return kExitUnsolved;
+  return clutter::runClutterPddl(problem, config, planner);
 }
 
 // Where records go: stdout, or a file opened for appending (shards and reruns concatenate).
@@ -96,10 +97,10 @@ int runRun(const RunOptions& options) {
     RecordSink sink(options.out);
     const RunRecord r = runOne(options);
     domains::writeJsonLine(sink.stream(), r);
-    if (r.status != "solved")
+    if (r.status != domains::RunStatus::kSolved)
       std::cerr << "tamp run: " << options.planner << " on " << options.objects << " objects, seed "
                 << options.seed << ": " << r.status << "\n";
-    return exitCodeOf(r);
+    return exitCodeOf(r.status);
   } catch (const idan::GraphError& e) {
     std::cerr << "tamp: error: " << e.what() << "\n";
     return kExitBadInput;

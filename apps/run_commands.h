@@ -5,13 +5,15 @@
 #include <string>
 #include <vector>
 
+#include "tamp/domains/world_kind.h"
+
 namespace tamp::apps {
 
 struct RunOptions {
   std::string domain = "clutter";
   std::string planner =
       "idan";  ///< idan, astar-<h>, gbfs-<h>, ucs; `@encoding` picks a PDDL encoding
-  std::string world = "geometric";
+  domains::WorldKind world = domains::WorldKind::kGeometric;
   std::size_t objects = 8;
   std::uint64_t seed = 1;
   bool failures = false;

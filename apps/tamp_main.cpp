@@ -9,6 +9,9 @@
 #include "graph_commands.h"
 #include "plan_command.h"
 #include "run_commands.h"
+#include "tamp/domains/world_kind.h"
+#include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/search/search_factory.h"
 
 int main(int argc, char** argv) {
   using namespace tamp::apps;
@@ -58,12 +61,14 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("PROBLEM", plan.problem_file, "PDDL problem file")
       ->required()
       ->check(CLI::ExistingFile);
-  plan_cmd->add_option("--search", plan.search, "astar (eager, reopening), gbfs or ucs")
+  plan_cmd
+      ->add_option("--search", plan.search,
+                   "astar (eager, reopening), gbfs or ucs (always blind); see search_factory.h")
       ->capture_default_str()
-      ->check(CLI::IsMember({"astar", "gbfs", "ucs"}));
+      ->check(CLI::IsMember(tamp::pddl::searchNames()));
   plan_cmd->add_option("--heuristic", plan.heuristic, "blind, goalcount, hmax, hadd, ff or lmcut")
       ->capture_default_str()
-      ->check(CLI::IsMember({"blind", "goalcount", "hmax", "hadd", "ff", "lmcut"}));
+      ->check(CLI::IsMember(tamp::pddl::heuristicNames()));
   plan_cmd
       ->add_option("--time-limit", plan.time_limit_s,
                    "Seconds for parse + grounding + search (0: none)")
@@ -94,10 +99,20 @@ int main(int argc, char** argv) {
   RunOptions run;
   auto addRunOptions = [](CLI::App* cmd, RunOptions& o, bool single) {
     cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
+    // The world kind is parsed here, once; CLI11 stores an enum through its integer value.
+    const CLI::Validator world_kind(
+        [](std::string& text) -> std::string {
+          const auto world = tamp::domains::parseWorldKind(text);
+          if (!world) return text + ": expected symbolic or geometric";
+          text = std::to_string(static_cast<int>(*world));
+          return {};
+        },
+        "symbolic|geometric");
     cmd->add_option("--world", o.world,
                     "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
                     "for sizes motion planning cannot reach)")
-        ->capture_default_str();
+        ->transform(world_kind)
+        ->default_str(std::string(tamp::domains::toString(o.world)));
     if (single) {
       cmd->add_option("--planner", o.planner,
                       "idan, or the PDDL baseline: astar-<h>, gbfs-<h>, ucs with h in blind, "

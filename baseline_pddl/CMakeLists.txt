@@ -17,7 +17,10 @@ add_library(tamp_pddl
   src/heuristics/lmcut_heuristic.cpp
   src/heuristics/heuristic_factory.cpp
   src/search/eager_search.cpp
+  src/search/search_factory.cpp
+  src/solve.cpp
+  src/pddl_tamp_loop.cpp
 )
 add_library(tamp::pddl ALIAS tamp_pddl)
 target_include_directories(tamp_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tamp_pddl PRIVATE tamp_warnings)
+target_link_libraries(tamp_pddl PUBLIC tamp::stopwatch PRIVATE tamp_warnings)

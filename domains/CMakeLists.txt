@@ -21,6 +21,8 @@ target_link_libraries(tamp_pddl_writers PUBLIC tamp::pddl PRIVATE tamp_warnings)
 
 add_library(tamp_domains
   src/run_record.cpp
+  src/run_status.cpp
+  src/world_kind.cpp
   ${TAMP_CODE_VERSION_CPP}
   clutter/src/clutter_instance.cpp
   clutter/src/clutter_state.cpp
@@ -29,7 +31,10 @@ add_library(tamp_domains
   clutter/src/clutter_knowledge_base.cpp
   clutter/src/symbolic_motion_planner.cpp
   clutter/src/clutter_idan_interface.cpp
+  clutter/src/clutter_problem.cpp
   clutter/src/clutter_backend.cpp
+  clutter/src/clutter_problem_writer.cpp
+  clutter/src/clutter_action_binding.cpp
   clutter/src/clutter_runs.cpp
   clutter/src/clutter_pddl_run.cpp
   clutter/src/geometric_clutter_instance.cpp
@@ -41,6 +46,6 @@ add_dependencies(tamp_domains tamp_code_version)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
-target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry PRIVATE tamp::pddl tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
+target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry tamp::pddl tamp::stopwatch PRIVATE tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

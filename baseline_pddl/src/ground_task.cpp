@@ -5,9 +5,12 @@ namespace tamp::pddl {
 GroundTask::GroundTask(std::vector<std::string> atom_names, std::vector<Operator> operators,
                        std::vector<int> initial, std::vector<int> goal,
                        std::vector<int> negative_goal, bool goal_reachable, bool unit_cost,
-                       GroundingStats stats)
+                       GroundingStats stats, std::vector<std::string> schema_names,
+                       std::vector<std::string> object_names)
     : atom_names_(std::move(atom_names)),
       operators_(std::move(operators)),
+      schema_names_(std::move(schema_names)),
+      object_names_(std::move(object_names)),
       initial_(std::move(initial)),
       goal_(std::move(goal)),
       negative_goal_(std::move(negative_goal)),

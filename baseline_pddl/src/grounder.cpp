@@ -362,6 +362,8 @@ class Grounder {
         op.name = "(" + a.name;
         for (int o : params) op.name += " " + problem_.objects[o];
         op.name += ")";
+        op.schema = static_cast<int>(ai);
+        op.args = params;
         op.cost = evaluateCost(a, params);
         for (const EffectRule& r : a.effects) {
           forEachQuantified(a, r, binding, [&](const std::vector<int>& b) {
@@ -419,7 +421,13 @@ class Grounder {
     stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return GroundTask(std::move(names), std::move(ops), std::move(initial), std::move(goal),
                       std::move(negative_goal), goal_reachable, !problem_.minimize_total_cost,
-                      stats);
+                      stats, schemaNames(), problem_.objects);
+  }
+
+  std::vector<std::string> schemaNames() const {
+    std::vector<std::string> names;
+    for (const ActionSchema& a : domain_.actions) names.push_back(a.name);
+    return names;
   }
 
   const Domain& domain_;

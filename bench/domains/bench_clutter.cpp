@@ -25,24 +25,24 @@ void report(benchmark::State& state, double tp, double depth, double solved, dou
 }
 
 void BM_ClutterIdan(benchmark::State& state) {
-  const ClutterInstance instance = instanceOf(state);
+  const ClutterProblem instance(instanceOf(state));
   ClutterRunConfig config;
   tamp::domains::RunRecord r;
   for (auto _ : state) r = runClutterIdan(instance, config);
-  report(state, r.tp_time_s, static_cast<double>(r.depth), r.status == "solved",
-         static_cast<double>(r.states_expanded));
+  report(state, r.tp_time_s, static_cast<double>(r.depth),
+         r.status == tamp::domains::RunStatus::kSolved, static_cast<double>(r.states_expanded));
 }
 BENCHMARK(BM_ClutterIdan)->RangeMultiplier(2)->Range(8, 1024)->Unit(benchmark::kMicrosecond);
 
 void BM_ClutterPddl(benchmark::State& state, const char* planner_name) {
-  const ClutterInstance instance = instanceOf(state);
+  const ClutterProblem instance(instanceOf(state));
   ClutterRunConfig config;
   PddlPlannerConfig planner = *parsePddlPlannerName(planner_name);
   planner.time_limit_s = 2.0;
   tamp::domains::RunRecord r;
   for (auto _ : state) r = runClutterPddl(instance, config, planner);
-  report(state, r.tp_time_s, static_cast<double>(r.depth), r.status == "solved",
-         static_cast<double>(r.states_expanded));
+  report(state, r.tp_time_s, static_cast<double>(r.depth),
+         r.status == tamp::domains::RunStatus::kSolved, static_cast<double>(r.states_expanded));
 }
 BENCHMARK_CAPTURE(BM_ClutterPddl, astar_ff_counts, "astar-ff")
     ->RangeMultiplier(2)

@@ -19,11 +19,11 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   j["domain"] = r.domain;
   j["planner"] = r.planner;
   j["planner_options"] = r.planner_options;
-  j["world"] = r.world;
+  j["world"] = std::string(toString(r.world));
   j["objects"] = r.objects;
   j["seed"] = r.seed;
   j["failures"] = r.failures;
-  j["status"] = r.status;
+  j["status"] = std::string(toString(r.status));
   j["depth"] = r.depth;
   j["retry_graphs"] = r.retry_graphs;
   j["tp_time_s"] = r.tp_time_s;

@@ -32,7 +32,7 @@ TEST(ClutterIdan, WithoutFailuresRemovesExactlyTheBlockingSet) {
       std::vector<Location> final;
       const RunRecord r = runClutterIdan(testConfig(objects, seed, false), &final);
       SCOPED_TRACE(std::to_string(objects) + " objects, seed " + std::to_string(seed));
-      ASSERT_EQ(r.status, "solved");
+      ASSERT_EQ(r.status, RunStatus::kSolved);
       EXPECT_TRUE(targetInHand(final, testConfig(objects, seed, false)));
       expectAccountedFor(final, objects);
       EXPECT_EQ(r.objects_rearranged, r.blocking_set_size);
@@ -51,7 +51,7 @@ TEST(ClutterIdan, WithFailuresRetryGraphsAppearAndRunsSucceed) {
     std::vector<Location> final;
     const RunRecord r = runClutterIdan(testConfig(16, seed, true), &final);
     SCOPED_TRACE("seed " + std::to_string(seed));
-    ASSERT_EQ(r.status, "solved");
+    ASSERT_EQ(r.status, RunStatus::kSolved);
     EXPECT_TRUE(targetInHand(final, testConfig(16, seed, true)));
     expectAccountedFor(final, 16);
     // d = graphs ended in a failure node (one object stored or pushed each) + retry graphs + the
@@ -83,7 +83,7 @@ TEST(ClutterIdan, UngraspableTargetEndsWithNoFeasibleTransition) {
   inst.objects[inst.target].large = true;  // too wide for the gripper, and nothing to push
   for (auto& b : inst.blockers) b.clear();
   const RunRecord r = runClutterIdan(inst, testConfig(4, 1, false));
-  EXPECT_EQ(r.status, "no_feasible_transition");
+  EXPECT_EQ(r.status, RunStatus::kNoFeasibleTransition);
   EXPECT_EQ(r.depth, 1u);
 }
 
@@ -94,7 +94,7 @@ TEST(ClutterIdan, DepthLimitEndsUnsolved) {
     if (runClutterIdan(c).blocking_set_size == 0) continue;
     c.depth_limit = 1;
     const RunRecord r = runClutterIdan(c);
-    EXPECT_EQ(r.status, "depth_limit");
+    EXPECT_EQ(r.status, RunStatus::kDepthLimit);
     EXPECT_EQ(r.depth, 1u);
     return;
   }

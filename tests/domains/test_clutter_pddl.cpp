@@ -42,7 +42,7 @@ TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
             runClutterPddl(inst, testConfig(objects, seed, false), planner(name), &final);
         SCOPED_TRACE(std::string(name) + ", " + std::to_string(objects) + " objects, seed " +
                      std::to_string(seed));
-        ASSERT_EQ(r.status, "solved");
+        ASSERT_EQ(r.status, RunStatus::kSolved);
         EXPECT_TRUE(targetInHand(final, inst));
         EXPECT_EQ(final.size(), objects);
         EXPECT_EQ(r.objects_rearranged, r.blocking_set_size);
@@ -61,7 +61,7 @@ TEST(ClutterPddl, ReplansAfterFailuresAndStillSucceeds) {
     const RunRecord r =
         runClutterPddl(inst, testConfig(12, seed, true), planner("astar-ff"), &final);
     SCOPED_TRACE("seed " + std::to_string(seed));
-    ASSERT_EQ(r.status, "solved");
+    ASSERT_EQ(r.status, RunStatus::kSolved);
     EXPECT_TRUE(targetInHand(final, inst));
     EXPECT_EQ(r.depth, r.replans + 1);
     replanned += r.replans > 0;
@@ -73,7 +73,7 @@ TEST(ClutterPddl, UngraspableTargetIsUnsolvable) {
   ClutterInstance inst = generateClutterInstance(testConfig(4, 2, false).instance);
   inst.objects[inst.target].large = true;
   const RunRecord r = runClutterPddl(inst, testConfig(4, 2, false), planner("astar-blind"));
-  EXPECT_EQ(r.status, "unsolvable");
+  EXPECT_EQ(r.status, RunStatus::kUnsolvable);
 }
 
 // Both planners on identical random instances: they agree on solvability, and optimal A* never
@@ -88,7 +88,8 @@ TEST(ClutterPddl, AgreesWithIdanOnRandomInstances) {
     const RunRecord idan = runClutterIdan(inst, c);
     const RunRecord astar = runClutterPddl(inst, c, planner("astar-lmcut"));
     SCOPED_TRACE("instance " + std::to_string(k));
-    const bool idan_solved = idan.status == "solved", astar_solved = astar.status == "solved";
+    const bool idan_solved = idan.status == RunStatus::kSolved,
+               astar_solved = astar.status == RunStatus::kSolved;
     EXPECT_EQ(idan_solved, astar_solved) << idan.status << " vs " << astar.status;
     if (idan_solved && astar_solved) {
       ++solved;

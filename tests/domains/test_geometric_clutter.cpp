@@ -243,7 +243,6 @@ TEST(GeometricClutterWorld, BlockedObjectsHaveNoMotion) {
 
 ClutterRunConfig geometricConfig(std::size_t objects, std::uint64_t seed) {
   ClutterRunConfig c;
-  c.world = "geometric";
   c.instance.objects = objects;
   c.instance.seed = seed;
   c.failures = false;
@@ -264,18 +263,19 @@ std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_se
   std::size_t rearranged_total = 0, runs = 0, solved = 0;
   for (std::uint64_t seed = 1; seed <= max_seed && solved < want; ++seed) {
     const ClutterRunConfig c = geometricConfig(objects, seed);
-    const ClutterInstance inst = generateClutterInstanceFor("geometric", c.instance);
+    const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
+    const ClutterInstance& inst = problem.instance;
     if (blocked_only && blockingSet(inst, inst.target).empty()) continue;
     ++runs;
     SCOPED_TRACE("seed " + std::to_string(seed));
     std::vector<Location> final_idan, final_pddl;
-    const RunRecord idan = runClutterIdan(inst, c, &final_idan);
-    EXPECT_EQ(idan.world, "geometric");
+    const RunRecord idan = runClutterIdan(problem, c, &final_idan);
+    EXPECT_EQ(idan.world, WorldKind::kGeometric);
     EXPECT_GT(idan.mp_attempts, 0u);
     EXPECT_EQ(final_idan.size(), objects);
     EXPECT_EQ(idan.blocking_set_size, blockingSet(inst, inst.target).size());
-    if (idan.status != "solved") {
-      EXPECT_EQ(idan.status, "no_feasible_transition");
+    if (idan.status != RunStatus::kSolved) {
+      EXPECT_EQ(idan.status, RunStatus::kNoFeasibleTransition);
       continue;
     }
     ++solved;
@@ -292,8 +292,9 @@ std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_se
               idan.learned_blockers + idan.no_motion_noted + idan.execution_failures);
     rearranged_total += idan.objects_rearranged;
 
-    const RunRecord pddl = runClutterPddl(inst, c, *parsePddlPlannerName("astar-ff"), &final_pddl);
-    EXPECT_EQ(pddl.status, "solved");
+    const RunRecord pddl =
+        runClutterPddl(problem, c, *parsePddlPlannerName("astar-ff"), &final_pddl);
+    EXPECT_EQ(pddl.status, RunStatus::kSolved);
     EXPECT_TRUE(inHand(final_pddl[inst.target]));
     EXPECT_EQ(final_pddl.size(), objects);
     EXPECT_EQ(pddl.objects_rearranged, pddl.blocking_set_known);
@@ -317,12 +318,11 @@ TEST(GeometricClutterRuns, BothPlannersRearrangeTheBlockersAt8Objects) {
 }
 
 TEST(GeometricClutterRuns, UnknownWorldIsRefused) {
-  ClutterInstance inst = generateClutterInstance({});
-  ClutterBackendOptions o;
-  o.world = "nowhere";
-  EXPECT_THROW(makeClutterBackend(inst, o), std::invalid_argument);
-  o.world = "geometric";  // a symbolic instance does not fit the geometric scene
-  EXPECT_THROW(makeClutterBackend(inst, o), std::invalid_argument);
+  EXPECT_FALSE(parseWorldKind("nowhere"));
+  EXPECT_EQ(parseWorldKind("geometric"), WorldKind::kGeometric);
+  ClutterProblem problem(generateClutterInstance({}));
+  problem.world = WorldKind::kGeometric;  // a symbolic instance has no geometric scene
+  EXPECT_THROW(makeClutterBackend(problem, {}), std::invalid_argument);
 }
 
 }  // namespace

@@ -138,15 +138,14 @@ TEST(GeometricPush, BothPlannersRetrieveTheTargetBehindALargeObject) {
   const auto g = behindALargeObject();
   const ClutterInstance& inst = g->instance;
   const ObjectId t = idOf(inst, "target"), big = idOf(inst, "big");
+  const ClutterProblem problem(g);
   ClutterRunConfig c;
-  c.world = "geometric";
-  c.geometric_scene = g;
   std::vector<Location> idan_final, pddl_final;
-  const RunRecord idan = runClutterIdan(inst, c, &idan_final);
-  const RunRecord pddl = runClutterPddl(inst, c, *parsePddlPlannerName("astar-ff"), &pddl_final);
+  const RunRecord idan = runClutterIdan(problem, c, &idan_final);
+  const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("astar-ff"), &pddl_final);
   for (const auto& [r, final] : {std::pair{idan, idan_final}, std::pair{pddl, pddl_final}}) {
     SCOPED_TRACE(r.planner);
-    EXPECT_EQ(r.status, "solved");
+    EXPECT_EQ(r.status, RunStatus::kSolved);
     ASSERT_EQ(final.size(), inst.objects.size());
     EXPECT_TRUE(final[t] == Location::kLeftHand || final[t] == Location::kRightHand);
     EXPECT_EQ(final[big], Location::kPushedAside);

@@ -19,24 +19,24 @@ TEST(GeometricClutterRetries, AFailedExecutionGrowsARetryGraphAndTheRunStillSucc
   // graph. Failures are a function of (seed, kind, object, n), so the PDDL loop meets the same
   // failure and replans.
   ClutterRunConfig c;
-  c.world = "geometric";
   c.instance.objects = 4;
   c.instance.seed = 1;
   c.failures = true;
   c.candidates = 1;
-  const ClutterInstance inst = generateClutterInstanceFor("geometric", c.instance);
+  const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
+  const ClutterInstance& inst = problem.instance;
 
   std::vector<Location> idan_final, pddl_final;
-  const RunRecord idan = runClutterIdan(inst, c, &idan_final);
-  ASSERT_EQ(idan.status, "solved");
+  const RunRecord idan = runClutterIdan(problem, c, &idan_final);
+  ASSERT_EQ(idan.status, RunStatus::kSolved);
   EXPECT_GT(idan.execution_failures, 0u);
   EXPECT_GT(idan.retry_graphs, 0u);
   EXPECT_GT(idan.depth, idan.objects_rearranged + 1);  // retries deepen the network
   EXPECT_EQ(idan.depth, idan.objects_rearranged + 1 + idan.retry_graphs);
   EXPECT_TRUE(inHand(idan_final[inst.target]));
 
-  const RunRecord pddl = runClutterPddl(inst, c, *parsePddlPlannerName("astar-ff"), &pddl_final);
-  ASSERT_EQ(pddl.status, "solved");
+  const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("astar-ff"), &pddl_final);
+  ASSERT_EQ(pddl.status, RunStatus::kSolved);
   EXPECT_EQ(pddl.execution_failures, idan.execution_failures);  // the same draws
   EXPECT_GT(pddl.replans, 0u);
   EXPECT_TRUE(inHand(pddl_final[inst.target]));

@@ -85,7 +85,7 @@ TEST(Cli, LimitsExitWithFive) {
   const CliRun j = tamp("plan " + files + " --memory-limit 1K --json");
   EXPECT_EQ(j.exit_code, 5);
   const auto object = nlohmann::json::parse(j.out);
-  EXPECT_EQ(object["status"], "memory-limit");
+  EXPECT_EQ(object["status"], "memory_limit");
   EXPECT_EQ(object["phase"], "grounding");
   EXPECT_EQ(tamp("plan " + files + " --memory-limit 4Q").exit_code, 2);
   // A time limit already spent by parsing ends the run while grounding, with the same code.

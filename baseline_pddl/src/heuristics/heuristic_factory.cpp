@@ -1,5 +1,6 @@
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 
+#include "../name_list.h"
 #include "tamp/pddl/heuristics/blind_heuristic.h"
 #include "tamp/pddl/heuristics/goal_count_heuristic.h"
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
@@ -7,22 +8,55 @@
 #include "tamp/pddl/pddl_error.h"
 
 namespace tamp::pddl {
+namespace {
+
+template <class H>
+std::unique_ptr<Heuristic> make(const GroundTask& task) {
+  return std::make_unique<H>(task);
+}
+
+template <RelaxationKind kKind>
+std::unique_ptr<Heuristic> makeRelaxation(const GroundTask& task) {
+  return std::make_unique<RelaxationHeuristic>(task, kKind);
+}
+
+}  // namespace
+
+const std::vector<HeuristicEntry>& heuristicTable() {
+  static const std::vector<HeuristicEntry> table = {
+      {"blind", true, &make<BlindHeuristic>},
+      {"goalcount", false, &make<GoalCountHeuristic>},
+      {"hmax", true, &makeRelaxation<RelaxationKind::kMax>},
+      {"hadd", false, &makeRelaxation<RelaxationKind::kAdd>},
+      {"ff", false, &makeRelaxation<RelaxationKind::kFF>},
+      {"lmcut", true, &make<LmCutHeuristic>},
+  };
+  return table;
+}
 
 const std::vector<std::string>& heuristicNames() {
-  static const std::vector<std::string> names = {"blind", "goalcount", "hmax",
-                                                 "hadd",  "ff",        "lmcut"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const HeuristicEntry& e : heuristicTable()) out.emplace_back(e.name);
+    return out;
+  }();
   return names;
 }
 
+const HeuristicEntry* lookupHeuristic(std::string_view name) {
+  for (const HeuristicEntry& e : heuristicTable())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+const HeuristicEntry& findHeuristic(std::string_view name) {
+  if (const HeuristicEntry* e = lookupHeuristic(name)) return *e;
+  throw PddlError("unknown heuristic '" + std::string(name) + "'; expected " +
+                  detail::nameList(heuristicNames()));
+}
+
 std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task) {
-  if (name == "blind") return std::make_unique<BlindHeuristic>(task);
-  if (name == "goalcount") return std::make_unique<GoalCountHeuristic>(task);
-  if (name == "hmax") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kMax);
-  if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kAdd);
-  if (name == "ff") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kFF);
-  if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task);
-  throw PddlError("unknown heuristic '" + name +
-                  "'; expected blind, goalcount, hmax, hadd, ff or lmcut");
+  return findHeuristic(name).make(task);
 }
 
 }  // namespace tamp::pddl

@@ -2,13 +2,10 @@
 
 #include <stdexcept>
 
+#include "tamp/stopwatch.h"
+
 namespace tamp::domains::clutter {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::optional<Arm> armOfRole(const std::string& role) {
   if (role == "left_arm") return Arm::kLeft;
@@ -71,9 +68,11 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
 
 idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph& graph,
                                                      idan::ArcId arc) {
-  auto start = Clock::now();
-  const auto plan = ground(graph.graph().arc(arc));
-  grounding_seconds_ += since(start);
+  std::optional<std::vector<Primitive>> plan;
+  {
+    ScopedTimer timer(grounding_seconds_);
+    plan = ground(graph.graph().arc(arc));
+  }
   if (!plan) return idan::TransitionResult::noMotion();
 
   const int candidates = planner_.simulate(*plan, kb_.state());

@@ -1,6 +1,5 @@
 #include "tamp/domains/clutter/clutter_runs.h"
 
-#include <chrono>
 #include <map>
 #include <memory>
 
@@ -8,6 +7,7 @@
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
+#include "tamp/stopwatch.h"
 
 namespace tamp::domains::clutter {
 
@@ -22,8 +22,7 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 }  // namespace
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
-  return {config.world, config.failures, config.failure_model, config.candidates,
-          config.geometric_scene};
+  return {config.failures, config.failure_model, config.candidates};
 }
 
 void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
@@ -39,16 +38,17 @@ std::string defaultClutterGraphSpec() {
 }
 
 RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* final_locations) {
-  return runClutterIdan(generateClutterInstanceFor(config.world, config.instance), config,
+  return runClutterIdan(makeClutterProblem(WorldKind::kSymbolic, config.instance), config,
                         final_locations);
 }
 
-RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig& config,
+RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& config,
                          std::vector<Location>* final_locations) {
-  const auto wall_start = std::chrono::steady_clock::now();
+  const Stopwatch wall;
+  const ClutterInstance& instance = problem.instance;
   const auto graph =
       loadGraphOnce(config.graph_spec.empty() ? defaultClutterGraphSpec() : config.graph_spec);
-  ClutterBackend backend = makeClutterBackend(instance, backendOptions(config));
+  ClutterBackend backend = makeClutterBackend(problem, backendOptions(config));
   ClutterWorld& world = *backend.world;
   ClutterKnowledgeBase kb(instance);
   ClutterIdanInterface tmp(world, kb, *backend.motion_planner);
@@ -63,11 +63,11 @@ RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig
   r.planner_options = {{"depth_limit", std::to_string(config.depth_limit)},
                        {"candidates", std::to_string(config.candidates)},
                        {"graph", graph->name()}};
-  r.world = config.world;
+  r.world = problem.world;
   r.objects = instance.objects.size();
   r.seed = instance.seed;
   r.failures = config.failures;
-  r.status = std::string(idan::toString(result.status));
+  r.status = runStatusOf(result.status);
   r.depth = result.depth;
   r.retry_graphs = result.retry_graphs;
   r.tp_graph_s = result.graph_seconds;
@@ -83,8 +83,7 @@ RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig
   recordKnowledge(kb, r);
   r.states_expanded = result.transitions_requested;
   r.peak_memory_mb = peakMemoryMb();
-  r.wall_time_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.wall_time_s = wall.seconds();
   if (final_locations) *final_locations = world.state().locations();
   return r;
 }

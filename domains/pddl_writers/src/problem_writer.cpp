@@ -23,7 +23,7 @@ const std::map<std::string, std::vector<std::string>>& catalogue() {
 }
 
 std::string obj(int i) {
-  return "o" + std::to_string(i + 1);
+  return sceneObjectName(i);
 }
 std::string num(int n) {
   return "n" + std::to_string(n);
@@ -68,6 +68,14 @@ void writeObjectFacts(std::ostringstream& init, const ClutterScene& s, const cha
 
 }  // namespace
 
+std::string sceneObjectName(int k) {
+  return "o" + std::to_string(k + 1);
+}
+
+const char* clutterArmName(int agent) {
+  return agent == 0 ? "left" : "right";
+}
+
 const std::vector<std::string>& encodingNames(const std::string& domain) {
   const auto it = catalogue().find(domain);
   if (it == catalogue().end())
@@ -99,7 +107,7 @@ std::string writeClutterProblem(const ClutterScene& s, const std::string& encodi
   for (int i = 0; i < s.objects; ++i) objects << " " << obj(i);
   objects << " - obj";
   writeNumbers(objects, init, max_count);
-  static const char* const kArms[] = {"left", "right"};
+  static const char* const kArms[] = {clutterArmName(0), clutterArmName(1)};
   writeFreeAgents(init, s, kArms, 2);
   writeObjectFacts(init, s, kArms);
   if (encoding == "chain") {

@@ -28,6 +28,11 @@ struct Operator {
   std::vector<int> add;
   std::vector<int> del;
   std::vector<ConditionalEffect> conditional;
+  /// What the operator instantiates, for code that acts on it (a domain binding ground actions
+  /// to its primitives) without reading `name`: the action schema (GroundTask::schemaName) and
+  /// the objects bound to its parameters, in order (GroundTask::objectName).
+  int schema = -1;
+  std::vector<int> args;
 };
 
 struct GroundingStats {
@@ -42,13 +47,21 @@ class GroundTask {
  public:
   GroundTask(std::vector<std::string> atom_names, std::vector<Operator> operators,
              std::vector<int> initial, std::vector<int> goal, std::vector<int> negative_goal,
-             bool goal_reachable, bool unit_cost, GroundingStats stats);
+             bool goal_reachable, bool unit_cost, GroundingStats stats,
+             std::vector<std::string> schema_names = {},
+             std::vector<std::string> object_names = {});
 
   int numAtoms() const { return static_cast<int>(atom_names_.size()); }
   int numOperators() const { return static_cast<int>(operators_.size()); }
   const std::string& atomName(int atom) const { return atom_names_[atom]; }
   const Operator& op(int id) const { return operators_[id]; }
   const std::vector<Operator>& operators() const { return operators_; }
+  /// Name of the action schema Operator::schema refers to, e.g. "move".
+  const std::string& schemaName(int schema) const { return schema_names_[schema]; }
+  int numSchemas() const { return static_cast<int>(schema_names_.size()); }
+  /// Name of the problem object (domain constants first) an Operator::args entry refers to.
+  const std::string& objectName(int object) const { return object_names_[object]; }
+  int numObjects() const { return static_cast<int>(object_names_.size()); }
   /// Atoms true in the initial state (sorted); all others are false.
   const std::vector<int>& initial() const { return initial_; }
   const std::vector<int>& goal() const { return goal_; }
@@ -67,6 +80,8 @@ class GroundTask {
  private:
   std::vector<std::string> atom_names_;
   std::vector<Operator> operators_;
+  std::vector<std::string> schema_names_;
+  std::vector<std::string> object_names_;
   std::vector<int> initial_;
   std::vector<int> goal_;
   std::vector<int> negative_goal_;

@@ -7,17 +7,20 @@
 #include <ostream>
 #include <string>
 
+#include "tamp/domains/run_status.h"
+#include "tamp/domains/world_kind.h"
+
 namespace tamp::domains {
 
 struct RunRecord {
   std::string domain;
   std::string planner;
   std::map<std::string, std::string> planner_options;
-  std::string world = "symbolic";
+  WorldKind world = WorldKind::kSymbolic;
   std::size_t objects = 0;
   std::uint64_t seed = 0;
   bool failures = false;
-  std::string status;
+  RunStatus status = RunStatus::kSolved;
   std::size_t depth = 0;
   std::size_t retry_graphs = 0;
   double tp_time_s = 0, tp_graph_s = 0, tp_search_s = 0, tp_grounding_s = 0;

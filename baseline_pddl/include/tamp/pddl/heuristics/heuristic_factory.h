@@ -1,6 +1,9 @@
 #pragma once
+// The heuristics of the baseline by name, in one table (name, factory, admissible): what
+// `tamp plan --heuristic`, the planner names of run records and pddl::solve accept.
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "tamp/pddl/ground_task.h"
@@ -8,10 +11,25 @@
 
 namespace tamp::pddl {
 
-/// The names accepted by makeHeuristic, in a stable order.
+struct HeuristicEntry {
+  std::string_view name;
+  /// Never overestimates the optimal cost (A* with it returns optimal plans).
+  bool admissible = false;
+  std::unique_ptr<Heuristic> (*make)(const GroundTask& task);
+};
+
+/// Every heuristic, in a stable order.
+const std::vector<HeuristicEntry>& heuristicTable();
+
+/// The entry named `name`; throws PddlError naming the valid choices otherwise.
+const HeuristicEntry& findHeuristic(std::string_view name);
+/// The entry named `name`, or null.
+const HeuristicEntry* lookupHeuristic(std::string_view name);
+
+/// The names of heuristicTable(), in its order.
 const std::vector<std::string>& heuristicNames();
 
-/// blind, goalcount, hmax, hadd, ff, lmcut; throws PddlError naming the valid choices otherwise.
+/// findHeuristic(name).make(task).
 std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task);
 
 }  // namespace tamp::pddl

@@ -6,7 +6,6 @@
 // transition, executes it in the world trying the next candidate while execution fails, and
 // reports the new configuration, NULL, or that no motion exists.
 
-#include <chrono>
 #include <optional>
 #include <vector>
 

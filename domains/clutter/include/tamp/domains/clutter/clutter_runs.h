@@ -1,35 +1,33 @@
 #pragma once
-// One run of a planner on a clutter instance in the symbolic world, turned into a RunRecord.
-// The instance, the failure model and its seed are the same for every planner.
+// One run of a planner on a clutter problem, turned into a RunRecord. The problem, the failure
+// model and its seed are the same for every planner: TMP-IDAN runs through idan's runTmpIdan,
+// the PDDL baseline through baseline_pddl's runPddlTamp, both on one backend (clutter_backend.h)
+// and one knowledge base.
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "tamp/domains/clutter/clutter_backend.h"
-#include "tamp/domains/clutter/clutter_instance.h"
-#include "tamp/domains/clutter/symbolic_clutter_world.h"
+#include "tamp/domains/clutter/clutter_problem.h"
 #include "tamp/domains/run_record.h"
+#include "tamp/pddl/solve.h"
 
 namespace tamp::domains::clutter {
 
 struct ClutterRunConfig {
-  ClutterInstanceOptions instance;
-  std::string world = "symbolic";  ///< see clutter_backend.h
-  bool failures = false;           ///< the execution-failure model on or off
+  ClutterInstanceOptions instance;  ///< what runClutterIdan(config) generates
+  bool failures = false;            ///< the execution-failure model on or off
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
   std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
   std::string graph_spec;            ///< clutter graph spec (default: the domain's)
-  /// `geometric` only: a given scene instead of the generated one (clutter_backend.h).
-  std::shared_ptr<const GeometricClutterScene> geometric_scene;
 };
 
 /// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).
 struct PddlPlannerConfig {
-  std::string search = "astar";     ///< astar, gbfs or ucs
-  std::string heuristic = "ff";     ///< blind, goalcount, hmax, hadd, ff, lmcut
+  std::string search = "astar";     ///< a search of pddl::searchTable()
+  std::string heuristic = "ff";     ///< a heuristic of pddl::heuristicTable()
   std::string encoding = "counts";  ///< conditional, counts or chain
   /// Write only the objects that matter (the target, its current blocking set, held objects)
   /// into each problem, instead of every object on the table: the knowledge base's geometric
@@ -39,16 +37,17 @@ struct PddlPlannerConfig {
   std::size_t max_replans = 10'000;
   /// "astar-ff", "ucs", "astar-ff@chain+rel", ...: the planner's name in run records.
   std::string name() const;
+  pddl::SolveConfig solveConfig() const { return {search, heuristic}; }
 };
 
-/// Parses "astar-ff", "gbfs-lmcut", "ucs", with "@chain" (an encoding) and "+rel" (relevant
-/// objects only) as optional suffixes; nothing when the name is not a PDDL planner.
+/// Parses "astar-ff", "gbfs-lmcut", "ucs" (a search that fixes its heuristic), with "@chain"
+/// (an encoding) and "+rel" (relevant objects only) as optional suffixes; nothing when the name
+/// is not a PDDL planner.
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
 
-/// The PDDL baseline's TAMP loop on `instance`: write the problem from the knowledge base, ground
-/// and search, execute each ground action through the same motion planner and world, and replan
-/// from the observed state after a failure. Replanning counts as task planning.
-RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig& config,
+/// The PDDL baseline's TAMP loop (pddl::runPddlTamp) on `problem`, with the clutter problem
+/// writer and action binding. Stores where every object ended in `final_locations` when given.
+RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& config,
                          const PddlPlannerConfig& planner,
                          std::vector<Location>* final_locations = nullptr);
 
@@ -62,11 +61,11 @@ void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& record);
 /// The backend options of a run configuration.
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config);
 
-/// TMP-IDAN (Workflow 1) on `instance`. Stores where every object ended in `final_locations`
+/// TMP-IDAN (Workflow 1) on `problem`. Stores where every object ended in `final_locations`
 /// when given.
-RunRecord runClutterIdan(const ClutterInstance& instance, const ClutterRunConfig& config,
+RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& config,
                          std::vector<Location>* final_locations = nullptr);
-/// The same on the instance generated from `config.instance`.
+/// The same on the symbolic instance generated from `config.instance`.
 RunRecord runClutterIdan(const ClutterRunConfig& config,
                          std::vector<Location>* final_locations = nullptr);
 

@@ -22,6 +22,13 @@ std::string domainFile(const std::string& domain, const std::string& encoding);
 std::string writeProblem(const std::string& domain, const std::string& encoding, int size,
                          unsigned seed);
 
+/// The PDDL name of object `k` (0-based) of a ClutterScene in the problems written from it
+/// (clutter, multi_clutter): "o1", "o2", ...
+std::string sceneObjectName(int k);
+/// The PDDL name of clutter agent `agent` (ClutterScene::reach's index): "left", "right" (the
+/// encodings' constants).
+const char* clutterArmName(int agent);
+
 /// encoding: "conditional", "counts" or "chain".
 std::string writeClutterProblem(const ClutterScene& scene, const std::string& encoding);
 std::string writeMultiClutterProblem(const ClutterScene& scene);
@@ -32,9 +39,3 @@ std::string writeHanoiProblem(int discs, const std::string& encoding);
 std::string writeKitchenProblem(int servings, unsigned seed);
 
 }  // namespace tamp::domains::pddl_writers
-
-namespace tamp::pddl {
-/// The writers' former home, kept as an alias while domains/clutter/src/clutter_pddl_run.cpp
-/// (edited in parallel elsewhere) still spells pddl::writers; new code uses the name above.
-namespace writers = tamp::domains::pddl_writers;
-}  // namespace tamp::pddl

@@ -1,0 +1,140 @@
+#pragma once
+// The PDDL baseline's TAMP loop (DESIGN.md, "The PDDL baseline"), domain-neutral: write the
+// problem from the knowledge base, solve it (solve.h), and execute the plan's ground operators
+// one by one through the shared backend: the motion planner simulates each primitive (Workflow
+// 1's in-the-loop simulation, candidate motions), the world executes it, trying the next
+// candidate while execution fails, and the knowledge base perceives the outcome. A primitive
+// with no motion teaches the knowledge base what was in the way and the loop replans; so does an
+// execution that failed on every candidate. Replanning time counts as task planning.
+//
+// A domain supplies only its problem writer (tamp_problem_writer.h) and an ActionBinding
+// (action_binding.h); its world, motion planner and knowledge base are the ones its TMP-IDAN
+// loop uses, and only need the members the concepts below name. baseline_pddl includes no
+// domain and no geometry: the loop is a template over those three.
+#include <concepts>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "tamp/pddl/action_binding.h"
+#include "tamp/pddl/solve.h"
+#include "tamp/pddl/tamp_problem_writer.h"
+#include "tamp/stopwatch.h"
+
+namespace tamp::pddl {
+
+/// The ground truth: executes a primitive (true on success; a failure may still change the
+/// state, so a primitive is retried only while the state says it is possible).
+template <class W, class P>
+concept TampWorld = requires(W& world, const P& p) {
+  { world.execute(p) } -> std::convertible_to<bool>;
+  { world.state().possible(p) } -> std::convertible_to<bool>;
+};
+
+/// Candidate motions for a sequence of primitives from the knowledge base's state (0: none),
+/// and, after a 0, what was in the way (an optional).
+template <class M, class P, class K>
+concept TampMotionPlanner = requires(M& planner, const std::vector<P>& plan, const K& kb) {
+  { planner.simulate(plan, kb.state()) } -> std::convertible_to<int>;
+  {planner.lastObstruction() ? true : false};
+};
+
+/// Perceives the world after an execution and learns from an obstruction (true when planning
+/// again can give something else).
+template <class K, class W, class M>
+concept TampKnowledgeBase = requires(K& kb, const W& world, const M& planner) {
+  kb.perceive(world.state());
+  { kb.learn(*planner.lastObstruction()) } -> std::convertible_to<bool>;
+};
+
+struct PddlTampConfig {
+  SolveConfig solve;
+  double time_limit_s = 60.0;  ///< task planning (writing, grounding, search) over the whole run
+  std::size_t max_replans = 10'000;
+};
+
+enum class PddlTampStatus {
+  kSolved,
+  kUnsolvable,            ///< a problem written from the knowledge base has no plan
+  kTimeLimit,             ///< config.time_limit_s of task planning used up
+  kMemoryLimit,           ///< grounding or search ran out of memory
+  kReplanLimit,           ///< more than config.max_replans replans
+  kNoFeasibleTransition,  ///< a primitive had no motion and nothing new was learned
+};
+
+struct PddlTampResult {
+  PddlTampStatus status = PddlTampStatus::kSolved;
+  std::size_t plans = 0;  ///< problems solved: the first plan and every replan
+  std::size_t states_expanded = 0, states_generated = 0;
+  double grounding_seconds = 0.0;  ///< writing and parsing problems, grounding
+  double search_seconds = 0.0;     ///< heuristic construction and search
+  double binding_seconds = 0.0;    ///< turning ground operators into primitives
+};
+
+namespace detail {
+/// Writes, parses and solves the writer's next problem within what is left of the time limit,
+/// adding its times and counts to `result`; the solve with a validated plan, or nothing (with
+/// result.status set) when planning ended the run. Throws std::logic_error for a plan the
+/// validator rejects (a bug).
+std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampConfig& config,
+                                    PddlTampResult& result);
+}  // namespace detail
+
+/// Runs the loop until writer.goalReached(), or a status above ends it.
+template <class Primitive, class World, class MotionPlanner, class KnowledgeBase>
+requires TampWorld<World, Primitive> &&
+    TampMotionPlanner<MotionPlanner, Primitive, KnowledgeBase> &&
+    TampKnowledgeBase<KnowledgeBase, World, MotionPlanner>
+        PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, KnowledgeBase& kb,
+                                   TampProblemWriter& writer, ActionBinding<Primitive>& binding,
+                                   const PddlTampConfig& config) {
+  PddlTampResult result;
+  bool stuck = false;
+  while (!writer.goalReached()) {
+    if (stuck) {
+      result.status = PddlTampStatus::kNoFeasibleTransition;
+      return result;
+    }
+    if (result.plans > config.max_replans) {
+      result.status = PddlTampStatus::kReplanLimit;
+      return result;
+    }
+    ++result.plans;
+    const std::optional<SolveResult> solved = detail::planOnce(writer, config, result);
+    if (!solved) return result;
+    const GroundTask& task = *solved->task;
+    {
+      ScopedTimer timer(result.binding_seconds);
+      binding.prepare(task);
+    }
+    for (int op : solved->plan) {
+      std::optional<Primitive> p;
+      {
+        ScopedTimer timer(result.binding_seconds);
+        p = binding.bind(task.op(op).schema, task.op(op).args);
+      }
+      if (!p) continue;
+      const int candidates = motion_planner.simulate(std::vector<Primitive>{*p}, kb.state());
+      if (candidates == 0) {
+        // The knowledge base did not predict this: it learns what the motion level found in the
+        // way and the problem is written again. With nothing learned the same plan would come
+        // back, so that ends the run.
+        const auto obstruction = motion_planner.lastObstruction();
+        if (!obstruction || !kb.learn(*obstruction)) stuck = true;
+        break;
+      }
+      int failures = 0;
+      bool done = true;
+      while (!world.execute(*p))
+        if (++failures >= candidates || !world.state().possible(*p)) {
+          done = false;
+          break;
+        }
+      kb.perceive(world.state());
+      if (!done) break;  // every candidate failed: replan from what perception sees
+    }
+  }
+  return result;
+}
+
+}  // namespace tamp::pddl

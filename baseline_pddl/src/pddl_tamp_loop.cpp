@@ -1,0 +1,53 @@
+#include "tamp/pddl/pddl_tamp_loop.h"
+
+#include <stdexcept>
+
+#include "tamp/pddl/parser.h"
+
+namespace tamp::pddl::detail {
+namespace {
+
+PddlTampStatus statusOf(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kSolved:
+      return PddlTampStatus::kSolved;
+    case SearchStatus::kUnsolvable:
+      return PddlTampStatus::kUnsolvable;
+    case SearchStatus::kTimeout:
+      return PddlTampStatus::kTimeLimit;
+    case SearchStatus::kMemoryLimit:
+      return PddlTampStatus::kMemoryLimit;
+  }
+  throw std::logic_error("pddl: unknown search status");
+}
+
+}  // namespace
+
+std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampConfig& config,
+                                    PddlTampResult& result) {
+  std::optional<Problem> problem;
+  {
+    ScopedTimer timer(result.grounding_seconds);
+    problem.emplace(parseProblem(writer.writeProblem(), writer.domain(), "kb-problem"));
+  }
+  ResourceLimits limits;
+  limits.time_seconds = config.time_limit_s - result.grounding_seconds - result.search_seconds;
+  if (limits.time_seconds <= 0) {
+    result.status = PddlTampStatus::kTimeLimit;
+    return std::nullopt;
+  }
+  SolveResult solved = solve(writer.domain(), *problem, config.solve, limits);
+  result.grounding_seconds += solved.grounding_seconds;
+  result.search_seconds += solved.search_seconds;
+  result.states_expanded += static_cast<std::size_t>(solved.stats.expanded);
+  result.states_generated += static_cast<std::size_t>(solved.stats.generated);
+  if (solved.status != SearchStatus::kSolved) {
+    result.status = statusOf(solved.status);
+    return std::nullopt;
+  }
+  if (!solved.planValidated())
+    throw std::logic_error("pddl: the search returned an invalid plan: " + solved.validation.error);
+  return solved;
+}
+
+}  // namespace tamp::pddl::detail

@@ -1,0 +1,56 @@
+#include "tamp/pddl/search/search_factory.h"
+
+#include "../name_list.h"
+#include "tamp/pddl/pddl_error.h"
+#include "tamp/pddl/search/eager_search.h"
+
+namespace tamp::pddl {
+namespace {
+
+template <SearchAlgorithm kAlgorithm>
+SearchResult runEager(const GroundTask& task, Heuristic* heuristic, const SearchLimits& limits) {
+  SearchOptions options;
+  options.algorithm = kAlgorithm;
+  options.limits = limits;
+  return eagerSearch(task, heuristic, options);
+}
+
+}  // namespace
+
+const std::vector<SearchEntry>& searchTable() {
+  static const std::vector<SearchEntry> table = {
+      {"astar", "", &runEager<SearchAlgorithm::kAStar>},
+      {"gbfs", "", &runEager<SearchAlgorithm::kGreedy>},
+      {"ucs", "blind", &runEager<SearchAlgorithm::kUniformCost>},
+  };
+  return table;
+}
+
+const SearchEntry* lookupSearch(std::string_view name) {
+  for (const SearchEntry& e : searchTable())
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+const SearchEntry& findSearch(std::string_view name) {
+  if (const SearchEntry* e = lookupSearch(name)) return *e;
+  throw PddlError("unknown search '" + std::string(name) + "'; expected " +
+                  detail::nameList(searchNames()));
+}
+
+std::vector<std::string> searchNames() {
+  std::vector<std::string> names;
+  for (const SearchEntry& e : searchTable()) names.emplace_back(e.name);
+  return names;
+}
+
+std::string effectiveHeuristic(const SearchEntry& search, const std::string& heuristic) {
+  return search.fixed_heuristic.empty() ? heuristic : std::string(search.fixed_heuristic);
+}
+
+std::string plannerName(const SearchEntry& search, const std::string& heuristic) {
+  if (!search.fixed_heuristic.empty()) return std::string(search.name);
+  return std::string(search.name) + "-" + heuristic;
+}
+
+}  // namespace tamp::pddl

@@ -1,0 +1,65 @@
+#include "tamp/pddl/solve.h"
+
+#include <new>
+
+#include "tamp/pddl/grounder.h"
+#include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/search/search_factory.h"
+#include "tamp/stopwatch.h"
+
+namespace tamp::pddl {
+
+std::string SolveConfig::plannerName() const {
+  return pddl::plannerName(findSearch(search), heuristic);
+}
+
+SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfig& config,
+                  const ResourceLimits& limits) {
+  // Names are checked before any work, so a typo costs no grounding.
+  const SearchEntry& search = findSearch(config.search);
+  const HeuristicEntry& heuristic = findHeuristic(effectiveHeuristic(search, config.heuristic));
+  const Stopwatch total;
+  SolveResult result;
+  result.heuristic = std::string(heuristic.name);
+
+  Stopwatch phase;
+  GroundingResult grounded = ground(domain, problem, limits);
+  result.grounding_seconds = phase.seconds();
+  if (grounded.status != GroundingStatus::kGrounded) {
+    result.status = grounded.status == GroundingStatus::kTimeout ? SearchStatus::kTimeout
+                                                                 : SearchStatus::kMemoryLimit;
+    return result;
+  }
+  result.task.emplace(std::move(*grounded.task));
+  const GroundTask& task = *result.task;
+
+  result.phase = SolvePhase::kSearch;
+  SearchLimits search_limits = limits;
+  if (limits.time_seconds > 0) {
+    search_limits.time_seconds = limits.time_seconds - total.seconds();
+    if (search_limits.time_seconds <= 0) {
+      result.status = SearchStatus::kTimeout;
+      return result;
+    }
+  }
+  phase.restart();
+  SearchResult searched;
+  try {
+    const std::unique_ptr<Heuristic> h = heuristic.make(task);
+    searched = search.run(task, h.get(), search_limits);
+  } catch (const std::bad_alloc&) {
+    // Building the heuristic ran out; the search reports this itself.
+    searched.status = SearchStatus::kMemoryLimit;
+  }
+  result.search_seconds = phase.seconds();
+  result.status = searched.status;
+  result.stats = searched.stats;
+  if (searched.status == SearchStatus::kSolved) {
+    result.plan = std::move(searched.plan);
+    result.cost = searched.cost;
+    result.validation = validatePlan(task, result.plan);
+  }
+  return result;
+}
+
+}  // namespace tamp::pddl

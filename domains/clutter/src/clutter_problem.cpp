@@ -1,0 +1,30 @@
+#include "tamp/domains/clutter/clutter_problem.h"
+
+#include "tamp/domains/clutter/geometric_clutter_instance.h"
+
+namespace tamp::domains::clutter {
+
+ClutterProblem::ClutterProblem(ClutterInstance symbolic_instance)
+    : world(WorldKind::kSymbolic), instance(std::move(symbolic_instance)) {}
+
+ClutterProblem::ClutterProblem(std::shared_ptr<const GeometricClutterScene> geometric_scene)
+    : world(WorldKind::kGeometric),
+      instance(geometric_scene->instance),
+      scene(std::move(geometric_scene)) {}
+
+ClutterProblem makeClutterProblem(WorldKind world, const ClutterInstanceOptions& options) {
+  switch (world) {
+    case WorldKind::kSymbolic:
+      return ClutterProblem(generateClutterInstance(options));
+    case WorldKind::kGeometric: {
+      GeometricClutterOptions geometric;
+      geometric.objects = options.objects;
+      geometric.seed = options.seed;
+      return ClutterProblem(
+          std::make_shared<const GeometricClutterScene>(generateGeometricClutterScene(geometric)));
+    }
+  }
+  throw std::logic_error("clutter: unknown world kind");
+}
+
+}  // namespace tamp::domains::clutter
