@@ -4,6 +4,7 @@ tamp_add_test(test_domains
     test_clutter_idan.cpp
     test_clutter_pddl.cpp
     test_clutter_knowledge_base.cpp
+    test_clutter_loops_agree.cpp
   LIBS tamp::domains)
 tamp_add_test(test_domains_geometric
   SOURCES
