@@ -8,6 +8,8 @@ tamp_add_test(test_pddl
     validator_test.cpp
     writer_test.cpp
     state_packer_test.cpp
+    solve_test.cpp
+    pddl_tamp_loop_test.cpp
   LIBS tamp::pddl tamp::pddl_writers)
 
 # End-to-end tests of the `tamp plan` / `tamp pddl-write` subcommands (runs the binary).
