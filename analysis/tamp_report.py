@@ -42,6 +42,8 @@ SCHEMA = OrderedDict([
 ])
 STATUSES = ("solved", "unsolvable", "no_feasible_transition", "depth_limit", "time_limit",
             "memory_limit")
+# Older outputs spelt two statuses as `tamp plan --json` once did; they read as the same status.
+STATUS_ALIASES = {"timeout": "time_limit", "memory-limit": "memory_limit"}
 
 # The paper's Table 2 columns: (record field, header).
 TABLE2_COLUMNS = [("depth", "Avg. d"), ("tp_time_s", "TP [s]"), ("mp_time_s", "MP [s]"),
@@ -80,6 +82,8 @@ def validate_record(rec, where):
             raise InputError(f"{where}: missing field '{field}' (expected {kind})")
         if not type_ok(rec[field], kind):
             raise InputError(f"{where}: field '{field}' expected {kind}, got {json.dumps(rec[field])}")
+    if rec["status"] in STATUS_ALIASES:
+        rec["status"] = STATUS_ALIASES[rec["status"]]
     if rec["schema"] != SCHEMA_VERSION:
         raise InputError(f"{where}: field 'schema' expected {SCHEMA_VERSION}, got {rec['schema']}")
     if rec["status"] not in STATUSES:

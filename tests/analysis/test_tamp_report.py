@@ -172,6 +172,13 @@ class ReportTest(unittest.TestCase):
         self.assertIn("| astar-ff | 4 | 1/1 | 0.2 | — | 0.15 | 0.05 |", md)
         self.assertIn("2/3", res.stdout)  # the table is printed too
 
+    def test_old_status_spellings_read_as_the_run_record_ones(self):
+        path = write_jsonl(os.path.join(self.dir, "synthetic_old.jsonl"),
+                           [synthetic_record(status="timeout"), synthetic_record(seed=1),
+                            synthetic_record(seed=2, status="memory-limit")])
+        records = tamp_report.read_records([path])
+        self.assertEqual([r["status"] for r in records], ["time_limit", "solved", "memory_limit"])
+
     def test_paper_block_is_labelled(self):
         if not os.path.isfile(PAPER):
             self.skipTest(f"{PAPER} not present")

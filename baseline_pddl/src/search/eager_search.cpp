@@ -12,20 +12,6 @@
 
 namespace tamp::pddl {
 
-std::string toString(SearchStatus status) {
-  switch (status) {
-    case SearchStatus::kSolved:
-      return "solved";
-    case SearchStatus::kUnsolvable:
-      return "unsolvable";
-    case SearchStatus::kTimeout:
-      return "timeout";
-    case SearchStatus::kMemoryLimit:
-      return "memory-limit";
-  }
-  return "?";
-}
-
 SearchAlgorithm parseSearchAlgorithm(const std::string& name) {
   if (name == "astar") return SearchAlgorithm::kAStar;
   if (name == "gbfs") return SearchAlgorithm::kGreedy;

@@ -38,9 +38,12 @@ const SearchEntry& findSearch(std::string_view name) {
                   detail::nameList(searchNames()));
 }
 
-std::vector<std::string> searchNames() {
-  std::vector<std::string> names;
-  for (const SearchEntry& e : searchTable()) names.emplace_back(e.name);
+const std::vector<std::string>& searchNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const SearchEntry& e : searchTable()) out.emplace_back(e.name);
+    return out;
+  }();
   return names;
 }
 

@@ -30,7 +30,7 @@ const SearchEntry& findSearch(std::string_view name);
 const SearchEntry* lookupSearch(std::string_view name);
 
 /// The names of searchTable(), in its order.
-std::vector<std::string> searchNames();
+const std::vector<std::string>& searchNames();
 
 /// The heuristic `search` runs with when the caller asks for `heuristic`.
 std::string effectiveHeuristic(const SearchEntry& search, const std::string& heuristic);

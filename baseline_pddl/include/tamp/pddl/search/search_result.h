@@ -9,9 +9,8 @@
 
 namespace tamp::pddl {
 
+/// Printed and recorded as the run status it maps to (domains' RunStatus: time_limit, ...).
 enum class SearchStatus { kSolved, kUnsolvable, kTimeout, kMemoryLimit };
-
-std::string toString(SearchStatus status);
 
 struct SearchStatistics {
   long long expanded = 0;
