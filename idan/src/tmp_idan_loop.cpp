@@ -1,7 +1,8 @@
 #include "tamp/idan/tmp_idan_loop.h"
 
-#include <chrono>
 #include <vector>
+
+#include "tamp/stopwatch.h"
 
 namespace tamp::idan {
 namespace {
@@ -9,14 +10,7 @@ namespace {
 // Adds the time `work` takes to `total`.
 template <typename Work>
 auto timed(double& total, Work&& work) {
-  const auto start = std::chrono::steady_clock::now();
-  struct Stop {
-    double& total;
-    std::chrono::steady_clock::time_point start;
-    ~Stop() {
-      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-  } stop{total, start};
+  const ScopedTimer timer(total);
   return work();
 }
 

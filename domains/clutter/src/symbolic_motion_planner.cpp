@@ -1,18 +1,11 @@
 #include "tamp/domains/clutter/symbolic_motion_planner.h"
 
-#include <chrono>
+#include "tamp/stopwatch.h"
 
 namespace tamp::domains::clutter {
 
 int SymbolicMotionPlanner::simulate(const std::vector<Primitive>& plan, const ClutterState& state) {
-  const auto start = std::chrono::steady_clock::now();
-  struct AddTime {
-    double& total;
-    std::chrono::steady_clock::time_point start;
-    ~AddTime() {
-      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-  } add_time{seconds_, start};
+  const ScopedTimer timer(seconds_);
   ClutterState scratch = state;
   for (const Primitive& p : plan) {
     if (!scratch.applicable(p)) {

@@ -1,8 +1,9 @@
 #pragma once
 // The symbolic structure of a clutter scene, as the PDDL encodings need it: which object blocks
 // which (per viewpoint), which arm or robot reaches which object, which objects are too large to
-// grasp, and the targets. Today it is drawn from a seed (randomClutterScene); later the knowledge
-// base of a geometric scene fills the same struct, so both planners see the same instance.
+// grasp, and the targets. randomClutterScene draws one from a seed (`tamp pddl-write`); the
+// clutter domain's problem writer fills one from its knowledge base at every replan, so the
+// PDDL baseline plans on the instance TMP-IDAN runs on.
 #include <utility>
 #include <vector>
 
