@@ -4,10 +4,9 @@
 
 #include "tamp/pddl/parser.h"
 
-namespace tamp::pddl::detail {
-namespace {
+namespace tamp::pddl {
 
-PddlTampStatus statusOf(SearchStatus status) {
+PddlTampStatus tampStatusOf(SearchStatus status) {
   switch (status) {
     case SearchStatus::kSolved:
       return PddlTampStatus::kSolved;
@@ -21,7 +20,7 @@ PddlTampStatus statusOf(SearchStatus status) {
   throw std::logic_error("pddl: unknown search status");
 }
 
-}  // namespace
+namespace detail {
 
 std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampConfig& config,
                                     PddlTampResult& result) {
@@ -42,7 +41,7 @@ std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampCon
   result.states_expanded += static_cast<std::size_t>(solved.stats.expanded);
   result.states_generated += static_cast<std::size_t>(solved.stats.generated);
   if (solved.status != SearchStatus::kSolved) {
-    result.status = statusOf(solved.status);
+    result.status = tampStatusOf(solved.status);
     return std::nullopt;
   }
   if (!solved.planValidated())
@@ -50,4 +49,5 @@ std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampCon
   return solved;
 }
 
-}  // namespace tamp::pddl::detail
+}  // namespace detail
+}  // namespace tamp::pddl

@@ -4,7 +4,6 @@
 
 #include "tamp/idan/graph_network.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
-#include "tamp/pddl/search/search_result.h"
 
 namespace tamp::domains {
 
@@ -65,17 +64,7 @@ RunStatus runStatusOf(pddl::PddlTampStatus status) {
 }
 
 RunStatus runStatusOf(pddl::SearchStatus status) {
-  switch (status) {
-    case pddl::SearchStatus::kSolved:
-      return RunStatus::kSolved;
-    case pddl::SearchStatus::kUnsolvable:
-      return RunStatus::kUnsolvable;
-    case pddl::SearchStatus::kTimeout:
-      return RunStatus::kTimeLimit;
-    case pddl::SearchStatus::kMemoryLimit:
-      return RunStatus::kMemoryLimit;
-  }
-  throw std::logic_error("run status: unknown search status");
+  return runStatusOf(pddl::tampStatusOf(status));
 }
 
 }  // namespace tamp::domains

@@ -1,6 +1,6 @@
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 
-#include "../name_list.h"
+#include "../name_table.h"
 #include "tamp/pddl/heuristics/blind_heuristic.h"
 #include "tamp/pddl/heuristics/goal_count_heuristic.h"
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
@@ -35,18 +35,12 @@ const std::vector<HeuristicEntry>& heuristicTable() {
 }
 
 const std::vector<std::string>& heuristicNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const HeuristicEntry& e : heuristicTable()) out.emplace_back(e.name);
-    return out;
-  }();
+  static const std::vector<std::string> names = detail::namesOf(heuristicTable());
   return names;
 }
 
 const HeuristicEntry* lookupHeuristic(std::string_view name) {
-  for (const HeuristicEntry& e : heuristicTable())
-    if (e.name == name) return &e;
-  return nullptr;
+  return detail::entryNamed(heuristicTable(), name);
 }
 
 const HeuristicEntry& findHeuristic(std::string_view name) {

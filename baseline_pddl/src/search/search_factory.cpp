@@ -1,6 +1,6 @@
 #include "tamp/pddl/search/search_factory.h"
 
-#include "../name_list.h"
+#include "../name_table.h"
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/search/eager_search.h"
 
@@ -27,9 +27,7 @@ const std::vector<SearchEntry>& searchTable() {
 }
 
 const SearchEntry* lookupSearch(std::string_view name) {
-  for (const SearchEntry& e : searchTable())
-    if (e.name == name) return &e;
-  return nullptr;
+  return detail::entryNamed(searchTable(), name);
 }
 
 const SearchEntry& findSearch(std::string_view name) {
@@ -39,11 +37,7 @@ const SearchEntry& findSearch(std::string_view name) {
 }
 
 const std::vector<std::string>& searchNames() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const SearchEntry& e : searchTable()) out.emplace_back(e.name);
-    return out;
-  }();
+  static const std::vector<std::string> names = detail::namesOf(searchTable());
   return names;
 }
 

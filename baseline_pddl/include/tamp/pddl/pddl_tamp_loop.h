@@ -71,6 +71,9 @@ struct PddlTampResult {
   double binding_seconds = 0.0;    ///< turning ground operators into primitives
 };
 
+/// The loop's status when a solve ends it with `status` (kSolved: the loop goes on).
+PddlTampStatus tampStatusOf(SearchStatus status);
+
 namespace detail {
 /// Writes, parses and solves the writer's next problem within what is left of the time limit,
 /// adding its times and counts to `result`; the solve with a validated plan, or nothing (with
