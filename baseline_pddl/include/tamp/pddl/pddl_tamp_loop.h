@@ -85,12 +85,14 @@ std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampCon
 
 /// Runs the loop until writer.goalReached(), or a status above ends it.
 template <class Primitive, class World, class MotionPlanner, class KnowledgeBase>
-requires TampWorld<World, Primitive> &&
-    TampMotionPlanner<MotionPlanner, Primitive, KnowledgeBase> &&
-    TampKnowledgeBase<KnowledgeBase, World, MotionPlanner>
-        PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, KnowledgeBase& kb,
-                                   TampProblemWriter& writer, ActionBinding<Primitive>& binding,
-                                   const PddlTampConfig& config) {
+PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, KnowledgeBase& kb,
+                           TampProblemWriter& writer, ActionBinding<Primitive>& binding,
+                           const PddlTampConfig& config) {
+  static_assert(TampWorld<World, Primitive>, "the world does not execute the binding's primitives");
+  static_assert(TampMotionPlanner<MotionPlanner, Primitive, KnowledgeBase>,
+                "the motion planner does not simulate the binding's primitives");
+  static_assert(TampKnowledgeBase<KnowledgeBase, World, MotionPlanner>,
+                "the knowledge base does not perceive the world or learn from the planner");
   PddlTampResult result;
   bool stuck = false;
   while (!writer.goalReached()) {
