@@ -68,11 +68,9 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
 
 idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph& graph,
                                                      idan::ArcId arc) {
-  std::optional<std::vector<Primitive>> plan;
-  {
-    ScopedTimer timer(grounding_seconds_);
-    plan = ground(graph.graph().arc(arc));
-  }
+  const Stopwatch grounding;
+  const auto plan = ground(graph.graph().arc(arc));
+  grounding_seconds_ += grounding.seconds();
   if (!plan) return idan::TransitionResult::noMotion();
 
   const int candidates = planner_.simulate(*plan, kb_.state());

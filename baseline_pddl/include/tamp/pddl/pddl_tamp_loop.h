@@ -108,16 +108,13 @@ PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, Knowledg
     const std::optional<SolveResult> solved = detail::planOnce(writer, config, result);
     if (!solved) return result;
     const GroundTask& task = *solved->task;
-    {
-      ScopedTimer timer(result.binding_seconds);
-      binding.prepare(task);
-    }
+    Stopwatch binding_time;
+    binding.prepare(task);
+    result.binding_seconds += binding_time.seconds();
     for (int op : solved->plan) {
-      std::optional<Primitive> p;
-      {
-        ScopedTimer timer(result.binding_seconds);
-        p = binding.bind(task.op(op).schema, task.op(op).args);
-      }
+      binding_time.restart();
+      const std::optional<Primitive> p = binding.bind(task.op(op).schema, task.op(op).args);
+      result.binding_seconds += binding_time.seconds();
       if (!p) continue;
       const int candidates = motion_planner.simulate(std::vector<Primitive>{*p}, kb.state());
       if (candidates == 0) {
