@@ -17,10 +17,10 @@ SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfi
                   const ResourceLimits& limits) {
   // Names are checked before any work, so a typo costs no grounding.
   const SearchEntry& search = findSearch(config.search);
-  const HeuristicEntry& heuristic = findHeuristic(effectiveHeuristic(search, config.heuristic));
+  if (search.fixed_heuristic.empty()) findHeuristic(config.heuristic);
   const Stopwatch total;
   SolveResult result;
-  result.heuristic = std::string(heuristic.name);
+  result.heuristic = effectiveHeuristic(search, config.heuristic);
 
   Stopwatch phase;
   GroundingResult grounded = ground(domain, problem, limits);
@@ -45,8 +45,7 @@ SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfi
   phase.restart();
   SearchResult searched;
   try {
-    const std::unique_ptr<Heuristic> h = heuristic.make(task);
-    searched = search.run(task, h.get(), search_limits);
+    searched = search.run(task, result.heuristic, search_limits);
   } catch (const std::bad_alloc&) {
     // Building the heuristic ran out; the search reports this itself.
     searched.status = SearchStatus::kMemoryLimit;

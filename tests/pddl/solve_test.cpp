@@ -52,6 +52,8 @@ TEST(Solve, UniformCostSearchIsBlindAndNamedAlone) {
   const SolveResult r = solve(p.domain, p.problem, {"ucs", "lmcut"});
   EXPECT_EQ(r.heuristic, "blind");
   EXPECT_EQ(r.stats.evaluated, 0) << "uniform-cost search consults no heuristic";
+  // The search fixes its heuristic, so the caller's name is not even looked up.
+  EXPECT_EQ(solve(p.domain, p.problem, {"ucs", "no-such-heuristic"}).status, SearchStatus::kSolved);
   EXPECT_EQ((SolveConfig{"ucs", "lmcut"}).plannerName(), "ucs");
   EXPECT_EQ((SolveConfig{"astar", "lmcut"}).plannerName(), "astar-lmcut");
 }

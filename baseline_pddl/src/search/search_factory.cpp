@@ -1,6 +1,7 @@
 #include "tamp/pddl/search/search_factory.h"
 
 #include "../name_table.h"
+#include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/search/eager_search.h"
 
@@ -8,11 +9,13 @@ namespace tamp::pddl {
 namespace {
 
 template <SearchAlgorithm kAlgorithm>
-SearchResult runEager(const GroundTask& task, Heuristic* heuristic, const SearchLimits& limits) {
+SearchResult runEager(const GroundTask& task, const std::string& heuristic,
+                      const SearchLimits& limits) {
   SearchOptions options;
   options.algorithm = kAlgorithm;
   options.limits = limits;
-  return eagerSearch(task, heuristic, options);
+  const std::unique_ptr<Heuristic> h = makeHeuristic(heuristic, task);
+  return eagerSearch(task, h.get(), options);
 }
 
 }  // namespace

@@ -8,17 +8,19 @@
 #include <vector>
 
 #include "tamp/pddl/ground_task.h"
-#include "tamp/pddl/heuristics/heuristic.h"
 #include "tamp/pddl/search/search_result.h"
 
 namespace tamp::pddl {
 
 struct SearchEntry {
   std::string_view name;
-  /// The heuristic this search always runs with, whatever the caller names; empty: the caller's.
+  /// The heuristic this search always runs with, whatever the caller names (its name in planner
+  /// names and run records); empty: the caller's, a name of heuristicTable().
   std::string_view fixed_heuristic;
-  /// Runs the search on `task` with `heuristic` (never null) within `limits`.
-  SearchResult (*run)(const GroundTask& task, Heuristic* heuristic, const SearchLimits& limits);
+  /// Runs the search on `task` with the heuristic named `heuristic` (the effective one, see
+  /// effectiveHeuristic) within `limits`; builds what it evaluates itself.
+  SearchResult (*run)(const GroundTask& task, const std::string& heuristic,
+                      const SearchLimits& limits);
 };
 
 /// Every search, in a stable order (the first is the default of the command line).
