@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""Compares two run-record files (JSON Lines, docs/run_records.md) run by run and field by field,
+apart from the fields that measure time or memory and the code version: the check that a change
+left the outcomes of a sweep as they were. Runs are matched by (planner, objects, seed,
+failures). States expanded and generated of a run that ended at the time limit in both files are
+counted apart: how far a search gets before the clock stops depends on the machine's load.
+
+Usage: scripts/compare_run_records.py BEFORE.jsonl AFTER.jsonl   (exit 0: no difference)
+"""
+import json
+import sys
+
+TIMING = {"tp_time_s", "tp_graph_s", "tp_search_s", "tp_grounding_s", "kb_time_s", "mp_time_s",
+          "peak_memory_mb", "wall_time_s", "code_version"}
+COUNTS = {"states_expanded", "states_generated"}
+
+
+def load(path):
+    with open(path, encoding="utf-8") as f:
+        records = [json.loads(line) for line in f if line.strip()]
+    return {(r["planner"], r["objects"], r["seed"], r["failures"]): r for r in records}
+
+
+def main(before_path, after_path):
+    before, after = load(before_path), load(after_path)
+    differences = compared = limited_counts = 0
+    for key in sorted(set(before) ^ set(after)):
+        print("only in", before_path if key in before else after_path, key)
+        differences += 1
+    both = sorted(set(before) & set(after))
+    limited = [k for k in both if before[k]["status"] == after[k]["status"] == "time_limit"]
+    for key in both:
+        a, b = before[key], after[key]
+        for field in sorted(set(a) | set(b)):
+            if field in TIMING:
+                continue
+            if key in limited and field in COUNTS:
+                limited_counts += a.get(field) != b.get(field)
+                continue
+            compared += 1
+            if a.get(field) != b.get(field):
+                print(key, field, json.dumps(a.get(field)), "->", json.dumps(b.get(field)))
+                differences += 1
+    print(f"{len(both)} runs in both, {compared} fields compared, {differences} differences; "
+          f"{len(limited)} runs time-limited in both ({limited_counts} state counts differ there)")
+    return 1 if differences else 0
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    sys.exit(main(sys.argv[1], sys.argv[2]))
