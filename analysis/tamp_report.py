@@ -53,6 +53,8 @@ SCHEMA2 = OrderedDict([
 ])
 STATUSES = ("solved", "unsolvable", "no_feasible_transition", "depth_limit", "time_limit",
             "memory_limit", "internal_error")
+# Older outputs spelt two statuses as `tamp plan --json` once did; they read as the same status.
+STATUS_ALIASES = {"timeout": "time_limit", "memory-limit": "memory_limit"}
 
 # The paper's Table 2 columns: (record field, header). For a PDDL planner the first column is its
 # number of plans (`plans`), which is not a network depth.
@@ -93,6 +95,8 @@ def validate_record(rec, where):
             raise InputError(f"{where}: missing field '{field}' (expected {kind})")
         if not type_ok(rec[field], kind):
             raise InputError(f"{where}: field '{field}' expected {kind}, got {json.dumps(rec[field])}")
+    if rec["status"] in STATUS_ALIASES:
+        rec["status"] = STATUS_ALIASES[rec["status"]]
     if rec["schema"] not in SCHEMA_VERSIONS:
         raise InputError(f"{where}: field 'schema' expected one of "
                          f"{', '.join(map(str, SCHEMA_VERSIONS))}, got {rec['schema']}")

@@ -2,13 +2,10 @@
 
 #include <stdexcept>
 
+#include "tamp/stopwatch.h"
+
 namespace tamp::domains::clutter {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 std::optional<Arm> armOfRole(const std::string& role) {
   if (role == "left_arm") return Arm::kLeft;
@@ -71,9 +68,9 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
 
 idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph& graph,
                                                      idan::ArcId arc) {
-  auto start = Clock::now();
+  const Stopwatch grounding;
   const auto plan = ground(graph.graph().arc(arc));
-  grounding_seconds_ += since(start);
+  grounding_seconds_ += grounding.seconds();
   if (!plan) return idan::TransitionResult::noMotion();
 
   const int candidates = planner_.simulate(*plan, kb_.state());

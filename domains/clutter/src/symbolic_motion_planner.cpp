@@ -1,18 +1,11 @@
 #include "tamp/domains/clutter/symbolic_motion_planner.h"
 
-#include <chrono>
+#include "tamp/stopwatch.h"
 
 namespace tamp::domains::clutter {
 
 int SymbolicMotionPlanner::simulate(const std::vector<Primitive>& plan, const ClutterState& state) {
-  const auto start = std::chrono::steady_clock::now();
-  struct AddTime {
-    double& total;
-    std::chrono::steady_clock::time_point start;
-    ~AddTime() {
-      total += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-  } add_time{seconds_, start};
+  const ScopedTimer timer(seconds_);
   // One motion query per primitive, whichever planner asks: TMP-IDAN asks once for a hyper-arc
   // of several primitives (hand-over + place), the PDDL loop once per ground action, and both
   // pay the same for the same primitives.
