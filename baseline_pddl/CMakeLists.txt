@@ -6,6 +6,7 @@ add_library(tamp_pddl
   src/parser.cpp
   src/grounder.cpp
   src/ground_task.cpp
+  src/cost.cpp
   src/state_registry.cpp
   src/mutex_groups.cpp
   src/state_packer.cpp

@@ -4,6 +4,7 @@ tamp_add_test(test_pddl
     parser_test.cpp
     grounder_test.cpp
     search_test.cpp
+    cost_limits_test.cpp
     heuristic_test.cpp
     validator_test.cpp
     writer_test.cpp

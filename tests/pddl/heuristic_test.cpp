@@ -71,8 +71,8 @@ TEST_P(EveryReachableState, HmaxBelowLmCutBelowHStar) {
   int strictly_better = 0;
   for (std::size_t i = 0; i < space.states.size(); ++i) {
     const PackedWord* s = space.states[i].data();
-    const int a = hmax->evaluate(s);
-    const int b = lmcut->evaluate(s);
+    const Cost a = hmax->evaluate(s);
+    const Cost b = lmcut->evaluate(s);
     const long long star = space.h_star[i];
     if (star < 0) continue;  // dead end: any estimate is admissible
     ASSERT_NE(a, Heuristic::kDeadEnd) << "state " << i;
@@ -109,7 +109,7 @@ TEST_P(EveryReachableState, RelaxedPlansOfFFReachTheGoalInTheRelaxation) {
   RelaxationHeuristic hadd(task, RelaxationKind::kAdd);
   for (std::size_t i = 0; i < space.states.size(); ++i) {
     const PackedWord* s = space.states[i].data();
-    const int h = ff.evaluate(s);
+    const Cost h = ff.evaluate(s);
     if (h == Heuristic::kDeadEnd) continue;
     EXPECT_LE(h, hadd.evaluate(s)) << "h_FF counts each operator once, h_add may count it often";
     // Apply the relaxed plan's operators (ignoring deletes) until nothing changes.

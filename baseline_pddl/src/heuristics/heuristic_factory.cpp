@@ -14,13 +14,17 @@ const std::vector<std::string>& heuristicNames() {
   return names;
 }
 
-std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task) {
-  if (name == "blind") return std::make_unique<BlindHeuristic>(task);
+std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task,
+                                         CostType cost_type) {
+  if (name == "blind") return std::make_unique<BlindHeuristic>(task, cost_type);
   if (name == "goalcount") return std::make_unique<GoalCountHeuristic>(task);
-  if (name == "hmax") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kMax);
-  if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kAdd);
-  if (name == "ff") return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kFF);
-  if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task);
+  if (name == "hmax")
+    return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kMax, cost_type);
+  if (name == "hadd")
+    return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kAdd, cost_type);
+  if (name == "ff")
+    return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kFF, cost_type);
+  if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task, cost_type);
   throw PddlError("unknown heuristic '" + name +
                   "'; expected blind, goalcount, hmax, hadd, ff or lmcut");
 }

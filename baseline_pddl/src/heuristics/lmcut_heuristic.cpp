@@ -9,8 +9,9 @@
 
 namespace tamp::pddl {
 
-LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
+LmCutHeuristic::LmCutHeuristic(const GroundTask& task, CostType cost_type)
     : task_(task),
+      cost_type_(cost_type),
       init_atom_(task.numAtoms()),
       goal_atom_(task.numAtoms() + 1),
       queue_(std::make_unique<detail::BucketQueue>()) {
@@ -43,6 +44,7 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task)
     if (relaxed_[r].op >= 0) relaxed_of_op_[relaxed_[r].op].push_back(r);
   }
   cost_.resize(task.numOperators());
+  for (const Operator& o : task.operators()) base_cost_.push_back(adjustedCost(o.cost, cost_type));
   hmax_.resize(atoms);
   supporter_.resize(relaxed_.size());
   unsatisfied_.resize(relaxed_.size());
@@ -78,7 +80,7 @@ void LmCutHeuristic::computeHmax(const PackedWord* state) {
       if (--unsatisfied_[r] != 0) continue;
       // The last precondition to pop has the maximal h_max: it is the supporter (ties: pop order).
       supporter_[r] = a;
-      const int value = c + cost(relaxed_[r]);
+      const Cost value = c + cost(relaxed_[r]);
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
@@ -93,7 +95,7 @@ void LmCutHeuristic::updateHmax(const std::vector<int>& cut) {
   for (int op : cut)
     for (int r : relaxed_of_op_[op]) {
       if (supporter_[r] < 0) continue;
-      const int value = hmax_[supporter_[r]] + cost(relaxed_[r]);
+      const Cost value = hmax_[supporter_[r]] + cost(relaxed_[r]);
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
@@ -115,7 +117,7 @@ void LmCutHeuristic::propagate() {
       for (int p : relaxed_[r].precondition)
         if (hmax_[p] > hmax_[best]) best = p;
       supporter_[r] = best;
-      const int value = hmax_[best] + cost(relaxed_[r]);
+      const Cost value = hmax_[best] + cost(relaxed_[r]);
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
@@ -125,14 +127,14 @@ void LmCutHeuristic::propagate() {
   }
 }
 
-int LmCutHeuristic::evaluate(const PackedWord* state) {
+Cost LmCutHeuristic::evaluate(const PackedWord* state) {
   landmarks_ = 0;
   if (!task_.goalReachable()) return kDeadEnd;
-  for (int i = 0; i < task_.numOperators(); ++i) cost_[i] = task_.op(i).cost;
+  std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
   computeHmax(state);
   if (hmax_[goal_atom_] == kDeadEnd) return kDeadEnd;
-  const int initial_hmax = hmax_[goal_atom_];
-  long long h = 0;
+  const Cost initial_hmax = hmax_[goal_atom_];
+  Cost h = 0;
   std::vector<int> stack, cut;
   while (hmax_[goal_atom_] != 0) {
     // 1. Goal zone: atoms from which the goal is reached by zero-cost supporter chains.
@@ -184,7 +186,7 @@ int LmCutHeuristic::evaluate(const PackedWord* state) {
     }
     assert(!cut.empty());
     if (cut.empty()) break;  // cannot happen for hmax > 0; guards against an endless loop
-    int cut_cost = kDeadEnd;
+    Cost cut_cost = kDeadEnd;
     for (int op : cut) cut_cost = std::min(cut_cost, cost_[op]);
     assert(cut_cost > 0);
     for (int op : cut) {
@@ -198,8 +200,8 @@ int LmCutHeuristic::evaluate(const PackedWord* state) {
   // In STRIPS the sum of the cuts is >= h_max (Helmert & Domshlak). With conditional effects the
   // shared cost of an operator can be used up by one of its effects, so the sum may fall below
   // h_max (seen on clutter-conditional); both are admissible, so their maximum is.
-  h = std::max<long long>(h, initial_hmax);
-  return h >= kDeadEnd ? kDeadEnd - 1 : static_cast<int>(h);
+  // Both stay below the sum of all operator costs along a chain, far from kDeadEnd.
+  return std::max(h, initial_hmax);
 }
 
 }  // namespace tamp::pddl

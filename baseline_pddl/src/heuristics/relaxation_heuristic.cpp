@@ -17,17 +17,19 @@ std::vector<int> sortedUnion(std::vector<int> a, const std::vector<int>& b) {
 }
 }  // namespace
 
-RelaxationHeuristic::RelaxationHeuristic(const GroundTask& task, RelaxationKind kind)
+RelaxationHeuristic::RelaxationHeuristic(const GroundTask& task, RelaxationKind kind,
+                                         CostType cost_type)
     : task_(task),
       kind_(kind),
+      cost_type_(cost_type),
       precondition_of_(task.numAtoms()),
       queue_(std::make_unique<detail::BucketQueue>()) {
   for (int i = 0; i < task.numOperators(); ++i) {
     const Operator& o = task.op(i);
-    if (!o.add.empty()) unary_.push_back({o.precondition, o.add, o.cost, i});
+    const Cost cost = adjustedCost(o.cost, cost_type);
+    if (!o.add.empty()) unary_.push_back({o.precondition, o.add, cost, i});
     for (const ConditionalEffect& e : o.conditional)
-      if (e.is_add)
-        unary_.push_back({sortedUnion(o.precondition, e.condition), {e.atom}, o.cost, i});
+      if (e.is_add) unary_.push_back({sortedUnion(o.precondition, e.condition), {e.atom}, cost, i});
   }
   for (int u = 0; u < static_cast<int>(unary_.size()); ++u) {
     if (unary_[u].precondition.empty()) no_precondition_.push_back(u);
@@ -44,21 +46,18 @@ RelaxationHeuristic::RelaxationHeuristic(const GroundTask& task, RelaxationKind 
 RelaxationHeuristic::~RelaxationHeuristic() = default;
 
 std::string RelaxationHeuristic::name() const {
+  const std::string suffix =
+      cost_type_ == CostType::kNormal ? "" : "(" + toString(cost_type_) + ")";
   switch (kind_) {
     case RelaxationKind::kMax:
-      return "hmax";
+      return "hmax" + suffix;
     case RelaxationKind::kAdd:
-      return "hadd";
+      return "hadd" + suffix;
     case RelaxationKind::kFF:
-      return "ff";
+      return "ff" + suffix;
   }
   return "?";
 }
-
-namespace {
-// Far below kDeadEnd, so that a saturated cost plus an action cost still fits in an int.
-constexpr long long kCostCap = 1 << 30;
-}  // namespace
 
 bool RelaxationHeuristic::explore(const PackedWord* state) {
   std::fill(atom_cost_.begin(), atom_cost_.end(), kDeadEnd);
@@ -96,10 +95,8 @@ bool RelaxationHeuristic::explore(const PackedWord* state) {
     }
     for (int u : precondition_of_[a]) {
       // Atoms pop in non-decreasing cost, so the last precondition popped has the maximum cost.
-      // Saturating: h_add doubles along chains of AND preconditions and overflowed int on
-      // large clutter encodings (a negative bucket key then crashed the queue).
-      const long long sum = static_cast<long long>(is_max ? unary_[u].cost : unary_cost_[u]) + c;
-      unary_cost_[u] = static_cast<int>(std::min<long long>(sum, kCostCap));
+      // Saturating: h_add doubles along chains of AND preconditions.
+      unary_cost_[u] = saturatingAdd(is_max ? unary_[u].cost : unary_cost_[u], c);
       if (--unsatisfied_[u] == 0) fire(u);
     }
   }
@@ -109,15 +106,25 @@ bool RelaxationHeuristic::explore(const PackedWord* state) {
   return true;
 }
 
-int RelaxationHeuristic::evaluate(const PackedWord* state) {
+bool RelaxationHeuristic::applicable(int u, int op, const PackedWord* state) const {
+  const Operator& o = task_.op(op);
+  for (int p : unary_[u].precondition)
+    if (!testAtom(state, p)) return false;
+  for (int p : o.negative_precondition)
+    if (testAtom(state, p)) return false;
+  return true;
+}
+
+Cost RelaxationHeuristic::evaluate(const PackedWord* state) {
   relaxed_plan_.clear();
+  preferred_.clear();
   if (!task_.goalReachable()) return kDeadEnd;
   if (!explore(state)) return kDeadEnd;
-  long long h = 0;
+  Cost h = 0;
   if (kind_ == RelaxationKind::kMax) {
-    for (int g : task_.goal()) h = std::max<long long>(h, atom_cost_[g]);
+    for (int g : task_.goal()) h = std::max(h, atom_cost_[g]);
   } else if (kind_ == RelaxationKind::kAdd) {
-    for (int g : task_.goal()) h += atom_cost_[g];
+    for (int g : task_.goal()) h = saturatingAdd(h, atom_cost_[g]);
   } else {
     // Extract a relaxed plan by following h_add best supporters back from the goals; an
     // operator counts once even if several of its (conditional) effects are used.
@@ -135,14 +142,17 @@ int RelaxationHeuristic::evaluate(const PackedWord* state) {
       if (!marked_op_[op]) {
         marked_op_[op] = 1;
         relaxed_plan_.push_back(op);
-        h += task_.op(op).cost;
+        h = saturatingAdd(h, unary_[u].cost);
+        // Preferred: the relaxed operator is applicable now (an atom of cost 0 need not be true:
+        // zero-cost operators reach it, so the state is tested itself).
+        if (applicable(u, op, state)) preferred_.push_back(op);
       }
       for (int p : unary_[u].precondition) stack.push_back(p);
     }
     for (int a : touched) marked_atom_[a] = 0;
     for (int op : relaxed_plan_) marked_op_[op] = 0;
   }
-  return h >= kDeadEnd ? kDeadEnd - 1 : static_cast<int>(h);
+  return h;
 }
 
 }  // namespace tamp::pddl

@@ -5,14 +5,15 @@
 
 namespace tamp::pddl {
 
-BlindHeuristic::BlindHeuristic(const GroundTask& task) : task_(task) {
+BlindHeuristic::BlindHeuristic(const GroundTask& task, CostType cost_type) : task_(task) {
   if (task.numOperators() > 0) {
-    min_cost_ = task.op(0).cost;
-    for (const Operator& o : task.operators()) min_cost_ = std::min(min_cost_, o.cost);
+    min_cost_ = kInfiniteCost;
+    for (const Operator& o : task.operators())
+      min_cost_ = std::min(min_cost_, adjustedCost(o.cost, cost_type));
   }
 }
 
-int BlindHeuristic::evaluate(const PackedWord* state) {
+Cost BlindHeuristic::evaluate(const PackedWord* state) {
   for (int g : task_.goal())
     if (!testAtom(state, g)) return min_cost_;
   for (int g : task_.negativeGoal())
@@ -20,8 +21,8 @@ int BlindHeuristic::evaluate(const PackedWord* state) {
   return 0;
 }
 
-int GoalCountHeuristic::evaluate(const PackedWord* state) {
-  int count = 0;
+Cost GoalCountHeuristic::evaluate(const PackedWord* state) {
+  Cost count = 0;
   for (int g : task_.goal()) count += testAtom(state, g) ? 0 : 1;
   for (int g : task_.negativeGoal()) count += testAtom(state, g) ? 1 : 0;
   return count;

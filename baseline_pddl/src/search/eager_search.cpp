@@ -36,11 +36,11 @@ SearchAlgorithm parseSearchAlgorithm(const std::string& name) {
 namespace {
 
 struct OpenEntry {
-  long long key1;
-  long long key2;
+  Cost key1;
+  Cost key2;
   long long seq;  ///< insertion counter: FIFO among equal keys
   int id;
-  int g;  ///< g at insertion; stale entries (g > current g) are skipped
+  Cost g;  ///< g at insertion; stale entries (g > current g) are skipped
   bool operator>(const OpenEntry& o) const {
     if (key1 != o.key1) return key1 > o.key1;
     if (key2 != o.key2) return key2 > o.key2;
@@ -74,8 +74,8 @@ class EagerSearch {
     stats_.bytes_per_state = registry_.bytesPerState();
     stats_.unpacked_bytes_per_state = registry_.unpackedBytesPerState();
     stats_.state_variables = registry_.packer().numVariables();
-    stats_.search_bytes =
-        registry_.memoryBytes() + g_.capacity() * (sizeof(int) * 4) + status_.capacity();
+    stats_.search_bytes = registry_.memoryBytes() +
+                          g_.capacity() * (sizeof(Cost) * 2 + sizeof(int) * 2) + status_.capacity();
     stats_.seconds = elapsed();
     result.stats = stats_;
     return result;
@@ -94,17 +94,17 @@ class EagerSearch {
            currentResidentBytes() > options_.limits.memory_bytes;
   }
 
-  int evaluate(const PackedWord* state) {
+  Cost evaluate(const PackedWord* state) {
     if (!heuristic_ || options_.algorithm == SearchAlgorithm::kUniformCost) return 0;
     ++stats_.evaluated;
     return heuristic_->evaluate(state);
   }
 
   void push(int id) {
-    long long k1 = 0, k2 = 0;
+    Cost k1 = 0, k2 = 0;
     switch (options_.algorithm) {
       case SearchAlgorithm::kAStar:
-        k1 = static_cast<long long>(g_[id]) + h_[id];
+        k1 = saturatingAdd(g_[id], h_[id]);
         k2 = h_[id];
         break;
       case SearchAlgorithm::kGreedy:
@@ -158,7 +158,7 @@ class EagerSearch {
         successors_.apply(op, parent.data(), child.data());
         ++stats_.generated;
         const auto [cid, is_new] = registry_.insert(child.data());
-        const int g = g_[id] + task_.op(op).cost;
+        const Cost g = g_[id] + task_.op(op).cost;
         if (is_new) {
           grow(cid);
           g_[cid] = g;
@@ -192,7 +192,8 @@ class EagerSearch {
   StateRegistry registry_;
   SuccessorGenerator successors_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
-  std::vector<int> g_, h_, parent_, parent_op_;
+  std::vector<Cost> g_, h_;
+  std::vector<int> parent_, parent_op_;
   std::vector<unsigned char> status_;
   long long seq_ = 0;
   int goal_id_ = -1;

@@ -7,14 +7,14 @@ namespace tamp::pddl {
 /// 0 in goal states, otherwise the cheapest operator cost (as Fast Downward's blind heuristic).
 class BlindHeuristic final : public Heuristic {
  public:
-  explicit BlindHeuristic(const GroundTask& task);
-  int evaluate(const PackedWord* state) override;
+  explicit BlindHeuristic(const GroundTask& task, CostType cost_type = CostType::kNormal);
+  Cost evaluate(const PackedWord* state) override;
   std::string name() const override { return "blind"; }
   bool isAdmissible() const override { return true; }
 
  private:
   const GroundTask& task_;
-  int min_cost_ = 0;
+  Cost min_cost_ = 0;
 };
 
 }  // namespace tamp::pddl

@@ -8,7 +8,7 @@ namespace tamp::pddl {
 class GoalCountHeuristic final : public Heuristic {
  public:
   explicit GoalCountHeuristic(const GroundTask& task) : task_(task) {}
-  int evaluate(const PackedWord* state) override;
+  Cost evaluate(const PackedWord* state) override;
   std::string name() const override { return "goalcount"; }
 
  private:

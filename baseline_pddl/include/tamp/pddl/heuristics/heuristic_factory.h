@@ -12,6 +12,8 @@ namespace tamp::pddl {
 const std::vector<std::string>& heuristicNames();
 
 /// blind, goalcount, hmax, hadd, ff, lmcut; throws PddlError naming the valid choices otherwise.
-std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task);
+/// `cost_type` is the operator cost the heuristic sees (cost.h); goalcount ignores it.
+std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task,
+                                         CostType cost_type = CostType::kNormal);
 
 }  // namespace tamp::pddl

@@ -25,11 +25,13 @@ class BucketQueue;
 
 class LmCutHeuristic final : public Heuristic {
  public:
-  explicit LmCutHeuristic(const GroundTask& task);
+  explicit LmCutHeuristic(const GroundTask& task, CostType cost_type = CostType::kNormal);
   ~LmCutHeuristic() override;
-  int evaluate(const PackedWord* state) override;
-  std::string name() const override { return "lmcut"; }
-  bool isAdmissible() const override { return true; }
+  Cost evaluate(const PackedWord* state) override;
+  std::string name() const override {
+    return cost_type_ == CostType::kNormal ? "lmcut" : "lmcut(" + toString(cost_type_) + ")";
+  }
+  bool isAdmissible() const override { return cost_type_ == CostType::kNormal; }
   /// After evaluate(): the number of landmarks (cuts) found.
   int numLandmarks() const { return landmarks_; }
 
@@ -40,7 +42,7 @@ class LmCutHeuristic final : public Heuristic {
     int op;  ///< ground operator whose cost it shares; -1 for the artificial goal operator
   };
 
-  int cost(const RelaxedOperator& r) const { return r.op < 0 ? 0 : cost_[r.op]; }
+  Cost cost(const RelaxedOperator& r) const { return r.op < 0 ? 0 : cost_[r.op]; }
   void computeHmax(const PackedWord* state);
   /// After the costs of the operators in `cut` dropped: lowers h_max values from their relaxed
   /// operators on (costs only fall, so a Dijkstra from there suffices, as in Fast Downward).
@@ -48,6 +50,8 @@ class LmCutHeuristic final : public Heuristic {
   void propagate();
 
   const GroundTask& task_;
+  CostType cost_type_;
+  std::vector<Cost> base_cost_;  ///< per ground operator, under cost_type_
   int init_atom_;
   int goal_atom_;
   std::vector<RelaxedOperator> relaxed_;
@@ -56,8 +60,8 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<std::vector<int>> relaxed_of_op_;
   std::unique_ptr<detail::BucketQueue> queue_;  ///< reused across calls
   // Scratch, per evaluation.
-  std::vector<int> cost_;
-  std::vector<int> hmax_;
+  std::vector<Cost> cost_;
+  std::vector<Cost> hmax_;
   std::vector<int> supporter_;  ///< per relaxed operator: its precondition of maximal h_max
   std::vector<int> unsatisfied_;
   std::vector<char> in_goal_zone_;

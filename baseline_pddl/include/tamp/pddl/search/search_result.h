@@ -24,14 +24,14 @@ struct SearchStatistics {
   std::size_t unpacked_bytes_per_state = 0;  ///< one bit per atom, for comparison
   int state_variables = 0;                   ///< variables after merging mutex groups
   std::size_t search_bytes = 0;              ///< registry + side arrays + open list at the end
-  int initial_h = 0;
+  long long initial_h = 0;                   ///< a Cost; Heuristic::kDeadEnd for a dead end
   double seconds = 0.0;
 };
 
 struct SearchResult {
   SearchStatus status = SearchStatus::kUnsolvable;
   std::vector<int> plan;  ///< ground operator ids
-  long long cost = 0;
+  long long cost = 0;     ///< the plan's real cost (a Cost)
   SearchStatistics stats;
 };
 
