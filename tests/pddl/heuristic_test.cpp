@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "pddl_test_util.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
 #include "tamp/pddl/heuristics/relaxation_heuristic.h"
 #include "tamp/pddl/parser.h"
+#include "tamp/pddl/successor_generator.h"
 
 namespace tamp::pddl {
 namespace {
@@ -139,6 +142,46 @@ TEST_P(EveryReachableState, RelaxedPlansOfFFReachTheGoalInTheRelaxation) {
     for (int g : task.goal())
       EXPECT_TRUE(reached[g]) << "state " << i << " goal " << task.atomName(g);
   }
+}
+
+TEST_P(EveryReachableState, PreferredOperatorsOfFFAreApplicableOperatorsOfTheRelaxedPlan) {
+  const auto t = load(GetParam());
+  const GroundTask& task = *t.task;
+  const auto space = testing::enumerateStateSpace(task);
+  SuccessorGenerator successors(task);
+  std::vector<int> applicable;
+  int states_with_preferred = 0;
+  for (CostType cost_type : {CostType::kNormal, CostType::kOne}) {
+    RelaxationHeuristic ff(task, RelaxationKind::kFF, cost_type);
+    ASSERT_TRUE(ff.providesPreferredOperators());
+    for (std::size_t i = 0; i < space.states.size(); ++i) {
+      const PackedWord* s = space.states[i].data();
+      const Cost h = ff.evaluate(s);
+      const std::vector<int>& preferred = ff.preferredOperators();
+      if (h == Heuristic::kDeadEnd || h == 0) {
+        EXPECT_TRUE(preferred.empty()) << "state " << i;
+        continue;
+      }
+      successors.applicable(s, applicable);
+      std::vector<int> sorted = preferred;
+      std::sort(sorted.begin(), sorted.end());
+      EXPECT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) << "dupes";
+      for (int op : preferred) {
+        EXPECT_NE(std::find(applicable.begin(), applicable.end(), op), applicable.end())
+            << "state " << i << ": " << task.op(op).name << " is not applicable";
+        EXPECT_NE(std::find(ff.relaxedPlan().begin(), ff.relaxedPlan().end(), op),
+                  ff.relaxedPlan().end())
+            << "state " << i << ": " << task.op(op).name << " is not in the relaxed plan";
+      }
+      // At unit cost an atom costs 0 only if it is true, so the relaxed plan's first step is
+      // applicable: without negative conditions there is always a preferred operator.
+      if (cost_type == CostType::kOne && !task.hasNegativeConditions()) {
+        EXPECT_FALSE(preferred.empty()) << "state " << i;
+      }
+      states_with_preferred += preferred.empty() ? 0 : 1;
+    }
+  }
+  EXPECT_GT(states_with_preferred, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(SmallTasks, EveryReachableState, ::testing::ValuesIn(smallTasks()),

@@ -143,9 +143,12 @@ Cost RelaxationHeuristic::evaluate(const PackedWord* state) {
         marked_op_[op] = 1;
         relaxed_plan_.push_back(op);
         h = saturatingAdd(h, unary_[u].cost);
-        // Preferred: the relaxed operator is applicable now (an atom of cost 0 need not be true:
-        // zero-cost operators reach it, so the state is tested itself).
-        if (applicable(u, op, state)) preferred_.push_back(op);
+      }
+      // Preferred: one of the operator's relaxed operators in the plan is applicable now (an
+      // atom of cost 0 need not be true: zero-cost operators reach it, so the state is tested).
+      if (marked_op_[op] == 1 && applicable(u, op, state)) {
+        marked_op_[op] = 2;
+        preferred_.push_back(op);
       }
       for (int p : unary_[u].precondition) stack.push_back(p);
     }
