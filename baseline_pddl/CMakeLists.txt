@@ -18,6 +18,7 @@ add_library(tamp_pddl
   src/heuristics/lmcut_heuristic.cpp
   src/heuristics/heuristic_factory.cpp
   src/search/eager_search.cpp
+  src/search/best_first_search.cpp
 )
 add_library(tamp::pddl ALIAS tamp_pddl)
 target_include_directories(tamp_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

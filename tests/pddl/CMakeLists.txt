@@ -5,6 +5,7 @@ tamp_add_test(test_pddl
     grounder_test.cpp
     search_test.cpp
     cost_limits_test.cpp
+    best_first_search_test.cpp
     heuristic_test.cpp
     validator_test.cpp
     writer_test.cpp

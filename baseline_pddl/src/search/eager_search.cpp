@@ -1,12 +1,12 @@
 #include "tamp/pddl/search/eager_search.h"
 
 #include <algorithm>
-#include <chrono>
 #include <new>
 #include <queue>
 
-#include "tamp/pddl/memory_usage.h"
+#include "limit_checker.h"
 #include "tamp/pddl/pddl_error.h"
+#include "tamp/pddl/search/best_first_search.h"
 #include "tamp/pddl/state_registry.h"
 #include "tamp/pddl/successor_generator.h"
 
@@ -30,7 +30,8 @@ SearchAlgorithm parseSearchAlgorithm(const std::string& name) {
   if (name == "astar") return SearchAlgorithm::kAStar;
   if (name == "gbfs") return SearchAlgorithm::kGreedy;
   if (name == "ucs") return SearchAlgorithm::kUniformCost;
-  throw PddlError("unknown search '" + name + "'; expected astar, gbfs or ucs");
+  if (name == "wastar") return SearchAlgorithm::kWeightedAStar;
+  throw PddlError("unknown search '" + name + "'; expected astar, gbfs, ucs or wastar");
 }
 
 namespace {
@@ -53,10 +54,15 @@ constexpr unsigned char kNew = 0, kOpen = 1, kClosed = 2, kDead = 3;
 class EagerSearch {
  public:
   EagerSearch(const GroundTask& task, Heuristic* h, const SearchOptions& o)
-      : task_(task), heuristic_(h), options_(o), registry_(task), successors_(task) {}
+      : task_(task),
+        heuristic_(h),
+        options_(o),
+        registry_(task),
+        successors_(task),
+        limits_(o.limits) {}
 
   SearchResult run() {
-    start_ = std::chrono::steady_clock::now();
+    limits_.restart();
     SearchResult result;
     try {
       result.status = search();
@@ -76,24 +82,12 @@ class EagerSearch {
     stats_.state_variables = registry_.packer().numVariables();
     stats_.search_bytes = registry_.memoryBytes() +
                           g_.capacity() * (sizeof(Cost) * 2 + sizeof(int) * 2) + status_.capacity();
-    stats_.seconds = elapsed();
+    stats_.seconds = limits_.elapsed();
     result.stats = stats_;
     return result;
   }
 
  private:
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-
-  bool outOfTime() const {
-    return options_.limits.time_seconds > 0 && elapsed() > options_.limits.time_seconds;
-  }
-  bool outOfMemory() const {
-    return options_.limits.memory_bytes > 0 &&
-           currentResidentBytes() > options_.limits.memory_bytes;
-  }
-
   Cost evaluate(const PackedWord* state) {
     if (!heuristic_ || options_.algorithm == SearchAlgorithm::kUniformCost) return 0;
     ++stats_.evaluated;
@@ -111,6 +105,7 @@ class EagerSearch {
         k1 = h_[id];
         break;
       case SearchAlgorithm::kUniformCost:
+      case SearchAlgorithm::kWeightedAStar:  // bestFirstSearch
         k1 = g_[id];
         break;
     }
@@ -144,10 +139,7 @@ class EagerSearch {
       const int id = top.id;
       if (status_[id] == kClosed || top.g > g_[id]) continue;  // stale entry
       status_[id] = kClosed;
-      if ((++stats_.expanded & 63) == 0) {
-        if (outOfTime()) return SearchStatus::kTimeout;
-        if ((stats_.expanded & 1023) == 0 && outOfMemory()) return SearchStatus::kMemoryLimit;
-      }
+      if (const auto limit = limits_.check(++stats_.expanded)) return *limit;
       registry_.unpack(id, parent.data());
       if (successors_.isGoal(parent.data())) {
         goal_id_ = id;
@@ -198,13 +190,18 @@ class EagerSearch {
   long long seq_ = 0;
   int goal_id_ = -1;
   SearchStatistics stats_;
-  std::chrono::steady_clock::time_point start_;
+  detail::LimitChecker limits_;
 };
 
 }  // namespace
 
 SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic,
                          const SearchOptions& options) {
+  const bool satisficing = options.lazy || options.preferred_operators ||
+                           options.algorithm == SearchAlgorithm::kWeightedAStar ||
+                           options.cost_type != CostType::kNormal;
+  if (satisficing && heuristic && options.algorithm != SearchAlgorithm::kUniformCost)
+    return bestFirstSearch(task, {heuristic}, {heuristic}, options);
   try {
     return EagerSearch(task, heuristic, options).run();
   } catch (const std::bad_alloc&) {  // setting up the registry ran out; run() catches the rest
