@@ -16,6 +16,8 @@ add_library(tamp_pddl
   src/heuristics/simple_heuristics.cpp
   src/heuristics/relaxation_heuristic.cpp
   src/heuristics/lmcut_heuristic.cpp
+  src/heuristics/landmark_graph.cpp
+  src/heuristics/landmark_count_heuristic.cpp
   src/heuristics/heuristic_factory.cpp
   src/search/eager_search.cpp
   src/search/best_first_search.cpp

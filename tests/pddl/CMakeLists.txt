@@ -6,6 +6,7 @@ tamp_add_test(test_pddl
     search_test.cpp
     cost_limits_test.cpp
     best_first_search_test.cpp
+    landmark_test.cpp
     heuristic_test.cpp
     validator_test.cpp
     writer_test.cpp

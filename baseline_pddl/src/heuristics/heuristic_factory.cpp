@@ -2,6 +2,7 @@
 
 #include "tamp/pddl/heuristics/blind_heuristic.h"
 #include "tamp/pddl/heuristics/goal_count_heuristic.h"
+#include "tamp/pddl/heuristics/landmark_count_heuristic.h"
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
 #include "tamp/pddl/heuristics/relaxation_heuristic.h"
 #include "tamp/pddl/pddl_error.h"
@@ -9,8 +10,8 @@
 namespace tamp::pddl {
 
 const std::vector<std::string>& heuristicNames() {
-  static const std::vector<std::string> names = {"blind", "goalcount", "hmax",
-                                                 "hadd",  "ff",        "lmcut"};
+  static const std::vector<std::string> names = {"blind", "goalcount", "hmax",   "hadd",
+                                                 "ff",    "lmcut",     "lmcount"};
   return names;
 }
 
@@ -25,8 +26,9 @@ std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTa
   if (name == "ff")
     return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kFF, cost_type);
   if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task, cost_type);
+  if (name == "lmcount") return std::make_unique<LandmarkCountHeuristic>(task, cost_type);
   throw PddlError("unknown heuristic '" + name +
-                  "'; expected blind, goalcount, hmax, hadd, ff or lmcut");
+                  "'; expected blind, goalcount, hmax, hadd, ff, lmcut or lmcount");
 }
 
 }  // namespace tamp::pddl

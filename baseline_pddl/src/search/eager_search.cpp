@@ -199,7 +199,8 @@ SearchResult eagerSearch(const GroundTask& task, Heuristic* heuristic,
                          const SearchOptions& options) {
   const bool satisficing = options.lazy || options.preferred_operators ||
                            options.algorithm == SearchAlgorithm::kWeightedAStar ||
-                           options.cost_type != CostType::kNormal;
+                           options.cost_type != CostType::kNormal ||
+                           (heuristic && heuristic->isPathDependent());
   if (satisficing && heuristic && options.algorithm != SearchAlgorithm::kUniformCost)
     return bestFirstSearch(task, {heuristic}, {heuristic}, options);
   try {

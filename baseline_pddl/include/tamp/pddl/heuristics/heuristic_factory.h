@@ -11,8 +11,8 @@ namespace tamp::pddl {
 /// The names accepted by makeHeuristic, in a stable order.
 const std::vector<std::string>& heuristicNames();
 
-/// blind, goalcount, hmax, hadd, ff, lmcut; throws PddlError naming the valid choices otherwise.
-/// `cost_type` is the operator cost the heuristic sees (cost.h); goalcount ignores it.
+/// blind, goalcount, hmax, hadd, ff, lmcut, lmcount; throws PddlError naming the valid choices
+/// otherwise. `cost_type` is the operator cost the heuristic sees (cost.h); goalcount ignores it.
 std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task,
                                          CostType cost_type = CostType::kNormal);
 
