@@ -15,6 +15,7 @@
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/plan_validator.h"
 #include "tamp/pddl/search/eager_search.h"
+#include "tamp/pddl/search/planner_configuration.h"
 
 namespace tamp::apps {
 
@@ -49,10 +50,9 @@ int runPlan(const PlanOptions& options) {
   };
   SearchOptions search_options;
   std::unique_ptr<GroundTask> task;
-  std::unique_ptr<Heuristic> heuristic;
-  double parse_s = 0, ground_s = 0;
+  std::unique_ptr<PlannerConfiguration> planner;
+  double parse_s = 0, ground_s = 0, setup_s = 0;
   try {
-    search_options.algorithm = parseSearchAlgorithm(options.search);
     if (!options.memory_limit.empty()) {
       const auto bytes = parseMemorySize(options.memory_limit);
       if (!bytes) {
@@ -92,11 +92,11 @@ int runPlan(const PlanOptions& options) {
       return kExitLimit;
     }
     task = std::make_unique<GroundTask>(std::move(*grounded.task));
-    heuristic = makeHeuristic(
-        search_options.algorithm == SearchAlgorithm::kUniformCost ? "blind" : options.heuristic,
-        *task);
+    planner = std::make_unique<PlannerConfiguration>(
+        *task, PlannerSpec{options.search, options.heuristic, options.weight, options.preferred});
+    setup_s = seconds(t2, Clock::now());
     if (options.time_limit_s > 0) {
-      search_options.limits.time_seconds = options.time_limit_s - parse_s - ground_s;
+      search_options.limits.time_seconds = options.time_limit_s - parse_s - ground_s - setup_s;
       if (search_options.limits.time_seconds <= 0) search_options.limits.time_seconds = 1e-9;
     }
   } catch (const PddlError& e) {
@@ -110,7 +110,7 @@ int runPlan(const PlanOptions& options) {
     return kExitLimit;
   }
 
-  const SearchResult result = eagerSearch(*task, heuristic.get(), search_options);
+  const SearchResult result = planner->search(search_options.limits);
   const GroundingStats& g = task->stats();
   const SearchStatistics& s = result.stats;
   const std::size_t peak = peakResidentBytes();
@@ -124,13 +124,10 @@ int runPlan(const PlanOptions& options) {
       return kExitInternalError;
     }
   }
-  const std::string planner = search_options.algorithm == SearchAlgorithm::kUniformCost
-                                  ? "ucs"
-                                  : options.search + "-" + heuristic->name();
 
   if (options.json) {
     nlohmann::json j;
-    j["planner"] = planner;
+    j["planner"] = planner->name();
     j["domain_file"] = options.domain_file;
     j["problem_file"] = options.problem_file;
     j["status"] = toString(result.status);
@@ -142,6 +139,7 @@ int runPlan(const PlanOptions& options) {
     j["unit_cost"] = task->unitCost();
     j["parse_s"] = parse_s;
     j["grounding_s"] = ground_s;
+    j["heuristic_setup_s"] = setup_s;
     j["search_s"] = s.seconds;
     j["atoms"] = g.fluent_atoms;
     j["static_atoms"] = g.static_atoms;
@@ -165,8 +163,8 @@ int runPlan(const PlanOptions& options) {
               << " atoms (" << g.static_atoms << " static compiled away), " << g.operators
               << " operators, " << g.relaxed_iterations << " relaxed-reachability passes\n";
     for (int op : result.plan) std::cout << task->op(op).name << "\n";
-    std::cout << "; search " << planner << ": " << toString(result.status) << " in " << s.seconds
-              << " s; initial h "
+    std::cout << "; search " << planner->name() << ": " << toString(result.status) << " in "
+              << s.seconds << " s (heuristic set-up " << setup_s << " s); initial h "
               << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end")
                                                      : std::to_string(s.initial_h))
               << "; expanded " << s.expanded << ", generated " << s.generated << ", evaluated "

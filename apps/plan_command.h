@@ -10,8 +10,10 @@ namespace tamp::apps {
 struct PlanOptions {
   std::string domain_file;
   std::string problem_file;
-  std::string search = "astar";     ///< astar, gbfs, ucs
-  std::string heuristic = "lmcut";  ///< blind, goalcount, hmax, hadd, ff, lmcut
+  std::string search = "astar";     ///< pddl::searchNames(): astar, gbfs, ucs, wastar, lama, ...
+  std::string heuristic = "lmcut";  ///< pddl::heuristicNames(); ignored by lama
+  int weight = 1;                   ///< wastar, lazy-wastar
+  bool preferred = false;           ///< use the heuristic's preferred operators
   double time_limit_s = 0;          ///< 0: none; covers parsing, grounding and search
   std::string memory_limit;         ///< e.g. "4G", "512M", bytes if no suffix; empty: none
   bool json = false;                ///< one JSON object on stdout instead of the IPC plan text

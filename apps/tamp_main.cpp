@@ -9,6 +9,8 @@
 #include "graph_commands.h"
 #include "plan_command.h"
 #include "run_commands.h"
+#include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/search/planner_configuration.h"
 
 int main(int argc, char** argv) {
   using namespace tamp::apps;
@@ -58,12 +60,24 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("PROBLEM", plan.problem_file, "PDDL problem file")
       ->required()
       ->check(CLI::ExistingFile);
-  plan_cmd->add_option("--search", plan.search, "astar (eager, reopening), gbfs or ucs")
+  plan_cmd
+      ->add_option("--search", plan.search,
+                   "astar (eager, reopening), gbfs, ucs, wastar (eager weighted A*), lazy-gbfs, "
+                   "lazy-wastar, or lama (Fast Downward's lama-first: lazy greedy, h_FF and "
+                   "landmark count at unit cost, preferred operators; ignores --heuristic)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"astar", "gbfs", "ucs"}));
-  plan_cmd->add_option("--heuristic", plan.heuristic, "blind, goalcount, hmax, hadd, ff or lmcut")
+      ->check(CLI::IsMember(tamp::pddl::searchNames()));
+  plan_cmd
+      ->add_option("--heuristic", plan.heuristic,
+                   "blind, goalcount, hmax, hadd, ff, lmcut or lmcount (landmark count)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"blind", "goalcount", "hmax", "hadd", "ff", "lmcut"}));
+      ->check(CLI::IsMember(tamp::pddl::heuristicNames()));
+  plan_cmd->add_option("--weight", plan.weight, "Weight W of wastar / lazy-wastar (g + W h)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  plan_cmd->add_flag("--preferred", plan.preferred,
+                     "Use the heuristic's preferred operators (h_FF, lmcount): preferred-only "
+                     "open lists alternated with the others, boosted by 1000 after progress");
   plan_cmd
       ->add_option("--time-limit", plan.time_limit_s,
                    "Seconds for parse + grounding + search (0: none)")
@@ -101,7 +115,8 @@ int main(int argc, char** argv) {
     if (single) {
       cmd->add_option("--planner", o.planner,
                       "idan, or the PDDL baseline: astar-<h>, gbfs-<h>, ucs with h in blind, "
-                      "goalcount, hmax, hadd, ff, lmcut; append @conditional|@counts|@chain for "
+                      "goalcount, hmax, hadd, ff, lmcut, lmcount, or lama (lazy greedy, h_FF + "
+                      "landmarks, preferred operators); append @conditional|@counts|@chain for "
                       "another encoding")
           ->capture_default_str();
       cmd->add_option("--objects", o.objects, "Objects on the table")

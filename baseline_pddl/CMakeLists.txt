@@ -21,6 +21,7 @@ add_library(tamp_pddl
   src/heuristics/heuristic_factory.cpp
   src/search/eager_search.cpp
   src/search/best_first_search.cpp
+  src/search/planner_configuration.cpp
 )
 add_library(tamp::pddl ALIAS tamp_pddl)
 target_include_directories(tamp_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

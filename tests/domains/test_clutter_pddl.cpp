@@ -26,13 +26,16 @@ TEST(ClutterPddl, PlannerNames) {
   EXPECT_EQ(planner("astar-ff").name(), "astar-ff");
   EXPECT_EQ(planner("astar-lmcut@chain").encoding, "chain");
   EXPECT_EQ(planner("ucs").search, "ucs");
+  EXPECT_EQ(planner("lama").name(), "lama");
+  EXPECT_EQ(planner("lama@chain+rel").name(), "lama@chain+rel");
+  EXPECT_EQ(planner("lama@conditional").encoding, "conditional");
   EXPECT_FALSE(parsePddlPlannerName("idan"));
   EXPECT_FALSE(parsePddlPlannerName("dijkstra-ff"));
 }
 
 TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
   for (const char* name : {"astar-blind", "astar-ff", "astar-lmcut", "astar-ff@conditional",
-                           "astar-ff@chain", "gbfs-ff"}) {
+                           "astar-ff@chain", "gbfs-ff", "lama", "lama@chain", "lama@conditional"}) {
     for (std::size_t objects : {4u, 8u}) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         const ClutterInstance inst =

@@ -107,3 +107,34 @@ TEST(Cli, PddlWriteWritesFilesThatPlan) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, LamaAndWeightedAStarSolveAndValidate) {
+  const CliRun lama = tamp("plan " + data("logistics-domain.pddl") + " " +
+                           data("logistics-2.pddl") + " --search lama --json");
+  ASSERT_EQ(lama.exit_code, 0) << lama.err;
+  const auto j = nlohmann::json::parse(lama.out);
+  EXPECT_EQ(j["planner"], "lama");
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_TRUE(j["plan_valid"]);
+  EXPECT_GE(j["cost"].get<int>(), 18);  // optimal: 18
+  const CliRun wastar =
+      tamp("plan " + data("logistics-domain.pddl") + " " + data("logistics-2.pddl") +
+           " --search wastar --weight 3 --heuristic ff");
+  ASSERT_EQ(wastar.exit_code, 0) << wastar.err;
+  EXPECT_NE(wastar.out.find("; search wastar3-ff: solved"), std::string::npos) << wastar.out;
+  const CliRun pref =
+      tamp("plan " + data("logistics-domain.pddl") + " " + data("logistics-2.pddl") +
+           " --search lazy-gbfs --heuristic ff --preferred");
+  ASSERT_EQ(pref.exit_code, 0) << pref.err;
+  EXPECT_NE(pref.out.find("; search lazy-gbfs-ff+pref: solved"), std::string::npos) << pref.out;
+}
+
+TEST(Cli, BadWeightIsAUsageError) {
+  const CliRun r = tamp("plan " + data("logistics-domain.pddl") + " " + data("logistics-2.pddl") +
+                        " --search wastar --weight 0");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
+}  // namespace

@@ -16,7 +16,7 @@ const std::vector<std::string>& heuristicNames() {
 }
 
 std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task,
-                                         CostType cost_type) {
+                                         CostType cost_type, bool preferred_operators) {
   if (name == "blind") return std::make_unique<BlindHeuristic>(task, cost_type);
   if (name == "goalcount") return std::make_unique<GoalCountHeuristic>(task);
   if (name == "hmax")
@@ -26,7 +26,8 @@ std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTa
   if (name == "ff")
     return std::make_unique<RelaxationHeuristic>(task, RelaxationKind::kFF, cost_type);
   if (name == "lmcut") return std::make_unique<LmCutHeuristic>(task, cost_type);
-  if (name == "lmcount") return std::make_unique<LandmarkCountHeuristic>(task, cost_type);
+  if (name == "lmcount")
+    return std::make_unique<LandmarkCountHeuristic>(task, cost_type, preferred_operators);
   throw PddlError("unknown heuristic '" + name +
                   "'; expected blind, goalcount, hmax, hadd, ff, lmcut or lmcount");
 }

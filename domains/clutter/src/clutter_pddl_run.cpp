@@ -11,7 +11,7 @@
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/plan_validator.h"
-#include "tamp/pddl/search/eager_search.h"
+#include "tamp/pddl/search/planner_configuration.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -103,7 +103,7 @@ std::optional<Primitive> primitiveOf(const std::string& op_name, const SceneFrom
 }  // namespace
 
 std::string PddlPlannerConfig::name() const {
-  std::string n = search == "ucs" ? "ucs" : search + "-" + heuristic;
+  std::string n = search == "ucs" || search == "lama" ? search : search + "-" + heuristic;
   if (encoding != "counts") n += "@" + encoding;
   if (relevant_only) n += "+rel";
   return n;
@@ -125,6 +125,11 @@ std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {
   if (base == "ucs") {
     c.search = "ucs";
     c.heuristic = "blind";
+    return c;
+  }
+  if (base == "lama") {  // pddl::PlannerConfiguration's lama (its own two heuristics)
+    c.search = "lama";
+    c.heuristic = "ff+lmcount";
     return c;
   }
   const auto dash = base.find('-');
@@ -187,18 +192,15 @@ RunRecord runClutterPddl(const ClutterInstance& instance, const ClutterRunConfig
     const pddl::GroundTask task = pddl::ground(domain, problem);
     r.tp_grounding_s += since(start);
 
-    pddl::SearchOptions options;
-    options.algorithm = pddl::parseSearchAlgorithm(planner.search);
-    options.limits.time_seconds = planner.time_limit_s - r.tp_grounding_s - r.tp_search_s;
-    if (options.limits.time_seconds <= 0) {
+    pddl::SearchLimits limits;
+    limits.time_seconds = planner.time_limit_s - r.tp_grounding_s - r.tp_search_s;
+    if (limits.time_seconds <= 0) {
       r.status = "time_limit";
       break;
     }
     start = Clock::now();
-    auto heuristic = pddl::makeHeuristic(
-        options.algorithm == pddl::SearchAlgorithm::kUniformCost ? "blind" : planner.heuristic,
-        task);
-    const pddl::SearchResult result = pddl::eagerSearch(task, heuristic.get(), options);
+    pddl::PlannerConfiguration search(task, {planner.search, planner.heuristic, 1, false});
+    const pddl::SearchResult result = search.search(limits);
     r.tp_search_s += since(start);
     r.states_expanded += static_cast<std::size_t>(result.stats.expanded);
     r.states_generated += static_cast<std::size_t>(result.stats.generated);

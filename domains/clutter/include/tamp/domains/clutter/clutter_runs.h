@@ -28,8 +28,8 @@ struct ClutterRunConfig {
 
 /// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).
 struct PddlPlannerConfig {
-  std::string search = "astar";     ///< astar, gbfs or ucs
-  std::string heuristic = "ff";     ///< blind, goalcount, hmax, hadd, ff, lmcut
+  std::string search = "astar";     ///< astar, gbfs, ucs or lama (pddl::PlannerConfiguration)
+  std::string heuristic = "ff";     ///< blind, goalcount, hmax, hadd, ff, lmcut, lmcount
   std::string encoding = "counts";  ///< conditional, counts or chain
   /// Write only the objects that matter (the target, its current blocking set, held objects)
   /// into each problem, instead of every object on the table: the knowledge base's geometric
@@ -41,8 +41,8 @@ struct PddlPlannerConfig {
   std::string name() const;
 };
 
-/// Parses "astar-ff", "gbfs-lmcut", "ucs", with "@chain" (an encoding) and "+rel" (relevant
-/// objects only) as optional suffixes; nothing when the name is not a PDDL planner.
+/// Parses "astar-ff", "gbfs-lmcut", "ucs", "lama", with "@chain" (an encoding) and "+rel"
+/// (relevant objects only) as optional suffixes; nothing when the name is not a PDDL planner.
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
 
 /// The PDDL baseline's TAMP loop on `instance`: write the problem from the knowledge base, ground
