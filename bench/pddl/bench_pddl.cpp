@@ -1,36 +1,40 @@
 // Expansions per second and bytes per packed state of the PDDL baseline: A* with blind, h_FF and
 // LM-cut on Tower of Hanoi (IPC encoding, 6..10 discs) and on the clutter encodings (8..64
-// objects, seed 1). Each search is capped at kCapSeconds, so a run that does not finish still
-// reports its rate; `solved` says whether it finished. Run: build/bench/pddl/bench_pddl
+// objects, seed 1), and `lama` (planner_configuration.h) on the reference problems of Fast
+// Downward's lama-first (clutter, Hanoi classic and with two arms). Each search is capped at
+// kCapSeconds, so a run that does not finish still reports its rate; `solved` says whether it
+// finished. Run: build/bench/pddl/bench_pddl
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <string>
+#include <tuple>
 
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/search/eager_search.h"
+#include "tamp/pddl/search/planner_configuration.h"
 
 namespace {
 
 using namespace tamp::pddl;
 constexpr double kCapSeconds = 2.0;
 
-void runAStar(benchmark::State& state, const std::string& domain, const std::string& encoding,
-              int size, const std::string& heuristic_name) {
+void runPlanner(benchmark::State& state, const std::string& domain, const std::string& encoding,
+                int size, const PlannerSpec& spec) {
   const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
                                    tamp::domains::pddl_writers::domainFile(domain, encoding));
   const Problem p = parseProblem(
       tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
   const GroundTask task = ground(d, p);
-  SearchOptions options;
-  options.limits.time_seconds = kCapSeconds;
+  SearchLimits limits;
+  limits.time_seconds = kCapSeconds;
   SearchResult last;
   for (auto _ : state) {
-    auto h = makeHeuristic(heuristic_name, task);
-    last = eagerSearch(task, h.get(), options);
+    PlannerConfiguration planner(task, spec);  // the heuristics' set-up is timed too
+    last = planner.search(limits);
     benchmark::DoNotOptimize(last.stats.expanded);
   }
   state.counters["expanded"] = static_cast<double>(last.stats.expanded);
@@ -48,7 +52,24 @@ void runAStar(benchmark::State& state, const std::string& domain, const std::str
   state.counters["operators"] = task.numOperators();
 }
 
+void runAStar(benchmark::State& state, const std::string& domain, const std::string& encoding,
+              int size, const std::string& heuristic_name) {
+  runPlanner(state, domain, encoding, size, {"astar", heuristic_name, 1, false});
+}
+
 void registerAll() {
+  for (const auto& [domain, encoding, size] :
+       {std::tuple{"clutter", "counts", 32}, std::tuple{"clutter", "counts", 64},
+        std::tuple{"clutter", "chain", 32}, std::tuple{"clutter", "chain", 64},
+        std::tuple{"clutter", "conditional", 32}, std::tuple{"clutter", "conditional", 64},
+        std::tuple{"hanoi", "arms", 7}, std::tuple{"hanoi", "classic", 10}})
+    benchmark::RegisterBenchmark(
+        ("Lama/" + std::string(domain) + "_" + encoding + "/" + std::to_string(size)).c_str(),
+        [=](benchmark::State& s) {
+          runPlanner(s, domain, encoding, size, {"lama", "ff", 1, false});
+        })
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
   for (const char* h : {"blind", "ff", "lmcut"}) {
     for (int n = 6; n <= 10; ++n)
       benchmark::RegisterBenchmark(
