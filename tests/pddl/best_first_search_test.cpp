@@ -9,6 +9,7 @@
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/plan_validator.h"
+#include "tamp/pddl/search/planner_configuration.h"
 
 namespace tamp::pddl {
 namespace {
@@ -54,7 +55,8 @@ std::vector<Task> tasks() {
           {"clutter_counts8", "writer:clutter:counts", "8:2"},
           {"clutter_chain8", "writer:clutter:chain", "8:2"},
           {"hanoi_arms3", "writer:hanoi:arms", "3:1"},
-          {"kitchen1", "writer:kitchen:strips", "1:1"}};
+          {"kitchen1", "writer:kitchen:strips", "1:1"},
+          {"multi_clutter6", "writer:multi_clutter:conditional", "6:2"}};
 }
 
 SearchResult solve(const GroundTask& task, const std::vector<std::string>& heuristic_names,
@@ -143,6 +145,18 @@ TEST_P(BestFirst, IsDeterministic) {
   EXPECT_EQ(a.stats.evaluated, b.stats.evaluated);
 }
 
+TEST_P(BestFirst, LamaSolvesAndItsPlansValidate) {
+  const auto t = load(GetParam());
+  const long long optimal = testing::enumerateStateSpace(*t.task).h_star[0];
+  PlannerConfiguration lama(*t.task, {"lama", "ignored", 1, false});
+  EXPECT_EQ(lama.name(), "lama");
+  EXPECT_TRUE(lama.options().lazy);
+  EXPECT_EQ(lama.options().cost_type, CostType::kOne);
+  const SearchResult r = lama.search({});
+  expectValid(*t.task, r, "lama");
+  EXPECT_GE(r.cost, optimal);
+}
+
 INSTANTIATE_TEST_SUITE_P(SmallTasks, BestFirst, ::testing::ValuesIn(tasks()),
                          [](const auto& info) { return info.param.name; });
 
@@ -171,6 +185,24 @@ TEST(BestFirstSearch, PreferredOperatorsCutTheSearchOnClutter) {
   const SearchResult pref = solve(*t.task, {"ff"}, o, CostType::kOne);
   expectValid(*t.task, pref, "lazy gbfs ff pref");
   EXPECT_LT(pref.stats.expanded, plain.stats.expanded);
+}
+
+TEST(BestFirstSearch, LamaSolvesTheLargerEncodings) {
+  // Sizes whose state spaces brute force cannot enumerate; the plans are validated.
+  for (const Task& c :
+       std::vector<Task>{{"counts32", "writer:clutter:counts", "32:1"},
+                         {"chain32", "writer:clutter:chain", "32:1"},
+                         {"conditional32", "writer:clutter:conditional", "32:1"},
+                         {"hanoi_arms5", "writer:hanoi:arms", "5:1"},
+                         {"hanoi_classic6", "writer:hanoi:classic", "6:1"},
+                         {"kitchen3", "writer:kitchen:strips", "3:1"},
+                         {"multi_clutter16", "writer:multi_clutter:conditional", "16:1"}}) {
+    const auto t = load(c);
+    PlannerConfiguration lama(*t.task, {"lama", "", 1, false});
+    SearchLimits limits;
+    limits.time_seconds = 30;
+    expectValid(*t.task, lama.search(limits), c.name);
+  }
 }
 
 TEST(BestFirstSearch, TimeLimitEndsWithAStatus) {
