@@ -188,10 +188,12 @@ class Synthesis {
   }
 
   std::vector<MutexGroup> run() {
-    // Seeds: every predicate with one counted argument (FD's initial candidates).
+    // Seeds: every predicate with one counted argument, and with none (FD's initial candidates;
+    // without a counted argument each atom starts as its own group, so that refinement can add
+    // the atoms an operator trades it for, e.g. (stored ?o) with (holding * ?o)).
     for (int p = 0; p < static_cast<int>(by_predicate_.size()); ++p) {
       const int arity = static_cast<int>(atoms_[by_predicate_[p][0]].args.size());
-      for (int counted = 0; counted < arity; ++counted) {
+      for (int counted = 0; counted <= arity; ++counted) {
         Part part{p, {}};
         for (int i = 0; i < arity; ++i)
           if (i != counted) part.fixed.push_back(i);
