@@ -47,6 +47,10 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task, CostType cost_type)
   for (const Operator& o : task.operators()) base_cost_.push_back(adjustedCost(o.cost, cost_type));
   hmax_.resize(atoms);
   supporter_.resize(relaxed_.size());
+  supported_head_.resize(atoms);
+  supporter_cost_.resize(relaxed_.size());
+  supported_next_.resize(relaxed_.size());
+  supported_prev_.resize(relaxed_.size());
   unsatisfied_.resize(relaxed_.size());
   in_goal_zone_.resize(atoms);
   reached_.resize(atoms);
@@ -71,6 +75,7 @@ void LmCutHeuristic::computeHmax(const PackedWord* state) {
     unsatisfied_[r] = static_cast<int>(relaxed_[r].precondition.size());
     supporter_[r] = -1;
   }
+  std::fill(supported_head_.begin(), supported_head_.end(), -1);
   while (!queue.empty()) {
     const auto [c, a] = queue.pop();
     if (c > hmax_[a]) continue;
@@ -80,6 +85,8 @@ void LmCutHeuristic::computeHmax(const PackedWord* state) {
       if (--unsatisfied_[r] != 0) continue;
       // The last precondition to pop has the maximal h_max: it is the supporter (ties: pop order).
       supporter_[r] = a;
+      supporter_cost_[r] = c;
+      link(r, a);
       const Cost value = c + cost(relaxed_[r]);
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
@@ -109,15 +116,27 @@ void LmCutHeuristic::propagate() {
   while (!queue_->empty()) {
     const auto [c, a] = queue_->pop();
     if (c > hmax_[a]) continue;
-    for (int r : precondition_of_[a]) {
-      // Only an operator whose supporter (maximal precondition) became cheaper can change; its
-      // new supporter is the maximum over its preconditions (as in Fast Downward).
-      if (supporter_[r] != a) continue;
-      int best = relaxed_[r].precondition[0];
+    // Only an operator whose supporter (maximal precondition) became cheaper can change; its
+    // new supporter is the maximum over its preconditions (as in Fast Downward).
+    for (int r = supported_head_[a], next = 0; r >= 0; r = next) {
+      next = supported_next_[r];  // r may move to another atom's list
+      // The old supporter is kept on ties (as in Fast Downward), and the effects can only improve
+      // if the maximum fell.
+      int best = a;
+      Cost best_cost = c;
       for (int p : relaxed_[r].precondition)
-        if (hmax_[p] > hmax_[best]) best = p;
-      supporter_[r] = best;
-      const Cost value = hmax_[best] + cost(relaxed_[r]);
+        if (hmax_[p] > best_cost) {
+          best = p;
+          best_cost = hmax_[p];
+        }
+      if (best != a) {
+        unlink(r, a);
+        link(r, best);
+        supporter_[r] = best;
+      }
+      if (best_cost == supporter_cost_[r]) continue;
+      supporter_cost_[r] = best_cost;
+      const Cost value = best_cost + cost(relaxed_[r]);
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
@@ -168,8 +187,7 @@ Cost LmCutHeuristic::evaluate(const PackedWord* state) {
     while (!stack.empty()) {
       const int a = stack.back();
       stack.pop_back();
-      for (int r : precondition_of_[a]) {
-        if (supporter_[r] != a) continue;
+      for (int r = supported_head_[a]; r >= 0; r = supported_next_[r]) {
         for (int e : relaxed_[r].effects) {
           if (in_goal_zone_[e]) {
             const int op = relaxed_[r].op;

@@ -62,7 +62,25 @@ class LmCutHeuristic final : public Heuristic {
   // Scratch, per evaluation.
   std::vector<Cost> cost_;
   std::vector<Cost> hmax_;
-  std::vector<int> supporter_;  ///< per relaxed operator: its precondition of maximal h_max
+  std::vector<int> supporter_;        ///< per relaxed operator: its precondition of maximal h_max
+  std::vector<Cost> supporter_cost_;  ///< per relaxed operator: h_max of its supporter
+  // The relaxed operators each atom supports, as intrusive doubly linked lists, so that the cut
+  // search follows supporter edges without scanning every operator an atom is a precondition of.
+  std::vector<int> supported_head_;  ///< per atom: first operator it supports, -1 if none
+  std::vector<int> supported_next_, supported_prev_;  ///< per relaxed operator
+  void link(int r, int atom) {
+    supported_prev_[r] = -1;
+    supported_next_[r] = supported_head_[atom];
+    if (supported_head_[atom] >= 0) supported_prev_[supported_head_[atom]] = r;
+    supported_head_[atom] = r;
+  }
+  void unlink(int r, int atom) {
+    if (supported_prev_[r] >= 0)
+      supported_next_[supported_prev_[r]] = supported_next_[r];
+    else
+      supported_head_[atom] = supported_next_[r];
+    if (supported_next_[r] >= 0) supported_prev_[supported_next_[r]] = supported_prev_[r];
+  }
   std::vector<int> unsatisfied_;
   std::vector<char> in_goal_zone_;
   std::vector<char> reached_;
