@@ -12,7 +12,6 @@
 #include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_error.h"
-#include "tamp/pddl/search/search_factory.h"
 #include "tamp/pddl/solve.h"
 #include "tamp/stopwatch.h"
 
@@ -53,7 +52,7 @@ int runPlan(const PlanOptions& options) {
     }
     limits.memory_bytes = *bytes;
   }
-  const SolveConfig config{options.search, options.heuristic};
+  const SolveConfig config{options.search, options.heuristic, options.weight, options.preferred};
   double parse_s = 0;
   SolveResult result;
   try {
@@ -106,11 +105,10 @@ int runPlan(const PlanOptions& options) {
               << result.validation.error << "\n";
     return kExitInternalError;
   }
-  const std::string planner = plannerName(findSearch(options.search), result.heuristic);
 
   if (options.json) {
     nlohmann::json j;
-    j["planner"] = planner;
+    j["planner"] = result.planner;
     j["domain_file"] = options.domain_file;
     j["problem_file"] = options.problem_file;
     j["status"] = status_name;
@@ -145,7 +143,7 @@ int runPlan(const PlanOptions& options) {
               << " static compiled away), " << g.operators << " operators, " << g.relaxed_iterations
               << " relaxed-reachability passes\n";
     for (int op : result.plan) std::cout << task.op(op).name << "\n";
-    std::cout << "; search " << planner << ": " << status_name << " in " << s.seconds
+    std::cout << "; search " << result.planner << ": " << status_name << " in " << s.seconds
               << " s; initial h "
               << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end")
                                                      : std::to_string(s.initial_h))

@@ -6,6 +6,7 @@ add_library(tamp_pddl
   src/parser.cpp
   src/grounder.cpp
   src/ground_task.cpp
+  src/cost.cpp
   src/state_registry.cpp
   src/mutex_groups.cpp
   src/state_packer.cpp
@@ -15,8 +16,12 @@ add_library(tamp_pddl
   src/heuristics/simple_heuristics.cpp
   src/heuristics/relaxation_heuristic.cpp
   src/heuristics/lmcut_heuristic.cpp
+  src/heuristics/landmark_graph.cpp
+  src/heuristics/landmark_count_heuristic.cpp
   src/heuristics/heuristic_factory.cpp
   src/search/eager_search.cpp
+  src/search/best_first_search.cpp
+  src/search/planner_configuration.cpp
   src/search/search_factory.cpp
   src/solve.cpp
   src/pddl_tamp_loop.cpp

@@ -4,6 +4,7 @@
 
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/search/planner_configuration.h"
 #include "tamp/pddl/search/search_factory.h"
 #include "tamp/stopwatch.h"
 
@@ -21,6 +22,7 @@ SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfi
   const Stopwatch total;
   SolveResult result;
   result.heuristic = effectiveHeuristic(search, config.heuristic);
+  result.planner = config.plannerName();
 
   Stopwatch phase;
   GroundingResult grounded = ground(domain, problem, limits);
@@ -45,7 +47,10 @@ SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfi
   phase.restart();
   SearchResult searched;
   try {
-    searched = search.run(task, result.heuristic, search_limits);
+    PlannerConfiguration configured(
+        task, PlannerSpec{config.search, result.heuristic, config.weight, config.preferred});
+    result.planner = configured.name();
+    searched = configured.search(search_limits);
   } catch (const std::bad_alloc&) {
     // Building the heuristic ran out; the search reports this itself.
     searched.status = SearchStatus::kMemoryLimit;

@@ -70,8 +70,8 @@ TEST(SymbolicMotionPlanner, BothLoopsPayTheCandidatesOfEveryExecutedPrimitive) {
     const RunRecord idan = runClutterIdan(inst, c);
     const RunRecord astar = runClutterPddl(inst, c, *parsePddlPlannerName("astar-ff@chain+rel"));
     SCOPED_TRACE("instance " + std::to_string(k));
-    ASSERT_EQ(idan.status, "solved");
-    ASSERT_EQ(astar.status, "solved");
+    ASSERT_EQ(idan.status, RunStatus::kSolved);
+    ASSERT_EQ(astar.status, RunStatus::kSolved);
     const auto per_primitive = static_cast<std::size_t>(c.candidates);
     EXPECT_GE(idan.mp_attempts, per_primitive * idan.executions);
     EXPECT_EQ(astar.mp_attempts, per_primitive * astar.executions);

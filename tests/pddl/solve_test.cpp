@@ -64,14 +64,17 @@ TEST(Solve, UnknownNamesAreErrorsNamingTheChoices) {
     solve(p.domain, p.problem, {"dijkstra", "ff"});
     FAIL() << "expected PddlError";
   } catch (const PddlError& e) {
-    EXPECT_STREQ(e.what(), "unknown search 'dijkstra'; expected astar, gbfs or ucs");
+    EXPECT_STREQ(e.what(),
+                 "unknown search 'dijkstra'; expected astar, gbfs, ucs, wastar, lazy-gbfs, "
+                 "lazy-wastar or lama");
   }
   try {
     solve(p.domain, p.problem, {"astar", "magic"});
     FAIL() << "expected PddlError";
   } catch (const PddlError& e) {
-    EXPECT_STREQ(e.what(),
-                 "unknown heuristic 'magic'; expected blind, goalcount, hmax, hadd, ff or lmcut");
+    EXPECT_STREQ(
+        e.what(),
+        "unknown heuristic 'magic'; expected blind, goalcount, hmax, hadd, ff, lmcut or lmcount");
   }
   EXPECT_EQ(lookupSearch("dijkstra"), nullptr);
   EXPECT_EQ(lookupHeuristic("magic"), nullptr);
@@ -107,7 +110,7 @@ TEST(HeuristicTable, AdmissibleFlagsAgreeWithTheHeuristics) {
   const GroundTask task = ground(p.domain, p.problem);
   for (const HeuristicEntry& e : heuristicTable()) {
     SCOPED_TRACE(std::string(e.name));
-    const auto h = e.make(task);
+    const auto h = e.make(task, CostType::kNormal, false);
     EXPECT_EQ(h->name(), e.name);
     EXPECT_EQ(h->isAdmissible(), e.admissible);
   }

@@ -3,6 +3,7 @@
 #include "../name_table.h"
 #include "tamp/pddl/heuristics/blind_heuristic.h"
 #include "tamp/pddl/heuristics/goal_count_heuristic.h"
+#include "tamp/pddl/heuristics/landmark_count_heuristic.h"
 #include "tamp/pddl/heuristics/lmcut_heuristic.h"
 #include "tamp/pddl/heuristics/relaxation_heuristic.h"
 #include "tamp/pddl/pddl_error.h"
@@ -11,13 +12,22 @@ namespace tamp::pddl {
 namespace {
 
 template <class H>
-std::unique_ptr<Heuristic> make(const GroundTask& task) {
-  return std::make_unique<H>(task);
+std::unique_ptr<Heuristic> make(const GroundTask& task, CostType cost_type, bool) {
+  return std::make_unique<H>(task, cost_type);
+}
+
+std::unique_ptr<Heuristic> makeGoalCount(const GroundTask& task, CostType, bool) {
+  return std::make_unique<GoalCountHeuristic>(task);
 }
 
 template <RelaxationKind kKind>
-std::unique_ptr<Heuristic> makeRelaxation(const GroundTask& task) {
-  return std::make_unique<RelaxationHeuristic>(task, kKind);
+std::unique_ptr<Heuristic> makeRelaxation(const GroundTask& task, CostType cost_type, bool) {
+  return std::make_unique<RelaxationHeuristic>(task, kKind, cost_type);
+}
+
+std::unique_ptr<Heuristic> makeLandmarkCount(const GroundTask& task, CostType cost_type,
+                                             bool preferred_operators) {
+  return std::make_unique<LandmarkCountHeuristic>(task, cost_type, preferred_operators);
 }
 
 }  // namespace
@@ -25,11 +35,12 @@ std::unique_ptr<Heuristic> makeRelaxation(const GroundTask& task) {
 const std::vector<HeuristicEntry>& heuristicTable() {
   static const std::vector<HeuristicEntry> table = {
       {"blind", true, &make<BlindHeuristic>},
-      {"goalcount", false, &make<GoalCountHeuristic>},
+      {"goalcount", false, &makeGoalCount},
       {"hmax", true, &makeRelaxation<RelaxationKind::kMax>},
       {"hadd", false, &makeRelaxation<RelaxationKind::kAdd>},
       {"ff", false, &makeRelaxation<RelaxationKind::kFF>},
       {"lmcut", true, &make<LmCutHeuristic>},
+      {"lmcount", false, &makeLandmarkCount},
   };
   return table;
 }
@@ -49,8 +60,9 @@ const HeuristicEntry& findHeuristic(std::string_view name) {
                   detail::nameList(heuristicNames()));
 }
 
-std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task) {
-  return findHeuristic(name).make(task);
+std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task,
+                                         CostType cost_type, bool preferred_operators) {
+  return findHeuristic(name).make(task, cost_type, preferred_operators);
 }
 
 }  // namespace tamp::pddl

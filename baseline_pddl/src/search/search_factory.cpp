@@ -6,25 +6,11 @@
 #include "tamp/pddl/search/eager_search.h"
 
 namespace tamp::pddl {
-namespace {
-
-template <SearchAlgorithm kAlgorithm>
-SearchResult runEager(const GroundTask& task, const std::string& heuristic,
-                      const SearchLimits& limits) {
-  SearchOptions options;
-  options.algorithm = kAlgorithm;
-  options.limits = limits;
-  const std::unique_ptr<Heuristic> h = makeHeuristic(heuristic, task);
-  return eagerSearch(task, h.get(), options);
-}
-
-}  // namespace
 
 const std::vector<SearchEntry>& searchTable() {
   static const std::vector<SearchEntry> table = {
-      {"astar", "", &runEager<SearchAlgorithm::kAStar>},
-      {"gbfs", "", &runEager<SearchAlgorithm::kGreedy>},
-      {"ucs", "blind", &runEager<SearchAlgorithm::kUniformCost>},
+      {"astar", ""},     {"gbfs", ""},        {"ucs", "blind"},       {"wastar", ""},
+      {"lazy-gbfs", ""}, {"lazy-wastar", ""}, {"lama", "ff+lmcount"},
   };
   return table;
 }

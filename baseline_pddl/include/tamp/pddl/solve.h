@@ -23,6 +23,8 @@ struct SolveConfig {
   std::string search = "astar";  ///< a name of searchTable()
   /// A name of heuristicTable(); a search that fixes its own heuristic ignores it.
   std::string heuristic = "ff";
+  int weight = 1;          ///< wastar, lazy-wastar
+  bool preferred = false;  ///< use the heuristic's preferred operators
   /// "astar-ff", or "ucs" for a search that fixes its heuristic (search_factory.h).
   std::string plannerName() const;
 };
@@ -38,6 +40,7 @@ struct SolveResult {
   SearchStatistics stats;     ///< of the search; zero when grounding ended the solve
   PlanValidation validation;  ///< of `plan`, when solved
   std::string heuristic;      ///< the heuristic that ran (the search's own, if it fixes one)
+  std::string planner;        ///< the configuration's full name ("wastar5-ff+pref", "lama")
   double grounding_seconds = 0.0;
   double search_seconds = 0.0;  ///< heuristic construction and search
 

@@ -15,7 +15,11 @@ struct HeuristicEntry {
   std::string_view name;
   /// Never overestimates the optimal cost (A* with it returns optimal plans).
   bool admissible = false;
-  std::unique_ptr<Heuristic> (*make)(const GroundTask& task);
+  /// `cost_type`: the operator cost the heuristic sees (cost.h; goalcount ignores it);
+  /// `preferred_operators`: lmcount computes its preferred operators only when asked (they cost
+  /// a pass over the applicable operators); h_FF always reports them.
+  std::unique_ptr<Heuristic> (*make)(const GroundTask& task, CostType cost_type,
+                                     bool preferred_operators);
 };
 
 /// Every heuristic, in a stable order.
@@ -29,7 +33,9 @@ const HeuristicEntry* lookupHeuristic(std::string_view name);
 /// The names of heuristicTable(), in its order.
 const std::vector<std::string>& heuristicNames();
 
-/// findHeuristic(name).make(task).
-std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task);
+/// findHeuristic(name).make(task, cost_type, preferred_operators).
+std::unique_ptr<Heuristic> makeHeuristic(const std::string& name, const GroundTask& task,
+                                         CostType cost_type = CostType::kNormal,
+                                         bool preferred_operators = false);
 
 }  // namespace tamp::pddl

@@ -2,7 +2,8 @@
 // The searches of the baseline by name, in one table: what `tamp plan --search`, the planner
 // names of run records ("astar-ff", "ucs") and pddl::solve accept. A search either takes the
 // heuristic the caller names or fixes its own (uniform-cost search is blind by definition: it
-// never consults one), and that rule lives here only.
+// never consults one; lama runs its own pair), and that rule lives here only. What each search
+// is, with its options, is built by PlannerConfiguration (planner_configuration.h).
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,10 +18,6 @@ struct SearchEntry {
   /// The heuristic this search always runs with, whatever the caller names (its name in planner
   /// names and run records); empty: the caller's, a name of heuristicTable().
   std::string_view fixed_heuristic;
-  /// Runs the search on `task` with the heuristic named `heuristic` (the effective one, see
-  /// effectiveHeuristic) within `limits`; builds what it evaluates itself.
-  SearchResult (*run)(const GroundTask& task, const std::string& heuristic,
-                      const SearchLimits& limits);
 };
 
 /// Every search, in a stable order (the first is the default of the command line).

@@ -40,9 +40,9 @@ struct PddlPlannerConfig {
   pddl::SolveConfig solveConfig() const { return {search, heuristic}; }
 };
 
-/// Parses "astar-ff", "gbfs-lmcut", "ucs" (a search that fixes its heuristic), with "@chain"
-/// (an encoding) and "+rel" (relevant objects only) as optional suffixes; nothing when the name
-/// is not a PDDL planner.
+/// Parses "astar-ff", "gbfs-lmcut", "ucs" or "lama" (searches that fix their heuristics), with
+/// "@chain" (an encoding) and "+rel" (relevant objects only) as optional suffixes; nothing when the
+/// name is not a PDDL planner.
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
 
 /// The PDDL baseline's TAMP loop (pddl::runPddlTamp) on `problem`, with the clutter problem
