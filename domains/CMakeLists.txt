@@ -33,7 +33,7 @@ add_library(tamp_domains
   clutter/src/clutter_runs.cpp
   clutter/src/clutter_pddl_run.cpp
   clutter/src/geometric_clutter_instance.cpp
-  clutter/src/geometric_push.cpp
+  clutter/src/geometric_clutter_motion_planner.cpp
   clutter/src/geometric_clutter_world.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)

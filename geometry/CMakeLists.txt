@@ -18,7 +18,13 @@ add_library(tamp_geometry
   src/planning/arm_obstruction.cpp
   src/simulation/simulator.cpp
   src/simulation/scene_perception.cpp
-  src/simulation/knowledge_base.cpp
+  src/planning/planning_context.cpp
+  src/planning/seed_stream.cpp
+  src/planning/plan_attempts.cpp
+  src/skills/pick.cpp
+  src/skills/place.cpp
+  src/skills/retreat.cpp
+  src/skills/push_by_sweep.cpp
   src/simulation/action_executor.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)

@@ -143,7 +143,8 @@ void BM_RRTConnect_ToPreGrasp(benchmark::State& state, tg::CollisionBackend back
     if (o.name == "table") continue;
     tg::Body body{o.name, o.shape, o.pose, "", "", false};
     for (const tg::Grasp& g :
-         tg::sideGrasps(body, *s.robot, arm, Eigen::Isometry3d::Identity(), ready, rng, opt)) {
+         tg::sideGrasps(tg::PlanningContext::of(s.robot, Eigen::Isometry3d::Identity(), {}, ready),
+                        body, arm, rng, opt)) {
       auto q = planner.goalConfigurations(arm, ready, g.pre_grasp, 1, goals.size() + 1);
       if (!q.empty()) {
         goals.push_back(q.front());

@@ -9,6 +9,7 @@
 #include "tamp/domains/clutter/clutter_backend.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
+#include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
 #include "tamp/domains/clutter/geometric_clutter_world.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/robot/robot_library.h"
@@ -44,8 +45,9 @@ struct HandBuilt {
     scene.fixed.push_back(table);
   }
   ClutterInstance instance(const std::string& target) const {
-    return clutterInstanceFromScene(scene, robot, Eigen::Isometry3d::Identity(),
-                                    robot->defaultState(), target, grasp, 1);
+    return clutterInstanceFromScene(
+        tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState()),
+        target, grasp, 1);
   }
   ObjectId id(const ClutterInstance& inst, const std::string& name) const {
     for (ObjectId o = 0; o < inst.objects.size(); ++o)
@@ -85,12 +87,10 @@ TEST(GeometricClutterInstance, CyclesOfTheRawRelationAreBrokenTowardsTheArm) {
   h.scene.movable = {cylinder("a", 0.8, -0.33), cylinder("b", 0.83, -0.25)};
   const auto& agent = h.robot->agent("right_arm");
   std::mt19937_64 rng(1);
-  const auto raw_a =
-      tg::identifyObstacles(h.scene, "a", *h.robot, agent, Eigen::Isometry3d::Identity(),
-                            h.robot->defaultState(), rng, h.grasp);
-  const auto raw_b =
-      tg::identifyObstacles(h.scene, "b", *h.robot, agent, Eigen::Isometry3d::Identity(),
-                            h.robot->defaultState(), rng, h.grasp);
+  const auto context = tg::PlanningContext::of(h.robot, Eigen::Isometry3d::Identity(), h.scene,
+                                               h.robot->defaultState());
+  const auto raw_a = tg::identifyObstacles(context, agent, "a", rng, h.grasp);
+  const auto raw_b = tg::identifyObstacles(context, agent, "b", rng, h.grasp);
   ASSERT_EQ(raw_a.obstacles, std::vector<std::string>{"b"});
   ASSERT_EQ(raw_b.obstacles, std::vector<std::string>{"a"});
   const ClutterInstance inst = h.instance("a");

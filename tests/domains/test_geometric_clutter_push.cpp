@@ -7,6 +7,7 @@
 
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
+#include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
 #include "tamp/domains/clutter/geometric_clutter_world.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/arm_obstruction.h"
@@ -34,8 +35,7 @@ std::shared_ptr<GeometricClutterScene> handBuilt(std::vector<tg::Body> objects,
   auto g = std::make_shared<GeometricClutterScene>(generateGeometricClutterScene(o));
   g->scene.movable = std::move(objects);
   for (tg::Body& b : g->scene.movable) b.target = b.name == target;
-  g->instance = clutterInstanceFromScene(g->scene, g->robot, g->robot_base, g->robot_state, target,
-                                         g->grasp, 1);
+  g->instance = clutterInstanceFromScene(startContext(*g), target, g->grasp, 1);
   return g;
 }
 
@@ -172,19 +172,18 @@ TEST(GeometricArmObstruction, ObjectsInTheArmsWayAtEveryAngleAreFound) {
   auto g = handBuilt(objects, "target");
   const auto& agent = g->robot->agent("right_arm");
   std::mt19937_64 rng(1);
-  const tg::ArmObstruction a = tg::identifyArmObstruction(
-      g->scene, "target", g->robot, agent, g->robot_base, g->robot_state, rng, g->grasp);
+  const tg::ArmObstruction a =
+      tg::identifyArmObstruction(startContext(*g), agent, "target", rng, g->grasp);
   ASSERT_TRUE(a.feasible);
   EXPECT_FALSE(a.obstacles.empty());
   for (const std::string& o : a.obstacles) EXPECT_EQ(o.rfind("post", 0), 0u) << o;
   // Away from the approach, nothing is in the arm's way.
   g->scene.movable.resize(1);
-  const tg::ArmObstruction clear = tg::identifyArmObstruction(
-      g->scene, "target", g->robot, agent, g->robot_base, g->robot_state, rng, g->grasp);
+  const tg::ArmObstruction clear =
+      tg::identifyArmObstruction(startContext(*g), agent, "target", rng, g->grasp);
   ASSERT_TRUE(clear.feasible);
   EXPECT_TRUE(clear.obstacles.empty());
-  EXPECT_THROW(tg::identifyArmObstruction(g->scene, "nothing", g->robot, agent, g->robot_base,
-                                          g->robot_state, rng, g->grasp),
+  EXPECT_THROW(tg::identifyArmObstruction(startContext(*g), agent, "nothing", rng, g->grasp),
                tg::GeometryError);
 }
 

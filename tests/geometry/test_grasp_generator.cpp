@@ -17,8 +17,8 @@ TEST(SideGrasps, GeometryAndIkOfEveryAngle) {
   tg::GraspOptions opt;
   opt.angle_count = 9;
   const Eigen::VectorXd state = tg::testing::pandaReady(*robot);
-  const auto grasps =
-      tg::sideGrasps(cup, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt);
+  const auto grasps = tg::sideGrasps(
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {}, state), cup, arm, rng, opt);
   // The object is straight ahead, well within reach: every angle has an IK solution.
   ASSERT_EQ(grasps.size(), 9u);
   const int tcp = *robot->linkIndex("panda_hand_tcp");
@@ -51,20 +51,27 @@ TEST(SideGrasps, TooWideOrOutOfReach) {
   std::mt19937_64 rng(1);
   const Eigen::VectorXd state = tg::testing::pandaReady(*robot);
   const tg::Body wide = cylinderAt("drum", Eigen::Vector3d(0.5, 0, 0.1), 0.05, 0.2);  // 0.1 > 0.08
-  EXPECT_TRUE(tg::sideGrasps(wide, *robot, arm, Eigen::Isometry3d::Identity(), state, rng).empty());
+  EXPECT_TRUE(
+      tg::sideGrasps(tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {}, state), wide,
+                     arm, rng)
+          .empty());
   const tg::Body far = cylinderAt("far", Eigen::Vector3d(1.5, 0, 0.1), 0.02, 0.2);
   tg::GraspOptions opt;
   opt.ik.max_attempts = 5;
   EXPECT_TRUE(
-      tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).empty());
+      tg::sideGrasps(tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {}, state), far,
+                     arm, rng, opt)
+          .empty());
   opt.require_ik = false;
-  EXPECT_EQ(tg::sideGrasps(far, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt).size(),
+  EXPECT_EQ(tg::sideGrasps(tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {}, state),
+                           far, arm, rng, opt)
+                .size(),
             9u);
   // A box is graspable only where its width along the closing axis fits the opening.
   tg::Body box = wide;
   box.shape = tg::Shape::box(0.04, 0.12, 0.2);  // narrow along x (towards the robot)
-  const auto box_grasps =
-      tg::sideGrasps(box, *robot, arm, Eigen::Isometry3d::Identity(), state, rng, opt);
+  const auto box_grasps = tg::sideGrasps(
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {}, state), box, arm, rng, opt);
   for (const tg::Grasp& g : box_grasps) EXPECT_LE(g.opening, 0.08);
   EXPECT_FALSE(box_grasps.empty());
   EXPECT_LT(box_grasps.size(), 9u);  // from the side (theta = +-pi/2) it is 0.12 wide

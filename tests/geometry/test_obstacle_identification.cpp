@@ -78,8 +78,9 @@ TEST(ObstacleIdentification, PandaFeasibleAnglesFromIk) {
   opt.min_angle = -M_PI / 4;
   opt.max_angle = M_PI / 4;
   opt.angle_count = 5;
-  const auto r = tg::identifyObstacles(s, "target", *robot, arm, Eigen::Isometry3d::Identity(),
-                                       tg::testing::pandaReady(*robot), rng, opt);
+  const auto r = tg::identifyObstacles(tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(),
+                                                               s, tg::testing::pandaReady(*robot)),
+                                       arm, "target", rng, opt);
   ASSERT_EQ(r.feasible_angles.size(), 5u);  // obstacles ignored: every angle has an IK solution
   EXPECT_EQ(r.obstacles, std::vector<std::string>{"front"});
   // The Panda hand (box 0.064 x 0.204 x 0.092 plus fingers) fits in a sphere of about 0.11-0.13.

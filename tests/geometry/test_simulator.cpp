@@ -11,8 +11,7 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/simulation/action_executor.h"
-#include "tamp/geometry/simulation/failure_model.h"
-#include "tamp/geometry/simulation/knowledge_base.h"
+#include "tamp/geometry/simulation/action_failures.h"
 #include "tamp/geometry/simulation/scene_perception.h"
 #include "tamp/geometry/simulation/simulator.h"
 
@@ -232,11 +231,11 @@ TEST_F(PandaWorld, DroppedObjectsAreAccountedFor) {
   EXPECT_GT(s.pose.translation().z(), -1.0) << "on the floor, not lost";
 }
 
-TEST(FailureModel, SeededAndOffByDefault) {
-  tg::FailureModel off(7);
+TEST(ActionFailures, SeededAndOffByDefault) {
+  tg::ActionFailures off(7);
   for (int i = 0; i < 1000; ++i) EXPECT_FALSE(off.shouldFail(tg::ActionKind::Pick));
-  tg::FailureModel a(7);
-  tg::FailureModel b(7);
+  tg::ActionFailures a(7);
+  tg::ActionFailures b(7);
   a.setProbability(tg::ActionKind::Pick, 0.3);
   b.setProbability(tg::ActionKind::Pick, 0.3);
   int failures = 0;
@@ -246,7 +245,7 @@ TEST(FailureModel, SeededAndOffByDefault) {
     failures += fa ? 1 : 0;
   }
   EXPECT_NEAR(failures / 2000.0, 0.3, 0.04);
-  tg::FailureModel always(1);
+  tg::ActionFailures always(1);
   always.setProbability(tg::ActionKind::Place, 1.0);
   EXPECT_TRUE(always.shouldFail(tg::ActionKind::Place));
   EXPECT_FALSE(always.shouldFail(tg::ActionKind::Push));
@@ -276,27 +275,6 @@ TEST_F(PandaWorld, PerceptionReadsTheWorldWithSeededNoise) {
   EXPECT_GT(moved, 0.0);
 }
 
-TEST_F(PandaWorld, KnowledgeBaseKeepsHistoryAndBlockers) {
-  scene_.movable.push_back(cylinderOnTable("target", 0.55, 0.0));
-  scene_.movable.push_back(cylinderOnTable("front", 0.42, 0.0));
-  scene_.movable.push_back(cylinderOnTable("far", 0.55, 0.45));
-  tg::GraspOptions opt;
-  opt.min_angle = -M_PI / 4;
-  opt.max_angle = M_PI / 4;
-  opt.angle_count = 5;
-  tg::KnowledgeBase kb(robot_, Eigen::Isometry3d::Identity(), {scene_, ready_}, opt);
-  EXPECT_EQ(kb.blockers("target", "arm"), std::vector<std::string>{"front"});
-  EXPECT_EQ(kb.blockingRelation("arm").at("target"), std::vector<std::string>{"front"});
-  // "front" moved away (as after a pick and place): a new configuration, no blocker left.
-  tg::Scene moved = scene_;
-  moved.findMovable("front")->pose.translation().y() = -0.45;
-  kb.update({moved, ready_});
-  EXPECT_EQ(kb.history().size(), 2u);
-  EXPECT_EQ(kb.currentIndex(), 1);
-  EXPECT_TRUE(kb.blockers("target", "arm").empty());
-  EXPECT_NEAR(kb.history()[0].scene.findBody("front")->pose.translation().y(), 0.0, 1e-12);
-}
-
 namespace {
 
 tg::Region storageRegion() {
@@ -322,8 +300,8 @@ class PandaExecution : public PandaWorld {
 
 TEST_F(PandaExecution, PickAndPlaceThroughPlanning) {
   tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
-  tg::FailureModel failures(3);  // all probabilities 0
-  tg::ActionExecutor exec(robot_, Eigen::Isometry3d::Identity(), sim, failures);
+  tg::ActionFailures failures(3);  // all probabilities 0
+  tg::ActionExecutor exec(sim, failures);
   const tg::ActionResult picked = exec.pick("arm", "cup");
   ASSERT_EQ(picked.status, tg::ActionStatus::Done) << tg::actionStatusName(picked.status);
   EXPECT_GE(picked.plan_attempts, 1);
@@ -347,15 +325,15 @@ TEST_F(PandaExecution, PickAndPlaceThroughPlanning) {
 
 TEST_F(PandaExecution, FailuresLeaveAConsistentWorld) {
   tg::Simulator sim(robot_, Eigen::Isometry3d::Identity(), scene_, ready_);
-  tg::FailureModel failures(3);
+  tg::ActionFailures failures(3);
   failures.setProbability(tg::ActionKind::Pick, 1.0);
-  tg::ActionExecutor exec(robot_, Eigen::Isometry3d::Identity(), sim, failures);
+  tg::ActionExecutor exec(sim, failures);
   EXPECT_EQ(exec.pick("arm", "cup").status, tg::ActionStatus::Failed);
   EXPECT_FALSE(sim.held("arm").has_value());
   sim.settle();
   expectAllAccountedFor(sim, scene_);
   EXPECT_EQ(sim.objectStates()[0].location, tg::ObjectLocation::OnFixedBody);
-  // Now the pick works and the place fails: the cup is dropped from above the storage area.
+  // Now the pick works and the place fails: the cup is dropped where the arm holds it.
   failures.setProbability(tg::ActionKind::Pick, 0.0);
   failures.setProbability(tg::ActionKind::Place, 1.0);
   ASSERT_EQ(exec.pick("arm", "cup").status, tg::ActionStatus::Done);

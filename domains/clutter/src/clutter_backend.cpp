@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
+#include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
 #include "tamp/domains/clutter/geometric_clutter_world.h"
 #include "tamp/domains/clutter/symbolic_motion_planner.h"
 

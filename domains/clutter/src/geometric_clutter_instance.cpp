@@ -22,46 +22,45 @@ std::string defaultRobotsDir() {
   return TAMP_DOMAINS_DIR "/robots";
 }
 
-namespace {
-
-const char* armAgent(Arm arm) {
-  return arm == Arm::kLeft ? "left_arm" : "right_arm";
+tg::PlanningContext startContext(const GeometricClutterScene& scene) {
+  return tg::PlanningContext::of(scene.robot, scene.robot_base, scene.scene, scene.robot_state);
 }
 
+tg::GraspOptions executionGrasp(tg::GraspOptions grasp) {
+  grasp.angle_count = 2 * grasp.angle_count - 1;
+  return grasp;
+}
+
+namespace {
+
 // The arm base (mount) in the table plane, world frame.
-Eigen::Vector2d armBaseXy(const tg::RobotModel& robot, const Eigen::Isometry3d& base,
-                          const Eigen::VectorXd& state, Arm arm) {
-  const tg::Agent& agent = robot.agent(armAgent(arm));
-  return (base * robot.linkPose(state, agent.base_link)).translation().head<2>();
+Eigen::Vector2d armBaseXy(const tg::PlanningContext& context, Arm arm) {
+  return context.chainBase(context.agent(toString(arm))).translation().head<2>();
 }
 
 // Too large to grasp: no side grasp in the angle range fits the gripper's opening, whatever
 // the arm's reach (IK is not asked: a large object is one no arm could close on).
-bool tooLarge(const tg::Body& body, const tg::RobotModel& robot, const Eigen::Isometry3d& base,
-              const Eigen::VectorXd& state, tg::GraspOptions grasp) {
+bool tooLarge(const tg::PlanningContext& context, const tg::Body& body, tg::GraspOptions grasp) {
   grasp.require_ik = false;
   std::mt19937_64 rng(1);
-  return tg::sideGrasps(body, robot, robot.agent("left_arm"), base, state, rng, grasp).empty();
+  return tg::sideGrasps(context, body, context.agent("left_arm"), rng, grasp).empty();
 }
 
 }  // namespace
 
-std::vector<std::string> geometricBlockers(const tg::Scene& scene, const std::string& object,
-                                           Arm arm,
-                                           const std::shared_ptr<const tg::RobotModel>& robot,
-                                           const Eigen::Isometry3d& robot_base,
-                                           const Eigen::VectorXd& robot_state,
+std::vector<std::string> geometricBlockers(const tg::PlanningContext& context,
+                                           const std::string& object, Arm arm,
                                            const tg::GraspOptions& grasp, std::mt19937_64& rng,
                                            bool nearer_only) {
+  const tg::Scene& scene = context.scene;
   const tg::Body* body = scene.findBody(object);
   if (!body) throw std::invalid_argument("clutter: no object named '" + object + "'");
-  const tg::Agent& agent = robot->agent(armAgent(arm));
-  const Eigen::Vector2d base = armBaseXy(*robot, robot_base, robot_state, arm);
+  const tg::Agent& agent = context.agent(toString(arm));
+  const Eigen::Vector2d base = armBaseXy(context, arm);
   const double distance = (body->pose.translation().head<2>() - base).norm();
   const tg::ObstacleIdentification planar =
-      tg::identifyObstacles(scene, object, *robot, agent, robot_base, robot_state, rng, grasp);
-  const tg::ArmObstruction arm_way =
-      tg::identifyArmObstruction(scene, object, robot, agent, robot_base, robot_state, rng, grasp);
+      tg::identifyObstacles(context, agent, object, rng, grasp);
+  const tg::ArmObstruction arm_way = tg::identifyArmObstruction(context, agent, object, rng, grasp);
   std::vector<std::string> out;
   for (const tg::Body& b : scene.movable) {  // scene order, each once
     if (b.name == object) continue;
@@ -73,17 +72,14 @@ std::vector<std::string> geometricBlockers(const tg::Scene& scene, const std::st
   return out;
 }
 
-ClutterInstance clutterInstanceFromScene(const tg::Scene& scene,
-                                         const std::shared_ptr<const tg::RobotModel>& robot_ptr,
-                                         const Eigen::Isometry3d& robot_base,
-                                         const Eigen::VectorXd& robot_state,
+ClutterInstance clutterInstanceFromScene(const tg::PlanningContext& context,
                                          const std::string& target, const tg::GraspOptions& grasp,
                                          std::uint64_t seed) {
-  const tg::RobotModel& robot = *robot_ptr;
+  const tg::Scene& scene = context.scene;
   ClutterInstance inst;
   inst.seed = seed;
-  const Eigen::Vector2d arm_xy[2] = {armBaseXy(robot, robot_base, robot_state, Arm::kLeft),
-                                     armBaseXy(robot, robot_base, robot_state, Arm::kRight)};
+  const Eigen::Vector2d arm_xy[2] = {armBaseXy(context, Arm::kLeft),
+                                     armBaseXy(context, Arm::kRight)};
   bool found_target = false;
   std::unordered_map<std::string, ObjectId> index;
   for (const tg::Body& b : scene.movable) {
@@ -96,7 +92,7 @@ ClutterInstance clutterInstanceFromScene(const tg::Scene& scene,
     o.y = p.x();
     o.radius = tg::footprintRadius(b);
     o.box = b.shape.type == tg::ShapeType::Box;
-    o.large = tooLarge(b, robot, robot_base, robot_state, grasp);
+    o.large = tooLarge(context, b, grasp);
     const double dl = (p - arm_xy[0]).norm(), dr = (p - arm_xy[1]).norm();
     o.closest_arm = dl <= dr ? Arm::kLeft : Arm::kRight;
     o.distance_to_arm = std::min(dl, dr);
@@ -115,8 +111,8 @@ ClutterInstance clutterInstanceFromScene(const tg::Scene& scene,
   std::mt19937_64 rng(seed);
   for (ObjectId o = 0; o < inst.objects.size(); ++o) {
     const ClutterObject& obj = inst.objects[o];
-    for (const std::string& name : geometricBlockers(scene, obj.name, obj.closest_arm, robot_ptr,
-                                                     robot_base, robot_state, grasp, rng))
+    for (const std::string& name :
+         geometricBlockers(context, obj.name, obj.closest_arm, grasp, rng))
       inst.blockers[o].push_back(index.at(name));
     std::sort(inst.blockers[o].begin(), inst.blockers[o].end(), [&](ObjectId a, ObjectId b) {
       auto d = [&](ObjectId k) {
@@ -164,7 +160,7 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   t.min_height = 0.18;
   t.max_height = 0.26;
   for (Arm arm : {Arm::kLeft, Arm::kRight}) {
-    const tg::Agent& agent = g.robot->agent(armAgent(arm));
+    const tg::Agent& agent = g.robot->agent(toString(arm));
     t.reach.push_back(
         {(g.robot_base * g.robot->linkPose(g.robot_state, agent.base_link)).translation(), 0.95});
   }
@@ -220,38 +216,30 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   });
   // ... and one its closest arm can grasp once the clutter is gone: a side grasp whose IK
   // solution is clear of the table and stands (only movable objects are ignored).
-  tg::Scene fixed_only = g.scene;
-  fixed_only.movable.clear();
-  auto fixed_checker =
-      tg::makeCollisionChecker(tg::CollisionWorld::fromScene(g.robot, g.robot_base, fixed_only));
-  tg::GraspOptions exec_grasp = g.grasp;
-  exec_grasp.angle_count = 2 * exec_grasp.angle_count - 1;  // as the world executes
+  tg::PlanningContext fixed_only = startContext(g);
+  fixed_only.scene.movable.clear();
+  auto fixed_checker = fixed_only.checker();
+  const tg::GraspOptions exec_grasp = executionGrasp(g.grasp);
   std::vector<std::size_t> candidates;
   for (std::size_t i : order) {
     const tg::Body& b = g.scene.movable[i];
-    if (tooLarge(b, *g.robot, g.robot_base, g.robot_state, g.grasp)) continue;
+    if (tooLarge(fixed_only, b, g.grasp)) continue;
     const Eigen::Vector2d p = b.pose.translation().head<2>();
-    const Arm arm =
-        (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kLeft)).norm() <=
-                (p - armBaseXy(*g.robot, g.robot_base, g.robot_state, Arm::kRight)).norm()
-            ? Arm::kLeft
-            : Arm::kRight;
+    const Arm arm = (p - armBaseXy(fixed_only, Arm::kLeft)).norm() <=
+                            (p - armBaseXy(fixed_only, Arm::kRight)).norm()
+                        ? Arm::kLeft
+                        : Arm::kRight;
     std::mt19937_64 ik_rng(options.seed + i);
-    Eigen::VectorXd open = g.robot_state;
-    const tg::Agent& agent = g.robot->agent(armAgent(arm));
-    g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+    const tg::Agent& agent = g.robot->agent(toString(arm));
+    tg::PlanningContext open = fixed_only;
+    g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open.state);
     // The pre-grasp pose must have a clear IK solution too (the approach starts there).
-    const Eigen::Isometry3d chain_base = g.robot_base * g.robot->linkPose(open, agent.base_link);
     bool reachable = false;
-    for (const tg::Grasp& gr : tg::sideGrasps(b, *g.robot, agent, g.robot_base, open, ik_rng,
-                                              exec_grasp, fixed_checker.get())) {
-      const tg::IkResult pre =
-          agent.chain->inverse(chain_base.inverse() * gr.pre_grasp, gr.joints, ik_rng);
-      if (!pre.solution) continue;
-      Eigen::VectorXd q = open;
-      for (std::size_t k = 0; k < agent.variables.size(); ++k)
-        q[agent.variables[k]] = (*pre.solution)[static_cast<Eigen::Index>(k)];
-      if ((reachable = fixed_checker->isValid(q))) break;
+    for (const tg::Grasp& gr :
+         tg::sideGrasps(open, b, agent, ik_rng, exec_grasp, fixed_checker.get())) {
+      const auto pre = tg::solveIkAt(open, agent, gr.pre_grasp, gr.joints, ik_rng);
+      if (!pre) continue;
+      if ((reachable = fixed_checker->isValid(tg::withJoints(agent, open.state, *pre)))) break;
     }
     if (reachable) candidates.push_back(i);
   }
@@ -263,8 +251,8 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   const std::size_t target =
       candidates[std::uniform_int_distribution<std::size_t>(0, candidates.size() - 1)(rng)];
   g.scene.movable[target].target = true;
-  g.instance = clutterInstanceFromScene(g.scene, g.robot, g.robot_base, g.robot_state,
-                                        g.scene.movable[target].name, g.grasp, options.seed);
+  g.instance = clutterInstanceFromScene(startContext(g), g.scene.movable[target].name, g.grasp,
+                                        options.seed);
   return g;
 }
 

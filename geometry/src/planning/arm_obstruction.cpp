@@ -9,11 +9,11 @@
 
 namespace tamp::geometry {
 
-ArmObstruction identifyArmObstruction(const Scene& scene, const std::string& target,
-                                      std::shared_ptr<const RobotModel> robot, const Agent& agent,
-                                      const Eigen::Isometry3d& robot_base,
-                                      const Eigen::VectorXd& state, std::mt19937_64& rng,
+ArmObstruction identifyArmObstruction(const PlanningContext& context, const Agent& agent,
+                                      const std::string& target, std::mt19937_64& rng,
                                       const GraspOptions& options, int approach_steps) {
+  const Scene& scene = context.scene;
+  const RobotModel& robot = *context.robot;
   const Body* body = scene.findBody(target);
   if (!body)
     throw GeometryError("identifyArmObstruction: no object named '" + target + "' in the scene");
@@ -24,33 +24,30 @@ ArmObstruction identifyArmObstruction(const Scene& scene, const std::string& tar
   std::set<std::string> movable, fixed;
   for (const Body& b : others.movable) movable.insert(b.name);
   for (const Body& b : others.fixed) fixed.insert(b.name);
-  auto checker = makeCollisionChecker(CollisionWorld::fromScene(robot, robot_base, others));
+  // Held objects are obstacles where they are: the question is about the scene, not a motion.
+  WorldOptions without;
+  without.without = target;
+  without.attach_held = false;
+  auto checker = context.checker(without);
 
-  Eigen::VectorXd open = state;
-  if (agent.spec.gripper) robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+  Eigen::VectorXd open = context.state;
+  if (agent.spec.gripper) robot.setGripperOpening(agent, agent.spec.gripper->max_opening, open);
   GraspOptions ik_only = options;
   ik_only.require_ik = true;
-  const std::vector<Grasp> grasps =
-      sideGrasps(*body, *robot, agent, robot_base, open, rng, ik_only, nullptr);
-  const Eigen::Isometry3d chain_base = robot_base * robot->linkPose(open, agent.base_link);
-  auto withJoints = [&](Eigen::VectorXd q, const Eigen::VectorXd& joints) {
-    for (std::size_t i = 0; i < agent.variables.size(); ++i)
-      q[agent.variables[i]] = joints[static_cast<Eigen::Index>(i)];
-    return q;
-  };
+  const std::vector<Grasp> grasps = sideGrasps(context, *body, agent, rng, ik_only, nullptr);
 
   ArmObstruction best;
   for (const Grasp& g : grasps) {
     Eigen::VectorXd at = open;
-    if (agent.spec.gripper) robot->setGripperOpening(agent, g.opening + 0.01, at);
-    const IkResult pre = agent.chain->inverse(chain_base.inverse() * g.pre_grasp, g.joints, rng);
-    if (!pre.solution) continue;
+    if (agent.spec.gripper) robot.setGripperOpening(agent, g.opening + 0.01, at);
+    const auto pre = solveIkAt(context, agent, g.pre_grasp, g.joints, rng);
+    if (!pre) continue;
     bool feasible = true;
     std::set<std::string> touched;
     for (int k = 0; k <= approach_steps + 1 && feasible; ++k) {
       const double s = static_cast<double>(k) / (approach_steps + 1);
-      const Eigen::VectorXd joints = (1.0 - s) * *pre.solution + s * g.joints;
-      for (const auto& [a, b] : checker->collidingPairs(withJoints(at, joints))) {
+      const Eigen::VectorXd joints = (1.0 - s) * *pre + s * g.joints;
+      for (const auto& [a, b] : checker->collidingPairs(withJoints(agent, at, joints))) {
         // A fixed body in the way makes the angle infeasible; a movable one is an obstacle.
         // Robot-robot contacts are left to the planners: the simplified models touch
         // themselves (Baxter's wrist and forearm) in many poses that planning then avoids.

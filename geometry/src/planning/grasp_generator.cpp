@@ -55,19 +55,19 @@ bool sideGraspPose(const Body& object, const Agent& agent, const Eigen::Vector3d
   return true;
 }
 
-std::vector<Grasp> sideGrasps(const Body& object, const RobotModel& robot, const Agent& agent,
-                              const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
-                              std::mt19937_64& rng, const GraspOptions& options,
+std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object,
+                              const Agent& agent, std::mt19937_64& rng, const GraspOptions& options,
                               CollisionChecker* checker) {
+  const RobotModel& robot = *context.robot;
+  const Eigen::VectorXd& state = context.state;
   if (object.shape.type != ShapeType::Cylinder && object.shape.type != ShapeType::Box)
     throw GeometryError("sideGrasps: object '" + object.name + "' is a " +
                         std::string(shapeTypeName(object.shape.type)) +
                         "; expected an upright cylinder or box");
-  const Eigen::Isometry3d base = robot_base * robot.linkPose(state, agent.base_link);
+  const Eigen::Isometry3d base = context.chainBase(agent);
   std::vector<Grasp> out;
   const int n = std::max(1, options.angle_count);
-  Eigen::VectorXd seed(agent.variables.size());
-  for (std::size_t i = 0; i < agent.variables.size(); ++i) seed[i] = state[agent.variables[i]];
+  const Eigen::VectorXd seed = jointsOf(agent, state);
   for (int k = 0; k < n; ++k) {
     const double angle =
         n == 1 ? 0.5 * (options.min_angle + options.max_angle)
@@ -78,15 +78,10 @@ std::vector<Grasp> sideGrasps(const Body& object, const RobotModel& robot, const
       Eigen::VectorXd full = state;
       robot.setGripperOpening(agent, g.opening, full);
       IkOptions ik = options.ik;
-      if (checker) {
-        ik.filter = [&](const Eigen::VectorXd& q) {
-          for (std::size_t i = 0; i < agent.variables.size(); ++i) full[agent.variables[i]] = q[i];
-          return checker->isValid(full);
-        };
-      }
-      IkResult r = agent.chain->inverse(base.inverse() * g.tool_pose, seed, rng, ik);
-      if (!r.solution) continue;
-      g.joints = *r.solution;
+      if (checker) ik.filter = validIn(agent, full, *checker);
+      auto q = solveIkAt(context, agent, g.tool_pose, seed, rng, ik);
+      if (!q) continue;
+      g.joints = std::move(*q);
     }
     out.push_back(std::move(g));
   }

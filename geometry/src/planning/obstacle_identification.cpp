@@ -91,23 +91,20 @@ ObstacleIdentification identifyObstaclesForAngles(const Scene& scene, const std:
   return out;
 }
 
-ObstacleIdentification identifyObstacles(const Scene& scene, const std::string& target,
-                                         const RobotModel& robot, const Agent& agent,
-                                         const Eigen::Isometry3d& robot_base,
-                                         const Eigen::VectorXd& state, std::mt19937_64& rng,
+ObstacleIdentification identifyObstacles(const PlanningContext& context, const Agent& agent,
+                                         const std::string& target, std::mt19937_64& rng,
                                          const GraspOptions& options) {
+  const Scene& scene = context.scene;
   const Body* t = scene.findBody(target);
   if (!t) throw GeometryError("identifyObstacles: no object named '" + target + "' in the scene");
   GraspOptions opt = options;
   opt.require_ik = true;
   std::vector<double> angles;
   // No checker: obstacles are ignored on purpose (step 1).
-  for (const Grasp& g : sideGrasps(*t, robot, agent, robot_base, state, rng, opt))
-    angles.push_back(g.angle);
-  const Eigen::Vector2d base =
-      (robot_base * robot.linkPose(state, agent.base_link)).translation().head<2>();
+  for (const Grasp& g : sideGrasps(context, *t, agent, rng, opt)) angles.push_back(g.angle);
+  const Eigen::Vector2d base = context.chainBase(agent).translation().head<2>();
   return identifyObstaclesForAngles(scene, target, base, angles,
-                                    endEffectorRadius(robot, agent, state));
+                                    endEffectorRadius(*context.robot, agent, context.state));
 }
 
 double endEffectorRadius(const RobotModel& robot, const Agent& agent,

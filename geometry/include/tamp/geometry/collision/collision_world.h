@@ -46,6 +46,7 @@ class AllowedCollisions {
   void allow(const std::string& a, const std::string& b);
   bool allowed(const std::string& a, const std::string& b) const;
   std::size_t size() const { return pairs_.size(); }
+  const std::set<std::pair<std::string, std::string>>& pairs() const { return pairs_; }
 
  private:
   std::set<std::pair<std::string, std::string>> pairs_;

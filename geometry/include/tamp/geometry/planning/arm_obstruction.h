@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/robot_model.h"
 #include "tamp/geometry/scene/scene.h"
 
@@ -30,12 +31,10 @@ struct ArmObstruction {
   std::vector<std::string> obstacles;  ///< movable objects the arm touches there, scene order
 };
 
-/// The best grasp angle of `target` for `agent` at `state` and the movable objects in the arm's
-/// way there (see above); throws GeometryError for an unknown target.
-ArmObstruction identifyArmObstruction(const Scene& scene, const std::string& target,
-                                      std::shared_ptr<const RobotModel> robot, const Agent& agent,
-                                      const Eigen::Isometry3d& robot_base,
-                                      const Eigen::VectorXd& state, std::mt19937_64& rng,
+/// The best grasp angle of `target` for `agent` in the context's scene and state and the movable
+/// objects in the arm's way there (see above); throws GeometryError for an unknown target.
+ArmObstruction identifyArmObstruction(const PlanningContext& context, const Agent& agent,
+                                      const std::string& target, std::mt19937_64& rng,
                                       const GraspOptions& options = {}, int approach_steps = 3);
 
 }  // namespace tamp::geometry

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tamp/geometry/collision/collision_checker.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/robot/robot_model.h"
 #include "tamp/geometry/scene/scene.h"
@@ -36,11 +37,12 @@ struct GraspOptions {
   IkOptions ik;
 };
 
-/// Side grasps of `object` for `agent` with the robot at `state` (only the agent's joints vary).
-/// `checker`, when not null, filters IK solutions (it should not contain the object itself).
-std::vector<Grasp> sideGrasps(const Body& object, const RobotModel& robot, const Agent& agent,
-                              const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
-                              std::mt19937_64& rng, const GraspOptions& options = {},
+/// Side grasps of `object` for `agent` with the robot at the context's state (only the agent's
+/// joints vary). `checker`, when not null, filters IK solutions (it should not contain the
+/// object itself).
+std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object,
+                              const Agent& agent, std::mt19937_64& rng,
+                              const GraspOptions& options = {},
                               CollisionChecker* checker = nullptr);
 
 /// Tool pose of one side grasp at `angle` (no IK), and the gap it needs; false if the object is

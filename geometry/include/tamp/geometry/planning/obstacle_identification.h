@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/robot_model.h"
 #include "tamp/geometry/scene/scene.h"
 
@@ -48,11 +49,10 @@ ObstacleIdentification identifyObstaclesForAngles(const Scene& scene, const std:
                                                   const std::vector<double>& feasible_angles,
                                                   double end_effector_radius);
 
-/// All steps for `agent` of `robot` at `state`; throws GeometryError for an unknown target.
-ObstacleIdentification identifyObstacles(const Scene& scene, const std::string& target,
-                                         const RobotModel& robot, const Agent& agent,
-                                         const Eigen::Isometry3d& robot_base,
-                                         const Eigen::VectorXd& state, std::mt19937_64& rng,
+/// All steps for `agent` in the context's scene and state; throws GeometryError for an unknown
+/// target.
+ObstacleIdentification identifyObstacles(const PlanningContext& context, const Agent& agent,
+                                         const std::string& target, std::mt19937_64& rng,
                                          const GraspOptions& options = {});
 
 /// Radius of a sphere around the gripper (the tool link's nearest ancestor with geometry and

@@ -69,6 +69,8 @@ class Simulator {
   /// The scene now: fixed bodies unchanged, movable objects at their simulated poses.
   Scene scene() const;
   const Eigen::VectorXd& robotState() const { return robot_state_; }
+  const std::shared_ptr<const RobotModel>& robot() const { return robot_; }
+  const Eigen::Isometry3d& robotBase() const { return robot_base_; }
   std::optional<std::string> held(const std::string& agent) const;
   std::uint64_t stepCount() const { return steps_; }
 

@@ -25,6 +25,7 @@
 
 #include "tamp/domains/clutter/clutter_instance.h"
 #include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/robot_model.h"
 #include "tamp/geometry/scene/scene.h"
 
@@ -54,29 +55,31 @@ struct GeometricClutterScene {
   ClutterInstance instance;
 };
 
+/// The scene's start: its robot at its start configuration, nothing held.
+geometry::PlanningContext startContext(const GeometricClutterScene& scene);
+
+/// The grasps execution (and its simulation) tries: twice as many angles as 5.2.1 discretises,
+/// so that more grasps survive the collision-filtered IK among neighbours.
+geometry::GraspOptions executionGrasp(geometry::GraspOptions grasp);
+
 /// A seeded scene and its instance: the same options give the same problem.
 GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOptions& options);
 
-/// The ClutterInstance of `scene` (objects = scene.movable in order; target named `target`):
-/// closest arms, large objects (no side grasp fits the gripper), blockers by 5.2.1 kept acyclic
-/// as described above. Throws std::invalid_argument when `target` is not a movable object.
-ClutterInstance clutterInstanceFromScene(const geometry::Scene& scene,
-                                         const std::shared_ptr<const geometry::RobotModel>& robot,
-                                         const Eigen::Isometry3d& robot_base,
-                                         const Eigen::VectorXd& robot_state,
+/// The ClutterInstance of the context's scene (objects = scene.movable in order; target named
+/// `target`): closest arms, large objects (no side grasp fits the gripper), blockers by 5.2.1
+/// kept acyclic as described above. Throws std::invalid_argument when `target` is not a movable
+/// object.
+ClutterInstance clutterInstanceFromScene(const geometry::PlanningContext& context,
                                          const std::string& target,
                                          const geometry::GraspOptions& grasp, std::uint64_t seed);
 
-/// The blocking test of the instance: the objects of `scene` in the way of grasping `object`
-/// with `arm`: 5.2.1's obstacles and the objects the arm touches at its best grasp angle
-/// (geometry/arm_obstruction.h), kept when strictly nearer the arm's base than `object` (all of
-/// them when `nearer_only` is false). Scene order. Throws std::invalid_argument for an unknown
-/// object.
-std::vector<std::string> geometricBlockers(const geometry::Scene& scene, const std::string& object,
-                                           Arm arm,
-                                           const std::shared_ptr<const geometry::RobotModel>& robot,
-                                           const Eigen::Isometry3d& robot_base,
-                                           const Eigen::VectorXd& robot_state,
+/// The blocking test of the instance: the objects of the context's scene in the way of grasping
+/// `object` with `arm`: 5.2.1's obstacles and the objects the arm touches at its best grasp
+/// angle (geometry/arm_obstruction.h), kept when strictly nearer the arm's base than `object`
+/// (all of them when `nearer_only` is false). Scene order. Throws std::invalid_argument for an
+/// unknown object.
+std::vector<std::string> geometricBlockers(const geometry::PlanningContext& context,
+                                           const std::string& object, Arm arm,
                                            const geometry::GraspOptions& grasp,
                                            std::mt19937_64& rng, bool nearer_only = true);
 

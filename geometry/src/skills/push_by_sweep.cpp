@@ -1,14 +1,14 @@
-#include "tamp/domains/clutter/geometric_push.h"
+#include "tamp/geometry/skills/push_by_sweep.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "tamp/geometry/collision/collision_backend.h"
+#include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
 
-namespace tamp::domains::clutter {
+namespace tamp::geometry {
 
 namespace tg = tamp::geometry;
 
@@ -133,14 +133,14 @@ tg::Scene withObjectAt(const tg::Scene& scene, const std::string& object,
 
 }  // namespace
 
-std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& object,
-                                   std::shared_ptr<const tg::RobotModel> robot,
-                                   const tg::Agent& agent, const Eigen::Isometry3d& robot_base,
-                                   const Eigen::VectorXd& state,
+std::vector<PushMotion> planPushes(const PlanningContext& context, const tg::Agent& agent,
+                                   const std::string& object,
                                    const std::vector<tg::Region>& keep_free,
                                    const StillBlocks& still_blocks, std::mt19937_64& rng,
                                    const PushOptions& options) {
   std::vector<PushMotion> out;
+  const tg::Scene& scene = context.scene;
+  const tg::RobotModel& robot = *context.robot;
   const tg::Body* body = scene.findBody(object);
   const tg::Region* table = scene.findRegion("table_top");
   if (!body || !table || !agent.spec.gripper) return out;
@@ -148,32 +148,29 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
   const double radius = tg::footprintRadius(*body);
   const Eigen::Vector2d p = body->pose.translation().head<2>();
   const double top = table->pose.translation().z();
-  const Eigen::Isometry3d chain_base = robot_base * robot->linkPose(state, agent.base_link);
+  const Eigen::Isometry3d chain_base = context.chainBase(agent);
   const tg::Scene others = withoutObject(scene, object);
   // The arm may touch the pushed object with its fingers only, checked with the object where
-  // the sweep has pushed it by then (it moves with the fingertips once they reach it).
+  // the sweep has pushed it by then (it moves with the fingertips once they reach it). Held
+  // objects stand in that world where they are, as obstacles.
   std::vector<std::string> fingers;
   for (const std::string& finger : gripper.finger_joints)
-    for (const tg::Joint& j : robot->joints())
-      if (j.name == finger) fingers.push_back(robot->links()[j.child_link].name);
+    for (const tg::Joint& j : robot.joints())
+      if (j.name == finger) fingers.push_back(robot.links()[j.child_link].name);
+  WorldOptions as_obstacles;
+  as_obstacles.attach_held = false;
   auto checkerWithObjectAt = [&](const Eigen::Vector2d& xy) {
-    tg::CollisionWorld world =
-        tg::CollisionWorld::fromScene(robot, robot_base, withObjectAt(scene, object, xy));
+    PlanningContext moved = PlanningContext::of(context.robot, context.robot_base,
+                                                withObjectAt(scene, object, xy), context.state);
+    moved.allowed = context.allowed;
+    moved.backend = context.backend;
+    tg::CollisionWorld world = moved.collisionWorld(as_obstacles);
     for (const std::string& f : fingers) world.allowed.allow(object, f);
-    return tg::makeCollisionChecker(world);
+    return moved.checker(world);
   };
-  Eigen::VectorXd closed = state;
-  robot->setGripperOpening(agent, 0.0, closed);
-
-  auto withJoints = [&](const Eigen::VectorXd& joints) {
-    Eigen::VectorXd q = closed;
-    for (std::size_t i = 0; i < agent.variables.size(); ++i)
-      q[agent.variables[i]] = joints[static_cast<Eigen::Index>(i)];
-    return q;
-  };
-  Eigen::VectorXd start_joints(static_cast<Eigen::Index>(agent.variables.size()));
-  for (std::size_t i = 0; i < agent.variables.size(); ++i)
-    start_joints[static_cast<Eigen::Index>(i)] = state[agent.variables[i]];
+  Eigen::VectorXd closed = context.state;
+  robot.setGripperOpening(agent, 0.0, closed);
+  const Eigen::VectorXd start_joints = jointsOf(agent, context.state);
 
   const std::vector<PushPath> paths =
       candidatePaths(*body, others, *table, keep_free, chain_base.translation().head<2>(), options);
@@ -226,17 +223,17 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
         // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
         ik.filter = [&](const Eigen::VectorXd& joints) {
           return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&
-                 checker->isValid(withJoints(joints));
+                 checker->isValid(withJoints(agent, closed, joints));
         };
-        const tg::IkResult r = agent.chain->inverse(
-            chain_base.inverse() * toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
-        ok = r.solution.has_value();
+        const auto solution =
+            solveIkAt(context, agent, toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
+        ok = solution.has_value();
         if (!ok) break;
-        seed = *r.solution;
+        seed = *solution;
         if (k == 0)
-          m.hover = withJoints(seed);
+          m.hover = withJoints(agent, closed, seed);
         else
-          m.contact.push_back(withJoints(seed));
+          m.contact.push_back(withJoints(agent, closed, seed));
       }
       if (ok) {
         out.push_back(std::move(m));
@@ -248,16 +245,15 @@ std::vector<PushMotion> planPushes(const tg::Scene& scene, const std::string& ob
 }
 
 std::vector<std::vector<std::string>> pushPathObstructions(
-    const tg::Scene& scene, const std::string& object, const tg::RobotModel& robot,
-    const tg::Agent& agent, const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
+    const PlanningContext& context, const tg::Agent& agent, const std::string& object,
     const std::vector<tg::Region>& keep_free, const StillBlocks& still_blocks, std::size_t ways,
     const PushOptions& options) {
+  const tg::Scene& scene = context.scene;
   const tg::Body* body = scene.findBody(object);
   const tg::Region* table = scene.findRegion("table_top");
   if (!body || !table) return {};
   const tg::Scene others = withoutObject(scene, object);
-  const Eigen::Vector2d arm =
-      (robot_base * robot.linkPose(state, agent.base_link)).translation().head<2>();
+  const Eigen::Vector2d arm = context.chainBase(agent).translation().head<2>();
   // The blocking test costs IK: paths are judged by it in order of fewest hits only.
   std::vector<std::pair<std::vector<std::string>, const PushPath*>> obstructed;
   const std::vector<PushPath> paths =
@@ -276,4 +272,42 @@ std::vector<std::vector<std::string>> pushPathObstructions(
   return out;
 }
 
-}  // namespace tamp::domains::clutter
+SweepOutcome pushBySweep(Simulator& sim, const std::string& agent_name,
+                         const std::vector<PushMotion>& motions, const MotionOptions& options,
+                         const std::function<std::uint64_t()>& next_seed, bool fail) {
+  SweepOutcome out;
+  out.result.status = ActionStatus::NoPlan;
+  if (motions.empty()) return out;
+  const Agent& agent = sim.robot()->agent(agent_name);
+  {
+    // Fingers closed where the arm is: the push is made with the fingertips.
+    Eigen::VectorXd closed = sim.robotState();
+    sim.robot()->setGripperOpening(agent, 0.0, closed);
+    sim.executePath({closed});
+  }
+  const PlanningContext ctx = PlanningContext::observe(sim, options.backend);
+  auto checker = ctx.checker(options.world());
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
+  PlanRequest req;
+  req.agent = agent_name;
+  req.start = ctx.state;
+  req.time_limit = options.time_limit;
+  out.before = sim.objectStates();
+  AttemptOptions attempts;
+  attempts.attempts = options.attempts;
+  attempts.after = [&](const PlanResult& r) { out.result.count(r); };
+  for (const PushMotion& m : motions) {
+    req.goal_joints = jointsOf(agent, m.hover);
+    const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
+    if (!planned.ok()) continue;
+    sim.executePath(planned.result.path);
+    // The push failure: the fingertips slip past the object, which stays put.
+    if (!fail) sim.executePath(m.contact, m.speed_scale);
+    sim.settle();
+    out.result.status = ActionStatus::Done;
+    return out;
+  }
+  return out;
+}
+
+}  // namespace tamp::geometry

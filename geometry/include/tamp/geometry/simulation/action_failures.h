@@ -1,9 +1,10 @@
 #pragma once
-// FailureModel: the paper's "actuation or grasping errors", seeded. Each action kind fails with
+// ActionFailures: the paper's "actuation or grasping errors", seeded. Each action kind fails with
 // its own probability; all are 0 by default (tests), experiments switch them on. The executor
 // asks shouldFail() once per action and carries out the failure in the simulator (a grasp that
 // does not close, an object dropped on the way), so the world stays consistent and perception
-// reports what actually happened.
+// reports what actually happened. (A domain that draws its own failures, keyed by object and
+// execution, passes the skills its decision instead.)
 
 #include <array>
 #include <cstdint>
@@ -15,9 +16,9 @@ namespace tamp::geometry {
 enum class ActionKind { Pick, Place, Push, Handover, Move };
 inline constexpr int kActionKinds = 5;
 
-class FailureModel {
+class ActionFailures {
  public:
-  explicit FailureModel(std::uint64_t seed = 1) : rng_(seed) {}
+  explicit ActionFailures(std::uint64_t seed = 1) : rng_(seed) {}
   void setProbability(ActionKind kind, double p) { p_[static_cast<int>(kind)] = p; }
   double probability(ActionKind kind) const { return p_[static_cast<int>(kind)]; }
   /// One seeded draw: true when this execution of `kind` fails.

@@ -1,7 +1,6 @@
 #pragma once
-// The push primitive of the geometric clutter world (paper 6.1.1: a blocking object too large
-// to grasp is pushed out of the way), planned kinematically and carried out by contact in the
-// simulator.
+// The push-by-sweep skill (paper 6.1.1: a blocking object too large to grasp is pushed out of
+// the way), planned kinematically and carried out by contact in the simulator.
 //
 // The object is pushed sideways: perpendicular to the line arm -> object, to either side, so
 // that it leaves the approach corridor of what lies behind it; when no sideways push clears the
@@ -12,11 +11,12 @@
 // object's top. A candidate is kept when
 // - the object's path and end footprint stay on the table, off the storage area and the
 //   hand-over spot, and clear of every other object's footprint;
-// - the caller's blocking test says the object no longer blocks at its end pose;
+// - the caller's blocking test (a callback: what "in the way" means is the domain's) says the
+//   object no longer blocks at its end pose;
 // - IK reaches a hover pose above the sweep start and then every Cartesian step down, through
 //   the sweep and back up, without jumps, and the arm touches nothing on the way but the
 //   object, and that with its fingers only.
-// The caller plans (OMPL) to the hover configuration, then executes `contact` as it is.
+// pushBySweep carries a candidate out: OMPL to the hover configuration, then `contact` as it is.
 
 #include <Eigen/Geometry>
 #include <functional>
@@ -25,10 +25,11 @@
 #include <string>
 #include <vector>
 
-#include "tamp/geometry/robot/robot_model.h"
-#include "tamp/geometry/scene/scene.h"
+#include "tamp/geometry/planning/planning_context.h"
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/skill_result.h"
 
-namespace tamp::domains::clutter {
+namespace tamp::geometry {
 
 struct PushOptions {
   std::vector<double> distances{0.10, 0.14, 0.18,
@@ -55,17 +56,13 @@ struct PushMotion {
 };
 
 /// Blocking test of the caller on a hypothetical scene: does the pushed object still block?
-using StillBlocks = std::function<bool(const geometry::Scene&)>;
+using StillBlocks = std::function<bool(const Scene&)>;
 
-/// Candidate pushes of `object` by `agent` from the robot state `state` in `scene` (whose region
+/// Candidate pushes of `object` by `agent` in the context's scene and state (whose region
 /// "table_top" is the table; `keep_free` regions are not pushed into), best first: the smallest
 /// distance that clears the blocking test, the side with more room first. Empty: no push.
-std::vector<PushMotion> planPushes(const geometry::Scene& scene, const std::string& object,
-                                   std::shared_ptr<const geometry::RobotModel> robot,
-                                   const geometry::Agent& agent,
-                                   const Eigen::Isometry3d& robot_base,
-                                   const Eigen::VectorXd& state,
-                                   const std::vector<geometry::Region>& keep_free,
+std::vector<PushMotion> planPushes(const PlanningContext& context, const Agent& agent,
+                                   const std::string& object, const std::vector<Region>& keep_free,
                                    const StillBlocks& still_blocks, std::mt19937_64& rng,
                                    const PushOptions& options = {});
 
@@ -75,9 +72,21 @@ std::vector<PushMotion> planPushes(const geometry::Scene& scene, const std::stri
 /// empty when no candidate gets that far. Clearing one set gives the push room (the knowledge
 /// base learns it as blockers of the pushed object).
 std::vector<std::vector<std::string>> pushPathObstructions(
-    const geometry::Scene& scene, const std::string& object, const geometry::RobotModel& robot,
-    const geometry::Agent& agent, const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
-    const std::vector<geometry::Region>& keep_free, const StillBlocks& still_blocks,
-    std::size_t ways = 6, const PushOptions& options = {});
+    const PlanningContext& context, const Agent& agent, const std::string& object,
+    const std::vector<Region>& keep_free, const StillBlocks& still_blocks, std::size_t ways = 6,
+    const PushOptions& options = {});
 
-}  // namespace tamp::domains::clutter
+struct SweepOutcome {
+  ActionResult result;  ///< Done when a sweep was carried out (whatever it did to the object)
+  std::vector<ObjectState> before;  ///< the objects as they stood when the sweep began
+};
+
+/// Carries out the first of `motions` (best first) the arm can reach: fingers closed where the
+/// arm is, OMPL to its hover configuration (options.attempts per motion, seeded by
+/// `next_seed`), the contact motion at its speed, settle. `fail`: the fingertips slip past the
+/// object, which stays put. The caller judges the outcome and retreats (retreat.h).
+SweepOutcome pushBySweep(Simulator& sim, const std::string& agent,
+                         const std::vector<PushMotion>& motions, const MotionOptions& options,
+                         const std::function<std::uint64_t()>& next_seed, bool fail = false);
+
+}  // namespace tamp::geometry

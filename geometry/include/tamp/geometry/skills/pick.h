@@ -1,0 +1,41 @@
+#pragma once
+// The pick skill: side grasps of the object (grasp_generator.h) whose IK solution is collision
+// free with the object left out, straight-on grasps first; for each, a pre-grasp configuration in
+// the grasp's IK branch (so the unchecked approach moves the tool straight in), OMPL to it, the
+// approach, the grasp, and a lift straight up. A pick that fails (the caller's failure draw)
+// closes on nothing and backs off to the pre-grasp.
+
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/skill_result.h"
+
+namespace tamp::geometry {
+
+struct PickOptions {
+  MotionOptions motion;
+  GraspOptions grasp;
+  double lift = 0.10;  ///< m, straight up after the grasp
+};
+
+/// Picks `object` with `agent`. `rng` samples grasps and IK, `next_seed` seeds each OMPL attempt,
+/// `fails` is asked once, when the gripper closes, whether this execution fails.
+ActionResult pick(Simulator& sim, const std::string& agent, const std::string& object,
+                  const PickOptions& options, std::mt19937_64& rng,
+                  const std::function<std::uint64_t()>& next_seed,
+                  const std::function<bool()>& fails = {});
+
+/// Whether the joint-space segment from `from` to `to` keeps link `tool` within
+/// `position_tolerance` (m) and `orientation_tolerance` (rad) of the straight line and the slerp
+/// between its two end poses. The pick's approach to a grasp is such a segment, run without
+/// a collision check: from a pre-grasp in another IK branch it would swing the hand through the
+/// object instead of moving straight in.
+bool movesToolStraight(const RobotModel& robot, int tool, const Eigen::VectorXd& from,
+                       const Eigen::VectorXd& to, double position_tolerance = 0.02,
+                       double orientation_tolerance = 0.1);
+
+}  // namespace tamp::geometry

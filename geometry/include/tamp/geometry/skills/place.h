@@ -1,0 +1,39 @@
+#pragma once
+// The place skill: OMPL straight to a tool pose that puts the held object just above a free
+// spot of a region (placePoses), the object kept upright and turned about the vertical by a few
+// yaws so that the arm may come from several sides; then the fingers open while the object is
+// still attached (released from between pressed fingers, Bullet pushes it out and tall objects
+// tip over) and the object is released. The caller retreats (retreat.h).
+
+#include <cstdint>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/skill_result.h"
+
+namespace tamp::geometry {
+
+/// What a place that fails (the caller's failure draw) does.
+enum class PlaceFailure {
+  KeepInHand,  ///< the gripper slips before the pose: nothing moves, the object stays held
+  Drop,        ///< the object is dropped where the arm is
+};
+
+struct PlaceOptions {
+  MotionOptions motion;
+  int poses = 3;                                                   ///< spots tried in the region
+  std::vector<double> yaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5, 1.5};  ///< rad about the vertical
+  double release_height = 0.003;  ///< m above the surface at release
+  PlaceFailure failure = PlaceFailure::KeepInHand;
+};
+
+/// Places what `agent` holds in `region`. `rng` samples the spots, `next_seed` seeds each OMPL
+/// attempt; `fail`: this execution fails (options.failure says how).
+ActionResult place(Simulator& sim, const std::string& agent, const Region& region,
+                   const PlaceOptions& options, std::mt19937_64& rng,
+                   const std::function<std::uint64_t()>& next_seed, bool fail = false);
+
+}  // namespace tamp::geometry

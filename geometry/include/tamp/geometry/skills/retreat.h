@@ -1,0 +1,34 @@
+#pragma once
+// The retreat skill: after a release, open the gripper and back the tool off straight along its
+// approach and up (IK, not collision checked: the fingers leave the object first), then, given a
+// home configuration, plan back to it among the objects (an arm left by its object is in the
+// way of the other arm), out of whatever the back-off still touches.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/skill_result.h"
+
+namespace tamp::geometry {
+
+struct RetreatOptions {
+  MotionOptions motion;
+  double back_off = 0.08;  ///< m along the approach axis
+  double rise = 0.03;      ///< m up
+  IkOptions ik = [] {
+    IkOptions o;
+    o.max_attempts = 10;
+    return o;
+  }();
+};
+
+/// Retreats `agent`; `home` (all robot variables) is where its joints go back to, if given.
+ActionResult retreat(Simulator& sim, const std::string& agent, const RetreatOptions& options,
+                     std::mt19937_64& rng, const std::function<std::uint64_t()>& next_seed,
+                     const std::optional<Eigen::VectorXd>& home = std::nullopt);
+
+}  // namespace tamp::geometry

@@ -1,0 +1,109 @@
+#include "tamp/geometry/skills/pick.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tamp/geometry/planning/plan_attempts.h"
+#include "tamp/geometry/planning/planning_context.h"
+
+namespace tamp::geometry {
+
+bool movesToolStraight(const RobotModel& robot, int tool, const Eigen::VectorXd& from,
+                       const Eigen::VectorXd& to, double position_tolerance,
+                       double orientation_tolerance) {
+  // The default tolerances: a push of 2 cm leaves the object inside the simulator's 3 cm grasp
+  // tolerance, and 0.1 rad turns 11 cm fingers by about 1 cm. A swing through another IK branch
+  // is off by decimetres (0.7 m for the Baxter wrist flip that knocked objects away); ten
+  // samples see it.
+  constexpr int kSamples = 10;
+  const Eigen::Isometry3d a = robot.linkPose(from, tool);
+  const Eigen::Isometry3d b = robot.linkPose(to, tool);
+  const Eigen::Quaterniond qa(a.linear()), qb(b.linear());
+  for (int i = 1; i < kSamples; ++i) {
+    const double t = static_cast<double>(i) / kSamples;
+    const Eigen::Isometry3d p = robot.linkPose(from + t * (to - from), tool);
+    const Eigen::Vector3d on_line = (1 - t) * a.translation() + t * b.translation();
+    if ((p.translation() - on_line).norm() > position_tolerance) return false;
+    const Eigen::Quaterniond off = qa.slerp(t, qb).inverse() * Eigen::Quaterniond(p.linear());
+    if (Eigen::AngleAxisd(off).angle() > orientation_tolerance) return false;
+  }
+  return true;
+}
+
+ActionResult pick(Simulator& sim, const std::string& agent_name, const std::string& object,
+                  const PickOptions& options, std::mt19937_64& rng,
+                  const std::function<std::uint64_t()>& next_seed,
+                  const std::function<bool()>& fails) {
+  ActionResult result;
+  PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  const RobotModel& robot = *ctx.robot;
+  const Agent& agent = ctx.agent(agent_name);
+  const Body* body = ctx.scene.findBody(object);
+  if (!body || sim.held(agent_name)) {
+    result.status = ActionStatus::NoGrasp;
+    return result;
+  }
+  const CollisionWorld full = ctx.collisionWorld();
+  auto free_checker = ctx.checker({.without = object});
+  auto full_checker = ctx.checker(full);
+  const double max_opening = agent.spec.gripper ? agent.spec.gripper->max_opening : 0.0;
+  robot.setGripperOpening(agent, max_opening, ctx.state);
+  const int tool = ctx.toolLink(agent);
+  std::vector<Grasp> grasps = sideGrasps(ctx, *body, agent, rng, options.grasp, free_checker.get());
+  // Straight-on grasps first: they keep the wrist away from the neighbours.
+  std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
+    return std::abs(a.angle) < std::abs(b.angle);
+  });
+  auto checker = ctx.checker(full);
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
+  result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
+  for (const Grasp& g : grasps) {
+    Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
+    robot.setGripperOpening(agent, g.opening + 0.01, at);
+    Eigen::VectorXd start = sim.robotState();
+    robot.setGripperOpening(agent, g.opening + 0.01, start);
+    // The approach below is one joint-space segment that is not collision checked: it goes
+    // straight in only from a pre-grasp in the grasp's IK branch. From another branch (an IK
+    // restart after the nearest pre-grasp collided) it swings the hand through the object.
+    IkOptions ik;
+    Eigen::VectorXd probe = at;
+    ik.filter = [&](const Eigen::VectorXd& q) {
+      setJoints(agent, q, probe);
+      return full_checker->isValid(probe) && movesToolStraight(robot, tool, probe, at);
+    };
+    const auto pre_joints = solveIkAt(ctx, agent, g.pre_grasp, jointsOf(agent, at), rng, ik);
+    if (!pre_joints) continue;
+    const Eigen::VectorXd pre = withJoints(agent, at, *pre_joints);
+    sim.executePath({start});  // open the gripper where the arm is
+    PlanRequest req;
+    req.agent = agent_name;
+    req.start = sim.robotState();
+    req.goal_joints = jointsOf(agent, pre);
+    req.time_limit = options.motion.time_limit;
+    AttemptOptions attempts;
+    attempts.attempts = options.motion.attempts;
+    attempts.after = [&](const PlanResult& r) { result.count(r); };
+    const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
+    if (!planned.ok()) continue;
+    // The planner keeps the other variables (fingers) at the start values; so does execution.
+    sim.executePath(planned.result.path);
+    sim.executePath({at});  // the straight approach
+    if ((fails && fails()) || !sim.grasp(agent_name, object)) {
+      sim.executePath({pre});  // the gripper closed on nothing: back off
+      result.status = ActionStatus::Failed;
+      return result;
+    }
+    Eigen::VectorXd closed = at;
+    robot.setGripperOpening(agent, g.opening - 0.01, closed);
+    Eigen::Isometry3d lift = g.tool_pose;
+    lift.translation().z() += options.lift;
+    const auto up = solveIkAt(ctx, agent, lift, jointsOf(agent, closed), rng);
+    sim.executePath(up ? std::vector<Eigen::VectorXd>{closed, withJoints(agent, closed, *up)}
+                       : std::vector<Eigen::VectorXd>{closed});
+    result.status = ActionStatus::Done;
+    return result;
+  }
+  return result;
+}
+
+}  // namespace tamp::geometry
