@@ -25,6 +25,8 @@ add_library(tamp_geometry
   src/skills/place.cpp
   src/skills/retreat.cpp
   src/skills/push_by_sweep.cpp
+  src/skills/hand_over.cpp
+  src/skills/base_navigation.cpp
   src/simulation/action_executor.cpp
 )
 add_library(tamp::geometry ALIAS tamp_geometry)

@@ -40,7 +40,7 @@ TEST(SideGrasps, GeometryAndIkOfEveryAngle) {
     EXPECT_NEAR((g.pre_grasp.translation() - g.tool_pose.translation()).norm(), opt.standoff,
                 1e-12);
     Eigen::VectorXd q = state;
-    for (std::size_t i = 0; i < 7; ++i) q[arm.variables[i]] = g.joints[i];
+    tg::setJoints(arm, g.joints, q);
     EXPECT_TRUE(robot->linkPose(q, tcp).isApprox(g.tool_pose, 1e-3));
   }
 }

@@ -6,6 +6,7 @@
 #include "tamp/geometry/collision/fcl/fcl_collision_checker.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/motion_planner.h"
+#include "tamp/geometry/planning/planning_context.h"
 
 namespace tg = tamp::geometry;
 using tg::testing::pandaReady;
@@ -181,9 +182,7 @@ TEST(DualArmPlanning, OtherArmIsAnObstacleAtItsConfiguration) {
   tg::MotionPlanner planner(robot, Eigen::Isometry3d::Identity(), checker);
   tg::PlanRequest req;
   req.agent = "left_arm";
-  Eigen::VectorXd goal(7);
-  for (int i = 0; i < 7; ++i) goal[i] = with_right[left.variables[i]];
-  req.goal_joints = goal;
+  req.goal_joints = tg::jointsOf(left, with_right);
   req.start = robot->defaultState();
   for (int v : right.variables) req.start[v] = with_right[v];  // right arm where it blocks
   EXPECT_EQ(planner.plan(req).status, tg::PlanStatus::InvalidGoal);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/robot/robot_library.h"
 #include "tamp/geometry/robot/robot_model.h"
@@ -107,8 +108,7 @@ TEST(RobotModel, TreeFkAgreesWithKdlChain) {
     for (const tg::Agent& a : m->agents()) {
       for (int i = 0; i < 50; ++i) {
         const Eigen::VectorXd q = randomState(*m, rng);
-        Eigen::VectorXd qa(a.variables.size());
-        for (std::size_t k = 0; k < a.variables.size(); ++k) qa[k] = q[a.variables[k]];
+        const Eigen::VectorXd qa = tg::jointsOf(a, q);
         const Eigen::Isometry3d tree =
             m->linkPose(q, a.base_link).inverse() * m->linkPose(q, a.tip_link);
         const Eigen::Isometry3d kdl = a.chain->forward(qa);
@@ -127,8 +127,7 @@ TEST(RobotModel, IkRoundTripsWithinLimits) {
       constexpr int kTrials = 30;
       for (int i = 0; i < kTrials; ++i) {
         const Eigen::VectorXd q = randomState(*m, rng);
-        Eigen::VectorXd qa(a.variables.size());
-        for (std::size_t k = 0; k < a.variables.size(); ++k) qa[k] = q[a.variables[k]];
+        const Eigen::VectorXd qa = tg::jointsOf(a, q);
         const Eigen::Isometry3d target = a.chain->forward(qa);
         const tg::IkResult r = a.chain->inverse(target, Eigen::VectorXd(), rng);
         if (!r.solution) continue;

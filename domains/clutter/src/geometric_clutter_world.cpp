@@ -13,8 +13,7 @@ namespace tg = tamp::geometry;
 
 namespace {
 
-// The seeds of the world's queries: base * multiplier + offset + n, n counted over the world's
-// OMPL queries (retreat, place, push) or given by the caller (at).
+// The world's seeds: n counted over its OMPL queries (retreat, place, push), or the caller's.
 tg::SeedStream worldSeeds(std::uint64_t base) {
   return tg::SeedStream(base, {{"retreat", {1000003u, 99991u}},
                                {"place", {1000003u, 55711u}},
@@ -36,30 +35,27 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
       stats_(stats),
       state_(scene.instance),
       draws_(failures, seed),
+      sim_(std::make_unique<tg::Simulator>(scene.robot, scene.robot_base, scene.scene,
+                                           scene.robot_state)),
       pick_rng_(seed),
       pick_seeds_(seed, {{"pick", {1000003u, 0u}}}),
       seeds_(worldSeeds(scene.instance.seed)) {
-  sim_ = std::make_unique<tg::Simulator>(scene.robot, scene.robot_base, scene.scene,
-                                         scene.robot_state);
   sim_->settle();
 }
 
 GeometricClutterWorld::~GeometricClutterWorld() = default;
 
-tg::MotionOptions GeometricClutterWorld::motion() const {
+tg::MotionOptions GeometricClutterWorld::motion(bool allow_start_contacts) const {
   tg::MotionOptions m;
   m.attempts = options_.attempts;
   m.time_limit = options_.time_limit;
-  // The pick's lift and IK steps are not collision checked and can leave the simplified Baxter
-  // in a self contact its SRDF does not disable (skill_result.h).
-  m.allow_start_contacts = true;
+  m.allow_start_contacts = allow_start_contacts;
   return m;
 }
 
 bool GeometricClutterWorld::pick(Arm arm, ObjectId o, bool fail) {
   tg::PickOptions options;
-  options.motion.attempts = options_.attempts;
-  options.motion.time_limit = options_.time_limit;
+  options.motion = motion(false);
   options.grasp = executionGrasp(scene_.grasp);
   const std::string& name = scene_.instance.objects[o].name;
   const tg::ActionResult r = tg::pick(

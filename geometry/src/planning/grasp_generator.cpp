@@ -49,7 +49,7 @@ bool sideGraspPose(const Body& object, const Agent& agent, const Eigen::Vector3d
   grasp.opening = opening;
   grasp.tool_pose = Eigen::Isometry3d::Identity();
   grasp.tool_pose.linear() = world_axes * tool_axes.transpose();
-  grasp.tool_pose.translation() = c + offset * d;
+  grasp.tool_pose.translation() = c + offset * d + options.height * Eigen::Vector3d::UnitZ();
   grasp.pre_grasp = grasp.tool_pose;
   grasp.pre_grasp.translation() += options.standoff * d;
   return true;

@@ -22,6 +22,7 @@
 #include <mutex>
 
 #include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 
 namespace tamp::geometry {
@@ -80,12 +81,6 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
                       ")");
 }
 
-Eigen::VectorXd agentJoints(const Agent& agent, const Eigen::VectorXd& full) {
-  Eigen::VectorXd q(agent.variables.size());
-  for (std::size_t i = 0; i < agent.variables.size(); ++i) q[i] = full[agent.variables[i]];
-  return q;
-}
-
 }  // namespace
 
 std::string_view planStatusName(PlanStatus status) {
@@ -108,13 +103,7 @@ std::vector<std::string> MotionPlanner::plannerNames() {
   return {"RRTConnect", "RRT", "RRTstar", "BiTRRT", "KPIECE1", "BKPIECE1", "PRM"};
 }
 
-MotionPlanner::MotionPlanner(std::shared_ptr<const RobotModel> robot,
-                             const Eigen::Isometry3d& robot_base, const CollisionChecker& checker,
-                             MotionPlannerOptions options)
-    : robot_(std::move(robot)),
-      robot_base_(robot_base),
-      checker_(checker.clone()),
-      options_(options) {
+void MotionPlanner::setUpOmpl() {
   // OMPL seeds every RNG it creates from one process-wide generator; fixing it once makes runs
   // repeatable (it must happen before OMPL creates its first RNG). Its INFO lines are noise here.
   static std::once_flag once;
@@ -122,6 +111,16 @@ MotionPlanner::MotionPlanner(std::shared_ptr<const RobotModel> robot,
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     ompl::RNG::setSeed(20261213u);
   });
+}
+
+MotionPlanner::MotionPlanner(std::shared_ptr<const RobotModel> robot,
+                             const Eigen::Isometry3d& robot_base, const CollisionChecker& checker,
+                             MotionPlannerOptions options)
+    : robot_(std::move(robot)),
+      robot_base_(robot_base),
+      checker_(checker.clone()),
+      options_(options) {
+  setUpOmpl();
 }
 
 MotionPlanner::~MotionPlanner() = default;
@@ -136,11 +135,11 @@ std::vector<Eigen::VectorXd> MotionPlanner::goalConfigurations(const Agent& agen
   Eigen::VectorXd full = start;
   IkOptions ik;
   ik.filter = [&](const Eigen::VectorXd& q) {
-    for (std::size_t i = 0; i < agent.variables.size(); ++i) full[agent.variables[i]] = q[i];
+    setJoints(agent, q, full);
     return checker_->isValid(full);
   };
   std::vector<Eigen::VectorXd> out;
-  Eigen::VectorXd seed_q = agentJoints(agent, start);
+  Eigen::VectorXd seed_q = jointsOf(agent, start);
   for (int n = 0; n < count * 3 && static_cast<int>(out.size()) < count; ++n) {
     IkResult r = agent.chain->inverse(target, n == 0 ? seed_q : Eigen::VectorXd(), rng, ik);
     if (!r.solution) break;  // all restarts failed once: more tries will rarely help
@@ -180,7 +179,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
   const auto ik_start = Clock::now();
   if (request.goal_joints.size() != 0) {
     Eigen::VectorXd full = request.start;
-    for (int i = 0; i < dof; ++i) full[agent.variables[i]] = request.goal_joints[i];
+    setJoints(agent, request.goal_joints, full);
     if (!robot_->withinLimits(full, 1e-6) || !checker_->isValid(full))
       return finish(PlanStatus::InvalidGoal);
     goals.push_back(request.goal_joints);
@@ -212,7 +211,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start(space);
-  const Eigen::VectorXd q0 = agentJoints(agent, request.start);
+  const Eigen::VectorXd q0 = jointsOf(agent, request.start);
   for (int i = 0; i < dof; ++i) start[i] = q0[i];
   pdef->addStartState(start);
   auto goal = std::make_shared<ob::GoalStates>(si);

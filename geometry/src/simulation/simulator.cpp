@@ -286,6 +286,31 @@ bool Simulator::grasp(const std::string& agent_name, const std::string& object) 
   throw GeometryError("Simulator::grasp: no movable object named '" + object + "'");
 }
 
+bool Simulator::handOver(const std::string& giver, const std::string& taker) {
+  detail::SimWorld& w = *world_;
+  auto it = w.held.find(giver);
+  if (it == w.held.end() || w.held.count(taker) || giver == taker) return false;
+  const Agent& agent = robot_->agent(taker);
+  for (std::size_t m = 0; m < scene_.movable.size(); ++m) {
+    if (scene_.movable[m].name != it->second.object) continue;
+    const int tool =
+        agent.spec.gripper ? *robot_->linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
+    const Eigen::Isometry3d tool_pose = robot_base_ * w.link_poses[tool];
+    btTransform t;
+    w.movable[m].motion->getWorldTransform(t);
+    const Eigen::Isometry3d pose = detail::toEigen(t);
+    const Eigen::Vector3d local = pose.inverse() * tool_pose.translation();
+    const Shape& s = scene_.movable[m].shape;
+    if (std::hypot(local.x(), local.y()) > options_.grasp_tolerance ||
+        std::abs(local.z()) > s.halfHeight())
+      return false;
+    w.held[taker] = {it->second.object, tool, tool_pose.inverse() * pose};
+    w.held.erase(it);
+    return true;
+  }
+  return false;
+}
+
 bool Simulator::release(const std::string& agent_name) {
   detail::SimWorld& w = *world_;
   auto it = w.held.find(agent_name);

@@ -33,6 +33,7 @@ struct GraspOptions {
   double max_angle = M_PI / 2;
   double standoff = 0.10;   ///< pre-grasp distance along the approach
   double clearance = 0.01;  ///< extra opening and palm clearance
+  double height = 0.0;      ///< m of the grasp above the object's mid-height
   bool require_ik = true;   ///< drop grasps without an IK solution
   IkOptions ik;
 };

@@ -71,6 +71,10 @@ class MotionPlanner {
 
   PlanResult plan(const PlanRequest& request);
 
+  /// Fixes OMPL's process-wide seed and log level, once, before any OMPL use (every planner of
+  /// this module calls it).
+  static void setUpOmpl();
+
   /// Planner names accepted in PlanRequest::planner.
   static std::vector<std::string> plannerNames();
 

@@ -59,6 +59,10 @@ class Simulator {
   /// Attaches `object` to the agent's tool link if the tool frame is within grasp_tolerance of
   /// the object's vertical axis and inside its height; false (nothing changes) otherwise.
   bool grasp(const std::string& agent, const std::string& object);
+  /// An in-air exchange: `taker` takes what `giver` holds, if its tool frame is within
+  /// grasp_tolerance of the object's axis (as grasp()); the giver lets go, the object stays
+  /// kinematic. False (nothing changes) otherwise.
+  bool handOver(const std::string& giver, const std::string& taker);
   /// Lets go of whatever `agent` holds and settles the world; false if it held nothing.
   bool release(const std::string& agent);
   /// Steps until every object rests (or max_settle_steps); returns the steps taken.

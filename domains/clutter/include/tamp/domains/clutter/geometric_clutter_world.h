@@ -124,7 +124,9 @@ class GeometricClutterWorld final : public ClutterWorld {
   bool push(Arm arm, ObjectId o, bool fail);
   bool pushSucceeded(ObjectId o, const std::vector<geometry::ObjectState>& before) const;
   void retreat(const std::string& agent);
-  geometry::MotionOptions motion() const;
+  /// After a pick, plan out of its contacts: its lift and IK steps are not collision checked and
+  /// can leave the simplified Baxter in a self contact its SRDF does not disable.
+  geometry::MotionOptions motion(bool allow_start_contacts = true) const;
 
   const GeometricClutterScene& scene_;
   GeometricWorldOptions options_;

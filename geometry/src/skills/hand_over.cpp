@@ -1,0 +1,111 @@
+#include "tamp/geometry/skills/hand_over.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tamp/geometry/planning/plan_attempts.h"
+#include "tamp/geometry/planning/planning_context.h"
+#include "tamp/geometry/skills/pick.h"
+
+namespace tamp::geometry {
+
+namespace {
+
+// Plans `agent` from the simulator's state to `request`'s goals and executes the path.
+bool planAndMove(Simulator& sim, const std::string& agent, PlanRequest req,
+                 const MotionOptions& options, const std::function<std::uint64_t()>& next_seed,
+                 ActionResult& result) {
+  const PlanningContext ctx = PlanningContext::observe(sim, options.backend);
+  auto checker = ctx.checker(options.world());
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
+  req.agent = agent;
+  req.start = ctx.state;
+  req.time_limit = options.time_limit;
+  AttemptOptions attempts;
+  attempts.attempts = options.attempts;
+  attempts.after = [&](const PlanResult& r) { result.count(r); };
+  const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
+  if (!planned.ok()) return false;
+  sim.executePath(planned.result.path);
+  return true;
+}
+
+}  // namespace
+
+ActionResult handOver(Simulator& sim, const std::string& giver, const std::string& taker,
+                      const Eigen::Vector3d& position, const HandOverOptions& options,
+                      std::mt19937_64& rng, const std::function<std::uint64_t()>& next_seed,
+                      bool fail) {
+  ActionResult result;
+  const auto held = sim.held(giver);
+  if (!held || sim.held(taker)) {
+    result.status = ActionStatus::NotHolding;
+    return result;
+  }
+  {
+    // The giver brings the object to the hand-over position, its orientation as held.
+    const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+    const Agent& agent = ctx.agent(giver);
+    const Body& body = *ctx.scene.findBody(*held);
+    Eigen::Isometry3d tool = ctx.toolPose(agent, ctx.state);
+    tool.translation() += position - body.pose.translation();
+    PlanRequest req;
+    req.goal_poses.push_back(tool);
+    if (!planAndMove(sim, giver, req, options.motion, next_seed, result)) {
+      result.status = ActionStatus::NoPlan;
+      return result;
+    }
+  }
+  PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  const RobotModel& robot = *ctx.robot;
+  const Agent& agent = ctx.agent(taker);
+  const Body& body = *ctx.scene.findBody(*held);
+  // The taker's grasps: the object left out (it will touch the taker's fingers), the giver's arm
+  // in place; its pre-grasps and approach: the object held by the giver, an obstacle.
+  WorldOptions without;
+  without.without = *held;
+  without.attach_held = false;
+  auto free_checker = ctx.checker(without);
+  auto full_checker = ctx.checker();
+  if (agent.spec.gripper)
+    robot.setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
+  std::vector<Grasp> grasps = sideGrasps(ctx, body, agent, rng, options.grasp, free_checker.get());
+  std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
+    return std::abs(a.angle) < std::abs(b.angle);
+  });
+  const int tool = ctx.toolLink(agent);
+  result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
+  for (const Grasp& g : grasps) {
+    Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
+    robot.setGripperOpening(agent, g.opening + 0.01, at);
+    IkOptions ik;
+    Eigen::VectorXd probe = at;
+    ik.filter = [&](const Eigen::VectorXd& q) {
+      setJoints(agent, q, probe);
+      return full_checker->isValid(probe) && movesToolStraight(robot, tool, probe, at);
+    };
+    const auto pre = solveIkAt(ctx, agent, g.pre_grasp, g.joints, rng, ik);
+    if (!pre) continue;
+    Eigen::VectorXd open = sim.robotState();
+    robot.setGripperOpening(agent, g.opening + 0.01, open);
+    sim.executePath({open});
+    PlanRequest req;
+    req.goal_joints = *pre;
+    if (!planAndMove(sim, taker, req, options.motion, next_seed, result)) continue;
+    sim.executePath({at});  // the straight approach
+    if (fail || !sim.handOver(giver, taker)) {
+      sim.executePath({withJoints(agent, at, *pre)});  // back off, the giver keeps it
+      result.status = ActionStatus::Failed;
+      return result;
+    }
+    Eigen::VectorXd closed = sim.robotState();
+    robot.setGripperOpening(agent, g.opening - 0.01, closed);
+    sim.executePath({closed});
+    result.add(retreat(sim, giver, options.retreat, rng, next_seed));
+    result.status = ActionStatus::Done;
+    return result;
+  }
+  return result;
+}
+
+}  // namespace tamp::geometry

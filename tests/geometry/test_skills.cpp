@@ -1,0 +1,129 @@
+// The skills without a domain: base navigation on a small floor plan, the in-air dual-arm
+// hand-over on Baxter, and the seed stream every skill's caller draws from.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+
+#include "planning_fixture.h"
+#include "tamp/geometry/planning/seed_stream.h"
+#include "tamp/geometry/robot/robot_library.h"
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/base_navigation.h"
+#include "tamp/geometry/skills/hand_over.h"
+#include "tamp/geometry/skills/pick.h"
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+// A 6 m x 4 m room split by a wall at x = 3 with a 1 m door at y in [2.5, 3.5].
+tg::FloorPlan roomWithDoor() {
+  tg::FloorPlan plan;
+  plan.min = Eigen::Vector2d(0, 0);
+  plan.max = Eigen::Vector2d(6, 4);
+  plan.obstacles.push_back({Eigen::Vector2d(3, 1.25), Eigen::Vector2d(0.05, 1.25), 0.0});
+  plan.obstacles.push_back({Eigen::Vector2d(3, 3.75), Eigen::Vector2d(0.05, 0.25), 0.0});
+  // A counter at an angle in the left half.
+  plan.obstacles.push_back({Eigen::Vector2d(1.5, 2.0), Eigen::Vector2d(0.6, 0.3), 0.5});
+  return plan;
+}
+
+}  // namespace
+
+TEST(BaseNavigation, DrivesThroughTheDoor) {
+  const tg::FloorPlan plan = roomWithDoor();
+  tg::BaseNavigationOptions o;
+  o.footprint_radius = 0.35;
+  const Eigen::Vector3d start(0.8, 0.8, 0.0), goal(5.0, 1.0, M_PI / 2);
+  const tg::BasePath path = tg::planBaseMotion(plan, start, goal, o);
+  ASSERT_TRUE(path.solved()) << tg::planStatusName(path.status);
+  ASSERT_GE(path.poses.size(), 2u);
+  EXPECT_LT((path.poses.front() - start).norm(), 1e-9);
+  EXPECT_LT((path.poses.back().head<2>() - goal.head<2>()).norm(), 1e-6);
+  bool through_door = false;
+  for (std::size_t k = 0; k < path.poses.size(); ++k) {
+    const Eigen::Vector3d& p = path.poses[k];
+    EXPECT_TRUE(plan.isFree(p.head<2>(), o.footprint_radius)) << "pose " << k;
+    if (k > 0) {
+      EXPECT_LE((p.head<2>() - path.poses[k - 1].head<2>()).norm(), o.step + 1e-6);
+    }
+    through_door |= std::abs(p.x() - 3.0) < 0.1 && p.y() > 2.5 && p.y() < 3.5;
+  }
+  EXPECT_TRUE(through_door);
+}
+
+TEST(BaseNavigation, ReportsInvalidAndUnreachableGoals) {
+  tg::FloorPlan plan = roomWithDoor();
+  const Eigen::Vector3d start(0.8, 0.8, 0.0);
+  EXPECT_EQ(tg::planBaseMotion(plan, start, Eigen::Vector3d(3.0, 1.0, 0)).status,
+            tg::PlanStatus::InvalidGoal);  // in the wall
+  EXPECT_EQ(tg::planBaseMotion(plan, Eigen::Vector3d(0.1, 0.1, 0), start).status,
+            tg::PlanStatus::InvalidStart);  // against the room's corner
+  // The door closed: the right half cannot be reached.
+  plan.obstacles.push_back({Eigen::Vector2d(3, 3.0), Eigen::Vector2d(0.05, 0.5), 0.0});
+  tg::BaseNavigationOptions o;
+  o.time_limit = 0.2;
+  const tg::BasePath none = tg::planBaseMotion(plan, start, Eigen::Vector3d(5.0, 1.0, 0), o);
+  EXPECT_EQ(none.status, tg::PlanStatus::Timeout);
+  EXPECT_TRUE(none.poses.empty());
+}
+
+TEST(HandOver, TheRightArmTakesTheObjectInTheAir) {
+  auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
+  tg::Scene scene;
+  tg::Body table;
+  table.name = "table";
+  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
+  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
+  scene.fixed.push_back(table);
+  tg::Body cup;
+  cup.name = "cup";
+  cup.shape = tg::Shape::cylinder(0.018, 0.22);
+  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.11);
+  scene.movable.push_back(cup);
+  tg::Simulator sim(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
+  sim.settle();
+  std::mt19937_64 rng(3);
+  tg::SeedStream seeds(3, {{"plan", {1000003u, 0u}}});
+  auto next = [&] { return seeds.next("plan"); };
+  tg::PickOptions pick;
+  pick.grasp.min_angle = -M_PI / 4;
+  pick.grasp.max_angle = M_PI / 4;
+  pick.grasp.clearance = 0.02;
+  ASSERT_EQ(tg::pick(sim, "left_arm", "cup", pick, rng, next).status, tg::ActionStatus::Done);
+  ASSERT_EQ(sim.held("left_arm"), std::optional<std::string>("cup"));
+
+  tg::HandOverOptions o;
+  o.grasp.clearance = 0.02;
+  const Eigen::Vector3d at(0.75, 0.0, 0.3);
+  // A failed exchange leaves the object with the giver.
+  const tg::ActionResult failed =
+      tg::handOver(sim, "left_arm", "right_arm", at, o, rng, next, true);
+  ASSERT_EQ(failed.status, tg::ActionStatus::Failed) << tg::actionStatusName(failed.status);
+  EXPECT_EQ(sim.held("left_arm"), std::optional<std::string>("cup"));
+  EXPECT_FALSE(sim.held("right_arm").has_value());
+
+  const tg::ActionResult r = tg::handOver(sim, "left_arm", "right_arm", at, o, rng, next);
+  ASSERT_EQ(r.status, tg::ActionStatus::Done) << tg::actionStatusName(r.status);
+  EXPECT_GE(r.plan_attempts, 2);
+  EXPECT_EQ(sim.held("right_arm"), std::optional<std::string>("cup"));
+  EXPECT_FALSE(sim.held("left_arm").has_value());
+  const tg::ObjectState s = sim.objectStates().front();
+  EXPECT_EQ(s.location, tg::ObjectLocation::InGripper);
+  EXPECT_LT((s.pose.translation() - at).norm(), 0.05) << "taken where it was handed over";
+  // Nothing to give now.
+  EXPECT_EQ(tg::handOver(sim, "left_arm", "right_arm", at, o, rng, next).status,
+            tg::ActionStatus::NotHolding);
+}
+
+TEST(SeedStream, NamedStreamsShareOneCounter) {
+  tg::SeedStream seeds(
+      7, {{"place", {1000003u, 55711u}}, {"retreat", {1000003u, 99991u}}, {"spots", {31u, 0u}}});
+  EXPECT_EQ(seeds.next("place"), 7u * 1000003u + 55711u);
+  EXPECT_EQ(seeds.peek("retreat"), 7u * 1000003u + 99991u + 1u);
+  EXPECT_EQ(seeds.next("retreat"), 7u * 1000003u + 99991u + 1u);
+  EXPECT_EQ(seeds.count(), 2u);
+  EXPECT_EQ(seeds.at("spots", 5), 7u * 31u + 5u);
+  EXPECT_EQ(seeds.count(), 2u);
+  EXPECT_THROW(seeds.next("pick"), std::invalid_argument);
+}
