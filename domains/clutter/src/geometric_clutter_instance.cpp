@@ -26,6 +26,22 @@ tg::PlanningContext startContext(const GeometricClutterScene& scene) {
   return tg::PlanningContext::of(scene.robot, scene.robot_base, scene.scene, scene.robot_state);
 }
 
+tg::SeedStream clutterSeeds(std::uint64_t base) {
+  // base * multiplier + offset + n: n counts the stream owner's OMPL queries (next), or is the
+  // caller's key (at). The *-query streams and grasp-ik are the motion planner's, the rest the
+  // world's.
+  return tg::SeedStream(base, {{"retreat", {1000003u, 99991u}},
+                               {"place", {1000003u, 55711u}},
+                               {"push", {1000003u, 33331u}},
+                               {"retreat-ik", {1u, 0u}},          // the back-off's IK
+                               {"place-spots", {31u, 0u}},        // per execution
+                               {"push-candidates", {7933u, 0u}},  // per caller's salt
+                               {"blocking", {131u, 0u}},          // per object
+                               {"grasp-query", {1000003u, 7777u}},
+                               {"push-query", {1000003u, 8888u}},
+                               {"grasp-ik", {7919u, 0u}}});  // grasps and IK of a query
+}
+
 tg::GraspOptions executionGrasp(tg::GraspOptions grasp) {
   grasp.angle_count = 2 * grasp.angle_count - 1;
   return grasp;

@@ -14,14 +14,6 @@ namespace tg = tamp::geometry;
 
 namespace {
 
-// The seeds of the planner's queries: base * multiplier + offset + n, n counted over its OMPL
-// queries, or given by the caller (at).
-tg::SeedStream plannerSeeds(std::uint64_t base) {
-  return tg::SeedStream(base, {{"grasp", {1000003u, 7777u}},
-                               {"push", {1000003u, 8888u}},
-                               {"grasp-ik", {7919u, 0u}}});  // grasps and IK of a query
-}
-
 // Wall time of `f`, added to `seconds`: geometric reasoning that counts as motion planning.
 template <typename F>
 auto timed(double& seconds, F&& f) {
@@ -39,7 +31,7 @@ GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(const GeometricClut
     : world_(world),
       stats_(stats),
       candidates_(std::max(1, candidates)),
-      seeds_(plannerSeeds(world.scene().instance.seed)) {}
+      seeds_(clutterSeeds(world.scene().instance.seed)) {}
 
 tg::PlanningContext GeometricClutterMotionPlanner::opened(tg::PlanningContext now,
                                                           const tg::Agent& agent) {
@@ -138,7 +130,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   attempts.stop_when_solved = false;  // every solution is a candidate motion
   attempts.after = [&](const tg::PlanResult& r) { stats_.count(r); };
   const tg::AttemptsOutcome planned = tg::planWithAttempts(
-      planner, req, [&] { return seeds_.next("grasp"); }, attempts);
+      planner, req, [&] { return seeds_.next("grasp-query"); }, attempts);
   if (planned.solved == 0) {
     countFailure(planned.last);
     // No valid pre-grasp: what the arm meets there (and on the approach) may be movable. Out
@@ -214,7 +206,7 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   };
   attempts.after = [&](const tg::PlanResult& r) { stats_.count(r); };
   const tg::AttemptsOutcome planned = tg::planWithAttempts(
-      planner, req, [&] { return seeds_.next("push"); }, attempts);
+      planner, req, [&] { return seeds_.next("push-query"); }, attempts);
   if (planned.solved == 0) {
     countFailure(planned.last_invalid);  // says more than a timeout
     obstruction_ = MotionObstruction{p, {}, {}};

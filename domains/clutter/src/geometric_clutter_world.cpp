@@ -11,21 +11,6 @@ namespace tamp::domains::clutter {
 
 namespace tg = tamp::geometry;
 
-namespace {
-
-// The world's seeds: n counted over its OMPL queries (retreat, place, push), or the caller's.
-tg::SeedStream worldSeeds(std::uint64_t base) {
-  return tg::SeedStream(base, {{"retreat", {1000003u, 99991u}},
-                               {"place", {1000003u, 55711u}},
-                               {"push", {1000003u, 33331u}},
-                               {"retreat-ik", {1u, 0u}},          // the back-off's IK
-                               {"place-spots", {31u, 0u}},        // per execution
-                               {"push-candidates", {7933u, 0u}},  // per caller's salt
-                               {"blocking", {131u, 0u}}});        // per object
-}
-
-}  // namespace
-
 GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
                                              const FailureModel& failures, std::uint64_t seed,
                                              GeometricMotionStats& stats,
@@ -39,7 +24,7 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
                                            scene.robot_state)),
       pick_rng_(seed),
       pick_seeds_(seed, {{"pick", {1000003u, 0u}}}),
-      seeds_(worldSeeds(scene.instance.seed)) {
+      seeds_(clutterSeeds(scene.instance.seed)) {
   sim_->settle();
 }
 

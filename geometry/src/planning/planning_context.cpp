@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "tamp/geometry/simulation/scene_perception.h"
 #include "tamp/geometry/simulation/simulator.h"
 
 namespace tamp::geometry {
@@ -17,11 +18,12 @@ PlanningContext PlanningContext::of(std::shared_ptr<const RobotModel> robot,
   return c;
 }
 
-PlanningContext PlanningContext::observe(const Simulator& simulator, CollisionBackend backend) {
+PlanningContext PlanningContext::observe(const Simulator& simulator, CollisionBackend backend,
+                                         ScenePerception* perception) {
   PlanningContext c;
   c.robot = simulator.robot();
   c.robot_base = simulator.robotBase();
-  c.scene = simulator.scene();
+  c.scene = perception ? perception->observe(simulator) : simulator.scene();
   c.state = simulator.robotState();
   for (const Agent& a : c.robot->agents())
     if (auto held = simulator.held(a.spec.name)) c.held.push_back({a.spec.name, *held});

@@ -260,6 +260,28 @@ void Simulator::executePath(const std::vector<Eigen::VectorXd>& path, double spe
   }
 }
 
+namespace {
+
+// Whether the agent's tool frame is within `tolerance` of movable object m's axis and inside its
+// height; then the grasp that holds it there.
+std::optional<detail::Held> graspIfInReach(const detail::SimWorld& w, const RobotModel& robot,
+                                           const Eigen::Isometry3d& robot_base, const Agent& agent,
+                                           const Body& object, std::size_t m, double tolerance) {
+  const int tool =
+      agent.spec.gripper ? *robot.linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
+  const Eigen::Isometry3d tool_pose = robot_base * w.link_poses[tool];
+  btTransform t;
+  w.movable[m].motion->getWorldTransform(t);
+  const Eigen::Isometry3d pose = detail::toEigen(t);
+  const Eigen::Vector3d local = pose.inverse() * tool_pose.translation();
+  if (std::hypot(local.x(), local.y()) > tolerance ||
+      std::abs(local.z()) > object.shape.halfHeight())
+    return std::nullopt;
+  return detail::Held{object.name, tool, tool_pose.inverse() * pose};
+}
+
+}  // namespace
+
 bool Simulator::grasp(const std::string& agent_name, const std::string& object) {
   const Agent& agent = robot_->agent(agent_name);
   detail::SimWorld& w = *world_;
@@ -268,19 +290,11 @@ bool Simulator::grasp(const std::string& agent_name, const std::string& object) 
     if (scene_.movable[m].name != object) continue;
     for (const auto& [a, h] : w.held)
       if (h.object == object) return false;  // the other arm has it
-    const int tool =
-        agent.spec.gripper ? *robot_->linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
-    const Eigen::Isometry3d tool_pose = robot_base_ * w.link_poses[tool];
-    btTransform t;
-    w.movable[m].motion->getWorldTransform(t);
-    const Eigen::Isometry3d pose = detail::toEigen(t);
-    const Eigen::Vector3d local = pose.inverse() * tool_pose.translation();
-    const Shape& s = scene_.movable[m].shape;
-    if (std::hypot(local.x(), local.y()) > options_.grasp_tolerance ||
-        std::abs(local.z()) > s.halfHeight())
-      return false;
+    auto held = graspIfInReach(w, *robot_, robot_base_, agent, scene_.movable[m], m,
+                               options_.grasp_tolerance);
+    if (!held) return false;
     w.makeKinematic(*w.movable[m].body);
-    w.held[agent_name] = {object, tool, tool_pose.inverse() * pose};
+    w.held[agent_name] = std::move(*held);
     return true;
   }
   throw GeometryError("Simulator::grasp: no movable object named '" + object + "'");
@@ -293,18 +307,10 @@ bool Simulator::handOver(const std::string& giver, const std::string& taker) {
   const Agent& agent = robot_->agent(taker);
   for (std::size_t m = 0; m < scene_.movable.size(); ++m) {
     if (scene_.movable[m].name != it->second.object) continue;
-    const int tool =
-        agent.spec.gripper ? *robot_->linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
-    const Eigen::Isometry3d tool_pose = robot_base_ * w.link_poses[tool];
-    btTransform t;
-    w.movable[m].motion->getWorldTransform(t);
-    const Eigen::Isometry3d pose = detail::toEigen(t);
-    const Eigen::Vector3d local = pose.inverse() * tool_pose.translation();
-    const Shape& s = scene_.movable[m].shape;
-    if (std::hypot(local.x(), local.y()) > options_.grasp_tolerance ||
-        std::abs(local.z()) > s.halfHeight())
-      return false;
-    w.held[taker] = {it->second.object, tool, tool_pose.inverse() * pose};
+    auto held = graspIfInReach(w, *robot_, robot_base_, agent, scene_.movable[m], m,
+                               options_.grasp_tolerance);
+    if (!held) return false;
+    w.held[taker] = std::move(*held);
     w.held.erase(it);
     return true;
   }

@@ -73,28 +73,21 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
   std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
     return std::abs(a.angle) < std::abs(b.angle);
   });
-  const int tool = ctx.toolLink(agent);
   result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
   for (const Grasp& g : grasps) {
     Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
     robot.setGripperOpening(agent, g.opening + 0.01, at);
-    IkOptions ik;
-    Eigen::VectorXd probe = at;
-    ik.filter = [&](const Eigen::VectorXd& q) {
-      setJoints(agent, q, probe);
-      return full_checker->isValid(probe) && movesToolStraight(robot, tool, probe, at);
-    };
-    const auto pre = solveIkAt(ctx, agent, g.pre_grasp, g.joints, rng, ik);
+    const auto pre = straightPreGrasp(ctx, agent, g, at, *full_checker, rng);
     if (!pre) continue;
     Eigen::VectorXd open = sim.robotState();
     robot.setGripperOpening(agent, g.opening + 0.01, open);
     sim.executePath({open});
     PlanRequest req;
-    req.goal_joints = *pre;
+    req.goal_joints = jointsOf(agent, *pre);
     if (!planAndMove(sim, taker, req, options.motion, next_seed, result)) continue;
     sim.executePath({at});  // the straight approach
     if (fail || !sim.handOver(giver, taker)) {
-      sim.executePath({withJoints(agent, at, *pre)});  // back off, the giver keeps it
+      sim.executePath({*pre});  // back off, the giver keeps it
       result.status = ActionStatus::Failed;
       return result;
     }

@@ -30,6 +30,21 @@ bool movesToolStraight(const RobotModel& robot, int tool, const Eigen::VectorXd&
   return true;
 }
 
+std::optional<Eigen::VectorXd> straightPreGrasp(const PlanningContext& context, const Agent& agent,
+                                                const Grasp& grasp, const Eigen::VectorXd& at,
+                                                CollisionChecker& checker, std::mt19937_64& rng) {
+  const int tool = context.toolLink(agent);
+  IkOptions ik;
+  Eigen::VectorXd probe = at;
+  ik.filter = [&](const Eigen::VectorXd& q) {
+    setJoints(agent, q, probe);
+    return checker.isValid(probe) && movesToolStraight(*context.robot, tool, probe, at);
+  };
+  const auto q = solveIkAt(context, agent, grasp.pre_grasp, jointsOf(agent, at), rng, ik);
+  if (!q) return std::nullopt;
+  return withJoints(agent, at, *q);
+}
+
 ActionResult pick(Simulator& sim, const std::string& agent_name, const std::string& object,
                   const PickOptions& options, std::mt19937_64& rng,
                   const std::function<std::uint64_t()>& next_seed,
@@ -48,7 +63,6 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
   auto full_checker = ctx.checker(full);
   const double max_opening = agent.spec.gripper ? agent.spec.gripper->max_opening : 0.0;
   robot.setGripperOpening(agent, max_opening, ctx.state);
-  const int tool = ctx.toolLink(agent);
   std::vector<Grasp> grasps = sideGrasps(ctx, *body, agent, rng, options.grasp, free_checker.get());
   // Straight-on grasps first: they keep the wrist away from the neighbours.
   std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
@@ -62,18 +76,9 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
     robot.setGripperOpening(agent, g.opening + 0.01, at);
     Eigen::VectorXd start = sim.robotState();
     robot.setGripperOpening(agent, g.opening + 0.01, start);
-    // The approach below is one joint-space segment that is not collision checked: it goes
-    // straight in only from a pre-grasp in the grasp's IK branch. From another branch (an IK
-    // restart after the nearest pre-grasp collided) it swings the hand through the object.
-    IkOptions ik;
-    Eigen::VectorXd probe = at;
-    ik.filter = [&](const Eigen::VectorXd& q) {
-      setJoints(agent, q, probe);
-      return full_checker->isValid(probe) && movesToolStraight(robot, tool, probe, at);
-    };
-    const auto pre_joints = solveIkAt(ctx, agent, g.pre_grasp, jointsOf(agent, at), rng, ik);
-    if (!pre_joints) continue;
-    const Eigen::VectorXd pre = withJoints(agent, at, *pre_joints);
+    const auto pre_state = straightPreGrasp(ctx, agent, g, at, *full_checker, rng);
+    if (!pre_state) continue;
+    const Eigen::VectorXd& pre = *pre_state;
     sim.executePath({start});  // open the gripper where the arm is
     PlanRequest req;
     req.agent = agent_name;

@@ -23,6 +23,7 @@
 namespace tamp::geometry {
 
 class Simulator;
+class ScenePerception;
 
 /// An object in an agent's gripper.
 struct HeldObject {
@@ -50,9 +51,11 @@ struct PlanningContext {
   /// The robot at `base` in `state` among `scene`, nothing held.
   static PlanningContext of(std::shared_ptr<const RobotModel> robot, const Eigen::Isometry3d& base,
                             Scene scene, Eigen::VectorXd state);
-  /// The simulator's robot, scene, state and held objects now.
+  /// The simulator's robot, state and held objects now, and its scene as `perception` sees it
+  /// (the simulator's own scene when null).
   static PlanningContext observe(const Simulator& simulator,
-                                 CollisionBackend backend = CollisionBackend::Fcl);
+                                 CollisionBackend backend = CollisionBackend::Fcl,
+                                 ScenePerception* perception = nullptr);
 
   const Agent& agent(const std::string& name) const { return robot->agent(name); }
   /// The object `agent` holds, if any.

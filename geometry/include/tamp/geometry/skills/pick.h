@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -28,6 +29,14 @@ ActionResult pick(Simulator& sim, const std::string& agent, const std::string& o
                   const PickOptions& options, std::mt19937_64& rng,
                   const std::function<std::uint64_t()>& next_seed,
                   const std::function<bool()>& fails = {});
+
+/// A pre-grasp configuration (all variables) for `grasp` in its IK branch: valid in `checker`,
+/// and the approach from it to `at` (the grasp configuration), one joint-space segment that is
+/// not collision checked, moves the tool straight in. From another branch (an IK restart after
+/// the nearest pre-grasp collided) the approach would swing the hand through the object.
+std::optional<Eigen::VectorXd> straightPreGrasp(const PlanningContext& context, const Agent& agent,
+                                                const Grasp& grasp, const Eigen::VectorXd& at,
+                                                CollisionChecker& checker, std::mt19937_64& rng);
 
 /// Whether the joint-space segment from `from` to `to` keeps link `tool` within
 /// `position_tolerance` (m) and `orientation_tolerance` (rad) of the straight line and the slerp

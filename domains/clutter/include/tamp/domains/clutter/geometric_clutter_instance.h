@@ -26,6 +26,7 @@
 #include "tamp/domains/clutter/clutter_instance.h"
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/planning_context.h"
+#include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/robot/robot_model.h"
 #include "tamp/geometry/scene/scene.h"
 
@@ -61,6 +62,10 @@ geometry::PlanningContext startContext(const GeometricClutterScene& scene);
 /// The grasps execution (and its simulation) tries: twice as many angles as 5.2.1 discretises,
 /// so that more grasps survive the collision-filtered IK among neighbours.
 geometry::GraspOptions executionGrasp(geometry::GraspOptions grasp);
+
+/// The seeds of the geometric world's and its motion planner's queries, by name (seed_stream.h);
+/// the world and the planner each draw from their own stream, so each counts its own queries.
+geometry::SeedStream clutterSeeds(std::uint64_t base);
 
 /// A seeded scene and its instance: the same options give the same problem.
 GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOptions& options);

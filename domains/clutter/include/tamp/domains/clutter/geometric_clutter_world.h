@@ -40,6 +40,7 @@
 #include "tamp/geometry/planning/motion_planner.h"
 #include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/planning/seed_stream.h"
+#include "tamp/geometry/simulation/scene_perception.h"
 #include "tamp/geometry/simulation/simulator.h"
 #include "tamp/geometry/skills/push_by_sweep.h"
 #include "tamp/geometry/skills/skill_result.h"
@@ -113,8 +114,11 @@ class GeometricClutterWorld final : public ClutterWorld {
   bool stillBlocks(ObjectId o, const geometry::Scene& scene) const;
   const GeometricClutterScene& scene() const { return scene_; }
   const GeometricWorldOptions& options() const { return options_; }
-  /// The simulator's robot, scene and held objects now.
-  geometry::PlanningContext context() const { return geometry::PlanningContext::observe(*sim_); }
+  /// The robot, its held objects and the scene now, as the world's perception reads them (exact:
+  /// no noise); what in-the-loop queries plan in.
+  geometry::PlanningContext context() const {
+    return geometry::PlanningContext::observe(*sim_, geometry::CollisionBackend::Fcl, &perception_);
+  }
 
  private:
   /// `fail`: the failure the world drew for this execution, carried out in the simulator.
@@ -134,9 +138,10 @@ class GeometricClutterWorld final : public ClutterWorld {
   ClutterState state_;
   FailureDraws draws_;
   std::unique_ptr<geometry::Simulator> sim_;
-  std::mt19937_64 pick_rng_;         ///< grasps and IK of every pick, in turn
-  geometry::SeedStream pick_seeds_;  ///< OMPL seeds of every pick
-  geometry::SeedStream seeds_;       ///< every other query's seeds (the .cpp names them)
+  mutable geometry::ScenePerception perception_;  ///< exact; observing draws no noise
+  std::mt19937_64 pick_rng_;                      ///< grasps and IK of every pick, in turn
+  geometry::SeedStream pick_seeds_;               ///< OMPL seeds of every pick
+  geometry::SeedStream seeds_;  ///< every other query's seeds (the .cpp names them)
   std::vector<std::string> misplaced_;
   std::size_t executions_ = 0;
   std::size_t failed_ = 0;
