@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tamp/geometry/collision/collision_checker.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/robot/robot_model.h"
 #include "tamp/geometry/scene/scene.h"
@@ -32,15 +33,17 @@ struct GraspOptions {
   double max_angle = M_PI / 2;
   double standoff = 0.10;   ///< pre-grasp distance along the approach
   double clearance = 0.01;  ///< extra opening and palm clearance
+  double height = 0.0;      ///< m of the grasp above the object's mid-height
   bool require_ik = true;   ///< drop grasps without an IK solution
   IkOptions ik;
 };
 
-/// Side grasps of `object` for `agent` with the robot at `state` (only the agent's joints vary).
-/// `checker`, when not null, filters IK solutions (it should not contain the object itself).
-std::vector<Grasp> sideGrasps(const Body& object, const RobotModel& robot, const Agent& agent,
-                              const Eigen::Isometry3d& robot_base, const Eigen::VectorXd& state,
-                              std::mt19937_64& rng, const GraspOptions& options = {},
+/// Side grasps of `object` for `agent` with the robot at the context's state (only the agent's
+/// joints vary). `checker`, when not null, filters IK solutions (it should not contain the
+/// object itself).
+std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object,
+                              const Agent& agent, std::mt19937_64& rng,
+                              const GraspOptions& options = {},
                               CollisionChecker* checker = nullptr);
 
 /// Tool pose of one side grasp at `angle` (no IK), and the gap it needs; false if the object is
