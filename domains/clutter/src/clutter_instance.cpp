@@ -1,10 +1,12 @@
 #include "tamp/domains/clutter/clutter_instance.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace tamp::domains::clutter {
 
@@ -28,17 +30,70 @@ double segmentDistance(double px, double py, double ax, double ay, double bx, do
   return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
 }
 
+// The objects placed so far in square cells wider than any two objects plus their gap, so a free
+// spot is checked against the 3 x 3 cells around it instead of every object (generation stays
+// near-linear in the number of objects; the test itself is unchanged).
+class PlacementGrid {
+ public:
+  static constexpr double kGap = 0.01;
+  static constexpr double kMaxRadius = 0.08;  // the largest radius generateClutterInstance draws
+  static constexpr double kCell = 2 * kMaxRadius + kGap;
+
+  bool isFree(double x, double y, double radius, const std::vector<ClutterObject>& objects) const {
+    const auto [cx, cy] = cellOf(x, y);
+    for (std::int64_t dx = -1; dx <= 1; ++dx)
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        const auto it = cells_.find(key(cx + dx, cy + dy));
+        if (it == cells_.end()) continue;
+        for (ObjectId o : it->second) {
+          const ClutterObject& other = objects[o];
+          if (std::hypot(other.x - x, other.y - y) < other.radius + radius + kGap) return false;
+        }
+      }
+    return true;
+  }
+  void add(double x, double y, double radius, ObjectId o) {
+    assert(radius <= kMaxRadius);
+    (void)radius;
+    const auto [cx, cy] = cellOf(x, y);
+    cells_[key(cx, cy)].push_back(o);
+  }
+
+ private:
+  static std::pair<std::int64_t, std::int64_t> cellOf(double x, double y) {
+    return {static_cast<std::int64_t>(std::floor(x / kCell)),
+            static_cast<std::int64_t>(std::floor(y / kCell))};
+  }
+  static std::uint64_t key(std::int64_t cx, std::int64_t cy) {
+    return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
+  }
+  std::unordered_map<std::uint64_t, std::vector<ObjectId>> cells_;
+};
+
 }  // namespace
 
 void computeBlockers(ClutterInstance& instance, double gripper_clearance) {
   const std::size_t n = instance.objects.size();
   instance.blockers.assign(n, {});
+  // A corridor runs straight from the near edge to its object, so whatever stands in it is at
+  // most the widest corridor's half width away in x: only that band of the objects sorted by x
+  // is tested, which keeps large tables near-linear.
+  double max_radius = 0.0;
+  for (const ClutterObject& obj : instance.objects) max_radius = std::max(max_radius, obj.radius);
+  std::vector<ObjectId> by_x(n);
+  for (ObjectId o = 0; o < n; ++o) by_x[o] = o;
+  std::sort(by_x.begin(), by_x.end(),
+            [&](ObjectId a, ObjectId b) { return instance.objects[a].x < instance.objects[b].x; });
+  auto xOf = [&](ObjectId o) { return instance.objects[o].x; };
   for (ObjectId o = 0; o < n; ++o) {
     const ClutterObject& obj = instance.objects[o];
-    // The corridor runs from the near edge, in front of the arm's side, straight to the object.
     const double ax = obj.x, ay = 0.0;
+    const double band = obj.radius + gripper_clearance / 2 + max_radius;
+    auto first = std::lower_bound(by_x.begin(), by_x.end(), obj.x - band,
+                                  [&](ObjectId b, double x) { return xOf(b) < x; });
     std::vector<std::pair<double, ObjectId>> found;
-    for (ObjectId b = 0; b < n; ++b) {
+    for (auto it = first; it != by_x.end() && xOf(*it) <= obj.x + band; ++it) {
+      const ObjectId b = *it;
       if (b == o) continue;
       const ClutterObject& other = instance.objects[b];
       if (other.y >= obj.y) continue;  // only objects nearer the robot stand in the way
@@ -61,6 +116,7 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
   instance.table_depth = std::sqrt(area / 2.0);  // twice as wide as deep
   instance.table_width = 2.0 * instance.table_depth;
 
+  PlacementGrid placed;
   for (std::size_t k = 0; k < options.objects; ++k) {
     ClutterObject obj;
     obj.large = unit(rng) < options.large_fraction;
@@ -75,13 +131,10 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
       }
       obj.x = (unit(rng) - 0.5) * (instance.table_width - 2 * obj.radius);
       obj.y = obj.radius + unit(rng) * (instance.table_depth - 2 * obj.radius);
-      const bool free = std::none_of(
-          instance.objects.begin(), instance.objects.end(), [&](const ClutterObject& other) {
-            return std::hypot(other.x - obj.x, other.y - obj.y) < other.radius + obj.radius + 0.01;
-          });
-      if (free) break;
+      if (placed.isFree(obj.x, obj.y, obj.radius, instance.objects)) break;
     }
     obj.name = std::string(obj.large ? "box" : (obj.box ? "box" : "cyl")) + std::to_string(k);
+    placed.add(obj.x, obj.y, obj.radius, static_cast<ObjectId>(instance.objects.size()));
     instance.objects.push_back(obj);
   }
   for (ClutterObject& obj : instance.objects) {

@@ -9,12 +9,13 @@ namespace tamp::domains::clutter {
 ClutterKnowledgeBase::ClutterKnowledgeBase(const ClutterInstance& instance)
     : known_(instance), state_(known_) {
   history_.push_back(0);
-  initial_blocking_set_size_ = state_.currentBlockingSet().size();
+  initial_blocking_set_size_ = currentBlockingSet().size();
 }
 
 std::uint64_t ClutterKnowledgeBase::perceive(const ClutterState& reading) {
   ClutterState seen = reading.over(known_);
   if (!(seen == state_)) {
+    updateBlockingSet(seen);
     state_ = std::move(seen);
     history_.push_back(history_.size());
     no_motion_.clear();  // the robot or the objects around moved
@@ -22,7 +23,31 @@ std::uint64_t ClutterKnowledgeBase::perceive(const ClutterState& reading) {
   return configuration();
 }
 
+void ClutterKnowledgeBase::updateBlockingSet(const ClutterState& next) {
+  if (!blocking_set_) return;
+  // A free object leaving the table leaves the blocking set and nothing else: nothing was reached
+  // through it, since none of its blockers is on the table. Anything else (an object back on the
+  // table, one that left while blocked) and the set is computed again when next asked for.
+  std::vector<ObjectId> left;
+  for (ObjectId o : next.changedSince(state_)) {
+    const bool was_on_table = state_.location(o) == Location::kTable;
+    if (next.location(o) == Location::kTable || (was_on_table && !state_.isFree(o))) {
+      blocking_set_.reset();
+      return;
+    }
+    if (was_on_table) left.push_back(o);
+  }
+  std::erase_if(*blocking_set_,
+                [&](ObjectId o) { return std::find(left.begin(), left.end(), o) != left.end(); });
+}
+
+const std::vector<ObjectId>& ClutterKnowledgeBase::currentBlockingSet() const {
+  if (!blocking_set_) blocking_set_ = state_.currentBlockingSet();
+  return *blocking_set_;
+}
+
 bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
+  blocking_set_.reset();  // the relation may change below
   const ObjectId o = obstruction.primitive.object;
   auto onTable = [&](ObjectId b) { return state_.location(b) == Location::kTable; };
   auto contains = [](const std::vector<ObjectId>& v, ObjectId x) {
@@ -119,7 +144,7 @@ std::optional<ObjectId> ClutterKnowledgeBase::ground(std::string_view argument) 
   const ClutterObject& t = inst.objects[target];
   if (argument == "largest_blocking_object") {
     // Too large to grasp, and free to move: only such an object can be pushed away.
-    for (ObjectId o : state_.currentBlockingSet())
+    for (ObjectId o : currentBlockingSet())
       if (inst.objects[o].large && state_.isFree(o)) consider(o, -inst.objects[o].radius);
     return best;
   }
@@ -130,7 +155,7 @@ std::optional<ObjectId> ClutterKnowledgeBase::ground(std::string_view argument) 
     return best;
   }
   if (argument == "blocking_object_closest_to_arms") {
-    for (ObjectId o : state_.currentBlockingSet())
+    for (ObjectId o : currentBlockingSet())
       if (!inst.objects[o].large && state_.isFree(o)) consider(o, inst.objects[o].distance_to_arm);
     return best;
   }

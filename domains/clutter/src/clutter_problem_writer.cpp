@@ -24,7 +24,7 @@ SceneFromKb sceneFromKb(const ClutterKnowledgeBase& kb, bool relevant_only) {
   std::vector<char> relevant(inst.objects.size(), !relevant_only);
   if (relevant_only) {
     relevant[inst.target] = 1;
-    for (ObjectId o : state.currentBlockingSet()) relevant[o] = 1;
+    for (ObjectId o : kb.currentBlockingSet()) relevant[o] = 1;
   }
   std::vector<int> index(inst.objects.size(), -1);
   for (ObjectId o = 0; o < inst.objects.size(); ++o) {

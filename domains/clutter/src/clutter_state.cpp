@@ -70,6 +70,23 @@ void ClutterState::setLocation(ObjectId o, Location location) {
   }
 }
 
+std::vector<ObjectId> ClutterState::changedSince(const ClutterState& other) const {
+  // A merge of the two sorted off-table lists: what was moved, not the table's size.
+  std::vector<ObjectId> changed;
+  auto a = off_table_.begin(), b = other.off_table_.begin();
+  while (a != off_table_.end() || b != other.off_table_.end()) {
+    if (b == other.off_table_.end() || (a != off_table_.end() && a->first < b->first)) {
+      changed.push_back((a++)->first);
+    } else if (a == off_table_.end() || b->first < a->first) {
+      changed.push_back((b++)->first);
+    } else {
+      if (a->second != b->second) changed.push_back(a->first);
+      ++a, ++b;
+    }
+  }
+  return changed;
+}
+
 std::vector<Location> ClutterState::locations() const {
   std::vector<Location> all(instance_->objects.size(), Location::kTable);
   for (const auto& [o, location] : off_table_) all[o] = location;

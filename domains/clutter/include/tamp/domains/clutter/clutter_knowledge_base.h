@@ -46,6 +46,9 @@ class ClutterKnowledgeBase {
   const ClutterState& state() const { return state_; }
   /// The world's instance with the blocking relation as the KB knows it now.
   const ClutterInstance& instance() const { return known_; }
+  /// The target's blocking set now, over the KB's relation (ClutterState::currentBlockingSet):
+  /// computed once per configuration and relation, however often the loops ask.
+  const std::vector<ObjectId>& currentBlockingSet() const;
   /// Size of the target's blocking set at the start of the run.
   std::size_t initialBlockingSetSize() const { return initial_blocking_set_size_; }
 
@@ -74,7 +77,9 @@ class ClutterKnowledgeBase {
 
  private:
   std::optional<ObjectId> heldObject() const;
+  void updateBlockingSet(const ClutterState& next);
   ClutterInstance known_;
+  mutable std::optional<std::vector<ObjectId>> blocking_set_;  // empty: to compute
   ClutterState state_;
   std::vector<std::uint64_t> history_;                 // one entry per configuration seen
   std::map<std::pair<ObjectId, Arm>, int> no_motion_;  // failures in this configuration

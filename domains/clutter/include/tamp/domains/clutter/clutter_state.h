@@ -53,6 +53,8 @@ class ClutterState {
   /// base's copy of the world's instance with its own blocking relation).
   ClutterState over(const ClutterInstance& instance) const;
   bool operator==(const ClutterState& other) const { return off_table_ == other.off_table_; }
+  /// The objects whose location differs between this state and `other` (same instance), by id.
+  std::vector<ObjectId> changedSince(const ClutterState& other) const;
   /// Every object's location, by object id.
   std::vector<Location> locations() const;
 
