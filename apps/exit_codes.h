@@ -27,6 +27,8 @@ inline ExitCode exitCodeOf(domains::RunStatus status) {
     case domains::RunStatus::kTimeLimit:
     case domains::RunStatus::kMemoryLimit:
       return kExitLimit;
+    case domains::RunStatus::kInternalError:
+      return kExitInternalError;
   }
   return kExitInternalError;
 }

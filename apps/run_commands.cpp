@@ -146,20 +146,30 @@ int runCompare(const CompareOptions& options) {
           try {
             r = runOne(o);
           } catch (const std::exception& e) {
-            // One broken run must not cost the sweep the runs after it.
+            // One broken run must not cost the sweep the runs after it, nor vanish from it: its
+            // record says what it was and what went wrong.
             ++failed_runs;
+            r = RunRecord{};
+            r.domain = o.domain;
+            r.planner = planner;
+            r.world = o.world;
+            r.objects = objects;
+            r.seed = seed;
+            r.failures = o.failures;
+            r.status = domains::RunStatus::kInternalError;
+            r.error = e.what();
             std::cerr << "tamp compare: " << planner << " on " << objects << " objects, seed "
-                      << seed << ": internal error: " << e.what() << " (no record written)\n";
-            continue;
+                      << seed << ": internal error: " << e.what() << "\n";
           }
           domains::writeJsonLine(sink.stream(), r);
           sink.stream().flush();
           std::cerr << "[" << ++done << "/" << (total + shard_n - shard_k) / shard_n << "] "
                     << std::left << std::setw(14) << planner << " objects " << std::setw(5)
-                    << objects << " seed " << seed << "  " << std::setw(16) << r.status << " d "
-                    << std::setw(5) << r.depth << " TP " << std::setprecision(4) << r.tp_time_s
-                    << " s, re-arranged " << r.objects_rearranged << "/" << r.blocking_set_size
-                    << "\n";
+                    << objects << " seed " << seed << "  " << std::setw(16) << r.status
+                    << (r.planner == "idan" ? " d " : " plans ") << std::setw(5)
+                    << (r.planner == "idan" ? r.depth : r.plans) << " TP " << std::setprecision(4)
+                    << r.tp_time_s << " s, re-arranged " << r.objects_rearranged << "/"
+                    << r.blocking_set_size << "\n";
         }
     if (failed_runs > 0) {
       std::cerr << "tamp compare: " << failed_runs << " runs ended in an internal error\n";

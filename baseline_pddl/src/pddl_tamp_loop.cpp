@@ -40,6 +40,7 @@ std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampCon
   result.search_seconds += solved.search_seconds;
   result.states_expanded += static_cast<std::size_t>(solved.stats.expanded);
   result.states_generated += static_cast<std::size_t>(solved.stats.generated);
+  result.states_registered += static_cast<std::size_t>(solved.stats.registered_states);
   if (solved.status != SearchStatus::kSolved) {
     result.status = tampStatusOf(solved.status);
     return std::nullopt;

@@ -12,9 +12,14 @@ double peakMemoryMb() {
   return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux reports kB
 }
 
+void finishTaskPlanning(RunRecord& r) {
+  r.tp_core_s = r.tp_graph_s + r.tp_search_s + r.tp_grounding_s;
+  r.tp_time_s = r.tp_core_s + r.kb_time_s;
+}
+
 void writeJsonLine(std::ostream& out, const RunRecord& r) {
   nlohmann::ordered_json j;
-  j["schema"] = 1;
+  j["schema"] = 2;
   j["code_version"] = codeVersion();
   j["domain"] = r.domain;
   j["planner"] = r.planner;
@@ -25,8 +30,10 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   j["failures"] = r.failures;
   j["status"] = std::string(toString(r.status));
   j["depth"] = r.depth;
+  j["plans"] = r.plans;
   j["retry_graphs"] = r.retry_graphs;
   j["tp_time_s"] = r.tp_time_s;
+  j["tp_core_s"] = r.tp_core_s;
   j["tp_graph_s"] = r.tp_graph_s;
   j["tp_search_s"] = r.tp_search_s;
   j["tp_grounding_s"] = r.tp_grounding_s;
@@ -40,6 +47,10 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   j["blocking_set_size"] = r.blocking_set_size;
   j["states_expanded"] = r.states_expanded;
   j["states_generated"] = r.states_generated;
+  j["states_registered"] = r.states_registered;
+  j["reachable_states"] = r.reachable_states;
+  j["hyperarcs_evaluated"] = r.hyperarcs_evaluated;
+  j["error"] = r.error;
   j["peak_memory_mb"] = r.peak_memory_mb;
   j["wall_time_s"] = r.wall_time_s;
   j["learned_blockers"] = r.learned_blockers;

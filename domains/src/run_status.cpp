@@ -21,6 +21,8 @@ std::string_view toString(RunStatus status) {
       return "time_limit";
     case RunStatus::kMemoryLimit:
       return "memory_limit";
+    case RunStatus::kInternalError:
+      return "internal_error";
   }
   return "?";
 }

@@ -34,8 +34,10 @@ TEST(ClutterPddl, PlannerNames) {
 }
 
 TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
-  for (const char* name : {"astar-blind", "astar-ff", "astar-lmcut", "astar-ff@conditional",
-                           "astar-ff@chain", "gbfs-ff", "lama", "lama@chain", "lama@conditional"}) {
+  for (const char* name :
+       {"astar-blind", "astar-ff", "astar-lmcut", "astar-ff@conditional", "astar-ff@chain",
+        "gbfs-ff", "lama", "lama@chain", "lama@conditional", "astar-ff@chain+rel",
+        "astar-lmcut+rel", "gbfs-ff+rel", "lama+rel", "lama@chain+rel"}) {
     for (std::size_t objects : {4u, 8u}) {
       for (std::uint64_t seed = 1; seed <= 3; ++seed) {
         const ClutterInstance inst =
@@ -51,6 +53,7 @@ TEST(ClutterPddl, EveryEncodingRemovesExactlyTheBlockingSetWithoutFailures) {
         EXPECT_EQ(r.objects_rearranged, r.blocking_set_size);
         EXPECT_EQ(r.replans, 0u);
         EXPECT_GT(r.states_expanded, 0u);
+        EXPECT_GE(r.states_registered, r.states_expanded);
       }
     }
   }
@@ -66,7 +69,7 @@ TEST(ClutterPddl, ReplansAfterFailuresAndStillSucceeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     ASSERT_EQ(r.status, RunStatus::kSolved);
     EXPECT_TRUE(targetInHand(final, inst));
-    EXPECT_EQ(r.depth, r.replans + 1);
+    EXPECT_EQ(r.plans, r.replans + 1);
     replanned += r.replans > 0;
   }
   EXPECT_GT(replanned, 0u);
@@ -103,6 +106,32 @@ TEST(ClutterPddl, AgreesWithIdanOnRandomInstances) {
   }
   EXPECT_GT(solved, 60);
   EXPECT_GT(unsolvable, 5);
+}
+
+// One accounting for both planners: TP = the planner's own work + every knowledge-base query its
+// loop makes, and both loops do make KB queries on an instance with blockers.
+TEST(RunAccounting, TaskPlanningIsCorePlusKnowledgeBaseForBothPlanners) {
+  const ClutterRunConfig c = testConfig(16, 3, false);
+  const ClutterInstance inst = generateClutterInstance(c.instance);
+  const RunRecord idan = runClutterIdan(inst, c);
+  const RunRecord pddl = runClutterPddl(inst, c, planner("astar-ff@chain+rel"));
+  for (const RunRecord* r : {&idan, &pddl}) {
+    SCOPED_TRACE(r->planner);
+    ASSERT_EQ(r->status, RunStatus::kSolved);
+    ASSERT_GT(r->blocking_set_size, 0u);
+    EXPECT_GT(r->kb_time_s, 0.0);
+    EXPECT_GT(r->tp_core_s, 0.0);
+    EXPECT_DOUBLE_EQ(r->tp_time_s, r->tp_core_s + r->kb_time_s);
+    EXPECT_DOUBLE_EQ(r->tp_core_s, r->tp_graph_s + r->tp_search_s + r->tp_grounding_s);
+  }
+  EXPECT_GT(idan.depth, 0u);
+  EXPECT_EQ(idan.plans, 0u);
+  EXPECT_GT(idan.hyperarcs_evaluated, 0u);
+  EXPECT_EQ(idan.states_expanded, 0u);
+  EXPECT_EQ(pddl.depth, 0u);
+  EXPECT_GT(pddl.plans, 0u);
+  EXPECT_EQ(pddl.hyperarcs_evaluated, 0u);
+  EXPECT_GT(pddl.states_registered, 0u);
 }
 
 }  // namespace

@@ -77,14 +77,17 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   r.seed = instance.seed;
   r.failures = config.failures;
   r.status = runStatusOf(result.status);
-  r.depth = result.plans;
+  r.plans = result.plans;
   r.replans = result.plans > 0 ? result.plans - 1 : 0;
-  r.tp_grounding_s = result.grounding_seconds;
+  // The knowledge base's reads while writing problems are KB work, as TMP-IDAN's grounding of
+  // hyper-arcs is; the rest of writing, parsing and grounding is the planner's own.
+  r.kb_time_s = writer.knowledgeBaseSeconds() + result.binding_seconds;
+  r.tp_grounding_s = result.grounding_seconds - writer.knowledgeBaseSeconds();
   r.tp_search_s = result.search_seconds;
-  r.tp_time_s = result.grounding_seconds + result.search_seconds;
-  r.kb_time_s = result.binding_seconds;
+  finishTaskPlanning(r);
   r.states_expanded = result.states_expanded;
   r.states_generated = result.states_generated;
+  r.states_registered = result.states_registered;
   r.mp_time_s = motion_planner.seconds();
   r.mp_attempts = motion_planner.attempts();
   r.mp_failures = motion_planner.failureCounts();

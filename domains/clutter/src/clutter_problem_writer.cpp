@@ -1,7 +1,10 @@
 #include "tamp/domains/clutter/clutter_problem_writer.h"
 
+#include <optional>
+
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/parser.h"
+#include "tamp/stopwatch.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -71,7 +74,12 @@ ClutterProblemWriter::ClutterProblemWriter(const ClutterKnowledgeBase& kb,
                                 "clutter-" + encoding)) {}
 
 std::string ClutterProblemWriter::writeProblem() {
-  const SceneFromKb scene = sceneFromKb(kb_, relevant_only_);
+  std::optional<SceneFromKb> read;
+  {
+    const ScopedTimer timer(kb_seconds_);
+    read.emplace(sceneFromKb(kb_, relevant_only_));
+  }
+  const SceneFromKb& scene = *read;
   objects_.clear();
   for (std::size_t k = 0; k < scene.ids.size(); ++k)
     objects_.emplace(pddl_writers::sceneObjectName(static_cast<int>(k)), scene.ids[k]);

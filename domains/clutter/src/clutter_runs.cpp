@@ -72,8 +72,8 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
   r.retry_graphs = result.retry_graphs;
   r.tp_graph_s = result.graph_seconds;
   r.tp_search_s = result.search_seconds;
-  r.tp_time_s = result.graph_seconds + result.search_seconds;
   r.kb_time_s = tmp.groundingSeconds();
+  finishTaskPlanning(r);
   r.mp_time_s = backend.motion_planner->seconds();
   r.mp_attempts = backend.motion_planner->attempts();
   r.mp_failures = backend.motion_planner->failureCounts();
@@ -81,7 +81,7 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
   r.execution_failures = world.failures();
   r.objects_rearranged = world.state().objectsRearranged();
   recordKnowledge(kb, r);
-  r.states_expanded = result.transitions_requested;
+  r.hyperarcs_evaluated = result.transitions_requested;
   r.peak_memory_mb = peakMemoryMb();
   r.wall_time_s = wall.seconds();
   if (final_locations) *final_locations = world.state().locations();

@@ -66,9 +66,10 @@ struct PddlTampResult {
   PddlTampStatus status = PddlTampStatus::kSolved;
   std::size_t plans = 0;  ///< problems solved: the first plan and every replan
   std::size_t states_expanded = 0, states_generated = 0;
-  double grounding_seconds = 0.0;  ///< writing and parsing problems, grounding
-  double search_seconds = 0.0;     ///< heuristic construction and search
-  double binding_seconds = 0.0;    ///< turning ground operators into primitives
+  std::size_t states_registered = 0;  ///< states the searches registered, over all plans
+  double grounding_seconds = 0.0;     ///< writing and parsing problems, grounding
+  double search_seconds = 0.0;        ///< heuristic construction and search
+  double binding_seconds = 0.0;       ///< turning ground operators into primitives
 };
 
 /// The loop's status when a solve ends it with `status` (kSolved: the loop goes on).

@@ -17,6 +17,10 @@ class TampProblemWriter {
   virtual std::string writeProblem() = 0;
   /// Whether the goal the problems state already holds in that picture: the loop ends there.
   virtual bool goalReached() const = 0;
+  /// Of writeProblem()'s time so far, what went to the knowledge base's queries (which objects
+  /// block, which arm reaches): the same kind of work TMP-IDAN's grounding of hyper-arcs does,
+  /// reported beside it; the rest (writing the text) is the planner's own.
+  virtual double knowledgeBaseSeconds() const { return 0.0; }
 };
 
 }  // namespace tamp::pddl

@@ -24,10 +24,11 @@ enum class RunStatus {
   kDepthLimit,            ///< TMP-IDAN's network depth limit, the PDDL loop's replan limit
   kTimeLimit,
   kMemoryLimit,
+  kInternalError,  ///< the run threw (a bug); its record carries the message
 };
 
 /// "solved", "unsolvable", "no_feasible_transition", "depth_limit", "time_limit",
-/// "memory_limit".
+/// "memory_limit", "internal_error".
 std::string_view toString(RunStatus status);
 std::ostream& operator<<(std::ostream& out, RunStatus status);
 

@@ -26,12 +26,15 @@ class ClutterProblemWriter final : public pddl::TampProblemWriter {
   std::string writeProblem() override;
   /// The target is in a hand.
   bool goalReached() const override;
+  /// Reading the knowledge base's picture (blocking sets, reach) for the problems so far.
+  double knowledgeBaseSeconds() const override { return kb_seconds_; }
 
   /// The knowledge-base object behind a PDDL object name of the last problem written.
   std::optional<ObjectId> objectOf(std::string_view pddl_name) const;
 
  private:
   const ClutterKnowledgeBase& kb_;
+  double kb_seconds_ = 0.0;
   std::string encoding_;
   bool relevant_only_;
   pddl::Domain domain_;
