@@ -37,7 +37,7 @@ include(TampDependencies)
 set(TAMP_DOMAINS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/domains)
 
 # One library per module; a module folder joins the build once it has a CMakeLists.txt.
-foreach(module idan baseline_pddl geometry domains apps)
+foreach(module common idan baseline_pddl geometry domains apps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

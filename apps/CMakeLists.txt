@@ -6,5 +6,5 @@ add_executable(tamp
   plan_command.cpp
   run_commands.cpp
 )
-target_link_libraries(tamp PRIVATE tamp::idan tamp::pddl tamp::pddl_writers tamp::domains CLI11::CLI11 nlohmann_json::nlohmann_json tamp_warnings)
+target_link_libraries(tamp PRIVATE tamp::common tamp::idan tamp::pddl tamp::pddl_writers tamp::domains CLI11::CLI11 nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp PRIVATE TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

@@ -1,7 +1,5 @@
 #include "graph_commands.h"
 
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -9,6 +7,7 @@
 #include <utility>
 
 #include "exit_codes.h"
+#include "tamp/common/process.h"
 #include "tamp/idan/dot_export.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/task_planner.h"
@@ -53,10 +52,14 @@ int reportError(const std::exception& e) {
 
 }  // namespace
 
-bool renderSvg(const std::string& dot_path, const std::string& svg_path) {
-  if (std::system("command -v dot >/dev/null 2>&1") != 0) return false;
-  const std::string cmd = "dot -Tsvg '" + dot_path + "' -o '" + svg_path + "'";
-  return std::system(cmd.c_str()) == 0;
+SvgResult renderSvg(const std::string& dot_path, const std::string& svg_path) {
+  // An argument vector, no shell: any character in a path stays part of that path. A leading
+  // '-' would read as an option of dot, so such a relative path is spelled "./-...".
+  const auto arg = [](const std::string& p) { return p.rfind('-', 0) == 0 ? "./" + p : p; };
+  const common::ProcessResult r =
+      common::runProcess({"dot", "-Tsvg", arg(dot_path), "-o" + arg(svg_path)});
+  if (!r.started) return SvgResult::kNoGraphviz;
+  return r.exit_code == 0 ? SvgResult::kWritten : SvgResult::kFailed;
 }
 
 int runDemo(const DemoOptions& options) {
@@ -135,10 +138,17 @@ int runDemo(const DemoOptions& options) {
     std::string svg = options.out_dot;
     if (svg.size() > 4 && svg.substr(svg.size() - 4) == ".dot") svg.resize(svg.size() - 4);
     svg += ".svg";
-    if (renderSvg(options.out_dot, svg))
-      std::cout << "SVG written to " << svg << "\n";
-    else
-      std::cout << "SVG not written: Graphviz' dot is not installed\n";
+    switch (renderSvg(options.out_dot, svg)) {
+      case SvgResult::kWritten:
+        std::cout << "SVG written to " << svg << "\n";
+        break;
+      case SvgResult::kNoGraphviz:
+        std::cout << "SVG not written: Graphviz' dot is not installed\n";
+        break;
+      case SvgResult::kFailed:
+        std::cerr << "tamp: error: " << svg << ": Graphviz' dot could not write the SVG\n";
+        return kExitBadInput;
+    }
   }
   return network.status() == NetworkStatus::kSolved ? kExitOk : kExitUnsolved;
 }

@@ -28,7 +28,9 @@ struct GraphDotOptions {
 /// Writes the DOT of one graph spec. Exit code.
 int runGraphDot(const GraphDotOptions& options);
 
-/// Renders `dot_path` to `svg_path` with Graphviz when `dot` is installed; false otherwise.
-bool renderSvg(const std::string& dot_path, const std::string& svg_path);
+enum class SvgResult { kWritten, kNoGraphviz, kFailed };
+/// Renders `dot_path` to `svg_path` with Graphviz' `dot` (run without a shell) when it is on the
+/// PATH.
+SvgResult renderSvg(const std::string& dot_path, const std::string& svg_path);
 
 }  // namespace tamp::apps

@@ -12,7 +12,7 @@ function(tamp_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module support idan pddl geometry domains apps analysis)
+foreach(module support common idan pddl geometry domains apps analysis)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

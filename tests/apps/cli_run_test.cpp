@@ -2,8 +2,10 @@
 // one-line errors of the README.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "cli_runner.h"
 
@@ -18,6 +20,21 @@ TEST(CliDemo, GrowsTheScriptedNetworkAndWritesDot) {
   EXPECT_NE(r.out.find("Network: solved at depth d = 4"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("retry"), std::string::npos);
   EXPECT_NE(tamp::test::slurp(dot).find("digraph network"), std::string::npos);
+}
+
+TEST(CliDemo, AnOutputPathIsOneArgumentWhateverItHolds) {
+  // Quotes and a shell command in the name: a shell-built command line would run `touch`.
+  const std::string dot = ::testing::TempDir() + "/x';touch PWNED;'.dot";
+  const std::string svg = ::testing::TempDir() + "/x';touch PWNED;'.svg";
+  std::filesystem::remove("PWNED");
+  const auto r = runTamp(std::vector<std::string>{"demo", "--out", dot});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists("PWNED"));
+  EXPECT_NE(tamp::test::slurp(dot).find("digraph network"), std::string::npos);
+  if (r.out.find("SVG written to " + svg) != std::string::npos)
+    EXPECT_NE(tamp::test::slurp(svg).find("<svg"), std::string::npos);
+  else
+    EXPECT_NE(r.out.find("Graphviz' dot is not installed"), std::string::npos) << r.out;
 }
 
 TEST(CliGraph, CheckReportsABadSpecWithItsLine) {

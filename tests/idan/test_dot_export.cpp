@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "tamp/common/process.h"
 #include "tamp/idan/dot_export.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/task_planner.h"
@@ -42,9 +43,10 @@ void expectRenders(const std::string& dot, const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto in = dir / (name + ".dot"), out = dir / (name + ".svg");
   std::ofstream(in) << dot;
-  const std::string cmd = std::string(TAMP_DOT_EXECUTABLE) + " -Tsvg " + in.string() + " -o " +
-                          out.string() + " 2>" + (dir / (name + ".err")).string();
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << "dot rejected " << in;
+  const auto r =
+      common::runProcess({TAMP_DOT_EXECUTABLE, "-Tsvg", in.string(), "-o" + out.string()}, "",
+                         (dir / (name + ".err")).string());
+  ASSERT_TRUE(r.started && r.exit_code == 0) << "dot rejected " << in;
   std::ifstream svg(out);
   std::stringstream text;
   text << svg.rdbuf();

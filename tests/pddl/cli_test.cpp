@@ -1,9 +1,7 @@
 // End-to-end checks of `tamp plan` and `tamp pddl-write`: exit codes, the one-line error, the
 // IPC plan text and the JSON object.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>

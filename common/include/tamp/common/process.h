@@ -1,0 +1,20 @@
+#pragma once
+// Running a helper program (Graphviz' `dot`, the `tamp` binary in end-to-end tests) from an
+// argument vector, never through a shell: a file name is passed as one argument whatever
+// characters it holds, so it can neither break the command nor inject another one.
+#include <string>
+#include <vector>
+
+namespace tamp::common {
+
+struct ProcessResult {
+  bool started = false;  ///< false when the program could not be run (e.g. not on the PATH)
+  int exit_code = -1;    ///< the program's exit status; -1 when a signal ended it
+};
+
+/// Runs argv[0], looked up on the PATH, with `argv`, and waits for it. A non-empty
+/// `stdout_path` / `stderr_path` receives that stream (truncated first); empty inherits ours.
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& stdout_path = "",
+                         const std::string& stderr_path = "");
+
+}  // namespace tamp::common

@@ -1,0 +1,53 @@
+#include "tamp/common/process.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cerrno>
+
+extern char** environ;
+
+namespace tamp::common {
+namespace {
+
+/// posix_spawn_file_actions_t with its destroy on every path out.
+class FileActions {
+ public:
+  FileActions() { posix_spawn_file_actions_init(&actions_); }
+  FileActions(const FileActions&) = delete;
+  FileActions& operator=(const FileActions&) = delete;
+  ~FileActions() { posix_spawn_file_actions_destroy(&actions_); }
+  posix_spawn_file_actions_t* get() { return &actions_; }
+
+ private:
+  posix_spawn_file_actions_t actions_;
+};
+
+}  // namespace
+
+ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& stdout_path,
+                         const std::string& stderr_path) {
+  ProcessResult result;
+  if (argv.empty()) return result;
+  FileActions actions;
+  const int flags = O_WRONLY | O_CREAT | O_TRUNC;
+  if (!stdout_path.empty())
+    posix_spawn_file_actions_addopen(actions.get(), 1, stdout_path.c_str(), flags, 0644);
+  if (!stderr_path.empty())
+    posix_spawn_file_actions_addopen(actions.get(), 2, stderr_path.c_str(), flags, 0644);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, args[0], actions.get(), nullptr, args.data(), environ) != 0) return result;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return result;
+  // glibc's posix_spawnp reports a program it cannot execute as an error above, not as 127.
+  result.started = true;
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  return result;
+}
+
+}  // namespace tamp::common
