@@ -27,7 +27,7 @@ target_include_directories(tamp_geometry
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tamp_geometry
   PUBLIC Eigen3::Eigen
-  PRIVATE tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet tamp::ompl nlohmann_json::nlohmann_json tamp_warnings)
+  PRIVATE tamp::common tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet tamp::ompl nlohmann_json::nlohmann_json tamp_warnings)
 if(TAMP_SANITIZE)
   # Under -fsanitize=address Eigen switches to its own aligned malloc (it no longer trusts glibc's),
   # while liborocos-kdl was built with plain malloc; KDL's IK solver allocates Eigen matrices that

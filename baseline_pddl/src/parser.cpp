@@ -3,9 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <fstream>
-#include <sstream>
 
+#include "tamp/common/text_file.h"
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/s_expression.h"
 
@@ -626,11 +625,11 @@ Problem parseProblem(const std::string& text, const Domain& domain, const std::s
 }
 
 std::string readTextFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw PddlError(path + ":1:1: cannot open the file for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  try {
+    return common::readTextFile(path);
+  } catch (const common::FileReadError& e) {
+    throw PddlError(e.what());
+  }
 }
 
 Domain parseDomainFile(const std::string& path) {

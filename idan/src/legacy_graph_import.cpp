@@ -1,11 +1,11 @@
 // Import of the plain-text AND/OR graph format of the group's earlier software (DESIGN.md).
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
-#include <unordered_set>
+#include <map>
 
+#include "tamp/common/text_file.h"
 #include "tamp/idan/augmented_graph.h"
 #include "tamp/idan/graph_net_search.h"
 #include "tamp/idan/graph_spec_loader.h"
@@ -35,8 +35,20 @@ std::vector<Token> tokenize(const std::string& text) {
   return tokens;
 }
 
-// Files being imported, to report a lower graph that names itself (directly or not).
-thread_local std::vector<std::string> g_import_stack;
+// Lower graphs nest by recursion (each import reads the files it names); a bound keeps a long
+// chain of files from overflowing the stack. Real hierarchies are a few levels deep.
+constexpr std::size_t kMaxLowerGraphDepth = 32;
+
+// The import in progress on this thread: the files open from the top-level file down (to
+// report a lower graph that names itself), and the cost of each lower graph already imported,
+// so that a file named by many hyper-arcs is read once per top-level import.
+struct ImportState {
+  std::vector<std::string> stack;
+  std::map<std::string, double> cost_of;
+};
+thread_local ImportState g_import;
+
+std::shared_ptr<const AndOrGraph> importFile(const std::filesystem::path& path);
 
 class LegacyReader {
  public:
@@ -153,21 +165,48 @@ class LegacyReader {
     return *id;
   }
 
+  /// The lower graph's file, which must lie in this file's folder (or below it): a spec may not
+  /// make the importer read, or echo in an error, a file elsewhere on the machine.
+  std::filesystem::path lowerGraphPath(const Token& t) const {
+    namespace fs = std::filesystem;
+    const fs::path name(t.text);
+    if (name.is_absolute())
+      throw GraphSpecError(source_, t.line,
+                           "lower graph '" + t.text +
+                               "' is an absolute path, expected a file in the folder of " +
+                               source_);
+    std::error_code ec;
+    const fs::path base = fs::weakly_canonical(folder_.empty() ? fs::path(".") : folder_, ec);
+    const fs::path full = fs::weakly_canonical(base / name, ec);
+    const auto [b, f] = std::mismatch(base.begin(), base.end(), full.begin(), full.end());
+    if (ec || b != base.end() || f == full.end())
+      throw GraphSpecError(source_, t.line,
+                           "lower graph '" + t.text + "' is outside the folder of " + source_ +
+                               ", expected a file in that folder");
+    return full;
+  }
+
   double lowerGraphCost(const Token& t) {
-    const std::filesystem::path path = folder_ / t.text;
-    for (const std::string& open : g_import_stack)
-      if (open == path.lexically_normal().string())
-        throw GraphSpecError(source_, t.line,
-                             "lower graph '" + t.text + "' includes itself (cyclic lower graphs)");
+    const std::string path = lowerGraphPath(t).string();
+    if (std::find(g_import.stack.begin(), g_import.stack.end(), path) != g_import.stack.end())
+      throw GraphSpecError(source_, t.line,
+                           "lower graph '" + t.text + "' includes itself (cyclic lower graphs)");
+    if (const auto known = g_import.cost_of.find(path); known != g_import.cost_of.end())
+      return known->second;
+    if (g_import.stack.size() >= kMaxLowerGraphDepth)
+      throw GraphSpecError(source_, t.line,
+                           "lower graph '" + t.text + "' nests lower graphs more than " +
+                               std::to_string(kMaxLowerGraphDepth) + " files deep");
     std::shared_ptr<const AndOrGraph> lower;
     try {
-      lower = importLegacyGraph(path);
+      lower = importFile(path);
     } catch (const GraphSpecError& e) {
       throw GraphSpecError(source_, t.line, "in lower graph '" + t.text + "': " + e.what());
     }
     const double cost = cheapestSolutionCost(*lower);
     if (std::isinf(cost))
       throw GraphSpecError(source_, t.line, "lower graph '" + t.text + "' has no solution");
+    g_import.cost_of.emplace(path, cost);
     return cost;
   }
 
@@ -194,20 +233,34 @@ std::shared_ptr<const AndOrGraph> parseLegacyGraph(const std::string& text,
   return LegacyReader(tokenize(text), source, folder).read();
 }
 
-std::shared_ptr<const AndOrGraph> importLegacyGraph(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw GraphSpecError(path.string(), 0, "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  g_import_stack.push_back(path.lexically_normal().string());
+namespace {
+
+std::shared_ptr<const AndOrGraph> importFile(const std::filesystem::path& path) {
+  std::string text;
   try {
-    auto graph = parseLegacyGraph(text.str(), path.string(), path.parent_path());
-    g_import_stack.pop_back();
+    text = common::readTextFile(path);
+  } catch (const common::FileReadError& e) {
+    throw GraphSpecError(path.string(), 0, e.problem());
+  }
+  std::error_code ec;
+  const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+  g_import.stack.push_back(ec ? path.lexically_normal().string() : canonical.string());
+  try {
+    auto graph = parseLegacyGraph(text, path.string(), path.parent_path());
+    g_import.stack.pop_back();
     return graph;
   } catch (...) {
-    g_import_stack.pop_back();
+    g_import.stack.pop_back();
     throw;
   }
+}
+
+}  // namespace
+
+std::shared_ptr<const AndOrGraph> importLegacyGraph(const std::filesystem::path& path) {
+  // A fresh top-level import: costs remembered from an earlier one may be stale.
+  if (g_import.stack.empty()) g_import.cost_of.clear();
+  return importFile(path);
 }
 
 }  // namespace tamp::idan

@@ -1,18 +1,20 @@
 // YAML graph specs (format in graph_spec_loader.h and docs/graph_spec.md).
 #include <yaml-cpp/yaml.h>
 
-#include <fstream>
+#include <algorithm>
+#include <cctype>
 #include <initializer_list>
-#include <sstream>
 #include <unordered_map>
 
+#include "tamp/common/text_file.h"
 #include "tamp/idan/graph_spec_loader.h"
 
 namespace tamp::idan {
 namespace {
 
+// yaml-cpp marks a node it made up (a missing value) with line -1: report line 1 then.
 int lineOf(const YAML::Node& node) {
-  return node.Mark().line + 1;
+  return std::max(node.Mark().line + 1, 1);
 }
 
 class YamlSpecReader {
@@ -59,9 +61,16 @@ class YamlSpecReader {
     throw GraphSpecError(source_, lineOf(at), problem);
   }
 
+  // yaml-cpp keeps every entry of a mapping, so a repeated key (where one of the two values
+  // would silently win) and a key that is itself a list or a mapping are both caught here.
   void checkKeys(const YAML::Node& map, std::initializer_list<const char*> allowed) const {
+    std::unordered_map<std::string, int> seen;
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) fail(kv.first, "expected a key name but found a list or a mapping");
+      const std::string key = kv.first.Scalar();
+      if (const auto [it, fresh] = seen.emplace(key, lineOf(kv.first)); !fresh)
+        fail(kv.first, "duplicate key '" + key + "' (first given on line " +
+                           std::to_string(it->second) + ")");
       bool known = false;
       std::string expected;
       for (const char* a : allowed) {
@@ -174,25 +183,39 @@ class YamlSpecReader {
 
 std::shared_ptr<const AndOrGraph> parseYamlGraphSpec(const std::string& text,
                                                      const std::string& source) {
-  YAML::Node doc;
+  std::vector<YAML::Node> docs;
   try {
-    doc = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw GraphSpecError(source, e.mark.line + 1, "invalid YAML: " + e.msg);
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw GraphSpecError(source, std::max(e.mark.line + 1, 1), "invalid YAML: " + e.msg);
   }
-  return YamlSpecReader(source).read(doc);
+  if (docs.empty() || docs[0].IsNull())
+    throw GraphSpecError(source, 1,
+                         "the file holds no YAML document, expected a mapping with keys graph, "
+                         "root, nodes, hyperarcs");
+  if (docs.size() > 1)
+    throw GraphSpecError(source, std::max(docs[1].Mark().line + 1, 1),
+                         "a second YAML document, expected one graph per file");
+  try {
+    return YamlSpecReader(source).read(docs[0]);
+  } catch (const YAML::Exception& e) {
+    // A value of a kind the reader did not check for; still bad input, not a bug.
+    throw GraphSpecError(source, std::max(e.mark.line + 1, 1), "invalid spec: " + e.msg);
+  }
 }
 
 std::shared_ptr<const AndOrGraph> loadYamlGraphSpec(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw GraphSpecError(path.string(), 0, "cannot open the file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseYamlGraphSpec(text.str(), path.string());
+  try {
+    return parseYamlGraphSpec(common::readTextFile(path), path.string());
+  } catch (const common::FileReadError& e) {
+    throw GraphSpecError(path.string(), 0, e.problem());
+  }
 }
 
 std::shared_ptr<const AndOrGraph> loadGraphSpec(const std::filesystem::path& path) {
-  const std::string ext = path.extension().string();
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".yaml" || ext == ".yml") return loadYamlGraphSpec(path);
   return importLegacyGraph(path);
 }

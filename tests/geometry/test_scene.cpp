@@ -86,6 +86,14 @@ TEST(SceneJson, ErrorsNameFileAndField) {
   EXPECT_EQ(syntax.rfind("s.json: invalid JSON", 0), 0u) << syntax;
   EXPECT_NE(syntax.find("line 2"), std::string::npos) << syntax;
   EXPECT_THROW(tg::loadScene("/nonexistent/scene.json"), tg::GeometryError);
+  try {
+    tg::loadScene("/dev/zero");  // would read until memory runs out
+    FAIL() << "no error";
+  } catch (const tg::GeometryError& e) {
+    EXPECT_STREQ(e.what(),
+                 "/dev/zero: is not a regular file (a device, FIFO or socket), expected a regular "
+                 "file (scene file)");
+  }
 }
 
 TEST(TableSceneGenerator, SeededScenesAreReproducibleAndValid) {

@@ -1,6 +1,9 @@
 // YAML graph specs: a valid spec loads; each defect is one clear error naming file:line.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "tamp/idan/graph_spec_loader.h"
 
 namespace tamp::idan {
@@ -130,8 +133,74 @@ TEST(GraphSpecLoader, MissingFileNamesIt) {
     loadGraphSpec("/nonexistent/g.yaml");
     FAIL();
   } catch (const GraphSpecError& e) {
-    expectError(e.what(), "/nonexistent/g.yaml:0:", "cannot open");
+    EXPECT_STREQ(e.what(), "/nonexistent/g.yaml: cannot open the file for reading: no such file");
   }
+}
+
+std::string loadError(const std::string& path) {
+  try {
+    loadGraphSpec(path);
+  } catch (const GraphSpecError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return "";
+}
+
+TEST(GraphSpecLoader, OnlyRegularFilesAreRead) {
+  // Would read until memory runs out: refused before the first byte, as a bad file.
+  EXPECT_EQ(loadError("/dev/zero"),
+            "/dev/zero: is not a regular file (a device, FIFO or socket), expected a regular file");
+  const std::string dir = ::testing::TempDir() + "/spec_dir.yaml";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(loadError(dir), dir + ": is a directory, expected a regular file");
+}
+
+TEST(GraphSpecLoader, DuplicateKeysAndListKeysAreErrors) {
+  expectError(errorAfter("  - name: held\n", "  - name: held\n    name: other\n"),
+              "spec.yaml:5:", "duplicate key 'name' (first given on line 4)");
+  expectError(errorAfter("graph: tiny\n", "graph: tiny\ngraph: huge\n"),
+              "spec.yaml:2:", "duplicate key 'graph'");
+  expectError(errorAfter("graph: tiny\n", "graph: tiny\n? [a, b]\n: 1\n"),
+              "spec.yaml:2:", "expected a key name but found a list or a mapping");
+}
+
+TEST(GraphSpecLoader, ASecondDocumentIsAnError) {
+  const std::string text = std::string(kValid) + "---\ngraph: other\n";
+  try {
+    parseYamlGraphSpec(text, "two.yaml");
+    FAIL();
+  } catch (const GraphSpecError& e) {
+    expectError(e.what(), "two.yaml:23:", "a second YAML document, expected one graph per file");
+  }
+}
+
+TEST(GraphSpecLoader, UpperCaseExtensionBomAndCrLineEndsLoadAsYaml) {
+  const std::string dir = ::testing::TempDir();
+  std::string cr = kValid;
+  for (char& c : cr)
+    if (c == '\n') c = '\r';
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"/upper.YAML", kValid},
+           {"/bom.yml", "\xEF\xBB\xBF" + std::string(kValid)},
+           {"/cr_only.yaml", cr}}) {
+    std::ofstream(dir + name, std::ios::binary) << text;
+    const auto g = loadGraphSpec(dir + name);
+    EXPECT_EQ(g->name(), "tiny") << name;
+    EXPECT_EQ(g->numNodes(), 4u) << name;
+  }
+  // Line numbers count CR-only line ends too.
+  std::string bad = cr;
+  bad.replace(bad.find("children: [held]"), 16, "children: [hold]");
+  std::ofstream(dir + "/cr_bad.yaml", std::ios::binary) << bad;
+  expectError(loadError(dir + "/cr_bad.yaml"), dir + "/cr_bad.yaml:17:", "unknown node 'hold'");
+}
+
+TEST(GraphSpecLoader, AnEmptyFileIsReportedOnLineOne) {
+  const std::string empty = ::testing::TempDir() + "/empty.graph.yaml";
+  std::ofstream(empty) << "# nothing but a comment\n";
+  expectError(loadError(empty), empty + ":1:", "holds no YAML document");
+  expectError(loadError(::testing::TempDir() + "/empty.graph.yaml"), empty + ":1:", "no YAML");
 }
 
 }  // namespace

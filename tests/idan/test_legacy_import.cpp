@@ -1,6 +1,9 @@
 // Import of the earlier software's plain-text graphs, lower graphs, and its error cases.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "tamp/idan/graph_spec_loader.h"
 
 namespace tamp::idan {
@@ -69,6 +72,78 @@ TEST(LegacyImport, CyclicLowerGraphIsReported) {
   } catch (const GraphSpecError& e) {
     EXPECT_NE(std::string(e.what()).find("includes itself"), std::string::npos) << e.what();
   }
+}
+
+// A fresh folder under the test temp dir holding `files` (name -> text).
+std::filesystem::path writeFolder(const std::string& name,
+                                  const std::vector<std::pair<std::string, std::string>>& files) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  for (const auto& [file, text] : files) std::ofstream(dir / file) << text;
+  return dir;
+}
+
+std::string loadError(const std::filesystem::path& path) {
+  try {
+    loadGraphSpec(path);
+  } catch (const GraphSpecError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return "";
+}
+
+TEST(LegacyImport, ALongChainOfLowerGraphsIsAnErrorNotAStackOverflow) {
+  // 3,000 files, each naming the next as the lower graph of its only hyper-arc.
+  std::vector<std::pair<std::string, std::string>> files;
+  const int n = 3000;
+  for (int i = 0; i < n; ++i) {
+    const std::string lower = i + 1 < n ? "g" + std::to_string(i + 1) + ".txt" : "-";
+    files.push_back(
+        {"g" + std::to_string(i) + ".txt",
+         "g" + std::to_string(i) + " 2 done\na 0\ndone 0\nj 1 done 1 " + lower + " a\n"});
+  }
+  const auto dir = writeFolder("legacy_chain", files);
+  const std::string m = loadError(dir / "g0.txt");
+  EXPECT_NE(m.find("nests lower graphs more than 32 files deep"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos);
+  // A chain within the bound imports, and each level adds its cost.
+  EXPECT_DOUBLE_EQ(
+      cheapestSolutionCost(*loadGraphSpec(dir / ("g" + std::to_string(n - 20) + ".txt"))), 1.0);
+}
+
+TEST(LegacyImport, ALowerGraphNamedByManyArcsIsImportedOnce) {
+  // Each file names the next twice: without memoisation these 30 levels would be 2^30 imports.
+  std::vector<std::pair<std::string, std::string>> files;
+  const int n = 30;
+  for (int i = 0; i < n; ++i) {
+    const std::string lower = i + 1 < n ? "g" + std::to_string(i + 1) + ".txt" : "-";
+    files.push_back(
+        {"g" + std::to_string(i) + ".txt",
+         "g 3 done\na 0\nb 0\ndone 0\nj 1 b 1 " + lower + " a\nk 1 done 1 " + lower + " b\n"});
+  }
+  const auto dir = writeFolder("legacy_diamonds", files);
+  // Cost doubles per level: 2^30 at the top.
+  EXPECT_DOUBLE_EQ(cheapestSolutionCost(*loadGraphSpec(dir / "g0.txt")), 1073741824.0);
+}
+
+TEST(LegacyImport, ALowerGraphMustBeInTheSpecsFolder) {
+  const auto dir =
+      writeFolder("legacy_confined", {{"sub.txt", "s 2 done\na 0\ndone 0\nj 1 done 1 - a\n"}});
+  for (const std::string lower : {"/etc/passwd", "../legacy/tool.txt", "../../../../etc/passwd"}) {
+    std::ofstream(dir / "top.txt") << "t 2 done\na 0\ndone 0\nj 1 done 1 " << lower << " a\n";
+    const std::string m = loadError(dir / "top.txt");
+    EXPECT_EQ(m.rfind((dir / "top.txt").string() + ":4: lower graph '" + lower + "' is ", 0), 0u)
+        << m;
+    EXPECT_EQ(m.find("root:"), std::string::npos) << "no contents of the other file: " << m;
+  }
+  std::filesystem::create_symlink("/etc/passwd", dir / "link.txt");
+  std::ofstream(dir / "top.txt") << "t 2 done\na 0\ndone 0\nj 1 done 1 link.txt a\n";
+  EXPECT_NE(loadError(dir / "top.txt").find("is outside the folder"), std::string::npos);
+  std::ofstream(dir / "top.txt") << "t 2 done\na 0\ndone 0\nj 1 done 1 sub.txt a\n";
+  EXPECT_DOUBLE_EQ(cheapestSolutionCost(*loadGraphSpec(dir / "top.txt")), 1.0);
+  EXPECT_NE(loadError(dir / "missing.txt").find("no such file"), std::string::npos);
 }
 
 }  // namespace

@@ -245,7 +245,17 @@ TEST(ParserErrors, UnreadableFileIsNamed) {
     parseDomainFile("/nonexistent/domain.pddl");
     FAIL() << "no error";
   } catch (const PddlError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/domain.pddl:1:1: cannot open the file for reading");
+    EXPECT_STREQ(e.what(),
+                 "/nonexistent/domain.pddl: cannot open the file for reading: no such file");
+  }
+  // Would read forever without the regular-file check.
+  try {
+    parseProblemFile("/dev/zero", Domain{});
+    FAIL() << "no error";
+  } catch (const PddlError& e) {
+    EXPECT_STREQ(e.what(),
+                 "/dev/zero: is not a regular file (a device, FIFO or socket), expected a regular "
+                 "file");
   }
 }
 

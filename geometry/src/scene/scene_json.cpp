@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
+#include "tamp/common/text_file.h"
 #include "tamp/geometry/geometry_error.h"
 
 namespace tamp::geometry {
@@ -181,11 +181,13 @@ Scene sceneFromJson(const std::string& json_text, const std::string& source) {
 }
 
 Scene loadScene(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw GeometryError(path + ": cannot open scene file");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return sceneFromJson(buffer.str(), path);
+  std::string text;
+  try {
+    text = common::readTextFile(path);
+  } catch (const common::FileReadError& e) {
+    throw GeometryError(std::string(e.what()) + " (scene file)");
+  }
+  return sceneFromJson(text, path);
 }
 
 std::string sceneToJson(const Scene& scene) {

@@ -15,7 +15,8 @@ Domain parseDomain(const std::string& text, const std::string& file_name = "doma
 Problem parseProblem(const std::string& text, const Domain& domain,
                      const std::string& file_name = "problem");
 
-/// Reads a whole file; throws PddlError naming the file if it cannot be read.
+/// Reads a whole input file (common::readTextFile: regular files only, size capped); throws
+/// PddlError `path: problem` if it cannot be read.
 std::string readTextFile(const std::string& path);
 
 Domain parseDomainFile(const std::string& path);

@@ -6,16 +6,17 @@
 
 namespace tamp::idan {
 
-/// A graph spec file that cannot be loaded. what() reads "file:line: problem, expected ...".
+/// A graph spec file that cannot be loaded. what() reads "file:line: problem, expected ...", or
+/// "file: problem" when the problem is the file itself (missing, a directory, too large).
 class GraphSpecError : public GraphError {
  public:
   GraphSpecError(const std::string& file, int line, const std::string& problem)
-      : GraphError(file + ":" + std::to_string(line) + ": " + problem),
+      : GraphError(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + problem),
         file_(file),
         line_(line),
         problem_(problem) {}
   const std::string& file() const { return file_; }
-  /// 1-based line of the offending entry (0 when the file itself could not be read).
+  /// 1-based line of the offending entry (0 when the problem is the file itself).
   int line() const { return line_; }
   /// The message without the location.
   const std::string& problem() const { return problem_; }

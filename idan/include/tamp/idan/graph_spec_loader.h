@@ -24,7 +24,8 @@
 
 namespace tamp::idan {
 
-/// `.yaml` / `.yml` files are read as YAML specs, anything else as the legacy text format.
+/// `.yaml` / `.yml` files (any case) are read as YAML specs, anything else as the legacy text
+/// format. Files are read with common::readTextFile (regular files only, size capped).
 std::shared_ptr<const AndOrGraph> loadGraphSpec(const std::filesystem::path& path);
 
 /// Reads a YAML graph spec. Throws GraphSpecError.
@@ -37,9 +38,10 @@ std::shared_ptr<const AndOrGraph> parseYamlGraphSpec(const std::string& text,
 /// meaning, no comments); header `graph_name node_count head_node` (the head is the success
 /// node); node_count records `node_name cost`; then hyper-arc records
 /// `arc_name child_count parent_name cost lower_graph child...` to the end of the file. The
-/// fifth field is `-` or a graph file in the same folder whose cheapest solution cost replaces
-/// the arc's cost. Nodes that are never a parent are start leaves. The format has no failure
-/// marker, so imported graphs have none, and no root. A wrong node count, an unknown name or a
+/// fifth field is `-` or a graph file in the same folder (or below it, never outside) whose
+/// cheapest solution cost replaces the arc's cost; lower graphs nest at most 32 files deep.
+/// Nodes that are never a parent are start leaves. The format has no failure marker, so
+/// imported graphs have none, and no root. A wrong node count, an unknown name or a
 /// truncated record is an error with its line (the original software silently misparsed).
 std::shared_ptr<const AndOrGraph> importLegacyGraph(const std::filesystem::path& path);
 /// Parses legacy text; lower graphs are looked up in `folder`.
