@@ -1,5 +1,6 @@
 #include "plan_command.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 
 #include "exit_codes.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
+#include "tamp/pddl/adl_normaliser.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/memory_usage.h"
@@ -63,8 +65,11 @@ int runPlan(const PlanOptions& options) {
       search_options.limits.memory_bytes = *bytes;
     }
     const auto t0 = Clock::now();
-    const Domain domain = parseDomainFile(options.domain_file);
-    const Problem problem = parseProblemFile(options.problem_file, domain);
+    const ParseOptions parse_options{options.strict};
+    const Domain domain = parseDomainFile(options.domain_file, parse_options);
+    const Problem problem = parseProblemFile(options.problem_file, domain, parse_options);
+    for (const auto* warnings : {&domain.warnings, &problem.warnings})
+      for (const std::string& w : *warnings) std::cerr << w << "\n";
     const auto t1 = Clock::now();
     parse_s = seconds(t0, t1);
     ResourceLimits grounding_limits = search_options.limits;
@@ -135,7 +140,8 @@ int runPlan(const PlanOptions& options) {
     j["problem_file"] = options.problem_file;
     j["status"] = toString(result.status);
     j["plan"] = nlohmann::json::array();
-    for (int op : result.plan) j["plan"].push_back(task->op(op).name);
+    for (int op : result.plan)
+      if (!isAuxiliaryOperator(task->op(op).name)) j["plan"].push_back(task->op(op).name);
     j["cost"] = result.status == SearchStatus::kSolved ? nlohmann::json(result.cost)
                                                        : nlohmann::json(nullptr);
     j["plan_valid"] = result.status == SearchStatus::kSolved;
@@ -164,7 +170,8 @@ int runPlan(const PlanOptions& options) {
     std::cout << "; parse " << parse_s << " s, grounding " << ground_s << " s: " << g.fluent_atoms
               << " atoms (" << g.static_atoms << " static compiled away), " << g.operators
               << " operators, " << g.relaxed_iterations << " relaxed-reachability passes\n";
-    for (int op : result.plan) std::cout << task->op(op).name << "\n";
+    for (int op : result.plan)
+      if (!isAuxiliaryOperator(task->op(op).name)) std::cout << task->op(op).name << "\n";
     std::cout << "; search " << planner << ": " << toString(result.status) << " in " << s.seconds
               << " s; initial h "
               << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end")
@@ -180,7 +187,9 @@ int runPlan(const PlanOptions& options) {
     if (result.status == SearchStatus::kSolved)
       std::cout << "; cost = " << result.cost
                 << (task->unitCost() ? " (unit cost)" : " (general cost)") << ", plan length "
-                << result.plan.size() << ", validated\n";
+                << std::count_if(result.plan.begin(), result.plan.end(),
+                                 [&](int op) { return !isAuxiliaryOperator(task->op(op).name); })
+                << ", validated\n";
   }
   switch (result.status) {
     case SearchStatus::kSolved:

@@ -15,6 +15,7 @@ struct PlanOptions {
   double time_limit_s = 0;          ///< 0: none; covers parsing, grounding and search
   std::string memory_limit;         ///< e.g. "4G", "512M", bytes if no suffix; empty: none
   bool json = false;                ///< one JSON object on stdout instead of the IPC plan text
+  bool strict = false;  ///< reject what is otherwise accepted with a warning (pddl::ParseOptions)
 };
 
 /// "4G" -> bytes; std::nullopt if malformed.

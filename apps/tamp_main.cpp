@@ -72,6 +72,9 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--memory-limit", plan.memory_limit,
                        "Resident memory limit, e.g. 4G or 512M");
   plan_cmd->add_flag("--json", plan.json, "Print one JSON object instead of the plan text");
+  plan_cmd->add_flag("--strict", plan.strict,
+                     "Reject a negative condition in a domain that does not declare "
+                     ":negative-preconditions (accepted with a warning otherwise)");
   plan_cmd->callback([&] { exit_code = runPlan(plan); });
 
   PddlWriteOptions write;

@@ -4,6 +4,7 @@
 add_library(tamp_pddl
   src/s_expression.cpp
   src/parser.cpp
+  src/adl_normaliser.cpp
   src/grounder.cpp
   src/ground_task.cpp
   src/state_registry.cpp

@@ -7,6 +7,7 @@
 #include <new>
 #include <unordered_map>
 
+#include "tamp/pddl/adl_normaliser.h"
 #include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/pddl_error.h"
 
@@ -322,6 +323,7 @@ class Grounder {
   }
 
   int evaluateCost(const ActionSchema& a, const std::vector<int>& params) const {
+    if (a.auxiliary) return 0;
     if (!problem_.minimize_total_cost) return 1;
     if (!a.cost) return 0;
     if (a.cost->function < 0) return a.cost->constant;
@@ -360,7 +362,10 @@ class Grounder {
         binding.resize(a.variables.size(), -1);
         if (!compile(a.precondition, binding, op.precondition, op.negative_precondition)) continue;
         op.name = "(" + a.name;
-        for (int o : params) op.name += " " + problem_.objects[o];
+        const std::size_t named = a.num_named_parameters < 0
+                                      ? params.size()
+                                      : static_cast<std::size_t>(a.num_named_parameters);
+        for (std::size_t k = 0; k < named; ++k) op.name += " " + problem_.objects[params[k]];
         op.name += ")";
         op.cost = evaluateCost(a, params);
         for (const EffectRule& r : a.effects) {
@@ -441,12 +446,21 @@ class Grounder {
 }  // namespace
 
 GroundTask ground(const Domain& domain, const Problem& problem) {
+  if (needsAdlNormalisation(domain, problem)) {
+    const NormalisedTask core = normaliseAdl(domain, problem);
+    return Grounder(core.domain, core.problem, ResourceLimits{}).run();
+  }
   return Grounder(domain, problem, ResourceLimits{}).run();
 }
 
 GroundingResult ground(const Domain& domain, const Problem& problem, const ResourceLimits& limits) {
   GroundingResult result;
   try {
+    if (needsAdlNormalisation(domain, problem)) {
+      const NormalisedTask core = normaliseAdl(domain, problem);
+      result.task.emplace(Grounder(core.domain, core.problem, limits).run());
+      return result;
+    }
     result.task.emplace(Grounder(domain, problem, limits).run());
   } catch (const LimitReached& e) {
     result.status = e.status;

@@ -11,7 +11,20 @@
 namespace tamp::pddl {
 
 bool Domain::hasRequirement(const std::string& r) const {
-  return std::find(requirements.begin(), requirements.end(), r) != requirements.end();
+  // What a declared requirement implies (PDDL 3.1): :adl is the union of the others.
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> kImplied = {
+      {":adl",
+       {":strips", ":typing", ":negative-preconditions", ":disjunctive-preconditions", ":equality",
+        ":quantified-preconditions", ":existential-preconditions", ":universal-preconditions",
+        ":conditional-effects"}},
+      {":quantified-preconditions", {":existential-preconditions", ":universal-preconditions"}}};
+  for (const std::string& declared : requirements) {
+    if (declared == r) return true;
+    for (const auto& [name, implied] : kImplied)
+      if (declared == name && std::find(implied.begin(), implied.end(), r) != implied.end())
+        return true;
+  }
+  return false;
 }
 
 std::optional<int> Domain::findType(const std::string& n) const {
@@ -49,14 +62,27 @@ std::optional<int> Problem::findObject(const std::string& n) const {
 
 namespace {
 
-constexpr std::array<const char*, 6> kSupportedRequirements = {
-    ":strips",      ":typing", ":negative-preconditions", ":equality", ":conditional-effects",
-    ":action-costs"};
+constexpr std::array<const char*, 11> kSupportedRequirements = {":strips",
+                                                                ":typing",
+                                                                ":negative-preconditions",
+                                                                ":equality",
+                                                                ":conditional-effects",
+                                                                ":action-costs",
+                                                                ":disjunctive-preconditions",
+                                                                ":existential-preconditions",
+                                                                ":universal-preconditions",
+                                                                ":quantified-preconditions",
+                                                                ":adl"};
+
+/// (name, variable index) pairs visible at a point of a formula, innermost last.
+using Scope = std::vector<std::pair<std::string, int>>;
 
 /// Shared machinery of the domain and problem parsers: positions, expectations, terms, formulas.
 class ParserBase {
  public:
-  ParserBase(std::string file, const Domain* domain) : file_(std::move(file)), domain_(domain) {}
+  ParserBase(std::string file, const Domain* domain, const ParseOptions& options,
+             std::vector<std::string>* warnings)
+      : file_(std::move(file)), domain_(domain), options_(options), warnings_(warnings) {}
 
  protected:
   [[noreturn]] void fail(const SExpression& at, const std::string& message) const {
@@ -88,15 +114,40 @@ class ParserBase {
     }
   }
 
-  /// Typed list `a b - t c - u d` -> (name, type, position). `either` is rejected.
-  struct TypedName {
-    std::string name;
-    int type;
-    const SExpression* at;
-  };
-  std::vector<TypedName> parseTypedList(const std::vector<SExpression>& items, std::size_t begin,
-                                        const std::string& what) const {
-    std::vector<TypedName> out;
+  /// The one `(define (KIND NAME) ...)` of a file: checks the shape and returns the definition;
+  /// `name` receives NAME.
+  const SExpression& expectDefinition(const std::vector<SExpression>& top, const std::string& kind,
+                                      std::string& name) const {
+    if (top.empty())
+      throw PddlError(formatLocation(
+          file_, 1, 1, "expected '(define (" + kind + " NAME) ...)' but the file is empty"));
+    if (top.size() > 1)
+      fail(top[1], "expected the end of the file after the " + kind + " definition");
+    const SExpression& def = top[0];
+    if (head(def) != "define") fail(def, "expected '(define (" + kind + " NAME) ...)'");
+    if (def.children.size() < 2 || head(def.children[1]) != kind ||
+        def.children[1].children.size() != 2)
+      fail(def, "expected '(" + kind + " NAME)' after 'define'");
+    name = expectName(def.children[1].children[1], "a " + kind + " name");
+    return def;
+  }
+
+  /// A non-negative integer atom; `what` completes "expected a non-negative ...".
+  template <class Int>
+  Int nonNegativeInteger(const SExpression& e, const std::string& what) const {
+    Int value = 0;
+    const std::string& v = e.atom;
+    const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
+    if (e.is_list || ec != std::errc() || ptr != v.data() + v.size() || value < 0)
+      fail(e, "expected a non-negative " + what + " but found '" + v + "'");
+    return value;
+  }
+
+  /// The one typed-list scanner (`a b - t c - u d`): calls on_name(element) for each name and
+  /// on_type(dash, type_atom, names_since_last_type) for each `- type`. `either` is rejected.
+  template <class OnName, class OnType>
+  void scanTypedList(const std::vector<SExpression>& items, std::size_t begin, OnName&& on_name,
+                     OnType&& on_type) const {
     std::size_t pending = 0;
     for (std::size_t i = begin; i < items.size(); ++i) {
       const SExpression& e = items[i];
@@ -112,22 +163,51 @@ class ParserBase {
             fail(t, "'either' types are not supported; expected a single type name");
           fail(t, "expected a type name after '-'");
         }
-        const auto type = domain_->findType(t.atom);
-        if (!type) fail(t, "unknown type '" + t.atom + "'");
-        if (pending == 0) fail(e, "expected at least one name before '- " + t.atom + "'");
-        for (std::size_t k = out.size() - pending; k < out.size(); ++k) out[k].type = *type;
+        on_type(e, t, pending);
         pending = 0;
         continue;
       }
-      out.push_back({expectName(e, what), 0, &e});
+      on_name(e);
       ++pending;
     }
+  }
+
+  /// Typed list of names -> (name, type, position), types resolved against the domain.
+  struct TypedName {
+    std::string name;
+    int type;
+    const SExpression* at;
+  };
+  std::vector<TypedName> parseTypedList(const std::vector<SExpression>& items, std::size_t begin,
+                                        const std::string& what) const {
+    std::vector<TypedName> out;
+    scanTypedList(
+        items, begin,
+        [&](const SExpression& e) {
+          out.push_back({expectName(e, what), 0, &e});
+        },
+        [&](const SExpression& dash, const SExpression& t, std::size_t pending) {
+          const auto type = domain_->findType(t.atom);
+          if (!type) fail(t, "unknown type '" + t.atom + "'");
+          if (pending == 0) fail(dash, "expected at least one name before '- " + t.atom + "'");
+          for (std::size_t k = out.size() - pending; k < out.size(); ++k) out[k].type = *type;
+        });
     return out;
   }
 
-  /// Resolves a term; `scope` holds (name, variable index) pairs visible here, innermost last.
-  Term parseTerm(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope,
-                 int expected_type) const {
+  /// A typed list of variables `?x - t ...`; `kind` names them in errors ("variable",
+  /// "parameter").
+  std::vector<TypedName> parseVariables(const std::vector<SExpression>& items, std::size_t begin,
+                                        const std::string& kind) const {
+    std::vector<TypedName> vars = parseTypedList(items, begin, "a " + kind);
+    for (const TypedName& v : vars)
+      if (v.name[0] != '?')
+        fail(*v.at, "expected a " + kind + " '?name' but found '" + v.name + "'");
+    return vars;
+  }
+
+  /// Resolves a term against `scope` and the objects (problem) or constants (domain).
+  Term parseTerm(const SExpression& e, const Scope& scope, int expected_type) const {
     if (e.is_list) fail(e, "expected a variable or an object name but found a list");
     if (!e.atom.empty() && e.atom[0] == '?') {
       for (auto it = scope.rbegin(); it != scope.rend(); ++it)
@@ -157,8 +237,7 @@ class ParserBase {
     return Term{false, *object};
   }
 
-  Literal parseAtomic(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope,
-                      bool negated) const {
+  Literal parseAtomic(const SExpression& e, const Scope& scope, bool negated) const {
     expectList(e, "an atomic formula");
     if (e.children.empty()) fail(e, "expected a predicate name in an atomic formula");
     Literal lit;
@@ -184,61 +263,115 @@ class ParserBase {
     return lit;
   }
 
-  /// A goal description restricted to conjunctions of literals.
-  void parseCondition(const SExpression& e, const std::vector<std::pair<std::string, int>>& scope,
-                      std::vector<Literal>& out) const {
+  /// A negative literal in a domain without :negative-preconditions: established planners accept
+  /// it, so it is accepted with a warning, unless the options ask for strictness.
+  void checkNegativeCondition(const SExpression& at) const {
+    if (domain_->hasRequirement(":negative-preconditions")) return;
+    const std::string message =
+        "a negative condition needs the requirement :negative-preconditions, which the domain "
+        "does not declare";
+    if (options_.strict || !warnings_) fail(at, message);
+    if (warnings_->empty())  // one warning per file is enough to point at the problem
+      warnings_->push_back(
+          formatLocation(file_, at.line, at.column, "warning: " + message + "; accepted"));
+  }
+
+  /// A goal description. `variables` is the table quantified variables are added to.
+  Condition parseCondition(const SExpression& e, Scope& scope,
+                           std::vector<Variable>& variables) const {
     expectList(e, "a condition");
-    if (e.children.empty()) return;  // `()` is the empty conjunction
+    Condition c;
+    if (e.children.empty()) return c;  // `()` is the empty conjunction
     const std::string h = head(e);
     if (h == "and") {
-      for (std::size_t i = 1; i < e.children.size(); ++i) parseCondition(e.children[i], scope, out);
+      for (std::size_t i = 1; i < e.children.size(); ++i)
+        c.parts.push_back(parseCondition(e.children[i], scope, variables));
     } else if (h == "not") {
       if (e.children.size() != 2) fail(e, "expected exactly one formula inside 'not'");
       const SExpression& inner = expectList(e.children[1], "an atomic formula inside 'not'");
-      if (head(inner) != "=")
-        requireFeature(e.children[0], ":negative-preconditions", "a negative condition");
-      if (head(inner) == "and" || head(inner) == "not" || head(inner) == "or")
-        fail(inner, "expected an atomic formula inside 'not'");
-      out.push_back(parseAtomic(inner, scope, true));
+      const std::string inner_head = head(inner);
+      if (inner_head == "and" || inner_head == "not" || inner_head == "or" ||
+          inner_head == "imply" || inner_head == "exists" || inner_head == "forall") {
+        // `not` over a compound formula is part of :disjunctive-preconditions.
+        if (!domain_->hasRequirement(":disjunctive-preconditions"))
+          fail(inner, "expected an atomic formula inside 'not'");
+        c.kind = Condition::Kind::kNot;
+        c.parts.push_back(parseCondition(inner, scope, variables));
+        return c;
+      }
+      if (inner_head != "=") checkNegativeCondition(e.children[0]);
+      c.kind = Condition::Kind::kLiteral;
+      c.literal = parseAtomic(inner, scope, true);
     } else if (h == "or" || h == "imply") {
-      fail(e, "'" + h +
-                  "' needs :disjunctive-preconditions, which is not supported; expected a "
-                  "conjunction of literals");
-    } else if (h == "exists") {
-      fail(e,
-           "'exists' needs :existential-preconditions, which is not supported; expected a "
-           "conjunction of literals");
-    } else if (h == "forall") {
-      fail(e,
-           "'forall' in a condition needs :universal-preconditions, which is not supported; "
-           "expected a conjunction of literals");
+      requireFeature(e, ":disjunctive-preconditions", "'" + h + "'");
+      if (h == "imply" && e.children.size() != 3) fail(e, "expected '(imply condition condition)'");
+      c.kind = h == "or" ? Condition::Kind::kOr : Condition::Kind::kImply;
+      for (std::size_t i = 1; i < e.children.size(); ++i)
+        c.parts.push_back(parseCondition(e.children[i], scope, variables));
+    } else if (h == "exists" || h == "forall") {
+      const bool exists = h == "exists";
+      requireFeature(e, exists ? ":existential-preconditions" : ":universal-preconditions",
+                     "'" + h + "' in a condition");
+      if (e.children.size() != 3) fail(e, "expected '(" + h + " (?x - type ...) condition)'");
+      expectList(e.children[1], "a variable list after '" + h + "'");
+      c.kind = exists ? Condition::Kind::kExists : Condition::Kind::kForall;
+      const std::size_t scope_size = scope.size();
+      for (const TypedName& v : parseVariables(e.children[1].children, 0, "variable")) {
+        scope.push_back({v.name, static_cast<int>(variables.size())});
+        c.variables.push_back(static_cast<int>(variables.size()));
+        variables.push_back({v.name, v.type});
+      }
+      c.parts.push_back(parseCondition(e.children[2], scope, variables));
+      scope.resize(scope_size);
     } else {
-      out.push_back(parseAtomic(e, scope, false));
+      c.kind = Condition::Kind::kLiteral;
+      c.literal = parseAtomic(e, scope, false);
     }
+    return c;
+  }
+
+  /// Appends the literals of `c` to `out` when it is a conjunction of literals (the core);
+  /// false when it needs ADL normalisation.
+  static bool flatten(const Condition& c, std::vector<Literal>& out) {
+    if (c.kind == Condition::Kind::kLiteral) {
+      out.push_back(c.literal);
+      return true;
+    }
+    if (c.kind != Condition::Kind::kAnd) return false;
+    for (const Condition& part : c.parts)
+      if (!flatten(part, out)) return false;
+    return true;
+  }
+
+  /// Parses a condition into `core` when it is a conjunction of literals, else into `adl`.
+  void parseConditionInto(const SExpression& e, Scope& scope, std::vector<Variable>& variables,
+                          std::vector<Literal>& core, std::optional<Condition>& adl) const {
+    Condition c = parseCondition(e, scope, variables);
+    std::vector<Literal> literals;
+    if (flatten(c, literals))
+      core.insert(core.end(), literals.begin(), literals.end());
+    else
+      adl = std::move(c);
   }
 
   std::string file_;
   const Domain* domain_;
+  ParseOptions options_;
+  std::vector<std::string>* warnings_;
   const std::vector<std::string>* problem_objects_ = nullptr;
   const std::vector<int>* problem_object_types_ = nullptr;
 };
 
 class DomainParser : public ParserBase {
  public:
-  DomainParser(const std::string& file) : ParserBase(file, &domain_) { domain_.file = file; }
+  DomainParser(const std::string& file, const ParseOptions& options)
+      : ParserBase(file, &domain_, options, &domain_.warnings) {
+    domain_.file = file;
+  }
 
   Domain parse(const std::string& text) {
     const auto top = readSExpressions(text, file_);
-    if (top.empty())
-      throw PddlError(formatLocation(
-          file_, 1, 1, "expected '(define (domain NAME) ...)' but the file is empty"));
-    if (top.size() > 1) fail(top[1], "expected the end of the file after the domain definition");
-    const SExpression& def = top[0];
-    if (head(def) != "define") fail(def, "expected '(define (domain NAME) ...)'");
-    if (def.children.size() < 2 || head(def.children[1]) != "domain" ||
-        def.children[1].children.size() != 2)
-      fail(def, "expected '(domain NAME)' after 'define'");
-    domain_.name = expectName(def.children[1].children[1], "a domain name");
+    const SExpression& def = expectDefinition(top, "domain", domain_.name);
     domain_.types.push_back({"object", -1});
     for (std::size_t i = 2; i < def.children.size(); ++i) {
       const SExpression& section =
@@ -275,10 +408,9 @@ class DomainParser : public ParserBase {
       const std::string& r = expectName(s.children[i], "a requirement");
       if (std::find_if(kSupportedRequirements.begin(), kSupportedRequirements.end(),
                        [&](const char* k) { return r == k; }) == kSupportedRequirements.end()) {
-        fail(s.children[i],
-             "unsupported requirement " + r +
-                 "; expected one of :strips :typing :negative-preconditions :equality "
-                 ":conditional-effects :action-costs");
+        std::string expected;
+        for (const char* k : kSupportedRequirements) expected += std::string(" ") + k;
+        fail(s.children[i], "unsupported requirement " + r + "; expected one of" + expected);
       }
       domain_.requirements.push_back(r);
     }
@@ -288,26 +420,17 @@ class DomainParser : public ParserBase {
     requireFeature(s.children[0], ":typing", "(:types ...)");
     // Two passes: a parent may be named before it is listed (`truck - vehicle vehicle - object`).
     std::vector<std::pair<const SExpression*, const SExpression*>> decl;  // (name, parent or null)
-    std::size_t pending = 0;
-    for (std::size_t i = 1; i < s.children.size(); ++i) {
-      const SExpression& e = s.children[i];
-      if (!e.is_list && e.atom == "-") {
-        if (i + 1 >= s.children.size()) fail(e, "expected a type name after '-'");
-        const SExpression& parent = s.children[++i];
-        if (parent.is_list) {
-          if (head(parent) == "either")
-            fail(parent, "'either' types are not supported; expected a single type name");
-          fail(parent, "expected a type name after '-'");
-        }
-        if (pending == 0) fail(e, "expected at least one type name before '-'");
-        for (std::size_t k = decl.size() - pending; k < decl.size(); ++k) decl[k].second = &parent;
-        pending = 0;
-        continue;
-      }
-      expectName(e, "a type name");
-      decl.push_back({&e, nullptr});
-      ++pending;
-    }
+    scanTypedList(
+        s.children, 1,
+        [&](const SExpression& e) {
+          expectName(e, "a type name");
+          decl.push_back({&e, nullptr});
+        },
+        [&](const SExpression& dash, const SExpression& parent, std::size_t pending) {
+          if (pending == 0) fail(dash, "expected at least one type name before '-'");
+          for (std::size_t k = decl.size() - pending; k < decl.size(); ++k)
+            decl[k].second = &parent;
+        });
     auto declare = [&](const std::string& n) {
       if (!domain_.findType(n)) domain_.types.push_back({n, 0});
     };
@@ -342,10 +465,8 @@ class DomainParser : public ParserBase {
       pred.name = expectName(p.children[0], "a predicate name");
       if (domain_.findPredicate(pred.name))
         fail(p.children[0], "predicate '" + pred.name + "' is declared twice");
-      for (const TypedName& v : parseTypedList(p.children, 1, "a variable")) {
-        if (v.name[0] != '?') fail(*v.at, "expected a variable '?name' but found '" + v.name + "'");
+      for (const TypedName& v : parseVariables(p.children, 1, "variable"))
         pred.parameter_types.push_back(v.type);
-      }
       domain_.predicates.push_back(std::move(pred));
     }
   }
@@ -380,7 +501,7 @@ class DomainParser : public ParserBase {
     a.name = expectName(s.children[1], "an action name");
     for (const ActionSchema& other : domain_.actions)
       if (other.name == a.name) fail(s.children[1], "action '" + a.name + "' is declared twice");
-    std::vector<std::pair<std::string, int>> scope;
+    Scope scope;
     const SExpression* precondition = nullptr;
     const SExpression* effect = nullptr;
     for (std::size_t i = 2; i < s.children.size(); i += 2) {
@@ -389,9 +510,7 @@ class DomainParser : public ParserBase {
       const SExpression& value = s.children[i + 1];
       if (key.isAtom(":parameters")) {
         expectList(value, "a parameter list");
-        for (const TypedName& v : parseTypedList(value.children, 0, "a parameter")) {
-          if (v.name[0] != '?')
-            fail(*v.at, "expected a parameter '?name' but found '" + v.name + "'");
+        for (const TypedName& v : parseVariables(value.children, 0, "parameter")) {
           for (const auto& [n, idx] : scope)
             if (n == v.name) fail(*v.at, "parameter '" + v.name + "' is declared twice");
           scope.push_back({v.name, static_cast<int>(a.variables.size())});
@@ -407,43 +526,51 @@ class DomainParser : public ParserBase {
                       (key.is_list ? std::string("a list") : key.atom) + "'");
       }
     }
-    if (precondition) parseCondition(*precondition, scope, a.precondition);
-    if (effect) parseEffect(*effect, a, scope, {}, {});
+    if (precondition)
+      parseConditionInto(*precondition, scope, a.variables, a.precondition, a.adl_precondition);
+    if (effect) parseEffect(*effect, a, scope, {}, {}, nullptr);
     domain_.actions.push_back(std::move(a));
   }
 
-  void parseEffect(const SExpression& e, ActionSchema& a,
-                   std::vector<std::pair<std::string, int>>& scope,
-                   const std::vector<int>& quantified, const std::vector<Literal>& condition) {
+  void parseEffect(const SExpression& e, ActionSchema& a, Scope& scope,
+                   const std::vector<int>& quantified, const std::vector<Literal>& condition,
+                   const Condition* adl_condition) {
     expectList(e, "an effect");
     if (e.children.empty()) return;
     const std::string h = head(e);
     if (h == "and") {
       for (std::size_t i = 1; i < e.children.size(); ++i)
-        parseEffect(e.children[i], a, scope, quantified, condition);
+        parseEffect(e.children[i], a, scope, quantified, condition, adl_condition);
     } else if (h == "forall") {
       requireFeature(e.children[0], ":conditional-effects", "a 'forall' effect");
       if (e.children.size() != 3) fail(e, "expected '(forall (?x - type ...) effect)'");
       expectList(e.children[1], "a variable list after 'forall'");
       const std::size_t scope_size = scope.size();
       std::vector<int> inner = quantified;
-      for (const TypedName& v : parseTypedList(e.children[1].children, 0, "a variable")) {
-        if (v.name[0] != '?') fail(*v.at, "expected a variable '?name' but found '" + v.name + "'");
+      for (const TypedName& v : parseVariables(e.children[1].children, 0, "variable")) {
         scope.push_back({v.name, static_cast<int>(a.variables.size())});
         inner.push_back(static_cast<int>(a.variables.size()));
         a.variables.push_back({v.name, v.type});
       }
-      parseEffect(e.children[2], a, scope, inner, condition);
+      parseEffect(e.children[2], a, scope, inner, condition, adl_condition);
       scope.resize(scope_size);
     } else if (h == "when") {
       requireFeature(e.children[0], ":conditional-effects", "a 'when' effect");
       if (e.children.size() != 3) fail(e, "expected '(when condition effect)'");
       std::vector<Literal> inner = condition;
-      parseCondition(e.children[1], scope, inner);
-      parseEffect(e.children[2], a, scope, quantified, inner);
+      std::optional<Condition> adl;
+      parseConditionInto(e.children[1], scope, a.variables, inner, adl);
+      if (adl && adl_condition) {  // nested `when`s with ADL conditions: their conjunction
+        Condition both;
+        both.parts = {*adl_condition, std::move(*adl)};
+        adl = std::move(both);
+      } else if (!adl && adl_condition) {
+        adl = *adl_condition;
+      }
+      parseEffect(e.children[2], a, scope, quantified, inner, adl ? &*adl : nullptr);
     } else if (h == "increase") {
       requireFeature(e.children[0], ":action-costs", "'increase'");
-      if (!quantified.empty() || !condition.empty())
+      if (!quantified.empty() || !condition.empty() || adl_condition)
         fail(e,
              "a cost 'increase' under 'when' or 'forall' is not supported; expected it at the top "
              "level");
@@ -456,33 +583,28 @@ class DomainParser : public ParserBase {
       fail(e, "'" + h + "' needs :numeric-fluents, which is not supported");
     } else if (h == "not") {
       if (e.children.size() != 2) fail(e, "expected exactly one atom inside 'not'");
-      addRule(e.children[1], a, scope, quantified, condition, true);
+      addRule(e.children[1], a, scope, quantified, condition, adl_condition, true);
     } else {
-      addRule(e, a, scope, quantified, condition, false);
+      addRule(e, a, scope, quantified, condition, adl_condition, false);
     }
   }
 
-  void addRule(const SExpression& e, ActionSchema& a,
-               const std::vector<std::pair<std::string, int>>& scope,
+  void addRule(const SExpression& e, ActionSchema& a, const Scope& scope,
                const std::vector<int>& quantified, const std::vector<Literal>& condition,
-               bool negated) {
+               const Condition* adl_condition, bool negated) {
     EffectRule rule;
     rule.quantified = quantified;
     rule.condition = condition;
+    if (adl_condition) rule.adl_condition = *adl_condition;
     rule.effect = parseAtomic(e, scope, negated);
     if (rule.effect.is_equality) fail(e, "expected an atom in an effect, not '='");
     a.effects.push_back(std::move(rule));
   }
 
-  CostExpression parseCost(const SExpression& e,
-                           const std::vector<std::pair<std::string, int>>& scope) {
+  CostExpression parseCost(const SExpression& e, const Scope& scope) {
     CostExpression c;
     if (!e.is_list) {
-      int value = 0;
-      const auto [ptr, ec] = std::from_chars(e.atom.data(), e.atom.data() + e.atom.size(), value);
-      if (ec != std::errc() || ptr != e.atom.data() + e.atom.size() || value < 0)
-        fail(e, "expected a non-negative integer cost but found '" + e.atom + "'");
-      c.constant = value;
+      c.constant = nonNegativeInteger<int>(e, "integer cost");
       return c;
     }
     if (e.children.empty()) fail(e, "expected a function term '(name ?x ...)'");
@@ -504,7 +626,8 @@ class DomainParser : public ParserBase {
 
 class ProblemParser : public ParserBase {
  public:
-  ProblemParser(const std::string& file, const Domain& domain) : ParserBase(file, &domain) {
+  ProblemParser(const std::string& file, const Domain& domain, const ParseOptions& options)
+      : ParserBase(file, &domain, options, &problem_.warnings) {
     problem_.file = file;
     problem_.objects = domain.constants;
     problem_.object_types = domain.constant_types;
@@ -514,17 +637,9 @@ class ProblemParser : public ParserBase {
 
   Problem parse(const std::string& text) {
     const auto top = readSExpressions(text, file_);
-    if (top.empty())
-      throw PddlError(formatLocation(
-          file_, 1, 1, "expected '(define (problem NAME) ...)' but the file is empty"));
-    if (top.size() > 1) fail(top[1], "expected the end of the file after the problem definition");
-    const SExpression& def = top[0];
-    if (head(def) != "define") fail(def, "expected '(define (problem NAME) ...)'");
-    if (def.children.size() < 2 || head(def.children[1]) != "problem" ||
-        def.children[1].children.size() != 2)
-      fail(def, "expected '(problem NAME)' after 'define'");
-    problem_.name = expectName(def.children[1].children[1], "a problem name");
-    bool have_goal = false;
+    const SExpression& def = expectDefinition(top, "problem", problem_.name);
+    const SExpression* init = nullptr;
+    const SExpression* goal = nullptr;
     for (std::size_t i = 2; i < def.children.size(); ++i) {
       const SExpression& s = expectList(def.children[i], "a problem section such as (:init ...)");
       const std::string h = head(s);
@@ -553,11 +668,17 @@ class ProblemParser : public ParserBase {
           problem_.object_types.push_back(o.type);
         }
       } else if (h == ":init") {
+        // Two sections would silently merge (or one would win in other planners): a mistake.
+        if (init) fail(s, "a second ':init' section (the first is at " + at(*init) + ")");
+        init = &s;
         for (std::size_t k = 1; k < s.children.size(); ++k) parseInit(s.children[k]);
       } else if (h == ":goal") {
+        if (goal) fail(s, "a second ':goal' section (the first is at " + at(*goal) + ")");
+        goal = &s;
         if (s.children.size() != 2) fail(s, "expected '(:goal condition)'");
-        parseCondition(s.children[1], {}, problem_.goal);
-        have_goal = true;
+        Scope scope;
+        parseConditionInto(s.children[1], scope, problem_.goal_variables, problem_.goal,
+                           problem_.adl_goal);
       } else if (h == ":metric") {
         if (s.children.size() != 3 || !s.children[1].isAtom("minimize") ||
             head(s.children[2]) != "total-cost")
@@ -570,11 +691,15 @@ class ProblemParser : public ParserBase {
                  h + "'");
       }
     }
-    if (!have_goal) fail(def, "expected a '(:goal ...)' section");
+    if (!goal) fail(def, "expected a '(:goal ...)' section");
     return std::move(problem_);
   }
 
  private:
+  static std::string at(const SExpression& e) {
+    return "line " + std::to_string(e.line) + ", column " + std::to_string(e.column);
+  }
+
   void parseInit(const SExpression& e) {
     expectList(e, "an initial fact");
     const std::string h = head(e);
@@ -589,11 +714,8 @@ class ProblemParser : public ParserBase {
       const std::string name = expectName(term.children[0], "a function name");
       const auto f = domain_->findFunction(name);
       if (!f) fail(term.children[0], "unknown function '" + name + "'");
-      int value = 0;
-      const std::string& v = expectName(e.children[2], "a number");
-      const auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), value);
-      if (ec != std::errc() || ptr != v.data() + v.size() || value < 0)
-        fail(e.children[2], "expected a non-negative integer but found '" + v + "'");
+      expectName(e.children[2], "a number");
+      const int value = nonNegativeInteger<int>(e.children[2], "integer");
       if (*f == domain_->total_cost_function) return;  // total-cost starts at 0 by definition
       if (term.children.size() - 1 != domain_->functions[*f].parameter_types.size())
         fail(term, "function '" + name + "' expects " +
@@ -616,12 +738,14 @@ class ProblemParser : public ParserBase {
 
 }  // namespace
 
-Domain parseDomain(const std::string& text, const std::string& file_name) {
-  return DomainParser(file_name).parse(text);
+Domain parseDomain(const std::string& text, const std::string& file_name,
+                   const ParseOptions& options) {
+  return DomainParser(file_name, options).parse(text);
 }
 
-Problem parseProblem(const std::string& text, const Domain& domain, const std::string& file_name) {
-  return ProblemParser(file_name, domain).parse(text);
+Problem parseProblem(const std::string& text, const Domain& domain, const std::string& file_name,
+                     const ParseOptions& options) {
+  return ProblemParser(file_name, domain, options).parse(text);
 }
 
 std::string readTextFile(const std::string& path) {
@@ -632,12 +756,13 @@ std::string readTextFile(const std::string& path) {
   }
 }
 
-Domain parseDomainFile(const std::string& path) {
-  return parseDomain(readTextFile(path), path);
+Domain parseDomainFile(const std::string& path, const ParseOptions& options) {
+  return parseDomain(readTextFile(path), path, options);
 }
 
-Problem parseProblemFile(const std::string& path, const Domain& domain) {
-  return parseProblem(readTextFile(path), domain, path);
+Problem parseProblemFile(const std::string& path, const Domain& domain,
+                         const ParseOptions& options) {
+  return parseProblem(readTextFile(path), domain, path, options);
 }
 
 }  // namespace tamp::pddl

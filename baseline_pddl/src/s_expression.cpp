@@ -59,8 +59,11 @@ std::vector<SExpression> readSExpressions(const std::string& text, const std::st
       SExpression atom;
       atom.line = line;
       atom.column = column;
+      // `?` cannot be part of a name, so it starts a new token: `(at?x)` is `(at ?x)`, as
+      // established planners read it.
       while (i < text.size() && text[i] != '(' && text[i] != ')' && text[i] != ';' &&
-             !std::isspace(static_cast<unsigned char>(text[i]))) {
+             !std::isspace(static_cast<unsigned char>(text[i])) &&
+             !(text[i] == '?' && !atom.atom.empty())) {
         atom.atom.push_back(static_cast<char>(std::tolower(static_cast<unsigned char>(text[i]))));
         advance();
       }

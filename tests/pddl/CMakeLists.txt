@@ -2,6 +2,7 @@ tamp_add_test(test_pddl
   SOURCES
     pddl_test_util.cpp
     parser_test.cpp
+    adl_test.cpp
     grounder_test.cpp
     search_test.cpp
     heuristic_test.cpp

@@ -54,7 +54,9 @@ TEST(Cli, BadInputExitsWithThreeAndOneLine) {
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_EQ(r.err, bad +
                        ":2:18: unsupported requirement :fluents; expected one of :strips :typing "
-                       ":negative-preconditions :equality :conditional-effects :action-costs\n");
+                       ":negative-preconditions :equality :conditional-effects :action-costs "
+                       ":disjunctive-preconditions :existential-preconditions "
+                       ":universal-preconditions :quantified-preconditions :adl\n");
 }
 
 TEST(Cli, UnsolvableExitsWithFour) {
@@ -70,6 +72,43 @@ TEST(Cli, UnsolvableExitsWithFour) {
       tamp("plan " + dir + "/trap-d.pddl " + dir + "/trap-p.pddl --search gbfs --heuristic ff");
   EXPECT_EQ(r.exit_code, 4);
   EXPECT_NE(r.err.find("unsolvable"), std::string::npos);
+}
+
+TEST(Cli, UndeclaredNegativeConditionWarnsUnlessStrict) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/lenient-d.pddl")
+      << "(define (domain lenient) (:requirements :strips) (:predicates (p) (q))\n"
+         " (:action set-p :parameters () :precondition (not (q)) :effect (p)))";
+  std::ofstream(dir + "/lenient-p.pddl")
+      << "(define (problem l) (:domain lenient) (:init) (:goal (p)))";
+  const std::string files = dir + "/lenient-d.pddl " + dir + "/lenient-p.pddl";
+  const CliRun lenient = tamp("plan " + files);
+  EXPECT_EQ(lenient.exit_code, 0) << lenient.err;
+  EXPECT_NE(lenient.out.find("\n(set-p)\n"), std::string::npos) << lenient.out;
+  EXPECT_EQ(lenient.err, dir +
+                             "/lenient-d.pddl:2:47: warning: a negative condition needs the "
+                             "requirement :negative-preconditions, which the domain does not "
+                             "declare; accepted\n");
+  const CliRun strict = tamp("plan " + files + " --strict");
+  EXPECT_EQ(strict.exit_code, 3);
+  EXPECT_EQ(strict.err, dir +
+                            "/lenient-d.pddl:2:47: a negative condition needs the requirement "
+                            ":negative-preconditions, which the domain does not declare\n");
+}
+
+TEST(Cli, AdlGoalPrintsOnlyTheDomainsActions) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/adl-d.pddl")
+      << "(define (domain a) (:requirements :adl) (:types spot) (:predicates (at ?s - spot))"
+         " (:action go :parameters (?s - spot) :precondition (not (at ?s)) :effect (at ?s)))";
+  std::ofstream(dir + "/adl-p.pddl")
+      << "(define (problem a1) (:domain a) (:objects x y - spot) (:init)"
+         " (:goal (exists (?s - spot) (at ?s))))";
+  const CliRun r = tamp("plan " + dir + "/adl-d.pddl " + dir + "/adl-p.pddl");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find("@"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; cost = 1 (unit cost), plan length 1, validated"), std::string::npos)
+      << r.out;
 }
 
 TEST(Cli, LimitsExitWithFive) {

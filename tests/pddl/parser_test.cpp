@@ -67,9 +67,9 @@ const char* kTinyDomain =
     "  (:predicates (on ?x ?y - block) (clear ?x - block))\n"
     "  (:action a :parameters (?x - block) :precondition (clear ?x) :effect (not (clear ?x))))\n";
 
-std::string domainError(const std::string& text) {
+std::string domainError(const std::string& text, const ParseOptions& options = {}) {
   try {
-    parseDomain(text, "d.pddl");
+    parseDomain(text, "d.pddl", options);
   } catch (const PddlError& e) {
     return e.what();
   }
@@ -84,6 +84,15 @@ std::string problemError(const std::string& text) {
     return e.what();
   }
   return "no error";
+}
+
+TEST(ParserErrors, SecondInitOrGoalSectionIsLocated) {
+  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects a - block)\n"
+                         " (:init (clear a))\n (:goal (clear a))\n (:init))"),
+            "p.pddl:4:2: a second ':init' section (the first is at line 2, column 2)");
+  EXPECT_EQ(problemError("(define (problem p) (:domain tiny) (:objects a - block)\n"
+                         " (:init (clear a)) (:goal (clear a))\n (:goal (on a a)))"),
+            "p.pddl:3:2: a second ':goal' section (the first is at line 2, column 20)");
 }
 
 TEST(ParserErrors, MissingCloseParenthesisNamesTheOpening) {
@@ -127,7 +136,8 @@ TEST(ParserErrors, UnknownVariable) {
 }
 
 TEST(ParserErrors, UnsupportedRequirementIsNamed) {
-  for (const char* r : {":fluents", ":durative-actions", ":derived-predicates", ":adl"}) {
+  for (const char* r :
+       {":fluents", ":durative-actions", ":derived-predicates", ":timed-initial-literals"}) {
     const std::string msg =
         domainError(std::string("(define (domain x) (:requirements :strips ") + r + "))");
     EXPECT_NE(msg.find(std::string("unsupported requirement ") + r), std::string::npos) << msg;
@@ -136,10 +146,26 @@ TEST(ParserErrors, UnsupportedRequirementIsNamed) {
 }
 
 TEST(ParserErrors, NegativePreconditionWithoutRequirement) {
-  EXPECT_EQ(domainError("(define (domain x) (:predicates (p))\n (:action a :parameters () "
-                        ":precondition (not (p)) :effect (p)))"),
+  const std::string text =
+      "(define (domain x) (:predicates (p))\n (:action a :parameters () "
+      ":precondition (not (p)) :effect (p))\n (:action b :parameters () "
+      ":precondition (not (p)) :effect (p)))";
+  // Strict: rejected, as the requirement says.
+  EXPECT_EQ(domainError(text, ParseOptions{true}),
             "d.pddl:2:43: a negative condition needs the requirement :negative-preconditions, "
             "which the domain does not declare");
+  // By default: accepted as established planners do, with one warning that names the place.
+  const Domain d = parseDomain(text, "d.pddl");
+  ASSERT_EQ(d.actions.size(), 2u);
+  EXPECT_TRUE(d.actions[0].precondition.at(0).negated);
+  EXPECT_EQ(d.warnings,
+            std::vector<std::string>{
+                "d.pddl:2:43: warning: a negative condition needs the requirement "
+                ":negative-preconditions, which the domain does not declare; accepted"});
+  const Domain declared = parseDomain(
+      "(define (domain x) (:requirements :negative-preconditions) (:predicates (p))"
+      " (:action a :parameters () :precondition (not (p)) :effect (p)))");
+  EXPECT_TRUE(declared.warnings.empty());
 }
 
 TEST(ParserErrors, EqualityWithoutRequirement) {
@@ -167,11 +193,11 @@ TEST(ParserErrors, EitherTypesAreRejected) {
             "d.pddl:2:23: 'either' types are not supported; expected a single type name");
 }
 
-TEST(ParserErrors, DisjunctionIsRejected) {
+TEST(ParserErrors, DisjunctionWithoutRequirementIsRejected) {
   EXPECT_EQ(domainError("(define (domain x) (:predicates (p) (q))\n (:action a :parameters () "
                         ":precondition (or (p) (q)) :effect (p)))"),
-            "d.pddl:2:42: 'or' needs :disjunctive-preconditions, which is not supported; expected "
-            "a conjunction of literals");
+            "d.pddl:2:42: 'or' needs the requirement :disjunctive-preconditions, which the domain "
+            "does not declare");
 }
 
 TEST(ParserErrors, UnknownDomainSection) {

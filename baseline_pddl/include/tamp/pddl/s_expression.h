@@ -1,8 +1,8 @@
 #pragma once
 // The lexical layer of the PDDL parser: text -> a tree of S-expressions with source positions.
 // PDDL is case-insensitive, so every name is lower-cased here; `;` starts a comment that runs to
-// the end of the line. Parenthesis balance is checked here so that the parser proper (parser.h)
-// only ever sees well-formed trees.
+// the end of the line; `?` always starts a new token (`(at?x)` reads as `(at ?x)`). Parenthesis
+// balance is checked here so that the parser proper (parser.h) only ever sees well-formed trees.
 #include <string>
 #include <vector>
 
