@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <unordered_set>
 
 namespace tamp::idan {
@@ -162,33 +163,61 @@ std::optional<GraphDefect> AndOrGraphBuilder::computeOrder(std::vector<NodeId>& 
       "cycle through node '" + g.nodes_[v].name + "' (hyper-arc '" + g.arcs_[on_cycle].name + "')"};
 }
 
-std::optional<GraphDefect> AndOrGraphBuilder::findDefect() const {
+std::optional<GraphDefect> AndOrGraphBuilder::findDefect(bool spec) const {
   if (auto defect = findLocalDefect()) return defect;
   std::vector<NodeId> order;
   if (auto defect = computeOrder(order)) return defect;
 
   // A node is derivable when it is a start leaf or some arc into it has only derivable children.
+  // `clean`: derivable without passing a failure node, which ends the graph where it is reached,
+  // so an arc with a failure child never fires. `cost`: the cheapest clean derivation (the
+  // cost-to-go from the start, as graph-net search computes it).
   const AndOrGraph& g = *graph_;
-  std::vector<char> has_arc_into(g.nodes_.size(), 0), derivable(g.nodes_.size(), 0);
+  const std::size_t n = g.nodes_.size();
+  std::vector<char> has_arc_into(n, 0), derivable(n, 0), clean(n, 0);
+  std::vector<double> cost(n, std::numeric_limits<double>::infinity());
   for (const HyperArc& arc : g.arcs_) has_arc_into[arc.parent] = 1;
-  std::vector<std::vector<ArcId>> into(g.nodes_.size());
+  std::vector<std::vector<ArcId>> into(n);
   for (ArcId a = 0; a < g.arcs_.size(); ++a) into[g.arcs_[a].parent].push_back(a);
   for (NodeId v : order) {
     if (g.root_ ? v == *g.root_ : !has_arc_into[v]) {
-      derivable[v] = 1;
+      derivable[v] = clean[v] = 1;
+      cost[v] = 0.0;
       continue;
     }
-    for (ArcId a : into[v])
-      if (std::all_of(g.arcs_[a].children.begin(), g.arcs_[a].children.end(),
+    for (ArcId a : into[v]) {
+      const auto& children = g.arcs_[a].children;
+      if (std::all_of(children.begin(), children.end(),
                       [&](NodeId c) { return derivable[c] != 0; }))
         derivable[v] = 1;
+      if (!std::all_of(children.begin(), children.end(), [&](NodeId c) {
+            return clean[c] != 0 && g.nodes_[c].terminal != Terminal::kFailure;
+          }))
+        continue;
+      clean[v] = 1;
+      double sum = g.arcs_[a].cost;
+      for (NodeId c : children) sum += cost[c];
+      cost[v] = std::min(cost[v], g.nodes_[v].cost + sum);
+    }
   }
-  for (NodeId v = 0; v < g.nodes_.size(); ++v)
-    if (g.nodes_[v].terminal == Terminal::kSuccess && !derivable[v])
+  const std::string start =
+      g.root_ ? "the root '" + g.nodes_[*g.root_].name + "'" : std::string("the start leaves");
+  for (NodeId v = 0; v < n; ++v) {
+    if (g.nodes_[v].terminal == Terminal::kNone) continue;
+    const bool success = g.nodes_[v].terminal == Terminal::kSuccess;
+    if (success && !derivable[v])
       return GraphDefect{GraphDefect::Kind::kSuccessUnreachable, v, std::nullopt,
-                         "success node '" + g.nodes_[v].name + "' cannot be reached from " +
-                             (g.root_ ? "the root '" + g.nodes_[*g.root_].name + "'"
-                                      : std::string("the start leaves"))};
+                         "success node '" + g.nodes_[v].name + "' cannot be reached from " + start};
+    if (!spec) continue;
+    if (success && !clean[v])
+      return GraphDefect{GraphDefect::Kind::kSuccessOnlyThroughFailure, v, std::nullopt,
+                         "success node '" + g.nodes_[v].name + "' can be reached from " + start +
+                             " only through a failure node, which ends the graph"};
+    if (clean[v] && std::isinf(cost[v]))
+      return GraphDefect{GraphDefect::Kind::kCostOverflow, v, std::nullopt,
+                         "the costs on the cheapest way to terminal '" + g.nodes_[v].name +
+                             "' sum to infinity; expected smaller costs"};
+  }
   return std::nullopt;
 }
 

@@ -56,6 +56,10 @@ class LegacyReader {
       : tokens_(std::move(tokens)), source_(std::move(source)), folder_(std::move(folder)) {}
 
   std::shared_ptr<const AndOrGraph> read() {
+    if (tokens_.empty())
+      throw GraphSpecError(source_, 1,
+                           "the file is empty, expected the header 'graph_name node_count "
+                           "head_node'");
     const Token& name = next("the graph name (header: graph_name node_count head_node)");
     const long count = integer(next("the node count (header)"), "a node count");
     const Token& head = next("the head node (header)");
@@ -91,7 +95,7 @@ class LegacyReader {
       readArc(builder, arc_lines, count);
     }
 
-    if (auto defect = builder.findDefect()) {
+    if (auto defect = builder.findSpecDefect()) {
       int line = head.line;
       if (defect->arc)
         line = arc_lines[*defect->arc];

@@ -43,7 +43,7 @@ class YamlSpecReader {
     if (!arcs.IsSequence()) fail(arcs, "expected 'hyperarcs' to be a list");
     for (const YAML::Node& a : arcs) readArc(builder, a, /*augmented=*/false);
 
-    if (auto defect = builder.findDefect()) {
+    if (auto defect = builder.findSpecDefect()) {
       int line = 1;
       if (defect->arc)
         line = line_of_arc_[*defect->arc];

@@ -196,6 +196,41 @@ TEST(GraphSpecLoader, UpperCaseExtensionBomAndCrLineEndsLoadAsYaml) {
   expectError(loadError(dir + "/cr_bad.yaml"), dir + "/cr_bad.yaml:17:", "unknown node 'hold'");
 }
 
+TEST(GraphSpecLoader, SuccessOnlyThroughAFailureNodeIsAnError) {
+  // done needs gave_up, a failure node: the graph ends there before done can be reached.
+  expectError(errorAfter("children: [held]", "children: [gave_up]"), "spec.yaml:",
+              "success node 'done' can be reached from the root 'INIT' only through a failure "
+              "node, which ends the graph");
+  // With a second way in that avoids the failure node, the spec is valid.
+  std::string ok = kValid;
+  ok += "  - {name: lift_anyway, children: [gave_up], parent: done, cost: 1}\n";
+  EXPECT_NO_THROW(parseYamlGraphSpec(ok, "ok.yaml"));
+}
+
+TEST(GraphSpecLoader, FiniteCostsThatSumToInfinityAreAnError) {
+  // grasp (1e308) then lift (1e308): each cost is finite, their sum is not.
+  std::string text = kValid;
+  text.replace(text.find("    cost: 1\n"), 11, "    cost: 1.0e308\n");
+  text.replace(text.find("    cost: 2\n"), 11, "    cost: 1.0e308\n");
+  try {
+    parseYamlGraphSpec(text, "huge.yaml");
+    FAIL() << "no error";
+  } catch (const GraphSpecError& e) {
+    expectError(e.what(),
+                "huge.yaml:", "the costs on the cheapest way to terminal 'done' sum to infinity");
+  }
+}
+
+TEST(GraphSpecLoader, AnEmptyLegacyFileAndADirectoryAreSaidToBeSo) {
+  const std::string empty = ::testing::TempDir() + "/empty_legacy.txt";
+  std::ofstream{empty};
+  EXPECT_EQ(loadError(empty),
+            empty + ":1: the file is empty, expected the header 'graph_name node_count head_node'");
+  const std::string dir = ::testing::TempDir() + "/legacy_dir.txt";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(loadError(dir), dir + ": is a directory, expected a regular file");
+}
+
 TEST(GraphSpecLoader, AnEmptyFileIsReportedOnLineOne) {
   const std::string empty = ::testing::TempDir() + "/empty.graph.yaml";
   std::ofstream(empty) << "# nothing but a comment\n";

@@ -109,6 +109,8 @@ struct GraphDefect {
     kNoSuccessTerminal,
     kCycle,
     kSuccessUnreachable,
+    kSuccessOnlyThroughFailure,  ///< every derivation of the success node passes a failure node
+    kCostOverflow,               ///< finite costs whose cheapest solution sums to infinity
     kNegativeCost,
     kMissingRole,
     kDuplicateName,
@@ -145,11 +147,16 @@ class AndOrGraphBuilder {
 
   /// The first defect found (duplicate name, negative cost, action without role, cycle, no
   /// success terminal, success terminal unreachable from the start leaves), or none.
-  std::optional<GraphDefect> findDefect() const;
+  std::optional<GraphDefect> findDefect() const { return findDefect(false); }
+  /// findDefect() plus what a spec file a person wrote must not hold either: a success terminal
+  /// reachable only through a failure node (which ends the graph first), or costs whose cheapest
+  /// solution sums to infinity. The loaders (graph_spec_loader.h) use this one.
+  std::optional<GraphDefect> findSpecDefect() const { return findDefect(true); }
   /// Validates and freezes the graph. Throws GraphError naming the defect.
   std::shared_ptr<const AndOrGraph> build();
 
  private:
+  std::optional<GraphDefect> findDefect(bool spec) const;
   std::optional<GraphDefect> findLocalDefect() const;
   std::optional<GraphDefect> computeOrder(std::vector<NodeId>& order) const;
   std::unique_ptr<AndOrGraph> graph_;
