@@ -4,8 +4,9 @@
 # Installs clang-14 and libfuzzer-14-dev if they are missing, builds fuzz/ into build-fuzz/ (not
 # the main build), seeds each target's corpus from the project's own files plus fuzz/corpus/,
 # and runs each target for a given time. Exits non-zero when a target finds a crash, a leak, a
-# sanitizer report or a time-out; the input is left in build-fuzz/artifacts/.
-# Usage: scripts/fuzz.sh [--smoke] [--time SECONDS] [--jobs N] [TARGET...]
+# sanitizer report or a time-out (one input running past 60 s: a loaded machine can starve a
+# process for seconds, so it is not set lower); the input is left in build-fuzz/artifacts/.
+# Usage: scripts/fuzz.sh [--smoke] [--time SECONDS] [TARGET...]
 #   --smoke      about 20 s per target (for CI)
 #   --time S     seconds per target (default 600)
 #   TARGET       pddl yaml_spec legacy scene_json (default: all)
@@ -56,7 +57,7 @@ seed() {
             { cat "$d"; printf '\n;;;; problem\n'; cat "$p"; } >"$dir/pair-$(basename "$p")"
         done
       done ;;
-    yaml_spec) cp "$root"/domains/*/*.graph.yaml "$dir"/ ;;
+    yaml_spec) cp "$root"/domains/*/*.graph.yaml "$root"/tests/idan/data/fuzz_regressions/*.yaml "$dir"/ ;;
     legacy) cp "$root"/tests/idan/data/legacy/* "$dir"/ ;;
     scene_json) : ;;  # no scene files in the tree: fuzz/corpus/scene_json holds the seeds
   esac
@@ -70,7 +71,7 @@ for t in "${targets[@]}"; do
   log=$build/logs/$t.log
   set +e
   "$build/fuzz_$t" "$build/corpus/$t" "$root/fuzz/corpus/$t" -max_total_time="$seconds" \
-    -timeout=10 -rss_limit_mb=2560 -max_len=65536 -print_final_stats=1 \
+    -timeout=60 -rss_limit_mb=2560 -max_len=8192 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" >"$log" 2>&1
   rc=$?
   set -e

@@ -1,9 +1,11 @@
 // YAML graph specs (format in graph_spec_loader.h and docs/graph_spec.md).
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
 #include <initializer_list>
+#include <sstream>
 #include <unordered_map>
 
 #include "tamp/common/text_file.h"
@@ -11,6 +13,33 @@
 
 namespace tamp::idan {
 namespace {
+
+// Counts the documents of a YAML stream and where the second one starts. YAML::LoadAll is not
+// used: on some malformed input it keeps returning empty documents and never ends, while each
+// HandleNextDocument call returns; so the stream is walked document by document, at most two.
+class DocumentCounter final : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    if (++documents_ == 2) second_ = mark;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  int documents() const { return documents_; }
+  const YAML::Mark& second() const { return second_; }
+
+ private:
+  int documents_ = 0;
+  YAML::Mark second_;
+};
 
 // yaml-cpp marks a node it made up (a missing value) with line -1: report line 1 then.
 int lineOf(const YAML::Node& node) {
@@ -183,21 +212,26 @@ class YamlSpecReader {
 
 std::shared_ptr<const AndOrGraph> parseYamlGraphSpec(const std::string& text,
                                                      const std::string& source) {
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
+  DocumentCounter counter;
   try {
-    docs = YAML::LoadAll(text);
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (counter.documents() < 2 && parser.HandleNextDocument(counter)) {
+    }
+    doc = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw GraphSpecError(source, std::max(e.mark.line + 1, 1), "invalid YAML: " + e.msg);
   }
-  if (docs.empty() || docs[0].IsNull())
+  if (counter.documents() > 1)
+    throw GraphSpecError(source, std::max(counter.second().line + 1, 1),
+                         "a second YAML document, expected one graph per file");
+  if (counter.documents() == 0 || doc.IsNull())
     throw GraphSpecError(source, 1,
                          "the file holds no YAML document, expected a mapping with keys graph, "
                          "root, nodes, hyperarcs");
-  if (docs.size() > 1)
-    throw GraphSpecError(source, std::max(docs[1].Mark().line + 1, 1),
-                         "a second YAML document, expected one graph per file");
   try {
-    return YamlSpecReader(source).read(docs[0]);
+    return YamlSpecReader(source).read(doc);
   } catch (const YAML::Exception& e) {
     // A value of a kind the reader did not check for; still bad input, not a bug.
     throw GraphSpecError(source, std::max(e.mark.line + 1, 1), "invalid spec: " + e.msg);

@@ -171,7 +171,7 @@ TEST(GraphSpecLoader, ASecondDocumentIsAnError) {
     parseYamlGraphSpec(text, "two.yaml");
     FAIL();
   } catch (const GraphSpecError& e) {
-    expectError(e.what(), "two.yaml:23:", "a second YAML document, expected one graph per file");
+    expectError(e.what(), "two.yaml:22:", "a second YAML document, expected one graph per file");
   }
 }
 
@@ -229,6 +229,17 @@ TEST(GraphSpecLoader, AnEmptyLegacyFileAndADirectoryAreSaidToBeSo) {
   const std::string dir = ::testing::TempDir() + "/legacy_dir.txt";
   std::filesystem::create_directories(dir);
   EXPECT_EQ(loadError(dir), dir + ": is a directory, expected a regular file");
+}
+
+// Inputs the fuzzer (scripts/fuzz.sh) found to crash or hang a reader; each must now end in a
+// one-line error. yaml_loadall_never_ends.yaml: YAML::LoadAll returned empty documents forever.
+TEST(GraphSpecLoader, FuzzerFindingsEndInAnError) {
+  for (const char* file : {"yaml_loadall_never_ends.yaml"}) {
+    const std::string path = TAMP_TEST_DATA_DIR "/fuzz_regressions/" + std::string(file);
+    const std::string m = loadError(path);
+    EXPECT_EQ(m.rfind(path + ":", 0), 0u) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
 }
 
 TEST(GraphSpecLoader, AnEmptyFileIsReportedOnLineOne) {
