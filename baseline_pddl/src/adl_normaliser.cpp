@@ -161,10 +161,30 @@ class Normaliser {
       default: {  // kAnd: the product of its parts' disjuncts
         std::vector<Disjunct> out{Disjunct{}};
         for (const Condition& part : c.parts) {
-          const std::vector<Disjunct> right = dnf(part);
+          std::vector<Disjunct> right = dnf(part);
+          if (right.size() == 1) {
+            // The common case (a literal, or a conjunction): extend every disjunct in place, so
+            // that a long conjunction costs linear, not quadratic, time.
+            std::size_t literals = 0;
+            for (Disjunct& d : out) {
+              d.literals.insert(d.literals.end(), right[0].literals.begin(),
+                                right[0].literals.end());
+              d.existential.insert(d.existential.end(), right[0].existential.begin(),
+                                   right[0].existential.end());
+              literals += d.literals.size();
+            }
+            if (literals > kMaxExpandedLiterals)
+              tooLarge("more than " + std::to_string(kMaxExpandedLiterals) + " literals");
+            continue;
+          }
           std::vector<Disjunct> product;
+          std::size_t literals = 0;
           for (const Disjunct& l : out)
             for (const Disjunct& r : right) {
+              // Each disjunct copies its conjuncts' literals: bound the total, not only the count.
+              literals += l.literals.size() + r.literals.size();
+              if (literals > kMaxExpandedLiterals)
+                tooLarge("more than " + std::to_string(kMaxExpandedLiterals) + " literals");
               Disjunct d = l;
               d.literals.insert(d.literals.end(), r.literals.begin(), r.literals.end());
               d.existential.insert(d.existential.end(), r.existential.begin(), r.existential.end());

@@ -85,6 +85,10 @@ TEST(SceneJson, ErrorsNameFileAndField) {
   const std::string syntax = errorOf("{\"fixed\": [\n  {]");
   EXPECT_EQ(syntax.rfind("s.json: invalid JSON", 0), 0u) << syntax;
   EXPECT_NE(syntax.find("line 2"), std::string::npos) << syntax;
+  // Found by fuzzing: a number too large for a double was an uncaught out_of_range.
+  const std::string overflow = errorOf(R"({"fixed": [], "regions": [0.7877E777777]})");
+  EXPECT_EQ(overflow.rfind("s.json: invalid JSON", 0), 0u) << overflow;
+  EXPECT_NE(overflow.find("number overflow"), std::string::npos) << overflow;
   EXPECT_THROW(tg::loadScene("/nonexistent/scene.json"), tg::GeometryError);
   try {
     tg::loadScene("/dev/zero");  // would read until memory runs out

@@ -421,6 +421,31 @@ TEST(Adl, TooLargeNormalFormsAreLocatedErrors) {
   }
 }
 
+TEST(Adl, ManyDisjunctsOfALargeExpansionAreBoundedToo) {
+  // forall over 40^3 triples (64,000 literals) times 11 binary disjunctions (2,048 disjuncts):
+  // each disjunct would copy the 64,000 literals, 131 million in all.
+  std::string objects;
+  for (int i = 0; i < 40; ++i) objects += " o" + std::to_string(i);
+  std::string pre = "(and (forall (?x ?y ?z) (r ?x ?y ?z))";
+  for (int i = 0; i < 11; ++i) pre += " (or (p) (q))";
+  pre += ")";
+  const Domain d = parseDomain(
+      "(define (domain big) (:requirements :adl) (:predicates (p) (q) (r ?x ?y ?z))"
+      " (:action a :parameters () :precondition " +
+      pre + " :effect (p)))");
+  const Problem p = parseProblem(
+      "(define (problem b) (:domain big) (:objects" + objects + ") (:init) (:goal (p)))", d,
+      "big-problem.pddl");
+  try {
+    ground(d, p);
+    FAIL() << "no error";
+  } catch (const PddlError& e) {
+    EXPECT_NE(std::string(e.what()).find("would need more than 1048576 literals"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Adl, QuantifiersNeedTheirRequirement) {
   try {
     parseDomain(

@@ -152,7 +152,8 @@ Scene sceneFromJson(const std::string& json_text, const std::string& source) {
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double (e.g. 1E777).
     throw GeometryError(source + ": invalid JSON (" + e.what() + ")");
   }
   Reader in(source);

@@ -33,8 +33,9 @@ struct NormalisedTask {
 };
 
 /// The equivalent task without ADL condition trees. Throws PddlError naming the action or the
-/// goal when the disjunctive normal form would exceed kMaxDisjuncts disjuncts, or the expansion
-/// of universal conditions kMaxExpandedLiterals literals.
+/// goal when the disjunctive normal form of one condition would exceed kMaxDisjuncts disjuncts,
+/// or kMaxExpandedLiterals literals (after expanding universal conditions, or in all its
+/// disjuncts together).
 NormalisedTask normaliseAdl(const Domain& domain, const Problem& problem);
 
 inline constexpr std::size_t kMaxDisjuncts = 4096;
