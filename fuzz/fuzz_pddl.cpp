@@ -23,9 +23,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const Domain domain = parseDomain(text.substr(0, cut), "fuzz-domain.pddl");
     if (cut == std::string::npos) return 0;
-    const Problem problem =
-        parseProblem(text.substr(cut + std::string(kProblemMarker).size()), domain,
-                     "fuzz-problem.pddl");
+    const Problem problem = parseProblem(text.substr(cut + std::string(kProblemMarker).size()),
+                                         domain, "fuzz-problem.pddl");
     ResourceLimits limits;
     limits.time_seconds = 2.0;
     limits.memory_bytes = std::size_t{1} << 30;
