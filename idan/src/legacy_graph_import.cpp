@@ -234,6 +234,8 @@ double cheapestSolutionCost(const AndOrGraph& graph) {
 std::shared_ptr<const AndOrGraph> parseLegacyGraph(const std::string& text,
                                                    const std::string& source,
                                                    const std::filesystem::path& folder) {
+  // A fresh top-level import: costs remembered from an earlier one may be stale.
+  if (g_import.stack.empty()) g_import.cost_of.clear();
   return LegacyReader(tokenize(text), source, folder).read();
 }
 
