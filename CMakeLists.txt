@@ -49,6 +49,7 @@ include(TampDependencies)
 set(TAMP_DOMAINS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/domains)
 
 # One library per module, in dependency order.
+add_subdirectory(common)
 add_subdirectory(idan)
 add_subdirectory(baseline_pddl)
 add_subdirectory(geometry)

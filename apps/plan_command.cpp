@@ -8,6 +8,7 @@
 
 #include "exit_codes.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
+#include "tamp/pddl/adl_normaliser.h"
 #include "tamp/pddl/heuristics/heuristic.h"
 #include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/parser.h"
@@ -57,8 +58,11 @@ int runPlan(const PlanOptions& options) {
   SolveResult result;
   try {
     const Stopwatch parsing;
-    const Domain domain = parseDomainFile(options.domain_file);
-    const Problem problem = parseProblemFile(options.problem_file, domain);
+    const ParseOptions parse_options{options.strict};
+    const Domain domain = parseDomainFile(options.domain_file, parse_options);
+    const Problem problem = parseProblemFile(options.problem_file, domain, parse_options);
+    for (const auto* warnings : {&domain.warnings, &problem.warnings})
+      for (const std::string& w : *warnings) std::cerr << w << "\n";
     parse_s = parsing.seconds();
     // The time limit covers parsing too; what parsing left (however little) goes to solve.
     if (options.time_limit_s > 0)
@@ -113,7 +117,8 @@ int runPlan(const PlanOptions& options) {
     j["problem_file"] = options.problem_file;
     j["status"] = status_name;
     j["plan"] = nlohmann::json::array();
-    for (int op : result.plan) j["plan"].push_back(task.op(op).name);
+    for (int op : result.plan)
+      if (!isAuxiliaryOperator(task.op(op).name)) j["plan"].push_back(task.op(op).name);
     j["cost"] = solved ? nlohmann::json(result.cost) : nlohmann::json(nullptr);
     j["plan_valid"] = solved;
     j["unit_cost"] = task.unitCost();
@@ -142,7 +147,8 @@ int runPlan(const PlanOptions& options) {
               << " s: " << g.fluent_atoms << " atoms (" << g.static_atoms
               << " static compiled away), " << g.operators << " operators, " << g.relaxed_iterations
               << " relaxed-reachability passes\n";
-    for (int op : result.plan) std::cout << task.op(op).name << "\n";
+    for (int op : result.plan)
+      if (!isAuxiliaryOperator(task.op(op).name)) std::cout << task.op(op).name << "\n";
     std::cout << "; search " << result.planner << ": " << status_name << " in " << s.seconds
               << " s; initial h "
               << (s.initial_h == Heuristic::kDeadEnd ? std::string("dead end")
@@ -158,7 +164,9 @@ int runPlan(const PlanOptions& options) {
     if (solved)
       std::cout << "; cost = " << result.cost
                 << (task.unitCost() ? " (unit cost)" : " (general cost)") << ", plan length "
-                << result.plan.size() << ", validated\n";
+                << std::count_if(result.plan.begin(), result.plan.end(),
+                                 [&](int op) { return !isAuxiliaryOperator(task.op(op).name); })
+                << ", validated\n";
   }
   switch (status) {
     case domains::RunStatus::kUnsolvable:

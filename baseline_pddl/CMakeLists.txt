@@ -4,6 +4,7 @@
 add_library(tamp_pddl
   src/s_expression.cpp
   src/parser.cpp
+  src/adl_normaliser.cpp
   src/grounder.cpp
   src/ground_task.cpp
   src/cost.cpp
@@ -28,4 +29,4 @@ add_library(tamp_pddl
 )
 add_library(tamp::pddl ALIAS tamp_pddl)
 target_include_directories(tamp_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tamp_pddl PUBLIC tamp::stopwatch PRIVATE tamp_warnings)
+target_link_libraries(tamp_pddl PUBLIC tamp::stopwatch PRIVATE tamp::common tamp_warnings)

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # The main job from a fresh Debian 12 machine: install what is missing, build, compare TMP-IDAN
-# with the grounded PDDL A* baseline on the clutter domain (symbolic world: the blocking
-# structure of seeded scenes, the same instances and failure seeds for every planner), print the
-# paper's Table 2 layout side by side and write plots. About two minutes on 2 cores.
+# with the grounded PDDL baseline on the clutter domain (symbolic world: the blocking structure
+# of seeded scenes, the same instances and failure seeds for every planner), print the paper's
+# Table 2 layout side by side and write plots. About three minutes on 2 cores.
 #
-# Sweep 1: 4..64 objects (the paper's range), 3 seeds, four planners, 3 s of task planning per
-#          PDDL run (runs that hit it are reported as time_limit, not dropped).
-# Sweep 2: 128..2048 objects, TMP-IDAN and the strongest PDDL configuration found
-#          (A* + h_FF, chain encoding, relevant objects only), to see the trend of each.
+# The PDDL side in its strongest configurations: lama (Fast Downward's lama-first), greedy
+# best-first h_FF, and optimal A* with LM-cut, each on the plain encoding (every object written
+# into each problem, blocker counts) and on the chain encoding with only the relevant objects.
+# Sweep 1: 4..64 objects (the paper's range), 3 seeds, every planner, 3 s of task planning per
+#          run (a run that hits it is recorded as time_limit and counted, never dropped).
+# Sweep 2: 128..2048 objects, TMP-IDAN and the chain+rel configurations, to see each trend.
 # Extra arguments go to both sweeps (e.g. --failures).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -19,9 +21,11 @@ mkdir -p "$out"
 records="$out/compare_clutter.jsonl"
 rm -f "$records"
 "$tamp" compare --domain clutter --world symbolic --objects 4,8,16,32,64 --seeds 3 \
-  --planners idan,astar-ff,astar-blind,astar-ff@chain+rel --time-limit 3 --out "$records" "$@"
+  --planners idan,lama,gbfs-ff,astar-lmcut,lama@chain+rel,gbfs-ff@chain+rel,astar-lmcut@chain+rel \
+  --time-limit 3 --out "$records" "$@"
 "$tamp" compare --domain clutter --world symbolic --objects 128,256,512,1024,2048 --seeds 3 \
-  --planners idan,astar-ff@chain+rel --time-limit 3 --out "$records" "$@"
+  --planners idan,lama@chain+rel,gbfs-ff@chain+rel,astar-lmcut@chain+rel --time-limit 3 \
+  --out "$records" "$@"
 /usr/bin/python3 "$root/analysis/tamp_report.py" "$records" --out "$out/report" \
   --paper "$root/analysis/paper_tables.json"
 echo

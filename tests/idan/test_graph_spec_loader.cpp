@@ -1,6 +1,9 @@
 // YAML graph specs: a valid spec loads; each defect is one clear error naming file:line.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "tamp/idan/graph_spec_loader.h"
 
 namespace tamp::idan {
@@ -130,8 +133,120 @@ TEST(GraphSpecLoader, MissingFileNamesIt) {
     loadGraphSpec("/nonexistent/g.yaml");
     FAIL();
   } catch (const GraphSpecError& e) {
-    expectError(e.what(), "/nonexistent/g.yaml:0:", "cannot open");
+    EXPECT_STREQ(e.what(), "/nonexistent/g.yaml: cannot open the file for reading: no such file");
   }
+}
+
+std::string loadError(const std::string& path) {
+  try {
+    loadGraphSpec(path);
+  } catch (const GraphSpecError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return "";
+}
+
+TEST(GraphSpecLoader, OnlyRegularFilesAreRead) {
+  // Would read until memory runs out: refused before the first byte, as a bad file.
+  EXPECT_EQ(loadError("/dev/zero"),
+            "/dev/zero: is not a regular file (a device, FIFO or socket), expected a regular file");
+  const std::string dir = ::testing::TempDir() + "/spec_dir.yaml";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(loadError(dir), dir + ": is a directory, expected a regular file");
+}
+
+TEST(GraphSpecLoader, DuplicateKeysAndListKeysAreErrors) {
+  expectError(errorAfter("  - name: held\n", "  - name: held\n    name: other\n"),
+              "spec.yaml:5:", "duplicate key 'name' (first given on line 4)");
+  expectError(errorAfter("graph: tiny\n", "graph: tiny\ngraph: huge\n"),
+              "spec.yaml:2:", "duplicate key 'graph'");
+  expectError(errorAfter("graph: tiny\n", "graph: tiny\n? [a, b]\n: 1\n"),
+              "spec.yaml:2:", "expected a key name but found a list or a mapping");
+}
+
+TEST(GraphSpecLoader, ASecondDocumentIsAnError) {
+  const std::string text = std::string(kValid) + "---\ngraph: other\n";
+  try {
+    parseYamlGraphSpec(text, "two.yaml");
+    FAIL();
+  } catch (const GraphSpecError& e) {
+    expectError(e.what(), "two.yaml:22:", "a second YAML document, expected one graph per file");
+  }
+}
+
+TEST(GraphSpecLoader, UpperCaseExtensionBomAndCrLineEndsLoadAsYaml) {
+  const std::string dir = ::testing::TempDir();
+  std::string cr = kValid;
+  for (char& c : cr)
+    if (c == '\n') c = '\r';
+  for (const auto& [name, text] : std::vector<std::pair<std::string, std::string>>{
+           {"/upper.YAML", kValid},
+           {"/bom.yml", "\xEF\xBB\xBF" + std::string(kValid)},
+           {"/cr_only.yaml", cr}}) {
+    std::ofstream(dir + name, std::ios::binary) << text;
+    const auto g = loadGraphSpec(dir + name);
+    EXPECT_EQ(g->name(), "tiny") << name;
+    EXPECT_EQ(g->numNodes(), 4u) << name;
+  }
+  // Line numbers count CR-only line ends too.
+  std::string bad = cr;
+  bad.replace(bad.find("children: [held]"), 16, "children: [hold]");
+  std::ofstream(dir + "/cr_bad.yaml", std::ios::binary) << bad;
+  expectError(loadError(dir + "/cr_bad.yaml"), dir + "/cr_bad.yaml:17:", "unknown node 'hold'");
+}
+
+TEST(GraphSpecLoader, SuccessOnlyThroughAFailureNodeIsAnError) {
+  // done needs gave_up, a failure node: the graph ends there before done can be reached.
+  expectError(errorAfter("children: [held]", "children: [gave_up]"), "spec.yaml:",
+              "success node 'done' can be reached from the root 'INIT' only through a failure "
+              "node, which ends the graph");
+  // With a second way in that avoids the failure node, the spec is valid.
+  std::string ok = kValid;
+  ok += "  - {name: lift_anyway, children: [gave_up], parent: done, cost: 1}\n";
+  EXPECT_NO_THROW(parseYamlGraphSpec(ok, "ok.yaml"));
+}
+
+TEST(GraphSpecLoader, FiniteCostsThatSumToInfinityAreAnError) {
+  // grasp (1e308) then lift (1e308): each cost is finite, their sum is not.
+  std::string text = kValid;
+  text.replace(text.find("    cost: 1\n"), 11, "    cost: 1.0e308\n");
+  text.replace(text.find("    cost: 2\n"), 11, "    cost: 1.0e308\n");
+  try {
+    parseYamlGraphSpec(text, "huge.yaml");
+    FAIL() << "no error";
+  } catch (const GraphSpecError& e) {
+    expectError(e.what(),
+                "huge.yaml:", "the costs on the cheapest way to terminal 'done' sum to infinity");
+  }
+}
+
+TEST(GraphSpecLoader, AnEmptyLegacyFileAndADirectoryAreSaidToBeSo) {
+  const std::string empty = ::testing::TempDir() + "/empty_legacy.txt";
+  std::ofstream{empty};
+  EXPECT_EQ(loadError(empty),
+            empty + ":1: the file is empty, expected the header 'graph_name node_count head_node'");
+  const std::string dir = ::testing::TempDir() + "/legacy_dir.txt";
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(loadError(dir), dir + ": is a directory, expected a regular file");
+}
+
+// Inputs the fuzzer (scripts/fuzz.sh) found to crash or hang a reader; each must now end in a
+// one-line error. yaml_loadall_never_ends.yaml: YAML::LoadAll returned empty documents forever.
+TEST(GraphSpecLoader, FuzzerFindingsEndInAnError) {
+  for (const char* file : {"yaml_loadall_never_ends.yaml"}) {
+    const std::string path = TAMP_TEST_DATA_DIR "/fuzz_regressions/" + std::string(file);
+    const std::string m = loadError(path);
+    EXPECT_EQ(m.rfind(path + ":", 0), 0u) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+}
+
+TEST(GraphSpecLoader, AnEmptyFileIsReportedOnLineOne) {
+  const std::string empty = ::testing::TempDir() + "/empty.graph.yaml";
+  std::ofstream(empty) << "# nothing but a comment\n";
+  expectError(loadError(empty), empty + ":1:", "holds no YAML document");
+  expectError(loadError(::testing::TempDir() + "/empty.graph.yaml"), empty + ":1:", "no YAML");
 }
 
 }  // namespace

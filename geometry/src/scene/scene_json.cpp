@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
+#include "tamp/common/text_file.h"
 #include "tamp/geometry/geometry_error.h"
 
 namespace tamp::geometry {
@@ -152,7 +152,8 @@ Scene sceneFromJson(const std::string& json_text, const std::string& source) {
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double (e.g. 1E777).
     throw GeometryError(source + ": invalid JSON (" + e.what() + ")");
   }
   Reader in(source);
@@ -181,11 +182,13 @@ Scene sceneFromJson(const std::string& json_text, const std::string& source) {
 }
 
 Scene loadScene(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) throw GeometryError(path + ": cannot open scene file");
-  std::stringstream buffer;
-  buffer << file.rdbuf();
-  return sceneFromJson(buffer.str(), path);
+  std::string text;
+  try {
+    text = common::readTextFile(path);
+  } catch (const common::FileReadError& e) {
+    throw GeometryError(std::string(e.what()) + " (scene file)");
+  }
+  return sceneFromJson(text, path);
 }
 
 std::string sceneToJson(const Scene& scene) {
