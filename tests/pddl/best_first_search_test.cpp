@@ -14,32 +14,10 @@
 namespace tamp::pddl {
 namespace {
 
-struct Task {
-  std::string name;
-  std::string domain;
-  std::string problem;  ///< file, "hanoi-N", or "<size>:<seed>" with domain "writer:<d>:<e>"
-};
-
-void PrintTo(const Task& c, std::ostream* os) {
-  *os << c.name;
-}
+using Task = testing::NamedTask;
 
 testing::LoadedTask load(const Task& c) {
-  if (c.domain.rfind("writer:", 0) == 0) {
-    const auto colon = c.domain.find(':', 7);
-    const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
-    const auto sep = c.problem.find(':');
-    return testing::loadTaskFromText(
-        readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
-                     domains::pddl_writers::domainFile(domain, encoding)),
-        domains::pddl_writers::writeProblem(
-            domain, encoding, std::stoi(c.problem.substr(0, sep)),
-            static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
-  }
-  if (c.problem.rfind("hanoi-", 0) == 0)
-    return testing::loadTaskFromText(testing::readHanoiDomain(),
-                                     testing::hanoiProblem(std::stoi(c.problem.substr(6))));
-  return testing::loadTask(c.domain, c.problem);
+  return testing::loadNamedTask(c);
 }
 
 std::vector<Task> tasks() {

@@ -13,32 +13,10 @@
 namespace tamp::pddl {
 namespace {
 
-struct SmallTask {
-  std::string name;
-  std::string domain;
-  std::string problem;
-};
-
-void PrintTo(const SmallTask& c, std::ostream* os) {
-  *os << c.name;
-}
+using SmallTask = testing::NamedTask;
 
 testing::LoadedTask load(const SmallTask& c) {
-  if (c.domain.rfind("writer:", 0) == 0) {  // writer:<domain>:<encoding>, problem = "<size>:<seed>"
-    const auto colon = c.domain.find(':', 7);
-    const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
-    const auto sep = c.problem.find(':');
-    const std::string file =
-        std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
-    return testing::loadTaskFromText(
-        readTextFile(file), domains::pddl_writers::writeProblem(
-                                domain, encoding, std::stoi(c.problem.substr(0, sep)),
-                                static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
-  }
-  if (c.problem.rfind("hanoi-", 0) == 0)
-    return testing::loadTaskFromText(testing::readHanoiDomain(),
-                                     testing::hanoiProblem(std::stoi(c.problem.substr(6))));
-  return testing::loadTask(c.domain, c.problem);
+  return testing::loadNamedTask(c);
 }
 
 std::vector<SmallTask> smallTasks() {

@@ -5,6 +5,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/state_registry.h"
@@ -107,6 +108,26 @@ StateSpace enumerateStateSpace(const GroundTask& task, int max_states) {
       }
   }
   return space;
+}
+
+void PrintTo(const NamedTask& task, std::ostream* os) {
+  *os << task.name;
+}
+
+LoadedTask loadNamedTask(const NamedTask& c) {
+  if (c.domain.rfind("writer:", 0) == 0) {
+    const auto colon = c.domain.find(':', 7);
+    const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
+    const auto sep = c.problem.find(':');
+    return loadTaskFromText(readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+                                         domains::pddl_writers::domainFile(domain, encoding)),
+                            domains::pddl_writers::writeProblem(
+                                domain, encoding, std::stoi(c.problem.substr(0, sep)),
+                                static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
+  }
+  if (c.problem.rfind("hanoi-", 0) == 0)
+    return loadTaskFromText(readHanoiDomain(), hanoiProblem(std::stoi(c.problem.substr(6))));
+  return loadTask(c.domain, c.problem);
 }
 
 }  // namespace tamp::pddl::testing

@@ -2,6 +2,7 @@
 // Shared fixtures of the PDDL tests and benchmarks: loading the test domains, writing Tower of
 // Hanoi problems of any size, and brute-force optimal costs h* over a whole reachable state space.
 #include <memory>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,17 @@ struct LoadedTask {
 std::string dataPath(const std::string& file);
 LoadedTask loadTask(const std::string& domain_file, const std::string& problem_file);
 LoadedTask loadTaskFromText(const std::string& domain_text, const std::string& problem_text);
+
+/// A task the parameterised suites name: `problem` is a file of tests/pddl/data (with `domain`),
+/// "hanoi-N" (the classic Hanoi domain, N disks), or "<size>:<seed>" with domain
+/// "writer:<domain>:<encoding>" (a problem written by pddl_writers).
+struct NamedTask {
+  std::string name;
+  std::string domain;
+  std::string problem;
+};
+void PrintTo(const NamedTask& task, std::ostream* os);
+LoadedTask loadNamedTask(const NamedTask& task);
 
 /// The text of the IPC Hanoi domain in the test data.
 std::string readHanoiDomain();
