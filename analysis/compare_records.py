@@ -1,67 +1,51 @@
 #!/usr/bin/python3
-"""Compares two sets of run records field by field, timing and version fields left out.
+"""Compares two run-record files (JSON Lines, docs/run_records.md) run by run and field by field,
+apart from the fields that measure time or memory and the code version: the check that a change
+left the outcomes of a sweep as they were. Runs are matched by (planner, objects, seed,
+failures). States expanded and generated of a run that ended at the time limit in both files are
+counted apart: how far a search gets before the clock stops depends on the machine's load.
 
-    compare_records.py BEFORE_DIR AFTER_DIR
-
-Each directory holds *.jsonl run records; files with the same name are compared record by
-record. Prints one line per file (same, or the fields that differ) and exits 1 on a difference.
+Usage: analysis/compare_records.py BEFORE.jsonl AFTER.jsonl   (exit 0: no difference)
 """
 import json
-import pathlib
 import sys
 
-# Fields that measure time or memory or name the code version: they differ between any two runs.
-IGNORED_SUFFIXES = ("_s",)
-IGNORED = {"peak_memory_mb", "code_version"}
+IGNORED = {"peak_memory_mb", "code_version"}  # and every field ending in _s (a time)
+COUNTS = {"states_expanded", "states_generated"}
 
 
-def comparable(record):
-    out = {}
-    for key, value in record.items():
-        if key in IGNORED or key.endswith(IGNORED_SUFFIXES):
-            continue
-        out[key] = comparable(value) if isinstance(value, dict) else value
-    return out
+def load(path):
+    with open(path, encoding="utf-8") as f:
+        records = [json.loads(line) for line in f if line.strip()]
+    return {(r["planner"], r["objects"], r["seed"], r["failures"]): r for r in records}
 
 
-def diff(a, b, prefix=""):
-    keys = sorted(set(a) | set(b))
-    out = []
-    for k in keys:
-        va, vb = a.get(k, "<missing>"), b.get(k, "<missing>")
-        if isinstance(va, dict) and isinstance(vb, dict):
-            out += diff(va, vb, prefix + k + ".")
-        elif va != vb:
-            out.append(f"{prefix}{k}: {va} -> {vb}")
-    return out
-
-
-def records(path):
-    return [comparable(json.loads(line)) for line in path.read_text().splitlines() if line.strip()]
-
-
-def main():
-    if len(sys.argv) != 3:
-        print(__doc__.strip(), file=sys.stderr)
-        return 2
-    before, after = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2])
-    differing = 0
-    for f in sorted(before.glob("*.jsonl")):
-        g = after / f.name
-        if not g.exists():
-            print(f"{f.name}: missing in {after}")
-            differing += 1
-            continue
-        ra, rb = records(f), records(g)
-        lines = [f"record count {len(ra)} -> {len(rb)}"] if len(ra) != len(rb) else []
-        for a, b in zip(ra, rb):
-            lines += diff(a, b)
-        status = ra[0].get("status", "?") if ra else "?"
-        print(f"{f.name}: " + ("same" + f" ({status})" if not lines else "; ".join(lines)))
-        differing += bool(lines)
-    print(f"{differing} of {len(list(before.glob('*.jsonl')))} files differ")
-    return 1 if differing else 0
+def main(before_path, after_path):
+    before, after = load(before_path), load(after_path)
+    differences = compared = limited_counts = 0
+    for key in sorted(set(before) ^ set(after)):
+        print("only in", before_path if key in before else after_path, key)
+        differences += 1
+    both = sorted(set(before) & set(after))
+    limited = [k for k in both if before[k]["status"] == after[k]["status"] == "time_limit"]
+    for key in both:
+        a, b = before[key], after[key]
+        for field in sorted(set(a) | set(b)):
+            if field in IGNORED or field.endswith("_s"):
+                continue
+            if key in limited and field in COUNTS:
+                limited_counts += a.get(field) != b.get(field)
+                continue
+            compared += 1
+            if a.get(field) != b.get(field):
+                print(key, field, json.dumps(a.get(field)), "->", json.dumps(b.get(field)))
+                differences += 1
+    print(f"{len(both)} runs in both, {compared} fields compared, {differences} differences; "
+          f"{len(limited)} runs time-limited in both ({limited_counts} state counts differ there)")
+    return 1 if differences else 0
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    sys.exit(main(sys.argv[1], sys.argv[2]))
