@@ -72,10 +72,7 @@ void LandmarkCountHeuristic::progressOrders(const PackedWord* state, const Word*
   }
 }
 
-void LandmarkCountHeuristic::notifyInitialState(int id, const PackedWord* state) {
-  ensure(id);
-  Word* p = past(id);
-  Word* f = future(id);
+void LandmarkCountHeuristic::statusOfState(const PackedWord* state, Word* p, Word* f) const {
   std::fill(p, p + words_, Word{0});
   std::fill(f, f + words_, Word{0});
   const auto& lms = graph_.landmarks();
@@ -86,6 +83,13 @@ void LandmarkCountHeuristic::notifyInitialState(int id, const PackedWord* state)
       setBit(f, l);
   }
   progressOrders(state, p, f);
+}
+
+void LandmarkCountHeuristic::notifyInitialState(int id, const PackedWord* state) {
+  ensure(id);
+  Word* p = past(id);
+  Word* f = future(id);
+  statusOfState(state, p, f);
   initialized_[static_cast<std::size_t>(id)] = 1;
 }
 
@@ -154,16 +158,7 @@ Cost LandmarkCountHeuristic::evaluateState(int id, const PackedWord* state) {
 Cost LandmarkCountHeuristic::evaluate(const PackedWord* state) {
   Word* p = scratch_past_.data();
   Word* f = scratch_future_.data();
-  std::fill(p, p + words_, Word{0});
-  std::fill(f, f + words_, Word{0});
-  const auto& lms = graph_.landmarks();
-  for (int l = 0; l < graph_.size(); ++l) {
-    if (testAtom(state, lms[l].atom))
-      setBit(p, l);
-    else
-      setBit(f, l);
-  }
-  progressOrders(state, p, f);
+  statusOfState(state, p, f);
   return value(state, f);
 }
 

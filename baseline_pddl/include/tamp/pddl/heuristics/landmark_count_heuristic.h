@@ -48,6 +48,8 @@ class LandmarkCountHeuristic final : public Heuristic {
   void ensure(int id);
   /// Sets the future bits that the orders and the goal add in `state` (past/future filled).
   void progressOrders(const PackedWord* state, const Word* past, Word* future) const;
+  /// Past and future landmarks of `state` seen alone (true now: past), with the orders applied.
+  void statusOfState(const PackedWord* state, Word* past, Word* future) const;
   Cost value(const PackedWord* state, const Word* future);
 
   const GroundTask& task_;
