@@ -32,11 +32,6 @@ endif()
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(tamp_warnings INTERFACE -Wno-restrict)
 endif()
-# The one stopwatch (header-only), shared by modules that must not depend on each other.
-add_library(tamp_stopwatch INTERFACE)
-add_library(tamp::stopwatch ALIAS tamp_stopwatch)
-target_include_directories(tamp_stopwatch INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/cmake/include)
-
 if(TAMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

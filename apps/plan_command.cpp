@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exit_codes.h"
+#include "tamp/common/stopwatch.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/adl_normaliser.h"
 #include "tamp/pddl/heuristics/heuristic.h"
@@ -14,7 +15,6 @@
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/solve.h"
-#include "tamp/stopwatch.h"
 
 namespace tamp::apps {
 

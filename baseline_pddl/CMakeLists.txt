@@ -29,4 +29,4 @@ add_library(tamp_pddl
 )
 add_library(tamp::pddl ALIAS tamp_pddl)
 target_include_directories(tamp_pddl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tamp_pddl PUBLIC tamp::stopwatch PRIVATE tamp::common tamp_warnings)
+target_link_libraries(tamp_pddl PUBLIC tamp::common PRIVATE tamp_warnings)

@@ -46,6 +46,6 @@ add_dependencies(tamp_domains tamp_code_version)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
-target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry tamp::pddl tamp::stopwatch PRIVATE tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
+target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry tamp::pddl tamp::common PRIVATE tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

@@ -11,4 +11,4 @@ add_library(tamp_idan
 )
 add_library(tamp::idan ALIAS tamp_idan)
 target_include_directories(tamp_idan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tamp_idan PRIVATE tamp::common yaml-cpp tamp::stopwatch tamp_warnings)
+target_link_libraries(tamp_idan PRIVATE tamp::common yaml-cpp tamp_warnings)

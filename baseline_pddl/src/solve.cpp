@@ -2,11 +2,11 @@
 
 #include <new>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/search/planner_configuration.h"
 #include "tamp/pddl/search/search_factory.h"
-#include "tamp/stopwatch.h"
 
 namespace tamp::pddl {
 

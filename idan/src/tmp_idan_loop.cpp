@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "tamp/stopwatch.h"
+#include "tamp/common/stopwatch.h"
 
 namespace tamp::idan {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "tamp/stopwatch.h"
+#include "tamp/common/stopwatch.h"
 
 namespace tamp::domains::clutter {
 namespace {

@@ -1,5 +1,6 @@
 // The PDDL baseline on the clutter domain: its planner names, and pddl::runPddlTamp with the
 // clutter problem writer and action binding on the backend TMP-IDAN runs on.
+#include "tamp/common/stopwatch.h"
 #include "tamp/domains/clutter/clutter_action_binding.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_problem_writer.h"
@@ -7,7 +8,6 @@
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
 #include "tamp/pddl/search/search_factory.h"
-#include "tamp/stopwatch.h"
 
 namespace tamp::domains::clutter {
 std::string PddlPlannerConfig::name() const {

@@ -2,9 +2,9 @@
 
 #include <optional>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/parser.h"
-#include "tamp/stopwatch.h"
 
 namespace tamp::domains::clutter {
 namespace {

@@ -3,11 +3,11 @@
 #include <map>
 #include <memory>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/domains/clutter/clutter_idan_interface.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
-#include "tamp/stopwatch.h"
 
 namespace tamp::domains::clutter {
 

@@ -1,9 +1,9 @@
 #include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/geometry/planning/arm_obstruction.h"
 #include "tamp/geometry/planning/plan_attempts.h"
@@ -17,10 +17,8 @@ namespace {
 // Wall time of `f`, added to `seconds`: geometric reasoning that counts as motion planning.
 template <typename F>
 auto timed(double& seconds, F&& f) {
-  const auto start = std::chrono::steady_clock::now();
-  auto out = f();
-  seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  const ScopedTimer timer(seconds);
+  return f();
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "tamp/domains/clutter/symbolic_motion_planner.h"
 
-#include "tamp/stopwatch.h"
+#include "tamp/common/stopwatch.h"
 
 namespace tamp::domains::clutter {
 

@@ -18,9 +18,9 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <chrono>
 #include <mutex>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
@@ -30,12 +30,6 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point since) {
-  return std::chrono::duration<double>(Clock::now() - since).count();
-}
 
 // A uniform sampler whose random stream is seeded by the request, so that a query gives the
 // same samples every run.
@@ -176,7 +170,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
 
   // Goal configurations.
   std::vector<Eigen::VectorXd> goals;
-  const auto ik_start = Clock::now();
+  const Stopwatch ik_watch;
   if (request.goal_joints.size() != 0) {
     Eigen::VectorXd full = request.start;
     setJoints(agent, request.goal_joints, full);
@@ -189,7 +183,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
          goalConfigurations(agent, request.start, request.goal_poses[p],
                             request.ik_samples_per_pose, request.seed + 7919 * p))
       goals.push_back(std::move(q));
-  result.ik_time = seconds(ik_start);
+  result.ik_time = ik_watch.seconds();
   result.goal_configurations = static_cast<int>(goals.size());
   if (goals.empty()) return finish(PlanStatus::NoIkSolution);
 
@@ -229,19 +223,19 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
                           key + "' accepting '" + value + "'");
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const auto solve_start = Clock::now();
+  const Stopwatch solve_watch;
   const ob::PlannerStatus status =
       planner->solve(ob::timedPlannerTerminationCondition(request.time_limit));
-  result.planning_time = seconds(solve_start);
+  result.planning_time = solve_watch.seconds();
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
     return finish(PlanStatus::Timeout);
 
   auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
   if (request.simplify) {
-    const auto simplify_start = Clock::now();
+    const Stopwatch simplify_watch;
     og::PathSimplifier simplifier(si);
     simplifier.simplifyMax(path);
-    result.simplify_time = seconds(simplify_start);
+    result.simplify_time = simplify_watch.seconds();
   }
   result.path_length = path.length();
   for (std::size_t k = 0; k < path.getStateCount(); ++k) {

@@ -8,9 +8,10 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
-#include <chrono>
 #include <cmath>
 #include <random>
+
+#include "tamp/common/stopwatch.h"
 
 namespace tamp::geometry {
 
@@ -108,10 +109,10 @@ BasePath planBaseMotion(const FloorPlan& plan, const Eigen::Vector3d& start,
   auto planner = std::make_shared<og::RRTConnect>(si);
   planner->setProblemDefinition(pdef);
   planner->setup();
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const ob::PlannerStatus status =
       planner->solve(ob::timedPlannerTerminationCondition(options.time_limit));
-  out.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.planning_time = watch.seconds();
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return out;
   auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
   og::PathSimplifier(si).simplifyMax(path);

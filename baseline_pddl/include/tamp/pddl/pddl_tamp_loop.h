@@ -16,10 +16,10 @@
 #include <optional>
 #include <vector>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/pddl/action_binding.h"
 #include "tamp/pddl/solve.h"
 #include "tamp/pddl/tamp_problem_writer.h"
-#include "tamp/stopwatch.h"
 
 namespace tamp::pddl {
 

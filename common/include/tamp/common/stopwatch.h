@@ -1,8 +1,8 @@
 #pragma once
 // The one wall-clock stopwatch of the testbed: every module times its phases (task planning,
 // motion planning, grounding, search) with it, so all figures in the run records are measured
-// the same way, on the monotonic clock. Header-only, in the `tamp_stopwatch` INTERFACE target,
-// so that modules which must not depend on each other (idan, baseline_pddl, geometry) share it.
+// the same way, on the monotonic clock. In tamp::common, so that modules which must not depend on
+// each other (idan, baseline_pddl, geometry) share it.
 #include <chrono>
 
 namespace tamp {
