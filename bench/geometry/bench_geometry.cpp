@@ -80,17 +80,11 @@ BENCHMARK_CAPTURE(BM_CollisionCheck_ValidOnly, bullet, tg::CollisionBackend::Bul
     ->ArgName("objects")
     ->Arg(30);
 
-// One iteration = one query (random valid start and goal, seeded); counters give the median.
-void BM_RRTConnect(benchmark::State& state, tg::CollisionBackend backend) {
-  PandaScene s(static_cast<int>(state.range(0)), backend);
-  tg::MotionPlanner planner(s.robot, Eigen::Isometry3d::Identity(), *s.checker);
-  std::mt19937_64 rng(77);
-  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queries;
-  for (int k = 0; k < 50; ++k) {
-    Eigen::VectorXd a = randomValidState(*s.robot, *s.checker, rng, s.robot->defaultState());
-    Eigen::VectorXd b = randomValidState(*s.robot, *s.checker, rng, s.robot->defaultState());
-    queries.emplace_back(a, b);
-  }
+// One iteration plans the next of `queries` (start state, goal joints of the arm), in turn;
+// the counters give the median and 90th percentile of the time per query, the solved fraction
+// and the collision checks per query.
+void planQueriesInTurn(benchmark::State& state, tg::MotionPlanner& planner,
+                       const std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>>& queries) {
   std::vector<double> ms;
   std::int64_t solved = 0;
   std::uint64_t checks = 0;
@@ -99,7 +93,7 @@ void BM_RRTConnect(benchmark::State& state, tg::CollisionBackend backend) {
     tg::PlanRequest req;
     req.agent = "arm";
     req.start = queries[k].first;
-    req.goal_joints = queries[k].second.head(7);
+    req.goal_joints = queries[k].second;
     req.seed = k;
     const auto t0 = std::chrono::steady_clock::now();
     const tg::PlanResult r = planner.plan(req);
@@ -114,6 +108,20 @@ void BM_RRTConnect(benchmark::State& state, tg::CollisionBackend backend) {
   state.counters["p90_ms"] = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
   state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(ms.size());
   state.counters["checks_per_query"] = static_cast<double>(checks) / static_cast<double>(ms.size());
+}
+
+// One iteration = one query (random valid start and goal, seeded); counters give the median.
+void BM_RRTConnect(benchmark::State& state, tg::CollisionBackend backend) {
+  PandaScene s(static_cast<int>(state.range(0)), backend);
+  tg::MotionPlanner planner(s.robot, Eigen::Isometry3d::Identity(), *s.checker);
+  std::mt19937_64 rng(77);
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queries;
+  for (int k = 0; k < 50; ++k) {
+    Eigen::VectorXd a = randomValidState(*s.robot, *s.checker, rng, s.robot->defaultState());
+    Eigen::VectorXd b = randomValidState(*s.robot, *s.checker, rng, s.robot->defaultState());
+    queries.emplace_back(a, b.head(7));
+  }
+  planQueriesInTurn(state, planner, queries);
 }
 BENCHMARK_CAPTURE(BM_RRTConnect, fcl, tg::CollisionBackend::Fcl)
     ->ArgName("objects")
@@ -152,29 +160,9 @@ void BM_RRTConnect_ToPreGrasp(benchmark::State& state, tg::CollisionBackend back
       }
     }
   }
-  std::vector<double> ms;
-  std::int64_t solved = 0;
-  std::uint64_t checks = 0;
-  std::size_t k = 0;
-  for (auto _ : state) {
-    tg::PlanRequest req;
-    req.agent = "arm";
-    req.start = ready;
-    req.goal_joints = goals[k];
-    req.seed = k;
-    const auto t0 = std::chrono::steady_clock::now();
-    const tg::PlanResult r = planner.plan(req);
-    ms.push_back(
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    solved += r.solved() ? 1 : 0;
-    checks += r.collision_checks;
-    k = (k + 1) % goals.size();
-  }
-  std::sort(ms.begin(), ms.end());
-  state.counters["median_ms"] = ms[ms.size() / 2];
-  state.counters["p90_ms"] = ms[std::min(ms.size() - 1, ms.size() * 9 / 10)];
-  state.counters["solved_fraction"] = static_cast<double>(solved) / static_cast<double>(ms.size());
-  state.counters["checks_per_query"] = static_cast<double>(checks) / static_cast<double>(ms.size());
+  std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> queries;
+  for (const Eigen::VectorXd& goal : goals) queries.emplace_back(ready, goal);
+  planQueriesInTurn(state, planner, queries);
   state.counters["goals"] = static_cast<double>(goals.size());
 }
 BENCHMARK_CAPTURE(BM_RRTConnect_ToPreGrasp, fcl, tg::CollisionBackend::Fcl)

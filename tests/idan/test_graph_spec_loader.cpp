@@ -4,10 +4,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "graph_spec_errors.h"
 #include "tamp/idan/graph_spec_loader.h"
 
 namespace tamp::idan {
 namespace {
+
+using testing::loadError;
+using testing::parseError;
 
 constexpr const char* kValid = R"(graph: tiny
 root: INIT
@@ -54,13 +58,7 @@ std::string errorAfter(const std::string& from, const std::string& to) {
   const auto at = text.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   text.replace(at, from.size(), to);
-  try {
-    parseYamlGraphSpec(text, "spec.yaml");
-  } catch (const GraphSpecError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for: " << to;
-  return "";
+  return parseError(text, "spec.yaml");
 }
 
 void expectError(const std::string& message, const std::string& location,
@@ -88,27 +86,18 @@ TEST(GraphSpecLoader, NoSuccessTerminal) {
 TEST(GraphSpecLoader, Cycle) {
   std::string cyclic =
       std::string(kValid) + "  - {name: back, children: [done], parent: held, cost: 1}\n";
-  try {
-    parseYamlGraphSpec(cyclic, "spec.yaml");
-    FAIL();
-  } catch (const GraphSpecError& e) {
-    const std::string m = e.what();
-    EXPECT_NE(m.find("cycle"), std::string::npos) << m;
-    // The named line is one of the two arcs of the cycle.
-    EXPECT_TRUE(m.rfind("spec.yaml:16:", 0) == 0 || m.rfind("spec.yaml:22:", 0) == 0) << m;
-  }
+  const std::string m = parseError(cyclic, "spec.yaml");
+  EXPECT_NE(m.find("cycle"), std::string::npos) << m;
+  // The named line is one of the two arcs of the cycle.
+  EXPECT_TRUE(m.rfind("spec.yaml:16:", 0) == 0 || m.rfind("spec.yaml:22:", 0) == 0) << m;
 }
 
 TEST(GraphSpecLoader, SuccessUnreachableFromRoot) {
   std::string text = kValid;
   text.replace(text.find("  - name: held\n"), 15, "  - name: held\n  - name: orphan\n");
   text.replace(text.find("children: [held]"), 16, "children: [held, orphan]");
-  try {
-    parseYamlGraphSpec(text, "spec.yaml");
-    FAIL();
-  } catch (const GraphSpecError& e) {
-    expectError(e.what(), "spec.yaml:6:", "success node 'done' cannot be reached from the root");
-  }
+  expectError(parseError(text, "spec.yaml"),
+              "spec.yaml:6:", "success node 'done' cannot be reached from the root");
 }
 
 TEST(GraphSpecLoader, NegativeCost) {
@@ -129,22 +118,8 @@ TEST(GraphSpecLoader, UnknownKeyAndBadTypesAndBadYaml) {
 }
 
 TEST(GraphSpecLoader, MissingFileNamesIt) {
-  try {
-    loadGraphSpec("/nonexistent/g.yaml");
-    FAIL();
-  } catch (const GraphSpecError& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/g.yaml: cannot open the file for reading: no such file");
-  }
-}
-
-std::string loadError(const std::string& path) {
-  try {
-    loadGraphSpec(path);
-  } catch (const GraphSpecError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for " << path;
-  return "";
+  EXPECT_EQ(loadError("/nonexistent/g.yaml"),
+            "/nonexistent/g.yaml: cannot open the file for reading: no such file");
 }
 
 TEST(GraphSpecLoader, OnlyRegularFilesAreRead) {
@@ -167,12 +142,8 @@ TEST(GraphSpecLoader, DuplicateKeysAndListKeysAreErrors) {
 
 TEST(GraphSpecLoader, ASecondDocumentIsAnError) {
   const std::string text = std::string(kValid) + "---\ngraph: other\n";
-  try {
-    parseYamlGraphSpec(text, "two.yaml");
-    FAIL();
-  } catch (const GraphSpecError& e) {
-    expectError(e.what(), "two.yaml:22:", "a second YAML document, expected one graph per file");
-  }
+  expectError(parseError(text, "two.yaml"),
+              "two.yaml:22:", "a second YAML document, expected one graph per file");
 }
 
 TEST(GraphSpecLoader, UpperCaseExtensionBomAndCrLineEndsLoadAsYaml) {
@@ -212,13 +183,8 @@ TEST(GraphSpecLoader, FiniteCostsThatSumToInfinityAreAnError) {
   std::string text = kValid;
   text.replace(text.find("    cost: 1\n"), 11, "    cost: 1.0e308\n");
   text.replace(text.find("    cost: 2\n"), 11, "    cost: 1.0e308\n");
-  try {
-    parseYamlGraphSpec(text, "huge.yaml");
-    FAIL() << "no error";
-  } catch (const GraphSpecError& e) {
-    expectError(e.what(),
-                "huge.yaml:", "the costs on the cheapest way to terminal 'done' sum to infinity");
-  }
+  expectError(parseError(text, "huge.yaml"),
+              "huge.yaml:", "the costs on the cheapest way to terminal 'done' sum to infinity");
 }
 
 TEST(GraphSpecLoader, AnEmptyLegacyFileAndADirectoryAreSaidToBeSo) {

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "graph_spec_errors.h"
 #include "tamp/idan/graph_spec_loader.h"
 
 namespace tamp::idan {
@@ -66,12 +67,8 @@ TEST(LegacyImport, TruncatedRecordIsReported) {
 }
 
 TEST(LegacyImport, CyclicLowerGraphIsReported) {
-  try {
-    loadGraphSpec(kData + "/self_ref.txt");
-    FAIL();
-  } catch (const GraphSpecError& e) {
-    EXPECT_NE(std::string(e.what()).find("includes itself"), std::string::npos) << e.what();
-  }
+  const std::string m = testing::loadError(kData + "/self_ref.txt");
+  EXPECT_NE(m.find("includes itself"), std::string::npos) << m;
 }
 
 // A fresh folder under the test temp dir holding `files` (name -> text).
@@ -82,16 +79,6 @@ std::filesystem::path writeFolder(const std::string& name,
   std::filesystem::create_directories(dir);
   for (const auto& [file, text] : files) std::ofstream(dir / file) << text;
   return dir;
-}
-
-std::string loadError(const std::filesystem::path& path) {
-  try {
-    loadGraphSpec(path);
-  } catch (const GraphSpecError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no error for " << path;
-  return "";
 }
 
 TEST(LegacyImport, ALongChainOfLowerGraphsIsAnErrorNotAStackOverflow) {
@@ -105,7 +92,7 @@ TEST(LegacyImport, ALongChainOfLowerGraphsIsAnErrorNotAStackOverflow) {
          "g" + std::to_string(i) + " 2 done\na 0\ndone 0\nj 1 done 1 " + lower + " a\n"});
   }
   const auto dir = writeFolder("legacy_chain", files);
-  const std::string m = loadError(dir / "g0.txt");
+  const std::string m = testing::loadError(dir / "g0.txt");
   EXPECT_NE(m.find("nests lower graphs more than 32 files deep"), std::string::npos) << m;
   EXPECT_EQ(m.find('\n'), std::string::npos);
   // A chain within the bound imports, and each level adds its cost.
@@ -133,17 +120,17 @@ TEST(LegacyImport, ALowerGraphMustBeInTheSpecsFolder) {
       writeFolder("legacy_confined", {{"sub.txt", "s 2 done\na 0\ndone 0\nj 1 done 1 - a\n"}});
   for (const std::string lower : {"/etc/passwd", "../legacy/tool.txt", "../../../../etc/passwd"}) {
     std::ofstream(dir / "top.txt") << "t 2 done\na 0\ndone 0\nj 1 done 1 " << lower << " a\n";
-    const std::string m = loadError(dir / "top.txt");
+    const std::string m = testing::loadError(dir / "top.txt");
     EXPECT_EQ(m.rfind((dir / "top.txt").string() + ":4: lower graph '" + lower + "' is ", 0), 0u)
         << m;
     EXPECT_EQ(m.find("root:"), std::string::npos) << "no contents of the other file: " << m;
   }
   std::filesystem::create_symlink("/etc/passwd", dir / "link.txt");
   std::ofstream(dir / "top.txt") << "t 2 done\na 0\ndone 0\nj 1 done 1 link.txt a\n";
-  EXPECT_NE(loadError(dir / "top.txt").find("is outside the folder"), std::string::npos);
+  EXPECT_NE(testing::loadError(dir / "top.txt").find("is outside the folder"), std::string::npos);
   std::ofstream(dir / "top.txt") << "t 2 done\na 0\ndone 0\nj 1 done 1 sub.txt a\n";
   EXPECT_DOUBLE_EQ(cheapestSolutionCost(*loadGraphSpec(dir / "top.txt")), 1.0);
-  EXPECT_NE(loadError(dir / "missing.txt").find("no such file"), std::string::npos);
+  EXPECT_NE(testing::loadError(dir / "missing.txt").find("no such file"), std::string::npos);
 }
 
 }  // namespace
