@@ -15,6 +15,7 @@ endif()
 
 option(TAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TAMP_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(TAMP_GEOMETRIC_TESTS "Build the slow tests labelled geometric (motion planning and simulation)" ON)
 option(TAMP_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(TAMP_WERROR "Treat warnings in the project's own code as errors" ON)
 

@@ -3,9 +3,13 @@ include(GoogleTest)
 # One folder per module, mirroring the sources.
 # Helper: tamp_add_test(name SOURCES... LIBS... [LABELS...]) builds one GoogleTest binary and
 # registers its tests. Label `geometric` marks the slow tests that plan and simulate motions:
-# `ctest -LE geometric` is the quick loop (and what the sanitizer stage runs).
+# `ctest -LE geometric` is the quick loop; -DTAMP_GEOMETRIC_TESTS=OFF leaves them out of the build
+# (the sanitizer stage does).
 function(tamp_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  if("geometric" IN_LIST T_LABELS AND NOT TAMP_GEOMETRIC_TESTS)
+    return()
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tamp_warnings)
   target_compile_definitions(${name} PRIVATE
