@@ -5,7 +5,9 @@ left the outcomes of a sweep as they were. Runs are matched by (planner, objects
 failures). States expanded and generated of a run that ended at the time limit in both files are
 counted apart: how far a search gets before the clock stops depends on the machine's load.
 
-Usage: analysis/compare_records.py BEFORE.jsonl AFTER.jsonl   (exit 0: no difference)
+Usage: analysis/compare_records.py [--ignore FIELD]... BEFORE.jsonl AFTER.jsonl
+  (exit 0: no difference). --ignore leaves one more field out, e.g. `host` when the two files
+  come from different machines.
 """
 import json
 import sys
@@ -20,7 +22,7 @@ def load(path):
     return {(r["planner"], r["objects"], r["seed"], r["failures"]): r for r in records}
 
 
-def main(before_path, after_path):
+def main(before_path, after_path, ignored):
     before, after = load(before_path), load(after_path)
     differences = compared = limited_counts = 0
     for key in sorted(set(before) ^ set(after)):
@@ -31,7 +33,7 @@ def main(before_path, after_path):
     for key in both:
         a, b = before[key], after[key]
         for field in sorted(set(a) | set(b)):
-            if field in IGNORED or field.endswith("_s"):
+            if field in ignored or field.endswith("_s"):
                 continue
             if key in limited and field in COUNTS:
                 limited_counts += a.get(field) != b.get(field)
@@ -46,6 +48,10 @@ def main(before_path, after_path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
+    args, ignored = sys.argv[1:], set(IGNORED)
+    while len(args) > 2 and args[0] == "--ignore":
+        ignored.add(args[1])
+        args = args[2:]
+    if len(args) != 2 or args[0].startswith("--"):
         sys.exit(__doc__)
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    sys.exit(main(args[0], args[1], ignored))

@@ -18,6 +18,6 @@ function(tamp_add_test name)
   endif()
 endfunction()
 
-foreach(module support common idan pddl geometry domains apps analysis)
+foreach(module support common idan pddl geometry domains apps analysis slurm)
   add_subdirectory(${module})
 endforeach()
