@@ -14,7 +14,8 @@ few records make the shard incomplete; slurm_sweep.sh resubmit runs those shards
       still missing into DIR/missing.txt (one line each: shard, planner, objects, seed) and prints
       them; exit 0 when the sweep is complete, 4 when runs are missing
   slurm_merge.py incomplete DIR --shards N ...
-      prints the incomplete shards' numbers, comma-separated (empty line: none); exit 0
+      prints the incomplete shards' numbers as sbatch --array takes them, e.g. 2,5-7 (an empty
+      line: none); exit 0
 
 Exit codes: 0 as above, 2 bad command line, 3 a shard holds something that is not a run record of
 this sweep (a record the shard does not owe, or a duplicate), 4 runs are missing.
@@ -130,12 +131,23 @@ def merge(args):
     done = sum(len(owed_runs(args)[k]) for k in shards if shards[k][0])
     print(f"{merged}: {done} of {total} runs from "
           f"{sum(1 for s in shards.values() if s[0])} of {args.shards} shards"
-          + ("" if not lines else f"; {len(lines)} runs missing (list in missing.txt)"))
+          + ("" if not lines else f"; {len(lines)} missing (listed in missing.txt)"))
     return EXIT_INCOMPLETE if lines else 0
 
 
+def ranges(numbers):
+    """[1, 2, 3, 5] -> "1-3,5": sbatch --array's form, short for long lists."""
+    parts, start = [], None
+    for i, n in enumerate(numbers):
+        start = n if start is None else start
+        if i + 1 == len(numbers) or numbers[i + 1] != n + 1:
+            parts.append(str(n) if start == n else f"{start}-{n}")
+            start = None
+    return ",".join(parts)
+
+
 def incomplete(args):
-    print(",".join(str(k) for k, s in sorted(examine(args).items()) if not s[0]))
+    print(ranges([k for k, s in sorted(examine(args).items()) if not s[0]]))
     return 0
 
 

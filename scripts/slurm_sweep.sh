@@ -74,6 +74,8 @@ sweep_option() {
 
 # tamp compare's default for option $1, from its --help line "--name TYPE=default" or "=[a,b]".
 help_default() {
+  "$tamp" compare --help > /dev/null 2>&1 ||
+    die $EXIT_USAGE "$tamp compare --help failed: give $1 in the tamp compare options"
   "$tamp" compare --help | sed -n "s/^ *$1 [^ =]*=\[\{0,1\}\([^] ]*\)\]\{0,1\}.*/\1/p" | head -n 1
 }
 
@@ -131,7 +133,7 @@ python=$(printf %q "$python")
 records=$(printf %q "$records")
 "\$python" $(printf %q "$root/scripts/slurm_merge.py") merge$sweep_quoted
 status=\$?
-if [ "\$status" -le 4 ] && [ -s "\$records/records.jsonl" ]; then
+if { [ "\$status" -eq 0 ] || [ "\$status" -eq 4 ]; } && [ -s "\$records/records.jsonl" ]; then
   "\$python" $(printf %q "$root/analysis/tamp_report.py") "\$records/records.jsonl" \\
     --out "\$records/report"$report_quoted > "\$records/report.txt" || status=\$?
   echo "report: \$records/report/ (printed report: \$records/report.txt)"
@@ -164,7 +166,7 @@ submit_jobs() {
   merge_job=${merge_job%%;*}
   echo "$(date -Is) array $array_job tasks $array, merge $merge_job" >> "$records/slurm/jobs.txt"
   echo "$array_job $merge_job" >> "$records/slurm/job_ids"
-  echo "array job $array_job: tasks $array of $shards, $task_time per task, $task_mem"
+  echo "array job $array_job: tasks $array of $shards, each --time=$task_time --mem=$task_mem"
   echo "merge job $merge_job: after every task; writes $records/records.jsonl and $records/report/"
   [ "$hold_jobs" = 1 ] && echo "held: scontrol release $array_job $merge_job"
   return 0
@@ -208,7 +210,7 @@ cmd_submit() {
   records="" tamp="$root/build/apps/tamp" shards="" task_time="" time_per_run="" task_mem=""
   merge_time=30 merge_mem=2G python=/usr/bin/python3 hold_jobs=0 dry_run=0
   common_sbatch=() report_args=() compare_args=()
-  local extra_report=() default_report=1
+  local extra_report=()
   while [ $# -gt 0 ]; do
     parse_request_option "$@"
     if [ "$consumed" -gt 0 ]; then shift "$consumed"; continue; fi
@@ -244,8 +246,7 @@ cmd_submit() {
   [ -n "$shards" ] || shards=$(( total < MAX_SHARDS ? total : MAX_SHARDS ))
   [ "$shards" -le "$total" ] || die $EXIT_USAGE "--shards $shards: the sweep has only $total runs"
   derive_requests
-  [ "$default_report" = 1 ] && report_args=(--paper "$root/analysis/paper_tables.json")
-  report_args+=("${extra_report[@]}")
+  report_args=(--paper "$root/analysis/paper_tables.json" "${extra_report[@]}")
   if [ -e "$records" ] && [ -n "$(ls -A "$records")" ]; then
     die $EXIT_USAGE "--records $records: not empty (resubmit $records continues a sweep there)"
   fi
@@ -281,10 +282,12 @@ cmd_resubmit() {
     task_time=$saved_time time_per_run=$saved_per_run
   fi
   derive_requests
-  local job queued
+  local queued job
+  queued=$(squeue -h --me -o "%F %i") || die $EXIT_USAGE "squeue failed: cannot tell whether the sweep still runs"
   for job in $(cat "$records/slurm/job_ids" 2>/dev/null); do
-    queued=$(squeue -h -j "$job" -o %i 2>/dev/null | head -n 1 || true)
-    [ -z "$queued" ] || die $EXIT_USAGE "job $job of this sweep is still queued or running (squeue -j $job); resubmit after it ended"
+    if grep -qwF -- "$job" <<< "$queued"; then
+      die $EXIT_USAGE "job $job of this sweep is still queued or running (squeue -j $job); resubmit after it ended"
+    fi
   done
   local todo
   sweep_list
@@ -293,8 +296,7 @@ cmd_resubmit() {
     echo "every shard of $records is complete: nothing to resubmit (merge: $0 merge $records)"
     return 0
   fi
-  save_settings
-  write_job_scripts
+  [ "$dry_run" = 1 ] || save_settings  # the new requests become the sweep's
   echo "resubmitting shards $todo of $shards"
   submit_jobs "$todo"
 }

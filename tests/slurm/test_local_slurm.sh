@@ -7,7 +7,7 @@
 #     timing fields and host (analysis/compare_records.py), and hold each run once;
 #   - an array task cancelled while it runs (scancel) leaves its shard incomplete, the merge job
 #     ends with exit 4 and names exactly the runs the shard did not write;
-#   - a resubmission runs only that shard and the merge then finds the sweep complete and equal
+#   - a resubmission while the sweep still runs is refused; one after it ended runs only that shard and the merge then finds the sweep complete and equal
 #     to the local one; a further resubmission submits nothing.
 # Every daemon it started is stopped by its process id on every exit path (trap), after the
 # jobs it submitted are cancelled.
@@ -193,6 +193,10 @@ for ((i = 0; i < 1500; ++i)); do
   sleep 0.1
 done
 [ "$(job_field "${array_job}_2" JobState)" = RUNNING ] || fail "task ${array_job}_2 not running: $(job_field "${array_job}_2" JobState)"
+if bash "$root/scripts/slurm_sweep.sh" resubmit "$records" 2> "$tmp/refused.txt"; then
+  fail "resubmit ran while the sweep was still running"
+fi
+grep -q "still queued or running" "$tmp/refused.txt" || fail "resubmit while running: $(cat "$tmp/refused.txt")"
 scancel "${array_job}_2"
 say "cancelled task ${array_job}_2 after $(grep -c . "$part") of its 3 runs"
 wait_jobs "$array_job" "$merge_job"
