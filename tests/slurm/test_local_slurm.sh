@@ -160,10 +160,11 @@ done
 say "cluster up: munged ${pids[0]}, slurmctld ${pids[1]}, slurmd ${pids[2]} (ports $ctld_port, $slurmd_port)"
 
 # --- the sweep -----------------------------------------------------------------------------------
-# 12 runs in 4 shards of 3. Shard 2 owns lama on 4, 16 and 160 objects, seed 1 (tamp compare's
-# order: sizes, seeds, planners; every 4th run from the 2nd); the 160-object run takes seconds,
-# long enough to cancel the task in the middle of it.
-sweep=(--domain clutter --world symbolic --objects 4,16,160 --seeds 2 --planners idan,lama
+# 12 runs in 4 shards of 3. Shard 2 owns lama on 4, 16 and 192 objects, seed 1 (tamp compare's
+# order: sizes, seeds, planners; every 4th run from the 2nd); the 192-object run takes seconds
+# (about 3 s on an idle core, 12 s on a loaded one), long enough to cancel the task in the middle
+# of it.
+sweep=(--domain clutter --world symbolic --objects 4,16,192 --seeds 2 --planners idan,lama
   --time-limit 60)
 "$tamp" compare "${sweep[@]}" --out "$tmp/local.jsonl" 2> "$tmp/local.log"
 local_runs=$(grep -c . "$tmp/local.jsonl")
@@ -174,6 +175,10 @@ records="$tmp/sweep"
 bash "$root/scripts/slurm_sweep.sh" submit --records "$records" --tamp "$tamp" --shards 4 -- \
   "${sweep[@]}"
 read -r array_job merge_job < "$records/slurm/job_ids"
+if bash "$root/scripts/slurm_sweep.sh" resubmit "$records" 2> "$tmp/refused.txt"; then
+  fail "resubmit ran while the sweep was still running"
+fi
+grep -q "still queued or running" "$tmp/refused.txt" || fail "resubmit while running: $(cat "$tmp/refused.txt")"
 
 # Waits until none of the given jobs is queued or running.
 wait_jobs() {
@@ -193,10 +198,6 @@ for ((i = 0; i < 1500; ++i)); do
   sleep 0.1
 done
 [ "$(job_field "${array_job}_2" JobState)" = RUNNING ] || fail "task ${array_job}_2 not running: $(job_field "${array_job}_2" JobState)"
-if bash "$root/scripts/slurm_sweep.sh" resubmit "$records" 2> "$tmp/refused.txt"; then
-  fail "resubmit ran while the sweep was still running"
-fi
-grep -q "still queued or running" "$tmp/refused.txt" || fail "resubmit while running: $(cat "$tmp/refused.txt")"
 scancel "${array_job}_2"
 say "cancelled task ${array_job}_2 after $(grep -c . "$part") of its 3 runs"
 wait_jobs "$array_job" "$merge_job"
@@ -206,8 +207,8 @@ for k in 1 3 4; do
   [ "$(job_field "${array_job}_$k" JobState)" = COMPLETED ] || fail "task $k: $(job_field "${array_job}_$k" JobState)"
 done
 [ "$(job_field "$merge_job" ExitCode)" = 4:0 ] || fail "merge job exit $(job_field "$merge_job" ExitCode), expected 4:0 (runs missing)"
-[ "$(cat "$records/missing.txt")" = "shard 2 lama objects 160 seed 1" ] ||
-  fail "missing.txt: '$(cat "$records/missing.txt")', expected shard 2's lama on 160 objects, seed 1"
+[ "$(cat "$records/missing.txt")" = "shard 2 lama objects 192 seed 1" ] ||
+  fail "missing.txt: '$(cat "$records/missing.txt")', expected shard 2's lama on 192 objects, seed 1"
 [ "$(grep -c . "$records/records.jsonl")" -eq 9 ] || fail "merged records of shards 1, 3, 4: expected 9"
 say "merge job: exit 4, missing: $(cat "$records/missing.txt")"
 
