@@ -283,7 +283,7 @@ cmd_resubmit() {
   fi
   derive_requests
   local queued job
-  queued=$(squeue -h --me -o "%F %i") || die $EXIT_USAGE "squeue failed: cannot tell whether the sweep still runs"
+  queued=$(squeue -h --user="$(id -un)" -o "%F %i") || die $EXIT_USAGE "squeue failed: cannot tell whether the sweep still runs"
   for job in $(cat "$records/slurm/job_ids" 2>/dev/null); do
     if grep -qwF -- "$job" <<< "$queued"; then
       die $EXIT_USAGE "job $job of this sweep is still queued or running (squeue -j $job); resubmit after it ended"

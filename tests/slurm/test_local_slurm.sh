@@ -61,10 +61,14 @@ export SLURM_CONF="$tmp/slurm.conf"
 cleanup() {
   local status=$? pid i
   trap - EXIT INT TERM
-  if [ -f "$SLURM_CONF" ] && [ ${#pids[@]} -ge 2 ]; then
-    scancel --user="$(id -un)" 2>/dev/null || true  # only this cluster's jobs: SLURM_CONF
+  # Cancel this cluster's jobs (SLURM_CONF) so that no job step outlives slurmd; bounded waits,
+  # since a controller that died must not hang the exit path.
+  if [ ${#pids[@]} -ge 2 ] && kill -0 "${pids[1]}" 2>/dev/null; then
+    timeout 15 scancel --user="$(id -un)" 2>/dev/null || true
+    local queued
     for ((i = 0; i < 50; ++i)); do
-      [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break
+      queued=$(timeout 5 squeue -h -o %i 2>/dev/null) || break
+      [ -z "$queued" ] && break
       sleep 0.2
     done
   fi
