@@ -168,7 +168,7 @@ submit_jobs() {
   echo "$array_job $merge_job" >> "$records/slurm/job_ids"
   echo "array job $array_job: tasks $array of $shards, each --time=$task_time --mem=$task_mem"
   echo "merge job $merge_job: after every task; writes $records/records.jsonl and $records/report/"
-  [ "$hold_jobs" = 1 ] && echo "held: scontrol release $array_job $merge_job"
+  [ "$hold_jobs" = 1 ] && echo "held: scontrol release $array_job starts it"
   return 0
 }
 

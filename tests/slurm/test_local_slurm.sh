@@ -176,14 +176,6 @@ local_runs=$(grep -c . "$tmp/local.jsonl")
 say "local sweep: $local_runs runs"
 
 records="$tmp/sweep"
-bash "$root/scripts/slurm_sweep.sh" submit --records "$records" --tamp "$tamp" --shards 4 -- \
-  "${sweep[@]}"
-read -r array_job merge_job < "$records/slurm/job_ids"
-if bash "$root/scripts/slurm_sweep.sh" resubmit "$records" 2> "$tmp/refused.txt"; then
-  fail "resubmit ran while the sweep was still running"
-fi
-grep -q "still queued or running" "$tmp/refused.txt" || fail "resubmit while running: $(cat "$tmp/refused.txt")"
-
 # Waits until none of the given jobs is queued or running.
 wait_jobs() {
   local i
@@ -194,6 +186,23 @@ wait_jobs() {
   fail "jobs $* still queued after 300 s: $(squeue 2>&1)"
 }
 job_field() { scontrol show job "$1" | tr ' ' '\n' | sed -n "s/^$2=//p" | head -n 1; }
+
+# Held, so that the requests can be read before anything runs; the derived time (2 min + 3 runs
+# x (2 x 60 s + 30 s) = 10 min), the memory and partition flags as given.
+bash "$root/scripts/slurm_sweep.sh" submit --records "$records" --tamp "$tamp" --shards 4 \
+  --mem 500M --partition test --hold -- "${sweep[@]}"
+read -r array_job merge_job < "$records/slurm/job_ids"
+[ "$(job_field "$array_job" TimeLimit)" = 00:10:00 ] || fail "task time $(job_field "$array_job" TimeLimit), expected the derived 10 min"
+[ "$(job_field "$array_job" MinMemoryNode)" = 500M ] || fail "task memory $(job_field "$array_job" MinMemoryNode), expected 500M"
+[ "$(job_field "$array_job" Partition)" = test ] || fail "partition $(job_field "$array_job" Partition)"
+[ "$(job_field "$array_job" Priority)" = 0 ] || fail "the array is not held"
+[ "$(job_field "$merge_job" Dependency)" = "afterany:${array_job}_*(unfulfilled)" ] ||
+  fail "merge job dependency $(job_field "$merge_job" Dependency)"
+if bash "$root/scripts/slurm_sweep.sh" resubmit "$records" 2> "$tmp/refused.txt"; then
+  fail "resubmit ran while the sweep was still queued"
+fi
+grep -q "still queued or running" "$tmp/refused.txt" || fail "resubmit while queued: $(cat "$tmp/refused.txt")"
+scontrol release "$array_job"
 
 part="$records/shards/shard-2.jsonl.part"
 for ((i = 0; i < 1500; ++i)); do
