@@ -29,6 +29,7 @@ add_library(tamp_domains
   clutter/src/clutter_failures.cpp
   clutter/src/symbolic_clutter_world.cpp
   clutter/src/clutter_knowledge_base.cpp
+  clutter/src/target_blocking_set.cpp
   clutter/src/symbolic_motion_planner.cpp
   clutter/src/clutter_idan_interface.cpp
   clutter/src/clutter_problem.cpp

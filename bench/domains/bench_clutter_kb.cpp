@@ -3,7 +3,8 @@
 // nothing and that nothing blocks, up to 65,536 objects. Everything the planner's loop pays for
 // counts: the AND/OR graph module, the graph-net search and every knowledge-base query
 // (`per_graph_s` = (graph + search + KB) / d). With the blocking set fixed, that figure should not
-// grow with the number of objects.
+// grow with the number of objects. The problem is made once, outside the timed loop: what a run
+// sets up per object (world, knowledge base) is in the run's wall time, not in the figure.
 #include <benchmark/benchmark.h>
 
 #include "tamp/domains/clutter/clutter_runs.h"
@@ -31,12 +32,12 @@ ClutterInstance paddedInstance(std::size_t objects) {
 }
 
 void BM_ClutterIdanPerGraph(benchmark::State& state) {
-  const ClutterInstance instance = paddedInstance(static_cast<std::size_t>(state.range(0)));
+  const ClutterProblem problem(paddedInstance(static_cast<std::size_t>(state.range(0))));
   ClutterRunConfig config;
   tamp::domains::RunRecord r;
   double core = 0.0, kb = 0.0, graphs = 0.0;  // summed over the iterations: one run is noisy
   for (auto _ : state) {
-    r = runClutterIdan(instance, config);
+    r = runClutterIdan(problem, config);
     core += r.tp_graph_s + r.tp_search_s;
     kb += r.kb_time_s;
     graphs += static_cast<double>(r.depth);
@@ -46,6 +47,7 @@ void BM_ClutterIdanPerGraph(benchmark::State& state) {
   state.counters["per_graph_s"] = (core + kb) / graphs;
   state.counters["kb_per_graph_s"] = kb / graphs;
   state.counters["core_per_graph_s"] = core / graphs;
+  state.counters["run_wall_s"] = r.wall_time_s;
 }
 BENCHMARK(BM_ClutterIdanPerGraph)
     ->RangeMultiplier(4)

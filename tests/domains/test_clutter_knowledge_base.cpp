@@ -4,7 +4,12 @@
 // changes, and grounding follows.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+#include <random>
+
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
+#include "tamp/domains/clutter/target_blocking_set.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -161,6 +166,161 @@ TEST(ClutterKnowledgeBase, OnlyObjectsOnTheTableAreLearned) {
   kb.perceive(s);
   failUntilUnreachable(kb, grasp(2), {{3}});  // 3 is in hand: only the arm's failures count
   EXPECT_TRUE(kb.instance().blockers[2].empty());
+}
+
+// ---- The incremental blocking set against the scan it replaces, on random instances and orders
+
+using Order = TargetBlockingSet::Order;
+constexpr Order kOrders[] = {Order::kLargest, Order::kClosestToArms, Order::kClosestToTarget};
+constexpr const char* kArguments[] = {"largest_blocking_object", "blocking_object_closest_to_arms",
+                                      "blocking_object_closest_to_target"};
+
+// The first free blocker by a scan of the whole blocking set, as the knowledge base once did it:
+// the specification TargetBlockingSet::first must meet, ties included.
+std::optional<ObjectId> scanFirst(const ClutterState& s, Order order,
+                                  const std::function<bool(ObjectId)>& accept) {
+  const ClutterInstance& inst = s.instance();
+  const ClutterObject& t = inst.objects[inst.target];
+  std::optional<ObjectId> best;
+  double best_key = std::numeric_limits<double>::infinity();
+  auto consider = [&](ObjectId o, double key) {
+    if (accept(o) && key < best_key) best_key = key, best = o;
+  };
+  const std::vector<ObjectId> set = s.currentBlockingSet();
+  switch (order) {
+    case Order::kLargest:
+      for (ObjectId o : set)
+        if (inst.objects[o].large && s.isFree(o)) consider(o, -inst.objects[o].radius);
+      break;
+    case Order::kClosestToArms:
+      for (ObjectId o : set)
+        if (!inst.objects[o].large && s.isFree(o)) consider(o, inst.objects[o].distance_to_arm);
+      break;
+    case Order::kClosestToTarget:
+      for (ObjectId o : inst.blockers[inst.target])
+        if (s.location(o) == Location::kTable && !inst.objects[o].large && s.isFree(o))
+          consider(o, std::hypot(inst.objects[o].x - t.x, inst.objects[o].y - t.y));
+      break;
+  }
+  return best;
+}
+
+// A seeded instance; every third one with keys rounded so that ties are common.
+ClutterInstance randomInstance(std::mt19937_64& rng, std::uint64_t seed) {
+  ClutterInstanceOptions options;
+  options.objects = 6 + rng() % 150;
+  options.seed = seed;
+  options.large_fraction = 0.25;
+  ClutterInstance inst = generateClutterInstance(options);
+  if (seed % 3 == 0)
+    for (ClutterObject& o : inst.objects) {
+      o.radius = std::round(o.radius * 50) / 50;
+      o.distance_to_arm = std::round(o.distance_to_arm * 5) / 5;
+      o.x = std::round(o.x * 5) / 5;
+      o.y = std::round(o.y * 5) / 5;
+    }
+  return inst;
+}
+
+// Takes `o` off the table (pushed when large, else stored through the right arm); hands stay empty.
+void takeOff(ClutterState& s, ObjectId o) {
+  if (s.instance().objects[o].large) {
+    s.apply({PrimitiveKind::kPush, o, Arm::kRight});
+  } else {
+    s.apply({PrimitiveKind::kGrasp, o, Arm::kRight});
+    s.apply({PrimitiveKind::kPlaceInStorage, o, Arm::kRight});
+  }
+}
+
+// Mostly a member of the blocking set (free or not), sometimes any object but the target.
+ObjectId pick(std::mt19937_64& rng, const ClutterState& s) {
+  const ClutterInstance& inst = s.instance();
+  const std::vector<ObjectId> set = s.currentBlockingSet();
+  if (!set.empty() && rng() % 4 != 0) return set[rng() % set.size()];
+  ObjectId o = inst.target;
+  while (o == inst.target) o = static_cast<ObjectId>(rng() % inst.objects.size());
+  return o;
+}
+
+TEST(TargetBlockingSet, AgreesWithTheScanOverRandomInstancesAndRemovalOrders) {
+  std::mt19937_64 rng(20261217);
+  std::size_t kept = 0, rebuilt = 0, compared = 0;
+  for (std::uint64_t seed = 1; seed <= 120; ++seed) {
+    const ClutterInstance inst = randomInstance(rng, seed);
+    ClutterState s(inst);
+    std::optional<TargetBlockingSet> set(std::in_place, s);
+    for (std::size_t step = 0; step < 2 * inst.objects.size(); ++step) {
+      const ObjectId o = pick(rng, s);
+      if (s.location(o) == Location::kTable) {
+        takeOff(s, o);
+        if (set->leaveTable(o)) {
+          ++kept;
+        } else {
+          set.emplace(s), ++rebuilt;
+        }
+      } else {
+        s.putOnTable(o);  // the knowledge base builds the set again then
+        set.emplace(s), ++rebuilt;
+      }
+      ASSERT_EQ(set->members(), s.currentBlockingSet()) << "seed " << seed << " step " << step;
+      ASSERT_EQ(set->size(), set->members().size());
+      std::vector<char> rejected(inst.objects.size());
+      for (char& r : rejected) r = rng() % 6 == 0;
+      for (const auto& accept :
+           {std::function<bool(ObjectId)>([](ObjectId) { return true; }),
+            std::function<bool(ObjectId)>([&](ObjectId x) { return !rejected[x]; })})
+        for (Order order : kOrders) {
+          ASSERT_EQ(set->first(order, accept), scanFirst(s, order, accept))
+              << "seed " << seed << " step " << step << " order " << static_cast<int>(order);
+          ++compared;
+        }
+    }
+  }
+  // Both paths were taken often: the test compares the incremental one, not only rebuilds.
+  EXPECT_GT(kept, 2000u);
+  EXPECT_GT(rebuilt, 500u);
+  EXPECT_GT(compared, 50000u);
+}
+
+TEST(ClutterKnowledgeBase, GroundsAsTheScanWhileObjectsMoveAndItLearns) {
+  std::mt19937_64 rng(7);
+  std::size_t learned = 0, grounded = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const ClutterInstance inst = randomInstance(rng, seed);
+    ClutterKnowledgeBase kb(inst);
+    ClutterState world(inst);
+    for (std::size_t step = 0; step < 2 * inst.objects.size(); ++step) {
+      const ObjectId o = pick(rng, kb.state());
+      switch (rng() % 6) {
+        case 0: {  // a motion failure on o: an object in the way, or nothing movable
+          std::vector<std::vector<ObjectId>> ways;
+          if (rng() % 2) ways.push_back({static_cast<ObjectId>(rng() % inst.objects.size())});
+          kb.learn(why(grasp(o, rng() % 2 ? Arm::kLeft : Arm::kRight), ways));
+          break;
+        }
+        case 1:
+          if (world.location(o) != Location::kTable) world.putOnTable(o);
+          kb.perceive(world);
+          break;
+        default:
+          if (world.location(o) == Location::kTable) takeOff(world, o);
+          kb.perceive(world);
+      }
+      ASSERT_EQ(kb.currentBlockingSet(), kb.state().currentBlockingSet())
+          << "seed " << seed << " step " << step;
+      auto reached = [&](ObjectId x) {
+        return kb.reachable(x, Arm::kLeft) || kb.reachable(x, Arm::kRight);
+      };
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(kb.ground(kArguments[k]), scanFirst(kb.state(), kOrders[k], reached))
+            << "seed " << seed << " step " << step << " " << kArguments[k];
+        ++grounded;
+      }
+    }
+    learned += kb.learnedBlockers();
+  }
+  EXPECT_GT(learned, 100u);
+  EXPECT_GT(grounded, 10000u);
 }
 
 }  // namespace

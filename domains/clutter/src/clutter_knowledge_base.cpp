@@ -7,13 +7,13 @@
 namespace tamp::domains::clutter {
 
 ClutterKnowledgeBase::ClutterKnowledgeBase(const ClutterInstance& instance)
-    : known_(instance), state_(known_) {
+    : known_(&instance), state_(instance) {
   history_.push_back(0);
   initial_blocking_set_size_ = currentBlockingSet().size();
 }
 
 std::uint64_t ClutterKnowledgeBase::perceive(const ClutterState& reading) {
-  ClutterState seen = reading.over(known_);
+  ClutterState seen = reading.over(*known_);
   if (!(seen == state_)) {
     updateBlockingSet(seen);
     state_ = std::move(seen);
@@ -25,25 +25,33 @@ std::uint64_t ClutterKnowledgeBase::perceive(const ClutterState& reading) {
 
 void ClutterKnowledgeBase::updateBlockingSet(const ClutterState& next) {
   if (!blocking_set_) return;
-  // A free object leaving the table leaves the blocking set and nothing else: nothing was reached
-  // through it, since none of its blockers is on the table. Anything else (an object back on the
-  // table, one that left while blocked) and the set is computed again when next asked for.
-  std::vector<ObjectId> left;
+  // Objects that left the table update the set (TargetBlockingSet::leaveTable); an object back on
+  // the table, or one the set cannot lose in place, and it is computed again when next asked for.
   for (ObjectId o : next.changedSince(state_)) {
     const bool was_on_table = state_.location(o) == Location::kTable;
-    if (next.location(o) == Location::kTable || (was_on_table && !state_.isFree(o))) {
+    const bool on_table = next.location(o) == Location::kTable;
+    if (was_on_table == on_table) continue;
+    if (on_table || !blocking_set_->leaveTable(o)) {
       blocking_set_.reset();
       return;
     }
-    if (was_on_table) left.push_back(o);
   }
-  std::erase_if(*blocking_set_,
-                [&](ObjectId o) { return std::find(left.begin(), left.end(), o) != left.end(); });
+}
+
+const TargetBlockingSet& ClutterKnowledgeBase::blockingSet() const {
+  if (!blocking_set_) blocking_set_.emplace(state_);
+  return *blocking_set_;
 }
 
 const std::vector<ObjectId>& ClutterKnowledgeBase::currentBlockingSet() const {
-  if (!blocking_set_) blocking_set_ = state_.currentBlockingSet();
-  return *blocking_set_;
+  return blockingSet().members();
+}
+
+void ClutterKnowledgeBase::ownRelation() {
+  if (revised_) return;
+  revised_ = std::make_unique<ClutterInstance>(*known_);
+  known_ = revised_.get();
+  state_ = state_.over(*known_);
 }
 
 bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
@@ -54,35 +62,39 @@ bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
     return std::find(v.begin(), v.end(), x) != v.end();
   };
   // Whether b -> o would close a cycle: o must leave before b, so neither would ever be free.
-  auto closesCycle = [&](ObjectId b) { return contains(blockingSet(known_, b, onTable), o); };
+  auto closesCycle = [&](ObjectId b) {
+    return contains(clutter::blockingSet(*known_, b, onTable), o);
+  };
   // The first way whose objects can all become blockers of o: each still on the table (only
   // that can leave it), not the target (it never leaves), and acyclic. When b -> o would close
   // a cycle but b is graspable now (with o in place), the geometry contradicts b's blockers:
   // they are dropped to make room.
   for (const std::vector<ObjectId>& way : obstruction.ways) {
     const bool clearable = !way.empty() && std::all_of(way.begin(), way.end(), [&](ObjectId b) {
-      return b != o && b != known_.target && onTable(b);
+      return b != o && b != known_->target && onTable(b);
     });
     if (!clearable) continue;
+    ownRelation();
+    ClutterInstance& known = *revised_;
     // b's blockers as they were, for each b whose blockers the geometry contradicts
     std::vector<std::pair<ObjectId, std::vector<ObjectId>>> dropped;
     for (ObjectId b : way)
       if (closesCycle(b) && contains(obstruction.graspable, b)) {
-        dropped.emplace_back(b, known_.blockers[b]);
-        known_.blockers[b].clear();
+        dropped.emplace_back(b, known.blockers[b]);
+        known.blockers[b].clear();
       }
     std::vector<ObjectId> added;
     bool acyclic = true;
     for (ObjectId b : way) {
-      if (contains(known_.blockers[o], b)) continue;
+      if (contains(known.blockers[o], b)) continue;
       acyclic = acyclic && !closesCycle(b);
       added.push_back(b);
     }
     if (!acyclic || added.empty()) {
-      for (auto& [b, before] : dropped) known_.blockers[b] = std::move(before);
+      for (auto& [b, before] : dropped) known.blockers[b] = std::move(before);
       continue;
     }
-    auto& blockers = known_.blockers[o];
+    auto& blockers = known.blockers[o];
     blockers.insert(blockers.end(), added.begin(), added.end());
     learned_blockers_ += added.size();
     for (const auto& [b, before] : dropped) dropped_blockers_ += before.size();
@@ -101,7 +113,7 @@ bool ClutterKnowledgeBase::reachable(ObjectId o, Arm arm) const {
 }
 
 std::vector<Arm> ClutterKnowledgeBase::reachingArms(ObjectId o) const {
-  const Arm closest = known_.objects[o].closest_arm;
+  const Arm closest = known_->objects[o].closest_arm;
   const Arm other = closest == Arm::kLeft ? Arm::kRight : Arm::kLeft;
   std::vector<Arm> arms;
   for (Arm arm : {closest, other})
@@ -133,32 +145,18 @@ std::optional<ObjectId> ClutterKnowledgeBase::ground(std::string_view argument) 
        argument == "blocking_object_closest_to_arms"))
     return held;
 
-  auto onTable = [&](ObjectId o) { return state_.location(o) == Location::kTable; };
-  std::optional<ObjectId> best;
-  double best_key = std::numeric_limits<double>::infinity();
-  auto consider = [&](ObjectId o, double key) {
-    // An object neither arm is believed to reach is no candidate (learn()).
-    if (!reachable(o, Arm::kLeft) && !reachable(o, Arm::kRight)) return;
-    if (key < best_key) best_key = key, best = o;
+  // An object neither arm is believed to reach is no candidate (learn()).
+  auto reachedByAnArm = [&](ObjectId o) {
+    return reachable(o, Arm::kLeft) || reachable(o, Arm::kRight);
   };
-  const ClutterObject& t = inst.objects[target];
-  if (argument == "largest_blocking_object") {
-    // Too large to grasp, and free to move: only such an object can be pushed away.
-    for (ObjectId o : currentBlockingSet())
-      if (inst.objects[o].large && state_.isFree(o)) consider(o, -inst.objects[o].radius);
-    return best;
-  }
-  if (argument == "blocking_object_closest_to_target") {
-    for (ObjectId o : inst.blockers[target])
-      if (onTable(o) && !inst.objects[o].large && state_.isFree(o))
-        consider(o, std::hypot(inst.objects[o].x - t.x, inst.objects[o].y - t.y));
-    return best;
-  }
-  if (argument == "blocking_object_closest_to_arms") {
-    for (ObjectId o : currentBlockingSet())
-      if (!inst.objects[o].large && state_.isFree(o)) consider(o, inst.objects[o].distance_to_arm);
-    return best;
-  }
+  using Order = TargetBlockingSet::Order;
+  // Too large to grasp, and free to move: only such an object can be pushed away.
+  if (argument == "largest_blocking_object")
+    return blockingSet().first(Order::kLargest, reachedByAnArm);
+  if (argument == "blocking_object_closest_to_target")
+    return blockingSet().first(Order::kClosestToTarget, reachedByAnArm);
+  if (argument == "blocking_object_closest_to_arms")
+    return blockingSet().first(Order::kClosestToArms, reachedByAnArm);
   return std::nullopt;
 }
 

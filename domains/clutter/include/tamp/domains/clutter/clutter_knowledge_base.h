@@ -14,9 +14,15 @@
 // the way, the query may still succeed another time (IK and OMPL sample): the KB counts such
 // failures of an arm on an object, and after `kNoMotionTries` of them in one configuration believes
 // the arm cannot reach it, until the configuration changes. Both planners read this one KB.
+//
+// A step of a run costs what changed, not the size of the table: the KB reads the world's instance
+// in place and copies it only when it first revises the relation, and it keeps the target's
+// blocking set with its free members in grounding order (TargetBlockingSet), updated as objects
+// leave the table instead of computed again per query.
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -24,6 +30,7 @@
 
 #include "tamp/domains/clutter/clutter_state.h"
 #include "tamp/domains/clutter/clutter_world.h"
+#include "tamp/domains/clutter/target_blocking_set.h"
 
 namespace tamp::domains::clutter {
 
@@ -33,8 +40,10 @@ class ClutterKnowledgeBase {
   /// KB believes the arm cannot reach it in this configuration.
   static constexpr int kNoMotionTries = 3;
 
+  /// `instance` must outlive the KB (it is read in place until the relation is revised).
   explicit ClutterKnowledgeBase(const ClutterInstance& instance);
-  // state_ refers to known_: a copy would refer to the original's.
+  ClutterKnowledgeBase(ClutterInstance&&) = delete;
+  // state_ refers to *known_: a copy would refer to the original's.
   ClutterKnowledgeBase(const ClutterKnowledgeBase&) = delete;
   ClutterKnowledgeBase& operator=(const ClutterKnowledgeBase&) = delete;
 
@@ -45,7 +54,7 @@ class ClutterKnowledgeBase {
   /// Where every object is, over the KB's blocking relation (instance() below).
   const ClutterState& state() const { return state_; }
   /// The world's instance with the blocking relation as the KB knows it now.
-  const ClutterInstance& instance() const { return known_; }
+  const ClutterInstance& instance() const { return *known_; }
   /// The target's blocking set now, over the KB's relation (ClutterState::currentBlockingSet):
   /// computed once per configuration and relation, however often the loops ask.
   const std::vector<ObjectId>& currentBlockingSet() const;
@@ -78,8 +87,11 @@ class ClutterKnowledgeBase {
  private:
   std::optional<ObjectId> heldObject() const;
   void updateBlockingSet(const ClutterState& next);
-  ClutterInstance known_;
-  mutable std::optional<std::vector<ObjectId>> blocking_set_;  // empty: to compute
+  const TargetBlockingSet& blockingSet() const;
+  void ownRelation();
+  const ClutterInstance* known_;
+  std::unique_ptr<ClutterInstance> revised_;               // known_ once the relation changed
+  mutable std::optional<TargetBlockingSet> blocking_set_;  // empty: to compute
   ClutterState state_;
   std::vector<std::uint64_t> history_;                 // one entry per configuration seen
   std::map<std::pair<ObjectId, Arm>, int> no_motion_;  // failures in this configuration
