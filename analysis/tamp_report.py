@@ -3,8 +3,9 @@
 
 Reads one or more record files (shards are simply concatenated), validates every line against
 schema version 2 (schema 1 records are read too, see normalize_record), and writes into --out:
-  table_<domain>_<world>.md           the paper's Table 2 layout (one column block per planner)
-                                      and the task-planning time split by module
+  table_<domain>_<world>.md           a compact table (objects x planners: solved k/n and the
+                                      median TP over all runs), the paper's Table 2 layout (one
+                                      column block per planner) and the TP split by module
   table_<domain>_<world>.csv          the Table 2 numbers, one row per planner and size
   tp_split_<domain>_<world>.csv       the module split, one row per planner and size
   tp_vs_d_<domain>_<world>.png/.pdf   TP against network depth d, log-log, fitted slopes
@@ -537,6 +538,40 @@ def fmt_median(median):
     return ("≥ " if bound else "") + fmt_num(value)
 
 
+def fmt_seconds(v):
+    """A time with its unit, as a person reads it: 6 µs, 1.7 ms, 328.0 ms, 3.02 s."""
+    if v is None:
+        return "—"
+    if v < 1e-3:
+        return f"{v * 1e6:.0f} µs"
+    if v < 1.0:
+        return f"{v * 1e3:.1f} ms"
+    return f"{v:.2f} s"
+
+
+def compact_markdown(domain, world, summaries):
+    """Objects as rows, one cell per planner: `k/n, median TP` over all runs, `≥` when the median
+    is only a lower bound (table2_markdown's summaries; the same numbers as its columns)."""
+    sizes = sorted({o for s in summaries.values() for o in s})
+    rows = []
+    for objects in sizes:
+        row = [objects]
+        for summary in summaries.values():
+            s = summary.get(objects)
+            if s is None:
+                row.append("—")
+                continue
+            value, bound = s["tp_median"]
+            row.append(f"{s['solved']}/{s['runs']}, {'≥ ' if bound else ''}{fmt_seconds(value)}")
+        rows.append(row)
+    return "\n".join([f"### {domain} / {world}: solved runs and median TP over all runs", "",
+                      "Each cell is `k/n` (runs solved out of runs started), then the median TP "
+                      "(core + knowledge base) over all runs. `≥` marks a median that is only a "
+                      "lower bound: unsolved runs count as at least the time they ran, and some "
+                      "reach the middle of the sorted runs.", "",
+                      markdown_table(["objects"] + list(summaries), rows)])
+
+
 def table2_markdown(domain, world, series, paper):
     """Paper's Table 2 layout, one column block per planner side by side (plus the paper's)."""
     fields = [f for f, _ in TABLE2_COLUMNS] + [PDDL_DEPTH_COLUMN[0]]
@@ -855,13 +890,14 @@ def build_report(args):
     for (domain, world), series in groups.items():
         tag = file_tag(domain, world)
         t2, summaries = table2_markdown(domain, world, series, paper if domain == "clutter" else None)
+        compact = compact_markdown(domain, world, summaries)
         split_rows = tp_split_rows(series)
         split = tp_split_markdown(domain, world, split_rows)
         with open(os.path.join(args.out, f"table_{tag}.md"), "w", encoding="utf-8") as f:
-            f.write(t2 + "\n\n" + split + "\n")
+            f.write(compact + "\n\n" + t2 + "\n\n" + split + "\n")
         write_table2_csv(os.path.join(args.out, f"table_{tag}.csv"), domain, world, summaries)
         write_tp_split_csv(os.path.join(args.out, f"tp_split_{tag}.csv"), domain, world, split_rows)
-        sections += [t2, split]
+        sections += [compact, t2, split]
     sections.append(fits_markdown(fits))
     write_fits_json(os.path.join(args.out, "fits.json"), fits)
     if not args.no_plots:

@@ -1,7 +1,7 @@
 # analysis/ is Python: Debian's /usr/bin/python3 by name, because a pyenv python3 on PATH does not
 # see Debian's matplotlib/numpy (BUILD.md). The tests use synthetic records they generate.
 # One CTest entry per unittest class, so a failure names the concern.
-foreach(suite FitTest ReportTest CensoredRunsTest BadInputTest)
+foreach(suite FitTest ReportTest CensoredRunsTest CompactTableTest BadInputTest)
   add_test(NAME analysis.${suite}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_tamp_report.py -v ${suite})
   set_tests_properties(analysis.${suite} PROPERTIES

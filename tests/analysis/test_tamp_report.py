@@ -196,7 +196,9 @@ class ReportTest(unittest.TestCase):
         self.assertIn("| 8 | 1/1 | 5 |", md)
         self.assertIn("| astar-ff | 4 | 1/1 | 0.2 | 0.19 | 0.01 | — | 0.14 | 0.05 |", md)
         # The unsolved run counts in the median as "at least 5 s": the middle of 0.01, 0.03, >=5 is exact.
-        self.assertIn("| 0.03 | ", md.split("\n| 4 |")[1].split("\n")[0].split("2 ± 1.41")[1])
+        full_row = next(l for l in md.splitlines() if l.startswith("| 4 | 2/3 | 2 ± 1.41"))
+        self.assertIn("| 0.03 | ", full_row.split("2 ± 1.41")[1])
+        self.assertIn("| 4 | 2/3, 30.0 ms | 1/1, 200.0 ms |", md)  # the compact table
         self.assertIn("astar-ff: Avg. plans", md)
         self.assertIn("2/3", res.stdout)  # the table is printed too
 
@@ -326,6 +328,92 @@ class CensoredRunsTest(unittest.TestCase):
         fits = {(f["planner"], f["x"]): f for f in
                 json.loads(read_text(os.path.join(self.out, "fits.json")))["fits"]}
         self.assertIn("do not record states_registered", fits[("astar-ff", "states")]["note"])
+
+
+class CompactTableTest(unittest.TestCase):
+    """The compact table (objects x planners, `k/n, median TP`) beside the full Table 2: every run
+    counted, censored medians marked `≥`, sizes a planner did not run shown as `—`."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
+        self.dir = self.tmp.name
+        self.out = os.path.join(self.dir, "out")
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def test_seconds_read_with_their_unit(self):
+        self.assertEqual(tamp_report.fmt_seconds(6.2e-6), "6 µs")
+        self.assertEqual(tamp_report.fmt_seconds(9.194e-4), "919 µs")
+        self.assertEqual(tamp_report.fmt_seconds(1.7e-3), "1.7 ms")
+        self.assertEqual(tamp_report.fmt_seconds(0.328), "328.0 ms")
+        self.assertEqual(tamp_report.fmt_seconds(3.0249), "3.02 s")
+        self.assertEqual(tamp_report.fmt_seconds(None), "—")
+
+    def sweep(self):
+        recs = []
+        for objects, tp in ((4, 2e-5), (8, 4e-5), (16, 8e-5)):
+            recs += [synthetic_record(planner="idan", objects=objects, seed=s, depth=objects,
+                                      tp_time_s=tp * (1 + s)) for s in range(3)]
+        # gbfs: all solved at 4; at 8 one run hits the limit above the solved two (exact median);
+        # at 16 two of three hit it (the median is a lower bound); 32 only gbfs ran, one error run.
+        solved, limited = "solved", "time_limit"
+        for objects, runs in ((4, [(solved, 1e-3), (solved, 2e-3), (solved, 3e-3)]),
+                              (8, [(solved, 0.1), (solved, 0.2), (limited, 3.01)]),
+                              (16, [(solved, 0.5), (limited, 3.02), (limited, 3.05)]),
+                              (32, [(limited, 3.1), (limited, 3.2), ("internal_error", 0.0)])):
+            recs += [synthetic_record(planner="gbfs-ff", objects=objects, seed=s, status=status,
+                                      plans=1, tp_time_s=tp, states_registered=100)
+                     for s, (status, tp) in enumerate(runs)]
+        return recs
+
+    def test_cells_count_every_run_and_mark_censored_medians(self):
+        path = write_jsonl(os.path.join(self.dir, "synthetic_compact.jsonl"), self.sweep())
+        res = run_script(path, "--out", self.out, "--no-plots")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        md = read_text(os.path.join(self.out, "table_clutter_symbolic.md"))
+        self.assertIn("| objects | idan | gbfs-ff |", md)
+        self.assertIn("| 4 | 3/3, 40 µs | 3/3, 2.0 ms |", md)
+        self.assertIn("| 8 | 3/3, 80 µs | 2/3, 200.0 ms |", md)
+        self.assertIn("| 16 | 3/3, 160 µs | 1/3, ≥ 3.02 s |", md)
+        self.assertIn("| 32 | — | 0/3, ≥ 3.10 s |", md)
+        # beside the full table, in the table file and in the report, the compact one first
+        self.assertLess(md.index("median TP over all runs"), md.index("Table 2 layout"))
+        report = read_text(os.path.join(self.out, "report.md"))
+        self.assertIn("| 16 | 3/3, 160 µs | 1/3, ≥ 3.02 s |", report)
+
+    def test_compact_cells_are_the_full_tables_numbers(self):
+        series = tamp_report.split_by_group(self.sweep())[("clutter", "symbolic")]
+        full, summaries = tamp_report.table2_markdown("clutter", "symbolic", series, None)
+        compact = tamp_report.compact_markdown("clutter", "symbolic", summaries)
+
+        def table(markdown):
+            lines = [l for l in markdown.splitlines() if l.startswith("| ")]
+            header = [c.strip() for c in lines[0].strip("|").split("|")]
+            return [dict(zip(header, (c.strip() for c in l.strip("|").split("|"))))
+                    for l in lines[1:]]
+
+        def seconds(text):  # "≥ 3.02 s" -> (3.02, True)
+            bound = text.startswith("≥ ")
+            number, unit = text.removeprefix("≥ ").split(" ")
+            return float(number) * {"µs": 1e-6, "ms": 1e-3, "s": 1.0}[unit], bound
+
+        cells = 0
+        for full_row, row in zip(table(full), table(compact)):
+            self.assertEqual(full_row["Objects"], row["objects"])
+            for name in summaries:
+                if row[name] == "—":
+                    self.assertEqual(full_row[f"{name}: solved"], "—")
+                    continue
+                solved, median = row[name].split(", ")
+                self.assertEqual(solved, full_row[f"{name}: solved"])
+                value, bound = seconds(median)
+                full_median = full_row[f"{name}: TP median, all runs"]
+                self.assertEqual(bound, full_median.startswith("≥ "))
+                self.assertAlmostEqual(value, float(full_median.removeprefix("≥ ")),
+                                       delta=0.01 * value)
+                cells += 1
+        self.assertEqual(cells, 7)
 
 
 class BadInputTest(unittest.TestCase):
