@@ -31,8 +31,8 @@ ClutterInstance paddedInstance(std::size_t objects) {
   return instance;
 }
 
-void BM_ClutterIdanPerGraph(benchmark::State& state) {
-  const ClutterProblem problem(paddedInstance(static_cast<std::size_t>(state.range(0))));
+// TMP-IDAN on `problem`, repeated: the per-graph counters summed over the iterations.
+void perGraph(benchmark::State& state, const ClutterProblem& problem) {
   ClutterRunConfig config;
   tamp::domains::RunRecord r;
   double core = 0.0, kb = 0.0, graphs = 0.0;  // summed over the iterations: one run is noisy
@@ -49,9 +49,26 @@ void BM_ClutterIdanPerGraph(benchmark::State& state) {
   state.counters["core_per_graph_s"] = core / graphs;
   state.counters["run_wall_s"] = r.wall_time_s;
 }
+
+void BM_ClutterIdanPerGraph(benchmark::State& state) {
+  perGraph(state, ClutterProblem(paddedInstance(static_cast<std::size_t>(state.range(0)))));
+}
 BENCHMARK(BM_ClutterIdanPerGraph)
     ->RangeMultiplier(4)
     ->Range(64, 65536)
+    ->Unit(benchmark::kMillisecond);
+
+// The main job's instances (seed 1), whose blocking set grows with the table: the knowledge
+// base's work per graph should grow with the blocking set no faster than its logarithm.
+void BM_ClutterIdanPerGraphGrowingBlockingSet(benchmark::State& state) {
+  ClutterInstanceOptions options;
+  options.objects = static_cast<std::size_t>(state.range(0));
+  options.seed = 1;
+  perGraph(state, ClutterProblem(generateClutterInstance(options)));
+}
+BENCHMARK(BM_ClutterIdanPerGraphGrowingBlockingSet)
+    ->RangeMultiplier(4)
+    ->Range(64, 4096)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace
