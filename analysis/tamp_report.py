@@ -28,6 +28,7 @@ import re
 import sys
 from collections import OrderedDict, defaultdict
 
+EXIT_USAGE = 2
 EXIT_BAD_INPUT = 3
 SCHEMA_VERSIONS = (1, 2)
 
@@ -153,6 +154,10 @@ def read_records(paths):
                 rec = json.loads(line)
             except json.JSONDecodeError as e:
                 raise InputError(f"{where}: expected one JSON object per line ({e.msg}, column {e.colno})")
+            except RecursionError:
+                raise InputError(f"{where}: expected one JSON object per line (nested too deeply)")
+            except ValueError as e:  # e.g. an integer of more digits than Python converts
+                raise InputError(f"{where}: expected one JSON object per line ({str(e)[:80]})")
             validate_record(rec, where)
             records.append(normalize_record(rec))
     if not records:
@@ -895,10 +900,16 @@ def fits_markdown(fits):
 
 def main(argv=None):
     args = parse_args(argv)
+    if os.path.exists(args.out) and not os.path.isdir(args.out):
+        print(f"tamp_report: --out {args.out}: exists and is not a directory", file=sys.stderr)
+        return EXIT_USAGE
     try:
         report, warnings = build_report(args)
     except InputError as e:
         print(f"tamp_report: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except OSError as e:  # the output folder or a file in it cannot be made or written
+        print(f"tamp_report: {e.filename or args.out}: cannot write ({e.strerror})", file=sys.stderr)
         return EXIT_BAD_INPUT
     for w in warnings:
         print(f"tamp_report: warning: {w}", file=sys.stderr)

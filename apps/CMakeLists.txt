@@ -2,9 +2,20 @@
 # each subcommand's work lives in its own file behind a plain options struct.
 add_executable(tamp
   tamp_main.cpp
+  error_line.cpp
   graph_commands.cpp
+  option_values.cpp
+  output_file.cpp
   plan_command.cpp
   run_commands.cpp
 )
 target_link_libraries(tamp PRIVATE tamp::common tamp::idan tamp::pddl tamp::pddl_writers tamp::domains CLI11::CLI11 nlohmann_json::nlohmann_json tamp_warnings)
-target_compile_definitions(tamp PRIVATE TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")
+target_compile_definitions(tamp PRIVATE TAMP_VERSION="${PROJECT_VERSION}")
+
+# `cmake --install build --prefix P` gives P/bin/tamp and its data in P/share/tamp/domains,
+# where the binary looks for it (common/include/tamp/common/data_dir.h): the graph specs, PDDL
+# domains and robot models, not the domains' C++ sources.
+install(TARGETS tamp RUNTIME DESTINATION bin)
+install(DIRECTORY ${TAMP_DOMAINS_DIR}/ DESTINATION share/tamp/domains
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "*.pddl" PATTERN "*.urdf" PATTERN "*.graph"
+        PATTERN "src" EXCLUDE PATTERN "include" EXCLUDE PATTERN "pddl_writers" EXCLUDE)

@@ -1,12 +1,14 @@
 #include "graph_commands.h"
 
-#include <fstream>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <utility>
 
+#include "error_line.h"
 #include "exit_codes.h"
+#include "output_file.h"
 #include "tamp/common/process.h"
 #include "tamp/idan/dot_export.h"
 #include "tamp/idan/graph_spec_loader.h"
@@ -46,8 +48,20 @@ std::string actionsText(const HyperArc& arc) {
 }
 
 int reportError(const std::exception& e) {
-  std::cerr << "tamp: error: " << e.what() << "\n";
+  printError(std::string("tamp: error: ") + e.what());
   return kExitBadInput;
+}
+
+// A network that is not solved: 5 when the depth limit ended it, else 4 (exit_codes.h).
+int exitCodeOf(NetworkStatus status) {
+  switch (status) {
+    case NetworkStatus::kSolved:
+      return kExitOk;
+    case NetworkStatus::kDepthLimit:
+      return kExitLimit;
+    default:
+      return kExitUnsolved;
+  }
 }
 
 }  // namespace
@@ -126,13 +140,17 @@ int runDemo(const DemoOptions& options) {
     std::cout << "\n";
   }
 
-  std::ofstream dot(options.out_dot);
-  if (!dot) {
-    std::cerr << "tamp: error: " << options.out_dot << ": cannot write the DOT file\n";
-    return kExitBadInput;
+  try {
+    // The default output folder (results/) is made when missing, as a sweep's would be.
+    const std::filesystem::path parent = std::filesystem::path(options.out_dot).parent_path();
+    std::error_code ignored;
+    if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
+    OutputFile dot(options.out_dot, OutputFile::Mode::kTruncate);
+    writeNetworkDot(dot.stream(), network);
+    dot.close();
+  } catch (const OutputError& e) {
+    return reportError(e);
   }
-  writeNetworkDot(dot, network);
-  dot.close();
   std::cout << "\nDOT written to " << options.out_dot << "\n";
   if (options.svg) {
     std::string svg = options.out_dot;
@@ -146,11 +164,11 @@ int runDemo(const DemoOptions& options) {
         std::cout << "SVG not written: Graphviz' dot is not installed\n";
         break;
       case SvgResult::kFailed:
-        std::cerr << "tamp: error: " << svg << ": Graphviz' dot could not write the SVG\n";
+        printError("tamp: error: " + svg + ": Graphviz' dot could not write the SVG");
         return kExitBadInput;
     }
   }
-  return network.status() == NetworkStatus::kSolved ? kExitOk : kExitUnsolved;
+  return exitCodeOf(network.status());
 }
 
 int runGraphCheck(const GraphCheckOptions& options) {
@@ -178,18 +196,13 @@ int runGraphCheck(const GraphCheckOptions& options) {
 int runGraphDot(const GraphDotOptions& options) {
   try {
     const auto graph = loadGraphSpec(options.spec);
-    if (options.out == "-") {
-      writeDot(std::cout, *graph);
-      return kExitOk;
-    }
-    std::ofstream out(options.out);
-    if (!out) {
-      std::cerr << "tamp: error: " << options.out << ": cannot write\n";
-      return kExitBadInput;
-    }
-    writeDot(out, *graph);
+    OutputFile out(options.out, OutputFile::Mode::kTruncate);
+    writeDot(out.stream(), *graph);
+    out.close();
     return kExitOk;
   } catch (const GraphError& e) {
+    return reportError(e);
+  } catch (const OutputError& e) {
     return reportError(e);
   }
 }

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "error_line.h"
 #include "exit_codes.h"
+#include "option_values.h"
+#include "output_file.h"
+#include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/adl_normaliser.h"
@@ -18,37 +21,30 @@
 
 namespace tamp::apps {
 
-std::optional<std::size_t> parseMemorySize(const std::string& text) {
-  if (text.empty()) return std::nullopt;
-  std::size_t pos = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &pos);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  const std::string suffix = text.substr(pos);
-  double factor = 1;
-  if (suffix == "K" || suffix == "k")
-    factor = 1024.0;
-  else if (suffix == "M" || suffix == "m")
-    factor = 1024.0 * 1024;
-  else if (suffix == "G" || suffix == "g")
-    factor = 1024.0 * 1024 * 1024;
-  else if (!suffix.empty())
-    return std::nullopt;
-  if (value <= 0) return std::nullopt;
-  return static_cast<std::size_t>(value * factor);
+namespace {
+
+// "memory limit of 4G" when one was given; "memory limit (none given: the machine's)" else.
+std::string memoryLimitText(const std::string& limit) {
+  return limit.empty() ? "memory limit (none was given: the machine ran out)"
+                       : "memory limit of " + limit;
 }
+
+// JSON text of `j`; names read from a PDDL file need not be UTF-8, so bytes that are not are
+// shown as U+FFFD instead of making the dump throw.
+std::string dumpJson(const nlohmann::json& j) {
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace
 
 int runPlan(const PlanOptions& options) {
   using namespace tamp::pddl;
   ResourceLimits limits;
   if (!options.memory_limit.empty()) {
-    const auto bytes = parseMemorySize(options.memory_limit);
+    std::string error;
+    const auto bytes = parseMemorySize(options.memory_limit, error);
     if (!bytes) {
-      std::cerr << "tamp plan: --memory-limit '" << options.memory_limit
-                << "': expected a size such as 4G or 512M\n";
+      printError("tamp plan: --memory-limit " + error);
       return kExitUsage;
     }
     limits.memory_bytes = *bytes;
@@ -69,12 +65,11 @@ int runPlan(const PlanOptions& options) {
       limits.time_seconds = std::max(options.time_limit_s - parse_s, 1e-9);
     result = solve(domain, problem, config, limits);
   } catch (const PddlError& e) {
-    std::cerr << e.what() << "\n";
+    printError(e.what());
     return kExitBadInput;
   } catch (const std::bad_alloc&) {
     // Parsing ran out; grounding and search report this themselves.
-    std::cerr << "tamp plan: memory limit"
-              << (options.memory_limit.empty() ? "" : " of " + options.memory_limit)
+    std::cerr << "tamp plan: " << memoryLimitText(options.memory_limit)
               << " reached before the search\n";
     return kExitLimit;
   }
@@ -88,13 +83,13 @@ int runPlan(const PlanOptions& options) {
       j["phase"] = "grounding";
       j["parse_s"] = parse_s;
       j["grounding_s"] = result.grounding_seconds;
-      std::cout << j.dump() << "\n";
+      std::cout << dumpJson(j) << "\n";
     }
     if (result.status == SearchStatus::kTimeout)
       std::cerr << "tamp plan: time limit of " << options.time_limit_s
                 << " s reached while grounding\n";
     else
-      std::cerr << "tamp plan: memory limit of " << options.memory_limit
+      std::cerr << "tamp plan: " << memoryLimitText(options.memory_limit)
                 << " reached while grounding\n";
     return exitCodeOf(status);
   }
@@ -141,7 +136,7 @@ int runPlan(const PlanOptions& options) {
     j["state_variables"] = s.state_variables;
     j["search_bytes"] = s.search_bytes;
     j["peak_memory_mb"] = static_cast<double>(peak) / (1024.0 * 1024.0);
-    std::cout << j.dump() << "\n";
+    std::cout << dumpJson(j) << "\n";
   } else {
     std::cout << "; parse " << parse_s << " s, grounding " << result.grounding_seconds
               << " s: " << g.fluent_atoms << " atoms (" << g.static_atoms
@@ -176,7 +171,7 @@ int runPlan(const PlanOptions& options) {
       std::cerr << "tamp plan: time limit of " << options.time_limit_s << " s reached\n";
       break;
     case domains::RunStatus::kMemoryLimit:
-      std::cerr << "tamp plan: memory limit of " << options.memory_limit << " reached\n";
+      std::cerr << "tamp plan: " << memoryLimitText(options.memory_limit) << " reached\n";
       break;
     default:
       break;
@@ -191,8 +186,8 @@ int runPddlWrite(const PddlWriteOptions& options) {
     const std::string encoding = options.encoding.empty()
                                      ? domains::pddl_writers::encodingNames(options.domain).front()
                                      : options.encoding;
-    const std::string source = std::string(TAMP_DOMAINS_DIR) + "/" +
-                               domains::pddl_writers::domainFile(options.domain, encoding);
+    const std::string source =
+        common::domainsDir() + "/" + domains::pddl_writers::domainFile(options.domain, encoding);
     const std::string problem =
         domains::pddl_writers::writeProblem(options.domain, encoding, options.size, options.seed);
     const std::string domain_text = readTextFile(source);
@@ -204,17 +199,17 @@ int runPddlWrite(const PddlWriteOptions& options) {
         stem + "-" + std::to_string(options.size) + "-" + std::to_string(options.seed) + ".pddl";
     for (const auto& [path, text] :
          {std::pair{domain_out, domain_text}, std::pair{problem_out, problem}}) {
-      std::ofstream out(path);
-      out << text;
-      if (!out) {
-        std::cerr << path << ":1:1: cannot write the file\n";
-        return kExitBadInput;
-      }
+      OutputFile out(path, OutputFile::Mode::kTruncate);
+      out.stream() << text;
+      out.close();
     }
     std::cout << domain_out << "\n" << problem_out << "\n";
     return kExitOk;
   } catch (const PddlError& e) {
-    std::cerr << "tamp pddl-write: " << e.what() << "\n";
+    printError(std::string("tamp pddl-write: ") + e.what());
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    printError(std::string("tamp pddl-write: error: ") + e.what());
     return kExitBadInput;
   }
 }

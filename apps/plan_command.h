@@ -2,7 +2,6 @@
 // `tamp plan DOMAIN PROBLEM`: the grounded PDDL baseline on one problem, and `tamp pddl-write`:
 // the PDDL encodings of the testbed's domains written to files for any external planner.
 #include <cstddef>
-#include <optional>
 #include <string>
 
 namespace tamp::apps {
@@ -19,9 +18,6 @@ struct PlanOptions {
   bool json = false;                ///< one JSON object on stdout instead of the IPC plan text
   bool strict = false;  ///< reject what is otherwise accepted with a warning (pddl::ParseOptions)
 };
-
-/// "4G" -> bytes; std::nullopt if malformed.
-std::optional<std::size_t> parseMemorySize(const std::string& text);
 
 /// Parses, grounds, searches, validates and prints. Exit code from exit_codes.h.
 int runPlan(const PlanOptions& options);

@@ -1,12 +1,29 @@
 #include "run_commands.h"
 
-#include <fstream>
+#include <unistd.h>
+
+#include <condition_variable>
+#include <csignal>
+#include <cstring>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stop_token>
+#include <thread>
 
+#include "error_line.h"
 #include "exit_codes.h"
+#include "option_values.h"
+#include "output_file.h"
+#include "tamp/common/process.h"
+#include "tamp/common/stopwatch.h"
+#include "tamp/common/text_file.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/pddl_error.h"
@@ -35,13 +52,20 @@ std::string plannerChoices() {
 // Checks what only a run can check; one clear line and the exit code on failure.
 int validate(const RunOptions& o) {
   if (o.domain != "clutter") {
-    std::cerr << "tamp: --domain " << o.domain
-              << ": only clutter runs end to end so far (hanoi, kitchen and multi_clutter have "
-                 "graph specs and PDDL encodings, not yet a world)\n";
+    printError("tamp: --domain " + o.domain +
+               ": only clutter runs end to end so far (hanoi, kitchen and multi_clutter have "
+               "graph specs and PDDL encodings, not yet a world)");
     return kExitUsage;
   }
   if (o.planner != "idan" && !clutter::parsePddlPlannerName(o.planner)) {
-    std::cerr << "tamp: --planner " << o.planner << ": " << plannerChoices() << "\n";
+    printError("tamp: --planner " + o.planner + ": " + plannerChoices());
+    return kExitUsage;
+  }
+  if (o.world == domains::WorldKind::kGeometric && o.objects > kMaxGeometricObjects) {
+    printError("tamp: --objects " + std::to_string(o.objects) +
+               ": the geometric world takes at most " + std::to_string(kMaxGeometricObjects) +
+               " objects (its table holds no more); --world symbolic takes up to " +
+               std::to_string(kMaxSymbolicObjects));
     return kExitUsage;
   }
   return kExitOk;
@@ -62,31 +86,159 @@ RunRecord runOne(const RunOptions& o) {
   return clutter::runClutterPddl(problem, config, planner);
 }
 
-// Where records go: stdout, or a file opened for appending (shards and reruns concatenate).
-class RecordSink {
- public:
-  explicit RecordSink(const std::string& path) {
-    if (path != "-") {
-      file_ = std::make_unique<std::ofstream>(path, std::ios::app);
-      if (!*file_) throw std::runtime_error(path + ": cannot open for appending");
+// The record of a run that produced none itself (an exception, a crashed or killed child):
+// what it was and what ended it, so the sweep keeps every run it started.
+RunRecord failedRun(const RunOptions& o, domains::RunStatus status, const std::string& error) {
+  RunRecord r;
+  r.domain = o.domain;
+  r.planner = o.planner;
+  r.world = o.world;
+  r.objects = o.objects;
+  r.seed = o.seed;
+  r.failures = o.failures;
+  r.status = status;
+  r.error = error;
+  return r;
+}
+
+std::string jsonLine(const RunRecord& r) {
+  std::ostringstream line;
+  domains::writeJsonLine(line, r);
+  return line.str();
+}
+
+// What identifies a run in a sweep: the fields compare varies and the failure switch. Records
+// written by another build or with other limits still count as the same run (resume them with
+// the same options).
+std::string runKey(const std::string& domain, const std::string& planner, const std::string& world,
+                   std::uint64_t objects, std::uint64_t seed, bool failures) {
+  return domain + '\t' + planner + '\t' + world + '\t' + std::to_string(objects) + '\t' +
+         std::to_string(seed) + '\t' + (failures ? "1" : "0");
+}
+
+std::string runKey(const RunOptions& o) {
+  return runKey(o.domain, o.planner, std::string(domains::toString(o.world)), o.objects, o.seed,
+                o.failures);
+}
+
+// The runs already recorded in `path` (none when it does not exist yet). Every line must be a
+// record: a file that is not one is refused rather than appended to.
+std::set<std::string> recordedRuns(const std::string& path) {
+  std::set<std::string> done;
+  if (!std::filesystem::exists(path)) return done;
+  const std::string text = common::readTextFile(path, std::uintmax_t{1} << 34);
+  std::istringstream in(text);
+  std::size_t number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++number;
+    if (line.empty()) continue;
+    try {
+      const auto j = nlohmann::json::parse(line);
+      done.insert(runKey(j.at("domain").get<std::string>(), j.at("planner").get<std::string>(),
+                         j.at("world").get<std::string>(), j.at("objects").get<std::uint64_t>(),
+                         j.at("seed").get<std::uint64_t>(), j.at("failures").get<bool>()));
+    } catch (const nlohmann::json::exception&) {
+      throw common::FileReadError(path + ":" + std::to_string(number),
+                                  "expected a run record (one JSON object with domain, planner, "
+                                  "world, objects, seed and failures) per line");
     }
   }
-  std::ostream& stream() { return file_ ? *file_ : std::cout; }
+  return done;
+}
+
+std::string selfPath() {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("tamp") : exe.string();
+}
+
+std::string numberText(double value) {
+  std::ostringstream text;
+  text << std::setprecision(17) << value;
+  return text.str();
+}
+
+// One run as a child `tamp run` writing its record to a scratch file: a crash (a signal), an
+// exit 1, a missing record or a hang past `timeout_s` (killed) becomes this run's record.
+std::string runIsolated(const RunOptions& o, double timeout_s) {
+  const std::string scratch = (std::filesystem::temp_directory_path() /
+                               ("tamp-isolated-" + std::to_string(getpid()) + ".jsonl"))
+                                  .string();
+  std::vector<std::string> argv{selfPath(),      "run",
+                                "--domain",      o.domain,
+                                "--world",       std::string(domains::toString(o.world)),
+                                "--planner",     o.planner,
+                                "--objects",     std::to_string(o.objects),
+                                "--seed",        std::to_string(o.seed),
+                                "--candidates",  std::to_string(o.candidates),
+                                "--depth-limit", std::to_string(o.depth_limit),
+                                "--time-limit",  numberText(o.time_limit_s),
+                                "--out",         "-"};
+  if (o.failures) argv.push_back("--failures");
+  const Stopwatch wall;
+  const common::ProcessResult child = common::runProcess(argv, scratch, "", timeout_s);
+  std::string record;
+  try {
+    record = common::readTextFile(scratch);
+  } catch (const common::FileReadError&) {
+  }
+  std::filesystem::remove(scratch);
+  while (!record.empty() && record.back() == '\n') record.pop_back();
+  const bool one_record =
+      !record.empty() && record.find('\n') == std::string::npos && nlohmann::json::accept(record);
+  const bool run_ended = child.started && !child.timed_out && child.term_signal == 0 &&
+                         (child.exit_code == kExitOk || child.exit_code == kExitUnsolved ||
+                          child.exit_code == kExitLimit);
+  if (run_ended && one_record) return record + "\n";
+  RunRecord r;
+  if (child.timed_out) {
+    r = failedRun(o, domains::RunStatus::kTimeLimit,
+                  "killed after " + numberText(timeout_s) + " s (--isolate-timeout)");
+  } else {
+    std::string why = !child.started ? "could not start " + argv[0]
+                      : child.term_signal != 0
+                          ? std::string("ended by signal ") + std::to_string(child.term_signal) +
+                                " (" + strsignal(child.term_signal) + ")"
+                      : !one_record
+                          ? "exit code " + std::to_string(child.exit_code) + " without a run record"
+                          : "exit code " + std::to_string(child.exit_code);
+    r = failedRun(o, domains::RunStatus::kInternalError, "isolated run " + why);
+  }
+  r.wall_time_s = wall.seconds();
+  return jsonLine(r);
+}
+
+// Prints how long a run has been going every `period`, on stderr: a geometric run at 32
+// objects plans motions for minutes, and a command that says nothing that long looks hung.
+class Heartbeat {
+ public:
+  Heartbeat(std::string what, std::chrono::seconds period)
+      : thread_([what = std::move(what), period, this](std::stop_token stop) {
+          const Stopwatch watch;
+          std::unique_lock lock(mutex_);
+          while (!stop.stop_requested()) {
+            wake_.wait_for(lock, stop, period, [] { return false; });
+            if (!stop.stop_requested())
+              std::cerr << what << ": running, " << static_cast<long>(watch.seconds()) << " s"
+                        << std::endl;
+          }
+        }) {}
 
  private:
-  std::unique_ptr<std::ofstream> file_;
+  std::mutex mutex_;
+  std::condition_variable_any wake_;
+  std::jthread thread_;  // last: stopped and joined before the members it uses go
 };
 
-bool parseShard(const std::string& text, std::size_t& k, std::size_t& n) {
-  const auto slash = text.find('/');
-  if (slash == std::string::npos) return false;
-  try {
-    k = std::stoul(text.substr(0, slash));
-    n = std::stoul(text.substr(slash + 1));
-  } catch (const std::exception&) {
-    return false;
-  }
-  return n >= 1 && k >= 1 && k <= n;
+void printProgress(std::size_t done, std::size_t total, const nlohmann::json& r) {
+  const bool idan = r.value("planner", "") == "idan";
+  std::cerr << "[" << done << "/" << total << "] " << std::left << std::setw(14)
+            << r.value("planner", "") << " objects " << std::setw(5) << r.value("objects", 0)
+            << " seed " << r.value("seed", std::uint64_t{0}) << "  " << std::setw(16)
+            << r.value("status", "") << (idan ? " d " : " plans ") << std::setw(5)
+            << r.value(idan ? "depth" : "plans", 0) << " TP " << std::setprecision(4)
+            << r.value("tp_time_s", 0.0) << " s, re-arranged " << r.value("objects_rearranged", 0)
+            << "/" << r.value("blocking_set_size", 0) << std::endl;
 }
 
 }  // namespace
@@ -94,90 +246,122 @@ bool parseShard(const std::string& text, std::size_t& k, std::size_t& n) {
 int runRun(const RunOptions& options) {
   if (const int code = validate(options); code != kExitOk) return code;
   try {
-    RecordSink sink(options.out);
-    const RunRecord r = runOne(options);
+    OutputFile sink(options.out, OutputFile::Mode::kAppend);
+    const std::string what = "tamp run: " + options.planner + " on " +
+                             std::to_string(options.objects) + " objects, seed " +
+                             std::to_string(options.seed) + ", " +
+                             std::string(domains::toString(options.world)) + " world";
+    if (options.world == domains::WorldKind::kGeometric)
+      std::cerr << what << ": started (motion planning takes minutes at 32 objects)" << std::endl;
+    RunRecord r;
+    {
+      const Heartbeat heartbeat(what, std::chrono::seconds(30));
+      r = runOne(options);
+    }
     domains::writeJsonLine(sink.stream(), r);
-    if (r.status != domains::RunStatus::kSolved)
-      std::cerr << "tamp run: " << options.planner << " on " << options.objects << " objects, seed "
-                << options.seed << ": " << r.status << "\n";
+    sink.close();
+    if (r.status != domains::RunStatus::kSolved) std::cerr << what << ": " << r.status << "\n";
     return exitCodeOf(r.status);
   } catch (const idan::GraphError& e) {
-    std::cerr << "tamp: error: " << e.what() << "\n";
+    printError(std::string("tamp: error: ") + e.what());
     return kExitBadInput;
   } catch (const pddl::PddlError& e) {
-    std::cerr << "tamp: error: " << e.what() << "\n";
+    printError(std::string("tamp: error: ") + e.what());
+    return kExitBadInput;
+  } catch (const geometry::GeometryError& e) {
+    // A robot model that cannot be read, or a scene the generator cannot build.
+    printError(std::string("tamp: error: ") + e.what());
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    printError(std::string("tamp run: error: ") + e.what());
     return kExitBadInput;
   }
 }
 
 int runCompare(const CompareOptions& options) {
-  std::size_t shard_k = 1, shard_n = 1;
-  if (!parseShard(options.shard, shard_k, shard_n)) {
-    std::cerr << "tamp compare: --shard " << options.shard << ": expected k/n with 1 <= k <= n\n";
+  std::string shard_error;
+  const auto shard = parseShard(options.shard, 1'000'000, shard_error);
+  if (!shard) {
+    printError("tamp compare: --shard " + shard_error);
     return kExitUsage;
   }
-  for (const std::string& planner : options.planners) {
-    RunOptions probe = options.base;
-    probe.planner = planner;
-    if (const int code = validate(probe); code != kExitOk) return code;
+  if (options.resume && options.base.out == "-") {
+    printError("tamp compare: --resume needs --out FILE: the records of the runs already done");
+    return kExitUsage;
   }
+  for (const std::string& planner : options.planners)
+    for (std::size_t objects : options.objects) {
+      RunOptions probe = options.base;
+      probe.planner = planner;
+      probe.objects = objects;
+      if (const int code = validate(probe); code != kExitOk) return code;
+    }
+  const double timeout_s = options.isolate_timeout_s > 0 ? options.isolate_timeout_s
+                                                         : 10 * options.base.time_limit_s + 60;
   try {
-    RecordSink sink(options.base.out);
+    const std::set<std::string> recorded =
+        options.resume ? recordedRuns(options.base.out) : std::set<std::string>{};
+    OutputFile sink(options.base.out, OutputFile::Mode::kAppend);
     // One discarded warm-up run per planner: the first run of a process pays for page faults
     // and lazy initialisation, which would otherwise land in the smallest size's timings.
-    for (const std::string& planner : options.planners) {
-      RunOptions warm_up = options.base;
-      warm_up.planner = planner;
-      warm_up.objects = 4;
-      warm_up.seed = 0;
-      runOne(warm_up);
-    }
+    // (An isolated run is a process of its own and pays them itself.)
+    if (!options.isolate)
+      for (const std::string& planner : options.planners) {
+        RunOptions warm_up = options.base;
+        warm_up.planner = planner;
+        warm_up.objects = 4;
+        warm_up.seed = 0;
+        runOne(warm_up);
+      }
     const std::size_t total = options.objects.size() * options.seeds * options.planners.size();
-    std::size_t index = 0, done = 0, failed_runs = 0;
+    const std::size_t in_shard = (total + shard->n - shard->k) / shard->n;
+    std::size_t index = 0, done = 0, failed_runs = 0, skipped = 0;
     for (std::size_t objects : options.objects)
       for (std::uint64_t seed = 1; seed <= options.seeds; ++seed)
         for (const std::string& planner : options.planners) {
-          if (index++ % shard_n != shard_k - 1) continue;
+          if (index++ % shard->n != shard->k - 1) continue;
           RunOptions o = options.base;
           o.objects = objects;
           o.seed = seed;
           o.planner = planner;
-          RunRecord r;
-          try {
-            r = runOne(o);
-          } catch (const std::exception& e) {
-            // One broken run must not cost the sweep the runs after it, nor vanish from it: its
-            // record says what it was and what went wrong.
-            ++failed_runs;
-            r = RunRecord{};
-            r.domain = o.domain;
-            r.planner = planner;
-            r.world = o.world;
-            r.objects = objects;
-            r.seed = seed;
-            r.failures = o.failures;
-            r.status = domains::RunStatus::kInternalError;
-            r.error = e.what();
-            std::cerr << "tamp compare: " << planner << " on " << objects << " objects, seed "
-                      << seed << ": internal error: " << e.what() << "\n";
+          ++done;
+          if (recorded.count(runKey(o))) {
+            ++skipped;
+            continue;
           }
-          domains::writeJsonLine(sink.stream(), r);
-          sink.stream().flush();
-          std::cerr << "[" << ++done << "/" << (total + shard_n - shard_k) / shard_n << "] "
-                    << std::left << std::setw(14) << planner << " objects " << std::setw(5)
-                    << objects << " seed " << seed << "  " << std::setw(16) << r.status
-                    << (r.planner == "idan" ? " d " : " plans ") << std::setw(5)
-                    << (r.planner == "idan" ? r.depth : r.plans) << " TP " << std::setprecision(4)
-                    << r.tp_time_s << " s, re-arranged " << r.objects_rearranged << "/"
-                    << r.blocking_set_size << "\n";
+          std::string line;
+          if (options.isolate) {
+            line = runIsolated(o, timeout_s);
+          } else {
+            try {
+              line = jsonLine(runOne(o));
+            } catch (const std::exception& e) {
+              // One broken run must not cost the sweep the runs after it, nor vanish from it.
+              line = jsonLine(failedRun(o, domains::RunStatus::kInternalError, e.what()));
+            }
+          }
+          const auto record = nlohmann::json::parse(line);
+          if (record.value("status", "") == "internal_error") {
+            ++failed_runs;
+            printError("tamp compare: " + planner + " on " + std::to_string(objects) +
+                       " objects, seed " + std::to_string(seed) +
+                       ": internal error: " + record.value("error", ""));
+          }
+          sink.stream() << line;
+          sink.flush();
+          printProgress(done, in_shard, record);
         }
+    sink.close();
+    if (skipped > 0)
+      std::cerr << "tamp compare: " << skipped << " runs already in " << options.base.out
+                << " skipped (--resume)\n";
     if (failed_runs > 0) {
       std::cerr << "tamp compare: " << failed_runs << " runs ended in an internal error\n";
       return kExitInternalError;
     }
     return kExitOk;
   } catch (const std::exception& e) {
-    std::cerr << "tamp compare: error: " << e.what() << "\n";
+    printError(std::string("tamp compare: error: ") + e.what());
     return kExitBadInput;
   }
 }

@@ -9,6 +9,12 @@
 
 namespace tamp::apps {
 
+/// The largest --objects: symbolic instances (the generator is near-linear; a million objects
+/// is far beyond where the PDDL baseline can ground), and geometric scenes (the paper's largest;
+/// the scene generator cannot place more on its table).
+inline constexpr std::size_t kMaxSymbolicObjects = 1'000'000;
+inline constexpr std::size_t kMaxGeometricObjects = 64;
+
 struct RunOptions {
   std::string domain = "clutter";
   std::string planner =
@@ -31,9 +37,16 @@ struct CompareOptions {
   std::size_t seeds = 3;  ///< seeds 1..seeds
   std::vector<std::string> planners{"idan", "astar-ff", "astar-blind"};
   std::string shard = "1/1";  ///< k/n: this process runs every n-th run, starting at the k-th
+  /// Each run in a child process (`tamp run`), killed after `isolate_timeout_s`: a crash or a
+  /// hang costs that run (recorded internal_error / time_limit), not the sweep.
+  bool isolate = false;
+  double isolate_timeout_s = 0;  ///< 0: 10 x --time-limit + 60 s
+  /// Skip the runs whose record is already in `base.out` (same domain, planner, world, objects,
+  /// seed and failures): a stopped sweep goes on where it stopped.
+  bool resume = false;
 };
-/// Every planner on every (size, seed), in one process so ratios come from one machine state.
-/// Progress goes to stderr. Exit code 0 unless a run could not be made.
+/// Every planner on every (size, seed), in one process so ratios come from one machine state
+/// (unless isolated). Progress goes to stderr. Exit code 0 unless a run could not be made.
 int runCompare(const CompareOptions& options);
 
 }  // namespace tamp::apps

@@ -2,27 +2,105 @@
 // ~10 s of compile time per translation unit); each subcommand's work is a function in its own
 // file taking a plain options struct. Exit codes: exit_codes.h.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <exception>
 #include <iostream>
+#include <limits>
 
+#include "error_line.h"
 #include "exit_codes.h"
 #include "graph_commands.h"
+#include "option_values.h"
+#include "output_file.h"
 #include "plan_command.h"
 #include "run_commands.h"
+#include "tamp/common/data_dir.h"
+#include "tamp/domains/run_record.h"
 #include "tamp/domains/world_kind.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/search/search_factory.h"
 
+namespace {
+
+using namespace tamp::apps;
+
+// The checks of every numeric option (option_values.h): the text is checked before CLI11
+// converts it, so what CLI11 converts is in range and exact.
+CLI::Validator integerIn(std::uint64_t min, std::uint64_t max) {
+  return CLI::Validator(
+      [=](std::string& text) {
+        std::string error;
+        parseInteger(text, min, max, error);
+        return error;
+      },
+      std::to_string(min) + ".." + std::to_string(max));
+}
+
+CLI::Validator realIn(double min, double max) {
+  return CLI::Validator(
+      [=](std::string& text) {
+        std::string error;
+        parseReal(text, min, max, error);
+        return error;
+      },
+      formatNumber(min) + ".." + formatNumber(max));
+}
+
+CLI::Validator memorySize() {
+  return CLI::Validator(
+      [](std::string& text) {
+        std::string error;
+        parseMemorySize(text, error);
+        return error;
+      },
+      "SIZE");
+}
+
+// CLI11 says "A subcommand is required" for `tamp nosuch` (the word is taken for a missing
+// subcommand): name the word and the commands instead. Returns the message, empty when every
+// leading word is a subcommand.
+std::string unknownSubcommand(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* current = &app;
+  for (int i = 1; i < argc && !current->get_subcommands({}).empty(); ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') break;
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : current->get_subcommands({}))
+      if (sub->get_name() == word) next = sub;
+    if (next == nullptr) {
+      std::string names;
+      const auto subs = current->get_subcommands({});
+      for (std::size_t k = 0; k < subs.size(); ++k)
+        names += (k == 0 ? "" : k + 1 == subs.size() ? " or " : ", ") + subs[k]->get_name();
+      const std::string parent = current == &app ? "tamp" : "tamp " + current->get_name();
+      return parent + ": unknown command '" + word + "': expected " + names + " (" + parent +
+             " --help)";
+    }
+    current = next;
+  }
+  return {};
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  using namespace tamp::apps;
   CLI::App app{"tamp: TMP-IDAN vs a grounded PDDL A* baseline on one geometric backend"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("tamp " TAMP_VERSION " (commit ") +
+                                        tamp::domains::codeVersion() + ")");
+  // One line per command-line error, long values cut (error_line.h).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return cutLongTokens(std::string("tamp: ") + e.what() + " (tamp --help)") + "\n";
+  });
+  constexpr std::uint64_t kMaxU64 = std::numeric_limits<std::uint64_t>::max();
+  constexpr double kMaxSeconds = 1e7;  // 116 days: a time limit above this is a typo
   int exit_code = kExitOk;
 
   // --- subcommands are registered below, one block each ---
 
   // AND/OR graph network (idan): demo, graph check, graph dot.
-  DemoOptions demo{TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml", "results/clutter_network.dot"};
+  DemoOptions demo{tamp::common::domainsDir() + "/clutter/clutter.graph.yaml",
+                   "results/clutter_network.dot"};
   CLI::App* demo_cmd = app.add_subcommand(
       "demo",
       "Grow a clutter AND/OR graph network through a scripted sequence of re-arrangements and "
@@ -75,7 +153,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(tamp::pddl::heuristicNames()));
   plan_cmd->add_option("--weight", plan.weight, "Weight W of wastar / lazy-wastar (g + W h)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, 1'000'000));
   plan_cmd->add_flag("--preferred", plan.preferred,
                      "Use the heuristic's preferred operators (h_FF, lmcount): preferred-only "
                      "open lists alternated with the others, boosted by 1000 after progress");
@@ -83,9 +161,11 @@ int main(int argc, char** argv) {
       ->add_option("--time-limit", plan.time_limit_s,
                    "Seconds for parse + grounding + search (0: none)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  plan_cmd->add_option("--memory-limit", plan.memory_limit,
-                       "Resident memory limit, e.g. 4G or 512M");
+      ->check(realIn(0, kMaxSeconds));
+  plan_cmd
+      ->add_option("--memory-limit", plan.memory_limit,
+                   "Resident memory limit, e.g. 4G or 512M (at most 1T)")
+      ->check(memorySize());
   plan_cmd->add_flag("--json", plan.json, "Print one JSON object instead of the plan text");
   plan_cmd->add_flag("--strict", plan.strict,
                      "Reject a negative condition in a domain that does not declare "
@@ -101,16 +181,17 @@ int main(int argc, char** argv) {
   write_cmd->add_option("--encoding", write.encoding, "Encoding variant (see domains/README.md)");
   write_cmd->add_option("--size", write.size, "Objects / discs / items")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, kMaxSymbolicObjects));
   write_cmd->add_option("--seed", write.seed, "Seed of the generated problem")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integerIn(0, std::numeric_limits<unsigned>::max()));
   write_cmd->add_option("-o,--out-dir", write.out_dir, "Directory to write into")
       ->capture_default_str();
   write_cmd->callback([&] { exit_code = runPddlWrite(write); });
 
   // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
   RunOptions run;
-  auto addRunOptions = [](CLI::App* cmd, RunOptions& o, bool single) {
+  auto addRunOptions = [&](CLI::App* cmd, RunOptions& o, bool single) {
     cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
     // The world kind is parsed here, once; CLI11 stores an enum through its integer value.
     const CLI::Validator world_kind(
@@ -133,11 +214,14 @@ int main(int argc, char** argv) {
                       "landmarks, preferred operators); append @conditional|@counts|@chain for "
                       "another encoding")
           ->capture_default_str();
-      cmd->add_option("--objects", o.objects, "Objects on the table")
+      cmd->add_option("--objects", o.objects,
+                      "Objects on the table (geometric world: at most " +
+                          std::to_string(kMaxGeometricObjects) + ")")
           ->capture_default_str()
-          ->check(CLI::PositiveNumber);
+          ->check(integerIn(1, kMaxSymbolicObjects));
       cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")
-          ->capture_default_str();
+          ->capture_default_str()
+          ->check(integerIn(0, kMaxU64));
     }
     cmd->add_flag("--failures", o.failures,
                   "Turn on the seeded execution-failure model (grasp/push 0.3, place/hand-over 0.1 "
@@ -145,14 +229,14 @@ int main(int argc, char** argv) {
     cmd->add_option("--candidates", o.candidates,
                     "Candidate motions per transition before it counts as failed (Workflow 1's P)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(integerIn(1, 1000));
     cmd->add_option("--depth-limit", o.depth_limit,
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(integerIn(1, 1'000'000'000));
     cmd->add_option("--time-limit", o.time_limit_s, "PDDL task-planning seconds per run")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(realIn(0.001, kMaxSeconds));
     cmd->add_option("--out", o.out, "JSON Lines file to append to ('-': stdout)")
         ->capture_default_str();
   };
@@ -169,10 +253,11 @@ int main(int argc, char** argv) {
   addRunOptions(compare_cmd, compare.base, false);
   compare_cmd->add_option("--objects", compare.objects, "Sizes, e.g. 4,8,16,32,64")
       ->delimiter(',')
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(integerIn(1, kMaxSymbolicObjects));
   compare_cmd->add_option("--seeds", compare.seeds, "Seeds 1..N per size")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(integerIn(1, 1'000'000));
   compare_cmd
       ->add_option("--planners", compare.planners, "Planners, e.g. idan,astar-ff,astar-blind")
       ->delimiter(',')
@@ -182,15 +267,36 @@ int main(int argc, char** argv) {
                    "k/n: run only every n-th run starting at the k-th (job arrays); shards "
                    "merge by concatenation")
       ->capture_default_str();
+  compare_cmd->add_flag("--isolate", compare.isolate,
+                        "Run each run in a child process: a crash is recorded internal_error, a "
+                        "run past --isolate-timeout is killed and recorded time_limit, and the "
+                        "sweep goes on");
+  compare_cmd
+      ->add_option("--isolate-timeout", compare.isolate_timeout_s,
+                   "Seconds after which an isolated run is killed (default: 10 x --time-limit "
+                   "+ 60)")
+      ->check(realIn(0.1, kMaxSeconds));
+  compare_cmd->add_flag("--resume", compare.resume,
+                        "Skip the runs already recorded in --out (same domain, planner, world, "
+                        "objects, seed, failures)");
   compare_cmd->callback([&] { exit_code = runCompare(compare); });
 
+  if (const std::string unknown = unknownSubcommand(app, argc, argv); !unknown.empty()) {
+    printError(unknown);
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
+    // What the command wrote to stdout must have arrived (a full disk, a closed pipe).
+    flushStdout();
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
+  } catch (const OutputError& e) {
+    printError(std::string("tamp: error: ") + e.what());
+    return exit_code == kExitOk ? kExitBadInput : exit_code;
   } catch (const std::exception& e) {
-    std::cerr << "tamp: internal error: " << e.what() << "\n";
+    printError(std::string("tamp: internal error: ") + e.what());
     return kExitInternalError;
   }
   return exit_code;

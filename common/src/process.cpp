@@ -4,7 +4,11 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <thread>
 
 extern char** environ;
 
@@ -27,7 +31,7 @@ class FileActions {
 }  // namespace
 
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& stdout_path,
-                         const std::string& stderr_path) {
+                         const std::string& stderr_path, double timeout_s) {
   ProcessResult result;
   if (argv.empty()) return result;
   FileActions actions;
@@ -42,11 +46,35 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
   pid_t pid = 0;
   if (posix_spawnp(&pid, args[0], actions.get(), nullptr, args.data(), environ) != 0) return result;
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return result;
+  if (timeout_s > 0) {
+    // Polled: waitpid has no timeout, and a SIGALRM or SIGCHLD handler would be process-wide
+    // state a library must not take over. The poll interval grows to 20 ms, a small cost
+    // against runs of seconds.
+    using Clock = std::chrono::steady_clock;
+    const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+    auto pause = std::chrono::microseconds(200);
+    for (;;) {
+      const pid_t done = waitpid(pid, &status, WNOHANG);
+      if (done == pid) break;
+      if (done < 0 && errno != EINTR) return result;
+      if (Clock::now() >= deadline) {
+        kill(pid, SIGKILL);
+        result.timed_out = true;
+        while (waitpid(pid, &status, 0) < 0)
+          if (errno != EINTR) return result;
+        break;
+      }
+      std::this_thread::sleep_for(pause);
+      pause = std::min(pause * 2, std::chrono::microseconds(20'000));
+    }
+  } else {
+    while (waitpid(pid, &status, 0) < 0)
+      if (errno != EINTR) return result;
+  }
   // glibc's posix_spawnp reports a program it cannot execute as an error above, not as 127.
   result.started = true;
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) result.term_signal = WTERMSIG(status);
   return result;
 }
 

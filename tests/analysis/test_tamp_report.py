@@ -369,6 +369,26 @@ class BadInputTest(unittest.TestCase):
     def test_empty_input(self):
         self.expect_error("\n", "FILE: no run records (empty input)")
 
+    def test_deeply_nested_json(self):
+        self.expect_error("[" * 100000 + "]" * 100000 + "\n", "FILE:1: expected one JSON object per line (nested too deeply)")
+
+    def test_huge_integer(self):
+        line = json.dumps(synthetic_record()).replace('"depth": 1', '"depth": 1' + "0" * 5000)
+        self.expect_error(line + "\n", "FILE:1: expected one JSON object per line")
+
+    def test_out_is_a_file_or_cannot_be_made(self):
+        path = os.path.join(self.dir, "synthetic.jsonl")
+        with open(path, "w") as f:
+            f.write(json.dumps(synthetic_record()) + "\n")
+        res = run_script(path, "--out", path, "--no-plots")
+        self.assertEqual(res.returncode, 2, res.stderr)
+        self.assertIn("exists and is not a directory", res.stderr)
+        blocked = os.path.join(path, "below_a_file")  # a folder below a file cannot be made
+        res = run_script(path, "--out", blocked, "--no-plots")
+        self.assertEqual(res.returncode, 3, res.stderr)
+        self.assertIn(f"{blocked}: cannot write", res.stderr)
+        self.assertEqual(len(res.stderr.strip().splitlines()), 1, res.stderr)
+
     def test_missing_file(self):
         res = run_script(os.path.join(self.dir, "nope.jsonl"), "--out", self.dir)
         self.assertEqual(res.returncode, 3)

@@ -1,3 +1,17 @@
-tamp_add_test(test_apps_cli SOURCES cli_run_test.cpp LIBS tamp_test_support nlohmann_json::nlohmann_json)
+tamp_add_test(test_apps_cli SOURCES cli_run_test.cpp cli_bad_input_test.cpp cli_write_errors_test.cpp
+              LIBS tamp_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(test_apps_cli PRIVATE TAMP_BINARY="$<TARGET_FILE:tamp>")
 add_dependencies(test_apps_cli tamp)
+
+# The option parser and the error line, compiled from apps/ (the `tamp` binary is no library).
+tamp_add_test(test_apps_options
+              SOURCES option_values_test.cpp ${CMAKE_SOURCE_DIR}/apps/option_values.cpp
+                      ${CMAKE_SOURCE_DIR}/apps/error_line.cpp)
+target_include_directories(test_apps_options PRIVATE ${CMAKE_SOURCE_DIR}/apps)
+
+# An installed or copied binary reads its data from share/tamp/domains or TAMP_DATA_DIR.
+add_test(NAME apps.RelocatedInstall
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/relocated_install
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/relocated_install_test.cmake)
+set_tests_properties(apps.RelocatedInstall PROPERTIES LABELS geometric TIMEOUT 300)

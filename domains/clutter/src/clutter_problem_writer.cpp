@@ -2,6 +2,7 @@
 
 #include <optional>
 
+#include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/parser.h"
@@ -69,7 +70,7 @@ ClutterProblemWriter::ClutterProblemWriter(const ClutterKnowledgeBase& kb,
     : kb_(kb),
       encoding_(encoding),
       relevant_only_(relevant_only),
-      domain_(pddl::parseDomain(pddl::readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+      domain_(pddl::parseDomain(pddl::readTextFile(common::domainsDir() + "/" +
                                                    pddl_writers::domainFile("clutter", encoding)),
                                 "clutter-" + encoding)) {}
 

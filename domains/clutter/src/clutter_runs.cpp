@@ -3,6 +3,7 @@
 #include <map>
 #include <memory>
 
+#include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/clutter/clutter_idan_interface.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
@@ -34,7 +35,7 @@ void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
 }
 
 std::string defaultClutterGraphSpec() {
-  return TAMP_DOMAINS_DIR "/clutter/clutter.graph.yaml";
+  return common::domainsDir() + "/clutter/clutter.graph.yaml";
 }
 
 RunRecord runClutterIdan(const ClutterRunConfig& config, std::vector<Location>* final_locations) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "tamp/common/data_dir.h"
 #include "tamp/geometry/collision/collision_backend.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/planning/arm_obstruction.h"
@@ -19,7 +20,7 @@ namespace tamp::domains::clutter {
 namespace tg = tamp::geometry;
 
 std::string defaultRobotsDir() {
-  return TAMP_DOMAINS_DIR "/robots";
+  return common::domainsDir() + "/robots";
 }
 
 tg::PlanningContext startContext(const GeometricClutterScene& scene) {
