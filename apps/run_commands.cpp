@@ -4,6 +4,7 @@
 
 #include <condition_variable>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
@@ -245,6 +246,11 @@ void printProgress(std::size_t done, std::size_t total, const nlohmann::json& r)
 
 int runRun(const RunOptions& options) {
   if (const int code = validate(options); code != kExitOk) return code;
+  // Fault injection for the tests of `compare --isolate`: a run that crashes the way a bug
+  // would (SIGABRT), on the seed the variable names; children inherit it from the sweep.
+  if (const char* seed = std::getenv("TAMP_TEST_ABORT_SEED");
+      seed != nullptr && std::to_string(options.seed) == seed)
+    std::abort();
   try {
     OutputFile sink(options.out, OutputFile::Mode::kAppend);
     const std::string what = "tamp run: " + options.planner + " on " +

@@ -1,0 +1,126 @@
+// Sweeps survive: `compare --isolate` records a run that crashes or hangs and goes on;
+// `compare --resume` runs only what the output file does not hold yet.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_runner.h"
+
+namespace {
+
+using tamp::test::runTamp;
+
+std::vector<nlohmann::json> records(const std::string& text) {
+  std::vector<nlohmann::json> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
+  return out;
+}
+
+// Sets an environment variable for the scope (the child `tamp` processes inherit it).
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const char* value) : name_(name) { setenv(name, value, 1); }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+  ~ScopedEnv() { unsetenv(name_); }
+
+ private:
+  const char* name_;
+};
+
+TEST(CliSweep, AnIsolatedRunThatCrashesIsRecordedAndTheSweepGoesOn) {
+  const ScopedEnv abort_seed("TAMP_TEST_ABORT_SEED", "2");
+  const auto r = runTamp(
+      "compare --isolate --world symbolic --objects 4,8 --seeds 3 --planners idan,lama --out -");
+  EXPECT_EQ(r.exit_code, 1) << "runs ended in an internal error: exit 1\n" << r.err;
+  const auto all = records(r.out);
+  ASSERT_EQ(all.size(), 12u) << r.out;
+  for (const auto& rec : all) {
+    if (rec["seed"] == 2) {
+      EXPECT_EQ(rec["status"], "internal_error") << rec.dump();
+      EXPECT_NE(rec["error"].get<std::string>().find("signal 6"), std::string::npos) << rec.dump();
+    } else {
+      EXPECT_EQ(rec["status"], "solved") << rec.dump();
+    }
+  }
+  // The run on its own does crash (the injected fault is real, a signal, no exit code).
+  const auto alone = runTamp("run --world symbolic --objects 4 --seed 2");
+  EXPECT_EQ(alone.exit_code, -1);
+  EXPECT_TRUE(alone.out.empty());
+}
+
+TEST(CliSweep, AnIsolatedRunThatHangsIsKilledAndRecordedAsTimeLimited) {
+  // Blind A* at 64 objects searches for its whole minute; the sweep kills it after 1 s.
+  const auto r = runTamp(
+      "compare --isolate --isolate-timeout 1 --world symbolic --objects 4,64 --seeds 1 "
+      "--planners astar-blind --time-limit 60 --out -");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto all = records(r.out);
+  ASSERT_EQ(all.size(), 2u) << r.out;
+  EXPECT_EQ(all[0]["objects"], 4);
+  EXPECT_EQ(all[0]["status"], "solved");
+  EXPECT_EQ(all[1]["objects"], 64);
+  EXPECT_EQ(all[1]["status"], "time_limit");
+  EXPECT_NE(all[1]["error"].get<std::string>().find("killed after 1 s"), std::string::npos)
+      << all[1].dump();
+}
+
+TEST(CliSweep, IsolatedRecordsEqualInProcessOnesApartFromTimings) {
+  const std::string args =
+      "compare --world symbolic --objects 8 --seeds 2 --planners idan,lama "
+      "--failures --out -";
+  const auto isolated = records(runTamp(args + " --isolate").out);
+  const auto together = records(runTamp(args).out);
+  ASSERT_EQ(isolated.size(), 4u);
+  ASSERT_EQ(together.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i)
+    for (const char* field : {"planner", "seed", "status", "depth", "plans", "executions",
+                              "execution_failures", "objects_rearranged", "states_expanded"})
+      EXPECT_EQ(isolated[i][field], together[i][field]) << i << " " << field;
+}
+
+TEST(CliSweep, ResumeRunsOnlyWhatTheFileDoesNotHold) {
+  const std::string out = ::testing::TempDir() + "/resume_sweep.jsonl";
+  std::filesystem::remove(out);
+  const std::string base =
+      "compare --world symbolic --objects 4,8 --planners idan,lama --out " + out;
+  ASSERT_EQ(runTamp(base + " --seeds 2").exit_code, 0);
+  ASSERT_EQ(records(tamp::test::slurp(out)).size(), 8u);
+  const auto resumed = runTamp(base + " --seeds 3 --resume");
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("8 runs already in " + out + " skipped"), std::string::npos)
+      << resumed.err;
+  const auto all = records(tamp::test::slurp(out));
+  ASSERT_EQ(all.size(), 12u);
+  std::map<std::string, int> seen;  // every run once
+  for (const auto& r : all)
+    ++seen[r["planner"].get<std::string>() + "/" + r["objects"].dump() + "/" + r["seed"].dump()];
+  EXPECT_EQ(seen.size(), 12u);
+  // Nothing left to do: nothing appended.
+  ASSERT_EQ(runTamp(base + " --seeds 3 --resume").exit_code, 0);
+  EXPECT_EQ(records(tamp::test::slurp(out)).size(), 12u);
+  // A different failure setting is a different run.
+  ASSERT_EQ(runTamp(base + " --seeds 1 --failures --resume").exit_code, 0);
+  EXPECT_EQ(records(tamp::test::slurp(out)).size(), 16u);
+}
+
+TEST(CliSweep, ResumeRefusesAFileThatIsNotRecords) {
+  const std::string out = ::testing::TempDir() + "/resume_garbage.jsonl";
+  std::ofstream(out) << "{\"domain\":\"clutter\"}\n";
+  const auto r = runTamp(
+      "compare --world symbolic --objects 4 --seeds 1 --planners idan --resume --out " + out);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find(out + ":1: expected a run record"), std::string::npos) << r.err;
+  EXPECT_EQ(runTamp("compare --world symbolic --resume --out -").exit_code, 2);
+}
+
+}  // namespace
