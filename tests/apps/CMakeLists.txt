@@ -1,7 +1,12 @@
 tamp_add_test(test_apps_cli SOURCES cli_run_test.cpp cli_bad_input_test.cpp cli_write_errors_test.cpp cli_sweep_test.cpp
+                      cli_determinism_test.cpp
               LIBS tamp_test_support nlohmann_json::nlohmann_json)
 target_compile_definitions(test_apps_cli PRIVATE TAMP_BINARY="$<TARGET_FILE:tamp>")
 add_dependencies(test_apps_cli tamp)
+tamp_add_test(test_apps_cli_geometric SOURCES cli_determinism_geometric_test.cpp
+              LIBS tamp_test_support nlohmann_json::nlohmann_json LABELS geometric)
+target_compile_definitions(test_apps_cli_geometric PRIVATE TAMP_BINARY="$<TARGET_FILE:tamp>")
+add_dependencies(test_apps_cli_geometric tamp)
 
 # The option parser and the error line, compiled from apps/ (the `tamp` binary is no library).
 tamp_add_test(test_apps_options
