@@ -6,11 +6,15 @@ tamp_add_test(test_domains
     test_clutter_knowledge_base.cpp
     test_symbolic_motion_planner.cpp
     test_clutter_loops_agree.cpp
+    test_nothing_lost.cpp
+    nothing_lost.cpp
   LIBS tamp::domains)
 tamp_add_test(test_domains_geometric
   SOURCES
     test_geometric_clutter.cpp
     test_geometric_clutter_push.cpp
     test_geometric_clutter_retries.cpp
+    test_nothing_lost_geometric.cpp
+    nothing_lost.cpp
   LIBS tamp::domains tamp::geometry
   LABELS geometric)

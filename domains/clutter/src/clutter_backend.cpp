@@ -16,6 +16,31 @@ struct GeometricContext {
   GeometricMotionStats stats;
 };
 
+// The world with an observer called after each execution; everything else is the inner world.
+class ObservedClutterWorld final : public ClutterWorld {
+ public:
+  ObservedClutterWorld(std::unique_ptr<ClutterWorld> inner, ExecutionObserver observer)
+      : inner_(std::move(inner)), observer_(std::move(observer)) {}
+  bool execute(const Primitive& p) override {
+    const bool succeeded = inner_->execute(p);
+    observer_(*inner_, p, succeeded);
+    return succeeded;
+  }
+  const ClutterState& state() const override { return inner_->state(); }
+  std::size_t executions() const override { return inner_->executions(); }
+  std::size_t failures() const override { return inner_->failures(); }
+
+ private:
+  std::unique_ptr<ClutterWorld> inner_;
+  ExecutionObserver observer_;
+};
+
+ClutterBackend observed(ClutterBackend backend, const ExecutionObserver& observer) {
+  if (observer)
+    backend.world = std::make_unique<ObservedClutterWorld>(std::move(backend.world), observer);
+  return backend;
+}
+
 }  // namespace
 
 ClutterBackend makeClutterBackend(const ClutterProblem& problem,
@@ -27,7 +52,7 @@ ClutterBackend makeClutterBackend(const ClutterProblem& problem,
     case WorldKind::kSymbolic:
       backend.world = std::make_unique<SymbolicClutterWorld>(instance, failures, instance.seed);
       backend.motion_planner = std::make_unique<SymbolicMotionPlanner>(options.candidates);
-      return backend;
+      return observed(std::move(backend), options.after_execution);
     case WorldKind::kGeometric: {
       if (!problem.scene)
         throw std::invalid_argument(
@@ -40,7 +65,7 @@ ClutterBackend makeClutterBackend(const ClutterProblem& problem,
           *world, context->stats, options.candidates);
       backend.world = std::move(world);
       backend.context = std::move(context);
-      return backend;
+      return observed(std::move(backend), options.after_execution);
     }
   }
   throw std::invalid_argument("clutter: unknown world kind");

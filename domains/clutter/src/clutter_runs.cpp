@@ -23,7 +23,7 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 }  // namespace
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
-  return {config.failures, config.failure_model, config.candidates};
+  return {config.failures, config.failure_model, config.candidates, config.after_execution};
 }
 
 void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {

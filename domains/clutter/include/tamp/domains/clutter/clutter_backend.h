@@ -3,6 +3,7 @@
 // (the blocking structure, symbolic_clutter_world.h) or `geometric` (geometry/: Bullet world,
 // OMPL, geometric_clutter_world.h, on the problem's scene).
 
+#include <functional>
 #include <memory>
 
 #include "tamp/domains/clutter/clutter_problem.h"
@@ -11,10 +12,16 @@
 
 namespace tamp::domains::clutter {
 
+/// Called after every execution of the world with the primitive, whether it succeeded, and the
+/// world after it: where tests check invariants that must hold at every step of a run.
+using ExecutionObserver =
+    std::function<void(const ClutterWorld& world, const Primitive& p, bool succeeded)>;
+
 struct ClutterBackendOptions {
   bool failures = false;
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;
+  ExecutionObserver after_execution;  ///< empty: none
 };
 
 struct ClutterBackend {

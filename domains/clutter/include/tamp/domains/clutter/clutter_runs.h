@@ -19,9 +19,10 @@ struct ClutterRunConfig {
   ClutterInstanceOptions instance;  ///< what runClutterIdan(config) generates
   bool failures = false;            ///< the execution-failure model on or off
   FailureModel failure_model = FailureModel::experiments();
-  int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
-  std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
-  std::string graph_spec;            ///< clutter graph spec (default: the domain's)
+  int candidates = 2;                 ///< candidate motions per transition (Workflow 1's P)
+  std::size_t depth_limit = 10'000;   ///< TMP-IDAN's network depth limit
+  std::string graph_spec;             ///< clutter graph spec (default: the domain's)
+  ExecutionObserver after_execution;  ///< called after every execution (tests); empty: none
 };
 
 /// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).
