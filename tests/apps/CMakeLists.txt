@@ -1,12 +1,9 @@
-tamp_add_test(test_apps_cli SOURCES cli_run_test.cpp cli_bad_input_test.cpp cli_write_errors_test.cpp cli_sweep_test.cpp
-                      cli_determinism_test.cpp
+tamp_add_test(test_apps_cli RUNS_TAMP
+              SOURCES cli_run_test.cpp cli_bad_input_test.cpp cli_write_errors_test.cpp
+                      cli_sweep_test.cpp cli_determinism_test.cpp
               LIBS tamp_test_support nlohmann_json::nlohmann_json)
-target_compile_definitions(test_apps_cli PRIVATE TAMP_BINARY="$<TARGET_FILE:tamp>")
-add_dependencies(test_apps_cli tamp)
-tamp_add_test(test_apps_cli_geometric SOURCES cli_determinism_geometric_test.cpp
+tamp_add_test(test_apps_cli_geometric RUNS_TAMP SOURCES cli_determinism_geometric_test.cpp
               LIBS tamp_test_support nlohmann_json::nlohmann_json LABELS geometric)
-target_compile_definitions(test_apps_cli_geometric PRIVATE TAMP_BINARY="$<TARGET_FILE:tamp>")
-add_dependencies(test_apps_cli_geometric tamp)
 
 # The option parser and the error line, compiled from apps/ (the `tamp` binary is no library).
 tamp_add_test(test_apps_options
@@ -15,8 +12,10 @@ tamp_add_test(test_apps_options
 target_include_directories(test_apps_options PRIVATE ${CMAKE_SOURCE_DIR}/apps)
 
 # An installed or copied binary reads its data from share/tamp/domains or TAMP_DATA_DIR.
-add_test(NAME apps.RelocatedInstall
-         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
-                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/relocated_install
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/relocated_install_test.cmake)
-set_tests_properties(apps.RelocatedInstall PROPERTIES LABELS geometric TIMEOUT 300)
+if(TAMP_GEOMETRIC_TESTS)
+  add_test(NAME apps.RelocatedInstall
+           COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+                   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/relocated_install
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/relocated_install_test.cmake)
+  set_tests_properties(apps.RelocatedInstall PROPERTIES LABELS geometric TIMEOUT 300)
+endif()

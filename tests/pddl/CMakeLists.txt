@@ -18,7 +18,6 @@ tamp_add_test(test_pddl
 
 # End-to-end tests of the `tamp plan` / `tamp pddl-write` subcommands (runs the binary).
 if(TARGET tamp)
-  tamp_add_test(test_pddl_cli SOURCES cli_test.cpp LIBS tamp_test_support nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_pddl_cli PRIVATE TAMP_BINARY="$<TARGET_FILE:tamp>")
-  add_dependencies(test_pddl_cli tamp)
+  tamp_add_test(test_pddl_cli RUNS_TAMP SOURCES cli_test.cpp
+                LIBS tamp_test_support nlohmann_json::nlohmann_json)
 endif()
