@@ -7,6 +7,7 @@ add_library(tamp_pddl
   src/adl_normaliser.cpp
   src/grounder.cpp
   src/ground_task.cpp
+  src/relevance_analysis.cpp
   src/cost.cpp
   src/state_registry.cpp
   src/mutex_groups.cpp

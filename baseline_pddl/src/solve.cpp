@@ -5,6 +5,7 @@
 #include "tamp/common/stopwatch.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/relevance_analysis.h"
 #include "tamp/pddl/search/planner_configuration.h"
 #include "tamp/pddl/search/search_factory.h"
 
@@ -26,13 +27,17 @@ SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfi
 
   Stopwatch phase;
   GroundingResult grounded = ground(domain, problem, limits);
-  result.grounding_seconds = phase.seconds();
   if (grounded.status != GroundingStatus::kGrounded) {
+    result.grounding_seconds = phase.seconds();
     result.status = grounded.status == GroundingStatus::kTimeout ? SearchStatus::kTimeout
                                                                  : SearchStatus::kMemoryLimit;
     return result;
   }
-  result.task.emplace(std::move(*grounded.task));
+  // Linear in the task's size: no limit checks needed. Counted as grounding, as in FD's
+  // translator.
+  result.task.emplace(removeIrrelevant(*grounded.task));
+  grounded.task.reset();
+  result.grounding_seconds = phase.seconds();
   const GroundTask& task = *result.task;
 
   result.phase = SolvePhase::kSearch;

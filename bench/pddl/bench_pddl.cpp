@@ -14,6 +14,7 @@
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
+#include "tamp/pddl/relevance_analysis.h"
 #include "tamp/pddl/search/eager_search.h"
 #include "tamp/pddl/search/planner_configuration.h"
 
@@ -28,7 +29,7 @@ void runPlanner(benchmark::State& state, const std::string& domain, const std::s
                                    tamp::domains::pddl_writers::domainFile(domain, encoding));
   const Problem p = parseProblem(
       tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
-  const GroundTask task = ground(d, p);
+  const GroundTask task = removeIrrelevant(ground(d, p));  // as solve() does
   SearchLimits limits;
   limits.time_seconds = kCapSeconds;
   SearchResult last;

@@ -12,6 +12,7 @@ tamp_add_test(test_pddl
     validator_test.cpp
     writer_test.cpp
     state_packer_test.cpp
+    relevance_analysis_test.cpp
     solve_test.cpp
     pddl_tamp_loop_test.cpp
   LIBS tamp::pddl tamp::pddl_writers)

@@ -39,6 +39,10 @@ struct GroundingStats {
   int fluent_atoms = 0;
   int static_atoms = 0;
   int operators = 0;
+  /// Dropped after grounding by relevance analysis (relevance_analysis.h); fluent_atoms and
+  /// operators count what remains.
+  int irrelevant_atoms = 0;
+  int irrelevant_operators = 0;
   int relaxed_iterations = 0;
   double seconds = 0.0;
 };

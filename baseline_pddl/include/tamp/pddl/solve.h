@@ -1,5 +1,6 @@
 #pragma once
-// One PDDL solve: ground a parsed problem, search it with a search and heuristic named in their
+// One PDDL solve: ground a parsed problem, drop what the goal does not depend on
+// (relevance_analysis.h), search it with a search and heuristic named in their
 // tables (search_factory.h, heuristic_factory.h) and check the plan with the project's own
 // validator. Everything that plans with the baseline goes through here: `tamp plan`, and every
 // domain's PDDL-TAMP loop (pddl_tamp_loop.h), so a new search or heuristic needs only its table
@@ -34,8 +35,8 @@ enum class SolvePhase { kGrounding, kSearch };
 struct SolveResult {
   SearchStatus status = SearchStatus::kUnsolvable;
   SolvePhase phase = SolvePhase::kGrounding;  ///< the phase that decided the status
-  std::optional<GroundTask> task;             ///< set once grounding finished
-  std::vector<int> plan;                      ///< operator ids of `task`, when solved
+  std::optional<GroundTask> task;  ///< set once grounding finished; after relevance analysis
+  std::vector<int> plan;           ///< operator ids of `task`, when solved
   long long cost = 0;
   SearchStatistics stats;     ///< of the search; zero when grounding ended the solve
   PlanValidation validation;  ///< of `plan`, when solved
