@@ -10,18 +10,25 @@ SuccessorGenerator::SuccessorGenerator(const GroundTask& task)
     : task_(task),
       words_(std::max(1, wordsForAtoms(task.numAtoms()))),
       by_key_atom_(task.numAtoms()) {
-  // Key on the precondition atom that the fewest operators use so far: keeps the lists short.
+  // Key on the precondition atom that the fewest operators use: keeps the lists short. Among
+  // those, prefer one false in the initial state: an operator is tested whenever its key is
+  // true, and atoms true at the start (e.g. `blocking b o` of every blocker) tend to stay true,
+  // where one value of a counter (`blocker-count o n`) is true at a time.
   std::vector<int> uses(task.numAtoms(), 0);
   for (const Operator& o : task.operators())
     for (int p : o.precondition) ++uses[p];
+  std::vector<char> initially(task.numAtoms(), 0);
+  for (int a : task.initial()) initially[a] = 1;
   for (int i = 0; i < task.numOperators(); ++i) {
     const Operator& o = task.op(i);
     if (o.precondition.empty()) {
       without_precondition_.push_back(i);
       continue;
     }
-    const int key = *std::min_element(o.precondition.begin(), o.precondition.end(),
-                                      [&](int a, int b) { return uses[a] < uses[b]; });
+    const int key =
+        *std::min_element(o.precondition.begin(), o.precondition.end(), [&](int a, int b) {
+          return uses[a] != uses[b] ? uses[a] < uses[b] : initially[a] < initially[b];
+        });
     by_key_atom_[key].push_back(i);
   }
 }

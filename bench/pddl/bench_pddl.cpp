@@ -5,6 +5,7 @@
 // kCapSeconds, so a run that does not finish still reports its rate; `solved` says whether it
 // finished. Run: build/bench/pddl/bench_pddl
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <algorithm>
 #include <string>
@@ -23,6 +24,14 @@ namespace {
 using namespace tamp::pddl;
 constexpr double kCapSeconds = 2.0;
 
+/// CPU seconds of this thread: on the shared machine, other processes inflate wall time but
+/// hardly this.
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 void runPlanner(benchmark::State& state, const std::string& domain, const std::string& encoding,
                 int size, const PlannerSpec& spec) {
   const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
@@ -33,9 +42,12 @@ void runPlanner(benchmark::State& state, const std::string& domain, const std::s
   SearchLimits limits;
   limits.time_seconds = kCapSeconds;
   SearchResult last;
+  double search_cpu = 0.0;
   for (auto _ : state) {
     PlannerConfiguration planner(task, spec);  // the heuristics' set-up is timed too
+    const double before = threadCpuSeconds();
     last = planner.search(limits);
+    search_cpu = threadCpuSeconds() - before;
     benchmark::DoNotOptimize(last.stats.expanded);
   }
   state.counters["expanded"] = static_cast<double>(last.stats.expanded);
@@ -44,6 +56,9 @@ void runPlanner(benchmark::State& state, const std::string& domain, const std::s
   state.counters["expansions_per_s"] = last.stats.expanded / std::max(last.stats.seconds, 1e-9);
   state.counters["expansions_per_cpu_s"] =
       benchmark::Counter(static_cast<double>(last.stats.expanded), benchmark::Counter::kIsRate);
+  // Per CPU second of the search alone (the state registry's set-up included, the heuristics'
+  // not): the figure to hold against Fast Downward's search time.
+  state.counters["expansions_per_search_cpu_s"] = last.stats.expanded / std::max(search_cpu, 1e-9);
   state.counters["bytes_per_state"] = static_cast<double>(last.stats.bytes_per_state);
   state.counters["solved"] = last.status == SearchStatus::kSolved ? 1 : 0;
   state.counters["cost"] =

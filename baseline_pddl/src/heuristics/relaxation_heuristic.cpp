@@ -22,24 +22,40 @@ RelaxationHeuristic::RelaxationHeuristic(const GroundTask& task, RelaxationKind 
     : task_(task),
       kind_(kind),
       cost_type_(cost_type),
-      precondition_of_(task.numAtoms()),
       queue_(std::make_unique<detail::BucketQueue>()) {
+  auto add = [&](const std::vector<int>& pre, const std::vector<int>& eff, Cost cost, int op) {
+    UnaryOperator u{
+        static_cast<int>(pre_pool_.size()), 0, static_cast<int>(eff_pool_.size()), 0, cost, op};
+    pre_pool_.insert(pre_pool_.end(), pre.begin(), pre.end());
+    eff_pool_.insert(eff_pool_.end(), eff.begin(), eff.end());
+    u.pre_end = static_cast<int>(pre_pool_.size());
+    u.eff_end = static_cast<int>(eff_pool_.size());
+    unary_.push_back(u);
+  };
   for (int i = 0; i < task.numOperators(); ++i) {
     const Operator& o = task.op(i);
     const Cost cost = adjustedCost(o.cost, cost_type);
-    if (!o.add.empty()) unary_.push_back({o.precondition, o.add, cost, i});
+    if (!o.add.empty()) add(o.precondition, o.add, cost, i);
     for (const ConditionalEffect& e : o.conditional)
-      if (e.is_add) unary_.push_back({sortedUnion(o.precondition, e.condition), {e.atom}, cost, i});
+      if (e.is_add) add(sortedUnion(o.precondition, e.condition), {e.atom}, cost, i);
   }
+  // precondition_of_ as one array in order of the unary operators per atom (counting sort).
+  precondition_of_begin_.assign(static_cast<std::size_t>(task.numAtoms()) + 1, 0);
+  for (int p : pre_pool_) ++precondition_of_begin_[static_cast<std::size_t>(p) + 1];
+  for (int a = 0; a < task.numAtoms(); ++a)
+    precondition_of_begin_[a + 1] += precondition_of_begin_[a];
+  precondition_of_.resize(pre_pool_.size());
+  std::vector<int> fill(precondition_of_begin_.begin(), precondition_of_begin_.end() - 1);
   for (int u = 0; u < static_cast<int>(unary_.size()); ++u) {
-    if (unary_[u].precondition.empty()) no_precondition_.push_back(u);
-    for (int p : unary_[u].precondition) precondition_of_[p].push_back(u);
+    if (unary_[u].pre_begin == unary_[u].pre_end) no_precondition_.push_back(u);
+    for (int i = unary_[u].pre_begin; i < unary_[u].pre_end; ++i)
+      precondition_of_[fill[pre_pool_[i]]++] = u;
+    initial_counters_.push_back({unary_[u].cost, unary_[u].pre_end - unary_[u].pre_begin});
   }
   atom_cost_.resize(task.numAtoms());
   supporter_.resize(task.numAtoms());
   marked_atom_.resize(task.numAtoms());
-  unsatisfied_.resize(unary_.size());
-  unary_cost_.resize(unary_.size());
+  counters_.resize(unary_.size());
   marked_op_.resize(task.numOperators());
 }
 
@@ -59,58 +75,73 @@ std::string RelaxationHeuristic::name() const {
   return "?";
 }
 
+// Inlined into the exploration loop: a call per fired operator costs as much as its effects.
+[[gnu::always_inline]] inline void RelaxationHeuristic::fire(int u, Cost value) {
+  const UnaryOperator& op = unary_[u];
+  const int* const end = eff_pool_.data() + op.eff_end;
+  for (const int* e = eff_pool_.data() + op.eff_begin; e != end; ++e)
+    if (value < atom_cost_[*e]) {
+      atom_cost_[*e] = value;
+      supporter_[*e] = u;
+      queue_->push(value, *e);
+    }
+}
+
 bool RelaxationHeuristic::explore(const PackedWord* state) {
   std::fill(atom_cost_.begin(), atom_cost_.end(), kDeadEnd);
   std::fill(supporter_.begin(), supporter_.end(), -1);
-  detail::BucketQueue& queue = *queue_;
-  queue.clear();
+  std::copy(initial_counters_.begin(), initial_counters_.end(), counters_.begin());
+  queue_->clear();
   for (int w = 0; w < wordsForAtoms(task_.numAtoms()); ++w)
     for (PackedWord bits = state[w]; bits != 0; bits &= bits - 1) {
       const int a = w * kBitsPerWord + std::countr_zero(bits);
       atom_cost_[a] = 0;
-      queue.push(0, a);
+      queue_->push(0, a);
     }
-  const bool is_max = kind_ == RelaxationKind::kMax;
-  auto fire = [&](int u) {
-    for (int q : unary_[u].effects)
-      if (unary_cost_[u] < atom_cost_[q]) {
-        atom_cost_[q] = unary_cost_[u];
-        supporter_[q] = u;
-        queue.push(unary_cost_[u], q);
-      }
-  };
-  for (std::size_t u = 0; u < unary_.size(); ++u) {
-    unsatisfied_[u] = static_cast<int>(unary_[u].precondition.size());
-    unary_cost_[u] = unary_[u].cost;
-  }
-  for (int u : no_precondition_) fire(u);
-  int goals_left = static_cast<int>(task_.goal().size());
-  for (int g : task_.goal()) marked_atom_[g] = 1;  // temporarily: "is a goal not yet popped"
-  while (!queue.empty() && goals_left > 0) {
-    const auto [c, a] = queue.pop();
-    if (c > atom_cost_[a]) continue;
-    if (marked_atom_[a]) {
-      marked_atom_[a] = 0;
-      --goals_left;
-    }
-    for (int u : precondition_of_[a]) {
-      // Atoms pop in non-decreasing cost, so the last precondition popped has the maximum cost.
-      // Saturating: h_add doubles along chains of AND preconditions.
-      unary_cost_[u] = saturatingAdd(is_max ? unary_[u].cost : unary_cost_[u], c);
-      if (--unsatisfied_[u] == 0) fire(u);
-    }
-  }
-  for (int g : task_.goal()) marked_atom_[g] = 0;
+  for (int u : no_precondition_) fire(u, unary_[u].cost);
+  if (kind_ == RelaxationKind::kMax)
+    propagate<true>();
+  else
+    propagate<false>();
   for (int g : task_.goal())
     if (atom_cost_[g] == kDeadEnd) return false;
   return true;
 }
 
+template <bool kIsMax>
+void RelaxationHeuristic::propagate() {
+  detail::BucketQueue& queue = *queue_;
+  int goals_left = static_cast<int>(task_.goal().size());
+  for (int g : task_.goal()) marked_atom_[g] = 1;  // temporarily: "is a goal not yet popped"
+  while (!queue.empty()) {
+    const auto [c, a] = queue.pop();
+    if (c > atom_cost_[a]) continue;
+    if (marked_atom_[a]) {
+      marked_atom_[a] = 0;
+      if (--goals_left == 0) break;  // every goal has its final cost (Fast Downward stops here)
+    }
+    const int* const end = precondition_of_.data() + precondition_of_begin_[a + 1];
+    for (const int* it = precondition_of_.data() + precondition_of_begin_[a]; it != end; ++it) {
+      const int u = *it;
+      Counter& k = counters_[u];
+      // Atoms pop in non-decreasing cost, so the last precondition popped has the maximum cost.
+      // h_add saturates at kCostCap (it doubles along chains of AND preconditions); c <= kCostCap,
+      // so min(cost, kCostCap - c) + c cannot overflow.
+      if constexpr (kIsMax) {
+        if (--k.unsatisfied == 0) fire(u, saturatingAdd(unary_[u].cost, c));
+      } else {
+        k.cost = std::min(k.cost, kCostCap - c) + c;
+        if (--k.unsatisfied == 0) fire(u, k.cost);
+      }
+    }
+  }
+  for (int g : task_.goal()) marked_atom_[g] = 0;
+}
+
 bool RelaxationHeuristic::applicable(int u, int op, const PackedWord* state) const {
-  const Operator& o = task_.op(op);
-  for (int p : unary_[u].precondition)
-    if (!testAtom(state, p)) return false;
-  for (int p : o.negative_precondition)
+  for (int i = unary_[u].pre_begin; i < unary_[u].pre_end; ++i)
+    if (!testAtom(state, pre_pool_[i])) return false;
+  for (int p : task_.op(op).negative_precondition)
     if (testAtom(state, p)) return false;
   return true;
 }
@@ -128,14 +159,15 @@ Cost RelaxationHeuristic::evaluate(const PackedWord* state) {
   } else {
     // Extract a relaxed plan by following h_add best supporters back from the goals; an
     // operator counts once even if several of its (conditional) effects are used.
-    std::vector<int> stack(task_.goal().begin(), task_.goal().end());
-    std::vector<int> touched;
+    std::vector<int>& stack = stack_;
+    stack.assign(task_.goal().begin(), task_.goal().end());
+    touched_.clear();
     while (!stack.empty()) {
       const int a = stack.back();
       stack.pop_back();
       if (marked_atom_[a]) continue;
       marked_atom_[a] = 1;
-      touched.push_back(a);
+      touched_.push_back(a);
       const int u = supporter_[a];
       if (u < 0) continue;  // true in the state
       const int op = unary_[u].op;
@@ -150,9 +182,10 @@ Cost RelaxationHeuristic::evaluate(const PackedWord* state) {
         marked_op_[op] = 2;
         preferred_.push_back(op);
       }
-      for (int p : unary_[u].precondition) stack.push_back(p);
+      stack.insert(stack.end(), pre_pool_.begin() + unary_[u].pre_begin,
+                   pre_pool_.begin() + unary_[u].pre_end);
     }
-    for (int a : touched) marked_atom_[a] = 0;
+    for (int a : touched_) marked_atom_[a] = 0;
     for (int op : relaxed_plan_) marked_op_[op] = 0;
   }
   return h;

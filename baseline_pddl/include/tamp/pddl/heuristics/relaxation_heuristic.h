@@ -38,15 +38,27 @@ class RelaxationHeuristic final : public Heuristic {
   const std::vector<int>& relaxedPlan() const { return relaxed_plan_; }
 
  private:
+  /// Unary operators in flat arrays (the exploration touches them for every popped atom, so
+  /// they are kept small and contiguous): preconditions and effects are ranges of pools.
   struct UnaryOperator {
-    std::vector<int> precondition;
-    std::vector<int> effects;
+    int pre_begin, pre_end;  ///< in pre_pool_
+    int eff_begin, eff_end;  ///< in eff_pool_
     Cost cost;
     int op;  ///< the ground operator it came from
+  };
+  /// What an evaluation changes per unary operator, reset from `initial_counters_`.
+  struct Counter {
+    Cost cost;  ///< h_add: cost + sum of the preconditions' costs so far
+    int unsatisfied;
   };
 
   /// Runs the exploration; returns false if some goal atom is unreachable.
   bool explore(const PackedWord* state);
+  /// Unary operator `u` reached its last precondition: its effects may get cheaper.
+  void fire(int u, Cost value);
+  /// The Dijkstra-style loop of explore(), until every goal atom has popped.
+  template <bool kIsMax>
+  void propagate();
   /// Unary operator `u` of ground operator `op` is applicable in `state` (negative conditions too).
   bool applicable(int u, int op, const PackedWord* state) const;
 
@@ -54,16 +66,20 @@ class RelaxationHeuristic final : public Heuristic {
   RelaxationKind kind_;
   CostType cost_type_;
   std::vector<UnaryOperator> unary_;
-  std::vector<std::vector<int>> precondition_of_;
+  std::vector<int> pre_pool_, eff_pool_;
+  /// precondition_of_[precondition_of_begin_[a] .. precondition_of_begin_[a + 1]): the unary
+  /// operators with atom a as precondition.
+  std::vector<int> precondition_of_begin_, precondition_of_;
   std::vector<int> no_precondition_;
+  std::vector<Counter> initial_counters_;
   // Scratch, reset per evaluation.
   std::vector<Cost> atom_cost_;
   std::vector<int> supporter_;
-  std::vector<int> unsatisfied_;
-  std::vector<Cost> unary_cost_;
+  std::vector<Counter> counters_;
   std::vector<char> marked_atom_;
   std::vector<char> marked_op_;
   std::vector<int> relaxed_plan_;
+  std::vector<int> stack_, touched_;
   std::unique_ptr<detail::BucketQueue> queue_;
 };
 
