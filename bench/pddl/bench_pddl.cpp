@@ -3,13 +3,15 @@
 // objects, seed 1), and `lama` (planner_configuration.h) on the reference problems of Fast
 // Downward's lama-first (clutter, Hanoi classic and with two arms). Each search is capped at
 // kCapSeconds, so a run that does not finish still reports its rate; `solved` says whether it
-// finished. Run: build/bench/pddl/bench_pddl
+// finished. `Reference/` runs the A* LM-cut rows of the Fast Downward reference table to the end.
+// Run: build/bench/pddl/bench_pddl
 #include <benchmark/benchmark.h>
 #include <time.h>
 
 #include <algorithm>
 #include <string>
 #include <tuple>
+#include <utility>
 
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
@@ -33,14 +35,14 @@ double threadCpuSeconds() {
 }
 
 void runPlanner(benchmark::State& state, const std::string& domain, const std::string& encoding,
-                int size, const PlannerSpec& spec) {
+                int size, const PlannerSpec& spec, double cap_seconds = kCapSeconds) {
   const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
                                    tamp::domains::pddl_writers::domainFile(domain, encoding));
   const Problem p = parseProblem(
       tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
   const GroundTask task = removeIrrelevant(ground(d, p));  // as solve() does
   SearchLimits limits;
-  limits.time_seconds = kCapSeconds;
+  limits.time_seconds = cap_seconds;
   SearchResult last;
   double search_cpu = 0.0;
   for (auto _ : state) {
@@ -83,6 +85,16 @@ void registerAll() {
         ("Lama/" + std::string(domain) + "_" + encoding + "/" + std::to_string(size)).c_str(),
         [=](benchmark::State& s) {
           runPlanner(s, domain, encoding, size, {"lama", "ff", 1, false});
+        })
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
+  // The A* LM-cut rows of the Fast Downward reference table (../shared/anchors), uncapped (60 s).
+  for (const auto& [encoding, size] :
+       {std::pair{"arms", 6}, std::pair{"arms", 7}, std::pair{"classic", 10}})
+    benchmark::RegisterBenchmark(
+        ("Reference/lmcut/hanoi_" + std::string(encoding) + "/" + std::to_string(size)).c_str(),
+        [=](benchmark::State& s) {
+          runPlanner(s, "hanoi", encoding, size, {"astar", "lmcut", 1, false}, 60.0);
         })
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);

@@ -52,6 +52,8 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task, CostType cost_type)
   supported_next_.resize(relaxed_.size());
   supported_prev_.resize(relaxed_.size());
   unsatisfied_.resize(relaxed_.size());
+  for (const RelaxedOperator& r : relaxed_)
+    precondition_count_.push_back(static_cast<int>(r.precondition.size()));
   in_goal_zone_.resize(atoms);
   reached_.resize(atoms);
   in_cut_.resize(task.numOperators());
@@ -71,10 +73,8 @@ void LmCutHeuristic::computeHmax(const PackedWord* state) {
       hmax_[a] = 0;
       queue.push(0, a);
     }
-  for (std::size_t r = 0; r < relaxed_.size(); ++r) {
-    unsatisfied_[r] = static_cast<int>(relaxed_[r].precondition.size());
-    supporter_[r] = -1;
-  }
+  std::copy(precondition_count_.begin(), precondition_count_.end(), unsatisfied_.begin());
+  std::fill(supporter_.begin(), supporter_.end(), -1);
   std::fill(supported_head_.begin(), supported_head_.end(), -1);
   while (!queue.empty()) {
     const auto [c, a] = queue.pop();
@@ -122,19 +122,23 @@ void LmCutHeuristic::propagate() {
       next = supported_next_[r];  // r may move to another atom's list
       // The old supporter is kept on ties (as in Fast Downward), and the effects can only improve
       // if the maximum fell.
+      // No precondition can exceed the old maximum (costs only fall): the first that reaches it
+      // is the new supporter, and the scan can stop there.
+      const Cost old_cost = supporter_cost_[r];
       int best = a;
       Cost best_cost = c;
       for (int p : relaxed_[r].precondition)
         if (hmax_[p] > best_cost) {
           best = p;
           best_cost = hmax_[p];
+          if (best_cost == old_cost) break;
         }
       if (best != a) {
         unlink(r, a);
         link(r, best);
         supporter_[r] = best;
       }
-      if (best_cost == supporter_cost_[r]) continue;
+      if (best_cost == old_cost) continue;
       supporter_cost_[r] = best_cost;
       const Cost value = best_cost + cost(relaxed_[r]);
       for (int e : relaxed_[r].effects)
@@ -182,8 +186,9 @@ Cost LmCutHeuristic::evaluate(const PackedWord* state) {
       }
     };
     reach(init_atom_);
-    for (int a = 0; a < task_.numAtoms(); ++a)
-      if (testAtom(state, a)) reach(a);
+    for (int w = 0; w < wordsForAtoms(task_.numAtoms()); ++w)
+      for (PackedWord bits = state[w]; bits != 0; bits &= bits - 1)
+        reach(w * kBitsPerWord + std::countr_zero(bits));
     while (!stack.empty()) {
       const int a = stack.back();
       stack.pop_back();

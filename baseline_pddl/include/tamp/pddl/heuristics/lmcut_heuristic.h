@@ -81,6 +81,7 @@ class LmCutHeuristic final : public Heuristic {
       supported_head_[atom] = supported_next_[r];
     if (supported_next_[r] >= 0) supported_prev_[supported_next_[r]] = supported_prev_[r];
   }
+  std::vector<int> precondition_count_;  ///< per relaxed operator: the reset of unsatisfied_
   std::vector<int> unsatisfied_;
   std::vector<char> in_goal_zone_;
   std::vector<char> reached_;
