@@ -3,7 +3,8 @@
 // objects, seed 1), and `lama` (planner_configuration.h) on the reference problems of Fast
 // Downward's lama-first (clutter, Hanoi classic and with two arms). Each search is capped at
 // kCapSeconds, so a run that does not finish still reports its rate; `solved` says whether it
-// finished. `Reference/` runs the A* LM-cut rows of the Fast Downward reference table to the end.
+// finished. `Reference/` runs the same-algorithm rows of the Fast Downward reference table to the
+// end.
 // Run: build/bench/pddl/bench_pddl
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -88,13 +89,30 @@ void registerAll() {
         })
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
-  // The A* LM-cut rows of the Fast Downward reference table (../shared/anchors), uncapped (60 s).
-  for (const auto& [encoding, size] :
-       {std::pair{"arms", 6}, std::pair{"arms", 7}, std::pair{"classic", 10}})
+  // The rows of the Fast Downward reference table (../shared/anchors) with the same algorithm and
+  // heuristic in both planners, run to the end (60 s cap).
+  struct Row {
+    const char* search;
+    const char* heuristic;
+    const char* domain;
+    const char* encoding;
+    int size;
+  };
+  for (const Row& r :
+       {Row{"astar", "blind", "hanoi", "arms", 6}, Row{"astar", "blind", "hanoi", "arms", 7},
+        Row{"astar", "blind", "hanoi", "classic", 10},
+        Row{"astar", "blind", "clutter", "conditional", 32},
+        Row{"astar", "lmcut", "hanoi", "arms", 6}, Row{"astar", "lmcut", "hanoi", "arms", 7},
+        Row{"astar", "lmcut", "hanoi", "classic", 10}, Row{"astar", "ff", "hanoi", "classic", 10},
+        Row{"astar", "ff", "clutter", "conditional", 32},
+        Row{"astar", "ff", "clutter", "chain", 32}, Row{"gbfs", "ff", "hanoi", "classic", 10},
+        Row{"gbfs", "ff", "clutter", "chain", 32}})
     benchmark::RegisterBenchmark(
-        ("Reference/lmcut/hanoi_" + std::string(encoding) + "/" + std::to_string(size)).c_str(),
+        (std::string("Reference/") + r.search + "_" + r.heuristic + "/" + r.domain + "_" +
+         r.encoding + "/" + std::to_string(r.size))
+            .c_str(),
         [=](benchmark::State& s) {
-          runPlanner(s, "hanoi", encoding, size, {"astar", "lmcut", 1, false}, 60.0);
+          runPlanner(s, r.domain, r.encoding, r.size, {r.search, r.heuristic, 1, false}, 60.0);
         })
         ->Iterations(1)
         ->Unit(benchmark::kMillisecond);
