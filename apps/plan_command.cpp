@@ -8,6 +8,7 @@
 
 #include "exit_codes.h"
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/adl_normaliser.h"
 #include "tamp/pddl/heuristics/heuristic.h"
@@ -193,15 +194,24 @@ int runPddlWrite(const PddlWriteOptions& options) {
                                      : options.encoding;
     const std::string source = std::string(TAMP_DOMAINS_DIR) + "/" +
                                domains::pddl_writers::domainFile(options.domain, encoding);
+    if (options.domain != "clutter" &&
+        (options.relevant_only || options.world != domains::WorldKind::kSymbolic)) {
+      std::cerr << "tamp pddl-write: --relevant-only and --world apply to clutter only\n";
+      return kExitUsage;
+    }
     const std::string problem =
-        domains::pddl_writers::writeProblem(options.domain, encoding, options.size, options.seed);
+        domains::writePddlProblem({options.domain, encoding, options.size, options.seed,
+                                   options.world, options.relevant_only});
     const std::string domain_text = readTextFile(source);
     std::error_code ec;
     fs::create_directories(options.out_dir, ec);
     const std::string stem = options.out_dir + "/" + options.domain + "-" + encoding;
     const std::string domain_out = stem + "-domain.pddl";
-    const std::string problem_out =
-        stem + "-" + std::to_string(options.size) + "-" + std::to_string(options.seed) + ".pddl";
+    const std::string variant =
+        std::string(options.relevant_only ? "-rel" : "") +
+        (options.world == domains::WorldKind::kGeometric ? "-geometric" : "");
+    const std::string problem_out = stem + variant + "-" + std::to_string(options.size) + "-" +
+                                    std::to_string(options.seed) + ".pddl";
     for (const auto& [path, text] :
          {std::pair{domain_out, domain_text}, std::pair{problem_out, problem}}) {
       std::ofstream out(path);

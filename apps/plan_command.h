@@ -2,8 +2,11 @@
 // `tamp plan DOMAIN PROBLEM`: the grounded PDDL baseline on one problem, and `tamp pddl-write`:
 // the PDDL encodings of the testbed's domains written to files for any external planner.
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
+
+#include "tamp/domains/world_kind.h"
 
 namespace tamp::apps {
 
@@ -30,11 +33,16 @@ struct PddlWriteOptions {
   std::string domain;    ///< clutter, hanoi, kitchen, multi_clutter
   std::string encoding;  ///< per domain, e.g. clutter: conditional, counts; empty: the default
   int size = 8;          ///< objects (clutter, multi_clutter), discs (hanoi), items (kitchen)
-  unsigned seed = 1;
+  std::uint64_t seed = 1;
+  /// clutter: the world whose instance `tamp run --world` would solve
+  domains::WorldKind world = domains::WorldKind::kSymbolic;
+  bool relevant_only = false;  ///< clutter: the problem of the `+rel` planners
   std::string out_dir = ".";
 };
 
-/// Writes <out_dir>/<domain>-<encoding>-domain.pddl and ...-<size>-<seed>.pddl. Exit code.
+/// Writes <out_dir>/<domain>-<encoding>-domain.pddl and ...-<encoding>[-rel][-geometric]-<size>-
+/// <seed>.pddl: for clutter, the first problem `tamp run` with that seed and size writes. Exit
+/// code.
 int runPddlWrite(const PddlWriteOptions& options);
 
 }  // namespace tamp::apps

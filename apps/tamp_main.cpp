@@ -19,6 +19,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = kExitOk;
 
+  // The world kind is parsed here, once; CLI11 stores an enum through its integer value.
+  const CLI::Validator world_kind(
+      [](std::string& text) -> std::string {
+        const auto world = tamp::domains::parseWorldKind(text);
+        if (!world) return text + ": expected symbolic or geometric";
+        text = std::to_string(static_cast<int>(*world));
+        return {};
+      },
+      "symbolic|geometric");
+
   // --- subcommands are registered below, one block each ---
 
   // AND/OR graph network (idan): demo, graph check, graph dot.
@@ -102,25 +112,28 @@ int main(int argc, char** argv) {
   write_cmd->add_option("--size", write.size, "Objects / discs / items")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  write_cmd->add_option("--seed", write.seed, "Seed of the generated problem")
+  write_cmd
+      ->add_option("--seed", write.seed,
+                   "Seed of the generated problem (clutter: the instance `tamp run --seed` "
+                   "solves; the file is the first problem its PDDL loop writes)")
       ->capture_default_str();
+  write_cmd
+      ->add_option("--world", write.world,
+                   "clutter: the world whose instance to write, symbolic or geometric (the "
+                   "geometric scene's instance differs for the same seed)")
+      ->transform(world_kind)
+      ->default_str(std::string(tamp::domains::toString(write.world)));
+  write_cmd->add_flag("--relevant-only", write.relevant_only,
+                      "clutter: only the target, its blocking set and held objects (the problem "
+                      "of the `+rel` planners)");
   write_cmd->add_option("-o,--out-dir", write.out_dir, "Directory to write into")
       ->capture_default_str();
   write_cmd->callback([&] { exit_code = runPddlWrite(write); });
 
   // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
   RunOptions run;
-  auto addRunOptions = [](CLI::App* cmd, RunOptions& o, bool single) {
+  auto addRunOptions = [&world_kind](CLI::App* cmd, RunOptions& o, bool single) {
     cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
-    // The world kind is parsed here, once; CLI11 stores an enum through its integer value.
-    const CLI::Validator world_kind(
-        [](std::string& text) -> std::string {
-          const auto world = tamp::domains::parseWorldKind(text);
-          if (!world) return text + ": expected symbolic or geometric";
-          text = std::to_string(static_cast<int>(*world));
-          return {};
-        },
-        "symbolic|geometric");
     cmd->add_option("--world", o.world,
                     "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
                     "for sizes motion planning cannot reach)")

@@ -9,8 +9,9 @@ add_custom_target(tamp_code_version
   BYPRODUCTS ${TAMP_CODE_VERSION_CPP}
   COMMENT "code version for run records")
 
-# tamp::pddl_writers — problem writers of the domains' PDDL encodings (domains/<d>/pddl/): small
-# and free of geometry, so the PDDL tests and benchmarks need not link the domain worlds.
+# tamp::pddl_writers — problem writers of the domains' PDDL encodings (domains/<d>/pddl/), free of
+# geometry. Problems by size and seed (tamp/domains/pddl_problem.h) are in tamp_domains, because
+# clutter instances come from the clutter domain's one generator and knowledge base.
 add_library(tamp_pddl_writers
   pddl_writers/src/clutter_scene.cpp
   pddl_writers/src/problem_writer.cpp
@@ -23,6 +24,7 @@ add_library(tamp_domains
   src/run_record.cpp
   src/run_status.cpp
   src/world_kind.cpp
+  src/pddl_problem.cpp
   ${TAMP_CODE_VERSION_CPP}
   clutter/src/clutter_instance.cpp
   clutter/src/clutter_state.cpp

@@ -1,1 +1,1 @@
-tamp_add_bench(bench_pddl SOURCES bench_pddl.cpp LIBS tamp::pddl tamp::pddl_writers)
+tamp_add_bench(bench_pddl SOURCES bench_pddl.cpp LIBS tamp::pddl tamp::pddl_writers tamp::domains)

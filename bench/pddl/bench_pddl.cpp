@@ -10,6 +10,7 @@
 #include <string>
 #include <tuple>
 
+#include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -26,8 +27,8 @@ void runPlanner(benchmark::State& state, const std::string& domain, const std::s
                 int size, const PlannerSpec& spec) {
   const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
                                    tamp::domains::pddl_writers::domainFile(domain, encoding));
-  const Problem p = parseProblem(
-      tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
+  const Problem p =
+      parseProblem(tamp::domains::writePddlProblem({domain, encoding, size, 1}), d, "generated");
   const GroundTask task = ground(d, p);
   SearchLimits limits;
   limits.time_seconds = kCapSeconds;

@@ -6,7 +6,8 @@ tamp_add_test(test_domains
     test_clutter_knowledge_base.cpp
     test_symbolic_motion_planner.cpp
     test_clutter_loops_agree.cpp
-  LIBS tamp::domains)
+    test_pddl_problem.cpp
+  LIBS tamp::domains tamp::pddl_writers)
 tamp_add_test(test_domains_geometric
   SOURCES
     test_geometric_clutter.cpp

@@ -14,7 +14,7 @@ tamp_add_test(test_pddl
     state_packer_test.cpp
     solve_test.cpp
     pddl_tamp_loop_test.cpp
-  LIBS tamp::pddl tamp::pddl_writers)
+  LIBS tamp::pddl tamp::pddl_writers tamp::domains)
 
 # End-to-end tests of the `tamp plan` / `tamp pddl-write` subcommands (runs the binary).
 if(TARGET tamp)

@@ -5,6 +5,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/parser.h"
@@ -119,11 +120,11 @@ LoadedTask loadNamedTask(const NamedTask& c) {
     const auto colon = c.domain.find(':', 7);
     const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
     const auto sep = c.problem.find(':');
-    return loadTaskFromText(readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
-                                         domains::pddl_writers::domainFile(domain, encoding)),
-                            domains::pddl_writers::writeProblem(
-                                domain, encoding, std::stoi(c.problem.substr(0, sep)),
-                                static_cast<unsigned>(std::stoi(c.problem.substr(sep + 1)))));
+    return loadTaskFromText(
+        readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+                     domains::pddl_writers::domainFile(domain, encoding)),
+        domains::writePddlProblem({domain, encoding, std::stoi(c.problem.substr(0, sep)),
+                                   std::stoull(c.problem.substr(sep + 1))}));
   }
   if (c.problem.rfind("hanoi-", 0) == 0)
     return loadTaskFromText(readHanoiDomain(), hanoiProblem(std::stoi(c.problem.substr(6))));

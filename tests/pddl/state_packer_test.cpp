@@ -5,6 +5,7 @@
 #include <set>
 
 #include "pddl_test_util.h"
+#include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/mutex_groups.h"
 #include "tamp/pddl/parser.h"
@@ -85,8 +86,8 @@ testing::LoadedTask generated(const std::string& domain, const std::string& enco
                               unsigned seed) {
   const std::string file =
       std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
-  return testing::loadTaskFromText(
-      readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
+  return testing::loadTaskFromText(readTextFile(file),
+                                   domains::writePddlProblem({domain, encoding, size, seed}));
 }
 
 TEST(MutexGroups, TheVerifierAcceptsInvariantsAndRejectsTheRest) {

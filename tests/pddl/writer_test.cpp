@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "pddl_test_util.h"
+#include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -19,8 +20,8 @@ testing::LoadedTask generated(const std::string& domain, const std::string& enco
                               unsigned seed) {
   const std::string file =
       std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
-  return testing::loadTaskFromText(
-      readTextFile(file), domains::pddl_writers::writeProblem(domain, encoding, size, seed));
+  return testing::loadTaskFromText(readTextFile(file),
+                                   domains::writePddlProblem({domain, encoding, size, seed}));
 }
 
 SearchResult solve(const GroundTask& task, const std::string& search,
@@ -62,13 +63,13 @@ TEST(Writers, ClutterEncodingsAgreeOnTheOptimalCost) {
 }
 
 TEST(Writers, LargerClutterScenesAgreeBetweenUcsAndLmCut) {
-  // 12 objects, two seeds with real clutter (optimal 11 and 12): UCS proves the optimum, A* with
+  // 12 objects, two seeds with real clutter (optimal 13 and 9): UCS proves the optimum, A* with
   // LM-cut must match it in the conditional-effects and the chain encoding.
-  for (unsigned seed : {2u, 8u}) {
+  for (unsigned seed : {4u, 6u}) {
     const SearchResult ucs =
         solve(*generated("clutter", "conditional", 12, seed).task, "ucs", "blind");
     ASSERT_EQ(ucs.status, SearchStatus::kSolved);
-    EXPECT_GE(ucs.cost, 11);
+    EXPECT_GE(ucs.cost, 9);
     for (const char* encoding : {"conditional", "chain"}) {
       const SearchResult a =
           solve(*generated("clutter", encoding, 12, seed).task, "astar", "lmcut");
@@ -183,18 +184,18 @@ TEST(Writers, KitchenPutsTheRadishBack) {
 }
 
 TEST(Writers, AreDeterministicInTheSeed) {
-  EXPECT_EQ(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7),
-            domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7));
-  EXPECT_NE(domains::pddl_writers::writeProblem("clutter", "conditional", 32, 7),
-            domains::pddl_writers::writeProblem("clutter", "conditional", 32, 8));
-  EXPECT_EQ(domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3),
-            domains::pddl_writers::writeProblem("multi_clutter", "conditional", 32, 3));
+  EXPECT_EQ(domains::writePddlProblem({"clutter", "conditional", 32, 7}),
+            domains::writePddlProblem({"clutter", "conditional", 32, 7}));
+  EXPECT_NE(domains::writePddlProblem({"clutter", "conditional", 32, 7}),
+            domains::writePddlProblem({"clutter", "conditional", 32, 8}));
+  EXPECT_EQ(domains::writePddlProblem({"multi_clutter", "conditional", 32, 3}),
+            domains::writePddlProblem({"multi_clutter", "conditional", 32, 3}));
 }
 
 TEST(Writers, UnknownNamesAreErrors) {
   EXPECT_THROW(domains::pddl_writers::domainFile("clutter", "magic"), PddlError);
   EXPECT_THROW(domains::pddl_writers::encodingNames("chess"), PddlError);
-  EXPECT_THROW(domains::pddl_writers::writeProblem("hanoi", "arms", 0, 1), PddlError);
+  EXPECT_THROW(domains::writePddlProblem({"hanoi", "arms", 0, 1}), PddlError);
 }
 
 }  // namespace

@@ -10,6 +10,29 @@
 #include "tamp/pddl/search/search_factory.h"
 
 namespace tamp::domains::clutter {
+namespace {
+
+// Keeps a copy of every problem text the loop asks for (runClutterPddl's problems_written).
+class RecordingWriter final : public pddl::TampProblemWriter {
+ public:
+  RecordingWriter(pddl::TampProblemWriter& writer, std::vector<std::string>* problems)
+      : writer_(writer), problems_(problems) {}
+  const pddl::Domain& domain() const override { return writer_.domain(); }
+  std::string writeProblem() override {
+    std::string text = writer_.writeProblem();
+    if (problems_) problems_->push_back(text);
+    return text;
+  }
+  bool goalReached() const override { return writer_.goalReached(); }
+  double knowledgeBaseSeconds() const override { return writer_.knowledgeBaseSeconds(); }
+
+ private:
+  pddl::TampProblemWriter& writer_;
+  std::vector<std::string>* problems_;
+};
+
+}  // namespace
+
 std::string PddlPlannerConfig::name() const {
   std::string n = pddl::plannerName(pddl::findSearch(search), heuristic);
   if (encoding != "counts") n += "@" + encoding;
@@ -46,7 +69,8 @@ std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {
 }
 
 RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& config,
-                         const PddlPlannerConfig& planner, std::vector<Location>* final_locations) {
+                         const PddlPlannerConfig& planner, std::vector<Location>* final_locations,
+                         std::vector<std::string>* problems_written) {
   const Stopwatch wall;
   const ClutterInstance& instance = problem.instance;
   ClutterBackend backend = makeClutterBackend(problem, backendOptions(config));
@@ -55,13 +79,14 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   ClutterKnowledgeBase kb(instance);
   ClutterProblemWriter writer(kb, planner.encoding, planner.relevant_only);
   ClutterActionBinding binding(writer);
+  RecordingWriter recording(writer, problems_written);
 
   pddl::PddlTampConfig loop;
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
   loop.max_replans = planner.max_replans;
   const pddl::PddlTampResult result =
-      pddl::runPddlTamp(world, motion_planner, kb, writer, binding, loop);
+      pddl::runPddlTamp(world, motion_planner, kb, recording, binding, loop);
 
   RunRecord r;
   r.domain = "clutter";

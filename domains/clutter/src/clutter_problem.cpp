@@ -1,5 +1,7 @@
 #include "tamp/domains/clutter/clutter_problem.h"
 
+#include "tamp/domains/clutter/clutter_knowledge_base.h"
+#include "tamp/domains/clutter/clutter_problem_writer.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 
 namespace tamp::domains::clutter {
@@ -25,6 +27,14 @@ ClutterProblem makeClutterProblem(WorldKind world, const ClutterInstanceOptions&
     }
   }
   throw std::logic_error("clutter: unknown world kind");
+}
+
+std::string initialPddlProblem(const ClutterProblem& problem, const std::string& encoding,
+                               bool relevant_only) {
+  // The very writer and knowledge base a run starts with (runClutterPddl), not a copy of them.
+  const ClutterKnowledgeBase kb(problem.instance);
+  ClutterProblemWriter writer(kb, encoding, relevant_only);
+  return writer.writeProblem();
 }
 
 }  // namespace tamp::domains::clutter

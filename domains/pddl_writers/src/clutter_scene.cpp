@@ -40,29 +40,6 @@ std::vector<int> ClutterScene::blockerCounts(int viewpoint) const {
   return count;
 }
 
-ClutterScene randomClutterScene(int objects, unsigned seed) {
-  std::mt19937 g(seed);
-  ClutterScene s;
-  placeObjects(s, objects, g);
-  s.reach.assign(2, std::vector<bool>(objects));
-  s.blocks.resize(1);
-  for (int i = 0; i < objects; ++i) {
-    s.reach[0][i] = s.x[i] < 0.6;  // left arm
-    s.reach[1][i] = s.x[i] > 0.4;  // right arm
-    for (int j = 0; j < objects; ++j)
-      if (i != j && s.y[i] < s.y[j] && corridorsOverlap(s, i, j)) s.blocks[0].push_back({i, j});
-  }
-  int target = -1;
-  for (int i = 0; i < objects; ++i)
-    if (!s.large[i] && (target < 0 || s.y[i] > s.y[target])) target = i;
-  if (target < 0) {  // all large: make the farthest one graspable
-    target = static_cast<int>(std::max_element(s.y.begin(), s.y.end()) - s.y.begin());
-    s.large[target] = false;
-  }
-  s.targets = {target};
-  return s;
-}
-
 ClutterScene randomMultiClutterScene(int objects, unsigned seed) {
   std::mt19937 g(seed);
   ClutterScene s;

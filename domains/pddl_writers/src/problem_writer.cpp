@@ -236,14 +236,4 @@ std::string writeKitchenProblem(int servings, unsigned seed) {
   return out.str();
 }
 
-std::string writeProblem(const std::string& domain, const std::string& encoding, int size,
-                         unsigned seed) {
-  domainFile(domain, encoding);  // validates both names
-  if (size < 1) throw PddlError("problem size must be at least 1");
-  if (domain == "clutter") return writeClutterProblem(randomClutterScene(size, seed), encoding);
-  if (domain == "hanoi") return writeHanoiProblem(size, encoding);
-  if (domain == "kitchen") return writeKitchenProblem(size, seed);
-  return writeMultiClutterProblem(randomMultiClutterScene(size, seed));
-}
-
 }  // namespace tamp::domains::pddl_writers

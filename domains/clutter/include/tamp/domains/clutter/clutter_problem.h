@@ -5,6 +5,7 @@
 // the planners' backends cannot disagree on it.
 
 #include <memory>
+#include <string>
 
 #include "tamp/domains/clutter/clutter_instance.h"
 #include "tamp/domains/world_kind.h"
@@ -30,5 +31,12 @@ struct ClutterProblem {
 /// for `geometric`, generateGeometricClutterScene with options.objects and options.seed (the
 /// other options describe the symbolic generator).
 ClutterProblem makeClutterProblem(WorldKind world, const ClutterInstanceOptions& options);
+
+/// The first PDDL problem the PDDL baseline's loop writes on `problem` (a fresh knowledge base:
+/// every object on the table, nothing learned yet), in `encoding` (conditional, counts or chain),
+/// with only the relevant objects when `relevant_only` (PddlPlannerConfig::relevant_only). It is
+/// what `tamp pddl-write clutter` writes, so external planners get the run's very problem.
+std::string initialPddlProblem(const ClutterProblem& problem, const std::string& encoding,
+                               bool relevant_only);
 
 }  // namespace tamp::domains::clutter

@@ -46,10 +46,12 @@ struct PddlPlannerConfig {
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
 
 /// The PDDL baseline's TAMP loop (pddl::runPddlTamp) on `problem`, with the clutter problem
-/// writer and action binding. Stores where every object ended in `final_locations` when given.
+/// writer and action binding. Stores where every object ended in `final_locations` and the text
+/// of every problem the loop wrote, in order, in `problems_written`, when given.
 RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& config,
                          const PddlPlannerConfig& planner,
-                         std::vector<Location>* final_locations = nullptr);
+                         std::vector<Location>* final_locations = nullptr,
+                         std::vector<std::string>* problems_written = nullptr);
 
 /// The domain's clutter graph spec.
 std::string defaultClutterGraphSpec();

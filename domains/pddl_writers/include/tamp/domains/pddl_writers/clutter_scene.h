@@ -1,9 +1,10 @@
 #pragma once
 // The symbolic structure of a clutter scene, as the PDDL encodings need it: which object blocks
 // which (per viewpoint), which arm or robot reaches which object, which objects are too large to
-// grasp, and the targets. randomClutterScene draws one from a seed (`tamp pddl-write`); the
-// clutter domain's problem writer fills one from its knowledge base at every replan, so the
-// PDDL baseline plans on the instance TMP-IDAN runs on.
+// grasp, and the targets. The clutter domain's problem writer fills one from its knowledge base at
+// every replan, so the PDDL baseline plans on the instance TMP-IDAN runs on (and `tamp pddl-write
+// clutter` writes the first of those problems: tamp/domains/pddl_problem.h);
+// randomMultiClutterScene draws a multi_clutter scene from a seed (that domain has no world yet).
 #include <utility>
 #include <vector>
 
@@ -25,10 +26,6 @@ struct ClutterScene {
   /// Number of blockers of each object seen from `viewpoint`.
   std::vector<int> blockerCounts(int viewpoint) const;
 };
-
-/// One robot with two arms at the front edge (y = 0); the target is the farthest small object.
-/// An object blocks another if it is nearer the robot and their side-grasp corridors overlap.
-ClutterScene randomClutterScene(int objects, unsigned seed);
 
 /// Two robots on opposite edges (y = 0 and y = 1), max(2, objects / 16) random small targets.
 ClutterScene randomMultiClutterScene(int objects, unsigned seed);

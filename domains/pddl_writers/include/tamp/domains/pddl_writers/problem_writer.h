@@ -3,7 +3,8 @@
 // live in domains/, not in the domain-independent baseline_pddl/). The domain files are real
 // files under domains/<domain>/pddl/ (see domains/README.md); the writers produce problems from
 // sizes and a seed (or from a ClutterScene) so that any external planner can run on the very same
-// encodings (`tamp pddl-write`).
+// encodings. Problems by domain name, size and seed: tamp/domains/pddl_problem.h (`tamp
+// pddl-write`), which generates clutter instances with the clutter domain's one generator.
 #include <string>
 #include <vector>
 
@@ -17,10 +18,6 @@ const std::vector<std::string>& encodingNames(const std::string& domain);
 /// The domain file of an encoding, relative to the domains/ directory, e.g.
 /// "clutter/pddl/clutter-counts.pddl". Throws PddlError for an unknown domain or encoding.
 std::string domainFile(const std::string& domain, const std::string& encoding);
-
-/// A problem of `domain` in `encoding` of the given size (objects, discs, servings) and seed.
-std::string writeProblem(const std::string& domain, const std::string& encoding, int size,
-                         unsigned seed);
 
 /// The PDDL name of object `k` (0-based) of a ClutterScene in the problems written from it
 /// (clutter, multi_clutter): "o1", "o2", ...

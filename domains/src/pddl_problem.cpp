@@ -1,0 +1,26 @@
+#include "tamp/domains/pddl_problem.h"
+
+#include "tamp/domains/clutter/clutter_problem.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
+#include "tamp/pddl/pddl_error.h"
+
+namespace tamp::domains {
+
+std::string writePddlProblem(const PddlProblemSpec& spec) {
+  pddl_writers::domainFile(spec.domain, spec.encoding);  // validates both names
+  if (spec.size < 1) throw pddl::PddlError("problem size must be at least 1");
+  if (spec.domain == "clutter") {
+    clutter::ClutterInstanceOptions options;
+    options.objects = static_cast<std::size_t>(spec.size);
+    options.seed = spec.seed;
+    return clutter::initialPddlProblem(clutter::makeClutterProblem(spec.world, options),
+                                       spec.encoding, spec.relevant_only);
+  }
+  const auto seed = static_cast<unsigned>(spec.seed);
+  if (spec.domain == "hanoi") return pddl_writers::writeHanoiProblem(spec.size, spec.encoding);
+  if (spec.domain == "kitchen") return pddl_writers::writeKitchenProblem(spec.size, seed);
+  return pddl_writers::writeMultiClutterProblem(
+      pddl_writers::randomMultiClutterScene(spec.size, seed));
+}
+
+}  // namespace tamp::domains
