@@ -54,6 +54,7 @@ RunRecord runOne(const RunOptions& o) {
   config.failures = o.failures;
   config.candidates = o.candidates;
   config.depth_limit = o.depth_limit;
+  config.time_limit_s = o.time_limit_s;
   const clutter::ClutterProblem problem = clutter::makeClutterProblem(o.world, config.instance);
   if (o.planner == "idan") return clutter::runClutterIdan(problem, config);
   clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);

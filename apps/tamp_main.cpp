@@ -163,7 +163,10 @@ int main(int argc, char** argv) {
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--time-limit", o.time_limit_s, "PDDL task-planning seconds per run")
+    cmd->add_option("--time-limit", o.time_limit_s,
+                    "Task-planning seconds per run, both planners (tp_time_s: TMP-IDAN's graph + "
+                    "search + knowledge base; the PDDL loop's writing, grounding and search); "
+                    "past it the run ends with status time_limit")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     cmd->add_option("--out", o.out, "JSON Lines file to append to ('-': stdout)")

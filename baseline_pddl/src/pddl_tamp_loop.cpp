@@ -30,7 +30,10 @@ std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampCon
     problem.emplace(parseProblem(writer.writeProblem(), writer.domain(), "kb-problem"));
   }
   ResourceLimits limits;
-  limits.time_seconds = config.time_limit_s - result.grounding_seconds - result.search_seconds;
+  // All the task planning so far counts, binding ground actions included (a run record's
+  // tp_time_s), as the TMP-IDAN loop counts its knowledge-base grounding.
+  limits.time_seconds = config.time_limit_s - result.grounding_seconds - result.search_seconds -
+                        result.binding_seconds;
   if (limits.time_seconds <= 0) {
     result.status = PddlTampStatus::kTimeLimit;
     return std::nullopt;

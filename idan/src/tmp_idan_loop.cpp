@@ -21,20 +21,27 @@ TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& 
   TaskPlannerOptions planner_options;
   planner_options.depth_limit = options.depth_limit;
   TaskPlanner planner(std::move(graph), planner_options);
-  return runTmpIdan(planner, tmp);
+  return runTmpIdan(planner, tmp, options.time_limit_s);
 }
 
-TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp) {
+TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s) {
   TmpIdanResult result;
+  const auto overLimit = [&] {
+    const double task_planning =
+        result.graph_seconds + result.search_seconds + tmp.knowledgeBaseSeconds();
+    return time_limit_s > 0 && task_planning > time_limit_s;
+  };
   const ConfigurationId start = tmp.currentConfiguration();
   timed(result.graph_seconds, [&] { planner.newAugmentedGraph(start); });
 
   std::vector<ArcId> ots;
   while (planner.status() == NetworkStatus::kRunning) {
+    if (overLimit()) break;
     timed(result.search_seconds, [&] {
       const auto next = planner.nextOptimalTransitions();
       ots.assign(next.begin(), next.end());
     });
+    if (overLimit()) break;
     if (ots.empty()) {
       timed(result.graph_seconds, [&] { planner.reportNoTransition(); });
       break;
@@ -67,6 +74,7 @@ TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp) {
     }
   }
   result.status = planner.status();
+  result.time_limit_reached = result.status == NetworkStatus::kRunning;
   result.depth = planner.network().depth();
   return result;
 }

@@ -101,5 +101,23 @@ TEST(ClutterIdan, DepthLimitEndsUnsolved) {
   FAIL() << "no seed needed a re-arrangement";
 }
 
+TEST(ClutterIdan, TheTimeLimitEndsTheRunWhenTaskPlanningExceedsIt) {
+  // A big instance whose full run needs many graphs: without a limit it is solved; with a limit
+  // far below what its task planning needs (graph + search + knowledge base, tp_time_s) the loop
+  // stops early with time_limit, after at most one step beyond the limit.
+  ClutterRunConfig c = testConfig(2048, 1, false);
+  c.time_limit_s = 0;
+  const RunRecord full = runClutterIdan(c);
+  ASSERT_EQ(full.status, RunStatus::kSolved);
+  ASSERT_GT(full.depth, 20u);
+  c.time_limit_s = 1e-5;
+  const RunRecord limited = runClutterIdan(c);
+  EXPECT_EQ(limited.status, RunStatus::kTimeLimit);
+  EXPECT_LT(limited.depth, full.depth);
+  EXPECT_GT(limited.tp_time_s, c.time_limit_s);
+  EXPECT_LT(limited.tp_time_s, 2 * c.time_limit_s + 1.0);  // generous: a loaded machine
+  EXPECT_EQ(limited.planner_options.at("time_limit_s"), std::to_string(c.time_limit_s));
+}
+
 }  // namespace
 }  // namespace tamp::domains::clutter

@@ -55,24 +55,26 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
 
   idan::TmpIdanOptions options;
   options.depth_limit = config.depth_limit;
+  options.time_limit_s = config.time_limit_s;
   const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
 
   RunRecord r;
   r.domain = "clutter";
   r.planner = "idan";
   r.planner_options = {{"depth_limit", std::to_string(config.depth_limit)},
+                       {"time_limit_s", std::to_string(config.time_limit_s)},
                        {"candidates", std::to_string(config.candidates)},
                        {"graph", graph->name()}};
   r.world = problem.world;
   r.objects = instance.objects.size();
   r.seed = instance.seed;
   r.failures = config.failures;
-  r.status = runStatusOf(result.status);
+  r.status = result.time_limit_reached ? RunStatus::kTimeLimit : runStatusOf(result.status);
   r.depth = result.depth;
   r.retry_graphs = result.retry_graphs;
   r.tp_graph_s = result.graph_seconds;
   r.tp_search_s = result.search_seconds;
-  r.kb_time_s = tmp.groundingSeconds();
+  r.kb_time_s = tmp.knowledgeBaseSeconds();
   finishTaskPlanning(r);
   r.mp_time_s = backend.motion_planner->seconds();
   r.mp_attempts = backend.motion_planner->attempts();

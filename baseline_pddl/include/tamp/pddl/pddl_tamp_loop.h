@@ -49,7 +49,8 @@ concept TampKnowledgeBase = requires(K& kb, const W& world, const M& planner) {
 
 struct PddlTampConfig {
   SolveConfig solve;
-  double time_limit_s = 60.0;  ///< task planning (writing, grounding, search) over the whole run
+  /// Task planning (writing, grounding, search, binding) over the whole run.
+  double time_limit_s = 60.0;
   std::size_t max_replans = 10'000;
 };
 

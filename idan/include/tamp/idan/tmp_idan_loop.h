@@ -4,8 +4,12 @@
 // is marked infeasible (the search moves to the next cheapest); when every optimal transition
 // came back NULL a retry graph is grown with the same configuration; a failure node grows the
 // next graph; the loop ends when a success node is reached, nothing feasible is left, or the
-// depth limit is hit. Task-planning time is split as the paper's tables: the AND/OR graph
-// module (NAG, Update, marking) and graph-net search (GFTS, FNOTS).
+// depth limit is hit, or when its task planning has used the time limit. Task-planning time is
+// split as the paper's tables: the AND/OR graph module (NAG, Update, marking) and graph-net search
+// (GFTS, FNOTS), plus the interface's knowledge-base grounding
+// (TmpInterface::knowledgeBaseSeconds). The time limit holds their sum, as the PDDL loop's holds
+// its writing, grounding and search: checked before every graph-net search and after it (a
+// search that ends past the limit ends the run, as a PDDL search reaching its deadline does).
 
 #include <memory>
 
@@ -16,10 +20,13 @@ namespace tamp::idan {
 
 struct TmpIdanOptions {
   std::size_t depth_limit = 10'000;
+  double time_limit_s = 0.0;  ///< task planning over the whole run; <= 0: none
 };
 
 struct TmpIdanResult {
+  /// The network's status; kRunning when the time limit ended the loop (time_limit_reached).
   NetworkStatus status = NetworkStatus::kNotStarted;
+  bool time_limit_reached = false;
   std::size_t depth = 0;
   std::size_t failure_graphs = 0;  ///< graphs that ended in a failure node
   std::size_t retry_graphs = 0;    ///< graphs that ended because every motion failed
@@ -32,8 +39,9 @@ struct TmpIdanResult {
 };
 
 /// Runs Workflow 1 with `planner` (not started yet) through `tmp` until the network is solved
-/// or ends; the network stays in `planner` for inspection (summaries, DOT).
-TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp);
+/// or ends, or task planning exceeds `time_limit_s` (<= 0: no limit); the network stays in
+/// `planner` for inspection (summaries, DOT).
+TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s = 0.0);
 /// The same with a planner made from `graph` and `options`.
 TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
                          const TmpIdanOptions& options = {});

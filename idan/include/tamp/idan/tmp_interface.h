@@ -31,6 +31,9 @@ class TmpInterface {
   virtual ConfigurationId currentConfiguration() = 0;
   /// Req(TMPI, [a, r]) for hyper-arc `arc` of the live graph `graph`.
   virtual TransitionResult execute(const AugmentedGraph& graph, ArcId arc) = 0;
+  /// Seconds of task-planning work done inside execute() so far (grounding a hyper-arc's
+  /// arguments with the knowledge base): part of the task planning the loop's time limit holds.
+  virtual double knowledgeBaseSeconds() const { return 0.0; }
 };
 
 }  // namespace tamp::idan

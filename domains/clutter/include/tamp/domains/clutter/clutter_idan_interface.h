@@ -23,8 +23,8 @@ class ClutterIdanInterface final : public idan::TmpInterface {
   idan::ConfigurationId currentConfiguration() override { return kb_.configuration(); }
   idan::TransitionResult execute(const idan::AugmentedGraph& graph, idan::ArcId arc) override;
 
-  /// Time spent grounding with the knowledge base (not task planning in the paper's split).
-  double groundingSeconds() const { return grounding_seconds_; }
+  /// Time spent grounding with the knowledge base (the run record's kb_time_s).
+  double knowledgeBaseSeconds() const override { return grounding_seconds_; }
 
  private:
   /// The primitives realising `arc` from the KB's state; nothing when an argument or arm cannot

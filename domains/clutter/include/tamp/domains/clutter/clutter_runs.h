@@ -21,7 +21,11 @@ struct ClutterRunConfig {
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
   std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
-  std::string graph_spec;            ///< clutter graph spec (default: the domain's)
+  /// TMP-IDAN's task planning (graph + search + knowledge base) for the whole run, seconds;
+  /// <= 0: none. The PDDL planner's is PddlPlannerConfig::time_limit_s (`tamp run --time-limit`
+  /// sets both).
+  double time_limit_s = 60.0;
+  std::string graph_spec;  ///< clutter graph spec (default: the domain's)
 };
 
 /// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).
