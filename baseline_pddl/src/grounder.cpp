@@ -1,12 +1,12 @@
 #include "tamp/pddl/grounder.h"
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <map>
 #include <new>
 #include <unordered_map>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/pddl/adl_normaliser.h"
 #include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/pddl_error.h"
@@ -34,7 +34,7 @@ struct LimitReached {
 class Grounder {
  public:
   Grounder(const Domain& d, const Problem& p, const ResourceLimits& limits)
-      : domain_(d), problem_(p), limits_(limits), start_(std::chrono::steady_clock::now()) {
+      : domain_(d), problem_(p), limits_(limits) {
     checkLimits();
     is_static_.assign(d.predicates.size(), true);
     for (const ActionSchema& a : d.actions)
@@ -55,7 +55,6 @@ class Grounder {
   }
 
   GroundTask run() {
-    const auto start = start_;
     GroundingStats stats;
     // Naive fixpoint: each pass re-instantiates every schema against the facts reached so far.
     // The last pass (no new fact) enumerates exactly the reachable bindings.
@@ -71,16 +70,15 @@ class Grounder {
           if (applyRelaxed(domain_.actions[a], b)) changed = true;
       }
     }
-    return build(bindings, stats, start);
+    return build(bindings, stats);
   }
 
  private:
-  /// Called often (per schema and pass, every few thousand bindings or operators): reading the
-  /// resident size costs a few microseconds, so it is read every 16th call only.
+  /// Called often (per schema and pass, every few thousand candidate facts, bindings, effects or
+  /// operators: none of those loops runs long between two calls): reading the resident size costs
+  /// a few microseconds, so it is read every 16th call only.
   void checkLimits() const {
-    if (limits_.time_seconds > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count() >
-            limits_.time_seconds)
+    if (limits_.time_seconds > 0 && watch_.seconds() > limits_.time_seconds)
       throw LimitReached{GroundingStatus::kTimeout};
     if (limits_.memory_bytes > 0 && (limit_checks_++ & 15) == 0 &&
         currentResidentBytes() > limits_.memory_bytes)
@@ -141,11 +139,22 @@ class Grounder {
   void forEachCandidate(const Literal& l, const std::vector<int>& binding, Visit&& visit) const {
     if (const std::vector<int>* c = candidates(l, binding)) {
       const std::size_t n = c->size();
-      for (std::size_t k = 0; k < n; ++k) visit(static_cast<std::size_t>((*c)[k]));
+      for (std::size_t k = 0; k < n; ++k) {
+        countWork();
+        visit(static_cast<std::size_t>((*c)[k]));
+      }
     } else {
       const std::size_t n = reached_by_predicate_[l.predicate].size();
-      for (std::size_t k = 0; k < n; ++k) visit(k);
+      for (std::size_t k = 0; k < n; ++k) {
+        countWork();
+        visit(k);
+      }
     }
+  }
+
+  /// One unit of matching or instantiating: the limits are checked every 4096 units.
+  void countWork() const {
+    if ((++work_ & 4095) == 0) checkLimits();
   }
 
   int resolve(const Term& t, const std::vector<int>& binding) const {
@@ -203,7 +212,7 @@ class Grounder {
   void bindFree(const ActionSchema& a, std::vector<int>& binding, int param,
                 std::vector<std::vector<int>>& out) const {
     if (param == a.num_parameters) {
-      if ((++work_ & 4095) == 0) checkLimits();
+      countWork();
       if (relaxedHolds(a.precondition, binding))
         out.emplace_back(binding.begin(), binding.begin() + a.num_parameters);
       return;
@@ -273,6 +282,7 @@ class Grounder {
     for (const EffectRule& r : a.effects) {
       if (r.effect.negated) continue;
       forEachQuantified(a, r, binding, [&](const std::vector<int>& b) {
+        countWork();
         if (!relaxedHolds(r.condition, b)) return;
         const Fact f = groundAtom(r.effect, b);
         if (reached_.count(f) == 0) {
@@ -337,8 +347,8 @@ class Grounder {
                     "' needs the value of " + term + "), which ':init' does not define");
   }
 
-  GroundTask build(const std::vector<std::vector<std::vector<int>>>& bindings, GroundingStats stats,
-                   std::chrono::steady_clock::time_point start) {
+  GroundTask build(const std::vector<std::vector<std::vector<int>>>& bindings,
+                   GroundingStats stats) {
     std::vector<Fact> fluent;
     for (const auto& [f, unused] : reached_)
       if (!is_static_[f[0]])
@@ -356,7 +366,7 @@ class Grounder {
     for (std::size_t ai = 0; ai < domain_.actions.size(); ++ai) {
       const ActionSchema& a = domain_.actions[ai];
       for (const std::vector<int>& params : bindings[ai]) {
-        if ((++work_ & 1023) == 0) checkLimits();
+        countWork();
         Operator op;
         std::vector<int> binding(params);
         binding.resize(a.variables.size(), -1);
@@ -423,7 +433,7 @@ class Grounder {
     const bool goal_reachable = compile(problem_.goal, {}, goal, negative_goal);
     stats.fluent_atoms = static_cast<int>(names.size());
     stats.operators = static_cast<int>(ops.size());
-    stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stats.seconds = watch_.seconds();
     return GroundTask(std::move(names), std::move(ops), std::move(initial), std::move(goal),
                       std::move(negative_goal), goal_reachable, !problem_.minimize_total_cost,
                       stats, schemaNames(), problem_.objects);
@@ -446,7 +456,7 @@ class Grounder {
   std::vector<std::vector<std::vector<std::vector<int>>>> by_argument_;
   std::unordered_map<Fact, int, FactHash> atom_ids_;
   ResourceLimits limits_;
-  std::chrono::steady_clock::time_point start_;
+  Stopwatch watch_;  // from construction: the limit covers the grounder's set-up too
   mutable unsigned long work_ = 0;
   mutable unsigned long limit_checks_ = 0;
 };

@@ -36,13 +36,16 @@ SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfi
   const GroundTask& task = *result.task;
 
   result.phase = SolvePhase::kSearch;
+  // What is left of the limit, read again after the heuristics' set-up: that counts too.
   SearchLimits search_limits = limits;
-  if (limits.time_seconds > 0) {
+  const auto timeLeft = [&] {
+    if (limits.time_seconds <= 0) return true;  // no limit
     search_limits.time_seconds = limits.time_seconds - total.seconds();
-    if (search_limits.time_seconds <= 0) {
-      result.status = SearchStatus::kTimeout;
-      return result;
-    }
+    return search_limits.time_seconds > 0;
+  };
+  if (!timeLeft()) {
+    result.status = SearchStatus::kTimeout;
+    return result;
   }
   phase.restart();
   SearchResult searched;
@@ -50,7 +53,10 @@ SolveResult solve(const Domain& domain, const Problem& problem, const SolveConfi
     PlannerConfiguration configured(
         task, PlannerSpec{config.search, result.heuristic, config.weight, config.preferred});
     result.planner = configured.name();
-    searched = configured.search(search_limits);
+    if (timeLeft())
+      searched = configured.search(search_limits);
+    else
+      searched.status = SearchStatus::kTimeout;
   } catch (const std::bad_alloc&) {
     // Building the heuristic ran out; the search reports this itself.
     searched.status = SearchStatus::kMemoryLimit;

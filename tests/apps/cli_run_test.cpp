@@ -94,6 +94,13 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
       runTamp("run --world symbolic --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
   EXPECT_EQ(limit.exit_code, 5) << limit.err;
   EXPECT_EQ(nlohmann::json::parse(limit.out)["status"], "time_limit");
+  // TMP-IDAN is held to the same budget: 2,048 objects need far more than 10 microseconds.
+  const auto idan =
+      runTamp("run --world symbolic --planner idan --objects 2048 --seed 1 --time-limit 0.00001");
+  EXPECT_EQ(idan.exit_code, 5) << idan.err;
+  const auto idan_record = nlohmann::json::parse(idan.out);
+  EXPECT_EQ(idan_record["status"], "time_limit");
+  EXPECT_LT(idan_record["tp_time_s"].get<double>(), 1.0);
   const auto planner = runTamp("run --planner astar-magic");
   EXPECT_EQ(planner.exit_code, 2);
   EXPECT_NE(planner.err.find("--planner astar-magic: expected"), std::string::npos) << planner.err;

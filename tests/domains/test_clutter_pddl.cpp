@@ -134,5 +134,20 @@ TEST(RunAccounting, TaskPlanningIsCorePlusKnowledgeBaseForBothPlanners) {
   EXPECT_GT(pddl.states_registered, 0u);
 }
 
+TEST(ClutterPddl, TheTimeLimitHoldsTheRunsTaskPlanning) {
+  // 512 objects, every one written into the problem: grounding and LM-cut need seconds. The run
+  // ends with time_limit, its task planning near the limit (generous bound: a loaded machine).
+  const ClutterRunConfig c = testConfig(512, 1, false);
+  const ClutterProblem problem = makeClutterProblem(WorldKind::kSymbolic, c.instance);
+  for (const double limit : {0.05, 0.3}) {
+    PddlPlannerConfig p = planner("astar-lmcut@conditional");
+    p.time_limit_s = limit;
+    const RunRecord r = runClutterPddl(problem, c, p);
+    EXPECT_EQ(r.status, RunStatus::kTimeLimit) << limit;
+    EXPECT_EQ(r.plans, 1u) << limit;
+    EXPECT_LT(r.tp_time_s, 2 * limit + 1.0) << limit;
+  }
+}
+
 }  // namespace
 }  // namespace tamp::domains::clutter

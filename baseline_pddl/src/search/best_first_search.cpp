@@ -31,9 +31,9 @@ class BestFirstSearch {
       : task_(task),
         heuristics_(heuristics),
         options_(options),
+        limits_(options.limits),
         registry_(task),
         successors_(task),
-        limits_(options.limits),
         open_(static_cast<int>(heuristics.size()), options.preferred_operators),
         weight_(options.algorithm == SearchAlgorithm::kGreedy ? 0 : std::max(options.weight, 0)),
         reopen_(options.reopen_closed && options.algorithm != SearchAlgorithm::kGreedy),
@@ -53,6 +53,8 @@ class BestFirstSearch {
     SearchResult result;
     try {
       result.status = options_.lazy ? lazy() : eager();
+    } catch (const detail::TimeLimitReached&) {
+      result.status = SearchStatus::kTimeout;
     } catch (const std::bad_alloc&) {
       open_ = detail::AlternationOpenList<Entry>(0, false);
       result.status = SearchStatus::kMemoryLimit;
@@ -86,6 +88,7 @@ class BestFirstSearch {
 
   /// Evaluates every heuristic on registered state `id` into h_; false for a dead end.
   bool evaluate(int id, const PackedWord* state) {
+    limits_.checkTime();
     ++stats_.evaluated;
     bool alive = true;
     for (std::size_t i = 0; i < heuristics_.size(); ++i) {
@@ -270,9 +273,9 @@ class BestFirstSearch {
   std::vector<Heuristic*> preferred_;
   std::vector<Heuristic*> path_dependent_;
   SearchOptions options_;
+  detail::LimitChecker limits_;  // before the registry: its set-up (state packing) is timed too
   StateRegistry registry_;
   SuccessorGenerator successors_;
-  detail::LimitChecker limits_;
   detail::AlternationOpenList<Entry> open_;
   int weight_;
   bool reopen_;

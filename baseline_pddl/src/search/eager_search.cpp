@@ -43,15 +43,17 @@ class EagerSearch {
       : task_(task),
         heuristic_(h),
         options_(o),
+        limits_(o.limits),
         registry_(task),
-        successors_(task),
-        limits_(o.limits) {}
+        successors_(task) {}
 
   SearchResult run() {
     limits_.restart();
     SearchResult result;
     try {
       result.status = search();
+    } catch (const detail::TimeLimitReached&) {
+      result.status = SearchStatus::kTimeout;
     } catch (const std::bad_alloc&) {
       // Release the big arrays first so that reporting does not fail as well.
       open_ = {};
@@ -76,6 +78,7 @@ class EagerSearch {
  private:
   Cost evaluate(const PackedWord* state) {
     if (!heuristic_ || options_.algorithm == SearchAlgorithm::kUniformCost) return 0;
+    limits_.checkTime();
     ++stats_.evaluated;
     return heuristic_->evaluate(state);
   }
@@ -167,6 +170,7 @@ class EagerSearch {
   const GroundTask& task_;
   Heuristic* heuristic_;
   SearchOptions options_;
+  detail::LimitChecker limits_;  // before the registry: its set-up (state packing) is timed too
   StateRegistry registry_;
   SuccessorGenerator successors_;
   std::priority_queue<OpenEntry, std::vector<OpenEntry>, std::greater<>> open_;
@@ -176,7 +180,6 @@ class EagerSearch {
   long long seq_ = 0;
   int goal_id_ = -1;
   SearchStatistics stats_;
-  detail::LimitChecker limits_;
 };
 
 }  // namespace

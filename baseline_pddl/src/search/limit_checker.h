@@ -1,37 +1,52 @@
 #pragma once
-// The time and memory limits of one search (private to search/): time is read every 64
-// expansions and the resident size every 1024, so checking costs nothing measurable.
-#include <chrono>
+// The time and memory limits of one search (private to search/). The time limit counts from the
+// checker's construction, so the search's own set-up is inside it. The clock is read at every
+// expansion and before every heuristic evaluation: one LM-cut evaluation on a large clutter task
+// costs milliseconds, so reading it every 64th expansion (what this did before) let a 3 s limit
+// overshoot by seconds, while a read costs tens of nanoseconds. The resident size is read every
+// 1024 expansions (a few microseconds each).
 #include <optional>
 
+#include "tamp/common/stopwatch.h"
 #include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/search/search_result.h"
 
 namespace tamp::pddl::detail {
 
+/// Thrown by LimitChecker::checkTime() from inside an evaluation; the search's run() turns it
+/// into SearchStatus::kTimeout.
+struct TimeLimitReached {};
+
 class LimitChecker {
  public:
-  explicit LimitChecker(const ResourceLimits& limits)
-      : limits_(limits), start_(std::chrono::steady_clock::now()) {}
+  explicit LimitChecker(const ResourceLimits& limits) : limits_(limits) {}
 
-  /// Starts the clock again (the search proper begins after its set-up).
-  void restart() { start_ = std::chrono::steady_clock::now(); }
-  double elapsed() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
+  /// Starts the statistics' clock again (the search proper begins after its set-up); the limit
+  /// still counts from construction.
+  void restart() { search_.restart(); }
+  /// Seconds since restart(): the search's own time (SearchStatistics::seconds).
+  double elapsed() const { return search_.seconds(); }
   /// After `expanded` expansions: the limit status if a limit is exceeded now.
   std::optional<SearchStatus> check(long long expanded) const {
-    if ((expanded & 63) != 0) return std::nullopt;
-    if (limits_.time_seconds > 0 && elapsed() > limits_.time_seconds) return SearchStatus::kTimeout;
+    if (timeUp()) return SearchStatus::kTimeout;
     if ((expanded & 1023) == 0 && limits_.memory_bytes > 0 &&
         currentResidentBytes() > limits_.memory_bytes)
       return SearchStatus::kMemoryLimit;
     return std::nullopt;
   }
+  /// Throws TimeLimitReached when the time limit has passed (before an evaluation).
+  void checkTime() const {
+    if (timeUp()) throw TimeLimitReached{};
+  }
 
  private:
+  bool timeUp() const {
+    return limits_.time_seconds > 0 && since_start_.seconds() > limits_.time_seconds;
+  }
+
   ResourceLimits limits_;
-  std::chrono::steady_clock::time_point start_;
+  Stopwatch since_start_;  // the limit's clock
+  Stopwatch search_;       // the statistics' clock
 };
 
 }  // namespace tamp::pddl::detail
