@@ -140,4 +140,28 @@ TEST(CliCompare, ShardsPartitionTheSweep) {
   EXPECT_EQ(runTamp(args + " --shard 3/2").exit_code, 2);
 }
 
+TEST(CliCompare, ARunThatThrowsWritesAnInternalErrorRecordAndTheSweepGoesOn) {
+  // The geometric scene generator cannot place 2,000 objects on its table (it grows the table 20
+  // times, then throws): a real failure, deterministic in the seed. The run after it still runs.
+  const auto r =
+      runTamp("compare --world geometric --objects 2000,4 --seeds 1 --planners idan --out -");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::vector<nlohmann::json> records;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) records.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(records.size(), 2u) << r.out;
+  EXPECT_EQ(records[0]["status"], "internal_error");
+  EXPECT_EQ(records[0]["objects"], 2000);
+  EXPECT_EQ(records[0]["planner"], "idan");
+  EXPECT_EQ(records[0]["world"], "geometric");
+  EXPECT_NE(records[0]["error"].get<std::string>().find("could not place object"),
+            std::string::npos)
+      << records[0]["error"];
+  EXPECT_EQ(records[1]["status"], "solved");
+  EXPECT_EQ(records[1]["objects"], 4);
+  EXPECT_EQ(records[1]["error"], "");
+  EXPECT_NE(r.err.find("1 runs ended in an internal error"), std::string::npos) << r.err;
+}
+
 }  // namespace
