@@ -190,10 +190,11 @@ TEST(BestFirstSearch, TimeLimitEndsWithAStatus) {
     SearchOptions o;
     o.algorithm = SearchAlgorithm::kWeightedAStar;
     o.lazy = lazy;
-    o.limits.time_seconds = 1e-9;
+    o.limits.time_seconds = 1e-9;  // already exceeded at the first check (before evaluating)
     const SearchResult r = bestFirstSearch(*t.task, {h.get()}, {}, o);
     EXPECT_EQ(r.status, SearchStatus::kTimeout);
-    EXPECT_EQ(r.stats.expanded, 64);
+    EXPECT_EQ(r.stats.expanded, 0);
+    EXPECT_EQ(r.stats.evaluated, 0);
   }
 }
 

@@ -141,11 +141,12 @@ TEST(Search, UnreachableGoalIsUnsolvableWithoutSearching) {
 TEST(Search, TimeLimitEndsWithAStatus) {
   const auto t = testing::loadTaskFromText(testing::readHanoiDomain(), testing::hanoiProblem(10));
   SearchOptions options;
-  options.limits.time_seconds = 1e-9;  // already exceeded at the first check (after 64 expansions)
+  options.limits.time_seconds = 1e-9;  // already exceeded at the first check (before evaluating)
   auto h = makeHeuristic("blind", *t.task);
   const SearchResult r = eagerSearch(*t.task, h.get(), options);
   EXPECT_EQ(r.status, SearchStatus::kTimeout);
-  EXPECT_EQ(r.stats.expanded, 64);
+  EXPECT_EQ(r.stats.expanded, 0);
+  EXPECT_EQ(r.stats.evaluated, 0);
   EXPECT_TRUE(r.plan.empty());
 }
 
