@@ -55,6 +55,7 @@ RunRecord runOne(const RunOptions& o) {
   config.candidates = o.candidates;
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
+  config.count_states_limit = o.count_states ? o.count_states_limit : 0;
   const clutter::ClutterProblem problem = clutter::makeClutterProblem(o.world, config.instance);
   if (o.planner == "idan") return clutter::runClutterIdan(problem, config);
   clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);

@@ -20,6 +20,8 @@ struct RunOptions {
   int candidates = 2;
   std::size_t depth_limit = 10'000;
   double time_limit_s = 60.0;
+  bool count_states = false;  ///< PDDL: reachable states of the first ground task
+  std::int64_t count_states_limit = 1'000'000;
   std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout
 };
 /// One run; exit code 0 when solved, 4 unsolved, 5 limit.

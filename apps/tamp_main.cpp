@@ -163,10 +163,19 @@ int main(int argc, char** argv) {
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    cmd->add_option("--time-limit", o.time_limit_s,
-                    "Task-planning seconds per run, both planners (tp_time_s: TMP-IDAN's graph + "
-                    "search + knowledge base; the PDDL loop's writing, grounding and search); "
-                    "past it the run ends with status time_limit")
+    cmd->add_option(
+           "--time-limit", o.time_limit_s,
+           "Task-planning seconds per run, both planners (tp_time_s: TMP-IDAN's graph + "
+           "search + knowledge base; the PDDL loop's writing, grounding, search and binding); "
+           "past it the run ends with status time_limit")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    cmd->add_flag("--count-states", o.count_states,
+                  "PDDL runs: record in reachable_states the number of reachable states of the "
+                  "first problem's ground task (exhaustive blind enumeration after the run, in no "
+                  "timing field; -1 above --count-states-limit). For small instances");
+    cmd->add_option("--count-states-limit", o.count_states_limit,
+                    "Most states --count-states enumerates before it gives up (records -1)")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     cmd->add_option("--out", o.out, "JSON Lines file to append to ('-': stdout)")

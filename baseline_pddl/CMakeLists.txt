@@ -14,6 +14,7 @@ add_library(tamp_pddl
   src/successor_generator.cpp
   src/memory_usage.cpp
   src/plan_validator.cpp
+  src/reachable_states.cpp
   src/heuristics/simple_heuristics.cpp
   src/heuristics/relaxation_heuristic.cpp
   src/heuristics/lmcut_heuristic.cpp

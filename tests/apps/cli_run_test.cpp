@@ -101,6 +101,10 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
   const auto idan_record = nlohmann::json::parse(idan.out);
   EXPECT_EQ(idan_record["status"], "time_limit");
   EXPECT_LT(idan_record["tp_time_s"].get<double>(), 1.0);
+  const auto counted =
+      runTamp("run --world symbolic --planner astar-ff --objects 8 --seed 4 --count-states");
+  EXPECT_EQ(counted.exit_code, 0) << counted.err;
+  EXPECT_EQ(nlohmann::json::parse(counted.out)["reachable_states"], 2808);  // the counts encoding
   const auto planner = runTamp("run --planner astar-magic");
   EXPECT_EQ(planner.exit_code, 2);
   EXPECT_NE(planner.err.find("--planner astar-magic: expected"), std::string::npos) << planner.err;

@@ -6,6 +6,10 @@
 
 #include "clutter_test_config.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
+#include "tamp/pddl/grounder.h"
+#include "tamp/pddl/parser.h"
+#include "tamp/pddl/reachable_states.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -147,6 +151,31 @@ TEST(ClutterPddl, TheTimeLimitHoldsTheRunsTaskPlanning) {
     EXPECT_EQ(r.plans, 1u) << limit;
     EXPECT_LT(r.tp_time_s, 2 * limit + 1.0) << limit;
   }
+}
+
+TEST(ClutterPddl, CountsTheReachableStatesOfTheFirstProblemWhenAsked) {
+  ClutterRunConfig c = testConfig(8, 4, false);
+  const ClutterProblem problem = makeClutterProblem(WorldKind::kSymbolic, c.instance);
+  const RunRecord plain = runClutterPddl(problem, c, planner("astar-ff"));
+  EXPECT_EQ(plain.reachable_states, -1);
+  EXPECT_EQ(plain.planner_options.count("count_states_limit"), 0u);
+
+  c.count_states_limit = 1'000'000;
+  std::vector<std::string> problems;
+  const RunRecord counted = runClutterPddl(problem, c, planner("astar-ff"), nullptr, &problems);
+  ASSERT_FALSE(problems.empty());
+  const pddl::Domain domain = pddl::parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+                                                    pddl_writers::domainFile("clutter", "counts"));
+  const pddl::GroundTask task =
+      pddl::ground(domain, pddl::parseProblem(problems.front(), domain, "first.pddl"));
+  EXPECT_EQ(counted.reachable_states, pddl::countReachableStates(task, 1'000'000));
+  // Counting is the record's measurement, not the run's: the run itself is unchanged.
+  EXPECT_GT(counted.reachable_states, static_cast<std::int64_t>(counted.states_registered));
+  EXPECT_EQ(counted.states_registered, plain.states_registered);
+  EXPECT_EQ(counted.planner_options.at("count_states_limit"), "1000000");
+
+  c.count_states_limit = 10;  // far fewer than there are
+  EXPECT_EQ(runClutterPddl(problem, c, planner("astar-ff")).reachable_states, -1);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ tamp_add_test(test_pddl
     solve_test.cpp
     pddl_tamp_loop_test.cpp
     time_limit_test.cpp
+    reachable_states_test.cpp
   LIBS tamp::pddl tamp::pddl_writers tamp::domains)
 
 # End-to-end tests of the `tamp plan` / `tamp pddl-write` subcommands (runs the binary).

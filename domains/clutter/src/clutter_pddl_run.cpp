@@ -5,8 +5,11 @@
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_problem_writer.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
+#include "tamp/pddl/reachable_states.h"
 #include "tamp/pddl/search/search_factory.h"
 
 namespace tamp::domains::clutter {
@@ -79,6 +82,9 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   ClutterKnowledgeBase kb(instance);
   ClutterProblemWriter writer(kb, planner.encoding, planner.relevant_only);
   ClutterActionBinding binding(writer);
+  // Counting states needs the first problem: it is kept even when the caller does not ask.
+  std::vector<std::string> kept;
+  if (!problems_written && config.count_states_limit > 0) problems_written = &kept;
   RecordingWriter recording(writer, problems_written);
 
   pddl::PddlTampConfig loop;
@@ -122,6 +128,15 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   recordKnowledge(kb, r);
   r.peak_memory_mb = peakMemoryMb();
   r.wall_time_s = wall.seconds();
+  // After the wall clock: enumerating states is the record's measurement, not the run's work.
+  if (config.count_states_limit > 0 && !problems_written->empty()) {
+    const pddl::Problem first =
+        pddl::parseProblem(problems_written->front(), writer.domain(), "kb-problem");
+    const auto count =
+        pddl::countReachableStates(pddl::ground(writer.domain(), first), config.count_states_limit);
+    r.reachable_states = count.value_or(-1);
+    r.planner_options["count_states_limit"] = std::to_string(config.count_states_limit);
+  }
   if (final_locations) *final_locations = world.state().locations();
   return r;
 }

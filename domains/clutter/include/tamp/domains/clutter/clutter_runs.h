@@ -4,6 +4,7 @@
 // the PDDL baseline through baseline_pddl's runPddlTamp, both on one backend (clutter_backend.h)
 // and one knowledge base.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ struct ClutterRunConfig {
   /// <= 0: none. The PDDL planner's is PddlPlannerConfig::time_limit_s (`tamp run --time-limit`
   /// sets both).
   double time_limit_s = 60.0;
+  /// PDDL runs: > 0 counts the reachable states of the first problem's ground task
+  /// (pddl::countReachableStates) up to this many into RunRecord::reachable_states, after the
+  /// run and outside every timing field; 0: not counted (-1 in the record).
+  std::int64_t count_states_limit = 0;
   std::string graph_spec;  ///< clutter graph spec (default: the domain's)
 };
 
