@@ -141,6 +141,16 @@ TEST(Cli, PddlWriteWritesFilesThatPlan) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "solved");
   EXPECT_EQ(tamp("pddl-write clutter --encoding magic -o " + dir).exit_code, 3);
+  // The +rel planners' problem: fewer objects, its own file name; clutter-only options elsewhere
+  // are a usage error.
+  const CliRun rel =
+      tamp("pddl-write clutter --encoding chain --relevant-only --size 32 --seed 1 -o " + dir);
+  ASSERT_EQ(rel.exit_code, 0) << rel.err;
+  EXPECT_EQ(rel.out, dir + "/clutter-chain-domain.pddl\n" + dir + "/clutter-chain-rel-32-1.pddl\n");
+  const CliRun solved = tamp("plan " + dir + "/clutter-chain-domain.pddl " + dir +
+                             "/clutter-chain-rel-32-1.pddl --search lama --json");
+  ASSERT_EQ(solved.exit_code, 0) << solved.err;
+  EXPECT_EQ(tamp("pddl-write hanoi --relevant-only -o " + dir).exit_code, 2);
 }
 
 }  // namespace

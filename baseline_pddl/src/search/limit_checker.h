@@ -2,8 +2,8 @@
 // The time and memory limits of one search (private to search/). The time limit counts from the
 // checker's construction, so the search's own set-up is inside it. The clock is read at every
 // expansion and before every heuristic evaluation: one LM-cut evaluation on a large clutter task
-// costs milliseconds, so reading it every 64th expansion (what this did before) let a 3 s limit
-// overshoot by seconds, while a read costs tens of nanoseconds. The resident size is read every
+// costs milliseconds, so reading it only every 64th expansion lets a 3 s limit overshoot by
+// seconds, while a read costs tens of nanoseconds. The resident size is read every
 // 1024 expansions (a few microseconds each).
 #include <optional>
 
