@@ -79,6 +79,8 @@ RunRecord runOne(const RunOptions& o) {
   config.failures = o.failures;
   config.candidates = o.candidates;
   config.depth_limit = o.depth_limit;
+  config.time_limit_s = o.time_limit_s;
+  config.count_states_limit = o.count_states ? o.count_states_limit : 0;
   const clutter::ClutterProblem problem = clutter::makeClutterProblem(o.world, config.instance);
   if (o.planner == "idan") return clutter::runClutterIdan(problem, config);
   clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
@@ -176,6 +178,10 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
                                 "--time-limit",  numberText(o.time_limit_s),
                                 "--out",         "-"};
   if (o.failures) argv.push_back("--failures");
+  if (o.count_states) {
+    argv.push_back("--count-states");
+    argv.insert(argv.end(), {"--count-states-limit", std::to_string(o.count_states_limit)});
+  }
   const Stopwatch wall;
   const common::ProcessResult child = common::runProcess(argv, scratch, "", timeout_s);
   std::string record;

@@ -96,6 +96,16 @@ int main(int argc, char** argv) {
   constexpr double kMaxSeconds = 1e7;  // 116 days: a time limit above this is a typo
   int exit_code = kExitOk;
 
+  // The world kind is parsed here, once; CLI11 stores an enum through its integer value.
+  const CLI::Validator world_kind(
+      [](std::string& text) -> std::string {
+        const auto world = tamp::domains::parseWorldKind(text);
+        if (!world) return text + ": expected symbolic or geometric";
+        text = std::to_string(static_cast<int>(*world));
+        return {};
+      },
+      "symbolic|geometric");
+
   // --- subcommands are registered below, one block each ---
 
   // AND/OR graph network (idan): demo, graph check, graph dot.
@@ -182,9 +192,21 @@ int main(int argc, char** argv) {
   write_cmd->add_option("--size", write.size, "Objects / discs / items")
       ->capture_default_str()
       ->check(integerIn(1, kMaxSymbolicObjects));
-  write_cmd->add_option("--seed", write.seed, "Seed of the generated problem")
+  write_cmd
+      ->add_option("--seed", write.seed,
+                   "Seed of the generated problem (clutter: the instance `tamp run --seed` "
+                   "solves; the file is the first problem its PDDL loop writes)")
       ->capture_default_str()
-      ->check(integerIn(0, std::numeric_limits<unsigned>::max()));
+      ->check(integerIn(0, kMaxU64));
+  write_cmd
+      ->add_option("--world", write.world,
+                   "clutter: the world whose instance to write, symbolic or geometric (the "
+                   "geometric scene's instance differs for the same seed)")
+      ->transform(world_kind)
+      ->default_str(std::string(tamp::domains::toString(write.world)));
+  write_cmd->add_flag("--relevant-only", write.relevant_only,
+                      "clutter: only the target, its blocking set and held objects (the problem "
+                      "of the `+rel` planners)");
   write_cmd->add_option("-o,--out-dir", write.out_dir, "Directory to write into")
       ->capture_default_str();
   write_cmd->callback([&] { exit_code = runPddlWrite(write); });
@@ -193,15 +215,6 @@ int main(int argc, char** argv) {
   RunOptions run;
   auto addRunOptions = [&](CLI::App* cmd, RunOptions& o, bool single) {
     cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
-    // The world kind is parsed here, once; CLI11 stores an enum through its integer value.
-    const CLI::Validator world_kind(
-        [](std::string& text) -> std::string {
-          const auto world = tamp::domains::parseWorldKind(text);
-          if (!world) return text + ": expected symbolic or geometric";
-          text = std::to_string(static_cast<int>(*world));
-          return {};
-        },
-        "symbolic|geometric");
     cmd->add_option("--world", o.world,
                     "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
                     "for sizes motion planning cannot reach)")
@@ -234,9 +247,21 @@ int main(int argc, char** argv) {
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()
         ->check(integerIn(1, 1'000'000'000));
-    cmd->add_option("--time-limit", o.time_limit_s, "PDDL task-planning seconds per run")
+    cmd->add_option(
+           "--time-limit", o.time_limit_s,
+           "Task-planning seconds per run, both planners (tp_time_s: TMP-IDAN's graph + "
+           "search + knowledge base; the PDDL loop's writing, grounding, search and binding); "
+           "past it the run ends with status time_limit")
         ->capture_default_str()
         ->check(realIn(0.001, kMaxSeconds));
+    cmd->add_flag("--count-states", o.count_states,
+                  "PDDL runs: record in reachable_states the number of reachable states of the "
+                  "first problem's ground task (exhaustive blind enumeration after the run, in no "
+                  "timing field; -1 above --count-states-limit). For small instances");
+    cmd->add_option("--count-states-limit", o.count_states_limit,
+                    "Most states --count-states enumerates before it gives up (records -1)")
+        ->capture_default_str()
+        ->check(integerIn(1, 1'000'000'000'000));
     cmd->add_option("--out", o.out, "JSON Lines file to append to ('-': stdout)")
         ->capture_default_str();
   };

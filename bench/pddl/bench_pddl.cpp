@@ -14,6 +14,7 @@
 #include <tuple>
 #include <utility>
 
+#include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -39,8 +40,8 @@ void runPlanner(benchmark::State& state, const std::string& domain, const std::s
                 int size, const PlannerSpec& spec, double cap_seconds = kCapSeconds) {
   const Domain d = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
                                    tamp::domains::pddl_writers::domainFile(domain, encoding));
-  const Problem p = parseProblem(
-      tamp::domains::pddl_writers::writeProblem(domain, encoding, size, 1), d, "generated");
+  const Problem p =
+      parseProblem(tamp::domains::writePddlProblem({domain, encoding, size, 1}), d, "generated");
   const GroundTask task = removeIrrelevant(ground(d, p));  // as solve() does
   SearchLimits limits;
   limits.time_seconds = cap_seconds;

@@ -94,6 +94,17 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
       runTamp("run --world symbolic --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
   EXPECT_EQ(limit.exit_code, 5) << limit.err;
   EXPECT_EQ(nlohmann::json::parse(limit.out)["status"], "time_limit");
+  // TMP-IDAN is held to the same budget: 2,048 objects need far more than 10 microseconds.
+  const auto idan =
+      runTamp("run --world symbolic --planner idan --objects 2048 --seed 1 --time-limit 0.00001");
+  EXPECT_EQ(idan.exit_code, 5) << idan.err;
+  const auto idan_record = nlohmann::json::parse(idan.out);
+  EXPECT_EQ(idan_record["status"], "time_limit");
+  EXPECT_LT(idan_record["tp_time_s"].get<double>(), 1.0);
+  const auto counted =
+      runTamp("run --world symbolic --planner astar-ff --objects 8 --seed 4 --count-states");
+  EXPECT_EQ(counted.exit_code, 0) << counted.err;
+  EXPECT_EQ(nlohmann::json::parse(counted.out)["reachable_states"], 2808);  // the counts encoding
   const auto planner = runTamp("run --planner astar-magic");
   EXPECT_EQ(planner.exit_code, 2);
   EXPECT_NE(planner.err.find("--planner astar-magic: expected"), std::string::npos) << planner.err;
@@ -131,6 +142,30 @@ TEST(CliCompare, ShardsPartitionTheSweep) {
   EXPECT_EQ(lines(one.out) + lines(two.out), 8u);
   EXPECT_EQ(lines(one.out), 4u);
   EXPECT_EQ(runTamp(args + " --shard 3/2").exit_code, 2);
+}
+
+TEST(CliCompare, ARunThatThrowsWritesAnInternalErrorRecordAndTheSweepGoesOn) {
+  // The geometric scene generator cannot place 2,000 objects on its table (it grows the table 20
+  // times, then throws): a real failure, deterministic in the seed. The run after it still runs.
+  const auto r =
+      runTamp("compare --world geometric --objects 2000,4 --seeds 1 --planners idan --out -");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::vector<nlohmann::json> records;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) records.push_back(nlohmann::json::parse(line));
+  ASSERT_EQ(records.size(), 2u) << r.out;
+  EXPECT_EQ(records[0]["status"], "internal_error");
+  EXPECT_EQ(records[0]["objects"], 2000);
+  EXPECT_EQ(records[0]["planner"], "idan");
+  EXPECT_EQ(records[0]["world"], "geometric");
+  EXPECT_NE(records[0]["error"].get<std::string>().find("could not place object"),
+            std::string::npos)
+      << records[0]["error"];
+  EXPECT_EQ(records[1]["status"], "solved");
+  EXPECT_EQ(records[1]["objects"], 4);
+  EXPECT_EQ(records[1]["error"], "");
+  EXPECT_NE(r.err.find("1 runs ended in an internal error"), std::string::npos) << r.err;
 }
 
 }  // namespace

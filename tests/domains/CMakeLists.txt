@@ -8,7 +8,8 @@ tamp_add_test(test_domains
     test_clutter_loops_agree.cpp
     test_nothing_lost.cpp
     nothing_lost.cpp
-  LIBS tamp::domains)
+    test_pddl_problem.cpp
+  LIBS tamp::domains tamp::pddl_writers)
 tamp_add_test(test_domains_geometric
   SOURCES
     test_geometric_clutter.cpp

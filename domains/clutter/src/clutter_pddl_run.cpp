@@ -5,11 +5,37 @@
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_problem_writer.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
+#include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
+#include "tamp/pddl/reachable_states.h"
 #include "tamp/pddl/search/search_factory.h"
 
 namespace tamp::domains::clutter {
+namespace {
+
+// Keeps a copy of every problem text the loop asks for (runClutterPddl's problems_written).
+class RecordingWriter final : public pddl::TampProblemWriter {
+ public:
+  RecordingWriter(pddl::TampProblemWriter& writer, std::vector<std::string>* problems)
+      : writer_(writer), problems_(problems) {}
+  const pddl::Domain& domain() const override { return writer_.domain(); }
+  std::string writeProblem() override {
+    std::string text = writer_.writeProblem();
+    if (problems_) problems_->push_back(text);
+    return text;
+  }
+  bool goalReached() const override { return writer_.goalReached(); }
+  double knowledgeBaseSeconds() const override { return writer_.knowledgeBaseSeconds(); }
+
+ private:
+  pddl::TampProblemWriter& writer_;
+  std::vector<std::string>* problems_;
+};
+
+}  // namespace
+
 std::string PddlPlannerConfig::name() const {
   std::string n = pddl::plannerName(pddl::findSearch(search), heuristic);
   if (encoding != "counts") n += "@" + encoding;
@@ -46,7 +72,8 @@ std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {
 }
 
 RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& config,
-                         const PddlPlannerConfig& planner, std::vector<Location>* final_locations) {
+                         const PddlPlannerConfig& planner, std::vector<Location>* final_locations,
+                         std::vector<std::string>* problems_written) {
   const Stopwatch wall;
   const ClutterInstance& instance = problem.instance;
   ClutterBackend backend = makeClutterBackend(problem, backendOptions(config));
@@ -55,13 +82,17 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   ClutterKnowledgeBase kb(instance);
   ClutterProblemWriter writer(kb, planner.encoding, planner.relevant_only);
   ClutterActionBinding binding(writer);
+  // Counting states needs the first problem: it is kept even when the caller does not ask.
+  std::vector<std::string> kept;
+  if (!problems_written && config.count_states_limit > 0) problems_written = &kept;
+  RecordingWriter recording(writer, problems_written);
 
   pddl::PddlTampConfig loop;
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
   loop.max_replans = planner.max_replans;
   const pddl::PddlTampResult result =
-      pddl::runPddlTamp(world, motion_planner, kb, writer, binding, loop);
+      pddl::runPddlTamp(world, motion_planner, kb, recording, binding, loop);
 
   RunRecord r;
   r.domain = "clutter";
@@ -97,6 +128,15 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   recordKnowledge(kb, r);
   r.peak_memory_mb = peakMemoryMb();
   r.wall_time_s = wall.seconds();
+  // After the wall clock: enumerating states is the record's measurement, not the run's work.
+  if (config.count_states_limit > 0 && !problems_written->empty()) {
+    const pddl::Problem first =
+        pddl::parseProblem(problems_written->front(), writer.domain(), "kb-problem");
+    const auto count =
+        pddl::countReachableStates(pddl::ground(writer.domain(), first), config.count_states_limit);
+    r.reachable_states = count.value_or(-1);
+    r.planner_options["count_states_limit"] = std::to_string(config.count_states_limit);
+  }
   if (final_locations) *final_locations = world.state().locations();
   return r;
 }

@@ -4,6 +4,7 @@
 // the PDDL baseline through baseline_pddl's runPddlTamp, both on one backend (clutter_backend.h)
 // and one knowledge base.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,8 +20,16 @@ struct ClutterRunConfig {
   ClutterInstanceOptions instance;  ///< what runClutterIdan(config) generates
   bool failures = false;            ///< the execution-failure model on or off
   FailureModel failure_model = FailureModel::experiments();
-  int candidates = 2;                 ///< candidate motions per transition (Workflow 1's P)
-  std::size_t depth_limit = 10'000;   ///< TMP-IDAN's network depth limit
+  int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
+  std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
+  /// TMP-IDAN's task planning (graph + search + knowledge base) for the whole run, seconds;
+  /// <= 0: none. The PDDL planner's is PddlPlannerConfig::time_limit_s (`tamp run --time-limit`
+  /// sets both).
+  double time_limit_s = 60.0;
+  /// PDDL runs: > 0 counts the reachable states of the first problem's ground task
+  /// (pddl::countReachableStates) up to this many into RunRecord::reachable_states, after the
+  /// run and outside every timing field; 0: not counted (-1 in the record).
+  std::int64_t count_states_limit = 0;
   std::string graph_spec;             ///< clutter graph spec (default: the domain's)
   ExecutionObserver after_execution;  ///< called after every execution (tests); empty: none
 };
@@ -47,10 +56,12 @@ struct PddlPlannerConfig {
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
 
 /// The PDDL baseline's TAMP loop (pddl::runPddlTamp) on `problem`, with the clutter problem
-/// writer and action binding. Stores where every object ended in `final_locations` when given.
+/// writer and action binding. Stores where every object ended in `final_locations` and the text
+/// of every problem the loop wrote, in order, in `problems_written`, when given.
 RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& config,
                          const PddlPlannerConfig& planner,
-                         std::vector<Location>* final_locations = nullptr);
+                         std::vector<Location>* final_locations = nullptr,
+                         std::vector<std::string>* problems_written = nullptr);
 
 /// The domain's clutter graph spec.
 std::string defaultClutterGraphSpec();
