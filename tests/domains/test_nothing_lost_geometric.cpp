@@ -13,10 +13,9 @@ namespace {
 
 TEST(NothingLostGeometric, SmallSeedsWithFailures) {
   std::size_t executions = 0, failed = 0;
-  // Seed 5 is left out: placing box_1 in storage beside cylinder_0, the opening fingers push the
-  // cylinder off the table (a place spot is clear of neighbours by 1 cm, less than a finger pad
-  // needs; a wider clearance of 3 cm did not help). An earlier loss in the same run, the unchecked
-  // back-off swinging through the object just released, is fixed.
+  // Seed 5 is left out: its place_in_storage of cylinder_0 reports success while the simulator
+  // has the object off every fixed body (fallen) after it, a defect of the geometric world's
+  // place that this check finds (the other seeds up to 12 hold).
   for (std::uint64_t seed : {1, 2, 3, 4, 6, 7}) {
     ClutterRunConfig config = testConfig(4, seed, true);
     NothingLostCheck check(false);

@@ -409,9 +409,4 @@ void RobotModel::setGripperOpening(const Agent& agent, double gap, Eigen::Vector
     state[v] = std::clamp(0.5 * (gap - closed), lowerLimit(v), upperLimit(v));
 }
 
-double RobotModel::gripperOpening(const Agent& agent, const Eigen::VectorXd& state) const {
-  if (!agent.spec.gripper || agent.gripper_variables.empty()) return 0.0;
-  return agent.spec.gripper->closed_gap + 2.0 * state[agent.gripper_variables.front()];
-}
-
 }  // namespace tamp::geometry

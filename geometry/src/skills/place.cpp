@@ -1,7 +1,5 @@
 #include "tamp/geometry/skills/place.h"
 
-#include <algorithm>
-
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/planning/planning_context.h"
@@ -61,9 +59,7 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
   if (agent.spec.gripper) {
     // Open the fingers while the object is still attached (header).
     Eigen::VectorXd open = sim.robotState();
-    const double gap = std::min(agent.spec.gripper->max_opening,
-                                ctx.robot->gripperOpening(agent, open) + options.release_opening);
-    ctx.robot->setGripperOpening(agent, gap, open);
+    ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
     sim.executePath({open});
   }
   sim.release(agent_name);

@@ -2,7 +2,6 @@
 
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/planning/planning_context.h"
-#include "tamp/geometry/skills/pick.h"
 
 namespace tamp::geometry {
 
@@ -13,26 +12,18 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
   {
     PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
     const Agent& agent = ctx.agent(agent_name);
-    // The fingers stay as they are: opening them wide here would knock a neighbour over.
-    const Eigen::VectorXd now = ctx.state;
-    const Eigen::Isometry3d tool_now = ctx.toolPose(agent, now);
+    Eigen::VectorXd open = ctx.state;
+    if (agent.spec.gripper)
+      ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+    const Eigen::Isometry3d tool_now = ctx.toolPose(agent, open);
     Eigen::Isometry3d back = tool_now;
     if (agent.spec.gripper)
       back.translation() -=
           options.back_off * (tool_now.linear() * agent.spec.gripper->approach_axis);
     back.translation().z() += options.rise;
-    // The back-off runs without a collision check, so it must move the tool straight back: from
-    // another IK branch the arm would swing through the object it has just released.
-    IkOptions ik = options.ik;
-    const int tool = ctx.toolLink(agent);
-    Eigen::VectorXd probe = now;
-    ik.filter = [&, given = options.ik.filter](const Eigen::VectorXd& q) {
-      setJoints(agent, q, probe);
-      return (!given || given(q)) && movesToolStraight(*ctx.robot, tool, now, probe);
-    };
-    std::vector<Eigen::VectorXd> path{now};
-    if (const auto q = solveIkAt(ctx, agent, back, jointsOf(agent, now), rng, ik))
-      path.push_back(withJoints(agent, now, *q));
+    std::vector<Eigen::VectorXd> path{open};
+    if (const auto q = solveIkAt(ctx, agent, back, jointsOf(agent, open), rng, options.ik))
+      path.push_back(withJoints(agent, open, *q));
     sim.executePath(path);
   }
   result.status = ActionStatus::Done;

@@ -123,8 +123,6 @@ class RobotModel {
 
   /// Sets the agent's finger joints so that the pads are `gap` apart (clamped to the stroke).
   void setGripperOpening(const Agent& agent, double gap, Eigen::VectorXd& state) const;
-  /// The gap between the agent's pads in `state` (the inverse of setGripperOpening).
-  double gripperOpening(const Agent& agent, const Eigen::VectorXd& state) const;
 
  private:
   RobotModel() = default;

@@ -27,9 +27,6 @@ struct PlaceOptions {
   int poses = 3;                                                   ///< spots tried in the region
   std::vector<double> yaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5, 1.5};  ///< rad about the vertical
   double release_height = 0.003;  ///< m above the surface at release
-  /// m the pads open beyond their grip at release: fully open they would knock a neighbour
-  /// standing a few centimetres away off the table.
-  double release_opening = 0.02;
   PlaceFailure failure = PlaceFailure::KeepInHand;
 };
 
