@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <stop_token>
 #include <thread>
 
@@ -73,6 +74,11 @@ int validate(const RunOptions& o) {
 }
 
 RunRecord runOne(const RunOptions& o) {
+  // Fault injection for the tests of the internal_error record: a run that throws the way a bug
+  // would, on the seed the variable names.
+  if (const char* seed = std::getenv("TAMP_TEST_THROW_SEED");
+      seed != nullptr && std::to_string(o.seed) == seed)
+    throw std::logic_error("injected fault (TAMP_TEST_THROW_SEED=" + std::string(seed) + ")");
   clutter::ClutterRunConfig config;
   config.instance.objects = o.objects;
   config.instance.seed = o.seed;

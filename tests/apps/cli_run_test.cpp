@@ -94,9 +94,9 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
       runTamp("run --world symbolic --planner astar-blind --objects 64 --seed 1 --time-limit 0.2");
   EXPECT_EQ(limit.exit_code, 5) << limit.err;
   EXPECT_EQ(nlohmann::json::parse(limit.out)["status"], "time_limit");
-  // TMP-IDAN is held to the same budget: 2,048 objects need far more than 10 microseconds.
+  // TMP-IDAN is held to the same budget: 100,000 objects need far more than a millisecond.
   const auto idan =
-      runTamp("run --world symbolic --planner idan --objects 2048 --seed 1 --time-limit 0.00001");
+      runTamp("run --world symbolic --planner idan --objects 100000 --seed 1 --time-limit 0.001");
   EXPECT_EQ(idan.exit_code, 5) << idan.err;
   const auto idan_record = nlohmann::json::parse(idan.out);
   EXPECT_EQ(idan_record["status"], "time_limit");
@@ -145,26 +145,25 @@ TEST(CliCompare, ShardsPartitionTheSweep) {
 }
 
 TEST(CliCompare, ARunThatThrowsWritesAnInternalErrorRecordAndTheSweepGoesOn) {
-  // The geometric scene generator cannot place 2,000 objects on its table (it grows the table 20
-  // times, then throws): a real failure, deterministic in the seed. The run after it still runs.
-  const auto r =
-      runTamp("compare --world geometric --objects 2000,4 --seeds 1 --planners idan --out -");
+  // A run that throws (the fault injected on seed 2, as a bug would throw) still writes its
+  // record, and the runs after it run.
+  setenv("TAMP_TEST_THROW_SEED", "2", 1);
+  const auto r = runTamp("compare --world symbolic --objects 4 --seeds 3 --planners idan --out -");
+  unsetenv("TAMP_TEST_THROW_SEED");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   std::vector<nlohmann::json> records;
   std::istringstream in(r.out);
   for (std::string line; std::getline(in, line);)
     if (!line.empty()) records.push_back(nlohmann::json::parse(line));
-  ASSERT_EQ(records.size(), 2u) << r.out;
-  EXPECT_EQ(records[0]["status"], "internal_error");
-  EXPECT_EQ(records[0]["objects"], 2000);
-  EXPECT_EQ(records[0]["planner"], "idan");
-  EXPECT_EQ(records[0]["world"], "geometric");
-  EXPECT_NE(records[0]["error"].get<std::string>().find("could not place object"),
-            std::string::npos)
-      << records[0]["error"];
-  EXPECT_EQ(records[1]["status"], "solved");
-  EXPECT_EQ(records[1]["objects"], 4);
-  EXPECT_EQ(records[1]["error"], "");
+  ASSERT_EQ(records.size(), 3u) << r.out;
+  EXPECT_EQ(records[0]["status"], "solved");
+  EXPECT_EQ(records[1]["status"], "internal_error");
+  EXPECT_EQ(records[1]["seed"], 2);
+  EXPECT_EQ(records[1]["planner"], "idan");
+  EXPECT_NE(records[1]["error"].get<std::string>().find("injected fault"), std::string::npos)
+      << records[1]["error"];
+  EXPECT_EQ(records[2]["status"], "solved");
+  EXPECT_EQ(records[2]["error"], "");
   EXPECT_NE(r.err.find("1 runs ended in an internal error"), std::string::npos) << r.err;
 }
 
