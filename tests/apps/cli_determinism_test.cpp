@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "json_lines.h"
 #include "record_difference.h"
 
 namespace {
@@ -17,11 +18,7 @@ using tamp::test::recordDifference;
 using tamp::test::runTamp;
 
 std::vector<nlohmann::json> records(const std::string& text) {
-  std::vector<nlohmann::json> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
+  return tamp::test::parseJsonLines(text);
 }
 
 TEST(RecordDifference, IgnoresTimingsAndSeesEverythingElse) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "json_lines.h"
 
 namespace {
 
@@ -151,10 +152,7 @@ TEST(CliCompare, ARunThatThrowsWritesAnInternalErrorRecordAndTheSweepGoesOn) {
   const auto r = runTamp("compare --world symbolic --objects 4 --seeds 3 --planners idan --out -");
   unsetenv("TAMP_TEST_THROW_SEED");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  std::vector<nlohmann::json> records;
-  std::istringstream in(r.out);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) records.push_back(nlohmann::json::parse(line));
+  const std::vector<nlohmann::json> records = tamp::test::parseJsonLines(r.out);
   ASSERT_EQ(records.size(), 3u) << r.out;
   EXPECT_EQ(records[0]["status"], "solved");
   EXPECT_EQ(records[1]["status"], "internal_error");

@@ -12,17 +12,14 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "json_lines.h"
 
 namespace {
 
 using tamp::test::runTamp;
 
 std::vector<nlohmann::json> records(const std::string& text) {
-  std::vector<nlohmann::json> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty()) out.push_back(nlohmann::json::parse(line));
-  return out;
+  return tamp::test::parseJsonLines(text);
 }
 
 // Sets an environment variable for the scope (the child `tamp` processes inherit it).

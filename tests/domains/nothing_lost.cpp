@@ -4,17 +4,6 @@
 
 namespace tamp::domains::clutter {
 
-namespace {
-
-Location handOf(Arm arm) {
-  return arm == Arm::kLeft ? Location::kLeftHand : Location::kRightHand;
-}
-Arm otherArm(Arm arm) {
-  return arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
-}
-
-}  // namespace
-
 void NothingLostCheck::fail(const std::string& what) {
   if (violation_.empty())
     violation_ = "after execution " + std::to_string(executions_) + " (" + last_ + "): " + what;

@@ -114,7 +114,7 @@ bool ClutterKnowledgeBase::reachable(ObjectId o, Arm arm) const {
 
 std::vector<Arm> ClutterKnowledgeBase::reachingArms(ObjectId o) const {
   const Arm closest = known_->objects[o].closest_arm;
-  const Arm other = closest == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+  const Arm other = otherArm(closest);
   std::vector<Arm> arms;
   for (Arm arm : {closest, other})
     if (reachable(o, arm)) arms.push_back(arm);

@@ -39,15 +39,6 @@ const char* toString(PrimitiveKind kind) {
   return "?";
 }
 
-namespace {
-Location handOf(Arm arm) {
-  return arm == Arm::kLeft ? Location::kLeftHand : Location::kRightHand;
-}
-Arm otherArm(Arm arm) {
-  return arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
-}
-}  // namespace
-
 ClutterState::ClutterState(const ClutterInstance& instance) : instance_(&instance) {}
 
 Location ClutterState::location(ObjectId o) const {

@@ -216,7 +216,7 @@ bool GeometricClutterWorld::handOver(const Primitive& p) {
   // Via the hand-over spot: give = place on it, take = pick from it (header). The exchange's
   // own failure was drawn by the caller; each pick in it is a grasp of the object and draws the
   // grasp failure of its n-th grasp.
-  const Arm taker = p.arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+  const Arm taker = otherArm(p.arm);
   auto take = [&](Arm arm) {
     return pick(arm, p.object, draws_.nextFails(PrimitiveKind::kGrasp, p.object));
   };

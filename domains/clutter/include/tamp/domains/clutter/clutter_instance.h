@@ -23,6 +23,9 @@ using ObjectId = std::uint32_t;
 
 enum class Arm : std::uint8_t { kLeft, kRight };
 const char* toString(Arm arm);
+inline Arm otherArm(Arm arm) {
+  return arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+}
 
 struct ClutterObject {
   std::string name;

@@ -14,6 +14,10 @@ namespace tamp::domains::clutter {
 
 enum class Location : std::uint8_t { kTable, kStorage, kPushedAside, kLeftHand, kRightHand };
 const char* toString(Location location);
+/// The location "in `arm`'s gripper".
+inline Location handOf(Arm arm) {
+  return arm == Arm::kLeft ? Location::kLeftHand : Location::kRightHand;
+}
 
 enum class PrimitiveKind : std::uint8_t { kGrasp, kPush, kPlaceInStorage, kHandOver, kLift };
 const char* toString(PrimitiveKind kind);
