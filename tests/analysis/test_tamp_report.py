@@ -121,7 +121,9 @@ class FitTest(unittest.TestCase):
         self.assertLess(s, 1.5)
 
 
-class ReportTest(unittest.TestCase):
+class RecordsFolderTest(unittest.TestCase):
+    """A temporary folder for synthetic record files (self.dir) and a report folder in it."""
+
     def setUp(self):
         self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
         self.dir = self.tmp.name
@@ -130,6 +132,8 @@ class ReportTest(unittest.TestCase):
     def tearDown(self):
         self.tmp.cleanup()
 
+
+class ReportTest(RecordsFolderTest):
     def test_fitted_slopes_recover_the_exponents(self):
         # Two shards, as a sweep split by --shard would write them.
         a = write_jsonl(os.path.join(self.dir, "synthetic_idan.jsonl"), power_law_records("idan", 1.0))
@@ -246,17 +250,9 @@ class ReportTest(unittest.TestCase):
         self.assertIn("idan -failures: solved", md)
 
 
-class CensoredRunsTest(unittest.TestCase):
+class CensoredRunsTest(RecordsFolderTest):
     """Unsolved runs are never dropped: medians count them as lower bounds, fits against objects
     treat them as censored, the counts are stated, and plots mark them."""
-
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
-        self.dir = self.tmp.name
-        self.out = os.path.join(self.dir, "out")
-
-    def tearDown(self):
-        self.tmp.cleanup()
 
     def test_median_is_a_lower_bound_when_censored_runs_reach_the_middle(self):
         runs = [{"tp_time_s": 1.0, "status": "solved"}, {"tp_time_s": 3.0, "status": "time_limit"},
@@ -330,17 +326,9 @@ class CensoredRunsTest(unittest.TestCase):
         self.assertIn("do not record states_registered", fits[("astar-ff", "states")]["note"])
 
 
-class CompactTableTest(unittest.TestCase):
+class CompactTableTest(RecordsFolderTest):
     """The compact table (objects x planners, `k/n, median TP`) beside the full Table 2: every run
     counted, censored medians marked `≥`, sizes a planner did not run shown as `—`."""
-
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
-        self.dir = self.tmp.name
-        self.out = os.path.join(self.dir, "out")
-
-    def tearDown(self):
-        self.tmp.cleanup()
 
     def test_seconds_read_with_their_unit(self):
         self.assertEqual(tamp_report.fmt_seconds(6.2e-6), "6 µs")
@@ -416,14 +404,7 @@ class CompactTableTest(unittest.TestCase):
         self.assertEqual(cells, 7)
 
 
-class BadInputTest(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory(prefix="synthetic_records_")
-        self.dir = self.tmp.name
-
-    def tearDown(self):
-        self.tmp.cleanup()
-
+class BadInputTest(RecordsFolderTest):
     def expect_error(self, text, expected):
         path = os.path.join(self.dir, "synthetic_bad.jsonl")
         with open(path, "w") as f:
