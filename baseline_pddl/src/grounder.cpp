@@ -167,20 +167,27 @@ class Grounder {
     return f;
   }
 
+  enum class Settled { kHolds, kFails, kFluent };
+  /// An equality or a static literal is settled by the binding and the initial state alone;
+  /// a fluent one is not (kFluent), and its ground atom is left in `atom`.
+  Settled settle(const Literal& l, const std::vector<int>& binding, Fact& atom) const {
+    if (l.is_equality)
+      return (resolve(l.args[0], binding) == resolve(l.args[1], binding)) == l.negated
+                 ? Settled::kFails
+                 : Settled::kHolds;
+    atom = groundAtom(l, binding);
+    if (!is_static_[l.predicate]) return Settled::kFluent;
+    return (init_.count(atom) > 0) == l.negated ? Settled::kFails : Settled::kHolds;
+  }
+
   /// Static parts of a condition: true iff every equality and static literal holds. Fluent
   /// positive literals must be reached (relaxed semantics); fluent negative ones are ignored.
   bool relaxedHolds(const std::vector<Literal>& lits, const std::vector<int>& binding) const {
+    Fact f;
     for (const Literal& l : lits) {
-      if (l.is_equality) {
-        if ((resolve(l.args[0], binding) == resolve(l.args[1], binding)) == l.negated) return false;
-        continue;
-      }
-      const Fact f = groundAtom(l, binding);
-      if (is_static_[l.predicate]) {
-        if ((init_.count(f) > 0) == l.negated) return false;
-      } else if (!l.negated && reached_.count(f) == 0) {
-        return false;
-      }
+      const Settled settled = settle(l, binding, f);
+      if (settled == Settled::kFails) return false;
+      if (settled == Settled::kFluent && !l.negated && reached_.count(f) == 0) return false;
     }
     return true;
   }
@@ -297,16 +304,11 @@ class Grounder {
   /// Compiles a literal list against the final reachable set. Returns false if it can never hold.
   bool compile(const std::vector<Literal>& lits, const std::vector<int>& binding,
                std::vector<int>& pos, std::vector<int>& neg) const {
+    Fact f;
     for (const Literal& l : lits) {
-      if (l.is_equality) {
-        if ((resolve(l.args[0], binding) == resolve(l.args[1], binding)) == l.negated) return false;
-        continue;
-      }
-      const Fact f = groundAtom(l, binding);
-      if (is_static_[l.predicate]) {
-        if ((init_.count(f) > 0) == l.negated) return false;
-        continue;
-      }
+      const Settled settled = settle(l, binding, f);
+      if (settled == Settled::kFails) return false;
+      if (settled == Settled::kHolds) continue;
       const auto it = atom_ids_.find(f);
       if (l.negated) {
         if (it != atom_ids_.end()) neg.push_back(it->second);

@@ -5,16 +5,6 @@
 #include "tamp/common/stopwatch.h"
 
 namespace tamp::idan {
-namespace {
-
-// Adds the time `work` takes to `total`.
-template <typename Work>
-auto timed(double& total, Work&& work) {
-  const ScopedTimer timer(total);
-  return work();
-}
-
-}  // namespace
 
 TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
                          const TmpIdanOptions& options) {

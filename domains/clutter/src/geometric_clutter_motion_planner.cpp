@@ -12,17 +12,6 @@ namespace tamp::domains::clutter {
 
 namespace tg = tamp::geometry;
 
-namespace {
-
-// Wall time of `f`, added to `seconds`: geometric reasoning that counts as motion planning.
-template <typename F>
-auto timed(double& seconds, F&& f) {
-  const ScopedTimer timer(seconds);
-  return f();
-}
-
-}  // namespace
-
 GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(const GeometricClutterWorld& world,
                                                              GeometricMotionStats& stats,
                                                              int candidates)

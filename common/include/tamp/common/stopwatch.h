@@ -37,4 +37,11 @@ class ScopedTimer {
   Stopwatch watch_;
 };
 
+/// Runs `work`, adds the time it took to `total` (also when it throws) and returns its result.
+template <typename Work>
+auto timed(double& total, Work&& work) {
+  const ScopedTimer timer(total);
+  return work();
+}
+
 }  // namespace tamp
