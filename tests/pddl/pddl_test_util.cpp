@@ -115,16 +115,20 @@ void PrintTo(const NamedTask& task, std::ostream* os) {
   *os << task.name;
 }
 
+LoadedTask loadWrittenTask(const std::string& domain, const std::string& encoding, int size,
+                           std::uint64_t seed) {
+  return loadTaskFromText(readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+                                       domains::pddl_writers::domainFile(domain, encoding)),
+                          domains::writePddlProblem({domain, encoding, size, seed}));
+}
+
 LoadedTask loadNamedTask(const NamedTask& c) {
   if (c.domain.rfind("writer:", 0) == 0) {
     const auto colon = c.domain.find(':', 7);
     const std::string domain = c.domain.substr(7, colon - 7), encoding = c.domain.substr(colon + 1);
     const auto sep = c.problem.find(':');
-    return loadTaskFromText(
-        readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
-                     domains::pddl_writers::domainFile(domain, encoding)),
-        domains::writePddlProblem({domain, encoding, std::stoi(c.problem.substr(0, sep)),
-                                   std::stoull(c.problem.substr(sep + 1))}));
+    return loadWrittenTask(domain, encoding, std::stoi(c.problem.substr(0, sep)),
+                           std::stoull(c.problem.substr(sep + 1)));
   }
   if (c.problem.rfind("hanoi-", 0) == 0)
     return loadTaskFromText(readHanoiDomain(), hanoiProblem(std::stoi(c.problem.substr(6))));

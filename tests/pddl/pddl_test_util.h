@@ -1,6 +1,7 @@
 #pragma once
 // Shared fixtures of the PDDL tests and benchmarks: loading the test domains, writing Tower of
 // Hanoi problems of any size, and brute-force optimal costs h* over a whole reachable state space.
+#include <cstdint>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -21,6 +22,9 @@ struct LoadedTask {
 std::string dataPath(const std::string& file);
 LoadedTask loadTask(const std::string& domain_file, const std::string& problem_file);
 LoadedTask loadTaskFromText(const std::string& domain_text, const std::string& problem_text);
+/// A testbed domain's PDDL encoding with the problem `tamp pddl-write` writes for size and seed.
+LoadedTask loadWrittenTask(const std::string& domain, const std::string& encoding, int size,
+                           std::uint64_t seed);
 
 /// A task the parameterised suites name: `problem` is a file of tests/pddl/data (with `domain`),
 /// "hanoi-N" (the classic Hanoi domain, N disks), or "<size>:<seed>" with domain

@@ -18,10 +18,7 @@ namespace {
 
 testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size,
                               unsigned seed) {
-  const std::string file =
-      std::string(TAMP_DOMAINS_DIR) + "/" + domains::pddl_writers::domainFile(domain, encoding);
-  return testing::loadTaskFromText(readTextFile(file),
-                                   domains::writePddlProblem({domain, encoding, size, seed}));
+  return testing::loadWrittenTask(domain, encoding, size, seed);
 }
 
 SearchResult solve(const GroundTask& task, const std::string& search,
