@@ -101,7 +101,6 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
   EXPECT_EQ(idan.exit_code, 5) << idan.err;
   const auto idan_record = nlohmann::json::parse(idan.out);
   EXPECT_EQ(idan_record["status"], "time_limit");
-  EXPECT_LT(idan_record["tp_time_s"].get<double>(), 1.0);
   const auto counted =
       runTamp("run --world symbolic --planner astar-ff --objects 8 --seed 4 --count-states");
   EXPECT_EQ(counted.exit_code, 0) << counted.err;

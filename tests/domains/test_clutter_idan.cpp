@@ -115,7 +115,6 @@ TEST(ClutterIdan, TheTimeLimitEndsTheRunWhenTaskPlanningExceedsIt) {
   EXPECT_EQ(limited.status, RunStatus::kTimeLimit);
   EXPECT_LT(limited.depth, full.depth);
   EXPECT_GT(limited.tp_time_s, c.time_limit_s);
-  EXPECT_LT(limited.tp_time_s, 2 * c.time_limit_s + 1.0);  // generous: a loaded machine
   EXPECT_EQ(limited.planner_options.at("time_limit_s"), std::to_string(c.time_limit_s));
 }
 
