@@ -82,11 +82,6 @@ std::vector<int> atoms(const GroundTask& task, const std::vector<std::string>& n
   return out;
 }
 
-testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size,
-                              unsigned seed) {
-  return testing::loadWrittenTask(domain, encoding, size, seed);
-}
-
 TEST(MutexGroups, TheVerifierAcceptsInvariantsAndRejectsTheRest) {
   const auto t = testing::loadTaskFromText(testing::readHanoiDomain(), testing::hanoiProblem(3));
   const GroundTask& task = *t.task;
@@ -165,7 +160,7 @@ TEST(StatePacker, HanoiEightFitsOneWord) {
 }
 
 TEST(StatePacker, TwoArmHanoiMergesHeldDiscsWithTheirPlaces) {
-  const auto t = generated("hanoi", "arms", 3, 1);
+  const auto t = testing::loadWrittenTask("hanoi", "arms", 3, 1);
   const auto groups = findMutexGroups(*t.task);
   // What an arm holds, or that it is free (exactly one).
   const auto arm = atoms(
@@ -196,7 +191,7 @@ TEST(StatePacker, RoundTripsOnTheTestbedEncodings) {
   for (const auto& [domain, size] : std::vector<std::pair<std::string, int>>{
            {"clutter", 8}, {"hanoi", 3}, {"kitchen", 1}, {"multi_clutter", 6}})
     for (const std::string& encoding : domains::pddl_writers::encodingNames(domain)) {
-      const auto t = generated(domain, encoding, size, 2);
+      const auto t = testing::loadWrittenTask(domain, encoding, size, 2);
       const StatePacker packer(*t.task);
       EXPECT_GT(packer.atomsInGroups(), 0) << domain << " " << encoding;
       EXPECT_LT(packer.packedBits(), t.task->numAtoms()) << domain << " " << encoding;

@@ -16,11 +16,6 @@
 namespace tamp::pddl {
 namespace {
 
-testing::LoadedTask generated(const std::string& domain, const std::string& encoding, int size,
-                              unsigned seed) {
-  return testing::loadWrittenTask(domain, encoding, size, seed);
-}
-
 SearchResult solve(const GroundTask& task, const std::string& search,
                    const std::string& heuristic) {
   SearchOptions options;
@@ -34,7 +29,7 @@ TEST(Writers, EveryEncodingParsesGroundsAndIsSolved) {
       {"clutter", 8}, {"hanoi", 3}, {"kitchen", 1}, {"multi_clutter", 8}};
   for (const auto& [domain, size] : sizes)
     for (const std::string& encoding : domains::pddl_writers::encodingNames(domain)) {
-      const auto t = generated(domain, encoding, size, 2);
+      const auto t = testing::loadWrittenTask(domain, encoding, size, 2);
       const SearchResult r = solve(*t.task, "gbfs", "ff");
       ASSERT_EQ(r.status, SearchStatus::kSolved) << domain << " " << encoding;
       const PlanValidation v = validatePlan(*t.task, r.plan);
@@ -48,7 +43,7 @@ TEST(Writers, ClutterEncodingsAgreeOnTheOptimalCost) {
   for (unsigned seed = 1; seed <= 6; ++seed) {
     long long reference = -1;
     for (const std::string& encoding : domains::pddl_writers::encodingNames("clutter")) {
-      const auto t = generated("clutter", encoding, 8, seed);
+      const auto t = testing::loadWrittenTask("clutter", encoding, 8, seed);
       const SearchResult r = solve(*t.task, "astar", "lmcut");
       ASSERT_EQ(r.status, SearchStatus::kSolved) << encoding << " seed " << seed;
       if (reference < 0) reference = r.cost;
@@ -64,12 +59,12 @@ TEST(Writers, LargerClutterScenesAgreeBetweenUcsAndLmCut) {
   // LM-cut must match it in the conditional-effects and the chain encoding.
   for (unsigned seed : {4u, 6u}) {
     const SearchResult ucs =
-        solve(*generated("clutter", "conditional", 12, seed).task, "ucs", "blind");
+        solve(*testing::loadWrittenTask("clutter", "conditional", 12, seed).task, "ucs", "blind");
     ASSERT_EQ(ucs.status, SearchStatus::kSolved);
     EXPECT_GE(ucs.cost, 9);
     for (const char* encoding : {"conditional", "chain"}) {
       const SearchResult a =
-          solve(*generated("clutter", encoding, 12, seed).task, "astar", "lmcut");
+          solve(*testing::loadWrittenTask("clutter", encoding, 12, seed).task, "astar", "lmcut");
       EXPECT_EQ(a.cost, ucs.cost) << encoding << " seed " << seed;
     }
   }
@@ -77,7 +72,7 @@ TEST(Writers, LargerClutterScenesAgreeBetweenUcsAndLmCut) {
 
 TEST(Writers, ClassicHanoiHasTheKnownOptimalCost) {
   for (int n = 1; n <= 6; ++n) {
-    const auto t = generated("hanoi", "classic", n, 1);
+    const auto t = testing::loadWrittenTask("hanoi", "classic", n, 1);
     EXPECT_EQ(solve(*t.task, "astar", "blind").cost, (1LL << n) - 1) << n;
   }
 }
@@ -138,7 +133,7 @@ TEST(Writers, TwoArmHanoiOptimumIsTheClassicSolutionWithHandOvers) {
     EXPECT_EQ(expected[n - 1], 2 * ((1LL << n) - 1) + 2 * jacobsthal) << n;
     EXPECT_EQ(weightedHanoiOptimum(n, move_cost), expected[n - 1]) << n;
     EXPECT_EQ(classicSolutionCost(n, 0, 1, 2, move_cost), expected[n - 1]) << n;
-    const auto t = generated("hanoi", "arms", n, 1);
+    const auto t = testing::loadWrittenTask("hanoi", "arms", n, 1);
     const SearchResult ucs = solve(*t.task, "ucs", "blind");
     ASSERT_EQ(ucs.status, SearchStatus::kSolved) << n;
     EXPECT_EQ(ucs.cost, expected[n - 1]) << n;
@@ -151,7 +146,7 @@ TEST(Writers, TwoArmHanoiOptimumIsTheClassicSolutionWithHandOvers) {
 
 TEST(Writers, TwoArmHanoiHasAtMostOneDiscOffTheRods) {
   // Two held discs would make an arm a fourth peg (an easier puzzle than the paper's).
-  const auto t = generated("hanoi", "arms", 3, 1);
+  const auto t = testing::loadWrittenTask("hanoi", "arms", 3, 1);
   const auto space = testing::enumerateStateSpace(*t.task);
   std::vector<int> holding;
   for (int a = 0; a < t.task->numAtoms(); ++a)
@@ -169,7 +164,7 @@ TEST(Writers, TwoArmHanoiHasAtMostOneDiscOffTheRods) {
 }
 
 TEST(Writers, KitchenPutsTheRadishBack) {
-  const auto t = generated("kitchen", "strips", 1, 1);
+  const auto t = testing::loadWrittenTask("kitchen", "strips", 1, 1);
   const SearchResult r = solve(*t.task, "astar", "ff");
   ASSERT_EQ(r.status, SearchStatus::kSolved);
   bool aside = false, back = false;
