@@ -167,6 +167,9 @@ std::string numberText(double value) {
   return text.str();
 }
 
+// Names the sweep's process id in the environment of its isolated runs, which end with it.
+constexpr const char* kIsolatingParent = "TAMP_ISOLATING_PARENT";
+
 // One run as a child `tamp run` writing its record to a scratch file: a crash (a signal), an
 // exit 1, a missing record or a hang past `timeout_s` (killed) becomes this run's record.
 std::string runIsolated(const RunOptions& o, double timeout_s) {
@@ -257,6 +260,14 @@ void printProgress(std::size_t done, std::size_t total, const nlohmann::json& r)
 }  // namespace
 
 int runRun(const RunOptions& options) {
+  if (const char* parent = std::getenv(kIsolatingParent); parent != nullptr) {
+    const long parent_pid = std::strtol(parent, nullptr, 10);
+    unsetenv(kIsolatingParent);
+    if (!common::endWithParent(parent_pid)) {
+      printError("tamp run: the sweep that started this isolated run has ended");
+      return kExitInternalError;
+    }
+  }
   if (const int code = validate(options); code != kExitOk) return code;
   // Fault injection for the tests of `compare --isolate`: a run that crashes the way a bug
   // would (SIGABRT), on the seed the variable names; children inherit it from the sweep.
@@ -316,6 +327,7 @@ int runCompare(const CompareOptions& options) {
     }
   const double timeout_s = options.isolate_timeout_s > 0 ? options.isolate_timeout_s
                                                          : 10 * options.base.time_limit_s + 60;
+  if (options.isolate) setenv(kIsolatingParent, std::to_string(getpid()).c_str(), 1);
   try {
     const std::set<std::string> recorded =
         options.resume ? recordedRuns(options.base.out) : std::set<std::string>{};

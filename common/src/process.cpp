@@ -2,7 +2,9 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -76,6 +78,12 @@ ProcessResult runProcess(const std::vector<std::string>& argv, const std::string
   if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) result.term_signal = WTERMSIG(status);
   return result;
+}
+
+bool endWithParent(long parent_pid) {
+  if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) return true;  // not Linux: nothing more to do
+  // The parent may have died before the request: the process was then adopted already.
+  return getppid() == static_cast<pid_t>(parent_pid);
 }
 
 }  // namespace tamp::common

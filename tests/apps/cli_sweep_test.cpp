@@ -1,18 +1,27 @@
 // Sweeps survive: `compare --isolate` records a run that crashes or hangs and goes on;
 // `compare --resume` runs only what the output file does not hold yet.
 #include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cli_runner.h"
 #include "json_lines.h"
+
+extern char** environ;
 
 namespace {
 
@@ -69,6 +78,82 @@ TEST(CliSweep, AnIsolatedRunThatHangsIsKilledAndRecordedAsTimeLimited) {
   EXPECT_EQ(all[1]["status"], "time_limit");
   EXPECT_NE(all[1]["error"].get<std::string>().find("killed after 1 s"), std::string::npos)
       << all[1].dump();
+}
+
+// What /proc/PID/stat says ("pid (name) state ppid ... utime ..."); nothing once it is gone.
+struct ProcessStat {
+  char state = 0;
+  pid_t parent = 0;
+  long user_ticks = 0;  ///< CPU time in user mode, in clock ticks
+};
+
+std::optional<ProcessStat> processStat(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  if (!std::getline(in, line)) return std::nullopt;
+  std::istringstream rest(line.substr(line.rfind(')') + 1));
+  ProcessStat s;
+  rest >> s.state >> s.parent;
+  std::string skipped;
+  for (int field = 5; field < 14; ++field) rest >> skipped;
+  rest >> s.user_ticks;
+  return s;
+}
+
+std::optional<pid_t> childOf(pid_t parent) {
+  for (const auto& entry : std::filesystem::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const auto s = processStat(static_cast<pid_t>(std::stol(name)));
+    if (s && s->parent == parent) return static_cast<pid_t>(std::stol(name));
+  }
+  return std::nullopt;
+}
+
+bool hasEnded(pid_t pid) {
+  const auto s = processStat(pid);
+  return !s || s->state == 'Z' || s->state == 'X';  // gone, or a zombie nobody reaped yet
+}
+
+// Polls `done` every 50 ms for at most `bound`: a liveness check, not a timing one.
+template <class Done>
+bool eventually(Done done, std::chrono::seconds bound) {
+  const auto until = std::chrono::steady_clock::now() + bound;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+TEST(CliSweep, AnIsolatedRunEndsWithTheSweepThatStartedIt) {
+  // Blind A* at 64 objects searches for its whole minute; the sweep is ended (SIGTERM, which a
+  // batch system sends to the sweep alone) while its child runs.
+  const std::string out = ::testing::TempDir() + "/sweep_ended.jsonl";
+  std::vector<std::string> args{TAMP_BINARY,   "compare",      "--isolate", "--world", "symbolic",
+                                "--objects",   "64",           "--seeds",   "1",       "--planners",
+                                "astar-blind", "--time-limit", "60",        "--out",   out};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t sweep = 0;
+  ASSERT_EQ(posix_spawn(&sweep, argv[0], nullptr, nullptr, argv.data(), environ), 0);
+  std::optional<pid_t> run;
+  // Under way: the child has searched for 0.3 s of CPU time (so it is past its start-up).
+  const bool started = eventually(
+      [&] {
+        run = childOf(sweep);
+        const auto s = run ? processStat(*run) : std::nullopt;
+        return s && s->user_ticks * 1000 >= 300 * sysconf(_SC_CLK_TCK);
+      },
+      std::chrono::seconds(60));
+  kill(sweep, SIGTERM);
+  int status = 0;
+  waitpid(sweep, &status, 0);
+  ASSERT_TRUE(started) << "the sweep started no isolated run";
+  const bool ended = eventually([&] { return hasEnded(*run); }, std::chrono::seconds(30));
+  if (!ended) kill(*run, SIGKILL);
+  EXPECT_TRUE(ended) << "the isolated run " << *run << " outlived its sweep";
 }
 
 TEST(CliSweep, IsolatedRecordsEqualInProcessOnesApartFromTimings) {

@@ -21,4 +21,10 @@ struct ProcessResult {
 ProcessResult runProcess(const std::vector<std::string>& argv, const std::string& stdout_path = "",
                          const std::string& stderr_path = "", double timeout_s = 0);
 
+/// For a child that must not outlive the process that started it (a sweep's isolated run, when
+/// the sweep is ended by SIGTERM or SIGKILL, which it cannot pass on): asks the kernel to kill
+/// this process when its parent dies (Linux's PR_SET_PDEATHSIG). Returns false when the parent
+/// `parent_pid` is gone already, so the request came too late and the caller should stop.
+bool endWithParent(long parent_pid);
+
 }  // namespace tamp::common
