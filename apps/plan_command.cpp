@@ -124,6 +124,8 @@ int runPlan(const PlanOptions& options) {
     j["atoms"] = g.fluent_atoms;
     j["static_atoms"] = g.static_atoms;
     j["operators"] = g.operators;
+    j["irrelevant_atoms"] = g.irrelevant_atoms;
+    j["irrelevant_operators"] = g.irrelevant_operators;
     j["initial_h"] =
         s.initial_h == Heuristic::kDeadEnd ? nlohmann::json(nullptr) : nlohmann::json(s.initial_h);
     j["expanded"] = s.expanded;
@@ -142,7 +144,8 @@ int runPlan(const PlanOptions& options) {
     std::cout << "; parse " << parse_s << " s, grounding " << result.grounding_seconds
               << " s: " << g.fluent_atoms << " atoms (" << g.static_atoms
               << " static compiled away), " << g.operators << " operators, " << g.relaxed_iterations
-              << " relaxed-reachability passes\n";
+              << " relaxed-reachability passes; relevance analysis dropped " << g.irrelevant_atoms
+              << " atoms and " << g.irrelevant_operators << " operators\n";
     for (int op : result.plan)
       if (!isAuxiliaryOperator(task.op(op).name)) std::cout << task.op(op).name << "\n";
     std::cout << "; search " << result.planner << ": " << status_name << " in " << s.seconds

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
@@ -48,6 +49,25 @@ TEST(CliGraph, CheckReportsABadSpecWithItsLine) {
   const auto r = runTamp("graph check " + bad);
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find(bad + ":6: unknown node 'ghost'"), std::string::npos) << r.err;
+}
+
+TEST(CliPlan, ReportsWhatRelevanceAnalysisDropped) {
+  // (noted) is added and never read: relevance analysis drops it, and the output says so.
+  const std::string dir = ::testing::TempDir();
+  const std::string domain = dir + "/relevance_domain.pddl",
+                    problem = dir + "/relevance_problem.pddl";
+  std::ofstream(domain) << "(define (domain d) (:requirements :strips) (:predicates (p) (q) "
+                           "(noted)) (:action a :parameters () :precondition (p) :effect (and "
+                           "(q) (noted))))";
+  std::ofstream(problem) << "(define (problem q) (:domain d) (:init (p)) (:goal (q)))";
+  const auto json = runTamp("plan " + domain + " " + problem + " --json");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_EQ(j["irrelevant_atoms"], 1) << json.out;
+  EXPECT_EQ(j["irrelevant_operators"], 0) << json.out;
+  const auto text = runTamp("plan " + domain + " " + problem);
+  EXPECT_NE(text.out.find("relevance analysis dropped 1 atoms and 0 operators"), std::string::npos)
+      << text.out;
 }
 
 TEST(CliRun, WritesOneCompleteRecordPerRun) {
