@@ -70,7 +70,10 @@ for t in "${targets[@]}"; do
   seed "$t"
   log=$build/logs/$t.log
   set +e
-  "$build/fuzz_$t" "$build/corpus/$t" "$root/fuzz/corpus/$t" -max_total_time="$seconds" \
+  # The checked-in seeds, where a target has any (git keeps no empty folder).
+  extra=()
+  [ -d "$root/fuzz/corpus/$t" ] && extra=("$root/fuzz/corpus/$t")
+  "$build/fuzz_$t" "$build/corpus/$t" "${extra[@]}" -max_total_time="$seconds" \
     -timeout=60 -rss_limit_mb=2560 -max_len=8192 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" >"$log" 2>&1
   rc=$?
