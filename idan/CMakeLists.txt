@@ -5,6 +5,8 @@ add_library(tamp_idan
   src/graph_net_search.cpp
   src/graph_network.cpp
   src/legacy_graph_import.cpp
+  src/task_allocator.cpp
+  src/task_decomposition.cpp
   src/task_planner.cpp
   src/tmp_idan_loop.cpp
   src/yaml_graph_spec.cpp
