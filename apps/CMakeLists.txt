@@ -4,6 +4,7 @@ add_executable(tamp
   tamp_main.cpp
   error_line.cpp
   graph_commands.cpp
+  multi_clutter_command.cpp
   option_values.cpp
   output_file.cpp
   plan_command.cpp

@@ -19,6 +19,7 @@
 
 #include "error_line.h"
 #include "exit_codes.h"
+#include "multi_clutter_command.h"
 #include "option_values.h"
 #include "output_file.h"
 #include "tamp/common/process.h"
@@ -55,8 +56,9 @@ std::string plannerChoices() {
 int validate(const RunOptions& o) {
   if (o.domain != "clutter") {
     printError("tamp: --domain " + o.domain +
-               ": only clutter runs end to end so far (hanoi, kitchen and multi_clutter have "
-               "graph specs and PDDL encodings, not yet a world)");
+               ": only clutter (and multi_clutter with `tamp run --world symbolic`) runs end to "
+               "end so far (hanoi and kitchen have graph specs and PDDL encodings, not yet a "
+               "world)");
     return kExitUsage;
   }
   if (o.planner != "idan" && !clutter::parsePddlPlannerName(o.planner)) {
@@ -257,6 +259,7 @@ void printProgress(std::size_t done, std::size_t total, const nlohmann::json& r)
 }  // namespace
 
 int runRun(const RunOptions& options) {
+  if (options.domain == "multi_clutter") return runMultiClutterRun(options);
   if (const int code = validate(options); code != kExitOk) return code;
   // Fault injection for the tests of `compare --isolate`: a run that crashes the way a bug
   // would (SIGABRT), on the seed the variable names; children inherit it from the sweep.

@@ -21,6 +21,7 @@ struct RunOptions {
       "idan";  ///< idan, astar-<h>, gbfs-<h>, ucs; `@encoding` picks a PDDL encoding
   domains::WorldKind world = domains::WorldKind::kGeometric;
   std::size_t objects = 8;
+  std::size_t targets = 2;  ///< multi_clutter: target objects (tasks)
   std::uint64_t seed = 1;
   bool failures = false;
   int candidates = 2;

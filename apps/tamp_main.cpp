@@ -214,7 +214,8 @@ int main(int argc, char** argv) {
   // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
   RunOptions run;
   auto addRunOptions = [&](CLI::App* cmd, RunOptions& o, bool single) {
-    cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
+    cmd->add_option("--domain", o.domain, "Domain (clutter; run: multi_clutter too)")
+        ->capture_default_str();
     cmd->add_option("--world", o.world,
                     "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
                     "for sizes motion planning cannot reach)")
@@ -230,6 +231,10 @@ int main(int argc, char** argv) {
       cmd->add_option("--objects", o.objects,
                       "Objects on the table (geometric world: at most " +
                           std::to_string(kMaxGeometricObjects) + ")")
+          ->capture_default_str()
+          ->check(integerIn(1, kMaxSymbolicObjects));
+      cmd->add_option("--targets", o.targets,
+                      "multi_clutter: target objects, one task each, allotted to the robots")
           ->capture_default_str()
           ->check(integerIn(1, kMaxSymbolicObjects));
       cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")

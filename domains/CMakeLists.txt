@@ -43,12 +43,23 @@ add_library(tamp_domains
   clutter/src/geometric_clutter_instance.cpp
   clutter/src/geometric_clutter_motion_planner.cpp
   clutter/src/geometric_clutter_world.cpp
+  multi_clutter/src/multi_clutter_scene.cpp
+  multi_clutter/src/obstacle_identification.cpp
+  multi_clutter/src/multi_clutter_instance.cpp
+  multi_clutter/src/multi_clutter_state.cpp
+  multi_clutter/src/symbolic_multi_clutter_world.cpp
+  multi_clutter/src/multi_clutter_knowledge_base.cpp
+  multi_clutter/src/multi_clutter_idan_interface.cpp
+  multi_clutter/src/multi_clutter_problem_writer.cpp
+  multi_clutter/src/multi_clutter_action_binding.cpp
+  multi_clutter/src/multi_clutter_runs.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
 add_dependencies(tamp_domains tamp_code_version)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
+  ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/multi_clutter/include)
 target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry tamp::pddl tamp::common PRIVATE tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

@@ -19,3 +19,8 @@ tamp_add_test(test_domains_geometric
     nothing_lost.cpp
   LIBS tamp::domains tamp::geometry
   LABELS geometric)
+tamp_add_test(test_multi_clutter
+  SOURCES
+    test_multi_clutter_obstacles.cpp
+    test_multi_clutter_runs.cpp
+  LIBS tamp::domains nlohmann_json::nlohmann_json)

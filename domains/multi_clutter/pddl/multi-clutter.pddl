@@ -1,9 +1,11 @@
-; Multi-robot clutter (domains/README.md, "PDDL encodings"): two single-arm robots face each other
-; across a square table and must grasp several targets. Blocking depends on the viewpoint, so
-; geometry gives (blocks ?r ?b ?o): seen from robot ?r, ?b is in the way of ?o; (reach ?r ?o) and
-; (large ?o) / (small ?o) as in clutter. Each robot keeps its own blocker counts; taking an object
-; away decrements the counts of both robots at once (forall/when). Each robot stores objects in
-; its own storage area. Every action costs 1. Task allocation is left to the planner.
+; Multi-robot clutter (domains/README.md, "PDDL encodings"; docs/multi_clutter.md): two single-arm
+; robots face each other across a square table and must grasp several targets. Blocking depends on
+; the viewpoint, so geometry gives (blocks ?r ?b ?o): ?b is in the obstacle set of ?o for robot ?r
+; (the world's blocking relation); (reach ?r ?o): ?r has a feasible grasp of ?o; (large ?o) /
+; (small ?o) as in clutter (the world's cylinders are all small). Each robot keeps its own blocker
+; counts; taking an object away decrements the counts of both robots at once (forall/when). Each
+; robot stores objects in its own safe space; storing a target is its retrieval. Every action
+; costs 1. Task allocation is left to the planner (or made beforehand: a problem per robot).
 (define (domain multi-clutter)
   (:requirements :strips :typing :conditional-effects :action-costs)
   (:types robot obj num)

@@ -143,8 +143,8 @@ std::string writeMultiClutterProblem(const ClutterScene& s) {
   for (int i = 0; i < s.objects; ++i) objects << " " << obj(i);
   objects << " - obj";
   writeNumbers(objects, init, max_count);
-  init << "\n    (free robot1) (free robot2)";
   static const char* const kRobots[] = {"robot1", "robot2"};
+  writeFreeAgents(init, s, kRobots, 2);
   writeObjectFacts(init, s, kRobots);
   for (int v = 0; v < 2; ++v) {
     for (const auto& [b, o] : s.blocks[v])

@@ -1,0 +1,39 @@
+#pragma once
+// The TMP Interface between one robot's task planner and the multi_clutter domain (paper
+// 5.2.4): each robot has its own graph network and its own interface, on the one shared world
+// and knowledge base. It grounds a hyper-arc's arguments for its robot and current target, has
+// the motion planner simulate the transition, executes it trying the next candidate while
+// execution fails, and reports the new configuration, NULL, or that no motion exists.
+
+#include <optional>
+#include <vector>
+
+#include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
+#include "tamp/idan/tmp_interface.h"
+
+namespace tamp::domains::multi_clutter {
+
+class MultiClutterIdanInterface final : public idan::TmpInterface {
+ public:
+  MultiClutterIdanInterface(SymbolicMultiClutterWorld& world, MultiClutterKnowledgeBase& kb,
+                            SymbolicMultiClutterMotionPlanner& planner, RobotId robot);
+
+  /// The task the robot works on next (it takes one only after finishing the current one).
+  void setTarget(ObjectId target) { target_ = target; }
+
+  idan::ConfigurationId currentConfiguration() override { return kb_.configuration(); }
+  idan::TransitionResult execute(const idan::AugmentedGraph& graph, idan::ArcId arc) override;
+  double knowledgeBaseSeconds() const override { return grounding_seconds_; }
+
+ private:
+  std::optional<std::vector<Primitive>> ground(const idan::HyperArc& arc) const;
+
+  SymbolicMultiClutterWorld& world_;
+  MultiClutterKnowledgeBase& kb_;
+  SymbolicMultiClutterMotionPlanner& planner_;
+  RobotId robot_;
+  ObjectId target_ = 0;
+  double grounding_seconds_ = 0.0;
+};
+
+}  // namespace tamp::domains::multi_clutter

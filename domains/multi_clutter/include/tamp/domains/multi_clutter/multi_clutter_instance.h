@@ -1,0 +1,49 @@
+#pragma once
+// A multi_clutter problem reduced to what the symbolic world and both planners read: the scene,
+// and for every robot and object the obstacle set O_{r,x} (obstacle_identification.h), which is
+// also the world's blocking relation: robot r grasps x once every object of O_{r,x} has left the
+// table. Sets are identified on first use and kept (objects only ever leave the table, so they
+// never change), so a run on a large table costs the objects its tasks touch.
+
+#include <optional>
+#include <vector>
+
+#include "tamp/domains/multi_clutter/multi_clutter_scene.h"
+#include "tamp/idan/task_allocator.h"
+
+namespace tamp::domains::multi_clutter {
+
+class MultiClutterInstance {
+ public:
+  explicit MultiClutterInstance(MultiClutterScene scene);
+
+  const MultiClutterScene& scene() const { return scene_; }
+  std::size_t numObjects() const { return scene_.objects.size(); }
+  std::size_t numRobots() const { return scene_.robots.size(); }
+  std::size_t numTasks() const { return scene_.targets.size(); }
+  ObjectId target(std::size_t task) const { return scene_.targets[task]; }
+  bool isTarget(ObjectId o) const { return scene_.objects[o].target; }
+
+  /// O_{robot,object}; nothing when the robot cannot grasp the object.
+  const std::optional<std::vector<ObjectId>>& obstacles(RobotId robot, ObjectId object) const;
+  bool reachable(RobotId robot, ObjectId object) const {
+    return obstacles(robot, object).has_value();
+  }
+  /// Every object that must leave the table before `robot` can grasp `object` (the obstacles,
+  /// their obstacles, ...), blockers before what they block; `object` itself is not in it.
+  /// Objects `gone` says have left already are neither listed nor followed (their own obstacles
+  /// are not needed for them any more). Nothing when the robot cannot grasp the object.
+  std::optional<std::vector<ObjectId>> blockingClosure(RobotId robot, ObjectId object,
+                                                       const std::vector<bool>& gone = {}) const;
+  double distanceToRobot(RobotId robot, ObjectId object) const;
+
+  /// The allocation problem of the targets: O_{r,t} of every robot and task.
+  idan::AllocationProblem allocationProblem() const;
+
+ private:
+  MultiClutterScene scene_;
+  mutable std::vector<std::vector<bool>> known_;  // [robot][object]: obstacles_ computed
+  mutable std::vector<std::vector<std::optional<std::vector<ObjectId>>>> obstacles_;
+};
+
+}  // namespace tamp::domains::multi_clutter

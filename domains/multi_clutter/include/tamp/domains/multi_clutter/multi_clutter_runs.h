@@ -1,0 +1,91 @@
+#pragma once
+// One run of a planner on a multi_clutter instance (symbolic world), with its allocation and
+// per-robot figures beside the usual RunRecord (docs/run_records.md, "multi_clutter").
+//
+// TMP-IDAN (paper 5.2): the targets are allotted by the utility of task_allocator.h over the
+// obstacle sets O_{r,t}, decomposed into pick-and-place sub-tasks (task_decomposition.h), and
+// each robot runs idan's runTmpIdan with its own graph network on one task at a time, taking its
+// next task only after finishing the current one. Execution in the symbolic world is sequential,
+// in allocation order (the order the inter-robot double counting assumes): the symbolic world has
+// no time and no robot-robot collisions, so only who removes a shared object depends on it.
+//
+// PDDL: baseline_pddl's runPddlTamp, either on the joint two-robot problem (allocation emerges
+// from the search; the record's allocation says who retrieved what), or, `+alloc`, allotting with
+// the same utility and solving one problem per robot and task in allocation order.
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "tamp/domains/clutter/clutter_failures.h"
+#include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/multi_clutter/multi_clutter_instance.h"
+#include "tamp/domains/multi_clutter/multi_clutter_state.h"
+#include "tamp/domains/run_record.h"
+#include "tamp/idan/task_allocator.h"
+
+namespace tamp::domains::multi_clutter {
+
+struct MultiClutterRunConfig {
+  MultiClutterSceneOptions scene;
+  bool failures = false;
+  clutter::FailureModel failure_model = clutter::FailureModel::experiments();
+  int candidates = 2;                ///< candidate motions per transition
+  std::size_t depth_limit = 10'000;  ///< per network (TMP-IDAN); replans (PDDL)
+  double time_limit_s = 60.0;        ///< task planning of the whole run, both robots; <= 0: none
+  std::string graph_spec;            ///< default: the domain's multi_clutter.graph.yaml
+};
+
+/// A PDDL planner name for multi_clutter: a clutter PDDL planner name without encoding or `+rel`
+/// ("astar-ff", "gbfs-lmcut", "lama", ...), optionally followed by `+alloc`.
+struct MultiClutterPddlPlanner {
+  clutter::PddlPlannerConfig pddl;
+  bool allocate = false;  ///< allocate by utility, then one problem per robot and task
+  std::string name() const;
+};
+std::optional<MultiClutterPddlPlanner> parseMultiClutterPddlPlanner(const std::string& name);
+
+struct RobotFigures {
+  std::string robot;
+  std::vector<ObjectId> tasks;  ///< targets allotted (TMP-IDAN, +alloc) or retrieved (joint)
+  std::size_t depth = 0;        ///< TMP-IDAN: graphs over its networks
+  std::size_t retry_graphs = 0;
+  double tp_time_s = 0, tp_graph_s = 0, tp_search_s = 0, tp_grounding_s = 0, kb_time_s = 0;
+  double mp_time_s = 0;
+  std::size_t mp_attempts = 0, executions = 0, execution_failures = 0;
+  std::size_t objects_rearranged = 0;  ///< non-targets it took off the table
+  std::size_t targets_retrieved = 0;
+  std::size_t subtasks_planned = 0;  ///< sub-tasks of its tasks' decomposition
+};
+
+struct MultiClutterRun {
+  RunRecord record;
+  std::size_t targets = 0;
+  /// The utility allocation (TMP-IDAN and +alloc); nothing for the joint PDDL problem.
+  std::optional<idan::Allocation> allocation;
+  /// subtasks[t]: planned pick-and-place sub-tasks of task t (utility allocation only).
+  std::vector<std::size_t> subtasks;
+  std::vector<RobotFigures> robots;
+  /// retrieved_by[t]: the robot holding or having retrieved target t at the end.
+  std::vector<std::optional<RobotId>> retrieved_by;
+  std::vector<Location> final_locations;
+};
+
+/// The instance of a run configuration.
+MultiClutterInstance makeMultiClutterInstance(const MultiClutterRunConfig& config);
+std::string defaultMultiClutterGraphSpec();
+
+MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config);
+MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config,
+                                    const MultiClutterPddlPlanner& planner);
+
+/// The record as one JSON line: every RunRecord column, then `targets`, `allocation` and
+/// `robots` (docs/run_records.md).
+void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
+                   const MultiClutterInstance& instance);
+
+}  // namespace tamp::domains::multi_clutter

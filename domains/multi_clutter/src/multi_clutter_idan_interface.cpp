@@ -1,0 +1,69 @@
+#include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
+
+#include <stdexcept>
+
+#include "tamp/common/stopwatch.h"
+
+namespace tamp::domains::multi_clutter {
+
+MultiClutterIdanInterface::MultiClutterIdanInterface(SymbolicMultiClutterWorld& world,
+                                                     MultiClutterKnowledgeBase& kb,
+                                                     SymbolicMultiClutterMotionPlanner& planner,
+                                                     RobotId robot)
+    : world_(world), kb_(kb), planner_(planner), robot_(robot) {}
+
+std::optional<std::vector<Primitive>> MultiClutterIdanInterface::ground(
+    const idan::HyperArc& arc) const {
+  std::vector<Primitive> plan;
+  MultiClutterState scratch = kb_.state();  // later actions see the effects of earlier ones
+  for (const idan::Action& action : arc.actions) {
+    if (action.role != "robot")
+      throw std::invalid_argument("multi_clutter domain: hyper-arc '" + arc.name + "' has role '" +
+                                  action.role + "', expected robot");
+    Primitive p{Primitive::Kind::kGrasp, 0, robot_};
+    if (action.name == "grasp") {
+      if (action.arguments.empty()) return std::nullopt;
+      const auto held = scratch.held(robot_);
+      // Already in hand from an interrupted transition (a store or retrieval that failed): the
+      // grasp is done; a different object in hand must go first.
+      if (held && (action.arguments[0] == "target" ? *held == target_ : *held != target_)) continue;
+      const auto object = kb_.ground(action.arguments[0], robot_, target_);
+      if (!object) return std::nullopt;
+      p.object = *object;
+    } else if (action.name == "lift" || action.name == "place") {
+      const auto held = scratch.held(robot_);
+      if (!held) return std::nullopt;
+      p.kind = action.name == "lift" ? Primitive::Kind::kRetrieve : Primitive::Kind::kStore;
+      p.object = *held;
+    } else {
+      throw std::invalid_argument("multi_clutter domain: hyper-arc '" + arc.name +
+                                  "' has action '" + action.name +
+                                  "', expected grasp, lift or place");
+    }
+    if (!scratch.applicable(p)) return std::nullopt;
+    scratch.apply(p);
+    plan.push_back(p);
+  }
+  return plan;
+}
+
+idan::TransitionResult MultiClutterIdanInterface::execute(const idan::AugmentedGraph& graph,
+                                                          idan::ArcId arc) {
+  const Stopwatch grounding;
+  const auto plan = ground(graph.graph().arc(arc));
+  grounding_seconds_ += grounding.seconds();
+  if (!plan) return idan::TransitionResult::noMotion();
+  const int candidates = planner_.simulate(*plan, kb_.state());
+  if (candidates == 0) return idan::TransitionResult::noMotion();
+  // FBT then Execute: every candidate is equally good here; a failure moves to the next one.
+  int failures = 0;
+  for (const Primitive& p : *plan)
+    while (!world_.execute(p))
+      if (++failures >= candidates || !world_.state().possible(p)) {
+        kb_.perceive(world_.state());
+        return idan::TransitionResult::allFailed();
+      }
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+}
+
+}  // namespace tamp::domains::multi_clutter

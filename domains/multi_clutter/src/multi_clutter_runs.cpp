@@ -1,0 +1,386 @@
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "tamp/common/data_dir.h"
+#include "tamp/common/stopwatch.h"
+#include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
+#include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
+#include "tamp/domains/multi_clutter/multi_clutter_problem_writer.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/task_decomposition.h"
+#include "tamp/idan/tmp_idan_loop.h"
+#include "tamp/pddl/pddl_tamp_loop.h"
+#include "tamp/pddl/search/search_factory.h"
+
+namespace tamp::domains::multi_clutter {
+namespace {
+
+constexpr const char* kAllocSuffix = "+alloc";
+
+clutter::FailureModel failureModel(const MultiClutterRunConfig& c) {
+  return c.failures ? c.failure_model : clutter::FailureModel::none();
+}
+
+// The utility allocation of the instance's targets and its decomposition over the blocking
+// closures (what the world makes each robot re-arrange), with the seconds each part took:
+// obstacle identification is knowledge-base work, allocation and decomposition the planner's.
+struct PlannedAllocation {
+  idan::Allocation allocation;
+  std::vector<std::size_t> subtasks;           // by task
+  std::vector<std::size_t> subtasks_of_robot;  // by robot
+  double identification_s = 0, allocation_s = 0;
+};
+
+PlannedAllocation planAllocation(const MultiClutterInstance& instance) {
+  PlannedAllocation p;
+  idan::AllocationProblem problem;
+  timed(p.identification_s, [&] { problem = instance.allocationProblem(); });
+  timed(p.allocation_s, [&] {
+    p.allocation = idan::allocateTasks(problem, instance.scene().seed);
+    std::vector<std::vector<std::optional<std::vector<idan::AllocationObject>>>> closures(
+        instance.numRobots(),
+        std::vector<std::optional<std::vector<idan::AllocationObject>>>(instance.numTasks()));
+    for (const idan::AllocationStep& s : p.allocation.steps) {
+      const auto closure =
+          instance.blockingClosure(static_cast<RobotId>(s.robot), instance.target(s.task));
+      closures[s.robot][s.task] =
+          std::vector<idan::AllocationObject>(closure->begin(), closure->end());
+    }
+    const idan::TaskDecomposition d = idan::decomposeTasks(p.allocation, closures);
+    p.subtasks.assign(instance.numTasks(), 0);
+    p.subtasks_of_robot.assign(instance.numRobots(), 0);
+    for (std::size_t r = 0; r < d.by_robot.size(); ++r)
+      for (const auto& task : d.by_robot[r]) {
+        p.subtasks[task.task] = task.subtasks.size();
+        p.subtasks_of_robot[r] += task.subtasks.size();
+      }
+  });
+  return p;
+}
+
+RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRunConfig& config,
+                     const std::string& planner) {
+  RunRecord r;
+  r.domain = "multi_clutter";
+  r.planner = planner;
+  r.world = WorldKind::kSymbolic;
+  r.objects = instance.numObjects();
+  r.seed = instance.scene().seed;
+  r.failures = config.failures;
+  r.planner_options = {{"targets", std::to_string(instance.numTasks())},
+                       {"time_limit_s", std::to_string(config.time_limit_s)},
+                       {"candidates", std::to_string(config.candidates)}};
+  return r;
+}
+
+// The world's side of the figures, shared by both planners.
+void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance,
+               const SymbolicMultiClutterWorld& world,
+               const SymbolicMultiClutterMotionPlanner& motion, const Stopwatch& wall) {
+  const MultiClutterState& state = world.state();
+  run.targets = instance.numTasks();
+  run.retrieved_by.assign(instance.numTasks(), std::nullopt);
+  for (std::size_t t = 0; t < instance.numTasks(); ++t) {
+    const Location l = state.location(instance.target(t));
+    if (l.kind != Location::Kind::kTable) run.retrieved_by[t] = l.robot;
+  }
+  run.robots.resize(instance.numRobots());
+  for (RobotId r = 0; r < instance.numRobots(); ++r) {
+    RobotFigures& f = run.robots[r];
+    f.robot = instance.scene().robots[r].name;
+    f.mp_time_s = motion.seconds(r);
+    f.mp_attempts = motion.attempts(r);
+    f.executions = world.executions(r);
+    f.execution_failures = world.failures(r);
+    f.objects_rearranged = state.rearrangedBy(r);
+    for (std::size_t t = 0; t < instance.numTasks(); ++t)
+      if (run.retrieved_by[t] == r) ++f.targets_retrieved;
+    f.tp_time_s = f.tp_graph_s + f.tp_search_s + f.tp_grounding_s + f.kb_time_s;
+  }
+  RunRecord& rec = run.record;
+  rec.mp_time_s = motion.seconds();
+  rec.mp_attempts = motion.attempts();
+  rec.executions = world.executions();
+  rec.execution_failures = world.failures();
+  rec.objects_rearranged = state.objectsRearranged();
+  rec.peak_memory_mb = peakMemoryMb();
+  rec.wall_time_s = wall.seconds();
+  run.final_locations = state.locations();
+}
+
+void useAllocation(MultiClutterRun& run, PlannedAllocation planned,
+                   const MultiClutterInstance& instance) {
+  run.robots.resize(instance.numRobots());
+  for (const idan::AllocationStep& s : planned.allocation.steps)
+    run.robots[s.robot].tasks.push_back(instance.target(s.task));
+  for (RobotId r = 0; r < instance.numRobots(); ++r)
+    run.robots[r].subtasks_planned = planned.subtasks_of_robot[r];
+  std::size_t total = 0;
+  for (std::size_t n : planned.subtasks) total += n;
+  run.record.blocking_set_size = total;
+  run.subtasks = std::move(planned.subtasks);
+  run.allocation = std::move(planned.allocation);
+}
+
+}  // namespace
+
+std::string MultiClutterPddlPlanner::name() const {
+  return pddl::plannerName(pddl::findSearch(pddl.search), pddl.heuristic) +
+         (allocate ? kAllocSuffix : "");
+}
+
+std::optional<MultiClutterPddlPlanner> parseMultiClutterPddlPlanner(const std::string& name) {
+  MultiClutterPddlPlanner p;
+  std::string base = name;
+  const std::string suffix = kAllocSuffix;
+  if (base.size() > suffix.size() && base.ends_with(suffix)) {
+    p.allocate = true;
+    base.resize(base.size() - suffix.size());
+  }
+  // One encoding, all objects: no `@encoding`, no `+rel`.
+  if (base.find('@') != std::string::npos || base.find('+') != std::string::npos)
+    return std::nullopt;
+  auto config = clutter::parsePddlPlannerName(base);
+  if (!config) return std::nullopt;
+  p.pddl = *config;
+  return p;
+}
+
+MultiClutterInstance makeMultiClutterInstance(const MultiClutterRunConfig& config) {
+  return MultiClutterInstance(generateMultiClutterScene(config.scene));
+}
+
+std::string defaultMultiClutterGraphSpec() {
+  return common::domainsDir() + "/multi_clutter/multi_clutter.graph.yaml";
+}
+
+MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config) {
+  const Stopwatch wall;
+  MultiClutterRun run;
+  run.record = baseRecord(instance, config, "idan");
+  run.record.planner_options["depth_limit"] = std::to_string(config.depth_limit);
+  const auto graph = idan::loadGraphSpec(config.graph_spec.empty() ? defaultMultiClutterGraphSpec()
+                                                                   : config.graph_spec);
+  SymbolicMultiClutterWorld world(instance, failureModel(config), instance.scene().seed);
+  SymbolicMultiClutterMotionPlanner motion(instance.numRobots(), config.candidates);
+  MultiClutterKnowledgeBase kb(instance);
+  PlannedAllocation planned = planAllocation(instance);
+  const double identification_s = planned.identification_s, allocation_s = planned.allocation_s;
+  const idan::Allocation allocation = planned.allocation;
+  useAllocation(run, std::move(planned), instance);
+
+  std::vector<std::unique_ptr<MultiClutterIdanInterface>> interfaces;
+  for (RobotId r = 0; r < instance.numRobots(); ++r)
+    interfaces.push_back(std::make_unique<MultiClutterIdanInterface>(world, kb, motion, r));
+  RunStatus status = allocation.unallocated.empty() ? RunStatus::kSolved : RunStatus::kUnsolvable;
+  double core_s = identification_s + allocation_s;  // TP so far, the interfaces' KB time aside
+  for (const idan::AllocationStep& step : allocation.steps) {
+    const auto r = static_cast<RobotId>(step.robot);
+    double others_kb = 0;
+    for (RobotId q = 0; q < interfaces.size(); ++q)
+      if (q != r) others_kb += interfaces[q]->knowledgeBaseSeconds();
+    const double left = config.time_limit_s - core_s - others_kb;
+    if (config.time_limit_s > 0 && left <= 0) {
+      status = RunStatus::kTimeLimit;
+      break;
+    }
+    interfaces[r]->setTarget(instance.target(step.task));
+    // One network of this robot per task: the robot takes the next task once this one is done.
+    idan::TaskPlannerOptions options;
+    options.depth_limit = config.depth_limit;
+    idan::TaskPlanner planner(graph, options);
+    const idan::TmpIdanResult res =
+        idan::runTmpIdan(planner, *interfaces[r], config.time_limit_s > 0 ? left : 0.0);
+    RobotFigures& f = run.robots[r];
+    f.depth += res.depth;
+    f.retry_graphs += res.retry_graphs;
+    f.tp_graph_s += res.graph_seconds;
+    f.tp_search_s += res.search_seconds;
+    core_s += res.graph_seconds + res.search_seconds;
+    run.record.depth += res.depth;
+    run.record.retry_graphs += res.retry_graphs;
+    run.record.hyperarcs_evaluated += res.transitions_requested;
+    run.record.tp_graph_s += res.graph_seconds;
+    run.record.tp_search_s += res.search_seconds;
+    if (res.time_limit_reached) {
+      status = RunStatus::kTimeLimit;
+      break;
+    }
+    if (res.status != idan::NetworkStatus::kSolved) {
+      status = runStatusOf(res.status);
+      break;
+    }
+  }
+  // Allocation and decomposition are the task planner's offline part; identifying the obstacles
+  // reads the scene, as grounding the hyper-arcs does: knowledge-base work.
+  run.record.tp_graph_s += allocation_s;
+  run.record.kb_time_s = identification_s;
+  for (RobotId r = 0; r < instance.numRobots(); ++r) {
+    run.robots[r].kb_time_s = interfaces[r]->knowledgeBaseSeconds();
+    run.record.kb_time_s += interfaces[r]->knowledgeBaseSeconds();
+  }
+  finishTaskPlanning(run.record);
+  run.record.status = status;
+  finishRun(run, instance, world, motion, wall);
+  if (status == RunStatus::kSolved && !world.state().allTargetsGrasped())
+    throw std::logic_error("multi_clutter: every network was solved but a target is on the table");
+  return run;
+}
+
+MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config,
+                                    const MultiClutterPddlPlanner& planner) {
+  const Stopwatch wall;
+  MultiClutterRun run;
+  run.record = baseRecord(instance, config, planner.name());
+  run.record.planner_options["search"] = planner.pddl.search;
+  run.record.planner_options["heuristic"] = planner.pddl.heuristic;
+  run.record.planner_options["allocation"] = planner.allocate ? "utility" : "search";
+  SymbolicMultiClutterWorld world(instance, failureModel(config), instance.scene().seed);
+  SymbolicMultiClutterMotionPlanner motion(instance.numRobots(), config.candidates);
+  MultiClutterKnowledgeBase kb(instance);
+  MultiClutterProblemWriter writer(kb);
+  MultiClutterActionBinding binding(writer, instance);
+  pddl::PddlTampConfig loop;
+  loop.solve = planner.pddl.solveConfig();
+  // The PDDL loop always has a limit: "none" is one no run reaches.
+  constexpr double kNoLimit = 1e9;
+  const double limit = config.time_limit_s > 0 ? config.time_limit_s : kNoLimit;
+  loop.time_limit_s = limit;
+  loop.max_replans = config.depth_limit;
+
+  RunRecord& rec = run.record;
+  rec.status = RunStatus::kSolved;
+  double binding_s = 0, allotting_s = 0;
+  const auto add = [&](const pddl::PddlTampResult& res, RobotFigures* f) {
+    rec.plans += res.plans;
+    rec.states_expanded += res.states_expanded;
+    rec.states_generated += res.states_generated;
+    rec.states_registered += res.states_registered;
+    rec.tp_grounding_s += res.grounding_seconds;
+    rec.tp_search_s += res.search_seconds;
+    binding_s += res.binding_seconds;
+    if (f) {
+      f->tp_grounding_s += res.grounding_seconds;
+      f->tp_search_s += res.search_seconds;
+      f->kb_time_s += res.binding_seconds;
+    }
+    if (res.status != pddl::PddlTampStatus::kSolved) rec.status = runStatusOf(res.status);
+  };
+  if (!planner.allocate) {
+    add(pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop), nullptr);
+  } else {
+    PlannedAllocation planned = planAllocation(instance);
+    allotting_s = planned.allocation_s;
+    binding_s += planned.identification_s;
+    const idan::Allocation allocation = planned.allocation;
+    useAllocation(run, std::move(planned), instance);
+    if (!allocation.unallocated.empty()) rec.status = RunStatus::kUnsolvable;
+    for (const idan::AllocationStep& step : allocation.steps) {
+      const double used = rec.tp_grounding_s + rec.tp_search_s + binding_s + allotting_s;
+      if (used >= limit) {
+        rec.status = RunStatus::kTimeLimit;
+        break;
+      }
+      loop.time_limit_s = limit - used;
+      writer.focus(static_cast<RobotId>(step.robot), {instance.target(step.task)});
+      const double kb_before = writer.knowledgeBaseSeconds();
+      pddl::PddlTampResult res =
+          pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop);
+      // The writer's reads of the knowledge base are KB work, not grounding.
+      const double kb_read = writer.knowledgeBaseSeconds() - kb_before;
+      res.grounding_seconds -= kb_read;
+      RobotFigures& f = run.robots[step.robot];
+      f.kb_time_s += kb_read;
+      add(res, &f);
+      if (rec.status != RunStatus::kSolved) break;
+    }
+  }
+  rec.replans = rec.plans > 0 ? rec.plans - 1 : 0;
+  rec.kb_time_s = writer.knowledgeBaseSeconds() + binding_s;
+  // Allotting is planning work; the writer's reads of the knowledge base are not (the focused
+  // loops took them out per problem above).
+  rec.tp_grounding_s += allotting_s;
+  if (!planner.allocate) rec.tp_grounding_s -= writer.knowledgeBaseSeconds();
+  finishTaskPlanning(rec);
+  finishRun(run, instance, world, motion, wall);
+  if (rec.status == RunStatus::kSolved && !world.state().allTargetsGrasped())
+    throw std::logic_error("multi_clutter: the PDDL loop ended solved with a target on the table");
+  return run;
+}
+
+void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
+                   const MultiClutterInstance& instance) {
+  std::ostringstream base;
+  domains::writeJsonLine(base, run.record);
+  auto j = nlohmann::ordered_json::parse(base.str());
+  const auto& scene = instance.scene();
+  j["targets"] = run.targets;
+  nlohmann::ordered_json allocation;
+  allocation["method"] = run.allocation ? "utility" : "search";
+  allocation["combined_utility"] =
+      run.allocation ? nlohmann::ordered_json(run.allocation->combined_utility) : nullptr;
+  nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
+  const auto robotName = [&](std::optional<std::size_t> r) {
+    return r ? nlohmann::ordered_json(scene.robots[*r].name) : nlohmann::ordered_json(nullptr);
+  };
+  const auto addTask = [&](std::size_t t, const idan::AllocationStep* s) {
+    nlohmann::ordered_json e;
+    e["task"] = t;
+    e["target"] = scene.objects[instance.target(t)].name;
+    e["robot"] = s ? robotName(s->robot) : nlohmann::ordered_json(nullptr);
+    e["obstacles"] = s ? nlohmann::ordered_json(s->obstacles) : nullptr;
+    e["intra"] = s ? nlohmann::ordered_json(s->intra) : nullptr;
+    e["inter"] = s ? nlohmann::ordered_json(s->inter) : nullptr;
+    e["o_c"] = s ? nlohmann::ordered_json(s->o_c) : nullptr;
+    e["utility"] = s ? nlohmann::ordered_json(s->utility) : nullptr;
+    e["tied"] = s ? nlohmann::ordered_json(s->tied) : nullptr;
+    e["random_choice"] = s ? nlohmann::ordered_json(s->random_choice) : nullptr;
+    e["subtasks"] =
+        s && t < run.subtasks.size() ? nlohmann::ordered_json(run.subtasks[t]) : nullptr;
+    e["retrieved_by"] = t < run.retrieved_by.size() && run.retrieved_by[t]
+                            ? robotName(*run.retrieved_by[t])
+                            : nlohmann::ordered_json(nullptr);
+    tasks.push_back(e);
+  };
+  if (run.allocation) {
+    for (const idan::AllocationStep& s : run.allocation->steps) addTask(s.task, &s);
+    for (std::size_t t : run.allocation->unallocated) addTask(t, nullptr);
+  } else {
+    for (std::size_t t = 0; t < run.targets; ++t) addTask(t, nullptr);
+  }
+  allocation["tasks"] = tasks;
+  j["allocation"] = allocation;
+  nlohmann::ordered_json robots = nlohmann::ordered_json::array();
+  for (const RobotFigures& f : run.robots) {
+    nlohmann::ordered_json e;
+    e["robot"] = f.robot;
+    nlohmann::ordered_json names = nlohmann::ordered_json::array();
+    for (ObjectId t : f.tasks) names.push_back(scene.objects[t].name);
+    e["tasks"] = names;
+    e["depth"] = f.depth;
+    e["retry_graphs"] = f.retry_graphs;
+    e["tp_time_s"] = f.tp_time_s;
+    e["tp_graph_s"] = f.tp_graph_s;
+    e["tp_search_s"] = f.tp_search_s;
+    e["tp_grounding_s"] = f.tp_grounding_s;
+    e["kb_time_s"] = f.kb_time_s;
+    e["mp_time_s"] = f.mp_time_s;
+    e["mp_attempts"] = f.mp_attempts;
+    e["executions"] = f.executions;
+    e["execution_failures"] = f.execution_failures;
+    e["objects_rearranged"] = f.objects_rearranged;
+    e["targets_retrieved"] = f.targets_retrieved;
+    e["subtasks_planned"] = f.subtasks_planned;
+    robots.push_back(e);
+  }
+  j["robots"] = robots;
+  out << j.dump() << '\n';
+}
+
+}  // namespace tamp::domains::multi_clutter
