@@ -4,7 +4,8 @@
 // grasp, and the targets. The clutter domain's problem writer fills one from its knowledge base at
 // every replan, so the PDDL baseline plans on the instance TMP-IDAN runs on (and `tamp pddl-write
 // clutter` writes the first of those problems: tamp/domains/pddl_problem.h);
-// randomMultiClutterScene draws a multi_clutter scene from a seed (that domain has no world yet).
+// randomMultiClutterScene draws the multi_clutter scene `tamp pddl-write multi_clutter` writes (the
+// domain's runs write theirs from its world's knowledge base instead: docs/multi_clutter.md).
 #include <utility>
 #include <vector>
 
