@@ -199,5 +199,20 @@ TEST(MultiClutterRuns, TheRecordCarriesTheAllocationAndEachRobot) {
   EXPECT_EQ(depth, j.at("depth").get<std::size_t>());
 }
 
+// A task-planning limit ends both loops with the limit's status and a record that still accounts
+// for every object.
+TEST(MultiClutterRuns, ATimeLimitEndsTheRunWithItsStatus) {
+  auto c = config(64, 4, 1);
+  c.time_limit_s = 1e-9;  // less than any graph or problem takes
+  const MultiClutterInstance instance = makeMultiClutterInstance(c);
+  const MultiClutterRun idan = runMultiClutterIdan(instance, c);
+  EXPECT_EQ(idan.record.status, RunStatus::kTimeLimit);
+  ASSERT_EQ(idan.final_locations.size(), instance.numObjects());
+  const MultiClutterRun pddl =
+      runMultiClutterPddl(instance, c, *parseMultiClutterPddlPlanner("astar-ff"));
+  EXPECT_EQ(pddl.record.status, RunStatus::kTimeLimit);
+  EXPECT_EQ(pddl.record.executions, 0u);
+}
+
 }  // namespace
 }  // namespace tamp::domains::multi_clutter
