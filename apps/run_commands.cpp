@@ -25,6 +25,7 @@
 #include "tamp/common/stopwatch.h"
 #include "tamp/common/text_file.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/hanoi/hanoi_runs.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -36,6 +37,7 @@ namespace {
 
 using domains::RunRecord;
 namespace clutter = domains::clutter;
+namespace hanoi = domains::hanoi;
 
 // "idan, astar-<h>, gbfs-<h> or ucs, h one of blind, ...": the planner names, from the tables.
 std::string plannerChoices() {
@@ -52,11 +54,52 @@ std::string plannerChoices() {
 }
 
 // Checks what only a run can check; one clear line and the exit code on failure.
+int validateHanoi(const RunOptions& o) {
+  if (o.world == domains::WorldKind::kGeometric) {
+    printError(
+        "tamp: --domain hanoi --world geometric: the geometric Hanoi world is not built "
+        "yet; use --world symbolic (reach and blocking derived from the geometric scene)");
+    return kExitUsage;
+  }
+  if (o.objects < 1 || o.objects > static_cast<std::size_t>(domains::hanoi::kMaxDisks)) {
+    printError("tamp: --disks " + std::to_string(o.objects) + ": hanoi takes 1 to " +
+               std::to_string(domains::hanoi::kMaxDisks) + " disks (the scene is derived for " +
+               std::to_string(domains::hanoi::kMaxDisks) + ")");
+    return kExitUsage;
+  }
+  if (o.failures) {
+    printError("tamp: --domain hanoi --failures: the Hanoi world has no failure model yet");
+    return kExitUsage;
+  }
+  if (!o.policy.empty() && !hanoi::parseMovePolicy(o.policy)) {
+    printError("tamp: --policy " + o.policy + ": expected " + hanoi::movePolicyChoices());
+    return kExitUsage;
+  }
+  if (o.planner != "idan") {
+    const auto planner = clutter::parsePddlPlannerName(o.planner);
+    if (!planner) {
+      printError("tamp: --planner " + o.planner + ": " + plannerChoices());
+      return kExitUsage;
+    }
+    if (planner->encoding != clutter::PddlPlannerConfig{}.encoding || planner->relevant_only) {
+      printError("tamp: --planner " + o.planner +
+                 ": hanoi has one PDDL encoding (hanoi-arms): no @encoding or +rel suffix");
+      return kExitUsage;
+    }
+  }
+  return kExitOk;
+}
+
 int validate(const RunOptions& o) {
+  if (o.domain == "hanoi") return validateHanoi(o);
   if (o.domain != "clutter") {
     printError("tamp: --domain " + o.domain +
-               ": only clutter runs end to end so far (hanoi, kitchen and multi_clutter have "
+               ": clutter and hanoi run end to end so far (kitchen and multi_clutter have "
                "graph specs and PDDL encodings, not yet a world)");
+    return kExitUsage;
+  }
+  if (!o.policy.empty()) {
+    printError("tamp: --policy: only --domain hanoi has move policies");
     return kExitUsage;
   }
   if (o.planner != "idan" && !clutter::parsePddlPlannerName(o.planner)) {
@@ -79,6 +122,19 @@ RunRecord runOne(const RunOptions& o) {
   if (const char* seed = std::getenv("TAMP_TEST_THROW_SEED");
       seed != nullptr && std::to_string(o.seed) == seed)
     throw std::logic_error("injected fault (TAMP_TEST_THROW_SEED=" + std::string(seed) + ")");
+  if (o.domain == "hanoi") {
+    hanoi::HanoiRunConfig config;
+    config.disks = static_cast<int>(o.objects);
+    config.seed = o.seed;
+    if (!o.policy.empty()) config.policy = *hanoi::parseMovePolicy(o.policy);
+    config.depth_limit = o.depth_limit;
+    config.time_limit_s = o.time_limit_s;
+    if (o.planner == "idan") return hanoi::runHanoiIdan(config);
+    clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
+    planner.time_limit_s = o.time_limit_s;
+    planner.max_replans = o.depth_limit;
+    return hanoi::runHanoiPddl(config, planner);
+  }
   clutter::ClutterRunConfig config;
   config.instance.objects = o.objects;
   config.instance.seed = o.seed;
@@ -184,6 +240,7 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
                                 "--time-limit",  numberText(o.time_limit_s),
                                 "--out",         "-"};
   if (o.failures) argv.push_back("--failures");
+  if (!o.policy.empty()) argv.insert(argv.end(), {"--policy", o.policy});
   if (o.count_states) {
     argv.push_back("--count-states");
     argv.insert(argv.end(), {"--count-states-limit", std::to_string(o.count_states_limit)});

@@ -214,10 +214,13 @@ int main(int argc, char** argv) {
   // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
   RunOptions run;
   auto addRunOptions = [&](CLI::App* cmd, RunOptions& o, bool single) {
-    cmd->add_option("--domain", o.domain, "Domain (clutter)")->capture_default_str();
+    cmd->add_option("--domain", o.domain, "Domain (clutter or hanoi)")->capture_default_str();
+    cmd->add_option("--policy", o.policy,
+                    "hanoi: TMP-IDAN's move policy, schedule, oracle, uniform or lookahead "
+                    "(default lookahead; docs/hanoi.md)");
     cmd->add_option("--world", o.world,
                     "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
-                    "for sizes motion planning cannot reach)")
+                    "for sizes motion planning cannot reach); hanoi: symbolic only, the default")
         ->transform(world_kind)
         ->default_str(std::string(tamp::domains::toString(o.world)));
     if (single) {
@@ -227,9 +230,9 @@ int main(int argc, char** argv) {
                       "landmarks, preferred operators); append @conditional|@counts|@chain for "
                       "another encoding")
           ->capture_default_str();
-      cmd->add_option("--objects", o.objects,
+      cmd->add_option("--objects,--disks", o.objects,
                       "Objects on the table (geometric world: at most " +
-                          std::to_string(kMaxGeometricObjects) + ")")
+                          std::to_string(kMaxGeometricObjects) + "); hanoi: disks")
           ->capture_default_str()
           ->check(integerIn(1, kMaxSymbolicObjects));
       cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")
@@ -268,7 +271,15 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand(
       "run", "One planner on one problem: one run record (JSON line). Exit 4 unsolved, 5 limit");
   addRunOptions(run_cmd, run, true);
-  run_cmd->callback([&] { exit_code = runRun(run); });
+  // hanoi has only the symbolic world so far: it is the default there.
+  auto symbolicHanoiByDefault = [](CLI::App* cmd, RunOptions& o) {
+    if (o.domain == "hanoi" && cmd->get_option("--world")->count() == 0)
+      o.world = tamp::domains::WorldKind::kSymbolic;
+  };
+  run_cmd->callback([&] {
+    symbolicHanoiByDefault(run_cmd, run);
+    exit_code = runRun(run);
+  });
 
   CompareOptions compare;
   CLI::App* compare_cmd = app.add_subcommand(
@@ -276,7 +287,7 @@ int main(int argc, char** argv) {
       "Several planners on the same instances (sizes x seeds), one run record each; progress on "
       "stderr. Tables and plots: analysis/tamp_report.py");
   addRunOptions(compare_cmd, compare.base, false);
-  compare_cmd->add_option("--objects", compare.objects, "Sizes, e.g. 4,8,16,32,64")
+  compare_cmd->add_option("--objects,--disks", compare.objects, "Sizes, e.g. 4,8,16,32,64")
       ->delimiter(',')
       ->capture_default_str()
       ->check(integerIn(1, kMaxSymbolicObjects));
@@ -304,7 +315,10 @@ int main(int argc, char** argv) {
   compare_cmd->add_flag("--resume", compare.resume,
                         "Skip the runs already recorded in --out (same domain, planner, world, "
                         "objects, seed, failures)");
-  compare_cmd->callback([&] { exit_code = runCompare(compare); });
+  compare_cmd->callback([&] {
+    symbolicHanoiByDefault(compare_cmd, compare.base);
+    exit_code = runCompare(compare);
+  });
 
   if (const std::string unknown = unknownSubcommand(app, argc, argv); !unknown.empty()) {
     printError(unknown);

@@ -43,12 +43,22 @@ add_library(tamp_domains
   clutter/src/geometric_clutter_instance.cpp
   clutter/src/geometric_clutter_motion_planner.cpp
   clutter/src/geometric_clutter_world.cpp
+  hanoi/src/hanoi_state.cpp
+  hanoi/src/hanoi_scene.cpp
+  hanoi/src/hanoi_geometry.cpp
+  hanoi/src/hanoi_move_policy.cpp
+  hanoi/src/symbolic_hanoi_world.cpp
+  hanoi/src/hanoi_knowledge_base.cpp
+  hanoi/src/hanoi_idan_interface.cpp
+  hanoi/src/hanoi_problem_writer.cpp
+  hanoi/src/hanoi_runs.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
 add_dependencies(tamp_domains tamp_code_version)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
-  ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include)
+  ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/hanoi/include)
 target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry tamp::pddl tamp::common PRIVATE tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

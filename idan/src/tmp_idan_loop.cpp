@@ -1,5 +1,6 @@
 #include "tamp/idan/tmp_idan_loop.h"
 
+#include <optional>
 #include <vector>
 
 #include "tamp/common/stopwatch.h"
@@ -25,8 +26,16 @@ TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_li
   timed(result.graph_seconds, [&] { planner.newAugmentedGraph(start); });
 
   std::vector<ArcId> ots;
+  std::optional<std::size_t> costs_grounded;  // the live graph's index when costs were set
   while (planner.status() == NetworkStatus::kRunning) {
     if (overLimit()) break;
+    if (costs_grounded != planner.currentGraph().index()) {
+      costs_grounded = planner.currentGraph().index();
+      const auto costs = tmp.groundCosts(planner.currentGraph());
+      timed(result.graph_seconds, [&] {
+        for (const auto& [arc, cost] : costs) planner.setArcCost(arc, cost);
+      });
+    }
     timed(result.search_seconds, [&] {
       const auto next = planner.nextOptimalTransitions();
       ots.assign(next.begin(), next.end());

@@ -19,3 +19,8 @@ tamp_add_test(test_domains_geometric
     nothing_lost.cpp
   LIBS tamp::domains tamp::geometry
   LABELS geometric)
+tamp_add_test(test_hanoi
+  SOURCES
+    test_hanoi_geometry.cpp
+    test_hanoi_runs.cpp
+  LIBS tamp::domains tamp::pddl_writers)

@@ -7,24 +7,33 @@
 ; hand_over + take_over). Optimum for n discs: 2 (2^n - 1) + 2 J(n), J(n) = (2^n - (-1)^n) / 3 the
 ; number of rod 1 <-> rod 3 moves of the classic solution (domains/README.md).
 ; Discs and rod bases are places; (smaller ?p ?d): disc ?d may rest on ?p (bases are largest).
+; Blocking (a stack on one rod in the way of an arm's approach to another, derived from the
+; geometric scene, domains/hanoi/hanoi_geometry.h): (blocked ?a ?r) says the approach of ?a to ?r
+; is blocked in the configuration the problem starts in (for the first pick, or the place of the
+; held disc). Any pick or place changes the configuration and deletes every (blocked ...): later
+; blocking is discovered at execution and the TAMP loop replans (docs/hanoi.md).
 (define (domain hanoi-arms)
-  (:requirements :strips :typing :action-costs)
+  (:requirements :strips :typing :negative-preconditions :conditional-effects :action-costs)
   (:types arm rod place - object disc base - place)
   (:constants left right - arm)
   (:predicates (free ?a - arm) (holding ?a - arm ?d - disc) (on ?d - disc ?p - place)
                (clear ?p - place) (in-rod ?p - place ?r - rod) (smaller ?p - place ?d - disc)
-               (reach ?a - arm ?r - rod))
+               (reach ?a - arm ?r - rod) (blocked ?a - arm ?r - rod))
   (:functions (total-cost) - number)
   (:action pick
     :parameters (?a - arm ?d - disc ?p - place ?r - rod)
-    :precondition (and (free left) (free right) (clear ?d) (on ?d ?p) (in-rod ?d ?r) (reach ?a ?r))
+    :precondition (and (free left) (free right) (clear ?d) (on ?d ?p) (in-rod ?d ?r) (reach ?a ?r)
+                       (not (blocked ?a ?r)))
     :effect (and (holding ?a ?d) (clear ?p) (not (on ?d ?p)) (not (in-rod ?d ?r))
-                 (not (clear ?d)) (not (free ?a)) (increase (total-cost) 1)))
+                 (not (clear ?d)) (not (free ?a)) (forall (?x - arm ?y - rod) (not (blocked ?x ?y)))
+                 (increase (total-cost) 1)))
   (:action place
     :parameters (?a - arm ?d - disc ?p - place ?r - rod)
-    :precondition (and (holding ?a ?d) (clear ?p) (in-rod ?p ?r) (smaller ?p ?d) (reach ?a ?r))
+    :precondition (and (holding ?a ?d) (clear ?p) (in-rod ?p ?r) (smaller ?p ?d) (reach ?a ?r)
+                       (not (blocked ?a ?r)))
     :effect (and (on ?d ?p) (in-rod ?d ?r) (clear ?d) (free ?a) (not (holding ?a ?d))
-                 (not (clear ?p)) (increase (total-cost) 1)))
+                 (not (clear ?p)) (forall (?x - arm ?y - rod) (not (blocked ?x ?y)))
+                 (increase (total-cost) 1)))
   (:action hand-over
     :parameters (?from ?to - arm ?d - disc)
     :precondition (and (holding ?from ?d) (free ?to))

@@ -184,25 +184,54 @@ std::string writeHanoiProblem(int discs, const std::string& encoding) {
   }
   if (encoding != "arms")
     throw PddlError("unknown encoding '" + encoding + "' of hanoi; expected arms, classic");
-  out << "; Tower of Hanoi with two arms: the left arm reaches rods 1-2, the right arm rods 2-3.\n"
-      << "(define (problem hanoi-arms-" << discs << ") (:domain hanoi-arms)\n"
+  HanoiPicture start;
+  start.discs = discs;
+  for (int k = discs - 1; k >= 0; --k) start.rods[0].push_back(k);
+  return writeHanoiArmsProblem(start);
+}
+
+std::string writeHanoiArmsProblem(const HanoiPicture& p) {
+  auto d = [](int size) { return "d" + std::to_string(size + 1); };
+  auto base = [](int rod) { return "base" + std::to_string(rod + 1); };
+  auto rod = [](int r) { return "rod" + std::to_string(r + 1); };
+  const char* arms[2] = {"left", "right"};
+  std::ostringstream out;
+  out << "; Tower of Hanoi with two arms: reach and blocking from the scene's geometry.\n"
+      << "(define (problem hanoi-arms-" << p.discs << ") (:domain hanoi-arms)\n"
       << "  (:objects rod1 rod2 rod3 - rod base1 base2 base3 - base";
-  for (int i = 1; i <= discs; ++i) out << " " << d(i);
-  out << " - disc)\n  (:init (free left) (free right)\n"
-      << "    (reach left rod1) (reach left rod2) (reach right rod2) (reach right rod3)\n"
-      << "    (in-rod base1 rod1) (in-rod base2 rod2) (in-rod base3 rod3) (clear base2) (clear "
-         "base3)"
-      << " (clear d1)";
-  for (int i = 1; i <= discs; ++i) {
+  for (int i = 0; i < p.discs; ++i) out << " " << d(i);
+  out << " - disc)\n  (:init";
+  for (int a = 0; a < 2; ++a)
+    if (p.holding_arm != a) out << " (free " << arms[a] << ")";
+  if (p.held >= 0) out << " (holding " << arms[p.holding_arm] << " " << d(p.held) << ")";
+  out << "\n   ";
+  for (int a = 0; a < 2; ++a)
+    for (int r = 0; r < 3; ++r)
+      if (p.reach[a][r]) out << " (reach " << arms[a] << " " << rod(r) << ")";
+  for (int a = 0; a < 2; ++a)
+    for (int r = 0; r < 3; ++r)
+      if (p.blocked[a][r]) out << " (blocked " << arms[a] << " " << rod(r) << ")";
+  out << "\n   ";
+  for (int r = 0; r < 3; ++r) out << " (in-rod " << base(r) << " " << rod(r) << ")";
+  for (int r = 0; r < 3; ++r) {
+    const auto& stack = p.rods[static_cast<std::size_t>(r)];
+    std::string below = base(r);
+    for (int disc : stack) {
+      out << "\n    (on " << d(disc) << " " << below << ") (in-rod " << d(disc) << " " << rod(r)
+          << ")";
+      below = d(disc);
+    }
+    out << " (clear " << below << ")";
+  }
+  for (int i = 0; i < p.discs; ++i) {
     out << "\n    (smaller base1 " << d(i) << ") (smaller base2 " << d(i) << ") (smaller base3 "
         << d(i) << ")";
-    for (int j = i + 1; j <= discs; ++j) out << " (smaller " << d(j) << " " << d(i) << ")";
-    out << " (in-rod " << d(i) << " rod1)";
+    for (int j = i + 1; j < p.discs; ++j) out << " (smaller " << d(j) << " " << d(i) << ")";
   }
-  for (int i = 1; i < discs; ++i) out << "\n    (on " << d(i) << " " << d(i + 1) << ")";
-  out << " (on " << d(discs) << " base1))\n  (:goal (and";
-  for (int i = 1; i < discs; ++i) out << " (on " << d(i) << " " << d(i + 1) << ")";
-  out << " (on " << d(discs) << " base3)))\n  (:metric minimize (total-cost)))\n";
+  out << ")\n  (:goal (and";
+  for (int i = 0; i + 1 < p.discs; ++i) out << " (on " << d(i) << " " << d(i + 1) << ")";
+  if (p.discs > 0) out << " (on " << d(p.discs - 1) << " " << base(p.goal_rod) << ")";
+  out << "))\n  (:metric minimize (total-cost)))\n";
   return out.str();
 }
 

@@ -6,6 +6,9 @@
 // candidate failed, or that no motion exists at all. Domains implement it; the TMP-IDAN loop
 // (tmp_idan_loop.h) drives it.
 
+#include <utility>
+#include <vector>
+
 #include "tamp/idan/augmented_graph.h"
 
 namespace tamp::idan {
@@ -34,6 +37,14 @@ class TmpInterface {
   /// Seconds of task-planning work done inside execute() so far (grounding a hyper-arc's
   /// arguments with the knowledge base): part of the task planning the loop's time limit holds.
   virtual double knowledgeBaseSeconds() const { return 0.0; }
+  /// Run-time costs of hyper-arcs of `graph`, which has just become the live graph (the first,
+  /// a next or a retry graph): (arc, cost) pairs the loop sets before searching it, so that the
+  /// knowledge base's grounding of a choice (which move, which object) is a cost the graph-net
+  /// search sees. Default: none, the spec's costs. Time spent here is knowledge-base time.
+  virtual std::vector<std::pair<ArcId, double>> groundCosts(const AugmentedGraph& graph) {
+    (void)graph;
+    return {};
+  }
 };
 
 }  // namespace tamp::idan

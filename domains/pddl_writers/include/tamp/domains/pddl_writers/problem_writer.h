@@ -29,8 +29,25 @@ const char* clutterArmName(int agent);
 /// encoding: "conditional", "counts" or "chain".
 std::string writeClutterProblem(const ClutterScene& scene, const std::string& encoding);
 std::string writeMultiClutterProblem(const ClutterScene& scene);
-/// encoding: "arms" (two arms, hand-overs) or "classic" (IPC).
+/// encoding: "arms" (two arms, hand-overs) or "classic" (IPC). The arms problem is the one of
+/// the start picture: every disc on rod 1, the goal rod 3, the left arm reaching rods 1-2 and the
+/// right arm rods 2-3, nothing blocked.
 std::string writeHanoiProblem(int discs, const std::string& encoding);
+
+/// A Hanoi configuration as the two-arm encoding (hanoi-arms) sees it: discs by size (0 the
+/// smallest, PDDL `d1`), rods 0-2 (`rod1`..`rod3`), arms 0 left, 1 right.
+struct HanoiPicture {
+  int discs = 0;
+  std::vector<std::vector<int>> rods{{}, {}, {}};  ///< bottom to top
+  int held = -1;                                   ///< the disc in a hand, -1: none
+  int holding_arm = -1;                            ///< 0 left, 1 right
+  bool reach[2][3] = {{true, true, false}, {false, true, true}};
+  bool blocked[2][3] = {};  ///< the approach is blocked in this configuration
+  int goal_rod = 2;
+};
+/// The hanoi-arms problem of `picture`: its configuration, reach and blocking, every disc on the
+/// goal rod as the goal.
+std::string writeHanoiArmsProblem(const HanoiPicture& picture);
 /// `servings` cabbage + glass pairs; the seed decides which cabbages a radish blocks (at least
 /// one).
 std::string writeKitchenProblem(int servings, unsigned seed);

@@ -1,0 +1,90 @@
+#pragma once
+// The Knowledge Base of the Hanoi domain (paper 6.1.2): the configuration as perceived, its
+// history, and the facts derived from the geometric scene (hanoi_geometry.h) that ground the
+// graph's symbolic choices. It answers, for the current configuration: which moves are legal and
+// have a motion, the best arm to move a disk (computed at run time, as in the paper: an arm that
+// picks it and places it directly, else one that picks it and hands it over to the other arm,
+// which places it), which approaches stacks block now, and the cost of each move under the run's
+// move policy (hanoi_move_policy.h). Both planners read this one KB; in the symbolic world
+// perception is exact.
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "tamp/domains/hanoi/hanoi_geometry.h"
+#include "tamp/domains/hanoi/hanoi_move_policy.h"
+#include "tamp/domains/hanoi/hanoi_state.h"
+#include "tamp/domains/hanoi/symbolic_hanoi_world.h"
+
+namespace tamp::domains::hanoi {
+
+/// How one move is carried out: `arm` picks from move.from; with a hand-over the other arm
+/// places on move.to.
+struct MovePlan {
+  Move move;
+  Arm arm = Arm::kLeft;
+  bool hand_over = false;
+  /// The primitives: pick, (hand-over,) place.
+  std::vector<Primitive> primitives() const;
+};
+
+class HanoiKnowledgeBase {
+ public:
+  HanoiKnowledgeBase(const HanoiGeometry& geometry, const HanoiState& start, int start_rod,
+                     int goal_rod, MovePolicy policy);
+
+  /// Scene perception's new reading: a new configuration id when anything moved.
+  std::uint64_t perceive(const HanoiState& reading);
+  std::uint64_t configuration() const { return configurations_; }
+  const HanoiState& state() const { return state_; }
+  int goalRod() const { return goal_rod_; }
+  bool goalReached() const { return state_.handsFree() && state_.allOn(goal_rod_); }
+  const HanoiGeometry& geometry() const { return geometry_; }
+  MovePolicy policy() const { return policy_; }
+  /// Moves completed (a disk placed on a rod), and whether the last one moved disk 0.
+  std::size_t movesMade() const { return moves_made_; }
+
+  /// The best way to make `move` now (legal, every primitive with a motion): a direct move
+  /// before a hand-over; among equals the arm whose approaches keep the most clearance to the
+  /// blocking heights. Nothing when the move is illegal or has no motion.
+  std::optional<MovePlan> planFor(Move move) const;
+  /// The policy's cost of each of kMoves now; kInfeasible for moves without a plan.
+  static constexpr double kInfeasible = 1e6;
+  std::array<double, 6> moveCosts() const;
+
+  /// The move the live graph selected (select_move_ij) and its plan; cleared when it is placed.
+  void select(const MovePlan& plan) { selected_ = plan; }
+  const std::optional<MovePlan>& selected() const { return selected_; }
+
+  /// Whether `arm`'s approach to `rod` is blocked now: to pick the rod's top disk when both hands
+  /// are free, to place the held disk otherwise (the PDDL problem's `(blocked ?a ?r)`). Only for
+  /// rods the arm reaches (HanoiGeometry::reaches): the others are out of reach, not blocked.
+  bool blockedNow(Arm arm, int rod) const;
+  /// What the motion level found: true when it is news for this configuration (the problem
+  /// written from the KB will say it), false when the KB already knew it.
+  bool learn(const HanoiObstruction& obstruction);
+  /// Obstructions the motion level reported that the KB had not predicted.
+  std::size_t obstructionsLearned() const { return learned_; }
+
+ private:
+  double policyCost(const MovePlan& plan) const;
+  int clearance(const HanoiState& state, const Primitive& p) const;
+
+  const HanoiGeometry& geometry_;
+  HanoiState state_;
+  int start_rod_, goal_rod_;
+  MovePolicy policy_;
+  std::uint64_t configurations_ = 0;
+  std::size_t moves_made_ = 0;
+  bool smallest_moved_last_ = false;
+  std::optional<MovePlan> selected_;
+  std::unordered_map<std::string, std::uint64_t> last_seen_;  // configuration key -> id
+  std::unordered_map<std::string, std::uint64_t> visits_;     // configuration key -> times seen
+  std::size_t learned_ = 0;
+};
+
+}  // namespace tamp::domains::hanoi

@@ -1,0 +1,46 @@
+#pragma once
+// One run of a planner on a Tower of Hanoi problem, turned into a RunRecord: n disks on rod 1 to
+// be moved to rod 3, in the symbolic world whose reach and blocking are derived from the
+// standard geometric scene (hanoi_geometry.h). TMP-IDAN runs through idan's runTmpIdan on the
+// domain's graph spec with a move policy, the PDDL baseline through baseline_pddl's runPddlTamp on
+// the two-arm encoding; both on one world, motion planner and knowledge base. In the record,
+// `objects` is the number of disks and `objects_rearranged` the number of moves made.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/hanoi/hanoi_geometry.h"
+#include "tamp/domains/hanoi/hanoi_move_policy.h"
+#include "tamp/domains/hanoi/symbolic_hanoi_world.h"
+#include "tamp/domains/run_record.h"
+
+namespace tamp::domains::hanoi {
+
+/// Called after every execution with the world after it (tests check invariants there).
+using HanoiExecutionObserver = std::function<void(const HanoiWorld& world, const Primitive& p)>;
+
+struct HanoiRunConfig {
+  int disks = 3;
+  std::uint64_t seed = 1;  ///< recorded; the symbolic Hanoi world has nothing random yet
+  int start_rod = 0, goal_rod = 2;
+  MovePolicy policy = MovePolicy::kLookahead;  ///< TMP-IDAN's move costs
+  std::size_t depth_limit = 100'000;
+  double time_limit_s = 60.0;      ///< TMP-IDAN's task planning for the run; <= 0: none
+  std::string graph_spec;          ///< default: the domain's hanoi.graph.yaml
+  std::string scene = "standard";  ///< HanoiScene::named; its facts are derived for `disks`
+  HanoiExecutionObserver after_execution;
+};
+
+std::string defaultHanoiGraphSpec();
+
+/// TMP-IDAN (Workflow 1) with the config's move policy.
+RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state = nullptr);
+/// The PDDL baseline's loop on hanoi-arms (planner.encoding must be the default: hanoi has one
+/// two-arm encoding; relevant_only has no meaning here and is refused). Throws
+/// std::invalid_argument for those.
+RunRecord runHanoiPddl(const HanoiRunConfig& config, const clutter::PddlPlannerConfig& planner,
+                       HanoiState* final_state = nullptr);
+
+}  // namespace tamp::domains::hanoi

@@ -1,0 +1,207 @@
+#include "tamp/domains/hanoi/hanoi_geometry.h"
+
+#include <cassert>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "tamp/common/stopwatch.h"
+#include "tamp/geometry/collision/collision_backend.h"
+#include "tamp/geometry/planning/planning_context.h"
+
+namespace tamp::domains::hanoi {
+
+HanoiGeometry::HanoiGeometry(int max_disks)
+    : max_disks_(max_disks),
+      graspable_(static_cast<std::size_t>(2 * kRods * max_disks * max_disks), 0),
+      blocking_(graspable_.size(), {kNever, kNever, kNever}) {}
+
+std::size_t HanoiGeometry::index(Arm arm, int rod, int level, int size) const {
+  assert(rod >= 0 && rod < kRods && level >= 0 && level < max_disks_ && size >= 0 &&
+         size < max_disks_);
+  return static_cast<std::size_t>(
+      ((static_cast<int>(arm) * kRods + rod) * max_disks_ + level) * max_disks_ + size);
+}
+
+bool HanoiGeometry::graspable(Arm arm, int rod, int level, int size) const {
+  if (level >= max_disks_ || size >= max_disks_) return false;
+  return graspable_[index(arm, rod, level, size)] != 0;
+}
+
+int HanoiGeometry::blockingHeight(Arm arm, int rod, int level, int size, int other) const {
+  if (level >= max_disks_ || size >= max_disks_) return kNever;
+  return blocking_[index(arm, rod, level, size)][static_cast<std::size_t>(other)];
+}
+
+bool HanoiGeometry::approachFree(Arm arm, int rod, int level, int size,
+                                 const std::array<int, kRods>& heights) const {
+  if (!graspable(arm, rod, level, size)) return false;
+  for (int o = 0; o < kRods; ++o)
+    if (o != rod &&
+        heights[static_cast<std::size_t>(o)] >= blockingHeight(arm, rod, level, size, o))
+      return false;
+  return true;
+}
+
+bool HanoiGeometry::reaches(Arm arm, int rod) const {
+  for (int level = 0; level < max_disks_; ++level)
+    for (int size = 0; level + size < max_disks_; ++size)
+      if (!graspable(arm, rod, level, size)) return false;
+  return true;
+}
+
+bool HanoiGeometry::everBlocked(Arm arm, int rod) const {
+  for (int level = 0; level < max_disks_; ++level)
+    for (int size = 0; level + size < max_disks_; ++size)
+      for (int o = 0; o < kRods; ++o)
+        if (o != rod && blockingHeight(arm, rod, level, size, o) != kNever) return true;
+  return false;
+}
+
+void HanoiGeometry::setGraspable(Arm arm, int rod, int level, int size, bool value) {
+  graspable_[index(arm, rod, level, size)] = value ? 1 : 0;
+}
+
+void HanoiGeometry::setBlockingHeight(Arm arm, int rod, int level, int size, int other,
+                                      int height) {
+  blocking_[index(arm, rod, level, size)][static_cast<std::size_t>(other)] = height;
+}
+
+void HanoiGeometry::setCounts(std::uint64_t ik, std::uint64_t checks, double seconds) {
+  ik_solves_ = ik;
+  collision_checks_ = checks;
+  derive_seconds_ = seconds;
+}
+
+namespace {
+
+// The side grasp of a disk of `radius` centred at `centre`, approached horizontally from
+// `shoulder`: tool x (approach) towards the rod axis, tool z up, fingers closing horizontally.
+Eigen::Isometry3d sideGrasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& shoulder,
+                            double radius, double depth, double pitch) {
+  Eigen::Vector3d u = centre - shoulder;
+  u.z() = 0;
+  u.normalize();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d rotation;
+  rotation.col(0) = std::cos(pitch) * u - std::sin(pitch) * z;
+  rotation.col(1) = z.cross(u);
+  rotation.col(2) = rotation.col(0).cross(rotation.col(1));
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = rotation;
+  pose.translation() = centre - u * (radius - depth);
+  return pose;
+}
+
+}  // namespace
+
+HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
+  const Stopwatch watch;
+  HanoiGeometry facts(max_disks);
+  const auto robot = scene.robot();
+  const Eigen::VectorXd state = scene.robotState(*robot);
+  const geometry::Scene fixed = scene.fixedScene();
+  const auto context =
+      geometry::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), fixed, state);
+  const double stack_radius = scene.diskRadius(max_disks - 1);
+  std::uint64_t ik_solves = 0, checks = 0;
+
+  // The static world, and one world per (rod, stack height) with that stack added.
+  auto checkerWith = [&](int rod, int height) {
+    geometry::PlanningContext c = context;
+    if (height > 0) {
+      geometry::Body stack;
+      stack.name = "stack";
+      stack.shape = geometry::Shape::cylinder(stack_radius, scene.disk_thickness * height);
+      const auto& axis = scene.rods[static_cast<std::size_t>(rod)];
+      stack.pose.translation() =
+          Eigen::Vector3d(axis.x(), axis.y(), (scene.stackTop(0) + scene.stackTop(height)) / 2);
+      c.scene.fixed.push_back(stack);
+    }
+    return c.checker();
+  };
+  const auto base_checker = checkerWith(0, 0);
+
+  for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+    const geometry::Agent& agent = robot->agent(arm == Arm::kLeft ? "left_arm" : "right_arm");
+    const std::string shoulder_link =
+        arm == Arm::kLeft ? "l_shoulder_pan_link" : "r_shoulder_pan_link";
+    const Eigen::Vector3d shoulder =
+        robot->linkPose(state, *robot->linkIndex(shoulder_link)).translation();
+    const Eigen::VectorXd seed = Eigen::VectorXd::Zero(agent.chain->dof())
+                                     .cwiseMax(agent.chain->lower())
+                                     .cwiseMin(agent.chain->upper());
+    for (int rod = 0; rod < kRods; ++rod)
+      for (int level = 0; level < max_disks; ++level)
+        for (int size = 0; level + size < max_disks; ++size) {
+          const auto& axis = scene.rods[static_cast<std::size_t>(rod)];
+          const Eigen::Vector3d centre(axis.x(), axis.y(), scene.levelHeight(level));
+          // Where the approach comes from: the shoulder, or straight from the robot's side.
+          const Eigen::Vector3d from =
+              scene.approach_from_shoulder ? shoulder : centre - Eigen::Vector3d::UnitX();
+          // One seed per grasp, whatever the order of the loops.
+          std::mt19937_64 rng(static_cast<std::uint64_t>(
+              (((static_cast<int>(arm) * kRods + rod) * max_disks + level) * max_disks + size) +
+              1));
+          // A solution at any of the approach pitches, the first that has one.
+          auto solve = [&](geometry::CollisionChecker& checker,
+                           int attempts) -> std::optional<Eigen::VectorXd> {
+            for (const double pitch : scene.approach_pitches) {
+              ++ik_solves;
+              geometry::IkOptions options;
+              options.max_attempts = attempts;
+              options.filter = geometry::validIn(agent, state, checker);
+              const Eigen::Isometry3d grasp =
+                  sideGrasp(centre, from, scene.diskRadius(size), scene.grasp_depth, pitch);
+              if (auto q = geometry::solveIkAt(context, agent, grasp, seed, rng, options)) return q;
+            }
+            return std::nullopt;
+          };
+          auto q = solve(*base_checker, 12);
+          if (!q) continue;
+          facts.setGraspable(arm, rod, level, size, true);
+          for (int other = 0; other < kRods; ++other) {
+            if (other == rod) continue;
+            Eigen::VectorXd solution = *q;
+            int blocking = HanoiGeometry::kNever;
+            for (int height = 1; height <= max_disks; ++height) {
+              const auto checker = checkerWith(other, height);
+              ++checks;
+              if (checker->isValid(geometry::withJoints(agent, state, solution))) continue;
+              const auto around = solve(*checker, 6);
+              if (!around) {
+                blocking = height;
+                break;
+              }
+              solution = *around;
+            }
+            facts.setBlockingHeight(arm, rod, level, size, other, blocking);
+          }
+        }
+  }
+  facts.setCounts(ik_solves, checks + base_checker->checkCount(), watch.seconds());
+  return facts;
+}
+
+const HanoiGeometry& derivedHanoiGeometry(const std::string& scene, int disks) {
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, int>, std::unique_ptr<HanoiGeometry>> derived;
+  const std::lock_guard lock(mutex);
+  auto& facts = derived[{scene, disks}];
+  if (!facts) {
+    const auto s = HanoiScene::named(scene);
+    if (!s)
+      throw std::invalid_argument("hanoi: unknown scene '" + scene +
+                                  "' (expected standard or tight)");
+    facts = std::make_unique<HanoiGeometry>(deriveHanoiGeometry(*s, disks));
+  }
+  return *facts;
+}
+
+}  // namespace tamp::domains::hanoi

@@ -1,0 +1,129 @@
+#include "tamp/domains/hanoi/hanoi_idan_interface.h"
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "tamp/common/stopwatch.h"
+
+namespace tamp::domains::hanoi {
+namespace {
+
+// The rod numbers (1-3) at the end of `name` after `prefix` ("select_move_12" -> {1, 2}),
+// 0-based; nothing when `name` does not start with `prefix`.
+std::optional<std::vector<int>> rodsAfter(std::string_view name, std::string_view prefix,
+                                          std::size_t count) {
+  if (name.substr(0, prefix.size()) != prefix) return std::nullopt;
+  std::vector<int> rods;
+  for (char c : name.substr(prefix.size()))
+    if (c >= '1' && c <= '3') rods.push_back(c - '1');
+  if (rods.size() != count) return std::nullopt;
+  return rods;
+}
+
+std::string selectArcName(Move m) {
+  return "select_move_" + std::to_string(m.from + 1) + std::to_string(m.to + 1);
+}
+
+}  // namespace
+
+HanoiIdanInterface::HanoiIdanInterface(HanoiWorld& world, HanoiKnowledgeBase& kb,
+                                       HanoiMotionPlanner& planner)
+    : world_(world), kb_(kb), planner_(planner) {}
+
+std::vector<std::pair<idan::ArcId, double>> HanoiIdanInterface::groundCosts(
+    const idan::AugmentedGraph& graph) {
+  const ScopedTimer timer(kb_seconds_);
+  std::vector<std::pair<idan::ArcId, double>> costs;
+  const auto move_costs = kb_.moveCosts();
+  for (std::size_t i = 0; i < kMoves.size(); ++i)
+    if (const auto arc = graph.graph().findArc(selectArcName(kMoves[i])))
+      costs.emplace_back(*arc, move_costs[i]);
+  return costs;
+}
+
+std::optional<std::vector<Primitive>> HanoiIdanInterface::ground(const idan::HyperArc& arc) {
+  const std::string_view name = arc.name;
+  const HanoiState& state = kb_.state();
+  const auto& selected = kb_.selected();
+  using Prims = std::vector<Primitive>;
+  if (name == "update_scene") return Prims{};
+  if (const auto r = rodsAfter(name, "select_move_", 2)) {
+    if (selected) return std::nullopt;  // one move per graph
+    const auto plan = kb_.planFor(Move{(*r)[0], (*r)[1]});
+    if (!plan) return std::nullopt;
+    kb_.select(*plan);
+    return Prims{};
+  }
+  if (const auto r = rodsAfter(name, "pick_from_", 2)) {
+    if (!selected || selected->move != Move{(*r)[0], (*r)[1]} || !state.handsFree())
+      return std::nullopt;
+    return Prims{{PrimitiveKind::kPick, selected->arm, (*r)[0]}};
+  }
+  if (const auto r = rodsAfter(name, "place_after_handover_on_", 1)) {
+    if (!selected || !selected->hand_over || selected->move.to != (*r)[0]) return std::nullopt;
+    const Arm taker = otherArm(selected->arm);
+    if (!state.held(taker)) return std::nullopt;
+    return Prims{{PrimitiveKind::kPlace, taker, (*r)[0]}};
+  }
+  if (const auto r = rodsAfter(name, "place_", 2)) {
+    if (!selected || selected->hand_over || selected->move != Move{(*r)[0], (*r)[1]} ||
+        !state.held(selected->arm))
+      return std::nullopt;
+    return Prims{{PrimitiveKind::kPlace, selected->arm, (*r)[1]}};
+  }
+  for (const Arm taker : {Arm::kLeft, Arm::kRight}) {
+    const std::string side = toString(taker);
+    const Arm giver = otherArm(taker);
+    if (const auto r = rodsAfter(name, "hand_to_" + side + "_from_", 1)) {
+      if (!selected || !selected->hand_over || selected->arm != giver ||
+          selected->move.from != (*r)[0] || !state.held(giver))
+        return std::nullopt;
+      return Prims{{PrimitiveKind::kHandOver, giver, (*r)[0]}};
+    }
+    if (name == "release_to_" + side) {
+      // The giver lets go and backs off: no change of configuration.
+      if (!selected || !selected->hand_over || !state.held(taker)) return std::nullopt;
+      return Prims{};
+    }
+  }
+  if (rodsAfter(name, "check_after_", 1)) {
+    if (!state.handsFree()) return std::nullopt;
+    return Prims{};
+  }
+  if (name == "all_disks_on_goal_rod") {
+    if (!kb_.goalReached()) return std::nullopt;
+    return Prims{};
+  }
+  if (name == "disks_left_to_move") {
+    if (kb_.goalReached() || !state.handsFree()) return std::nullopt;
+    return Prims{};
+  }
+  throw std::invalid_argument("hanoi domain: hyper-arc '" + arc.name +
+                              "' is not one the Hanoi TMP interface knows (select_move_ij, "
+                              "pick_from_i_for_j, place_i_on_j, hand_to_left_from_i, "
+                              "hand_to_right_from_i, release_to_left, release_to_right, "
+                              "place_after_handover_on_j, check_after_j, all_disks_on_goal_rod, "
+                              "disks_left_to_move, update_scene)");
+}
+
+idan::TransitionResult HanoiIdanInterface::execute(const idan::AugmentedGraph& graph,
+                                                   idan::ArcId arc) {
+  std::optional<std::vector<Primitive>> plan;
+  {
+    const ScopedTimer timer(kb_seconds_);
+    plan = ground(graph.graph().arc(arc));
+  }
+  if (!plan) return idan::TransitionResult::noMotion();
+  if (plan->empty()) return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+  const int candidates = planner_.simulate(*plan, kb_.state());
+  if (candidates == 0) return idan::TransitionResult::noMotion();
+  for (const Primitive& p : *plan)
+    if (!world_.execute(p)) {
+      kb_.perceive(world_.state());
+      return idan::TransitionResult::allFailed();
+    }
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+}
+
+}  // namespace tamp::domains::hanoi

@@ -1,0 +1,161 @@
+#include "tamp/domains/hanoi/hanoi_runs.h"
+
+#include <map>
+#include <memory>
+#include <stdexcept>
+
+#include "tamp/common/data_dir.h"
+#include "tamp/common/stopwatch.h"
+#include "tamp/domains/hanoi/hanoi_idan_interface.h"
+#include "tamp/domains/hanoi/hanoi_knowledge_base.h"
+#include "tamp/domains/hanoi/hanoi_problem_writer.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/tmp_idan_loop.h"
+#include "tamp/pddl/pddl_tamp_loop.h"
+
+namespace tamp::domains::hanoi {
+namespace {
+
+std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
+  static std::map<std::string, std::shared_ptr<const idan::AndOrGraph>> loaded;
+  auto& graph = loaded[path];
+  if (!graph) graph = idan::loadGraphSpec(path);
+  return graph;
+}
+
+// The world with the run's observer called after every execution.
+class ObservedWorld final : public HanoiWorld {
+ public:
+  ObservedWorld(HanoiWorld& world, HanoiExecutionObserver observer)
+      : world_(world), observer_(std::move(observer)) {}
+  bool execute(const Primitive& p) override {
+    const bool done = world_.execute(p);
+    if (observer_) observer_(world_, p);
+    return done;
+  }
+  const HanoiState& state() const override { return world_.state(); }
+  std::size_t executions() const override { return world_.executions(); }
+  std::size_t failures() const override { return world_.failures(); }
+
+ private:
+  HanoiWorld& world_;
+  HanoiExecutionObserver observer_;
+};
+
+struct Backend {
+  const HanoiGeometry& geometry;
+  SymbolicHanoiWorld truth;
+  ObservedWorld world;
+  SymbolicHanoiMotionPlanner motion_planner;
+  HanoiKnowledgeBase kb;
+
+  explicit Backend(const HanoiRunConfig& c)
+      : geometry(derivedHanoiGeometry(c.scene, c.disks)),
+        truth(geometry, HanoiState(c.disks, c.start_rod)),
+        world(truth, c.after_execution),
+        motion_planner(geometry),
+        kb(geometry, truth.state(), c.start_rod, c.goal_rod, c.policy) {}
+};
+
+void checkConfig(const HanoiRunConfig& c) {
+  if (c.disks < 1 || c.disks > kMaxDisks)
+    throw std::invalid_argument("hanoi: " + std::to_string(c.disks) + " disks; expected 1 to " +
+                                std::to_string(kMaxDisks));
+}
+
+void recordCommon(const HanoiRunConfig& c, const Backend& b, RunRecord& r) {
+  r.domain = "hanoi";
+  r.world = WorldKind::kSymbolic;
+  r.objects = static_cast<std::size_t>(c.disks);
+  r.seed = c.seed;
+  r.failures = false;
+  r.mp_time_s = b.motion_planner.seconds();
+  r.mp_attempts = b.motion_planner.attempts();
+  r.executions = b.world.executions();
+  r.execution_failures = b.world.failures();
+  r.objects_rearranged = b.kb.movesMade();
+  r.learned_blockers = b.kb.obstructionsLearned();
+  r.peak_memory_mb = peakMemoryMb();
+}
+
+}  // namespace
+
+std::string defaultHanoiGraphSpec() {
+  return common::domainsDir() + "/hanoi/hanoi.graph.yaml";
+}
+
+RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
+  const Stopwatch wall;
+  checkConfig(config);
+  Backend b(config);
+  const auto graph =
+      loadGraphOnce(config.graph_spec.empty() ? defaultHanoiGraphSpec() : config.graph_spec);
+  HanoiIdanInterface tmp(b.world, b.kb, b.motion_planner);
+  idan::TmpIdanOptions options;
+  options.depth_limit = config.depth_limit;
+  options.time_limit_s = config.time_limit_s;
+  const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
+
+  RunRecord r;
+  r.planner = "idan";
+  r.planner_options = {{"depth_limit", std::to_string(config.depth_limit)},
+                       {"time_limit_s", std::to_string(config.time_limit_s)},
+                       {"policy", toString(config.policy)},
+                       {"scene", config.scene},
+                       {"graph", graph->name()}};
+  recordCommon(config, b, r);
+  r.status = result.time_limit_reached ? RunStatus::kTimeLimit : runStatusOf(result.status);
+  r.depth = result.depth;
+  r.retry_graphs = result.retry_graphs;
+  r.tp_graph_s = result.graph_seconds;
+  r.tp_search_s = result.search_seconds;
+  r.kb_time_s = tmp.knowledgeBaseSeconds();
+  finishTaskPlanning(r);
+  r.hyperarcs_evaluated = result.transitions_requested;
+  r.wall_time_s = wall.seconds();
+  if (final_state) *final_state = b.world.state();
+  return r;
+}
+
+RunRecord runHanoiPddl(const HanoiRunConfig& config, const clutter::PddlPlannerConfig& planner,
+                       HanoiState* final_state) {
+  if (planner.encoding != clutter::PddlPlannerConfig{}.encoding || planner.relevant_only)
+    throw std::invalid_argument(
+        "hanoi: the PDDL planner takes no @encoding or +rel suffix (one "
+        "two-arm encoding, hanoi-arms)");
+  const Stopwatch wall;
+  checkConfig(config);
+  Backend b(config);
+  HanoiProblemWriter writer(b.kb);
+  HanoiActionBinding binding;
+  pddl::PddlTampConfig loop;
+  loop.solve = planner.solveConfig();
+  loop.time_limit_s = planner.time_limit_s;
+  loop.max_replans = planner.max_replans;
+  const pddl::PddlTampResult result =
+      pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);
+
+  RunRecord r;
+  r.planner = planner.name();
+  r.planner_options = {{"search", planner.search},
+                       {"heuristic", planner.heuristic},
+                       {"encoding", "arms"},
+                       {"scene", config.scene},
+                       {"time_limit_s", std::to_string(planner.time_limit_s)}};
+  recordCommon(config, b, r);
+  r.status = runStatusOf(result.status);
+  r.plans = result.plans;
+  r.replans = result.plans > 0 ? result.plans - 1 : 0;
+  r.kb_time_s = writer.knowledgeBaseSeconds() + result.binding_seconds;
+  r.tp_grounding_s = result.grounding_seconds - writer.knowledgeBaseSeconds();
+  r.tp_search_s = result.search_seconds;
+  finishTaskPlanning(r);
+  r.states_expanded = result.states_expanded;
+  r.states_generated = result.states_generated;
+  r.states_registered = result.states_registered;
+  r.wall_time_s = wall.seconds();
+  if (final_state) *final_state = b.world.state();
+  return r;
+}
+
+}  // namespace tamp::domains::hanoi

@@ -1,0 +1,73 @@
+// `tamp run` / `tamp compare` on the Hanoi domain: both planners end to end through the binary,
+// the records they write, and the usage errors of what is not built yet.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_runner.h"
+#include "json_lines.h"
+
+namespace {
+
+using tamp::test::runTamp;
+
+void expectUsageError(const std::string& args, const std::string& expected) {
+  const auto r = runTamp(args);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(expected), std::string::npos) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "one line: " << r.err;
+}
+
+TEST(CliHanoi, BothPlannersSolveTheSymbolicWorld) {
+  const auto idan = runTamp("run --domain hanoi --planner idan --disks 3 --policy schedule");
+  ASSERT_EQ(idan.exit_code, 0) << idan.err;
+  const auto j = nlohmann::json::parse(idan.out);
+  EXPECT_EQ(j["domain"], "hanoi");
+  EXPECT_EQ(j["world"], "symbolic");  // the default world of hanoi
+  EXPECT_EQ(j["objects"], 3);
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["depth"], 7);
+  EXPECT_EQ(j["objects_rearranged"], 7);
+  EXPECT_EQ(j["planner_options"]["policy"], "schedule");
+
+  const auto pddl =
+      runTamp("run --domain hanoi --world symbolic --planner astar-lmcut --disks 3 --seed 2");
+  ASSERT_EQ(pddl.exit_code, 0) << pddl.err;
+  const auto p = nlohmann::json::parse(pddl.out);
+  EXPECT_EQ(p["planner"], "astar-lmcut");
+  EXPECT_EQ(p["seed"], 2);
+  EXPECT_EQ(p["objects_rearranged"], 7);
+  EXPECT_EQ(p["executions"], 17);  // 7 picks, 7 places, 3 hand-overs: the optimum
+}
+
+TEST(CliHanoi, CompareWritesARecordPerRun) {
+  const auto r = runTamp(
+      "compare --domain hanoi --world symbolic --disks 3,4 --seeds 1 --planners idan,gbfs-ff "
+      "--policy oracle");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto records = tamp::test::parseJsonLines(r.out);
+  ASSERT_EQ(records.size(), 4u);
+  for (const auto& record : records) {
+    EXPECT_EQ(record["domain"], "hanoi");
+    EXPECT_EQ(record["status"], "solved");
+  }
+  EXPECT_EQ(records[2]["objects"], 4);
+  EXPECT_EQ(records[2]["depth"], 15);
+}
+
+TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {
+  expectUsageError("run --domain hanoi --world geometric --planner idan --disks 3",
+                   "the geometric Hanoi world is not built yet");
+  expectUsageError("run --domain hanoi --world symbolic --disks 13", "hanoi takes 1 to 12 disks");
+  expectUsageError("run --domain hanoi --world symbolic --policy nosuch",
+                   "expected schedule, oracle, uniform or lookahead");
+  expectUsageError("run --domain hanoi --world symbolic --planner astar-ff@chain",
+                   "hanoi has one PDDL encoding");
+  expectUsageError("run --domain hanoi --world symbolic --failures", "no failure model yet");
+  expectUsageError("run --domain clutter --world symbolic --policy oracle",
+                   "only --domain hanoi has move policies");
+  expectUsageError("run --domain kitchen --world symbolic", "clutter and hanoi run end to end");
+}
+
+}  // namespace

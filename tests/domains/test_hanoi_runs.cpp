@@ -1,0 +1,220 @@
+// Both planners on the symbolic Hanoi world: legal moves only (checked after every execution),
+// every disk accounted for, the goal reached, and the move counts the policies and the encoding
+// guarantee.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tamp/domains/hanoi/hanoi_geometry.h"
+#include "tamp/domains/hanoi/hanoi_knowledge_base.h"
+#include "tamp/domains/hanoi/hanoi_problem_writer.h"
+#include "tamp/domains/hanoi/hanoi_runs.h"
+#include "tamp/domains/pddl_writers/problem_writer.h"
+
+namespace tamp::domains::hanoi {
+namespace {
+
+std::uint64_t optimum(int n) {
+  return (std::uint64_t{1} << n) - 1;
+}
+// Moves of the classic solution between rods 1 and 3 (the Jacobsthal number J(n)).
+std::uint64_t outerMoves(int n) {
+  return ((std::uint64_t{1} << n) - (n % 2 == 0 ? 1 : std::uint64_t(-1))) / 3;
+}
+
+// Checks the puzzle's invariants after every execution; counts the executions it saw.
+struct LegalityCheck {
+  std::size_t seen = 0;
+  HanoiExecutionObserver observer() {
+    return [this](const HanoiWorld& world, const Primitive& p) {
+      ++seen;
+      ASSERT_TRUE(world.state().consistent())
+          << "after " << toString(p) << ": " << world.state().key();
+    };
+  }
+};
+
+HanoiRunConfig config(int n, MovePolicy policy, const std::string& scene = "standard") {
+  HanoiRunConfig c;
+  c.disks = n;
+  c.policy = policy;
+  c.scene = scene;
+  c.time_limit_s = 0;
+  return c;
+}
+
+void expectSolved(const RunRecord& r, const HanoiState& final_state, const LegalityCheck& check,
+                  int n) {
+  EXPECT_EQ(r.status, RunStatus::kSolved);
+  EXPECT_TRUE(final_state.consistent());
+  EXPECT_TRUE(final_state.allOn(2)) << final_state.key();
+  EXPECT_EQ(check.seen, r.executions);
+  EXPECT_EQ(r.objects, static_cast<std::size_t>(n));
+  EXPECT_GE(r.objects_rearranged, optimum(n));
+}
+
+class HanoiIdanPolicy : public ::testing::TestWithParam<MovePolicy> {};
+
+TEST_P(HanoiIdanPolicy, ReachesTheGoalWithLegalMovesOnly) {
+  for (int n = 3; n <= 8; ++n) {
+    LegalityCheck check;
+    HanoiRunConfig c = config(n, GetParam());
+    c.after_execution = check.observer();
+    HanoiState final_state(0, 0);
+    const RunRecord r = runHanoiIdan(c, &final_state);
+    expectSolved(r, final_state, check, n);
+    EXPECT_EQ(r.planner_options.at("policy"), toString(GetParam()));
+    if (GetParam() != MovePolicy::kUniform) {
+      // Nothing is blocked in the standard scene: the optimum, one graph per move, and a
+      // hand-over for every move between rods 1 and 3 (no arm reaches both).
+      EXPECT_EQ(r.objects_rearranged, optimum(n)) << n;
+      EXPECT_EQ(r.depth, optimum(n)) << n;
+      EXPECT_EQ(r.executions, 2 * optimum(n) + outerMoves(n)) << n;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Policies, HanoiIdanPolicy,
+                         ::testing::Values(MovePolicy::kSchedule, MovePolicy::kOracle,
+                                           MovePolicy::kUniform, MovePolicy::kLookahead),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
+TEST(HanoiIdan, PoliciesWithBlockingStayLegal) {
+  // The tight scene: stacks on rods 1 and 3 block approaches to rod 2.
+  for (MovePolicy policy : {MovePolicy::kOracle, MovePolicy::kUniform, MovePolicy::kLookahead})
+    for (int n = 3; n <= 6; ++n) {
+      LegalityCheck check;
+      HanoiRunConfig c = config(n, policy, "tight");
+      c.after_execution = check.observer();
+      c.depth_limit = 20'000;
+      HanoiState final_state(0, 0);
+      const RunRecord r = runHanoiIdan(c, &final_state);
+      EXPECT_TRUE(final_state.consistent());
+      EXPECT_EQ(check.seen, r.executions);
+      if (r.status == RunStatus::kSolved) {
+        EXPECT_TRUE(final_state.allOn(2));
+      }
+      // lookahead and uniform find their way around blocked approaches.
+      if (policy != MovePolicy::kOracle) {
+        EXPECT_EQ(r.status, RunStatus::kSolved) << toString(policy) << " n " << n;
+      }
+    }
+}
+
+TEST(HanoiPolicies, RecursiveAndIterativeRulesAgreeOnThePuzzle) {
+  for (int n = 1; n <= 10; ++n) {
+    HanoiState s(n, 0);
+    EXPECT_EQ(movesToGoal(s, 2), optimum(n));
+    bool smallest_last = false;
+    std::uint64_t moves = 0;
+    while (!s.allOn(2)) {
+      const auto oracle = oracleMove(s, 2);
+      const auto schedule = scheduleMove(s, 0, 2, smallest_last);
+      ASSERT_TRUE(oracle && schedule);
+      ASSERT_EQ(*oracle, *schedule) << "n " << n << " move " << moves;
+      ASSERT_TRUE(s.legal(*oracle));
+      ASSERT_EQ(movesToGoal(s, 2), optimum(n) - moves);
+      smallest_last = s.top(oracle->from) == 0;
+      const Arm arm = Arm::kLeft;  // the puzzle alone: any arm
+      s.apply({PrimitiveKind::kPick, arm, oracle->from});
+      s.apply({PrimitiveKind::kPlace, arm, oracle->to});
+      ++moves;
+    }
+    EXPECT_EQ(moves, optimum(n));
+    EXPECT_FALSE(oracleMove(s, 2).has_value());
+  }
+}
+
+TEST(HanoiState, RefusesALargerDiskOnASmallerOne) {
+  HanoiState s(3, 0);
+  EXPECT_FALSE(s.possible({PrimitiveKind::kPlace, Arm::kLeft, 1}));  // nothing held
+  s.apply({PrimitiveKind::kPick, Arm::kLeft, 0});                    // disk 0
+  EXPECT_FALSE(s.possible({PrimitiveKind::kPick, Arm::kRight, 0}));  // one disk off the rods
+  s.apply({PrimitiveKind::kPlace, Arm::kLeft, 1});
+  s.apply({PrimitiveKind::kPick, Arm::kRight, 0});                    // disk 1
+  EXPECT_FALSE(s.possible({PrimitiveKind::kPlace, Arm::kRight, 1}));  // onto disk 0
+  EXPECT_TRUE(s.possible({PrimitiveKind::kHandOver, Arm::kRight, 0}));
+  EXPECT_FALSE(s.legal({0, 1}));  // disk 2 onto disk 0
+  EXPECT_TRUE(s.consistent());
+  EXPECT_EQ(s.key(), "2R1");
+}
+
+TEST(HanoiPddl, AStarMakesTheOptimalTwoArmPlan) {
+  for (int n = 3; n <= 5; ++n) {
+    LegalityCheck check;
+    HanoiRunConfig c = config(n, MovePolicy::kOracle);
+    c.after_execution = check.observer();
+    clutter::PddlPlannerConfig planner;
+    planner.search = "astar";
+    planner.heuristic = "lmcut";
+    HanoiState final_state(0, 0);
+    const RunRecord r = runHanoiPddl(c, planner, &final_state);
+    expectSolved(r, final_state, check, n);
+    // Nothing blocked, reach as the encoding's: one plan, the known optimum of the weighted
+    // puzzle (2 per move, 2 more per hand-over between rods 1 and 3).
+    EXPECT_EQ(r.plans, 1u);
+    EXPECT_EQ(r.objects_rearranged, optimum(n));
+    EXPECT_EQ(r.executions, 2 * optimum(n) + outerMoves(n));
+  }
+}
+
+TEST(HanoiPddl, GreedyPlansStayLegalAndReplanAroundBlocking) {
+  for (const std::string scene : {"standard", "tight"})
+    for (int n = 3; n <= 5; ++n) {
+      LegalityCheck check;
+      HanoiRunConfig c = config(n, MovePolicy::kOracle, scene);
+      c.after_execution = check.observer();
+      clutter::PddlPlannerConfig planner;
+      planner.search = "gbfs";
+      planner.heuristic = "ff";
+      planner.time_limit_s = 10;
+      HanoiState final_state(0, 0);
+      const RunRecord r = runHanoiPddl(c, planner, &final_state);
+      expectSolved(r, final_state, check, n);
+      EXPECT_EQ(r.planner, "gbfs-ff");
+      if (scene == "standard") {
+        EXPECT_EQ(r.plans, 1u);
+      }
+    }
+}
+
+TEST(HanoiProblemWriter, TheStandardSceneGivesTheEncodingsStartProblem) {
+  // Derived reach = the encoding's reach, nothing blocked: the very problem `tamp pddl-write
+  // hanoi` writes.
+  for (int n = 1; n <= 6; ++n) {
+    const HanoiGeometry& g = derivedHanoiGeometry("standard", n);
+    const HanoiKnowledgeBase kb(g, HanoiState(n, 0), 0, 2, MovePolicy::kOracle);
+    EXPECT_EQ(writeHanoiProblem(kb), pddl_writers::writeHanoiProblem(n, "arms")) << n;
+  }
+}
+
+TEST(HanoiProblemWriter, WritesTheBlockedApproachesOfTheConfiguration) {
+  constexpr int n = 12;
+  const HanoiGeometry& g = derivedHanoiGeometry("tight", n);
+  // Eleven disks on rod 1, the smallest on rod 2: the left arm's approach to rod 2 passes rod 1.
+  HanoiState s(n, 0);
+  s.apply({PrimitiveKind::kPick, Arm::kLeft, 0});
+  s.apply({PrimitiveKind::kPlace, Arm::kLeft, 1});
+  const HanoiKnowledgeBase kb(g, s, 0, 2, MovePolicy::kLookahead);
+  const int h = g.blockingHeight(Arm::kLeft, 1, 0, 0, 0);
+  ASSERT_NE(h, HanoiGeometry::kNever);
+  EXPECT_EQ(kb.blockedNow(Arm::kLeft, 1), s.height(0) >= h || !g.graspable(Arm::kLeft, 1, 0, 0));
+  const std::string problem = writeHanoiProblem(kb);
+  EXPECT_EQ(problem.find("(blocked left rod2)") != std::string::npos, kb.blockedNow(Arm::kLeft, 1));
+  EXPECT_TRUE(kb.blockedNow(Arm::kLeft, 1));
+}
+
+TEST(HanoiRuns, RefuseWhatTheyCannotRun) {
+  HanoiRunConfig c = config(kMaxDisks + 1, MovePolicy::kOracle);
+  EXPECT_THROW(runHanoiIdan(c), std::invalid_argument);
+  c.disks = 3;
+  c.scene = "nosuch";
+  EXPECT_THROW(runHanoiIdan(c), std::invalid_argument);
+  c.scene = "standard";
+  clutter::PddlPlannerConfig planner;
+  planner.encoding = "chain";
+  EXPECT_THROW(runHanoiPddl(c, planner), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tamp::domains::hanoi
