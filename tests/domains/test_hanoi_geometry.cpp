@@ -40,7 +40,7 @@ double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 
 constexpr int kDisks = 6;
 
-TEST(HanoiGeometry, StandardSceneReachIsTheArmLength) {
+TEST(HanoiGeometry, StandardSceneReachIsTheArmLengthAndStacksAreFarFromEveryApproach) {
   const HanoiScene s = HanoiScene::standard();
   const HanoiGeometry& g = derivedHanoiGeometry("standard", kDisks);
   for (Arm arm : {Arm::kLeft, Arm::kRight}) {
@@ -64,11 +64,8 @@ TEST(HanoiGeometry, StandardSceneReachIsTheArmLength) {
   // The encoding's reach: left rods 1-2, right rods 2-3.
   EXPECT_TRUE(g.reaches(Arm::kLeft, 1) && g.reaches(Arm::kRight, 1));
   EXPECT_GT(g.ikSolves(), 0u);
-}
 
-TEST(HanoiGeometry, StandardSceneStacksAreFarFromEveryApproach) {
-  const HanoiScene s = HanoiScene::standard();
-  const HanoiGeometry& g = derivedHanoiGeometry("standard", kDisks);
+  // No stack is ever in the way.
   for (Arm arm : {Arm::kLeft, Arm::kRight})
     for (int rod = 0; rod < kRods; ++rod) {
       if (!g.reaches(arm, rod)) continue;

@@ -134,10 +134,13 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
         arm == Arm::kLeft ? "l_shoulder_pan_link" : "r_shoulder_pan_link";
     const Eigen::Vector3d shoulder =
         robot->linkPose(state, *robot->linkIndex(shoulder_link)).translation();
-    const Eigen::VectorXd seed = Eigen::VectorXd::Zero(agent.chain->dof())
+    const Eigen::VectorXd home = Eigen::VectorXd::Zero(agent.chain->dof())
                                      .cwiseMax(agent.chain->lower())
                                      .cwiseMin(agent.chain->upper());
-    for (int rod = 0; rod < kRods; ++rod)
+    for (int rod = 0; rod < kRods; ++rod) {
+      // Each grasp's IK starts from the last solution found on this rod (neighbouring grasps
+      // differ by a disk's thickness or a radius step), then restarts at random.
+      Eigen::VectorXd seed = home;
       for (int level = 0; level < max_disks; ++level)
         for (int size = 0; level + size < max_disks; ++size) {
           const auto& axis = scene.rods[static_cast<std::size_t>(rod)];
@@ -145,7 +148,7 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
           // Where the approach comes from: the shoulder, or straight from the robot's side.
           const Eigen::Vector3d from =
               scene.approach_from_shoulder ? shoulder : centre - Eigen::Vector3d::UnitX();
-          // One seed per grasp, whatever the order of the loops.
+          // A random stream of its own per grasp.
           std::mt19937_64 rng(static_cast<std::uint64_t>(
               (((static_cast<int>(arm) * kRods + rod) * max_disks + level) * max_disks + size) +
               1));
@@ -156,6 +159,7 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
               ++ik_solves;
               geometry::IkOptions options;
               options.max_attempts = attempts;
+              options.max_iterations = 100;  // LMA converges in tens where a solution exists
               options.filter = geometry::validIn(agent, state, checker);
               const Eigen::Isometry3d grasp =
                   sideGrasp(centre, from, scene.diskRadius(size), scene.grasp_depth, pitch);
@@ -163,8 +167,9 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
             }
             return std::nullopt;
           };
-          auto q = solve(*base_checker, 12);
+          auto q = solve(*base_checker, 8);
           if (!q) continue;
+          seed = *q;
           facts.setGraspable(arm, rod, level, size, true);
           for (int other = 0; other < kRods; ++other) {
             if (other == rod) continue;
@@ -174,7 +179,7 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
               const auto checker = checkerWith(other, height);
               ++checks;
               if (checker->isValid(geometry::withJoints(agent, state, solution))) continue;
-              const auto around = solve(*checker, 6);
+              const auto around = solve(*checker, 4);
               if (!around) {
                 blocking = height;
                 break;
@@ -184,6 +189,7 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
             facts.setBlockingHeight(arm, rod, level, size, other, blocking);
           }
         }
+    }
   }
   facts.setCounts(ik_solves, checks + base_checker->checkCount(), watch.seconds());
   return facts;
