@@ -1,6 +1,5 @@
 #include "tamp/domains/hanoi/hanoi_runs.h"
 
-#include <map>
 #include <memory>
 #include <stdexcept>
 
@@ -15,13 +14,6 @@
 
 namespace tamp::domains::hanoi {
 namespace {
-
-std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
-  static std::map<std::string, std::shared_ptr<const idan::AndOrGraph>> loaded;
-  auto& graph = loaded[path];
-  if (!graph) graph = idan::loadGraphSpec(path);
-  return graph;
-}
 
 // The world with the run's observer called after every execution.
 class ObservedWorld final : public HanoiWorld {
@@ -88,8 +80,10 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
   const Stopwatch wall;
   checkConfig(config);
   Backend b(config);
-  const auto graph =
-      loadGraphOnce(config.graph_spec.empty() ? defaultHanoiGraphSpec() : config.graph_spec);
+  // Parsed per run (a few milliseconds, outside task planning); clutter_runs.cpp keeps a
+  // per-process cache of its spec that both domains could share.
+  const std::shared_ptr<const idan::AndOrGraph> graph =
+      idan::loadGraphSpec(config.graph_spec.empty() ? defaultHanoiGraphSpec() : config.graph_spec);
   HanoiIdanInterface tmp(b.world, b.kb, b.motion_planner);
   idan::TmpIdanOptions options;
   options.depth_limit = config.depth_limit;
