@@ -53,13 +53,23 @@ add_library(tamp_domains
   multi_clutter/src/multi_clutter_problem_writer.cpp
   multi_clutter/src/multi_clutter_action_binding.cpp
   multi_clutter/src/multi_clutter_runs.cpp
+  hanoi/src/hanoi_state.cpp
+  hanoi/src/hanoi_scene.cpp
+  hanoi/src/hanoi_geometry.cpp
+  hanoi/src/hanoi_move_policy.cpp
+  hanoi/src/symbolic_hanoi_world.cpp
+  hanoi/src/hanoi_knowledge_base.cpp
+  hanoi/src/hanoi_idan_interface.cpp
+  hanoi/src/hanoi_problem_writer.cpp
+  hanoi/src/hanoi_runs.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
 add_dependencies(tamp_domains tamp_code_version)
 target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include
-  ${CMAKE_CURRENT_SOURCE_DIR}/multi_clutter/include)
+  ${CMAKE_CURRENT_SOURCE_DIR}/multi_clutter/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/hanoi/include)
 target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry tamp::pddl tamp::common PRIVATE tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

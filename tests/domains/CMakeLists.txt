@@ -24,3 +24,9 @@ tamp_add_test(test_multi_clutter
     test_multi_clutter_obstacles.cpp
     test_multi_clutter_runs.cpp
   LIBS tamp::domains nlohmann_json::nlohmann_json)
+
+tamp_add_test(test_hanoi
+  SOURCES
+    test_hanoi_geometry.cpp
+    test_hanoi_runs.cpp
+  LIBS tamp::domains tamp::pddl_writers)
