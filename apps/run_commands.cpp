@@ -25,6 +25,7 @@
 #include "tamp/common/stopwatch.h"
 #include "tamp/common/text_file.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/clutter/clutter_trace_recorder.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -73,6 +74,12 @@ int validate(const RunOptions& o) {
   return kExitOk;
 }
 
+void writeTraceFile(const std::string& path, const domains::RunTrace& trace) {
+  OutputFile file(path, OutputFile::Mode::kTruncate);
+  file.stream() << domains::runTraceToJson(trace);
+  file.close();
+}
+
 RunRecord runOne(const RunOptions& o) {
   // Fault injection for the tests of the internal_error record: a run that throws the way a bug
   // would, on the seed the variable names.
@@ -88,11 +95,19 @@ RunRecord runOne(const RunOptions& o) {
   config.time_limit_s = o.time_limit_s;
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
   const clutter::ClutterProblem problem = clutter::makeClutterProblem(o.world, config.instance);
-  if (o.planner == "idan") return clutter::runClutterIdan(problem, config);
-  clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
-  planner.time_limit_s = o.time_limit_s;
-  planner.max_replans = o.depth_limit;
-  return clutter::runClutterPddl(problem, config, planner);
+  clutter::ClutterTraceRecorder recorder(problem);
+  if (!o.trace.empty()) config.observer = &recorder;
+  RunRecord r;
+  if (o.planner == "idan") {
+    r = clutter::runClutterIdan(problem, config);
+  } else {
+    clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
+    planner.time_limit_s = o.time_limit_s;
+    planner.max_replans = o.depth_limit;
+    r = clutter::runClutterPddl(problem, config, planner);
+  }
+  if (!o.trace.empty()) writeTraceFile(o.trace, recorder.finish(r));
+  return r;
 }
 
 // The record of a run that produced none itself (an exception, a crashed or killed child):

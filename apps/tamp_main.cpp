@@ -13,6 +13,7 @@
 #include "option_values.h"
 #include "output_file.h"
 #include "plan_command.h"
+#include "render_command.h"
 #include "run_commands.h"
 #include "tamp/common/data_dir.h"
 #include "tamp/domains/run_record.h"
@@ -235,6 +236,9 @@ int main(int argc, char** argv) {
       cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")
           ->capture_default_str()
           ->check(integerIn(0, kMaxU64));
+      cmd->add_option("--trace", o.trace,
+                      "Also write the run's trace (scene, executions, planner events; "
+                      "docs/run_traces.md) to this JSON file, for `tamp render`");
     }
     cmd->add_flag("--failures", o.failures,
                   "Turn on the seeded execution-failure model (grasp/push 0.3, place/hand-over 0.1 "
@@ -305,6 +309,18 @@ int main(int argc, char** argv) {
                         "Skip the runs already recorded in --out (same domain, planner, world, "
                         "objects, seed, failures)");
   compare_cmd->callback([&] { exit_code = runCompare(compare); });
+
+  RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand(
+      "render",
+      "Pictures (top-down SVG + PNG: start, end with re-arranged paths, network) and a 3-D replay "
+      "page of a run trace (`tamp run --trace`), or the picture of a scene file");
+  render_cmd->add_option("TRACE", render.trace, "Run trace (docs/run_traces.md)");
+  render_cmd->add_option("--scene", render.scene, "Draw this scene file alone (no trace)");
+  render_cmd->add_option("--out", render.out_dir, "Folder for the SVG and PNG pictures");
+  render_cmd->add_option("--html", render.html, "Replay page to write (static, no server)");
+  render_cmd->add_option("--robots-dir", render.robots_dir, "URDF models (default: the project's)");
+  render_cmd->callback([&] { exit_code = runRender(render); });
 
   if (const std::string unknown = unknownSubcommand(app, argc, argv); !unknown.empty()) {
     printError(unknown);

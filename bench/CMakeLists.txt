@@ -6,6 +6,6 @@ function(tamp_add_bench name)
   target_compile_definitions(${name} PRIVATE TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")
 endfunction()
 
-foreach(module idan pddl geometry domains)
+foreach(module idan pddl geometry domains render)
   add_subdirectory(${module})
 endforeach()

@@ -43,6 +43,9 @@ add_library(tamp_domains
   clutter/src/geometric_clutter_instance.cpp
   clutter/src/geometric_clutter_motion_planner.cpp
   clutter/src/geometric_clutter_world.cpp
+  clutter/src/clutter_trace_recorder.cpp
+  src/run_trace.cpp
+  src/geometry_trace.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
 add_dependencies(tamp_domains tamp_code_version)

@@ -8,6 +8,7 @@ packages=(
   libompl-dev libfcl-dev libbullet-dev libeigen3-dev liburdfdom-dev liborocos-kdl-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   graphviz python3-matplotlib python3-numpy
+  librsvg2-bin libjs-three chromium
 )
 
 missing=()

@@ -19,3 +19,16 @@ if(TAMP_GEOMETRIC_TESTS)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/relocated_install_test.cmake)
   set_tests_properties(apps.RelocatedInstall PROPERTIES LABELS geometric TIMEOUT 300)
 endif()
+
+# The replay page in headless chromium (tests/apps/test_replay_page_browser.py): skipped (77) with a
+# message where chromium is not installed. Geometric: its trace comes from a 4-object geometric run.
+if(TAMP_GEOMETRIC_TESTS)
+  add_test(NAME apps.ReplayPageBrowser
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_page_browser.py
+                   $<TARGET_FILE:tamp> ${CMAKE_CURRENT_BINARY_DIR}/replay_browser)
+  set_tests_properties(apps.ReplayPageBrowser PROPERTIES
+                       SKIP_RETURN_CODE 77 LABELS "geometric;browser" TIMEOUT 900)
+endif()
+
+tamp_add_test(test_render SOURCES render_test.cpp LIBS tamp_render tamp::domains)
+tamp_add_test(test_render_cli RUNS_TAMP SOURCES render_cli_test.cpp LIBS tamp_test_support)

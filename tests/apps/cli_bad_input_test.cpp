@@ -62,8 +62,8 @@ TEST(CliBadInput, TheGeometricWorldStatesItsMaximum) {
 
 TEST(CliBadInput, UnknownCommandsAndVersion) {
   expectRefused("nosuch", 2,
-                "tamp: unknown command 'nosuch': expected demo, graph, plan, pddl-write, run or "
-                "compare");
+                "tamp: unknown command 'nosuch': expected demo, graph, plan, pddl-write, run, "
+                "compare or render");
   expectRefused("graph nosuch", 2, "tamp graph: unknown command 'nosuch': expected check or dot");
   const auto version = runTamp("--version");
   EXPECT_EQ(version.exit_code, 0) << version.err;

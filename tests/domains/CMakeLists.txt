@@ -19,3 +19,6 @@ tamp_add_test(test_domains_geometric
     nothing_lost.cpp
   LIBS tamp::domains tamp::geometry
   LABELS geometric)
+tamp_add_test(test_run_trace SOURCES test_run_trace.cpp LIBS tamp::domains)
+tamp_add_test(test_run_trace_geometric SOURCES test_run_trace_geometric.cpp
+              LIBS tamp::domains tamp::geometry LABELS geometric)

@@ -61,6 +61,7 @@ ClutterBackend makeClutterBackend(const ClutterProblem& problem,
       context->scene = problem.scene;
       auto world = std::make_unique<GeometricClutterWorld>(*context->scene, failures, instance.seed,
                                                            context->stats);
+      if (options.on_waypoint) world->simulator().observeWaypoints(options.on_waypoint);
       backend.motion_planner = std::make_unique<GeometricClutterMotionPlanner>(
           *world, context->stats, options.candidates);
       backend.world = std::move(world);

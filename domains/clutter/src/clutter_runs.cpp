@@ -7,6 +7,7 @@
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/clutter/clutter_idan_interface.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
+#include "tamp/domains/clutter/observed_tmp_interface.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
 
@@ -23,7 +24,17 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 }  // namespace
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
-  return {config.failures, config.failure_model, config.candidates, config.after_execution};
+  ClutterBackendOptions o{
+      config.failures, config.failure_model, config.candidates, config.after_execution, {}};
+  if (ClutterRunObserver* observer = config.observer) {
+    o.after_execution = [observer, also = config.after_execution](const ClutterWorld& w,
+                                                                  const Primitive& p, bool ok) {
+      if (also) also(w, p, ok);
+      observer->afterExecution(w, p, ok);
+    };
+    o.on_waypoint = [observer](const geometry::Simulator& sim) { observer->afterWaypoint(sim); };
+  }
+  return o;
 }
 
 void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
@@ -54,10 +65,10 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
   ClutterKnowledgeBase kb(instance);
   ClutterIdanInterface tmp(world, kb, *backend.motion_planner);
 
-  idan::TmpIdanOptions options;
-  options.depth_limit = config.depth_limit;
-  options.time_limit_s = config.time_limit_s;
-  const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
+  ObservedTmpInterface observed(tmp, config.observer);
+  idan::TaskPlanner planner(graph, {config.depth_limit});
+  const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s);
+  if (config.observer) config.observer->atNetworkEnd(planner.network());
 
   RunRecord r;
   r.domain = "clutter";

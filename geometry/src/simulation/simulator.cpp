@@ -257,6 +257,7 @@ void Simulator::executePath(const std::vector<Eigen::VectorXd>& path, double spe
       stepOnce();
     }
     from = to;
+    if (waypoint_observer_) waypoint_observer_(*this);
   }
 }
 

@@ -13,6 +13,7 @@
 // domain and no geometry: the loop is a template over those three.
 #include <concepts>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -52,6 +53,9 @@ struct PddlTampConfig {
   /// Task planning (writing, grounding, search, binding) over the whole run.
   double time_limit_s = 60.0;
   std::size_t max_replans = 10'000;
+  /// Told every plan found (operator indices of its ground task) before it is executed; empty:
+  /// none (run traces).
+  std::function<void(const GroundTask&, const std::vector<int>&)> on_plan;
 };
 
 enum class PddlTampStatus {
@@ -110,6 +114,7 @@ PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, Knowledg
     const std::optional<SolveResult> solved = detail::planOnce(writer, config, result);
     if (!solved) return result;
     const GroundTask& task = *solved->task;
+    if (config.on_plan) config.on_plan(task, solved->plan);
     Stopwatch binding_time;
     binding.prepare(task);
     result.binding_seconds += binding_time.seconds();

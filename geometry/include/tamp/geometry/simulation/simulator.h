@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,6 +78,11 @@ class Simulator {
   const Eigen::Isometry3d& robotBase() const { return robot_base_; }
   std::optional<std::string> held(const std::string& agent) const;
   std::uint64_t stepCount() const { return steps_; }
+  /// Called each time executePath has brought the robot to one of its states (run traces);
+  /// empty: none. Observing changes nothing simulated, so a const simulator accepts it.
+  void observeWaypoints(std::function<void(const Simulator&)> observer) const {
+    waypoint_observer_ = std::move(observer);
+  }
 
  private:
   void placeRobot(const Eigen::VectorXd& state);
@@ -89,6 +95,7 @@ class Simulator {
   SimulatorOptions options_;
   std::unique_ptr<detail::SimWorld> world_;
   std::uint64_t steps_ = 0;
+  mutable std::function<void(const Simulator&)> waypoint_observer_;
 };
 
 }  // namespace tamp::geometry

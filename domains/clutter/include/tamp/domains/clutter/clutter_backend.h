@@ -10,6 +10,10 @@
 #include "tamp/domains/clutter/clutter_world.h"
 #include "tamp/domains/clutter/symbolic_clutter_world.h"
 
+namespace tamp::geometry {
+class Simulator;
+}
+
 namespace tamp::domains::clutter {
 
 /// Called after every execution of the world with the primitive, whether it succeeded, and the
@@ -22,6 +26,8 @@ struct ClutterBackendOptions {
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;
   ExecutionObserver after_execution;  ///< empty: none
+  /// Geometric world: called at every state a path brings the robot to; empty: none.
+  std::function<void(const geometry::Simulator&)> on_waypoint;
 };
 
 struct ClutterBackend {

@@ -1,0 +1,33 @@
+#include "tamp/domains/geometry_trace.h"
+
+namespace tamp::domains {
+
+TracePose tracePose(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d t = pose.translation();
+  const Eigen::Quaterniond q(pose.rotation());
+  return {{t.x(), t.y(), t.z()}, {q.w(), q.x(), q.y(), q.z()}};
+}
+
+TraceShape traceShape(const geometry::Shape& s) {
+  TraceShape out;
+  out.type = std::string(geometry::shapeTypeName(s.type));
+  out.size = {s.box_size.x(), s.box_size.y(), s.box_size.z()};
+  out.radius = s.radius;
+  out.length = s.length;
+  return out;
+}
+
+TraceScene traceSceneOf(const geometry::Scene& scene) {
+  TraceScene out;
+  out.world = "geometric";
+  for (const geometry::Body& b : scene.fixed)
+    out.fixed.push_back({b.name, traceShape(b.shape), tracePose(b.pose), "fixed"});
+  for (const geometry::Body& b : scene.movable)
+    out.objects.push_back(
+        {b.name, traceShape(b.shape), tracePose(b.pose), b.target ? "target" : "other"});
+  for (const geometry::Region& r : scene.regions)
+    out.regions.push_back({r.name, tracePose(r.pose), {r.size.x(), r.size.y()}});
+  return out;
+}
+
+}  // namespace tamp::domains

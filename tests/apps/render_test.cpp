@@ -1,0 +1,110 @@
+// Pictures and the replay page of a symbolic run's trace (apps/render): frames, the top-down
+// SVGs and the page's assembly. The page in a browser: test_replay_page_browser.py.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "render/replay_frames.h"
+#include "render/replay_page.h"
+#include "render/top_down_svg.h"
+#include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/clutter/clutter_trace_recorder.h"
+
+namespace tamp::apps::render {
+namespace {
+
+using namespace tamp::domains;
+
+RunTrace symbolicTrace(std::size_t objects, std::uint64_t seed) {
+  clutter::ClutterRunConfig config;
+  config.instance.objects = objects;
+  config.instance.seed = seed;
+  config.failures = true;
+  const clutter::ClutterProblem problem =
+      clutter::makeClutterProblem(WorldKind::kSymbolic, config.instance);
+  clutter::ClutterTraceRecorder recorder(problem);
+  config.observer = &recorder;
+  return recorder.finish(clutter::runClutterIdan(problem, config));
+}
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(Render, FramesOneAStepWithoutPathsAndTheStart) {
+  const RunTrace trace = symbolicTrace(16, 1);
+  const ReplayFrames frames = replayFrames(trace, "");
+  ASSERT_EQ(frames.frames.size(), trace.steps.size() + 1);
+  EXPECT_EQ(frames.after.size(), trace.steps.size());
+  EXPECT_TRUE(frames.links.empty());
+  for (std::size_t s = 0; s < trace.steps.size(); ++s) {
+    EXPECT_EQ(frames.frames[s + 1].step, static_cast<int>(s));
+    EXPECT_TRUE(frames.frames[s + 1].end);
+  }
+  // Objects on the table are where the trace says; those off it are drawn off the table.
+  const auto& last = trace.steps.back().after;
+  for (std::size_t o = 0; o < last.size(); ++o) {
+    const Pose7& p = frames.after.back()[o];
+    if (last[o].location == "table")
+      EXPECT_EQ(p[0], last[o].pose.xyz[0]);
+    else
+      EXPECT_NE(p[0], last[o].pose.xyz[0]) << last[o].name << " " << last[o].location;
+  }
+}
+
+TEST(Render, StartPictureColoursEveryObjectByRole) {
+  const RunTrace trace = symbolicTrace(24, 2);
+  const std::string svg = topDownSvg(trace, replayFrames(trace, ""), SceneMoment::kStart);
+  std::size_t drawn = 0;
+  for (const char* role : {"target", "blocking", "large", "other"}) {
+    const std::size_t expected = static_cast<std::size_t>(
+        std::count_if(trace.scene.objects.begin(), trace.scene.objects.end(),
+                      [&](const TraceBody& b) { return b.role == role; }));
+    // Each object once, plus the legend's swatch.
+    EXPECT_EQ(occurrences(svg, std::string("fill=\"") + roleColour(role) + "\""), expected + 1)
+        << role;
+    drawn += expected;
+  }
+  EXPECT_EQ(drawn, trace.scene.objects.size());
+  EXPECT_EQ(occurrences(svg, "<svg "), 1u);
+  EXPECT_EQ(occurrences(svg, "</svg>"), 1u);
+}
+
+TEST(Render, EndPictureNumbersEveryReArrangedObject) {
+  const RunTrace trace = symbolicTrace(24, 2);
+  const std::string svg = topDownSvg(trace, replayFrames(trace, ""), SceneMoment::kEnd);
+  std::size_t moved = 0;
+  for (std::size_t o = 0; o < trace.scene.objects.size(); ++o)
+    if (trace.steps.back().after[o].location != "table") ++moved;
+  ASSERT_GT(moved, 0u);
+  EXPECT_EQ(occurrences(svg, "<polyline"), moved);
+  for (std::size_t n = 1; n <= moved; ++n)
+    EXPECT_NE(svg.find(">" + std::to_string(n) + "</text>"), std::string::npos) << n;
+  EXPECT_EQ(svg.find(">" + std::to_string(moved + 1) + "</text>"), std::string::npos);
+}
+
+TEST(Render, PageEmbedsTheDataAndThreeJs) {
+  const RunTrace trace = symbolicTrace(8, 1);
+  const ReplayFrames frames = replayFrames(trace, "");
+  const auto dir = std::filesystem::temp_directory_path() / "tamp_render_test_three";
+  std::filesystem::create_directories(dir / "examples/js/controls");
+  std::ofstream(dir / "three.min.js") << "/* three stand-in */ var THREE = {};";
+  std::ofstream(dir / "examples/js/controls/OrbitControls.js") << "/* controls stand-in */";
+  const std::string page = replayPage(trace, frames, dir.string());
+  EXPECT_NE(page.find("/* three stand-in */"), std::string::npos);
+  EXPECT_NE(page.find("/* controls stand-in */"), std::string::npos);
+  EXPECT_NE(page.find(replayData(trace, frames)), std::string::npos);
+  EXPECT_EQ(page.find("@TRACE_DATA@"), std::string::npos);
+  EXPECT_EQ(page.find("@THREE_JS@"), std::string::npos);
+  EXPECT_EQ(replayData(trace, frames).find("</"), std::string::npos);
+  EXPECT_THROW(replayPage(trace, frames, (dir / "missing").string()), ThreeJsMissing);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace tamp::apps::render
