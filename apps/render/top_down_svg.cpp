@@ -123,8 +123,19 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
   View view(symbolic);
   const std::vector<Pose7>& objects =
       moment == SceneMoment::kEnd && !frames.after.empty() ? frames.after.back() : frames.initial;
-  for (const domains::TraceBody& b : scene.fixed)
-    view.include(view.map(b.pose.xyz[0], b.pose.xyz[1]), extent(b.shape));
+  for (const domains::TraceBody& b : scene.fixed) {
+    if (b.shape.type != "box") {
+      view.include(view.map(b.pose.xyz[0], b.pose.xyz[1]), extent(b.shape));
+      continue;
+    }
+    const Eigen::Isometry3d pose = isometry(pose7(b.pose));
+    for (double sx : {-0.5, 0.5})
+      for (double sy : {-0.5, 0.5}) {
+        const Eigen::Vector3d corner =
+            pose * Eigen::Vector3d(sx * b.shape.size[0], sy * b.shape.size[1], 0.0);
+        view.include(view.map(corner.x(), corner.y()), 0.05);
+      }
+  }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     view.include(view.map(frames.initial[i][0], frames.initial[i][1]), 0.1);
     view.include(view.map(objects[i][0], objects[i][1]), 0.1);
@@ -223,7 +234,9 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
         << "\" fill=\"white\" stroke=\"black\" stroke-width=\"" << stroke << "\"/>\n";
     text(out, label.x(), label.y() + 0.35 * font, px_per_m, std::to_string(number), "middle", 10);
   }
-  // Legend and caption along the bottom.
+  // Legend and caption along the bottom, over whatever reaches into it (the robot's links).
+  out << "<rect x=\"" << lo.x() << "\" y=\"" << lo.y() + size.y() << "\" width=\"" << size.x()
+      << "\" height=\"" << 40 / px_per_m << "\" fill=\"white\"/>\n";
   const double y = lo.y() + size.y() + 25 / px_per_m;
   double x = lo.x() + 10 / px_per_m;
   for (const char* role : {"target", "blocking", "large", "other"}) {
@@ -232,13 +245,14 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
     text(out, x + 1.4 * font, y, px_per_m, role, "start");
     x += 90 / px_per_m;
   }
-  text(out, x, y, px_per_m,
-       trace.planner + ", " + trace.world + ", " + std::to_string(trace.objects) +
-           " objects, seed " + std::to_string(trace.seed) + ": " +
-           (moment == SceneMoment::kStart
-                ? std::string("start")
-                : "end (" + trace.status + ", " + std::to_string(order.size()) + " re-arranged)"),
-       "start");
+  std::string caption = trace.planner + ", " + std::to_string(trace.objects) + " objects";
+  if (!trace.domain.empty())  // a run's trace, not a scene file
+    caption = trace.planner + ", " + trace.world + ", " + std::to_string(trace.objects) +
+              " objects, seed " + std::to_string(trace.seed) + ": " +
+              (moment == SceneMoment::kStart ? std::string("start")
+                                             : "end (" + trace.status + ", " +
+                                                   std::to_string(order.size()) + " re-arranged)");
+  text(out, x, y, px_per_m, caption, "start");
   out << "</svg>\n";
   return out.str();
 }

@@ -34,6 +34,30 @@ TEST(RenderCli, TraceThenPictures) {
   EXPECT_NE(render.out.find("end.svg"), std::string::npos);
 }
 
+TEST(RenderCli, SceneFileAlone) {
+  const fs::path dir = workDir("scene");
+  const std::string scene = (dir / "scene.json").string();
+  std::ofstream(scene)
+      << R"({"fixed": [{"name": "table", "shape": {"type": "box", "size": [0.8, 1.2, 0.05]},
+      "pose": {"xyz": [0.7, 0, -0.2]}}],
+    "movable": [{"name": "can", "shape": {"type": "cylinder", "radius": 0.03, "length": 0.12},
+      "pose": {"xyz": [0.6, 0.1, -0.11]}, "target": true},
+      {"name": "box", "shape": {"type": "box", "size": [0.05, 0.05, 0.1]},
+      "pose": {"xyz": [0.5, 0.0, -0.12], "rpy": [0, 0, 0.5]}}],
+    "regions": [{"name": "storage", "pose": {"xyz": [0.5, -0.5, -0.175]}, "size": [0.2, 0.2]}]})";
+  const auto r = runTamp({"render", "--scene", scene, "--out", (dir / "pics").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string svg = tamp::test::slurp((dir / "pics" / "scene.svg").string());
+  EXPECT_NE(svg.find("<circle"), std::string::npos) << "the can";
+  EXPECT_NE(svg.find("#d62728"), std::string::npos) << "the target's colour";
+  EXPECT_NE(svg.find(">storage</text>"), std::string::npos);
+  std::ofstream(dir / "bad.json") << R"({"fixed": 3})";
+  const auto bad =
+      runTamp({"render", "--scene", (dir / "bad.json").string(), "--out", dir.string()});
+  EXPECT_EQ(bad.exit_code, 3);
+  EXPECT_NE(bad.err.find("bad.json: fixed"), std::string::npos) << bad.err;
+}
+
 TEST(RenderCli, BadTraceIsExitThreeNamingTheFile) {
   const fs::path dir = workDir("bad");
   const std::string bad = (dir / "bad.json").string();
