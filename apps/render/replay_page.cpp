@@ -87,6 +87,14 @@ std::string replayData(const domains::RunTrace& trace, const ReplayFrames& frame
                              {"object", s.object},
                              {"succeeded", s.succeeded},
                              {"depth", s.depth}});
+  data["events"] = json::array();
+  for (const domains::TraceEvent& e : trace.events) {
+    std::string text = e.type + " " + std::to_string(e.graph);
+    if (!e.arc.empty()) text += " " + e.arc;
+    if (!e.result.empty()) text += ": " + e.result;
+    if (e.type == "plan") text += " (" + std::to_string(e.actions.size()) + " actions)";
+    data["events"].push_back({{"before", e.before_step}, {"text", text}});
+  }
   // What the trace itself says of the end, for the page's self-test: every object's pose after
   // the last step (null where the symbolic world has none: off the table).
   json final = json::array();
