@@ -57,8 +57,8 @@ void writePictures(const domains::RunTrace& trace, const render::ReplayFrames& f
   const std::string svg = dir + "/network.svg";
   switch (renderSvg(dot, svg)) {
     case SvgResult::kWritten:
+      // No PNG: a deep network's picture is large, and rasterising it costs seconds.
       std::cout << "wrote " << svg << "\n";
-      writePng(svg);
       break;
     case SvgResult::kNoGraphviz:
       std::cerr << "tamp render: no Graphviz `dot` on the PATH: " << svg << " not written\n";

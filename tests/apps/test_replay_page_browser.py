@@ -3,8 +3,8 @@
 
 Usage: test_replay_page_browser.py TAMP_BINARY WORK_DIR
 
-Makes a trace of a small geometric clutter run and one of a 64-object symbolic run, renders their
-pages, and opens each with `#test`: the page then steps to the end with its step control,
+Makes traces of a small geometric clutter run, of 64-object symbolic runs (TMP-IDAN and lama) and
+of the first graph of a 64-object geometric run, renders their pages, and opens each with `#test`: the page then steps to the end with its step control,
 compares the object poses it shows with the trace's and times 60 frames, writing the results into
 its #test-result element, which `--dump-dom` returns. A screenshot of the page at its end must
 not be blank (pixel statistics). Console errors fail the test: the page collects window errors,
@@ -115,8 +115,12 @@ def run(cmd):
 def check_page(binary, tamp, work, name, run_args):
     trace = os.path.join(work, name + ".json")
     page = os.path.join(work, name + ".html")
-    run([tamp, "run", "--domain", "clutter", "--out", os.path.join(work, name + ".jsonl"),
-         "--trace", trace] + run_args)
+    # Exit 5 (a limit) still writes the trace: the 64-object geometric run stops at its depth limit.
+    result = subprocess.run([tamp, "run", "--domain", "clutter", "--out",
+                             os.path.join(work, name + ".jsonl"), "--trace", trace] + run_args,
+                            capture_output=True, text=True, timeout=900)
+    if result.returncode not in (0, 4, 5) or not os.path.exists(trace):
+        fail("tamp run %s exited %d:\n%s" % (" ".join(run_args), result.returncode, result.stderr))
     run([tamp, "render", trace, "--html", page])
     expected_steps = len(json.load(open(trace))["steps"])
     url = "file://" + os.path.abspath(page) + "#test"
@@ -175,6 +179,10 @@ def main():
                ["--world", "symbolic", "--objects", "64", "--seed", "1", "--planner", "lama"])
     check_page(binary, tamp, work, "symbolic64",
                ["--world", "symbolic", "--objects", "64", "--seed", "1"])
+    # 64 objects and the robot, for the frame rate at the largest geometric size (the run stops
+    # after its first graph: a full 64-object geometric run plans motions for many minutes).
+    check_page(binary, tamp, work, "geometric64",
+               ["--world", "geometric", "--objects", "64", "--seed", "1", "--depth-limit", "1"])
     print("PASS")
     return 0
 
