@@ -20,11 +20,12 @@ if(TAMP_GEOMETRIC_TESTS)
   set_tests_properties(apps.RelocatedInstall PROPERTIES LABELS geometric TIMEOUT 300)
 endif()
 
-# The replay page in headless chromium (tests/apps/test_replay_page_browser.py): skipped (77) with a
-# message where chromium is not installed. Geometric: its trace comes from a 4-object geometric run.
+# The replay page in headless chromium (test_replay_page_browser.py: standard library only, run by
+# Debian's /usr/bin/python3 as analysis/ is); skipped (77) with a message where chromium is not
+# installed. Labelled geometric: its traces come from geometric runs (4 objects; 64, first graph).
 if(TAMP_GEOMETRIC_TESTS)
   add_test(NAME apps.ReplayPageBrowser
-           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_page_browser.py
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_replay_page_browser.py
                    $<TARGET_FILE:tamp> ${CMAKE_CURRENT_BINARY_DIR}/replay_browser)
   set_tests_properties(apps.ReplayPageBrowser PROPERTIES
                        SKIP_RETURN_CODE 77 LABELS "geometric;browser" TIMEOUT 900)

@@ -10,7 +10,8 @@ its #test-result element, which `--dump-dom` returns. A screenshot of the page a
 not be blank (pixel statistics). Console errors fail the test: the page collects window errors,
 rejections and console.error, and chromium's own log is searched for uncaught errors.
 
-Exits 77 (ctest's SKIP_RETURN_CODE) with a message when chromium is not installed.
+Exits 77 (ctest's SKIP_RETURN_CODE) with a message when chromium is not installed, except under
+CI (CI=true, as .ci/run runs), whose install step puts chromium there: then it fails.
 """
 import json
 import os
@@ -169,8 +170,11 @@ def main():
     tamp, work = sys.argv[1], sys.argv[2]
     binary = chromium_binary()
     if not binary:
-        print("SKIPPED: no chromium on the PATH (Debian package chromium; scripts/install_deps.sh "
-              "installs it)")
+        message = ("no chromium on the PATH (Debian package chromium; scripts/install_deps.sh "
+                   "installs it)")
+        if os.environ.get("CI") == "true":  # CI installs it: missing there is a failure
+            fail(message)
+        print("SKIPPED: " + message)
         return SKIP
     os.makedirs(work, exist_ok=True)
     check_page(binary, tamp, work, "geometric4",
