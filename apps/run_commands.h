@@ -32,6 +32,7 @@ struct RunOptions {
   std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout
   /// hanoi: TMP-IDAN's move policy (schedule, oracle, uniform, lookahead); empty: lookahead.
   std::string policy;
+  std::string trace;      ///< run trace file to write (docs/run_traces.md); empty: none
 };
 /// One run; exit code 0 when solved, 4 unsolved, 5 limit.
 int runRun(const RunOptions& options);

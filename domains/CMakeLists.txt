@@ -62,6 +62,9 @@ add_library(tamp_domains
   hanoi/src/hanoi_idan_interface.cpp
   hanoi/src/hanoi_problem_writer.cpp
   hanoi/src/hanoi_runs.cpp
+  clutter/src/clutter_trace_recorder.cpp
+  src/run_trace.cpp
+  src/geometry_trace.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)
 add_dependencies(tamp_domains tamp_code_version)

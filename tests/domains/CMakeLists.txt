@@ -30,3 +30,7 @@ tamp_add_test(test_hanoi
     test_hanoi_geometry.cpp
     test_hanoi_runs.cpp
   LIBS tamp::domains tamp::pddl_writers)
+
+tamp_add_test(test_run_trace SOURCES test_run_trace.cpp LIBS tamp::domains)
+tamp_add_test(test_run_trace_geometric SOURCES test_run_trace_geometric.cpp
+              LIBS tamp::domains tamp::geometry LABELS geometric)
