@@ -84,6 +84,7 @@ RunRecord runOne(const RunOptions& o) {
   config.instance.seed = o.seed;
   config.failures = o.failures;
   config.candidates = o.candidates;
+  config.motion_planner = o.motion_planner == "rrtconnect" ? "RRTConnect" : "RRT";
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
@@ -184,6 +185,7 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
                                 "--time-limit",  numberText(o.time_limit_s),
                                 "--out",         "-"};
   if (o.failures) argv.push_back("--failures");
+  argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
   if (o.count_states) {
     argv.push_back("--count-states");
     argv.insert(argv.end(), {"--count-states-limit", std::to_string(o.count_states_limit)});

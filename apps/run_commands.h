@@ -24,6 +24,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   bool failures = false;
   int candidates = 2;
+  std::string motion_planner = "rrt";  ///< geometric world: rrt (the paper's) or rrtconnect
   std::size_t depth_limit = 10'000;
   double time_limit_s = 60.0;
   bool count_states = false;  ///< PDDL: reachable states of the first ground task

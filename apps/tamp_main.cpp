@@ -243,6 +243,11 @@ int main(int argc, char** argv) {
                     "Candidate motions per transition before it counts as failed (Workflow 1's P)")
         ->capture_default_str()
         ->check(integerIn(1, 1000));
+    cmd->add_option("--motion-planner", o.motion_planner,
+                    "Geometric world's OMPL planner, 1 s per attempt: rrt (the paper's) or "
+                    "rrtconnect")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"rrt", "rrtconnect"}));
     cmd->add_option("--depth-limit", o.depth_limit,
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()

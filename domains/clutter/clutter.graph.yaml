@@ -1,7 +1,8 @@
 # The clutter-retrieval AND/OR graph G_i of the paper's sections 5.1 and 6.1.1 (Fig. "combined",
 # right): a dual-arm robot retrieves a target from a cluttered table with side grasps only.
-# All hyper-arcs are OR alternatives from INIT#i; the motion level marks the ones it cannot
-# realise infeasible, which moves the choice to the next cheapest:
+# All hyper-arcs are OR alternatives from INIT#i; the TMP interface marks the ones whose actions
+# the knowledge base cannot ground infeasible, which moves the choice to the next cheapest (a
+# motion failure instead grows a new graph):
 #   INIT -> grasped_target_object -> END                                   (success)
 #   INIT -> pushed_largest_object                                          (failure: next graph)
 #   INIT -> grasped_object_closest_target_object -> placed_object_storage_area (failure)

@@ -2,6 +2,7 @@ tamp_add_test(test_domains
   SOURCES
     test_clutter_instance.cpp
     test_clutter_idan.cpp
+    test_clutter_motion_failure.cpp
     test_clutter_pddl.cpp
     test_clutter_knowledge_base.cpp
     test_symbolic_motion_planner.cpp
@@ -15,6 +16,7 @@ tamp_add_test(test_domains_geometric
     test_geometric_clutter.cpp
     test_geometric_clutter_push.cpp
     test_geometric_clutter_retries.cpp
+    test_geometric_clutter_workflow.cpp
     test_nothing_lost_geometric.cpp
     nothing_lost.cpp
   LIBS tamp::domains tamp::geometry

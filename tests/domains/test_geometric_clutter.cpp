@@ -222,23 +222,41 @@ TEST(GeometricClutterWorld, LeftArmHandsOverThroughTheStand) {
   expectAccountedFor(world);
 }
 
-TEST(GeometricClutterWorld, BlockedObjectsHaveNoMotion) {
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+bool inHand(Location l) {
+  return l == Location::kLeftHand || l == Location::kRightHand;
+}
+
+TEST(GeometricClutterWorld, TheGeometryDecidesWhetherABlockedTargetHasAMotion) {
+  // The blocking relation is the knowledge base's heuristic (5.2.1's triangle enlarged by the
+  // gripper is cautious); asked, the motion planner plans the grasp of a target the relation calls
+  // blocked. No motion comes with what was in the way; a motion is one the world executes.
+  std::size_t blocked = 0;
+  for (std::uint64_t seed = 1; seed <= 10 && blocked < 2; ++seed) {
     GeometricClutterOptions opt;
     opt.objects = 8;
     opt.seed = seed;
     const GeometricClutterScene g = generateGeometricClutterScene(opt);
     const ObjectId t = g.instance.target;
     if (g.instance.blockers[t].empty()) continue;
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ++blocked;
     GeometricMotionStats stats;
     GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
     GeometricClutterMotionPlanner planner(world, stats, 2);
-    EXPECT_EQ(planner.simulate({{PrimitiveKind::kGrasp, t, g.instance.objects[t].closest_arm}},
-                               world.state()),
-              0);
-    return;
+    const Primitive grasp{PrimitiveKind::kGrasp, t, g.instance.objects[t].closest_arm};
+    const int candidates = planner.simulate({grasp}, world.state());
+    if (candidates == 0) {
+      ASSERT_TRUE(planner.lastObstruction());
+      EXPECT_EQ(planner.lastObstruction()->primitive.object, t);
+      EXPECT_TRUE(world.offeredPicks().empty());
+      continue;
+    }
+    EXPECT_EQ(world.offeredPicks().size(), static_cast<std::size_t>(candidates));
+    EXPECT_TRUE(world.execute(grasp));
+    EXPECT_TRUE(inHand(world.state().location(t)));
+    expectAccountedFor(world);  // nothing knocked over on the way
   }
-  FAIL() << "no seed with a blocked target";
+  EXPECT_EQ(blocked, 2u);
 }
 
 ClutterRunConfig geometricConfig(std::size_t objects, std::uint64_t seed) {
@@ -247,10 +265,6 @@ ClutterRunConfig geometricConfig(std::size_t objects, std::uint64_t seed) {
   c.instance.seed = seed;
   c.failures = false;
   return c;
-}
-
-bool inHand(Location l) {
-  return l == Location::kLeftHand || l == Location::kRightHand;
 }
 
 // Runs both planners on the first `want` seeds (up to max_seed) (with blocked_only, whose target

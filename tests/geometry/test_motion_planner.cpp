@@ -45,6 +45,10 @@ class PandaPlanning : public ::testing::Test {
   tg::Scene scene_;
   tg::CollisionWorld world_;
   std::unique_ptr<tg::CollisionChecker> checker_;
+  tg::PlanResult plan(const tg::PlanRequest& req) {
+    tg::MotionPlanner planner(robot_, Eigen::Isometry3d::Identity(), *checker_);
+    return planner.plan(req);
+  }
 };
 
 }  // namespace
@@ -73,6 +77,51 @@ TEST_F(PandaPlanning, RrtConnectSolvesAtLeast95PercentOf50SeededQueries) {
   EXPECT_GE(solved, 48);  // 95% of 50 is 47.5
   std::cout << "[ info ] solved " << solved << "/50, " << checks / std::max(solved, 1)
             << " collision checks per solved query\n";
+}
+
+TEST_F(PandaPlanning, ASeedGivesThePathWhateverWasPlannedBefore) {
+  // RRT's goal bias and RRTConnect's goal sampling draw from the planner's own generator, which
+  // OMPL seeds from a process-wide sequence: seeded by the request instead, a query's path does
+  // not depend on how many planners the process made before it.
+  std::mt19937_64 rng(7);
+  tg::PlanRequest req;
+  req.agent = "arm";
+  req.start = randomValidState(*robot_, *checker_, rng, robot_->defaultState());
+  req.goal_joints = randomValidState(*robot_, *checker_, rng, robot_->defaultState()).head(7);
+  req.time_limit = 5.0;
+  req.seed = 11;
+  for (const std::string name : {"RRT", "RRTConnect"}) {
+    SCOPED_TRACE(name);
+    req.planner = name;
+    tg::MotionPlanner planner(robot_, Eigen::Isometry3d::Identity(), *checker_);
+    const tg::PlanResult first = planner.plan(req);
+    ASSERT_TRUE(first.solved());
+    tg::PlanRequest other = req;
+    other.seed = 12;
+    for (int i = 0; i < 3; ++i) planner.plan(other);  // OMPL makes (and seeds) other planners
+    const tg::PlanResult again = planner.plan(req);
+    ASSERT_TRUE(again.solved());
+    ASSERT_EQ(again.path.size(), first.path.size());
+    for (std::size_t k = 0; k < first.path.size(); ++k)
+      EXPECT_TRUE(again.path[k].isApprox(first.path[k], 1e-12)) << "state " << k;
+  }
+}
+
+TEST_F(PandaPlanning, GoalStatesSayWhichOneThePathReached) {
+  std::mt19937_64 rng(9);
+  tg::PlanRequest req;
+  req.agent = "arm";
+  req.start = randomValidState(*robot_, *checker_, rng, robot_->defaultState());
+  Eigen::VectorXd invalid = Eigen::VectorXd::Constant(7, 100.0);  // outside the joint limits
+  const Eigen::VectorXd valid =
+      randomValidState(*robot_, *checker_, rng, robot_->defaultState()).head(7);
+  req.goal_states = {invalid, valid};
+  const tg::PlanResult r = plan(req);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.goal_state, 1);
+  EXPECT_TRUE(r.path.back().head(7).isApprox(valid, 1e-6));
+  req.goal_states = {invalid};
+  EXPECT_EQ(plan(req).status, tg::PlanStatus::InvalidGoal);
 }
 
 TEST_F(PandaPlanning, PoseGoalReachedThroughIk) {

@@ -116,6 +116,13 @@ TEST(HandOver, TheRightArmTakesTheObjectInTheAir) {
             tg::ActionStatus::NotHolding);
 }
 
+TEST(SeedStream, MixedKeysAreAFunctionOfTheKeysOnly) {
+  EXPECT_EQ(tg::SeedStream::mix({1, 0, 3, 2}), tg::SeedStream::mix({1, 0, 3, 2}));
+  EXPECT_NE(tg::SeedStream::mix({1, 0, 3, 2}), tg::SeedStream::mix({1, 0, 3, 3}));
+  EXPECT_NE(tg::SeedStream::mix({1, 0, 3, 2}), tg::SeedStream::mix({1, 0, 2, 3}));  // order
+  EXPECT_NE(tg::SeedStream::mix({1, 0}), tg::SeedStream::mix({1, 0, 0}));
+}
+
 TEST(SeedStream, NamedStreamsShareOneCounter) {
   tg::SeedStream seeds(
       7, {{"place", {1000003u, 55711u}}, {"retreat", {1000003u, 99991u}}, {"spots", {31u, 0u}}});

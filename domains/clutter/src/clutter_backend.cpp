@@ -59,8 +59,10 @@ ClutterBackend makeClutterBackend(const ClutterProblem& problem,
             "clutter: world 'geometric' needs the problem's scene (makeClutterProblem)");
       auto context = std::make_shared<GeometricContext>();
       context->scene = problem.scene;
+      GeometricWorldOptions world_options;
+      world_options.planner = options.motion_planner;
       auto world = std::make_unique<GeometricClutterWorld>(*context->scene, failures, instance.seed,
-                                                           context->stats);
+                                                           context->stats, world_options);
       backend.motion_planner = std::make_unique<GeometricClutterMotionPlanner>(
           *world, context->stats, options.candidates);
       backend.world = std::move(world);

@@ -16,11 +16,12 @@ std::optional<Arm> armOfRole(const std::string& role) {
 }  // namespace
 
 ClutterIdanInterface::ClutterIdanInterface(ClutterWorld& world, ClutterKnowledgeBase& kb,
-                                           ClutterMotionPlanner& planner)
-    : world_(world), kb_(kb), planner_(planner) {}
+                                           ClutterMotionPlanner& planner, bool target_by_motion)
+    : world_(world), kb_(kb), planner_(planner), target_by_motion_(target_by_motion) {}
 
-std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
-    const idan::HyperArc& arc) const {
+std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(const idan::HyperArc& arc,
+                                                                   bool& asks_target) const {
+  asks_target = false;
   std::vector<Primitive> plan;
   ClutterState scratch = kb_.state();  // later actions see the effects of earlier ones
   for (const idan::Action& action : arc.actions) {
@@ -59,7 +60,14 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
                                   action.name +
                                   "', expected grasp, push, lift, place, hand_over or take_over");
     }
-    if (!scratch.applicable(*p)) return std::nullopt;
+    if (!scratch.applicable(*p)) {
+      // The target's grasp against the relation: once per configuration, the motion planner says.
+      const bool ask = target_by_motion_ && planner_.decidesGraspFeasibility() &&
+                       p->kind == PrimitiveKind::kGrasp && p->object == kb_.instance().target &&
+                       scratch.possible(*p) && target_asked_in_ != kb_.configuration();
+      if (!ask) return std::nullopt;
+      asks_target = true;
+    }
     scratch.apply(*p);
     plan.push_back(*p);
   }
@@ -69,21 +77,26 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
 idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph& graph,
                                                      idan::ArcId arc) {
   const Stopwatch grounding;
-  const auto plan = ground(graph.graph().arc(arc));
+  bool asks_target = false;
+  const auto plan = ground(graph.graph().arc(arc), asks_target);
   grounding_seconds_ += grounding.seconds();
   if (!plan) return idan::TransitionResult::noMotion();
+  if (asks_target) target_asked_in_ = kb_.configuration();
 
   const int candidates = planner_.simulate(*plan, kb_.state());
   if (candidates == 0) {
-    // What the motion level found in the way is new knowledge (a blocker, an arm that cannot
-    // reach): the arcs of this graph were grounded without it, so this is a NULL that grows a
-    // retry graph on the same configuration, grounded anew; with nothing learned, no motion.
-    const auto obstruction = planner_.lastObstruction();
-    if (obstruction && kb_.learn(*obstruction)) return idan::TransitionResult::allFailed();
-    return idan::TransitionResult::noMotion();
+    // P is empty: the answer is NULL, and the loop grows a new graph from this configuration
+    // (paper 6.1.1/6.2: "due to motion planning failure, a new graph is expanded"), whatever the
+    // KB learns. The new graph's arcs are grounded with what the motion level found in the way (a
+    // blocker, or one more failure of this arm on this object, after kNoMotionTries of which the
+    // KB grounds another arm or none); the next query on the same motion draws new seeds
+    // (geometric_clutter_motion_planner.h). The depth limit ends a run that never finds one.
+    if (const auto obstruction = planner_.lastObstruction()) kb_.learn(*obstruction);
+    return idan::TransitionResult::allFailed();
   }
 
-  // FBT then Execute: every candidate is equally good here; a failure moves to the next one.
+  // FBT then Execute: the motion planner offered its plans cheapest first (the world executes
+  // them in that order); a failed execution moves to the next one.
   int failures = 0;
   for (const Primitive& p : *plan) {
     while (!world_.execute(p)) {

@@ -23,7 +23,8 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 }  // namespace
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
-  return {config.failures, config.failure_model, config.candidates, config.after_execution};
+  return {config.failures, config.failure_model, config.candidates, config.motion_planner,
+          config.after_execution};
 }
 
 void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& r) {
@@ -52,7 +53,7 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
   ClutterBackend backend = makeClutterBackend(problem, backendOptions(config));
   ClutterWorld& world = *backend.world;
   ClutterKnowledgeBase kb(instance);
-  ClutterIdanInterface tmp(world, kb, *backend.motion_planner);
+  ClutterIdanInterface tmp(world, kb, *backend.motion_planner, config.target_by_motion);
 
   idan::TmpIdanOptions options;
   options.depth_limit = config.depth_limit;
@@ -66,6 +67,9 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
                        {"time_limit_s", std::to_string(config.time_limit_s)},
                        {"candidates", std::to_string(config.candidates)},
                        {"graph", graph->name()}};
+  if (config.target_by_motion) r.planner_options["target_by_motion"] = "true";
+  if (problem.world == WorldKind::kGeometric)
+    r.planner_options["motion_planner"] = config.motion_planner;
   r.world = problem.world;
   r.objects = instance.objects.size();
   r.seed = instance.seed;

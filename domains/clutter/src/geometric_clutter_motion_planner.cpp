@@ -7,12 +7,13 @@
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/geometry/planning/arm_obstruction.h"
 #include "tamp/geometry/planning/plan_attempts.h"
+#include "tamp/geometry/skills/pick.h"
 
 namespace tamp::domains::clutter {
 
 namespace tg = tamp::geometry;
 
-GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(const GeometricClutterWorld& world,
+GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(GeometricClutterWorld& world,
                                                              GeometricMotionStats& stats,
                                                              int candidates)
     : world_(world),
@@ -86,6 +87,34 @@ MotionObstruction GeometricClutterMotionPlanner::armObstruction(const tg::Planni
   return out;
 }
 
+void GeometricClutterMotionPlanner::beginQuery(const Primitive& p) {
+  // The seeds of a query are a function of (run seed, kind, object, arm, n-th query on them), so
+  // any planner that asks for the same motion at the same point gets the same answer.
+  const auto key = std::make_tuple(p.kind, p.object, p.arm);
+  const std::uint64_t n = queries_[key]++;
+  query_key_ =
+      tg::SeedStream::mix({world_.scene().instance.seed, static_cast<std::uint64_t>(p.kind),
+                           p.object, static_cast<std::uint64_t>(p.arm), n});
+  seeds_ = clutterSeeds(query_key_);
+}
+
+namespace {
+
+// The pick's straight approach from `pre` to `at` is executed without a collision check: the
+// simulation checks it (everything but the object grasped), so that a plan it offers does not
+// sweep the hand through a neighbour. Ten steps of a move of a few centimetres.
+bool approachIsFree(const Eigen::VectorXd& pre, const Eigen::VectorXd& at,
+                    tg::CollisionChecker& without_object) {
+  constexpr int kSteps = 10;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double t = static_cast<double>(i) / kSteps;
+    if (!without_object.isValid(pre + t * (at - pre))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   const GeometricClutterScene& g = world_.scene();
   const tg::PlanningContext sim_now = world_.context();
@@ -105,28 +134,75 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
     return std::abs(a.angle) < std::abs(b.angle);
   });
   auto full_checker = sim_now.checker();
+  auto approach_checker = world_.context().checker({.without = g.instance.objects[p.object].name});
+  // The goals are the pick skill's: a pre-grasp in each grasp's IK branch, from which the
+  // approach moves straight in (pick.h), so that a planned motion is one the pick can execute.
+  std::vector<tg::PickMotion> goals;
+  std::vector<Eigen::VectorXd> goal_states;
+  for (const tg::Grasp& gr : grasps) {
+    if (gr.joints.size() == 0) continue;
+    Eigen::VectorXd at = tg::withJoints(agent, now.state, gr.joints);
+    g.robot->setGripperOpening(agent, gr.opening + 0.01, at);
+    const auto pre = tg::straightPreGrasp(now, agent, gr, at, *full_checker, rng);
+    if (!pre || !approachIsFree(*pre, at, *approach_checker)) continue;
+    goals.push_back({gr, {}, at, 0.0});
+    goal_states.push_back(tg::jointsOf(agent, *pre));
+  }
+  if (goals.empty()) {
+    ++stats_.attempts;  // one query without a valid pre-grasp to plan to
+    ++stats_.failures.invalid_pre_grasp;
+    obstruction_ = armObstruction(now, p, rng);
+    return 0;
+  }
   tg::MotionPlanner planner(g.robot, g.robot_base, *full_checker);
   tg::PlanRequest req;
   req.agent = agent_name;
   req.start = now.state;
-  for (const tg::Grasp& gr : grasps) req.goal_poses.push_back(gr.pre_grasp);
-  req.planner = "RRTConnect";
+  req.planner = world_.options().planner;
   req.time_limit = world_.options().time_limit;
-  tg::AttemptOptions attempts;
-  attempts.attempts = candidates_;
-  attempts.stop_when_solved = false;  // every solution is a candidate motion
-  attempts.after = [&](const tg::PlanResult& r) { stats_.count(r); };
-  const tg::AttemptsOutcome planned = tg::planWithAttempts(
-      planner, req, [&] { return seeds_.next("grasp-query"); }, attempts);
-  if (planned.solved == 0) {
+  std::vector<tg::PickMotion> motions;
+  tg::AttemptsOutcome planned;
+  // As the pick skill orders its grasps: the straightest first (they keep the wrist away from
+  // the neighbours), the next angle only when no attempt reached one of these.
+  for (std::size_t first = 0; first < goals.size() && motions.empty();) {
+    std::size_t end = first;
+    while (end < goals.size() &&
+           std::abs(std::abs(goals[end].grasp.angle) - std::abs(goals[first].grasp.angle)) < 1e-9)
+      ++end;
+    req.goal_states.assign(goal_states.begin() + static_cast<std::ptrdiff_t>(first),
+                           goal_states.begin() + static_cast<std::ptrdiff_t>(end));
+    tg::AttemptOptions attempts;
+    attempts.attempts = candidates_;
+    attempts.stop_when_solved = false;  // every solution is a candidate motion
+    attempts.after = [&](const tg::PlanResult& r) {
+      stats_.count(r);
+      if (!r.solved() || r.goal_state < 0) return;
+      tg::PickMotion m = goals[first + static_cast<std::size_t>(r.goal_state)];
+      m.path = r.path;
+      m.cost = r.path_length;
+      motions.push_back(std::move(m));
+    };
+    planned = tg::planWithAttempts(
+        planner, req, [&] { return seeds_.next("grasp-query"); }, attempts);
+    first = end;
+    if (planned.last == tg::PlanStatus::InvalidStart) break;  // no goal will help
+  }
+  if (motions.empty()) {
     countFailure(planned.last);
     // No valid pre-grasp: what the arm meets there (and on the approach) may be movable. Out
     // of time: nothing to learn but the failure.
     const bool invalid_goal =
         planned.last == tg::PlanStatus::InvalidGoal || planned.last == tg::PlanStatus::NoIkSolution;
     obstruction_ = invalid_goal ? armObstruction(now, p, rng) : MotionObstruction{p, {}, {}};
+    return 0;
   }
-  return planned.solved;
+  // FBT: the least costly plan executes first (cost: the path's joint-space length).
+  std::stable_sort(
+      motions.begin(), motions.end(),
+      [](const tg::PickMotion& a, const tg::PickMotion& b) { return a.cost < b.cost; });
+  const int solved = static_cast<int>(motions.size());
+  world_.offerPicks(p, std::move(motions));
+  return solved;
 }
 
 std::map<std::string, std::size_t> GeometricClutterMotionPlanner::failureCounts() const {
@@ -159,8 +235,7 @@ void GeometricClutterMotionPlanner::countFailure(tg::PlanStatus status) {
 int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   // Real OMPL queries to the hover poses of the pushes the world would try.
   const GeometricClutterScene& g = world_.scene();
-  const std::vector<tg::PushMotion> motions =
-      world_.pushes(p.arm, p.object, 1000000u + seeds_.count());
+  const std::vector<tg::PushMotion> motions = world_.pushes(p.arm, p.object, query_key_);
   if (motions.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
     ++stats_.failures.push_rejected;
@@ -182,6 +257,7 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   req.agent = agent_name;
   req.start = now.state;
   g.robot->setGripperOpening(agent, 0.0, req.start);
+  req.planner = world_.options().planner;
   req.time_limit = world_.options().time_limit;
   tg::AttemptOptions attempts;
   attempts.attempts = candidates_;
@@ -208,13 +284,14 @@ int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
   int candidates = candidates_;
   bool first_motion = true;
   for (const Primitive& p : plan) {
-    if (!scratch.applicable(p)) {
+    if (!scratch.possible(p)) {
       ++stats_.attempts;  // one query that found nothing
       return 0;
     }
     // Only a grasp or push from the world's current configuration can be planned against the
     // real scene; later primitives of the transition are planned when they are executed.
     if (first_motion && (p.kind == PrimitiveKind::kGrasp || p.kind == PrimitiveKind::kPush)) {
+      beginQuery(p);
       candidates = p.kind == PrimitiveKind::kGrasp ? planGrasp(p) : planPush(p);
       if (candidates == 0) return 0;
     }

@@ -24,6 +24,7 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
                                            scene.robot_state)),
       pick_rng_(seed),
       pick_seeds_(seed, {{"pick", {1000003u, 0u}}}),
+      exec_seeds_(clutterSeeds(seed)),
       seeds_(clutterSeeds(scene.instance.seed)) {
   sim_->settle();
 }
@@ -50,22 +51,54 @@ bool GeometricClutterWorld::pick(Arm arm, ObjectId o, bool fail) {
   return r.ok() && sim_->held(toString(arm)) == name;
 }
 
+void GeometricClutterWorld::offerPicks(const Primitive& p, std::vector<tg::PickMotion> motions) {
+  offered_ = OfferedPicks{p, std::move(motions), executions_};
+}
+
+std::optional<bool> GeometricClutterWorld::pickAsPlanned(const Primitive& p, bool fail) {
+  if (!offered_ || offered_->configuration != executions_ ||
+      offered_->primitive.object != p.object || offered_->primitive.arm != p.arm ||
+      offered_->motions.empty()) {
+    offered_.reset();
+    return std::nullopt;
+  }
+  const tg::PickMotion m = offered_->motions.front();
+  offered_->motions.erase(offered_->motions.begin());
+  const std::string agent = toString(p.arm);
+  tg::PickOptions options;
+  options.motion = motion(false);
+  options.grasp = executionGrasp(scene_.grasp);
+  const tg::ActionResult r = tg::executePick(*sim_, agent, scene_.instance.objects[p.object].name,
+                                             m, options, pick_rng_, [fail] { return fail; });
+  executed_picks_.push_back(m);
+  const bool ok = r.ok() && sim_->held(agent) == scene_.instance.objects[p.object].name;
+  if (!ok && r.status == tg::ActionStatus::Failed) {
+    // Closed on nothing and backed off to the pre-grasp: back along the path to where the other
+    // plans start (the path is free: nothing moved but the arm).
+    std::vector<Eigen::VectorXd> back(m.path.rbegin(), m.path.rend());
+    sim_->executePath(back);
+  } else {
+    offered_.reset();
+  }
+  return ok;
+}
+
 void GeometricClutterWorld::retreat(const std::string& agent) {
   // Back to the start configuration, planned among the objects (the arm that just placed would
   // otherwise stay around the object, in the way of the other arm's grasp).
   tg::RetreatOptions options;
   options.motion = motion();
-  std::mt19937_64 rng(seeds_.peek("retreat-ik"));
+  std::mt19937_64 rng(exec_seeds_.peek("retreat-ik"));
   stats_.count(tg::retreat(
-      *sim_, agent, options, rng, [&] { return seeds_.next("retreat"); }, scene_.robot_state));
+      *sim_, agent, options, rng, [&] { return exec_seeds_.next("retreat"); }, scene_.robot_state));
 }
 
 bool GeometricClutterWorld::place(const std::string& agent, const tg::Region& region, bool fail) {
   tg::PlaceOptions options;
   options.motion = motion();
-  std::mt19937_64 rng(seeds_.at("place-spots", executions_));
+  std::mt19937_64 rng(exec_seeds_.at("place-spots", 0));
   const tg::ActionResult r = tg::place(
-      *sim_, agent, region, options, rng, [&] { return seeds_.next("place"); }, fail);
+      *sim_, agent, region, options, rng, [&] { return exec_seeds_.next("place"); }, fail);
   stats_.count(r);
   if (!r.ok()) return false;
   retreat(agent);
@@ -85,15 +118,25 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
   if (!state_.possible(p))
     throw std::logic_error(std::string("geometric world: ") + toString(p.kind) + " of object " +
                            std::to_string(p.object) + " is not possible");
-  ++executions_;
+  const std::uint64_t n = executions_of_[{p.kind, p.object}]++;
+  exec_key_ =
+      tg::SeedStream::mix({scene_.instance.seed, static_cast<std::uint64_t>(p.kind), p.object, n});
+  pick_rng_.seed(exec_key_);
+  pick_seeds_ = tg::SeedStream(exec_key_, {{"pick", {1000003u, 0u}}});
+  exec_seeds_ = clutterSeeds(exec_key_);
   // One draw per execution, whatever happens in it (clutter_failures.h).
   const bool fail = draws_.nextFails(p.kind, p.object);
   const std::string& name = scene_.instance.objects[p.object].name;
   bool ok = false;
   switch (p.kind) {
-    case PrimitiveKind::kGrasp:
-      ok = pick(p.arm, p.object, fail);
+    case PrimitiveKind::kGrasp: {
+      const std::size_t configuration = executions_;
+      const std::optional<bool> planned = pickAsPlanned(p, fail);
+      ok = planned ? *planned : pick(p.arm, p.object, fail);
+      // After a failed planned pick the arm backed off to where the plans start.
+      if (planned && !*planned && offered_) offered_->configuration = configuration + 1;
       break;
+    }
     case PrimitiveKind::kPush:
       ok = push(p.arm, p.object, fail);
       break;
@@ -112,6 +155,7 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
       ok = true;
       break;
   }
+  ++executions_;
   if (!ok) ++failed_;
   if (ok) state_.apply(p);
   // Whatever the primitive, the simulator is the truth about hands: a pick that reported
@@ -184,10 +228,10 @@ std::vector<ObjectId> GeometricClutterWorld::objectIds(
 }
 
 bool GeometricClutterWorld::push(Arm arm, ObjectId o, bool fail) {
-  const std::vector<tg::PushMotion> motions = pushes(arm, o, executions_);
+  const std::vector<tg::PushMotion> motions = pushes(arm, o, exec_key_);
   if (motions.empty()) return false;
   const tg::SweepOutcome swept = tg::pushBySweep(
-      *sim_, toString(arm), motions, motion(), [&] { return seeds_.next("push"); }, fail);
+      *sim_, toString(arm), motions, motion(), [&] { return exec_seeds_.next("push"); }, fail);
   stats_.count(swept.result);
   if (!swept.result.ok()) return false;
   retreat(toString(arm));

@@ -18,6 +18,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <cmath>
 #include <mutex>
 
 #include "tamp/common/stopwatch.h"
@@ -60,9 +61,21 @@ class AgentValidityChecker : public ob::StateValidityChecker {
   const std::vector<int>& variables_;
 };
 
-ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si) {
-  if (name == "RRTConnect") return std::make_shared<og::RRTConnect>(si);
-  if (name == "RRT") return std::make_shared<og::RRT>(si);
+// RRT and RRTConnect with their own random stream (goal bias, goal sampling) seeded by the
+// request too: OMPL seeds a planner's RNG from a process-wide sequence, so without this the same
+// request would plan differently depending on how many planners the process made before.
+template <class Planner>
+class Seeded final : public Planner {
+ public:
+  Seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) : Planner(si) {
+    this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed * 0x9e3779b97f4a7c15ull + 7));
+  }
+};
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
+                           std::uint64_t seed) {
+  if (name == "RRTConnect") return std::make_shared<Seeded<og::RRTConnect>>(si, seed);
+  if (name == "RRT") return std::make_shared<Seeded<og::RRT>>(si, seed);
   if (name == "RRTstar") return std::make_shared<og::RRTstar>(si);
   if (name == "BiTRRT") return std::make_shared<og::BiTRRT>(si);
   if (name == "KPIECE1") return std::make_shared<og::KPIECE1>(si);
@@ -150,9 +163,9 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
     throw GeometryError("MotionPlanner: start state has " + std::to_string(request.start.size()) +
                         " values, robot '" + robot_->name() + "' expects " +
                         std::to_string(robot_->variableCount()));
-  if (request.goal_joints.size() == 0 && request.goal_poses.empty())
+  if (request.goal_joints.size() == 0 && request.goal_poses.empty() && request.goal_states.empty())
     throw GeometryError("MotionPlanner: request for agent '" + request.agent +
-                        "' has neither goal_joints nor goal_poses");
+                        "' has no goal_joints, goal_poses or goal_states");
   const int dof = static_cast<int>(agent.variables.size());
   if (request.goal_joints.size() != 0 && request.goal_joints.size() != dof)
     throw GeometryError("MotionPlanner: goal_joints has " +
@@ -178,6 +191,22 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
       return finish(PlanStatus::InvalidGoal);
     goals.push_back(request.goal_joints);
   }
+  // goal_states next: the path's end tells which of them it reached.
+  std::vector<int> goal_state_of;  // goals[first + k] is goal_states[goal_state_of[k]]
+  for (std::size_t k = 0; k < request.goal_states.size(); ++k) {
+    if (request.goal_states[k].size() != dof)
+      throw GeometryError("MotionPlanner: a goal state has " +
+                          std::to_string(request.goal_states[k].size()) + " values, agent '" +
+                          request.agent + "' has " + std::to_string(dof) + " joints");
+    Eigen::VectorXd full = request.start;
+    setJoints(agent, request.goal_states[k], full);
+    if (!robot_->withinLimits(full, 1e-6) || !checker_->isValid(full)) continue;
+    goal_state_of.push_back(static_cast<int>(k));
+    goals.push_back(request.goal_states[k]);
+  }
+  if (goals.empty() && !request.goal_states.empty() && request.goal_joints.size() == 0 &&
+      request.goal_poses.empty())
+    return finish(PlanStatus::InvalidGoal);
   for (std::size_t p = 0; p < request.goal_poses.size(); ++p)
     for (Eigen::VectorXd& q :
          goalConfigurations(agent, request.start, request.goal_poses[p],
@@ -216,7 +245,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
   }
   pdef->setGoal(goal);
 
-  ob::PlannerPtr planner = makePlanner(request.planner, si);
+  ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
   for (const auto& [key, value] : request.planner_params)
     if (!planner->params().setParam(key, value))
       throw GeometryError("MotionPlanner: planner '" + request.planner + "' has no parameter '" +
@@ -238,6 +267,20 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
     result.simplify_time = simplify_watch.seconds();
   }
   result.path_length = path.length();
+  {
+    const auto* end =
+        path.getState(path.getStateCount() - 1)->as<ob::RealVectorStateSpace::StateType>();
+    const std::size_t first_state = request.goal_joints.size() != 0 ? 1 : 0;
+    double nearest = 1e-3;  // OMPL ends a path at a goal state, or within its threshold of it
+    for (std::size_t k = 0; k < goal_state_of.size(); ++k) {
+      double d = 0.0;
+      for (int i = 0; i < dof; ++i) d += std::abs(end->values[i] - goals[first_state + k][i]);
+      if (d < nearest) {
+        nearest = d;
+        result.goal_state = goal_state_of[k];
+      }
+    }
+  }
   for (std::size_t k = 0; k < path.getStateCount(); ++k) {
     const auto* s = path.getState(k)->as<ob::RealVectorStateSpace::StateType>();
     Eigen::VectorXd full = request.start;

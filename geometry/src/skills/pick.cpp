@@ -90,24 +90,42 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
     attempts.after = [&](const PlanResult& r) { result.count(r); };
     const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
     if (!planned.ok()) continue;
-    // The planner keeps the other variables (fingers) at the start values; so does execution.
-    sim.executePath(planned.result.path);
-    sim.executePath({at});  // the straight approach
-    if ((fails && fails()) || !sim.grasp(agent_name, object)) {
-      sim.executePath({pre});  // the gripper closed on nothing: back off
-      result.status = ActionStatus::Failed;
-      return result;
-    }
-    Eigen::VectorXd closed = at;
-    robot.setGripperOpening(agent, g.opening - 0.01, closed);
-    Eigen::Isometry3d lift = g.tool_pose;
-    lift.translation().z() += options.lift;
-    const auto up = solveIkAt(ctx, agent, lift, jointsOf(agent, closed), rng);
-    sim.executePath(up ? std::vector<Eigen::VectorXd>{closed, withJoints(agent, closed, *up)}
-                       : std::vector<Eigen::VectorXd>{closed});
-    result.status = ActionStatus::Done;
+    const ActionResult done = executePick(sim, agent_name, object,
+                                          {g, planned.result.path, at, 0.0}, options, rng, fails);
+    result.status = done.status;
     return result;
   }
+  return result;
+}
+
+ActionResult executePick(Simulator& sim, const std::string& agent_name, const std::string& object,
+                         const PickMotion& motion, const PickOptions& options, std::mt19937_64& rng,
+                         const std::function<bool()>& fails) {
+  ActionResult result;
+  const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  const RobotModel& robot = *ctx.robot;
+  const Agent& agent = ctx.agent(agent_name);
+  if (motion.path.empty() || sim.held(agent_name)) {
+    result.status = ActionStatus::NoPlan;
+    return result;
+  }
+  // The planner keeps the other variables (fingers) at the start values; so does execution.
+  sim.executePath(motion.path);
+  const Eigen::VectorXd pre = motion.path.back();
+  sim.executePath({motion.at});  // the straight approach
+  if ((fails && fails()) || !sim.grasp(agent_name, object)) {
+    sim.executePath({pre});  // the gripper closed on nothing: back off
+    result.status = ActionStatus::Failed;
+    return result;
+  }
+  Eigen::VectorXd closed = motion.at;
+  robot.setGripperOpening(agent, motion.grasp.opening - 0.01, closed);
+  Eigen::Isometry3d lift = motion.grasp.tool_pose;
+  lift.translation().z() += options.lift;
+  const auto up = solveIkAt(ctx, agent, lift, jointsOf(agent, closed), rng);
+  sim.executePath(up ? std::vector<Eigen::VectorXd>{closed, withJoints(agent, closed, *up)}
+                     : std::vector<Eigen::VectorXd>{closed});
+  result.status = ActionStatus::Done;
   return result;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // The TMP-IDAN loop (paper Workflow 1): NAG, GFTS, FNOTS, and for each optimal transition a
-// request to the TMP interface; Update with the new configuration; a transition without motion
-// is marked infeasible (the search moves to the next cheapest); when every optimal transition
-// came back NULL a retry graph is grown with the same configuration; a failure node grows the
+// request to the TMP interface; Update with the new configuration; a transition whose actions
+// cannot be grounded is marked infeasible (the search moves to the next cheapest); when every
+// optimal transition came back NULL (no motion, or every execution failed) a retry graph is grown
+// with the same configuration, so a motion failure deepens the network; a failure node grows the
 // next graph; the loop ends when a success node is reached, nothing feasible is left, or the
 // depth limit is hit, or when its task planning has used the time limit. Task-planning time is
 // split as the paper's tables: the AND/OR graph module (NAG, Update, marking) and graph-net search
@@ -29,7 +30,7 @@ struct TmpIdanResult {
   bool time_limit_reached = false;
   std::size_t depth = 0;
   std::size_t failure_graphs = 0;  ///< graphs that ended in a failure node
-  std::size_t retry_graphs = 0;    ///< graphs that ended because every motion failed
+  std::size_t retry_graphs = 0;    ///< graphs that ended because every transition was NULL
   double graph_seconds = 0.0;      ///< AND/OR graph module: NAG, Update, infeasible marking
   double search_seconds = 0.0;     ///< graph-net search: GFTS and FNOTS
   std::size_t transitions_requested = 0;

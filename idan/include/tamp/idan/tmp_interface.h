@@ -1,10 +1,11 @@
 #pragma once
 // The TMP Interface as the task planner sees it (paper section 5.1.1, Workflow 1 lines 13-27):
 // it receives a symbolic transition, grounds its actions and agents with the knowledge base,
-// has the motion planner simulate candidate motions, executes the best one (FBT) and the next
-// ones while execution fails, and answers with the new configuration, or NULL when every
-// candidate failed, or that no motion exists at all. Domains implement it; the TMP-IDAN loop
-// (tmp_idan_loop.h) drives it.
+// has the motion planner simulate candidate motions P, executes the best one (FBT) and the next
+// ones while execution fails, and answers with the new configuration, or NULL when P was empty
+// (no motion) or every candidate failed, or that the actions cannot be grounded in this
+// configuration at all (a task-level fact: the arc is infeasible in this graph). Domains
+// implement it; the TMP-IDAN loop (tmp_idan_loop.h) drives it.
 
 #include "tamp/idan/augmented_graph.h"
 
@@ -12,9 +13,13 @@ namespace tamp::idan {
 
 struct TransitionResult {
   enum class Kind : std::uint8_t {
-    kExecuted,            ///< a candidate executed: the workspace is new_configuration
-    kNoMotion,            ///< no motion realises the actions here: the arc is infeasible
-    kAllExecutionsFailed  ///< candidates existed but every execution failed: NULL
+    kExecuted,  ///< a candidate executed: the workspace is new_configuration
+    /// The actions cannot be grounded here (an argument, an arm, a precondition): the arc is
+    /// infeasible in this graph.
+    kNoMotion,
+    /// NULL: no candidate motion (P empty), or every execution failed; with no other optimal
+    /// transition executed, the loop grows a new graph from the same configuration.
+    kAllExecutionsFailed
   };
   Kind kind = Kind::kNoMotion;
   ConfigurationId new_configuration = 0;

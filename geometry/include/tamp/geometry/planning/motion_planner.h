@@ -35,6 +35,9 @@ struct PlanRequest {
   /// GCC 12 warns falsely on std::optional<Eigen::VectorXd>.)
   Eigen::VectorXd goal_joints;
   std::vector<Eigen::Isometry3d> goal_poses;  ///< tool poses in the world; any one will do
+  /// More goal configurations (the agent's joints, as goal_joints); any one will do, invalid
+  /// ones are left out (InvalidGoal when no goal of any kind is left).
+  std::vector<Eigen::VectorXd> goal_states;
   std::string planner = "RRTConnect";
   double time_limit = 1.0;  ///< seconds for the planner (IK and simplification not included)
   bool simplify = false;
@@ -53,6 +56,8 @@ struct PlanResult {
   std::uint64_t collision_checks = 0;  ///< isValid calls of this attempt (IK filter included)
   int goal_configurations = 0;
   double path_length = 0.0;  ///< joint-space length of the agent's path
+  /// Which goal the path reached: its index in goal_states, or -1 (goal_joints or a pose).
+  int goal_state = -1;
   bool solved() const { return status == PlanStatus::Solved; }
 };
 

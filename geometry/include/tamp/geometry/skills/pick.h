@@ -10,6 +10,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/simulation/simulator.h"
@@ -22,6 +23,22 @@ struct PickOptions {
   GraspOptions grasp;
   double lift = 0.10;  ///< m, straight up after the grasp
 };
+
+/// A planned pick: the free motion from the robot's state to the pre-grasp configuration of
+/// `grasp` (all variables, start first), the grasp configuration it approaches straight, and its
+/// cost (the path's joint-space length), as an in-the-loop simulation plans it before execution.
+struct PickMotion {
+  Grasp grasp;
+  std::vector<Eigen::VectorXd> path;
+  Eigen::VectorXd at;
+  double cost = 0.0;
+};
+
+/// Carries out a planned pick in `sim`: the path, the straight approach, the grasp (`fails` asked
+/// once) and the lift; no OMPL query. The robot must be at motion.path.front() (arm joints).
+ActionResult executePick(Simulator& sim, const std::string& agent, const std::string& object,
+                         const PickMotion& motion, const PickOptions& options, std::mt19937_64& rng,
+                         const std::function<bool()>& fails = {});
 
 /// Picks `object` with `agent`. `rng` samples grasps and IK, `next_seed` seeds each OMPL attempt,
 /// `fails` is asked once, when the gripper closes, whether this execution fails.

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "tamp/domains/clutter/clutter_problem.h"
 #include "tamp/domains/clutter/clutter_world.h"
@@ -21,6 +22,9 @@ struct ClutterBackendOptions {
   bool failures = false;
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;
+  /// The geometric world's OMPL planner (geometry::MotionPlanner::plannerNames()): the paper's
+  /// RRT by default, or RRTConnect; the symbolic world has none.
+  std::string motion_planner = "RRT";
   ExecutionObserver after_execution;  ///< empty: none
 };
 

@@ -20,7 +20,11 @@ struct ClutterRunConfig {
   ClutterInstanceOptions instance;  ///< what runClutterIdan(config) generates
   bool failures = false;            ///< the execution-failure model on or off
   FailureModel failure_model = FailureModel::experiments();
-  int candidates = 2;                ///< candidate motions per transition (Workflow 1's P)
+  int candidates = 2;                  ///< candidate motions per transition (Workflow 1's P)
+  std::string motion_planner = "RRT";  ///< the geometric world's OMPL planner (clutter_backend.h)
+  /// TMP-IDAN: the motion planner, not the blocking relation, decides once per configuration
+  /// whether the target has a grasp (clutter_idan_interface.h); the PDDL loop has no such query.
+  bool target_by_motion = false;
   std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
   /// TMP-IDAN's task planning (graph + search + knowledge base) for the whole run, seconds;
   /// <= 0: none. The PDDL planner's is PddlPlannerConfig::time_limit_s (`tamp run --time-limit`

@@ -51,6 +51,10 @@ class ClutterMotionPlanner {
   virtual double seconds() const = 0;
   /// Failed motion queries by cause (the run record's mp_failures); empty when not counted.
   virtual std::map<std::string, std::size_t> failureCounts() const { return {}; }
+  /// Whether simulate() plans grasps against the real scene, so that it, not the blocking
+  /// relation, decides whether a grasp of the target has a motion (the geometric world); the
+  /// symbolic world's feasibility is the relation itself.
+  virtual bool decidesGraspFeasibility() const { return false; }
   /// Why the last simulate() that returned 0 found no motion for its grasp or push; nothing
   /// when it stopped before planning (a precondition failed) or the planner cannot tell (the
   /// symbolic world, whose feasibility is the blocking relation itself).

@@ -5,6 +5,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "tamp/domains/clutter/geometric_clutter_world.h"
@@ -14,24 +15,40 @@
 namespace tamp::domains::clutter {
 
 /// The in-the-loop simulation of Workflow 1 on geometry: the symbolic preconditions of every
-/// primitive (the blocking relation comes from geometry, so a blocked object has no motion), and
-/// for a grasp or a push real OMPL queries in the world's current scene: `candidates`
-/// RRTConnect attempts (distinct seeds, time bound per attempt, timedPlannerTerminationCondition
-/// inside geometry's MotionPlanner) from the robot's current state to the object's pre-grasp
-/// poses, or to the hover configurations of the pushes the world would try; the solved ones are
-/// the candidate motions (0: no motion). A query without motion tells what was in the way
-/// (lastObstruction): for a grasp, the objects the arm touches at its best grasp angle now
-/// (geometry/arm_obstruction.h); for a push, the objects on its least obstructed path. That
-/// reasoning is geometric and its time counts as motion planning.
+/// primitive without the blocking relation (ClutterState::possible: whether a grasp has a motion
+/// is for the geometry to say), and for a grasp or a push real OMPL queries in the world's current
+/// scene: `candidates` attempts of the world's planner (RRT by default, as the paper; RRTConnect as
+/// an option; distinct seeds, time bound per attempt, timedPlannerTerminationCondition inside
+/// geometry's MotionPlanner) from the robot's current state. A grasp plans to the pick skill's own
+/// goals (a pre-grasp in each collision-free grasp's IK branch, pick.h; the straightest grasps
+/// first, the next angle only when no attempt reached these, as the pick orders them), so each
+/// solution is a complete pick motion: FBT sorts them by cost (the path's joint-space length over
+/// the arm's joints) and offers them to the world, which executes them in that order instead of
+/// planning the pick again (GeometricClutterWorld::offerPicks); the motion is planned, and counted,
+/// once. A push plans to the hover configurations of the pushes the world would try; the push is
+/// planned again when executed. The solved attempts are the candidate motions (0: no motion). Only
+/// the transition's first grasp or push is simulated; a place or hand-over is planned when
+/// executed.
+///
+/// The seeds of a query are a function of (run seed, primitive kind, object, arm, n-th query on
+/// them), not of how many queries the planner made before, so two planners that ask for the same
+/// motion in the same configuration get the same plans (and the world's failure draws are per
+/// (kind, object, n-th execution) too).
+///
+/// A query without motion tells what was in the way (lastObstruction): for a grasp, the objects
+/// the arm touches at its best grasp angle now (geometry/arm_obstruction.h); for a push, the
+/// objects on its least obstructed path. That reasoning is geometric and its time counts as
+/// motion planning.
 class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
  public:
-  GeometricClutterMotionPlanner(const GeometricClutterWorld& world, GeometricMotionStats& stats,
+  GeometricClutterMotionPlanner(GeometricClutterWorld& world, GeometricMotionStats& stats,
                                 int candidates = 2);
   int simulate(const std::vector<Primitive>& plan, const ClutterState& state) override;
   std::size_t attempts() const override { return stats_.attempts; }
   double seconds() const override { return stats_.seconds; }
   std::map<std::string, std::size_t> failureCounts() const override;
   std::optional<MotionObstruction> lastObstruction() const override { return obstruction_; }
+  bool decidesGraspFeasibility() const override { return true; }
 
  private:
   /// Side grasps of `o` by `agent` in `now` whose IK solutions touch nothing but `o`.
@@ -46,6 +63,8 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h).
   MotionObstruction armObstruction(const geometry::PlanningContext& now, const Primitive& p,
                                    std::mt19937_64& rng);
+  /// Seeds the next query on p from (run seed, kind, object, arm, n-th query on them).
+  void beginQuery(const Primitive& p);
   int planGrasp(const Primitive& p);
   int planPush(const Primitive& p);
   /// Counts the failure of a query whose attempts all ended in `status` (not Solved).
@@ -53,10 +72,12 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   /// `now` with the agent's gripper open, as for a grasp.
   static geometry::PlanningContext opened(geometry::PlanningContext now,
                                           const geometry::Agent& agent);
-  const GeometricClutterWorld& world_;
+  GeometricClutterWorld& world_;  ///< also receives the planned picks (offerPicks)
   GeometricMotionStats& stats_;
   int candidates_;
-  geometry::SeedStream seeds_;                    ///< of every query (the .cpp names them)
+  geometry::SeedStream seeds_;  ///< of the current query (beginQuery; the .cpp names them)
+  std::uint64_t query_key_ = 0;
+  std::map<std::tuple<PrimitiveKind, ObjectId, Arm>, std::uint64_t> queries_;  ///< n per key
   std::optional<MotionObstruction> obstruction_;  // of the last simulate() without motion
 };
 

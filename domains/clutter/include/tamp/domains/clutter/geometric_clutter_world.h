@@ -5,7 +5,9 @@
 // primitives to skills below, plus its accounting (failure draws, seeds, figures).
 //
 // Primitives:
-// - grasp: the pick skill with the object's closest arm (planned and executed).
+// - grasp: the pick skill with the object's closest arm: the plans the motion planner's
+//   simulation offered (offerPicks), cheapest first, without planning again; planned and
+//   executed by the skill when none was offered for this configuration.
 // - place_in_storage: the place skill by the right arm into the storage area on the table, then
 //   the retreat skill back to the start configuration.
 // - hand_over: NOT a dual-arm motion. Modelled through a hand-over spot on the table both arms
@@ -42,6 +44,7 @@
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/simulation/scene_perception.h"
 #include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/push_by_sweep.h"
 #include "tamp/geometry/skills/skill_result.h"
 
@@ -81,6 +84,9 @@ struct GeometricMotionStats {
 struct GeometricWorldOptions {
   double time_limit = 1.0;  ///< s per OMPL attempt (the paper's 1 s)
   int attempts = 3;         ///< OMPL attempts per grasp / place pose at execution
+  /// The OMPL planner of in-the-loop queries (MotionPlanner::plannerNames()): the paper's RRT,
+  /// or RRTConnect.
+  std::string planner = "RRT";
 };
 
 class GeometricClutterWorld final : public ClutterWorld {
@@ -95,6 +101,20 @@ class GeometricClutterWorld final : public ClutterWorld {
   const ClutterState& state() const override { return state_; }
   std::size_t executions() const override { return executions_; }
   std::size_t failures() const override { return failed_; }
+
+  /// The in-the-loop simulation's plans of grasp `p` from the current configuration, cheapest
+  /// first (FBT): the next executions of `p` carry them out in this order, without planning
+  /// again, while the configuration is the one they were planned in (a failed pick backs off
+  /// along its path to it). Replaces any plans offered before.
+  void offerPicks(const Primitive& p, std::vector<geometry::PickMotion> motions);
+  /// The offered plans not yet executed, cheapest first (empty when none apply any more).
+  std::vector<geometry::PickMotion> offeredPicks() const {
+    return offered_ && offered_->configuration == executions_ ? offered_->motions
+                                                              : std::vector<geometry::PickMotion>{};
+  }
+  /// The pick motions the grasp executions carried out from offered plans, in order (what
+  /// tests compare with the plans offered).
+  const std::vector<geometry::PickMotion>& executedPicks() const { return executed_picks_; }
 
   /// Objects the simulator reports fallen (off every fixed body and not held).
   std::vector<std::string> fallen() const;
@@ -123,6 +143,8 @@ class GeometricClutterWorld final : public ClutterWorld {
  private:
   /// `fail`: the failure the world drew for this execution, carried out in the simulator.
   bool pick(Arm arm, ObjectId o, bool fail);
+  /// The next offered plan of grasp `p`, carried out; nothing when none applies.
+  std::optional<bool> pickAsPlanned(const Primitive& p, bool fail);
   bool place(const std::string& agent, const geometry::Region& region, bool fail);
   bool handOver(const Primitive& p);
   bool push(Arm arm, ObjectId o, bool fail);
@@ -139,9 +161,22 @@ class GeometricClutterWorld final : public ClutterWorld {
   FailureDraws draws_;
   std::unique_ptr<geometry::Simulator> sim_;
   mutable geometry::ScenePerception perception_;  ///< exact; observing draws no noise
-  std::mt19937_64 pick_rng_;                      ///< grasps and IK of every pick, in turn
-  geometry::SeedStream pick_seeds_;               ///< OMPL seeds of every pick
-  geometry::SeedStream seeds_;  ///< every other query's seeds (the .cpp names them)
+  // The seeds of an execution are functions of (run seed, kind, object, n-th execution of them),
+  // set at the start of each execution: two planners executing the same primitive at the same
+  // point meet the same motions.
+  std::mt19937_64 pick_rng_;         ///< grasps and IK of the picks of this execution
+  geometry::SeedStream pick_seeds_;  ///< OMPL seeds of the picks of this execution
+  geometry::SeedStream exec_seeds_;  ///< the other queries of this execution (the .cpp names them)
+  std::uint64_t exec_key_ = 0;
+  std::map<std::pair<PrimitiveKind, ObjectId>, std::uint64_t> executions_of_;
+  geometry::SeedStream seeds_;  ///< keyed seeds of the run (at: per object, per salt)
+  struct OfferedPicks {
+    Primitive primitive{PrimitiveKind::kGrasp, 0, Arm::kLeft};
+    std::vector<geometry::PickMotion> motions;  ///< cheapest first; used ones erased
+    std::size_t configuration = 0;              ///< executions_ when offered
+  };
+  std::optional<OfferedPicks> offered_;
+  std::vector<geometry::PickMotion> executed_picks_;
   std::vector<std::string> misplaced_;
   std::size_t executions_ = 0;
   std::size_t failed_ = 0;

@@ -1,0 +1,149 @@
+// Workflow 1 on the geometric clutter world: the in-the-loop simulation's plans are what executes
+// (FBT picks the cheapest, a failed execution moves to the next, nothing is planned twice), and a
+// motion query's outcome depends on what it asks, not on what the planner asked before it.
+#include <gtest/gtest.h>
+
+#include <optional>
+
+#include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/clutter/geometric_clutter_instance.h"
+#include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
+#include "tamp/domains/clutter/geometric_clutter_world.h"
+
+namespace tamp::domains::clutter {
+namespace {
+
+namespace tg = tamp::geometry;
+
+// Two free, graspable objects (no blocker) whose closest arm is the right one, in the first seed
+// that has them.
+struct TwoFree {
+  GeometricClutterScene scene;
+  ObjectId first = 0, second = 0;
+};
+std::optional<TwoFree> twoFreeObjects() {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    GeometricClutterOptions o;
+    o.objects = 4;
+    o.seed = seed;
+    GeometricClutterScene g = generateGeometricClutterScene(o);
+    std::vector<ObjectId> free;
+    for (ObjectId i = 0; i < g.instance.objects.size(); ++i)
+      if (g.instance.objects[i].closest_arm == Arm::kRight && !g.instance.objects[i].large &&
+          g.instance.blockers[i].empty())
+        free.push_back(i);
+    if (free.size() >= 2) return TwoFree{std::move(g), free[0], free[1]};
+  }
+  return std::nullopt;
+}
+
+bool samePath(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!a[i].isApprox(b[i], 1e-12)) return false;
+  return true;
+}
+
+TEST(GeometricClutterWorkflow, FbtExecutesTheCheapestSimulatedPlanAndPlansNothingTwice) {
+  const auto found = twoFreeObjects();
+  ASSERT_TRUE(found);
+  const Primitive grasp{PrimitiveKind::kGrasp, found->first, Arm::kRight};
+  GeometricMotionStats stats;
+  // Every grasp execution fails (closes on nothing): the second execution takes the next plan.
+  FailureModel always;
+  always.grasp = 1.0;
+  GeometricClutterWorld world(found->scene, always, 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 3);
+  const int candidates = planner.simulate({grasp}, world.state());
+  ASSERT_GE(candidates, 2);
+  const std::vector<tg::PickMotion> offered = world.offeredPicks();
+  ASSERT_EQ(offered.size(), static_cast<std::size_t>(candidates));
+  for (std::size_t i = 1; i < offered.size(); ++i) EXPECT_LE(offered[i - 1].cost, offered[i].cost);
+  EXPECT_EQ(stats.attempts, 3u);  // the simulation's three attempts
+  const double planned_seconds = stats.seconds;
+
+  EXPECT_FALSE(world.execute(grasp));
+  EXPECT_FALSE(world.execute(grasp));
+  ASSERT_EQ(world.executedPicks().size(), 2u);
+  EXPECT_TRUE(samePath(world.executedPicks()[0].path, offered[0].path));
+  EXPECT_TRUE(samePath(world.executedPicks()[1].path, offered[1].path));
+  // Executing planned nothing: the motion-planning figures are the simulation's.
+  EXPECT_EQ(stats.attempts, 3u);
+  EXPECT_EQ(stats.seconds, planned_seconds);
+  EXPECT_EQ(world.state().location(found->first), Location::kTable);
+}
+
+TEST(GeometricClutterWorkflow, FbtPlanSucceedsWithTheArmWhereThePlanEnds) {
+  const auto found = twoFreeObjects();
+  ASSERT_TRUE(found);
+  const Primitive grasp{PrimitiveKind::kGrasp, found->first, Arm::kRight};
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(found->scene, FailureModel::none(), 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 2);
+  ASSERT_GT(planner.simulate({grasp}, world.state()), 0);
+  const std::vector<tg::PickMotion> offered = world.offeredPicks();
+  const std::size_t attempts = stats.attempts;
+  ASSERT_TRUE(world.execute(grasp));
+  EXPECT_EQ(world.state().location(found->first), Location::kRightHand);
+  ASSERT_EQ(world.executedPicks().size(), 1u);
+  EXPECT_TRUE(samePath(world.executedPicks()[0].path, offered.front().path));
+  EXPECT_EQ(stats.attempts, attempts);
+  EXPECT_TRUE(world.offeredPicks().empty());  // used: the configuration changed
+}
+
+TEST(GeometricClutterWorkflow, TheSameGraspGetsTheSameMotionAndFailureWhateverCameBefore) {
+  // Two runs on one scene (TMP-IDAN's and PDDL's, say): the first asked about another object
+  // before, the second did not. The grasp both then try is the same query, with the same seeds:
+  // the same plans, and the same failure draw when executed.
+  const auto found = twoFreeObjects();
+  ASSERT_TRUE(found);
+  const Primitive other{PrimitiveKind::kGrasp, found->second, Arm::kRight};
+  const Primitive grasp{PrimitiveKind::kGrasp, found->first, Arm::kRight};
+  FailureModel failures = FailureModel::experiments();
+  GeometricMotionStats stats_a, stats_b;
+  GeometricClutterWorld world_a(found->scene, failures, 1, stats_a);
+  GeometricClutterWorld world_b(found->scene, failures, 1, stats_b);
+  GeometricClutterMotionPlanner planner_a(world_a, stats_a, 2);
+  GeometricClutterMotionPlanner planner_b(world_b, stats_b, 2);
+  ASSERT_GT(planner_a.simulate({other}, world_a.state()), 0);
+  ASSERT_GT(planner_a.simulate({other}, world_a.state()), 0);
+  const int a = planner_a.simulate({grasp}, world_a.state());
+  const int b = planner_b.simulate({grasp}, world_b.state());
+  ASSERT_GT(a, 0);
+  ASSERT_EQ(a, b);
+  const auto offered_a = world_a.offeredPicks(), offered_b = world_b.offeredPicks();
+  ASSERT_EQ(offered_a.size(), offered_b.size());
+  for (std::size_t i = 0; i < offered_a.size(); ++i) {
+    EXPECT_TRUE(samePath(offered_a[i].path, offered_b[i].path)) << "plan " << i;
+    EXPECT_EQ(offered_a[i].cost, offered_b[i].cost);
+  }
+  for (int n = 0; n < a; ++n) {
+    const bool ok_a = world_a.execute(grasp);
+    EXPECT_EQ(ok_a, world_b.execute(grasp)) << "execution " << n;
+    if (ok_a) break;
+  }
+  EXPECT_EQ(world_a.state().location(found->first), world_b.state().location(found->first));
+}
+
+TEST(GeometricClutterWorkflow, WithTargetByMotionTheMotionPlannerDecidesTheTargetsGrasp) {
+  // 8 objects, seed 1: the relation calls the target blocked by two objects. Asked once per
+  // configuration, the motion planner finds its grasp with both still on the table.
+  ClutterRunConfig c;
+  c.instance.objects = 8;
+  c.instance.seed = 1;
+  const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
+  ASSERT_FALSE(blockingSet(problem.instance, problem.instance.target).empty());
+  c.target_by_motion = true;
+  const RunRecord asked = runClutterIdan(problem, c);
+  ASSERT_EQ(asked.status, RunStatus::kSolved);
+  EXPECT_LT(asked.objects_rearranged, asked.blocking_set_size);
+  EXPECT_EQ(asked.depth, asked.objects_rearranged + 1 + asked.retry_graphs);
+  EXPECT_EQ(asked.planner_options.at("target_by_motion"), "true");
+  c.target_by_motion = false;  // the relation decides: its blocking set leaves the table first
+  const RunRecord relation = runClutterIdan(problem, c);
+  ASSERT_EQ(relation.status, RunStatus::kSolved);
+  EXPECT_EQ(relation.objects_rearranged, relation.blocking_set_known);
+}
+
+}  // namespace
+}  // namespace tamp::domains::clutter
