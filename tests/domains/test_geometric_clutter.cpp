@@ -244,7 +244,12 @@ TEST(GeometricClutterWorld, TheGeometryDecidesWhetherABlockedTargetHasAMotion) {
     GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
     GeometricClutterMotionPlanner planner(world, stats, 2);
     const Primitive grasp{PrimitiveKind::kGrasp, t, g.instance.objects[t].closest_arm};
-    const int candidates = planner.simulate({grasp}, world.state());
+    // The relation alone says no motion; over a relation without the target's blockers the
+    // geometry decides.
+    EXPECT_EQ(planner.simulate({grasp}, world.state()), 0);
+    ClutterInstance unblocked = g.instance;
+    unblocked.blockers[t].clear();
+    const int candidates = planner.simulate({grasp}, world.state().over(unblocked));
     if (candidates == 0) {
       ASSERT_TRUE(planner.lastObstruction());
       EXPECT_EQ(planner.lastObstruction()->primitive.object, t);

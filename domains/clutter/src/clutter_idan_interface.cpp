@@ -83,7 +83,16 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
   if (!plan) return idan::TransitionResult::noMotion();
   if (asks_target) target_asked_in_ = kb_.configuration();
 
-  const int candidates = planner_.simulate(*plan, kb_.state());
+  int candidates = 0;
+  if (asks_target) {
+    // The motion planner checks the relation's preconditions too: it is asked over a copy of the
+    // relation in which nothing blocks the target, so that the geometry alone decides.
+    ClutterInstance unblocked = kb_.instance();
+    unblocked.blockers[unblocked.target].clear();
+    candidates = planner_.simulate(*plan, kb_.state().over(unblocked));
+  } else {
+    candidates = planner_.simulate(*plan, kb_.state());
+  }
   if (candidates == 0) {
     // P is empty: the answer is NULL, and the loop grows a new graph from this configuration
     // (paper 6.1.1/6.2: "due to motion planning failure, a new graph is expanded"), whatever the

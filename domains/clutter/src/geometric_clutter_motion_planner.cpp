@@ -284,7 +284,7 @@ int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
   int candidates = candidates_;
   bool first_motion = true;
   for (const Primitive& p : plan) {
-    if (!scratch.possible(p)) {
+    if (!scratch.applicable(p)) {
       ++stats_.attempts;  // one query that found nothing
       return 0;
     }

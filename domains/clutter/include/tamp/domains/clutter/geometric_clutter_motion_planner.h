@@ -15,20 +15,21 @@
 namespace tamp::domains::clutter {
 
 /// The in-the-loop simulation of Workflow 1 on geometry: the symbolic preconditions of every
-/// primitive without the blocking relation (ClutterState::possible: whether a grasp has a motion
-/// is for the geometry to say), and for a grasp or a push real OMPL queries in the world's current
-/// scene: `candidates` attempts of the world's planner (RRT by default, as the paper; RRTConnect as
-/// an option; distinct seeds, time bound per attempt, timedPlannerTerminationCondition inside
-/// geometry's MotionPlanner) from the robot's current state. A grasp plans to the pick skill's own
-/// goals (a pre-grasp in each collision-free grasp's IK branch, pick.h; the straightest grasps
-/// first, the next angle only when no attempt reached these, as the pick orders them), so each
-/// solution is a complete pick motion: FBT sorts them by cost (the path's joint-space length over
-/// the arm's joints) and offers them to the world, which executes them in that order instead of
-/// planning the pick again (GeometricClutterWorld::offerPicks); the motion is planned, and counted,
-/// once. A push plans to the hover configurations of the pushes the world would try; the push is
-/// planned again when executed. The solved attempts are the candidate motions (0: no motion). Only
-/// the transition's first grasp or push is simulated; a place or hand-over is planned when
-/// executed.
+/// primitive on the state's relation (a blocked object has no motion; a caller that wants the
+/// geometry alone to decide passes a state over a relation without those blockers, as TMP-IDAN's
+/// interface does for the target), and for a grasp or a push real OMPL queries in the world's
+/// current scene: `candidates` attempts of the world's planner (RRT by default, as the paper;
+/// RRTConnect as an option; distinct seeds, time bound per attempt,
+/// timedPlannerTerminationCondition inside geometry's MotionPlanner) from the robot's current
+/// state. A grasp plans to the pick skill's own goals (a pre-grasp in each collision-free grasp's
+/// IK branch, pick.h; the straightest grasps first, the next angle only when no attempt reached
+/// these, as the pick orders them), so each solution is a complete pick motion: FBT sorts them by
+/// cost (the path's joint-space length over the arm's joints) and offers them to the world, which
+/// executes them in that order instead of planning the pick again
+/// (GeometricClutterWorld::offerPicks); the motion is planned, and counted, once. A push plans to
+/// the hover configurations of the pushes the world would try; the push is planned again when
+/// executed. The solved attempts are the candidate motions (0: no motion). Only the transition's
+/// first grasp or push is simulated; a place or hand-over is planned when executed.
 ///
 /// The seeds of a query are a function of (run seed, primitive kind, object, arm, n-th query on
 /// them), not of how many queries the planner made before, so two planners that ask for the same
