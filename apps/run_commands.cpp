@@ -25,6 +25,7 @@
 #include "tamp/common/stopwatch.h"
 #include "tamp/common/text_file.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -63,6 +64,12 @@ int validate(const RunOptions& o) {
     printError("tamp: --planner " + o.planner + ": " + plannerChoices());
     return kExitUsage;
   }
+  if (!o.scene.empty() && o.world != domains::WorldKind::kGeometric) {
+    printError("tamp: --scene " + o.scene +
+               ": a scene file is a geometric problem (--world "
+               "geometric)");
+    return kExitUsage;
+  }
   if (o.world == domains::WorldKind::kGeometric && o.objects > kMaxGeometricObjects) {
     printError("tamp: --objects " + std::to_string(o.objects) +
                ": the geometric world takes at most " + std::to_string(kMaxGeometricObjects) +
@@ -87,12 +94,22 @@ RunRecord runOne(const RunOptions& o) {
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
-  const clutter::ClutterProblem problem = clutter::makeClutterProblem(o.world, config.instance);
-  if (o.planner == "idan") return clutter::runClutterIdan(problem, config);
-  clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
-  planner.time_limit_s = o.time_limit_s;
-  planner.max_replans = o.depth_limit;
-  return clutter::runClutterPddl(problem, config, planner);
+  const clutter::ClutterProblem problem =
+      o.scene.empty()
+          ? clutter::makeClutterProblem(o.world, config.instance)
+          : clutter::ClutterProblem(std::make_shared<const clutter::GeometricClutterScene>(
+                clutter::loadGeometricClutterScene(o.scene, o.seed)));
+  RunRecord r;
+  if (o.planner == "idan") {
+    r = clutter::runClutterIdan(problem, config);
+  } else {
+    clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
+    planner.time_limit_s = o.time_limit_s;
+    planner.max_replans = o.depth_limit;
+    r = clutter::runClutterPddl(problem, config, planner);
+  }
+  if (!o.scene.empty()) r.planner_options["scene"] = o.scene;
+  return r;
 }
 
 // The record of a run that produced none itself (an exception, a crashed or killed child):
@@ -266,8 +283,9 @@ int runRun(const RunOptions& options) {
   try {
     OutputFile sink(options.out, OutputFile::Mode::kAppend);
     const std::string what = "tamp run: " + options.planner + " on " +
-                             std::to_string(options.objects) + " objects, seed " +
-                             std::to_string(options.seed) + ", " +
+                             (options.scene.empty() ? std::to_string(options.objects) + " objects"
+                                                    : "scene " + options.scene) +
+                             ", seed " + std::to_string(options.seed) + ", " +
                              std::string(domains::toString(options.world)) + " world";
     if (options.world == domains::WorldKind::kGeometric)
       std::cerr << what << ": started (motion planning takes minutes at 32 objects)" << std::endl;

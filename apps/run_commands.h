@@ -29,6 +29,9 @@ struct RunOptions {
   bool count_states = false;  ///< PDDL: reachable states of the first ground task
   std::int64_t count_states_limit = 1'000'000;
   std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout
+  /// A hand-built geometric scene file (run only; replaces --objects, the seed still seeds the
+  /// queries and failures); empty: the seeded generator.
+  std::string scene;
 };
 /// One run; exit code 0 when solved, 4 unsolved, 5 limit.
 int runRun(const RunOptions& options);

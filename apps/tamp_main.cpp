@@ -235,6 +235,10 @@ int main(int argc, char** argv) {
       cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")
           ->capture_default_str()
           ->check(integerIn(0, kMaxU64));
+      cmd->add_option("--scene", o.scene,
+                      "Geometric clutter: a hand-built scene file (JSON: robot, table, objects, "
+                      "target, storage and hand-over regions; domains/clutter/scenes/) instead of "
+                      "the seeded generator; --objects is then the file's");
     }
     cmd->add_flag("--failures", o.failures,
                   "Turn on the seeded execution-failure model (grasp/push 0.3, place/hand-over 0.1 "

@@ -13,6 +13,7 @@
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/robot/kinematic_chain.h"
 #include "tamp/geometry/robot/robot_library.h"
+#include "tamp/geometry/scene/scene_json.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
 
 namespace tamp::domains::clutter {
@@ -146,15 +147,69 @@ ClutterInstance clutterInstanceFromScene(const tg::PlanningContext& context,
   return inst;
 }
 
+namespace {
+
+// The grasps 5.2.1 discretises, from the options.
+tg::GraspOptions graspOf(const GeometricClutterOptions& options) {
+  tg::GraspOptions grasp;
+  grasp.angle_count = options.grasp_angles;
+  grasp.min_angle = -options.max_grasp_angle;
+  grasp.max_angle = options.max_grasp_angle;
+  grasp.clearance = 0.02;
+  return grasp;
+}
+
+}  // namespace
+
+GeometricClutterScene loadGeometricClutterScene(const std::string& path, std::uint64_t seed,
+                                                const std::string& robots_dir) {
+  tg::SceneFile file = tg::loadSceneFile(path);
+  auto fail = [&](const std::string& field, const std::string& what) {
+    throw tg::GeometryError(path + ": " + field + ": " + what);
+  };
+  if (!file.robot)
+    fail("robot", "missing (required field: {\"model\": \"baxter\", \"pose\": ...})");
+  if (file.robot->model != "baxter")
+    fail("robot.model",
+         "expected baxter (the clutter domain's dual-arm robot), got '" + file.robot->model + "'");
+  GeometricClutterScene g;
+  g.robot = tg::loadRobot("baxter", robots_dir.empty() ? defaultRobotsDir() : robots_dir);
+  g.robot_base = file.robot->base;
+  g.robot_state = g.robot->defaultState();
+  g.grasp = graspOf(GeometricClutterOptions{});
+  g.scene = std::move(file.scene);
+  const auto table = std::find_if(g.scene.fixed.begin(), g.scene.fixed.end(),
+                                  [](const tg::Body& b) { return b.name == "table"; });
+  if (table == g.scene.fixed.end()) fail("fixed", "expected a body named \"table\"");
+  // The table first: the regions' surface and the world's support are looked up there.
+  std::rotate(g.scene.fixed.begin(), table, table + 1);
+  for (const char* name : {"table_top", "storage", "handover"})
+    if (!g.scene.findRegion(name))
+      fail("regions", std::string("expected a region named \"") + name + "\"");
+  g.storage = *g.scene.findRegion("storage");
+  g.handover = *g.scene.findRegion("handover");
+  std::string target;
+  for (std::size_t i = 0; i < g.scene.movable.size(); ++i)
+    if (g.scene.movable[i].target) {
+      if (!target.empty())
+        fail("movable[" + std::to_string(i) + "].target",
+             "a second target (expected exactly one, '" + target + "' is the first)");
+      target = g.scene.movable[i].name;
+    }
+  if (target.empty()) fail("movable", "expected one object with \"target\": true");
+  const tg::PlanningContext context = startContext(g);
+  if (tooLarge(context, *g.scene.findBody(target), g.grasp))
+    fail("movable", "the target '" + target + "' is too large for a side grasp of the gripper");
+  g.instance = clutterInstanceFromScene(context, target, g.grasp, seed);
+  return g;
+}
+
 GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOptions& options) {
   GeometricClutterScene g;
   g.robot =
       tg::loadRobot("baxter", options.robots_dir.empty() ? defaultRobotsDir() : options.robots_dir);
   g.robot_state = g.robot->defaultState();
-  g.grasp.angle_count = options.grasp_angles;
-  g.grasp.min_angle = -options.max_grasp_angle;
-  g.grasp.max_angle = options.max_grasp_angle;
-  g.grasp.clearance = 0.02;
+  g.grasp = graspOf(options);
 
   // The table top at the height of Baxter's base frame. (baxter.urdf's header gives -0.155 as
   // the usual table, but the model's pedestal box reaches z = -0.062 and x = 0.42: side grasps at

@@ -148,7 +148,7 @@ json bodyJson(const Body& b) {
 
 }  // namespace
 
-Scene sceneFromJson(const std::string& json_text, const std::string& source) {
+SceneFile sceneFileFromJson(const std::string& json_text, const std::string& source) {
   json root;
   try {
     root = json::parse(json_text);
@@ -178,17 +178,34 @@ Scene sceneFromJson(const std::string& json_text, const std::string& source) {
     for (std::size_t i = 0; i < arr.size(); ++i)
       scene.regions.push_back(in.region(arr[i], "regions[" + std::to_string(i) + "]"));
   }
-  return scene;
+  SceneFile file{std::move(scene), std::nullopt};
+  if (root.contains("robot")) {
+    const json& r = root["robot"];
+    SceneRobot robot;
+    robot.model = in.string(in.field(r, "model", "robot"), "robot.model");
+    if (robot.model.empty()) in.fail("robot.model", "expected a robot name, e.g. baxter");
+    robot.base = in.pose(in.field(r, "pose", "robot"), "robot.pose");
+    file.robot = std::move(robot);
+  }
+  return file;
 }
 
-Scene loadScene(const std::string& path) {
+Scene sceneFromJson(const std::string& json_text, const std::string& source) {
+  return sceneFileFromJson(json_text, source).scene;
+}
+
+SceneFile loadSceneFile(const std::string& path) {
   std::string text;
   try {
     text = common::readTextFile(path);
   } catch (const common::FileReadError& e) {
     throw GeometryError(std::string(e.what()) + " (scene file)");
   }
-  return sceneFromJson(text, path);
+  return sceneFileFromJson(text, path);
+}
+
+Scene loadScene(const std::string& path) {
+  return loadSceneFile(path).scene;
 }
 
 std::string sceneToJson(const Scene& scene) {

@@ -70,6 +70,14 @@ geometry::SeedStream clutterSeeds(std::uint64_t base);
 /// A seeded scene and its instance: the same options give the same problem.
 GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOptions& options);
 
+/// A hand-built scene from a scene file (geometry/scene_json.h) with `robot` (model "baxter",
+/// its base pose), a fixed body "table" with the region "table_top", the regions "storage" and
+/// "handover", and exactly one movable object marked `"target": true` that is not too large to
+/// grasp. `seed` seeds the instance's blocking test and the run's queries. Throws GeometryError
+/// naming the file and the field for what is missing or wrong.
+GeometricClutterScene loadGeometricClutterScene(const std::string& path, std::uint64_t seed,
+                                                const std::string& robots_dir = "");
+
 /// The ClutterInstance of the context's scene (objects = scene.movable in order; target named
 /// `target`): closest arms, large objects (no side grasp fits the gripper), blockers by 5.2.1
 /// kept acyclic as described above. Throws std::invalid_argument when `target` is not a movable
