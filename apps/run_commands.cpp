@@ -80,7 +80,16 @@ int validate(const RunOptions& o) {
   return kExitOk;
 }
 
-RunRecord runOne(const RunOptions& o) {
+// The scene file's problem (--scene), read before the run starts so that a bad file is one
+// error line; null without a scene file.
+std::shared_ptr<const clutter::GeometricClutterScene> sceneOf(const RunOptions& o) {
+  if (o.scene.empty()) return nullptr;
+  return std::make_shared<const clutter::GeometricClutterScene>(
+      clutter::loadGeometricClutterScene(o.scene, o.seed));
+}
+
+RunRecord runOne(const RunOptions& o,
+                 std::shared_ptr<const clutter::GeometricClutterScene> scene = nullptr) {
   // Fault injection for the tests of the internal_error record: a run that throws the way a bug
   // would, on the seed the variable names.
   if (const char* seed = std::getenv("TAMP_TEST_THROW_SEED");
@@ -94,11 +103,10 @@ RunRecord runOne(const RunOptions& o) {
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
+  if (!scene) scene = sceneOf(o);
   const clutter::ClutterProblem problem =
-      o.scene.empty()
-          ? clutter::makeClutterProblem(o.world, config.instance)
-          : clutter::ClutterProblem(std::make_shared<const clutter::GeometricClutterScene>(
-                clutter::loadGeometricClutterScene(o.scene, o.seed)));
+      scene ? clutter::ClutterProblem(std::move(scene))
+            : clutter::makeClutterProblem(o.world, config.instance);
   RunRecord r;
   if (o.planner == "idan") {
     r = clutter::runClutterIdan(problem, config);
@@ -281,6 +289,7 @@ int runRun(const RunOptions& options) {
       seed != nullptr && std::to_string(options.seed) == seed)
     std::abort();
   try {
+    auto scene = sceneOf(options);
     OutputFile sink(options.out, OutputFile::Mode::kAppend);
     const std::string what = "tamp run: " + options.planner + " on " +
                              (options.scene.empty() ? std::to_string(options.objects) + " objects"
@@ -292,7 +301,7 @@ int runRun(const RunOptions& options) {
     RunRecord r;
     {
       const Heartbeat heartbeat(what, std::chrono::seconds(30));
-      r = runOne(options);
+      r = runOne(options, std::move(scene));
     }
     domains::writeJsonLine(sink.stream(), r);
     sink.close();

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "cli_runner.h"
@@ -112,6 +113,39 @@ TEST(CliBadInput, EmptyFilesAndFoldersAreNamedForWhatTheyAre) {
   const std::string empty = ::testing::TempDir() + "/empty.graph";
   std::ofstream{empty};
   expectRefused("graph check " + empty, 3, empty + ":1: the file is empty");
+}
+
+// The real-Baxter scene file with `edit` applied to its text (search -> replace), written to
+// the test's folder; the path.
+std::string editedScene(const std::string& name, const std::string& search,
+                        const std::string& replace) {
+  std::ifstream in(TAMP_DOMAINS_DIR "/clutter/scenes/real_baxter.json");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = text.find(search);
+  EXPECT_NE(at, std::string::npos) << search;
+  if (at != std::string::npos) text.replace(at, search.size(), replace);
+  const std::string path = ::testing::TempDir() + "/" + name + ".json";
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(CliBadInput, SceneFilesNameTheFileAndTheField) {
+  const std::string run = "run --planner idan --scene ";
+  const std::string robot = editedScene("no_robot", "\"robot\"", "\"robots\"");
+  expectRefused(run + robot, 3, robot + ": robot: missing");
+  const std::string model = editedScene("pr2", "\"model\": \"baxter\"", "\"model\": \"pr2\"");
+  expectRefused(run + model, 3, model + ": robot.model: expected baxter");
+  const std::string no_target = editedScene("no_target", "\"target\": true", "\"target\": false");
+  expectRefused(run + no_target, 3, no_target + ": movable: expected one object with");
+  const std::string radius = editedScene("radius", "\"radius\": 0.016", "\"radius\": -1");
+  expectRefused(run + radius, 3, radius + ": movable[0].shape.radius: expected a positive number");
+  const std::string storage = editedScene("storage", "\"storage\"", "\"store\"");
+  expectRefused(run + storage, 3, storage + ": regions: expected a region named \"storage\"");
+  const std::string table = editedScene("table", "\"name\": \"table\"", "\"name\": \"desk\"");
+  expectRefused(run + table, 3, table + ": fixed: expected a body named \"table\"");
+  const std::string missing = ::testing::TempDir() + "/no_such_scene.json";
+  expectRefused(run + missing, 3, missing);
+  expectRefused("run --world symbolic --scene " + robot, 2, "a scene file is a geometric problem");
 }
 
 TEST(CliBadInput, DemoAsTheReadmeShowsIt) {

@@ -262,5 +262,34 @@ TEST(GeometricHandOver, AnExchangeNeitherArmCompletesLeavesTheObjectOnTheTable) 
   expectAccountedFor(world);
 }
 
+TEST(GeometricPush, TheRealBaxterSceneFileIsSolvedByBothPlannersWithTheBoxPushed) {
+  // domains/clutter/scenes/real_baxter.json: 7 cylinders and a white box too wide for the
+  // gripper between the left arm and the target; the box must be pushed.
+  const auto g = std::make_shared<const GeometricClutterScene>(
+      loadGeometricClutterScene(TAMP_DOMAINS_DIR "/clutter/scenes/real_baxter.json", 1));
+  const ClutterInstance& inst = g->instance;
+  ASSERT_EQ(inst.objects.size(), 8u);
+  const ObjectId t = idOf(inst, "target_cylinder"), box = idOf(inst, "white_box");
+  EXPECT_EQ(inst.target, t);
+  EXPECT_TRUE(inst.objects[box].large);
+  EXPECT_EQ(std::count_if(inst.objects.begin(), inst.objects.end(),
+                          [](const ClutterObject& o) { return o.large; }),
+            1);
+  const auto& blockers = inst.blockers[t];
+  EXPECT_NE(std::find(blockers.begin(), blockers.end(), box), blockers.end());
+  const ClutterProblem problem(g);
+  ClutterRunConfig c;
+  std::vector<Location> idan_final, pddl_final;
+  const RunRecord idan = runClutterIdan(problem, c, &idan_final);
+  const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("gbfs-ff"), &pddl_final);
+  for (const auto& [r, final] : {std::pair{idan, idan_final}, std::pair{pddl, pddl_final}}) {
+    SCOPED_TRACE(r.planner);
+    EXPECT_EQ(r.status, RunStatus::kSolved);
+    ASSERT_EQ(final.size(), inst.objects.size());
+    EXPECT_TRUE(final[t] == Location::kLeftHand || final[t] == Location::kRightHand);
+    EXPECT_EQ(final[box], Location::kPushedAside);
+  }
+}
+
 }  // namespace
 }  // namespace tamp::domains::clutter

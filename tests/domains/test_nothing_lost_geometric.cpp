@@ -13,10 +13,9 @@ namespace {
 
 TEST(NothingLostGeometric, SmallSeedsWithFailures) {
   std::size_t executions = 0, failed = 0;
-  // Seed 5 is left out: its place_in_storage of cylinder_0 reports success while the simulator
-  // has the object off every fixed body (fallen) after it, a defect of the geometric world's
-  // place that this check finds (the other seeds up to 12 hold).
-  for (std::uint64_t seed : {1, 2, 3, 4, 6, 7}) {
+  // Seed 5 stores cylinder_0 after a hand-over: the retreat after the release must stay in the
+  // arm's IK branch and not plan home through the object (retreat.h), or it sweeps it off.
+  for (std::uint64_t seed : {1, 2, 3, 4, 5, 6, 7}) {
     ClutterRunConfig config = testConfig(4, seed, true);
     NothingLostCheck check(false);
     config.after_execution = [&check](const ClutterWorld& w, const Primitive& p, bool ok) {

@@ -1,5 +1,6 @@
 // The skills without a domain: base navigation on a small floor plan, the in-air dual-arm
-// hand-over on Baxter, and the seed stream every skill's caller draws from.
+// hand-over on Baxter, the place skill's opened-finger check, and the seed stream every skill's
+// caller draws from.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -11,6 +12,7 @@
 #include "tamp/geometry/skills/base_navigation.h"
 #include "tamp/geometry/skills/hand_over.h"
 #include "tamp/geometry/skills/pick.h"
+#include "tamp/geometry/skills/place.h"
 
 namespace tg = tamp::geometry;
 
@@ -114,6 +116,54 @@ TEST(HandOver, TheRightArmTakesTheObjectInTheAir) {
   // Nothing to give now.
   EXPECT_EQ(tg::handOver(sim, "left_arm", "right_arm", at, o, rng, next).status,
             tg::ActionStatus::NotHolding);
+}
+
+TEST(Place, AReleasePoseWhoseOpenedFingersTouchANeighbourIsRefused) {
+  // A side grasp of a cup in front of Baxter's left arm; a neighbour beside the cup, on the
+  // fingers' closing axis, clear of the closed fingers but where they open to.
+  auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
+  tg::Scene scene;
+  tg::Body table;
+  table.name = "table";
+  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
+  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
+  scene.fixed.push_back(table);
+  tg::Body cup;
+  cup.name = "cup";
+  cup.shape = tg::Shape::cylinder(0.015, 0.2);
+  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.1);
+  const tg::PlanningContext free_table =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
+  const tg::Agent& agent = free_table.agent("left_arm");
+  std::mt19937_64 rng(5);
+  tg::GraspOptions grasp;
+  grasp.min_angle = grasp.max_angle = 0.0;
+  grasp.angle_count = 1;
+  const std::vector<tg::Grasp> grasps = tg::sideGrasps(free_table, cup, agent, rng, grasp);
+  ASSERT_FALSE(grasps.empty());
+  const Eigen::Isometry3d tool = grasps.front().tool_pose;
+  const Eigen::Vector3d closing = tool.linear() * agent.spec.gripper->closing_axis;
+
+  // The hand closed (as when it holds the cup), a neighbour `gap` from the tool centre.
+  auto clearWithNeighbourAt = [&](double gap) {
+    tg::Scene with = scene;
+    tg::Body neighbour;
+    neighbour.name = "neighbour";
+    neighbour.shape = tg::Shape::cylinder(0.012, 0.2);
+    neighbour.pose.translation() = tool.translation() + gap * closing;
+    neighbour.pose.translation().z() = 0.1;
+    with.movable.push_back(neighbour);
+    Eigen::VectorXd closed = robot->defaultState();
+    robot->setGripperOpening(agent, 0.0, closed);
+    const tg::PlanningContext context =
+        tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), with, closed);
+    auto checker = context.checker();
+    std::mt19937_64 ik_rng(7);
+    return tg::fingersOpenClear(context, agent, *checker, tool, ik_rng);
+  };
+  EXPECT_FALSE(clearWithNeighbourAt(0.045)) << "the opened finger reaches the neighbour";
+  EXPECT_FALSE(clearWithNeighbourAt(-0.045)) << "on the other finger's side too";
+  EXPECT_TRUE(clearWithNeighbourAt(0.09)) << "a neighbour out of the fingers' reach";
 }
 
 TEST(SeedStream, NamedStreamsShareOneCounter) {

@@ -1,8 +1,11 @@
 #include "tamp/domains/clutter/geometric_clutter_world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
+#include "tamp/geometry/planning/obstacle_identification.h"
+#include "tamp/geometry/scene/table_scene_generator.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
@@ -127,26 +130,56 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
   return ok;
 }
 
+namespace {
+
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                       const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+}  // namespace
+
 bool GeometricClutterWorld::stillBlocks(ObjectId o, const tg::Scene& scene) const {
-  // The instance's blocking test on the objects o blocked that the retrieval still needs (the
-  // target and its blocking set on the table), without its nearer-the-arm rule: a push must not
-  // park the object beside or behind what it blocked, where the rule would drop it but the
-  // gripper would still meet it. Objects the retrieval never grasps do not count: in clutter
-  // there is rarely a spot out of the way of every neighbour.
+  // On the objects o blocked that the retrieval still needs (the target and its blocking set on
+  // the table): o is out of t's way when one of t's feasible grasp angles (5.2.1's step 1, IK
+  // ignoring obstacles) has an approach strip, from t towards the arm as long as the arm is far
+  // and as wide as the end effector, that o's footprint does not meet. The instance's relation
+  // (5.2.1's whole triangle) is what chooses which object to move; a push only has to open one
+  // way in, which is what the grasp's motion query then plans through. Objects the retrieval
+  // never grasps do not count: in clutter there is rarely a spot out of the way of every
+  // neighbour.
   const ClutterInstance& inst = scene_.instance;
   std::mt19937_64 rng(seeds_.at("blocking", o));
   // Judged from the start configuration, as the instance's relation was.
   const auto start =
       tg::PlanningContext::of(scene_.robot, scene_.robot_base, scene, scene_.robot_state);
+  const tg::Body* pushed = scene.findBody(inst.objects[o].name);
+  if (!pushed) return false;
+  const Eigen::Vector2d at = pushed->pose.translation().head<2>();
+  const double radius = tg::footprintRadius(*pushed);
   std::vector<ObjectId> needed = state_.currentBlockingSet();
   needed.push_back(inst.target);
   for (ObjectId t : needed) {
     const auto& b = inst.blockers[t];
     if (state_.location(t) != Location::kTable || std::find(b.begin(), b.end(), o) == b.end())
       continue;
-    const auto now = geometricBlockers(start, inst.objects[t].name, inst.objects[t].closest_arm,
-                                       scene_.grasp, rng, false);
-    if (std::find(now.begin(), now.end(), inst.objects[o].name) != now.end()) return true;
+    const tg::Agent& agent = start.agent(toString(inst.objects[t].closest_arm));
+    const tg::ObstacleIdentification id =
+        tg::identifyObstacles(start, agent, inst.objects[t].name, rng, scene_.grasp);
+    const tg::Body* body = scene.findBody(inst.objects[t].name);
+    if (!body || !id.reachable()) return true;
+    const Eigen::Vector2d c = body->pose.translation().head<2>();
+    const Eigen::Vector2d to_arm = start.chainBase(agent).translation().head<2>() - c;
+    const double phi = std::atan2(to_arm.y(), to_arm.x());
+    bool way_in = false;
+    for (double angle : id.feasible_angles) {
+      const Eigen::Vector2d end =
+          c + to_arm.norm() * Eigen::Vector2d(std::cos(phi + angle), std::sin(phi + angle));
+      if ((way_in = segmentDistance(at, c, end) > radius + id.enlargement)) break;
+    }
+    if (!way_in) return true;
   }
   return false;
 }

@@ -6,6 +6,21 @@
 
 namespace tamp::geometry {
 
+bool fingersOpenClear(const PlanningContext& context, const Agent& agent, CollisionChecker& checker,
+                      const Eigen::Isometry3d& tool_pose, std::mt19937_64& rng) {
+  if (!agent.spec.gripper) return true;
+  // The fingers' world pose follows from the tool pose and the opening alone, so one valid IK
+  // solution of the closed hand decides; without one the motion planner has the last word.
+  IkOptions ik;
+  ik.max_attempts = 10;
+  ik.filter = validIn(agent, context.state, checker);
+  const auto joints = solveIkAt(context, agent, tool_pose, jointsOf(agent, context.state), rng, ik);
+  if (!joints) return true;
+  Eigen::VectorXd open = withJoints(agent, context.state, *joints);
+  context.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+  return checker.isValid(open);
+}
+
 ActionResult place(Simulator& sim, const std::string& agent_name, const Region& region,
                    const PlaceOptions& options, std::mt19937_64& rng,
                    const std::function<std::uint64_t()>& next_seed, bool fail) {
@@ -26,21 +41,35 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
   req.agent = agent_name;
   req.start = ctx.state;
   req.time_limit = options.motion.time_limit;
-  for (const Eigen::Isometry3d& p : placePoses(body, region, others, options.poses, rng)) {
+  auto checker = ctx.checker(options.motion.world());
+  // Spots are drawn first in the same order whatever the check keeps, so a region with room
+  // gets the spots it got without it; the check has its own generator for the same reason.
+  const std::vector<Eigen::Isometry3d> spots =
+      placePoses(body, region, others, options.poses * options.spot_oversampling, rng);
+  std::mt19937_64 finger_rng = rng;
+  int kept = 0;
+  for (const Eigen::Isometry3d& p : spots) {
+    if (kept == options.poses) break;
     // The object stands upright whatever its yaw, so the gripper may come from several sides:
-    // the grasp's approach direction is turned about the vertical to suit the arm.
+    // the grasp's approach direction is turned about the vertical to suit the arm. A release
+    // pose whose opened fingers would touch a neighbour is dropped (it would knock it over).
+    bool any = false;
     for (double yaw : options.yaws) {
       Eigen::Isometry3d object_pose = p;
       object_pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * body.pose.linear();
       object_pose.translation().z() += options.release_height;
-      req.goal_poses.push_back(object_pose * object_to_tool);
+      const Eigen::Isometry3d tool = object_pose * object_to_tool;
+      if (options.check_open_fingers && !fingersOpenClear(ctx, agent, *checker, tool, finger_rng))
+        continue;
+      req.goal_poses.push_back(tool);
+      any = true;
     }
+    kept += any ? 1 : 0;
   }
   if (req.goal_poses.empty()) {
     result.status = ActionStatus::NoPlacePose;
     return result;
   }
-  auto checker = ctx.checker(options.motion.world());
   MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
   AttemptOptions attempts;
   attempts.attempts = options.motion.attempts;

@@ -1,5 +1,8 @@
 #include "tamp/geometry/skills/retreat.h"
 
+#include <algorithm>
+#include <vector>
+
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/planning/planning_context.h"
 
@@ -16,14 +19,35 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
     if (agent.spec.gripper)
       ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
     const Eigen::Isometry3d tool_now = ctx.toolPose(agent, open);
-    Eigen::Isometry3d back = tool_now;
-    if (agent.spec.gripper)
-      back.translation() -=
-          options.back_off * (tool_now.linear() * agent.spec.gripper->approach_axis);
-    back.translation().z() += options.rise;
+    auto checker = ctx.checker(options.motion.world());
+    // The full back-off first, then shorter ones: the first whose end touches no object, else
+    // the first IK reaches (the home plan below gets out of what it still touches).
     std::vector<Eigen::VectorXd> path{open};
-    if (const auto q = solveIkAt(ctx, agent, back, jointsOf(agent, open), rng, options.ik))
-      path.push_back(withJoints(agent, open, *q));
+    std::optional<Eigen::VectorXd> fallback;
+    for (double scale : {1.0, 0.6, 0.3}) {
+      Eigen::Isometry3d back = tool_now;
+      if (agent.spec.gripper)
+        back.translation() -=
+            scale * options.back_off * (tool_now.linear() * agent.spec.gripper->approach_axis);
+      back.translation().z() += scale * options.rise;
+      // In the branch the arm is in: executed as a joint-space line, a jump to another IK
+      // branch would swing the arm through the object it just released.
+      IkOptions ik = options.ik;
+      const Eigen::VectorXd now = jointsOf(agent, open);
+      ik.filter = [&](const Eigen::VectorXd& q) {
+        return (q - now).cwiseAbs().maxCoeff() < options.max_joint_step &&
+               (!options.ik.filter || options.ik.filter(q));
+      };
+      const auto q = solveIkAt(ctx, agent, back, now, rng, ik);
+      if (!q) continue;
+      const Eigen::VectorXd at = withJoints(agent, open, *q);
+      if (checker->isValid(at)) {
+        fallback = at;
+        break;
+      }
+      if (!fallback) fallback = at;
+    }
+    if (fallback) path.push_back(*fallback);
     sim.executePath(path);
   }
   result.status = ActionStatus::Done;
@@ -32,9 +56,15 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
   const Agent& agent = ctx.agent(agent_name);
   CollisionWorld world = ctx.collisionWorld(options.motion.world());
   {
-    // Still touching something (the back-off found no IK): plan out of those contacts.
+    // Still touching something (no back-off got clear): plan out of those contacts, but never
+    // through a movable object: allowed, the arm would sweep it away on its way home.
     auto touching = ctx.checker(world);
-    for (const auto& [a, b] : touching->collidingPairs(ctx.state)) world.allowed.allow(a, b);
+    auto movable = [&](const std::string& name) {
+      return std::any_of(ctx.scene.movable.begin(), ctx.scene.movable.end(),
+                         [&](const Body& b) { return b.name == name; });
+    };
+    for (const auto& [a, b] : touching->collidingPairs(ctx.state))
+      if (!movable(a) && !movable(b)) world.allowed.allow(a, b);
   }
   auto checker = ctx.checker(world);
   MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);

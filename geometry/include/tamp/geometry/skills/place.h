@@ -3,7 +3,9 @@
 // spot of a region (placePoses), the object kept upright and turned about the vertical by a few
 // yaws so that the arm may come from several sides; then the fingers open while the object is
 // still attached (released from between pressed fingers, Bullet pushes it out and tall objects
-// tip over) and the object is released. The caller retreats (retreat.h).
+// tip over) and the object is released. The caller retreats (retreat.h). A release pose whose
+// opened fingers would touch a neighbour is not a goal (fingersOpenClear): in a crowded region
+// they would knock it off its support.
 
 #include <cstdint>
 #include <functional>
@@ -11,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/simulation/simulator.h"
 #include "tamp/geometry/skills/skill_result.h"
 
@@ -27,8 +30,18 @@ struct PlaceOptions {
   int poses = 3;                                                   ///< spots tried in the region
   std::vector<double> yaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5, 1.5};  ///< rad about the vertical
   double release_height = 0.003;  ///< m above the surface at release
+  /// Drop release poses whose opened fingers touch a neighbour (fingersOpenClear).
+  bool check_open_fingers = true;
+  /// Spots drawn per spot kept, so that the check still leaves `poses` spots in a crowded region.
+  int spot_oversampling = 3;
   PlaceFailure failure = PlaceFailure::KeepInHand;
 };
+
+/// Whether the fingers of `agent`, opened at `tool_pose` (closed as in `context.state`), are
+/// clear of everything `checker` sees: decided at one collision-free IK solution of the closed
+/// hand (true when there is none: the motion planner decides that pose).
+bool fingersOpenClear(const PlanningContext& context, const Agent& agent, CollisionChecker& checker,
+                      const Eigen::Isometry3d& tool_pose, std::mt19937_64& rng);
 
 /// Places what `agent` holds in `region`. `rng` samples the spots, `next_seed` seeds each OMPL
 /// attempt; `fail`: this execution fails (options.failure says how).

@@ -1,8 +1,10 @@
 #pragma once
 // The retreat skill: after a release, open the gripper and back the tool off straight along its
-// approach and up (IK, not collision checked: the fingers leave the object first), then, given a
-// home configuration, plan back to it among the objects (an arm left by its object is in the
-// way of the other arm), out of whatever the back-off still touches.
+// approach and up (IK in the arm's current branch; the full back-off, else a shorter one that
+// ends clear of every object, else the first IK reaches), then, given a home configuration,
+// plan back to it among the objects (an arm left by its object is in the way of the other arm),
+// out of whatever fixed body or self contact the back-off still touches, never through a
+// movable object (allowed, the arm would sweep it off the table on its way home).
 
 #include <cstdint>
 #include <functional>
@@ -19,6 +21,8 @@ struct RetreatOptions {
   MotionOptions motion;
   double back_off = 0.08;  ///< m along the approach axis
   double rise = 0.03;      ///< m up
+  /// rad: the largest joint change of the back-off (it is executed as a joint-space line)
+  double max_joint_step = 0.3;
   IkOptions ik = [] {
     IkOptions o;
     o.max_attempts = 10;

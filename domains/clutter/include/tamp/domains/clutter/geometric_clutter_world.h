@@ -108,9 +108,9 @@ class GeometricClutterWorld final : public ClutterWorld {
   std::vector<std::vector<ObjectId>> pushObstructions(Arm arm, ObjectId o) const;
   /// The instance ids of the objects named, in the order given (unknown names skipped).
   std::vector<ObjectId> objectIds(const std::vector<std::string>& names) const;
-  /// The instance's blocking test in `scene` without its nearer-the-arm rule: is `o` still in
-  /// the way of an object the retrieval still needs (the target or its blocking set on the
-  /// table) that the instance lists it as a blocker of?
+  /// Is `o`, where `scene` has it, still in the way of an object the retrieval still needs (the
+  /// target or its blocking set on the table) that the instance lists it as a blocker of: does
+  /// it meet the approach strip of every feasible grasp angle of that object (the .cpp)?
   bool stillBlocks(ObjectId o, const geometry::Scene& scene) const;
   const GeometricClutterScene& scene() const { return scene_; }
   const GeometricWorldOptions& options() const { return options_; }
