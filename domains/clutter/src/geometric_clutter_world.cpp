@@ -184,14 +184,41 @@ bool GeometricClutterWorld::stillBlocks(ObjectId o, const tg::Scene& scene) cons
   return false;
 }
 
+bool GeometricClutterWorld::inTriangle(ObjectId o, const tg::Scene& scene) const {
+  // The instance's blocking test (5.2.1's triangle and the arm's collisions) on the same
+  // objects, without its nearer-the-arm rule.
+  const ClutterInstance& inst = scene_.instance;
+  std::mt19937_64 rng(seeds_.at("blocking", o));
+  const auto start =
+      tg::PlanningContext::of(scene_.robot, scene_.robot_base, scene, scene_.robot_state);
+  std::vector<ObjectId> needed = state_.currentBlockingSet();
+  needed.push_back(inst.target);
+  for (ObjectId t : needed) {
+    const auto& b = inst.blockers[t];
+    if (state_.location(t) != Location::kTable || std::find(b.begin(), b.end(), o) == b.end())
+      continue;
+    const auto now = geometricBlockers(start, inst.objects[t].name, inst.objects[t].closest_arm,
+                                       scene_.grasp, rng, false);
+    if (std::find(now.begin(), now.end(), inst.objects[o].name) != now.end()) return true;
+  }
+  return false;
+}
+
 std::vector<tg::PushMotion> GeometricClutterWorld::pushes(Arm arm, ObjectId o,
                                                           std::uint64_t salt) const {
   std::mt19937_64 rng(seeds_.at("push-candidates", salt));
   const tg::PlanningContext now = context();
-  return tg::planPushes(
-      now, now.agent(toString(arm)), scene_.instance.objects[o].name,
-      {scene_.storage, scene_.handover},
-      [&](const tg::Scene& after) { return stillBlocks(o, after); }, rng);
+  auto plan = [&](const tg::StillBlocks& blocks) {
+    return tg::planPushes(now, now.agent(toString(arm)), scene_.instance.objects[o].name,
+                          {scene_.storage, scene_.handover}, blocks, rng);
+  };
+  // Out of the whole triangle first, where the neighbours leave room (the grasps of what it
+  // blocked then have every angle); else out of one feasible angle's strip (stillBlocks).
+  std::vector<tg::PushMotion> motions =
+      plan([&](const tg::Scene& after) { return inTriangle(o, after); });
+  if (motions.empty())
+    motions = plan([&](const tg::Scene& after) { return stillBlocks(o, after); });
+  return motions;
 }
 
 std::vector<std::vector<ObjectId>> GeometricClutterWorld::pushObstructions(Arm arm,

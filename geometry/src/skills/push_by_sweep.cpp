@@ -68,13 +68,14 @@ struct PushPath {
 std::vector<PushPath> candidatePaths(const tg::Body& body, const tg::Scene& others,
                                      const tg::Region& table,
                                      const std::vector<tg::Region>& keep_free,
-                                     const Eigen::Vector2d& arm, const PushOptions& options) {
+                                     const Eigen::Vector2d& arm, const PushOptions& options,
+                                     const std::vector<double>& turns) {
   const double radius = tg::footprintRadius(body);
   const Eigen::Vector2d p = body.pose.translation().head<2>();
   const Eigen::Vector2d d = (p - arm).normalized();
   const Eigen::Vector2d side(-d.y(), d.x());
   std::vector<Eigen::Vector2d> directions;
-  for (double turn : options.turns) {
+  for (double turn : turns) {
     std::vector<std::pair<double, Eigen::Vector2d>> pair;
     for (double sign : {1.0, -1.0}) {
       const Eigen::Vector2d u = std::cos(turn) * sign * side + std::sin(turn) * d;
@@ -172,72 +173,78 @@ std::vector<PushMotion> planPushes(const PlanningContext& context, const tg::Age
   robot.setGripperOpening(agent, 0.0, closed);
   const Eigen::VectorXd start_joints = jointsOf(agent, context.state);
 
-  const std::vector<PushPath> paths =
-      candidatePaths(*body, others, *table, keep_free, chain_base.translation().head<2>(), options);
-  for (const PushPath& path : paths) {
-    // The smallest distance that works: paths are in order of distance.
-    if (!out.empty() && path.distance > out.front().distance) break;
-    const Eigen::Vector2d& u = path.u;
-    const double distance = path.distance;
-    const Eigen::Vector2d& end = path.end;
-    if (!pathHits(*body, others, path, options.clearance).empty()) continue;
-    if (still_blocks(withObjectAt(scene, object, end))) continue;
+  // The fallback directions only when the main ones give no push at any distance, so that a
+  // push the main directions find is the one they find alone.
+  std::vector<PushPath> paths;
+  for (const std::vector<double>* turns : {&options.turns, &options.fallback_turns}) {
+    if (!out.empty()) break;
+    paths = candidatePaths(*body, others, *table, keep_free, chain_base.translation().head<2>(),
+                           options, *turns);
+    for (const PushPath& path : paths) {
+      // The smallest distance that works: paths are in order of distance.
+      if (!out.empty() && path.distance > out.front().distance) break;
+      const Eigen::Vector2d& u = path.u;
+      const double distance = path.distance;
+      const Eigen::Vector2d& end = path.end;
+      if (!pathHits(*body, others, path, options.clearance).empty()) continue;
+      if (still_blocks(withObjectAt(scene, object, end))) continue;
 
-    for (double tilt : options.tilts) {
-      // Fingertips from the hover pose down to the contact gap, through the object's place by
-      // `distance`, back off, and up again.
-      const Eigen::Vector3d start(p.x() - u.x() * (radius + options.contact_gap + 0.005),
-                                  p.y() - u.y() * (radius + options.contact_gap + 0.005),
-                                  top + options.tip_height);
-      std::vector<Eigen::Vector3d> tips;
-      const int down = static_cast<int>(std::ceil(options.hover / options.step));
-      for (int k = down; k >= 0; --k)
-        tips.push_back(start + Eigen::Vector3d(0, 0, options.hover * k / down));
-      const double sweep = distance + options.contact_gap;
-      const int steps = static_cast<int>(std::ceil(sweep / options.step));
-      const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
-      for (int k = 1; k <= steps; ++k) tips.push_back(start + u3 * (sweep * k / steps));
-      const std::size_t in_contact = tips.size();  // descent and sweep: tips[0, in_contact)
-      const Eigen::Vector3d last = tips.back() - 0.02 * u3;
-      tips.push_back(last);
-      for (int k = 1; k <= down; ++k)
-        tips.push_back(last + Eigen::Vector3d(0, 0, options.hover * k / down));
+      for (double tilt : options.tilts) {
+        // Fingertips from the hover pose down to the contact gap, through the object's place by
+        // `distance`, back off, and up again.
+        const Eigen::Vector3d start(p.x() - u.x() * (radius + options.contact_gap + 0.005),
+                                    p.y() - u.y() * (radius + options.contact_gap + 0.005),
+                                    top + options.tip_height);
+        std::vector<Eigen::Vector3d> tips;
+        const int down = static_cast<int>(std::ceil(options.hover / options.step));
+        for (int k = down; k >= 0; --k)
+          tips.push_back(start + Eigen::Vector3d(0, 0, options.hover * k / down));
+        const double sweep = distance + options.contact_gap;
+        const int steps = static_cast<int>(std::ceil(sweep / options.step));
+        const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
+        for (int k = 1; k <= steps; ++k) tips.push_back(start + u3 * (sweep * k / steps));
+        const std::size_t in_contact = tips.size();  // descent and sweep: tips[0, in_contact)
+        const Eigen::Vector3d last = tips.back() - 0.02 * u3;
+        tips.push_back(last);
+        for (int k = 1; k <= down; ++k)
+          tips.push_back(last + Eigen::Vector3d(0, 0, options.hover * k / down));
 
-      PushMotion m;
-      m.direction = u;
-      m.distance = distance;
-      m.tilt = tilt;
-      m.speed_scale = options.speed_scale;
-      Eigen::VectorXd seed = start_joints;
-      bool ok = true;
-      for (std::size_t k = 0; k < tips.size() && ok; ++k) {
-        tg::IkOptions ik;
-        ik.max_attempts = k == 0 ? 30 : 5;
-        const Eigen::Vector2d object_at =
-            k < in_contact
-                ? Eigen::Vector2d(p + std::clamp((tips[k] - start).dot(u3) - options.contact_gap,
-                                                 0.0, distance) *
-                                          u)
-                : end;
-        const auto checker = checkerWithObjectAt(object_at);
-        // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
-        ik.filter = [&](const Eigen::VectorXd& joints) {
-          return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&
-                 checker->isValid(withJoints(agent, closed, joints));
-        };
-        const auto solution =
-            solveIkAt(context, agent, toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
-        ok = solution.has_value();
-        if (!ok) break;
-        seed = *solution;
-        if (k == 0)
-          m.hover = withJoints(agent, closed, seed);
-        else
-          m.contact.push_back(withJoints(agent, closed, seed));
-      }
-      if (ok) {
-        out.push_back(std::move(m));
-        break;  // one tilt per side and distance
+        PushMotion m;
+        m.direction = u;
+        m.distance = distance;
+        m.tilt = tilt;
+        m.speed_scale = options.speed_scale;
+        Eigen::VectorXd seed = start_joints;
+        bool ok = true;
+        for (std::size_t k = 0; k < tips.size() && ok; ++k) {
+          tg::IkOptions ik;
+          ik.max_attempts = k == 0 ? 30 : 5;
+          const Eigen::Vector2d object_at =
+              k < in_contact
+                  ? Eigen::Vector2d(p + std::clamp((tips[k] - start).dot(u3) - options.contact_gap,
+                                                   0.0, distance) *
+                                            u)
+                  : end;
+          const auto checker = checkerWithObjectAt(object_at);
+          // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
+          ik.filter = [&](const Eigen::VectorXd& joints) {
+            return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&
+                   checker->isValid(withJoints(agent, closed, joints));
+          };
+          const auto solution =
+              solveIkAt(context, agent, toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
+          ok = solution.has_value();
+          if (!ok) break;
+          seed = *solution;
+          if (k == 0)
+            m.hover = withJoints(agent, closed, seed);
+          else
+            m.contact.push_back(withJoints(agent, closed, seed));
+        }
+        if (ok) {
+          out.push_back(std::move(m));
+          break;  // one tilt per side and distance
+        }
       }
     }
   }
@@ -256,8 +263,11 @@ std::vector<std::vector<std::string>> pushPathObstructions(
   const Eigen::Vector2d arm = context.chainBase(agent).translation().head<2>();
   // The blocking test costs IK: paths are judged by it in order of fewest hits only.
   std::vector<std::pair<std::vector<std::string>, const PushPath*>> obstructed;
-  const std::vector<PushPath> paths =
-      candidatePaths(*body, others, *table, keep_free, arm, options);
+  std::vector<PushPath> paths =
+      candidatePaths(*body, others, *table, keep_free, arm, options, options.turns);
+  for (PushPath& path :
+       candidatePaths(*body, others, *table, keep_free, arm, options, options.fallback_turns))
+    paths.push_back(path);
   for (const PushPath& path : paths)
     if (auto hits = pathHits(*body, others, path, options.clearance); !hits.empty())
       obstructed.emplace_back(std::move(hits), &path);

@@ -4,10 +4,10 @@
 //
 // The object is pushed sideways: perpendicular to the line arm -> object, to either side, so
 // that it leaves the approach corridor of what lies behind it; when no sideways push clears the
-// corridor, directions turned away from the arm (up to 1.4 rad, nearly straight away) are
-// tried: an object pushed past the ones it blocked stands no longer between them and the arm;
-// last, directions turned 0.5 rad towards the arm, into the free strip nearer the robot, when
-// the neighbours leave no room sideways or behind. A push is a sweep of the closed
+// corridor, directions turned away from the arm (up to 1 rad) are tried: an object pushed past
+// the ones it blocked stands no longer between them and the arm. Only when none of those gives
+// a push at any distance, the fallback directions: 1.4 rad away (nearly straight away), then
+// 0.5 rad towards the arm, into the free strip nearer the robot. A push is a sweep of the closed
 // fingertips at a few centimetres above the table (low, so a tall slender object slides instead
 // of tipping), the gripper tilted back from the vertical so that the hand stays clear of the
 // object's top. A candidate is kept when
@@ -37,7 +37,9 @@ struct PushOptions {
   std::vector<double> distances{0.10, 0.14, 0.18,
                                 0.22, 0.30, 0.38};  ///< m the object moves, tried in order
   /// rad the direction is turned from sideways away from the arm, tried in order
-  std::vector<double> turns{0.0, 0.5, 1.0, 1.4, -0.5};
+  std::vector<double> turns{0.0, 0.5, 1.0};
+  /// tried, in order, only when `turns` give no push at any distance
+  std::vector<double> fallback_turns{1.4, -0.5};
   std::vector<double> tilts{0.7, 0.5};  ///< rad of the approach axis from the downward vertical
   double tip_height = 0.012;            ///< tool frame (between the fingertips) above the table
   double hover = 0.08;                  ///< hover pose above the sweep start

@@ -13,7 +13,9 @@
 //   arm picks it up (twice at most). If it cannot, the giver takes it back (twice at most); if
 //   neither does, the object stays on the spot: it is on the table again (free, graspable).
 // - push (large objects): the push-by-sweep skill (planPushes' sideways fingertip sweeps, with
-//   the instance's blocking test as its callback), then the retreat skill. It succeeded when the
+//   the instance's blocking test as its callback: a push out of the whole 5.2.1 triangle of what
+//   the object blocks if there is one, else out of one feasible grasp angle's strip), then the
+//   retreat skill. It succeeded when the
 //   simulator says that nothing fell or tipped, the object stands on the table, moved, and no
 //   longer blocks (stillBlocks); then the object is kPushedAside, else it stays on the table.
 // - lift: the pick already lifts; nothing to do.
@@ -112,6 +114,9 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// target or its blocking set on the table) that the instance lists it as a blocker of: does
   /// it meet the approach strip of every feasible grasp angle of that object (the .cpp)?
   bool stillBlocks(ObjectId o, const geometry::Scene& scene) const;
+  /// The instance's blocking test on those objects in `scene` (5.2.1's whole triangle and the
+  /// arm's collisions), without its nearer-the-arm rule: the push's first choice of end pose.
+  bool inTriangle(ObjectId o, const geometry::Scene& scene) const;
   const GeometricClutterScene& scene() const { return scene_; }
   const GeometricWorldOptions& options() const { return options_; }
   /// The robot, its held objects and the scene now, as the world's perception reads them (exact:
