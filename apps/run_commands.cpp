@@ -27,6 +27,7 @@
 #include "tamp/common/text_file.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/clutter/clutter_trace_recorder.h"
+#include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/domains/hanoi/hanoi_runs.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
@@ -108,6 +109,12 @@ int validate(const RunOptions& o) {
     printError("tamp: --planner " + o.planner + ": " + plannerChoices());
     return kExitUsage;
   }
+  if (!o.scene.empty() && o.world != domains::WorldKind::kGeometric) {
+    printError("tamp: --scene " + o.scene +
+               ": a scene file is a geometric problem (--world "
+               "geometric)");
+    return kExitUsage;
+  }
   if (o.world == domains::WorldKind::kGeometric && o.objects > kMaxGeometricObjects) {
     printError("tamp: --objects " + std::to_string(o.objects) +
                ": the geometric world takes at most " + std::to_string(kMaxGeometricObjects) +
@@ -124,7 +131,16 @@ void writeTraceFile(const std::string& path, const domains::RunTrace& trace) {
   file.close();
 }
 
-RunRecord runOne(const RunOptions& o) {
+// The scene file's problem (--scene), read before the run starts so that a bad file is one
+// error line; null without a scene file.
+std::shared_ptr<const clutter::GeometricClutterScene> sceneOf(const RunOptions& o) {
+  if (o.scene.empty()) return nullptr;
+  return std::make_shared<const clutter::GeometricClutterScene>(
+      clutter::loadGeometricClutterScene(o.scene, o.seed));
+}
+
+RunRecord runOne(const RunOptions& o,
+                 std::shared_ptr<const clutter::GeometricClutterScene> scene = nullptr) {
   // Fault injection for the tests of the internal_error record: a run that throws the way a bug
   // would, on the seed the variable names.
   if (const char* seed = std::getenv("TAMP_TEST_THROW_SEED");
@@ -152,7 +168,10 @@ RunRecord runOne(const RunOptions& o) {
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
-  const clutter::ClutterProblem problem = clutter::makeClutterProblem(o.world, config.instance);
+  if (!scene) scene = sceneOf(o);
+  const clutter::ClutterProblem problem =
+      scene ? clutter::ClutterProblem(std::move(scene))
+            : clutter::makeClutterProblem(o.world, config.instance);
   clutter::ClutterTraceRecorder recorder(problem);
   if (!o.trace.empty()) config.observer = &recorder;
   RunRecord r;
@@ -164,6 +183,7 @@ RunRecord runOne(const RunOptions& o) {
     planner.max_replans = o.depth_limit;
     r = clutter::runClutterPddl(problem, config, planner);
   }
+  if (!o.scene.empty()) r.planner_options["scene"] = o.scene;
   if (!o.trace.empty()) writeTraceFile(o.trace, recorder.finish(r));
   return r;
 }
@@ -355,17 +375,19 @@ int runRun(const RunOptions& options) {
       seed != nullptr && std::to_string(options.seed) == seed)
     std::abort();
   try {
+    auto scene = sceneOf(options);
     OutputFile sink(options.out, OutputFile::Mode::kAppend);
     const std::string what = "tamp run: " + options.planner + " on " +
-                             std::to_string(options.objects) + " objects, seed " +
-                             std::to_string(options.seed) + ", " +
+                             (options.scene.empty() ? std::to_string(options.objects) + " objects"
+                                                    : "scene " + options.scene) +
+                             ", seed " + std::to_string(options.seed) + ", " +
                              std::string(domains::toString(options.world)) + " world";
     if (options.world == domains::WorldKind::kGeometric)
       std::cerr << what << ": started (motion planning takes minutes at 32 objects)" << std::endl;
     RunRecord r;
     {
       const Heartbeat heartbeat(what, std::chrono::seconds(30));
-      r = runOne(options);
+      r = runOne(options, std::move(scene));
     }
     domains::writeJsonLine(sink.stream(), r);
     sink.close();

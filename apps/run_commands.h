@@ -33,7 +33,10 @@ struct RunOptions {
   std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout
   /// hanoi: TMP-IDAN's move policy (schedule, oracle, uniform, lookahead); empty: lookahead.
   std::string policy;
-  std::string trace;      ///< run trace file to write (docs/run_traces.md); empty: none
+  std::string trace;  ///< run trace file to write (docs/run_traces.md); empty: none
+  /// A hand-built geometric scene file (run only; replaces --objects, the seed still seeds the
+  /// queries and failures); empty: the seeded generator.
+  std::string scene;
 };
 /// One run; exit code 0 when solved, 4 unsolved, 5 limit.
 int runRun(const RunOptions& options);

@@ -247,6 +247,10 @@ int main(int argc, char** argv) {
       cmd->add_option("--trace", o.trace,
                       "Also write the run's trace (scene, executions, planner events; "
                       "docs/run_traces.md) to this JSON file, for `tamp render`");
+      cmd->add_option("--scene", o.scene,
+                      "Geometric clutter: a hand-built scene file (JSON: robot, table, objects, "
+                      "target, storage and hand-over regions; domains/clutter/scenes/) instead of "
+                      "the seeded generator; --objects is then the file's");
     }
     cmd->add_flag("--failures", o.failures,
                   "Turn on the seeded execution-failure model (grasp/push 0.3, place/hand-over 0.1 "
