@@ -1,8 +1,9 @@
 #pragma once
 // Runs the `tamp` binary (TAMP_BINARY) for end-to-end CLI tests: exit code, stdout and stderr.
-// The binary is spawned from an argument vector, no shell in between. Output files are per test,
-// since ctest runs tests in parallel.
+// The binary is spawned from an argument vector, no shell in between. Output files are per test
+// and process, since ctest runs tests in parallel.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <sstream>
@@ -30,8 +31,9 @@ inline std::string slurp(const std::string& path) {
 inline CliRun runTamp(const std::vector<std::string>& args) {
   const std::string dir = ::testing::TempDir();
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = dir + "/tamp_cli_" + name + ".out",
-                    err = dir + "/tamp_cli_" + name + ".err";
+  // The process id too: two builds' suites may run the same test at once on one machine.
+  const std::string stem = dir + "/tamp_cli_" + name + "_" + std::to_string(getpid());
+  const std::string out = stem + ".out", err = stem + ".err";
   std::vector<std::string> argv{TAMP_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
   const common::ProcessResult r = common::runProcess(argv, out, err);
