@@ -22,6 +22,7 @@ target_link_libraries(tamp_pddl_writers PUBLIC tamp::pddl PRIVATE tamp_warnings)
 
 add_library(tamp_domains
   src/run_record.cpp
+  src/loop_records.cpp
   src/run_status.cpp
   src/world_kind.cpp
   src/pddl_problem.cpp

@@ -5,6 +5,7 @@
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_problem_writer.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/loop_records.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
@@ -111,18 +112,7 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   r.objects = instance.objects.size();
   r.seed = instance.seed;
   r.failures = config.failures;
-  r.status = runStatusOf(result.status);
-  r.plans = result.plans;
-  r.replans = result.plans > 0 ? result.plans - 1 : 0;
-  // The knowledge base's reads while writing problems are KB work, as TMP-IDAN's grounding of
-  // hyper-arcs is; the rest of writing, parsing and grounding is the planner's own.
-  r.kb_time_s = writer.knowledgeBaseSeconds() + result.binding_seconds;
-  r.tp_grounding_s = result.grounding_seconds - writer.knowledgeBaseSeconds();
-  r.tp_search_s = result.search_seconds;
-  finishTaskPlanning(r);
-  r.states_expanded = result.states_expanded;
-  r.states_generated = result.states_generated;
-  r.states_registered = result.states_registered;
+  recordPddlLoop(result, writer.knowledgeBaseSeconds(), r);
   r.mp_time_s = motion_planner.seconds();
   r.mp_attempts = motion_planner.attempts();
   r.mp_failures = motion_planner.failureCounts();

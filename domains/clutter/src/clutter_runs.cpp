@@ -8,6 +8,7 @@
 #include "tamp/domains/clutter/clutter_idan_interface.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/observed_tmp_interface.h"
+#include "tamp/domains/loop_records.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
 
@@ -84,13 +85,7 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
   r.objects = instance.objects.size();
   r.seed = instance.seed;
   r.failures = config.failures;
-  r.status = result.time_limit_reached ? RunStatus::kTimeLimit : runStatusOf(result.status);
-  r.depth = result.depth;
-  r.retry_graphs = result.retry_graphs;
-  r.tp_graph_s = result.graph_seconds;
-  r.tp_search_s = result.search_seconds;
-  r.kb_time_s = tmp.knowledgeBaseSeconds();
-  finishTaskPlanning(r);
+  recordIdanLoop(result, tmp.knowledgeBaseSeconds(), r);
   r.mp_time_s = backend.motion_planner->seconds();
   r.mp_attempts = backend.motion_planner->attempts();
   r.mp_failures = backend.motion_planner->failureCounts();

@@ -8,6 +8,7 @@
 #include "tamp/domains/hanoi/hanoi_idan_interface.h"
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
 #include "tamp/domains/hanoi/hanoi_problem_writer.h"
+#include "tamp/domains/loop_records.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
@@ -98,13 +99,7 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
                        {"scene", config.scene},
                        {"graph", graph->name()}};
   recordCommon(config, b, r);
-  r.status = result.time_limit_reached ? RunStatus::kTimeLimit : runStatusOf(result.status);
-  r.depth = result.depth;
-  r.retry_graphs = result.retry_graphs;
-  r.tp_graph_s = result.graph_seconds;
-  r.tp_search_s = result.search_seconds;
-  r.kb_time_s = tmp.knowledgeBaseSeconds();
-  finishTaskPlanning(r);
+  recordIdanLoop(result, tmp.knowledgeBaseSeconds(), r);
   r.hyperarcs_evaluated = result.transitions_requested;
   r.wall_time_s = wall.seconds();
   if (final_state) *final_state = b.world.state();
@@ -137,16 +132,7 @@ RunRecord runHanoiPddl(const HanoiRunConfig& config, const clutter::PddlPlannerC
                        {"scene", config.scene},
                        {"time_limit_s", std::to_string(planner.time_limit_s)}};
   recordCommon(config, b, r);
-  r.status = runStatusOf(result.status);
-  r.plans = result.plans;
-  r.replans = result.plans > 0 ? result.plans - 1 : 0;
-  r.kb_time_s = writer.knowledgeBaseSeconds() + result.binding_seconds;
-  r.tp_grounding_s = result.grounding_seconds - writer.knowledgeBaseSeconds();
-  r.tp_search_s = result.search_seconds;
-  finishTaskPlanning(r);
-  r.states_expanded = result.states_expanded;
-  r.states_generated = result.states_generated;
-  r.states_registered = result.states_registered;
+  recordPddlLoop(result, writer.knowledgeBaseSeconds(), r);
   r.wall_time_s = wall.seconds();
   if (final_state) *final_state = b.world.state();
   return r;
