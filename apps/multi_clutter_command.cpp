@@ -45,6 +45,7 @@ int runMultiClutterRun(const RunOptions& o) {
   config.candidates = o.candidates;
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
+  config.deadline = Deadline::in(o.wall_time_limit_s);
   std::optional<mc::MultiClutterInstance> instance;
   try {
     instance.emplace(mc::makeMultiClutterInstance(config));

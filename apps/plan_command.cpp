@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "error_line.h"
 #include "exit_codes.h"
@@ -55,7 +56,9 @@ int runPlan(const PlanOptions& options) {
   SolveResult result;
   try {
     const Stopwatch parsing;
-    const ParseOptions parse_options{options.strict};
+    ParseOptions parse_options;
+    parse_options.strict = options.strict;
+    if (options.time_limit_s > 0) parse_options.deadline = Deadline::in(options.time_limit_s);
     const Domain domain = parseDomainFile(options.domain_file, parse_options);
     const Problem problem = parseProblemFile(options.problem_file, domain, parse_options);
     for (const auto* warnings : {&domain.warnings, &problem.warnings})
@@ -68,6 +71,18 @@ int runPlan(const PlanOptions& options) {
   } catch (const PddlError& e) {
     printError(e.what());
     return kExitBadInput;
+  } catch (const ParseTimeLimit& e) {
+    if (options.json) {
+      nlohmann::json j;
+      j["status"] = toString(domains::RunStatus::kTimeLimit);
+      j["phase"] = "parsing";
+      std::cout << dumpJson(j) << "\n";
+    }
+    std::ostringstream message;
+    message << "tamp plan: time limit of " << options.time_limit_s << " s reached while parsing ("
+            << e.what() << ")";
+    printError(message.str());
+    return kExitLimit;
   } catch (const std::bad_alloc&) {
     // Parsing ran out; grounding and search report this themselves.
     std::cerr << "tamp plan: " << memoryLimitText(options.memory_limit)

@@ -139,8 +139,27 @@ std::shared_ptr<const clutter::GeometricClutterScene> sceneOf(const RunOptions& 
       clutter::loadGeometricClutterScene(o.scene, o.seed));
 }
 
+// A number as the command line would give it, exactly (17 digits).
+std::string numberText(double value) {
+  std::ostringstream text;
+  text << std::setprecision(17) << value;
+  return text.str();
+}
+
+RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
+                    std::shared_ptr<const clutter::GeometricClutterScene> scene);
+
+// One run of the options' domain and planner, held to --wall-time-limit from its first step.
 RunRecord runOne(const RunOptions& o,
                  std::shared_ptr<const clutter::GeometricClutterScene> scene = nullptr) {
+  RunRecord r = runDomain(o, Deadline::in(o.wall_time_limit_s), std::move(scene));
+  if (o.wall_time_limit_s > 0)
+    r.planner_options["wall_time_limit_s"] = numberText(o.wall_time_limit_s);
+  return r;
+}
+
+RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
+                    std::shared_ptr<const clutter::GeometricClutterScene> scene) {
   // Fault injection for the tests of the internal_error record: a run that throws the way a bug
   // would, on the seed the variable names.
   if (const char* seed = std::getenv("TAMP_TEST_THROW_SEED");
@@ -153,6 +172,7 @@ RunRecord runOne(const RunOptions& o,
     if (!o.policy.empty()) config.policy = *hanoi::parseMovePolicy(o.policy);
     config.depth_limit = o.depth_limit;
     config.time_limit_s = o.time_limit_s;
+    config.deadline = deadline;
     if (o.planner == "idan") return hanoi::runHanoiIdan(config);
     clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
     planner.time_limit_s = o.time_limit_s;
@@ -167,6 +187,7 @@ RunRecord runOne(const RunOptions& o,
   config.motion_planner = o.motion_planner == "rrtconnect" ? "RRTConnect" : "RRT";
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
+  config.deadline = deadline;
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
   if (!scene) scene = sceneOf(o);
   const clutter::ClutterProblem problem =
@@ -254,12 +275,6 @@ std::string selfPath() {
   return ec ? std::string("tamp") : exe.string();
 }
 
-std::string numberText(double value) {
-  std::ostringstream text;
-  text << std::setprecision(17) << value;
-  return text.str();
-}
-
 // Names the sweep's process id in the environment of its isolated runs, which end with it.
 constexpr const char* kIsolatingParent = "TAMP_ISOLATING_PARENT";
 
@@ -279,6 +294,8 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
                                 "--depth-limit", std::to_string(o.depth_limit),
                                 "--time-limit",  numberText(o.time_limit_s),
                                 "--out",         "-"};
+  if (o.wall_time_limit_s > 0)
+    argv.insert(argv.end(), {"--wall-time-limit", numberText(o.wall_time_limit_s)});
   if (o.failures) argv.push_back("--failures");
   if (!o.policy.empty()) argv.insert(argv.end(), {"--policy", o.policy});
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});

@@ -28,6 +28,8 @@ struct RunOptions {
   std::string motion_planner = "rrt";  ///< geometric world: rrt (the paper's) or rrtconnect
   std::size_t depth_limit = 10'000;
   double time_limit_s = 60.0;
+  /// Everything one run does, from generating its problem to its last execution; <= 0: none.
+  double wall_time_limit_s = 0.0;
   bool count_states = false;  ///< PDDL: reachable states of the first ground task
   std::int64_t count_states_limit = 1'000'000;
   std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout

@@ -275,6 +275,11 @@ int main(int argc, char** argv) {
            "past it the run ends with status time_limit")
         ->capture_default_str()
         ->check(realIn(0.001, kMaxSeconds));
+    cmd->add_option("--wall-time-limit", o.wall_time_limit_s,
+                    "Seconds for everything one run does (problem generation, task planning, "
+                    "motion planning, execution); past it the run ends with status time_limit "
+                    "(default: none; --time-limit still bounds task planning)")
+        ->check(realIn(0.001, kMaxSeconds));
     cmd->add_flag("--count-states", o.count_states,
                   "PDDL runs: record in reachable_states the number of reachable states of the "
                   "first problem's ground task (exhaustive blind enumeration after the run, in no "

@@ -34,8 +34,8 @@ target_include_directories(tamp_geometry
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tamp_geometry
-  PUBLIC Eigen3::Eigen
-  PRIVATE tamp::common tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet tamp::ompl nlohmann_json::nlohmann_json tamp_warnings)
+  PUBLIC Eigen3::Eigen tamp::common
+  PRIVATE tamp::kdl urdfdom::urdfdom_model fcl tamp::bullet tamp::ompl nlohmann_json::nlohmann_json tamp_warnings)
 if(TAMP_SANITIZE)
   # Under -fsanitize=address Eigen switches to its own aligned malloc (it no longer trusts glibc's),
   # while liborocos-kdl was built with plain malloc; KDL's IK solver allocates Eigen matrices that

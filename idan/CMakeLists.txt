@@ -13,4 +13,4 @@ add_library(tamp_idan
 )
 add_library(tamp::idan ALIAS tamp_idan)
 target_include_directories(tamp_idan PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tamp_idan PRIVATE tamp::common yaml-cpp tamp_warnings)
+target_link_libraries(tamp_idan PUBLIC tamp::common PRIVATE yaml-cpp tamp_warnings)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <unordered_map>
 
 #include "tamp/common/text_file.h"
 #include "tamp/pddl/pddl_error.h"
@@ -217,11 +218,10 @@ class ParserBase {
     std::optional<int> object;
     int object_type = 0;
     if (problem_objects_) {
-      for (std::size_t i = 0; i < problem_objects_->size(); ++i)
-        if ((*problem_objects_)[i] == e.atom) {
-          object = static_cast<int>(i);
-          object_type = (*problem_object_types_)[i];
-        }
+      if (const auto it = object_index_->find(e.atom); it != object_index_->end()) {
+        object = it->second;
+        object_type = (*problem_object_types_)[it->second];
+      }
     } else {
       for (std::size_t i = 0; i < domain_->constants.size(); ++i)
         if (domain_->constants[i] == e.atom) {
@@ -360,6 +360,8 @@ class ParserBase {
   std::vector<std::string>* warnings_;
   const std::vector<std::string>* problem_objects_ = nullptr;
   const std::vector<int>* problem_object_types_ = nullptr;
+  /// Problem objects by name: a problem with 10^5 objects names them millions of times.
+  const std::unordered_map<std::string, int>* object_index_ = nullptr;
 };
 
 class DomainParser : public ParserBase {
@@ -370,7 +372,7 @@ class DomainParser : public ParserBase {
   }
 
   Domain parse(const std::string& text) {
-    const auto top = readSExpressions(text, file_);
+    const auto top = readSExpressions(text, file_, options_.deadline);
     const SExpression& def = expectDefinition(top, "domain", domain_.name);
     domain_.types.push_back({"object", -1});
     for (std::size_t i = 2; i < def.children.size(); ++i) {
@@ -633,10 +635,13 @@ class ProblemParser : public ParserBase {
     problem_.object_types = domain.constant_types;
     problem_objects_ = &problem_.objects;
     problem_object_types_ = &problem_.object_types;
+    for (std::size_t i = 0; i < problem_.objects.size(); ++i)
+      object_index_by_name_.emplace(problem_.objects[i], static_cast<int>(i));
+    object_index_ = &object_index_by_name_;
   }
 
   Problem parse(const std::string& text) {
-    const auto top = readSExpressions(text, file_);
+    const auto top = readSExpressions(text, file_, options_.deadline);
     const SExpression& def = expectDefinition(top, "problem", problem_.name);
     const SExpression* init = nullptr;
     const SExpression* goal = nullptr;
@@ -656,7 +661,9 @@ class ProblemParser : public ParserBase {
       } else if (h == ":objects") {
         const std::size_t constants = domain_->constants.size();
         for (const TypedName& o : parseTypedList(s.children, 1, "an object name")) {
-          const auto known = problem_.findObject(o.name);
+          const auto found = object_index_by_name_.find(o.name);
+          const std::optional<int> known =
+              found == object_index_by_name_.end() ? std::nullopt : std::optional(found->second);
           // Re-listing a domain constant with its own type is common in IPC problems: tolerated.
           if (known && static_cast<std::size_t>(*known) < constants &&
               problem_.object_types[*known] == o.type)
@@ -664,6 +671,7 @@ class ProblemParser : public ParserBase {
           if (known)
             fail(*o.at, "object '" + o.name +
                             "' is declared twice (or is a domain constant of another type)");
+          object_index_by_name_.emplace(o.name, static_cast<int>(problem_.objects.size()));
           problem_.objects.push_back(o.name);
           problem_.object_types.push_back(o.type);
         }
@@ -671,7 +679,12 @@ class ProblemParser : public ParserBase {
         // Two sections would silently merge (or one would win in other planners): a mistake.
         if (init) fail(s, "a second ':init' section (the first is at " + at(*init) + ")");
         init = &s;
-        for (std::size_t k = 1; k < s.children.size(); ++k) parseInit(s.children[k]);
+        for (std::size_t k = 1; k < s.children.size(); ++k) {
+          if ((k & 0xFFF) == 0 && options_.deadline.expired())
+            throw ParseTimeLimit(file_ + ": the time limit passed while reading its ':init' (at " +
+                                 at(s.children[k]) + ")");
+          parseInit(s.children[k]);
+        }
       } else if (h == ":goal") {
         if (goal) fail(s, "a second ':goal' section (the first is at " + at(*goal) + ")");
         goal = &s;
@@ -734,6 +747,7 @@ class ProblemParser : public ParserBase {
   }
 
   Problem problem_;
+  std::unordered_map<std::string, int> object_index_by_name_;
 };
 
 }  // namespace

@@ -32,8 +32,8 @@ std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampCon
   ResourceLimits limits;
   // All the task planning so far counts, binding ground actions included (a run record's
   // tp_time_s), as the TMP-IDAN loop counts its knowledge-base grounding.
-  limits.time_seconds = config.time_limit_s - result.grounding_seconds - result.search_seconds -
-                        result.binding_seconds;
+  limits.time_seconds = config.deadline.cap(config.time_limit_s - result.grounding_seconds -
+                                            result.search_seconds - result.binding_seconds);
   if (limits.time_seconds <= 0) {
     result.status = PddlTampStatus::kTimeLimit;
     return std::nullopt;

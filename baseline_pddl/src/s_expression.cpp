@@ -12,7 +12,8 @@ namespace {
 constexpr std::size_t kMaxDepth = 500;
 }  // namespace
 
-std::vector<SExpression> readSExpressions(const std::string& text, const std::string& file_name) {
+std::vector<SExpression> readSExpressions(const std::string& text, const std::string& file_name,
+                                          const Deadline& deadline) {
   std::vector<SExpression> top;
   // Explicit stack instead of recursion: deeply nested input must not overflow the call stack.
   std::vector<SExpression> stack;
@@ -28,7 +29,11 @@ std::vector<SExpression> readSExpressions(const std::string& text, const std::st
     }
     ++i;
   };
+  std::size_t steps = 0;
   while (i < text.size()) {
+    if ((++steps & 0xFFFF) == 0 && deadline.expired())
+      throw ParseTimeLimit(file_name + ": the time limit passed while reading it (line " +
+                           std::to_string(line) + ")");
     const char c = text[i];
     if (c == ';') {
       while (i < text.size() && text[i] != '\n') advance();

@@ -12,15 +12,16 @@ TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& 
   TaskPlannerOptions planner_options;
   planner_options.depth_limit = options.depth_limit;
   TaskPlanner planner(std::move(graph), planner_options);
-  return runTmpIdan(planner, tmp, options.time_limit_s);
+  return runTmpIdan(planner, tmp, options.time_limit_s, options.deadline);
 }
 
-TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s) {
+TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s,
+                         const Deadline& deadline) {
   TmpIdanResult result;
   const auto overLimit = [&] {
     const double task_planning =
         result.graph_seconds + result.search_seconds + tmp.knowledgeBaseSeconds();
-    return time_limit_s > 0 && task_planning > time_limit_s;
+    return (time_limit_s > 0 && task_planning > time_limit_s) || deadline.expired();
   };
   const ConfigurationId start = tmp.currentConfiguration();
   timed(result.graph_seconds, [&] { planner.newAugmentedGraph(start); });
@@ -47,6 +48,7 @@ TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_li
     }
     bool executed = false, any_null = false;
     for (ArcId arc : ots) {
+      if (deadline.expired()) break;
       ++result.transitions_requested;
       const TransitionResult r = tmp.execute(planner.currentGraph(), arc);
       if (r.kind == TransitionResult::Kind::kNoMotion) {
@@ -67,7 +69,7 @@ TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_li
       executed = true;
       break;  // the graph changed: the next optimal transitions are recomputed
     }
-    if (!executed && any_null) {
+    if (!executed && any_null && !deadline.expired()) {
       ++result.retry_graphs;
       timed(result.graph_seconds, [&] { planner.retry(); });
     }

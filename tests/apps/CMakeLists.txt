@@ -3,7 +3,8 @@ tamp_add_test(test_apps_cli RUNS_TAMP
                       cli_sweep_test.cpp cli_determinism_test.cpp cli_multi_clutter_test.cpp
                       cli_hanoi_test.cpp
               LIBS tamp_test_support nlohmann_json::nlohmann_json)
-tamp_add_test(test_apps_cli_geometric RUNS_TAMP SOURCES cli_determinism_geometric_test.cpp
+tamp_add_test(test_apps_cli_geometric RUNS_TAMP
+              SOURCES cli_determinism_geometric_test.cpp cli_limits_geometric_test.cpp
               LIBS tamp_test_support nlohmann_json::nlohmann_json LABELS geometric)
 
 # The option parser and the error line, compiled from apps/ (the `tamp` binary is no library).

@@ -118,5 +118,43 @@ TEST(ClutterIdan, TheTimeLimitEndsTheRunWhenTaskPlanningExceedsIt) {
   EXPECT_EQ(limited.planner_options.at("time_limit_s"), std::to_string(c.time_limit_s));
 }
 
+TEST(ClutterIdan, TheRunsDeadlineStopsBothLoopsAtTheNextStep) {
+  // The run's overall deadline passes during the third execution (the observer waits it out):
+  // neither loop starts another primitive's motion planning or execution after it (TMP-IDAN
+  // finishes the transition it is executing: grasp then store, one more primitive), and both end
+  // with time_limit although task planning has time left. (On a machine too slow to reach the
+  // third execution within the second, the deadline passes earlier: still nothing after it.)
+  for (const char* planner : {"idan", "lama"}) {
+    SCOPED_TRACE(planner);
+    ClutterRunConfig c = testConfig(64, 1, false);
+    const auto run = [&] {
+      return std::string(planner) == "idan"
+                 ? runClutterIdan(c)
+                 : runClutterPddl(makeClutterProblem(WorldKind::kSymbolic, c.instance), c,
+                                  *parsePddlPlannerName(planner));
+    };
+    const RunRecord full = run();
+    ASSERT_EQ(full.status, RunStatus::kSolved);
+    ASSERT_GT(full.executions, 6u);
+    std::size_t seen = 0, after_deadline = 0;
+    bool waited = false;
+    c.after_execution = [&](const ClutterWorld&, const Primitive&, bool) {
+      if (waited) {
+        ++after_deadline;
+      } else if (++seen == 3) {
+        while (!c.deadline.expired()) {
+        }
+        waited = true;
+      }
+    };
+    c.deadline = Deadline::in(1.0);
+    const RunRecord limited = run();
+    EXPECT_EQ(limited.status, RunStatus::kTimeLimit);
+    EXPECT_LE(after_deadline, std::string(planner) == "idan" ? 1u : 0u);
+    EXPECT_LT(limited.executions, full.executions);
+    EXPECT_LT(limited.tp_time_s, c.time_limit_s);
+  }
+}
+
 }  // namespace
 }  // namespace tamp::domains::clutter

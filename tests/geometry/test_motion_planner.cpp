@@ -1,5 +1,6 @@
 // Motion planning: RRTConnect success over fixed seeds on a fixed 20-object scene, path validity,
-// pose goals through IK, statuses, planner selection, the other arm as an obstacle.
+// pose goals through IK, statuses, planner selection, the other arm as an obstacle, the run's
+// deadline.
 #include <gtest/gtest.h>
 
 #include "planning_fixture.h"
@@ -105,6 +106,23 @@ TEST_F(PandaPlanning, ASeedGivesThePathWhateverWasPlannedBefore) {
     for (std::size_t k = 0; k < first.path.size(); ++k)
       EXPECT_TRUE(again.path[k].isApprox(first.path[k], 1e-12)) << "state " << k;
   }
+}
+
+TEST_F(PandaPlanning, ARequestPastTheRunsDeadlineEndsTimeoutWithoutPlanning) {
+  std::mt19937_64 rng(7);
+  tg::PlanRequest req;
+  req.agent = "arm";
+  req.start = randomValidState(*robot_, *checker_, rng, robot_->defaultState());
+  req.goal_joints = randomValidState(*robot_, *checker_, rng, robot_->defaultState()).head(7);
+  req.time_limit = 5.0;
+  req.seed = 11;
+  ASSERT_TRUE(plan(req).solved());  // the same query without a deadline
+  req.deadline = tamp::Deadline::in(1e-9);
+  const tg::PlanResult late = plan(req);
+  EXPECT_EQ(late.status, tg::PlanStatus::Timeout);
+  EXPECT_TRUE(late.path.empty());
+  EXPECT_EQ(late.planning_time, 0.0);  // OMPL was not started
+  EXPECT_EQ(late.goal_configurations, 0);
 }
 
 TEST_F(PandaPlanning, GoalStatesSayWhichOneThePathReached) {

@@ -129,6 +129,14 @@ TEST(Cli, LimitsExitWithFive) {
   const CliRun g = tamp("plan " + files + " --time-limit 0.000000001");
   EXPECT_EQ(g.exit_code, 5);
   EXPECT_NE(g.err.find("time limit"), std::string::npos);
+  // A problem of 4 MB takes longer to read than a millisecond: parsing stops, exit 5.
+  ASSERT_EQ(tamp("pddl-write clutter --encoding counts --size 4096 -o " + dir).exit_code, 0);
+  const CliRun p = tamp("plan " + dir + "/clutter-counts-domain.pddl " + dir +
+                        "/clutter-counts-4096-1.pddl --time-limit 0.001 --json");
+  EXPECT_EQ(p.exit_code, 5) << p.err;
+  EXPECT_EQ(nlohmann::json::parse(p.out)["phase"], "parsing");
+  EXPECT_EQ(p.err.rfind("tamp plan: time limit of 0.001 s reached while parsing (", 0), 0u)
+      << p.err;
 }
 
 TEST(Cli, PddlWriteWritesFilesThatPlan) {

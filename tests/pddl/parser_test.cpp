@@ -151,7 +151,9 @@ TEST(ParserErrors, NegativePreconditionWithoutRequirement) {
       ":precondition (not (p)) :effect (p))\n (:action b :parameters () "
       ":precondition (not (p)) :effect (p)))";
   // Strict: rejected, as the requirement says.
-  EXPECT_EQ(domainError(text, ParseOptions{true}),
+  ParseOptions strict;
+  strict.strict = true;
+  EXPECT_EQ(domainError(text, strict),
             "d.pddl:2:43: a negative condition needs the requirement :negative-preconditions, "
             "which the domain does not declare");
   // By default: accepted as established planners do, with one warning that names the place.

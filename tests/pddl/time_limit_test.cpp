@@ -1,12 +1,15 @@
-// Time limits on inputs that need far more than the limit: grounding, the heuristics' set-up and
-// the search each stop with the time-limit status. How close to the limit they stop is a timing,
-// measured in the main job's records (docs/results/), not asserted here.
+// Time limits on inputs that need far more than the limit: parsing, grounding, the heuristics'
+// set-up and the search each stop with the time-limit status (parsing: ParseTimeLimit). How close
+// to the limit they stop is a timing, measured in the main job's records (docs/results/), not
+// asserted here.
 #include <gtest/gtest.h>
 
 #include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/parser.h"
+#include "tamp/pddl/pddl_error.h"
+#include "tamp/pddl/s_expression.h"
 #include "tamp/pddl/search/planner_configuration.h"
 #include "tamp/pddl/solve.h"
 
@@ -25,6 +28,20 @@ Parsed clutter(const std::string& encoding, int objects) {
   p.problem = parseProblem(domains::writePddlProblem({"clutter", encoding, objects, 1}), p.domain,
                            "clutter.pddl");
   return p;
+}
+
+TEST(TimeLimit, EndsParsingOfALargeProblem) {
+  const Domain domain = parseDomainFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+                                        domains::pddl_writers::domainFile("clutter", "counts"));
+  const std::string text = domains::writePddlProblem({"clutter", "counts", 1024, 1});
+  ParseOptions late;
+  late.deadline = Deadline::in(1e-9);
+  EXPECT_THROW(parseProblem(text, domain, "big.pddl", late), ParseTimeLimit);
+  EXPECT_THROW(readSExpressions(text, "big.pddl", late.deadline), ParseTimeLimit);
+  // The same text parses without the deadline, and with one far away.
+  late.deadline = Deadline::in(3600);
+  EXPECT_GT(parseProblem(text, domain, "big.pddl", late).init.size(), 1024u);
+  EXPECT_GT(parseProblem(text, domain, "big.pddl").objects.size(), 1024u);
 }
 
 TEST(TimeLimit, EndsGroundingOfALargeTask) {

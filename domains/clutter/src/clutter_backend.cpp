@@ -61,6 +61,7 @@ ClutterBackend makeClutterBackend(const ClutterProblem& problem,
       context->scene = problem.scene;
       GeometricWorldOptions world_options;
       world_options.planner = options.motion_planner;
+      world_options.deadline = options.deadline;
       auto world = std::make_unique<GeometricClutterWorld>(*context->scene, failures, instance.seed,
                                                            context->stats, world_options);
       if (options.on_waypoint) world->simulator().observeWaypoints(options.on_waypoint);

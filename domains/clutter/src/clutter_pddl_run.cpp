@@ -91,6 +91,7 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   pddl::PddlTampConfig loop;
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
+  loop.deadline = config.deadline;
   loop.max_replans = planner.max_replans;
   if (ClutterRunObserver* o = config.observer)
     loop.on_plan = [o](const pddl::GroundTask& t, const std::vector<int>& p) { o->onPlan(t, p); };

@@ -25,8 +25,13 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 }  // namespace
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
-  ClutterBackendOptions o{config.failures,       config.failure_model,   config.candidates,
-                          config.motion_planner, config.after_execution, {}};
+  ClutterBackendOptions o{config.failures,
+                          config.failure_model,
+                          config.candidates,
+                          config.motion_planner,
+                          config.after_execution,
+                          config.deadline,
+                          {}};
   if (ClutterRunObserver* observer = config.observer) {
     o.after_execution = [observer, also = config.after_execution](const ClutterWorld& w,
                                                                   const Primitive& p, bool ok) {
@@ -68,7 +73,8 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
 
   ObservedTmpInterface observed(tmp, config.observer);
   idan::TaskPlanner planner(graph, {config.depth_limit});
-  const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s);
+  const idan::TmpIdanResult result =
+      idan::runTmpIdan(planner, observed, config.time_limit_s, config.deadline);
   if (config.observer) config.observer->atNetworkEnd(planner.network());
 
   RunRecord r;

@@ -160,6 +160,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   req.start = now.state;
   req.planner = world_.options().planner;
   req.time_limit = world_.options().time_limit;
+  req.deadline = world_.options().deadline;
   std::vector<tg::PickMotion> motions;
   tg::AttemptsOutcome planned;
   // As the pick skill orders its grasps: the straightest first (they keep the wrist away from
@@ -259,6 +260,7 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   g.robot->setGripperOpening(agent, 0.0, req.start);
   req.planner = world_.options().planner;
   req.time_limit = world_.options().time_limit;
+  req.deadline = world_.options().deadline;
   tg::AttemptOptions attempts;
   attempts.attempts = candidates_;
   attempts.stop_when_solved = false;

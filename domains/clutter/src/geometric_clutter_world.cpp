@@ -38,6 +38,7 @@ tg::MotionOptions GeometricClutterWorld::motion(bool allow_start_contacts) const
   tg::MotionOptions m;
   m.attempts = options_.attempts;
   m.time_limit = options_.time_limit;
+  m.deadline = options_.deadline;
   m.allow_start_contacts = allow_start_contacts;
   return m;
 }

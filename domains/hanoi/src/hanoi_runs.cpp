@@ -89,6 +89,7 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
   idan::TmpIdanOptions options;
   options.depth_limit = config.depth_limit;
   options.time_limit_s = config.time_limit_s;
+  options.deadline = config.deadline;
   const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
 
   RunRecord r;
@@ -120,6 +121,7 @@ RunRecord runHanoiPddl(const HanoiRunConfig& config, const clutter::PddlPlannerC
   pddl::PddlTampConfig loop;
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
+  loop.deadline = config.deadline;
   loop.max_replans = planner.max_replans;
   const pddl::PddlTampResult result =
       pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);

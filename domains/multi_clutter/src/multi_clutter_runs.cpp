@@ -185,7 +185,7 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
     for (RobotId q = 0; q < interfaces.size(); ++q)
       if (q != r) others_kb += interfaces[q]->knowledgeBaseSeconds();
     const double left = config.time_limit_s - core_s - others_kb;
-    if (config.time_limit_s > 0 && left <= 0) {
+    if ((config.time_limit_s > 0 && left <= 0) || config.deadline.expired()) {
       status = RunStatus::kTimeLimit;
       break;
     }
@@ -194,8 +194,8 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
     idan::TaskPlannerOptions options;
     options.depth_limit = config.depth_limit;
     idan::TaskPlanner planner(graph, options);
-    const idan::TmpIdanResult res =
-        idan::runTmpIdan(planner, *interfaces[r], config.time_limit_s > 0 ? left : 0.0);
+    const idan::TmpIdanResult res = idan::runTmpIdan(
+        planner, *interfaces[r], config.time_limit_s > 0 ? left : 0.0, config.deadline);
     RobotFigures& f = run.robots[r];
     f.depth += res.depth;
     f.retry_graphs += res.retry_graphs;
@@ -253,6 +253,7 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   const double limit = config.time_limit_s > 0 ? config.time_limit_s : kNoLimit;
   loop.time_limit_s = limit;
   loop.max_replans = config.depth_limit;
+  loop.deadline = config.deadline;
 
   RunRecord& rec = run.record;
   rec.status = RunStatus::kSolved;

@@ -178,6 +178,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
     result.collision_checks = checker_->checkCount() - checks_before;
     return result;
   };
+  if (request.deadline.expired()) return finish(PlanStatus::Timeout);
   if (!robot_->withinLimits(request.start, 1e-6) || !checker_->isValid(request.start))
     return finish(PlanStatus::InvalidStart);
 
@@ -253,8 +254,8 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
   planner->setProblemDefinition(pdef);
   planner->setup();
   const Stopwatch solve_watch;
-  const ob::PlannerStatus status =
-      planner->solve(ob::timedPlannerTerminationCondition(request.time_limit));
+  const ob::PlannerStatus status = planner->solve(
+      ob::timedPlannerTerminationCondition(request.deadline.cap(request.time_limit)));
   result.planning_time = solve_watch.seconds();
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
     return finish(PlanStatus::Timeout);

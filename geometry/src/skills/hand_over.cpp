@@ -21,6 +21,7 @@ bool planAndMove(Simulator& sim, const std::string& agent, PlanRequest req,
   req.agent = agent;
   req.start = ctx.state;
   req.time_limit = options.time_limit;
+  req.deadline = options.deadline;
   AttemptOptions attempts;
   attempts.attempts = options.attempts;
   attempts.after = [&](const PlanResult& r) { result.count(r); };

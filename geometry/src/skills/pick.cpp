@@ -85,6 +85,7 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
     req.start = sim.robotState();
     req.goal_joints = jointsOf(agent, pre);
     req.time_limit = options.motion.time_limit;
+    req.deadline = options.motion.deadline;
     AttemptOptions attempts;
     attempts.attempts = options.motion.attempts;
     attempts.after = [&](const PlanResult& r) { result.count(r); };

@@ -41,6 +41,7 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
   req.agent = agent_name;
   req.start = ctx.state;
   req.time_limit = options.motion.time_limit;
+  req.deadline = options.motion.deadline;
   auto checker = ctx.checker(options.motion.world());
   // Spots are drawn first in the same order whatever the check keeps, so a region with room
   // gets the spots it got without it; the check has its own generator for the same reason.

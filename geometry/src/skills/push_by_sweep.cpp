@@ -302,6 +302,7 @@ SweepOutcome pushBySweep(Simulator& sim, const std::string& agent_name,
   req.agent = agent_name;
   req.start = ctx.state;
   req.time_limit = options.time_limit;
+  req.deadline = options.deadline;
   out.before = sim.objectStates();
   AttemptOptions attempts;
   attempts.attempts = options.attempts;

@@ -73,6 +73,7 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
   req.start = ctx.state;
   req.goal_joints = jointsOf(agent, *home);
   req.time_limit = options.motion.time_limit;
+  req.deadline = options.motion.deadline;
   AttemptOptions attempts;
   attempts.attempts = options.motion.attempts;
   attempts.after = [&](const PlanResult& r) { result.count(r); };

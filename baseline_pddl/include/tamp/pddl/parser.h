@@ -7,6 +7,7 @@
 // rejected by name. Every error is a PddlError `file:line:column: expected ...`.
 #include <string>
 
+#include "tamp/common/deadline.h"
 #include "tamp/pddl/ast.h"
 
 namespace tamp::pddl {
@@ -15,6 +16,8 @@ struct ParseOptions {
   /// Reject what established planners accept with a warning (a negative condition in a domain
   /// that does not declare :negative-preconditions) instead of recording the warning.
   bool strict = false;
+  /// Past it parsing throws ParseTimeLimit (pddl_error.h); default: none.
+  Deadline deadline;
 };
 
 /// Parses domain text; `file_name` is only used in error messages.

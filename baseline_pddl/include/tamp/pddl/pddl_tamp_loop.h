@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "tamp/common/deadline.h"
 #include "tamp/common/stopwatch.h"
 #include "tamp/pddl/action_binding.h"
 #include "tamp/pddl/solve.h"
@@ -52,6 +53,9 @@ struct PddlTampConfig {
   SolveConfig solve;
   /// Task planning (writing, grounding, search, binding) over the whole run.
   double time_limit_s = 60.0;
+  /// The whole run's (motion planning and execution too): checked before every plan and every
+  /// primitive, and a search gets at most what is left of it. Default: none.
+  Deadline deadline;
   std::size_t max_replans = 10'000;
   /// Told every plan found (operator indices of its ground task) before it is executed; empty:
   /// none (run traces).
@@ -61,7 +65,7 @@ struct PddlTampConfig {
 enum class PddlTampStatus {
   kSolved,
   kUnsolvable,            ///< a problem written from the knowledge base has no plan
-  kTimeLimit,             ///< config.time_limit_s of task planning used up
+  kTimeLimit,             ///< config.time_limit_s of task planning used up, or config.deadline
   kMemoryLimit,           ///< grounding or search ran out of memory
   kReplanLimit,           ///< more than config.max_replans replans
   kNoFeasibleTransition,  ///< a primitive had no motion and nothing new was learned
@@ -102,6 +106,10 @@ PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, Knowledg
   PddlTampResult result;
   bool stuck = false;
   while (!writer.goalReached()) {
+    if (config.deadline.expired()) {
+      result.status = PddlTampStatus::kTimeLimit;
+      return result;
+    }
     if (stuck) {
       result.status = PddlTampStatus::kNoFeasibleTransition;
       return result;
@@ -124,6 +132,7 @@ PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, Knowledg
       result.binding_seconds += binding_time.seconds();
       if (!p) continue;
       const int candidates = motion_planner.simulate(std::vector<Primitive>{*p}, kb.state());
+      if (config.deadline.expired()) break;  // what it found may be cut short: not learned
       if (candidates == 0) {
         // The knowledge base did not predict this: it learns what the motion level found in the
         // way and the problem is written again. With nothing learned the same plan would come

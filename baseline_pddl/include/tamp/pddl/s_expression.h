@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "tamp/common/deadline.h"
+
 namespace tamp::pddl {
 
 struct SExpression {
@@ -18,7 +20,9 @@ struct SExpression {
   bool isAtom(const char* text) const { return !is_list && atom == text; }
 };
 
-/// Reads every top-level expression of `text`; throws PddlError on unbalanced parentheses.
-std::vector<SExpression> readSExpressions(const std::string& text, const std::string& file_name);
+/// Reads every top-level expression of `text`; throws PddlError on unbalanced parentheses and
+/// ParseTimeLimit once `deadline` has passed (checked every few thousand tokens).
+std::vector<SExpression> readSExpressions(const std::string& text, const std::string& file_name,
+                                          const Deadline& deadline = {});
 
 }  // namespace tamp::pddl

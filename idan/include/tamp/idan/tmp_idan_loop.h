@@ -11,9 +11,12 @@
 // (TmpInterface::knowledgeBaseSeconds). The time limit holds their sum, as the PDDL loop's holds
 // its writing, grounding and search: checked before every graph-net search and after it (a
 // search that ends past the limit ends the run, as a PDDL search reaching its deadline does).
+// The run's overall deadline (everything: also the interface's motion planning and execution) is
+// checked at the same points and before every transition request.
 
 #include <memory>
 
+#include "tamp/common/deadline.h"
 #include "tamp/idan/task_planner.h"
 #include "tamp/idan/tmp_interface.h"
 
@@ -22,10 +25,11 @@ namespace tamp::idan {
 struct TmpIdanOptions {
   std::size_t depth_limit = 10'000;
   double time_limit_s = 0.0;  ///< task planning over the whole run; <= 0: none
+  Deadline deadline;          ///< the whole run's (tmp's work included); default: none
 };
 
 struct TmpIdanResult {
-  /// The network's status; kRunning when the time limit ended the loop (time_limit_reached).
+  /// The network's status; kRunning when a time limit ended the loop (time_limit_reached).
   NetworkStatus status = NetworkStatus::kNotStarted;
   bool time_limit_reached = false;
   std::size_t depth = 0;
@@ -40,9 +44,10 @@ struct TmpIdanResult {
 };
 
 /// Runs Workflow 1 with `planner` (not started yet) through `tmp` until the network is solved
-/// or ends, or task planning exceeds `time_limit_s` (<= 0: no limit); the network stays in
-/// `planner` for inspection (summaries, DOT).
-TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s = 0.0);
+/// or ends, task planning exceeds `time_limit_s` (<= 0: no limit) or `deadline` passes; the
+/// network stays in `planner` for inspection (summaries, DOT).
+TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s = 0.0,
+                         const Deadline& deadline = {});
 /// The same with a planner made from `graph` and `options`.
 TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
                          const TmpIdanOptions& options = {});

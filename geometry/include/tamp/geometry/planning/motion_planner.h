@@ -20,6 +20,7 @@
 #include <string_view>
 #include <vector>
 
+#include "tamp/common/deadline.h"
 #include "tamp/geometry/collision/collision_checker.h"
 #include "tamp/geometry/robot/robot_model.h"
 
@@ -40,6 +41,9 @@ struct PlanRequest {
   std::vector<Eigen::VectorXd> goal_states;
   std::string planner = "RRTConnect";
   double time_limit = 1.0;  ///< seconds for the planner (IK and simplification not included)
+  /// The run's overall deadline: OMPL gets at most what is left of it, and a request made past
+  /// it ends Timeout at once, so motion planning never carries a run past its time limit.
+  Deadline deadline;
   bool simplify = false;
   std::uint64_t seed = 1;
   int ik_samples_per_pose = 3;  ///< distinct goal configurations tried per goal pose

@@ -37,6 +37,7 @@ struct ActionResult {
 struct MotionOptions {
   int attempts = 3;         ///< OMPL attempts per goal
   double time_limit = 1.0;  ///< s per attempt (the paper's 1 s)
+  Deadline deadline;        ///< the run's overall deadline (PlanRequest::deadline)
   CollisionBackend backend = CollisionBackend::Fcl;
   /// Plan out of the contacts of the start: the robot's self contacts there, and a held object
   /// touching a fixed body (just lifted from it). Unchecked straight moves (lift, IK steps) can

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "tamp/common/deadline.h"
 #include "tamp/domains/clutter/clutter_problem.h"
 #include "tamp/domains/clutter/clutter_world.h"
 #include "tamp/domains/clutter/symbolic_clutter_world.h"
@@ -30,6 +31,7 @@ struct ClutterBackendOptions {
   /// RRT by default, or RRTConnect; the symbolic world has none.
   std::string motion_planner = "RRT";
   ExecutionObserver after_execution;  ///< empty: none
+  Deadline deadline;                  ///< the run's overall deadline (geometric OMPL attempts)
   /// Geometric world: called at every state a path brings the robot to; empty: none.
   std::function<void(const geometry::Simulator&)> on_waypoint;
 };

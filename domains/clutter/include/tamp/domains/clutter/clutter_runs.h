@@ -31,6 +31,9 @@ struct ClutterRunConfig {
   /// <= 0: none. The PDDL planner's is PddlPlannerConfig::time_limit_s (`tamp run --time-limit`
   /// sets both).
   double time_limit_s = 60.0;
+  /// Everything the run does (task planning, motion planning, execution) stops at this point:
+  /// the run ends with status time_limit. Default: never (`tamp run --wall-time-limit`).
+  Deadline deadline;
   /// PDDL runs: > 0 counts the reachable states of the first problem's ground task
   /// (pddl::countReachableStates) up to this many into RunRecord::reachable_states, after the
   /// run and outside every timing field; 0: not counted (-1 in the record).

@@ -89,6 +89,7 @@ struct GeometricWorldOptions {
   /// The OMPL planner of in-the-loop queries (MotionPlanner::plannerNames()): the paper's RRT,
   /// or RRTConnect.
   std::string planner = "RRT";
+  Deadline deadline;  ///< the run's overall deadline: no OMPL attempt runs past it
 };
 
 class GeometricClutterWorld final : public ClutterWorld {

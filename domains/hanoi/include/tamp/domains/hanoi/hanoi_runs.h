@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "tamp/common/deadline.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_move_policy.h"
@@ -27,8 +28,10 @@ struct HanoiRunConfig {
   int start_rod = 0, goal_rod = 2;
   MovePolicy policy = MovePolicy::kLookahead;  ///< TMP-IDAN's move costs
   std::size_t depth_limit = 100'000;
-  double time_limit_s = 60.0;      ///< TMP-IDAN's task planning for the run; <= 0: none
-  std::string graph_spec;          ///< default: the domain's hanoi.graph.yaml
+  double time_limit_s = 60.0;  ///< TMP-IDAN's task planning for the run; <= 0: none
+  std::string graph_spec;      ///< default: the domain's hanoi.graph.yaml
+  /// Everything the run does stops here (status time_limit); default: never.
+  Deadline deadline;
   std::string scene = "standard";  ///< HanoiScene::named; its facts are derived for `disks`
   HanoiExecutionObserver after_execution;
 };

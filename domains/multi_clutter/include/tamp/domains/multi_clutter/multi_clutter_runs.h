@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "tamp/common/deadline.h"
 #include "tamp/domains/clutter/clutter_failures.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_instance.h"
@@ -36,6 +37,8 @@ struct MultiClutterRunConfig {
   std::size_t depth_limit = 10'000;  ///< per network (TMP-IDAN); replans (PDDL)
   double time_limit_s = 60.0;        ///< task planning of the whole run, both robots; <= 0: none
   std::string graph_spec;            ///< default: the domain's multi_clutter.graph.yaml
+  /// Everything the run does stops here (status time_limit); default: never.
+  Deadline deadline;
 };
 
 /// A PDDL planner name for multi_clutter: a clutter PDDL planner name without encoding or `+rel`
