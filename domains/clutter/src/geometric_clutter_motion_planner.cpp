@@ -282,6 +282,9 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
 int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
                                             const ClutterState& state) {
   obstruction_.reset();
+  // Past the run's deadline no query is planned: the grasp and IK checks before OMPL would
+  // otherwise still cost seconds at 16 objects, and the loop ends the run on its next check.
+  if (world_.options().deadline.expired()) return 0;
   ClutterState scratch = state;
   int candidates = candidates_;
   bool first_motion = true;
