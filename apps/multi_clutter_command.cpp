@@ -46,6 +46,7 @@ int runMultiClutterRun(const RunOptions& o) {
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.deadline = Deadline::in(o.wall_time_limit_s);
+  config.memory_bytes = memoryBytes(o);
   std::optional<mc::MultiClutterInstance> instance;
   try {
     instance.emplace(mc::makeMultiClutterInstance(config));

@@ -153,6 +153,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
 RunRecord runOne(const RunOptions& o,
                  std::shared_ptr<const clutter::GeometricClutterScene> scene = nullptr) {
   RunRecord r = runDomain(o, Deadline::in(o.wall_time_limit_s), std::move(scene));
+  if (!o.memory_limit.empty()) r.planner_options["memory_limit"] = o.memory_limit;
   if (o.wall_time_limit_s > 0)
     r.planner_options["wall_time_limit_s"] = numberText(o.wall_time_limit_s);
   return r;
@@ -173,6 +174,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     config.depth_limit = o.depth_limit;
     config.time_limit_s = o.time_limit_s;
     config.deadline = deadline;
+    config.memory_bytes = memoryBytes(o);
     if (o.planner == "idan") return hanoi::runHanoiIdan(config);
     clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
     planner.time_limit_s = o.time_limit_s;
@@ -188,6 +190,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.deadline = deadline;
+  config.memory_bytes = memoryBytes(o);
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
   if (!scene) scene = sceneOf(o);
   const clutter::ClutterProblem problem =
@@ -296,6 +299,7 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
                                 "--out",         "-"};
   if (o.wall_time_limit_s > 0)
     argv.insert(argv.end(), {"--wall-time-limit", numberText(o.wall_time_limit_s)});
+  if (!o.memory_limit.empty()) argv.insert(argv.end(), {"--memory-limit", o.memory_limit});
   if (o.failures) argv.push_back("--failures");
   if (!o.policy.empty()) argv.insert(argv.end(), {"--policy", o.policy});
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
@@ -370,6 +374,12 @@ void printProgress(std::size_t done, std::size_t total, const nlohmann::json& r)
 }
 
 }  // namespace
+
+std::size_t memoryBytes(const RunOptions& o) {
+  if (o.memory_limit.empty()) return 0;
+  std::string error;  // the option's validator has checked the text
+  return static_cast<std::size_t>(parseMemorySize(o.memory_limit, error).value_or(0));
+}
 
 int runRun(const RunOptions& options) {
   if (const char* parent = std::getenv(kIsolatingParent); parent != nullptr) {

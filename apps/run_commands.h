@@ -30,6 +30,8 @@ struct RunOptions {
   double time_limit_s = 60.0;
   /// Everything one run does, from generating its problem to its last execution; <= 0: none.
   double wall_time_limit_s = 0.0;
+  /// Resident memory at which a run stops, e.g. "4G" (both planners' loops); empty: none.
+  std::string memory_limit;
   bool count_states = false;  ///< PDDL: reachable states of the first ground task
   std::int64_t count_states_limit = 1'000'000;
   std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout
@@ -41,6 +43,9 @@ struct RunOptions {
   std::string scene;
 };
 /// One run; exit code 0 when solved, 4 unsolved, 5 limit.
+/// --memory-limit in bytes; 0: none.
+std::size_t memoryBytes(const RunOptions& options);
+
 int runRun(const RunOptions& options);
 
 struct CompareOptions {

@@ -280,6 +280,11 @@ int main(int argc, char** argv) {
                     "motion planning, execution); past it the run ends with status time_limit "
                     "(default: none; --time-limit still bounds task planning)")
         ->check(realIn(0.001, kMaxSeconds));
+    cmd->add_option("--memory-limit", o.memory_limit,
+                    "Resident memory of a run, e.g. 4G or 512M (at most 1T): the PDDL loop's "
+                    "grounding and search and TMP-IDAN's loop stop past it, with status "
+                    "memory_limit (default: none)")
+        ->check(memorySize());
     cmd->add_flag("--count-states", o.count_states,
                   "PDDL runs: record in reachable_states the number of reachable states of the "
                   "first problem's ground task (exhaustive blind enumeration after the run, in no "

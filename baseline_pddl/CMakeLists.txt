@@ -13,7 +13,6 @@ add_library(tamp_pddl
   src/mutex_groups.cpp
   src/state_packer.cpp
   src/successor_generator.cpp
-  src/memory_usage.cpp
   src/plan_validator.cpp
   src/reachable_states.cpp
   src/heuristics/simple_heuristics.cpp

@@ -6,9 +6,9 @@
 #include <new>
 #include <unordered_map>
 
+#include "tamp/common/memory_usage.h"
 #include "tamp/common/stopwatch.h"
 #include "tamp/pddl/adl_normaliser.h"
-#include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/pddl_error.h"
 
 namespace tamp::pddl {

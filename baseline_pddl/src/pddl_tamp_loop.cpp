@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "tamp/pddl/parser.h"
+#include "tamp/pddl/pddl_error.h"
 
 namespace tamp::pddl {
 
@@ -25,11 +26,17 @@ namespace detail {
 std::optional<SolveResult> planOnce(TampProblemWriter& writer, const PddlTampConfig& config,
                                     PddlTampResult& result) {
   std::optional<Problem> problem;
-  {
+  try {
     ScopedTimer timer(result.grounding_seconds);
-    problem.emplace(parseProblem(writer.writeProblem(), writer.domain(), "kb-problem"));
+    ParseOptions parsing;
+    parsing.deadline = config.deadline;
+    problem.emplace(parseProblem(writer.writeProblem(), writer.domain(), "kb-problem", parsing));
+  } catch (const ParseTimeLimit&) {
+    result.status = PddlTampStatus::kTimeLimit;
+    return std::nullopt;
   }
   ResourceLimits limits;
+  limits.memory_bytes = config.memory_bytes;
   // All the task planning so far counts, binding ground actions included (a run record's
   // tp_time_s), as the TMP-IDAN loop counts its knowledge-base grounding.
   limits.time_seconds = config.deadline.cap(config.time_limit_s - result.grounding_seconds -

@@ -3,7 +3,9 @@
 namespace tamp::domains {
 
 void recordIdanLoop(const idan::TmpIdanResult& result, double kb_seconds, RunRecord& r) {
-  r.status = result.time_limit_reached ? RunStatus::kTimeLimit : runStatusOf(result.status);
+  r.status = result.memory_limit_reached ? RunStatus::kMemoryLimit
+             : result.time_limit_reached ? RunStatus::kTimeLimit
+                                         : runStatusOf(result.status);
   r.depth = result.depth;
   r.retry_graphs = result.retry_graphs;
   r.tp_graph_s = result.graph_seconds;

@@ -3,6 +3,7 @@
 #include <optional>
 #include <vector>
 
+#include "tamp/common/memory_usage.h"
 #include "tamp/common/stopwatch.h"
 
 namespace tamp::idan {
@@ -12,12 +13,17 @@ TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& 
   TaskPlannerOptions planner_options;
   planner_options.depth_limit = options.depth_limit;
   TaskPlanner planner(std::move(graph), planner_options);
-  return runTmpIdan(planner, tmp, options.time_limit_s, options.deadline);
+  return runTmpIdan(planner, tmp, options.time_limit_s, options.deadline, options.memory_bytes);
 }
 
 TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s,
-                         const Deadline& deadline) {
+                         const Deadline& deadline, std::size_t memory_bytes) {
   TmpIdanResult result;
+  std::size_t iterations = 0;
+  // Reading /proc costs microseconds, a graph-net step at 65,536 objects about as much.
+  const auto overMemory = [&] {
+    return memory_bytes > 0 && (iterations++ & 63) == 0 && currentResidentBytes() > memory_bytes;
+  };
   const auto overLimit = [&] {
     const double task_planning =
         result.graph_seconds + result.search_seconds + tmp.knowledgeBaseSeconds();
@@ -30,6 +36,10 @@ TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_li
   std::optional<std::size_t> costs_grounded;  // the live graph's index when costs were set
   while (planner.status() == NetworkStatus::kRunning) {
     if (overLimit()) break;
+    if (overMemory()) {
+      result.memory_limit_reached = true;
+      break;
+    }
     if (costs_grounded != planner.currentGraph().index()) {
       costs_grounded = planner.currentGraph().index();
       const auto costs = tmp.groundCosts(planner.currentGraph());
@@ -75,7 +85,8 @@ TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_li
     }
   }
   result.status = planner.status();
-  result.time_limit_reached = result.status == NetworkStatus::kRunning;
+  result.time_limit_reached =
+      result.status == NetworkStatus::kRunning && !result.memory_limit_reached;
   result.depth = planner.network().depth();
   return result;
 }

@@ -121,6 +121,24 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
   EXPECT_EQ(idan.exit_code, 5) << idan.err;
   const auto idan_record = nlohmann::json::parse(idan.out);
   EXPECT_EQ(idan_record["status"], "time_limit");
+  // A memory limit below any process's size ends both planners' runs, alone or isolated (the
+  // sweep passes it on to its child runs).
+  for (const char* planner : {"idan", "lama"}) {
+    const auto small = runTamp(std::string("run --world symbolic --objects 8 --seed 1 --planner ") +
+                               planner + " --memory-limit 1K");
+    EXPECT_EQ(small.exit_code, 5) << planner << "\n" << small.err;
+    const auto record = nlohmann::json::parse(small.out);
+    EXPECT_EQ(record["status"], "memory_limit") << planner;
+    EXPECT_EQ(record["planner_options"]["memory_limit"], "1K") << planner;
+  }
+  const auto swept = runTamp(
+      "compare --isolate --world symbolic --objects 8 --seeds 1 --planners idan,lama "
+      "--memory-limit 1K --out -");
+  EXPECT_EQ(swept.exit_code, 0) << swept.err;
+  for (const auto& record : tamp::test::parseJsonLines(swept.out))
+    EXPECT_EQ(record["status"], "memory_limit") << record.dump();
+  EXPECT_EQ(tamp::test::parseJsonLines(swept.out).size(), 2u) << swept.out;
+  EXPECT_EQ(runTamp("run --world symbolic --memory-limit 4Q").exit_code, 2);
   const auto counted =
       runTamp("run --world symbolic --planner astar-ff --objects 8 --seed 4 --count-states");
   EXPECT_EQ(counted.exit_code, 0) << counted.err;

@@ -7,8 +7,8 @@
 // 1024 expansions (a few microseconds each).
 #include <optional>
 
+#include "tamp/common/memory_usage.h"
 #include "tamp/common/stopwatch.h"
-#include "tamp/pddl/memory_usage.h"
 #include "tamp/pddl/search/search_result.h"
 
 namespace tamp::pddl::detail {

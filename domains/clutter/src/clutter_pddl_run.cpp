@@ -92,6 +92,7 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
   loop.deadline = config.deadline;
+  loop.memory_bytes = config.memory_bytes;
   loop.max_replans = planner.max_replans;
   if (ClutterRunObserver* o = config.observer)
     loop.on_plan = [o](const pddl::GroundTask& t, const std::vector<int>& p) { o->onPlan(t, p); };

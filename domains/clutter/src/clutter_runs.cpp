@@ -73,8 +73,8 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
 
   ObservedTmpInterface observed(tmp, config.observer);
   idan::TaskPlanner planner(graph, {config.depth_limit});
-  const idan::TmpIdanResult result =
-      idan::runTmpIdan(planner, observed, config.time_limit_s, config.deadline);
+  const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s,
+                                                      config.deadline, config.memory_bytes);
   if (config.observer) config.observer->atNetworkEnd(planner.network());
 
   RunRecord r;

@@ -90,6 +90,7 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
   options.depth_limit = config.depth_limit;
   options.time_limit_s = config.time_limit_s;
   options.deadline = config.deadline;
+  options.memory_bytes = config.memory_bytes;
   const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
 
   RunRecord r;
@@ -122,6 +123,7 @@ RunRecord runHanoiPddl(const HanoiRunConfig& config, const clutter::PddlPlannerC
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
   loop.deadline = config.deadline;
+  loop.memory_bytes = config.memory_bytes;
   loop.max_replans = planner.max_replans;
   const pddl::PddlTampResult result =
       pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);

@@ -194,8 +194,9 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
     idan::TaskPlannerOptions options;
     options.depth_limit = config.depth_limit;
     idan::TaskPlanner planner(graph, options);
-    const idan::TmpIdanResult res = idan::runTmpIdan(
-        planner, *interfaces[r], config.time_limit_s > 0 ? left : 0.0, config.deadline);
+    const idan::TmpIdanResult res =
+        idan::runTmpIdan(planner, *interfaces[r], config.time_limit_s > 0 ? left : 0.0,
+                         config.deadline, config.memory_bytes);
     RobotFigures& f = run.robots[r];
     f.depth += res.depth;
     f.retry_graphs += res.retry_graphs;
@@ -207,6 +208,10 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
     run.record.hyperarcs_evaluated += res.transitions_requested;
     run.record.tp_graph_s += res.graph_seconds;
     run.record.tp_search_s += res.search_seconds;
+    if (res.memory_limit_reached) {
+      status = RunStatus::kMemoryLimit;
+      break;
+    }
     if (res.time_limit_reached) {
       status = RunStatus::kTimeLimit;
       break;
@@ -254,6 +259,7 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   loop.time_limit_s = limit;
   loop.max_replans = config.depth_limit;
   loop.deadline = config.deadline;
+  loop.memory_bytes = config.memory_bytes;
 
   RunRecord& rec = run.record;
   rec.status = RunStatus::kSolved;

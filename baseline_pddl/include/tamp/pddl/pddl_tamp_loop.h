@@ -56,6 +56,8 @@ struct PddlTampConfig {
   /// The whole run's (motion planning and execution too): checked before every plan and every
   /// primitive, and a search gets at most what is left of it. Default: none.
   Deadline deadline;
+  /// Resident memory at which grounding and search stop (status kMemoryLimit); 0: none.
+  std::size_t memory_bytes = 0;
   std::size_t max_replans = 10'000;
   /// Told every plan found (operator indices of its ground task) before it is executed; empty:
   /// none (run traces).

@@ -12,7 +12,8 @@
 // its writing, grounding and search: checked before every graph-net search and after it (a
 // search that ends past the limit ends the run, as a PDDL search reaching its deadline does).
 // The run's overall deadline (everything: also the interface's motion planning and execution) is
-// checked at the same points and before every transition request.
+// checked at the same points and before every transition request; a memory limit, at the first
+// of them.
 
 #include <memory>
 
@@ -24,14 +25,17 @@ namespace tamp::idan {
 
 struct TmpIdanOptions {
   std::size_t depth_limit = 10'000;
-  double time_limit_s = 0.0;  ///< task planning over the whole run; <= 0: none
-  Deadline deadline;          ///< the whole run's (tmp's work included); default: none
+  double time_limit_s = 0.0;     ///< task planning over the whole run; <= 0: none
+  Deadline deadline;             ///< the whole run's (tmp's work included); default: none
+  std::size_t memory_bytes = 0;  ///< resident memory that ends the loop; 0: none
 };
 
 struct TmpIdanResult {
-  /// The network's status; kRunning when a time limit ended the loop (time_limit_reached).
+  /// The network's status; kRunning when a limit ended the loop (time_limit_reached or
+  /// memory_limit_reached).
   NetworkStatus status = NetworkStatus::kNotStarted;
   bool time_limit_reached = false;
+  bool memory_limit_reached = false;  ///< the process's resident memory passed memory_bytes
   std::size_t depth = 0;
   std::size_t failure_graphs = 0;  ///< graphs that ended in a failure node
   std::size_t retry_graphs = 0;    ///< graphs that ended because every transition was NULL
@@ -44,10 +48,11 @@ struct TmpIdanResult {
 };
 
 /// Runs Workflow 1 with `planner` (not started yet) through `tmp` until the network is solved
-/// or ends, task planning exceeds `time_limit_s` (<= 0: no limit) or `deadline` passes; the
+/// or ends, task planning exceeds `time_limit_s` (<= 0: no limit), `deadline` passes or the
+/// process's resident memory passes `memory_bytes` (0: no limit; read every 64 iterations); the
 /// network stays in `planner` for inspection (summaries, DOT).
 TmpIdanResult runTmpIdan(TaskPlanner& planner, TmpInterface& tmp, double time_limit_s = 0.0,
-                         const Deadline& deadline = {});
+                         const Deadline& deadline = {}, std::size_t memory_bytes = 0);
 /// The same with a planner made from `graph` and `options`.
 TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& tmp,
                          const TmpIdanOptions& options = {});

@@ -34,6 +34,9 @@ struct ClutterRunConfig {
   /// Everything the run does (task planning, motion planning, execution) stops at this point:
   /// the run ends with status time_limit. Default: never (`tamp run --wall-time-limit`).
   Deadline deadline;
+  /// Resident memory at which the run stops (status memory_limit): the PDDL loop's grounding
+  /// and searches, TMP-IDAN's loop every 64 iterations; 0: none.
+  std::size_t memory_bytes = 0;
   /// PDDL runs: > 0 counts the reachable states of the first problem's ground task
   /// (pddl::countReachableStates) up to this many into RunRecord::reachable_states, after the
   /// run and outside every timing field; 0: not counted (-1 in the record).

@@ -32,6 +32,8 @@ struct HanoiRunConfig {
   std::string graph_spec;      ///< default: the domain's hanoi.graph.yaml
   /// Everything the run does stops here (status time_limit); default: never.
   Deadline deadline;
+  /// Resident memory at which the run stops (status memory_limit); 0: none.
+  std::size_t memory_bytes = 0;
   std::string scene = "standard";  ///< HanoiScene::named; its facts are derived for `disks`
   HanoiExecutionObserver after_execution;
 };

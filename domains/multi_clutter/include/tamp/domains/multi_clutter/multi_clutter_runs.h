@@ -39,6 +39,8 @@ struct MultiClutterRunConfig {
   std::string graph_spec;            ///< default: the domain's multi_clutter.graph.yaml
   /// Everything the run does stops here (status time_limit); default: never.
   Deadline deadline;
+  /// Resident memory at which the run stops (status memory_limit); 0: none.
+  std::size_t memory_bytes = 0;
 };
 
 /// A PDDL planner name for multi_clutter: a clutter PDDL planner name without encoding or `+rel`

@@ -1,11 +1,11 @@
-#include "tamp/pddl/memory_usage.h"
+#include "tamp/common/memory_usage.h"
 
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstring>
 
-namespace tamp::pddl {
+namespace tamp {
 
 std::size_t currentResidentBytes() {
   std::FILE* f = std::fopen("/proc/self/statm", "r");
@@ -30,4 +30,4 @@ std::size_t peakResidentBytes() {
   return kb * 1024;
 }
 
-}  // namespace tamp::pddl
+}  // namespace tamp
