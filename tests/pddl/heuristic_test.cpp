@@ -178,5 +178,24 @@ TEST(LmCut, IsStrongerThanHmaxOnGripper) {
   EXPECT_EQ(lmcut.numLandmarks(), 9);
 }
 
+TEST(LmCut, AnInterruptionCheckThatThrowsEndsTheEvaluation) {
+  // Gripper 4 needs 9 cuts, more than the few between two checks.
+  const auto t = testing::loadTask("gripper-domain.pddl", "gripper-4.pddl");
+  std::vector<PackedWord> init(wordsForAtoms(t.task->numAtoms()), 0);
+  for (int a : t.task->initial()) setAtom(init.data(), a);
+  LmCutHeuristic lmcut(*t.task);
+  int checks = 0;
+  lmcut.setInterruptionCheck([&checks] { ++checks; });
+  EXPECT_EQ(lmcut.evaluate(init.data()), 9);
+  EXPECT_GE(checks, 1);
+  struct Interrupted {};
+  lmcut.setInterruptionCheck([] { throw Interrupted{}; });
+  EXPECT_THROW(lmcut.evaluate(init.data()), Interrupted);
+  // Nothing of the interrupted evaluation is left over.
+  lmcut.setInterruptionCheck({});
+  EXPECT_EQ(lmcut.evaluate(init.data()), 9);
+  EXPECT_EQ(lmcut.numLandmarks(), 9);
+}
+
 }  // namespace
 }  // namespace tamp::pddl

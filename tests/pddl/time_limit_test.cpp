@@ -3,10 +3,12 @@
 // measured in the main job's records (docs/results/), not asserted here.
 #include <gtest/gtest.h>
 
+#include "pddl_test_util.h"
 #include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/parser.h"
+#include "tamp/pddl/search/eager_search.h"
 #include "tamp/pddl/search/planner_configuration.h"
 #include "tamp/pddl/solve.h"
 
@@ -44,6 +46,32 @@ TEST(TimeLimit, EndsTheSearchWhateverItsHeuristicCosts) {
     PlannerConfiguration planner(task, PlannerSpec{"astar", heuristic});
     const SearchResult r = planner.search(SearchLimits{kLimit, 0});
     EXPECT_EQ(r.status, SearchStatus::kTimeout) << heuristic;
+  }
+}
+
+/// An evaluation that runs until it is interrupted (within any sensible limit): it only calls
+/// the interruption check. Without one it returns at once, so a search that does not set the
+/// check solves the task.
+class EvaluationUntilInterrupted final : public Heuristic {
+ public:
+  Cost evaluate(const PackedWord* /*state*/) override {
+    for (long long i = 0; i < 4'000'000'000LL; ++i) checkInterruption();
+    return 0;
+  }
+  std::string name() const override { return "until-interrupted"; }
+};
+
+TEST(TimeLimit, EndsTheSearchInsideOneEvaluation) {
+  // Gripper 2 is solved in microseconds with h = 0: only the check inside the evaluation of the
+  // initial state can end the search with a time-out.
+  const auto t = testing::loadTask("gripper-domain.pddl", "gripper-2.pddl");
+  for (const bool lazy : {false, true}) {
+    EvaluationUntilInterrupted h;
+    SearchOptions options;
+    options.lazy = lazy;  // lazy: bestFirstSearch, else the eager A*
+    options.limits = SearchLimits{0.05, 0};
+    const SearchResult r = eagerSearch(*t.task, &h, options);
+    EXPECT_EQ(r.status, SearchStatus::kTimeout) << (lazy ? "lazy" : "eager");
   }
 }
 

@@ -9,6 +9,11 @@
 
 namespace tamp::pddl {
 
+namespace {
+/// One clock read per this many cuts: a cut costs microseconds even on small tasks.
+constexpr int kCutsPerInterruptionCheck = 8;
+}  // namespace
+
 LmCutHeuristic::LmCutHeuristic(const GroundTask& task, CostType cost_type)
     : task_(task),
       cost_type_(cost_type),
@@ -217,8 +222,10 @@ Cost LmCutHeuristic::evaluate(const PackedWord* state) {
       in_cut_[op] = 0;
     }
     h += cut_cost;
-    ++landmarks_;
     updateHmax(cut);
+    // A cut is the unit of work that can be repeated thousands of times on a large task; the
+    // scratch arrays are all reset by the next evaluation, so it may end here.
+    if (++landmarks_ % kCutsPerInterruptionCheck == 0) checkInterruption();
   }
   // In STRIPS the sum of the cuts is >= h_max (Helmert & Domshlak). With conditional effects the
   // shared cost of an operator can be used up by one of its effects, so the sum may fall below

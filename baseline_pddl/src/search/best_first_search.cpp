@@ -52,6 +52,7 @@ class BestFirstSearch {
     limits_.restart();
     SearchResult result;
     try {
+      const detail::InterruptibleEvaluations interruptible(heuristics_, limits_);
       result.status = options_.lazy ? lazy() : eager();
     } catch (const detail::TimeLimitReached&) {
       result.status = SearchStatus::kTimeout;

@@ -51,6 +51,8 @@ class EagerSearch {
     limits_.restart();
     SearchResult result;
     try {
+      const detail::InterruptibleEvaluations interruptible(
+          heuristic_ ? std::vector<Heuristic*>{heuristic_} : std::vector<Heuristic*>{}, limits_);
       result.status = search();
     } catch (const detail::TimeLimitReached&) {
       result.status = SearchStatus::kTimeout;

@@ -8,7 +8,13 @@
 // - path dependence (the landmark-count heuristic): the value of a state depends on the path that
 //   reached it. The search then names states by their registry id and reports every transition
 //   before it evaluates the child (notifyInitialState / notifyTransition, then evaluateState).
+//
+// Long evaluations (LM-cut on a large task) call an interruption check now and then; the search
+// sets it to its time-limit check, which throws to end the search, so that no evaluation runs
+// far past the limit and none returns a partial value.
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tamp/pddl/cost.h"
@@ -41,8 +47,20 @@ class Heuristic {
   /// The estimate of registered state `id`; equal to evaluate() unless path dependent.
   virtual Cost evaluateState(int /*id*/, const PackedWord* state) { return evaluate(state); }
 
+  /// Called during long evaluations; it ends one by throwing (the heuristic stays usable for the
+  /// next evaluation). Empty, the default: evaluations are never interrupted.
+  void setInterruptionCheck(std::function<void()> check) { interruption_check_ = std::move(check); }
+
  protected:
+  /// For evaluate(): runs the interruption check, which may throw.
+  void checkInterruption() const {
+    if (interruption_check_) interruption_check_();
+  }
+
   std::vector<int> preferred_;
+
+ private:
+  std::function<void()> interruption_check_;
 };
 
 }  // namespace tamp::pddl

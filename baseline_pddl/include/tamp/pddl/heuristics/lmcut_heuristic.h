@@ -11,6 +11,9 @@
 // each cut, so the cost partitioning stays admissible. Negative conditions are ignored (relaxed).
 // The sum of the cuts can then fall below h_max (an effect may use up its operator's shared
 // cost), so evaluate() returns max(h_max, sum of cuts); in STRIPS tasks that is the sum.
+//
+// evaluate() runs the interruption check (heuristic.h) every few cuts, so one evaluation on a
+// large task can be ended by the search's time limit.
 #include <memory>
 #include <vector>
 
