@@ -1,6 +1,7 @@
-// Time limits on inputs that need far more than the limit: grounding, the heuristics' set-up and
-// the search each stop with the time-limit status. How close to the limit they stop is a timing,
-// measured in the main job's records (docs/results/), not asserted here.
+// Time limits on inputs that need far more than the limit: grounding, the heuristics' set-up, the
+// search and a single heuristic evaluation each stop with the time-limit status. How close to the
+// limit they stop is a timing, measured in the main job's records (docs/results/), not asserted
+// here.
 #include <gtest/gtest.h>
 
 #include "pddl_test_util.h"
@@ -50,8 +51,8 @@ TEST(TimeLimit, EndsTheSearchWhateverItsHeuristicCosts) {
 }
 
 /// An evaluation that runs until it is interrupted (within any sensible limit): it only calls
-/// the interruption check. Without one it returns at once, so a search that does not set the
-/// check solves the task.
+/// the interruption check. With none set it returns 0, so a search that does not set the check
+/// solves the task.
 class EvaluationUntilInterrupted final : public Heuristic {
  public:
   Cost evaluate(const PackedWord* /*state*/) override {
