@@ -50,6 +50,9 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task, CostType cost_type)
   }
   cost_.resize(task.numOperators());
   for (const Operator& o : task.operators()) base_cost_.push_back(adjustedCost(o.cost, cost_type));
+  for (const RelaxedOperator& r : relaxed_)
+    initial_relaxed_cost_.push_back(r.op < 0 ? 0 : base_cost_[r.op]);
+  relaxed_cost_ = initial_relaxed_cost_;
   hmax_.resize(atoms);
   supporter_.resize(relaxed_.size());
   supported_head_.resize(atoms);
@@ -59,8 +62,7 @@ LmCutHeuristic::LmCutHeuristic(const GroundTask& task, CostType cost_type)
   unsatisfied_.resize(relaxed_.size());
   for (const RelaxedOperator& r : relaxed_)
     precondition_count_.push_back(static_cast<int>(r.precondition.size()));
-  in_goal_zone_.resize(atoms);
-  reached_.resize(atoms);
+  zone_.resize(atoms);
   in_cut_.resize(task.numOperators());
 }
 
@@ -92,7 +94,7 @@ void LmCutHeuristic::computeHmax(const PackedWord* state) {
       supporter_[r] = a;
       supporter_cost_[r] = c;
       link(r, a);
-      const Cost value = c + cost(relaxed_[r]);
+      const Cost value = c + relaxed_cost_[r];
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
@@ -106,8 +108,9 @@ void LmCutHeuristic::updateHmax(const std::vector<int>& cut) {
   queue_->clear();
   for (int op : cut)
     for (int r : relaxed_of_op_[op]) {
+      relaxed_cost_[r] = cost_[op];
       if (supporter_[r] < 0) continue;
-      const Cost value = hmax_[supporter_[r]] + cost(relaxed_[r]);
+      const Cost value = hmax_[supporter_[r]] + relaxed_cost_[r];
       for (int e : relaxed_[r].effects)
         if (value < hmax_[e]) {
           hmax_[e] = value;
@@ -159,6 +162,7 @@ Cost LmCutHeuristic::evaluate(const PackedWord* state) {
   landmarks_ = 0;
   if (!task_.goalReachable()) return kDeadEnd;
   std::copy(base_cost_.begin(), base_cost_.end(), cost_.begin());
+  std::copy(initial_relaxed_cost_.begin(), initial_relaxed_cost_.end(), relaxed_cost_.begin());
   computeHmax(state);
   if (hmax_[goal_atom_] == kDeadEnd) return kDeadEnd;
   const Cost initial_hmax = hmax_[goal_atom_];
@@ -166,27 +170,30 @@ Cost LmCutHeuristic::evaluate(const PackedWord* state) {
   std::vector<int> stack, cut;
   while (hmax_[goal_atom_] != 0) {
     // 1. Goal zone: atoms from which the goal is reached by zero-cost supporter chains.
-    std::fill(in_goal_zone_.begin(), in_goal_zone_.end(), 0);
-    in_goal_zone_[goal_atom_] = 1;
+    std::fill(zone_.begin(), zone_.end(), kUnreached);
+    int* const zone = zone_.data();
+    const int* const supporter = supporter_.data();
+    const Cost* const relaxed_cost = relaxed_cost_.data();
+    zone[goal_atom_] = kGoalZone;
     stack.assign(1, goal_atom_);
     while (!stack.empty()) {
       const int a = stack.back();
       stack.pop_back();
       for (int r : achievers_[a]) {
-        const int s = supporter_[r];
-        if (s >= 0 && cost(relaxed_[r]) == 0 && !in_goal_zone_[s]) {
-          in_goal_zone_[s] = 1;
+        if (relaxed_cost[r] != 0) continue;
+        const int s = supporter[r];
+        if (s >= 0 && zone[s] != kGoalZone) {
+          zone[s] = kGoalZone;
           stack.push_back(s);
         }
       }
     }
     // 2. Forward from the state through supporters, stopping at the goal zone: the cut.
-    std::fill(reached_.begin(), reached_.end(), 0);
     stack.clear();
     cut.clear();
     auto reach = [&](int a) {
-      if (!reached_[a] && !in_goal_zone_[a]) {
-        reached_[a] = 1;
+      if (zone[a] == kUnreached) {
+        zone[a] = kBeforeGoalZone;
         stack.push_back(a);
       }
     };
@@ -194,12 +201,13 @@ Cost LmCutHeuristic::evaluate(const PackedWord* state) {
     for (int w = 0; w < wordsForAtoms(task_.numAtoms()); ++w)
       for (PackedWord bits = state[w]; bits != 0; bits &= bits - 1)
         reach(w * kBitsPerWord + std::countr_zero(bits));
+    const int* const next = supported_next_.data();
     while (!stack.empty()) {
       const int a = stack.back();
       stack.pop_back();
-      for (int r = supported_head_[a]; r >= 0; r = supported_next_[r]) {
+      for (int r = supported_head_[a]; r >= 0; r = next[r]) {
         for (int e : relaxed_[r].effects) {
-          if (in_goal_zone_[e]) {
+          if (zone[e] == kGoalZone) {
             const int op = relaxed_[r].op;
             assert(op >= 0);
             if (!in_cut_[op]) {

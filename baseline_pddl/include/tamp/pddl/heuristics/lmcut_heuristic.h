@@ -45,6 +45,8 @@ class LmCutHeuristic final : public Heuristic {
     int op;  ///< ground operator whose cost it shares; -1 for the artificial goal operator
   };
 
+  /// The same as relaxed_cost_ of the operator; the incremental h_max reads it this way
+  /// (measured: its loop compiles to fewer instructions than with relaxed_cost_).
   Cost cost(const RelaxedOperator& r) const { return r.op < 0 ? 0 : cost_[r.op]; }
   void computeHmax(const PackedWord* state);
   /// After the costs of the operators in `cut` dropped: lowers h_max values from their relaxed
@@ -63,7 +65,10 @@ class LmCutHeuristic final : public Heuristic {
   std::vector<std::vector<int>> relaxed_of_op_;
   std::unique_ptr<detail::BucketQueue> queue_;  ///< reused across calls
   // Scratch, per evaluation.
-  std::vector<Cost> cost_;
+  std::vector<Cost> cost_;  ///< per ground operator
+  /// Per relaxed operator: the cost of its ground operator (0 for the goal operator), kept
+  /// in step with cost_ so that the explorations read it without an indirection.
+  std::vector<Cost> relaxed_cost_, initial_relaxed_cost_;
   std::vector<Cost> hmax_;
   std::vector<int> supporter_;        ///< per relaxed operator: its precondition of maximal h_max
   std::vector<Cost> supporter_cost_;  ///< per relaxed operator: h_max of its supporter
@@ -86,9 +91,12 @@ class LmCutHeuristic final : public Heuristic {
   }
   std::vector<int> precondition_count_;  ///< per relaxed operator: the reset of unsatisfied_
   std::vector<int> unsatisfied_;
-  std::vector<char> in_goal_zone_;
-  std::vector<char> reached_;
-  std::vector<char> in_cut_;
+  /// Per atom, per cut: where the cut search has put it.
+  enum Zone : int { kUnreached = 0, kBeforeGoalZone = 1, kGoalZone = 2 };
+  // int rather than char: a store through char may alias any array, which makes the compiler
+  // reload the other arrays' data pointers in the cut search's loops.
+  std::vector<int> zone_;
+  std::vector<int> in_cut_;
   int landmarks_ = 0;
 };
 
