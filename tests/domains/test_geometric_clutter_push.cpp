@@ -108,6 +108,24 @@ TEST(GeometricPush, TheLargeBlockerIsPushedOutOfTheWay) {
   expectAccountedFor(world);
 }
 
+TEST(GeometricPush, AnObjectLostBeforeThePushDoesNotMakeItFail) {
+  // An object on the floor before the push (e.g. knocked off the storage area by an earlier
+  // place) is not the push's doing: the push is judged by what fell or tipped in it.
+  std::vector<tg::Body> objects = behindALargeObject()->scene.movable;
+  objects.push_back(tallCylinder("lost", 1.6, 0.0, 0.015));
+  objects.back().pose.translation().z() -= 0.5;  // standing on the floor, beyond the table
+  const auto g = handBuilt(std::move(objects), "target");
+  const ClutterInstance& inst = g->instance;
+  const ObjectId big = idOf(inst, "big"), lost = idOf(inst, "lost");
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(*g, FailureModel::none(), 1, stats);
+  ASSERT_EQ(world.fallen(), std::vector<std::string>{"lost"});
+  const Eigen::Vector3d lost_at = world.simulator().objectStates()[lost].pose.translation();
+  ASSERT_TRUE(world.execute({PrimitiveKind::kPush, big, inst.objects[big].closest_arm}));
+  EXPECT_EQ(world.state().location(big), Location::kPushedAside);
+  EXPECT_LT((world.simulator().objectStates()[lost].pose.translation() - lost_at).norm(), 0.01);
+}
+
 TEST(GeometricMotionFailures, APushWithNoRoomCountsAsPushRejected) {
   // The large blocker hemmed in beside and behind (farther from the arm, so not its blockers):
   // every push path meets another object, the push query dies in the push checks, and the
@@ -264,33 +282,35 @@ TEST(GeometricHandOver, AnExchangeNeitherArmCompletesLeavesTheObjectOnTheTable) 
 
 TEST(GeometricPush, TheRealBaxterSceneFileIsSolvedByBothPlannersWithTheBoxPushed) {
   // domains/clutter/scenes/real_baxter.json: 7 cylinders and a white box too wide for the
-  // gripper between the left arm and the target; the box must be pushed. Seed 2: TMP-IDAN does
-  // not solve every seed (seeds 1, 5, 6 and 8 of 1-8 end no_feasible_transition after the box's
-  // pushes fail again and again from one configuration; docs/geometric_world.md, Limits), lama
-  // and gbfs-ff solve all eight.
-  const auto g = std::make_shared<const GeometricClutterScene>(
-      loadGeometricClutterScene(TAMP_DOMAINS_DIR "/clutter/scenes/real_baxter.json", 2));
-  const ClutterInstance& inst = g->instance;
-  ASSERT_EQ(inst.objects.size(), 8u);
-  const ObjectId t = idOf(inst, "target_cylinder"), box = idOf(inst, "white_box");
-  EXPECT_EQ(inst.target, t);
-  EXPECT_TRUE(inst.objects[box].large);
-  EXPECT_EQ(std::count_if(inst.objects.begin(), inst.objects.end(),
-                          [](const ClutterObject& o) { return o.large; }),
-            1);
-  const auto& blockers = inst.blockers[t];
-  EXPECT_NE(std::find(blockers.begin(), blockers.end(), box), blockers.end());
-  const ClutterProblem problem(g);
-  ClutterRunConfig c;
-  std::vector<Location> idan_final, pddl_final;
-  const RunRecord idan = runClutterIdan(problem, c, &idan_final);
-  const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("gbfs-ff"), &pddl_final);
-  for (const auto& [r, final] : {std::pair{idan, idan_final}, std::pair{pddl, pddl_final}}) {
-    SCOPED_TRACE(r.planner);
-    EXPECT_EQ(r.status, RunStatus::kSolved);
-    ASSERT_EQ(final.size(), inst.objects.size());
-    EXPECT_TRUE(final[t] == Location::kLeftHand || final[t] == Location::kRightHand);
-    EXPECT_EQ(final[box], Location::kPushedAside);
+  // gripper between the left arm and the target; the box must be pushed. Seed 1 is one where a
+  // lift in another IK branch swept the box off the table; seed 2 is one TMP-IDAN solved before.
+  for (std::uint64_t seed : {1u, 2u}) {
+    SCOPED_TRACE(seed);
+    const auto g = std::make_shared<const GeometricClutterScene>(
+        loadGeometricClutterScene(TAMP_DOMAINS_DIR "/clutter/scenes/real_baxter.json", seed));
+    const ClutterInstance& inst = g->instance;
+    ASSERT_EQ(inst.objects.size(), 8u);
+    const ObjectId t = idOf(inst, "target_cylinder"), box = idOf(inst, "white_box");
+    EXPECT_EQ(inst.target, t);
+    EXPECT_TRUE(inst.objects[box].large);
+    EXPECT_EQ(std::count_if(inst.objects.begin(), inst.objects.end(),
+                            [](const ClutterObject& o) { return o.large; }),
+              1);
+    const auto& blockers = inst.blockers[t];
+    EXPECT_NE(std::find(blockers.begin(), blockers.end(), box), blockers.end());
+    const ClutterProblem problem(g);
+    ClutterRunConfig c;
+    std::vector<Location> idan_final, pddl_final;
+    const RunRecord idan = runClutterIdan(problem, c, &idan_final);
+    const RunRecord pddl =
+        runClutterPddl(problem, c, *parsePddlPlannerName("gbfs-ff"), &pddl_final);
+    for (const auto& [r, final] : {std::pair{idan, idan_final}, std::pair{pddl, pddl_final}}) {
+      SCOPED_TRACE(r.planner);
+      EXPECT_EQ(r.status, RunStatus::kSolved);
+      ASSERT_EQ(final.size(), inst.objects.size());
+      EXPECT_TRUE(final[t] == Location::kLeftHand || final[t] == Location::kRightHand);
+      EXPECT_EQ(final[box], Location::kPushedAside);
+    }
   }
 }
 

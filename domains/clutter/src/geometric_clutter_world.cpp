@@ -300,14 +300,16 @@ bool GeometricClutterWorld::push(Arm arm, ObjectId o, bool fail) {
 
 bool GeometricClutterWorld::pushSucceeded(ObjectId o,
                                           const std::vector<tg::ObjectState>& before) const {
-  // Judged from the simulator only: everything still stands, the object is on the table, it
-  // moved, and the instance's blocking test no longer finds it in the way.
+  // Judged from the simulator only: nothing that stood before the push fell or tipped in it (an
+  // object lost earlier, e.g. off the storage area, is not this push's doing), the object is on
+  // the table, it moved, and the instance's blocking test no longer finds it in the way.
   const std::vector<tg::ObjectState> after = sim_->objectStates();
   auto upright = [](const tg::ObjectState& s) {
     return (s.pose.linear() * Eigen::Vector3d::UnitZ()).z() > 0.95;
   };
   for (std::size_t i = 0; i < after.size(); ++i)
-    if (after[i].location == tg::ObjectLocation::Fallen ||
+    if ((before[i].location != tg::ObjectLocation::Fallen &&
+         after[i].location == tg::ObjectLocation::Fallen) ||
         (upright(before[i]) && !upright(after[i])))
       return false;
   const tg::ObjectState& s = after[o];

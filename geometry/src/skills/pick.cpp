@@ -122,7 +122,16 @@ ActionResult executePick(Simulator& sim, const std::string& agent_name, const st
   robot.setGripperOpening(agent, motion.grasp.opening - 0.01, closed);
   Eigen::Isometry3d lift = motion.grasp.tool_pose;
   lift.translation().z() += options.lift;
-  const auto up = solveIkAt(ctx, agent, lift, jointsOf(agent, closed), rng);
+  // The lift is one joint-space segment without a collision check, as the approach: in another
+  // IK branch it would swing the arm, object in hand, across the table (it knocked a large box
+  // off the table). Without a straight lift the arm stays where it grasped.
+  IkOptions ik;
+  Eigen::VectorXd probe = closed;
+  ik.filter = [&](const Eigen::VectorXd& q) {
+    setJoints(agent, q, probe);
+    return movesToolStraight(robot, ctx.toolLink(agent), closed, probe);
+  };
+  const auto up = solveIkAt(ctx, agent, lift, jointsOf(agent, closed), rng, ik);
   sim.executePath(up ? std::vector<Eigen::VectorXd>{closed, withJoints(agent, closed, *up)}
                      : std::vector<Eigen::VectorXd>{closed});
   result.status = ActionStatus::Done;

@@ -2,8 +2,8 @@
 // The pick skill: side grasps of the object (grasp_generator.h) whose IK solution is collision
 // free with the object left out, straight-on grasps first; for each, a pre-grasp configuration in
 // the grasp's IK branch (so the unchecked approach moves the tool straight in), OMPL to it, the
-// approach, the grasp, and a lift straight up. A pick that fails (the caller's failure draw)
-// closes on nothing and backs off to the pre-grasp.
+// approach, the grasp, and a lift straight up (in the grasp's IK branch too; none without one). A
+// pick that fails (the caller's failure draw) closes on nothing and backs off to the pre-grasp.
 
 #include <cstdint>
 #include <functional>
