@@ -5,6 +5,7 @@
 
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "tamp/domains/clutter/clutter_backend.h"
 #include "tamp/domains/clutter/clutter_runs.h"
@@ -334,6 +335,36 @@ TEST(GeometricClutterRuns, BothPlannersRetrieveTheTargetAt4Objects) {
 
 TEST(GeometricClutterRuns, BothPlannersRearrangeTheBlockersAt8Objects) {
   expectBothPlannersRetrieve(8, 16, 1, true);
+}
+
+// Both planners (TMP-IDAN and lama) solve every one of `seeds` at `objects` generated objects,
+// failures off, as `tamp run --objects N --seed S` does (docs/results/geometric-8-16-objects.md lists
+// the seeds of 1-5 that one of them does not solve).
+void expectBothPlannersSolve(std::size_t objects, const std::vector<std::uint64_t>& seeds) {
+  for (std::uint64_t seed : seeds) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const ClutterRunConfig c = geometricConfig(objects, seed);
+    const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
+    const ClutterInstance& inst = problem.instance;
+    std::vector<Location> final_idan, final_pddl;
+    const RunRecord idan = runClutterIdan(problem, c, &final_idan);
+    EXPECT_EQ(idan.status, RunStatus::kSolved);
+    ASSERT_EQ(final_idan.size(), objects);
+    EXPECT_TRUE(inHand(final_idan[inst.target]));
+    EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_known);
+    const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("lama"), &final_pddl);
+    EXPECT_EQ(pddl.status, RunStatus::kSolved);
+    ASSERT_EQ(final_pddl.size(), objects);
+    EXPECT_TRUE(inHand(final_pddl[inst.target]));
+  }
+}
+
+TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt8Objects) {
+  expectBothPlannersSolve(8, {1, 5});
+}
+
+TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt16Objects) {
+  expectBothPlannersSolve(16, {1, 3});
 }
 
 TEST(GeometricClutterRuns, UnknownWorldIsRefused) {
