@@ -338,8 +338,8 @@ TEST(GeometricClutterRuns, BothPlannersRearrangeTheBlockersAt8Objects) {
 }
 
 // Both planners (TMP-IDAN and lama) solve every one of `seeds` at `objects` generated objects,
-// failures off, as `tamp run --objects N --seed S` does (docs/results/geometric-8-16-objects.md lists
-// the seeds of 1-5 that one of them does not solve).
+// failures off, as `tamp run --objects N --seed S` does (the seeds of 1-5 that one of them does
+// not solve, and why: docs/results/geometric-8-16-objects.md).
 void expectBothPlannersSolve(std::size_t objects, const std::vector<std::uint64_t>& seeds) {
   for (std::uint64_t seed : seeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
