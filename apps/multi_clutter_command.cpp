@@ -6,7 +6,10 @@
 #include "error_line.h"
 #include "exit_codes.h"
 #include "output_file.h"
+#include "render_command.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+#include "tamp/domains/multi_clutter/multi_clutter_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 #include "tamp/idan/and_or_graph.h"
 #include "tamp/pddl/pddl_error.h"
 
@@ -53,12 +56,15 @@ int runMultiClutterRun(const RunOptions& o) {
     printError(std::string("tamp: ") + e.what());
     return kExitUsage;
   }
+  std::optional<domains::RunTraceRecorder> recorder;
+  if (!o.trace.empty()) config.observer = &recorder.emplace(mc::traceSceneOf(*instance));
   try {
     OutputFile sink(o.out, OutputFile::Mode::kAppend);
     const mc::MultiClutterRun run = pddl ? mc::runMultiClutterPddl(*instance, config, *pddl)
                                          : mc::runMultiClutterIdan(*instance, config);
     mc::writeJsonLine(sink.stream(), run, *instance);
     sink.close();
+    if (recorder) writeTraceFile(o.trace, recorder->finish(run.record));
     if (run.record.status != domains::RunStatus::kSolved)
       std::cerr << "tamp run: " << o.planner << " on multi_clutter, " << o.objects << " objects, "
                 << o.targets << " targets, seed " << o.seed << ": " << run.record.status << "\n";

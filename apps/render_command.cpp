@@ -41,20 +41,10 @@ void writePng(const std::string& svg) {
     std::cout << "wrote " << png << "\n";
 }
 
-void writePictures(const domains::RunTrace& trace, const render::ReplayFrames& frames,
-                   const std::string& dir, bool scene_only) {
-  std::filesystem::create_directories(dir);
-  const std::string start = dir + (scene_only ? "/scene.svg" : "/start.svg");
-  writeFile(start, render::topDownSvg(trace, frames, render::SceneMoment::kStart));
-  writePng(start);
-  if (scene_only) return;
-  const std::string end = dir + "/end.svg";
-  writeFile(end, render::topDownSvg(trace, frames, render::SceneMoment::kEnd));
-  writePng(end);
-  if (trace.network_dot.empty()) return;  // PDDL runs grow no network
-  const std::string dot = dir + "/network.dot";
-  writeFile(dot, trace.network_dot);
-  const std::string svg = dir + "/network.svg";
+// The network's DOT beside `svg`, and the SVG from Graphviz when it is on the PATH.
+void writeNetworkPicture(const std::string& network_dot, const std::string& svg) {
+  const std::string dot = svg.substr(0, svg.size() - 4) + ".dot";
+  writeFile(dot, network_dot);
   switch (renderSvg(dot, svg)) {
     case SvgResult::kWritten:
       // No PNG: a deep network's picture is large, and rasterising it costs seconds.
@@ -69,7 +59,32 @@ void writePictures(const domains::RunTrace& trace, const render::ReplayFrames& f
   }
 }
 
+void writePictures(const domains::RunTrace& trace, const render::ReplayFrames& frames,
+                   const std::string& dir, bool scene_only) {
+  std::filesystem::create_directories(dir);
+  const std::string start = dir + (scene_only ? "/scene.svg" : "/start.svg");
+  writeFile(start, render::topDownSvg(trace, frames, render::SceneMoment::kStart));
+  writePng(start);
+  if (scene_only) return;
+  const std::string end = dir + "/end.svg";
+  writeFile(end, render::topDownSvg(trace, frames, render::SceneMoment::kEnd));
+  writePng(end);
+  // PDDL runs grow no network; a multi-robot run one per robot and task: network_1.svg, ...
+  const auto& networks = trace.networks;
+  for (std::size_t n = 0; n < networks.size(); ++n)
+    writeNetworkPicture(
+        networks[n].dot,
+        dir + (networks.size() == 1 ? std::string("/network.svg")
+                                    : "/network_" + std::to_string(n + 1) + ".svg"));
+}
+
 }  // namespace
+
+void writeTraceFile(const std::string& path, const domains::RunTrace& trace) {
+  OutputFile file(path, OutputFile::Mode::kTruncate);
+  file.stream() << domains::runTraceToJson(trace);
+  file.close();
+}
 
 int runRender(const RenderOptions& o) {
   if (o.trace.empty() == o.scene.empty()) {

@@ -1,8 +1,10 @@
 #pragma once
 // `tamp render`: pictures and the replay page of a run trace (docs/run_traces.md), or the
-// picture of a scene file.
+// picture of a scene file; and the writing of a trace file (`tamp run --trace`).
 
 #include <string>
+
+#include "tamp/domains/run_trace.h"
 
 namespace tamp::apps {
 
@@ -17,5 +19,8 @@ struct RenderOptions {
 /// Writes what `options` asks for and lists it on stdout. Exit 0; 2 nothing asked; 3 a trace,
 /// scene or three.js that cannot be read; the output that cannot be written also 3.
 int runRender(const RenderOptions& options);
+
+/// Writes `trace` as JSON to `path`. Throws OutputError when it cannot be written.
+void writeTraceFile(const std::string& path, const domains::RunTrace& trace);
 
 }  // namespace tamp::apps

@@ -22,13 +22,16 @@
 #include "multi_clutter_command.h"
 #include "option_values.h"
 #include "output_file.h"
+#include "render_command.h"
 #include "tamp/common/process.h"
 #include "tamp/common/stopwatch.h"
 #include "tamp/common/text_file.h"
 #include "tamp/domains/clutter/clutter_runs.h"
-#include "tamp/domains/clutter/clutter_trace_recorder.h"
+#include "tamp/domains/clutter/clutter_trace.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/domains/hanoi/hanoi_runs.h"
+#include "tamp/domains/hanoi/hanoi_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
@@ -125,12 +128,6 @@ int validate(const RunOptions& o) {
   return kExitOk;
 }
 
-void writeTraceFile(const std::string& path, const domains::RunTrace& trace) {
-  OutputFile file(path, OutputFile::Mode::kTruncate);
-  file.stream() << domains::runTraceToJson(trace);
-  file.close();
-}
-
 // The scene file's problem (--scene), read before the run starts so that a bad file is one
 // error line; null without a scene file.
 std::shared_ptr<const clutter::GeometricClutterScene> sceneOf(const RunOptions& o) {
@@ -153,11 +150,19 @@ RunRecord runOne(const RunOptions& o,
     if (!o.policy.empty()) config.policy = *hanoi::parseMovePolicy(o.policy);
     config.depth_limit = o.depth_limit;
     config.time_limit_s = o.time_limit_s;
-    if (o.planner == "idan") return hanoi::runHanoiIdan(config);
-    clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
-    planner.time_limit_s = o.time_limit_s;
-    planner.max_replans = o.depth_limit;
-    return hanoi::runHanoiPddl(config, planner);
+    std::optional<domains::RunTraceRecorder> recorder;
+    if (!o.trace.empty()) config.observer = &recorder.emplace(hanoi::traceSceneOf(config));
+    RunRecord r;
+    if (o.planner == "idan") {
+      r = hanoi::runHanoiIdan(config);
+    } else {
+      clutter::PddlPlannerConfig planner = *clutter::parsePddlPlannerName(o.planner);
+      planner.time_limit_s = o.time_limit_s;
+      planner.max_replans = o.depth_limit;
+      r = hanoi::runHanoiPddl(config, planner);
+    }
+    if (recorder) writeTraceFile(o.trace, recorder->finish(r));
+    return r;
   }
   clutter::ClutterRunConfig config;
   config.instance.objects = o.objects;
@@ -172,7 +177,7 @@ RunRecord runOne(const RunOptions& o,
   const clutter::ClutterProblem problem =
       scene ? clutter::ClutterProblem(std::move(scene))
             : clutter::makeClutterProblem(o.world, config.instance);
-  clutter::ClutterTraceRecorder recorder(problem);
+  domains::RunTraceRecorder recorder(clutter::traceSceneOf(problem));
   if (!o.trace.empty()) config.observer = &recorder;
   RunRecord r;
   if (o.planner == "idan") {
@@ -362,10 +367,6 @@ int runRun(const RunOptions& options) {
       printError("tamp run: the sweep that started this isolated run has ended");
       return kExitInternalError;
     }
-  }
-  if (!options.trace.empty() && options.domain != "clutter") {
-    printError("tamp run: --trace: only clutter runs write traces so far");
-    return kExitUsage;
   }
   if (options.domain == "multi_clutter") return runMultiClutterRun(options);
   if (const int code = validate(options); code != kExitOk) return code;

@@ -63,8 +63,11 @@ add_library(tamp_domains
   hanoi/src/hanoi_idan_interface.cpp
   hanoi/src/hanoi_problem_writer.cpp
   hanoi/src/hanoi_runs.cpp
-  clutter/src/clutter_trace_recorder.cpp
+  clutter/src/clutter_trace.cpp
+  multi_clutter/src/multi_clutter_trace.cpp
+  hanoi/src/hanoi_trace.cpp
   src/run_trace.cpp
+  src/run_trace_recorder.cpp
   src/geometry_trace.cpp
 )
 add_library(tamp::domains ALIAS tamp_domains)

@@ -26,35 +26,6 @@ Pose7 pose7Of(const Eigen::Isometry3d& pose) {
   return render::pose7(domains::tracePose(pose));
 }
 
-// Where the symbolic world's off-table objects are drawn (see the header).
-class Shelves {
- public:
-  explicit Shelves(const RunTrace& trace) {
-    for (const domains::TraceBody& b : trace.scene.fixed)
-      if (b.name == "table") {
-        half_width_ = b.shape.size[0] / 2;
-        depth_ = b.shape.size[1];
-      }
-    for (const auto& [name, xy] : trace.scene.arm_bases) arm_bases_[name] = xy;
-  }
-  Pose7 place(const TraceObjectState& s, std::size_t object) const {
-    const double slot = static_cast<double>(object % 8) * 0.1;
-    const double row = static_cast<double>(object / 8) * 0.1;
-    if (s.location == "storage")
-      return {half_width_ + 0.15 + row, 0.05 + slot, s.pose.xyz[2], 1, 0, 0, 0};
-    if (s.location == "pushed_aside")
-      return {-half_width_ - 0.15 - row, 0.05 + slot, s.pose.xyz[2], 1, 0, 0, 0};
-    const auto arm = arm_bases_.find(s.location == "left_hand" ? "left_arm" : "right_arm");
-    if (arm != arm_bases_.end()) return {arm->second[0], arm->second[1] + 0.1, 0.3, 1, 0, 0, 0};
-    (void)depth_;
-    return render::pose7(s.pose);
-  }
-
- private:
-  double half_width_ = 0.5, depth_ = 0.5;
-  std::map<std::string, std::array<double, 2>> arm_bases_;
-};
-
 }  // namespace
 
 Pose7 pose7(const domains::TracePose& p) {
@@ -68,15 +39,12 @@ ReplayFrames replayFrames(const RunTrace& trace, const std::string& robots_dir) 
     object_index[trace.scene.objects[i].name] = i;
     out.initial.push_back(pose7(trace.scene.objects[i].pose));
   }
-  const bool symbolic = trace.scene.world == "symbolic";
-  const Shelves shelves(trace);
   for (const domains::TraceStep& step : trace.steps) {
     std::vector<Pose7> poses = out.after.empty() ? out.initial : out.after.back();
     for (const TraceObjectState& s : step.after) {
       const auto it = object_index.find(s.name);
       if (it == object_index.end()) continue;
-      poses[it->second] =
-          symbolic && s.location != "table" ? shelves.place(s, it->second) : render::pose7(s.pose);
+      poses[it->second] = render::pose7(s.pose);
     }
     out.after.push_back(std::move(poses));
   }
@@ -124,15 +92,19 @@ ReplayFrames replayFrames(const RunTrace& trace, const std::string& robots_dir) 
       ReplayFrame f{static_cast<int>(s), false, linkPoses(w.q), {}};
       for (const domains::TraceHeld& h : w.held)
         if (const auto it = object_index.find(h.name); it != object_index.end())
-          f.held.emplace_back(it->second, pose7(h.pose));
+          f.moving.emplace_back(it->second, pose7(h.pose));
+      for (const domains::TraceMoved& m : w.moved)
+        if (const auto it = object_index.find(m.name); it != object_index.end())
+          f.moving.emplace_back(it->second, pose7(m.pose));
       current = w.q;
       out.frames.push_back(std::move(f));
     }
     if (step.path.empty())
       out.frames.push_back({static_cast<int>(s), false, linkPoses(current), {}});
     out.frames.back().end = true;
-    // What is still held at the end is where the step left it (in the hand).
-    out.frames.back().held.clear();
+    // At the step's last frame every object is at its pose after the step (what is held, in the
+    // hand): the recorded state of that frame, unless the world settled after it.
+    out.frames.back().moving.clear();
   }
   return out;
 }

@@ -4,11 +4,10 @@
 // is drawn at that state, and the step each frame belongs to. Between recorded states the page
 // interpolates nothing: the states are the commanded waypoints the simulator moved through.
 //
-// Objects: a held object is where the trace says it was at that state; any other object is at
-// its pose after the previous step until the step's last frame, then at its pose after the step
-// (a pushed object jumps at the end of its push). In the symbolic world an object off the table
-// has no pose: it is drawn on a shelf beside the table (storage on the right, pushed aside on the
-// left) or above its arm's base when held.
+// Objects: a held object, and one that was pushed or knocked off its pose, is where the trace
+// says it was at that state; any other object is at its pose after the previous step until the
+// step's last frame, then at its pose after the step. Poses are the trace's as they are (a
+// symbolic world's objects off the table where its domain put them).
 
 #include <array>
 #include <string>
@@ -29,7 +28,8 @@ struct ReplayFrame {
   int step = -1;             ///< the step it shows, -1: the start
   bool end = false;          ///< the step's last frame: objects are at their poses after it
   std::vector<Pose7> links;  ///< by ReplayFrames::links
-  std::vector<std::pair<std::size_t, Pose7>> held;  ///< object index, pose
+  /// Objects off their pose after the previous step: held, pushed (object index, pose).
+  std::vector<std::pair<std::size_t, Pose7>> moving;
 };
 
 struct ReplayFrames {

@@ -76,9 +76,9 @@ std::string replayData(const domains::RunTrace& trace, const ReplayFrames& frame
   data["after"] = frames.after;
   data["frames"] = json::array();
   for (const ReplayFrame& f : frames.frames) {
-    json held = json::array();
-    for (const auto& [i, p] : f.held) held.push_back({i, p});
-    data["frames"].push_back({{"s", f.step}, {"e", f.end}, {"l", f.links}, {"h", held}});
+    json moving = json::array();
+    for (const auto& [i, p] : f.moving) moving.push_back({i, p});
+    data["frames"].push_back({{"s", f.step}, {"e", f.end}, {"l", f.links}, {"h", moving}});
   }
   data["steps"] = json::array();
   for (const domains::TraceStep& s : trace.steps)
@@ -96,7 +96,7 @@ std::string replayData(const domains::RunTrace& trace, const ReplayFrames& frame
     data["events"].push_back({{"before", e.before_step}, {"text", text}});
   }
   // What the trace itself says of the end, for the page's self-test: every object's pose after
-  // the last step (null where the symbolic world has none: off the table).
+  // the last step.
   json final = json::array();
   for (std::size_t i = 0; i < trace.scene.objects.size(); ++i) {
     if (trace.steps.empty()) {
@@ -107,7 +107,7 @@ std::string replayData(const domains::RunTrace& trace, const ReplayFrames& frame
     const auto it = std::find_if(after.begin(), after.end(), [&](const auto& s) {
       return s.name == trace.scene.objects[i].name;
     });
-    if (it == after.end() || (trace.world == "symbolic" && it->location != "table"))
+    if (it == after.end())
       final.push_back(nullptr);
     else
       final.push_back(pose7(it->pose));

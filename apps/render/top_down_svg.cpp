@@ -190,7 +190,7 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
       paths[i].push_back(view.map(frames.initial[i][0], frames.initial[i][1]));
     for (const ReplayFrame& f : frames.frames) {
-      for (const auto& [i, p] : f.held) paths[i].push_back(view.map(p[0], p[1]));
+      for (const auto& [i, p] : f.moving) paths[i].push_back(view.map(p[0], p[1]));
       if (symbolic) continue;  // no poses between the table and the shelves
       if (f.end && f.step >= 0)
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -214,7 +214,12 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
       if (paths[i].size() > 1 && !order.count(i)) order[i] = next++;  // moved by contact
   }
-  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+  // Lowest first, so that what stands on top of another object (a disk on a larger one) shows.
+  std::vector<std::size_t> by_height(scene.objects.size());
+  for (std::size_t i = 0; i < by_height.size(); ++i) by_height[i] = i;
+  std::stable_sort(by_height.begin(), by_height.end(),
+                   [&](std::size_t a, std::size_t b) { return objects[a][2] < objects[b][2]; });
+  for (const std::size_t i : by_height) {
     const domains::TraceBody& b = scene.objects[i];
     shape(out, view, b.shape, objects[i],
           std::string("fill=\"") + roleColour(b.role) + "\" stroke=\"black\" stroke-width=\"" +

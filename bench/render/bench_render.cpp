@@ -10,7 +10,8 @@
 #include "render/top_down_svg.h"
 #include "tamp/common/data_dir.h"
 #include "tamp/domains/clutter/clutter_runs.h"
-#include "tamp/domains/clutter/clutter_trace_recorder.h"
+#include "tamp/domains/clutter/clutter_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 
 namespace {
 
@@ -22,7 +23,7 @@ domains::RunTrace traceOf(domains::WorldKind world, std::size_t objects) {
   config.instance.objects = objects;
   config.instance.seed = 1;
   const auto problem = domains::clutter::makeClutterProblem(world, config.instance);
-  domains::clutter::ClutterTraceRecorder recorder(problem);
+  domains::RunTraceRecorder recorder(domains::clutter::traceSceneOf(problem));
   config.observer = &recorder;
   return recorder.finish(domains::clutter::runClutterIdan(problem, config));
 }

@@ -1,5 +1,7 @@
 #include "tamp/domains/geometry_trace.h"
 
+#include "tamp/geometry/simulation/simulator.h"
+
 namespace tamp::domains {
 
 TracePose tracePose(const Eigen::Isometry3d& pose) {
@@ -28,6 +30,18 @@ TraceScene traceSceneOf(const geometry::Scene& scene) {
   for (const geometry::Region& r : scene.regions)
     out.regions.push_back({r.name, tracePose(r.pose), {r.size.x(), r.size.y()}});
   return out;
+}
+
+TraceWaypoint traceWaypointOf(const geometry::Simulator& sim) {
+  TraceWaypoint w;
+  w.q.assign(sim.robotState().data(), sim.robotState().data() + sim.robotState().size());
+  for (const geometry::ObjectState& s : sim.objectStates()) {
+    if (s.location == geometry::ObjectLocation::InGripper)
+      w.held.push_back({s.name, s.support, tracePose(s.pose)});
+    else
+      w.moved.push_back({s.name, tracePose(s.pose)});
+  }
+  return w;
 }
 
 }  // namespace tamp::domains

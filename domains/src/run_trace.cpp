@@ -27,7 +27,10 @@ json toJson(const TraceStep& s) {
     json held = json::array();
     for (const TraceHeld& h : w.held)
       held.push_back({{"name", h.name}, {"agent", h.agent}, {"pose", toJson(h.pose)}});
-    path.push_back({{"q", w.q}, {"held", held}});
+    json moved = json::array();
+    for (const TraceMoved& m : w.moved)
+      moved.push_back({{"name", m.name}, {"pose", toJson(m.pose)}});
+    path.push_back({{"q", w.q}, {"held", held}, {"moved", moved}});
   }
   json after = json::array();
   for (const TraceObjectState& o : s.after)
@@ -103,6 +106,9 @@ std::string runTraceToJson(const RunTrace& t) {
   for (const TraceStep& s : t.steps) steps.push_back(toJson(s));
   json events = json::array();
   for (const TraceEvent& e : t.events) events.push_back(toJson(e));
+  json networks = json::array();
+  for (const TraceNetwork& n : t.networks)
+    networks.push_back({{"name", n.name}, {"first_graph", n.first_graph}, {"dot", n.dot}});
   const json doc = {{"trace_version", t.version},
                     {"domain", t.domain},
                     {"planner", t.planner},
@@ -114,7 +120,7 @@ std::string runTraceToJson(const RunTrace& t) {
                     {"scene", scene},
                     {"steps", steps},
                     {"events", events},
-                    {"network_dot", t.network_dot}};
+                    {"networks", networks}};
   return doc.dump() + "\n";
 }
 
@@ -156,10 +162,12 @@ RunTrace runTraceFromJson(const std::string& text, const std::string& source) {
       step.succeeded = s.at("succeeded").get<bool>();
       step.depth = s.at("depth").get<std::size_t>();
       for (const json& w : s.at("path")) {
-        TraceWaypoint waypoint{w.at("q").get<std::vector<double>>(), {}};
+        TraceWaypoint waypoint{w.at("q").get<std::vector<double>>(), {}, {}};
         for (const json& h : w.at("held"))
           waypoint.held.push_back({h.at("name").get<std::string>(),
                                    h.at("agent").get<std::string>(), poseOf(h.at("pose"))});
+        for (const json& m : w.at("moved"))
+          waypoint.moved.push_back({m.at("name").get<std::string>(), poseOf(m.at("pose"))});
         step.path.push_back(std::move(waypoint));
       }
       for (const json& o : s.at("after"))
@@ -178,7 +186,9 @@ RunTrace runTraceFromJson(const std::string& text, const std::string& source) {
       event.actions = e.value("actions", std::vector<std::string>());
       t.events.push_back(std::move(event));
     }
-    t.network_dot = doc.value("network_dot", std::string());
+    for (const json& n : doc.at("networks"))
+      t.networks.push_back({n.at("name").get<std::string>(), n.at("first_graph").get<std::size_t>(),
+                            n.at("dot").get<std::string>()});
     return t;
   } catch (const json::exception& e) {
     // nlohmann's messages name the byte (parse errors) or the missing key / wrong type.

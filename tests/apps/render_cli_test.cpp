@@ -34,6 +34,30 @@ TEST(RenderCli, TraceThenPictures) {
   EXPECT_NE(render.out.find("end.svg"), std::string::npos);
 }
 
+TEST(RenderCli, HanoiAndMultiClutterTracesThenPictures) {
+  const fs::path dir = workDir("domains");
+  const std::vector<std::pair<std::vector<std::string>, std::vector<const char*>>> runs = {
+      {{"--domain", "hanoi", "--objects", "3"}, {"start.svg", "end.svg", "network.dot"}},
+      {{"--domain", "hanoi", "--objects", "3", "--planner", "lama"}, {"start.svg", "end.svg"}},
+      {{"--domain", "multi_clutter", "--objects", "12", "--targets", "2"},
+       {"start.svg", "end.svg", "network_1.dot", "network_2.dot"}}};
+  int n = 0;
+  for (const auto& [options, pictures] : runs) {
+    const fs::path out = dir / std::to_string(++n);
+    const std::string trace = (out / "t.json").string();
+    fs::create_directories(out);
+    std::vector<std::string> args = {
+        "run", "--world", "symbolic", "--out", (out / "r.jsonl").string(), "--trace", trace};
+    args.insert(args.end(), options.begin(), options.end());
+    const auto run = runTamp(args);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const auto render = runTamp({"render", trace, "--out", (out / "pics").string()});
+    ASSERT_EQ(render.exit_code, 0) << render.err;
+    for (const char* name : pictures) EXPECT_TRUE(fs::exists(out / "pics" / name)) << name;
+    EXPECT_FALSE(fs::exists(out / "pics" / "network_3.dot"));
+  }
+}
+
 TEST(RenderCli, SceneFileAlone) {
   const fs::path dir = workDir("scene");
   const std::string scene = (dir / "scene.json").string();

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -10,8 +11,13 @@
 #include "render/replay_frames.h"
 #include "render/replay_page.h"
 #include "render/top_down_svg.h"
+#include "tamp/common/data_dir.h"
 #include "tamp/domains/clutter/clutter_runs.h"
-#include "tamp/domains/clutter/clutter_trace_recorder.h"
+#include "tamp/domains/clutter/clutter_trace.h"
+#include "tamp/domains/hanoi/hanoi_trace.h"
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+#include "tamp/domains/multi_clutter/multi_clutter_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 
 namespace tamp::apps::render {
 namespace {
@@ -25,7 +31,7 @@ RunTrace symbolicTrace(std::size_t objects, std::uint64_t seed) {
   config.failures = true;
   const clutter::ClutterProblem problem =
       clutter::makeClutterProblem(WorldKind::kSymbolic, config.instance);
-  clutter::ClutterTraceRecorder recorder(problem);
+  domains::RunTraceRecorder recorder(clutter::traceSceneOf(problem));
   config.observer = &recorder;
   return recorder.finish(clutter::runClutterIdan(problem, config));
 }
@@ -46,14 +52,17 @@ TEST(Render, FramesOneAStepWithoutPathsAndTheStart) {
     EXPECT_EQ(frames.frames[s + 1].step, static_cast<int>(s));
     EXPECT_TRUE(frames.frames[s + 1].end);
   }
-  // Objects on the table are where the trace says; those off it are drawn off the table.
+  // Objects are where the trace says; those off the table are drawn off it (beside it, or
+  // above an arm's base when held).
   const auto& last = trace.steps.back().after;
+  const double half_width = trace.scene.fixed.front().shape.size[0] / 2;
   for (std::size_t o = 0; o < last.size(); ++o) {
     const Pose7& p = frames.after.back()[o];
-    if (last[o].location == "table")
-      EXPECT_EQ(p[0], last[o].pose.xyz[0]);
-    else
-      EXPECT_NE(p[0], last[o].pose.xyz[0]) << last[o].name << " " << last[o].location;
+    EXPECT_EQ(p[0], last[o].pose.xyz[0]);
+    if (last[o].location != "table") {
+      EXPECT_TRUE(std::abs(p[0]) > half_width || p[2] > 0.2)
+          << last[o].name << " " << last[o].location;
+    }
   }
 }
 
@@ -104,6 +113,71 @@ TEST(Render, PageEmbedsTheDataAndThreeJs) {
   EXPECT_EQ(replayData(trace, frames).find("</"), std::string::npos);
   EXPECT_THROW(replayPage(trace, frames, (dir / "missing").string()), ThreeJsMissing);
   std::filesystem::remove_all(dir);
+}
+
+RunTrace hanoiTrace(int disks) {
+  hanoi::HanoiRunConfig config;
+  config.disks = disks;
+  config.depth_limit = 200;
+  domains::RunTraceRecorder recorder(hanoi::traceSceneOf(config));
+  config.observer = &recorder;
+  return recorder.finish(hanoi::runHanoiIdan(config));
+}
+
+RunTrace multiClutterTrace() {
+  multi_clutter::MultiClutterRunConfig config;
+  config.scene.objects = 16;
+  config.scene.targets = 2;
+  config.scene.seed = 3;
+  const multi_clutter::MultiClutterInstance instance =
+      multi_clutter::makeMultiClutterInstance(config);
+  domains::RunTraceRecorder recorder(multi_clutter::traceSceneOf(instance));
+  config.observer = &recorder;
+  return recorder.finish(multi_clutter::runMultiClutterIdan(instance, config).record);
+}
+
+// How many objects left their place in the start picture by the end.
+std::size_t movedObjects(const RunTrace& trace) {
+  std::size_t n = 0;
+  for (std::size_t o = 0; o < trace.scene.objects.size(); ++o) {
+    const auto& a = trace.scene.objects[o].pose.xyz;
+    const auto& b = trace.steps.back().after[o].pose.xyz;
+    if (std::hypot(a[0] - b[0], a[1] - b[1]) > 0.01) ++n;
+  }
+  return n;
+}
+
+TEST(Render, HanoiPicturesDrawTheRobotRodsAndEveryDiskMoved) {
+  const RunTrace trace = hanoiTrace(3);
+  ASSERT_EQ(trace.status, "solved");
+  const ReplayFrames frames = replayFrames(trace, common::domainsDir() + "/robots");
+  EXPECT_FALSE(frames.links.empty()) << "the PR2's links";
+  EXPECT_EQ(frames.frames.size(), trace.steps.size() + 1) << "one frame a symbolic step";
+  const std::string start = topDownSvg(trace, frames, SceneMoment::kStart);
+  // Three disks in the role colour "other" and the legend's swatch; the three rods and pedestals
+  // are circles too.
+  EXPECT_EQ(occurrences(start, std::string("fill=\"") + roleColour("other") + "\""), 4u);
+  EXPECT_GE(occurrences(start, "<circle"), 9u);
+  // Every disk went from rod 1 to rod 3: each has its path and its number at the end.
+  const std::string end = topDownSvg(trace, frames, SceneMoment::kEnd);
+  EXPECT_EQ(movedObjects(trace), 3u);
+  EXPECT_EQ(occurrences(end, "<polyline"), 3u);
+  for (int n = 1; n <= 3; ++n)
+    EXPECT_NE(end.find(">" + std::to_string(n) + "</text>"), std::string::npos) << n;
+}
+
+TEST(Render, MultiClutterPicturesNumberEveryObjectOffTheTable) {
+  const RunTrace trace = multiClutterTrace();
+  ASSERT_EQ(trace.status, "solved");
+  ASSERT_GE(trace.networks.size(), 2u);
+  const ReplayFrames frames = replayFrames(trace, "");
+  const std::string end = topDownSvg(trace, frames, SceneMoment::kEnd);
+  std::size_t off = 0;
+  for (const TraceObjectState& s : trace.steps.back().after) off += s.location != "table" ? 1 : 0;
+  ASSERT_GT(off, 2u);
+  EXPECT_EQ(movedObjects(trace), off);
+  EXPECT_EQ(occurrences(end, "<polyline"), off);
+  EXPECT_NE(end.find(">robot2</text>"), std::string::npos);
 }
 
 }  // namespace

@@ -1,12 +1,18 @@
-// Run traces of symbolic clutter runs: what the recorder writes agrees with the run's record and
-// its final state, and the JSON form reads back as written.
+// Run traces of symbolic clutter, Hanoi and multi_clutter runs: what the recorder writes agrees
+// with the run's record and its final state, and the JSON form reads back as written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "clutter_test_config.h"
-#include "tamp/domains/clutter/clutter_trace_recorder.h"
+#include "tamp/domains/clutter/clutter_trace.h"
+#include "tamp/domains/hanoi/hanoi_runs.h"
+#include "tamp/domains/hanoi/hanoi_trace.h"
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+#include "tamp/domains/multi_clutter/multi_clutter_trace.h"
 #include "tamp/domains/run_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -19,7 +25,7 @@ struct TracedRun {
 
 TracedRun traced(const ClutterProblem& problem, ClutterRunConfig config,
                  const std::string& planner) {
-  ClutterTraceRecorder recorder(problem);
+  RunTraceRecorder recorder(traceSceneOf(problem));
   config.observer = &recorder;
   TracedRun run;
   if (planner == "idan") {
@@ -77,7 +83,8 @@ TEST(RunTrace, IdanTraceAgreesWithTheRecordWithFailures) {
   for (std::size_t i = 1; i < run.trace.steps.size(); ++i)
     EXPECT_LE(run.trace.steps[i - 1].depth, run.trace.steps[i].depth);
   EXPECT_EQ(run.trace.steps.back().depth, run.record.depth);
-  EXPECT_NE(run.trace.network_dot.find("digraph network"), std::string::npos);
+  ASSERT_EQ(run.trace.networks.size(), 1u);
+  EXPECT_NE(run.trace.networks[0].dot.find("digraph network"), std::string::npos);
   // Events come in time order.
   for (std::size_t i = 1; i < run.trace.events.size(); ++i)
     EXPECT_LE(run.trace.events[i - 1].before_step, run.trace.events[i].before_step);
@@ -91,7 +98,7 @@ TEST(RunTrace, PddlTraceHasEveryPlan) {
   expectStepsMatchRecord(run, problem.instance);
   EXPECT_EQ(count(run.trace, "plan"), run.record.plans);
   EXPECT_EQ(count(run.trace, "transition"), 0u);
-  EXPECT_TRUE(run.trace.network_dot.empty());
+  EXPECT_TRUE(run.trace.networks.empty());
   for (const TraceEvent& e : run.trace.events) EXPECT_FALSE(e.actions.empty());
 }
 
@@ -131,10 +138,168 @@ TEST(RunTrace, BadFilesNameTheFileAndTheProblem) {
     return std::string("no error");
   };
   EXPECT_NE(error("{").find("bad.json"), std::string::npos);
-  EXPECT_NE(error("{\"trace_version\": 1}").find("domain"), std::string::npos);
+  EXPECT_NE(error("{\"trace_version\": 2}").find("domain"), std::string::npos);
   EXPECT_NE(error("{\"trace_version\": 7}").find("trace_version 7"), std::string::npos);
   EXPECT_NE(error("[1, 2]").find("bad.json"), std::string::npos);
 }
 
 }  // namespace
 }  // namespace tamp::domains::clutter
+
+// The same recorder on the other domains: each supplies its scene and its executed primitives.
+namespace tamp::domains {
+namespace {
+
+RunTrace readBack(const RunTrace& trace) {
+  return runTraceFromJson(runTraceToJson(trace), "trace.json");
+}
+
+std::size_t countEvents(const RunTrace& t, const std::string& type) {
+  return static_cast<std::size_t>(std::count_if(
+      t.events.begin(), t.events.end(), [&](const TraceEvent& e) { return e.type == type; }));
+}
+
+const TraceObjectState& stateOf(const TraceStep& step, const std::string& object) {
+  const auto it = std::find_if(step.after.begin(), step.after.end(),
+                               [&](const TraceObjectState& s) { return s.name == object; });
+  if (it == step.after.end()) throw std::logic_error("no object " + object + " after a step");
+  return *it;
+}
+
+RunTrace tracedHanoi(const std::string& planner, std::vector<hanoi::Primitive>& executed) {
+  hanoi::HanoiRunConfig config;
+  config.disks = 3;
+  config.depth_limit = 200;
+  const auto run = [&] {
+    return planner == "idan" ? hanoi::runHanoiIdan(config)
+                             : hanoi::runHanoiPddl(config, *clutter::parsePddlPlannerName(planner));
+  };
+  const RunRecord unobserved = run();
+  config.after_execution = [&](const hanoi::HanoiWorld&, const hanoi::Primitive& p) {
+    executed.push_back(p);
+  };
+  RunTraceRecorder recorder(hanoi::traceSceneOf(config));
+  config.observer = &recorder;
+  const RunRecord r = run();
+  EXPECT_EQ(r.status, RunStatus::kSolved);
+  EXPECT_EQ(r.executions, executed.size());
+  // Observing changes nothing in the run.
+  EXPECT_EQ(r.depth, unobserved.depth);
+  EXPECT_EQ(r.plans, unobserved.plans);
+  EXPECT_EQ(r.executions, unobserved.executions);
+  const RunTrace trace = readBack(recorder.finish(r));
+  EXPECT_EQ(trace.depth, r.depth);
+  if (planner == "idan") {
+    EXPECT_EQ(countEvents(trace, "graph_created"), r.depth);
+    EXPECT_EQ(trace.networks.size(), 1u);
+  } else {
+    EXPECT_EQ(countEvents(trace, "plan"), r.plans);
+    EXPECT_TRUE(trace.networks.empty());
+  }
+  return trace;
+}
+
+TEST(RunTrace, HanoiTraceHasEveryPrimitiveInOrderAndTheDisksWhereTheyAre) {
+  for (const std::string planner : {"idan", "lama"}) {
+    SCOPED_TRACE(planner);
+    std::vector<hanoi::Primitive> executed;
+    const RunTrace trace = tracedHanoi(planner, executed);
+    EXPECT_EQ(trace.domain, "hanoi");
+    // The PR2 scene: the robot, the table with rods and pedestals, the disks stacked on rod 1.
+    ASSERT_EQ(trace.scene.robots.size(), 1u);
+    EXPECT_EQ(trace.scene.robots[0].start.size(), trace.scene.robots[0].variables.size());
+    EXPECT_EQ(trace.scene.fixed.size(), 7u);
+    ASSERT_EQ(trace.scene.objects.size(), 3u);
+    for (std::size_t k = 1; k < 3; ++k) {
+      EXPECT_GT(trace.scene.objects[k].shape.radius, trace.scene.objects[k - 1].shape.radius)
+          << "disk1 is the smallest";
+      EXPECT_GT(trace.scene.objects[k - 1].pose.xyz[2], trace.scene.objects[k].pose.xyz[2])
+          << "the largest at the bottom";
+    }
+    ASSERT_EQ(trace.steps.size(), executed.size());
+    for (std::size_t i = 0; i < executed.size(); ++i) {
+      const TraceStep& s = trace.steps[i];
+      EXPECT_EQ(s.kind, hanoi::toString(executed[i].kind)) << i;
+      EXPECT_EQ(s.agent, std::string(hanoi::toString(executed[i].arm)) + "_arm") << i;
+      ASSERT_TRUE(s.succeeded);
+      // The disk it names is where the primitive put it.
+      const std::string& at = stateOf(s, s.object).location;
+      if (executed[i].kind == hanoi::PrimitiveKind::kPick) {
+        EXPECT_EQ(at, s.agent.substr(0, s.agent.size() - 4) + "_hand") << i;
+      } else if (executed[i].kind == hanoi::PrimitiveKind::kPlace) {
+        EXPECT_EQ(at, "rod" + std::to_string(executed[i].rod + 1)) << i;
+      }
+    }
+    for (const TraceObjectState& s : trace.steps.back().after) EXPECT_EQ(s.location, "rod3");
+  }
+}
+
+TEST(RunTrace, MultiClutterTraceHasEveryExecutionAndANetworkPerTask) {
+  namespace mc = multi_clutter;
+  for (const std::string planner : {"idan", "lama"}) {
+    SCOPED_TRACE(planner);
+    mc::MultiClutterRunConfig config;
+    config.scene.objects = 16;
+    config.scene.targets = 2;
+    config.scene.seed = 3;
+    config.failures = true;
+    const mc::MultiClutterInstance instance = mc::makeMultiClutterInstance(config);
+    RunTraceRecorder recorder(mc::traceSceneOf(instance));
+    config.observer = &recorder;
+    const mc::MultiClutterRun run =
+        planner == "idan"
+            ? mc::runMultiClutterIdan(instance, config)
+            : mc::runMultiClutterPddl(instance, config, *mc::parseMultiClutterPddlPlanner(planner));
+    ASSERT_EQ(run.record.status, RunStatus::kSolved);
+    const RunTrace trace = readBack(recorder.finish(run.record));
+    EXPECT_EQ(trace.scene.arm_bases.size(), 2u);
+    EXPECT_EQ(std::count_if(trace.scene.objects.begin(), trace.scene.objects.end(),
+                            [](const TraceBody& b) { return b.role == "target"; }),
+              2);
+    ASSERT_EQ(trace.steps.size(), run.record.executions);
+    std::size_t failed = 0;
+    std::vector<std::size_t> by_robot(2, 0);
+    for (const TraceStep& s : trace.steps) {
+      ASSERT_EQ(s.after.size(), instance.numObjects());
+      by_robot[s.agent == "robot1" ? 0 : 1]++;
+      if (!s.succeeded) {
+        ++failed;
+        continue;
+      }
+      // In order: each primitive leaves its object where that primitive puts it.
+      const std::string& at = stateOf(s, s.object).location;
+      const std::string expected = s.kind == "grasp"   ? "hand_" + s.agent
+                                   : s.kind == "store" ? "safe_space_" + s.agent
+                                                       : "retrieved_" + s.agent;
+      EXPECT_EQ(at, expected) << s.kind << " " << s.object;
+    }
+    EXPECT_EQ(failed, run.record.execution_failures);
+    EXPECT_GT(failed, 0u) << "pick a seed whose run meets failures";
+    for (std::size_t r = 0; r < 2; ++r) EXPECT_EQ(by_robot[r], run.robots[r].executions);
+    for (std::size_t o = 0; o < instance.numObjects(); ++o)
+      EXPECT_EQ(trace.steps.back().after[o].location.substr(0, 4),
+                std::string(mc::toString(run.final_locations[o].kind)).substr(0, 4));
+    if (planner == "idan") {
+      // One network per allotted task, its graphs numbered on from the previous network's.
+      ASSERT_EQ(trace.networks.size(), run.allocation->steps.size());
+      EXPECT_EQ(trace.networks.front().first_graph, 1u);
+      for (std::size_t n = 0; n < trace.networks.size(); ++n) {
+        if (n > 0) {
+          EXPECT_GT(trace.networks[n].first_graph, trace.networks[n - 1].first_graph);
+        }
+        EXPECT_EQ(trace.networks[n].name.rfind("robot", 0), 0u) << trace.networks[n].name;
+        EXPECT_NE(trace.networks[n].dot.find("digraph network"), std::string::npos);
+      }
+      EXPECT_EQ(countEvents(trace, "graph_created"), run.record.depth);
+      EXPECT_EQ(countEvents(trace, "graph_finished"), run.record.depth);
+      for (std::size_t i = 1; i < trace.steps.size(); ++i)
+        EXPECT_LE(trace.steps[i - 1].depth, trace.steps[i].depth);
+      EXPECT_EQ(trace.steps.back().depth, run.record.depth);
+    } else {
+      EXPECT_EQ(countEvents(trace, "plan"), run.record.plans);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace tamp::domains

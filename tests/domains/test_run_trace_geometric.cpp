@@ -4,8 +4,9 @@
 
 #include "clutter_test_config.h"
 #include "tamp/domains/clutter/clutter_backend.h"
-#include "tamp/domains/clutter/clutter_trace_recorder.h"
+#include "tamp/domains/clutter/clutter_trace.h"
 #include "tamp/domains/clutter/geometric_clutter_world.h"
+#include "tamp/domains/run_trace_recorder.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 TEST(RunTraceGeometric, PathsAndPosesOfAFourObjectRun) {
   ClutterRunConfig config = testConfig(4, 1, false);
   const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, config.instance);
-  ClutterTraceRecorder recorder(problem);
+  RunTraceRecorder recorder(traceSceneOf(problem));
   config.observer = &recorder;
   // What the simulator says after every execution, to compare with the trace.
   std::vector<std::vector<geometry::ObjectState>> simulated;

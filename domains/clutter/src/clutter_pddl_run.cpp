@@ -92,8 +92,7 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
   loop.max_replans = planner.max_replans;
-  if (ClutterRunObserver* o = config.observer)
-    loop.on_plan = [o](const pddl::GroundTask& t, const std::vector<int>& p) { o->onPlan(t, p); };
+  loop.on_plan = planObserver(config.observer);
   const pddl::PddlTampResult result =
       pddl::runPddlTamp(world, motion_planner, kb, recording, binding, loop);
 

@@ -7,8 +7,10 @@
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/clutter/clutter_idan_interface.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
-#include "tamp/domains/clutter/observed_tmp_interface.h"
+#include "tamp/domains/clutter/clutter_trace.h"
+#include "tamp/domains/geometry_trace.h"
 #include "tamp/domains/loop_records.h"
+#include "tamp/domains/observed_tmp_interface.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
 
@@ -27,13 +29,15 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
   ClutterBackendOptions o{config.failures,       config.failure_model,   config.candidates,
                           config.motion_planner, config.after_execution, {}};
-  if (ClutterRunObserver* observer = config.observer) {
+  if (RunObserver* observer = config.observer) {
     o.after_execution = [observer, also = config.after_execution](const ClutterWorld& w,
                                                                   const Primitive& p, bool ok) {
       if (also) also(w, p, ok);
-      observer->afterExecution(w, p, ok);
+      observer->afterExecution(traceStepOf(w, p, ok));
     };
-    o.on_waypoint = [observer](const geometry::Simulator& sim) { observer->afterWaypoint(sim); };
+    o.on_waypoint = [observer](const geometry::Simulator& sim) {
+      observer->afterWaypoint(traceWaypointOf(sim));
+    };
   }
   return o;
 }
@@ -69,7 +73,7 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
   ObservedTmpInterface observed(tmp, config.observer);
   idan::TaskPlanner planner(graph, {config.depth_limit});
   const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s);
-  if (config.observer) config.observer->atNetworkEnd(planner.network());
+  if (config.observer) config.observer->atNetworkEnd(planner.network(), "");
 
   RunRecord r;
   r.domain = "clutter";

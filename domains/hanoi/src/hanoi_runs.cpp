@@ -8,7 +8,9 @@
 #include "tamp/domains/hanoi/hanoi_idan_interface.h"
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
 #include "tamp/domains/hanoi/hanoi_problem_writer.h"
+#include "tamp/domains/hanoi/hanoi_trace.h"
 #include "tamp/domains/loop_records.h"
+#include "tamp/domains/observed_tmp_interface.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
@@ -16,14 +18,17 @@
 namespace tamp::domains::hanoi {
 namespace {
 
-// The world with the run's observer called after every execution.
+// The world with the run's observers told after every execution.
 class ObservedWorld final : public HanoiWorld {
  public:
-  ObservedWorld(HanoiWorld& world, HanoiExecutionObserver observer)
-      : world_(world), observer_(std::move(observer)) {}
+  ObservedWorld(HanoiWorld& world, const HanoiRunConfig& config)
+      : world_(world), observer_(config.after_execution), run_observer_(config.observer) {
+    if (run_observer_) scene_ = HanoiScene::named(config.scene);
+  }
   bool execute(const Primitive& p) override {
     const bool done = world_.execute(p);
     if (observer_) observer_(world_, p);
+    if (run_observer_) run_observer_->afterExecution(traceStepOf(*scene_, world_.state(), p, done));
     return done;
   }
   const HanoiState& state() const override { return world_.state(); }
@@ -33,6 +38,8 @@ class ObservedWorld final : public HanoiWorld {
  private:
   HanoiWorld& world_;
   HanoiExecutionObserver observer_;
+  RunObserver* run_observer_;
+  std::optional<HanoiScene> scene_;  // for the trace's poses
 };
 
 struct Backend {
@@ -45,7 +52,7 @@ struct Backend {
   explicit Backend(const HanoiRunConfig& c)
       : geometry(derivedHanoiGeometry(c.scene, c.disks)),
         truth(geometry, HanoiState(c.disks, c.start_rod)),
-        world(truth, c.after_execution),
+        world(truth, c),
         motion_planner(geometry),
         kb(geometry, truth.state(), c.start_rod, c.goal_rod, c.policy) {}
 };
@@ -86,10 +93,10 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
   const std::shared_ptr<const idan::AndOrGraph> graph =
       idan::loadGraphSpec(config.graph_spec.empty() ? defaultHanoiGraphSpec() : config.graph_spec);
   HanoiIdanInterface tmp(b.world, b.kb, b.motion_planner);
-  idan::TmpIdanOptions options;
-  options.depth_limit = config.depth_limit;
-  options.time_limit_s = config.time_limit_s;
-  const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
+  ObservedTmpInterface observed(tmp, config.observer);
+  idan::TaskPlanner planner(graph, {config.depth_limit});
+  const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s);
+  if (config.observer) config.observer->atNetworkEnd(planner.network(), "");
 
   RunRecord r;
   r.planner = "idan";
@@ -121,6 +128,7 @@ RunRecord runHanoiPddl(const HanoiRunConfig& config, const clutter::PddlPlannerC
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
   loop.max_replans = planner.max_replans;
+  loop.on_plan = planObserver(config.observer);
   const pddl::PddlTampResult result =
       pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);
 

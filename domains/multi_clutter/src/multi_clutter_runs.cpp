@@ -10,6 +10,8 @@
 #include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
 #include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
 #include "tamp/domains/multi_clutter/multi_clutter_problem_writer.h"
+#include "tamp/domains/multi_clutter/multi_clutter_trace.h"
+#include "tamp/domains/observed_tmp_interface.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/task_decomposition.h"
 #include "tamp/idan/tmp_idan_loop.h"
@@ -75,6 +77,14 @@ RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRun
                        {"time_limit_s", std::to_string(config.time_limit_s)},
                        {"candidates", std::to_string(config.candidates)}};
   return r;
+}
+
+// The run's observer told every execution of `world`.
+void observe(SymbolicMultiClutterWorld& world, RunObserver* observer) {
+  if (!observer) return;
+  world.observeExecutions([&world, observer](const Primitive& p, bool succeeded) {
+    observer->afterExecution(traceStepOf(world.state(), p, succeeded));
+  });
 }
 
 // The world's side of the figures, shared by both planners.
@@ -167,6 +177,7 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
   const auto graph = idan::loadGraphSpec(config.graph_spec.empty() ? defaultMultiClutterGraphSpec()
                                                                    : config.graph_spec);
   SymbolicMultiClutterWorld world(instance, failureModel(config), instance.scene().seed);
+  observe(world, config.observer);
   SymbolicMultiClutterMotionPlanner motion(instance.numRobots(), config.candidates);
   MultiClutterKnowledgeBase kb(instance);
   PlannedAllocation planned = planAllocation(instance);
@@ -194,8 +205,13 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
     idan::TaskPlannerOptions options;
     options.depth_limit = config.depth_limit;
     idan::TaskPlanner planner(graph, options);
+    ObservedTmpInterface observed(*interfaces[r], config.observer);
     const idan::TmpIdanResult res =
-        idan::runTmpIdan(planner, *interfaces[r], config.time_limit_s > 0 ? left : 0.0);
+        idan::runTmpIdan(planner, observed, config.time_limit_s > 0 ? left : 0.0);
+    if (config.observer)
+      config.observer->atNetworkEnd(planner.network(),
+                                    instance.scene().robots[r].name + ": " +
+                                        instance.scene().objects[instance.target(step.task)].name);
     RobotFigures& f = run.robots[r];
     f.depth += res.depth;
     f.retry_graphs += res.retry_graphs;
@@ -242,6 +258,7 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   run.record.planner_options["heuristic"] = planner.pddl.heuristic;
   run.record.planner_options["allocation"] = planner.allocate ? "utility" : "search";
   SymbolicMultiClutterWorld world(instance, failureModel(config), instance.scene().seed);
+  observe(world, config.observer);
   SymbolicMultiClutterMotionPlanner motion(instance.numRobots(), config.candidates);
   MultiClutterKnowledgeBase kb(instance);
   MultiClutterProblemWriter writer(kb);
@@ -253,6 +270,7 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   const double limit = config.time_limit_s > 0 ? config.time_limit_s : kNoLimit;
   loop.time_limit_s = limit;
   loop.max_replans = config.depth_limit;
+  loop.on_plan = planObserver(config.observer);
 
   RunRecord& rec = run.record;
   rec.status = RunStatus::kSolved;

@@ -37,12 +37,13 @@ bool SymbolicMultiClutterWorld::execute(const Primitive& p) {
                            state_.instance().scene().objects.at(p.object).name + " by robot " +
                            std::to_string(p.robot + 1) + " is not applicable");
   ++executions_[p.robot];
-  if (failures_.nextFails(failureKind(p.kind), p.object)) {
+  const bool succeeded = !failures_.nextFails(failureKind(p.kind), p.object);
+  if (succeeded)
+    state_.apply(p);
+  else
     ++failed_[p.robot];
-    return false;
-  }
-  state_.apply(p);
-  return true;
+  if (observer_) observer_(p, succeeded);
+  return succeeded;
 }
 
 std::size_t SymbolicMultiClutterWorld::executions() const {

@@ -1,11 +1,15 @@
 #pragma once
-// The trace form (run_trace.h) of geometry's poses, shapes and scenes: what a recorder writes
-// and what `tamp render --scene` draws of a scene file.
+// The trace form (run_trace.h) of geometry's poses, shapes, scenes and simulator states: what a
+// geometric domain gives its run trace and what `tamp render --scene` draws of a scene file.
 
 #include <Eigen/Geometry>
 
 #include "tamp/domains/run_trace.h"
 #include "tamp/geometry/scene/scene.h"
+
+namespace tamp::geometry {
+class Simulator;
+}
 
 namespace tamp::domains {
 
@@ -14,5 +18,8 @@ TraceShape traceShape(const geometry::Shape& shape);
 /// Fixed bodies (role fixed), movable objects (role target when the scene marks them, else
 /// other) and regions; no robot.
 TraceScene traceSceneOf(const geometry::Scene& scene);
+/// The simulator's robot state with the objects its grippers hold and, in `moved`, every other
+/// object at its simulated pose.
+TraceWaypoint traceWaypointOf(const geometry::Simulator& sim);
 
 }  // namespace tamp::domains

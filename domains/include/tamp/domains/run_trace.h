@@ -3,9 +3,9 @@
 // The scene it was given (robots by URDF name and base pose, fixed bodies, objects with shapes,
 // poses and roles, regions), every executed primitive with its agent, object, outcome and
 // sampled joint-space path, the objects after each execution, and the planner's events
-// (TMP-IDAN's graphs and transitions, the PDDL loop's plans). Domain independent: a domain's
-// recorder fills it (clutter: clutter_trace_recorder.h). The JSON form is versioned and
-// documented in docs/run_traces.md.
+// (TMP-IDAN's graphs and transitions, the PDDL loop's plans). Domain independent: a run fills it
+// through a RunTraceRecorder (run_trace_recorder.h), each domain supplying its scene and its
+// executed primitives. The JSON form is versioned and documented in docs/run_traces.md.
 
 #include <array>
 #include <cstdint>
@@ -16,7 +16,7 @@
 
 namespace tamp::domains {
 
-inline constexpr int kRunTraceVersion = 1;
+inline constexpr int kRunTraceVersion = 2;
 
 /// A file that is not a run trace this build reads; the message names the file and the field.
 class TraceError : public std::runtime_error {
@@ -77,9 +77,10 @@ struct TraceScene {
   std::vector<std::pair<std::string, std::array<double, 2>>> arm_bases;
 };
 
-/// Where an object is after an execution: its pose and its symbolic location (table, storage,
-/// pushed_aside, left_hand, right_hand). The symbolic world has no poses off the table: `pose`
-/// is then the last pose on it and `location` says where it went.
+/// Where an object is after an execution: its pose and its location in the domain's words
+/// (clutter: table, storage, pushed_aside, left_hand, right_hand). Where a symbolic world has no
+/// pose (off the table), `pose` is where the domain's pictures draw the object (a shelf beside
+/// the table, above the arm that holds it).
 struct TraceObjectState {
   std::string name;
   std::string location;
@@ -93,19 +94,29 @@ struct TraceHeld {
   TracePose pose;
 };
 
+/// An object not held, at its pose at one state of a path.
+struct TraceMoved {
+  std::string name;
+  TracePose pose;
+};
+
 /// One commanded robot state of an executed path (all variables), with what the grippers hold
-/// when the robot reached it.
+/// when the robot reached it, and the objects not held that are off their poses after the
+/// previous execution (pushed or knocked by contact).
 struct TraceWaypoint {
   std::vector<double> q;
   std::vector<TraceHeld> held;
+  std::vector<TraceMoved> moved;
 };
 
 struct TraceStep {
-  std::string kind;   ///< the domain's primitive: grasp, place_in_storage, hand_over, push, lift
-  std::string agent;  ///< the arm that executes it (for a hand-over, the giving arm)
+  std::string kind;   ///< the domain's primitive (clutter: grasp, place_in_storage, push, ...)
+  std::string agent;  ///< the arm or robot that executes it (for a hand-over, the giving arm)
   std::string object;
   bool succeeded = false;
-  std::size_t depth = 0;  ///< TMP-IDAN: the graph (1-based) it ran in; PDDL: the plan number
+  /// TMP-IDAN: the graph (1-based, counted on over the run's networks) it ran in; PDDL: the
+  /// plan number.
+  std::size_t depth = 0;
   std::vector<TraceWaypoint> path;      ///< geometric world only
   std::vector<TraceObjectState> after;  ///< every object after the execution
 };
@@ -117,11 +128,19 @@ struct TraceStep {
 struct TraceEvent {
   std::string type;
   std::size_t before_step = 0;
-  std::size_t graph = 0;  ///< 1-based graph of the network, or the plan number
+  std::size_t graph = 0;  ///< 1-based graph (counted on over the networks), or the plan number
   std::int64_t configuration = -1;
   std::string arc;
   std::string result;  ///< transitions: executed, no_motion, all_failed; graphs: the outcome
   std::vector<std::string> actions;
+};
+
+/// One TMP-IDAN network at the end of the run (several in a multi-robot run: one per robot and
+/// task, in the order they ran).
+struct TraceNetwork {
+  std::string name;  ///< what it solved (multi-robot: "robot1: o3"); empty for a single network
+  std::size_t first_graph = 1;  ///< the run-wide number of its first graph
+  std::string dot;              ///< Graphviz DOT (idan/dot_export.h)
 };
 
 struct RunTrace {
@@ -134,7 +153,7 @@ struct RunTrace {
   TraceScene scene;
   std::vector<TraceStep> steps;
   std::vector<TraceEvent> events;
-  std::string network_dot;  ///< TMP-IDAN: the network (idan/dot_export.h) at the end
+  std::vector<TraceNetwork> networks;  ///< TMP-IDAN's networks at the end; none for PDDL
 };
 
 /// The trace as one JSON document (docs/run_traces.md).

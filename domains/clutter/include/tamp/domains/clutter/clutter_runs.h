@@ -11,7 +11,7 @@
 
 #include "tamp/domains/clutter/clutter_backend.h"
 #include "tamp/domains/clutter/clutter_problem.h"
-#include "tamp/domains/clutter/clutter_run_observer.h"
+#include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 #include "tamp/pddl/solve.h"
 
@@ -35,9 +35,9 @@ struct ClutterRunConfig {
   /// (pddl::countReachableStates) up to this many into RunRecord::reachable_states, after the
   /// run and outside every timing field; 0: not counted (-1 in the record).
   std::int64_t count_states_limit = 0;
-  std::string graph_spec;                  ///< clutter graph spec (default: the domain's)
-  ExecutionObserver after_execution;       ///< called after every execution (tests); empty: none
-  ClutterRunObserver* observer = nullptr;  ///< told the run's events (run traces); null: none
+  std::string graph_spec;             ///< clutter graph spec (default: the domain's)
+  ExecutionObserver after_execution;  ///< called after every execution (tests); empty: none
+  RunObserver* observer = nullptr;    ///< told the run's events (run traces); null: none
 };
 
 /// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).

@@ -14,6 +14,7 @@
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_move_policy.h"
 #include "tamp/domains/hanoi/symbolic_hanoi_world.h"
+#include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 
 namespace tamp::domains::hanoi {
@@ -31,6 +32,7 @@ struct HanoiRunConfig {
   std::string graph_spec;          ///< default: the domain's hanoi.graph.yaml
   std::string scene = "standard";  ///< HanoiScene::named; its facts are derived for `disks`
   HanoiExecutionObserver after_execution;
+  RunObserver* observer = nullptr;  ///< told the run's events (run traces); null: none
 };
 
 std::string defaultHanoiGraphSpec();

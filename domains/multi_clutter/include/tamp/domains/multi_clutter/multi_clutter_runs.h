@@ -23,6 +23,7 @@
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_instance.h"
 #include "tamp/domains/multi_clutter/multi_clutter_state.h"
+#include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 #include "tamp/idan/task_allocator.h"
 
@@ -36,6 +37,8 @@ struct MultiClutterRunConfig {
   std::size_t depth_limit = 10'000;  ///< per network (TMP-IDAN); replans (PDDL)
   double time_limit_s = 60.0;        ///< task planning of the whole run, both robots; <= 0: none
   std::string graph_spec;            ///< default: the domain's multi_clutter.graph.yaml
+  /// Told the run's events (run traces), the networks named "robot: target"; null: none.
+  RunObserver* observer = nullptr;
 };
 
 /// A PDDL planner name for multi_clutter: a clutter PDDL planner name without encoding or `+rel`

@@ -5,6 +5,7 @@
 // relation (the in-the-loop simulation of Workflow 1 on the state). Figures are kept per robot.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -21,6 +22,11 @@ class SymbolicMultiClutterWorld {
   /// Executes `p`: true when it succeeded, false when the failure model made it fail (nothing
   /// changes). Throws std::logic_error when `p` is not applicable: a planner bug.
   bool execute(const Primitive& p);
+  /// Called after every execution with the primitive and whether it succeeded (run traces);
+  /// empty: none.
+  void observeExecutions(std::function<void(const Primitive&, bool)> observer) {
+    observer_ = std::move(observer);
+  }
   const MultiClutterState& state() const { return state_; }
   std::size_t executions(RobotId r) const { return executions_[r]; }
   std::size_t failures(RobotId r) const { return failed_[r]; }
@@ -31,6 +37,7 @@ class SymbolicMultiClutterWorld {
   MultiClutterState state_;
   clutter::FailureDraws failures_;
   std::vector<std::size_t> executions_, failed_;  // by robot
+  std::function<void(const Primitive&, bool)> observer_;
 };
 
 /// What the symbolic motion level can say about a primitive without motion: nothing (its

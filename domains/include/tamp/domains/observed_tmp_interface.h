@@ -1,15 +1,15 @@
 #pragma once
-// A TMP interface that tells a ClutterRunObserver every transition answered by the interface it
-// wraps; everything else is the wrapped interface's.
+// A TMP interface that tells a RunObserver every transition answered by the interface it wraps;
+// everything else is the wrapped interface's.
 
-#include "tamp/domains/clutter/clutter_run_observer.h"
+#include "tamp/domains/run_observer.h"
 
-namespace tamp::domains::clutter {
+namespace tamp::domains {
 
 class ObservedTmpInterface final : public idan::TmpInterface {
  public:
   /// `observer` may be null (then this only forwards).
-  ObservedTmpInterface(idan::TmpInterface& inner, ClutterRunObserver* observer)
+  ObservedTmpInterface(idan::TmpInterface& inner, RunObserver* observer)
       : inner_(inner), observer_(observer) {}
   idan::ConfigurationId currentConfiguration() override { return inner_.currentConfiguration(); }
   idan::TransitionResult execute(const idan::AugmentedGraph& graph, idan::ArcId arc) override {
@@ -18,10 +18,14 @@ class ObservedTmpInterface final : public idan::TmpInterface {
     return r;
   }
   double knowledgeBaseSeconds() const override { return inner_.knowledgeBaseSeconds(); }
+  std::vector<std::pair<idan::ArcId, double>> groundCosts(
+      const idan::AugmentedGraph& graph) override {
+    return inner_.groundCosts(graph);
+  }
 
  private:
   idan::TmpInterface& inner_;
-  ClutterRunObserver* observer_;
+  RunObserver* observer_;
 };
 
-}  // namespace tamp::domains::clutter
+}  // namespace tamp::domains
