@@ -17,6 +17,9 @@ schema version 2 (schema 1 records are read too, see normalize_record), and writ
                                       the method (solved-only OLS or censored Tobit) and the
                                       number of censored runs
   report.md                           all tables, the fits and the plain-language claims
+  runs/<domain>_<world>/<objects>/    with --pictures TAMP: one run per size traced again and
+                                      rendered (start/end pictures, network, replay page), linked
+                                      from report.md
 Exit codes: 0 success, 2 bad command line, 3 bad input (one line on stderr: file:line: what).
 """
 
@@ -26,6 +29,7 @@ import json
 import math
 import os
 import re
+import subprocess
 import sys
 from collections import OrderedDict, defaultdict
 
@@ -864,6 +868,92 @@ def write_plots(out, groups, fits, paper):
     return written
 
 
+# ---------------------------------------------------------------- pictures of one run per size
+
+# Sizes above this are not traced by default: a trace lists every object after every step, so it
+# grows with steps x objects (a 2048-object TMP-IDAN run writes about 90 MB and takes tens of
+# seconds more than the run itself).
+PICTURES_MAX_OBJECTS = 256
+# `tamp run` exit codes of a run that ended without solving (apps/exit_codes.h): its trace is
+# written all the same.
+UNSOLVED_EXIT_CODES = (4, 5)
+
+
+def picture_runs(series):
+    """The run to show per size: TMP-IDAN's (else the first planner's) with the lowest seed."""
+    name = next((n for n in series if is_idan(n)), next(iter(series)))
+    chosen = {}
+    for rec in series[name]:
+        best = chosen.get(rec["objects"])
+        if best is None or rec["seed"] < best["seed"]:
+            chosen[rec["objects"]] = rec
+    return [chosen[n] for n in sorted(chosen)]
+
+
+def rerun_arguments(rec):
+    """`tamp run` options that repeat the run of `rec` (same instance, seed and limits)."""
+    opts = rec.get("planner_options", {})
+    args = ["run", "--domain", rec["domain"], "--world", rec["world"], "--planner", rec["planner"],
+            "--objects", str(rec["objects"]), "--seed", str(rec["seed"])]
+    for option, cli in (("time_limit_s", "--time-limit"), ("depth_limit", "--depth-limit"),
+                        ("candidates", "--candidates"), ("policy", "--policy"),
+                        ("targets", "--targets")):
+        if option in opts:
+            args += [cli, str(opts[option])]
+    if "motion_planner" in opts:
+        args += ["--motion-planner", opts["motion_planner"].lower()]
+    if rec["failures"]:
+        args.append("--failures")
+    return args
+
+
+def write_run_pictures(tamp, out, groups, max_objects):
+    """Traces and renders one run per size of every group into out/runs/; the markdown section
+    linking them (only files that were written)."""
+    lines = ["## Pictures of one run per size", "",
+             f"Each size's run traced again (`tamp run --trace`, the same seed and limits) and "
+             f"rendered (`tamp render`; docs/run_traces.md). Sizes above {max_objects} objects "
+             f"are not traced (a trace grows with steps x objects)."]
+    for (domain, world), series in groups.items():
+        tag = file_tag(domain, world)
+        rows = []
+        for rec in picture_runs(series):
+            what = f"{rec['planner']}, seed {rec['seed']}: {rec['status']} in the sweep"
+            if rec["objects"] > max_objects:
+                rows.append([rec["objects"], what, "not traced (too large)", "", "", ""])
+                continue
+            rel = f"runs/{tag}/{rec['objects']}"
+            folder = os.path.join(out, rel)
+            os.makedirs(folder, exist_ok=True)
+            trace = os.path.join(folder, "trace.json")
+            run = subprocess.run([tamp] + rerun_arguments(rec) +
+                                 ["--out", os.path.join(folder, "record.jsonl"), "--trace", trace],
+                                 capture_output=True, text=True)
+            if run.returncode not in (0,) + UNSOLVED_EXIT_CODES or not os.path.exists(trace):
+                last = (run.stderr.strip().splitlines() or ["no output"])[-1]
+                rows.append([rec["objects"], what, f"not traced: {last}", "", "", ""])
+                continue
+            try:
+                with open(os.path.join(folder, "record.jsonl"), encoding="utf-8") as f:
+                    what += f"; traced again: {json.loads(f.readline())['status']}"
+            except (OSError, ValueError, KeyError):
+                what += "; traced again: no record"
+            subprocess.run([tamp, "render", trace, "--out", folder,
+                            "--html", os.path.join(folder, "replay.html")],
+                           capture_output=True, text=True)
+            cells = []
+            for stem, label in (("start", "start"), ("end", "end"), ("network", "network"),
+                                ("replay", "replay page")):
+                found = next((f for f in (f"{stem}.png", f"{stem}.svg", f"{stem}.html",
+                                          f"{stem}_1.svg") if os.path.exists(os.path.join(folder, f))),
+                             None)
+                cells.append(f"[{label}]({rel}/{found})" if found else "")
+            rows.append([rec["objects"], what] + cells)
+        lines += ["", f"### {domain} / {world}", "",
+                  markdown_table(["objects", "run", "start", "end", "network", "replay"], rows)]
+    return "\n".join(lines)
+
+
 # ---------------------------------------------------------------- main
 
 def parse_args(argv):
@@ -879,6 +969,12 @@ def parse_args(argv):
                    help=f"the paper's tables.json: adds its Table 2 ('{PAPER_TABLE_KEY}') as a "
                         "labelled column block to the clutter tables")
     p.add_argument("--no-plots", action="store_true", help="skip the matplotlib plots")
+    p.add_argument("--pictures", metavar="TAMP",
+                   help="the tamp binary: trace one run per size again (TMP-IDAN's, lowest seed) "
+                        "and render its pictures into OUT/runs/, linked from report.md")
+    p.add_argument("--pictures-max-objects", type=int, default=PICTURES_MAX_OBJECTS, metavar="N",
+                   help=f"with --pictures, trace sizes up to N objects (default "
+                        f"{PICTURES_MAX_OBJECTS})")
     return p.parse_args(argv)
 
 
@@ -909,6 +1005,9 @@ def build_report(args):
         plots = write_plots(args.out, groups, fits, paper)
         sections.append("## Plots\n\n" + "\n".join(f"![{os.path.basename(p)}]({os.path.basename(p)})"
                                                  for p in plots if p.endswith(".png")))
+    if args.pictures:
+        sections.append(write_run_pictures(args.pictures, args.out, groups,
+                                           args.pictures_max_objects))
     report = "\n\n".join(sections) + "\n"
     with open(os.path.join(args.out, "report.md"), "w", encoding="utf-8") as f:
         f.write(report)

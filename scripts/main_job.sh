@@ -10,7 +10,8 @@
 # Sweep 1: 4..64 objects (the paper's range), 3 seeds, every planner, 3 s of task planning per
 #          run (a run that hits it is recorded as time_limit and counted, never dropped).
 # Sweep 2: 128..2048 objects, TMP-IDAN and the chain+rel configurations, to see each trend.
-# Extra arguments go to both sweeps (e.g. --failures).
+# Extra arguments go to both sweeps (e.g. --failures). The report links the pictures of one
+# TMP-IDAN run per size up to 256 objects (traced again and rendered: a few seconds).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/scripts/install_deps.sh"
@@ -27,7 +28,7 @@ rm -f "$records"
   --planners idan,lama@chain+rel,gbfs-ff@chain+rel,astar-lmcut@chain+rel --time-limit 3 \
   --out "$records" "$@"
 /usr/bin/python3 "$root/analysis/tamp_report.py" "$records" --out "$out/report" \
-  --paper "$root/analysis/paper_tables.json"
+  --paper "$root/analysis/paper_tables.json" --pictures "$tamp"
 echo
 echo "Run records: $records"
 echo "Report, tables and plots: $out/report/ (report.md, tp_vs_objects_clutter_symbolic.png, ...)"

@@ -8,6 +8,7 @@ import json
 import math
 import os
 import random
+import re
 import subprocess
 import sys
 import tempfile
@@ -402,6 +403,68 @@ class CompactTableTest(RecordsFolderTest):
                                        delta=0.01 * value)
                 cells += 1
         self.assertEqual(cells, 7)
+
+
+TAMP_BINARY = os.environ.get("TAMP_BINARY", "")
+
+
+@unittest.skipUnless(TAMP_BINARY and os.access(TAMP_BINARY, os.X_OK),
+                     "set TAMP_BINARY to the tamp program (CTest does) to re-run and render runs")
+class PicturesTest(RecordsFolderTest):
+    """--pictures: one run per size traced again with the real tamp program and rendered; the
+    report links what was written. The records are synthetic, but tamp re-runs their
+    configuration (domain, world, objects, seed, limits) for real."""
+
+    def records(self):
+        recs = [synthetic_record(planner=planner, objects=objects, seed=seed,
+                                 planner_options={"time_limit_s": "5", "candidates": "2"})
+                for objects in (4, 8, 300) for seed in (2, 1) for planner in ("lama", "idan")]
+        recs += [synthetic_record(domain="hanoi", planner="idan", objects=3, seed=1,
+                                  planner_options={"policy": "lookahead", "depth_limit": "200"}),
+                 synthetic_record(domain="multi_clutter", planner="idan", objects=12, seed=1,
+                                  planner_options={"targets": "2", "time_limit_s": "5"})]
+        return write_jsonl(os.path.join(self.dir, "records.jsonl"), recs)
+
+    def test_every_link_points_at_a_picture_of_that_size(self):
+        res = run_script(self.records(), "--out", self.out, "--no-plots", "--pictures",
+                         TAMP_BINARY)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        report = read_text(os.path.join(self.out, "report.md"))
+        section = report[report.index("## Pictures of one run per size"):]
+        links = re.findall(r"\]\(([^)]+)\)", section)
+        self.assertTrue(links)
+        for link in links:
+            self.assertTrue(os.path.isfile(os.path.join(self.out, link)), link)
+        # Per size: the start and end pictures, the network (TMP-IDAN) and the replay page, of
+        # the run with the lowest seed (seed 1), TMP-IDAN's rather than lama's.
+        for tag, objects in (("clutter_symbolic", 4), ("clutter_symbolic", 8),
+                             ("hanoi_symbolic", 3), ("multi_clutter_symbolic", 12)):
+            folder = f"runs/{tag}/{objects}"
+            for picture in ("start.png", "end.png", "replay.html"):
+                self.assertIn(f"{folder}/{picture}", links)
+            self.assertTrue(any(l.startswith(f"{folder}/network") for l in links), folder)
+            with open(os.path.join(self.out, folder, "trace.json")) as f:
+                trace = json.load(f)
+            self.assertEqual((trace["planner"], trace["seed"], trace["objects"]),
+                             ("idan", 1, objects))
+            self.assertEqual(len(trace["steps"]), trace_record(self.out, folder)["executions"])
+        self.assertIn("| 4 | idan, seed 1: solved in the sweep; traced again: solved |", section)
+        # multi_clutter grows a network per robot and task: the first is linked.
+        self.assertIn("runs/multi_clutter_symbolic/12/network_1.svg", links)
+        # Above the size limit nothing is traced, and the table says so.
+        self.assertIn("| 300 | idan, seed 1: solved in the sweep | not traced (too large) |", section)
+        self.assertFalse(os.path.exists(os.path.join(self.out, "runs/clutter_symbolic/300")))
+
+    def test_without_the_option_no_run_is_traced(self):
+        res = run_script(self.records(), "--out", self.out, "--no-plots")
+        self.assertEqual(res.returncode, 0, res.stderr)
+        self.assertNotIn("## Pictures", read_text(os.path.join(self.out, "report.md")))
+        self.assertFalse(os.path.exists(os.path.join(self.out, "runs")))
+
+
+def trace_record(out, folder):
+    with open(os.path.join(out, folder, "record.jsonl")) as f:
+        return json.loads(f.readline())
 
 
 class BadInputTest(RecordsFolderTest):
