@@ -147,6 +147,31 @@ std::size_t movedObjects(const RunTrace& trace) {
   return n;
 }
 
+TEST(Render, APushedObjectMovesWithThePushFrameByFrame) {
+  // A push in a geometric trace without a robot model: the object's poses at the path's states
+  // are the frames'; the last frame shows its pose after the push, one state on, not a jump.
+  RunTrace trace;
+  trace.scene.world = "geometric";
+  const auto at = [](double x) { return TracePose{{x, 0.0, 0.05}, {1.0, 0.0, 0.0, 0.0}}; };
+  TraceBody box;
+  box.name = "box";
+  box.pose = at(0.5);
+  trace.scene.objects.push_back(box);
+  TraceStep push{"push", "left_arm", "box", true, 1, {}, {{"box", "table", at(0.6)}}};
+  for (int i = 1; i <= 10; ++i) push.path.push_back({{}, {}, {{"box", at(0.5 + 0.01 * i)}}});
+  trace.steps.push_back(push);
+  const ReplayFrames frames = replayFrames(trace, "");
+  ASSERT_EQ(frames.frames.size(), 11u);
+  double x = frames.initial[0][0];
+  for (std::size_t f = 1; f < frames.frames.size(); ++f) {
+    const ReplayFrame& frame = frames.frames[f];
+    const double now = frame.end ? frames.after[0][0][0] : frame.moving.at(0).second[0];
+    EXPECT_LE(std::abs(now - x), 0.0101) << "frame " << f;
+    x = now;
+  }
+  EXPECT_DOUBLE_EQ(x, 0.6);
+}
+
 TEST(Render, HanoiPicturesDrawTheRobotRodsAndEveryDiskMoved) {
   const RunTrace trace = hanoiTrace(3);
   ASSERT_EQ(trace.status, "solved");

@@ -199,6 +199,51 @@ RunTrace tracedHanoi(const std::string& planner, std::vector<hanoi::Primitive>& 
   return trace;
 }
 
+TracePose at(double x, double y) {
+  return {{x, y, 0.05}, {1.0, 0.0, 0.0, 0.0}};
+}
+
+TEST(RunTrace, PathStatesKeepTheObjectsOffTheirPosesAfterThePreviousStep) {
+  TraceScene scene;
+  scene.world = "geometric";
+  for (const auto& [name, x] : {std::pair{"still", 0.0}, std::pair{"pushed", 1.0}}) {
+    TraceBody body;
+    body.name = name;
+    body.pose = at(x, 0.0);
+    scene.objects.push_back(body);
+  }
+  RunTraceRecorder recorder(scene);
+  // A push: "pushed" moves 5 and 10 cm, "still" drifts half a millimetre (settling).
+  for (const double x : {1.05, 1.1})
+    recorder.afterWaypoint({{0.0}, {}, {{"still", at(0.0, 0.0005)}, {"pushed", at(x, 0.0)}}});
+  recorder.afterExecution({"push",
+                           "left_arm",
+                           "pushed",
+                           true,
+                           0,
+                           {},
+                           {{"still", "table", at(0.0, 0.0)}, {"pushed", "table", at(1.1, 0.0)}}});
+  // The next step starts where the push left things: nothing is off its pose.
+  recorder.afterWaypoint({{0.0}, {}, {{"still", at(0.0, 0.0)}, {"pushed", at(1.1, 0.0)}}});
+  recorder.afterExecution({"grasp",
+                           "left_arm",
+                           "still",
+                           false,
+                           0,
+                           {},
+                           {{"still", "table", at(0.0, 0.0)}, {"pushed", "table", at(1.1, 0.0)}}});
+  const RunTrace trace = readBack(recorder.finish(RunRecord{}));
+  ASSERT_EQ(trace.steps.size(), 2u);
+  ASSERT_EQ(trace.steps[0].path.size(), 2u);
+  for (const TraceWaypoint& w : trace.steps[0].path) {
+    ASSERT_EQ(w.moved.size(), 1u);
+    EXPECT_EQ(w.moved[0].name, "pushed");
+  }
+  EXPECT_EQ(trace.steps[0].path[1].moved[0].pose.xyz[0], 1.1);
+  ASSERT_EQ(trace.steps[1].path.size(), 1u);
+  EXPECT_TRUE(trace.steps[1].path[0].moved.empty());
+}
+
 TEST(RunTrace, HanoiTraceHasEveryPrimitiveInOrderAndTheDisksWhereTheyAre) {
   for (const std::string planner : {"idan", "lama"}) {
     SCOPED_TRACE(planner);
