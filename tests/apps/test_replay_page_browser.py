@@ -3,9 +3,10 @@
 
 Usage: test_replay_page_browser.py TAMP_BINARY WORK_DIR
 
-Makes traces of a small geometric clutter run, of 64-object symbolic runs (TMP-IDAN and lama) and
-of the first graph of a 64-object geometric run, renders their pages, and opens each with `#test`: the page then steps to the end with its step control,
-compares the object poses it shows with the trace's and times 60 frames, writing the results into
+Makes traces of a small geometric clutter run, of 64-object symbolic runs (TMP-IDAN and lama), of
+the first graph of a 64-object geometric run, of a 4-disk Hanoi run and of a 24-object
+multi_clutter run, renders their pages, and opens each with `#test`: the page then steps to the
+end with its step control, compares the object poses it shows with the trace's and times 60 frames, writing the results into
 its #test-result element, which `--dump-dom` returns. A screenshot of the page at its end must
 not be blank (pixel statistics). Console errors fail the test: the page collects window errors,
 rejections and console.error, and chromium's own log is searched for uncaught errors.
@@ -117,7 +118,7 @@ def check_page(binary, tamp, work, name, run_args):
     trace = os.path.join(work, name + ".json")
     page = os.path.join(work, name + ".html")
     # Exit 5 (a limit) still writes the trace: the 64-object geometric run stops at its depth limit.
-    result = subprocess.run([tamp, "run", "--domain", "clutter", "--out",
+    result = subprocess.run([tamp, "run", "--out",
                              os.path.join(work, name + ".jsonl"), "--trace", trace] + run_args,
                             capture_output=True, text=True, timeout=900)
     if result.returncode not in (0, 4, 5) or not os.path.exists(trace):
@@ -178,15 +179,22 @@ def main():
         return SKIP
     os.makedirs(work, exist_ok=True)
     check_page(binary, tamp, work, "geometric4",
-               ["--world", "geometric", "--objects", "4", "--seed", "1"])
+               ["--domain", "clutter", "--world", "geometric", "--objects", "4", "--seed", "1"])
     check_page(binary, tamp, work, "symbolic64-pddl",
-               ["--world", "symbolic", "--objects", "64", "--seed", "1", "--planner", "lama"])
+               ["--domain", "clutter", "--world", "symbolic", "--objects", "64", "--seed", "1",
+                "--planner", "lama"])
     check_page(binary, tamp, work, "symbolic64",
-               ["--world", "symbolic", "--objects", "64", "--seed", "1"])
+               ["--domain", "clutter", "--world", "symbolic", "--objects", "64", "--seed", "1"])
     # 64 objects and the robot, for the frame rate at the largest geometric size (the run stops
     # after its first graph: a full 64-object geometric run plans motions for many minutes).
     check_page(binary, tamp, work, "geometric64",
-               ["--world", "geometric", "--objects", "64", "--seed", "1", "--depth-limit", "1"])
+               ["--domain", "clutter", "--world", "geometric", "--objects", "64", "--seed", "1",
+                "--depth-limit", "1"])
+    # The other domains' traces: Hanoi's PR2 scene, multi_clutter's two robots.
+    check_page(binary, tamp, work, "hanoi4", ["--domain", "hanoi", "--disks", "4"])
+    check_page(binary, tamp, work, "multi_clutter24",
+               ["--domain", "multi_clutter", "--world", "symbolic", "--objects", "24",
+                "--targets", "2"])
     print("PASS")
     return 0
 
