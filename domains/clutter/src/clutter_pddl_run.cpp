@@ -94,8 +94,7 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   loop.deadline = config.deadline;
   loop.memory_bytes = config.memory_bytes;
   loop.max_replans = planner.max_replans;
-  if (ClutterRunObserver* o = config.observer)
-    loop.on_plan = [o](const pddl::GroundTask& t, const std::vector<int>& p) { o->onPlan(t, p); };
+  loop.on_plan = planObserver(config.observer);
   const pddl::PddlTampResult result =
       pddl::runPddlTamp(world, motion_planner, kb, recording, binding, loop);
 

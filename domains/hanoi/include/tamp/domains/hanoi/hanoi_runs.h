@@ -15,6 +15,7 @@
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_move_policy.h"
 #include "tamp/domains/hanoi/symbolic_hanoi_world.h"
+#include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 
 namespace tamp::domains::hanoi {
@@ -36,6 +37,7 @@ struct HanoiRunConfig {
   std::size_t memory_bytes = 0;
   std::string scene = "standard";  ///< HanoiScene::named; its facts are derived for `disks`
   HanoiExecutionObserver after_execution;
+  RunObserver* observer = nullptr;  ///< told the run's events (run traces); null: none
 };
 
 std::string defaultHanoiGraphSpec();

@@ -24,6 +24,7 @@
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_instance.h"
 #include "tamp/domains/multi_clutter/multi_clutter_state.h"
+#include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 #include "tamp/idan/task_allocator.h"
 
@@ -41,6 +42,8 @@ struct MultiClutterRunConfig {
   Deadline deadline;
   /// Resident memory at which the run stops (status memory_limit); 0: none.
   std::size_t memory_bytes = 0;
+  /// Told the run's events (run traces), the networks named "robot: target"; null: none.
+  RunObserver* observer = nullptr;
 };
 
 /// A PDDL planner name for multi_clutter: a clutter PDDL planner name without encoding or `+rel`
