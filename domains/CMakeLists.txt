@@ -26,6 +26,7 @@ add_library(tamp_domains
   src/run_status.cpp
   src/world_kind.cpp
   src/pddl_problem.cpp
+  src/pddl_planner_config.cpp
   ${TAMP_CODE_VERSION_CPP}
   clutter/src/clutter_instance.cpp
   clutter/src/clutter_state.cpp

@@ -1,5 +1,5 @@
-// The PDDL baseline on the clutter domain: its planner names, and pddl::runPddlTamp with the
-// clutter problem writer and action binding on the backend TMP-IDAN runs on.
+// The PDDL baseline on the clutter domain: pddl::runPddlTamp with the clutter problem writer and
+// action binding on the backend TMP-IDAN runs on.
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/clutter/clutter_action_binding.h"
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
@@ -7,11 +7,9 @@
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/loop_records.h"
 #include "tamp/pddl/grounder.h"
-#include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
 #include "tamp/pddl/reachable_states.h"
-#include "tamp/pddl/search/search_factory.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -36,41 +34,6 @@ class RecordingWriter final : public pddl::TampProblemWriter {
 };
 
 }  // namespace
-
-std::string PddlPlannerConfig::name() const {
-  std::string n = pddl::plannerName(pddl::findSearch(search), heuristic);
-  if (encoding != "counts") n += "@" + encoding;
-  if (relevant_only) n += "+rel";
-  return n;
-}
-
-std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {
-  PddlPlannerConfig c;
-  std::string base = name;
-  if (base.size() > 4 && base.substr(base.size() - 4) == "+rel") {
-    c.relevant_only = true;
-    base.resize(base.size() - 4);
-  }
-  if (const auto at = base.find('@'); at != std::string::npos) {
-    c.encoding = base.substr(at + 1);
-    base = base.substr(0, at);
-    if (c.encoding != "conditional" && c.encoding != "counts" && c.encoding != "chain")
-      return std::nullopt;
-  }
-  // A search that fixes its heuristic is named alone ("ucs"); any other is "search-heuristic".
-  if (const pddl::SearchEntry* s = pddl::lookupSearch(base); s && !s->fixed_heuristic.empty()) {
-    c.search = base;
-    c.heuristic = std::string(s->fixed_heuristic);
-    return c;
-  }
-  const auto dash = base.find('-');
-  if (dash == std::string::npos) return std::nullopt;
-  c.search = base.substr(0, dash);
-  c.heuristic = base.substr(dash + 1);
-  const pddl::SearchEntry* s = pddl::lookupSearch(c.search);
-  if (!s || !s->fixed_heuristic.empty() || !pddl::lookupHeuristic(c.heuristic)) return std::nullopt;
-  return c;
-}
 
 RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& config,
                          const PddlPlannerConfig& planner, std::vector<Location>* final_locations,

@@ -12,8 +12,8 @@
 #include "tamp/domains/clutter/clutter_backend.h"
 #include "tamp/domains/clutter/clutter_problem.h"
 #include "tamp/domains/clutter/clutter_run_observer.h"
+#include "tamp/domains/pddl_planner_config.h"
 #include "tamp/domains/run_record.h"
-#include "tamp/pddl/solve.h"
 
 namespace tamp::domains::clutter {
 
@@ -40,26 +40,10 @@ struct ClutterRunConfig {
   ClutterRunObserver* observer = nullptr;  ///< told the run's events (run traces); null: none
 };
 
-/// The grounded PDDL baseline: which search, heuristic and encoding (domains/clutter/pddl/).
-struct PddlPlannerConfig {
-  std::string search = "astar";     ///< a search of pddl::searchTable()
-  std::string heuristic = "ff";     ///< a heuristic of pddl::heuristicTable()
-  std::string encoding = "counts";  ///< conditional, counts or chain
-  /// Write only the objects that matter (the target, its current blocking set, held objects)
-  /// into each problem, instead of every object on the table: the knowledge base's geometric
-  /// reasoning doing relevance analysis for the planner. Off: what a plain encoding gets.
-  bool relevant_only = false;
-  double time_limit_s = 60.0;  ///< task-planning time for the whole run
-  std::size_t max_replans = 10'000;
-  /// "astar-ff", "ucs", "astar-ff@chain+rel", ...: the planner's name in run records.
-  std::string name() const;
-  pddl::SolveConfig solveConfig() const { return {search, heuristic}; }
-};
-
-/// Parses "astar-ff", "gbfs-lmcut", "ucs" or "lama" (searches that fix their heuristics), with
-/// "@chain" (an encoding) and "+rel" (relevant objects only) as optional suffixes; nothing when the
-/// name is not a PDDL planner.
-std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name);
+// The PDDL planner's configuration is domain-neutral (pddl_planner_config.h); clutter's callers
+// name it here as before.
+using domains::parsePddlPlannerName;
+using domains::PddlPlannerConfig;
 
 /// The PDDL baseline's TAMP loop (pddl::runPddlTamp) on `problem`, with the clutter problem
 /// writer and action binding. Stores where every object ended in `final_locations` and the text
