@@ -64,6 +64,13 @@ add_library(tamp_domains
   hanoi/src/hanoi_idan_interface.cpp
   hanoi/src/hanoi_problem_writer.cpp
   hanoi/src/hanoi_runs.cpp
+  kitchen/src/kitchen_state.cpp
+  kitchen/src/kitchen_layout.cpp
+  kitchen/src/symbolic_kitchen_world.cpp
+  kitchen/src/kitchen_knowledge_base.cpp
+  kitchen/src/kitchen_idan_interface.cpp
+  kitchen/src/kitchen_problem_writer.cpp
+  kitchen/src/kitchen_runs.cpp
   clutter/src/clutter_trace_recorder.cpp
   src/run_trace.cpp
   src/geometry_trace.cpp
@@ -74,7 +81,8 @@ target_include_directories(tamp_domains PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/include
   ${CMAKE_CURRENT_SOURCE_DIR}/clutter/include
   ${CMAKE_CURRENT_SOURCE_DIR}/multi_clutter/include
-  ${CMAKE_CURRENT_SOURCE_DIR}/hanoi/include)
+  ${CMAKE_CURRENT_SOURCE_DIR}/hanoi/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/kitchen/include)
 target_link_libraries(tamp_domains PUBLIC tamp::idan tamp::geometry tamp::pddl tamp::common PRIVATE tamp::pddl_writers nlohmann_json::nlohmann_json tamp_warnings)
 target_compile_definitions(tamp_domains PRIVATE
   TAMP_DOMAINS_DIR="${TAMP_DOMAINS_DIR}")

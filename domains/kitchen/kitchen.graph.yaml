@@ -2,15 +2,17 @@
 # with a mobile base prepares one serving per graph: it moves a blocking radish aside, picks a
 # cabbage, puts the radish back (non-monotonic: the radish is moved twice), washes the cabbage in
 # the dishwasher, cooks it in the microwave, cleans a glass while the cabbage cooks, and sets
-# cabbage and glass on the meal table. A check ends the graph in table_set (success: two
-# servings) or one_more_serving (failure: the next graph prepares the next serving).
+# cabbage and glass on the meal table. A check ends the graph in table_set (success: every diner
+# served) or one_more_serving (failure: the next graph prepares the next serving).
 # The paper's figure is an unfolded single step; this graph keeps its states and adds the OR
 # choice of whether a radish blocks (cabbage_reachable has two arcs) and two AND arcs that say
 # what must hold together (radish back only after the cabbage is staged; serve the cabbage only
 # with a clean glass ready).
 # Agent roles: base (navigation), arm (left or right, grounded at run time by geometry), robot
 # (non-geometric actions: cook, clean, wait change only the symbolic state). Hyper-arcs without
-# actions are symbolic steps decided by the knowledge base.
+# actions are symbolic steps decided by the knowledge base. The TMP interface
+# (domains/kitchen/include/tamp/domains/kitchen/kitchen_idan_interface.h) grounds every arc by
+# name; a navigation to where the base already is is left out.
 graph: kitchen
 root: INIT
 nodes:

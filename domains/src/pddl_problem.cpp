@@ -1,6 +1,8 @@
 #include "tamp/domains/pddl_problem.h"
 
 #include "tamp/domains/clutter/clutter_problem.h"
+#include "tamp/domains/kitchen/kitchen_layout.h"
+#include "tamp/domains/kitchen/kitchen_problem_writer.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/pddl_error.h"
 
@@ -18,7 +20,12 @@ std::string writePddlProblem(const PddlProblemSpec& spec) {
   }
   const auto seed = static_cast<unsigned>(spec.seed);
   if (spec.domain == "hanoi") return pddl_writers::writeHanoiProblem(spec.size, spec.encoding);
-  if (spec.domain == "kitchen") return pddl_writers::writeKitchenProblem(spec.size, seed);
+  if (spec.domain == "kitchen") {
+    // The initial problem of `tamp run --domain kitchen --diners N --seed S`'s PDDL loop.
+    const auto layout = kitchen::KitchenLayout::generate(
+        spec.size, kitchen::KitchenLayout::defaultRadishes(spec.size), spec.seed);
+    return kitchen::writeKitchenProblem(layout, layout.initialState());
+  }
   return pddl_writers::writeMultiClutterProblem(
       pddl_writers::randomMultiClutterScene(spec.size, seed));
 }

@@ -36,3 +36,5 @@ tamp_add_test(test_hanoi
 tamp_add_test(test_run_trace SOURCES test_run_trace.cpp LIBS tamp::domains)
 tamp_add_test(test_run_trace_geometric SOURCES test_run_trace_geometric.cpp
               LIBS tamp::domains tamp::geometry LABELS geometric)
+
+tamp_add_test(test_kitchen SOURCES test_kitchen.cpp LIBS tamp::domains)

@@ -1,66 +1,95 @@
-; Kitchen (domains/README.md, "PDDL encodings"): a PR2-like robot with a mobile base sets the meal
-; table for N: each cabbage is taken from the fridge, washed in the dishwasher, cooked in the
-; microwave and served; each glass is washed and served. A radish in front of a cabbage in the
-; fridge (geometry: (in-front ?r ?c)) must be moved aside first and PUT BACK before the end
-; (non-monotonic). Washing and cooking are started, then waited for (non-geometric actions).
-; One hand. Every action costs 1.
+; Kitchen (paper 6.1.3; docs/kitchen.md): a PR2 with two arms and a mobile base sets the meal
+; table for k diners. Its base stands at one area at a time (start, working table, meal table,
+; dishwasher); either arm picks from and places on the places of that area it reaches. Each
+; cabbage is washed (on the dishwasher), cooked (on the microwave) and served on a plate; each
+; glass is washed and put in the cup pose next to a set plate. A radish in front of a cabbage
+; (geometry: (behind ?c ?p ?r ?rp)) must leave its initial pose before the cabbage can be
+; picked, and every radish must end at its initial pose (non-monotonic). Costs are simulated seconds: pick
+; and place 3, navigation 5, wash 30 (the robot waits by the dishwasher), cook 1 (starting the
+; microwave) and wait-cooked 60 (the cooking time: a sequential plan cannot overlap it with other
+; work, so it is charged whole).
 (define (domain kitchen)
-  (:requirements :strips :typing :negative-preconditions :action-costs)
-  (:types location item radish - object cabbage glass - item)
-  (:constants fridge dishwasher microwave meal-table aside cupboard - location)
-  (:predicates (robot-at ?l - location) (hand-free) (holding ?o - object)
-               (at ?o - object ?l - location) (in-front ?r - radish ?c - cabbage)
-               (blocked ?c - cabbage) (washing ?i - item) (clean ?i - item)
-               (cooking ?c - cabbage) (cooked ?c - cabbage))
+  (:requirements :strips :typing :negative-preconditions :equality :action-costs)
+  (:types arm area place item - object dish radish - item cabbage glass - dish)
+  (:constants left right - arm start working-table meal-table dishwasher - area)
+  (:predicates (base-at ?a - area) (in-area ?p - place ?a - area)
+               (free ?h - arm) (holding ?h - arm ?i - item)
+               (at ?i - item ?p - place) (empty ?p - place) (reach ?h - arm ?p - place)
+               (accepts ?p - place ?i - item)      ; staging, microwave, dishwasher, aside, homes
+               (open ?d - dish ?p - place)         ; d can be picked from p (no radish in front)
+               ; c at its initial pose p is behind radish r whose initial pose is rp
+               (behind ?c - cabbage ?p - place ?r - radish ?rp - place)
+               (home ?r - radish ?p - place)       ; r's initial pose
+               (dishwasher-top ?p - place) (microwave-top ?p - place)
+               (plate ?p - place) (cup-of ?cup - place ?plate - place) (set ?p - place)
+               (clean ?d - dish) (cooking ?c - cabbage) (cooked ?c - cabbage))
   (:functions (total-cost) - number)
   (:action navigate
-    :parameters (?from ?to - location)
-    :precondition (robot-at ?from)
-    :effect (and (robot-at ?to) (not (robot-at ?from)) (increase (total-cost) 1)))
+    :parameters (?from ?to - area)
+    :precondition (and (base-at ?from) (not (= ?from ?to)))
+    :effect (and (base-at ?to) (not (base-at ?from)) (increase (total-cost) 5)))
   (:action pick
-    :parameters (?i - item ?l - location)
-    :precondition (and (robot-at ?l) (at ?i ?l) (hand-free) (not (washing ?i))
-                       (not (at ?i fridge)))  ; the fridge needs pick-cabbage
-    :effect (and (holding ?i) (not (at ?i ?l)) (not (hand-free)) (increase (total-cost) 1)))
+    :parameters (?h - arm ?g - glass ?p - place ?a - area)
+    :precondition (and (free ?h) (at ?g ?p) (open ?g ?p) (in-area ?p ?a) (base-at ?a) (reach ?h ?p))
+    :effect (and (holding ?h ?g) (not (free ?h)) (not (at ?g ?p)) (empty ?p)
+                 (increase (total-cost) 3)))
   (:action pick-cabbage
-    :parameters (?c - cabbage)
-    :precondition (and (robot-at fridge) (at ?c fridge) (hand-free) (not (blocked ?c)))
-    :effect (and (holding ?c) (not (at ?c fridge)) (not (hand-free)) (increase (total-cost) 1)))
-  (:action place
-    :parameters (?i - item ?l - location)
-    :precondition (and (robot-at ?l) (holding ?i))
-    :effect (and (at ?i ?l) (hand-free) (not (holding ?i)) (increase (total-cost) 1)))
+    :parameters (?h - arm ?c - cabbage ?p - place ?a - area)
+    :precondition (and (free ?h) (at ?c ?p) (in-area ?p ?a) (base-at ?a) (reach ?h ?p)
+                       (open ?c ?p) (not (cooking ?c)))
+    :effect (and (holding ?h ?c) (not (free ?h)) (not (at ?c ?p)) (empty ?p)
+                 (increase (total-cost) 3)))
+  (:action pick-cabbage-behind
+    :parameters (?h - arm ?c - cabbage ?p - place ?a - area ?r - radish ?rp - place)
+    :precondition (and (free ?h) (at ?c ?p) (in-area ?p ?a) (base-at ?a) (reach ?h ?p)
+                       (behind ?c ?p ?r ?rp) (empty ?rp))
+    :effect (and (holding ?h ?c) (not (free ?h)) (not (at ?c ?p)) (empty ?p)
+                 (increase (total-cost) 3)))
   (:action move-radish-aside
-    :parameters (?r - radish ?c - cabbage)
-    :precondition (and (robot-at fridge) (at ?r fridge) (in-front ?r ?c) (hand-free))
-    :effect (and (holding ?r) (not (at ?r fridge)) (not (blocked ?c)) (not (hand-free))
-                 (increase (total-cost) 1)))
-  (:action put-radish-down
-    :parameters (?r - radish)
-    :precondition (and (robot-at fridge) (holding ?r))
-    :effect (and (at ?r aside) (hand-free) (not (holding ?r)) (increase (total-cost) 1)))
+    :parameters (?h - arm ?r - radish ?p - place)
+    :precondition (and (free ?h) (at ?r ?p) (home ?r ?p) (base-at working-table) (reach ?h ?p))
+    :effect (and (holding ?h ?r) (not (free ?h)) (not (at ?r ?p)) (empty ?p)
+                 (increase (total-cost) 3)))
   (:action pick-radish
-    :parameters (?r - radish)
-    :precondition (and (robot-at fridge) (at ?r aside) (hand-free))
-    :effect (and (holding ?r) (not (at ?r aside)) (not (hand-free)) (increase (total-cost) 1)))
+    :parameters (?h - arm ?r - radish ?p - place)
+    :precondition (and (free ?h) (at ?r ?p) (not (home ?r ?p)) (base-at working-table)
+                       (reach ?h ?p))
+    :effect (and (holding ?h ?r) (not (free ?h)) (not (at ?r ?p)) (empty ?p)
+                 (increase (total-cost) 3)))
   (:action put-radish-back
-    :parameters (?r - radish ?c - cabbage)
-    :precondition (and (robot-at fridge) (holding ?r) (in-front ?r ?c))
-    :effect (and (at ?r fridge) (blocked ?c) (hand-free) (not (holding ?r))
-                 (increase (total-cost) 1)))
-  (:action start-washing
-    :parameters (?i - item)
-    :precondition (and (robot-at dishwasher) (at ?i dishwasher) (not (clean ?i)))
-    :effect (and (washing ?i) (increase (total-cost) 1)))
-  (:action wait-washed
-    :parameters (?i - item)
-    :precondition (and (robot-at dishwasher) (washing ?i))
-    :effect (and (clean ?i) (not (washing ?i)) (increase (total-cost) 1)))
-  (:action start-cooking
-    :parameters (?c - cabbage)
-    :precondition (and (robot-at microwave) (at ?c microwave) (clean ?c))
+    :parameters (?h - arm ?r - radish ?p - place)
+    :precondition (and (holding ?h ?r) (home ?r ?p) (empty ?p) (base-at working-table)
+                       (reach ?h ?p))
+    :effect (and (at ?r ?p) (not (empty ?p)) (free ?h) (not (holding ?h ?r))
+                 (increase (total-cost) 3)))
+  (:action place
+    :parameters (?h - arm ?i - item ?p - place ?a - area)
+    :precondition (and (holding ?h ?i) (empty ?p) (accepts ?p ?i) (in-area ?p ?a) (base-at ?a)
+                       (reach ?h ?p))
+    :effect (and (at ?i ?p) (not (empty ?p)) (free ?h) (not (holding ?h ?i))
+                 (increase (total-cost) 3)))
+  (:action serve-cabbage
+    :parameters (?h - arm ?c - cabbage ?p - place)
+    :precondition (and (holding ?h ?c) (cooked ?c) (plate ?p) (empty ?p) (base-at meal-table)
+                       (reach ?h ?p))
+    :effect (and (at ?c ?p) (not (empty ?p)) (set ?p) (free ?h) (not (holding ?h ?c))
+                 (increase (total-cost) 3)))
+  (:action serve-glass
+    :parameters (?h - arm ?g - glass ?cup - place ?plate - place)
+    :precondition (and (holding ?h ?g) (clean ?g) (cup-of ?cup ?plate) (set ?plate) (empty ?cup)
+                       (base-at meal-table) (reach ?h ?cup))
+    :effect (and (at ?g ?cup) (not (empty ?cup)) (set ?cup) (free ?h) (not (holding ?h ?g))
+                 (increase (total-cost) 3)))
+  (:action wash
+    :parameters (?d - dish ?p - place)
+    :precondition (and (base-at dishwasher) (at ?d ?p) (dishwasher-top ?p) (not (clean ?d)))
+    :effect (and (clean ?d) (increase (total-cost) 30)))
+  (:action cook
+    :parameters (?c - cabbage ?p - place)
+    :precondition (and (base-at working-table) (at ?c ?p) (microwave-top ?p) (clean ?c)
+                       (not (cooked ?c)) (not (cooking ?c)))
     :effect (and (cooking ?c) (increase (total-cost) 1)))
   (:action wait-cooked
     :parameters (?c - cabbage)
-    :precondition (and (robot-at microwave) (cooking ?c))
-    :effect (and (cooked ?c) (not (cooking ?c)) (increase (total-cost) 1))))
+    :precondition (and (cooking ?c))
+    :effect (and (cooked ?c) (not (cooking ?c)) (increase (total-cost) 60))))

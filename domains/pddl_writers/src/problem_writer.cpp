@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <map>
-#include <random>
 #include <sstream>
 
 #include "tamp/pddl/pddl_error.h"
@@ -232,36 +231,6 @@ std::string writeHanoiArmsProblem(const HanoiPicture& p) {
   for (int i = 0; i + 1 < p.discs; ++i) out << " (on " << d(i) << " " << d(i + 1) << ")";
   if (p.discs > 0) out << " (on " << d(p.discs - 1) << " " << base(p.goal_rod) << ")";
   out << "))\n  (:metric minimize (total-cost)))\n";
-  return out.str();
-}
-
-std::string writeKitchenProblem(int servings, unsigned seed) {
-  std::mt19937 g(seed);
-  std::vector<bool> blocked(servings);
-  for (int i = 0; i < servings; ++i) blocked[i] = g() % 2 == 0;
-  if (servings > 0 && std::none_of(blocked.begin(), blocked.end(), [](bool b) { return b; }))
-    blocked[g() % servings] = true;  // keep the non-monotonic put-back in every instance
-  std::ostringstream objects, init, goal;
-  int radishes = 0;
-  for (int i = 1; i <= servings; ++i) {
-    const std::string c = "cabbage" + std::to_string(i), gl = "glass" + std::to_string(i);
-    objects << " " << c << " - cabbage " << gl << " - glass";
-    init << "\n    (at " << c << " fridge) (at " << gl << " cupboard)";
-    goal << " (at " << c << " meal-table) (cooked " << c << ") (at " << gl << " meal-table) (clean "
-         << gl << ")";
-    if (blocked[i - 1]) {
-      const std::string r = "radish" + std::to_string(++radishes);
-      objects << " " << r << " - radish";
-      init << " (at " << r << " fridge) (in-front " << r << " " << c << ") (blocked " << c << ")";
-      goal << " (at " << r << " fridge)";
-    }
-  }
-  std::ostringstream out;
-  out << "; kitchen: the meal table set for " << servings << ", " << radishes
-      << " radish(es) in the way\n"
-      << "(define (problem kitchen-" << servings << ") (:domain kitchen)\n  (:objects"
-      << objects.str() << ")\n  (:init (robot-at meal-table) (hand-free)" << init.str()
-      << ")\n  (:goal (and" << goal.str() << "))\n  (:metric minimize (total-cost)))\n";
   return out.str();
 }
 

@@ -3,7 +3,8 @@
 // (pddl_writers::encodingNames): what `tamp pddl-write` writes and what the PDDL tests and
 // benchmarks solve. A clutter problem is the first one a clutter run's PDDL loop writes on the
 // instance `tamp run --seed S --objects N` generates (clutter::initialPddlProblem): one instance
-// per seed, whichever command made it.
+// per seed, whichever command made it. A kitchen problem is likewise the first one the kitchen
+// PDDL loop writes for `--diners N --seed S`.
 #include <cstdint>
 #include <string>
 
@@ -14,7 +15,7 @@ namespace tamp::domains {
 struct PddlProblemSpec {
   std::string domain;    ///< clutter, hanoi, kitchen or multi_clutter
   std::string encoding;  ///< one of pddl_writers::encodingNames(domain)
-  int size = 8;          ///< objects (clutter, multi_clutter), discs (hanoi), servings (kitchen)
+  int size = 8;          ///< objects (clutter, multi_clutter), discs (hanoi), diners (kitchen)
   std::uint64_t seed = 1;
   /// clutter only: the world whose instance generator is used (the geometric scene's instance
   /// differs from the symbolic one for the same seed).

@@ -48,8 +48,5 @@ struct HanoiPicture {
 /// The hanoi-arms problem of `picture`: its configuration, reach and blocking, every disc on the
 /// goal rod as the goal.
 std::string writeHanoiArmsProblem(const HanoiPicture& picture);
-/// `servings` cabbage + glass pairs; the seed decides which cabbages a radish blocks (at least
-/// one).
-std::string writeKitchenProblem(int servings, unsigned seed);
 
 }  // namespace tamp::domains::pddl_writers

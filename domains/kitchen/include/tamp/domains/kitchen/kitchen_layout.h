@@ -1,0 +1,74 @@
+#pragma once
+// What the geometry of a kitchen instance decides, as the symbolic world sees it: where each
+// place lies across its table seen from the area's base pose (its lateral offset, m, +y to the
+// robot's left), which arm reaches it from there, and which radish stands in front of which
+// cabbage (a cabbage cannot be picked while its radish is at its initial pose).
+//
+// The paper's problem (6.1.3): two diners, each cabbage behind one radish (the paper's text moves
+// "an obstructing radish" before each cabbage and gives no count; this testbed reads one radish
+// per cabbage). Larger instances come from a seeded generator: the cabbages stand in a row at
+// random offsets; each radish is put in front of a random cabbage that has none yet, and with
+// probability 1/2 in front of its neighbour in the row as well (between the two, so that it
+// obstructs both); a radish finding every cabbage covered stands aside of the row, obstructing
+// nothing. A cabbage has at most one radish in front of it.
+//
+// Reach: the left arm reaches offsets >= -0.1 m, the right arm <= +0.1 m; the staging pose,
+// the microwave, the dishwasher's poses and the meal table's plates and cups lie within 0.1 m
+// of the middle, so both arms reach every place an item is carried to. The best arm for an item
+// is the free arm that reaches it, the one whose shoulder (+-0.19 m) is nearer among two, the
+// right one on a tie (kitchen_knowledge_base.h). Offsets are this testbed's stand-in for the
+// geometric scene, not measured from one.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "tamp/domains/kitchen/kitchen_state.h"
+
+namespace tamp::domains::kitchen {
+
+class KitchenLayout {
+ public:
+  /// The paper's problem: 2 diners, radish i in front of cabbage i.
+  static KitchenLayout paper();
+  /// `diners` diners and `radishes` radishes (header comment); the paper's problem for 2 diners
+  /// and 2 radishes whatever the seed. Throws std::invalid_argument for fewer than 1 diner or
+  /// negative radishes.
+  static KitchenLayout generate(int diners, int radishes, std::uint64_t seed);
+  /// The default radish count for `diners`: one per diner (the paper's two for two).
+  static int defaultRadishes(int diners) { return diners; }
+
+  int diners() const { return diners_; }
+  int radishes() const { return radishes_; }
+  std::uint64_t seed() const { return seed_; }
+  /// The radish in front of `cabbage`; nothing when none is.
+  std::optional<int> radishInFront(int cabbage) const {
+    return in_front_[static_cast<std::size_t>(cabbage)];
+  }
+  /// The cabbages `radish` is in front of (none, one, or two neighbours).
+  const std::vector<int>& obstructs(int radish) const {
+    return obstructs_[static_cast<std::size_t>(radish)];
+  }
+  /// Lateral offset of `place` from its area's base pose, m.
+  double offset(const Place& place) const;
+  bool reaches(Arm arm, const Place& place) const;
+  /// The empty state of this instance (everything at its initial pose).
+  KitchenState initialState(KitchenDurations durations = {}) const {
+    return KitchenState(diners_, radishes_, durations);
+  }
+
+ private:
+  KitchenLayout(int diners, int radishes, std::uint64_t seed);
+  int diners_, radishes_;
+  std::uint64_t seed_;
+  std::vector<double> cabbage_y_, radish_y_, glass_y_;
+  std::vector<std::optional<int>> in_front_;  // by cabbage
+  std::vector<std::vector<int>> obstructs_;   // by radish
+};
+
+/// Whether the layout gives `p` a motion in `state` (p must be possible there): the arm reaches
+/// the place it picks from or places on, and a cabbage's radish is not at its initial pose.
+/// Navigation and the non-geometric actions always have one.
+bool geometricallyFeasible(const KitchenLayout& layout, const KitchenState& state,
+                           const Primitive& p);
+
+}  // namespace tamp::domains::kitchen

@@ -1,0 +1,62 @@
+#pragma once
+// One run of a planner on a kitchen problem (paper 6.1.3) in the symbolic world, turned into a
+// KitchenRun: the RunRecord every domain writes, and the kitchen's own figures (simulated time,
+// the motion level per agent: right arm, left arm, base, as the paper's table). TMP-IDAN runs
+// through idan's runTmpIdan on the domain's graph spec (one graph per serving), the PDDL baseline
+// through baseline_pddl's runPddlTamp on kitchen.pddl; both on one world, motion planner and
+// knowledge base. In the record, `objects` is the number of diners and `objects_rearranged` the
+// number of times a radish left its initial pose.
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <ostream>
+#include <string>
+
+#include "tamp/domains/kitchen/kitchen_layout.h"
+#include "tamp/domains/kitchen/symbolic_kitchen_world.h"
+#include "tamp/domains/pddl_planner_config.h"
+#include "tamp/domains/run_record.h"
+
+namespace tamp::domains::kitchen {
+
+/// Called after every execution with the world after it (tests check invariants there).
+using KitchenExecutionObserver = std::function<void(const KitchenWorld& world, const Primitive& p)>;
+
+struct KitchenRunConfig {
+  int diners = 2;
+  int radishes = -1;       ///< < 0: KitchenLayout::defaultRadishes(diners)
+  std::uint64_t seed = 1;  ///< the layout's generator (not used for the paper's problem)
+  KitchenDurations durations;
+  std::size_t depth_limit = 10'000;
+  double time_limit_s = 60.0;  ///< TMP-IDAN's task planning for the run; <= 0: none
+  std::string graph_spec;      ///< default: the domain's kitchen.graph.yaml
+  KitchenExecutionObserver after_execution;
+};
+
+struct KitchenRun {
+  RunRecord record;
+  int diners = 0, radishes = 0;
+  int cabbages_behind_radish = 0;
+  double simulated_time_s = 0.0;               ///< the clock at the end: durations, not wall time
+  std::array<AgentFigures, kAgents> agents{};  ///< motion level and executions by agent
+  std::size_t non_geometric_executions = 0;    ///< wash, cook, wait
+  int plates_set = 0;
+};
+
+std::string defaultKitchenGraphSpec();
+/// The layout of a run configuration; throws std::invalid_argument for a bad size.
+KitchenLayout makeKitchenLayout(const KitchenRunConfig& config);
+
+/// TMP-IDAN (Workflow 1) on the kitchen graph. Stores the final state when given.
+KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_state = nullptr);
+/// The PDDL baseline's loop on kitchen.pddl (one encoding: no @encoding or +rel suffix; throws
+/// std::invalid_argument for one).
+KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfig& planner,
+                          KitchenState* final_state = nullptr);
+
+/// The record as one JSON line: every RunRecord column, then `diners`, `radishes`,
+/// `cabbages_behind_radish`, `simulated_time_s`, `plates_set`, `non_geometric_executions` and
+/// `agents` (docs/kitchen.md).
+void writeJsonLine(std::ostream& out, const KitchenRun& run);
+
+}  // namespace tamp::domains::kitchen

@@ -1,0 +1,187 @@
+#include "tamp/domains/kitchen/kitchen_idan_interface.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "tamp/common/stopwatch.h"
+
+namespace tamp::domains::kitchen {
+namespace {
+
+using Prims = std::vector<Primitive>;
+
+Primitive navigate(Area area) {
+  Primitive p;
+  p.kind = PrimitiveKind::kNavigate;
+  p.area = area;
+  return p;
+}
+
+Primitive pick(Arm arm, Item item) {
+  Primitive p;
+  p.kind = PrimitiveKind::kPick;
+  p.arm = arm;
+  p.item = item;
+  return p;
+}
+
+Primitive place(Arm arm, Item item, Place at) {
+  Primitive p;
+  p.kind = PrimitiveKind::kPlace;
+  p.arm = arm;
+  p.item = item;
+  p.place = at;
+  return p;
+}
+
+Primitive process(PrimitiveKind kind, Item item) {
+  Primitive p;
+  p.kind = kind;
+  p.item = item;
+  return p;
+}
+
+// Builds an arc's primitives on a scratch copy of the KB's state, so that each step's arm and
+// base pose are the ones the steps before it leave (a navigation to where the base already is
+// is dropped; a pick with no free arm reaching the item fails the grounding).
+class PlanBuilder {
+ public:
+  explicit PlanBuilder(const KitchenKnowledgeBase& kb) : kb_(kb), state_(kb.state()) {}
+  bool go(Area area) {
+    if (state_.base() != area) add(navigate(area));
+    return true;
+  }
+  /// Picks `item` with the best arm from where the base stands (navigating to its area first).
+  bool take(Item item) {
+    const auto at = state_.placeOf(item);
+    if (!at) return false;
+    go(areaOf(at->kind));
+    const auto arm = bestArmNow(item);
+    if (!arm) return false;
+    return add(pick(*arm, item));
+  }
+  bool put(Item item, Place at) {
+    const auto arm = state_.holder(item);
+    if (!arm) return false;
+    go(areaOf(at.kind));
+    return add(place(*arm, item, at));
+  }
+  bool run(PrimitiveKind kind, Item item) { return add(process(kind, item)); }
+  Prims done() { return std::move(plan_); }
+
+ private:
+  // The KB's rule, on the state the earlier steps leave.
+  std::optional<Arm> bestArmNow(Item item) const { return bestArm(kb_.layout(), state_, item); }
+  bool add(const Primitive& p) {
+    if (!state_.possible(p)) return false;
+    state_.apply(p);
+    plan_.push_back(p);
+    return true;
+  }
+  const KitchenKnowledgeBase& kb_;
+  KitchenState state_;
+  Prims plan_;
+};
+
+}  // namespace
+
+KitchenIdanInterface::KitchenIdanInterface(KitchenWorld& world, KitchenKnowledgeBase& kb,
+                                           KitchenMotionPlanner& planner)
+    : world_(world), kb_(kb), planner_(planner) {}
+
+std::optional<std::vector<Primitive>> KitchenIdanInterface::ground(const idan::HyperArc& arc) {
+  const std::string& name = arc.name;
+  const KitchenState& state = kb_.state();
+  if (name == "go_to_working_table") {
+    // A new graph: the next serving.
+    const Serving& s = kb_.beginServing();
+    if (s.cabbage >= state.diners() || s.glass >= state.diners() || s.plate >= state.diners())
+      return std::nullopt;
+    PlanBuilder b(kb_);
+    b.go(Area::kWorkingTable);
+    return b.done();
+  }
+  Serving* s = kb_.currentServing();
+  if (!s) return std::nullopt;
+  const Item cabbage{ItemKind::kCabbage, s->cabbage};
+  const Item glass{ItemKind::kGlass, s->glass};
+  PlanBuilder b(kb_);
+  const auto result = [&](bool ok) -> std::optional<Prims> {
+    if (!ok) return std::nullopt;
+    return b.done();
+  };
+  // The radish in front of the serving's cabbage, when it stands aside now (moved for it).
+  const auto aside = [&]() -> std::optional<int> {
+    const auto radish = kb_.layout().radishInFront(s->cabbage);
+    if (!radish) return std::nullopt;
+    if (state.placeOf({ItemKind::kRadish, *radish}) != Place{PlaceKind::kAside, *radish})
+      return std::nullopt;
+    return radish;
+  };
+  if (name == "nothing_blocks") return result(!kb_.obstructingRadish(s->cabbage));
+  if (name == "move_radish_aside") {
+    const auto radish = kb_.obstructingRadish(s->cabbage);
+    if (!radish) return std::nullopt;
+    const Item r{ItemKind::kRadish, *radish};
+    return result(b.take(r) && b.put(r, {PlaceKind::kAside, *radish}));
+  }
+  if (name == "radish_moved") return result(aside().has_value());
+  if (name == "pick_cabbage") return result(b.take(cabbage));
+  if (name == "stage_cabbage") return result(b.put(cabbage, {PlaceKind::kStaging, 0}));
+  if (name == "put_radish_back") {
+    const auto radish = aside();
+    if (!radish) return std::nullopt;
+    const Item r{ItemKind::kRadish, *radish};
+    return result(b.take(r) && b.put(r, {PlaceKind::kRadishHome, *radish}));
+  }
+  if (name == "no_radish_to_restore") return result(!aside());
+  if (name == "load_cabbage_in_dishwasher" || name == "load_glass_in_dishwasher") {
+    const Item item = name == "load_glass_in_dishwasher" ? glass : cabbage;
+    const auto pose = kb_.freeDishwasherPose();
+    return result(pose && b.take(item) && b.put(item, *pose));
+  }
+  if (name == "wash_cabbage") return result(b.run(PrimitiveKind::kWash, cabbage));
+  if (name == "clean_glass") return result(b.run(PrimitiveKind::kWash, glass));
+  if (name == "load_cabbage_in_microwave")
+    return result(b.take(cabbage) && b.put(cabbage, {PlaceKind::kMicrowave, 0}));
+  if (name == "cook_cabbage") return result(b.run(PrimitiveKind::kCook, cabbage));
+  if (name == "finish_cooking") return result(b.run(PrimitiveKind::kWait, cabbage));
+  if (name == "serve_cabbage")
+    return result(b.take(cabbage) && b.put(cabbage, {PlaceKind::kPlate, s->plate}));
+  if (name == "serve_glass")
+    return result(b.take(glass) && b.put(glass, {PlaceKind::kCup, s->plate}));
+  if (name == "both_servings_ready") return result(kb_.goalReached());
+  if (name == "another_serving_needed") {
+    if (kb_.goalReached() || state.held(Arm::kLeft) || state.held(Arm::kRight)) return std::nullopt;
+    kb_.endServing();
+    return b.done();
+  }
+  throw std::invalid_argument(
+      "kitchen domain: hyper-arc '" + name +
+      "' is not one the kitchen TMP interface knows (go_to_working_table, nothing_blocks, "
+      "move_radish_aside, radish_moved, pick_cabbage, stage_cabbage, put_radish_back, "
+      "no_radish_to_restore, load_cabbage_in_dishwasher, wash_cabbage, "
+      "load_cabbage_in_microwave, cook_cabbage, load_glass_in_dishwasher, clean_glass, "
+      "finish_cooking, serve_cabbage, serve_glass, both_servings_ready, another_serving_needed)");
+}
+
+idan::TransitionResult KitchenIdanInterface::execute(const idan::AugmentedGraph& graph,
+                                                     idan::ArcId arc) {
+  std::optional<std::vector<Primitive>> plan;
+  {
+    const ScopedTimer timer(kb_seconds_);
+    plan = ground(graph.graph().arc(arc));
+  }
+  if (!plan) return idan::TransitionResult::noMotion();
+  if (plan->empty()) return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+  const int candidates = planner_.simulate(*plan, kb_.state());
+  if (candidates == 0) return idan::TransitionResult::noMotion();
+  for (const Primitive& p : *plan)
+    if (!world_.execute(p)) {
+      kb_.perceive(world_.state());
+      return idan::TransitionResult::allFailed();
+    }
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+}
+
+}  // namespace tamp::domains::kitchen

@@ -1,0 +1,81 @@
+#include "tamp/domains/kitchen/kitchen_knowledge_base.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tamp::domains::kitchen {
+namespace {
+
+constexpr double kShoulderOffset = 0.19;  // the PR2's shoulders, m either side of the base's axis
+
+}  // namespace
+
+KitchenKnowledgeBase::KitchenKnowledgeBase(const KitchenLayout& layout, const KitchenState& start)
+    : layout_(layout), state_(start) {}
+
+std::uint64_t KitchenKnowledgeBase::perceive(const KitchenState& reading) {
+  // A radish that left its initial pose since the last reading was moved aside.
+  for (int j = 0; j < reading.radishes(); ++j) {
+    const Item radish{ItemKind::kRadish, j};
+    const Place home{PlaceKind::kRadishHome, j};
+    if (state_.placeOf(radish) == home && reading.placeOf(radish) != home) ++radish_moves_;
+  }
+  state_ = reading;
+  return ++configurations_;
+}
+
+std::optional<int> KitchenKnowledgeBase::obstructingRadish(int cabbage) const {
+  const auto radish = layout_.radishInFront(cabbage);
+  if (!radish) return std::nullopt;
+  if (state_.placeOf({ItemKind::kRadish, *radish}) != Place{PlaceKind::kRadishHome, *radish})
+    return std::nullopt;
+  return radish;
+}
+
+std::optional<Arm> bestArm(const KitchenLayout& layout, const KitchenState& state,
+                           const Item& item) {
+  const auto at = state.placeOf(item);
+  if (!at) return std::nullopt;
+  const double y = layout.offset(*at);
+  std::optional<Arm> best;
+  double best_distance = 0.0;
+  for (const Arm arm : {Arm::kRight, Arm::kLeft}) {
+    if (state.held(arm) || !layout.reaches(arm, *at)) continue;
+    const double shoulder = arm == Arm::kLeft ? kShoulderOffset : -kShoulderOffset;
+    const double distance = std::abs(y - shoulder);
+    if (!best || distance < best_distance) {
+      best = arm;
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+std::optional<Place> KitchenKnowledgeBase::freeDishwasherPose() const {
+  for (int i = 0; i < kDishwasherPoses; ++i)
+    if (!state_.occupant({PlaceKind::kDishwasher, i})) return Place{PlaceKind::kDishwasher, i};
+  return std::nullopt;
+}
+
+Serving& KitchenKnowledgeBase::beginServing() {
+  if (serving_) return *serving_;
+  const auto at = [&](ItemKind kind, int i, PlaceKind home) {
+    return state_.placeOf({kind, i}) == Place{home, i};
+  };
+  while (next_cabbage_ < state_.diners() &&
+         !at(ItemKind::kCabbage, next_cabbage_, PlaceKind::kCabbageHome))
+    ++next_cabbage_;
+  while (next_glass_ < state_.diners() && !at(ItemKind::kGlass, next_glass_, PlaceKind::kGlassHome))
+    ++next_glass_;
+  while (next_plate_ < state_.diners() && state_.occupant({PlaceKind::kPlate, next_plate_}))
+    ++next_plate_;
+  serving_ = Serving{next_cabbage_, next_glass_, next_plate_};
+  return *serving_;
+}
+
+bool KitchenKnowledgeBase::learn(const KitchenObstruction& obstruction) {
+  (void)obstruction;
+  return false;
+}
+
+}  // namespace tamp::domains::kitchen

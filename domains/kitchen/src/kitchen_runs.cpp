@@ -1,0 +1,176 @@
+#include "tamp/domains/kitchen/kitchen_runs.h"
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "tamp/common/data_dir.h"
+#include "tamp/common/stopwatch.h"
+#include "tamp/domains/kitchen/kitchen_idan_interface.h"
+#include "tamp/domains/kitchen/kitchen_knowledge_base.h"
+#include "tamp/domains/kitchen/kitchen_problem_writer.h"
+#include "tamp/domains/loop_records.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/tmp_idan_loop.h"
+#include "tamp/pddl/pddl_tamp_loop.h"
+
+namespace tamp::domains::kitchen {
+namespace {
+
+// The world with the run's observer called after every execution.
+class ObservedWorld final : public KitchenWorld {
+ public:
+  ObservedWorld(KitchenWorld& world, KitchenExecutionObserver observer)
+      : world_(world), observer_(std::move(observer)) {}
+  bool execute(const Primitive& p) override {
+    const bool done = world_.execute(p);
+    if (observer_) observer_(world_, p);
+    return done;
+  }
+  const KitchenState& state() const override { return world_.state(); }
+  std::size_t executions() const override { return world_.executions(); }
+  std::size_t failures() const override { return world_.failures(); }
+
+ private:
+  KitchenWorld& world_;
+  KitchenExecutionObserver observer_;
+};
+
+struct Backend {
+  KitchenLayout layout;
+  SymbolicKitchenWorld truth;
+  ObservedWorld world;
+  SymbolicKitchenMotionPlanner motion_planner;
+  KitchenKnowledgeBase kb;
+
+  explicit Backend(const KitchenRunConfig& c)
+      : layout(makeKitchenLayout(c)),
+        truth(layout, layout.initialState(c.durations)),
+        world(truth, c.after_execution),
+        motion_planner(layout),
+        kb(layout, truth.state()) {}
+};
+
+void recordCommon(const KitchenRunConfig& c, const Backend& b, KitchenRun& run) {
+  RunRecord& r = run.record;
+  r.domain = "kitchen";
+  r.world = WorldKind::kSymbolic;
+  r.objects = static_cast<std::size_t>(c.diners);
+  r.seed = c.seed;
+  r.failures = false;
+  r.mp_time_s = b.motion_planner.seconds();
+  r.mp_attempts = b.motion_planner.attempts();
+  r.executions = b.world.executions();
+  r.execution_failures = b.world.failures();
+  r.objects_rearranged = b.kb.radishMoves();
+  r.learned_blockers = b.kb.obstructionsLearned();
+  r.peak_memory_mb = peakMemoryMb();
+  run.diners = b.layout.diners();
+  run.radishes = b.layout.radishes();
+  for (int i = 0; i < run.diners; ++i)
+    run.cabbages_behind_radish += b.layout.radishInFront(i) ? 1 : 0;
+  r.blocking_set_size = static_cast<std::size_t>(run.cabbages_behind_radish);
+  const KitchenState& s = b.truth.state();
+  run.simulated_time_s = s.clock();
+  run.plates_set = s.platesSet();
+  run.agents = b.motion_planner.agents();
+  for (int a = 0; a < kAgents; ++a)
+    run.agents[static_cast<std::size_t>(a)].executions =
+        b.truth.agentExecutions()[static_cast<std::size_t>(a)];
+  run.non_geometric_executions = b.truth.nonGeometricExecutions();
+}
+
+}  // namespace
+
+std::string defaultKitchenGraphSpec() {
+  return common::domainsDir() + "/kitchen/kitchen.graph.yaml";
+}
+
+KitchenLayout makeKitchenLayout(const KitchenRunConfig& c) {
+  const int radishes = c.radishes < 0 ? KitchenLayout::defaultRadishes(c.diners) : c.radishes;
+  return KitchenLayout::generate(c.diners, radishes, c.seed);
+}
+
+KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_state) {
+  const Stopwatch wall;
+  Backend b(config);
+  // Parsed per run (milliseconds, outside task planning), as the hanoi runs do.
+  const std::shared_ptr<const idan::AndOrGraph> graph = idan::loadGraphSpec(
+      config.graph_spec.empty() ? defaultKitchenGraphSpec() : config.graph_spec);
+  KitchenIdanInterface tmp(b.world, b.kb, b.motion_planner);
+  idan::TmpIdanOptions options;
+  options.depth_limit = config.depth_limit;
+  options.time_limit_s = config.time_limit_s;
+  const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
+
+  KitchenRun run;
+  RunRecord& r = run.record;
+  r.planner = "idan";
+  r.planner_options = {{"depth_limit", std::to_string(config.depth_limit)},
+                       {"time_limit_s", std::to_string(config.time_limit_s)},
+                       {"graph", graph->name()}};
+  recordCommon(config, b, run);
+  recordIdanLoop(result, tmp.knowledgeBaseSeconds(), r);
+  r.hyperarcs_evaluated = result.transitions_requested;
+  r.wall_time_s = wall.seconds();
+  if (final_state) *final_state = b.truth.state();
+  return run;
+}
+
+KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfig& planner,
+                          KitchenState* final_state) {
+  if (!planner.plain())
+    throw std::invalid_argument(
+        "kitchen: the PDDL planner takes no @encoding or +rel suffix (one encoding, "
+        "kitchen.pddl)");
+  const Stopwatch wall;
+  Backend b(config);
+  KitchenProblemWriter writer(b.kb);
+  KitchenActionBinding binding(b.truth.state());
+  pddl::PddlTampConfig loop;
+  loop.solve = planner.solveConfig();
+  loop.time_limit_s = planner.time_limit_s;
+  loop.max_replans = planner.max_replans;
+  const pddl::PddlTampResult result =
+      pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);
+
+  KitchenRun run;
+  RunRecord& r = run.record;
+  r.planner = planner.name();
+  r.planner_options = {{"search", planner.search},
+                       {"heuristic", planner.heuristic},
+                       {"encoding", "kitchen"},
+                       {"time_limit_s", std::to_string(planner.time_limit_s)}};
+  recordCommon(config, b, run);
+  recordPddlLoop(result, writer.knowledgeBaseSeconds(), r);
+  r.wall_time_s = wall.seconds();
+  if (final_state) *final_state = b.truth.state();
+  return run;
+}
+
+void writeJsonLine(std::ostream& out, const KitchenRun& run) {
+  std::ostringstream base;
+  domains::writeJsonLine(base, run.record);
+  auto j = nlohmann::ordered_json::parse(base.str());
+  j["diners"] = run.diners;
+  j["radishes"] = run.radishes;
+  j["cabbages_behind_radish"] = run.cabbages_behind_radish;
+  j["simulated_time_s"] = run.simulated_time_s;
+  j["plates_set"] = run.plates_set;
+  j["non_geometric_executions"] = run.non_geometric_executions;
+  nlohmann::ordered_json agents = nlohmann::ordered_json::array();
+  for (int a = 0; a < kAgents; ++a) {
+    const AgentFigures& f = run.agents[static_cast<std::size_t>(a)];
+    nlohmann::ordered_json e;
+    e["agent"] = toString(static_cast<Agent>(a));
+    e["mp_time_s"] = f.seconds;
+    e["mp_attempts"] = f.attempts;
+    e["executions"] = f.executions;
+    agents.push_back(e);
+  }
+  j["agents"] = agents;
+  out << j.dump() << '\n';
+}
+
+}  // namespace tamp::domains::kitchen

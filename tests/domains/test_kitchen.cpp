@@ -1,0 +1,294 @@
+// The kitchen domain's symbolic world (docs/kitchen.md): the task's rules, the layout generator,
+// and both planners end to end with the properties the paper's meal preparation asks for checked
+// after every execution: nothing lost or dropped, each cabbage washed before cooked before
+// served, each glass washed before placed next to a set plate, every radish back at its initial
+// pose, the table set for every diner.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tamp/domains/kitchen/kitchen_layout.h"
+#include "tamp/domains/kitchen/kitchen_problem_writer.h"
+#include "tamp/domains/kitchen/kitchen_runs.h"
+#include "tamp/domains/pddl_problem.h"
+#include "tamp/pddl/parser.h"
+#include "tamp/pddl/solve.h"
+
+namespace tamp::domains::kitchen {
+namespace {
+
+Primitive prim(PrimitiveKind kind, Item item = {}, Arm arm = Arm::kRight, Place place = {},
+               Area area = Area::kStart) {
+  Primitive p;
+  p.kind = kind;
+  p.item = item;
+  p.arm = arm;
+  p.place = place;
+  p.area = area;
+  return p;
+}
+
+TEST(KitchenState, TheRulesOrderWashingCookingAndServing) {
+  KitchenState s(1, 0);
+  const Item cabbage{ItemKind::kCabbage, 0}, glass{ItemKind::kGlass, 0};
+  EXPECT_TRUE(s.consistent());
+  EXPECT_FALSE(s.possible(prim(PrimitiveKind::kPick, cabbage)))
+      << "the base is not at the working table";
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kWorkingTable));
+  s.apply(prim(PrimitiveKind::kPick, cabbage));
+  // Unwashed: the microwave takes it, cooking does not start.
+  s.apply(prim(PrimitiveKind::kPlace, cabbage, Arm::kRight, {PlaceKind::kMicrowave, 0}));
+  EXPECT_FALSE(s.possible(prim(PrimitiveKind::kCook, cabbage)));
+  s.apply(prim(PrimitiveKind::kPick, cabbage));
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kMealTable));
+  EXPECT_FALSE(
+      s.possible(prim(PrimitiveKind::kPlace, cabbage, Arm::kRight, {PlaceKind::kPlate, 0})))
+      << "not cooked";
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kDishwasher));
+  s.apply(prim(PrimitiveKind::kPlace, cabbage, Arm::kRight, {PlaceKind::kDishwasher, 0}));
+  const double before = s.clock();
+  s.apply(prim(PrimitiveKind::kWash, cabbage));
+  EXPECT_DOUBLE_EQ(s.clock() - before, s.durations().wash);
+  s.apply(prim(PrimitiveKind::kPick, cabbage, Arm::kLeft));
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kWorkingTable));
+  s.apply(prim(PrimitiveKind::kPlace, cabbage, Arm::kLeft, {PlaceKind::kMicrowave, 0}));
+  s.apply(prim(PrimitiveKind::kCook, cabbage));
+  EXPECT_FALSE(s.possible(prim(PrimitiveKind::kPick, cabbage))) << "cooking";
+  const double started = s.clock();
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kMealTable));
+  s.apply(prim(PrimitiveKind::kPick, glass));
+  EXPECT_FALSE(s.possible(prim(PrimitiveKind::kPlace, glass, Arm::kRight, {PlaceKind::kCup, 0})))
+      << "neither washed nor next to a set plate";
+  s.apply(prim(PrimitiveKind::kWait, cabbage));
+  EXPECT_DOUBLE_EQ(s.clock(), started + s.durations().cook)
+      << "the wait is what is left of the cooking time";
+  EXPECT_TRUE(s.cooked(0));
+  EXPECT_TRUE(s.consistent());
+  EXPECT_FALSE(s.tableSet());
+}
+
+TEST(KitchenLayout, ThePapersProblemAndTheSeededOnes) {
+  const KitchenLayout paper = KitchenLayout::generate(2, 2, 17);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(paper.radishInFront(i), i);
+    EXPECT_EQ(paper.obstructs(i), std::vector<int>{i});
+  }
+  int pairs = 0, free_cabbages = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const KitchenLayout a = KitchenLayout::generate(16, 12, seed);
+    const KitchenLayout b = KitchenLayout::generate(16, 12, seed);
+    for (int j = 0; j < 12; ++j) {
+      EXPECT_EQ(a.obstructs(j), b.obstructs(j)) << "deterministic in the seed";
+      EXPECT_LE(a.obstructs(j).size(), 2u);
+      for (int c : a.obstructs(j)) EXPECT_EQ(a.radishInFront(c), j);
+      pairs += a.obstructs(j).size() == 2 ? 1 : 0;
+    }
+    for (int c = 0; c < 16; ++c) free_cabbages += a.radishInFront(c) ? 0 : 1;
+    // Every place an item is carried to is reached by both arms; every item by one at least.
+    const KitchenState s = a.initialState();
+    for (const Place p : {Place{PlaceKind::kStaging, 0}, Place{PlaceKind::kMicrowave, 0},
+                          Place{PlaceKind::kDishwasher, 1}, Place{PlaceKind::kPlate, 3}})
+      EXPECT_TRUE(a.reaches(Arm::kLeft, p) && a.reaches(Arm::kRight, p));
+    for (int c = 0; c < 16; ++c) {
+      const Place home{PlaceKind::kCabbageHome, c};
+      EXPECT_TRUE(a.reaches(Arm::kLeft, home) || a.reaches(Arm::kRight, home));
+    }
+    (void)s;
+  }
+  EXPECT_GT(pairs, 0) << "some radish stands in front of two cabbages";
+  EXPECT_GT(free_cabbages, 0) << "some cabbage has no radish in front";
+}
+
+TEST(KitchenLayout, ARadishAtItsInitialPoseObstructsItsCabbage) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  KitchenState s = layout.initialState();
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kWorkingTable));
+  const Primitive pick_cabbage = prim(PrimitiveKind::kPick, {ItemKind::kCabbage, 0});
+  ASSERT_TRUE(s.possible(pick_cabbage));
+  EXPECT_FALSE(geometricallyFeasible(layout, s, pick_cabbage));
+  s.apply(prim(PrimitiveKind::kPick, {ItemKind::kRadish, 0}));
+  EXPECT_TRUE(geometricallyFeasible(layout, s, pick_cabbage));
+  EXPECT_FALSE(geometricallyFeasible(
+      layout, s, prim(PrimitiveKind::kPick, {ItemKind::kCabbage, 0}, Arm::kLeft)))
+      << "cabbage 1 is out of the left arm's reach";
+}
+
+// Checks the run's properties after every execution and records the order of the events.
+class MealChecker {
+ public:
+  explicit MealChecker(KitchenRunConfig& config) {
+    config.after_execution = [this](const KitchenWorld& w, const Primitive& p) { check(w, p); };
+  }
+  void check(const KitchenWorld& world, const Primitive& p) {
+    const KitchenState& s = world.state();
+    ++steps_;
+    if (!s.consistent()) ADD_FAILURE() << "inconsistent after " << toString(p);
+    const std::string item = toString(p.item);
+    if (p.kind == PrimitiveKind::kWash) washed_[item] = steps_;
+    if (p.kind == PrimitiveKind::kWait) cooked_[item] = steps_;
+    if (p.kind == PrimitiveKind::kCook) cook_started_[item] = steps_;
+    if (p.item.kind == ItemKind::kRadish && p.kind == PrimitiveKind::kPlace)
+      ++radish_places_[p.item.index];
+    if (p.item.kind == ItemKind::kRadish && p.kind == PrimitiveKind::kPick)
+      ++radish_picks_[p.item.index];
+    if (p.kind == PrimitiveKind::kPlace &&
+        (p.place.kind == PlaceKind::kPlate || p.place.kind == PlaceKind::kCup)) {
+      served_[item] = steps_;
+      const bool cabbage = p.item.kind == ItemKind::kCabbage;
+      if (!washed_.count(item) || (cabbage && !cooked_.count(item)))
+        ADD_FAILURE() << item << " served before it was washed" << (cabbage ? " and cooked" : "");
+      if (cabbage && washed_[item] > cooked_[item]) ADD_FAILURE() << item << " cooked unwashed";
+    }
+  }
+  /// The final checks: the table set for every diner, every radish home, each served item's order.
+  void finish(const KitchenState& s) const {
+    EXPECT_TRUE(s.tableSet());
+    EXPECT_EQ(s.platesSet(), s.diners());
+    EXPECT_EQ(served_.size(), static_cast<std::size_t>(2 * s.diners()));
+    for (int j = 0; j < s.radishes(); ++j)
+      EXPECT_EQ(s.placeOf({ItemKind::kRadish, j}), (Place{PlaceKind::kRadishHome, j}))
+          << "radish " << j + 1 << " not at its initial pose";
+    for (const auto& [item, step] : served_) {
+      ASSERT_TRUE(washed_.count(item)) << item;
+      EXPECT_LT(washed_.at(item), step) << item;
+      if (item.rfind("cabbage", 0) == 0) {
+        ASSERT_TRUE(cooked_.count(item)) << item;
+        EXPECT_LT(washed_.at(item), cooked_.at(item)) << item;
+        EXPECT_LT(cooked_.at(item), step) << item;
+      }
+    }
+  }
+  /// The glass was washed while the cabbage cooked (between cook and wait).
+  bool washedWhileCooking(const std::string& glass, const std::string& cabbage) const {
+    return washed_.count(glass) && cook_started_.count(cabbage) && cooked_.count(cabbage) &&
+           cook_started_.at(cabbage) < washed_.at(glass) && washed_.at(glass) < cooked_.at(cabbage);
+  }
+  /// Places of radish j: 0 when it never moved, 2 when it went aside and back.
+  int radishPlaces(int j) const { return countOf(radish_places_, j); }
+  /// Picks of radish j: it left its initial pose that often (and ended there: finish()).
+  int radishPicks(int j) const { return countOf(radish_picks_, j); }
+
+ private:
+  int steps_ = 0;
+  std::map<std::string, int> washed_, cooked_, served_, cook_started_;
+  std::map<int, int> radish_places_, radish_picks_;
+  static int countOf(const std::map<int, int>& counts, int j) {
+    const auto it = counts.find(j);
+    return it == counts.end() ? 0 : it->second;
+  }
+};
+
+KitchenRunConfig configFor(int diners, std::uint64_t seed) {
+  KitchenRunConfig c;
+  c.diners = diners;
+  c.seed = seed;
+  c.time_limit_s = 30.0;
+  return c;
+}
+
+TEST(KitchenIdan, SetsThePapersTableForTwo) {
+  KitchenRunConfig c = configFor(2, 1);
+  MealChecker checker(c);
+  KitchenState final_state(1, 0);
+  const KitchenRun run = runKitchenIdan(c, &final_state);
+  ASSERT_EQ(run.record.status, RunStatus::kSolved);
+  EXPECT_EQ(run.record.depth, 2u) << "one graph per serving";
+  checker.finish(final_state);
+  // Non-monotonic: each radish was moved aside, then put back.
+  for (int j = 0; j < 2; ++j) EXPECT_EQ(checker.radishPlaces(j), 2) << "radish " << j + 1;
+  EXPECT_EQ(run.record.objects_rearranged, 2u);
+  // As in the paper, the glass goes through the dishwasher while its cabbage cooks.
+  EXPECT_TRUE(checker.washedWhileCooking("glass1", "cabbage1"));
+  EXPECT_TRUE(checker.washedWhileCooking("glass2", "cabbage2"));
+  // The right arm does the work on the right half, the base every navigation.
+  EXPECT_GT(run.agents[0].executions, 0u);
+  EXPECT_GT(run.agents[2].executions, 0u);
+  EXPECT_EQ(run.non_geometric_executions, 8u) << "per serving: two washes, cook, wait";
+  EXPECT_GT(run.simulated_time_s, 2 * (2 * c.durations.wash));
+  EXPECT_GE(run.record.tp_time_s, run.record.kb_time_s);
+}
+
+TEST(KitchenIdan, SetsLargerTablesOnSeededLayouts) {
+  for (const auto& [diners, seed] :
+       std::vector<std::pair<int, std::uint64_t>>{{8, 1}, {8, 4}, {13, 2}}) {
+    KitchenRunConfig c = configFor(diners, seed);
+    MealChecker checker(c);
+    KitchenState final_state(1, 0);
+    const KitchenRun run = runKitchenIdan(c, &final_state);
+    ASSERT_EQ(run.record.status, RunStatus::kSolved) << diners << " diners, seed " << seed;
+    EXPECT_EQ(run.record.depth, static_cast<std::size_t>(diners));
+    checker.finish(final_state);
+    // A radish in front of two cabbages goes aside and back once for each of them.
+    const KitchenLayout layout = makeKitchenLayout(c);
+    for (int j = 0; j < layout.radishes(); ++j)
+      EXPECT_EQ(checker.radishPlaces(j), 2 * static_cast<int>(layout.obstructs(j).size()))
+          << "radish " << j + 1;
+  }
+}
+
+TEST(KitchenPddl, EveryPlannerSetsTheTableForTwo) {
+  for (const std::string name : {"lama", "gbfs-ff", "astar-lmcut"}) {
+    KitchenRunConfig c = configFor(2, 1);
+    MealChecker checker(c);
+    PddlPlannerConfig planner = *parsePddlPlannerName(name);
+    // A* with LM-cut takes about 8 s on a quiet machine; the limit only guards against a hang.
+    planner.time_limit_s = 600.0;
+    KitchenState final_state(1, 0);
+    const KitchenRun run = runKitchenPddl(c, planner, &final_state);
+    ASSERT_EQ(run.record.status, RunStatus::kSolved) << name;
+    EXPECT_EQ(run.record.plans, 1u) << name << ": the symbolic layout holds no surprise";
+    checker.finish(final_state);
+    // Non-monotonic: each radish left its initial pose (held, or aside) and came back to it.
+    for (int j = 0; j < 2; ++j) EXPECT_GE(checker.radishPicks(j), 1) << name;
+  }
+}
+
+TEST(KitchenPddl, GreedyBestFirstSetsFour) {
+  // Greedy h_FF solves 4 diners in seconds; at 8 it and lama reach a 60 s limit (docs/kitchen.md).
+  for (const std::string name : {"gbfs-ff"}) {
+    KitchenRunConfig c = configFor(4, 1);
+    MealChecker checker(c);
+    PddlPlannerConfig planner = *parsePddlPlannerName(name);
+    planner.time_limit_s = 600.0;  // seconds on a quiet machine; only a guard
+    KitchenState final_state(1, 0);
+    const KitchenRun run = runKitchenPddl(c, planner, &final_state);
+    ASSERT_EQ(run.record.status, RunStatus::kSolved) << name;
+    checker.finish(final_state);
+  }
+}
+
+TEST(KitchenPddl, TheWrittenProblemIsTheRunsAndItsPlansValidate) {
+  const KitchenLayout layout = KitchenLayout::generate(3, 3, 5);
+  const std::string text = writeKitchenProblem(layout, layout.initialState());
+  EXPECT_EQ(text, writePddlProblem({"kitchen", "strips", 3, 5}));
+  const pddl::Domain domain = pddl::parseDomainFile(kitchenDomainFile());
+  const pddl::Problem problem = pddl::parseProblem(text, domain, "kitchen-3");
+  // A* with LM-cut proves the optimum at 2 diners (EveryPlannerSetsTheTableForTwo) but takes
+  // minutes at 3; the greedy searches here.
+  for (const pddl::SolveConfig& config :
+       {pddl::SolveConfig{"gbfs", "ff"}, pddl::SolveConfig{"lama", ""}}) {
+    const pddl::SolveResult r = pddl::solve(domain, problem, config);
+    ASSERT_EQ(r.status, pddl::SearchStatus::kSolved) << config.search;
+    EXPECT_TRUE(r.planValidated()) << config.search;
+  }
+}
+
+TEST(KitchenRuns, RecordsTheKitchensFields) {
+  const KitchenRun run = runKitchenIdan(configFor(2, 1));
+  std::ostringstream line;
+  writeJsonLine(line, run);
+  const std::string text = line.str();
+  for (const char* field : {"\"domain\":\"kitchen\"", "\"diners\":2", "\"radishes\":2",
+                            "\"simulated_time_s\"", "\"agents\"", "\"right_arm\"", "\"base\""})
+    EXPECT_NE(text.find(field), std::string::npos) << field;
+  EXPECT_THROW(runKitchenPddl(configFor(2, 1), *parsePddlPlannerName("astar-ff@chain")),
+               std::invalid_argument);
+  KitchenRunConfig none = configFor(0, 1);
+  EXPECT_THROW(runKitchenIdan(none), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace tamp::domains::kitchen
