@@ -20,6 +20,7 @@ add_executable(tamp
   render_command.cpp
   error_line.cpp
   graph_commands.cpp
+  kitchen_command.cpp
   multi_clutter_command.cpp
   option_values.cpp
   output_file.cpp

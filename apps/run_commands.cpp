@@ -19,6 +19,7 @@
 
 #include "error_line.h"
 #include "exit_codes.h"
+#include "kitchen_command.h"
 #include "multi_clutter_command.h"
 #include "option_values.h"
 #include "output_file.h"
@@ -95,10 +96,11 @@ int validateHanoi(const RunOptions& o) {
 
 int validate(const RunOptions& o) {
   if (o.domain == "hanoi") return validateHanoi(o);
+  if (o.domain == "kitchen") return validateKitchen(o);
   if (o.domain != "clutter") {
     printError("tamp: --domain " + o.domain +
-               ": clutter and hanoi run end to end so far (multi_clutter with `tamp run --world "
-               "symbolic`; kitchen has a graph spec and a PDDL encoding, not yet a world)");
+               ": expected clutter, hanoi or kitchen (multi_clutter with `tamp run --world "
+               "symbolic`)");
     return kExitUsage;
   }
   if (!o.policy.empty()) {
@@ -159,6 +161,7 @@ RunRecord runOne(const RunOptions& o,
     planner.max_replans = o.depth_limit;
     return hanoi::runHanoiPddl(config, planner);
   }
+  if (o.domain == "kitchen") return runKitchenRecord(o);
   clutter::ClutterRunConfig config;
   config.instance.objects = o.objects;
   config.instance.seed = o.seed;
@@ -368,6 +371,7 @@ int runRun(const RunOptions& options) {
     return kExitUsage;
   }
   if (options.domain == "multi_clutter") return runMultiClutterRun(options);
+  if (options.domain == "kitchen") return runKitchenRun(options);
   if (const int code = validate(options); code != kExitOk) return code;
   // Fault injection for the tests of `compare --isolate`: a run that crashes the way a bug
   // would (SIGABRT), on the seed the variable names; children inherit it from the sweep.

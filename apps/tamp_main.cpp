@@ -215,7 +215,8 @@ int main(int argc, char** argv) {
   // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
   RunOptions run;
   auto addRunOptions = [&](CLI::App* cmd, RunOptions& o, bool single) {
-    cmd->add_option("--domain", o.domain, "Domain (clutter or hanoi; run: multi_clutter too)")
+    cmd->add_option("--domain", o.domain,
+                    "Domain (clutter, hanoi or kitchen; run: multi_clutter too)")
         ->capture_default_str();
     cmd->add_option("--policy", o.policy,
                     "hanoi: TMP-IDAN's move policy, schedule, oracle, uniform or lookahead "
@@ -232,9 +233,9 @@ int main(int argc, char** argv) {
                       "landmarks, preferred operators); append @conditional|@counts|@chain for "
                       "another encoding")
           ->capture_default_str();
-      cmd->add_option("--objects,--disks", o.objects,
+      cmd->add_option("--objects,--disks,--diners", o.objects,
                       "Objects on the table (geometric world: at most " +
-                          std::to_string(kMaxGeometricObjects) + "); hanoi: disks")
+                          std::to_string(kMaxGeometricObjects) + "); hanoi: disks; kitchen: diners")
           ->capture_default_str()
           ->check(integerIn(1, kMaxSymbolicObjects));
       cmd->add_option("--targets", o.targets,
@@ -289,9 +290,9 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand(
       "run", "One planner on one problem: one run record (JSON line). Exit 4 unsolved, 5 limit");
   addRunOptions(run_cmd, run, true);
-  // hanoi has only the symbolic world so far: it is the default there.
+  // hanoi and kitchen have only the symbolic world so far: it is the default there.
   auto symbolicHanoiByDefault = [](CLI::App* cmd, RunOptions& o) {
-    if (o.domain == "hanoi" && cmd->get_option("--world")->count() == 0)
+    if ((o.domain == "hanoi" || o.domain == "kitchen") && cmd->get_option("--world")->count() == 0)
       o.world = tamp::domains::WorldKind::kSymbolic;
   };
   run_cmd->callback([&] {
@@ -305,7 +306,7 @@ int main(int argc, char** argv) {
       "Several planners on the same instances (sizes x seeds), one run record each; progress on "
       "stderr. Tables and plots: analysis/tamp_report.py");
   addRunOptions(compare_cmd, compare.base, false);
-  compare_cmd->add_option("--objects,--disks", compare.objects, "Sizes, e.g. 4,8,16,32,64")
+  compare_cmd->add_option("--objects,--disks,--diners", compare.objects, "Sizes, e.g. 4,8,16,32,64")
       ->delimiter(',')
       ->capture_default_str()
       ->check(integerIn(1, kMaxSymbolicObjects));

@@ -67,7 +67,8 @@ TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {
   expectUsageError("run --domain hanoi --world symbolic --failures", "no failure model yet");
   expectUsageError("run --domain clutter --world symbolic --policy oracle",
                    "only --domain hanoi has move policies");
-  expectUsageError("run --domain kitchen --world symbolic", "clutter and hanoi run end to end");
+  expectUsageError("run --domain pick_place --world symbolic",
+                   "expected clutter, hanoi or kitchen");
 }
 
 }  // namespace

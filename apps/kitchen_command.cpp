@@ -1,0 +1,92 @@
+#include "kitchen_command.h"
+
+#include <iostream>
+#include <stdexcept>
+
+#include "error_line.h"
+#include "exit_codes.h"
+#include "output_file.h"
+#include "tamp/domains/kitchen/kitchen_runs.h"
+#include "tamp/idan/and_or_graph.h"
+#include "tamp/pddl/pddl_error.h"
+
+namespace tamp::apps {
+namespace {
+
+namespace kitchen = domains::kitchen;
+
+kitchen::KitchenRun runKitchen(const RunOptions& o) {
+  kitchen::KitchenRunConfig config;
+  config.diners = static_cast<int>(o.objects);
+  config.seed = o.seed;
+  config.depth_limit = o.depth_limit;
+  config.time_limit_s = o.time_limit_s;
+  if (o.planner == "idan") return kitchen::runKitchenIdan(config);
+  domains::PddlPlannerConfig planner = *domains::parsePddlPlannerName(o.planner);
+  planner.time_limit_s = o.time_limit_s;
+  planner.max_replans = o.depth_limit;
+  return kitchen::runKitchenPddl(config, planner);
+}
+
+}  // namespace
+
+int validateKitchen(const RunOptions& o) {
+  if (o.world == domains::WorldKind::kGeometric) {
+    printError(
+        "tamp: --domain kitchen --world geometric: the geometric kitchen world (PR2 with its "
+        "base in Bullet, OMPL) is not built yet; use --world symbolic");
+    return kExitUsage;
+  }
+  if (o.objects < 1 || o.objects > kMaxDiners) {
+    printError("tamp: --diners " + std::to_string(o.objects) + ": kitchen takes 1 to " +
+               std::to_string(kMaxDiners) + " diners");
+    return kExitUsage;
+  }
+  if (o.failures) {
+    printError("tamp: --domain kitchen --failures: the kitchen world has no failure model yet");
+    return kExitUsage;
+  }
+  if (!o.policy.empty()) {
+    printError("tamp: --policy: only --domain hanoi has move policies");
+    return kExitUsage;
+  }
+  if (o.planner != "idan") {
+    const auto planner = domains::parsePddlPlannerName(o.planner);
+    if (!planner || !planner->plain()) {
+      printError("tamp: --planner " + o.planner +
+                 ": expected idan or a PDDL planner without @encoding or +rel (astar-lmcut, "
+                 "gbfs-ff, lama, ...): kitchen has one encoding, kitchen.pddl");
+      return kExitUsage;
+    }
+  }
+  return kExitOk;
+}
+
+domains::RunRecord runKitchenRecord(const RunOptions& o) {
+  return runKitchen(o).record;
+}
+
+int runKitchenRun(const RunOptions& o) {
+  if (const int code = validateKitchen(o); code != kExitOk) return code;
+  try {
+    OutputFile sink(o.out, OutputFile::Mode::kAppend);
+    const kitchen::KitchenRun run = runKitchen(o);
+    kitchen::writeJsonLine(sink.stream(), run);
+    sink.close();
+    if (run.record.status != domains::RunStatus::kSolved)
+      std::cerr << "tamp run: " << o.planner << " on kitchen, " << o.objects << " diners, seed "
+                << o.seed << ": " << run.record.status << "\n";
+    return exitCodeOf(run.record.status);
+  } catch (const idan::GraphError& e) {
+    printError(std::string("tamp: error: ") + e.what());
+    return kExitBadInput;
+  } catch (const pddl::PddlError& e) {
+    printError(std::string("tamp: error: ") + e.what());
+    return kExitBadInput;
+  } catch (const OutputError& e) {
+    printError(std::string("tamp run: error: ") + e.what());
+    return kExitBadInput;
+  }
+}
+
+}  // namespace tamp::apps
