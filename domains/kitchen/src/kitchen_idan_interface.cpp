@@ -41,45 +41,63 @@ Primitive process(PrimitiveKind kind, Item item) {
   return p;
 }
 
-// Builds an arc's primitives on a scratch copy of the KB's state, so that each step's arm and
-// base pose are the ones the steps before it leave (a navigation to where the base already is
-// is dropped; a pick with no free arm reaching the item fails the grounding).
+// Builds an arc's primitives, keeping what its earlier steps change (the base's area, the hands,
+// the items moved) beside the KB's state instead of copying it, so that grounding an arc costs the
+// same at every size. Each pick takes the best arm on what the earlier steps leave; a navigation
+// to where the base already is is dropped. The task's rules are not checked here: the motion
+// planner's simulation of the plan checks them (a plan it refuses is no motion).
 class PlanBuilder {
  public:
-  explicit PlanBuilder(const KitchenKnowledgeBase& kb) : kb_(kb), state_(kb.state()) {}
+  explicit PlanBuilder(const KitchenKnowledgeBase& kb)
+      : kb_(kb),
+        base_(kb.state().base()),
+        held_{kb.state().held(Arm::kLeft), kb.state().held(Arm::kRight)} {}
   bool go(Area area) {
-    if (state_.base() != area) add(navigate(area));
+    if (base_ != area) {
+      plan_.push_back(navigate(area));
+      base_ = area;
+    }
     return true;
   }
-  /// Picks `item` with the best arm from where the base stands (navigating to its area first).
+  /// Picks `item` with the best arm (navigating to its area first).
   bool take(Item item) {
-    const auto at = state_.placeOf(item);
+    const auto at = placeOf(item);
     if (!at) return false;
     go(areaOf(at->kind));
-    const auto arm = bestArmNow(item);
+    const auto arm = bestArm(kb_.layout(), *at, held_);
     if (!arm) return false;
-    return add(pick(*arm, item));
+    plan_.push_back(pick(*arm, item));
+    held_[static_cast<int>(*arm)] = item;
+    moved_.emplace_back(item, std::nullopt);
+    return true;
   }
   bool put(Item item, Place at) {
-    const auto arm = state_.holder(item);
+    std::optional<Arm> arm;
+    for (const Arm a : {Arm::kLeft, Arm::kRight})
+      if (held_[static_cast<int>(a)] == item) arm = a;
     if (!arm) return false;
     go(areaOf(at.kind));
-    return add(place(*arm, item, at));
+    plan_.push_back(place(*arm, item, at));
+    held_[static_cast<int>(*arm)].reset();
+    moved_.emplace_back(item, at);
+    return true;
   }
-  bool run(PrimitiveKind kind, Item item) { return add(process(kind, item)); }
+  bool run(PrimitiveKind kind, Item item) {
+    plan_.push_back(process(kind, item));
+    return true;
+  }
   Prims done() { return std::move(plan_); }
 
  private:
-  // The KB's rule, on the state the earlier steps leave.
-  std::optional<Arm> bestArmNow(Item item) const { return bestArm(kb_.layout(), state_, item); }
-  bool add(const Primitive& p) {
-    if (!state_.possible(p)) return false;
-    state_.apply(p);
-    plan_.push_back(p);
-    return true;
+  std::optional<Place> placeOf(const Item& item) const {
+    for (auto it = moved_.rbegin(); it != moved_.rend(); ++it)
+      if (it->first == item) return it->second;
+    return kb_.state().placeOf(item);
   }
   const KitchenKnowledgeBase& kb_;
-  KitchenState state_;
+  Area base_;
+  std::optional<Item> held_[2];
+  std::vector<std::pair<Item, std::optional<Place>>> moved_;  // in order; the last one counts
   Prims plan_;
 };
 

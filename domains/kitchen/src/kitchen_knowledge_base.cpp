@@ -14,12 +14,6 @@ KitchenKnowledgeBase::KitchenKnowledgeBase(const KitchenLayout& layout, const Ki
     : layout_(layout), state_(start) {}
 
 std::uint64_t KitchenKnowledgeBase::perceive(const KitchenState& reading) {
-  // A radish that left its initial pose since the last reading was moved aside.
-  for (int j = 0; j < reading.radishes(); ++j) {
-    const Item radish{ItemKind::kRadish, j};
-    const Place home{PlaceKind::kRadishHome, j};
-    if (state_.placeOf(radish) == home && reading.placeOf(radish) != home) ++radish_moves_;
-  }
   state_ = reading;
   return ++configurations_;
 }
@@ -32,15 +26,13 @@ std::optional<int> KitchenKnowledgeBase::obstructingRadish(int cabbage) const {
   return radish;
 }
 
-std::optional<Arm> bestArm(const KitchenLayout& layout, const KitchenState& state,
-                           const Item& item) {
-  const auto at = state.placeOf(item);
-  if (!at) return std::nullopt;
-  const double y = layout.offset(*at);
+std::optional<Arm> bestArm(const KitchenLayout& layout, const Place& place,
+                           const std::optional<Item> (&held)[2]) {
+  const double y = layout.offset(place);
   std::optional<Arm> best;
   double best_distance = 0.0;
   for (const Arm arm : {Arm::kRight, Arm::kLeft}) {
-    if (state.held(arm) || !layout.reaches(arm, *at)) continue;
+    if (held[static_cast<int>(arm)] || !layout.reaches(arm, place)) continue;
     const double shoulder = arm == Arm::kLeft ? kShoulderOffset : -kShoulderOffset;
     const double distance = std::abs(y - shoulder);
     if (!best || distance < best_distance) {
@@ -49,6 +41,14 @@ std::optional<Arm> bestArm(const KitchenLayout& layout, const KitchenState& stat
     }
   }
   return best;
+}
+
+std::optional<Arm> bestArm(const KitchenLayout& layout, const KitchenState& state,
+                           const Item& item) {
+  const auto at = state.placeOf(item);
+  if (!at) return std::nullopt;
+  const std::optional<Item> held[2] = {state.held(Arm::kLeft), state.held(Arm::kRight)};
+  return bestArm(layout, *at, held);
 }
 
 std::optional<Place> KitchenKnowledgeBase::freeDishwasherPose() const {

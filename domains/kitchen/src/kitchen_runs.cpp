@@ -63,7 +63,7 @@ void recordCommon(const KitchenRunConfig& c, const Backend& b, KitchenRun& run) 
   r.mp_attempts = b.motion_planner.attempts();
   r.executions = b.world.executions();
   r.execution_failures = b.world.failures();
-  r.objects_rearranged = b.kb.radishMoves();
+  r.objects_rearranged = b.truth.radishMoves();
   r.learned_blockers = b.kb.obstructionsLearned();
   r.peak_memory_mb = peakMemoryMb();
   run.diners = b.layout.diners();

@@ -126,6 +126,7 @@ KitchenState::KitchenState(int diners, int radishes, KitchenDurations durations)
     put({ItemKind::kGlass, i}, {PlaceKind::kGlassHome, i});
   }
   for (int j = 0; j < radishes; ++j) put({ItemKind::kRadish, j}, {PlaceKind::kRadishHome, j});
+  radishes_home_ = radishes;
 }
 
 int KitchenState::places(PlaceKind kind) const {
@@ -262,12 +263,15 @@ void KitchenState::apply(const Primitive& p) {
       break;
     case PrimitiveKind::kPick: {
       const Place at = *placeOf(p.item);
+      if (at.kind == PlaceKind::kRadishHome) --radishes_home_;
       occupant_[slot(at)].reset();
       place_of_[slot(p.item)].reset();
       held_[static_cast<int>(p.arm)] = p.item;
       break;
     }
     case PrimitiveKind::kPlace:
+      if (p.place.kind == PlaceKind::kRadishHome) ++radishes_home_;
+      if (p.place.kind == PlaceKind::kPlate || p.place.kind == PlaceKind::kCup) ++settings_filled_;
       held_[static_cast<int>(p.arm)].reset();
       place_of_[slot(p.item)] = p.place;
       occupant_[slot(p.place)] = p.item;
@@ -294,10 +298,9 @@ int KitchenState::platesSet() const {
 }
 
 bool KitchenState::tableSet() const {
-  if (held_[0] || held_[1] || platesSet() != diners_) return false;
-  for (int j = 0; j < radishes_; ++j)
-    if (placeOf({ItemKind::kRadish, j}) != Place{PlaceKind::kRadishHome, j}) return false;
-  return true;
+  // Counted as items move (nothing leaves a plate or cup; only radish j takes its home), so the
+  // check costs the same at every size: the knowledge base asks it once per graph.
+  return !held_[0] && !held_[1] && settings_filled_ == 2 * diners_ && radishes_home_ == radishes_;
 }
 
 bool KitchenState::consistent() const {
@@ -325,7 +328,14 @@ bool KitchenState::consistent() const {
     }
   for (int c = 0; c < diners_; ++c)
     if ((cooked(c) || cooking(c)) && !washed({ItemKind::kCabbage, c})) return false;
-  return true;
+  // The counters tableSet() reads agree with the places.
+  int home = 0;
+  for (int j = 0; j < radishes_; ++j)
+    home += placeOf({ItemKind::kRadish, j}) == Place{PlaceKind::kRadishHome, j} ? 1 : 0;
+  int filled = 0;
+  for (int i = 0; i < diners_; ++i)
+    filled += (occupant({PlaceKind::kPlate, i}) ? 1 : 0) + (occupant({PlaceKind::kCup, i}) ? 1 : 0);
+  return home == radishes_home_ && filled == settings_filled_;
 }
 
 }  // namespace tamp::domains::kitchen

@@ -30,6 +30,9 @@ bool SymbolicKitchenWorld::execute(const Primitive& p) {
   if (!state_.possible(p) || !geometricallyFeasible(layout_, state_, p))
     throw std::logic_error("symbolic kitchen world: " + toString(p) +
                            " executed without a motion (not possible or infeasible)");
+  if (p.kind == PrimitiveKind::kPick && p.item.kind == ItemKind::kRadish &&
+      state_.placeOf(p.item) == Place{PlaceKind::kRadishHome, p.item.index})
+    ++radish_moves_;
   state_.apply(p);
   ++executions_;
   if (const auto agent = agentOf(p))

@@ -26,6 +26,9 @@ struct Serving {
 /// reaches it (or it is in a hand).
 std::optional<Arm> bestArm(const KitchenLayout& layout, const KitchenState& state,
                            const Item& item);
+/// The same for an item on `place` with the hands `held` (by Arm) holding what they hold.
+std::optional<Arm> bestArm(const KitchenLayout& layout, const Place& place,
+                           const std::optional<Item> (&held)[2]);
 
 class KitchenKnowledgeBase {
  public:
@@ -56,8 +59,6 @@ class KitchenKnowledgeBase {
   /// The motion level's news: the symbolic layout is known exactly, so nothing is ever learned.
   bool learn(const KitchenObstruction& obstruction);
   std::size_t obstructionsLearned() const { return 0; }
-  /// Radishes moved off their initial pose so far (counted at every perception).
-  std::size_t radishMoves() const { return radish_moves_; }
 
  private:
   const KitchenLayout& layout_;
@@ -65,7 +66,6 @@ class KitchenKnowledgeBase {
   std::uint64_t configurations_ = 0;
   std::optional<Serving> serving_;
   int next_cabbage_ = 0, next_glass_ = 0, next_plate_ = 0;  // cursors: each is used once
-  std::size_t radish_moves_ = 0;
 };
 
 }  // namespace tamp::domains::kitchen

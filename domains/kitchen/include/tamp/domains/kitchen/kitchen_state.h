@@ -140,6 +140,8 @@ class KitchenState {
   std::vector<bool> cooked_;                    // by cabbage
   std::vector<double> cook_end_;                // by cabbage: when it is done; -1 not cooking
   double clock_ = 0.0;
+  int settings_filled_ = 0;  // plates and cups holding an item
+  int radishes_home_ = 0;    // radishes at their initial pose
 };
 
 /// The straight-line distance between two areas' base poses, m (travel time: / base_speed).

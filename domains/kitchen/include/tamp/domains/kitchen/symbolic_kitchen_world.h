@@ -67,11 +67,13 @@ class SymbolicKitchenWorld final : public KitchenWorld {
   /// Executions by agent (Agent order); the non-geometric ones are in none.
   const std::array<std::size_t, kAgents>& agentExecutions() const { return by_agent_; }
   std::size_t nonGeometricExecutions() const { return non_geometric_; }
+  /// Picks of a radish from its initial pose (the times one was moved off it).
+  std::size_t radishMoves() const { return radish_moves_; }
 
  private:
   const KitchenLayout& layout_;
   KitchenState state_;
-  std::size_t executions_ = 0, non_geometric_ = 0;
+  std::size_t executions_ = 0, non_geometric_ = 0, radish_moves_ = 0;
   std::array<std::size_t, kAgents> by_agent_{};
 };
 
