@@ -62,8 +62,9 @@ int runMultiClutterRun(const RunOptions& o) {
   if (!o.trace.empty()) config.observer = &recorder.emplace(mc::traceSceneOf(*instance));
   try {
     OutputFile sink(o.out, OutputFile::Mode::kAppend);
-    const mc::MultiClutterRun run = pddl ? mc::runMultiClutterPddl(*instance, config, *pddl)
-                                         : mc::runMultiClutterIdan(*instance, config);
+    mc::MultiClutterRun run = pddl ? mc::runMultiClutterPddl(*instance, config, *pddl)
+                                   : mc::runMultiClutterIdan(*instance, config);
+    recordRunLimits(o, run.record);
     mc::writeJsonLine(sink.stream(), run, *instance);
     sink.close();
     if (recorder) writeTraceFile(o.trace, recorder->finish(run.record));

@@ -19,6 +19,7 @@
 
 #include "error_line.h"
 #include "exit_codes.h"
+#include "kitchen_command.h"
 #include "multi_clutter_command.h"
 #include "option_values.h"
 #include "output_file.h"
@@ -98,10 +99,11 @@ int validateHanoi(const RunOptions& o) {
 
 int validate(const RunOptions& o) {
   if (o.domain == "hanoi") return validateHanoi(o);
+  if (o.domain == "kitchen") return validateKitchen(o);
   if (o.domain != "clutter") {
     printError("tamp: --domain " + o.domain +
-               ": clutter and hanoi run end to end so far (multi_clutter with `tamp run --world "
-               "symbolic`; kitchen has a graph spec and a PDDL encoding, not yet a world)");
+               ": expected clutter, hanoi or kitchen (multi_clutter with `tamp run --world "
+               "symbolic`)");
     return kExitUsage;
   }
   if (!o.policy.empty()) {
@@ -150,9 +152,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
 RunRecord runOne(const RunOptions& o,
                  std::shared_ptr<const clutter::GeometricClutterScene> scene = nullptr) {
   RunRecord r = runDomain(o, Deadline::in(o.wall_time_limit_s), std::move(scene));
-  if (!o.memory_limit.empty()) r.planner_options["memory_limit"] = o.memory_limit;
-  if (o.wall_time_limit_s > 0)
-    r.planner_options["wall_time_limit_s"] = numberText(o.wall_time_limit_s);
+  recordRunLimits(o, r);
   return r;
 }
 
@@ -186,6 +186,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     if (recorder) writeTraceFile(o.trace, recorder->finish(r));
     return r;
   }
+  if (o.domain == "kitchen") return runKitchenRecord(o);
   clutter::ClutterRunConfig config;
   config.instance.objects = o.objects;
   config.instance.seed = o.seed;
@@ -380,6 +381,12 @@ void printProgress(std::size_t done, std::size_t total, const nlohmann::json& r)
 
 }  // namespace
 
+void recordRunLimits(const RunOptions& o, RunRecord& r) {
+  if (!o.memory_limit.empty()) r.planner_options["memory_limit"] = o.memory_limit;
+  if (o.wall_time_limit_s > 0)
+    r.planner_options["wall_time_limit_s"] = numberText(o.wall_time_limit_s);
+}
+
 std::size_t memoryBytes(const RunOptions& o) {
   if (o.memory_limit.empty()) return 0;
   std::string error;  // the option's validator has checked the text
@@ -396,6 +403,7 @@ int runRun(const RunOptions& options) {
     }
   }
   if (options.domain == "multi_clutter") return runMultiClutterRun(options);
+  if (options.domain == "kitchen") return runKitchenRun(options);
   if (const int code = validate(options); code != kExitOk) return code;
   // Fault injection for the tests of `compare --isolate`: a run that crashes the way a bug
   // would (SIGABRT), on the seed the variable names; children inherit it from the sweep.

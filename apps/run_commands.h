@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tamp/domains/run_record.h"
 #include "tamp/domains/world_kind.h"
 
 namespace tamp::apps {
@@ -43,6 +44,8 @@ struct RunOptions {
   std::string scene;
 };
 /// One run; exit code 0 when solved, 4 unsolved, 5 limit.
+/// Adds the run's overall limits, where given, to its record's planner_options.
+void recordRunLimits(const RunOptions& options, domains::RunRecord& record);
 /// --memory-limit in bytes; 0: none.
 std::size_t memoryBytes(const RunOptions& options);
 
