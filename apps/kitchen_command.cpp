@@ -58,6 +58,11 @@ int validateKitchen(const RunOptions& o) {
     printError("tamp: --policy: only --domain hanoi has move policies");
     return kExitUsage;
   }
+  if (!o.trace.empty()) {
+    printError("tamp: --trace " + o.trace +
+               ": kitchen runs do not write traces yet (clutter, hanoi and multi_clutter do)");
+    return kExitUsage;
+  }
   if (o.planner != "idan") {
     const auto planner = domains::parsePddlPlannerName(o.planner);
     if (!planner || !planner->plain()) {

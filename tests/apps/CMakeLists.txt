@@ -1,7 +1,7 @@
 tamp_add_test(test_apps_cli RUNS_TAMP
               SOURCES cli_run_test.cpp cli_bad_input_test.cpp cli_write_errors_test.cpp
                       cli_sweep_test.cpp cli_determinism_test.cpp cli_multi_clutter_test.cpp
-                      cli_hanoi_test.cpp
+                      cli_hanoi_test.cpp cli_kitchen_test.cpp
               LIBS tamp_test_support nlohmann_json::nlohmann_json)
 tamp_add_test(test_apps_cli_geometric RUNS_TAMP
               SOURCES cli_determinism_geometric_test.cpp cli_limits_geometric_test.cpp
