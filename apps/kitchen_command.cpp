@@ -1,12 +1,16 @@
 #include "kitchen_command.h"
 
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "error_line.h"
 #include "exit_codes.h"
 #include "output_file.h"
+#include "render_command.h"
 #include "tamp/domains/kitchen/kitchen_runs.h"
+#include "tamp/domains/kitchen/kitchen_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 #include "tamp/idan/and_or_graph.h"
 #include "tamp/pddl/pddl_error.h"
 
@@ -23,6 +27,9 @@ kitchen::KitchenRun runKitchen(const RunOptions& o) {
   config.time_limit_s = o.time_limit_s;
   config.deadline = Deadline::in(o.wall_time_limit_s);
   config.memory_bytes = memoryBytes(o);
+  std::optional<domains::RunTraceRecorder> recorder;
+  if (!o.trace.empty())
+    config.observer = &recorder.emplace(kitchen::traceSceneOf(kitchen::makeKitchenLayout(config)));
   kitchen::KitchenRun run;
   if (o.planner == "idan") {
     run = kitchen::runKitchenIdan(config);
@@ -33,6 +40,7 @@ kitchen::KitchenRun runKitchen(const RunOptions& o) {
     run = kitchen::runKitchenPddl(config, planner);
   }
   recordRunLimits(o, run.record);
+  if (recorder) writeTraceFile(o.trace, recorder->finish(run.record));
   return run;
 }
 
@@ -56,11 +64,6 @@ int validateKitchen(const RunOptions& o) {
   }
   if (!o.policy.empty()) {
     printError("tamp: --policy: only --domain hanoi has move policies");
-    return kExitUsage;
-  }
-  if (!o.trace.empty()) {
-    printError("tamp: --trace " + o.trace +
-               ": kitchen runs do not write traces yet (clutter, hanoi and multi_clutter do)");
     return kExitUsage;
   }
   if (o.planner != "idan") {

@@ -71,6 +71,7 @@ add_library(tamp_domains
   kitchen/src/kitchen_idan_interface.cpp
   kitchen/src/kitchen_problem_writer.cpp
   kitchen/src/kitchen_runs.cpp
+  kitchen/src/kitchen_trace.cpp
   clutter/src/clutter_trace.cpp
   multi_clutter/src/multi_clutter_trace.cpp
   hanoi/src/hanoi_trace.cpp

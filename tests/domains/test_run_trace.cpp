@@ -1,5 +1,5 @@
-// Run traces of symbolic clutter, Hanoi and multi_clutter runs: what the recorder writes agrees
-// with the run's record and its final state, and the JSON form reads back as written.
+// Run traces of symbolic clutter, Hanoi, multi_clutter and kitchen runs: what the recorder writes
+// agrees with the run's record and its final state, and the JSON form reads back as written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,6 +9,8 @@
 #include "tamp/domains/clutter/clutter_trace.h"
 #include "tamp/domains/hanoi/hanoi_runs.h"
 #include "tamp/domains/hanoi/hanoi_trace.h"
+#include "tamp/domains/kitchen/kitchen_runs.h"
+#include "tamp/domains/kitchen/kitchen_trace.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_trace.h"
 #include "tamp/domains/run_trace.h"
@@ -343,6 +345,67 @@ TEST(RunTrace, MultiClutterTraceHasEveryExecutionAndANetworkPerTask) {
     } else {
       EXPECT_EQ(countEvents(trace, "plan"), run.record.plans);
     }
+  }
+}
+
+TEST(RunTrace, KitchenTraceHasEveryPrimitiveInOrderAndTheTableSetAtTheEnd) {
+  for (const std::string planner : {"idan", "lama"}) {
+    SCOPED_TRACE(planner);
+    kitchen::KitchenRunConfig config;  // the paper's problem: two diners, two radishes
+    const auto run = [&] {
+      return planner == "idan" ? kitchen::runKitchenIdan(config)
+                               : kitchen::runKitchenPddl(config, *parsePddlPlannerName(planner));
+    };
+    const RunRecord unobserved = run().record;
+    std::vector<kitchen::Primitive> executed;
+    config.after_execution = [&](const kitchen::KitchenWorld&, const kitchen::Primitive& p) {
+      executed.push_back(p);
+    };
+    const kitchen::KitchenLayout layout = kitchen::makeKitchenLayout(config);
+    RunTraceRecorder recorder(kitchen::traceSceneOf(layout));
+    config.observer = &recorder;
+    const RunRecord r = run().record;
+    ASSERT_EQ(r.status, RunStatus::kSolved);
+    EXPECT_EQ(r.executions, unobserved.executions) << "observing changes nothing";
+    const RunTrace trace = readBack(recorder.finish(r));
+    EXPECT_EQ(trace.domain, "kitchen");
+    // Furniture, and the items: 2 cabbages, 2 radishes, 2 glasses; the cabbages behind a
+    // radish are the targets.
+    EXPECT_EQ(trace.scene.fixed.size(), 4u);
+    ASSERT_EQ(trace.scene.objects.size(), 6u);
+    for (const TraceBody& b : trace.scene.objects) {
+      if (b.name.rfind("radish", 0) == 0) {
+        EXPECT_EQ(b.role, "blocking") << b.name;
+      }
+    }
+    ASSERT_EQ(trace.steps.size(), executed.size());
+    for (std::size_t i = 0; i < executed.size(); ++i) {
+      const TraceStep& s = trace.steps[i];
+      EXPECT_EQ(s.kind, kitchen::toString(executed[i].kind)) << i;
+      EXPECT_EQ(s.agent, executed[i].agent()) << i;
+      if (!s.succeeded) continue;
+      if (executed[i].kind == kitchen::PrimitiveKind::kPick) {
+        EXPECT_EQ(stateOf(s, s.object).location, s.agent.substr(0, s.agent.size() - 4) + "_hand")
+            << i;
+      } else if (executed[i].kind == kitchen::PrimitiveKind::kPlace) {
+        EXPECT_EQ(stateOf(s, s.object).location, kitchen::toString(executed[i].place)) << i;
+      }
+    }
+    // At the end: every radish at its initial pose, the cabbages on plates, the glasses in cups,
+    // each item drawn where its place is.
+    for (const TraceObjectState& st : trace.steps.back().after) {
+      const std::string kind = st.name.substr(0, st.name.find_first_of("0123456789"));
+      const std::string expected = kind == "radish"    ? "radish_home"
+                                   : kind == "cabbage" ? "plate"
+                                                       : "cup";
+      EXPECT_EQ(st.location.rfind(expected, 0), 0u) << st.name << " at " << st.location;
+    }
+    const TraceObjectState& radish = stateOf(trace.steps.back(), "radish1");
+    const TraceBody& radish_start =
+        *std::find_if(trace.scene.objects.begin(), trace.scene.objects.end(),
+                      [](const TraceBody& b) { return b.name == "radish1"; });
+    for (int k = 0; k < 3; ++k)
+      EXPECT_DOUBLE_EQ(radish.pose.xyz[k], radish_start.pose.xyz[k]) << "put back where it was";
   }
 }
 

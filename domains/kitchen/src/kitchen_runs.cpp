@@ -10,7 +10,9 @@
 #include "tamp/domains/kitchen/kitchen_idan_interface.h"
 #include "tamp/domains/kitchen/kitchen_knowledge_base.h"
 #include "tamp/domains/kitchen/kitchen_problem_writer.h"
+#include "tamp/domains/kitchen/kitchen_trace.h"
 #include "tamp/domains/loop_records.h"
+#include "tamp/domains/observed_tmp_interface.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
 #include "tamp/pddl/pddl_tamp_loop.h"
@@ -18,14 +20,18 @@
 namespace tamp::domains::kitchen {
 namespace {
 
-// The world with the run's observer called after every execution.
+// The world with the run's observers told after every execution.
 class ObservedWorld final : public KitchenWorld {
  public:
-  ObservedWorld(KitchenWorld& world, KitchenExecutionObserver observer)
-      : world_(world), observer_(std::move(observer)) {}
+  ObservedWorld(KitchenWorld& world, const KitchenLayout& layout, const KitchenRunConfig& config)
+      : world_(world),
+        layout_(layout),
+        observer_(config.after_execution),
+        run_observer_(config.observer) {}
   bool execute(const Primitive& p) override {
     const bool done = world_.execute(p);
     if (observer_) observer_(world_, p);
+    if (run_observer_) run_observer_->afterExecution(traceStepOf(layout_, world_.state(), p, done));
     return done;
   }
   const KitchenState& state() const override { return world_.state(); }
@@ -34,7 +40,9 @@ class ObservedWorld final : public KitchenWorld {
 
  private:
   KitchenWorld& world_;
+  const KitchenLayout& layout_;
   KitchenExecutionObserver observer_;
+  RunObserver* run_observer_;
 };
 
 struct Backend {
@@ -47,7 +55,7 @@ struct Backend {
   explicit Backend(const KitchenRunConfig& c)
       : layout(makeKitchenLayout(c)),
         truth(layout, layout.initialState(c.durations)),
-        world(truth, c.after_execution),
+        world(truth, layout, c),
         motion_planner(layout),
         kb(layout, truth.state()) {}
 };
@@ -99,12 +107,11 @@ KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_st
   const std::shared_ptr<const idan::AndOrGraph> graph = idan::loadGraphSpec(
       config.graph_spec.empty() ? defaultKitchenGraphSpec() : config.graph_spec);
   KitchenIdanInterface tmp(b.world, b.kb, b.motion_planner);
-  idan::TmpIdanOptions options;
-  options.depth_limit = config.depth_limit;
-  options.time_limit_s = config.time_limit_s;
-  options.deadline = config.deadline;
-  options.memory_bytes = config.memory_bytes;
-  const idan::TmpIdanResult result = idan::runTmpIdan(graph, tmp, options);
+  ObservedTmpInterface observed(tmp, config.observer);
+  idan::TaskPlanner planner(graph, {config.depth_limit});
+  const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s,
+                                                      config.deadline, config.memory_bytes);
+  if (config.observer) config.observer->atNetworkEnd(planner.network(), "");
 
   KitchenRun run;
   RunRecord& r = run.record;
@@ -136,6 +143,7 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
   loop.deadline = config.deadline;
   loop.memory_bytes = config.memory_bytes;
   loop.max_replans = planner.max_replans;
+  loop.on_plan = planObserver(config.observer);
   const pddl::PddlTampResult result =
       pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);
 

@@ -16,6 +16,7 @@
 #include "tamp/domains/kitchen/kitchen_layout.h"
 #include "tamp/domains/kitchen/symbolic_kitchen_world.h"
 #include "tamp/domains/pddl_planner_config.h"
+#include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 
 namespace tamp::domains::kitchen {
@@ -32,6 +33,7 @@ struct KitchenRunConfig {
   double time_limit_s = 60.0;  ///< TMP-IDAN's task planning for the run; <= 0: none
   std::string graph_spec;      ///< default: the domain's kitchen.graph.yaml
   KitchenExecutionObserver after_execution;
+  RunObserver* observer = nullptr;  ///< told the run's events (run traces); null: none
   /// Everything the run does stops here (status time_limit); default: never.
   Deadline deadline;
   /// Resident memory at which the run stops (status memory_limit); 0: none.
