@@ -185,6 +185,7 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
 
   // Re-arranged objects at the end: the order they first moved in, and their paths.
   std::map<std::size_t, int> order;
+  std::size_t rearranged = 0;  // the objects a primitive named; the rest of `order` was knocked
   std::vector<std::vector<Eigen::Vector2d>> paths(scene.objects.size());
   if (moment == SceneMoment::kEnd) {
     for (std::size_t i = 0; i < scene.objects.size(); ++i)
@@ -211,8 +212,17 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
         if (scene.objects[i].name == step.object && step.succeeded && !order.count(i) &&
             paths[i].size() > 1)
           order[i] = next++;
-    for (std::size_t i = 0; i < scene.objects.size(); ++i)
-      if (paths[i].size() > 1 && !order.count(i)) order[i] = next++;  // moved by contact
+    rearranged = order.size();
+    // Moved by contact: only what went further than the simulator's settling (millimetres)
+    // counts and is drawn.
+    constexpr double kContactMove = 0.02;  // m
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+      if (order.count(i) || paths[i].size() < 2) continue;
+      double furthest = 0;
+      for (const Eigen::Vector2d& p : paths[i])
+        furthest = std::max(furthest, (p - paths[i].front()).norm());
+      if (furthest > kContactMove) order[i] = next++;
+    }
   }
   // Lowest first, so that what stands on top of another object (a disk on a larger one) shows.
   std::vector<std::size_t> by_height(scene.objects.size());
@@ -252,11 +262,15 @@ std::string topDownSvg(const domains::RunTrace& trace, const ReplayFrames& frame
   }
   std::string caption = trace.planner + ", " + std::to_string(trace.objects) + " objects";
   if (!trace.domain.empty())  // a run's trace, not a scene file
-    caption = trace.planner + ", " + trace.world + ", " + std::to_string(trace.objects) +
-              " objects, seed " + std::to_string(trace.seed) + ": " +
-              (moment == SceneMoment::kStart ? std::string("start")
-                                             : "end (" + trace.status + ", " +
-                                                   std::to_string(order.size()) + " re-arranged)");
+    caption =
+        trace.planner + ", " + trace.world + ", " + std::to_string(trace.objects) +
+        " objects, seed " + std::to_string(trace.seed) + ": " +
+        (moment == SceneMoment::kStart
+             ? std::string("start")
+             : "end (" + trace.status + ", " + std::to_string(rearranged) + " re-arranged" +
+                   (order.size() > rearranged
+                        ? ", " + std::to_string(order.size() - rearranged) + " moved by contact)"
+                        : std::string(")")));
   text(out, x, y, px_per_m, caption, "start");
   out << "</svg>\n";
   return out.str();
