@@ -18,7 +18,7 @@ add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-re
                     -fno-omit-frame-pointer -g -O1)
 add_link_options(-fsanitize=address,undefined)
 
-add_library(reader_common STATIC ${ROOT}/common/src/text_file.cpp)
+add_library(reader_common STATIC ${ROOT}/common/src/text_file.cpp ${ROOT}/common/src/memory_usage.cpp)
 target_include_directories(reader_common PUBLIC ${ROOT}/common/include)
 
 file(GLOB pddl_sources ${ROOT}/baseline_pddl/src/*.cpp ${ROOT}/baseline_pddl/src/heuristics/*.cpp
