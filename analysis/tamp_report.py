@@ -13,6 +13,8 @@ schema version 2 (schema 1 records are read too, see normalize_record), and writ
                                       (unsolved runs drawn as censored: "at least this long")
   search_vs_states_<domain>_<world>.* PDDL search time against registered states (n log n ref.)
   mp_vs_d_<domain>_<world>.*          MP attempts and executions against d (paper Fig. 6(b))
+  paper_layouts_<domain>_<world>.csv  the paper's other tables (hanoi_av, kitchen, the multi-robot
+                                      Tables 1 and 2, module tables, real scenario) in long form
   fits.json                           every fitted slope, its standard error, intercept, n,
                                       the method (solved-only OLS or censored Tobit) and the
                                       number of censored runs
@@ -32,6 +34,10 @@ import re
 import subprocess
 import sys
 from collections import OrderedDict, defaultdict
+
+from paper_layouts import load_paper_tables, paper_layout_sections, write_paper_layouts_csv
+from report_common import (InputError, fmt_mean_sd, fmt_num, is_idan, markdown_table,
+                           mean_sd)
 
 EXIT_USAGE = 2
 EXIT_BAD_INPUT = 3
@@ -73,8 +79,6 @@ PAPER_FIELD = {"depth": "d", "tp_time_s": "tp_s", "mp_time_s": "mp_s",
 PAPER_TABLE_KEY = "table0_clutter_single"
 
 
-class InputError(Exception):
-    """Bad input; the message is the one line printed before exiting with code 3."""
 
 
 # ---------------------------------------------------------------- reading and validation
@@ -118,8 +122,6 @@ def validate_record(rec, where):
                          f"got {json.dumps(rec['status'])}")
 
 
-def is_idan(planner):
-    return planner.startswith("idan")
 
 
 def normalize_record(rec):
@@ -240,14 +242,6 @@ def consistency_warnings(groups):
     return warnings
 
 
-def mean_sd(values):
-    """Mean and sample standard deviation (n-1); sd is None for fewer than two values."""
-    if not values:
-        return None, None
-    m = sum(values) / len(values)
-    if len(values) < 2:
-        return m, None
-    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (len(values) - 1))
 
 
 def censored_median(runs, field):
@@ -518,21 +512,10 @@ def claim_sentence(fit):
 
 # ---------------------------------------------------------------- formatting
 
-def fmt_num(v):
-    return "—" if v is None else f"{v:.3g}"
 
 
-def fmt_mean_sd(stat):
-    m, sd = stat
-    if m is None:
-        return "—"
-    return fmt_num(m) if sd is None else f"{fmt_num(m)} ± {fmt_num(sd)}"
 
 
-def markdown_table(header, rows):
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return "\n".join(lines)
 
 
 def table2_columns(name):
@@ -967,7 +950,8 @@ def parse_args(argv):
     p.add_argument("--out", required=True, metavar="DIR", help="output directory (created if missing)")
     p.add_argument("--paper", metavar="TABLES_JSON",
                    help=f"the paper's tables.json: adds its Table 2 ('{PAPER_TABLE_KEY}') as a "
-                        "labelled column block to the clutter tables")
+                        "labelled column block to the clutter tables, and its other tables "
+                        "(hanoi_av, kitchen, multi-robot, module tables) beside ours")
     p.add_argument("--no-plots", action="store_true", help="skip the matplotlib plots")
     p.add_argument("--pictures", metavar="TAMP",
                    help="the tamp binary: trace one run per size again (TMP-IDAN's, lowest seed) "
@@ -981,6 +965,7 @@ def parse_args(argv):
 def build_report(args):
     records = read_records(args.records)
     paper = load_paper_table(args.paper) if args.paper else None
+    paper_tables = load_paper_tables(args.paper) if args.paper else None
     groups = split_by_group(records)
     os.makedirs(args.out, exist_ok=True)
     fits = compute_fits(groups) + (compute_paper_fits(paper) if paper else [])
@@ -994,11 +979,14 @@ def build_report(args):
         compact = compact_markdown(domain, world, summaries)
         split_rows = tp_split_rows(series)
         split = tp_split_markdown(domain, world, split_rows)
+        layouts, layout_rows = paper_layout_sections(domain, world, series, paper_tables)
         with open(os.path.join(args.out, f"table_{tag}.md"), "w", encoding="utf-8") as f:
-            f.write(compact + "\n\n" + t2 + "\n\n" + split + "\n")
+            f.write("\n\n".join([compact, t2, split] + layouts) + "\n")
+        if layout_rows:
+            write_paper_layouts_csv(os.path.join(args.out, f"paper_layouts_{tag}.csv"), layout_rows)
         write_table2_csv(os.path.join(args.out, f"table_{tag}.csv"), domain, world, summaries)
         write_tp_split_csv(os.path.join(args.out, f"tp_split_{tag}.csv"), domain, world, split_rows)
-        sections += [compact, t2, split]
+        sections += [compact, t2, split] + layouts
     sections.append(fits_markdown(fits))
     write_fits_json(os.path.join(args.out, "fits.json"), fits)
     if not args.no_plots:

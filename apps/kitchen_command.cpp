@@ -79,7 +79,7 @@ int validateKitchen(const RunOptions& o) {
 }
 
 domains::RunRecord runKitchenRecord(const RunOptions& o) {
-  return runKitchen(o).record;
+  return kitchen::recordOf(runKitchen(o));
 }
 
 int runKitchenRun(const RunOptions& o) {

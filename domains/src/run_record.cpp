@@ -60,6 +60,8 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   // Last, so the columns before it keep their order; {} where nothing counts failures.
   j["mp_failures"] = nlohmann::ordered_json::object();
   for (const auto& [cause, n] : r.mp_failures) j["mp_failures"][cause] = n;
+  if (r.domain_fields.is_object())
+    for (const auto& [key, value] : r.domain_fields.items()) j[key] = value;
   out << j.dump() << '\n';
 }
 

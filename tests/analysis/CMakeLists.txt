@@ -2,7 +2,8 @@
 # see Debian's matplotlib/numpy (BUILD.md). The tests use synthetic records they generate.
 # One CTest entry per unittest class, so a failure names the concern. PicturesTest re-runs and
 # renders runs with the tamp program (TAMP_BINARY).
-foreach(suite FitTest ReportTest CensoredRunsTest CompactTableTest BadInputTest PicturesTest)
+foreach(suite FitTest ReportTest CensoredRunsTest CompactTableTest BadInputTest PicturesTest
+       PaperLayoutsTest)
   add_test(NAME analysis.${suite}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_tamp_report.py -v ${suite})
   set_tests_properties(analysis.${suite} PROPERTIES

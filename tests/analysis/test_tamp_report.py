@@ -22,6 +22,7 @@ PAPER = os.environ.get(
 )
 PYTHON = "/usr/bin/python3"  # Debian's, the one that sees matplotlib (BUILD.md)
 
+sys.path.insert(0, os.path.dirname(SCRIPT))  # the script's own modules, as when it is run
 spec = importlib.util.spec_from_file_location("tamp_report", SCRIPT)
 tamp_report = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(tamp_report)
@@ -403,6 +404,125 @@ class CompactTableTest(RecordsFolderTest):
                                        delta=0.01 * value)
                 cells += 1
         self.assertEqual(cells, 7)
+
+
+def table_rows(md, first_header):
+    """{first cell: [cells]} of the markdown table whose header starts with `first_header`."""
+    lines = md.splitlines()
+    start = next(i for i, line in enumerate(lines) if line.startswith(f"| {first_header} |"))
+    header = [c.strip() for c in lines[start].strip("|").split("|")]
+    rows = {}
+    for line in lines[start + 2:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        rows[cells[0]] = dict(zip(header, cells))
+    return rows
+
+
+def section(md, title_part):
+    """The report section whose ### title contains title_part (up to the next ###)."""
+    start = md.index(title_part)
+    end = md.find("\n### ", start)
+    return md[start:] if end < 0 else md[start:end]
+
+
+class PaperLayoutsTest(RecordsFolderTest):
+    """The paper's other tables (hanoi_av, kitchen, the multi-robot ones, module tables) from
+    hand-made records whose means are known."""
+
+    def report(self, records):
+        path = write_jsonl(os.path.join(self.dir, "synthetic_layouts.jsonl"), records)
+        res = run_script(path, "--out", self.out, "--no-plots", "--paper", PAPER)
+        self.assertEqual(res.returncode, 0, res.stderr)
+        return read_text(os.path.join(self.out, "report.md"))
+
+    @staticmethod
+    def arms(right, left):
+        return [{"agent": "right_arm", "mp_time_s": right[0], "mp_attempts": right[1]},
+                {"agent": "left_arm", "mp_time_s": left[0], "mp_attempts": left[1]}]
+
+    def test_hanoi_per_arm_means_and_the_paper_row(self):
+        recs = [synthetic_record(domain="hanoi", objects=3, seed=1, depth=7, objects_rearranged=7,
+                                 tp_time_s=1.0, agents=self.arms((2.0, 10), (4.0, 20))),
+                synthetic_record(domain="hanoi", objects=3, seed=2, depth=9, objects_rearranged=7,
+                                 tp_time_s=3.0, agents=self.arms((4.0, 30), (6.0, 40))),
+                synthetic_record(domain="hanoi", objects=3, seed=3, status="depth_limit", depth=99,
+                                 tp_time_s=50.0, agents=self.arms((99.0, 99), (99.0, 99)))]
+        rows = table_rows(section(self.report(recs), "(hanoi_av)"), "Disks")
+        row = rows["3"]
+        self.assertEqual(row["idan: solved"], "2/3")  # the unsolved run counted, not averaged
+        self.assertEqual(row["idan: d (PDDL: plans)"], "8 ± 1.41")
+        self.assertEqual(row["idan: TP [s]"], "2 ± 1.41")
+        self.assertEqual(row["idan: right MP [s]"], "3 ± 1.41")
+        self.assertEqual(row["idan: left MP attempts"], "30 ± 14.1")
+        self.assertEqual(row["paper: d"], "16.7 ± 3.51")
+        self.assertEqual(rows["6"]["paper: TP [s]"], "59.7")  # a paper-only size
+        self.assertEqual(rows["6"]["idan: solved"], "—")
+
+    def test_a_figure_a_record_lacks_is_said_not_filled(self):
+        md = section(self.report([synthetic_record(domain="hanoi", objects=3)]), "(hanoi_av)")
+        self.assertEqual(table_rows(md, "Disks")["3"]["idan: right MP [s]"], "not recorded")
+        self.assertIn("do not carry", md)
+
+    def test_kitchen_modules_and_agents_beside_the_paper(self):
+        agents = self.arms((1.0, 5), (2.0, 6)) + [{"agent": "base", "mp_time_s": 0.5,
+                                                   "mp_attempts": 7}]
+        recs = [synthetic_record(domain="kitchen", objects=2, depth=2, tp_graph_s=0.25,
+                                 tp_search_s=0.5, agents=agents),
+                synthetic_record(domain="kitchen", planner="lama", objects=2, depth=0, plans=3,
+                                 tp_grounding_s=0.125, tp_search_s=1.0, agents=agents)]
+        row = table_rows(section(self.report(recs), "kitchen table"), "Diners")["2"]
+        self.assertEqual(row["idan: AND/OR graph (PDDL: grounding) [s]"], "0.25")
+        self.assertEqual(row["lama: AND/OR graph (PDDL: grounding) [s]"], "0.125")
+        self.assertEqual(row["lama: d (PDDL: plans)"], "3")
+        self.assertEqual(row["idan: MP base [s]"], "0.5")
+        self.assertEqual(row["lama: attempts left"], "6")
+        self.assertEqual(row["paper: AND/OR graph [s]"], "7.78 ± 0.47")
+        self.assertEqual(row["paper: attempts base"], "57.8 ± 1.62")
+
+    def test_multi_robot_tables_per_robot_and_joint_search_not_split(self):
+        def robots(d1, d2):
+            return [{"robot": "robot1", "depth": d1, "tp_time_s": 0.1 * d1, "mp_time_s": 1.0,
+                     "mp_attempts": 4, "objects_rearranged": d1 - 1},
+                    {"robot": "robot2", "depth": d2, "tp_time_s": 0.1 * d2, "mp_time_s": 2.0,
+                     "mp_attempts": 8, "objects_rearranged": d2 - 1}]
+        recs = [synthetic_record(domain="multi_clutter", objects=6, seed=s, robots=robots(s, 2 * s),
+                                 allocation={"method": "utility"}) for s in (1, 3)]
+        recs.append(synthetic_record(domain="multi_clutter", planner="gbfs-ff", objects=6,
+                                     robots=robots(0, 0), allocation={"method": "search"}))
+        md = self.report(recs)
+        r1 = table_rows(section(md, "(table1_multi_R1)"), "Objects")["6"]
+        r2 = table_rows(section(md, "(table2_multi_R2)"), "Objects")["6"]
+        self.assertEqual(r1["idan: d"], "2 ± 1.41")
+        self.assertEqual(r2["idan: d"], "4 ± 2.83")
+        self.assertEqual(r2["idan: MP attempts"], "8 ± 0")
+        self.assertEqual(r1["gbfs-ff: d"], "n/a")
+        self.assertEqual(r1["gbfs-ff: TP [s]"], "n/a")
+        self.assertEqual(r1["gbfs-ff: MP [s]"], "1")
+        self.assertEqual(r1["paper: d"], "2.33")
+        modules = table_rows(section(md, "module times at 6 objects"), "Objects")["6"]
+        self.assertEqual(modules["idan: motion executor [s]"], "not recorded")
+        self.assertEqual(modules["paper: motion executor [s]"], "4.75 ± 2.02")
+
+    def test_real_scenario_runs_have_their_own_table_and_stay_out_of_the_4_object_one(self):
+        real = {"scene": "domains/clutter/scenes/real_baxter.json"}
+        recs = [synthetic_record(objects=8, planner_options=real, depth=d, mp_attempts=10 * d)
+                for d in (14, 16)] + [synthetic_record(objects=4, mp_time_s=0.5)]
+        md = self.report(recs)
+        real_row = table_rows(section(md, "real-Baxter scenario"), "Objects")["8"]
+        self.assertEqual(real_row["idan: solved"], "2/2")
+        self.assertEqual(real_row["idan: d (PDDL: plans)"], "15 ± 1.41")
+        self.assertEqual(real_row["paper: d"], "15 ± 3")
+        self.assertEqual(real_row["paper: MP attempts"], "130 ± 23")
+        four = table_rows(section(md, "module times at 4 objects"), "Objects")
+        self.assertEqual(list(four), ["4"])
+        self.assertEqual(four["4"]["idan: motion planner [s]"], "0.5")
+        csv_path = os.path.join(self.out, "paper_layouts_clutter_symbolic.csv")
+        with open(csv_path, encoding="utf-8") as f:
+            rows = list(csv.DictReader(f))
+        d_rows = [r for r in rows if r["table"] == "real_scenario" and r["column"].startswith("d")]
+        self.assertEqual([float(r["mean"]) for r in d_rows], [15.0])
 
 
 TAMP_BINARY = os.environ.get("TAMP_BINARY", "")

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cli_runner.h"
 
@@ -25,6 +26,27 @@ TEST(CliKitchen, BothPlannersSetThePapersTable) {
   const auto limited = runTamp("run --domain kitchen --diners 2 --memory-limit 1K");
   EXPECT_EQ(limited.exit_code, 5) << limited.err;
   EXPECT_EQ(nlohmann::json::parse(limited.out)["status"], "memory_limit");
+}
+
+// A sweep's record is the run's: the kitchen's own columns (agents, diners...) are not lost.
+TEST(CliKitchen, CompareWritesTheRecordRunWrites) {
+  const auto run = runTamp("run --domain kitchen --diners 2 --seed 1 --planner lama");
+  const auto sweep =
+      runTamp("compare --domain kitchen --diners 2 --seeds 1 --planners lama --world symbolic");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  const auto one = nlohmann::ordered_json::parse(run.out);
+  const auto swept = nlohmann::ordered_json::parse(sweep.out);
+  std::vector<std::string> run_columns, sweep_columns;
+  for (const auto& [key, value] : one.items()) run_columns.push_back(key);
+  for (const auto& [key, value] : swept.items()) sweep_columns.push_back(key);
+  EXPECT_EQ(sweep_columns, run_columns);
+  ASSERT_TRUE(swept["agents"].is_array());
+  EXPECT_EQ(swept["agents"].size(), 3u);
+  for (std::size_t a = 0; a < 3; ++a)
+    EXPECT_EQ(swept["agents"][a]["mp_attempts"], one["agents"][a]["mp_attempts"]) << a;
+  EXPECT_EQ(swept["diners"], 2);
+  EXPECT_EQ(swept["plates_set"], one["plates_set"]);
 }
 
 TEST(CliKitchen, ARunsTraceIsWrittenAndRendered) {

@@ -2,7 +2,6 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 
 #include "tamp/common/data_dir.h"
@@ -161,10 +160,10 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
   return run;
 }
 
-void writeJsonLine(std::ostream& out, const KitchenRun& run) {
-  std::ostringstream base;
-  domains::writeJsonLine(base, run.record);
-  auto j = nlohmann::ordered_json::parse(base.str());
+namespace {
+
+nlohmann::ordered_json kitchenFields(const KitchenRun& run) {
+  nlohmann::ordered_json j;
   j["diners"] = run.diners;
   j["radishes"] = run.radishes;
   j["cabbages_behind_radish"] = run.cabbages_behind_radish;
@@ -182,7 +181,19 @@ void writeJsonLine(std::ostream& out, const KitchenRun& run) {
     agents.push_back(e);
   }
   j["agents"] = agents;
-  out << j.dump() << '\n';
+  return j;
+}
+
+}  // namespace
+
+RunRecord recordOf(const KitchenRun& run) {
+  RunRecord r = run.record;
+  r.domain_fields = kitchenFields(run);
+  return r;
+}
+
+void writeJsonLine(std::ostream& out, const KitchenRun& run) {
+  domains::writeJsonLine(out, recordOf(run));
 }
 
 }  // namespace tamp::domains::kitchen

@@ -7,6 +7,8 @@
 #include <ostream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "tamp/domains/run_status.h"
 #include "tamp/domains/world_kind.h"
 
@@ -44,6 +46,9 @@ struct RunRecord {
   /// final relation, counting objects already removed (the blocking set it identified in all).
   std::size_t learned_blockers = 0, no_motion_noted = 0, blocking_set_known = 0;
   std::size_t dropped_blockers = 0;  ///< blocking edges the geometry contradicted
+  /// A domain's own columns (kitchen's agents, multi_clutter's robots...), written after the
+  /// common ones, so `tamp run` and `tamp compare` write the same line; an object, or null.
+  nlohmann::ordered_json domain_fields;
 };
 
 /// `git describe` of the source tree at the last build (cmake/WriteCodeVersion.cmake).

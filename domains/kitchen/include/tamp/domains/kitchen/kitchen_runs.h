@@ -61,9 +61,11 @@ KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_st
 KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfig& planner,
                           KitchenState* final_state = nullptr);
 
-/// The record as one JSON line: every RunRecord column, then `diners`, `radishes`,
+/// The run's RunRecord with the kitchen's columns in its domain_fields: `diners`, `radishes`,
 /// `cabbages_behind_radish`, `simulated_time_s`, `plates_set`, `non_geometric_executions` and
-/// `agents` (docs/kitchen.md).
+/// `agents` (docs/kitchen.md), written after every common column.
+RunRecord recordOf(const KitchenRun& run);
+/// recordOf(run) as one JSON line.
 void writeJsonLine(std::ostream& out, const KitchenRun& run);
 
 }  // namespace tamp::domains::kitchen
