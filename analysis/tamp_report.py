@@ -880,7 +880,7 @@ def rerun_arguments(rec):
             "--objects", str(rec["objects"]), "--seed", str(rec["seed"])]
     for option, cli in (("time_limit_s", "--time-limit"), ("depth_limit", "--depth-limit"),
                         ("candidates", "--candidates"), ("policy", "--policy"),
-                        ("targets", "--targets")):
+                        ("targets", "--targets"), ("network_reset", "--network-reset")):
         if option in opts:
             args += [cli, str(opts[option])]
     if "motion_planner" in opts:

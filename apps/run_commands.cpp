@@ -35,6 +35,7 @@
 #include "tamp/domains/run_trace_recorder.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
+#include "tamp/idan/replaying_reset.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/pddl_error.h"
 #include "tamp/pddl/search/search_factory.h"
@@ -97,7 +98,23 @@ int validateHanoi(const RunOptions& o) {
   return kExitOk;
 }
 
+// --network-reset reproduces the earlier software's reset for the measurement of docs/hanoi.md.
+int validateNetworkReset(const RunOptions& o) {
+  if (o.network_reset.empty()) return kExitOk;
+  idan::NetworkReset reset{};
+  if (!idan::parseNetworkReset(o.network_reset.c_str(), reset)) {
+    printError("tamp: --network-reset " + o.network_reset + ": expected in-place or replay-all");
+    return kExitUsage;
+  }
+  if (o.domain != "hanoi") {
+    printError("tamp: --network-reset: only --domain hanoi takes it (docs/hanoi.md)");
+    return kExitUsage;
+  }
+  return kExitOk;
+}
+
 int validate(const RunOptions& o) {
+  if (const int code = validateNetworkReset(o); code != kExitOk) return code;
   if (o.domain == "hanoi") return validateHanoi(o);
   if (o.domain == "kitchen") return validateKitchen(o);
   if (o.domain != "clutter") {
@@ -168,6 +185,8 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     config.disks = static_cast<int>(o.objects);
     config.seed = o.seed;
     if (!o.policy.empty()) config.policy = *hanoi::parseMovePolicy(o.policy);
+    if (!o.network_reset.empty())
+      idan::parseNetworkReset(o.network_reset.c_str(), config.network_reset);
     config.depth_limit = o.depth_limit;
     config.time_limit_s = o.time_limit_s;
     config.deadline = deadline;
@@ -308,6 +327,7 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
   if (!o.memory_limit.empty()) argv.insert(argv.end(), {"--memory-limit", o.memory_limit});
   if (o.failures) argv.push_back("--failures");
   if (!o.policy.empty()) argv.insert(argv.end(), {"--policy", o.policy});
+  if (!o.network_reset.empty()) argv.insert(argv.end(), {"--network-reset", o.network_reset});
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
   if (o.count_states) {
     argv.push_back("--count-states");
@@ -402,6 +422,7 @@ int runRun(const RunOptions& options) {
       return kExitInternalError;
     }
   }
+  if (const int code = validateNetworkReset(options); code != kExitOk) return code;
   if (options.domain == "multi_clutter") return runMultiClutterRun(options);
   if (options.domain == "kitchen") return runKitchenRun(options);
   if (const int code = validate(options); code != kExitOk) return code;

@@ -38,6 +38,8 @@ struct RunOptions {
   std::string out = "-";  ///< JSON Lines file (appended), or "-" for stdout
   /// hanoi: TMP-IDAN's move policy (schedule, oracle, uniform, lookahead); empty: lookahead.
   std::string policy;
+  /// hanoi TMP-IDAN: how each next graph is made (in-place, replay-all); empty: in-place.
+  std::string network_reset;
   std::string trace;  ///< run trace file to write (docs/run_traces.md); empty: none
   /// A hand-built geometric scene file (run only; replaces --objects, the seed still seeds the
   /// queries and failures); empty: the seeded generator.

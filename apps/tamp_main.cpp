@@ -221,6 +221,11 @@ int main(int argc, char** argv) {
     cmd->add_option("--policy", o.policy,
                     "hanoi: TMP-IDAN's move policy, schedule, oracle, uniform or lookahead "
                     "(default lookahead; docs/hanoi.md)");
+    cmd->add_option("--network-reset", o.network_reset,
+                    "hanoi TMP-IDAN: in-place (default: the next graph re-binds the live one, "
+                    "work independent of the depth) or replay-all (also the earlier software's "
+                    "reset: scan every graph so far, replay the last into a kept copy; same "
+                    "choices, more work; docs/hanoi.md)");
     cmd->add_option("--world", o.world,
                     "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
                     "for sizes motion planning cannot reach); hanoi: symbolic only, the default")

@@ -4,6 +4,7 @@ add_library(tamp_idan
   src/dot_export.cpp
   src/graph_net_search.cpp
   src/graph_network.cpp
+  src/replaying_reset.cpp
   src/legacy_graph_import.cpp
   src/task_allocator.cpp
   src/task_decomposition.cpp

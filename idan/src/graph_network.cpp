@@ -34,14 +34,17 @@ std::string_view toString(NetworkStatus status) {
   return "?";
 }
 
-GraphNetwork::GraphNetwork(std::shared_ptr<const AndOrGraph> graph, std::size_t depth_limit)
+GraphNetwork::GraphNetwork(std::shared_ptr<const AndOrGraph> graph, std::size_t depth_limit,
+                           NetworkReset reset)
     : graph_(graph), depth_limit_(depth_limit), current_(std::move(graph), 0, 0) {
   if (depth_limit_ == 0) throw GraphError("depth limit must be at least 1");
+  if (reset == NetworkReset::kReplayAll) replay_.emplace();
 }
 
 void GraphNetwork::start(ConfigurationId configuration) {
   summaries_.clear();
   executed_.clear();
+  if (replay_) replay_.emplace();
   current_.reset(0, configuration);
   started_ = true;
   live_ = true;
@@ -72,6 +75,7 @@ void GraphNetwork::finishCurrent(GraphOutcome outcome, ConfigurationId next_conf
     status_ = NetworkStatus::kDepthLimit;
     return;
   }
+  if (replay_) replay_->onGraphFinished(current_);
   current_.reset(summaries_.size(), next_configuration);
   live_ = true;
 }
@@ -82,7 +86,8 @@ std::span<const ArcId> GraphNetwork::executedArcs(const GraphSummary& summary) c
 
 std::size_t GraphNetwork::memoryBytes() const {
   return sizeof(*this) + summaries_.capacity() * sizeof(GraphSummary) +
-         executed_.capacity() * sizeof(ArcId) + current_.memoryBytes() - sizeof(current_);
+         executed_.capacity() * sizeof(ArcId) + current_.memoryBytes() - sizeof(current_) +
+         (replay_ ? replay_->memoryBytes() : 0);
 }
 
 }  // namespace tamp::idan

@@ -5,7 +5,7 @@
 namespace tamp::idan {
 
 TaskPlanner::TaskPlanner(std::shared_ptr<const AndOrGraph> graph, TaskPlannerOptions options)
-    : network_(graph, options.depth_limit), search_(*graph) {}
+    : network_(graph, options.depth_limit, options.reset), search_(*graph) {}
 
 void TaskPlanner::newAugmentedGraph(ConfigurationId configuration) {
   configuration_ = configuration;

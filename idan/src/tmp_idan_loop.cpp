@@ -12,6 +12,7 @@ TmpIdanResult runTmpIdan(std::shared_ptr<const AndOrGraph> graph, TmpInterface& 
                          const TmpIdanOptions& options) {
   TaskPlannerOptions planner_options;
   planner_options.depth_limit = options.depth_limit;
+  planner_options.reset = options.reset;
   TaskPlanner planner(std::move(graph), planner_options);
   return runTmpIdan(planner, tmp, options.time_limit_s, options.deadline, options.memory_bytes);
 }

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "cli_runner.h"
 #include "json_lines.h"
@@ -54,6 +55,28 @@ TEST(CliHanoi, CompareWritesARecordPerRun) {
   }
   EXPECT_EQ(records[2]["objects"], 4);
   EXPECT_EQ(records[2]["depth"], 15);
+}
+
+// The earlier software's reset adds work, not choices: the same moves and depth either way.
+TEST(CliHanoi, TheReplayingResetMakesTheSameRun) {
+  std::vector<nlohmann::json> runs;
+  for (const char* reset : {"in-place", "replay-all"}) {
+    const auto r = runTamp(std::string("run --domain hanoi --planner idan --disks 5 --policy ") +
+                           "lookahead --network-reset " + reset);
+    ASSERT_EQ(r.exit_code, 0) << reset << "\n" << r.err;
+    runs.push_back(nlohmann::json::parse(r.out));
+    EXPECT_EQ(runs.back()["planner_options"]["network_reset"], reset);
+  }
+  EXPECT_EQ(runs[0]["depth"], 31);
+  EXPECT_EQ(runs[1]["depth"], runs[0]["depth"]);
+  EXPECT_EQ(runs[1]["executions"], runs[0]["executions"]);
+  EXPECT_EQ(runs[1]["hyperarcs_evaluated"], runs[0]["hyperarcs_evaluated"]);
+  expectUsageError("run --domain hanoi --world symbolic --network-reset scan",
+                   "expected in-place or replay-all");
+  expectUsageError("run --domain kitchen --network-reset replay-all",
+                   "only --domain hanoi takes it");
+  expectUsageError("compare --domain clutter --world symbolic --network-reset replay-all",
+                   "only --domain hanoi takes it");
 }
 
 TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {

@@ -94,7 +94,7 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
       idan::loadGraphSpec(config.graph_spec.empty() ? defaultHanoiGraphSpec() : config.graph_spec);
   HanoiIdanInterface tmp(b.world, b.kb, b.motion_planner);
   ObservedTmpInterface observed(tmp, config.observer);
-  idan::TaskPlanner planner(graph, {config.depth_limit});
+  idan::TaskPlanner planner(graph, {config.depth_limit, config.network_reset});
   const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s,
                                                       config.deadline, config.memory_bytes);
   if (config.observer) config.observer->atNetworkEnd(planner.network(), "");
@@ -104,6 +104,7 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
   r.planner_options = {{"depth_limit", std::to_string(config.depth_limit)},
                        {"time_limit_s", std::to_string(config.time_limit_s)},
                        {"policy", toString(config.policy)},
+                       {"network_reset", idan::toString(config.network_reset)},
                        {"scene", config.scene},
                        {"graph", graph->name()}};
   recordCommon(config, b, r);

@@ -11,11 +11,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
 
 #include "tamp/idan/augmented_graph.h"
+#include "tamp/idan/replaying_reset.h"
 
 namespace tamp::idan {
 
@@ -48,7 +50,10 @@ struct GraphSummary {
 
 class GraphNetwork {
  public:
-  GraphNetwork(std::shared_ptr<const AndOrGraph> graph, std::size_t depth_limit);
+  /// `reset`: how the next graph is made (replaying_reset.h); the network's choices are the
+  /// same either way.
+  GraphNetwork(std::shared_ptr<const AndOrGraph> graph, std::size_t depth_limit,
+               NetworkReset reset = NetworkReset::kInPlace);
 
   /// NAG for the first graph: G^a_1 bound to `configuration`.
   void start(ConfigurationId configuration);
@@ -72,8 +77,12 @@ class GraphNetwork {
   std::span<const GraphSummary> finishedGraphs() const { return summaries_; }
   std::span<const ArcId> executedArcs(const GraphSummary& summary) const;
 
-  /// Bytes held by the network: summaries, executed arcs and the live graph's buffers.
+  /// Bytes held by the network: summaries, executed arcs and the live graph's buffers (and
+  /// with kReplayAll every kept graph).
   std::size_t memoryBytes() const;
+  NetworkReset reset() const { return replay_ ? NetworkReset::kReplayAll : NetworkReset::kInPlace; }
+  /// The replaying reset's work so far; null with kInPlace.
+  const ReplayingReset* replayingReset() const { return replay_ ? &*replay_ : nullptr; }
 
  private:
   std::shared_ptr<const AndOrGraph> graph_;
@@ -84,6 +93,7 @@ class GraphNetwork {
   NetworkStatus status_ = NetworkStatus::kNotStarted;
   std::vector<GraphSummary> summaries_;
   std::vector<ArcId> executed_;
+  std::optional<ReplayingReset> replay_;
 };
 
 }  // namespace tamp::idan

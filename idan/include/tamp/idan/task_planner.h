@@ -26,6 +26,8 @@ namespace tamp::idan {
 struct TaskPlannerOptions {
   /// The depth limit l of the completeness argument (paper section 5.1.3).
   std::size_t depth_limit = 100'000;
+  /// How the network makes its next graph (replaying_reset.h).
+  NetworkReset reset = NetworkReset::kInPlace;
 };
 
 /// What one update did to the network.

@@ -28,6 +28,7 @@ struct TmpIdanOptions {
   double time_limit_s = 0.0;     ///< task planning over the whole run; <= 0: none
   Deadline deadline;             ///< the whole run's (tmp's work included); default: none
   std::size_t memory_bytes = 0;  ///< resident memory that ends the loop; 0: none
+  NetworkReset reset = NetworkReset::kInPlace;  ///< how each next graph is made
 };
 
 struct TmpIdanResult {

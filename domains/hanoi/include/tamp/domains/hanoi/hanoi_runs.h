@@ -17,6 +17,7 @@
 #include "tamp/domains/hanoi/symbolic_hanoi_world.h"
 #include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
+#include "tamp/idan/replaying_reset.h"
 
 namespace tamp::domains::hanoi {
 
@@ -28,6 +29,8 @@ struct HanoiRunConfig {
   std::uint64_t seed = 1;  ///< recorded; the symbolic Hanoi world has nothing random yet
   int start_rod = 0, goal_rod = 2;
   MovePolicy policy = MovePolicy::kLookahead;  ///< TMP-IDAN's move costs
+  /// TMP-IDAN: how each next graph is made (idan/replaying_reset.h).
+  idan::NetworkReset network_reset = idan::NetworkReset::kInPlace;
   std::size_t depth_limit = 100'000;
   double time_limit_s = 60.0;  ///< TMP-IDAN's task planning for the run; <= 0: none
   std::string graph_spec;      ///< default: the domain's hanoi.graph.yaml
