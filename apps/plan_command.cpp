@@ -13,6 +13,7 @@
 #include "tamp/common/data_dir.h"
 #include "tamp/common/memory_usage.h"
 #include "tamp/common/stopwatch.h"
+#include "tamp/common/text_file.h"
 #include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/adl_normaliser.h"
@@ -212,9 +213,21 @@ int runPddlWrite(const PddlWriteOptions& options) {
       std::cerr << "tamp pddl-write: --relevant-only and --world apply to clutter only\n";
       return kExitUsage;
     }
+    if (const int most = domains::maxPddlProblemSize(options.domain); options.size > most) {
+      printError("tamp pddl-write: --size " + std::to_string(options.size) + ": " + options.domain +
+                 " problems are written for at most " + std::to_string(most) +
+                 " (a larger one would pass the 64 MiB every reader accepts; docs/input_files.md)");
+      return kExitUsage;
+    }
     const std::string problem =
         domains::writePddlProblem({options.domain, encoding, options.size, options.seed,
                                    options.world, options.relevant_only});
+    if (problem.size() > common::kMaxInputFileBytes) {
+      printError("tamp pddl-write: the " + options.domain + " problem of size " +
+                 std::to_string(options.size) + " is " + std::to_string(problem.size() >> 20) +
+                 " MiB, above the 64 MiB every reader accepts: not written");
+      return kExitBadInput;
+    }
     const std::string domain_text = readTextFile(source);
     std::error_code ec;
     fs::create_directories(options.out_dir, ec);

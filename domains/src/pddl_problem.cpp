@@ -8,9 +8,21 @@
 
 namespace tamp::domains {
 
+int maxPddlProblemSize(const std::string& domain) {
+  pddl_writers::encodingNames(domain);  // validates the name
+  if (domain == "clutter") return 20'000;
+  if (domain == "kitchen") return 1'000;
+  return 2'000;  // hanoi (discs: the smaller-than facts grow with their square), multi_clutter
+}
+
 std::string writePddlProblem(const PddlProblemSpec& spec) {
   pddl_writers::domainFile(spec.domain, spec.encoding);  // validates both names
   if (spec.size < 1) throw pddl::PddlError("problem size must be at least 1");
+  if (spec.size > maxPddlProblemSize(spec.domain))
+    throw pddl::PddlError("problem size " + std::to_string(spec.size) + ": " + spec.domain +
+                          " problems are written for at most " +
+                          std::to_string(maxPddlProblemSize(spec.domain)) +
+                          " (larger ones pass the 64 MiB a reader accepts)");
   if (spec.domain == "clutter") {
     clutter::ClutterInstanceOptions options;
     options.objects = static_cast<std::size_t>(spec.size);

@@ -50,6 +50,12 @@ TEST(CliBadInput, NumbersAreNeverWrappedAndTheRangeIsStated) {
   expectRefused("plan " + hanoi + " " + hanoi + " --memory-limit 1e30G", 2,
                 "'1e30G': expected a size such as 4G, 512M or 64K, from 1 byte to 1T");
   expectRefused("pddl-write hanoi --size 0", 2, "expected an integer from 1 to");
+  // Sizes whose problem would pass the 64 MiB input cap are refused before any is generated
+  // (a 20,000-object multi_clutter problem took minutes and 10 GB to write 2.8 GB).
+  expectRefused("pddl-write multi_clutter --size 2001", 2,
+                "multi_clutter problems are written for at most 2000");
+  expectRefused("pddl-write hanoi --size 1000000", 2, "hanoi problems are written for at most");
+  expectRefused("pddl-write clutter --size 20001", 2, "clutter problems are written for at most");
   // The largest seed is a seed, not an error.
   const auto max_seed = runTamp(run + "--objects 4 --seed 18446744073709551615");
   EXPECT_EQ(max_seed.exit_code, 0) << max_seed.err;

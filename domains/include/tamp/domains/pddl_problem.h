@@ -24,7 +24,15 @@ struct PddlProblemSpec {
   bool relevant_only = false;
 };
 
-/// The problem text. Throws pddl::PddlError for an unknown domain or encoding or a size below 1.
+/// The largest size a problem of `domain` is written for: the sizes whose problem text stays
+/// within the 64 MiB every reader accepts (common/text_file.h), with a margin, so writing one
+/// takes seconds and bounded memory (measured: clutter 20,000 objects about 40 MB, hanoi 2,000
+/// discs 42 MB, multi_clutter 2,000 objects 27 MB; kitchen grows linearly). Throws
+/// pddl::PddlError for an unknown domain.
+int maxPddlProblemSize(const std::string& domain);
+
+/// The problem text. Throws pddl::PddlError for an unknown domain or encoding, a size below 1 or
+/// above maxPddlProblemSize.
 std::string writePddlProblem(const PddlProblemSpec& spec);
 
 }  // namespace tamp::domains
