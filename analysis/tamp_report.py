@@ -195,12 +195,24 @@ def group_key(rec):
     return (rec["domain"], rec["world"])
 
 
+# planner_options that make a different TMP-IDAN out of the same planner name: each value gets
+# its own series (hanoi's move policies; the earlier software's reset), the default none.
+SERIES_OPTIONS = (("policy", None), ("network_reset", "in-place"))
+
+
 def series_label(rec, mixed_failures):
-    """One table block / plot line per planner; split by the failure model only if it varies,
-    so runs with and without failures are never averaged together."""
+    """One table block / plot line per planner and SERIES_OPTIONS value, e.g. `idan (schedule)`;
+    split by the failure model only if it varies, so runs with and without failures are never
+    averaged together."""
+    label = rec["planner"]
+    options = rec.get("planner_options") or {}
+    variant = [str(options[k]) for k, default in SERIES_OPTIONS
+               if k in options and options[k] != default]
+    if variant:
+        label += f" ({', '.join(variant)})"
     if mixed_failures:
-        return rec["planner"] + (" +failures" if rec["failures"] else " -failures")
-    return rec["planner"]
+        return label + (" +failures" if rec["failures"] else " -failures")
+    return label
 
 
 def split_by_group(records):
