@@ -46,7 +46,10 @@ class Grounder {
           objects_of_type_[t].push_back(static_cast<int>(o));
     reached_by_predicate_.resize(d.predicates.size());
     by_argument_.resize(d.predicates.size());
+    // Indexing a large initial state takes a good part of the grounding time: checked too.
+    std::size_t indexed = 0;
     for (const GroundAtomSpec& a : p.init) {
+      if ((++indexed & 4095) == 0) checkLimits();
       Fact f{a.predicate};
       f.insert(f.end(), a.objects.begin(), a.objects.end());
       init_.emplace(f, 0);
