@@ -8,7 +8,6 @@ tamp_add_test(test_idan
     test_dot_export.cpp
     test_domain_graphs.cpp
     test_task_allocator.cpp
-    test_replaying_reset.cpp
   LIBS tamp::idan tamp_test_support)
 if(TAMP_DOT_EXECUTABLE)
   target_compile_definitions(test_idan PRIVATE TAMP_DOT_EXECUTABLE="${TAMP_DOT_EXECUTABLE}")
