@@ -100,10 +100,10 @@ int validateHanoi(const RunOptions& o) {
 int validate(const RunOptions& o) {
   if (o.domain == "hanoi") return validateHanoi(o);
   if (o.domain == "kitchen") return validateKitchen(o);
+  if (o.domain == "multi_clutter") return validateMultiClutter(o);
   if (o.domain != "clutter") {
     printError("tamp: --domain " + o.domain +
-               ": expected clutter, hanoi or kitchen (multi_clutter with `tamp run --world "
-               "symbolic`)");
+               ": expected clutter, hanoi, kitchen or multi_clutter");
     return kExitUsage;
   }
   if (!o.policy.empty()) {
@@ -239,18 +239,27 @@ std::string jsonLine(const RunRecord& r) {
   return line.str();
 }
 
+// One run's record line as `tamp run` writes it (multi_clutter's has the allocation and the
+// robots beside the RunRecord's columns).
+std::string recordLine(const RunOptions& o) {
+  if (o.domain == "multi_clutter") return multiClutterRecordLine(o);
+  return jsonLine(runOne(o));
+}
+
 // What identifies a run in a sweep: the fields compare varies and the failure switch. Records
 // written by another build or with other limits still count as the same run (resume them with
 // the same options).
+// multi_clutter's targets too (0 for the other domains).
 std::string runKey(const std::string& domain, const std::string& planner, const std::string& world,
-                   std::uint64_t objects, std::uint64_t seed, bool failures) {
+                   std::uint64_t objects, std::uint64_t seed, bool failures,
+                   std::uint64_t targets) {
   return domain + '\t' + planner + '\t' + world + '\t' + std::to_string(objects) + '\t' +
-         std::to_string(seed) + '\t' + (failures ? "1" : "0");
+         std::to_string(seed) + '\t' + (failures ? "1" : "0") + '\t' + std::to_string(targets);
 }
 
 std::string runKey(const RunOptions& o) {
   return runKey(o.domain, o.planner, std::string(domains::toString(o.world)), o.objects, o.seed,
-                o.failures);
+                o.failures, o.domain == "multi_clutter" ? o.targets : 0);
 }
 
 // The runs already recorded in `path` (none when it does not exist yet). Every line must be a
@@ -268,7 +277,8 @@ std::set<std::string> recordedRuns(const std::string& path) {
       const auto j = nlohmann::json::parse(line);
       done.insert(runKey(j.at("domain").get<std::string>(), j.at("planner").get<std::string>(),
                          j.at("world").get<std::string>(), j.at("objects").get<std::uint64_t>(),
-                         j.at("seed").get<std::uint64_t>(), j.at("failures").get<bool>()));
+                         j.at("seed").get<std::uint64_t>(), j.at("failures").get<bool>(),
+                         j.value("targets", std::uint64_t{0})));
     } catch (const nlohmann::json::exception&) {
       throw common::FileReadError(path + ":" + std::to_string(number),
                                   "expected a run record (one JSON object with domain, planner, "
@@ -308,6 +318,8 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
   if (!o.memory_limit.empty()) argv.insert(argv.end(), {"--memory-limit", o.memory_limit});
   if (o.failures) argv.push_back("--failures");
   if (!o.policy.empty()) argv.insert(argv.end(), {"--policy", o.policy});
+  if (o.domain == "multi_clutter")
+    argv.insert(argv.end(), {"--targets", std::to_string(o.targets)});
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
   if (o.count_states) {
     argv.push_back("--count-states");
@@ -478,8 +490,9 @@ int runCompare(const CompareOptions& options) {
         RunOptions warm_up = options.base;
         warm_up.planner = planner;
         warm_up.objects = 4;
+        warm_up.targets = 1;
         warm_up.seed = 0;
-        runOne(warm_up);
+        recordLine(warm_up);
       }
     const std::size_t total = options.objects.size() * options.seeds * options.planners.size();
     const std::size_t in_shard = (total + shard->n - shard->k) / shard->n;
@@ -502,7 +515,7 @@ int runCompare(const CompareOptions& options) {
             line = runIsolated(o, timeout_s);
           } else {
             try {
-              line = jsonLine(runOne(o));
+              line = recordLine(o);
             } catch (const std::exception& e) {
               // One broken run must not cost the sweep the runs after it, nor vanish from it.
               line = jsonLine(failedRun(o, domains::RunStatus::kInternalError, e.what()));

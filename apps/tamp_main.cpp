@@ -215,8 +215,7 @@ int main(int argc, char** argv) {
   // Runs and comparisons of both planners on domain problems (run records, docs/run_records.md).
   RunOptions run;
   auto addRunOptions = [&](CLI::App* cmd, RunOptions& o, bool single) {
-    cmd->add_option("--domain", o.domain,
-                    "Domain (clutter, hanoi or kitchen; run: multi_clutter too)")
+    cmd->add_option("--domain", o.domain, "Domain (clutter, hanoi, kitchen or multi_clutter)")
         ->capture_default_str();
     cmd->add_option("--policy", o.policy,
                     "hanoi: TMP-IDAN's move policy, schedule, oracle, uniform or lookahead "
@@ -238,10 +237,6 @@ int main(int argc, char** argv) {
                           std::to_string(kMaxGeometricObjects) + "); hanoi: disks; kitchen: diners")
           ->capture_default_str()
           ->check(integerIn(1, kMaxSymbolicObjects));
-      cmd->add_option("--targets", o.targets,
-                      "multi_clutter: target objects, one task each, allotted to the robots")
-          ->capture_default_str()
-          ->check(integerIn(1, kMaxSymbolicObjects));
       cmd->add_option("--seed", o.seed, "Seed of the instance and of the failure model")
           ->capture_default_str()
           ->check(integerIn(0, kMaxU64));
@@ -253,6 +248,10 @@ int main(int argc, char** argv) {
                       "target, storage and hand-over regions; domains/clutter/scenes/) instead of "
                       "the seeded generator; --objects is then the file's");
     }
+    cmd->add_option("--targets", o.targets,
+                    "multi_clutter: target objects, one task each, allotted to the robots")
+        ->capture_default_str()
+        ->check(integerIn(1, kMaxSymbolicObjects));
     cmd->add_flag("--failures", o.failures,
                   "Turn on the seeded execution-failure model (grasp/push 0.3, place/hand-over 0.1 "
                   "per execution)");

@@ -55,6 +55,9 @@ add_library(tamp_domains
   multi_clutter/src/multi_clutter_problem_writer.cpp
   multi_clutter/src/multi_clutter_action_binding.cpp
   multi_clutter/src/multi_clutter_runs.cpp
+  multi_clutter/src/geometric_multi_clutter_scene.cpp
+  multi_clutter/src/geometric_multi_clutter_world.cpp
+  multi_clutter/src/geometric_multi_clutter_motion_planner.cpp
   hanoi/src/hanoi_state.cpp
   hanoi/src/hanoi_scene.cpp
   hanoi/src/hanoi_geometry.cpp

@@ -21,6 +21,7 @@ add_library(tamp_geometry
   src/planning/planning_context.cpp
   src/planning/seed_stream.cpp
   src/planning/plan_attempts.cpp
+  src/planning/agent_contacts.cpp
   src/skills/pick.cpp
   src/skills/place.cpp
   src/skills/retreat.cpp

@@ -1,8 +1,13 @@
 #include "tamp/domains/pddl_problem.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "tamp/domains/clutter/clutter_problem.h"
 #include "tamp/domains/kitchen/kitchen_layout.h"
 #include "tamp/domains/kitchen/kitchen_problem_writer.h"
+#include "tamp/domains/multi_clutter/multi_clutter_problem_writer.h"
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/pddl_error.h"
 
@@ -18,7 +23,6 @@ std::string writePddlProblem(const PddlProblemSpec& spec) {
     return clutter::initialPddlProblem(clutter::makeClutterProblem(spec.world, options),
                                        spec.encoding, spec.relevant_only);
   }
-  const auto seed = static_cast<unsigned>(spec.seed);
   if (spec.domain == "hanoi") return pddl_writers::writeHanoiProblem(spec.size, spec.encoding);
   if (spec.domain == "kitchen") {
     // The initial problem of `tamp run --domain kitchen --diners N --seed S`'s PDDL loop.
@@ -26,8 +30,18 @@ std::string writePddlProblem(const PddlProblemSpec& spec) {
         spec.size, kitchen::KitchenLayout::defaultRadishes(spec.size), spec.seed);
     return kitchen::writeKitchenProblem(layout, layout.initialState());
   }
-  return pddl_writers::writeMultiClutterProblem(
-      pddl_writers::randomMultiClutterScene(spec.size, seed));
+  // The instance of `tamp run --domain multi_clutter --objects N --seed S` with its default
+  // --targets (fewer on a smaller table), and the first problem its joint PDDL loop writes.
+  multi_clutter::MultiClutterRunConfig config;
+  config.scene.objects = static_cast<std::size_t>(spec.size);
+  config.scene.seed = spec.seed;
+  config.scene.targets = std::min(config.scene.targets, config.scene.objects);
+  try {
+    return multi_clutter::initialMultiClutterProblem(
+        multi_clutter::makeMultiClutterInstance(config));
+  } catch (const std::invalid_argument& e) {
+    throw pddl::PddlError(std::string("multi_clutter: ") + e.what());
+  }
 }
 
 }  // namespace tamp::domains

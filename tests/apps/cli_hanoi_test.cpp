@@ -68,7 +68,7 @@ TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {
   expectUsageError("run --domain clutter --world symbolic --policy oracle",
                    "only --domain hanoi has move policies");
   expectUsageError("run --domain pick_place --world symbolic",
-                   "expected clutter, hanoi or kitchen");
+                   "expected clutter, hanoi, kitchen or multi_clutter");
 }
 
 }  // namespace

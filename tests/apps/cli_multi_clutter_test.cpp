@@ -1,14 +1,28 @@
-// `tamp run --domain multi_clutter` through the binary: both planners' records with the
-// allocation, and the usage errors of what is not built yet.
+// `tamp run` / `tamp compare --domain multi_clutter` through the binary: both planners' records
+// with the allocation, a sweep's records equal to the single runs', and the usage errors.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
+#include "json_lines.h"
+#include "record_difference.h"
 
 namespace {
 
 using tamp::test::runTamp;
+
+// The record without its measurements, the robots' included (recordDifference compares nested
+// objects whole).
+nlohmann::json withoutMeasurements(nlohmann::json record) {
+  for (auto& robot : record.at("robots")) {
+    nlohmann::json kept = nlohmann::json::object();
+    for (const auto& [field, value] : robot.items())
+      if (!tamp::test::isMeasurement(field)) kept[field] = value;
+    robot = kept;
+  }
+  return record;
+}
 
 const std::string kRun = "run --domain multi_clutter --world symbolic --objects 8 --targets 2 ";
 
@@ -33,11 +47,54 @@ TEST(CliMultiClutter, BothPlannersWriteARecordWithTheAllocation) {
   }
 }
 
-TEST(CliMultiClutter, WhatIsNotBuiltIsAUsageError) {
-  const auto geometric = runTamp(
-      "run --domain multi_clutter --world geometric --objects 8 --targets 2 --planner idan");
-  EXPECT_EQ(geometric.exit_code, 2);
-  EXPECT_NE(geometric.err.find("--world symbolic only"), std::string::npos) << geometric.err;
+TEST(CliMultiClutter, CompareWritesTheRecordOfEachRunAsRunDoes) {
+  for (const bool isolate : {false, true}) {
+    const auto r =
+        runTamp(std::string("compare ") + (isolate ? "--isolate " : "") +
+                "--domain multi_clutter --world symbolic --objects 8,12 --targets 3 --seeds 2 "
+                "--planners idan,astar-ff+alloc --out -");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto records = tamp::test::parseJsonLines(r.out);
+    ASSERT_EQ(records.size(), 8u);  // 2 sizes x 2 seeds x 2 planners
+    std::size_t k = 0;
+    for (const std::size_t objects : {8, 12})
+      for (const int seed : {1, 2})
+        for (const std::string planner : {"idan", "astar-ff+alloc"}) {
+          const auto& record = records[k++];
+          EXPECT_EQ(record.at("objects"), objects);
+          EXPECT_EQ(record.at("seed"), seed);
+          EXPECT_EQ(record.at("planner"), planner);
+          EXPECT_EQ(record.at("targets"), 3);
+          EXPECT_EQ(record.at("allocation").at("tasks").size(), 3u);
+          const auto single = runTamp("run --domain multi_clutter --world symbolic --objects " +
+                                      std::to_string(objects) + " --targets 3 --seed " +
+                                      std::to_string(seed) + " --planner " + planner);
+          ASSERT_EQ(single.exit_code, 0) << single.err;
+          EXPECT_EQ(
+              tamp::test::recordDifference(withoutMeasurements(record),
+                                           withoutMeasurements(nlohmann::json::parse(single.out))),
+              "")
+              << planner << ", " << objects << " objects, seed " << seed
+              << (isolate ? ", isolated" : "");
+        }
+  }
+  const auto targets = runTamp(
+      "compare --domain multi_clutter --world symbolic --objects 4,8 --targets 5 --seeds 1 "
+      "--planners idan");
+  EXPECT_EQ(targets.exit_code, 2);
+  EXPECT_NE(targets.err.find("--targets 5: more than --objects 4"), std::string::npos)
+      << targets.err;
+}
+
+TEST(CliMultiClutter, BadRunsAreUsageErrors) {
+  const auto large = runTamp(
+      "run --domain multi_clutter --world geometric --objects 65 --targets 2 --planner idan");
+  EXPECT_EQ(large.exit_code, 2);
+  EXPECT_NE(large.err.find("at most 64 objects"), std::string::npos) << large.err;
+  const auto trace = runTamp(
+      "run --domain multi_clutter --world geometric --objects 8 --planner idan --trace t.json");
+  EXPECT_EQ(trace.exit_code, 2);
+  EXPECT_NE(trace.err.find("do not write traces yet"), std::string::npos) << trace.err;
   const auto encoding = runTamp(kRun + "--planner astar-ff@chain");
   EXPECT_EQ(encoding.exit_code, 2);
   EXPECT_NE(encoding.err.find("--planner astar-ff@chain"), std::string::npos) << encoding.err;

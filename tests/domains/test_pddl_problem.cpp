@@ -8,6 +8,7 @@
 
 #include "clutter_test_config.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/domains/pddl_problem.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 #include "tamp/pddl/pddl_error.h"
@@ -47,6 +48,28 @@ TEST(PddlProblem, ClutterInstancesDependOnTheSeedAndTheWorld) {
   // Only the target and its blocking set: fewer objects than the whole table.
   EXPECT_LT(writePddlProblem({"clutter", "counts", 24, 1, WorldKind::kSymbolic, true}).size(),
             one.size());
+}
+
+TEST(PddlProblem, MultiClutterIsTheFirstProblemOfTheJointRunOnTheSameSeed) {
+  for (const auto& [objects, seed] :
+       std::vector<std::pair<int, std::uint64_t>>{{6, 1}, {8, 2}, {64, 3}, {500, 4}}) {
+    multi_clutter::MultiClutterRunConfig config;
+    config.scene.objects = static_cast<std::size_t>(objects);
+    config.scene.seed = seed;
+    // The first problem is written before the limit is checked: a tiny limit ends the run there.
+    config.time_limit_s = 1e-9;
+    std::vector<std::string> problems;
+    config.problems_written = &problems;
+    multi_clutter::runMultiClutterPddl(multi_clutter::makeMultiClutterInstance(config), config,
+                                       *multi_clutter::parseMultiClutterPddlPlanner("gbfs-ff"));
+    ASSERT_FALSE(problems.empty()) << objects << " objects, seed " << seed;
+    const std::string written = writePddlProblem({"multi_clutter", "conditional", objects, seed});
+    EXPECT_EQ(written, problems.front()) << objects << " objects, seed " << seed;
+    EXPECT_NE(written, writePddlProblem({"multi_clutter", "conditional", objects, seed + 1}));
+  }
+  // One object: one target (the default two do not fit).
+  EXPECT_NE(writePddlProblem({"multi_clutter", "conditional", 1, 1}).find("(grasped o1)"),
+            std::string::npos);
 }
 
 TEST(PddlProblem, BadRequestsAreErrors) {

@@ -6,9 +6,9 @@
 
 namespace tamp::domains::multi_clutter {
 
-MultiClutterIdanInterface::MultiClutterIdanInterface(SymbolicMultiClutterWorld& world,
+MultiClutterIdanInterface::MultiClutterIdanInterface(MultiClutterWorld& world,
                                                      MultiClutterKnowledgeBase& kb,
-                                                     SymbolicMultiClutterMotionPlanner& planner,
+                                                     MultiClutterMotionPlanner& planner,
                                                      RobotId robot)
     : world_(world), kb_(kb), planner_(planner), robot_(robot) {}
 

@@ -81,7 +81,9 @@ std::string MultiClutterProblemWriter::writeProblem() {
   objects_.clear();
   for (std::size_t k = 0; k < read->ids.size(); ++k)
     objects_.emplace(pddl_writers::sceneObjectName(static_cast<int>(k)), read->ids[k]);
-  return pddl_writers::writeMultiClutterProblem(read->scene);
+  std::string text = pddl_writers::writeMultiClutterProblem(read->scene);
+  if (kept_) kept_->push_back(text);
+  return text;
 }
 
 bool MultiClutterProblemWriter::goalReached() const {
@@ -94,6 +96,12 @@ std::optional<ObjectId> MultiClutterProblemWriter::objectOf(std::string_view pdd
   const auto it = objects_.find(std::string(pddl_name));
   if (it == objects_.end()) return std::nullopt;
   return it->second;
+}
+
+std::string initialMultiClutterProblem(const MultiClutterInstance& instance) {
+  const MultiClutterKnowledgeBase kb(instance);
+  MultiClutterProblemWriter writer(kb);
+  return writer.writeProblem();
 }
 
 }  // namespace tamp::domains::multi_clutter

@@ -7,10 +7,12 @@
 
 #include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_motion_planner.h"
 #include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
 #include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
 #include "tamp/domains/multi_clutter/multi_clutter_problem_writer.h"
 #include "tamp/domains/multi_clutter/multi_clutter_trace.h"
+#include "tamp/domains/multi_clutter/symbolic_multi_clutter_world.h"
 #include "tamp/domains/observed_tmp_interface.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/task_decomposition.h"
@@ -64,12 +66,46 @@ PlannedAllocation planAllocation(const MultiClutterInstance& instance) {
   return p;
 }
 
+// The world and motion planner of the configuration's world kind.
+struct Backend {
+  // What the geometric world and planner refer to; declared first, destroyed last.
+  std::unique_ptr<GeometricMultiClutterScene> scene;
+  std::unique_ptr<std::vector<RobotMotionStats>> stats;
+  std::unique_ptr<MultiClutterWorld> world;
+  std::unique_ptr<MultiClutterMotionPlanner> motion;
+};
+
+Backend makeBackend(const MultiClutterInstance& instance, const MultiClutterRunConfig& config) {
+  Backend b;
+  if (config.world == WorldKind::kSymbolic) {
+    b.world = std::make_unique<SymbolicMultiClutterWorld>(instance, failureModel(config),
+                                                          instance.scene().seed);
+    b.motion = std::make_unique<SymbolicMultiClutterMotionPlanner>(instance.numRobots(),
+                                                                   config.candidates);
+    return b;
+  }
+  GeometricMultiClutterOptions geometry;
+  geometry.robots_dir = config.robots_dir;
+  b.scene = std::make_unique<GeometricMultiClutterScene>(
+      makeGeometricMultiClutterScene(instance.scene(), geometry));
+  b.stats = std::make_unique<std::vector<RobotMotionStats>>(instance.numRobots());
+  GeometricMultiClutterWorldOptions options;
+  options.time_limit = config.motion_time_limit_s;
+  options.deadline = config.deadline;
+  auto world = std::make_unique<GeometricMultiClutterWorld>(
+      instance, *b.scene, failureModel(config), instance.scene().seed, *b.stats, options);
+  b.motion =
+      std::make_unique<GeometricMultiClutterMotionPlanner>(*world, *b.stats, config.candidates);
+  b.world = std::move(world);
+  return b;
+}
+
 RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRunConfig& config,
                      const std::string& planner) {
   RunRecord r;
   r.domain = "multi_clutter";
   r.planner = planner;
-  r.world = WorldKind::kSymbolic;
+  r.world = config.world;
   r.objects = instance.numObjects();
   r.seed = instance.scene().seed;
   r.failures = config.failures;
@@ -80,7 +116,7 @@ RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRun
 }
 
 // The run's observer told every execution of `world`.
-void observe(SymbolicMultiClutterWorld& world, RunObserver* observer) {
+void observe(MultiClutterWorld& world, RunObserver* observer) {
   if (!observer) return;
   world.observeExecutions([&world, observer](const Primitive& p, bool succeeded) {
     observer->afterExecution(traceStepOf(world.state(), p, succeeded));
@@ -88,9 +124,10 @@ void observe(SymbolicMultiClutterWorld& world, RunObserver* observer) {
 }
 
 // The world's side of the figures, shared by both planners.
-void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance,
-               const SymbolicMultiClutterWorld& world,
-               const SymbolicMultiClutterMotionPlanner& motion, const Stopwatch& wall) {
+void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance, const Backend& backend,
+               const Stopwatch& wall) {
+  const MultiClutterWorld& world = *backend.world;
+  const MultiClutterMotionPlanner& motion = *backend.motion;
   const MultiClutterState& state = world.state();
   run.targets = instance.numTasks();
   run.retrieved_by.assign(instance.numTasks(), std::nullopt);
@@ -112,14 +149,22 @@ void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance,
     f.tp_time_s = f.tp_graph_s + f.tp_search_s + f.tp_grounding_s + f.kb_time_s;
   }
   RunRecord& rec = run.record;
-  rec.mp_time_s = motion.seconds();
-  rec.mp_attempts = motion.attempts();
+  rec.mp_time_s = motion.totalSeconds(instance.numRobots());
+  rec.mp_attempts = motion.totalAttempts(instance.numRobots());
   rec.executions = world.executions();
   rec.execution_failures = world.failures();
   rec.objects_rearranged = state.objectsRearranged();
   rec.peak_memory_mb = peakMemoryMb();
   rec.wall_time_s = wall.seconds();
   run.final_locations = state.locations();
+  if (const auto* g = dynamic_cast<const GeometricMultiClutterWorld*>(&world)) {
+    GeometricChecks& checks = run.geometric.emplace();
+    checks.robot_contacts = g->robotContacts();
+    checks.first_contact = g->firstRobotContact();
+    checks.lost = g->lost();
+    checks.grasps_without_way_in =
+        static_cast<const GeometricMultiClutterMotionPlanner&>(motion).graspsWithoutWayIn();
+  }
 }
 
 void useAllocation(MultiClutterRun& run, PlannedAllocation planned,
@@ -176,9 +221,10 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
   run.record.planner_options["depth_limit"] = std::to_string(config.depth_limit);
   const auto graph = idan::loadGraphSpec(config.graph_spec.empty() ? defaultMultiClutterGraphSpec()
                                                                    : config.graph_spec);
-  SymbolicMultiClutterWorld world(instance, failureModel(config), instance.scene().seed);
+  Backend backend = makeBackend(instance, config);
+  MultiClutterWorld& world = *backend.world;
+  MultiClutterMotionPlanner& motion = *backend.motion;
   observe(world, config.observer);
-  SymbolicMultiClutterMotionPlanner motion(instance.numRobots(), config.candidates);
   MultiClutterKnowledgeBase kb(instance);
   PlannedAllocation planned = planAllocation(instance);
   const double identification_s = planned.identification_s, allocation_s = planned.allocation_s;
@@ -247,7 +293,7 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
   }
   finishTaskPlanning(run.record);
   run.record.status = status;
-  finishRun(run, instance, world, motion, wall);
+  finishRun(run, instance, backend, wall);
   if (status == RunStatus::kSolved && !world.state().allTargetsGrasped())
     throw std::logic_error("multi_clutter: every network was solved but a target is on the table");
   return run;
@@ -262,11 +308,13 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   run.record.planner_options["search"] = planner.pddl.search;
   run.record.planner_options["heuristic"] = planner.pddl.heuristic;
   run.record.planner_options["allocation"] = planner.allocate ? "utility" : "search";
-  SymbolicMultiClutterWorld world(instance, failureModel(config), instance.scene().seed);
+  Backend backend = makeBackend(instance, config);
+  MultiClutterWorld& world = *backend.world;
+  MultiClutterMotionPlanner& motion = *backend.motion;
   observe(world, config.observer);
-  SymbolicMultiClutterMotionPlanner motion(instance.numRobots(), config.candidates);
   MultiClutterKnowledgeBase kb(instance);
   MultiClutterProblemWriter writer(kb);
+  writer.keepProblems(config.problems_written);
   MultiClutterActionBinding binding(writer, instance);
   pddl::PddlTampConfig loop;
   loop.solve = planner.pddl.solveConfig();
@@ -333,7 +381,7 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   rec.tp_grounding_s += allotting_s;
   if (!planner.allocate) rec.tp_grounding_s -= writer.knowledgeBaseSeconds();
   finishTaskPlanning(rec);
-  finishRun(run, instance, world, motion, wall);
+  finishRun(run, instance, backend, wall);
   if (rec.status == RunStatus::kSolved && !world.state().allTargetsGrasped())
     throw std::logic_error("multi_clutter: the PDDL loop ended solved with a target on the table");
   return run;
@@ -405,6 +453,16 @@ void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
     robots.push_back(e);
   }
   j["robots"] = robots;
+  if (run.geometric) {
+    nlohmann::ordered_json g;
+    g["robot_contacts"] = run.geometric->robot_contacts;
+    g["first_contact"] = run.geometric->first_contact.empty()
+                             ? nlohmann::ordered_json(nullptr)
+                             : nlohmann::ordered_json(run.geometric->first_contact);
+    g["objects_lost"] = run.geometric->lost;
+    g["grasps_without_way_in"] = run.geometric->grasps_without_way_in;
+    j["geometric_checks"] = g;
+  }
   out << j.dump() << '\n';
 }
 

@@ -7,7 +7,6 @@
 #include "tamp/common/stopwatch.h"
 
 namespace tamp::domains::multi_clutter {
-namespace {
 
 clutter::PrimitiveKind failureKind(Primitive::Kind kind) {
   switch (kind) {
@@ -21,36 +20,44 @@ clutter::PrimitiveKind failureKind(Primitive::Kind kind) {
   return clutter::PrimitiveKind::kGrasp;
 }
 
-}  // namespace
+std::size_t MultiClutterWorld::executions() const {
+  return std::accumulate(executions_.begin(), executions_.end(), std::size_t{0});
+}
+std::size_t MultiClutterWorld::failures() const {
+  return std::accumulate(failed_.begin(), failed_.end(), std::size_t{0});
+}
+
+void MultiClutterWorld::executed(const Primitive& p, bool succeeded) {
+  ++executions_[p.robot];
+  if (!succeeded) ++failed_[p.robot];
+  if (observer_) observer_(p, succeeded);
+}
+
+std::size_t MultiClutterMotionPlanner::totalAttempts(std::size_t robots) const {
+  std::size_t total = 0;
+  for (RobotId r = 0; r < robots; ++r) total += attempts(r);
+  return total;
+}
+double MultiClutterMotionPlanner::totalSeconds(std::size_t robots) const {
+  double total = 0;
+  for (RobotId r = 0; r < robots; ++r) total += seconds(r);
+  return total;
+}
 
 SymbolicMultiClutterWorld::SymbolicMultiClutterWorld(const MultiClutterInstance& instance,
                                                      clutter::FailureModel failures,
                                                      std::uint64_t seed)
-    : state_(instance),
-      failures_(failures, seed),
-      executions_(instance.numRobots(), 0),
-      failed_(instance.numRobots(), 0) {}
+    : MultiClutterWorld(instance.numRobots()), state_(instance), failures_(failures, seed) {}
 
 bool SymbolicMultiClutterWorld::execute(const Primitive& p) {
   if (!state_.applicable(p))
     throw std::logic_error(std::string("multi_clutter world: ") + toString(p.kind) + " of " +
                            state_.instance().scene().objects.at(p.object).name + " by robot " +
                            std::to_string(p.robot + 1) + " is not applicable");
-  ++executions_[p.robot];
   const bool succeeded = !failures_.nextFails(failureKind(p.kind), p.object);
-  if (succeeded)
-    state_.apply(p);
-  else
-    ++failed_[p.robot];
-  if (observer_) observer_(p, succeeded);
+  if (succeeded) state_.apply(p);
+  executed(p, succeeded);
   return succeeded;
-}
-
-std::size_t SymbolicMultiClutterWorld::executions() const {
-  return std::accumulate(executions_.begin(), executions_.end(), std::size_t{0});
-}
-std::size_t SymbolicMultiClutterWorld::failures() const {
-  return std::accumulate(failed_.begin(), failed_.end(), std::size_t{0});
 }
 
 SymbolicMultiClutterMotionPlanner::SymbolicMultiClutterMotionPlanner(std::size_t robots,
@@ -69,13 +76,6 @@ int SymbolicMultiClutterMotionPlanner::simulate(const std::vector<Primitive>& pl
     if (!ok) return 0;
   }
   return candidates_;
-}
-
-std::size_t SymbolicMultiClutterMotionPlanner::attempts() const {
-  return std::accumulate(attempts_.begin(), attempts_.end(), std::size_t{0});
-}
-double SymbolicMultiClutterMotionPlanner::seconds() const {
-  return std::accumulate(seconds_.begin(), seconds_.end(), 0.0);
 }
 
 }  // namespace tamp::domains::multi_clutter

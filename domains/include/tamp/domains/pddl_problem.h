@@ -4,7 +4,8 @@
 // benchmarks solve. A clutter problem is the first one a clutter run's PDDL loop writes on the
 // instance `tamp run --seed S --objects N` generates (clutter::initialPddlProblem): one instance
 // per seed, whichever command made it. A kitchen problem is likewise the first one the kitchen
-// PDDL loop writes for `--diners N --seed S`.
+// PDDL loop writes for `--diners N --seed S`, and a multi_clutter problem the first one the joint
+// PDDL loop writes for `--objects N --seed S` with the default --targets 2 (N on one object).
 #include <cstdint>
 #include <string>
 

@@ -9,14 +9,15 @@
 #include <vector>
 
 #include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
+#include "tamp/domains/multi_clutter/multi_clutter_world.h"
 #include "tamp/idan/tmp_interface.h"
 
 namespace tamp::domains::multi_clutter {
 
 class MultiClutterIdanInterface final : public idan::TmpInterface {
  public:
-  MultiClutterIdanInterface(SymbolicMultiClutterWorld& world, MultiClutterKnowledgeBase& kb,
-                            SymbolicMultiClutterMotionPlanner& planner, RobotId robot);
+  MultiClutterIdanInterface(MultiClutterWorld& world, MultiClutterKnowledgeBase& kb,
+                            MultiClutterMotionPlanner& planner, RobotId robot);
 
   /// The task the robot works on next (it takes one only after finishing the current one).
   void setTarget(ObjectId target) { target_ = target; }
@@ -28,9 +29,9 @@ class MultiClutterIdanInterface final : public idan::TmpInterface {
  private:
   std::optional<std::vector<Primitive>> ground(const idan::HyperArc& arc) const;
 
-  SymbolicMultiClutterWorld& world_;
+  MultiClutterWorld& world_;
   MultiClutterKnowledgeBase& kb_;
-  SymbolicMultiClutterMotionPlanner& planner_;
+  MultiClutterMotionPlanner& planner_;
   RobotId robot_;
   ObjectId target_ = 0;
   double grounding_seconds_ = 0.0;

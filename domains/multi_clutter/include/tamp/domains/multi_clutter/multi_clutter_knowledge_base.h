@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "tamp/domains/multi_clutter/multi_clutter_state.h"
-#include "tamp/domains/multi_clutter/symbolic_multi_clutter_world.h"
+#include "tamp/domains/multi_clutter/multi_clutter_world.h"
 
 namespace tamp::domains::multi_clutter {
 

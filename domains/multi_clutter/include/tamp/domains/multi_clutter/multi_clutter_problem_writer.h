@@ -36,6 +36,8 @@ class MultiClutterProblemWriter final : public pddl::TampProblemWriter {
 
   /// The object behind a PDDL object name of the last problem written.
   std::optional<ObjectId> objectOf(std::string_view pddl_name) const;
+  /// Appends every problem written from now on to `problems` (null: none).
+  void keepProblems(std::vector<std::string>* problems) { kept_ = problems; }
 
  private:
   const MultiClutterKnowledgeBase& kb_;
@@ -44,6 +46,11 @@ class MultiClutterProblemWriter final : public pddl::TampProblemWriter {
   std::vector<ObjectId> targets_;
   double kb_seconds_ = 0.0;
   std::unordered_map<std::string, ObjectId> objects_;  // of the last problem written
+  std::vector<std::string>* kept_ = nullptr;
 };
+
+/// The first problem a PDDL run's joint loop writes on `instance` (what `tamp pddl-write
+/// multi_clutter` writes): every object on the table, both robots free, every target the goal.
+std::string initialMultiClutterProblem(const MultiClutterInstance& instance);
 
 }  // namespace tamp::domains::multi_clutter

@@ -1,13 +1,14 @@
 #pragma once
-// One run of a planner on a multi_clutter instance (symbolic world), with its allocation and
+// One run of a planner on a multi_clutter instance, in the symbolic world or the geometric one
+// (geometric_multi_clutter_world.h: two Pandas in Bullet, OMPL), with its allocation and
 // per-robot figures beside the usual RunRecord (docs/run_records.md, "multi_clutter").
 //
 // TMP-IDAN (paper 5.2): the targets are allotted by the utility of task_allocator.h over the
 // obstacle sets O_{r,t}, decomposed into pick-and-place sub-tasks (task_decomposition.h), and
 // each robot runs idan's runTmpIdan with its own graph network on one task at a time, taking its
-// next task only after finishing the current one. Execution in the symbolic world is sequential,
-// in allocation order (the order the inter-robot double counting assumes): the symbolic world has
-// no time and no robot-robot collisions, so only who removes a shared object depends on it.
+// next task only after finishing the current one. Execution is sequential, in allocation order
+// (the order the inter-robot double counting assumes), one robot moving at a time; in the
+// geometric world each robot plans around the other as it stands.
 //
 // PDDL: baseline_pddl's runPddlTamp, either on the joint two-robot problem (allocation emerges
 // from the search; the record's allocation says who retrieved what), or, `+alloc`, allotting with
@@ -26,12 +27,16 @@
 #include "tamp/domains/multi_clutter/multi_clutter_state.h"
 #include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
+#include "tamp/domains/world_kind.h"
 #include "tamp/idan/task_allocator.h"
 
 namespace tamp::domains::multi_clutter {
 
 struct MultiClutterRunConfig {
   MultiClutterSceneOptions scene;
+  WorldKind world = WorldKind::kSymbolic;
+  std::string robots_dir;            ///< geometric: folder with panda.urdf; empty: the project's
+  double motion_time_limit_s = 1.0;  ///< geometric: s per OMPL attempt
   bool failures = false;
   clutter::FailureModel failure_model = clutter::FailureModel::experiments();
   int candidates = 2;                ///< candidate motions per transition
@@ -44,6 +49,8 @@ struct MultiClutterRunConfig {
   std::size_t memory_bytes = 0;
   /// Told the run's events (run traces), the networks named "robot: target"; null: none.
   RunObserver* observer = nullptr;
+  /// PDDL runs: every problem text the loop writes is appended here; null: none.
+  std::vector<std::string>* problems_written = nullptr;
 };
 
 /// A PDDL planner name for multi_clutter: a clutter PDDL planner name without encoding or `+rel`
@@ -68,8 +75,17 @@ struct RobotFigures {
   std::size_t subtasks_planned = 0;  ///< sub-tasks of its tasks' decomposition
 };
 
+/// What the geometric world checked in the simulator during a run.
+struct GeometricChecks {
+  std::size_t robot_contacts = 0;         ///< robot states at which the two robots touched
+  std::string first_contact;              ///< the first such pair, "link touches link"
+  std::vector<std::string> lost;          ///< objects not where the state has them at some point
+  std::size_t grasps_without_way_in = 0;  ///< in-the-loop grasp queries without one
+};
+
 struct MultiClutterRun {
   RunRecord record;
+  std::optional<GeometricChecks> geometric;  ///< geometric world only
   std::size_t targets = 0;
   /// The utility allocation (TMP-IDAN and +alloc); nothing for the joint PDDL problem.
   std::optional<idan::Allocation> allocation;
@@ -91,8 +107,8 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
                                     const MultiClutterRunConfig& config,
                                     const MultiClutterPddlPlanner& planner);
 
-/// The record as one JSON line: every RunRecord column, then `targets`, `allocation` and
-/// `robots` (docs/run_records.md).
+/// The record as one JSON line: every RunRecord column, then `targets`, `allocation`, `robots`
+/// and, geometric world, `geometric_checks` (docs/run_records.md).
 void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
                    const MultiClutterInstance& instance);
 

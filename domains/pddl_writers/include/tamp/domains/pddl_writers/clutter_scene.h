@@ -3,9 +3,8 @@
 // which (per viewpoint), which arm or robot reaches which object, which objects are too large to
 // grasp, and the targets. The clutter domain's problem writer fills one from its knowledge base at
 // every replan, so the PDDL baseline plans on the instance TMP-IDAN runs on (and `tamp pddl-write
-// clutter` writes the first of those problems: tamp/domains/pddl_problem.h);
-// randomMultiClutterScene draws the multi_clutter scene `tamp pddl-write multi_clutter` writes (the
-// domain's runs write theirs from its world's knowledge base instead: docs/multi_clutter.md).
+// clutter` writes the first of those problems: tamp/domains/pddl_problem.h); the multi_clutter
+// writer fills one per robot (viewpoint) likewise.
 #include <utility>
 #include <vector>
 
@@ -27,8 +26,5 @@ struct ClutterScene {
   /// Number of blockers of each object seen from `viewpoint`.
   std::vector<int> blockerCounts(int viewpoint) const;
 };
-
-/// Two robots on opposite edges (y = 0 and y = 1), max(2, objects / 16) random small targets.
-ClutterScene randomMultiClutterScene(int objects, unsigned seed);
 
 }  // namespace tamp::domains::pddl_writers

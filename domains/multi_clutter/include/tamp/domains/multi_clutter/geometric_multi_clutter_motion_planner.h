@@ -1,0 +1,40 @@
+#pragma once
+// The in-the-loop simulation of the geometric multi_clutter world (Workflow 1): a transition's
+// primitives must apply in order on the state (the blocking relation), and its first grasp must
+// have a geometric way in, in the simulator's scene now (the other robot where it stands, with
+// what it holds): a side grasp whose IK solution touches nothing but the object and a pre-grasp
+// in the same IK branch clear of everything, the stages of the pick skill before its OMPL query
+// (pick.h). The OMPL motions themselves are planned when the world executes the primitives, and
+// counted there. One query per primitive: `candidates` attempts when it passes, one when not.
+
+#include <cstdint>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
+
+namespace tamp::domains::multi_clutter {
+
+class GeometricMultiClutterMotionPlanner final : public MultiClutterMotionPlanner {
+ public:
+  /// `world` must outlive the planner; `stats` are the world's (by robot).
+  GeometricMultiClutterMotionPlanner(const GeometricMultiClutterWorld& world,
+                                     std::vector<RobotMotionStats>& stats, int candidates = 2);
+  int simulate(const std::vector<Primitive>& plan, const MultiClutterState& state) override;
+  std::size_t attempts(RobotId r) const override { return stats_[r].attempts; }
+  double seconds(RobotId r) const override { return stats_[r].seconds; }
+  /// In-the-loop grasp queries that found no way in.
+  std::size_t graspsWithoutWayIn() const { return no_way_in_; }
+
+ private:
+  bool hasWayIn(const Primitive& p);
+
+  const GeometricMultiClutterWorld& world_;
+  std::vector<RobotMotionStats>& stats_;
+  int candidates_;
+  std::map<std::pair<ObjectId, RobotId>, std::uint64_t> queries_;  // n-th query per key
+  std::size_t no_way_in_ = 0;
+};
+
+}  // namespace tamp::domains::multi_clutter

@@ -1,0 +1,107 @@
+#pragma once
+// The `geometric` multi_clutter world: two Panda arms and the cylinders in geometry's Bullet
+// Simulator (geometric_multi_clutter_scene.h), each primitive carried out by geometry's skills,
+// one robot moving at a time; the MultiClutterState the loops read follows the simulator.
+//
+// Primitives (robot r):
+// - grasp: the pick skill (side grasps, OMPL to a pre-grasp, straight approach, grasp, lift),
+//   then OMPL, the object in hand and upright, to r's carry point (above its side of the table,
+//   out of the other robot's way). A pick that fails goes back to r's home configuration.
+// - store: the place skill into r's safe space, then the retreat skill home;
+// - retrieve: the same into r's retrieval table: the target has left the workspace.
+// Every motion is planned for r's arm alone in the team model, so the other robot, at its
+// configuration and with what it holds, is an obstacle of it (robot_library.h, loadRobotTeam).
+// After every state a path brings the robots to, the world checks in the simulator that the two
+// robots do not touch (geometry's agentContacts); after every execution, that every object is
+// where the state says: on the table, in r's gripper, on r's safe space or retrieval table
+// (lost() lists those that are not: fallen, knocked off, dropped elsewhere).
+// Failures: the clutter model's seeded draw per execution (symbolic_multi_clutter_world.h's
+// failureKind): a failed grasp closes on nothing, a failed store or retrieval keeps the object
+// in hand.
+//
+// Not thread safe (one simulator).
+
+#include <map>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tamp/common/deadline.h"
+#include "tamp/domains/clutter/clutter_failures.h"
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
+#include "tamp/domains/multi_clutter/multi_clutter_world.h"
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/skill_result.h"
+
+namespace tamp::domains::multi_clutter {
+
+/// Motion-planning figures of one robot: the world's planning inside executions and the motion
+/// planner's in-the-loop queries.
+struct RobotMotionStats {
+  double seconds = 0.0;
+  std::size_t attempts = 0;
+  void count(const geometry::ActionResult& r) {
+    seconds += r.planning_time;
+    attempts += static_cast<std::size_t>(r.plan_attempts);
+  }
+};
+
+/// The skills plan with geometry's default OMPL planner (RRTConnect).
+struct GeometricMultiClutterWorldOptions {
+  double time_limit = 1.0;  ///< s per OMPL attempt (the paper's 1 s)
+  int attempts = 3;         ///< OMPL attempts per goal
+  Deadline deadline;        ///< no OMPL attempt runs past it
+};
+
+class GeometricMultiClutterWorld final : public MultiClutterWorld {
+ public:
+  /// `instance` and `scene` must outlive the world; `stats` (by robot) collects planning figures.
+  GeometricMultiClutterWorld(const MultiClutterInstance& instance,
+                             const GeometricMultiClutterScene& scene,
+                             const clutter::FailureModel& failures, std::uint64_t seed,
+                             std::vector<RobotMotionStats>& stats,
+                             GeometricMultiClutterWorldOptions options = {});
+  ~GeometricMultiClutterWorld() override;
+
+  bool execute(const Primitive& p) override;
+  const MultiClutterState& state() const override { return state_; }
+
+  const geometry::Simulator& simulator() const { return *sim_; }
+  const GeometricMultiClutterScene& scene() const { return scene_; }
+  const GeometricMultiClutterWorldOptions& options() const { return options_; }
+  /// The robots and the scene now, as the world's (exact) perception reads them.
+  geometry::PlanningContext context() const;
+  /// States at which the two robots touched (none in a run that works), with the first pair.
+  std::size_t robotContacts() const { return robot_contacts_; }
+  const std::string& firstRobotContact() const { return first_contact_; }
+  /// Objects that are not where the state says (see the header), in the order found.
+  const std::vector<std::string>& lost() const { return lost_; }
+
+ private:
+  bool pick(RobotId r, ObjectId o, bool fail);
+  bool place(RobotId r, const geometry::Region& region, bool fail);
+  /// OMPL to r's carry point when it holds an object, else to its home configuration; false
+  /// when no plan was found (it stays where it is).
+  bool goHome(RobotId r);
+  void checkRobotContacts(const geometry::Simulator& sim);
+  void checkAccounting();
+  geometry::MotionOptions motion(bool allow_start_contacts) const;
+  /// A seed of this execution's stream `name` (its n-th draw).
+  std::uint64_t nextSeed(const char* name);
+
+  const MultiClutterInstance& instance_;
+  const GeometricMultiClutterScene& scene_;
+  GeometricMultiClutterWorldOptions options_;
+  std::vector<RobotMotionStats>& stats_;
+  MultiClutterState state_;
+  clutter::FailureDraws draws_;
+  std::unique_ptr<geometry::Simulator> sim_;
+  std::map<std::pair<Primitive::Kind, ObjectId>, std::uint64_t> executions_of_;
+  std::uint64_t exec_key_ = 0, exec_draws_ = 0;
+  std::size_t robot_contacts_ = 0;
+  std::string first_contact_;
+  std::vector<std::string> lost_;
+};
+
+}  // namespace tamp::domains::multi_clutter

@@ -1,0 +1,65 @@
+#pragma once
+// What the multi_clutter loops need of a world and of a motion planner, so that TMP-IDAN and the
+// PDDL loop run on the symbolic world (symbolic_multi_clutter_world.h) and on the geometric one
+// (geometric_multi_clutter_world.h) alike. Figures are kept per robot.
+//
+// MultiClutterWorld: the ground truth that executes primitives (possibly failing) and reports
+// where every object is. MultiClutterMotionPlanner: the in-the-loop simulation of Workflow 1,
+// answering how many candidate motions realise a sequence of primitives from a state (0: none).
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "tamp/domains/multi_clutter/multi_clutter_state.h"
+
+namespace tamp::domains::multi_clutter {
+
+class MultiClutterWorld {
+ public:
+  explicit MultiClutterWorld(std::size_t robots) : executions_(robots, 0), failed_(robots, 0) {}
+  virtual ~MultiClutterWorld() = default;
+
+  /// Executes `p`: true when it succeeded, false when it failed (the state is unchanged).
+  /// Throws std::logic_error when `p` is not applicable: a planner bug.
+  virtual bool execute(const Primitive& p) = 0;
+  virtual const MultiClutterState& state() const = 0;
+  /// Called after every execution with the primitive and whether it succeeded (run traces);
+  /// empty: none.
+  void observeExecutions(std::function<void(const Primitive&, bool)> observer) {
+    observer_ = std::move(observer);
+  }
+  std::size_t executions(RobotId r) const { return executions_[r]; }
+  std::size_t failures(RobotId r) const { return failed_[r]; }
+  std::size_t executions() const;
+  std::size_t failures() const;
+
+ protected:
+  /// Counts one execution of `p` and tells the observer.
+  void executed(const Primitive& p, bool succeeded);
+
+ private:
+  std::vector<std::size_t> executions_, failed_;  // by robot
+  std::function<void(const Primitive&, bool)> observer_;
+};
+
+/// What the motion level can tell the knowledge base about a primitive without motion: nothing
+/// it could learn (the loops' feasibility is the blocking relation they already read).
+struct NoObstruction {};
+
+class MultiClutterMotionPlanner {
+ public:
+  virtual ~MultiClutterMotionPlanner() = default;
+  /// Candidate motions for `plan` from `state`, 0 when some primitive has none.
+  virtual int simulate(const std::vector<Primitive>& plan, const MultiClutterState& state) = 0;
+  std::optional<NoObstruction> lastObstruction() const { return std::nullopt; }
+  /// Motion queries and their seconds of robot `r` (the geometric world's include the planning
+  /// inside its executions).
+  virtual std::size_t attempts(RobotId r) const = 0;
+  virtual double seconds(RobotId r) const = 0;
+  std::size_t totalAttempts(std::size_t robots) const;
+  double totalSeconds(std::size_t robots) const;
+};
+
+}  // namespace tamp::domains::multi_clutter

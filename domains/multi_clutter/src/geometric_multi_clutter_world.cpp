@@ -1,0 +1,218 @@
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string_view>
+
+#include "tamp/domains/multi_clutter/symbolic_multi_clutter_world.h"
+#include "tamp/geometry/planning/agent_contacts.h"
+#include "tamp/geometry/planning/motion_planner.h"
+#include "tamp/geometry/planning/plan_attempts.h"
+#include "tamp/geometry/planning/seed_stream.h"
+#include "tamp/geometry/skills/pick.h"
+#include "tamp/geometry/skills/place.h"
+#include "tamp/geometry/skills/retreat.h"
+
+namespace tamp::domains::multi_clutter {
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+// Where a robot carries what it picked, in its base frame: in front of it, above everything on
+// the table, clear of the other robot's side.
+const Eigen::Vector3d kCarryPoint(0.30, 0.0, 0.40);
+
+// FNV-1a: a seed stream's name as a key that is the same on every standard library.
+std::uint64_t nameKey(std::string_view name) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const char c : name) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+GeometricMultiClutterWorld::GeometricMultiClutterWorld(const MultiClutterInstance& instance,
+                                                       const GeometricMultiClutterScene& scene,
+                                                       const clutter::FailureModel& failures,
+                                                       std::uint64_t seed,
+                                                       std::vector<RobotMotionStats>& stats,
+                                                       GeometricMultiClutterWorldOptions options)
+    : MultiClutterWorld(instance.numRobots()),
+      instance_(instance),
+      scene_(scene),
+      options_(options),
+      stats_(stats),
+      state_(instance),
+      draws_(failures, seed),
+      sim_(std::make_unique<tg::Simulator>(scene.robot, Eigen::Isometry3d::Identity(), scene.scene,
+                                           scene.home)) {
+  stats_.resize(instance.numRobots());
+  sim_->settle();
+  sim_->observeWaypoints([this](const tg::Simulator& sim) { checkRobotContacts(sim); });
+}
+
+GeometricMultiClutterWorld::~GeometricMultiClutterWorld() = default;
+
+tg::PlanningContext GeometricMultiClutterWorld::context() const {
+  return tg::PlanningContext::observe(*sim_);
+}
+
+tg::MotionOptions GeometricMultiClutterWorld::motion(bool allow_start_contacts) const {
+  tg::MotionOptions m;
+  m.attempts = options_.attempts;
+  m.time_limit = options_.time_limit;
+  m.deadline = options_.deadline;
+  m.allow_start_contacts = allow_start_contacts;
+  return m;
+}
+
+std::uint64_t GeometricMultiClutterWorld::nextSeed(const char* name) {
+  // A function of (run seed, kind, object, n-th execution of them) and the draw's place in the
+  // execution: two planners executing the same primitive at the same point meet the same motions.
+  return tg::SeedStream::mix({exec_key_, nameKey(name), exec_draws_++});
+}
+
+void GeometricMultiClutterWorld::checkRobotContacts(const tg::Simulator& sim) {
+  const tg::PlanningContext now = tg::PlanningContext::observe(sim);
+  const auto& robots = instance_.scene().robots;
+  for (std::size_t a = 0; a < robots.size(); ++a)
+    for (std::size_t b = a + 1; b < robots.size(); ++b) {
+      const auto pairs =
+          tg::agentContacts(now, now.agent(robots[a].name), now.agent(robots[b].name));
+      if (pairs.empty()) continue;
+      if (robot_contacts_++ == 0)
+        first_contact_ = pairs.front().first + " touches " + pairs.front().second;
+    }
+}
+
+void GeometricMultiClutterWorld::checkAccounting() {
+  const std::vector<tg::ObjectState> objects = sim_->objectStates();
+  const auto& robots = instance_.scene().robots;
+  for (ObjectId o = 0; o < objects.size(); ++o) {
+    const tg::ObjectState& s = objects[o];
+    const Location l = state_.location(o);
+    bool where = false;
+    switch (l.kind) {
+      case Location::Kind::kTable:
+        where = s.location == tg::ObjectLocation::OnFixedBody && s.support == "table";
+        break;
+      case Location::Kind::kHand:
+        where = s.location == tg::ObjectLocation::InGripper && s.support == robots[l.robot].name;
+        break;
+      case Location::Kind::kSafeSpace:
+        where = s.location == tg::ObjectLocation::OnFixedBody &&
+                s.support == scene_.safe_space[l.robot].name;
+        break;
+      case Location::Kind::kRetrieved:
+        where = s.location == tg::ObjectLocation::OnFixedBody &&
+                s.support == scene_.retrieval[l.robot].name;
+        break;
+    }
+    if (!where && std::find(lost_.begin(), lost_.end(), s.name) == lost_.end())
+      lost_.push_back(s.name);
+  }
+}
+
+bool GeometricMultiClutterWorld::goHome(RobotId r) {
+  const std::string& agent = instance_.scene().robots[r].name;
+  const tg::PlanningContext now = context();
+  const tg::Agent& a = now.agent(agent);
+  tg::PlanRequest req;
+  req.agent = agent;
+  req.start = now.state;
+  if (now.heldBy(agent)) {
+    // With an object: the home configuration's hand points down and would turn a side-grasped
+    // cylinder on its side. The tool goes, turned about the vertical only (the object stays
+    // upright), to the carry point above the robot's side of the table.
+    const Eigen::Isometry3d tool = now.toolPose(a, now.state);
+    const Eigen::Isometry3d base = now.chainBase(a);
+    for (const double yaw : {0.0, -0.5, 0.5, -1.0, 1.0}) {
+      Eigen::Isometry3d goal = tool;
+      goal.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * tool.linear();
+      goal.translation() = base * kCarryPoint;
+      req.goal_poses.push_back(goal);
+    }
+  } else {
+    req.goal_joints = tg::jointsOf(a, scene_.home);
+    if ((tg::jointsOf(a, now.state) - req.goal_joints).norm() < 1e-6) return true;
+  }
+  auto checker = now.checker(motion(true).world());
+  tg::MotionPlanner planner(now.robot, now.robot_base, *checker);
+  req.time_limit = options_.time_limit;
+  req.deadline = options_.deadline;
+  tg::ActionResult counted;
+  tg::AttemptOptions attempts;
+  attempts.attempts = options_.attempts;
+  attempts.after = [&](const tg::PlanResult& res) { counted.count(res); };
+  const tg::AttemptsOutcome planned = tg::planWithAttempts(
+      planner, req, [&] { return nextSeed("home"); }, attempts);
+  stats_[r].count(counted);
+  if (!planned.ok()) return false;
+  sim_->executePath(planned.result.path);
+  return true;
+}
+
+bool GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
+  const std::string& agent = instance_.scene().robots[r].name;
+  const std::string& name = instance_.scene().objects[o].name;
+  tg::PickOptions options;
+  options.motion = motion(false);
+  options.grasp = scene_.grasp;
+  std::mt19937_64 rng(nextSeed("pick-grasps"));
+  const tg::ActionResult res = tg::pick(
+      *sim_, agent, name, options, rng, [&] { return nextSeed("pick"); }, [fail] { return fail; });
+  stats_[r].count(res);
+  const bool ok = res.ok() && sim_->held(agent) == name;
+  // Holding it or not, the arm leaves the table for the other robot.
+  goHome(r);
+  return ok;
+}
+
+bool GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
+  const std::string& agent = instance_.scene().robots[r].name;
+  tg::PlaceOptions options;
+  options.motion = motion(true);
+  std::mt19937_64 rng(nextSeed("place-spots"));
+  const tg::ActionResult res = tg::place(
+      *sim_, agent, region, options, rng, [&] { return nextSeed("place"); }, fail);
+  stats_[r].count(res);
+  if (!res.ok()) return false;
+  tg::RetreatOptions retreat;
+  retreat.motion = motion(true);
+  std::mt19937_64 retreat_rng(nextSeed("retreat-ik"));
+  stats_[r].count(tg::retreat(
+      *sim_, agent, retreat, retreat_rng, [&] { return nextSeed("retreat"); }, scene_.home));
+  return true;
+}
+
+bool GeometricMultiClutterWorld::execute(const Primitive& p) {
+  if (!state_.applicable(p))
+    throw std::logic_error(std::string("geometric multi_clutter world: ") + toString(p.kind) +
+                           " of " + instance_.scene().objects.at(p.object).name + " by " +
+                           instance_.scene().robots.at(p.robot).name + " is not applicable");
+  const std::uint64_t n = executions_of_[{p.kind, p.object}]++;
+  exec_key_ = tg::SeedStream::mix(
+      {instance_.scene().seed, static_cast<std::uint64_t>(p.kind), p.object, n});
+  exec_draws_ = 0;
+  // One draw per execution, whatever happens in it (clutter_failures.h).
+  const bool fail = draws_.nextFails(failureKind(p.kind), p.object);
+  bool ok = false;
+  switch (p.kind) {
+    case Primitive::Kind::kGrasp:
+      ok = pick(p.robot, p.object, fail);
+      break;
+    case Primitive::Kind::kStore:
+      ok = place(p.robot, scene_.safe_space[p.robot], fail);
+      break;
+    case Primitive::Kind::kRetrieve:
+      ok = place(p.robot, scene_.retrieval[p.robot], fail);
+      break;
+  }
+  if (ok) state_.apply(p);
+  checkAccounting();
+  executed(p, ok);
+  return ok;
+}
+
+}  // namespace tamp::domains::multi_clutter

@@ -1,0 +1,153 @@
+// The geometric multi_clutter world: two Pandas in one Bullet world around the table. The scene
+// and the robot team as built; the world's checks (robots never touching, every object where the
+// state says) after every motion; both planners end to end at 8 objects and 2 targets, each
+// target retrieved by the robot it was allotted, every object accounted for.
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <set>
+
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_motion_planner.h"
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+#include "tamp/geometry/planning/agent_contacts.h"
+
+namespace tamp::domains::multi_clutter {
+namespace {
+
+namespace tg = tamp::geometry;
+
+MultiClutterRunConfig geometricConfig(std::uint64_t seed) {
+  MultiClutterRunConfig c;
+  c.scene.objects = 8;
+  c.scene.targets = 2;
+  c.scene.seed = seed;
+  c.world = WorldKind::kGeometric;
+  c.time_limit_s = 60;
+  return c;
+}
+
+// Where the run's final locations put every object: every target retrieved by the robot it was
+// allotted (the joint PDDL problem: the one that took it), or still in its hand when it was the
+// PDDL loop's last goal (a goal is a target grasped), every re-arranged object stored or still in
+// the hand that took it, and the simulator agreeing (nothing lost) with the robots never touching.
+void expectAccounted(const MultiClutterRun& run, const MultiClutterInstance& instance) {
+  ASSERT_TRUE(run.geometric.has_value());
+  EXPECT_EQ(run.geometric->robot_contacts, 0u) << run.geometric->first_contact;
+  EXPECT_TRUE(run.geometric->lost.empty()) << run.geometric->lost.front();
+  ASSERT_EQ(run.final_locations.size(), instance.numObjects());
+  for (std::size_t t = 0; t < instance.numTasks(); ++t) {
+    const Location l = run.final_locations[instance.target(t)];
+    EXPECT_TRUE(l.kind == Location::Kind::kRetrieved || l.kind == Location::Kind::kHand)
+        << "target " << t;
+    if (l.kind == Location::Kind::kTable) continue;
+    ASSERT_TRUE(run.retrieved_by[t].has_value());
+    EXPECT_EQ(*run.retrieved_by[t], l.robot);
+  }
+  if (run.allocation) {
+    for (const idan::AllocationStep& s : run.allocation->steps) {
+      EXPECT_EQ(run.retrieved_by[s.task], static_cast<RobotId>(s.robot)) << "task " << s.task;
+    }
+  }
+  std::size_t off_the_table = 0;  // re-arranged: stored, or still in the hand that took it
+  for (ObjectId o = 0; o < instance.numObjects(); ++o) {
+    const Location l = run.final_locations[o];
+    if (instance.isTarget(o)) continue;
+    if (l.kind != Location::Kind::kTable) ++off_the_table;
+    EXPECT_NE(l.kind, Location::Kind::kRetrieved) << "only targets are retrieved";
+  }
+  EXPECT_EQ(off_the_table, run.record.objects_rearranged);
+}
+
+TEST(GeometricMultiClutterScene, TwoPandasFacingTheTableClearOfEachOther) {
+  const MultiClutterInstance instance = makeMultiClutterInstance(geometricConfig(1));
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  ASSERT_EQ(g.robot->agents().size(), 2u);
+  EXPECT_EQ(g.robot->variableCount(), 2 * 9);  // 7 joints and 2 fingers each
+  const tg::PlanningContext start = startContext(g);
+  const tg::Agent& r1 = start.agent("robot1");
+  const tg::Agent& r2 = start.agent("robot2");
+  EXPECT_TRUE(tg::agentContacts(start, r1, r2).empty());
+  EXPECT_TRUE(start.checker()->isValid(start.state));
+  // Each base where the scene has it, turned to the table's centre.
+  for (const auto& [agent, robot] : {std::pair{&r1, 0}, std::pair{&r2, 1}}) {
+    const Eigen::Isometry3d base = start.chainBase(*agent);
+    EXPECT_NEAR(base.translation().x(), instance.scene().robots[robot].base.x, 1e-9);
+    EXPECT_NEAR(base.translation().y(), instance.scene().robots[robot].base.y, 1e-9);
+    const Eigen::Vector3d forward = base.linear() * Eigen::Vector3d::UnitX();
+    EXPECT_NEAR(forward.y(), robot == 0 ? 1.0 : -1.0, 1e-9);
+  }
+  // The side tables are off the main table and apart.
+  std::set<std::string> names;
+  for (const tg::Region& r : g.safe_space) names.insert(r.name);
+  for (const tg::Region& r : g.retrieval) names.insert(r.name);
+  EXPECT_EQ(names.size(), 4u);
+  const tg::Region& table = *g.scene.findRegion("table_top");
+  for (const auto* regions : {&g.safe_space, &g.retrieval})
+    for (const tg::Region& r : *regions)
+      EXPECT_FALSE(table.contains(r.pose.translation())) << r.name;
+  // Moved into each other, the arms touch: the check sees it.
+  tg::PlanningContext reaching = start;
+  Eigen::VectorXd stretched = Eigen::VectorXd::Zero(7);
+  stretched[1] = 1.5;  // shoulder forward: the arm lies over the table towards the other robot
+  tg::setJoints(r1, stretched, reaching.state);
+  tg::setJoints(r2, stretched, reaching.state);
+  EXPECT_FALSE(tg::agentContacts(reaching, r1, r2).empty());
+}
+
+TEST(GeometricMultiClutterWorld, APickAndAStoreAccountForTheObject) {
+  const MultiClutterRunConfig config = geometricConfig(1);
+  const MultiClutterInstance instance = makeMultiClutterInstance(config);
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  std::vector<RobotMotionStats> stats;
+  GeometricMultiClutterWorld world(instance, g, clutter::FailureModel::none(), 1, stats);
+  GeometricMultiClutterMotionPlanner planner(world, stats);
+  // An object robot 1 can take now: free for it, and a way in the geometry says there is.
+  std::optional<ObjectId> free;
+  for (ObjectId o = 0; o < instance.numObjects() && !free; ++o)
+    if (!instance.isTarget(o) && world.state().isFree(0, o) &&
+        planner.simulate({{Primitive::Kind::kGrasp, o, 0}}, world.state()) > 0)
+      free = o;
+  ASSERT_TRUE(free.has_value());
+  ASSERT_TRUE(world.execute({Primitive::Kind::kGrasp, *free, 0}));
+  EXPECT_EQ(world.simulator().held("robot1"), instance.scene().objects[*free].name);
+  ASSERT_TRUE(world.execute({Primitive::Kind::kStore, *free, 0}));
+  EXPECT_EQ(world.state().location(*free), (Location{Location::Kind::kSafeSpace, 0}));
+  for (const tg::ObjectState& s : world.simulator().objectStates())
+    if (s.name == instance.scene().objects[*free].name) {
+      EXPECT_EQ(s.support, "robot1_safe_space");
+    }
+  EXPECT_TRUE(world.lost().empty());
+  EXPECT_EQ(world.robotContacts(), 0u);
+  EXPECT_GT(stats[0].attempts, 0u);
+  EXPECT_EQ(stats[1].attempts, 0u);
+  EXPECT_EQ(world.executions(0), 2u);
+}
+
+TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {
+  // Seed 5: each robot is allotted one target, and three objects are in the way (the symbolic
+  // relation), which the geometry lets both planners clear.
+  const MultiClutterRunConfig config = geometricConfig(5);
+  const MultiClutterInstance instance = makeMultiClutterInstance(config);
+  const MultiClutterRun idan = runMultiClutterIdan(instance, config);
+  EXPECT_EQ(idan.record.status, RunStatus::kSolved);
+  EXPECT_EQ(idan.record.world, WorldKind::kGeometric);
+  expectAccounted(idan, instance);
+  EXPECT_GT(idan.record.mp_attempts, 0u);
+  // TMP-IDAN's networks end with every target retrieved, and re-arrange what the decomposition
+  // planned (failures off).
+  for (std::size_t t = 0; t < instance.numTasks(); ++t)
+    EXPECT_EQ(idan.final_locations[instance.target(t)].kind, Location::Kind::kRetrieved);
+  EXPECT_EQ(idan.record.objects_rearranged, idan.record.blocking_set_size);
+  EXPECT_GT(idan.record.objects_rearranged, 0u);
+  for (const std::string name : {"gbfs-ff+alloc", "gbfs-ff"}) {
+    const MultiClutterRun pddl =
+        runMultiClutterPddl(instance, config, *parseMultiClutterPddlPlanner(name));
+    EXPECT_EQ(pddl.record.status, RunStatus::kSolved) << name;
+    expectAccounted(pddl, instance);
+  }
+}
+
+}  // namespace
+}  // namespace tamp::domains::multi_clutter
