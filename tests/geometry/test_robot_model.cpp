@@ -233,3 +233,44 @@ TEST(RobotModelErrors, DisabledPairWithAnUnknownLinkNamesIt) {
   EXPECT_THROW(tg::RobotModel::loadFile(kRobots + "/panda.urdf", {}, {{"nope", "panda_link1"}}),
                tg::GeometryError);
 }
+
+TEST(RobotModel, ATeamIsEachCopyAtItsBaseWithItsOwnAgent) {
+  const auto panda = tg::loadRobot("panda", kRobots);
+  Eigen::Isometry3d b1 = Eigen::Isometry3d::Identity(), b2 = Eigen::Isometry3d::Identity();
+  b1.translation() = Eigen::Vector3d(0.25, -0.15, 0.0);
+  b1.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  b2.translation() = Eigen::Vector3d(0.25, 0.65, 0.1);
+  b2.linear() = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const auto team = tg::loadRobotTeam("panda", kRobots, {{"robot1", b1}, {"robot2", b2}});
+  EXPECT_EQ(team->variableCount(), 2 * panda->variableCount());
+  ASSERT_EQ(team->agents().size(), 2u);
+  std::mt19937_64 rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q1 = randomState(*panda, rng), q2 = randomState(*panda, rng);
+    Eigen::VectorXd q = team->defaultState();
+    const tg::Agent& r1 = team->agent("robot1");
+    const tg::Agent& r2 = team->agent("robot2");
+    tg::setJoints(r1, tg::jointsOf(panda->agent("arm"), q1), q);
+    tg::setJoints(r2, tg::jointsOf(panda->agent("arm"), q2), q);
+    // Each copy's tool is the single Panda's, moved by its base; the other copy's joints do not
+    // move it.
+    const auto tool = [&](const tg::RobotModel& m, const std::string& link,
+                          const Eigen::VectorXd& s) { return m.linkPose(s, *m.linkIndex(link)); };
+    EXPECT_TRUE((b1 * tool(*panda, "panda_hand_tcp", q1))
+                    .isApprox(tool(*team, "robot1_panda_hand_tcp", q), 1e-9));
+    EXPECT_TRUE((b2 * tool(*panda, "panda_hand_tcp", q2))
+                    .isApprox(tool(*team, "robot2_panda_hand_tcp", q), 1e-9));
+    // The chains of the agents are the Panda's (IK works in each base's frame).
+    EXPECT_EQ(r1.chain->dof(), 7);
+  }
+  // The agents' links are their own copies only.
+  std::size_t of_r1 = 0;
+  for (int l : tg::agentLinks(*team, team->agent("robot1"))) {
+    EXPECT_EQ(team->links()[l].name.rfind("robot1_", 0), 0u) << team->links()[l].name;
+    ++of_r1;
+  }
+  EXPECT_EQ(of_r1, panda->links().size());
+  EXPECT_THROW(tg::loadRobotTeam("panda", kRobots, {{"a", b1}, {"a", b2}}), tg::GeometryError);
+  EXPECT_THROW(tg::loadRobotTeam("panda", kRobots, {}), tg::GeometryError);
+  EXPECT_THROW(tg::loadRobotTeam("nosuch", kRobots, {{"a", b1}}), tg::GeometryError);
+}
