@@ -1,9 +1,9 @@
 #pragma once
 // The multi-robot clutter scene of the paper's fourth experiment (sections 5.2 and 6.2), in the
 // plane of the table: two single-arm robots (Panda-like, side grasps only) on opposite sides of
-// a square table of cylinders, T target cylinders among them. The `symbolic` world reads only
-// this plane (obstacle_identification.h); the geometric world (two Panda URDFs in Bullet) is not
-// built yet.
+// a square table of cylinders, T target cylinders among them. Both worlds' planners read this
+// plane (obstacle_identification.h); the geometric world lifts it into 3-D with two Pandas
+// (geometric_multi_clutter_scene.h).
 //
 // The table grows with the number of objects (constant density), so the symbolic world reaches
 // thousands of objects; the robots' reach stays a Panda's, so on large tables each robot reaches
