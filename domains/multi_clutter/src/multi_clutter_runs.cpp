@@ -112,6 +112,11 @@ RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRun
   r.planner_options = {{"targets", std::to_string(instance.numTasks())},
                        {"time_limit_s", std::to_string(config.time_limit_s)},
                        {"candidates", std::to_string(config.candidates)}};
+  if (config.world == WorldKind::kGeometric) {
+    // The skills' OMPL planner, geometry's default (--motion-planner does not reach them).
+    r.planner_options["motion_planner"] = "RRTConnect";
+    r.planner_options["motion_time_limit_s"] = std::to_string(config.motion_time_limit_s);
+  }
   return r;
 }
 
