@@ -2,6 +2,7 @@
 // with the allocation, a sweep's records equal to the single runs', and the usage errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.h"
@@ -84,6 +85,24 @@ TEST(CliMultiClutter, CompareWritesTheRecordOfEachRunAsRunDoes) {
   EXPECT_EQ(targets.exit_code, 2);
   EXPECT_NE(targets.err.find("--targets 5: more than --objects 4"), std::string::npos)
       << targets.err;
+}
+
+TEST(CliMultiClutter, ResumeTellsRunsOfOtherTargetsApart) {
+  const std::string out = ::testing::TempDir() + "/multi_clutter_resume.jsonl";
+  std::filesystem::remove(out);
+  const std::string base =
+      "compare --domain multi_clutter --world symbolic --objects 8 --seeds 2 --planners idan "
+      "--resume --out " +
+      out;
+  const auto count = [&] { return tamp::test::parseJsonLines(tamp::test::slurp(out)).size(); };
+  ASSERT_EQ(runTamp(base + " --targets 2").exit_code, 0);
+  ASSERT_EQ(count(), 2u);
+  const auto again = runTamp(base + " --targets 2");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("2 runs already in"), std::string::npos) << again.err;
+  EXPECT_EQ(count(), 2u);
+  ASSERT_EQ(runTamp(base + " --targets 3").exit_code, 0);
+  EXPECT_EQ(count(), 4u);
 }
 
 TEST(CliMultiClutter, BadRunsAreUsageErrors) {
