@@ -22,6 +22,8 @@ namespace kitchen = domains::kitchen;
 kitchen::KitchenRun runKitchen(const RunOptions& o) {
   kitchen::KitchenRunConfig config;
   config.diners = static_cast<int>(o.objects);
+  config.radishes = o.radishes;
+  config.world = o.world;
   config.seed = o.seed;
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
@@ -47,10 +49,11 @@ kitchen::KitchenRun runKitchen(const RunOptions& o) {
 }  // namespace
 
 int validateKitchen(const RunOptions& o) {
-  if (o.world == domains::WorldKind::kGeometric) {
+  if (o.world == domains::WorldKind::kGeometric &&
+      (o.objects != 2 || (o.radishes >= 0 && o.radishes != 2))) {
     printError(
-        "tamp: --domain kitchen --world geometric: the geometric kitchen world (PR2 with its "
-        "base in Bullet, OMPL) is not built yet; use --world symbolic");
+        "tamp: --domain kitchen --world geometric: the geometric kitchen has the paper's problem "
+        "only (--diners 2, 2 radishes); use --world symbolic for other sizes");
     return kExitUsage;
   }
   if (o.objects < 1 || o.objects > kMaxDiners) {

@@ -212,9 +212,13 @@ int runPddlWrite(const PddlWriteOptions& options) {
       std::cerr << "tamp pddl-write: --relevant-only and --world apply to clutter only\n";
       return kExitUsage;
     }
+    if (options.domain != "kitchen" && options.radishes >= 0) {
+      std::cerr << "tamp pddl-write: --radishes applies to kitchen only\n";
+      return kExitUsage;
+    }
     const std::string problem =
         domains::writePddlProblem({options.domain, encoding, options.size, options.seed,
-                                   options.world, options.relevant_only});
+                                   options.world, options.relevant_only, options.radishes});
     const std::string domain_text = readTextFile(source);
     std::error_code ec;
     fs::create_directories(options.out_dir, ec);
@@ -222,7 +226,8 @@ int runPddlWrite(const PddlWriteOptions& options) {
     const std::string domain_out = stem + "-domain.pddl";
     const std::string variant =
         std::string(options.relevant_only ? "-rel" : "") +
-        (options.world == domains::WorldKind::kGeometric ? "-geometric" : "");
+        (options.world == domains::WorldKind::kGeometric ? "-geometric" : "") +
+        (options.radishes >= 0 ? "-r" + std::to_string(options.radishes) : "");
     const std::string problem_out = stem + variant + "-" + std::to_string(options.size) + "-" +
                                     std::to_string(options.seed) + ".pddl";
     for (const auto& [path, text] :

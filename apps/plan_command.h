@@ -31,6 +31,7 @@ struct PddlWriteOptions {
   std::string encoding;  ///< per domain, e.g. clutter: conditional, counts; empty: the default
   int size = 8;          ///< objects (clutter, multi_clutter), discs (hanoi), items (kitchen)
   std::uint64_t seed = 1;
+  int radishes = -1;  ///< kitchen: radishes; < 0: one per diner
   /// clutter: the world whose instance `tamp run --world` would solve
   domains::WorldKind world = domains::WorldKind::kSymbolic;
   bool relevant_only = false;  ///< clutter: the problem of the `+rel` planners

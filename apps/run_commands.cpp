@@ -98,6 +98,10 @@ int validateHanoi(const RunOptions& o) {
 }
 
 int validate(const RunOptions& o) {
+  if (o.radishes >= 0 && o.domain != "kitchen") {
+    printError("tamp: --radishes: only --domain kitchen has radishes");
+    return kExitUsage;
+  }
   if (o.domain == "hanoi") return validateHanoi(o);
   if (o.domain == "kitchen") return validateKitchen(o);
   if (o.domain != "clutter") {

@@ -23,6 +23,7 @@ struct RunOptions {
   domains::WorldKind world = domains::WorldKind::kGeometric;
   std::size_t objects = 8;
   std::size_t targets = 2;  ///< multi_clutter: target objects (tasks)
+  int radishes = -1;        ///< kitchen: radishes; < 0: one per diner
   std::uint64_t seed = 1;
   bool failures = false;
   int candidates = 2;

@@ -189,6 +189,8 @@ int main(int argc, char** argv) {
   write_cmd->add_option("DOMAIN", write.domain, "clutter, hanoi, kitchen or multi_clutter")
       ->required()
       ->check(CLI::IsMember({"clutter", "hanoi", "kitchen", "multi_clutter"}));
+  write_cmd->add_option("--radishes", write.radishes, "kitchen: radishes (default: one per diner)")
+      ->check(integerIn(0, kMaxSymbolicObjects));
   write_cmd->add_option("--encoding", write.encoding, "Encoding variant (see domains/README.md)");
   write_cmd->add_option("--size", write.size, "Objects / discs / items")
       ->capture_default_str()
@@ -253,6 +255,9 @@ int main(int argc, char** argv) {
                       "target, storage and hand-over regions; domains/clutter/scenes/) instead of "
                       "the seeded generator; --objects is then the file's");
     }
+    cmd->add_option("--radishes", o.radishes,
+                    "kitchen: radishes on the working table (default: one per diner)")
+        ->check(integerIn(0, kMaxSymbolicObjects));
     cmd->add_flag("--failures", o.failures,
                   "Turn on the seeded execution-failure model (grasp/push 0.3, place/hand-over 0.1 "
                   "per execution)");
@@ -300,7 +305,8 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand(
       "run", "One planner on one problem: one run record (JSON line). Exit 4 unsolved, 5 limit");
   addRunOptions(run_cmd, run, true);
-  // hanoi and kitchen have only the symbolic world so far: it is the default there.
+  // hanoi has only the symbolic world; kitchen's geometric one is the paper's problem only: the
+  // symbolic world is the default of both.
   auto symbolicHanoiByDefault = [](CLI::App* cmd, RunOptions& o) {
     if ((o.domain == "hanoi" || o.domain == "kitchen") && cmd->get_option("--world")->count() == 0)
       o.world = tamp::domains::WorldKind::kSymbolic;

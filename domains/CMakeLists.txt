@@ -72,6 +72,8 @@ add_library(tamp_domains
   kitchen/src/kitchen_problem_writer.cpp
   kitchen/src/kitchen_runs.cpp
   kitchen/src/kitchen_trace.cpp
+  kitchen/src/geometric_kitchen_scene.cpp
+  kitchen/src/geometric_kitchen_world.cpp
   clutter/src/clutter_trace.cpp
   multi_clutter/src/multi_clutter_trace.cpp
   hanoi/src/hanoi_trace.cpp

@@ -21,9 +21,11 @@ std::string writePddlProblem(const PddlProblemSpec& spec) {
   const auto seed = static_cast<unsigned>(spec.seed);
   if (spec.domain == "hanoi") return pddl_writers::writeHanoiProblem(spec.size, spec.encoding);
   if (spec.domain == "kitchen") {
-    // The initial problem of `tamp run --domain kitchen --diners N --seed S`'s PDDL loop.
-    const auto layout = kitchen::KitchenLayout::generate(
-        spec.size, kitchen::KitchenLayout::defaultRadishes(spec.size), spec.seed);
+    // The initial problem of `tamp run --domain kitchen --diners N --radishes R --seed S`'s PDDL
+    // loop.
+    const int radishes =
+        spec.radishes < 0 ? kitchen::KitchenLayout::defaultRadishes(spec.size) : spec.radishes;
+    const auto layout = kitchen::KitchenLayout::generate(spec.size, radishes, spec.seed);
     return kitchen::writeKitchenProblem(layout, layout.initialState());
   }
   return pddl_writers::writeMultiClutterProblem(

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -27,6 +29,47 @@ TEST(CliKitchen, BothPlannersSetThePapersTable) {
   EXPECT_EQ(nlohmann::json::parse(limited.out)["status"], "memory_limit");
 }
 
+TEST(CliKitchen, RadishesAreAnOptionRecordedInTheRun) {
+  // Two diners, three radishes: a seeded layout (not the paper's two), every radish put back.
+  for (const std::string planner : {"idan", "gbfs-ff"}) {
+    const auto r =
+        runTamp("run --domain kitchen --diners 2 --radishes 3 --seed 4 --planner " + planner);
+    ASSERT_EQ(r.exit_code, 0) << planner << "\n" << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["radishes"], 3) << planner;
+    EXPECT_EQ(j["planner_options"]["radishes"], "3") << planner;
+    EXPECT_EQ(j["status"], "solved") << planner;
+  }
+  const auto none = runTamp("run --domain kitchen --diners 3 --radishes 0");
+  ASSERT_EQ(none.exit_code, 0) << none.err;
+  const auto j = nlohmann::json::parse(none.out);
+  EXPECT_EQ(j["radishes"], 0);
+  EXPECT_EQ(j["objects_rearranged"], 0);  // no radish to move aside
+  // The default is one per diner; compare records carry the count too.
+  EXPECT_EQ(nlohmann::json::parse(runTamp("run --domain kitchen --diners 3").out)["radishes"], 3);
+  const auto sweep =
+      runTamp("compare --domain kitchen --diners 2 --seeds 1 --planners idan --radishes 1");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_EQ(nlohmann::json::parse(sweep.out)["planner_options"]["radishes"], "1");
+  // Only kitchen has radishes; a negative count is refused.
+  EXPECT_EQ(runTamp("run --domain hanoi --radishes 2").exit_code, 2);
+  EXPECT_EQ(runTamp("run --domain kitchen --radishes -1").exit_code, 2);
+}
+
+TEST(CliKitchen, PddlWriteTakesTheRadishCount) {
+  const std::string dir = ::testing::TempDir() + "kitchen_write_" + std::to_string(getpid());
+  const auto r = runTamp("pddl-write kitchen --size 2 --radishes 3 --seed 4 -o " + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string problem = dir + "/kitchen-strips-r3-2-4.pddl";
+  ASSERT_TRUE(std::filesystem::exists(problem)) << r.out;
+  std::ifstream in(problem);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("radish3"), std::string::npos);
+  EXPECT_EQ(text.find("radish4"), std::string::npos);
+  EXPECT_EQ(runTamp("pddl-write hanoi --size 3 --radishes 2 -o " + dir).exit_code, 2);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CliKitchen, ARunsTraceIsWrittenAndRendered) {
   const std::string dir = ::testing::TempDir() + "kitchen_trace_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
@@ -41,8 +84,9 @@ TEST(CliKitchen, ARunsTraceIsWrittenAndRendered) {
 
 TEST(CliKitchen, WhatIsNotBuiltIsAUsageError) {
   for (const auto& [args, expected] :
-       {std::pair<std::string, std::string>{"run --domain kitchen --world geometric",
-                                            "the geometric kitchen world"},
+       {std::pair<std::string, std::string>{"run --domain kitchen --world geometric --diners 3",
+                                            "the paper's problem only"},
+        {"run --domain kitchen --world geometric --radishes 3", "the paper's problem only"},
         {"run --domain kitchen --failures", "no failure model yet"},
         {"run --domain kitchen --planner astar-ff@chain", "kitchen has one encoding"}}) {
     const auto r = runTamp(args);

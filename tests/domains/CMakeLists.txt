@@ -38,3 +38,5 @@ tamp_add_test(test_run_trace_geometric SOURCES test_run_trace_geometric.cpp
               LIBS tamp::domains tamp::geometry LABELS geometric)
 
 tamp_add_test(test_kitchen SOURCES test_kitchen.cpp LIBS tamp::domains)
+tamp_add_test(test_kitchen_geometric SOURCES test_kitchen_geometric.cpp
+              LIBS tamp::domains tamp::geometry LABELS geometric)

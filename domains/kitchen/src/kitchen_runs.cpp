@@ -7,6 +7,7 @@
 
 #include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/kitchen/geometric_kitchen_world.h"
 #include "tamp/domains/kitchen/kitchen_idan_interface.h"
 #include "tamp/domains/kitchen/kitchen_knowledge_base.h"
 #include "tamp/domains/kitchen/kitchen_problem_writer.h"
@@ -37,6 +38,7 @@ class ObservedWorld final : public KitchenWorld {
   const KitchenState& state() const override { return world_.state(); }
   std::size_t executions() const override { return world_.executions(); }
   std::size_t failures() const override { return world_.failures(); }
+  const KitchenExecutionCounts& counts() const override { return world_.counts(); }
 
  private:
   KitchenWorld& world_;
@@ -45,48 +47,85 @@ class ObservedWorld final : public KitchenWorld {
   RunObserver* run_observer_;
 };
 
+// The run's world and motion level: the symbolic ones, or the geometric ones on the paper's
+// scene (geometric_kitchen_world.h), which share the motion figures.
 struct Backend {
   KitchenLayout layout;
-  SymbolicKitchenWorld truth;
+  std::unique_ptr<GeometricKitchenScene> scene;
+  KitchenMotionFigures figures{};
+  std::unique_ptr<KitchenWorld> truth;
+  std::unique_ptr<KitchenMotionPlanner> motion_planner;
   ObservedWorld world;
-  SymbolicKitchenMotionPlanner motion_planner;
   KitchenKnowledgeBase kb;
 
   explicit Backend(const KitchenRunConfig& c)
       : layout(makeKitchenLayout(c)),
-        truth(layout, layout.initialState(c.durations)),
-        world(truth, layout, c),
-        motion_planner(layout),
-        kb(layout, truth.state()) {}
+        scene(c.world == WorldKind::kGeometric
+                  ? std::make_unique<GeometricKitchenScene>(GeometricKitchenScene::paper(layout))
+                  : nullptr),
+        truth(makeWorld(c)),
+        motion_planner(makeMotionPlanner(c)),
+        world(*truth, layout, c),
+        kb(layout, truth->state()) {}
+
+  const GeometricKitchenWorld* geometric() const {
+    return dynamic_cast<const GeometricKitchenWorld*>(truth.get());
+  }
+
+ private:
+  std::unique_ptr<KitchenWorld> makeWorld(const KitchenRunConfig& c) {
+    if (!scene)
+      return std::make_unique<SymbolicKitchenWorld>(layout, layout.initialState(c.durations));
+    GeometricKitchenOptions o;
+    o.attempts = c.motion_attempts;
+    o.time_limit = c.motion_time_limit_s;
+    o.deadline = c.deadline;
+    return std::make_unique<GeometricKitchenWorld>(*scene, layout.initialState(c.durations), c.seed,
+                                                   figures, o);
+  }
+  std::unique_ptr<KitchenMotionPlanner> makeMotionPlanner(const KitchenRunConfig& c) {
+    if (const GeometricKitchenWorld* g = geometric())
+      return std::make_unique<GeometricKitchenMotionPlanner>(layout, *g, figures, c.seed);
+    return std::make_unique<SymbolicKitchenMotionPlanner>(layout);
+  }
 };
 
 void recordCommon(const KitchenRunConfig& c, const Backend& b, KitchenRun& run) {
   RunRecord& r = run.record;
   r.domain = "kitchen";
-  r.world = WorldKind::kSymbolic;
+  r.world = c.world;
   r.objects = static_cast<std::size_t>(c.diners);
   r.seed = c.seed;
   r.failures = false;
-  r.mp_time_s = b.motion_planner.seconds();
-  r.mp_attempts = b.motion_planner.attempts();
+  r.mp_time_s = b.motion_planner->seconds();
+  r.mp_attempts = b.motion_planner->attempts();
   r.executions = b.world.executions();
   r.execution_failures = b.world.failures();
-  r.objects_rearranged = b.truth.radishMoves();
+  r.objects_rearranged = b.truth->counts().radish_moves;
   r.learned_blockers = b.kb.obstructionsLearned();
   r.peak_memory_mb = peakMemoryMb();
   run.diners = b.layout.diners();
   run.radishes = b.layout.radishes();
+  // Compare's records carry RunRecord columns only: the radish count rides with the options.
+  r.planner_options["radishes"] = std::to_string(run.radishes);
   for (int i = 0; i < run.diners; ++i)
     run.cabbages_behind_radish += b.layout.radishInFront(i) ? 1 : 0;
   r.blocking_set_size = static_cast<std::size_t>(run.cabbages_behind_radish);
-  const KitchenState& s = b.truth.state();
+  const KitchenState& s = b.truth->state();
   run.simulated_time_s = s.clock();
   run.plates_set = s.platesSet();
-  run.agents = b.motion_planner.agents();
+  run.agents = b.motion_planner->agents();
   for (int a = 0; a < kAgents; ++a)
     run.agents[static_cast<std::size_t>(a)].executions =
-        b.truth.agentExecutions()[static_cast<std::size_t>(a)];
-  run.non_geometric_executions = b.truth.nonGeometricExecutions();
+        b.truth->counts().by_agent[static_cast<std::size_t>(a)];
+  run.non_geometric_executions = b.truth->counts().non_geometric;
+  if (const GeometricKitchenWorld* g = b.geometric()) {
+    run.executions_with_misplaced_items = g->executionsWithMisplacedItems();
+    r.planner_options["motion_attempts"] = std::to_string(c.motion_attempts);
+    r.planner_options["motion_time_limit_s"] = std::to_string(c.motion_time_limit_s);
+    // The skills' arm queries and the base's (geometry's defaults; --motion-planner is not read).
+    r.planner_options["motion_planner"] = "RRTConnect";
+  }
 }
 
 }  // namespace
@@ -106,7 +145,7 @@ KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_st
   // Parsed per run (milliseconds, outside task planning), as the hanoi runs do.
   const std::shared_ptr<const idan::AndOrGraph> graph = idan::loadGraphSpec(
       config.graph_spec.empty() ? defaultKitchenGraphSpec() : config.graph_spec);
-  KitchenIdanInterface tmp(b.world, b.kb, b.motion_planner);
+  KitchenIdanInterface tmp(b.world, b.kb, *b.motion_planner);
   ObservedTmpInterface observed(tmp, config.observer);
   idan::TaskPlanner planner(graph, {config.depth_limit});
   const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s,
@@ -123,7 +162,7 @@ KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_st
   recordIdanLoop(result, tmp.knowledgeBaseSeconds(), r);
   r.hyperarcs_evaluated = result.transitions_requested;
   r.wall_time_s = wall.seconds();
-  if (final_state) *final_state = b.truth.state();
+  if (final_state) *final_state = b.truth->state();
   return run;
 }
 
@@ -136,7 +175,7 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
   const Stopwatch wall;
   Backend b(config);
   KitchenProblemWriter writer(b.kb);
-  KitchenActionBinding binding(b.truth.state());
+  KitchenActionBinding binding(b.truth->state());
   pddl::PddlTampConfig loop;
   loop.solve = planner.solveConfig();
   loop.time_limit_s = planner.time_limit_s;
@@ -145,7 +184,7 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
   loop.max_replans = planner.max_replans;
   loop.on_plan = planObserver(config.observer);
   const pddl::PddlTampResult result =
-      pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);
+      pddl::runPddlTamp<Primitive>(b.world, *b.motion_planner, b.kb, writer, binding, loop);
 
   KitchenRun run;
   RunRecord& r = run.record;
@@ -157,7 +196,7 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
   recordCommon(config, b, run);
   recordPddlLoop(result, writer.knowledgeBaseSeconds(), r);
   r.wall_time_s = wall.seconds();
-  if (final_state) *final_state = b.truth.state();
+  if (final_state) *final_state = b.truth->state();
   return run;
 }
 
@@ -171,6 +210,7 @@ void writeJsonLine(std::ostream& out, const KitchenRun& run) {
   j["simulated_time_s"] = run.simulated_time_s;
   j["plates_set"] = run.plates_set;
   j["non_geometric_executions"] = run.non_geometric_executions;
+  j["executions_with_misplaced_items"] = run.executions_with_misplaced_items;
   nlohmann::ordered_json agents = nlohmann::ordered_json::array();
   for (int a = 0; a < kAgents; ++a) {
     const AgentFigures& f = run.agents[static_cast<std::size_t>(a)];

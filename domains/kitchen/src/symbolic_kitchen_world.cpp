@@ -23,6 +23,16 @@ std::optional<Agent> agentOf(const Primitive& p) {
   }
 }
 
+void KitchenExecutionCounts::count(const KitchenState& before, const Primitive& p) {
+  if (p.kind == PrimitiveKind::kPick && p.item.kind == ItemKind::kRadish &&
+      before.placeOf(p.item) == Place{PlaceKind::kRadishHome, p.item.index})
+    ++radish_moves;
+  if (const auto agent = agentOf(p))
+    ++by_agent[static_cast<std::size_t>(*agent)];
+  else
+    ++non_geometric;
+}
+
 SymbolicKitchenWorld::SymbolicKitchenWorld(const KitchenLayout& layout, KitchenState start)
     : layout_(layout), state_(std::move(start)) {}
 
@@ -30,15 +40,9 @@ bool SymbolicKitchenWorld::execute(const Primitive& p) {
   if (!state_.possible(p) || !geometricallyFeasible(layout_, state_, p))
     throw std::logic_error("symbolic kitchen world: " + toString(p) +
                            " executed without a motion (not possible or infeasible)");
-  if (p.kind == PrimitiveKind::kPick && p.item.kind == ItemKind::kRadish &&
-      state_.placeOf(p.item) == Place{PlaceKind::kRadishHome, p.item.index})
-    ++radish_moves_;
+  counts_.count(state_, p);
   state_.apply(p);
   ++executions_;
-  if (const auto agent = agentOf(p))
-    ++by_agent_[static_cast<std::size_t>(*agent)];
-  else
-    ++non_geometric_;
   return true;
 }
 
@@ -62,15 +66,15 @@ int SymbolicKitchenMotionPlanner::simulate(const std::vector<Primitive>& plan,
   return 1;
 }
 
-std::size_t SymbolicKitchenMotionPlanner::attempts() const {
+std::size_t totalAttempts(const std::array<AgentFigures, kAgents>& agents) {
   std::size_t n = 0;
-  for (const AgentFigures& f : agents_) n += f.attempts;
+  for (const AgentFigures& f : agents) n += f.attempts;
   return n;
 }
 
-double SymbolicKitchenMotionPlanner::seconds() const {
+double totalSeconds(const std::array<AgentFigures, kAgents>& agents) {
   double s = 0.0;
-  for (const AgentFigures& f : agents_) s += f.seconds;
+  for (const AgentFigures& f : agents) s += f.seconds;
   return s;
 }
 

@@ -12,6 +12,8 @@
 #include <random>
 
 #include "tamp/common/stopwatch.h"
+#include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/planning/planning_context.h"
 
 namespace tamp::geometry {
 
@@ -122,6 +124,26 @@ BasePath planBaseMotion(const FloorPlan& plan, const Eigen::Vector3d& start,
     out.poses.emplace_back(s->getX(), s->getY(), s->getYaw());
   }
   out.status = PlanStatus::Solved;
+  return out;
+}
+
+Eigen::Vector3d basePose(const Agent& base, const Eigen::VectorXd& state) {
+  if (base.variables.size() != 3)
+    throw GeometryError("basePose: agent '" + base.spec.name + "' has " +
+                        std::to_string(base.variables.size()) +
+                        " variables; expected a planar base (x, y, yaw)");
+  return jointsOf(base, state);
+}
+
+std::vector<Eigen::VectorXd> baseStates(const Agent& base, const Eigen::VectorXd& state,
+                                        const BasePath& path) {
+  double yaw = basePose(base, state).z();
+  std::vector<Eigen::VectorXd> out;
+  out.reserve(path.poses.size());
+  for (const Eigen::Vector3d& pose : path.poses) {
+    yaw += std::remainder(pose.z() - yaw, 2 * M_PI);
+    out.push_back(withJoints(base, state, Eigen::Vector3d(pose.x(), pose.y(), yaw)));
+  }
   return out;
 }
 

@@ -52,9 +52,19 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
   }
   result.status = ActionStatus::Done;
   if (!home) return result;
-  const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  const ActionResult back = planHome(sim, agent_name, options.motion, next_seed, *home);
+  result.add(back);
+  result.status = back.status;
+  return result;
+}
+
+ActionResult planHome(Simulator& sim, const std::string& agent_name, const MotionOptions& motion,
+                      const std::function<std::uint64_t()>& next_seed,
+                      const Eigen::VectorXd& home) {
+  ActionResult result;
+  const PlanningContext ctx = PlanningContext::observe(sim, motion.backend);
   const Agent& agent = ctx.agent(agent_name);
-  CollisionWorld world = ctx.collisionWorld(options.motion.world());
+  CollisionWorld world = ctx.collisionWorld(motion.world());
   {
     // Still touching something (no back-off got clear): plan out of those contacts, but never
     // through a movable object: allowed, the arm would sweep it away on its way home.
@@ -71,17 +81,19 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
   PlanRequest req;
   req.agent = agent_name;
   req.start = ctx.state;
-  req.goal_joints = jointsOf(agent, *home);
-  req.time_limit = options.motion.time_limit;
-  req.deadline = options.motion.deadline;
+  req.goal_joints = jointsOf(agent, home);
+  req.time_limit = motion.time_limit;
+  req.deadline = motion.deadline;
   AttemptOptions attempts;
-  attempts.attempts = options.motion.attempts;
+  attempts.attempts = motion.attempts;
   attempts.after = [&](const PlanResult& r) { result.count(r); };
   const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
-  if (planned.ok())
+  if (planned.ok()) {
     sim.executePath(planned.result.path);
-  else
+    result.status = ActionStatus::Done;
+  } else {
     result.status = ActionStatus::NoPlan;
+  }
   return result;
 }
 

@@ -22,6 +22,8 @@ struct PddlProblemSpec {
   WorldKind world = WorldKind::kSymbolic;
   /// clutter only: only the target, its blocking set and held objects (the `+rel` planners).
   bool relevant_only = false;
+  /// kitchen only: radishes; < 0: one per diner (KitchenLayout::defaultRadishes).
+  int radishes = -1;
 };
 
 /// The problem text. Throws pddl::PddlError for an unknown domain or encoding or a size below 1.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tamp/geometry/planning/motion_planner.h"
+#include "tamp/geometry/robot/robot_model.h"
 
 namespace tamp::geometry {
 
@@ -45,5 +46,16 @@ struct BasePath {
 /// A collision-free path of the base from `start` to `goal` (x, y, yaw) on `plan`.
 BasePath planBaseMotion(const FloorPlan& plan, const Eigen::Vector3d& start,
                         const Eigen::Vector3d& goal, const BaseNavigationOptions& options = {});
+
+/// The planar base agent's pose (x, y, yaw: its three variables) in the full robot state `state`
+/// (e.g. the PR2's "base" agent of robot_library.h).
+Eigen::Vector3d basePose(const Agent& base, const Eigen::VectorXd& state);
+/// The full robot states along `path` for Simulator::executePath: `state` with the base agent's
+/// variables at each pose, everything else (the arms) as in `state`. The yaw is unwrapped from
+/// the state's, so the base turns the short way instead of spinning through the +-pi seam.
+/// Arm planning from the pose reached needs nothing else: a chain rooted on the base (the PR2's
+/// arms on its torso) takes its base pose from the full state (PlanningContext::chainBase).
+std::vector<Eigen::VectorXd> baseStates(const Agent& base, const Eigen::VectorXd& state,
+                                        const BasePath& path);
 
 }  // namespace tamp::geometry

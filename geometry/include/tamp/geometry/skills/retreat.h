@@ -35,4 +35,11 @@ ActionResult retreat(Simulator& sim, const std::string& agent, const RetreatOpti
                      std::mt19937_64& rng, const std::function<std::uint64_t()>& next_seed,
                      const std::optional<Eigen::VectorXd>& home = std::nullopt);
 
+/// Plans `agent`'s joints back to their values in `home` (all robot variables) among the scene
+/// now, out of whatever fixed body or self contact the start still touches (never through a
+/// movable object), with what the agent holds: the last step of retreat, and how an arm that
+/// lifted an item carries it back to a waiting posture.
+ActionResult planHome(Simulator& sim, const std::string& agent, const MotionOptions& motion,
+                      const std::function<std::uint64_t()>& next_seed, const Eigen::VectorXd& home);
+
 }  // namespace tamp::geometry

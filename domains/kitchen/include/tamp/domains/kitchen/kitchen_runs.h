@@ -25,10 +25,15 @@ namespace tamp::domains::kitchen {
 using KitchenExecutionObserver = std::function<void(const KitchenWorld& world, const Primitive& p)>;
 
 struct KitchenRunConfig {
+  /// symbolic (the layout), or geometric: the paper's problem only (2 diners, 2 radishes) on the
+  /// PR2 in Bullet (geometric_kitchen_world.h).
+  WorldKind world = WorldKind::kSymbolic;
   int diners = 2;
   int radishes = -1;       ///< < 0: KitchenLayout::defaultRadishes(diners)
   std::uint64_t seed = 1;  ///< the layout's generator (not used for the paper's problem)
   KitchenDurations durations;
+  int motion_attempts = 3;           ///< geometric world: OMPL attempts per motion
+  double motion_time_limit_s = 1.0;  ///< geometric world: seconds per attempt
   std::size_t depth_limit = 10'000;
   double time_limit_s = 60.0;  ///< TMP-IDAN's task planning for the run; <= 0: none
   std::string graph_spec;      ///< default: the domain's kitchen.graph.yaml
@@ -48,6 +53,9 @@ struct KitchenRun {
   std::array<AgentFigures, kAgents> agents{};  ///< motion level and executions by agent
   std::size_t non_geometric_executions = 0;    ///< wash, cook, wait
   int plates_set = 0;
+  /// Geometric world: executions after which an item was not where the state has it (fallen,
+  /// knocked off its place, or lost from a hand); 0 in the symbolic world.
+  std::size_t executions_with_misplaced_items = 0;
 };
 
 std::string defaultKitchenGraphSpec();
@@ -62,8 +70,8 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
                           KitchenState* final_state = nullptr);
 
 /// The record as one JSON line: every RunRecord column, then `diners`, `radishes`,
-/// `cabbages_behind_radish`, `simulated_time_s`, `plates_set`, `non_geometric_executions` and
-/// `agents` (docs/kitchen.md).
+/// `cabbages_behind_radish`, `simulated_time_s`, `plates_set`, `non_geometric_executions`,
+/// `executions_with_misplaced_items` and `agents` (docs/kitchen.md).
 void writeJsonLine(std::ostream& out, const KitchenRun& run);
 
 }  // namespace tamp::domains::kitchen

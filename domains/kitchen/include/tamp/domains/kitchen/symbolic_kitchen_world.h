@@ -22,6 +22,15 @@ const char* toString(Agent agent);
 /// The agent of a geometric primitive; nothing for the non-geometric ones.
 std::optional<Agent> agentOf(const Primitive& p);
 
+/// What a world counts of its executions: by agent (the non-geometric ones in none), and the
+/// picks of a radish from its initial pose (the times one was moved off it).
+struct KitchenExecutionCounts {
+  std::array<std::size_t, kAgents> by_agent{};
+  std::size_t non_geometric = 0, radish_moves = 0;
+  /// Counts `p`, executed from `before`.
+  void count(const KitchenState& before, const Primitive& p);
+};
+
 class KitchenWorld {
  public:
   virtual ~KitchenWorld() = default;
@@ -30,6 +39,7 @@ class KitchenWorld {
   virtual const KitchenState& state() const = 0;
   virtual std::size_t executions() const = 0;
   virtual std::size_t failures() const = 0;
+  virtual const KitchenExecutionCounts& counts() const = 0;
 };
 
 /// What the motion level found: `primitive` has no motion in the state it was asked in.
@@ -41,6 +51,10 @@ struct AgentFigures {
   std::size_t attempts = 0, executions = 0;
   double seconds = 0.0;
 };
+
+/// The attempts and seconds of every agent together.
+std::size_t totalAttempts(const std::array<AgentFigures, kAgents>& agents);
+double totalSeconds(const std::array<AgentFigures, kAgents>& agents);
 
 class KitchenMotionPlanner {
  public:
@@ -64,17 +78,13 @@ class SymbolicKitchenWorld final : public KitchenWorld {
   const KitchenState& state() const override { return state_; }
   std::size_t executions() const override { return executions_; }
   std::size_t failures() const override { return 0; }
-  /// Executions by agent (Agent order); the non-geometric ones are in none.
-  const std::array<std::size_t, kAgents>& agentExecutions() const { return by_agent_; }
-  std::size_t nonGeometricExecutions() const { return non_geometric_; }
-  /// Picks of a radish from its initial pose (the times one was moved off it).
-  std::size_t radishMoves() const { return radish_moves_; }
+  const KitchenExecutionCounts& counts() const override { return counts_; }
 
  private:
   const KitchenLayout& layout_;
   KitchenState state_;
-  std::size_t executions_ = 0, non_geometric_ = 0, radish_moves_ = 0;
-  std::array<std::size_t, kAgents> by_agent_{};
+  std::size_t executions_ = 0;
+  KitchenExecutionCounts counts_;
 };
 
 /// The in-the-loop simulation on the layout: one candidate motion per feasible plan, one attempt
@@ -83,8 +93,8 @@ class SymbolicKitchenMotionPlanner final : public KitchenMotionPlanner {
  public:
   explicit SymbolicKitchenMotionPlanner(const KitchenLayout& layout) : layout_(layout) {}
   int simulate(const std::vector<Primitive>& plan, const KitchenState& state) override;
-  std::size_t attempts() const override;
-  double seconds() const override;
+  std::size_t attempts() const override { return totalAttempts(agents_); }
+  double seconds() const override { return totalSeconds(agents_); }
   const std::array<AgentFigures, kAgents>& agents() const override { return agents_; }
   std::optional<KitchenObstruction> lastObstruction() const override { return obstruction_; }
 

@@ -1,0 +1,115 @@
+#pragma once
+// The geometric kitchen world (paper 6.1.3) on GeometricKitchenScene: the PR2 and the blocks in
+// the Bullet simulator, the symbolic KitchenState kept beside it as what the world reports.
+//
+// Navigation: the base's path planned by OMPL in SE(2) on the floor plan (geometry's
+// planBaseMotion) from the base pose now to the area's, then driven in the simulator with both
+// arms at home (raised above the furniture). Pick: the pick skill from the base pose reached
+// (geometry's pick: side grasps, OMPL to the pre-grasp, approach, grasp, lift), then the arm
+// carries the item back to its home posture. Place: the place skill into a small region around
+// the place's point (a radish put back lands within 1.5 cm of its initial pose before it
+// settles), then the retreat skill back home. Wash, cook and wait change the symbolic state
+// only. Each OMPL attempt counts, with its time, for its agent (right arm, left arm, base).
+//
+// After every execution the simulator is compared with the symbolic state (misplaced()): each
+// item in the hand the state says, or on a fixed body within `tolerance` of its place's point.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "tamp/common/deadline.h"
+#include "tamp/domains/kitchen/geometric_kitchen_scene.h"
+#include "tamp/domains/kitchen/symbolic_kitchen_world.h"
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/skill_result.h"
+
+namespace tamp::domains::kitchen {
+
+struct GeometricKitchenOptions {
+  int attempts = 3;         ///< OMPL attempts per motion
+  double time_limit = 1.0;  ///< s per attempt (the paper's 1 s)
+  Deadline deadline;        ///< the run's: no motion is planned past it
+  double tolerance = 0.03;  ///< m: an item this close to its place's point is on it
+};
+
+/// Motion planning by agent (Agent order), shared by the world's executions and the in-the-loop
+/// simulation: both plan motions.
+using KitchenMotionFigures = std::array<AgentFigures, kAgents>;
+
+class GeometricKitchenWorld final : public KitchenWorld {
+ public:
+  GeometricKitchenWorld(const GeometricKitchenScene& scene, KitchenState start, std::uint64_t seed,
+                        KitchenMotionFigures& figures, GeometricKitchenOptions options = {});
+  ~GeometricKitchenWorld() override;
+  /// Throws std::logic_error for a primitive that is not possible (a planner bug).
+  bool execute(const Primitive& p) override;
+  const KitchenState& state() const override { return state_; }
+  std::size_t executions() const override { return executions_; }
+  std::size_t failures() const override { return failures_; }
+  const KitchenExecutionCounts& counts() const override { return counts_; }
+
+  const GeometricKitchenScene& scene() const { return scene_; }
+  const geometry::Simulator& simulator() const { return *sim_; }
+  /// The items the simulator has elsewhere than the state: fallen, in no hand or another hand
+  /// than the state's, or farther than the tolerance from their place's point.
+  std::vector<std::string> misplaced() const;
+  /// Executions after which misplaced() was not empty.
+  std::size_t executionsWithMisplacedItems() const { return misplaced_after_; }
+  /// How far (m, horizontally) the simulator has `item` from `target`'s point.
+  double distanceFrom(const Item& item, const Place& target) const;
+
+ private:
+  geometry::MotionOptions motion(bool allow_start_contacts = false) const;
+  bool navigate(Area area);
+  bool pick(Arm arm, const Item& item);
+  bool place(Arm arm, const Place& target);
+  /// Plans the arm back to its home posture (with what it holds); false when no attempt solved.
+  bool goHome(Arm arm);
+  void count(Arm arm, const geometry::ActionResult& r);
+  std::uint64_t nextSeed() { return seeds_(); }
+
+  const GeometricKitchenScene& scene_;
+  KitchenState state_;
+  KitchenMotionFigures& figures_;
+  GeometricKitchenOptions options_;
+  geometry::MotionOptions motion_;  ///< the skills' (options_ in geometry's terms)
+  std::unique_ptr<geometry::Simulator> sim_;
+  std::uint64_t seed_;
+  std::mt19937_64 rng_, seeds_;  ///< of the current execution: grasps and spots; OMPL seeds
+  KitchenExecutionCounts counts_;
+  std::size_t executions_ = 0, failures_ = 0, misplaced_after_ = 0;
+};
+
+/// The in-the-loop simulation on the geometric world: a plan's primitives are checked against
+/// the task's rules and the layout (a cabbage behind its radish has no motion) in order, and the
+/// first geometric one is queried in the simulator's scene now: a navigation's base path is
+/// planned (OMPL, SE(2)); a pick from the base pose it starts at needs a collision-free side grasp
+/// with a straight pre-grasp (the pick skill's goals; IK, counted as one attempt of the arm).
+/// Arm paths and places are planned when executed. One candidate per plan that passes.
+class GeometricKitchenMotionPlanner final : public KitchenMotionPlanner {
+ public:
+  GeometricKitchenMotionPlanner(const KitchenLayout& layout, const GeometricKitchenWorld& world,
+                                KitchenMotionFigures& figures, std::uint64_t seed);
+  int simulate(const std::vector<Primitive>& plan, const KitchenState& state) override;
+  std::size_t attempts() const override { return totalAttempts(figures_); }
+  double seconds() const override { return totalSeconds(figures_); }
+  const std::array<AgentFigures, kAgents>& agents() const override { return figures_; }
+  std::optional<KitchenObstruction> lastObstruction() const override { return obstruction_; }
+
+ private:
+  /// Whether `p` has a motion from the simulator's configuration now (class comment).
+  bool query(const Primitive& p);
+  const KitchenLayout& layout_;
+  const GeometricKitchenWorld& world_;
+  KitchenMotionFigures& figures_;
+  std::uint64_t seed_, queries_ = 0;
+  std::optional<KitchenObstruction> obstruction_;
+};
+
+/// The PR2 agent of an arm: "left_arm" or "right_arm".
+const char* agentName(Arm arm);
+
+}  // namespace tamp::domains::kitchen

@@ -1,0 +1,259 @@
+#include "tamp/domains/kitchen/geometric_kitchen_world.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "tamp/common/stopwatch.h"
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/planning/plan_attempts.h"
+#include "tamp/geometry/planning/planning_context.h"
+#include "tamp/geometry/planning/seed_stream.h"
+#include "tamp/geometry/skills/pick.h"
+#include "tamp/geometry/skills/place.h"
+#include "tamp/geometry/skills/retreat.h"
+
+namespace tamp::domains::kitchen {
+
+namespace tg = tamp::geometry;
+
+namespace {
+
+Agent agentOfArm(Arm arm) {
+  return arm == Arm::kLeft ? Agent::kLeftArm : Agent::kRightArm;
+}
+
+// Half the side of the square region a place puts an item into, beyond the item's footprint
+// circle: where the place skill may set it down.
+constexpr double kPlaceSlack = 0.015;
+
+}  // namespace
+
+const char* agentName(Arm arm) {
+  return arm == Arm::kLeft ? "left_arm" : "right_arm";
+}
+
+GeometricKitchenWorld::GeometricKitchenWorld(const GeometricKitchenScene& scene, KitchenState start,
+                                             std::uint64_t seed, KitchenMotionFigures& figures,
+                                             GeometricKitchenOptions options)
+    : scene_(scene),
+      state_(std::move(start)),
+      figures_(figures),
+      options_(options),
+      sim_(std::make_unique<tg::Simulator>(scene.robot, Eigen::Isometry3d::Identity(), scene.scene,
+                                           scene.robot_state)),
+      seed_(seed) {
+  motion_.attempts = options.attempts;
+  motion_.time_limit = options.time_limit;
+  motion_.deadline = options.deadline;
+  sim_->settle();
+}
+
+GeometricKitchenWorld::~GeometricKitchenWorld() = default;
+
+tg::MotionOptions GeometricKitchenWorld::motion(bool allow_start_contacts) const {
+  tg::MotionOptions m = motion_;
+  m.allow_start_contacts = allow_start_contacts;
+  return m;
+}
+
+void GeometricKitchenWorld::count(Arm arm, const tg::ActionResult& r) {
+  AgentFigures& f = figures_[static_cast<std::size_t>(agentOfArm(arm))];
+  f.attempts += static_cast<std::size_t>(r.plan_attempts);
+  f.seconds += r.planning_time;
+}
+
+bool GeometricKitchenWorld::navigate(Area area) {
+  const tg::Agent& base = scene_.robot->agent("base");
+  const Eigen::Vector3d goal = scene_.base_poses[static_cast<std::size_t>(area)];
+  AgentFigures& f = figures_[static_cast<std::size_t>(Agent::kBase)];
+  for (int attempt = 0; attempt < options_.attempts && !options_.deadline.expired(); ++attempt) {
+    tg::BaseNavigationOptions o;
+    o.seed = nextSeed();
+    o.time_limit = options_.deadline.cap(options_.time_limit);
+    const tg::BasePath path =
+        tg::planBaseMotion(scene_.floor, tg::basePose(base, sim_->robotState()), goal, o);
+    ++f.attempts;
+    f.seconds += path.planning_time;
+    if (path.solved()) {
+      sim_->executePath(tg::baseStates(base, sim_->robotState(), path));
+      return true;
+    }
+    if (path.status != tg::PlanStatus::Timeout) return false;  // another seed cannot help
+  }
+  return false;
+}
+
+bool GeometricKitchenWorld::goHome(Arm arm) {
+  // Out of the contacts the lift or the back-off left (a held item just off its support, a
+  // forearm grazing the table's edge).
+  const tg::ActionResult r = tg::planHome(
+      *sim_, agentName(arm), motion(true), [this] { return nextSeed(); },
+      scene_.homeArms(sim_->robotState()));
+  count(arm, r);
+  return r.ok();
+}
+
+bool GeometricKitchenWorld::pick(Arm arm, const Item& item) {
+  tg::PickOptions o;
+  o.motion = motion();
+  o.grasp = scene_.grasp;
+  const std::string body = GeometricKitchenScene::bodyName(item);
+  const tg::ActionResult r =
+      tg::pick(*sim_, agentName(arm), body, o, rng_, [this] { return nextSeed(); });
+  count(arm, r);
+  const bool held = sim_->held(agentName(arm)) == body;
+  // Home whatever happened: a failed pick left the arm at its pre-grasp, over the table.
+  goHome(arm);
+  return r.ok() && held;
+}
+
+bool GeometricKitchenWorld::place(Arm arm, const Place& target) {
+  tg::Region region;
+  region.name = toString(target);
+  region.pose = Eigen::Isometry3d::Identity();
+  region.pose.translation() = scene_.placePoint(target);
+  const double side = 2 * (0.5 * std::hypot(scene_.block_size, scene_.block_size) + kPlaceSlack);
+  region.size = {side, side};
+  tg::PlaceOptions o;
+  o.motion = motion();
+  const tg::ActionResult r =
+      tg::place(*sim_, agentName(arm), region, o, rng_, [this] { return nextSeed(); });
+  count(arm, r);
+  if (!r.ok()) return false;
+  tg::RetreatOptions back;
+  back.motion = motion();
+  count(arm, tg::retreat(
+                 *sim_, agentName(arm), back, rng_, [this] { return nextSeed(); },
+                 scene_.homeArms(sim_->robotState())));
+  return true;
+}
+
+bool GeometricKitchenWorld::execute(const Primitive& p) {
+  if (!state_.possible(p))
+    throw std::logic_error("geometric kitchen world: " + toString(p) + " is not possible");
+  // The seeds of an execution are a function of (run seed, execution number).
+  const std::uint64_t key = tg::SeedStream::mix({seed_, executions_});
+  rng_.seed(key);
+  seeds_.seed(tg::SeedStream::mix({key, 1}));
+  const KitchenState before = state_;
+  bool ok = true;
+  switch (p.kind) {
+    case PrimitiveKind::kNavigate:
+      ok = navigate(p.area);
+      break;
+    case PrimitiveKind::kPick:
+      ok = pick(p.arm, p.item);
+      break;
+    case PrimitiveKind::kPlace:
+      ok = place(p.arm, p.place);
+      break;
+    default:  // wash, cook, wait: nothing moves
+      break;
+  }
+  ++executions_;
+  if (ok) {
+    counts_.count(before, p);
+    state_.apply(p);
+  } else {
+    ++failures_;
+  }
+  if (!misplaced().empty()) ++misplaced_after_;
+  return ok;
+}
+
+double GeometricKitchenWorld::distanceFrom(const Item& item, const Place& target) const {
+  const std::string name = GeometricKitchenScene::bodyName(item);
+  for (const tg::ObjectState& o : sim_->objectStates())
+    if (o.name == name)
+      return (o.pose.translation().head<2>() - scene_.placePoint(target).head<2>()).norm();
+  return std::numeric_limits<double>::infinity();
+}
+
+std::vector<std::string> GeometricKitchenWorld::misplaced() const {
+  std::vector<std::string> out;
+  for (const tg::ObjectState& o : sim_->objectStates()) {
+    bool found = false;
+    for (ItemKind kind : {ItemKind::kCabbage, ItemKind::kRadish, ItemKind::kGlass})
+      for (int i = 0; i < state_.count(kind) && !found; ++i) {
+        const Item item{kind, i};
+        if (GeometricKitchenScene::bodyName(item) != o.name) continue;
+        found = true;
+        bool right = false;
+        if (const auto arm = state_.holder(item)) {
+          right = o.location == tg::ObjectLocation::InGripper && o.support == agentName(*arm);
+        } else if (const auto on = state_.placeOf(item)) {
+          const Eigen::Vector3d bottom =
+              o.pose.translation() - Eigen::Vector3d(0, 0, scene_.block_height / 2);
+          right = o.location == tg::ObjectLocation::OnFixedBody &&
+                  (bottom - scene_.placePoint(*on)).norm() <= options_.tolerance;
+        }
+        if (!right) out.push_back(o.name);
+      }
+    if (!found) out.push_back(o.name);
+  }
+  return out;
+}
+
+GeometricKitchenMotionPlanner::GeometricKitchenMotionPlanner(const KitchenLayout& layout,
+                                                             const GeometricKitchenWorld& world,
+                                                             KitchenMotionFigures& figures,
+                                                             std::uint64_t seed)
+    : layout_(layout), world_(world), figures_(figures), seed_(seed) {}
+
+bool GeometricKitchenMotionPlanner::query(const Primitive& p) {
+  const GeometricKitchenScene& g = world_.scene();
+  const tg::Simulator& sim = world_.simulator();
+  const std::uint64_t key = tg::SeedStream::mix({seed_, 7, queries_++});
+  const auto agent = *agentOf(p);
+  AgentFigures& f = figures_[static_cast<std::size_t>(agent)];
+  if (p.kind == PrimitiveKind::kNavigate) {
+    tg::BaseNavigationOptions o;
+    o.seed = key;
+    const tg::BasePath path =
+        tg::planBaseMotion(g.floor, tg::basePose(g.robot->agent("base"), sim.robotState()),
+                           g.base_poses[static_cast<std::size_t>(p.area)], o);
+    ++f.attempts;
+    f.seconds += path.planning_time;
+    return path.solved();
+  }
+  if (p.kind != PrimitiveKind::kPick) return true;  // a place is planned when executed
+  const ScopedTimer timer(f.seconds);
+  ++f.attempts;
+  tg::PlanningContext ctx = tg::PlanningContext::observe(sim);
+  const tg::Agent& arm = ctx.agent(agentName(p.arm));
+  const std::string name = GeometricKitchenScene::bodyName(p.item);
+  const tg::Body* body = ctx.scene.findBody(name);
+  if (!body || !arm.spec.gripper) return false;
+  ctx.robot->setGripperOpening(arm, arm.spec.gripper->max_opening, ctx.state);
+  std::mt19937_64 rng(key);
+  auto free_checker = ctx.checker({.without = name});
+  auto full_checker = ctx.checker();
+  for (const tg::Grasp& grasp : tg::sideGrasps(ctx, *body, arm, rng, g.grasp, free_checker.get())) {
+    Eigen::VectorXd at = tg::withJoints(arm, ctx.state, grasp.joints);
+    if (tg::straightPreGrasp(ctx, arm, grasp, at, *full_checker, rng)) return true;
+  }
+  return false;
+}
+
+int GeometricKitchenMotionPlanner::simulate(const std::vector<Primitive>& plan,
+                                            const KitchenState& state) {
+  obstruction_.reset();
+  KitchenState s = state;
+  // Only a plan that starts where the robot stands now can be queried in the simulator.
+  bool queried = s.base() != world_.state().base();
+  for (const Primitive& p : plan) {
+    if (!s.possible(p)) return 0;
+    if (agentOf(p)) {
+      if (!geometricallyFeasible(layout_, s, p) || (!queried && !query(p))) {
+        obstruction_ = KitchenObstruction{p};
+        return 0;
+      }
+      queried = true;
+    }
+    s.apply(p);
+  }
+  return 1;
+}
+
+}  // namespace tamp::domains::kitchen

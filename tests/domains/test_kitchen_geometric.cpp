@@ -1,0 +1,138 @@
+// The geometric kitchen (docs/kitchen.md): the paper's scene keeps the layout's reach, and both
+// planners set the table for two on the PR2 in Bullet, with the meal's order rules checked after
+// every execution, nothing fallen or off its place in the simulator, and every radish back
+// within a tolerance of its initial pose.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "kitchen_meal_checker.h"
+#include "tamp/domains/kitchen/geometric_kitchen_scene.h"
+#include "tamp/domains/kitchen/geometric_kitchen_world.h"
+#include "tamp/domains/kitchen/kitchen_runs.h"
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/planning/planning_context.h"
+
+namespace tamp::domains::kitchen {
+namespace {
+
+namespace tg = tamp::geometry;
+
+// A radish put back lands within the place region (1.5 cm) and settles: 2 cm.
+constexpr double kRadishTolerance = 0.02;
+
+TEST(GeometricKitchenScene, EveryPlaceIsWithinReachOfTheArmsTheLayoutAllows) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  const GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  const KitchenState start = layout.initialState();
+  for (int k = 0; k < kPlaceKinds; ++k) {
+    const auto kind = static_cast<PlaceKind>(k);
+    for (int i = 0; i < start.places(kind); ++i) {
+      const Place place{kind, i};
+      // The robot at the place's area, a block standing on the place, nothing else movable.
+      Eigen::VectorXd state = g.robot_state;
+      const Eigen::Vector3d base = g.base_poses[static_cast<std::size_t>(areaOf(kind))];
+      tg::setJoints(g.robot->agent("base"), base, state);
+      tg::Scene scene = g.scene;
+      scene.movable.clear();
+      tg::Body block = g.scene.movable.front();
+      block.name = "probe";
+      block.pose.translation() = g.placePoint(place) + Eigen::Vector3d(0, 0, g.block_height / 2);
+      scene.movable.push_back(block);
+      EXPECT_TRUE(g.floor.isFree(base.head<2>(), 0.38)) << toString(place);
+      for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+        if (!layout.reaches(arm, place)) continue;
+        const tg::PlanningContext ctx =
+            tg::PlanningContext::of(g.robot, Eigen::Isometry3d::Identity(), scene, state);
+        const tg::Agent& agent = ctx.agent(agentName(arm));
+        auto checker = ctx.checker({.without = "probe"});
+        std::mt19937_64 rng(3);
+        EXPECT_FALSE(tg::sideGrasps(ctx, block, agent, rng, g.grasp, checker.get()).empty())
+            << agentName(arm) << " cannot grasp an item on " << toString(place);
+      }
+    }
+  }
+  // Only the paper's problem has a scene.
+  EXPECT_THROW(GeometricKitchenScene::paper(KitchenLayout::generate(3, 3, 1)),
+               std::invalid_argument);
+}
+
+// Checks after every execution that the simulator has every item where the state has it, and
+// keeps how far each radish at its initial pose stands from it.
+struct SimulatorChecker {
+  int executions = 0;
+  void attach(KitchenRunConfig& config) {
+    KitchenExecutionObserver meal = config.after_execution;
+    config.after_execution = [this, meal](const KitchenWorld& world, const Primitive& p) {
+      if (meal) meal(world, p);
+      check(world, p);
+    };
+  }
+  void check(const KitchenWorld& world, const Primitive& p) {
+    ++executions;
+    const auto* g = dynamic_cast<const GeometricKitchenWorld*>(&world);
+    ASSERT_NE(g, nullptr) << "not the geometric world";
+    const auto misplaced = g->misplaced();
+    EXPECT_TRUE(misplaced.empty())
+        << "after " << toString(p) << ": " << misplaced.front() << " is not where the state has it";
+    for (int j = 0; j < world.state().radishes(); ++j) {
+      const Place home{PlaceKind::kRadishHome, j};
+      if (world.state().placeOf({ItemKind::kRadish, j}) == home)
+        last_radish_offset[j] = g->distanceFrom({ItemKind::kRadish, j}, home);
+    }
+  }
+  double last_radish_offset[2] = {0.0, 0.0};
+};
+
+KitchenRunConfig geometricConfig() {
+  KitchenRunConfig c;
+  c.world = WorldKind::kGeometric;
+  c.diners = 2;
+  // A seed whose runs meet no knocked item (docs/kitchen.md: some seeds topple a cabbage).
+  c.seed = 2;
+  c.time_limit_s = 60.0;
+  return c;
+}
+
+void expectTableSetInTheSimulator(const KitchenRun& run, const SimulatorChecker& sim) {
+  EXPECT_EQ(run.record.world, WorldKind::kGeometric);
+  EXPECT_EQ(run.plates_set, 2);
+  EXPECT_EQ(run.executions_with_misplaced_items, 0u);
+  EXPECT_EQ(static_cast<std::size_t>(sim.executions), run.record.executions);
+  for (int j = 0; j < 2; ++j)
+    EXPECT_LE(sim.last_radish_offset[j], kRadishTolerance) << "radish " << j + 1;
+  // The base planned its drives.
+  EXPECT_GT(run.agents[static_cast<std::size_t>(Agent::kBase)].attempts, 0u);
+}
+
+TEST(GeometricKitchen, TmpIdanSetsThePapersTableForTwo) {
+  KitchenRunConfig c = geometricConfig();
+  MealChecker meal(c);
+  SimulatorChecker sim;
+  sim.attach(c);
+  KitchenState final_state(1, 0);
+  const KitchenRun run = runKitchenIdan(c, &final_state);
+  ASSERT_EQ(run.record.status, RunStatus::kSolved) << run.record.execution_failures;
+  meal.finish(final_state);
+  expectTableSetInTheSimulator(run, sim);
+  EXPECT_GT(run.agents[static_cast<std::size_t>(Agent::kRightArm)].attempts, 0u);
+  EXPECT_GT(run.record.mp_time_s, 0.0);
+}
+
+TEST(GeometricKitchen, ThePddlLoopSetsThePapersTableForTwo) {
+  KitchenRunConfig c = geometricConfig();
+  MealChecker meal(c);
+  SimulatorChecker sim;
+  sim.attach(c);
+  PddlPlannerConfig planner = *parsePddlPlannerName("gbfs-ff");
+  planner.time_limit_s = 60.0;
+  KitchenState final_state(1, 0);
+  const KitchenRun run = runKitchenPddl(c, planner, &final_state);
+  ASSERT_EQ(run.record.status, RunStatus::kSolved) << run.record.execution_failures;
+  meal.finish(final_state);
+  expectTableSetInTheSimulator(run, sim);
+}
+
+}  // namespace
+}  // namespace tamp::domains::kitchen
