@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <csignal>
 #include <cstdlib>
@@ -481,7 +482,11 @@ int runCompare(const CompareOptions& options) {
       for (const std::string& planner : options.planners) {
         RunOptions warm_up = options.base;
         warm_up.planner = planner;
-        warm_up.objects = 4;
+        // 4 objects, or fewer when the sweep's sizes are smaller (the geometric kitchen has 2).
+        warm_up.objects = options.objects.empty()
+                              ? 4
+                              : std::min<std::size_t>(4, *std::min_element(options.objects.begin(),
+                                                                           options.objects.end()));
         warm_up.seed = 0;
         runOne(warm_up);
       }
