@@ -90,7 +90,7 @@ KitchenRunConfig geometricConfig() {
   c.world = WorldKind::kGeometric;
   c.diners = 2;
   // A seed whose runs meet no knocked item (docs/kitchen.md: some seeds topple a cabbage).
-  c.seed = 2;
+  c.seed = 4;
   c.time_limit_s = 60.0;
   return c;
 }

@@ -18,6 +18,7 @@ constexpr double kNearEdge = 0.40;       // furniture edge ahead of its base pos
 constexpr double kDepth = 0.60;          // furniture depth along the robot's forward axis
 constexpr double kMicrowaveSize = 0.16;  // a cube's footprint, 0.08 m tall
 constexpr double kMicrowaveHeight = 0.08;
+constexpr double kTorsoForward = -0.05;  // the PR2's torso_lift_link ahead of its base (pr2.urdf)
 
 // A point `forward` ahead of and `lateral` to the left of a base pose, at height z.
 Eigen::Vector3d ahead(const Eigen::Vector3d& base, double forward, double lateral, double z) {
@@ -129,9 +130,17 @@ GeometricKitchenScene GeometricKitchenScene::paper(const KitchenLayout& layout) 
                                            : "glass";
       b.colour = kind == ItemKind::kCabbage ? "green" : kind == ItemKind::kRadish ? "pink" : "blue";
       b.shape = tg::Shape::box(g.block_size, g.block_size, g.block_height);
+      const Place home = *start.placeOf(item);
       b.pose = Eigen::Isometry3d::Identity();
-      b.pose.translation() =
-          g.placePoint(*start.placeOf(item)) + Eigen::Vector3d(0, 0, g.block_height / 2);
+      b.pose.translation() = g.placePoint(home) + Eigen::Vector3d(0, 0, g.block_height / 2);
+      // Square to the torso's bearing, as a straight-on side grasp comes: the gripper opens the
+      // block's width plus its clearance, not its diagonal (at 20 degrees off, a finger brushed
+      // a corner and toppled the block).
+      const Eigen::Vector3d torso =
+          ahead(g.base_poses[static_cast<std::size_t>(areaOf(home.kind))], kTorsoForward, 0, 0);
+      const Eigen::Vector3d to = b.pose.translation() - torso;
+      b.pose.linear() = Eigen::AngleAxisd(std::atan2(to.y(), to.x()), Eigen::Vector3d::UnitZ())
+                            .toRotationMatrix();
       g.scene.movable.push_back(b);
     }
   g.robot_state = g.homeArms(g.robot->defaultState());
