@@ -6,6 +6,8 @@
 #include <stdexcept>
 
 #include "planning_fixture.h"
+#include "tamp/geometry/geometry_error.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/robot/robot_library.h"
 #include "tamp/geometry/simulation/simulator.h"
@@ -52,6 +54,28 @@ TEST(BaseNavigation, DrivesThroughTheDoor) {
     through_door |= std::abs(p.x() - 3.0) < 0.1 && p.y() > 2.5 && p.y() < 3.5;
   }
   EXPECT_TRUE(through_door);
+}
+
+TEST(BaseNavigation, BaseStatesMoveOnlyTheBaseAndTurnTheShortWay) {
+  const auto pr2 = tg::loadRobot("pr2", std::string(TAMP_DOMAINS_DIR) + "/robots");
+  const tg::Agent& base = pr2->agent("base");
+  Eigen::VectorXd state = pr2->defaultState();
+  state[*pr2->variableIndex("l_shoulder_pan_joint")] = 1.0;
+  tg::setJoints(base, Eigen::Vector3d(1.0, 2.0, 3.0), state);
+  EXPECT_LT((tg::basePose(base, state) - Eigen::Vector3d(1.0, 2.0, 3.0)).norm(), 1e-12);
+  // Across the +-pi seam: from yaw 3.0 to -3.0 is 0.28 rad the short way, not 6.
+  tg::BasePath path;
+  path.poses = {{1.0, 2.0, 3.0}, {1.5, 2.0, -3.1}, {2.0, 2.5, -3.0}};
+  const std::vector<Eigen::VectorXd> states = tg::baseStates(base, state, path);
+  ASSERT_EQ(states.size(), 3u);
+  EXPECT_NEAR(tg::basePose(base, states[2]).z(), 3.0 + (2 * M_PI - 6.0), 1e-9);
+  EXPECT_LT((tg::basePose(base, states[2]).head<2>() - Eigen::Vector2d(2.0, 2.5)).norm(), 1e-12);
+  for (const Eigen::VectorXd& s : states) {
+    Eigen::VectorXd others = s;
+    tg::setJoints(base, tg::basePose(base, state), others);
+    EXPECT_EQ(others, state);  // the arms and everything else as they were
+  }
+  EXPECT_THROW(tg::basePose(pr2->agent("left_arm"), state), tg::GeometryError);
 }
 
 TEST(BaseNavigation, ReportsInvalidAndUnreachableGoals) {
