@@ -213,6 +213,10 @@ int runPddlWrite(const PddlWriteOptions& options) {
       std::cerr << "tamp pddl-write: --relevant-only and --world apply to clutter only\n";
       return kExitUsage;
     }
+    if (options.domain != "kitchen" && options.radishes >= 0) {
+      std::cerr << "tamp pddl-write: --radishes applies to kitchen only\n";
+      return kExitUsage;
+    }
     if (const int most = domains::maxPddlProblemSize(options.domain); options.size > most) {
       printError("tamp pddl-write: --size " + std::to_string(options.size) + ": " + options.domain +
                  " problems are written for at most " + std::to_string(most) +
@@ -221,7 +225,7 @@ int runPddlWrite(const PddlWriteOptions& options) {
     }
     const std::string problem =
         domains::writePddlProblem({options.domain, encoding, options.size, options.seed,
-                                   options.world, options.relevant_only});
+                                   options.world, options.relevant_only, options.radishes});
     if (problem.size() > common::kMaxInputFileBytes) {
       printError("tamp pddl-write: the " + options.domain + " problem of size " +
                  std::to_string(options.size) + " is " + std::to_string(problem.size() >> 20) +
@@ -235,7 +239,8 @@ int runPddlWrite(const PddlWriteOptions& options) {
     const std::string domain_out = stem + "-domain.pddl";
     const std::string variant =
         std::string(options.relevant_only ? "-rel" : "") +
-        (options.world == domains::WorldKind::kGeometric ? "-geometric" : "");
+        (options.world == domains::WorldKind::kGeometric ? "-geometric" : "") +
+        (options.radishes >= 0 ? "-r" + std::to_string(options.radishes) : "");
     const std::string problem_out = stem + variant + "-" + std::to_string(options.size) + "-" +
                                     std::to_string(options.seed) + ".pddl";
     for (const auto& [path, text] :

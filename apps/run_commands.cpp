@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <condition_variable>
 #include <csignal>
 #include <cstdlib>
@@ -115,6 +116,10 @@ int validateNetworkReset(const RunOptions& o) {
 
 int validate(const RunOptions& o) {
   if (const int code = validateNetworkReset(o); code != kExitOk) return code;
+  if (o.radishes >= 0 && o.domain != "kitchen") {
+    printError("tamp: --radishes: only --domain kitchen has radishes");
+    return kExitUsage;
+  }
   if (o.domain == "hanoi") return validateHanoi(o);
   if (o.domain == "kitchen") return validateKitchen(o);
   if (o.domain == "multi_clutter") return validateMultiClutter(o);
@@ -510,7 +515,11 @@ int runCompare(const CompareOptions& options) {
       for (const std::string& planner : options.planners) {
         RunOptions warm_up = options.base;
         warm_up.planner = planner;
-        warm_up.objects = 4;
+        // 4 objects, or fewer when the sweep's sizes are smaller (the geometric kitchen has 2).
+        warm_up.objects = options.objects.empty()
+                              ? 4
+                              : std::min<std::size_t>(4, *std::min_element(options.objects.begin(),
+                                                                           options.objects.end()));
         warm_up.targets = 1;
         warm_up.seed = 0;
         recordLine(warm_up);

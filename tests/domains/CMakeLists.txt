@@ -42,3 +42,6 @@ tamp_add_test(test_multi_clutter_geometric
   SOURCES test_multi_clutter_geometric.cpp
   LIBS tamp::domains tamp::geometry
   LABELS geometric)
+
+tamp_add_test(test_kitchen_geometric SOURCES test_kitchen_geometric.cpp
+              LIBS tamp::domains tamp::geometry LABELS geometric)

@@ -23,6 +23,8 @@ struct PddlProblemSpec {
   WorldKind world = WorldKind::kSymbolic;
   /// clutter only: only the target, its blocking set and held objects (the `+rel` planners).
   bool relevant_only = false;
+  /// kitchen only: radishes; < 0: one per diner (KitchenLayout::defaultRadishes).
+  int radishes = -1;
 };
 
 /// The largest size a problem of `domain` is written for: the sizes whose problem text stays
