@@ -2,6 +2,8 @@
 // Exit codes of the `tamp` command line (documented in the README). Every failure also prints
 // one line on stderr that names the file, line and what was expected.
 
+#include <stdexcept>
+
 #include "tamp/domains/run_status.h"
 
 namespace tamp::apps {
@@ -13,6 +15,13 @@ enum ExitCode : int {
   kExitBadInput = 3,       ///< a malformed or invalid input file (spec, PDDL, scene, URDF)
   kExitUnsolved = 4,       ///< the problem is unsolvable / no feasible transition is left
   kExitLimit = 5,          ///< a time, memory or depth limit ended the run unsolved
+};
+
+/// A command line that only the run itself finds wrong (e.g. more targets than the seed's table
+/// has graspable objects): one error line and kExitUsage.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// The exit code of a run or solve that ended with `status`.

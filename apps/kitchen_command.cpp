@@ -1,18 +1,14 @@
 #include "kitchen_command.h"
 
-#include <iostream>
 #include <optional>
 #include <stdexcept>
 
 #include "error_line.h"
 #include "exit_codes.h"
-#include "output_file.h"
 #include "render_command.h"
 #include "tamp/domains/kitchen/kitchen_runs.h"
 #include "tamp/domains/kitchen/kitchen_trace.h"
 #include "tamp/domains/run_trace_recorder.h"
-#include "tamp/idan/and_or_graph.h"
-#include "tamp/pddl/pddl_error.h"
 
 namespace tamp::apps {
 namespace {
@@ -83,29 +79,6 @@ int validateKitchen(const RunOptions& o) {
 
 domains::RunRecord runKitchenRecord(const RunOptions& o) {
   return kitchen::recordOf(runKitchen(o));
-}
-
-int runKitchenRun(const RunOptions& o) {
-  if (const int code = validateKitchen(o); code != kExitOk) return code;
-  try {
-    OutputFile sink(o.out, OutputFile::Mode::kAppend);
-    const kitchen::KitchenRun run = runKitchen(o);
-    kitchen::writeJsonLine(sink.stream(), run);
-    sink.close();
-    if (run.record.status != domains::RunStatus::kSolved)
-      std::cerr << "tamp run: " << o.planner << " on kitchen, " << o.objects << " diners, seed "
-                << o.seed << ": " << run.record.status << "\n";
-    return exitCodeOf(run.record.status);
-  } catch (const idan::GraphError& e) {
-    printError(std::string("tamp: error: ") + e.what());
-    return kExitBadInput;
-  } catch (const pddl::PddlError& e) {
-    printError(std::string("tamp: error: ") + e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    printError(std::string("tamp run: error: ") + e.what());
-    return kExitBadInput;
-  }
 }
 
 }  // namespace tamp::apps

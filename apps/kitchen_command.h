@@ -15,7 +15,5 @@ inline constexpr std::size_t kMaxDiners = 1'000;
 int validateKitchen(const RunOptions& options);
 /// One run's RunRecord (validated options; --objects is the number of diners).
 domains::RunRecord runKitchenRecord(const RunOptions& options);
-/// One run; exit code 0 solved, 2 bad command line, 3 an unwritable output, 4 unsolved, 5 a limit.
-int runKitchenRun(const RunOptions& options);
 
 }  // namespace tamp::apps

@@ -1,20 +1,14 @@
 #include "multi_clutter_command.h"
 
-#include <iostream>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
 #include "error_line.h"
 #include "exit_codes.h"
-#include "output_file.h"
 #include "render_command.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_trace.h"
 #include "tamp/domains/run_trace_recorder.h"
-#include "tamp/geometry/geometry_error.h"
-#include "tamp/idan/and_or_graph.h"
-#include "tamp/pddl/pddl_error.h"
 
 namespace tamp::apps {
 namespace {
@@ -81,51 +75,19 @@ int validateMultiClutter(const RunOptions& o) {
   return kExitOk;
 }
 
-std::string multiClutterRecordLine(const RunOptions& o) {
-  const mc::MultiClutterRunConfig config = configOf(o);
-  const mc::MultiClutterInstance instance = mc::makeMultiClutterInstance(config);
-  std::ostringstream line;
-  mc::writeJsonLine(line, runOn(o, instance, config), instance);
-  return line.str();
-}
-
-int runMultiClutterRun(const RunOptions& o) {
-  if (const int code = validateMultiClutter(o); code != kExitOk) return code;
+domains::RunRecord runMultiClutterRecord(const RunOptions& o) {
   mc::MultiClutterRunConfig config = configOf(o);
   std::optional<mc::MultiClutterInstance> instance;
   try {
     instance.emplace(mc::makeMultiClutterInstance(config));
   } catch (const std::invalid_argument& e) {
-    // Too few graspable objects for the targets on this seed's table.
-    printError(std::string("tamp: ") + e.what());
-    return kExitUsage;
+    throw UsageError(e.what());  // too few graspable objects for the targets on this table
   }
   std::optional<domains::RunTraceRecorder> recorder;
   if (!o.trace.empty()) config.observer = &recorder.emplace(mc::traceSceneOf(*instance));
-  try {
-    OutputFile sink(o.out, OutputFile::Mode::kAppend);
-    const mc::MultiClutterRun run = runOn(o, *instance, config);
-    mc::writeJsonLine(sink.stream(), run, *instance);
-    sink.close();
-    if (recorder) writeTraceFile(o.trace, recorder->finish(run.record));
-    if (run.record.status != domains::RunStatus::kSolved)
-      std::cerr << "tamp run: " << o.planner << " on multi_clutter, " << o.objects << " objects, "
-                << o.targets << " targets, seed " << o.seed << ": " << run.record.status << "\n";
-    return exitCodeOf(run.record.status);
-  } catch (const idan::GraphError& e) {
-    printError(std::string("tamp: error: ") + e.what());
-    return kExitBadInput;
-  } catch (const pddl::PddlError& e) {
-    printError(std::string("tamp: error: ") + e.what());
-    return kExitBadInput;
-  } catch (const OutputError& e) {
-    printError(std::string("tamp run: error: ") + e.what());
-    return kExitBadInput;
-  } catch (const geometry::GeometryError& e) {
-    // A robot model that cannot be read.
-    printError(std::string("tamp: error: ") + e.what());
-    return kExitBadInput;
-  }
+  const domains::RunRecord r = mc::recordOf(runOn(o, *instance, config), *instance);
+  if (recorder) writeTraceFile(o.trace, recorder->finish(r));
+  return r;
 }
 
 }  // namespace tamp::apps

@@ -120,6 +120,10 @@ int validate(const RunOptions& o) {
     printError("tamp: --radishes: only --domain kitchen has radishes");
     return kExitUsage;
   }
+  if (!o.scene.empty() && o.domain != "clutter") {
+    printError("tamp: --scene: only --domain clutter takes a scene file (docs/geometric_world.md)");
+    return kExitUsage;
+  }
   if (o.domain == "hanoi") return validateHanoi(o);
   if (o.domain == "kitchen") return validateKitchen(o);
   if (o.domain == "multi_clutter") return validateMultiClutter(o);
@@ -211,6 +215,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     return r;
   }
   if (o.domain == "kitchen") return runKitchenRecord(o);
+  if (o.domain == "multi_clutter") return runMultiClutterRecord(o);
   clutter::ClutterRunConfig config;
   config.instance.objects = o.objects;
   config.instance.seed = o.seed;
@@ -263,10 +268,8 @@ std::string jsonLine(const RunRecord& r) {
   return line.str();
 }
 
-// One run's record line as `tamp run` writes it (multi_clutter's has the allocation and the
-// robots beside the RunRecord's columns).
+// One run's record line as `tamp run` writes it (a domain's own columns included).
 std::string recordLine(const RunOptions& o) {
-  if (o.domain == "multi_clutter") return multiClutterRecordLine(o);
   return jsonLine(runOne(o));
 }
 
@@ -439,9 +442,6 @@ int runRun(const RunOptions& options) {
       return kExitInternalError;
     }
   }
-  if (const int code = validateNetworkReset(options); code != kExitOk) return code;
-  if (options.domain == "multi_clutter") return runMultiClutterRun(options);
-  if (options.domain == "kitchen") return runKitchenRun(options);
   if (const int code = validate(options); code != kExitOk) return code;
   // Fault injection for the tests of `compare --isolate`: a run that crashes the way a bug
   // would (SIGABRT), on the seed the variable names; children inherit it from the sweep.
@@ -451,11 +451,15 @@ int runRun(const RunOptions& options) {
   try {
     auto scene = sceneOf(options);
     OutputFile sink(options.out, OutputFile::Mode::kAppend);
-    const std::string what = "tamp run: " + options.planner + " on " +
-                             (options.scene.empty() ? std::to_string(options.objects) + " objects"
-                                                    : "scene " + options.scene) +
-                             ", seed " + std::to_string(options.seed) + ", " +
-                             std::string(domains::toString(options.world)) + " world";
+    const std::string what =
+        "tamp run: " + options.planner + " on " +
+        (options.domain == "clutter" ? "" : options.domain + ", ") +
+        (options.scene.empty() ? std::to_string(options.objects) + " objects"
+                               : "scene " + options.scene) +
+        (options.domain == "multi_clutter" ? ", " + std::to_string(options.targets) + " targets"
+                                           : "") +
+        ", seed " + std::to_string(options.seed) + ", " +
+        std::string(domains::toString(options.world)) + " world";
     if (options.world == domains::WorldKind::kGeometric)
       std::cerr << what << ": started (motion planning takes minutes at 32 objects)" << std::endl;
     RunRecord r;
@@ -480,6 +484,9 @@ int runRun(const RunOptions& options) {
   } catch (const OutputError& e) {
     printError(std::string("tamp run: error: ") + e.what());
     return kExitBadInput;
+  } catch (const UsageError& e) {
+    printError(std::string("tamp: ") + e.what());
+    return kExitUsage;
   }
 }
 

@@ -77,6 +77,7 @@ TEST(CliHanoi, TheReplayingResetMakesTheSameRun) {
                    "only --domain hanoi takes it");
   expectUsageError("compare --domain clutter --world symbolic --network-reset replay-all",
                    "only --domain hanoi takes it");
+  expectUsageError("run --domain kitchen --scene x.json", "only --domain clutter takes a scene");
 }
 
 TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {

@@ -392,11 +392,8 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   return run;
 }
 
-void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
-                   const MultiClutterInstance& instance) {
-  std::ostringstream base;
-  domains::writeJsonLine(base, run.record);
-  auto j = nlohmann::ordered_json::parse(base.str());
+RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& instance) {
+  nlohmann::ordered_json j;
   const auto& scene = instance.scene();
   j["targets"] = run.targets;
   nlohmann::ordered_json allocation;
@@ -468,7 +465,14 @@ void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
     g["grasps_without_way_in"] = run.geometric->grasps_without_way_in;
     j["geometric_checks"] = g;
   }
-  out << j.dump() << '\n';
+  RunRecord r = run.record;
+  r.domain_fields = std::move(j);
+  return r;
+}
+
+void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
+                   const MultiClutterInstance& instance) {
+  domains::writeJsonLine(out, recordOf(run, instance));
 }
 
 }  // namespace tamp::domains::multi_clutter

@@ -107,8 +107,11 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
                                     const MultiClutterRunConfig& config,
                                     const MultiClutterPddlPlanner& planner);
 
-/// The record as one JSON line: every RunRecord column, then `targets`, `allocation`, `robots`
-/// and, geometric world, `geometric_checks` (docs/run_records.md).
+/// The run's RunRecord with multi_clutter's columns in its domain_fields: `targets`,
+/// `allocation`, `robots` and, geometric world, `geometric_checks` (docs/run_records.md), written
+/// after every common column.
+RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& instance);
+/// recordOf(run, instance) as one JSON line.
 void writeJsonLine(std::ostream& out, const MultiClutterRun& run,
                    const MultiClutterInstance& instance);
 
