@@ -62,12 +62,6 @@ std::string plannerChoices() {
 
 // Checks what only a run can check; one clear line and the exit code on failure.
 int validateHanoi(const RunOptions& o) {
-  if (o.world == domains::WorldKind::kGeometric) {
-    printError(
-        "tamp: --domain hanoi --world geometric: the geometric Hanoi world is not built "
-        "yet; use --world symbolic (reach and blocking derived from the geometric scene)");
-    return kExitUsage;
-  }
   if (o.objects < 1 || o.objects > static_cast<std::size_t>(domains::hanoi::kMaxDisks)) {
     printError("tamp: --disks " + std::to_string(o.objects) + ": hanoi takes 1 to " +
                std::to_string(domains::hanoi::kMaxDisks) + " disks (the scene is derived for " +
@@ -167,6 +161,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     hanoi::HanoiRunConfig config;
     config.disks = static_cast<int>(o.objects);
     config.seed = o.seed;
+    config.world = o.world;
     if (!o.policy.empty()) config.policy = *hanoi::parseMovePolicy(o.policy);
     config.depth_limit = o.depth_limit;
     config.time_limit_s = o.time_limit_s;

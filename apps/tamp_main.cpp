@@ -223,7 +223,7 @@ int main(int argc, char** argv) {
                     "(default lookahead; docs/hanoi.md)");
     cmd->add_option("--world", o.world,
                     "geometric (Baxter, OMPL, Bullet) or symbolic (the blocking structure only, "
-                    "for sizes motion planning cannot reach); hanoi: symbolic only, the default")
+                    "for sizes motion planning cannot reach); hanoi: the PR2, symbolic by default")
         ->transform(world_kind)
         ->default_str(std::string(tamp::domains::toString(o.world)));
     if (single) {
@@ -300,7 +300,8 @@ int main(int argc, char** argv) {
   CLI::App* run_cmd = app.add_subcommand(
       "run", "One planner on one problem: one run record (JSON line). Exit 4 unsolved, 5 limit");
   addRunOptions(run_cmd, run, true);
-  // hanoi and kitchen have only the symbolic world so far: it is the default there.
+  // The symbolic world is the default of hanoi (fast, its facts derived from the geometric
+  // scene) and kitchen (its only world).
   auto symbolicHanoiByDefault = [](CLI::App* cmd, RunOptions& o) {
     if ((o.domain == "hanoi" || o.domain == "kitchen") && cmd->get_option("--world")->count() == 0)
       o.world = tamp::domains::WorldKind::kSymbolic;

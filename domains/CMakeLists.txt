@@ -58,6 +58,8 @@ add_library(tamp_domains
   hanoi/src/hanoi_state.cpp
   hanoi/src/hanoi_scene.cpp
   hanoi/src/hanoi_geometry.cpp
+  hanoi/src/geometric_hanoi_world.cpp
+  hanoi/src/geometric_hanoi_motion_planner.cpp
   hanoi/src/hanoi_move_policy.cpp
   hanoi/src/symbolic_hanoi_world.cpp
   hanoi/src/hanoi_knowledge_base.cpp

@@ -60,6 +60,12 @@ void writeJsonLine(std::ostream& out, const RunRecord& r) {
   // Last, so the columns before it keep their order; {} where nothing counts failures.
   j["mp_failures"] = nlohmann::ordered_json::object();
   for (const auto& [cause, n] : r.mp_failures) j["mp_failures"][cause] = n;
+  j["agents"] = nlohmann::ordered_json::array();
+  for (const AgentMotionFigures& a : r.agents)
+    j["agents"].push_back({{"agent", a.agent},
+                           {"mp_time_s", a.mp_time_s},
+                           {"mp_attempts", a.mp_attempts},
+                           {"executions", a.executions}});
   out << j.dump() << '\n';
 }
 

@@ -57,8 +57,7 @@ TEST(CliHanoi, CompareWritesARecordPerRun) {
 }
 
 TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {
-  expectUsageError("run --domain hanoi --world geometric --planner idan --disks 3",
-                   "the geometric Hanoi world is not built yet");
+  expectUsageError("run --domain hanoi --world geometric --disks 13", "hanoi takes 1 to 12 disks");
   expectUsageError("run --domain hanoi --world symbolic --disks 13", "hanoi takes 1 to 12 disks");
   expectUsageError("run --domain hanoi --world symbolic --policy nosuch",
                    "expected schedule, oracle, uniform or lookahead");

@@ -33,6 +33,9 @@ tamp_add_test(test_hanoi
     test_hanoi_runs.cpp
   LIBS tamp::domains tamp::pddl_writers)
 
+tamp_add_test(test_hanoi_geometric SOURCES test_hanoi_geometric.cpp
+              LIBS tamp::domains tamp::geometry LABELS geometric)
+
 tamp_add_test(test_run_trace SOURCES test_run_trace.cpp LIBS tamp::domains)
 tamp_add_test(test_run_trace_geometric SOURCES test_run_trace_geometric.cpp
               LIBS tamp::domains tamp::geometry LABELS geometric)

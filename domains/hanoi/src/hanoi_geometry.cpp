@@ -79,28 +79,6 @@ void HanoiGeometry::setCounts(std::uint64_t ik, std::uint64_t checks, double sec
   derive_seconds_ = seconds;
 }
 
-namespace {
-
-// The side grasp of a disk of `radius` centred at `centre`, approached horizontally from
-// `shoulder`: tool x (approach) towards the rod axis, tool z up, fingers closing horizontally.
-Eigen::Isometry3d sideGrasp(const Eigen::Vector3d& centre, const Eigen::Vector3d& shoulder,
-                            double radius, double depth, double pitch) {
-  Eigen::Vector3d u = centre - shoulder;
-  u.z() = 0;
-  u.normalize();
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  Eigen::Matrix3d rotation;
-  rotation.col(0) = std::cos(pitch) * u - std::sin(pitch) * z;
-  rotation.col(1) = z.cross(u);
-  rotation.col(2) = rotation.col(0).cross(rotation.col(1));
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = rotation;
-  pose.translation() = centre - u * (radius - depth);
-  return pose;
-}
-
-}  // namespace
-
 HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
   const Stopwatch watch;
   HanoiGeometry facts(max_disks);
@@ -129,11 +107,9 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
   const auto base_checker = checkerWith(0, 0);
 
   for (Arm arm : {Arm::kLeft, Arm::kRight}) {
-    const geometry::Agent& agent = robot->agent(arm == Arm::kLeft ? "left_arm" : "right_arm");
-    const std::string shoulder_link =
-        arm == Arm::kLeft ? "l_shoulder_pan_link" : "r_shoulder_pan_link";
+    const geometry::Agent& agent = robot->agent(armAgent(arm));
     const Eigen::Vector3d shoulder =
-        robot->linkPose(state, *robot->linkIndex(shoulder_link)).translation();
+        robot->linkPose(state, *robot->linkIndex(shoulderLink(arm))).translation();
     const Eigen::VectorXd home = Eigen::VectorXd::Zero(agent.chain->dof())
                                      .cwiseMax(agent.chain->lower())
                                      .cwiseMin(agent.chain->upper());
@@ -143,11 +119,8 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
       Eigen::VectorXd seed = home;
       for (int level = 0; level < max_disks; ++level)
         for (int size = 0; level + size < max_disks; ++size) {
-          const auto& axis = scene.rods[static_cast<std::size_t>(rod)];
-          const Eigen::Vector3d centre(axis.x(), axis.y(), scene.levelHeight(level));
-          // Where the approach comes from: the shoulder, or straight from the robot's side.
-          const Eigen::Vector3d from =
-              scene.approach_from_shoulder ? shoulder : centre - Eigen::Vector3d::UnitX();
+          const Eigen::Vector3d centre = scene.diskCentre(rod, level);
+          const Eigen::Vector3d from = scene.approachFrom(shoulder, centre);
           // A random stream of its own per grasp.
           std::mt19937_64 rng(static_cast<std::uint64_t>(
               (((static_cast<int>(arm) * kRods + rod) * max_disks + level) * max_disks + size) +
@@ -161,8 +134,7 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
               options.max_attempts = attempts;
               options.max_iterations = 100;  // LMA converges in tens where a solution exists
               options.filter = geometry::validIn(agent, state, checker);
-              const Eigen::Isometry3d grasp =
-                  sideGrasp(centre, from, scene.diskRadius(size), scene.grasp_depth, pitch);
+              const Eigen::Isometry3d grasp = scene.graspPose(centre, from, size, pitch);
               if (auto q = geometry::solveIkAt(context, agent, grasp, seed, rng, options)) return q;
             }
             return std::nullopt;

@@ -5,6 +5,8 @@
 
 #include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/hanoi/geometric_hanoi_motion_planner.h"
+#include "tamp/domains/hanoi/geometric_hanoi_world.h"
 #include "tamp/domains/hanoi/hanoi_idan_interface.h"
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
 #include "tamp/domains/hanoi/hanoi_problem_writer.h"
@@ -42,19 +44,37 @@ class ObservedWorld final : public HanoiWorld {
   std::optional<HanoiScene> scene_;  // for the trace's poses
 };
 
+std::unique_ptr<HanoiWorld> makeWorld(const HanoiRunConfig& c, const HanoiGeometry& geometry) {
+  const HanoiState start(c.disks, c.start_rod);
+  if (c.world == WorldKind::kSymbolic) return std::make_unique<SymbolicHanoiWorld>(geometry, start);
+  const std::optional<HanoiScene> scene = HanoiScene::named(c.scene);
+  if (!scene) throw std::invalid_argument("hanoi: no scene named '" + c.scene + "'");
+  GeometricHanoiOptions options;
+  options.time_limit = c.motion_time_limit_s;
+  options.deadline = c.deadline;
+  return std::make_unique<GeometricHanoiWorld>(*scene, start, c.seed, options);
+}
+
+std::unique_ptr<HanoiMotionPlanner> makeMotionPlanner(const HanoiGeometry& geometry,
+                                                      const HanoiWorld& world) {
+  if (const auto* g = dynamic_cast<const GeometricHanoiWorld*>(&world))
+    return std::make_unique<GeometricHanoiMotionPlanner>(*g);
+  return std::make_unique<SymbolicHanoiMotionPlanner>(geometry);
+}
+
 struct Backend {
   const HanoiGeometry& geometry;
-  SymbolicHanoiWorld truth;
+  std::unique_ptr<HanoiWorld> truth;
   ObservedWorld world;
-  SymbolicHanoiMotionPlanner motion_planner;
+  std::unique_ptr<HanoiMotionPlanner> motion_planner;
   HanoiKnowledgeBase kb;
 
   explicit Backend(const HanoiRunConfig& c)
       : geometry(derivedHanoiGeometry(c.scene, c.disks)),
-        truth(geometry, HanoiState(c.disks, c.start_rod)),
-        world(truth, c),
-        motion_planner(geometry),
-        kb(geometry, truth.state(), c.start_rod, c.goal_rod, c.policy) {}
+        truth(makeWorld(c, geometry)),
+        world(*truth, c),
+        motion_planner(makeMotionPlanner(geometry, *truth)),
+        kb(geometry, truth->state(), c.start_rod, c.goal_rod, c.policy) {}
 };
 
 void checkConfig(const HanoiRunConfig& c) {
@@ -65,12 +85,23 @@ void checkConfig(const HanoiRunConfig& c) {
 
 void recordCommon(const HanoiRunConfig& c, const Backend& b, RunRecord& r) {
   r.domain = "hanoi";
-  r.world = WorldKind::kSymbolic;
+  r.world = c.world;
   r.objects = static_cast<std::size_t>(c.disks);
   r.seed = c.seed;
   r.failures = false;
-  r.mp_time_s = b.motion_planner.seconds();
-  r.mp_attempts = b.motion_planner.attempts();
+  // Geometric: the in-the-loop queries and the skills' OMPL attempts at execution.
+  r.mp_time_s = b.motion_planner->seconds();
+  r.mp_attempts = b.motion_planner->attempts();
+  const auto* g = dynamic_cast<const GeometricHanoiWorld*>(b.truth.get());
+  const auto* in_loop = dynamic_cast<const GeometricHanoiMotionPlanner*>(b.motion_planner.get());
+  if (g && in_loop)
+    for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+      const ArmMotionFigures& f = g->figures(arm);
+      r.mp_time_s += f.seconds;
+      r.mp_attempts += f.attempts;
+      r.agents.push_back({armAgent(arm), f.seconds + in_loop->seconds(arm),
+                          f.attempts + in_loop->attempts(arm), f.executions});
+    }
   r.executions = b.world.executions();
   r.execution_failures = b.world.failures();
   r.objects_rearranged = b.kb.movesMade();
@@ -92,7 +123,7 @@ RunRecord runHanoiIdan(const HanoiRunConfig& config, HanoiState* final_state) {
   // per-process cache of its spec that both domains could share.
   const std::shared_ptr<const idan::AndOrGraph> graph =
       idan::loadGraphSpec(config.graph_spec.empty() ? defaultHanoiGraphSpec() : config.graph_spec);
-  HanoiIdanInterface tmp(b.world, b.kb, b.motion_planner);
+  HanoiIdanInterface tmp(b.world, b.kb, *b.motion_planner);
   ObservedTmpInterface observed(tmp, config.observer);
   idan::TaskPlanner planner(graph, {config.depth_limit});
   const idan::TmpIdanResult result = idan::runTmpIdan(planner, observed, config.time_limit_s,
@@ -133,7 +164,7 @@ RunRecord runHanoiPddl(const HanoiRunConfig& config, const clutter::PddlPlannerC
   loop.max_replans = planner.max_replans;
   loop.on_plan = planObserver(config.observer);
   const pddl::PddlTampResult result =
-      pddl::runPddlTamp<Primitive>(b.world, b.motion_planner, b.kb, writer, binding, loop);
+      pddl::runPddlTamp<Primitive>(b.world, *b.motion_planner, b.kb, writer, binding, loop);
 
   RunRecord r;
   r.planner = planner.name();

@@ -1,11 +1,56 @@
 #include "tamp/domains/hanoi/hanoi_scene.h"
 
+#include <cmath>
 #include <utility>
 
 #include "tamp/common/data_dir.h"
 #include "tamp/geometry/robot/robot_library.h"
 
 namespace tamp::domains::hanoi {
+
+std::string diskName(int disk) {
+  return "disk" + std::to_string(disk + 1);
+}
+
+const char* armAgent(Arm arm) {
+  return arm == Arm::kLeft ? "left_arm" : "right_arm";
+}
+
+const char* shoulderLink(Arm arm) {
+  return arm == Arm::kLeft ? "l_shoulder_pan_link" : "r_shoulder_pan_link";
+}
+
+Eigen::Isometry3d HanoiScene::graspPose(const Eigen::Vector3d& centre, const Eigen::Vector3d& from,
+                                        int size, double pitch, bool flipped) const {
+  Eigen::Vector3d u = centre - from;
+  u.z() = 0;
+  u.normalize();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  Eigen::Matrix3d rotation;
+  rotation.col(0) = std::cos(pitch) * u - std::sin(pitch) * z;
+  rotation.col(1) = z.cross(u);
+  rotation.col(2) = rotation.col(0).cross(rotation.col(1));
+  if (flipped) rotation.rightCols<2>() *= -1.0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = rotation;
+  pose.translation() = centre - u * (diskRadius(size) - grasp_depth);
+  return pose;
+}
+
+geometry::Scene HanoiScene::sceneWith(const HanoiState& state) const {
+  geometry::Scene scene = fixedScene();
+  for (int r = 0; r < kRods; ++r)
+    for (int level = 0; level < state.height(r); ++level) {
+      const int disk = state.rod(r)[static_cast<std::size_t>(level)];
+      geometry::Body body;
+      body.name = diskName(disk);
+      body.kind = "disk";
+      body.shape = geometry::Shape::cylinder(diskRadius(disk), disk_thickness);
+      body.pose.translation() = diskCentre(r, level);
+      scene.movable.push_back(body);
+    }
+  return scene;
+}
 
 geometry::Scene HanoiScene::fixedScene() const {
   geometry::Scene scene;
@@ -63,6 +108,10 @@ HanoiScene HanoiScene::tight() {
   HanoiScene scene = standard();
   scene.rods = {Eigen::Vector2d(0.70, 0.18), Eigen::Vector2d(0.92, 0.0),
                 Eigen::Vector2d(0.70, -0.18)};
+  // The figures its blocking was measured with (docs/hanoi.md): the torso down, the tool frame
+  // on the rim. The scene runs in the symbolic world only.
+  scene.torso_lift = 0.0;
+  scene.grasp_depth = 0.0;
   return scene;
 }
 

@@ -1,6 +1,7 @@
 #include "tamp/domains/hanoi/hanoi_state.h"
 
 #include <cassert>
+#include <utility>
 
 namespace tamp::domains::hanoi {
 
@@ -30,6 +31,10 @@ HanoiState::HanoiState(int disks, int start) : disks_(disks) {
   assert(disks >= 0 && start >= 0 && start < kRods);
   for (int k = disks - 1; k >= 0; --k) rods_[static_cast<std::size_t>(start)].push_back(k);
 }
+
+HanoiState::HanoiState(int disks, std::array<std::vector<int>, kRods> rods, std::optional<int> left,
+                       std::optional<int> right)
+    : disks_(disks), rods_(std::move(rods)), held_{left, right} {}
 
 std::optional<int> HanoiState::top(int r) const {
   const auto& stack = rod(r);

@@ -8,10 +8,6 @@
 namespace tamp::domains::hanoi {
 namespace {
 
-std::string diskName(int disk) {
-  return "disk" + std::to_string(disk + 1);
-}
-
 TracePose poseAt(double x, double y, double z) {
   return {{x, y, z}, {1.0, 0.0, 0.0, 0.0}};
 }

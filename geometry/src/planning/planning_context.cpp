@@ -98,6 +98,15 @@ std::function<bool(const Eigen::VectorXd&)> validIn(const Agent& agent, Eigen::V
   };
 }
 
+Eigen::VectorXd ikBranchSeed(const Agent& agent, const Eigen::VectorXd& state, int branch) {
+  if (branch == 0) return jointsOf(agent, state);
+  if (branch == 1)
+    return Eigen::VectorXd::Zero(agent.chain->dof())
+        .cwiseMax(agent.chain->lower())
+        .cwiseMin(agent.chain->upper());
+  return {};
+}
+
 std::optional<Eigen::VectorXd> solveIkAt(const PlanningContext& context, const Agent& agent,
                                          const Eigen::Isometry3d& world_pose,
                                          const Eigen::VectorXd& seed, std::mt19937_64& rng,

@@ -62,6 +62,10 @@ double volume(const Shape& s) {
   return 0.0;
 }
 
+double ringVolume(const Shape& s, double hole) {
+  return M_PI * (s.radius * s.radius - hole * hole) * s.length;
+}
+
 // How far the shape reaches below its centre at this orientation.
 double lowestOffset(const Shape& s, const Eigen::Isometry3d& pose) {
   const Eigen::Matrix3d& r = pose.linear();
@@ -83,6 +87,7 @@ double lowestOffset(const Shape& s, const Eigen::Isometry3d& pose) {
 }  // namespace
 
 struct SimBody {
+  std::vector<std::unique_ptr<btCollisionShape>> parts;  // of a compound shape (a ring)
   std::unique_ptr<btCollisionShape> shape;
   std::unique_ptr<btDefaultMotionState> motion;
   std::unique_ptr<btRigidBody> body;
@@ -110,6 +115,33 @@ struct SimWorld {
     b.motion = std::make_unique<btDefaultMotionState>(toBullet(pose));
     btVector3 inertia(0, 0, 0);
     if (mass > 0) b.shape->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass), b.motion.get(),
+                                                  b.shape.get(), inertia);
+    b.body = std::make_unique<btRigidBody>(info);
+    return b;
+  }
+
+  // A ring of `segments` boxes around a hole of radius `hole`, as tall as the cylinder `shape`.
+  SimBody makeRing(const Shape& shape, double hole, int segments, const Eigen::Isometry3d& pose,
+                   double mass) {
+    SimBody b;
+    auto compound = std::make_unique<btCompoundShape>();
+    const double width = shape.radius - hole, middle = 0.5 * (shape.radius + hole);
+    const double length = 2.0 * shape.radius * std::tan(M_PI / segments);
+    for (int i = 0; i < segments; ++i) {
+      b.parts.push_back(std::make_unique<btBoxShape>(
+          btVector3(static_cast<btScalar>(0.5 * width), static_cast<btScalar>(0.5 * length),
+                    static_cast<btScalar>(0.5 * shape.length))));
+      const double angle = 2.0 * M_PI * i / segments;
+      btTransform local(btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(angle)),
+                        btVector3(static_cast<btScalar>(middle * std::cos(angle)),
+                                  static_cast<btScalar>(middle * std::sin(angle)), 0));
+      compound->addChildShape(local, b.parts.back().get());
+    }
+    b.shape = std::move(compound);
+    b.motion = std::make_unique<btDefaultMotionState>(toBullet(pose));
+    btVector3 inertia(0, 0, 0);
+    b.shape->calculateLocalInertia(static_cast<btScalar>(mass), inertia);
     btRigidBody::btRigidBodyConstructionInfo info(static_cast<btScalar>(mass), b.motion.get(),
                                                   b.shape.get(), inertia);
     b.body = std::make_unique<btRigidBody>(info);
@@ -184,9 +216,14 @@ Simulator::Simulator(std::shared_ptr<const RobotModel> robot, const Eigen::Isome
   w.fixed.back().body->setFriction(static_cast<btScalar>(options_.friction));
   w.world.addRigidBody(w.fixed.back().body.get());
   for (const Body& b : scene_.movable) {
-    const double mass = options_.density * detail::volume(b.shape);
+    const auto hole = options_.ring_holes.find(b.kind);
+    const bool ring = hole != options_.ring_holes.end() && b.shape.type == ShapeType::Cylinder;
+    const double mass = options_.density * (ring ? detail::ringVolume(b.shape, hole->second)
+                                                 : detail::volume(b.shape));
     w.masses.push_back(mass);
-    w.movable.push_back(w.make(b.shape, b.pose, mass));
+    w.movable.push_back(
+        ring ? w.makeRing(b.shape, hole->second, options_.ring_segments, b.pose, mass)
+             : w.make(b.shape, b.pose, mass));
     btRigidBody& body = *w.movable.back().body;
     body.setFriction(static_cast<btScalar>(options_.friction));
     if (b.shape.type == ShapeType::Cylinder) {
@@ -263,11 +300,12 @@ void Simulator::executePath(const std::vector<Eigen::VectorXd>& path, double spe
 
 namespace {
 
-// Whether the agent's tool frame is within `tolerance` of movable object m's axis and inside its
-// height; then the grasp that holds it there.
+// Whether the agent's tool frame is within `tolerance` of `axis_distance` from movable object m's
+// axis and inside its height; then the grasp that holds it there.
 std::optional<detail::Held> graspIfInReach(const detail::SimWorld& w, const RobotModel& robot,
                                            const Eigen::Isometry3d& robot_base, const Agent& agent,
-                                           const Body& object, std::size_t m, double tolerance) {
+                                           const Body& object, std::size_t m, double tolerance,
+                                           double axis_distance) {
   const int tool =
       agent.spec.gripper ? *robot.linkIndex(agent.spec.gripper->tool_link) : agent.tip_link;
   const Eigen::Isometry3d tool_pose = robot_base * w.link_poses[tool];
@@ -275,7 +313,7 @@ std::optional<detail::Held> graspIfInReach(const detail::SimWorld& w, const Robo
   w.movable[m].motion->getWorldTransform(t);
   const Eigen::Isometry3d pose = detail::toEigen(t);
   const Eigen::Vector3d local = pose.inverse() * tool_pose.translation();
-  if (std::hypot(local.x(), local.y()) > tolerance ||
+  if (std::abs(std::hypot(local.x(), local.y()) - axis_distance) > tolerance ||
       std::abs(local.z()) > object.shape.halfHeight())
     return std::nullopt;
   return detail::Held{object.name, tool, tool_pose.inverse() * pose};
@@ -283,7 +321,8 @@ std::optional<detail::Held> graspIfInReach(const detail::SimWorld& w, const Robo
 
 }  // namespace
 
-bool Simulator::grasp(const std::string& agent_name, const std::string& object) {
+bool Simulator::grasp(const std::string& agent_name, const std::string& object,
+                      double axis_distance) {
   const Agent& agent = robot_->agent(agent_name);
   detail::SimWorld& w = *world_;
   if (w.held.count(agent_name)) return false;
@@ -292,7 +331,7 @@ bool Simulator::grasp(const std::string& agent_name, const std::string& object) 
     for (const auto& [a, h] : w.held)
       if (h.object == object) return false;  // the other arm has it
     auto held = graspIfInReach(w, *robot_, robot_base_, agent, scene_.movable[m], m,
-                               options_.grasp_tolerance);
+                               options_.grasp_tolerance, axis_distance);
     if (!held) return false;
     w.makeKinematic(*w.movable[m].body);
     w.held[agent_name] = std::move(*held);
@@ -301,7 +340,7 @@ bool Simulator::grasp(const std::string& agent_name, const std::string& object) 
   throw GeometryError("Simulator::grasp: no movable object named '" + object + "'");
 }
 
-bool Simulator::handOver(const std::string& giver, const std::string& taker) {
+bool Simulator::handOver(const std::string& giver, const std::string& taker, double axis_distance) {
   detail::SimWorld& w = *world_;
   auto it = w.held.find(giver);
   if (it == w.held.end() || w.held.count(taker) || giver == taker) return false;
@@ -309,7 +348,7 @@ bool Simulator::handOver(const std::string& giver, const std::string& taker) {
   for (std::size_t m = 0; m < scene_.movable.size(); ++m) {
     if (scene_.movable[m].name != it->second.object) continue;
     auto held = graspIfInReach(w, *robot_, robot_base_, agent, scene_.movable[m], m,
-                               options_.grasp_tolerance);
+                               options_.grasp_tolerance, axis_distance);
     if (!held) return false;
     w.held[taker] = std::move(*held);
     w.held.erase(it);

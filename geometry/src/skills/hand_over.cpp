@@ -17,7 +17,7 @@ bool planAndMove(Simulator& sim, const std::string& agent, PlanRequest req,
                  ActionResult& result) {
   const PlanningContext ctx = PlanningContext::observe(sim, options.backend);
   auto checker = ctx.checker(options.world());
-  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.planner);
   req.agent = agent;
   req.start = ctx.state;
   req.time_limit = options.time_limit;
@@ -48,8 +48,10 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
     const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
     const Agent& agent = ctx.agent(giver);
     const Body& body = *ctx.scene.findBody(*held);
-    Eigen::Isometry3d tool = ctx.toolPose(agent, ctx.state);
-    tool.translation() += position - body.pose.translation();
+    const Eigen::Isometry3d turn = Eigen::Translation3d(position) *
+                                   Eigen::AngleAxisd(options.giver_turn, Eigen::Vector3d::UnitZ()) *
+                                   Eigen::Translation3d(-body.pose.translation());
+    const Eigen::Isometry3d tool = turn * ctx.toolPose(agent, ctx.state);
     PlanRequest req;
     req.goal_poses.push_back(tool);
     if (!planAndMove(sim, giver, req, options.motion, next_seed, result)) {
@@ -70,10 +72,15 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
   auto full_checker = ctx.checker();
   if (agent.spec.gripper)
     robot.setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
-  std::vector<Grasp> grasps = sideGrasps(ctx, body, agent, rng, options.grasp, free_checker.get());
-  std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
-    return std::abs(a.angle) < std::abs(b.angle);
-  });
+  std::vector<Grasp> grasps;
+  if (options.taker_grasps) {
+    grasps = options.taker_grasps(ctx, body, agent, rng, free_checker.get());
+  } else {
+    grasps = sideGrasps(ctx, body, agent, rng, options.grasp, free_checker.get());
+    std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
+      return std::abs(a.angle) < std::abs(b.angle);
+    });
+  }
   result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
   for (const Grasp& g : grasps) {
     Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
@@ -87,7 +94,7 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
     req.goal_joints = jointsOf(agent, *pre);
     if (!planAndMove(sim, taker, req, options.motion, next_seed, result)) continue;
     sim.executePath({at});  // the straight approach
-    if (fail || !sim.handOver(giver, taker)) {
+    if (fail || !sim.handOver(giver, taker, g.axis_distance)) {
       sim.executePath({*pre});  // back off, the giver keeps it
       result.status = ActionStatus::Failed;
       return result;

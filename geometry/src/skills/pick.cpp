@@ -45,6 +45,33 @@ std::optional<Eigen::VectorXd> straightPreGrasp(const PlanningContext& context, 
   return withJoints(agent, at, *q);
 }
 
+std::optional<std::vector<Eigen::VectorXd>> straightToolPath(const PlanningContext& context,
+                                                             const Agent& agent,
+                                                             const Eigen::VectorXd& from,
+                                                             const Eigen::Vector3d& offset,
+                                                             double step, std::mt19937_64& rng) {
+  const int tool = context.toolLink(agent);
+  const Eigen::Isometry3d start = context.toolPose(agent, from);
+  const int steps = std::max(1, static_cast<int>(std::ceil(offset.norm() / step)));
+  std::vector<Eigen::VectorXd> path;
+  Eigen::VectorXd at = from;
+  for (int i = 1; i <= steps; ++i) {
+    Eigen::Isometry3d target = start;
+    target.translation() += offset * (static_cast<double>(i) / steps);
+    IkOptions ik;
+    Eigen::VectorXd probe = at;
+    ik.filter = [&](const Eigen::VectorXd& q) {
+      setJoints(agent, q, probe);
+      return movesToolStraight(*context.robot, tool, at, probe);
+    };
+    const auto q = solveIkAt(context, agent, target, jointsOf(agent, at), rng, ik);
+    if (!q) return std::nullopt;
+    at = withJoints(agent, at, *q);
+    path.push_back(at);
+  }
+  return path;
+}
+
 ActionResult pick(Simulator& sim, const std::string& agent_name, const std::string& object,
                   const PickOptions& options, std::mt19937_64& rng,
                   const std::function<std::uint64_t()>& next_seed,
@@ -63,13 +90,16 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
   auto full_checker = ctx.checker(full);
   const double max_opening = agent.spec.gripper ? agent.spec.gripper->max_opening : 0.0;
   robot.setGripperOpening(agent, max_opening, ctx.state);
-  std::vector<Grasp> grasps = sideGrasps(ctx, *body, agent, rng, options.grasp, free_checker.get());
-  // Straight-on grasps first: they keep the wrist away from the neighbours.
-  std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
-    return std::abs(a.angle) < std::abs(b.angle);
-  });
+  std::vector<Grasp> grasps = options.grasps.value_or(std::vector<Grasp>{});
+  if (!options.grasps) {
+    grasps = sideGrasps(ctx, *body, agent, rng, options.grasp, free_checker.get());
+    // Straight-on grasps first: they keep the wrist away from the neighbours.
+    std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
+      return std::abs(a.angle) < std::abs(b.angle);
+    });
+  }
   auto checker = ctx.checker(full);
-  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.motion.planner);
   result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
   for (const Grasp& g : grasps) {
     Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
@@ -79,6 +109,15 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
     const auto pre_state = straightPreGrasp(ctx, agent, g, at, *full_checker, rng);
     if (!pre_state) continue;
     const Eigen::VectorXd& pre = *pre_state;
+    std::vector<Eigen::VectorXd> lift;
+    if (options.lift_step > 0.0) {
+      Eigen::VectorXd closed = at;
+      robot.setGripperOpening(agent, g.opening - 0.01, closed);
+      const auto up = straightToolPath(ctx, agent, closed, options.lift * Eigen::Vector3d::UnitZ(),
+                                       options.lift_step, rng);
+      if (!up) continue;
+      lift = *up;
+    }
     sim.executePath({start});  // open the gripper where the arm is
     PlanRequest req;
     req.agent = agent_name;
@@ -91,8 +130,8 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
     attempts.after = [&](const PlanResult& r) { result.count(r); };
     const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
     if (!planned.ok()) continue;
-    const ActionResult done = executePick(sim, agent_name, object,
-                                          {g, planned.result.path, at, 0.0}, options, rng, fails);
+    const ActionResult done = executePick(
+        sim, agent_name, object, {g, planned.result.path, at, 0.0, lift}, options, rng, fails);
     result.status = done.status;
     return result;
   }
@@ -114,13 +153,30 @@ ActionResult executePick(Simulator& sim, const std::string& agent_name, const st
   sim.executePath(motion.path);
   const Eigen::VectorXd pre = motion.path.back();
   sim.executePath({motion.at});  // the straight approach
-  if ((fails && fails()) || !sim.grasp(agent_name, object)) {
+  if ((fails && fails()) || !sim.grasp(agent_name, object, motion.grasp.axis_distance)) {
     sim.executePath({pre});  // the gripper closed on nothing: back off
     result.status = ActionStatus::Failed;
     return result;
   }
   Eigen::VectorXd closed = motion.at;
   robot.setGripperOpening(agent, motion.grasp.opening - 0.01, closed);
+  if (options.lift_step > 0.0) {
+    const auto up = !motion.lift.empty() ? std::optional<std::vector<Eigen::VectorXd>>(motion.lift)
+                                         : straightToolPath(ctx, agent, closed,
+                                                            options.lift * Eigen::Vector3d::UnitZ(),
+                                                            options.lift_step, rng);
+    sim.executePath({closed});
+    if (!up) {
+      // No straight way up: the object goes back where it was, the arm backs off.
+      sim.release(agent_name);
+      sim.executePath({motion.at, pre});
+      result.status = ActionStatus::Failed;
+      return result;
+    }
+    sim.executePath(*up);
+    result.status = ActionStatus::Done;
+    return result;
+  }
   Eigen::Isometry3d lift = motion.grasp.tool_pose;
   lift.translation().z() += options.lift;
   // The lift is one joint-space segment without a collision check, as the approach: in another

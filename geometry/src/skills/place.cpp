@@ -3,6 +3,7 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/planning/planning_context.h"
+#include "tamp/geometry/skills/pick.h"
 
 namespace tamp::geometry {
 
@@ -20,6 +21,77 @@ bool fingersOpenClear(const PlanningContext& context, const Agent& agent, Collis
   context.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
   return checker.isValid(open);
 }
+
+namespace {
+
+// The common end of both places: OMPL to one of req's tool goals (raised by options.descent),
+// the descent, the fingers opened with the object still attached (header), the release.
+ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
+                            const std::string& agent_name, CollisionChecker& checker,
+                            PlanRequest req, const PlaceOptions& options, std::mt19937_64& rng,
+                            const std::function<std::uint64_t()>& next_seed, bool fail) {
+  ActionResult result;
+  const Agent& agent = ctx.agent(agent_name);
+  if (req.goal_poses.empty()) {
+    result.status = ActionStatus::NoPlacePose;
+    return result;
+  }
+  // With a descent: goal configurations above release configurations (IK in a few branches)
+  // from which the tool rises straight, and each goal's way down (the rise reversed).
+  std::vector<std::vector<Eigen::VectorXd>> descents;
+  if (options.descent > 0.0) {
+    IkOptions ik;
+    ik.max_attempts = 8;
+    ik.filter = validIn(agent, ctx.state, checker);
+    for (const Eigen::Isometry3d& release : req.goal_poses)
+      for (int branch = 0; branch < options.descent_branches; ++branch) {
+        const Eigen::VectorXd seed = ikBranchSeed(agent, ctx.state, branch);
+        const auto q = solveIkAt(ctx, agent, release, seed, rng, ik);
+        if (!q) continue;
+        const Eigen::VectorXd at = withJoints(agent, ctx.state, *q);
+        const auto up = straightToolPath(ctx, agent, at, options.descent * Eigen::Vector3d::UnitZ(),
+                                         options.descent_step, rng);
+        if (!up || !checker.isValid(up->back())) continue;
+        std::vector<Eigen::VectorXd> down(up->rbegin() + 1, up->rend());
+        down.push_back(at);
+        req.goal_states.push_back(jointsOf(agent, up->back()));
+        descents.push_back(std::move(down));
+      }
+    req.goal_poses.clear();
+    if (req.goal_states.empty()) {
+      result.status = ActionStatus::NoPlacePose;
+      return result;
+    }
+  }
+  MotionPlanner planner(ctx.robot, ctx.robot_base, checker, options.motion.planner);
+  AttemptOptions attempts;
+  attempts.attempts = options.motion.attempts;
+  attempts.after = [&](const PlanResult& r) { result.count(r); };
+  const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
+  if (!planned.ok()) {
+    result.status = ActionStatus::NoPlan;
+    return result;
+  }
+  if (fail) {
+    if (options.failure == PlaceFailure::Drop) sim.release(agent_name);
+    result.status = ActionStatus::Failed;
+    return result;
+  }
+  sim.executePath(planned.result.path);
+  if (!descents.empty() && planned.result.goal_state >= 0)
+    sim.executePath(descents[static_cast<std::size_t>(planned.result.goal_state)]);
+  if (agent.spec.gripper) {
+    // Open the fingers while the object is still attached (header).
+    Eigen::VectorXd open = sim.robotState();
+    ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+    sim.executePath({open});
+  }
+  sim.release(agent_name);
+  result.status = ActionStatus::Done;
+  return result;
+}
+
+}  // namespace
 
 ActionResult place(Simulator& sim, const std::string& agent_name, const Region& region,
                    const PlaceOptions& options, std::mt19937_64& rng,
@@ -67,34 +139,36 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
     }
     kept += any ? 1 : 0;
   }
-  if (req.goal_poses.empty()) {
-    result.status = ActionStatus::NoPlacePose;
+  return planAndRelease(sim, ctx, agent_name, *checker, req, options, rng, next_seed, fail);
+}
+
+ActionResult placeAt(Simulator& sim, const std::string& agent_name,
+                     const std::vector<Eigen::Isometry3d>& object_poses,
+                     const PlaceOptions& options, std::mt19937_64& rng,
+                     const std::function<std::uint64_t()>& next_seed, bool fail) {
+  ActionResult result;
+  const auto held = sim.held(agent_name);
+  if (!held) {
+    result.status = ActionStatus::NotHolding;
     return result;
   }
-  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
-  AttemptOptions attempts;
-  attempts.attempts = options.motion.attempts;
-  attempts.after = [&](const PlanResult& r) { result.count(r); };
-  const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
-  if (!planned.ok()) {
-    result.status = ActionStatus::NoPlan;
-    return result;
+  const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  const Agent& agent = ctx.agent(agent_name);
+  const Body& body = *ctx.scene.findBody(*held);
+  const Eigen::Isometry3d object_to_tool = body.pose.inverse() * ctx.toolPose(agent, ctx.state);
+  PlanRequest req;
+  req.agent = agent_name;
+  req.start = ctx.state;
+  req.time_limit = options.motion.time_limit;
+  req.deadline = options.motion.deadline;
+  auto checker = ctx.checker(options.motion.world());
+  for (Eigen::Isometry3d object_pose : object_poses) {
+    object_pose.translation().z() += options.release_height;
+    const Eigen::Isometry3d tool = object_pose * object_to_tool;
+    if (options.check_open_fingers && !fingersOpenClear(ctx, agent, *checker, tool, rng)) continue;
+    req.goal_poses.push_back(tool);
   }
-  if (fail) {
-    if (options.failure == PlaceFailure::Drop) sim.release(agent_name);
-    result.status = ActionStatus::Failed;
-    return result;
-  }
-  sim.executePath(planned.result.path);
-  if (agent.spec.gripper) {
-    // Open the fingers while the object is still attached (header).
-    Eigen::VectorXd open = sim.robotState();
-    ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
-    sim.executePath({open});
-  }
-  sim.release(agent_name);
-  result.status = ActionStatus::Done;
-  return result;
+  return planAndRelease(sim, ctx, agent_name, *checker, req, options, rng, next_seed, fail);
 }
 
 }  // namespace tamp::geometry

@@ -297,7 +297,7 @@ SweepOutcome pushBySweep(Simulator& sim, const std::string& agent_name,
   }
   const PlanningContext ctx = PlanningContext::observe(sim, options.backend);
   auto checker = ctx.checker(options.world());
-  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.planner);
   PlanRequest req;
   req.agent = agent_name;
   req.start = ctx.state;

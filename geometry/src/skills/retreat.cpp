@@ -67,7 +67,7 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
       if (!movable(a) && !movable(b)) world.allowed.allow(a, b);
   }
   auto checker = ctx.checker(world);
-  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker);
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.motion.planner);
   PlanRequest req;
   req.agent = agent_name;
   req.start = ctx.state;

@@ -6,11 +6,19 @@
 #include <map>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "tamp/domains/run_status.h"
 #include "tamp/domains/world_kind.h"
 
 namespace tamp::domains {
+
+/// The motion level of one agent of a run (an arm): what "agents" lists in a record.
+struct AgentMotionFigures {
+  std::string agent;
+  double mp_time_s = 0;
+  std::size_t mp_attempts = 0, executions = 0;
+};
 
 struct RunRecord {
   std::string domain;
@@ -44,6 +52,8 @@ struct RunRecord {
   /// final relation, counting objects already removed (the blocking set it identified in all).
   std::size_t learned_blockers = 0, no_motion_noted = 0, blocking_set_known = 0;
   std::size_t dropped_blockers = 0;  ///< blocking edges the geometry contradicted
+  /// Per agent, where a world counts them so (the geometric Hanoi world's arms); empty elsewhere.
+  std::vector<AgentMotionFigures> agents;
 };
 
 /// `git describe` of the source tree at the last build (cmake/WriteCodeVersion.cmake).

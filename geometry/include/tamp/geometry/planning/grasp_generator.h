@@ -25,6 +25,9 @@ struct Grasp {
   Eigen::Isometry3d pre_grasp = Eigen::Isometry3d::Identity();  ///< backed off along the approach
   double opening = 0.0;    ///< gripper gap to open to before closing
   Eigen::VectorXd joints;  ///< the agent's joints at tool_pose (empty if not checked)
+  /// Distance of the tool frame from the object's axis at the grasp: 0 for the side grasps
+  /// below (through the axis); a rim grasp of a wide disk holds it at its radius.
+  double axis_distance = 0.0;
 };
 
 struct GraspOptions {

@@ -81,6 +81,12 @@ void setJoints(const Agent& agent, const Eigen::VectorXd& joints, Eigen::VectorX
 Eigen::VectorXd withJoints(const Agent& agent, Eigen::VectorXd state,
                            const Eigen::VectorXd& joints);
 
+/// Seeds that lead IK into different solution branches, for callers that need a branch with
+/// some property (a straight lift, a straight descent): 0 the agent's joints in `state`, 1 the
+/// joints at 0 (within the limits: the arm stretched, its rolls level), from 2 on none (an empty
+/// seed: IK's random restarts only).
+Eigen::VectorXd ikBranchSeed(const Agent& agent, const Eigen::VectorXd& state, int branch);
+
 /// An IK filter that accepts the agent's joints when `full` with them passes `checker`.
 std::function<bool(const Eigen::VectorXd&)> validIn(const Agent& agent, Eigen::VectorXd full,
                                                     CollisionChecker& checker);

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -34,6 +35,10 @@ struct SimulatorOptions {
   double rolling_friction = 0.001;  ///< cylinders only (BUILD.md: they roll off otherwise)
   double grasp_tolerance = 0.03;    ///< the tool frame must be this close to the object's axis
   double fallen_margin = 0.03;      ///< below a surface by more than this: not on it
+  /// Movable cylinders of these kinds are simulated as rings around a hole of the radius given
+  /// (a polygon of boxes): a disk threaded on a rod, held on it by the rod.
+  std::map<std::string, double> ring_holes;
+  int ring_segments = 16;
 };
 
 enum class ObjectLocation { OnFixedBody, InGripper, Fallen };
@@ -58,12 +63,13 @@ class Simulator {
   /// (slowly, a scale below 1, so that a pushed object slides instead of being knocked over).
   void executePath(const std::vector<Eigen::VectorXd>& path, double speed_scale = 1.0);
   /// Attaches `object` to the agent's tool link if the tool frame is within grasp_tolerance of
-  /// the object's vertical axis and inside its height; false (nothing changes) otherwise.
-  bool grasp(const std::string& agent, const std::string& object);
+  /// `axis_distance` from the object's vertical axis (0: on the axis; a rim grasp: the radius)
+  /// and inside its height; false (nothing changes) otherwise.
+  bool grasp(const std::string& agent, const std::string& object, double axis_distance = 0.0);
   /// An in-air exchange: `taker` takes what `giver` holds, if its tool frame is within
-  /// grasp_tolerance of the object's axis (as grasp()); the giver lets go, the object stays
-  /// kinematic. False (nothing changes) otherwise.
-  bool handOver(const std::string& giver, const std::string& taker);
+  /// grasp_tolerance of `axis_distance` from the object's axis (as grasp()); the giver lets go,
+  /// the object stays kinematic. False (nothing changes) otherwise.
+  bool handOver(const std::string& giver, const std::string& taker, double axis_distance = 0.0);
   /// Lets go of whatever `agent` holds and settles the world; false if it held nothing.
   bool release(const std::string& agent);
   /// Steps until every object rests (or max_settle_steps); returns the steps taken.

@@ -11,6 +11,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/simulation/simulator.h"
@@ -29,6 +30,15 @@ struct HandOverOptions {
     return g;
   }();
   RetreatOptions retreat;  ///< the giver's back-off after the exchange (no plan home)
+  /// rad about the vertical through the object's centre by which the giver turns it on its way
+  /// to the hand-over position (0: as held), so that its hand is out of the taker's way.
+  double giver_turn = 0.0;
+  /// The taker's grasps of the object in the air, in order, each with its IK joints (valid in
+  /// the checker given, which leaves the object out); empty: side grasps (`grasp` above),
+  /// straight-on first. E.g. a rim grasp of a disk too wide for the gripper.
+  std::function<std::vector<Grasp>(const PlanningContext&, const Body& object, const Agent& taker,
+                                   std::mt19937_64& rng, CollisionChecker* checker)>
+      taker_grasps;
 };
 
 /// Hands what `giver` holds to `taker` at `position` (world, where the object's centre is held).

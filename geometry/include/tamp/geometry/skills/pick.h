@@ -22,6 +22,14 @@ struct PickOptions {
   MotionOptions motion;
   GraspOptions grasp;
   double lift = 0.10;  ///< m, straight up after the grasp
+  /// m per Cartesian step of the lift (straightToolPath); 0: one joint-space segment. A long
+  /// lift (a disk off its rod) needs steps: one segment drifts off the vertical. With steps, the
+  /// lift is planned with the grasp: a grasp whose IK branch cannot lift straight is skipped.
+  double lift_step = 0.0;
+  /// Given: the grasps to try, in order, each with its IK joints, instead of the object's side
+  /// grasps (e.g. rim grasps of a disk too wide for the gripper: Grasp::axis_distance); empty:
+  /// no grasp.
+  std::optional<std::vector<Grasp>> grasps;
 };
 
 /// A planned pick: the free motion from the robot's state to the pre-grasp configuration of
@@ -32,6 +40,9 @@ struct PickMotion {
   std::vector<Eigen::VectorXd> path;
   Eigen::VectorXd at;
   double cost = 0.0;
+  /// The lift's states after the grasp when planned with it (PickOptions::lift_step > 0);
+  /// empty: executePick solves the lift itself.
+  std::vector<Eigen::VectorXd> lift = {};
 };
 
 /// Carries out a planned pick in `sim`: the path, the straight approach, the grasp (`fails` asked
@@ -63,5 +74,15 @@ std::optional<Eigen::VectorXd> straightPreGrasp(const PlanningContext& context, 
 bool movesToolStraight(const RobotModel& robot, int tool, const Eigen::VectorXd& from,
                        const Eigen::VectorXd& to, double position_tolerance = 0.02,
                        double orientation_tolerance = 0.1);
+
+/// The states (all variables, `from` not included) that move the agent's tool frame straight by
+/// `offset` (world frame), its orientation kept, in steps of at most `step` m, each IK solution
+/// in the branch of the one before (movesToolStraight between neighbours); nothing when IK loses
+/// the line. Not collision checked: a lift off a support or a descent onto one is in contact.
+std::optional<std::vector<Eigen::VectorXd>> straightToolPath(const PlanningContext& context,
+                                                             const Agent& agent,
+                                                             const Eigen::VectorXd& from,
+                                                             const Eigen::Vector3d& offset,
+                                                             double step, std::mt19937_64& rng);
 
 }  // namespace tamp::geometry

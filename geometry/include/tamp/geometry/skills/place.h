@@ -35,6 +35,14 @@ struct PlaceOptions {
   /// Spots drawn per spot kept, so that the check still leaves `poses` spots in a crowded region.
   int spot_oversampling = 3;
   PlaceFailure failure = PlaceFailure::KeepInHand;
+  /// m: the free motion ends this far straight above the release pose, and the object then
+  /// goes straight down to it (straightToolPath, not collision checked): onto a rod, whose top
+  /// the object must clear on its way. 0: the free motion ends at the release pose. The goals
+  /// are planned from the release: IK there in descent_branches branches, each with a straight
+  /// rise (an IK branch can end in a joint limit on the way).
+  double descent = 0.0;
+  double descent_step = 0.01;  ///< m per Cartesian step of the descent
+  int descent_branches = 3;    ///< IK solutions tried per release pose
 };
 
 /// Whether the fingers of `agent`, opened at `tool_pose` (closed as in `context.state`), are
@@ -48,5 +56,14 @@ bool fingersOpenClear(const PlanningContext& context, const Agent& agent, Collis
 ActionResult place(Simulator& sim, const std::string& agent, const Region& region,
                    const PlaceOptions& options, std::mt19937_64& rng,
                    const std::function<std::uint64_t()>& next_seed, bool fail = false);
+
+/// Places what `agent` holds with the object at one of `object_poses` (world frame, any one will
+/// do; the caller chose them, e.g. on a rod), released options.release_height above it, as
+/// place() does after choosing spots in a region. Pose goals whose opened fingers touch
+/// something are dropped when options.check_open_fingers.
+ActionResult placeAt(Simulator& sim, const std::string& agent,
+                     const std::vector<Eigen::Isometry3d>& object_poses,
+                     const PlaceOptions& options, std::mt19937_64& rng,
+                     const std::function<std::uint64_t()>& next_seed, bool fail = false);
 
 }  // namespace tamp::geometry

@@ -39,6 +39,9 @@ struct MotionOptions {
   double time_limit = 1.0;  ///< s per attempt (the paper's 1 s)
   Deadline deadline;        ///< the run's overall deadline (PlanRequest::deadline)
   CollisionBackend backend = CollisionBackend::Fcl;
+  /// How finely the planner checks its edges (MotionPlannerOptions::max_step, rad): finer where
+  /// thin obstacles (a 3 cm disk) could slip between two checked states.
+  MotionPlannerOptions planner;
   /// Plan out of the contacts of the start: the robot's self contacts there, and a held object
   /// touching a fixed body (just lifted from it). Unchecked straight moves (lift, IK steps) can
   /// leave a simplified model in a self contact its SRDF does not disable; without the allowance

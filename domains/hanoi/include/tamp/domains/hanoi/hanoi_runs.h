@@ -17,6 +17,7 @@
 #include "tamp/domains/hanoi/symbolic_hanoi_world.h"
 #include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
+#include "tamp/domains/world_kind.h"
 
 namespace tamp::domains::hanoi {
 
@@ -25,7 +26,11 @@ using HanoiExecutionObserver = std::function<void(const HanoiWorld& world, const
 
 struct HanoiRunConfig {
   int disks = 3;
-  std::uint64_t seed = 1;  ///< recorded; the symbolic Hanoi world has nothing random yet
+  /// The geometric world's OMPL and IK seeds; the symbolic world has nothing random.
+  std::uint64_t seed = 1;
+  /// symbolic: the derived facts; geometric: Bullet, OMPL and the skills (geometric_hanoi_world.h).
+  WorldKind world = WorldKind::kSymbolic;
+  double motion_time_limit_s = 1.0;  ///< geometric: s per OMPL attempt
   int start_rod = 0, goal_rod = 2;
   MovePolicy policy = MovePolicy::kLookahead;  ///< TMP-IDAN's move costs
   std::size_t depth_limit = 100'000;

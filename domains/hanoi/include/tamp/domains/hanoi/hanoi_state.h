@@ -47,6 +47,10 @@ class HanoiState {
  public:
   /// `disks` disks stacked on rod `start`, the largest at the bottom.
   HanoiState(int disks, int start);
+  /// A configuration as read from a world (each rod bottom to top, each hand's disk); it may
+  /// break the puzzle's rules: consistent() says.
+  HanoiState(int disks, std::array<std::vector<int>, kRods> rods, std::optional<int> left,
+             std::optional<int> right);
 
   int disks() const { return disks_; }
   /// Disks on `rod`, bottom to top.

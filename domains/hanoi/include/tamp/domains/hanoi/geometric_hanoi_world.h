@@ -1,0 +1,126 @@
+#pragma once
+// The `geometric` Hanoi world: the ground truth is geometry's Bullet Simulator with the PR2 of
+// hanoi_scene.h (base fixed), the table, rods and pedestals as fixed bodies and the disks as
+// movable ones; each primitive is carried out by one of geometry's skills, and the HanoiState the
+// loops read is what the simulator shows, checked after every execution.
+//
+// Primitives:
+// - pick(arm, rod): the pick skill with the scene's side grasps of the top disk (the tool frame
+//   on the rim, HanoiScene::graspPose, at each approach pitch with a collision-free IK
+//   solution), OMPL to the pre-grasp, the straight approach, and a straight lift until the
+//   disk's bottom clears the rod's top.
+// - place(arm, rod): the place skill's placeAt on the rod: OMPL to the disk centred above the
+//   rod's top (turned about its axis so that the tool comes from the arm's shoulder), straight
+//   down to its level, release; then the retreat skill back to the start configuration.
+// - hand_over(arm): the dual-arm hand-over skill at a point in front of the robot above the rods,
+//   the taker grasping the rim opposite the giver's; then the giver goes back to the start
+//   configuration (retreat).
+// Disks are solid cylinders that pass through the rods (SimulatorOptions::pass_through: the
+// hole is not modelled); a disk rests on the one below it, and the free motions see the rods
+// (a held disk clears a rod only over its top).
+//
+// After every execution the simulator is read (readState): every disk upright on a rod at its
+// level, the levels of each rod filled from the bottom, no larger disk on a smaller one, or held
+// by a hand. Anything else (a disk fallen, knocked off its level, between rods) throws
+// HanoiWorldViolation: the run ends there, with what the simulator showed.
+//
+// Seeds: the OMPL attempts of an execution and its IK samples come from (run seed, n-th
+// execution). No failure model (as the symbolic world). Not thread safe (one simulator).
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+
+#include "tamp/common/deadline.h"
+#include "tamp/domains/hanoi/hanoi_scene.h"
+#include "tamp/domains/hanoi/symbolic_hanoi_world.h"
+#include "tamp/geometry/planning/grasp_generator.h"
+#include "tamp/geometry/planning/planning_context.h"
+#include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/skill_result.h"
+
+namespace tamp::domains::hanoi {
+
+/// The simulator shows a configuration the puzzle does not allow (header).
+class HanoiWorldViolation : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Motion planning of one arm: OMPL in its skills' executions and the in-the-loop queries.
+struct ArmMotionFigures {
+  double seconds = 0.0;
+  std::size_t attempts = 0;
+  std::size_t executions = 0;
+  void count(const geometry::ActionResult& r) {
+    seconds += r.planning_time;
+    attempts += static_cast<std::size_t>(r.plan_attempts);
+  }
+};
+
+struct GeometricHanoiOptions {
+  double time_limit = 1.0;  ///< s per OMPL attempt (the paper's 1 s)
+  int attempts = 3;         ///< OMPL attempts per goal at execution
+  Deadline deadline;        ///< the run's overall deadline: no OMPL attempt runs past it
+};
+
+class GeometricHanoiWorld final : public HanoiWorld {
+ public:
+  GeometricHanoiWorld(const HanoiScene& scene, const HanoiState& start, std::uint64_t seed,
+                      GeometricHanoiOptions options = {});
+  ~GeometricHanoiWorld() override;
+
+  bool execute(const Primitive& p) override;
+  const HanoiState& state() const override { return state_; }
+  std::size_t executions() const override { return executions_; }
+  std::size_t failures() const override { return failed_; }
+
+  /// The configuration the simulator shows now; throws HanoiWorldViolation (header).
+  HanoiState readState() const;
+  const geometry::Simulator& simulator() const { return *sim_; }
+  const HanoiScene& scene() const { return scene_; }
+  std::uint64_t seed() const { return seed_; }
+  /// The robot at its start configuration (the idle arm and the one that plans go back there).
+  const Eigen::VectorXd& home() const { return home_; }
+  /// The shoulder of `arm` at home, where its approaches come from.
+  const Eigen::Vector3d& shoulder(Arm arm) const { return shoulders_[static_cast<int>(arm)]; }
+  /// Motion figures of `arm`'s executions (a hand-over counts for the giver).
+  ArmMotionFigures& figures(Arm arm) { return figures_[static_cast<int>(arm)]; }
+  const ArmMotionFigures& figures(Arm arm) const { return figures_[static_cast<int>(arm)]; }
+  /// Where a disk is handed over: its centre, in front of the robot above the rods.
+  Eigen::Vector3d handOverPoint() const;
+
+ private:
+  bool pick(const Primitive& p, std::mt19937_64& rng);
+  bool place(const Primitive& p, std::mt19937_64& rng);
+  bool handOver(const Primitive& p, std::mt19937_64& rng);
+  void goHome(Arm arm, std::mt19937_64& rng, geometry::ActionResult& result);
+  geometry::MotionOptions motion() const;
+
+  HanoiScene scene_;
+  GeometricHanoiOptions options_;
+  std::uint64_t seed_;
+  HanoiState state_;
+  Eigen::VectorXd home_;
+  std::array<Eigen::Vector3d, 2> shoulders_;
+  std::unique_ptr<geometry::Simulator> sim_;
+  std::uint64_t ompl_seeds_ = 0;  ///< queries seeded so far (the seed of the next one follows)
+  std::array<ArmMotionFigures, 2> figures_{};
+  std::size_t executions_ = 0;
+  std::size_t failed_ = 0;
+};
+
+/// Rim grasps of disk `size` centred at `centre` by `arm` approaching from `from`, one per approach
+/// pitch of the scene that has an IK solution valid in `checker` (from the context's state),
+/// with pre-grasps backed off along the approach: the grasps of the pick and of the hand-over's
+/// taker.
+std::vector<geometry::Grasp> rimGrasps(const HanoiScene& scene,
+                                       const geometry::PlanningContext& ctx,
+                                       const geometry::Agent& agent, const Eigen::Vector3d& centre,
+                                       const Eigen::Vector3d& from, int size,
+                                       geometry::CollisionChecker& checker, std::mt19937_64& rng);
+
+}  // namespace tamp::domains::hanoi
