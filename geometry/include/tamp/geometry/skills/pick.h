@@ -4,6 +4,8 @@
 // the grasp's IK branch (so the unchecked approach moves the tool straight in), OMPL to it, the
 // approach, the grasp, and a lift straight up (in the grasp's IK branch too; none without one). A
 // pick that fails (the caller's failure draw) closes on nothing and backs off to the pre-grasp.
+// A caller may give its own grasps (a rim grasp of a disk) and a long lift in Cartesian steps (a
+// disk off its rod): then a grasp whose branch cannot lift straight is not tried.
 
 #include <cstdint>
 #include <functional>

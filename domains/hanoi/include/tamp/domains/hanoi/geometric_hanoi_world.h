@@ -5,19 +5,19 @@
 // loops read is what the simulator shows, checked after every execution.
 //
 // Primitives:
-// - pick(arm, rod): the pick skill with the scene's side grasps of the top disk (the tool frame
-//   on the rim, HanoiScene::graspPose, at each approach pitch with a collision-free IK
-//   solution), OMPL to the pre-grasp, the straight approach, and a straight lift until the
-//   disk's bottom clears the rod's top.
-// - place(arm, rod): the place skill's placeAt on the rod: OMPL to the disk centred above the
-//   rod's top (turned about its axis so that the tool comes from the arm's shoulder), straight
-//   down to its level, release; then the retreat skill back to the start configuration.
+// - pick(arm, rod): the pick skill with the scene's rim grasps of the top disk (rimGrasps), a
+//   grasp kept when its IK branch lifts the disk straight until its bottom clears the rod's top;
+//   OMPL to the pre-grasp, the straight approach, the lift.
+// - place(arm, rod): the place skill's placeAt on the rod: the disk centred on the rod at its
+//   level (turned about its axis so that the tool comes from the arm's shoulder), OMPL to a
+//   configuration straight above it over the rod's top, straight down, release; then the
+//   retreat skill back to the start configuration.
 // - hand_over(arm): the dual-arm hand-over skill at a point in front of the robot above the rods,
-//   the taker grasping the rim opposite the giver's; then the giver goes back to the start
-//   configuration (retreat).
-// Disks are solid cylinders that pass through the rods (SimulatorOptions::pass_through: the
-// hole is not modelled); a disk rests on the one below it, and the free motions see the rods
-// (a held disk clears a rod only over its top).
+//   the giver's hand turned to its own side of the disk, the taker grasping the rim on its side;
+//   then the giver goes back to the start configuration (retreat).
+// The disks are simulated as rings around a hole (SimulatorOptions::ring_holes): the rod holds
+// a disk on it, and a disk leaves its rod only over the top. Planning sees them as solid
+// cylinders and the rods as obstacles (a held disk clears a rod only over its top).
 //
 // After every execution the simulator is read (readState): every disk upright on a rod at its
 // level, the levels of each rod filled from the bottom, no larger disk on a smaller one, or held
@@ -50,7 +50,7 @@ class HanoiWorldViolation : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Motion planning of one arm: OMPL in its skills' executions and the in-the-loop queries.
+/// Motion planning of one arm's executions: its skills' OMPL time and attempts.
 struct ArmMotionFigures {
   double seconds = 0.0;
   std::size_t attempts = 0;
@@ -88,12 +88,12 @@ class GeometricHanoiWorld final : public HanoiWorld {
   /// The shoulder of `arm` at home, where its approaches come from.
   const Eigen::Vector3d& shoulder(Arm arm) const { return shoulders_[static_cast<int>(arm)]; }
   /// Motion figures of `arm`'s executions (a hand-over counts for the giver).
-  ArmMotionFigures& figures(Arm arm) { return figures_[static_cast<int>(arm)]; }
   const ArmMotionFigures& figures(Arm arm) const { return figures_[static_cast<int>(arm)]; }
   /// Where a disk is handed over: its centre, in front of the robot above the rods.
   Eigen::Vector3d handOverPoint() const;
 
  private:
+  ArmMotionFigures& figures(Arm arm) { return figures_[static_cast<int>(arm)]; }
   bool pick(const Primitive& p, std::mt19937_64& rng);
   bool place(const Primitive& p, std::mt19937_64& rng);
   bool handOver(const Primitive& p, std::mt19937_64& rng);
