@@ -210,17 +210,6 @@ nlohmann::ordered_json kitchenFields(const KitchenRun& run) {
   j["plates_set"] = run.plates_set;
   j["non_geometric_executions"] = run.non_geometric_executions;
   j["executions_with_misplaced_items"] = run.executions_with_misplaced_items;
-  nlohmann::ordered_json agents = nlohmann::ordered_json::array();
-  for (int a = 0; a < kAgents; ++a) {
-    const AgentFigures& f = run.agents[static_cast<std::size_t>(a)];
-    nlohmann::ordered_json e;
-    e["agent"] = toString(static_cast<Agent>(a));
-    e["mp_time_s"] = f.seconds;
-    e["mp_attempts"] = f.attempts;
-    e["executions"] = f.executions;
-    agents.push_back(e);
-  }
-  j["agents"] = agents;
   return j;
 }
 
@@ -229,6 +218,11 @@ nlohmann::ordered_json kitchenFields(const KitchenRun& run) {
 RunRecord recordOf(const KitchenRun& run) {
   RunRecord r = run.record;
   r.domain_fields = kitchenFields(run);
+  r.agents.clear();
+  for (int a = 0; a < kAgents; ++a) {
+    const AgentFigures& f = run.agents[static_cast<std::size_t>(a)];
+    r.agents.push_back({toString(static_cast<Agent>(a)), f.seconds, f.attempts, f.executions});
+  }
   return r;
 }
 

@@ -7,11 +7,19 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "tamp/domains/run_status.h"
 #include "tamp/domains/world_kind.h"
 
 namespace tamp::domains {
+
+/// The motion level of one agent of a run (an arm): what "agents" lists in a record.
+struct AgentMotionFigures {
+  std::string agent;
+  double mp_time_s = 0;
+  std::size_t mp_attempts = 0, executions = 0;
+};
 
 struct RunRecord {
   std::string domain;
@@ -45,7 +53,9 @@ struct RunRecord {
   /// final relation, counting objects already removed (the blocking set it identified in all).
   std::size_t learned_blockers = 0, no_motion_noted = 0, blocking_set_known = 0;
   std::size_t dropped_blockers = 0;  ///< blocking edges the geometry contradicted
-  /// A domain's own columns (kitchen's agents, multi_clutter's robots...), written after the
+  /// Per agent, where a world counts them so (the geometric Hanoi world's arms); empty elsewhere.
+  std::vector<AgentMotionFigures> agents;
+  /// A domain's own columns (kitchen's diners, multi_clutter's robots...), written after the
   /// common ones, so `tamp run` and `tamp compare` write the same line; an object, or null.
   nlohmann::ordered_json domain_fields;
 };
