@@ -77,7 +77,7 @@ ActionResult planHome(Simulator& sim, const std::string& agent_name, const Motio
       if (!movable(a) && !movable(b)) world.allowed.allow(a, b);
   }
   auto checker = ctx.checker(world);
-  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.motion.planner);
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, motion.planner);
   PlanRequest req;
   req.agent = agent_name;
   req.start = ctx.state;
