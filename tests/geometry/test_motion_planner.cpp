@@ -259,3 +259,93 @@ TEST(DualArmPlanning, OtherArmIsAnObstacleAtItsConfiguration) {
   for (const Eigen::VectorXd& q : r.path)
     for (int v : right.variables) EXPECT_EQ(q[v], right_away[v]);  // only the left arm moved
 }
+
+namespace {
+
+// The scene's checker, plus a contact narrower than the planner's joint-space step: a ball of
+// `radius` rad about `centre` (the arm's joints), as a slender neighbour is for a long edge at the
+// end of a long arm.
+class NarrowContact final : public tg::CollisionChecker {
+ public:
+  NarrowContact(const tg::CollisionChecker& inner, const tg::Agent& arm, Eigen::VectorXd centre,
+                double radius)
+      : inner_(inner.clone()), arm_(arm), centre_(std::move(centre)), radius_(radius) {}
+  bool isValid(const Eigen::VectorXd& state) override {
+    ++checks_;
+    return (tg::jointsOf(arm_, state) - centre_).norm() > radius_ && inner_->isValid(state);
+  }
+  std::vector<std::pair<std::string, std::string>> collidingPairs(
+      const Eigen::VectorXd& state) override {
+    return isValid(state) ? inner_->collidingPairs(state)
+                          : std::vector<std::pair<std::string, std::string>>{{"arm", "slender"}};
+  }
+  std::unique_ptr<tg::CollisionChecker> clone() const override {
+    return std::make_unique<NarrowContact>(*inner_, arm_, centre_, radius_);
+  }
+  std::string_view backendName() const override { return "narrow-contact"; }
+
+ private:
+  std::unique_ptr<tg::CollisionChecker> inner_;
+  const tg::Agent& arm_;
+  Eigen::VectorXd centre_;
+  double radius_;
+};
+
+}  // namespace
+
+TEST(EdgeChecks, BoundTheDisplacementOfTheArmsFarthestPoint) {
+  const Eigen::VectorXd lever = (Eigen::VectorXd(3) << 1.2, 0.6, 0.3).finished();
+  const Eigen::VectorXd a = Eigen::VectorXd::Zero(3);
+  // 0.5 rad of the first joint sweeps a point 1.2 m out by 0.6 m: 60 steps of 1 cm.
+  EXPECT_EQ(tg::edgeChecks(a, (Eigen::VectorXd(3) << 0.5, 0, 0).finished(), lever, 0.01), 60);
+  EXPECT_EQ(tg::edgeChecks(a, (Eigen::VectorXd(3) << 0, 0, -0.5).finished(), lever, 0.01), 15);
+  EXPECT_EQ(tg::edgeChecks(a, a, lever, 0.01), 1);
+}
+
+TEST(EdgeChecks, ASolutionThatStepsOverANarrowContactIsPlannedAgainAroundIt) {
+  // A free scene and a straight 1 rad move of the first joint, which RRT takes in one edge. The
+  // contact (1 cm across in joint space) lies between two of OMPL's checks 0.05 rad apart, where
+  // the hand 0.6 m out moves 3 cm per check: without the displacement bound the path crosses it.
+  const auto robot = tg::loadRobot("panda", robotsDir());
+  const tg::Agent& arm = robot->agents().front();
+  const tg::CollisionWorld world =
+      tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), tg::Scene{});
+  const auto free = tg::makeCollisionChecker(world);
+  Eigen::VectorXd start = pandaReady(*robot);
+  start[arm.variables[3]] = -1.0;  // the arm stretched out
+  Eigen::VectorXd goal = tg::jointsOf(arm, start);
+  goal[0] += 1.0;
+  Eigen::VectorXd centre = tg::jointsOf(arm, start);
+  centre[0] += 0.525;
+  const NarrowContact checker(*free, arm, centre, 0.005);
+
+  tg::PlanRequest req;
+  req.agent = arm.spec.name;
+  req.start = start;
+  req.goal_joints = goal;
+  req.planner = "RRT";
+  // Steps of 0.3 rad, half of them towards the goal: the line from the start, whose edge from
+  // 0.3 to 0.6 rad is checked at 0.50 and 0.55 rad.
+  req.planner_params = {{"range", "0.3"}, {"goal_bias", "0.5"}};
+  req.seed = 3;
+  auto crosses = [&](const tg::PlanResult& r) {
+    NarrowContact check(*free, arm, centre, 0.005);
+    for (std::size_t k = 0; k + 1 < r.path.size(); ++k)
+      for (int s = 0; s <= 2000; ++s)
+        if (!check.isValid(r.path[k] + (r.path[k + 1] - r.path[k]) * (s / 2000.0))) return true;
+    return false;
+  };
+  tg::MotionPlannerOptions unbounded;
+  unbounded.max_displacement = 1e3;
+  const tg::PlanResult coarse =
+      tg::MotionPlanner(robot, Eigen::Isometry3d::Identity(), checker, unbounded).plan(req);
+  ASSERT_TRUE(coarse.solved());
+  EXPECT_TRUE(crosses(coarse));  // what the bound is for
+  EXPECT_EQ(coarse.replanned_bounded, 0);
+
+  const tg::PlanResult r =
+      tg::MotionPlanner(robot, Eigen::Isometry3d::Identity(), checker).plan(req);
+  ASSERT_TRUE(r.solved());
+  EXPECT_EQ(r.replanned_bounded, 1);
+  EXPECT_FALSE(crosses(r));
+}

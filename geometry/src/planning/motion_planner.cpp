@@ -1,5 +1,6 @@
 #include "tamp/geometry/planning/motion_planner.h"
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -61,6 +62,75 @@ class AgentValidityChecker : public ob::StateValidityChecker {
   const std::vector<int>& variables_;
 };
 
+// Checks an edge in edgeChecks' steps: no point of the arm moves more than the bound between two
+// checked states, whatever the joints' lever arms (OMPL's own validator steps by joint distance).
+class DisplacementMotionValidator : public ob::MotionValidator {
+ public:
+  DisplacementMotionValidator(const ob::SpaceInformationPtr& si, Eigen::VectorXd lever,
+                              double max_displacement)
+      : ob::MotionValidator(si), lever_(std::move(lever)), max_displacement_(max_displacement) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    std::pair<ob::State*, double> unused{nullptr, 0.0};
+    return checkMotion(s1, s2, unused);
+  }
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    const int n = edgeChecks(values(s1), values(s2), lever_, max_displacement_);
+    ob::State* test = si_->allocState();
+    bool ok = true;
+    int k = 1;
+    for (; k <= n && ok; ++k) {
+      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k) / n, test);
+      ok = si_->isValid(test);
+    }
+    if (!ok) {
+      last_valid.second = static_cast<double>(k - 2) / n;
+      if (last_valid.first)
+        si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+      ++invalid_;
+    } else {
+      ++valid_;
+    }
+    si_->freeState(test);
+    return ok;
+  }
+
+ private:
+  Eigen::VectorXd values(const ob::State* s) const {
+    const auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    Eigen::VectorXd q(lever_.size());
+    for (Eigen::Index i = 0; i < q.size(); ++i) q[i] = v->values[i];
+    return q;
+  }
+  Eigen::VectorXd lever_;
+  double max_displacement_;
+};
+
+// The length of the chain from each of the agent's joints to its tool (consecutive joint frames
+// are rigidly linked, so this bounds the distance from the joint to any point up to the tool in
+// every configuration), plus `margin` for what lies beyond the tool.
+Eigen::VectorXd leverArms(const RobotModel& robot, const Agent& agent, const Eigen::VectorXd& state,
+                          double margin) {
+  std::vector<Eigen::Vector3d> frames;
+  for (int v : agent.variables)
+    for (const Joint& j : robot.joints())
+      if (j.variable == v) frames.push_back(robot.linkPose(state, j.child_link).translation());
+  const int tool = agent.spec.gripper
+                       ? robot.linkIndex(agent.spec.gripper->tool_link).value_or(agent.tip_link)
+                       : agent.tip_link;
+  frames.push_back(robot.linkPose(state, tool).translation());
+  Eigen::VectorXd lever =
+      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(agent.variables.size()), margin);
+  for (Eigen::Index i = lever.size() - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    lever[i] +=
+        (frames[k + 1] - frames[k]).norm() + (i + 1 < lever.size() ? lever[i + 1] - margin : 0.0);
+  }
+  return lever;
+}
+
 // RRT and RRTConnect with their own random stream (goal bias, goal sampling) seeded by the
 // request too: OMPL seeds a planner's RNG from a process-wide sequence, so without this the same
 // request would plan differently depending on how many planners the process made before.
@@ -89,6 +159,12 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
 }
 
 }  // namespace
+
+int edgeChecks(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const Eigen::VectorXd& lever,
+               double max_displacement) {
+  const double sweep = (to - from).cwiseAbs().dot(lever);
+  return std::max(1, static_cast<int>(std::ceil(sweep / max_displacement)));
+}
 
 std::string_view planStatusName(PlanStatus status) {
   switch (status) {
@@ -227,46 +303,64 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
   const std::uint64_t seed = request.seed;
   space->setStateSamplerAllocator(
       [seed](const ob::StateSpace* s) { return std::make_shared<SeededSampler>(s, seed); });
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(
-      std::make_shared<AgentValidityChecker>(si, *checker_, request.start, agent.variables));
-  si->setStateValidityCheckingResolution(options_.max_step / space->getMaximumExtent());
-  si->setup();
+  const Eigen::VectorXd lever = leverArms(*robot_, agent, request.start, options_.reach_margin);
+  // Planned with OMPL's joint-distance steps; a solution whose edges fail the displacement bound
+  // (edgeChecks) is planned once more with the bound on every edge.
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  for (const bool bounded : {false, true}) {
+    si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(
+        std::make_shared<AgentValidityChecker>(si, *checker_, request.start, agent.variables));
+    si->setStateValidityCheckingResolution(options_.max_step / space->getMaximumExtent());
+    if (bounded)
+      si->setMotionValidator(
+          std::make_shared<DisplacementMotionValidator>(si, lever, options_.max_displacement));
+    si->setup();
 
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(space);
-  const Eigen::VectorXd q0 = jointsOf(agent, request.start);
-  for (int i = 0; i < dof; ++i) start[i] = q0[i];
-  pdef->addStartState(start);
-  auto goal = std::make_shared<ob::GoalStates>(si);
-  for (const Eigen::VectorXd& g : goals) {
-    ob::ScopedState<> gs(space);
-    for (int i = 0; i < dof; ++i) gs[i] = g[i];
-    goal->addState(gs);
+    pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(space);
+    const Eigen::VectorXd q0 = jointsOf(agent, request.start);
+    for (int i = 0; i < dof; ++i) start[i] = q0[i];
+    pdef->addStartState(start);
+    auto goal = std::make_shared<ob::GoalStates>(si);
+    for (const Eigen::VectorXd& g : goals) {
+      ob::ScopedState<> gs(space);
+      for (int i = 0; i < dof; ++i) gs[i] = g[i];
+      goal->addState(gs);
+    }
+    pdef->setGoal(goal);
+
+    ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
+    for (const auto& [key, value] : request.planner_params)
+      if (!planner->params().setParam(key, value))
+        throw GeometryError("MotionPlanner: planner '" + request.planner + "' has no parameter '" +
+                            key + "' accepting '" + value + "'");
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    const Stopwatch solve_watch;
+    const ob::PlannerStatus status = planner->solve(
+        ob::timedPlannerTerminationCondition(request.deadline.cap(request.time_limit)));
+    result.planning_time += solve_watch.seconds();
+    if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
+      return finish(PlanStatus::Timeout);
+    auto& solution = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    if (request.simplify) {
+      const Stopwatch simplify_watch;
+      og::PathSimplifier simplifier(si);
+      simplifier.simplifyMax(solution);
+      result.simplify_time += simplify_watch.seconds();
+    }
+    if (bounded) break;
+    const DisplacementMotionValidator fine(si, lever, options_.max_displacement);
+    bool swept_clear = true;
+    for (std::size_t k = 0; k + 1 < solution.getStateCount() && swept_clear; ++k)
+      swept_clear = fine.checkMotion(solution.getState(k), solution.getState(k + 1));
+    if (swept_clear) break;
+    ++result.replanned_bounded;
   }
-  pdef->setGoal(goal);
-
-  ob::PlannerPtr planner = makePlanner(request.planner, si, request.seed);
-  for (const auto& [key, value] : request.planner_params)
-    if (!planner->params().setParam(key, value))
-      throw GeometryError("MotionPlanner: planner '" + request.planner + "' has no parameter '" +
-                          key + "' accepting '" + value + "'");
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  const Stopwatch solve_watch;
-  const ob::PlannerStatus status = planner->solve(
-      ob::timedPlannerTerminationCondition(request.deadline.cap(request.time_limit)));
-  result.planning_time = solve_watch.seconds();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution())
-    return finish(PlanStatus::Timeout);
 
   auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  if (request.simplify) {
-    const Stopwatch simplify_watch;
-    og::PathSimplifier simplifier(si);
-    simplifier.simplifyMax(path);
-    result.simplify_time = simplify_watch.seconds();
-  }
   result.path_length = path.length();
   {
     const auto* end =

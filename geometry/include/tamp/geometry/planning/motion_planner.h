@@ -62,6 +62,9 @@ struct PlanResult {
   double path_length = 0.0;  ///< joint-space length of the agent's path
   /// Which goal the path reached: its index in goal_states, or -1 (goal_joints or a pose).
   int goal_state = -1;
+  /// 1 when the first solution stepped over a contact (MotionPlannerOptions::max_displacement)
+  /// and the query was planned again with the bound on every edge; planning_time adds both.
+  int replanned_bounded = 0;
   bool solved() const { return status == PlanStatus::Solved; }
 };
 
@@ -69,7 +72,21 @@ struct MotionPlannerOptions {
   /// Largest joint-space step (rad, Euclidean over the agent's joints) between two checked
   /// states along an edge.
   double max_step = 0.05;
+  /// A solution's edges are checked again so that no point of the agent's links, fingers or held
+  /// objects moves more than this (m) between two checked states (edgeChecks); an edge the coarse
+  /// joint-space step stepped over a contact on is planned again at that bound. At the end of a
+  /// 1 m arm 0.05 rad is 5 cm, more than a slender neighbour's width.
+  double max_displacement = 0.01;
+  /// Added to the chain's length from a joint to the tool: the fingers and a held object reach
+  /// that much further.
+  double reach_margin = 0.25;
 };
+
+/// How many equal steps the straight joint-space edge `from` -> `to` (the agent's joints) needs
+/// so that no point within `lever[i]` of joint i moves more than `max_displacement` per step:
+/// ceil(sum_i |dq_i| lever_i / max_displacement), at least 1.
+int edgeChecks(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const Eigen::VectorXd& lever,
+               double max_displacement);
 
 class MotionPlanner {
  public:
