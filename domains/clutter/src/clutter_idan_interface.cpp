@@ -49,7 +49,9 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(const idan::H
     } else if (action.name == "place" || action.name == "hand_over") {
       const Arm arm = fixed_arm.value_or(Arm::kRight);
       const auto object = heldBy(arm);
-      if (!object) return std::nullopt;
+      // Not when the knowledge base believes this arm cannot move the object from here (its
+      // place had no motion kNoMotionTries times in this configuration).
+      if (!object || !kb_.reachable(*object, arm)) return std::nullopt;
       p = Primitive{
           action.name == "place" ? PrimitiveKind::kPlaceInStorage : PrimitiveKind::kHandOver,
           *object, arm};

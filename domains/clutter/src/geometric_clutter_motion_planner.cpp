@@ -206,6 +206,20 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   return solved;
 }
 
+bool GeometricClutterMotionPlanner::placeCanStart(const Primitive& p) {
+  // The place skill plans out of the start's contacts with fixed bodies and the robot itself,
+  // never out of one with a movable object (it would drag it along): from such a start every
+  // place fails before planning, and nothing in the way is learnable (the object is held).
+  tg::MotionOptions place;
+  place.allow_start_contacts = true;
+  const tg::PlanningContext now = world_.context();
+  if (now.checker(now.collisionWorld(place.world()))->isValid(now.state)) return true;
+  ++stats_.attempts;
+  ++stats_.failures.invalid_start;
+  obstruction_ = MotionObstruction{p, {}, {}};
+  return false;
+}
+
 std::map<std::string, std::size_t> GeometricClutterMotionPlanner::failureCounts() const {
   const GeometricMotionFailures& f = stats_.failures;
   return {{"no_grasp_ik", f.no_grasp_ik},
@@ -300,6 +314,10 @@ int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
       candidates = p.kind == PrimitiveKind::kGrasp ? planGrasp(p) : planPush(p);
       if (candidates == 0) return 0;
     }
+    if (first_motion &&
+        (p.kind == PrimitiveKind::kPlaceInStorage || p.kind == PrimitiveKind::kHandOver) &&
+        !placeCanStart(p))
+      return 0;
     first_motion = false;
     scratch.apply(p);
   }
