@@ -14,6 +14,7 @@
 #include "tamp/domains/clutter/geometric_clutter_world.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/robot/robot_library.h"
+#include "tamp/geometry/scene/table_scene_generator.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -337,25 +338,59 @@ TEST(GeometricClutterRuns, BothPlannersRearrangeTheBlockersAt8Objects) {
   expectBothPlannersRetrieve(8, 16, 1, true);
 }
 
+// Every object after the run's last execution, as its trace would list them.
+class LastObjects final : public RunObserver {
+ public:
+  void afterExecution(TraceStep step) override { after = std::move(step.after); }
+  std::vector<TraceObjectState> after;
+};
+
+// What a run left where: each pushed-aside object stands with its whole footprint on the table
+// top, each stored one upright in the storage area (not knocked over or off the table).
+void expectPushedOnTableAndStoredUpright(const GeometricClutterScene& g,
+                                         const std::vector<TraceObjectState>& after) {
+  const tg::Region* top = g.scene.findRegion("table_top");
+  ASSERT_NE(top, nullptr);
+  for (const TraceObjectState& o : after) {
+    const tg::Body* body = g.scene.findBody(o.name);
+    ASSERT_NE(body, nullptr) << o.name;
+    const Eigen::Vector3d at(o.pose.xyz[0], o.pose.xyz[1], o.pose.xyz[2]);
+    const Eigen::Quaterniond q(o.pose.quat[0], o.pose.quat[1], o.pose.quat[2], o.pose.quat[3]);
+    if (o.location == "pushed_aside") {
+      EXPECT_TRUE(top->containsFootprint(at.head<2>(), tg::footprintRadius(*body)))
+          << o.name << " pushed to " << at.transpose();
+    }
+    if (o.location == "storage") {
+      EXPECT_TRUE(g.storage.contains(at, 0.2)) << o.name << " stored at " << at.transpose();
+      EXPECT_GT((q * Eigen::Vector3d::UnitZ()).z(), 0.95) << o.name << " stored, not upright";
+    }
+  }
+}
+
 // Both planners (TMP-IDAN and lama) solve every one of `seeds` at `objects` generated objects,
 // failures off, as `tamp run --objects N --seed S` does (the seeds of 1-5 that one of them does
 // not solve, and why: docs/results/geometric-8-16-objects.md).
 void expectBothPlannersSolve(std::size_t objects, const std::vector<std::uint64_t>& seeds) {
   for (std::uint64_t seed : seeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    const ClutterRunConfig c = geometricConfig(objects, seed);
+    ClutterRunConfig c = geometricConfig(objects, seed);
     const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
     const ClutterInstance& inst = problem.instance;
     std::vector<Location> final_idan, final_pddl;
+    LastObjects idan_end, pddl_end;
+    c.observer = &idan_end;
     const RunRecord idan = runClutterIdan(problem, c, &final_idan);
     EXPECT_EQ(idan.status, RunStatus::kSolved);
     ASSERT_EQ(final_idan.size(), objects);
     EXPECT_TRUE(inHand(final_idan[inst.target]));
     EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_known);
+    expectPushedOnTableAndStoredUpright(*problem.scene, idan_end.after);
+    c.observer = &pddl_end;
     const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("lama"), &final_pddl);
     EXPECT_EQ(pddl.status, RunStatus::kSolved);
     ASSERT_EQ(final_pddl.size(), objects);
     EXPECT_TRUE(inHand(final_pddl[inst.target]));
+    expectPushedOnTableAndStoredUpright(*problem.scene, pddl_end.after);
   }
 }
 

@@ -132,3 +132,18 @@ TEST(TableSceneGenerator, TooManyObjectsIsAnError) {
   o.max_tries_per_object = 200;
   EXPECT_THROW(tg::generateTableScene(o), tg::GeometryError);
 }
+
+TEST(Region, AFootprintIsInsideOnlyWhenAllOfItIs) {
+  // A 0.5 x 1.0 m table top turned by 90 degrees about z, centred at (1, 0): x in [0.5, 1.5],
+  // y in [-0.25, 0.25]. A centre on it is not enough: a disc overhanging the edge is outside.
+  tg::Region top;
+  top.pose.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
+  top.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  top.size = Eigen::Vector2d(0.5, 1.0);
+  EXPECT_TRUE(top.containsFootprint({1.0, 0.0}, 0.02));
+  EXPECT_TRUE(top.containsFootprint({1.0, 0.22}, 0.02));
+  EXPECT_TRUE(top.contains({1.0, 0.24, 0.0}));
+  EXPECT_FALSE(top.containsFootprint({1.0, 0.24}, 0.02));        // centre on it, 1 cm over the edge
+  EXPECT_FALSE(top.containsFootprint({1.0, 0.22}, 0.02, 0.03));  // within the margin
+  EXPECT_FALSE(top.containsFootprint({1.49, 0.0}, 0.02));
+}

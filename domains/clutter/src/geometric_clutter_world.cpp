@@ -303,7 +303,8 @@ bool GeometricClutterWorld::pushSucceeded(ObjectId o,
                                           const std::vector<tg::ObjectState>& before) const {
   // Judged from the simulator only: nothing that stood before the push fell or tipped in it (an
   // object lost earlier, e.g. off the storage area, is not this push's doing), the object is on
-  // the table, it moved, and the instance's blocking test no longer finds it in the way.
+  // the table (all of its footprint), it moved, and the instance's blocking test no longer finds it
+  // in the way.
   const std::vector<tg::ObjectState> after = sim_->objectStates();
   auto upright = [](const tg::ObjectState& s) {
     return (s.pose.linear() * Eigen::Vector3d::UnitZ()).z() > 0.95;
@@ -315,8 +316,16 @@ bool GeometricClutterWorld::pushSucceeded(ObjectId o,
       return false;
   const tg::ObjectState& s = after[o];
   if (s.location != tg::ObjectLocation::OnFixedBody || s.support != "table") return false;
+  // Its whole footprint on the table top, as the push was planned (the simulator's support test
+  // only asks for the centre): an object left overhanging the edge is not pushed aside.
+  const tg::Scene now = sim_->scene();
+  const tg::Region* top = now.findRegion("table_top");
+  const tg::Body* body = now.findBody(s.name);
+  if (!top || !body ||
+      !top->containsFootprint(s.pose.translation().head<2>(), tg::footprintRadius(*body)))
+    return false;
   if ((s.pose.translation() - before[o].pose.translation()).head<2>().norm() < 0.02) return false;
-  return !stillBlocks(o, sim_->scene());
+  return !stillBlocks(o, now);
 }
 
 bool GeometricClutterWorld::handOver(const Primitive& p) {

@@ -10,6 +10,12 @@ bool Region::contains(const Eigen::Vector3d& point, double height_tolerance) con
          std::abs(local.z()) <= height_tolerance;
 }
 
+bool Region::containsFootprint(const Eigen::Vector2d& xy, double radius, double margin) const {
+  const Eigen::Vector3d local = pose.inverse() * Eigen::Vector3d(xy.x(), xy.y(), 0.0);
+  return std::abs(local.x()) <= 0.5 * size.x() - radius - margin &&
+         std::abs(local.y()) <= 0.5 * size.y() - radius - margin;
+}
+
 const Body* Scene::findBody(const std::string& name) const {
   for (const Body& b : fixed)
     if (b.name == name) return &b;

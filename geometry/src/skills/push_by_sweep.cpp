@@ -14,14 +14,6 @@ namespace tg = tamp::geometry;
 
 namespace {
 
-// Whether a disc of `radius` at `xy` lies inside `region` by `margin`.
-bool insideRegion(const tg::Region& region, const Eigen::Vector2d& xy, double radius,
-                  double margin) {
-  const Eigen::Vector3d local = region.pose.inverse() * Eigen::Vector3d(xy.x(), xy.y(), 0.0);
-  return std::abs(local.x()) <= 0.5 * region.size.x() - radius - margin &&
-         std::abs(local.y()) <= 0.5 * region.size.y() - radius - margin;
-}
-
 bool touchesRegion(const tg::Region& region, const Eigen::Vector2d& xy, double radius) {
   const Eigen::Vector3d local = region.pose.inverse() * Eigen::Vector3d(xy.x(), xy.y(), 0.0);
   return std::abs(local.x()) < 0.5 * region.size.x() + radius &&
@@ -93,7 +85,7 @@ std::vector<PushPath> candidatePaths(const tg::Body& body, const tg::Scene& othe
   for (double distance : options.distances)
     for (const Eigen::Vector2d& u : directions) {
       const Eigen::Vector2d end = p + distance * u;
-      if (!insideRegion(table, end, radius, options.table_margin)) continue;
+      if (!table.containsFootprint(end, radius, options.table_margin)) continue;
       bool clear = true;
       for (const tg::Region& r : keep_free) clear = clear && !touchesRegion(r, end, radius);
       if (clear) out.push_back({u, distance, end});

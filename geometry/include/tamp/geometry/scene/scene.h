@@ -30,6 +30,9 @@ struct Region {
   Eigen::Vector2d size = Eigen::Vector2d::Zero();  ///< extents along the pose's x and y
   /// True when the point's projection lies inside the rectangle (and within `height_tolerance`).
   bool contains(const Eigen::Vector3d& point, double height_tolerance = 1e9) const;
+  /// True when a disc of `radius` about `xy` (a footprint in the surface's plane) lies inside the
+  /// rectangle with `margin` to spare on every side.
+  bool containsFootprint(const Eigen::Vector2d& xy, double radius, double margin = 0.0) const;
 };
 
 struct Scene {
