@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tamp/domains/clutter/clutter_backend.h"
+#include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
@@ -400,6 +401,23 @@ TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt8Objects) {
 
 TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt16Objects) {
   expectBothPlannersSolve(16, {1, 3});
+}
+
+TEST(GeometricClutterRuns, APlaceThatCannotStartIsNotAskedForAgainAndAgain) {
+  // 8 objects, seed 3: a failed hand-over leaves a box on the hand-over spot, and the next object
+  // handed over is picked there with the box pressed against it; no place can start from that
+  // (the place skill does not plan out of a contact with a movable object) and the world stays
+  // as it is. The place is asked for kNoMotionTries times in that configuration, then the run
+  // ends unsolved with a clear status, not at the depth limit after thousands of graphs.
+  ClutterRunConfig c = geometricConfig(8, 3);
+  c.depth_limit = 100;
+  const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
+  const RunRecord idan = runClutterIdan(problem, c);
+  EXPECT_NE(idan.status, RunStatus::kDepthLimit);
+  EXPECT_NE(idan.status, RunStatus::kTimeLimit);
+  EXPECT_LE(idan.mp_failures.at("invalid_start"),
+            static_cast<std::size_t>(ClutterKnowledgeBase::kNoMotionTries));
+  EXPECT_LT(idan.depth, 30u);
 }
 
 TEST(GeometricClutterRuns, UnknownWorldIsRefused) {
