@@ -152,7 +152,7 @@ TEST(Place, AReleasePoseWhoseOpenedFingersTouchANeighbourIsRefused) {
   const Eigen::Vector3d closing = tool.linear() * agent.spec.gripper->closing_axis;
 
   // The hand closed (as when it holds the cup), a neighbour `gap` from the tool centre.
-  auto clearWithNeighbourAt = [&](double gap) {
+  auto clearWithNeighbourAt = [&](double gap, double clearance = 0.0) {
     tg::Scene with = scene;
     tg::Body neighbour;
     neighbour.name = "neighbour";
@@ -165,12 +165,21 @@ TEST(Place, AReleasePoseWhoseOpenedFingersTouchANeighbourIsRefused) {
     const tg::PlanningContext context =
         tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), with, closed);
     auto checker = context.checker();
+    auto open_checker = tg::neighbourClearance(context, clearance).checker();
     std::mt19937_64 ik_rng(7);
-    return tg::fingersOpenClear(context, agent, *checker, tool, ik_rng);
+    return tg::fingersOpenClear(context, agent, *checker, *open_checker, tool, ik_rng);
   };
   EXPECT_FALSE(clearWithNeighbourAt(0.045)) << "the opened finger reaches the neighbour";
   EXPECT_FALSE(clearWithNeighbourAt(-0.045)) << "on the other finger's side too";
   EXPECT_TRUE(clearWithNeighbourAt(0.09)) << "a neighbour out of the fingers' reach";
+  // The nearest neighbour (in 1 mm steps) the opened fingers miss: within 1 cm of them it is not
+  // clear with the clearance the place keeps.
+  double nearest_clear = 0.09;
+  while (nearest_clear > 0.045 && clearWithNeighbourAt(nearest_clear - 0.001))
+    nearest_clear -= 0.001;
+  ASSERT_GT(nearest_clear, 0.046);
+  EXPECT_FALSE(clearWithNeighbourAt(nearest_clear, 0.01)) << "a neighbour 1 mm from the finger";
+  EXPECT_TRUE(clearWithNeighbourAt(nearest_clear + 0.012, 0.01)) << "and one beyond the clearance";
 }
 
 TEST(SeedStream, NamedStreamsShareOneCounter) {

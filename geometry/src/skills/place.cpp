@@ -1,13 +1,25 @@
 #include "tamp/geometry/skills/place.h"
 
+#include <algorithm>
+
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/planning/planning_context.h"
 
 namespace tamp::geometry {
 
+PlanningContext neighbourClearance(PlanningContext context, double padding) {
+  for (Body& b : context.scene.movable) {
+    const bool held = std::any_of(context.held.begin(), context.held.end(),
+                                  [&](const HeldObject& h) { return h.object == b.name; });
+    if (!held) b.shape = b.shape.padded(padding);
+  }
+  return context;
+}
+
 bool fingersOpenClear(const PlanningContext& context, const Agent& agent, CollisionChecker& checker,
-                      const Eigen::Isometry3d& tool_pose, std::mt19937_64& rng) {
+                      CollisionChecker& open_checker, const Eigen::Isometry3d& tool_pose,
+                      std::mt19937_64& rng) {
   if (!agent.spec.gripper) return true;
   // The fingers' world pose follows from the tool pose and the opening alone, so one valid IK
   // solution of the closed hand decides; without one the motion planner has the last word.
@@ -18,7 +30,7 @@ bool fingersOpenClear(const PlanningContext& context, const Agent& agent, Collis
   if (!joints) return true;
   Eigen::VectorXd open = withJoints(agent, context.state, *joints);
   context.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
-  return checker.isValid(open);
+  return open_checker.isValid(open);
 }
 
 ActionResult place(Simulator& sim, const std::string& agent_name, const Region& region,
@@ -48,6 +60,8 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
   const std::vector<Eigen::Isometry3d> spots =
       placePoses(body, region, others, options.poses * options.spot_oversampling, rng);
   std::mt19937_64 finger_rng = rng;
+  auto open_checker =
+      neighbourClearance(ctx, options.finger_clearance).checker(options.motion.world());
   int kept = 0;
   for (const Eigen::Isometry3d& p : spots) {
     if (kept == options.poses) break;
@@ -60,7 +74,8 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
       object_pose.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * body.pose.linear();
       object_pose.translation().z() += options.release_height;
       const Eigen::Isometry3d tool = object_pose * object_to_tool;
-      if (options.check_open_fingers && !fingersOpenClear(ctx, agent, *checker, tool, finger_rng))
+      if (options.check_open_fingers &&
+          !fingersOpenClear(ctx, agent, *checker, *open_checker, tool, finger_rng))
         continue;
       req.goal_poses.push_back(tool);
       any = true;

@@ -30,18 +30,28 @@ struct PlaceOptions {
   int poses = 3;                                                   ///< spots tried in the region
   std::vector<double> yaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5, 1.5};  ///< rad about the vertical
   double release_height = 0.003;  ///< m above the surface at release
-  /// Drop release poses whose opened fingers touch a neighbour (fingersOpenClear).
+  /// Drop release poses whose opened fingers touch a neighbour (fingersOpenClear) or come within
+  /// `finger_clearance` (m) of one: in the simulator a finger opened 0.6 mm from a stored
+  /// cylinder pushed it, and the release flung it off the table.
   bool check_open_fingers = true;
+  double finger_clearance = 0.01;
   /// Spots drawn per spot kept, so that the check still leaves `poses` spots in a crowded region.
   int spot_oversampling = 3;
   PlaceFailure failure = PlaceFailure::KeepInHand;
 };
 
 /// Whether the fingers of `agent`, opened at `tool_pose` (closed as in `context.state`), are
-/// clear of everything `checker` sees: decided at one collision-free IK solution of the closed
-/// hand (true when there is none: the motion planner decides that pose).
+/// clear of everything `open_checker` sees (neighbourClearance's world: a neighbour just short of
+/// the fingers is touched in the simulator, whose contacts have margins): decided at one IK
+/// solution of the closed hand valid for `checker` (true when there is none: the motion planner
+/// decides that pose).
 bool fingersOpenClear(const PlanningContext& context, const Agent& agent, CollisionChecker& checker,
-                      const Eigen::Isometry3d& tool_pose, std::mt19937_64& rng);
+                      CollisionChecker& open_checker, const Eigen::Isometry3d& tool_pose,
+                      std::mt19937_64& rng);
+
+/// `context` with every movable body but the held ones grown by `padding` on every side: a
+/// checker of it keeps the robot and what it holds `padding` away from the neighbours.
+PlanningContext neighbourClearance(PlanningContext context, double padding);
 
 /// Places what `agent` holds in `region`. `rng` samples the spots, `next_seed` seeds each OMPL
 /// attempt; `fail`: this execution fails (options.failure says how).
