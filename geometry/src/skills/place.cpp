@@ -180,7 +180,10 @@ ActionResult placeAt(Simulator& sim, const std::string& agent_name,
   for (Eigen::Isometry3d object_pose : object_poses) {
     object_pose.translation().z() += options.release_height;
     const Eigen::Isometry3d tool = object_pose * object_to_tool;
-    if (options.check_open_fingers && !fingersOpenClear(ctx, agent, *checker, tool, rng)) continue;
+    // Onto given poses (a disk onto the one below it) the opened fingers may come near the
+    // object underneath: they must not touch it, but need no clearance from it.
+    if (options.check_open_fingers && !fingersOpenClear(ctx, agent, *checker, *checker, tool, rng))
+      continue;
     req.goal_poses.push_back(tool);
   }
   return planAndRelease(sim, ctx, agent_name, *checker, req, options, rng, next_seed, fail);
