@@ -117,6 +117,10 @@ bool GeometricKitchenWorld::place(Arm arm, const Place& target) {
   region.size = {side, side};
   tg::PlaceOptions o;
   o.motion = motion();
+  // The kitchen's places are fixed spots with their neighbours close by (a radish back beside the
+  // staged cabbage): the clearance a cluttered table asks of the opened fingers would refuse
+  // them. Contact is still refused, and the check after every execution sees a knocked block.
+  o.finger_clearance = 0.0;
   const tg::ActionResult r =
       tg::place(*sim_, agentName(arm), region, o, rng_, [this] { return nextSeed(); });
   count(arm, r);
