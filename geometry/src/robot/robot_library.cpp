@@ -1,9 +1,9 @@
 #include "tamp/geometry/robot/robot_library.h"
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <iomanip>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -79,19 +79,51 @@ std::string readFile(const std::string& path) {
   return buffer.str();
 }
 
+// The text without its XML comments (an unterminated one is kept, as text).
+std::string withoutComments(const std::string& text) {
+  std::string out;
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t open = text.find("<!--", at);
+    const std::size_t close = open == std::string::npos ? open : text.find("-->", open + 4);
+    if (close == std::string::npos) return out.append(text, at, std::string::npos);
+    out.append(text, at, open - at);
+    at = close + 3;
+  }
+}
+
+// Every name="...", link="..." and joint="..." attribute with `prefix` before its value.
+std::string prefixedReferences(const std::string& text, const std::string& prefix) {
+  static const std::string kAttributes[] = {"name=\"", "link=\"", "joint=\""};
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const std::string* match = nullptr;
+    if (i == 0 || !word(text[i - 1]))
+      for (const std::string& a : kAttributes)
+        if (text.compare(i, a.size(), a) == 0) match = &a;
+    if (match) {
+      out += *match + prefix;
+      i += match->size();
+    } else {
+      out += text[i++];
+    }
+  }
+  return out;
+}
+
 // The URDF's elements inside <robot>, every name, link and joint reference prefixed.
 std::string prefixedBody(const std::string& urdf, const std::string& path,
                          const std::string& prefix) {
-  const std::string without_comments =
-      std::regex_replace(urdf, std::regex("<!--[\\s\\S]*?-->"), "");
+  const std::string without_comments = withoutComments(urdf);
   const std::size_t open = without_comments.find("<robot");
   const std::size_t body = open == std::string::npos ? open : without_comments.find('>', open);
   const std::size_t close = without_comments.rfind("</robot>");
   if (body == std::string::npos || close == std::string::npos || close < body)
     throw GeometryError(path + ": expected one <robot> element");
   const std::string inner = without_comments.substr(body + 1, close - body - 1);
-  return std::regex_replace(inner, std::regex(R"re(\b(name|link|joint)="([^"]*)")re"),
-                            "$1=\"" + prefix + "$2\"");
+  return prefixedReferences(inner, prefix);
 }
 
 std::string originXml(const Eigen::Isometry3d& pose) {
