@@ -1,6 +1,15 @@
 #include "tamp/pddl/ground_task.h"
 
+#include <mutex>
+
+#include "tamp/pddl/mutex_groups.h"
+
 namespace tamp::pddl {
+
+struct GroundTask::MutexGroupCache {
+  std::once_flag found;
+  std::vector<MutexGroup> groups;
+};
 
 GroundTask::GroundTask(std::vector<std::string> atom_names, std::vector<Operator> operators,
                        std::vector<int> initial, std::vector<int> goal,
@@ -16,7 +25,8 @@ GroundTask::GroundTask(std::vector<std::string> atom_names, std::vector<Operator
       negative_goal_(std::move(negative_goal)),
       goal_reachable_(goal_reachable),
       unit_cost_(unit_cost),
-      stats_(stats) {
+      stats_(stats),
+      mutex_groups_(std::make_shared<MutexGroupCache>()) {
   has_negative_ = !negative_goal_.empty();
   for (const Operator& o : operators_) {
     if (!o.conditional.empty()) has_conditional_ = true;
@@ -36,6 +46,11 @@ int GroundTask::findOperator(const std::string& name) const {
   for (int i = 0; i < numOperators(); ++i)
     if (operators_[i].name == name) return i;
   return -1;
+}
+
+const std::vector<MutexGroup>& GroundTask::mutexGroups() const {
+  std::call_once(mutex_groups_->found, [&] { mutex_groups_->groups = findMutexGroups(*this); });
+  return mutex_groups_->groups;
 }
 
 }  // namespace tamp::pddl

@@ -55,7 +55,7 @@ StatePacker::StatePacker(const GroundTask& task)
 }
 
 void StatePacker::chooseVariables(const GroundTask& task) {
-  const std::vector<MutexGroup> groups = findMutexGroups(task);
+  const std::vector<MutexGroup>& groups = task.mutexGroups();
   std::vector<int> families{-1};  // -1: no family preferred
   for (const MutexGroup& g : groups)
     if (std::find(families.begin(), families.end(), g.pattern) == families.end())

@@ -200,5 +200,20 @@ TEST(StatePacker, RoundTripsOnTheTestbedEncodings) {
     }
 }
 
+TEST(MutexGroups, TheTaskKeepsTheGroupsItFoundAndItsCopiesShareThem) {
+  const auto t = testing::loadWrittenTask("hanoi", "arms", 3, 1);
+  const std::vector<MutexGroup> found = findMutexGroups(*t.task);
+  ASSERT_FALSE(found.empty());
+  const std::vector<MutexGroup>& kept = t.task->mutexGroups();
+  ASSERT_EQ(kept.size(), found.size());
+  for (std::size_t i = 0; i < found.size(); ++i) {
+    EXPECT_EQ(kept[i].atoms, found[i].atoms);
+    EXPECT_EQ(kept[i].exactly_one, found[i].exactly_one);
+  }
+  EXPECT_EQ(&t.task->mutexGroups(), &kept);  // found once
+  const GroundTask copy = *t.task;
+  EXPECT_EQ(&copy.mutexGroups(), &kept);
+}
+
 }  // namespace
 }  // namespace tamp::pddl

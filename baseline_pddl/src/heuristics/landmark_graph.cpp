@@ -176,7 +176,7 @@ LandmarkGraph::LandmarkGraph(const GroundTask& task) : id_of_atom_(task.numAtoms
 
   // Reasonable orders into goal landmarks: p interferes with goal q.
   std::vector<std::vector<int>> mutex_with(atoms);
-  for (const MutexGroup& m : findMutexGroups(task))
+  for (const MutexGroup& m : task.mutexGroups())
     for (int a : m.atoms)
       if (id_of_atom_[a] >= 0)
         for (int b : m.atoms)

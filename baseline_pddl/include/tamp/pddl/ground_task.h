@@ -8,6 +8,7 @@
 // Semantics of applying an operator (as in PDDL / Fast Downward): all effect conditions are
 // evaluated in the state before the operator; deletes are applied first, then adds, so an atom
 // that is both added and deleted ends up true.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct Operator {
   int schema = -1;
   std::vector<int> args;
 };
+
+struct MutexGroup;
 
 struct GroundingStats {
   int fluent_atoms = 0;
@@ -80,8 +83,13 @@ class GroundTask {
   /// Looks an atom up by its printed name, e.g. "(on d1 d2)"; -1 if absent.
   int findAtom(const std::string& name) const;
   int findOperator(const std::string& name) const;
+  /// The task's mutex groups (mutex_groups.h), found on the first call and kept: the state
+  /// packer and the landmark graph both read them, and finding them is a good part of a short
+  /// search's set-up. Thread-safe; copies of the task share them.
+  const std::vector<MutexGroup>& mutexGroups() const;
 
  private:
+  struct MutexGroupCache;
   std::vector<std::string> atom_names_;
   std::vector<Operator> operators_;
   std::vector<std::string> schema_names_;
@@ -94,6 +102,7 @@ class GroundTask {
   bool has_conditional_ = false;
   bool has_negative_ = false;
   GroundingStats stats_;
+  std::shared_ptr<MutexGroupCache> mutex_groups_;
 };
 
 }  // namespace tamp::pddl
