@@ -1,36 +1,74 @@
-"""Old (5dfc540, the anchor's binary) vs new tamp plan on the anchor's files, interleaved."""
-import json, subprocess, sys, statistics, os
-OLD = "/work/wt-old/build/apps/tamp"; NEW = "/work/main/build/apps/tamp"
-R = "/tmp/ref"
-rows = [  # dir, domain file, problem file, search, heuristic, extra
- ("hanoi_arms_6", "astar", "blind"), ("hanoi_arms_7", "astar", "blind"), ("hanoi_classic_10", "astar", "blind"),
- ("clutter_conditional_32", "astar", "blind"),
- ("hanoi_arms_6", "astar", "lmcut"), ("hanoi_arms_7", "astar", "lmcut"), ("hanoi_classic_10", "astar", "lmcut"),
- ("hanoi_classic_10", "astar", "ff"), ("clutter_conditional_32", "astar", "ff"), ("clutter_chain_32", "astar", "ff"),
- ("hanoi_classic_10", "gbfs", "ff"), ("clutter_chain_32", "gbfs", "ff"),
-]
-lama = ["clutter_counts_32", "clutter_counts_64", "clutter_chain_32", "clutter_chain_64", "clutter_conditional_64", "hanoi_arms_7", "hanoi_classic_10"]
-reps = int(sys.argv[1]) if len(sys.argv) > 1 else 3
-def files(d):
-    fs = sorted(os.listdir(f"{R}/{d}")); dom = [f for f in fs if "domain" in f][0]; prob = [f for f in fs if "domain" not in f][0]
-    return f"{R}/{d}/{dom}", f"{R}/{d}/{prob}"
-def run(binary, d, search, heur):
-    dom, prob = files(d)
-    args = [binary, "plan", dom, prob, "--search", search, "--json", "--time-limit", "120"]
-    if search != "lama": args += ["--heuristic", heur]
-    out = subprocess.run(args, capture_output=True, text=True).stdout
-    j = json.loads(out); return j["search_s"], j.get("expanded"), j.get("cost"), j.get("status")
-out = []
-for d, s, h in rows:
-    t_old, t_new = [], []
-    for _ in range(reps):
-        a = run(OLD, d, s, h); b = run(NEW, d, s, h); t_old.append(a[0]); t_new.append(b[0])
-    rec = dict(problem=d, search=s, heuristic=h, old_expanded=a[1], new_expanded=b[1], old_cost=a[2], new_cost=b[2],
-               old_s=t_old, new_s=t_new, old_med=statistics.median(t_old), new_med=statistics.median(t_new))
-    print(json.dumps(rec), flush=True); out.append(rec)
-for d in lama:
-    t = []
-    for _ in range(reps):
-        b = run(NEW, d, "lama", ""); t.append(b[0])
-    rec = dict(problem=d, search="lama", new_expanded=b[1], new_cost=b[2], status=b[3], new_s=t, new_med=statistics.median(t))
-    print(json.dumps(rec), flush=True)
+#!/usr/bin/env python3
+"""Two `tamp` binaries, run by run interleaved, on the Fast Downward anchor's problem files.
+
+Writes one JSON line per (problem, configuration): both binaries' expansions, costs and
+search times. The anchor (../shared/anchors/fast-downward.md) measured Fast Downward beside the
+binary at 5dfc540; with that binary as --old, the ratio to FD is (new / old) x (old / FD).
+
+  anchor_ratio.py --old OLD/tamp --new build/apps/tamp --problems DIR [--reps 5] > out.jsonl
+
+DIR holds one folder per problem (hanoi_arms_6, ...), each with the domain and problem files
+written by the old binary's `tamp pddl-write DOMAIN --encoding E --size N --seed 1`.
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+
+PAIRED = [("hanoi_arms_6", "astar", "blind"), ("hanoi_arms_7", "astar", "blind"),
+          ("hanoi_classic_10", "astar", "blind"), ("clutter_conditional_32", "astar", "blind"),
+          ("hanoi_arms_6", "astar", "lmcut"), ("hanoi_arms_7", "astar", "lmcut"),
+          ("hanoi_classic_10", "astar", "lmcut"), ("hanoi_classic_10", "astar", "ff"),
+          ("clutter_conditional_32", "astar", "ff"), ("clutter_chain_32", "astar", "ff"),
+          ("hanoi_classic_10", "gbfs", "ff"), ("clutter_chain_32", "gbfs", "ff")]
+LAMA = ["clutter_counts_32", "clutter_counts_64", "clutter_chain_32", "clutter_chain_64",
+        "clutter_conditional_64", "hanoi_arms_7", "hanoi_classic_10"]
+
+
+def files(root, problem):
+    names = sorted(os.listdir(os.path.join(root, problem)))
+    domain = next(n for n in names if "domain" in n)
+    task = next(n for n in names if "domain" not in n)
+    return os.path.join(root, problem, domain), os.path.join(root, problem, task)
+
+
+def run(binary, root, problem, search, heuristic):
+    domain, task = files(root, problem)
+    args = [binary, "plan", domain, task, "--search", search, "--json", "--time-limit", "120"]
+    if search != "lama":
+        args += ["--heuristic", heuristic]
+    j = json.loads(subprocess.run(args, capture_output=True, text=True, check=False).stdout)
+    return j["search_s"], j.get("expanded"), j.get("cost"), j.get("status")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument("--old", required=True)
+    p.add_argument("--new", required=True)
+    p.add_argument("--problems", required=True)
+    p.add_argument("--reps", type=int, default=5)
+    a = p.parse_args()
+    for problem, search, heuristic in PAIRED:
+        old_s, new_s = [], []
+        for _ in range(a.reps):
+            o = run(a.old, a.problems, problem, search, heuristic)
+            n = run(a.new, a.problems, problem, search, heuristic)
+            old_s.append(o[0])
+            new_s.append(n[0])
+        print(json.dumps(dict(problem=problem, search=search, heuristic=heuristic,
+                              old_expanded=o[1], new_expanded=n[1], old_cost=o[2], new_cost=n[2],
+                              old_s=old_s, new_s=new_s, old_med=statistics.median(old_s),
+                              new_med=statistics.median(new_s))), flush=True)
+    for problem in LAMA:
+        times = []
+        for _ in range(a.reps):
+            n = run(a.new, a.problems, problem, "lama", "")
+            times.append(n[0])
+        print(json.dumps(dict(problem=problem, search="lama", new_expanded=n[1], new_cost=n[2],
+                              status=n[3], new_s=times, new_med=statistics.median(times))),
+              flush=True)
+
+
+if __name__ == "__main__":
+    main()
