@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <memory_resource>
 #include <new>
 #include <unordered_map>
 
@@ -14,8 +15,9 @@
 namespace tamp::pddl {
 namespace {
 
-/// A ground fact as [predicate, arg0, arg1, ...].
-using Fact = std::vector<int>;
+/// A ground fact as [predicate, arg0, arg1, ...]. Polymorphic so that the tables below keep
+/// theirs in the grounder's arena; a temporary one uses the default heap.
+using Fact = std::pmr::vector<int>;
 
 struct FactHash {
   std::size_t operator()(const Fact& f) const {
@@ -29,6 +31,35 @@ struct FactHash {
 /// into a GroundingStatus.
 struct LimitReached {
   GroundingStatus status;
+};
+
+/// What the grounder builds on the way: the initial and reached facts, their indices, the
+/// bindings found, the atom ids. These are millions of small vectors and hash nodes on a large
+/// problem; they come from one arena and are never destroyed one by one: the arena frees them
+/// at once when the grounder goes. Freeing them one by one took 0.17 s on a 5,000-object
+/// clutter problem, all of it after a time limit had been reached.
+struct Tables {
+  using FactMap = std::pmr::unordered_map<Fact, int, FactHash>;
+  template <class T>
+  using Vec = std::pmr::vector<T>;
+
+  explicit Tables(std::pmr::memory_resource* arena)
+      : init(arena),
+        reached(arena),
+        reached_by_predicate(arena),
+        by_argument(arena),
+        atom_ids(arena),
+        bindings(arena) {}
+
+  FactMap init;
+  FactMap reached;
+  /// reached_by_predicate[predicate][k]: the arguments of the k-th reached fact of it.
+  Vec<Vec<Vec<int>>> reached_by_predicate;
+  /// by_argument[predicate][position][object]: indices of the reached facts with that argument.
+  Vec<Vec<Vec<Vec<int>>>> by_argument;
+  FactMap atom_ids;
+  /// bindings[schema]: the parameter bindings the fixpoint found reachable.
+  Vec<Vec<Vec<int>>> bindings;
 };
 
 class Grounder {
@@ -61,7 +92,8 @@ class Grounder {
     GroundingStats stats;
     // Naive fixpoint: each pass re-instantiates every schema against the facts reached so far.
     // The last pass (no new fact) enumerates exactly the reachable bindings.
-    std::vector<std::vector<std::vector<int>>> bindings(domain_.actions.size());
+    auto& bindings = tables_.bindings;
+    bindings.resize(domain_.actions.size());
     for (bool changed = true; changed;) {
       changed = false;
       ++stats.relaxed_iterations;
@@ -92,23 +124,22 @@ class Grounder {
     if (!reached_.emplace(f, 0).second) return;
     auto& list = reached_by_predicate_[f[0]];
     auto& index = by_argument_[f[0]];
-    if (index.size() < f.size() - 1)
-      index.resize(f.size() - 1, std::vector<std::vector<int>>(problem_.objects.size()));
+    while (index.size() < f.size() - 1) index.emplace_back().resize(problem_.objects.size());
     for (std::size_t i = 1; i < f.size(); ++i)
       index[i - 1][f[i]].push_back(static_cast<int>(list.size()));
-    list.push_back(std::vector<int>(f.begin() + 1, f.end()));
+    list.emplace_back(f.begin() + 1, f.end());
   }
 
   /// Indices into reached_by_predicate_[l.predicate] of the facts that can match `l` under
   /// `binding`: the shortest per-argument list over its bound arguments, or nullptr for "all".
-  const std::vector<int>* candidates(const Literal& l, const std::vector<int>& binding) const {
-    const std::vector<int>* best = nullptr;
+  const std::pmr::vector<int>* candidates(const Literal& l, const std::vector<int>& binding) const {
+    const std::pmr::vector<int>* best = nullptr;
     const auto& index = by_argument_[l.predicate];
     for (std::size_t i = 0; i < l.args.size() && i < index.size(); ++i) {
       const Term& t = l.args[i];
       const int value = t.is_variable ? binding[t.index] : t.index;
       if (value < 0) continue;
-      const std::vector<int>& list = index[i][value];
+      const std::pmr::vector<int>& list = index[i][value];
       if (!best || list.size() < best->size()) best = &list;
     }
     return best;
@@ -118,7 +149,7 @@ class Grounder {
   /// `newly`, for the caller to unbind); false when a constant, a bound variable or a type clashes.
   bool unify(const Literal& l, std::size_t fact, const ActionSchema& a, std::vector<int>& binding,
              std::vector<int>& newly) const {
-    const std::vector<int>& args =
+    const std::pmr::vector<int>& args =
         reached_by_predicate_[l.predicate][fact];  // not kept across match()
     for (std::size_t i = 0; i < args.size(); ++i) {
       const Term& t = l.args[i];
@@ -140,7 +171,7 @@ class Grounder {
   /// snapshot and re-read on every step, because visit may add facts (and so reallocate).
   template <class Visit>
   void forEachCandidate(const Literal& l, const std::vector<int>& binding, Visit&& visit) const {
-    if (const std::vector<int>* c = candidates(l, binding)) {
+    if (const std::pmr::vector<int>* c = candidates(l, binding)) {
       const std::size_t n = c->size();
       for (std::size_t k = 0; k < n; ++k) {
         countWork();
@@ -195,7 +226,8 @@ class Grounder {
     return true;
   }
 
-  void enumerateBindings(const ActionSchema& a, std::vector<std::vector<int>>& out) const {
+  void enumerateBindings(const ActionSchema& a,
+                         std::pmr::vector<std::pmr::vector<int>>& out) const {
     std::vector<const Literal*> positive;
     for (const Literal& l : a.precondition)
       if (!l.is_equality && !l.negated) positive.push_back(&l);
@@ -220,7 +252,7 @@ class Grounder {
   }
 
   void bindFree(const ActionSchema& a, std::vector<int>& binding, int param,
-                std::vector<std::vector<int>>& out) const {
+                std::pmr::vector<std::pmr::vector<int>>& out) const {
     if (param == a.num_parameters) {
       countWork();
       if (relaxedHolds(a.precondition, binding))
@@ -285,9 +317,9 @@ class Grounder {
     match(0);
   }
 
-  bool applyRelaxed(const ActionSchema& a, const std::vector<int>& params) {
+  bool applyRelaxed(const ActionSchema& a, const std::pmr::vector<int>& params) {
     bool changed = false;
-    std::vector<int> binding(params);
+    std::vector<int> binding(params.begin(), params.end());
     binding.resize(a.variables.size(), -1);
     for (const EffectRule& r : a.effects) {
       if (r.effect.negated) continue;
@@ -352,8 +384,7 @@ class Grounder {
                     "' needs the value of " + term + "), which ':init' does not define");
   }
 
-  GroundTask build(const std::vector<std::vector<std::vector<int>>>& bindings,
-                   GroundingStats stats) {
+  GroundTask build(const decltype(Tables::bindings)& bindings, GroundingStats stats) {
     std::vector<Fact> fluent;
     for (const auto& [f, unused] : reached_)
       if (!is_static_[f[0]])
@@ -370,10 +401,10 @@ class Grounder {
     std::vector<Operator> ops;
     for (std::size_t ai = 0; ai < domain_.actions.size(); ++ai) {
       const ActionSchema& a = domain_.actions[ai];
-      for (const std::vector<int>& params : bindings[ai]) {
+      for (const auto& params : bindings[ai]) {
         countWork();
         Operator op;
-        std::vector<int> binding(params);
+        std::vector<int> binding(params.begin(), params.end());
         binding.resize(a.variables.size(), -1);
         if (!compile(a.precondition, binding, op.precondition, op.negative_precondition)) continue;
         op.name = "(" + a.name;
@@ -383,8 +414,8 @@ class Grounder {
         for (std::size_t k = 0; k < named; ++k) op.name += " " + problem_.objects[params[k]];
         op.name += ")";
         op.schema = static_cast<int>(ai);
-        op.args = params;
-        op.cost = evaluateCost(a, params);
+        op.args.assign(params.begin(), params.end());
+        op.cost = evaluateCost(a, binding);
         for (const EffectRule& r : a.effects) {
           forEachQuantified(a, r, binding, [&](const std::vector<int>& b) {
             ConditionalEffect e;
@@ -454,12 +485,15 @@ class Grounder {
   const Problem& problem_;
   std::vector<bool> is_static_;
   std::vector<std::vector<int>> objects_of_type_;
-  std::unordered_map<Fact, int, FactHash> init_;
-  std::unordered_map<Fact, int, FactHash> reached_;
-  std::vector<std::vector<std::vector<int>>> reached_by_predicate_;
-  /// by_argument_[predicate][position][object]: indices of the reached facts with that argument.
-  std::vector<std::vector<std::vector<std::vector<int>>>> by_argument_;
-  std::unordered_map<Fact, int, FactHash> atom_ids_;
+  // Declared before the tables: built first, gone last. Never destroyed (see Tables): the
+  // arena's own destructor gives its memory back.
+  std::pmr::monotonic_buffer_resource arena_;
+  Tables& tables_ = *new (arena_.allocate(sizeof(Tables), alignof(Tables))) Tables(&arena_);
+  Tables::FactMap& init_ = tables_.init;
+  Tables::FactMap& reached_ = tables_.reached;
+  decltype(Tables::reached_by_predicate)& reached_by_predicate_ = tables_.reached_by_predicate;
+  decltype(Tables::by_argument)& by_argument_ = tables_.by_argument;
+  Tables::FactMap& atom_ids_ = tables_.atom_ids;
   ResourceLimits limits_;
   Stopwatch watch_;  // from construction: the limit covers the grounder's set-up too
   mutable unsigned long work_ = 0;
