@@ -169,6 +169,8 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
                     std::shared_ptr<const clutter::GeometricClutterScene> scene);
 
 // One run of the options' domain and planner, held to --wall-time-limit from its first step.
+RunRecord failedRun(const RunOptions& o, domains::RunStatus status, const std::string& error);
+
 RunRecord runOne(const RunOptions& o,
                  std::shared_ptr<const clutter::GeometricClutterScene> scene = nullptr) {
   RunRecord r = runDomain(o, Deadline::in(o.wall_time_limit_s), std::move(scene));
@@ -211,6 +213,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
   }
   if (o.domain == "kitchen") return runKitchenRecord(o);
   if (o.domain == "multi_clutter") return runMultiClutterRecord(o);
+  const Stopwatch whole;  // the instance's generation is part of the run
   clutter::ClutterRunConfig config;
   config.instance.objects = o.objects;
   config.instance.seed = o.seed;
@@ -222,12 +225,21 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
   config.deadline = deadline;
   config.memory_bytes = memoryBytes(o);
   config.count_states_limit = o.count_states ? o.count_states_limit : 0;
+  config.instance.deadline = deadline;
   if (!scene) scene = sceneOf(o);
-  const clutter::ClutterProblem problem =
-      scene ? clutter::ClutterProblem(std::move(scene))
-            : clutter::makeClutterProblem(o.world, config.instance);
-  domains::RunTraceRecorder recorder(clutter::traceSceneOf(problem));
-  if (!o.trace.empty()) config.observer = &recorder;
+  std::optional<clutter::ClutterProblem> generated;
+  try {
+    generated.emplace(scene ? clutter::ClutterProblem(std::move(scene))
+                            : clutter::makeClutterProblem(o.world, config.instance));
+  } catch (const DeadlinePassed& e) {
+    RunRecord r = failedRun(o, domains::RunStatus::kTimeLimit, e.what());
+    r.wall_time_s = whole.seconds();
+    return r;
+  }
+  const clutter::ClutterProblem& problem = *generated;
+  // The scene of a trace lists every object: built only when a trace is asked for.
+  std::optional<domains::RunTraceRecorder> recorder;
+  if (!o.trace.empty()) config.observer = &recorder.emplace(clutter::traceSceneOf(problem));
   RunRecord r;
   if (o.planner == "idan") {
     r = clutter::runClutterIdan(problem, config);
@@ -238,7 +250,8 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     r = clutter::runClutterPddl(problem, config, planner);
   }
   if (!o.scene.empty()) r.planner_options["scene"] = o.scene;
-  if (!o.trace.empty()) writeTraceFile(o.trace, recorder.finish(r));
+  r.wall_time_s = whole.seconds();
+  if (recorder) writeTraceFile(o.trace, recorder->finish(r));
   return r;
 }
 

@@ -121,6 +121,19 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
   EXPECT_EQ(idan.exit_code, 5) << idan.err;
   const auto idan_record = nlohmann::json::parse(idan.out);
   EXPECT_EQ(idan_record["status"], "time_limit");
+  // The overall limit bounds the instance's generation too (300,000 objects take seconds), and
+  // the record's wall time counts it.
+  for (const char* planner : {"idan", "lama"}) {
+    const auto generating =
+        runTamp(std::string("run --world symbolic --objects 300000 --seed 1 --planner ") +
+                planner + " --wall-time-limit 0.3");
+    EXPECT_EQ(generating.exit_code, 5) << planner << "\n" << generating.err;
+    const auto record = nlohmann::json::parse(generating.out);
+    EXPECT_EQ(record["status"], "time_limit") << planner;
+    EXPECT_NE(record["error"].get<std::string>().find("generated table"), std::string::npos)
+        << record.dump();
+    EXPECT_GE(record["wall_time_s"].get<double>(), 0.3) << planner;
+  }
   // A memory limit below any process's size ends both planners' runs, alone or isolated (the
   // sweep passes it on to its child runs).
   for (const char* planner : {"idan", "lama"}) {

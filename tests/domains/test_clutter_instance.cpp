@@ -72,6 +72,29 @@ TEST(ClutterInstance, BlockingSetListsBlockersFirstAndIsClosed) {
   }
 }
 
+TEST(ClutterInstance, GenerationStopsPastItsDeadlineAndIsOtherwiseUnchanged) {
+  ClutterInstanceOptions options;
+  options.objects = 3000;
+  options.seed = 2;
+  const ClutterInstance unbounded = generateClutterInstance(options);
+  options.deadline = Deadline::in(1e-9);
+  while (!options.deadline.expired()) {
+  }
+  EXPECT_THROW(generateClutterInstance(options), DeadlinePassed);
+  ClutterInstance passed = unbounded;
+  EXPECT_THROW(computeBlockers(passed, options.gripper_clearance, options.deadline),
+               DeadlinePassed);
+  options.deadline = Deadline::in(3600);
+  const ClutterInstance bounded = generateClutterInstance(options);
+  ASSERT_EQ(bounded.objects.size(), unbounded.objects.size());
+  for (ObjectId o = 0; o < bounded.objects.size(); ++o) {
+    EXPECT_EQ(bounded.objects[o].x, unbounded.objects[o].x);
+    EXPECT_EQ(bounded.objects[o].y, unbounded.objects[o].y);
+  }
+  EXPECT_EQ(bounded.blockers, unbounded.blockers);
+  EXPECT_EQ(bounded.target, unbounded.target);
+}
+
 TEST(ClutterState, RemovingTheBlockingSetFreesTheTarget) {
   const ClutterInstance inst = make(64, 11);
   ClutterState state(inst);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -32,47 +33,65 @@ double segmentDistance(double px, double py, double ax, double ay, double bx, do
 
 // The objects placed so far in square cells wider than any two objects plus their gap, so a free
 // spot is checked against the 3 x 3 cells around it instead of every object (generation stays
-// near-linear in the number of objects; the test itself is unchanged).
+// near-linear in the number of objects; the test itself is unchanged). The cells are one dense
+// array over the table with a linked list per cell through the objects: a few allocations, so a
+// generation stopped by its deadline does not spend long freeing a million small vectors.
 class PlacementGrid {
  public:
   static constexpr double kGap = 0.01;
   static constexpr double kMaxRadius = 0.08;  // the largest radius generateClutterInstance draws
   static constexpr double kCell = 2 * kMaxRadius + kGap;
 
+  /// Covers a table `width` wide (centred on x = 0) and `depth` deep (from y = 0); the objects
+  /// already placed are filed again.
+  void cover(double width, double depth, const std::vector<ClutterObject>& objects) {
+    x0_ = -width / 2 - kCell;
+    columns_ = static_cast<std::int64_t>(std::ceil((width + 2 * kCell) / kCell)) + 1;
+    rows_ = static_cast<std::int64_t>(std::ceil((depth + 2 * kCell) / kCell)) + 1;
+    head_.assign(static_cast<std::size_t>(columns_ * rows_), kNone);
+    next_.clear();
+    for (ObjectId o = 0; o < objects.size(); ++o) add(objects[o].x, objects[o].y, o);
+  }
+
   bool isFree(double x, double y, double radius, const std::vector<ClutterObject>& objects) const {
     const auto [cx, cy] = cellOf(x, y);
     for (std::int64_t dx = -1; dx <= 1; ++dx)
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
-        const auto it = cells_.find(key(cx + dx, cy + dy));
-        if (it == cells_.end()) continue;
-        for (ObjectId o : it->second) {
+        const std::int64_t c = cx + dx, r = cy + dy;
+        if (c < 0 || r < 0 || c >= columns_ || r >= rows_) continue;
+        for (ObjectId o = head_[static_cast<std::size_t>(r * columns_ + c)]; o != kNone;
+             o = next_[o]) {
           const ClutterObject& other = objects[o];
           if (std::hypot(other.x - x, other.y - y) < other.radius + radius + kGap) return false;
         }
       }
     return true;
   }
-  void add(double x, double y, double radius, ObjectId o) {
-    assert(radius <= kMaxRadius);
-    (void)radius;
+  /// Files object `o` (the next id: objects are added in order) at (x, y).
+  void add(double x, double y, ObjectId o) {
     const auto [cx, cy] = cellOf(x, y);
-    cells_[key(cx, cy)].push_back(o);
+    assert(o == next_.size() && cx >= 0 && cy >= 0 && cx < columns_ && cy < rows_);
+    ObjectId& head = head_[static_cast<std::size_t>(cy * columns_ + cx)];
+    next_.push_back(head);
+    head = o;
   }
 
  private:
-  static std::pair<std::int64_t, std::int64_t> cellOf(double x, double y) {
-    return {static_cast<std::int64_t>(std::floor(x / kCell)),
-            static_cast<std::int64_t>(std::floor(y / kCell))};
+  static constexpr ObjectId kNone = std::numeric_limits<ObjectId>::max();
+  std::pair<std::int64_t, std::int64_t> cellOf(double x, double y) const {
+    return {static_cast<std::int64_t>(std::floor((x - x0_) / kCell)),
+            static_cast<std::int64_t>(std::floor((y + kCell) / kCell))};
   }
-  static std::uint64_t key(std::int64_t cx, std::int64_t cy) {
-    return (static_cast<std::uint64_t>(cx) << 32) ^ static_cast<std::uint32_t>(cy);
-  }
-  std::unordered_map<std::uint64_t, std::vector<ObjectId>> cells_;
+  double x0_ = 0.0;
+  std::int64_t columns_ = 0, rows_ = 0;
+  std::vector<ObjectId> head_;  ///< per cell: the last object filed there, or kNone
+  std::vector<ObjectId> next_;  ///< per object: the one filed before it in its cell
 };
 
 }  // namespace
 
-void computeBlockers(ClutterInstance& instance, double gripper_clearance) {
+void computeBlockers(ClutterInstance& instance, double gripper_clearance,
+                     const Deadline& deadline) {
   const std::size_t n = instance.objects.size();
   instance.blockers.assign(n, {});
   // A corridor runs straight from the near edge to its object, so whatever stands in it is at
@@ -86,6 +105,8 @@ void computeBlockers(ClutterInstance& instance, double gripper_clearance) {
             [&](ObjectId a, ObjectId b) { return instance.objects[a].x < instance.objects[b].x; });
   auto xOf = [&](ObjectId o) { return instance.objects[o].x; };
   for (ObjectId o = 0; o < n; ++o) {
+    if ((o & 1023) == 0 && deadline.expired())
+      throw DeadlinePassed("the deadline passed while finding the blockers of the generated table");
     const ClutterObject& obj = instance.objects[o];
     const double ax = obj.x, ay = 0.0;
     const double band = obj.radius + gripper_clearance / 2 + max_radius;
@@ -117,7 +138,10 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
   instance.table_width = 2.0 * instance.table_depth;
 
   PlacementGrid placed;
+  placed.cover(instance.table_width, instance.table_depth, instance.objects);
   for (std::size_t k = 0; k < options.objects; ++k) {
+    if ((k & 1023) == 0 && options.deadline.expired())
+      throw DeadlinePassed("the deadline passed while placing the generated table's objects");
     ClutterObject obj;
     obj.large = unit(rng) < options.large_fraction;
     obj.box = obj.large || unit(rng) < 0.3;
@@ -128,13 +152,14 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
       if (attempt % 2000 == 0) {
         instance.table_width *= 1.05;
         instance.table_depth *= 1.05;
+        placed.cover(instance.table_width, instance.table_depth, instance.objects);
       }
       obj.x = (unit(rng) - 0.5) * (instance.table_width - 2 * obj.radius);
       obj.y = obj.radius + unit(rng) * (instance.table_depth - 2 * obj.radius);
       if (placed.isFree(obj.x, obj.y, obj.radius, instance.objects)) break;
     }
     obj.name = std::string(obj.large ? "box" : (obj.box ? "box" : "cyl")) + std::to_string(k);
-    placed.add(obj.x, obj.y, obj.radius, static_cast<ObjectId>(instance.objects.size()));
+    placed.add(obj.x, obj.y, static_cast<ObjectId>(instance.objects.size()));
     instance.objects.push_back(obj);
   }
   for (ClutterObject& obj : instance.objects) {
@@ -143,7 +168,7 @@ ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options) {
     obj.closest_arm = dl <= dr ? Arm::kLeft : Arm::kRight;
     obj.distance_to_arm = std::min(dl, dr);
   }
-  computeBlockers(instance, options.gripper_clearance);
+  computeBlockers(instance, options.gripper_clearance, options.deadline);
 
   // The target is a graspable object drawn at random, preferring the far half (more clutter).
   std::vector<ObjectId> candidates;

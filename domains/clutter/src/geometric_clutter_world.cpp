@@ -253,9 +253,11 @@ std::vector<tg::PushMotion> GeometricClutterWorld::pushes(Arm arm, ObjectId o,
                                                           std::uint64_t salt) const {
   std::mt19937_64 rng(seeds_.at("push-candidates", salt));
   const tg::PlanningContext now = context();
+  tg::PushOptions options;
+  options.deadline = motion().deadline;
   auto plan = [&](const tg::StillBlocks& blocks) {
     return tg::planPushes(now, now.agent(toString(arm)), scene_.instance.objects[o].name,
-                          {scene_.storage, scene_.handover}, blocks, rng);
+                          {scene_.storage, scene_.handover}, blocks, rng, options);
   };
   // Out of the whole triangle first, where the neighbours leave room (the grasps of what it
   // blocked then have every angle); else out of one feasible angle's strip (stillBlocks).
@@ -269,11 +271,13 @@ std::vector<tg::PushMotion> GeometricClutterWorld::pushes(Arm arm, ObjectId o,
 std::vector<std::vector<ObjectId>> GeometricClutterWorld::pushObstructions(Arm arm,
                                                                            ObjectId o) const {
   const tg::PlanningContext now = context();
+  tg::PushOptions options;
+  options.deadline = motion().deadline;
   std::vector<std::vector<ObjectId>> ways;
-  for (const auto& names :
-       tg::pushPathObstructions(now, now.agent(toString(arm)), scene_.instance.objects[o].name,
-                                {scene_.storage, scene_.handover},
-                                [&](const tg::Scene& after) { return stillBlocks(o, after); }))
+  for (const auto& names : tg::pushPathObstructions(
+           now, now.agent(toString(arm)), scene_.instance.objects[o].name,
+           {scene_.storage, scene_.handover},
+           [&](const tg::Scene& after) { return stillBlocks(o, after); }, 6, options))
     ways.push_back(objectIds(names));
   return ways;
 }

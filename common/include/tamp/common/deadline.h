@@ -7,6 +7,7 @@
 #include <chrono>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
 namespace tamp {
 
@@ -42,6 +43,12 @@ class Deadline {
 
  private:
   std::optional<Clock::time_point> at_;
+};
+
+/// Thrown by set-up work that has no useful partial result (generating an instance) when its
+/// deadline passes; the run that asked for it ends with status time_limit.
+struct DeadlinePassed : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 }  // namespace tamp

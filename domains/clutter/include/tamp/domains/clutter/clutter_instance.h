@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "tamp/common/deadline.h"
+
 namespace tamp::domains::clutter {
 
 using ObjectId = std::uint32_t;
@@ -54,13 +56,17 @@ struct ClutterInstanceOptions {
   double min_table_area = 0.3;      ///< m^2: small problems still get a 0.77 x 0.39 m table
   double gripper_clearance = 0.04;  ///< m added to an object's width for its corridor
   double max_graspable_radius = 0.045;
+  /// Generation throws DeadlinePassed past it: a large table's blocking relation grows like
+  /// n^1.5 (a far object's corridor crosses about sqrt(n) others), 90 s at 10^6 objects.
+  Deadline deadline{};
 };
 
 /// A seeded instance: the same options and seed give the same instance.
 ClutterInstance generateClutterInstance(const ClutterInstanceOptions& options);
 
-/// Recomputes `instance.blockers` from the object poses.
-void computeBlockers(ClutterInstance& instance, double gripper_clearance);
+/// Recomputes `instance.blockers` from the object poses; throws DeadlinePassed past `deadline`.
+void computeBlockers(ClutterInstance& instance, double gripper_clearance,
+                     const Deadline& deadline = {});
 
 /// Every object that has to leave the table before `object` can be grasped: the transitive
 /// closure of the blocking relation over the objects `present` says are still on the table (all,
