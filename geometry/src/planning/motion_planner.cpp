@@ -211,7 +211,8 @@ MotionPlanner::~MotionPlanner() = default;
 std::vector<Eigen::VectorXd> MotionPlanner::goalConfigurations(const Agent& agent,
                                                                const Eigen::VectorXd& start,
                                                                const Eigen::Isometry3d& pose,
-                                                               int count, std::uint64_t seed) {
+                                                               int count, std::uint64_t seed,
+                                                               const Deadline& deadline) {
   std::mt19937_64 rng(seed);
   const Eigen::Isometry3d base = robot_base_ * robot_->linkPose(start, agent.base_link);
   const Eigen::Isometry3d target = base.inverse() * pose;
@@ -224,6 +225,7 @@ std::vector<Eigen::VectorXd> MotionPlanner::goalConfigurations(const Agent& agen
   std::vector<Eigen::VectorXd> out;
   Eigen::VectorXd seed_q = jointsOf(agent, start);
   for (int n = 0; n < count * 3 && static_cast<int>(out.size()) < count; ++n) {
+    if (deadline.expired()) break;
     IkResult r = agent.chain->inverse(target, n == 0 ? seed_q : Eigen::VectorXd(), rng, ik);
     if (!r.solution) break;  // all restarts failed once: more tries will rarely help
     bool distinct = true;
@@ -287,7 +289,7 @@ PlanResult MotionPlanner::plan(const PlanRequest& request) {
   for (std::size_t p = 0; p < request.goal_poses.size(); ++p)
     for (Eigen::VectorXd& q :
          goalConfigurations(agent, request.start, request.goal_poses[p],
-                            request.ik_samples_per_pose, request.seed + 7919 * p))
+                            request.ik_samples_per_pose, request.seed + 7919 * p, request.deadline))
       goals.push_back(std::move(q));
   result.ik_time = ik_watch.seconds();
   result.goal_configurations = static_cast<int>(goals.size());

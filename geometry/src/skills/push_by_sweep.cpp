@@ -173,6 +173,7 @@ std::vector<PushMotion> planPushes(const PlanningContext& context, const tg::Age
     paths = candidatePaths(*body, others, *table, keep_free, chain_base.translation().head<2>(),
                            options, *turns);
     for (const PushPath& path : paths) {
+      if (options.deadline.expired()) return out;
       // The smallest distance that works: paths are in order of distance.
       if (!out.empty() && path.distance > out.front().distance) break;
       const Eigen::Vector2d& u = path.u;
@@ -267,7 +268,7 @@ std::vector<std::vector<std::string>> pushPathObstructions(
                    [](const auto& a, const auto& b) { return a.first.size() < b.first.size(); });
   std::vector<std::vector<std::string>> out;
   for (const auto& [hits, path] : obstructed) {
-    if (out.size() >= ways) break;
+    if (out.size() >= ways || options.deadline.expired()) break;
     if (std::find(out.begin(), out.end(), hits) != out.end()) continue;
     if (!still_blocks(withObjectAt(scene, object, path->end))) out.push_back(hits);
   }

@@ -104,10 +104,12 @@ class MotionPlanner {
   /// Planner names accepted in PlanRequest::planner.
   static std::vector<std::string> plannerNames();
 
-  /// Goal configurations for tool pose `pose` (world frame), collision free, within limits.
+  /// Goal configurations for tool pose `pose` (world frame), collision free, within limits;
+  /// past `deadline` no further IK is tried (each can take tens of milliseconds of restarts).
   std::vector<Eigen::VectorXd> goalConfigurations(const Agent& agent, const Eigen::VectorXd& start,
                                                   const Eigen::Isometry3d& pose, int count,
-                                                  std::uint64_t seed);
+                                                  std::uint64_t seed,
+                                                  const Deadline& deadline = {});
   CollisionChecker& checker() { return *checker_; }
 
  private:

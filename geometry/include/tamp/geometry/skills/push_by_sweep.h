@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "tamp/common/deadline.h"
 #include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/simulation/simulator.h"
 #include "tamp/geometry/skills/skill_result.h"
@@ -48,6 +49,9 @@ struct PushOptions {
   double clearance = 0.015;             ///< of the object's path from other footprints
   double table_margin = 0.03;           ///< of the end footprint from the table's edge
   double speed_scale = 0.1;  ///< of the simulator's joint speed during the contact motion
+  /// The run's overall deadline: past it no further candidate is tried (each costs IK along
+  /// its whole sweep), and the pushes found so far are returned.
+  Deadline deadline{};
 };
 
 struct PushMotion {
