@@ -125,8 +125,8 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
   // the record's wall time counts it.
   for (const char* planner : {"idan", "lama"}) {
     const auto generating =
-        runTamp(std::string("run --world symbolic --objects 300000 --seed 1 --planner ") +
-                planner + " --wall-time-limit 0.3");
+        runTamp(std::string("run --world symbolic --objects 300000 --seed 1 --planner ") + planner +
+                " --wall-time-limit 0.3");
     EXPECT_EQ(generating.exit_code, 5) << planner << "\n" << generating.err;
     const auto record = nlohmann::json::parse(generating.out);
     EXPECT_EQ(record["status"], "time_limit") << planner;
