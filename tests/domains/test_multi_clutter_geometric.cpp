@@ -1,7 +1,10 @@
 // The geometric multi_clutter world: two Pandas in one Bullet world around the table. The scene
 // and the robot team as built; the world's checks (robots never touching, every object where the
 // state says) after every motion; both planners end to end at 8 objects and 2 targets, each
-// target retrieved by the robot it was allotted, every object accounted for.
+// target retrieved by the robot it was allotted, every object accounted for; and a hand-built
+// table on which the plane calls the target free while its neighbours block every side grasp:
+// the motion level finds them in the way, the knowledge base learns them, and both loops
+// re-arrange them before retrieving the target.
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -147,6 +150,67 @@ TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {
     EXPECT_EQ(pddl.record.status, RunStatus::kSolved) << name;
     expectAccounted(pddl, instance);
   }
+}
+
+// The target with a neighbour 1 cm off on each side, a hair farther from robot1 than the target
+// (the plane counts only objects nearer the base: robot1's obstacle set of the target is empty),
+// where the open fingers meet one at every side grasp; one object in front of the target for
+// robot2, so that the allocation gives the target to robot1.
+MultiClutterScene neighboursBesideTheTarget() {
+  MultiClutterScene s;
+  s.table_side = 0.5;
+  s.seed = 1;
+  s.robots = {{"robot1", {0.25, -0.15}}, {"robot2", {0.25, 0.65}}};
+  s.objects = {{"target", {0.25, 0.20}, 0.03, true},
+               {"left", {0.18, 0.20}, 0.03, false},
+               {"right", {0.32, 0.20}, 0.03, false},
+               {"for_robot2", {0.25, 0.34}, 0.03, false}};
+  s.targets = {0};
+  return s;
+}
+
+TEST(GeometricMultiClutterRuns, NeighboursTheHandMeetsAreLearntAndReArrangedFirst) {
+  const MultiClutterInstance instance(neighboursBesideTheTarget());
+  ASSERT_TRUE(instance.obstacles(0, 0)->empty());
+  ASSERT_EQ(*instance.obstacles(1, 0), (std::vector<ObjectId>{3}));
+  MultiClutterRunConfig config = geometricConfig(1);
+  {
+    // At the start the plane says free, the geometry finds no way in and names neighbours.
+    const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+    std::vector<RobotMotionStats> stats;
+    GeometricMultiClutterWorld world(instance, g, clutter::FailureModel::none(), 1, stats);
+    GeometricMultiClutterMotionPlanner planner(world, stats);
+    const Primitive grasp{Primitive::Kind::kGrasp, 0, 0};
+    ASSERT_TRUE(world.state().applicable(grasp));
+    EXPECT_EQ(planner.simulate({grasp}, world.state()), 0);
+    const auto obstruction = planner.lastObstruction();
+    ASSERT_TRUE(obstruction.has_value());
+    ASSERT_FALSE(obstruction->in_the_way.empty());
+    for (ObjectId o : obstruction->in_the_way) EXPECT_TRUE(o == 1 || o == 2) << o;
+  }
+  const MultiClutterRun idan = runMultiClutterIdan(instance, config);
+  EXPECT_EQ(idan.record.status, RunStatus::kSolved);
+  ASSERT_TRUE(idan.allocation.has_value());
+  ASSERT_EQ(idan.allocation->steps.size(), 1u);
+  EXPECT_EQ(idan.allocation->steps[0].robot, 0u);
+  expectAccounted(idan, instance);
+  EXPECT_EQ(idan.final_locations[0], (Location{Location::Kind::kRetrieved, 0}));
+  EXPECT_GT(idan.record.learned_blockers, 0u);
+  // What it re-arranged are neighbours, into robot1's safe space; the object in robot2's way
+  // stays.
+  EXPECT_GT(idan.record.objects_rearranged, 0u);
+  for (ObjectId o : {1u, 2u})
+    EXPECT_TRUE(idan.final_locations[o].kind == Location::Kind::kTable ||
+                idan.final_locations[o] == (Location{Location::Kind::kSafeSpace, 0}))
+        << o;
+  EXPECT_EQ(idan.final_locations[3].kind, Location::Kind::kTable);
+  // The PDDL loop learns the same and replans.
+  const MultiClutterRun pddl =
+      runMultiClutterPddl(instance, config, *parseMultiClutterPddlPlanner("gbfs-ff+alloc"));
+  EXPECT_EQ(pddl.record.status, RunStatus::kSolved);
+  expectAccounted(pddl, instance);
+  EXPECT_GT(pddl.record.learned_blockers, 0u);
+  EXPECT_GT(pddl.record.objects_rearranged, 0u);
 }
 
 }  // namespace

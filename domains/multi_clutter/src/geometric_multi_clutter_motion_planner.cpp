@@ -4,6 +4,7 @@
 #include <random>
 
 #include "tamp/common/stopwatch.h"
+#include "tamp/geometry/planning/arm_obstruction.h"
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/skills/pick.h"
@@ -16,23 +17,17 @@ GeometricMultiClutterMotionPlanner::GeometricMultiClutterMotionPlanner(
     const GeometricMultiClutterWorld& world, std::vector<RobotMotionStats>& stats, int candidates)
     : world_(world), stats_(stats), candidates_(std::max(1, candidates)) {}
 
-bool GeometricMultiClutterMotionPlanner::hasWayIn(const Primitive& p) {
-  const auto& scene = world_.scene();
-  const std::string& name = world_.state().instance().scene().objects[p.object].name;
+bool GeometricMultiClutterMotionPlanner::wayIn(RobotId r, ObjectId o, std::mt19937_64& rng) const {
+  const std::string& name = world_.state().instance().scene().objects[o].name;
   tg::PlanningContext now = world_.context();
   const tg::Body* body = now.scene.findBody(name);
   if (!body) return false;
-  const tg::Agent& agent = now.agent(world_.state().instance().scene().robots[p.robot].name);
-  // Seeded by (run seed, object, robot, n-th query on them): the same question at the same
-  // point gets the same answer whichever planner asks.
-  const std::uint64_t n = queries_[{p.object, p.robot}]++;
-  std::mt19937_64 rng(
-      tg::SeedStream::mix({world_.state().instance().scene().seed, p.object, p.robot, n}));
+  const tg::Agent& agent = now.agent(world_.state().instance().scene().robots[r].name);
   now.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, now.state);
   auto without_object = now.checker({.without = name});
   auto full = now.checker();
   for (const tg::Grasp& g :
-       tg::sideGrasps(now, *body, agent, rng, scene.grasp, without_object.get())) {
+       tg::sideGrasps(now, *body, agent, rng, world_.scene().grasp, without_object.get())) {
     Eigen::VectorXd at = tg::withJoints(agent, now.state, g.joints);
     now.robot->setGripperOpening(agent, g.opening + 0.01, at);
     if (tg::straightPreGrasp(now, agent, g, at, *full, rng)) return true;
@@ -40,8 +35,32 @@ bool GeometricMultiClutterMotionPlanner::hasWayIn(const Primitive& p) {
   return false;
 }
 
+GraspObstruction GeometricMultiClutterMotionPlanner::inTheWay(const Primitive& p,
+                                                              std::uint64_t query) const {
+  const auto& objects = world_.state().instance().scene().objects;
+  const tg::PlanningContext now = world_.context();
+  const tg::Agent& agent = now.agent(world_.state().instance().scene().robots[p.robot].name);
+  // The Panda model is accurate: a grasp that folds the arm onto itself, or meets the other
+  // robot, is not cleared by moving objects, so only angles free of both count.
+  tg::ArmObstructionOptions arm;
+  arm.robot_contacts_block = true;
+  std::mt19937_64 rng(tg::SeedStream::mix({query, 1}));
+  const tg::ArmObstruction found = tg::identifyArmObstruction(now, agent, objects[p.object].name,
+                                                              rng, world_.scene().grasp, arm);
+  GraspObstruction out{p, {}, {}};
+  for (const std::string& name : found.obstacles)
+    for (ObjectId o = 0; o < objects.size(); ++o)
+      if (objects[o].name == name) out.in_the_way.push_back(o);
+  for (ObjectId o : out.in_the_way) {
+    std::mt19937_64 way_rng(tg::SeedStream::mix({query, 2, o}));
+    if (wayIn(p.robot, o, way_rng)) out.graspable.push_back(o);
+  }
+  return out;
+}
+
 int GeometricMultiClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
                                                  const MultiClutterState& state) {
+  obstruction_.reset();
   MultiClutterState scratch = state;
   bool first_grasp = true;
   for (const Primitive& p : plan) {
@@ -50,8 +69,17 @@ int GeometricMultiClutterMotionPlanner::simulate(const std::vector<Primitive>& p
     // Only the first grasp is asked of the geometry: the scene after it is not simulated.
     if (ok && p.kind == Primitive::Kind::kGrasp && first_grasp) {
       first_grasp = false;
-      ok = hasWayIn(p);
-      if (!ok) ++no_way_in_;
+      // Seeded by (run seed, object, robot, n-th query on them): the same question at the same
+      // point gets the same answer whichever planner asks.
+      const std::uint64_t n = queries_[{p.object, p.robot}]++;
+      const std::uint64_t query =
+          tg::SeedStream::mix({world_.state().instance().scene().seed, p.object, p.robot, n});
+      std::mt19937_64 rng(query);
+      ok = wayIn(p.robot, p.object, rng);
+      if (!ok) {
+        ++no_way_in_;
+        obstruction_ = inTheWay(p, query);
+      }
     }
     stats_[p.robot].attempts += ok ? static_cast<std::size_t>(candidates_) : 1;
     stats_[p.robot].seconds += watch.seconds();

@@ -187,10 +187,13 @@ bool GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool
 }
 
 bool GeometricMultiClutterWorld::execute(const Primitive& p) {
-  if (!state_.applicable(p))
+  // Whether the way to an object is clear is the simulator's to say, not the plane's blocking
+  // relation (the knowledge base revises it with what the motion level finds): only the hands'
+  // and the objects' places are preconditions here.
+  if (!state_.possible(p))
     throw std::logic_error(std::string("geometric multi_clutter world: ") + toString(p.kind) +
                            " of " + instance_.scene().objects.at(p.object).name + " by " +
-                           instance_.scene().robots.at(p.robot).name + " is not applicable");
+                           instance_.scene().robots.at(p.robot).name + " is not possible");
   const std::uint64_t n = executions_of_[{p.kind, p.object}]++;
   exec_key_ = tg::SeedStream::mix(
       {instance_.scene().seed, static_cast<std::uint64_t>(p.kind), p.object, n});

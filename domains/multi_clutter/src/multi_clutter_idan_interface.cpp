@@ -28,7 +28,7 @@ std::optional<std::vector<Primitive>> MultiClutterIdanInterface::ground(
       // grasp is done; a different object in hand must go first.
       if (held && (action.arguments[0] == "target" ? *held == target_ : *held != target_)) continue;
       const auto object = kb_.ground(action.arguments[0], robot_, target_);
-      if (!object) return std::nullopt;
+      if (!object || kb_.noWayIn(robot_, *object)) return std::nullopt;
       p.object = *object;
     } else if (action.name == "lift" || action.name == "place") {
       const auto held = scratch.held(robot_);
@@ -54,7 +54,16 @@ idan::TransitionResult MultiClutterIdanInterface::execute(const idan::AugmentedG
   grounding_seconds_ += grounding.seconds();
   if (!plan) return idan::TransitionResult::noMotion();
   const int candidates = planner_.simulate(*plan, kb_.state());
-  if (candidates == 0) return idan::TransitionResult::noMotion();
+  if (candidates == 0) {
+    // P is empty. When the KB learns from what the motion level found (new obstacles, or that
+    // this grasp has no way in here) the answer is NULL: the loop grows a new graph from this
+    // configuration, whose arcs are grounded with that knowledge (re-arrange the new obstacles
+    // first, or another object). Nothing new: the arc is infeasible in this graph.
+    const auto obstruction = planner_.lastObstruction();
+    const bool learnt =
+        obstruction && timed(grounding_seconds_, [&] { return kb_.learn(*obstruction); });
+    return learnt ? idan::TransitionResult::allFailed() : idan::TransitionResult::noMotion();
+  }
   // FBT then Execute: every candidate is equally good here; a failure moves to the next one.
   int failures = 0;
   for (const Primitive& p : *plan)

@@ -1,5 +1,6 @@
 #include "tamp/domains/multi_clutter/multi_clutter_instance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -25,7 +26,8 @@ std::optional<std::vector<ObjectId>> MultiClutterInstance::blockingClosure(
     RobotId r, ObjectId object, const std::vector<bool>& gone) const {
   if (!reachable(r, object)) return std::nullopt;
   // Iterative post-order: a blocker is listed after its own blockers. O_{r,x} holds only objects
-  // nearer the robot than x, so the relation is acyclic and every member is reachable.
+  // nearer the robot than x, so the relation is acyclic and every member is reachable; what
+  // addObstacles adds keeps both.
   std::vector<ObjectId> order;
   std::vector<char> seen(numObjects(), 0);
   std::vector<std::pair<ObjectId, std::size_t>> stack{{object, 0}};
@@ -45,6 +47,20 @@ std::optional<std::vector<ObjectId>> MultiClutterInstance::blockingClosure(
     stack.pop_back();
   }
   return order;
+}
+
+void MultiClutterInstance::addObstacles(RobotId r, ObjectId o,
+                                        const std::vector<ObjectId>& objects) {
+  obstacles(r, o);  // identified first, so the plane's set is kept
+  std::vector<ObjectId>& set = *obstacles_[r][o];
+  for (ObjectId b : objects)
+    if (std::find(set.begin(), set.end(), b) == set.end()) set.push_back(b);
+  std::sort(set.begin(), set.end());
+}
+
+void MultiClutterInstance::clearObstacles(RobotId r, ObjectId o) {
+  obstacles(r, o);  // identified first, so that it is not identified again later
+  obstacles_[r][o]->clear();
 }
 
 double MultiClutterInstance::distanceToRobot(RobotId r, ObjectId o) const {

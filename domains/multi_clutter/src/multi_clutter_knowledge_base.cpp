@@ -1,5 +1,7 @@
 #include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
 
+#include <algorithm>
+
 namespace tamp::domains::multi_clutter {
 
 MultiClutterKnowledgeBase::MultiClutterKnowledgeBase(const MultiClutterInstance& instance)
@@ -7,10 +9,52 @@ MultiClutterKnowledgeBase::MultiClutterKnowledgeBase(const MultiClutterInstance&
 
 std::uint64_t MultiClutterKnowledgeBase::perceive(const MultiClutterState& reading) {
   if (!(reading == state_)) {
-    state_ = reading;
+    state_ = reading.over(*instance_);
     ++history_;
+    no_way_in_.clear();  // the robots or the objects moved
   }
   return configuration();
+}
+
+bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
+  const RobotId r = obstruction.grasp.robot;
+  const ObjectId x = obstruction.grasp.object;
+  if (!instance_->reachable(r, x)) return false;
+  const auto contains = [](const std::vector<ObjectId>& v, ObjectId o) {
+    return std::find(v.begin(), v.end(), o) != v.end();
+  };
+  const std::vector<ObjectId>& known = *instance_->obstacles(r, x);
+  std::vector<ObjectId> added, freed;  // freed: obstacles whose own obstacles the geometry refutes
+  for (ObjectId b : obstruction.in_the_way) {
+    if (b == x || instance_->isTarget(b) || !state_.onTable(b) || !instance_->reachable(r, b) ||
+        contains(known, b))
+      continue;
+    // b -> x would close a cycle when x must leave before b. When b has a way in now (with x in
+    // place), the geometry contradicts what b waits for: b's obstacles are dropped, b goes first.
+    if (contains(*instance_->blockingClosure(r, b), x)) {
+      if (!contains(obstruction.graspable, b)) continue;
+      freed.push_back(b);
+    }
+    added.push_back(b);
+  }
+  if (added.empty()) {
+    if (!no_way_in_.insert({r, x}).second) return false;
+    ++no_motion_noted_;
+    return true;
+  }
+  if (!revised_) {
+    revised_ = std::make_unique<MultiClutterInstance>(*instance_);
+    instance_ = revised_.get();
+    state_ = state_.over(*instance_);
+  }
+  for (ObjectId b : freed) {
+    dropped_blockers_ += revised_->obstacles(r, b)->size();
+    revised_->clearObstacles(r, b);
+  }
+  revised_->addObstacles(r, x, added);
+  closures_.clear();
+  learned_blockers_ += added.size();
+  return true;
 }
 
 const std::vector<ObjectId>& MultiClutterKnowledgeBase::closure(RobotId r, ObjectId t) const {
@@ -37,7 +81,7 @@ std::optional<ObjectId> MultiClutterKnowledgeBase::ground(std::string_view argum
   if (argument == "blocking_object_closest_to_robot") {
     std::optional<ObjectId> best;
     for (ObjectId o : closure(r, target)) {
-      if (!state_.onTable(o) || !state_.isFree(r, o)) continue;
+      if (!state_.onTable(o) || !state_.isFree(r, o) || noWayIn(r, o)) continue;
       if (!best || instance_->distanceToRobot(r, o) < instance_->distanceToRobot(r, *best))
         best = o;
     }

@@ -46,7 +46,7 @@ SceneFromKb sceneFromKb(const MultiClutterKnowledgeBase& kb, std::optional<Robot
     for (RobotId r = 0; r < robots; ++r) {
       if (only && r != *only) continue;
       const auto& obstacles = inst.obstacles(r, o);
-      if (!obstacles) continue;
+      if (!obstacles || kb.noWayIn(r, o)) continue;
       s.reach[r][k] = true;
       for (ObjectId b : *obstacles)
         if (state.onTable(b)) s.blocks[r].push_back({index[b], static_cast<int>(k)});

@@ -130,7 +130,7 @@ void observe(MultiClutterWorld& world, RunObserver* observer) {
 
 // The world's side of the figures, shared by both planners.
 void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance, const Backend& backend,
-               const Stopwatch& wall) {
+               const MultiClutterKnowledgeBase& kb, const Stopwatch& wall) {
   const MultiClutterWorld& world = *backend.world;
   const MultiClutterMotionPlanner& motion = *backend.motion;
   const MultiClutterState& state = world.state();
@@ -159,6 +159,9 @@ void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance, const
   rec.executions = world.executions();
   rec.execution_failures = world.failures();
   rec.objects_rearranged = state.objectsRearranged();
+  rec.learned_blockers = kb.learnedBlockers();
+  rec.no_motion_noted = kb.noMotionNoted();
+  rec.dropped_blockers = kb.droppedBlockers();
   rec.peak_memory_mb = peakMemoryMb();
   rec.wall_time_s = wall.seconds();
   run.final_locations = state.locations();
@@ -184,6 +187,19 @@ void useAllocation(MultiClutterRun& run, PlannedAllocation planned,
   run.record.blocking_set_size = total;
   run.subtasks = std::move(planned.subtasks);
   run.allocation = std::move(planned.allocation);
+}
+
+// The robots that try an allotted task, in turn: the allotted one, then, when it finds no way to
+// the target that re-arranging can open (no feasible transition left), each other robot that
+// reaches the target takes the task over. Run-time knowledge of the motion level: the
+// allocation stays the utility's.
+std::vector<RobotId> robotsToTry(const MultiClutterKnowledgeBase& kb,
+                                 const idan::AllocationStep& step) {
+  const MultiClutterInstance& instance = kb.instance();
+  std::vector<RobotId> robots{static_cast<RobotId>(step.robot)};
+  for (RobotId q = 0; q < instance.numRobots(); ++q)
+    if (q != step.robot && instance.reachable(q, instance.target(step.task))) robots.push_back(q);
+  return robots;
 }
 
 }  // namespace
@@ -241,18 +257,15 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
     interfaces.push_back(std::make_unique<MultiClutterIdanInterface>(world, kb, motion, r));
   RunStatus status = allocation.unallocated.empty() ? RunStatus::kSolved : RunStatus::kUnsolvable;
   double core_s = identification_s + allocation_s;  // TP so far, the interfaces' KB time aside
-  for (const idan::AllocationStep& step : allocation.steps) {
-    const auto r = static_cast<RobotId>(step.robot);
+  // One network of robot r on the task: the robot takes its next task once this one is done.
+  // Nothing when the time limit is used up before it starts.
+  const auto runNetwork = [&](RobotId r, ObjectId target) -> std::optional<idan::TmpIdanResult> {
     double others_kb = 0;
     for (RobotId q = 0; q < interfaces.size(); ++q)
       if (q != r) others_kb += interfaces[q]->knowledgeBaseSeconds();
     const double left = config.time_limit_s - core_s - others_kb;
-    if ((config.time_limit_s > 0 && left <= 0) || config.deadline.expired()) {
-      status = RunStatus::kTimeLimit;
-      break;
-    }
-    interfaces[r]->setTarget(instance.target(step.task));
-    // One network of this robot per task: the robot takes the next task once this one is done.
+    if ((config.time_limit_s > 0 && left <= 0) || config.deadline.expired()) return std::nullopt;
+    interfaces[r]->setTarget(target);
     idan::TaskPlannerOptions options;
     options.depth_limit = config.depth_limit;
     idan::TaskPlanner planner(graph, options);
@@ -261,9 +274,8 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
         idan::runTmpIdan(planner, observed, config.time_limit_s > 0 ? left : 0.0, config.deadline,
                          config.memory_bytes);
     if (config.observer)
-      config.observer->atNetworkEnd(planner.network(),
-                                    instance.scene().robots[r].name + ": " +
-                                        instance.scene().objects[instance.target(step.task)].name);
+      config.observer->atNetworkEnd(planner.network(), instance.scene().robots[r].name + ": " +
+                                                           instance.scene().objects[target].name);
     RobotFigures& f = run.robots[r];
     f.depth += res.depth;
     f.retry_graphs += res.retry_graphs;
@@ -275,18 +287,33 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
     run.record.hyperarcs_evaluated += res.transitions_requested;
     run.record.tp_graph_s += res.graph_seconds;
     run.record.tp_search_s += res.search_seconds;
-    if (res.memory_limit_reached) {
-      status = RunStatus::kMemoryLimit;
+    return res;
+  };
+  bool ended = false;  // a network ended the run
+  for (const idan::AllocationStep& step : allocation.steps) {
+    const ObjectId target = instance.target(step.task);
+    const std::vector<RobotId> robots = robotsToTry(kb, step);
+    for (std::size_t k = 0; k < robots.size(); ++k) {
+      const auto res = runNetwork(robots[k], target);
+      ended = true;
+      if (!res) {
+        status = RunStatus::kTimeLimit;
+      } else if (res->memory_limit_reached) {
+        status = RunStatus::kMemoryLimit;
+      } else if (res->time_limit_reached) {
+        status = RunStatus::kTimeLimit;
+      } else if (res->status == idan::NetworkStatus::kNoFeasibleTransition &&
+                 k + 1 < robots.size()) {
+        ++run.tasks_taken_over;
+        continue;
+      } else if (res->status != idan::NetworkStatus::kSolved) {
+        status = runStatusOf(res->status);
+      } else {
+        ended = false;
+      }
       break;
     }
-    if (res.time_limit_reached) {
-      status = RunStatus::kTimeLimit;
-      break;
-    }
-    if (res.status != idan::NetworkStatus::kSolved) {
-      status = runStatusOf(res.status);
-      break;
-    }
+    if (ended) break;
   }
   // Allocation and decomposition are the task planner's offline part; identifying the obstacles
   // reads the scene, as grounding the hyper-arcs does: knowledge-base work.
@@ -298,7 +325,7 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
   }
   finishTaskPlanning(run.record);
   run.record.status = status;
-  finishRun(run, instance, backend, wall);
+  finishRun(run, instance, backend, kb, wall);
   if (status == RunStatus::kSolved && !world.state().allTargetsGrasped())
     throw std::logic_error("multi_clutter: every network was solved but a target is on the table");
   return run;
@@ -360,22 +387,35 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
     useAllocation(run, std::move(planned), instance);
     if (!allocation.unallocated.empty()) rec.status = RunStatus::kUnsolvable;
     for (const idan::AllocationStep& step : allocation.steps) {
-      const double used = rec.tp_grounding_s + rec.tp_search_s + binding_s + allotting_s;
-      if (used >= limit) {
-        rec.status = RunStatus::kTimeLimit;
-        break;
+      const std::vector<RobotId> robots = robotsToTry(kb, step);
+      for (std::size_t k = 0; k < robots.size(); ++k) {
+        const double used = rec.tp_grounding_s + rec.tp_search_s + binding_s + allotting_s;
+        if (used >= limit) {
+          rec.status = RunStatus::kTimeLimit;
+          break;
+        }
+        loop.time_limit_s = limit - used;
+        writer.focus(robots[k], {instance.target(step.task)});
+        const double kb_before = writer.knowledgeBaseSeconds();
+        pddl::PddlTampResult res =
+            pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop);
+        // The writer's reads of the knowledge base are KB work, not grounding.
+        const double kb_read = writer.knowledgeBaseSeconds() - kb_before;
+        res.grounding_seconds -= kb_read;
+        RobotFigures& f = run.robots[robots[k]];
+        f.kb_time_s += kb_read;
+        // No motion left for this robot (or, its reach of the target believed gone, no plan):
+        // the next robot takes the task over; this loop's figures count, its end does not.
+        const bool take_over =
+            k + 1 < robots.size() && (res.status == pddl::PddlTampStatus::kNoFeasibleTransition ||
+                                      res.status == pddl::PddlTampStatus::kUnsolvable);
+        if (take_over) {
+          ++run.tasks_taken_over;
+          res.status = pddl::PddlTampStatus::kSolved;
+        }
+        add(res, &f);
+        if (!take_over) break;
       }
-      loop.time_limit_s = limit - used;
-      writer.focus(static_cast<RobotId>(step.robot), {instance.target(step.task)});
-      const double kb_before = writer.knowledgeBaseSeconds();
-      pddl::PddlTampResult res =
-          pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop);
-      // The writer's reads of the knowledge base are KB work, not grounding.
-      const double kb_read = writer.knowledgeBaseSeconds() - kb_before;
-      res.grounding_seconds -= kb_read;
-      RobotFigures& f = run.robots[step.robot];
-      f.kb_time_s += kb_read;
-      add(res, &f);
       if (rec.status != RunStatus::kSolved) break;
     }
   }
@@ -386,7 +426,7 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   rec.tp_grounding_s += allotting_s;
   if (!planner.allocate) rec.tp_grounding_s -= writer.knowledgeBaseSeconds();
   finishTaskPlanning(rec);
-  finishRun(run, instance, backend, wall);
+  finishRun(run, instance, backend, kb, wall);
   if (rec.status == RunStatus::kSolved && !world.state().allTargetsGrasped())
     throw std::logic_error("multi_clutter: the PDDL loop ended solved with a target on the table");
   return run;
@@ -396,6 +436,7 @@ RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& insta
   nlohmann::ordered_json j;
   const auto& scene = instance.scene();
   j["targets"] = run.targets;
+  j["tasks_taken_over"] = run.tasks_taken_over;
   nlohmann::ordered_json allocation;
   allocation["method"] = run.allocation ? "utility" : "search";
   allocation["combined_utility"] =

@@ -35,6 +35,12 @@ MultiClutterState::MultiClutterState(const MultiClutterInstance& instance)
       locations_(instance.numObjects()),
       held_(instance.numRobots(), std::nullopt) {}
 
+MultiClutterState MultiClutterState::over(const MultiClutterInstance& instance) const {
+  MultiClutterState out = *this;
+  out.instance_ = &instance;
+  return out;
+}
+
 bool MultiClutterState::isFree(RobotId r, ObjectId o) const {
   const auto& obstacles = instance_->obstacles(r, o);
   if (!obstacles) return false;

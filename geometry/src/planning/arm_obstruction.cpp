@@ -11,7 +11,9 @@ namespace tamp::geometry {
 
 ArmObstruction identifyArmObstruction(const PlanningContext& context, const Agent& agent,
                                       const std::string& target, std::mt19937_64& rng,
-                                      const GraspOptions& options, int approach_steps) {
+                                      const GraspOptions& options,
+                                      const ArmObstructionOptions& arm) {
+  const int approach_steps = arm.approach_steps;
   const Scene& scene = context.scene;
   const RobotModel& robot = *context.robot;
   const Body* body = scene.findBody(target);
@@ -49,11 +51,15 @@ ArmObstruction identifyArmObstruction(const PlanningContext& context, const Agen
       const Eigen::VectorXd joints = (1.0 - s) * *pre + s * g.joints;
       for (const auto& [a, b] : checker->collidingPairs(withJoints(agent, at, joints))) {
         // A fixed body in the way makes the angle infeasible; a movable one is an obstacle.
-        // Robot-robot contacts are left to the planners: the simplified models touch
-        // themselves (Baxter's wrist and forearm) in many poses that planning then avoids.
+        // Robot-robot contacts are left to the planners unless the options say they block:
+        // the simplified models touch themselves (Baxter's wrist and forearm) in many poses
+        // that planning then avoids.
         if (movable.count(a)) touched.insert(a);
         if (movable.count(b)) touched.insert(b);
         if (fixed.count(a) || fixed.count(b)) feasible = false;
+        const bool robot_only =
+            !movable.count(a) && !movable.count(b) && !fixed.count(a) && !fixed.count(b);
+        if (robot_only && arm.robot_contacts_block) feasible = false;
       }
     }
     if (!feasible) continue;

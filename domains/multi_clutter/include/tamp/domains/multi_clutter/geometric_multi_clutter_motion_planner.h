@@ -6,9 +6,17 @@
 // in the same IK branch clear of everything, the stages of the pick skill before its OMPL query
 // (pick.h). The OMPL motions themselves are planned when the world executes the primitives, and
 // counted there. One query per primitive: `candidates` attempts when it passes, one when not.
+//
+// A grasp without a way in tells what was in the way (lastObstruction): the movable objects the
+// arm, the open hand and the fingers meet at the least obstructed side grasp whose arm touches
+// neither a fixed body, nor itself, nor the other robot (geometry's identifyArmObstruction, the
+// one the clutter domain asks), and which of them have a way in now themselves. Its time counts
+// as the robot's motion planning.
 
 #include <cstdint>
 #include <map>
+#include <optional>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -22,19 +30,24 @@ class GeometricMultiClutterMotionPlanner final : public MultiClutterMotionPlanne
   GeometricMultiClutterMotionPlanner(const GeometricMultiClutterWorld& world,
                                      std::vector<RobotMotionStats>& stats, int candidates = 2);
   int simulate(const std::vector<Primitive>& plan, const MultiClutterState& state) override;
+  std::optional<GraspObstruction> lastObstruction() const override { return obstruction_; }
   std::size_t attempts(RobotId r) const override { return stats_[r].attempts; }
   double seconds(RobotId r) const override { return stats_[r].seconds; }
   /// In-the-loop grasp queries that found no way in.
   std::size_t graspsWithoutWayIn() const { return no_way_in_; }
 
  private:
-  bool hasWayIn(const Primitive& p);
+  /// Whether robot `r` has a way in to `o` now (the header's stages of the pick skill).
+  bool wayIn(RobotId r, ObjectId o, std::mt19937_64& rng) const;
+  /// What is in the way of grasp `p` now; `query` seeds it (the query's key).
+  GraspObstruction inTheWay(const Primitive& p, std::uint64_t query) const;
 
   const GeometricMultiClutterWorld& world_;
   std::vector<RobotMotionStats>& stats_;
   int candidates_;
   std::map<std::pair<ObjectId, RobotId>, std::uint64_t> queries_;  // n-th query per key
   std::size_t no_way_in_ = 0;
+  std::optional<GraspObstruction> obstruction_;  // of the last simulate() without motion
 };
 
 }  // namespace tamp::domains::multi_clutter

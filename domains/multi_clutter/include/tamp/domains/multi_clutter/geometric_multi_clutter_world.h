@@ -64,6 +64,9 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
                              GeometricMultiClutterWorldOptions options = {});
   ~GeometricMultiClutterWorld() override;
 
+  /// As MultiClutterWorld::execute, except that it throws only when `p` is not possible
+  /// (MultiClutterState::possible): whether an object's way is clear is the simulator's to say,
+  /// not the plane's blocking relation, which the knowledge base revises.
   bool execute(const Primitive& p) override;
   const MultiClutterState& state() const override { return state_; }
 

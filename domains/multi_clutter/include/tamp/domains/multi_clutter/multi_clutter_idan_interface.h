@@ -3,7 +3,8 @@
 // 5.2.4): each robot has its own graph network and its own interface, on the one shared world
 // and knowledge base. It grounds a hyper-arc's arguments for its robot and current target, has
 // the motion planner simulate the transition, executes it trying the next candidate while
-// execution fails, and reports the new configuration, NULL, or that no motion exists.
+// execution fails, and reports the new configuration, NULL (every execution failed, or no motion
+// and the knowledge base learnt what was in the way), or that no motion exists.
 
 #include <optional>
 #include <vector>

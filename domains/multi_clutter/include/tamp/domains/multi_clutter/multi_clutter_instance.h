@@ -3,7 +3,8 @@
 // and for every robot and object the obstacle set O_{r,x} (obstacle_identification.h), which is
 // also the world's blocking relation: robot r grasps x once every object of O_{r,x} has left the
 // table. Sets are identified on first use and kept (objects only ever leave the table, so they
-// never change), so a run on a large table costs the objects its tasks touch.
+// never change), so a run on a large table costs the objects its tasks touch. The knowledge base's
+// copy revises them with what the motion level finds (addObstacles, clearObstacles).
 
 #include <optional>
 #include <vector>
@@ -36,6 +37,14 @@ class MultiClutterInstance {
   std::optional<std::vector<ObjectId>> blockingClosure(RobotId robot, ObjectId object,
                                                        const std::vector<bool>& gone = {}) const;
   double distanceToRobot(RobotId robot, ObjectId object) const;
+
+  /// Adds `objects` to O_{robot,object} (those not in it yet): what the motion level found in the
+  /// way of a grasp the plane calls free. The caller keeps the relation acyclic and every added
+  /// object reachable by the robot (blockingClosure relies on both). Requires reachable().
+  void addObstacles(RobotId robot, ObjectId object, const std::vector<ObjectId>& objects);
+  /// Empties O_{robot,object}: the motion level found a way in to the object with them in place.
+  /// Requires reachable().
+  void clearObstacles(RobotId robot, ObjectId object);
 
   /// The allocation problem of the targets: O_{r,t} of every robot and task.
   idan::AllocationProblem allocationProblem() const;

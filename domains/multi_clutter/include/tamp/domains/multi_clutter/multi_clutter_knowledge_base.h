@@ -5,10 +5,27 @@
 // current target (`target`, `held_object`, `blocking_object_closest_to_robot`: of the objects
 // still on the table that must go before this robot can grasp its target, the one closest to the
 // robot that it can grasp now).
+//
+// The blocking relation starts as the instance's (the plane's obstacle sets, which the allocation
+// read) and grows with what the motion level finds at run time: when a grasp the plane calls free
+// has no way in, the movable objects the arm and the open hand meet (GraspObstruction) become
+// obstacles of (robot, object), so the next graph or plan re-arranges them first. Not learnt:
+// targets (a task retrieves them, none re-arranges them), objects off the table and objects the
+// robot cannot grasp (it could not clear them). An object in the way that must itself wait
+// (transitively) for the grasped one would close a cycle (neither would ever be free): when the
+// motion level found it graspable now, the geometry contradicts what it waits for (the plane's
+// enlarged triangle of a neighbour beside a re-arranged object holds that object), so its obstacles
+// are dropped and it goes first; else it is not learnt. When nothing could be learnt, the KB
+// believes the robot has no way in to the object in this configuration (until anything moves): the
+// loops neither ground a grasp of it by that robot nor write its reach, so they try another object,
+// another order or the other robot. The KB reads the world's instance in place and copies it when
+// it first learns. Both loops read this one KB.
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
+#include <set>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -22,14 +39,30 @@ class MultiClutterKnowledgeBase {
  public:
   /// `instance` must outlive the KB.
   explicit MultiClutterKnowledgeBase(const MultiClutterInstance& instance);
+  // state_ refers to the KB's relation: a copy would refer to the original's.
+  MultiClutterKnowledgeBase(const MultiClutterKnowledgeBase&) = delete;
+  MultiClutterKnowledgeBase& operator=(const MultiClutterKnowledgeBase&) = delete;
 
   /// Scene perception's new reading: a new configuration id when anything moved.
   std::uint64_t perceive(const MultiClutterState& reading);
   std::uint64_t configuration() const { return history_ - 1; }
   const MultiClutterState& state() const { return state_; }
+  /// The world's instance with the blocking relation as the KB knows it now.
   const MultiClutterInstance& instance() const { return *instance_; }
-  /// The symbolic world finds nothing in the way that the relation does not say: no learning.
-  bool learn(const NoObstruction&) { return false; }
+  /// Learns what was in the way of `obstruction.grasp` (header comment): true when an obstacle
+  /// was added, or the grasp was noted as without a way in here, so planning again can give
+  /// something else; false when it was noted already.
+  bool learn(const GraspObstruction& obstruction);
+  /// Whether the KB believes `robot` has no way in to `object` in this configuration.
+  bool noWayIn(RobotId robot, ObjectId object) const {
+    return no_way_in_.count({robot, object}) > 0;
+  }
+  /// Obstacles learnt from the motion level, over every (robot, object).
+  std::size_t learnedBlockers() const { return learned_blockers_; }
+  /// Grasps noted as without a way in (nothing learnable in the way).
+  std::size_t noMotionNoted() const { return no_motion_noted_; }
+  /// Obstacles dropped because the motion level found the object they block graspable.
+  std::size_t droppedBlockers() const { return dropped_blockers_; }
 
   /// Objects on the table that must leave before `robot` can grasp `target`, blockers first.
   std::vector<ObjectId> blockingSet(RobotId robot, ObjectId target) const;
@@ -40,8 +73,11 @@ class MultiClutterKnowledgeBase {
   const std::vector<ObjectId>& closure(RobotId robot, ObjectId target) const;
 
   const MultiClutterInstance* instance_;
+  std::unique_ptr<MultiClutterInstance> revised_;  // instance_ once the KB learnt something
   MultiClutterState state_;
-  std::uint64_t history_ = 1;  // configurations seen
+  std::size_t learned_blockers_ = 0, no_motion_noted_ = 0, dropped_blockers_ = 0;
+  std::set<std::pair<RobotId, ObjectId>> no_way_in_;  // in this configuration
+  std::uint64_t history_ = 1;                         // configurations seen
   mutable std::map<std::pair<RobotId, ObjectId>, std::vector<ObjectId>> closures_;
 };
 

@@ -1,8 +1,9 @@
 #pragma once
 // The PDDL problems of the multi_clutter encoding (multi_clutter/pddl/multi-clutter.pddl),
 // written from the knowledge base's picture at every (re)plan of the PDDL-TAMP loop: the objects
-// on the table or in a hand, (reach ?r ?o) when robot r can grasp o, (blocks ?r ?b ?o) for every
-// b of O_{r,o} still on the table (the world's blocking relation), each robot's blocker counts,
+// on the table or in a hand, (reach ?r ?o) when robot r can grasp o (and the KB does not believe
+// it has no way in here), (blocks ?r ?b ?o) for every b of O_{r,o} still on the table (the KB's
+// blocking relation: the plane's and what the motion level taught), each robot's blocker counts,
 // what each hand holds. A target in a hand or retrieved is done; the goal is (grasped t) for the
 // others. The encoding's `store` of a target is the world's retrieval (the binding maps it).
 //

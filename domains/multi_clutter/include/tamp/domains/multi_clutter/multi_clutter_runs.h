@@ -92,6 +92,8 @@ struct MultiClutterRun {
   /// subtasks[t]: planned pick-and-place sub-tasks of task t (utility allocation only).
   std::vector<std::size_t> subtasks;
   std::vector<RobotFigures> robots;
+  /// Tasks another robot took over when the allotted one found no feasible transition.
+  std::size_t tasks_taken_over = 0;
   /// retrieved_by[t]: the robot holding or having retrieved target t at the end.
   std::vector<std::optional<RobotId>> retrieved_by;
   std::vector<Location> final_locations;

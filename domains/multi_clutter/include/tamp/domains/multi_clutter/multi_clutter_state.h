@@ -51,6 +51,9 @@ class MultiClutterState {
   /// Every target retrieved or in a hand.
   bool allTargetsGrasped() const;
   const MultiClutterInstance& instance() const { return *instance_; }
+  /// The same locations over `instance`, which must have the same objects and robots (the
+  /// knowledge base's relation, which grows with what the motion level finds in the way).
+  MultiClutterState over(const MultiClutterInstance& instance) const;
   const std::vector<Location>& locations() const { return locations_; }
   bool operator==(const MultiClutterState& other) const { return locations_ == other.locations_; }
 

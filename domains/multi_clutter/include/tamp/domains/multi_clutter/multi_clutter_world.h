@@ -5,7 +5,8 @@
 //
 // MultiClutterWorld: the ground truth that executes primitives (possibly failing) and reports
 // where every object is. MultiClutterMotionPlanner: the in-the-loop simulation of Workflow 1,
-// answering how many candidate motions realise a sequence of primitives from a state (0: none).
+// answering how many candidate motions realise a sequence of primitives from a state (0: none),
+// and, when none, what was in the way.
 
 #include <cstdint>
 #include <functional>
@@ -44,16 +45,24 @@ class MultiClutterWorld {
   std::function<void(const Primitive&, bool)> observer_;
 };
 
-/// What the motion level can tell the knowledge base about a primitive without motion: nothing
-/// it could learn (the loops' feasibility is the blocking relation they already read).
-struct NoObstruction {};
+/// What the motion level found in the way of a grasp that had no motion: the movable objects the
+/// arm, the open hand and its fingers meet at the robot's least obstructed side grasp now
+/// (geometry's arm_obstruction.h), by object id; empty when nothing movable was in the way.
+struct GraspObstruction {
+  Primitive grasp;
+  std::vector<ObjectId> in_the_way;
+  /// Those of in_the_way the same robot has a way in to now, as they stand.
+  std::vector<ObjectId> graspable;
+};
 
 class MultiClutterMotionPlanner {
  public:
   virtual ~MultiClutterMotionPlanner() = default;
   /// Candidate motions for `plan` from `state`, 0 when some primitive has none.
   virtual int simulate(const std::vector<Primitive>& plan, const MultiClutterState& state) = 0;
-  std::optional<NoObstruction> lastObstruction() const { return std::nullopt; }
+  /// After a simulate() that returned 0: what was in the way, when the planner can tell (the
+  /// symbolic world's feasibility is the blocking relation the loops already read: never).
+  virtual std::optional<GraspObstruction> lastObstruction() const { return std::nullopt; }
   /// Motion queries and their seconds of robot `r` (the geometric world's include the planning
   /// inside its executions).
   virtual std::size_t attempts(RobotId r) const = 0;

@@ -1,0 +1,95 @@
+// The multi_clutter knowledge base learning from the motion level, on a hand-built plane: what a
+// grasp without a way in met becomes obstacles of (robot, object) in the KB's relation only, with
+// the rules of multi_clutter_knowledge_base.h (targets, known obstacles and cycles not learnt,
+// a cycle broken when the geometry found the neighbour graspable, a grasp with nothing to learn
+// noted as without a way in until something moves), and the grounding follows it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
+#include "tamp/domains/multi_clutter/symbolic_multi_clutter_world.h"
+
+namespace tamp::domains::multi_clutter {
+namespace {
+
+bool contains(const std::vector<ObjectId>& v, ObjectId o) {
+  return std::find(v.begin(), v.end(), o) != v.end();
+}
+
+// robot1 at the origin looking up the y axis, robot2 too far to reach anything. x, an object to
+// re-arrange, at (0, 0.5); c straight in front of it (its only obstacle in the plane); a and b
+// beside it, 7 cm off, a hair farther from the base than x, so the plane does not count them for
+// x, while x, within the enlargement of their triangles and nearer the base, is an obstacle of
+// each; t a target (never an obstacle); h off to the side and nearer the base, which waits for
+// nothing.
+enum : ObjectId { kX, kC, kA, kB, kT, kH };
+
+MultiClutterScene besideTheTarget() {
+  MultiClutterScene s;
+  s.table_side = 1.0;
+  s.robots = {{"robot1", {0, 0}}, {"robot2", {0, 50}}};
+  const std::vector<Point> centres = {{0, 0.5},     {0, 0.4},   {0.07, 0.5},
+                                      {-0.07, 0.5}, {0.4, 0.1}, {0.3, 0.1}};
+  for (std::size_t i = 0; i < centres.size(); ++i)
+    s.objects.push_back({"o" + std::to_string(i + 1), centres[i], 0.03, i == kT});
+  s.targets = {kT};
+  return s;
+}
+
+GraspObstruction graspOfX(std::vector<ObjectId> in_the_way, std::vector<ObjectId> graspable = {}) {
+  return {{Primitive::Kind::kGrasp, kX, 0}, std::move(in_the_way), std::move(graspable)};
+}
+
+TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
+  const MultiClutterInstance instance(besideTheTarget());
+  // The plane as described above.
+  ASSERT_EQ(*instance.obstacles(0, kX), (std::vector<ObjectId>{kC}));
+  ASSERT_TRUE(contains(*instance.blockingClosure(0, kA), kX));
+  ASSERT_TRUE(contains(*instance.blockingClosure(0, kB), kX));
+  ASSERT_FALSE(contains(*instance.blockingClosure(0, kH), kX));
+
+  MultiClutterKnowledgeBase kb(instance);
+  // Nothing movable in the way: the grasp is noted as without a way in here, once.
+  EXPECT_FALSE(kb.noWayIn(0, kX));
+  EXPECT_TRUE(kb.learn(graspOfX({})));
+  EXPECT_TRUE(kb.noWayIn(0, kX));
+  EXPECT_FALSE(kb.noWayIn(1, kX));
+  EXPECT_FALSE(kb.learn(graspOfX({})));
+  EXPECT_EQ(kb.noMotionNoted(), 1u);
+  // c is known already, t is a target, b would close a cycle and was not found graspable.
+  EXPECT_FALSE(kb.learn(graspOfX({kC, kT, kB})));
+  EXPECT_EQ(kb.learnedBlockers(), 0u);
+
+  // h waits for nothing of x's; a waits for x, but the geometry found a way in to it: what a
+  // waits for is dropped and a goes first.
+  EXPECT_TRUE(kb.learn(graspOfX({kA, kB, kH}, {kA})));
+  EXPECT_EQ(kb.learnedBlockers(), 2u);
+  EXPECT_EQ(*kb.instance().obstacles(0, kX), (std::vector<ObjectId>{kC, kA, kH}));
+  EXPECT_TRUE(kb.instance().obstacles(0, kA)->empty());
+  EXPECT_EQ(kb.droppedBlockers(), instance.obstacles(0, kA)->size());
+  EXPECT_FALSE(contains(*kb.instance().obstacles(0, kX), kB));
+  // The world's relation is the plane's.
+  EXPECT_EQ(*instance.obstacles(0, kX), (std::vector<ObjectId>{kC}));
+  EXPECT_FALSE(kb.learn(graspOfX({kA, kH}, {kA})));  // known now
+
+  // What must leave before robot1 grasps x: the learnt obstacles too, nearest the robot first.
+  SymbolicMultiClutterWorld world(instance, clutter::FailureModel::none(), 1);
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kH);
+  ASSERT_TRUE(world.execute({Primitive::Kind::kGrasp, kC, 0}));
+  ASSERT_TRUE(world.execute({Primitive::Kind::kStore, kC, 0}));
+  kb.perceive(world.state());
+  EXPECT_FALSE(kb.noWayIn(0, kX));  // something moved
+  EXPECT_TRUE(world.state().isFree(0, kX));
+  EXPECT_FALSE(kb.state().isFree(0, kX));  // perceived over the KB's relation
+  EXPECT_EQ(kb.blockingSet(0, kX), (std::vector<ObjectId>{kA, kH}));
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kH);
+  // An object off the table is not learnt: h has no way in here, and the next one is grounded.
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kH, 0}, {kC}, {}}));
+  EXPECT_EQ(kb.learnedBlockers(), 2u);
+  EXPECT_TRUE(kb.noWayIn(0, kH));
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kA);
+}
+
+}  // namespace
+}  // namespace tamp::domains::multi_clutter
