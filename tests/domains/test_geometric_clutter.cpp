@@ -225,6 +225,43 @@ TEST(GeometricClutterWorld, LeftArmHandsOverThroughTheStand) {
   expectAccountedFor(world);
 }
 
+TEST(GeometricClutterWorld, AHandOverBesideAnObjectLeftOnTheSpotLeavesTheTakerRoom) {
+  // What a failed exchange leaves: an object standing on the hand-over spot. The next object
+  // handed over is put down with room for the taker's hand (kHandOverRoom), taken without
+  // touching the first, and stored from there; before, it was put 1 cm beside it, taken with it
+  // pressed against it, and no place could start.
+  auto found = freeObject(Arm::kLeft);
+  ASSERT_TRUE(found);
+  auto [g, o] = *found;
+  const ClutterInstance& inst = g.instance;
+  std::optional<ObjectId> left;
+  for (ObjectId k = 0; k < inst.objects.size() && !left; ++k)
+    if (k != o && !inst.objects[k].large) left = k;
+  ASSERT_TRUE(left);
+  tg::Body& on_spot = g.scene.movable[*left];
+  const double half_width = 0.5 * g.handover.size.y();
+  on_spot.pose.translation().head<2>() =
+      g.handover.pose.translation().head<2>() +
+      Eigen::Vector2d(0.0, half_width - tg::footprintRadius(on_spot) - 0.005);
+  const Eigen::Vector3d spot = on_spot.pose.translation();
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+  ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, o, Arm::kLeft}));
+  ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
+  EXPECT_EQ(world.state().location(o), Location::kRightHand);
+  const auto states = world.simulator().objectStates();
+  const tg::ObjectState& still = states[*left];
+  EXPECT_LT((still.pose.translation() - spot).norm(), 0.005) << "the object on the spot moved";
+  // Taken where it was put down (the lift is straight up, within 2 cm of the vertical).
+  const double gap = (states[o].pose.translation() - spot).head<2>().norm() -
+                     tg::footprintRadius(on_spot) -
+                     tg::footprintRadius(*g.scene.findBody(inst.objects[o].name));
+  EXPECT_GT(gap, GeometricClutterWorld::kHandOverRoom - 0.02);
+  ASSERT_TRUE(world.execute({PrimitiveKind::kPlaceInStorage, o, Arm::kRight}));
+  EXPECT_EQ(world.state().location(o), Location::kStorage);
+  expectAccountedFor(world);
+}
+
 bool inHand(Location l) {
   return l == Location::kLeftHand || l == Location::kRightHand;
 }

@@ -276,7 +276,9 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   g.scene.regions.push_back(g.storage);
   g.handover.name = "handover";
   g.handover.pose.translation() = Eigen::Vector3d(near_edge + 0.07, 0.0, top);
-  g.handover.size = Eigen::Vector2d(0.08, 0.12);
+  // Wide enough for a second object beside one a failed exchange left there, with the room the
+  // taker's hand needs (GeometricClutterWorld::kHandOverRoom).
+  g.handover.size = Eigen::Vector2d(0.08, 0.20);
   g.scene.regions.push_back(g.handover);
 
   // Target: a graspable object, seeded, among the farther half from the robot (as in the

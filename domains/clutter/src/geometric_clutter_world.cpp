@@ -97,9 +97,11 @@ void GeometricClutterWorld::retreat(const std::string& agent) {
       *sim_, agent, options, rng, [&] { return exec_seeds_.next("retreat"); }, scene_.robot_state));
 }
 
-bool GeometricClutterWorld::place(const std::string& agent, const tg::Region& region, bool fail) {
+bool GeometricClutterWorld::place(const std::string& agent, const tg::Region& region, bool fail,
+                                  double spot_clearance) {
   tg::PlaceOptions options;
   options.motion = motion();
+  options.spot_clearance = spot_clearance;
   std::mt19937_64 rng(exec_seeds_.at("place-spots", 0));
   const tg::ActionResult r = tg::place(
       *sim_, agent, region, options, rng, [&] { return exec_seeds_.next("place"); }, fail);
@@ -336,7 +338,10 @@ bool GeometricClutterWorld::handOver(const Primitive& p) {
   auto take = [&](Arm arm) {
     return pick(arm, p.object, draws_.nextFails(PrimitiveKind::kGrasp, p.object));
   };
-  if (!place(toString(p.arm), scene_.handover, false)) return false;
+  // The spot keeps room around the object for the taker's hand: one 1 cm from an object a
+  // failed exchange left there was grasped with that object pressed against it, and no place
+  // could start from there. A spot beside it is used instead (the region is wide enough).
+  if (!place(toString(p.arm), scene_.handover, false, kHandOverRoom)) return false;
   // A second try draws other grasps and seeds (the pick's generator moves on).
   if (take(taker) || take(taker)) return true;
   // The object is on the spot: the giver takes it back if it can ...

@@ -108,29 +108,6 @@ class DisplacementMotionValidator : public ob::MotionValidator {
   double max_displacement_;
 };
 
-// The length of the chain from each of the agent's joints to its tool (consecutive joint frames
-// are rigidly linked, so this bounds the distance from the joint to any point up to the tool in
-// every configuration), plus `margin` for what lies beyond the tool.
-Eigen::VectorXd leverArms(const RobotModel& robot, const Agent& agent, const Eigen::VectorXd& state,
-                          double margin) {
-  std::vector<Eigen::Vector3d> frames;
-  for (int v : agent.variables)
-    for (const Joint& j : robot.joints())
-      if (j.variable == v) frames.push_back(robot.linkPose(state, j.child_link).translation());
-  const int tool = agent.spec.gripper
-                       ? robot.linkIndex(agent.spec.gripper->tool_link).value_or(agent.tip_link)
-                       : agent.tip_link;
-  frames.push_back(robot.linkPose(state, tool).translation());
-  Eigen::VectorXd lever =
-      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(agent.variables.size()), margin);
-  for (Eigen::Index i = lever.size() - 1; i >= 0; --i) {
-    const auto k = static_cast<std::size_t>(i);
-    lever[i] +=
-        (frames[k + 1] - frames[k]).norm() + (i + 1 < lever.size() ? lever[i + 1] - margin : 0.0);
-  }
-  return lever;
-}
-
 // RRT and RRTConnect with their own random stream (goal bias, goal sampling) seeded by the
 // request too: OMPL seeds a planner's RNG from a process-wide sequence, so without this the same
 // request would plan differently depending on how many planners the process made before.
@@ -164,6 +141,36 @@ int edgeChecks(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const Eig
                double max_displacement) {
   const double sweep = (to - from).cwiseAbs().dot(lever);
   return std::max(1, static_cast<int>(std::ceil(sweep / max_displacement)));
+}
+
+Eigen::VectorXd leverArms(const RobotModel& robot, const Agent& agent, const Eigen::VectorXd& state,
+                          double margin) {
+  std::vector<Eigen::Vector3d> frames;
+  for (int v : agent.variables)
+    for (const Joint& j : robot.joints())
+      if (j.variable == v) frames.push_back(robot.linkPose(state, j.child_link).translation());
+  const int tool = agent.spec.gripper
+                       ? robot.linkIndex(agent.spec.gripper->tool_link).value_or(agent.tip_link)
+                       : agent.tip_link;
+  frames.push_back(robot.linkPose(state, tool).translation());
+  Eigen::VectorXd lever =
+      Eigen::VectorXd::Constant(static_cast<Eigen::Index>(agent.variables.size()), margin);
+  for (Eigen::Index i = lever.size() - 1; i >= 0; --i) {
+    const auto k = static_cast<std::size_t>(i);
+    lever[i] +=
+        (frames[k + 1] - frames[k]).norm() + (i + 1 < lever.size() ? lever[i + 1] - margin : 0.0);
+  }
+  return lever;
+}
+
+bool segmentValid(const RobotModel& robot, const Agent& agent, CollisionChecker& checker,
+                  const Eigen::VectorXd& from, const Eigen::VectorXd& to, double max_displacement,
+                  double reach_margin) {
+  const Eigen::VectorXd lever = leverArms(robot, agent, from, reach_margin);
+  const int n = edgeChecks(jointsOf(agent, from), jointsOf(agent, to), lever, max_displacement);
+  for (int k = 0; k <= n; ++k)
+    if (!checker.isValid(from + (to - from) * (static_cast<double>(k) / n))) return false;
+  return true;
 }
 
 std::string_view planStatusName(PlanStatus status) {

@@ -129,8 +129,8 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
   auto checker = ctx.checker(options.motion.world());
   // Spots are drawn first in the same order whatever the check keeps, so a region with room
   // gets the spots it got without it; the check has its own generator for the same reason.
-  const std::vector<Eigen::Isometry3d> spots =
-      placePoses(body, region, others, options.poses * options.spot_oversampling, rng);
+  const std::vector<Eigen::Isometry3d> spots = placePoses(
+      body, region, others, options.poses * options.spot_oversampling, rng, options.spot_clearance);
   std::mt19937_64 finger_rng = rng;
   auto open_checker =
       neighbourClearance(ctx, options.finger_clearance).checker(options.motion.world());

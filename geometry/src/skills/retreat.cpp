@@ -20,10 +20,13 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
       ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
     const Eigen::Isometry3d tool_now = ctx.toolPose(agent, open);
     auto checker = ctx.checker(options.motion.world());
-    // The full back-off first, then shorter ones: the first whose end touches no object, else
-    // the first IK reaches (the home plan below gets out of what it still touches).
+    // The full back-off first, then shorter ones: the first that touches no object on its way
+    // (it is executed as one joint-space line, checked here as the planner checks its edges: the
+    // opened fingers pass beside the object just released and its neighbours), else the first
+    // whose end touches none, else the first IK reaches (the home plan below gets out of what it
+    // still touches).
     std::vector<Eigen::VectorXd> path{open};
-    std::optional<Eigen::VectorXd> fallback;
+    std::optional<Eigen::VectorXd> fallback, end_clear;
     for (double scale : {1.0, 0.6, 0.3}) {
       Eigen::Isometry3d back = tool_now;
       if (agent.spec.gripper)
@@ -41,12 +44,17 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
       const auto q = solveIkAt(ctx, agent, back, now, rng, ik);
       if (!q) continue;
       const Eigen::VectorXd at = withJoints(agent, open, *q);
-      if (checker->isValid(at)) {
-        fallback = at;
+      if (!fallback) fallback = at;
+      if (!checker->isValid(at)) continue;
+      if (!end_clear) end_clear = at;
+      if (segmentValid(*ctx.robot, agent, *checker, open, at,
+                       options.motion.planner.max_displacement,
+                       options.motion.planner.reach_margin)) {
+        end_clear = at;
         break;
       }
-      if (!fallback) fallback = at;
     }
+    if (end_clear) fallback = end_clear;
     if (fallback) path.push_back(*fallback);
     sim.executePath(path);
   }

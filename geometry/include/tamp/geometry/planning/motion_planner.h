@@ -88,6 +88,21 @@ struct MotionPlannerOptions {
 int edgeChecks(const Eigen::VectorXd& from, const Eigen::VectorXd& to, const Eigen::VectorXd& lever,
                double max_displacement);
 
+/// The length of the chain from each of the agent's joints to its tool at `state` (consecutive
+/// joint frames are rigidly linked, so this bounds the distance from the joint to any point up to
+/// the tool in every configuration), plus `margin` for what lies beyond the tool: edgeChecks'
+/// lever arms.
+Eigen::VectorXd leverArms(const RobotModel& robot, const Agent& agent, const Eigen::VectorXd& state,
+                          double margin);
+
+/// Whether every state of the straight joint-space segment `from` -> `to` (all variables; only
+/// the agent's joints differ) is valid in `checker`, checked in edgeChecks' steps: for a
+/// segment a skill executes without planning it (a back-off), as the planner checks its edges.
+bool segmentValid(const RobotModel& robot, const Agent& agent, CollisionChecker& checker,
+                  const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                  double max_displacement = MotionPlannerOptions{}.max_displacement,
+                  double reach_margin = MotionPlannerOptions{}.reach_margin);
+
 class MotionPlanner {
  public:
   /// Keeps a clone of `checker`, which must describe the same robot at `robot_base`.

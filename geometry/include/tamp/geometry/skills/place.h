@@ -27,7 +27,10 @@ enum class PlaceFailure {
 
 struct PlaceOptions {
   MotionOptions motion;
-  int poses = 3;                                                   ///< spots tried in the region
+  int poses = 3;  ///< spots tried in the region
+  /// m between a spot's footprint and every other object's (placePoses): room a neighbour
+  /// needs, e.g. for another arm's fingers to grasp the object there.
+  double spot_clearance = 0.01;
   std::vector<double> yaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5, 1.5};  ///< rad about the vertical
   double release_height = 0.003;  ///< m above the surface at release
   /// Drop release poses whose opened fingers touch a neighbour (fingersOpenClear) or come within

@@ -47,6 +47,7 @@
 #include "tamp/geometry/simulation/scene_perception.h"
 #include "tamp/geometry/simulation/simulator.h"
 #include "tamp/geometry/skills/pick.h"
+#include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/push_by_sweep.h"
 #include "tamp/geometry/skills/skill_result.h"
 
@@ -94,6 +95,10 @@ struct GeometricWorldOptions {
 
 class GeometricClutterWorld final : public ClutterWorld {
  public:
+  /// m between an object placed on the hand-over spot and every other object: room for the
+  /// taker's open fingers (1 cm from the object, 1 cm thick) and a margin.
+  static constexpr double kHandOverRoom = 0.04;
+
   /// `scene` (and its instance) must outlive the world; `stats` collects planning figures.
   GeometricClutterWorld(const GeometricClutterScene& scene, const FailureModel& failures,
                         std::uint64_t seed, GeometricMotionStats& stats,
@@ -151,7 +156,9 @@ class GeometricClutterWorld final : public ClutterWorld {
   bool pick(Arm arm, ObjectId o, bool fail);
   /// The next offered plan of grasp `p`, carried out; nothing when none applies.
   std::optional<bool> pickAsPlanned(const Primitive& p, bool fail);
-  bool place(const std::string& agent, const geometry::Region& region, bool fail);
+  /// `spot_clearance`: between the spot and the other objects (PlaceOptions).
+  bool place(const std::string& agent, const geometry::Region& region, bool fail,
+             double spot_clearance = geometry::PlaceOptions{}.spot_clearance);
   bool handOver(const Primitive& p);
   bool push(Arm arm, ObjectId o, bool fail);
   bool pushSucceeded(ObjectId o, const std::vector<geometry::ObjectState>& before) const;
