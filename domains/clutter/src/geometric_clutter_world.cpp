@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
 #include "tamp/geometry/skills/pick.h"
@@ -330,6 +331,54 @@ bool GeometricClutterWorld::pushSucceeded(ObjectId o,
   return !stillBlocks(o, now);
 }
 
+bool GeometricClutterWorld::isBox(ObjectId o) const {
+  const tg::Body* body = sim_->scene().findBody(scene_.instance.objects[o].name);
+  return body && body->shape.type == tg::ShapeType::Box;
+}
+
+bool GeometricClutterWorld::placeBoxFacing(Arm giver, Arm taker) {
+  // A box goes onto the hand-over spot with a face square to the taker's shoulder: its side
+  // grasps (a few angles about the line from the shoulder) fit a box only nearly square to one
+  // of them, with the clearance they keep (8 objects seed 3: a box put down as the giver held it,
+  // 16 deg off, had no grasp for either arm and stayed on the spot). Spots as place() draws
+  // them, with room for the taker's hand; at each, the box turned by the least angle that does
+  // it (or a quarter turn more, for the giver's reach).
+  const tg::PlanningContext now = context();
+  const std::string agent = toString(giver);
+  const auto held = sim_->held(agent);
+  const tg::Body* body = held ? now.scene.findBody(*held) : nullptr;
+  if (!body) return false;
+  std::vector<tg::Body> others;
+  for (const tg::Body& b : now.scene.movable)
+    if (b.name != body->name) others.push_back(b);
+  const tg::PlaceOptions defaults;
+  std::mt19937_64 rng(exec_seeds_.at("place-spots", 0));
+  const Eigen::Vector2d shoulder =
+      now.chainBase(now.agent(toString(taker))).translation().head<2>();
+  const Eigen::Vector3d x = body->pose.linear() * Eigen::Vector3d::UnitX();
+  const double yaw = std::atan2(x.y(), x.x());
+  std::vector<Eigen::Isometry3d> poses;
+  for (const Eigen::Isometry3d& spot :
+       tg::placePoses(*body, scene_.handover, others, defaults.poses * defaults.spot_oversampling,
+                      rng, kHandOverRoom)) {
+    const Eigen::Vector2d to = spot.translation().head<2>() - shoulder;
+    const double square = std::remainder(std::atan2(to.y(), to.x()) - yaw, M_PI / 2);
+    for (double turn : {square, square - M_PI / 2, square + M_PI / 2}) {
+      Eigen::Isometry3d pose = spot;
+      pose.linear() = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * body->pose.linear();
+      poses.push_back(pose);
+    }
+  }
+  tg::PlaceOptions options;
+  options.motion = motion();
+  const tg::ActionResult r =
+      tg::placeAt(*sim_, agent, poses, options, rng, [&] { return exec_seeds_.next("place"); });
+  stats_.count(r);
+  if (!r.ok()) return false;
+  retreat(agent);
+  return true;
+}
+
 bool GeometricClutterWorld::handOver(const Primitive& p) {
   // Via the hand-over spot: give = place on it, take = pick from it (header). The exchange's
   // own failure was drawn by the caller; each pick in it is a grasp of the object and draws the
@@ -341,7 +390,9 @@ bool GeometricClutterWorld::handOver(const Primitive& p) {
   // The spot keeps room around the object for the taker's hand: one 1 cm from an object a
   // failed exchange left there was grasped with that object pressed against it, and no place
   // could start from there. A spot beside it is used instead (the region is wide enough).
-  if (!place(toString(p.arm), scene_.handover, false, kHandOverRoom)) return false;
+  if (!(isBox(p.object) ? placeBoxFacing(p.arm, taker)
+                        : place(toString(p.arm), scene_.handover, false, kHandOverRoom)))
+    return false;
   // A second try draws other grasps and seeds (the pick's generator moves on).
   if (take(taker) || take(taker)) return true;
   // The object is on the spot: the giver takes it back if it can ...

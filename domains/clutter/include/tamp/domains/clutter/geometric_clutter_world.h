@@ -160,6 +160,9 @@ class GeometricClutterWorld final : public ClutterWorld {
   bool place(const std::string& agent, const geometry::Region& region, bool fail,
              double spot_clearance = geometry::PlaceOptions{}.spot_clearance);
   bool handOver(const Primitive& p);
+  bool isBox(ObjectId o) const;
+  /// The hand-over's place of a box: on the spot, a face square to the taker's shoulder (.cpp).
+  bool placeBoxFacing(Arm giver, Arm taker);
   bool push(Arm arm, ObjectId o, bool fail);
   bool pushSucceeded(ObjectId o, const std::vector<geometry::ObjectState>& before) const;
   void retreat(const std::string& agent);
