@@ -302,6 +302,30 @@ TEST(EdgeChecks, BoundTheDisplacementOfTheArmsFarthestPoint) {
   EXPECT_EQ(tg::edgeChecks(a, a, lever, 0.01), 1);
 }
 
+TEST(EdgeChecks, ASegmentASkillExecutesUnplannedIsCheckedInTheSameSteps) {
+  // A retreat's back-off is one joint-space line executed without a planner: segmentValid
+  // checks it as the planner checks its edges, so a contact between its ends is seen.
+  const auto robot = tg::loadRobot("panda", robotsDir());
+  const tg::Agent& arm = robot->agents().front();
+  const tg::CollisionWorld world =
+      tg::CollisionWorld::fromScene(robot, Eigen::Isometry3d::Identity(), tg::Scene{});
+  const auto free = tg::makeCollisionChecker(world);
+  Eigen::VectorXd from = pandaReady(*robot);
+  from[arm.variables[3]] = -1.0;  // the arm stretched out
+  Eigen::VectorXd to = from;
+  to[arm.variables[0]] += 0.3;
+  Eigen::VectorXd centre = tg::jointsOf(arm, from);
+  centre[0] += 0.125;
+  NarrowContact checker(*free, arm, centre, 0.005);
+  ASSERT_TRUE(checker.isValid(from));
+  ASSERT_TRUE(checker.isValid(to));
+  EXPECT_FALSE(tg::segmentValid(*robot, arm, checker, from, to)) << "1 cm steps meet the contact";
+  EXPECT_TRUE(tg::segmentValid(*robot, arm, checker, from, to, 1e3)) << "one step sees the ends";
+  Eigen::VectorXd short_of = from;
+  short_of[arm.variables[0]] += 0.1;
+  EXPECT_TRUE(tg::segmentValid(*robot, arm, checker, from, short_of));
+}
+
 TEST(EdgeChecks, ASolutionThatStepsOverANarrowContactIsPlannedAgainAroundIt) {
   // A free scene and a straight 1 rad move of the first joint, which RRT takes in one edge. The
   // contact (1 cm across in joint space) lies between two of OMPL's checks 0.05 rad apart, where
