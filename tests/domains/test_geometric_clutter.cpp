@@ -441,11 +441,12 @@ TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt16Objects) {
 }
 
 TEST(GeometricClutterRuns, APlaceThatCannotStartIsNotAskedForAgainAndAgain) {
-  // 8 objects, seed 3: a failed hand-over leaves a box on the hand-over spot, and the next object
-  // handed over is picked there with the box pressed against it; no place can start from that
-  // (the place skill does not plan out of a contact with a movable object) and the world stays
-  // as it is. The place is asked for kNoMotionTries times in that configuration, then the run
-  // ends unsolved with a clear status, not at the depth limit after thousands of graphs.
+  // 8 objects, seed 3: a failed hand-over leaves a box on the hand-over spot. Without room for
+  // the taker's hand beside it, the next object handed over was picked there with the box pressed
+  // against it and no place could start (the place skill does not plan out of a contact with a
+  // movable object); such a place is asked for at most kNoMotionTries times in a configuration.
+  // Now the next object is stored and the run ends on grasps without motion; either way unsolved
+  // with a clear status, not at the depth limit after thousands of graphs.
   ClutterRunConfig c = geometricConfig(8, 3);
   c.depth_limit = 100;
   const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
