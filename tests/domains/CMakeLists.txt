@@ -30,6 +30,7 @@ tamp_add_test(test_multi_clutter
 tamp_add_test(test_hanoi
   SOURCES
     test_hanoi_geometry.cpp
+    test_hanoi_learning.cpp
     test_hanoi_runs.cpp
   LIBS tamp::domains tamp::pddl_writers)
 

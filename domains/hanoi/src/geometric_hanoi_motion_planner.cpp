@@ -4,6 +4,8 @@
 
 #include "tamp/common/stopwatch.h"
 #include "tamp/geometry/planning/seed_stream.h"
+#include "tamp/geometry/skills/pick.h"
+#include "tamp/geometry/skills/place.h"
 
 namespace tamp::domains::hanoi {
 
@@ -15,15 +17,36 @@ bool GeometricHanoiMotionPlanner::hasMotion(const HanoiState& state, const Primi
   const bool pick = p.kind == PrimitiveKind::kPick;
   const int disk = pick ? *state.top(p.rod) : *state.held(p.arm);
   const int level = pick ? state.height(p.rod) - 1 : state.height(p.rod);
-  const tg::PlanningContext ctx =
+  tg::PlanningContext ctx =
       tg::PlanningContext::of(world_.simulator().robot(), Eigen::Isometry3d::Identity(),
                               scene.sceneWith(state), world_.home());
+  const tg::Agent& agent = ctx.agent(armAgent(p.arm));
   auto checker = ctx.checker();  // as the pick's grasps: the disk itself is an obstacle
   const Eigen::Vector3d centre = scene.diskCentre(p.rod, level);
+  const Eigen::Vector3d from = scene.approachFrom(world_.shoulder(p.arm), centre);
   std::mt19937_64 rng(tg::SeedStream::mix({world_.seed(), 0x6d70u, queries_++}));
-  return !rimGrasps(scene, ctx, ctx.agent(armAgent(p.arm)), centre,
-                    scene.approachFrom(world_.shoulder(p.arm), centre), disk, *checker, rng)
-              .empty();
+  if (pick) {
+    const std::vector<tg::Grasp> grasps =
+        rimGrasps(scene, ctx, agent, centre, from, disk, *checker, rng);
+    // As the pick: the gripper open, a pre-grasp in the grasp's IK branch, the straight lift.
+    if (agent.spec.gripper)
+      ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
+    const tg::PickOptions options = world_.pickOptions(level);
+    for (const tg::Grasp& g : grasps)
+      if (tg::pickGoal(ctx, agent, g, options, *checker, rng)) return true;
+    return false;
+  }
+  // The place's release at the rim grasp of the disk at its level (its pose in the hand is the
+  // pick's grasp: horizontal or pitched, either roll), from which the tool rises straight over
+  // the rod's top; the held disk itself is not in the scene.
+  const tg::PlaceOptions options = world_.placeOptions(level);
+  for (const double pitch : scene.approach_pitches)
+    for (const bool flipped : {false, true}) {
+      Eigen::Isometry3d release = scene.graspPose(centre, from, disk, pitch, flipped);
+      release.translation().z() += options.release_height;
+      if (!tg::descentGoals(ctx, agent, {release}, options, *checker, rng).empty()) return true;
+    }
+  return false;
 }
 
 int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
@@ -31,12 +54,20 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
   obstruction_.reset();
   HanoiState scratch = state;  // later primitives see the effects of earlier ones
   for (const Primitive& p : plan) {
-    const int arm = static_cast<int>(p.arm);
-    const ScopedTimer timer(seconds_[static_cast<std::size_t>(arm)]);
-    ++attempts_[static_cast<std::size_t>(arm)];
     if (!scratch.possible(p)) return 0;
-    if (!hasMotion(scratch, p)) {
-      obstruction_ = HanoiObstruction{p};
+    // Asked once per configuration and primitive: TMP-IDAN asks for a move's primitives when it
+    // selects the move, and again for each when its arc comes.
+    const std::string key = scratch.key() + '|' + toString(p);
+    auto known = answers_.find(key);
+    if (known == answers_.end()) {
+      const int arm = static_cast<int>(p.arm);
+      const ScopedTimer timer(seconds_[static_cast<std::size_t>(arm)]);
+      ++attempts_[static_cast<std::size_t>(arm)];
+      known = answers_.emplace(key, hasMotion(scratch, p)).first;
+      if (!known->second) ++failures_[std::string(toString(p.kind)) + "_no_motion"];
+    }
+    if (!known->second) {
+      obstruction_ = HanoiObstruction{p, scratch};
       return 0;
     }
     scratch.apply(p);

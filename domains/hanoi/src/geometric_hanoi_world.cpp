@@ -7,8 +7,6 @@
 
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/skills/hand_over.h"
-#include "tamp/geometry/skills/pick.h"
-#include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
 
 namespace tamp::domains::hanoi {
@@ -99,6 +97,22 @@ tg::MotionOptions GeometricHanoiWorld::motion() const {
   return m;
 }
 
+tg::PickOptions GeometricHanoiWorld::pickOptions(int level) const {
+  tg::PickOptions options;
+  options.motion = motion();
+  options.motion.allow_start_contacts = false;
+  options.lift = scene_.liftOverRod(level);
+  options.lift_step = 0.01;
+  return options;
+}
+
+tg::PlaceOptions GeometricHanoiWorld::placeOptions(int level) const {
+  tg::PlaceOptions options;
+  options.motion = motion();
+  options.descent = scene_.liftOverRod(level);
+  return options;
+}
+
 Eigen::Vector3d GeometricHanoiWorld::handOverPoint() const {
   // Between the arms, nearer the robot than the middle rod, above every rod's top.
   return {0.55, 0.0, scene_.table_height + scene_.rod_height + 0.12};
@@ -153,7 +167,7 @@ HanoiState GeometricHanoiWorld::readState() const {
   return read;
 }
 
-bool GeometricHanoiWorld::pick(const Primitive& p, std::mt19937_64& rng) {
+tg::ActionStatus GeometricHanoiWorld::pick(const Primitive& p, std::mt19937_64& rng) {
   const int disk = *state_.top(p.rod);
   const int level = state_.height(p.rod) - 1;
   const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
@@ -161,18 +175,17 @@ bool GeometricHanoiWorld::pick(const Primitive& p, std::mt19937_64& rng) {
   // The open fingers around the rim touch neither the disk nor the larger one below it.
   auto checker = ctx.checker();
   const Eigen::Vector3d centre = scene_.diskCentre(p.rod, level);
-  tg::PickOptions options;
-  options.motion = motion();
-  options.motion.allow_start_contacts = false;
-  options.lift = scene_.liftOverRod(level);
-  options.lift_step = 0.01;
+  tg::PickOptions options = pickOptions(level);
   options.grasps = rimGrasps(scene_, ctx, agent, centre,
                              scene_.approachFrom(shoulder(p.arm), centre), disk, *checker, rng);
-  const tg::ActionResult r = tg::pick(*sim_, armAgent(p.arm), diskName(disk), options, rng, [&] {
+  tg::ActionResult r = tg::pick(*sim_, armAgent(p.arm), diskName(disk), options, rng, [&] {
     return tg::SeedStream::mix({seed_, ompl_seeds_++});
   });
+  // A pick that failed after its approach left the arm at the rod: back home, where the next
+  // primitive (of either arm) is planned from.
+  if (r.status == tg::ActionStatus::Failed) goHome(p.arm, rng, r);
   figures(p.arm).count(r);
-  return r.ok();
+  return r.status;
 }
 
 void GeometricHanoiWorld::goHome(Arm arm, std::mt19937_64& rng, tg::ActionResult& result) {
@@ -187,7 +200,7 @@ void GeometricHanoiWorld::goHome(Arm arm, std::mt19937_64& rng, tg::ActionResult
   sim_->observeWaypoints({});
 }
 
-bool GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64& rng) {
+tg::ActionStatus GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64& rng) {
   const int disk = *state_.held(p.arm);
   const int level = state_.height(p.rod);
   const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
@@ -208,18 +221,16 @@ bool GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64& rng) {
     pose.translation() = centre;
     poses.push_back(pose);
   }
-  tg::PlaceOptions options;
-  options.motion = motion();
-  options.descent = scene_.liftOverRod(level);
+  const tg::PlaceOptions options = placeOptions(level);
   tg::ActionResult r = tg::placeAt(*sim_, armAgent(p.arm), poses, options, rng, [&] {
     return tg::SeedStream::mix({seed_, ompl_seeds_++});
   });
   if (r.ok()) goHome(p.arm, rng, r);
   figures(p.arm).count(r);
-  return r.ok();
+  return r.status;
 }
 
-bool GeometricHanoiWorld::handOver(const Primitive& p, std::mt19937_64& rng) {
+tg::ActionStatus GeometricHanoiWorld::handOver(const Primitive& p, std::mt19937_64& rng) {
   const Arm taker = otherArm(p.arm);
   const int disk = *state_.held(p.arm);
   // The giver turns the disk so that its hand is on its own side of the disk (the left hand on
@@ -251,8 +262,11 @@ bool GeometricHanoiWorld::handOver(const Primitive& p, std::mt19937_64& rng) {
         return tg::SeedStream::mix({seed_, ompl_seeds_++});
       });
   if (r.ok()) goHome(p.arm, rng, r);
+  // An exchange that failed at the grasp left the taker at the disk: back home, out of the way
+  // of the giver, which still holds it.
+  if (r.status == tg::ActionStatus::Failed) goHome(taker, rng, r);
   figures(p.arm).count(r);
-  return r.ok();
+  return r.status;
 }
 
 bool GeometricHanoiWorld::execute(const Primitive& p) {
@@ -261,24 +275,28 @@ bool GeometricHanoiWorld::execute(const Primitive& p) {
   std::mt19937_64 rng(tg::SeedStream::mix({seed_, 0x6a6e6f69u, executions_}));
   HanoiState expected = state_;
   expected.apply(p);
-  bool done = false;
+  tg::ActionStatus status = tg::ActionStatus::Failed;
   switch (p.kind) {
     case PrimitiveKind::kPick:
-      done = pick(p, rng);
+      status = pick(p, rng);
       break;
     case PrimitiveKind::kPlace:
-      done = place(p, rng);
+      status = place(p, rng);
       break;
     case PrimitiveKind::kHandOver:
-      done = handOver(p, rng);
+      status = handOver(p, rng);
       break;
   }
   ++executions_;
   ++figures(p.arm).executions;
   state_ = readState();  // throws when the simulator shows an illegal configuration
-  const bool ok = done && state_ == expected;
-  if (!ok) ++failed_;
-  return ok;
+  if (status == tg::ActionStatus::Done && state_ == expected) return true;
+  ++failed_;
+  const std::string cause = status == tg::ActionStatus::Done
+                                ? std::string("unexpected_configuration")
+                                : std::string(tg::actionStatusName(status));
+  ++failure_causes_["executed_" + std::string(toString(p.kind)) + "_" + cause];
+  return false;
 }
 
 }  // namespace tamp::domains::hanoi

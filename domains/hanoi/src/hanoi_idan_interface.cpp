@@ -48,16 +48,14 @@ std::optional<std::vector<Primitive>> HanoiIdanInterface::ground(const idan::Hyp
   const auto& selected = kb_.selected();
   using Prims = std::vector<Primitive>;
   if (name == "update_scene") return Prims{};
-  if (const auto r = rodsAfter(name, "select_move_", 2)) {
-    if (selected) return std::nullopt;  // one move per graph
-    const auto plan = kb_.planFor(Move{(*r)[0], (*r)[1]});
-    if (!plan) return std::nullopt;
-    kb_.select(*plan);
-    return Prims{};
-  }
   if (const auto r = rodsAfter(name, "pick_from_", 2)) {
-    if (!selected || selected->move != Move{(*r)[0], (*r)[1]} || !state.handsFree())
-      return std::nullopt;
+    if (!selected || selected->move != Move{(*r)[0], (*r)[1]}) return std::nullopt;
+    // A move that goes on after a failed place or hand-over: the disk is picked already.
+    if (selected->picked) {
+      if (!state.held(selected->arm)) return std::nullopt;
+      return Prims{};
+    }
+    if (!state.handsFree()) return std::nullopt;
     return Prims{{PrimitiveKind::kPick, selected->arm, (*r)[0]}};
   }
   if (const auto r = rodsAfter(name, "place_after_handover_on_", 1)) {
@@ -107,8 +105,33 @@ std::optional<std::vector<Primitive>> HanoiIdanInterface::ground(const idan::Hyp
                               "disks_left_to_move, update_scene)");
 }
 
+idan::TransitionResult HanoiIdanInterface::selectMove(Move move) {
+  std::optional<MovePlan> plan;
+  {
+    const ScopedTimer timer(kb_seconds_);
+    if (kb_.selected()) return idan::TransitionResult::noMotion();  // one move per graph
+    plan = kb_.planFor(move);
+  }
+  // The whole move is simulated before its pick: a place or hand-over without motion found
+  // only after the pick would leave the disk in a hand. What the simulation finds in the way is
+  // learned, and the KB's next best plan of the move (the other arm, a hand-over) is tried.
+  while (plan) {
+    if (planner_.simulate(plan->primitives(), kb_.state()) > 0) {
+      kb_.select(*plan);
+      return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+    }
+    const ScopedTimer timer(kb_seconds_);
+    const auto obstruction = planner_.lastObstruction();
+    if (!obstruction || !kb_.learn(*obstruction)) break;
+    plan = kb_.planFor(move);
+  }
+  return idan::TransitionResult::noMotion();
+}
+
 idan::TransitionResult HanoiIdanInterface::execute(const idan::AugmentedGraph& graph,
                                                    idan::ArcId arc) {
+  if (const auto r = rodsAfter(graph.graph().arc(arc).name, "select_move_", 2))
+    return selectMove(Move{(*r)[0], (*r)[1]});
   std::optional<std::vector<Primitive>> plan;
   {
     const ScopedTimer timer(kb_seconds_);
@@ -117,7 +140,13 @@ idan::TransitionResult HanoiIdanInterface::execute(const idan::AugmentedGraph& g
   if (!plan) return idan::TransitionResult::noMotion();
   if (plan->empty()) return idan::TransitionResult::executed(kb_.perceive(world_.state()));
   const int candidates = planner_.simulate(*plan, kb_.state());
-  if (candidates == 0) return idan::TransitionResult::noMotion();
+  if (candidates == 0) {
+    if (const auto obstruction = planner_.lastObstruction()) {
+      const ScopedTimer timer(kb_seconds_);
+      kb_.learn(*obstruction);
+    }
+    return idan::TransitionResult::noMotion();
+  }
   for (const Primitive& p : *plan)
     if (!world_.execute(p)) {
       kb_.perceive(world_.state());

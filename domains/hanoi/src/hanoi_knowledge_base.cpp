@@ -6,7 +6,8 @@
 namespace tamp::domains::hanoi {
 
 std::vector<Primitive> MovePlan::primitives() const {
-  std::vector<Primitive> plan{{PrimitiveKind::kPick, arm, move.from}};
+  std::vector<Primitive> plan;
+  if (!picked) plan.push_back({PrimitiveKind::kPick, arm, move.from});
   if (hand_over) plan.push_back({PrimitiveKind::kHandOver, arm, move.from});
   plan.push_back({PrimitiveKind::kPlace, hand_over ? otherArm(arm) : arm, move.to});
   return plan;
@@ -14,40 +15,19 @@ std::vector<Primitive> MovePlan::primitives() const {
 
 namespace {
 
-// The way to make `move` in `state`, the best first (HanoiKnowledgeBase::planFor).
-std::optional<MovePlan> planIn(
-    const HanoiGeometry& geometry, const HanoiState& state, Move move,
-    const std::function<int(const HanoiState&, const Primitive&)>& slack) {
-  if (!state.handsFree() || !state.legal(move)) return std::nullopt;
-  std::optional<MovePlan> best;
-  int best_slack = -1;
-  for (const bool hand_over : {false, true}) {
-    for (const Arm arm : {Arm::kLeft, Arm::kRight}) {
-      MovePlan plan{move, arm, hand_over};
-      HanoiState scratch = state;
-      int worst = HanoiGeometry::kNever;
-      bool feasible = true;
-      for (const Primitive& p : plan.primitives()) {
-        if (!scratch.possible(p) || !geometricallyFeasible(geometry, scratch, p)) {
-          feasible = false;
-          break;
-        }
-        worst = std::min(worst, slack(scratch, p));
-        scratch.apply(p);
-      }
-      if (feasible && worst > best_slack) {
-        best = plan;
-        best_slack = worst;
-      }
-    }
-    if (best) return best;  // a direct move before any hand-over
-  }
-  return best;
-}
-
 HanoiState after(HanoiState state, const MovePlan& plan) {
   for (const Primitive& p : plan.primitives()) state.apply(p);
   return state;
+}
+
+std::optional<Arm> holder(const HanoiState& state) {
+  for (const Arm arm : {Arm::kLeft, Arm::kRight})
+    if (state.held(arm)) return arm;
+  return std::nullopt;
+}
+
+std::string infeasibilityKey(const HanoiState& state, const Primitive& p) {
+  return state.key() + '|' + toString(p);  // a hand-over's unused rod is not in it
 }
 
 }  // namespace
@@ -71,6 +51,9 @@ std::uint64_t HanoiKnowledgeBase::perceive(const HanoiState& reading) {
     smallest_moved_last_ = state_.held(Arm::kLeft) == 0 || state_.held(Arm::kRight) == 0;
     selected_.reset();
   }
+  if (state_.handsFree() && !reading.handsFree())
+    for (int r = 0; r < kRods; ++r)
+      if (reading.height(r) < state_.height(r)) held_from_ = r;
   state_ = reading;
   last_seen_[state_.key()] = ++configurations_;
   ++visits_[state_.key()];
@@ -89,20 +72,74 @@ int HanoiKnowledgeBase::clearance(const HanoiState& state, const Primitive& p) c
   return slack;
 }
 
-std::optional<MovePlan> HanoiKnowledgeBase::planFor(Move move) const {
-  return planIn(geometry_, state_, move,
-                [this](const HanoiState& s, const Primitive& p) { return clearance(s, p); });
+bool HanoiKnowledgeBase::knownInfeasible(const HanoiState& state, const Primitive& p) const {
+  return infeasible_.count(infeasibilityKey(state, p)) > 0;
 }
 
-double HanoiKnowledgeBase::policyCost(const MovePlan& plan) const {
+bool HanoiKnowledgeBase::feasible(const HanoiState& state, const Primitive& p) const {
+  return geometricallyFeasible(geometry_, state, p) && !knownInfeasible(state, p);
+}
+
+std::optional<MovePlan> HanoiKnowledgeBase::planIn(const HanoiState& state, Move move) const {
+  const std::optional<Arm> holding = holder(state);
+  if (holding) {
+    // Only the held disk's move goes on, from where it was picked (state_'s disk only).
+    const auto onto = state.top(move.to);
+    if (move.from != held_from_ || move.to == move.from || (onto && *onto < *state.held(*holding)))
+      return std::nullopt;
+  } else if (!state.legal(move)) {
+    return std::nullopt;
+  }
+  std::optional<MovePlan> best;
+  int best_slack = -1;
+  for (const bool hand_over : {false, true}) {
+    for (const Arm arm : {Arm::kLeft, Arm::kRight}) {
+      if (holding && arm != *holding) continue;
+      MovePlan plan{move, arm, hand_over, holding.has_value()};
+      HanoiState scratch = state;
+      int worst = HanoiGeometry::kNever;
+      bool ok = true;
+      for (const Primitive& p : plan.primitives()) {
+        if (!scratch.possible(p) || !feasible(scratch, p)) {
+          ok = false;
+          break;
+        }
+        worst = std::min(worst, clearance(scratch, p));
+        scratch.apply(p);
+      }
+      if (ok && worst > best_slack) {
+        best = plan;
+        best_slack = worst;
+      }
+    }
+    if (best) return best;  // a direct move before any hand-over
+  }
+  return best;
+}
+
+std::optional<MovePlan> HanoiKnowledgeBase::planFor(Move move) const {
+  return planIn(state_, move);
+}
+
+HanoiState HanoiKnowledgeBase::beforePick() const {
+  HanoiState state = state_;
+  if (const auto arm = holder(state_)) state.apply({PrimitiveKind::kPlace, *arm, held_from_});
+  return state;
+}
+
+double HanoiKnowledgeBase::policyCost(const MovePlan& held_plan) const {
+  // A move under way (the disk held) costs what it cost before its pick.
+  const HanoiState from = beforePick();
+  MovePlan plan = held_plan;
+  plan.picked = false;
   switch (policy_) {
     case MovePolicy::kSchedule:
-      return plan.move == scheduleMove(state_, start_rod_, goal_rod_, smallest_moved_last_) ? 0.0
-                                                                                            : 1.0;
+      return plan.move == scheduleMove(from, start_rod_, goal_rod_, smallest_moved_last_) ? 0.0
+                                                                                          : 1.0;
     case MovePolicy::kOracle:
-      return plan.move == oracleMove(state_, goal_rod_) ? 0.0 : 1.0;
+      return plan.move == oracleMove(from, goal_rod_) ? 0.0 : 1.0;
     case MovePolicy::kUniform: {
-      const auto seen = last_seen_.find(after(state_, plan).key());
+      const auto seen = last_seen_.find(after(from, plan).key());
       if (seen == last_seen_.end()) return 0.0;
       // The more recently seen, the dearer: a least-recently-visited walk.
       const double age = static_cast<double>(configurations_ - seen->second);
@@ -111,14 +148,10 @@ double HanoiKnowledgeBase::policyCost(const MovePlan& plan) const {
     case MovePolicy::kLookahead: {
       // Lexicographic: the recursive solution's length from where the move leads (plus one when
       // the oracle's move there has no motion), then the fewer actions (a hand-over costs two).
-      const HanoiState next = after(state_, plan);
+      const HanoiState next = after(from, plan);
       double ahead = static_cast<double>(movesToGoal(next, goal_rod_));
-      if (const auto then = oracleMove(next, goal_rod_)) {
-        const auto slack = [this](const HanoiState& s, const Primitive& p) {
-          return clearance(s, p);
-        };
-        if (!planIn(geometry_, next, *then, slack)) ahead += 1.0;
-      }
+      if (const auto then = oracleMove(next, goal_rod_))
+        if (!planIn(next, *then)) ahead += 1.0;
       // Configurations seen before cost more each time: with blocking, the shortest way of the
       // unblocked puzzle may lead back where the run has been.
       const auto seen = visits_.find(next.key());
@@ -140,22 +173,38 @@ std::array<double, 6> HanoiKnowledgeBase::moveCosts() const {
 
 bool HanoiKnowledgeBase::blockedNow(Arm arm, int rod) const {
   if (!geometry_.reaches(arm, rod)) return false;  // out of reach: not blocked, never there
-  const std::array<int, kRods> heights{state_.height(0), state_.height(1), state_.height(2)};
   if (state_.handsFree()) {
-    const auto top = state_.top(rod);
-    return top && !geometry_.approachFree(arm, rod, state_.height(rod) - 1, *top, heights);
+    const Primitive pick{PrimitiveKind::kPick, arm, rod};
+    return state_.top(rod) && !feasible(state_, pick);
   }
   const auto disk = state_.held(Arm::kLeft) ? state_.held(Arm::kLeft) : state_.held(Arm::kRight);
   const auto onto = state_.top(rod);
   if (onto && *onto < *disk) return false;  // illegal, not blocked
-  return !geometry_.approachFree(arm, rod, state_.height(rod), *disk, heights);
+  // By the arm holding the disk, or by the other one after the hand-over: when that is known to
+  // fail, the other arm's place is blocked too (the encoding has no blocked hand-over).
+  HanoiState placing = state_;
+  if (!placing.held(arm)) {
+    const Primitive hand_over{PrimitiveKind::kHandOver, otherArm(arm), rod};
+    if (!placing.possible(hand_over) || !feasible(placing, hand_over)) return true;
+    placing.apply(hand_over);
+  }
+  return !feasible(placing, {PrimitiveKind::kPlace, arm, rod});
 }
 
 bool HanoiKnowledgeBase::learn(const HanoiObstruction& obstruction) {
   const Primitive& p = obstruction.primitive;
-  if (p.kind == PrimitiveKind::kHandOver || !blockedNow(p.arm, p.rod)) return false;
+  const bool news = infeasible_.insert(infeasibilityKey(obstruction.configuration, p)).second;
+  // Known already, but the problem written now says it (a plan that came back to it).
+  const bool said = obstruction.configuration == state_ && p.kind != PrimitiveKind::kHandOver &&
+                    blockedNow(p.arm, p.rod);
+  if (!news && !said) return false;
   ++learned_;
   return true;
+}
+
+void HanoiKnowledgeBase::executionFailed(const HanoiState& before, const Primitive& p) {
+  learn({p, before});
+  selected_.reset();
 }
 
 }  // namespace tamp::domains::hanoi

@@ -20,15 +20,19 @@
 namespace tamp::domains::hanoi {
 namespace {
 
-// The world with the run's observers told after every execution.
+// The world as both loops execute in it: the knowledge base learns every execution that failed
+// (so that TMP-IDAN's next graph and the PDDL loop's next plan choose another way), and the
+// run's observers are told after every execution.
 class ObservedWorld final : public HanoiWorld {
  public:
-  ObservedWorld(HanoiWorld& world, const HanoiRunConfig& config)
-      : world_(world), observer_(config.after_execution), run_observer_(config.observer) {
+  ObservedWorld(HanoiWorld& world, HanoiKnowledgeBase& kb, const HanoiRunConfig& config)
+      : world_(world), kb_(kb), observer_(config.after_execution), run_observer_(config.observer) {
     if (run_observer_) scene_ = HanoiScene::named(config.scene);
   }
   bool execute(const Primitive& p) override {
+    const HanoiState before = world_.state();
     const bool done = world_.execute(p);
+    if (!done) kb_.executionFailed(before, p);
     if (observer_) observer_(world_, p);
     if (run_observer_) run_observer_->afterExecution(traceStepOf(*scene_, world_.state(), p, done));
     return done;
@@ -39,6 +43,7 @@ class ObservedWorld final : public HanoiWorld {
 
  private:
   HanoiWorld& world_;
+  HanoiKnowledgeBase& kb_;
   HanoiExecutionObserver observer_;
   RunObserver* run_observer_;
   std::optional<HanoiScene> scene_;  // for the trace's poses
@@ -65,16 +70,16 @@ std::unique_ptr<HanoiMotionPlanner> makeMotionPlanner(const HanoiGeometry& geome
 struct Backend {
   const HanoiGeometry& geometry;
   std::unique_ptr<HanoiWorld> truth;
-  ObservedWorld world;
   std::unique_ptr<HanoiMotionPlanner> motion_planner;
   HanoiKnowledgeBase kb;
+  ObservedWorld world;
 
   explicit Backend(const HanoiRunConfig& c)
       : geometry(derivedHanoiGeometry(c.scene, c.disks)),
         truth(makeWorld(c, geometry)),
-        world(*truth, c),
         motion_planner(makeMotionPlanner(geometry, *truth)),
-        kb(geometry, truth->state(), c.start_rod, c.goal_rod, c.policy) {}
+        kb(geometry, truth->state(), c.start_rod, c.goal_rod, c.policy),
+        world(*truth, kb, c) {}
 };
 
 void checkConfig(const HanoiRunConfig& c) {
@@ -94,6 +99,10 @@ void recordCommon(const HanoiRunConfig& c, const Backend& b, RunRecord& r) {
   r.mp_attempts = b.motion_planner->attempts();
   const auto* g = dynamic_cast<const GeometricHanoiWorld*>(b.truth.get());
   const auto* in_loop = dynamic_cast<const GeometricHanoiMotionPlanner*>(b.motion_planner.get());
+  if (g && in_loop) {
+    r.mp_failures = in_loop->failureCounts();
+    r.mp_failures.insert(g->failureCauses().begin(), g->failureCauses().end());
+  }
   if (g && in_loop)
     for (Arm arm : {Arm::kLeft, Arm::kRight}) {
       const ArmMotionFigures& f = g->figures(arm);

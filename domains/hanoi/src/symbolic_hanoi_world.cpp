@@ -37,7 +37,7 @@ int SymbolicHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
     ++attempts_;
     if (!scratch.possible(p)) return 0;
     if (!geometricallyFeasible(geometry_, scratch, p)) {
-      obstruction_ = HanoiObstruction{p};
+      obstruction_ = HanoiObstruction{p, scratch};
       return 0;
     }
     scratch.apply(p);

@@ -72,6 +72,26 @@ std::optional<std::vector<Eigen::VectorXd>> straightToolPath(const PlanningConte
   return path;
 }
 
+std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& agent,
+                                   const Grasp& grasp, const PickOptions& options,
+                                   CollisionChecker& checker, std::mt19937_64& rng) {
+  const RobotModel& robot = *context.robot;
+  Eigen::VectorXd at = withJoints(agent, context.state, grasp.joints);
+  robot.setGripperOpening(agent, grasp.opening + 0.01, at);
+  const auto pre = straightPreGrasp(context, agent, grasp, at, checker, rng);
+  if (!pre) return std::nullopt;
+  std::vector<Eigen::VectorXd> lift;
+  if (options.lift_step > 0.0) {
+    Eigen::VectorXd closed = at;
+    robot.setGripperOpening(agent, grasp.opening - 0.01, closed);
+    auto up = straightToolPath(context, agent, closed, options.lift * Eigen::Vector3d::UnitZ(),
+                               options.lift_step, rng);
+    if (!up) return std::nullopt;
+    lift = std::move(*up);
+  }
+  return PickMotion{grasp, {*pre}, at, 0.0, std::move(lift)};
+}
+
 ActionResult pick(Simulator& sim, const std::string& agent_name, const std::string& object,
                   const PickOptions& options, std::mt19937_64& rng,
                   const std::function<std::uint64_t()>& next_seed,
@@ -102,27 +122,15 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
   MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.motion.planner);
   result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
   for (const Grasp& g : grasps) {
-    Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
-    robot.setGripperOpening(agent, g.opening + 0.01, at);
+    const std::optional<PickMotion> goal = pickGoal(ctx, agent, g, options, *full_checker, rng);
+    if (!goal) continue;
     Eigen::VectorXd start = sim.robotState();
     robot.setGripperOpening(agent, g.opening + 0.01, start);
-    const auto pre_state = straightPreGrasp(ctx, agent, g, at, *full_checker, rng);
-    if (!pre_state) continue;
-    const Eigen::VectorXd& pre = *pre_state;
-    std::vector<Eigen::VectorXd> lift;
-    if (options.lift_step > 0.0) {
-      Eigen::VectorXd closed = at;
-      robot.setGripperOpening(agent, g.opening - 0.01, closed);
-      const auto up = straightToolPath(ctx, agent, closed, options.lift * Eigen::Vector3d::UnitZ(),
-                                       options.lift_step, rng);
-      if (!up) continue;
-      lift = *up;
-    }
     sim.executePath({start});  // open the gripper where the arm is
     PlanRequest req;
     req.agent = agent_name;
     req.start = sim.robotState();
-    req.goal_joints = jointsOf(agent, pre);
+    req.goal_joints = jointsOf(agent, goal->path.back());
     req.time_limit = options.motion.time_limit;
     req.deadline = options.motion.deadline;
     AttemptOptions attempts;
@@ -130,8 +138,9 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
     attempts.after = [&](const PlanResult& r) { result.count(r); };
     const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
     if (!planned.ok()) continue;
-    const ActionResult done = executePick(
-        sim, agent_name, object, {g, planned.result.path, at, 0.0, lift}, options, rng, fails);
+    const ActionResult done =
+        executePick(sim, agent_name, object, {g, planned.result.path, goal->at, 0.0, goal->lift},
+                    options, rng, fails);
     result.status = done.status;
     return result;
   }

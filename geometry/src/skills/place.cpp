@@ -34,6 +34,31 @@ bool fingersOpenClear(const PlanningContext& context, const Agent& agent, Collis
   return open_checker.isValid(open);
 }
 
+std::vector<DescentGoal> descentGoals(const PlanningContext& context, const Agent& agent,
+                                      const std::vector<Eigen::Isometry3d>& releases,
+                                      const PlaceOptions& options, CollisionChecker& checker,
+                                      std::mt19937_64& rng) {
+  std::vector<DescentGoal> goals;
+  IkOptions ik;
+  ik.max_attempts = 8;
+  ik.filter = validIn(agent, context.state, checker);
+  for (const Eigen::Isometry3d& release : releases)
+    for (int branch = 0; branch < options.descent_branches; ++branch) {
+      const Eigen::VectorXd seed = ikBranchSeed(agent, context.state, branch);
+      const auto q = solveIkAt(context, agent, release, seed, rng, ik);
+      if (!q) continue;
+      const Eigen::VectorXd at = withJoints(agent, context.state, *q);
+      const auto up =
+          straightToolPath(context, agent, at, options.descent * Eigen::Vector3d::UnitZ(),
+                           options.descent_step, rng);
+      if (!up || !checker.isValid(up->back())) continue;
+      std::vector<Eigen::VectorXd> down(up->rbegin() + 1, up->rend());
+      down.push_back(at);
+      goals.push_back({jointsOf(agent, up->back()), std::move(down)});
+    }
+  return goals;
+}
+
 namespace {
 
 // The common end of both places: OMPL to one of req's tool goals (raised by options.descent),
@@ -52,23 +77,10 @@ ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
   // from which the tool rises straight, and each goal's way down (the rise reversed).
   std::vector<std::vector<Eigen::VectorXd>> descents;
   if (options.descent > 0.0) {
-    IkOptions ik;
-    ik.max_attempts = 8;
-    ik.filter = validIn(agent, ctx.state, checker);
-    for (const Eigen::Isometry3d& release : req.goal_poses)
-      for (int branch = 0; branch < options.descent_branches; ++branch) {
-        const Eigen::VectorXd seed = ikBranchSeed(agent, ctx.state, branch);
-        const auto q = solveIkAt(ctx, agent, release, seed, rng, ik);
-        if (!q) continue;
-        const Eigen::VectorXd at = withJoints(agent, ctx.state, *q);
-        const auto up = straightToolPath(ctx, agent, at, options.descent * Eigen::Vector3d::UnitZ(),
-                                         options.descent_step, rng);
-        if (!up || !checker.isValid(up->back())) continue;
-        std::vector<Eigen::VectorXd> down(up->rbegin() + 1, up->rend());
-        down.push_back(at);
-        req.goal_states.push_back(jointsOf(agent, up->back()));
-        descents.push_back(std::move(down));
-      }
+    for (DescentGoal& goal : descentGoals(ctx, agent, req.goal_poses, options, checker, rng)) {
+      req.goal_states.push_back(std::move(goal.top));
+      descents.push_back(std::move(goal.down));
+    }
     req.goal_poses.clear();
     if (req.goal_states.empty()) {
       result.status = ActionStatus::NoPlacePose;

@@ -47,6 +47,16 @@ struct PickMotion {
   std::vector<Eigen::VectorXd> lift = {};
 };
 
+/// What the pick needs of `grasp` before its free motion, checked as pick() checks it: the grasp
+/// configuration (the gripper opened around the object), a pre-grasp configuration in the
+/// grasp's IK branch valid in `checker` (straightPreGrasp) and, with options.lift_step, the
+/// straight lift; nothing when one is missing. The result's path is the free motion's goal alone
+/// (the pre-grasp configuration) and its cost 0. `context.state`: the robot as the pick starts,
+/// its gripper open. An in-the-loop simulation asks it to know whether a pick can be carried out.
+std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& agent,
+                                   const Grasp& grasp, const PickOptions& options,
+                                   CollisionChecker& checker, std::mt19937_64& rng);
+
 /// Carries out a planned pick in `sim`: the path, the straight approach, the grasp (`fails` asked
 /// once) and the lift; no OMPL query. The robot must be at motion.path.front() (arm joints).
 ActionResult executePick(Simulator& sim, const std::string& agent, const std::string& object,

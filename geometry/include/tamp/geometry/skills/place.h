@@ -57,6 +57,22 @@ bool fingersOpenClear(const PlanningContext& context, const Agent& agent, Collis
                       CollisionChecker& open_checker, const Eigen::Isometry3d& tool_pose,
                       std::mt19937_64& rng);
 
+/// A goal of a place with a descent: the agent's joints straight above a release configuration
+/// and the way down to it (the rise reversed, the release configuration last, all variables).
+struct DescentGoal {
+  Eigen::VectorXd top;
+  std::vector<Eigen::VectorXd> down;
+};
+
+/// The goals of a place with a descent (options.descent > 0) onto the release tool poses
+/// `releases`, as placeAt plans them: per pose, IK in options.descent_branches branches valid in
+/// `checker` (from `context.state`), each with a straight rise of options.descent whose top is
+/// valid too. An in-the-loop simulation asks it to know whether a place onto a rod can be done.
+std::vector<DescentGoal> descentGoals(const PlanningContext& context, const Agent& agent,
+                                      const std::vector<Eigen::Isometry3d>& releases,
+                                      const PlaceOptions& options, CollisionChecker& checker,
+                                      std::mt19937_64& rng);
+
 /// `context` with every movable body but the held ones grown by `padding` on every side: a
 /// checker of it keeps the robot and what it holds `padding` away from the neighbours.
 PlanningContext neighbourClearance(PlanningContext context, double padding);

@@ -1,13 +1,25 @@
 #pragma once
 // The in-the-loop simulation of the geometric Hanoi world: whether each primitive of a plan has a
 // motion in the configuration it would be executed in (the plan's earlier primitives applied),
-// asked of the scene with the disks where that configuration has them: a pick or place has one
-// when a rim grasp of the disk at its level has a collision-free IK solution (the disks, rods,
-// pedestals and table as obstacles, the robot at its start configuration); a hand-over in the air
-// always. The free motions themselves are planned (OMPL) when the world executes the primitive.
+// asked of the scene with the disks where that configuration has them (the disks, rods,
+// pedestals and table as obstacles, the robot at its start configuration), checked as the
+// world's skills check it before they plan their free motion:
+// - pick: a rim grasp of the disk at its level with a collision-free IK solution, a pre-grasp in
+//   the grasp's IK branch and a straight lift in it until the disk clears the rod's top
+//   (geometry's pickGoal, the pick skill's own test);
+// - place: a release at a rim grasp of the disk at its level (the pick's pitches and rolls) with
+//   an IK branch that rises straight over the rod's top to a valid configuration (geometry's
+//   descentGoals, the place skill's own goals);
+// - hand-over (in the air): always.
+// Each (configuration, primitive) is asked once and counted once. The free motions themselves
+// are planned (OMPL) when the world executes the primitive; a failure there is learned by the
+// knowledge base (hanoi_knowledge_base.h).
 
 #include <array>
+#include <map>
 #include <optional>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "tamp/domains/hanoi/geometric_hanoi_world.h"
@@ -24,6 +36,8 @@ class GeometricHanoiMotionPlanner final : public HanoiMotionPlanner {
   std::size_t attempts(Arm arm) const { return attempts_[static_cast<int>(arm)]; }
   double seconds(Arm arm) const { return seconds_[static_cast<int>(arm)]; }
   std::optional<HanoiObstruction> lastObstruction() const override { return obstruction_; }
+  /// Queries without motion by primitive: "pick_no_motion", "place_no_motion".
+  const std::map<std::string, std::size_t>& failureCounts() const { return failures_; }
 
  private:
   bool hasMotion(const HanoiState& state, const Primitive& p);
@@ -33,6 +47,8 @@ class GeometricHanoiMotionPlanner final : public HanoiMotionPlanner {
   std::array<double, 2> seconds_{};
   std::optional<HanoiObstruction> obstruction_;
   std::uint64_t queries_ = 0;
+  std::unordered_map<std::string, bool> answers_;
+  std::map<std::string, std::size_t> failures_;  ///< configuration key + primitive -> motion
 };
 
 }  // namespace tamp::domains::hanoi

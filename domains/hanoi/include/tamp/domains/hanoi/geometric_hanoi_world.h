@@ -29,6 +29,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -40,6 +41,8 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/pick.h"
+#include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/skill_result.h"
 
 namespace tamp::domains::hanoi {
@@ -89,14 +92,23 @@ class GeometricHanoiWorld final : public HanoiWorld {
   const Eigen::Vector3d& shoulder(Arm arm) const { return shoulders_[static_cast<int>(arm)]; }
   /// Motion figures of `arm`'s executions (a hand-over counts for the giver).
   const ArmMotionFigures& figures(Arm arm) const { return figures_[static_cast<int>(arm)]; }
+  /// Failed executions by primitive and cause: "executed_pick_no_plan" (the skill's status,
+  /// geometry::actionStatusName), "executed_place_unexpected_configuration" (the skill
+  /// succeeded, the simulator shows another configuration than the one expected).
+  const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
   /// Where a disk is handed over: its centre, in front of the robot above the rods.
   Eigen::Vector3d handOverPoint() const;
+  /// The pick skill's options for the top disk at `level` (no grasps: the caller gives them):
+  /// the lift in Cartesian steps until the disk's bottom clears the rod's top.
+  geometry::PickOptions pickOptions(int level) const;
+  /// The place skill's options onto `level`: the straight descent from over the rod's top.
+  geometry::PlaceOptions placeOptions(int level) const;
 
  private:
   ArmMotionFigures& figures(Arm arm) { return figures_[static_cast<int>(arm)]; }
-  bool pick(const Primitive& p, std::mt19937_64& rng);
-  bool place(const Primitive& p, std::mt19937_64& rng);
-  bool handOver(const Primitive& p, std::mt19937_64& rng);
+  geometry::ActionStatus pick(const Primitive& p, std::mt19937_64& rng);
+  geometry::ActionStatus place(const Primitive& p, std::mt19937_64& rng);
+  geometry::ActionStatus handOver(const Primitive& p, std::mt19937_64& rng);
   void goHome(Arm arm, std::mt19937_64& rng, geometry::ActionResult& result);
   geometry::MotionOptions motion() const;
 
@@ -111,6 +123,7 @@ class GeometricHanoiWorld final : public HanoiWorld {
   std::array<ArmMotionFigures, 2> figures_{};
   std::size_t executions_ = 0;
   std::size_t failed_ = 0;
+  std::map<std::string, std::size_t> failure_causes_;
 };
 
 /// Rim grasps of disk `size` centred at `centre` by `arm` approaching from `from`, one per approach

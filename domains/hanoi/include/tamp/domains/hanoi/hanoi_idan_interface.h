@@ -4,7 +4,10 @@
 // becomes live, decides the symbolic steps (a move i -> j is selectable when it is legal and has a
 // motion; staged / all_done / not_done from the configuration), grounds pick, hand-over and place
 // to the arms of the selected move's plan (the best arm per disk, computed at run time), has the
-// motion planner simulate each transition and executes it in the world.
+// motion planner simulate each transition and executes it in the world. A move is selected only
+// when the motion planner finds a motion for each of its primitives (pick, hand-over, place);
+// what it finds in the way, and every execution that fails, the knowledge base learns (the run's
+// world tells it), so that the next choice, in this graph or the next, is another.
 //
 // The graph's spec (domains/hanoi/hanoi.graph.yaml) is read by hyper-arc name: select_move_ij,
 // pick_from_i_for_j, place_i_on_j, hand_to_left_from_i / hand_to_right_from_i, release_to_*,
@@ -33,6 +36,9 @@ class HanoiIdanInterface final : public idan::TmpInterface {
  private:
   /// The primitives of `arc` in the KB's state; nothing when it does not apply there.
   std::optional<std::vector<Primitive>> ground(const idan::HyperArc& arc);
+  /// select_move_ij: the KB's best plan of the move whose every primitive the motion planner
+  /// simulates with a motion, selected for the rest of the graph.
+  idan::TransitionResult selectMove(Move move);
 
   HanoiWorld& world_;
   HanoiKnowledgeBase& kb_;

@@ -7,12 +7,20 @@
 // which places it), which approaches stacks block now, and the cost of each move under the run's
 // move policy (hanoi_move_policy.h). Both planners read this one KB; in the symbolic world
 // perception is exact.
+//
+// What the motion level finds is learned here, for both loops alike: a primitive without motion
+// in a configuration (an in-the-loop query that found none, or an execution that failed) is
+// known infeasible there from then on. The best arm of a move, the move costs and the PDDL
+// problem's `(blocked ?a ?r)` all leave it out, so the next graph or the next plan takes the
+// other arm, a hand-over or another move. A failed place or hand-over leaves the disk in a hand:
+// the move of that disk from the rod it came from goes on from there (MovePlan::picked).
 
 #include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "tamp/domains/hanoi/hanoi_geometry.h"
@@ -28,7 +36,10 @@ struct MovePlan {
   Move move;
   Arm arm = Arm::kLeft;
   bool hand_over = false;
-  /// The primitives: pick, (hand-over,) place.
+  /// `arm` holds the disk already (its place or hand-over failed): no pick.
+  bool picked = false;
+  bool operator==(const MovePlan&) const = default;
+  /// The primitives: pick (unless picked), (hand-over,) place.
   std::vector<Primitive> primitives() const;
 };
 
@@ -48,31 +59,49 @@ class HanoiKnowledgeBase {
   /// Moves completed (a disk placed on a rod), and whether the last one moved disk 0.
   std::size_t movesMade() const { return moves_made_; }
 
-  /// The best way to make `move` now (legal, every primitive with a motion): a direct move
-  /// before a hand-over; among equals the arm whose approaches keep the most clearance to the
-  /// blocking heights. Nothing when the move is illegal or has no motion.
+  /// The best way to make `move` now (legal, every primitive with a motion as far as the KB
+  /// knows: the derived facts and what it learned): a direct move before a hand-over; among
+  /// equals the arm whose approaches keep the most clearance to the blocking heights. With a disk
+  /// in a hand, only the move of that disk from the rod it was picked from, by the arm holding
+  /// it. Nothing when the move is illegal or has no motion.
   std::optional<MovePlan> planFor(Move move) const;
   /// The policy's cost of each of kMoves now; kInfeasible for moves without a plan.
   static constexpr double kInfeasible = 1e6;
   std::array<double, 6> moveCosts() const;
 
-  /// The move the live graph selected (select_move_ij) and its plan; cleared when it is placed.
+  /// The move the live graph selected (select_move_ij) and its plan; cleared when it is placed
+  /// or an execution failed.
   void select(const MovePlan& plan) { selected_ = plan; }
   const std::optional<MovePlan>& selected() const { return selected_; }
 
   /// Whether `arm`'s approach to `rod` is blocked now: to pick the rod's top disk when both hands
-  /// are free, to place the held disk otherwise (the PDDL problem's `(blocked ?a ?r)`). Only for
-  /// rods the arm reaches (HanoiGeometry::reaches): the others are out of reach, not blocked.
+  /// are free, to place the held disk otherwise (by the arm holding it, or by the other one
+  /// after a hand-over, blocked when that hand-over is known to fail): the PDDL problem's
+  /// `(blocked ?a ?r)`, from the derived facts and what the KB learned. Only for rods the arm
+  /// reaches (HanoiGeometry::reaches): the others are out of reach, not blocked.
   bool blockedNow(Arm arm, int rod) const;
-  /// What the motion level found: true when it is news for this configuration (the problem
-  /// written from the KB will say it), false when the KB already knew it.
+  /// What the motion level found: the primitive is infeasible in that configuration from now on.
+  /// True when planning again can give something else: it is news, or the problem written from
+  /// the KB now says it (a PDDL plan that came back to a known obstruction); false otherwise.
   bool learn(const HanoiObstruction& obstruction);
-  /// Obstructions the motion level reported that the KB had not predicted.
+  /// An execution of `p` from `before` failed: learned as an obstruction, and the move selected
+  /// is dropped (the next graph selects again, from what perception reads).
+  void executionFailed(const HanoiState& before, const Primitive& p);
+  /// Whether `p` is known to have no motion in `state` (learned, not derived).
+  bool knownInfeasible(const HanoiState& state, const Primitive& p) const;
+  /// Obstructions learned that planning again can avoid (learn() returned true; failed
+  /// executions included).
   std::size_t obstructionsLearned() const { return learned_; }
 
  private:
   double policyCost(const MovePlan& plan) const;
   int clearance(const HanoiState& state, const Primitive& p) const;
+  /// The way to make `move` in `state`, the best first (planFor).
+  std::optional<MovePlan> planIn(const HanoiState& state, Move move) const;
+  /// Whether `p` has a motion in `state` as far as the KB knows.
+  bool feasible(const HanoiState& state, const Primitive& p) const;
+  /// The configuration before the held disk was picked (state_ when the hands are free).
+  HanoiState beforePick() const;
 
   const HanoiGeometry& geometry_;
   HanoiState state_;
@@ -84,6 +113,8 @@ class HanoiKnowledgeBase {
   std::optional<MovePlan> selected_;
   std::unordered_map<std::string, std::uint64_t> last_seen_;  // configuration key -> id
   std::unordered_map<std::string, std::uint64_t> visits_;     // configuration key -> times seen
+  int held_from_ = 0;                           ///< the rod the held disk was picked from
+  std::unordered_set<std::string> infeasible_;  ///< learned: configuration key + primitive
   std::size_t learned_ = 0;
 };
 

@@ -5,7 +5,7 @@
 //
 // Hand-overs happen in the air in front of the robot, away from the rods: the symbolic planner
 // finds every hand-over feasible (its geometry is the geometric world's, not derived here).
-// Execution failures are not modelled in the Hanoi worlds yet: every feasible execution succeeds.
+// The symbolic world has no failure model: every feasible execution succeeds there.
 
 #include <cstddef>
 #include <optional>
@@ -26,10 +26,12 @@ class HanoiWorld {
   virtual std::size_t failures() const = 0;
 };
 
-/// What the motion level found: `primitive` has no motion in the configuration it was asked in
-/// (its grasp does not exist, or a stack on another rod is in the way).
+/// What the motion level found: `primitive` has no motion in `configuration`, the one it was
+/// asked in (its grasp does not exist, a stack on another rod is in the way, or the arm cannot
+/// lift or lower the disk straight over the rod's top).
 struct HanoiObstruction {
   Primitive primitive;
+  HanoiState configuration;
 };
 
 class HanoiMotionPlanner {
