@@ -11,35 +11,45 @@ namespace tamp::domains::hanoi {
 
 namespace tg = tamp::geometry;
 
-bool GeometricHanoiMotionPlanner::hasMotion(const HanoiState& state, const Primitive& p) {
-  if (p.kind == PrimitiveKind::kHandOver) return true;
+bool GeometricHanoiMotionPlanner::pickMotion(const HanoiState& state, const Primitive& p) {
   const HanoiScene& scene = world_.scene();
-  const bool pick = p.kind == PrimitiveKind::kPick;
-  const int disk = pick ? *state.top(p.rod) : *state.held(p.arm);
-  const int level = pick ? state.height(p.rod) - 1 : state.height(p.rod);
+  const int disk = *state.top(p.rod);
+  const int level = state.height(p.rod) - 1;
   tg::PlanningContext ctx =
       tg::PlanningContext::of(world_.simulator().robot(), Eigen::Isometry3d::Identity(),
                               scene.sceneWith(state), world_.home());
   const tg::Agent& agent = ctx.agent(armAgent(p.arm));
   auto checker = ctx.checker();  // as the pick's grasps: the disk itself is an obstacle
   const Eigen::Vector3d centre = scene.diskCentre(p.rod, level);
-  const Eigen::Vector3d from = scene.approachFrom(world_.shoulder(p.arm), centre);
   std::mt19937_64 rng(tg::SeedStream::mix({world_.seed(), 0x6d70u, queries_++}));
-  if (pick) {
-    const std::vector<tg::Grasp> grasps =
-        rimGrasps(scene, ctx, agent, centre, from, disk, *checker, rng);
-    // As the pick: the gripper open, a pre-grasp in the grasp's IK branch, the straight lift.
-    if (agent.spec.gripper)
-      ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
-    const tg::PickOptions options = world_.pickOptions(level);
-    for (const tg::Grasp& g : grasps)
-      if (tg::pickGoal(ctx, agent, g, options, *checker, rng)) return true;
-    return false;
-  }
-  // The place's release at the rim grasp of the disk at its level (its pose in the hand is the
-  // pick's grasp: horizontal or pitched, either roll), from which the tool rises straight over
-  // the rod's top; the held disk itself is not in the scene.
+  const std::vector<tg::Grasp> grasps =
+      rimGrasps(scene, ctx, agent, centre, scene.approachFrom(world_.shoulder(p.arm), centre), disk,
+                *checker, rng);
+  // As the pick: the gripper open, a pre-grasp in the grasp's IK branch, the straight lift.
+  if (agent.spec.gripper)
+    ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
+  const tg::PickOptions options = world_.pickOptions(level);
+  for (const tg::Grasp& g : grasps)
+    if (tg::pickGoal(ctx, agent, g, options, *checker, rng)) return true;
+  return false;
+}
+
+bool GeometricHanoiMotionPlanner::placeMotion(const HanoiState& state, const Primitive& p) {
+  const HanoiScene& scene = world_.scene();
+  const int disk = *state.held(p.arm);
+  const int level = state.height(p.rod);
   const tg::PlaceOptions options = world_.placeOptions(level);
+  std::mt19937_64 rng(tg::SeedStream::mix({world_.seed(), 0x706cu, queries_++}));
+  // The robot at home among the disks of `state`, the held disk not in the scene; the release
+  // at a rim grasp of any of the scene's pitches and rolls (the pick's, or the taker's after a
+  // hand-over, are chosen at execution).
+  const tg::PlanningContext ctx =
+      tg::PlanningContext::of(world_.simulator().robot(), Eigen::Isometry3d::Identity(),
+                              scene.sceneWith(state), world_.home());
+  const tg::Agent& agent = ctx.agent(armAgent(p.arm));
+  auto checker = ctx.checker();
+  const Eigen::Vector3d centre = scene.diskCentre(p.rod, level);
+  const Eigen::Vector3d from = scene.approachFrom(world_.shoulder(p.arm), centre);
   for (const double pitch : scene.approach_pitches)
     for (const bool flipped : {false, true}) {
       Eigen::Isometry3d release = scene.graspPose(centre, from, disk, pitch, flipped);
@@ -55,6 +65,10 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
   HanoiState scratch = state;  // later primitives see the effects of earlier ones
   for (const Primitive& p : plan) {
     if (!scratch.possible(p)) return 0;
+    if (p.kind == PrimitiveKind::kHandOver) {  // in the air: always
+      scratch.apply(p);
+      continue;
+    }
     // Asked once per configuration and primitive: TMP-IDAN asks for a move's primitives when it
     // selects the move, and again for each when its arc comes.
     const std::string key = scratch.key() + '|' + toString(p);
@@ -63,8 +77,10 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
       const int arm = static_cast<int>(p.arm);
       const ScopedTimer timer(seconds_[static_cast<std::size_t>(arm)]);
       ++attempts_[static_cast<std::size_t>(arm)];
-      known = answers_.emplace(key, hasMotion(scratch, p)).first;
-      if (!known->second) ++failures_[std::string(toString(p.kind)) + "_no_motion"];
+      const bool motion =
+          p.kind == PrimitiveKind::kPick ? pickMotion(scratch, p) : placeMotion(scratch, p);
+      known = answers_.emplace(key, motion).first;
+      if (!motion) ++failures_[std::string(toString(p.kind)) + "_no_motion"];
     }
     if (!known->second) {
       obstruction_ = HanoiObstruction{p, scratch};

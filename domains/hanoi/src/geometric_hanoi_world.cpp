@@ -113,6 +113,24 @@ tg::PlaceOptions GeometricHanoiWorld::placeOptions(int level) const {
   return options;
 }
 
+std::vector<Eigen::Isometry3d> GeometricHanoiWorld::placePoses(
+    Arm arm, int rod, int level, const Eigen::Vector3d& tool_in_disk) const {
+  // The disk is symmetric about its axis: turned so that the tool, where it holds the disk,
+  // faces the arm's shoulder, then by a few offsets either way.
+  const Eigen::Vector3d centre = scene_.diskCentre(rod, level);
+  const Eigen::Vector3d from = scene_.approachFrom(shoulder(arm), centre) - centre;
+  const double yaw =
+      std::atan2(from.y(), from.x()) - std::atan2(tool_in_disk.y(), tool_in_disk.x());
+  std::vector<Eigen::Isometry3d> poses;
+  for (const double offset : {0.0, -0.3, 0.3, -0.6, 0.6}) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(yaw + offset, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    pose.translation() = centre;
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
 Eigen::Vector3d GeometricHanoiWorld::handOverPoint() const {
   // Between the arms, nearer the robot than the middle rod, above every rod's top.
   return {0.55, 0.0, scene_.table_height + scene_.rod_height + 0.12};
@@ -206,21 +224,8 @@ tg::ActionStatus GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64&
   const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
   const tg::Agent& agent = ctx.agent(armAgent(p.arm));
   const tg::Body& body = *ctx.scene.findBody(diskName(disk));
-  // The disk is symmetric about its axis: turned so that the tool, where it holds the disk,
-  // faces the arm's shoulder, then by a few offsets either way.
-  const Eigen::Vector3d tool_in_disk =
-      body.pose.inverse() * ctx.toolPose(agent, ctx.state).translation();
-  const Eigen::Vector3d centre = scene_.diskCentre(p.rod, level);
-  const Eigen::Vector3d from = scene_.approachFrom(shoulder(p.arm), centre) - centre;
-  const double yaw =
-      std::atan2(from.y(), from.x()) - std::atan2(tool_in_disk.y(), tool_in_disk.x());
-  std::vector<Eigen::Isometry3d> poses;
-  for (const double offset : {0.0, -0.3, 0.3, -0.6, 0.6}) {
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    pose.linear() = Eigen::AngleAxisd(yaw + offset, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    pose.translation() = centre;
-    poses.push_back(pose);
-  }
+  const std::vector<Eigen::Isometry3d> poses = placePoses(
+      p.arm, p.rod, level, body.pose.inverse() * ctx.toolPose(agent, ctx.state).translation());
   const tg::PlaceOptions options = placeOptions(level);
   tg::ActionResult r = tg::placeAt(*sim_, armAgent(p.arm), poses, options, rng, [&] {
     return tg::SeedStream::mix({seed_, ompl_seeds_++});

@@ -141,11 +141,13 @@ idan::TransitionResult HanoiIdanInterface::execute(const idan::AugmentedGraph& g
   if (plan->empty()) return idan::TransitionResult::executed(kb_.perceive(world_.state()));
   const int candidates = planner_.simulate(*plan, kb_.state());
   if (candidates == 0) {
-    if (const auto obstruction = planner_.lastObstruction()) {
-      const ScopedTimer timer(kb_seconds_);
-      kb_.learn(*obstruction);
-    }
-    return idan::TransitionResult::noMotion();
+    // The selected move was simulated with a motion, so this is a place asked again with the
+    // disk as the simulator holds it: learned, and the next graph selects again (NULL: a
+    // retry graph) from the hand.
+    const ScopedTimer timer(kb_seconds_);
+    if (const auto obstruction = planner_.lastObstruction()) kb_.learn(*obstruction);
+    kb_.deselect();
+    return idan::TransitionResult::allFailed();
   }
   for (const Primitive& p : *plan)
     if (!world_.execute(p)) {

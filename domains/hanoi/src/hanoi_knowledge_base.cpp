@@ -204,7 +204,7 @@ bool HanoiKnowledgeBase::learn(const HanoiObstruction& obstruction) {
 
 void HanoiKnowledgeBase::executionFailed(const HanoiState& before, const Primitive& p) {
   learn({p, before});
-  selected_.reset();
+  deselect();
 }
 
 }  // namespace tamp::domains::hanoi

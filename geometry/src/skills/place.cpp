@@ -34,6 +34,25 @@ bool fingersOpenClear(const PlanningContext& context, const Agent& agent, Collis
   return open_checker.isValid(open);
 }
 
+std::vector<Eigen::Isometry3d> releasePoses(const PlanningContext& context, const Agent& agent,
+                                            const Eigen::Isometry3d& object_to_tool,
+                                            const std::vector<Eigen::Isometry3d>& object_poses,
+                                            const PlaceOptions& options, CollisionChecker& checker,
+                                            std::mt19937_64& rng) {
+  std::vector<Eigen::Isometry3d> tools;
+  for (Eigen::Isometry3d object_pose : object_poses) {
+    object_pose.translation().z() += options.release_height;
+    const Eigen::Isometry3d tool = object_pose * object_to_tool;
+    // Onto given poses (a disk onto the one below it) the opened fingers may come near the
+    // object underneath: they must not touch it, but need no clearance from it.
+    if (options.check_open_fingers &&
+        !fingersOpenClear(context, agent, checker, checker, tool, rng))
+      continue;
+    tools.push_back(tool);
+  }
+  return tools;
+}
+
 std::vector<DescentGoal> descentGoals(const PlanningContext& context, const Agent& agent,
                                       const std::vector<Eigen::Isometry3d>& releases,
                                       const PlaceOptions& options, CollisionChecker& checker,
@@ -189,15 +208,7 @@ ActionResult placeAt(Simulator& sim, const std::string& agent_name,
   req.time_limit = options.motion.time_limit;
   req.deadline = options.motion.deadline;
   auto checker = ctx.checker(options.motion.world());
-  for (Eigen::Isometry3d object_pose : object_poses) {
-    object_pose.translation().z() += options.release_height;
-    const Eigen::Isometry3d tool = object_pose * object_to_tool;
-    // Onto given poses (a disk onto the one below it) the opened fingers may come near the
-    // object underneath: they must not touch it, but need no clearance from it.
-    if (options.check_open_fingers && !fingersOpenClear(ctx, agent, *checker, *checker, tool, rng))
-      continue;
-    req.goal_poses.push_back(tool);
-  }
+  req.goal_poses = releasePoses(ctx, agent, object_to_tool, object_poses, options, *checker, rng);
   return planAndRelease(sim, ctx, agent_name, *checker, req, options, rng, next_seed, fail);
 }
 

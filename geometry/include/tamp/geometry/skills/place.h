@@ -57,6 +57,16 @@ bool fingersOpenClear(const PlanningContext& context, const Agent& agent, Collis
                       CollisionChecker& open_checker, const Eigen::Isometry3d& tool_pose,
                       std::mt19937_64& rng);
 
+/// The release tool poses of a place that puts the object held at `object_to_tool` (the tool's
+/// pose in the object's frame) at one of `object_poses`, raised by
+/// options.release_height; with options.check_open_fingers only those whose opened fingers are
+/// clear in `checker` (fingersOpenClear). placeAt's goals before its descent.
+std::vector<Eigen::Isometry3d> releasePoses(const PlanningContext& context, const Agent& agent,
+                                            const Eigen::Isometry3d& object_to_tool,
+                                            const std::vector<Eigen::Isometry3d>& object_poses,
+                                            const PlaceOptions& options, CollisionChecker& checker,
+                                            std::mt19937_64& rng);
+
 /// A goal of a place with a descent: the agent's joints straight above a release configuration
 /// and the way down to it (the rise reversed, the release configuration last, all variables).
 struct DescentGoal {

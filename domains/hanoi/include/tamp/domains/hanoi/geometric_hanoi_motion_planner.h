@@ -7,8 +7,9 @@
 // - pick: a rim grasp of the disk at its level with a collision-free IK solution, a pre-grasp in
 //   the grasp's IK branch and a straight lift in it until the disk clears the rod's top
 //   (geometry's pickGoal, the pick skill's own test);
-// - place: a release at a rim grasp of the disk at its level (the pick's pitches and rolls) with
-//   an IK branch that rises straight over the rod's top to a valid configuration (geometry's
+// - place: a release at a rim grasp of the disk at its level (any of the scene's pitches and
+//   rolls: the pick's, or the taker's after a hand-over, are chosen at execution) with an IK
+//   branch that rises straight over the rod's top to a valid configuration (geometry's
 //   descentGoals, the place skill's own goals);
 // - hand-over (in the air): always.
 // Each (configuration, primitive) is asked once and counted once. The free motions themselves
@@ -40,15 +41,18 @@ class GeometricHanoiMotionPlanner final : public HanoiMotionPlanner {
   const std::map<std::string, std::size_t>& failureCounts() const { return failures_; }
 
  private:
-  bool hasMotion(const HanoiState& state, const Primitive& p);
+  /// The pick's query (header).
+  bool pickMotion(const HanoiState& state, const Primitive& p);
+  /// The place's query (header).
+  bool placeMotion(const HanoiState& state, const Primitive& p);
 
   const GeometricHanoiWorld& world_;
   std::array<std::size_t, 2> attempts_{};
   std::array<double, 2> seconds_{};
   std::optional<HanoiObstruction> obstruction_;
   std::uint64_t queries_ = 0;
-  std::unordered_map<std::string, bool> answers_;
-  std::map<std::string, std::size_t> failures_;  ///< configuration key + primitive -> motion
+  std::unordered_map<std::string, bool> answers_;  ///< configuration + primitive -> motion
+  std::map<std::string, std::size_t> failures_;    ///< queries without motion by kind
 };
 
 }  // namespace tamp::domains::hanoi

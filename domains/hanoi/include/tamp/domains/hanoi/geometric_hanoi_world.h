@@ -103,6 +103,11 @@ class GeometricHanoiWorld final : public HanoiWorld {
   geometry::PickOptions pickOptions(int level) const;
   /// The place skill's options onto `level`: the straight descent from over the rod's top.
   geometry::PlaceOptions placeOptions(int level) const;
+  /// The poses a place of `arm` puts a disk at on `rod` at `level`, held with the tool at
+  /// `tool_in_disk` (disk frame): centred on the rod, turned about its axis so that the tool
+  /// comes from the arm's shoulder, and by a few offsets either way.
+  std::vector<Eigen::Isometry3d> placePoses(Arm arm, int rod, int level,
+                                            const Eigen::Vector3d& tool_in_disk) const;
 
  private:
   ArmMotionFigures& figures(Arm arm) { return figures_[static_cast<int>(arm)]; }

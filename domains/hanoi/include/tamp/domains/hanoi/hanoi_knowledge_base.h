@@ -72,6 +72,7 @@ class HanoiKnowledgeBase {
   /// The move the live graph selected (select_move_ij) and its plan; cleared when it is placed
   /// or an execution failed.
   void select(const MovePlan& plan) { selected_ = plan; }
+  void deselect() { selected_.reset(); }
   const std::optional<MovePlan>& selected() const { return selected_; }
 
   /// Whether `arm`'s approach to `rod` is blocked now: to pick the rod's top disk when both hands
