@@ -36,6 +36,9 @@ TEST(HanoiLearning, AFailedPickMakesTheOtherArmPickAndHandOver) {
 
   const Primitive pick{PrimitiveKind::kPick, Arm::kRight, 1};
   kb.executionFailed(s, pick);
+  EXPECT_FALSE(kb.knownInfeasible(s, pick));  // once may be chance: the same plan again
+  EXPECT_EQ(kb.planFor(kRod2ToRod3), direct);
+  kb.executionFailed(s, pick);
   EXPECT_TRUE(kb.knownInfeasible(s, pick));
   EXPECT_EQ(kb.obstructionsLearned(), 1u);
   const auto other = kb.planFor(kRod2ToRod3);
@@ -90,7 +93,7 @@ TEST(HanoiLearning, AMoveWhosePlaceFailedGoesOnFromTheHand) {
   kb.perceive(s);
   // The left arm's place on rod 2 failed: the disk is still in its hand.
   const Primitive place{PrimitiveKind::kPlace, Arm::kLeft, 1};
-  kb.executionFailed(s, place);
+  for (int i = 0; i < HanoiKnowledgeBase::kExecutionTries; ++i) kb.executionFailed(s, place);
   kb.perceive(s);
   EXPECT_FALSE(kb.selected());  // the next graph selects again
   EXPECT_TRUE(kb.blockedNow(Arm::kLeft, 1));

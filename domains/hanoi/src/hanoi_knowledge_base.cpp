@@ -203,7 +203,8 @@ bool HanoiKnowledgeBase::learn(const HanoiObstruction& obstruction) {
 }
 
 void HanoiKnowledgeBase::executionFailed(const HanoiState& before, const Primitive& p) {
-  learn({p, before});
+  // The world's IK samples and OMPL seeds differ at each execution: one failure may be chance.
+  if (++failed_executions_[infeasibilityKey(before, p)] >= kExecutionTries) learn({p, before});
   deselect();
 }
 

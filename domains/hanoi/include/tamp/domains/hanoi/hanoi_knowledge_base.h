@@ -9,11 +9,12 @@
 // perception is exact.
 //
 // What the motion level finds is learned here, for both loops alike: a primitive without motion
-// in a configuration (an in-the-loop query that found none, or an execution that failed) is
-// known infeasible there from then on. The best arm of a move, the move costs and the PDDL
-// problem's `(blocked ?a ?r)` all leave it out, so the next graph or the next plan takes the
-// other arm, a hand-over or another move. A failed place or hand-over leaves the disk in a hand:
-// the move of that disk from the rod it came from goes on from there (MovePlan::picked).
+// in a configuration (an in-the-loop query that found none, or an execution that failed there
+// kExecutionTries times) is known infeasible there from then on. The best arm of a move, the move
+// costs and the PDDL problem's `(blocked ?a ?r)` all leave it out, so the next graph or the next
+// plan takes the other arm, a hand-over or another move. A failed place or hand-over leaves the
+// disk in a hand: the move of that disk from the rod it came from goes on from there
+// (MovePlan::picked).
 
 #include <array>
 #include <cstdint>
@@ -85,8 +86,10 @@ class HanoiKnowledgeBase {
   /// True when planning again can give something else: it is news, or the problem written from
   /// the KB now says it (a PDDL plan that came back to a known obstruction); false otherwise.
   bool learn(const HanoiObstruction& obstruction);
-  /// An execution of `p` from `before` failed: learned as an obstruction, and the move selected
-  /// is dropped (the next graph selects again, from what perception reads).
+  /// An execution of `p` from `before` failed: the move selected is dropped (the next graph
+  /// selects again, from what perception reads), and after kExecutionTries such failures in
+  /// that configuration `p` is learned as an obstruction there.
+  static constexpr int kExecutionTries = 2;
   void executionFailed(const HanoiState& before, const Primitive& p);
   /// Whether `p` is known to have no motion in `state` (learned, not derived).
   bool knownInfeasible(const HanoiState& state, const Primitive& p) const;
@@ -116,6 +119,7 @@ class HanoiKnowledgeBase {
   std::unordered_map<std::string, std::uint64_t> visits_;     // configuration key -> times seen
   int held_from_ = 0;                           ///< the rod the held disk was picked from
   std::unordered_set<std::string> infeasible_;  ///< learned: configuration key + primitive
+  std::unordered_map<std::string, int> failed_executions_;  ///< the same keys -> failures
   std::size_t learned_ = 0;
 };
 
