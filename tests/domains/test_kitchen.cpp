@@ -11,11 +11,16 @@
 #include <vector>
 
 #include "kitchen_meal_checker.h"
+#include "tamp/domains/kitchen/kitchen_idan_interface.h"
+#include "tamp/domains/kitchen/kitchen_knowledge_base.h"
 #include "tamp/domains/kitchen/kitchen_layout.h"
 #include "tamp/domains/kitchen/kitchen_problem_writer.h"
 #include "tamp/domains/kitchen/kitchen_runs.h"
 #include "tamp/domains/pddl_problem.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/tmp_idan_loop.h"
 #include "tamp/pddl/parser.h"
+#include "tamp/pddl/pddl_tamp_loop.h"
 #include "tamp/pddl/solve.h"
 
 namespace tamp::domains::kitchen {
@@ -211,6 +216,70 @@ TEST(KitchenPddl, TheWrittenProblemIsTheRunsAndItsPlansValidate) {
     ASSERT_EQ(r.status, pddl::SearchStatus::kSolved) << config.search;
     EXPECT_TRUE(r.planValidated()) << config.search;
   }
+}
+
+// The symbolic world, except that the first place of `item` on `target` fails and leaves the
+// item in the hand, as a geometric place that finds no motion does.
+class PlaceFailsOnceWorld final : public KitchenWorld {
+ public:
+  PlaceFailsOnceWorld(const KitchenLayout& layout, Item item, Place target)
+      : truth_(layout, layout.initialState()), item_(item), target_(target) {}
+  bool execute(const Primitive& p) override {
+    if (!failed_ && p.kind == PrimitiveKind::kPlace && p.item == item_ && p.place == target_) {
+      failed_ = true;
+      return false;
+    }
+    if (p.kind == PrimitiveKind::kPlace && p.item == item_ && p.place == target_) ++placed_;
+    return truth_.execute(p);
+  }
+  const KitchenState& state() const override { return truth_.state(); }
+  std::size_t executions() const override { return truth_.executions() + (failed_ ? 1 : 0); }
+  std::size_t failures() const override { return failed_ ? 1 : 0; }
+  const KitchenExecutionCounts& counts() const override { return truth_.counts(); }
+  int placed() const { return placed_; }
+
+ private:
+  SymbolicKitchenWorld truth_;
+  Item item_;
+  Place target_;
+  bool failed_ = false;
+  int placed_ = 0;
+};
+
+const Item kRadish2{ItemKind::kRadish, 1};
+const Place kRadish2Home{PlaceKind::kRadishHome, 1};
+
+TEST(KitchenRecovery, TmpIdanPutsBackARadishWhosePlaceFailedFromTheHand) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  PlaceFailsOnceWorld world(layout, kRadish2, kRadish2Home);
+  KitchenKnowledgeBase kb(layout, world.state());
+  SymbolicKitchenMotionPlanner motion(layout);
+  KitchenIdanInterface tmp(world, kb, motion);
+  idan::TaskPlanner planner(idan::loadGraphSpec(defaultKitchenGraphSpec()), {100});
+  const idan::TmpIdanResult r = idan::runTmpIdan(planner, tmp, 30.0);
+  ASSERT_EQ(r.status, idan::NetworkStatus::kSolved);
+  EXPECT_EQ(world.failures(), 1u);
+  EXPECT_EQ(world.placed(), 1) << "put back from the hand, once";
+  EXPECT_EQ(r.depth, 3u) << "the two servings and the graph grown after the failure";
+  EXPECT_TRUE(world.state().tableSet());
+  EXPECT_TRUE(world.state().consistent());
+}
+
+TEST(KitchenRecovery, ThePddlLoopPutsBackARadishWhosePlaceFailed) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  PlaceFailsOnceWorld world(layout, kRadish2, kRadish2Home);
+  KitchenKnowledgeBase kb(layout, world.state());
+  SymbolicKitchenMotionPlanner motion(layout);
+  KitchenProblemWriter writer(kb);
+  KitchenActionBinding binding(world.state());
+  pddl::PddlTampConfig loop;
+  loop.solve = parsePddlPlannerName("gbfs-ff")->solveConfig();
+  const pddl::PddlTampResult r =
+      pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop);
+  ASSERT_EQ(r.status, pddl::PddlTampStatus::kSolved);
+  EXPECT_EQ(world.failures(), 1u);
+  EXPECT_GE(r.plans, 2u) << "replanned after the failure";
+  EXPECT_TRUE(world.state().tableSet());
 }
 
 TEST(KitchenRuns, RecordsTheKitchensFields) {

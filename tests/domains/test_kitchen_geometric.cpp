@@ -10,6 +10,7 @@
 #include "kitchen_meal_checker.h"
 #include "tamp/domains/kitchen/geometric_kitchen_scene.h"
 #include "tamp/domains/kitchen/geometric_kitchen_world.h"
+#include "tamp/domains/kitchen/kitchen_knowledge_base.h"
 #include "tamp/domains/kitchen/kitchen_runs.h"
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/planning_context.h"
@@ -56,6 +57,81 @@ TEST(GeometricKitchenScene, EveryPlaceIsWithinReachOfTheArmsTheLayoutAllows) {
   // Only the paper's problem has a scene.
   EXPECT_THROW(GeometricKitchenScene::paper(KitchenLayout::generate(3, 3, 1)),
                std::invalid_argument);
+}
+
+Primitive primitive(PrimitiveKind kind, Arm arm = Arm::kRight, Item item = {}, Place place = {},
+                    Area area = Area::kStart) {
+  Primitive p;
+  p.kind = kind;
+  p.arm = arm;
+  p.item = item;
+  p.place = place;
+  p.area = area;
+  return p;
+}
+
+const Item kCabbage2{ItemKind::kCabbage, 1}, kRadish2{ItemKind::kRadish, 1};
+const Place kStaging{PlaceKind::kStaging, 0}, kAside2{PlaceKind::kAside, 1};
+
+TEST(GeometricKitchenWorld, ARadishPutBackLeavesTheStagedCabbageWhereItStands) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  const GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  // The working table part of the second serving, the right arm throughout (the knowledge base's
+  // best arm for every item here), on a few seeds: the radish goes back to its initial pose
+  // beside the staged cabbage.
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    KitchenMotionFigures figures{};
+    GeometricKitchenWorld world(g, layout.initialState(), seed, figures);
+    const Primitive steps[] = {
+        primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, Area::kWorkingTable),
+        primitive(PrimitiveKind::kPick, Arm::kRight, kRadish2),
+        primitive(PrimitiveKind::kPlace, Arm::kRight, kRadish2, kAside2),
+        primitive(PrimitiveKind::kPick, Arm::kRight, kCabbage2),
+        primitive(PrimitiveKind::kPlace, Arm::kRight, kCabbage2, kStaging),
+        primitive(PrimitiveKind::kPick, Arm::kRight, kRadish2),
+        primitive(PrimitiveKind::kPlace, Arm::kRight, kRadish2, {PlaceKind::kRadishHome, 1})};
+    const auto cabbagePose = [&] {
+      for (const tg::ObjectState& o : world.simulator().objectStates())
+        if (o.name == GeometricKitchenScene::bodyName(kCabbage2)) return o.pose;
+      return Eigen::Isometry3d::Identity();
+    };
+    Eigen::Isometry3d staged = Eigen::Isometry3d::Identity();
+    for (const Primitive& p : steps) {
+      ASSERT_TRUE(world.execute(p)) << "seed " << seed << ": " << toString(p);
+      EXPECT_TRUE(world.misplaced().empty())
+          << "seed " << seed << ", after " << toString(p) << ": " << world.misplaced().front();
+      if (p.item == kCabbage2 && p.kind == PrimitiveKind::kPlace) staged = cabbagePose();
+    }
+    EXPECT_EQ(world.state().placeOf(kCabbage2), kStaging);
+    // Not pushed (5 mm), not tilted.
+    const Eigen::Isometry3d now = cabbagePose();
+    EXPECT_LE((now.translation() - staged.translation()).norm(), 0.005) << "seed " << seed;
+    EXPECT_GT(now.linear()(2, 2), 0.99) << "seed " << seed;
+    EXPECT_LE(world.distanceFrom(kRadish2, {PlaceKind::kRadishHome, 1}), kRadishTolerance);
+  }
+}
+
+TEST(GeometricKitchenWorld, AnItemStandingOnAnotherPlaceIsPerceivedThere) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  // Radish 2 stands on its aside pose where the state has it at its initial pose, as if knocked
+  // there.
+  for (tg::Body& b : g.scene.movable)
+    if (b.name == GeometricKitchenScene::bodyName(kRadish2))
+      b.pose.translation() = g.placePoint(kAside2) + Eigen::Vector3d(0, 0, g.block_height / 2);
+  KitchenMotionFigures figures{};
+  GeometricKitchenWorld world(g, layout.initialState(), 1, figures);
+  EXPECT_EQ(world.state().placeOf(kRadish2), kAside2);
+  EXPECT_TRUE(world.state().consistent());
+  EXPECT_TRUE(world.misplaced().empty());
+  // What the knowledge base perceives: cabbage 2 is free, cabbage 1 still behind its radish.
+  KitchenKnowledgeBase kb(layout, world.state());
+  EXPECT_FALSE(kb.obstructingRadish(1).has_value());
+  EXPECT_EQ(kb.obstructingRadish(0), 0);
+  // It stays perceived there after an execution.
+  ASSERT_TRUE(
+      world.execute(primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, Area::kWorkingTable)));
+  EXPECT_EQ(world.state().placeOf(kRadish2), kAside2);
 }
 
 // Checks after every execution that the simulator has every item where the state has it, and

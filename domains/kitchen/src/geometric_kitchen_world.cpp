@@ -27,6 +27,34 @@ Agent agentOfArm(Arm arm) {
 // circle: where the place skill may set it down.
 constexpr double kPlaceSlack = 0.015;
 
+// IK draws of the in-the-loop query for a pick.
+constexpr int kQueryDraws = 3;
+
+// The turns about the vertical (rad) a place tries, from the one that brings the hand in along
+// the torso's bearing to the place, as the straight-on grasps come.
+constexpr double kPlaceYaws[] = {0.0, -0.35, 0.35, -0.7, 0.7};
+
+// The place skill's yaws turn the held item (and the hand) from how the arm carries it now, at
+// home turned out to its side: relative to that, the hand would come in from any side, the right
+// arm reaching across the table from the left and its retreat sweeping the hand back through
+// what stands there (a radish put back toppled the staged cabbage). These bring the hand in
+// along the torso's bearing to `point`, within kPlaceYaws of it, so that it backs off toward the
+// robot.
+std::vector<double> yawsFromTheTorso(const tg::Simulator& sim, const std::string& agent_name,
+                                     const Eigen::Vector3d& point) {
+  const tg::PlanningContext ctx = tg::PlanningContext::observe(sim);
+  const tg::Agent& agent = ctx.agent(agent_name);
+  const Eigen::Vector3d approach =
+      ctx.toolPose(agent, ctx.state).linear() * agent.spec.gripper->approach_axis;
+  const Eigen::Vector3d torso = ctx.chainBase(agent).translation();
+  const double turn = std::remainder(std::atan2(point.y() - torso.y(), point.x() - torso.x()) -
+                                         std::atan2(approach.y(), approach.x()),
+                                     2 * M_PI);
+  std::vector<double> yaws;
+  for (double y : kPlaceYaws) yaws.push_back(turn + y);
+  return yaws;
+}
+
 }  // namespace
 
 const char* agentName(Arm arm) {
@@ -47,6 +75,7 @@ GeometricKitchenWorld::GeometricKitchenWorld(const GeometricKitchenScene& scene,
   motion_.time_limit = options.time_limit;
   motion_.deadline = options.deadline;
   sim_->settle();
+  perceive();
 }
 
 GeometricKitchenWorld::~GeometricKitchenWorld() = default;
@@ -121,6 +150,7 @@ bool GeometricKitchenWorld::place(Arm arm, const Place& target) {
   // staged cabbage): the clearance a cluttered table asks of the opened fingers would refuse
   // them. Contact is still refused, and the check after every execution sees a knocked block.
   o.finger_clearance = 0.0;
+  o.yaws = yawsFromTheTorso(*sim_, agentName(arm), region.pose.translation());
   const tg::ActionResult r =
       tg::place(*sim_, agentName(arm), region, o, rng_, [this] { return nextSeed(); });
   count(arm, r);
@@ -162,6 +192,7 @@ bool GeometricKitchenWorld::execute(const Primitive& p) {
   } else {
     ++failures_;
   }
+  perceive();
   if (!misplaced().empty()) ++misplaced_after_;
   return ok;
 }
@@ -174,27 +205,54 @@ double GeometricKitchenWorld::distanceFrom(const Item& item, const Place& target
   return std::numeric_limits<double>::infinity();
 }
 
+std::optional<Item> GeometricKitchenWorld::itemNamed(const std::string& name) const {
+  for (ItemKind kind : {ItemKind::kCabbage, ItemKind::kRadish, ItemKind::kGlass})
+    for (int i = 0; i < state_.count(kind); ++i)
+      if (GeometricKitchenScene::bodyName({kind, i}) == name) return Item{kind, i};
+  return std::nullopt;
+}
+
+bool GeometricKitchenWorld::standsOn(const tg::ObjectState& o, const Place& place) const {
+  const Eigen::Vector3d bottom =
+      o.pose.translation() - Eigen::Vector3d(0, 0, scene_.block_height / 2);
+  return o.location == tg::ObjectLocation::OnFixedBody &&
+         (bottom - scene_.placePoint(place)).norm() <= options_.tolerance;
+}
+
+void GeometricKitchenWorld::perceive() {
+  const auto served = [](const Place& p) {
+    return p.kind == PlaceKind::kPlate || p.kind == PlaceKind::kCup;
+  };
+  // The free place, other than a plate or cup (served is final), that takes `item` and that the
+  // simulator has it standing on.
+  const auto seenOn = [&](const tg::ObjectState& o, const Item& item) -> std::optional<Place> {
+    for (int k = 0; k < kPlaceKinds; ++k)
+      for (int i = 0; i < state_.places(static_cast<PlaceKind>(k)); ++i) {
+        const Place place{static_cast<PlaceKind>(k), i};
+        if (!served(place) && !state_.occupant(place) && state_.accepts(place, item) &&
+            standsOn(o, place))
+          return place;
+      }
+    return std::nullopt;
+  };
+  for (const tg::ObjectState& o : sim_->objectStates()) {
+    const auto item = itemNamed(o.name);
+    const auto at = item ? state_.placeOf(*item) : std::nullopt;
+    if (!at || served(*at) || standsOn(o, *at)) continue;
+    if (const auto place = seenOn(o, *item)) state_.relocate(*item, *place);
+  }
+}
+
 std::vector<std::string> GeometricKitchenWorld::misplaced() const {
   std::vector<std::string> out;
   for (const tg::ObjectState& o : sim_->objectStates()) {
-    bool found = false;
-    for (ItemKind kind : {ItemKind::kCabbage, ItemKind::kRadish, ItemKind::kGlass})
-      for (int i = 0; i < state_.count(kind) && !found; ++i) {
-        const Item item{kind, i};
-        if (GeometricKitchenScene::bodyName(item) != o.name) continue;
-        found = true;
-        bool right = false;
-        if (const auto arm = state_.holder(item)) {
-          right = o.location == tg::ObjectLocation::InGripper && o.support == agentName(*arm);
-        } else if (const auto on = state_.placeOf(item)) {
-          const Eigen::Vector3d bottom =
-              o.pose.translation() - Eigen::Vector3d(0, 0, scene_.block_height / 2);
-          right = o.location == tg::ObjectLocation::OnFixedBody &&
-                  (bottom - scene_.placePoint(*on)).norm() <= options_.tolerance;
-        }
-        if (!right) out.push_back(o.name);
-      }
-    if (!found) out.push_back(o.name);
+    const auto item = itemNamed(o.name);
+    bool right = false;
+    if (const auto arm = item ? state_.holder(*item) : std::nullopt)
+      right = o.location == tg::ObjectLocation::InGripper && o.support == agentName(*arm);
+    else if (const auto on = item ? state_.placeOf(*item) : std::nullopt)
+      right = standsOn(o, *on);
+    if (!right) out.push_back(o.name);
   }
   return out;
 }
@@ -223,19 +281,24 @@ bool GeometricKitchenMotionPlanner::query(const Primitive& p) {
   }
   if (p.kind != PrimitiveKind::kPick) return true;  // a place is planned when executed
   const ScopedTimer timer(f.seconds);
-  ++f.attempts;
   tg::PlanningContext ctx = tg::PlanningContext::observe(sim);
   const tg::Agent& arm = ctx.agent(agentName(p.arm));
   const std::string name = GeometricKitchenScene::bodyName(p.item);
   const tg::Body* body = ctx.scene.findBody(name);
   if (!body || !arm.spec.gripper) return false;
   ctx.robot->setGripperOpening(arm, arm.spec.gripper->max_opening, ctx.state);
-  std::mt19937_64 rng(key);
   auto free_checker = ctx.checker({.without = name});
   auto full_checker = ctx.checker();
-  for (const tg::Grasp& grasp : tg::sideGrasps(ctx, *body, arm, rng, g.grasp, free_checker.get())) {
-    Eigen::VectorXd at = tg::withJoints(arm, ctx.state, grasp.joints);
-    if (tg::straightPreGrasp(ctx, arm, grasp, at, *full_checker, rng)) return true;
+  // IK draws its restarts at random: as a motion gets several OMPL attempts, the query gets
+  // several draws (one attempt each) before it calls the pick impossible.
+  for (int draw = 0; draw < kQueryDraws; ++draw) {
+    ++f.attempts;
+    std::mt19937_64 rng(tg::SeedStream::mix({key, static_cast<std::uint64_t>(draw)}));
+    for (const tg::Grasp& grasp :
+         tg::sideGrasps(ctx, *body, arm, rng, g.grasp, free_checker.get())) {
+      Eigen::VectorXd at = tg::withJoints(arm, ctx.state, grasp.joints);
+      if (tg::straightPreGrasp(ctx, arm, grasp, at, *full_checker, rng)) return true;
+    }
   }
   return false;
 }

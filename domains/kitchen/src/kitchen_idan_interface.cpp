@@ -59,8 +59,10 @@ class PlanBuilder {
     }
     return true;
   }
-  /// Picks `item` with the best arm (navigating to its area first).
+  /// Picks `item` with the best arm (navigating to its area first); nothing to do when a hand
+  /// holds it already (a place that failed left it there).
   bool take(Item item) {
+    if (holds(item)) return true;
     const auto at = placeOf(item);
     if (!at) return false;
     go(areaOf(at->kind));
@@ -87,6 +89,7 @@ class PlanBuilder {
     return true;
   }
   Prims done() { return std::move(plan_); }
+  bool holds(const Item& item) const { return held_[0] == item || held_[1] == item; }
 
  private:
   std::optional<Place> placeOf(const Item& item) const {
@@ -128,24 +131,36 @@ std::optional<std::vector<Primitive>> KitchenIdanInterface::ground(const idan::H
     if (!ok) return std::nullopt;
     return b.done();
   };
-  // The radish in front of the serving's cabbage, when it stands aside now (moved for it).
+  // The radish in front of the serving's cabbage, when it stands aside now (moved for it) or is
+  // still in a hand (putting it aside or back failed): it is to be put back.
   const auto aside = [&]() -> std::optional<int> {
     const auto radish = kb_.layout().radishInFront(s->cabbage);
     if (!radish) return std::nullopt;
-    if (state.placeOf({ItemKind::kRadish, *radish}) != Place{PlaceKind::kAside, *radish})
+    const Item r{ItemKind::kRadish, *radish};
+    if (state.placeOf(r) != Place{PlaceKind::kAside, *radish} && !state.holder(r))
       return std::nullopt;
     return radish;
   };
-  if (name == "nothing_blocks") return result(!kb_.obstructingRadish(s->cabbage));
+  // A graph grown after a failed execution finds the cabbage picked or staged already, or its
+  // radish aside (then its sub-sequence is taken up: moved aside already, to be put back).
+  const Place staging{PlaceKind::kStaging, 0};
+  const bool cabbage_taken = state.holder(cabbage) || state.placeOf(cabbage) == staging;
+  // The radish that obstructs the cabbage now: at its initial pose, the cabbage at its own.
+  const auto blocking = [&]() -> std::optional<int> {
+    if (state.placeOf(cabbage) != Place{PlaceKind::kCabbageHome, s->cabbage}) return std::nullopt;
+    return kb_.obstructingRadish(s->cabbage);
+  };
+  if (name == "nothing_blocks") return result(!blocking() && !aside());
   if (name == "move_radish_aside") {
-    const auto radish = kb_.obstructingRadish(s->cabbage);
-    if (!radish) return std::nullopt;
-    const Item r{ItemKind::kRadish, *radish};
-    return result(b.take(r) && b.put(r, {PlaceKind::kAside, *radish}));
+    const int radish = blocking().value_or(-1);
+    if (radish < 0) return result(aside().has_value());
+    const Item r{ItemKind::kRadish, radish};
+    return result(b.take(r) && b.put(r, {PlaceKind::kAside, radish}));
   }
   if (name == "radish_moved") return result(aside().has_value());
-  if (name == "pick_cabbage") return result(b.take(cabbage));
-  if (name == "stage_cabbage") return result(b.put(cabbage, {PlaceKind::kStaging, 0}));
+  if (name == "pick_cabbage") return result(cabbage_taken || b.take(cabbage));
+  if (name == "stage_cabbage")
+    return result(state.placeOf(cabbage) == staging || b.put(cabbage, staging));
   if (name == "put_radish_back") {
     const auto radish = aside();
     if (!radish) return std::nullopt;

@@ -290,6 +290,21 @@ void KitchenState::apply(const Primitive& p) {
   clock_ += took;
 }
 
+void KitchenState::relocate(const Item& item, const Place& place) {
+  const auto at = placeOf(item);
+  const auto served = [](const Place& p) {
+    return p.kind == PlaceKind::kPlate || p.kind == PlaceKind::kCup;
+  };
+  if (!at || served(*at) || served(place) || place.index < 0 || place.index >= places(place.kind) ||
+      occupant(place) || !accepts(place, item))
+    throw std::logic_error("kitchen: " + toString(item) + " cannot be seen on " + toString(place));
+  if (at->kind == PlaceKind::kRadishHome) --radishes_home_;
+  if (place.kind == PlaceKind::kRadishHome) ++radishes_home_;
+  occupant_[slot(*at)].reset();
+  place_of_[slot(item)] = place;
+  occupant_[slot(place)] = item;
+}
+
 int KitchenState::platesSet() const {
   int set = 0;
   for (int i = 0; i < diners_; ++i)

@@ -41,10 +41,13 @@ struct GeometricKitchenScene {
   /// blocks grasped at their middle put the wrist into the table beyond 0.5 m), short enough
   /// not to topple when a finger brushes it (15 cm ones did).
   double block_height = 0.12;
-  /// The grasps' side grasp options: 1.5 cm above an item's middle.
+  /// The grasps' side grasp options: 1.5 cm above an item's middle, the fingers opened 2 cm
+  /// wider than the item (the default 1 cm left 5 mm a side, less than the straight approach
+  /// may stray, and a finger toppled the staged cabbage as the right arm came in).
   geometry::GraspOptions grasp = [] {
     geometry::GraspOptions o;
     o.height = 0.015;
+    o.clearance = 0.02;
     return o;
   }();
 

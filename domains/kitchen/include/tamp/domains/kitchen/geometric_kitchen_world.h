@@ -11,11 +11,18 @@
 // settles), then the retreat skill back home. Wash, cook and wait change the symbolic state
 // only. Each OMPL attempt counts, with its time, for its agent (right arm, left arm, base).
 //
-// After every execution the simulator is compared with the symbolic state (misplaced()): each
-// item in the hand the state says, or on a fixed body within `tolerance` of its place's point.
+// Perception: when the world starts and after every execution, the state is read back from the
+// simulator: an item standing (within `tolerance`) on another free place that takes it than the
+// one the state has it on is on that place now (a radish knocked onto its aside pose is no longer
+// in front of its cabbage). Plates and cups are final. An item on no place (knocked between two,
+// toppled, fallen) keeps the place the state had: the skills act on where the simulator has it,
+// so one still upright is picked where it stands. Then the simulator is compared with the state
+// (misplaced()): each item in the hand the state says, or on a fixed body within `tolerance` of
+// its place's point.
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -68,6 +75,11 @@ class GeometricKitchenWorld final : public KitchenWorld {
   bool place(Arm arm, const Place& target);
   /// Plans the arm back to its home posture (with what it holds); false when no attempt solved.
   bool goHome(Arm arm);
+  /// Reads back from the simulator where the items stand (class comment).
+  void perceive();
+  std::optional<Item> itemNamed(const std::string& body) const;
+  /// Whether the simulator's `o` stands on `place` (its bottom within the tolerance).
+  bool standsOn(const geometry::ObjectState& o, const Place& place) const;
   void count(Arm arm, const geometry::ActionResult& r);
   std::uint64_t nextSeed() { return seeds_(); }
 

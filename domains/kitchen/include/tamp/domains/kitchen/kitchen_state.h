@@ -112,6 +112,13 @@ class KitchenState {
   bool possible(const Primitive& p) const;
   /// Executes `p`, advancing the clock; requires possible(p).
   void apply(const Primitive& p);
+  /// Whether `item` may stand on `place` (which place takes which item, what a plate or cup
+  /// asks of it); the place may be taken.
+  bool accepts(const Place& place, const Item& item) const;
+  /// Perception's correction: `item`, on a place of the working table, dishwasher or meal table,
+  /// is seen on `place` (free, one that takes it) instead; no primitive, no time. Plates and
+  /// cups are final: nothing moves onto or off them so. Throws std::logic_error otherwise.
+  void relocate(const Item& item, const Place& place);
   /// The simulated seconds `p` takes from now.
   double duration(const Primitive& p) const;
 
@@ -125,7 +132,6 @@ class KitchenState {
   int platesSet() const;
 
  private:
-  bool accepts(const Place& place, const Item& item) const;
   std::size_t slot(const Item& item) const;
   std::size_t slot(const Place& place) const;
 
