@@ -99,8 +99,8 @@ class GeometricKitchenWorld final : public KitchenWorld {
 /// the task's rules and the layout (a cabbage behind its radish has no motion) in order, and the
 /// first geometric one is queried in the simulator's scene now: a navigation's base path is
 /// planned (OMPL, SE(2)); a pick from the base pose it starts at needs a collision-free side grasp
-/// with a straight pre-grasp (the pick skill's goals; IK, up to 3 draws, one attempt of the arm each).
-/// Arm paths and places are planned when executed. One candidate per plan that passes.
+/// with a straight pre-grasp (the pick skill's goals; IK, up to 3 draws, one attempt of the arm
+/// each). Arm paths and places are planned when executed. One candidate per plan that passes.
 class GeometricKitchenMotionPlanner final : public KitchenMotionPlanner {
  public:
   GeometricKitchenMotionPlanner(const KitchenLayout& layout, const GeometricKitchenWorld& world,
