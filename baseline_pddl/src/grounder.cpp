@@ -5,6 +5,7 @@
 #include <map>
 #include <memory_resource>
 #include <new>
+#include <span>
 #include <unordered_map>
 
 #include "tamp/common/memory_usage.h"
@@ -33,6 +34,29 @@ struct LimitReached {
   GroundingStatus status;
 };
 
+/// One schema's bindings, `width` parameters each, in one array: the fixpoint finds them again
+/// on every pass, and one array keeps its capacity where a vector per binding would take new
+/// memory from the arena each time.
+struct BindingList {
+  explicit BindingList(std::size_t parameters, std::pmr::memory_resource* arena)
+      : width(parameters), values(arena) {}
+  void clear() {
+    count = 0;
+    values.clear();
+  }
+  void add(const int* parameters) {
+    values.insert(values.end(), parameters, parameters + width);
+    ++count;
+  }
+  std::span<const int> operator[](std::size_t k) const {
+    return {values.data() + k * width, width};
+  }
+
+  std::size_t width;
+  std::size_t count = 0;
+  std::pmr::vector<int> values;
+};
+
 /// What the grounder builds on the way: the initial and reached facts, their indices, the
 /// bindings found, the atom ids. These are millions of small vectors and hash nodes on a large
 /// problem; they come from one arena and are never destroyed one by one: the arena frees them
@@ -59,7 +83,7 @@ struct Tables {
   Vec<Vec<Vec<Vec<int>>>> by_argument;
   FactMap atom_ids;
   /// bindings[schema]: the parameter bindings the fixpoint found reachable.
-  Vec<Vec<Vec<int>>> bindings;
+  Vec<BindingList> bindings;
 };
 
 class Grounder {
@@ -93,7 +117,8 @@ class Grounder {
     // Naive fixpoint: each pass re-instantiates every schema against the facts reached so far.
     // The last pass (no new fact) enumerates exactly the reachable bindings.
     auto& bindings = tables_.bindings;
-    bindings.resize(domain_.actions.size());
+    for (const ActionSchema& a : domain_.actions)
+      bindings.emplace_back(static_cast<std::size_t>(a.num_parameters), &arena_);
     for (bool changed = true; changed;) {
       changed = false;
       ++stats.relaxed_iterations;
@@ -101,8 +126,8 @@ class Grounder {
         bindings[a].clear();
         checkLimits();
         enumerateBindings(domain_.actions[a], bindings[a]);
-        for (const auto& b : bindings[a])
-          if (applyRelaxed(domain_.actions[a], b)) changed = true;
+        for (std::size_t k = 0; k < bindings[a].count; ++k)
+          if (applyRelaxed(domain_.actions[a], bindings[a][k])) changed = true;
       }
     }
     return build(bindings, stats);
@@ -226,8 +251,7 @@ class Grounder {
     return true;
   }
 
-  void enumerateBindings(const ActionSchema& a,
-                         std::pmr::vector<std::pmr::vector<int>>& out) const {
+  void enumerateBindings(const ActionSchema& a, BindingList& out) const {
     std::vector<const Literal*> positive;
     for (const Literal& l : a.precondition)
       if (!l.is_equality && !l.negated) positive.push_back(&l);
@@ -252,11 +276,10 @@ class Grounder {
   }
 
   void bindFree(const ActionSchema& a, std::vector<int>& binding, int param,
-                std::pmr::vector<std::pmr::vector<int>>& out) const {
+                BindingList& out) const {
     if (param == a.num_parameters) {
       countWork();
-      if (relaxedHolds(a.precondition, binding))
-        out.emplace_back(binding.begin(), binding.begin() + a.num_parameters);
+      if (relaxedHolds(a.precondition, binding)) out.add(binding.data());
       return;
     }
     if (binding[param] >= 0) {
@@ -317,7 +340,7 @@ class Grounder {
     match(0);
   }
 
-  bool applyRelaxed(const ActionSchema& a, const std::pmr::vector<int>& params) {
+  bool applyRelaxed(const ActionSchema& a, std::span<const int> params) {
     bool changed = false;
     std::vector<int> binding(params.begin(), params.end());
     binding.resize(a.variables.size(), -1);
@@ -401,7 +424,8 @@ class Grounder {
     std::vector<Operator> ops;
     for (std::size_t ai = 0; ai < domain_.actions.size(); ++ai) {
       const ActionSchema& a = domain_.actions[ai];
-      for (const auto& params : bindings[ai]) {
+      for (std::size_t i = 0; i < bindings[ai].count; ++i) {
+        const std::span<const int> params = bindings[ai][i];
         countWork();
         Operator op;
         std::vector<int> binding(params.begin(), params.end());
