@@ -108,6 +108,59 @@ TEST(GeometricPush, TheLargeBlockerIsPushedOutOfTheWay) {
   expectAccountedFor(world);
 }
 
+bool samePath(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (!a[i].isApprox(b[i], 1e-12)) return false;
+  return true;
+}
+
+TEST(GeometricPush, FbtExecutesTheCheapestSimulatedPushThenTheNextAfterASlip) {
+  // Workflow 1: the push's free motion is planned once, in the simulation, and what executes is
+  // the cheapest of those plans; when the fingertips slip past the object (nothing moved), the
+  // next execution takes the next plan.
+  const auto g = behindALargeObject();
+  const ClutterInstance& inst = g->instance;
+  const ObjectId big = idOf(inst, "big");
+  const Primitive push{PrimitiveKind::kPush, big, inst.objects[big].closest_arm};
+  FailureModel slips;
+  slips.push = 1.0;
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(*g, slips, 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 3);
+  const int candidates = planner.simulate({push}, world.state());
+  ASSERT_GE(candidates, 2);
+  const std::vector<tg::PlannedPush> offered = world.offeredPushes();
+  ASSERT_EQ(offered.size(), static_cast<std::size_t>(candidates));
+  for (std::size_t i = 1; i < offered.size(); ++i) EXPECT_LE(offered[i - 1].cost, offered[i].cost);
+  const Eigen::Vector3d from = world.simulator().objectStates()[big].pose.translation();
+  EXPECT_FALSE(world.execute(push));
+  EXPECT_FALSE(world.execute(push));
+  ASSERT_EQ(world.executedPushes().size(), 2u);
+  EXPECT_TRUE(samePath(world.executedPushes()[0].path, offered[0].path));
+  EXPECT_TRUE(samePath(world.executedPushes()[1].path, offered[1].path));
+  EXPECT_LT((world.simulator().objectStates()[big].pose.translation() - from).norm(), 0.005);
+  EXPECT_EQ(world.state().location(big), Location::kTable);
+  expectAccountedFor(world);
+}
+
+TEST(GeometricPush, ASimulatedPushThatExecutesLeavesNoPlanBehind) {
+  const auto g = behindALargeObject();
+  const ClutterInstance& inst = g->instance;
+  const ObjectId big = idOf(inst, "big");
+  const Primitive push{PrimitiveKind::kPush, big, inst.objects[big].closest_arm};
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(*g, FailureModel::none(), 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 2);
+  ASSERT_GT(planner.simulate({push}, world.state()), 0);
+  const std::vector<tg::PlannedPush> offered = world.offeredPushes();
+  ASSERT_TRUE(world.execute(push));
+  ASSERT_EQ(world.executedPushes().size(), 1u);
+  EXPECT_TRUE(samePath(world.executedPushes()[0].path, offered.front().path));
+  EXPECT_EQ(world.state().location(big), Location::kPushedAside);
+  EXPECT_TRUE(world.offeredPushes().empty());  // the configuration changed
+}
+
 TEST(GeometricPush, AnObjectLostBeforeThePushDoesNotMakeItFail) {
   // An object on the floor before the push (e.g. knocked off the storage area by an earlier
   // place) is not the push's doing: the push is judged by what fell or tipped in it.

@@ -279,18 +279,30 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   attempts.attempts = candidates_;
   attempts.stop_when_solved = false;
   attempts.stop_when_invalid = false;  // the next candidate has another goal
+  std::vector<tg::PlannedPush> solved;
+  std::size_t candidate = 0;
   attempts.before = [&](int c, tg::PlanRequest& r) {
-    r.goal_joints =
-        tg::jointsOf(agent, motions[static_cast<std::size_t>(c) % motions.size()].hover);
+    candidate = static_cast<std::size_t>(c) % motions.size();
+    r.goal_joints = tg::jointsOf(agent, motions[candidate].hover);
   };
-  attempts.after = [&](const tg::PlanResult& r) { stats_.count(r); };
+  attempts.after = [&](const tg::PlanResult& r) {
+    stats_.count(r);
+    if (r.solved()) solved.push_back({motions[candidate], r.path, r.path_length});
+  };
   const tg::AttemptsOutcome planned = tg::planWithAttempts(
       planner, req, [&] { return seeds_.next("push-query"); }, attempts);
-  if (planned.solved == 0) {
+  if (solved.empty()) {
     countFailure(planned.last_invalid);  // says more than a timeout
     obstruction_ = MotionObstruction{p, {}, {}};
+    return 0;
   }
-  return planned.solved;
+  // FBT, as for a grasp: the least costly free motion executes first.
+  std::stable_sort(
+      solved.begin(), solved.end(),
+      [](const tg::PlannedPush& a, const tg::PlannedPush& b) { return a.cost < b.cost; });
+  const int count = static_cast<int>(solved.size());
+  world_.offerPushes(p, std::move(solved));
+  return count;
 }
 
 int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,

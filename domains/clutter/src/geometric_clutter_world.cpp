@@ -57,7 +57,24 @@ bool GeometricClutterWorld::pick(Arm arm, ObjectId o, bool fail) {
 }
 
 void GeometricClutterWorld::offerPicks(const Primitive& p, std::vector<tg::PickMotion> motions) {
-  offered_ = OfferedPicks{p, std::move(motions), executions_};
+  offered_ = Offered<tg::PickMotion>{p, std::move(motions), executions_};
+}
+
+void GeometricClutterWorld::offerPushes(const Primitive& p, std::vector<tg::PlannedPush> pushes) {
+  offered_pushes_ = Offered<tg::PlannedPush>{p, std::move(pushes), executions_};
+}
+
+std::optional<tg::PlannedPush> GeometricClutterWorld::nextOfferedPush(const Primitive& p) {
+  if (!offered_pushes_ || offered_pushes_->configuration != executions_ ||
+      offered_pushes_->primitive.object != p.object || offered_pushes_->primitive.arm != p.arm ||
+      offered_pushes_->motions.empty() ||
+      !tg::startsAt(*sim_, toString(p.arm), offered_pushes_->motions.front())) {
+    offered_pushes_.reset();
+    return std::nullopt;
+  }
+  tg::PlannedPush next = std::move(offered_pushes_->motions.front());
+  offered_pushes_->motions.erase(offered_pushes_->motions.begin());
+  return next;
 }
 
 std::optional<bool> GeometricClutterWorld::pickAsPlanned(const Primitive& p, bool fail) {
@@ -144,9 +161,19 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
       if (planned && !*planned && offered_) offered_->configuration = configuration + 1;
       break;
     }
-    case PrimitiveKind::kPush:
-      ok = push(p.arm, p.object, fail);
+    case PrimitiveKind::kPush: {
+      const std::size_t configuration = executions_;
+      ok = push(p, fail);
+      // A push whose fingertips slipped past the object moved nothing: the next offered plan
+      // still applies once the retreat is back where it starts (nextOfferedPush checks).
+      if (offered_pushes_) {
+        if (!ok && fail)
+          offered_pushes_->configuration = configuration + 1;
+        else
+          offered_pushes_.reset();
+      }
       break;
+    }
     case PrimitiveKind::kPlaceInStorage:
       ok = place(toString(Arm::kRight), scene_.storage, fail);
       if (ok)
@@ -295,15 +322,22 @@ std::vector<ObjectId> GeometricClutterWorld::objectIds(
   return ids;
 }
 
-bool GeometricClutterWorld::push(Arm arm, ObjectId o, bool fail) {
-  const std::vector<tg::PushMotion> motions = pushes(arm, o, exec_key_);
-  if (motions.empty()) return false;
-  const tg::SweepOutcome swept = tg::pushBySweep(
-      *sim_, toString(arm), motions, motion(), [&] { return exec_seeds_.next("push"); }, fail);
+bool GeometricClutterWorld::push(const Primitive& p, bool fail) {
+  const std::string agent = toString(p.arm);
+  tg::SweepOutcome swept;
+  if (const std::optional<tg::PlannedPush> planned = nextOfferedPush(p)) {
+    swept = tg::executePush(*sim_, agent, *planned, fail);
+    executed_pushes_.push_back(*planned);
+  } else {
+    const std::vector<tg::PushMotion> motions = pushes(p.arm, p.object, exec_key_);
+    if (motions.empty()) return false;
+    swept = tg::pushBySweep(
+        *sim_, agent, motions, motion(), [&] { return exec_seeds_.next("push"); }, fail);
+  }
   stats_.count(swept.result);
   if (!swept.result.ok()) return false;
-  retreat(toString(arm));
-  return pushSucceeded(o, swept.before);
+  retreat(agent);
+  return pushSucceeded(p.object, swept.before);
 }
 
 bool GeometricClutterWorld::pushSucceeded(ObjectId o,

@@ -275,6 +275,25 @@ std::vector<std::vector<std::string>> pushPathObstructions(
   return out;
 }
 
+namespace {
+
+// The push is made with the fingertips: the fingers close where the arm is.
+Eigen::VectorXd closedFingers(const Simulator& sim, const Agent& agent) {
+  Eigen::VectorXd closed = sim.robotState();
+  sim.robot()->setGripperOpening(agent, 0.0, closed);
+  return closed;
+}
+
+// After the free motion to the hover configuration: the sweep, unless the fingertips slip past
+// the object (the push failure), which then stays put.
+void sweep(Simulator& sim, const PushMotion& m, bool fail, SweepOutcome& out) {
+  if (!fail) sim.executePath(m.contact, m.speed_scale);
+  sim.settle();
+  out.result.status = ActionStatus::Done;
+}
+
+}  // namespace
+
 SweepOutcome pushBySweep(Simulator& sim, const std::string& agent_name,
                          const std::vector<PushMotion>& motions, const MotionOptions& options,
                          const std::function<std::uint64_t()>& next_seed, bool fail) {
@@ -282,12 +301,7 @@ SweepOutcome pushBySweep(Simulator& sim, const std::string& agent_name,
   out.result.status = ActionStatus::NoPlan;
   if (motions.empty()) return out;
   const Agent& agent = sim.robot()->agent(agent_name);
-  {
-    // Fingers closed where the arm is: the push is made with the fingertips.
-    Eigen::VectorXd closed = sim.robotState();
-    sim.robot()->setGripperOpening(agent, 0.0, closed);
-    sim.executePath({closed});
-  }
+  sim.executePath({closedFingers(sim, agent)});
   const PlanningContext ctx = PlanningContext::observe(sim, options.backend);
   auto checker = ctx.checker(options.world());
   MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.planner);
@@ -305,12 +319,29 @@ SweepOutcome pushBySweep(Simulator& sim, const std::string& agent_name,
     const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
     if (!planned.ok()) continue;
     sim.executePath(planned.result.path);
-    // The push failure: the fingertips slip past the object, which stays put.
-    if (!fail) sim.executePath(m.contact, m.speed_scale);
-    sim.settle();
-    out.result.status = ActionStatus::Done;
+    sweep(sim, m, fail, out);
     return out;
   }
+  return out;
+}
+
+bool startsAt(const Simulator& sim, const std::string& agent, const PlannedPush& push,
+              double tolerance) {
+  if (push.path.empty()) return false;
+  const Eigen::VectorXd closed = closedFingers(sim, sim.robot()->agent(agent));
+  return closed.size() == push.path.front().size() &&
+         (closed - push.path.front()).cwiseAbs().maxCoeff() <= tolerance;
+}
+
+SweepOutcome executePush(Simulator& sim, const std::string& agent_name, const PlannedPush& push,
+                         bool fail) {
+  SweepOutcome out;
+  out.result.status = ActionStatus::NoPlan;
+  if (push.path.empty()) return out;
+  sim.executePath({closedFingers(sim, sim.robot()->agent(agent_name))});
+  out.before = sim.objectStates();
+  sim.executePath(push.path);
+  sweep(sim, push.motion, fail, out);
   return out;
 }
 

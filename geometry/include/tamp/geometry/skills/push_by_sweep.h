@@ -18,7 +18,8 @@
 // - IK reaches a hover pose above the sweep start and then every Cartesian step down, through
 //   the sweep and back up, without jumps, and the arm touches nothing on the way but the
 //   object, and that with its fingers only.
-// pushBySweep carries a candidate out: OMPL to the hover configuration, then `contact` as it is.
+// pushBySweep carries a candidate out: OMPL to the hover configuration, then `contact` as it is;
+// executePush carries out one whose free motion an in-the-loop simulation already planned.
 
 #include <Eigen/Geometry>
 #include <functional>
@@ -63,6 +64,15 @@ struct PushMotion {
   double speed_scale = 1.0;              ///< to execute `contact` at (Simulator::executePath)
 };
 
+/// A push with its free motion planned (an in-the-loop simulation's solution): the path from the
+/// robot's state, fingers closed, to motion.hover (all robot variables per state), and its cost
+/// (the joint-space length FBT orders the candidates by).
+struct PlannedPush {
+  PushMotion motion;
+  std::vector<Eigen::VectorXd> path;
+  double cost = 0.0;
+};
+
 /// Blocking test of the caller on a hypothetical scene: does the pushed object still block?
 using StillBlocks = std::function<bool(const Scene&)>;
 
@@ -96,5 +106,16 @@ struct SweepOutcome {
 SweepOutcome pushBySweep(Simulator& sim, const std::string& agent,
                          const std::vector<PushMotion>& motions, const MotionOptions& options,
                          const std::function<std::uint64_t()>& next_seed, bool fail = false);
+
+/// Carries out a planned push: fingers closed where the arm is, push.path, the contact motion at
+/// its speed, settle; no OMPL query. The robot must be at push.path.front() once its fingers are
+/// closed (startsAt). `fail` as pushBySweep's.
+SweepOutcome executePush(Simulator& sim, const std::string& agent, const PlannedPush& push,
+                         bool fail = false);
+
+/// Whether `push` starts where `agent` of `sim` is now, fingers closed (every robot variable
+/// within `tolerance` rad or m): the plan can be executed as it is.
+bool startsAt(const Simulator& sim, const std::string& agent, const PlannedPush& push,
+              double tolerance = 1e-6);
 
 }  // namespace tamp::geometry

@@ -27,8 +27,9 @@ namespace tamp::domains::clutter {
 /// cost (the path's joint-space length over the arm's joints) and offers them to the world, which
 /// executes them in that order instead of planning the pick again
 /// (GeometricClutterWorld::offerPicks); the motion is planned, and counted, once. A push plans to
-/// the hover configurations of the pushes the world would try; the push is planned again when
-/// executed. The solved attempts are the candidate motions (0: no motion). Only the transition's
+/// the hover configurations of the pushes the world would try, and the world executes those
+/// plans the same way, cheapest first (GeometricClutterWorld::offerPushes). The solved attempts
+/// are the candidate motions (0: no motion). Only the transition's
 /// first grasp or push is simulated; a place or hand-over is planned when executed, but when it
 /// is the transition's first motion its start is checked: held or not, an arm touching a movable
 /// object cannot start one (placeCanStart), and that is a query without motion like any other

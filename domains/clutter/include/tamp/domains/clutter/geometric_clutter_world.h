@@ -17,7 +17,9 @@
 // - push (large objects): the push-by-sweep skill (planPushes' sideways fingertip sweeps, with
 //   the instance's blocking test as its callback: a push out of the whole 5.2.1 triangle of what
 //   the object blocks if there is one, else out of one feasible grasp angle's strip), then the
-//   retreat skill. It succeeded when the
+//   retreat skill. The pushes the motion planner's simulation offered (offerPushes) execute
+//   first, cheapest first, without planning again; planned by the skill when none was offered
+//   for this configuration or the arm is not where they start. It succeeded when the
 //   simulator says that nothing fell or tipped, the object stands on the table, moved, and no
 //   longer blocks (stillBlocks); then the object is kPushedAside, else it stays on the table.
 // - lift: the pick already lifts; nothing to do.
@@ -123,6 +125,17 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// The pick motions the grasp executions carried out from offered plans, in order (what
   /// tests compare with the plans offered).
   const std::vector<geometry::PickMotion>& executedPicks() const { return executed_picks_; }
+  /// The same for push `p` (its free motion to the hover pose planned, push_by_sweep.h): the
+  /// next executions of `p` carry them out in this order while the configuration is the one
+  /// they were planned in (a push whose fingertips slipped past the object moved nothing) and
+  /// the arm is back where they start.
+  void offerPushes(const Primitive& p, std::vector<geometry::PlannedPush> pushes);
+  std::vector<geometry::PlannedPush> offeredPushes() const {
+    return offered_pushes_ && offered_pushes_->configuration == executions_
+               ? offered_pushes_->motions
+               : std::vector<geometry::PlannedPush>{};
+  }
+  const std::vector<geometry::PlannedPush>& executedPushes() const { return executed_pushes_; }
 
   /// Objects the simulator reports fallen (off every fixed body and not held).
   std::vector<std::string> fallen() const;
@@ -163,7 +176,9 @@ class GeometricClutterWorld final : public ClutterWorld {
   bool isBox(ObjectId o) const;
   /// The hand-over's place of a box: on the spot, a face square to the taker's shoulder (.cpp).
   bool placeBoxFacing(Arm giver, Arm taker);
-  bool push(Arm arm, ObjectId o, bool fail);
+  bool push(const Primitive& p, bool fail);
+  /// The next offered plan of push `p` that can start now (its offer dropped when none applies).
+  std::optional<geometry::PlannedPush> nextOfferedPush(const Primitive& p);
   bool pushSucceeded(ObjectId o, const std::vector<geometry::ObjectState>& before) const;
   void retreat(const std::string& agent);
   /// After a pick, plan out of its contacts: its lift and IK steps are not collision checked and
@@ -186,13 +201,16 @@ class GeometricClutterWorld final : public ClutterWorld {
   std::uint64_t exec_key_ = 0;
   std::map<std::pair<PrimitiveKind, ObjectId>, std::uint64_t> executions_of_;
   geometry::SeedStream seeds_;  ///< keyed seeds of the run (at: per object, per salt)
-  struct OfferedPicks {
+  template <class Motion>
+  struct Offered {
     Primitive primitive{PrimitiveKind::kGrasp, 0, Arm::kLeft};
-    std::vector<geometry::PickMotion> motions;  ///< cheapest first; used ones erased
-    std::size_t configuration = 0;              ///< executions_ when offered
+    std::vector<Motion> motions;    ///< cheapest first; used ones erased
+    std::size_t configuration = 0;  ///< executions_ when offered
   };
-  std::optional<OfferedPicks> offered_;
+  std::optional<Offered<geometry::PickMotion>> offered_;
   std::vector<geometry::PickMotion> executed_picks_;
+  std::optional<Offered<geometry::PlannedPush>> offered_pushes_;
+  std::vector<geometry::PlannedPush> executed_pushes_;
   std::vector<std::string> misplaced_;
   std::size_t executions_ = 0;
   std::size_t failed_ = 0;
