@@ -1,6 +1,8 @@
 #include "tamp/geometry/skills/place.h"
 
 #include <algorithm>
+#include <memory>
+#include <optional>
 
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/plan_attempts.h"
@@ -134,30 +136,56 @@ ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
   return result;
 }
 
+// What place and placeAt start from: the robot and the scene as observed, the held object and
+// how the tool holds it, a request from the robot's state, and the place's collision checker.
+struct PlaceStart {
+  PlanningContext ctx;
+  const Agent* agent = nullptr;
+  Body body;
+  Eigen::Isometry3d object_to_tool;
+  PlanRequest req;
+  std::unique_ptr<CollisionChecker> checker;
+};
+
+std::optional<PlaceStart> placeStart(const Simulator& sim, const std::string& agent_name,
+                                     const PlaceOptions& options) {
+  const auto held = sim.held(agent_name);
+  if (!held) return std::nullopt;
+  PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  const Agent& agent = ctx.agent(agent_name);
+  Body body = *ctx.scene.findBody(*held);
+  const Eigen::Isometry3d object_to_tool = body.pose.inverse() * ctx.toolPose(agent, ctx.state);
+  std::unique_ptr<CollisionChecker> checker = ctx.checker(options.motion.world());
+  PlaceStart s{std::move(ctx), &agent, std::move(body), object_to_tool, {}, std::move(checker)};
+  s.req.agent = agent_name;
+  s.req.start = s.ctx.state;
+  s.req.time_limit = options.motion.time_limit;
+  s.req.deadline = options.motion.deadline;
+  return s;
+}
+
+ActionResult notHolding() {
+  ActionResult result;
+  result.status = ActionStatus::NotHolding;
+  return result;
+}
+
 }  // namespace
 
 ActionResult place(Simulator& sim, const std::string& agent_name, const Region& region,
                    const PlaceOptions& options, std::mt19937_64& rng,
                    const std::function<std::uint64_t()>& next_seed, bool fail) {
-  ActionResult result;
-  const auto held = sim.held(agent_name);
-  if (!held) {
-    result.status = ActionStatus::NotHolding;
-    return result;
-  }
-  const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
-  const Agent& agent = ctx.agent(agent_name);
-  const Body& body = *ctx.scene.findBody(*held);
-  const Eigen::Isometry3d object_to_tool = body.pose.inverse() * ctx.toolPose(agent, ctx.state);
+  std::optional<PlaceStart> start = placeStart(sim, agent_name, options);
+  if (!start) return notHolding();
+  const PlanningContext& ctx = start->ctx;
+  const Agent& agent = *start->agent;
+  const Body& body = start->body;
+  const Eigen::Isometry3d& object_to_tool = start->object_to_tool;
+  PlanRequest& req = start->req;
+  CollisionChecker& checker = *start->checker;
   std::vector<Body> others;
   for (const Body& b : ctx.scene.movable)
     if (b.name != body.name) others.push_back(b);
-  PlanRequest req;
-  req.agent = agent_name;
-  req.start = ctx.state;
-  req.time_limit = options.motion.time_limit;
-  req.deadline = options.motion.deadline;
-  auto checker = ctx.checker(options.motion.world());
   // Spots are drawn first in the same order whatever the check keeps, so a region with room
   // gets the spots it got without it; the check has its own generator for the same reason.
   const std::vector<Eigen::Isometry3d> spots = placePoses(
@@ -178,38 +206,26 @@ ActionResult place(Simulator& sim, const std::string& agent_name, const Region& 
       object_pose.translation().z() += options.release_height;
       const Eigen::Isometry3d tool = object_pose * object_to_tool;
       if (options.check_open_fingers &&
-          !fingersOpenClear(ctx, agent, *checker, *open_checker, tool, finger_rng))
+          !fingersOpenClear(ctx, agent, checker, *open_checker, tool, finger_rng))
         continue;
       req.goal_poses.push_back(tool);
       any = true;
     }
     kept += any ? 1 : 0;
   }
-  return planAndRelease(sim, ctx, agent_name, *checker, req, options, rng, next_seed, fail);
+  return planAndRelease(sim, ctx, agent_name, checker, req, options, rng, next_seed, fail);
 }
 
 ActionResult placeAt(Simulator& sim, const std::string& agent_name,
                      const std::vector<Eigen::Isometry3d>& object_poses,
                      const PlaceOptions& options, std::mt19937_64& rng,
                      const std::function<std::uint64_t()>& next_seed, bool fail) {
-  ActionResult result;
-  const auto held = sim.held(agent_name);
-  if (!held) {
-    result.status = ActionStatus::NotHolding;
-    return result;
-  }
-  const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
-  const Agent& agent = ctx.agent(agent_name);
-  const Body& body = *ctx.scene.findBody(*held);
-  const Eigen::Isometry3d object_to_tool = body.pose.inverse() * ctx.toolPose(agent, ctx.state);
-  PlanRequest req;
-  req.agent = agent_name;
-  req.start = ctx.state;
-  req.time_limit = options.motion.time_limit;
-  req.deadline = options.motion.deadline;
-  auto checker = ctx.checker(options.motion.world());
-  req.goal_poses = releasePoses(ctx, agent, object_to_tool, object_poses, options, *checker, rng);
-  return planAndRelease(sim, ctx, agent_name, *checker, req, options, rng, next_seed, fail);
+  std::optional<PlaceStart> start = placeStart(sim, agent_name, options);
+  if (!start) return notHolding();
+  start->req.goal_poses = releasePoses(start->ctx, *start->agent, start->object_to_tool,
+                                       object_poses, options, *start->checker, rng);
+  return planAndRelease(sim, start->ctx, agent_name, *start->checker, start->req, options, rng,
+                        next_seed, fail);
 }
 
 }  // namespace tamp::geometry
