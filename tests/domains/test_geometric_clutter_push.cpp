@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "same_path.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
@@ -108,11 +109,8 @@ TEST(GeometricPush, TheLargeBlockerIsPushedOutOfTheWay) {
   expectAccountedFor(world);
 }
 
-bool samePath(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!a[i].isApprox(b[i], 1e-12)) return false;
-  return true;
+Primitive pushOf(const ClutterInstance& inst, ObjectId o) {
+  return {PrimitiveKind::kPush, o, inst.objects[o].closest_arm};
 }
 
 TEST(GeometricPush, FbtExecutesTheCheapestSimulatedPushThenTheNextAfterASlip) {
@@ -120,9 +118,8 @@ TEST(GeometricPush, FbtExecutesTheCheapestSimulatedPushThenTheNextAfterASlip) {
   // the cheapest of those plans; when the fingertips slip past the object (nothing moved), the
   // next execution takes the next plan.
   const auto g = behindALargeObject();
-  const ClutterInstance& inst = g->instance;
-  const ObjectId big = idOf(inst, "big");
-  const Primitive push{PrimitiveKind::kPush, big, inst.objects[big].closest_arm};
+  const ObjectId big = idOf(g->instance, "big");
+  const Primitive push = pushOf(g->instance, big);
   FailureModel slips;
   slips.push = 1.0;
   GeometricMotionStats stats;
@@ -146,9 +143,8 @@ TEST(GeometricPush, FbtExecutesTheCheapestSimulatedPushThenTheNextAfterASlip) {
 
 TEST(GeometricPush, ASimulatedPushThatExecutesLeavesNoPlanBehind) {
   const auto g = behindALargeObject();
-  const ClutterInstance& inst = g->instance;
-  const ObjectId big = idOf(inst, "big");
-  const Primitive push{PrimitiveKind::kPush, big, inst.objects[big].closest_arm};
+  const ObjectId big = idOf(g->instance, "big");
+  const Primitive push = pushOf(g->instance, big);
   GeometricMotionStats stats;
   GeometricClutterWorld world(*g, FailureModel::none(), 1, stats);
   GeometricClutterMotionPlanner planner(world, stats, 2);

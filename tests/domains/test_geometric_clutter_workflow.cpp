@@ -5,6 +5,7 @@
 
 #include <optional>
 
+#include "same_path.h"
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/domains/clutter/geometric_clutter_motion_planner.h"
@@ -35,13 +36,6 @@ std::optional<TwoFree> twoFreeObjects() {
     if (free.size() >= 2) return TwoFree{std::move(g), free[0], free[1]};
   }
   return std::nullopt;
-}
-
-bool samePath(const std::vector<Eigen::VectorXd>& a, const std::vector<Eigen::VectorXd>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (!a[i].isApprox(b[i], 1e-12)) return false;
-  return true;
 }
 
 TEST(GeometricClutterWorkflow, FbtExecutesTheCheapestSimulatedPlanAndPlansNothingTwice) {
