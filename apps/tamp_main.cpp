@@ -274,6 +274,11 @@ int main(int argc, char** argv) {
                     "rrtconnect")
         ->capture_default_str()
         ->check(CLI::IsMember({"rrt", "rrtconnect"}));
+    cmd->add_option("--hand-over", o.hand_over,
+                    "Geometric clutter's hand-over: spot (the giver puts the object on a table "
+                    "spot, the taker picks it up) or in_air (the paper's dual-arm exchange)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"in_air", "spot"}));
     cmd->add_option("--depth-limit", o.depth_limit,
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()

@@ -210,18 +210,44 @@ TEST(GeometricClutterWorld, RightArmGraspsAndStores) {
   EXPECT_EQ(world.failures(), 0u);
 }
 
-TEST(GeometricClutterWorld, LeftArmHandsOverThroughTheStand) {
+GeometricWorldOptions handOverWay(const std::string& way) {
+  GeometricWorldOptions options;
+  options.hand_over = way;
+  return options;
+}
+
+TEST(GeometricClutterWorld, LeftArmHandsOverInTheAirOrThroughTheSpot) {
   auto found = freeObject(Arm::kLeft);
   ASSERT_TRUE(found);
   const auto& [g, o] = *found;
+  for (const char* way : {"in_air", "spot"}) {
+    SCOPED_TRACE(way);
+    GeometricMotionStats stats;
+    GeometricClutterWorld world(g, FailureModel::none(), 1, stats, handOverWay(way));
+    ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, o, Arm::kLeft}));
+    ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
+    EXPECT_EQ(world.state().location(o), Location::kRightHand);
+    EXPECT_EQ(world.simulator().held("right_arm"), g.instance.objects[o].name);
+    expectAccountedFor(world);
+    ASSERT_TRUE(world.execute({PrimitiveKind::kPlaceInStorage, o, Arm::kRight}));
+    EXPECT_EQ(world.state().location(o), Location::kStorage);
+    expectAccountedFor(world);
+  }
+}
+
+TEST(GeometricClutterWorld, AFailedExchangeInTheAirLeavesTheObjectWithTheGiver) {
+  auto found = freeObject(Arm::kLeft);
+  ASSERT_TRUE(found);
+  const auto& [g, o] = *found;
+  FailureModel exchanges;
+  exchanges.handover = 1.0;
   GeometricMotionStats stats;
-  GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+  GeometricClutterWorld world(g, exchanges, 1, stats, handOverWay("in_air"));
   ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, o, Arm::kLeft}));
-  ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
-  EXPECT_EQ(world.state().location(o), Location::kRightHand);
-  expectAccountedFor(world);
-  ASSERT_TRUE(world.execute({PrimitiveKind::kPlaceInStorage, o, Arm::kRight}));
-  EXPECT_EQ(world.state().location(o), Location::kStorage);
+  EXPECT_FALSE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
+  EXPECT_EQ(world.state().location(o), Location::kLeftHand);
+  EXPECT_EQ(world.simulator().held("left_arm"), g.instance.objects[o].name);
+  EXPECT_FALSE(world.simulator().held("right_arm").has_value());
   expectAccountedFor(world);
 }
 
@@ -245,7 +271,7 @@ TEST(GeometricClutterWorld, AHandOverBesideAnObjectLeftOnTheSpotLeavesTheTakerRo
       Eigen::Vector2d(0.0, half_width - tg::footprintRadius(on_spot) - 0.005);
   const Eigen::Vector3d spot = on_spot.pose.translation();
   GeometricMotionStats stats;
-  GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats, handOverWay("spot"));
   ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, o, Arm::kLeft}));
   ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
   EXPECT_EQ(world.state().location(o), Location::kRightHand);

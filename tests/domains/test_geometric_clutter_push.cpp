@@ -295,8 +295,9 @@ TEST(GeometricClutterFailures, TheGeometricWorldFailsWhenTheSymbolicOneDoes) {
 }
 
 TEST(GeometricHandOver, AnExchangeNeitherArmCompletesLeavesTheObjectOnTheTable) {
-  // A left-arm object; grasp failures drawn so that the first grasp succeeds and the four
-  // grasps of the exchange (the taker twice, the giver taking it back twice) all fail.
+  // Through the hand-over spot. A left-arm object; grasp failures drawn so that the first grasp
+  // succeeds and the four grasps of the exchange (the taker twice, the giver taking it back twice)
+  // all fail.
   const auto g = handBuilt(
       {tallCylinder("target", 0.92, 0.30, 0.015), tallCylinder("other", 0.80, -0.30, 0.015)},
       "target");
@@ -313,7 +314,9 @@ TEST(GeometricHandOver, AnExchangeNeitherArmCompletesLeavesTheObjectOnTheTable) 
   }
   ASSERT_NE(seed, 0u);
   GeometricMotionStats stats;
-  GeometricClutterWorld world(*g, grasps, seed, stats);
+  GeometricWorldOptions spot;
+  spot.hand_over = "spot";
+  GeometricClutterWorld world(*g, grasps, seed, stats, spot);
   ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, o, Arm::kLeft}));
   EXPECT_FALSE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));  // no internal error
   EXPECT_EQ(world.state().location(o), Location::kTable);

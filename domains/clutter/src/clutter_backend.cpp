@@ -62,6 +62,7 @@ ClutterBackend makeClutterBackend(const ClutterProblem& problem,
       GeometricWorldOptions world_options;
       world_options.planner = options.motion_planner;
       world_options.deadline = options.deadline;
+      world_options.hand_over = options.hand_over;
       auto world = std::make_unique<GeometricClutterWorld>(*context->scene, failures, instance.seed,
                                                            context->stats, world_options);
       if (options.on_waypoint) world->simulator().observeWaypoints(options.on_waypoint);

@@ -70,8 +70,7 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
                        {"objects_in_problem", planner.relevant_only ? "relevant" : "all"},
                        {"time_limit_s", std::to_string(planner.time_limit_s)},
                        {"candidates", std::to_string(config.candidates)}};
-  if (problem.world == WorldKind::kGeometric)
-    r.planner_options["motion_planner"] = config.motion_planner;
+  recordGeometricOptions(problem, config, r);
   r.world = problem.world;
   r.objects = instance.objects.size();
   r.seed = instance.seed;

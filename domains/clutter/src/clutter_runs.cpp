@@ -26,6 +26,13 @@ std::shared_ptr<const idan::AndOrGraph> loadGraphOnce(const std::string& path) {
 }
 }  // namespace
 
+void recordGeometricOptions(const ClutterProblem& problem, const ClutterRunConfig& config,
+                            RunRecord& record) {
+  if (problem.world != WorldKind::kGeometric) return;
+  record.planner_options["motion_planner"] = config.motion_planner;
+  record.planner_options["hand_over"] = config.hand_over;
+}
+
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
   ClutterBackendOptions o{config.failures,
                           config.failure_model,
@@ -33,7 +40,8 @@ ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
                           config.motion_planner,
                           config.after_execution,
                           config.deadline,
-                          {}};
+                          {},
+                          config.hand_over};
   if (RunObserver* observer = config.observer) {
     o.after_execution = [observer, also = config.after_execution](const ClutterWorld& w,
                                                                   const Primitive& p, bool ok) {
@@ -89,8 +97,7 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
                        {"candidates", std::to_string(config.candidates)},
                        {"graph", graph->name()}};
   if (config.target_by_motion) r.planner_options["target_by_motion"] = "true";
-  if (problem.world == WorldKind::kGeometric)
-    r.planner_options["motion_planner"] = config.motion_planner;
+  recordGeometricOptions(problem, config, r);
   r.world = problem.world;
   r.objects = instance.objects.size();
   r.seed = instance.seed;

@@ -35,6 +35,8 @@ tg::SeedStream clutterSeeds(std::uint64_t base) {
   return tg::SeedStream(base, {{"retreat", {1000003u, 99991u}},
                                {"place", {1000003u, 55711u}},
                                {"push", {1000003u, 33331u}},
+                               {"hand-over", {1000003u, 44449u}},
+                               {"hand-over-ik", {17u, 0u}},       // the taker's grasps and IK
                                {"retreat-ik", {1u, 0u}},          // the back-off's IK
                                {"place-spots", {31u, 0u}},        // per execution
                                {"push-candidates", {7933u, 0u}},  // per caller's salt

@@ -7,6 +7,7 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
+#include "tamp/geometry/skills/hand_over.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
@@ -30,6 +31,7 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
       pick_seeds_(seed, {{"pick", {1000003u, 0u}}}),
       exec_seeds_(clutterSeeds(seed)),
       seeds_(clutterSeeds(scene.instance.seed)) {
+  checkHandOverWay(options_.hand_over);
   sim_->settle();
 }
 
@@ -183,7 +185,7 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
             misplaced_.push_back(name);
       break;
     case PrimitiveKind::kHandOver:
-      ok = !fail && handOver(p);
+      ok = handOver(p, fail);
       break;
     case PrimitiveKind::kLift:
       ok = true;
@@ -417,7 +419,54 @@ bool GeometricClutterWorld::placeBoxFacing(Arm giver, Arm taker) {
   return true;
 }
 
-bool GeometricClutterWorld::handOver(const Primitive& p) {
+void checkHandOverWay(const std::string& name) {
+  if (name != "in_air" && name != "spot")
+    throw std::invalid_argument("hand-over '" + name + "': expected in_air or spot");
+}
+
+bool GeometricClutterWorld::handOver(const Primitive& p, bool fail) {
+  if (options_.hand_over == "spot") return !fail && handOverViaSpot(p);
+  return handOverInAir(p, fail);
+}
+
+bool GeometricClutterWorld::handOverInAir(const Primitive& p, bool fail) {
+  const std::string giver = toString(p.arm), taker = toString(otherArm(p.arm));
+  const std::string& name = scene_.instance.objects[p.object].name;
+  const tg::PlanningContext now = context();
+  const tg::Body* body = now.scene.findBody(name);
+  if (!body || sim_->held(giver) != name) return false;
+  // Above the hand-over spot, which both arms reach, with the object's foot 10 cm above the
+  // table (held at mid-height).
+  const double height = 2.0 * body->shape.halfHeight();
+  const Eigen::Vector3d position =
+      scene_.handover.pose.translation() + Eigen::Vector3d(0.0, 0.0, 0.5 * height + 0.10);
+  tg::HandOverOptions options;
+  options.motion = motion();
+  options.grasp = executionGrasp(scene_.grasp);
+  options.grasp.height = 0.25 * height;  // above the giver's fingers, which hold it at mid-height
+  // The giver turns the object on its way so that its hand ends on its own side of it (+y for
+  // the left arm): the taker's side grasps come from the other side and the front. As held, the
+  // giver's hand is between the object and the taker's grasps on most scenes.
+  // A side grasp comes from about the giver's shoulder (grasp_generator.h), so that is the
+  // hand's bearing from the object.
+  const Eigen::Vector3d to_hand =
+      now.chainBase(now.agent(giver)).translation() - body->pose.translation();
+  const double side = p.arm == Arm::kLeft ? 1.0 : -1.0;
+  options.giver_turn =
+      std::remainder(side * M_PI / 2 - std::atan2(to_hand.y(), to_hand.x()), 2.0 * M_PI);
+  std::mt19937_64 rng(exec_seeds_.peek("hand-over-ik"));
+  const tg::ActionResult r = tg::handOver(
+      *sim_, giver, taker, position, options, rng, [&] { return exec_seeds_.next("hand-over"); },
+      fail);
+  stats_.count(r);
+  // Both arms back to the start configuration: the giver only backed off, and a taker whose
+  // exchange failed is still at the object.
+  if (r.ok() || r.status == tg::ActionStatus::Failed) retreat(taker);
+  retreat(giver);
+  return r.ok() && sim_->held(taker) == name;
+}
+
+bool GeometricClutterWorld::handOverViaSpot(const Primitive& p) {
   // Via the hand-over spot: give = place on it, take = pick from it (header). The exchange's
   // own failure was drawn by the caller; each pick in it is a grasp of the object and draws the
   // grasp failure of its n-th grasp.

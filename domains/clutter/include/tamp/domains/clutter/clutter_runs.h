@@ -23,6 +23,9 @@ struct ClutterRunConfig {
   FailureModel failure_model = FailureModel::experiments();
   int candidates = 2;                  ///< candidate motions per transition (Workflow 1's P)
   std::string motion_planner = "RRT";  ///< the geometric world's OMPL planner (clutter_backend.h)
+  /// The geometric world's hand-over: "in_air" (the dual-arm exchange) or "spot"
+  /// (geometric_clutter_world.h).
+  std::string hand_over = "spot";
   /// TMP-IDAN: the motion planner, not the blocking relation, decides once per configuration
   /// whether the target has a grasp (clutter_idan_interface.h); the PDDL loop has no such query.
   bool target_by_motion = false;
@@ -68,6 +71,10 @@ void recordKnowledge(const ClutterKnowledgeBase& kb, RunRecord& record);
 
 /// The backend options of a run configuration.
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config);
+/// The record's planner options that say how the geometric world moved (the same for every
+/// planner): its OMPL planner and its hand-over. Nothing for the symbolic world.
+void recordGeometricOptions(const ClutterProblem& problem, const ClutterRunConfig& config,
+                            RunRecord& record);
 
 /// TMP-IDAN (Workflow 1) on `problem`. Stores where every object ended in `final_locations`
 /// when given.

@@ -10,10 +10,16 @@
 //   executed by the skill when none was offered for this configuration.
 // - place_in_storage: the place skill by the right arm into the storage area on the table, then
 //   the retreat skill back to the start configuration.
-// - hand_over: NOT a dual-arm motion. Modelled through a hand-over spot on the table both arms
-//   reach: the giving arm places the object on it (planned, executed) and retreats, the taking
-//   arm picks it up (twice at most). If it cannot, the giver takes it back (twice at most); if
-//   neither does, the object stays on the spot: it is on the table again (free, graspable).
+// - hand_over, `in_air` (the paper's; an option until a repeatedly failing exchange is learnt:
+//   on 8 objects, seed 3, TMP-IDAN retries one until its depth limit): geometry's dual-arm
+//   skill (hand_over.h): the
+//   giver brings the object above the hand-over spot, the taker grasps it from the side there,
+//   the giver lets go and both arms go back to the start configuration. A failed exchange leaves
+//   the object with the giver.
+// - hand_over, `spot` (the default): through the hand-over spot on the table both arms reach: the
+//   giving arm places the object on it (planned, executed) and retreats, the taking arm picks it
+//   up (twice at most). If it cannot, the giver takes it back (twice at most); if neither does,
+//   the object stays on the spot: it is on the table again (free, graspable).
 // - push (large objects): the push-by-sweep skill (planPushes' sideways fingertip sweeps, with
 //   the instance's blocking test as its callback: a push out of the whole 5.2.1 triangle of what
 //   the object blocks if there is one, else out of one feasible grasp angle's strip), then the
@@ -93,7 +99,13 @@ struct GeometricWorldOptions {
   /// or RRTConnect.
   std::string planner = "RRT";
   Deadline deadline;  ///< the run's overall deadline: no OMPL attempt runs past it
+  /// How a hand-over is carried out: "in_air" (the dual-arm exchange) or "spot" (header).
+  std::string hand_over = "spot";
 };
+
+/// Throws std::invalid_argument unless `name` is a hand-over way of GeometricWorldOptions (the
+/// world's constructor checks its options with it).
+void checkHandOverWay(const std::string& name);
 
 class GeometricClutterWorld final : public ClutterWorld {
  public:
@@ -172,7 +184,11 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// `spot_clearance`: between the spot and the other objects (PlaceOptions).
   bool place(const std::string& agent, const geometry::Region& region, bool fail,
              double spot_clearance = geometry::PlaceOptions{}.spot_clearance);
-  bool handOver(const Primitive& p);
+  bool handOver(const Primitive& p, bool fail);
+  /// The hand-over through the spot on the table (header).
+  bool handOverViaSpot(const Primitive& p);
+  /// The dual-arm exchange above the hand-over spot (header).
+  bool handOverInAir(const Primitive& p, bool fail);
   bool isBox(ObjectId o) const;
   /// The hand-over's place of a box: on the spot, a face square to the taker's shoulder (.cpp).
   bool placeBoxFacing(Arm giver, Arm taker);
