@@ -5,17 +5,21 @@
 // pose, the table set for every diner.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "kitchen_loops.h"
 #include "kitchen_meal_checker.h"
+#include "tamp/domains/execution_failures.h"
 #include "tamp/domains/kitchen/kitchen_idan_interface.h"
 #include "tamp/domains/kitchen/kitchen_knowledge_base.h"
 #include "tamp/domains/kitchen/kitchen_layout.h"
 #include "tamp/domains/kitchen/kitchen_problem_writer.h"
 #include "tamp/domains/kitchen/kitchen_runs.h"
+#include "tamp/domains/kitchen/learning_kitchen_world.h"
 #include "tamp/domains/pddl_problem.h"
 #include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/tmp_idan_loop.h"
@@ -282,13 +286,205 @@ TEST(KitchenRecovery, ThePddlLoopPutsBackARadishWhosePlaceFailed) {
   EXPECT_TRUE(world.state().tableSet());
 }
 
+TEST(KitchenState, ALostItemIsNotUsedAndLeavesTheTableUnset) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  KitchenState s = layout.initialState();
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kWorkingTable));
+  ASSERT_TRUE(s.possible(prim(PrimitiveKind::kPick, kRadish2)));
+  s.setLost(kRadish2, true);
+  EXPECT_FALSE(s.possible(prim(PrimitiveKind::kPick, kRadish2)));
+  EXPECT_FALSE(s.possible(prim(PrimitiveKind::kPick, kRadish2, Arm::kLeft)));
+  EXPECT_EQ(s.placeOf(kRadish2), kRadish2Home) << "it keeps the place the state had";
+  EXPECT_TRUE(s.consistent());
+  const auto unmet = s.unmetGoal();
+  EXPECT_NE(std::find(unmet.begin(), unmet.end(), "radish2 lost"), unmet.end());
+  // The PDDL problem has it at no place and its place not empty: the goal cannot be reached.
+  const std::string text = writeKitchenProblem(layout, s);
+  EXPECT_GT(text.find("(at radish2 radish-home-2)"), text.find("(:goal")) << "only the goal";
+  EXPECT_EQ(text.find("(empty radish-home-2)"), std::string::npos);
+  s.setLost(kRadish2, false);
+  EXPECT_TRUE(s.possible(prim(PrimitiveKind::kPick, kRadish2)));
+  EXPECT_EQ(s.unmetGoal().size() + 1, unmet.size());
+}
+
+// A world both loops execute in, with what the knowledge base learns of its failures.
+struct Loops {
+  static idan::TmpIdanResult idan(KitchenWorld& world, const KitchenLayout& layout) {
+    KitchenKnowledgeBase kb(layout, world.state());
+    LearningKitchenWorld learning(world, kb);
+    SymbolicKitchenMotionPlanner motion(layout);
+    KitchenIdanInterface tmp(learning, kb, motion);
+    idan::TaskPlanner planner(idan::loadGraphSpec(defaultKitchenGraphSpec()), {100});
+    return idan::runTmpIdan(planner, tmp, 30.0);
+  }
+  static pddl::PddlTampResult pddl(KitchenWorld& world, const KitchenLayout& layout) {
+    KitchenKnowledgeBase kb(layout, world.state());
+    LearningKitchenWorld learning(world, kb);
+    SymbolicKitchenMotionPlanner motion(layout);
+    return runGbfsFfLoop(learning, motion, kb);
+  }
+};
+
+// The symbolic world, except that radish 2 topples when it is put back at its initial pose:
+// perception reads it lost there, as the geometric world's does a toppled block.
+class RadishToppledWhenPutBackWorld final : public KitchenWorld {
+ public:
+  explicit RadishToppledWhenPutBackWorld(const KitchenLayout& layout)
+      : truth_(layout, layout.initialState()), state_(truth_.state()) {}
+  bool execute(const Primitive& p) override {
+    const bool done = truth_.execute(p);
+    state_ = truth_.state();
+    if (done && p.kind == PrimitiveKind::kPlace && p.place == kRadish2Home) toppled_ = true;
+    if (toppled_) state_.setLost(kRadish2, true);
+    return done;
+  }
+  const KitchenState& state() const override { return state_; }
+  std::size_t executions() const override { return truth_.executions(); }
+  std::size_t failures() const override { return 0; }
+  const KitchenExecutionCounts& counts() const override { return truth_.counts(); }
+
+ private:
+  SymbolicKitchenWorld truth_;
+  KitchenState state_;
+  bool toppled_ = false;
+};
+
+TEST(KitchenGoal, ARadishToppledAtItsInitialPoseLeavesBothLoopsUnsolved) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  {
+    RadishToppledWhenPutBackWorld world(layout);
+    const idan::TmpIdanResult r = Loops::idan(world, layout);
+    EXPECT_EQ(r.status, idan::NetworkStatus::kNoFeasibleTransition);
+    EXPECT_EQ(world.state().platesSet(), 2) << "the rest of the meal was prepared";
+    const auto unmet = world.goalUnmet();
+    ASSERT_EQ(unmet.size(), 1u);
+    EXPECT_EQ(unmet.front(), "radish2 lost");
+  }
+  {
+    RadishToppledWhenPutBackWorld world(layout);
+    const pddl::PddlTampResult r = Loops::pddl(world, layout);
+    EXPECT_EQ(r.status, pddl::PddlTampStatus::kUnsolvable)
+        << "the problem written after it has radish 2 at no place";
+    EXPECT_FALSE(world.state().tableSet());
+    const auto unmet = world.goalUnmet();
+    EXPECT_NE(std::find(unmet.begin(), unmet.end(), "radish2 lost"), unmet.end());
+  }
+}
+
+// The symbolic world, except that a pick of radish 2 from its initial pose always fails (nothing
+// changes), as a geometric pick that finds no motion there on any seed: by the arm that tries it
+// first, or by either arm.
+class RadishPickFailsWorld final : public KitchenWorld {
+ public:
+  RadishPickFailsWorld(const KitchenLayout& layout, bool either_arm)
+      : truth_(layout, layout.initialState()), either_arm_(either_arm) {}
+  bool execute(const Primitive& p) override {
+    if (p.kind == PrimitiveKind::kPick && p.item == kRadish2 &&
+        truth_.state().placeOf(kRadish2) == kRadish2Home) {
+      if (!failing_) failing_ = p.arm;
+      if (either_arm_ || p.arm == *failing_) {
+        ++failures_[static_cast<int>(p.arm)];
+        return false;
+      }
+      other_arm_picked_ = true;
+    }
+    return truth_.execute(p);
+  }
+  const KitchenState& state() const override { return truth_.state(); }
+  std::size_t executions() const override { return truth_.executions() + failures(); }
+  std::size_t failures() const override {
+    return static_cast<std::size_t>(failures_[0] + failures_[1]);
+  }
+  const KitchenExecutionCounts& counts() const override { return truth_.counts(); }
+  int failuresOf(Arm arm) const { return failures_[static_cast<int>(arm)]; }
+  std::optional<Arm> failingArm() const { return failing_; }
+  bool otherArmPicked() const { return other_arm_picked_; }
+
+ private:
+  SymbolicKitchenWorld truth_;
+  bool either_arm_;
+  std::optional<Arm> failing_;
+  int failures_[2] = {0, 0};
+  bool other_arm_picked_ = false;
+};
+
+TEST(KitchenLearning, BothLoopsStopAPickThatAlwaysFailsAndTakeTheOtherArm) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  constexpr int kTries = ExecutionFailures::kTries;
+  {
+    RadishPickFailsWorld world(layout, false);
+    const idan::TmpIdanResult r = Loops::idan(world, layout);
+    EXPECT_EQ(r.status, idan::NetworkStatus::kSolved);
+    ASSERT_TRUE(world.failingArm());
+    EXPECT_EQ(world.failuresOf(*world.failingArm()), kTries);
+    EXPECT_TRUE(world.otherArmPicked());
+    EXPECT_TRUE(world.state().tableSet());
+  }
+  {
+    RadishPickFailsWorld world(layout, false);
+    const pddl::PddlTampResult r = Loops::pddl(world, layout);
+    EXPECT_EQ(r.status, pddl::PddlTampStatus::kSolved);
+    ASSERT_TRUE(world.failingArm());
+    EXPECT_EQ(world.failuresOf(*world.failingArm()), kTries);
+    EXPECT_EQ(r.plans, static_cast<std::size_t>(kTries) + 1) << "one plan per failure, then one";
+    EXPECT_TRUE(world.otherArmPicked());
+    EXPECT_TRUE(world.state().tableSet());
+  }
+}
+
+TEST(KitchenLearning, WhenEitherArmsPickAlwaysFailsBothLoopsEndWithoutAWay) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  constexpr int kTries = ExecutionFailures::kTries;
+  {
+    RadishPickFailsWorld world(layout, true);
+    const idan::TmpIdanResult r = Loops::idan(world, layout);
+    EXPECT_EQ(r.status, idan::NetworkStatus::kNoFeasibleTransition);
+    for (const Arm arm : {Arm::kLeft, Arm::kRight}) EXPECT_EQ(world.failuresOf(arm), kTries);
+  }
+  {
+    RadishPickFailsWorld world(layout, true);
+    const pddl::PddlTampResult r = Loops::pddl(world, layout);
+    EXPECT_EQ(r.status, pddl::PddlTampStatus::kUnsolvable)
+        << "no plan once both arms are known to fail there";
+    for (const Arm arm : {Arm::kLeft, Arm::kRight}) EXPECT_EQ(world.failuresOf(arm), kTries);
+  }
+}
+
+TEST(KitchenLearning, ThePddlProblemSaysWhatFailed) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  KitchenState s = layout.initialState();
+  s.apply(prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kWorkingTable));
+  KitchenKnowledgeBase kb(layout, s);
+  const Primitive pick = prim(PrimitiveKind::kPick, kRadish2, Arm::kLeft);
+  const Primitive drive = prim(PrimitiveKind::kNavigate, {}, Arm::kRight, {}, Area::kMealTable);
+  for (int i = 0; i < ExecutionFailures::kTries; ++i) {
+    EXPECT_FALSE(kb.knownInfeasible(s, pick)) << "after " << i << " failures";
+    kb.executionFailed(s, pick);
+    kb.executionFailed(s, drive);
+  }
+  EXPECT_TRUE(kb.knownInfeasible(s, pick));
+  EXPECT_FALSE(kb.knownInfeasible(s, prim(PrimitiveKind::kPick, kRadish2, Arm::kRight)));
+  EXPECT_EQ(kb.obstructionsLearned(), 2u);
+  KitchenProblemWriter writer(kb);
+  const std::string text = writer.writeProblem();
+  EXPECT_NE(text.find("(no-motion left radish-home-2)"), std::string::npos);
+  EXPECT_NE(text.find("(no-route working-table meal-table)"), std::string::npos);
+  // Elsewhere (the right arm holding radish 2) it is not known.
+  KitchenState moved = s;
+  moved.apply(prim(PrimitiveKind::kPick, kRadish2, Arm::kRight));
+  EXPECT_FALSE(kb.knownInfeasible(moved, drive));
+  kb.perceive(moved);
+  EXPECT_EQ(writer.writeProblem().find("no-"), std::string::npos);
+}
+
 TEST(KitchenRuns, RecordsTheKitchensFields) {
   const KitchenRun run = runKitchenIdan(configFor(2, 1));
   std::ostringstream line;
   writeJsonLine(line, run);
   const std::string text = line.str();
-  for (const char* field : {"\"domain\":\"kitchen\"", "\"diners\":2", "\"radishes\":2",
-                            "\"simulated_time_s\"", "\"agents\"", "\"right_arm\"", "\"base\""})
+  for (const char* field :
+       {"\"domain\":\"kitchen\"", "\"diners\":2", "\"radishes\":2", "\"simulated_time_s\"",
+        "\"agents\"", "\"right_arm\"", "\"base\"", "\"goal_unmet\":[]"})
     EXPECT_NE(text.find(field), std::string::npos) << field;
   EXPECT_THROW(runKitchenPddl(configFor(2, 1), *parsePddlPlannerName("astar-ff@chain")),
                std::invalid_argument);

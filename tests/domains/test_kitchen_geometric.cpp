@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <string>
 
+#include "kitchen_loops.h"
 #include "kitchen_meal_checker.h"
 #include "tamp/domains/kitchen/geometric_kitchen_scene.h"
 #include "tamp/domains/kitchen/geometric_kitchen_world.h"
@@ -132,6 +133,34 @@ TEST(GeometricKitchenWorld, AnItemStandingOnAnotherPlaceIsPerceivedThere) {
   ASSERT_TRUE(
       world.execute(primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, Area::kWorkingTable)));
   EXPECT_EQ(world.state().placeOf(kRadish2), kAside2);
+}
+
+TEST(GeometricKitchenWorld, ARadishToppledOnItsInitialPoseIsLostAndNoGoal) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  // Radish 2 lies on its side on its initial pose, as a put back that knocked it over leaves it.
+  const Place home{PlaceKind::kRadishHome, 1};
+  for (tg::Body& b : g.scene.movable)
+    if (b.name == GeometricKitchenScene::bodyName(kRadish2)) {
+      b.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      b.pose.translation() = g.placePoint(home) + Eigen::Vector3d(0, 0, g.block_size / 2);
+    }
+  KitchenMotionFigures figures{};
+  GeometricKitchenWorld world(g, layout.initialState(), 1, figures);
+  EXPECT_EQ(world.state().placeOf(kRadish2), home) << "it keeps the place the state had";
+  EXPECT_TRUE(world.state().lost(kRadish2));
+  ASSERT_EQ(world.misplaced().size(), 1u);
+  EXPECT_EQ(world.misplaced().front().rfind("radish2: toppled", 0), 0u) << world.misplaced()[0];
+  const auto unmet = world.goalUnmet();
+  EXPECT_NE(std::find(unmet.begin(), unmet.end(), "radish2 lost"), unmet.end());
+  // Both loops' goal test reads it: the KB's state is not the goal, and no PDDL plan reaches one
+  // with radish 2 at its initial pose.
+  KitchenKnowledgeBase kb(layout, world.state());
+  EXPECT_FALSE(kb.goalReached());
+  GeometricKitchenMotionPlanner motion(layout, world, figures, 1);
+  const pddl::PddlTampResult r = runGbfsFfLoop(world, motion, kb);
+  EXPECT_EQ(r.status, pddl::PddlTampStatus::kUnsolvable);
+  EXPECT_EQ(world.executions(), 0u);
 }
 
 // Checks after every execution that the simulator has every item where the state has it, and

@@ -203,8 +203,7 @@ bool HanoiKnowledgeBase::learn(const HanoiObstruction& obstruction) {
 }
 
 void HanoiKnowledgeBase::executionFailed(const HanoiState& before, const Primitive& p) {
-  // The world's IK samples and OMPL seeds differ at each execution: one failure may be chance.
-  if (++failed_executions_[infeasibilityKey(before, p)] >= kExecutionTries) learn({p, before});
+  if (failed_executions_.failed(infeasibilityKey(before, p))) learn({p, before});
   deselect();
 }
 

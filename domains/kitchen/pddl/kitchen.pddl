@@ -7,7 +7,9 @@
 ; picked, and every radish must end at its initial pose (non-monotonic). Costs are simulated seconds: pick
 ; and place 3, navigation 5, wash 30 (the robot waits by the dishwasher), cook 1 (starting the
 ; microwave) and wait-cooked 60 (the cooking time: a sequential plan cannot overlap it with other
-; work, so it is charged whole).
+; work, so it is charged whole). What execution taught the knowledge base (a primitive that failed
+; repeatedly where the robot stands now) comes as (no-motion ?arm ?place): that arm neither picks
+; from nor places on that place, and (no-route ?from ?to): the base does not drive there.
 (define (domain kitchen)
   (:requirements :strips :typing :negative-preconditions :equality :action-costs)
   (:types arm area place item - object dish radish - item cabbage glass - dish)
@@ -22,62 +24,65 @@
                (home ?r - radish ?p - place)       ; r's initial pose
                (dishwasher-top ?p - place) (microwave-top ?p - place)
                (plate ?p - place) (cup-of ?cup - place ?plate - place) (set ?p - place)
-               (clean ?d - dish) (cooking ?c - cabbage) (cooked ?c - cabbage))
+               (clean ?d - dish) (cooking ?c - cabbage) (cooked ?c - cabbage)
+               (no-motion ?h - arm ?p - place) (no-route ?from ?to - area))
   (:functions (total-cost) - number)
   (:action navigate
     :parameters (?from ?to - area)
-    :precondition (and (base-at ?from) (not (= ?from ?to)))
+    :precondition (and (base-at ?from) (not (= ?from ?to)) (not (no-route ?from ?to)))
     :effect (and (base-at ?to) (not (base-at ?from)) (increase (total-cost) 5)))
   (:action pick
     :parameters (?h - arm ?g - glass ?p - place ?a - area)
-    :precondition (and (free ?h) (at ?g ?p) (open ?g ?p) (in-area ?p ?a) (base-at ?a) (reach ?h ?p))
+    :precondition (and (free ?h) (at ?g ?p) (open ?g ?p) (in-area ?p ?a) (base-at ?a) (reach ?h ?p)
+                       (not (no-motion ?h ?p)))
     :effect (and (holding ?h ?g) (not (free ?h)) (not (at ?g ?p)) (empty ?p)
                  (increase (total-cost) 3)))
   (:action pick-cabbage
     :parameters (?h - arm ?c - cabbage ?p - place ?a - area)
     :precondition (and (free ?h) (at ?c ?p) (in-area ?p ?a) (base-at ?a) (reach ?h ?p)
-                       (open ?c ?p) (not (cooking ?c)))
+                       (not (no-motion ?h ?p)) (open ?c ?p) (not (cooking ?c)))
     :effect (and (holding ?h ?c) (not (free ?h)) (not (at ?c ?p)) (empty ?p)
                  (increase (total-cost) 3)))
   (:action pick-cabbage-behind
     :parameters (?h - arm ?c - cabbage ?p - place ?a - area ?r - radish ?rp - place)
     :precondition (and (free ?h) (at ?c ?p) (in-area ?p ?a) (base-at ?a) (reach ?h ?p)
-                       (behind ?c ?p ?r ?rp) (empty ?rp))
+                       (not (no-motion ?h ?p)) (behind ?c ?p ?r ?rp) (empty ?rp))
     :effect (and (holding ?h ?c) (not (free ?h)) (not (at ?c ?p)) (empty ?p)
                  (increase (total-cost) 3)))
   (:action move-radish-aside
     :parameters (?h - arm ?r - radish ?p - place)
-    :precondition (and (free ?h) (at ?r ?p) (home ?r ?p) (base-at working-table) (reach ?h ?p))
+    :precondition (and (free ?h) (at ?r ?p) (home ?r ?p) (base-at working-table) (reach ?h ?p)
+                       (not (no-motion ?h ?p)))
     :effect (and (holding ?h ?r) (not (free ?h)) (not (at ?r ?p)) (empty ?p)
                  (increase (total-cost) 3)))
   (:action pick-radish
     :parameters (?h - arm ?r - radish ?p - place)
     :precondition (and (free ?h) (at ?r ?p) (not (home ?r ?p)) (base-at working-table)
-                       (reach ?h ?p))
+                       (reach ?h ?p) (not (no-motion ?h ?p)))
     :effect (and (holding ?h ?r) (not (free ?h)) (not (at ?r ?p)) (empty ?p)
                  (increase (total-cost) 3)))
   (:action put-radish-back
     :parameters (?h - arm ?r - radish ?p - place)
     :precondition (and (holding ?h ?r) (home ?r ?p) (empty ?p) (base-at working-table)
-                       (reach ?h ?p))
+                       (reach ?h ?p) (not (no-motion ?h ?p)))
     :effect (and (at ?r ?p) (not (empty ?p)) (free ?h) (not (holding ?h ?r))
                  (increase (total-cost) 3)))
   (:action place
     :parameters (?h - arm ?i - item ?p - place ?a - area)
     :precondition (and (holding ?h ?i) (empty ?p) (accepts ?p ?i) (in-area ?p ?a) (base-at ?a)
-                       (reach ?h ?p))
+                       (reach ?h ?p) (not (no-motion ?h ?p)))
     :effect (and (at ?i ?p) (not (empty ?p)) (free ?h) (not (holding ?h ?i))
                  (increase (total-cost) 3)))
   (:action serve-cabbage
     :parameters (?h - arm ?c - cabbage ?p - place)
     :precondition (and (holding ?h ?c) (cooked ?c) (plate ?p) (empty ?p) (base-at meal-table)
-                       (reach ?h ?p))
+                       (reach ?h ?p) (not (no-motion ?h ?p)))
     :effect (and (at ?c ?p) (not (empty ?p)) (set ?p) (free ?h) (not (holding ?h ?c))
                  (increase (total-cost) 3)))
   (:action serve-glass
     :parameters (?h - arm ?g - glass ?cup - place ?plate - place)
     :precondition (and (holding ?h ?g) (clean ?g) (cup-of ?cup ?plate) (set ?plate) (empty ?cup)
-                       (base-at meal-table) (reach ?h ?cup))
+                       (base-at meal-table) (reach ?h ?cup) (not (no-motion ?h ?cup)))
     :effect (and (at ?g ?cup) (not (empty ?cup)) (set ?cup) (free ?h) (not (holding ?h ?g))
                  (increase (total-cost) 3)))
   (:action wash

@@ -27,6 +27,10 @@ Agent agentOfArm(Arm arm) {
 // circle: where the place skill may set it down.
 constexpr double kPlaceSlack = 0.015;
 
+// The most an item may lean (rad from upright) and still stand on a place: a toppled or leaning
+// block is on none.
+constexpr double kMaxTilt = 0.17;
+
 // IK draws of the in-the-loop query for a pick.
 constexpr int kQueryDraws = 3;
 
@@ -215,8 +219,12 @@ std::optional<Item> GeometricKitchenWorld::itemNamed(const std::string& name) co
 bool GeometricKitchenWorld::standsOn(const tg::ObjectState& o, const Place& place) const {
   const Eigen::Vector3d bottom =
       o.pose.translation() - Eigen::Vector3d(0, 0, scene_.block_height / 2);
-  return o.location == tg::ObjectLocation::OnFixedBody &&
+  return o.location == tg::ObjectLocation::OnFixedBody && upright(o) &&
          (bottom - scene_.placePoint(place)).norm() <= options_.tolerance;
+}
+
+bool GeometricKitchenWorld::upright(const tg::ObjectState& o) {
+  return o.pose.linear()(2, 2) >= std::cos(kMaxTilt);
 }
 
 void GeometricKitchenWorld::perceive() {
@@ -241,20 +249,42 @@ void GeometricKitchenWorld::perceive() {
     if (!at || served(*at) || standsOn(o, *at)) continue;
     if (const auto place = seenOn(o, *item)) state_.relocate(*item, *place);
   }
+  for (const tg::ObjectState& o : sim_->objectStates())
+    if (const auto item = itemNamed(o.name))
+      state_.setLost(*item, whyMisplaced(o, *item).has_value());
+}
+
+std::optional<std::string> GeometricKitchenWorld::whyMisplaced(const tg::ObjectState& o,
+                                                               const Item& item) const {
+  if (const auto arm = state_.holder(item)) {
+    if (o.location == tg::ObjectLocation::InGripper && o.support == agentName(*arm))
+      return std::nullopt;
+    return "not in the " + std::string(toString(*arm)) + " hand";
+  }
+  const Place on = *state_.placeOf(item);
+  if (standsOn(o, on)) return std::nullopt;
+  if (o.location == tg::ObjectLocation::Fallen) return "fallen";
+  if (o.location == tg::ObjectLocation::InGripper) return "in the " + o.support + " gripper";
+  const double off = distanceFrom(item, on);
+  std::string why = upright(o) ? "" : "toppled, ";
+  return why + std::to_string(static_cast<int>(std::lround(100 * off))) + " cm from " +
+         toString(on);
 }
 
 std::vector<std::string> GeometricKitchenWorld::misplaced() const {
   std::vector<std::string> out;
   for (const tg::ObjectState& o : sim_->objectStates()) {
     const auto item = itemNamed(o.name);
-    bool right = false;
-    if (const auto arm = item ? state_.holder(*item) : std::nullopt)
-      right = o.location == tg::ObjectLocation::InGripper && o.support == agentName(*arm);
-    else if (const auto on = item ? state_.placeOf(*item) : std::nullopt)
-      right = standsOn(o, *on);
-    if (!right) out.push_back(o.name);
+    if (!item) continue;
+    if (const auto why = whyMisplaced(o, *item)) out.push_back(toString(*item) + ": " + *why);
   }
   return out;
+}
+
+std::vector<std::string> GeometricKitchenWorld::goalUnmet() const {
+  std::vector<std::string> unmet = state_.unmetGoal();
+  for (std::string& why : misplaced()) unmet.push_back(std::move(why));
+  return unmet;
 }
 
 GeometricKitchenMotionPlanner::GeometricKitchenMotionPlanner(const KitchenLayout& layout,

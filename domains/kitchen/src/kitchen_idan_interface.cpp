@@ -45,30 +45,37 @@ Primitive process(PrimitiveKind kind, Item item) {
 // the items moved) beside the KB's state instead of copying it, so that grounding an arc costs the
 // same at every size. Each pick takes the best arm on what the earlier steps leave; a navigation
 // to where the base already is is dropped. The task's rules are not checked here: the motion
-// planner's simulation of the plan checks them (a plan it refuses is no motion).
+// planner's simulation of the plan checks them (a plan it refuses is no motion). Once the KB has
+// learned a primitive infeasible somewhere, the builder also keeps a copy of the state its steps
+// reach, to leave out what is known to fail there: the other arm picks, or the arc has no motion.
 class PlanBuilder {
  public:
   explicit PlanBuilder(const KitchenKnowledgeBase& kb)
       : kb_(kb),
         base_(kb.state().base()),
-        held_{kb.state().held(Arm::kLeft), kb.state().held(Arm::kRight)} {}
+        held_{kb.state().held(Arm::kLeft), kb.state().held(Arm::kRight)} {
+    if (kb.learnedAny()) scratch_ = kb.state();
+  }
   bool go(Area area) {
     if (base_ != area) {
-      plan_.push_back(navigate(area));
+      if (knownToFail(navigate(area))) return false;
+      add(navigate(area));
       base_ = area;
     }
     return true;
   }
-  /// Picks `item` with the best arm (navigating to its area first); nothing to do when a hand
-  /// holds it already (a place that failed left it there).
+  /// Picks `item` with the best arm whose pick is not known to fail (navigating to its area
+  /// first); nothing to do when a hand holds it already (a place that failed left it there).
   bool take(Item item) {
     if (holds(item)) return true;
     const auto at = placeOf(item);
-    if (!at) return false;
-    go(areaOf(at->kind));
-    const auto arm = bestArm(kb_.layout(), *at, held_);
+    if (!at || !go(areaOf(at->kind))) return false;
+    std::optional<Item> unavailable[2] = {held_[0], held_[1]};
+    std::optional<Arm> arm;
+    while ((arm = bestArm(kb_.layout(), *at, unavailable)) && knownToFail(pick(*arm, item)))
+      unavailable[static_cast<int>(*arm)] = item;
     if (!arm) return false;
-    plan_.push_back(pick(*arm, item));
+    add(pick(*arm, item));
     held_[static_cast<int>(*arm)] = item;
     moved_.emplace_back(item, std::nullopt);
     return true;
@@ -77,21 +84,31 @@ class PlanBuilder {
     std::optional<Arm> arm;
     for (const Arm a : {Arm::kLeft, Arm::kRight})
       if (held_[static_cast<int>(a)] == item) arm = a;
-    if (!arm) return false;
-    go(areaOf(at.kind));
-    plan_.push_back(place(*arm, item, at));
+    if (!arm || !go(areaOf(at.kind)) || knownToFail(place(*arm, item, at))) return false;
+    add(place(*arm, item, at));
     held_[static_cast<int>(*arm)].reset();
     moved_.emplace_back(item, at);
     return true;
   }
   bool run(PrimitiveKind kind, Item item) {
-    plan_.push_back(process(kind, item));
+    add(process(kind, item));
     return true;
   }
   Prims done() { return std::move(plan_); }
   bool holds(const Item& item) const { return held_[0] == item || held_[1] == item; }
 
  private:
+  bool knownToFail(const Primitive& p) const {
+    return scratch_ && kb_.knownInfeasible(*scratch_, p);
+  }
+  void add(const Primitive& p) {
+    plan_.push_back(p);
+    if (!scratch_) return;
+    if (scratch_->possible(p))
+      scratch_->apply(p);
+    else
+      scratch_.reset();  // the simulation refuses the plan anyway
+  }
   std::optional<Place> placeOf(const Item& item) const {
     for (auto it = moved_.rbegin(); it != moved_.rend(); ++it)
       if (it->first == item) return it->second;
@@ -102,6 +119,7 @@ class PlanBuilder {
   std::optional<Item> held_[2];
   std::vector<std::pair<Item, std::optional<Place>>> moved_;  // in order; the last one counts
   Prims plan_;
+  std::optional<KitchenState> scratch_;  // the state plan_ reaches, when the KB learned anything
 };
 
 }  // namespace

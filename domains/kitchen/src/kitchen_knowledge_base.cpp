@@ -1,5 +1,6 @@
 #include "tamp/domains/kitchen/kitchen_knowledge_base.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,6 +8,28 @@ namespace tamp::domains::kitchen {
 namespace {
 
 constexpr double kShoulderOffset = 0.19;  // the PR2's shoulders, m either side of the base's axis
+
+// Where the base stands, what each hand holds and where every item is (lost or not): what a
+// motion depends on. What is washed or cooked and the clock are left out.
+std::string configurationKey(const KitchenState& s) {
+  std::string key(1, static_cast<char>('0' + static_cast<int>(s.base())));
+  const auto add = [&](const Item& item) {
+    key += static_cast<char>('a' + static_cast<int>(item.kind));
+    key += std::to_string(item.index);
+  };
+  for (const Arm arm : {Arm::kLeft, Arm::kRight}) {
+    key += '|';
+    if (const auto item = s.held(arm)) add(*item);
+  }
+  for (ItemKind kind : {ItemKind::kCabbage, ItemKind::kRadish, ItemKind::kGlass})
+    for (int i = 0; i < s.count(kind); ++i) {
+      const auto at = s.placeOf({kind, i});
+      key += s.lost({kind, i}) ? '!' : '|';
+      if (at)
+        key += static_cast<char>('A' + static_cast<int>(at->kind)) + std::to_string(at->index);
+    }
+  return key;
+}
 
 }  // namespace
 
@@ -76,6 +99,28 @@ Serving& KitchenKnowledgeBase::beginServing() {
 bool KitchenKnowledgeBase::learn(const KitchenObstruction& obstruction) {
   (void)obstruction;
   return false;
+}
+
+void KitchenKnowledgeBase::executionFailed(const KitchenState& before, const Primitive& p) {
+  const std::string configuration = configurationKey(before);
+  if (!failed_executions_.failed(configuration + '#' + toString(p))) return;
+  std::vector<Primitive>& known = infeasible_[configuration];
+  if (std::find(known.begin(), known.end(), p) != known.end()) return;
+  known.push_back(p);
+  ++learned_;
+}
+
+bool KitchenKnowledgeBase::knownInfeasible(const KitchenState& state, const Primitive& p) const {
+  if (infeasible_.empty()) return false;
+  const auto known = infeasible_.find(configurationKey(state));
+  return known != infeasible_.end() &&
+         std::find(known->second.begin(), known->second.end(), p) != known->second.end();
+}
+
+std::vector<Primitive> KitchenKnowledgeBase::infeasibleNow() const {
+  if (infeasible_.empty()) return {};
+  const auto known = infeasible_.find(configurationKey(state_));
+  return known == infeasible_.end() ? std::vector<Primitive>{} : known->second;
 }
 
 }  // namespace tamp::domains::kitchen

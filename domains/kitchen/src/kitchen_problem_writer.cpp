@@ -78,7 +78,8 @@ std::string kitchenDomainFile() {
   return common::domainsDir() + "/kitchen/pddl/kitchen.pddl";
 }
 
-std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState& s) {
+std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState& s,
+                                const std::vector<Primitive>& infeasible) {
   std::ostringstream objects, init, goal;
   for (ItemKind kind : kItemKinds) {
     if (s.count(kind) == 0) continue;
@@ -90,18 +91,31 @@ std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState&
 
   init << "\n    (base-at " << pddlName(s.base()) << ")";
   for (const Arm arm : kArms) {
-    if (const auto item = s.held(arm))
-      init << " (holding " << toString(arm) << " " << pddlName(*item) << ")";
-    else
+    // A hand holding a lost item is neither free nor holding anything the plan can use.
+    if (const auto item = s.held(arm)) {
+      if (!s.lost(*item)) init << " (holding " << toString(arm) << " " << pddlName(*item) << ")";
+    } else {
       init << " (free " << toString(arm) << ")";
+    }
+  }
+  // What execution taught the knowledge base about the configuration now.
+  for (const Primitive& p : infeasible) {
+    if (p.kind == PrimitiveKind::kNavigate)
+      init << "\n    (no-route " << pddlName(s.base()) << " " << pddlName(p.area) << ")";
+    const auto at = p.kind == PrimitiveKind::kPick    ? s.placeOf(p.item)
+                    : p.kind == PrimitiveKind::kPlace ? std::optional<Place>(p.place)
+                                                      : std::nullopt;
+    if (at) init << "\n    (no-motion " << toString(p.arm) << " " << pddlName(*at) << ")";
   }
   forEachPlace(s, [&](const Place& p) {
     const std::string name = pddlName(p);
     init << "\n    (in-area " << name << " " << pddlName(areaOf(p.kind)) << ")";
-    if (const auto item = s.occupant(p))
-      init << " (at " << pddlName(*item) << " " << name << ")";
-    else
+    // A lost item is at no place for the plan, and its place is not empty.
+    if (const auto item = s.occupant(p)) {
+      if (!s.lost(*item)) init << " (at " << pddlName(*item) << " " << name << ")";
+    } else {
       init << " (empty " << name << ")";
+    }
     for (const Arm arm : kArms)
       if (layout.reaches(arm, p)) init << " (reach " << toString(arm) << " " << name << ")";
     if (p.kind == PlaceKind::kDishwasher) init << " (dishwasher-top " << name << ")";
@@ -168,7 +182,7 @@ KitchenProblemWriter::KitchenProblemWriter(const KitchenKnowledgeBase& kb)
 std::string KitchenProblemWriter::writeProblem() {
   // Reading the KB's picture is the whole of writing here: the text is written as it is read.
   const ScopedTimer timer(kb_seconds_);
-  return writeKitchenProblem(kb_.layout(), kb_.state());
+  return writeKitchenProblem(kb_.layout(), kb_.state(), kb_.infeasibleNow());
 }
 
 KitchenActionBinding::KitchenActionBinding(const KitchenState& state) {

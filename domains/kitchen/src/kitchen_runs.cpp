@@ -11,6 +11,7 @@
 #include "tamp/domains/kitchen/kitchen_knowledge_base.h"
 #include "tamp/domains/kitchen/kitchen_problem_writer.h"
 #include "tamp/domains/kitchen/kitchen_trace.h"
+#include "tamp/domains/kitchen/learning_kitchen_world.h"
 #include "tamp/domains/loop_records.h"
 #include "tamp/domains/observed_tmp_interface.h"
 #include "tamp/idan/graph_spec_loader.h"
@@ -20,42 +21,29 @@
 namespace tamp::domains::kitchen {
 namespace {
 
-// The world with the run's observers told after every execution.
-class ObservedWorld final : public KitchenWorld {
- public:
-  ObservedWorld(KitchenWorld& world, const KitchenLayout& layout, const KitchenRunConfig& config)
-      : world_(world),
-        layout_(layout),
-        observer_(config.after_execution),
-        run_observer_(config.observer) {}
-  bool execute(const Primitive& p) override {
-    const bool done = world_.execute(p);
-    if (observer_) observer_(world_, p);
-    if (run_observer_) run_observer_->afterExecution(traceStepOf(layout_, world_.state(), p, done));
-    return done;
-  }
-  const KitchenState& state() const override { return world_.state(); }
-  std::size_t executions() const override { return world_.executions(); }
-  std::size_t failures() const override { return world_.failures(); }
-  const KitchenExecutionCounts& counts() const override { return world_.counts(); }
-
- private:
-  KitchenWorld& world_;
-  const KitchenLayout& layout_;
-  KitchenExecutionObserver observer_;
-  RunObserver* run_observer_;
-};
+// The run's observers, told after every execution in `truth`.
+LearningKitchenWorld::AfterExecution observersOf(const KitchenRunConfig& c,
+                                                 const KitchenWorld& truth,
+                                                 const KitchenLayout& layout) {
+  if (!c.after_execution && !c.observer) return {};
+  return [observer = c.after_execution, run_observer = c.observer, &truth, &layout](
+             const Primitive& p, bool done) {
+    if (observer) observer(truth, p);
+    if (run_observer) run_observer->afterExecution(traceStepOf(layout, truth.state(), p, done));
+  };
+}
 
 // The run's world and motion level: the symbolic ones, or the geometric ones on the paper's
-// scene (geometric_kitchen_world.h), which share the motion figures.
+// scene (geometric_kitchen_world.h), which share the motion figures. Both loops execute in
+// `world`: the knowledge base learns its failed executions, the run's observers see them.
 struct Backend {
   KitchenLayout layout;
   std::unique_ptr<GeometricKitchenScene> scene;
   KitchenMotionFigures figures{};
   std::unique_ptr<KitchenWorld> truth;
   std::unique_ptr<KitchenMotionPlanner> motion_planner;
-  ObservedWorld world;
   KitchenKnowledgeBase kb;
+  LearningKitchenWorld world;
 
   explicit Backend(const KitchenRunConfig& c)
       : layout(makeKitchenLayout(c)),
@@ -64,8 +52,8 @@ struct Backend {
                   : nullptr),
         truth(makeWorld(c)),
         motion_planner(makeMotionPlanner(c)),
-        world(*truth, layout, c),
-        kb(layout, truth->state()) {}
+        kb(layout, truth->state()),
+        world(*truth, kb, observersOf(c, *truth, layout)) {}
 
   const GeometricKitchenWorld* geometric() const {
     return dynamic_cast<const GeometricKitchenWorld*>(truth.get());
@@ -118,6 +106,7 @@ void recordCommon(const KitchenRunConfig& c, const Backend& b, KitchenRun& run) 
     run.agents[static_cast<std::size_t>(a)].executions =
         b.truth->counts().by_agent[static_cast<std::size_t>(a)];
   run.non_geometric_executions = b.truth->counts().non_geometric;
+  run.goal_unmet = b.truth->goalUnmet();
   if (const GeometricKitchenWorld* g = b.geometric()) {
     run.executions_with_misplaced_items = g->executionsWithMisplacedItems();
     r.planner_options["motion_attempts"] = std::to_string(c.motion_attempts);
@@ -125,6 +114,13 @@ void recordCommon(const KitchenRunConfig& c, const Backend& b, KitchenRun& run) 
     // The skills' arm queries and the base's (geometry's defaults; --motion-planner is not read).
     r.planner_options["motion_planner"] = "RRTConnect";
   }
+}
+
+// Solved means the world shows the goal. The loops read it through perception (a lost item
+// leaves the table unset), so a loop that ends solved with the goal unmet is a bug.
+void checkSolvedInTheWorld(const KitchenRun& run) {
+  if (run.record.status == RunStatus::kSolved && !run.goal_unmet.empty())
+    throw std::logic_error("kitchen: the loop ended solved, but " + run.goal_unmet.front());
 }
 
 }  // namespace
@@ -159,6 +155,7 @@ KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_st
                        {"graph", graph->name()}};
   recordCommon(config, b, run);
   recordIdanLoop(result, tmp.knowledgeBaseSeconds(), r);
+  checkSolvedInTheWorld(run);
   r.hyperarcs_evaluated = result.transitions_requested;
   r.wall_time_s = wall.seconds();
   if (final_state) *final_state = b.truth->state();
@@ -194,6 +191,7 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
                        {"time_limit_s", std::to_string(planner.time_limit_s)}};
   recordCommon(config, b, run);
   recordPddlLoop(result, writer.knowledgeBaseSeconds(), r);
+  checkSolvedInTheWorld(run);
   r.wall_time_s = wall.seconds();
   if (final_state) *final_state = b.truth->state();
   return run;
@@ -210,6 +208,7 @@ nlohmann::ordered_json kitchenFields(const KitchenRun& run) {
   j["plates_set"] = run.plates_set;
   j["non_geometric_executions"] = run.non_geometric_executions;
   j["executions_with_misplaced_items"] = run.executions_with_misplaced_items;
+  j["goal_unmet"] = run.goal_unmet;
   return j;
 }
 

@@ -115,6 +115,7 @@ KitchenState::KitchenState(int diners, int radishes, KitchenDurations durations)
   occupant_.assign(offset, std::nullopt);
   place_of_.assign(static_cast<std::size_t>(2 * diners + radishes), std::nullopt);
   washed_.assign(place_of_.size(), false);
+  lost_.assign(place_of_.size(), false);
   cooked_.assign(static_cast<std::size_t>(diners), false);
   cook_end_.assign(static_cast<std::size_t>(diners), -1.0);
   const auto put = [&](Item item, Place place) {
@@ -204,6 +205,7 @@ bool KitchenState::possible(const Primitive& p) const {
   const auto inRange = [&](const Item& item) {
     return item.index >= 0 && item.index < count(item.kind);
   };
+  if (p.kind != PrimitiveKind::kNavigate && inRange(p.item) && lost(p.item)) return false;
   switch (p.kind) {
     case PrimitiveKind::kNavigate:
       return p.area != base_;
@@ -305,6 +307,12 @@ void KitchenState::relocate(const Item& item, const Place& place) {
   occupant_[slot(place)] = item;
 }
 
+void KitchenState::setLost(const Item& item, bool lost) {
+  if (lost_[slot(item)] == lost) return;
+  lost_[slot(item)] = lost;
+  lost_count_ += lost ? 1 : -1;
+}
+
 int KitchenState::platesSet() const {
   int set = 0;
   for (int i = 0; i < diners_; ++i)
@@ -315,7 +323,25 @@ int KitchenState::platesSet() const {
 bool KitchenState::tableSet() const {
   // Counted as items move (nothing leaves a plate or cup; only radish j takes its home), so the
   // check costs the same at every size: the knowledge base asks it once per graph.
-  return !held_[0] && !held_[1] && settings_filled_ == 2 * diners_ && radishes_home_ == radishes_;
+  return !held_[0] && !held_[1] && settings_filled_ == 2 * diners_ && radishes_home_ == radishes_ &&
+         lost_count_ == 0;
+}
+
+std::vector<std::string> KitchenState::unmetGoal() const {
+  std::vector<std::string> unmet;
+  for (int i = 0; i < diners_; ++i)
+    for (const PlaceKind kind : {PlaceKind::kPlate, PlaceKind::kCup})
+      if (!occupant({kind, i})) unmet.push_back(toString(Place{kind, i}) + " not set");
+  for (int j = 0; j < radishes_; ++j)
+    if (placeOf({ItemKind::kRadish, j}) != Place{PlaceKind::kRadishHome, j})
+      unmet.push_back(toString(Item{ItemKind::kRadish, j}) + " not at its initial pose");
+  for (const Arm arm : {Arm::kLeft, Arm::kRight})
+    if (const auto item = held(arm))
+      unmet.push_back(toString(*item) + " in the " + toString(arm) + " hand");
+  for (ItemKind kind : {ItemKind::kCabbage, ItemKind::kRadish, ItemKind::kGlass})
+    for (int i = 0; i < count(kind); ++i)
+      if (lost({kind, i})) unmet.push_back(toString(Item{kind, i}) + " lost");
+  return unmet;
 }
 
 bool KitchenState::consistent() const {

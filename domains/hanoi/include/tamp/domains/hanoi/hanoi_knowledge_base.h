@@ -24,6 +24,7 @@
 #include <unordered_set>
 #include <vector>
 
+#include "tamp/domains/execution_failures.h"
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_move_policy.h"
 #include "tamp/domains/hanoi/hanoi_state.h"
@@ -89,7 +90,7 @@ class HanoiKnowledgeBase {
   /// An execution of `p` from `before` failed: the move selected is dropped (the next graph
   /// selects again, from what perception reads), and after kExecutionTries such failures in
   /// that configuration `p` is learned as an obstruction there.
-  static constexpr int kExecutionTries = 2;
+  static constexpr int kExecutionTries = ExecutionFailures::kTries;
   void executionFailed(const HanoiState& before, const Primitive& p);
   /// Whether `p` is known to have no motion in `state` (learned, not derived).
   bool knownInfeasible(const HanoiState& state, const Primitive& p) const;
@@ -119,7 +120,7 @@ class HanoiKnowledgeBase {
   std::unordered_map<std::string, std::uint64_t> visits_;     // configuration key -> times seen
   int held_from_ = 0;                           ///< the rod the held disk was picked from
   std::unordered_set<std::string> infeasible_;  ///< learned: configuration key + primitive
-  std::unordered_map<std::string, int> failed_executions_;  ///< the same keys -> failures
+  ExecutionFailures failed_executions_;         ///< by the same keys
   std::size_t learned_ = 0;
 };
 

@@ -17,8 +17,11 @@
 // in front of its cabbage). Plates and cups are final. An item on no place (knocked between two,
 // toppled, fallen) keeps the place the state had: the skills act on where the simulator has it,
 // so one still upright is picked where it stands. Then the simulator is compared with the state
-// (misplaced()): each item in the hand the state says, or on a fixed body within `tolerance` of
-// its place's point.
+// (misplaced()): each item in the hand the state says, or upright on a fixed body within
+// `tolerance` of its place's point; the others are lost (KitchenState::lost): nothing is done
+// with them, and the table is not set while one is (the goal as the simulator shows it: every
+// radish upright within `tolerance` of its initial pose, the cabbages and glasses upright on
+// their plates and cups, nothing toppled, fallen or dropped).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -60,9 +63,13 @@ class GeometricKitchenWorld final : public KitchenWorld {
 
   const GeometricKitchenScene& scene() const { return scene_; }
   const geometry::Simulator& simulator() const { return *sim_; }
-  /// The items the simulator has elsewhere than the state: fallen, in no hand or another hand
-  /// than the state's, or farther than the tolerance from their place's point.
+  /// The items the simulator has elsewhere than the state, each with why ("radish2: toppled, 4
+  /// cm from radish_home2"): fallen, in no hand or another hand than the state's, leaning more
+  /// than 10 degrees, or farther than the tolerance from their place's point. Perception reads
+  /// them as lost (KitchenState::lost).
   std::vector<std::string> misplaced() const;
+  /// The state's unmet goal and misplaced(): the goal holds in the simulator when it is empty.
+  std::vector<std::string> goalUnmet() const override;
   /// Executions after which misplaced() was not empty.
   std::size_t executionsWithMisplacedItems() const { return misplaced_after_; }
   /// How far (m, horizontally) the simulator has `item` from `target`'s point.
@@ -80,6 +87,9 @@ class GeometricKitchenWorld final : public KitchenWorld {
   std::optional<Item> itemNamed(const std::string& body) const;
   /// Whether the simulator's `o` stands on `place` (its bottom within the tolerance).
   bool standsOn(const geometry::ObjectState& o, const Place& place) const;
+  static bool upright(const geometry::ObjectState& o);
+  /// Why the simulator's `o` is not where the state has `item`; nothing when it is.
+  std::optional<std::string> whyMisplaced(const geometry::ObjectState& o, const Item& item) const;
   void count(Arm arm, const geometry::ActionResult& r);
   std::uint64_t nextSeed() { return seeds_(); }
 

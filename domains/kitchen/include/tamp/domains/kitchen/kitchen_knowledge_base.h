@@ -6,9 +6,20 @@
 // pose, what is washed, cooked and served; and, for TMP-IDAN, the serving the live graph prepares
 // (which cabbage, glass and plate). Both planners read this one KB; in the symbolic world
 // perception is exact.
+//
+// What execution finds is learned here, for both loops alike: a primitive whose execution failed
+// ExecutionFailures::kTries times in one configuration (where every item is, what the hands
+// hold, where the base stands) is known infeasible there from then on. TMP-IDAN's grounding
+// takes the other arm for a pick, or finds the arc without motion; the PDDL problem says it as
+// `(no-motion ?arm ?place)` and `(no-route ?from ?to)` (kitchen.pddl), so the next plan takes
+// another way.
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
 
+#include "tamp/domains/execution_failures.h"
 #include "tamp/domains/kitchen/kitchen_layout.h"
 #include "tamp/domains/kitchen/kitchen_state.h"
 #include "tamp/domains/kitchen/symbolic_kitchen_world.h"
@@ -56,9 +67,20 @@ class KitchenKnowledgeBase {
   Serving* currentServing() { return serving_ ? &*serving_ : nullptr; }
   void endServing() { serving_.reset(); }
 
-  /// The motion level's news: the symbolic layout is known exactly, so nothing is ever learned.
+  /// The in-the-loop simulation's news: the layout is known exactly and a query that finds no
+  /// motion is not learned (another query may find one), so false.
   bool learn(const KitchenObstruction& obstruction);
-  std::size_t obstructionsLearned() const { return 0; }
+  /// An execution of `p` from `before` failed: after ExecutionFailures::kTries such failures in
+  /// that configuration `p` is known infeasible there.
+  void executionFailed(const KitchenState& before, const Primitive& p);
+  /// Whether `p` is known to have no motion in `state` (learned from failed executions).
+  bool knownInfeasible(const KitchenState& state, const Primitive& p) const;
+  /// The primitives known infeasible in the KB's state now (what the PDDL problem says).
+  std::vector<Primitive> infeasibleNow() const;
+  /// Whether anything was learned (grounding checks knownInfeasible only then).
+  bool learnedAny() const { return learned_ > 0; }
+  /// Primitives learned infeasible (in some configuration).
+  std::size_t obstructionsLearned() const { return learned_; }
 
  private:
   const KitchenLayout& layout_;
@@ -66,6 +88,9 @@ class KitchenKnowledgeBase {
   std::uint64_t configurations_ = 0;
   std::optional<Serving> serving_;
   int next_cabbage_ = 0, next_glass_ = 0, next_plate_ = 0;  // cursors: each is used once
+  ExecutionFailures failed_executions_;                     // by configuration and primitive
+  std::unordered_map<std::string, std::vector<Primitive>> infeasible_;  // by configuration
+  std::size_t learned_ = 0;
 };
 
 }  // namespace tamp::domains::kitchen

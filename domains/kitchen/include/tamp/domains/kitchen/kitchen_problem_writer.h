@@ -4,7 +4,9 @@
 // (where every item is, what each arm holds, where the base stands, what is washed, cooking,
 // cooked, which plates and cups are set) and the layout's facts (which arm reaches which place,
 // which radish is in front of which cabbage), the table set and every radish at its initial pose
-// as the goal. Every action of the encoding binds to one primitive of the world.
+// as the goal; what the knowledge base learned of failed executions as `no-motion` / `no-route`
+// facts, a lost item at no place. Every action of the encoding binds to one primitive of the
+// world.
 #include <map>
 #include <string>
 #include <vector>
@@ -23,8 +25,10 @@ std::string pddlName(const Item& item);
 std::string pddlName(const Place& place);
 std::string pddlName(Area area);
 
-/// The problem of `state` on `layout` (what KitchenProblemWriter writes from its KB).
-std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState& state);
+/// The problem of `state` on `layout` (what KitchenProblemWriter writes from its KB), with the
+/// primitives known `infeasible` in it as `no-motion` and `no-route` facts.
+std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState& state,
+                                const std::vector<Primitive>& infeasible = {});
 /// The domain file, domains/kitchen/pddl/kitchen.pddl.
 std::string kitchenDomainFile();
 

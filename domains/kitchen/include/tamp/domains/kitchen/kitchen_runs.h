@@ -11,6 +11,7 @@
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "tamp/common/deadline.h"
 #include "tamp/domains/kitchen/kitchen_layout.h"
@@ -56,6 +57,9 @@ struct KitchenRun {
   /// Geometric world: executions after which an item was not where the state has it (fallen,
   /// knocked off its place, or lost from a hand); 0 in the symbolic world.
   std::size_t executions_with_misplaced_items = 0;
+  /// What the world shows short of the goal at the end (KitchenWorld::goalUnmet): empty when
+  /// solved; why an unsolved run is not.
+  std::vector<std::string> goal_unmet;
 };
 
 std::string defaultKitchenGraphSpec();
@@ -71,8 +75,8 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
 
 /// The run's RunRecord with the kitchen's columns in its domain_fields: `diners`, `radishes`,
 /// `cabbages_behind_radish`, `simulated_time_s`, `plates_set`, `non_geometric_executions`,
-/// `executions_with_misplaced_items` and `agents` (docs/kitchen.md), written after every common
-/// column.
+/// `executions_with_misplaced_items`, `goal_unmet` and `agents` (docs/kitchen.md), written after
+/// every common column.
 RunRecord recordOf(const KitchenRun& run);
 /// recordOf(run) as one JSON line.
 void writeJsonLine(std::ostream& out, const KitchenRun& run);

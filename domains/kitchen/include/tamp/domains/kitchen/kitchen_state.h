@@ -104,6 +104,12 @@ class KitchenState {
   bool washed(const Item& item) const { return washed_[slot(item)]; }
   bool cooked(int cabbage) const { return cooked_[static_cast<std::size_t>(cabbage)]; }
   bool cooking(int cabbage) const { return cook_end_[static_cast<std::size_t>(cabbage)] >= 0; }
+  /// Whether perception has `item` lost: the geometric world's simulator has it elsewhere than
+  /// the state (toppled, fallen, knocked off its place or out of its hand). It keeps the place or
+  /// hand the state had; nothing is done with it, and the table is not set while it is lost.
+  bool lost(const Item& item) const { return lost_[slot(item)]; }
+  /// Perception's reading of whether `item` is lost; no primitive, no time.
+  void setLost(const Item& item, bool lost);
   /// Simulated seconds since the start.
   double clock() const { return clock_; }
   const KitchenDurations& durations() const { return durations_; }
@@ -123,8 +129,11 @@ class KitchenState {
   double duration(const Primitive& p) const;
 
   /// Every plate holds a cooked cabbage, every cup a washed glass, every radish is at its initial
-  /// pose and the hands are free: the table is set and the working table tidy.
+  /// pose, the hands are free and nothing is lost: the table is set and the working table tidy.
   bool tableSet() const;
+  /// What keeps tableSet() false, one line each ("plate2 not set", "radish1 not at its initial
+  /// pose", "glass1 in the left hand", "radish2 lost"); empty when the table is set.
+  std::vector<std::string> unmetGoal() const;
   /// Every item on exactly one place or in exactly one hand, every place holding at most one
   /// item it accepts, served items cooked / washed: nothing lost, dropped or out of order.
   bool consistent() const;
@@ -143,11 +152,13 @@ class KitchenState {
   std::vector<std::optional<Item>> occupant_;   // by slot(place)
   std::vector<std::size_t> place_offset_;       // first slot of each place kind
   std::vector<bool> washed_;                    // by slot(item)
+  std::vector<bool> lost_;                      // by slot(item)
   std::vector<bool> cooked_;                    // by cabbage
   std::vector<double> cook_end_;                // by cabbage: when it is done; -1 not cooking
   double clock_ = 0.0;
   int settings_filled_ = 0;  // plates and cups holding an item
   int radishes_home_ = 0;    // radishes at their initial pose
+  int lost_count_ = 0;
 };
 
 /// The straight-line distance between two areas' base poses, m (travel time: / base_speed).

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tamp/domains/kitchen/kitchen_layout.h"
@@ -40,6 +41,9 @@ class KitchenWorld {
   virtual std::size_t executions() const = 0;
   virtual std::size_t failures() const = 0;
   virtual const KitchenExecutionCounts& counts() const = 0;
+  /// What keeps the goal from holding in the world, one line each (the run record's
+  /// `goal_unmet`); empty when it holds. Default: the state's (KitchenState::unmetGoal).
+  virtual std::vector<std::string> goalUnmet() const { return state().unmetGoal(); }
 };
 
 /// What the motion level found: `primitive` has no motion in the state it was asked in.
