@@ -25,6 +25,7 @@ kitchen::KitchenRun runKitchen(const RunOptions& o) {
   config.time_limit_s = o.time_limit_s;
   config.deadline = Deadline::in(o.wall_time_limit_s);
   config.memory_bytes = memoryBytes(o);
+  config.graph_spec = o.graph;
   std::optional<domains::RunTraceRecorder> recorder;
   if (!o.trace.empty())
     config.observer = &recorder.emplace(kitchen::traceSceneOf(kitchen::makeKitchenLayout(config)));

@@ -114,6 +114,10 @@ int validate(const RunOptions& o) {
     printError("tamp: --radishes: only --domain kitchen has radishes");
     return kExitUsage;
   }
+  if (!o.graph.empty() && (o.domain != "kitchen" || o.planner != "idan")) {
+    printError("tamp: --graph: only --domain kitchen --planner idan reads a graph spec file");
+    return kExitUsage;
+  }
   if (!o.scene.empty() && o.domain != "clutter") {
     printError("tamp: --scene: only --domain clutter takes a scene file (docs/geometric_world.md)");
     return kExitUsage;

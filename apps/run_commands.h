@@ -45,6 +45,8 @@ struct RunOptions {
   /// A hand-built geometric scene file (run only; replaces --objects, the seed still seeds the
   /// queries and failures); empty: the seeded generator.
   std::string scene;
+  /// kitchen TMP-IDAN: the graph spec file to run (run only); empty: the domain's.
+  std::string graph;
 };
 /// One run; exit code 0 when solved, 4 unsolved, 5 limit.
 /// Adds the run's overall limits, where given, to its record's planner_options.

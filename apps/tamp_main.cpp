@@ -254,6 +254,9 @@ int main(int argc, char** argv) {
                       "Geometric clutter: a hand-built scene file (JSON: robot, table, objects, "
                       "target, storage and hand-over regions; domains/clutter/scenes/) instead of "
                       "the seeded generator; --objects is then the file's");
+      cmd->add_option("--graph", o.graph,
+                      "Kitchen TMP-IDAN: the AND/OR graph spec file to run (docs/graph_spec.md) "
+                      "instead of domains/kitchen/kitchen.graph.yaml");
     }
     cmd->add_option("--targets", o.targets,
                     "multi_clutter: target objects, one task each, allotted to the robots")

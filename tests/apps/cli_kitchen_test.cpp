@@ -1,5 +1,6 @@
 // `tamp run` on the kitchen domain through the binary: both planners set the paper's table for
-// two, the run limits apply, a run's trace renders, and what is not built is a usage error.
+// two, the run limits apply, a run's trace renders, a graph spec file is run, and what is not
+// built is a usage error.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -102,6 +103,23 @@ TEST(CliKitchen, ARunsTraceIsWrittenAndRendered) {
   for (const char* file : {"start.svg", "end.svg", "network.svg"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/pics/" + file)) << file;
   std::filesystem::remove_all(dir);
+}
+
+TEST(CliKitchen, AGraphSpecFileIsRunOrReportedWithItsLine) {
+  const auto run = runTamp("run --domain kitchen --diners 2 --graph " TAMP_DOMAINS_DIR
+                           "/kitchen/kitchen.graph.yaml");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(nlohmann::json::parse(run.out)["status"], "solved");
+  const std::string bad = ::testing::TempDir() + "/bad_kitchen.graph.yaml";
+  std::ofstream(bad) << "graph: g\nroot: INIT\nnodes:\n  - {name: s, terminal: success}\n"
+                        "hyperarcs:\n  - {name: a, children: [ghost], parent: s, cost: 1}\n";
+  const auto r = runTamp("run --domain kitchen --diners 2 --graph " + bad);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find(bad + ":6: unknown node 'ghost'"), std::string::npos) << r.err;
+  const auto pddl = runTamp("run --domain kitchen --planner gbfs-ff --graph " + bad);
+  EXPECT_EQ(pddl.exit_code, 2) << pddl.err;
+  EXPECT_NE(pddl.err.find("--graph: only --domain kitchen --planner idan"), std::string::npos)
+      << pddl.err;
 }
 
 TEST(CliKitchen, WhatIsNotBuiltIsAUsageError) {

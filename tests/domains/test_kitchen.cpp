@@ -469,6 +469,14 @@ TEST(KitchenLearning, ThePddlProblemSaysWhatFailed) {
   const std::string text = writer.writeProblem();
   EXPECT_NE(text.find("(no-motion left radish-home-2)"), std::string::npos);
   EXPECT_NE(text.find("(no-route working-table meal-table)"), std::string::npos);
+  // A problem written with the base at another area says the pick too: it is made from the
+  // working table's base pose whatever the base does meanwhile; the drive is from there only.
+  KitchenState away = s;
+  away.apply(drive);
+  kb.perceive(away);
+  const std::string from_away = writer.writeProblem();
+  EXPECT_NE(from_away.find("(no-motion left radish-home-2)"), std::string::npos);
+  EXPECT_EQ(from_away.find("(no-route"), std::string::npos);
   // Elsewhere (the right arm holding radish 2) it is not known.
   KitchenState moved = s;
   moved.apply(prim(PrimitiveKind::kPick, kRadish2, Arm::kRight));

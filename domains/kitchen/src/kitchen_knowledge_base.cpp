@@ -9,10 +9,15 @@ namespace {
 
 constexpr double kShoulderOffset = 0.19;  // the PR2's shoulders, m either side of the base's axis
 
-// Where the base stands, what each hand holds and where every item is (lost or not): what a
-// motion depends on. What is washed or cooked and the clock are left out.
-std::string configurationKey(const KitchenState& s) {
-  std::string key(1, static_cast<char>('0' + static_cast<int>(s.base())));
+// The configuration `p` is tried in: what each hand holds and where every item is (lost or
+// not), and for a drive where the base stands. A pick or place is made from its area's base pose
+// (possible() asks the base there), so the base adds nothing to it; leaving it out lets a problem
+// written at another area say what fails once the base is back. What is washed or cooked and the
+// clock are left out.
+std::string configurationKey(const KitchenState& s, const Primitive& p) {
+  std::string key(1, p.kind == PrimitiveKind::kNavigate
+                         ? static_cast<char>('0' + static_cast<int>(s.base()))
+                         : '-');
   const auto add = [&](const Item& item) {
     key += static_cast<char>('a' + static_cast<int>(item.kind));
     key += std::to_string(item.index);
@@ -102,7 +107,7 @@ bool KitchenKnowledgeBase::learn(const KitchenObstruction& obstruction) {
 }
 
 void KitchenKnowledgeBase::executionFailed(const KitchenState& before, const Primitive& p) {
-  const std::string configuration = configurationKey(before);
+  const std::string configuration = configurationKey(before, p);
   if (!failed_executions_.failed(configuration + '#' + toString(p))) return;
   std::vector<Primitive>& known = infeasible_[configuration];
   if (std::find(known.begin(), known.end(), p) != known.end()) return;
@@ -112,15 +117,22 @@ void KitchenKnowledgeBase::executionFailed(const KitchenState& before, const Pri
 
 bool KitchenKnowledgeBase::knownInfeasible(const KitchenState& state, const Primitive& p) const {
   if (infeasible_.empty()) return false;
-  const auto known = infeasible_.find(configurationKey(state));
+  const auto known = infeasible_.find(configurationKey(state, p));
   return known != infeasible_.end() &&
          std::find(known->second.begin(), known->second.end(), p) != known->second.end();
 }
 
 std::vector<Primitive> KitchenKnowledgeBase::infeasibleNow() const {
-  if (infeasible_.empty()) return {};
-  const auto known = infeasible_.find(configurationKey(state_));
-  return known == infeasible_.end() ? std::vector<Primitive>{} : known->second;
+  std::vector<Primitive> now;
+  if (infeasible_.empty()) return now;
+  Primitive drive, arm;
+  drive.kind = PrimitiveKind::kNavigate;
+  arm.kind = PrimitiveKind::kPick;
+  for (const Primitive& p : {drive, arm})
+    if (const auto known = infeasible_.find(configurationKey(state_, p));
+        known != infeasible_.end())
+      now.insert(now.end(), known->second.begin(), known->second.end());
+  return now;
 }
 
 }  // namespace tamp::domains::kitchen

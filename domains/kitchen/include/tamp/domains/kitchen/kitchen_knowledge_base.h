@@ -9,7 +9,8 @@
 //
 // What execution finds is learned here, for both loops alike: a primitive whose execution failed
 // ExecutionFailures::kTries times in one configuration (where every item is, what the hands
-// hold, where the base stands) is known infeasible there from then on. TMP-IDAN's grounding
+// hold; for a drive also where the base stands: a pick or place is made from its area's base
+// pose) is known infeasible there from then on. TMP-IDAN's grounding
 // takes the other arm for a pick, or finds the arc without motion; the PDDL problem says it as
 // `(no-motion ?arm ?place)` and `(no-route ?from ?to)` (kitchen.pddl), so the next plan takes
 // another way.
@@ -75,7 +76,8 @@ class KitchenKnowledgeBase {
   void executionFailed(const KitchenState& before, const Primitive& p);
   /// Whether `p` is known to have no motion in `state` (learned from failed executions).
   bool knownInfeasible(const KitchenState& state, const Primitive& p) const;
-  /// The primitives known infeasible in the KB's state now (what the PDDL problem says).
+  /// The primitives known infeasible in the KB's configuration now, picks and places at any
+  /// area (what the PDDL problem says).
   std::vector<Primitive> infeasibleNow() const;
   /// Whether anything was learned (grounding checks knownInfeasible only then).
   bool learnedAny() const { return learned_ > 0; }
@@ -89,7 +91,7 @@ class KitchenKnowledgeBase {
   std::optional<Serving> serving_;
   int next_cabbage_ = 0, next_glass_ = 0, next_plate_ = 0;  // cursors: each is used once
   ExecutionFailures failed_executions_;                     // by configuration and primitive
-  std::unordered_map<std::string, std::vector<Primitive>> infeasible_;  // by configuration
+  std::unordered_map<std::string, std::vector<Primitive>> infeasible_;  // by configuration key
   std::size_t learned_ = 0;
 };
 
