@@ -29,7 +29,7 @@ constexpr double kPlaceSlack = 0.015;
 
 // The most an item may lean (rad from upright) and still stand on a place: a toppled or leaning
 // block is on none.
-constexpr double kMaxTilt = 0.17;
+constexpr double kMaxTilt = 0.17;  // about 10 degrees
 
 // IK draws of the in-the-loop query for a pick.
 constexpr int kQueryDraws = 3;
