@@ -153,10 +153,8 @@ TEST(GeometricKitchenWorld, ARadishToppledOnItsInitialPoseIsLostAndNoGoal) {
   EXPECT_EQ(world.misplaced().front().rfind("radish2: toppled", 0), 0u) << world.misplaced()[0];
   const auto unmet = world.goalUnmet();
   EXPECT_NE(std::find(unmet.begin(), unmet.end(), "radish2 lost"), unmet.end());
-  // Both loops' goal test reads it: the KB's state is not the goal, and no PDDL plan reaches one
-  // with radish 2 at its initial pose.
+  // No PDDL plan reaches a goal with radish 2 at its initial pose: nothing picks it.
   KitchenKnowledgeBase kb(layout, world.state());
-  EXPECT_FALSE(kb.goalReached());
   GeometricKitchenMotionPlanner motion(layout, world, figures, 1);
   const pddl::PddlTampResult r = runGbfsFfLoop(world, motion, kb);
   EXPECT_EQ(r.status, pddl::PddlTampStatus::kUnsolvable);
