@@ -4,15 +4,19 @@
 # arm (placed_to_rod_j) or, when rod j is out of that arm's reach, after a handover between the
 # arms (handed_over_left | handed_over_right, then handed_over). A check of the configuration
 # (staged) ends the graph in all_done (success) or not_done (failure: the next graph moves the
-# next disk). All hyper-arcs are OR alternatives; the knowledge base marks illegal moves and
+# next disk). A disk left in a hand by a failed place or hand-over is moved on from there (the
+# move from its rod is selected, its pick does nothing) or put back on the rod it came from
+# (put_back_on_i: the way out when no move of it has a motion; handed back first when the arm
+# holding it does not reach that rod). All hyper-arcs are OR alternatives; the knowledge base marks illegal moves and
 # unreachable placements infeasible. Hyper-arcs without actions are symbolic steps: no agent,
 # no motion, decided by the knowledge base.
 #
-# Size: 20 nodes (with INIT) and 35 hyper-arcs; the paper reports 21 nodes and 33 hyper-arcs for
-# its figure, which is not reproduced in the text. The difference is in the handover: here the
-# disk can be handed either way (to the left or to the right arm, 2 x 3 arcs from picked_i,
-# joined in handed_over), where the paper's sequence names handed_over_left, handed_over_right
-# and handed_over in a row. Every state the paper's text names is here.
+# Size: 20 nodes (with INIT) and 38 hyper-arcs; the paper reports 21 nodes and 33 hyper-arcs for
+# its figure, which is not reproduced in the text. The differences: the handover here can go
+# either way (to the left or to the right arm, 2 x 3 arcs from picked_i, joined in
+# handed_over), where the paper's sequence names handed_over_left, handed_over_right and
+# handed_over in a row; and the 3 put_back_on_i arcs, which the paper does not mention. Every
+# state the paper's text names is here.
 graph: hanoi
 root: INIT
 nodes:
@@ -69,6 +73,24 @@ hyperarcs:
     children: [updated]
     parent: checked_32
     cost: 0
+  - name: put_back_on_1
+    children: [updated]
+    parent: placed_to_rod_1
+    cost: 1
+    actions:
+      - {name: place, role: arm, args: [held_disk, rod_1]}
+  - name: put_back_on_2
+    children: [updated]
+    parent: placed_to_rod_2
+    cost: 1
+    actions:
+      - {name: place, role: arm, args: [held_disk, rod_2]}
+  - name: put_back_on_3
+    children: [updated]
+    parent: placed_to_rod_3
+    cost: 1
+    actions:
+      - {name: place, role: arm, args: [held_disk, rod_3]}
   - name: pick_from_1_for_2
     children: [checked_12]
     parent: picked_1

@@ -32,10 +32,11 @@ tamp_add_test(test_hanoi
   SOURCES
     test_hanoi_geometry.cpp
     test_hanoi_learning.cpp
+    test_hanoi_put_back.cpp
     test_hanoi_runs.cpp
   LIBS tamp::domains tamp::pddl_writers)
 
-tamp_add_test(test_hanoi_geometric SOURCES test_hanoi_geometric.cpp
+tamp_add_test(test_hanoi_geometric SOURCES test_hanoi_geometric.cpp test_hanoi_prediction_geometric.cpp
               LIBS tamp::domains tamp::geometry LABELS geometric)
 
 tamp_add_test(test_run_trace SOURCES test_run_trace.cpp LIBS tamp::domains)

@@ -24,7 +24,7 @@ TEST(DomainGraphs, SizesAndTerminals) {
   };
   for (const Expected& e :
        {Expected{"pick_place/pick_place", 6, 5}, Expected{"clutter/clutter", 7, 9},
-        Expected{"hanoi/hanoi", 20, 35}, Expected{"kitchen/kitchen", 18, 19}}) {
+        Expected{"hanoi/hanoi", 20, 38}, Expected{"kitchen/kitchen", 18, 19}}) {
     auto g = load(e.spec);
     EXPECT_EQ(g->numNodes(), e.nodes) << e.spec;
     EXPECT_EQ(g->numArcs(), e.arcs) << e.spec;

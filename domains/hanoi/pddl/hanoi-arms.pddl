@@ -12,6 +12,9 @@
 ; is blocked in the configuration the problem starts in (for the first pick, or the place of the
 ; held disc). Any pick or place changes the configuration and deletes every (blocked ...): later
 ; blocking is discovered at execution and the TAMP loop replans (docs/hanoi.md).
+; A held disc may be placed back on the rod it came from (place onto the disc or base it was
+; picked off, which the pick made clear): the TAMP loop's way out when a place has failed and no
+; other place of that disc has a motion, as TMP-IDAN's put_back_on_i.
 (define (domain hanoi-arms)
   (:requirements :strips :typing :negative-preconditions :conditional-effects :action-costs)
   (:types arm rod place - object disc base - place)

@@ -25,6 +25,10 @@ std::string selectArcName(Move m) {
   return "select_move_" + std::to_string(m.from + 1) + std::to_string(m.to + 1);
 }
 
+std::string putBackArcName(int rod) {
+  return "put_back_on_" + std::to_string(rod + 1);
+}
+
 }  // namespace
 
 HanoiIdanInterface::HanoiIdanInterface(HanoiWorld& world, HanoiKnowledgeBase& kb,
@@ -39,6 +43,9 @@ std::vector<std::pair<idan::ArcId, double>> HanoiIdanInterface::groundCosts(
   for (std::size_t i = 0; i < kMoves.size(); ++i)
     if (const auto arc = graph.graph().findArc(selectArcName(kMoves[i])))
       costs.emplace_back(*arc, move_costs[i]);
+  for (int rod = 0; rod < kRods; ++rod)
+    if (const auto arc = graph.graph().findArc(putBackArcName(rod)))
+      costs.emplace_back(*arc, kb_.putBackCost(rod));
   return costs;
 }
 
@@ -99,39 +106,62 @@ std::optional<std::vector<Primitive>> HanoiIdanInterface::ground(const idan::Hyp
   }
   throw std::invalid_argument("hanoi domain: hyper-arc '" + arc.name +
                               "' is not one the Hanoi TMP interface knows (select_move_ij, "
-                              "pick_from_i_for_j, place_i_on_j, hand_to_left_from_i, "
+                              "put_back_on_i, pick_from_i_for_j, place_i_on_j, "
+                              "hand_to_left_from_i, "
                               "hand_to_right_from_i, release_to_left, release_to_right, "
                               "place_after_handover_on_j, check_after_j, all_disks_on_goal_rod, "
                               "disks_left_to_move, update_scene)");
 }
 
-idan::TransitionResult HanoiIdanInterface::selectMove(Move move) {
+std::optional<MovePlan> HanoiIdanInterface::simulatedPlan(Move move) {
   std::optional<MovePlan> plan;
   {
     const ScopedTimer timer(kb_seconds_);
-    if (kb_.selected()) return idan::TransitionResult::noMotion();  // one move per graph
     plan = kb_.planFor(move);
   }
-  // The whole move is simulated before its pick: a place or hand-over without motion found
-  // only after the pick would leave the disk in a hand. What the simulation finds in the way is
-  // learned, and the KB's next best plan of the move (the other arm, a hand-over) is tried.
+  // The whole move is simulated before its first primitive: a place or hand-over without motion
+  // found only after the pick would leave the disk in a hand. What the simulation finds in the
+  // way is learned, and the KB's next best plan of the move (the other arm, a hand-over) is
+  // tried.
   while (plan) {
-    if (planner_.simulate(plan->primitives(), kb_.state()) > 0) {
-      kb_.select(*plan);
-      return idan::TransitionResult::executed(kb_.perceive(world_.state()));
-    }
+    if (planner_.simulate(plan->primitives(), kb_.state()) > 0) return plan;
     const ScopedTimer timer(kb_seconds_);
     const auto obstruction = planner_.lastObstruction();
     if (!obstruction || !kb_.learn(*obstruction)) break;
     plan = kb_.planFor(move);
   }
-  return idan::TransitionResult::noMotion();
+  return std::nullopt;
+}
+
+idan::TransitionResult HanoiIdanInterface::selectMove(Move move) {
+  if (kb_.selected()) return idan::TransitionResult::noMotion();  // one move per graph
+  const std::optional<MovePlan> plan = simulatedPlan(move);
+  if (!plan) return idan::TransitionResult::noMotion();
+  kb_.select(*plan);
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+}
+
+idan::TransitionResult HanoiIdanInterface::putBack(int rod) {
+  if (kb_.selected() || kb_.state().handsFree()) return idan::TransitionResult::noMotion();
+  const std::optional<MovePlan> plan = simulatedPlan(Move{rod, rod});
+  if (!plan) return idan::TransitionResult::noMotion();
+  return executeAll(plan->primitives());
+}
+
+idan::TransitionResult HanoiIdanInterface::executeAll(const std::vector<Primitive>& plan) {
+  for (const Primitive& p : plan)
+    if (!world_.execute(p)) {
+      kb_.perceive(world_.state());
+      return idan::TransitionResult::allFailed();
+    }
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
 }
 
 idan::TransitionResult HanoiIdanInterface::execute(const idan::AugmentedGraph& graph,
                                                    idan::ArcId arc) {
-  if (const auto r = rodsAfter(graph.graph().arc(arc).name, "select_move_", 2))
-    return selectMove(Move{(*r)[0], (*r)[1]});
+  const std::string_view name = graph.graph().arc(arc).name;
+  if (const auto r = rodsAfter(name, "select_move_", 2)) return selectMove(Move{(*r)[0], (*r)[1]});
+  if (const auto r = rodsAfter(name, "put_back_on_", 1)) return putBack((*r)[0]);
   std::optional<std::vector<Primitive>> plan;
   {
     const ScopedTimer timer(kb_seconds_);
@@ -149,12 +179,7 @@ idan::TransitionResult HanoiIdanInterface::execute(const idan::AugmentedGraph& g
     kb_.deselect();
     return idan::TransitionResult::allFailed();
   }
-  for (const Primitive& p : *plan)
-    if (!world_.execute(p)) {
-      kb_.perceive(world_.state());
-      return idan::TransitionResult::allFailed();
-    }
-  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+  return executeAll(*plan);
 }
 
 }  // namespace tamp::domains::hanoi

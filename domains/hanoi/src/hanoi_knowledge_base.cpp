@@ -46,9 +46,13 @@ HanoiKnowledgeBase::HanoiKnowledgeBase(const HanoiGeometry& geometry, const Hano
 std::uint64_t HanoiKnowledgeBase::perceive(const HanoiState& reading) {
   if (reading == state_) return configurations_;
   if (reading.handsFree() && !state_.handsFree()) {
-    // A disk was placed: one move completed.
-    ++moves_made_;
-    smallest_moved_last_ = state_.held(Arm::kLeft) == 0 || state_.held(Arm::kRight) == 0;
+    // A disk was placed: one move completed, unless it was put back where it was picked from.
+    if (reading == beforePick()) {
+      ++put_backs_;
+    } else {
+      ++moves_made_;
+      smallest_moved_last_ = state_.held(Arm::kLeft) == 0 || state_.held(Arm::kRight) == 0;
+    }
     selected_.reset();
   }
   if (state_.handsFree() && !reading.handsFree())
@@ -83,10 +87,10 @@ bool HanoiKnowledgeBase::feasible(const HanoiState& state, const Primitive& p) c
 std::optional<MovePlan> HanoiKnowledgeBase::planIn(const HanoiState& state, Move move) const {
   const std::optional<Arm> holding = holder(state);
   if (holding) {
-    // Only the held disk's move goes on, from where it was picked (state_'s disk only).
+    // Only the held disk's move goes on, from where it was picked (state_'s disk only), or it is
+    // put back there (move.to == move.from).
     const auto onto = state.top(move.to);
-    if (move.from != held_from_ || move.to == move.from || (onto && *onto < *state.held(*holding)))
-      return std::nullopt;
+    if (move.from != held_from_ || (onto && *onto < *state.held(*holding))) return std::nullopt;
   } else if (!state.legal(move)) {
     return std::nullopt;
   }
@@ -160,6 +164,11 @@ double HanoiKnowledgeBase::policyCost(const MovePlan& held_plan) const {
     }
   }
   return 0.0;
+}
+
+double HanoiKnowledgeBase::putBackCost(int rod) const {
+  const auto plan = planFor(Move{rod, rod});
+  return plan ? policyCost(*plan) : kInfeasible;
 }
 
 std::array<double, 6> HanoiKnowledgeBase::moveCosts() const {

@@ -51,7 +51,9 @@ class ObservedWorld final : public HanoiWorld {
 
 std::unique_ptr<HanoiWorld> makeWorld(const HanoiRunConfig& c, const HanoiGeometry& geometry) {
   const HanoiState start(c.disks, c.start_rod);
-  if (c.world == WorldKind::kSymbolic) return std::make_unique<SymbolicHanoiWorld>(geometry, start);
+  if (c.world == WorldKind::kSymbolic)
+    return std::make_unique<SymbolicHanoiWorld>(geometry, start, c.fault);
+  if (c.fault) throw std::invalid_argument("hanoi: the geometric world takes no execution fault");
   const std::optional<HanoiScene> scene = HanoiScene::named(c.scene);
   if (!scene) throw std::invalid_argument("hanoi: no scene named '" + c.scene + "'");
   GeometricHanoiOptions options;

@@ -15,8 +15,9 @@ bool geometricallyFeasible(const HanoiGeometry& geometry, const HanoiState& stat
   return geometry.approachFree(p.arm, p.rod, state.height(p.rod), *state.held(p.arm), heights);
 }
 
-SymbolicHanoiWorld::SymbolicHanoiWorld(const HanoiGeometry& geometry, HanoiState start)
-    : geometry_(geometry), state_(std::move(start)) {}
+SymbolicHanoiWorld::SymbolicHanoiWorld(const HanoiGeometry& geometry, HanoiState start,
+                                       HanoiExecutionFault fault)
+    : geometry_(geometry), state_(std::move(start)), fault_(std::move(fault)) {}
 
 bool SymbolicHanoiWorld::execute(const Primitive& p) {
   if (!state_.possible(p))
@@ -24,6 +25,10 @@ bool SymbolicHanoiWorld::execute(const Primitive& p) {
   if (!geometricallyFeasible(geometry_, state_, p))
     throw std::logic_error("hanoi world: " + toString(p) + " has no motion in " + state_.key());
   ++executions_;
+  if (fault_ && fault_(state_, p)) {
+    ++failures_;
+    return false;
+  }
   state_.apply(p);
   return true;
 }

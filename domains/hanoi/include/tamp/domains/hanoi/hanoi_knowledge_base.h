@@ -14,7 +14,8 @@
 // costs and the PDDL problem's `(blocked ?a ?r)` all leave it out, so the next graph or the next
 // plan takes the other arm, a hand-over or another move. A failed place or hand-over leaves the
 // disk in a hand: the move of that disk from the rod it came from goes on from there
-// (MovePlan::picked).
+// (MovePlan::picked), or the disk is put back on that rod (a plan of the move rod -> same rod),
+// the way out when no other place of it has a motion.
 
 #include <array>
 #include <cstdint>
@@ -32,7 +33,7 @@
 namespace tamp::domains::hanoi {
 
 /// How one move is carried out: `arm` picks from move.from; with a hand-over the other arm
-/// places on move.to.
+/// places on move.to. move.from == move.to only for a held disk put back (picked).
 struct MovePlan {
   Move move;
   Arm arm = Arm::kLeft;
@@ -57,18 +58,24 @@ class HanoiKnowledgeBase {
   bool goalReached() const { return state_.handsFree() && state_.allOn(goal_rod_); }
   const HanoiGeometry& geometry() const { return geometry_; }
   MovePolicy policy() const { return policy_; }
-  /// Moves completed (a disk placed on a rod), and whether the last one moved disk 0.
+  /// Moves completed (a disk placed on another rod than it was picked from).
   std::size_t movesMade() const { return moves_made_; }
+  /// Held disks put back on the rod they were picked from (not moves).
+  std::size_t putBacks() const { return put_backs_; }
 
   /// The best way to make `move` now (legal, every primitive with a motion as far as the KB
   /// knows: the derived facts and what it learned): a direct move before a hand-over; among
   /// equals the arm whose approaches keep the most clearance to the blocking heights. With a disk
   /// in a hand, only the move of that disk from the rod it was picked from, by the arm holding
-  /// it. Nothing when the move is illegal or has no motion.
+  /// it; Move{r, r}, r that rod: the disk put back (by the arm holding it, or by the other one
+  /// after a hand-over). Nothing when the move is illegal or has no motion.
   std::optional<MovePlan> planFor(Move move) const;
   /// The policy's cost of each of kMoves now; kInfeasible for moves without a plan.
   static constexpr double kInfeasible = 1e6;
   std::array<double, 6> moveCosts() const;
+  /// The policy's cost of putting the held disk back on `rod` (where it leads: the configuration
+  /// before its pick); kInfeasible without a plan (hands free, another rod, no motion).
+  double putBackCost(int rod) const;
 
   /// The move the live graph selected (select_move_ij) and its plan; cleared when it is placed
   /// or an execution failed.
@@ -113,6 +120,7 @@ class HanoiKnowledgeBase {
   MovePolicy policy_;
   std::uint64_t configurations_ = 0;
   std::size_t moves_made_ = 0;
+  std::size_t put_backs_ = 0;
   bool smallest_moved_last_ = false;
   std::optional<MovePlan> selected_;
   std::unordered_map<std::string, std::uint64_t> last_seen_;  // configuration key -> id

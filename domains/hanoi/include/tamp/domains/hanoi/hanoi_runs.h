@@ -44,6 +44,8 @@ struct HanoiRunConfig {
   /// Resident memory at which the run stops (status memory_limit); 0: none.
   std::size_t memory_bytes = 0;
   std::string scene = "standard";  ///< HanoiScene::named; its facts are derived for `disks`
+  /// symbolic: executions made to fail (tests); empty: none (the geometric world refuses one).
+  HanoiExecutionFault fault;
   HanoiExecutionObserver after_execution;
   RunObserver* observer = nullptr;  ///< told the run's events (run traces); null: none
 };

@@ -5,9 +5,11 @@
 //
 // Hand-overs happen in the air in front of the robot, away from the rods: the symbolic planner
 // finds every hand-over feasible (its geometry is the geometric world's, not derived here).
-// The symbolic world has no failure model: every feasible execution succeeds there.
+// The symbolic world has no failure model: every feasible execution succeeds there, except those
+// a run's HanoiExecutionFault makes fail (tests).
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -51,20 +53,29 @@ class HanoiMotionPlanner {
 bool geometricallyFeasible(const HanoiGeometry& geometry, const HanoiState& state,
                            const Primitive& p);
 
+/// Executions the symbolic world makes fail although the derived facts give them a motion, as
+/// the geometric world's IK and OMPL sampling sometimes does: true for a (configuration,
+/// primitive) to fail there. A failed execution changes nothing (a place leaves the disk in the
+/// hand). Empty: none.
+using HanoiExecutionFault = std::function<bool(const HanoiState& state, const Primitive& p)>;
+
 /// The ground truth. Throws std::logic_error for a primitive that is not possible or has no motion
 /// (a planner bug: the loops simulate before they execute).
 class SymbolicHanoiWorld final : public HanoiWorld {
  public:
-  SymbolicHanoiWorld(const HanoiGeometry& geometry, HanoiState start);
+  SymbolicHanoiWorld(const HanoiGeometry& geometry, HanoiState start,
+                     HanoiExecutionFault fault = {});
   bool execute(const Primitive& p) override;
   const HanoiState& state() const override { return state_; }
   std::size_t executions() const override { return executions_; }
-  std::size_t failures() const override { return 0; }
+  std::size_t failures() const override { return failures_; }
 
  private:
   const HanoiGeometry& geometry_;
   HanoiState state_;
+  HanoiExecutionFault fault_;
   std::size_t executions_ = 0;
+  std::size_t failures_ = 0;
 };
 
 /// The in-the-loop simulation on the derived facts: one candidate motion per feasible plan.
