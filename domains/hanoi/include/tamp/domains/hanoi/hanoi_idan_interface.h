@@ -13,9 +13,10 @@
 // configuration before its pick): the way out when none of its moves has a motion.
 //
 // The graph's spec (domains/hanoi/hanoi.graph.yaml) is read by hyper-arc name: select_move_ij,
-// put_back_on_i, pick_from_i_for_j, place_i_on_j, hand_to_left_from_i / hand_to_right_from_i, release_to_*,
-// place_after_handover_on_j, check_after_j, all_disks_on_goal_rod, disks_left_to_move, and the
-// augmented update_scene. Every other arc is an error in the spec (std::invalid_argument).
+// put_back_on_i, pick_from_i_for_j, place_i_on_j, hand_to_left_from_i / hand_to_right_from_i,
+// release_to_*, place_after_handover_on_j, check_after_j, all_disks_on_goal_rod,
+// disks_left_to_move, and the augmented update_scene. Every other arc is an error in the spec
+// (std::invalid_argument).
 
 #include <optional>
 #include <vector>
