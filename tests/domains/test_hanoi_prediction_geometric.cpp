@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ struct Agreement {
   std::size_t symbolic_only = 0;   ///< derived feasible, no motion found by the geometric query
   std::size_t geometric_only = 0;  ///< derived infeasible, the geometric query found a motion
   std::vector<std::string> disagreements;
+  std::set<std::string> seen;  ///< configuration + primitive: each asked once
   std::size_t asked() const {
     return both_feasible + both_infeasible + symbolic_only + geometric_only;
   }
@@ -30,6 +32,7 @@ struct Agreement {
 
 void compare(const HanoiGeometry& facts, GeometricHanoiMotionPlanner& planner,
              const HanoiState& state, const Primitive& p, Agreement& a) {
+  if (!a.seen.insert(state.key() + '|' + toString(p)).second) return;
   const bool symbolic = geometricallyFeasible(facts, state, p);
   const bool geometric = planner.simulate({p}, state) > 0;
   if (symbolic && geometric) ++a.both_feasible;
@@ -73,12 +76,25 @@ Agreement compareAlongTheClassicSolution(int n) {
   return a;
 }
 
+// Measured (docs/hanoi.md, "Derived facts"): the derived facts never miss a motion the
+// geometric query finds; where they disagree, the derived grasp exists but no IK branch of it
+// rises (or lifts) straight over the rod's top, which the derivation does not check: one place
+// at 3 disks, two at 4.
 TEST(HanoiPrediction, TheDerivedFactsPredictTheGeometricQueriesAtThreeDisks) {
   const Agreement a = compareAlongTheClassicSolution(3);
   EXPECT_GT(a.both_feasible, 0u);
   EXPECT_GT(a.both_infeasible, 0u);  // the far rod of each arm
-  EXPECT_LE(a.symbolic_only, 1000u);
-  EXPECT_LE(a.geometric_only, 1000u);
+  EXPECT_EQ(a.geometric_only, 0u);
+  EXPECT_LE(a.symbolic_only, 1u);
+  EXPECT_GE(a.both_feasible + a.both_infeasible, 71u);
+}
+
+TEST(HanoiPrediction, TheDerivedFactsPredictTheGeometricQueriesAtFourDisks) {
+  const Agreement a = compareAlongTheClassicSolution(4);
+  EXPECT_GT(a.both_infeasible, 0u);
+  EXPECT_EQ(a.geometric_only, 0u);
+  EXPECT_LE(a.symbolic_only, 2u);
+  EXPECT_GE(a.both_feasible + a.both_infeasible, 158u);
 }
 
 }  // namespace

@@ -18,8 +18,8 @@ namespace {
 // right arm holds disk 1; its place on rod 3 fails. The left arm does not reach rod 3 (no
 // hand-over helps) and disk 0 on rod 1 is smaller: putting it back on rod 2 is the only way.
 HanoiState held() {
-  return HanoiState(3, {std::vector<int>{0}, std::vector<int>{}, std::vector<int>{2}},
-                    std::nullopt, 1);
+  return HanoiState(3, {std::vector<int>{0}, std::vector<int>{}, std::vector<int>{2}}, std::nullopt,
+                    1);
 }
 const Primitive kFailingPlace{PrimitiveKind::kPlace, Arm::kRight, 2};
 const Primitive kPutBack{PrimitiveKind::kPlace, Arm::kRight, 1};
@@ -61,7 +61,8 @@ struct Recorder {
   }
 };
 
-void expectPutBackAndSolved(const RunRecord& r, const HanoiState& final_state, const Recorder& rec) {
+void expectPutBackAndSolved(const RunRecord& r, const HanoiState& final_state,
+                            const Recorder& rec) {
   EXPECT_EQ(r.status, RunStatus::kSolved) << toString(r.status);
   EXPECT_TRUE(final_state.allOn(2)) << final_state.key();
   EXPECT_EQ(rec.executions.size(), r.executions);
