@@ -76,19 +76,19 @@ hyperarcs:
   - name: put_back_on_1
     children: [updated]
     parent: placed_to_rod_1
-    cost: 1
+    cost: 4              # no cheaper than a move on of the held disk (2; 4 with a hand-over)
     actions:
       - {name: place, role: arm, args: [held_disk, rod_1]}
   - name: put_back_on_2
     children: [updated]
     parent: placed_to_rod_2
-    cost: 1
+    cost: 4
     actions:
       - {name: place, role: arm, args: [held_disk, rod_2]}
   - name: put_back_on_3
     children: [updated]
     parent: placed_to_rod_3
-    cost: 1
+    cost: 4
     actions:
       - {name: place, role: arm, args: [held_disk, rod_3]}
   - name: pick_from_1_for_2

@@ -74,6 +74,8 @@ void expectPutBackAndSolved(const RunRecord& r, const HanoiState& final_state,
 
 TEST(HanoiPutBack, TmpIdanPutsTheHeldDiskBackAndGoesAroundThePlace) {
   // The place always fails there: the run reaches the goal by a way that never comes back to it.
+  // The lookahead policy (the geometric runs'); schedule and oracle keep their rule after the
+  // put-back and end at the depth limit, uniform's walk does not come by that place.
   Recorder rec;
   HanoiState final_state(0, 0);
   const RunRecord r = runHanoiIdan(rec.config(1'000), &final_state);

@@ -43,9 +43,11 @@ std::vector<std::pair<idan::ArcId, double>> HanoiIdanInterface::groundCosts(
   for (std::size_t i = 0; i < kMoves.size(); ++i)
     if (const auto arc = graph.graph().findArc(selectArcName(kMoves[i])))
       costs.emplace_back(*arc, move_costs[i]);
+  // A put-back: the policy's cost of where it leads, plus its arc's (dearer than a move on,
+  // which comes first while one has a motion).
   for (int rod = 0; rod < kRods; ++rod)
     if (const auto arc = graph.graph().findArc(putBackArcName(rod)))
-      costs.emplace_back(*arc, kb_.putBackCost(rod));
+      costs.emplace_back(*arc, kb_.putBackCost(rod) + graph.graph().arc(*arc).cost);
   return costs;
 }
 
