@@ -165,6 +165,39 @@ TEST(MultiClutterRuns, AllocatedPddlUsesTheSameAllocationAsIdan) {
   }
 }
 
+// robot1 at the origin looking up the y axis, robot2 too far to reach anything; two targets
+// robot1 reaches, one nobody does.
+MultiClutterScene aTargetNobodyReaches() {
+  MultiClutterScene s;
+  s.table_side = 1.0;
+  s.robots = {{"robot1", {0, 0}}, {"robot2", {0, 50}}};
+  s.objects = {{"o1", {0, 0.4}, 0.03, true}, {"o2", {0.3, 0.3}, 0.03, true},
+               {"o3", {0, 3.0}, 0.03, true}, {"o4", {0.3, 0.1}, 0.03, false}};
+  s.targets = {0, 1, 2};
+  return s;
+}
+
+// A task no robot can do leaves the run unsolvable, and both loops still do every allotted task.
+TEST(MultiClutterRuns, AnUnallocatedTaskDoesNotStopTheAllottedOnes) {
+  const MultiClutterInstance instance(aTargetNobodyReaches());
+  const auto c = config(4, 3, 1);
+  const MultiClutterRun idan = runMultiClutterIdan(instance, c);
+  const MultiClutterRun alloc =
+      runMultiClutterPddl(instance, c, *parseMultiClutterPddlPlanner("gbfs-ff+alloc"));
+  for (const MultiClutterRun* run : {&idan, &alloc}) {
+    const std::string name = run->record.planner;
+    ASSERT_TRUE(run->allocation) << name;
+    ASSERT_EQ(run->allocation->unallocated, std::vector<std::size_t>{2}) << name;
+    ASSERT_EQ(run->allocation->steps.size(), 2u) << name;
+    EXPECT_EQ(run->record.status, RunStatus::kUnsolvable) << name;
+    for (const idan::AllocationStep& s : run->allocation->steps) {
+      ASSERT_TRUE(run->retrieved_by[s.task]) << name << ": task " << s.task;
+      EXPECT_EQ(*run->retrieved_by[s.task], s.robot) << name << ": task " << s.task;
+    }
+    EXPECT_FALSE(run->retrieved_by[2]) << name;
+  }
+}
+
 TEST(MultiClutterRuns, PlannerNames) {
   EXPECT_TRUE(parseMultiClutterPddlPlanner("lama"));
   EXPECT_FALSE(parseMultiClutterPddlPlanner("astar-ff@chain"));

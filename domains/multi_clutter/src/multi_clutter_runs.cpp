@@ -385,7 +385,6 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
     binding_s += planned.identification_s;
     const idan::Allocation allocation = planned.allocation;
     useAllocation(run, std::move(planned), instance);
-    if (!allocation.unallocated.empty()) rec.status = RunStatus::kUnsolvable;
     for (const idan::AllocationStep& step : allocation.steps) {
       const std::vector<RobotId> robots = robotsToTry(kb, step);
       for (std::size_t k = 0; k < robots.size(); ++k) {
@@ -418,6 +417,10 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
       }
       if (rec.status != RunStatus::kSolved) break;
     }
+    // A task no robot can do leaves the run unsolved, after the allotted ones were done (as
+    // TMP-IDAN's): only a loop that ended the run stops the tasks after it.
+    if (rec.status == RunStatus::kSolved && !allocation.unallocated.empty())
+      rec.status = RunStatus::kUnsolvable;
   }
   rec.replans = rec.plans > 0 ? rec.plans - 1 : 0;
   rec.kb_time_s = writer.knowledgeBaseSeconds() + binding_s;
