@@ -23,6 +23,7 @@ tamp_add_test(test_domains_geometric
   LABELS geometric)
 tamp_add_test(test_multi_clutter
   SOURCES
+    test_multi_clutter_execution_learning.cpp
     test_multi_clutter_knowledge_base.cpp
     test_multi_clutter_obstacles.cpp
     test_multi_clutter_runs.cpp

@@ -171,8 +171,10 @@ MultiClutterScene aTargetNobodyReaches() {
   MultiClutterScene s;
   s.table_side = 1.0;
   s.robots = {{"robot1", {0, 0}}, {"robot2", {0, 50}}};
-  s.objects = {{"o1", {0, 0.4}, 0.03, true}, {"o2", {0.3, 0.3}, 0.03, true},
-               {"o3", {0, 3.0}, 0.03, true}, {"o4", {0.3, 0.1}, 0.03, false}};
+  s.objects = {{"o1", {0, 0.4}, 0.03, true},
+               {"o2", {0.3, 0.3}, 0.03, true},
+               {"o3", {0, 3.0}, 0.03, true},
+               {"o4", {0.3, 0.1}, 0.03, false}};
   s.targets = {0, 1, 2};
   return s;
 }

@@ -6,14 +6,17 @@
 ; counts; taking an object away decrements the counts of both robots at once (forall/when). Each
 ; robot stores objects in its own safe space; storing a target is its retrieval. Every action
 ; costs 1. Task allocation is left to the planner (or made beforehand: a problem per robot).
+; (place-blocked ?r): ?r cannot put down what it holds in the configuration the problem starts in
+; (its executions found no motion there), so no plan stores it.
 (define (domain multi-clutter)
-  (:requirements :strips :typing :conditional-effects :action-costs)
+  (:requirements :strips :typing :negative-preconditions :conditional-effects :action-costs)
   (:types robot obj num)
   (:constants n0 - num)
   (:predicates (free ?r - robot) (holding ?r - robot ?o - obj) (on-table ?o - obj)
                (stored ?o - obj) (pushed ?o - obj) (grasped ?o - obj)
                (blocks ?r - robot ?b ?o - obj) (reach ?r - robot ?o - obj) (large ?o - obj)
-               (small ?o - obj) (blocker-count ?r - robot ?o - obj ?n - num) (next ?n ?m - num))
+               (small ?o - obj) (blocker-count ?r - robot ?o - obj ?n - num) (next ?n ?m - num)
+               (place-blocked ?r - robot))
   (:functions (total-cost) - number)
   (:action grasp
     :parameters (?r - robot ?o - obj)
@@ -33,5 +36,5 @@
                  (increase (total-cost) 1)))
   (:action store
     :parameters (?r - robot ?o - obj)
-    :precondition (holding ?r ?o)
+    :precondition (and (holding ?r ?o) (not (place-blocked ?r)))
     :effect (and (stored ?o) (free ?r) (not (holding ?r ?o)) (increase (total-cost) 1))))

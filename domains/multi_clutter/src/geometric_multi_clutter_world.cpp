@@ -153,7 +153,7 @@ bool GeometricMultiClutterWorld::goHome(RobotId r) {
   return true;
 }
 
-bool GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
+tg::ActionStatus GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
   const std::string& name = instance_.scene().objects[o].name;
   tg::PickOptions options;
@@ -163,13 +163,16 @@ bool GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
   const tg::ActionResult res = tg::pick(
       *sim_, agent, name, options, rng, [&] { return nextSeed("pick"); }, [fail] { return fail; });
   stats_[r].count(res);
-  const bool ok = res.ok() && sim_->held(agent) == name;
   // Holding it or not, the arm leaves the table for the other robot.
-  goHome(r);
-  return ok;
+  const bool home = goHome(r);
+  if (!res.ok()) return res.status;
+  if (sim_->held(agent) != name) return tg::ActionStatus::NotHolding;
+  // Held, but no way to the carry point: the next motions start where the pick ended.
+  if (!home) ++failure_causes_["grasp_no_carry_motion"];
+  return tg::ActionStatus::Done;
 }
 
-bool GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
+tg::ActionStatus GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
   tg::PlaceOptions options;
   options.motion = motion(true);
@@ -177,13 +180,13 @@ bool GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool
   const tg::ActionResult res = tg::place(
       *sim_, agent, region, options, rng, [&] { return nextSeed("place"); }, fail);
   stats_[r].count(res);
-  if (!res.ok()) return false;
+  if (!res.ok()) return res.status;
   tg::RetreatOptions retreat;
   retreat.motion = motion(true);
   std::mt19937_64 retreat_rng(nextSeed("retreat-ik"));
   stats_[r].count(tg::retreat(
       *sim_, agent, retreat, retreat_rng, [&] { return nextSeed("retreat"); }, scene_.home));
-  return true;
+  return tg::ActionStatus::Done;
 }
 
 bool GeometricMultiClutterWorld::execute(const Primitive& p) {
@@ -200,21 +203,26 @@ bool GeometricMultiClutterWorld::execute(const Primitive& p) {
   exec_draws_ = 0;
   // One draw per execution, whatever happens in it (clutter_failures.h).
   const bool fail = draws_.nextFails(failureKind(p.kind), p.object);
-  bool ok = false;
+  tg::ActionStatus status = tg::ActionStatus::Failed;
   switch (p.kind) {
     case Primitive::Kind::kGrasp:
-      ok = pick(p.robot, p.object, fail);
+      status = pick(p.robot, p.object, fail);
       break;
     case Primitive::Kind::kStore:
-      ok = place(p.robot, scene_.safe_space[p.robot], fail);
+      status = place(p.robot, scene_.safe_space[p.robot], fail);
       break;
     case Primitive::Kind::kRetrieve:
-      ok = place(p.robot, scene_.retrieval[p.robot], fail);
+      status = place(p.robot, scene_.retrieval[p.robot], fail);
       break;
   }
-  if (ok) state_.apply(p);
+  const bool ok = status == tg::ActionStatus::Done;
+  if (ok)
+    state_.apply(p);
+  else
+    ++failure_causes_[std::string("executed_") + toString(p.kind) + "_" +
+                      (fail ? "drawn" : std::string(tg::actionStatusName(status)))];
   checkAccounting();
-  executed(p, ok);
+  executed(p, ok, fail);
   return ok;
 }
 

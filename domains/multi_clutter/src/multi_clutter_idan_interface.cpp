@@ -32,7 +32,8 @@ std::optional<std::vector<Primitive>> MultiClutterIdanInterface::ground(
       p.object = *object;
     } else if (action.name == "lift" || action.name == "place") {
       const auto held = scratch.held(robot_);
-      if (!held) return std::nullopt;
+      // Putting down what it holds found no motion here, again and again: not this way.
+      if (!held || kb_.placeBlocked(robot_)) return std::nullopt;
       p.kind = action.name == "lift" ? Primitive::Kind::kRetrieve : Primitive::Kind::kStore;
       p.object = *held;
     } else {

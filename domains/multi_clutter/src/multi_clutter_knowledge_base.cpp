@@ -12,6 +12,7 @@ std::uint64_t MultiClutterKnowledgeBase::perceive(const MultiClutterState& readi
     state_ = reading.over(*instance_);
     ++history_;
     no_way_in_.clear();  // the robots or the objects moved
+    place_blocked_.clear();
   }
   return configuration();
 }
@@ -55,6 +56,23 @@ bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
   closures_.clear();
   learned_blockers_ += added.size();
   return true;
+}
+
+bool MultiClutterKnowledgeBase::executionFailed(const Primitive& p) {
+  if (!failed_.count({configuration(), p.kind, p.object, p.robot})) return false;
+  const bool news = p.kind == Primitive::Kind::kGrasp
+                        ? no_way_in_.insert({p.robot, p.object}).second
+                        : place_blocked_.insert(p.robot).second;
+  if (news) ++learned_from_executions_;
+  return news;
+}
+
+void MultiClutterKnowledgeBase::learnFromExecutions(MultiClutterWorld& world) {
+  // Told inside execute(), before the loop perceives the outcome: the KB's configuration is the
+  // one the primitive was executed from (a failure leaves the state as it was).
+  world.observeExecutions([this, &world](const Primitive& p, bool succeeded) {
+    if (!succeeded && !world.lastFailureDrawn()) executionFailed(p);
+  });
 }
 
 const std::vector<ObjectId>& MultiClutterKnowledgeBase::closure(RobotId r, ObjectId t) const {

@@ -33,6 +33,8 @@ SceneFromKb sceneFromKb(const MultiClutterKnowledgeBase& kb, std::optional<Robot
   s.reach.assign(robots, std::vector<bool>(out.ids.size(), false));
   s.blocks.resize(robots);
   s.held.assign(robots, -1);
+  s.place_blocked.assign(robots, false);
+  for (RobotId r = 0; r < robots; ++r) s.place_blocked[r] = kb.placeBlocked(r);
   s.large.assign(out.ids.size(), false);
   for (std::size_t k = 0; k < out.ids.size(); ++k) {
     const ObjectId o = out.ids[k];

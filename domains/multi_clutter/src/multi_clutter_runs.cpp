@@ -162,6 +162,7 @@ void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance, const
   rec.learned_blockers = kb.learnedBlockers();
   rec.no_motion_noted = kb.noMotionNoted();
   rec.dropped_blockers = kb.droppedBlockers();
+  run.learned_from_executions = kb.learnedFromExecutions();
   rec.peak_memory_mb = peakMemoryMb();
   rec.wall_time_s = wall.seconds();
   run.final_locations = state.locations();
@@ -170,6 +171,7 @@ void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance, const
     checks.robot_contacts = g->robotContacts();
     checks.first_contact = g->firstRobotContact();
     checks.lost = g->lost();
+    rec.mp_failures = g->failureCauses();
     checks.grasps_without_way_in =
         static_cast<const GeometricMultiClutterMotionPlanner&>(motion).graspsWithoutWayIn();
   }
@@ -247,6 +249,7 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
   MultiClutterMotionPlanner& motion = *backend.motion;
   observe(world, config.observer);
   MultiClutterKnowledgeBase kb(instance);
+  kb.learnFromExecutions(world);
   PlannedAllocation planned = planAllocation(instance);
   const double identification_s = planned.identification_s, allocation_s = planned.allocation_s;
   const idan::Allocation allocation = planned.allocation;
@@ -345,6 +348,7 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   MultiClutterMotionPlanner& motion = *backend.motion;
   observe(world, config.observer);
   MultiClutterKnowledgeBase kb(instance);
+  kb.learnFromExecutions(world);
   MultiClutterProblemWriter writer(kb);
   writer.keepProblems(config.problems_written);
   MultiClutterActionBinding binding(writer, instance);
@@ -440,6 +444,7 @@ RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& insta
   const auto& scene = instance.scene();
   j["targets"] = run.targets;
   j["tasks_taken_over"] = run.tasks_taken_over;
+  j["learned_from_executions"] = run.learned_from_executions;
   nlohmann::ordered_json allocation;
   allocation["method"] = run.allocation ? "utility" : "search";
   allocation["combined_utility"] =

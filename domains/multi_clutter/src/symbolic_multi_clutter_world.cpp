@@ -27,10 +27,11 @@ std::size_t MultiClutterWorld::failures() const {
   return std::accumulate(failed_.begin(), failed_.end(), std::size_t{0});
 }
 
-void MultiClutterWorld::executed(const Primitive& p, bool succeeded) {
+void MultiClutterWorld::executed(const Primitive& p, bool succeeded, bool drawn) {
   ++executions_[p.robot];
   if (!succeeded) ++failed_[p.robot];
-  if (observer_) observer_(p, succeeded);
+  last_failure_drawn_ = !succeeded && drawn;
+  for (const auto& observer : observers_) observer(p, succeeded);
 }
 
 std::size_t MultiClutterMotionPlanner::totalAttempts(std::size_t robots) const {
@@ -56,7 +57,7 @@ bool SymbolicMultiClutterWorld::execute(const Primitive& p) {
                            std::to_string(p.robot + 1) + " is not applicable");
   const bool succeeded = !failures_.nextFails(failureKind(p.kind), p.object);
   if (succeeded) state_.apply(p);
-  executed(p, succeeded);
+  executed(p, succeeded, true);  // the only failures here are the model's
   return succeeded;
 }
 

@@ -146,6 +146,8 @@ std::string writeMultiClutterProblem(const ClutterScene& s) {
   writeFreeAgents(init, s, kRobots, 2);
   writeObjectFacts(init, s, kRobots);
   for (int v = 0; v < 2; ++v) {
+    if (v < static_cast<int>(s.place_blocked.size()) && s.place_blocked[v])
+      init << "\n    (place-blocked " << kRobots[v] << ")";
     for (const auto& [b, o] : s.blocks[v])
       init << "\n    (blocks " << kRobots[v] << " " << obj(b) << " " << obj(o) << ")";
     const auto& c = v == 0 ? c0 : c1;

@@ -80,10 +80,14 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   const std::string& firstRobotContact() const { return first_contact_; }
   /// Objects that are not where the state says (see the header), in the order found.
   const std::vector<std::string>& lost() const { return lost_; }
+  /// Failed executions by primitive and cause ("executed_grasp_no_plan", ..., "_drawn": the
+  /// failure model's), and held objects the robot found no motion to carry
+  /// ("grasp_no_carry_motion"): the run record's mp_failures.
+  const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
 
  private:
-  bool pick(RobotId r, ObjectId o, bool fail);
-  bool place(RobotId r, const geometry::Region& region, bool fail);
+  geometry::ActionStatus pick(RobotId r, ObjectId o, bool fail);
+  geometry::ActionStatus place(RobotId r, const geometry::Region& region, bool fail);
   /// OMPL to r's carry point when it holds an object, else to its home configuration; false
   /// when no plan was found (it stays where it is).
   bool goHome(RobotId r);
@@ -105,6 +109,7 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   std::size_t robot_contacts_ = 0;
   std::string first_contact_;
   std::vector<std::string> lost_;
+  std::map<std::string, std::size_t> failure_causes_;
 };
 
 }  // namespace tamp::domains::multi_clutter

@@ -20,6 +20,13 @@
 // loops neither ground a grasp of it by that robot nor write its reach, so they try another object,
 // another order or the other robot. The KB reads the world's instance in place and copies it when
 // it first learns. Both loops read this one KB.
+//
+// Executions teach it too (execution_failures.h), for both loops alike: a primitive whose
+// execution found no motion kExecutionTries times in a configuration is believed without motion
+// there until anything moves: a grasp as a grasp without a way in (above), a store or retrieval
+// as the robot unable to put down what it holds (placeBlocked: TMP-IDAN grounds no place or
+// lift for it, the PDDL problem says (place-blocked ?r)), so the loops try another object, the
+// other robot, or end. Failures the world's failure model drew (actuation errors) teach nothing.
 
 #include <cstdint>
 #include <map>
@@ -27,9 +34,11 @@
 #include <optional>
 #include <set>
 #include <string_view>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "tamp/domains/execution_failures.h"
 #include "tamp/domains/multi_clutter/multi_clutter_state.h"
 #include "tamp/domains/multi_clutter/multi_clutter_world.h"
 
@@ -57,6 +66,17 @@ class MultiClutterKnowledgeBase {
   bool noWayIn(RobotId robot, ObjectId object) const {
     return no_way_in_.count({robot, object}) > 0;
   }
+  /// An execution of `p` found no motion from the configuration perceived last (the one it was
+  /// executed from): from the kExecutionTries-th such failure there, `p` is believed without
+  /// motion in it (header comment). True when that belief is new.
+  bool executionFailed(const Primitive& p);
+  /// From now on, every execution of `world` that fails for want of a motion (not by the failure
+  /// model's draw) is an executionFailed here. `world` must outlive the KB.
+  void learnFromExecutions(MultiClutterWorld& world);
+  /// Whether the KB believes `robot` cannot put down what it holds in this configuration.
+  bool placeBlocked(RobotId robot) const { return place_blocked_.count(robot) > 0; }
+  /// Beliefs learnt from failed executions (executionFailed returned true).
+  std::size_t learnedFromExecutions() const { return learned_from_executions_; }
   /// Obstacles learnt from the motion level, over every (robot, object).
   std::size_t learnedBlockers() const { return learned_blockers_; }
   /// Grasps noted as without a way in (nothing learnable in the way).
@@ -76,8 +96,12 @@ class MultiClutterKnowledgeBase {
   std::unique_ptr<MultiClutterInstance> revised_;  // instance_ once the KB learnt something
   MultiClutterState state_;
   std::size_t learned_blockers_ = 0, no_motion_noted_ = 0, dropped_blockers_ = 0;
+  std::size_t learned_from_executions_ = 0;
   std::set<std::pair<RobotId, ObjectId>> no_way_in_;  // in this configuration
-  std::uint64_t history_ = 1;                         // configurations seen
+  std::set<RobotId> place_blocked_;                   // in this configuration
+  // (configuration, kind, object, robot) of executions without motion.
+  ExecutionFailures<std::tuple<std::uint64_t, Primitive::Kind, ObjectId, RobotId>> failed_;
+  std::uint64_t history_ = 1;  // configurations seen
   mutable std::map<std::pair<RobotId, ObjectId>, std::vector<ObjectId>> closures_;
 };
 

@@ -26,23 +26,28 @@ class MultiClutterWorld {
   /// Throws std::logic_error when `p` is not applicable: a planner bug.
   virtual bool execute(const Primitive& p) = 0;
   virtual const MultiClutterState& state() const = 0;
-  /// Called after every execution with the primitive and whether it succeeded (run traces);
-  /// empty: none.
+  /// `observer` is called after every execution from now on, after those added before, with the
+  /// primitive and whether it succeeded (run traces, the knowledge base's learning).
   void observeExecutions(std::function<void(const Primitive&, bool)> observer) {
-    observer_ = std::move(observer);
+    observers_.push_back(std::move(observer));
   }
+  /// Whether the last execution failed by the failure model's draw (an actuation error), not for
+  /// want of a motion.
+  bool lastFailureDrawn() const { return last_failure_drawn_; }
   std::size_t executions(RobotId r) const { return executions_[r]; }
   std::size_t failures(RobotId r) const { return failed_[r]; }
   std::size_t executions() const;
   std::size_t failures() const;
 
  protected:
-  /// Counts one execution of `p` and tells the observer.
-  void executed(const Primitive& p, bool succeeded);
+  /// Counts one execution of `p` and tells the observers; `drawn`: it failed by the failure
+  /// model's draw.
+  void executed(const Primitive& p, bool succeeded, bool drawn);
 
  private:
   std::vector<std::size_t> executions_, failed_;  // by robot
-  std::function<void(const Primitive&, bool)> observer_;
+  bool last_failure_drawn_ = false;
+  std::vector<std::function<void(const Primitive&, bool)>> observers_;
 };
 
 /// What the motion level found in the way of a grasp that had no motion: the movable objects the

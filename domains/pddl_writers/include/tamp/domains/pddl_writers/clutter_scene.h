@@ -22,6 +22,9 @@ struct ClutterScene {
   /// held[agent]: the object that agent holds, or -1 (a replan after an interrupted
   /// re-arrangement starts with an object in hand). Empty: every agent is free.
   std::vector<int> held;
+  /// multi_clutter: place_blocked[agent]: the agent cannot put down what it holds in this
+  /// configuration (its executions found no motion). Empty: none.
+  std::vector<bool> place_blocked;
 
   /// Number of blockers of each object seen from `viewpoint`.
   std::vector<int> blockerCounts(int viewpoint) const;
