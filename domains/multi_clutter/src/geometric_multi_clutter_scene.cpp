@@ -1,5 +1,6 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tamp/common/data_dir.h"
@@ -18,9 +19,36 @@ constexpr double kSideGap = 0.07;
 constexpr double kForwardOffset = 0.10;
 constexpr double kSideTableWidth = 0.30, kSideTableDepth = 0.40;
 constexpr double kPlaceMargin = 0.04;
+// The safe space must take every object its robot re-arranges: a 40 cm side table held 5 or 6
+// of the cylinders (the place skill then found no motion to a spot between them), fewer than one
+// robot re-arranges at 16 objects. So it starts behind the base, at kSafeSpaceNearEnd, and
+// reaches farther ahead, up to kSafeSpaceFarEnd, as far as the other robot's retrieval table on
+// the same side leaves a gap of kSideGap, and as far as its outer place spots stay within
+// kSafeSpaceReach of the base.
+constexpr double kSafeSpaceNearEnd = -0.25;
+constexpr double kSafeSpaceFarEnd = 0.45;
+constexpr double kSafeSpaceReach = 0.78;
 // franka_ros's "ready" pose: the arm upright, the hand over the base, pointing down.
 const double kReady[7] = {0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4};
 
+// How far ahead of its base (m) robot `k`'s safe space reaches, its side tables `sideways` off
+// the base (to their centre).
+double safeSpaceFarEnd(const MultiClutterScene& s, std::size_t k, double sideways) {
+  const double standard = kForwardOffset + kSideTableDepth / 2;
+  double far_end = kSafeSpaceFarEnd;
+  const Eigen::Vector2d base(s.robots[k].base.x, s.robots[k].base.y);
+  for (std::size_t q = 0; q < s.robots.size(); ++q) {
+    if (q == k) continue;
+    // The other robot's retrieval table, facing this one, starts this far ahead of this base.
+    const double across = (Eigen::Vector2d(s.robots[q].base.x, s.robots[q].base.y) - base).norm();
+    far_end = std::min(far_end, across - standard - kSideGap);
+  }
+  const double outer = sideways + kSideTableWidth / 2 - kPlaceMargin;
+  if (outer < kSafeSpaceReach)
+    far_end = std::min(far_end,
+                       std::sqrt(kSafeSpaceReach * kSafeSpaceReach - outer * outer) + kPlaceMargin);
+  return std::max(far_end, standard);
+}
 tg::Body box(const std::string& name, const Eigen::Vector2d& centre, double yaw,
              const Eigen::Vector2d& size) {
   tg::Body b;
@@ -77,9 +105,12 @@ GeometricMultiClutterScene makeGeometricMultiClutterScene(
     const Eigen::Vector2d left(-forward.y(), forward.x());
     const std::string& name = s.robots[k].name;
     for (const bool safe : {true, false}) {
+      const double near_end = safe ? kSafeSpaceNearEnd : kForwardOffset - kSideTableDepth / 2;
+      const double far_end =
+          safe ? safeSpaceFarEnd(s, k, sideways) : kForwardOffset + kSideTableDepth / 2;
       const Eigen::Vector2d at =
-          base + (safe ? 1.0 : -1.0) * sideways * left + kForwardOffset * forward;
-      const Eigen::Vector2d size(kSideTableDepth, kSideTableWidth);  // the box's x: forward
+          base + (safe ? 1.0 : -1.0) * sideways * left + (near_end + far_end) / 2 * forward;
+      const Eigen::Vector2d size(far_end - near_end, kSideTableWidth);  // the box's x: forward
       g.scene.fixed.push_back(box(name + (safe ? "_safe_space" : "_retrieval"), at, yaws[k], size));
       // Objects are placed clear of the edges: one that tips over stays on the table.
       (safe ? g.safe_space : g.retrieval)

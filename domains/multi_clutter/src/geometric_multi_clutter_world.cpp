@@ -1,6 +1,7 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string_view>
 
@@ -22,6 +23,15 @@ namespace {
 // Where a robot carries what it picked, in its base frame: in front of it, above everything on
 // the table, clear of the other robot's side.
 const Eigen::Vector3d kCarryPoint(0.30, 0.0, 0.40);
+
+// A place into a safe space that fills up: the free spots left are at its ends, behind the base
+// or far ahead, where the hand holding the cylinder as it was grasped has no IK unless turned
+// about the vertical by more than the skill's default +-1.5 rad; so every side, and more spots
+// (with the defaults, 3 spots and +-1.5 rad, a robot's place found no IK solution once 8 or 9
+// objects stood there).
+constexpr int kPlaceSpots = 8;
+const std::vector<double> kPlaceYaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5,
+                                     1.5, -2.0, 2.0, -2.5, 2.5, M_PI};
 
 // FNV-1a: a seed stream's name as a key that is the same on every standard library.
 std::uint64_t nameKey(std::string_view name) {
@@ -148,7 +158,13 @@ bool GeometricMultiClutterWorld::goHome(RobotId r) {
   const tg::AttemptsOutcome planned = tg::planWithAttempts(
       planner, req, [&] { return nextSeed("home"); }, attempts);
   stats_[r].count(counted);
-  if (!planned.ok()) return false;
+  if (!planned.ok()) {
+    const tg::PlanStatus why =
+        planned.last_invalid != tg::PlanStatus::Timeout ? planned.last_invalid : planned.last;
+    ++failure_causes_[std::string(now.heldBy(agent) ? "carry" : "home") + "_no_motion_" +
+                      std::string(tg::planStatusName(why))];
+    return false;
+  }
   sim_->executePath(planned.result.path);
   return true;
 }
@@ -163,12 +179,11 @@ tg::ActionStatus GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fa
   const tg::ActionResult res = tg::pick(
       *sim_, agent, name, options, rng, [&] { return nextSeed("pick"); }, [fail] { return fail; });
   stats_[r].count(res);
-  // Holding it or not, the arm leaves the table for the other robot.
-  const bool home = goHome(r);
+  // Holding it or not, the arm leaves the table for the other robot (when it finds no motion
+  // there, mp_failures says so and the next motions start where the pick ended).
+  goHome(r);
   if (!res.ok()) return res.status;
   if (sim_->held(agent) != name) return tg::ActionStatus::NotHolding;
-  // Held, but no way to the carry point: the next motions start where the pick ended.
-  if (!home) ++failure_causes_["grasp_no_carry_motion"];
   return tg::ActionStatus::Done;
 }
 
@@ -176,6 +191,8 @@ tg::ActionStatus GeometricMultiClutterWorld::place(RobotId r, const tg::Region& 
   const std::string& agent = instance_.scene().robots[r].name;
   tg::PlaceOptions options;
   options.motion = motion(true);
+  options.poses = kPlaceSpots;
+  options.yaws = kPlaceYaws;
   std::mt19937_64 rng(nextSeed("place-spots"));
   const tg::ActionResult res = tg::place(
       *sim_, agent, region, options, rng, [&] { return nextSeed("place"); }, fail);

@@ -81,8 +81,9 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   /// Objects that are not where the state says (see the header), in the order found.
   const std::vector<std::string>& lost() const { return lost_; }
   /// Failed executions by primitive and cause ("executed_grasp_no_plan", ..., "_drawn": the
-  /// failure model's), and held objects the robot found no motion to carry
-  /// ("grasp_no_carry_motion"): the run record's mp_failures.
+  /// failure model's), and motions to the carry point or home that found no plan, by the last
+  /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...): the
+  /// run record's mp_failures.
   const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
 
  private:
