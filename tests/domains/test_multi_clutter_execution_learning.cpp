@@ -1,8 +1,8 @@
 // Both multi_clutter loops learn from executions that found no motion, the same way
 // (execution_failures.h): a primitive whose execution fails for want of a motion, every time, is
-// tried kExecutionTries times in that configuration and then no more, by TMP-IDAN (the grounding
-// leaves it out) and by the PDDL loop (the problem written next says it); a failure the failure
-// model drew (an actuation error) teaches nothing.
+// tried ExecutionFailures::kTries times in that configuration and then no more, by TMP-IDAN (the
+// grounding leaves it out) and by the PDDL loop (the problem written next says it); a failure the
+// failure model drew (an actuation error) teaches nothing.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -93,8 +93,8 @@ TEST(MultiClutterExecutionLearning, TheScene) {
   EXPECT_TRUE(instance.reachable(0, kB));
 }
 
-// robot1's grasp of b never has a motion: both loops try it kExecutionTries times, then believe
-// robot1 has no way in to b here and, b being the only way to the target, end.
+// robot1's grasp of b never has a motion: both loops try it ExecutionFailures::kTries times, then
+// believe robot1 has no way in to b here and, b being the only way to the target, end.
 TEST(MultiClutterExecutionLearning, AGraspWithoutMotionIsTriedTheStatedNumberOfTimes) {
   const MultiClutterInstance instance(bInFrontOfTheTarget());
   const Primitive grasp_b{Primitive::Kind::kGrasp, kB, 0};
@@ -104,7 +104,7 @@ TEST(MultiClutterExecutionLearning, AGraspWithoutMotionIsTriedTheStatedNumberOfT
     kb.learnFromExecutions(world);
     const idan::TmpIdanResult res = runIdan(world, kb);
     EXPECT_EQ(res.status, idan::NetworkStatus::kNoFeasibleTransition);
-    EXPECT_EQ(world.tries, kExecutionTries);
+    EXPECT_EQ(world.tries, ExecutionFailures::kTries);
     EXPECT_TRUE(kb.noWayIn(0, kB));
     EXPECT_EQ(kb.learnedFromExecutions(), 1u);
   }
@@ -115,17 +115,18 @@ TEST(MultiClutterExecutionLearning, AGraspWithoutMotionIsTriedTheStatedNumberOfT
     std::vector<std::string> problems;
     const pddl::PddlTampResult res = runPddl(world, kb, problems);
     EXPECT_EQ(res.status, pddl::PddlTampStatus::kUnsolvable);
-    EXPECT_EQ(world.tries, kExecutionTries);
+    EXPECT_EQ(world.tries, ExecutionFailures::kTries);
     // A plan per try, and the problem after them without robot1's reach of b (o2).
-    EXPECT_EQ(res.plans, static_cast<std::size_t>(kExecutionTries) + 1);
+    EXPECT_EQ(res.plans, static_cast<std::size_t>(ExecutionFailures::kTries) + 1);
     ASSERT_EQ(problems.size(), res.plans);
     EXPECT_NE(problems.front().find("(reach robot1 o2)"), std::string::npos);
     EXPECT_EQ(problems.back().find("(reach robot1 o2)"), std::string::npos);
   }
 }
 
-// robot1 holds b and storing it never has a motion: both loops try kExecutionTries times, then
-// believe robot1 cannot put b down here; with b in its hand it can do nothing else, so they end.
+// robot1 holds b and storing it never has a motion: both loops try ExecutionFailures::kTries times,
+// then believe robot1 cannot put b down here; with b in its hand it can do nothing else, so they
+// end.
 TEST(MultiClutterExecutionLearning, AStoreWithoutMotionIsTriedTheStatedNumberOfTimes) {
   const MultiClutterInstance instance(bInFrontOfTheTarget());
   const Primitive store_b{Primitive::Kind::kStore, kB, 0};
@@ -135,7 +136,7 @@ TEST(MultiClutterExecutionLearning, AStoreWithoutMotionIsTriedTheStatedNumberOfT
     kb.learnFromExecutions(world);
     const idan::TmpIdanResult res = runIdan(world, kb);
     EXPECT_EQ(res.status, idan::NetworkStatus::kNoFeasibleTransition);
-    EXPECT_EQ(world.tries, kExecutionTries);
+    EXPECT_EQ(world.tries, ExecutionFailures::kTries);
     EXPECT_TRUE(kb.placeBlocked(0));
     EXPECT_FALSE(kb.placeBlocked(1));
   }
@@ -146,7 +147,7 @@ TEST(MultiClutterExecutionLearning, AStoreWithoutMotionIsTriedTheStatedNumberOfT
     std::vector<std::string> problems;
     const pddl::PddlTampResult res = runPddl(world, kb, problems);
     EXPECT_EQ(res.status, pddl::PddlTampStatus::kUnsolvable);
-    EXPECT_EQ(world.tries, kExecutionTries);
+    EXPECT_EQ(world.tries, ExecutionFailures::kTries);
     ASSERT_FALSE(problems.empty());
     EXPECT_EQ(problems.front().find("place-blocked"), std::string::npos);
     EXPECT_NE(problems.back().find("(holding robot1 o2)"), std::string::npos);
@@ -168,7 +169,7 @@ TEST(MultiClutterExecutionLearning, DrawnFailuresTeachNothing) {
   SymbolicMultiClutterWorld world(instance, always, 1);
   MultiClutterKnowledgeBase kb(instance);
   kb.learnFromExecutions(world);
-  for (int i = 0; i < 2 * kExecutionTries; ++i) {
+  for (int i = 0; i < 2 * ExecutionFailures::kTries; ++i) {
     EXPECT_FALSE(world.execute({Primitive::Kind::kGrasp, kB, 0}));
     EXPECT_TRUE(world.lastFailureDrawn());
   }

@@ -1,6 +1,7 @@
 #include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
 
 #include <algorithm>
+#include <string>
 
 namespace tamp::domains::multi_clutter {
 
@@ -59,7 +60,9 @@ bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
 }
 
 bool MultiClutterKnowledgeBase::executionFailed(const Primitive& p) {
-  if (!failed_.count({configuration(), p.kind, p.object, p.robot})) return false;
+  const std::string key = std::to_string(configuration()) + '#' + toString(p.kind) + ' ' +
+                          std::to_string(p.object) + ' ' + std::to_string(p.robot);
+  if (!failed_.failed(key)) return false;
   const bool news = p.kind == Primitive::Kind::kGrasp
                         ? no_way_in_.insert({p.robot, p.object}).second
                         : place_blocked_.insert(p.robot).second;

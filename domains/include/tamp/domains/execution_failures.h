@@ -1,31 +1,22 @@
 #pragma once
-// Learning from executions that failed, alike in every domain and for both loops: the world's IK
-// samples and OMPL seeds differ at each execution, so one execution that found no motion may be
-// chance; after kExecutionTries of them, of the same primitive in the same configuration, the
-// knowledge base takes the primitive as without motion there, and what it answers both loops
-// (TMP-IDAN's grounding or costs, the PDDL problem written next) leaves it out. Without that the
-// loops would try the same primitive from the same configuration again and again.
-
-#include <map>
+// How a domain's knowledge base counts the failed executions of a primitive in one configuration
+// before it takes the primitive as having no motion there (and so both loops stop trying it):
+// a geometric world draws other IK samples and OMPL seeds at every execution, so one failure may
+// be chance; kTries in the same configuration are not. The key names the configuration and the
+// primitive as the domain spells them.
+#include <string>
+#include <unordered_map>
 
 namespace tamp::domains {
 
-inline constexpr int kExecutionTries = 2;
-
-/// Executions that failed for want of a motion, by Key: a configuration and a primitive (ordered
-/// by operator<).
-template <class Key>
 class ExecutionFailures {
  public:
-  /// Counts one failure of `key`; true from its kExecutionTries-th on (learn it now).
-  bool count(const Key& key) { return ++failures_[key] >= kExecutionTries; }
-  int failures(const Key& key) const {
-    const auto it = failures_.find(key);
-    return it == failures_.end() ? 0 : it->second;
-  }
+  static constexpr int kTries = 2;
+  /// Counts one failure under `key`; true from the kTries-th on (learn it as infeasible then).
+  bool failed(const std::string& key) { return ++counts_[key] >= kTries; }
 
  private:
-  std::map<Key, int> failures_;
+  std::unordered_map<std::string, int> counts_;
 };
 
 }  // namespace tamp::domains

@@ -22,10 +22,10 @@
 // it first learns. Both loops read this one KB.
 //
 // Executions teach it too (execution_failures.h), for both loops alike: a primitive whose
-// execution found no motion kExecutionTries times in a configuration is believed without motion
-// there until anything moves: a grasp as a grasp without a way in (above), a store or retrieval
-// as the robot unable to put down what it holds (placeBlocked: TMP-IDAN grounds no place or
-// lift for it, the PDDL problem says (place-blocked ?r)), so the loops try another object, the
+// execution found no motion ExecutionFailures::kTries times in a configuration is believed without
+// motion there until anything moves: a grasp as a grasp without a way in (above), a store or
+// retrieval as the robot unable to put down what it holds (placeBlocked: TMP-IDAN grounds no place
+// or lift for it, the PDDL problem says (place-blocked ?r)), so the loops try another object, the
 // other robot, or end. Failures the world's failure model drew (actuation errors) teach nothing.
 
 #include <cstdint>
@@ -34,7 +34,6 @@
 #include <optional>
 #include <set>
 #include <string_view>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -67,8 +66,8 @@ class MultiClutterKnowledgeBase {
     return no_way_in_.count({robot, object}) > 0;
   }
   /// An execution of `p` found no motion from the configuration perceived last (the one it was
-  /// executed from): from the kExecutionTries-th such failure there, `p` is believed without
-  /// motion in it (header comment). True when that belief is new.
+  /// executed from): from the ExecutionFailures::kTries-th such failure there, `p` is believed
+  /// without motion in it (header comment). True when that belief is new.
   bool executionFailed(const Primitive& p);
   /// From now on, every execution of `world` that fails for want of a motion (not by the failure
   /// model's draw) is an executionFailed here. `world` must outlive the KB.
@@ -99,9 +98,8 @@ class MultiClutterKnowledgeBase {
   std::size_t learned_from_executions_ = 0;
   std::set<std::pair<RobotId, ObjectId>> no_way_in_;  // in this configuration
   std::set<RobotId> place_blocked_;                   // in this configuration
-  // (configuration, kind, object, robot) of executions without motion.
-  ExecutionFailures<std::tuple<std::uint64_t, Primitive::Kind, ObjectId, RobotId>> failed_;
-  std::uint64_t history_ = 1;  // configurations seen
+  ExecutionFailures failed_;                          // by configuration and primitive
+  std::uint64_t history_ = 1;                         // configurations seen
   mutable std::map<std::pair<RobotId, ObjectId>, std::vector<ObjectId>> closures_;
 };
 

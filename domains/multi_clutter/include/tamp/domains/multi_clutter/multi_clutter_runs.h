@@ -94,7 +94,7 @@ struct MultiClutterRun {
   std::vector<RobotFigures> robots;
   /// Tasks another robot took over when the allotted one found no feasible transition.
   std::size_t tasks_taken_over = 0;
-  /// Primitives believed without motion after kExecutionTries executions found none
+  /// Primitives believed without motion after ExecutionFailures::kTries executions found none
   /// (MultiClutterKnowledgeBase::executionFailed).
   std::size_t learned_from_executions = 0;
   /// retrieved_by[t]: the robot holding or having retrieved target t at the end.
