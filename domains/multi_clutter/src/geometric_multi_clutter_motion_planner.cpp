@@ -26,10 +26,12 @@ bool GeometricMultiClutterMotionPlanner::wayIn(RobotId r, ObjectId o, std::mt199
   now.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, now.state);
   auto without_object = now.checker({.without = name});
   auto full = now.checker();
-  const tg::PickOptions options = world_.pickOptions(o);
   for (const tg::Grasp& g :
-       tg::sideGrasps(now, *body, agent, rng, world_.scene().grasp, without_object.get()))
-    if (tg::pickGoal(now, agent, g, options, *full, rng)) return true;
+       tg::sideGrasps(now, *body, agent, rng, world_.scene().grasp, without_object.get())) {
+    Eigen::VectorXd at = tg::withJoints(agent, now.state, g.joints);
+    now.robot->setGripperOpening(agent, g.opening + 0.01, at);
+    if (tg::straightPreGrasp(now, agent, g, at, *full, rng)) return true;
+  }
   return false;
 }
 

@@ -30,8 +30,6 @@ const Eigen::Vector3d kCarryPoint(0.30, 0.0, 0.40);
 // (with the defaults, 3 spots and +-1.5 rad, a robot's place found no IK solution once 8 or 9
 // objects stood there).
 constexpr int kPlaceSpots = 8;
-// m between a lifted cylinder's bottom and its neighbours' tops.
-constexpr double kLiftClearance = 0.04;
 const std::vector<double> kPlaceYaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5,
                                      1.5, -2.0, 2.0, -2.5, 2.5, M_PI};
 
@@ -171,23 +169,12 @@ bool GeometricMultiClutterWorld::goHome(RobotId r) {
   return true;
 }
 
-tg::PickOptions GeometricMultiClutterWorld::pickOptions(ObjectId o) const {
-  tg::PickOptions options;
-  options.motion = motion(false);
-  options.grasp = scene_.grasp;
-  // Straight up until the cylinder is clear of its neighbours, which are as tall as it: the
-  // skill's default 10 cm in one joint-space segment drifted off the vertical and left the held
-  // cylinder touching a neighbour, where every motion to the carry point or the safe space
-  // started in collision (it could then never be put down).
-  options.lift = 2 * scene_.scene.movable.at(o).shape.halfHeight() + kLiftClearance;
-  options.lift_step = 0.01;
-  return options;
-}
-
 tg::ActionStatus GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
   const std::string& name = instance_.scene().objects[o].name;
-  const tg::PickOptions options = pickOptions(o);
+  tg::PickOptions options;
+  options.motion = motion(false);
+  options.grasp = scene_.grasp;
   std::mt19937_64 rng(nextSeed("pick-grasps"));
   const tg::ActionResult res = tg::pick(
       *sim_, agent, name, options, rng, [&] { return nextSeed("pick"); }, [fail] { return fail; });

@@ -32,7 +32,6 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
 #include "tamp/domains/multi_clutter/multi_clutter_world.h"
 #include "tamp/geometry/simulation/simulator.h"
-#include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/skill_result.h"
 
 namespace tamp::domains::multi_clutter {
@@ -86,9 +85,6 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...): the
   /// run record's mp_failures.
   const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
-  /// The pick skill's options for object `o` (side grasps, a straight lift that clears the
-  /// neighbours), which the in-the-loop simulation asks too.
-  geometry::PickOptions pickOptions(ObjectId o) const;
 
  private:
   geometry::ActionStatus pick(RobotId r, ObjectId o, bool fail);
