@@ -1,6 +1,7 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string_view>
 
@@ -22,6 +23,15 @@ namespace {
 // Where a robot carries what it picked, in its base frame: in front of it, above everything on
 // the table, clear of the other robot's side.
 const Eigen::Vector3d kCarryPoint(0.30, 0.0, 0.40);
+
+// A place into a safe space that fills up: the free spots left are at its ends, behind the base
+// or far ahead, where the hand holding the cylinder as it was grasped has no IK unless turned
+// about the vertical by more than the skill's default +-1.5 rad; so every side, and more spots
+// (with the defaults, 3 spots and +-1.5 rad, a robot's place found no IK solution once 8 or 9
+// objects stood there).
+constexpr int kPlaceSpots = 8;
+const std::vector<double> kPlaceYaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5,
+                                     1.5, -2.0, 2.0, -2.5, 2.5, M_PI};
 
 // FNV-1a: a seed stream's name as a key that is the same on every standard library.
 std::uint64_t nameKey(std::string_view name) {
@@ -148,12 +158,18 @@ bool GeometricMultiClutterWorld::goHome(RobotId r) {
   const tg::AttemptsOutcome planned = tg::planWithAttempts(
       planner, req, [&] { return nextSeed("home"); }, attempts);
   stats_[r].count(counted);
-  if (!planned.ok()) return false;
+  if (!planned.ok()) {
+    const tg::PlanStatus why =
+        planned.last_invalid != tg::PlanStatus::Timeout ? planned.last_invalid : planned.last;
+    ++failure_causes_[std::string(now.heldBy(agent) ? "carry" : "home") + "_no_motion_" +
+                      std::string(tg::planStatusName(why))];
+    return false;
+  }
   sim_->executePath(planned.result.path);
   return true;
 }
 
-bool GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
+tg::ActionStatus GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
   const std::string& name = instance_.scene().objects[o].name;
   tg::PickOptions options;
@@ -163,27 +179,31 @@ bool GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
   const tg::ActionResult res = tg::pick(
       *sim_, agent, name, options, rng, [&] { return nextSeed("pick"); }, [fail] { return fail; });
   stats_[r].count(res);
-  const bool ok = res.ok() && sim_->held(agent) == name;
-  // Holding it or not, the arm leaves the table for the other robot.
+  // Holding it or not, the arm leaves the table for the other robot (when it finds no motion
+  // there, mp_failures says so and the next motions start where the pick ended).
   goHome(r);
-  return ok;
+  if (!res.ok()) return res.status;
+  if (sim_->held(agent) != name) return tg::ActionStatus::NotHolding;
+  return tg::ActionStatus::Done;
 }
 
-bool GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
+tg::ActionStatus GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
   tg::PlaceOptions options;
   options.motion = motion(true);
+  options.poses = kPlaceSpots;
+  options.yaws = kPlaceYaws;
   std::mt19937_64 rng(nextSeed("place-spots"));
   const tg::ActionResult res = tg::place(
       *sim_, agent, region, options, rng, [&] { return nextSeed("place"); }, fail);
   stats_[r].count(res);
-  if (!res.ok()) return false;
+  if (!res.ok()) return res.status;
   tg::RetreatOptions retreat;
   retreat.motion = motion(true);
   std::mt19937_64 retreat_rng(nextSeed("retreat-ik"));
   stats_[r].count(tg::retreat(
       *sim_, agent, retreat, retreat_rng, [&] { return nextSeed("retreat"); }, scene_.home));
-  return true;
+  return tg::ActionStatus::Done;
 }
 
 bool GeometricMultiClutterWorld::execute(const Primitive& p) {
@@ -200,21 +220,26 @@ bool GeometricMultiClutterWorld::execute(const Primitive& p) {
   exec_draws_ = 0;
   // One draw per execution, whatever happens in it (clutter_failures.h).
   const bool fail = draws_.nextFails(failureKind(p.kind), p.object);
-  bool ok = false;
+  tg::ActionStatus status = tg::ActionStatus::Failed;
   switch (p.kind) {
     case Primitive::Kind::kGrasp:
-      ok = pick(p.robot, p.object, fail);
+      status = pick(p.robot, p.object, fail);
       break;
     case Primitive::Kind::kStore:
-      ok = place(p.robot, scene_.safe_space[p.robot], fail);
+      status = place(p.robot, scene_.safe_space[p.robot], fail);
       break;
     case Primitive::Kind::kRetrieve:
-      ok = place(p.robot, scene_.retrieval[p.robot], fail);
+      status = place(p.robot, scene_.retrieval[p.robot], fail);
       break;
   }
-  if (ok) state_.apply(p);
+  const bool ok = status == tg::ActionStatus::Done;
+  if (ok)
+    state_.apply(p);
+  else
+    ++failure_causes_[std::string("executed_") + toString(p.kind) + "_" +
+                      (fail ? "drawn" : std::string(tg::actionStatusName(status)))];
   checkAccounting();
-  executed(p, ok);
+  executed(p, ok, fail);
   return ok;
 }
 

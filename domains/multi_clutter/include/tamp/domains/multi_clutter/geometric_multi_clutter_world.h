@@ -80,10 +80,15 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   const std::string& firstRobotContact() const { return first_contact_; }
   /// Objects that are not where the state says (see the header), in the order found.
   const std::vector<std::string>& lost() const { return lost_; }
+  /// Failed executions by primitive and cause ("executed_grasp_no_plan", ..., "_drawn": the
+  /// failure model's), and motions to the carry point or home that found no plan, by the last
+  /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...): the
+  /// run record's mp_failures.
+  const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
 
  private:
-  bool pick(RobotId r, ObjectId o, bool fail);
-  bool place(RobotId r, const geometry::Region& region, bool fail);
+  geometry::ActionStatus pick(RobotId r, ObjectId o, bool fail);
+  geometry::ActionStatus place(RobotId r, const geometry::Region& region, bool fail);
   /// OMPL to r's carry point when it holds an object, else to its home configuration; false
   /// when no plan was found (it stays where it is).
   bool goHome(RobotId r);
@@ -105,6 +110,7 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   std::size_t robot_contacts_ = 0;
   std::string first_contact_;
   std::vector<std::string> lost_;
+  std::map<std::string, std::size_t> failure_causes_;
 };
 
 }  // namespace tamp::domains::multi_clutter
