@@ -5,8 +5,10 @@
 #include <map>
 #include <memory_resource>
 #include <new>
+#include <numeric>
 #include <span>
 #include <unordered_map>
+#include <vector>
 
 #include "tamp/common/memory_usage.h"
 #include "tamp/common/stopwatch.h"
@@ -34,31 +36,81 @@ struct LimitReached {
   GroundingStatus status;
 };
 
-/// One schema's bindings, `width` parameters each, in one array: the fixpoint finds them again
-/// on every pass, and one array keeps its capacity where a vector per binding would take new
-/// memory from the arena each time.
+/// One schema's bindings as records of `key_width` sort-key values followed by the `width`
+/// parameters, in one array: a vector per binding would take new memory every pass. The
+/// semi-naive fixpoint keeps each list sorted by its records (see SchemaPlan); the naive one
+/// refills its lists every pass, in enumeration order, with no key.
 struct BindingList {
-  explicit BindingList(std::size_t parameters, std::pmr::memory_resource* arena)
-      : width(parameters), values(arena) {}
+  BindingList(std::size_t parameters, std::size_t keys) : width(parameters), key_width(keys) {}
   void clear() {
     count = 0;
     values.clear();
   }
-  void add(const int* parameters) {
+  void add(const int* key, const int* parameters) {
+    values.insert(values.end(), key, key + key_width);
     values.insert(values.end(), parameters, parameters + width);
     ++count;
   }
+  void addRecord(std::span<const int> r) {
+    values.insert(values.end(), r.begin(), r.end());
+    ++count;
+  }
+  std::span<const int> record(std::size_t k) const {
+    return {values.data() + k * (key_width + width), key_width + width};
+  }
+  /// The parameters of the k-th binding.
   std::span<const int> operator[](std::size_t k) const {
-    return {values.data() + k * width, width};
+    return {values.data() + k * (key_width + width) + key_width, width};
   }
 
   std::size_t width;
+  std::size_t key_width;
   std::size_t count = 0;
-  std::pmr::vector<int> values;
+  std::vector<int> values;
 };
 
-/// What the grounder builds on the way: the initial and reached facts, their indices, the
-/// bindings found, the atom ids. These are millions of small vectors and hash nodes on a large
+bool recordBefore(std::span<const int> x, std::span<const int> y) {
+  return std::lexicographical_compare(x.begin(), x.end(), y.begin(), y.end());
+}
+
+/// Sorts a list's records (in place, by an index permutation: records have a run-time width).
+void sortRecords(BindingList& list) {
+  std::vector<std::size_t> order(list.count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return recordBefore(list.record(x), list.record(y));
+  });
+  std::vector<int> sorted;
+  sorted.reserve(list.values.size());
+  for (std::size_t k : order) {
+    const std::span<const int> r = list.record(k);
+    sorted.insert(sorted.end(), r.begin(), r.end());
+  }
+  list.values.swap(sorted);
+}
+
+/// How the fixpoint instantiates one schema. `positive` lists its positive precondition literals
+/// (equalities aside) static ones first; the naive enumeration matches them in this order, each
+/// against the reached facts of its predicate in increasing index (the order they were reached
+/// in), then binds the remaining parameters in increasing object order. So the naive order of
+/// the bindings is the order of the records (index of the fact matched by each literal in
+/// `positive` order, then the parameters), and the semi-naive fixpoint, which finds the bindings
+/// in another order, sorts them by these records to instantiate and keep them in the same order.
+struct SchemaPlan {
+  std::vector<const Literal*> positive;
+  /// Per literal of `positive`: how many facts of its predicate were reached when the schema
+  /// was last instantiated (its bindings with older facts only are known).
+  std::vector<std::size_t> seen;
+  bool instantiated = false;
+  /// Per effect rule: it adds an atom under a positive fluent condition, so a known binding can
+  /// make it add something new once the condition is reached. Other rules of a known binding
+  /// have added all they can.
+  std::vector<bool> recheck;
+  bool rechecks_known = false;
+};
+
+/// What the grounder builds on the way: the initial and reached facts, their indices, the atom
+/// ids. These are millions of small vectors and hash nodes on a large
 /// problem; they come from one arena and are never destroyed one by one: the arena frees them
 /// at once when the grounder goes. Freeing them one by one took 0.17 s on a 5,000-object
 /// clutter problem, all of it after a time limit had been reached.
@@ -72,8 +124,7 @@ struct Tables {
         reached(arena),
         reached_by_predicate(arena),
         by_argument(arena),
-        atom_ids(arena),
-        bindings(arena) {}
+        atom_ids(arena) {}
 
   FactMap init;
   FactMap reached;
@@ -82,14 +133,13 @@ struct Tables {
   /// by_argument[predicate][position][object]: indices of the reached facts with that argument.
   Vec<Vec<Vec<Vec<int>>>> by_argument;
   FactMap atom_ids;
-  /// bindings[schema]: the parameter bindings the fixpoint found reachable.
-  Vec<BindingList> bindings;
 };
 
 class Grounder {
  public:
-  Grounder(const Domain& d, const Problem& p, const ResourceLimits& limits)
-      : domain_(d), problem_(p), limits_(limits) {
+  Grounder(const Domain& d, const Problem& p, const ResourceLimits& limits,
+           FixpointEvaluation evaluation)
+      : domain_(d), problem_(p), limits_(limits), evaluation_(evaluation) {
     checkLimits();
     is_static_.assign(d.predicates.size(), true);
     for (const ActionSchema& a : d.actions)
@@ -99,6 +149,12 @@ class Grounder {
       for (std::size_t t = 0; t < d.types.size(); ++t)
         if (d.isSubtype(p.object_types[o], static_cast<int>(t)))
           objects_of_type_[t].push_back(static_cast<int>(o));
+    for (const ActionSchema& a : d.actions) {
+      plans_.push_back(planSchema(a));
+      const std::size_t keys =
+          evaluation == FixpointEvaluation::kSemiNaive ? plans_.back().positive.size() : 0;
+      bindings_.emplace_back(static_cast<std::size_t>(a.num_parameters), keys);
+    }
     reached_by_predicate_.resize(d.predicates.size());
     by_argument_.resize(d.predicates.size());
     // Indexing a large initial state takes a good part of the grounding time: checked too.
@@ -114,23 +170,21 @@ class Grounder {
 
   GroundTask run() {
     GroundingStats stats;
-    // Naive fixpoint: each pass re-instantiates every schema against the facts reached so far.
-    // The last pass (no new fact) enumerates exactly the reachable bindings.
-    auto& bindings = tables_.bindings;
-    for (const ActionSchema& a : domain_.actions)
-      bindings.emplace_back(static_cast<std::size_t>(a.num_parameters), &arena_);
+    // Passes over the schemas in order until one reaches no new fact. Each schema is matched
+    // against the facts reached so far, including those its predecessors reached in the same
+    // pass; the last pass leaves every schema with exactly its reachable bindings.
     for (bool changed = true; changed;) {
       changed = false;
       ++stats.relaxed_iterations;
       for (std::size_t a = 0; a < domain_.actions.size(); ++a) {
-        bindings[a].clear();
         checkLimits();
-        enumerateBindings(domain_.actions[a], bindings[a]);
-        for (std::size_t k = 0; k < bindings[a].count; ++k)
-          if (applyRelaxed(domain_.actions[a], bindings[a][k])) changed = true;
+        const bool reached_new = evaluation_ == FixpointEvaluation::kSemiNaive
+                                     ? instantiateSemiNaively(a)
+                                     : instantiateNaively(a);
+        if (reached_new) changed = true;
       }
     }
-    return build(bindings, stats);
+    return build(stats);
   }
 
  private:
@@ -192,23 +246,32 @@ class Grounder {
     return true;
   }
 
-  /// Calls visit(k) for every candidate fact index k of `l`. Indices are taken from a size
-  /// snapshot and re-read on every step, because visit may add facts (and so reallocate).
+  /// Calls visit(k) for every candidate fact index k of `l` in [from, to), in increasing k.
+  /// Indices are taken from a size snapshot and re-read on every step, because visit may add
+  /// facts (and so reallocate).
   template <class Visit>
-  void forEachCandidate(const Literal& l, const std::vector<int>& binding, Visit&& visit) const {
+  void forEachCandidate(const Literal& l, const std::vector<int>& binding, std::size_t from,
+                        std::size_t to, Visit&& visit) const {
     if (const std::pmr::vector<int>* c = candidates(l, binding)) {
       const std::size_t n = c->size();
-      for (std::size_t k = 0; k < n; ++k) {
+      std::size_t k = static_cast<std::size_t>(
+          std::lower_bound(c->begin(), c->end(), static_cast<int>(from)) - c->begin());
+      for (; k < n && static_cast<std::size_t>((*c)[k]) < to; ++k) {
         countWork();
         visit(static_cast<std::size_t>((*c)[k]));
       }
     } else {
-      const std::size_t n = reached_by_predicate_[l.predicate].size();
-      for (std::size_t k = 0; k < n; ++k) {
+      const std::size_t n = std::min(to, reached_by_predicate_[l.predicate].size());
+      for (std::size_t k = from; k < n; ++k) {
         countWork();
         visit(k);
       }
     }
+  }
+
+  template <class Visit>
+  void forEachCandidate(const Literal& l, const std::vector<int>& binding, Visit&& visit) const {
+    forEachCandidate(l, binding, 0, reached_by_predicate_[l.predicate].size(), visit);
   }
 
   /// One unit of matching or instantiating: the limits are checked every 4096 units.
@@ -251,44 +314,196 @@ class Grounder {
     return true;
   }
 
-  void enumerateBindings(const ActionSchema& a, BindingList& out) const {
-    std::vector<const Literal*> positive;
+  SchemaPlan planSchema(const ActionSchema& a) const {
+    SchemaPlan plan;
     for (const Literal& l : a.precondition)
-      if (!l.is_equality && !l.negated) positive.push_back(&l);
+      if (!l.is_equality && !l.negated) plan.positive.push_back(&l);
     // Static literals first: they are usually the most selective (e.g. `smaller`, `adjacent`).
-    std::stable_sort(positive.begin(), positive.end(), [&](const Literal* x, const Literal* y) {
-      return is_static_[x->predicate] && !is_static_[y->predicate];
-    });
-    std::vector<int> binding(a.variables.size(), -1);
+    std::stable_sort(plan.positive.begin(), plan.positive.end(),
+                     [&](const Literal* x, const Literal* y) {
+                       return is_static_[x->predicate] && !is_static_[y->predicate];
+                     });
+    plan.seen.assign(plan.positive.size(), 0);
+    for (const EffectRule& r : a.effects) {
+      const bool recheck =
+          !r.effect.negated && std::any_of(r.condition.begin(), r.condition.end(), [&](auto& l) {
+            return !l.is_equality && !l.negated && !is_static_[l.predicate];
+          });
+      plan.recheck.push_back(recheck);
+      if (recheck) plan.rechecks_known = true;
+    }
+    return plan;
+  }
+
+  /// One pass of the naive fixpoint over schema `a`: every binding of it over the facts reached
+  /// so far, in enumeration order, each applied. Returns whether a new fact was reached.
+  bool instantiateNaively(std::size_t a) {
+    BindingList& list = bindings_[a];
+    list.clear();
+    enumerateBindings(a, list);
+    bool reached_new = false;
+    for (std::size_t k = 0; k < list.count; ++k)
+      if (applyRelaxed(a, list[k], false)) reached_new = true;
+    return reached_new;
+  }
+
+  /// One pass of the semi-naive fixpoint over schema `a`. Only the bindings that use a fact
+  /// reached since the schema's previous pass are matched (the others are known, and have added
+  /// what they add, but for rules with a positive fluent condition: those are applied again).
+  /// The new and the known bindings are applied merged in the naive enumeration order, so every
+  /// fact is reached in the same order as in the naive fixpoint, and with it every binding
+  /// list, operator and plan is the same.
+  bool instantiateSemiNaively(std::size_t a) {
+    SchemaPlan& plan = plans_[a];
+    BindingList& known = bindings_[a];
+    for (BindingList* scratch : {&fresh_, &merged_}) {
+      scratch->width = known.width;
+      scratch->key_width = known.key_width;
+      scratch->clear();
+    }
+    enumerateNew(a, fresh_);
+    for (std::size_t i = 0; i < plan.positive.size(); ++i)
+      plan.seen[i] = reached_by_predicate_[plan.positive[i]->predicate].size();
+    plan.instantiated = true;
+    bool reached_new = false;
+    if (fresh_.count == 0) {
+      if (plan.rechecks_known)
+        for (std::size_t k = 0; k < known.count; ++k)
+          if (applyRelaxed(a, known[k], true)) reached_new = true;
+      return reached_new;
+    }
+    sortRecords(fresh_);
+    for (std::size_t x = 0, y = 0; x < known.count || y < fresh_.count;) {
+      if (y < fresh_.count && (x == known.count || recordBefore(fresh_.record(y), known.record(x)))) {
+        merged_.addRecord(fresh_.record(y));
+        if (applyRelaxed(a, fresh_[y], false)) reached_new = true;
+        ++y;
+      } else {
+        merged_.addRecord(known.record(x));
+        if (plan.rechecks_known && applyRelaxed(a, known[x], true)) reached_new = true;
+        ++x;
+      }
+    }
+    std::swap(known, merged_);
+    return reached_new;
+  }
+
+  /// The naive enumeration: schema `a`'s bindings over all facts reached so far.
+  void enumerateBindings(std::size_t a, BindingList& out) const {
+    const ActionSchema& s = domain_.actions[a];
+    const std::vector<const Literal*>& positive = plans_[a].positive;
+    std::vector<int> binding(s.variables.size(), -1);
     std::function<void(std::size_t)> match = [&](std::size_t k) {
       if (k == positive.size()) {
-        bindFree(a, binding, 0, out);
+        bindFree(s, binding, 0, nullptr, out);
         return;
       }
       const Literal& l = *positive[k];
       forEachCandidate(l, binding, [&](std::size_t fact) {
         std::vector<int> newly;
-        if (unify(l, fact, a, binding, newly)) match(k + 1);
+        if (unify(l, fact, s, binding, newly)) match(k + 1);
         for (int v : newly) binding[v] = -1;
       });
     };
     match(0);
   }
 
-  void bindFree(const ActionSchema& a, std::vector<int>& binding, int param,
+  /// Where the join of enumerateNew stands: which literals are matched, to which facts, and the
+  /// range of fact indices each literal may match.
+  struct Join {
+    const ActionSchema& schema;
+    const std::vector<const Literal*>& positive;
+    std::vector<int> binding;
+    std::vector<int> key;  ///< per literal of `positive`: the index of the fact it matched
+    std::vector<bool> matched;
+    std::vector<std::size_t> from, to;
+    BindingList& out;
+  };
+
+  /// Schema `a`'s bindings with at least one fact reached since its previous pass, as records
+  /// (SchemaPlan) in no particular order. Each is found once, by its first literal (in
+  /// `positive` order) whose fact is new: that literal is matched against the new facts only,
+  /// the ones before it against the older facts, the ones after it against all.
+  void enumerateNew(std::size_t a, BindingList& out) const {
+    const ActionSchema& s = domain_.actions[a];
+    const SchemaPlan& plan = plans_[a];
+    const std::size_t m = plan.positive.size();
+    Join join{s,
+              plan.positive,
+              std::vector<int>(s.variables.size(), -1),
+              std::vector<int>(m, -1),
+              std::vector<bool>(m, false),
+              std::vector<std::size_t>(m),
+              std::vector<std::size_t>(m),
+              out};
+    if (m == 0) {  // its bindings depend on no reached fact
+      if (!plan.instantiated) bindFree(s, join.binding, 0, join.key.data(), out);
+      return;
+    }
+    for (std::size_t first_new = 0; first_new < m; ++first_new) {
+      bool empty = false;
+      for (std::size_t i = 0; i < m; ++i) {
+        const std::size_t now = reached_by_predicate_[plan.positive[i]->predicate].size();
+        join.from[i] = i == first_new ? plan.seen[i] : 0;
+        join.to[i] = i < first_new ? plan.seen[i] : now;
+        if (join.from[i] >= join.to[i]) empty = true;
+      }
+      if (!empty) matchNew(join, first_new, 0);
+    }
+  }
+
+  /// Matches the literals not yet matched: `next` at depth 0, then always the one with the
+  /// fewest candidate facts under the binding so far (the order changes only the cost).
+  void matchNew(Join& join, std::size_t next, std::size_t depth) const {
+    const std::size_t m = join.positive.size();
+    if (depth == m) {
+      bindFree(join.schema, join.binding, 0, join.key.data(), join.out);
+      return;
+    }
+    if (depth > 0) {
+      std::size_t fewest = 0;
+      bool chosen = false;
+      for (std::size_t i = 0; i < m; ++i) {
+        if (join.matched[i]) continue;
+        const std::pmr::vector<int>* c = candidates(*join.positive[i], join.binding);
+        const std::size_t n = c ? c->size() : join.to[i] - join.from[i];
+        if (!chosen || n < fewest) {
+          next = i;
+          fewest = n;
+          chosen = true;
+        }
+      }
+    }
+    const Literal& l = *join.positive[next];
+    join.matched[next] = true;
+    std::vector<int> newly;
+    forEachCandidate(l, join.binding, join.from[next], join.to[next], [&](std::size_t fact) {
+      newly.clear();
+      if (unify(l, fact, join.schema, join.binding, newly)) {
+        join.key[next] = static_cast<int>(fact);
+        matchNew(join, next, depth + 1);
+      }
+      for (int v : newly) join.binding[v] = -1;
+    });
+    join.matched[next] = false;
+  }
+
+  /// Binds the parameters no literal bound, in increasing object order, and adds every binding
+  /// whose precondition holds relaxed to `out` (with `key`, the record's first values).
+  void bindFree(const ActionSchema& a, std::vector<int>& binding, int param, const int* key,
                 BindingList& out) const {
     if (param == a.num_parameters) {
       countWork();
-      if (relaxedHolds(a.precondition, binding)) out.add(binding.data());
+      if (relaxedHolds(a.precondition, binding)) out.add(key, binding.data());
       return;
     }
     if (binding[param] >= 0) {
-      bindFree(a, binding, param + 1, out);
+      bindFree(a, binding, param + 1, key, out);
       return;
     }
     for (int o : objects_of_type_[a.variables[param].type]) {
       binding[param] = o;
-      bindFree(a, binding, param + 1, out);
+      bindFree(a, binding, param + 1, key, out);
     }
     binding[param] = -1;
   }
@@ -340,12 +555,16 @@ class Grounder {
     match(0);
   }
 
-  bool applyRelaxed(const ActionSchema& a, std::span<const int> params) {
+  /// Adds the atoms the binding's effects add under their relaxed conditions (only the rules
+  /// SchemaPlan::recheck marks if `rechecked_only`). Returns whether one was new.
+  bool applyRelaxed(std::size_t schema, std::span<const int> params, bool rechecked_only) {
+    const ActionSchema& a = domain_.actions[schema];
     bool changed = false;
     std::vector<int> binding(params.begin(), params.end());
     binding.resize(a.variables.size(), -1);
-    for (const EffectRule& r : a.effects) {
-      if (r.effect.negated) continue;
+    for (std::size_t ri = 0; ri < a.effects.size(); ++ri) {
+      const EffectRule& r = a.effects[ri];
+      if (r.effect.negated || (rechecked_only && !plans_[schema].recheck[ri])) continue;
       forEachQuantified(a, r, binding, [&](const std::vector<int>& b) {
         countWork();
         if (!relaxedHolds(r.condition, b)) return;
@@ -407,7 +626,8 @@ class Grounder {
                     "' needs the value of " + term + "), which ':init' does not define");
   }
 
-  GroundTask build(const decltype(Tables::bindings)& bindings, GroundingStats stats) {
+  GroundTask build(GroundingStats stats) {
+    const std::vector<BindingList>& bindings = bindings_;
     std::vector<Fact> fluent;
     for (const auto& [f, unused] : reached_)
       if (!is_static_[f[0]])
@@ -519,6 +739,13 @@ class Grounder {
   decltype(Tables::by_argument)& by_argument_ = tables_.by_argument;
   Tables::FactMap& atom_ids_ = tables_.atom_ids;
   ResourceLimits limits_;
+  FixpointEvaluation evaluation_;
+  std::vector<SchemaPlan> plans_;
+  /// bindings_[schema]: the parameter bindings the fixpoint found reachable.
+  std::vector<BindingList> bindings_;
+  /// Scratch lists of instantiateSemiNaively, kept to reuse their capacity.
+  BindingList fresh_{0, 0};
+  BindingList merged_{0, 0};
   Stopwatch watch_;  // from construction: the limit covers the grounder's set-up too
   mutable unsigned long work_ = 0;
   mutable unsigned long limit_checks_ = 0;
@@ -526,23 +753,24 @@ class Grounder {
 
 }  // namespace
 
-GroundTask ground(const Domain& domain, const Problem& problem) {
+GroundTask ground(const Domain& domain, const Problem& problem, FixpointEvaluation evaluation) {
   if (needsAdlNormalisation(domain, problem)) {
     const NormalisedTask core = normaliseAdl(domain, problem);
-    return Grounder(core.domain, core.problem, ResourceLimits{}).run();
+    return Grounder(core.domain, core.problem, ResourceLimits{}, evaluation).run();
   }
-  return Grounder(domain, problem, ResourceLimits{}).run();
+  return Grounder(domain, problem, ResourceLimits{}, evaluation).run();
 }
 
 GroundingResult ground(const Domain& domain, const Problem& problem, const ResourceLimits& limits) {
+  constexpr FixpointEvaluation kEvaluation = FixpointEvaluation::kSemiNaive;
   GroundingResult result;
   try {
     if (needsAdlNormalisation(domain, problem)) {
       const NormalisedTask core = normaliseAdl(domain, problem);
-      result.task.emplace(Grounder(core.domain, core.problem, limits).run());
+      result.task.emplace(Grounder(core.domain, core.problem, limits, kEvaluation).run());
       return result;
     }
-    result.task.emplace(Grounder(domain, problem, limits).run());
+    result.task.emplace(Grounder(domain, problem, limits, kEvaluation).run());
   } catch (const LimitReached& e) {
     result.status = e.status;
   } catch (const std::bad_alloc&) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "pddl_test_util.h"
 #include "tamp/pddl/parser.h"
 #include "tamp/pddl/pddl_error.h"
@@ -110,6 +112,111 @@ TEST(Grounder, MemoryLimitEndsGroundingWithAStatus) {
   const GroundingResult fits = ground(d, small, ResourceLimits{0, std::size_t{64} << 30});
   ASSERT_EQ(fits.status, GroundingStatus::kGrounded);
   EXPECT_EQ(fits.task->numOperators(), 50);
+}
+
+}  // namespace
+}  // namespace tamp::pddl
+
+namespace tamp::pddl {
+namespace {
+
+using testing::NamedTask;
+
+/// The semi-naive fixpoint (what ground() does) against the naive one: the same atoms and
+/// operators, in the same order (the searches break ties by operator id), after as many passes.
+void expectSameAsNaive(const Domain& d, const Problem& p) {
+  const GroundTask semi_naive = ground(d, p, FixpointEvaluation::kSemiNaive);
+  const GroundTask naive = ground(d, p, FixpointEvaluation::kNaive);
+  const std::vector<std::string> listing = testing::taskListing(semi_naive);
+  const std::vector<std::string> reference = testing::taskListing(naive);
+  EXPECT_EQ(std::set<std::string>(listing.begin(), listing.end()),
+            std::set<std::string>(reference.begin(), reference.end()));
+  EXPECT_EQ(listing, reference);
+  EXPECT_EQ(semi_naive.stats().relaxed_iterations, naive.stats().relaxed_iterations);
+  EXPECT_EQ(semi_naive.stats().static_atoms, naive.stats().static_atoms);
+}
+
+class SemiNaiveFixpoint : public ::testing::TestWithParam<NamedTask> {};
+
+TEST_P(SemiNaiveFixpoint, SemiNaiveGroundsTheNaiveTask) {
+  const auto t = testing::loadNamedTask(GetParam());
+  expectSameAsNaive(t.domain, t.problem);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    TestDomainsAndEncodings, SemiNaiveFixpoint,
+    ::testing::ValuesIn(std::vector<NamedTask>{
+        {"blocks4", "blocksworld-domain.pddl", "blocksworld-4-0.pddl"},
+        {"blocks4_reverse", "blocksworld-domain.pddl", "blocksworld-4-reverse.pddl"},
+        {"sussman", "blocksworld-domain.pddl", "blocksworld-sussman.pddl"},
+        {"briefcase1", "briefcase-domain.pddl", "briefcase-1.pddl"},
+        {"briefcase2", "briefcase-domain.pddl", "briefcase-2.pddl"},
+        {"gripper2", "gripper-domain.pddl", "gripper-2.pddl"},
+        {"gripper4", "gripper-domain.pddl", "gripper-4.pddl"},
+        {"logistics1", "logistics-domain.pddl", "logistics-1.pddl"},
+        {"logistics2", "logistics-domain.pddl", "logistics-2.pddl"},
+        {"roads1", "roads-domain.pddl", "roads-1.pddl"},
+        {"hanoi3", "hanoi-domain.pddl", "hanoi-3"},
+        {"hanoi7", "hanoi-domain.pddl", "hanoi-7"},
+        {"clutter_conditional8", "writer:clutter:conditional", "8:2"},
+        {"clutter_conditional32", "writer:clutter:conditional", "32:1"},
+        {"clutter_counts8", "writer:clutter:counts", "8:2"},
+        {"clutter_counts32", "writer:clutter:counts", "32:1"},
+        {"clutter_counts64", "writer:clutter:counts", "64:3"},
+        {"clutter_chain8", "writer:clutter:chain", "8:2"},
+        {"clutter_chain32", "writer:clutter:chain", "32:1"},
+        {"hanoi_arms5", "writer:hanoi:arms", "5:1"},
+        {"hanoi_classic6", "writer:hanoi:classic", "6:1"},
+        {"kitchen1", "writer:kitchen:strips", "1:1"},
+        {"kitchen3", "writer:kitchen:strips", "3:1"},
+        {"multi_clutter8", "writer:multi_clutter:conditional", "8:2"},
+        {"multi_clutter16", "writer:multi_clutter:conditional", "16:1"}}),
+    [](const auto& info) { return info.param.name; });
+
+// Three schemas listed against the order they chain in, so that each pass reaches one more
+// link. Pass 1: `go` reaches (at a). Pass 2: `light`'s binding for a, known since pass 1, fires
+// its conditional effect (lit b) now that (seen a) holds; `go` reaches (at b). Pass 3: `finish`
+// reaches (done) with (seen b) (lit b), and `light` (lit c); `go` (at c). Pass 4 reaches
+// nothing new. A semi-naive fixpoint that skipped known bindings' conditional effects would
+// never reach (lit b) and so never (done).
+constexpr const char* kThirdPassDomain = R"(
+(define (domain passes)
+  (:requirements :strips :typing :negative-preconditions :equality :conditional-effects)
+  (:types place)
+  (:constants hub - place)
+  (:predicates (link ?x ?y - place) (at ?x - place) (seen ?x - place) (lit ?x - place) (done))
+  (:action finish :parameters (?x - place)
+    :precondition (and (seen ?x) (lit ?x) (not (= ?x hub)) (not (done)))
+    :effect (done))
+  (:action light :parameters (?x - place)
+    :precondition (at hub)
+    :effect (forall (?y - place) (when (and (link ?x ?y) (seen ?x)) (lit ?y))))
+  (:action go :parameters (?x ?y - place)
+    :precondition (and (at ?x) (link ?x ?y) (not (at ?y)))
+    :effect (and (at ?y) (seen ?y))))
+)";
+constexpr const char* kThirdPassProblem = R"(
+(define (problem passes-1) (:domain passes)
+  (:objects a b c - place)
+  (:init (at hub) (link hub a) (link a b) (link b c))
+  (:goal (done)))
+)";
+
+TEST(Grounder, ReachesAFactOnTheThirdPassAsTheNaiveFixpointDoes) {
+  const auto t = testing::loadTaskFromText(kThirdPassDomain, kThirdPassProblem);
+  const GroundTask& task = *t.task;
+  EXPECT_EQ(task.stats().relaxed_iterations, 4);
+  EXPECT_TRUE(task.goalReachable());
+  EXPECT_GE(task.findAtom("(done)"), 0);
+  EXPECT_GE(task.findAtom("(lit c)"), 0);
+  EXPECT_EQ(task.findAtom("(lit a)"), -1);  // nothing links to a but the hub, never seen
+  // (finish hub) fails the inequality; (finish a) lacks (lit a); b and c remain, in the order
+  // their facts were reached.
+  std::vector<std::string> finishes;
+  for (const Operator& o : task.operators())
+    if (task.schemaName(o.schema) == "finish") finishes.push_back(o.name);
+  EXPECT_EQ(finishes, (std::vector<std::string>{"(finish b)", "(finish c)"}));
+  expectSameAsNaive(t.domain, t.problem);
 }
 
 }  // namespace

@@ -111,6 +111,31 @@ StateSpace enumerateStateSpace(const GroundTask& task, int max_states) {
   return space;
 }
 
+std::vector<std::string> taskListing(const GroundTask& task) {
+  auto atoms = [&](const std::vector<int>& ids) {
+    std::string s;
+    for (int a : ids) s += " " + task.atomName(a);
+    return s;
+  };
+  std::vector<std::string> lines;
+  for (int a = 0; a < task.numAtoms(); ++a) lines.push_back("atom " + task.atomName(a));
+  for (const Operator& o : task.operators()) {
+    std::string s = o.name + " schema " + task.schemaName(o.schema) + " args";
+    for (int arg : o.args) s += " " + task.objectName(arg);
+    s += " cost " +
+                    std::to_string(o.cost) + " pre" + atoms(o.precondition) + " not" +
+                    atoms(o.negative_precondition) + " add" + atoms(o.add) + " del" + atoms(o.del);
+    for (const ConditionalEffect& e : o.conditional)
+      s += " when" + atoms(e.condition) + " not" + atoms(e.negative_condition) +
+           (e.is_add ? " add " : " del ") + task.atomName(e.atom);
+    lines.push_back(s);
+  }
+  lines.push_back("init" + atoms(task.initial()));
+  lines.push_back("goal" + atoms(task.goal()) + " not" + atoms(task.negativeGoal()) +
+                  (task.goalReachable() ? "" : " unreachable"));
+  return lines;
+}
+
 void PrintTo(const NamedTask& task, std::ostream* os) {
   *os << task.name;
 }

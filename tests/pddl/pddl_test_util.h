@@ -37,6 +37,11 @@ struct NamedTask {
 void PrintTo(const NamedTask& task, std::ostream* os);
 LoadedTask loadNamedTask(const NamedTask& task);
 
+/// A ground task as text, one line per atom, operator (preconditions, effects and cost by atom
+/// name), initial state and goal, in the task's order: two tasks are the same iff their listings
+/// are, and the same up to order iff the listings are as sets.
+std::vector<std::string> taskListing(const GroundTask& task);
+
 /// The text of the IPC Hanoi domain in the test data.
 std::string readHanoiDomain();
 

@@ -12,8 +12,16 @@
 
 namespace tamp::pddl {
 
+/// How the relaxed-reachability fixpoint is evaluated; both give the same ground task, operators
+/// in the same order. Semi-naive (as Fast Downward's translator evaluates its Datalog program,
+/// Helmert 2009): on each pass a schema is matched only with bindings that use a fact reached
+/// since its previous pass. Naive: every pass matches every schema against all reached facts
+/// (quadratic in the passes on large tasks); kept as the reference the tests compare against.
+enum class FixpointEvaluation { kSemiNaive, kNaive };
+
 /// Throws PddlError if an action cost refers to a function value the problem does not define.
-GroundTask ground(const Domain& domain, const Problem& problem);
+GroundTask ground(const Domain& domain, const Problem& problem,
+                  FixpointEvaluation evaluation = FixpointEvaluation::kSemiNaive);
 
 enum class GroundingStatus { kGrounded, kTimeout, kMemoryLimit };
 
