@@ -102,6 +102,8 @@ struct SchemaPlan {
   /// was last instantiated (its bindings with older facts only are known).
   std::vector<std::size_t> seen;
   bool instantiated = false;
+  /// False while the schema's binding list is sorted runs, one per pass, rather than sorted.
+  bool sorted = true;
   /// Per effect rule: it adds an atom under a positive fluent condition, so a known binding can
   /// make it add something new once the condition is reached. Other rules of a known binding
   /// have added all they can.
@@ -127,6 +129,7 @@ struct Tables {
         atom_ids(arena) {}
 
   FactMap init;
+  /// reached: each fact's index in reached_by_predicate.
   FactMap reached;
   /// reached_by_predicate[predicate][k]: the arguments of the k-th reached fact of it.
   Vec<Vec<Vec<int>>> reached_by_predicate;
@@ -184,6 +187,11 @@ class Grounder {
         if (reached_new) changed = true;
       }
     }
+    for (std::size_t a = 0; a < plans_.size(); ++a)
+      if (!plans_[a].sorted) {
+        checkLimits();
+        sortRecords(bindings_[a]);
+      }
     return build(stats);
   }
 
@@ -200,8 +208,8 @@ class Grounder {
   }
 
   void addReached(const Fact& f) {
-    if (!reached_.emplace(f, 0).second) return;
     auto& list = reached_by_predicate_[f[0]];
+    if (!reached_.emplace(f, static_cast<int>(list.size())).second) return;
     auto& index = by_argument_[f[0]];
     while (index.size() < f.size() - 1) index.emplace_back().resize(problem_.objects.size());
     for (std::size_t i = 1; i < f.size(); ++i)
@@ -252,6 +260,19 @@ class Grounder {
   template <class Visit>
   void forEachCandidate(const Literal& l, const std::vector<int>& binding, std::size_t from,
                         std::size_t to, Visit&& visit) const {
+    // Every argument bound: at most one fact matches, found by its hash instead of a scan of the
+    // shortest list (a condition's last literal, e.g. `(blocker-count ?x ?n)`, usually is).
+    if (std::all_of(l.args.begin(), l.args.end(),
+                    [&](const Term& t) { return resolve(t, binding) >= 0; })) {
+      lookup_.assign(1, l.predicate);
+      for (const Term& t : l.args) lookup_.push_back(resolve(t, binding));
+      countWork();
+      const auto it = reached_.find(lookup_);
+      if (it == reached_.end()) return;
+      const auto k = static_cast<std::size_t>(it->second);
+      if (k >= from && k < to) visit(k);
+      return;
+    }
     if (const std::pmr::vector<int>* c = candidates(l, binding)) {
       const std::size_t n = c->size();
       std::size_t k = static_cast<std::size_t>(
@@ -373,8 +394,19 @@ class Grounder {
       return reached_new;
     }
     sortRecords(fresh_);
+    if (!plan.rechecks_known) {
+      // The known bindings add nothing: the new ones are applied in their order, and the list
+      // is sorted once the fixpoint is reached (merging it on every pass copied it every pass).
+      for (std::size_t y = 0; y < fresh_.count; ++y)
+        if (applyRelaxed(a, fresh_[y], false)) reached_new = true;
+      if (known.count > 0) plan.sorted = false;
+      known.values.insert(known.values.end(), fresh_.values.begin(), fresh_.values.end());
+      known.count += fresh_.count;
+      return reached_new;
+    }
     for (std::size_t x = 0, y = 0; x < known.count || y < fresh_.count;) {
-      if (y < fresh_.count && (x == known.count || recordBefore(fresh_.record(y), known.record(x)))) {
+      if (y < fresh_.count &&
+          (x == known.count || recordBefore(fresh_.record(y), known.record(x)))) {
         merged_.addRecord(fresh_.record(y));
         if (applyRelaxed(a, fresh_[y], false)) reached_new = true;
         ++y;
@@ -738,6 +770,7 @@ class Grounder {
   decltype(Tables::reached_by_predicate)& reached_by_predicate_ = tables_.reached_by_predicate;
   decltype(Tables::by_argument)& by_argument_ = tables_.by_argument;
   Tables::FactMap& atom_ids_ = tables_.atom_ids;
+  mutable Fact lookup_;  ///< the key forEachCandidate looks a fully bound literal up with
   ResourceLimits limits_;
   FixpointEvaluation evaluation_;
   std::vector<SchemaPlan> plans_;

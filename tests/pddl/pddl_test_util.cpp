@@ -122,9 +122,8 @@ std::vector<std::string> taskListing(const GroundTask& task) {
   for (const Operator& o : task.operators()) {
     std::string s = o.name + " schema " + task.schemaName(o.schema) + " args";
     for (int arg : o.args) s += " " + task.objectName(arg);
-    s += " cost " +
-                    std::to_string(o.cost) + " pre" + atoms(o.precondition) + " not" +
-                    atoms(o.negative_precondition) + " add" + atoms(o.add) + " del" + atoms(o.del);
+    s += " cost " + std::to_string(o.cost) + " pre" + atoms(o.precondition) + " not" +
+         atoms(o.negative_precondition) + " add" + atoms(o.add) + " del" + atoms(o.del);
     for (const ConditionalEffect& e : o.conditional)
       s += " when" + atoms(e.condition) + " not" + atoms(e.negative_condition) +
            (e.is_add ? " add " : " del ") + task.atomName(e.atom);
