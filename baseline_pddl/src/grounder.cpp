@@ -74,15 +74,20 @@ bool recordBefore(std::span<const int> x, std::span<const int> y) {
 }
 
 /// Sorts a list's records (in place, by an index permutation: records have a run-time width).
-void sortRecords(BindingList& list) {
+/// Calls tick() per comparison and record moved: the limits are checked as it goes, since a
+/// list of millions of bindings takes a while.
+template <class Tick>
+void sortRecords(BindingList& list, Tick&& tick) {
   std::vector<std::size_t> order(list.count);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    tick();
     return recordBefore(list.record(x), list.record(y));
   });
   std::vector<int> sorted;
   sorted.reserve(list.values.size());
   for (std::size_t k : order) {
+    tick();
     const std::span<const int> r = list.record(k);
     sorted.insert(sorted.end(), r.begin(), r.end());
   }
@@ -188,10 +193,7 @@ class Grounder {
       }
     }
     for (std::size_t a = 0; a < plans_.size(); ++a)
-      if (!plans_[a].sorted) {
-        checkLimits();
-        sortRecords(bindings_[a]);
-      }
+      if (!plans_[a].sorted) sortRecords(bindings_[a], [this] { countWork(); });
     return build(stats);
   }
 
@@ -393,7 +395,7 @@ class Grounder {
           if (applyRelaxed(a, known[k], true)) reached_new = true;
       return reached_new;
     }
-    sortRecords(fresh_);
+    sortRecords(fresh_, [this] { countWork(); });
     if (!plan.rechecks_known) {
       // The known bindings add nothing: the new ones are applied in their order, and the list
       // is sorted once the fixpoint is reached (merging it on every pass copied it every pass).
