@@ -154,7 +154,7 @@ TEST(MultiClutterExecutionLearning, AStoreWithoutMotionIsTriedTheStatedNumberOfT
     EXPECT_NE(problems.back().find("(place-blocked robot1)"), std::string::npos);
     // Once something moves the belief is gone: another configuration may have the motion.
     MultiClutterState moved = kb.state();
-    moved.apply({Primitive::Kind::kGrasp, kT, 1});
+    moved.apply(store_b);  // as if it had been stored after all
     kb.perceive(moved);
     EXPECT_FALSE(kb.placeBlocked(0));
   }
