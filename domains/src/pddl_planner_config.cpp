@@ -1,5 +1,7 @@
 #include "tamp/domains/pddl_planner_config.h"
 
+#include "tamp/domains/run_observer.h"
+
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/search/search_factory.h"
 
@@ -10,6 +12,19 @@ std::string PddlPlannerConfig::name() const {
   if (encoding != "counts") n += "@" + encoding;
   if (relevant_only) n += "+rel";
   return n;
+}
+
+pddl::PddlTampConfig PddlPlannerConfig::loopConfig(const Deadline& deadline,
+                                                   std::size_t memory_bytes,
+                                                   RunObserver* observer) const {
+  pddl::PddlTampConfig loop;
+  loop.solve = solveConfig();
+  loop.time_limit_s = time_limit_s;
+  loop.deadline = deadline;
+  loop.memory_bytes = memory_bytes;
+  loop.max_replans = max_replans;
+  loop.on_plan = planObserver(observer);
+  return loop;
 }
 
 std::optional<PddlPlannerConfig> parsePddlPlannerName(const std::string& name) {

@@ -51,13 +51,8 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   if (!problems_written && config.count_states_limit > 0) problems_written = &kept;
   RecordingWriter recording(writer, problems_written);
 
-  pddl::PddlTampConfig loop;
-  loop.solve = planner.solveConfig();
-  loop.time_limit_s = planner.time_limit_s;
-  loop.deadline = config.deadline;
-  loop.memory_bytes = config.memory_bytes;
-  loop.max_replans = planner.max_replans;
-  loop.on_plan = planObserver(config.observer);
+  const pddl::PddlTampConfig loop =
+      planner.loopConfig(config.deadline, config.memory_bytes, config.observer);
   const pddl::PddlTampResult result =
       pddl::runPddlTamp(world, motion_planner, kb, recording, binding, loop);
 

@@ -172,13 +172,8 @@ KitchenRun runKitchenPddl(const KitchenRunConfig& config, const PddlPlannerConfi
   Backend b(config);
   KitchenProblemWriter writer(b.kb);
   KitchenActionBinding binding(b.truth->state());
-  pddl::PddlTampConfig loop;
-  loop.solve = planner.solveConfig();
-  loop.time_limit_s = planner.time_limit_s;
-  loop.deadline = config.deadline;
-  loop.memory_bytes = config.memory_bytes;
-  loop.max_replans = planner.max_replans;
-  loop.on_plan = planObserver(config.observer);
+  const pddl::PddlTampConfig loop =
+      planner.loopConfig(config.deadline, config.memory_bytes, config.observer);
   const pddl::PddlTampResult result =
       pddl::runPddlTamp<Primitive>(b.world, *b.motion_planner, b.kb, writer, binding, loop);
 

@@ -352,16 +352,14 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   MultiClutterProblemWriter writer(kb);
   writer.keepProblems(config.problems_written);
   MultiClutterActionBinding binding(writer, instance);
-  pddl::PddlTampConfig loop;
-  loop.solve = planner.pddl.solveConfig();
-  // The PDDL loop always has a limit: "none" is one no run reaches.
+  pddl::PddlTampConfig loop =
+      planner.pddl.loopConfig(config.deadline, config.memory_bytes, config.observer);
+  // The run's limits, not the planner's: the PDDL loop always has one, "none" is one no run
+  // reaches.
   constexpr double kNoLimit = 1e9;
   const double limit = config.time_limit_s > 0 ? config.time_limit_s : kNoLimit;
   loop.time_limit_s = limit;
   loop.max_replans = config.depth_limit;
-  loop.deadline = config.deadline;
-  loop.memory_bytes = config.memory_bytes;
-  loop.on_plan = planObserver(config.observer);
 
   RunRecord& rec = run.record;
   rec.status = RunStatus::kSolved;

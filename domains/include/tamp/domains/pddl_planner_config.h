@@ -8,9 +8,13 @@
 #include <optional>
 #include <string>
 
+#include "tamp/common/deadline.h"
+#include "tamp/pddl/pddl_tamp_loop.h"
 #include "tamp/pddl/solve.h"
 
 namespace tamp::domains {
+
+class RunObserver;
 
 struct PddlPlannerConfig {
   std::string search = "astar";     ///< a search of pddl::searchTable()
@@ -27,6 +31,10 @@ struct PddlPlannerConfig {
   pddl::SolveConfig solveConfig() const { return {search, heuristic}; }
   /// Neither an "@encoding" nor a "+rel" suffix was given (what single-encoding domains take).
   bool plain() const { return encoding == PddlPlannerConfig{}.encoding && !relevant_only; }
+  /// The PDDL loop's settings for one run: this planner and its limits, the run's deadline and
+  /// memory limit, and `observer` (may be null) told every plan.
+  pddl::PddlTampConfig loopConfig(const Deadline& deadline, std::size_t memory_bytes,
+                                  RunObserver* observer) const;
 };
 
 /// Parses "astar-ff", "gbfs-lmcut", "ucs" or "lama" (searches that fix their heuristics), with
