@@ -28,7 +28,7 @@ struct RunOptions {
   bool failures = false;
   int candidates = 2;
   std::string motion_planner = "rrt";  ///< geometric world: rrt (the paper's) or rrtconnect
-  std::string hand_over = "spot";      ///< geometric clutter: spot, or in_air (the paper's)
+  std::string hand_over = "in_air";    ///< geometric clutter: in_air (the paper's), or spot
   std::size_t depth_limit = 10'000;
   double time_limit_s = 60.0;
   /// Everything one run does, from generating its problem to its last execution; <= 0: none.

@@ -278,8 +278,9 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::IsMember({"rrt", "rrtconnect"}));
     cmd->add_option("--hand-over", o.hand_over,
-                    "Geometric clutter's hand-over: spot (the giver puts the object on a table "
-                    "spot, the taker picks it up) or in_air (the paper's dual-arm exchange)")
+                    "Geometric clutter's hand-over: in_air (the paper's dual-arm exchange; "
+                    "through the table spot when it has no motion) or spot (the giver puts the "
+                    "object on a table spot, the taker picks it up)")
         ->capture_default_str()
         ->check(CLI::IsMember({"in_air", "spot"}));
     cmd->add_option("--depth-limit", o.depth_limit,

@@ -251,6 +251,29 @@ TEST(GeometricClutterWorld, AFailedExchangeInTheAirLeavesTheObjectWithTheGiver) 
   expectAccountedFor(world);
 }
 
+TEST(GeometricClutterWorld, AnExchangeInTheAirWithNoMotionGoesThroughTheSpot) {
+  // A fixed ball where the object's top would be held above the spot: the giver has no motion
+  // to the exchange, and the object is handed over on the spot instead (5 cm below the ball when
+  // it stands there). Without that way the hand-over fails and the object stays in hand.
+  auto found = freeObject(Arm::kLeft);
+  ASSERT_TRUE(found);
+  auto [g, o] = *found;
+  const double height = 2.0 * g.scene.movable[o].shape.halfHeight();
+  tg::Body ball;
+  ball.name = "ball";
+  ball.shape = tg::Shape::sphere(0.03);
+  ball.pose.translation() =
+      g.handover.pose.translation() + Eigen::Vector3d(0.0, 0.0, height + 0.08);
+  g.scene.fixed.push_back(ball);
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats, handOverWay("in_air"));
+  ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, o, Arm::kLeft}));
+  ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
+  EXPECT_EQ(world.state().location(o), Location::kRightHand);
+  EXPECT_EQ(world.simulator().held("right_arm"), g.instance.objects[o].name);
+  expectAccountedFor(world);
+}
+
 TEST(GeometricClutterWorld, AHandOverBesideAnObjectLeftOnTheSpotLeavesTheTakerRoom) {
   // What a failed exchange leaves: an object standing on the hand-over spot. The next object
   // handed over is put down with room for the taker's hand (kHandOverRoom), taken without

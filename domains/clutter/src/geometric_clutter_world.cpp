@@ -426,15 +426,26 @@ void checkHandOverWay(const std::string& name) {
 
 bool GeometricClutterWorld::handOver(const Primitive& p, bool fail) {
   if (options_.hand_over == "spot") return !fail && handOverViaSpot(p);
-  return handOverInAir(p, fail);
+  switch (handOverInAir(p, fail)) {
+    case tg::ActionStatus::Done:
+      return true;
+    case tg::ActionStatus::NoGrasp:
+    case tg::ActionStatus::NoPlan:
+      // No motion for the exchange (it is not its failure draw, which fails at the take): the
+      // object goes through the spot, whose place and picks plan other motions.
+      return sim_->held(toString(p.arm)) == scene_.instance.objects[p.object].name &&
+             handOverViaSpot(p);
+    default:
+      return false;
+  }
 }
 
-bool GeometricClutterWorld::handOverInAir(const Primitive& p, bool fail) {
+tg::ActionStatus GeometricClutterWorld::handOverInAir(const Primitive& p, bool fail) {
   const std::string giver = toString(p.arm), taker = toString(otherArm(p.arm));
   const std::string& name = scene_.instance.objects[p.object].name;
   const tg::PlanningContext now = context();
   const tg::Body* body = now.scene.findBody(name);
-  if (!body || sim_->held(giver) != name) return false;
+  if (!body || sim_->held(giver) != name) return tg::ActionStatus::NotHolding;
   // Above the hand-over spot, which both arms reach, with the object's foot 10 cm above the
   // table (held at mid-height).
   const double height = 2.0 * body->shape.halfHeight();
@@ -463,7 +474,8 @@ bool GeometricClutterWorld::handOverInAir(const Primitive& p, bool fail) {
   // exchange failed is still at the object.
   if (r.ok() || r.status == tg::ActionStatus::Failed) retreat(taker);
   retreat(giver);
-  return r.ok() && sim_->held(taker) == name;
+  if (r.ok() && sim_->held(taker) != name) return tg::ActionStatus::Failed;
+  return r.status;
 }
 
 bool GeometricClutterWorld::handOverViaSpot(const Primitive& p) {

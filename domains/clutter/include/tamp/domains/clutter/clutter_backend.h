@@ -34,7 +34,7 @@ struct ClutterBackendOptions {
   Deadline deadline;                  ///< the run's overall deadline (geometric OMPL attempts)
   /// Geometric world: called at every state a path brings the robot to; empty: none.
   std::function<void(const geometry::Simulator&)> on_waypoint;
-  std::string hand_over = "spot";  ///< geometric world: GeometricWorldOptions::hand_over
+  std::string hand_over = "in_air";  ///< geometric world: GeometricWorldOptions::hand_over
 };
 
 struct ClutterBackend {

@@ -25,7 +25,7 @@ struct ClutterRunConfig {
   std::string motion_planner = "RRT";  ///< the geometric world's OMPL planner (clutter_backend.h)
   /// The geometric world's hand-over: "in_air" (the dual-arm exchange) or "spot"
   /// (geometric_clutter_world.h).
-  std::string hand_over = "spot";
+  std::string hand_over = "in_air";
   /// TMP-IDAN: the motion planner, not the blocking relation, decides once per configuration
   /// whether the target has a grasp (clutter_idan_interface.h); the PDDL loop has no such query.
   bool target_by_motion = false;

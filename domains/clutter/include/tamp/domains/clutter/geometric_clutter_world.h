@@ -10,13 +10,15 @@
 //   executed by the skill when none was offered for this configuration.
 // - place_in_storage: the place skill by the right arm into the storage area on the table, then
 //   the retreat skill back to the start configuration.
-// - hand_over, `in_air` (the paper's; an option until a repeatedly failing exchange is learnt:
-//   on 8 objects, seed 3, TMP-IDAN retries one until its depth limit): geometry's dual-arm
-//   skill (hand_over.h): the
+// - hand_over, `in_air` (the default, the paper's): geometry's dual-arm skill (hand_over.h): the
 //   giver brings the object above the hand-over spot, the taker grasps it from the side there,
-//   the giver lets go and both arms go back to the start configuration. A failed exchange leaves
-//   the object with the giver.
-// - hand_over, `spot` (the default): through the hand-over spot on the table both arms reach: the
+//   the giver lets go and both arms go back to the start configuration. A failed exchange (its
+//   failure draw) leaves the object with the giver. When the exchange has no motion (no grasp
+//   of the taker, no plan of either arm), the object goes through the spot as below: an object
+//   that one arm cannot give to the other in the air is handed over on the table, where the
+//   taker has other approaches (and, were it to fail every time, ends on the table rather
+//   than in a loop of exchanges that cannot start).
+// - hand_over, `spot`: through the hand-over spot on the table both arms reach: the
 //   giving arm places the object on it (planned, executed) and retreats, the taking arm picks it
 //   up (twice at most). If it cannot, the giver takes it back (twice at most); if neither does,
 //   the object stays on the spot: it is on the table again (free, graspable).
@@ -99,8 +101,9 @@ struct GeometricWorldOptions {
   /// or RRTConnect.
   std::string planner = "RRT";
   Deadline deadline;  ///< the run's overall deadline: no OMPL attempt runs past it
-  /// How a hand-over is carried out: "in_air" (the dual-arm exchange) or "spot" (header).
-  std::string hand_over = "spot";
+  /// How a hand-over is carried out: "in_air" (the dual-arm exchange, through the spot when it
+  /// has no motion) or "spot" (header).
+  std::string hand_over = "in_air";
 };
 
 /// Throws std::invalid_argument unless `name` is a hand-over way of GeometricWorldOptions (the
@@ -187,8 +190,8 @@ class GeometricClutterWorld final : public ClutterWorld {
   bool handOver(const Primitive& p, bool fail);
   /// The hand-over through the spot on the table (header).
   bool handOverViaSpot(const Primitive& p);
-  /// The dual-arm exchange above the hand-over spot (header).
-  bool handOverInAir(const Primitive& p, bool fail);
+  /// The dual-arm exchange above the hand-over spot (header): Done, or why not.
+  geometry::ActionStatus handOverInAir(const Primitive& p, bool fail);
   bool isBox(ObjectId o) const;
   /// The hand-over's place of a box: on the spot, a face square to the taker's shoulder (.cpp).
   bool placeBoxFacing(Arm giver, Arm taker);
