@@ -225,6 +225,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
   config.candidates = o.candidates;
   config.motion_planner = o.motion_planner == "rrtconnect" ? "RRTConnect" : "RRT";
   config.hand_over = o.hand_over;
+  config.target_by_motion = o.target_grasp == "motion";
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.deadline = deadline;
@@ -363,6 +364,7 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
     argv.insert(argv.end(), {"--targets", std::to_string(o.targets)});
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
   argv.insert(argv.end(), {"--hand-over", o.hand_over});
+  argv.insert(argv.end(), {"--target-grasp", o.target_grasp});
   if (o.count_states) {
     argv.push_back("--count-states");
     argv.insert(argv.end(), {"--count-states-limit", std::to_string(o.count_states_limit)});

@@ -29,6 +29,9 @@ struct RunOptions {
   int candidates = 2;
   std::string motion_planner = "rrt";  ///< geometric world: rrt (the paper's) or rrtconnect
   std::string hand_over = "in_air";    ///< geometric clutter: in_air (the paper's), or spot
+  /// geometric clutter: whether the target has a grasp is a motion query (motion) or the
+  /// blocking relation's verdict (relation)
+  std::string target_grasp = "motion";
   std::size_t depth_limit = 10'000;
   double time_limit_s = 60.0;
   /// Everything one run does, from generating its problem to its last execution; <= 0: none.

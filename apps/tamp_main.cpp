@@ -283,6 +283,12 @@ int main(int argc, char** argv) {
                     "object on a table spot, the taker picks it up)")
         ->capture_default_str()
         ->check(CLI::IsMember({"in_air", "spot"}));
+    cmd->add_option("--target-grasp", o.target_grasp,
+                    "Geometric clutter: whether the target has a grasp is asked of the motion "
+                    "planner once per configuration by both planners (motion, paper 5.1.2) or "
+                    "read from the blocking relation (relation)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"motion", "relation"}));
     cmd->add_option("--depth-limit", o.depth_limit,
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()

@@ -36,6 +36,7 @@ add_library(tamp_domains
   clutter/src/target_blocking_set.cpp
   clutter/src/symbolic_motion_planner.cpp
   clutter/src/clutter_idan_interface.cpp
+  clutter/src/target_grasp_query.cpp
   clutter/src/clutter_problem.cpp
   clutter/src/clutter_backend.cpp
   clutter/src/clutter_problem_writer.cpp

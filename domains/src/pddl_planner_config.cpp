@@ -1,7 +1,6 @@
 #include "tamp/domains/pddl_planner_config.h"
 
 #include "tamp/domains/run_observer.h"
-
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/search/search_factory.h"
 

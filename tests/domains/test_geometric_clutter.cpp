@@ -346,6 +346,10 @@ TEST(GeometricClutterWorld, TheGeometryDecidesWhetherABlockedTargetHasAMotion) {
       continue;
     }
     EXPECT_EQ(world.offeredPicks().size(), static_cast<std::size_t>(candidates));
+    // Asked again before anything executed: answered from the plans the world holds.
+    const std::size_t attempts = stats.attempts;
+    EXPECT_EQ(planner.simulate({grasp}, world.state().over(unblocked)), candidates);
+    EXPECT_EQ(stats.attempts, attempts);
     EXPECT_TRUE(world.execute(grasp));
     EXPECT_TRUE(inHand(world.state().location(t)));
     expectAccountedFor(world);  // nothing knocked over on the way
@@ -365,12 +369,14 @@ ClutterRunConfig geometricConfig(std::size_t objects, std::uint64_t seed) {
 // is blocked). The blocking relation is a heuristic: a target it calls free can still have no
 // collision-free grasp (objects stored under the forearm, the model's self contacts), and a push
 // can fail its check; such runs must end with the clear status no_feasible_transition, and are
-// counted but not retried. Returns the runs solved.
+// counted but not retried. Returns the runs solved. The relation decides whether the target
+// has a grasp (target_by_motion off), so that what leaves the table is its blocking set.
 std::size_t expectBothPlannersRetrieve(std::size_t objects, std::uint64_t max_seed,
                                        std::size_t want, bool blocked_only) {
   std::size_t rearranged_total = 0, runs = 0, solved = 0;
   for (std::uint64_t seed = 1; seed <= max_seed && solved < want; ++seed) {
-    const ClutterRunConfig c = geometricConfig(objects, seed);
+    ClutterRunConfig c = geometricConfig(objects, seed);
+    c.target_by_motion = false;
     const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
     const ClutterInstance& inst = problem.instance;
     if (blocked_only && blockingSet(inst, inst.target).empty()) continue;
@@ -470,7 +476,9 @@ void expectBothPlannersSolve(std::size_t objects, const std::vector<std::uint64_
     EXPECT_EQ(idan.status, RunStatus::kSolved);
     ASSERT_EQ(final_idan.size(), objects);
     EXPECT_TRUE(inHand(final_idan[inst.target]));
-    EXPECT_EQ(idan.objects_rearranged, idan.blocking_set_known);
+    // What left the table was in the target's blocking set when it left: there at the start or
+    // added by what the motion level found in the way (one object per learned edge at most).
+    EXPECT_LE(idan.objects_rearranged, idan.blocking_set_size + idan.learned_blockers);
     expectPushedOnTableAndStoredUpright(*problem.scene, idan_end.after);
     c.observer = &pddl_end;
     const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("lama"), &final_pddl);

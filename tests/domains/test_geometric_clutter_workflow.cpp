@@ -119,24 +119,31 @@ TEST(GeometricClutterWorkflow, TheSameGraspGetsTheSameMotionAndFailureWhateverCa
   EXPECT_EQ(world_a.state().location(found->first), world_b.state().location(found->first));
 }
 
-TEST(GeometricClutterWorkflow, WithTargetByMotionTheMotionPlannerDecidesTheTargetsGrasp) {
+TEST(GeometricClutterWorkflow, BothPlannersAskTheMotionPlannerWhetherTheTargetHasAGrasp) {
   // 8 objects, seed 1: the relation calls the target blocked by two objects. Asked once per
-  // configuration, the motion planner finds its grasp with both still on the table.
+  // configuration, the motion planner finds its grasp with both still on the table, for
+  // TMP-IDAN and for the PDDL loop alike: they move the same objects.
   ClutterRunConfig c;
   c.instance.objects = 8;
   c.instance.seed = 1;
   const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
   ASSERT_FALSE(blockingSet(problem.instance, problem.instance.target).empty());
-  c.target_by_motion = true;
-  const RunRecord asked = runClutterIdan(problem, c);
-  ASSERT_EQ(asked.status, RunStatus::kSolved);
-  EXPECT_LT(asked.objects_rearranged, asked.blocking_set_size);
-  EXPECT_EQ(asked.depth, asked.objects_rearranged + 1 + asked.retry_graphs);
-  EXPECT_EQ(asked.planner_options.at("target_by_motion"), "true");
+  ASSERT_TRUE(c.target_by_motion);  // the default
+  std::vector<Location> idan_final, pddl_final;
+  const RunRecord idan = runClutterIdan(problem, c, &idan_final);
+  ASSERT_EQ(idan.status, RunStatus::kSolved);
+  EXPECT_LT(idan.objects_rearranged, idan.blocking_set_size);
+  EXPECT_EQ(idan.depth, idan.objects_rearranged + 1 + idan.retry_graphs);
+  EXPECT_EQ(idan.planner_options.at("target_grasp"), "motion");
+  const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("lama"), &pddl_final);
+  ASSERT_EQ(pddl.status, RunStatus::kSolved);
+  EXPECT_EQ(pddl.planner_options.at("target_grasp"), "motion");
+  EXPECT_EQ(pddl_final, idan_final);
   c.target_by_motion = false;  // the relation decides: its blocking set leaves the table first
   const RunRecord relation = runClutterIdan(problem, c);
   ASSERT_EQ(relation.status, RunStatus::kSolved);
   EXPECT_EQ(relation.objects_rearranged, relation.blocking_set_known);
+  EXPECT_EQ(relation.planner_options.at("target_grasp"), "relation");
 }
 
 }  // namespace

@@ -187,6 +187,24 @@ TEST(PddlTampLoop, NoMotionAndNothingLearnedEndsTheRun) {
   EXPECT_EQ(line.world.log, (std::vector<std::string>{"1"}));
 }
 
+TEST(PddlTampLoop, AsksTheMotionLevelBeforeEachProblemAndReplansWhenItLearnedSomething) {
+  Line line(5);
+  std::vector<int> asked_at;
+  PddlTampConfig config;
+  config.ask_motion_level = [&] {
+    asked_at.push_back(line.kb.state().position);
+    return line.kb.state().position == 2;  // at cell 2 the problem changes: written again
+  };
+  const PddlTampResult r = line.run(config);
+  EXPECT_EQ(r.status, PddlTampStatus::kSolved);
+  EXPECT_EQ(r.plans, 2u);
+  EXPECT_EQ(line.writer.written, 2);
+  // Before the first problem, after each execution but the last (the goal holds), and before
+  // the second problem.
+  EXPECT_EQ(asked_at, (std::vector<int>{0, 1, 2, 2, 3}));
+  EXPECT_EQ(line.world.log, (std::vector<std::string>{"1", "2", "3", "4"}));
+}
+
 TEST(PddlTampLoop, TheReplanLimitEndsTheRun) {
   Line line(4);
   line.planner.candidates = 1;

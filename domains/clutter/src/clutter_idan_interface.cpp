@@ -16,12 +16,12 @@ std::optional<Arm> armOfRole(const std::string& role) {
 }  // namespace
 
 ClutterIdanInterface::ClutterIdanInterface(ClutterWorld& world, ClutterKnowledgeBase& kb,
-                                           ClutterMotionPlanner& planner, bool target_by_motion)
-    : world_(world), kb_(kb), planner_(planner), target_by_motion_(target_by_motion) {}
+                                           ClutterMotionPlanner& planner,
+                                           TargetGraspQuery* target_query)
+    : world_(world), kb_(kb), planner_(planner), target_query_(target_query) {}
 
-std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(const idan::HyperArc& arc,
-                                                                   bool& asks_target) const {
-  asks_target = false;
+std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(
+    const idan::HyperArc& arc) const {
   std::vector<Primitive> plan;
   ClutterState scratch = kb_.state();  // later actions see the effects of earlier ones
   for (const idan::Action& action : arc.actions) {
@@ -62,14 +62,7 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(const idan::H
                                   action.name +
                                   "', expected grasp, push, lift, place, hand_over or take_over");
     }
-    if (!scratch.applicable(*p)) {
-      // The target's grasp against the relation: once per configuration, the motion planner says.
-      const bool ask = target_by_motion_ && planner_.decidesGraspFeasibility() &&
-                       p->kind == PrimitiveKind::kGrasp && p->object == kb_.instance().target &&
-                       scratch.possible(*p) && target_asked_in_ != kb_.configuration();
-      if (!ask) return std::nullopt;
-      asks_target = true;
-    }
+    if (!scratch.applicable(*p)) return std::nullopt;
     scratch.apply(*p);
     plan.push_back(*p);
   }
@@ -78,23 +71,13 @@ std::optional<std::vector<Primitive>> ClutterIdanInterface::ground(const idan::H
 
 idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph& graph,
                                                      idan::ArcId arc) {
+  if (target_query_) target_query_->ask();  // motion planning, not grounding
   const Stopwatch grounding;
-  bool asks_target = false;
-  const auto plan = ground(graph.graph().arc(arc), asks_target);
+  const auto plan = ground(graph.graph().arc(arc));
   grounding_seconds_ += grounding.seconds();
   if (!plan) return idan::TransitionResult::noMotion();
-  if (asks_target) target_asked_in_ = kb_.configuration();
 
-  int candidates = 0;
-  if (asks_target) {
-    // The motion planner checks the relation's preconditions too: it is asked over a copy of the
-    // relation in which nothing blocks the target, so that the geometry alone decides.
-    ClutterInstance unblocked = kb_.instance();
-    unblocked.blockers[unblocked.target].clear();
-    candidates = planner_.simulate(*plan, kb_.state().over(unblocked));
-  } else {
-    candidates = planner_.simulate(*plan, kb_.state());
-  }
+  const int candidates = planner_.simulate(*plan, kb_.state());
   if (candidates == 0) {
     // P is empty: the answer is NULL, and the loop grows a new graph from this configuration
     // (paper 6.1.1/6.2: "due to motion planning failure, a new graph is expanded"), whatever the

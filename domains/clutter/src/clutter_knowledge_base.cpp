@@ -107,6 +107,14 @@ bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
   return true;
 }
 
+void ClutterKnowledgeBase::targetHasAGrasp() {
+  ownRelation();
+  std::vector<ObjectId>& blockers = revised_->blockers[revised_->target];
+  dropped_blockers_ += blockers.size();
+  blockers.clear();
+  blocking_set_.reset();
+}
+
 bool ClutterKnowledgeBase::reachable(ObjectId o, Arm arm) const {
   const auto it = no_motion_.find({o, arm});
   return it == no_motion_.end() || it->second < kNoMotionTries;

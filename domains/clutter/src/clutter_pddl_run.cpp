@@ -5,6 +5,7 @@
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_problem_writer.h"
 #include "tamp/domains/clutter/clutter_runs.h"
+#include "tamp/domains/clutter/target_grasp_query.h"
 #include "tamp/domains/loop_records.h"
 #include "tamp/pddl/grounder.h"
 #include "tamp/pddl/parser.h"
@@ -51,8 +52,10 @@ RunRecord runClutterPddl(const ClutterProblem& problem, const ClutterRunConfig& 
   if (!problems_written && config.count_states_limit > 0) problems_written = &kept;
   RecordingWriter recording(writer, problems_written);
 
-  const pddl::PddlTampConfig loop =
+  pddl::PddlTampConfig loop =
       planner.loopConfig(config.deadline, config.memory_bytes, config.observer);
+  TargetGraspQuery target_query(kb, motion_planner, config.target_by_motion);
+  loop.ask_motion_level = [&target_query] { return target_query.ask(); };
   const pddl::PddlTampResult result =
       pddl::runPddlTamp(world, motion_planner, kb, recording, binding, loop);
 

@@ -31,6 +31,7 @@ void recordGeometricOptions(const ClutterProblem& problem, const ClutterRunConfi
   if (problem.world != WorldKind::kGeometric) return;
   record.planner_options["motion_planner"] = config.motion_planner;
   record.planner_options["hand_over"] = config.hand_over;
+  record.planner_options["target_grasp"] = config.target_by_motion ? "motion" : "relation";
 }
 
 ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
@@ -81,7 +82,8 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
   ClutterBackend backend = makeClutterBackend(problem, backendOptions(config));
   ClutterWorld& world = *backend.world;
   ClutterKnowledgeBase kb(instance);
-  ClutterIdanInterface tmp(world, kb, *backend.motion_planner, config.target_by_motion);
+  TargetGraspQuery target_query(kb, *backend.motion_planner, config.target_by_motion);
+  ClutterIdanInterface tmp(world, kb, *backend.motion_planner, &target_query);
 
   ObservedTmpInterface observed(tmp, config.observer);
   idan::TaskPlanner planner(graph, {config.depth_limit});
@@ -96,7 +98,6 @@ RunRecord runClutterIdan(const ClutterProblem& problem, const ClutterRunConfig& 
                        {"time_limit_s", std::to_string(config.time_limit_s)},
                        {"candidates", std::to_string(config.candidates)},
                        {"graph", graph->name()}};
-  if (config.target_by_motion) r.planner_options["target_by_motion"] = "true";
   recordGeometricOptions(problem, config, r);
   r.world = problem.world;
   r.objects = instance.objects.size();

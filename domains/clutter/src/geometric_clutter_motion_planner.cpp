@@ -321,7 +321,14 @@ int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
     }
     // Only a grasp or push from the world's current configuration can be planned against the
     // real scene; later primitives of the transition are planned when they are executed.
-    if (first_motion && (p.kind == PrimitiveKind::kGrasp || p.kind == PrimitiveKind::kPush)) {
+    // A grasp whose plans the world still holds from a query in this configuration (the
+    // target's, target_grasp_query.h) is answered from them: planned and counted once.
+    const std::size_t held =
+        first_motion && p.kind == PrimitiveKind::kGrasp ? world_.picksOfferedFor(p) : 0;
+    if (held > 0) {
+      candidates = static_cast<int>(held);
+    } else if (first_motion &&
+               (p.kind == PrimitiveKind::kGrasp || p.kind == PrimitiveKind::kPush)) {
       beginQuery(p);
       candidates = p.kind == PrimitiveKind::kGrasp ? planGrasp(p) : planPush(p);
       if (candidates == 0) return 0;

@@ -62,6 +62,11 @@ struct PddlTampConfig {
   /// Told every plan found (operator indices of its ground task) before it is executed; empty:
   /// none (run traces).
   std::function<void(const GroundTask&, const std::vector<int>&)> on_plan;
+  /// Called before every problem is written and after every execution: the domain's knowledge
+  /// base may put a question to the motion level (its time is the motion planner's), and
+  /// answers true when what it learned changes the problem, which is then written again. Empty:
+  /// none.
+  std::function<bool()> ask_motion_level;
 };
 
 enum class PddlTampStatus {
@@ -120,6 +125,7 @@ PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, Knowledg
       result.status = PddlTampStatus::kReplanLimit;
       return result;
     }
+    if (config.ask_motion_level) config.ask_motion_level();
     ++result.plans;
     const std::optional<SolveResult> solved = detail::planOnce(writer, config, result);
     if (!solved) return result;
@@ -152,6 +158,7 @@ PddlTampResult runPddlTamp(World& world, MotionPlanner& motion_planner, Knowledg
         }
       kb.perceive(world.state());
       if (!done) break;  // every candidate failed: replan from what perception sees
+      if (config.ask_motion_level && !writer.goalReached() && config.ask_motion_level()) break;
     }
   }
   return result;

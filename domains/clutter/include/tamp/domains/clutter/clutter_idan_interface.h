@@ -6,20 +6,16 @@
 // transition, executes it in the world trying the next candidate while execution fails, and
 // reports the new configuration, NULL, or that the arc cannot be grounded.
 //
-// With `target_by_motion` (off by default), whether a feasible grasping trajectory to the target
-// exists (paper 5.1.2) is a motion-planning query where the motion planner can answer it
-// (decidesGraspFeasibility: the geometric world): in each configuration the target's grasp is
-// asked of the motion planner once even when the knowledge base's blocking relation calls it
-// blocked; only when that query found no motion does the relation's verdict stand for the
-// configuration, and the relation (5.2.1 obstacle identification and the arm's collisions)
-// chooses which object to remove first. Off, the relation decides, as it does for the PDDL
-// baseline, whose loop has no such query.
+// Before each transition it is asked for, the interface lets the motion planner say whether the
+// target has a grasp against the relation (target_grasp_query.h, when one is given), as the PDDL
+// loop does before it plans.
 
 #include <optional>
 #include <vector>
 
 #include "tamp/domains/clutter/clutter_knowledge_base.h"
 #include "tamp/domains/clutter/clutter_world.h"
+#include "tamp/domains/clutter/target_grasp_query.h"
 #include "tamp/idan/tmp_interface.h"
 
 namespace tamp::domains::clutter {
@@ -27,7 +23,7 @@ namespace tamp::domains::clutter {
 class ClutterIdanInterface final : public idan::TmpInterface {
  public:
   ClutterIdanInterface(ClutterWorld& world, ClutterKnowledgeBase& kb, ClutterMotionPlanner& planner,
-                       bool target_by_motion = false);
+                       TargetGraspQuery* target_query = nullptr);
 
   idan::ConfigurationId currentConfiguration() override { return kb_.configuration(); }
   idan::TransitionResult execute(const idan::AugmentedGraph& graph, idan::ArcId arc) override;
@@ -37,17 +33,14 @@ class ClutterIdanInterface final : public idan::TmpInterface {
 
  private:
   /// The primitives realising `arc` from the KB's state; nothing when an argument or arm cannot
-  /// be grounded. `asks_target` is set when the plan grasps the target against the relation.
-  std::optional<std::vector<Primitive>> ground(const idan::HyperArc& arc, bool& asks_target) const;
+  /// be grounded.
+  std::optional<std::vector<Primitive>> ground(const idan::HyperArc& arc) const;
 
   ClutterWorld& world_;
   ClutterKnowledgeBase& kb_;
   ClutterMotionPlanner& planner_;
   double grounding_seconds_ = 0.0;
-  bool target_by_motion_;
-  /// The configuration in which the motion planner was last asked about the target's grasp
-  /// while the relation called the target blocked (nothing: not yet).
-  std::optional<idan::ConfigurationId> target_asked_in_;
+  TargetGraspQuery* target_query_;
 };
 
 }  // namespace tamp::domains::clutter

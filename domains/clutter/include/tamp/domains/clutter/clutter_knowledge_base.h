@@ -64,6 +64,10 @@ class ClutterKnowledgeBase {
   /// Learns why `obstruction.primitive` had no motion (header comment); true when planning
   /// again can give something else (a new blocker, or a failure counted below the limit).
   bool learn(const MotionObstruction& obstruction);
+  /// The motion planner found a grasp of the target where the relation calls it blocked
+  /// (target_grasp_query.h): the geometry contradicts the target's blockers, which are dropped
+  /// (counted in droppedBlockers()).
+  void targetHasAGrasp();
   /// Whether the KB still believes `arm` can reach `o` in this configuration.
   bool reachable(ObjectId o, Arm arm) const;
   /// The arms believed to reach `o`, the closest first (the paper grounds a pick to the closest

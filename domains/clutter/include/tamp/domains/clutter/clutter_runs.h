@@ -26,9 +26,10 @@ struct ClutterRunConfig {
   /// The geometric world's hand-over: "in_air" (the dual-arm exchange) or "spot"
   /// (geometric_clutter_world.h).
   std::string hand_over = "in_air";
-  /// TMP-IDAN: the motion planner, not the blocking relation, decides once per configuration
-  /// whether the target has a grasp (clutter_idan_interface.h); the PDDL loop has no such query.
-  bool target_by_motion = false;
+  /// Both loops: the motion planner, not the blocking relation, decides once per configuration
+  /// whether the target has a grasp (target_grasp_query.h; the geometric world only). False: the
+  /// relation decides (`tamp run --target-grasp relation`).
+  bool target_by_motion = true;
   std::size_t depth_limit = 10'000;  ///< TMP-IDAN's network depth limit
   /// TMP-IDAN's task planning (graph + search + knowledge base) for the whole run, seconds;
   /// <= 0: none. The PDDL planner's is PddlPlannerConfig::time_limit_s (`tamp run --time-limit`

@@ -137,6 +137,12 @@ class GeometricClutterWorld final : public ClutterWorld {
     return offered_ && offered_->configuration == executions_ ? offered_->motions
                                                               : std::vector<geometry::PickMotion>{};
   }
+  /// How many offered plans of grasp `p` the next executions would carry out (0: none).
+  std::size_t picksOfferedFor(const Primitive& p) const {
+    const bool of_p =
+        offered_ && offered_->primitive.object == p.object && offered_->primitive.arm == p.arm;
+    return of_p ? offeredPicks().size() : 0;
+  }
   /// The pick motions the grasp executions carried out from offered plans, in order (what
   /// tests compare with the plans offered).
   const std::vector<geometry::PickMotion>& executedPicks() const { return executed_picks_; }
