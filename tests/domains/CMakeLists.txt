@@ -45,6 +45,7 @@ tamp_add_test(test_run_trace_geometric SOURCES test_run_trace_geometric.cpp
               LIBS tamp::domains tamp::geometry LABELS geometric)
 
 tamp_add_test(test_kitchen SOURCES test_kitchen.cpp LIBS tamp::domains)
+tamp_add_test(test_kitchen_folded SOURCES test_kitchen_folded.cpp LIBS tamp::domains)
 tamp_add_test(test_multi_clutter_geometric
   SOURCES test_multi_clutter_geometric.cpp
   LIBS tamp::domains tamp::geometry

@@ -308,20 +308,24 @@ TEST(KitchenState, ALostItemIsNotUsedAndLeavesTheTableUnset) {
 }
 
 // A world both loops execute in, with what the knowledge base learns of its failures.
+// Both loops on `world`, learning from its failed executions; `motion` is the in-the-loop
+// simulation (null: the symbolic one).
 struct Loops {
-  static idan::TmpIdanResult idan(KitchenWorld& world, const KitchenLayout& layout) {
+  static idan::TmpIdanResult idan(KitchenWorld& world, const KitchenLayout& layout,
+                                  KitchenMotionPlanner* motion = nullptr) {
     KitchenKnowledgeBase kb(layout, world.state());
     LearningKitchenWorld learning(world, kb);
-    SymbolicKitchenMotionPlanner motion(layout);
-    KitchenIdanInterface tmp(learning, kb, motion);
+    SymbolicKitchenMotionPlanner symbolic(layout);
+    KitchenIdanInterface tmp(learning, kb, motion ? *motion : symbolic);
     idan::TaskPlanner planner(idan::loadGraphSpec(defaultKitchenGraphSpec()), {100});
     return idan::runTmpIdan(planner, tmp, 30.0);
   }
-  static pddl::PddlTampResult pddl(KitchenWorld& world, const KitchenLayout& layout) {
+  static pddl::PddlTampResult pddl(KitchenWorld& world, const KitchenLayout& layout,
+                                   KitchenMotionPlanner* motion = nullptr) {
     KitchenKnowledgeBase kb(layout, world.state());
     LearningKitchenWorld learning(world, kb);
-    SymbolicKitchenMotionPlanner motion(layout);
-    return runGbfsFfLoop(learning, motion, kb);
+    SymbolicKitchenMotionPlanner symbolic(layout);
+    return runGbfsFfLoop(learning, motion ? *motion : symbolic, kb);
   }
 };
 
@@ -447,6 +451,99 @@ TEST(KitchenLearning, WhenEitherArmsPickAlwaysFailsBothLoopsEndWithoutAWay) {
     EXPECT_EQ(r.status, pddl::PddlTampStatus::kUnsolvable)
         << "no plan once both arms are known to fail there";
     for (const Arm arm : {Arm::kLeft, Arm::kRight}) EXPECT_EQ(world.failuresOf(arm), kTries);
+  }
+}
+
+// The symbolic in-the-loop simulation, except that its query of a pick of radish 2 from its
+// initial pose by the arm asked first finds no motion the first `times` times (as the simulator's
+// IK draws may find no grasp), as the simulator's query says it: with the state it was asked in.
+class RadishQueryFailsPlanner final : public KitchenMotionPlanner {
+ public:
+  RadishQueryFailsPlanner(const KitchenLayout& layout, int times) : truth_(layout), times_(times) {}
+  int simulate(const std::vector<Primitive>& plan, const KitchenState& state) override {
+    obstruction_.reset();
+    KitchenState s = state;
+    bool other_arm = false;
+    for (const Primitive& p : plan) {
+      if (!s.possible(p)) break;
+      if (p.kind == PrimitiveKind::kPick && p.item == kRadish2 &&
+          s.placeOf(kRadish2) == kRadish2Home) {
+        if (!arm_) arm_ = p.arm;
+        if (p.arm == *arm_ && failed_ < times_) {
+          ++failed_;
+          obstruction_ = KitchenObstruction{p, s};
+          return 0;
+        }
+        other_arm = p.arm != *arm_;
+      }
+      s.apply(p);
+    }
+    const int candidates = truth_.simulate(plan, state);
+    if (candidates > 0 && other_arm) other_arm_found_ = true;
+    return candidates;
+  }
+  std::size_t attempts() const override { return truth_.attempts(); }
+  double seconds() const override { return truth_.seconds(); }
+  const std::array<AgentFigures, kAgents>& agents() const override { return truth_.agents(); }
+  std::optional<KitchenObstruction> lastObstruction() const override {
+    return obstruction_ ? obstruction_ : truth_.lastObstruction();
+  }
+  int failed() const { return failed_; }
+  /// Whether a plan with the other arm's pick of radish 2 there found its motions.
+  bool otherArmFound() const { return other_arm_found_; }
+
+ private:
+  SymbolicKitchenMotionPlanner truth_;
+  int times_;
+  int failed_ = 0;
+  std::optional<Arm> arm_;
+  bool other_arm_found_ = false;
+  std::optional<KitchenObstruction> obstruction_;
+};
+
+TEST(KitchenLearning, BothLoopsAskAgainWhenAQueryFindsNoMotionOnce) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  {
+    SymbolicKitchenWorld world(layout, layout.initialState());
+    RadishQueryFailsPlanner motion(layout, 1);
+    const idan::TmpIdanResult r = Loops::idan(world, layout, &motion);
+    EXPECT_EQ(r.status, idan::NetworkStatus::kSolved);
+    EXPECT_EQ(motion.failed(), 1);
+    EXPECT_EQ(r.depth, 3u) << "the two servings and the graph that asked again";
+    EXPECT_TRUE(world.state().tableSet());
+  }
+  {
+    SymbolicKitchenWorld world(layout, layout.initialState());
+    RadishQueryFailsPlanner motion(layout, 1);
+    const pddl::PddlTampResult r = Loops::pddl(world, layout, &motion);
+    EXPECT_EQ(r.status, pddl::PddlTampStatus::kSolved);
+    EXPECT_EQ(motion.failed(), 1);
+    EXPECT_EQ(r.plans, 2u) << "planned again after the query";
+    EXPECT_TRUE(world.state().tableSet());
+  }
+}
+
+TEST(KitchenLearning, BothLoopsLearnAQueryThatNeverFindsAMotionAndTakeTheOtherArm) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  constexpr int kTries = ExecutionFailures::kTries;
+  for (const bool idan : {true, false}) {
+    SymbolicKitchenWorld world(layout, layout.initialState());
+    RadishQueryFailsPlanner motion(layout, 1'000);
+    bool solved = false;
+    if (idan) {
+      const idan::TmpIdanResult r = Loops::idan(world, layout, &motion);
+      solved = r.status == idan::NetworkStatus::kSolved;
+      EXPECT_EQ(r.depth, 2u + kTries) << "one graph grown after each query";
+    } else {
+      const pddl::PddlTampResult r = Loops::pddl(world, layout, &motion);
+      solved = r.status == pddl::PddlTampStatus::kSolved;
+      EXPECT_EQ(r.plans, 1u + kTries);
+    }
+    EXPECT_TRUE(solved) << (idan ? "TMP-IDAN" : "gbfs-ff");
+    EXPECT_EQ(motion.failed(), kTries) << "not asked again once learned";
+    EXPECT_TRUE(motion.otherArmFound());
+    EXPECT_TRUE(world.state().tableSet());
+    EXPECT_EQ(world.state().placeOf(kRadish2), kRadish2Home);
   }
 }
 

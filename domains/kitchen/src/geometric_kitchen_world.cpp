@@ -342,8 +342,12 @@ int GeometricKitchenMotionPlanner::simulate(const std::vector<Primitive>& plan,
   for (const Primitive& p : plan) {
     if (!s.possible(p)) return 0;
     if (agentOf(p)) {
-      if (!geometricallyFeasible(layout_, s, p) || (!queried && !query(p))) {
-        obstruction_ = KitchenObstruction{p};
+      if (!geometricallyFeasible(layout_, s, p)) {
+        obstruction_ = KitchenObstruction{p, std::nullopt};
+        return 0;
+      }
+      if (!queried && !query(p)) {
+        obstruction_ = KitchenObstruction{p, s};
         return 0;
       }
       queried = true;

@@ -131,17 +131,17 @@ KitchenIdanInterface::KitchenIdanInterface(KitchenWorld& world, KitchenKnowledge
 std::optional<std::vector<Primitive>> KitchenIdanInterface::ground(const idan::HyperArc& arc) {
   const std::string& name = arc.name;
   const KitchenState& state = kb_.state();
+  // The serving a graph works on: taken up when its first arc is grounded and kept by every graph
+  // grown before another_serving_needed ends it (after a failed execution or a radish's move).
+  Serving* s = &kb_.beginServing();
+  if (s->cabbage >= state.diners() || s->glass >= state.diners() || s->plate >= state.diners())
+    return std::nullopt;
   if (name == "go_to_working_table") {
-    // A new graph: the next serving.
-    const Serving& s = kb_.beginServing();
-    if (s.cabbage >= state.diners() || s.glass >= state.diners() || s.plate >= state.diners())
-      return std::nullopt;
     PlanBuilder b(kb_);
     b.go(Area::kWorkingTable);
     return b.done();
   }
-  Serving* s = kb_.currentServing();
-  if (!s) return std::nullopt;
+  if (name == "start_serving") return Prims{};
   const Item cabbage{ItemKind::kCabbage, s->cabbage};
   const Item glass{ItemKind::kGlass, s->glass};
   PlanBuilder b(kb_);
@@ -159,48 +159,91 @@ std::optional<std::vector<Primitive>> KitchenIdanInterface::ground(const idan::H
       return std::nullopt;
     return radish;
   };
-  // A graph grown after a failed execution finds the cabbage picked or staged already, or its
-  // radish aside (then its sub-sequence is taken up: moved aside already, to be put back).
+  // A graph grown after a failed execution, or after a radish moved (the folded graph), may find
+  // a step of the serving done already: the cabbage picked, staged or further on, the glass in the
+  // dishwasher or washed. Its arc then grounds to nothing to do.
+  const auto on = [&](const Item& item, PlaceKind kind) {
+    const auto at = state.placeOf(item);
+    return at && at->kind == kind;
+  };
+  const bool cabbage_home = on(cabbage, PlaceKind::kCabbageHome);
+  const bool cabbage_held = state.holder(cabbage).has_value();
+  const bool cabbage_cooking = state.cooking(s->cabbage) || state.cooked(s->cabbage);
   const Place staging{PlaceKind::kStaging, 0};
-  const bool cabbage_taken = state.holder(cabbage) || state.placeOf(cabbage) == staging;
   // The radish that obstructs the cabbage now: at its initial pose, the cabbage at its own.
   const auto blocking = [&]() -> std::optional<int> {
-    if (state.placeOf(cabbage) != Place{PlaceKind::kCabbageHome, s->cabbage}) return std::nullopt;
+    if (!cabbage_home) return std::nullopt;
     return kb_.obstructingRadish(s->cabbage);
+  };
+  const auto moveRadish = [&](int radish, PlaceKind to) {
+    const Item r{ItemKind::kRadish, radish};
+    return result(b.take(r) && b.put(r, {to, radish}));
   };
   if (name == "nothing_blocks") return result(!blocking() && !aside());
   if (name == "move_radish_aside") {
-    const int radish = blocking().value_or(-1);
-    if (radish < 0) return result(aside().has_value());
-    const Item r{ItemKind::kRadish, radish};
-    return result(b.take(r) && b.put(r, {PlaceKind::kAside, radish}));
+    if (const auto radish = blocking()) return moveRadish(*radish, PlaceKind::kAside);
+    return result(aside().has_value());
   }
   if (name == "radish_moved") return result(aside().has_value());
-  if (name == "pick_cabbage") return result(cabbage_taken || b.take(cabbage));
-  if (name == "stage_cabbage")
-    return result(state.placeOf(cabbage) == staging || b.put(cabbage, staging));
+  if (name == "move_radish") {
+    // The folded graph's one radish sub-sequence: aside while the radish blocks the cabbage (or,
+    // still in a hand, has not left for it yet), back once the cabbage has left its initial pose.
+    if (const auto radish = blocking()) return moveRadish(*radish, PlaceKind::kAside);
+    const auto radish = aside();
+    if (!radish) return std::nullopt;
+    if (cabbage_home) {
+      const Item r{ItemKind::kRadish, *radish};
+      return result(state.holder(r) && b.put(r, {PlaceKind::kAside, *radish}));
+    }
+    return moveRadish(*radish, PlaceKind::kRadishHome);
+  }
+  if (name == "continue_serving") return Prims{};
+  if (name == "pick_cabbage") {
+    if (!cabbage_home) return Prims{};
+    return result(!blocking() && b.take(cabbage));
+  }
+  if (name == "stage_cabbage") {
+    if (!cabbage_held) return result(!cabbage_home);
+    return result(b.put(cabbage, staging));
+  }
   if (name == "put_radish_back") {
     const auto radish = aside();
     if (!radish) return std::nullopt;
-    const Item r{ItemKind::kRadish, *radish};
-    return result(b.take(r) && b.put(r, {PlaceKind::kRadishHome, *radish}));
+    return moveRadish(*radish, PlaceKind::kRadishHome);
   }
-  if (name == "no_radish_to_restore") return result(!aside());
+  if (name == "no_radish_to_restore" || name == "no_radish_aside") return result(!aside());
   if (name == "load_cabbage_in_dishwasher" || name == "load_glass_in_dishwasher") {
     const Item item = name == "load_glass_in_dishwasher" ? glass : cabbage;
+    const bool loaded = on(item, PlaceKind::kDishwasher) || state.washed(item);
+    if (loaded && !state.holder(item)) return Prims{};
     const auto pose = kb_.freeDishwasherPose();
     return result(pose && b.take(item) && b.put(item, *pose));
   }
-  if (name == "wash_cabbage") return result(b.run(PrimitiveKind::kWash, cabbage));
-  if (name == "clean_glass") return result(b.run(PrimitiveKind::kWash, glass));
-  if (name == "load_cabbage_in_microwave")
+  if (name == "wash_cabbage" || name == "clean_glass") {
+    const Item item = name == "clean_glass" ? glass : cabbage;
+    if (state.washed(item)) return Prims{};
+    return result(b.go(Area::kDishwasher) && b.run(PrimitiveKind::kWash, item));
+  }
+  if (name == "load_cabbage_in_microwave") {
+    if (cabbage_cooking || on(cabbage, PlaceKind::kMicrowave)) return Prims{};
     return result(b.take(cabbage) && b.put(cabbage, {PlaceKind::kMicrowave, 0}));
-  if (name == "cook_cabbage") return result(b.run(PrimitiveKind::kCook, cabbage));
-  if (name == "finish_cooking") return result(b.run(PrimitiveKind::kWait, cabbage));
-  if (name == "serve_cabbage")
+  }
+  if (name == "cook_cabbage") {
+    if (cabbage_cooking) return Prims{};
+    return result(b.go(Area::kWorkingTable) && b.run(PrimitiveKind::kCook, cabbage));
+  }
+  if (name == "finish_cooking") {
+    if (state.cooked(s->cabbage)) return Prims{};
+    return result(b.run(PrimitiveKind::kWait, cabbage));
+  }
+  if (name == "serve_cabbage") {
+    if (on(cabbage, PlaceKind::kPlate)) return Prims{};
     return result(b.take(cabbage) && b.put(cabbage, {PlaceKind::kPlate, s->plate}));
-  if (name == "serve_glass")
+  }
+  if (name == "serve_glass") {
+    if (on(glass, PlaceKind::kCup)) return Prims{};
     return result(b.take(glass) && b.put(glass, {PlaceKind::kCup, s->plate}));
+  }
   if (name == "both_servings_ready") return result(kb_.goalReached());
   if (name == "another_serving_needed") {
     if (kb_.goalReached() || state.held(Arm::kLeft) || state.held(Arm::kRight)) return std::nullopt;
@@ -213,7 +256,8 @@ std::optional<std::vector<Primitive>> KitchenIdanInterface::ground(const idan::H
       "move_radish_aside, radish_moved, pick_cabbage, stage_cabbage, put_radish_back, "
       "no_radish_to_restore, load_cabbage_in_dishwasher, wash_cabbage, "
       "load_cabbage_in_microwave, cook_cabbage, load_glass_in_dishwasher, clean_glass, "
-      "finish_cooking, serve_cabbage, serve_glass, both_servings_ready, another_serving_needed)");
+      "finish_cooking, serve_cabbage, serve_glass, both_servings_ready, another_serving_needed; "
+      "the folded graph's start_serving, move_radish, continue_serving, no_radish_aside)");
 }
 
 idan::TransitionResult KitchenIdanInterface::execute(const idan::AugmentedGraph& graph,
@@ -226,7 +270,15 @@ idan::TransitionResult KitchenIdanInterface::execute(const idan::AugmentedGraph&
   if (!plan) return idan::TransitionResult::noMotion();
   if (plan->empty()) return idan::TransitionResult::executed(kb_.perceive(world_.state()));
   const int candidates = planner_.simulate(*plan, kb_.state());
-  if (candidates == 0) return idan::TransitionResult::noMotion();
+  if (candidates == 0) {
+    // A query that found no motion is a motion failure the KB counts as the PDDL loop's does:
+    // NULL, so that a graph with this configuration grounds the arc again (another draw, or
+    // another arm once the primitive is known infeasible). What teaches nothing has no motion.
+    const auto obstruction = planner_.lastObstruction();
+    const ScopedTimer timer(kb_seconds_);
+    if (obstruction && kb_.learn(*obstruction)) return idan::TransitionResult::allFailed();
+    return idan::TransitionResult::noMotion();
+  }
   for (const Primitive& p : *plan)
     if (!world_.execute(p)) {
       kb_.perceive(world_.state());

@@ -102,17 +102,20 @@ Serving& KitchenKnowledgeBase::beginServing() {
 }
 
 bool KitchenKnowledgeBase::learn(const KitchenObstruction& obstruction) {
-  (void)obstruction;
-  return false;
+  return obstruction.queried_in && countFailure(*obstruction.queried_in, obstruction.primitive);
 }
 
 void KitchenKnowledgeBase::executionFailed(const KitchenState& before, const Primitive& p) {
-  const std::string configuration = configurationKey(before, p);
-  if (!failed_executions_.failed(configuration + '#' + toString(p))) return;
-  std::vector<Primitive>& known = infeasible_[configuration];
-  if (std::find(known.begin(), known.end(), p) != known.end()) return;
-  known.push_back(p);
+  countFailure(before, p);
+}
+
+bool KitchenKnowledgeBase::countFailure(const KitchenState& from, const Primitive& p) {
+  if (knownInfeasible(from, p)) return false;
+  const std::string configuration = configurationKey(from, p);
+  if (!failed_executions_.failed(configuration + '#' + toString(p))) return true;
+  infeasible_[configuration].push_back(p);
   ++learned_;
+  return true;
 }
 
 bool KitchenKnowledgeBase::knownInfeasible(const KitchenState& state, const Primitive& p) const {

@@ -129,6 +129,10 @@ std::string defaultKitchenGraphSpec() {
   return common::domainsDir() + "/kitchen/kitchen.graph.yaml";
 }
 
+std::string foldedKitchenGraphSpec() {
+  return common::domainsDir() + "/kitchen/kitchen_folded.graph.yaml";
+}
+
 KitchenLayout makeKitchenLayout(const KitchenRunConfig& c) {
   const int radishes = c.radishes < 0 ? KitchenLayout::defaultRadishes(c.diners) : c.radishes;
   return KitchenLayout::generate(c.diners, radishes, c.seed);

@@ -57,7 +57,7 @@ int SymbolicKitchenMotionPlanner::simulate(const std::vector<Primitive>& plan,
       const ScopedTimer timer(f.seconds);
       ++f.attempts;
       if (!geometricallyFeasible(layout_, s, p)) {
-        obstruction_ = KitchenObstruction{p};
+        obstruction_ = KitchenObstruction{p, std::nullopt};
         return 0;
       }
     }

@@ -68,11 +68,14 @@ class KitchenKnowledgeBase {
   Serving* currentServing() { return serving_ ? &*serving_ : nullptr; }
   void endServing() { serving_.reset(); }
 
-  /// The in-the-loop simulation's news: the layout is known exactly and a query that finds no
-  /// motion is not learned (another query may find one), so false.
+  /// The in-the-loop simulation's news. A query of the simulator that found no motion counts as a
+  /// failed execution of its primitive in the state it was asked in (another query draws again):
+  /// true when it was counted (ask again, or take another way once it is known infeasible).
+  /// A refusal by the layout, known exactly, or of a primitive already known infeasible there
+  /// teaches nothing: false.
   bool learn(const KitchenObstruction& obstruction);
-  /// An execution of `p` from `before` failed: after ExecutionFailures::kTries such failures in
-  /// that configuration `p` is known infeasible there.
+  /// An execution of `p` from `before` failed: after ExecutionFailures::kTries such failures (or
+  /// queries without motion) in that configuration `p` is known infeasible there.
   void executionFailed(const KitchenState& before, const Primitive& p);
   /// Whether `p` is known to have no motion in `state` (learned from failed executions).
   bool knownInfeasible(const KitchenState& state, const Primitive& p) const;
@@ -85,12 +88,14 @@ class KitchenKnowledgeBase {
   std::size_t obstructionsLearned() const { return learned_; }
 
  private:
+  /// One more failure of `p` from `from`; false when it was known infeasible there already.
+  bool countFailure(const KitchenState& from, const Primitive& p);
   const KitchenLayout& layout_;
   KitchenState state_;
   std::uint64_t configurations_ = 0;
   std::optional<Serving> serving_;
   int next_cabbage_ = 0, next_glass_ = 0, next_plate_ = 0;  // cursors: each is used once
-  ExecutionFailures failed_executions_;                     // by configuration and primitive
+  ExecutionFailures failed_executions_;  // executions and queries, by configuration and primitive
   std::unordered_map<std::string, std::vector<Primitive>> infeasible_;  // by configuration key
   std::size_t learned_ = 0;
 };

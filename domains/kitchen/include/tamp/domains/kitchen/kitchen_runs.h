@@ -62,7 +62,11 @@ struct KitchenRun {
   std::vector<std::string> goal_unmet;
 };
 
+/// The paper's unfolded single step (one fixed order), the graph runs take by default.
 std::string defaultKitchenGraphSpec();
+/// The folded graph: the cabbage's and the glass's sequences in any order, the radish
+/// sub-sequence once (repeated through the network).
+std::string foldedKitchenGraphSpec();
 /// The layout of a run configuration; throws std::invalid_argument for a bad size.
 KitchenLayout makeKitchenLayout(const KitchenRunConfig& config);
 

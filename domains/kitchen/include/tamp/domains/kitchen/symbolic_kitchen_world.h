@@ -49,6 +49,9 @@ class KitchenWorld {
 /// What the motion level found: `primitive` has no motion in the state it was asked in.
 struct KitchenObstruction {
   Primitive primitive;
+  /// The state a query of the simulator was made in, when that query found no motion (its draws
+  /// are chance, as a failed execution's are); nothing when the layout or a rule refused it.
+  std::optional<KitchenState> queried_in;
 };
 
 struct AgentFigures {
