@@ -1,15 +1,14 @@
 # The folded kitchen AND/OR graph the paper's section 6.1.3 describes beside its unfolded single
 # step (kitchen.graph.yaml): one serving per graph as there, but
-# - the cabbage's sequence (pick, wash, cook, serve) and the glass's (fetch, wash) start from the
-#   root side by side and meet only where the glass is put next to the served cabbage, so the
-#   graph admits them in any order (the search takes the first feasible arc in arc order: the
-#   glass is washed while the cabbage cooks unless the cabbage's branch is blocked, and then
-#   first);
+# - the cabbage's sequence (pick, wash, cook, serve) and the glass's (fetch, wash) both start at
+#   serving_started and meet only where the glass is put next to the served cabbage, so the graph
+#   admits them in any order. The search takes the first feasible arc in arc order: the glass is
+#   washed while the cabbage cooks, and fetched first where the cabbage is blocked by a radish;
 # - the radish sub-sequence (pick one radish, put it down) appears once, as move_radish: the
 #   knowledge base grounds it to "aside" while the radish blocks the serving's cabbage and to
-#   "back to its initial pose" once the cabbage is staged. It ends the graph in
+#   "back to its initial pose" once the cabbage has left its own. It ends the graph in
 #   radish_step_done, a failure node, so the network repeats the graph (the same serving goes on)
-#   for each time a radish moves.
+#   for each time a radish moves (the YAML spec has no lower graphs).
 # The radish branch costs more than any serving (its failure node's cost 60 against at most
 # 28 + 20), so the search takes it only when the serving's branch has no way left: its cabbage
 # is blocked (pick_cabbage without motion) or a radish stands aside for it (no_radish_aside).

@@ -7,8 +7,12 @@
 // motion planner simulate each transition and executes it in the world. A navigation to the area
 // the base is already at is left out.
 //
-// The spec (domains/kitchen/kitchen.graph.yaml) is read by hyper-arc name; an arc the interface
-// does not know is an error in the spec (std::invalid_argument).
+// The spec (domains/kitchen/kitchen.graph.yaml, or the folded kitchen_folded.graph.yaml) is read
+// by hyper-arc name; an arc the interface does not know is an error in the spec
+// (std::invalid_argument). An arc whose step a graph of the same serving did already grounds to
+// nothing to do. A query of the motion level that finds no motion is told to the KB, which counts
+// it as a failed execution: the arc answers NULL (a graph with the same configuration grounds it
+// again) while that teaches the KB something.
 #include <optional>
 #include <vector>
 

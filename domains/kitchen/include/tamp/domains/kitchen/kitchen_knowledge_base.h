@@ -8,12 +8,12 @@
 // perception is exact.
 //
 // What execution finds is learned here, for both loops alike: a primitive whose execution failed
-// ExecutionFailures::kTries times in one configuration (where every item is, what the hands
-// hold; for a drive also where the base stands: a pick or place is made from its area's base
-// pose) is known infeasible there from then on. TMP-IDAN's grounding
-// takes the other arm for a pick, or finds the arc without motion; the PDDL problem says it as
-// `(no-motion ?arm ?place)` and `(no-route ?from ?to)` (kitchen.pddl), so the next plan takes
-// another way.
+// (or whose in-the-loop query found no motion) ExecutionFailures::kTries times in one
+// configuration (where every item is, what the hands hold; for a drive also where the base
+// stands: a pick or place is made from its area's base pose) is known infeasible there from then
+// on. TMP-IDAN's grounding takes the other arm for a pick, or finds the arc without motion; the
+// PDDL problem says it as `(no-motion ?arm ?place)` and `(no-route ?from ?to)` (kitchen.pddl), so
+// the next plan takes another way.
 #include <cstdint>
 #include <optional>
 #include <string>
