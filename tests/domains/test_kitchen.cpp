@@ -547,6 +547,58 @@ TEST(KitchenLearning, BothLoopsLearnAQueryThatNeverFindsAMotionAndTakeTheOtherAr
   }
 }
 
+// The symbolic world, except that the place of radish 2 on its initial pose by the arm that tries
+// it first always fails (the radish stays in that hand), as a geometric place that finds no motion
+// there on any seed.
+class RadishPutBackFailsWorld final : public KitchenWorld {
+ public:
+  explicit RadishPutBackFailsWorld(const KitchenLayout& layout)
+      : truth_(layout, layout.initialState()) {}
+  bool execute(const Primitive& p) override {
+    if (p.kind == PrimitiveKind::kPlace && p.item == kRadish2 && p.place == kRadish2Home) {
+      if (!failing_) failing_ = p.arm;
+      if (p.arm == *failing_) {
+        ++failures_;
+        return false;
+      }
+      other_arm_placed_ = true;
+    }
+    return truth_.execute(p);
+  }
+  const KitchenState& state() const override { return truth_.state(); }
+  std::size_t executions() const override { return truth_.executions() + failures(); }
+  std::size_t failures() const override { return failures_; }
+  const KitchenExecutionCounts& counts() const override { return truth_.counts(); }
+  bool otherArmPlaced() const { return other_arm_placed_; }
+
+ private:
+  SymbolicKitchenWorld truth_;
+  std::optional<Arm> failing_;
+  std::size_t failures_ = 0;
+  bool other_arm_placed_ = false;
+};
+
+TEST(KitchenLearning, BothLoopsHandAPlaceThatAlwaysFailsToTheOtherArm) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  const auto kTries = static_cast<std::size_t>(ExecutionFailures::kTries);
+  {
+    RadishPutBackFailsWorld world(layout);
+    const idan::TmpIdanResult r = Loops::idan(world, layout);
+    EXPECT_EQ(r.status, idan::NetworkStatus::kSolved);
+    EXPECT_EQ(world.failures(), kTries);
+    EXPECT_TRUE(world.otherArmPlaced()) << "put down, picked by the other arm, put back";
+    EXPECT_TRUE(world.state().tableSet());
+  }
+  {
+    RadishPutBackFailsWorld world(layout);
+    const pddl::PddlTampResult r = Loops::pddl(world, layout);
+    EXPECT_EQ(r.status, pddl::PddlTampStatus::kSolved);
+    EXPECT_EQ(world.failures(), kTries);
+    EXPECT_TRUE(world.otherArmPlaced());
+    EXPECT_TRUE(world.state().tableSet());
+  }
+}
+
 TEST(KitchenLearning, ThePddlProblemSaysWhatFailed) {
   const KitchenLayout layout = KitchenLayout::paper();
   KitchenState s = layout.initialState();

@@ -80,14 +80,15 @@ class PlanBuilder {
     moved_.emplace_back(item, std::nullopt);
     return true;
   }
+  /// Places `item` from the hand holding it (navigating to the place's area first). A place known
+  /// to fail there is re-routed through the other arm (handOver); without one the arc has none.
   bool put(Item item, Place at) {
     std::optional<Arm> arm;
     for (const Arm a : {Arm::kLeft, Arm::kRight})
       if (held_[static_cast<int>(a)] == item) arm = a;
-    if (!arm || !go(areaOf(at.kind)) || knownToFail(place(*arm, item, at))) return false;
-    add(place(*arm, item, at));
-    held_[static_cast<int>(*arm)].reset();
-    moved_.emplace_back(item, at);
+    if (!arm || !go(areaOf(at.kind))) return false;
+    if (knownToFail(place(*arm, item, at))) return handOver(*arm, item, at);
+    addPlace(*arm, item, at);
     return true;
   }
   bool run(PrimitiveKind kind, Item item) {
@@ -100,6 +101,47 @@ class PlanBuilder {
  private:
   bool knownToFail(const Primitive& p) const {
     return scratch_ && kb_.knownInfeasible(*scratch_, p);
+  }
+  void addPlace(Arm arm, const Item& item, const Place& at) {
+    add(place(arm, item, at));
+    held_[static_cast<int>(arm)].reset();
+    moved_.emplace_back(item, at);
+  }
+  /// `arm`'s place of `item` on `at` is known to fail: put it down on a free place of the same
+  /// area that both arms reach (an aside pose, the staging pose or the dishwasher, whatever takes
+  /// it), the free other arm picks it there and places it on `at`, none of the three known to
+  /// fail. False when no such place is left (or the state the plan reaches is not followed).
+  bool handOver(Arm arm, const Item& item, const Place& at) {
+    const Arm other = arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
+    if (!scratch_ || held_[static_cast<int>(other)] || !kb_.layout().reaches(other, at))
+      return false;
+    for (const PlaceKind kind : {PlaceKind::kAside, PlaceKind::kStaging, PlaceKind::kDishwasher}) {
+      if (areaOf(kind) != areaOf(at.kind)) continue;
+      for (int i = 0; i < scratch_->places(kind); ++i) {
+        const Place via{kind, i};
+        if (via == at || !kb_.layout().reaches(arm, via) || !kb_.layout().reaches(other, via))
+          continue;
+        const Primitive steps[3] = {place(arm, item, via), pick(other, item),
+                                    place(other, item, at)};
+        KitchenState reached = *scratch_;
+        bool ok = true;
+        for (const Primitive& p : steps) {
+          if (!reached.possible(p) || kb_.knownInfeasible(reached, p)) {
+            ok = false;
+            break;
+          }
+          reached.apply(p);
+        }
+        if (!ok) continue;
+        addPlace(arm, item, via);
+        add(steps[1]);
+        held_[static_cast<int>(other)] = item;
+        moved_.emplace_back(item, std::nullopt);
+        addPlace(other, item, at);
+        return true;
+      }
+    }
+    return false;
   }
   void add(const Primitive& p) {
     plan_.push_back(p);
