@@ -1,5 +1,6 @@
 // The geometric kitchen (docs/kitchen.md): the paper's scene keeps the layout's reach, and both
-// planners set the table for two on the PR2 in Bullet, with the meal's order rules checked after
+// planners (TMP-IDAN with either graph) set the table for two on the PR2 in Bullet, with the
+// meal's order rules checked after
 // every execution, nothing fallen or off its place in the simulator, and every radish back
 // within a tolerance of its initial pose.
 #include <gtest/gtest.h>
@@ -221,6 +222,21 @@ TEST(GeometricKitchen, TmpIdanSetsThePapersTableForTwo) {
   expectTableSetInTheSimulator(run, sim);
   EXPECT_GT(run.agents[static_cast<std::size_t>(Agent::kRightArm)].attempts, 0u);
   EXPECT_GT(run.record.mp_time_s, 0.0);
+}
+
+TEST(GeometricKitchen, TmpIdanWithTheFoldedGraphSetsThePapersTableForTwo) {
+  KitchenRunConfig c = geometricConfig();
+  c.graph_spec = foldedKitchenGraphSpec();
+  MealChecker meal(c);
+  SimulatorChecker sim;
+  sim.attach(c);
+  KitchenState final_state(1, 0);
+  const KitchenRun run = runKitchenIdan(c, &final_state);
+  ASSERT_EQ(run.record.status, RunStatus::kSolved) << run.record.execution_failures;
+  meal.finish(final_state);
+  expectTableSetInTheSimulator(run, sim);
+  EXPECT_EQ(run.record.planner_options.at("graph"), "kitchen_folded");
+  EXPECT_GE(run.record.depth, 6u) << "three graphs per serving whose cabbage is behind a radish";
 }
 
 TEST(GeometricKitchen, ThePddlLoopSetsThePapersTableForTwo) {
