@@ -207,6 +207,9 @@ TEST(GeometricPush, BothPlannersRetrieveTheTargetBehindALargeObject) {
   const ObjectId t = idOf(inst, "target"), big = idOf(inst, "big");
   const ClutterProblem problem(g);
   ClutterRunConfig c;
+  // The push is what is tested: the relation decides that the target is blocked (asked, the
+  // motion planner finds a grasp of it past the big object).
+  c.target_by_motion = false;
   std::vector<Location> idan_final, pddl_final;
   const RunRecord idan = runClutterIdan(problem, c, &idan_final);
   const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("astar-ff"), &pddl_final);
@@ -352,6 +355,9 @@ TEST(GeometricPush, TheRealBaxterSceneFileIsSolvedByBothPlannersWithTheBoxPushed
     EXPECT_NE(std::find(blockers.begin(), blockers.end(), box), blockers.end());
     const ClutterProblem problem(g);
     ClutterRunConfig c;
+    // The relation decides, so that the box is in the way (docs/results/geometric-target-grasp.md:
+    // asked, the motion planner grasps the target with the box in place).
+    c.target_by_motion = false;
     std::vector<Location> idan_final, pddl_final;
     const RunRecord idan = runClutterIdan(problem, c, &idan_final);
     const RunRecord pddl =
