@@ -6,9 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
+#include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
+#include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
 #include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
+#include "tamp/domains/multi_clutter/multi_clutter_problem_writer.h"
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/domains/multi_clutter/symbolic_multi_clutter_world.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/tmp_idan_loop.h"
+#include "tamp/pddl/pddl_tamp_loop.h"
 
 namespace tamp::domains::multi_clutter {
 namespace {
@@ -89,6 +98,100 @@ TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
   EXPECT_EQ(kb.learnedBlockers(), 2u);
   EXPECT_TRUE(kb.noWayIn(0, kH));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kA);
+}
+
+// robot1 at the origin looking up the y axis, robot2 too far to reach anything; the target t
+// 50 cm ahead and x straight in front of it, its only obstacle in the plane.
+enum : ObjectId { kTarget, kInFront };
+
+MultiClutterScene xInFrontOfTheTarget() {
+  MultiClutterScene s;
+  s.table_side = 1.0;
+  s.robots = {{"robot1", {0, 0}}, {"robot2", {0, 50}}};
+  s.objects = {{"o1", {0, 0.5}, 0.03, true}, {"o2", {0, 0.4}, 0.03, false}};
+  s.targets = {kTarget};
+  return s;
+}
+
+// Executes as the geometric world does, reading only the hands' and the objects' places (the
+// simulator, not the plane, says whether a way is clear); every execution succeeds.
+class PlacesOnlyWorld final : public MultiClutterWorld {
+ public:
+  explicit PlacesOnlyWorld(const MultiClutterInstance& instance)
+      : MultiClutterWorld(instance.numRobots()), state_(instance) {}
+  bool execute(const Primitive& p) override {
+    if (!state_.possible(p)) throw std::logic_error("a primitive that is not possible");
+    state_.apply(p);
+    executed(p, true, false);
+    return true;
+  }
+  const MultiClutterState& state() const override { return state_; }
+
+ private:
+  MultiClutterState state_;
+};
+
+// The motion level of a table where robot1's hand, reaching for x, meets the target beside it,
+// which robot1 has a way in to as things stand; everything else is the symbolic simulation.
+class TheHandMeetsTheTarget final : public MultiClutterMotionPlanner {
+ public:
+  int simulate(const std::vector<Primitive>& plan, const MultiClutterState& state) override {
+    obstruction_.reset();
+    const Primitive& first = plan.front();
+    if (first.kind == Primitive::Kind::kGrasp && first.object == kInFront) {
+      obstruction_ = GraspObstruction{first, {kTarget}, {kTarget}};
+      return 0;
+    }
+    return symbolic_.simulate(plan, state);
+  }
+  std::optional<GraspObstruction> lastObstruction() const override { return obstruction_; }
+  std::size_t attempts(RobotId r) const override { return symbolic_.attempts(r); }
+  double seconds(RobotId r) const override { return symbolic_.seconds(r); }
+
+ private:
+  SymbolicMultiClutterMotionPlanner symbolic_{2};
+  std::optional<GraspObstruction> obstruction_;
+};
+
+// A target the hand meets is never learnt as an obstacle, but when it waits for the object
+// reached for and has a way in now, what it waits for is dropped: both loops grasp it next and
+// leave x where it stands.
+TEST(MultiClutterKnowledgeBase, ATargetInTheWayWithAWayInIsGraspedFirst) {
+  const MultiClutterInstance instance(xInFrontOfTheTarget());
+  ASSERT_EQ(*instance.obstacles(0, kTarget), std::vector<ObjectId>{kInFront});
+  {
+    PlacesOnlyWorld world(instance);
+    MultiClutterKnowledgeBase kb(instance);
+    TheHandMeetsTheTarget motion;
+    MultiClutterIdanInterface tmp(world, kb, motion, 0);
+    tmp.setTarget(kTarget);
+    idan::TaskPlanner planner(idan::loadGraphSpec(defaultMultiClutterGraphSpec()), {});
+    EXPECT_EQ(idan::runTmpIdan(planner, tmp).status, idan::NetworkStatus::kSolved);
+    EXPECT_EQ(world.state().location(kTarget).kind, Location::Kind::kRetrieved);
+    EXPECT_TRUE(world.state().onTable(kInFront));
+    EXPECT_EQ(kb.droppedBlockers(), 1u);
+    EXPECT_EQ(kb.learnedBlockers(), 0u);
+    EXPECT_TRUE(kb.instance().obstacles(0, kTarget)->empty());
+  }
+  {
+    PlacesOnlyWorld world(instance);
+    MultiClutterKnowledgeBase kb(instance);
+    TheHandMeetsTheTarget motion;
+    MultiClutterProblemWriter writer(kb);
+    std::vector<std::string> problems;
+    writer.keepProblems(&problems);
+    writer.focus(0, {kTarget});
+    MultiClutterActionBinding binding(writer, instance);
+    pddl::PddlTampConfig loop;
+    loop.solve = parseMultiClutterPddlPlanner("gbfs-ff")->pddl.solveConfig();
+    EXPECT_EQ(pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop).status,
+              pddl::PddlTampStatus::kSolved);
+    EXPECT_EQ(world.state().location(kTarget).kind, Location::Kind::kHand);
+    EXPECT_TRUE(world.state().onTable(kInFront));
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_NE(problems.front().find("(blocks robot1 o2 o1)"), std::string::npos);
+    EXPECT_EQ(problems.back().find("(blocks robot1 o2 o1)"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -26,24 +26,29 @@ bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
     return std::find(v.begin(), v.end(), o) != v.end();
   };
   const std::vector<ObjectId>& known = *instance_->obstacles(r, x);
-  std::vector<ObjectId> added, freed;  // freed: obstacles whose own obstacles the geometry refutes
+  // freed: objects whose own obstacles the geometry refutes
+  std::vector<ObjectId> added, freed;
   for (ObjectId b : obstruction.in_the_way) {
-    if (b == x || instance_->isTarget(b) || !state_.onTable(b) || !instance_->reachable(r, b) ||
-        contains(known, b))
-      continue;
+    if (b == x || !state_.onTable(b) || !instance_->reachable(r, b) || contains(known, b)) continue;
     // b -> x would close a cycle when x must leave before b. When b has a way in now (with x in
     // place), the geometry contradicts what b waits for: b's obstacles are dropped, b goes first.
-    if (contains(*instance_->blockingClosure(r, b), x)) {
-      if (!contains(obstruction.graspable, b)) continue;
-      freed.push_back(b);
+    const bool waits_for_x = contains(*instance_->blockingClosure(r, b), x);
+    const bool refuted = waits_for_x && contains(obstruction.graspable, b);
+    // A target is never re-arranged (its task retrieves it), so never an obstacle; but a target
+    // waiting for x that has a way in now is freed: its task grasps it first.
+    if (instance_->isTarget(b)) {
+      if (refuted) freed.push_back(b);
+      continue;
     }
+    if (waits_for_x && !refuted) continue;
+    if (refuted) freed.push_back(b);
     added.push_back(b);
   }
-  if (added.empty()) {
-    if (!no_way_in_.insert({r, x}).second) return false;
-    ++no_motion_noted_;
-    return true;
-  }
+  // Nothing movable to learn: the grasp has no way in here (a freed target aside, which is no
+  // way in to x either).
+  const bool noted = added.empty() && no_way_in_.insert({r, x}).second;
+  if (noted) ++no_motion_noted_;
+  if (added.empty() && freed.empty()) return noted;
   if (!revised_) {
     revised_ = std::make_unique<MultiClutterInstance>(*instance_);
     instance_ = revised_.get();
