@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "scripted_obstruction.h"
 #include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
 #include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
 #include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
@@ -131,27 +132,11 @@ class PlacesOnlyWorld final : public MultiClutterWorld {
   MultiClutterState state_;
 };
 
-// The motion level of a table where robot1's hand, reaching for x, meets the target beside it,
-// which robot1 has a way in to as things stand; everything else is the symbolic simulation.
-class TheHandMeetsTheTarget final : public MultiClutterMotionPlanner {
- public:
-  int simulate(const std::vector<Primitive>& plan, const MultiClutterState& state) override {
-    obstruction_.reset();
-    const Primitive& first = plan.front();
-    if (first.kind == Primitive::Kind::kGrasp && first.object == kInFront) {
-      obstruction_ = GraspObstruction{first, {kTarget}, {kTarget}};
-      return 0;
-    }
-    return symbolic_.simulate(plan, state);
-  }
-  std::optional<GraspObstruction> lastObstruction() const override { return obstruction_; }
-  std::size_t attempts(RobotId r) const override { return symbolic_.attempts(r); }
-  double seconds(RobotId r) const override { return symbolic_.seconds(r); }
-
- private:
-  SymbolicMultiClutterMotionPlanner symbolic_{2};
-  std::optional<GraspObstruction> obstruction_;
-};
+// robot1's hand, reaching for x, meets the target beside it, which robot1 has a way in to as
+// things stand.
+ScriptedObstruction theHandMeetsTheTarget() {
+  return ScriptedObstruction(2, {{Primitive::Kind::kGrasp, kInFront, 0}, {kTarget}, {kTarget}});
+}
 
 // A target the hand meets is never learnt as an obstacle, but when it waits for the object
 // reached for and has a way in now, what it waits for is dropped: both loops grasp it next and
@@ -162,7 +147,7 @@ TEST(MultiClutterKnowledgeBase, ATargetInTheWayWithAWayInIsGraspedFirst) {
   {
     PlacesOnlyWorld world(instance);
     MultiClutterKnowledgeBase kb(instance);
-    TheHandMeetsTheTarget motion;
+    ScriptedObstruction motion = theHandMeetsTheTarget();
     MultiClutterIdanInterface tmp(world, kb, motion, 0);
     tmp.setTarget(kTarget);
     idan::TaskPlanner planner(idan::loadGraphSpec(defaultMultiClutterGraphSpec()), {});
@@ -176,7 +161,7 @@ TEST(MultiClutterKnowledgeBase, ATargetInTheWayWithAWayInIsGraspedFirst) {
   {
     PlacesOnlyWorld world(instance);
     MultiClutterKnowledgeBase kb(instance);
-    TheHandMeetsTheTarget motion;
+    ScriptedObstruction motion = theHandMeetsTheTarget();
     MultiClutterProblemWriter writer(kb);
     std::vector<std::string> problems;
     writer.keepProblems(&problems);

@@ -5,7 +5,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "scripted_obstruction.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+#include "tamp/domains/multi_clutter/symbolic_multi_clutter_world.h"
 
 namespace tamp::domains::multi_clutter {
 namespace {
@@ -197,6 +199,43 @@ TEST(MultiClutterRuns, AnUnallocatedTaskDoesNotStopTheAllottedOnes) {
       EXPECT_EQ(*run->retrieved_by[s.task], s.robot) << name << ": task " << s.task;
     }
     EXPECT_FALSE(run->retrieved_by[2]) << name;
+  }
+}
+
+// The robots facing each other across a 1 m table; the target nearer robot1, with nothing in its
+// way, while b stands between it and robot2: the utility allots it to robot1.
+MultiClutterScene aTargetBothReach() {
+  MultiClutterScene s;
+  s.table_side = 1.0;
+  s.robots = {{"robot1", {0.5, -0.15}}, {"robot2", {0.5, 1.15}}};
+  s.objects = {{"o1", {0.5, 0.45}, 0.03, true}, {"o2", {0.5, 0.55}, 0.03, false}};
+  s.targets = {0};
+  return s;
+}
+
+// The motion level finds no way in for robot1 to the target and nothing movable in the way: its
+// network ends without a feasible transition and robot2, which reaches the target, takes the task
+// over, re-arranging b first; the allocation stays the utility's. Both loops alike.
+TEST(MultiClutterRuns, TheOtherRobotTakesOverATaskItsRobotHasNoWayInTo) {
+  const MultiClutterInstance instance(aTargetBothReach());
+  ASSERT_TRUE(instance.obstacles(0, 0)->empty());
+  ASSERT_EQ(*instance.obstacles(1, 0), std::vector<ObjectId>{1});
+  const auto c = config(2, 1, 1);
+  for (const std::string planner : {"idan", "gbfs-ff+alloc"}) {
+    SymbolicMultiClutterWorld world(instance, clutter::FailureModel::none(), 1);
+    ScriptedObstruction motion(2, {{Primitive::Kind::kGrasp, 0, 0}, {}, {}});
+    const MultiClutterRun run =
+        planner == "idan" ? runMultiClutterIdan(instance, c, world, motion)
+                          : runMultiClutterPddl(instance, c, *parseMultiClutterPddlPlanner(planner),
+                                                world, motion);
+    EXPECT_EQ(run.record.status, RunStatus::kSolved) << planner;
+    ASSERT_TRUE(run.allocation) << planner;
+    EXPECT_EQ(run.allocation->robot_of_task.at(0), RobotId{0}) << planner;
+    EXPECT_EQ(run.tasks_taken_over, 1u) << planner;
+    EXPECT_EQ(run.retrieved_by.at(0), RobotId{1}) << planner;
+    EXPECT_EQ(run.robots.at(1).objects_rearranged, 1u) << planner;
+    EXPECT_EQ(run.robots.at(0).executions, 0u) << planner;
+    expectAccountedFor(run, instance);
   }
 }
 

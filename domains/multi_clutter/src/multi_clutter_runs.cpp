@@ -129,10 +129,9 @@ void observe(MultiClutterWorld& world, RunObserver* observer) {
 }
 
 // The world's side of the figures, shared by both planners.
-void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance, const Backend& backend,
+void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance,
+               const MultiClutterWorld& world, const MultiClutterMotionPlanner& motion,
                const MultiClutterKnowledgeBase& kb, const Stopwatch& wall) {
-  const MultiClutterWorld& world = *backend.world;
-  const MultiClutterMotionPlanner& motion = *backend.motion;
   const MultiClutterState& state = world.state();
   run.targets = instance.numTasks();
   run.retrieved_by.assign(instance.numTasks(), std::nullopt);
@@ -204,6 +203,15 @@ std::vector<RobotId> robotsToTry(const MultiClutterKnowledgeBase& kb,
   return robots;
 }
 
+// TMP-IDAN's run on `world` and `motion`; `wall` started with the run (building the world
+// included).
+MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutterRunConfig& config,
+                        MultiClutterWorld& world, MultiClutterMotionPlanner& motion,
+                        const Stopwatch& wall);
+MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutterRunConfig& config,
+                        const MultiClutterPddlPlanner& planner, MultiClutterWorld& world,
+                        MultiClutterMotionPlanner& motion, const Stopwatch& wall);
+
 }  // namespace
 
 std::string MultiClutterPddlPlanner::name() const {
@@ -239,14 +247,41 @@ std::string defaultMultiClutterGraphSpec() {
 MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
                                     const MultiClutterRunConfig& config) {
   const Stopwatch wall;
+  Backend backend = makeBackend(instance, config);
+  return idanRun(instance, config, *backend.world, *backend.motion, wall);
+}
+
+MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config, MultiClutterWorld& world,
+                                    MultiClutterMotionPlanner& motion) {
+  return idanRun(instance, config, world, motion, Stopwatch());
+}
+
+MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config,
+                                    const MultiClutterPddlPlanner& planner) {
+  const Stopwatch wall;
+  Backend backend = makeBackend(instance, config);
+  return pddlRun(instance, config, planner, *backend.world, *backend.motion, wall);
+}
+
+MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config,
+                                    const MultiClutterPddlPlanner& planner,
+                                    MultiClutterWorld& world, MultiClutterMotionPlanner& motion) {
+  return pddlRun(instance, config, planner, world, motion, Stopwatch());
+}
+
+namespace {
+
+MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutterRunConfig& config,
+                        MultiClutterWorld& world, MultiClutterMotionPlanner& motion,
+                        const Stopwatch& wall) {
   MultiClutterRun run;
   run.record = baseRecord(instance, config, "idan");
   run.record.planner_options["depth_limit"] = std::to_string(config.depth_limit);
   const auto graph = idan::loadGraphSpec(config.graph_spec.empty() ? defaultMultiClutterGraphSpec()
                                                                    : config.graph_spec);
-  Backend backend = makeBackend(instance, config);
-  MultiClutterWorld& world = *backend.world;
-  MultiClutterMotionPlanner& motion = *backend.motion;
   observe(world, config.observer);
   MultiClutterKnowledgeBase kb(instance);
   kb.learnFromExecutions(world);
@@ -328,24 +363,20 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
   }
   finishTaskPlanning(run.record);
   run.record.status = status;
-  finishRun(run, instance, backend, kb, wall);
+  finishRun(run, instance, world, motion, kb, wall);
   if (status == RunStatus::kSolved && !world.state().allTargetsGrasped())
     throw std::logic_error("multi_clutter: every network was solved but a target is on the table");
   return run;
 }
 
-MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
-                                    const MultiClutterRunConfig& config,
-                                    const MultiClutterPddlPlanner& planner) {
-  const Stopwatch wall;
+MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutterRunConfig& config,
+                        const MultiClutterPddlPlanner& planner, MultiClutterWorld& world,
+                        MultiClutterMotionPlanner& motion, const Stopwatch& wall) {
   MultiClutterRun run;
   run.record = baseRecord(instance, config, planner.name());
   run.record.planner_options["search"] = planner.pddl.search;
   run.record.planner_options["heuristic"] = planner.pddl.heuristic;
   run.record.planner_options["allocation"] = planner.allocate ? "utility" : "search";
-  Backend backend = makeBackend(instance, config);
-  MultiClutterWorld& world = *backend.world;
-  MultiClutterMotionPlanner& motion = *backend.motion;
   observe(world, config.observer);
   MultiClutterKnowledgeBase kb(instance);
   kb.learnFromExecutions(world);
@@ -431,11 +462,13 @@ MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
   rec.tp_grounding_s += allotting_s;
   if (!planner.allocate) rec.tp_grounding_s -= writer.knowledgeBaseSeconds();
   finishTaskPlanning(rec);
-  finishRun(run, instance, backend, kb, wall);
+  finishRun(run, instance, world, motion, kb, wall);
   if (rec.status == RunStatus::kSolved && !world.state().allTargetsGrasped())
     throw std::logic_error("multi_clutter: the PDDL loop ended solved with a target on the table");
   return run;
 }
+
+}  // namespace
 
 RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& instance) {
   nlohmann::ordered_json j;

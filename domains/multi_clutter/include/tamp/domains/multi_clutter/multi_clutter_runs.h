@@ -25,6 +25,7 @@
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_instance.h"
 #include "tamp/domains/multi_clutter/multi_clutter_state.h"
+#include "tamp/domains/multi_clutter/multi_clutter_world.h"
 #include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 #include "tamp/domains/world_kind.h"
@@ -111,6 +112,15 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
 MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
                                     const MultiClutterRunConfig& config,
                                     const MultiClutterPddlPlanner& planner);
+/// The same runs on a world and motion level of the caller's (one the configuration's world kind
+/// does not build, such as a test's scripted one); `config.world` only names it in the record.
+MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config, MultiClutterWorld& world,
+                                    MultiClutterMotionPlanner& motion);
+MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config,
+                                    const MultiClutterPddlPlanner& planner,
+                                    MultiClutterWorld& world, MultiClutterMotionPlanner& motion);
 
 /// The run's RunRecord with multi_clutter's columns in its domain_fields: `targets`,
 /// `allocation`, `robots` and, geometric world, `geometric_checks` (docs/run_records.md), written
