@@ -48,7 +48,7 @@ MultiClutterScene besideTheTarget() {
 }
 
 GraspObstruction graspOfX(std::vector<ObjectId> in_the_way, std::vector<ObjectId> graspable = {}) {
-  return {{Primitive::Kind::kGrasp, kX, 0}, std::move(in_the_way), std::move(graspable)};
+  return {{Primitive::Kind::kGrasp, kX, 0}, std::move(in_the_way), std::move(graspable), {}};
 }
 
 TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
@@ -95,7 +95,7 @@ TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
   EXPECT_EQ(kb.blockingSet(0, kX), (std::vector<ObjectId>{kA, kH}));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kH);
   // An object off the table is not learnt: h has no way in here, and the next one is grounded.
-  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kH, 0}, {kC}, {}}));
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kH, 0}, {kC}, {}, {}}));
   EXPECT_EQ(kb.learnedBlockers(), 2u);
   EXPECT_TRUE(kb.noWayIn(0, kH));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kA);
@@ -135,7 +135,7 @@ class PlacesOnlyWorld final : public MultiClutterWorld {
 // robot1's hand, reaching for x, meets the target beside it, which robot1 has a way in to as
 // things stand.
 ScriptedObstruction theHandMeetsTheTarget() {
-  return ScriptedObstruction(2, {{Primitive::Kind::kGrasp, kInFront, 0}, {kTarget}, {kTarget}});
+  return ScriptedObstruction(2, {{Primitive::Kind::kGrasp, kInFront, 0}, {kTarget}, {kTarget}, {}});
 }
 
 // A target the hand meets is never learnt as an obstacle, but when it waits for the object

@@ -44,16 +44,23 @@ GraspObstruction GeometricMultiClutterMotionPlanner::inTheWay(const Primitive& p
   // robot, is not cleared by moving objects, so only angles free of both count.
   tg::ArmObstructionOptions arm;
   arm.robot_contacts_block = true;
-  std::mt19937_64 rng(tg::SeedStream::mix({query, 1}));
-  const tg::ArmObstruction found = tg::identifyArmObstruction(now, agent, objects[p.object].name,
-                                                              rng, world_.scene().grasp, arm);
-  GraspObstruction out{p, {}, {}};
-  for (const std::string& name : found.obstacles)
-    for (ObjectId o = 0; o < objects.size(); ++o)
-      if (objects[o].name == name) out.in_the_way.push_back(o);
+  const auto obstacles = [&](ObjectId x, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    const tg::ArmObstruction found =
+        tg::identifyArmObstruction(now, agent, objects[x].name, rng, world_.scene().grasp, arm);
+    std::vector<ObjectId> ids;
+    for (const std::string& name : found.obstacles)
+      for (ObjectId o = 0; o < objects.size(); ++o)
+        if (objects[o].name == name) ids.push_back(o);
+    return ids;
+  };
+  GraspObstruction out{p, obstacles(p.object, tg::SeedStream::mix({query, 1})), {}, {}};
   for (ObjectId o : out.in_the_way) {
     std::mt19937_64 way_rng(tg::SeedStream::mix({query, 2, o}));
-    if (wayIn(p.robot, o, way_rng)) out.graspable.push_back(o);
+    if (wayIn(p.robot, o, way_rng))
+      out.graspable.push_back(o);
+    else
+      out.their_way[o] = obstacles(o, tg::SeedStream::mix({query, 3, o}));
   }
   return out;
 }

@@ -25,43 +25,68 @@ bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
   const auto contains = [](const std::vector<ObjectId>& v, ObjectId o) {
     return std::find(v.begin(), v.end(), o) != v.end();
   };
-  const std::vector<ObjectId>& known = *instance_->obstacles(r, x);
-  // freed: objects whose own obstacles the geometry refutes
-  std::vector<ObjectId> added, freed;
+  const auto waitsFor = [&](ObjectId o, ObjectId of) {
+    return contains(*instance_->blockingClosure(r, o), of);
+  };
+  // What the geometry says must leave before b, when that refutes the plane's b waiting for x:
+  // nothing when b has a way in now (with x in place); else the movable objects in b's own way,
+  // when x is not among them and some are (none of which waits for b or x).
+  const auto refutation = [&](ObjectId b) -> std::optional<std::vector<ObjectId>> {
+    if (contains(obstruction.graspable, b)) return std::vector<ObjectId>{};
+    const auto way = obstruction.their_way.find(b);
+    if (way == obstruction.their_way.end() || contains(way->second, x)) return std::nullopt;
+    std::vector<ObjectId> first;
+    for (ObjectId o : way->second)
+      if (o != b && !instance_->isTarget(o) && state_.onTable(o) && instance_->reachable(r, o) &&
+          !waitsFor(o, b) && !waitsFor(o, x))
+        first.push_back(o);
+    if (first.empty()) return std::nullopt;
+    return first;
+  };
+  const std::vector<ObjectId> known = *instance_->obstacles(r, x);
+  std::vector<ObjectId> added;
+  bool freed = false;
   for (ObjectId b : obstruction.in_the_way) {
     if (b == x || !state_.onTable(b) || !instance_->reachable(r, b) || contains(known, b)) continue;
-    // b -> x would close a cycle when x must leave before b. When b has a way in now (with x in
-    // place), the geometry contradicts what b waits for: b's obstacles are dropped, b goes first.
-    const bool waits_for_x = contains(*instance_->blockingClosure(r, b), x);
-    const bool refuted = waits_for_x && contains(obstruction.graspable, b);
+    // b -> x would close a cycle when x must leave before b. When the geometry refutes what b
+    // waits for, b's obstacles become what the geometry found in its way, and b goes first.
     // A target is never re-arranged (its task retrieves it), so never an obstacle; but a target
-    // waiting for x that has a way in now is freed: its task grasps it first.
-    if (instance_->isTarget(b)) {
-      if (refuted) freed.push_back(b);
-      continue;
+    // waiting for x is freed the same way: its task grasps it next.
+    std::optional<std::vector<ObjectId>> refuted;
+    if (waitsFor(b, x)) {
+      refuted = refutation(b);
+      if (!refuted && !instance_->isTarget(b)) continue;
     }
-    if (waits_for_x && !refuted) continue;
-    if (refuted) freed.push_back(b);
-    added.push_back(b);
+    if (refuted) {
+      revise();
+      dropped_blockers_ += revised_->obstacles(r, b)->size();
+      revised_->clearObstacles(r, b);
+      revised_->addObstacles(r, b, *refuted);
+      learned_blockers_ += refuted->size();
+      freed = true;
+    }
+    if (!instance_->isTarget(b)) added.push_back(b);
   }
   // Nothing movable to learn: the grasp has no way in here (a freed target aside, which is no
   // way in to x either).
   const bool noted = added.empty() && no_way_in_.insert({r, x}).second;
   if (noted) ++no_motion_noted_;
-  if (added.empty() && freed.empty()) return noted;
-  if (!revised_) {
-    revised_ = std::make_unique<MultiClutterInstance>(*instance_);
-    instance_ = revised_.get();
-    state_ = state_.over(*instance_);
+  if (added.empty()) {
+    if (freed) closures_.clear();
+    return noted || freed;
   }
-  for (ObjectId b : freed) {
-    dropped_blockers_ += revised_->obstacles(r, b)->size();
-    revised_->clearObstacles(r, b);
-  }
+  revise();
   revised_->addObstacles(r, x, added);
   closures_.clear();
   learned_blockers_ += added.size();
   return true;
+}
+
+void MultiClutterKnowledgeBase::revise() {
+  if (revised_) return;
+  revised_ = std::make_unique<MultiClutterInstance>(*instance_);
+  instance_ = revised_.get();
+  state_ = state_.over(*instance_);
 }
 
 bool MultiClutterKnowledgeBase::executionFailed(const Primitive& p) {

@@ -1,5 +1,7 @@
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 
+#include <deque>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -212,6 +214,42 @@ MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutter
                         const MultiClutterPddlPlanner& planner, MultiClutterWorld& world,
                         MultiClutterMotionPlanner& motion, const Stopwatch& wall);
 
+// The allotted tasks, in allocation order. A task for which no robot found a feasible transition
+// waits behind the others and is tried again after them: what stops it may be another task's
+// target (never re-arranged, only retrieved) or leave with the others' re-arrangements. It waits
+// again only when the configuration changed since it last waited; objects only leave the table,
+// so this ends.
+class TaskQueue {
+ public:
+  explicit TaskQueue(const std::vector<idan::AllocationStep>& steps)
+      : pending_(steps.begin(), steps.end()) {}
+  bool empty() const { return pending_.empty(); }
+  idan::AllocationStep next() {
+    const idan::AllocationStep step = pending_.front();
+    pending_.pop_front();
+    return step;
+  }
+  /// `step` found no feasible transition, ending in `configuration`: true when it waits behind
+  /// the others (false: its end is the run's).
+  bool wait(const idan::AllocationStep& step, std::uint64_t configuration) {
+    if (pending_.empty()) return false;
+    const auto [at, first] = waited_at_.try_emplace(step.task, configuration);
+    if (!first) {
+      if (at->second == configuration) return false;
+      at->second = configuration;
+    }
+    pending_.push_back(step);
+    ++waits_;
+    return true;
+  }
+  std::size_t waits() const { return waits_; }
+
+ private:
+  std::deque<idan::AllocationStep> pending_;
+  std::map<std::size_t, std::uint64_t> waited_at_;  // by task
+  std::size_t waits_ = 0;
+};
+
 }  // namespace
 
 std::string MultiClutterPddlPlanner::name() const {
@@ -328,7 +366,9 @@ MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutter
     return res;
   };
   bool ended = false;  // a network ended the run
-  for (const idan::AllocationStep& step : allocation.steps) {
+  TaskQueue tasks(allocation.steps);
+  while (!tasks.empty()) {
+    const idan::AllocationStep step = tasks.next();
     const ObjectId target = instance.target(step.task);
     const std::vector<RobotId> robots = robotsToTry(kb, step);
     for (std::size_t k = 0; k < robots.size(); ++k) {
@@ -344,6 +384,9 @@ MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutter
                  k + 1 < robots.size()) {
         ++run.tasks_taken_over;
         continue;
+      } else if (res->status == idan::NetworkStatus::kNoFeasibleTransition &&
+                 tasks.wait(step, kb.configuration())) {
+        ended = false;
       } else if (res->status != idan::NetworkStatus::kSolved) {
         status = runStatusOf(res->status);
       } else {
@@ -353,6 +396,7 @@ MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutter
     }
     if (ended) break;
   }
+  run.tasks_waited = tasks.waits();
   // Allocation and decomposition are the task planner's offline part; identifying the obstacles
   // reads the scene, as grounding the hyper-arcs does: knowledge-base work.
   run.record.tp_graph_s += allocation_s;
@@ -418,7 +462,9 @@ MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutter
     binding_s += planned.identification_s;
     const idan::Allocation allocation = planned.allocation;
     useAllocation(run, std::move(planned), instance);
-    for (const idan::AllocationStep& step : allocation.steps) {
+    TaskQueue tasks(allocation.steps);
+    while (!tasks.empty()) {
+      const idan::AllocationStep step = tasks.next();
       const std::vector<RobotId> robots = robotsToTry(kb, step);
       for (std::size_t k = 0; k < robots.size(); ++k) {
         const double used = rec.tp_grounding_s + rec.tp_search_s + binding_s + allotting_s;
@@ -438,18 +484,19 @@ MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutter
         f.kb_time_s += kb_read;
         // No motion left for this robot (or, its reach of the target believed gone, no plan):
         // the next robot takes the task over; this loop's figures count, its end does not.
-        const bool take_over =
-            k + 1 < robots.size() && (res.status == pddl::PddlTampStatus::kNoFeasibleTransition ||
-                                      res.status == pddl::PddlTampStatus::kUnsolvable);
-        if (take_over) {
-          ++run.tasks_taken_over;
+        const bool stopped = res.status == pddl::PddlTampStatus::kNoFeasibleTransition ||
+                             res.status == pddl::PddlTampStatus::kUnsolvable;
+        const bool take_over = stopped && k + 1 < robots.size();
+        if (take_over) ++run.tasks_taken_over;
+        // No robot left: the task waits behind the others, as TMP-IDAN's does.
+        if (take_over || (stopped && tasks.wait(step, kb.configuration())))
           res.status = pddl::PddlTampStatus::kSolved;
-        }
         add(res, &f);
         if (!take_over) break;
       }
       if (rec.status != RunStatus::kSolved) break;
     }
+    run.tasks_waited = tasks.waits();
     // A task no robot can do leaves the run unsolved, after the allotted ones were done (as
     // TMP-IDAN's): only a loop that ended the run stops the tasks after it.
     if (rec.status == RunStatus::kSolved && !allocation.unallocated.empty())
@@ -475,6 +522,7 @@ RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& insta
   const auto& scene = instance.scene();
   j["targets"] = run.targets;
   j["tasks_taken_over"] = run.tasks_taken_over;
+  j["tasks_waited"] = run.tasks_waited;
   j["learned_from_executions"] = run.learned_from_executions;
   nlohmann::ordered_json allocation;
   allocation["method"] = run.allocation ? "utility" : "search";

@@ -92,6 +92,8 @@ class MultiClutterKnowledgeBase {
 
  private:
   const std::vector<ObjectId>& closure(RobotId robot, ObjectId target) const;
+  /// From now on instance_ is the KB's own copy of the relation.
+  void revise();
 
   const MultiClutterInstance* instance_;
   std::unique_ptr<MultiClutterInstance> revised_;  // instance_ once the KB learnt something

@@ -95,6 +95,9 @@ struct MultiClutterRun {
   std::vector<RobotFigures> robots;
   /// Tasks another robot took over when the allotted one found no feasible transition.
   std::size_t tasks_taken_over = 0;
+  /// Times a task no robot found a feasible transition for waited behind the other tasks, to be
+  /// tried again after them.
+  std::size_t tasks_waited = 0;
   /// Primitives believed without motion after ExecutionFailures::kTries executions found none
   /// (MultiClutterKnowledgeBase::executionFailed).
   std::size_t learned_from_executions = 0;

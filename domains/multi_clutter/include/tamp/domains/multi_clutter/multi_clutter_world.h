@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -58,6 +59,9 @@ struct GraspObstruction {
   std::vector<ObjectId> in_the_way;
   /// Those of in_the_way the same robot has a way in to now, as they stand.
   std::vector<ObjectId> graspable;
+  /// For each of the others (no way in now): the movable objects in its own way, found the same
+  /// way; an object not listed was not asked.
+  std::map<ObjectId, std::vector<ObjectId>> their_way;
 };
 
 class MultiClutterMotionPlanner {
