@@ -101,6 +101,27 @@ TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kA);
 }
 
+// a waits for x in the plane; the hand reaching for x meets a, which has no way in now. When the
+// motion level finds x in a's own way too, nothing is learnt; when it finds only h there, the
+// plane's a-waits-for-x is refuted: a's obstacles become h, a goes before x, h before a.
+TEST(MultiClutterKnowledgeBase, WhatIsInTheNeighboursOwnWayRefutesACycle) {
+  const MultiClutterInstance instance(besideTheTarget());
+  ASSERT_TRUE(contains(*instance.blockingClosure(0, kA), kX));
+  MultiClutterKnowledgeBase kb(instance);
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kX, kH}}}}));
+  EXPECT_EQ(kb.learnedBlockers(), 0u);  // only noted: x has no way in here
+  EXPECT_TRUE(kb.noWayIn(0, kX));
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kH}}}}));
+  EXPECT_EQ(*kb.instance().obstacles(0, kA), std::vector<ObjectId>{kH});
+  EXPECT_TRUE(contains(*kb.instance().obstacles(0, kX), kA));
+  EXPECT_EQ(kb.droppedBlockers(), instance.obstacles(0, kA)->size());
+  EXPECT_EQ(kb.learnedBlockers(), 2u);  // h of a, a of x
+  const std::vector<ObjectId> order = kb.blockingSet(0, kX);
+  const auto at = [&](ObjectId o) { return std::find(order.begin(), order.end(), o); };
+  ASSERT_NE(at(kA), order.end());
+  EXPECT_LT(at(kH), at(kA));
+}
+
 // robot1 at the origin looking up the y axis, robot2 too far to reach anything; the target t
 // 50 cm ahead and x straight in front of it, its only obstacle in the plane.
 enum : ObjectId { kTarget, kInFront };

@@ -239,6 +239,43 @@ TEST(MultiClutterRuns, TheOtherRobotTakesOverATaskItsRobotHasNoWayInTo) {
   }
 }
 
+// robot1 at the origin looking up the y axis, robot2 too far to reach anything; two targets
+// robot1 reaches with nothing in their way in the plane.
+MultiClutterScene twoFreeTargets() {
+  MultiClutterScene s;
+  s.table_side = 1.0;
+  s.robots = {{"robot1", {0, 0}}, {"robot2", {0, 50}}};
+  s.objects = {{"o1", {0, 0.5}, 0.03, true}, {"o2", {0.3, 0.3}, 0.03, true}};
+  s.targets = {0, 1};
+  return s;
+}
+
+// The motion level finds no way in to the first task's target while the second's stands on the
+// table (a target is never re-arranged): the first task waits behind the second and is done
+// after it. Both allocating loops alike.
+TEST(MultiClutterRuns, ATaskBlockedByAnotherTargetWaitsForItsTask) {
+  const MultiClutterInstance instance(twoFreeTargets());
+  const auto c = config(2, 2, 1);
+  for (const std::string planner : {"idan", "gbfs-ff+alloc"}) {
+    const idan::Allocation allocation = idan::allocateTasks(instance.allocationProblem(), 1);
+    ASSERT_EQ(allocation.steps.size(), 2u);
+    const ObjectId first = instance.target(allocation.steps[0].task);
+    const ObjectId second = instance.target(allocation.steps[1].task);
+    SymbolicMultiClutterWorld world(instance, clutter::FailureModel::none(), 1);
+    ScriptedObstruction motion(2, {{Primitive::Kind::kGrasp, first, 0}, {second}, {second}, {}},
+                               second);
+    const MultiClutterRun run =
+        planner == "idan" ? runMultiClutterIdan(instance, c, world, motion)
+                          : runMultiClutterPddl(instance, c, *parseMultiClutterPddlPlanner(planner),
+                                                world, motion);
+    EXPECT_EQ(run.record.status, RunStatus::kSolved) << planner;
+    EXPECT_EQ(run.tasks_waited, 1u) << planner;
+    EXPECT_EQ(run.tasks_taken_over, 0u) << planner;
+    expectAccountedFor(run, instance);
+    expectRetrievedByAllottedRobot(run);
+  }
+}
+
 TEST(MultiClutterRuns, PlannerNames) {
   EXPECT_TRUE(parseMultiClutterPddlPlanner("lama"));
   EXPECT_FALSE(parseMultiClutterPddlPlanner("astar-ff@chain"));
