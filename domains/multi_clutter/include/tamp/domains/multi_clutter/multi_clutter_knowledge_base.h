@@ -15,7 +15,9 @@
 // (transitively) for the grasped one would close a cycle (neither would ever be free): when the
 // motion level found it graspable now, the geometry contradicts what it waits for (the plane's
 // enlarged triangle of a neighbour beside a re-arranged object holds that object), so its obstacles
-// are dropped and it goes first; else it is not learnt. A target in the way is freed by the same
+// are dropped and it goes first; when it found the movable objects in the neighbour's own way and
+// the grasped one is not among them, those become the neighbour's obstacles instead; else it is
+// not learnt. A target in the way is freed by the same
 // rule (when it waits for the object and has a way in now, its obstacles are dropped, so its task
 // grasps it next), and is never learnt as an obstacle. When nothing could be learnt, the KB
 // believes the robot has no way in to the object in this configuration (until anything moves): the
