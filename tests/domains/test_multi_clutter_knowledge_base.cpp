@@ -102,20 +102,26 @@ TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
 }
 
 // a waits for x in the plane; the hand reaching for x meets a, which has no way in now. When the
-// motion level finds x in a's own way too, nothing is learnt; when it finds only h there, the
-// plane's a-waits-for-x is refuted: a's obstacles become h, a goes before x, h before a.
+// motion level finds x and h in a's own way, the cycle stays (x is not learnt) and h is learnt as
+// an obstacle of a; when it finds only h there, the plane's a-waits-for-x is refuted: a's
+// obstacles become h, a goes before x, h before a.
 TEST(MultiClutterKnowledgeBase, WhatIsInTheNeighboursOwnWayRefutesACycle) {
   const MultiClutterInstance instance(besideTheTarget());
   ASSERT_TRUE(contains(*instance.blockingClosure(0, kA), kX));
+  ASSERT_FALSE(contains(*instance.obstacles(0, kA), kH));
   MultiClutterKnowledgeBase kb(instance);
   EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kX, kH}}}}));
-  EXPECT_EQ(kb.learnedBlockers(), 0u);  // only noted: x has no way in here
-  EXPECT_TRUE(kb.noWayIn(0, kX));
+  EXPECT_TRUE(kb.noWayIn(0, kX));  // nothing learnt for x
+  EXPECT_FALSE(contains(*kb.instance().obstacles(0, kX), kA));
+  EXPECT_TRUE(contains(*kb.instance().obstacles(0, kA), kH));
+  EXPECT_TRUE(contains(*kb.instance().blockingClosure(0, kA), kX));
+  EXPECT_EQ(kb.learnedBlockers(), 1u);
+  const std::size_t a_waits_for = kb.instance().obstacles(0, kA)->size();
   EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kH}}}}));
   EXPECT_EQ(*kb.instance().obstacles(0, kA), std::vector<ObjectId>{kH});
   EXPECT_TRUE(contains(*kb.instance().obstacles(0, kX), kA));
-  EXPECT_EQ(kb.droppedBlockers(), instance.obstacles(0, kA)->size());
-  EXPECT_EQ(kb.learnedBlockers(), 2u);  // h of a, a of x
+  EXPECT_EQ(kb.droppedBlockers(), a_waits_for);
+  EXPECT_EQ(kb.learnedBlockers(), 3u);  // then h of a again, and a of x
   const std::vector<ObjectId> order = kb.blockingSet(0, kX);
   const auto at = [&](ObjectId o) { return std::find(order.begin(), order.end(), o); };
   ASSERT_NE(at(kA), order.end());

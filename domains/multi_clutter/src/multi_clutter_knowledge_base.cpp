@@ -71,15 +71,28 @@ bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
   // way in to x either).
   const bool noted = added.empty() && no_way_in_.insert({r, x}).second;
   if (noted) ++no_motion_noted_;
-  if (added.empty()) {
-    if (freed) closures_.clear();
-    return noted || freed;
+  if (!added.empty()) {
+    revise();
+    revised_->addObstacles(r, x, added);
+    learned_blockers_ += added.size();
   }
-  revise();
-  revised_->addObstacles(r, x, added);
+  // What the motion level found in the way of a neighbour without a way in is learnt for it as
+  // for x (the movable objects, none closing a cycle), so that they go before it.
+  bool theirs = false;
+  for (const auto& [b, way] : obstruction.their_way) {
+    if (instance_->isTarget(b) || !state_.onTable(b) || !instance_->reachable(r, b)) continue;
+    for (ObjectId o : way) {
+      if (o == b || instance_->isTarget(o) || !state_.onTable(o) || !instance_->reachable(r, o) ||
+          contains(*instance_->obstacles(r, b), o) || waitsFor(o, b))
+        continue;
+      revise();
+      revised_->addObstacles(r, b, {o});
+      ++learned_blockers_;
+      theirs = true;
+    }
+  }
   closures_.clear();
-  learned_blockers_ += added.size();
-  return true;
+  return noted || freed || !added.empty() || theirs;
 }
 
 void MultiClutterKnowledgeBase::revise() {
