@@ -1,7 +1,5 @@
 #include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
 
-#include <cstdlib>
-#include <iostream>
 #include <stdexcept>
 
 #include "tamp/common/stopwatch.h"
@@ -55,30 +53,8 @@ idan::TransitionResult MultiClutterIdanInterface::execute(const idan::AugmentedG
   const Stopwatch grounding;
   const auto plan = ground(graph.graph().arc(arc));
   grounding_seconds_ += grounding.seconds();
-  static const bool dbg = std::getenv("TAMP_DEBUG_MC") != nullptr;
-  const auto& names = kb_.instance().scene().objects;
-  if (dbg) {
-    std::cerr << "DBG r" << robot_ << " target " << names[target_].name << " arc "
-              << graph.graph().arc(arc).name << ":";
-    if (plan)
-      for (const auto& p : *plan)
-        std::cerr << " " << toString(p.kind) << "(" << names[p.object].name << ")";
-    else
-      std::cerr << " ungroundable";
-    std::cerr << "\n";
-  }
   if (!plan) return idan::TransitionResult::noMotion();
   const int candidates = planner_.simulate(*plan, kb_.state());
-  if (dbg && candidates == 0) {
-    const auto ob = planner_.lastObstruction();
-    std::cerr << "DBG   no way in; obstruction:";
-    if (ob) {
-      for (auto o : ob->in_the_way) std::cerr << " " << names[o].name;
-      std::cerr << " | graspable:";
-      for (auto o : ob->graspable) std::cerr << " " << names[o].name;
-    }
-    std::cerr << "\n";
-  }
   if (candidates == 0) {
     // P is empty. When the KB learns from what the motion level found (new obstacles, or that
     // this grasp has no way in here) the answer is NULL: the loop grows a new graph from this
