@@ -48,7 +48,7 @@ MultiClutterScene besideTheTarget() {
 }
 
 GraspObstruction graspOfX(std::vector<ObjectId> in_the_way, std::vector<ObjectId> graspable = {}) {
-  return {{Primitive::Kind::kGrasp, kX, 0}, std::move(in_the_way), std::move(graspable), {}};
+  return {{Primitive::Kind::kGrasp, kX, 0}, std::move(in_the_way), std::move(graspable), {}, {}};
 }
 
 TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
@@ -95,7 +95,7 @@ TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
   EXPECT_EQ(kb.blockingSet(0, kX), (std::vector<ObjectId>{kA, kH}));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kH);
   // An object off the table is not learnt: h has no way in here, and the next one is grounded.
-  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kH, 0}, {kC}, {}, {}}));
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kH, 0}, {kC}, {}, {}, {}}));
   EXPECT_EQ(kb.learnedBlockers(), 2u);
   EXPECT_TRUE(kb.noWayIn(0, kH));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kA);
@@ -110,14 +110,14 @@ TEST(MultiClutterKnowledgeBase, WhatIsInTheNeighboursOwnWayRefutesACycle) {
   ASSERT_TRUE(contains(*instance.blockingClosure(0, kA), kX));
   ASSERT_FALSE(contains(*instance.obstacles(0, kA), kH));
   MultiClutterKnowledgeBase kb(instance);
-  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kX, kH}}}}));
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kX, kH}}}, {}}));
   EXPECT_TRUE(kb.noWayIn(0, kX));  // nothing learnt for x
   EXPECT_FALSE(contains(*kb.instance().obstacles(0, kX), kA));
   EXPECT_TRUE(contains(*kb.instance().obstacles(0, kA), kH));
   EXPECT_TRUE(contains(*kb.instance().blockingClosure(0, kA), kX));
   EXPECT_EQ(kb.learnedBlockers(), 1u);
   const std::size_t a_waits_for = kb.instance().obstacles(0, kA)->size();
-  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kH}}}}));
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kH}}}, {}}));
   EXPECT_EQ(*kb.instance().obstacles(0, kA), std::vector<ObjectId>{kH});
   EXPECT_TRUE(contains(*kb.instance().obstacles(0, kX), kA));
   EXPECT_EQ(kb.droppedBlockers(), a_waits_for);
@@ -126,6 +126,20 @@ TEST(MultiClutterKnowledgeBase, WhatIsInTheNeighboursOwnWayRefutesACycle) {
   const auto at = [&](ObjectId o) { return std::find(order.begin(), order.end(), o); };
   ASSERT_NE(at(kA), order.end());
   EXPECT_LT(at(kH), at(kA));
+}
+
+// The motion level finds no way in to x, nothing learnable in its way, and a way in now to a,
+// which waits for x in the plane: the geometry refutes what a waits for, a's obstacles are
+// dropped and a is the object grounded next.
+TEST(MultiClutterKnowledgeBase, AnObjectWithAWayInNowWaitsForNothing) {
+  const MultiClutterInstance instance(besideTheTarget());
+  ASSERT_FALSE(instance.obstacles(0, kA)->empty());
+  MultiClutterKnowledgeBase kb(instance);
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {}, {}, {}, {kA}}));
+  EXPECT_TRUE(kb.noWayIn(0, kX));
+  EXPECT_TRUE(kb.instance().obstacles(0, kA)->empty());
+  EXPECT_EQ(kb.droppedBlockers(), instance.obstacles(0, kA)->size());
+  EXPECT_TRUE(kb.state().isFree(0, kA));
 }
 
 // robot1 at the origin looking up the y axis, robot2 too far to reach anything; the target t
@@ -162,7 +176,8 @@ class PlacesOnlyWorld final : public MultiClutterWorld {
 // robot1's hand, reaching for x, meets the target beside it, which robot1 has a way in to as
 // things stand.
 ScriptedObstruction theHandMeetsTheTarget() {
-  return ScriptedObstruction(2, {{Primitive::Kind::kGrasp, kInFront, 0}, {kTarget}, {kTarget}, {}});
+  return ScriptedObstruction(
+      2, {{Primitive::Kind::kGrasp, kInFront, 0}, {kTarget}, {kTarget}, {}, {}});
 }
 
 // A target the hand meets is never learnt as an obstacle, but when it waits for the object

@@ -223,7 +223,7 @@ TEST(MultiClutterRuns, TheOtherRobotTakesOverATaskItsRobotHasNoWayInTo) {
   const auto c = config(2, 1, 1);
   for (const std::string planner : {"idan", "gbfs-ff+alloc"}) {
     SymbolicMultiClutterWorld world(instance, clutter::FailureModel::none(), 1);
-    ScriptedObstruction motion(2, {{Primitive::Kind::kGrasp, 0, 0}, {}, {}, {}});
+    ScriptedObstruction motion(2, {{Primitive::Kind::kGrasp, 0, 0}, {}, {}, {}, {}});
     const MultiClutterRun run =
         planner == "idan" ? runMultiClutterIdan(instance, c, world, motion)
                           : runMultiClutterPddl(instance, c, *parseMultiClutterPddlPlanner(planner),
@@ -262,7 +262,7 @@ TEST(MultiClutterRuns, ATaskBlockedByAnotherTargetWaitsForItsTask) {
     const ObjectId first = instance.target(allocation.steps[0].task);
     const ObjectId second = instance.target(allocation.steps[1].task);
     SymbolicMultiClutterWorld world(instance, clutter::FailureModel::none(), 1);
-    ScriptedObstruction motion(2, {{Primitive::Kind::kGrasp, first, 0}, {second}, {second}, {}},
+    ScriptedObstruction motion(2, {{Primitive::Kind::kGrasp, first, 0}, {second}, {second}, {}, {}},
                                second);
     const MultiClutterRun run =
         planner == "idan" ? runMultiClutterIdan(instance, c, world, motion)

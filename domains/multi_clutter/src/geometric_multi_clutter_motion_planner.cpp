@@ -54,13 +54,21 @@ GraspObstruction GeometricMultiClutterMotionPlanner::inTheWay(const Primitive& p
         if (objects[o].name == name) ids.push_back(o);
     return ids;
   };
-  GraspObstruction out{p, obstacles(p.object, tg::SeedStream::mix({query, 1})), {}, {}};
+  GraspObstruction out{p, obstacles(p.object, tg::SeedStream::mix({query, 1})), {}, {}, {}};
   for (ObjectId o : out.in_the_way) {
     std::mt19937_64 way_rng(tg::SeedStream::mix({query, 2, o}));
     if (wayIn(p.robot, o, way_rng))
       out.graspable.push_back(o);
     else
       out.their_way[o] = obstacles(o, tg::SeedStream::mix({query, 3, o}));
+  }
+  const MultiClutterState& state = world_.state();
+  for (ObjectId o = 0; o < objects.size(); ++o) {
+    if (o == p.object || !state.onTable(o) || !state.instance().reachable(p.robot, o) ||
+        std::find(out.in_the_way.begin(), out.in_the_way.end(), o) != out.in_the_way.end())
+      continue;
+    std::mt19937_64 way_rng(tg::SeedStream::mix({query, 4, o}));
+    if (wayIn(p.robot, o, way_rng)) out.graspable_now.push_back(o);
   }
   return out;
 }

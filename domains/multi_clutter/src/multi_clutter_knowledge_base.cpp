@@ -91,6 +91,17 @@ bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
       theirs = true;
     }
   }
+  // An object the robot has a way in to now, as things stand, waits for nothing: the geometry
+  // refutes the obstacles the relation has for it, so it may go first (a target: its task grasps
+  // it next).
+  for (ObjectId g : obstruction.graspable_now) {
+    if (!state_.onTable(g) || !instance_->reachable(r, g) || instance_->obstacles(r, g)->empty())
+      continue;
+    revise();
+    dropped_blockers_ += revised_->obstacles(r, g)->size();
+    revised_->clearObstacles(r, g);
+    freed = true;
+  }
   closures_.clear();
   return noted || freed || !added.empty() || theirs;
 }

@@ -10,8 +10,9 @@
 // A grasp without a way in tells what was in the way (lastObstruction): the movable objects the
 // arm, the open hand and the fingers meet at the least obstructed side grasp whose arm touches
 // neither a fixed body, nor itself, nor the other robot (geometry's identifyArmObstruction, the
-// one the clutter domain asks), and which of them have a way in now themselves. Its time counts
-// as the robot's motion planning.
+// one the clutter domain asks), which of them have a way in now themselves, what is in the way of
+// those that have none, and which other objects on the table the robot has a way in to now. Its
+// time counts as the robot's motion planning.
 
 #include <cstdint>
 #include <map>

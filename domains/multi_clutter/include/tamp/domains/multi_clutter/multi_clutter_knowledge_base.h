@@ -17,7 +17,8 @@
 // enlarged triangle of a neighbour beside a re-arranged object holds that object), so its obstacles
 // are dropped and it goes first; when it found the movable objects in the neighbour's own way and
 // the grasped one is not among them, those become the neighbour's obstacles instead; else it is
-// not learnt. A target in the way is freed by the same
+// not learnt. What is in a neighbour's own way is learnt for it as for the grasped object, and an
+// object the motion level found a way in to now waits for nothing (its obstacles are dropped). A target in the way is freed by the same
 // rule (when it waits for the object and has a way in now, its obstacles are dropped, so its task
 // grasps it next), and is never learnt as an obstacle. When nothing could be learnt, the KB
 // believes the robot has no way in to the object in this configuration (until anything moves): the

@@ -62,6 +62,9 @@ struct GraspObstruction {
   /// For each of the others (no way in now): the movable objects in its own way, found the same
   /// way; an object not listed was not asked.
   std::map<ObjectId, std::vector<ObjectId>> their_way;
+  /// The other objects on the table the same robot reaches and has a way in to now, as they
+  /// stand (the motion level's answer to what could go first); empty when it was not asked.
+  std::vector<ObjectId> graspable_now;
 };
 
 class MultiClutterMotionPlanner {
