@@ -18,13 +18,13 @@
 // are dropped and it goes first; when it found the movable objects in the neighbour's own way and
 // the grasped one is not among them, those become the neighbour's obstacles instead; else it is
 // not learnt. What is in a neighbour's own way is learnt for it as for the grasped object, and an
-// object the motion level found a way in to now waits for nothing (its obstacles are dropped). A target in the way is freed by the same
-// rule (when it waits for the object and has a way in now, its obstacles are dropped, so its task
-// grasps it next), and is never learnt as an obstacle. When nothing could be learnt, the KB
-// believes the robot has no way in to the object in this configuration (until anything moves): the
-// loops neither ground a grasp of it by that robot nor write its reach, so they try another object,
-// another order or the other robot. The KB reads the world's instance in place and copies it when
-// it first learns. Both loops read this one KB.
+// object the motion level found a way in to now waits for nothing (its obstacles are dropped). A
+// target in the way is freed by the same rule (when it waits for the object and has a way in now,
+// its obstacles are dropped, so its task grasps it next), and is never learnt as an obstacle. When
+// nothing could be learnt, the KB believes the robot has no way in to the object in this
+// configuration (until anything moves): the loops neither ground a grasp of it by that robot nor
+// write its reach, so they try another object, another order or the other robot. The KB reads the
+// world's instance in place and copies it when it first learns. Both loops read this one KB.
 //
 // Executions teach it too (execution_failures.h), for both loops alike: a primitive whose
 // execution found no motion ExecutionFailures::kTries times in a configuration is believed without
