@@ -6,9 +6,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
+#include "scripted_obstruction.h"
+#include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
+#include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
 #include "tamp/domains/multi_clutter/multi_clutter_knowledge_base.h"
+#include "tamp/domains/multi_clutter/multi_clutter_problem_writer.h"
+#include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/domains/multi_clutter/symbolic_multi_clutter_world.h"
+#include "tamp/idan/graph_spec_loader.h"
+#include "tamp/idan/tmp_idan_loop.h"
+#include "tamp/pddl/pddl_tamp_loop.h"
 
 namespace tamp::domains::multi_clutter {
 namespace {
@@ -38,7 +48,7 @@ MultiClutterScene besideTheTarget() {
 }
 
 GraspObstruction graspOfX(std::vector<ObjectId> in_the_way, std::vector<ObjectId> graspable = {}) {
-  return {{Primitive::Kind::kGrasp, kX, 0}, std::move(in_the_way), std::move(graspable)};
+  return {{Primitive::Kind::kGrasp, kX, 0}, std::move(in_the_way), std::move(graspable), {}, {}};
 }
 
 TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
@@ -85,10 +95,130 @@ TEST(MultiClutterKnowledgeBase, WhatTheHandMetBecomesObstaclesOfTheGrasp) {
   EXPECT_EQ(kb.blockingSet(0, kX), (std::vector<ObjectId>{kA, kH}));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kH);
   // An object off the table is not learnt: h has no way in here, and the next one is grounded.
-  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kH, 0}, {kC}, {}}));
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kH, 0}, {kC}, {}, {}, {}}));
   EXPECT_EQ(kb.learnedBlockers(), 2u);
   EXPECT_TRUE(kb.noWayIn(0, kH));
   EXPECT_EQ(kb.ground("blocking_object_closest_to_robot", 0, kX), kA);
+}
+
+// a waits for x in the plane; the hand reaching for x meets a, which has no way in now. When the
+// motion level finds x and h in a's own way, the cycle stays (x is not learnt) and h is learnt as
+// an obstacle of a; when it finds only h there, the plane's a-waits-for-x is refuted: a's
+// obstacles become h, a goes before x, h before a.
+TEST(MultiClutterKnowledgeBase, WhatIsInTheNeighboursOwnWayRefutesACycle) {
+  const MultiClutterInstance instance(besideTheTarget());
+  ASSERT_TRUE(contains(*instance.blockingClosure(0, kA), kX));
+  ASSERT_FALSE(contains(*instance.obstacles(0, kA), kH));
+  MultiClutterKnowledgeBase kb(instance);
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kX, kH}}}, {}}));
+  EXPECT_TRUE(kb.noWayIn(0, kX));  // nothing learnt for x
+  EXPECT_FALSE(contains(*kb.instance().obstacles(0, kX), kA));
+  EXPECT_TRUE(contains(*kb.instance().obstacles(0, kA), kH));
+  EXPECT_TRUE(contains(*kb.instance().blockingClosure(0, kA), kX));
+  EXPECT_EQ(kb.learnedBlockers(), 1u);
+  const std::size_t a_waits_for = kb.instance().obstacles(0, kA)->size();
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {kA}, {}, {{kA, {kH}}}, {}}));
+  EXPECT_EQ(*kb.instance().obstacles(0, kA), std::vector<ObjectId>{kH});
+  EXPECT_TRUE(contains(*kb.instance().obstacles(0, kX), kA));
+  EXPECT_EQ(kb.droppedBlockers(), a_waits_for);
+  EXPECT_EQ(kb.learnedBlockers(), 3u);  // then h of a again, and a of x
+  const std::vector<ObjectId> order = kb.blockingSet(0, kX);
+  const auto at = [&](ObjectId o) { return std::find(order.begin(), order.end(), o); };
+  ASSERT_NE(at(kA), order.end());
+  EXPECT_LT(at(kH), at(kA));
+}
+
+// The motion level finds no way in to x, nothing learnable in its way, and a way in now to a,
+// which waits for x in the plane: the geometry refutes what a waits for, a's obstacles are
+// dropped and a is the object grounded next.
+TEST(MultiClutterKnowledgeBase, AnObjectWithAWayInNowWaitsForNothing) {
+  const MultiClutterInstance instance(besideTheTarget());
+  ASSERT_FALSE(instance.obstacles(0, kA)->empty());
+  MultiClutterKnowledgeBase kb(instance);
+  EXPECT_TRUE(kb.learn({{Primitive::Kind::kGrasp, kX, 0}, {}, {}, {}, {kA}}));
+  EXPECT_TRUE(kb.noWayIn(0, kX));
+  EXPECT_TRUE(kb.instance().obstacles(0, kA)->empty());
+  EXPECT_EQ(kb.droppedBlockers(), instance.obstacles(0, kA)->size());
+  EXPECT_TRUE(kb.state().isFree(0, kA));
+}
+
+// robot1 at the origin looking up the y axis, robot2 too far to reach anything; the target t
+// 50 cm ahead and x straight in front of it, its only obstacle in the plane.
+enum : ObjectId { kTarget, kInFront };
+
+MultiClutterScene xInFrontOfTheTarget() {
+  MultiClutterScene s;
+  s.table_side = 1.0;
+  s.robots = {{"robot1", {0, 0}}, {"robot2", {0, 50}}};
+  s.objects = {{"o1", {0, 0.5}, 0.03, true}, {"o2", {0, 0.4}, 0.03, false}};
+  s.targets = {kTarget};
+  return s;
+}
+
+// Executes as the geometric world does, reading only the hands' and the objects' places (the
+// simulator, not the plane, says whether a way is clear); every execution succeeds.
+class PlacesOnlyWorld final : public MultiClutterWorld {
+ public:
+  explicit PlacesOnlyWorld(const MultiClutterInstance& instance)
+      : MultiClutterWorld(instance.numRobots()), state_(instance) {}
+  bool execute(const Primitive& p) override {
+    if (!state_.possible(p)) throw std::logic_error("a primitive that is not possible");
+    state_.apply(p);
+    executed(p, true, false);
+    return true;
+  }
+  const MultiClutterState& state() const override { return state_; }
+
+ private:
+  MultiClutterState state_;
+};
+
+// robot1's hand, reaching for x, meets the target beside it, which robot1 has a way in to as
+// things stand.
+ScriptedObstruction theHandMeetsTheTarget() {
+  return ScriptedObstruction(
+      2, {{Primitive::Kind::kGrasp, kInFront, 0}, {kTarget}, {kTarget}, {}, {}});
+}
+
+// A target the hand meets is never learnt as an obstacle, but when it waits for the object
+// reached for and has a way in now, what it waits for is dropped: both loops grasp it next and
+// leave x where it stands.
+TEST(MultiClutterKnowledgeBase, ATargetInTheWayWithAWayInIsGraspedFirst) {
+  const MultiClutterInstance instance(xInFrontOfTheTarget());
+  ASSERT_EQ(*instance.obstacles(0, kTarget), std::vector<ObjectId>{kInFront});
+  {
+    PlacesOnlyWorld world(instance);
+    MultiClutterKnowledgeBase kb(instance);
+    ScriptedObstruction motion = theHandMeetsTheTarget();
+    MultiClutterIdanInterface tmp(world, kb, motion, 0);
+    tmp.setTarget(kTarget);
+    idan::TaskPlanner planner(idan::loadGraphSpec(defaultMultiClutterGraphSpec()), {});
+    EXPECT_EQ(idan::runTmpIdan(planner, tmp).status, idan::NetworkStatus::kSolved);
+    EXPECT_EQ(world.state().location(kTarget).kind, Location::Kind::kRetrieved);
+    EXPECT_TRUE(world.state().onTable(kInFront));
+    EXPECT_EQ(kb.droppedBlockers(), 1u);
+    EXPECT_EQ(kb.learnedBlockers(), 0u);
+    EXPECT_TRUE(kb.instance().obstacles(0, kTarget)->empty());
+  }
+  {
+    PlacesOnlyWorld world(instance);
+    MultiClutterKnowledgeBase kb(instance);
+    ScriptedObstruction motion = theHandMeetsTheTarget();
+    MultiClutterProblemWriter writer(kb);
+    std::vector<std::string> problems;
+    writer.keepProblems(&problems);
+    writer.focus(0, {kTarget});
+    MultiClutterActionBinding binding(writer, instance);
+    pddl::PddlTampConfig loop;
+    loop.solve = parseMultiClutterPddlPlanner("gbfs-ff")->pddl.solveConfig();
+    EXPECT_EQ(pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop).status,
+              pddl::PddlTampStatus::kSolved);
+    EXPECT_EQ(world.state().location(kTarget).kind, Location::Kind::kHand);
+    EXPECT_TRUE(world.state().onTable(kInFront));
+    ASSERT_EQ(problems.size(), 2u);
+    EXPECT_NE(problems.front().find("(blocks robot1 o2 o1)"), std::string::npos);
+    EXPECT_EQ(problems.back().find("(blocks robot1 o2 o1)"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -25,38 +25,92 @@ bool MultiClutterKnowledgeBase::learn(const GraspObstruction& obstruction) {
   const auto contains = [](const std::vector<ObjectId>& v, ObjectId o) {
     return std::find(v.begin(), v.end(), o) != v.end();
   };
-  const std::vector<ObjectId>& known = *instance_->obstacles(r, x);
-  std::vector<ObjectId> added, freed;  // freed: obstacles whose own obstacles the geometry refutes
+  const auto waitsFor = [&](ObjectId o, ObjectId of) {
+    return contains(*instance_->blockingClosure(r, o), of);
+  };
+  // What the geometry says must leave before b, when that refutes the plane's b waiting for x:
+  // nothing when b has a way in now (with x in place); else the movable objects in b's own way,
+  // when x is not among them and some are (none of which waits for b or x).
+  const auto refutation = [&](ObjectId b) -> std::optional<std::vector<ObjectId>> {
+    if (contains(obstruction.graspable, b)) return std::vector<ObjectId>{};
+    const auto way = obstruction.their_way.find(b);
+    if (way == obstruction.their_way.end() || contains(way->second, x)) return std::nullopt;
+    std::vector<ObjectId> first;
+    for (ObjectId o : way->second)
+      if (o != b && !instance_->isTarget(o) && state_.onTable(o) && instance_->reachable(r, o) &&
+          !waitsFor(o, b) && !waitsFor(o, x))
+        first.push_back(o);
+    if (first.empty()) return std::nullopt;
+    return first;
+  };
+  const std::vector<ObjectId> known = *instance_->obstacles(r, x);
+  std::vector<ObjectId> added;
+  bool freed = false;
   for (ObjectId b : obstruction.in_the_way) {
-    if (b == x || instance_->isTarget(b) || !state_.onTable(b) || !instance_->reachable(r, b) ||
-        contains(known, b))
-      continue;
-    // b -> x would close a cycle when x must leave before b. When b has a way in now (with x in
-    // place), the geometry contradicts what b waits for: b's obstacles are dropped, b goes first.
-    if (contains(*instance_->blockingClosure(r, b), x)) {
-      if (!contains(obstruction.graspable, b)) continue;
-      freed.push_back(b);
+    if (b == x || !state_.onTable(b) || !instance_->reachable(r, b) || contains(known, b)) continue;
+    // b -> x would close a cycle when x must leave before b. When the geometry refutes what b
+    // waits for, b's obstacles become what the geometry found in its way, and b goes first.
+    // A target is never re-arranged (its task retrieves it), so never an obstacle; but a target
+    // waiting for x is freed the same way: its task grasps it next.
+    std::optional<std::vector<ObjectId>> refuted;
+    if (waitsFor(b, x)) {
+      refuted = refutation(b);
+      if (!refuted && !instance_->isTarget(b)) continue;
     }
-    added.push_back(b);
+    if (refuted) {
+      revise();
+      dropped_blockers_ += revised_->obstacles(r, b)->size();
+      revised_->clearObstacles(r, b);
+      revised_->addObstacles(r, b, *refuted);
+      learned_blockers_ += refuted->size();
+      freed = true;
+    }
+    if (!instance_->isTarget(b)) added.push_back(b);
   }
-  if (added.empty()) {
-    if (!no_way_in_.insert({r, x}).second) return false;
-    ++no_motion_noted_;
-    return true;
+  // Nothing movable to learn: the grasp has no way in here (a freed target aside, which is no
+  // way in to x either).
+  const bool noted = added.empty() && no_way_in_.insert({r, x}).second;
+  if (noted) ++no_motion_noted_;
+  if (!added.empty()) {
+    revise();
+    revised_->addObstacles(r, x, added);
+    learned_blockers_ += added.size();
   }
-  if (!revised_) {
-    revised_ = std::make_unique<MultiClutterInstance>(*instance_);
-    instance_ = revised_.get();
-    state_ = state_.over(*instance_);
+  // What the motion level found in the way of a neighbour without a way in is learnt for it as
+  // for x (the movable objects, none closing a cycle), so that they go before it.
+  bool theirs = false;
+  for (const auto& [b, way] : obstruction.their_way) {
+    if (instance_->isTarget(b) || !state_.onTable(b) || !instance_->reachable(r, b)) continue;
+    for (ObjectId o : way) {
+      if (o == b || instance_->isTarget(o) || !state_.onTable(o) || !instance_->reachable(r, o) ||
+          contains(*instance_->obstacles(r, b), o) || waitsFor(o, b))
+        continue;
+      revise();
+      revised_->addObstacles(r, b, {o});
+      ++learned_blockers_;
+      theirs = true;
+    }
   }
-  for (ObjectId b : freed) {
-    dropped_blockers_ += revised_->obstacles(r, b)->size();
-    revised_->clearObstacles(r, b);
+  // An object the robot has a way in to now, as things stand, waits for nothing: the geometry
+  // refutes the obstacles the relation has for it, so it may go first (a target: its task grasps
+  // it next).
+  for (ObjectId g : obstruction.graspable_now) {
+    if (!state_.onTable(g) || !instance_->reachable(r, g) || instance_->obstacles(r, g)->empty())
+      continue;
+    revise();
+    dropped_blockers_ += revised_->obstacles(r, g)->size();
+    revised_->clearObstacles(r, g);
+    freed = true;
   }
-  revised_->addObstacles(r, x, added);
   closures_.clear();
-  learned_blockers_ += added.size();
-  return true;
+  return noted || freed || !added.empty() || theirs;
+}
+
+void MultiClutterKnowledgeBase::revise() {
+  if (revised_) return;
+  revised_ = std::make_unique<MultiClutterInstance>(*instance_);
+  instance_ = revised_.get();
+  state_ = state_.over(*instance_);
 }
 
 bool MultiClutterKnowledgeBase::executionFailed(const Primitive& p) {

@@ -15,11 +15,16 @@
 // (transitively) for the grasped one would close a cycle (neither would ever be free): when the
 // motion level found it graspable now, the geometry contradicts what it waits for (the plane's
 // enlarged triangle of a neighbour beside a re-arranged object holds that object), so its obstacles
-// are dropped and it goes first; else it is not learnt. When nothing could be learnt, the KB
-// believes the robot has no way in to the object in this configuration (until anything moves): the
-// loops neither ground a grasp of it by that robot nor write its reach, so they try another object,
-// another order or the other robot. The KB reads the world's instance in place and copies it when
-// it first learns. Both loops read this one KB.
+// are dropped and it goes first; when it found the movable objects in the neighbour's own way and
+// the grasped one is not among them, those become the neighbour's obstacles instead; else it is
+// not learnt. What is in a neighbour's own way is learnt for it as for the grasped object, and an
+// object the motion level found a way in to now waits for nothing (its obstacles are dropped). A
+// target in the way is freed by the same rule (when it waits for the object and has a way in now,
+// its obstacles are dropped, so its task grasps it next), and is never learnt as an obstacle. When
+// nothing could be learnt, the KB believes the robot has no way in to the object in this
+// configuration (until anything moves): the loops neither ground a grasp of it by that robot nor
+// write its reach, so they try another object, another order or the other robot. The KB reads the
+// world's instance in place and copies it when it first learns. Both loops read this one KB.
 //
 // Executions teach it too (execution_failures.h), for both loops alike: a primitive whose
 // execution found no motion ExecutionFailures::kTries times in a configuration is believed without
@@ -90,6 +95,8 @@ class MultiClutterKnowledgeBase {
 
  private:
   const std::vector<ObjectId>& closure(RobotId robot, ObjectId target) const;
+  /// From now on instance_ is the KB's own copy of the relation.
+  void revise();
 
   const MultiClutterInstance* instance_;
   std::unique_ptr<MultiClutterInstance> revised_;  // instance_ once the KB learnt something

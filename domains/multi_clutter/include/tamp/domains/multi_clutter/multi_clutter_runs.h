@@ -25,6 +25,7 @@
 #include "tamp/domains/clutter/clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_instance.h"
 #include "tamp/domains/multi_clutter/multi_clutter_state.h"
+#include "tamp/domains/multi_clutter/multi_clutter_world.h"
 #include "tamp/domains/run_observer.h"
 #include "tamp/domains/run_record.h"
 #include "tamp/domains/world_kind.h"
@@ -94,6 +95,9 @@ struct MultiClutterRun {
   std::vector<RobotFigures> robots;
   /// Tasks another robot took over when the allotted one found no feasible transition.
   std::size_t tasks_taken_over = 0;
+  /// Times a task no robot found a feasible transition for waited behind the other tasks, to be
+  /// tried again after them.
+  std::size_t tasks_waited = 0;
   /// Primitives believed without motion after ExecutionFailures::kTries executions found none
   /// (MultiClutterKnowledgeBase::executionFailed).
   std::size_t learned_from_executions = 0;
@@ -111,6 +115,15 @@ MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
 MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
                                     const MultiClutterRunConfig& config,
                                     const MultiClutterPddlPlanner& planner);
+/// The same runs on a world and motion level of the caller's (one the configuration's world kind
+/// does not build, such as a test's scripted one); `config.world` only names it in the record.
+MultiClutterRun runMultiClutterIdan(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config, MultiClutterWorld& world,
+                                    MultiClutterMotionPlanner& motion);
+MultiClutterRun runMultiClutterPddl(const MultiClutterInstance& instance,
+                                    const MultiClutterRunConfig& config,
+                                    const MultiClutterPddlPlanner& planner,
+                                    MultiClutterWorld& world, MultiClutterMotionPlanner& motion);
 
 /// The run's RunRecord with multi_clutter's columns in its domain_fields: `targets`,
 /// `allocation`, `robots` and, geometric world, `geometric_checks` (docs/run_records.md), written
