@@ -37,7 +37,7 @@ tamp_add_test(test_hanoi
     test_hanoi_runs.cpp
   LIBS tamp::domains tamp::pddl_writers)
 
-tamp_add_test(test_hanoi_geometric SOURCES test_hanoi_geometric.cpp test_hanoi_prediction_geometric.cpp
+tamp_add_test(test_hanoi_geometric SOURCES test_hanoi_geometric.cpp test_hanoi_offered_motions.cpp test_hanoi_prediction_geometric.cpp
               LIBS tamp::domains tamp::geometry LABELS geometric)
 
 tamp_add_test(test_run_trace SOURCES test_run_trace.cpp LIBS tamp::domains)

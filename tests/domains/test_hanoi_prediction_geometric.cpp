@@ -47,7 +47,7 @@ void compare(const HanoiGeometry& facts, GeometricHanoiMotionPlanner& planner,
 // in the held states between them.
 Agreement compareAlongTheClassicSolution(int n) {
   const HanoiGeometry& facts = derivedHanoiGeometry("standard", n);
-  const GeometricHanoiWorld world(HanoiScene::standard(), HanoiState(n, 0), 1);
+  GeometricHanoiWorld world(HanoiScene::standard(), HanoiState(n, 0), 1);
   GeometricHanoiMotionPlanner planner(world);
   Agreement a;
   HanoiState s(n, 0);

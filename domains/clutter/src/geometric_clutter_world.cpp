@@ -59,35 +59,23 @@ bool GeometricClutterWorld::pick(Arm arm, ObjectId o, bool fail) {
 }
 
 void GeometricClutterWorld::offerPicks(const Primitive& p, std::vector<tg::PickMotion> motions) {
-  offered_ = Offered<tg::PickMotion>{p, std::move(motions), executions_};
+  offered_picks_.offer({p.object, p.arm}, std::move(motions), executions_);
 }
 
 void GeometricClutterWorld::offerPushes(const Primitive& p, std::vector<tg::PlannedPush> pushes) {
-  offered_pushes_ = Offered<tg::PlannedPush>{p, std::move(pushes), executions_};
+  offered_pushes_.offer({p.object, p.arm}, std::move(pushes), executions_);
 }
 
 std::optional<tg::PlannedPush> GeometricClutterWorld::nextOfferedPush(const Primitive& p) {
-  if (!offered_pushes_ || offered_pushes_->configuration != executions_ ||
-      offered_pushes_->primitive.object != p.object || offered_pushes_->primitive.arm != p.arm ||
-      offered_pushes_->motions.empty() ||
-      !tg::startsAt(*sim_, toString(p.arm), offered_pushes_->motions.front())) {
-    offered_pushes_.reset();
-    return std::nullopt;
-  }
-  tg::PlannedPush next = std::move(offered_pushes_->motions.front());
-  offered_pushes_->motions.erase(offered_pushes_->motions.begin());
-  return next;
+  return offered_pushes_.take({p.object, p.arm}, executions_, [&](const tg::PlannedPush& push) {
+    return tg::startsAt(*sim_, toString(p.arm), push);
+  });
 }
 
 std::optional<bool> GeometricClutterWorld::pickAsPlanned(const Primitive& p, bool fail) {
-  if (!offered_ || offered_->configuration != executions_ ||
-      offered_->primitive.object != p.object || offered_->primitive.arm != p.arm ||
-      offered_->motions.empty()) {
-    offered_.reset();
-    return std::nullopt;
-  }
-  const tg::PickMotion m = offered_->motions.front();
-  offered_->motions.erase(offered_->motions.begin());
+  const std::optional<tg::PickMotion> offered = offered_picks_.take({p.object, p.arm}, executions_);
+  if (!offered) return std::nullopt;
+  const tg::PickMotion& m = *offered;
   const std::string agent = toString(p.arm);
   tg::PickOptions options;
   options.motion = motion(false);
@@ -102,7 +90,7 @@ std::optional<bool> GeometricClutterWorld::pickAsPlanned(const Primitive& p, boo
     std::vector<Eigen::VectorXd> back(m.path.rbegin(), m.path.rend());
     sim_->executePath(back);
   } else {
-    offered_.reset();
+    offered_picks_.drop();
   }
   return ok;
 }
@@ -160,7 +148,7 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
       const std::optional<bool> planned = pickAsPlanned(p, fail);
       ok = planned ? *planned : pick(p.arm, p.object, fail);
       // After a failed planned pick the arm backed off to where the plans start.
-      if (planned && !*planned && offered_) offered_->configuration = configuration + 1;
+      if (planned && !*planned) offered_picks_.carryTo(configuration + 1);
       break;
     }
     case PrimitiveKind::kPush: {
@@ -168,12 +156,10 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
       ok = push(p, fail);
       // A push whose fingertips slipped past the object moved nothing: the next offered plan
       // still applies once the retreat is back where it starts (nextOfferedPush checks).
-      if (offered_pushes_) {
-        if (!ok && fail)
-          offered_pushes_->configuration = configuration + 1;
-        else
-          offered_pushes_.reset();
-      }
+      if (!ok && fail)
+        offered_pushes_.carryTo(configuration + 1);
+      else
+        offered_pushes_.drop();
       break;
     }
     case PrimitiveKind::kPlaceInStorage:

@@ -131,6 +131,15 @@ std::vector<Eigen::Isometry3d> GeometricHanoiWorld::placePoses(
   return poses;
 }
 
+std::vector<Eigen::Isometry3d> GeometricHanoiWorld::placePoses(
+    const Primitive& p, int level, const tg::PlanningContext& ctx) const {
+  const std::string disk = *ctx.heldBy(armAgent(p.arm));
+  const tg::Agent& agent = ctx.agent(armAgent(p.arm));
+  const Eigen::Isometry3d disk_pose = ctx.scene.findBody(disk)->pose;
+  return placePoses(p.arm, p.rod, level,
+                    disk_pose.inverse() * ctx.toolPose(agent, ctx.state).translation());
+}
+
 Eigen::Vector3d GeometricHanoiWorld::handOverPoint() const {
   // Between the arms, nearer the robot than the middle rod, above every rod's top.
   return {0.55, 0.0, scene_.table_height + scene_.rod_height + 0.12};
@@ -188,17 +197,23 @@ HanoiState GeometricHanoiWorld::readState() const {
 tg::ActionStatus GeometricHanoiWorld::pick(const Primitive& p, std::mt19937_64& rng) {
   const int disk = *state_.top(p.rod);
   const int level = state_.height(p.rod) - 1;
-  const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
-  const tg::Agent& agent = ctx.agent(armAgent(p.arm));
-  // The open fingers around the rim touch neither the disk nor the larger one below it.
-  auto checker = ctx.checker();
-  const Eigen::Vector3d centre = scene_.diskCentre(p.rod, level);
   tg::PickOptions options = pickOptions(level);
-  options.grasps = rimGrasps(scene_, ctx, agent, centre,
-                             scene_.approachFrom(shoulder(p.arm), centre), disk, *checker, rng);
-  tg::ActionResult r = tg::pick(*sim_, armAgent(p.arm), diskName(disk), options, rng, [&] {
-    return tg::SeedStream::mix({seed_, ompl_seeds_++});
-  });
+  const auto next_seed = [&] { return tg::SeedStream::mix({seed_, ompl_seeds_++}); };
+  tg::ActionResult r;
+  std::vector<tg::PickMotion> offered = offered_picks_.takeAll(p, executions_);
+  if (!offered.empty()) {
+    r = tg::pickThrough(*sim_, armAgent(p.arm), diskName(disk), offered, options, rng, next_seed);
+    executed_picks_.push_back(std::move(offered));
+  } else {
+    const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
+    const tg::Agent& agent = ctx.agent(armAgent(p.arm));
+    // The open fingers around the rim touch neither the disk nor the larger one below it.
+    auto checker = ctx.checker();
+    const Eigen::Vector3d centre = scene_.diskCentre(p.rod, level);
+    options.grasps = rimGrasps(scene_, ctx, agent, centre,
+                               scene_.approachFrom(shoulder(p.arm), centre), disk, *checker, rng);
+    r = tg::pick(*sim_, armAgent(p.arm), diskName(disk), options, rng, next_seed);
+  }
   // A pick that failed after its approach left the arm at the rod: back home, where the next
   // primitive (of either arm) is planned from.
   if (r.status == tg::ActionStatus::Failed) goHome(p.arm, rng, r);
@@ -219,17 +234,19 @@ void GeometricHanoiWorld::goHome(Arm arm, std::mt19937_64& rng, tg::ActionResult
 }
 
 tg::ActionStatus GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64& rng) {
-  const int disk = *state_.held(p.arm);
   const int level = state_.height(p.rod);
-  const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
-  const tg::Agent& agent = ctx.agent(armAgent(p.arm));
-  const tg::Body& body = *ctx.scene.findBody(diskName(disk));
-  const std::vector<Eigen::Isometry3d> poses = placePoses(
-      p.arm, p.rod, level, body.pose.inverse() * ctx.toolPose(agent, ctx.state).translation());
   const tg::PlaceOptions options = placeOptions(level);
-  tg::ActionResult r = tg::placeAt(*sim_, armAgent(p.arm), poses, options, rng, [&] {
-    return tg::SeedStream::mix({seed_, ompl_seeds_++});
-  });
+  const auto next_seed = [&] { return tg::SeedStream::mix({seed_, ompl_seeds_++}); };
+  tg::ActionResult r;
+  std::vector<tg::DescentGoal> offered = offered_places_.takeAll(p, executions_);
+  if (!offered.empty()) {
+    executed_places_.push_back(offered);
+    r = tg::placeThrough(*sim_, armAgent(p.arm), std::move(offered), options, next_seed);
+  } else {
+    r = tg::placeAt(*sim_, armAgent(p.arm),
+                    placePoses(p, level, tg::PlanningContext::observe(*sim_)), options, rng,
+                    next_seed);
+  }
   if (r.ok()) goHome(p.arm, rng, r);
   figures(p.arm).count(r);
   return r.status;

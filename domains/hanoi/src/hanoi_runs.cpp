@@ -63,8 +63,8 @@ std::unique_ptr<HanoiWorld> makeWorld(const HanoiRunConfig& c, const HanoiGeomet
 }
 
 std::unique_ptr<HanoiMotionPlanner> makeMotionPlanner(const HanoiGeometry& geometry,
-                                                      const HanoiWorld& world) {
-  if (const auto* g = dynamic_cast<const GeometricHanoiWorld*>(&world))
+                                                      HanoiWorld& world) {
+  if (auto* g = dynamic_cast<GeometricHanoiWorld*>(&world))
     return std::make_unique<GeometricHanoiMotionPlanner>(*g);
   return std::make_unique<SymbolicHanoiMotionPlanner>(geometry);
 }

@@ -92,6 +92,41 @@ std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& 
   return PickMotion{grasp, {*pre}, at, 0.0, std::move(lift)};
 }
 
+namespace {
+
+// The free motion to the pre-grasp of `goal` (OMPL, options.motion.attempts), the gripper opened
+// around the object first, then the rest of the pick (executePick); nothing when no path was
+// found (the arm has not moved).
+std::optional<ActionResult> pickThroughGoal(Simulator& sim, const std::string& agent_name,
+                                            const std::string& object, MotionPlanner& planner,
+                                            const PickMotion& goal, const PickOptions& options,
+                                            std::mt19937_64& rng,
+                                            const std::function<std::uint64_t()>& next_seed,
+                                            const std::function<bool()>& fails,
+                                            ActionResult& result) {
+  const RobotModel& robot = *sim.robot();
+  const Agent& agent = robot.agent(agent_name);
+  Eigen::VectorXd start = sim.robotState();
+  robot.setGripperOpening(agent, goal.grasp.opening + 0.01, start);
+  sim.executePath({start});  // open the gripper where the arm is
+  PlanRequest req;
+  req.agent = agent_name;
+  req.start = sim.robotState();
+  req.goal_joints = jointsOf(agent, goal.path.back());
+  req.time_limit = options.motion.time_limit;
+  req.deadline = options.motion.deadline;
+  AttemptOptions attempts;
+  attempts.attempts = options.motion.attempts;
+  attempts.after = [&](const PlanResult& r) { result.count(r); };
+  const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
+  if (!planned.ok()) return std::nullopt;
+  return executePick(sim, agent_name, object,
+                     {goal.grasp, planned.result.path, goal.at, 0.0, goal.lift}, options, rng,
+                     fails);
+}
+
+}  // namespace
+
 ActionResult pick(Simulator& sim, const std::string& agent_name, const std::string& object,
                   const PickOptions& options, std::mt19937_64& rng,
                   const std::function<std::uint64_t()>& next_seed,
@@ -124,26 +159,34 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
   for (const Grasp& g : grasps) {
     const std::optional<PickMotion> goal = pickGoal(ctx, agent, g, options, *full_checker, rng);
     if (!goal) continue;
-    Eigen::VectorXd start = sim.robotState();
-    robot.setGripperOpening(agent, g.opening + 0.01, start);
-    sim.executePath({start});  // open the gripper where the arm is
-    PlanRequest req;
-    req.agent = agent_name;
-    req.start = sim.robotState();
-    req.goal_joints = jointsOf(agent, goal->path.back());
-    req.time_limit = options.motion.time_limit;
-    req.deadline = options.motion.deadline;
-    AttemptOptions attempts;
-    attempts.attempts = options.motion.attempts;
-    attempts.after = [&](const PlanResult& r) { result.count(r); };
-    const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
-    if (!planned.ok()) continue;
-    const ActionResult done =
-        executePick(sim, agent_name, object, {g, planned.result.path, goal->at, 0.0, goal->lift},
-                    options, rng, fails);
-    result.status = done.status;
+    if (const auto done = pickThroughGoal(sim, agent_name, object, planner, *goal, options, rng,
+                                          next_seed, fails, result)) {
+      result.status = done->status;
+      return result;
+    }
+  }
+  return result;
+}
+
+ActionResult pickThrough(Simulator& sim, const std::string& agent_name, const std::string& object,
+                         const std::vector<PickMotion>& goals, const PickOptions& options,
+                         std::mt19937_64& rng, const std::function<std::uint64_t()>& next_seed,
+                         const std::function<bool()>& fails) {
+  ActionResult result;
+  const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  if (!ctx.scene.findBody(object) || sim.held(agent_name)) {
+    result.status = ActionStatus::NoGrasp;
     return result;
   }
+  auto checker = ctx.checker();
+  MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.motion.planner);
+  result.status = goals.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
+  for (const PickMotion& goal : goals)
+    if (const auto done = pickThroughGoal(sim, agent_name, object, planner, goal, options, rng,
+                                          next_seed, fails, result)) {
+      result.status = done->status;
+      return result;
+    }
   return result;
 }
 

@@ -82,31 +82,20 @@ std::vector<DescentGoal> descentGoals(const PlanningContext& context, const Agen
 
 namespace {
 
-// The common end of both places: OMPL to one of req's tool goals (raised by options.descent),
-// the descent, the fingers opened with the object still attached (header), the release.
+// The common end of every place: OMPL to one of req's goals, the descent of the goal reached
+// (descents[i] for goal state i; none without), the fingers opened with the object still
+// attached (header), the release.
 ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
                             const std::string& agent_name, CollisionChecker& checker,
-                            PlanRequest req, const PlaceOptions& options, std::mt19937_64& rng,
+                            const PlanRequest& req,
+                            const std::vector<std::vector<Eigen::VectorXd>>& descents,
+                            const PlaceOptions& options,
                             const std::function<std::uint64_t()>& next_seed, bool fail) {
   ActionResult result;
   const Agent& agent = ctx.agent(agent_name);
-  if (req.goal_poses.empty()) {
+  if (req.goal_poses.empty() && req.goal_states.empty()) {
     result.status = ActionStatus::NoPlacePose;
     return result;
-  }
-  // With a descent: goal configurations above release configurations (IK in a few branches)
-  // from which the tool rises straight, and each goal's way down (the rise reversed).
-  std::vector<std::vector<Eigen::VectorXd>> descents;
-  if (options.descent > 0.0) {
-    for (DescentGoal& goal : descentGoals(ctx, agent, req.goal_poses, options, checker, rng)) {
-      req.goal_states.push_back(std::move(goal.top));
-      descents.push_back(std::move(goal.down));
-    }
-    req.goal_poses.clear();
-    if (req.goal_states.empty()) {
-      result.status = ActionStatus::NoPlacePose;
-      return result;
-    }
   }
   MotionPlanner planner(ctx.robot, ctx.robot_base, checker, options.motion.planner);
   AttemptOptions attempts;
@@ -134,6 +123,30 @@ ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
   sim.release(agent_name);
   result.status = ActionStatus::Done;
   return result;
+}
+
+// The request's goals with a descent (options.descent > 0): `goals`' tops, their ways down in
+// `descents`; the request's pose goals cleared.
+void descendTo(std::vector<DescentGoal> goals, PlanRequest& req,
+               std::vector<std::vector<Eigen::VectorXd>>& descents) {
+  for (DescentGoal& goal : goals) {
+    req.goal_states.push_back(std::move(goal.top));
+    descents.push_back(std::move(goal.down));
+  }
+  req.goal_poses.clear();
+}
+
+// place and placeAt: with a descent, goal configurations above release configurations (IK in a
+// few branches) from which the tool rises straight, and each goal's way down.
+ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
+                            const std::string& agent_name, CollisionChecker& checker,
+                            PlanRequest req, const PlaceOptions& options, std::mt19937_64& rng,
+                            const std::function<std::uint64_t()>& next_seed, bool fail) {
+  std::vector<std::vector<Eigen::VectorXd>> descents;
+  if (options.descent > 0.0 && !req.goal_poses.empty())
+    descendTo(descentGoals(ctx, ctx.agent(agent_name), req.goal_poses, options, checker, rng), req,
+              descents);
+  return planAndRelease(sim, ctx, agent_name, checker, req, descents, options, next_seed, fail);
 }
 
 // What place and placeAt start from: the robot and the scene as observed, the held object and
@@ -225,6 +238,31 @@ ActionResult placeAt(Simulator& sim, const std::string& agent_name,
   start->req.goal_poses = releasePoses(start->ctx, *start->agent, start->object_to_tool,
                                        object_poses, options, *start->checker, rng);
   return planAndRelease(sim, start->ctx, agent_name, *start->checker, start->req, options, rng,
+                        next_seed, fail);
+}
+
+std::vector<DescentGoal> placeAtGoals(const PlanningContext& context, const std::string& agent_name,
+                                      const std::vector<Eigen::Isometry3d>& object_poses,
+                                      const PlaceOptions& options, std::mt19937_64& rng) {
+  const std::optional<std::string> held = context.heldBy(agent_name);
+  if (!held) return {};
+  const Agent& agent = context.agent(agent_name);
+  const Eigen::Isometry3d object_to_tool =
+      context.scene.findBody(*held)->pose.inverse() * context.toolPose(agent, context.state);
+  const std::unique_ptr<CollisionChecker> checker = context.checker(options.motion.world());
+  const std::vector<Eigen::Isometry3d> releases =
+      releasePoses(context, agent, object_to_tool, object_poses, options, *checker, rng);
+  return descentGoals(context, agent, releases, options, *checker, rng);
+}
+
+ActionResult placeThrough(Simulator& sim, const std::string& agent_name,
+                          std::vector<DescentGoal> goals, const PlaceOptions& options,
+                          const std::function<std::uint64_t()>& next_seed, bool fail) {
+  std::optional<PlaceStart> start = placeStart(sim, agent_name, options);
+  if (!start) return notHolding();
+  std::vector<std::vector<Eigen::VectorXd>> descents;
+  descendTo(std::move(goals), start->req, descents);
+  return planAndRelease(sim, start->ctx, agent_name, *start->checker, start->req, descents, options,
                         next_seed, fail);
 }
 

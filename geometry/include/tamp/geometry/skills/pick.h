@@ -70,6 +70,14 @@ ActionResult pick(Simulator& sim, const std::string& agent, const std::string& o
                   const std::function<std::uint64_t()>& next_seed,
                   const std::function<bool()>& fails = {});
 
+/// Picks `object` with `agent` through the first of `goals` (pickGoal's, found before, best
+/// first) whose pre-grasp OMPL reaches (options.motion.attempts each, seeded by `next_seed`):
+/// their grasps, pre-grasps and lifts, no new IK. `fails` as pick()'s.
+ActionResult pickThrough(Simulator& sim, const std::string& agent, const std::string& object,
+                         const std::vector<PickMotion>& goals, const PickOptions& options,
+                         std::mt19937_64& rng, const std::function<std::uint64_t()>& next_seed,
+                         const std::function<bool()>& fails = {});
+
 /// A pre-grasp configuration (all variables) for `grasp` in its IK branch: valid in `checker`,
 /// and the approach from it to `at` (the grasp configuration), one joint-space segment that is
 /// not collision checked, moves the tool straight in. From another branch (an IK restart after

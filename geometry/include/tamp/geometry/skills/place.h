@@ -86,6 +86,21 @@ std::vector<DescentGoal> descentGoals(const PlanningContext& context, const Agen
                                       const PlaceOptions& options, CollisionChecker& checker,
                                       std::mt19937_64& rng);
 
+/// The goals of placeAt from `context` (what placeAt computes before its free motion: the release
+/// poses of `object_poses` for the object `agent` holds, as the context has it, and their
+/// descents; options.descent > 0): what an in-the-loop simulation finds and the place then
+/// carries out (placeThrough). Empty when the agent holds nothing or no goal is found.
+std::vector<DescentGoal> placeAtGoals(const PlanningContext& context, const std::string& agent,
+                                      const std::vector<Eigen::Isometry3d>& object_poses,
+                                      const PlaceOptions& options, std::mt19937_64& rng);
+
+/// Places what `agent` holds through `goals` (placeAtGoals' or descentGoals', found before): OMPL
+/// to one of their tops, its descent, the release; no new IK. Status NoPlacePose when `goals`
+/// is empty; `fail` as place()'s.
+ActionResult placeThrough(Simulator& sim, const std::string& agent, std::vector<DescentGoal> goals,
+                          const PlaceOptions& options,
+                          const std::function<std::uint64_t()>& next_seed, bool fail = false);
+
 /// `context` with every movable body but the held ones grown by `padding` on every side: a
 /// checker of it keeps the robot and what it holds `padding` away from the neighbours.
 PlanningContext neighbourClearance(PlanningContext context, double padding);

@@ -54,6 +54,7 @@
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/simulation/scene_perception.h"
 #include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/offered_motions.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/push_by_sweep.h"
@@ -131,8 +132,7 @@ class GeometricClutterWorld final : public ClutterWorld {
   void offerPicks(const Primitive& p, std::vector<geometry::PickMotion> motions);
   /// The offered plans not yet executed, cheapest first (empty when none apply any more).
   std::vector<geometry::PickMotion> offeredPicks() const {
-    return offered_ && offered_->configuration == executions_ ? offered_->motions
-                                                              : std::vector<geometry::PickMotion>{};
+    return offered_picks_.pending(executions_);
   }
   /// The pick motions the grasp executions carried out from offered plans, in order (what
   /// tests compare with the plans offered).
@@ -143,9 +143,7 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// the arm is back where they start.
   void offerPushes(const Primitive& p, std::vector<geometry::PlannedPush> pushes);
   std::vector<geometry::PlannedPush> offeredPushes() const {
-    return offered_pushes_ && offered_pushes_->configuration == executions_
-               ? offered_pushes_->motions
-               : std::vector<geometry::PlannedPush>{};
+    return offered_pushes_.pending(executions_);
   }
   const std::vector<geometry::PlannedPush>& executedPushes() const { return executed_pushes_; }
 
@@ -217,15 +215,11 @@ class GeometricClutterWorld final : public ClutterWorld {
   std::uint64_t exec_key_ = 0;
   std::map<std::pair<PrimitiveKind, ObjectId>, std::uint64_t> executions_of_;
   geometry::SeedStream seeds_;  ///< keyed seeds of the run (at: per object, per salt)
-  template <class Motion>
-  struct Offered {
-    Primitive primitive{PrimitiveKind::kGrasp, 0, Arm::kLeft};
-    std::vector<Motion> motions;    ///< cheapest first; used ones erased
-    std::size_t configuration = 0;  ///< executions_ when offered
-  };
-  std::optional<Offered<geometry::PickMotion>> offered_;
+  /// Offers by (object, arm), in the configuration numbered by executions_.
+  using OfferKey = std::pair<ObjectId, Arm>;
+  geometry::OfferedMotions<OfferKey, geometry::PickMotion> offered_picks_;
   std::vector<geometry::PickMotion> executed_picks_;
-  std::optional<Offered<geometry::PlannedPush>> offered_pushes_;
+  geometry::OfferedMotions<OfferKey, geometry::PlannedPush> offered_pushes_;
   std::vector<geometry::PlannedPush> executed_pushes_;
   std::vector<std::string> misplaced_;
   std::size_t executions_ = 0;

@@ -12,25 +12,34 @@
 //   branch that rises straight over the rod's top to a valid configuration (geometry's
 //   descentGoals, the place skill's own goals);
 // - hand-over (in the air): always.
-// Each (configuration, primitive) is asked once and counted once. The free motions themselves
-// are planned (OMPL) when the world executes the primitive; a failure there is learned by the
-// knowledge base (hanoi_knowledge_base.h).
+// A plan's first primitive, asked in the configuration the world is in, is asked of the world
+// as it is (its simulator's scene, robot and hold: what the skill will see), and the motions
+// found are offered to the world (offerPicks, offerPlaces), which executes them. A place right
+// after such a pick is asked with the disk held as each of the pick's motions would hold it, the
+// robot at the lift's end; the pick motion whose place has a motion is offered first. A place
+// after a hand-over is asked as above, at any of the scene's holds.
+// Each (configuration, primitive) is asked once and counted once (the world's configuration by
+// its executions so far). The free motions themselves are planned (OMPL) when the world
+// executes the primitive; a failure there is learned by the knowledge base
+// (hanoi_knowledge_base.h).
 
 #include <array>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include "tamp/domains/hanoi/geometric_hanoi_world.h"
+#include "tamp/geometry/planning/seed_stream.h"
 
 namespace tamp::domains::hanoi {
 
 class GeometricHanoiMotionPlanner final : public HanoiMotionPlanner {
  public:
-  /// `world` must outlive the planner (its scene, robot and seeds).
-  explicit GeometricHanoiMotionPlanner(const GeometricHanoiWorld& world) : world_(world) {}
+  /// `world` must outlive the planner (its scene, robot and seeds; the motions it is offered).
+  explicit GeometricHanoiMotionPlanner(GeometricHanoiWorld& world) : world_(world) {}
   int simulate(const std::vector<Primitive>& plan, const HanoiState& state) override;
   std::size_t attempts() const override { return attempts_[0] + attempts_[1]; }
   double seconds() const override { return seconds_[0] + seconds_[1]; }
@@ -41,18 +50,39 @@ class GeometricHanoiMotionPlanner final : public HanoiMotionPlanner {
   const std::map<std::string, std::size_t>& failureCounts() const { return failures_; }
 
  private:
-  /// The pick's query (header).
+  /// What a query found: whether there is a motion, and for one asked of the world as it is, the
+  /// motions (pick: pickGoal's, `preferred` first when offered; place: the descents).
+  struct Answer {
+    bool motion = false;
+    std::vector<geometry::PickMotion> picks;
+    std::size_t preferred = 0;
+    std::vector<geometry::DescentGoal> places;
+  };
+  /// The pick's query (header) in the idealised scene of `state`.
   bool pickMotion(const HanoiState& state, const Primitive& p);
-  /// The place's query (header).
+  /// The place's query (header) in the idealised scene of `state`, at any hold.
   bool placeMotion(const HanoiState& state, const Primitive& p);
+  /// The pick's query of the world as it is: every grasp of the top disk with its pickGoal.
+  Answer livePick(const Primitive& p);
+  /// The place's query of the world as it is, the disk as the hand holds it.
+  Answer livePlace(const Primitive& p);
+  /// The place `p` onto `level` after `pick` (found live): the pick motion, by index, after which
+  /// it has a descent; nothing when none has.
+  std::optional<std::size_t> placeAfter(const Answer& pick, const Primitive& pick_primitive,
+                                        const Primitive& p, int level);
+  /// The pick's motions offered to the world, the preferred one first.
+  void offerPicks(const Primitive& p, const Answer& answer);
+  std::mt19937_64 queryRng(std::uint64_t tag) {
+    return std::mt19937_64(geometry::SeedStream::mix({world_.seed(), tag, queries_++}));
+  }
 
-  const GeometricHanoiWorld& world_;
+  GeometricHanoiWorld& world_;
   std::array<std::size_t, 2> attempts_{};
   std::array<double, 2> seconds_{};
   std::optional<HanoiObstruction> obstruction_;
   std::uint64_t queries_ = 0;
-  std::unordered_map<std::string, bool> answers_;  ///< configuration + primitive -> motion
-  std::map<std::string, std::size_t> failures_;    ///< queries without motion by kind
+  std::unordered_map<std::string, Answer> answers_;  ///< configuration + primitive -> motion
+  std::map<std::string, std::size_t> failures_;      ///< queries without motion by kind
 };
 
 }  // namespace tamp::domains::hanoi

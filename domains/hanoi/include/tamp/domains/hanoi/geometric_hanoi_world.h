@@ -12,6 +12,10 @@
 //   level (turned about its axis so that the tool comes from the arm's shoulder), OMPL to a
 //   configuration straight above it over the rod's top, straight down, release; then the
 //   retreat skill back to the start configuration.
+// A pick or place the motion planner's simulation found motions for in this configuration
+// (offerPicks, offerPlaces) executes those: their grasps, IK solutions, lift or descent, with
+// OMPL planning only the free motion to them (pickThrough, placeThrough); the skill samples its
+// own only when none was offered for this configuration.
 // - hand_over(arm): the dual-arm hand-over skill at a point in front of the robot above the rods,
 //   the giver's hand turned to its own side of the disk, the taker grasping the rim on its side;
 //   then the giver goes back to the start configuration (retreat).
@@ -41,6 +45,7 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 #include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/offered_motions.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/skill_result.h"
@@ -96,6 +101,30 @@ class GeometricHanoiWorld final : public HanoiWorld {
   /// geometry::actionStatusName), "executed_place_unexpected_configuration" (the skill
   /// succeeded, the simulator shows another configuration than the one expected).
   const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
+  /// The pick motions (pickGoal's: grasp, pre-grasp, lift; best first) the motion planner's
+  /// simulation found for pick `p` in the configuration the world is in now: the next execution
+  /// of `p` tries them, in this order, instead of sampling its own. Replaces an earlier offer.
+  void offerPicks(const Primitive& p, std::vector<geometry::PickMotion> motions) {
+    offered_picks_.offer(p, std::move(motions), executions_);
+  }
+  /// The same for place `p`: the descents (placeAtGoals') its next execution plans to.
+  void offerPlaces(const Primitive& p, std::vector<geometry::DescentGoal> goals) {
+    offered_places_.offer(p, std::move(goals), executions_);
+  }
+  std::vector<geometry::PickMotion> offeredPicks() const {
+    return offered_picks_.pending(executions_);
+  }
+  std::vector<geometry::DescentGoal> offeredPlaces() const {
+    return offered_places_.pending(executions_);
+  }
+  /// What the executions carried out from offers, in order (what tests compare with the offers):
+  /// per pick, the motions it was given; per place, the goals.
+  const std::vector<std::vector<geometry::PickMotion>>& executedPicks() const {
+    return executed_picks_;
+  }
+  const std::vector<std::vector<geometry::DescentGoal>>& executedPlaces() const {
+    return executed_places_;
+  }
   /// Where a disk is handed over: its centre, in front of the robot above the rods.
   Eigen::Vector3d handOverPoint() const;
   /// The pick skill's options for the top disk at `level` (no grasps: the caller gives them):
@@ -108,6 +137,9 @@ class GeometricHanoiWorld final : public HanoiWorld {
   /// comes from the arm's shoulder, and by a few offsets either way.
   std::vector<Eigen::Isometry3d> placePoses(Arm arm, int rod, int level,
                                             const Eigen::Vector3d& tool_in_disk) const;
+  /// Those of place `p` onto `level` for the disk as `ctx` has it in the arm's hand.
+  std::vector<Eigen::Isometry3d> placePoses(const Primitive& p, int level,
+                                            const geometry::PlanningContext& ctx) const;
 
  private:
   ArmMotionFigures& figures(Arm arm) { return figures_[static_cast<int>(arm)]; }
@@ -129,6 +161,10 @@ class GeometricHanoiWorld final : public HanoiWorld {
   std::size_t executions_ = 0;
   std::size_t failed_ = 0;
   std::map<std::string, std::size_t> failure_causes_;
+  geometry::OfferedMotions<Primitive, geometry::PickMotion> offered_picks_;
+  geometry::OfferedMotions<Primitive, geometry::DescentGoal> offered_places_;
+  std::vector<std::vector<geometry::PickMotion>> executed_picks_;
+  std::vector<std::vector<geometry::DescentGoal>> executed_places_;
 };
 
 /// Rim grasps of disk `size` centred at `centre` by `arm` approaching from `from`, one per approach
