@@ -97,6 +97,22 @@ TEST(HanoiPutBack, PddlLoopPutsTheHeldDiskBackAndGoesOn) {
   expectPutBackAndSolved(r, final_state, rec);
 }
 
+TEST(HanoiPutBack, PddlLoopLearnsAPlaceThatAlwaysFailsAndGoesAround) {
+  // The place always fails there. After the put-back the problem starts with the hands free,
+  // where (blocked ...) cannot say it (the pick deletes it): (no-place ...) does, so the plans
+  // from there go around it instead of picking the disk for that place again.
+  Recorder rec;
+  clutter::PddlPlannerConfig planner;
+  planner.search = "gbfs";
+  planner.heuristic = "ff";
+  planner.time_limit_s = 10;
+  planner.max_replans = 50;  // a cycle through the put-back ends here
+  HanoiState final_state(0, 0);
+  const RunRecord r = runHanoiPddl(rec.config(1'000), planner, &final_state);
+  expectPutBackAndSolved(r, final_state, rec);
+  EXPECT_GT(r.objects_rearranged, 7u);  // around it
+}
+
 TEST(HanoiPutBack, TheKnowledgeBaseOffersItOnlyForTheRodTheDiskCameFrom) {
   const HanoiGeometry& g = derivedHanoiGeometry("standard", 3);
   // Before the pick: disk 1 alone on rod 2.

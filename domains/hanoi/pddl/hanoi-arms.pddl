@@ -12,6 +12,12 @@
 ; is blocked in the configuration the problem starts in (for the first pick, or the place of the
 ; held disc). Any pick or place changes the configuration and deletes every (blocked ...): later
 ; blocking is discovered at execution and the TAMP loop replans (docs/hanoi.md).
+; (no-place ?a ?d ?r): ?a's place of ?d on ?r has no motion in the configuration the problem starts
+; in, with ?d in ?a's hand (held now, or picked there), as the motion level found. A rod's stack
+; is the set of its discs, so a configuration is where each disc is: it is the start one while no
+; disc is (displaced ?x), placed last on another rod than its (origin ?x ?r) (the rod it is on, or
+; was picked from, when the problem starts). place-displaced is place where a (no-place ...) does
+; not apply because the configuration is another; its effects are place's.
 ; A held disc may be placed back on the rod it came from (place onto the disc or base it was
 ; picked off, which the pick made clear): the TAMP loop's way out when a place has failed and no
 ; other place of that disc has a motion, as TMP-IDAN's put_back_on_i.
@@ -21,7 +27,9 @@
   (:constants left right - arm)
   (:predicates (free ?a - arm) (holding ?a - arm ?d - disc) (on ?d - disc ?p - place)
                (clear ?p - place) (in-rod ?p - place ?r - rod) (smaller ?p - place ?d - disc)
-               (reach ?a - arm ?r - rod) (blocked ?a - arm ?r - rod))
+               (reach ?a - arm ?r - rod) (blocked ?a - arm ?r - rod)
+               (no-place ?a - arm ?d - disc ?r - rod) (origin ?d - disc ?r - rod)
+               (displaced ?d - disc))
   (:functions (total-cost) - number)
   (:action pick
     :parameters (?a - arm ?d - disc ?p - place ?r - rod)
@@ -33,9 +41,18 @@
   (:action place
     :parameters (?a - arm ?d - disc ?p - place ?r - rod)
     :precondition (and (holding ?a ?d) (clear ?p) (in-rod ?p ?r) (smaller ?p ?d) (reach ?a ?r)
-                       (not (blocked ?a ?r)))
+                       (not (blocked ?a ?r)) (not (no-place ?a ?d ?r)))
     :effect (and (on ?d ?p) (in-rod ?d ?r) (clear ?d) (free ?a) (not (holding ?a ?d))
                  (not (clear ?p)) (forall (?x - arm ?y - rod) (not (blocked ?x ?y)))
+                 (when (origin ?d ?r) (not (displaced ?d))) (when (not (origin ?d ?r)) (displaced ?d))
+                 (increase (total-cost) 1)))
+  (:action place-displaced
+    :parameters (?a - arm ?d - disc ?p - place ?r - rod ?o - disc)
+    :precondition (and (holding ?a ?d) (clear ?p) (in-rod ?p ?r) (smaller ?p ?d) (reach ?a ?r)
+                       (not (blocked ?a ?r)) (no-place ?a ?d ?r) (displaced ?o))
+    :effect (and (on ?d ?p) (in-rod ?d ?r) (clear ?d) (free ?a) (not (holding ?a ?d))
+                 (not (clear ?p)) (forall (?x - arm ?y - rod) (not (blocked ?x ?y)))
+                 (when (origin ?d ?r) (not (displaced ?d))) (when (not (origin ?d ?r)) (displaced ?d))
                  (increase (total-cost) 1)))
   (:action hand-over
     :parameters (?from ?to - arm ?d - disc)

@@ -25,6 +25,33 @@ pddl_writers::HanoiPicture pictureOf(const HanoiKnowledgeBase& kb) {
       p.reach[static_cast<int>(arm)][r] = kb.geometry().reaches(arm, r);
       p.blocked[static_cast<int>(arm)][r] = kb.blockedNow(arm, r);
     }
+  // Places known to have no motion in this configuration, with the disk in a hand (held, or
+  // picked first): (no-place ...) says them beyond a put-back, which deletes (blocked ...).
+  auto noPlace = [&](const HanoiState& held, Arm arm, int disk) {
+    for (int r = 0; r < kRods; ++r)
+      if (kb.geometry().reaches(arm, r) &&
+          kb.knownInfeasible(held, {PrimitiveKind::kPlace, arm, r}))
+        p.no_place.push_back({static_cast<int>(arm), disk, r});
+  };
+  for (const Arm arm : {Arm::kLeft, Arm::kRight}) {
+    if (state.handsFree()) {
+      for (int from = 0; from < kRods; ++from)
+        if (const auto disk = state.top(from)) {
+          HanoiState held = state;
+          held.apply({PrimitiveKind::kPick, arm, from});
+          noPlace(held, arm, *disk);
+        }
+    } else if (const auto disk = state.held(arm)) {
+      noPlace(state, arm, *disk);
+      HanoiState handed = state;
+      const Primitive hand_over{PrimitiveKind::kHandOver, arm, 0};
+      if (handed.possible(hand_over)) {
+        handed.apply(hand_over);
+        noPlace(handed, otherArm(arm), *disk);
+      }
+    }
+  }
+  p.held_from = kb.heldFrom();
   p.goal_rod = kb.goalRod();
   return p;
 }
@@ -54,7 +81,7 @@ void HanoiActionBinding::prepare(const pddl::GroundTask& task) {
     const std::string& name = task.schemaName(s);
     if (name == "pick")
       schemas_.push_back(Schema::kPick);
-    else if (name == "place")
+    else if (name == "place" || name == "place-displaced")
       schemas_.push_back(Schema::kPlace);
     else if (name == "hand-over")
       schemas_.push_back(Schema::kHandOver);

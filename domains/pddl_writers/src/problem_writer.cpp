@@ -212,6 +212,15 @@ std::string writeHanoiArmsProblem(const HanoiPicture& p) {
   for (int a = 0; a < 2; ++a)
     for (int r = 0; r < 3; ++r)
       if (p.blocked[a][r]) out << " (blocked " << arms[a] << " " << rod(r) << ")";
+  for (const auto& [a, disc, r] : p.no_place)
+    out << " (no-place " << arms[a] << " " << d(disc) << " " << rod(r) << ")";
+  if (!p.no_place.empty()) {
+    // Only needed with (no-place ...): where a place of each disc is a put-back.
+    for (int r = 0; r < 3; ++r)
+      for (int disc : p.rods[static_cast<std::size_t>(r)])
+        out << " (origin " << d(disc) << " " << rod(r) << ")";
+    if (p.held >= 0) out << " (origin " << d(p.held) << " " << rod(p.held_from) << ")";
+  }
   out << "\n   ";
   for (int r = 0; r < 3; ++r) out << " (in-rod " << base(r) << " " << rod(r) << ")";
   for (int r = 0; r < 3; ++r) {

@@ -61,6 +61,8 @@ class HanoiKnowledgeBase {
   MovePolicy policy() const { return policy_; }
   /// Moves completed (a disk placed on another rod than it was picked from).
   std::size_t movesMade() const { return moves_made_; }
+  /// The rod the held disk was picked from (meaningless with the hands free).
+  int heldFrom() const { return held_from_; }
   /// Held disks put back on the rod they were picked from (not moves).
   std::size_t putBacks() const { return put_backs_; }
 

@@ -5,6 +5,7 @@
 // sizes and a seed (or from a ClutterScene) so that any external planner can run on the very same
 // encodings. Problems by domain name, size and seed: tamp/domains/pddl_problem.h (`tamp
 // pddl-write`), which generates clutter instances with the clutter domain's one generator.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,10 @@ struct HanoiPicture {
   int holding_arm = -1;                            ///< 0 left, 1 right
   bool reach[2][3] = {{true, true, false}, {false, true, true}};
   bool blocked[2][3] = {};  ///< the approach is blocked in this configuration
+  /// (arm, disc, rod): that arm's place of that disc (held, or picked first) on that rod has no
+  /// motion in this configuration.
+  std::vector<std::array<int, 3>> no_place;
+  int held_from = -1;  ///< the rod the held disc was picked from (its origin)
   int goal_rod = 2;
 };
 /// The hanoi-arms problem of `picture`: its configuration, reach and blocking, every disc on the
