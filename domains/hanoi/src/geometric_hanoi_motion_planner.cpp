@@ -4,6 +4,7 @@
 #include <random>
 
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/execution_failures.h"
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
@@ -153,18 +154,23 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
     if (known == answers_.end()) {
       const int arm = static_cast<int>(p.arm);
       const ScopedTimer timer(seconds_[static_cast<std::size_t>(arm)]);
-      ++attempts_[static_cast<std::size_t>(arm)];
       Answer answer;
-      if (now) {
-        answer = p.kind == PrimitiveKind::kPick ? livePick(p) : livePlace(p);
-      } else if (after_live_pick) {
-        const std::optional<std::size_t> after =
-            placeAfter(*live_pick, plan[i - 1], p, scratch.height(p.rod));
-        answer.motion = after.has_value();
-        answer.preferred = after.value_or(0);
-      } else {
-        answer.motion =
-            p.kind == PrimitiveKind::kPick ? pickMotion(scratch, p) : placeMotion(scratch, p);
+      // Of the world as it is, a query without motion is asked again with other samples (once
+      // may be chance, as for a failed execution): its answer is learned as the configuration's.
+      const int tries = now || after_live_pick ? ExecutionFailures::kTries : 1;
+      for (int t = 0; t < tries && !answer.motion; ++t) {
+        ++attempts_[static_cast<std::size_t>(arm)];
+        if (now) {
+          answer = p.kind == PrimitiveKind::kPick ? livePick(p) : livePlace(p);
+        } else if (after_live_pick) {
+          const std::optional<std::size_t> after =
+              placeAfter(*live_pick, plan[i - 1], p, scratch.height(p.rod));
+          answer.motion = after.has_value();
+          answer.preferred = after.value_or(0);
+        } else {
+          answer.motion =
+              p.kind == PrimitiveKind::kPick ? pickMotion(scratch, p) : placeMotion(scratch, p);
+        }
       }
       known = answers_.emplace(key, std::move(answer)).first;
       if (!known->second.motion) ++failures_[std::string(toString(p.kind)) + "_no_motion"];

@@ -19,8 +19,9 @@
 // robot at the lift's end; the pick motion whose place has a motion is offered first. A place
 // after a hand-over is asked as above, at any of the scene's holds.
 // Each (configuration, primitive) is asked once and counted once (the world's configuration by
-// its executions so far). The free motions themselves are planned (OMPL) when the world
-// executes the primitive; a failure there is learned by the knowledge base
+// its executions so far); of the world as it is, one without motion is asked a second time,
+// with other samples, before it is answered so. The free motions themselves are planned (OMPL) when
+// the world executes the primitive; a failure there is learned by the knowledge base
 // (hanoi_knowledge_base.h).
 
 #include <array>
