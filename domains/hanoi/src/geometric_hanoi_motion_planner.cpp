@@ -69,7 +69,8 @@ GeometricHanoiMotionPlanner::Answer GeometricHanoiMotionPlanner::livePick(const 
   tg::PlanningContext ctx = tg::PlanningContext::observe(world_.simulator());
   const tg::Agent& agent = ctx.agent(armAgent(p.arm));
   auto checker = ctx.checker();  // as the pick's: the disk itself is an obstacle
-  const Eigen::Vector3d centre = scene.diskCentre(p.rod, level);
+  // Where the disk lies: on its rod it can sit up to the hole's play off the rod's axis.
+  const Eigen::Vector3d centre = ctx.scene.findBody(diskName(disk))->pose.translation();
   std::mt19937_64 rng = queryRng(0x6d70u);
   const std::vector<tg::Grasp> grasps =
       rimGrasps(scene, ctx, agent, centre, scene.approachFrom(world_.shoulder(p.arm), centre), disk,
@@ -157,15 +158,17 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
       Answer answer;
       // Of the world as it is, a query without motion is asked again with other samples (once
       // may be chance, as for a failed execution): its answer is learned as the configuration's.
-      const int tries = now || after_live_pick ? ExecutionFailures::kTries : 1;
+      const int tries = now ? ExecutionFailures::kTries : 1;
       for (int t = 0; t < tries && !answer.motion; ++t) {
         ++attempts_[static_cast<std::size_t>(arm)];
         if (now) {
           answer = p.kind == PrimitiveKind::kPick ? livePick(p) : livePlace(p);
         } else if (after_live_pick) {
+          // Where no pick motion's hold gives the place a descent, the idealised query at any
+          // hold decides (header), and the place is asked again with the hold the pick left.
           const std::optional<std::size_t> after =
               placeAfter(*live_pick, plan[i - 1], p, scratch.height(p.rod));
-          answer.motion = after.has_value();
+          answer.motion = after.has_value() || placeMotion(scratch, p);
           answer.preferred = after.value_or(0);
         } else {
           answer.motion =
