@@ -79,8 +79,11 @@ GeometricHanoiMotionPlanner::Answer GeometricHanoiMotionPlanner::livePick(const 
     ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
   const tg::PickOptions options = world_.pickOptions(level);
   Answer answer;
-  for (const tg::Grasp& g : grasps)
-    if (auto motion = tg::pickGoal(ctx, agent, g, options, *checker, rng))
+  // The first few grasps with a motion (each lift is a few dozen IK solutions): the place after
+  // the pick is asked with each, and the execution tries the next when OMPL finds no path.
+  constexpr std::size_t kPickMotions = 2;
+  for (std::size_t g = 0; g < grasps.size() && answer.picks.size() < kPickMotions; ++g)
+    if (auto motion = tg::pickGoal(ctx, agent, grasps[g], options, *checker, rng))
       answer.picks.push_back(std::move(*motion));
   answer.motion = !answer.picks.empty();
   return answer;
