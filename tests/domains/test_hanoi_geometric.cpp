@@ -64,7 +64,10 @@ TEST(HanoiGeometric, TmpIdanSolvesThreeDisksWithLegalMovesOnly) {
   HanoiState final_state(0, 0);
   const RunRecord r = runHanoiIdan(geometricConfig(check), &final_state);
   expectSolvedInSimulation(r, final_state, check);
-  EXPECT_EQ(r.depth, r.objects_rearranged);  // one graph per move, every selected move made
+  // One graph per move, and one more for each selected move whose place, asked again with the
+  // disk as the pick left it, had no motion (learned: the retry graph goes on from the hand).
+  EXPECT_EQ(r.depth, r.objects_rearranged + r.retry_graphs);
+  EXPECT_EQ(r.execution_failures, 0u);  // the offered motions execute
 }
 
 TEST(HanoiGeometric, GreedyPddlSolvesThreeDisksWithLegalMovesOnly) {

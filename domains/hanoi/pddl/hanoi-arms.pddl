@@ -44,7 +44,8 @@
                        (not (blocked ?a ?r)) (not (no-place ?a ?d ?r)))
     :effect (and (on ?d ?p) (in-rod ?d ?r) (clear ?d) (free ?a) (not (holding ?a ?d))
                  (not (clear ?p)) (forall (?x - arm ?y - rod) (not (blocked ?x ?y)))
-                 (when (origin ?d ?r) (not (displaced ?d))) (when (not (origin ?d ?r)) (displaced ?d))
+                 (when (origin ?d ?r) (not (displaced ?d)))
+                 (when (not (origin ?d ?r)) (displaced ?d))
                  (increase (total-cost) 1)))
   (:action place-displaced
     :parameters (?a - arm ?d - disc ?p - place ?r - rod ?o - disc)
@@ -52,7 +53,8 @@
                        (not (blocked ?a ?r)) (no-place ?a ?d ?r) (displaced ?o))
     :effect (and (on ?d ?p) (in-rod ?d ?r) (clear ?d) (free ?a) (not (holding ?a ?d))
                  (not (clear ?p)) (forall (?x - arm ?y - rod) (not (blocked ?x ?y)))
-                 (when (origin ?d ?r) (not (displaced ?d))) (when (not (origin ?d ?r)) (displaced ?d))
+                 (when (origin ?d ?r) (not (displaced ?d)))
+                 (when (not (origin ?d ?r)) (displaced ?d))
                  (increase (total-cost) 1)))
   (:action hand-over
     :parameters (?from ?to - arm ?d - disc)
