@@ -24,6 +24,10 @@ class OfferedMotions {
   std::vector<Motion> pending(std::size_t configuration) const {
     return applies(configuration) ? offer_->motions : std::vector<Motion>{};
   }
+  /// The same, only if they were offered for `key`.
+  std::vector<Motion> pending(const Key& key, std::size_t configuration) const {
+    return applies(configuration) && offer_->key == key ? offer_->motions : std::vector<Motion>{};
+  }
   /// The next offered motion of `key` in `configuration` that `usable` accepts (default: any),
   /// taken from the offer; nothing when none applies, and the offer is dropped.
   std::optional<Motion> take(const Key& key, std::size_t configuration,

@@ -139,9 +139,7 @@ class GeometricClutterWorld final : public ClutterWorld {
   }
   /// How many offered plans of grasp `p` the next executions would carry out (0: none).
   std::size_t picksOfferedFor(const Primitive& p) const {
-    const bool of_p =
-        offered_ && offered_->primitive.object == p.object && offered_->primitive.arm == p.arm;
-    return of_p ? offeredPicks().size() : 0;
+    return offered_picks_.pending({p.object, p.arm}, executions_).size();
   }
   /// The pick motions the grasp executions carried out from offered plans, in order (what
   /// tests compare with the plans offered).
