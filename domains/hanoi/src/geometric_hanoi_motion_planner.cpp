@@ -15,14 +15,21 @@ namespace tg = tamp::geometry;
 
 bool GeometricHanoiMotionPlanner::pickMotion(const HanoiState& state, const Primitive& p) {
   const HanoiScene& scene = world_.scene();
-  const int disk = *state.top(p.rod);
   const int level = state.height(p.rod) - 1;
   tg::PlanningContext ctx =
       tg::PlanningContext::of(world_.simulator().robot(), Eigen::Isometry3d::Identity(),
                               scene.sceneWith(state), world_.home());
+  return !pickGoals(ctx, p, *state.top(p.rod), level, scene.diskCentre(p.rod, level), 1).empty();
+}
+
+std::vector<tg::PickMotion> GeometricHanoiMotionPlanner::pickGoals(tg::PlanningContext& ctx,
+                                                                   const Primitive& p, int disk,
+                                                                   int level,
+                                                                   const Eigen::Vector3d& centre,
+                                                                   std::size_t most) {
+  const HanoiScene& scene = world_.scene();
   const tg::Agent& agent = ctx.agent(armAgent(p.arm));
   auto checker = ctx.checker();  // as the pick's grasps: the disk itself is an obstacle
-  const Eigen::Vector3d centre = scene.diskCentre(p.rod, level);
   std::mt19937_64 rng = queryRng(0x6d70u);
   const std::vector<tg::Grasp> grasps =
       rimGrasps(scene, ctx, agent, centre, scene.approachFrom(world_.shoulder(p.arm), centre), disk,
@@ -31,9 +38,11 @@ bool GeometricHanoiMotionPlanner::pickMotion(const HanoiState& state, const Prim
   if (agent.spec.gripper)
     ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
   const tg::PickOptions options = world_.pickOptions(level);
-  for (const tg::Grasp& g : grasps)
-    if (tg::pickGoal(ctx, agent, g, options, *checker, rng)) return true;
-  return false;
+  std::vector<tg::PickMotion> motions;
+  for (std::size_t g = 0; g < grasps.size() && motions.size() < most; ++g)
+    if (auto motion = tg::pickGoal(ctx, agent, grasps[g], options, *checker, rng))
+      motions.push_back(std::move(*motion));
+  return motions;
 }
 
 bool GeometricHanoiMotionPlanner::placeMotion(const HanoiState& state, const Primitive& p) {
@@ -62,29 +71,16 @@ bool GeometricHanoiMotionPlanner::placeMotion(const HanoiState& state, const Pri
 }
 
 GeometricHanoiMotionPlanner::Answer GeometricHanoiMotionPlanner::livePick(const Primitive& p) {
-  const HanoiScene& scene = world_.scene();
   const HanoiState& state = world_.state();
   const int disk = *state.top(p.rod);
-  const int level = state.height(p.rod) - 1;
   tg::PlanningContext ctx = tg::PlanningContext::observe(world_.simulator());
-  const tg::Agent& agent = ctx.agent(armAgent(p.arm));
-  auto checker = ctx.checker();  // as the pick's: the disk itself is an obstacle
   // Where the disk lies: on its rod it can sit up to the hole's play off the rod's axis.
   const Eigen::Vector3d centre = ctx.scene.findBody(diskName(disk))->pose.translation();
-  std::mt19937_64 rng = queryRng(0x6d70u);
-  const std::vector<tg::Grasp> grasps =
-      rimGrasps(scene, ctx, agent, centre, scene.approachFrom(world_.shoulder(p.arm), centre), disk,
-                *checker, rng);
-  if (agent.spec.gripper)
-    ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
-  const tg::PickOptions options = world_.pickOptions(level);
-  Answer answer;
   // The first few grasps with a motion (each lift is a few dozen IK solutions): the place after
   // the pick is asked with each, and the execution tries the next when OMPL finds no path.
   constexpr std::size_t kPickMotions = 2;
-  for (std::size_t g = 0; g < grasps.size() && answer.picks.size() < kPickMotions; ++g)
-    if (auto motion = tg::pickGoal(ctx, agent, grasps[g], options, *checker, rng))
-      answer.picks.push_back(std::move(*motion));
+  Answer answer;
+  answer.picks = pickGoals(ctx, p, disk, state.height(p.rod) - 1, centre, kPickMotions);
   answer.motion = !answer.picks.empty();
   return answer;
 }

@@ -64,6 +64,12 @@ class GeometricHanoiMotionPlanner final : public HanoiMotionPlanner {
   };
   /// The pick's query (header) in the idealised scene of `state`.
   bool pickMotion(const HanoiState& state, const Primitive& p);
+  /// The pick's motions of `disk`, the top of p.rod at `level`, standing at `centre` in `ctx`:
+  /// pickGoal's for each rim grasp in turn (the gripper opened in `ctx`, the disk itself an
+  /// obstacle), at most `most` of them.
+  std::vector<geometry::PickMotion> pickGoals(geometry::PlanningContext& ctx, const Primitive& p,
+                                              int disk, int level, const Eigen::Vector3d& centre,
+                                              std::size_t most);
   /// The place's query (header) in the idealised scene of `state`, at any hold.
   bool placeMotion(const HanoiState& state, const Primitive& p);
   /// The pick's query of the world as it is: every grasp of the top disk with its pickGoal.
