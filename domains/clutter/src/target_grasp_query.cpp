@@ -14,12 +14,10 @@ bool TargetGraspQuery::ask() {
   const auto arm = kb_.armFor(state, target);
   if (!arm) return false;
   asked_in_ = kb_.configuration();
-  ++asked_;
   ClutterInstance unblocked = kb_.instance();
   unblocked.blockers[target].clear();
   const Primitive grasp{PrimitiveKind::kGrasp, target, *arm};
   if (planner_.simulate({grasp}, state.over(unblocked)) == 0) return false;
-  ++found_;
   kb_.targetHasAGrasp();
   return true;
 }

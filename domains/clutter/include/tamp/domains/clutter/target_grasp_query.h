@@ -15,7 +15,6 @@
 // (decidesGraspFeasibility: the geometric world) is asked; the symbolic world's feasibility is
 // the relation itself. The query's time and attempts are the motion planner's.
 
-#include <cstddef>
 #include <cstdint>
 #include <optional>
 
@@ -31,16 +30,12 @@ class TargetGraspQuery {
   /// Asks, if not yet in this configuration and the relation calls the target blocked; true
   /// when a motion was found (the KB's relation changed).
   bool ask();
-  /// Queries put to the motion planner, and those that found a grasp.
-  std::size_t asked() const { return asked_; }
-  std::size_t found() const { return found_; }
 
  private:
   ClutterKnowledgeBase& kb_;
   ClutterMotionPlanner& planner_;
   bool enabled_;
   std::optional<std::uint64_t> asked_in_;  // the configuration last asked in
-  std::size_t asked_ = 0, found_ = 0;
 };
 
 }  // namespace tamp::domains::clutter
