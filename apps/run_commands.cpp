@@ -226,6 +226,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
   config.motion_planner = o.motion_planner == "rrtconnect" ? "RRTConnect" : "RRT";
   config.hand_over = o.hand_over;
   config.target_by_motion = o.target_grasp == "motion";
+  config.instance.geometric_area_per_object = o.clutter_area;
   config.depth_limit = o.depth_limit;
   config.time_limit_s = o.time_limit_s;
   config.deadline = deadline;
@@ -255,7 +256,10 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     planner.max_replans = o.depth_limit;
     r = clutter::runClutterPddl(problem, config, planner);
   }
-  if (!o.scene.empty()) r.planner_options["scene"] = o.scene;
+  if (!o.scene.empty())
+    r.planner_options["scene"] = o.scene;
+  else if (o.world == domains::WorldKind::kGeometric)
+    r.planner_options["clutter_area"] = numberText(o.clutter_area);
   r.wall_time_s = whole.seconds();
   if (recorder) writeTraceFile(o.trace, recorder->finish(r));
   return r;
@@ -365,6 +369,8 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
   argv.insert(argv.end(), {"--hand-over", o.hand_over});
   argv.insert(argv.end(), {"--target-grasp", o.target_grasp});
+  if (o.domain == "clutter")
+    argv.insert(argv.end(), {"--clutter-area", numberText(o.clutter_area)});
   if (o.count_states) {
     argv.push_back("--count-states");
     argv.insert(argv.end(), {"--count-states-limit", std::to_string(o.count_states_limit)});

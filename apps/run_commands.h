@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "tamp/domains/clutter/clutter_instance.h"
 #include "tamp/domains/run_record.h"
 #include "tamp/domains/world_kind.h"
 
@@ -32,6 +33,8 @@ struct RunOptions {
   /// geometric clutter: whether the target has a grasp is a motion query (motion) or the
   /// blocking relation's verdict (relation)
   std::string target_grasp = "motion";
+  /// geometric clutter generator: table area per object (m^2); 0: the fixed 0.36 x 0.9 m area
+  double clutter_area = domains::clutter::kGeometricAreaPerObject;
   std::size_t depth_limit = 10'000;
   double time_limit_s = 60.0;
   /// Everything one run does, from generating its problem to its last execution; <= 0: none.

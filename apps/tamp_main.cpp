@@ -289,6 +289,12 @@ int main(int argc, char** argv) {
                     "read from the blocking relation (relation)")
         ->capture_default_str()
         ->check(CLI::IsMember({"motion", "relation"}));
+    cmd->add_option("--clutter-area", o.clutter_area,
+                    "Geometric clutter generator: table area per object (m^2) of the clutter "
+                    "area, which grows with --objects so that every size is as dense (about the "
+                    "paper's); 0: a fixed 0.36 x 0.9 m area however few the objects")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1.0));
     cmd->add_option("--depth-limit", o.depth_limit,
                     "TMP-IDAN network depth limit; PDDL replan limit")
         ->capture_default_str()

@@ -175,11 +175,14 @@ void expectAccountedFor(const GeometricClutterWorld& world) {
 }
 
 // A free, graspable object (no blocker) whose closest arm is `arm`, in the first seed that has one.
+// The objects are spread over the whole far table (area_per_object 0): these tests are about one
+// primitive with room around it, not about clutter.
 std::optional<std::pair<GeometricClutterScene, ObjectId>> freeObject(Arm arm) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     GeometricClutterOptions o;
     o.objects = 4;
     o.seed = seed;
+    o.area_per_object = 0;
     GeometricClutterScene g = generateGeometricClutterScene(o);
     for (ObjectId i = 0; i < g.instance.objects.size(); ++i)
       if (g.instance.objects[i].closest_arm == arm && !g.instance.objects[i].large &&
@@ -461,12 +464,14 @@ void expectPushedOnTableAndStoredUpright(const GeometricClutterScene& g,
 }
 
 // Both planners (TMP-IDAN and lama) solve every one of `seeds` at `objects` generated objects,
-// failures off, as `tamp run --objects N --seed S` does (the seeds of 1-5 that one of them does
-// not solve, and why: docs/results/geometric-8-16-objects.md).
-void expectBothPlannersSolve(std::size_t objects, const std::vector<std::uint64_t>& seeds) {
+// failures off, as `tamp run --objects N --seed S --clutter-area A` does (the seeds of 1-5 that
+// one of them does not solve, and why: docs/results/geometric-density.md).
+void expectBothPlannersSolve(std::size_t objects, const std::vector<std::uint64_t>& seeds,
+                             double area_per_object = kGeometricAreaPerObject) {
   for (std::uint64_t seed : seeds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     ClutterRunConfig c = geometricConfig(objects, seed);
+    c.instance.geometric_area_per_object = area_per_object;
     const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
     const ClutterInstance& inst = problem.instance;
     std::vector<Location> final_idan, final_pddl;
@@ -490,11 +495,13 @@ void expectBothPlannersSolve(std::size_t objects, const std::vector<std::uint64_
 }
 
 TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt8Objects) {
-  expectBothPlannersSolve(8, {1, 5});
+  expectBothPlannersSolve(8, {1, 4});
 }
 
 TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt16Objects) {
-  expectBothPlannersSolve(16, {1, 3});
+  // Spread over the whole far table (area 0): at the default density neither planner solves
+  // seeds 1 and 2 yet (docs/results/geometric-density.md).
+  expectBothPlannersSolve(16, {1, 3}, 0.0);
 }
 
 TEST(GeometricClutterRuns, APlaceThatCannotStartIsNotAskedForAgainAndAgain) {

@@ -17,7 +17,7 @@ namespace {
 namespace tg = tamp::geometry;
 
 // Two free, graspable objects (no blocker) whose closest arm is the right one, in the first seed
-// that has them.
+// that has them, on the whole far table (area_per_object 0: room around them, not clutter).
 struct TwoFree {
   GeometricClutterScene scene;
   ObjectId first = 0, second = 0;
@@ -27,6 +27,7 @@ std::optional<TwoFree> twoFreeObjects() {
     GeometricClutterOptions o;
     o.objects = 4;
     o.seed = seed;
+    o.area_per_object = 0;
     GeometricClutterScene g = generateGeometricClutterScene(o);
     std::vector<ObjectId> free;
     for (ObjectId i = 0; i < g.instance.objects.size(); ++i)
@@ -120,12 +121,13 @@ TEST(GeometricClutterWorkflow, TheSameGraspGetsTheSameMotionAndFailureWhateverCa
 }
 
 TEST(GeometricClutterWorkflow, BothPlannersAskTheMotionPlannerWhetherTheTargetHasAGrasp) {
-  // 8 objects, seed 1: the relation calls the target blocked by two objects. Asked once per
-  // configuration, the motion planner finds its grasp with both still on the table, for
-  // TMP-IDAN and for the PDDL loop alike: they move the same objects.
+  // 8 objects spread over the whole far table, seed 1: the relation calls the target blocked by
+  // two objects. Asked once per configuration, the motion planner finds its grasp with both
+  // still on the table, for TMP-IDAN and for the PDDL loop alike: they move the same objects.
   ClutterRunConfig c;
   c.instance.objects = 8;
   c.instance.seed = 1;
+  c.instance.geometric_area_per_object = 0;
   const ClutterProblem problem = makeClutterProblem(WorldKind::kGeometric, c.instance);
   ASSERT_FALSE(blockingSet(problem.instance, problem.instance.target).empty());
   ASSERT_TRUE(c.target_by_motion);  // the default

@@ -22,6 +22,7 @@ ClutterProblem makeClutterProblem(WorldKind world, const ClutterInstanceOptions&
       GeometricClutterOptions geometric;
       geometric.objects = options.objects;
       geometric.seed = options.seed;
+      geometric.area_per_object = options.geometric_area_per_object;
       return ClutterProblem(
           std::make_shared<const GeometricClutterScene>(generateGeometricClutterScene(geometric)));
     }

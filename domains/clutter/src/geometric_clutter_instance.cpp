@@ -220,7 +220,17 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   tg::TableSceneOptions t;
   t.object_count = static_cast<int>(options.objects);
   t.seed = options.seed;
+  // The table is 0.36 m deep (x 0.72-1.08 m: what both shoulders reach) and 0.9 m wide. The
+  // objects stand in a centred clutter area as deep as the table and `objects` x
+  // area_per_object wide (GeometricClutterOptions), so every size is as dense as the next and
+  // the table beside the clutter is free to push objects into; a wider area widens the table.
   t.table_size = Eigen::Vector3d(0.36, 0.9, 0.04);
+  if (options.area_per_object > 0) {
+    const double width = std::max(kMinClutterWidth, static_cast<double>(options.objects) *
+                                                        options.area_per_object / t.table_size.x());
+    t.area_size = Eigen::Vector2d(t.table_size.x(), width);
+    t.table_size.y() = std::max(t.table_size.y(), width + 2 * t.border);
+  }
   t.table_centre = Eigen::Vector3d(0.9, 0.0, top - 0.02);
   t.box_fraction = 0.3;
   // Cylinders and boxes of 2.4-4.2 cm: those wider than the 5.8 cm gripper opening minus 2 cm
@@ -238,8 +248,8 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
     t.reach.push_back(
         {(g.robot_base * g.robot->linkPose(g.robot_state, agent.base_link)).translation(), 0.95});
   }
-  // A dense table does not take every count (random placement jams at about 50 objects on this
-  // one): as the symbolic world does, the table grows 5% (wider, the reach spheres still bound
+  // A dense area does not take every count (random placement jams): as the symbolic world
+  // does, the table and its clutter area grow 5% (wider, the reach spheres still bound
   // where objects stand) until they fit, so the paper's 64 objects have a scene.
   for (int growth = 0;; ++growth) {
     try {
@@ -247,7 +257,12 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
       break;
     } catch (const tg::GeometryError&) {
       if (growth == 20) throw;
-      t.table_size.y() *= 1.05;
+      if (options.area_per_object > 0) {
+        t.area_size.y() *= 1.05;
+        t.table_size.y() = std::max(t.table_size.y(), t.area_size.y() + 2 * t.border);
+      } else {
+        t.table_size.y() *= 1.05;
+      }
     }
   }
 

@@ -1,5 +1,6 @@
 #include "tamp/geometry/scene/table_scene_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -38,6 +39,7 @@ Scene generateTableScene(const TableSceneOptions& o) {
   region.size = o.table_size.head<2>();
   scene.regions.push_back(region);
 
+  const double area_x = o.area_size.x(), area_y = o.area_size.y();
   static const char* kColours[] = {"red", "green", "blue", "yellow"};
   for (int i = 0; i < o.object_count; ++i) {
     Body b;
@@ -51,8 +53,10 @@ Scene generateTableScene(const TableSceneOptions& o) {
     const double fr = footprintRadius(b);
     bool placed = false;
     for (int t = 0; t < o.max_tries_per_object && !placed; ++t) {
-      const double hx = 0.5 * o.table_size.x() - o.border - fr;
-      const double hy = 0.5 * o.table_size.y() - o.border - fr;
+      const double hx =
+          std::min(0.5 * o.table_size.x() - o.border, area_x > 0 ? 0.5 * area_x : 1e300) - fr;
+      const double hy =
+          std::min(0.5 * o.table_size.y() - o.border, area_y > 0 ? 0.5 * area_y : 1e300) - fr;
       if (hx <= 0 || hy <= 0) break;
       const Eigen::Vector3d p(o.table_centre.x() + uniform(rng, -hx, hx),
                               o.table_centre.y() + uniform(rng, -hy, hy), top + 0.5 * h);

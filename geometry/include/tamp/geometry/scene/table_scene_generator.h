@@ -22,6 +22,10 @@ struct TableSceneOptions {
   std::uint64_t seed = 1;
   Eigen::Vector3d table_centre{0.55, 0.0, -0.02};  ///< box centre; top at centre.z + size.z / 2
   Eigen::Vector3d table_size{0.7, 1.2, 0.04};
+  /// Where objects stand: a rectangle (x, y sizes) centred on the table, or the whole table when
+  /// zero. A smaller area leaves free table around the clutter (room to push or set objects
+  /// down).
+  Eigen::Vector2d area_size = Eigen::Vector2d::Zero();
   double border = 0.03;        ///< keep objects this far from the table edge
   double clearance = 0.02;     ///< minimum gap between objects' footprints
   double box_fraction = 0.25;  ///< share of boxes among the objects (the rest are cylinders)

@@ -48,6 +48,10 @@ struct ClutterInstance {
   std::uint64_t seed = 0;
 };
 
+/// The geometric world's table area per object (m^2, GeometricClutterOptions::area_per_object):
+/// about the paper's density, where 4 of 8 and 7.5 of 15 objects were re-arranged.
+inline constexpr double kGeometricAreaPerObject = 0.008;
+
 struct ClutterInstanceOptions {
   std::size_t objects = 8;
   std::uint64_t seed = 1;
@@ -56,6 +60,9 @@ struct ClutterInstanceOptions {
   double min_table_area = 0.3;      ///< m^2: small problems still get a 0.77 x 0.39 m table
   double gripper_clearance = 0.04;  ///< m added to an object's width for its corridor
   double max_graspable_radius = 0.045;
+  /// The geometric world's clutter density (GeometricClutterOptions::area_per_object; 0: the
+  /// fixed 0.36 x 0.9 m area); the symbolic generator does not read it.
+  double geometric_area_per_object = kGeometricAreaPerObject;
   /// Generation throws DeadlinePassed past it: a large table's blocking relation grows like
   /// n^1.5 (a far object's corridor crosses about sqrt(n) others), 90 s at 10^6 objects.
   Deadline deadline{};

@@ -28,8 +28,8 @@ struct ClutterProblem {
 };
 
 /// The problem of `world` generated from `options`: generateClutterInstance for `symbolic`;
-/// for `geometric`, generateGeometricClutterScene with options.objects and options.seed (the
-/// other options describe the symbolic generator).
+/// for `geometric`, generateGeometricClutterScene with options.objects, options.seed and
+/// options.geometric_area_per_object (the other options describe the symbolic generator).
 ClutterProblem makeClutterProblem(WorldKind world, const ClutterInstanceOptions& options);
 
 /// The first PDDL problem the PDDL baseline's loop writes on `problem` (a fresh knowledge base:

@@ -42,7 +42,15 @@ struct GeometricClutterOptions {
   double max_grasp_angle = M_PI / 4;
   int grasp_angles = 5;
   double table_top = 0.0;  ///< z of the table top in the robot's base frame (see the .cpp)
+  /// Table area per object (m^2) of the clutter area: its depth is fixed by the arms' reach, its
+  /// width is `objects` times this over the depth (at least kMinClutterWidth), so every size is
+  /// as dense as the next. 0: the fixed 0.36 x 0.9 m area, however few the objects.
+  double area_per_object = kGeometricAreaPerObject;
 };
+
+/// The narrowest clutter area of a density-scaled scene (m): room for the hand-over spot and a
+/// few objects side by side.
+inline constexpr double kMinClutterWidth = 0.2;
 
 /// Everything the geometric world needs besides the instance.
 struct GeometricClutterScene {
