@@ -90,6 +90,20 @@ TEST(GeometricMultiClutterScene, TwoPandasFacingTheTableClearOfEachOther) {
   for (const auto* regions : {&g.safe_space, &g.retrieval})
     for (const tg::Region& r : *regions)
       EXPECT_FALSE(table.contains(r.pose.translation())) << r.name;
+  // Each safe space's slots lie on it (a cylinder's footprint there too), far enough apart for
+  // a cylinder beside the hand.
+  double largest_radius = 0.0;
+  for (const SceneObject& o : instance.scene().objects)
+    largest_radius = std::max(largest_radius, o.radius);
+  for (std::size_t r = 0; r < 2; ++r) {
+    const auto& slots = g.safe_slots[r];
+    EXPECT_GE(slots.size(), 30u);
+    for (std::size_t i = 0; i < slots.size(); ++i) {
+      EXPECT_TRUE(g.safe_space[r].containsFootprint(slots[i], largest_radius - 1e-9)) << i;
+      for (std::size_t j = i + 1; j < slots.size(); ++j)
+        EXPECT_GE((slots[i] - slots[j]).norm(), 0.09) << i << " " << j;
+    }
+  }
   // Moved into each other, the arms touch: the check sees it.
   tg::PlanningContext reaching = start;
   Eigen::VectorXd stretched = Eigen::VectorXd::Zero(7);
@@ -126,6 +140,58 @@ TEST(GeometricMultiClutterWorld, APickAndAStoreAccountForTheObject) {
   EXPECT_GT(stats[0].attempts, 0u);
   EXPECT_EQ(stats[1].attempts, 0u);
   EXPECT_EQ(world.executions(0), 2u);
+}
+
+// Rows of cylinders 12 cm apart in front of robot1, so that each is free once the nearer ones
+// are gone; the target at the far edge, for robot2.
+MultiClutterScene rowsBeforeRobot1(std::size_t count) {
+  MultiClutterScene s;
+  s.table_side = 0.5;
+  s.seed = 1;
+  s.robots = {{"robot1", {0.25, -0.15}}, {"robot2", {0.25, 0.65}}};
+  for (std::size_t i = 0; i < count; ++i)
+    s.objects.push_back({"o" + std::to_string(i),
+                         {0.07 + 0.12 * static_cast<double>(i % 4), 0.05 + 0.12 * (i / 4)},
+                         0.025,
+                         false});
+  s.objects.push_back({"target", {0.25, 0.46}, 0.025, true});
+  s.targets = {static_cast<ObjectId>(count)};
+  return s;
+}
+
+TEST(GeometricMultiClutterWorld, TheSafeSpaceHoldsEveryObjectARobotStores) {
+  // More objects than a safe space beside the robot held (11 or 12 on a 68 cm side table, then
+  // the place skill found no motion), each taken off the table and stored in turn.
+  constexpr std::size_t kStored = 16;
+  const MultiClutterInstance instance(rowsBeforeRobot1(kStored));
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  ASSERT_GE(g.safe_slots[0].size(), kStored);
+  std::vector<RobotMotionStats> stats;
+  GeometricMultiClutterWorld world(instance, g, clutter::FailureModel::none(), 1, stats);
+  for (ObjectId o = 0; o < kStored; ++o) {
+    ASSERT_TRUE(world.execute({Primitive::Kind::kGrasp, o, 0})) << o;
+    ASSERT_TRUE(world.execute({Primitive::Kind::kStore, o, 0})) << o;
+  }
+  // Every object where the state has it: the stored ones on robot1's safe space, each on a slot
+  // of its own (within 3 cm: released, it settles a little off the pose planned), the target
+  // still on the table; nothing lost, the robots never touched.
+  EXPECT_TRUE(world.lost().empty()) << world.lost().front();
+  EXPECT_EQ(world.robotContacts(), 0u);
+  std::set<std::size_t> slots_used;
+  for (const tg::ObjectState& s : world.simulator().objectStates()) {
+    if (s.name == "target") {
+      EXPECT_EQ(s.support, "table");
+      continue;
+    }
+    EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody) << s.name;
+    EXPECT_EQ(s.support, "robot1_safe_space") << s.name;
+    const auto& slots = g.safe_slots[0];
+    for (std::size_t k = 0; k < slots.size(); ++k)
+      if ((slots[k] - s.pose.translation().head<2>()).norm() < 0.03) slots_used.insert(k);
+  }
+  EXPECT_EQ(slots_used.size(), kStored);
+  for (ObjectId o = 0; o < kStored; ++o)
+    EXPECT_EQ(world.state().location(o), (Location{Location::Kind::kSafeSpace, 0}));
 }
 
 TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {

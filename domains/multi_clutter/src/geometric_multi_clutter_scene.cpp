@@ -12,43 +12,54 @@ namespace {
 namespace tg = tamp::geometry;
 
 constexpr double kTableThickness = 0.04;
-// Side tables: of this size (along the robot's sideways and forward axes), centred this far in
-// front of its base and to its side (left, right) just past the table's edge, with a gap.
-// Within a Panda's reach from its base up to the 0.76 m table of 64 objects.
+// The retrieval table: of this size (along the robot's sideways and forward axes), centred this
+// far in front of its base and to its right just past the table's edge, with a gap. Within a
+// Panda's reach from its base up to the 0.76 m table of 64 objects.
 constexpr double kSideGap = 0.07;
 constexpr double kForwardOffset = 0.10;
 constexpr double kSideTableWidth = 0.30, kSideTableDepth = 0.40;
 constexpr double kPlaceMargin = 0.04;
-// The safe space must take every object its robot re-arranges: a 40 cm side table held 5 or 6
-// of the cylinders (the place skill then found no motion to a spot between them), fewer than one
-// robot re-arranges at 16 objects. So it starts behind the base, at kSafeSpaceNearEnd, and
-// reaches farther ahead, up to kSafeSpaceFarEnd, as far as the other robot's retrieval table on
-// the same side leaves a gap of kSideGap, and as far as its outer place spots stay within
-// kSafeSpaceReach of the base.
-constexpr double kSafeSpaceNearEnd = -0.25;
-constexpr double kSafeSpaceFarEnd = 0.45;
-constexpr double kSafeSpaceReach = 0.78;
+// The safe space: a table behind the robot, where the arm reaches and nothing else stands
+// (the workspace table is in front, the retrieval table on the right, from kForwardOffset -
+// kSideTableDepth / 2 ahead). Along the robot's forward axis from kSafeSpaceFar to kSafeSpaceNear
+// (clear of the base, whose link0 reaches 0.154 m behind it), sideways kSafeSpaceHalfWidth to
+// each side.
+constexpr double kSafeSpaceNear = -0.20;
+constexpr double kSafeSpaceFar = -0.82;
+constexpr double kSafeSpaceHalfWidth = 0.82;
+// Its slots: on arcs about the base, so that the hand, holding a cylinder from the side, comes
+// to each slot straight from the base. The hand of a Panda is 20 cm wide across the approach
+// and ends 4 cm short of the object's axis, so two slots of one arc are kSlotPitch apart
+// (a neighbour's edge clears the hand); the arcs are kArcs (m from the base: the outer a
+// Panda's side grasp reaches at table height, the inner where the folded arm still clears its
+// base), filled outer arc first: a slot's way in from the base is never behind a stored object.
+// Directly behind the base (beyond kSlotMaxBearing), joint 1's limit (+-2.897 rad) leaves the
+// arm no room to turn the hand.
+constexpr double kSlotPitch = 0.15;
+const double kArcs[] = {0.74, 0.65, 0.56, 0.47, 0.38};
+constexpr double kSlotMaxBearing = 160.0 * M_PI / 180.0;
 // franka_ros's "ready" pose: the arm upright, the hand over the base, pointing down.
 const double kReady[7] = {0.0, -M_PI / 4, 0.0, -3 * M_PI / 4, 0.0, M_PI / 2, M_PI / 4};
 
-// How far ahead of its base (m) robot `k`'s safe space reaches, its side tables `sideways` off
-// the base (to their centre).
-double safeSpaceFarEnd(const MultiClutterScene& s, std::size_t k, double sideways) {
-  const double standard = kForwardOffset + kSideTableDepth / 2;
-  double far_end = kSafeSpaceFarEnd;
-  const Eigen::Vector2d base(s.robots[k].base.x, s.robots[k].base.y);
-  for (std::size_t q = 0; q < s.robots.size(); ++q) {
-    if (q == k) continue;
-    // The other robot's retrieval table, facing this one, starts this far ahead of this base.
-    const double across = (Eigen::Vector2d(s.robots[q].base.x, s.robots[q].base.y) - base).norm();
-    far_end = std::min(far_end, across - standard - kSideGap);
+// The safe space's slots in the base frame (x forward, y left), in the order stores fill them:
+// outer arc first, and on each arc from its ends beside the robot inwards, left and right in
+// turn. Every slot lies `margin` inside the safe space's table.
+std::vector<Eigen::Vector2d> safeSpaceSlots(double margin) {
+  std::vector<Eigen::Vector2d> slots;
+  const double x_max = kSafeSpaceNear - margin, x_min = kSafeSpaceFar + margin;
+  const double y_max = kSafeSpaceHalfWidth - margin;
+  for (const double r : kArcs) {
+    if (r <= -x_max) continue;  // the arc never leaves the robot's side of the near edge
+    const double step = 2 * std::asin(kSlotPitch / (2 * r));
+    for (double bearing = std::acos(x_max / r); bearing <= kSlotMaxBearing; bearing += step)
+      for (const double side : {1.0, -1.0}) {
+        const Eigen::Vector2d at(r * std::cos(bearing), side * r * std::sin(bearing));
+        if (at.x() >= x_min && std::abs(at.y()) <= y_max) slots.push_back(at);
+      }
   }
-  const double outer = sideways + kSideTableWidth / 2 - kPlaceMargin;
-  if (outer < kSafeSpaceReach)
-    far_end = std::min(far_end,
-                       std::sqrt(kSafeSpaceReach * kSafeSpaceReach - outer * outer) + kPlaceMargin);
-  return std::max(far_end, standard);
+  return slots;
 }
+
 tg::Body box(const std::string& name, const Eigen::Vector2d& centre, double yaw,
              const Eigen::Vector2d& size) {
   tg::Body b;
@@ -99,25 +110,35 @@ GeometricMultiClutterScene makeGeometricMultiClutterScene(
   g.scene.regions.push_back(
       region("table_top", g.scene.fixed.back(), Eigen::Vector2d(s.table_side, s.table_side)));
   const double sideways = s.table_side / 2 + kSideGap + kSideTableWidth / 2;
+  double largest_radius = 0.0;
+  for (const SceneObject& o : s.objects) largest_radius = std::max(largest_radius, o.radius);
   for (std::size_t k = 0; k < s.robots.size(); ++k) {
     const Eigen::Vector2d base(s.robots[k].base.x, s.robots[k].base.y);
     const Eigen::Vector2d forward(std::cos(yaws[k]), std::sin(yaws[k]));
     const Eigen::Vector2d left(-forward.y(), forward.x());
     const std::string& name = s.robots[k].name;
-    for (const bool safe : {true, false}) {
-      const double near_end = safe ? kSafeSpaceNearEnd : kForwardOffset - kSideTableDepth / 2;
-      const double far_end =
-          safe ? safeSpaceFarEnd(s, k, sideways) : kForwardOffset + kSideTableDepth / 2;
-      const Eigen::Vector2d at =
-          base + (safe ? 1.0 : -1.0) * sideways * left + (near_end + far_end) / 2 * forward;
-      const Eigen::Vector2d size(far_end - near_end, kSideTableWidth);  // the box's x: forward
-      g.scene.fixed.push_back(box(name + (safe ? "_safe_space" : "_retrieval"), at, yaws[k], size));
-      // Objects are placed clear of the edges: one that tips over stays on the table.
-      (safe ? g.safe_space : g.retrieval)
-          .push_back(region(g.scene.fixed.back().name, g.scene.fixed.back(),
-                            size - Eigen::Vector2d::Constant(2 * kPlaceMargin)));
-      g.scene.regions.push_back((safe ? g.safe_space : g.retrieval).back());
-    }
+    // The retrieval table on its right.
+    const Eigen::Vector2d retrieval_size(kSideTableDepth, kSideTableWidth);  // box x: forward
+    g.scene.fixed.push_back(box(name + "_retrieval",
+                                base - sideways * left + kForwardOffset * forward, yaws[k],
+                                retrieval_size));
+    // Objects are placed clear of the edges: one that tips over stays on the table.
+    g.retrieval.push_back(region(g.scene.fixed.back().name, g.scene.fixed.back(),
+                                 retrieval_size - Eigen::Vector2d::Constant(2 * kPlaceMargin)));
+    g.scene.regions.push_back(g.retrieval.back());
+    // The safe space behind it, and its slots.
+    const Eigen::Vector2d safe_size(kSafeSpaceNear - kSafeSpaceFar, 2 * kSafeSpaceHalfWidth);
+    g.scene.fixed.push_back(box(name + "_safe_space",
+                                base + (kSafeSpaceNear + kSafeSpaceFar) / 2 * forward, yaws[k],
+                                safe_size));
+    g.safe_space.push_back(region(g.scene.fixed.back().name, g.scene.fixed.back(),
+                                  safe_size - Eigen::Vector2d::Constant(2 * kPlaceMargin)));
+    g.scene.regions.push_back(g.safe_space.back());
+    std::vector<Eigen::Vector2d> slots;
+    // A slot's footprint stays on the safe space's region (the table less kPlaceMargin).
+    for (const Eigen::Vector2d& at : safeSpaceSlots(kPlaceMargin + largest_radius))
+      slots.push_back(base + at.x() * forward + at.y() * left);
+    g.safe_slots.push_back(std::move(slots));
   }
   for (const SceneObject& o : s.objects) {
     tg::Body b;

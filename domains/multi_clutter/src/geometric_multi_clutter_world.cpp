@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
@@ -10,6 +11,7 @@
 #include "tamp/geometry/planning/motion_planner.h"
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/planning/seed_stream.h"
+#include "tamp/geometry/scene/table_scene_generator.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
@@ -32,6 +34,13 @@ const Eigen::Vector3d kCarryPoint(0.30, 0.0, 0.40);
 constexpr int kPlaceSpots = 8;
 const std::vector<double> kPlaceYaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5,
                                      1.5, -2.0, 2.0, -2.5, 2.5, M_PI};
+
+// A store tries the first kStoreSlots free slots of the safe space (a slot is taken when an
+// object's footprint comes within kSlotClearance of the held one's there), the hand coming to
+// each straight from the base or turned by kStoreTurns about the vertical.
+constexpr int kStoreSlots = 3;
+constexpr double kSlotClearance = 0.01;
+const std::vector<double> kStoreTurns{0.0, -0.4, 0.4};
 
 // FNV-1a: a seed stream's name as a key that is the same on every standard library.
 std::uint64_t nameKey(std::string_view name) {
@@ -187,22 +196,71 @@ tg::ActionStatus GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fa
   return tg::ActionStatus::Done;
 }
 
-tg::ActionStatus GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
-  const std::string& agent = instance_.scene().robots[r].name;
+tg::PlaceOptions GeometricMultiClutterWorld::placeOptions() const {
   tg::PlaceOptions options;
   options.motion = motion(true);
   options.poses = kPlaceSpots;
   options.yaws = kPlaceYaws;
+  return options;
+}
+
+tg::ActionStatus GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
+  const std::string& agent = instance_.scene().robots[r].name;
   std::mt19937_64 rng(nextSeed("place-spots"));
-  const tg::ActionResult res = tg::place(
-      *sim_, agent, region, options, rng, [&] { return nextSeed("place"); }, fail);
+  return retreatAfter(
+      r, tg::place(
+             *sim_, agent, region, placeOptions(), rng, [&] { return nextSeed("place"); }, fail));
+}
+
+tg::ActionStatus GeometricMultiClutterWorld::store(RobotId r, bool fail) {
+  const std::string& agent = instance_.scene().robots[r].name;
+  const tg::PlanningContext now = context();
+  const std::optional<std::string> held = now.heldBy(agent);
+  if (!held) return tg::ActionStatus::NotHolding;
+  const tg::Body& body = *now.scene.findBody(*held);
+  const tg::Agent& a = now.agent(agent);
+  const Eigen::Vector2d base = now.chainBase(a).translation().head<2>();
+  const Eigen::Vector2d approach =
+      (now.toolPose(a, now.state).linear() * a.spec.gripper->approach_axis).head<2>();
+  const double held_bearing = std::atan2(approach.y(), approach.x());
+  // The first free slots, each with the object turned so that the hand comes to it straight
+  // from the base, or nearly.
+  std::vector<Eigen::Isometry3d> poses;
+  int slots = 0;
+  for (const Eigen::Vector2d& slot : scene_.safe_slots[r]) {
+    const bool taken =
+        std::any_of(now.scene.movable.begin(), now.scene.movable.end(), [&](const tg::Body& o) {
+          return o.name != body.name &&
+                 (o.pose.translation().head<2>() - slot).norm() <
+                     tg::footprintRadius(body) + tg::footprintRadius(o) + kSlotClearance;
+        });
+    if (taken) continue;
+    const Eigen::Vector2d out = slot - base;
+    for (const double turn : kStoreTurns) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.linear() = Eigen::AngleAxisd(std::atan2(out.y(), out.x()) - held_bearing + turn,
+                                        Eigen::Vector3d::UnitZ()) *
+                      body.pose.linear();
+      pose.translation() = Eigen::Vector3d(slot.x(), slot.y(), body.shape.halfHeight());
+      poses.push_back(pose);
+    }
+    if (++slots == kStoreSlots) break;
+  }
+  std::mt19937_64 rng(nextSeed("store-release"));
+  return retreatAfter(
+      r, tg::placeAt(
+             *sim_, agent, poses, placeOptions(), rng, [&] { return nextSeed("place"); }, fail));
+}
+
+tg::ActionStatus GeometricMultiClutterWorld::retreatAfter(RobotId r, const tg::ActionResult& res) {
   stats_[r].count(res);
   if (!res.ok()) return res.status;
   tg::RetreatOptions retreat;
   retreat.motion = motion(true);
   std::mt19937_64 retreat_rng(nextSeed("retreat-ik"));
   stats_[r].count(tg::retreat(
-      *sim_, agent, retreat, retreat_rng, [&] { return nextSeed("retreat"); }, scene_.home));
+      *sim_, instance_.scene().robots[r].name, retreat, retreat_rng,
+      [&] { return nextSeed("retreat"); }, scene_.home));
   return tg::ActionStatus::Done;
 }
 
@@ -226,7 +284,7 @@ bool GeometricMultiClutterWorld::execute(const Primitive& p) {
       status = pick(p.robot, p.object, fail);
       break;
     case Primitive::Kind::kStore:
-      status = place(p.robot, scene_.safe_space[p.robot], fail);
+      status = store(p.robot, fail);
       break;
     case Primitive::Kind::kRetrieve:
       status = place(p.robot, scene_.retrieval[p.robot], fail);

@@ -5,10 +5,11 @@
 // - two Panda arms (domains/robots/panda.urdf) as one robot team (geometry's loadRobotTeam,
 //   agents "robot1", "robot2"), each base at its scene pose on the table's plane, turned to face
 //   the table's centre, starting at the Panda's ready configuration;
-// - the table, and beside each robot, outside the table, two side tables: its safe space (where
-//   re-arranged objects go) on its left and its retrieval table (where targets go) on its right.
-//   Robot 2's are robot 1's turned half a turn about the table's centre, so neither robot's
-//   tables are in the other's way;
+// - the table; beside each robot, on its right outside the table, its retrieval table (where
+//   targets go), and behind it its safe space (where re-arranged objects go), with slots on
+//   arcs about the base that stores fill outer arc first (docs/multi_clutter.md, "The geometric
+//   world"). Robot 2's are robot 1's turned half a turn about the table's centre, so neither
+//   robot's tables are in the other's way;
 // - every scene cylinder as a movable body (scene.movable[i] is object i) of one height.
 // The instance (obstacle sets, blocking) stays the plane's: both planners reason with it.
 
@@ -36,7 +37,10 @@ struct GeometricMultiClutterScene {
   geometry::Scene scene;
   std::vector<geometry::Region> safe_space;  ///< by robot
   std::vector<geometry::Region> retrieval;   ///< by robot
-  geometry::GraspOptions grasp;              ///< the side grasps picks try
+  /// By robot: where on its safe space stores put objects (world x, y), in the order they fill
+  /// them: a store takes the first free ones.
+  std::vector<std::vector<Eigen::Vector2d>> safe_slots;
+  geometry::GraspOptions grasp;  ///< the side grasps picks try
 };
 
 GeometricMultiClutterScene makeGeometricMultiClutterScene(

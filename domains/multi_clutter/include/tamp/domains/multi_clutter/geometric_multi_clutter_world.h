@@ -7,7 +7,8 @@
 // - grasp: the pick skill (side grasps, OMPL to a pre-grasp, straight approach, grasp, lift),
 //   then OMPL, the object in hand and upright, to r's carry point (above its side of the table,
 //   out of the other robot's way). A pick that fails goes back to r's home configuration.
-// - store: the place skill into r's safe space, then the retreat skill home;
+// - store: the place skill onto the first free slots of r's safe space (the scene's safe_slots),
+//   then the retreat skill home;
 // - retrieve: the same into r's retrieval table: the target has left the workspace.
 // Every motion is planned for r's arm alone in the team model, so the other robot, at its
 // configuration and with what it holds, is an obstacle of it (robot_library.h, loadRobotTeam).
@@ -32,6 +33,7 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
 #include "tamp/domains/multi_clutter/multi_clutter_world.h"
 #include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/skill_result.h"
 
 namespace tamp::domains::multi_clutter {
@@ -88,7 +90,13 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
 
  private:
   geometry::ActionStatus pick(RobotId r, ObjectId o, bool fail);
+  /// The place skill into `region` (the retrieval table).
   geometry::ActionStatus place(RobotId r, const geometry::Region& region, bool fail);
+  /// The place skill onto the first free slots of r's safe space.
+  geometry::ActionStatus store(RobotId r, bool fail);
+  /// Counts a place's figures and, when it put the object down, retreats home.
+  geometry::ActionStatus retreatAfter(RobotId r, const geometry::ActionResult& res);
+  geometry::PlaceOptions placeOptions() const;
   /// OMPL to r's carry point when it holds an object, else to its home configuration; false
   /// when no plan was found (it stays where it is).
   bool goHome(RobotId r);
