@@ -253,6 +253,20 @@ TEST(GeometricMultiClutterRuns, NeighboursTheHandMeetsAreLearntAndReArrangedFirs
     ASSERT_TRUE(obstruction.has_value());
     ASSERT_FALSE(obstruction->in_the_way.empty());
     for (ObjectId o : obstruction->in_the_way) EXPECT_TRUE(o == 1 || o == 2) << o;
+    // Asked again in the same configuration, only the grasp itself is asked of the scene; what
+    // is in its way, and which objects have a way in, are this configuration's answers.
+    const std::size_t asked = planner.sceneQueries();
+    EXPECT_EQ(planner.simulate({grasp}, world.state()), 0);
+    EXPECT_EQ(planner.sceneQueries(), asked + 1);
+    ASSERT_TRUE(planner.lastObstruction().has_value());
+    EXPECT_EQ(planner.lastObstruction()->in_the_way, obstruction->in_the_way);
+    EXPECT_EQ(planner.lastObstruction()->graspable_now, obstruction->graspable_now);
+    // Once a neighbour has left, the grasp is asked in the new scene: the hand has a way in.
+    ASSERT_FALSE(obstruction->graspable.empty());
+    const ObjectId moved = obstruction->graspable.front();
+    ASSERT_TRUE(world.execute({Primitive::Kind::kGrasp, moved, 0}));
+    ASSERT_TRUE(world.execute({Primitive::Kind::kStore, moved, 0}));
+    EXPECT_GT(planner.simulate({grasp}, world.state()), 0);
   }
   const MultiClutterRun idan = runMultiClutterIdan(instance, config);
   EXPECT_EQ(idan.record.status, RunStatus::kSolved);

@@ -18,6 +18,7 @@ GeometricMultiClutterMotionPlanner::GeometricMultiClutterMotionPlanner(
     : world_(world), stats_(stats), candidates_(std::max(1, candidates)) {}
 
 bool GeometricMultiClutterMotionPlanner::wayIn(RobotId r, ObjectId o, std::mt19937_64& rng) const {
+  ++scene_queries_;
   const std::string& name = world_.state().instance().scene().objects[o].name;
   tg::PlanningContext now = world_.context();
   const tg::Body* body = now.scene.findBody(name);
@@ -35,40 +36,62 @@ bool GeometricMultiClutterMotionPlanner::wayIn(RobotId r, ObjectId o, std::mt199
   return false;
 }
 
-GraspObstruction GeometricMultiClutterMotionPlanner::inTheWay(const Primitive& p,
-                                                              std::uint64_t query) const {
+void GeometricMultiClutterMotionPlanner::forgetIfMoved() {
+  if (world_.executions() == answered_at_) return;
+  answered_at_ = world_.executions();
+  way_in_now_.clear();
+  obstacles_now_.clear();
+}
+
+bool GeometricMultiClutterMotionPlanner::wayInNow(RobotId r, ObjectId o, std::uint64_t seed) {
+  forgetIfMoved();
+  const auto [at, asked] = way_in_now_.try_emplace({r, o}, false);
+  if (asked) {
+    std::mt19937_64 rng(seed);
+    at->second = wayIn(r, o, rng);
+  }
+  return at->second;
+}
+
+const std::vector<ObjectId>& GeometricMultiClutterMotionPlanner::obstaclesNow(RobotId r, ObjectId o,
+                                                                              std::uint64_t seed) {
+  forgetIfMoved();
+  const auto [at, asked] = obstacles_now_.try_emplace({r, o});
+  if (!asked) return at->second;
   const auto& objects = world_.state().instance().scene().objects;
   const tg::PlanningContext now = world_.context();
-  const tg::Agent& agent = now.agent(world_.state().instance().scene().robots[p.robot].name);
+  const tg::Agent& agent = now.agent(world_.state().instance().scene().robots[r].name);
   // The Panda model is accurate: a grasp that folds the arm onto itself, or meets the other
   // robot, is not cleared by moving objects, so only angles free of both count.
   tg::ArmObstructionOptions arm;
   arm.robot_contacts_block = true;
-  const auto obstacles = [&](ObjectId x, std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    const tg::ArmObstruction found =
-        tg::identifyArmObstruction(now, agent, objects[x].name, rng, world_.scene().grasp, arm);
-    std::vector<ObjectId> ids;
-    for (const std::string& name : found.obstacles)
-      for (ObjectId o = 0; o < objects.size(); ++o)
-        if (objects[o].name == name) ids.push_back(o);
-    return ids;
-  };
-  GraspObstruction out{p, obstacles(p.object, tg::SeedStream::mix({query, 1})), {}, {}, {}};
+  std::mt19937_64 rng(seed);
+  ++scene_queries_;
+  const tg::ArmObstruction found =
+      tg::identifyArmObstruction(now, agent, objects[o].name, rng, world_.scene().grasp, arm);
+  for (const std::string& name : found.obstacles)
+    for (ObjectId x = 0; x < objects.size(); ++x)
+      if (objects[x].name == name) at->second.push_back(x);
+  return at->second;
+}
+
+GraspObstruction GeometricMultiClutterMotionPlanner::inTheWay(const Primitive& p,
+                                                              std::uint64_t query) {
+  const auto& objects = world_.state().instance().scene().objects;
+  GraspObstruction out{
+      p, obstaclesNow(p.robot, p.object, tg::SeedStream::mix({query, 1})), {}, {}, {}};
   for (ObjectId o : out.in_the_way) {
-    std::mt19937_64 way_rng(tg::SeedStream::mix({query, 2, o}));
-    if (wayIn(p.robot, o, way_rng))
+    if (wayInNow(p.robot, o, tg::SeedStream::mix({query, 2, o})))
       out.graspable.push_back(o);
     else
-      out.their_way[o] = obstacles(o, tg::SeedStream::mix({query, 3, o}));
+      out.their_way[o] = obstaclesNow(p.robot, o, tg::SeedStream::mix({query, 3, o}));
   }
   const MultiClutterState& state = world_.state();
   for (ObjectId o = 0; o < objects.size(); ++o) {
     if (o == p.object || !state.onTable(o) || !state.instance().reachable(p.robot, o) ||
         std::find(out.in_the_way.begin(), out.in_the_way.end(), o) != out.in_the_way.end())
       continue;
-    std::mt19937_64 way_rng(tg::SeedStream::mix({query, 4, o}));
-    if (wayIn(p.robot, o, way_rng)) out.graspable_now.push_back(o);
+    if (wayInNow(p.robot, o, tg::SeedStream::mix({query, 4, o}))) out.graspable_now.push_back(o);
   }
   return out;
 }
@@ -91,6 +114,8 @@ int GeometricMultiClutterMotionPlanner::simulate(const std::vector<Primitive>& p
           tg::SeedStream::mix({world_.state().instance().scene().seed, p.object, p.robot, n});
       std::mt19937_64 rng(query);
       ok = wayIn(p.robot, p.object, rng);
+      forgetIfMoved();
+      way_in_now_[{p.robot, p.object}] = ok;
       if (!ok) {
         ++no_way_in_;
         obstruction_ = inTheWay(p, query);
