@@ -218,6 +218,20 @@ TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {
   }
 }
 
+TEST(GeometricMultiClutterRuns, AHeldObjectThePickLeftTouchingANeighbourIsLiftedClear) {
+  // Seed 3: the pick's lift leaves robot1's first object touching a neighbour, where every
+  // motion starts in collision (the store then found no motion twice and the run was
+  // unsolvable); the tool rises straight above the table's objects and the run goes on.
+  const MultiClutterRunConfig config = geometricConfig(3);
+  const MultiClutterInstance instance = makeMultiClutterInstance(config);
+  const MultiClutterRun pddl =
+      runMultiClutterPddl(instance, config, *parseMultiClutterPddlPlanner("gbfs-ff"));
+  EXPECT_EQ(pddl.record.status, RunStatus::kSolved);
+  ASSERT_TRUE(pddl.record.mp_failures.count("lift_left_contact"));
+  EXPECT_EQ(pddl.record.mp_failures.count("carry_no_motion_invalid_start"), 0u);
+  expectAccounted(pddl, instance);
+}
+
 // The target with a neighbour 1 cm off on each side, a hair farther from robot1 than the target
 // (the plane counts only objects nearer the base: robot1's obstacle set of the target is empty),
 // where the open fingers meet one at every side grasp; one object in front of the target for

@@ -6,7 +6,9 @@
 // Primitives (robot r):
 // - grasp: the pick skill (side grasps, OMPL to a pre-grasp, straight approach, grasp, lift),
 //   then OMPL, the object in hand and upright, to r's carry point (above its side of the table,
-//   out of the other robot's way). A pick that fails goes back to r's home configuration.
+//   out of the other robot's way), first straight up above everything on the table when the
+//   pick's lift left the object touching a neighbour. A pick that fails goes back to r's home
+//   configuration.
 // - store: the place skill onto the first free slots of r's safe space (the scene's safe_slots),
 //   then the retreat skill home;
 // - retrieve: the same into r's retrieval table: the target has left the workspace.
@@ -84,8 +86,9 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   const std::vector<std::string>& lost() const { return lost_; }
   /// Failed executions by primitive and cause ("executed_grasp_no_plan", ..., "_drawn": the
   /// failure model's), and motions to the carry point or home that found no plan, by the last
-  /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...): the
-  /// run record's mp_failures.
+  /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...), and
+  /// lifts that left the held object touching a neighbour ("lift_left_contact", then lifted
+  /// clear): the run record's mp_failures.
   const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
 
  private:
@@ -100,6 +103,9 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   /// OMPL to r's carry point when it holds an object, else to its home configuration; false
   /// when no plan was found (it stays where it is).
   bool goHome(RobotId r);
+  /// When what r holds touches something movable (the pick's lift left it among its
+  /// neighbours), the tool rises straight until it is above everything on the table.
+  void liftClear(RobotId r);
   void checkRobotContacts(const geometry::Simulator& sim);
   void checkAccounting();
   geometry::MotionOptions motion(bool allow_start_contacts) const;
