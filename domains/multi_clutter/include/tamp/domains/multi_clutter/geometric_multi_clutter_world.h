@@ -6,8 +6,11 @@
 // Primitives (robot r):
 // - grasp: the pick skill (side grasps, OMPL to a pre-grasp, straight approach, grasp, lift),
 //   then OMPL, the object in hand and upright, to r's carry point (above its side of the table,
-//   out of the other robot's way). A pick that fails goes back to r's home configuration.
-// - store: the place skill into r's safe space, then the retreat skill home;
+//   out of the other robot's way), first straight up above everything on the table when the
+//   pick's lift left the object touching a neighbour. A pick that fails goes back to r's home
+//   configuration.
+// - store: the place skill onto the first free slots of r's safe space (the scene's safe_slots),
+//   then the retreat skill home;
 // - retrieve: the same into r's retrieval table: the target has left the workspace.
 // Every motion is planned for r's arm alone in the team model, so the other robot, at its
 // configuration and with what it holds, is an obstacle of it (robot_library.h, loadRobotTeam).
@@ -32,6 +35,7 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
 #include "tamp/domains/multi_clutter/multi_clutter_world.h"
 #include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/skill_result.h"
 
 namespace tamp::domains::multi_clutter {
@@ -82,16 +86,26 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   const std::vector<std::string>& lost() const { return lost_; }
   /// Failed executions by primitive and cause ("executed_grasp_no_plan", ..., "_drawn": the
   /// failure model's), and motions to the carry point or home that found no plan, by the last
-  /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...): the
-  /// run record's mp_failures.
+  /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...), and
+  /// lifts that left the held object touching a neighbour ("lift_left_contact", then lifted
+  /// clear): the run record's mp_failures.
   const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
 
  private:
   geometry::ActionStatus pick(RobotId r, ObjectId o, bool fail);
+  /// The place skill into `region` (the retrieval table).
   geometry::ActionStatus place(RobotId r, const geometry::Region& region, bool fail);
+  /// The place skill onto the first free slots of r's safe space.
+  geometry::ActionStatus store(RobotId r, bool fail);
+  /// Counts a place's figures and, when it put the object down, retreats home.
+  geometry::ActionStatus retreatAfter(RobotId r, const geometry::ActionResult& res);
+  geometry::PlaceOptions placeOptions() const;
   /// OMPL to r's carry point when it holds an object, else to its home configuration; false
   /// when no plan was found (it stays where it is).
   bool goHome(RobotId r);
+  /// When what r holds touches something movable (the pick's lift left it among its
+  /// neighbours), the tool rises straight until it is above everything on the table.
+  void liftClear(RobotId r);
   void checkRobotContacts(const geometry::Simulator& sim);
   void checkAccounting();
   geometry::MotionOptions motion(bool allow_start_contacts) const;
