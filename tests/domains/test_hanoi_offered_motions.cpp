@@ -3,6 +3,7 @@
 // descent), and the next execution carries out those, planning only the free motion to them.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <vector>
 
 #include "tamp/domains/hanoi/geometric_hanoi_motion_planner.h"
@@ -79,6 +80,35 @@ TEST(HanoiOfferedMotions, AnOfferAppliesOnlyInTheConfigurationItWasFoundIn) {
   EXPECT_TRUE(world.executedPlaces().empty());
   EXPECT_TRUE(world.offeredPicks().empty());
   EXPECT_EQ(world.state().top(1), 0);
+}
+
+
+
+// The place asked before its pick, with the disk as each of the pick's motions would hold it, is
+// the place asked after the pick: it has a descent before exactly when it has one after. Disk 0
+// on rod 3, disk 1 on rod 2, disk 2 on rod 1, the right arm's place of disk 0 onto disk 1: with
+// some IK samples (world seeds) none of the pick's holds gives it a descent, although the
+// idealised query (the scene's holds from home, the held disk left out) finds one.
+TEST(HanoiOfferedMotions, ThePlaceAskedBeforeItsPickIsThePlaceAskedAfterIt) {
+  const HanoiState start(3, {std::vector<int>{2}, std::vector<int>{1}, std::vector<int>{0}},
+                         std::nullopt, std::nullopt);
+  const Primitive pick{PrimitiveKind::kPick, Arm::kRight, 2};
+  const Primitive place{PrimitiveKind::kPlace, Arm::kRight, 1};
+  int without_descent = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    GeometricHanoiWorld world(HanoiScene::standard(), start, seed);
+    GeometricHanoiMotionPlanner planner(world);
+    ASSERT_EQ(planner.simulate({pick}, world.state()), 1) << seed;
+    const int before = planner.simulate({pick, place}, world.state());
+    if (before == 0) {
+      ASSERT_TRUE(planner.lastObstruction().has_value());
+      EXPECT_EQ(planner.lastObstruction()->primitive, place) << seed;
+      ++without_descent;
+    }
+    ASSERT_TRUE(world.execute(pick)) << seed;
+    EXPECT_EQ(planner.simulate({place}, world.state()), before) << "seed " << seed;
+  }
+  EXPECT_GT(without_descent, 0) << "no seed shows a place without descent";
 }
 
 }  // namespace

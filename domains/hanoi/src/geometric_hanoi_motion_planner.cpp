@@ -1,6 +1,7 @@
 #include "tamp/domains/hanoi/geometric_hanoi_motion_planner.h"
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 #include "tamp/common/stopwatch.h"
@@ -76,11 +77,12 @@ GeometricHanoiMotionPlanner::Answer GeometricHanoiMotionPlanner::livePick(const 
   tg::PlanningContext ctx = tg::PlanningContext::observe(world_.simulator());
   // Where the disk lies: on its rod it can sit up to the hole's play off the rod's axis.
   const Eigen::Vector3d centre = ctx.scene.findBody(diskName(disk))->pose.translation();
-  // The first few grasps with a motion (each lift is a few dozen IK solutions): the place after
-  // the pick is asked with each, and the execution tries the next when OMPL finds no path.
-  constexpr std::size_t kPickMotions = 2;
+  // Every grasp with a motion: the place after the pick is asked with each (the one whose hold
+  // gives it a descent is offered first), and the execution tries the next when OMPL finds no
+  // path. With the first two only, a place some other grasp allows was learned impossible.
   Answer answer;
-  answer.picks = pickGoals(ctx, p, disk, state.height(p.rod) - 1, centre, kPickMotions);
+  answer.picks =
+      pickGoals(ctx, p, disk, state.height(p.rod) - 1, centre, std::numeric_limits<std::size_t>::max());
   answer.motion = !answer.picks.empty();
   return answer;
 }
@@ -163,11 +165,11 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
         if (now) {
           answer = p.kind == PrimitiveKind::kPick ? livePick(p) : livePlace(p);
         } else if (after_live_pick) {
-          // Where no pick motion's hold gives the place a descent, the idealised query at any
-          // hold decides (header), and the place is asked again with the hold the pick left.
+          // The place as it will be asked once the pick is done: with the disk in the hand, as
+          // each of the pick's motions holds it (header).
           const std::optional<std::size_t> after =
               placeAfter(*live_pick, plan[i - 1], p, scratch.height(p.rod));
-          answer.motion = after.has_value() || placeMotion(scratch, p);
+          answer.motion = after.has_value();
           answer.preferred = after.value_or(0);
         } else {
           answer.motion =

@@ -16,11 +16,15 @@
 // as it is (its simulator's scene, robot and hold: what the skill will see), and the motions
 // found are offered to the world (offerPicks, offerPlaces), which executes them. A place right
 // after such a pick is asked with the disk held as each of the pick's motions would hold it, the
-// robot at the lift's end; the pick motion whose place has a motion is offered first. Where none
-// has, and after a hand-over, the place is asked as above, at any of the scene's holds, and
-// again of the world as it is when it comes. (Learned alone, the held prediction found no
-// descent for 9 places onto a stack at 3 disks, seed 1, and the run wandered 312 moves; with the
-// fallback it takes 7, every place executed. Why the prediction misses them is not found.)
+// robot at the lift's end, for every grasp of the pick that has a motion; the pick motion whose
+// place has a descent is offered first, and where none has, the place has no motion (it would
+// have none after the pick either: the place asked after the pick asks the same hold). The
+// idealised query (any of the scene's holds, the held disk not in the scene, IK from home) is
+// optimistic there: it finds descents that no hold of the pick gives, and the disk would be
+// picked only for its place to be learned impossible (test_hanoi_offered_motions.cpp). After a
+// hand-over (the
+// taker's grasp is chosen at execution) the place is asked as above, at any of the scene's
+// holds, and again of the world as it is when it comes.
 // Each (configuration, primitive) is asked once and counted once (the world's configuration by
 // its executions so far); of the world as it is, one without motion is asked a second time,
 // with other samples, before it is answered so. The free motions themselves are planned (OMPL) when
