@@ -70,10 +70,6 @@ int validateHanoi(const RunOptions& o) {
                std::to_string(domains::hanoi::kMaxDisks) + ")");
     return kExitUsage;
   }
-  if (o.failures) {
-    printError("tamp: --domain hanoi --failures: the Hanoi world has no failure model yet");
-    return kExitUsage;
-  }
   if (!o.policy.empty() && !hanoi::parseMovePolicy(o.policy)) {
     printError("tamp: --policy " + o.policy + ": expected " + hanoi::movePolicyChoices());
     return kExitUsage;
@@ -194,6 +190,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     config.disks = static_cast<int>(o.objects);
     config.seed = o.seed;
     config.world = o.world;
+    config.failures = o.failures;
     if (!o.policy.empty()) config.policy = *hanoi::parseMovePolicy(o.policy);
     if (!o.network_reset.empty())
       idan::parseNetworkReset(o.network_reset.c_str(), config.network_reset);

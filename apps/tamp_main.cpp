@@ -273,8 +273,8 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(integerIn(1, 1000));
     cmd->add_option("--motion-planner", o.motion_planner,
-                    "Geometric world's OMPL planner, 1 s per attempt: rrt (the paper's) or "
-                    "rrtconnect")
+                    "Geometric clutter's OMPL planner, 1 s per attempt: rrt (the paper's) or "
+                    "rrtconnect (kitchen, multi_clutter and hanoi plan with RRTConnect, not read)")
         ->capture_default_str()
         ->check(CLI::IsMember({"rrt", "rrtconnect"}));
     cmd->add_option("--hand-over", o.hand_over,

@@ -70,6 +70,7 @@ add_library(tamp_domains
   hanoi/src/hanoi_idan_interface.cpp
   hanoi/src/hanoi_problem_writer.cpp
   hanoi/src/hanoi_runs.cpp
+  hanoi/src/hanoi_failures.cpp
   kitchen/src/kitchen_state.cpp
   kitchen/src/kitchen_layout.cpp
   kitchen/src/symbolic_kitchen_world.cpp

@@ -42,6 +42,20 @@ TEST(CliHanoi, BothPlannersSolveTheSymbolicWorld) {
   EXPECT_EQ(p["executions"], 17);  // 7 picks, 7 places, 3 hand-overs: the optimum
 }
 
+// With the failure model both planners meet failed executions and still reach the goal.
+TEST(CliHanoi, BothPlannersSolveTheSymbolicWorldWithFailures) {
+  for (const char* planner : {"idan", "gbfs-ff"}) {
+    const auto r = runTamp(std::string("run --domain hanoi --world symbolic --disks 5 --seed 1 "
+                                       "--failures --planner ") +
+                           planner);
+    ASSERT_EQ(r.exit_code, 0) << planner << "\n" << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["failures"], true) << planner;
+    EXPECT_EQ(j["status"], "solved") << planner;
+    EXPECT_GT(j["execution_failures"].get<int>(), 0) << planner;
+  }
+}
+
 TEST(CliHanoi, CompareWritesARecordPerRun) {
   const auto r = runTamp(
       "compare --domain hanoi --world symbolic --disks 3,4 --seeds 1 --planners idan,gbfs-ff "
@@ -87,7 +101,6 @@ TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {
                    "expected schedule, oracle, uniform or lookahead");
   expectUsageError("run --domain hanoi --world symbolic --planner astar-ff@chain",
                    "hanoi has one PDDL encoding");
-  expectUsageError("run --domain hanoi --world symbolic --failures", "no failure model yet");
   expectUsageError("run --domain clutter --world symbolic --policy oracle",
                    "only --domain hanoi has move policies");
   expectUsageError("run --domain pick_place --world symbolic",

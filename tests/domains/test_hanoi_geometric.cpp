@@ -80,5 +80,44 @@ TEST(HanoiGeometric, GreedyPddlSolvesThreeDisksWithLegalMovesOnly) {
   expectSolvedInSimulation(r, final_state, check);
 }
 
+// With the failure model on, executions the model draws fail in the simulator (a pick closes on
+// nothing, a place keeps the disk in the hand, a hand-over stays with the giver); TMP-IDAN goes on
+// through retry graphs, the PDDL loop through replans, and both reach the goal by legal moves.
+HanoiRunConfig withFailures(HanoiRunConfig c) {
+  c.failures = true;
+  return c;
+}
+
+void expectDrawnFailures(const RunRecord& r) {
+  EXPECT_TRUE(r.failures);
+  EXPECT_GT(r.execution_failures, 0u);
+  std::size_t drawn = 0;
+  for (const auto& [cause, count] : r.mp_failures)
+    if (cause.find("_drawn") != std::string::npos) drawn += count;
+  EXPECT_GT(drawn, 0u);
+  EXPECT_LE(drawn, r.execution_failures);
+}
+
+TEST(HanoiGeometric, TmpIdanRecoversFromDrawnFailuresAtThreeDisks) {
+  SimulatedLegality check;
+  HanoiState final_state(0, 0);
+  const RunRecord r = runHanoiIdan(withFailures(geometricConfig(check)), &final_state);
+  expectSolvedInSimulation(r, final_state, check);
+  expectDrawnFailures(r);
+  EXPECT_GT(r.retry_graphs, 0u);
+}
+
+TEST(HanoiGeometric, GreedyPddlRecoversFromDrawnFailuresAtThreeDisks) {
+  SimulatedLegality check;
+  clutter::PddlPlannerConfig planner;
+  planner.search = "gbfs";
+  planner.heuristic = "ff";
+  HanoiState final_state(0, 0);
+  const RunRecord r = runHanoiPddl(withFailures(geometricConfig(check)), planner, &final_state);
+  expectSolvedInSimulation(r, final_state, check);
+  expectDrawnFailures(r);
+  EXPECT_GT(r.replans, 0u);
+}
+
 }  // namespace
 }  // namespace tamp::domains::hanoi

@@ -82,8 +82,6 @@ TEST(HanoiOfferedMotions, AnOfferAppliesOnlyInTheConfigurationItWasFoundIn) {
   EXPECT_EQ(world.state().top(1), 0);
 }
 
-
-
 // The place asked before its pick, with the disk as each of the pick's motions would hold it, is
 // the place asked after the pick: it has a descent before exactly when it has one after. Disk 0
 // on rod 3, disk 1 on rod 2, disk 2 on rod 1, the right arm's place of disk 0 onto disk 1: with

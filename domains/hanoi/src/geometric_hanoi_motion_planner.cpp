@@ -81,8 +81,8 @@ GeometricHanoiMotionPlanner::Answer GeometricHanoiMotionPlanner::livePick(const 
   // gives it a descent is offered first), and the execution tries the next when OMPL finds no
   // path. With the first two only, a place some other grasp allows was learned impossible.
   Answer answer;
-  answer.picks =
-      pickGoals(ctx, p, disk, state.height(p.rod) - 1, centre, std::numeric_limits<std::size_t>::max());
+  answer.picks = pickGoals(ctx, p, disk, state.height(p.rod) - 1, centre,
+                           std::numeric_limits<std::size_t>::max());
   answer.motion = !answer.picks.empty();
   return answer;
 }

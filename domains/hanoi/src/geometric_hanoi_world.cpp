@@ -72,7 +72,7 @@ std::vector<tg::Grasp> rimGrasps(const HanoiScene& scene, const tg::PlanningCont
 
 GeometricHanoiWorld::GeometricHanoiWorld(const HanoiScene& scene, const HanoiState& start,
                                          std::uint64_t seed, GeometricHanoiOptions options)
-    : scene_(scene), options_(options), seed_(seed), state_(start) {
+    : scene_(scene), options_(options), seed_(seed), state_(start), draws_(options.failures, seed) {
   const auto robot = scene_.robot();
   home_ = scene_.robotState(*robot);
   for (Arm arm : {Arm::kLeft, Arm::kRight})
@@ -194,15 +194,17 @@ HanoiState GeometricHanoiWorld::readState() const {
   return read;
 }
 
-tg::ActionStatus GeometricHanoiWorld::pick(const Primitive& p, std::mt19937_64& rng) {
+tg::ActionStatus GeometricHanoiWorld::pick(const Primitive& p, std::mt19937_64& rng, bool fail) {
   const int disk = *state_.top(p.rod);
   const int level = state_.height(p.rod) - 1;
   tg::PickOptions options = pickOptions(level);
   const auto next_seed = [&] { return tg::SeedStream::mix({seed_, ompl_seeds_++}); };
+  const auto fails = [fail] { return fail; };  // asked when the gripper closes
   tg::ActionResult r;
   std::vector<tg::PickMotion> offered = offered_picks_.takeAll(p, executions_);
   if (!offered.empty()) {
-    r = tg::pickThrough(*sim_, armAgent(p.arm), diskName(disk), offered, options, rng, next_seed);
+    r = tg::pickThrough(*sim_, armAgent(p.arm), diskName(disk), offered, options, rng, next_seed,
+                        fails);
     executed_picks_.push_back(std::move(offered));
   } else {
     const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
@@ -212,7 +214,7 @@ tg::ActionStatus GeometricHanoiWorld::pick(const Primitive& p, std::mt19937_64& 
     const Eigen::Vector3d centre = scene_.diskCentre(p.rod, level);
     options.grasps = rimGrasps(scene_, ctx, agent, centre,
                                scene_.approachFrom(shoulder(p.arm), centre), disk, *checker, rng);
-    r = tg::pick(*sim_, armAgent(p.arm), diskName(disk), options, rng, next_seed);
+    r = tg::pick(*sim_, armAgent(p.arm), diskName(disk), options, rng, next_seed, fails);
   }
   // A pick that failed after its approach left the arm at the rod: back home, where the next
   // primitive (of either arm) is planned from.
@@ -233,7 +235,7 @@ void GeometricHanoiWorld::goHome(Arm arm, std::mt19937_64& rng, tg::ActionResult
   sim_->observeWaypoints({});
 }
 
-tg::ActionStatus GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64& rng) {
+tg::ActionStatus GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64& rng, bool fail) {
   const int level = state_.height(p.rod);
   const tg::PlaceOptions options = placeOptions(level);
   const auto next_seed = [&] { return tg::SeedStream::mix({seed_, ompl_seeds_++}); };
@@ -241,18 +243,19 @@ tg::ActionStatus GeometricHanoiWorld::place(const Primitive& p, std::mt19937_64&
   std::vector<tg::DescentGoal> offered = offered_places_.takeAll(p, executions_);
   if (!offered.empty()) {
     executed_places_.push_back(offered);
-    r = tg::placeThrough(*sim_, armAgent(p.arm), std::move(offered), options, next_seed);
+    r = tg::placeThrough(*sim_, armAgent(p.arm), std::move(offered), options, next_seed, fail);
   } else {
     r = tg::placeAt(*sim_, armAgent(p.arm),
                     placePoses(p, level, tg::PlanningContext::observe(*sim_)), options, rng,
-                    next_seed);
+                    next_seed, fail);
   }
   if (r.ok()) goHome(p.arm, rng, r);
   figures(p.arm).count(r);
   return r.status;
 }
 
-tg::ActionStatus GeometricHanoiWorld::handOver(const Primitive& p, std::mt19937_64& rng) {
+tg::ActionStatus GeometricHanoiWorld::handOver(const Primitive& p, std::mt19937_64& rng,
+                                               bool fail) {
   const Arm taker = otherArm(p.arm);
   const int disk = *state_.held(p.arm);
   // The giver turns the disk so that its hand is on its own side of the disk (the left hand on
@@ -279,10 +282,12 @@ tg::ActionStatus GeometricHanoiWorld::handOver(const Primitive& p, std::mt19937_
                      [](const tg::Grasp& a, const tg::Grasp& b) { return a.angle < b.angle; });
     return grasps;
   };
-  tg::ActionResult r =
-      tg::handOver(*sim_, armAgent(p.arm), armAgent(taker), handOverPoint(), options, rng, [&] {
+  tg::ActionResult r = tg::handOver(
+      *sim_, armAgent(p.arm), armAgent(taker), handOverPoint(), options, rng,
+      [&] {
         return tg::SeedStream::mix({seed_, ompl_seeds_++});
-      });
+      },
+      fail);
   if (r.ok()) goHome(p.arm, rng, r);
   // An exchange that failed at the grasp left the taker at the disk: back home, out of the way
   // of the giver, which still holds it.
@@ -297,16 +302,18 @@ bool GeometricHanoiWorld::execute(const Primitive& p) {
   std::mt19937_64 rng(tg::SeedStream::mix({seed_, 0x6a6e6f69u, executions_}));
   HanoiState expected = state_;
   expected.apply(p);
+  // One draw per execution, whatever happens in it (hanoi_failures.h).
+  const bool fail = draws_.nextFails(state_, p);
   tg::ActionStatus status = tg::ActionStatus::Failed;
   switch (p.kind) {
     case PrimitiveKind::kPick:
-      status = pick(p, rng);
+      status = pick(p, rng, fail);
       break;
     case PrimitiveKind::kPlace:
-      status = place(p, rng);
+      status = place(p, rng, fail);
       break;
     case PrimitiveKind::kHandOver:
-      status = handOver(p, rng);
+      status = handOver(p, rng, fail);
       break;
   }
   ++executions_;
@@ -314,7 +321,8 @@ bool GeometricHanoiWorld::execute(const Primitive& p) {
   state_ = readState();  // throws when the simulator shows an illegal configuration
   if (status == tg::ActionStatus::Done && state_ == expected) return true;
   ++failed_;
-  const std::string cause = status == tg::ActionStatus::Done
+  const std::string cause = fail ? std::string("drawn")
+                            : status == tg::ActionStatus::Done
                                 ? std::string("unexpected_configuration")
                                 : std::string(tg::actionStatusName(status));
   ++failure_causes_["executed_" + std::string(toString(p.kind)) + "_" + cause];

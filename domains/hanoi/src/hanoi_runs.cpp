@@ -7,6 +7,7 @@
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/hanoi/geometric_hanoi_motion_planner.h"
 #include "tamp/domains/hanoi/geometric_hanoi_world.h"
+#include "tamp/domains/hanoi/hanoi_failures.h"
 #include "tamp/domains/hanoi/hanoi_idan_interface.h"
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
 #include "tamp/domains/hanoi/hanoi_problem_writer.h"
@@ -51,14 +52,26 @@ class ObservedWorld final : public HanoiWorld {
 
 std::unique_ptr<HanoiWorld> makeWorld(const HanoiRunConfig& c, const HanoiGeometry& geometry) {
   const HanoiState start(c.disks, c.start_rod);
-  if (c.world == WorldKind::kSymbolic)
-    return std::make_unique<SymbolicHanoiWorld>(geometry, start, c.fault);
-  if (c.fault) throw std::invalid_argument("hanoi: the geometric world takes no execution fault");
+  if (c.fault && (c.failures || c.world != WorldKind::kSymbolic))
+    throw std::invalid_argument(
+        "hanoi: an execution fault is for the symbolic world without the failure model");
+  const clutter::FailureModel failures =
+      c.failures ? clutter::FailureModel::experiments() : clutter::FailureModel::none();
+  if (c.world == WorldKind::kSymbolic) {
+    HanoiExecutionFault fault = c.fault;
+    if (c.failures)
+      fault = [draws = std::make_shared<HanoiFailureDraws>(failures, c.seed)](
+                  const HanoiState& state, const Primitive& p) {
+        return draws->nextFails(state, p);
+      };
+    return std::make_unique<SymbolicHanoiWorld>(geometry, start, std::move(fault));
+  }
   const std::optional<HanoiScene> scene = HanoiScene::named(c.scene);
   if (!scene) throw std::invalid_argument("hanoi: no scene named '" + c.scene + "'");
   GeometricHanoiOptions options;
   options.time_limit = c.motion_time_limit_s;
   options.deadline = c.deadline;
+  options.failures = failures;
   return std::make_unique<GeometricHanoiWorld>(*scene, start, c.seed, options);
 }
 
@@ -95,7 +108,7 @@ void recordCommon(const HanoiRunConfig& c, const Backend& b, RunRecord& r) {
   r.world = c.world;
   r.objects = static_cast<std::size_t>(c.disks);
   r.seed = c.seed;
-  r.failures = false;
+  r.failures = c.failures;
   // Geometric: the in-the-loop queries and the skills' OMPL attempts at execution.
   r.mp_time_s = b.motion_planner->seconds();
   r.mp_attempts = b.motion_planner->attempts();
@@ -105,6 +118,8 @@ void recordCommon(const HanoiRunConfig& c, const Backend& b, RunRecord& r) {
     r.mp_failures = in_loop->failureCounts();
     r.mp_failures.insert(g->failureCauses().begin(), g->failureCauses().end());
   }
+  // The skills' OMPL planner (geometry's default); --motion-planner is not read.
+  if (g) r.planner_options["motion_planner"] = "RRTConnect";
   if (g && in_loop)
     for (Arm arm : {Arm::kLeft, Arm::kRight}) {
       const ArmMotionFigures& f = g->figures(arm);

@@ -29,7 +29,10 @@
 // HanoiWorldViolation: the run ends there, with what the simulator showed.
 //
 // Seeds: the OMPL attempts of an execution and its IK samples come from (run seed, n-th
-// execution). No failure model (as the symbolic world). Not thread safe (one simulator).
+// execution). Failures: the seeded draws of hanoi_failures.h, one per execution (off by
+// default): the drawn execution's skill fails where the model says (a pick closes on nothing and
+// backs off, a place keeps the disk in the hand before its free motion, a hand-over's taker backs
+// off and the giver keeps the disk). Not thread safe (one simulator).
 
 #include <array>
 #include <cstdint>
@@ -40,6 +43,7 @@
 #include <string>
 
 #include "tamp/common/deadline.h"
+#include "tamp/domains/hanoi/hanoi_failures.h"
 #include "tamp/domains/hanoi/hanoi_scene.h"
 #include "tamp/domains/hanoi/symbolic_hanoi_world.h"
 #include "tamp/geometry/planning/grasp_generator.h"
@@ -73,6 +77,7 @@ struct GeometricHanoiOptions {
   double time_limit = 1.0;  ///< s per OMPL attempt (the paper's 1 s)
   int attempts = 3;         ///< OMPL attempts per goal at execution
   Deadline deadline;        ///< the run's overall deadline: no OMPL attempt runs past it
+  clutter::FailureModel failures = clutter::FailureModel::none();  ///< drawn failures (header)
 };
 
 class GeometricHanoiWorld final : public HanoiWorld {
@@ -99,7 +104,8 @@ class GeometricHanoiWorld final : public HanoiWorld {
   const ArmMotionFigures& figures(Arm arm) const { return figures_[static_cast<int>(arm)]; }
   /// Failed executions by primitive and cause: "executed_pick_no_plan" (the skill's status,
   /// geometry::actionStatusName), "executed_place_unexpected_configuration" (the skill
-  /// succeeded, the simulator shows another configuration than the one expected).
+  /// succeeded, the simulator shows another configuration than the one expected),
+  /// "executed_pick_drawn" (the failure model's draw).
   const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
   /// The pick motions (pickGoal's: grasp, pre-grasp, lift; best first) the motion planner's
   /// simulation found for pick `p` in the configuration the world is in now: the next execution
@@ -143,9 +149,10 @@ class GeometricHanoiWorld final : public HanoiWorld {
 
  private:
   ArmMotionFigures& figures(Arm arm) { return figures_[static_cast<int>(arm)]; }
-  geometry::ActionStatus pick(const Primitive& p, std::mt19937_64& rng);
-  geometry::ActionStatus place(const Primitive& p, std::mt19937_64& rng);
-  geometry::ActionStatus handOver(const Primitive& p, std::mt19937_64& rng);
+  // `fail`: the failure model drew this execution to fail (header).
+  geometry::ActionStatus pick(const Primitive& p, std::mt19937_64& rng, bool fail);
+  geometry::ActionStatus place(const Primitive& p, std::mt19937_64& rng, bool fail);
+  geometry::ActionStatus handOver(const Primitive& p, std::mt19937_64& rng, bool fail);
   void goHome(Arm arm, std::mt19937_64& rng, geometry::ActionResult& result);
   geometry::MotionOptions motion() const;
 
@@ -153,6 +160,7 @@ class GeometricHanoiWorld final : public HanoiWorld {
   GeometricHanoiOptions options_;
   std::uint64_t seed_;
   HanoiState state_;
+  HanoiFailureDraws draws_;
   Eigen::VectorXd home_;
   std::array<Eigen::Vector3d, 2> shoulders_;
   std::unique_ptr<geometry::Simulator> sim_;

@@ -44,7 +44,11 @@ struct HanoiRunConfig {
   /// Resident memory at which the run stops (status memory_limit); 0: none.
   std::size_t memory_bytes = 0;
   std::string scene = "standard";  ///< HanoiScene::named; its facts are derived for `disks`
-  /// symbolic: executions made to fail (tests); empty: none (the geometric world refuses one).
+  /// The seeded failure model (hanoi_failures.h: the experiments' rates, grasp 0.3, place and
+  /// hand-over 0.1) in either world; the same draws for both planners.
+  bool failures = false;
+  /// symbolic: executions made to fail (tests); empty: none. The geometric world, and the
+  /// failure model, refuse one.
   HanoiExecutionFault fault;
   HanoiExecutionObserver after_execution;
   RunObserver* observer = nullptr;  ///< told the run's events (run traces); null: none

@@ -5,8 +5,8 @@
 //
 // Hand-overs happen in the air in front of the robot, away from the rods: the symbolic planner
 // finds every hand-over feasible (its geometry is the geometric world's, not derived here).
-// The symbolic world has no failure model: every feasible execution succeeds there, except those
-// a run's HanoiExecutionFault makes fail (tests).
+// Every feasible execution succeeds in the symbolic world, except those its HanoiExecutionFault
+// makes fail: the run's failure model (hanoi_failures.h) or a test's.
 
 #include <cstddef>
 #include <functional>
