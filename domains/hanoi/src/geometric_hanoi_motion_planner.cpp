@@ -157,11 +157,9 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
       const int arm = static_cast<int>(p.arm);
       const ScopedTimer timer(seconds_[static_cast<std::size_t>(arm)]);
       Answer answer;
-      // Of the world as it is, and of the place after such a pick, a query without motion is
-      // asked again with other samples (once may be chance, as for a failed execution: an IK
-      // branch's rise is found or not by its samples): its answer is learned as the
-      // configuration's.
-      const int tries = now || after_live_pick ? ExecutionFailures::kTries : 1;
+      // Of the world as it is, a query without motion is asked again with other samples (once
+      // may be chance, as for a failed execution): its answer is learned as the configuration's.
+      const int tries = now ? ExecutionFailures::kTries : 1;
       for (int t = 0; t < tries && !answer.motion; ++t) {
         ++attempts_[static_cast<std::size_t>(arm)];
         if (now) {
