@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "kitchen_loops.h"
@@ -109,6 +110,44 @@ TEST(GeometricKitchenWorld, ARadishPutBackLeavesTheStagedCabbageWhereItStands) {
     const Eigen::Isometry3d now = cabbagePose();
     EXPECT_LE((now.translation() - staged.translation()).norm(), 0.005) << "seed " << seed;
     EXPECT_GT(now.linear()(2, 2), 0.99) << "seed " << seed;
+    EXPECT_LE(world.distanceFrom(kRadish2, {PlaceKind::kRadishHome, 1}), kRadishTolerance);
+  }
+}
+
+TEST(GeometricKitchenWorld, PicksAtTheRadishesPosesLeaveEveryBlockStanding) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  const GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  // Each radish aside and back twice, by the knowledge base's best arm for it, on a few seeds:
+  // picks at the initial poses, a cabbage close behind, and at the aside poses, where the arm
+  // reaches far to its side. An approach in one joint-space segment strayed up to 2 cm off its
+  // line there, and a finger, 1.5 cm beside the block, toppled it (seed 3: radish 2, by the left
+  // arm).
+  const Item radish1{ItemKind::kRadish, 0};
+  const Place aside1{PlaceKind::kAside, 0};
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    KitchenMotionFigures figures{};
+    GeometricKitchenWorld world(g, layout.initialState(), seed, figures);
+    std::vector<Primitive> steps{
+        primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, Area::kWorkingTable)};
+    const auto asideAndBack = [&](Arm arm, Item radish, Place aside, Place home) {
+      for (int round = 0; round < 2; ++round)
+        for (const Place& to : {aside, home}) {
+          steps.push_back(primitive(PrimitiveKind::kPick, arm, radish));
+          steps.push_back(primitive(PrimitiveKind::kPlace, arm, radish, to));
+        }
+    };
+    asideAndBack(Arm::kRight, radish1, aside1, {PlaceKind::kRadishHome, 0});
+    asideAndBack(Arm::kLeft, kRadish2, kAside2, {PlaceKind::kRadishHome, 1});
+    for (const Primitive& p : steps) {
+      const bool done = world.execute(p);
+      ASSERT_TRUE(world.misplaced().empty())
+          << "seed " << seed << ", after " << toString(p) << ": " << world.misplaced().front();
+      ASSERT_TRUE(done) << "seed " << seed << ": " << toString(p);
+    }
+    for (const tg::ObjectState& o : world.simulator().objectStates())
+      EXPECT_GE(o.pose.linear()(2, 2), std::cos(0.05))
+          << "seed " << seed << ": " << o.name << " leans more than 0.05 rad";
+    EXPECT_LE(world.distanceFrom(radish1, {PlaceKind::kRadishHome, 0}), kRadishTolerance);
     EXPECT_LE(world.distanceFrom(kRadish2, {PlaceKind::kRadishHome, 1}), kRadishTolerance);
   }
 }

@@ -1,6 +1,6 @@
 // The skills without a domain: base navigation on a small floor plan, the in-air dual-arm
-// hand-over on Baxter, the place skill's opened-finger check, and the seed stream every skill's
-// caller draws from.
+// hand-over on Baxter, the pick's approach in steps, the place skill's opened-finger check, and the
+// seed stream every skill's caller draws from.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -140,6 +140,61 @@ TEST(HandOver, TheRightArmTakesTheObjectInTheAir) {
   // Nothing to give now.
   EXPECT_EQ(tg::handOver(sim, "left_arm", "right_arm", at, o, rng, next).status,
             tg::ActionStatus::NotHolding);
+}
+
+TEST(Pick, AnApproachInStepsKeepsTheToolOnItsLine) {
+  auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
+  tg::Scene scene;
+  tg::Body table;
+  table.name = "table";
+  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
+  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
+  scene.fixed.push_back(table);
+  tg::Body cup;
+  cup.name = "cup";
+  cup.shape = tg::Shape::cylinder(0.018, 0.22);
+  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.11);
+  scene.movable.push_back(cup);
+  tg::PlanningContext ctx =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
+  const tg::Agent& agent = ctx.agent("left_arm");
+  robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
+  tg::PickOptions o;
+  o.grasp.clearance = 0.02;
+  o.approach_step = 0.01;
+  std::mt19937_64 rng(3);
+  auto free_checker = ctx.checker({.without = "cup"});
+  auto checker = ctx.checker();
+  const int tool = ctx.toolLink(agent);
+  int goals = 0;
+  for (const tg::Grasp& g : tg::sideGrasps(ctx, cup, agent, rng, o.grasp, free_checker.get())) {
+    const auto goal = tg::pickGoal(ctx, agent, g, o, *checker, rng);
+    if (!goal) continue;
+    ++goals;
+    ASSERT_GE(goal->approach.size(), 10u) << "10 cm in 1 cm steps";
+    EXPECT_EQ(goal->approach.back(), goal->at);
+    const Eigen::Vector3d from = robot->linkPose(goal->path.back(), tool).translation();
+    const Eigen::Vector3d to = robot->linkPose(goal->at, tool).translation();
+    EXPECT_LT((from - g.pre_grasp.translation()).norm(), 1e-3);
+    // Every step on the line (the IK's tolerance), clear of the table and the cup.
+    Eigen::VectorXd previous = goal->path.back();
+    for (const Eigen::VectorXd& q : goal->approach) {
+      const Eigen::Vector3d p = robot->linkPose(q, tool).translation();
+      const Eigen::Vector3d along = (to - from).normalized();
+      EXPECT_LT((p - from - (p - from).dot(along) * along).norm(), 1e-3);
+      EXPECT_TRUE(checker->isValid(q));
+      EXPECT_TRUE(tg::movesToolStraight(*robot, tool, previous, q, 0.0025));
+      previous = q;
+    }
+  }
+  EXPECT_GT(goals, 0);
+  // And the pick carried out through one.
+  tg::Simulator sim(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
+  sim.settle();
+  tg::SeedStream seeds(3, {{"plan", {1000003u, 0u}}});
+  ASSERT_EQ(tg::pick(sim, "left_arm", "cup", o, rng, [&] { return seeds.next("plan"); }).status,
+            tg::ActionStatus::Done);
+  EXPECT_EQ(sim.held("left_arm"), std::optional<std::string>("cup"));
 }
 
 TEST(SeedStream, MixedKeysAreAFunctionOfTheKeysOnly) {

@@ -34,6 +34,17 @@ constexpr double kMaxTilt = 0.17;  // about 10 degrees
 // IK draws of the in-the-loop query for a pick.
 constexpr int kQueryDraws = 3;
 
+// The pick as executed and as the in-the-loop query asks it. The approach goes in 1 cm Cartesian
+// steps: as one joint-space segment it strayed up to 2 cm off the line where the arm reaches far
+// to its side (a radish on its aside pose), and a finger, 1.5 cm beside the block, toppled it.
+tg::PickOptions pickOptions(const GeometricKitchenScene& scene, const tg::MotionOptions& motion) {
+  tg::PickOptions o;
+  o.motion = motion;
+  o.grasp = scene.grasp;
+  o.approach_step = 0.01;
+  return o;
+}
+
 // The turns about the vertical (rad) a place tries, from the one that brings the hand in along
 // the torso's bearing to the place, as the straight-on grasps come.
 constexpr double kPlaceYaws[] = {0.0, -0.35, 0.35, -0.7, 0.7};
@@ -128,9 +139,7 @@ bool GeometricKitchenWorld::goHome(Arm arm) {
 }
 
 bool GeometricKitchenWorld::pick(Arm arm, const Item& item) {
-  tg::PickOptions o;
-  o.motion = motion();
-  o.grasp = scene_.grasp;
+  const tg::PickOptions o = pickOptions(scene_, motion());
   const std::string body = GeometricKitchenScene::bodyName(item);
   const tg::ActionResult r =
       tg::pick(*sim_, agentName(arm), body, o, rng_, [this] { return nextSeed(); });
@@ -319,16 +328,14 @@ bool GeometricKitchenMotionPlanner::query(const Primitive& p) {
   ctx.robot->setGripperOpening(arm, arm.spec.gripper->max_opening, ctx.state);
   auto free_checker = ctx.checker({.without = name});
   auto full_checker = ctx.checker();
+  const tg::PickOptions options = pickOptions(g, {});
   // IK draws its restarts at random: as a motion gets several OMPL attempts, the query gets
   // several draws (one attempt each) before it calls the pick impossible.
   for (int draw = 0; draw < kQueryDraws; ++draw) {
     ++f.attempts;
     std::mt19937_64 rng(tg::SeedStream::mix({key, static_cast<std::uint64_t>(draw)}));
-    for (const tg::Grasp& grasp :
-         tg::sideGrasps(ctx, *body, arm, rng, g.grasp, free_checker.get())) {
-      Eigen::VectorXd at = tg::withJoints(arm, ctx.state, grasp.joints);
-      if (tg::straightPreGrasp(ctx, arm, grasp, at, *full_checker, rng)) return true;
-    }
+    for (const tg::Grasp& grasp : tg::sideGrasps(ctx, *body, arm, rng, g.grasp, free_checker.get()))
+      if (tg::pickGoal(ctx, arm, grasp, options, *full_checker, rng)) return true;
   }
   return false;
 }

@@ -45,11 +45,9 @@ std::optional<Eigen::VectorXd> straightPreGrasp(const PlanningContext& context, 
   return withJoints(agent, at, *q);
 }
 
-std::optional<std::vector<Eigen::VectorXd>> straightToolPath(const PlanningContext& context,
-                                                             const Agent& agent,
-                                                             const Eigen::VectorXd& from,
-                                                             const Eigen::Vector3d& offset,
-                                                             double step, std::mt19937_64& rng) {
+std::optional<std::vector<Eigen::VectorXd>> straightToolPath(
+    const PlanningContext& context, const Agent& agent, const Eigen::VectorXd& from,
+    const Eigen::Vector3d& offset, double step, std::mt19937_64& rng, double tolerance) {
   const int tool = context.toolLink(agent);
   const Eigen::Isometry3d start = context.toolPose(agent, from);
   const int steps = std::max(1, static_cast<int>(std::ceil(offset.norm() / step)));
@@ -62,7 +60,7 @@ std::optional<std::vector<Eigen::VectorXd>> straightToolPath(const PlanningConte
     Eigen::VectorXd probe = at;
     ik.filter = [&](const Eigen::VectorXd& q) {
       setJoints(agent, q, probe);
-      return movesToolStraight(*context.robot, tool, at, probe);
+      return movesToolStraight(*context.robot, tool, at, probe, tolerance);
     };
     const auto q = solveIkAt(context, agent, target, jointsOf(agent, at), rng, ik);
     if (!q) return std::nullopt;
@@ -78,7 +76,26 @@ std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& 
   const RobotModel& robot = *context.robot;
   Eigen::VectorXd at = withJoints(agent, context.state, grasp.joints);
   robot.setGripperOpening(agent, grasp.opening + 0.01, at);
-  const auto pre = straightPreGrasp(context, agent, grasp, at, checker, rng);
+  std::optional<Eigen::VectorXd> pre;
+  std::vector<Eigen::VectorXd> approach;
+  if (options.approach_step > 0.0) {
+    // From the grasp back out to the pre-grasp, each step on the line, executed reversed; every
+    // state clear (the opened fingers pass beside the object until they close, and beside its
+    // neighbours).
+    const auto out = straightToolPath(context, agent, at,
+                                      grasp.pre_grasp.translation() - grasp.tool_pose.translation(),
+                                      options.approach_step, rng, options.approach_step / 4);
+    if (!out) return std::nullopt;
+    if (std::any_of(out->begin(), out->end(),
+                    [&](const Eigen::VectorXd& q) { return !checker.isValid(q); }) ||
+        !checker.isValid(at))
+      return std::nullopt;
+    pre = out->back();
+    approach.assign(out->rbegin() + 1, out->rend());
+    approach.push_back(at);
+  } else {
+    pre = straightPreGrasp(context, agent, grasp, at, checker, rng);
+  }
   if (!pre) return std::nullopt;
   std::vector<Eigen::VectorXd> lift;
   if (options.lift_step > 0.0) {
@@ -89,7 +106,7 @@ std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& 
     if (!up) return std::nullopt;
     lift = std::move(*up);
   }
-  return PickMotion{grasp, {*pre}, at, 0.0, std::move(lift)};
+  return PickMotion{grasp, {*pre}, at, 0.0, std::move(lift), std::move(approach)};
 }
 
 namespace {
@@ -121,8 +138,8 @@ std::optional<ActionResult> pickThroughGoal(Simulator& sim, const std::string& a
   const AttemptsOutcome planned = planWithAttempts(planner, req, next_seed, attempts);
   if (!planned.ok()) return std::nullopt;
   return executePick(sim, agent_name, object,
-                     {goal.grasp, planned.result.path, goal.at, 0.0, goal.lift}, options, rng,
-                     fails);
+                     {goal.grasp, planned.result.path, goal.at, 0.0, goal.lift, goal.approach},
+                     options, rng, fails);
 }
 
 }  // namespace
@@ -203,10 +220,14 @@ ActionResult executePick(Simulator& sim, const std::string& agent_name, const st
   }
   // The planner keeps the other variables (fingers) at the start values; so does execution.
   sim.executePath(motion.path);
-  const Eigen::VectorXd pre = motion.path.back();
-  sim.executePath({motion.at});  // the straight approach
+  // The straight approach, and the way back out along it to the pre-grasp.
+  std::vector<Eigen::VectorXd> in = motion.approach, out;
+  if (in.empty()) in.push_back(motion.at);
+  out.assign(in.rbegin() + 1, in.rend());
+  out.push_back(motion.path.back());
+  sim.executePath(in);
   if ((fails && fails()) || !sim.grasp(agent_name, object, motion.grasp.axis_distance)) {
-    sim.executePath({pre});  // the gripper closed on nothing: back off
+    sim.executePath(out);  // the gripper closed on nothing: back off
     result.status = ActionStatus::Failed;
     return result;
   }
@@ -221,7 +242,8 @@ ActionResult executePick(Simulator& sim, const std::string& agent_name, const st
     if (!up) {
       // No straight way up: the object goes back where it was, the arm backs off.
       sim.release(agent_name);
-      sim.executePath({motion.at, pre});
+      out.insert(out.begin(), motion.at);
+      sim.executePath(out);
       result.status = ActionStatus::Failed;
       return result;
     }

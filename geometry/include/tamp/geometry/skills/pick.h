@@ -28,6 +28,13 @@ struct PickOptions {
   /// lift (a disk off its rod) needs steps: one segment drifts off the vertical. With steps, the
   /// lift is planned with the grasp: a grasp whose IK branch cannot lift straight is skipped.
   double lift_step = 0.0;
+  /// m per Cartesian step of the approach from the pre-grasp to the grasp (straightToolPath,
+  /// planned from the grasp outwards as a place's descent is, each step within a quarter of its
+  /// length of the line, every state collision checked); 0: one joint-space segment, not
+  /// checked, which movesToolStraight lets stray up to 2 cm from the line, more than fingers
+  /// opened a little wider than the object leave beside it (a finger knocked over a block it
+  /// came in to).
+  double approach_step = 0.0;
   /// Given: the grasps to try, in order, each with its IK joints, instead of the object's side
   /// grasps (e.g. rim grasps of a disk too wide for the gripper: Grasp::axis_distance); empty:
   /// no grasp.
@@ -45,11 +52,15 @@ struct PickMotion {
   /// The lift's states after the grasp when planned with it (PickOptions::lift_step > 0);
   /// empty: executePick solves the lift itself.
   std::vector<Eigen::VectorXd> lift = {};
+  /// The approach's states after the pre-grasp, `at` last, when planned in steps
+  /// (PickOptions::approach_step > 0); empty: one joint-space segment to `at`.
+  std::vector<Eigen::VectorXd> approach = {};
 };
 
 /// What the pick needs of `grasp` before its free motion, checked as pick() checks it: the grasp
 /// configuration (the gripper opened around the object), a pre-grasp configuration in the
-/// grasp's IK branch valid in `checker` (straightPreGrasp) and, with options.lift_step, the
+/// grasp's IK branch valid in `checker` (straightPreGrasp; with options.approach_step, the end of
+/// the stepped approach planned back out from the grasp) and, with options.lift_step, the
 /// straight lift; nothing when one is missing. The result's path is the free motion's goal alone
 /// (the pre-grasp configuration) and its cost 0. `context.state`: the robot as the pick starts,
 /// its gripper open. An in-the-loop simulation asks it to know whether a pick can be carried out.
@@ -97,12 +108,11 @@ bool movesToolStraight(const RobotModel& robot, int tool, const Eigen::VectorXd&
 
 /// The states (all variables, `from` not included) that move the agent's tool frame straight by
 /// `offset` (world frame), its orientation kept, in steps of at most `step` m, each IK solution
-/// in the branch of the one before (movesToolStraight between neighbours); nothing when IK loses
-/// the line. Not collision checked: a lift off a support or a descent onto one is in contact.
-std::optional<std::vector<Eigen::VectorXd>> straightToolPath(const PlanningContext& context,
-                                                             const Agent& agent,
-                                                             const Eigen::VectorXd& from,
-                                                             const Eigen::Vector3d& offset,
-                                                             double step, std::mt19937_64& rng);
+/// in the branch of the one before (movesToolStraight between neighbours, within
+/// `tolerance` m of their line); nothing when IK loses the line. Not collision checked: a lift
+/// off a support or a descent onto one is in contact.
+std::optional<std::vector<Eigen::VectorXd>> straightToolPath(
+    const PlanningContext& context, const Agent& agent, const Eigen::VectorXd& from,
+    const Eigen::Vector3d& offset, double step, std::mt19937_64& rng, double tolerance = 0.02);
 
 }  // namespace tamp::geometry
