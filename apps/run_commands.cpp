@@ -36,6 +36,7 @@
 #include "tamp/domains/run_trace_recorder.h"
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/idan/and_or_graph.h"
+#include "tamp/idan/graph_spec_loader.h"
 #include "tamp/idan/replaying_reset.h"
 #include "tamp/pddl/heuristics/heuristic_factory.h"
 #include "tamp/pddl/pddl_error.h"
@@ -359,6 +360,8 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
   if (!o.memory_limit.empty()) argv.insert(argv.end(), {"--memory-limit", o.memory_limit});
   if (o.failures) argv.push_back("--failures");
   if (!o.policy.empty()) argv.insert(argv.end(), {"--policy", o.policy});
+  if (!o.graph.empty()) argv.insert(argv.end(), {"--graph", o.graph});
+  if (o.radishes >= 0) argv.insert(argv.end(), {"--radishes", std::to_string(o.radishes)});
   if (!o.network_reset.empty()) argv.insert(argv.end(), {"--network-reset", o.network_reset});
   if (o.domain == "multi_clutter")
     argv.insert(argv.end(), {"--targets", std::to_string(o.targets)});
@@ -517,13 +520,36 @@ int runCompare(const CompareOptions& options) {
     printError("tamp compare: --resume needs --out FILE: the records of the runs already done");
     return kExitUsage;
   }
+  // The graph spec is TMP-IDAN's: its runs take it, the PDDL planners' runs do not.
+  const auto optionsOf = [&](const std::string& planner) {
+    RunOptions o = options.base;
+    o.planner = planner;
+    if (planner != "idan") o.graph.clear();
+    return o;
+  };
+  if (!options.base.graph.empty() && (options.base.domain != "kitchen" ||
+                                      std::find(options.planners.begin(), options.planners.end(),
+                                                "idan") == options.planners.end())) {
+    printError(
+        "tamp compare: --graph: only --domain kitchen with idan among --planners reads a "
+        "graph spec file");
+    return kExitUsage;
+  }
   for (const std::string& planner : options.planners)
     for (std::size_t objects : options.objects) {
-      RunOptions probe = options.base;
-      probe.planner = planner;
+      RunOptions probe = optionsOf(planner);
       probe.objects = objects;
       if (const int code = validate(probe); code != kExitOk) return code;
     }
+  if (!options.base.graph.empty()) {
+    // A spec that does not load is the sweep's bad input, not each idan run's internal error.
+    try {
+      idan::loadGraphSpec(options.base.graph);
+    } catch (const idan::GraphError& e) {
+      printError(std::string("tamp: error: ") + e.what());
+      return kExitBadInput;
+    }
+  }
   const double timeout_s = options.isolate_timeout_s > 0 ? options.isolate_timeout_s
                                                          : 10 * options.base.time_limit_s + 60;
   if (options.isolate) setenv(kIsolatingParent, std::to_string(getpid()).c_str(), 1);
@@ -536,8 +562,7 @@ int runCompare(const CompareOptions& options) {
     // (An isolated run is a process of its own and pays them itself.)
     if (!options.isolate)
       for (const std::string& planner : options.planners) {
-        RunOptions warm_up = options.base;
-        warm_up.planner = planner;
+        RunOptions warm_up = optionsOf(planner);
         // 4 objects, or fewer when the sweep's sizes are smaller (the geometric kitchen has 2).
         warm_up.objects = options.objects.empty()
                               ? 4
@@ -554,10 +579,9 @@ int runCompare(const CompareOptions& options) {
       for (std::uint64_t seed = 1; seed <= options.seeds; ++seed)
         for (const std::string& planner : options.planners) {
           if (index++ % shard->n != shard->k - 1) continue;
-          RunOptions o = options.base;
+          RunOptions o = optionsOf(planner);
           o.objects = objects;
           o.seed = seed;
-          o.planner = planner;
           ++done;
           if (recorded.count(runKey(o))) {
             ++skipped;

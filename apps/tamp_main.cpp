@@ -254,10 +254,13 @@ int main(int argc, char** argv) {
                       "Geometric clutter: a hand-built scene file (JSON: robot, table, objects, "
                       "target, storage and hand-over regions; domains/clutter/scenes/) instead of "
                       "the seeded generator; --objects is then the file's");
-      cmd->add_option("--graph", o.graph,
-                      "Kitchen TMP-IDAN: the AND/OR graph spec file to run (docs/graph_spec.md) "
-                      "instead of domains/kitchen/kitchen.graph.yaml");
     }
+    cmd->add_option("--graph", o.graph,
+                    single ? "Kitchen TMP-IDAN: the AND/OR graph spec file to run "
+                             "(docs/graph_spec.md) instead of domains/kitchen/kitchen.graph.yaml"
+                           : "Kitchen: the AND/OR graph spec file the idan runs run "
+                             "(docs/graph_spec.md) instead of domains/kitchen/kitchen.graph.yaml; "
+                             "the PDDL planners' runs do not read it");
     cmd->add_option("--targets", o.targets,
                     "multi_clutter: target objects, one task each, allotted to the robots")
         ->capture_default_str()

@@ -1,6 +1,6 @@
 // `tamp run` on the kitchen domain through the binary: both planners set the paper's table for
-// two, the run limits apply, a run's trace renders, a graph spec file is run, and what is not
-// built is a usage error.
+// two, the run limits apply, a run's trace renders, a graph spec file is run (by `compare` too,
+// for TMP-IDAN's runs), and what is not built is a usage error.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -120,6 +121,43 @@ TEST(CliKitchen, AGraphSpecFileIsRunOrReportedWithItsLine) {
   EXPECT_EQ(pddl.exit_code, 2) << pddl.err;
   EXPECT_NE(pddl.err.find("--graph: only --domain kitchen --planner idan"), std::string::npos)
       << pddl.err;
+}
+
+TEST(CliKitchen, CompareRunsTheGraphSpecFileForTmpIdanOnly) {
+  const std::string folded = TAMP_DOMAINS_DIR "/kitchen/kitchen_folded.graph.yaml";
+  for (const std::string isolate : {"", " --isolate"}) {
+    const auto sweep = runTamp(
+        "compare --domain kitchen --diners 2 --seeds 1 --planners "
+        "idan,gbfs-ff --graph " +
+        folded + isolate);
+    ASSERT_EQ(sweep.exit_code, 0) << isolate << "\n" << sweep.err;
+    std::istringstream lines(sweep.out);
+    std::vector<nlohmann::json> records;
+    for (std::string line; std::getline(lines, line);)
+      if (!line.empty()) records.push_back(nlohmann::json::parse(line));
+    ASSERT_EQ(records.size(), 2u) << isolate;
+    EXPECT_EQ(records[0]["planner"], "idan");
+    EXPECT_EQ(records[0]["planner_options"]["graph"], "kitchen_folded") << isolate;
+    EXPECT_EQ(records[0]["depth"], 6) << "the folded graph: three graphs per serving";
+    EXPECT_EQ(records[1]["planner"], "gbfs-ff");
+    EXPECT_FALSE(records[1]["planner_options"].contains("graph")) << isolate;
+    for (const auto& r : records) EXPECT_EQ(r["status"], "solved") << r["planner"];
+  }
+  const auto help = runTamp("compare --help");
+  EXPECT_NE(help.out.find("--graph"), std::string::npos) << help.out;
+  // A spec that does not load stops the sweep before its first run.
+  const std::string bad = ::testing::TempDir() + "/bad_compare.graph.yaml";
+  std::ofstream(bad) << "graph: g\nroot: INIT\n";
+  const auto r = runTamp("compare --domain kitchen --diners 2 --planners idan --graph " + bad);
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_NE(r.err.find(bad + ":"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+  for (const std::string args : {"--domain kitchen --planners gbfs-ff", "--domain hanoi"}) {
+    const auto usage = runTamp("compare " + args + " --graph " + folded);
+    EXPECT_EQ(usage.exit_code, 2) << args << "\n" << usage.err;
+    EXPECT_NE(usage.err.find("--graph: only --domain kitchen with idan"), std::string::npos)
+        << usage.err;
+  }
 }
 
 TEST(CliKitchen, WhatIsNotBuiltIsAUsageError) {
