@@ -101,6 +101,12 @@ TEST(GeometricKitchenWorld, ARadishPutBackLeavesTheStagedCabbageWhereItStands) {
     Eigen::Isometry3d staged = Eigen::Isometry3d::Identity();
     for (const Primitive& p : steps) {
       ASSERT_TRUE(world.execute(p)) << "seed " << seed << ": " << toString(p);
+      // Back home after every pick and place: what the arm carries clears every top.
+      const Eigen::VectorXd now = world.simulator().robotState();
+      const Eigen::VectorXd home = g.homeArms(now);
+      const tg::Agent& arm = g.robot->agent(agentName(p.arm));
+      EXPECT_LT((tg::jointsOf(arm, now) - tg::jointsOf(arm, home)).cwiseAbs().maxCoeff(), 1e-3)
+          << "seed " << seed << ", after " << toString(p) << ": the arm is not home";
       EXPECT_TRUE(world.misplaced().empty())
           << "seed " << seed << ", after " << toString(p) << ": " << world.misplaced().front();
       if (p.item == kCabbage2 && p.kind == PrimitiveKind::kPlace) staged = cabbagePose();

@@ -34,14 +34,17 @@ constexpr double kMaxTilt = 0.17;  // about 10 degrees
 // IK draws of the in-the-loop query for a pick.
 constexpr int kQueryDraws = 3;
 
-// The pick as executed and as the in-the-loop query asks it. The approach goes in 1 cm Cartesian
-// steps: as one joint-space segment it strayed up to 2 cm off the line where the arm reaches far
-// to its side (a radish on its aside pose), and a finger, 1.5 cm beside the block, toppled it.
+// The pick as executed and as the in-the-loop query asks it. The approach and the lift go in 1 cm
+// Cartesian steps: as one joint-space segment the approach strayed up to 2 cm off its line where
+// the arm reaches far to its side (a radish on its aside pose), and a finger, 1.5 cm beside the
+// block, toppled it; the lift's one IK solution turned the right arm's joints by up to 0.57 rad
+// for 10 cm, lowering the forearm onto radish 1 as the hand rose with cabbage 2 (no way home).
 tg::PickOptions pickOptions(const GeometricKitchenScene& scene, const tg::MotionOptions& motion) {
   tg::PickOptions o;
   o.motion = motion;
   o.grasp = scene.grasp;
   o.approach_step = 0.01;
+  o.lift_step = 0.01;
   return o;
 }
 

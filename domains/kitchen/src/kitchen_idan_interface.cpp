@@ -108,14 +108,17 @@ class PlanBuilder {
     moved_.emplace_back(item, at);
   }
   /// `arm`'s place of `item` on `at` is known to fail: put it down on a free place of the same
-  /// area that both arms reach (an aside pose, the staging pose or the dishwasher, whatever takes
-  /// it), the free other arm picks it there and places it on `at`, none of the three known to
-  /// fail. False when no such place is left (or the state the plan reaches is not followed).
+  /// area that both arms reach (an aside pose, the staging pose, the dishwasher or back on its
+  /// initial pose, whatever takes it), the free other arm picks it there and places it on `at`,
+  /// none of the three known to fail. False when no such place is left (or the state the plan
+  /// reaches is not followed).
   bool handOver(Arm arm, const Item& item, const Place& at) {
     const Arm other = arm == Arm::kLeft ? Arm::kRight : Arm::kLeft;
     if (!scratch_ || held_[static_cast<int>(other)] || !kb_.layout().reaches(other, at))
       return false;
-    for (const PlaceKind kind : {PlaceKind::kAside, PlaceKind::kStaging, PlaceKind::kDishwasher}) {
+    for (const PlaceKind kind :
+         {PlaceKind::kAside, PlaceKind::kStaging, PlaceKind::kDishwasher, PlaceKind::kCabbageHome,
+          PlaceKind::kRadishHome, PlaceKind::kGlassHome}) {
       if (areaOf(kind) != areaOf(at.kind)) continue;
       for (int i = 0; i < scratch_->places(kind); ++i) {
         const Place via{kind, i};
