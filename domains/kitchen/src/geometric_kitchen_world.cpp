@@ -39,12 +39,15 @@ constexpr int kQueryDraws = 3;
 // the arm reaches far to its side (a radish on its aside pose), and a finger, 1.5 cm beside the
 // block, toppled it; the lift's one IK solution turned the right arm's joints by up to 0.57 rad
 // for 10 cm, lowering the forearm onto radish 1 as the hand rose with cabbage 2 (no way home).
+// The lift's states are checked against everything but the item (lift_clear): lifting cabbage 1
+// off the microwave in steps, the right forearm still swept radish 2 off the table.
 tg::PickOptions pickOptions(const GeometricKitchenScene& scene, const tg::MotionOptions& motion) {
   tg::PickOptions o;
   o.motion = motion;
   o.grasp = scene.grasp;
   o.approach_step = 0.01;
   o.lift_step = 0.01;
+  o.lift_clear = true;
   return o;
 }
 
@@ -338,7 +341,8 @@ bool GeometricKitchenMotionPlanner::query(const Primitive& p) {
     ++f.attempts;
     std::mt19937_64 rng(tg::SeedStream::mix({key, static_cast<std::uint64_t>(draw)}));
     for (const tg::Grasp& grasp : tg::sideGrasps(ctx, *body, arm, rng, g.grasp, free_checker.get()))
-      if (tg::pickGoal(ctx, arm, grasp, options, *full_checker, rng)) return true;
+      if (tg::pickGoal(ctx, arm, grasp, options, *full_checker, rng, free_checker.get()))
+        return true;
   }
   return false;
 }

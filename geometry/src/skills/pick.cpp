@@ -72,7 +72,8 @@ std::optional<std::vector<Eigen::VectorXd>> straightToolPath(
 
 std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& agent,
                                    const Grasp& grasp, const PickOptions& options,
-                                   CollisionChecker& checker, std::mt19937_64& rng) {
+                                   CollisionChecker& checker, std::mt19937_64& rng,
+                                   CollisionChecker* lift_checker) {
   const RobotModel& robot = *context.robot;
   Eigen::VectorXd at = withJoints(agent, context.state, grasp.joints);
   robot.setGripperOpening(agent, grasp.opening + 0.01, at);
@@ -104,6 +105,10 @@ std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& 
     auto up = straightToolPath(context, agent, closed, options.lift * Eigen::Vector3d::UnitZ(),
                                options.lift_step, rng);
     if (!up) return std::nullopt;
+    if (lift_checker && std::any_of(up->begin(), up->end(), [&](const Eigen::VectorXd& q) {
+          return !lift_checker->isValid(q);
+        }))
+      return std::nullopt;
     lift = std::move(*up);
   }
   return PickMotion{grasp, {*pre}, at, 0.0, std::move(lift), std::move(approach)};
@@ -174,7 +179,9 @@ ActionResult pick(Simulator& sim, const std::string& agent_name, const std::stri
   MotionPlanner planner(ctx.robot, ctx.robot_base, *checker, options.motion.planner);
   result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
   for (const Grasp& g : grasps) {
-    const std::optional<PickMotion> goal = pickGoal(ctx, agent, g, options, *full_checker, rng);
+    const std::optional<PickMotion> goal =
+        pickGoal(ctx, agent, g, options, *full_checker, rng,
+                 options.lift_clear ? free_checker.get() : nullptr);
     if (!goal) continue;
     if (const auto done = pickThroughGoal(sim, agent_name, object, planner, *goal, options, rng,
                                           next_seed, fails, result)) {

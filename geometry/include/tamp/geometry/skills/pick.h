@@ -35,6 +35,10 @@ struct PickOptions {
   /// opened a little wider than the object leave beside it (a finger knocked over a block it
   /// came in to).
   double approach_step = 0.0;
+  /// With lift_step: every state of the lift clear of everything but the object (pick's checker
+  /// without it): the forearm may sweep down through a neighbour while the tool rises straight.
+  /// Off: the lift is not checked (a disk's rim grasp lifts it along its rod).
+  bool lift_clear = false;
   /// Given: the grasps to try, in order, each with its IK joints, instead of the object's side
   /// grasps (e.g. rim grasps of a disk too wide for the gripper: Grasp::axis_distance); empty:
   /// no grasp.
@@ -61,12 +65,15 @@ struct PickMotion {
 /// configuration (the gripper opened around the object), a pre-grasp configuration in the
 /// grasp's IK branch valid in `checker` (straightPreGrasp; with options.approach_step, the end of
 /// the stepped approach planned back out from the grasp) and, with options.lift_step, the
-/// straight lift; nothing when one is missing. The result's path is the free motion's goal alone
-/// (the pre-grasp configuration) and its cost 0. `context.state`: the robot as the pick starts,
-/// its gripper open. An in-the-loop simulation asks it to know whether a pick can be carried out.
+/// straight lift (every state of it valid in `lift_checker` when one is given: the robot clear of
+/// everything but the object it lifts, e.g. its forearm of a neighbour the tool passes above);
+/// nothing when one is missing. The result's path is the free motion's goal alone (the pre-grasp
+/// configuration) and its cost 0. `context.state`: the robot as the pick starts, its gripper
+/// open. An in-the-loop simulation asks it to know whether a pick can be carried out.
 std::optional<PickMotion> pickGoal(const PlanningContext& context, const Agent& agent,
                                    const Grasp& grasp, const PickOptions& options,
-                                   CollisionChecker& checker, std::mt19937_64& rng);
+                                   CollisionChecker& checker, std::mt19937_64& rng,
+                                   CollisionChecker* lift_checker = nullptr);
 
 /// Carries out a planned pick in `sim`: the path, the straight approach, the grasp (`fails` asked
 /// once) and the lift; no OMPL query. The robot must be at motion.path.front() (arm joints).
