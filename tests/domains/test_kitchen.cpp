@@ -547,15 +547,15 @@ TEST(KitchenLearning, BothLoopsLearnAQueryThatNeverFindsAMotionAndTakeTheOtherAr
   }
 }
 
-// The symbolic world, except that the place of radish 2 on its initial pose by the arm that tries
-// it first always fails (the radish stays in that hand), as a geometric place that finds no motion
-// there on any seed.
-class RadishPutBackFailsWorld final : public KitchenWorld {
+// The symbolic world, except that the place of `item` on `place` by the arm that tries it first
+// always fails (the item stays in that hand), as a geometric place that finds no motion there on
+// any seed.
+class FirstArmsPlaceFailsWorld final : public KitchenWorld {
  public:
-  explicit RadishPutBackFailsWorld(const KitchenLayout& layout)
-      : truth_(layout, layout.initialState()) {}
+  FirstArmsPlaceFailsWorld(const KitchenLayout& layout, Item item, Place place)
+      : truth_(layout, layout.initialState()), item_(item), place_(place) {}
   bool execute(const Primitive& p) override {
-    if (p.kind == PrimitiveKind::kPlace && p.item == kRadish2 && p.place == kRadish2Home) {
+    if (p.kind == PrimitiveKind::kPlace && p.item == item_ && p.place == place_) {
       if (!failing_) failing_ = p.arm;
       if (p.arm == *failing_) {
         ++failures_;
@@ -573,30 +573,35 @@ class RadishPutBackFailsWorld final : public KitchenWorld {
 
  private:
   SymbolicKitchenWorld truth_;
+  Item item_;
+  Place place_;
   std::optional<Arm> failing_;
   std::size_t failures_ = 0;
   bool other_arm_placed_ = false;
 };
 
-TEST(KitchenLearning, BothLoopsHandAPlaceThatAlwaysFailsToTheOtherArm) {
+template <typename Loop, typename Solved>
+void expectTheOtherArmPlaces(Loop loop, Solved solved, const Item& item, const Place& place) {
   const KitchenLayout layout = KitchenLayout::paper();
-  const auto kTries = static_cast<std::size_t>(ExecutionFailures::kTries);
-  {
-    RadishPutBackFailsWorld world(layout);
-    const idan::TmpIdanResult r = Loops::idan(world, layout);
-    EXPECT_EQ(r.status, idan::NetworkStatus::kSolved);
-    EXPECT_EQ(world.failures(), kTries);
-    EXPECT_TRUE(world.otherArmPlaced()) << "put down, picked by the other arm, put back";
-    EXPECT_TRUE(world.state().tableSet());
-  }
-  {
-    RadishPutBackFailsWorld world(layout);
-    const pddl::PddlTampResult r = Loops::pddl(world, layout);
-    EXPECT_EQ(r.status, pddl::PddlTampStatus::kSolved);
-    EXPECT_EQ(world.failures(), kTries);
-    EXPECT_TRUE(world.otherArmPlaced());
-    EXPECT_TRUE(world.state().tableSet());
-  }
+  FirstArmsPlaceFailsWorld world(layout, item, place);
+  const auto r = loop(world, layout, nullptr);
+  EXPECT_EQ(r.status, solved);
+  EXPECT_EQ(world.failures(), static_cast<std::size_t>(ExecutionFailures::kTries));
+  EXPECT_TRUE(world.otherArmPlaced()) << "put down, picked by the other arm, placed";
+  EXPECT_TRUE(world.state().tableSet());
+}
+
+TEST(KitchenLearning, BothLoopsHandAPlaceThatAlwaysFailsToTheOtherArm) {
+  expectTheOtherArmPlaces(&Loops::idan, idan::NetworkStatus::kSolved, kRadish2, kRadish2Home);
+  expectTheOtherArmPlaces(&Loops::pddl, pddl::PddlTampStatus::kSolved, kRadish2, kRadish2Home);
+}
+
+TEST(KitchenLearning, TmpIdanStagesACabbageWithTheOtherArmFromItsInitialPose) {
+  // Radish 2 stands on its aside pose, the only one that takes a radish both arms reach, and the
+  // dishwasher is another area's: the cabbage goes back on its initial pose for the other arm.
+  // (The PDDL plans need not stage a cabbage: the other hand may hold it meanwhile.)
+  expectTheOtherArmPlaces(&Loops::idan, idan::NetworkStatus::kSolved, {ItemKind::kCabbage, 1},
+                          {PlaceKind::kStaging, 0});
 }
 
 TEST(KitchenLearning, ThePddlProblemSaysWhatFailed) {
