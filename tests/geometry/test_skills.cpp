@@ -32,6 +32,22 @@ tg::FloorPlan roomWithDoor() {
   return plan;
 }
 
+// A cup (a graspable cylinder) on a table in front of Baxter, by its left arm.
+tg::Scene cupOnATable() {
+  tg::Scene scene;
+  tg::Body table;
+  table.name = "table";
+  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
+  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
+  scene.fixed.push_back(table);
+  tg::Body cup;
+  cup.name = "cup";
+  cup.shape = tg::Shape::cylinder(0.018, 0.22);
+  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.11);
+  scene.movable.push_back(cup);
+  return scene;
+}
+
 }  // namespace
 
 TEST(BaseNavigation, DrivesThroughTheDoor) {
@@ -96,17 +112,7 @@ TEST(BaseNavigation, ReportsInvalidAndUnreachableGoals) {
 
 TEST(HandOver, TheRightArmTakesTheObjectInTheAir) {
   auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
-  tg::Scene scene;
-  tg::Body table;
-  table.name = "table";
-  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
-  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
-  scene.fixed.push_back(table);
-  tg::Body cup;
-  cup.name = "cup";
-  cup.shape = tg::Shape::cylinder(0.018, 0.22);
-  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.11);
-  scene.movable.push_back(cup);
+  const tg::Scene scene = cupOnATable();
   tg::Simulator sim(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
   sim.settle();
   std::mt19937_64 rng(3);
@@ -144,17 +150,7 @@ TEST(HandOver, TheRightArmTakesTheObjectInTheAir) {
 
 TEST(Pick, AnApproachInStepsKeepsTheToolOnItsLine) {
   auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
-  tg::Scene scene;
-  tg::Body table;
-  table.name = "table";
-  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
-  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
-  scene.fixed.push_back(table);
-  tg::Body cup;
-  cup.name = "cup";
-  cup.shape = tg::Shape::cylinder(0.018, 0.22);
-  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.11);
-  scene.movable.push_back(cup);
+  const tg::Scene scene = cupOnATable();
   tg::PlanningContext ctx =
       tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
   const tg::Agent& agent = ctx.agent("left_arm");
@@ -167,7 +163,8 @@ TEST(Pick, AnApproachInStepsKeepsTheToolOnItsLine) {
   auto checker = ctx.checker();
   const int tool = ctx.toolLink(agent);
   int goals = 0;
-  for (const tg::Grasp& g : tg::sideGrasps(ctx, cup, agent, rng, o.grasp, free_checker.get())) {
+  for (const tg::Grasp& g :
+       tg::sideGrasps(ctx, scene.movable.front(), agent, rng, o.grasp, free_checker.get())) {
     const auto goal = tg::pickGoal(ctx, agent, g, o, *checker, rng);
     if (!goal) continue;
     ++goals;
