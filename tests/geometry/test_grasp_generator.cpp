@@ -77,6 +77,35 @@ TEST(SideGrasps, TooWideOrOutOfReach) {
   EXPECT_LT(box_grasps.size(), 9u);  // from the side (theta = +-pi/2) it is 0.12 wide
 }
 
+TEST(SideGrasps, NoGraspWhoseFingersWouldSqueezeANeighbourBehindTheObject) {
+  // A slim pen with a slimmer one just behind it, on the robot's side: the open fingers of the
+  // straight grasp pass on both sides of the second pen, and close on it with the first.
+  auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
+  const tg::Agent& arm = robot->agent("arm");
+  const tg::Body pen = cylinderAt("pen", Eigen::Vector3d(0.5, 0.0, 0.06), 0.01, 0.12);
+  const tg::Body behind = cylinderAt("behind", Eigen::Vector3d(0.475, 0.0, 0.06), 0.0105, 0.12);
+  const Eigen::VectorXd state = tg::testing::pandaReady(*robot);
+  tg::GraspOptions straight;
+  straight.angle_count = 1;  // theta = 0: the approach passes over `behind`
+  std::mt19937_64 rng(1);
+  const tg::PlanningContext empty =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {}, state);
+  const auto alone = tg::sideGrasps(empty, pen, arm, rng, straight, empty.checker().get());
+  ASSERT_EQ(alone.size(), 1u);
+
+  tg::Scene with_behind;
+  with_behind.movable = {behind};
+  const tg::PlanningContext ctx =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), with_behind, state);
+  auto checker = ctx.checker();
+  Eigen::VectorXd at = tg::withJoints(arm, state, alone.front().joints);
+  robot->setGripperOpening(arm, alone.front().opening, at);
+  EXPECT_TRUE(checker->isValid(at)) << "open, the fingers pass beside the second pen";
+  robot->setGripperOpening(arm, 2 * pen.shape.radius, at);
+  EXPECT_FALSE(checker->isValid(at)) << "closed on the first pen, they squeeze the second";
+  EXPECT_TRUE(tg::sideGrasps(ctx, pen, arm, rng, straight, checker.get()).empty());
+}
+
 TEST(PlacePoses, InsideTheRegionAndClearOfOthers) {
   tg::Region storage;
   storage.name = "storage";

@@ -1,6 +1,7 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 
 #include <cmath>
+#include <functional>
 
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
@@ -20,6 +21,24 @@ double halfExtentAlong(const Body& object, const Eigen::Vector3d& dir) {
   const Eigen::Matrix3d r = object.pose.linear();
   return 0.5 * (s.box_size.x() * std::abs(dir.dot(r.col(0))) +
                 s.box_size.y() * std::abs(dir.dot(r.col(1))));
+}
+
+// Accepts the agent's joints when the gripper at them, in `full`, is clear of `checker`'s world
+// from the grasp's opening until the fingers meet the object (`width` apart): the fingers are
+// longer than the object is deep, so a neighbour between them behind the object would be
+// squeezed by the closing and dragged along by the lift.
+std::function<bool(const Eigen::VectorXd&)> closesFreely(const RobotModel& robot,
+                                                         const Agent& agent, Eigen::VectorXd full,
+                                                         double opening, double width,
+                                                         CollisionChecker& checker) {
+  return [&robot, &agent, &checker, full, opening, width](const Eigen::VectorXd& q) mutable {
+    setJoints(agent, q, full);
+    for (const double gap : {opening, 0.5 * (opening + width), width}) {
+      robot.setGripperOpening(agent, gap, full);
+      if (!checker.isValid(full)) return false;
+    }
+    return true;
+  };
 }
 
 }  // namespace
@@ -75,10 +94,10 @@ std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object
     Grasp g;
     if (!sideGraspPose(object, agent, base.translation(), angle, options, g)) continue;
     if (options.require_ik) {
-      Eigen::VectorXd full = state;
-      robot.setGripperOpening(agent, g.opening, full);
       IkOptions ik = options.ik;
-      if (checker) ik.filter = validIn(agent, full, *checker);
+      if (checker)
+        ik.filter =
+            closesFreely(robot, agent, state, g.opening, g.opening - options.clearance, *checker);
       auto q = solveIkAt(context, agent, g.tool_pose, seed, rng, ik);
       if (!q) continue;
       g.joints = std::move(*q);

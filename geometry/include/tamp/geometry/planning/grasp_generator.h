@@ -3,7 +3,8 @@
 // or box horizontally at its mid-height. Its angle theta in [-pi/2, pi/2] is measured around the
 // object's vertical axis from the line that joins the object's centre to the agent's base
 // (theta = 0: straight from the robot's side). Grasps are kept when IK finds joint values within
-// the limits (and, given a checker, collision-free ones with the object not in its world).
+// the limits (and, given a checker, collision-free ones with the object not in its world, from
+// the opening until the fingers close on the object).
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -43,7 +44,7 @@ struct GraspOptions {
 
 /// Side grasps of `object` for `agent` with the robot at the context's state (only the agent's
 /// joints vary). `checker`, when not null, filters IK solutions (it should not contain the
-/// object itself).
+/// object itself): the gripper is checked open and while it closes on the object.
 std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object,
                               const Agent& agent, std::mt19937_64& rng,
                               const GraspOptions& options = {},
