@@ -77,11 +77,9 @@ MotionObstruction GeometricClutterMotionPlanner::armObstruction(const tg::Planni
                                                                 const Primitive& p,
                                                                 std::mt19937_64& rng) {
   const GeometricClutterScene& g = world_.scene();
-  const tg::ArmObstruction in_the_way = timed(stats_.seconds, [&] {
-    return tg::identifyArmObstruction(now, now.agent(toString(p.arm)),
-                                      g.instance.objects[p.object].name, rng,
-                                      executionGrasp(g.grasp));
-  });
+  const tg::ArmObstruction in_the_way =
+      tg::identifyArmObstruction(now, now.agent(toString(p.arm)), g.instance.objects[p.object].name,
+                                 rng, executionGrasp(g.grasp));
   MotionObstruction out{p, {}, {}};
   if (!in_the_way.obstacles.empty()) out.ways.push_back(world_.objectIds(in_the_way.obstacles));
   return out;
@@ -254,11 +252,8 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   if (motions.empty()) {
     ++stats_.attempts;  // one query that found nothing to plan to
     ++stats_.failures.push_rejected;
-    obstruction_ = timed(stats_.seconds, [&] {
-      MotionObstruction o{p, world_.pushObstructions(p.arm, p.object), {}};
-      o.graspable = graspableNow(o.ways);
-      return o;
-    });
+    obstruction_ = MotionObstruction{p, world_.pushObstructions(p.arm, p.object), {}};
+    obstruction_->graspable = graspableNow(obstruction_->ways);
     return 0;
   }
   const std::string agent_name = toString(p.arm);
@@ -307,6 +302,18 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
 
 int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
                                             const ClutterState& state) {
+  // The clock runs over the whole simulation, not only its OMPL queries: the grasp and push
+  // candidates' IK and checks and the obstruction reasoning cost more than OMPL in clutter. The
+  // OMPL times the queries added meanwhile are inside the elapsed time.
+  const double before = stats_.seconds;
+  const Stopwatch clock;
+  const int candidates = simulatePlan(plan, state);
+  stats_.seconds = before + clock.seconds();
+  return candidates;
+}
+
+int GeometricClutterMotionPlanner::simulatePlan(const std::vector<Primitive>& plan,
+                                                const ClutterState& state) {
   obstruction_.reset();
   // Past the run's deadline no query is planned: the grasp and IK checks before OMPL would
   // otherwise still cost seconds at 16 objects, and the loop ends the run on its next check.

@@ -43,8 +43,9 @@ namespace tamp::domains::clutter {
 ///
 /// A query without motion tells what was in the way (lastObstruction): for a grasp, the objects
 /// the arm touches at its best grasp angle now (geometry/arm_obstruction.h); for a push, the
-/// objects on its least obstructed path. That reasoning is geometric and its time counts as
-/// motion planning.
+/// objects on its least obstructed path. Motion-planning time (seconds()) is the wall time of
+/// every simulation, whole: grasp and push candidates (IK, collision checks), OMPL, and that
+/// obstruction reasoning.
 class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
  public:
   GeometricClutterMotionPlanner(GeometricClutterWorld& world, GeometricMotionStats& stats,
@@ -57,6 +58,7 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   bool decidesGraspFeasibility() const override { return true; }
 
  private:
+  int simulatePlan(const std::vector<Primitive>& plan, const ClutterState& state);
   /// Side grasps of `o` by `agent` in `now` whose IK solutions touch nothing but `o`.
   std::vector<geometry::Grasp> freeGrasps(const geometry::PlanningContext& now, ObjectId o,
                                           const geometry::Agent& agent, std::mt19937_64& rng) const;
