@@ -201,6 +201,24 @@ TEST(GeometricMotionFailures, APushWithNoRoomCountsAsPushRejected) {
   EXPECT_EQ(total, 1u) << "one failed query, one cause";
 }
 
+TEST(GeometricPush, WhatTheHandMeetsBehindTheObjectIsInThePushsWay) {
+  // The large blocker near the table's edge, a cylinder between it and the edge: no push path
+  // goes there (pushes towards the edge would leave the table), but a push away from the edge
+  // starts with the hand on that side, where it meets the cylinder. That cylinder is a way to
+  // clear for the push.
+  const auto g = handBuilt(
+      {tallCylinder("target", 0.95, 0.33, 0.015), tallCylinder("big", 0.80, 0.33, 0.021),
+       tallCylinder("beside", 0.79, 0.40, 0.015), tallCylinder("bystander", 0.85, -0.25, 0.015)},
+      "target");
+  const ClutterInstance& inst = g->instance;
+  const ObjectId big = idOf(inst, "big"), beside = idOf(inst, "beside");
+  ASSERT_TRUE(inst.objects[big].large);
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(*g, FailureModel::none(), 1, stats);
+  const auto ways = world.pushObstructions(inst.objects[big].closest_arm, big);
+  EXPECT_NE(std::find(ways.begin(), ways.end(), std::vector<ObjectId>{beside}), ways.end());
+}
+
 TEST(GeometricPush, BothPlannersRetrieveTheTargetBehindALargeObject) {
   const auto g = behindALargeObject();
   const ClutterInstance& inst = g->instance;

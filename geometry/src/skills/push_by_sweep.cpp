@@ -124,6 +124,105 @@ tg::Scene withObjectAt(const tg::Scene& scene, const std::string& object,
   return moved;
 }
 
+// The fingertips' way for one push: from the hover pose down to the contact gap, through the
+// object's place by the distance, 2 cm back and up again; tips[0, in_contact) are the descent
+// and the sweep.
+struct SweepTips {
+  std::vector<Eigen::Vector3d> tips;
+  std::size_t in_contact = 0;
+  Eigen::Vector3d start;  // where the descent ends and the sweep begins
+};
+
+SweepTips sweepTips(const tg::Body& body, const PushPath& path, double table_top,
+                    const PushOptions& options) {
+  const double radius = tg::footprintRadius(body);
+  const Eigen::Vector2d p = body.pose.translation().head<2>();
+  const Eigen::Vector2d& u = path.u;
+  SweepTips out;
+  out.start = Eigen::Vector3d(p.x() - u.x() * (radius + options.contact_gap + 0.005),
+                              p.y() - u.y() * (radius + options.contact_gap + 0.005),
+                              table_top + options.tip_height);
+  std::vector<Eigen::Vector3d>& tips = out.tips;
+  const int down = static_cast<int>(std::ceil(options.hover / options.step));
+  for (int k = down; k >= 0; --k)
+    tips.push_back(out.start + Eigen::Vector3d(0, 0, options.hover * k / down));
+  const double sweep = path.distance + options.contact_gap;
+  const int steps = static_cast<int>(std::ceil(sweep / options.step));
+  const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
+  for (int k = 1; k <= steps; ++k) tips.push_back(out.start + u3 * (sweep * k / steps));
+  out.in_contact = tips.size();
+  const Eigen::Vector3d last = tips.back() - 0.02 * u3;
+  tips.push_back(last);
+  for (int k = 1; k <= down; ++k)
+    tips.push_back(last + Eigen::Vector3d(0, 0, options.hover * k / down));
+  return out;
+}
+
+// Where the object stands when the tips are at sweep.tips[k]: it moves with them once they
+// reach it, and stays at the path's end after the sweep.
+Eigen::Vector2d objectAt(const tg::Body& body, const PushPath& path, const SweepTips& sweep,
+                         std::size_t k, const PushOptions& options) {
+  if (k >= sweep.in_contact) return path.end;
+  const Eigen::Vector3d u3(path.u.x(), path.u.y(), 0.0);
+  const double moved =
+      std::clamp((sweep.tips[k] - sweep.start).dot(u3) - options.contact_gap, 0.0, path.distance);
+  return body.pose.translation().head<2>() + moved * path.u;
+}
+
+// The collision world of a sweep step: the pushed object where the sweep has pushed it by then,
+// touched by the fingers only; held objects stand in it where they are, as obstacles.
+class SweepWorld {
+ public:
+  SweepWorld(const PlanningContext& context, const tg::Agent& agent, std::string object)
+      : context_(context), object_(std::move(object)) {
+    const tg::RobotModel& robot = *context.robot;
+    for (const std::string& finger : agent.spec.gripper->finger_joints)
+      for (const tg::Joint& j : robot.joints())
+        if (j.name == finger) fingers_.push_back(robot.links()[j.child_link].name);
+  }
+  std::unique_ptr<CollisionChecker> checkerWithObjectAt(const Eigen::Vector2d& xy) const {
+    PlanningContext moved =
+        PlanningContext::of(context_.robot, context_.robot_base,
+                            withObjectAt(context_.scene, object_, xy), context_.state);
+    moved.allowed = context_.allowed;
+    moved.backend = context_.backend;
+    WorldOptions as_obstacles;
+    as_obstacles.attach_held = false;
+    tg::CollisionWorld world = moved.collisionWorld(as_obstacles);
+    for (const std::string& f : fingers_) world.allowed.allow(object_, f);
+    return moved.checker(world);
+  }
+
+ private:
+  const PlanningContext& context_;
+  std::string object_;
+  std::vector<std::string> fingers_;
+};
+
+// The arm's joints along `sweep` with the tool at `tilt`, each step's IK seeded by the last and
+// refused when it jumps (another IK branch) or fails `valid` (given the step); nothing when a
+// step has no such solution. The first pose gets more restarts: it has no seed near it.
+std::optional<std::vector<Eigen::VectorXd>> sweepJoints(
+    const PlanningContext& context, const tg::Agent& agent, const SweepTips& sweep,
+    const Eigen::Vector2d& u, double tilt, std::mt19937_64& rng,
+    const std::function<bool(std::size_t, const Eigen::VectorXd&)>& valid) {
+  Eigen::VectorXd seed = jointsOf(agent, context.state);
+  std::vector<Eigen::VectorXd> out;
+  for (std::size_t k = 0; k < sweep.tips.size(); ++k) {
+    tg::IkOptions ik;
+    ik.max_attempts = k == 0 ? 30 : 5;
+    ik.filter = [&](const Eigen::VectorXd& joints) {
+      return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) && valid(k, joints);
+    };
+    const auto solution = solveIkAt(
+        context, agent, toolPose(sweep.tips[k], u, tilt, *agent.spec.gripper), seed, rng, ik);
+    if (!solution) return std::nullopt;
+    seed = *solution;
+    out.push_back(seed);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<PushMotion> planPushes(const PlanningContext& context, const tg::Agent& agent,
@@ -137,33 +236,14 @@ std::vector<PushMotion> planPushes(const PlanningContext& context, const tg::Age
   const tg::Body* body = scene.findBody(object);
   const tg::Region* table = scene.findRegion("table_top");
   if (!body || !table || !agent.spec.gripper) return out;
-  const tg::GripperSpec& gripper = *agent.spec.gripper;
-  const double radius = tg::footprintRadius(*body);
-  const Eigen::Vector2d p = body->pose.translation().head<2>();
   const double top = table->pose.translation().z();
   const Eigen::Isometry3d chain_base = context.chainBase(agent);
   const tg::Scene others = withoutObject(scene, object);
   // The arm may touch the pushed object with its fingers only, checked with the object where
-  // the sweep has pushed it by then (it moves with the fingertips once they reach it). Held
-  // objects stand in that world where they are, as obstacles.
-  std::vector<std::string> fingers;
-  for (const std::string& finger : gripper.finger_joints)
-    for (const tg::Joint& j : robot.joints())
-      if (j.name == finger) fingers.push_back(robot.links()[j.child_link].name);
-  WorldOptions as_obstacles;
-  as_obstacles.attach_held = false;
-  auto checkerWithObjectAt = [&](const Eigen::Vector2d& xy) {
-    PlanningContext moved = PlanningContext::of(context.robot, context.robot_base,
-                                                withObjectAt(scene, object, xy), context.state);
-    moved.allowed = context.allowed;
-    moved.backend = context.backend;
-    tg::CollisionWorld world = moved.collisionWorld(as_obstacles);
-    for (const std::string& f : fingers) world.allowed.allow(object, f);
-    return moved.checker(world);
-  };
+  // the sweep has pushed it by then.
+  const SweepWorld world(context, agent, object);
   Eigen::VectorXd closed = context.state;
   robot.setGripperOpening(agent, 0.0, closed);
-  const Eigen::VectorXd start_joints = jointsOf(agent, context.state);
 
   // The fallback directions only when the main ones give no push at any distance, so that a
   // push the main directions find is the one they find alone.
@@ -176,68 +256,31 @@ std::vector<PushMotion> planPushes(const PlanningContext& context, const tg::Age
       if (options.deadline.expired()) return out;
       // The smallest distance that works: paths are in order of distance.
       if (!out.empty() && path.distance > out.front().distance) break;
-      const Eigen::Vector2d& u = path.u;
-      const double distance = path.distance;
-      const Eigen::Vector2d& end = path.end;
       if (!pathHits(*body, others, path, options.clearance).empty()) continue;
-      if (still_blocks(withObjectAt(scene, object, end))) continue;
-
+      if (still_blocks(withObjectAt(scene, object, path.end))) continue;
+      const SweepTips sweep = sweepTips(*body, path, top, options);
       for (double tilt : options.tilts) {
-        // Fingertips from the hover pose down to the contact gap, through the object's place by
-        // `distance`, back off, and up again.
-        const Eigen::Vector3d start(p.x() - u.x() * (radius + options.contact_gap + 0.005),
-                                    p.y() - u.y() * (radius + options.contact_gap + 0.005),
-                                    top + options.tip_height);
-        std::vector<Eigen::Vector3d> tips;
-        const int down = static_cast<int>(std::ceil(options.hover / options.step));
-        for (int k = down; k >= 0; --k)
-          tips.push_back(start + Eigen::Vector3d(0, 0, options.hover * k / down));
-        const double sweep = distance + options.contact_gap;
-        const int steps = static_cast<int>(std::ceil(sweep / options.step));
-        const Eigen::Vector3d u3(u.x(), u.y(), 0.0);
-        for (int k = 1; k <= steps; ++k) tips.push_back(start + u3 * (sweep * k / steps));
-        const std::size_t in_contact = tips.size();  // descent and sweep: tips[0, in_contact)
-        const Eigen::Vector3d last = tips.back() - 0.02 * u3;
-        tips.push_back(last);
-        for (int k = 1; k <= down; ++k)
-          tips.push_back(last + Eigen::Vector3d(0, 0, options.hover * k / down));
-
+        std::unique_ptr<CollisionChecker> checker;
+        std::size_t checker_step = 0;
+        const auto joints = sweepJoints(
+            context, agent, sweep, path.u, tilt, rng, [&](std::size_t k, const Eigen::VectorXd& q) {
+              if (!checker || checker_step != k) {
+                checker = world.checkerWithObjectAt(objectAt(*body, path, sweep, k, options));
+                checker_step = k;
+              }
+              return checker->isValid(withJoints(agent, closed, q));
+            });
+        if (!joints) continue;
         PushMotion m;
-        m.direction = u;
-        m.distance = distance;
+        m.direction = path.u;
+        m.distance = path.distance;
         m.tilt = tilt;
         m.speed_scale = options.speed_scale;
-        Eigen::VectorXd seed = start_joints;
-        bool ok = true;
-        for (std::size_t k = 0; k < tips.size() && ok; ++k) {
-          tg::IkOptions ik;
-          ik.max_attempts = k == 0 ? 30 : 5;
-          const Eigen::Vector2d object_at =
-              k < in_contact
-                  ? Eigen::Vector2d(p + std::clamp((tips[k] - start).dot(u3) - options.contact_gap,
-                                                   0.0, distance) *
-                                            u)
-                  : end;
-          const auto checker = checkerWithObjectAt(object_at);
-          // Valid, and for a Cartesian step a small joint step (a jump is another IK branch).
-          ik.filter = [&](const Eigen::VectorXd& joints) {
-            return (k == 0 || (joints - seed).cwiseAbs().maxCoeff() < 0.25) &&
-                   checker->isValid(withJoints(agent, closed, joints));
-          };
-          const auto solution =
-              solveIkAt(context, agent, toolPose(tips[k], u, tilt, gripper), seed, rng, ik);
-          ok = solution.has_value();
-          if (!ok) break;
-          seed = *solution;
-          if (k == 0)
-            m.hover = withJoints(agent, closed, seed);
-          else
-            m.contact.push_back(withJoints(agent, closed, seed));
-        }
-        if (ok) {
-          out.push_back(std::move(m));
-          break;  // one tilt per side and distance
-        }
+        m.hover = withJoints(agent, closed, joints->front());
+        for (std::size_t k = 1; k < joints->size(); ++k)
+          m.contact.push_back(withJoints(agent, closed, (*joints)[k]));
+        out.push_back(std::move(m));
+        break;  // one tilt per side and distance
       }
     }
   }
@@ -251,26 +294,58 @@ std::vector<std::vector<std::string>> pushPathObstructions(
   const tg::Scene& scene = context.scene;
   const tg::Body* body = scene.findBody(object);
   const tg::Region* table = scene.findRegion("table_top");
-  if (!body || !table) return {};
+  if (!body || !table || !agent.spec.gripper) return {};
   const tg::Scene others = withoutObject(scene, object);
   const Eigen::Vector2d arm = context.chainBase(agent).translation().head<2>();
-  // The blocking test costs IK: paths are judged by it in order of fewest hits only.
-  std::vector<std::pair<std::vector<std::string>, const PushPath*>> obstructed;
   std::vector<PushPath> paths =
       candidatePaths(*body, others, *table, keep_free, arm, options, options.turns);
   for (PushPath& path :
        candidatePaths(*body, others, *table, keep_free, arm, options, options.fallback_turns))
     paths.push_back(path);
-  for (const PushPath& path : paths)
+  // What stands on each path, fewest first; then, for paths with nothing on them, what the hand
+  // meets on its way along them (the blocking test costs IK: it judges these in that order).
+  std::vector<std::pair<std::vector<std::string>, const PushPath*>> obstructed;
+  std::vector<const PushPath*> free_paths;
+  for (const PushPath& path : paths) {
     if (auto hits = pathHits(*body, others, path, options.clearance); !hits.empty())
       obstructed.emplace_back(std::move(hits), &path);
+    else
+      free_paths.push_back(&path);
+  }
   std::stable_sort(obstructed.begin(), obstructed.end(),
                    [](const auto& a, const auto& b) { return a.first.size() < b.first.size(); });
   std::vector<std::vector<std::string>> out;
   for (const auto& [hits, path] : obstructed) {
-    if (out.size() >= ways || options.deadline.expired()) break;
+    if (out.size() >= ways || options.deadline.expired()) return out;
     if (std::find(out.begin(), out.end(), hits) != out.end()) continue;
     if (!still_blocks(withObjectAt(scene, object, path->end))) out.push_back(hits);
+  }
+  const SweepWorld world(context, agent, object);
+  const double top = table->pose.translation().z();
+  Eigen::VectorXd closed = context.state;
+  context.robot->setGripperOpening(agent, 0.0, closed);
+  std::mt19937_64 rng(0);  // a pure function of the scene
+  for (const PushPath* path : free_paths) {
+    if (out.size() >= ways || options.deadline.expired()) break;
+    if (still_blocks(withObjectAt(scene, object, path->end))) continue;
+    // The arm's way with the other objects left out: what it touches there is in the way.
+    const SweepTips sweep = sweepTips(*body, *path, top, options);
+    const auto joints = sweepJoints(context, agent, sweep, path->u, options.tilts.front(), rng,
+                                    [](std::size_t, const Eigen::VectorXd&) { return true; });
+    if (!joints) continue;
+    std::vector<bool> touched(others.movable.size(), false);
+    for (std::size_t k = 0; k < joints->size(); ++k) {
+      auto checker = world.checkerWithObjectAt(objectAt(*body, *path, sweep, k, options));
+      for (const auto& [a, b] : checker->collidingPairs(withJoints(agent, closed, (*joints)[k])))
+        for (std::size_t m = 0; m < others.movable.size(); ++m)
+          touched[m] = touched[m] || others.movable[m].name == a || others.movable[m].name == b;
+    }
+    std::vector<std::string> names;  // scene order
+    for (std::size_t m = 0; m < others.movable.size(); ++m)
+      if (touched[m]) names.push_back(others.movable[m].name);
+    // None: the arm meets only itself or a fixed body there, nothing to clear.
+    if (!names.empty() && std::find(out.begin(), out.end(), names) == out.end())
+      out.push_back(std::move(names));
   }
   return out;
 }

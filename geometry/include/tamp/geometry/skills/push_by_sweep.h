@@ -84,11 +84,13 @@ std::vector<PushMotion> planPushes(const PlanningContext& context, const Agent& 
                                    const StillBlocks& still_blocks, std::mt19937_64& rng,
                                    const PushOptions& options = {});
 
-/// What stands in the way when planPushes finds no push: for up to `ways` candidate pushes that
-/// pass the other planar checks (end on the table and off `keep_free`, no longer blocking there)
-/// but whose path meets other objects, those objects (scene order), fewest first, each set once;
-/// empty when no candidate gets that far. Clearing one set gives the push room (the knowledge
-/// base learns it as blockers of the pushed object).
+/// What stands in the way when planPushes finds no push, for up to `ways` candidate pushes that
+/// pass the other planar checks (end on the table and off `keep_free`, no longer blocking there),
+/// each set once (scene order): first the other objects on the paths that meet some, fewest
+/// first; then, for paths clear of them, the other objects the arm touches on its way along
+/// the path (hover, descent, sweep, lift, with IK that ignores them: in dense clutter the hand
+/// behind the object meets its neighbours). Empty when no candidate gets that far. Clearing one
+/// set gives the push room (the knowledge base learns it as blockers of the pushed object).
 std::vector<std::vector<std::string>> pushPathObstructions(
     const PlanningContext& context, const Agent& agent, const std::string& object,
     const std::vector<Region>& keep_free, const StillBlocks& still_blocks, std::size_t ways = 6,
