@@ -95,6 +95,12 @@ TEST(KitchenLayout, ThePapersProblemAndTheSeededOnes) {
       EXPECT_LE(a.obstructs(j).size(), 2u);
       for (int c : a.obstructs(j)) EXPECT_EQ(a.radishInFront(c), j);
       pairs += a.obstructs(j).size() == 2 ? 1 : 0;
+      // Derived from where the items stand: in front exactly when in the cabbage's approach.
+      for (int c = 0; c < 16; ++c)
+        EXPECT_EQ(KitchenLayout::inApproach(a.offset({PlaceKind::kRadishHome, j}),
+                                            a.offset({PlaceKind::kCabbageHome, c})),
+                  a.radishInFront(c) == j)
+            << "radish " << j << ", cabbage " << c << ", seed " << seed;
     }
     for (int c = 0; c < 16; ++c) free_cabbages += a.radishInFront(c) ? 0 : 1;
     // Every place an item is carried to is reached by both arms; every item by one at least.

@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "kitchen_loops.h"
 #include "kitchen_meal_checker.h"
@@ -60,6 +62,32 @@ TEST(GeometricKitchenScene, EveryPlaceIsWithinReachOfTheArmsTheLayoutAllows) {
   // Only the paper's problem has a scene.
   EXPECT_THROW(GeometricKitchenScene::paper(KitchenLayout::generate(3, 3, 1)),
                std::invalid_argument);
+}
+
+// Which radish obstructs which cabbage comes from the geometry (the arm's approach to the
+// cabbage's best grasp touches the radish) and from the layout's offsets alike: on the paper's
+// scene radish i obstructs cabbage i; a radish moved away from its cabbage obstructs it no more.
+TEST(GeometricKitchenScene, ObstructionFromTheGeometryMatchesTheLayouts) {
+  const KitchenLayout paper = KitchenLayout::paper();
+  const std::vector<std::optional<int>> expected = {0, 1};
+  EXPECT_EQ(obstructionFromGeometry(GeometricKitchenScene::paper(paper), paper), expected);
+  for (int c = 0; c < 2; ++c) EXPECT_EQ(paper.radishInFront(c), expected[c]);
+  // Radish 1 15 cm right of its cabbage (by its aside pose): cabbage 2 still behind radish 2.
+  const KitchenLayout first_away = paper.withRadishAt(0, -0.40);
+  const std::vector<std::optional<int>> second_only = {std::nullopt, 1};
+  EXPECT_EQ(obstructionFromGeometry(GeometricKitchenScene::paper(first_away), first_away),
+            second_only);
+  EXPECT_EQ(first_away.radishInFront(0), std::nullopt);
+  EXPECT_EQ(first_away.radishInFront(1), 1);
+  EXPECT_TRUE(first_away.obstructs(0).empty());
+  // Radish 2 35 cm left of its cabbage: cabbage 2 free in both. (The geometry frees cabbage 1 as
+  // well: with radish 2 gone its hand comes in from the left; the layout's pairwise test keeps
+  // radish 1 in front of it.)
+  const KitchenLayout second_away = paper.withRadishAt(1, 0.30);
+  EXPECT_EQ(obstructionFromGeometry(GeometricKitchenScene::paper(second_away), second_away)[1],
+            std::nullopt);
+  EXPECT_EQ(second_away.radishInFront(1), std::nullopt);
+  EXPECT_TRUE(second_away.obstructs(1).empty());
 }
 
 Primitive primitive(PrimitiveKind kind, Arm arm = Arm::kRight, Item item = {}, Place place = {},

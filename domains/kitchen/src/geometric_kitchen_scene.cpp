@@ -1,10 +1,14 @@
 #include "tamp/domains/kitchen/geometric_kitchen_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <utility>
 
 #include "tamp/common/data_dir.h"
+#include "tamp/geometry/planning/arm_obstruction.h"
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/robot/robot_library.h"
 
 namespace tamp::domains::kitchen {
@@ -50,6 +54,10 @@ tg::FloorObstacle footprint(const tg::Body& b) {
 }
 
 }  // namespace
+
+const char* agentName(Arm arm) {
+  return arm == Arm::kLeft ? "left_arm" : "right_arm";
+}
 
 std::string GeometricKitchenScene::bodyName(const Item& item) {
   return toString(item);
@@ -108,7 +116,8 @@ GeometricKitchenScene GeometricKitchenScene::paper(const KitchenLayout& layout) 
   const double y0 = layout.offset({PlaceKind::kCabbageHome, 0});
   const double y1 = layout.offset({PlaceKind::kCabbageHome, 1});
   at(PlaceKind::kCabbageHome, {ahead(work, 0.64, y0, kTop), ahead(work, 0.64, y1, kTop)});
-  at(PlaceKind::kRadishHome, {ahead(work, 0.50, y0, kTop), ahead(work, 0.50, y1, kTop)});
+  at(PlaceKind::kRadishHome, {ahead(work, 0.50, layout.offset({PlaceKind::kRadishHome, 0}), kTop),
+                              ahead(work, 0.50, layout.offset({PlaceKind::kRadishHome, 1}), kTop)});
   // Aside: out of every approach, radish 1's on the right arm's side (the layout's right only),
   // radish 2's near the middle (both arms).
   at(PlaceKind::kAside, {ahead(work, 0.50, -0.42, kTop), ahead(work, 0.50, 0.09, kTop)});
@@ -145,6 +154,43 @@ GeometricKitchenScene GeometricKitchenScene::paper(const KitchenLayout& layout) 
     }
   g.robot_state = g.homeArms(g.robot->defaultState());
   return g;
+}
+
+std::vector<std::optional<int>> obstructionFromGeometry(const GeometricKitchenScene& g,
+                                                        const KitchenLayout& layout) {
+  Eigen::VectorXd state = g.robot_state;
+  tg::setJoints(g.robot->agent("base"), g.base_poses[static_cast<std::size_t>(Area::kWorkingTable)],
+                state);
+  const tg::PlanningContext ctx =
+      tg::PlanningContext::of(g.robot, Eigen::Isometry3d::Identity(), g.scene, state);
+  std::vector<std::optional<int>> in_front(static_cast<std::size_t>(layout.diners()));
+  for (int c = 0; c < layout.diners(); ++c) {
+    std::vector<int> every_arm;  // the radishes each arm so far touched
+    bool first = true;
+    for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+      if (!layout.reaches(arm, {PlaceKind::kCabbageHome, c})) continue;
+      std::mt19937_64 rng(static_cast<std::uint64_t>(c) + 1);  // IK's restarts, fixed
+      const tg::ArmObstruction way = tg::identifyArmObstruction(
+          ctx, ctx.agent(agentName(arm)), GeometricKitchenScene::bodyName({ItemKind::kCabbage, c}),
+          rng, g.grasp);
+      std::vector<int> touched;
+      for (int j = 0; j < layout.radishes(); ++j) {
+        const std::string radish = GeometricKitchenScene::bodyName({ItemKind::kRadish, j});
+        if (std::find(way.obstacles.begin(), way.obstacles.end(), radish) != way.obstacles.end() &&
+            (first || std::count(every_arm.begin(), every_arm.end(), j)))
+          touched.push_back(j);
+      }
+      every_arm = touched;
+      first = false;
+    }
+    if (every_arm.size() > 1)
+      throw std::invalid_argument("kitchen: radishes " + std::to_string(every_arm[0] + 1) +
+                                  " and " + std::to_string(every_arm[1] + 1) +
+                                  " both in front of cabbage " + std::to_string(c + 1) +
+                                  "; expected at most one");
+    if (!every_arm.empty()) in_front[static_cast<std::size_t>(c)] = every_arm.front();
+  }
+  return in_front;
 }
 
 }  // namespace tamp::domains::kitchen

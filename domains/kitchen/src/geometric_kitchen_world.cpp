@@ -78,10 +78,6 @@ std::vector<double> yawsFromTheTorso(const tg::Simulator& sim, const std::string
 
 }  // namespace
 
-const char* agentName(Arm arm) {
-  return arm == Arm::kLeft ? "left_arm" : "right_arm";
-}
-
 GeometricKitchenWorld::GeometricKitchenWorld(const GeometricKitchenScene& scene, KitchenState start,
                                              std::uint64_t seed, KitchenMotionFigures& figures,
                                              GeometricKitchenOptions options)

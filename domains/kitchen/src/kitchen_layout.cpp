@@ -1,6 +1,7 @@
 #include "tamp/domains/kitchen/kitchen_layout.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -9,8 +10,11 @@
 namespace tamp::domains::kitchen {
 namespace {
 
-constexpr double kReachAcross = 0.1;  // each arm reaches this far past the middle
-constexpr double kRowHalfWidth = 0.3;
+constexpr double kReachAcross = 0.1;   // each arm reaches this far past the middle
+constexpr double kRowHalfWidth = 0.3;  // the glasses' row on the meal table
+// A generated row's slot per cabbage: a radish at a cabbage's offset is outside its neighbours'
+// approach corridors (1.5 half-widths away), one between two neighbours inside both (0.75).
+constexpr double kSlot = 1.5 * KitchenLayout::kApproachHalfWidth;
 
 }  // namespace
 
@@ -33,12 +37,56 @@ KitchenLayout KitchenLayout::paper() {
   // work), the glasses one on each side of the meal table.
   l.cabbage_y_ = {-0.25, -0.05};
   l.glass_y_ = {-0.2, 0.2};
-  l.radish_y_ = l.cabbage_y_;
-  for (int i = 0; i < 2; ++i) {
-    l.in_front_[static_cast<std::size_t>(i)] = i;
-    l.obstructs_[static_cast<std::size_t>(i)] = {i};
-  }
+  l.radish_y_ = l.cabbage_y_;  // each radish straight in front of its cabbage
+  l.deriveObstruction();
   return l;
+}
+
+KitchenLayout KitchenLayout::withRadishAt(int radish, double offset) const {
+  KitchenLayout l = *this;
+  l.radish_y_.at(static_cast<std::size_t>(radish)) = offset;
+  l.deriveObstruction();
+  return l;
+}
+
+KitchenLayout KitchenLayout::withObstruction(
+    const std::vector<std::optional<int>>& in_front) const {
+  if (in_front.size() != in_front_.size())
+    throw std::invalid_argument("kitchen: an obstruction for " + std::to_string(in_front.size()) +
+                                " cabbages; expected " + std::to_string(in_front_.size()));
+  KitchenLayout l = *this;
+  l.in_front_ = in_front;
+  l.obstructs_.assign(static_cast<std::size_t>(radishes_), {});
+  for (int c = 0; c < diners_; ++c)
+    if (const auto r = in_front[static_cast<std::size_t>(c)]) {
+      if (*r < 0 || *r >= radishes_)
+        throw std::invalid_argument("kitchen: radish " + std::to_string(*r) +
+                                    " in front of cabbage " + std::to_string(c) +
+                                    "; expected 0 to " + std::to_string(radishes_ - 1));
+      l.obstructs_[static_cast<std::size_t>(*r)].push_back(c);
+    }
+  return l;
+}
+
+bool KitchenLayout::inApproach(double radish_offset, double cabbage_offset) {
+  return std::abs(radish_offset - cabbage_offset) < kApproachHalfWidth;
+}
+
+void KitchenLayout::deriveObstruction() {
+  std::vector<std::optional<int>> in_front(static_cast<std::size_t>(diners_));
+  for (int c = 0; c < diners_; ++c)
+    for (int j = 0; j < radishes_; ++j) {
+      if (!inApproach(radish_y_[static_cast<std::size_t>(j)],
+                      cabbage_y_[static_cast<std::size_t>(c)]))
+        continue;
+      if (in_front[static_cast<std::size_t>(c)])
+        throw std::invalid_argument("kitchen: radishes " +
+                                    std::to_string(*in_front[static_cast<std::size_t>(c)] + 1) +
+                                    " and " + std::to_string(j + 1) + " both in front of cabbage " +
+                                    std::to_string(c + 1) + "; expected at most one");
+      in_front[static_cast<std::size_t>(c)] = j;
+    }
+  *this = withObstruction(in_front);
 }
 
 KitchenLayout KitchenLayout::generate(int diners, int radishes, std::uint64_t seed) {
@@ -50,39 +98,36 @@ KitchenLayout KitchenLayout::generate(int diners, int radishes, std::uint64_t se
   KitchenLayout l(diners, radishes, seed);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> across(-kRowHalfWidth, kRowHalfWidth);
-  for (double& y : l.cabbage_y_) y = across(rng);
-  for (double& y : l.glass_y_) y = across(rng);
-  // The row: cabbages by offset; neighbours in it can share a radish.
+  // The row: the cabbages shuffled into slots kSlot apart, centred on the middle.
   std::vector<int> row(static_cast<std::size_t>(diners));
   std::iota(row.begin(), row.end(), 0);
-  std::sort(row.begin(), row.end(), [&](int a, int b) {
-    return l.cabbage_y_[static_cast<std::size_t>(a)] < l.cabbage_y_[static_cast<std::size_t>(b)];
-  });
-  std::vector<int> uncovered = row;  // positions in the row, kept sorted
+  std::shuffle(row.begin(), row.end(), rng);
+  const auto slot = [&](double s) { return (s - 0.5 * (diners - 1)) * kSlot; };
+  for (int s = 0; s < diners; ++s) l.cabbage_y_[static_cast<std::size_t>(row[s])] = slot(s);
+  for (double& y : l.glass_y_) y = across(rng);
+  std::vector<int> uncovered(static_cast<std::size_t>(diners));  // slots, kept sorted
+  std::iota(uncovered.begin(), uncovered.end(), 0);
+  int beyond = 0;  // radishes past the row's end
   for (int j = 0; j < radishes; ++j) {
-    auto& mine = l.obstructs_[static_cast<std::size_t>(j)];
+    double& y = l.radish_y_[static_cast<std::size_t>(j)];
     if (uncovered.empty()) {
-      l.radish_y_[static_cast<std::size_t>(j)] = across(rng);
+      y = slot(diners + beyond++);  // 1.5 slots or more from every cabbage
       continue;
     }
     const std::size_t pick =
         std::uniform_int_distribution<std::size_t>(0, uncovered.size() - 1)(rng);
-    const int cabbage = uncovered[pick];
-    mine.push_back(cabbage);
-    const auto at = std::find(row.begin(), row.end(), cabbage) - row.begin();
+    const int at = uncovered[pick];
+    uncovered.erase(uncovered.begin() + static_cast<long>(pick));
     const bool pair = std::bernoulli_distribution(0.5)(rng);
-    if (pair && at + 1 < static_cast<long>(row.size())) {
-      const int next = row[static_cast<std::size_t>(at + 1)];
-      if (!l.in_front_[static_cast<std::size_t>(next)]) mine.push_back(next);
+    const auto next = std::find(uncovered.begin(), uncovered.end(), at + 1);
+    if (pair && next != uncovered.end()) {
+      uncovered.erase(next);
+      y = slot(at + 0.5);  // between the two: in both corridors
+    } else {
+      y = slot(at);
     }
-    double y = 0.0;
-    for (int c : mine) {
-      l.in_front_[static_cast<std::size_t>(c)] = j;
-      y += l.cabbage_y_[static_cast<std::size_t>(c)];
-      uncovered.erase(std::find(uncovered.begin(), uncovered.end(), c));
-    }
-    l.radish_y_[static_cast<std::size_t>(j)] = y / static_cast<double>(mine.size());
   }
+  l.deriveObstruction();
   return l;
 }
 

@@ -47,9 +47,7 @@ struct Backend {
 
   explicit Backend(const KitchenRunConfig& c)
       : layout(makeKitchenLayout(c)),
-        scene(c.world == WorldKind::kGeometric
-                  ? std::make_unique<GeometricKitchenScene>(GeometricKitchenScene::paper(layout))
-                  : nullptr),
+        scene(makeScene(c)),
         truth(makeWorld(c)),
         motion_planner(makeMotionPlanner(c)),
         kb(layout, truth->state()),
@@ -60,6 +58,14 @@ struct Backend {
   }
 
  private:
+  // The geometric world's scene, built from the layout's offsets; the layout then takes the
+  // obstruction the scene's geometry shows.
+  std::unique_ptr<GeometricKitchenScene> makeScene(const KitchenRunConfig& c) {
+    if (c.world != WorldKind::kGeometric) return nullptr;
+    auto g = std::make_unique<GeometricKitchenScene>(GeometricKitchenScene::paper(layout));
+    layout = layout.withObstruction(obstructionFromGeometry(*g, layout));
+    return g;
+  }
   std::unique_ptr<KitchenWorld> makeWorld(const KitchenRunConfig& c) {
     if (!scene)
       return std::make_unique<SymbolicKitchenWorld>(layout, layout.initialState(c.durations));

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,5 +68,18 @@ struct GeometricKitchenScene {
   /// By PlaceKind, then place index: the points placePoint returns.
   std::array<std::vector<Eigen::Vector3d>, kPlaceKinds> place_points;
 };
+
+/// The PR2 agent of an arm: "left_arm" or "right_arm".
+const char* agentName(Arm arm);
+
+/// Which radish stands in front of each cabbage (by cabbage, for KitchenLayout::withObstruction),
+/// from the scene's geometry: the robot at the working table's base pose, arms at home,
+/// everything at its initial pose, each arm the layout lets reach the cabbage checked at its
+/// best side grasp (pre-grasp, grasp and the approach between: geometry's
+/// identifyArmObstruction, the movable objects the arm touches there). A radish obstructs the
+/// cabbage when every such arm touches it: no arm picks the cabbage while it stands there.
+/// Throws std::invalid_argument when two radishes obstruct one cabbage (the layout allows one).
+std::vector<std::optional<int>> obstructionFromGeometry(const GeometricKitchenScene& scene,
+                                                        const KitchenLayout& layout);
 
 }  // namespace tamp::domains::kitchen

@@ -131,7 +131,4 @@ class GeometricKitchenMotionPlanner final : public KitchenMotionPlanner {
   std::optional<KitchenObstruction> obstruction_;
 };
 
-/// The PR2 agent of an arm: "left_arm" or "right_arm".
-const char* agentName(Arm arm);
-
 }  // namespace tamp::domains::kitchen

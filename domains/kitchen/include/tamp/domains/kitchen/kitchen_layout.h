@@ -4,20 +4,29 @@
 // robot's left), which arm reaches it from there, and which radish stands in front of which
 // cabbage (a cabbage cannot be picked while its radish is at its initial pose).
 //
+// Obstruction is derived from where the items stand: the radishes stand in a row nearer the
+// robot than the cabbages' row, and a radish obstructs a cabbage when it stands in the straight
+// approach to the cabbage's grasp, within kApproachHalfWidth of the cabbage's offset (as the
+// geometric world's collision check of the approach finds on the paper's scene:
+// geometric_kitchen_scene.h). This pairwise test is the geometry's on the paper's scene; the
+// geometry's is a joint one where it differs (with one radish moved far away, an arm may come
+// round to the other's cabbage from the side it stood on). A cabbage has at most one
+// radish in front of it (this keeps the PDDL encoding STRIPS): a layout with two throws.
+//
 // The paper's problem (6.1.3): two diners, each cabbage behind one radish (the paper's text moves
 // "an obstructing radish" before each cabbage and gives no count; this testbed reads one radish
-// per cabbage). Larger instances come from a seeded generator: the cabbages stand in a row at
-// random offsets; each radish is put in front of a random cabbage that has none yet, and with
-// probability 1/2 in front of its neighbour in the row as well (between the two, so that it
-// obstructs both); a radish finding every cabbage covered stands aside of the row, obstructing
-// nothing. A cabbage has at most one radish in front of it.
+// per cabbage). Larger instances come from a seeded generator: the cabbages shuffled into a row
+// of slots 1.5 half-widths apart (the row grows with the count); each radish is put at a random
+// cabbage's offset that has none yet, or with probability 1/2 between it and its neighbour in the
+// row if that one has none either (so that it obstructs both); a radish finding every cabbage
+// covered stands past the row's end, obstructing nothing.
 //
 // Reach: the left arm reaches offsets >= -0.1 m, the right arm <= +0.1 m; the staging pose,
 // the microwave, the dishwasher's poses and the meal table's plates and cups lie within 0.1 m
 // of the middle, so both arms reach every place an item is carried to. The best arm for an item
 // is the free arm that reaches it, the one whose shoulder (+-0.19 m) is nearer among two, the
 // right one on a tie (kitchen_knowledge_base.h). Offsets are this testbed's stand-in for the
-// geometric scene, not measured from one.
+// geometric scene, which is built from them (geometric_kitchen_scene.h).
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -28,6 +37,13 @@ namespace tamp::domains::kitchen {
 
 class KitchenLayout {
  public:
+  /// Half the width of the corridor an arm sweeps approaching a cabbage from the robot's side:
+  /// in the geometric scene (obstructionFromGeometry) a radish 10 cm beside a cabbage is still
+  /// in every arm's way, one 15 cm beside it no longer.
+  static constexpr double kApproachHalfWidth = 0.12;
+  /// Whether a radish at `radish_offset` stands in the approach to a cabbage at `cabbage_offset`.
+  static bool inApproach(double radish_offset, double cabbage_offset);
+
   /// The paper's problem: 2 diners, radish i in front of cabbage i.
   static KitchenLayout paper();
   /// `diners` diners and `radishes` radishes (header comment); the paper's problem for 2 diners
@@ -48,6 +64,12 @@ class KitchenLayout {
   const std::vector<int>& obstructs(int radish) const {
     return obstructs_[static_cast<std::size_t>(radish)];
   }
+  /// This layout with `radish` (0-based) at another offset, the obstruction derived again;
+  /// throws std::invalid_argument when a cabbage would have two radishes in front.
+  KitchenLayout withRadishAt(int radish, double offset) const;
+  /// This layout with another obstruction (by cabbage, the radish in front; the geometric
+  /// world's, derived from its scene). Throws std::invalid_argument for a wrong size or radish.
+  KitchenLayout withObstruction(const std::vector<std::optional<int>>& in_front) const;
   /// Lateral offset of `place` from its area's base pose, m.
   double offset(const Place& place) const;
   bool reaches(Arm arm, const Place& place) const;
@@ -58,6 +80,8 @@ class KitchenLayout {
 
  private:
   KitchenLayout(int diners, int radishes, std::uint64_t seed);
+  /// in_front_ and obstructs_ from the offsets (header comment).
+  void deriveObstruction();
   int diners_, radishes_;
   std::uint64_t seed_;
   std::vector<double> cabbage_y_, radish_y_, glass_y_;
