@@ -148,6 +148,50 @@ TEST(GeometricKitchenWorld, ARadishPutBackLeavesTheStagedCabbageWhereItStands) {
   }
 }
 
+// A pick whose arm cannot carry the item home fails (the arm would stay out over the table), and
+// the item goes back down where it was picked: the state still says where it is.
+TEST(GeometricKitchenWorld, APickThatCannotCarryTheItemHomeFailsAndPutsItBack) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  // A block on a post 4 cm under the right hand at home at the working table: the empty hand
+  // clears it, a 12 cm block held 1.5 cm above its middle does not. (A movable one: the way home
+  // may graze fixed bodies with what the hand holds, never a movable one.)
+  Eigen::VectorXd at_table = g.robot_state;
+  tg::setJoints(g.robot->agent("base"), g.base_poses[static_cast<std::size_t>(Area::kWorkingTable)],
+                at_table);
+  const tg::PlanningContext ctx =
+      tg::PlanningContext::of(g.robot, Eigen::Isometry3d::Identity(), g.scene, at_table);
+  const Eigen::Vector3d hand = ctx.toolPose(ctx.agent("right_arm"), at_table).translation();
+  tg::Body post;
+  post.name = "post";
+  post.kind = "table";
+  post.colour = "brown";
+  const double post_height = hand.z() - 0.08;
+  post.shape = tg::Shape::box(0.04, 0.04, post_height);
+  post.pose = Eigen::Isometry3d::Identity();
+  post.pose.translation() = Eigen::Vector3d(hand.x(), hand.y(), post_height / 2);
+  g.scene.fixed.push_back(post);
+  tg::Body block = g.scene.movable.front();
+  block.name = "in_the_way";
+  block.shape = tg::Shape::box(0.05, 0.05, 0.04);
+  block.pose = Eigen::Isometry3d::Identity();
+  block.pose.translation() = Eigen::Vector3d(hand.x(), hand.y(), post_height + 0.02);
+  g.scene.movable.push_back(block);
+  const Item radish1{ItemKind::kRadish, 0};
+  const Place home1{PlaceKind::kRadishHome, 0};
+  KitchenMotionFigures figures{};
+  GeometricKitchenWorld world(g, layout.initialState(), 1, figures);
+  ASSERT_TRUE(
+      world.execute(primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, Area::kWorkingTable)));
+  EXPECT_FALSE(world.execute(primitive(PrimitiveKind::kPick, Arm::kRight, radish1)));
+  EXPECT_EQ(world.failures(), 1u);
+  EXPECT_EQ(world.state().placeOf(radish1), home1);
+  EXPECT_EQ(world.state().holder(radish1), std::nullopt);
+  EXPECT_TRUE(world.misplaced().empty()) << world.misplaced().front();
+  EXPECT_LE(world.distanceFrom(radish1, home1), kRadishTolerance);
+  EXPECT_FALSE(world.simulator().held("right_arm").has_value());
+}
+
 TEST(GeometricKitchenWorld, PicksAtTheRadishesPosesLeaveEveryBlockStanding) {
   const KitchenLayout layout = KitchenLayout::paper();
   const GeometricKitchenScene g = GeometricKitchenScene::paper(layout);

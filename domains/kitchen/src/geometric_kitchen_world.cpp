@@ -148,8 +148,13 @@ bool GeometricKitchenWorld::pick(Arm arm, const Item& item) {
   count(arm, r);
   const bool held = sim_->held(agentName(arm)) == body;
   // Home whatever happened: a failed pick left the arm at its pre-grasp, over the table.
-  goHome(arm);
-  return r.ok() && held;
+  if (goHome(arm)) return r.ok() && held;
+  // An arm that cannot carry the item home would stay out over the table, in the way of the
+  // other arm and of the drive (the base's path is planned on the floor plan alone): the pick
+  // failed, and the item goes back down where it was picked (then the arm home), so that the
+  // state still says where it is.
+  if (held) place(arm, *state_.placeOf(item));
+  return false;
 }
 
 bool GeometricKitchenWorld::place(Arm arm, const Place& target) {

@@ -6,7 +6,9 @@
 // planBaseMotion) from the base pose now to the area's, then driven in the simulator with both
 // arms at home (raised above the furniture). Pick: the pick skill from the base pose reached
 // (geometry's pick: side grasps, OMPL to the pre-grasp, approach, grasp, lift), then the arm
-// carries the item back to its home posture. Place: the place skill into a small region around
+// carries the item back to its home posture (when it cannot, the pick fails and the item goes
+// back down where it was picked: an arm left out over the table would be in the way of the other
+// arm and of the drive). Place: the place skill into a small region around
 // the place's point (a radish put back lands within 1.5 cm of its initial pose before it
 // settles), then the retreat skill back home. Wash, cook and wait change the symbolic state
 // only. Each OMPL attempt counts, with its time, for its agent (right arm, left arm, base).
