@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "kitchen_loops.h"
 #include "kitchen_meal_checker.h"
@@ -60,6 +62,32 @@ TEST(GeometricKitchenScene, EveryPlaceIsWithinReachOfTheArmsTheLayoutAllows) {
   // Only the paper's problem has a scene.
   EXPECT_THROW(GeometricKitchenScene::paper(KitchenLayout::generate(3, 3, 1)),
                std::invalid_argument);
+}
+
+// Which radish obstructs which cabbage comes from the geometry (the arm's approach to the
+// cabbage's best grasp touches the radish) and from the layout's offsets alike: on the paper's
+// scene radish i obstructs cabbage i; a radish moved away from its cabbage obstructs it no more.
+TEST(GeometricKitchenScene, ObstructionFromTheGeometryMatchesTheLayouts) {
+  const KitchenLayout paper = KitchenLayout::paper();
+  const std::vector<std::optional<int>> expected = {0, 1};
+  EXPECT_EQ(obstructionFromGeometry(GeometricKitchenScene::paper(paper), paper), expected);
+  for (int c = 0; c < 2; ++c) EXPECT_EQ(paper.radishInFront(c), expected[c]);
+  // Radish 1 15 cm right of its cabbage (by its aside pose): cabbage 2 still behind radish 2.
+  const KitchenLayout first_away = paper.withRadishAt(0, -0.40);
+  const std::vector<std::optional<int>> second_only = {std::nullopt, 1};
+  EXPECT_EQ(obstructionFromGeometry(GeometricKitchenScene::paper(first_away), first_away),
+            second_only);
+  EXPECT_EQ(first_away.radishInFront(0), std::nullopt);
+  EXPECT_EQ(first_away.radishInFront(1), 1);
+  EXPECT_TRUE(first_away.obstructs(0).empty());
+  // Radish 2 35 cm left of its cabbage: cabbage 2 free in both. (The geometry frees cabbage 1 as
+  // well: with radish 2 gone its hand comes in from the left; the layout's pairwise test keeps
+  // radish 1 in front of it.)
+  const KitchenLayout second_away = paper.withRadishAt(1, 0.30);
+  EXPECT_EQ(obstructionFromGeometry(GeometricKitchenScene::paper(second_away), second_away)[1],
+            std::nullopt);
+  EXPECT_EQ(second_away.radishInFront(1), std::nullopt);
+  EXPECT_TRUE(second_away.obstructs(1).empty());
 }
 
 Primitive primitive(PrimitiveKind kind, Arm arm = Arm::kRight, Item item = {}, Place place = {},
@@ -118,6 +146,50 @@ TEST(GeometricKitchenWorld, ARadishPutBackLeavesTheStagedCabbageWhereItStands) {
     EXPECT_GT(now.linear()(2, 2), 0.99) << "seed " << seed;
     EXPECT_LE(world.distanceFrom(kRadish2, {PlaceKind::kRadishHome, 1}), kRadishTolerance);
   }
+}
+
+// A pick whose arm cannot carry the item home fails (the arm would stay out over the table), and
+// the item goes back down where it was picked: the state still says where it is.
+TEST(GeometricKitchenWorld, APickThatCannotCarryTheItemHomeFailsAndPutsItBack) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  // A block on a post 4 cm under the right hand at home at the working table: the empty hand
+  // clears it, a 12 cm block held 1.5 cm above its middle does not. (A movable one: the way home
+  // may graze fixed bodies with what the hand holds, never a movable one.)
+  Eigen::VectorXd at_table = g.robot_state;
+  tg::setJoints(g.robot->agent("base"), g.base_poses[static_cast<std::size_t>(Area::kWorkingTable)],
+                at_table);
+  const tg::PlanningContext ctx =
+      tg::PlanningContext::of(g.robot, Eigen::Isometry3d::Identity(), g.scene, at_table);
+  const Eigen::Vector3d hand = ctx.toolPose(ctx.agent("right_arm"), at_table).translation();
+  tg::Body post;
+  post.name = "post";
+  post.kind = "table";
+  post.colour = "brown";
+  const double post_height = hand.z() - 0.08;
+  post.shape = tg::Shape::box(0.04, 0.04, post_height);
+  post.pose = Eigen::Isometry3d::Identity();
+  post.pose.translation() = Eigen::Vector3d(hand.x(), hand.y(), post_height / 2);
+  g.scene.fixed.push_back(post);
+  tg::Body block = g.scene.movable.front();
+  block.name = "in_the_way";
+  block.shape = tg::Shape::box(0.05, 0.05, 0.04);
+  block.pose = Eigen::Isometry3d::Identity();
+  block.pose.translation() = Eigen::Vector3d(hand.x(), hand.y(), post_height + 0.02);
+  g.scene.movable.push_back(block);
+  const Item radish1{ItemKind::kRadish, 0};
+  const Place home1{PlaceKind::kRadishHome, 0};
+  KitchenMotionFigures figures{};
+  GeometricKitchenWorld world(g, layout.initialState(), 1, figures);
+  ASSERT_TRUE(
+      world.execute(primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, Area::kWorkingTable)));
+  EXPECT_FALSE(world.execute(primitive(PrimitiveKind::kPick, Arm::kRight, radish1)));
+  EXPECT_EQ(world.failures(), 1u);
+  EXPECT_EQ(world.state().placeOf(radish1), home1);
+  EXPECT_EQ(world.state().holder(radish1), std::nullopt);
+  EXPECT_TRUE(world.misplaced().empty()) << world.misplaced().front();
+  EXPECT_LE(world.distanceFrom(radish1, home1), kRadishTolerance);
+  EXPECT_FALSE(world.simulator().held("right_arm").has_value());
 }
 
 TEST(GeometricKitchenWorld, PicksAtTheRadishesPosesLeaveEveryBlockStanding) {
