@@ -1,7 +1,8 @@
 // What the Hanoi knowledge base learns from the motion level (a query without motion, an
-// execution that failed) changes its next choice for both loops alike: the best arm of a move
-// (TMP-IDAN's select_move), the move costs, and the PDDL problem's (blocked ?a ?r). A disk left
-// in a hand by a failed place goes on from there.
+// execution that failed for want of a motion) changes its next choice for both loops alike: the
+// best arm of a move (TMP-IDAN's select_move), the move costs, and the PDDL problem's (blocked ?a
+// ?r). A place is learned for the grip the disk is held in. A disk left in a hand by a failed
+// place goes on from there. A failure the failure model drew teaches nothing.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -9,6 +10,7 @@
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
 #include "tamp/domains/hanoi/hanoi_problem_writer.h"
+#include "tamp/domains/hanoi/hanoi_runs.h"
 
 namespace tamp::domains::hanoi {
 namespace {
@@ -24,10 +26,14 @@ HanoiState smallestOnRod2() {
   return s;
 }
 
+// The knowledge base of a 3-disk run from rod 1 to rod 3 (lookahead), in configuration `s`.
+HanoiKnowledgeBase knowledgeBaseAt(const HanoiState& s) {
+  return HanoiKnowledgeBase(derivedHanoiGeometry("standard", 3), s, 0, 2, MovePolicy::kLookahead);
+}
+
 TEST(HanoiLearning, AFailedPickMakesTheOtherArmPickAndHandOver) {
-  const HanoiGeometry& g = derivedHanoiGeometry("standard", 3);
   const HanoiState s = smallestOnRod2();
-  HanoiKnowledgeBase kb(g, s, 0, 2, MovePolicy::kLookahead);
+  HanoiKnowledgeBase kb = knowledgeBaseAt(s);
   const auto direct = kb.planFor(kRod2ToRod3);
   ASSERT_TRUE(direct);
   EXPECT_EQ(direct->arm, Arm::kRight);
@@ -63,9 +69,8 @@ TEST(HanoiLearning, AFailedPickMakesTheOtherArmPickAndHandOver) {
 }
 
 TEST(HanoiLearning, ObstructionsOfEveryWayLeaveTheMoveWithoutPlan) {
-  const HanoiGeometry& g = derivedHanoiGeometry("standard", 3);
   const HanoiState s = smallestOnRod2();
-  HanoiKnowledgeBase kb(g, s, 0, 2, MovePolicy::kLookahead);
+  HanoiKnowledgeBase kb = knowledgeBaseAt(s);
   const std::size_t move = 3;  // kMoves[3] is rod 2 -> rod 3
   ASSERT_EQ(kMoves[move], kRod2ToRod3);
   ASSERT_LT(kb.moveCosts()[move], HanoiKnowledgeBase::kInfeasible);
@@ -81,9 +86,8 @@ TEST(HanoiLearning, ObstructionsOfEveryWayLeaveTheMoveWithoutPlan) {
 }
 
 TEST(HanoiLearning, AMoveWhosePlaceFailedGoesOnFromTheHand) {
-  const HanoiGeometry& g = derivedHanoiGeometry("standard", 3);
   HanoiState s(3, 0);
-  HanoiKnowledgeBase kb(g, s, 0, 2, MovePolicy::kLookahead);
+  HanoiKnowledgeBase kb = knowledgeBaseAt(s);
   const auto first = kb.planFor(Move{0, 1});
   ASSERT_TRUE(first);
   kb.select(*first);
@@ -114,6 +118,96 @@ TEST(HanoiLearning, AMoveWhosePlaceFailedGoesOnFromTheHand) {
   EXPECT_LT(costs[1], HanoiKnowledgeBase::kInfeasible);  // rod 1 -> rod 3
   for (std::size_t m = 2; m < kMoves.size(); ++m)
     EXPECT_EQ(costs[m], HanoiKnowledgeBase::kInfeasible) << m;
+}
+
+TEST(HanoiLearning, AFailureTheModelDrewTeachesNothing) {
+  const HanoiState s = smallestOnRod2();
+  HanoiKnowledgeBase kb = knowledgeBaseAt(s);
+  const auto direct = kb.planFor(kRod2ToRod3);
+  ASSERT_TRUE(direct);
+  kb.select(*direct);
+  const Primitive pick{PrimitiveKind::kPick, Arm::kRight, 1};
+  for (int i = 0; i < 3 * HanoiKnowledgeBase::kExecutionTries; ++i) {
+    kb.executionFailed(s, pick, /*drawn=*/true);
+    EXPECT_FALSE(kb.selected());  // the next graph selects again
+    kb.select(*direct);
+  }
+  EXPECT_FALSE(kb.knownInfeasible(s, pick));
+  EXPECT_EQ(kb.obstructionsLearned(), 0u);
+  EXPECT_EQ(kb.planFor(kRod2ToRod3), direct);  // the same plan: tried again
+  // A failure for want of a motion still counts after those.
+  kb.executionFailed(s, pick);
+  kb.executionFailed(s, pick);
+  EXPECT_TRUE(kb.knownInfeasible(s, pick));
+}
+
+TEST(HanoiLearning, TmpIdanRetriesDrawnFailuresInsteadOfLearningThem) {
+  // 4 disks, seed 2: a hand-over drawn to fail twice in the first move was learned without
+  // motion, and no move was left (no_feasible_transition after 4 executions). Every seed of 3 to
+  // 5 disks reaches the goal, with drawn failures and nothing learned (nothing is blocked in the
+  // standard scene).
+  for (int disks = 3; disks <= 5; ++disks)
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      HanoiRunConfig c;
+      c.disks = disks;
+      c.seed = seed;
+      c.failures = true;
+      c.time_limit_s = 0;
+      c.after_execution = [](const HanoiWorld& world, const Primitive& p) {
+        ASSERT_TRUE(world.state().consistent()) << toString(p) << ": " << world.state().key();
+      };
+      HanoiState final_state(0, 0);
+      const RunRecord r = runHanoiIdan(c, &final_state);
+      const std::string run = std::to_string(disks) + " disks, seed " + std::to_string(seed);
+      EXPECT_EQ(r.status, RunStatus::kSolved) << run << ": " << toString(r.status);
+      EXPECT_TRUE(final_state.allOn(2)) << run;
+      EXPECT_GT(r.execution_failures, 0u) << run;
+      EXPECT_EQ(r.learned_blockers, 0u) << run;
+      EXPECT_GE(r.retry_graphs, r.execution_failures) << run;
+    }
+}
+
+TEST(HanoiLearning, APlaceLearnedForThePickIsTriedAgainAfterAHandOver) {
+  const HanoiState s = smallestOnRod2();
+  HanoiKnowledgeBase kb = knowledgeBaseAt(s);
+  // The right arm's place on rod 3 has no motion with the disk as its pick holds it (the
+  // simulation of the move: pick, then place).
+  HanoiState picked_by_right = s;
+  picked_by_right.apply({PrimitiveKind::kPick, Arm::kRight, 1});
+  const Primitive place{PrimitiveKind::kPlace, Arm::kRight, 2};
+  EXPECT_TRUE(kb.learn({place, picked_by_right, Grip::kPicked}));
+  EXPECT_TRUE(kb.knownInfeasible(picked_by_right, place, Grip::kPicked));
+  EXPECT_FALSE(kb.knownInfeasible(picked_by_right, place, Grip::kTaken));
+  // The left arm does not reach rod 3: its pick, a hand-over and the right arm's place, which
+  // holds the disk by another grasp, the taker's.
+  const auto handed = kb.planFor(kRod2ToRod3);
+  ASSERT_TRUE(handed);
+  EXPECT_EQ(handed->arm, Arm::kLeft);
+  EXPECT_TRUE(handed->hand_over);
+  // Under way: the disk in the right hand after the hand-over (perceived: taken), its place
+  // without motion there too (a query that knows no grip: the one the disk is held in).
+  HanoiState picked_by_left = s;
+  picked_by_left.apply({PrimitiveKind::kPick, Arm::kLeft, 1});
+  kb.select(*handed);
+  kb.perceive(picked_by_left);
+  EXPECT_EQ(kb.grip(), Grip::kPicked);
+  kb.perceive(picked_by_right);
+  EXPECT_EQ(kb.grip(), Grip::kTaken);
+  EXPECT_FALSE(kb.blockedNow(Arm::kRight, 2));
+  EXPECT_TRUE(kb.learn({place, picked_by_right}));
+  EXPECT_TRUE(kb.knownInfeasible(picked_by_right, place, Grip::kTaken));
+  EXPECT_TRUE(kb.blockedNow(Arm::kRight, 2));
+  EXPECT_FALSE(kb.planFor(kRod2ToRod3));
+  // Failed executions count per grip too: two with the pick's hold do not close the taker's.
+  HanoiKnowledgeBase fresh = knowledgeBaseAt(s);
+  fresh.perceive(picked_by_right);  // picked by the right arm
+  fresh.executionFailed(picked_by_right, place);
+  fresh.perceive(s);                // put back
+  fresh.perceive(picked_by_left);   // picked by the left arm
+  fresh.perceive(picked_by_right);  // and handed over
+  fresh.executionFailed(picked_by_right, place);
+  EXPECT_FALSE(fresh.knownInfeasible(picked_by_right, place, Grip::kPicked));
+  EXPECT_FALSE(fresh.knownInfeasible(picked_by_right, place, Grip::kTaken));
 }
 
 }  // namespace

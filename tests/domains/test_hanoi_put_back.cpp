@@ -53,6 +53,17 @@ struct Recorder {
     };
     return c;
   }
+  // The failed executions of the failing place with the disk taken in a hand-over (another grip
+  // than the right arm's pick).
+  std::size_t failedAfterAHandOver() const {
+    std::size_t n = 0;
+    bool taken = false;
+    for (const Execution& e : executions) {
+      if (e.done && e.p.kind != PrimitiveKind::kPlace) taken = e.p.kind == PrimitiveKind::kHandOver;
+      if (e.p == kFailingPlace && !e.done && taken) ++n;
+    }
+    return n;
+  }
   // Whether the held disk was put back in the configuration where its place failed.
   bool putBack() const {
     for (const Execution& e : executions)
@@ -61,14 +72,16 @@ struct Recorder {
   }
 };
 
-void expectPutBackAndSolved(const RunRecord& r, const HanoiState& final_state,
-                            const Recorder& rec) {
+// `grips`: how many grips of the disk the place is tried in (each learned on its own).
+void expectPutBackAndSolved(const RunRecord& r, const HanoiState& final_state, const Recorder& rec,
+                            std::size_t grips = 1) {
   EXPECT_EQ(r.status, RunStatus::kSolved) << toString(r.status);
   EXPECT_TRUE(final_state.allOn(2)) << final_state.key();
   EXPECT_EQ(rec.executions.size(), r.executions);
   EXPECT_TRUE(rec.putBack());
-  // Failed twice (once may be chance), then learned: never tried again there.
-  EXPECT_EQ(r.execution_failures, static_cast<std::size_t>(HanoiKnowledgeBase::kExecutionTries));
+  // Failed twice per grip (once may be chance), then learned: never tried again there so held.
+  EXPECT_EQ(r.execution_failures,
+            grips * static_cast<std::size_t>(HanoiKnowledgeBase::kExecutionTries));
   EXPECT_GE(r.objects_rearranged, 7u);  // the put-back is not a move
 }
 
@@ -79,7 +92,11 @@ TEST(HanoiPutBack, TmpIdanPutsTheHeldDiskBackAndGoesAroundThePlace) {
   Recorder rec;
   HanoiState final_state(0, 0);
   const RunRecord r = runHanoiIdan(rec.config(1'000), &final_state);
-  expectPutBackAndSolved(r, final_state, rec);
+  // Learned for the right arm's pick, the place is tried again once the disk comes back to that
+  // configuration taken from the left arm in a hand-over (another hold), and learned for it too.
+  expectPutBackAndSolved(r, final_state, rec, 2);
+  EXPECT_EQ(rec.failedAfterAHandOver(),
+            static_cast<std::size_t>(HanoiKnowledgeBase::kExecutionTries));
   EXPECT_GT(r.objects_rearranged, 7u);  // around: disk 1 goes to rod 3 from rod 1
 }
 

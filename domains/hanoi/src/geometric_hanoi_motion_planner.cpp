@@ -137,11 +137,13 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
   const bool live = state == world_.state();
   Answer* live_pick = nullptr;  // the live pick just simulated, if any
   std::string live_pick_key;
+  std::optional<Grip> grip;  // decided by the plan's pick or hand-over
   for (std::size_t i = 0; i < plan.size(); ++i) {
     const Primitive& p = plan[i];
     if (!scratch.possible(p)) return 0;
     if (p.kind == PrimitiveKind::kHandOver) {  // in the air: always
       scratch.apply(p);
+      grip = gripAfter(grip, p);
       live_pick = nullptr;
       continue;
     }
@@ -181,7 +183,7 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
     }
     const Answer& answer = known->second;
     if (!answer.motion) {
-      obstruction_ = HanoiObstruction{p, scratch};
+      obstruction_ = HanoiObstruction{p, scratch, grip};
       return 0;
     }
     if (now && p.kind == PrimitiveKind::kPick) {
@@ -197,6 +199,7 @@ int GeometricHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
       live_pick = nullptr;
     }
     scratch.apply(p);
+    grip = gripAfter(grip, p);
   }
   return 1;
 }

@@ -304,6 +304,7 @@ bool GeometricHanoiWorld::execute(const Primitive& p) {
   expected.apply(p);
   // One draw per execution, whatever happens in it (hanoi_failures.h).
   const bool fail = draws_.nextFails(state_, p);
+  last_failure_drawn_ = false;
   tg::ActionStatus status = tg::ActionStatus::Failed;
   switch (p.kind) {
     case PrimitiveKind::kPick:
@@ -321,6 +322,7 @@ bool GeometricHanoiWorld::execute(const Primitive& p) {
   state_ = readState();  // throws when the simulator shows an illegal configuration
   if (status == tg::ActionStatus::Done && state_ == expected) return true;
   ++failed_;
+  last_failure_drawn_ = fail;
   const std::string cause = fail ? std::string("drawn")
                             : status == tg::ActionStatus::Done
                                 ? std::string("unexpected_configuration")

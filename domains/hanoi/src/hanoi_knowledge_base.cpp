@@ -26,8 +26,9 @@ std::optional<Arm> holder(const HanoiState& state) {
   return std::nullopt;
 }
 
-std::string infeasibilityKey(const HanoiState& state, const Primitive& p) {
-  return state.key() + '|' + toString(p);  // a hand-over's unused rod is not in it
+std::string infeasibilityKey(const HanoiState& state, Grip grip, const Primitive& p) {
+  // A hand-over's unused rod is not in it; the grip only with a disk in a hand.
+  return state.key() + '|' + (state.handsFree() ? "" : toString(grip)) + '|' + toString(p);
 }
 
 }  // namespace
@@ -58,6 +59,7 @@ std::uint64_t HanoiKnowledgeBase::perceive(const HanoiState& reading) {
   if (state_.handsFree() && !reading.handsFree())
     for (int r = 0; r < kRods; ++r)
       if (reading.height(r) < state_.height(r)) held_from_ = r;
+  if (!reading.handsFree()) grip_ = gripIn(reading);
   state_ = reading;
   last_seen_[state_.key()] = ++configurations_;
   ++visits_[state_.key()];
@@ -76,12 +78,20 @@ int HanoiKnowledgeBase::clearance(const HanoiState& state, const Primitive& p) c
   return slack;
 }
 
-bool HanoiKnowledgeBase::knownInfeasible(const HanoiState& state, const Primitive& p) const {
-  return infeasible_.count(infeasibilityKey(state, p)) > 0;
+bool HanoiKnowledgeBase::knownInfeasible(const HanoiState& state, const Primitive& p,
+                                         Grip grip) const {
+  return infeasible_.count(infeasibilityKey(state, grip, p)) > 0;
 }
 
-bool HanoiKnowledgeBase::feasible(const HanoiState& state, const Primitive& p) const {
-  return geometricallyFeasible(geometry_, state, p) && !knownInfeasible(state, p);
+bool HanoiKnowledgeBase::feasible(const HanoiState& state, Grip grip, const Primitive& p) const {
+  return geometricallyFeasible(geometry_, state, p) && !knownInfeasible(state, p, grip);
+}
+
+Grip HanoiKnowledgeBase::gripIn(const HanoiState& state) const {
+  if (state == state_) return grip_;
+  if (state_.handsFree()) return Grip::kPicked;
+  // Held by the other arm than in state_: handed over since (one disk in a hand at a time).
+  return holder(state) == holder(state_) ? grip_ : Grip::kTaken;
 }
 
 std::optional<MovePlan> HanoiKnowledgeBase::planIn(const HanoiState& state, Move move) const {
@@ -101,15 +111,17 @@ std::optional<MovePlan> HanoiKnowledgeBase::planIn(const HanoiState& state, Move
       if (holding && arm != *holding) continue;
       MovePlan plan{move, arm, hand_over, holding.has_value()};
       HanoiState scratch = state;
+      std::optional<Grip> grip = gripIn(state);
       int worst = HanoiGeometry::kNever;
       bool ok = true;
       for (const Primitive& p : plan.primitives()) {
-        if (!scratch.possible(p) || !feasible(scratch, p)) {
+        if (!scratch.possible(p) || !feasible(scratch, *grip, p)) {
           ok = false;
           break;
         }
         worst = std::min(worst, clearance(scratch, p));
         scratch.apply(p);
+        grip = gripAfter(grip, p);
       }
       if (ok && worst > best_slack) {
         best = plan;
@@ -184,7 +196,7 @@ bool HanoiKnowledgeBase::blockedNow(Arm arm, int rod) const {
   if (!geometry_.reaches(arm, rod)) return false;  // out of reach: not blocked, never there
   if (state_.handsFree()) {
     const Primitive pick{PrimitiveKind::kPick, arm, rod};
-    return state_.top(rod) && !feasible(state_, pick);
+    return state_.top(rod) && !feasible(state_, grip_, pick);
   }
   const auto disk = state_.held(Arm::kLeft) ? state_.held(Arm::kLeft) : state_.held(Arm::kRight);
   const auto onto = state_.top(rod);
@@ -192,17 +204,20 @@ bool HanoiKnowledgeBase::blockedNow(Arm arm, int rod) const {
   // By the arm holding the disk, or by the other one after the hand-over: when that is known to
   // fail, the other arm's place is blocked too (the encoding has no blocked hand-over).
   HanoiState placing = state_;
+  Grip grip = grip_;
   if (!placing.held(arm)) {
     const Primitive hand_over{PrimitiveKind::kHandOver, otherArm(arm), rod};
-    if (!placing.possible(hand_over) || !feasible(placing, hand_over)) return true;
+    if (!placing.possible(hand_over) || !feasible(placing, grip, hand_over)) return true;
     placing.apply(hand_over);
+    grip = Grip::kTaken;
   }
-  return !feasible(placing, {PrimitiveKind::kPlace, arm, rod});
+  return !feasible(placing, grip, {PrimitiveKind::kPlace, arm, rod});
 }
 
 bool HanoiKnowledgeBase::learn(const HanoiObstruction& obstruction) {
   const Primitive& p = obstruction.primitive;
-  const bool news = infeasible_.insert(infeasibilityKey(obstruction.configuration, p)).second;
+  const Grip grip = obstruction.grip.value_or(gripIn(obstruction.configuration));
+  const bool news = infeasible_.insert(infeasibilityKey(obstruction.configuration, grip, p)).second;
   // Known already, but the problem written now says it (a plan that came back to it).
   const bool said = obstruction.configuration == state_ && p.kind != PrimitiveKind::kHandOver &&
                     blockedNow(p.arm, p.rod);
@@ -211,8 +226,10 @@ bool HanoiKnowledgeBase::learn(const HanoiObstruction& obstruction) {
   return true;
 }
 
-void HanoiKnowledgeBase::executionFailed(const HanoiState& before, const Primitive& p) {
-  if (failed_executions_.failed(infeasibilityKey(before, p))) learn({p, before});
+void HanoiKnowledgeBase::executionFailed(const HanoiState& before, const Primitive& p, bool drawn) {
+  const Grip grip = gripIn(before);
+  if (!drawn && failed_executions_.failed(infeasibilityKey(before, grip, p)))
+    learn({p, before, grip});
   deselect();
 }
 

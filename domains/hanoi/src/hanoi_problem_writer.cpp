@@ -26,11 +26,13 @@ pddl_writers::HanoiPicture pictureOf(const HanoiKnowledgeBase& kb) {
       p.blocked[static_cast<int>(arm)][r] = kb.blockedNow(arm, r);
     }
   // Places known to have no motion in this configuration, with the disk in a hand (held, or
-  // picked first): (no-place ...) says them beyond a put-back, which deletes (blocked ...).
-  auto noPlace = [&](const HanoiState& held, Arm arm, int disk) {
+  // picked first): (no-place ...) says them beyond a put-back, which deletes (blocked ...). The
+  // encoding has no grip: a top disk's place is said for the arm's pick (which a plan that hands
+  // the disk over cannot use then), a held disk's for the grip it is held in and the taker's.
+  auto noPlace = [&](const HanoiState& held, Grip grip, Arm arm, int disk) {
     for (int r = 0; r < kRods; ++r)
       if (kb.geometry().reaches(arm, r) &&
-          kb.knownInfeasible(held, {PrimitiveKind::kPlace, arm, r}))
+          kb.knownInfeasible(held, {PrimitiveKind::kPlace, arm, r}, grip))
         p.no_place.push_back({static_cast<int>(arm), disk, r});
   };
   for (const Arm arm : {Arm::kLeft, Arm::kRight}) {
@@ -39,15 +41,15 @@ pddl_writers::HanoiPicture pictureOf(const HanoiKnowledgeBase& kb) {
         if (const auto disk = state.top(from)) {
           HanoiState held = state;
           held.apply({PrimitiveKind::kPick, arm, from});
-          noPlace(held, arm, *disk);
+          noPlace(held, Grip::kPicked, arm, *disk);
         }
     } else if (const auto disk = state.held(arm)) {
-      noPlace(state, arm, *disk);
+      noPlace(state, kb.grip(), arm, *disk);
       HanoiState handed = state;
       const Primitive hand_over{PrimitiveKind::kHandOver, arm, 0};
       if (handed.possible(hand_over)) {
         handed.apply(hand_over);
-        noPlace(handed, otherArm(arm), *disk);
+        noPlace(handed, Grip::kTaken, otherArm(arm), *disk);
       }
     }
   }

@@ -22,8 +22,9 @@ namespace tamp::domains::hanoi {
 namespace {
 
 // The world as both loops execute in it: the knowledge base learns every execution that failed
-// (so that TMP-IDAN's next graph and the PDDL loop's next plan choose another way), and the
-// run's observers are told after every execution.
+// for want of a motion (so that TMP-IDAN's next graph and the PDDL loop's next plan choose
+// another way; one drawn by the failure model teaches nothing, and the next graph or plan tries
+// again), and the run's observers are told after every execution.
 class ObservedWorld final : public HanoiWorld {
  public:
   ObservedWorld(HanoiWorld& world, HanoiKnowledgeBase& kb, const HanoiRunConfig& config)
@@ -33,11 +34,12 @@ class ObservedWorld final : public HanoiWorld {
   bool execute(const Primitive& p) override {
     const HanoiState before = world_.state();
     const bool done = world_.execute(p);
-    if (!done) kb_.executionFailed(before, p);
+    if (!done) kb_.executionFailed(before, p, world_.lastFailureDrawn());
     if (observer_) observer_(world_, p);
     if (run_observer_) run_observer_->afterExecution(traceStepOf(*scene_, world_.state(), p, done));
     return done;
   }
+  bool lastFailureDrawn() const override { return world_.lastFailureDrawn(); }
   const HanoiState& state() const override { return world_.state(); }
   std::size_t executions() const override { return world_.executions(); }
   std::size_t failures() const override { return world_.failures(); }
@@ -58,13 +60,9 @@ std::unique_ptr<HanoiWorld> makeWorld(const HanoiRunConfig& c, const HanoiGeomet
   const clutter::FailureModel failures =
       c.failures ? clutter::FailureModel::experiments() : clutter::FailureModel::none();
   if (c.world == WorldKind::kSymbolic) {
-    HanoiExecutionFault fault = c.fault;
-    if (c.failures)
-      fault = [draws = std::make_shared<HanoiFailureDraws>(failures, c.seed)](
-                  const HanoiState& state, const Primitive& p) {
-        return draws->nextFails(state, p);
-      };
-    return std::make_unique<SymbolicHanoiWorld>(geometry, start, std::move(fault));
+    std::optional<HanoiFailureDraws> draws;
+    if (c.failures) draws.emplace(failures, c.seed);
+    return std::make_unique<SymbolicHanoiWorld>(geometry, start, c.fault, std::move(draws));
   }
   const std::optional<HanoiScene> scene = HanoiScene::named(c.scene);
   if (!scene) throw std::invalid_argument("hanoi: no scene named '" + c.scene + "'");

@@ -21,6 +21,22 @@ const char* toString(PrimitiveKind kind) {
   return "?";
 }
 
+const char* toString(Grip grip) {
+  return grip == Grip::kPicked ? "picked" : "taken";
+}
+
+std::optional<Grip> gripAfter(std::optional<Grip> grip, const Primitive& p) {
+  switch (p.kind) {
+    case PrimitiveKind::kPick:
+      return Grip::kPicked;
+    case PrimitiveKind::kHandOver:
+      return Grip::kTaken;
+    case PrimitiveKind::kPlace:
+      break;
+  }
+  return grip;
+}
+
 std::string toString(const Primitive& p) {
   std::string text = std::string(toString(p.kind)) + "(" + toString(p.arm);
   if (p.kind != PrimitiveKind::kHandOver) text += ", rod " + std::to_string(p.rod + 1);

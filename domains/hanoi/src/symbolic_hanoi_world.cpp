@@ -16,8 +16,12 @@ bool geometricallyFeasible(const HanoiGeometry& geometry, const HanoiState& stat
 }
 
 SymbolicHanoiWorld::SymbolicHanoiWorld(const HanoiGeometry& geometry, HanoiState start,
-                                       HanoiExecutionFault fault)
-    : geometry_(geometry), state_(std::move(start)), fault_(std::move(fault)) {}
+                                       HanoiExecutionFault fault,
+                                       std::optional<HanoiFailureDraws> draws)
+    : geometry_(geometry),
+      state_(std::move(start)),
+      fault_(std::move(fault)),
+      draws_(std::move(draws)) {}
 
 bool SymbolicHanoiWorld::execute(const Primitive& p) {
   if (!state_.possible(p))
@@ -25,7 +29,9 @@ bool SymbolicHanoiWorld::execute(const Primitive& p) {
   if (!geometricallyFeasible(geometry_, state_, p))
     throw std::logic_error("hanoi world: " + toString(p) + " has no motion in " + state_.key());
   ++executions_;
-  if (fault_ && fault_(state_, p)) {
+  // One draw per execution, whatever the test's fault says (hanoi_failures.h).
+  last_failure_drawn_ = draws_ && draws_->nextFails(state_, p);
+  if (last_failure_drawn_ || (fault_ && fault_(state_, p))) {
     ++failures_;
     return false;
   }
@@ -38,14 +44,16 @@ int SymbolicHanoiMotionPlanner::simulate(const std::vector<Primitive>& plan,
   const ScopedTimer timer(seconds_);
   obstruction_.reset();
   HanoiState scratch = state;  // later primitives see the effects of earlier ones
+  std::optional<Grip> grip;    // decided by the plan's pick or hand-over
   for (const Primitive& p : plan) {
     ++attempts_;
     if (!scratch.possible(p)) return 0;
     if (!geometricallyFeasible(geometry_, scratch, p)) {
-      obstruction_ = HanoiObstruction{p, scratch};
+      obstruction_ = HanoiObstruction{p, scratch, grip};
       return 0;
     }
     scratch.apply(p);
+    grip = gripAfter(grip, p);
   }
   return 1;
 }

@@ -87,6 +87,7 @@ class GeometricHanoiWorld final : public HanoiWorld {
   ~GeometricHanoiWorld() override;
 
   bool execute(const Primitive& p) override;
+  bool lastFailureDrawn() const override { return last_failure_drawn_; }
   const HanoiState& state() const override { return state_; }
   std::size_t executions() const override { return executions_; }
   std::size_t failures() const override { return failed_; }
@@ -168,6 +169,7 @@ class GeometricHanoiWorld final : public HanoiWorld {
   std::array<ArmMotionFigures, 2> figures_{};
   std::size_t executions_ = 0;
   std::size_t failed_ = 0;
+  bool last_failure_drawn_ = false;
   std::map<std::string, std::size_t> failure_causes_;
   geometry::OfferedMotions<Primitive, geometry::PickMotion> offered_picks_;
   geometry::OfferedMotions<Primitive, geometry::DescentGoal> offered_places_;

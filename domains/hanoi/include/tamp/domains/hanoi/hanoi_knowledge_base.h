@@ -10,7 +10,10 @@
 //
 // What the motion level finds is learned here, for both loops alike: a primitive without motion
 // in a configuration (an in-the-loop query that found none, or an execution that failed there
-// kExecutionTries times) is known infeasible there from then on. The best arm of a move, the move
+// kExecutionTries times for want of a motion; a failure the failure model drew teaches nothing)
+// is known infeasible there from then on; a place or hand-over of a held disk for the grip it is
+// held in only (picked by that arm, or taken in a hand-over: another hold, with which the place
+// is tried again). The best arm of a move, the move
 // costs and the PDDL problem's `(blocked ?a ?r)` all leave it out, so the next graph or the next
 // plan takes the other arm, a hand-over or another move. A failed place or hand-over leaves the
 // disk in a hand: the move of that disk from the rod it came from goes on from there
@@ -63,6 +66,9 @@ class HanoiKnowledgeBase {
   std::size_t movesMade() const { return moves_made_; }
   /// The rod the held disk was picked from (meaningless with the hands free).
   int heldFrom() const { return held_from_; }
+  /// How the held disk is held: picked by the arm holding it, or taken in a hand-over
+  /// (meaningless with the hands free).
+  Grip grip() const { return grip_; }
   /// Held disks put back on the rod they were picked from (not moves).
   std::size_t putBacks() const { return put_backs_; }
 
@@ -92,17 +98,23 @@ class HanoiKnowledgeBase {
   /// `(blocked ?a ?r)`, from the derived facts and what the KB learned. Only for rods the arm
   /// reaches (HanoiGeometry::reaches): the others are out of reach, not blocked.
   bool blockedNow(Arm arm, int rod) const;
-  /// What the motion level found: the primitive is infeasible in that configuration from now on.
-  /// True when planning again can give something else: it is news, or the problem written from
-  /// the KB now says it (a PDDL plan that came back to a known obstruction); false otherwise.
+  /// What the motion level found: the primitive is infeasible in that configuration from now on,
+  /// for a held disk in that grip only (the obstruction's, or the one the disk is held in now:
+  /// after a hand-over the place is tried again with the taker's hold). True when planning again
+  /// can give something else: it is news, or the problem written from the KB now says it (a PDDL
+  /// plan that came back to a known obstruction); false otherwise.
   bool learn(const HanoiObstruction& obstruction);
   /// An execution of `p` from `before` failed: the move selected is dropped (the next graph
-  /// selects again, from what perception reads), and after kExecutionTries such failures in
-  /// that configuration `p` is learned as an obstruction there.
+  /// selects again, from what perception reads). `drawn`: the failure model drew it (an
+  /// actuation error), which says nothing about the motion: nothing is learned, the next try
+  /// draws again. Otherwise it found no motion, and after kExecutionTries such failures in that
+  /// configuration and grip `p` is learned as an obstruction there.
   static constexpr int kExecutionTries = ExecutionFailures::kTries;
-  void executionFailed(const HanoiState& before, const Primitive& p);
-  /// Whether `p` is known to have no motion in `state` (learned, not derived).
-  bool knownInfeasible(const HanoiState& state, const Primitive& p) const;
+  void executionFailed(const HanoiState& before, const Primitive& p, bool drawn = false);
+  /// Whether `p` is known to have no motion in `state` (learned, not derived), the held disk in
+  /// `grip` (not read with the hands free).
+  bool knownInfeasible(const HanoiState& state, const Primitive& p,
+                       Grip grip = Grip::kPicked) const;
   /// Obstructions learned that planning again can avoid (learn() returned true; failed
   /// executions included).
   std::size_t obstructionsLearned() const { return learned_; }
@@ -112,8 +124,11 @@ class HanoiKnowledgeBase {
   int clearance(const HanoiState& state, const Primitive& p) const;
   /// The way to make `move` in `state`, the best first (planFor).
   std::optional<MovePlan> planIn(const HanoiState& state, Move move) const;
-  /// Whether `p` has a motion in `state` as far as the KB knows.
-  bool feasible(const HanoiState& state, const Primitive& p) const;
+  /// Whether `p` has a motion in `state`, the held disk in `grip`, as far as the KB knows.
+  bool feasible(const HanoiState& state, Grip grip, const Primitive& p) const;
+  /// The grip of the disk held in `state`: a configuration of the move under way since the KB
+  /// perceived (grip_ there; picked after a pick, taken after a hand-over).
+  Grip gripIn(const HanoiState& state) const;
   /// The configuration before the held disk was picked (state_ when the hands are free).
   HanoiState beforePick() const;
 
@@ -129,7 +144,8 @@ class HanoiKnowledgeBase {
   std::unordered_map<std::string, std::uint64_t> last_seen_;  // configuration key -> id
   std::unordered_map<std::string, std::uint64_t> visits_;     // configuration key -> times seen
   int held_from_ = 0;                           ///< the rod the held disk was picked from
-  std::unordered_set<std::string> infeasible_;  ///< learned: configuration key + primitive
+  Grip grip_ = Grip::kPicked;                   ///< how the held disk is held
+  std::unordered_set<std::string> infeasible_;  ///< learned: configuration key, grip, primitive
   ExecutionFailures failed_executions_;         ///< by the same keys
   std::size_t learned_ = 0;
 };

@@ -36,6 +36,15 @@ struct Primitive {
 };
 std::string toString(const Primitive& p);
 
+/// How a held disk is held: picked from a rod by the arm holding it, or taken from the other arm
+/// in a hand-over (the taker's grasp: another hold than any pick's, so a place without motion in
+/// one grip may have one in the other).
+enum class Grip : std::uint8_t { kPicked, kTaken };
+const char* toString(Grip grip);
+/// The grip of the held disk after `p`: picked after a pick, taken after a hand-over, `grip`
+/// otherwise.
+std::optional<Grip> gripAfter(std::optional<Grip> grip, const Primitive& p);
+
 /// A move of the puzzle: the top disk of rod `from` onto rod `to`.
 struct Move {
   int from = 0;

@@ -5,14 +5,16 @@
 //
 // Hand-overs happen in the air in front of the robot, away from the rods: the symbolic planner
 // finds every hand-over feasible (its geometry is the geometric world's, not derived here).
-// Every feasible execution succeeds in the symbolic world, except those its HanoiExecutionFault
-// makes fail: the run's failure model (hanoi_failures.h) or a test's.
+// Every feasible execution succeeds in the symbolic world, except those the run's failure model
+// draws to fail (hanoi_failures.h: actuation errors) and those a test's HanoiExecutionFault makes
+// fail (as the geometric world's IK and OMPL sampling sometimes does).
 
 #include <cstddef>
 #include <functional>
 #include <optional>
 #include <vector>
 
+#include "tamp/domains/hanoi/hanoi_failures.h"
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_state.h"
 
@@ -23,6 +25,10 @@ class HanoiWorld {
   virtual ~HanoiWorld() = default;
   /// Executes `p`: true when it succeeded.
   virtual bool execute(const Primitive& p) = 0;
+  /// Whether the last execution failed by the failure model's draw (an actuation error, which says
+  /// nothing about the motion: the knowledge base learns nothing from it), not for want of a
+  /// motion.
+  virtual bool lastFailureDrawn() const = 0;
   virtual const HanoiState& state() const = 0;
   virtual std::size_t executions() const = 0;
   virtual std::size_t failures() const = 0;
@@ -34,6 +40,9 @@ class HanoiWorld {
 struct HanoiObstruction {
   Primitive primitive;
   HanoiState configuration;
+  /// How the held disk was held there (a place or hand-over) when the plan's earlier primitives
+  /// decided it (picked or taken in the plan); nothing: as held when the plan started.
+  std::optional<Grip> grip = std::nullopt;
 };
 
 class HanoiMotionPlanner {
@@ -60,12 +69,15 @@ bool geometricallyFeasible(const HanoiGeometry& geometry, const HanoiState& stat
 using HanoiExecutionFault = std::function<bool(const HanoiState& state, const Primitive& p)>;
 
 /// The ground truth. Throws std::logic_error for a primitive that is not possible or has no motion
-/// (a planner bug: the loops simulate before they execute).
+/// (a planner bug: the loops simulate before they execute). `draws`: the failure model's, one per
+/// execution (none: nothing drawn).
 class SymbolicHanoiWorld final : public HanoiWorld {
  public:
   SymbolicHanoiWorld(const HanoiGeometry& geometry, HanoiState start,
-                     HanoiExecutionFault fault = {});
+                     HanoiExecutionFault fault = {},
+                     std::optional<HanoiFailureDraws> draws = std::nullopt);
   bool execute(const Primitive& p) override;
+  bool lastFailureDrawn() const override { return last_failure_drawn_; }
   const HanoiState& state() const override { return state_; }
   std::size_t executions() const override { return executions_; }
   std::size_t failures() const override { return failures_; }
@@ -74,8 +86,10 @@ class SymbolicHanoiWorld final : public HanoiWorld {
   const HanoiGeometry& geometry_;
   HanoiState state_;
   HanoiExecutionFault fault_;
+  std::optional<HanoiFailureDraws> draws_;
   std::size_t executions_ = 0;
   std::size_t failures_ = 0;
+  bool last_failure_drawn_ = false;
 };
 
 /// The in-the-loop simulation on the derived facts: one candidate motion per feasible plan.
