@@ -142,10 +142,10 @@ TEST(HanoiLearning, AFailureTheModelDrewTeachesNothing) {
 }
 
 TEST(HanoiLearning, TmpIdanRetriesDrawnFailuresInsteadOfLearningThem) {
-  // 4 disks, seed 2: a hand-over drawn to fail twice in the first move was learned without
-  // motion, and no move was left (no_feasible_transition after 4 executions). Every seed of 3 to
-  // 5 disks reaches the goal, with drawn failures and nothing learned (nothing is blocked in the
-  // standard scene).
+  // Learning a primitive drawn to fail twice in a configuration as without motion would end
+  // runs with no move left (4 disks, seed 2: two drawn hand-over failures in the first move).
+  // Every seed of 3 to 5 disks reaches the goal, with drawn failures and nothing learned
+  // (nothing is blocked in the standard scene).
   for (int disks = 3; disks <= 5; ++disks)
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
       HanoiRunConfig c;
