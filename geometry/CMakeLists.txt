@@ -25,6 +25,7 @@ add_library(tamp_geometry
   src/skills/pick.cpp
   src/skills/place.cpp
   src/skills/retreat.cpp
+  src/skills/lift_clear.cpp
   src/skills/push_by_sweep.cpp
   src/skills/hand_over.cpp
   src/skills/base_navigation.cpp

@@ -15,6 +15,9 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/geometry/planning/agent_contacts.h"
+#include "tamp/geometry/planning/seed_stream.h"
+#include "tamp/geometry/skills/lift_clear.h"
+#include "tamp/geometry/skills/pick.h"
 
 namespace tamp::domains::multi_clutter {
 namespace {
@@ -230,6 +233,65 @@ TEST(GeometricMultiClutterRuns, AHeldObjectThePickLeftTouchingANeighbourIsLifted
   ASSERT_TRUE(pddl.record.mp_failures.count("lift_left_contact"));
   EXPECT_EQ(pddl.record.mp_failures.count("carry_no_motion_invalid_start"), 0u);
   expectAccounted(pddl, instance);
+}
+
+// A cylinder close to robot1's base, where the arm grasps it folded (joint 4 near its limit)
+// and cannot raise the tool straight: its pick's lift leaves it standing where it was; the
+// target for robot2 at the far edge.
+MultiClutterScene nearRobot1() {
+  MultiClutterScene s;
+  s.table_side = 0.5;
+  s.seed = 1;
+  s.robots = {{"robot1", {0.25, -0.15}}, {"robot2", {0.25, 0.65}}};
+  s.objects = {{"near", {0.25, 0.12}, 0.025, false},
+               {"other", {0.10, 0.40}, 0.025, false},
+               {"target", {0.25, 0.46}, 0.025, true}};
+  s.targets = {2};
+  return s;
+}
+
+TEST(LiftClear, AHeldObjectTouchingANeighbourWhereTheArmCannotRiseStraightIsBackedOut) {
+  const MultiClutterInstance instance(nearRobot1());
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  tg::Simulator sim(g.robot, Eigen::Isometry3d::Identity(), g.scene, g.home);
+  sim.settle();
+  tg::PickOptions pick;  // as the world's
+  pick.grasp = g.grasp;
+  std::mt19937_64 rng(1);
+  std::uint64_t seed = 1;
+  ASSERT_EQ(tg::pick(sim, "robot1", "near", pick, rng, [&] { return seed++; }).status,
+            tg::ActionStatus::Done);
+  ASSERT_EQ(sim.held("robot1"), std::optional<std::string>("near"));
+  // The lift found no straight way up: the object still stands on the table. A neighbour
+  // touching it from behind (2 mm into it), as a pick among neighbours can leave it.
+  tg::PlanningContext ctx = tg::PlanningContext::observe(sim);
+  const tg::Body& near = *ctx.scene.findBody("near");
+  ASSERT_LT(near.pose.translation().z(), 0.09);
+  const tg::Agent& agent = ctx.agent("robot1");
+  const Eigen::Vector3d base = ctx.chainBase(agent).translation();
+  Eigen::Vector3d away = near.pose.translation() - base;
+  away.z() = 0.0;
+  for (tg::Body& b : ctx.scene.movable)
+    if (b.name == "other")
+      b.pose.translation() = near.pose.translation() + (0.05 - 0.002) * away.normalized();
+  tg::MotionOptions motion;
+  motion.allow_start_contacts = true;
+  const auto checker = ctx.checker(motion.world());
+  ASSERT_FALSE(checker->isValid(ctx.state));
+  // Straight up, IK loses the line before the object clears its neighbour.
+  tg::LiftClearOptions straight;
+  straight.back_off = {0.0};
+  EXPECT_FALSE(tg::liftClearPath(ctx, agent, *checker, straight, rng).has_value());
+  // Backing out along the approach as it rises, it ends above every other object, clear.
+  const auto path = tg::liftClearPath(ctx, agent, *checker, {}, rng);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_TRUE(checker->isValid(path->back()));
+  const Eigen::Isometry3d start_tool = ctx.toolPose(agent, ctx.state);
+  const Eigen::Isometry3d end_tool = ctx.toolPose(agent, path->back());
+  EXPECT_GT(end_tool.translation().z() - start_tool.translation().z(),
+            0.16 - (near.pose.translation().z() - 0.08) + 0.02 - 1e-3);
+  // Its orientation kept: the cylinder stays upright.
+  EXPECT_LT(Eigen::AngleAxisd(start_tool.linear().transpose() * end_tool.linear()).angle(), 0.1);
 }
 
 // The target with a neighbour 1 cm off on each side, a hair farther from robot1 than the target

@@ -12,6 +12,7 @@
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
+#include "tamp/geometry/skills/lift_clear.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
@@ -34,13 +35,6 @@ const Eigen::Vector3d kCarryPoint(0.30, 0.0, 0.40);
 constexpr int kPlaceSpots = 8;
 const std::vector<double> kPlaceYaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5,
                                      1.5, -2.0, 2.0, -2.5, 2.5, M_PI};
-
-// A pick's lift (10 cm, one joint-space segment) can leave the held cylinder touching a
-// neighbour; every motion from there starts in collision. Before the carry the tool then rises
-// straight until the object's bottom is kLiftClearance above everything else on the table, in
-// Cartesian steps of kLiftStep.
-constexpr double kLiftClearance = 0.02;
-constexpr double kLiftStep = 0.01;
 
 // A store tries the first kStoreSlots free slots of the safe space (a slot is taken when an
 // object's footprint comes within kSlotClearance of the held one's there), the hand coming to
@@ -141,28 +135,12 @@ void GeometricMultiClutterWorld::checkAccounting() {
 }
 
 void GeometricMultiClutterWorld::liftClear(RobotId r) {
-  const std::string& agent = instance_.scene().robots[r].name;
-  const tg::PlanningContext now = context();
-  const std::optional<std::string> held = now.heldBy(agent);
-  if (!held) return;
-  const auto checker = now.checker(motion(true).world());
-  if (checker->isValid(now.state)) return;
-  const tg::Body& body = *now.scene.findBody(*held);
-  double top = 0.0;  // of everything else on the table
-  for (const tg::Body& o : now.scene.movable)
-    if (o.name != body.name) top = std::max(top, o.pose.translation().z() + o.shape.halfHeight());
-  const double rise =
-      top + kLiftClearance - (body.pose.translation().z() - body.shape.halfHeight());
+  const tg::LiftClearOutcome lifted =
+      tg::liftClear(*sim_, instance_.scene().robots[r].name, motion(true), {},
+                    [&] { return nextSeed("lift-clear"); });
+  if (lifted == tg::LiftClearOutcome::NotNeeded) return;
   ++failure_causes_["lift_left_contact"];
-  // The whole rise, else the most of it IK follows in a line that ends clear.
-  std::mt19937_64 rng(nextSeed("lift-clear"));
-  for (const double part : {1.0, 0.75, 0.5, 0.25}) {
-    const auto path = tg::straightToolPath(now, now.agent(agent), now.state,
-                                           part * rise * Eigen::Vector3d::UnitZ(), kLiftStep, rng);
-    if (!path || !checker->isValid(path->back())) continue;
-    sim_->executePath(*path);
-    return;
-  }
+  if (lifted == tg::LiftClearOutcome::NoRise) ++failure_causes_["lift_clear_no_rise"];
 }
 
 bool GeometricMultiClutterWorld::goHome(RobotId r) {

@@ -88,7 +88,8 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   /// failure model's), and motions to the carry point or home that found no plan, by the last
   /// attempt's status ("carry_no_motion_invalid_start", "home_no_motion_timeout", ...), and
   /// lifts that left the held object touching a neighbour ("lift_left_contact", then lifted
-  /// clear): the run record's mp_failures.
+  /// clear; "lift_clear_no_rise" too when no rise IK follows ends clear): the run record's
+  /// mp_failures.
   const std::map<std::string, std::size_t>& failureCauses() const { return failure_causes_; }
 
  private:
@@ -104,7 +105,9 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   /// when no plan was found (it stays where it is).
   bool goHome(RobotId r);
   /// When what r holds touches something movable (the pick's lift left it among its
-  /// neighbours), the tool rises straight until it is above everything on the table.
+  /// neighbours), it rises above everything on the table (geometry's liftClear skill: a pick's
+  /// lift, one unchecked joint-space segment, can leave the held cylinder touching a neighbour,
+  /// and every motion from there starts in collision).
   void liftClear(RobotId r);
   void checkRobotContacts(const geometry::Simulator& sim);
   void checkAccounting();
