@@ -16,13 +16,14 @@ std::string_view actionStatusName(ActionStatus status);
 struct ActionResult {
   ActionStatus status = ActionStatus::NoPlan;
   int plan_attempts = 0;
-  double planning_time = 0.0;  ///< s, all attempts
+  double planning_time = 0.0;  ///< s, all attempts: goal IK and OMPL
   std::uint64_t collision_checks = 0;
   bool ok() const { return status == ActionStatus::Done; }
-  /// Adds one OMPL attempt's figures.
+  /// Adds one attempt's figures: its goal sampling (IK, often the larger part for a place
+  /// among neighbours) and its OMPL solve.
   void count(const PlanResult& r) {
     ++plan_attempts;
-    planning_time += r.planning_time;
+    planning_time += r.ik_time + r.planning_time;
     collision_checks += r.collision_checks;
   }
   /// Adds another result's figures (its status is not taken).

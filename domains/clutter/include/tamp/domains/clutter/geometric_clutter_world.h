@@ -75,15 +75,15 @@ struct GeometricMotionFailures {
 };
 
 /// Motion-planning figures shared by the world (planning inside executions) and the motion
-/// planner (in-the-loop simulation): OMPL solve time and attempts, as the run record reports.
+/// planner (in-the-loop simulation): time and attempts, as the run record reports.
 struct GeometricMotionStats {
   double seconds = 0.0;
   std::size_t attempts = 0;
   std::uint64_t collision_checks = 0;
   GeometricMotionFailures failures;  ///< of the motion planner's queries
-  /// One OMPL query: its time, checks and one attempt.
+  /// One query: its goal IK and OMPL time, checks and one attempt.
   void count(const geometry::PlanResult& r) {
-    seconds += r.planning_time;
+    seconds += r.ik_time + r.planning_time;
     ++attempts;
     collision_checks += r.collision_checks;
   }

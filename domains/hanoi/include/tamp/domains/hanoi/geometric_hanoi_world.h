@@ -62,7 +62,7 @@ class HanoiWorldViolation : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Motion planning of one arm's executions: its skills' OMPL time and attempts.
+/// Motion planning of one arm's executions: its skills' goal IK and OMPL time, and attempts.
 struct ArmMotionFigures {
   double seconds = 0.0;
   std::size_t attempts = 0;
