@@ -70,13 +70,18 @@ TEST(HanoiGeometric, TmpIdanSolvesThreeDisksWithLegalMovesOnly) {
   EXPECT_EQ(r.execution_failures, 0u);  // the offered motions execute
 }
 
-TEST(HanoiGeometric, GreedyPddlSolvesThreeDisksWithLegalMovesOnly) {
-  SimulatedLegality check;
+// The PDDL loop's planner in these tests: greedy best-first search with h_FF.
+clutter::PddlPlannerConfig greedyFf() {
   clutter::PddlPlannerConfig planner;
   planner.search = "gbfs";
   planner.heuristic = "ff";
+  return planner;
+}
+
+TEST(HanoiGeometric, GreedyPddlSolvesThreeDisksWithLegalMovesOnly) {
+  SimulatedLegality check;
   HanoiState final_state(0, 0);
-  const RunRecord r = runHanoiPddl(geometricConfig(check), planner, &final_state);
+  const RunRecord r = runHanoiPddl(geometricConfig(check), greedyFf(), &final_state);
   expectSolvedInSimulation(r, final_state, check);
 }
 
@@ -109,11 +114,8 @@ TEST(HanoiGeometric, TmpIdanRecoversFromDrawnFailuresAtThreeDisks) {
 
 TEST(HanoiGeometric, GreedyPddlRecoversFromDrawnFailuresAtThreeDisks) {
   SimulatedLegality check;
-  clutter::PddlPlannerConfig planner;
-  planner.search = "gbfs";
-  planner.heuristic = "ff";
   HanoiState final_state(0, 0);
-  const RunRecord r = runHanoiPddl(withFailures(geometricConfig(check)), planner, &final_state);
+  const RunRecord r = runHanoiPddl(withFailures(geometricConfig(check)), greedyFf(), &final_state);
   expectSolvedInSimulation(r, final_state, check);
   expectDrawnFailures(r);
   EXPECT_GT(r.replans, 0u);
