@@ -24,6 +24,7 @@ add_library(tamp_geometry
   src/planning/agent_contacts.cpp
   src/skills/pick.cpp
   src/skills/place.cpp
+  src/skills/store.cpp
   src/skills/retreat.cpp
   src/skills/lift_clear.cpp
   src/skills/push_by_sweep.cpp

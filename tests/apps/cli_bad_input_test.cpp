@@ -147,6 +147,9 @@ TEST(CliBadInput, SceneFilesNameTheFileAndTheField) {
   expectRefused(run + radius, 3, radius + ": movable[0].shape.radius: expected a positive number");
   const std::string storage = editedScene("storage", "\"storage\"", "\"store\"");
   expectRefused(run + storage, 3, storage + ": regions: expected a region named \"storage\"");
+  const std::string no_room =
+      editedScene("no_room", "\"size\": [0.78, 0.4]", "\"size\": [0.05, 0.05]");
+  expectRefused(run + no_room, 3, no_room + ": regions: the region \"storage\" has no slot");
   const std::string table = editedScene("table", "\"name\": \"table\"", "\"name\": \"desk\"");
   expectRefused(run + table, 3, table + ": fixed: expected a body named \"table\"");
   const std::string missing = ::testing::TempDir() + "/no_such_scene.json";

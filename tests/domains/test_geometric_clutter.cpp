@@ -138,7 +138,7 @@ TEST(GeometricClutterInstance, SeededScenesAreAcyclicAndRepeat) {
   EXPECT_GT(nontrivial, 0u) << "some target must be blocked";
 }
 
-// Every object on the table (the storage area is part of it), or in a gripper; none
+// Every object on the table or the storage stand, or in a gripper; none
 // fallen; and the simulator agrees with the clutter state about hands and storage.
 void expectAccountedFor(const GeometricClutterWorld& world) {
   const ClutterInstance& inst = world.scene().instance;
@@ -158,7 +158,7 @@ void expectAccountedFor(const GeometricClutterWorld& world) {
         break;
       case Location::kStorage:
         EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody);
-        EXPECT_EQ(s.support, "table");
+        EXPECT_EQ(s.support, "storage_stand");
         EXPECT_TRUE(world.scene().storage.contains(s.pose.translation(), 0.2));
         break;
       case Location::kLeftHand:
@@ -211,6 +211,53 @@ TEST(GeometricClutterWorld, RightArmGraspsAndStores) {
   EXPECT_EQ(world.state().location(o), Location::kStorage);
   expectAccountedFor(world);
   EXPECT_EQ(world.failures(), 0u);
+}
+
+TEST(GeometricClutterWorld, StoresFillTheStorageSlotsAndEachStoredObjectStandsInOne) {
+  // Every free object, grasped by its closest arm (handed over from the left) and stored one
+  // after the other: each
+  // stands upright on the storage stand, on a slot of its own (the first stores take the outer
+  // arc, so the later ones' ways in are clear), nothing on the table or in storage disturbed.
+  GeometricClutterOptions o;
+  o.objects = 16;
+  o.seed = 1;
+  o.area_per_object = 0;
+  const GeometricClutterScene g = generateGeometricClutterScene(o);
+  ASSERT_GE(g.storage_slots.size(), o.objects);
+  std::vector<ObjectId> stored;
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+  // Nearest the arms first: what stood in front of an object may be gone by its turn.
+  std::vector<ObjectId> order;
+  for (ObjectId i = 0; i < g.instance.objects.size(); ++i)
+    if (i != g.instance.target && !g.instance.objects[i].large) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](ObjectId a, ObjectId b) {
+    return g.instance.objects[a].distance_to_arm < g.instance.objects[b].distance_to_arm;
+  });
+  for (ObjectId i : order) {
+    const ClutterObject& obj = g.instance.objects[i];
+    if (!world.execute({PrimitiveKind::kGrasp, i, obj.closest_arm})) continue;
+    if (obj.closest_arm == Arm::kLeft) {
+      ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, i, Arm::kLeft})) << obj.name;
+    }
+    ASSERT_TRUE(world.execute({PrimitiveKind::kPlaceInStorage, i, Arm::kRight})) << obj.name;
+    stored.push_back(i);
+    expectAccountedFor(world);
+  }
+  ASSERT_GE(stored.size(), 5u);
+  const auto states = world.simulator().objectStates();
+  std::vector<std::size_t> slot_of;
+  for (ObjectId i : stored) {
+    const Eigen::Vector2d at = states[i].pose.translation().head<2>();
+    std::size_t nearest = 0;
+    for (std::size_t k = 1; k < g.storage_slots.size(); ++k)
+      if ((g.storage_slots[k] - at).norm() < (g.storage_slots[nearest] - at).norm()) nearest = k;
+    // Within half the slots' 10 cm pitch: a released object settles a few cm from its slot.
+    EXPECT_LT((g.storage_slots[nearest] - at).norm(), 0.04) << g.instance.objects[i].name;
+    EXPECT_GT((states[i].pose.linear() * Eigen::Vector3d::UnitZ()).z(), 0.95);
+    EXPECT_EQ(std::count(slot_of.begin(), slot_of.end(), nearest), 0);
+    slot_of.push_back(nearest);
+  }
 }
 
 GeometricWorldOptions handOverWay(const std::string& way) {

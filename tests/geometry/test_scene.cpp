@@ -1,11 +1,14 @@
 // Scenes: JSON round trip, validation errors naming the field, the seeded table generator.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "tamp/geometry/geometry_error.h"
 #include "tamp/geometry/scene/scene_json.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
+#include "tamp/geometry/skills/store.h"
 
 namespace tg = tamp::geometry;
 
@@ -146,4 +149,36 @@ TEST(Region, AFootprintIsInsideOnlyWhenAllOfItIs) {
   EXPECT_FALSE(top.containsFootprint({1.0, 0.24}, 0.02));        // centre on it, 1 cm over the edge
   EXPECT_FALSE(top.containsFootprint({1.0, 0.22}, 0.02, 0.03));  // within the margin
   EXPECT_FALSE(top.containsFootprint({1.49, 0.0}, 0.02));
+}
+
+TEST(ArcSlots, PitchApartOnEachArcInsideTheRegionOuterArcFirstWithoutGaps) {
+  // A storage area to the right of an arm's base at (0, -0.2): x in [0.3, 1.1], y in [-0.9, -0.5].
+  tg::Region area;
+  area.pose.translation() = Eigen::Vector3d(0.7, -0.7, 0.0);
+  area.size = Eigen::Vector2d(0.8, 0.4);
+  const Eigen::Vector2d base(0.0, -0.2);
+  const std::vector<double> radii{0.95, 0.8, 0.65, 0.5};
+  constexpr double kPitch = 0.1, kMargin = 0.03;
+  const std::vector<Eigen::Vector2d> slots = tg::arcSlots(base, radii, kPitch, area, kMargin);
+  ASSERT_GT(slots.size(), 8u);
+  std::size_t arc = 0;
+  for (std::size_t i = 0; i < slots.size(); ++i) {
+    EXPECT_TRUE(area.containsFootprint(slots[i], kMargin)) << slots[i].transpose();
+    const double r = (slots[i] - base).norm();
+    while (arc < radii.size() && std::abs(r - radii[arc]) > 1e-9) ++arc;  // outer arcs first
+    ASSERT_LT(arc, radii.size()) << "slot " << i << " is on no arc at or after the last one";
+    for (std::size_t j = 0; j < i; ++j)
+      EXPECT_GE((slots[i] - slots[j]).norm(), kPitch - 1e-9) << "slots " << j << " and " << i;
+  }
+  // Every point of an arc that has room in the area is within one pitch of a slot on it.
+  for (const double r : radii)
+    for (int k = 0; k < 3600; ++k) {
+      const double bearing = -M_PI + 2 * M_PI * k / 3600;
+      const Eigen::Vector2d at = base + r * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+      if (!area.containsFootprint(at, kMargin)) continue;
+      const bool near = std::any_of(slots.begin(), slots.end(), [&](const Eigen::Vector2d& s) {
+        return std::abs((s - base).norm() - r) < 1e-9 && (s - at).norm() <= kPitch + 1e-9;
+      });
+      EXPECT_TRUE(near) << "r " << r << " bearing " << bearing << ": no slot within a pitch";
+    }
 }

@@ -15,6 +15,7 @@
 #include "tamp/geometry/robot/robot_library.h"
 #include "tamp/geometry/scene/scene_json.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
+#include "tamp/geometry/skills/store.h"
 
 namespace tamp::domains::clutter {
 
@@ -64,6 +65,48 @@ bool tooLarge(const tg::PlanningContext& context, const tg::Body& body, tg::Gras
   grasp.require_ik = false;
   std::mt19937_64 rng(1);
   return tg::sideGrasps(context, body, context.agent("left_arm"), rng, grasp).empty();
+}
+
+// Whether `arm` has a side grasp of `body` whose grasp and pre-grasp IK solutions are clear in
+// `context` (the gripper open), `checker` being `context`'s.
+bool graspableThere(const tg::PlanningContext& context, const tg::Body& body, Arm arm,
+                    const tg::GraspOptions& grasp, tg::CollisionChecker& checker,
+                    std::mt19937_64& rng) {
+  const tg::Agent& agent = context.agent(toString(arm));
+  tg::PlanningContext open = context;
+  open.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open.state);
+  for (const tg::Grasp& gr : tg::sideGrasps(open, body, agent, rng, grasp, &checker)) {
+    const auto pre = tg::solveIkAt(open, agent, gr.pre_grasp, gr.joints, rng);
+    if (pre && checker.isValid(tg::withJoints(agent, open.state, *pre))) return true;
+  }
+  return false;
+}
+
+// The storage area's slots (store.h's arcSlots about the right arm's mount, 10 cm apart, 3.5 cm
+// inside the area: room for the largest graspable footprint), those where the right arm has a
+// clear side grasp of a cylinder about as wide as the gripper takes (1.8 cm radius) standing
+// alone there: a slot the arm cannot put an object into is no slot.
+std::vector<Eigen::Vector2d> storageSlots(const GeometricClutterScene& g) {
+  constexpr double kPitch = 0.10, kMargin = 0.035, kProbeRadius = 0.018, kProbeHeight = 0.22;
+  tg::PlanningContext fixed_only = startContext(g);
+  fixed_only.scene.movable.clear();
+  const Eigen::Vector2d mount = armBaseXy(fixed_only, Arm::kRight);
+  std::vector<double> radii;
+  for (double r = 1.05; r > 0.3; r -= 0.09) radii.push_back(r);
+  auto checker = fixed_only.checker();
+  const tg::GraspOptions grasp = executionGrasp(g.grasp);
+  std::vector<Eigen::Vector2d> slots;
+  std::mt19937_64 rng(17);  // the IK's: a scene's slots are a function of the scene
+  for (const Eigen::Vector2d& at : tg::arcSlots(mount, radii, kPitch, g.storage, kMargin)) {
+    tg::Body probe;
+    probe.name = "storage_probe";
+    probe.shape = tg::Shape::cylinder(kProbeRadius, kProbeHeight);
+    probe.pose = Eigen::Isometry3d::Identity();
+    probe.pose.translation() =
+        Eigen::Vector3d(at.x(), at.y(), g.storage.pose.translation().z() + 0.5 * kProbeHeight);
+    if (graspableThere(fixed_only, probe, Arm::kRight, grasp, *checker, rng)) slots.push_back(at);
+  }
+  return slots;
 }
 
 }  // namespace
@@ -203,6 +246,11 @@ GeometricClutterScene loadGeometricClutterScene(const std::string& path, std::ui
   if (tooLarge(context, *g.scene.findBody(target), g.grasp))
     fail("movable", "the target '" + target + "' is too large for a side grasp of the gripper");
   g.instance = clutterInstanceFromScene(context, target, g.grasp, seed);
+  g.storage_slots = storageSlots(g);
+  if (g.storage_slots.empty())
+    fail("regions",
+         "the region \"storage\" has no slot where the right arm has a side grasp "
+         "(expected room for a 3.5 cm footprint within the right arm's reach)");
   return g;
 }
 
@@ -273,9 +321,7 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   tg::Body& table = g.scene.fixed.front();
   const double far_edge = t.table_centre.x() + 0.5 * t.table_size.x();
   const double near_edge = t.table_centre.x() - 0.5 * t.table_size.x() - 0.14;
-  // The table also reaches 0.25 m further to the right for the storage area, out of the arms'
-  // way to the clutter.
-  const double left_edge = 0.5 * t.table_size.y(), right_edge = -0.5 * t.table_size.y() - 0.25;
+  const double left_edge = 0.5 * t.table_size.y(), right_edge = -0.5 * t.table_size.y();
   table.shape = tg::Shape::box(far_edge - near_edge, left_edge - right_edge, t.table_size.z());
   table.pose.translation().x() = 0.5 * (far_edge + near_edge);
   table.pose.translation().y() = 0.5 * (left_edge + right_edge);
@@ -284,12 +330,20 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
       r.pose.translation().head<2>() = table.pose.translation().head<2>();
       r.size = Eigen::Vector2d(far_edge - near_edge, left_edge - right_edge);
     }
-  // Storage area on the table's right extension (6.1.1: close to the right arm).
-  // (A separate stand further right made released objects tip or fly off in Bullet, cause not
-  // found in the time; the strip is where the hand-over releases worked.)
+  // Storage (6.1.1: close to the right arm): a stand of the table's height against its right
+  // edge, from beside the robot to the table's far edge, out of the arms' way to the clutter and
+  // deep enough for every store of a run (storageSlots lays it out, the stores fill it in order).
+  tg::Body stand = table;
+  stand.name = "storage_stand";
+  constexpr double kStandNear = 0.30, kStandWidth = 0.40;
+  stand.shape = tg::Shape::box(far_edge - kStandNear, kStandWidth, t.table_size.z());
+  stand.pose.translation().x() = 0.5 * (far_edge + kStandNear);
+  stand.pose.translation().y() = right_edge - 0.5 * kStandWidth;
+  g.scene.fixed.push_back(stand);
   g.storage.name = "storage";
-  g.storage.pose.translation() = Eigen::Vector3d(near_edge + 0.12, right_edge + 0.12, top);
-  g.storage.size = Eigen::Vector2d(0.18, 0.18);
+  g.storage.pose.translation() =
+      Eigen::Vector3d(stand.pose.translation().x(), stand.pose.translation().y(), top);
+  g.storage.size = Eigen::Vector2d(far_edge - kStandNear, kStandWidth);
   g.scene.regions.push_back(g.storage);
   g.handover.name = "handover";
   g.handover.pose.translation() = Eigen::Vector3d(near_edge + 0.07, 0.0, top);
@@ -321,17 +375,7 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
                         ? Arm::kLeft
                         : Arm::kRight;
     std::mt19937_64 ik_rng(options.seed + i);
-    const tg::Agent& agent = g.robot->agent(toString(arm));
-    tg::PlanningContext open = fixed_only;
-    g.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open.state);
-    // The pre-grasp pose must have a clear IK solution too (the approach starts there).
-    bool reachable = false;
-    for (const tg::Grasp& gr :
-         tg::sideGrasps(open, b, agent, ik_rng, exec_grasp, fixed_checker.get())) {
-      const auto pre = tg::solveIkAt(open, agent, gr.pre_grasp, gr.joints, ik_rng);
-      if (!pre) continue;
-      if ((reachable = fixed_checker->isValid(tg::withJoints(agent, open.state, *pre)))) break;
-    }
+    const bool reachable = graspableThere(fixed_only, b, arm, exec_grasp, *fixed_checker, ik_rng);
     if (reachable) candidates.push_back(i);
   }
   if (candidates.empty())
@@ -344,6 +388,7 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   g.scene.movable[target].target = true;
   g.instance = clutterInstanceFromScene(startContext(g), g.scene.movable[target].name, g.grasp,
                                         options.seed);
+  g.storage_slots = storageSlots(g);
   return g;
 }
 

@@ -11,6 +11,7 @@
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
+#include "tamp/geometry/skills/store.h"
 
 namespace tamp::domains::clutter {
 
@@ -119,6 +120,20 @@ bool GeometricClutterWorld::place(const std::string& agent, const tg::Region& re
   return true;
 }
 
+bool GeometricClutterWorld::store(bool fail) {
+  tg::StoreOptions options;
+  options.place.motion = motion();
+  std::mt19937_64 rng(exec_seeds_.at("place-spots", 0));
+  const std::string agent = toString(Arm::kRight);
+  const tg::ActionResult r = tg::storeInSlots(
+      *sim_, agent, scene_.storage_slots, scene_.storage.pose.translation().z(), options, rng,
+      [&] { return exec_seeds_.next("place"); }, fail);
+  stats_.count(r);
+  if (!r.ok()) return false;
+  retreat(agent);
+  return true;
+}
+
 std::vector<std::string> GeometricClutterWorld::fallen() const {
   std::vector<std::string> out;
   for (const tg::ObjectState& s : sim_->objectStates())
@@ -163,7 +178,7 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
       break;
     }
     case PrimitiveKind::kPlaceInStorage:
-      ok = place(toString(Arm::kRight), scene_.storage, fail);
+      ok = store(fail);
       if (ok)
         for (const tg::ObjectState& s : sim_->objectStates())
           if (s.name == name && (s.location != tg::ObjectLocation::OnFixedBody ||

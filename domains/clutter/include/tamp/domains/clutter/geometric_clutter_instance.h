@@ -58,8 +58,10 @@ struct GeometricClutterScene {
   Eigen::Isometry3d robot_base = Eigen::Isometry3d::Identity();
   Eigen::VectorXd robot_state;  ///< start configuration (all variables)
   geometry::Scene scene;        ///< scene.movable[i] is instance.objects[i]
-  geometry::Region storage;     ///< on the table, by the right arm
-  geometry::Region handover;    ///< a table spot both arms reach (hand-over via it)
+  geometry::Region storage;     ///< by the right arm
+  /// The storage area's slots in the order stores fill them (world frame, in its plane).
+  std::vector<Eigen::Vector2d> storage_slots;
+  geometry::Region handover;  ///< a table spot both arms reach (hand-over via it)
   geometry::GraspOptions grasp;
   ClutterInstance instance;
 };

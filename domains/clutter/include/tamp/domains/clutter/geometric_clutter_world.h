@@ -8,8 +8,9 @@
 // - grasp: the pick skill with the object's closest arm: the plans the motion planner's
 //   simulation offered (offerPicks), cheapest first, without planning again; planned and
 //   executed by the skill when none was offered for this configuration.
-// - place_in_storage: the place skill by the right arm into the storage area on the table, then
-//   the retreat skill back to the start configuration.
+// - place_in_storage: the store skill by the right arm into the storage area's first free slots
+//   (GeometricClutterScene::storage_slots), then the retreat skill back to the start
+//   configuration.
 // - hand_over, `in_air` (the default, the paper's): geometry's dual-arm skill (hand_over.h): the
 //   giver brings the object above the hand-over spot, the taker grasps it from the side there,
 //   the giver lets go and both arms go back to the start configuration. A failed exchange (its
@@ -189,6 +190,8 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// `spot_clearance`: between the spot and the other objects (PlaceOptions).
   bool place(const std::string& agent, const geometry::Region& region, bool fail,
              double spot_clearance = geometry::PlaceOptions{}.spot_clearance);
+  /// The store skill by the right arm into the storage area's next free slots, then retreat.
+  bool store(bool fail);
   bool handOver(const Primitive& p, bool fail);
   /// The hand-over through the spot on the table (header).
   bool handOverViaSpot(const Primitive& p);
