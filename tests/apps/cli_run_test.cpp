@@ -165,15 +165,15 @@ TEST(CliRun, LimitsAndBadOptionsHaveTheirExitCodes) {
 }
 
 TEST(CliRun, GeometricWorldRunsEndToEnd) {
-  // Seed 4: its target needs no push (push is not implemented in the geometric world).
+  // Seed 4: its target needs no push.
   const auto run = runTamp("run --world geometric --planner idan --objects 4 --seed 4");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto record = nlohmann::json::parse(run.out);
   EXPECT_EQ(record["world"], "geometric");
   EXPECT_EQ(record["status"], "solved");
   EXPECT_GT(record["mp_attempts"].get<double>(), 0.0);
-  for (const char* cause :
-       {"no_grasp_ik", "invalid_start", "invalid_pre_grasp", "no_path", "push_rejected"})
+  for (const char* cause : {"no_grasp_ik", "invalid_start", "invalid_pre_grasp", "no_path",
+                            "push_rejected", "no_place_pose"})
     EXPECT_TRUE(record["mp_failures"].contains(cause)) << cause;
 }
 

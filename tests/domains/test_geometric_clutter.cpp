@@ -551,6 +551,32 @@ TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt16Objects) {
   expectBothPlannersSolve(16, {1, 3}, 0.0);
 }
 
+TEST(GeometricClutterRuns, AStoreWithNoRoomIsNotAskedForAgainAndAgain) {
+  // 8 objects, seed 4 (four objects to store) with no storage slot: the store is simulated in
+  // the loop, has no motion, and after kNoMotionTries such queries in one configuration both
+  // planners stop asking; the runs end with a clear status, not at a limit after thousands of
+  // failed places.
+  ClutterRunConfig c = geometricConfig(8, 4);
+  c.depth_limit = 100;
+  GeometricClutterOptions o;
+  o.objects = 8;
+  o.seed = 4;
+  auto g = std::make_shared<GeometricClutterScene>(generateGeometricClutterScene(o));
+  g->storage_slots.clear();
+  const ClutterProblem problem{std::shared_ptr<const GeometricClutterScene>(g)};
+  const RunRecord idan = runClutterIdan(problem, c);
+  const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("lama"));
+  for (const RunRecord& r : {idan, pddl}) {
+    SCOPED_TRACE(r.planner);
+    EXPECT_EQ(r.status, RunStatus::kNoFeasibleTransition);
+    EXPECT_GE(r.mp_failures.at("no_place_pose"), 1u);
+    // The PDDL loop learns that from the query after the last one the knowledge base counts.
+    EXPECT_LE(r.mp_failures.at("no_place_pose"),
+              static_cast<std::size_t>(ClutterKnowledgeBase::kNoMotionTries) + 1);
+    EXPECT_EQ(r.execution_failures, 0u);  // no store was executed without a motion
+  }
+}
+
 TEST(GeometricClutterRuns, APlaceThatCannotStartIsNotAskedForAgainAndAgain) {
   // 8 objects, seed 3: a failed hand-over leaves a box on the hand-over spot. Without room for
   // the taker's hand beside it, the next object handed over was picked there with the box pressed

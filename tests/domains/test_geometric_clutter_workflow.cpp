@@ -86,6 +86,47 @@ TEST(GeometricClutterWorkflow, FbtPlanSucceedsWithTheArmWhereThePlanEnds) {
   EXPECT_TRUE(world.offeredPicks().empty());  // used: the configuration changed
 }
 
+TEST(GeometricClutterWorkflow, AStoreIsSimulatedAndItsCheapestPlanIsWhatExecutes) {
+  const auto found = twoFreeObjects();
+  ASSERT_TRUE(found);
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(found->scene, FailureModel::none(), 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 3);
+  ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, found->first, Arm::kRight}));
+  const Primitive store{PrimitiveKind::kPlaceInStorage, found->first, Arm::kRight};
+  const std::size_t before = stats.attempts;
+  const int candidates = planner.simulate({store}, world.state());
+  ASSERT_GT(candidates, 0);
+  EXPECT_EQ(stats.attempts, before + 3);  // planned in the loop: the simulation's attempts
+  const std::vector<tg::StoreMotion> offered = world.offeredStores();
+  ASSERT_EQ(offered.size(), static_cast<std::size_t>(candidates));
+  for (std::size_t i = 1; i < offered.size(); ++i) EXPECT_LE(offered[i - 1].cost, offered[i].cost);
+  ASSERT_TRUE(world.execute(store));
+  EXPECT_EQ(world.state().location(found->first), Location::kStorage);
+  ASSERT_EQ(world.executedStores().size(), 1u);
+  EXPECT_TRUE(samePath(world.executedStores()[0].path, offered.front().path));
+}
+
+TEST(GeometricClutterWorkflow, AStoreWithNoFreeSlotHasNoMotionAndNothingInTheWayToLearn) {
+  auto found = twoFreeObjects();
+  ASSERT_TRUE(found);
+  // One slot, where the second object stands: no room.
+  GeometricClutterScene& g = found->scene;
+  g.storage_slots = {g.scene.movable[found->second].pose.translation().head<2>()};
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats);
+  GeometricClutterMotionPlanner planner(world, stats, 2);
+  ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, found->first, Arm::kRight}));
+  const Primitive store{PrimitiveKind::kPlaceInStorage, found->first, Arm::kRight};
+  EXPECT_EQ(planner.simulate({store}, world.state()), 0);
+  EXPECT_EQ(planner.failureCounts().at("no_place_pose"), 1u);
+  const auto obstruction = planner.lastObstruction();
+  ASSERT_TRUE(obstruction);
+  EXPECT_TRUE(obstruction->ways.empty());
+  EXPECT_TRUE(world.offeredStores().empty());
+  EXPECT_EQ(world.state().location(found->first), Location::kRightHand);
+}
+
 TEST(GeometricClutterWorkflow, TheSameGraspGetsTheSameMotionAndFailureWhateverCameBefore) {
   // Two runs on one scene (TMP-IDAN's and PDDL's, say): the first asked about another object
   // before, the second did not. The grasp both then try is the same query, with the same seeds:

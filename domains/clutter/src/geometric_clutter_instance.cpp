@@ -43,6 +43,8 @@ tg::SeedStream clutterSeeds(std::uint64_t base) {
                                {"push-candidates", {7933u, 0u}},  // per caller's salt
                                {"blocking", {131u, 0u}},          // per object
                                {"grasp-query", {1000003u, 7777u}},
+                               {"store-query", {1000003u, 6661u}},
+                               {"store-ik", {7927u, 0u}},  // a store query's release IK
                                {"push-query", {1000003u, 8888u}},
                                {"grasp-ik", {7919u, 0u}}});  // grasps and IK of a query
 }

@@ -8,6 +8,7 @@
 #include "tamp/geometry/planning/arm_obstruction.h"
 #include "tamp/geometry/planning/plan_attempts.h"
 #include "tamp/geometry/skills/pick.h"
+#include "tamp/geometry/skills/store.h"
 
 namespace tamp::domains::clutter {
 
@@ -224,7 +225,8 @@ std::map<std::string, std::size_t> GeometricClutterMotionPlanner::failureCounts(
           {"invalid_start", f.invalid_start},
           {"invalid_pre_grasp", f.invalid_pre_grasp},
           {"no_path", f.no_path},
-          {"push_rejected", f.push_rejected}};
+          {"push_rejected", f.push_rejected},
+          {"no_place_pose", f.no_place_pose}};
 }
 
 void GeometricClutterMotionPlanner::countFailure(tg::PlanStatus status) {
@@ -300,6 +302,63 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   return count;
 }
 
+int GeometricClutterMotionPlanner::planStore(const Primitive& p) {
+  // Real OMPL queries to the release poses of the store the world would make now.
+  const GeometricClutterScene& g = world_.scene();
+  const std::string agent_name = toString(p.arm);
+  const tg::PlanningContext now = world_.context();
+  const std::optional<std::string> held = now.heldBy(agent_name);
+  if (!held) return 0;
+  const tg::Agent& agent = now.agent(agent_name);
+  const tg::StoreOptions options = world_.storeOptions();
+  auto checker = now.checker(options.place.motion.world());
+  std::mt19937_64 rng(seeds_.peek("store-ik"));
+  tg::PlanRequest req;
+  const Eigen::Isometry3d object_to_tool =
+      now.scene.findBody(*held)->pose.inverse() * now.toolPose(agent, now.state);
+  req.goal_poses = tg::releasePoses(
+      now, agent, object_to_tool,
+      tg::storePoses(now, agent_name, g.storage_slots, g.storage.pose.translation().z(), options),
+      options.place, *checker, rng);
+  obstruction_ = MotionObstruction{p, {}, {}};  // nothing movable to learn: the object is held
+  if (req.goal_poses.empty()) {
+    ++stats_.attempts;  // one query that found nothing to plan to
+    ++stats_.failures.no_place_pose;
+    return 0;
+  }
+  tg::MotionPlanner planner(g.robot, g.robot_base, *checker);
+  req.agent = agent_name;
+  req.start = now.state;
+  req.planner = world_.options().planner;
+  req.time_limit = world_.options().time_limit;
+  req.deadline = world_.options().deadline;
+  tg::AttemptOptions attempts;
+  attempts.attempts = candidates_;
+  attempts.stop_when_solved = false;
+  std::vector<tg::StoreMotion> solved;
+  attempts.after = [&](const tg::PlanResult& r) {
+    stats_.count(r);
+    if (r.solved()) solved.push_back({r.path, r.path_length});
+  };
+  const tg::AttemptsOutcome planned = tg::planWithAttempts(
+      planner, req, [&] { return seeds_.next("store-query"); }, attempts);
+  if (solved.empty()) {
+    if (planned.last == tg::PlanStatus::InvalidGoal || planned.last == tg::PlanStatus::NoIkSolution)
+      ++stats_.failures.no_place_pose;
+    else
+      countFailure(planned.last);
+    return 0;
+  }
+  // FBT, as for a grasp: the least costly free motion executes first.
+  std::stable_sort(
+      solved.begin(), solved.end(),
+      [](const tg::StoreMotion& a, const tg::StoreMotion& b) { return a.cost < b.cost; });
+  obstruction_.reset();
+  const int count = static_cast<int>(solved.size());
+  world_.offerStores(p, std::move(solved));
+  return count;
+}
+
 int GeometricClutterMotionPlanner::simulate(const std::vector<Primitive>& plan,
                                             const ClutterState& state) {
   // The clock runs over the whole simulation, not only its OMPL queries: the grasp and push
@@ -339,11 +398,13 @@ int GeometricClutterMotionPlanner::simulatePlan(const std::vector<Primitive>& pl
       beginQuery(p);
       candidates = p.kind == PrimitiveKind::kGrasp ? planGrasp(p) : planPush(p);
       if (candidates == 0) return 0;
+    } else if (first_motion && p.kind == PrimitiveKind::kPlaceInStorage) {
+      if (!placeCanStart(p)) return 0;
+      beginQuery(p);
+      candidates = planStore(p);
+      if (candidates == 0) return 0;
     }
-    if (first_motion &&
-        (p.kind == PrimitiveKind::kPlaceInStorage || p.kind == PrimitiveKind::kHandOver) &&
-        !placeCanStart(p))
-      return 0;
+    if (first_motion && p.kind == PrimitiveKind::kHandOver && !placeCanStart(p)) return 0;
     first_motion = false;
     scratch.apply(p);
   }

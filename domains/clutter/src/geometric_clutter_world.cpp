@@ -120,14 +120,29 @@ bool GeometricClutterWorld::place(const std::string& agent, const tg::Region& re
   return true;
 }
 
-bool GeometricClutterWorld::store(bool fail) {
+tg::StoreOptions GeometricClutterWorld::storeOptions() const {
   tg::StoreOptions options;
   options.place.motion = motion();
-  std::mt19937_64 rng(exec_seeds_.at("place-spots", 0));
+  return options;
+}
+
+void GeometricClutterWorld::offerStores(const Primitive& p, std::vector<tg::StoreMotion> stores) {
+  offered_stores_.offer(p.object, std::move(stores), executions_);
+}
+
+bool GeometricClutterWorld::store(const Primitive& p, bool fail) {
   const std::string agent = toString(Arm::kRight);
-  const tg::ActionResult r = tg::storeInSlots(
-      *sim_, agent, scene_.storage_slots, scene_.storage.pose.translation().z(), options, rng,
-      [&] { return exec_seeds_.next("place"); }, fail);
+  const tg::StoreOptions options = storeOptions();
+  tg::ActionResult r;
+  if (const auto offered = offered_stores_.take(p.object, executions_)) {
+    r = tg::releaseAlong(*sim_, agent, offered->path, options.place, fail);
+    executed_stores_.push_back(*offered);
+  } else {
+    std::mt19937_64 rng(exec_seeds_.at("place-spots", 0));
+    r = tg::storeInSlots(
+        *sim_, agent, scene_.storage_slots, scene_.storage.pose.translation().z(), options, rng,
+        [&] { return exec_seeds_.next("place"); }, fail);
+  }
   stats_.count(r);
   if (!r.ok()) return false;
   retreat(agent);
@@ -177,14 +192,18 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
         offered_pushes_.drop();
       break;
     }
-    case PrimitiveKind::kPlaceInStorage:
-      ok = store(fail);
+    case PrimitiveKind::kPlaceInStorage: {
+      const std::size_t configuration = executions_;
+      ok = store(p, fail);
+      // A place that slipped moved nothing: the next offered plan still applies.
+      if (!ok && fail) offered_stores_.carryTo(configuration + 1);
       if (ok)
         for (const tg::ObjectState& s : sim_->objectStates())
           if (s.name == name && (s.location != tg::ObjectLocation::OnFixedBody ||
                                  !scene_.storage.contains(s.pose.translation(), 0.2)))
             misplaced_.push_back(name);
       break;
+    }
     case PrimitiveKind::kHandOver:
       ok = handOver(p, fail);
       break;

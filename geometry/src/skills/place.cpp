@@ -82,6 +82,41 @@ std::vector<DescentGoal> descentGoals(const PlanningContext& context, const Agen
 
 namespace {
 
+// The fingers opened while the object is still attached (header), then the release.
+void openAndRelease(Simulator& sim, const std::string& agent_name) {
+  const RobotModel& robot = *sim.robot();
+  const Agent& agent = robot.agent(agent_name);
+  if (agent.spec.gripper) {
+    Eigen::VectorXd open = sim.robotState();
+    robot.setGripperOpening(agent, agent.spec.gripper->max_opening, open);
+    sim.executePath({open});
+  }
+  sim.release(agent_name);
+}
+
+}  // namespace
+
+ActionResult releaseAlong(Simulator& sim, const std::string& agent_name,
+                          const std::vector<Eigen::VectorXd>& path, const PlaceOptions& options,
+                          bool fail) {
+  ActionResult result;
+  if (!sim.held(agent_name)) {
+    result.status = ActionStatus::NotHolding;
+    return result;
+  }
+  if (fail) {
+    if (options.failure == PlaceFailure::Drop) sim.release(agent_name);
+    result.status = ActionStatus::Failed;
+    return result;
+  }
+  sim.executePath(path);
+  openAndRelease(sim, agent_name);
+  result.status = ActionStatus::Done;
+  return result;
+}
+
+namespace {
+
 // The common end of every place: OMPL to one of req's goals, the descent of the goal reached
 // (descents[i] for goal state i; none without), the fingers opened with the object still
 // attached (header), the release.
@@ -92,7 +127,6 @@ ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
                             const PlaceOptions& options,
                             const std::function<std::uint64_t()>& next_seed, bool fail) {
   ActionResult result;
-  const Agent& agent = ctx.agent(agent_name);
   if (req.goal_poses.empty() && req.goal_states.empty()) {
     result.status = ActionStatus::NoPlacePose;
     return result;
@@ -114,13 +148,7 @@ ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
   sim.executePath(planned.result.path);
   if (!descents.empty() && planned.result.goal_state >= 0)
     sim.executePath(descents[static_cast<std::size_t>(planned.result.goal_state)]);
-  if (agent.spec.gripper) {
-    // Open the fingers while the object is still attached (header).
-    Eigen::VectorXd open = sim.robotState();
-    ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
-    sim.executePath({open});
-  }
-  sim.release(agent_name);
+  openAndRelease(sim, agent_name);
   result.status = ActionStatus::Done;
   return result;
 }

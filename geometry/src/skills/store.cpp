@@ -25,31 +25,27 @@ std::vector<Eigen::Vector2d> arcSlots(const Eigen::Vector2d& centre,
   return slots;
 }
 
-ActionResult storeInSlots(Simulator& sim, const std::string& agent_name,
-                          const std::vector<Eigen::Vector2d>& slots, double surface_z,
-                          const StoreOptions& options, std::mt19937_64& rng,
-                          const std::function<std::uint64_t()>& next_seed, bool fail) {
-  const PlanningContext now = PlanningContext::observe(sim, options.place.motion.backend);
-  const std::optional<std::string> held = now.heldBy(agent_name);
-  if (!held) {
-    ActionResult r;
-    r.status = ActionStatus::NotHolding;
-    return r;
-  }
-  const Body& body = *now.scene.findBody(*held);
-  const Agent& agent = now.agent(agent_name);
-  const Eigen::Vector2d base = now.chainBase(agent).translation().head<2>();
+std::vector<Eigen::Isometry3d> storePoses(const PlanningContext& context,
+                                          const std::string& agent_name,
+                                          const std::vector<Eigen::Vector2d>& slots,
+                                          double surface_z, const StoreOptions& options) {
+  const std::optional<std::string> held = context.heldBy(agent_name);
+  if (!held) return {};
+  const Body& body = *context.scene.findBody(*held);
+  const Agent& agent = context.agent(agent_name);
+  const Eigen::Vector2d base = context.chainBase(agent).translation().head<2>();
   const Eigen::Vector2d approach =
-      (now.toolPose(agent, now.state).linear() * agent.spec.gripper->approach_axis).head<2>();
+      (context.toolPose(agent, context.state).linear() * agent.spec.gripper->approach_axis)
+          .head<2>();
   const double held_bearing = std::atan2(approach.y(), approach.x());
   std::vector<Eigen::Isometry3d> poses;
   int tried = 0;
   for (const Eigen::Vector2d& slot : slots) {
     const bool taken =
-        std::any_of(now.scene.movable.begin(), now.scene.movable.end(), [&](const Body& o) {
-          return o.name != body.name && (o.pose.translation().head<2>() - slot).norm() <
-                                            footprintRadius(body) + footprintRadius(o) +
-                                                options.slot_clearance;
+        std::any_of(context.scene.movable.begin(), context.scene.movable.end(), [&](const Body& o) {
+          return o.name != body.name &&
+                 (o.pose.translation().head<2>() - slot).norm() <
+                     footprintRadius(body) + footprintRadius(o) + options.slot_clearance;
         });
     if (taken) continue;
     const Eigen::Vector2d out = slot - base;
@@ -63,8 +59,22 @@ ActionResult storeInSlots(Simulator& sim, const std::string& agent_name,
     }
     if (++tried == options.slots) break;
   }
+  return poses;
+}
+
+ActionResult storeInSlots(Simulator& sim, const std::string& agent_name,
+                          const std::vector<Eigen::Vector2d>& slots, double surface_z,
+                          const StoreOptions& options, std::mt19937_64& rng,
+                          const std::function<std::uint64_t()>& next_seed, bool fail) {
+  ActionResult r;
+  if (!sim.held(agent_name)) {
+    r.status = ActionStatus::NotHolding;
+    return r;
+  }
+  const std::vector<Eigen::Isometry3d> poses =
+      storePoses(PlanningContext::observe(sim, options.place.motion.backend), agent_name, slots,
+                 surface_z, options);
   if (poses.empty()) {
-    ActionResult r;
     r.status = ActionStatus::NoPlacePose;
     return r;
   }

@@ -101,6 +101,13 @@ ActionResult placeThrough(Simulator& sim, const std::string& agent, std::vector<
                           const PlaceOptions& options,
                           const std::function<std::uint64_t()>& next_seed, bool fail = false);
 
+/// Carries out a place planned before (e.g. by an in-the-loop simulation): `path` to the
+/// release configuration (all variables, from where the robot is), the fingers opened with the
+/// object still attached, the release. NotHolding when the hand is empty; `fail` as place()'s.
+ActionResult releaseAlong(Simulator& sim, const std::string& agent,
+                          const std::vector<Eigen::VectorXd>& path, const PlaceOptions& options,
+                          bool fail = false);
+
 /// `context` with every movable body but the held ones grown by `padding` on every side: a
 /// checker of it keeps the robot and what it holds `padding` away from the neighbours.
 PlanningContext neighbourClearance(PlanningContext context, double padding);

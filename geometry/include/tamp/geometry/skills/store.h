@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tamp/geometry/planning/planning_context.h"
 #include "tamp/geometry/scene/scene.h"
 #include "tamp/geometry/simulation/simulator.h"
 #include "tamp/geometry/skills/place.h"
@@ -29,11 +30,25 @@ std::vector<Eigen::Vector2d> arcSlots(const Eigen::Vector2d& centre,
 
 struct StoreOptions {
   PlaceOptions place;
-  int slots = 3;                ///< free slots tried per store
+  int slots = 3;                 ///< free slots tried per store
   double slot_clearance = 0.01;  ///< m between footprints: a slot is taken when one comes closer
   /// rad about the vertical, added to the turn that brings the hand straight from the arm's base
   std::vector<double> turns{0.0, -0.4, 0.4};
 };
+
+/// A store's free motion planned before it is carried out (releaseAlong): the path to a release
+/// configuration and its cost (joint-space length).
+struct StoreMotion {
+  std::vector<Eigen::VectorXd> path;
+  double cost = 0.0;
+};
+
+/// The object poses a store tries: what `agent` holds in `context`, upright on `surface_z`, at
+/// the first options.slots free slots of `slots`, each turned by options.turns; empty when the
+/// hand is empty or no slot is free. An in-the-loop simulation plans to these (releasePoses).
+std::vector<Eigen::Isometry3d> storePoses(const PlanningContext& context, const std::string& agent,
+                                          const std::vector<Eigen::Vector2d>& slots,
+                                          double surface_z, const StoreOptions& options);
 
 /// Places what `agent` holds, upright on `surface_z`, at the first options.slots free slots of
 /// `slots` (placeAt). NotHolding when the hand is empty; NoPlacePose when no slot is free.

@@ -29,12 +29,16 @@ namespace tamp::domains::clutter {
 /// (GeometricClutterWorld::offerPicks); the motion is planned, and counted, once. A push plans to
 /// the hover configurations of the pushes the world would try, and the world executes those
 /// plans the same way, cheapest first (GeometricClutterWorld::offerPushes). The solved attempts
-/// are the candidate motions (0: no motion). Only the transition's
-/// first grasp or push is simulated; a place or hand-over is planned when executed, but when it
-/// is the transition's first motion its start is checked: held or not, an arm touching a movable
-/// object cannot start one (placeCanStart), and that is a query without motion like any other
-/// (after ClutterKnowledgeBase::kNoMotionTries of them in one configuration the knowledge base
-/// believes the arm cannot move the object from there, and both loops stop asking).
+/// are the candidate motions (0: no motion). A place in storage that is the transition's first
+/// motion (the object already held) plans to the release poses of the store the world would
+/// make (its first free storage slots, geometry::storePoses and releasePoses), and the world
+/// executes those plans the same way (GeometricClutterWorld::offerStores). Only the
+/// transition's first motion is simulated; later ones, and a hand-over, are planned when
+/// executed, but a hand-over's start is checked when it comes first: held or not, an arm
+/// touching a movable object cannot start one (placeCanStart). Each is a query without motion
+/// like any other when it finds none (after ClutterKnowledgeBase::kNoMotionTries of them in one
+/// configuration the knowledge base believes the arm cannot move the object from there, and
+/// both loops stop asking).
 ///
 /// The seeds of a query are a function of (run seed, primitive kind, object, arm, n-th query on
 /// them), not of how many queries the planner made before, so two planners that ask for the same
@@ -75,6 +79,7 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   void beginQuery(const Primitive& p);
   int planGrasp(const Primitive& p);
   int planPush(const Primitive& p);
+  int planStore(const Primitive& p);
   /// Whether the place (or the hand-over's place) p can start planning from the robot's state
   /// now: no contact with a movable object, which the place skill does not plan out of. When
   /// not, a query without motion (invalid_start) with nothing in the way to learn.

@@ -62,6 +62,7 @@
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/push_by_sweep.h"
 #include "tamp/geometry/skills/skill_result.h"
+#include "tamp/geometry/skills/store.h"
 
 namespace tamp::domains::clutter {
 
@@ -73,6 +74,7 @@ struct GeometricMotionFailures {
   std::size_t invalid_pre_grasp = 0;  ///< no valid configuration at the pre-grasp (hover) poses
   std::size_t no_path = 0;            ///< OMPL found no path within its time bound
   std::size_t push_rejected = 0;      ///< no push passed push_by_sweep.h's checks
+  std::size_t no_place_pose = 0;      ///< no free storage slot with a release pose to plan to
 };
 
 /// Motion-planning figures shared by the world (planning inside executions) and the motion
@@ -154,6 +156,16 @@ class GeometricClutterWorld final : public ClutterWorld {
     return offered_pushes_.pending(executions_);
   }
   const std::vector<geometry::PlannedPush>& executedPushes() const { return executed_pushes_; }
+  /// The same for the store of the object the right arm holds (its free motion to a release
+  /// pose of the first free storage slots): executed in this order while the configuration is
+  /// the one they were planned in (a place that slipped moved nothing).
+  void offerStores(const Primitive& p, std::vector<geometry::StoreMotion> stores);
+  std::vector<geometry::StoreMotion> offeredStores() const {
+    return offered_stores_.pending(executions_);
+  }
+  const std::vector<geometry::StoreMotion>& executedStores() const { return executed_stores_; }
+  /// What a store tries (geometry::storeInSlots), with the world's motion options.
+  geometry::StoreOptions storeOptions() const;
 
   /// Objects the simulator reports fallen (off every fixed body and not held).
   std::vector<std::string> fallen() const;
@@ -190,8 +202,9 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// `spot_clearance`: between the spot and the other objects (PlaceOptions).
   bool place(const std::string& agent, const geometry::Region& region, bool fail,
              double spot_clearance = geometry::PlaceOptions{}.spot_clearance);
-  /// The store skill by the right arm into the storage area's next free slots, then retreat.
-  bool store(bool fail);
+  /// The store of `p` by the right arm into the storage area's first free slots (an offered plan,
+  /// else the store skill), then retreat.
+  bool store(const Primitive& p, bool fail);
   bool handOver(const Primitive& p, bool fail);
   /// The hand-over through the spot on the table (header).
   bool handOverViaSpot(const Primitive& p);
@@ -230,6 +243,8 @@ class GeometricClutterWorld final : public ClutterWorld {
   geometry::OfferedMotions<OfferKey, geometry::PickMotion> offered_picks_;
   std::vector<geometry::PickMotion> executed_picks_;
   geometry::OfferedMotions<OfferKey, geometry::PlannedPush> offered_pushes_;
+  geometry::OfferedMotions<ObjectId, geometry::StoreMotion> offered_stores_;
+  std::vector<geometry::StoreMotion> executed_stores_;
   std::vector<geometry::PlannedPush> executed_pushes_;
   std::vector<std::string> misplaced_;
   std::size_t executions_ = 0;
