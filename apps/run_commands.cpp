@@ -32,6 +32,7 @@
 #include "tamp/domains/clutter/clutter_trace.h"
 #include "tamp/domains/clutter/geometric_clutter_instance.h"
 #include "tamp/domains/hanoi/hanoi_runs.h"
+#include "tamp/domains/hanoi/hanoi_scene.h"
 #include "tamp/domains/hanoi/hanoi_trace.h"
 #include "tamp/domains/run_trace_recorder.h"
 #include "tamp/geometry/geometry_error.h"
@@ -69,6 +70,10 @@ int validateHanoi(const RunOptions& o) {
     printError("tamp: --disks " + std::to_string(o.objects) + ": hanoi takes 1 to " +
                std::to_string(domains::hanoi::kMaxDisks) + " disks (the scene is derived for " +
                std::to_string(domains::hanoi::kMaxDisks) + ")");
+    return kExitUsage;
+  }
+  if (!o.scene.empty() && !hanoi::HanoiScene::named(o.scene)) {
+    printError("tamp: --scene " + o.scene + ": hanoi's scenes are standard, tight and blocking");
     return kExitUsage;
   }
   if (!o.policy.empty() && !hanoi::parseMovePolicy(o.policy)) {
@@ -115,8 +120,10 @@ int validate(const RunOptions& o) {
     printError("tamp: --graph: only --domain kitchen --planner idan reads a graph spec file");
     return kExitUsage;
   }
-  if (!o.scene.empty() && o.domain != "clutter") {
-    printError("tamp: --scene: only --domain clutter takes a scene file (docs/geometric_world.md)");
+  if (!o.scene.empty() && o.domain != "clutter" && o.domain != "hanoi") {
+    printError(
+        "tamp: --scene: only --domain clutter takes a scene file (docs/geometric_world.md)"
+        " and --domain hanoi a scene name (docs/hanoi.md)");
     return kExitUsage;
   }
   if (o.domain == "hanoi") return validateHanoi(o);
@@ -154,7 +161,7 @@ int validate(const RunOptions& o) {
 // The scene file's problem (--scene), read before the run starts so that a bad file is one
 // error line; null without a scene file.
 std::shared_ptr<const clutter::GeometricClutterScene> sceneOf(const RunOptions& o) {
-  if (o.scene.empty()) return nullptr;
+  if (o.scene.empty() || o.domain != "clutter") return nullptr;
   return std::make_shared<const clutter::GeometricClutterScene>(
       clutter::loadGeometricClutterScene(o.scene, o.seed));
 }
@@ -192,6 +199,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
     config.seed = o.seed;
     config.world = o.world;
     config.failures = o.failures;
+    if (!o.scene.empty()) config.scene = o.scene;
     if (!o.policy.empty()) config.policy = *hanoi::parseMovePolicy(o.policy);
     if (!o.network_reset.empty())
       idan::parseNetworkReset(o.network_reset.c_str(), config.network_reset);

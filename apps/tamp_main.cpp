@@ -253,7 +253,8 @@ int main(int argc, char** argv) {
       cmd->add_option("--scene", o.scene,
                       "Geometric clutter: a hand-built scene file (JSON: robot, table, objects, "
                       "target, storage and hand-over regions; domains/clutter/scenes/) instead of "
-                      "the seeded generator; --objects is then the file's");
+                      "the seeded generator; --objects is then the file's. Hanoi: a scene name "
+                      "(standard, tight, blocking; docs/hanoi.md)");
     }
     cmd->add_option("--graph", o.graph,
                     single ? "Kitchen TMP-IDAN: the AND/OR graph spec file to run "

@@ -62,6 +62,7 @@ add_library(tamp_domains
   hanoi/src/hanoi_state.cpp
   hanoi/src/hanoi_scene.cpp
   hanoi/src/hanoi_geometry.cpp
+  hanoi/src/hanoi_grasps.cpp
   hanoi/src/geometric_hanoi_world.cpp
   hanoi/src/geometric_hanoi_motion_planner.cpp
   hanoi/src/hanoi_move_policy.cpp

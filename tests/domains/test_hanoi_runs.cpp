@@ -3,12 +3,16 @@
 // guarantee.
 #include <gtest/gtest.h>
 
+#include <deque>
+#include <map>
+#include <optional>
 #include <string>
 
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
 #include "tamp/domains/hanoi/hanoi_problem_writer.h"
 #include "tamp/domains/hanoi/hanoi_runs.h"
+#include "tamp/domains/hanoi/symbolic_hanoi_world.h"
 #include "tamp/domains/pddl_writers/problem_writer.h"
 
 namespace tamp::domains::hanoi {
@@ -77,25 +81,69 @@ TEST(HanoiIdan, EveryPolicyReachesTheGoalWithLegalMovesOnly) {
 }
 
 TEST(HanoiIdan, PoliciesWithBlockingStayLegal) {
-  // The tight scene: stacks on rods 1 and 3 block approaches to rod 2.
+  // The blocking scene: stacks on rods 1 and 3 block approaches to rod 2. Both arms reach every
+  // rod, so a move whose approach one arm finds blocked is made by the other.
   for (MovePolicy policy : {MovePolicy::kOracle, MovePolicy::kUniform, MovePolicy::kLookahead})
-    for (int n = 3; n <= 6; ++n) {
+    for (int n = 3; n <= 5; ++n) {
+      SCOPED_TRACE(std::string(toString(policy)) + " n " + std::to_string(n));
       LegalityCheck check;
-      HanoiRunConfig c = config(n, policy, "tight");
+      HanoiRunConfig c = config(n, policy, "blocking");
       c.after_execution = check.observer();
       c.depth_limit = 20'000;
       HanoiState final_state(0, 0);
       const RunRecord r = runHanoiIdan(c, &final_state);
-      EXPECT_TRUE(final_state.consistent());
-      EXPECT_EQ(check.seen, r.executions);
-      if (r.status == RunStatus::kSolved) {
-        EXPECT_TRUE(final_state.allOn(2));
-      }
-      // lookahead and uniform find their way around blocked approaches.
-      if (policy != MovePolicy::kOracle) {
-        EXPECT_EQ(r.status, RunStatus::kSolved) << toString(policy) << " n " << n;
+      expectSolved(r, final_state, check, n);
+      if (policy != MovePolicy::kUniform) {
+        EXPECT_EQ(r.objects_rearranged, optimum(n));
+        EXPECT_EQ(r.executions, 2 * optimum(n));  // no hand-over: both arms reach every rod
       }
     }
+}
+
+// The fewest moves from every disk on rod 1 to every disk on rod 3 when a move is made only with
+// an arm plan the derived facts give a motion (a pick and a place by one arm, or a hand-over
+// between them); nothing when the goal cannot be reached. Breadth-first over configurations.
+std::optional<int> fewestFeasibleMoves(const HanoiGeometry& g, int n) {
+  auto movable = [&](const HanoiState& s, int from, int to) {
+    if (!s.legal({from, to})) return false;
+    for (const Arm a : {Arm::kLeft, Arm::kRight}) {
+      const Primitive pick{PrimitiveKind::kPick, a, from};
+      if (!geometricallyFeasible(g, s, pick)) continue;
+      HanoiState held = s;
+      held.apply(pick);
+      if (geometricallyFeasible(g, held, {PrimitiveKind::kPlace, a, to})) return true;
+      held.apply({PrimitiveKind::kHandOver, a, 0});
+      if (geometricallyFeasible(g, held, {PrimitiveKind::kPlace, otherArm(a), to})) return true;
+    }
+    return false;
+  };
+  std::map<std::string, int> moves{{HanoiState(n, 0).key(), 0}};
+  std::deque<HanoiState> open{HanoiState(n, 0)};
+  for (; !open.empty(); open.pop_front()) {
+    const HanoiState& s = open.front();
+    if (s.allOn(2)) return moves.at(s.key());
+    for (int from = 0; from < kRods; ++from)
+      for (int to = 0; to < kRods; ++to) {
+        if (from == to || !movable(s, from, to)) continue;
+        HanoiState next = s;
+        next.apply({PrimitiveKind::kPick, Arm::kLeft, from});  // the puzzle alone: any arm
+        next.apply({PrimitiveKind::kPlace, Arm::kLeft, to});
+        if (moves.emplace(next.key(), moves.at(s.key()) + 1).second) open.push_back(next);
+      }
+  }
+  return std::nullopt;
+}
+
+TEST(HanoiGeometry, TheBlockingScenesPuzzleIsSolvableUpToFiveDisks) {
+  // Up to 5 disks the blocking leaves the classic solution open (another arm each time); at 6 a
+  // stack on rod 1 or 3 blocks every way of building the five on rod 2 (docs/hanoi.md).
+  for (int n = 3; n <= 5; ++n)
+    EXPECT_EQ(fewestFeasibleMoves(derivedHanoiGeometry("blocking", n), n),
+              static_cast<int>(optimum(n)))
+        << n;
+  EXPECT_EQ(fewestFeasibleMoves(derivedHanoiGeometry("blocking", 6), 6), std::nullopt);
+  EXPECT_EQ(fewestFeasibleMoves(derivedHanoiGeometry("standard", 6), 6),
+            static_cast<int>(optimum(6)));
 }
 
 TEST(HanoiPolicies, RecursiveAndIterativeRulesAgreeOnThePuzzle) {
@@ -156,8 +204,8 @@ TEST(HanoiPddl, AStarMakesTheOptimalTwoArmPlan) {
 }
 
 TEST(HanoiPddl, GreedyPlansStayLegalAndReplanWhereStacksBlock) {
-  std::size_t tight_replans = 0;
-  for (const std::string scene : {"standard", "tight"})
+  std::size_t blocked_replans = 0;
+  for (const std::string scene : {"standard", "blocking"})
     for (int n = 3; n <= 5; ++n) {
       SCOPED_TRACE(scene + " n " + std::to_string(n));
       LegalityCheck check;
@@ -179,7 +227,7 @@ TEST(HanoiPddl, GreedyPlansStayLegalAndReplanWhereStacksBlock) {
         // Plans assume nothing blocked after their first move: the blocked approaches they meet
         // are confirmed by the knowledge base and replanned. That can cycle (docs/hanoi.md), so
         // the run may end at its time limit instead of the goal.
-        tight_replans += r.replans;
+        blocked_replans += r.replans;
         EXPECT_EQ(r.learned_blockers, r.replans);
         EXPECT_TRUE(r.status == RunStatus::kSolved || r.status == RunStatus::kTimeLimit);
         if (r.status == RunStatus::kSolved) {
@@ -187,7 +235,7 @@ TEST(HanoiPddl, GreedyPlansStayLegalAndReplanWhereStacksBlock) {
         }
       }
     }
-  EXPECT_GT(tight_replans, 0u);
+  EXPECT_GT(blocked_replans, 0u);
 }
 
 TEST(HanoiProblemWriter, TheStandardSceneGivesTheEncodingsStartProblem) {

@@ -6,6 +6,7 @@
 
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/execution_failures.h"
+#include "tamp/domains/hanoi/hanoi_grasps.h"
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"

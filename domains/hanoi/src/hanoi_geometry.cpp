@@ -1,5 +1,6 @@
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <map>
@@ -12,6 +13,7 @@
 #include <utility>
 
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/hanoi/hanoi_grasps.h"
 #include "tamp/geometry/collision/collision_backend.h"
 #include "tamp/geometry/planning/planning_context.h"
 
@@ -110,13 +112,9 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
     const geometry::Agent& agent = robot->agent(armAgent(arm));
     const Eigen::Vector3d shoulder =
         robot->linkPose(state, *robot->linkIndex(shoulderLink(arm))).translation();
-    const Eigen::VectorXd home = Eigen::VectorXd::Zero(agent.chain->dof())
-                                     .cwiseMax(agent.chain->lower())
-                                     .cwiseMin(agent.chain->upper());
-    for (int rod = 0; rod < kRods; ++rod) {
-      // Each grasp's IK starts from the last solution found on this rod (neighbouring grasps
-      // differ by a disk's thickness or a radius step), then restarts at random.
-      Eigen::VectorXd seed = home;
+    // As rimGrasps checks its solutions: the gripper open around the disk.
+    Eigen::VectorXd open = state;
+    for (int rod = 0; rod < kRods; ++rod)
       for (int level = 0; level < max_disks; ++level)
         for (int size = 0; level + size < max_disks; ++size) {
           const Eigen::Vector3d centre = scene.diskCentre(rod, level);
@@ -125,43 +123,40 @@ HanoiGeometry deriveHanoiGeometry(const HanoiScene& scene, int max_disks) {
           std::mt19937_64 rng(static_cast<std::uint64_t>(
               (((static_cast<int>(arm) * kRods + rod) * max_disks + level) * max_disks + size) +
               1));
-          // A solution at any of the approach pitches, the first that has one.
-          auto solve = [&](geometry::CollisionChecker& checker,
-                           int attempts) -> std::optional<Eigen::VectorXd> {
-            for (const double pitch : scene.approach_pitches) {
-              ++ik_solves;
-              geometry::IkOptions options;
-              options.max_attempts = attempts;
-              options.max_iterations = 100;  // LMA converges in tens where a solution exists
-              options.filter = geometry::validIn(agent, state, checker);
-              const Eigen::Isometry3d grasp = scene.graspPose(centre, from, size, pitch);
-              if (auto q = geometry::solveIkAt(context, agent, grasp, seed, rng, options)) return q;
-            }
-            return std::nullopt;
+          // The geometric world's grasps of the disk there (every pitch, both flips, two IK
+          // branches each), those with a solution valid in `checker`.
+          auto grasps = [&](geometry::CollisionChecker& checker) {
+            ik_solves += 2 * 2 * scene.approach_pitches.size();
+            return rimGrasps(scene, context, agent, centre, from, size, checker, rng);
           };
-          auto q = solve(*base_checker, 8);
-          if (!q) continue;
-          seed = *q;
+          std::vector<geometry::Grasp> valid = grasps(*base_checker);
+          if (valid.empty()) continue;
           facts.setGraspable(arm, rod, level, size, true);
+          if (agent.spec.gripper)
+            robot->setGripperOpening(agent, scene.graspChord(size) + 0.015, open);
           for (int other = 0; other < kRods; ++other) {
             if (other == rod) continue;
-            Eigen::VectorXd solution = *q;
+            std::vector<geometry::Grasp> around = valid;
             int blocking = HanoiGeometry::kNever;
             for (int height = 1; height <= max_disks; ++height) {
               const auto checker = checkerWith(other, height);
-              ++checks;
-              if (checker->isValid(geometry::withJoints(agent, state, solution))) continue;
-              const auto around = solve(*checker, 4);
-              if (!around) {
+              // Still open while one of the solutions so far clears the stack; otherwise the
+              // grasps are solved again with the stack, and the height blocks when none has one.
+              const bool clear =
+                  std::any_of(around.begin(), around.end(), [&](const geometry::Grasp& g) {
+                    ++checks;
+                    return checker->isValid(geometry::withJoints(agent, open, g.joints));
+                  });
+              if (clear) continue;
+              around = grasps(*checker);
+              if (around.empty()) {
                 blocking = height;
                 break;
               }
-              solution = *around;
             }
             facts.setBlockingHeight(arm, rod, level, size, other, blocking);
           }
         }
-    }
   }
   facts.setCounts(ik_solves, checks + base_checker->checkCount(), watch.seconds());
   return facts;
@@ -176,7 +171,7 @@ const HanoiGeometry& derivedHanoiGeometry(const std::string& scene, int disks) {
     const auto s = HanoiScene::named(scene);
     if (!s)
       throw std::invalid_argument("hanoi: unknown scene '" + scene +
-                                  "' (expected standard or tight)");
+                                  "' (expected standard, tight or blocking)");
     facts = std::make_unique<HanoiGeometry>(deriveHanoiGeometry(*s, disks));
   }
   return *facts;

@@ -115,9 +115,23 @@ HanoiScene HanoiScene::tight() {
   return scene;
 }
 
+HanoiScene HanoiScene::blocking() {
+  HanoiScene scene = standard();
+  scene.rods = {Eigen::Vector2d(0.70, 0.13), Eigen::Vector2d(0.90, 0.0),
+                Eigen::Vector2d(0.70, -0.13)};
+  // Wide disks from the smallest on (0.08 to 0.102 m at 12 disks, within the gripper's chord),
+  // so that a stack of a few disks already stands in the approach to the middle rod; thicker,
+  // so that it rises above the approach fast.
+  scene.smallest_radius = 0.08;
+  scene.radius_step = 0.002;
+  scene.disk_thickness = 0.035;
+  return scene;
+}
+
 std::optional<HanoiScene> HanoiScene::named(const std::string& name) {
   if (name == "standard") return standard();
   if (name == "tight") return tight();
+  if (name == "blocking") return blocking();
   return std::nullopt;
 }
 

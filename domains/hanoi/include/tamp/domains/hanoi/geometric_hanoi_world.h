@@ -177,14 +177,4 @@ class GeometricHanoiWorld final : public HanoiWorld {
   std::vector<std::vector<geometry::DescentGoal>> executed_places_;
 };
 
-/// Rim grasps of disk `size` centred at `centre` by `arm` approaching from `from`, one per approach
-/// pitch of the scene that has an IK solution valid in `checker` (from the context's state),
-/// with pre-grasps backed off along the approach: the grasps of the pick and of the hand-over's
-/// taker.
-std::vector<geometry::Grasp> rimGrasps(const HanoiScene& scene,
-                                       const geometry::PlanningContext& ctx,
-                                       const geometry::Agent& agent, const Eigen::Vector3d& centre,
-                                       const Eigen::Vector3d& from, int size,
-                                       geometry::CollisionChecker& checker, std::mt19937_64& rng);
-
 }  // namespace tamp::domains::hanoi

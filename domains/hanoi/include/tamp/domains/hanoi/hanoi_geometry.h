@@ -3,18 +3,17 @@
 // set-up with the project's kinematics and collision checking (KDL IK, FCL), so the symbolic world
 // runs any number of moves in microseconds with the geometric scene's semantics:
 //
-// - grasp (reach): for arm a, rod r, level l and disk size k, whether a collision-free IK
-//   solution (table and rods as obstacles) puts a's tool frame at the side grasp of disk k at
-//   level l of rod r: horizontal approach from a's shoulder towards the rod axis, the tool frame
-//   grasp_depth inside the rim, fingers closing horizontally. A place of disk k at level l is the
-//   same pose.
+// - grasp (reach): for arm a, rod r, level l and disk size k, whether one of the geometric
+//   world's rim grasps of disk k at level l of rod r (hanoi_grasps.h: every approach pitch, both
+//   flips, two IK branches, the gripper open) has a collision-free IK solution (table and rods
+//   as obstacles). A place of disk k at level l is the same pose.
 // - blocking: for that grasp and each other rod o, the least height h of a stack on o at which no
 //   collision-free IK solution exists any more (the arm or gripper would pass through the stack).
 //   A stack of height h is modelled as a cylinder of the largest disk's radius (conservative: the
-//   disks on o may be smaller), h * thickness tall. Search: the grasp's first solution is checked
-//   against growing stacks; at the first height it hits, IK is solved again with that stack as an
-//   obstacle, and the scan goes on with the new solution, so a height counts as blocking only when
-//   IK found no way around it.
+//   disks on o may be smaller), h * thickness tall. Search: the grasps' solutions are checked
+//   against growing stacks; at the first height none clears, the grasps are solved again with that
+//   stack as an obstacle, and the scan goes on with the new solutions, so a height counts as
+//   blocking only when no grasp found a way around it.
 // Left to the geometric world: the grasp's own rod below the disk (the fingers pinch the disk's
 // mid-plane; the larger disks below are not checked), the lift over the rod top, the transit
 // motions, and the two other stacks together (each is tested alone).

@@ -125,7 +125,13 @@ struct HanoiScene {
   /// tool frame on the rim (grasp_depth 0): the symbolic world only (its fingers would reach
   /// into the disks in the geometric one).
   static HanoiScene tight();
-  /// A scene by name: "standard" or "tight"; nothing otherwise.
+  /// The standard robot, torso and grasp (so the geometric world runs it) with the rods in a
+  /// tight triangle ((0.70, +-0.13), (0.90, 0)) and wide, thick disks (radius 0.08 + 0.002 k,
+  /// 0.035 m thick): both arms reach every rod, and a stack on rod 1 (3) a level or two taller
+  /// than a grasp's level on rod 2 is in the left (right) arm's way to it, in the geometric world
+  /// as in the derived facts (docs/hanoi.md).
+  static HanoiScene blocking();
+  /// A scene by name: "standard", "tight" or "blocking"; nothing otherwise.
   static std::optional<HanoiScene> named(const std::string& name);
 };
 
