@@ -198,6 +198,9 @@ def group_key(rec):
 # planner_options that make a different TMP-IDAN out of the same planner name: each value gets
 # its own series (hanoi's move policies; the earlier software's reset), the default none.
 SERIES_OPTIONS = (("policy", None), ("network_reset", "in-place"))
+# A hanoi scene other than the standard one is another problem: a series of its own. (A clutter
+# scene file is laid out by the paper layouts' real-scenario table instead.)
+HANOI_DEFAULT_SCENE = "standard"
 
 
 def series_label(rec, mixed_failures):
@@ -208,6 +211,8 @@ def series_label(rec, mixed_failures):
     options = rec.get("planner_options") or {}
     variant = [str(options[k]) for k, default in SERIES_OPTIONS
                if k in options and options[k] != default]
+    if rec["domain"] == "hanoi" and options.get("scene", HANOI_DEFAULT_SCENE) != HANOI_DEFAULT_SCENE:
+        variant.append(str(options["scene"]))
     if variant:
         label += f" ({', '.join(variant)})"
     if mixed_failures:

@@ -229,13 +229,17 @@ class ReportTest(RecordsFolderTest):
         self.assertEqual(paper["d"]["n_points"], 8)
         self.assertAlmostEqual(paper["d"]["slope"], 0.88, delta=0.01)  # the paper's 8 means
 
-    def test_hanoi_policies_and_resets_are_series_of_their_own(self):
+    def test_hanoi_policies_resets_and_scenes_are_series_of_their_own(self):
         recs = [synthetic_record(domain="hanoi", objects=n, seed=1, depth=2 ** n - 1,
                                  tp_time_s=1e-5 * (2 ** n - 1) ** k,
                                  planner_options={"policy": policy, "network_reset": reset})
                 for n in (3, 4, 5, 6)
                 for policy, reset, k in (("schedule", "in-place", 1), ("uniform", "in-place", 2),
                                          ("schedule", "replay-all", 1.5))]
+        recs += [synthetic_record(domain="hanoi", objects=n, seed=1, depth=2 ** n - 1,
+                                  tp_time_s=1e-5 * (2 ** n - 1) ** 0.5,
+                                  planner_options={"policy": "schedule", "scene": "blocking"})
+                 for n in (3, 4, 5)]
         path = write_jsonl(os.path.join(self.dir, "synthetic_hanoi.jsonl"), recs)
         res = run_script(path, "--out", self.out, "--no-plots")
         self.assertEqual(res.returncode, 0, res.stderr)
@@ -243,7 +247,8 @@ class ReportTest(RecordsFolderTest):
         fits = json.loads(read_text(os.path.join(self.out, "fits.json")))["fits"]
         slopes = {f["planner"]: f["slope"] for f in fits if f["x"] == "d"}
         self.assertEqual(set(slopes), {"idan (schedule)", "idan (uniform)",
-                                       "idan (schedule, replay-all)"})
+                                       "idan (schedule, replay-all)", "idan (schedule, blocking)"})
+        self.assertAlmostEqual(slopes["idan (schedule, blocking)"], 0.5, places=9)
         self.assertAlmostEqual(slopes["idan (schedule)"], 1.0, places=9)
         self.assertAlmostEqual(slopes["idan (uniform)"], 2.0, places=9)
         self.assertAlmostEqual(slopes["idan (schedule, replay-all)"], 1.5, places=9)
