@@ -119,7 +119,7 @@ Agreement compareAlongTheClassicSolution(int n) {
 // Measured (docs/hanoi.md, "Derived facts"): the derived facts never miss a motion the
 // geometric query finds; where they disagree, the derived grasp exists but no IK branch of it
 // rises (or lifts) straight over the rod's top, which the derivation does not check: one place
-// at 3 disks, two at 4.
+// at 3 disks, one at 4.
 TEST(HanoiPrediction, TheDerivedFactsPredictTheGeometricQueriesAtThreeDisks) {
   const Agreement a = compareAlongTheClassicSolution(3);
   EXPECT_GT(a.both_feasible, 0u);
@@ -133,8 +133,8 @@ TEST(HanoiPrediction, TheDerivedFactsPredictTheGeometricQueriesAtFourDisks) {
   const Agreement a = compareAlongTheClassicSolution(4);
   EXPECT_GT(a.both_infeasible, 0u);
   EXPECT_EQ(a.geometric_only, 0u);
-  EXPECT_LE(a.symbolic_only, 2u);
-  EXPECT_GE(a.both_feasible + a.both_infeasible, 158u);
+  EXPECT_LE(a.symbolic_only, 1u);
+  EXPECT_GE(a.both_feasible + a.both_infeasible, 159u);
 }
 
 // The blocking scene: in every configuration of 3 disks, a stack on rod 1 (3) a level or two

@@ -10,6 +10,7 @@
 
 #include "tamp/domains/hanoi/hanoi_geometry.h"
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
+#include "tamp/domains/hanoi/hanoi_move_policy.h"
 #include "tamp/domains/hanoi/hanoi_problem_writer.h"
 #include "tamp/domains/hanoi/hanoi_runs.h"
 #include "tamp/domains/hanoi/symbolic_hanoi_world.h"
@@ -100,21 +101,25 @@ TEST(HanoiIdan, PoliciesWithBlockingStayLegal) {
     }
 }
 
+// Whether the derived facts give `arm` a motion for the move from -> to in `s`: its pick, then
+// its place, or a hand-over and the other arm's place.
+bool armMoves(const HanoiGeometry& g, const HanoiState& s, Arm arm, Move m, bool hand_over) {
+  const Primitive pick{PrimitiveKind::kPick, arm, m.from};
+  if (!s.legal(m) || !geometricallyFeasible(g, s, pick)) return false;
+  HanoiState held = s;
+  held.apply(pick);
+  if (!hand_over) return geometricallyFeasible(g, held, {PrimitiveKind::kPlace, arm, m.to});
+  held.apply({PrimitiveKind::kHandOver, arm, 0});
+  return geometricallyFeasible(g, held, {PrimitiveKind::kPlace, otherArm(arm), m.to});
+}
+
 // The fewest moves from every disk on rod 1 to every disk on rod 3 when a move is made only with
 // an arm plan the derived facts give a motion (a pick and a place by one arm, or a hand-over
 // between them); nothing when the goal cannot be reached. Breadth-first over configurations.
 std::optional<int> fewestFeasibleMoves(const HanoiGeometry& g, int n) {
-  auto movable = [&](const HanoiState& s, int from, int to) {
-    if (!s.legal({from, to})) return false;
-    for (const Arm a : {Arm::kLeft, Arm::kRight}) {
-      const Primitive pick{PrimitiveKind::kPick, a, from};
-      if (!geometricallyFeasible(g, s, pick)) continue;
-      HanoiState held = s;
-      held.apply(pick);
-      if (geometricallyFeasible(g, held, {PrimitiveKind::kPlace, a, to})) return true;
-      held.apply({PrimitiveKind::kHandOver, a, 0});
-      if (geometricallyFeasible(g, held, {PrimitiveKind::kPlace, otherArm(a), to})) return true;
-    }
+  auto movable = [&](const HanoiState& s, Move m) {
+    for (const Arm a : {Arm::kLeft, Arm::kRight})
+      if (armMoves(g, s, a, m, false) || armMoves(g, s, a, m, true)) return true;
     return false;
   };
   std::map<std::string, int> moves{{HanoiState(n, 0).key(), 0}};
@@ -124,7 +129,7 @@ std::optional<int> fewestFeasibleMoves(const HanoiGeometry& g, int n) {
     if (s.allOn(2)) return moves.at(s.key());
     for (int from = 0; from < kRods; ++from)
       for (int to = 0; to < kRods; ++to) {
-        if (from == to || !movable(s, from, to)) continue;
+        if (from == to || !movable(s, {from, to})) continue;
         HanoiState next = s;
         next.apply({PrimitiveKind::kPick, Arm::kLeft, from});  // the puzzle alone: any arm
         next.apply({PrimitiveKind::kPlace, Arm::kLeft, to});
@@ -132,6 +137,24 @@ std::optional<int> fewestFeasibleMoves(const HanoiGeometry& g, int n) {
       }
   }
   return std::nullopt;
+}
+
+// Moves of the classic solution of `n` disks that one arm can make directly and the other not.
+int movesForOneArmOnly(const HanoiGeometry& g, int n) {
+  int count = 0;
+  for (HanoiState s(n, 0); const auto m = oracleMove(s, 2);) {
+    if (armMoves(g, s, Arm::kLeft, *m, false) != armMoves(g, s, Arm::kRight, *m, false)) ++count;
+    s.apply({PrimitiveKind::kPick, Arm::kLeft, m->from});
+    s.apply({PrimitiveKind::kPlace, Arm::kLeft, m->to});
+  }
+  return count;
+}
+
+TEST(HanoiGeometry, TheBlockingSceneLeavesSomeClassicMovesToOneArm) {
+  // Both arms reach every rod; a stack beside rod 2 blocks one arm's way to it (docs/hanoi.md).
+  EXPECT_EQ(movesForOneArmOnly(derivedHanoiGeometry("blocking", 3), 3), 0);
+  EXPECT_EQ(movesForOneArmOnly(derivedHanoiGeometry("blocking", 4), 4), 6);
+  EXPECT_EQ(movesForOneArmOnly(derivedHanoiGeometry("blocking", 5), 5), 10);
 }
 
 TEST(HanoiGeometry, TheBlockingScenesPuzzleIsSolvableUpToFiveDisks) {
