@@ -42,6 +42,18 @@ TEST(CliHanoi, BothPlannersSolveTheSymbolicWorld) {
   EXPECT_EQ(p["executions"], 17);  // 7 picks, 7 places, 3 hand-overs: the optimum
 }
 
+// --scene names the scene; the record says which. In the blocking scene both arms reach every
+// rod: no hand-over (7 picks, 7 places).
+TEST(CliHanoi, TheSceneIsChosenByName) {
+  const auto r = runTamp("run --domain hanoi --planner idan --disks 3 --scene blocking");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "solved");
+  EXPECT_EQ(j["planner_options"]["scene"], "blocking");
+  EXPECT_EQ(j["objects_rearranged"], 7);
+  EXPECT_EQ(j["executions"], 14);
+}
+
 // With the failure model both planners meet failed executions and still reach the goal.
 TEST(CliHanoi, BothPlannersSolveTheSymbolicWorldWithFailures) {
   for (const char* planner : {"idan", "gbfs-ff"}) {
@@ -103,6 +115,10 @@ TEST(CliHanoi, WhatIsNotBuiltIsAUsageError) {
                    "hanoi has one PDDL encoding");
   expectUsageError("run --domain clutter --world symbolic --policy oracle",
                    "only --domain hanoi has move policies");
+  expectUsageError("run --domain hanoi --world symbolic --scene nosuch",
+                   "hanoi's scenes are standard, tight and blocking");
+  expectUsageError("run --domain kitchen --world symbolic --scene blocking",
+                   "only --domain clutter takes a scene file");
   expectUsageError("run --domain pick_place --world symbolic",
                    "expected clutter, hanoi, kitchen or multi_clutter");
 }
