@@ -118,6 +118,25 @@ TEST(HanoiGeometry, TightSceneStacksBlockTheApproachToTheMiddleRod) {
   }
 }
 
+TEST(HanoiGeometry, BlockingSceneStacksTwoLevelsTallerBlockTheMiddleRod) {
+  constexpr int disks = 4;
+  const HanoiGeometry& g = derivedHanoiGeometry("blocking", disks);
+  for (Arm arm : {Arm::kLeft, Arm::kRight}) {
+    const int near = arm == Arm::kLeft ? 0 : 2, far = 2 - near;
+    for (int rod = 0; rod < kRods; ++rod) EXPECT_TRUE(g.reaches(arm, rod)) << rod;
+    // Rod 2's grasp at level l is blocked by the near stack once it is l + 2 disks tall (it
+    // stands across the approach), never by the far one; no other rod's grasp is ever blocked.
+    for (int level = 0; level < disks; ++level)
+      for (int size = 0; level + size < disks; ++size) {
+        const int expected = level + 2 <= disks ? level + 2 : HanoiGeometry::kNever;
+        EXPECT_EQ(g.blockingHeight(arm, 1, level, size, near), expected) << level << size;
+        EXPECT_EQ(g.blockingHeight(arm, 1, level, size, far), HanoiGeometry::kNever);
+      }
+    EXPECT_FALSE(g.everBlocked(arm, 0));
+    EXPECT_FALSE(g.everBlocked(arm, 2));
+  }
+}
+
 TEST(HanoiGeometry, DerivationIsDeterministic) {
   const HanoiScene s = HanoiScene::tight();
   const HanoiGeometry a = deriveHanoiGeometry(s, 3), b = deriveHanoiGeometry(s, 3);
