@@ -148,6 +148,28 @@ TEST(GeometricKitchenWorld, ARadishPutBackLeavesTheStagedCabbageWhereItStands) {
   }
 }
 
+// The right hand's tool pose at home at `area`'s base pose.
+Eigen::Isometry3d rightToolAtHome(const GeometricKitchenScene& g, Area area) {
+  Eigen::VectorXd state = g.robot_state;
+  tg::setJoints(g.robot->agent("base"), g.base_poses[static_cast<std::size_t>(area)], state);
+  const tg::PlanningContext ctx =
+      tg::PlanningContext::of(g.robot, Eigen::Isometry3d::Identity(), g.scene, state);
+  return ctx.toolPose(ctx.agent("right_arm"), state);
+}
+
+// A fixed box of the given sides centred at `centre`.
+tg::Body fixedBox(const std::string& name, const Eigen::Vector3d& sides,
+                  const Eigen::Vector3d& centre) {
+  tg::Body box;
+  box.name = name;
+  box.kind = "table";
+  box.colour = "brown";
+  box.shape = tg::Shape::box(sides.x(), sides.y(), sides.z());
+  box.pose = Eigen::Isometry3d::Identity();
+  box.pose.translation() = centre;
+  return box;
+}
+
 // A pick whose arm cannot carry the item home fails (the arm would stay out over the table), and
 // the item goes back down where it was picked: the state still says where it is.
 TEST(GeometricKitchenWorld, APickThatCannotCarryTheItemHomeFailsAndPutsItBack) {
@@ -156,21 +178,10 @@ TEST(GeometricKitchenWorld, APickThatCannotCarryTheItemHomeFailsAndPutsItBack) {
   // A block on a post 4 cm under the right hand at home at the working table: the empty hand
   // clears it, a 12 cm block held 1.5 cm above its middle does not. (A movable one: the way home
   // may graze fixed bodies with what the hand holds, never a movable one.)
-  Eigen::VectorXd at_table = g.robot_state;
-  tg::setJoints(g.robot->agent("base"), g.base_poses[static_cast<std::size_t>(Area::kWorkingTable)],
-                at_table);
-  const tg::PlanningContext ctx =
-      tg::PlanningContext::of(g.robot, Eigen::Isometry3d::Identity(), g.scene, at_table);
-  const Eigen::Vector3d hand = ctx.toolPose(ctx.agent("right_arm"), at_table).translation();
-  tg::Body post;
-  post.name = "post";
-  post.kind = "table";
-  post.colour = "brown";
+  const Eigen::Vector3d hand = rightToolAtHome(g, Area::kWorkingTable).translation();
   const double post_height = hand.z() - 0.08;
-  post.shape = tg::Shape::box(0.04, 0.04, post_height);
-  post.pose = Eigen::Isometry3d::Identity();
-  post.pose.translation() = Eigen::Vector3d(hand.x(), hand.y(), post_height / 2);
-  g.scene.fixed.push_back(post);
+  g.scene.fixed.push_back(
+      fixedBox("post", {0.04, 0.04, post_height}, {hand.x(), hand.y(), post_height / 2}));
   tg::Body block = g.scene.movable.front();
   block.name = "in_the_way";
   block.shape = tg::Shape::box(0.05, 0.05, 0.04);
@@ -190,6 +201,63 @@ TEST(GeometricKitchenWorld, APickThatCannotCarryTheItemHomeFailsAndPutsItBack) {
   EXPECT_TRUE(world.misplaced().empty()) << world.misplaced().front();
   EXPECT_LE(world.distanceFrom(radish1, home1), kRadishTolerance);
   EXPECT_FALSE(world.simulator().held("right_arm").has_value());
+}
+
+// A place whose arm cannot get back home has let go of the item on its spot: the place fails
+// (the arm stays out over the furniture), the state has the item where it stands, and no
+// primitive starts while an arm is out (the drive is planned on the floor plan alone): the next
+// one brings the arm home first and fails, nothing moved, when it cannot.
+TEST(GeometricKitchenWorld, APlaceWhoseArmCannotGetHomeFailsWithTheItemOnItsSpot) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
+  // A 4 mm cube beside the right hand's fingertips at home at the dishwasher, inside a finger of
+  // the fully opened hand (9 cm; the retreat opens it) and 2 mm clear of the fingers as they
+  // hold a glass (7.5 cm): the arm carries the glass there, and cannot go back home empty.
+  const tg::Agent& right = g.robot->agent("right_arm");
+  const Eigen::Isometry3d tool = rightToolAtHome(g, Area::kDishwasher);
+  g.scene.fixed.push_back(
+      fixedBox("beside_the_fingers", {0.004, 0.004, 0.004},
+               tool.translation() + 0.0565 * (tool.linear() * right.spec.gripper->closing_axis)));
+  int glass = 0;
+  while (!layout.reaches(Arm::kRight, {PlaceKind::kGlassHome, glass})) ++glass;
+  const Item item{ItemKind::kGlass, glass};
+  const Place top{PlaceKind::kDishwasher, 0};
+  KitchenMotionFigures figures{};
+  GeometricKitchenWorld world(g, layout.initialState(), 1, figures);
+  const auto drive = [](Area area) {
+    return primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, area);
+  };
+  ASSERT_TRUE(world.execute(drive(Area::kMealTable)));
+  ASSERT_TRUE(world.execute(primitive(PrimitiveKind::kPick, Arm::kRight, item)));
+  ASSERT_TRUE(world.execute(drive(Area::kDishwasher)));
+  {  // The test's premise: the hand as it holds the glass at home clears the cube, opened it does
+     // not.
+    const tg::PlanningContext now = tg::PlanningContext::observe(world.simulator());
+    EXPECT_TRUE(now.checker()->isValid(now.state));
+    Eigen::VectorXd open = now.state;
+    g.robot->setGripperOpening(right, right.spec.gripper->max_opening, open);
+    EXPECT_FALSE(now.checker()->isValid(open));
+  }
+  EXPECT_FALSE(world.execute(primitive(PrimitiveKind::kPlace, Arm::kRight, item, top)));
+  EXPECT_EQ(world.failures(), 1u);
+  EXPECT_EQ(world.state().placeOf(item), top);
+  EXPECT_EQ(world.state().holder(item), std::nullopt);
+  EXPECT_FALSE(world.simulator().held("right_arm").has_value());
+  EXPECT_TRUE(world.misplaced().empty()) << world.misplaced().front();
+  EXPECT_TRUE(world.state().consistent());
+  const Eigen::VectorXd out = world.simulator().robotState();
+  EXPECT_GT((tg::jointsOf(right, out) - tg::jointsOf(right, g.homeArms(out))).cwiseAbs().maxCoeff(),
+            1e-3);
+  // The drive does not start with the arm out.
+  EXPECT_FALSE(world.execute(drive(Area::kWorkingTable)));
+  EXPECT_EQ(world.failures(), 2u);
+  EXPECT_EQ(world.state().base(), Area::kDishwasher);
+  const tg::Agent& base = g.robot->agent("base");
+  EXPECT_LT((tg::jointsOf(base, world.simulator().robotState()) - tg::jointsOf(base, out))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-6);
+  EXPECT_TRUE(world.misplaced().empty()) << world.misplaced().front();
 }
 
 TEST(GeometricKitchenWorld, PicksAtTheRadishesPosesLeaveEveryBlockStanding) {

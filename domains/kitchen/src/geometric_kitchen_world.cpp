@@ -31,6 +31,9 @@ constexpr double kPlaceSlack = 0.015;
 // block is on none.
 constexpr double kMaxTilt = 0.17;  // about 10 degrees
 
+// How far (rad, any joint) an arm may be from its home posture and be home.
+constexpr double kHomeTolerance = 1e-3;
+
 // IK draws of the in-the-loop query for a pick.
 constexpr int kQueryDraws = 3;
 
@@ -157,7 +160,7 @@ bool GeometricKitchenWorld::pick(Arm arm, const Item& item) {
   return false;
 }
 
-bool GeometricKitchenWorld::place(Arm arm, const Place& target) {
+GeometricKitchenWorld::PlaceOutcome GeometricKitchenWorld::place(Arm arm, const Place& target) {
   tg::Region region;
   region.name = toString(target);
   region.pose = Eigen::Isometry3d::Identity();
@@ -174,12 +177,29 @@ bool GeometricKitchenWorld::place(Arm arm, const Place& target) {
   const tg::ActionResult r =
       tg::place(*sim_, agentName(arm), region, o, rng_, [this] { return nextSeed(); });
   count(arm, r);
-  if (!r.ok()) return false;
+  if (!r.ok()) return {};
   tg::RetreatOptions back;
   back.motion = motion();
-  count(arm, tg::retreat(
-                 *sim_, agentName(arm), back, rng_, [this] { return nextSeed(); },
-                 scene_.homeArms(sim_->robotState())));
+  const tg::ActionResult retreated = tg::retreat(
+      *sim_, agentName(arm), back, rng_, [this] { return nextSeed(); },
+      scene_.homeArms(sim_->robotState()));
+  count(arm, retreated);
+  // The item is down either way; the place is done only with the arm home (failing that, the
+  // next primitive starts by bringing it home: bringArmsHome).
+  return {.released = true, .home = retreated.ok() || goHome(arm)};
+}
+
+bool GeometricKitchenWorld::atHome(Arm arm) const {
+  const Eigen::VectorXd& now = sim_->robotState();
+  const tg::Agent& agent = scene_.robot->agent(agentName(arm));
+  return (tg::jointsOf(agent, now) - tg::jointsOf(agent, scene_.homeArms(now)))
+             .cwiseAbs()
+             .maxCoeff() <= kHomeTolerance;
+}
+
+bool GeometricKitchenWorld::bringArmsHome() {
+  for (Arm arm : {Arm::kLeft, Arm::kRight})
+    if (!atHome(arm) && !goHome(arm)) return false;
   return true;
 }
 
@@ -191,27 +211,35 @@ bool GeometricKitchenWorld::execute(const Primitive& p) {
   rng_.seed(key);
   seeds_.seed(tg::SeedStream::mix({key, 1}));
   const KitchenState before = state_;
-  bool ok = true;
-  switch (p.kind) {
-    case PrimitiveKind::kNavigate:
-      ok = navigate(p.area);
-      break;
-    case PrimitiveKind::kPick:
-      ok = pick(p.arm, p.item);
-      break;
-    case PrimitiveKind::kPlace:
-      ok = place(p.arm, p.place);
-      break;
-    default:  // wash, cook, wait: nothing moves
-      break;
-  }
+  // A motion starts with both arms home: the drive is planned on the floor plan alone, and an arm
+  // out over the furniture is in the other's way. An arm a place left out comes home first; when
+  // it cannot, the primitive fails with nothing else moved.
+  bool ok = !agentOf(p) || bringArmsHome();
+  // Whether the primitive's effect is what the world now shows: a place whose arm did not get
+  // home has still put the item down.
+  bool happened = ok;
+  if (ok) switch (p.kind) {
+      case PrimitiveKind::kNavigate:
+        ok = happened = navigate(p.area);
+        break;
+      case PrimitiveKind::kPick:
+        ok = happened = pick(p.arm, p.item);
+        break;
+      case PrimitiveKind::kPlace: {
+        const PlaceOutcome placed = place(p.arm, p.place);
+        happened = placed.released;
+        ok = placed.released && placed.home;
+        break;
+      }
+      default:  // wash, cook, wait: nothing moves
+        break;
+    }
   ++executions_;
-  if (ok) {
+  if (ok)
     counts_.count(before, p);
-    state_.apply(p);
-  } else {
+  else
     ++failures_;
-  }
+  if (happened) state_.apply(p);
   perceive();
   if (!misplaced().empty()) ++misplaced_after_;
   return ok;

@@ -10,8 +10,12 @@
 // back down where it was picked: an arm left out over the table would be in the way of the other
 // arm and of the drive). Place: the place skill into a small region around
 // the place's point (a radish put back lands within 1.5 cm of its initial pose before it
-// settles), then the retreat skill back home. Wash, cook and wait change the symbolic state
-// only. Each OMPL attempt counts, with its time, for its agent (right arm, left arm, base).
+// settles), then the retreat skill back home (failing that, planned home out of its contacts);
+// an arm that still cannot get home fails the place, the item down on its spot (the state says
+// so). Every pick, place and drive starts with both arms home: an arm left out is planned home
+// first, and the primitive fails, nothing else moved, when it cannot be. Wash, cook and wait
+// change the symbolic state only. Each OMPL attempt counts, with its time, for its agent (right
+// arm, left arm, base).
 //
 // Perception: when the world starts and after every execution, the state is read back from the
 // simulator: an item standing (within `tolerance`) on another free place that takes it than the
@@ -81,9 +85,19 @@ class GeometricKitchenWorld final : public KitchenWorld {
   geometry::MotionOptions motion(bool allow_start_contacts = false) const;
   bool navigate(Area area);
   bool pick(Arm arm, const Item& item);
-  bool place(Arm arm, const Place& target);
+  /// What a place did: whether the item was let go on its spot, and whether the arm got back
+  /// home after (the retreat, else planned home out of its contacts).
+  struct PlaceOutcome {
+    bool released = false;
+    bool home = false;
+  };
+  PlaceOutcome place(Arm arm, const Place& target);
   /// Plans the arm back to its home posture (with what it holds); false when no attempt solved.
   bool goHome(Arm arm);
+  /// Whether the simulator has the arm's joints at its home posture.
+  bool atHome(Arm arm) const;
+  /// Plans home every arm that is not (goHome); false when one could not be.
+  bool bringArmsHome();
   /// Reads back from the simulator where the items stand (class comment).
   void perceive();
   std::optional<Item> itemNamed(const std::string& body) const;
