@@ -637,12 +637,85 @@ TEST(KitchenLearning, ThePddlProblemSaysWhatFailed) {
   const std::string from_away = writer.writeProblem();
   EXPECT_NE(from_away.find("(no-motion left radish-home-2)"), std::string::npos);
   EXPECT_EQ(from_away.find("(no-route"), std::string::npos);
-  // Elsewhere (the right arm holding radish 2) it is not known.
+  // Elsewhere (the right arm holding radish 2) the drive is not known; the left arm's pick at
+  // radish 2's initial pose still is: nothing stands in the approach to that place (the row
+  // nearest the robot), and what a hand holds is in no arm's way there.
   KitchenState moved = s;
   moved.apply(prim(PrimitiveKind::kPick, kRadish2, Arm::kRight));
   EXPECT_FALSE(kb.knownInfeasible(moved, drive));
   kb.perceive(moved);
-  EXPECT_EQ(writer.writeProblem().find("no-"), std::string::npos);
+  const std::string from_moved = writer.writeProblem();
+  EXPECT_EQ(from_moved.find("(no-route"), std::string::npos);
+  EXPECT_NE(from_moved.find("(no-motion left radish-home-2)"), std::string::npos);
+  EXPECT_EQ(from_moved.find("(approach"), std::string::npos);
+}
+
+// The symbolic world, except that a pick of cabbage 2, by either arm, fails while nothing stands
+// in the approach to its initial pose (KitchenLayout::inApproachTo), as a geometric pick may
+// find no motion in one configuration of what stands before the item and find one in another.
+class CabbagePickFailsWithItsApproachClearWorld final : public KitchenWorld {
+ public:
+  /// `always`: whatever stands in the approach.
+  CabbagePickFailsWithItsApproachClearWorld(const KitchenLayout& layout, bool always)
+      : layout_(layout), truth_(layout, layout.initialState()), always_(always) {}
+  bool execute(const Primitive& p) override {
+    if (p.kind == PrimitiveKind::kPick && p.item == kCabbage2 && (always_ || approachClear())) {
+      ++failures_;
+      return false;
+    }
+    return truth_.execute(p);
+  }
+  const KitchenState& state() const override { return truth_.state(); }
+  std::size_t executions() const override { return truth_.executions() + failures(); }
+  std::size_t failures() const override { return failures_; }
+  const KitchenExecutionCounts& counts() const override { return truth_.counts(); }
+
+ private:
+  static constexpr Item kCabbage2{ItemKind::kCabbage, 1};
+  bool approachClear() const {
+    const KitchenState& s = truth_.state();
+    const Place home{PlaceKind::kCabbageHome, 1};
+    bool clear = true;
+    forEachPlace(s, [&](const Place& q) {
+      clear = clear && !(layout_.inApproachTo(q, home) && s.occupant(q));
+    });
+    return clear;
+  }
+  const KitchenLayout& layout_;
+  SymbolicKitchenWorld truth_;
+  bool always_;
+  std::size_t failures_ = 0;
+};
+
+// A pick or place learned infeasible holds while what stands in the approach to its place stays
+// as it was: a pick of cabbage 2 that fails with its approach clear is learned there (kTries
+// failures per arm tried), and the plan then sets an item down in the approach and takes the
+// cabbage. Learned for the whole plan, both arms' picks there left no plan.
+TEST(KitchenLearning, ThePddlLoopTriesAPickAgainOnceItsApproachChanges) {
+  const KitchenLayout layout = KitchenLayout::paper();
+  const Place aside2{PlaceKind::kAside, 1}, home2{PlaceKind::kCabbageHome, 1};
+  ASSERT_TRUE(layout.inApproachTo(aside2, home2));
+  ASSERT_FALSE(layout.inApproachTo({PlaceKind::kAside, 0}, home2));
+  ASSERT_FALSE(layout.inApproachTo(home2, aside2));
+  constexpr std::size_t kTries = ExecutionFailures::kTries;
+  {
+    CabbagePickFailsWithItsApproachClearWorld world(layout, false);
+    const pddl::PddlTampResult r = Loops::pddl(world, layout);
+    EXPECT_EQ(r.status, pddl::PddlTampStatus::kSolved);
+    EXPECT_GE(world.failures(), kTries);
+    EXPECT_LE(world.failures(), 2 * kTries) << "each arm's pick, twice at most";
+    EXPECT_TRUE(world.state().tableSet());
+    EXPECT_EQ(world.state().placeOf(kRadish2), kRadish2Home);
+  }
+  {
+    // Failing whatever stands there: learned in kTries configurations of its approach, an arm's
+    // pick there is known infeasible in every one, and the loop ends without a plan.
+    CabbagePickFailsWithItsApproachClearWorld world(layout, true);
+    const pddl::PddlTampResult r = Loops::pddl(world, layout);
+    EXPECT_EQ(r.status, pddl::PddlTampStatus::kUnsolvable);
+    EXPECT_GE(world.failures(), 2 * kTries);
+    EXPECT_LE(world.failures(), 2 * kTries * kTries) << "each arm twice in two configurations";
+  }
 }
 
 TEST(KitchenRuns, RecordsTheKitchensFields) {

@@ -16,6 +16,19 @@ constexpr double kRowHalfWidth = 0.3;  // the glasses' row on the meal table
 // approach corridors (1.5 half-widths away), one between two neighbours inside both (0.75).
 constexpr double kSlot = 1.5 * KitchenLayout::kApproachHalfWidth;
 
+// A table's rows from the robot: 0 nearer (radishes, aside and staging poses; plates and cups;
+// the dishwasher's poses), 1 beyond (cabbages and the microwave; the glasses).
+int rowOf(PlaceKind kind) {
+  switch (kind) {
+    case PlaceKind::kCabbageHome:
+    case PlaceKind::kMicrowave:
+    case PlaceKind::kGlassHome:
+      return 1;
+    default:
+      return 0;
+  }
+}
+
 }  // namespace
 
 KitchenLayout::KitchenLayout(int diners, int radishes, std::uint64_t seed)
@@ -146,6 +159,11 @@ double KitchenLayout::offset(const Place& place) const {
     default:  // staging, microwave, plates and cups: in the middle
       return 0.0;
   }
+}
+
+bool KitchenLayout::inApproachTo(const Place& q, const Place& p) const {
+  return areaOf(q.kind) == areaOf(p.kind) && rowOf(q.kind) < rowOf(p.kind) &&
+         inApproach(offset(q), offset(p));
 }
 
 bool KitchenLayout::reaches(Arm arm, const Place& place) const {

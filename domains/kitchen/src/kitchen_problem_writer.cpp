@@ -1,5 +1,6 @@
 #include "tamp/domains/kitchen/kitchen_problem_writer.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,13 +13,6 @@ namespace {
 
 constexpr Arm kArms[] = {Arm::kLeft, Arm::kRight};
 constexpr ItemKind kItemKinds[] = {ItemKind::kCabbage, ItemKind::kRadish, ItemKind::kGlass};
-
-template <class F>
-void forEachPlace(const KitchenState& s, F&& f) {
-  for (int k = 0; k < kPlaceKinds; ++k)
-    for (int i = 0; i < s.places(static_cast<PlaceKind>(k)); ++i)
-      f(Place{static_cast<PlaceKind>(k), i});
-}
 
 template <class F>
 void forEachItem(const KitchenState& s, F&& f) {
@@ -79,7 +73,7 @@ std::string kitchenDomainFile() {
 }
 
 std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState& s,
-                                const std::vector<Primitive>& infeasible) {
+                                const KitchenLearned& learned) {
   std::ostringstream objects, init, goal;
   for (ItemKind kind : kItemKinds) {
     if (s.count(kind) == 0) continue;
@@ -98,14 +92,31 @@ std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState&
       init << " (free " << toString(arm) << ")";
     }
   }
-  // What execution taught the knowledge base about the configuration now.
-  for (const Primitive& p : infeasible) {
-    if (p.kind == PrimitiveKind::kNavigate)
-      init << "\n    (no-route " << pddlName(s.base()) << " " << pddlName(p.area) << ")";
-    const auto at = p.kind == PrimitiveKind::kPick    ? s.placeOf(p.item)
-                    : p.kind == PrimitiveKind::kPlace ? std::optional<Place>(p.place)
-                                                      : std::nullopt;
-    if (at) init << "\n    (no-motion " << toString(p.arm) << " " << pddlName(*at) << ")";
+  // What execution taught the knowledge base about the configuration now. A `no-motion` fact
+  // holds while the places in its place's approach hold what they hold now (kitchen.pddl).
+  for (const Area to : learned.no_route)
+    init << "\n    (no-route " << pddlName(s.base()) << " " << pddlName(to) << ")";
+  std::vector<Place> scoped;
+  for (const KitchenLearned::NoMotion& m : learned.no_motion) {
+    init << "\n    (" << (m.anywhere ? "no-motion-anywhere " : "no-motion ") << toString(m.arm)
+         << " " << pddlName(m.place) << ")";
+    if (!m.anywhere && std::find(scoped.begin(), scoped.end(), m.place) == scoped.end())
+      scoped.push_back(m.place);
+  }
+  std::vector<Place> approach;  // the places in the approach to a scoped fact's place
+  for (const Place& p : scoped)
+    forEachPlace(s, [&](const Place& q) {
+      if (!layout.inApproachTo(q, p)) return;
+      init << "\n    (approach " << pddlName(q) << " " << pddlName(p) << ")";
+      if (std::find(approach.begin(), approach.end(), q) == approach.end()) approach.push_back(q);
+    });
+  for (const Place& q : approach) {
+    // A lost item is at no place for the plan, and its place not empty: neither fact.
+    if (const auto item = s.occupant(q)) {
+      if (!s.lost(*item)) init << " (was-at " << pddlName(*item) << " " << pddlName(q) << ")";
+    } else {
+      init << " (was-empty " << pddlName(q) << ")";
+    }
   }
   forEachPlace(s, [&](const Place& p) {
     const std::string name = pddlName(p);
@@ -182,7 +193,7 @@ KitchenProblemWriter::KitchenProblemWriter(const KitchenKnowledgeBase& kb)
 std::string KitchenProblemWriter::writeProblem() {
   // Reading the KB's picture is the whole of writing here: the text is written as it is read.
   const ScopedTimer timer(kb_seconds_);
-  return writeKitchenProblem(kb_.layout(), kb_.state(), kb_.infeasibleNow());
+  return writeKitchenProblem(kb_.layout(), kb_.state(), kb_.learnedNow());
 }
 
 KitchenActionBinding::KitchenActionBinding(const KitchenState& state) {

@@ -9,15 +9,19 @@
 //
 // What execution finds is learned here, for both loops alike: a primitive whose execution failed
 // (or whose in-the-loop query found no motion) ExecutionFailures::kTries times in one
-// configuration (where every item is, what the hands hold; for a drive also where the base
-// stands: a pick or place is made from its area's base pose) is known infeasible there from then
-// on. TMP-IDAN's grounding takes the other arm for a pick, or finds the arc without motion; the
-// PDDL problem says it as `(no-motion ?arm ?place)` and `(no-route ?from ?to)` (kitchen.pddl), so
-// the next plan takes another way.
+// configuration is known infeasible there from then on. For a drive the configuration is where
+// the base stands, what the hands hold and where every item is; for a pick or place, what can
+// change the arm's way there: the place and what stands in its approach
+// (KitchenLayout::inApproachTo; it is made from its area's base pose). An arm without motion at a
+// place in kTries configurations of its approach is taken to have none there in any. TMP-IDAN's
+// grounding takes the other arm for a pick, or finds the arc without motion; the PDDL problem says
+// it as `(no-motion ?arm ?place)` and `(no-route ?from ?to)` (kitchen.pddl), so the next plan takes
+// another way.
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "tamp/domains/execution_failures.h"
@@ -26,6 +30,19 @@
 #include "tamp/domains/kitchen/symbolic_kitchen_world.h"
 
 namespace tamp::domains::kitchen {
+
+/// What the knowledge base knows infeasible in the configuration now, as the PDDL problem says it.
+struct KitchenLearned {
+  std::vector<Area> no_route;  ///< drives from the base's area now
+  /// No pick from nor place on `place` by `arm`: while what stands in the place's approach
+  /// stays as it is now (KitchenLayout::inApproachTo), or `anywhere`.
+  struct NoMotion {
+    Arm arm;
+    Place place;
+    bool anywhere;
+  };
+  std::vector<NoMotion> no_motion;
+};
 
 /// One serving, the work of one graph: a cabbage to wash, cook and serve on `plate`, a glass to
 /// wash and put in the cup pose next to it.
@@ -79,9 +96,9 @@ class KitchenKnowledgeBase {
   void executionFailed(const KitchenState& before, const Primitive& p);
   /// Whether `p` is known to have no motion in `state` (learned from failed executions).
   bool knownInfeasible(const KitchenState& state, const Primitive& p) const;
-  /// The primitives known infeasible in the KB's configuration now, picks and places at any
-  /// area (what the PDDL problem says).
-  std::vector<Primitive> infeasibleNow() const;
+  /// What is known infeasible in the KB's configuration now, picks and places at any area
+  /// (what the PDDL problem says).
+  KitchenLearned learnedNow() const;
   /// Whether anything was learned (grounding checks knownInfeasible only then).
   bool learnedAny() const { return learned_ > 0; }
   /// Primitives learned infeasible (in some configuration).
@@ -90,6 +107,11 @@ class KitchenKnowledgeBase {
  private:
   /// One more failure of `p` from `from`; false when it was known infeasible there already.
   bool countFailure(const KitchenState& from, const Primitive& p);
+  /// The configuration `p` is learned under (file comment); nothing for a primitive without
+  /// motion or a pick of an item on no place.
+  std::optional<std::string> configurationKey(const KitchenState& s, const Primitive& p) const;
+  /// Whether `arm` is known to have no motion at `place` in every configuration.
+  bool anywhere(Arm arm, const Place& place) const;
   const KitchenLayout& layout_;
   KitchenState state_;
   std::uint64_t configurations_ = 0;
@@ -97,6 +119,9 @@ class KitchenKnowledgeBase {
   int next_cabbage_ = 0, next_glass_ = 0, next_plate_ = 0;  // cursors: each is used once
   ExecutionFailures failed_executions_;  // executions and queries, by configuration and primitive
   std::unordered_map<std::string, std::vector<Primitive>> infeasible_;  // by configuration key
+  // By arm and place: the approach configurations a pick or place there was learned in.
+  std::unordered_map<std::string, std::vector<std::string>> approach_configurations_;
+  std::vector<std::pair<Arm, Place>> anywhere_;
   std::size_t learned_ = 0;
 };
 

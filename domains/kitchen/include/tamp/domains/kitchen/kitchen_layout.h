@@ -70,6 +70,12 @@ class KitchenLayout {
   /// This layout with another obstruction (by cabbage, the radish in front; the geometric
   /// world's, derived from its scene). Throws std::invalid_argument for a wrong size or radish.
   KitchenLayout withObstruction(const std::vector<std::optional<int>>& in_front) const;
+  /// Whether an item on `q` stands in the approach to `p`, where an arm's way to `p` may meet it:
+  /// `q` on the same table in the row nearer the robot (a radish's initial or aside pose or the
+  /// staging pose before a cabbage's initial pose or the microwave; a plate or cup before a
+  /// glass's initial pose), within kApproachHalfWidth of `p`'s offset. The rule a radish
+  /// obstructs a cabbage by, for every place: what stands elsewhere does not change `p`'s motion.
+  bool inApproachTo(const Place& q, const Place& p) const;
   /// Lateral offset of `place` from its area's base pose, m.
   double offset(const Place& place) const;
   bool reaches(Arm arm, const Place& place) const;

@@ -25,10 +25,11 @@ std::string pddlName(const Item& item);
 std::string pddlName(const Place& place);
 std::string pddlName(Area area);
 
-/// The problem of `state` on `layout` (what KitchenProblemWriter writes from its KB), with the
-/// primitives known `infeasible` in it as `no-motion` and `no-route` facts.
+/// The problem of `state` on `layout` (what KitchenProblemWriter writes from its KB), with what
+/// is `learned` infeasible in it as `no-route`, `no-motion` (with the approach of its place as it
+/// stands now: `approach`, `was-at`, `was-empty`) and `no-motion-anywhere` facts.
 std::string writeKitchenProblem(const KitchenLayout& layout, const KitchenState& state,
-                                const std::vector<Primitive>& infeasible = {});
+                                const KitchenLearned& learned = {});
 /// The domain file, domains/kitchen/pddl/kitchen.pddl.
 std::string kitchenDomainFile();
 

@@ -164,4 +164,12 @@ class KitchenState {
 /// The straight-line distance between two areas' base poses, m (travel time: / base_speed).
 double areaDistance(Area from, Area to);
 
+/// Calls `f` with every place of `s`, by kind, then index.
+template <class F>
+void forEachPlace(const KitchenState& s, F&& f) {
+  for (int k = 0; k < kPlaceKinds; ++k)
+    for (int i = 0; i < s.places(static_cast<PlaceKind>(k)); ++i)
+      f(Place{static_cast<PlaceKind>(k), i});
+}
+
 }  // namespace tamp::domains::kitchen
