@@ -50,12 +50,6 @@ int validateMultiClutter(const RunOptions& o) {
                " objects; --world symbolic takes up to " + std::to_string(kMaxSymbolicObjects));
     return kExitUsage;
   }
-  if (o.world == domains::WorldKind::kGeometric && !o.trace.empty()) {
-    printError(
-        "tamp: --domain multi_clutter --world geometric --trace: geometric multi_clutter runs do "
-        "not write traces yet; use --world symbolic");
-    return kExitUsage;
-  }
   if (o.planner != "idan" && !mc::parseMultiClutterPddlPlanner(o.planner)) {
     printError("tamp: --planner " + o.planner +
                ": expected idan or a PDDL planner without @encoding or +rel (astar-ff, "
@@ -84,7 +78,11 @@ domains::RunRecord runMultiClutterRecord(const RunOptions& o) {
     throw UsageError(e.what());  // too few graspable objects for the targets on this table
   }
   std::optional<domains::RunTraceRecorder> recorder;
-  if (!o.trace.empty()) config.observer = &recorder.emplace(mc::traceSceneOf(*instance));
+  if (!o.trace.empty())
+    config.observer = &recorder.emplace(
+        o.world == domains::WorldKind::kGeometric
+            ? mc::traceSceneOf(*instance, mc::makeGeometricMultiClutterScene(instance->scene()))
+            : mc::traceSceneOf(*instance));
   const domains::RunRecord r = mc::recordOf(runOn(o, *instance, config), *instance);
   if (recorder) writeTraceFile(o.trace, recorder->finish(r));
   return r;

@@ -44,4 +44,10 @@ TraceWaypoint traceWaypointOf(const geometry::Simulator& sim) {
   return w;
 }
 
+void useSimulatedPoses(const geometry::Simulator& sim, std::vector<TraceObjectState>& objects) {
+  const std::vector<geometry::ObjectState> simulated = sim.objectStates();
+  for (std::size_t o = 0; o < objects.size() && o < simulated.size(); ++o)
+    if (simulated[o].name == objects[o].name) objects[o].pose = tracePose(simulated[o].pose);
+}
+
 }  // namespace tamp::domains

@@ -110,10 +110,6 @@ TEST(CliMultiClutter, BadRunsAreUsageErrors) {
       "run --domain multi_clutter --world geometric --objects 65 --targets 2 --planner idan");
   EXPECT_EQ(large.exit_code, 2);
   EXPECT_NE(large.err.find("at most 64 objects"), std::string::npos) << large.err;
-  const auto trace = runTamp(
-      "run --domain multi_clutter --world geometric --objects 8 --planner idan --trace t.json");
-  EXPECT_EQ(trace.exit_code, 2);
-  EXPECT_NE(trace.err.find("do not write traces yet"), std::string::npos) << trace.err;
   const auto encoding = runTamp(kRun + "--planner astar-ff@chain");
   EXPECT_EQ(encoding.exit_code, 2);
   EXPECT_NE(encoding.err.find("--planner astar-ff@chain"), std::string::npos) << encoding.err;

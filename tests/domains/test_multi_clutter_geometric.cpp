@@ -4,7 +4,7 @@
 // target retrieved by the robot it was allotted, every object accounted for; and a hand-built
 // table on which the plane calls the target free while its neighbours block every side grasp:
 // the motion level finds them in the way, the knowledge base learns them, and both loops
-// re-arrange them before retrieving the target.
+// re-arrange them before retrieving the target; a traced run on that table.
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -14,6 +14,8 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+#include "tamp/domains/multi_clutter/multi_clutter_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 #include "tamp/geometry/planning/agent_contacts.h"
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/skills/lift_clear.h"
@@ -367,6 +369,41 @@ TEST(GeometricMultiClutterRuns, NeighboursTheHandMeetsAreLearntAndReArrangedFirs
   expectAccounted(pddl, instance);
   EXPECT_GT(pddl.record.learned_blockers, 0u);
   EXPECT_GT(pddl.record.objects_rearranged, 0u);
+}
+
+TEST(GeometricMultiClutterTrace, ARunsTraceHasItsPathsAndTheSimulatedPoses) {
+  const MultiClutterInstance instance(neighboursBesideTheTarget());
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  MultiClutterRunConfig config = geometricConfig(1);
+  RunTraceRecorder recorder(traceSceneOf(instance, g));
+  config.observer = &recorder;
+  const MultiClutterRun traced = runMultiClutterIdan(instance, config);
+  ASSERT_EQ(traced.record.status, RunStatus::kSolved);
+  const RunTrace trace = recorder.finish(traced.record);
+  EXPECT_EQ(trace.scene.world, "geometric");
+  ASSERT_EQ(trace.scene.objects.size(), 4u);
+  EXPECT_EQ(trace.scene.objects[0].role, "target");
+  EXPECT_EQ(trace.scene.arm_bases.size(), 2u);
+  // Every execution with the states its path commanded, each of the team's variables.
+  ASSERT_FALSE(trace.steps.empty());
+  for (const TraceStep& step : trace.steps) {
+    ASSERT_FALSE(step.path.empty()) << step.kind << " " << step.object;
+    EXPECT_EQ(step.path.front().q.size(), static_cast<std::size_t>(g.robot->variableCount()));
+  }
+  // The target's last pose is the simulator's, on robot1's retrieval table, not a drawing's.
+  const TraceStep& last = trace.steps.back();
+  EXPECT_EQ(last.kind, "retrieve");
+  EXPECT_EQ(last.agent, "robot1");
+  ASSERT_EQ(last.after[0].name, "target");
+  EXPECT_EQ(last.after[0].location, "retrieved_robot1");
+  const auto& xyz = last.after[0].pose.xyz;
+  EXPECT_TRUE(g.retrieval[0].contains(Eigen::Vector3d(xyz[0], xyz[1], xyz[2])));
+  // Observing changes nothing in the run.
+  config.observer = nullptr;
+  const MultiClutterRun untraced = runMultiClutterIdan(instance, config);
+  EXPECT_EQ(untraced.record.depth, traced.record.depth);
+  EXPECT_EQ(untraced.record.mp_attempts, traced.record.mp_attempts);
+  EXPECT_EQ(untraced.final_locations, traced.final_locations);
 }
 
 }  // namespace

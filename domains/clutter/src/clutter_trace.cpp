@@ -112,16 +112,13 @@ TraceStep traceStepOf(const ClutterWorld& world, const Primitive& p, bool succee
   step.agent = toString(p.arm);
   step.object = instance.objects[p.object].name;
   step.succeeded = succeeded;
-  const auto* geometric = dynamic_cast<const GeometricClutterWorld*>(&world);
-  std::vector<geometry::ObjectState> simulated;
-  if (geometric) simulated = geometric->simulator().objectStates();
   for (ObjectId o = 0; o < instance.objects.size(); ++o) {
     const Location location = world.state().location(o);
-    TraceObjectState s{instance.objects[o].name, toString(location),
-                       symbolicDisplayPose(instance, o, location)};
-    if (o < simulated.size() && simulated[o].name == s.name) s.pose = tracePose(simulated[o].pose);
-    step.after.push_back(std::move(s));
+    step.after.push_back(
+        {instance.objects[o].name, toString(location), symbolicDisplayPose(instance, o, location)});
   }
+  if (const auto* geometric = dynamic_cast<const GeometricClutterWorld*>(&world))
+    useSimulatedPoses(geometric->simulator(), step.after);
   return step;
 }
 

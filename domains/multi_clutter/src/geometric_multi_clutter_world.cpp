@@ -69,7 +69,10 @@ GeometricMultiClutterWorld::GeometricMultiClutterWorld(const MultiClutterInstanc
                                            scene.home)) {
   stats_.resize(instance.numRobots());
   sim_->settle();
-  sim_->observeWaypoints([this](const tg::Simulator& sim) { checkRobotContacts(sim); });
+  sim_->observeWaypoints([this](const tg::Simulator& sim) {
+    checkRobotContacts(sim);
+    if (waypoint_observer_) waypoint_observer_(sim);
+  });
 }
 
 GeometricMultiClutterWorld::~GeometricMultiClutterWorld() = default;

@@ -9,6 +9,7 @@
 
 #include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/geometry_trace.h"
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_motion_planner.h"
 #include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
 #include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
@@ -122,12 +123,17 @@ RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRun
   return r;
 }
 
-// The run's observer told every execution of `world`.
+// The run's observer told every execution of `world` and, in the geometric world, every state
+// its paths bring the robots to.
 void observe(MultiClutterWorld& world, RunObserver* observer) {
   if (!observer) return;
   world.observeExecutions([&world, observer](const Primitive& p, bool succeeded) {
-    observer->afterExecution(traceStepOf(world.state(), p, succeeded));
+    observer->afterExecution(traceStepOf(world, p, succeeded));
   });
+  if (auto* geometric = dynamic_cast<GeometricMultiClutterWorld*>(&world))
+    geometric->observeWaypoints([observer](const geometry::Simulator& sim) {
+      observer->afterWaypoint(traceWaypointOf(sim));
+    });
 }
 
 // The world's side of the figures, shared by both planners.

@@ -1,6 +1,9 @@
 #include "tamp/domains/multi_clutter/multi_clutter_trace.h"
 
 #include "tamp/domains/clutter/clutter_trace.h"
+#include "tamp/domains/geometry_trace.h"
+#include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
+#include "tamp/geometry/simulation/simulator.h"
 
 namespace tamp::domains::multi_clutter {
 namespace {
@@ -49,18 +52,10 @@ std::string locationName(const MultiClutterScene& scene, Location l) {
   return std::string(toString(l.kind)) + "_" + scene.robots[l.robot].name;
 }
 
-}  // namespace
-
-TraceScene traceSceneOf(const MultiClutterInstance& instance) {
+// Objects by role: target, blocking (in a target's blocking closure for the robot whose
+// closure of it is smallest) or other.
+std::vector<std::string> roles(const MultiClutterInstance& instance) {
   const MultiClutterScene& scene = instance.scene();
-  TraceScene out;
-  out.world = "symbolic";
-  TraceBody table;
-  table.name = "table";
-  table.shape.size = {scene.table_side, scene.table_side, 0.02};
-  table.pose = poseAt(0.0, scene.table_side / 2, -0.01);
-  table.role = "fixed";
-  out.fixed.push_back(table);
   std::vector<std::string> role(scene.objects.size(), "other");
   // On a copy: the instance caches the obstacles it computes, and observing a run must not
   // change what the run's own identification costs.
@@ -75,6 +70,22 @@ TraceScene traceSceneOf(const MultiClutterInstance& instance) {
       for (ObjectId o : *least) role[o] = "blocking";
   }
   for (ObjectId t : scene.targets) role[t] = "target";
+  return role;
+}
+
+}  // namespace
+
+TraceScene traceSceneOf(const MultiClutterInstance& instance) {
+  const MultiClutterScene& scene = instance.scene();
+  TraceScene out;
+  out.world = "symbolic";
+  TraceBody table;
+  table.name = "table";
+  table.shape.size = {scene.table_side, scene.table_side, 0.02};
+  table.pose = poseAt(0.0, scene.table_side / 2, -0.01);
+  table.role = "fixed";
+  out.fixed.push_back(table);
+  const std::vector<std::string> role = roles(instance);
   for (ObjectId o = 0; o < scene.objects.size(); ++o) {
     TraceBody body;
     body.name = scene.objects[o].name;
@@ -90,7 +101,20 @@ TraceScene traceSceneOf(const MultiClutterInstance& instance) {
   return out;
 }
 
-TraceStep traceStepOf(const MultiClutterState& state, const Primitive& p, bool succeeded) {
+TraceScene traceSceneOf(const MultiClutterInstance& instance,
+                        const GeometricMultiClutterScene& geometric) {
+  TraceScene out = domains::traceSceneOf(geometric.scene);
+  out.world = "geometric";
+  const std::vector<std::string> role = roles(instance);
+  for (std::size_t i = 0; i < out.objects.size() && i < role.size(); ++i)
+    out.objects[i].role = role[i];
+  for (const SceneRobot& r : instance.scene().robots)
+    out.arm_bases.push_back({r.name, {r.base.x, r.base.y}});
+  return out;
+}
+
+TraceStep traceStepOf(const MultiClutterWorld& world, const Primitive& p, bool succeeded) {
+  const MultiClutterState& state = world.state();
   const MultiClutterScene& scene = state.instance().scene();
   TraceStep step;
   step.kind = toString(p.kind);
@@ -100,6 +124,8 @@ TraceStep traceStepOf(const MultiClutterState& state, const Primitive& p, bool s
   for (ObjectId o = 0; o < scene.objects.size(); ++o)
     step.after.push_back({scene.objects[o].name, locationName(scene, state.location(o)),
                           displayPose(scene, o, state.location(o))});
+  if (const auto* geometric = dynamic_cast<const GeometricMultiClutterWorld*>(&world))
+    useSimulatedPoses(geometric->simulator(), step.after);
   return step;
 }
 

@@ -21,5 +21,8 @@ TraceScene traceSceneOf(const geometry::Scene& scene);
 /// The simulator's robot state with the objects its grippers hold and, in `moved`, every other
 /// object at its simulated pose.
 TraceWaypoint traceWaypointOf(const geometry::Simulator& sim);
+/// Each of `objects` at the simulator's pose of it (the simulator's objects in the same order,
+/// as a geometric world's trace steps list them).
+void useSimulatedPoses(const geometry::Simulator& sim, std::vector<TraceObjectState>& objects);
 
 }  // namespace tamp::domains

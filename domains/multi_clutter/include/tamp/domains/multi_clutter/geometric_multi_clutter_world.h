@@ -24,6 +24,7 @@
 //
 // Not thread safe (one simulator).
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -75,6 +76,11 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   const MultiClutterState& state() const override { return state_; }
 
   const geometry::Simulator& simulator() const { return *sim_; }
+  /// `observer` is told every state a commanded path brings the robots to, after the world's
+  /// own check of it (the simulator has one waypoint observer: the world's).
+  void observeWaypoints(std::function<void(const geometry::Simulator&)> observer) {
+    waypoint_observer_ = std::move(observer);
+  }
   const GeometricMultiClutterScene& scene() const { return scene_; }
   const GeometricMultiClutterWorldOptions& options() const { return options_; }
   /// The robots and the scene now, as the world's (exact) perception reads them.
@@ -128,6 +134,7 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   std::string first_contact_;
   std::vector<std::string> lost_;
   std::map<std::string, std::size_t> failure_causes_;
+  std::function<void(const geometry::Simulator&)> waypoint_observer_;
 };
 
 }  // namespace tamp::domains::multi_clutter
