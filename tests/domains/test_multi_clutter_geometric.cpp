@@ -223,17 +223,19 @@ TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {
   }
 }
 
-TEST(GeometricMultiClutterRuns, AHeldObjectThePickLeftTouchingANeighbourIsLiftedClear) {
-  // Seed 3: the pick's lift leaves robot1's first object touching a neighbour, where every
-  // motion starts in collision (the store then found no motion twice and the run was
-  // unsolvable); the tool rises straight above the table's objects and the run goes on.
+TEST(GeometricMultiClutterRuns, NoMotionStartsInCollisionAfterAPick) {
+  // Seed 3: with the pick's approach in one unchecked segment, the lift left robot1's first
+  // object touching a neighbour, where every motion started in collision (the store found no
+  // motion twice and the run was unsolvable until the held object was lifted clear). The checked
+  // approach takes other grasps and the lift leaves nothing touching; liftClear itself is tested
+  // on a hand-built scene (LiftClear, below).
   const MultiClutterRunConfig config = geometricConfig(3);
   const MultiClutterInstance instance = makeMultiClutterInstance(config);
   const MultiClutterRun pddl =
       runMultiClutterPddl(instance, config, *parseMultiClutterPddlPlanner("gbfs-ff"));
   EXPECT_EQ(pddl.record.status, RunStatus::kSolved);
-  ASSERT_TRUE(pddl.record.mp_failures.count("lift_left_contact"));
   EXPECT_EQ(pddl.record.mp_failures.count("carry_no_motion_invalid_start"), 0u);
+  EXPECT_EQ(pddl.record.mp_failures.count("lift_clear_no_rise"), 0u);
   expectAccounted(pddl, instance);
 }
 
@@ -404,6 +406,31 @@ TEST(GeometricMultiClutterTrace, ARunsTraceHasItsPathsAndTheSimulatedPoses) {
   EXPECT_EQ(untraced.record.depth, traced.record.depth);
   EXPECT_EQ(untraced.record.mp_attempts, traced.record.mp_attempts);
   EXPECT_EQ(untraced.final_locations, traced.final_locations);
+}
+
+// A neighbour 6.4 cm to the right of the target and 3 cm nearer robot1: beside the line the hand
+// comes in on, clear of the pre-grasp and of the grasp.
+MultiClutterScene neighbourBesideTheApproach() {
+  MultiClutterScene s;
+  s.table_side = 0.5;
+  s.seed = 1;
+  s.robots = {{"robot1", {0.25, -0.15}}, {"robot2", {0.25, 0.65}}};
+  s.objects = {{"target", {0.25, 0.28}, 0.025, true}, {"beside", {0.314, 0.25}, 0.025, false}};
+  s.targets = {0};
+  return s;
+}
+
+TEST(GeometricMultiClutterWorld, APicksApproachLeavesTheNeighbourBesideItWhereItStood) {
+  const MultiClutterInstance instance(neighbourBesideTheApproach());
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  std::vector<RobotMotionStats> stats;
+  GeometricMultiClutterWorld world(instance, g, clutter::FailureModel::none(), 1, stats);
+  const Eigen::Vector3d before = world.simulator().objectStates()[1].pose.translation();
+  ASSERT_TRUE(world.execute({Primitive::Kind::kGrasp, 0, 0}));
+  // The approach in one unchecked joint-space segment strayed into it and pushed it 5 to 6 mm;
+  // the stepped approach keeps the fingers clear (what is left is the simulator's settling).
+  const Eigen::Vector3d after = world.simulator().objectStates()[1].pose.translation();
+  EXPECT_LT((after - before).norm(), 0.002);
 }
 
 }  // namespace

@@ -27,12 +27,10 @@ bool GeometricMultiClutterMotionPlanner::wayIn(RobotId r, ObjectId o, std::mt199
   now.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, now.state);
   auto without_object = now.checker({.without = name});
   auto full = now.checker();
+  const tg::PickOptions pick = world_.pickOptions();
   for (const tg::Grasp& g :
-       tg::sideGrasps(now, *body, agent, rng, world_.scene().grasp, without_object.get())) {
-    Eigen::VectorXd at = tg::withJoints(agent, now.state, g.joints);
-    now.robot->setGripperOpening(agent, g.opening + 0.01, at);
-    if (tg::straightPreGrasp(now, agent, g, at, *full, rng)) return true;
-  }
+       tg::sideGrasps(now, *body, agent, rng, pick.grasp, without_object.get()))
+    if (tg::pickGoal(now, agent, g, pick, *full, rng)) return true;
   return false;
 }
 

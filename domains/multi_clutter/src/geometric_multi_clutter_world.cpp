@@ -81,6 +81,14 @@ tg::PlanningContext GeometricMultiClutterWorld::context() const {
   return tg::PlanningContext::observe(*sim_);
 }
 
+tg::PickOptions GeometricMultiClutterWorld::pickOptions() const {
+  tg::PickOptions options;
+  options.motion = motion(false);
+  options.grasp = scene_.grasp;
+  options.approach_step = 0.01;
+  return options;
+}
+
 tg::MotionOptions GeometricMultiClutterWorld::motion(bool allow_start_contacts) const {
   tg::MotionOptions m;
   m.attempts = options_.attempts;
@@ -195,12 +203,10 @@ bool GeometricMultiClutterWorld::goHome(RobotId r) {
 tg::ActionStatus GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
   const std::string& name = instance_.scene().objects[o].name;
-  tg::PickOptions options;
-  options.motion = motion(false);
-  options.grasp = scene_.grasp;
   std::mt19937_64 rng(nextSeed("pick-grasps"));
   const tg::ActionResult res = tg::pick(
-      *sim_, agent, name, options, rng, [&] { return nextSeed("pick"); }, [fail] { return fail; });
+      *sim_, agent, name, pickOptions(), rng, [&] { return nextSeed("pick"); },
+      [fail] { return fail; });
   stats_[r].count(res);
   // Holding it or not, the arm leaves the table for the other robot (when it finds no motion
   // there, mp_failures says so and the next motions start where the pick ended).

@@ -2,10 +2,11 @@
 // The in-the-loop simulation of the geometric multi_clutter world (Workflow 1): a transition's
 // primitives must apply in order on the state (the blocking relation), and its first grasp must
 // have a geometric way in, in the simulator's scene now (the other robot where it stands, with
-// what it holds): a side grasp whose IK solution touches nothing but the object and a pre-grasp
-// in the same IK branch clear of everything, the stages of the pick skill before its OMPL query
-// (pick.h). The OMPL motions themselves are planned when the world executes the primitives, and
-// counted there. One query per primitive: `candidates` attempts when it passes, one when not.
+// what it holds): a side grasp whose IK solution touches nothing but the object and the world's
+// pick options' approach to it from a pre-grasp, every state clear of everything (pick.h's
+// pickGoal), the stages of the pick skill before its OMPL query. The OMPL motions themselves are
+// planned when the world executes the primitives, and counted there. One query per primitive:
+// `candidates` attempts when it passes, one when not.
 //
 // A grasp without a way in tells what was in the way (lastObstruction): the movable objects the
 // arm, the open hand and the fingers meet at the least obstructed side grasp whose arm touches

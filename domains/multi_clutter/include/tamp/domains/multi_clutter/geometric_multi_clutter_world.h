@@ -4,10 +4,10 @@
 // one robot moving at a time; the MultiClutterState the loops read follows the simulator.
 //
 // Primitives (robot r):
-// - grasp: the pick skill (side grasps, OMPL to a pre-grasp, straight approach, grasp, lift),
-//   then OMPL, the object in hand and upright, to r's carry point (above its side of the table,
-//   out of the other robot's way), first straight up above everything on the table when the
-//   pick's lift left the object touching a neighbour. A pick that fails goes back to r's home
+// - grasp: the pick skill (side grasps, OMPL to a pre-grasp, checked straight approach, grasp,
+//   lift), then OMPL, the object in hand and upright, to r's carry point (above its side of the
+//   table, out of the other robot's way), first straight up above everything on the table when
+//   the pick's lift left the object touching a neighbour. A pick that fails goes back to r's home
 //   configuration.
 // - store: the place skill onto the first free slots of r's safe space (the scene's safe_slots),
 //   then the retreat skill home;
@@ -36,6 +36,7 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
 #include "tamp/domains/multi_clutter/multi_clutter_world.h"
 #include "tamp/geometry/simulation/simulator.h"
+#include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/skill_result.h"
 
@@ -85,6 +86,11 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   const GeometricMultiClutterWorldOptions& options() const { return options_; }
   /// The robots and the scene now, as the world's (exact) perception reads them.
   geometry::PlanningContext context() const;
+  /// The pick skill's options, the in-the-loop simulation's too: the scene's side grasps, the
+  /// approach from the pre-grasp in 1 cm Cartesian steps with every state checked (one
+  /// joint-space segment, not checked, strays up to 2 cm off its line, and the fingers, opened
+  /// 1 cm wider than the object, knock over a neighbour beside it).
+  geometry::PickOptions pickOptions() const;
   /// States at which the two robots touched (none in a run that works), with the first pair.
   std::size_t robotContacts() const { return robot_contacts_; }
   const std::string& firstRobotContact() const { return first_contact_; }
