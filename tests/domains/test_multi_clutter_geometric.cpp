@@ -4,7 +4,7 @@
 // target retrieved by the robot it was allotted, every object accounted for; and a hand-built
 // table on which the plane calls the target free while its neighbours block every side grasp:
 // the motion level finds them in the way, the knowledge base learns them, and both loops
-// re-arrange them before retrieving the target.
+// re-arrange them before retrieving the target; a traced run on that table.
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -14,6 +14,8 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_scene.h"
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
+#include "tamp/domains/multi_clutter/multi_clutter_trace.h"
+#include "tamp/domains/run_trace_recorder.h"
 #include "tamp/geometry/planning/agent_contacts.h"
 #include "tamp/geometry/planning/seed_stream.h"
 #include "tamp/geometry/skills/lift_clear.h"
@@ -221,17 +223,19 @@ TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {
   }
 }
 
-TEST(GeometricMultiClutterRuns, AHeldObjectThePickLeftTouchingANeighbourIsLiftedClear) {
-  // Seed 3: the pick's lift leaves robot1's first object touching a neighbour, where every
-  // motion starts in collision (the store then found no motion twice and the run was
-  // unsolvable); the tool rises straight above the table's objects and the run goes on.
+TEST(GeometricMultiClutterRuns, NoMotionStartsInCollisionAfterAPick) {
+  // Seed 3: with the pick's approach in one unchecked segment, the lift left robot1's first
+  // object touching a neighbour, where every motion started in collision (the store found no
+  // motion twice and the run was unsolvable until the held object was lifted clear). The checked
+  // approach takes other grasps and the lift leaves nothing touching; liftClear itself is tested
+  // on a hand-built scene (LiftClear, below).
   const MultiClutterRunConfig config = geometricConfig(3);
   const MultiClutterInstance instance = makeMultiClutterInstance(config);
   const MultiClutterRun pddl =
       runMultiClutterPddl(instance, config, *parseMultiClutterPddlPlanner("gbfs-ff"));
   EXPECT_EQ(pddl.record.status, RunStatus::kSolved);
-  ASSERT_TRUE(pddl.record.mp_failures.count("lift_left_contact"));
   EXPECT_EQ(pddl.record.mp_failures.count("carry_no_motion_invalid_start"), 0u);
+  EXPECT_EQ(pddl.record.mp_failures.count("lift_clear_no_rise"), 0u);
   expectAccounted(pddl, instance);
 }
 
@@ -367,6 +371,66 @@ TEST(GeometricMultiClutterRuns, NeighboursTheHandMeetsAreLearntAndReArrangedFirs
   expectAccounted(pddl, instance);
   EXPECT_GT(pddl.record.learned_blockers, 0u);
   EXPECT_GT(pddl.record.objects_rearranged, 0u);
+}
+
+TEST(GeometricMultiClutterTrace, ARunsTraceHasItsPathsAndTheSimulatedPoses) {
+  const MultiClutterInstance instance(neighboursBesideTheTarget());
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  MultiClutterRunConfig config = geometricConfig(1);
+  RunTraceRecorder recorder(traceSceneOf(instance, g));
+  config.observer = &recorder;
+  const MultiClutterRun traced = runMultiClutterIdan(instance, config);
+  ASSERT_EQ(traced.record.status, RunStatus::kSolved);
+  const RunTrace trace = recorder.finish(traced.record);
+  EXPECT_EQ(trace.scene.world, "geometric");
+  ASSERT_EQ(trace.scene.objects.size(), 4u);
+  EXPECT_EQ(trace.scene.objects[0].role, "target");
+  EXPECT_EQ(trace.scene.arm_bases.size(), 2u);
+  // Every execution with the states its path commanded, each of the team's variables.
+  ASSERT_FALSE(trace.steps.empty());
+  for (const TraceStep& step : trace.steps) {
+    ASSERT_FALSE(step.path.empty()) << step.kind << " " << step.object;
+    EXPECT_EQ(step.path.front().q.size(), static_cast<std::size_t>(g.robot->variableCount()));
+  }
+  // The target's last pose is the simulator's, on robot1's retrieval table, not a drawing's.
+  const TraceStep& last = trace.steps.back();
+  EXPECT_EQ(last.kind, "retrieve");
+  EXPECT_EQ(last.agent, "robot1");
+  ASSERT_EQ(last.after[0].name, "target");
+  EXPECT_EQ(last.after[0].location, "retrieved_robot1");
+  const auto& xyz = last.after[0].pose.xyz;
+  EXPECT_TRUE(g.retrieval[0].contains(Eigen::Vector3d(xyz[0], xyz[1], xyz[2])));
+  // Observing changes nothing in the run.
+  config.observer = nullptr;
+  const MultiClutterRun untraced = runMultiClutterIdan(instance, config);
+  EXPECT_EQ(untraced.record.depth, traced.record.depth);
+  EXPECT_EQ(untraced.record.mp_attempts, traced.record.mp_attempts);
+  EXPECT_EQ(untraced.final_locations, traced.final_locations);
+}
+
+// A neighbour 6.4 cm to the right of the target and 3 cm nearer robot1: beside the line the hand
+// comes in on, clear of the pre-grasp and of the grasp.
+MultiClutterScene neighbourBesideTheApproach() {
+  MultiClutterScene s;
+  s.table_side = 0.5;
+  s.seed = 1;
+  s.robots = {{"robot1", {0.25, -0.15}}, {"robot2", {0.25, 0.65}}};
+  s.objects = {{"target", {0.25, 0.28}, 0.025, true}, {"beside", {0.314, 0.25}, 0.025, false}};
+  s.targets = {0};
+  return s;
+}
+
+TEST(GeometricMultiClutterWorld, APicksApproachLeavesTheNeighbourBesideItWhereItStood) {
+  const MultiClutterInstance instance(neighbourBesideTheApproach());
+  const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
+  std::vector<RobotMotionStats> stats;
+  GeometricMultiClutterWorld world(instance, g, clutter::FailureModel::none(), 1, stats);
+  const Eigen::Vector3d before = world.simulator().objectStates()[1].pose.translation();
+  ASSERT_TRUE(world.execute({Primitive::Kind::kGrasp, 0, 0}));
+  // The approach in one unchecked joint-space segment strayed into it and pushed it 5 to 6 mm;
+  // the stepped approach keeps the fingers clear (what is left is the simulator's settling).
+  const Eigen::Vector3d after = world.simulator().objectStates()[1].pose.translation();
+  EXPECT_LT((after - before).norm(), 0.002);
 }
 
 }  // namespace
