@@ -16,6 +16,7 @@
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
+#include "tamp/geometry/skills/store.h"
 
 namespace tamp::domains::multi_clutter {
 
@@ -35,13 +36,6 @@ const Eigen::Vector3d kCarryPoint(0.30, 0.0, 0.40);
 constexpr int kPlaceSpots = 8;
 const std::vector<double> kPlaceYaws{0.0, -0.5, 0.5, -1.0, 1.0, -1.5,
                                      1.5, -2.0, 2.0, -2.5, 2.5, M_PI};
-
-// A store tries the first kStoreSlots free slots of the safe space (a slot is taken when an
-// object's footprint comes within kSlotClearance of the held one's there), the hand coming to
-// each straight from the base or turned by kStoreTurns about the vertical.
-constexpr int kStoreSlots = 3;
-constexpr double kSlotClearance = 0.01;
-const std::vector<double> kStoreTurns{0.0, -0.4, 0.4};
 
 // FNV-1a: a seed stream's name as a key that is the same on every standard library.
 std::uint64_t nameKey(std::string_view name) {
@@ -233,43 +227,15 @@ tg::ActionStatus GeometricMultiClutterWorld::place(RobotId r, const tg::Region& 
 }
 
 tg::ActionStatus GeometricMultiClutterWorld::store(RobotId r, bool fail) {
-  const std::string& agent = instance_.scene().robots[r].name;
-  const tg::PlanningContext now = context();
-  const std::optional<std::string> held = now.heldBy(agent);
-  if (!held) return tg::ActionStatus::NotHolding;
-  const tg::Body& body = *now.scene.findBody(*held);
-  const tg::Agent& a = now.agent(agent);
-  const Eigen::Vector2d base = now.chainBase(a).translation().head<2>();
-  const Eigen::Vector2d approach =
-      (now.toolPose(a, now.state).linear() * a.spec.gripper->approach_axis).head<2>();
-  const double held_bearing = std::atan2(approach.y(), approach.x());
-  // The first free slots, each with the object turned so that the hand comes to it straight
-  // from the base, or nearly.
-  std::vector<Eigen::Isometry3d> poses;
-  int slots = 0;
-  for (const Eigen::Vector2d& slot : scene_.safe_slots[r]) {
-    const bool taken =
-        std::any_of(now.scene.movable.begin(), now.scene.movable.end(), [&](const tg::Body& o) {
-          return o.name != body.name &&
-                 (o.pose.translation().head<2>() - slot).norm() <
-                     tg::footprintRadius(body) + tg::footprintRadius(o) + kSlotClearance;
-        });
-    if (taken) continue;
-    const Eigen::Vector2d out = slot - base;
-    for (const double turn : kStoreTurns) {
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.linear() = Eigen::AngleAxisd(std::atan2(out.y(), out.x()) - held_bearing + turn,
-                                        Eigen::Vector3d::UnitZ()) *
-                      body.pose.linear();
-      pose.translation() = Eigen::Vector3d(slot.x(), slot.y(), body.shape.halfHeight());
-      poses.push_back(pose);
-    }
-    if (++slots == kStoreSlots) break;
-  }
+  // The store skill's defaults: the first 3 free slots (taken when a footprint comes within
+  // 1 cm of the held one's there), the hand coming to each straight from the base or turned by
+  // 0.4 rad about the vertical.
+  tg::StoreOptions options;
+  options.place = placeOptions();
   std::mt19937_64 rng(nextSeed("store-release"));
-  return retreatAfter(
-      r, tg::placeAt(
-             *sim_, agent, poses, placeOptions(), rng, [&] { return nextSeed("place"); }, fail));
+  return retreatAfter(r, tg::storeInSlots(
+                             *sim_, instance_.scene().robots[r].name, scene_.safe_slots[r], 0.0,
+                             options, rng, [&] { return nextSeed("place"); }, fail));
 }
 
 tg::ActionStatus GeometricMultiClutterWorld::retreatAfter(RobotId r, const tg::ActionResult& res) {
