@@ -86,6 +86,17 @@ MotionObstruction GeometricClutterMotionPlanner::armObstruction(const tg::Planni
   return out;
 }
 
+tg::PlanRequest GeometricClutterMotionPlanner::queryRequest(const std::string& agent,
+                                                            const Eigen::VectorXd& start) const {
+  tg::PlanRequest req;
+  req.agent = agent;
+  req.start = start;
+  req.planner = world_.options().planner;
+  req.time_limit = world_.options().time_limit;
+  req.deadline = world_.options().deadline;
+  return req;
+}
+
 void GeometricClutterMotionPlanner::beginQuery(const Primitive& p) {
   // The seeds of a query are a function of (run seed, kind, object, arm, n-th query on them), so
   // any planner that asks for the same motion at the same point gets the same answer.
@@ -154,12 +165,7 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
     return 0;
   }
   tg::MotionPlanner planner(g.robot, g.robot_base, *full_checker);
-  tg::PlanRequest req;
-  req.agent = agent_name;
-  req.start = now.state;
-  req.planner = world_.options().planner;
-  req.time_limit = world_.options().time_limit;
-  req.deadline = world_.options().deadline;
+  tg::PlanRequest req = queryRequest(agent_name, now.state);
   std::vector<tg::PickMotion> motions;
   tg::AttemptsOutcome planned;
   // As the pick skill orders its grasps: the straightest first (they keep the wrist away from
@@ -265,13 +271,8 @@ int GeometricClutterMotionPlanner::planPush(const Primitive& p) {
   contacts.self_contacts_at_state = true;
   auto checker = now.checker(contacts);
   tg::MotionPlanner planner(g.robot, g.robot_base, *checker);
-  tg::PlanRequest req;
-  req.agent = agent_name;
-  req.start = now.state;
+  tg::PlanRequest req = queryRequest(agent_name, now.state);
   g.robot->setGripperOpening(agent, 0.0, req.start);
-  req.planner = world_.options().planner;
-  req.time_limit = world_.options().time_limit;
-  req.deadline = world_.options().deadline;
   tg::AttemptOptions attempts;
   attempts.attempts = candidates_;
   attempts.stop_when_solved = false;
@@ -313,7 +314,7 @@ int GeometricClutterMotionPlanner::planStore(const Primitive& p) {
   const tg::StoreOptions options = world_.storeOptions();
   auto checker = now.checker(options.place.motion.world());
   std::mt19937_64 rng(seeds_.peek("store-ik"));
-  tg::PlanRequest req;
+  tg::PlanRequest req = queryRequest(agent_name, now.state);
   const Eigen::Isometry3d object_to_tool =
       now.scene.findBody(*held)->pose.inverse() * now.toolPose(agent, now.state);
   req.goal_poses = tg::releasePoses(
@@ -327,11 +328,6 @@ int GeometricClutterMotionPlanner::planStore(const Primitive& p) {
     return 0;
   }
   tg::MotionPlanner planner(g.robot, g.robot_base, *checker);
-  req.agent = agent_name;
-  req.start = now.state;
-  req.planner = world_.options().planner;
-  req.time_limit = world_.options().time_limit;
-  req.deadline = world_.options().deadline;
   tg::AttemptOptions attempts;
   attempts.attempts = candidates_;
   attempts.stop_when_solved = false;

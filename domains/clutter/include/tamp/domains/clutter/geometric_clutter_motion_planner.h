@@ -75,6 +75,9 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h).
   MotionObstruction armObstruction(const geometry::PlanningContext& now, const Primitive& p,
                                    std::mt19937_64& rng);
+  /// A request of an in-the-loop query by `agent` from `start` (all variables): the world's
+  /// planner, time bound per attempt and deadline.
+  geometry::PlanRequest queryRequest(const std::string& agent, const Eigen::VectorXd& start) const;
   /// Seeds the next query on p from (run seed, kind, object, arm, n-th query on them).
   void beginQuery(const Primitive& p);
   int planGrasp(const Primitive& p);
