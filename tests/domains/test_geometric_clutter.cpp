@@ -546,8 +546,8 @@ TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt8Objects) {
 }
 
 TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt16Objects) {
-  // Spread over the whole far table (area 0): at the default density neither planner solves
-  // seeds 1 and 2 yet (docs/results/geometric-density.md).
+  // Spread over the whole far table (area 0): at the default density TMP-IDAN solves none of
+  // seeds 1-5 yet and lama seeds 1 and 5 only (docs/results/geometric-density.md).
   expectBothPlannersSolve(16, {1, 3}, 0.0);
 }
 
