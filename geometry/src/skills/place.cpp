@@ -82,6 +82,14 @@ std::vector<DescentGoal> descentGoals(const PlanningContext& context, const Agen
 
 namespace {
 
+// A place whose execution fails (the caller's draw), as options.failure says.
+ActionResult failedPlace(Simulator& sim, const std::string& agent_name, const PlaceOptions& options,
+                         ActionResult result) {
+  if (options.failure == PlaceFailure::Drop) sim.release(agent_name);
+  result.status = ActionStatus::Failed;
+  return result;
+}
+
 // The fingers opened while the object is still attached (header), then the release.
 void openAndRelease(Simulator& sim, const std::string& agent_name) {
   const RobotModel& robot = *sim.robot();
@@ -104,11 +112,7 @@ ActionResult releaseAlong(Simulator& sim, const std::string& agent_name,
     result.status = ActionStatus::NotHolding;
     return result;
   }
-  if (fail) {
-    if (options.failure == PlaceFailure::Drop) sim.release(agent_name);
-    result.status = ActionStatus::Failed;
-    return result;
-  }
+  if (fail) return failedPlace(sim, agent_name, options, result);
   sim.executePath(path);
   openAndRelease(sim, agent_name);
   result.status = ActionStatus::Done;
@@ -140,11 +144,7 @@ ActionResult planAndRelease(Simulator& sim, const PlanningContext& ctx,
     result.status = ActionStatus::NoPlan;
     return result;
   }
-  if (fail) {
-    if (options.failure == PlaceFailure::Drop) sim.release(agent_name);
-    result.status = ActionStatus::Failed;
-    return result;
-  }
+  if (fail) return failedPlace(sim, agent_name, options, result);
   sim.executePath(planned.result.path);
   if (!descents.empty() && planned.result.goal_state >= 0)
     sim.executePath(descents[static_cast<std::size_t>(planned.result.goal_state)]);
