@@ -577,6 +577,37 @@ TEST(GeometricClutterRuns, AStoreWithNoRoomIsNotAskedForAgainAndAgain) {
   }
 }
 
+// The kinds of the steps a run executed, in order, and whether each succeeded.
+class ExecutedSteps final : public RunObserver {
+ public:
+  void afterExecution(TraceStep step) override { steps.push_back({step.kind, step.succeeded}); }
+  std::vector<std::pair<std::string, bool>> steps;
+};
+
+TEST(GeometricClutterRuns, AStoreAfterAHandOverIsSimulatedBeforeItExecutes) {
+  // 8 objects, seed 5, no storage slot: TMP-IDAN's first transition grasps an object with the
+  // left arm, hands it over and stores it. The store starts where the hand-over leaves the
+  // world, so it is simulated once the hand-over is done: it has no motion, the answer is NULL
+  // (a new graph), and no store is executed, as for a store that comes first.
+  ClutterRunConfig c = geometricConfig(8, 5);
+  c.depth_limit = 100;
+  GeometricClutterOptions o;
+  o.objects = 8;
+  o.seed = 5;
+  auto g = std::make_shared<GeometricClutterScene>(generateGeometricClutterScene(o));
+  g->storage_slots.clear();
+  const ClutterProblem problem{std::shared_ptr<const GeometricClutterScene>(g)};
+  ExecutedSteps executed;
+  c.observer = &executed;
+  const RunRecord idan = runClutterIdan(problem, c);
+  ASSERT_GE(executed.steps.size(), 2u);
+  EXPECT_EQ(executed.steps[1], std::make_pair(std::string("hand_over"), true));
+  for (const auto& [kind, succeeded] : executed.steps) EXPECT_NE(kind, "place_in_storage");
+  EXPECT_EQ(idan.execution_failures, 0u);
+  EXPECT_EQ(idan.status, RunStatus::kNoFeasibleTransition);
+  EXPECT_GE(idan.mp_failures.at("no_place_pose"), 1u);
+}
+
 TEST(GeometricClutterRuns, APlaceThatCannotStartIsNotAskedForAgainAndAgain) {
   // 8 objects, seed 3: a failed hand-over leaves a box on the hand-over spot. Without room for
   // the taker's hand beside it, the next object handed over was picked there with the box pressed

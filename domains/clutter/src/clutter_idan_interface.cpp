@@ -77,7 +77,7 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
   grounding_seconds_ += grounding.seconds();
   if (!plan) return idan::TransitionResult::noMotion();
 
-  const int candidates = planner_.simulate(*plan, kb_.state());
+  int candidates = planner_.simulate(*plan, kb_.state());
   if (candidates == 0) {
     // P is empty: the answer is NULL, and the loop grows a new graph from this configuration
     // (paper 6.1.1/6.2: "due to motion planning failure, a new graph is expanded"), whatever the
@@ -92,7 +92,22 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
   // FBT then Execute: the motion planner offered its plans cheapest first (the world executes
   // them in that order); a failed execution moves to the next one.
   int failures = 0;
-  for (const Primitive& p : *plan) {
+  for (std::size_t i = 0; i < plan->size(); ++i) {
+    const Primitive& p = (*plan)[i];
+    if (i > 0 && p.kind != PrimitiveKind::kLift && planner_.simulatesFirstMotionOnly()) {
+      // A later motion (a store after a hand-over) starts where the earlier ones left the world,
+      // which only executing them reaches: it is simulated there, before it executes, and no
+      // motion for it is the same NULL answer as for the first.
+      const std::vector<Primitive> rest(plan->begin() + static_cast<std::ptrdiff_t>(i),
+                                        plan->end());
+      candidates = planner_.simulate(rest, world_.state());
+      failures = 0;
+      if (candidates == 0) {
+        if (const auto obstruction = planner_.lastObstruction()) kb_.learn(*obstruction);
+        kb_.perceive(world_.state());
+        return idan::TransitionResult::allFailed();
+      }
+    }
     while (!world_.execute(p)) {
       // A failure may change the state (clutter_world.h): retry only what still applies.
       if (++failures >= candidates || !world_.state().possible(p)) {

@@ -55,6 +55,10 @@ class ClutterMotionPlanner {
   /// relation, decides whether a grasp of the target has a motion (the geometric world); the
   /// symbolic world's feasibility is the relation itself.
   virtual bool decidesGraspFeasibility() const { return false; }
+  /// Whether simulate() plans only the first motion of a plan (the geometric world: a later one
+  /// starts where executing the earlier ones leaves the world), so that a caller simulates each
+  /// later motion once that is reached, before executing it.
+  virtual bool simulatesFirstMotionOnly() const { return false; }
   /// Why the last simulate() that returned 0 found no motion for its grasp or push; nothing
   /// when it stopped before planning (a precondition failed) or the planner cannot tell (the
   /// symbolic world, whose feasibility is the blocking relation itself).

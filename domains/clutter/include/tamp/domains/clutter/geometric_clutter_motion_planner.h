@@ -32,9 +32,10 @@ namespace tamp::domains::clutter {
 /// are the candidate motions (0: no motion). A place in storage that is the transition's first
 /// motion (the object already held) plans to the release poses of the store the world would
 /// make (its first free storage slots, geometry::storePoses and releasePoses), and the world
-/// executes those plans the same way (GeometricClutterWorld::offerStores). Only the
-/// transition's first motion is simulated; later ones, and a hand-over, are planned when
-/// executed, but a hand-over's start is checked when it comes first: held or not, an arm
+/// executes those plans the same way (GeometricClutterWorld::offerStores). Only the plan's
+/// first motion is simulated (simulatesFirstMotionOnly): TMP-IDAN's interface simulates a later
+/// one (a store after a hand-over) once the earlier ones have executed. A hand-over itself is
+/// planned when executed, but its start is checked when it comes first: held or not, an arm
 /// touching a movable object cannot start one (placeCanStart). Each is a query without motion
 /// like any other when it finds none (after ClutterKnowledgeBase::kNoMotionTries of them in one
 /// configuration the knowledge base believes the arm cannot move the object from there, and
@@ -60,6 +61,7 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   std::map<std::string, std::size_t> failureCounts() const override;
   std::optional<MotionObstruction> lastObstruction() const override { return obstruction_; }
   bool decidesGraspFeasibility() const override { return true; }
+  bool simulatesFirstMotionOnly() const override { return true; }
 
  private:
   int simulatePlan(const std::vector<Primitive>& plan, const ClutterState& state);
