@@ -26,6 +26,7 @@ add_library(tamp_geometry
   src/skills/place.cpp
   src/skills/store.cpp
   src/skills/retreat.cpp
+  src/skills/right_box.cpp
   src/skills/lift_clear.cpp
   src/skills/push_by_sweep.cpp
   src/skills/hand_over.cpp

@@ -107,6 +107,72 @@ std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object
   return out;
 }
 
+bool liesOnALongSide(const Body& object, double tolerance) {
+  if (object.shape.type != ShapeType::Box) return false;
+  const Eigen::Vector3d& size = object.shape.box_size;
+  int longest = 0;
+  size.maxCoeff(&longest);
+  const Eigen::Matrix3d r = object.pose.linear();
+  if (std::abs(r.col(longest).z()) > std::sin(tolerance)) return false;
+  for (int k = 0; k < 3; ++k)
+    if (k != longest && std::abs(r.col(k).z()) >= std::cos(tolerance)) return true;
+  return false;
+}
+
+std::vector<Grasp> rightingGrasps(const PlanningContext& context, const Body& object,
+                                  const Agent& agent, std::mt19937_64& rng,
+                                  const GraspOptions& options, CollisionChecker* checker) {
+  if (!agent.spec.gripper)
+    throw GeometryError("rightingGrasps: agent '" + agent.spec.name + "' has no gripper");
+  std::vector<Grasp> out;
+  if (!liesOnALongSide(object)) return out;
+  const GripperSpec& gripper = *agent.spec.gripper;
+  const Eigen::Vector3d& size = object.shape.box_size;
+  const Eigen::Matrix3d r = object.pose.linear();
+  int longest = 0, up = 0;
+  size.maxCoeff(&longest);
+  for (int k = 0; k < 3; ++k)
+    if (k != longest && std::abs(r.col(k).z()) > std::abs(r.col(up).z())) up = k;
+  const int across = 3 - longest - up;  // the horizontal short axis
+  // Square to the faces: the closing axis along the box's own horizontal axis (levelled).
+  Eigen::Vector3d closing = r.col(across);
+  closing.z() = 0.0;
+  closing.normalize();
+  const double opening = size[across] + options.clearance;
+  if (opening > gripper.max_opening) return out;
+  const Eigen::Vector3d a = -Eigen::Vector3d::UnitZ();
+  const double offset = std::max(0.0, 0.5 * size[up] + options.clearance - gripper.palm_depth);
+  const Eigen::Vector3d ta = gripper.approach_axis.normalized();
+  const Eigen::Vector3d tc = gripper.closing_axis.normalized();
+  Eigen::Matrix3d tool_axes;
+  tool_axes << ta, tc, ta.cross(tc);
+  const Eigen::VectorXd seed = jointsOf(agent, context.state);
+  for (const double sign : {1.0, -1.0}) {
+    const Eigen::Vector3d c = sign * closing;
+    Eigen::Matrix3d world_axes;
+    world_axes << a, c, a.cross(c);
+    Grasp g;
+    g.opening = opening;
+    g.tool_pose = Eigen::Isometry3d::Identity();
+    g.tool_pose.linear() = world_axes * tool_axes.transpose();
+    g.tool_pose.translation() =
+        object.pose.translation() + (offset + options.height) * Eigen::Vector3d::UnitZ();
+    g.pre_grasp = g.tool_pose;
+    g.pre_grasp.translation() += options.standoff * Eigen::Vector3d::UnitZ();
+    if (options.require_ik) {
+      IkOptions ik = options.ik;
+      if (checker)
+        ik.filter = closesFreely(*context.robot, agent, context.state, g.opening,
+                                 g.opening - options.clearance, *checker);
+      auto q = solveIkAt(context, agent, g.tool_pose, seed, rng, ik);
+      if (!q) continue;
+      g.joints = std::move(*q);
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
 std::vector<Eigen::Isometry3d> placePoses(const Body& object, const Region& region,
                                           const std::vector<Body>& others, int count,
                                           std::mt19937_64& rng, double clearance) {

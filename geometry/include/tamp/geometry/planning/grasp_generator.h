@@ -50,6 +50,22 @@ std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object
                               const GraspOptions& options = {},
                               CollisionChecker* checker = nullptr);
 
+/// Whether `object` is a box lying on one of its long sides: its longest axis within `tolerance`
+/// (rad) of horizontal, one of the other two within it of vertical (a box that toppled).
+bool liesOnALongSide(const Body& object, double tolerance = 0.17);
+
+/// Grasps of a box lying on a long side (liesOnALongSide) that right it: the approach straight
+/// down onto its upper face at its middle, the fingers square to its faces, closing across its
+/// horizontal short axis, both ways round (raised by options.height: the fingertips above the
+/// support). Turned a quarter about the closing axis, such a grip is
+/// a side grasp of the box standing on its end (the hand level, at the box's middle). With IK
+/// joints as sideGrasps (`checker` as there); empty for a box that does not lie on a long side or
+/// is wider than the gripper opens.
+std::vector<Grasp> rightingGrasps(const PlanningContext& context, const Body& object,
+                                  const Agent& agent, std::mt19937_64& rng,
+                                  const GraspOptions& options = {},
+                                  CollisionChecker* checker = nullptr);
+
 /// Tool pose of one side grasp at `angle` (no IK), and the gap it needs; false if the object is
 /// wider than the gripper opens along the closing axis.
 bool sideGraspPose(const Body& object, const Agent& agent, const Eigen::Vector3d& agent_base,
