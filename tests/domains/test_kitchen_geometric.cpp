@@ -146,6 +146,37 @@ TEST(GeometricKitchenScene, ApproachFromTheGeometryHoldsTheObstruction) {
   EXPECT_FALSE(geometric.inApproachTo({PlaceKind::kStaging, 0}, {PlaceKind::kMicrowave, 0}));
 }
 
+// Where the symbolic world's instance is the geometric scene's (the paper's problem), its layout
+// has the scene's relations: every pair of places in the approach to one another, and the
+// obstruction, as the geometry shows them (the offset rule above differs on 4 pairs of its 8).
+TEST(GeometricKitchenScene, TheSymbolicWorldOnThePapersProblemHasTheScenesRelations) {
+  const KitchenLayout paper = KitchenLayout::paper();
+  const KitchenLayout geometric =
+      paper.withApproach(approachFromGeometry(GeometricKitchenScene::paper(paper), paper));
+  KitchenRunConfig c;
+  c.world = WorldKind::kSymbolic;
+  c.diners = 2;
+  const KitchenLayout symbolic = makeKitchenLayout(c);
+  EXPECT_FALSE(symbolic.approachByOffsets());
+  const KitchenState start = paper.initialState();
+  std::vector<Place> places;
+  for (int k = 0; k < kPlaceKinds; ++k)
+    for (int i = 0; i < start.places(static_cast<PlaceKind>(k)); ++i)
+      places.push_back({static_cast<PlaceKind>(k), i});
+  std::size_t pairs = 0;
+  for (const Place& p : places)
+    for (const Place& q : places) {
+      EXPECT_EQ(symbolic.inApproachTo(q, p), geometric.inApproachTo(q, p))
+          << toString(q) << " -> " << toString(p);
+      pairs += symbolic.inApproachTo(q, p);
+    }
+  EXPECT_EQ(pairs, 37u);
+  for (int c2 = 0; c2 < 2; ++c2) EXPECT_EQ(symbolic.radishInFront(c2), paper.radishInFront(c2));
+  // A larger instance has no scene: the offset rule.
+  c.diners = 3;
+  EXPECT_TRUE(makeKitchenLayout(c).approachByOffsets());
+}
+
 Primitive primitive(PrimitiveKind kind, Arm arm = Arm::kRight, Item item = {}, Place place = {},
                     Area area = Area::kStart) {
   Primitive p;
@@ -509,9 +540,11 @@ TEST(GeometricKitchenWorld, ARadishToppledOnItsInitialPoseIsLostAndNoGoal) {
   EXPECT_EQ(world.executions(), 0u);
 }
 
-// TMP-IDAN reads the same lost radish from the knowledge base and ends unsolved too: it serves
-// the first diner, and the second serving's radish, lost, has no pick (no feasible transition).
-TEST(GeometricKitchenWorld, TmpIdanEndsUnsolvedWithAToppledRadishAsThePddlLoopDoes) {
+// A radish toppled before the robot reaches its table: TMP-IDAN, serving the first diner without a
+// plan for the whole meal, drives there, and the world rights the radish as it arrives (what the
+// PDDL loop, planning the whole meal from where it stands, never comes to: above); the run then
+// reaches the goal with nothing lost.
+TEST(GeometricKitchenWorld, TmpIdanReachesTheGoalWithARadishToppledBeforeItsTableIsReached) {
   const KitchenLayout layout = KitchenLayout::paper();
   GeometricKitchenScene g = GeometricKitchenScene::paper(layout);
   const Place home{PlaceKind::kRadishHome, 1};
@@ -519,18 +552,62 @@ TEST(GeometricKitchenWorld, TmpIdanEndsUnsolvedWithAToppledRadishAsThePddlLoopDo
   KitchenMotionFigures figures{};
   GeometricKitchenWorld world(g, layout.initialState(), 4, figures);
   ASSERT_TRUE(world.state().lost(kRadish2));
+  EXPECT_EQ(world.rightingsTried(), 0u) << "the robot is not at the working table";
   KitchenKnowledgeBase kb(layout, world.state());
   LearningKitchenWorld learning(world, kb);
   GeometricKitchenMotionPlanner motion(layout, world, figures, 4);
   KitchenIdanInterface tmp(learning, kb, motion);
   idan::TaskPlanner planner(idan::loadGraphSpec(defaultKitchenGraphSpec()), {100});
   const idan::TmpIdanResult r = idan::runTmpIdan(planner, tmp, 60.0);
-  EXPECT_EQ(r.status, idan::NetworkStatus::kNoFeasibleTransition);
-  EXPECT_FALSE(world.state().tableSet());
-  EXPECT_TRUE(world.state().lost(kRadish2));
-  EXPECT_EQ(world.state().placeOf(kRadish2), home);
-  const auto unmet = world.goalUnmet();
-  EXPECT_NE(std::find(unmet.begin(), unmet.end(), "radish2 lost"), unmet.end());
+  EXPECT_EQ(r.status, idan::NetworkStatus::kSolved);
+  EXPECT_EQ(world.rightings(), 1u);
+  EXPECT_TRUE(world.state().tableSet());
+  EXPECT_FALSE(world.state().lost(kRadish2));
+  EXPECT_TRUE(world.goalUnmet().empty()) << world.goalUnmet().front();
+  EXPECT_LE(world.distanceFrom(kRadish2, home), kRadishTolerance);
+}
+
+// The robot at the working table, radish 2 lying on its side on its initial pose (as a
+// neighbour's pick knocks one over): the world rights it before the planner reads the state
+// (picked from above, stood on its end there), and each loop then sets the table for two with
+// nothing lost, radish 2 back upright within the tolerance of its initial pose.
+TEST(GeometricKitchenWorld, AToppledRadishIsRightedAndBothLoopsReachTheGoal) {
+  const KitchenLayout paper = KitchenLayout::paper();
+  GeometricKitchenScene g = GeometricKitchenScene::paper(paper);
+  const KitchenLayout layout = geometricLayout(g, paper);
+  const Place home{PlaceKind::kRadishHome, 1};
+  topple(g, kRadish2, home);
+  tg::setJoints(g.robot->agent("base"), g.base_poses[static_cast<std::size_t>(Area::kWorkingTable)],
+                g.robot_state);
+  KitchenState start = layout.initialState();
+  start.apply(primitive(PrimitiveKind::kNavigate, Arm::kRight, {}, {}, Area::kWorkingTable));
+  for (const bool idan : {true, false}) {
+    SCOPED_TRACE(idan ? "TMP-IDAN" : "gbfs-ff");
+    KitchenMotionFigures figures{};
+    GeometricKitchenWorld world(g, start, 4, figures);
+    EXPECT_EQ(world.rightingsTried(), 1u);
+    ASSERT_EQ(world.rightings(), 1u) << "radish 2 righted when the world starts";
+    EXPECT_FALSE(world.state().lost(kRadish2));
+    EXPECT_EQ(world.state().placeOf(kRadish2), home);
+    EXPECT_LE(world.distanceFrom(kRadish2, home), kRadishTolerance);
+    EXPECT_TRUE(world.misplaced().empty()) << world.misplaced().front();
+    KitchenKnowledgeBase kb(layout, world.state());
+    LearningKitchenWorld learning(world, kb);
+    GeometricKitchenMotionPlanner motion(layout, world, figures, 4);
+    if (idan) {
+      KitchenIdanInterface tmp(learning, kb, motion);
+      idan::TaskPlanner planner(idan::loadGraphSpec(defaultKitchenGraphSpec()), {100});
+      EXPECT_EQ(idan::runTmpIdan(planner, tmp, 60.0).status, idan::NetworkStatus::kSolved);
+    } else {
+      EXPECT_EQ(runGbfsFfLoop(learning, motion, kb).status, pddl::PddlTampStatus::kSolved);
+    }
+    EXPECT_TRUE(world.state().tableSet());
+    EXPECT_TRUE(world.goalUnmet().empty()) << world.goalUnmet().front();
+    for (int j = 0; j < 2; ++j)
+      EXPECT_LE(world.distanceFrom({ItemKind::kRadish, j}, {PlaceKind::kRadishHome, j}),
+                kRadishTolerance)
+          << "radish " << j + 1;
+  }
 }
 
 // Checks after every execution that the simulator has every item where the state has it, and

@@ -1,8 +1,11 @@
 #include "tamp/domains/kitchen/geometric_kitchen_world.h"
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "tamp/common/stopwatch.h"
 #include "tamp/geometry/planning/grasp_generator.h"
@@ -12,6 +15,7 @@
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
+#include "tamp/geometry/skills/right_box.h"
 
 namespace tamp::domains::kitchen {
 
@@ -96,6 +100,7 @@ GeometricKitchenWorld::GeometricKitchenWorld(const GeometricKitchenScene& scene,
   motion_.deadline = options.deadline;
   sim_->settle();
   perceive();
+  rightToppled();
 }
 
 GeometricKitchenWorld::~GeometricKitchenWorld() = default;
@@ -262,7 +267,77 @@ bool GeometricKitchenWorld::execute(const Primitive& p) {
   if (happened) state_.apply(p);
   perceive();
   if (!misplaced().empty()) ++misplaced_after_;
+  rightToppled();
   return ok;
+}
+
+void GeometricKitchenWorld::rightToppled() {
+  for (const tg::ObjectState& o : sim_->objectStates()) {
+    const auto item = itemNamed(o.name);
+    if (!item || !state_.lost(*item) || state_.holder(*item)) continue;
+    const auto at = state_.placeOf(*item);
+    tg::Body body;
+    body.shape = tg::Shape::box(scene_.block_size, scene_.block_size, scene_.block_height);
+    body.pose = o.pose;
+    if (!at || areaOf(at->kind) != state_.base() || o.location != tg::ObjectLocation::OnFixedBody ||
+        !tg::liesOnALongSide(body))
+      continue;
+    ++rightings_tried_;
+    // The arm on the item's side first: the nearer shoulder.
+    const tg::PlanningContext ctx = tg::PlanningContext::observe(*sim_);
+    const Eigen::Vector3d seen = o.pose.translation();
+    const auto distance = [&](Arm arm) {
+      return (ctx.chainBase(ctx.agent(agentName(arm))).translation() - seen).head<2>().norm();
+    };
+    std::vector<Arm> arms;
+    for (Arm arm : {Arm::kRight, Arm::kLeft})
+      if (!state_.held(arm)) arms.push_back(arm);
+    if (arms.size() == 2 && distance(Arm::kLeft) < distance(Arm::kRight))
+      std::swap(arms[0], arms[1]);
+    for (Arm arm : arms)
+      if (bringArmsHome() && right(arm, *item)) {
+        ++rightings_;
+        break;
+      }
+  }
+  perceive();
+}
+
+bool GeometricKitchenWorld::right(Arm arm, const Item& item) {
+  const Place target = *state_.placeOf(item);
+  tg::RightingOptions o;
+  o.pick = pickOptions(scene_, motion());
+  o.pick.approach_step = 0.01;
+  o.place.motion = motion();
+  o.place.finger_clearance = 0.0;  // as place(): the kitchen's spots have close neighbours
+  o.place.yaws = {kPlaceYaws, kPlaceYaws + std::size(kPlaceYaws)};
+  const std::string body = GeometricKitchenScene::bodyName(item);
+  const tg::ActionResult r = tg::rightBox(*sim_, agentName(arm), body, {scene_.placePoint(target)},
+                                          o, rng_, [this] { return nextSeed(); });
+  count(arm, r);
+  if (r.ok()) {
+    tg::RetreatOptions back;
+    back.motion = motion();
+    const tg::ActionResult retreated = tg::retreat(
+        *sim_, agentName(arm), back, rng_, [this] { return nextSeed(); },
+        scene_.homeArms(sim_->robotState()));
+    count(arm, retreated);
+    return retreated.ok() || goHome(arm);
+  }
+  // Picked but not placed: down where it came from (as it lies), then home.
+  if (sim_->held(agentName(arm)) == body) {
+    tg::Region region;
+    region.name = toString(target);
+    region.pose = Eigen::Isometry3d::Identity();
+    region.pose.translation() = scene_.placePoint(target);
+    region.size = {0.2, 0.2};
+    tg::PlaceOptions down;
+    down.motion = motion();
+    down.finger_clearance = 0.0;
+    count(arm, tg::place(*sim_, agentName(arm), region, down, rng_, [this] { return nextSeed(); }));
+  }
+  goHome(arm);
+  return false;
 }
 
 double GeometricKitchenWorld::distanceFrom(const Item& item, const Place& target) const {

@@ -58,13 +58,11 @@ struct Backend {
   }
 
  private:
-  // The geometric world's scene, built from the layout's offsets; the layout then takes the
-  // obstruction and the approach relation the scene's geometry shows.
+  // The geometric world's scene, built from the layout's offsets (the layout has the
+  // obstruction and the approach relation the scene's geometry shows: makeKitchenLayout).
   std::unique_ptr<GeometricKitchenScene> makeScene(const KitchenRunConfig& c) {
     if (c.world != WorldKind::kGeometric) return nullptr;
-    auto g = std::make_unique<GeometricKitchenScene>(GeometricKitchenScene::paper(layout));
-    layout = geometricLayout(*g, layout);
-    return g;
+    return std::make_unique<GeometricKitchenScene>(GeometricKitchenScene::paper(layout));
   }
   std::unique_ptr<KitchenWorld> makeWorld(const KitchenRunConfig& c) {
     if (!scene)
@@ -115,6 +113,8 @@ void recordCommon(const KitchenRunConfig& c, const Backend& b, KitchenRun& run) 
   run.goal_unmet = b.truth->goalUnmet();
   if (const GeometricKitchenWorld* g = b.geometric()) {
     run.executions_with_misplaced_items = g->executionsWithMisplacedItems();
+    run.rightings = g->rightings();
+    run.rightings_tried = g->rightingsTried();
     r.planner_options["motion_attempts"] = std::to_string(c.motion_attempts);
     r.planner_options["motion_time_limit_s"] = std::to_string(c.motion_time_limit_s);
     // The skills' arm queries and the base's (geometry's defaults; --motion-planner is not read).
@@ -141,7 +141,12 @@ std::string foldedKitchenGraphSpec() {
 
 KitchenLayout makeKitchenLayout(const KitchenRunConfig& c) {
   const int radishes = c.radishes < 0 ? KitchenLayout::defaultRadishes(c.diners) : c.radishes;
-  return KitchenLayout::generate(c.diners, radishes, c.seed);
+  const KitchenLayout layout = KitchenLayout::generate(c.diners, radishes, c.seed);
+  // Where the symbolic world's instance is the geometric scene's (the paper's problem), both
+  // worlds take the relations from the scene's geometry: the same semantics in both.
+  if (c.diners == 2 && radishes == 2)
+    return geometricLayout(GeometricKitchenScene::paper(layout), layout);
+  return layout;
 }
 
 KitchenRun runKitchenIdan(const KitchenRunConfig& config, KitchenState* final_state) {
@@ -213,6 +218,8 @@ nlohmann::ordered_json kitchenFields(const KitchenRun& run) {
   j["plates_set"] = run.plates_set;
   j["non_geometric_executions"] = run.non_geometric_executions;
   j["executions_with_misplaced_items"] = run.executions_with_misplaced_items;
+  j["rightings"] = run.rightings;
+  j["rightings_tried"] = run.rightings_tried;
   j["goal_unmet"] = run.goal_unmet;
   return j;
 }

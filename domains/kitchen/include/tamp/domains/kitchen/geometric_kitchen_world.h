@@ -29,6 +29,15 @@
 // with them, and the table is not set while one is (the goal as the simulator shows it: every
 // radish upright within `tolerance` of its initial pose, the cabbages and glasses upright on
 // their plates and cups, nothing toppled, fallen or dropped).
+//
+// Recovery: a block the simulator has lying on one of its long sides on a fixed body of the
+// area the base is at (toppled by a neighbour's pick, or found so), the state having it on a
+// place, is righted as soon as it is perceived, when the world starts and after every execution,
+// before the planner reads the state: an arm with an empty hand (the one on the block's side
+// first) picks it from above, square to its faces, and stands it on its end on the place the
+// state has for it (geometry's rightBox), then goes home. Nothing about the item changes but its
+// pose, so the plan goes on as if it had not toppled; both loops get it alike. A righting that
+// fails leaves the item lost (put back down where it was picked, when the place failed).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -77,8 +86,11 @@ class GeometricKitchenWorld final : public KitchenWorld {
   std::vector<std::string> misplaced() const;
   /// The state's unmet goal and misplaced(): the goal holds in the simulator when it is empty.
   std::vector<std::string> goalUnmet() const override;
-  /// Executions after which misplaced() was not empty.
+  /// Executions after which misplaced() was not empty (before any righting).
   std::size_t executionsWithMisplacedItems() const { return misplaced_after_; }
+  /// Toppled items righted (class comment), and rightings tried.
+  std::size_t rightings() const { return rightings_; }
+  std::size_t rightingsTried() const { return rightings_tried_; }
   /// How far (m, horizontally) the simulator has `item` from `target`'s point.
   double distanceFrom(const Item& item, const Place& target) const;
 
@@ -110,6 +122,10 @@ class GeometricKitchenWorld final : public KitchenWorld {
   bool bringArmsHome();
   /// Reads back from the simulator where the items stand (class comment).
   void perceive();
+  /// Rights every toppled item of the base's area it can (class comment), then perceives again.
+  void rightToppled();
+  /// Whether `arm` stood `item` on its end on the state's place for it, the arm home after.
+  bool right(Arm arm, const Item& item);
   std::optional<Item> itemNamed(const std::string& body) const;
   /// Whether the simulator's `o` stands on `place` (its bottom within the tolerance).
   bool standsOn(const geometry::ObjectState& o, const Place& place) const;
@@ -129,6 +145,7 @@ class GeometricKitchenWorld final : public KitchenWorld {
   std::mt19937_64 rng_, seeds_;  ///< of the current execution: grasps and spots; OMPL seeds
   KitchenExecutionCounts counts_;
   std::size_t executions_ = 0, failures_ = 0, misplaced_after_ = 0;
+  std::size_t rightings_ = 0, rightings_tried_ = 0;
 };
 
 /// The in-the-loop simulation on the geometric world: a plan's primitives are checked against

@@ -57,6 +57,8 @@ struct KitchenRun {
   /// Geometric world: executions after which an item was not where the state has it (fallen,
   /// knocked off its place, or lost from a hand); 0 in the symbolic world.
   std::size_t executions_with_misplaced_items = 0;
+  /// Geometric world: toppled items righted, and rightings tried (GeometricKitchenWorld).
+  std::size_t rightings = 0, rightings_tried = 0;
   /// What the world shows short of the goal at the end (KitchenWorld::goalUnmet): empty when
   /// solved; why an unsolved run is not.
   std::vector<std::string> goal_unmet;
@@ -67,7 +69,9 @@ std::string defaultKitchenGraphSpec();
 /// The folded graph: the cabbage's and the glass's sequences in any order, the radish
 /// sub-sequence once (repeated through the network).
 std::string foldedKitchenGraphSpec();
-/// The layout of a run configuration; throws std::invalid_argument for a bad size.
+/// The layout of a run configuration; throws std::invalid_argument for a bad size. The paper's
+/// problem (2 diners, 2 radishes) has, in either world, the obstruction and the approach relation
+/// of its geometric scene (geometricLayout); a larger one the offset rule (kitchen_layout.h).
 KitchenLayout makeKitchenLayout(const KitchenRunConfig& config);
 
 /// TMP-IDAN (Workflow 1) on the kitchen graph. Stores the final state when given.
