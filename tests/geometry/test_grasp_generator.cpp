@@ -129,3 +129,43 @@ TEST(PlacePoses, InsideTheRegionAndClearOfOthers) {
   tiny.size = Eigen::Vector2d(0.04, 0.04);
   EXPECT_TRUE(tg::placePoses(cup, tiny, {}, 3, rng).empty());
 }
+
+// A box lying on a long side is gripped from above at its middle, the fingers across its
+// horizontal short axis (square to its faces); an upright box has no righting grasp.
+TEST(RightingGrasps, FromAboveSquareToTheFacesOfABoxLyingOnALongSide) {
+  auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
+  const tg::Agent& arm = robot->agent("arm");
+  tg::Body box;
+  box.name = "box";
+  box.shape = tg::Shape::box(0.04, 0.05, 0.12);
+  box.pose = Eigen::Isometry3d::Identity();
+  box.pose.translation() = Eigen::Vector3d(0.5, 0.0, 0.1);
+  EXPECT_FALSE(tg::liesOnALongSide(box));
+  const Eigen::VectorXd state = tg::testing::pandaReady(*robot);
+  const tg::PlanningContext ctx =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {}, state);
+  std::mt19937_64 rng(1);
+  tg::GraspOptions opt;
+  EXPECT_TRUE(tg::rightingGrasps(ctx, box, arm, rng, opt).empty());
+  // On its 4 cm side, its long axis along y turned 0.3 rad about the vertical: the 5 cm axis is
+  // the horizontal short one.
+  box.pose.linear() = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
+                          .toRotationMatrix() *
+                      Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  ASSERT_TRUE(tg::liesOnALongSide(box));
+  const Eigen::Vector3d across = box.pose.linear().col(1);  // the 5 cm axis
+  ASSERT_NEAR(across.z(), 0.0, 1e-9);
+  const auto grasps = tg::rightingGrasps(ctx, box, arm, rng, opt);
+  ASSERT_EQ(grasps.size(), 2u) << "both ways round, each with IK";
+  for (const tg::Grasp& g : grasps) {
+    const Eigen::Vector3d approach = g.tool_pose.linear() * arm.spec.gripper->approach_axis;
+    const Eigen::Vector3d closing = g.tool_pose.linear() * arm.spec.gripper->closing_axis;
+    EXPECT_NEAR(approach.z(), -1.0, 1e-9) << "straight down";
+    EXPECT_NEAR(std::abs(closing.dot(across)), 1.0, 1e-9) << "square to the faces";
+    EXPECT_NEAR(g.opening, 0.05 + opt.clearance, 1e-12);
+    EXPECT_NEAR((g.tool_pose.translation() - box.pose.translation()).head<2>().norm(), 0.0, 1e-12);
+    EXPECT_NEAR(g.pre_grasp.translation().z() - g.tool_pose.translation().z(), opt.standoff, 1e-12);
+    EXPECT_FALSE(g.joints.size() == 0);
+  }
+}
