@@ -31,6 +31,7 @@ tamp_add_test(test_multi_clutter
 
 tamp_add_test(test_hanoi
   SOURCES
+    test_hanoi_detour.cpp
     test_hanoi_geometry.cpp
     test_hanoi_learning.cpp
     test_hanoi_put_back.cpp

@@ -38,6 +38,7 @@ HanoiIdanInterface::HanoiIdanInterface(HanoiWorld& world, HanoiKnowledgeBase& kb
 std::vector<std::pair<idan::ArcId, double>> HanoiIdanInterface::groundCosts(
     const idan::AugmentedGraph& graph) {
   const ScopedTimer timer(kb_seconds_);
+  kb_.forgetWhenCutOff();  // what was learned may have closed every way to the goal
   std::vector<std::pair<idan::ArcId, double>> costs;
   const auto move_costs = kb_.moveCosts();
   for (std::size_t i = 0; i < kMoves.size(); ++i)

@@ -1,7 +1,9 @@
 #include "tamp/domains/hanoi/hanoi_knowledge_base.h"
 
 #include <algorithm>
+#include <deque>
 #include <functional>
+#include <limits>
 
 namespace tamp::domains::hanoi {
 
@@ -26,6 +28,31 @@ std::optional<Arm> holder(const HanoiState& state) {
   return std::nullopt;
 }
 
+constexpr std::uint32_t kUnmapped = std::numeric_limits<std::uint32_t>::max();
+
+// A configuration with the hands free is where each disk is: disk k's rod is its k-th base-3
+// digit.
+std::size_t configurationIndex(const HanoiState& state) {
+  std::size_t index = 0;
+  for (int r = 0; r < kRods; ++r)
+    for (const int disk : state.rod(r)) {
+      std::size_t digit = static_cast<std::size_t>(r);
+      for (int k = 0; k < disk; ++k) digit *= kRods;
+      index += digit;
+    }
+  return index;
+}
+
+HanoiState configurationAt(int disks, std::size_t index) {
+  std::array<std::vector<int>, kRods> rods;
+  std::vector<int> rod_of(static_cast<std::size_t>(disks));
+  for (int k = 0; k < disks; ++k, index /= kRods)
+    rod_of[static_cast<std::size_t>(k)] = static_cast<int>(index % kRods);
+  for (int k = disks - 1; k >= 0; --k)  // bottom to top: the largest first
+    rods[static_cast<std::size_t>(rod_of[static_cast<std::size_t>(k)])].push_back(k);
+  return HanoiState(disks, std::move(rods), std::nullopt, std::nullopt);
+}
+
 std::string infeasibilityKey(const HanoiState& state, Grip grip, const Primitive& p) {
   // A hand-over's unused rod is not in it; the grip only with a disk in a hand.
   return state.key() + '|' + (state.handsFree() ? "" : toString(grip)) + '|' + toString(p);
@@ -42,6 +69,9 @@ HanoiKnowledgeBase::HanoiKnowledgeBase(const HanoiGeometry& geometry, const Hano
       policy_(policy) {
   last_seen_[state_.key()] = 0;
   visits_[state_.key()] = 1;
+  for (const Arm arm : {Arm::kLeft, Arm::kRight})
+    for (int rod = 0; rod < kRods; ++rod)
+      ever_blocked_ = ever_blocked_ || geometry_.everBlocked(arm, rod);
 }
 
 std::uint64_t HanoiKnowledgeBase::perceive(const HanoiState& reading) {
@@ -80,6 +110,7 @@ int HanoiKnowledgeBase::clearance(const HanoiState& state, const Primitive& p) c
 
 bool HanoiKnowledgeBase::knownInfeasible(const HanoiState& state, const Primitive& p,
                                          Grip grip) const {
+  if (infeasible_.empty()) return false;  // the common case: no key to build
   return infeasible_.count(infeasibilityKey(state, grip, p)) > 0;
 }
 
@@ -143,6 +174,61 @@ HanoiState HanoiKnowledgeBase::beforePick() const {
   return state;
 }
 
+void HanoiKnowledgeBase::mapMovesToGoal() const {
+  const int n = state_.disks();
+  std::size_t count = 1;
+  for (int k = 0; k < n; ++k) count *= kRods;
+  moves_to_goal_.assign(count, kUnmapped);
+  const HanoiState goal(n, goal_rod_);
+  moves_to_goal_[configurationIndex(goal)] = 0;
+  std::deque<std::size_t> open{configurationIndex(goal)};
+  for (; !open.empty(); open.pop_front()) {
+    const HanoiState here = configurationAt(n, open.front());
+    const std::uint32_t moves = moves_to_goal_[open.front()] + 1;
+    // Every configuration one move before `here`: the top disk of rod `to` came from `from`.
+    for (int to = 0; to < kRods; ++to)
+      for (int from = 0; from < kRods; ++from) {
+        if (from == to || !here.legal(Move{to, from})) continue;
+        HanoiState before = here;
+        before.apply({PrimitiveKind::kPick, Arm::kLeft, to});
+        before.apply({PrimitiveKind::kPlace, Arm::kLeft, from});
+        const std::size_t index = configurationIndex(before);
+        if (moves_to_goal_[index] != kUnmapped || !planIn(before, Move{from, to})) continue;
+        moves_to_goal_[index] = moves;
+        open.push_back(index);
+      }
+  }
+  mapped_ = true;
+}
+
+std::optional<std::uint64_t> HanoiKnowledgeBase::knownMovesToGoal(
+    const HanoiState& hands_free) const {
+  if (hands_free.disks() > kMaxMappedDisks || (!ever_blocked_ && infeasible_.empty()))
+    return std::nullopt;
+  if (!mapped_) mapMovesToGoal();
+  const std::uint32_t moves = moves_to_goal_[configurationIndex(hands_free)];
+  if (moves == kUnmapped) return std::nullopt;
+  return moves;
+}
+
+bool HanoiKnowledgeBase::forgetWhenCutOff() {
+  if (infeasible_.empty() || configurations_ == reconsidered_at_) return false;
+  const HanoiState from = beforePick();
+  if (from.disks() > kMaxMappedDisks || knownMovesToGoal(from)) return false;
+  reconsidered_at_ = configurations_;
+  std::unordered_set<std::string> learned;
+  learned.swap(infeasible_);
+  mapped_ = false;
+  if (!ever_blocked_ || knownMovesToGoal(from)) {
+    failed_executions_ = ExecutionFailures{};
+    ++forgotten_;
+    return true;
+  }
+  infeasible_.swap(learned);  // the derived facts alone leave no way: nothing to forget
+  mapped_ = false;
+  return false;
+}
+
 double HanoiKnowledgeBase::policyCost(const MovePlan& held_plan) const {
   // A move under way (the disk held) costs what it cost before its pick.
   const HanoiState from = beforePick();
@@ -162,9 +248,22 @@ double HanoiKnowledgeBase::policyCost(const MovePlan& held_plan) const {
       return 1.0 + 1.0 / (1.0 + age);
     }
     case MovePolicy::kLookahead: {
-      // Lexicographic: the recursive solution's length from where the move leads (plus one when
-      // the oracle's move there has no motion), then the fewer actions (a hand-over costs two).
+      // Lexicographic: the fewest moves to the goal from where the move leads, then the fewer
+      // actions (a hand-over costs two). Where a move can lack a plan, the fewest the KB knows
+      // a plan of every move for (the map); a move to where no known way leads, while one
+      // leads from here, is dearer than any that leads on. Otherwise (no map, or no known way
+      // from here either) the recursive solution's length, plus one when the oracle's move
+      // there has no motion (blocking knowledge).
       const HanoiState next = after(from, plan);
+      const double actions = plan.hand_over ? 2.0 : 1.0;
+      if (knownMovesToGoal(from)) {
+        // The map changes only with what is learned, so following it makes no cycle: no
+        // revisit cost (it would send the run off a way around that goes back where it was).
+        const auto known = knownMovesToGoal(next);
+        return 4.0 * (known ? static_cast<double>(*known)
+                            : static_cast<double>(moves_to_goal_.size())) +
+               actions;
+      }
       double ahead = static_cast<double>(movesToGoal(next, goal_rod_));
       if (const auto then = oracleMove(next, goal_rod_))
         if (!planIn(next, *then)) ahead += 1.0;
@@ -172,7 +271,7 @@ double HanoiKnowledgeBase::policyCost(const MovePlan& held_plan) const {
       // unblocked puzzle may lead back where the run has been.
       const auto seen = visits_.find(next.key());
       const double revisits = seen == visits_.end() ? 0.0 : static_cast<double>(seen->second);
-      return 4.0 * (ahead + 2.0 * revisits) + (plan.hand_over ? 2.0 : 1.0);
+      return 4.0 * (ahead + 2.0 * revisits) + actions;
     }
   }
   return 0.0;
@@ -235,6 +334,7 @@ bool HanoiKnowledgeBase::learn(const HanoiObstruction& obstruction) {
   const Primitive& p = obstruction.primitive;
   const Grip grip = obstruction.grip.value_or(gripIn(obstruction.configuration));
   const bool news = infeasible_.insert(infeasibilityKey(obstruction.configuration, grip, p)).second;
+  if (news) mapped_ = false;  // the map of the moves to the goal is made again when asked
   if (!news && !saidNow(obstruction.configuration, grip, p)) return false;
   ++learned_;
   return true;

@@ -116,12 +116,31 @@ class HanoiKnowledgeBase {
   /// `grip` (not read with the hands free).
   bool knownInfeasible(const HanoiState& state, const Primitive& p,
                        Grip grip = Grip::kPicked) const;
+  /// When what was learned leaves no way from the configuration (before the held disk's pick)
+  /// to the goal that the KB knows a motion of every move for, and the derived facts alone
+  /// leave one: forgets what was learned (a query or execution without motion may be its
+  /// samples' chance; the motion level is asked again, with others). At most once per
+  /// configuration perceived; only where the KB keeps a map (kMaxMappedDisks). True when it
+  /// forgot. Without it a policy walks the configurations still open until its limit.
+  bool forgetWhenCutOff();
+  /// How many times forgetWhenCutOff() forgot.
+  std::size_t forgotten() const { return forgotten_; }
   /// Obstructions learned that planning again can avoid (learn() returned true; failed
   /// executions included).
   std::size_t obstructionsLearned() const { return learned_; }
 
  private:
   double policyCost(const MovePlan& plan) const;
+  /// Lookahead: the fewest moves from the configuration `hands_free` to the goal, each move
+  /// with a plan as far as the KB knows (the derived facts and what it learned); nothing when
+  /// no known way leads there or the KB keeps no map of the configurations (below).
+  std::optional<std::uint64_t> knownMovesToGoal(const HanoiState& hands_free) const;
+  /// Breadth-first from the goal over every configuration with the hands free (3^n), kept
+  /// until something more is learned. Only where a move can lack a plan (a blocking height, or
+  /// something learned) and n <= kMaxMappedDisks; elsewhere movesToGoal is exact or the map
+  /// too large for a move's cost.
+  static constexpr int kMaxMappedDisks = 10;
+  void mapMovesToGoal() const;
   int clearance(const HanoiState& state, const Primitive& p) const;
   /// The way to make `move` in `state`, the best first (planFor).
   std::optional<MovePlan> planIn(const HanoiState& state, Move move) const;
@@ -153,6 +172,12 @@ class HanoiKnowledgeBase {
   std::unordered_set<std::string> infeasible_;  ///< learned: configuration key, grip, primitive
   ExecutionFailures failed_executions_;         ///< by the same keys
   std::size_t learned_ = 0;
+  bool ever_blocked_ = false;  ///< some stack height blocks some approach (derived facts)
+  /// knownMovesToGoal by configuration index (hanoi_knowledge_base.cpp); kUnmapped: no way.
+  mutable std::vector<std::uint32_t> moves_to_goal_;
+  mutable bool mapped_ = false;  ///< moves_to_goal_ is of what the KB knows now
+  std::uint64_t reconsidered_at_ = ~std::uint64_t{0};  ///< configuration of the last forgetting
+  std::size_t forgotten_ = 0;
 };
 
 }  // namespace tamp::domains::hanoi
