@@ -11,7 +11,8 @@
 // What the motion level finds is learned here, for both loops alike: a primitive without motion
 // in a configuration (an in-the-loop query that found none, or an execution that failed there
 // kExecutionTries times for want of a motion; a failure the failure model drew teaches nothing)
-// is known infeasible there from then on; a place or hand-over of a held disk for the grip it is
+// is known infeasible there from then on (until what was learned closes every way to the goal:
+// forgetWhenCutOff); a place or hand-over of a held disk for the grip it is
 // held in only (picked by that arm, or taken in a hand-over: another hold, with which the place
 // is tried again). The best arm of a move, the move
 // costs and the PDDL problem's `(blocked ?a ?r)` all leave it out, so the next graph or the next
