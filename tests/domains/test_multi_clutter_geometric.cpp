@@ -257,7 +257,7 @@ MultiClutterScene nearRobot1() {
 TEST(LiftClear, AHeldObjectTouchingANeighbourWhereTheArmCannotRiseStraightIsBackedOut) {
   const MultiClutterInstance instance(nearRobot1());
   const GeometricMultiClutterScene g = makeGeometricMultiClutterScene(instance.scene());
-  tg::Simulator sim(g.robot, Eigen::Isometry3d::Identity(), g.scene, g.home);
+  tg::Simulator sim(g.robot, Eigen::Isometry3d::Identity(), g.scene, g.home, simulatorOptions());
   sim.settle();
   tg::PickOptions pick;  // as the world's
   pick.grasp = g.grasp;

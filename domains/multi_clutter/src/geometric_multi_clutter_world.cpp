@@ -46,6 +46,12 @@ std::uint64_t nameKey(std::string_view name) {
 
 }  // namespace
 
+tg::SimulatorOptions simulatorOptions(const GeometricMultiClutterWorldOptions& world) {
+  tg::SimulatorOptions options;
+  options.steady_contacts = world.steady_contacts;
+  return options;
+}
+
 GeometricMultiClutterWorld::GeometricMultiClutterWorld(const MultiClutterInstance& instance,
                                                        const GeometricMultiClutterScene& scene,
                                                        const clutter::FailureModel& failures,
@@ -60,7 +66,7 @@ GeometricMultiClutterWorld::GeometricMultiClutterWorld(const MultiClutterInstanc
       state_(instance),
       draws_(failures, seed),
       sim_(std::make_unique<tg::Simulator>(scene.robot, Eigen::Isometry3d::Identity(), scene.scene,
-                                           scene.home)) {
+                                           scene.home, simulatorOptions(options))) {
   stats_.resize(instance.numRobots());
   sim_->settle();
   sim_->observeWaypoints([this](const tg::Simulator& sim) {

@@ -58,7 +58,14 @@ struct GeometricMultiClutterWorldOptions {
   double time_limit = 1.0;  ///< s per OMPL attempt (the paper's 1 s)
   int attempts = 3;         ///< OMPL attempts per goal
   Deadline deadline;        ///< no OMPL attempt runs past it
+  /// The simulator's contacts keep resting objects where they stand
+  /// (geometry::SimulatorOptions::steady_contacts). Bullet's defaults let the untouched
+  /// cylinders creep, centimetres over the many executions of a large table, off its edge.
+  bool steady_contacts = true;
 };
+
+/// The simulator the world builds with `options` (a test's own simulator of the scene too).
+geometry::SimulatorOptions simulatorOptions(const GeometricMultiClutterWorldOptions& options = {});
 
 class GeometricMultiClutterWorld final : public MultiClutterWorld {
  public:
