@@ -209,6 +209,11 @@ Simulator::Simulator(std::shared_ptr<const RobotModel> robot, const Eigen::Isome
     btContactSolverInfo& solver = w.world.getSolverInfo();
     solver.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_RANDMIZE_ORDER;
     solver.m_erp2 = 0.05f;
+    // A cylinder landing on a box touches it at one GJK point on its rim: the impulse there,
+    // with friction in both directions, tips and spins it (a target released 3 mm above its
+    // table spun 0.4 rad and leant on the open fingers, which knocked it off on their way
+    // home). A manifold of fewer than two points is completed by perturbed contacts.
+    w.configuration.setConvexConvexMultipointIterations(3, 2);
   }
   double lowest = 0.0;
   for (const Body& b : scene_.fixed) {
