@@ -60,8 +60,10 @@ struct GeometricMultiClutterWorldOptions {
   Deadline deadline;        ///< no OMPL attempt runs past it
   /// The simulator's contacts keep resting objects where they stand
   /// (geometry::SimulatorOptions::steady_contacts). Bullet's defaults let the untouched
-  /// cylinders creep, centimetres over the many executions of a large table, off its edge.
-  bool steady_contacts = true;
+  /// cylinders creep, centimetres over the many executions of a large table, off its edge. Off:
+  /// with it on, two of this world's end-to-end tests and the safe-space test change
+  /// (docs/results/multi-clutter-geometric.md).
+  bool steady_contacts = false;
 };
 
 /// The simulator the world builds with `options` (a test's own simulator of the scene too).
