@@ -551,19 +551,25 @@ TEST(GeometricClutterRuns, BothPlannersSolveFixedSeedsAt16Objects) {
   expectBothPlannersSolve(16, {1, 3}, 0.0);
 }
 
+// The generated scene of 8 objects and `seed` with no storage slot, and a run config for it
+// that a depth limit of 100 graphs ends.
+std::pair<ClutterProblem, ClutterRunConfig> eightObjectsWithoutStorage(std::uint64_t seed) {
+  ClutterRunConfig c = geometricConfig(8, seed);
+  c.depth_limit = 100;
+  GeometricClutterOptions o;
+  o.objects = 8;
+  o.seed = seed;
+  auto g = std::make_shared<GeometricClutterScene>(generateGeometricClutterScene(o));
+  g->storage_slots.clear();
+  return {ClutterProblem{std::shared_ptr<const GeometricClutterScene>(g)}, c};
+}
+
 TEST(GeometricClutterRuns, AStoreWithNoRoomIsNotAskedForAgainAndAgain) {
   // 8 objects, seed 4 (four objects to store) with no storage slot: the store is simulated in
   // the loop, has no motion, and after kNoMotionTries such queries in one configuration both
   // planners stop asking; the runs end with a clear status, not at a limit after thousands of
   // failed places.
-  ClutterRunConfig c = geometricConfig(8, 4);
-  c.depth_limit = 100;
-  GeometricClutterOptions o;
-  o.objects = 8;
-  o.seed = 4;
-  auto g = std::make_shared<GeometricClutterScene>(generateGeometricClutterScene(o));
-  g->storage_slots.clear();
-  const ClutterProblem problem{std::shared_ptr<const GeometricClutterScene>(g)};
+  auto [problem, c] = eightObjectsWithoutStorage(4);
   const RunRecord idan = runClutterIdan(problem, c);
   const RunRecord pddl = runClutterPddl(problem, c, *parsePddlPlannerName("lama"));
   for (const RunRecord& r : {idan, pddl}) {
@@ -589,14 +595,7 @@ TEST(GeometricClutterRuns, AStoreAfterAHandOverIsSimulatedBeforeItExecutes) {
   // left arm, hands it over and stores it. The store starts where the hand-over leaves the
   // world, so it is simulated once the hand-over is done: it has no motion, the answer is NULL
   // (a new graph), and no store is executed, as for a store that comes first.
-  ClutterRunConfig c = geometricConfig(8, 5);
-  c.depth_limit = 100;
-  GeometricClutterOptions o;
-  o.objects = 8;
-  o.seed = 5;
-  auto g = std::make_shared<GeometricClutterScene>(generateGeometricClutterScene(o));
-  g->storage_slots.clear();
-  const ClutterProblem problem{std::shared_ptr<const GeometricClutterScene>(g)};
+  auto [problem, c] = eightObjectsWithoutStorage(5);
   ExecutedSteps executed;
   c.observer = &executed;
   const RunRecord idan = runClutterIdan(problem, c);
