@@ -287,6 +287,12 @@ int main(int argc, char** argv) {
                     "object on a table spot, the taker picks it up)")
         ->capture_default_str()
         ->check(CLI::IsMember({"in_air", "spot"}));
+    cmd->add_option("--contacts", o.contacts,
+                    "Geometric clutter's simulated contacts: bullet (Bullet's defaults: objects "
+                    "nothing touches creep about 1 mm per execution) or steady (friction in the "
+                    "whole contact plane: they stay put; docs/geometric_world.md)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"bullet", "steady"}));
     cmd->add_option("--target-grasp", o.target_grasp,
                     "Geometric clutter: whether the target has a grasp is asked of the motion "
                     "planner once per configuration by both planners (motion, paper 5.1.2) or "

@@ -359,6 +359,27 @@ TEST(GeometricHandOver, AnExchangeNeitherArmCompletesLeavesTheObjectOnTheTable) 
   expectAccountedFor(world);
 }
 
+TEST(GeometricPush, APushedBoxIsLeftWhereThePushPutItWithSteadyContacts) {
+  // The real-Baxter box, turned 0.9 rad by its push under steady contacts, stood beside the
+  // closed fingers: a retreat that opened them (at the joint speed) struck it off the table, and
+  // TMP-IDAN found no way to the target. The fingers now stay closed as the arm backs off.
+  const auto g = std::make_shared<const GeometricClutterScene>(
+      loadGeometricClutterScene(TAMP_DOMAINS_DIR "/clutter/scenes/real_baxter.json", 1));
+  const ClutterInstance& inst = g->instance;
+  const ObjectId t = idOf(inst, "target_cylinder"), box = idOf(inst, "white_box");
+  const ClutterProblem problem(g);
+  ClutterRunConfig c;
+  c.target_by_motion = false;  // the box is in the way (the relation's verdict)
+  c.steady_contacts = true;
+  std::vector<Location> final;
+  const RunRecord r = runClutterIdan(problem, c, &final);
+  EXPECT_EQ(r.status, RunStatus::kSolved);
+  EXPECT_EQ(r.planner_options.at("contacts"), "steady");
+  ASSERT_EQ(final.size(), inst.objects.size());
+  EXPECT_TRUE(final[t] == Location::kLeftHand || final[t] == Location::kRightHand);
+  EXPECT_EQ(final[box], Location::kPushedAside);
+}
+
 TEST(GeometricPush, TheRealBaxterSceneFileIsSolvedByBothPlannersWithTheBoxPushed) {
   // domains/clutter/scenes/real_baxter.json: 7 cylinders and a white box too wide for the
   // gripper between the left arm and the target; the box must be pushed. Seed 1 is one where a

@@ -63,6 +63,7 @@ ClutterBackend makeClutterBackend(const ClutterProblem& problem,
       world_options.planner = options.motion_planner;
       world_options.deadline = options.deadline;
       world_options.hand_over = options.hand_over;
+      world_options.steady_contacts = options.steady_contacts;
       auto world = std::make_unique<GeometricClutterWorld>(*context->scene, failures, instance.seed,
                                                            context->stats, world_options);
       if (options.on_waypoint) world->simulator().observeWaypoints(options.on_waypoint);

@@ -31,6 +31,7 @@ void recordGeometricOptions(const ClutterProblem& problem, const ClutterRunConfi
   if (problem.world != WorldKind::kGeometric) return;
   record.planner_options["motion_planner"] = config.motion_planner;
   record.planner_options["hand_over"] = config.hand_over;
+  record.planner_options["contacts"] = config.steady_contacts ? "steady" : "bullet";
   record.planner_options["target_grasp"] = config.target_by_motion ? "motion" : "relation";
 }
 
@@ -42,7 +43,8 @@ ClutterBackendOptions backendOptions(const ClutterRunConfig& config) {
                           config.after_execution,
                           config.deadline,
                           {},
-                          config.hand_over};
+                          config.hand_over,
+                          config.steady_contacts};
   if (RunObserver* observer = config.observer) {
     o.after_execution = [observer, also = config.after_execution](const ClutterWorld& w,
                                                                   const Primitive& p, bool ok) {

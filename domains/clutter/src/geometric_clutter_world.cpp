@@ -17,6 +17,16 @@ namespace tamp::domains::clutter {
 
 namespace tg = tamp::geometry;
 
+namespace {
+
+tg::SimulatorOptions simulatorOptions(const GeometricWorldOptions& world) {
+  tg::SimulatorOptions options;
+  options.steady_contacts = world.steady_contacts;
+  return options;
+}
+
+}  // namespace
+
 GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
                                              const FailureModel& failures, std::uint64_t seed,
                                              GeometricMotionStats& stats,
@@ -27,7 +37,7 @@ GeometricClutterWorld::GeometricClutterWorld(const GeometricClutterScene& scene,
       state_(scene.instance),
       draws_(failures, seed),
       sim_(std::make_unique<tg::Simulator>(scene.robot, scene.robot_base, scene.scene,
-                                           scene.robot_state)),
+                                           scene.robot_state, simulatorOptions(options))),
       pick_rng_(seed),
       pick_seeds_(seed, {{"pick", {1000003u, 0u}}}),
       exec_seeds_(clutterSeeds(seed)),
@@ -96,11 +106,12 @@ std::optional<bool> GeometricClutterWorld::pickAsPlanned(const Primitive& p, boo
   return ok;
 }
 
-void GeometricClutterWorld::retreat(const std::string& agent) {
+void GeometricClutterWorld::retreat(const std::string& agent, bool open_gripper) {
   // Back to the start configuration, planned among the objects (the arm that just placed would
   // otherwise stay around the object, in the way of the other arm's grasp).
   tg::RetreatOptions options;
   options.motion = motion();
+  options.open_gripper = open_gripper;
   std::mt19937_64 rng(exec_seeds_.peek("retreat-ik"));
   stats_.count(tg::retreat(
       *sim_, agent, options, rng, [&] { return exec_seeds_.next("retreat"); }, scene_.robot_state));
@@ -358,7 +369,7 @@ bool GeometricClutterWorld::push(const Primitive& p, bool fail) {
   }
   stats_.count(swept.result);
   if (!swept.result.ok()) return false;
-  retreat(agent);
+  retreat(agent, false);
   return pushSucceeded(p.object, swept.before);
 }
 

@@ -16,7 +16,7 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
     PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
     const Agent& agent = ctx.agent(agent_name);
     Eigen::VectorXd open = ctx.state;
-    if (agent.spec.gripper)
+    if (agent.spec.gripper && options.open_gripper)
       ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
     const Eigen::Isometry3d tool_now = ctx.toolPose(agent, open);
     auto checker = ctx.checker(options.motion.world());

@@ -23,6 +23,10 @@ struct RetreatOptions {
   double rise = 0.03;      ///< m up
   /// rad: the largest joint change of the back-off (it is executed as a joint-space line)
   double max_joint_step = 0.3;
+  /// Whether the gripper opens as the arm backs off: after a place, so that the fingers leave
+  /// the object. Not after a push: its fingers are closed beside the object pushed, and opening
+  /// there (at the joint speed) strikes it.
+  bool open_gripper = true;
   IkOptions ik = [] {
     IkOptions o;
     o.max_attempts = 10;

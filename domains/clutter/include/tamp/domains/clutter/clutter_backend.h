@@ -35,6 +35,7 @@ struct ClutterBackendOptions {
   /// Geometric world: called at every state a path brings the robot to; empty: none.
   std::function<void(const geometry::Simulator&)> on_waypoint;
   std::string hand_over = "in_air";  ///< geometric world: GeometricWorldOptions::hand_over
+  bool steady_contacts = false;      ///< geometric world: GeometricWorldOptions::steady_contacts
 };
 
 struct ClutterBackend {

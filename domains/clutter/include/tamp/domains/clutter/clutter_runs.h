@@ -26,6 +26,9 @@ struct ClutterRunConfig {
   /// The geometric world's hand-over: "in_air" (the dual-arm exchange) or "spot"
   /// (geometric_clutter_world.h).
   std::string hand_over = "in_air";
+  /// The geometric world's simulated contacts: steady (GeometricWorldOptions::steady_contacts)
+  /// or Bullet's defaults (`tamp run --contacts`).
+  bool steady_contacts = false;
   /// Both loops: the motion planner, not the blocking relation, decides once per configuration
   /// whether the target has a grasp (target_grasp_query.h; the geometric world only). False: the
   /// relation decides (`tamp run --target-grasp relation`).

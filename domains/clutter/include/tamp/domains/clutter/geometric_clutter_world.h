@@ -108,6 +108,9 @@ struct GeometricWorldOptions {
   /// How a hand-over is carried out: "in_air" (the dual-arm exchange, through the spot when it
   /// has no motion) or "spot" (header).
   std::string hand_over = "in_air";
+  /// The simulator's contacts: geometry::SimulatorOptions::steady_contacts (untouched objects
+  /// do not creep) when true, Bullet's defaults when false.
+  bool steady_contacts = false;
 };
 
 /// Throws std::invalid_argument unless `name` is a hand-over way of GeometricWorldOptions (the
@@ -217,7 +220,8 @@ class GeometricClutterWorld final : public ClutterWorld {
   /// The next offered plan of push `p` that can start now (its offer dropped when none applies).
   std::optional<geometry::PlannedPush> nextOfferedPush(const Primitive& p);
   bool pushSucceeded(ObjectId o, const std::vector<geometry::ObjectState>& before) const;
-  void retreat(const std::string& agent);
+  /// Backs `agent` off and home; `open_gripper` as geometry::RetreatOptions (not after a push).
+  void retreat(const std::string& agent, bool open_gripper = true);
   /// After a pick, plan out of its contacts: its lift and IK steps are not collision checked and
   /// can leave the simplified Baxter in a self contact its SRDF does not disable.
   geometry::MotionOptions motion(bool allow_start_contacts = true) const;
