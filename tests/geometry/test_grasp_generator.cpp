@@ -45,6 +45,37 @@ TEST(SideGrasps, GeometryAndIkOfEveryAngle) {
   }
 }
 
+TEST(SideGrasps, ABoxBetweenGridAnglesIsGraspedSquareToAFace) {
+  // A 6 cm box turned 0.2 rad: the grid's nearest angles (0 and 0.39 rad) are 0.2 rad off
+  // square and need 7.1 cm of opening plus the clearance, more than the Panda's 8 cm; square to
+  // its face it needs 6 cm plus the clearance.
+  auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
+  const tg::Agent& arm = robot->agent("arm");
+  tg::Body box;
+  box.name = "box";
+  box.shape = tg::Shape::box(0.06, 0.06, 0.12);
+  box.pose.translation() = Eigen::Vector3d(0.5, 0.0, 0.06);
+  box.pose.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const tg::PlanningContext ctx = tg::PlanningContext::of(
+      robot, Eigen::Isometry3d::Identity(), {}, tg::testing::pandaReady(*robot));
+  tg::GraspOptions opt;
+  opt.angle_count = 5;
+  opt.min_angle = -M_PI / 4;
+  opt.max_angle = M_PI / 4;
+  std::mt19937_64 rng(1);
+  EXPECT_TRUE(tg::sideGrasps(ctx, box, arm, rng, opt).empty());
+  opt.square_to_box_faces = true;
+  const auto grasps = tg::sideGrasps(ctx, box, arm, rng, opt);
+  ASSERT_EQ(grasps.size(), 1u);
+  EXPECT_NEAR(grasps[0].angle, 0.2, 1e-9);
+  EXPECT_NEAR(grasps[0].opening, 0.06 + opt.clearance, 1e-9);
+  const Eigen::Vector3d approach = grasps[0].tool_pose.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(std::abs(approach.dot(box.pose.linear() * Eigen::Vector3d::UnitX())), 1.0, 1e-9);
+  // A cylinder has no faces: the grid alone.
+  const tg::Body cup = cylinderAt("cup", Eigen::Vector3d(0.5, 0.0, 0.06), 0.03, 0.12);
+  EXPECT_EQ(tg::sideGrasps(ctx, cup, arm, rng, opt).size(), 5u);
+}
+
 TEST(SideGrasps, TooWideOrOutOfReach) {
   auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
   const tg::Agent& arm = robot->agent("arm");

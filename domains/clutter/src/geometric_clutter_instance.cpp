@@ -38,6 +38,7 @@ tg::SeedStream clutterSeeds(std::uint64_t base) {
                                {"push", {1000003u, 33331u}},
                                {"hand-over", {1000003u, 44449u}},
                                {"hand-over-ik", {17u, 0u}},       // the taker's grasps and IK
+                               {"lift-clear", {1000003u, 22229u}},  // a rise's IK, when needed
                                {"retreat-ik", {1u, 0u}},          // the back-off's IK
                                {"place-spots", {31u, 0u}},        // per execution
                                {"push-candidates", {7933u, 0u}},  // per caller's salt
@@ -203,6 +204,7 @@ tg::GraspOptions graspOf(const GeometricClutterOptions& options) {
   grasp.min_angle = -options.max_grasp_angle;
   grasp.max_angle = options.max_grasp_angle;
   grasp.clearance = 0.02;
+  grasp.square_to_box_faces = true;
   return grasp;
 }
 

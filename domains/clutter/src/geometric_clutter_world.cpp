@@ -8,6 +8,7 @@
 #include "tamp/geometry/planning/obstacle_identification.h"
 #include "tamp/geometry/scene/table_scene_generator.h"
 #include "tamp/geometry/skills/hand_over.h"
+#include "tamp/geometry/skills/lift_clear.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
 #include "tamp/geometry/skills/retreat.h"
@@ -179,6 +180,11 @@ bool GeometricClutterWorld::execute(const Primitive& p) {
       ok = planned ? *planned : pick(p.arm, p.object, fail);
       // After a failed planned pick the arm backed off to where the plans start.
       if (planned && !*planned) offered_picks_.carryTo(configuration + 1);
+      // The lift has no collision check: a neighbour it rubbed against (or one that crept
+      // close) would leave the next motion's start in collision.
+      if (ok)
+        tg::liftClear(*sim_, toString(p.arm), motion(), {},
+                      [&] { return exec_seeds_.next("lift-clear"); });
       break;
     }
     case PrimitiveKind::kPush: {
@@ -485,6 +491,18 @@ tg::ActionStatus GeometricClutterWorld::handOverInAir(const Primitive& p, bool f
   const double side = p.arm == Arm::kLeft ? 1.0 : -1.0;
   options.giver_turn =
       std::remainder(side * M_PI / 2 - std::atan2(to_hand.y(), to_hand.x()), 2.0 * M_PI);
+  if (isBox(p.object)) {
+    // A box is grasped square to a face only: the giver's hand ends a quarter turn from the
+    // taker's shoulder (on the giver's side), so that the taker's straight side grasp closes
+    // square to the faces above the giver's fingers. The hand's bearing is its approach's.
+    const tg::Agent& agent = now.agent(giver);
+    const Eigen::Vector3d approach =
+        now.toolPose(agent, now.state).linear() * agent.spec.gripper->approach_axis;
+    const double hand = std::atan2(-approach.y(), -approach.x());
+    const Eigen::Vector3d to_taker = now.chainBase(now.agent(taker)).translation() - position;
+    const double wanted = std::atan2(to_taker.y(), to_taker.x()) - side * M_PI / 2;
+    options.giver_turn = std::remainder(wanted - hand, 2.0 * M_PI);
+  }
   std::mt19937_64 rng(exec_seeds_.peek("hand-over-ik"));
   const tg::ActionResult r = tg::handOver(
       *sim_, giver, taker, position, options, rng, [&] { return exec_seeds_.next("hand-over"); },

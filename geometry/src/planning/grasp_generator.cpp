@@ -1,5 +1,6 @@
 #include "tamp/geometry/planning/grasp_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -87,10 +88,27 @@ std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object
   std::vector<Grasp> out;
   const int n = std::max(1, options.angle_count);
   const Eigen::VectorXd seed = jointsOf(agent, state);
-  for (int k = 0; k < n; ++k) {
-    const double angle =
-        n == 1 ? 0.5 * (options.min_angle + options.max_angle)
-               : options.min_angle + (options.max_angle - options.min_angle) * k / (n - 1);
+  std::vector<double> angles;
+  for (int k = 0; k < n; ++k)
+    angles.push_back(n == 1 ? 0.5 * (options.min_angle + options.max_angle)
+                            : options.min_angle +
+                                  (options.max_angle - options.min_angle) * k / (n - 1));
+  if (options.square_to_box_faces && object.shape.type == ShapeType::Box) {
+    // angle is measured from the bearing of the agent's base (sideGraspPose): a face's outward
+    // normal at yaw + k pi/2 is approached along it from that side.
+    const Eigen::Vector3d c = object.pose.translation();
+    const double phi = std::atan2(base.translation().y() - c.y(), base.translation().x() - c.x());
+    const Eigen::Vector3d x = object.pose.linear() * Eigen::Vector3d::UnitX();
+    const double yaw = std::atan2(x.y(), x.x());
+    for (int k = 0; k < 4; ++k) {
+      const double angle = std::remainder(yaw + k * M_PI / 2 - phi, 2.0 * M_PI);
+      const bool on_grid = std::any_of(angles.begin(), angles.end(),
+                                       [&](double a) { return std::abs(a - angle) < 1e-6; });
+      if (angle >= options.min_angle && angle <= options.max_angle && !on_grid)
+        angles.push_back(angle);
+    }
+  }
+  for (const double angle : angles) {
     Grasp g;
     if (!sideGraspPose(object, agent, base.translation(), angle, options, g)) continue;
     if (options.require_ik) {

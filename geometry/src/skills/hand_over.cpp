@@ -50,23 +50,49 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
     result.status = ActionStatus::NotHolding;
     return result;
   }
+  // The taker's grasps where the giver holds the object now: the object left out (it will touch
+  // the taker's fingers), the giver's arm in place.
+  auto takerGrasps = [&](PlanningContext ctx) {
+    const Agent& agent = ctx.agent(taker);
+    const Body& body = *ctx.scene.findBody(*held);
+    if (agent.spec.gripper)
+      ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
+    WorldOptions without;
+    without.without = *held;
+    without.attach_held = false;
+    auto free_checker = ctx.checker(without);
+    if (options.taker_grasps) return options.taker_grasps(ctx, body, agent, rng, free_checker.get());
+    std::vector<Grasp> grasps = sideGrasps(ctx, body, agent, rng, options.grasp, free_checker.get());
+    std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
+      return std::abs(a.angle) < std::abs(b.angle);
+    });
+    return grasps;
+  };
+  std::vector<Grasp> grasps;
   {
     // The giver brings the object to the hand-over position, turned by giver_turn; where the
-    // arm has no pose for that turn, by the next of turn_steps away from it.
-    const PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
-    const Agent& agent = ctx.agent(giver);
-    const Body& body = *ctx.scene.findBody(*held);
-    std::optional<PlanStatus> failed = PlanStatus::NoIkSolution;
-    for (std::size_t i = 0; i < options.turn_steps.size() && failed && unreachable(*failed); ++i) {
+    // arm has no pose for that turn, or the taker no grasp of the object as it is held there, by
+    // the next of turn_steps away from it.
+    const PlanningContext start = PlanningContext::observe(sim, options.motion.backend);
+    const Agent& agent = start.agent(giver);
+    const Body& body = *start.scene.findBody(*held);
+    const Eigen::Isometry3d tool = start.toolPose(agent, start.state);
+    bool reached = false;
+    for (std::size_t i = 0; i < options.turn_steps.size() && grasps.empty(); ++i) {
       const Eigen::Isometry3d turn =
           Eigen::Translation3d(position) *
           Eigen::AngleAxisd(options.giver_turn + options.turn_steps[i], Eigen::Vector3d::UnitZ()) *
           Eigen::Translation3d(-body.pose.translation());
       PlanRequest req;
-      req.goal_poses.push_back(turn * ctx.toolPose(agent, ctx.state));
-      failed = planAndMove(sim, giver, req, options.motion, next_seed, result);
+      req.goal_poses.push_back(turn * tool);
+      const std::optional<PlanStatus> failed =
+          planAndMove(sim, giver, req, options.motion, next_seed, result);
+      if (failed && !unreachable(*failed)) break;  // out of time: no further turn helps
+      if (failed) continue;
+      reached = true;
+      grasps = takerGrasps(PlanningContext::observe(sim, options.motion.backend));
     }
-    if (failed) {
+    if (!reached) {
       result.status = ActionStatus::NoPlan;
       return result;
     }
@@ -74,25 +100,10 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
   PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
   const RobotModel& robot = *ctx.robot;
   const Agent& agent = ctx.agent(taker);
-  const Body& body = *ctx.scene.findBody(*held);
-  // The taker's grasps: the object left out (it will touch the taker's fingers), the giver's arm
-  // in place; its pre-grasps and approach: the object held by the giver, an obstacle.
-  WorldOptions without;
-  without.without = *held;
-  without.attach_held = false;
-  auto free_checker = ctx.checker(without);
+  // The taker's pre-grasps and approach: the object held by the giver, an obstacle.
   auto full_checker = ctx.checker();
   if (agent.spec.gripper)
     robot.setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
-  std::vector<Grasp> grasps;
-  if (options.taker_grasps) {
-    grasps = options.taker_grasps(ctx, body, agent, rng, free_checker.get());
-  } else {
-    grasps = sideGrasps(ctx, body, agent, rng, options.grasp, free_checker.get());
-    std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
-      return std::abs(a.angle) < std::abs(b.angle);
-    });
-  }
   result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
   for (const Grasp& g : grasps) {
     Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);

@@ -39,6 +39,10 @@ struct GraspOptions {
   double clearance = 0.01;  ///< extra opening and palm clearance
   double height = 0.0;      ///< m of the grasp above the object's mid-height
   bool require_ik = true;   ///< drop grasps without an IK solution
+  /// For a box, also the angles in [min_angle, max_angle] whose approach is square to one of
+  /// its faces (after the grid's): the narrowest grip, which a grid misses by up to half its
+  /// step (a 3.2 cm box 11 deg off square needs 3.8 cm of opening instead of 3.2).
+  bool square_to_box_faces = false;
   IkOptions ik;
 };
 
