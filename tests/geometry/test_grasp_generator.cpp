@@ -56,8 +56,8 @@ TEST(SideGrasps, ABoxBetweenGridAnglesIsGraspedSquareToAFace) {
   box.shape = tg::Shape::box(0.06, 0.06, 0.12);
   box.pose.translation() = Eigen::Vector3d(0.5, 0.0, 0.06);
   box.pose.linear() = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const tg::PlanningContext ctx = tg::PlanningContext::of(
-      robot, Eigen::Isometry3d::Identity(), {}, tg::testing::pandaReady(*robot));
+  const tg::PlanningContext ctx = tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), {},
+                                                          tg::testing::pandaReady(*robot));
   tg::GraspOptions opt;
   opt.angle_count = 5;
   opt.min_angle = -M_PI / 4;

@@ -37,12 +37,12 @@ tg::SeedStream clutterSeeds(std::uint64_t base) {
                                {"place", {1000003u, 55711u}},
                                {"push", {1000003u, 33331u}},
                                {"hand-over", {1000003u, 44449u}},
-                               {"hand-over-ik", {17u, 0u}},       // the taker's grasps and IK
+                               {"hand-over-ik", {17u, 0u}},         // the taker's grasps and IK
                                {"lift-clear", {1000003u, 22229u}},  // a rise's IK, when needed
-                               {"retreat-ik", {1u, 0u}},          // the back-off's IK
-                               {"place-spots", {31u, 0u}},        // per execution
-                               {"push-candidates", {7933u, 0u}},  // per caller's salt
-                               {"blocking", {131u, 0u}},          // per object
+                               {"retreat-ik", {1u, 0u}},            // the back-off's IK
+                               {"place-spots", {31u, 0u}},          // per execution
+                               {"push-candidates", {7933u, 0u}},    // per caller's salt
+                               {"blocking", {131u, 0u}},            // per object
                                {"grasp-query", {1000003u, 7777u}},
                                {"store-query", {1000003u, 6661u}},
                                {"store-ik", {7927u, 0u}},  // a store query's release IK
@@ -365,14 +365,18 @@ GeometricClutterScene generateGeometricClutterScene(const GeometricClutterOption
   });
   // ... and one its closest arm can grasp once the clutter is gone: a side grasp whose IK
   // solution is clear of the table and stands (only movable objects are ignored).
+  // Judged at the grid's angles alone: the grasps square to a box's faces make more boxes
+  // graspable, and would draw another target (a different problem) on some seeds.
   tg::PlanningContext fixed_only = startContext(g);
   fixed_only.scene.movable.clear();
   auto fixed_checker = fixed_only.checker();
-  const tg::GraspOptions exec_grasp = executionGrasp(g.grasp);
+  tg::GraspOptions grid = g.grasp;
+  grid.square_to_box_faces = false;
+  const tg::GraspOptions exec_grasp = executionGrasp(grid);
   std::vector<std::size_t> candidates;
   for (std::size_t i : order) {
     const tg::Body& b = g.scene.movable[i];
-    if (tooLarge(fixed_only, b, g.grasp)) continue;
+    if (tooLarge(fixed_only, b, grid)) continue;
     const Eigen::Vector2d p = b.pose.translation().head<2>();
     const Arm arm = (p - armBaseXy(fixed_only, Arm::kLeft)).norm() <=
                             (p - armBaseXy(fixed_only, Arm::kRight)).norm()

@@ -61,24 +61,46 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
     without.without = *held;
     without.attach_held = false;
     auto free_checker = ctx.checker(without);
-    if (options.taker_grasps) return options.taker_grasps(ctx, body, agent, rng, free_checker.get());
-    std::vector<Grasp> grasps = sideGrasps(ctx, body, agent, rng, options.grasp, free_checker.get());
+    if (options.taker_grasps)
+      return options.taker_grasps(ctx, body, agent, rng, free_checker.get());
+    std::vector<Grasp> grasps =
+        sideGrasps(ctx, body, agent, rng, options.grasp, free_checker.get());
     std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
       return std::abs(a.angle) < std::abs(b.angle);
     });
     return grasps;
   };
+  // Each grasp's straight pre-grasp (the object held by the giver, an obstacle), checked in
+  // order until one has one: the taker's way in, which the giver's fingers or arm can close.
   std::vector<Grasp> grasps;
+  std::vector<std::optional<Eigen::VectorXd>> pre_grasps;
+  auto preGrasp = [&](const PlanningContext& ctx, CollisionChecker& checker, std::size_t i) {
+    while (pre_grasps.size() <= i) {
+      const Agent& agent = ctx.agent(taker);
+      const Grasp& g = grasps[pre_grasps.size()];
+      Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
+      ctx.robot->setGripperOpening(agent, g.opening + 0.01, at);
+      pre_grasps.push_back(straightPreGrasp(ctx, agent, g, at, checker, rng));
+    }
+    return pre_grasps[i];
+  };
+  auto takerContext = [&] {
+    PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+    const Agent& agent = ctx.agent(taker);
+    if (agent.spec.gripper)
+      ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
+    return ctx;
+  };
   {
     // The giver brings the object to the hand-over position, turned by giver_turn; where the
-    // arm has no pose for that turn, or the taker no grasp of the object as it is held there, by
-    // the next of turn_steps away from it.
+    // arm has no pose for that turn, or the taker no grasp with a straight pre-grasp of the
+    // object as it is held there, by the next of turn_steps away from it.
     const PlanningContext start = PlanningContext::observe(sim, options.motion.backend);
     const Agent& agent = start.agent(giver);
     const Body& body = *start.scene.findBody(*held);
     const Eigen::Isometry3d tool = start.toolPose(agent, start.state);
-    bool reached = false;
-    for (std::size_t i = 0; i < options.turn_steps.size() && grasps.empty(); ++i) {
+    bool reached = false, way_in = false;
+    for (std::size_t i = 0; i < options.turn_steps.size() && !way_in; ++i) {
       const Eigen::Isometry3d turn =
           Eigen::Translation3d(position) *
           Eigen::AngleAxisd(options.giver_turn + options.turn_steps[i], Eigen::Vector3d::UnitZ()) *
@@ -90,26 +112,29 @@ ActionResult handOver(Simulator& sim, const std::string& giver, const std::strin
       if (failed && !unreachable(*failed)) break;  // out of time: no further turn helps
       if (failed) continue;
       reached = true;
-      grasps = takerGrasps(PlanningContext::observe(sim, options.motion.backend));
+      const PlanningContext ctx = takerContext();
+      grasps = takerGrasps(ctx);
+      pre_grasps.clear();
+      auto full_checker = ctx.checker();
+      for (std::size_t k = 0; k < grasps.size() && !way_in; ++k)
+        way_in = preGrasp(ctx, *full_checker, k).has_value();
     }
     if (!reached) {
       result.status = ActionStatus::NoPlan;
       return result;
     }
   }
-  PlanningContext ctx = PlanningContext::observe(sim, options.motion.backend);
+  const PlanningContext ctx = takerContext();
   const RobotModel& robot = *ctx.robot;
   const Agent& agent = ctx.agent(taker);
-  // The taker's pre-grasps and approach: the object held by the giver, an obstacle.
   auto full_checker = ctx.checker();
-  if (agent.spec.gripper)
-    robot.setGripperOpening(agent, agent.spec.gripper->max_opening, ctx.state);
   result.status = grasps.empty() ? ActionStatus::NoGrasp : ActionStatus::NoPlan;
-  for (const Grasp& g : grasps) {
+  for (std::size_t k = 0; k < grasps.size(); ++k) {
+    const Grasp& g = grasps[k];
+    const auto pre = preGrasp(ctx, *full_checker, k);
+    if (!pre) continue;
     Eigen::VectorXd at = withJoints(agent, ctx.state, g.joints);
     robot.setGripperOpening(agent, g.opening + 0.01, at);
-    const auto pre = straightPreGrasp(ctx, agent, g, at, *full_checker, rng);
-    if (!pre) continue;
     Eigen::VectorXd open = sim.robotState();
     robot.setGripperOpening(agent, g.opening + 0.01, open);
     sim.executePath({open});

@@ -1,7 +1,8 @@
 #pragma once
 // The dual-arm hand-over skill: an in-air exchange between two agents of one robot. The giver,
 // holding the object, moves it to the hand-over position (OMPL, the object turned about its
-// vertical as asked, or by the next turn where the arm has no pose for it) and holds still there;
+// vertical as asked, or by the next turn where the arm has no pose for it or the taker no grasp
+// with a straight pre-grasp of the object as held there) and holds still there;
 // the taker plans to a side grasp of the object as it hangs there (the giver's arm is an obstacle
 // of the taker's plan, self-collision), moves straight in, and takes it (Simulator::handOver); the
 // giver opens its gripper and backs off (retreat.h). A failed exchange (the caller's failure draw)
@@ -35,7 +36,8 @@ struct HandOverOptions {
   /// to the hand-over position (0: as held), so that its hand is out of the taker's way.
   double giver_turn = 0.0;
   /// rad added to giver_turn, in order, while the giver's arm has no collision-free pose for the
-  /// turn (its wrist's range, the table): the first is the turn asked for.
+  /// turn (its wrist's range, the table) or the taker no grasp there with a straight pre-grasp
+  /// (the giver's fingers or arm across its way in): the first is the turn asked for.
   std::vector<double> turn_steps = {0.0, 0.4, -0.4, 0.8, -0.8};
   /// The taker's grasps of the object in the air, in order, each with its IK joints (valid in
   /// the checker given, which leaves the object out); empty: side grasps (`grasp` above),
