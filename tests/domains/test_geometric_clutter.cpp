@@ -3,6 +3,7 @@
 // and both planners end to end through OMPL and the simulator.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <vector>
@@ -321,6 +322,35 @@ TEST(GeometricClutterWorld, AnExchangeInTheAirWithNoMotionGoesThroughTheSpot) {
   ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, o, Arm::kLeft}));
   EXPECT_EQ(world.state().location(o), Location::kRightHand);
   EXPECT_EQ(world.simulator().held("right_arm"), g.instance.objects[o].name);
+  expectAccountedFor(world);
+}
+
+TEST(GeometricClutterWorld, ABoxWithNoWayInForTheTakerAtTheTurnAskedIsTurnedFurther) {
+  // 16 objects, seed 1: box_14, 3.3 cm wide, is graspable square to a face only. As the left arm
+  // holds it after its pick, at the turn asked the taker has side grasps of it but none with a
+  // straight pre-grasp (the giver's fingers in the way); the giver turns it further and the taker
+  // takes it in the air. It never stands on the hand-over spot.
+  GeometricClutterOptions o;
+  o.objects = 16;
+  o.seed = 1;
+  const GeometricClutterScene g = generateGeometricClutterScene(o);
+  const auto& objects = g.instance.objects;
+  const auto it = std::find_if(objects.begin(), objects.end(),
+                               [](const ClutterObject& c) { return c.name == "box_14"; });
+  ASSERT_NE(it, objects.end());
+  const ObjectId box = static_cast<ObjectId>(it - objects.begin());
+  ASSERT_EQ(g.scene.movable[box].shape.type, tg::ShapeType::Box);
+  GeometricMotionStats stats;
+  GeometricClutterWorld world(g, FailureModel::none(), 1, stats, handOverWay("in_air"));
+  ASSERT_TRUE(world.execute({PrimitiveKind::kGrasp, box, Arm::kLeft}));
+  bool put_down = false;
+  world.simulator().observeWaypoints([&](const tg::Simulator& sim) {
+    for (const tg::ObjectState& s : sim.objectStates())
+      if (s.name == "box_14" && s.location != tg::ObjectLocation::InGripper) put_down = true;
+  });
+  ASSERT_TRUE(world.execute({PrimitiveKind::kHandOver, box, Arm::kLeft}));
+  EXPECT_EQ(world.state().location(box), Location::kRightHand);
+  EXPECT_FALSE(put_down) << "taken in the air, not through the spot";
   expectAccountedFor(world);
 }
 
