@@ -328,8 +328,8 @@ TEST(GeometricClutterWorld, AnExchangeInTheAirWithNoMotionGoesThroughTheSpot) {
 TEST(GeometricClutterWorld, ABoxWithNoWayInForTheTakerAtTheTurnAskedIsTurnedFurther) {
   // 16 objects, seed 1: box_14, 3.3 cm wide, is graspable square to a face only. As the left arm
   // holds it after its pick, at the turn asked the taker has side grasps of it but none with a
-  // straight pre-grasp (the giver's fingers in the way); the giver turns it further and the taker
-  // takes it in the air. It never stands on the hand-over spot.
+  // straight pre-grasp; the giver turns it further and the taker takes it in the air. It never
+  // stands on the hand-over spot.
   GeometricClutterOptions o;
   o.objects = 16;
   o.seed = 1;
