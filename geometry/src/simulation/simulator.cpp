@@ -1,10 +1,12 @@
 #include "tamp/geometry/simulation/simulator.h"
 
+#include <BulletCollision/CollisionDispatch/btConvexConvexAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 
 #include "tamp/geometry/geometry_error.h"
 
@@ -99,6 +101,28 @@ struct Held {
   Eigen::Isometry3d link_to_object = Eigen::Isometry3d::Identity();
 };
 
+// Bullet's perturbed multi-point contacts for the pairs of a movable body and a fixed one (what
+// it stands on) alone. A perturbation turns a shape by up to 22.5 degrees about its centre and
+// keeps the depth it finds there: between a body and one passing within the contact threshold
+// (2 cm) it reports a penetration where they are millimetres apart (a held cylinder passing
+// 3 mm from a stored one's rim knocked it over; an arm backing off 5 mm from two cylinders
+// tipped them).
+struct RestingContacts : btConvexConvexAlgorithm::CreateFunc {
+  explicit RestingContacts(btConvexPenetrationDepthSolver* pd) : CreateFunc(pd) {}
+  btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                 const btCollisionObjectWrapper* a,
+                                                 const btCollisionObjectWrapper* b) override {
+    const auto fixed = [](const btCollisionObjectWrapper* w) {
+      const btCollisionObject* o = w->getCollisionObject();
+      return o->isStaticObject() && !o->isKinematicObject();
+    };
+    const bool resting = fixed(a) || fixed(b);
+    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(btConvexConvexAlgorithm));
+    return new (mem) btConvexConvexAlgorithm(ci.m_manifold, ci, a, b, m_pdSolver, resting ? 3 : 0,
+                                             resting ? 2 : 3);
+  }
+};
+
 struct SimWorld {
   SimWorld()
       : dispatcher(&configuration), world(&dispatcher, &broadphase, &solver, &configuration) {
@@ -173,6 +197,7 @@ struct SimWorld {
   }
 
   btDefaultCollisionConfiguration configuration;
+  std::unique_ptr<RestingContacts> resting_contacts;  // steady contacts only
   btCollisionDispatcher dispatcher;
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
@@ -212,8 +237,17 @@ Simulator::Simulator(std::shared_ptr<const RobotModel> robot, const Eigen::Isome
     // A cylinder landing on a box touches it at one GJK point on its rim: the impulse there,
     // with friction in both directions, tips and spins it (a target released 3 mm above its
     // table spun 0.4 rad and leant on the open fingers, which knocked it off on their way
-    // home). A manifold of fewer than two points is completed by perturbed contacts.
-    w.configuration.setConvexConvexMultipointIterations(3, 2);
+    // home). A manifold of fewer than two points between a movable body and a fixed one is
+    // completed by perturbed contacts (RestingContacts), for every pair of convex shapes that
+    // Bullet's general convex algorithm handles.
+    btCollisionAlgorithmCreateFunc* convex = w.configuration.getCollisionAlgorithmCreateFunc(
+        CONVEX_HULL_SHAPE_PROXYTYPE, CONVEX_HULL_SHAPE_PROXYTYPE);
+    w.resting_contacts = std::make_unique<detail::RestingContacts>(
+        static_cast<btConvexConvexAlgorithm::CreateFunc*>(convex)->m_pdSolver);
+    for (int i = 0; i < CONCAVE_SHAPES_START_HERE; ++i)
+      for (int j = 0; j < CONCAVE_SHAPES_START_HERE; ++j)
+        if (w.configuration.getCollisionAlgorithmCreateFunc(i, j) == convex)
+          w.dispatcher.registerCollisionCreateFunc(i, j, w.resting_contacts.get());
   }
   double lowest = 0.0;
   for (const Body& b : scene_.fixed) {
