@@ -7,6 +7,7 @@
 // re-arrange them before retrieving the target; a traced run on that table.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 #include <set>
 
@@ -177,9 +178,10 @@ TEST(GeometricMultiClutterWorld, TheSafeSpaceHoldsEveryObjectARobotStores) {
     ASSERT_TRUE(world.execute({Primitive::Kind::kGrasp, o, 0})) << o;
     ASSERT_TRUE(world.execute({Primitive::Kind::kStore, o, 0})) << o;
   }
-  // Every object where the state has it: the stored ones on robot1's safe space, each on a slot
-  // of its own (within 3 cm: released, it settles a little off the pose planned), the target
-  // still on the table; nothing lost, the robots never touched.
+  // Every object where the state has it: the stored ones on robot1's safe space, each upright on
+  // a slot of its own (within 1 cm: released, it settles a little off the pose planned; a stored
+  // object a later store knocks over lies farther off), the target still on the table; nothing
+  // lost, the robots never touched.
   EXPECT_TRUE(world.lost().empty()) << world.lost().front();
   EXPECT_EQ(world.robotContacts(), 0u);
   std::set<std::size_t> slots_used;
@@ -190,9 +192,11 @@ TEST(GeometricMultiClutterWorld, TheSafeSpaceHoldsEveryObjectARobotStores) {
     }
     EXPECT_EQ(s.location, tg::ObjectLocation::OnFixedBody) << s.name;
     EXPECT_EQ(s.support, "robot1_safe_space") << s.name;
+    // Upright: its axis within 0.02 rad of the vertical.
+    EXPECT_GT(s.pose.linear()(2, 2), std::cos(0.02)) << s.name;
     const auto& slots = g.safe_slots[0];
     for (std::size_t k = 0; k < slots.size(); ++k)
-      if ((slots[k] - s.pose.translation().head<2>()).norm() < 0.03) slots_used.insert(k);
+      if ((slots[k] - s.pose.translation().head<2>()).norm() < 0.01) slots_used.insert(k);
   }
   EXPECT_EQ(slots_used.size(), kStored);
   for (ObjectId o = 0; o < kStored; ++o)
@@ -200,9 +204,12 @@ TEST(GeometricMultiClutterWorld, TheSafeSpaceHoldsEveryObjectARobotStores) {
 }
 
 TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {
-  // Seed 5: each robot is allotted one target, and three objects are in the way (the symbolic
-  // relation), which the geometry lets both planners clear.
-  const MultiClutterRunConfig config = geometricConfig(5);
+  // Seed 9: each robot is allotted one target, and three objects are in the way (the symbolic
+  // relation), which the geometry lets both planners clear, and the motion level agrees that all
+  // three are in the way. (Seed 5 showed this only while the untouched cylinders crept: robot2's
+  // target, 6.5 mm off its place after robot1's four executions, had no way in until both of its
+  // blockers were stored; where it stands, a side grasp reaches it past them.)
+  const MultiClutterRunConfig config = geometricConfig(9);
   const MultiClutterInstance instance = makeMultiClutterInstance(config);
   const MultiClutterRun idan = runMultiClutterIdan(instance, config);
   EXPECT_EQ(idan.record.status, RunStatus::kSolved);

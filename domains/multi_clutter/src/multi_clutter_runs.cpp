@@ -95,6 +95,7 @@ Backend makeBackend(const MultiClutterInstance& instance, const MultiClutterRunC
   GeometricMultiClutterWorldOptions options;
   options.time_limit = config.motion_time_limit_s;
   options.deadline = config.deadline;
+  options.steady_contacts = config.steady_contacts;
   auto world = std::make_unique<GeometricMultiClutterWorld>(
       instance, *b.scene, failureModel(config), instance.scene().seed, *b.stats, options);
   b.motion =
@@ -119,6 +120,7 @@ RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRun
     // The skills' OMPL planner, geometry's default (--motion-planner does not reach them).
     r.planner_options["motion_planner"] = "RRTConnect";
     r.planner_options["motion_time_limit_s"] = std::to_string(config.motion_time_limit_s);
+    r.planner_options["steady_contacts"] = config.steady_contacts ? "on" : "off";
   }
   return r;
 }

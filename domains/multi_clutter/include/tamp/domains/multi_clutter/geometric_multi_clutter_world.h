@@ -63,7 +63,7 @@ struct GeometricMultiClutterWorldOptions {
   /// cylinders creep, centimetres over the many executions of a large table, off its edge. Off:
   /// with it on, two of this world's end-to-end tests and the safe-space test change
   /// (docs/results/multi-clutter-geometric.md).
-  bool steady_contacts = false;
+  bool steady_contacts = true;
 };
 
 /// The simulator the world builds with `options` (a test's own simulator of the scene too).

@@ -38,6 +38,9 @@ struct MultiClutterRunConfig {
   WorldKind world = WorldKind::kSymbolic;
   std::string robots_dir;            ///< geometric: folder with panda.urdf; empty: the project's
   double motion_time_limit_s = 1.0;  ///< geometric: s per OMPL attempt
+  /// geometric: the simulator's steady contacts (GeometricMultiClutterWorldOptions); off only
+  /// to compare with Bullet's defaults.
+  bool steady_contacts = true;
   bool failures = false;
   clutter::FailureModel failure_model = clutter::FailureModel::experiments();
   int candidates = 2;                ///< candidate motions per transition
