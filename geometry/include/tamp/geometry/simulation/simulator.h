@@ -42,10 +42,12 @@ struct SimulatorOptions {
   /// Contacts that keep a resting object where it stands: Coulomb friction in both tangent
   /// directions, the constraints solved in a seeded random order, penetration recovered at 0.05
   /// per step, a cylinder's rolling friction about its own axis only, and a contact of fewer
-  /// than two points completed around the rim at once (so that a released cylinder landing on
-  /// one point neither tips nor spins). Off (Bullet's defaults):
+  /// than two points between a movable body and a fixed one completed around the rim at once
+  /// (so that a released cylinder landing on one point neither tips nor spins). Off (Bullet's
+  /// defaults):
   /// objects nothing touches creep, up to 10 mm in 55 s beside a working arm. Not the default
-  /// yet: it changes the outcome of several end-to-end geometric runs (hand-overs, pushes).
+  /// yet: it changes the outcome of several end-to-end geometric runs (hand-overs, pushes);
+  /// the multi_clutter world turns it on.
   bool steady_contacts = false;
 };
 

@@ -60,9 +60,8 @@ struct GeometricMultiClutterWorldOptions {
   Deadline deadline;        ///< no OMPL attempt runs past it
   /// The simulator's contacts keep resting objects where they stand
   /// (geometry::SimulatorOptions::steady_contacts). Bullet's defaults let the untouched
-  /// cylinders creep, centimetres over the many executions of a large table, off its edge. Off:
-  /// with it on, two of this world's end-to-end tests and the safe-space test change
-  /// (docs/results/multi-clutter-geometric.md).
+  /// cylinders creep, centimetres over the many executions of a large table, off its edge, and
+  /// a run's outcome then depends on where the creep took them. Off only to compare with them.
   bool steady_contacts = true;
 };
 
