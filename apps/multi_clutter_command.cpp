@@ -27,6 +27,7 @@ mc::MultiClutterRunConfig configOf(const RunOptions& o) {
   config.time_limit_s = o.time_limit_s;
   config.deadline = Deadline::in(o.wall_time_limit_s);
   config.memory_bytes = memoryBytes(o);
+  if (!o.contacts.empty()) config.steady_contacts = o.contacts == "steady";
   return config;
 }
 

@@ -231,7 +231,7 @@ RunRecord runDomain(const RunOptions& o, const Deadline& deadline,
   config.candidates = o.candidates;
   config.motion_planner = o.motion_planner == "rrtconnect" ? "RRTConnect" : "RRT";
   config.hand_over = o.hand_over;
-  config.steady_contacts = o.contacts == "steady";
+  config.steady_contacts = o.contacts == "steady";  // clutter's default: bullet
   config.target_by_motion = o.target_grasp == "motion";
   config.instance.geometric_area_per_object = o.clutter_area;
   config.depth_limit = o.depth_limit;
@@ -377,7 +377,7 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
     argv.insert(argv.end(), {"--targets", std::to_string(o.targets)});
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
   argv.insert(argv.end(), {"--hand-over", o.hand_over});
-  if (o.domain == "clutter") argv.insert(argv.end(), {"--contacts", o.contacts});
+  if (!o.contacts.empty()) argv.insert(argv.end(), {"--contacts", o.contacts});
   argv.insert(argv.end(), {"--target-grasp", o.target_grasp});
   if (o.domain == "clutter")
     argv.insert(argv.end(), {"--clutter-area", numberText(o.clutter_area)});

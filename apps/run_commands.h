@@ -30,7 +30,9 @@ struct RunOptions {
   int candidates = 2;
   std::string motion_planner = "rrt";  ///< geometric world: rrt (the paper's) or rrtconnect
   std::string hand_over = "in_air";    ///< geometric clutter: in_air (the paper's), or spot
-  std::string contacts = "bullet";     ///< geometric clutter's simulator: bullet or steady
+  /// geometric clutter and multi_clutter's simulator contacts: bullet or steady; empty: the
+  /// world's default
+  std::string contacts;
   /// geometric clutter: whether the target has a grasp is a motion query (motion) or the
   /// blocking relation's verdict (relation)
   std::string target_grasp = "motion";

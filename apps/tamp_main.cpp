@@ -288,10 +288,11 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::IsMember({"in_air", "spot"}));
     cmd->add_option("--contacts", o.contacts,
-                    "Geometric clutter's simulated contacts: bullet (Bullet's defaults: objects "
-                    "nothing touches creep about 1 mm per execution) or steady (friction in the "
-                    "whole contact plane: they stay put; docs/geometric_world.md)")
-        ->capture_default_str()
+                    "Geometric clutter and multi_clutter's simulated contacts: bullet (Bullet's "
+                    "defaults: objects nothing touches creep about 1 mm per execution) or steady "
+                    "(friction in the whole contact plane: they stay put; "
+                    "docs/geometric_world.md). Default: bullet for clutter, steady for "
+                    "multi_clutter")
         ->check(CLI::IsMember({"bullet", "steady"}));
     cmd->add_option("--target-grasp", o.target_grasp,
                     "Geometric clutter: whether the target has a grasp is asked of the motion "

@@ -120,7 +120,7 @@ RunRecord baseRecord(const MultiClutterInstance& instance, const MultiClutterRun
     // The skills' OMPL planner, geometry's default (--motion-planner does not reach them).
     r.planner_options["motion_planner"] = "RRTConnect";
     r.planner_options["motion_time_limit_s"] = std::to_string(config.motion_time_limit_s);
-    r.planner_options["steady_contacts"] = config.steady_contacts ? "on" : "off";
+    r.planner_options["contacts"] = config.steady_contacts ? "steady" : "bullet";
   }
   return r;
 }
