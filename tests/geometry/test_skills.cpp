@@ -1,6 +1,6 @@
 // The skills without a domain: base navigation on a small floor plan, the in-air dual-arm
-// hand-over on Baxter, the pick's approach in steps, the place skill's opened-finger check, and the
-// seed stream every skill's caller draws from.
+// hand-over on Baxter, the pick's approach in steps, the place skill's opened-finger check, the
+// retreat's way out beside a neighbour, and the seed stream every skill's caller draws from.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -15,6 +15,7 @@
 #include "tamp/geometry/skills/hand_over.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
+#include "tamp/geometry/skills/retreat.h"
 
 namespace tg = tamp::geometry;
 
@@ -326,4 +327,71 @@ TEST(SeedStream, NamedStreamsShareOneCounter) {
   EXPECT_EQ(seeds.at("spots", 5), 7u * 31u + 5u);
   EXPECT_EQ(seeds.count(), 2u);
   EXPECT_THROW(seeds.next("pick"), std::invalid_argument);
+}
+
+TEST(Retreat, RisesStraightWhenTheWayBackAlongTheApproachIsBlocked) {
+  // A Panda's side grasp of a cup, the fingers opened around it as at a release, and a post
+  // standing beside the wrist: every back-off along the approach (the arm's joint-space line to
+  // it) sweeps the wrist into the post, rising straight up does not.
+  auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
+  tg::Scene scene;
+  tg::Body table;
+  table.name = "table";
+  table.shape = tg::Shape::box(0.6, 1.0, 0.04);
+  table.pose.translation() = Eigen::Vector3d(0.55, 0.0, -0.02);
+  scene.fixed.push_back(table);
+  tg::Body cup;
+  cup.name = "cup";
+  cup.shape = tg::Shape::cylinder(0.02, 0.2);
+  cup.pose.translation() = Eigen::Vector3d(0.55, 0.0, 0.1);
+  scene.movable.push_back(cup);
+  const Eigen::VectorXd ready = tg::testing::pandaReady(*robot);
+  const tg::PlanningContext free_table =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, ready);
+  const tg::Agent& agent = robot->agents().front();
+  std::mt19937_64 rng(5);
+  tg::GraspOptions grasp;
+  grasp.min_angle = grasp.max_angle = 0.0;
+  grasp.angle_count = 1;
+  auto without_cup = free_table.checker({.without = "cup"});
+  const std::vector<tg::Grasp> grasps =
+      tg::sideGrasps(free_table, cup, agent, rng, grasp, without_cup.get());
+  ASSERT_FALSE(grasps.empty());
+  Eigen::VectorXd released = tg::withJoints(agent, ready, grasps.front().joints);
+  robot->setGripperOpening(agent, agent.spec.gripper->max_opening, released);
+
+  // The post 15 cm back along the approach from the cup and 8 cm to the side: level with the
+  // wrist (panda_link7), 4 cm from its axis.
+  const Eigen::Vector3d approach =
+      free_table.toolPose(agent, released).linear() * agent.spec.gripper->approach_axis;
+  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(approach).normalized();
+  tg::Body post;
+  post.name = "post";
+  post.shape = tg::Shape::cylinder(0.015, 0.12);
+  post.pose.translation() = cup.pose.translation() - 0.15 * approach - 0.08 * side;
+  post.pose.translation().z() = 0.06;
+  scene.movable.push_back(post);
+  const tg::PlanningContext with_post =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, released);
+  ASSERT_TRUE(with_post.checker()->isValid(released)) << "the post clear of the arm at the start";
+
+  tg::Simulator sim(robot, Eigen::Isometry3d::Identity(), scene, released);
+  sim.settle();
+  const std::vector<tg::ObjectState> before = sim.objectStates();
+  tg::SeedStream seeds(5, {{"plan", {1000003u, 0u}}});
+  const tg::ActionResult r = tg::retreat(sim, agent.spec.name, tg::RetreatOptions{}, rng,
+                                         [&] { return seeds.next("plan"); });
+  ASSERT_EQ(r.status, tg::ActionStatus::Done);
+  sim.settle();
+  const std::vector<tg::ObjectState> after = sim.objectStates();
+  ASSERT_EQ(after.size(), before.size());
+  for (std::size_t i = 0; i < after.size(); ++i)
+    EXPECT_LT((after[i].pose.translation() - before[i].pose.translation()).norm(), 0.002)
+        << after[i].name << " left where it stood";
+  const tg::PlanningContext now = tg::PlanningContext::observe(sim, tg::CollisionBackend::Fcl);
+  const Eigen::Vector3d from = free_table.toolPose(agent, released).translation();
+  const Eigen::Vector3d to = now.toolPose(agent, sim.robotState()).translation();
+  EXPECT_GT(to.z() - from.z(), 0.02) << "the tool rose";
+  EXPECT_LT((to - from).head<2>().norm(), 0.01) << "straight up";
+  EXPECT_TRUE(now.checker()->isValid(sim.robotState())) << "and ended clear of everything";
 }

@@ -20,19 +20,24 @@ ActionResult retreat(Simulator& sim, const std::string& agent_name, const Retrea
       ctx.robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open);
     const Eigen::Isometry3d tool_now = ctx.toolPose(agent, open);
     auto checker = ctx.checker(options.motion.world());
-    // The full back-off first, then shorter ones: the first that touches no object on its way
-    // (it is executed as one joint-space line, checked here as the planner checks its edges: the
-    // opened fingers pass beside the object just released and its neighbours), else the first
-    // whose end touches none, else the first IK reaches (the home plan below gets out of what it
-    // still touches).
+    // The full back-off first, then shorter ones, then straight up (what is beside the wrist
+    // can stand in the way back along the approach, rarely above it): the first that touches no
+    // object on its way (it is executed as one joint-space line, checked here as the planner
+    // checks its edges: the opened fingers pass beside the object just released and its
+    // neighbours), else the first whose end touches none, else the first IK reaches (the home
+    // plan below gets out of what it still touches).
+    struct Move {
+      double back, up;  ///< fractions of back_off and of rise
+    };
     std::vector<Eigen::VectorXd> path{open};
     std::optional<Eigen::VectorXd> fallback, end_clear;
-    for (double scale : {1.0, 0.6, 0.3}) {
+    for (const Move move :
+         {Move{1.0, 1.0}, Move{0.6, 0.6}, Move{0.3, 0.3}, Move{0.0, 1.0}, Move{0.0, 2.0}}) {
       Eigen::Isometry3d back = tool_now;
       if (agent.spec.gripper)
         back.translation() -=
-            scale * options.back_off * (tool_now.linear() * agent.spec.gripper->approach_axis);
-      back.translation().z() += scale * options.rise;
+            move.back * options.back_off * (tool_now.linear() * agent.spec.gripper->approach_axis);
+      back.translation().z() += move.up * options.rise;
       // In the branch the arm is in: executed as a joint-space line, a jump to another IK
       // branch would swing the arm through the object it just released.
       IkOptions ik = options.ik;

@@ -1,10 +1,11 @@
 #pragma once
 // The retreat skill: after a release, open the gripper and back the tool off straight along its
-// approach and up (IK in the arm's current branch; the full back-off, else a shorter one that
-// ends clear of every object, else the first IK reaches), then, given a home configuration,
-// plan back to it among the objects (an arm left by its object is in the way of the other arm),
-// out of whatever fixed body or self contact the back-off still touches, never through a
-// movable object (allowed, the arm would sweep it off the table on its way home).
+// approach and up (IK in the arm's current branch; the full back-off, else a shorter one, else
+// straight up, the first clear of every object on its way, else the first that ends clear, else
+// the first IK reaches), then, given a home configuration, plan back to it among the objects (an
+// arm left by its object is in the way of the other arm), out of whatever fixed body or self
+// contact the back-off still touches, never through a movable object (allowed, the arm would
+// sweep it off the table on its way home).
 
 #include <cstdint>
 #include <functional>
