@@ -158,6 +158,24 @@ TEST(ClutterKnowledgeBase, AGraspableObjectInAPushPathIsRemovedFirst) {
   EXPECT_EQ(kb2.state().currentBlockingSet().size(), 3u);
 }
 
+TEST(ClutterKnowledgeBase, AGraspableObjectInAGraspsWayGoesFirstWhateverTheRelationSays) {
+  // The relation has 2 wait for 1 (in 1's triangle); the arm's way to 1 meets 2, which the
+  // motion level found graspable with 1 in place: the geometry contradicts 2's blocker.
+  ClutterInstance inst = smallInstance();
+  inst.blockers = {{1}, {}, {1}, {}};
+  {
+    ClutterKnowledgeBase kb(inst);
+    failUntilUnreachable(kb, grasp(1), {{2}});  // not graspable: 2 -> 1 would close a cycle
+    EXPECT_TRUE(kb.instance().blockers[1].empty());
+  }
+  ClutterKnowledgeBase kb(inst);
+  ASSERT_TRUE(kb.learn(why(grasp(1), {{2}}, {2})));
+  EXPECT_EQ(kb.instance().blockers[1], std::vector<ObjectId>{2});
+  EXPECT_TRUE(kb.instance().blockers[2].empty());
+  EXPECT_EQ(kb.droppedBlockers(), 1u);
+  EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{2});
+}
+
 TEST(ClutterKnowledgeBase, OnlyObjectsOnTheTableAreLearned) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);

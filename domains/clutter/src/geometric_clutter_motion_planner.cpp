@@ -83,6 +83,7 @@ MotionObstruction GeometricClutterMotionPlanner::armObstruction(const tg::Planni
                                  rng, executionGrasp(g.grasp));
   MotionObstruction out{p, {}, {}};
   if (!in_the_way.obstacles.empty()) out.ways.push_back(world_.objectIds(in_the_way.obstacles));
+  out.graspable = graspableNow(out.ways);
   return out;
 }
 

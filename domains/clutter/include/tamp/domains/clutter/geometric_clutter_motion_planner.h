@@ -74,7 +74,8 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   bool hasValidPreGrasp(const geometry::PlanningContext& now,
                         const std::vector<geometry::Grasp>& grasps, const geometry::Agent& agent,
                         std::mt19937_64& rng) const;
-  /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h).
+  /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h), and which
+  /// of those are graspable now (graspableNow).
   MotionObstruction armObstruction(const geometry::PlanningContext& now, const Primitive& p,
                                    std::mt19937_64& rng);
   /// A request of an in-the-loop query by `agent` from `start` (all variables): the world's
