@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 #include "planning_fixture.h"
 #include "tamp/geometry/geometry_error.h"
@@ -33,19 +34,30 @@ tg::FloorPlan roomWithDoor() {
   return plan;
 }
 
-// A cup (a graspable cylinder) on a table in front of Baxter, by its left arm.
-tg::Scene cupOnATable() {
+// A 1 m wide table `depth` deep centred at x, its top at z = 0.
+tg::Scene tableAt(double x, double depth) {
   tg::Scene scene;
   tg::Body table;
   table.name = "table";
-  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
-  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
+  table.shape = tg::Shape::box(depth, 1.0, 0.04);
+  table.pose.translation() = Eigen::Vector3d(x, 0.0, -0.02);
   scene.fixed.push_back(table);
-  tg::Body cup;
-  cup.name = "cup";
-  cup.shape = tg::Shape::cylinder(0.018, 0.22);
-  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.11);
-  scene.movable.push_back(cup);
+  return scene;
+}
+
+// An upright cylinder standing on the table top at (x, y).
+tg::Body standing(const std::string& name, double radius, double height, double x, double y) {
+  tg::Body body;
+  body.name = name;
+  body.shape = tg::Shape::cylinder(radius, height);
+  body.pose.translation() = Eigen::Vector3d(x, y, height / 2);
+  return body;
+}
+
+// A cup (a graspable cylinder) on a table in front of Baxter, by its left arm.
+tg::Scene cupOnATable() {
+  tg::Scene scene = tableAt(0.85, 0.5);
+  scene.movable.push_back(standing("cup", 0.018, 0.22, 0.8, 0.2));
   return scene;
 }
 
@@ -264,16 +276,8 @@ TEST(Place, AReleasePoseWhoseOpenedFingersTouchANeighbourIsRefused) {
   // A side grasp of a cup in front of Baxter's left arm; a neighbour beside the cup, on the
   // fingers' closing axis, clear of the closed fingers but where they open to.
   auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
-  tg::Scene scene;
-  tg::Body table;
-  table.name = "table";
-  table.shape = tg::Shape::box(0.5, 1.0, 0.04);
-  table.pose.translation() = Eigen::Vector3d(0.85, 0.0, -0.02);
-  scene.fixed.push_back(table);
-  tg::Body cup;
-  cup.name = "cup";
-  cup.shape = tg::Shape::cylinder(0.015, 0.2);
-  cup.pose.translation() = Eigen::Vector3d(0.8, 0.2, 0.1);
+  const tg::Scene scene = tableAt(0.85, 0.5);
+  const tg::Body cup = standing("cup", 0.015, 0.2, 0.8, 0.2);
   const tg::PlanningContext free_table =
       tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
   const tg::Agent& agent = free_table.agent("left_arm");
@@ -334,16 +338,8 @@ TEST(Retreat, RisesStraightWhenTheWayBackAlongTheApproachIsBlocked) {
   // standing beside the wrist: every back-off along the approach (the arm's joint-space line to
   // it) sweeps the wrist into the post, rising straight up does not.
   auto robot = tg::loadRobot("panda", tg::testing::robotsDir());
-  tg::Scene scene;
-  tg::Body table;
-  table.name = "table";
-  table.shape = tg::Shape::box(0.6, 1.0, 0.04);
-  table.pose.translation() = Eigen::Vector3d(0.55, 0.0, -0.02);
-  scene.fixed.push_back(table);
-  tg::Body cup;
-  cup.name = "cup";
-  cup.shape = tg::Shape::cylinder(0.02, 0.2);
-  cup.pose.translation() = Eigen::Vector3d(0.55, 0.0, 0.1);
+  tg::Scene scene = tableAt(0.55, 0.6);
+  const tg::Body cup = standing("cup", 0.02, 0.2, 0.55, 0.0);
   scene.movable.push_back(cup);
   const Eigen::VectorXd ready = tg::testing::pandaReady(*robot);
   const tg::PlanningContext free_table =
@@ -365,12 +361,8 @@ TEST(Retreat, RisesStraightWhenTheWayBackAlongTheApproachIsBlocked) {
   const Eigen::Vector3d approach =
       free_table.toolPose(agent, released).linear() * agent.spec.gripper->approach_axis;
   const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(approach).normalized();
-  tg::Body post;
-  post.name = "post";
-  post.shape = tg::Shape::cylinder(0.015, 0.12);
-  post.pose.translation() = cup.pose.translation() - 0.15 * approach - 0.08 * side;
-  post.pose.translation().z() = 0.06;
-  scene.movable.push_back(post);
+  const Eigen::Vector3d post_at = cup.pose.translation() - 0.15 * approach - 0.08 * side;
+  scene.movable.push_back(standing("post", 0.015, 0.12, post_at.x(), post_at.y()));
   const tg::PlanningContext with_post =
       tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, released);
   ASSERT_TRUE(with_post.checker()->isValid(released)) << "the post clear of the arm at the start";
