@@ -14,6 +14,23 @@ namespace tamp::domains::clutter {
 
 namespace tg = tamp::geometry;
 
+namespace {
+
+// The pick's straight approach from `pre` to `at` is executed without a collision check: the
+// simulation checks it (everything but the object grasped), so that a plan it offers does not
+// sweep the hand through a neighbour. Ten steps of a move of a few centimetres.
+bool approachIsFree(const Eigen::VectorXd& pre, const Eigen::VectorXd& at,
+                    tg::CollisionChecker& without_object) {
+  constexpr int kSteps = 10;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double t = static_cast<double>(i) / kSteps;
+    if (!without_object.isValid(pre + t * (at - pre))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 GeometricClutterMotionPlanner::GeometricClutterMotionPlanner(GeometricClutterWorld& world,
                                                              GeometricMotionStats& stats,
                                                              int candidates)
@@ -51,27 +68,31 @@ std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
       const tg::Agent& agent = g.robot->agent(toString(g.instance.objects[b].closest_arm));
       const tg::PlanningContext now = opened(world_.context(), agent);
       std::mt19937_64 rng(seeds_.at("grasp-ik", b));
-      if (hasValidPreGrasp(now, freeGrasps(now, b, agent, rng), agent, rng)) out.push_back(b);
+      if (!pickGoals(now, b, freeGrasps(now, b, agent, rng), agent, rng).empty()) out.push_back(b);
     }
   return out;
 }
 
-bool GeometricClutterMotionPlanner::hasValidPreGrasp(const tg::PlanningContext& now,
-                                                     const std::vector<tg::Grasp>& grasps,
-                                                     const tg::Agent& agent,
-                                                     std::mt19937_64& rng) const {
-  // The first stages of a grasp query: a collision-free grasp, and a pre-grasp configuration
-  // in the full scene that OMPL could plan to (planGrasp's goals).
-  if (grasps.empty()) return false;
-  auto checker = world_.context().checker();
-  tg::IkOptions ik;
-  ik.max_attempts = 10;
-  ik.filter = tg::validIn(agent, now.state, *checker);
+std::vector<GeometricClutterMotionPlanner::PickGoal> GeometricClutterMotionPlanner::pickGoals(
+    const tg::PlanningContext& now, ObjectId o, const std::vector<tg::Grasp>& grasps,
+    const tg::Agent& agent, std::mt19937_64& rng) const {
+  // The pick skill's goals: a pre-grasp in each grasp's IK branch, from which the approach moves
+  // straight in (pick.h), so that a planned motion is one the pick can execute.
+  const GeometricClutterScene& g = world_.scene();
+  std::vector<PickGoal> out;
+  if (grasps.empty()) return out;
+  const std::string& name = g.instance.objects[o].name;
+  auto full_checker = world_.context().checker();
+  auto approach_checker = world_.context().checker({.without = name});
   for (const tg::Grasp& gr : grasps) {
     if (gr.joints.size() == 0) continue;
-    if (tg::solveIkAt(now, agent, gr.pre_grasp, gr.joints, rng, ik)) return true;
+    Eigen::VectorXd at = tg::withJoints(agent, now.state, gr.joints);
+    g.robot->setGripperOpening(agent, gr.opening + 0.01, at);
+    const auto pre = tg::straightPreGrasp(now, agent, gr, at, *full_checker, rng);
+    if (!pre || !approachIsFree(*pre, at, *approach_checker)) continue;
+    out.push_back({{gr, {}, at, 0.0}, tg::jointsOf(agent, *pre)});
   }
-  return false;
+  return out;
 }
 
 MotionObstruction GeometricClutterMotionPlanner::armObstruction(const tg::PlanningContext& now,
@@ -109,23 +130,6 @@ void GeometricClutterMotionPlanner::beginQuery(const Primitive& p) {
   seeds_ = clutterSeeds(query_key_);
 }
 
-namespace {
-
-// The pick's straight approach from `pre` to `at` is executed without a collision check: the
-// simulation checks it (everything but the object grasped), so that a plan it offers does not
-// sweep the hand through a neighbour. Ten steps of a move of a few centimetres.
-bool approachIsFree(const Eigen::VectorXd& pre, const Eigen::VectorXd& at,
-                    tg::CollisionChecker& without_object) {
-  constexpr int kSteps = 10;
-  for (int i = 0; i <= kSteps; ++i) {
-    const double t = static_cast<double>(i) / kSteps;
-    if (!without_object.isValid(pre + t * (at - pre))) return false;
-  }
-  return true;
-}
-
-}  // namespace
-
 int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
   const GeometricClutterScene& g = world_.scene();
   const tg::PlanningContext sim_now = world_.context();
@@ -145,19 +149,12 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
     return std::abs(a.angle) < std::abs(b.angle);
   });
   auto full_checker = sim_now.checker();
-  auto approach_checker = world_.context().checker({.without = g.instance.objects[p.object].name});
-  // The goals are the pick skill's: a pre-grasp in each grasp's IK branch, from which the
-  // approach moves straight in (pick.h), so that a planned motion is one the pick can execute.
+  const std::vector<PickGoal> pick_goals = pickGoals(now, p.object, grasps, agent, rng);
   std::vector<tg::PickMotion> goals;
   std::vector<Eigen::VectorXd> goal_states;
-  for (const tg::Grasp& gr : grasps) {
-    if (gr.joints.size() == 0) continue;
-    Eigen::VectorXd at = tg::withJoints(agent, now.state, gr.joints);
-    g.robot->setGripperOpening(agent, gr.opening + 0.01, at);
-    const auto pre = tg::straightPreGrasp(now, agent, gr, at, *full_checker, rng);
-    if (!pre || !approachIsFree(*pre, at, *approach_checker)) continue;
-    goals.push_back({gr, {}, at, 0.0});
-    goal_states.push_back(tg::jointsOf(agent, *pre));
+  for (const PickGoal& goal : pick_goals) {
+    goals.push_back(goal.motion);
+    goal_states.push_back(goal.pre_grasp);
   }
   if (goals.empty()) {
     ++stats_.attempts;  // one query without a valid pre-grasp to plan to

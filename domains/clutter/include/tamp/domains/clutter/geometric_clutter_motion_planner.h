@@ -68,12 +68,19 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   /// Side grasps of `o` by `agent` in `now` whose IK solutions touch nothing but `o`.
   std::vector<geometry::Grasp> freeGrasps(const geometry::PlanningContext& now, ObjectId o,
                                           const geometry::Agent& agent, std::mt19937_64& rng) const;
-  /// The graspable objects of `ways`: by their closest arm, a collision-free grasp and a valid
-  /// pre-grasp configuration now (the stages of a grasp query before OMPL).
+  /// The graspable objects of `ways`: by their closest arm, a pick goal now (the stages of a
+  /// grasp query before OMPL, pickGoals).
   std::vector<ObjectId> graspableNow(const std::vector<std::vector<ObjectId>>& ways) const;
-  bool hasValidPreGrasp(const geometry::PlanningContext& now,
-                        const std::vector<geometry::Grasp>& grasps, const geometry::Agent& agent,
-                        std::mt19937_64& rng) const;
+  /// A grasp query's goals: for each of `grasps` of `o` (in order) whose pick the skill can
+  /// execute from here, the pick motion at the grasp and the pre-grasp joints OMPL plans to (a
+  /// straight approach, collision-free, that touches nothing but `o` on its way in).
+  struct PickGoal {
+    geometry::PickMotion motion;
+    Eigen::VectorXd pre_grasp;
+  };
+  std::vector<PickGoal> pickGoals(const geometry::PlanningContext& now, ObjectId o,
+                                  const std::vector<geometry::Grasp>& grasps,
+                                  const geometry::Agent& agent, std::mt19937_64& rng) const;
   /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h), and which
   /// of those are graspable now (graspableNow).
   MotionObstruction armObstruction(const geometry::PlanningContext& now, const Primitive& p,
