@@ -176,6 +176,49 @@ TEST(ClutterKnowledgeBase, AGraspableObjectInAGraspsWayGoesFirstWhateverTheRelat
   EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{2});
 }
 
+TEST(ClutterKnowledgeBase, AChoiceAmongAPushsWaysGivesWayToAnObjectItBlocks) {
+  // The box 1 in front of the target; its push met 2 on one path and 3 on another, and the KB
+  // chose 2. Then 2's grasp meets the box: 2 can only go after it, and the box takes its other
+  // way.
+  ClutterInstance inst = smallInstance();
+  inst.objects[1].large = true;
+  const Primitive push{PrimitiveKind::kPush, 1, Arm::kLeft};
+  {
+    ClutterKnowledgeBase kb(inst);
+    ASSERT_TRUE(kb.learn(why(push, {{2}, {3}})));
+    ASSERT_EQ(kb.instance().blockers[1], std::vector<ObjectId>{2});
+    ASSERT_TRUE(kb.learn(why(grasp(2), {{1}})));
+    EXPECT_EQ(kb.instance().blockers[1], std::vector<ObjectId>{3});
+    EXPECT_EQ(kb.instance().blockers[2], std::vector<ObjectId>{1});
+    EXPECT_EQ(kb.droppedBlockers(), 1u);
+    EXPECT_EQ(kb.learnedBlockers(), 3u);
+    EXPECT_EQ(kb.ground("blocking_object_closest_to_arms"), ObjectId{3});
+    // Once per pair, and only where the other had a choice: 2's grasp had one way.
+    failUntilUnreachable(kb, push, {{2}});
+    EXPECT_EQ(kb.instance().blockers[1], std::vector<ObjectId>{3});
+  }
+  {
+    // The box's other way is clear by now (3 went to storage): it has no blocker left.
+    ClutterKnowledgeBase kb(inst);
+    ASSERT_TRUE(kb.learn(why(push, {{2}, {3}})));
+    ClutterState moved(inst);
+    moved.apply(grasp(3));
+    moved.apply({PrimitiveKind::kPlaceInStorage, 3, Arm::kLeft});
+    kb.perceive(moved);
+    ASSERT_TRUE(kb.learn(why(grasp(2), {{1}})));
+    EXPECT_TRUE(kb.instance().blockers[1].empty());
+    EXPECT_EQ(kb.ground("largest_blocking_object"), ObjectId{1});
+  }
+  {
+    // The box's every other way meets 2 too: nothing changes.
+    ClutterKnowledgeBase kb(inst);
+    ASSERT_TRUE(kb.learn(why(push, {{2}, {2, 3}})));
+    failUntilUnreachable(kb, grasp(2), {{1}});
+    EXPECT_EQ(kb.instance().blockers[1], std::vector<ObjectId>{2});
+    EXPECT_TRUE(kb.instance().blockers[2].empty());
+  }
+}
+
 TEST(ClutterKnowledgeBase, OnlyObjectsOnTheTableAreLearned) {
   const ClutterInstance inst = smallInstance();
   ClutterKnowledgeBase kb(inst);

@@ -96,14 +96,101 @@ bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
     }
     auto& blockers = known.blockers[o];
     blockers.insert(blockers.end(), added.begin(), added.end());
+    learned_.push_back(
+        {o, obstruction.ways, static_cast<std::size_t>(&way - obstruction.ways.data()), added});
     learned_blockers_ += added.size();
     for (const auto& [b, before] : dropped) dropped_blockers_ += before.size();
     return true;
   }
+  for (std::size_t w = 0; w < obstruction.ways.size(); ++w)
+    if (giveWay(o, obstruction.ways, w)) return true;
   int& failures = no_motion_[{o, obstruction.primitive.arm}];
   if (failures >= kNoMotionTries) return false;
   ++failures;
   ++no_motion_noted_;
+  return true;
+}
+
+bool ClutterKnowledgeBase::giveWay(ObjectId o, const std::vector<std::vector<ObjectId>>& ways,
+                                   std::size_t chosen) {
+  auto onTable = [&](ObjectId b) { return state_.location(b) == Location::kTable; };
+  auto contains = [](const std::vector<ObjectId>& v, ObjectId x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  auto waitsFor = [&](ObjectId a, ObjectId b) {
+    return contains(clutter::blockingSet(*known_, a, onTable), b);
+  };
+  auto clearable = [&](const std::vector<ObjectId>& way, ObjectId of) {
+    return !way.empty() && std::all_of(way.begin(), way.end(), [&](ObjectId b) {
+      return b != of && b != known_->target && onTable(b);
+    });
+  };
+  const std::vector<ObjectId>& way = ways[chosen];
+  if (!clearable(way, o)) return false;
+  // Each object of the way that waits for o must wait for it directly, by a choice the KB made
+  // among the ways of that object's own query, once per pair.
+  std::vector<std::size_t> revised;  // indices in learned_
+  for (ObjectId b : way) {
+    if (!waitsFor(b, o)) continue;
+    const auto it = std::find_if(learned_.begin(), learned_.end(), [&](const LearnedWay& l) {
+      return l.object == b && contains(l.added, o);
+    });
+    if (it == learned_.end() || given_way_.count({b, o})) return false;
+    revised.push_back(static_cast<std::size_t>(it - learned_.begin()));
+  }
+  if (revised.empty()) return false;
+  ownRelation();
+  ClutterInstance& known = *revised_;
+  const std::vector<std::vector<ObjectId>> before = known.blockers;
+  auto restore = [&] {
+    known.blockers = before;
+    return false;
+  };
+  auto learnWay = [&](ObjectId of, const std::vector<ObjectId>& w) {
+    std::vector<ObjectId> added;
+    for (ObjectId b : w) {
+      // Gone from the table since the query: that part of the way is clear.
+      if (!onTable(b) || contains(known.blockers[of], b)) continue;
+      if (waitsFor(b, of)) return std::optional<std::vector<ObjectId>>{};
+      added.push_back(b);
+    }
+    known.blockers[of].insert(known.blockers[of].end(), added.begin(), added.end());
+    return std::optional<std::vector<ObjectId>>{added};
+  };
+  // The others' choices are undone, o's way learned, then each takes its first other way that
+  // keeps the relation acyclic (o's way is a measurement; theirs was one choice of several).
+  for (std::size_t r : revised) {
+    auto& blockers = known.blockers[learned_[r].object];
+    for (ObjectId b : learned_[r].added)
+      blockers.erase(std::remove(blockers.begin(), blockers.end(), b), blockers.end());
+  }
+  const auto added = learnWay(o, way);
+  if (!added) return restore();
+  std::vector<std::pair<std::size_t, std::vector<ObjectId>>> alternatives;
+  for (std::size_t r : revised) {
+    const LearnedWay& l = learned_[r];
+    std::optional<std::pair<std::size_t, std::vector<ObjectId>>> found;
+    for (std::size_t w = 0; w < l.ways.size() && !found; ++w) {
+      const bool possible = std::none_of(l.ways[w].begin(), l.ways[w].end(), [&](ObjectId b) {
+        return b == o || b == l.object || b == known_->target;
+      });
+      if (w == l.chosen || !possible) continue;
+      if (auto a = learnWay(l.object, l.ways[w])) found.emplace(w, std::move(*a));
+    }
+    if (!found) return restore();
+    alternatives.push_back(std::move(*found));
+  }
+  for (std::size_t i = 0; i < revised.size(); ++i) {
+    LearnedWay& l = learned_[revised[i]];
+    given_way_.insert({l.object, o});
+    dropped_blockers_ += l.added.size();
+    learned_blockers_ += alternatives[i].second.size();
+    l.chosen = alternatives[i].first;
+    l.added = std::move(alternatives[i].second);
+  }
+  learned_.push_back({o, ways, chosen, *added});
+  learned_blockers_ += added->size();
+  blocking_set_.reset();
   return true;
 }
 

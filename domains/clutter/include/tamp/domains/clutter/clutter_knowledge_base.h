@@ -10,7 +10,11 @@
 // as the relation stays acyclic. When an object in the way waits (transitively) for the object
 // itself, which would close a cycle, but the motion level found it graspable now, its blockers
 // are dropped and it goes first (a large box with neighbours in its push path: the paper's real
-// run removed "few objects around the white box" before pushing it). When nothing movable was in
+// run removed "few objects around the white box" before pushing it). When every way would close
+// a cycle because an object of it waits for the object directly, by one of several ways its own
+// failed query offered, that object gives way: it takes its next way that keeps the relation
+// acyclic (what the object queried now meets is measured; the other's way was a choice), once per
+// pair of objects. When nothing movable was in
 // the way, the query may still succeed another time (IK and OMPL sample): the KB counts such
 // failures of an arm on an object, and after `kNoMotionTries` of them in one configuration believes
 // the arm cannot reach it, until the configuration changes. Both planners read this one KB.
@@ -24,6 +28,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -93,6 +98,19 @@ class ClutterKnowledgeBase {
   void updateBlockingSet(const ClutterState& next);
   const TargetBlockingSet& blockingSet() const;
   void ownRelation();
+  /// learn()'s last resort when every way of o's query would close a cycle: ways[chosen]'s
+  /// objects that wait for o directly, by a way the KB chose among their own query's, take their
+  /// next way that keeps the relation acyclic, and o learns ways[chosen]; once per pair.
+  bool giveWay(ObjectId o, const std::vector<std::vector<ObjectId>>& ways, std::size_t chosen);
+  // One way learned: the object, its query's ways, the way chosen, the blockers it added.
+  struct LearnedWay {
+    ObjectId object;
+    std::vector<std::vector<ObjectId>> ways;
+    std::size_t chosen;
+    std::vector<ObjectId> added;
+  };
+  std::vector<LearnedWay> learned_;
+  std::set<std::pair<ObjectId, ObjectId>> given_way_;  // (b, o): b's choice gave way to o
   const ClutterInstance* known_;
   std::unique_ptr<ClutterInstance> revised_;               // known_ once the relation changed
   mutable std::optional<TargetBlockingSet> blocking_set_;  // empty: to compute
