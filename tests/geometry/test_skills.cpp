@@ -1,6 +1,7 @@
 // The skills without a domain: base navigation on a small floor plan, the in-air dual-arm
 // hand-over on Baxter, the pick's approach in steps, the place skill's opened-finger check, the
-// retreat's way out beside a neighbour, and the seed stream every skill's caller draws from.
+// retreat's way out beside a neighbour, a push away from a neighbour close behind, and the seed
+// stream every skill's caller draws from.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
@@ -16,6 +17,7 @@
 #include "tamp/geometry/skills/hand_over.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
+#include "tamp/geometry/skills/push_by_sweep.h"
 #include "tamp/geometry/skills/retreat.h"
 
 namespace tg = tamp::geometry;
@@ -386,4 +388,33 @@ TEST(Retreat, RisesStraightWhenTheWayBackAlongTheApproachIsBlocked) {
   EXPECT_GT(to.z() - from.z(), 0.02) << "the tool rose";
   EXPECT_LT((to - from).head<2>().norm(), 0.01) << "straight up";
   EXPECT_TRUE(now.checker()->isValid(sim.robotState())) << "and ended clear of everything";
+}
+
+TEST(PushBySweep, ANeighbourCloseBehindLeavesThePushAwayFromItFree) {
+  // A wide cylinder before Baxter's left arm and a low puck close behind it and to the far side,
+  // nearer than the path clearance: every push towards the puck meets it, a push away from it
+  // only leaves it further behind, with room for the hand beside it.
+  auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
+  tg::Scene scene = tableAt(0.85, 0.5);
+  tg::Region top;
+  top.name = "table_top";
+  top.size = Eigen::Vector2d(0.5, 1.0);
+  top.pose.translation() = Eigen::Vector3d(0.85, 0.0, 0.0);
+  scene.regions.push_back(top);
+  const Eigen::Vector2d wide_at(0.8, 0.2), puck_at(0.84, 0.228);
+  scene.movable.push_back(standing("wide", 0.025, 0.2, wide_at.x(), wide_at.y()));
+  scene.movable.push_back(standing("puck", 0.015, 0.03, puck_at.x(), puck_at.y()));
+  const tg::PushOptions options;
+  ASSERT_LT((puck_at - wide_at).norm() - 0.025 - 0.015, options.clearance);
+  const tg::PlanningContext context =
+      tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), scene, robot->defaultState());
+  std::mt19937_64 rng(3);
+  const std::vector<tg::PushMotion> pushes = tg::planPushes(
+      context, robot->agent("left_arm"), "wide", {}, [](const tg::Scene&) { return false; }, rng,
+      options);
+  ASSERT_FALSE(pushes.empty());
+  for (const tg::PushMotion& m : pushes) {
+    const Eigen::Vector2d end = wide_at + m.distance * m.direction;
+    EXPECT_GT((end - puck_at).norm(), (wide_at - puck_at).norm()) << "away from the puck";
+  }
 }

@@ -94,15 +94,19 @@ std::vector<PushPath> candidatePaths(const tg::Body& body, const tg::Scene& othe
 }
 
 // The other objects whose footprints the object's path meets (within `clearance`), scene order.
+// Only what lies ahead counts: a neighbour behind the object, however close, is only left
+// further behind (whether the hand fits between them is the arm's check).
 std::vector<std::string> pathHits(const tg::Body& body, const tg::Scene& others,
                                   const PushPath& path, double clearance) {
   const double radius = tg::footprintRadius(body);
   const Eigen::Vector2d p = body.pose.translation().head<2>();
   std::vector<std::string> hits;
-  for (const tg::Body& b : others.movable)
-    if (segmentDistance(b.pose.translation().head<2>(), p, path.end) <=
-        radius + tg::footprintRadius(b) + clearance)
+  for (const tg::Body& b : others.movable) {
+    const Eigen::Vector2d at = b.pose.translation().head<2>();
+    if ((at - p).dot(path.u) > 0.0 &&
+        segmentDistance(at, p, path.end) <= radius + tg::footprintRadius(b) + clearance)
       hits.push_back(b.name);
+  }
   return hits;
 }
 

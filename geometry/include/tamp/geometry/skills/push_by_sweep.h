@@ -12,7 +12,8 @@
 // of tipping), the gripper tilted back from the vertical so that the hand stays clear of the
 // object's top. A candidate is kept when
 // - the object's path and end footprint stay on the table, off the storage area and the
-//   hand-over spot, and clear of every other object's footprint;
+//   hand-over spot, and clear of every other object's footprint ahead of it (a neighbour close
+//   behind is only left further behind; whether the hand fits beside it is the arm's check);
 // - the caller's blocking test (a callback: what "in the way" means is the domain's) says the
 //   object no longer blocks at its end pose;
 // - IK reaches a hover pose above the sweep start and then every Cartesian step down, through
