@@ -202,8 +202,8 @@ TEST(ClutterKnowledgeBase, AChoiceAmongAPushsWaysGivesWayToAnObjectItBlocks) {
     ClutterKnowledgeBase kb(inst);
     ASSERT_TRUE(kb.learn(why(push, {{2}, {3}})));
     ClutterState moved(inst);
-    moved.apply(grasp(3));
-    moved.apply({PrimitiveKind::kPlaceInStorage, 3, Arm::kLeft});
+    moved.apply(grasp(3, Arm::kRight));
+    moved.apply({PrimitiveKind::kPlaceInStorage, 3, Arm::kRight});
     kb.perceive(moved);
     ASSERT_TRUE(kb.learn(why(grasp(2), {{1}})));
     EXPECT_TRUE(kb.instance().blockers[1].empty());
