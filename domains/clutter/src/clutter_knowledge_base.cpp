@@ -5,6 +5,13 @@
 #include <limits>
 
 namespace tamp::domains::clutter {
+namespace {
+
+bool contains(const std::vector<ObjectId>& v, ObjectId x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+}  // namespace
 
 ClutterKnowledgeBase::ClutterKnowledgeBase(const ClutterInstance& instance)
     : known_(&instance), state_(instance) {
@@ -57,23 +64,14 @@ void ClutterKnowledgeBase::ownRelation() {
 bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
   blocking_set_.reset();  // the relation may change below
   const ObjectId o = obstruction.primitive.object;
-  auto onTable = [&](ObjectId b) { return state_.location(b) == Location::kTable; };
-  auto contains = [](const std::vector<ObjectId>& v, ObjectId x) {
-    return std::find(v.begin(), v.end(), x) != v.end();
-  };
   // Whether b -> o would close a cycle: o must leave before b, so neither would ever be free.
-  auto closesCycle = [&](ObjectId b) {
-    return contains(clutter::blockingSet(*known_, b, onTable), o);
-  };
+  auto closesCycle = [&](ObjectId b) { return waitsFor(b, o); };
   // The first way whose objects can all become blockers of o: each still on the table (only
   // that can leave it), not the target (it never leaves), and acyclic. When b -> o would close
   // a cycle but b is graspable now (with o in place), the geometry contradicts b's blockers:
   // they are dropped to make room.
   for (const std::vector<ObjectId>& way : obstruction.ways) {
-    const bool clearable = !way.empty() && std::all_of(way.begin(), way.end(), [&](ObjectId b) {
-      return b != o && b != known_->target && onTable(b);
-    });
-    if (!clearable) continue;
+    if (!clearable(way, o)) continue;
     ownRelation();
     ClutterInstance& known = *revised_;
     // b's blockers as they were, for each b whose blockers the geometry contradicts
@@ -111,20 +109,23 @@ bool ClutterKnowledgeBase::learn(const MotionObstruction& obstruction) {
   return true;
 }
 
+bool ClutterKnowledgeBase::onTable(ObjectId o) const {
+  return state_.location(o) == Location::kTable;
+}
+
+bool ClutterKnowledgeBase::waitsFor(ObjectId a, ObjectId b) const {
+  return contains(clutter::blockingSet(*known_, a, [&](ObjectId x) { return onTable(x); }), b);
+}
+
+bool ClutterKnowledgeBase::clearable(const std::vector<ObjectId>& way, ObjectId of) const {
+  // Each object still on the table (only that can leave it), not the target (it never leaves).
+  return !way.empty() && std::all_of(way.begin(), way.end(), [&](ObjectId b) {
+    return b != of && b != known_->target && onTable(b);
+  });
+}
+
 bool ClutterKnowledgeBase::giveWay(ObjectId o, const std::vector<std::vector<ObjectId>>& ways,
                                    std::size_t chosen) {
-  auto onTable = [&](ObjectId b) { return state_.location(b) == Location::kTable; };
-  auto contains = [](const std::vector<ObjectId>& v, ObjectId x) {
-    return std::find(v.begin(), v.end(), x) != v.end();
-  };
-  auto waitsFor = [&](ObjectId a, ObjectId b) {
-    return contains(clutter::blockingSet(*known_, a, onTable), b);
-  };
-  auto clearable = [&](const std::vector<ObjectId>& way, ObjectId of) {
-    return !way.empty() && std::all_of(way.begin(), way.end(), [&](ObjectId b) {
-      return b != of && b != known_->target && onTable(b);
-    });
-  };
   const std::vector<ObjectId>& way = ways[chosen];
   if (!clearable(way, o)) return false;
   // Each object of the way that waits for o must wait for it directly, by a choice the KB made

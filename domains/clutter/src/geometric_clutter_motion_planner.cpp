@@ -60,6 +60,7 @@ std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
     const std::vector<std::vector<ObjectId>>& ways) const {
   const GeometricClutterScene& g = world_.scene();
   std::vector<ObjectId> out, tested;
+  auto full_checker = world_.context().checker();
   for (const auto& way : ways)
     for (ObjectId b : way) {
       if (std::find(tested.begin(), tested.end(), b) != tested.end()) continue;
@@ -68,27 +69,27 @@ std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
       const tg::Agent& agent = g.robot->agent(toString(g.instance.objects[b].closest_arm));
       const tg::PlanningContext now = opened(world_.context(), agent);
       std::mt19937_64 rng(seeds_.at("grasp-ik", b));
-      if (!pickGoals(now, b, freeGrasps(now, b, agent, rng), agent, rng).empty()) out.push_back(b);
+      if (!pickGoals(now, b, freeGrasps(now, b, agent, rng), agent, *full_checker, rng).empty())
+        out.push_back(b);
     }
   return out;
 }
 
 std::vector<GeometricClutterMotionPlanner::PickGoal> GeometricClutterMotionPlanner::pickGoals(
     const tg::PlanningContext& now, ObjectId o, const std::vector<tg::Grasp>& grasps,
-    const tg::Agent& agent, std::mt19937_64& rng) const {
+    const tg::Agent& agent, tg::CollisionChecker& full_checker, std::mt19937_64& rng) const {
   // The pick skill's goals: a pre-grasp in each grasp's IK branch, from which the approach moves
   // straight in (pick.h), so that a planned motion is one the pick can execute.
   const GeometricClutterScene& g = world_.scene();
   std::vector<PickGoal> out;
   if (grasps.empty()) return out;
   const std::string& name = g.instance.objects[o].name;
-  auto full_checker = world_.context().checker();
   auto approach_checker = world_.context().checker({.without = name});
   for (const tg::Grasp& gr : grasps) {
     if (gr.joints.size() == 0) continue;
     Eigen::VectorXd at = tg::withJoints(agent, now.state, gr.joints);
     g.robot->setGripperOpening(agent, gr.opening + 0.01, at);
-    const auto pre = tg::straightPreGrasp(now, agent, gr, at, *full_checker, rng);
+    const auto pre = tg::straightPreGrasp(now, agent, gr, at, full_checker, rng);
     if (!pre || !approachIsFree(*pre, at, *approach_checker)) continue;
     out.push_back({{gr, {}, at, 0.0}, tg::jointsOf(agent, *pre)});
   }
@@ -149,7 +150,8 @@ int GeometricClutterMotionPlanner::planGrasp(const Primitive& p) {
     return std::abs(a.angle) < std::abs(b.angle);
   });
   auto full_checker = sim_now.checker();
-  const std::vector<PickGoal> pick_goals = pickGoals(now, p.object, grasps, agent, rng);
+  const std::vector<PickGoal> pick_goals =
+      pickGoals(now, p.object, grasps, agent, *full_checker, rng);
   std::vector<tg::PickMotion> goals;
   std::vector<Eigen::VectorXd> goal_states;
   for (const PickGoal& goal : pick_goals) {

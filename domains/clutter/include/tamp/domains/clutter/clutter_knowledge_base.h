@@ -98,6 +98,12 @@ class ClutterKnowledgeBase {
   void updateBlockingSet(const ClutterState& next);
   const TargetBlockingSet& blockingSet() const;
   void ownRelation();
+  bool onTable(ObjectId o) const;
+  /// Whether `a` waits for `b` in the relation (b is in a's blocking set on the table).
+  bool waitsFor(ObjectId a, ObjectId b) const;
+  /// Whether every object of `way` can become a blocker of `of`: on the table, not `of`, not
+  /// the target.
+  bool clearable(const std::vector<ObjectId>& way, ObjectId of) const;
   /// learn()'s last resort when every way of o's query would close a cycle: ways[chosen]'s
   /// objects that wait for o directly, by a way the KB chose among their own query's, take their
   /// next way that keeps the relation acyclic, and o learns ways[chosen]; once per pair.

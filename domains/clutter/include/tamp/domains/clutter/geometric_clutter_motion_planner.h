@@ -73,14 +73,17 @@ class GeometricClutterMotionPlanner final : public ClutterMotionPlanner {
   std::vector<ObjectId> graspableNow(const std::vector<std::vector<ObjectId>>& ways) const;
   /// A grasp query's goals: for each of `grasps` of `o` (in order) whose pick the skill can
   /// execute from here, the pick motion at the grasp and the pre-grasp joints OMPL plans to (a
-  /// straight approach, collision-free, that touches nothing but `o` on its way in).
+  /// straight approach, collision-free, that touches nothing but `o` on its way in);
+  /// `full_checker`: the scene now, everything in it.
   struct PickGoal {
     geometry::PickMotion motion;
     Eigen::VectorXd pre_grasp;
   };
   std::vector<PickGoal> pickGoals(const geometry::PlanningContext& now, ObjectId o,
                                   const std::vector<geometry::Grasp>& grasps,
-                                  const geometry::Agent& agent, std::mt19937_64& rng) const;
+                                  const geometry::Agent& agent,
+                                  geometry::CollisionChecker& full_checker,
+                                  std::mt19937_64& rng) const;
   /// What the arm meets at its best grasp angle of p.object now (arm_obstruction.h), and which
   /// of those are graspable now (graspableNow).
   MotionObstruction armObstruction(const geometry::PlanningContext& now, const Primitive& p,
