@@ -891,13 +891,19 @@ def picture_runs(series):
 
 
 def rerun_arguments(rec):
-    """`tamp run` options that repeat the run of `rec` (same instance, seed and limits)."""
+    """`tamp run` options that repeat the run of `rec` (same instance, seed and limits): every
+    recorded option that changes the run (a record carries only those that apply to it; a scene
+    file is named as the run named it, relative to where it ran)."""
     opts = rec.get("planner_options", {})
     args = ["run", "--domain", rec["domain"], "--world", rec["world"], "--planner", rec["planner"],
             "--objects", str(rec["objects"]), "--seed", str(rec["seed"])]
     for option, cli in (("time_limit_s", "--time-limit"), ("depth_limit", "--depth-limit"),
+                        ("wall_time_limit_s", "--wall-time-limit"),
                         ("candidates", "--candidates"), ("policy", "--policy"),
-                        ("targets", "--targets"), ("network_reset", "--network-reset")):
+                        ("targets", "--targets"), ("network_reset", "--network-reset"),
+                        ("scene", "--scene"), ("clutter_area", "--clutter-area"),
+                        ("hand_over", "--hand-over"), ("target_grasp", "--target-grasp"),
+                        ("contacts", "--contacts")):
         if option in opts:
             args += [cli, str(opts[option])]
     if "motion_planner" in opts:

@@ -569,6 +569,32 @@ class PicturesTest(RecordsFolderTest):
                                   planner_options={"targets": "2", "time_limit_s": "5"})]
         return write_jsonl(os.path.join(self.dir, "records.jsonl"), recs)
 
+    def test_a_rerun_repeats_every_option_that_changed_the_run(self):
+        # A geometric clutter record at a non-default density, hand-over and limits: the
+        # re-run asks for each (the scene of another density would be another problem), and
+        # every option it passes is one `tamp run` takes.
+        options = {"candidates": "3", "clutter_area": "0.011", "contacts": "steady",
+                   "depth_limit": "50", "hand_over": "spot", "motion_planner": "RRTConnect",
+                   "target_grasp": "relation", "time_limit_s": "30.000000",
+                   "wall_time_limit_s": "290"}
+        rec = synthetic_record(world="geometric", objects=16, seed=3, planner_options=options)
+        args = tamp_report.rerun_arguments(rec)
+        pairs = dict(zip(args[1::2], args[2::2]))
+        self.assertEqual(pairs["--clutter-area"], "0.011")
+        self.assertEqual(pairs["--hand-over"], "spot")
+        self.assertEqual(pairs["--target-grasp"], "relation")
+        self.assertEqual(pairs["--contacts"], "steady")
+        self.assertEqual(pairs["--wall-time-limit"], "290")
+        self.assertEqual(pairs["--motion-planner"], "rrtconnect")
+        self.assertEqual((pairs["--objects"], pairs["--seed"]), ("16", "3"))
+        scene = tamp_report.rerun_arguments(
+            synthetic_record(world="geometric", planner_options={"scene": "real_baxter.json"}))
+        self.assertIn("real_baxter.json", scene[scene.index("--scene") + 1])
+        usage = subprocess.run([TAMP_BINARY, "run", "--help"], capture_output=True,
+                               text=True).stdout
+        for flag in [a for a in args + scene if a.startswith("--")]:
+            self.assertIn(flag + " ", usage, flag)
+
     def test_every_link_points_at_a_picture_of_that_size(self):
         res = run_script(self.records(), "--out", self.out, "--no-plots", "--pictures",
                          TAMP_BINARY)
