@@ -580,13 +580,10 @@ class PicturesTest(RecordsFolderTest):
         rec = synthetic_record(world="geometric", objects=16, seed=3, planner_options=options)
         args = tamp_report.rerun_arguments(rec)
         pairs = dict(zip(args[1::2], args[2::2]))
-        self.assertEqual(pairs["--clutter-area"], "0.011")
-        self.assertEqual(pairs["--hand-over"], "spot")
-        self.assertEqual(pairs["--target-grasp"], "relation")
-        self.assertEqual(pairs["--contacts"], "steady")
-        self.assertEqual(pairs["--wall-time-limit"], "290")
-        self.assertEqual(pairs["--motion-planner"], "rrtconnect")
-        self.assertEqual((pairs["--objects"], pairs["--seed"]), ("16", "3"))
+        expected = {"--clutter-area": "0.011", "--hand-over": "spot", "--contacts": "steady",
+                    "--target-grasp": "relation", "--wall-time-limit": "290",
+                    "--motion-planner": "rrtconnect", "--objects": "16", "--seed": "3"}
+        self.assertEqual({flag: pairs.get(flag) for flag in expected}, expected)
         scene = tamp_report.rerun_arguments(
             synthetic_record(world="geometric", planner_options={"scene": "real_baxter.json"}))
         self.assertIn("real_baxter.json", scene[scene.index("--scene") + 1])
