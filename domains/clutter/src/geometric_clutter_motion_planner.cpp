@@ -60,14 +60,15 @@ std::vector<ObjectId> GeometricClutterMotionPlanner::graspableNow(
     const std::vector<std::vector<ObjectId>>& ways) const {
   const GeometricClutterScene& g = world_.scene();
   std::vector<ObjectId> out, tested;
-  auto full_checker = world_.context().checker();
+  const tg::PlanningContext sim_now = world_.context();  // nothing moves while they are tested
+  auto full_checker = sim_now.checker();
   for (const auto& way : ways)
     for (ObjectId b : way) {
       if (std::find(tested.begin(), tested.end(), b) != tested.end()) continue;
       tested.push_back(b);
       if (g.instance.objects[b].large) continue;
       const tg::Agent& agent = g.robot->agent(toString(g.instance.objects[b].closest_arm));
-      const tg::PlanningContext now = opened(world_.context(), agent);
+      const tg::PlanningContext now = opened(sim_now, agent);
       std::mt19937_64 rng(seeds_.at("grasp-ik", b));
       if (!pickGoals(now, b, freeGrasps(now, b, agent, rng), agent, *full_checker, rng).empty())
         out.push_back(b);
