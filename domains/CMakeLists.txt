@@ -57,6 +57,7 @@ add_library(tamp_domains
   multi_clutter/src/multi_clutter_action_binding.cpp
   multi_clutter/src/multi_clutter_runs.cpp
   multi_clutter/src/geometric_multi_clutter_scene.cpp
+  multi_clutter/src/geometric_grasp_angles.cpp
   multi_clutter/src/geometric_multi_clutter_world.cpp
   multi_clutter/src/geometric_multi_clutter_motion_planner.cpp
   hanoi/src/hanoi_state.cpp

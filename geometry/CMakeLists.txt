@@ -23,6 +23,7 @@ add_library(tamp_geometry
   src/planning/plan_attempts.cpp
   src/planning/agent_contacts.cpp
   src/skills/pick.cpp
+  src/skills/free_grasp_angles.cpp
   src/skills/place.cpp
   src/skills/store.cpp
   src/skills/retreat.cpp

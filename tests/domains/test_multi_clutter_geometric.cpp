@@ -1,10 +1,11 @@
 // The geometric multi_clutter world: two Pandas in one Bullet world around the table. The scene
-// and the robot team as built; the world's checks (robots never touching, every object where the
-// state says) after every motion; both planners end to end at 8 objects and 2 targets, each
-// target retrieved by the robot it was allotted, every object accounted for; and a hand-built
-// table on which the plane calls the target free while its neighbours block every side grasp:
-// the motion level finds them in the way, the knowledge base learns them, and both loops
-// re-arrange them before retrieving the target; a traced run on that table.
+// and the robot team as built; the targets' grasp angles planned for obstacle identification; the
+// world's checks (robots never touching, every object where the state says) after every motion;
+// both planners end to end at 8 objects and 2 targets, each target retrieved by the robot it was
+// allotted, every object accounted for; and a hand-built table on which the plane calls the target
+// free while its neighbours block every side grasp: the motion level finds them in the way, the
+// knowledge base learns them, and both loops re-arrange them before retrieving the target; a traced
+// run on that table.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,6 +17,7 @@
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_world.h"
 #include "tamp/domains/multi_clutter/multi_clutter_runs.h"
 #include "tamp/domains/multi_clutter/multi_clutter_trace.h"
+#include "tamp/domains/multi_clutter/obstacle_identification.h"
 #include "tamp/domains/run_trace_recorder.h"
 #include "tamp/geometry/planning/agent_contacts.h"
 #include "tamp/geometry/planning/seed_stream.h"
@@ -203,19 +205,55 @@ TEST(GeometricMultiClutterWorld, TheSafeSpaceHoldsEveryObjectARobotStores) {
     EXPECT_EQ(world.state().location(o), (Location{Location::Kind::kSafeSpace, 0}));
 }
 
+// Obstacle identification's first step in this world (geometric_grasp_angles.h): the targets'
+// grasp angles from the Pandas' obstacle-free motion plans, the other objects' the plane's, and
+// the sets identified on them.
+TEST(GeometricMultiClutterInstance, TargetsGraspAnglesArePlannedTheOthersThePlanes) {
+  const MultiClutterRunConfig config = geometricConfig(6);
+  const MultiClutterInstance instance = makeMultiClutterInstance(config);
+  const MultiClutterScene& plane = instance.scene();
+  ASSERT_TRUE(instance.givenAngles());
+  const GivenGraspAngles& given = *instance.givenAngles();
+  EXPECT_EQ(given.source, "motion plans (targets)");
+  for (RobotId r = 0; r < instance.numRobots(); ++r) {
+    EXPECT_GT(given.plan_attempts[r], 0);
+    for (ObjectId o = 0; o < instance.numObjects(); ++o) {
+      if (!instance.isTarget(o)) {
+        EXPECT_EQ(given.angles[r][o], feasibleGraspAngles(plane, r, o)) << r << " " << o;
+        EXPECT_EQ(instance.obstacles(r, o), identifyObstacles(plane, r, o));
+        continue;
+      }
+      EXPECT_EQ(instance.obstacles(r, o), identifyObstacles(plane, r, o, given.angles[r][o]));
+      // Angles of the plane's discretisation, 10 degrees apart.
+      for (double a : given.angles[r][o]) {
+        const double k = (a + M_PI / 2) / (M_PI / (plane.grasp.angle_steps - 1));
+        EXPECT_NEAR(k, std::round(k), 1e-9) << a;
+      }
+    }
+  }
+  // Seeded: the same instance plans the same angles.
+  EXPECT_EQ(makeMultiClutterInstance(config).givenAngles()->angles, given.angles);
+  // The symbolic world keeps the plane's.
+  MultiClutterRunConfig symbolic = config;
+  symbolic.world = WorldKind::kSymbolic;
+  EXPECT_FALSE(makeMultiClutterInstance(symbolic).givenAngles());
+}
+
 TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {
-  // Seed 9: each robot is allotted one target, and three objects are in the way (the symbolic
-  // relation), which the geometry lets both planners clear, and the motion level agrees that all
-  // three are in the way. (Seed 5 showed this only while the untouched cylinders crept: robot2's
-  // target, 6.5 mm off its place after robot1's four executions, had no way in until both of its
-  // blockers were stored; where it stands, a side grasp reaches it past them.)
-  const MultiClutterRunConfig config = geometricConfig(9);
+  // Seed 6: each robot is allotted one target, and one object is in robot1's way (the relation,
+  // on the targets' planned grasp angles), which the geometry lets both planners clear.
+  const MultiClutterRunConfig config = geometricConfig(6);
   const MultiClutterInstance instance = makeMultiClutterInstance(config);
   const MultiClutterRun idan = runMultiClutterIdan(instance, config);
   EXPECT_EQ(idan.record.status, RunStatus::kSolved);
   EXPECT_EQ(idan.record.world, WorldKind::kGeometric);
   expectAccounted(idan, instance);
-  EXPECT_GT(idan.record.mp_attempts, 0u);
+  // The targets' grasp angles were planned before the run, and the run counts those plans.
+  ASSERT_TRUE(instance.givenAngles());
+  std::size_t planned = 0;
+  for (int n : instance.givenAngles()->plan_attempts) planned += static_cast<std::size_t>(n);
+  EXPECT_GT(planned, 0u);
+  EXPECT_GT(idan.record.mp_attempts, planned);
   // TMP-IDAN's networks end with every target retrieved, and re-arrange what the decomposition
   // planned (failures off).
   for (std::size_t t = 0; t < instance.numTasks(); ++t)

@@ -1,9 +1,10 @@
-// Obstacle identification of multi_clutter (paper 5.2.1) on hand-built scenes, step by step, and
-// the blocking closure on generated scenes.
+// Obstacle identification of multi_clutter (paper 5.2.1) on hand-built scenes, step by step (with
+// the plane's grasp angles and with given ones), and the blocking closure on generated scenes.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "tamp/domains/multi_clutter/multi_clutter_instance.h"
 #include "tamp/domains/multi_clutter/obstacle_identification.h"
@@ -112,6 +113,28 @@ TEST(MultiClutterObstacles, ObjectsInTheEnlargedTriangleNearerTheRobot) {
   s.grasp.end_effector_radius = 0.01;
   EXPECT_EQ(identifyObstacles(s, 0, 0), (std::vector<ObjectId>{1, 2}));
   EXPECT_FALSE(identifyObstacles(s, 1, 0));
+}
+
+// Given angles (the geometric world plans them) replace the plane's: with 0 degrees alone the
+// triangle is the segment from x towards the robot, as long as the objects on it (E at 0.33 ends
+// it at 0.30), so C, D and E are in the way and B (0.125 off the line) no longer is.
+TEST(MultiClutterObstacles, GivenAnglesReplaceThePlanes) {
+  const MultiClutterScene s = identificationScene();
+  EXPECT_EQ(identifyObstacles(s, 0, 0, {0.0}), (std::vector<ObjectId>{2, 3, 4}));
+  EXPECT_FALSE(identifyObstacles(s, 0, 0, {}));
+  GivenGraspAngles given;
+  given.source = "test";
+  given.angles.assign(2, std::vector<std::vector<double>>(s.objects.size()));
+  for (ObjectId o = 0; o < s.objects.size(); ++o) given.angles[0][o] = feasibleGraspAngles(s, 0, o);
+  given.angles[0][0] = {0.0};
+  const MultiClutterInstance instance(s, given);
+  EXPECT_EQ(instance.obstacles(0, 0), (std::vector<ObjectId>{2, 3, 4}));
+  EXPECT_FALSE(instance.reachable(1, 0));
+  EXPECT_EQ(instance.obstacles(0, 1), identifyObstacles(s, 0, 1));
+  ASSERT_TRUE(instance.givenAngles());
+  EXPECT_EQ(instance.givenAngles()->source, "test");
+  given.angles.pop_back();
+  EXPECT_THROW(MultiClutterInstance(s, given), std::invalid_argument);
 }
 
 TEST(MultiClutterObstacles, ClosuresListBlockersFirstOnGeneratedScenes) {

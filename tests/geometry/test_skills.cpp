@@ -1,9 +1,11 @@
 // The skills without a domain: base navigation on a small floor plan, the in-air dual-arm
 // hand-over on Baxter, the pick's approach in steps, the place skill's opened-finger check, the
-// retreat's way out beside a neighbour, a push away from a neighbour close behind, and the seed
-// stream every skill's caller draws from.
+// retreat's way out beside a neighbour, the free grasp angles of obstacle identification, a push
+// away from a neighbour close behind, and the seed stream every skill's caller draws from.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -14,6 +16,7 @@
 #include "tamp/geometry/robot/robot_library.h"
 #include "tamp/geometry/simulation/simulator.h"
 #include "tamp/geometry/skills/base_navigation.h"
+#include "tamp/geometry/skills/free_grasp_angles.h"
 #include "tamp/geometry/skills/hand_over.h"
 #include "tamp/geometry/skills/pick.h"
 #include "tamp/geometry/skills/place.h"
@@ -265,6 +268,66 @@ TEST(Pick, AnApproachInStepsKeepsTheToolOnItsLine) {
   ASSERT_EQ(tg::pick(sim, "left_arm", "cup", o, rng, [&] { return seeds.next("plan"); }).status,
             tg::ActionStatus::Done);
   EXPECT_EQ(sim.held("left_arm"), std::optional<std::string>("cup"));
+}
+
+// Obstacle identification's first step (free_grasp_angles.h): the clutter is ignored, and what
+// decides an angle is a motion to its grasp.
+TEST(FreeGraspAngles, IgnoreTheClutterAndKeepOnlyAnglesWithAMotion) {
+  auto robot = tg::loadRobot("baxter", tg::testing::robotsDir());
+  tg::Scene scene = cupOnATable();
+  tg::PickOptions o;
+  o.grasp.clearance = 0.02;
+  o.grasp.angle_count = 9;
+  o.approach_step = 0.01;
+  const auto contextOf = [&](const tg::Scene& s) {
+    return tg::PlanningContext::of(robot, Eigen::Isometry3d::Identity(), s, robot->defaultState());
+  };
+  const tg::PlanningContext alone = contextOf(scene);
+  const tg::Agent& agent = alone.agent("left_arm");
+  const tg::FreeGraspAngles free = tg::freeGraspAngles(alone, agent, "cup", o, 7);
+  ASSERT_FALSE(free.angles.empty());
+  EXPECT_TRUE(std::is_sorted(free.angles.begin(), free.angles.end()));
+  EXPECT_GE(free.plan_attempts, static_cast<int>(free.angles.size()));
+
+  // Each feasible angle has an IK solution of its grasp (the motion adds to IK, never replaces it).
+  tg::PlanningContext open = alone;
+  robot->setGripperOpening(agent, agent.spec.gripper->max_opening, open.state);
+  std::mt19937_64 rng(7);
+  std::vector<double> with_ik;
+  auto free_checker = open.checker({.without = "cup"});
+  for (const tg::Grasp& g :
+       tg::sideGrasps(open, scene.movable.front(), agent, rng, o.grasp, free_checker.get()))
+    with_ik.push_back(g.angle);
+  for (double a : free.angles)
+    EXPECT_TRUE(std::any_of(with_ik.begin(), with_ik.end(), [&](double b) {
+      return std::abs(a - b) < 1e-9;
+    })) << a;
+
+  // Neighbours close on every side: the same angles, though their grasps now meet them.
+  tg::Scene cluttered = scene;
+  for (int k = 0; k < 6; ++k) {
+    const double phi = k * M_PI / 3;
+    cluttered.movable.push_back(standing("n" + std::to_string(k), 0.018, 0.22,
+                                         0.8 + 0.045 * std::cos(phi), 0.2 + 0.045 * std::sin(phi)));
+  }
+  tg::PlanningContext crowded = contextOf(cluttered);
+  EXPECT_EQ(tg::freeGraspAngles(crowded, agent, "cup", o, 7).angles, free.angles);
+  robot->setGripperOpening(agent, agent.spec.gripper->max_opening, crowded.state);
+  auto crowded_checker = crowded.checker({.without = "cup"});
+  EXPECT_LT(
+      tg::sideGrasps(crowded, cluttered.movable.front(), agent, rng, o.grasp, crowded_checker.get())
+          .size(),
+      with_ik.size());
+
+  // The same seed, the same answer; beyond the arm's reach, none and no OMPL attempt.
+  EXPECT_EQ(tg::freeGraspAngles(alone, agent, "cup", o, 7).angles, free.angles);
+  tg::Scene far = scene;
+  far.movable.front().pose.translation().x() = 1.9;
+  far.fixed.front().pose.translation().x() = 1.9;
+  const tg::FreeGraspAngles none = tg::freeGraspAngles(contextOf(far), agent, "cup", o, 7);
+  EXPECT_TRUE(none.angles.empty());
+  EXPECT_EQ(none.plan_attempts, 0);
+  EXPECT_THROW(tg::freeGraspAngles(alone, agent, "table", o, 7), tg::GeometryError);
 }
 
 TEST(SeedStream, MixedKeysAreAFunctionOfTheKeysOnly) {

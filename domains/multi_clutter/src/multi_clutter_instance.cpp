@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "tamp/domains/multi_clutter/obstacle_identification.h"
@@ -13,10 +15,23 @@ MultiClutterInstance::MultiClutterInstance(MultiClutterScene scene) : scene_(std
   obstacles_.assign(numRobots(), std::vector<std::optional<std::vector<ObjectId>>>(numObjects()));
 }
 
+MultiClutterInstance::MultiClutterInstance(MultiClutterScene scene, GivenGraspAngles given)
+    : MultiClutterInstance(std::move(scene)) {
+  if (given.angles.size() != numRobots() ||
+      std::any_of(given.angles.begin(), given.angles.end(),
+                  [&](const auto& by_object) { return by_object.size() != numObjects(); }))
+    throw std::invalid_argument("MultiClutterInstance: given grasp angles for " +
+                                std::to_string(given.angles.size()) + " robots, expected " +
+                                std::to_string(numRobots()) + " robots x " +
+                                std::to_string(numObjects()) + " objects");
+  given_ = std::move(given);
+}
+
 const std::optional<std::vector<ObjectId>>& MultiClutterInstance::obstacles(RobotId r,
                                                                             ObjectId o) const {
   if (!known_[r][o]) {
-    obstacles_[r][o] = identifyObstacles(scene_, r, o);
+    obstacles_[r][o] = given_ ? identifyObstacles(scene_, r, o, given_->angles[r][o])
+                              : identifyObstacles(scene_, r, o);
     known_[r][o] = true;
   }
   return obstacles_[r][o];

@@ -10,6 +10,7 @@
 #include "tamp/common/data_dir.h"
 #include "tamp/common/stopwatch.h"
 #include "tamp/domains/geometry_trace.h"
+#include "tamp/domains/multi_clutter/geometric_grasp_angles.h"
 #include "tamp/domains/multi_clutter/geometric_multi_clutter_motion_planner.h"
 #include "tamp/domains/multi_clutter/multi_clutter_action_binding.h"
 #include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
@@ -165,6 +166,16 @@ void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance,
   RunRecord& rec = run.record;
   rec.mp_time_s = motion.totalSeconds(instance.numRobots());
   rec.mp_attempts = motion.totalAttempts(instance.numRobots());
+  // The grasp angles the instance's motion plans found (before the run, the same for every
+  // planner) are motion planning of each robot and time of the run.
+  if (const auto& given = instance.givenAngles())
+    for (RobotId r = 0; r < instance.numRobots(); ++r) {
+      run.robots[r].mp_time_s += given->seconds[r];
+      run.robots[r].mp_attempts += static_cast<std::size_t>(given->plan_attempts[r]);
+      rec.mp_time_s += given->seconds[r];
+      rec.mp_attempts += static_cast<std::size_t>(given->plan_attempts[r]);
+      rec.wall_time_s += given->seconds[r];
+    }
   rec.executions = world.executions();
   rec.execution_failures = world.failures();
   rec.objects_rearranged = state.objectsRearranged();
@@ -173,7 +184,7 @@ void finishRun(MultiClutterRun& run, const MultiClutterInstance& instance,
   rec.dropped_blockers = kb.droppedBlockers();
   run.learned_from_executions = kb.learnedFromExecutions();
   rec.peak_memory_mb = peakMemoryMb();
-  rec.wall_time_s = wall.seconds();
+  rec.wall_time_s += wall.seconds();
   run.final_locations = state.locations();
   if (const auto* g = dynamic_cast<const GeometricMultiClutterWorld*>(&world)) {
     GeometricChecks& checks = run.geometric.emplace();
@@ -283,7 +294,15 @@ std::optional<MultiClutterPddlPlanner> parseMultiClutterPddlPlanner(const std::s
 }
 
 MultiClutterInstance makeMultiClutterInstance(const MultiClutterRunConfig& config) {
-  return MultiClutterInstance(generateMultiClutterScene(config.scene));
+  MultiClutterScene plane = generateMultiClutterScene(config.scene);
+  if (config.world != WorldKind::kGeometric) return MultiClutterInstance(std::move(plane));
+  GeometricMultiClutterOptions geometry;
+  geometry.robots_dir = config.robots_dir;
+  GraspAnglePlanning planning;
+  planning.time_limit = config.motion_time_limit_s;
+  GivenGraspAngles angles =
+      planGraspAngles(plane, makeGeometricMultiClutterScene(plane, geometry), planning);
+  return MultiClutterInstance(std::move(plane), std::move(angles));
 }
 
 std::string defaultMultiClutterGraphSpec() {
@@ -601,6 +620,12 @@ RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& insta
     g["grasps_without_way_in"] = run.geometric->grasps_without_way_in;
     j["geometric_checks"] = g;
   }
+  nlohmann::ordered_json angles;
+  const auto& given = instance.givenAngles();
+  angles["source"] = given ? given->source : "plane";
+  angles["mp_time_s"] = given ? nlohmann::ordered_json(given->seconds) : nullptr;
+  angles["mp_attempts"] = given ? nlohmann::ordered_json(given->plan_attempts) : nullptr;
+  j["grasp_angles"] = angles;
   RunRecord r = run.record;
   r.domain_fields = std::move(j);
   return r;

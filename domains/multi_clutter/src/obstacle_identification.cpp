@@ -83,7 +83,11 @@ double segmentLength(const MultiClutterScene& scene, ObjectId object, Point u) {
 
 std::optional<GraspTriangle> graspTriangle(const MultiClutterScene& scene, RobotId robot,
                                            ObjectId object) {
-  const std::vector<double> angles = feasibleGraspAngles(scene, robot, object);
+  return graspTriangle(scene, robot, object, feasibleGraspAngles(scene, robot, object));
+}
+
+std::optional<GraspTriangle> graspTriangle(const MultiClutterScene& scene, RobotId robot,
+                                           ObjectId object, const std::vector<double>& angles) {
   if (angles.empty()) return std::nullopt;
   GraspTriangle t;
   t.alpha = angles.back();
@@ -109,7 +113,13 @@ double distanceToTriangle(Point p, const GraspTriangle& t) {
 
 std::optional<std::vector<ObjectId>> identifyObstacles(const MultiClutterScene& scene,
                                                        RobotId robot, ObjectId object) {
-  const auto triangle = graspTriangle(scene, robot, object);
+  return identifyObstacles(scene, robot, object, feasibleGraspAngles(scene, robot, object));
+}
+
+std::optional<std::vector<ObjectId>> identifyObstacles(const MultiClutterScene& scene,
+                                                       RobotId robot, ObjectId object,
+                                                       const std::vector<double>& angles) {
+  const auto triangle = graspTriangle(scene, robot, object, angles);
   if (!triangle) return std::nullopt;
   const Point base = scene.robots[robot].base;
   const double own = norm(minus(scene.objects[object].center, base));

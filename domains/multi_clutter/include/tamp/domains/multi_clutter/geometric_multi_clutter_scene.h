@@ -11,7 +11,8 @@
 //   world"). Robot 2's are robot 1's turned half a turn about the table's centre, so neither
 //   robot's tables are in the other's way;
 // - every scene cylinder as a movable body (scene.movable[i] is object i) of one height.
-// The instance (obstacle sets, blocking) stays the plane's: both planners reason with it.
+// The instance (obstacle sets, blocking) stays the plane's, on the targets' planned grasp angles
+// (geometric_grasp_angles.h): both planners reason with it.
 
 #include <Eigen/Geometry>
 #include <memory>

@@ -3,10 +3,13 @@
 // and for every robot and object the obstacle set O_{r,x} (obstacle_identification.h), which is
 // also the world's blocking relation: robot r grasps x once every object of O_{r,x} has left the
 // table. Sets are identified on first use and kept (objects only ever leave the table, so they
-// never change), so a run on a large table costs the objects its tasks touch. The knowledge base's
-// copy revises them with what the motion level finds (addObstacles, clearObstacles).
+// never change), so a run on a large table costs the objects its tasks touch. The feasible grasp
+// angles are the plane's (GraspModel) unless the instance is given them (the geometric world plans
+// them for the targets before a run: geometric_grasp_angles.h). The knowledge base's
+// copy revises the sets with what the motion level finds (addObstacles, clearObstacles).
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "tamp/domains/multi_clutter/multi_clutter_scene.h"
@@ -14,9 +17,19 @@
 
 namespace tamp::domains::multi_clutter {
 
+/// Feasible grasp angles found for every robot and object, and what finding them cost.
+struct GivenGraspAngles {
+  std::string source;                                    ///< how they were found, for the record
+  std::vector<std::vector<std::vector<double>>> angles;  ///< [robot][object], ascending
+  std::vector<double> seconds;                           ///< by robot
+  std::vector<int> plan_attempts;                        ///< by robot
+};
+
 class MultiClutterInstance {
  public:
   explicit MultiClutterInstance(MultiClutterScene scene);
+  /// With `given` angles instead of the plane's; every robot and object must have an entry.
+  MultiClutterInstance(MultiClutterScene scene, GivenGraspAngles given);
 
   const MultiClutterScene& scene() const { return scene_; }
   std::size_t numObjects() const { return scene_.objects.size(); }
@@ -49,8 +62,12 @@ class MultiClutterInstance {
   /// The allocation problem of the targets: O_{r,t} of every robot and task.
   idan::AllocationProblem allocationProblem() const;
 
+  /// The angles the instance was given; nothing: the plane's.
+  const std::optional<GivenGraspAngles>& givenAngles() const { return given_; }
+
  private:
   MultiClutterScene scene_;
+  std::optional<GivenGraspAngles> given_;
   mutable std::vector<std::vector<bool>> known_;  // [robot][object]: obstacles_ computed
   mutable std::vector<std::vector<std::optional<std::vector<ObjectId>>>> obstacles_;
 };

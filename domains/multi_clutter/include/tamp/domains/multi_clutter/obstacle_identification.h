@@ -1,8 +1,9 @@
 #pragma once
 // Identification of the obstacles (paper section 5.2.1), in the plane of the table: for a robot
 // and an object x,
-//   1. the feasible grasp angles in [-pi/2, pi/2] (GraspModel: the symbolic world's stand-in for
-//      the paper's obstacle-free motion plans), alpha the largest and beta the smallest;
+//   1. the feasible grasp angles in [-pi/2, pi/2], alpha the largest and beta the smallest: the
+//      plane's (GraspModel, the symbolic world's stand-in for the paper's obstacle-free motion
+//      plans), or given (the geometric world plans them: geometric_grasp_angles.h);
 //   2. two segments from x's centre toward the robot, at the angles alpha and beta, each ending
 //      where there are no more obstacles along it (past the last cylinder the line crosses), and
 //      at least as long as the gripper's approach (GraspModel::pre_grasp), which it sweeps
@@ -43,6 +44,9 @@ struct GraspTriangle {
 /// Steps 1-3 before the enlargement; nothing when `robot` has no feasible grasp of `object`.
 std::optional<GraspTriangle> graspTriangle(const MultiClutterScene& scene, RobotId robot,
                                            ObjectId object);
+/// Steps 2-3 for the feasible angles `angles` (ascending); nothing when there are none.
+std::optional<GraspTriangle> graspTriangle(const MultiClutterScene& scene, RobotId robot,
+                                           ObjectId object, const std::vector<double>& angles);
 
 /// Distance from `p` to the triangle (0 inside; degenerate triangles are their segments).
 double distanceToTriangle(Point p, const GraspTriangle& triangle);
@@ -50,5 +54,9 @@ double distanceToTriangle(Point p, const GraspTriangle& triangle);
 /// O_{robot,object}, by object id; nothing when `robot` cannot grasp `object` at all.
 std::optional<std::vector<ObjectId>> identifyObstacles(const MultiClutterScene& scene,
                                                        RobotId robot, ObjectId object);
+/// O_{robot,object} for the feasible angles `angles` (ascending); nothing when there are none.
+std::optional<std::vector<ObjectId>> identifyObstacles(const MultiClutterScene& scene,
+                                                       RobotId robot, ObjectId object,
+                                                       const std::vector<double>& angles);
 
 }  // namespace tamp::domains::multi_clutter
