@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <queue>
+#include <random>
+#include <string>
 #include <vector>
 
 #include "pddl_test_util.h"
@@ -68,6 +70,108 @@ TEST(Writers, LargerClutterScenesAgreeBetweenUcsAndLmCut) {
       EXPECT_EQ(a.cost, ucs.cost) << encoding << " seed " << seed;
     }
   }
+}
+
+// The clutter problem a writer writes for `scene` in `encoding`, loaded and grounded.
+testing::LoadedTask clutterTask(const domains::pddl_writers::ClutterScene& scene,
+                                const std::string& encoding) {
+  return testing::loadTaskFromText(
+      readTextFile(std::string(TAMP_DOMAINS_DIR) + "/" +
+                   domains::pddl_writers::domainFile("clutter", encoding)),
+      domains::pddl_writers::writeClutterProblem(scene, encoding));
+}
+
+// Which objects can leave the table, by removing one at a time any object an arm reaches whose
+// blockers have all left (removing never hurts, so this finds them all).
+std::vector<bool> removableByHand(const domains::pddl_writers::ClutterScene& s) {
+  std::vector<bool> gone(s.objects, false);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (int o = 0; o < s.objects; ++o) {
+      if (gone[o] || !(s.reach[0][o] || s.reach[1][o])) continue;
+      bool free = true;
+      for (const auto& [b, x] : s.blocks[0]) free = free && (x != o || gone[b]);
+      if (free) gone[o] = changed = true;
+    }
+  }
+  return gone;
+}
+
+TEST(Writers, ClutterReachNoPlanCanUseIsLeftOut) {
+  // o1 (the target) waits for o2 and o3; no arm reaches o3. The counts encoding's relaxation
+  // would release o1's count twice through o2; without o1's reach no grasp of it is grounded, and
+  // the search ends at the first state.
+  domains::pddl_writers::ClutterScene s;
+  s.objects = 3;
+  s.x = {0.5, 0.4, 0.6};
+  s.y = {0.5, 0.3, 0.3};
+  s.large = {false, false, false};
+  s.reach = {{true, true, false}, {false, false, false}};
+  s.blocks = {{{1, 0}, {2, 0}}};
+  s.targets = {0};
+  EXPECT_EQ(s.usableReach(),
+            (std::vector<std::vector<bool>>{{false, true, false}, {false, false, false}}));
+  const std::string counts = domains::pddl_writers::writeClutterProblem(s, "counts");
+  EXPECT_NE(counts.find("(reach left o2)"), std::string::npos);
+  EXPECT_EQ(counts.find("(reach left o1)"), std::string::npos);
+  for (const std::string& encoding : domains::pddl_writers::encodingNames("clutter")) {
+    const SearchResult r = solve(*clutterTask(s, encoding).task, "gbfs", "ff");
+    EXPECT_EQ(r.status, SearchStatus::kUnsolvable) << encoding;
+    EXPECT_LE(r.stats.expanded, 1) << encoding;
+  }
+
+  // Random small scenes (cycles and unreached blockers included): the reach kept is what the
+  // removal by hand allows, and every encoding is solved exactly when the target can leave, at
+  // one optimal cost.
+  int solvable = 0, unsolvable = 0;
+  for (unsigned seed = 1; seed <= 40; ++seed) {
+    std::mt19937 rng(seed);
+    std::bernoulli_distribution coin(0.75), pair(0.3);
+    domains::pddl_writers::ClutterScene r;
+    r.objects = 5;
+    r.x.assign(5, 0.5);
+    r.y.assign(5, 0.5);
+    r.large = {false, false, true, false, true};
+    r.reach.assign(2, std::vector<bool>(5));
+    for (auto& arm : r.reach)
+      for (int o = 0; o < 5; ++o) arm[o] = coin(rng);
+    r.blocks.resize(1);
+    for (int b = 0; b < 5; ++b)
+      for (int o = 0; o < 5; ++o)
+        if (b != o && pair(rng)) r.blocks[0].push_back({b, o});
+    r.targets = {0};
+    const std::vector<bool> gone = removableByHand(r);
+    const auto usable = r.usableReach();
+    for (int a = 0; a < 2; ++a)
+      for (int o = 0; o < 5; ++o) {
+        bool blockers_leave = true;
+        for (const auto& [b, x] : r.blocks[0])
+          blockers_leave = blockers_leave && (x != o || gone[b]);
+        EXPECT_EQ(usable[a][o], r.reach[a][o] && blockers_leave) << "seed " << seed;
+      }
+    long long reference = -1;
+    for (const std::string& encoding : domains::pddl_writers::encodingNames("clutter")) {
+      const SearchResult result = solve(*clutterTask(r, encoding).task, "astar", "lmcut");
+      ASSERT_EQ(result.status == SearchStatus::kSolved, gone[0]) << encoding << " seed " << seed;
+      if (!gone[0]) continue;
+      if (reference < 0) reference = result.cost;
+      EXPECT_EQ(result.cost, reference) << encoding << " seed " << seed;
+    }
+    ++(gone[0] ? solvable : unsolvable);
+  }
+  EXPECT_GE(solvable, 5);
+  EXPECT_GE(unsolvable, 5);
+
+  // multi_clutter: each robot's reach is judged from its own viewpoint. No robot reaches o2,
+  // which is in robot1's way to o1 only.
+  domains::pddl_writers::ClutterScene m;
+  m.objects = 2;
+  m.x = m.y = {0.5, 0.5};
+  m.large = {false, false};
+  m.reach = {{true, false}, {true, false}};
+  m.blocks = {{{1, 0}}, {}};
+  m.targets = {0};
+  EXPECT_EQ(m.usableReach(), (std::vector<std::vector<bool>>{{false, false}, {true, false}}));
 }
 
 TEST(Writers, ClassicHanoiHasTheKnownOptimalCost) {

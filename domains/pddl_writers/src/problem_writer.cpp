@@ -52,6 +52,7 @@ void writeFreeAgents(std::ostringstream& init, const ClutterScene& s, const char
 }
 
 void writeObjectFacts(std::ostringstream& init, const ClutterScene& s, const char* const* agents) {
+  const std::vector<std::vector<bool>> reach = s.usableReach();
   for (int i = 0; i < s.objects; ++i) {
     const int holder = holderOf(s, i);
     // A held object blocks nothing any more: the caller leaves it out of `blocks`.
@@ -60,8 +61,8 @@ void writeObjectFacts(std::ostringstream& init, const ClutterScene& s, const cha
     else
       init << "\n    (on-table " << obj(i) << ")";
     init << " (" << (s.large[i] ? "large " : "small ") << obj(i) << ")";
-    for (std::size_t a = 0; a < s.reach.size(); ++a)
-      if (s.reach[a][i]) init << " (reach " << agents[a] << " " << obj(i) << ")";
+    for (std::size_t a = 0; a < reach.size(); ++a)
+      if (reach[a][i]) init << " (reach " << agents[a] << " " << obj(i) << ")";
   }
 }
 

@@ -28,6 +28,14 @@ struct ClutterScene {
 
   /// Number of blockers of each object seen from `viewpoint`.
   std::vector<int> blockerCounts(int viewpoint) const;
+  /// `reach` less what no plan can use: agent a's reach of o stays only when every blocker of o
+  /// from a's viewpoint (clutter's one viewpoint serves both arms; multi_clutter's robot a's)
+  /// can itself leave the table through some agent's usable reach, recursively (the least such
+  /// set: blockers that wait for each other never leave, nor does what waits for one no agent
+  /// reaches). A grasp or push of o through a needs all of those blockers gone first, so the
+  /// problem keeps its plans; and a delete relaxation that decrements a blocker count through the
+  /// same blocker twice (counts encoding) no longer reaches a goal no plan reaches.
+  std::vector<std::vector<bool>> usableReach() const;
 };
 
 }  // namespace tamp::domains::pddl_writers
