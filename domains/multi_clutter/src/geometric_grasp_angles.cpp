@@ -35,9 +35,8 @@ GivenGraspAngles planGraspAngles(const MultiClutterScene& plane,
         out.angles[r][o] = feasibleGraspAngles(plane, r, o);
         continue;
       }
-      const tg::FreeGraspAngles found =
-          tg::freeGraspAngles(start, agent, plane.objects[o].name, pick,
-                              tg::SeedStream::mix({plane.seed, r, o}));
+      const tg::FreeGraspAngles found = tg::freeGraspAngles(
+          start, agent, plane.objects[o].name, pick, tg::SeedStream::mix({plane.seed, r, o}));
       out.angles[r][o] = found.angles;
       out.seconds[r] += found.seconds;
       out.plan_attempts[r] += found.plan_attempts;
