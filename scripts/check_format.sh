@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Fails when a tracked C++ file differs from .clang-format; lists the files. Fix with
-#   git ls-files '*.cpp' '*.h' | xargs clang-format -i
+# Fails when a C++ file of the tree (tracked, or new and not ignored: a file about to be added
+# counts too) differs from .clang-format; lists the files. Fix with
+#   git ls-files --cached --others --exclude-standard '*.cpp' '*.h' | xargs clang-format -i
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mapfile -t files < <(git ls-files '*.cpp' '*.h')
+mapfile -t files < <(git ls-files --cached --others --exclude-standard '*.cpp' '*.h')
 bad=()
 for f in "${files[@]}"; do
+  [ -f "$f" ] || continue  # deleted, not yet staged
   clang-format --dry-run -Werror "$f" >/dev/null 2>&1 || bad+=("$f")
 done
 if [ ${#bad[@]} -gt 0 ]; then
