@@ -75,6 +75,16 @@ bool sideGraspPose(const Body& object, const Agent& agent, const Eigen::Vector3d
   return true;
 }
 
+std::vector<double> gridAngles(const GraspOptions& options) {
+  const int n = std::max(1, options.angle_count);
+  std::vector<double> angles;
+  for (int k = 0; k < n; ++k)
+    angles.push_back(n == 1 ? 0.5 * (options.min_angle + options.max_angle)
+                            : options.min_angle +
+                                  (options.max_angle - options.min_angle) * k / (n - 1));
+  return angles;
+}
+
 std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object,
                               const Agent& agent, std::mt19937_64& rng, const GraspOptions& options,
                               CollisionChecker* checker) {
@@ -86,13 +96,8 @@ std::vector<Grasp> sideGrasps(const PlanningContext& context, const Body& object
                         "; expected an upright cylinder or box");
   const Eigen::Isometry3d base = context.chainBase(agent);
   std::vector<Grasp> out;
-  const int n = std::max(1, options.angle_count);
   const Eigen::VectorXd seed = jointsOf(agent, state);
-  std::vector<double> angles;
-  for (int k = 0; k < n; ++k)
-    angles.push_back(n == 1 ? 0.5 * (options.min_angle + options.max_angle)
-                            : options.min_angle +
-                                  (options.max_angle - options.min_angle) * k / (n - 1));
+  std::vector<double> angles = gridAngles(options);
   if (options.square_to_box_faces && object.shape.type == ShapeType::Box) {
     // angle is measured from the bearing of the agent's base (sideGraspPose): a face's outward
     // normal at yaw + k pi/2 is approached along it from that side.

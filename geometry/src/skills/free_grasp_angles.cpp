@@ -35,12 +35,9 @@ FreeGraspAngles freeGraspAngles(const PlanningContext& context, const Agent& age
   GraspOptions one = options.grasp;
   one.angle_count = 1;
   one.square_to_box_faces = false;
-  const int n = std::max(1, options.grasp.angle_count);
-  for (int i = 0; i < n; ++i) {
-    const double angle =
-        n == 1 ? 0.5 * (options.grasp.min_angle + options.grasp.max_angle)
-               : options.grasp.min_angle +
-                     (options.grasp.max_angle - options.grasp.min_angle) * i / (n - 1);
+  const std::vector<double> grid = gridAngles(options.grasp);
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    const double angle = grid[i];
     one.min_angle = one.max_angle = angle;
     std::mt19937_64 rng(SeedStream::mix({seed, static_cast<std::uint64_t>(i)}));
     bool feasible = false;

@@ -46,6 +46,10 @@ struct GraspOptions {
   IkOptions ik;
 };
 
+/// The angles of options' grid: angle_count (at least 1) over [min_angle, max_angle], endpoints
+/// included; one angle: the middle.
+std::vector<double> gridAngles(const GraspOptions& options);
+
 /// Side grasps of `object` for `agent` with the robot at the context's state (only the agent's
 /// joints vary). `checker`, when not null, filters IK solutions (it should not contain the
 /// object itself): the gripper is checked open and while it closes on the object.
