@@ -28,6 +28,7 @@ mc::MultiClutterRunConfig configOf(const RunOptions& o) {
   config.deadline = Deadline::in(o.wall_time_limit_s);
   config.memory_bytes = memoryBytes(o);
   if (!o.contacts.empty()) config.steady_contacts = o.contacts == "steady";
+  config.plan_grasp_angles = o.grasp_angles == "planned";
   return config;
 }
 

@@ -378,6 +378,7 @@ std::string runIsolated(const RunOptions& o, double timeout_s) {
   argv.insert(argv.end(), {"--motion-planner", o.motion_planner});
   argv.insert(argv.end(), {"--hand-over", o.hand_over});
   if (!o.contacts.empty()) argv.insert(argv.end(), {"--contacts", o.contacts});
+  argv.insert(argv.end(), {"--grasp-angles", o.grasp_angles});
   argv.insert(argv.end(), {"--target-grasp", o.target_grasp});
   if (o.domain == "clutter")
     argv.insert(argv.end(), {"--clutter-area", numberText(o.clutter_area)});

@@ -33,6 +33,8 @@ struct RunOptions {
   /// geometric clutter and multi_clutter's simulator contacts: bullet or steady; empty: the
   /// world's default
   std::string contacts;
+  /// geometric multi_clutter: the targets' grasp angles planned (planned) or the plane's (plane)
+  std::string grasp_angles = "planned";
   /// geometric clutter: whether the target has a grasp is a motion query (motion) or the
   /// blocking relation's verdict (relation)
   std::string target_grasp = "motion";

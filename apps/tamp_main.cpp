@@ -294,6 +294,13 @@ int main(int argc, char** argv) {
                     "docs/geometric_world.md). Default: bullet for clutter, steady for "
                     "multi_clutter")
         ->check(CLI::IsMember({"bullet", "steady"}));
+    cmd->add_option("--grasp-angles", o.grasp_angles,
+                    "Geometric multi_clutter: the targets' grasp angles of obstacle "
+                    "identification (paper 5.2.1) from the Pandas' obstacle-free motion plans "
+                    "(planned, the paper's) or the plane's 60-degree model (plane, as the "
+                    "symbolic world); docs/multi_clutter.md")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"planned", "plane"}));
     cmd->add_option("--target-grasp", o.target_grasp,
                     "Geometric clutter: whether the target has a grasp is asked of the motion "
                     "planner once per configuration by both planners (motion, paper 5.1.2) or "

@@ -237,6 +237,14 @@ TEST(GeometricMultiClutterInstance, TargetsGraspAnglesArePlannedTheOthersThePlan
   MultiClutterRunConfig symbolic = config;
   symbolic.world = WorldKind::kSymbolic;
   EXPECT_FALSE(makeMultiClutterInstance(symbolic).givenAngles());
+  // So does the geometric world asked for the plane's (to compare the two on one scene).
+  MultiClutterRunConfig plane_angles = config;
+  plane_angles.plan_grasp_angles = false;
+  const MultiClutterInstance on_plane = makeMultiClutterInstance(plane_angles);
+  EXPECT_FALSE(on_plane.givenAngles());
+  for (RobotId r = 0; r < on_plane.numRobots(); ++r)
+    for (ObjectId o = 0; o < on_plane.numObjects(); ++o)
+      EXPECT_EQ(on_plane.obstacles(r, o), identifyObstacles(plane, r, o)) << r << " " << o;
 }
 
 TEST(GeometricMultiClutterRuns, BothPlannersRetrieveEveryTargetWithItsRobot) {

@@ -295,7 +295,8 @@ std::optional<MultiClutterPddlPlanner> parseMultiClutterPddlPlanner(const std::s
 
 MultiClutterInstance makeMultiClutterInstance(const MultiClutterRunConfig& config) {
   MultiClutterScene plane = generateMultiClutterScene(config.scene);
-  if (config.world != WorldKind::kGeometric) return MultiClutterInstance(std::move(plane));
+  if (config.world != WorldKind::kGeometric || !config.plan_grasp_angles)
+    return MultiClutterInstance(std::move(plane));
   GeometricMultiClutterOptions geometry;
   geometry.robots_dir = config.robots_dir;
   GraspAnglePlanning planning;

@@ -41,6 +41,10 @@ struct MultiClutterRunConfig {
   /// geometric: the simulator's steady contacts (GeometricMultiClutterWorldOptions); off only
   /// to compare with Bullet's defaults.
   bool steady_contacts = true;
+  /// geometric: the targets' grasp angles of 5.2.1 planned with the Pandas' motion planner
+  /// (geometric_grasp_angles.h), as the paper does; false: the plane's 60-degree model, as the
+  /// symbolic world (to compare the two on the same scenes).
+  bool plan_grasp_angles = true;
   bool failures = false;
   clutter::FailureModel failure_model = clutter::FailureModel::experiments();
   int candidates = 2;                ///< candidate motions per transition
