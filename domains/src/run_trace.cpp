@@ -45,6 +45,8 @@ json toJson(const TraceEvent& e) {
   if (!e.arc.empty()) j["arc"] = e.arc;
   if (!e.result.empty()) j["result"] = e.result;
   if (!e.actions.empty()) j["actions"] = e.actions;
+  if (!e.grounded.empty()) j["grounded"] = e.grounded;
+  if (!e.note.empty()) j["note"] = e.note;
   return j;
 }
 
@@ -184,6 +186,8 @@ RunTrace runTraceFromJson(const std::string& text, const std::string& source) {
       event.arc = e.value("arc", std::string());
       event.result = e.value("result", std::string());
       event.actions = e.value("actions", std::vector<std::string>());
+      event.grounded = e.value("grounded", std::vector<std::string>());
+      event.note = e.value("note", std::string());
       t.events.push_back(std::move(event));
     }
     for (const json& n : doc.at("networks"))

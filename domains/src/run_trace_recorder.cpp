@@ -77,6 +77,8 @@ void RunTraceRecorder::afterTransition(const idan::AugmentedGraph& graph, idan::
   for (const idan::Action& a : graph.graph().arc(arc).actions)
     e.actions.push_back(a.name + " [" + a.role + "]");
   e.result = resultName(result.kind);
+  e.grounded = result.grounded;
+  e.note = result.note;
   trace_.events.push_back(std::move(e));
   for (std::size_t i = transition_start_; i < trace_.steps.size(); ++i)
     trace_.steps[i].depth = number;

@@ -46,6 +46,28 @@ std::size_t count(const RunTrace& t, const std::string& type) {
       t.events.begin(), t.events.end(), [&](const TraceEvent& e) { return e.type == type; }));
 }
 
+// TMP-IDAN: every executed transition says what it was grounded to, and every step is one of
+// the primitives of the transition it ran in (the last one asked before it).
+void expectStepsAmongTheirTransitionsGrounded(const RunTrace& trace) {
+  const TraceEvent* owner = nullptr;
+  auto event = trace.events.begin();
+  for (std::size_t i = 0; i < trace.steps.size(); ++i) {
+    for (; event != trace.events.end() && event->before_step <= i; ++event)
+      if (event->type == "transition") owner = &*event;
+    ASSERT_NE(owner, nullptr) << "step " << i << " before any transition";
+    const TraceStep& s = trace.steps[i];
+    const std::string primitive = s.kind + " " + s.agent + " " + s.object;
+    EXPECT_NE(std::find(owner->grounded.begin(), owner->grounded.end(), primitive),
+              owner->grounded.end())
+        << "step " << i << " " << primitive << " in a transition grounded to "
+        << (owner->grounded.empty() ? std::string("nothing") : owner->grounded.front());
+  }
+  for (const TraceEvent& e : trace.events)
+    if (e.type == "transition" && e.result == "executed") {
+      EXPECT_FALSE(e.grounded.empty()) << e.arc;
+    }
+}
+
 void expectStepsMatchRecord(const TracedRun& run, const ClutterInstance& instance) {
   ASSERT_EQ(run.trace.steps.size(), run.record.executions);
   std::size_t failed = 0;
@@ -81,6 +103,7 @@ TEST(RunTrace, IdanTraceAgreesWithTheRecordWithFailures) {
   EXPECT_EQ(last_finished->graph, run.record.depth);
   EXPECT_EQ(count(run.trace, "transition"), run.record.hyperarcs_evaluated);
   EXPECT_EQ(count(run.trace, "plan"), 0u);
+  expectStepsAmongTheirTransitionsGrounded(run.trace);
   // Steps carry the graph they ran in, never decreasing, ending in the last one.
   for (std::size_t i = 1; i < run.trace.steps.size(); ++i)
     EXPECT_LE(run.trace.steps[i - 1].depth, run.trace.steps[i].depth);
@@ -342,6 +365,7 @@ TEST(RunTrace, MultiClutterTraceHasEveryExecutionAndANetworkPerTask) {
       for (std::size_t i = 1; i < trace.steps.size(); ++i)
         EXPECT_LE(trace.steps[i - 1].depth, trace.steps[i].depth);
       EXPECT_EQ(trace.steps.back().depth, run.record.depth);
+      clutter::expectStepsAmongTheirTransitionsGrounded(trace);
     } else {
       EXPECT_EQ(countEvents(trace, "plan"), run.record.plans);
     }

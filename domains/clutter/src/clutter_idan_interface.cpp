@@ -1,6 +1,7 @@
 #include "tamp/domains/clutter/clutter_idan_interface.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "tamp/common/stopwatch.h"
 
@@ -11,6 +12,33 @@ std::optional<Arm> armOfRole(const std::string& role) {
   if (role == "left_arm") return Arm::kLeft;
   if (role == "right_arm") return Arm::kRight;
   return std::nullopt;
+}
+
+std::string names(const ClutterInstance& instance, const std::vector<ObjectId>& objects) {
+  std::string text;
+  for (ObjectId o : objects) text += (text.empty() ? "" : " ") + instance.objects[o].name;
+  return text.empty() ? "none" : text;
+}
+
+// "grasp left o3", one per primitive: what a trace says the transition was grounded to.
+std::vector<std::string> describe(const ClutterInstance& instance,
+                                  const std::vector<Primitive>& plan) {
+  std::vector<std::string> out;
+  for (const Primitive& p : plan)
+    out.push_back(std::string(toString(p.kind)) + " " + toString(p.arm) + " " +
+                  instance.objects[p.object].name);
+  return out;
+}
+
+// What the motion level found when P was empty: each way's objects in the way.
+std::string describe(const ClutterInstance& instance,
+                     const std::optional<MotionObstruction>& obstruction) {
+  if (!obstruction) return "no candidate motion";
+  std::string text;
+  for (const auto& way : obstruction->ways)
+    text += (text.empty() ? "in the way: " : "; or: ") + names(instance, way);
+  return (text.empty() ? "nothing movable in the way" : text) +
+         "; with a way in: " + names(instance, obstruction->graspable);
 }
 
 }  // namespace
@@ -85,8 +113,10 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
     // blocker, or one more failure of this arm on this object, after kNoMotionTries of which the
     // KB grounds another arm or none); the next query on the same motion draws new seeds
     // (geometric_clutter_motion_planner.h). The depth limit ends a run that never finds one.
-    if (const auto obstruction = planner_.lastObstruction()) kb_.learn(*obstruction);
-    return idan::TransitionResult::allFailed();
+    const auto obstruction = planner_.lastObstruction();
+    if (obstruction) kb_.learn(*obstruction);
+    return idan::TransitionResult::allFailed().with(describe(kb_.instance(), *plan),
+                                                    describe(kb_.instance(), obstruction));
   }
 
   // FBT then Execute: the motion planner offered its plans cheapest first (the world executes
@@ -103,20 +133,24 @@ idan::TransitionResult ClutterIdanInterface::execute(const idan::AugmentedGraph&
       candidates = planner_.simulate(rest, world_.state());
       failures = 0;
       if (candidates == 0) {
-        if (const auto obstruction = planner_.lastObstruction()) kb_.learn(*obstruction);
+        const auto obstruction = planner_.lastObstruction();
+        if (obstruction) kb_.learn(*obstruction);
         kb_.perceive(world_.state());
-        return idan::TransitionResult::allFailed();
+        return idan::TransitionResult::allFailed().with(describe(kb_.instance(), *plan),
+                                                        describe(kb_.instance(), obstruction));
       }
     }
     while (!world_.execute(p)) {
       // A failure may change the state (clutter_world.h): retry only what still applies.
       if (++failures >= candidates || !world_.state().possible(p)) {
         kb_.perceive(world_.state());
-        return idan::TransitionResult::allFailed();
+        return idan::TransitionResult::allFailed().with(
+            describe(kb_.instance(), *plan), std::to_string(failures) + " executions failed");
       }
     }
   }
-  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()))
+      .with(describe(kb_.instance(), *plan));
 }
 
 }  // namespace tamp::domains::clutter

@@ -1,10 +1,42 @@
 #include "tamp/domains/multi_clutter/multi_clutter_idan_interface.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "tamp/common/stopwatch.h"
 
 namespace tamp::domains::multi_clutter {
+namespace {
+
+std::string names(const MultiClutterScene& scene, const std::vector<ObjectId>& objects) {
+  std::string text;
+  for (ObjectId o : objects) text += (text.empty() ? "" : " ") + scene.objects[o].name;
+  return text.empty() ? "none" : text;
+}
+
+// "grasp robot2 o14", one per primitive: what a trace says the transition was grounded to.
+std::vector<std::string> describe(const MultiClutterScene& scene,
+                                  const std::vector<Primitive>& plan) {
+  std::vector<std::string> out;
+  for (const Primitive& p : plan)
+    out.push_back(std::string(toString(p.kind)) + " " + scene.robots[p.robot].name + " " +
+                  scene.objects[p.object].name);
+  return out;
+}
+
+// What the motion level found when P was empty, as the knowledge base was told it.
+std::string describe(const MultiClutterScene& scene, const GraspObstruction& obstruction,
+                     bool learnt) {
+  std::string text = "in the way: " + names(scene, obstruction.in_the_way) +
+                     "; with a way in: " + names(scene, obstruction.graspable);
+  for (const auto& [b, way] : obstruction.their_way)
+    text += "; in " + scene.objects[b].name + "'s way: " + names(scene, way);
+  if (!obstruction.graspable_now.empty())
+    text += "; a way in now: " + names(scene, obstruction.graspable_now);
+  return text + (learnt ? "" : "; nothing learnt");
+}
+
+}  // namespace
 
 MultiClutterIdanInterface::MultiClutterIdanInterface(MultiClutterWorld& world,
                                                      MultiClutterKnowledgeBase& kb,
@@ -54,6 +86,7 @@ idan::TransitionResult MultiClutterIdanInterface::execute(const idan::AugmentedG
   const auto plan = ground(graph.graph().arc(arc));
   grounding_seconds_ += grounding.seconds();
   if (!plan) return idan::TransitionResult::noMotion();
+  const MultiClutterScene& scene = kb_.instance().scene();
   const int candidates = planner_.simulate(*plan, kb_.state());
   if (candidates == 0) {
     // P is empty. When the KB learns from what the motion level found (new obstacles, or that
@@ -63,7 +96,10 @@ idan::TransitionResult MultiClutterIdanInterface::execute(const idan::AugmentedG
     const auto obstruction = planner_.lastObstruction();
     const bool learnt =
         obstruction && timed(grounding_seconds_, [&] { return kb_.learn(*obstruction); });
-    return learnt ? idan::TransitionResult::allFailed() : idan::TransitionResult::noMotion();
+    auto result = learnt ? idan::TransitionResult::allFailed() : idan::TransitionResult::noMotion();
+    return std::move(result).with(
+        describe(scene, *plan),
+        obstruction ? describe(scene, *obstruction, learnt) : std::string("no candidate motion"));
   }
   // FBT then Execute: every candidate is equally good here; a failure moves to the next one.
   int failures = 0;
@@ -71,9 +107,11 @@ idan::TransitionResult MultiClutterIdanInterface::execute(const idan::AugmentedG
     while (!world_.execute(p))
       if (++failures >= candidates || !world_.state().possible(p)) {
         kb_.perceive(world_.state());
-        return idan::TransitionResult::allFailed();
+        return idan::TransitionResult::allFailed().with(
+            describe(scene, *plan), std::to_string(failures) + " executions failed");
       }
-  return idan::TransitionResult::executed(kb_.perceive(world_.state()));
+  return idan::TransitionResult::executed(kb_.perceive(world_.state()))
+      .with(describe(scene, *plan));
 }
 
 }  // namespace tamp::domains::multi_clutter

@@ -133,6 +133,10 @@ struct TraceEvent {
   std::string arc;
   std::string result;  ///< transitions: executed, no_motion, all_failed; graphs: the outcome
   std::vector<std::string> actions;
+  /// transitions: the primitives the TMP interface grounded the actions to, and its note (why
+  /// there was no motion), when it says
+  std::vector<std::string> grounded;
+  std::string note;
 };
 
 /// One TMP-IDAN network at the end of the run (several in a multi-robot run: one per robot and

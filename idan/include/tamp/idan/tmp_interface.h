@@ -7,6 +7,7 @@
 // configuration at all (a task-level fact: the arc is infeasible in this graph). Domains
 // implement it; the TMP-IDAN loop (tmp_idan_loop.h) drives it.
 
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,10 +27,21 @@ struct TransitionResult {
   };
   Kind kind = Kind::kNoMotion;
   ConfigurationId new_configuration = 0;
+  /// For run traces, not read by the loop: what the interface grounded the arc's actions to, one
+  /// entry per primitive (e.g. "grasp robot2 o14"; empty when they could not be grounded), and
+  /// what it can tell of why there was no motion (e.g. what was in the way).
+  std::vector<std::string> grounded;
+  std::string note;
 
-  static TransitionResult executed(ConfigurationId nc) { return {Kind::kExecuted, nc}; }
-  static TransitionResult noMotion() { return {Kind::kNoMotion, 0}; }
-  static TransitionResult allFailed() { return {Kind::kAllExecutionsFailed, 0}; }
+  static TransitionResult executed(ConfigurationId nc) { return {Kind::kExecuted, nc, {}, {}}; }
+  static TransitionResult noMotion() { return {Kind::kNoMotion, 0, {}, {}}; }
+  static TransitionResult allFailed() { return {Kind::kAllExecutionsFailed, 0, {}, {}}; }
+  /// This result with what the interface grounded and noted (for traces).
+  TransitionResult with(std::vector<std::string> grounded_primitives, std::string why = {}) && {
+    grounded = std::move(grounded_primitives);
+    note = std::move(why);
+    return std::move(*this);
+  }
 };
 
 class TmpInterface {
