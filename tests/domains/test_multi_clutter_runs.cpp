@@ -167,6 +167,48 @@ TEST(MultiClutterRuns, AllocatedPddlUsesTheSameAllocationAsIdan) {
   }
 }
 
+// robot1 at the origin looking up the y axis; the target 60 cm ahead of it, with o2 10 cm
+// before it; robot2 behind robot1, reaching o2 (87 cm away: its pre-grasps are within a Panda's
+// reach) but not the target (97 cm).
+MultiClutterScene aBlockerOnlyTheOtherRobotReaches() {
+  MultiClutterScene s;
+  s.table_side = 1.0;
+  s.robots = {{"robot1", {0, 0}}, {"robot2", {0.2, -0.35}}};
+  s.objects = {{"o1", {0, 0.60}, 0.03, true}, {"o2", {0, 0.50}, 0.03, false}};
+  s.targets = {0};
+  return s;
+}
+
+// robot1's only way to its target is past o2, to which the motion level finds robot1 no way in
+// and nothing movable in the way; robot2 cannot take the task over (it does not reach the
+// target) but reaches o2: it takes o2 off the table for robot1 (a sub-task of robot1's task
+// done by the other robot), and robot1 then retrieves its target. Both allocating loops alike.
+TEST(MultiClutterRuns, AnotherRobotClearsWhatTheAllottedOneHasNoWayInTo) {
+  const MultiClutterInstance instance(aBlockerOnlyTheOtherRobotReaches());
+  ASSERT_EQ(*instance.obstacles(0, 0), std::vector<ObjectId>{1});
+  ASSERT_FALSE(instance.reachable(1, 0));
+  ASSERT_TRUE(instance.reachable(1, 1));
+  ASSERT_TRUE(instance.obstacles(1, 1)->empty());
+  const auto c = config(2, 1, 1);
+  for (const std::string planner : {"idan", "gbfs-ff+alloc"}) {
+    SymbolicMultiClutterWorld world(instance, clutter::FailureModel::none(), 1);
+    ScriptedObstruction motion(2, {{Primitive::Kind::kGrasp, 1, 0}, {}, {}, {}, {}});
+    const MultiClutterRun run =
+        planner == "idan" ? runMultiClutterIdan(instance, c, world, motion)
+                          : runMultiClutterPddl(instance, c, *parseMultiClutterPddlPlanner(planner),
+                                                world, motion);
+    EXPECT_EQ(run.record.status, RunStatus::kSolved) << planner;
+    EXPECT_EQ(run.tasks_taken_over, 0u) << planner;
+    EXPECT_EQ(run.clearing_subtasks, 1u) << planner;
+    EXPECT_EQ(run.cleared_for_others, 1u) << planner;
+    EXPECT_EQ(run.robots.at(1).objects_rearranged, 1u) << planner;
+    EXPECT_EQ(run.robots.at(0).objects_rearranged, 0u) << planner;
+    EXPECT_EQ(run.retrieved_by.at(0), RobotId{0}) << planner;
+    expectAccountedFor(run, instance);
+    expectRetrievedByAllottedRobot(run);
+  }
+}
+
 // robot1 at the origin looking up the y axis, robot2 too far to reach anything; two targets
 // robot1 reaches, one nobody does.
 MultiClutterScene aTargetNobodyReaches() {

@@ -66,7 +66,8 @@ std::optional<std::vector<Primitive>> MultiClutterIdanInterface::ground(
       const auto held = scratch.held(robot_);
       // Putting down what it holds found no motion here, again and again: not this way.
       if (!held || kb_.placeBlocked(robot_)) return std::nullopt;
-      p.kind = action.name == "lift" ? Primitive::Kind::kRetrieve : Primitive::Kind::kStore;
+      p.kind = action.name == "lift" && !store_target_ ? Primitive::Kind::kRetrieve
+                                                       : Primitive::Kind::kStore;
       p.object = *held;
     } else {
       throw std::invalid_argument("multi_clutter domain: hyper-arc '" + arc.name +

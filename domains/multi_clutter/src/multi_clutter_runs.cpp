@@ -262,12 +262,53 @@ class TaskQueue {
     return true;
   }
   std::size_t waits() const { return waits_; }
+  /// `step` is tried again first, after other robots cleared some of its way: true when fewer
+  /// objects stand on the table (`on_table`) than when it was last tried again (objects only
+  /// leave the table, so this ends).
+  bool again(const idan::AllocationStep& step, std::size_t on_table) {
+    const auto [at, first] = again_at_.try_emplace(step.task, on_table);
+    if (!first) {
+      if (at->second <= on_table) return false;
+      at->second = on_table;
+    }
+    pending_.push_front(step);
+    return true;
+  }
 
  private:
   std::deque<idan::AllocationStep> pending_;
   std::map<std::size_t, std::uint64_t> waited_at_;  // by task
+  std::map<std::size_t, std::size_t> again_at_;     // by task: objects on the table then
   std::size_t waits_ = 0;
 };
+
+// Objects of robot r's way to `target` it is believed to have no way in to now (what the motion
+// level found in the way cannot leave before them, or nothing movable is), as (r, object).
+using Locked = std::vector<std::pair<RobotId, ObjectId>>;
+void noteLocked(const MultiClutterKnowledgeBase& kb, RobotId r, ObjectId target, Locked& locked) {
+  for (ObjectId o : kb.blockingSet(r, target))
+    if (kb.noWayIn(r, o) && !kb.instance().isTarget(o)) locked.emplace_back(r, o);
+}
+
+// Who clears what for the others: for each locked object still on the table, each other robot
+// that reaches it and is not believed without a way in to it, as (robot, object).
+Locked helpersFor(const MultiClutterKnowledgeBase& kb, const Locked& locked) {
+  Locked helpers;
+  for (const auto& [r, o] : locked) {
+    if (!kb.state().onTable(o)) continue;
+    for (RobotId q = 0; q < kb.instance().numRobots(); ++q)
+      if (q != r && kb.instance().reachable(q, o) && !kb.noWayIn(q, o) &&
+          std::find(helpers.begin(), helpers.end(), std::pair{q, o}) == helpers.end())
+        helpers.emplace_back(q, o);
+  }
+  return helpers;
+}
+
+std::size_t objectsOnTable(const MultiClutterState& state) {
+  std::size_t n = 0;
+  for (ObjectId o = 0; o < state.instance().numObjects(); ++o) n += state.onTable(o) ? 1 : 0;
+  return n;
+}
 
 }  // namespace
 
@@ -363,13 +404,14 @@ MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutter
   double core_s = identification_s + allocation_s;  // TP so far, the interfaces' KB time aside
   // One network of robot r on the task: the robot takes its next task once this one is done.
   // Nothing when the time limit is used up before it starts.
-  const auto runNetwork = [&](RobotId r, ObjectId target) -> std::optional<idan::TmpIdanResult> {
+  const auto runNetwork = [&](RobotId r, ObjectId target,
+                              bool store = false) -> std::optional<idan::TmpIdanResult> {
     double others_kb = 0;
     for (RobotId q = 0; q < interfaces.size(); ++q)
       if (q != r) others_kb += interfaces[q]->knowledgeBaseSeconds();
     const double left = config.time_limit_s - core_s - others_kb;
     if ((config.time_limit_s > 0 && left <= 0) || config.deadline.expired()) return std::nullopt;
-    interfaces[r]->setTarget(target);
+    interfaces[r]->setTarget(target, store);
     idan::TaskPlannerOptions options;
     options.depth_limit = config.depth_limit;
     idan::TaskPlanner planner(graph, options);
@@ -378,7 +420,8 @@ MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutter
         idan::runTmpIdan(planner, observed, config.time_limit_s > 0 ? left : 0.0, config.deadline,
                          config.memory_bytes);
     if (config.observer)
-      config.observer->atNetworkEnd(planner.network(), instance.scene().robots[r].name + ": " +
+      config.observer->atNetworkEnd(planner.network(), instance.scene().robots[r].name +
+                                                           (store ? ": clear " : ": ") +
                                                            instance.scene().objects[target].name);
     RobotFigures& f = run.robots[r];
     f.depth += res.depth;
@@ -393,28 +436,53 @@ MultiClutterRun idanRun(const MultiClutterInstance& instance, const MultiClutter
     run.record.tp_search_s += res.search_seconds;
     return res;
   };
+  // A network's end that is the run's: a limit.
+  const auto limitOf = [](const std::optional<idan::TmpIdanResult>& res) {
+    if (!res) return std::optional(RunStatus::kTimeLimit);
+    if (res->memory_limit_reached) return std::optional(RunStatus::kMemoryLimit);
+    if (res->time_limit_reached) return std::optional(RunStatus::kTimeLimit);
+    return std::optional<RunStatus>();
+  };
+  // Other robots clear what robots locked for a task: true when the table changed.
+  const auto clearForOthers = [&](const Locked& locked) -> std::optional<bool> {
+    const std::uint64_t before = kb.configuration();
+    for (const auto& [q, o] : helpersFor(kb, locked)) {
+      if (!kb.state().onTable(o)) continue;
+      ++run.clearing_subtasks;
+      const auto res = runNetwork(q, o, /*store=*/true);
+      if (const auto limit = limitOf(res)) {
+        status = *limit;
+        return std::nullopt;
+      }
+      if (!kb.state().onTable(o)) ++run.cleared_for_others;
+    }
+    return kb.configuration() != before;
+  };
   bool ended = false;  // a network ended the run
   TaskQueue tasks(allocation.steps);
   while (!tasks.empty()) {
     const idan::AllocationStep step = tasks.next();
     const ObjectId target = instance.target(step.task);
     const std::vector<RobotId> robots = robotsToTry(kb, step);
+    Locked locked;
     for (std::size_t k = 0; k < robots.size(); ++k) {
       const auto res = runNetwork(robots[k], target);
       ended = true;
-      if (!res) {
-        status = RunStatus::kTimeLimit;
-      } else if (res->memory_limit_reached) {
-        status = RunStatus::kMemoryLimit;
-      } else if (res->time_limit_reached) {
-        status = RunStatus::kTimeLimit;
-      } else if (res->status == idan::NetworkStatus::kNoFeasibleTransition &&
-                 k + 1 < robots.size()) {
-        ++run.tasks_taken_over;
-        continue;
-      } else if (res->status == idan::NetworkStatus::kNoFeasibleTransition &&
-                 tasks.wait(step, kb.configuration())) {
-        ended = false;
+      if (const auto limit = limitOf(res)) {
+        status = *limit;
+      } else if (res->status == idan::NetworkStatus::kNoFeasibleTransition) {
+        noteLocked(kb, robots[k], target, locked);
+        if (k + 1 < robots.size()) {
+          ++run.tasks_taken_over;
+          continue;
+        }
+        const auto cleared = clearForOthers(locked);
+        if (!cleared) break;
+        if ((*cleared && tasks.again(step, objectsOnTable(kb.state()))) ||
+            tasks.wait(step, kb.configuration()))
+          ended = false;
+        else
+          status = runStatusOf(res->status);
       } else if (res->status != idan::NetworkStatus::kSolved) {
         status = runStatusOf(res->status);
       } else {
@@ -490,36 +558,75 @@ MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutter
     binding_s += planned.identification_s;
     const idan::Allocation allocation = planned.allocation;
     useAllocation(run, std::move(planned), instance);
+    // One focused loop: robot r's problem with `goal` (grasped), from the knowledge base's
+    // picture; false when the run's time is used up before it starts.
+    const auto focused = [&](RobotId r, ObjectId goal) -> std::optional<pddl::PddlTampResult> {
+      const double used = rec.tp_grounding_s + rec.tp_search_s + binding_s + allotting_s;
+      if (used >= limit) {
+        rec.status = RunStatus::kTimeLimit;
+        return std::nullopt;
+      }
+      loop.time_limit_s = limit - used;
+      writer.focus(r, {goal});
+      const double kb_before = writer.knowledgeBaseSeconds();
+      pddl::PddlTampResult res =
+          pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop);
+      // The writer's reads of the knowledge base are KB work, not grounding.
+      const double kb_read = writer.knowledgeBaseSeconds() - kb_before;
+      res.grounding_seconds -= kb_read;
+      run.robots[r].kb_time_s += kb_read;
+      return res;
+    };
+    // No motion left for this robot (or, its reach of the goal believed gone, no plan).
+    const auto stopped = [](const pddl::PddlTampResult& res) {
+      return res.status == pddl::PddlTampStatus::kNoFeasibleTransition ||
+             res.status == pddl::PddlTampStatus::kUnsolvable;
+    };
+    // Other robots clear what robots locked for a task, as TMP-IDAN's do (the goal: the object
+    // grasped, as a task's target): true when the table changed; nothing when the run ended.
+    const auto clearForOthers = [&](const Locked& locked) -> std::optional<bool> {
+      const std::uint64_t before = kb.configuration();
+      for (const auto& [q, o] : helpersFor(kb, locked)) {
+        if (!kb.state().onTable(o)) continue;
+        ++run.clearing_subtasks;
+        auto res = focused(q, o);
+        if (!res) return std::nullopt;
+        if (stopped(*res)) res->status = pddl::PddlTampStatus::kSolved;
+        add(*res, &run.robots[q]);
+        if (rec.status != RunStatus::kSolved) return std::nullopt;
+        if (!kb.state().onTable(o)) ++run.cleared_for_others;
+      }
+      return kb.configuration() != before;
+    };
     TaskQueue tasks(allocation.steps);
     while (!tasks.empty()) {
       const idan::AllocationStep step = tasks.next();
+      const ObjectId target = instance.target(step.task);
       const std::vector<RobotId> robots = robotsToTry(kb, step);
+      Locked locked;
       for (std::size_t k = 0; k < robots.size(); ++k) {
-        const double used = rec.tp_grounding_s + rec.tp_search_s + binding_s + allotting_s;
-        if (used >= limit) {
-          rec.status = RunStatus::kTimeLimit;
+        auto res = focused(robots[k], target);
+        if (!res) break;
+        RobotFigures& f = run.robots[robots[k]];
+        // The next robot takes the task over; this loop's figures count, its end does not.
+        const bool take_over = stopped(*res) && k + 1 < robots.size();
+        if (take_over) ++run.tasks_taken_over;
+        if (stopped(*res)) noteLocked(kb, robots[k], target, locked);
+        if (stopped(*res) && !take_over) {
+          // No robot left: other robots clear what was locked, then the task is tried again,
+          // or waits behind the others, as TMP-IDAN's; this loop's figures count.
+          const pddl::PddlTampStatus end = res->status;
+          res->status = pddl::PddlTampStatus::kSolved;
+          add(*res, &f);
+          const auto cleared = clearForOthers(locked);
+          if (!cleared) break;
+          if (!(*cleared && tasks.again(step, objectsOnTable(kb.state()))) &&
+              !tasks.wait(step, kb.configuration()))
+            rec.status = runStatusOf(end);
           break;
         }
-        loop.time_limit_s = limit - used;
-        writer.focus(robots[k], {instance.target(step.task)});
-        const double kb_before = writer.knowledgeBaseSeconds();
-        pddl::PddlTampResult res =
-            pddl::runPddlTamp<Primitive>(world, motion, kb, writer, binding, loop);
-        // The writer's reads of the knowledge base are KB work, not grounding.
-        const double kb_read = writer.knowledgeBaseSeconds() - kb_before;
-        res.grounding_seconds -= kb_read;
-        RobotFigures& f = run.robots[robots[k]];
-        f.kb_time_s += kb_read;
-        // No motion left for this robot (or, its reach of the target believed gone, no plan):
-        // the next robot takes the task over; this loop's figures count, its end does not.
-        const bool stopped = res.status == pddl::PddlTampStatus::kNoFeasibleTransition ||
-                             res.status == pddl::PddlTampStatus::kUnsolvable;
-        const bool take_over = stopped && k + 1 < robots.size();
-        if (take_over) ++run.tasks_taken_over;
-        // No robot left: the task waits behind the others, as TMP-IDAN's does.
-        if (take_over || (stopped && tasks.wait(step, kb.configuration())))
-          res.status = pddl::PddlTampStatus::kSolved;
-        add(res, &f);
+        if (take_over) res->status = pddl::PddlTampStatus::kSolved;
+        add(*res, &f);
         if (!take_over) break;
       }
       if (rec.status != RunStatus::kSolved) break;
@@ -551,6 +658,8 @@ RunRecord recordOf(const MultiClutterRun& run, const MultiClutterInstance& insta
   j["targets"] = run.targets;
   j["tasks_taken_over"] = run.tasks_taken_over;
   j["tasks_waited"] = run.tasks_waited;
+  j["clearing_subtasks"] = run.clearing_subtasks;
+  j["cleared_for_others"] = run.cleared_for_others;
   j["learned_from_executions"] = run.learned_from_executions;
   nlohmann::ordered_json allocation;
   allocation["method"] = run.allocation ? "utility" : "search";

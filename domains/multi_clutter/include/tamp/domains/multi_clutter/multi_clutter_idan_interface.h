@@ -20,8 +20,13 @@ class MultiClutterIdanInterface final : public idan::TmpInterface {
   MultiClutterIdanInterface(MultiClutterWorld& world, MultiClutterKnowledgeBase& kb,
                             MultiClutterMotionPlanner& planner, RobotId robot);
 
-  /// The task the robot works on next (it takes one only after finishing the current one).
-  void setTarget(ObjectId target) { target_ = target; }
+  /// The task the robot works on next (it takes one only after finishing the current one):
+  /// retrieve `target`, or, with `store`, take it off the table for another robot (the graph's
+  /// lift then stores it in the robot's safe space).
+  void setTarget(ObjectId target, bool store = false) {
+    target_ = target;
+    store_target_ = store;
+  }
 
   idan::ConfigurationId currentConfiguration() override { return kb_.configuration(); }
   idan::TransitionResult execute(const idan::AugmentedGraph& graph, idan::ArcId arc) override;
@@ -35,6 +40,7 @@ class MultiClutterIdanInterface final : public idan::TmpInterface {
   MultiClutterMotionPlanner& planner_;
   RobotId robot_;
   ObjectId target_ = 0;
+  bool store_target_ = false;
   double grounding_seconds_ = 0.0;
 };
 

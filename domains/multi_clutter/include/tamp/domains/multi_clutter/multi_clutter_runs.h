@@ -105,6 +105,12 @@ struct MultiClutterRun {
   /// Times a task no robot found a feasible transition for waited behind the other tasks, to be
   /// tried again after them.
   std::size_t tasks_waited = 0;
+  /// Sub-tasks of clearing for another robot (paper 5.2.3: a task's pick-and-place sub-tasks
+  /// may be divided among the robots): when no robot found a feasible transition for a task, a
+  /// robot asked to take off the table an object another robot needed and has no way in to;
+  /// `cleared_for_others` of them took it off.
+  std::size_t clearing_subtasks = 0;
+  std::size_t cleared_for_others = 0;
   /// Primitives believed without motion after ExecutionFailures::kTries executions found none
   /// (MultiClutterKnowledgeBase::executionFailed).
   std::size_t learned_from_executions = 0;
