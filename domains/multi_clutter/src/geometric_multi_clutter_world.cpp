@@ -200,6 +200,18 @@ bool GeometricMultiClutterWorld::goHome(RobotId r) {
   return true;
 }
 
+void GeometricMultiClutterWorld::carryIfNotThere(RobotId r) {
+  const std::string& agent = instance_.scene().robots[r].name;
+  const tg::PlanningContext now = context();
+  if (!now.heldBy(agent)) return;
+  const tg::Agent& a = now.agent(agent);
+  constexpr double kThere = 0.01;  // m
+  if ((now.toolPose(a, now.state).translation() - now.chainBase(a) * kCarryPoint).norm() < kThere)
+    return;
+  ++failure_causes_["carry_planned_again"];
+  goHome(r);
+}
+
 tg::ActionStatus GeometricMultiClutterWorld::pick(RobotId r, ObjectId o, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
   const std::string& name = instance_.scene().objects[o].name;
@@ -226,6 +238,7 @@ tg::PlaceOptions GeometricMultiClutterWorld::placeOptions() const {
 
 tg::ActionStatus GeometricMultiClutterWorld::place(RobotId r, const tg::Region& region, bool fail) {
   const std::string& agent = instance_.scene().robots[r].name;
+  carryIfNotThere(r);
   std::mt19937_64 rng(nextSeed("place-spots"));
   return retreatAfter(
       r, tg::place(
@@ -236,6 +249,7 @@ tg::ActionStatus GeometricMultiClutterWorld::store(RobotId r, bool fail) {
   // The store skill's defaults: the first 3 free slots (taken when a footprint comes within
   // 1 cm of the held one's there), the hand coming to each straight from the base or turned by
   // 0.4 rad about the vertical.
+  carryIfNotThere(r);
   tg::StoreOptions options;
   options.place = placeOptions();
   std::mt19937_64 rng(nextSeed("store-release"));

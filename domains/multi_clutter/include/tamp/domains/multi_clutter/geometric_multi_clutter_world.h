@@ -124,6 +124,10 @@ class GeometricMultiClutterWorld final : public MultiClutterWorld {
   /// OMPL to r's carry point when it holds an object, else to its home configuration; false
   /// when no plan was found (it stays where it is).
   bool goHome(RobotId r);
+  /// Before r puts down what it holds: when the pick's way to the carry point found no motion
+  /// (the hand still among the objects on the table), it is planned again (new seeds), since the
+  /// place skill's ways to the spots start where the hand is.
+  void carryIfNotThere(RobotId r);
   /// When what r holds touches something movable (the pick's lift left it among its
   /// neighbours), it rises above everything on the table (geometry's liftClear skill: a pick's
   /// lift, one unchecked joint-space segment, can leave the held cylinder touching a neighbour,
