@@ -4,6 +4,7 @@
 #include <string>
 
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/trace_names.h"
 
 namespace tamp::domains::clutter {
 namespace {
@@ -12,12 +13,6 @@ std::optional<Arm> armOfRole(const std::string& role) {
   if (role == "left_arm") return Arm::kLeft;
   if (role == "right_arm") return Arm::kRight;
   return std::nullopt;
-}
-
-std::string names(const ClutterInstance& instance, const std::vector<ObjectId>& objects) {
-  std::string text;
-  for (ObjectId o : objects) text += (text.empty() ? "" : " ") + instance.objects[o].name;
-  return text.empty() ? "none" : text;
 }
 
 // "grasp left o3", one per primitive: what a trace says the transition was grounded to.
@@ -36,9 +31,9 @@ std::string describe(const ClutterInstance& instance,
   if (!obstruction) return "no candidate motion";
   std::string text;
   for (const auto& way : obstruction->ways)
-    text += (text.empty() ? "in the way: " : "; or: ") + names(instance, way);
+    text += (text.empty() ? "in the way: " : "; or: ") + traceNames(instance.objects, way);
   return (text.empty() ? "nothing movable in the way" : text) +
-         "; with a way in: " + names(instance, obstruction->graspable);
+         "; with a way in: " + traceNames(instance.objects, obstruction->graspable);
 }
 
 }  // namespace

@@ -4,15 +4,10 @@
 #include <string>
 
 #include "tamp/common/stopwatch.h"
+#include "tamp/domains/trace_names.h"
 
 namespace tamp::domains::multi_clutter {
 namespace {
-
-std::string names(const MultiClutterScene& scene, const std::vector<ObjectId>& objects) {
-  std::string text;
-  for (ObjectId o : objects) text += (text.empty() ? "" : " ") + scene.objects[o].name;
-  return text.empty() ? "none" : text;
-}
 
 // "grasp robot2 o14", one per primitive: what a trace says the transition was grounded to.
 std::vector<std::string> describe(const MultiClutterScene& scene,
@@ -27,12 +22,12 @@ std::vector<std::string> describe(const MultiClutterScene& scene,
 // What the motion level found when P was empty, as the knowledge base was told it.
 std::string describe(const MultiClutterScene& scene, const GraspObstruction& obstruction,
                      bool learnt) {
-  std::string text = "in the way: " + names(scene, obstruction.in_the_way) +
-                     "; with a way in: " + names(scene, obstruction.graspable);
+  std::string text = "in the way: " + traceNames(scene.objects, obstruction.in_the_way) +
+                     "; with a way in: " + traceNames(scene.objects, obstruction.graspable);
   for (const auto& [b, way] : obstruction.their_way)
-    text += "; in " + scene.objects[b].name + "'s way: " + names(scene, way);
+    text += "; in " + scene.objects[b].name + "'s way: " + traceNames(scene.objects, way);
   if (!obstruction.graspable_now.empty())
-    text += "; a way in now: " + names(scene, obstruction.graspable_now);
+    text += "; a way in now: " + traceNames(scene.objects, obstruction.graspable_now);
   return text + (learnt ? "" : "; nothing learnt");
 }
 
