@@ -559,7 +559,7 @@ MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutter
     const idan::Allocation allocation = planned.allocation;
     useAllocation(run, std::move(planned), instance);
     // One focused loop: robot r's problem with `goal` (grasped), from the knowledge base's
-    // picture; false when the run's time is used up before it starts.
+    // picture; nothing when the run's time is used up before it starts.
     const auto focused = [&](RobotId r, ObjectId goal) -> std::optional<pddl::PddlTampResult> {
       const double used = rec.tp_grounding_s + rec.tp_search_s + binding_s + allotting_s;
       if (used >= limit) {
@@ -608,26 +608,27 @@ MultiClutterRun pddlRun(const MultiClutterInstance& instance, const MultiClutter
         auto res = focused(robots[k], target);
         if (!res) break;
         RobotFigures& f = run.robots[robots[k]];
-        // The next robot takes the task over; this loop's figures count, its end does not.
-        const bool take_over = stopped(*res) && k + 1 < robots.size();
-        if (take_over) ++run.tasks_taken_over;
-        if (stopped(*res)) noteLocked(kb, robots[k], target, locked);
-        if (stopped(*res) && !take_over) {
-          // No robot left: other robots clear what was locked, then the task is tried again,
-          // or waits behind the others, as TMP-IDAN's; this loop's figures count.
-          const pddl::PddlTampStatus end = res->status;
-          res->status = pddl::PddlTampStatus::kSolved;
+        if (!stopped(*res)) {
           add(*res, &f);
-          const auto cleared = clearForOthers(locked);
-          if (!cleared) break;
-          if (!(*cleared && tasks.again(step, objectsOnTable(kb.state()))) &&
-              !tasks.wait(step, kb.configuration()))
-            rec.status = runStatusOf(end);
           break;
         }
-        if (take_over) res->status = pddl::PddlTampStatus::kSolved;
+        // This loop's figures count, its end does not: the next robot takes the task over, or,
+        // with no robot left, other robots clear what was locked and the task is tried again,
+        // or waits behind the others, as TMP-IDAN's.
+        noteLocked(kb, robots[k], target, locked);
+        const pddl::PddlTampStatus end = res->status;
+        res->status = pddl::PddlTampStatus::kSolved;
         add(*res, &f);
-        if (!take_over) break;
+        if (k + 1 < robots.size()) {
+          ++run.tasks_taken_over;
+          continue;
+        }
+        const auto cleared = clearForOthers(locked);
+        if (!cleared) break;
+        if (!(*cleared && tasks.again(step, objectsOnTable(kb.state()))) &&
+            !tasks.wait(step, kb.configuration()))
+          rec.status = runStatusOf(end);
+        break;
       }
       if (rec.status != RunStatus::kSolved) break;
     }
